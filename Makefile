@@ -1,0 +1,132 @@
+# raystep — the ray-casting lecture as a step-by-step visual debugger.
+#
+# Targets: all (default) run test bench install uninstall clean check-layers deps
+# Settings come first; every library is found with pkg-config; missing Debian
+# packages are installed by `make deps`, which every other target runs first.
+
+# ---- settings ---------------------------------------------------------------
+CC       ?= cc
+PREFIX   ?= /usr/local
+DESTDIR  ?=
+SAN      ?=            # SAN=1: AddressSanitizer + UndefinedBehaviorSanitizer build
+VERSION  := 0.1.0
+SCENE    ?= scenes/lecture.scene
+
+# Debian packages: libraries to build with, then tools the tests use.
+DEB_BUILD := pkg-config libsdl2-dev libcairo2-dev libpango1.0-dev liblua5.4-dev \
+             libjansson-dev libcriterion-dev fonts-dejavu-core
+DEB_TEST  := xvfb xauth poppler-utils librsvg2-bin
+PKGS      := sdl2 cairo pangocairo lua5.4 jansson
+
+WARN     := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
+CFLAGS   ?= -O2 -g
+ifeq ($(strip $(SAN)),1)
+BUILD    := build-san
+CFLAGS   += -O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
+LDFLAGS  += -fsanitize=address,undefined
+else
+BUILD    := build
+endif
+ALL_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(CFLAGS) -MMD -MP -Isrc \
+             -DRS_VERSION='"$(VERSION)"'
+PC_CFLAGS  = $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
+PC_LIBS    = $(shell pkg-config --libs $(PKGS) 2>/dev/null)
+CR_CFLAGS  = $(shell pkg-config --cflags criterion 2>/dev/null)
+CR_LIBS    = $(shell pkg-config --libs criterion 2>/dev/null)
+
+# ---- sources ----------------------------------------------------------------
+CORE_SRC  := $(wildcard src/core/*.c)
+DRAW_SRC  := $(wildcard src/draw/*.c)
+APP_SRC   := $(wildcard src/app/*.c)
+FRONT_SRC := $(wildcard src/front/*.c)
+CORE_OBJ  := $(CORE_SRC:%.c=$(BUILD)/%.o)
+UI_OBJ    := $(DRAW_SRC:%.c=$(BUILD)/%.o) $(APP_SRC:%.c=$(BUILD)/%.o)
+FRONT_OBJ := $(FRONT_SRC:%.c=$(BUILD)/%.o)
+TEST_SRC  := $(wildcard tests/*/test_*.c)
+TEST_BIN  := $(TEST_SRC:%.c=$(BUILD)/%)
+BIN       := $(BUILD)/raystep
+
+.PHONY: all run test bench install uninstall clean check-layers deps
+all: deps $(BIN)
+
+# ---- set-up -----------------------------------------------------------------
+# Installs what is missing, with apt-get as root or through sudo; elsewhere it
+# names the packages and stops.
+deps:
+	@missing=""; for p in $(DEB_BUILD) $(DEB_TEST); do \
+	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'ok installed' || missing="$$missing $$p"; \
+	done; \
+	if [ -n "$$missing" ]; then \
+	  if ! command -v apt-get >/dev/null 2>&1; then \
+	    echo "raystep: missing packages:$$missing"; \
+	    echo "raystep: this system has no apt-get; install SDL2, cairo, pango, Lua 5.4, jansson, Criterion and pkg-config by hand"; exit 1; \
+	  fi; \
+	  if [ "$$(id -u)" = 0 ]; then SUDO=""; \
+	  elif command -v sudo >/dev/null 2>&1; then SUDO="sudo"; \
+	  else echo "raystep: missing packages:$$missing; run as root: apt-get install$$missing"; exit 1; fi; \
+	  echo "raystep: installing$$missing"; \
+	  $$SUDO apt-get update -qq && \
+	  DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing >/dev/null || \
+	  { echo "raystep: apt-get install$$missing failed"; exit 1; }; \
+	fi
+
+# ---- build ------------------------------------------------------------------
+$(BUILD)/src/core/%.o: src/core/%.c
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
+
+$(BUILD)/src/%.o: src/%.c
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -c $< -o $@
+
+$(BUILD)/libraystep-core.a: $(CORE_OBJ)
+	$(AR) rcs $@ $^
+
+$(BUILD)/libraystep-ui.a: $(UI_OBJ)
+	@mkdir -p $(@D)
+	$(AR) rcs $@ $^
+
+$(BIN): $(FRONT_OBJ) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a
+	$(CC) $(LDFLAGS) -o $@ $(FRONT_OBJ) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) -lm
+
+# Tests mirror src/: tests/core/ links the core alone, tests/draw and others the UI too.
+$(BUILD)/tests/core/%: tests/core/%.c $(BUILD)/libraystep-core.a
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(BUILD)/libraystep-core.a $(CR_LIBS) -lm
+
+$(BUILD)/tests/%: tests/%.c $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) \
+	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(CR_LIBS) -lm
+
+# ---- use --------------------------------------------------------------------
+run: all
+	@sh tests/run-window.sh $(BIN) $(SCENE)
+
+test: deps $(BIN) $(TEST_BIN) check-layers
+	@RAYSTEP=$(BIN) BUILD=$(BUILD) sh tests/run.sh $(TEST_BIN)
+
+bench: all
+	@sh tests/bench.sh $(BIN)
+
+# The core must stay C11 + libm: no window, drawing or script headers.
+check-layers:
+	@if grep -nE '#include *[<"](SDL|cairo|pango|lua|lauxlib|lualib|jansson)' src/core/*.[ch]; then \
+	  echo "check-layers: src/core must not include UI or script headers"; exit 1; fi
+
+install: all
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1 \
+	  $(DESTDIR)$(PREFIX)/share/raystep/scenes $(DESTDIR)$(PREFIX)/share/raystep/lessons
+	install -m 755 $(BIN) $(DESTDIR)$(PREFIX)/bin/raystep
+	install -m 644 docs/raystep.1 $(DESTDIR)$(PREFIX)/share/man/man1/raystep.1
+	install -m 644 scenes/*.scene $(DESTDIR)$(PREFIX)/share/raystep/scenes/
+	for f in lessons/*.lua; do [ -e "$$f" ] && install -m 644 "$$f" $(DESTDIR)$(PREFIX)/share/raystep/lessons/; done; true
+
+uninstall:
+	rm -f $(DESTDIR)$(PREFIX)/bin/raystep $(DESTDIR)$(PREFIX)/share/man/man1/raystep.1
+	rm -rf $(DESTDIR)$(PREFIX)/share/raystep
+
+clean:
+	rm -rf build build-san
+
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

@@ -1,0 +1,209 @@
+/*
+ * camera.c — core: the lecture's camera ("Como calcular os raios?").
+ *
+ * Layer: core (C11 + libm). Depends on camera.h.
+ *
+ * One set of formulas serves both readings of the lecture: each slip of the
+ * printed text is a branch on its own bit of rs_reading.errata, so turning a
+ * slip on changes exactly the line of the lecture it is about.
+ */
+#include "camera.h"
+
+#include <stdio.h>
+#include <string.h>
+
+const char *const rs_slip_names[4] = {"row-reset", "upside-down", "square-screen", "corner-rays"};
+
+rs_reading rs_reading_fixed(void)
+{
+    rs_reading r = {0, RS_STEPPING_DIRECT};
+    return r;
+}
+
+rs_reading rs_reading_as_written(void)
+{
+    rs_reading r = {RS_SLIP_ALL, RS_STEPPING_INCREMENTAL};
+    return r;
+}
+
+rs_status rs_errata_parse(const char *list, unsigned *bits, rs_error *e)
+{
+    unsigned out = 0;
+    const char *p = list ? list : "";
+    while (*p) {
+        const char *end = strchr(p, ',');
+        size_t len = end ? (size_t)(end - p) : strlen(p);
+        int found = len == 0; /* "a,,b" and a trailing comma are harmless */
+        for (int i = 0; i < 4 && !found; i++)
+            if (strlen(rs_slip_names[i]) == len && strncmp(p, rs_slip_names[i], len) == 0) {
+                out |= 1u << i;
+                found = 1;
+            }
+        if (!found && len == 4 && strncmp(p, "none", 4) == 0)
+            found = 1;
+        if (!found && len == 3 && strncmp(p, "all", 3) == 0) {
+            out |= RS_SLIP_ALL;
+            found = 1;
+        }
+        if (!found)
+            return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0,
+                                "unknown slip '%.*s' (slips: row-reset, upside-down, "
+                                "square-screen, corner-rays, or all, none)",
+                                (int)(len > 64 ? 64 : len), p);
+        p += len + (end != NULL);
+    }
+    *bits = out;
+    return RS_OK;
+}
+
+void rs_errata_format(unsigned bits, char *buf, size_t n)
+{
+    size_t at = 0;
+    if (n == 0)
+        return;
+    buf[0] = '\0';
+    for (int i = 0; i < 4; i++)
+        if (bits & (1u << i)) {
+            int w = snprintf(buf + at, n - at, "%s%s", at ? "," : "", rs_slip_names[i]);
+            if (w < 0 || (size_t)w >= n - at)
+                return;
+            at += (size_t)w;
+        }
+    if (at == 0)
+        snprintf(buf, n, "none");
+}
+
+#define G(v) (double)(v) /* messages print with %g whatever real is */
+
+static rs_status bad(rs_error *e, rs_camera_field *field, rs_camera_field which, const char *msg)
+{
+    if (field)
+        *field = which;
+    return rs_error_set(e, RS_ERR_CAMERA, NULL, 0, 0, "%s", msg);
+}
+
+/* |VV × UP| below this fraction of |VV|·|UP| means VV ∥ UP: the sine of the
+ * angle between them is then under 1e-9, and DXTV would be mostly rounding. */
+#define RS_PARALLEL_SINE ((real)1e-9)
+
+rs_status rs_camera_check(const rs_camera_data *d, rs_camera_field *field, rs_error *e)
+{
+    char m[400];
+    static const struct { const char *name, *lecture; rs_camera_field f; } pts[] = {
+        {"observer", "Po", RS_FIELD_OBSERVER},
+        {"target", "Pa", RS_FIELD_TARGET},
+        {"up", "UP", RS_FIELD_UP},
+    };
+    const vec3 *v[3] = {&d->Po, &d->Pa, &d->UP};
+    for (int i = 0; i < 3; i++)
+        if (!v3_isfinite(*v[i])) {
+            snprintf(m, sizeof m, "%s %s = (%g, %g, %g) is not finite; give three finite numbers",
+                     pts[i].name, pts[i].lecture, G(v[i]->x), G(v[i]->y), G(v[i]->z));
+            return bad(e, field, pts[i].f, m);
+        }
+    if (!isfinite(d->alpha) || !(d->alpha > 0 && d->alpha < 180)) {
+        snprintf(m, sizeof m,
+                 "angle alpha = %g is outside (0°, 180°): no virtual screen has that width; "
+                 "use e.g. angle 60",
+                 G(d->alpha));
+        return bad(e, field, RS_FIELD_ANGLE, m);
+    }
+    if (d->Tx < 1 || d->Tx > RS_SCREEN_MAX || d->Ty < 1 || d->Ty > RS_SCREEN_MAX) {
+        int x_bad = d->Tx < 1 || d->Tx > RS_SCREEN_MAX;
+        snprintf(m, sizeof m, "screen %s = %d is outside 1..%d; use e.g. screen 320 240",
+                 x_bad ? "Tx" : "Ty", x_bad ? d->Tx : d->Ty, RS_SCREEN_MAX);
+        return bad(e, field, RS_FIELD_SCREEN, m);
+    }
+    vec3 VV = v3_sub(d->Pa, d->Po);
+    if (VV.x == 0 && VV.y == 0 && VV.z == 0) {
+        snprintf(m, sizeof m,
+                 "observer Po = target Pa = (%g, %g, %g), so VV = Pa - Po = 0 points nowhere; "
+                 "move the target away from the observer",
+                 G(d->Po.x), G(d->Po.y), G(d->Po.z));
+        return bad(e, field, RS_FIELD_TARGET, m);
+    }
+    real lup = v3_len(d->UP);
+    if (lup == 0)
+        return bad(e, field, RS_FIELD_UP, "up UP = (0, 0, 0) has no direction; use e.g. up 0 1 0");
+    if (!(v3_len(v3_cross(VV, d->UP)) > RS_PARALLEL_SINE * v3_len(VV) * lup)) {
+        snprintf(m, sizeof m,
+                 "VV = Pa - Po = (%g, %g, %g) is parallel to UP = (%g, %g, %g), so VV × UP = 0 "
+                 "and DXTV is undefined; move the target sideways or choose another 'up'",
+                 G(VV.x), G(VV.y), G(VV.z), G(d->UP.x), G(d->UP.y), G(d->UP.z));
+        return bad(e, field, d->UP.x == 0 && d->UP.y == 1 && d->UP.z == 0 ? RS_FIELD_TARGET
+                                                                           : RS_FIELD_UP, m);
+    }
+    if (field)
+        *field = RS_FIELD_NONE;
+    return RS_OK;
+}
+
+rs_status rs_camera_build(rs_camera *c, const rs_camera_data *d, rs_reading r, rs_error *e)
+{
+    rs_status st = rs_camera_check(d, NULL, e);
+    if (st != RS_OK)
+        return st;
+    memset(c, 0, sizeof *c);
+    c->d = *d;
+    c->reading = r;
+    const real Tx = (real)d->Tx, Ty = (real)d->Ty;
+
+    /* Vetor de Visão: VV = ALVO − OBS, deliberately not unit length. */
+    c->VV = v3_sub(d->Pa, d->Po);
+
+    /* Width of the virtual screen from the angle; the printed "width (= height)"
+     * is the square-screen slip, the fix keeps the physical screen's aspect. */
+    c->W = 2 * v3_len(c->VV) * r_tan(d->alpha * RS_PI / 360);
+    c->H = (r.errata & RS_SLIP_SQUARE_SCREEN) ? c->W : c->W * Ty / Tx;
+    c->RX = c->W / Tx;
+    c->RY = c->H / Ty;
+
+    /* Vetores-deslocamento na tela virtual. DXTV × VV points up when UP does, so
+     * the printed DYTV moves V up the picture; VV × DXTV is the fix, pointing down. */
+    c->DXTV = v3_norm(v3_cross(c->VV, d->UP));
+    c->DYTV = (r.errata & RS_SLIP_UPSIDE_DOWN) ? v3_norm(v3_cross(c->DXTV, c->VV))
+                                               : v3_norm(v3_cross(c->VV, c->DXTV));
+
+    /* Vetores-deslocamento na tela física. */
+    c->DXTF = v3_scale(c->DXTV, c->RX);
+    c->DYTF = v3_scale(c->DYTV, c->RY);
+
+    /* Vetor inicial: VV0 is the corner of the screen (top-left when DYTF points down). */
+    c->VV1 = v3_sub(c->VV, v3_scale(c->DXTF, Tx / 2));
+    c->VV0 = v3_sub(c->VV1, v3_scale(c->DYTF, Ty / 2));
+
+    /* The printed loop starts at V = VV0, a grid corner; pixel centres are half
+     * a pixel in along both displacements. */
+    c->S = (r.errata & RS_SLIP_CORNER_RAYS)
+               ? c->VV0
+               : v3_add(c->VV0, v3_add(v3_scale(c->DXTF, (real)0.5), v3_scale(c->DYTF, (real)0.5)));
+    return RS_OK;
+}
+
+/* Start of row y. Under the row-reset slip the printed end-of-row code keeps
+ * V.y and V.z at the end of the row (Tx additions of DXTF) and sets V.x back
+ * to the first ray's x before adding DYTF, so each row drifts by Tx·DXTF in y
+ * and z and only ever carries one DYTF in x. */
+static vec3 row_start(const rs_camera *c, int y)
+{
+    if (!(c->reading.errata & RS_SLIP_ROW_RESET))
+        return v3_add(c->S, v3_scale(c->DYTF, (real)y));
+    const real Y = (real)y, T = (real)c->d.Tx;
+    return v3(c->S.x + (y > 0 ? c->DYTF.x : 0), c->S.y + Y * (T * c->DXTF.y + c->DYTF.y),
+              c->S.z + Y * (T * c->DXTF.z + c->DYTF.z));
+}
+
+vec3 rs_camera_ray(const rs_camera *c, int x, int y)
+{
+    return v3_add(row_start(c, y), v3_scale(c->DXTF, (real)x));
+}
+
+vec3 rs_camera_next_row(const rs_camera *c, vec3 V_end, vec3 start)
+{
+    if (c->reading.errata & RS_SLIP_ROW_RESET) {
+        /* V.x = VV0.x ;  then  V = V + DYTF, exactly as printed. */
+        V_end.x = c->S.x;
+        return v3_add(V_end, c->DYTF);
+    }
+    return v3_add(start, c->DYTF);
+}

@@ -1,0 +1,109 @@
+/*
+ * camera.h — core: the lecture's camera, from the data (Po, Pa, alpha, Tx, Ty,
+ * UP) to the vectors that aim every ray (VV, DXTV, DYTV, RX, RY, DXTF, DYTF,
+ * VV1, VV0).
+ *
+ * Layer: core (C11 + libm). Depends on vec3.h, error.h.
+ *
+ * Two readings of the lecture are built from one set of formulas: the fixed
+ * reading (default) and the lecture as printed, with each of its slips behind
+ * its own switch (rs_reading.errata), so a student can turn one slip on at a
+ * time and see what it does. docs/lecture.md explains each slip.
+ */
+#ifndef RS_CAMERA_H
+#define RS_CAMERA_H
+
+#include "error.h"
+#include "vec3.h"
+
+/* The lecture's slips, one bit each, named as in `--errata`. */
+enum {
+    RS_SLIP_ROW_RESET = 1 << 0,     /* "V.x = VV0.x": only x is reset at the end of a row */
+    RS_SLIP_UPSIDE_DOWN = 1 << 1,   /* DYTV = DXTV × VV points up, yet row 0 is drawn on top */
+    RS_SLIP_SQUARE_SCREEN = 1 << 2, /* "width (= height)": H = W even when Tx ≠ Ty */
+    RS_SLIP_CORNER_RAYS = 1 << 3,   /* rays through grid corners, not pixel centres */
+    RS_SLIP_ALL = (1 << 4) - 1
+};
+
+/* How V is advanced from one pixel to the next. */
+typedef enum rs_stepping {
+    RS_STEPPING_DIRECT,     /* V = VV0 + (x+½)·DXTF + (y+½)·DYTF for every pixel */
+    RS_STEPPING_INCREMENTAL /* V = V + DXTF per pixel and + DYTF per row, as printed */
+} rs_stepping;
+
+/* Which reading of the lecture is in force. */
+typedef struct rs_reading {
+    unsigned errata;      /* RS_SLIP_* bits that are on */
+    rs_stepping stepping; /* how V is advanced */
+} rs_reading;
+
+rs_reading rs_reading_fixed(void);      /* no slips, direct stepping (the default) */
+rs_reading rs_reading_as_written(void); /* all four slips, incremental stepping */
+
+/* Parses a comma-separated list of slip names ("row-reset,upside-down") into
+ * RS_SLIP_* bits. An empty list is no slips. Returns RS_ERR_USAGE naming the
+ * unknown word otherwise. */
+rs_status rs_errata_parse(const char *list, unsigned *bits, rs_error *e);
+
+/* Writes the slip names of `bits`, comma-separated ("none" for 0), into buf. */
+void rs_errata_format(unsigned bits, char *buf, size_t n);
+
+/* Names of the slips in bit order, for help texts and the UI. */
+extern const char *const rs_slip_names[4];
+
+/* The lecture's data ("Dados"). */
+typedef struct rs_camera_data {
+    vec3 Po;    /* observer position */
+    vec3 Pa;    /* target position */
+    real alpha; /* horizontal viewing angle, degrees, in (0, 180) */
+    int Tx, Ty; /* physical screen, pixels, each in 1..16384 */
+    vec3 UP;    /* the scene's up direction, (0,1,0) in the lecture */
+} rs_camera_data;
+
+#define RS_SCREEN_MAX 16384
+
+/* Everything the lecture computes before the scan loop, under its names. */
+typedef struct rs_camera {
+    rs_camera_data d;   /* the data it was built from */
+    rs_reading reading; /* the reading it was built for */
+    vec3 VV;            /* view vector Pa − Po, deliberately not unit length */
+    vec3 DXTV, DYTV;    /* unit displacements on the virtual screen */
+    real W, H;          /* virtual screen width and height */
+    real RX, RY;        /* W/Tx and H/Ty: virtual units per physical pixel */
+    vec3 DXTF, DYTF;    /* one physical pixel right and one down (DXTV·RX, DYTV·RY) */
+    vec3 VV1;           /* VV − Tx/2·DXTF */
+    vec3 VV0;           /* VV1 − Ty/2·DYTF: the initial vector, a corner of the screen */
+    vec3 S;             /* V of pixel (0,0): VV0, or VV0 + ½DXTF + ½DYTF at pixel centres */
+} rs_camera;
+
+/* Which datum a camera error is about, so a scene can point at its statement. */
+typedef enum rs_camera_field {
+    RS_FIELD_NONE,
+    RS_FIELD_OBSERVER,
+    RS_FIELD_TARGET,
+    RS_FIELD_ANGLE,
+    RS_FIELD_SCREEN,
+    RS_FIELD_UP
+} rs_camera_field;
+
+/* Checks the data alone (see rs_camera_build); *bad names the datum at fault. */
+rs_status rs_camera_check(const rs_camera_data *d, rs_camera_field *bad, rs_error *e);
+
+/* Checks the data and computes every vector of the reading r into c.
+ * On bad data (any NaN or infinity, Po = Pa, VV parallel to UP, alpha outside
+ * (0°, 180°), Tx or Ty outside 1..16384) returns RS_ERR_CAMERA with a one-line
+ * message that names the value and suggests a fix, and leaves c unspecified. */
+rs_status rs_camera_build(rs_camera *c, const rs_camera_data *d, rs_reading r, rs_error *e);
+
+/* V for pixel (x, y) computed directly from VV0, with no accumulated rounding:
+ * S + x·DXTF + y·DYTF, or, under the row-reset slip, the closed form of the
+ * printed loop's drift (the x reset loses each row's DYTF.x; y and z keep the
+ * row's Tx·DXTF). Incremental stepping must agree with it up to rounding. */
+vec3 rs_camera_ray(const rs_camera *c, int x, int y);
+
+/* V at the start of row y+1 given V just after the last pixel of row y (that is,
+ * after its final V = V + DXTF) and the start of row y: the printed loop's end-of-
+ * row code, with or without the row-reset slip. */
+vec3 rs_camera_next_row(const rs_camera *c, vec3 V_end, vec3 row_start);
+
+#endif

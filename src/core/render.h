@@ -1,0 +1,25 @@
+/*
+ * render.h — core: the scan loop at full speed, with no stepping and no trace.
+ *
+ * Layer: core (C11 + libm). Depends on scene.h, camera.h, image.h.
+ *
+ * The same loop as the stepper, written straight so it is fast and so that
+ * the two can be checked against each other pixel for pixel.
+ */
+#ifndef RS_RENDER_H
+#define RS_RENDER_H
+
+#include "camera.h"
+#include "image.h"
+#include "scene.h"
+
+/* Nearest hit of Po + s·V among the scene's objects: returns its index, or -1
+ * for a miss. The colour of a pixel is that object's colour or the background. */
+int rs_scene_nearest(const rs_scene *s, vec3 P, vec3 V, rs_formula f, rs_hit *hit);
+
+/* Renders s through camera c into im (which must be c->d.Tx × c->d.Ty), and
+ * adds the rays cast to counts (which may be NULL). */
+void rs_render(const rs_scene *s, const rs_camera *c, rs_formula f, rs_image *im,
+               rs_ray_counts *counts);
+
+#endif

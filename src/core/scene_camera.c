@@ -1,0 +1,25 @@
+/*
+ * scene_camera.c — core: a scene's camera, with errors that point at the
+ * scene statement at fault.
+ *
+ * Layer: core (C11 + libm). Depends on scene.h, camera.h.
+ */
+#include "scene.h"
+
+#include <string.h>
+
+rs_status rs_scene_camera(const rs_scene *s, rs_reading r, rs_camera *c, rs_error *e)
+{
+    rs_camera_field field = RS_FIELD_NONE;
+    rs_status st = rs_camera_check(&s->camera, &field, e);
+    if (st == RS_OK)
+        return rs_camera_build(c, &s->camera, r, e);
+    if (e) {
+        const int lines[] = {0, s->lines.observer, s->lines.target, s->lines.angle,
+                             s->lines.screen, s->lines.up};
+        char msg[sizeof e->msg];
+        memcpy(msg, e->msg, sizeof msg); /* e->msg is rewritten below */
+        rs_error_set(e, st, s->file, lines[field], 0, "%s", msg);
+    }
+    return st;
+}

@@ -1,0 +1,215 @@
+/*
+ * stepper.c — core: the scan loop as a resumable state machine.
+ *
+ * Layer: core (C11 + libm). Depends on stepper.h, render.h, object.h.
+ *
+ * Positions are counted in sub-steps; every pixel has per_pixel of them, so
+ * the pixel and phase of any position are arithmetic. Going back is replaying
+ * forwards from the start of the target's pixel: V there is rebuilt from the
+ * row start the reading's stepping produced (st->rows), by the same additions
+ * in the same order, so it is bit for bit what the forward run had.
+ */
+#include "stepper.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+rs_status rs_stepper_init(rs_stepper *st, const rs_scene *scene, rs_reading r, rs_formula f,
+                          rs_error *e)
+{
+    memset(st, 0, sizeof *st);
+    rs_status status = rs_scene_camera(scene, r, &st->cam, e);
+    if (status != RS_OK)
+        return status;
+    const int Tx = st->cam.d.Tx, Ty = st->cam.d.Ty;
+    st->scene = scene;
+    st->formula = f;
+    st->per_pixel = scene->nobjects + 3;
+    st->total = st->per_pixel * Tx * Ty;
+    st->trace = calloc((size_t)scene->nobjects + 1, sizeof *st->trace);
+    st->rows = calloc((size_t)Ty, sizeof *st->rows);
+    if (!st->trace || !st->rows || rs_image_init(&st->image, Tx, Ty, e) != RS_OK) {
+        rs_stepper_free(st);
+        return rs_error_set(e, RS_ERR_NOMEM, scene->file, 0, 0, "out of memory for a %d×%d screen",
+                            Tx, Ty);
+    }
+
+    /* Row starts, as the scan loop reaches them: incrementally after Tx
+     * additions of DXTF and the end-of-row code, or directly. */
+    if (r.stepping == RS_STEPPING_INCREMENTAL) {
+        vec3 start = st->cam.S;
+        for (int y = 0; y < Ty; y++) {
+            st->rows[y] = start;
+            vec3 V = start;
+            for (int x = 0; x < Tx; x++)
+                V = v3_add(V, st->cam.DXTF);
+            start = rs_camera_next_row(&st->cam, V, start);
+        }
+    } else {
+        for (int y = 0; y < Ty; y++)
+            st->rows[y] = rs_camera_ray(&st->cam, 0, y);
+    }
+    rs_stepper_seek(st, 0);
+    return RS_OK;
+}
+
+void rs_stepper_free(rs_stepper *st)
+{
+    free(st->trace);
+    free(st->rows);
+    rs_image_free(&st->image);
+    st->trace = NULL;
+    st->rows = NULL;
+}
+
+/* Puts the loop at the first sub-step of pixel p, with every variable as a
+ * forward run would have it there. */
+static void restart_at_pixel(rs_stepper *st, long long p)
+{
+    const int Tx = st->cam.d.Tx;
+    st->x = (int)(p % Tx);
+    st->y = (int)(p / Tx);
+    st->pos = p * st->per_pixel;
+    st->phase = RS_PHASE_BUILD_V;
+    st->k = 0;
+    st->best = st->winner = -1;
+    st->color = 0;
+    memset(&st->counts, 0, sizeof st->counts);
+    st->counts.primary = (unsigned long long)p;
+    if (st->y >= st->cam.d.Ty)
+        return;
+    st->row_start = st->rows[st->y];
+    /* V of the previous pixel, which BUILD_V advances by DXTF. */
+    st->V = st->row_start;
+    for (int x = 1; x < st->x; x++)
+        st->V = v3_add(st->V, st->cam.DXTF);
+}
+
+unsigned rs_stepper_step(rs_stepper *st)
+{
+    if (st->pos >= st->total)
+        return 0;
+    const rs_scene *s = st->scene;
+    const int n = s->nobjects;
+    unsigned ev = 0;
+    switch (st->phase) {
+    case RS_PHASE_BUILD_V:
+        /* V = VV0 + ... directly, or V = V + DXTF / the row's end code */
+        if (st->cam.reading.stepping == RS_STEPPING_DIRECT)
+            st->V = rs_camera_ray(&st->cam, st->x, st->y);
+        else if (st->x == 0)
+            st->V = st->row_start = st->rows[st->y];
+        else
+            st->V = v3_add(st->V, st->cam.DXTF);
+        st->k = 0;
+        st->best = st->winner = -1;
+        st->counts.primary++;
+        if (!v3_isfinite(st->V))
+            ev |= RS_EV_NAN;
+        st->phase = n > 0 ? RS_PHASE_TEST : RS_PHASE_CHOOSE;
+        break;
+    case RS_PHASE_TEST: {
+        /* intersec(V): the line Po + s·V against object k */
+        rs_trace_object *tr = &st->trace[st->k];
+        rs_hit h;
+        if (rs_object_intersect(&s->objects[st->k], st->k, st->cam.d.Po, st->V, st->formula, &h,
+                                tr)) {
+            ev |= RS_EV_HIT;
+            if (st->best < 0 || h.s < st->best_hit.s) {
+                st->best = st->k;
+                st->best_hit = h;
+            }
+        }
+        if (tr->negative_root)
+            ev |= RS_EV_NEG_ROOT;
+        if (tr->nan)
+            ev |= RS_EV_NAN;
+        if (++st->k == n)
+            st->phase = RS_PHASE_CHOOSE;
+        break;
+    }
+    case RS_PHASE_CHOOSE:
+        /* the nearest object in front of the observer gives `cor` */
+        st->winner = st->best;
+        st->color = st->winner >= 0 ? rs_color_pack(s->objects[st->winner].color)
+                                    : rs_color_pack(s->background);
+        st->phase = RS_PHASE_WRITE;
+        break;
+    case RS_PHASE_WRITE:
+        /* putpixel(x, y, cor), row 0 at the top */
+        st->image.px[(size_t)st->y * (size_t)st->cam.d.Tx + (size_t)st->x] = st->color;
+        ev |= RS_EV_PIXEL;
+        if (++st->x == st->cam.d.Tx) {
+            st->x = 0;
+            ev |= RS_EV_ROW;
+            if (++st->y == st->cam.d.Ty)
+                ev |= RS_EV_FRAME;
+        }
+        st->phase = RS_PHASE_BUILD_V;
+        break;
+    }
+    st->pos++;
+    return ev;
+}
+
+unsigned rs_stepper_run(rs_stepper *st, long long n, unsigned stop_mask)
+{
+    unsigned all = 0;
+    for (long long i = 0; i < n; i++) {
+        unsigned ev = rs_stepper_step(st);
+        if (!ev && st->pos >= st->total)
+            break;
+        all |= ev;
+        if (ev & stop_mask)
+            break;
+    }
+    return all;
+}
+
+void rs_stepper_seek(rs_stepper *st, long long pos)
+{
+    if (pos < 0)
+        pos = 0;
+    if (pos > st->total)
+        pos = st->total;
+    if (pos < st->pos || pos == 0) {
+        /* Replay the pixel that pos lies in; at a pixel boundary that is the
+         * pixel just finished, so its records are there to be shown. */
+        long long p = pos / st->per_pixel;
+        if (pos % st->per_pixel == 0 && p > 0)
+            p--;
+        restart_at_pixel(st, p);
+    }
+    rs_stepper_run(st, pos - st->pos, 0);
+}
+
+long long rs_stepper_target(const rs_stepper *st, rs_step_size size, int dir)
+{
+    long long unit = size == RS_SIZE_SUB     ? 1
+                     : size == RS_SIZE_PIXEL ? st->per_pixel
+                     : size == RS_SIZE_ROW   ? st->per_pixel * st->cam.d.Tx
+                                             : st->total;
+    long long t = dir > 0 ? (st->pos / unit + 1) * unit : st->pos > 0 ? (st->pos - 1) / unit * unit : 0;
+    return t < 0 ? 0 : t > st->total ? st->total : t;
+}
+
+long long rs_stepper_pixel_end(const rs_stepper *st, int x, int y)
+{
+    return ((long long)y * st->cam.d.Tx + x + 1) * st->per_pixel;
+}
+
+void rs_stepper_current(const rs_stepper *st, int *x, int *y)
+{
+    if (st->pos == 0) {
+        *x = *y = -1;
+        return;
+    }
+    long long p = (st->pos - 1) / st->per_pixel;
+    *x = (int)(p % st->cam.d.Tx);
+    *y = (int)(p / st->cam.d.Tx);
+}
+
+int rs_stepper_written(const rs_stepper *st, int x, int y)
+{
+    return (long long)y * st->cam.d.Tx + x < st->pos / st->per_pixel;
+}

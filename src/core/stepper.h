@@ -1,0 +1,107 @@
+/*
+ * stepper.h — core: the lecture's scan loop as a resumable state machine.
+ *
+ * Layer: core (C11 + libm). Depends on scene.h, camera.h, image.h, trace.h.
+ *
+ * All state lives in one rs_stepper. rs_stepper_step() executes exactly one
+ * sub-step of the loop; a host (the window, a lesson, a test) drives it and
+ * draws it. Each pixel takes the same number of sub-steps,
+ *
+ *     build V · test object 0 … test object n−1 · choose the hit · write the pixel
+ *
+ * so a position in the frame is one integer, the count of sub-steps executed,
+ * and any position can be reached again from the nearest row start: that is
+ * what makes stepping back, at any size and across the whole frame, cost at
+ * most one row of replay and no history.
+ */
+#ifndef RS_STEPPER_H
+#define RS_STEPPER_H
+
+#include "camera.h"
+#include "image.h"
+#include "scene.h"
+#include "trace.h"
+
+/* The sub-step that the next call to rs_stepper_step executes. */
+typedef enum rs_phase {
+    RS_PHASE_BUILD_V, /* V for (x, y): from VV0, by V + DXTF, or by the row's end code */
+    RS_PHASE_TEST,    /* intersect the line Po + s·V with object k */
+    RS_PHASE_CHOOSE,  /* the nearest hit in front of the observer wins */
+    RS_PHASE_WRITE    /* putpixel(x, y, cor), or the background */
+} rs_phase;
+
+/* Events a sub-step can raise, for breakpoints and hosts. */
+enum {
+    RS_EV_PIXEL = 1 << 0,    /* a pixel was written */
+    RS_EV_ROW = 1 << 1,      /* the last pixel of a row was written */
+    RS_EV_FRAME = 1 << 2,    /* the last pixel of the frame was written */
+    RS_EV_HIT = 1 << 3,      /* the object just tested was hit */
+    RS_EV_NEG_ROOT = 1 << 4, /* the object just tested has a root with s < 0 */
+    RS_EV_NAN = 1 << 5       /* a NaN appeared in V or in the object's numbers */
+};
+
+/* Granularity of a step, forwards or backwards. */
+typedef enum rs_step_size {
+    RS_SIZE_SUB,   /* one sub-step */
+    RS_SIZE_PIXEL, /* to the end of a pixel */
+    RS_SIZE_ROW,   /* to the end of a row */
+    RS_SIZE_FRAME  /* to the end of the frame */
+} rs_step_size;
+
+typedef struct rs_stepper {
+    const rs_scene *scene; /* not owned; must outlive the stepper */
+    rs_camera cam;
+    rs_formula formula;
+    long long per_pixel; /* sub-steps per pixel: nobjects + 3 */
+    long long total;     /* sub-steps in the frame: per_pixel·Tx·Ty */
+    long long pos;       /* sub-steps executed since the frame began */
+    /* The loop's variables, as the lecture names them. */
+    int x, y;       /* pixel of the next sub-step (y == Ty at the end); see rs_stepper_current */
+    rs_phase phase; /* next sub-step */
+    int k;          /* objects tested so far for the current pixel (next to test) */
+    vec3 V;         /* the current ray direction */
+    vec3 row_start; /* V at x = 0 of row y */
+    vec3 *rows;     /* V at x = 0 of every row, as the reading's stepping produced it */
+    /* The current pixel's work. */
+    rs_trace_object *trace; /* nobjects records for the current pixel */
+    int best;               /* object nearest so far, -1 if none */
+    rs_hit best_hit;
+    int winner;          /* object chosen after RS_PHASE_CHOOSE, -1 for a miss */
+    uint32_t color;      /* colour written (or about to be) */
+    rs_ray_counts counts; /* rays cast since the frame began */
+    rs_image image;       /* pixels of rows before the current position are final */
+} rs_stepper;
+
+/* Builds the camera for reading r and a stepper at position 0. The stepper
+ * points at scene, which must outlive it. Camera errors are returned as by
+ * rs_scene_camera. */
+rs_status rs_stepper_init(rs_stepper *st, const rs_scene *scene, rs_reading r, rs_formula f,
+                          rs_error *e);
+void rs_stepper_free(rs_stepper *st);
+
+/* Executes one sub-step; returns the RS_EV_* events it raised (0 at the end). */
+unsigned rs_stepper_step(rs_stepper *st);
+
+/* Executes at most n sub-steps, stopping after the first whose events meet
+ * stop_mask (0: never). Returns the union of the events raised. */
+unsigned rs_stepper_run(rs_stepper *st, long long n, unsigned stop_mask);
+
+/* Goes to position pos (clamped to 0..total), forwards or backwards, replaying
+ * from the start of pos's row so that V, the current trace and the image are
+ * exactly what a forward run would have left. */
+void rs_stepper_seek(rs_stepper *st, long long pos);
+
+/* The position a step of `size` forwards (dir > 0) or backwards (dir < 0)
+ * leads to; a pixel step ends when a pixel is written. */
+long long rs_stepper_target(const rs_stepper *st, rs_step_size size, int dir);
+
+/* Position just after pixel (x, y) is written: where "run to this pixel" goes. */
+long long rs_stepper_pixel_end(const rs_stepper *st, int x, int y);
+
+/* The pixel the last executed sub-step belongs to (-1, -1 at position 0). */
+void rs_stepper_current(const rs_stepper *st, int *x, int *y);
+
+/* 1 if pixel (x, y) has been written at the current position. */
+int rs_stepper_written(const rs_stepper *st, int x, int y);
+
+#endif

@@ -1,0 +1,125 @@
+/*
+ * trace.c — core: building and expanding derivation records.
+ *
+ * Layer: core (C11). Called only when a host asked for a record, so nothing
+ * here is on the full-speed path.
+ */
+#include "trace.h"
+
+#include <stdio.h>
+#include <string.h>
+
+void rs_trace_begin(rs_trace_object *t, int index, const char *kind, const char *method,
+                    const char *equation, const char *substituted)
+{
+    memset(t, 0, sizeof *t);
+    t->object = index;
+    t->kind = kind;
+    t->method = method;
+    t->equation = equation;
+    t->substituted = substituted;
+    t->chosen = -1;
+    t->why = "";
+}
+
+/* Terms past RS_TRACE_TERMS are dropped: a record is a view of the maths, and
+ * a truncated view is better than a write past the array. */
+static rs_term *add_term(rs_trace_object *t, const char *name, int dim)
+{
+    if (t->nterms >= RS_TRACE_TERMS)
+        return NULL;
+    rs_term *m = &t->terms[t->nterms++];
+    m->name = name;
+    m->dim = dim;
+    return m;
+}
+
+void rs_trace_scalar(rs_trace_object *t, const char *name, real v)
+{
+    rs_term *m = add_term(t, name, 1);
+    if (m) {
+        m->v[0] = v;
+        m->v[1] = m->v[2] = 0;
+    }
+    if (isnan(v))
+        t->nan = 1;
+}
+
+void rs_trace_vector(rs_trace_object *t, const char *name, vec3 v)
+{
+    rs_term *m = add_term(t, name, 3);
+    if (m) {
+        m->v[0] = v.x;
+        m->v[1] = v.y;
+        m->v[2] = v.z;
+    }
+    if (isnan(v.x) || isnan(v.y) || isnan(v.z))
+        t->nan = 1;
+}
+
+void rs_trace_root(rs_trace_object *t, real s)
+{
+    if (t->nroots >= RS_TRACE_ROOTS)
+        return;
+    int i = t->nroots++;
+    while (i > 0 && t->roots[i - 1] > s) {
+        t->roots[i] = t->roots[i - 1];
+        i--;
+    }
+    t->roots[i] = s;
+    if (s < 0)
+        t->negative_root = 1;
+    if (isnan(s))
+        t->nan = 1;
+}
+
+const rs_term *rs_trace_find(const rs_trace_object *t, const char *name)
+{
+    for (int i = 0; i < t->nterms; i++)
+        if (strcmp(t->terms[i].name, name) == 0)
+            return &t->terms[i];
+    return NULL;
+}
+
+/* Appends printf output at *at, keeping the buffer NUL-terminated. */
+static void put(char *buf, size_t n, size_t *at, const char *fmt, long double a, long double b,
+                long double c, int dim, int digits)
+{
+    if (*at + 1 >= n)
+        return;
+    int w = dim == 3 ? snprintf(buf + *at, n - *at, fmt, digits, a, digits, b, digits, c)
+                     : snprintf(buf + *at, n - *at, fmt, digits, a);
+    if (w > 0)
+        *at += (size_t)w < n - *at ? (size_t)w : n - *at - 1;
+}
+
+void rs_trace_expand(const rs_trace_object *t, const char *tmpl, int digits, char *buf, size_t n)
+{
+    size_t at = 0;
+    if (n == 0)
+        return;
+    buf[0] = '\0';
+    for (const char *p = tmpl ? tmpl : ""; *p && at + 1 < n;) {
+        const char *close = *p == '{' ? strchr(p, '}') : NULL;
+        if (close) {
+            char name[32];
+            size_t len = (size_t)(close - p - 1);
+            const rs_term *m = NULL;
+            if (len < sizeof name) {
+                memcpy(name, p + 1, len);
+                name[len] = '\0';
+                m = rs_trace_find(t, name);
+            }
+            if (m && m->dim == 3)
+                put(buf, n, &at, "(%.*Lg, %.*Lg, %.*Lg)", m->v[0], m->v[1], m->v[2], 3, digits);
+            else if (m)
+                put(buf, n, &at, "%.*Lg", m->v[0], 0, 0, 1, digits);
+            else
+                put(buf, n, &at, "?", 0, 0, 0, 0, digits);
+            p = close + 1;
+        } else {
+            buf[at++] = *p++;
+            buf[at] = '\0';
+        }
+    }
+}
