@@ -44,6 +44,8 @@ UI_OBJ    := $(DRAW_SRC:%.c=$(BUILD)/%.o) $(APP_SRC:%.c=$(BUILD)/%.o)
 FRONT_OBJ := $(FRONT_SRC:%.c=$(BUILD)/%.o)
 TEST_SRC  := $(wildcard tests/*/test_*.c)
 TEST_BIN  := $(TEST_SRC:%.c=$(BUILD)/%)
+BENCH_SRC := $(wildcard tests/*/bench_*.c)
+BENCH_BIN := $(BENCH_SRC:%.c=$(BUILD)/%)
 BIN       := $(BUILD)/raystep
 
 .PHONY: all run test bench install uninstall clean check-layers deps
@@ -106,8 +108,8 @@ run: all
 test: deps $(BIN) $(TEST_BIN) check-layers
 	@RAYSTEP=$(BIN) BUILD=$(BUILD) sh tests/run.sh $(TEST_BIN)
 
-bench: all
-	@sh tests/bench.sh $(BIN)
+bench: all $(BENCH_BIN)
+	@BUILD=$(BUILD) sh tests/bench.sh $(BIN)
 
 # The core must stay C11 + libm: no window, drawing or script headers.
 check-layers:

@@ -91,7 +91,7 @@ unsigned rs_stepper_step(rs_stepper *st)
         return 0;
     const rs_scene *s = st->scene;
     const int n = s->nobjects;
-    unsigned ev = 0;
+    unsigned ev = RS_EV_STEP;
     switch (st->phase) {
     case RS_PHASE_BUILD_V:
         /* V = VV0 + ... directly, or V = V + DXTF / the row's end code */
@@ -157,7 +157,7 @@ unsigned rs_stepper_run(rs_stepper *st, long long n, unsigned stop_mask)
     unsigned all = 0;
     for (long long i = 0; i < n; i++) {
         unsigned ev = rs_stepper_step(st);
-        if (!ev && st->pos >= st->total)
+        if (!ev)
             break;
         all |= ev;
         if (ev & stop_mask)

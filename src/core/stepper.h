@@ -37,7 +37,8 @@ enum {
     RS_EV_FRAME = 1 << 2,    /* the last pixel of the frame was written */
     RS_EV_HIT = 1 << 3,      /* the object just tested was hit */
     RS_EV_NEG_ROOT = 1 << 4, /* the object just tested has a root with s < 0 */
-    RS_EV_NAN = 1 << 5       /* a NaN appeared in V or in the object's numbers */
+    RS_EV_NAN = 1 << 5,      /* a NaN appeared in V or in the object's numbers */
+    RS_EV_STEP = 1 << 6      /* a sub-step was executed: set on every step but past the end */
 };
 
 /* Granularity of a step, forwards or backwards. */
@@ -79,7 +80,8 @@ rs_status rs_stepper_init(rs_stepper *st, const rs_scene *scene, rs_reading r, r
                           rs_error *e);
 void rs_stepper_free(rs_stepper *st);
 
-/* Executes one sub-step; returns the RS_EV_* events it raised (0 at the end). */
+/* Executes one sub-step; returns RS_EV_STEP with the other RS_EV_* events it
+ * raised, or 0 when the frame is already complete. */
 unsigned rs_stepper_step(rs_stepper *st);
 
 /* Executes at most n sub-steps, stopping after the first whose events meet

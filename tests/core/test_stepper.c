@@ -61,10 +61,11 @@ static void check_reading(rs_reading r)
     cr_assert_eq(rs_stepper_init(&st, &scene, r, RS_FORMULA_STABLE, &e), RS_OK, "%s", e.msg);
     long long steps = 0;
     unsigned ev;
-    while ((ev = rs_stepper_step(&st)) != 0 || st.pos < st.total) {
+    while ((ev = rs_stepper_step(&st)) != 0) {
         steps++;
+        cr_assert(ev & RS_EV_STEP);
         if (ev & RS_EV_FRAME)
-            break;
+            cr_expect_eq(st.pos, st.total, "the frame event comes with the last sub-step");
     }
     cr_expect_eq(steps, st.total, "one sub-step each: %lld of %lld", steps, st.total);
     cr_expect_eq(st.pos, st.total);
