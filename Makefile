@@ -28,7 +28,7 @@ else
 BUILD    := build
 endif
 ALL_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(CFLAGS) -MMD -MP -Isrc \
-             -DRS_VERSION='"$(VERSION)"'
+             -DRS_VERSION='"$(VERSION)"' -DRS_DATADIR='"$(PREFIX)/share/raystep"'
 PC_CFLAGS  = $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PC_LIBS    = $(shell pkg-config --libs $(PKGS) 2>/dev/null)
 CR_CFLAGS  = $(shell pkg-config --cflags criterion 2>/dev/null)

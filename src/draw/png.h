@@ -1,0 +1,20 @@
+/*
+ * png.h — draw: writing the physical screen to a PNG file through cairo.
+ *
+ * Layer: draw (cairo). Depends on core/image.h, core/error.h.
+ */
+#ifndef RS_DRAW_PNG_H
+#define RS_DRAW_PNG_H
+
+#include "core/error.h"
+#include "core/image.h"
+
+/* Writes im to the PNG file at path, atomically: the picture goes to a new
+ * file in path's directory, which is renamed over path only once complete, so
+ * path is either untouched or the whole picture, never a partial file. The
+ * file gets the usual permissions (0666 less the umask).
+ * Returns RS_OK, or RS_ERR_IO (or RS_ERR_NOMEM) with e->file = path and
+ * e->msg = "cannot write: <reason>"; nothing is left behind on failure. */
+rs_status rs_png_write(const rs_image *im, const char *path, rs_error *e);
+
+#endif

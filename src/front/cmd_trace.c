@@ -1,0 +1,464 @@
+/*
+ * cmd_trace.c — front: `raystep trace SCENE --pixel X,Y [--json] [options]`,
+ * the whole derivation of one pixel, as text or as one JSON object.
+ *
+ * Layer: front (programs). Depends on commands.h, options.h, core/stepper.h,
+ * core/trace.h, jansson.
+ *
+ * The numbers come from the stepper run to the end of the pixel, so a trace
+ * shows exactly what the debugger window and the scan loop compute: the
+ * camera, the ray V, each object's derivation record and the chosen hit.
+ */
+#include <errno.h>
+#include <jansson.h>
+#include <limits.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "commands.h"
+#include "core/stepper.h"
+#include "core/trace.h"
+#include "options.h"
+
+#define TEXT_DIGITS 6  /* significant digits in the readable form */
+#define JSON_DIGITS 17 /* enough for every double to round-trip */
+
+/* One finished pixel: the stepper just after it was written, and what it cost. */
+typedef struct pixel_run {
+    const char *scene; /* file name as given */
+    int x, y;
+    const rs_stepper *st;
+    rs_ray_counts rays; /* rays cast for this pixel alone */
+} pixel_run;
+
+/* ---- command line ---------------------------------------------------------- */
+
+/* Reads "X,Y" as two whole numbers. Returns 1 on success. */
+static int parse_pixel(const char *s, int *x, int *y)
+{
+    char *end;
+    errno = 0;
+    long a = strtol(s, &end, 10);
+    if (end == s || *end != ',' || errno)
+        return 0;
+    const char *t = end + 1;
+    long b = strtol(t, &end, 10);
+    if (end == t || *end != '\0' || errno || a < INT_MIN || a > INT_MAX || b < INT_MIN ||
+        b > INT_MAX)
+        return 0;
+    *x = (int)a;
+    *y = (int)b;
+    return 1;
+}
+
+typedef struct trace_args {
+    rs_options o;
+    const char *scene;
+    const char *pixel; /* the --pixel value as given, for messages */
+    int x, y;
+    int json;
+} trace_args;
+
+/* Reads the command line into *a. Returns 1, or prints the problem and returns 0. */
+static int parse_args(int argc, char **argv, trace_args *a)
+{
+    char msg[512];
+    for (int i = 0; i < argc;) {
+        const char *arg = argv[i];
+        rs_take t = rs_options_take(&a->o, argc, argv, &i, msg, sizeof msg);
+        if (t == RS_TAKE_YES)
+            continue;
+        if (t == RS_TAKE_ERROR) {
+            rs_report("%s", msg);
+            return 0;
+        }
+        const char *value = NULL;
+        if (strcmp(arg, "--pixel") == 0) {
+            if (i + 1 >= argc) {
+                rs_report("--pixel: missing value (use --pixel X,Y)");
+                return 0;
+            }
+            value = argv[++i];
+        } else if (strncmp(arg, "--pixel=", 8) == 0) {
+            value = arg + 8;
+        } else if (strcmp(arg, "--json") == 0) {
+            a->json = 1;
+        } else if (arg[0] == '-' && arg[1] != '\0') {
+            rs_report("trace: unknown option '%s' (see raystep --help)", arg);
+            return 0;
+        } else if (a->scene) {
+            rs_report("trace: one scene at a time ('%s' and '%s')", a->scene, arg);
+            return 0;
+        } else {
+            a->scene = arg;
+        }
+        if (value) {
+            if (!parse_pixel(value, &a->x, &a->y)) {
+                rs_report("--pixel: '%s' is not X,Y (two whole numbers, e.g. --pixel 10,20)",
+                          value);
+                return 0;
+            }
+            a->pixel = value;
+        }
+        i++;
+    }
+    if (!a->scene) {
+        rs_report("trace: no scene given (usage: raystep trace SCENE --pixel X,Y)");
+        return 0;
+    }
+    if (!a->pixel) {
+        rs_report("trace: no pixel given (usage: raystep trace SCENE --pixel X,Y)");
+        return 0;
+    }
+    return 1;
+}
+
+/* ---- JSON ---------------------------------------------------------------------- */
+
+/* A number as a JSON real; NaN and infinity, which JSON cannot spell, as null. */
+static json_t *jnum(real v)
+{
+    const double d = (double)v;
+    return isfinite(d) ? json_real(d) : json_null();
+}
+
+static json_t *jvec(vec3 v)
+{
+    json_t *a = json_array();
+    json_array_append_new(a, jnum(v.x));
+    json_array_append_new(a, jnum(v.y));
+    json_array_append_new(a, jnum(v.z));
+    return a;
+}
+
+static json_t *jstr(const char *s)
+{
+    return s ? json_string(s) : json_null();
+}
+
+static json_t *json_camera(const rs_camera *c)
+{
+    json_t *j = json_object();
+    json_object_set_new(j, "Po", jvec(c->d.Po));
+    json_object_set_new(j, "Pa", jvec(c->d.Pa));
+    json_object_set_new(j, "alpha", jnum(c->d.alpha));
+    json_object_set_new(j, "Tx", json_integer(c->d.Tx));
+    json_object_set_new(j, "Ty", json_integer(c->d.Ty));
+    json_object_set_new(j, "UP", jvec(c->d.UP));
+    json_object_set_new(j, "VV", jvec(c->VV));
+    json_object_set_new(j, "DXTV", jvec(c->DXTV));
+    json_object_set_new(j, "DYTV", jvec(c->DYTV));
+    json_object_set_new(j, "RX", jnum(c->RX));
+    json_object_set_new(j, "RY", jnum(c->RY));
+    json_object_set_new(j, "DXTF", jvec(c->DXTF));
+    json_object_set_new(j, "DYTF", jvec(c->DYTF));
+    json_object_set_new(j, "VV1", jvec(c->VV1));
+    json_object_set_new(j, "VV0", jvec(c->VV0));
+    return j;
+}
+
+/* One object's derivation record, with the substituted equation written out. */
+static json_t *json_record(const rs_trace_object *t)
+{
+    char eq[4096];
+    rs_trace_expand(t, t->substituted, JSON_DIGITS, eq, sizeof eq);
+    json_t *terms = json_object();
+    for (int i = 0; i < t->nterms; i++) {
+        const rs_term *m = &t->terms[i];
+        json_object_set_new(terms, m->name,
+                            m->dim == 3 ? jvec(v3(m->v[0], m->v[1], m->v[2])) : jnum(m->v[0]));
+    }
+    json_t *roots = json_array();
+    for (int i = 0; i < t->nroots; i++)
+        json_array_append_new(roots, jnum(t->roots[i]));
+    json_t *j = json_object();
+    json_object_set_new(j, "index", json_integer(t->object));
+    json_object_set_new(j, "kind", jstr(t->kind));
+    json_object_set_new(j, "method", jstr(t->method));
+    json_object_set_new(j, "equation", jstr(t->equation));
+    json_object_set_new(j, "substituted", json_string(eq));
+    json_object_set_new(j, "terms", terms);
+    json_object_set_new(j, "roots", roots);
+    json_object_set_new(j, "chosen", t->chosen >= 0 ? json_integer(t->chosen) : json_null());
+    json_object_set_new(j, "why", jstr(t->why));
+    json_object_set_new(j, "hit", json_boolean(t->hit));
+    json_object_set_new(j, "s", t->hit ? jnum(t->s) : json_null());
+    json_object_set_new(j, "point", t->hit ? jvec(t->point) : json_null());
+    json_object_set_new(j, "normal", t->hit ? jvec(t->normal) : json_null());
+    return j;
+}
+
+static int emit_json(const pixel_run *p)
+{
+    const rs_stepper *st = p->st;
+    const rs_camera *c = &st->cam;
+    json_t *root = json_object();
+    json_object_set_new(root, "scene", json_string(p->scene));
+    json_object_set_new(root, "pixel", json_pack("[i,i]", p->x, p->y));
+
+    json_t *errata = json_array();
+    for (int i = 0; i < 4; i++)
+        if (c->reading.errata & (1u << i))
+            json_array_append_new(errata, json_string(rs_slip_names[i]));
+    json_object_set_new(root, "reading",
+                        json_pack("{s:o,s:s}", "errata", errata, "stepping",
+                                  c->reading.stepping == RS_STEPPING_INCREMENTAL ? "incremental"
+                                                                                 : "direct"));
+    json_object_set_new(root, "camera", json_camera(c));
+    json_object_set_new(root, "ray",
+                        json_pack("{s:o,s:o}", "origin", jvec(c->d.Po), "V", jvec(st->V)));
+
+    json_t *objects = json_array();
+    for (int k = 0; k < st->scene->nobjects; k++)
+        json_array_append_new(objects, json_record(&st->trace[k]));
+    json_object_set_new(root, "objects", objects);
+
+    if (st->winner >= 0) {
+        const rs_trace_object *w = &st->trace[st->winner];
+        json_object_set_new(root, "hit",
+                            json_pack("{s:i,s:o,s:o,s:o}", "object", st->winner, "s", jnum(w->s),
+                                      "point", jvec(w->point), "normal", jvec(w->normal)));
+    } else {
+        json_object_set_new(root, "hit", json_null());
+    }
+
+    const unsigned r = st->color >> 16 & 255, g = st->color >> 8 & 255, b = st->color & 255;
+    char hex[8];
+    snprintf(hex, sizeof hex, "#%02x%02x%02x", r, g, b);
+    json_object_set_new(root, "color",
+                        json_pack("{s:i,s:i,s:i,s:s}", "r", (int)r, "g", (int)g, "b", (int)b,
+                                  "hex", hex));
+    json_object_set_new(root, "rays",
+                        json_pack("{s:I,s:I,s:I,s:I}", "primary", (json_int_t)p->rays.primary,
+                                  "shadow", (json_int_t)p->rays.shadow, "reflected",
+                                  (json_int_t)p->rays.reflected, "refracted",
+                                  (json_int_t)p->rays.refracted));
+
+    int rc = json_dumpf(root, stdout, JSON_INDENT(2) | JSON_REAL_PRECISION(JSON_DIGITS));
+    json_decref(root);
+    if (rc != 0)
+        return 0;
+    fputc('\n', stdout);
+    return 1;
+}
+
+/* ---- text ---------------------------------------------------------------------- */
+
+/* A number as the readable form shows it: a negative zero, which the cross
+ * products produce and which means nothing to a reader, becomes 0. */
+static double shown(real v)
+{
+    return (double)v + 0.0;
+}
+
+/* Prints s left-aligned in `width` columns. printf pads by bytes, which
+ * misaligns the lecture's − × · ½ (several UTF-8 bytes, one column each). */
+static void put_padded(const char *s, int width)
+{
+    int cols = 0;
+    for (const char *p = s; *p; p++)
+        cols += ((unsigned char)*p & 0xC0) != 0x80; /* count lead bytes only */
+    printf("%s%*s", s, cols < width ? width - cols : 0, "");
+}
+
+/* One line of a table: "  NAME  = FORMULA  = value". */
+static void put_name(const char *name, const char *formula)
+{
+    printf("  ");
+    put_padded(name, 5);
+    printf(" = ");
+    put_padded(formula, 32);
+    printf(" = ");
+}
+
+static void put_vec(const char *name, const char *formula, vec3 v)
+{
+    put_name(name, formula);
+    printf("(%.*g, %.*g, %.*g)\n", TEXT_DIGITS, shown(v.x), TEXT_DIGITS, shown(v.y),
+           TEXT_DIGITS, shown(v.z));
+}
+
+static void put_num(const char *name, const char *formula, real v)
+{
+    put_name(name, formula);
+    printf("%.*g\n", TEXT_DIGITS, shown(v));
+}
+
+static void text_camera(const rs_camera *c)
+{
+    const unsigned slips = c->reading.errata;
+    printf("\nThe lecture's data\n");
+    put_vec("Po", "observer", c->d.Po);
+    put_vec("Pa", "target", c->d.Pa);
+    put_num("alpha", "viewing angle, degrees", c->d.alpha);
+    put_name("Tx×Ty", "physical screen, pixels");
+    printf("%d × %d\n", c->d.Tx, c->d.Ty);
+    put_vec("UP", "up", c->d.UP);
+
+    printf("\nThe camera\n");
+    put_vec("VV", "Pa − Po", c->VV);
+    put_vec("DXTV", "VV × UP / |VV × UP|", c->DXTV);
+    put_vec("DYTV",
+            slips & RS_SLIP_UPSIDE_DOWN ? "DXTV × VV / |DXTV × VV|" : "VV × DXTV / |VV × DXTV|",
+            c->DYTV);
+    put_num("W", "2·|VV|·tan(alpha/2)", c->W);
+    put_num("H", slips & RS_SLIP_SQUARE_SCREEN ? "W (width = height)" : "W·Ty/Tx", c->H);
+    put_num("RX", "W / Tx", c->RX);
+    put_num("RY", "H / Ty", c->RY);
+    put_vec("DXTF", "DXTV·RX", c->DXTF);
+    put_vec("DYTF", "DYTV·RY", c->DYTF);
+    put_vec("VV1", "VV − Tx/2·DXTF", c->VV1);
+    put_vec("VV0", "VV1 − Ty/2·DYTF", c->VV0);
+}
+
+/* How V was built for this pixel, in the lecture's terms. */
+static const char *ray_formula(const rs_reading *r)
+{
+    if (r->stepping == RS_STEPPING_INCREMENTAL)
+        return "V + DXTF, along row y";
+    if (r->errata & RS_SLIP_ROW_RESET)
+        return "the printed loop's V(x, y)";
+    if (r->errata & RS_SLIP_CORNER_RAYS)
+        return "VV0 + x·DXTF + y·DYTF";
+    return "VV0 + (x+½)·DXTF + (y+½)·DYTF";
+}
+
+static void text_record(const rs_trace_object *t)
+{
+    char eq[4096];
+    printf("\nObject %d: %s (%s)\n", t->object, t->kind ? t->kind : "?",
+           t->method ? t->method : "?");
+    printf("  equation     %s\n", t->equation ? t->equation : "");
+    rs_trace_expand(t, t->substituted, TEXT_DIGITS, eq, sizeof eq);
+    printf("  substituted  %s\n", eq);
+    for (int i = 0; i < t->nterms; i++) {
+        const rs_term *m = &t->terms[i];
+        printf("  %-12s ", i == 0 ? "terms" : "");
+        if (m->dim == 3)
+            printf("%s = (%.*g, %.*g, %.*g)\n", m->name, TEXT_DIGITS, shown(m->v[0]),
+                   TEXT_DIGITS, shown(m->v[1]), TEXT_DIGITS, shown(m->v[2]));
+        else
+            printf("%s = %.*g\n", m->name, TEXT_DIGITS, shown(m->v[0]));
+    }
+    printf("  roots        ");
+    if (t->nroots == 0)
+        printf("none");
+    for (int i = 0; i < t->nroots; i++)
+        printf("%ss = %.*g", i ? ", " : "", TEXT_DIGITS, shown(t->roots[i]));
+    printf("\n");
+    if (t->chosen >= 0)
+        printf("  chosen       s = %.*g", TEXT_DIGITS, shown(t->roots[t->chosen]));
+    else
+        printf("  chosen       none");
+    printf("%s%s\n", t->why && t->why[0] ? ": " : "", t->why ? t->why : "");
+    if (t->hit)
+        printf("  hit          s = %.*g, P + s·V = (%.*g, %.*g, %.*g), normal (%.*g, %.*g, %.*g)\n",
+               TEXT_DIGITS, shown(t->s), TEXT_DIGITS, shown(t->point.x), TEXT_DIGITS,
+               shown(t->point.y), TEXT_DIGITS, shown(t->point.z), TEXT_DIGITS,
+               shown(t->normal.x), TEXT_DIGITS, shown(t->normal.y), TEXT_DIGITS,
+               shown(t->normal.z));
+    else
+        printf("  hit          no\n");
+}
+
+static int emit_text(const pixel_run *p)
+{
+    const rs_stepper *st = p->st;
+    const rs_camera *c = &st->cam;
+    char slips[128];
+    rs_errata_format(c->reading.errata, slips, sizeof slips);
+    printf("Pixel (x, y) = (%d, %d) of %s\n", p->x, p->y, p->scene);
+    printf("Reading: errata %s; stepping %s; formula %s\n", slips,
+           c->reading.stepping == RS_STEPPING_INCREMENTAL ? "incremental" : "direct",
+           rs_formula_name(st->formula));
+    text_camera(c);
+
+    printf("\nThe ray  P + s·V\n");
+    put_vec("P", "Po", c->d.Po);
+    put_vec("V", ray_formula(&c->reading), st->V);
+
+    for (int k = 0; k < st->scene->nobjects; k++)
+        text_record(&st->trace[k]);
+
+    printf("\nResult\n");
+    if (st->winner >= 0) {
+        const rs_trace_object *w = &st->trace[st->winner];
+        printf("  nearest      object %d (%s), s = %.*g\n", st->winner, w->kind ? w->kind : "?",
+               TEXT_DIGITS, shown(w->s));
+        printf("  point        (%.*g, %.*g, %.*g)\n", TEXT_DIGITS, shown(w->point.x),
+               TEXT_DIGITS, shown(w->point.y), TEXT_DIGITS, shown(w->point.z));
+        printf("  normal       (%.*g, %.*g, %.*g)\n", TEXT_DIGITS, shown(w->normal.x),
+               TEXT_DIGITS, shown(w->normal.y), TEXT_DIGITS, shown(w->normal.z));
+    } else {
+        printf("  nearest      none: the background\n");
+    }
+    const unsigned cor = (unsigned)st->color;
+    printf("  cor          #%06x = (%u, %u, %u)\n", cor, cor >> 16 & 255, cor >> 8 & 255,
+           cor & 255);
+    printf("  rays         %llu primary, %llu shadow, %llu reflected, %llu refracted\n",
+           p->rays.primary, p->rays.shadow, p->rays.reflected, p->rays.refracted);
+    return fflush(stdout) == 0;
+}
+
+/* ---- the command ------------------------------------------------------------- */
+
+/* Rays of b that a does not have, kind by kind. */
+static rs_ray_counts counts_since(rs_ray_counts a, rs_ray_counts b)
+{
+    rs_ray_counts d = {b.primary - a.primary, b.shadow - a.shadow, b.reflected - a.reflected,
+                       b.refracted - a.refracted};
+    return d;
+}
+
+int rs_cmd_trace(int argc, char **argv)
+{
+    trace_args a = {rs_options_default(), NULL, NULL, 0, 0, 0};
+    if (!parse_args(argc, argv, &a))
+        return RS_EXIT_INPUT;
+
+    rs_scene s;
+    rs_error e;
+    if (rs_scene_load(&s, a.scene, &e) != RS_OK) {
+        rs_report_scene_error(&e, a.scene);
+        return RS_EXIT_INPUT;
+    }
+    rs_stepper st;
+    rs_status status = rs_stepper_init(&st, &s, a.o.reading, a.o.formula, &e);
+    if (status != RS_OK) {
+        rs_scene_free(&s);
+        if (status == RS_ERR_NOMEM) {
+            char line[1024];
+            rs_error_format(&e, line, sizeof line);
+            rs_report("%s", line);
+            return RS_EXIT_IO;
+        }
+        rs_report_scene_error(&e, a.scene);
+        return RS_EXIT_INPUT;
+    }
+    const int Tx = st.cam.d.Tx, Ty = st.cam.d.Ty;
+    if (a.x < 0 || a.x >= Tx || a.y < 0 || a.y >= Ty) {
+        rs_report("--pixel %s: outside the %d×%d screen of %s (x in 0..%d, y in 0..%d)", a.pixel,
+                  Tx, Ty, a.scene, Tx - 1, Ty - 1);
+        rs_stepper_free(&st);
+        rs_scene_free(&s);
+        return RS_EXIT_INPUT;
+    }
+
+    /* Run to the pixel's first sub-step, then through it, so the counts of
+     * this one derivation are the difference. */
+    const long long end = rs_stepper_pixel_end(&st, a.x, a.y);
+    rs_stepper_seek(&st, end - st.per_pixel);
+    const rs_ray_counts before = st.counts;
+    rs_stepper_seek(&st, end);
+    pixel_run p = {a.scene, a.x, a.y, &st, counts_since(before, st.counts)};
+
+    int ok = a.json ? emit_json(&p) : emit_text(&p);
+    rs_stepper_free(&st);
+    rs_scene_free(&s);
+    if (!ok || fflush(stdout) != 0) {
+        rs_report("trace: cannot write the trace to standard output");
+        return RS_EXIT_IO;
+    }
+    return RS_EXIT_OK;
+}

@@ -1,0 +1,35 @@
+/*
+ * commands.h — front: the sub-commands of the raystep program and what they
+ * share (exit statuses, error reporting).
+ *
+ * Layer: front (programs). Depends on core/error.h.
+ */
+#ifndef RS_FRONT_COMMANDS_H
+#define RS_FRONT_COMMANDS_H
+
+#include "core/error.h"
+
+/* Exit statuses, as documented in raystep(1). */
+enum {
+    RS_EXIT_OK = 0,
+    RS_EXIT_IO = 1,   /* a file could not be written, or memory ran out */
+    RS_EXIT_INPUT = 2 /* bad command line, scene or camera data */
+};
+
+/* Each takes the arguments after its command word and returns the exit status. */
+int rs_cmd_render(int argc, char **argv); /* raystep render SCENE -o OUT.png [options] */
+int rs_cmd_trace(int argc, char **argv);  /* raystep trace SCENE --pixel X,Y [--json] [options] */
+
+/* Prints a scene or camera error to stderr exactly as rs_error_format writes
+ * it, so the line starts with the scene file name; an error that names no
+ * file is given `scene` as its file first. */
+void rs_report_scene_error(rs_error *e, const char *scene);
+
+/* Prints "raystep: " and the formatted message to stderr, with a newline. */
+void rs_report(const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 1, 2)))
+#endif
+    ;
+
+#endif

@@ -1,0 +1,145 @@
+/*
+ * options.c — front: reading the options that choose a reading of the lecture.
+ *
+ * Layer: front (programs). Depends on options.h, core/camera.h, core/object.h.
+ *
+ * The messages here are part of the command line's contract (scripts and
+ * lessons match them), so each names the option, the bad word and the words
+ * that would have been accepted.
+ */
+#include "options.h"
+
+#include <stdio.h>
+#include <string.h>
+
+const char rs_options_help[] =
+    "  --as-written          the lecture as printed: all four slips, incremental stepping\n"
+    "  --errata LIST         exactly these slips, comma-separated (or all, none):\n"
+    "                        row-reset, upside-down, square-screen, corner-rays\n"
+    "  --stepping MODE       direct (V = VV0 + x·DXTF + y·DYTF) or incremental (V = V + DXTF)\n"
+    "  --formula FAMILY      stable (default) or naive intersection formulas\n";
+
+rs_options rs_options_default(void)
+{
+    rs_options o;
+    o.reading = rs_reading_fixed();
+    o.formula = RS_FORMULA_STABLE;
+    return o;
+}
+
+/* Matches arg against `--name` or `--name=VALUE`. Returns 0 if it is neither,
+ * 1 for the bare name, 2 for the joined form with *value pointing after '='. */
+static int match(const char *arg, const char *name, const char **value)
+{
+    size_t len = strlen(name);
+    if (strncmp(arg, name, len) != 0)
+        return 0;
+    if (arg[len] == '\0')
+        return 1;
+    if (arg[len] == '=') {
+        *value = arg + len + 1;
+        return 2;
+    }
+    return 0;
+}
+
+/* The values each valued option accepts, as its messages list them. */
+static const char *const valued[] = {"--errata", "--stepping", "--formula"};
+static const char *const accepted[] = {
+    "slips: row-reset, upside-down, square-screen, corner-rays",
+    "steppings: direct, incremental",
+    "formulas: stable, naive",
+};
+
+/* Parses a comma list of slips word by word, so that a bad list is reported
+ * by the word at fault in the command line's own terms. */
+static int parse_errata(const char *list, unsigned *bits, char *msg, size_t n)
+{
+    unsigned out = 0;
+    const char *p = list;
+    for (;;) {
+        const char *end = strchr(p, ',');
+        size_t len = end ? (size_t)(end - p) : strlen(p);
+        char word[64];
+        unsigned b = 0;
+        int ok = len < sizeof word;
+        if (ok) {
+            memcpy(word, p, len);
+            word[len] = '\0';
+            ok = rs_errata_parse(word, &b, NULL) == RS_OK;
+        }
+        if (!ok) {
+            snprintf(msg, n, "--errata: unknown slip '%.*s' (%s)", (int)(len > 64 ? 64 : len), p,
+                     accepted[0]);
+            return 0;
+        }
+        out |= b;
+        if (!end)
+            break;
+        p = end + 1;
+    }
+    *bits = out;
+    return 1;
+}
+
+rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, char *msg, size_t n)
+{
+    const char *arg = argv[*i];
+    const char *value = NULL;
+    int form = match(arg, "--as-written", &value);
+    if (form == 1) {
+        o->reading = rs_reading_as_written();
+        (*i)++;
+        return RS_TAKE_YES;
+    }
+    if (form == 2) {
+        snprintf(msg, n, "--as-written: takes no value (got '%s')", value);
+        return RS_TAKE_ERROR;
+    }
+    int which = -1;
+    for (int k = 0; k < 3 && which < 0; k++) {
+        form = match(arg, valued[k], &value);
+        if (form)
+            which = k;
+    }
+    if (which < 0)
+        return RS_TAKE_NO;
+    if (form == 1) {
+        if (*i + 1 >= argc) {
+            snprintf(msg, n, "%s: missing value (%s)", valued[which], accepted[which]);
+            return RS_TAKE_ERROR;
+        }
+        value = argv[*i + 1];
+    }
+    switch (which) {
+    case 0: {
+        unsigned bits;
+        if (!parse_errata(value, &bits, msg, n))
+            return RS_TAKE_ERROR;
+        o->reading.errata = bits;
+        break;
+    }
+    case 1:
+        if (strcmp(value, "direct") == 0)
+            o->reading.stepping = RS_STEPPING_DIRECT;
+        else if (strcmp(value, "incremental") == 0)
+            o->reading.stepping = RS_STEPPING_INCREMENTAL;
+        else {
+            snprintf(msg, n, "--stepping: unknown stepping '%s' (%s)", value, accepted[1]);
+            return RS_TAKE_ERROR;
+        }
+        break;
+    default:
+        if (strcmp(value, rs_formula_name(RS_FORMULA_STABLE)) == 0)
+            o->formula = RS_FORMULA_STABLE;
+        else if (strcmp(value, rs_formula_name(RS_FORMULA_NAIVE)) == 0)
+            o->formula = RS_FORMULA_NAIVE;
+        else {
+            snprintf(msg, n, "--formula: unknown formula '%s' (%s)", value, accepted[2]);
+            return RS_TAKE_ERROR;
+        }
+        break;
+    }
+    *i += form == 1 ? 2 : 1;
+    return RS_TAKE_YES;
+}

@@ -1,0 +1,44 @@
+/*
+ * options.h — front: the reading options every command shares.
+ *
+ * Layer: front (programs). Depends on core/camera.h, core/object.h.
+ *
+ * `--as-written`, `--errata LIST`, `--stepping incremental|direct` and
+ * `--formula stable|naive` choose which reading of the lecture a command
+ * shows. render, trace and the debugger window read them with the same code,
+ * so a picture, a trace and the window always agree for the same words.
+ */
+#ifndef RS_FRONT_OPTIONS_H
+#define RS_FRONT_OPTIONS_H
+
+#include "core/camera.h"
+#include "core/object.h"
+
+/* Everything the reading options set; start from rs_options_default(). */
+typedef struct rs_options {
+    rs_reading reading; /* slips and stepping */
+    rs_formula formula; /* intersection formulas */
+} rs_options;
+
+/* The fixed reading (no slips, direct stepping) with the stable formulas. */
+rs_options rs_options_default(void);
+
+/* Outcome of rs_options_take. */
+typedef enum rs_take {
+    RS_TAKE_NO,   /* argv[*i] is not a reading option: the caller reads it */
+    RS_TAKE_YES,  /* consumed; *i now points past the option and its value */
+    RS_TAKE_ERROR /* a reading option with a bad or missing value; see msg */
+} rs_take;
+
+/* Reads argv[*i] if it is a reading option, as `--name VALUE` or
+ * `--name=VALUE`. Options apply in order, so a later one wins: --errata sets
+ * exactly its list of slips, --as-written sets all four slips and incremental
+ * stepping, --stepping and --formula set only themselves. On RS_TAKE_ERROR,
+ * msg holds one line without the "raystep: " prefix, such as
+ * "--errata: unknown slip 'foo' (slips: row-reset, ...)". */
+rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, char *msg, size_t n);
+
+/* The reading options as they appear in --help, one per line, indented. */
+extern const char rs_options_help[];
+
+#endif
