@@ -1,0 +1,675 @@
+/*
+ * app.c — app: the debugger window's main loop: options, events to
+ * actions, view actions, the status note, redraws, screenshots and the
+ * window benchmark.
+ *
+ * Layer: app (SDL2 + cairo). Depends on app.h, window.h, keys.h,
+ * core/debugger.h, core/scene.h, draw/view.h, draw/layout.h.
+ *
+ * Every input becomes an rs_action (keys.c maps keys and the mouse), applied
+ * to the debugger or, for view actions, to the rs_view here.
+ * The loop sleeps in SDL_WaitEventTimeout while nothing runs, and redraws
+ * only when an action, a tick, the pointer or the window changed something.
+ */
+#include "app/app.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "app/keys.h"
+#include "app/window.h"
+#include "core/debugger.h"
+#include "core/scene.h"
+#include "draw/layout.h"
+#include "draw/view.h"
+
+#define DEFAULT_SCENE "scenes/lecture.scene"
+#define DEFAULT_W 1280
+#define DEFAULT_H 720
+#define FRAME_S (1.0 / 60) /* a running debugger's frame: ticks come this often */
+#define MAX_TICK_S 0.1     /* longest time one tick may account for */
+#define PI 3.14159265358979323846
+
+/* What the command line asked for. */
+typedef struct app_opts {
+    const char *scene;
+    rs_reading reading;
+    rs_formula formula;
+    const char *screenshot; /* --screenshot FILE.png: apply --actions, write the frame, exit */
+    const char *actions;    /* --actions "F10,F10,run-to-pixel:3:4" */
+    int width, height;      /* --size WxH; 0: the default */
+    int bench;              /* --bench N: N timed steps per window size, then exit */
+    int theme, lang;        /* --theme dark|light, --lang en|pt; −1: the default */
+} app_opts;
+
+struct rs_app {
+    app_opts o;
+    rs_scene scene;
+    rs_debugger dbg;
+    rs_view view;
+    rs_window win;
+    int dirty;     /* something changed since the last frame */
+    int quit;
+    int frames;
+    int was_running;
+    Uint64 last;   /* performance counter at the last tick */
+    rs_pointer ptr; /* clicks and drags in progress */
+    char note[640];  /* the status bar's run-state text */
+    char error[512]; /* why the last action failed, until the next one */
+};
+
+/* ---- options ---------------------------------------------------------------- */
+
+/* The value of option `name` at argv[*i], as "--name VALUE" or "--name=VALUE";
+ * NULL if argv[*i] is not that option. *missing is set when the value is. */
+static const char *value_of(const char *name, int argc, char **argv, int *i, int *missing)
+{
+    size_t n = strlen(name);
+    if (strncmp(argv[*i], name, n) != 0)
+        return NULL;
+    if (argv[*i][n] == '=')
+        return argv[*i] + n + 1;
+    if (argv[*i][n] != '\0')
+        return NULL;
+    if (*i + 1 >= argc) {
+        *missing = 1;
+        return NULL;
+    }
+    return argv[++*i];
+}
+
+/* The default scene: in the current directory (a source tree), else where
+ * `make install` put it, else the first, so that the error names the file a
+ * user expects. */
+static const char *default_scene(void)
+{
+#ifdef RS_DATADIR
+    static const char installed[] = RS_DATADIR "/" DEFAULT_SCENE;
+    if (access(DEFAULT_SCENE, R_OK) != 0 && access(installed, R_OK) == 0)
+        return installed;
+#endif
+    return DEFAULT_SCENE;
+}
+
+/* Parses the words after the command word. Returns 0, or 2 after printing
+ * why the command line is wrong. */
+static int parse_opts(app_opts *o, int argc, char **argv)
+{
+    memset(o, 0, sizeof *o);
+    o->scene = default_scene();
+    o->reading = rs_reading_fixed();
+    o->formula = RS_FORMULA_STABLE;
+    o->theme = o->lang = -1;
+    int have_scene = 0;
+    for (int i = 0; i < argc; i++) {
+        const char *opt = argv[i], *v = NULL;
+        int missing = 0;
+        rs_error e;
+        if (strcmp(opt, "--as-written") == 0) {
+            o->reading = rs_reading_as_written();
+        } else if ((v = value_of("--errata", argc, argv, &i, &missing))) {
+            if (rs_errata_parse(v, &o->reading.errata, &e) != RS_OK) {
+                fprintf(stderr, "raystep: --errata: %s\n", e.msg);
+                return 2;
+            }
+        } else if ((v = value_of("--stepping", argc, argv, &i, &missing))) {
+            if (strcmp(v, "incremental") && strcmp(v, "direct"))
+                goto bad;
+            o->reading.stepping = v[0] == 'i' ? RS_STEPPING_INCREMENTAL : RS_STEPPING_DIRECT;
+        } else if ((v = value_of("--formula", argc, argv, &i, &missing))) {
+            if (strcmp(v, "stable") && strcmp(v, "naive"))
+                goto bad;
+            o->formula = v[0] == 'n' ? RS_FORMULA_NAIVE : RS_FORMULA_STABLE;
+        } else if ((v = value_of("--screenshot", argc, argv, &i, &missing))) {
+            o->screenshot = v;
+        } else if ((v = value_of("--actions", argc, argv, &i, &missing))) {
+            o->actions = v;
+        } else if ((v = value_of("--size", argc, argv, &i, &missing))) {
+            char x;
+            if (sscanf(v, "%d%c%d", &o->width, &x, &o->height) != 3 || x != 'x' ||
+                o->width < 64 || o->height < 64 || o->width > 8192 || o->height > 8192)
+                goto bad;
+        } else if ((v = value_of("--bench", argc, argv, &i, &missing))) {
+            o->bench = atoi(v);
+            if (o->bench <= 0)
+                goto bad;
+        } else if ((v = value_of("--theme", argc, argv, &i, &missing))) {
+            if (strcmp(v, "dark") && strcmp(v, "light"))
+                goto bad;
+            o->theme = v[0] == 'l' ? RS_THEME_LIGHT : RS_THEME_DARK;
+        } else if ((v = value_of("--lang", argc, argv, &i, &missing))) {
+            if ((o->lang = rs_lang_parse(v)) < 0)
+                goto bad;
+        } else if (missing) {
+            fprintf(stderr, "raystep: %s needs a value\n", opt);
+            return 2;
+        } else if (opt[0] == '-' && opt[1] != '\0') {
+            fprintf(stderr, "raystep: unknown option '%s' for the window\n", opt);
+            return 2;
+        } else if (have_scene) {
+            fprintf(stderr, "raystep: one scene at a time ('%s' and '%s')\n", o->scene, opt);
+            return 2;
+        } else {
+            o->scene = opt;
+            have_scene = 1;
+        }
+        continue;
+    bad:
+        fprintf(stderr, "raystep: %.*s: bad value '%s'\n", (int)strcspn(opt, "="), opt, v);
+        return 2;
+    }
+    return 0;
+}
+
+/* ---- the status note ------------------------------------------------------------ */
+
+/* Appends one item to the list in b (n bytes, *at used): the heading before
+ * the first item, a comma before the others. Output that does not fit is cut. */
+static void item(const rs_view *v, char *b, size_t n, size_t *at, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 5, 6)))
+#endif
+    ;
+static void item(const rs_view *v, char *b, size_t n, size_t *at, const char *fmt, ...)
+{
+    int w = snprintf(b + *at, n - *at, "%s", *at ? ", " : RS_TR(v, " · break: ", " · parar: "));
+    if (w > 0 && (size_t)w < n - *at)
+        *at += (size_t)w;
+    va_list ap;
+    va_start(ap, fmt);
+    w = vsnprintf(b + *at, n - *at, fmt, ap);
+    va_end(ap);
+    if (w > 0 && (size_t)w < n - *at)
+        *at += (size_t)w;
+}
+
+/* Appends the armed breakpoints to the note: " · break: (3, 9), hit 1, edge". */
+static void breaks_note(const rs_app *a, char *b, size_t n)
+{
+    const rs_debugger *d = &a->dbg;
+    const rs_view *v = &a->view;
+    size_t at = 0;
+    for (int i = 0; i < d->npixel && i < 4; i++)
+        item(v, b, n, &at, "(%d, %d)", d->pixel[i].x, d->pixel[i].y);
+    if (d->npixel > 4)
+        item(v, b, n, &at, "+%d", d->npixel - 4);
+    for (int k = 0; k < RS_DBG_HIT_BREAKS; k++)
+        if (d->hit_mask >> k & 1u)
+            item(v, b, n, &at, RS_TR(v, "hit %d", "acerto %d"), k);
+    if (d->on_edge)
+        item(v, b, n, &at, "%s", RS_TR(v, "edge", "borda"));
+    if (d->on_neg_root)
+        item(v, b, n, &at, "s < 0");
+    if (d->on_nan)
+        item(v, b, n, &at, "NaN");
+}
+
+/* What the debugger is doing, in the view's language, for the status bar. */
+static void update_note(rs_app *a)
+{
+    const rs_debugger *d = &a->dbg;
+    const rs_view *v = &a->view;
+    char *b = a->note;
+    const size_t n = sizeof a->note;
+    int k = d->stop_object;
+    if (a->error[0]) {
+        snprintf(b, n, "%s", a->error);
+    } else if (d->running) {
+        snprintf(b, n, RS_TR(v, "running, %g sub-steps/s", "executando, %g sub-passos/s"),
+                 d->speed);
+    } else {
+        switch (d->stop) {
+        case RS_STOP_PAUSED: snprintf(b, n, "%s", RS_TR(v, "paused", "pausado")); break;
+        case RS_STOP_FRAME_END:
+            snprintf(b, n, "%s", RS_TR(v, "frame complete", "quadro completo"));
+            break;
+        case RS_STOP_PIXEL:
+            snprintf(b, n, RS_TR(v, "breakpoint: pixel (%d, %d)", "ponto de parada: pixel (%d, %d)"),
+                     d->st.x, d->st.y);
+            break;
+        case RS_STOP_HIT:
+            snprintf(b, n, RS_TR(v, "breakpoint: object %d hit", "ponto de parada: objeto %d atingido"),
+                     k);
+            break;
+        case RS_STOP_EDGE:
+            snprintf(b, n, "%s", RS_TR(v, "breakpoint: silhouette edge", "ponto de parada: borda"));
+            break;
+        case RS_STOP_NEG_ROOT:
+            snprintf(b, n,
+                     RS_TR(v, "breakpoint: object %d has a root s < 0 (behind the observer)",
+                           "ponto de parada: objeto %d tem raiz s < 0 (atrás do observador)"),
+                     k);
+            break;
+        case RS_STOP_NAN: snprintf(b, n, "%s", RS_TR(v, "breakpoint: NaN", "ponto de parada: NaN")); break;
+        default:
+            snprintf(b, n, RS_TR(v, "%g sub-steps/s", "%g sub-passos/s"),
+                     d->speed);
+            break;
+        }
+    }
+    breaks_note(a, b + strlen(b), n - strlen(b));
+    a->view.note = a->note;
+}
+
+/* ---- view actions ------------------------------------------------------------- */
+
+static rs_rect panel_of(rs_app *a, int panel)
+{
+    int lw, lh;
+    double scale;
+    rs_window_size(&a->win, &lw, &lh, &scale);
+    return rs_layout_panel(lw, lh, panel);
+}
+
+static double clamp(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
+
+/* Applies an action that only changes what is shown. */
+static void apply_view(rs_app *a, const rs_action *act)
+{
+    rs_view *v = &a->view;
+    const rs_stepper *st = &a->dbg.st;
+    rs_rect img = panel_of(a, RS_PANEL_IMAGE);
+    switch (act->kind) {
+    case RS_ACT_IMAGE_ZOOM: {
+        double mx = act->mx >= 0 ? act->mx : img.x + img.w / 2;
+        double my = act->my >= 0 ? act->my : img.y + img.h / 2;
+        if (act->factor > 0)
+            rs_view_zoom_at(v, img, mx, my, act->factor);
+        break;
+    }
+    case RS_ACT_IMAGE_PAN: {
+        rs_rect pic;
+        double cell;
+        if (!rs_image_place(v, img, &pic, &cell) || cell <= 0)
+            break;
+        if (v->pan_x < 0 || v->pan_y < 0) {
+            v->pan_x = st->cam.d.Tx / 2.0;
+            v->pan_y = st->cam.d.Ty / 2.0;
+        }
+        v->pan_x = clamp(v->pan_x - act->dx / cell, 0, st->cam.d.Tx);
+        v->pan_y = clamp(v->pan_y - act->dy / cell, 0, st->cam.d.Ty);
+        break;
+    }
+    case RS_ACT_IMAGE_FIT:
+        v->zoom = 1;
+        v->pan_x = v->pan_y = -1;
+        break;
+    case RS_ACT_ORBIT:
+        v->yaw = fmod(v->yaw + act->dx, 2 * PI);
+        v->pitch = clamp(v->pitch + act->dy, -(PI / 2 - 0.01), PI / 2 - 0.01);
+        break;
+    case RS_ACT_SCHEMATIC_ZOOM:
+        if (act->factor > 0)
+            v->distance = clamp(v->distance * act->factor, 0.25, 16);
+        break;
+    case RS_ACT_VIEW_RESET:
+        rs_view_preset(v, RS_PRESET_BEHIND);
+        v->zoom = 1;
+        v->pan_x = v->pan_y = -1;
+        break;
+    case RS_ACT_VIEW_PRESET:
+        rs_view_preset(v, act->index >= 0 ? act->index : ((int)v->preset + 1) % RS_PRESET_COUNT);
+        break;
+    case RS_ACT_FONT_LARGER: rs_view_font_step(v, +1); break;
+    case RS_ACT_FONT_SMALLER: rs_view_font_step(v, -1); break;
+    case RS_ACT_FONT_RESET: rs_view_font_step(v, 0); break;
+    case RS_ACT_FULLSCREEN: rs_window_fullscreen(&a->win, !a->win.fullscreen); break;
+    case RS_ACT_THEME: v->theme = (rs_theme_id)((v->theme + 1) % RS_THEME_COUNT); break;
+    case RS_ACT_HELP: v->show_help = !v->show_help; break;
+    case RS_ACT_LANGUAGE: v->lang = (rs_lang)((v->lang + 1) % RS_LANG_COUNT); break;
+    case RS_ACT_QUIT:
+        /* Esc backs out of the overlay and fullscreen before it closes */
+        if (act->index == 1 && v->show_help)
+            v->show_help = 0;
+        else if (act->index == 1 && a->win.fullscreen)
+            rs_window_fullscreen(&a->win, 0);
+        else
+            a->quit = 1;
+        break;
+    default: break;
+    }
+}
+
+int rs_app_apply(rs_app *a, const rs_action *act)
+{
+    a->dirty = 1;
+    a->error[0] = '\0';
+    if (rs_action_is_view(act->kind)) {
+        apply_view(a, act);
+        return RS_OK;
+    }
+    rs_status st = rs_debugger_apply(&a->dbg, act);
+    if (st != RS_OK)
+        snprintf(a->error, sizeof a->error, "%s", a->dbg.error.msg);
+    return st;
+}
+
+/* ---- events -------------------------------------------------------------------- */
+
+/* Every event that means something becomes an action; the pointer's
+ * position is also kept in the view, for the equations' tooltips. */
+static void handle(rs_app *a, const SDL_Event *ev)
+{
+    rs_action act;
+    int lw, lh;
+    double scale;
+    rs_window_size(&a->win, &lw, &lh, &scale);
+    switch (ev->type) {
+    case SDL_QUIT: a->quit = 1; return;
+    case SDL_KEYDOWN:
+        if (rs_keys_map(ev, &act))
+            rs_app_apply(a, &act);
+        return;
+    case SDL_WINDOWEVENT:
+        if (ev->window.event == SDL_WINDOWEVENT_LEAVE)
+            a->view.hover = 0;
+        a->dirty = 1; /* resized, exposed, restored...: draw again */
+        return;
+    default: break;
+    }
+    if (rs_pointer_map(&a->ptr, ev, &a->view, lw, lh, &act))
+        rs_app_apply(a, &act);
+    if (ev->type == SDL_MOUSEMOTION) {
+        a->view.hover = 1;
+        a->view.mouse_x = a->ptr.x;
+        a->view.mouse_y = a->ptr.y;
+        a->dirty = 1;
+    }
+}
+
+/* ---- frames ------------------------------------------------------------------- */
+
+/* Draws the window and presents it; with shot, also writes it as a PNG file. */
+static rs_status draw(rs_app *a, const char *shot, rs_error *e)
+{
+    cairo_t *cr = rs_window_begin(&a->win);
+    if (!cr)
+        return rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory for the window");
+    int lw, lh;
+    const Uint64 t0 = SDL_GetPerformanceCounter();
+    rs_window_size(&a->win, &lw, &lh, &a->view.device_scale);
+    update_note(a);
+    rs_draw_window(cr, lw, lh, &a->view);
+    rs_status st = rs_window_end(&a->win, cr, shot, e);
+    a->frames++;
+    a->dirty = 0;
+    /* shown in the next frame; screenshots leave it out so they can be compared */
+    if (!a->o.screenshot)
+        a->view.frame_ms = 1e3 * (double)(SDL_GetPerformanceCounter() - t0) /
+                           (double)SDL_GetPerformanceFrequency();
+    return st;
+}
+
+int rs_app_iterate(rs_app *a, int wait_ms)
+{
+    SDL_Event ev;
+    /* Idle, sleep until an event; running, until the next frame is due, so
+     * that a slow run neither spins nor answers keys late. */
+    const double since = (double)(SDL_GetPerformanceCounter() - a->last) /
+                         (double)SDL_GetPerformanceFrequency();
+    int wait = a->dirty || wait_ms == 0 ? 0
+               : a->dbg.running         ? (int)(1e3 * (FRAME_S - since))
+               : wait_ms < 0            ? 500
+                                        : wait_ms;
+    if (wait > 0 && SDL_WaitEventTimeout(&ev, wait))
+        handle(a, &ev);
+    while (!a->quit && SDL_PollEvent(&ev))
+        handle(a, &ev);
+    const Uint64 now = SDL_GetPerformanceCounter();
+    if (a->dbg.running) {
+        /* the first tick of a run starts the clock, so idle time does not count */
+        double dt = a->was_running ? (double)(now - a->last) / (double)SDL_GetPerformanceFrequency() : 0;
+        if (rs_debugger_tick(&a->dbg, dt > MAX_TICK_S ? MAX_TICK_S : dt) || !a->dbg.running)
+            a->dirty = 1;
+    }
+    a->was_running = a->dbg.running;
+    a->last = now;
+    if (a->dirty && !a->quit) {
+        rs_error e;
+        if (draw(a, NULL, &e) != RS_OK)
+            fprintf(stderr, "raystep: %s\n", e.msg);
+    }
+    return !a->quit;
+}
+
+/* ---- opening and closing ------------------------------------------------------ */
+
+static const char NO_DISPLAY[] =
+    "raystep: no display; try: xvfb-run -a build/raystep SCENE, or the CLI: "
+    "raystep render SCENE -o out.png / raystep trace SCENE --pixel X,Y\n";
+
+/* 1 if SDL can be expected to find a display: a driver was named, or an X11
+ * or Wayland session is there. Elsewhere (macOS, Windows) SDL decides. */
+static int display_expected(void)
+{
+#if defined(__unix__) && !defined(__APPLE__)
+    return getenv("SDL_VIDEODRIVER") || getenv("DISPLAY") || getenv("WAYLAND_DISPLAY");
+#else
+    return 1;
+#endif
+}
+
+/* The window's title: "raystep — lecture.scene". */
+static void title_of(const char *path, char *buf, size_t n)
+{
+    const char *base = strrchr(path, '/');
+    snprintf(buf, n, "raystep \u2014 %s", base ? base + 1 : path);
+}
+
+/* Applies the --actions list, word by word. Returns 0, or 2 after printing
+ * the word that is not an action. */
+static int apply_list(rs_app *a, const char *list)
+{
+    for (const char *p = list; p && *p;) {
+        const char *end = strchr(p, ',');
+        size_t len = end ? (size_t)(end - p) : strlen(p);
+        while (len && *p == ' ')
+            p++, len--;
+        while (len && p[len - 1] == ' ')
+            len--;
+        rs_action act;
+        rs_error e;
+        if (len) {
+            if (rs_keys_parse_word(p, len, &act, &e) != RS_OK) {
+                fprintf(stderr, "raystep: --actions: %s\n", e.msg);
+                return 2;
+            }
+            if (rs_app_apply(a, &act) != RS_OK && act.kind != RS_ACT_QUIT)
+                fprintf(stderr, "raystep: --actions: %s\n", a->error);
+        }
+        p = end ? end + 1 : NULL;
+    }
+    return 0;
+}
+
+int rs_app_open(rs_app **out, int argc, char **argv)
+{
+    *out = NULL;
+    rs_app *a = calloc(1, sizeof *a);
+    if (!a) {
+        fprintf(stderr, "raystep: out of memory\n");
+        return 1;
+    }
+    int status = parse_opts(&a->o, argc, argv);
+    if (status) {
+        free(a);
+        return status;
+    }
+    rs_error e;
+    char line[1024];
+    if (rs_scene_load(&a->scene, a->o.scene, &e) != RS_OK) {
+        rs_error_format(&e, line, sizeof line);
+        fprintf(stderr, "%s\n", line);
+        free(a);
+        return 2;
+    }
+    if (rs_debugger_init(&a->dbg, &a->scene, a->o.reading, a->o.formula, &e) != RS_OK) {
+        rs_error_format(&e, line, sizeof line);
+        fprintf(stderr, "%s\n", line);
+        rs_scene_free(&a->scene);
+        free(a);
+        return 2;
+    }
+    if (!display_expected() || SDL_Init(SDL_INIT_VIDEO) != 0) {
+        if (display_expected())
+            fprintf(stderr, "raystep: SDL: %s\n", SDL_GetError());
+        fputs(NO_DISPLAY, stderr);
+        rs_app_close(a);
+        return 1;
+    }
+    int w = a->o.width ? a->o.width : DEFAULT_W, h = a->o.height ? a->o.height : DEFAULT_H;
+    SDL_Rect usable;
+    if (!a->o.width && SDL_GetDisplayUsableBounds(0, &usable) == 0 && usable.w > 0 &&
+        (usable.w < w || usable.h < h)) {
+        w = usable.w * 9 / 10;
+        h = usable.h * 9 / 10;
+    }
+    char title[300];
+    title_of(a->o.scene, title, sizeof title);
+    if (rs_window_open(&a->win, title, w, h, &e) != RS_OK) {
+        fprintf(stderr, "raystep: %s\n", e.msg);
+        fputs(NO_DISPLAY, stderr);
+        rs_app_close(a);
+        return 1;
+    }
+    rs_view_init(&a->view);
+    a->ptr.panel = -1;
+    a->view.st = &a->dbg.st;
+    a->view.dbg = &a->dbg;
+    if (a->o.theme >= 0)
+        a->view.theme = (rs_theme_id)a->o.theme;
+    if (a->o.lang >= 0)
+        a->view.lang = (rs_lang)a->o.lang;
+    a->dirty = 1;
+    if ((status = apply_list(a, a->o.actions)) != 0) {
+        rs_app_close(a);
+        return status;
+    }
+    *out = a;
+    return 0;
+}
+
+void rs_app_close(rs_app *a)
+{
+    if (!a)
+        return;
+    if (a->win.win)
+        rs_window_close(&a->win);
+    if (SDL_WasInit(SDL_INIT_VIDEO))
+        SDL_Quit();
+    rs_debugger_free(&a->dbg);
+    rs_scene_free(&a->scene);
+    free(a);
+}
+
+struct rs_debugger *rs_app_debugger(rs_app *a) { return &a->dbg; }
+struct rs_view *rs_app_view(rs_app *a) { return &a->view; }
+int rs_app_frames(const rs_app *a) { return a->frames; }
+
+long rs_app_frame_pixel(const rs_app *a, double x, double y)
+{
+    if (!a->win.surface)
+        return -1;
+    int lw, lh;
+    double scale;
+    rs_window_size(&a->win, &lw, &lh, &scale);
+    const int px = (int)floor(x * scale), py = (int)floor(y * scale);
+    if (px < 0 || py < 0 || px >= a->win.px_w || py >= a->win.px_h)
+        return -1;
+    cairo_surface_flush(a->win.surface);
+    const unsigned char *row = cairo_image_surface_get_data(a->win.surface) +
+                               (size_t)py * (size_t)cairo_image_surface_get_stride(a->win.surface);
+    uint32_t v;
+    memcpy(&v, row + (size_t)px * 4, 4);
+    return (long)(v & 0xFFFFFFu);
+}
+
+/* ---- the benchmark ---------------------------------------------------------------- */
+
+static double ms_since(Uint64 t0)
+{
+    return 1e3 * (double)(SDL_GetPerformanceCounter() - t0) / (double)SDL_GetPerformanceFrequency();
+}
+
+/* Times steps with a full redraw each at w × h: into, over, back by a pixel,
+ * in turn, from the middle of the frame, where the picture, the schematic and
+ * the equations all have the most to show. Each step is split into the
+ * debugger's work, drawing the panels, and uploading and presenting. */
+static void bench_size(rs_app *a, int w, int h)
+{
+    static const rs_action_kind cycle[3] = {RS_ACT_STEP_INTO, RS_ACT_STEP_OVER, RS_ACT_BACK_PIXEL};
+    SDL_SetWindowSize(a->win.win, w, h);
+    rs_action mid = {.kind = RS_ACT_RUN_TO_PIXEL, .x = a->dbg.st.cam.d.Tx / 2,
+                     .y = a->dbg.st.cam.d.Ty / 2};
+    rs_app_apply(a, &mid);
+    rs_error e;
+    draw(a, NULL, &e); /* the first frame allocates the surface and loads the fonts */
+    double sum = 0, max = 0, part[3] = {0, 0, 0};
+    for (int i = 0; i < a->o.bench; i++) {
+        const Uint64 t0 = SDL_GetPerformanceCounter();
+        rs_action act = {.kind = cycle[i % 3]};
+        rs_app_apply(a, &act);
+        const double t_step = ms_since(t0);
+        cairo_t *cr = rs_window_begin(&a->win);
+        int lw, lh;
+        rs_window_size(&a->win, &lw, &lh, &a->view.device_scale);
+        update_note(a);
+        rs_draw_window(cr, lw, lh, &a->view);
+        cairo_surface_flush(a->win.surface);
+        const double t_draw = ms_since(t0);
+        rs_window_end(&a->win, cr, NULL, &e);
+        const double ms = ms_since(t0);
+        part[0] += t_step;
+        part[1] += t_draw - t_step;
+        part[2] += ms - t_draw;
+        sum += ms;
+        max = ms > max ? ms : max;
+    }
+    const double n = a->o.bench;
+    printf("window %dx%d (%dx%d pixels): %d steps with a full redraw, mean %.2f ms, max %.2f ms"
+           " (step %.2f, draw %.2f, upload and present %.2f)\n",
+           w, h, a->win.px_w, a->win.px_h, a->o.bench, sum / n, max, part[0] / n, part[1] / n,
+           part[2] / n);
+}
+
+int rs_app_main(int argc, char **argv)
+{
+    rs_app *a;
+    int status = rs_app_open(&a, argc, argv);
+    if (status)
+        return status;
+    rs_error e;
+    if (a->o.bench) {
+        SDL_RendererInfo info;
+        if (SDL_GetRendererInfo(a->win.ren, &info) != 0)
+            info.name = "?";
+        printf("scene %s, %d×%d pixels, %d objects; video driver %s, renderer %s\n", a->o.scene,
+               a->dbg.st.cam.d.Tx, a->dbg.st.cam.d.Ty, a->scene.nobjects,
+               SDL_GetCurrentVideoDriver(), info.name);
+        if (a->o.width) {
+            bench_size(a, a->o.width, a->o.height);
+        } else {
+            bench_size(a, 1280, 720);
+            bench_size(a, 1920, 1080);
+        }
+    } else if (a->o.screenshot) {
+        /* a run the actions started goes on, as if time passed, to where it stops */
+        if (a->dbg.running)
+            rs_debugger_tick(&a->dbg, 1e9);
+        if (draw(a, a->o.screenshot, &e) != RS_OK) {
+            char line[800];
+            rs_error_format(&e, line, sizeof line);
+            fprintf(stderr, "raystep: %s\n", line);
+            status = 1;
+        }
+    } else {
+        while (rs_app_iterate(a, -1))
+            ;
+    }
+    rs_app_close(a);
+    return status;
+}

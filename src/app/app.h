@@ -1,0 +1,48 @@
+/*
+ * app.h — entry point of the interactive debugger window.
+ * Layer: src/app (SDL2 host). Depends on nothing in this header: the loop's
+ * state stays opaque, so front/ needs no SDL or cairo headers to call it.
+ */
+#ifndef RS_APP_H
+#define RS_APP_H
+
+/*
+ * Run the debugger window. argv holds the arguments after the command word:
+ * [SCENE] [reading options] (default scene scenes/lecture.scene).
+ * Returns the process exit status: 0 on a normal close, 1 without a
+ * display, 2 on a scene or usage error.
+ */
+int rs_app_main(int argc, char **argv);
+
+/* ---- the loop, one iteration at a time (for tests and other hosts) ------- */
+
+typedef struct rs_app rs_app;
+struct rs_action;
+struct rs_debugger;
+struct rs_view;
+
+/* Parses argv as rs_app_main does, loads the scene and opens the window.
+ * Returns 0 and sets *out, or the exit status rs_app_main would return
+ * (the reason already printed to stderr) with *out = NULL. */
+int rs_app_open(rs_app **out, int argc, char **argv);
+void rs_app_close(rs_app *a);
+
+/* Handles the events that are waiting (waiting up to wait_ms for the first
+ * when there is nothing to do), advances a running debugger by the time
+ * since the last iteration and redraws if anything changed. Returns 0 once
+ * the user has asked to quit. */
+int rs_app_iterate(rs_app *a, int wait_ms);
+
+/* Applies one action, to the debugger or to the view, as a key would.
+ * Returns an rs_status; a failed action's message shows in the status bar. */
+int rs_app_apply(rs_app *a, const struct rs_action *act);
+
+struct rs_debugger *rs_app_debugger(rs_app *a);
+struct rs_view *rs_app_view(rs_app *a);
+int rs_app_frames(const rs_app *a); /* frames drawn since the window opened */
+
+/* Colour 0xRRGGBB of the last frame drawn at window point (x, y) in logical
+ * units, or -1 outside the window. */
+long rs_app_frame_pixel(const rs_app *a, double x, double y);
+
+#endif

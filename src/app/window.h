@@ -1,0 +1,52 @@
+/*
+ * window.h — app: one SDL2 window that shows a cairo image surface.
+ *
+ * Layer: app (SDL2 + cairo). Depends on SDL2, cairo, core/error.h.
+ *
+ * The window is drawn in logical units (SDL's window coordinates, those of
+ * mouse events) onto an image surface the size of the drawable, which on a
+ * HiDPI screen has more pixels than the window has units; the surface is
+ * uploaded to a streaming texture of the same size and copied 1:1, so no
+ * pixel is ever resampled.
+ */
+#ifndef RS_APP_WINDOW_H
+#define RS_APP_WINDOW_H
+
+#include <SDL.h>
+#include <cairo.h>
+
+#include "core/error.h"
+
+typedef struct rs_window {
+    SDL_Window *win;
+    SDL_Renderer *ren;
+    SDL_Texture *tex;         /* streaming, SDL_PIXELFORMAT_ARGB8888, px_w × px_h */
+    cairo_surface_t *surface; /* CAIRO_FORMAT_RGB24, px_w × px_h: what was last drawn */
+    int px_w, px_h;           /* drawable size in pixels */
+    int fullscreen;           /* 1 while in desktop fullscreen */
+} rs_window;
+
+/* Opens a resizable, HiDPI-aware window of w × h logical units, shown, with
+ * a renderer. SDL's video subsystem must be initialised. Returns RS_ERR_IO
+ * with SDL's reason on failure (nothing left open). */
+rs_status rs_window_open(rs_window *w, const char *title, int width, int height, rs_error *e);
+void rs_window_close(rs_window *w);
+
+/* The window's logical size and device pixels per logical unit. */
+void rs_window_size(const rs_window *w, int *lw, int *lh, double *scale);
+
+/* Starts a frame: (re)allocates the surface and texture to the drawable's
+ * current size and returns a cairo context on the surface, scaled so that
+ * drawing is in logical units. NULL if memory ran out. */
+cairo_t *rs_window_begin(rs_window *w);
+
+/* Ends a frame begun with rs_window_begin: destroys cr, uploads the surface,
+ * copies it to the window and presents it. If shot is not NULL, the frame is
+ * read back from the renderer before presenting (what the window shows, not
+ * what was drawn) and written to that PNG file. */
+rs_status rs_window_end(rs_window *w, cairo_t *cr, const char *shot, rs_error *e);
+
+/* Switches desktop fullscreen on or off. */
+void rs_window_fullscreen(rs_window *w, int on);
+
+#endif

@@ -1,0 +1,142 @@
+/*
+ * box.c — core: the axis-aligned box min ≤ X ≤ max, and the line P + s·V.
+ *
+ * Layer: core (C11 + libm). Depends on object.h, solve.h, trace.h.
+ *
+ * Each axis is a slab min ≤ X ≤ max, crossed where Xp + s·Xv equals min and
+ * max; the line is inside the box on the overlap [s_near, s_far] of the
+ * three intervals (Kay and Kajiya 1986). The normal is that of the face
+ * crossed (docs/objects.md, "Box").
+ */
+#include "solve.h"
+
+static const rs_attr attrs[] = {
+    {"min", RS_ATTR_VEC3, offsetof(rs_object, u.box.min)},
+    {"max", RS_ATTR_VEC3, offsetof(rs_object, u.box.max)},
+};
+
+static real comp(vec3 v, int i) { return i == 0 ? v.x : i == 1 ? v.y : v.z; }
+
+/* A box must have a positive extent on every axis: min < max, which also
+ * rules out NaN corners. The fault is blamed on max. */
+static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
+{
+    static const char axis[] = "xyz";
+    for (int i = 0; i < 3; i++) {
+        real lo = comp(o->u.box.min, i), hi = comp(o->u.box.max, i);
+        if (!(lo < hi) || !isfinite(lo) || !isfinite(hi)) {
+            *bad_attr = 1;
+            return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
+                                "box is degenerate: min.%c (%Lg) must be less than max.%c (%Lg)",
+                                axis[i], (long double)lo, axis[i], (long double)hi);
+        }
+    }
+    *bad_attr = -1;
+    return RS_OK;
+}
+
+/* The names of the six slab crossings, for the record. */
+static const char *const slab_names[3][2] = {
+    {"sx_min", "sx_max"}, {"sy_min", "sy_max"}, {"sz_min", "sz_max"}};
+
+/*
+ * Naive: s = (min − Xp)/Xv straight, trusting IEEE infinities when Xv = 0.
+ * That fails when P lies on a face plane: 0/0 is NaN, and with Xv = −0 the
+ * other crossing is +∞ and the slab comes out empty. Stable: a slab with
+ * Xv = 0 (either sign) is tested directly, P inside it or not, and never
+ * divided by (Williams et al., 2005).
+ */
+static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *hit,
+                     rs_trace_object *tr)
+{
+    vec3 lo = o->u.box.min, hi = o->u.box.max;
+    if (tr) {
+        tr->method = fm == RS_FORMULA_NAIVE
+                         ? "naive slabs: s = (min − Xp)/Xv, (max − Xp)/Xv per axis"
+                         : "stable slabs: per axis, Xv = 0 tested without dividing";
+        tr->substituted = "{s_near} ≤ s ≤ {s_far}";
+        rs_trace_vector(tr, "P", P);
+        rs_trace_vector(tr, "V", V);
+        rs_trace_vector(tr, "min", lo);
+        rs_trace_vector(tr, "max", hi);
+    }
+    if (v3_dot(V, V) == 0) {
+        if (tr)
+            rs_record_miss(tr, "V = 0: no line to intersect");
+        return 0;
+    }
+    real s_near = -INFINITY, s_far = INFINITY;
+    int in_axis = -1, out_axis = -1;
+    real in_sign = 0, out_sign = 0;
+    for (int i = 0; i < 3; i++) {
+        real p = comp(P, i), v = comp(V, i);
+        if (fm == RS_FORMULA_STABLE && v == 0) {
+            if (p < comp(lo, i) || p > comp(hi, i)) {
+                if (tr)
+                    rs_record_miss(tr, "V ∥ a slab that P is outside: the line misses the box");
+                return 0;
+            }
+            continue;
+        }
+        real s0 = (comp(lo, i) - p) / v, s1 = (comp(hi, i) - p) / v;
+        if (tr) {
+            rs_trace_scalar(tr, slab_names[i][0], s0);
+            rs_trace_scalar(tr, slab_names[i][1], s1);
+        }
+        real sign = -1; /* entering through the min face: normal −e_i */
+        if (s0 > s1) {
+            real t = s0;
+            s0 = s1;
+            s1 = t;
+            sign = 1;
+        }
+        if (s0 > s_near) {
+            s_near = s0;
+            in_axis = i;
+            in_sign = sign;
+        }
+        if (s1 < s_far) {
+            s_far = s1;
+            out_axis = i;
+            out_sign = -sign;
+        }
+    }
+    if (tr) {
+        rs_trace_scalar(tr, "s_near", s_near);
+        rs_trace_scalar(tr, "s_far", s_far);
+    }
+    if (!(s_near <= s_far) || in_axis < 0 || out_axis < 0) {
+        if (tr)
+            rs_record_miss(tr, in_axis < 0 || out_axis < 0 ? "a slab is NaN: no intersection"
+                                   : "s_near > s_far: the slabs do not overlap, the line misses the box");
+        return 0;
+    }
+    real roots[2] = {s_near, s_far};
+    int n = s_near == s_far ? 1 : 2;
+    if (tr)
+        for (int i = 0; i < n; i++)
+            rs_trace_root(tr, roots[i]);
+    int k = rs_first_ahead(roots, n);
+    if (k < 0) {
+        if (tr)
+            rs_record_miss(tr, rs_why_root(k, n, "both roots negative: the box is behind the observer", ""));
+        return 0;
+    }
+    int axis = k == 0 ? in_axis : out_axis;
+    real sign = k == 0 ? in_sign : out_sign;
+    hit->s = roots[k];
+    hit->point = v3_at(P, V, roots[k]);
+    hit->normal = v3(axis == 0 ? sign : 0, axis == 1 ? sign : 0, axis == 2 ? sign : 0);
+    if (tr)
+        rs_record_hit(tr, hit, rs_why_root(k, n, "", ""));
+    return 1;
+}
+
+const rs_kind_info rs_kind_box = {
+    .name = "box",
+    .attrs = attrs,
+    .nattrs = 2,
+    .validate = validate,
+    .intersect = intersect,
+    .equation = "min ≤ P + s·V ≤ max",
+};

@@ -1,0 +1,172 @@
+/*
+ * cone.c — core: the finite cone of apex C, unit axis A (apex → base),
+ * base radius r and height h, capped at the base, and the line P + s·V.
+ *
+ * Layer: core (C11 + libm). Depends on object.h, solve.h, trace.h.
+ *
+ * Side: with Y = X − C and k = r/h, the radius at height Y·A is k·(Y·A), so
+ * |Y|² − (Y·A)² = k²·(Y·A)², i.e. |Y|² = m·(Y·A)² with m = 1 + k², and
+ * 0 ≤ Y·A ≤ h. Cap: the disk Y·A = h of radius r. Substituting X = P + s·V
+ * with f = P − C gives a·s² + b·s + c = 0 with a = V·V − m·(V·A)²,
+ * b = 2·(V·f − m·(V·A)(f·A)), c = f·f − m·(f·A)² (docs/objects.md, "Cone").
+ */
+#include "solve.h"
+
+static const rs_attr attrs[] = {
+    {"apex", RS_ATTR_VEC3, offsetof(rs_object, u.cone.apex)},
+    {"axis", RS_ATTR_VEC3, offsetof(rs_object, u.cone.axis)},
+    {"radius", RS_ATTR_REAL, offsetof(rs_object, u.cone.radius)},
+    {"height", RS_ATTR_REAL, offsetof(rs_object, u.cone.height)},
+};
+
+/* A direction for the axis (stored unit), and a positive radius and height. */
+static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
+{
+    vec3 A = o->u.cone.axis;
+    real r = o->u.cone.radius, h = o->u.cone.height;
+    if (!(v3_dot(A, A) > 0) || !v3_isfinite(A)) {
+        *bad_attr = 1;
+        return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0, "cone axis must not be the zero vector");
+    }
+    if (!(r > 0) || !isfinite(r)) {
+        *bad_attr = 2;
+        return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
+                            "cone radius must be positive (got %Lg)", (long double)r);
+    }
+    if (!(h > 0) || !isfinite(h)) {
+        *bad_attr = 3;
+        return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
+                            "cone height must be positive (got %Lg)", (long double)h);
+    }
+    o->u.cone.axis = v3_norm(A);
+    *bad_attr = -1;
+    return RS_OK;
+}
+
+/* One point where the line meets the surface, with its normal. */
+typedef struct cand {
+    real s;
+    vec3 normal;
+} cand;
+
+static void insert(cand *l, int *n, cand c)
+{
+    int i = (*n)++;
+    for (; i > 0 && l[i - 1].s > c.s; i--)
+        l[i] = l[i - 1];
+    l[i] = c;
+}
+
+/* The outward normal of the side at Y = X − C: the gradient of
+ * |Y|² − m·(Y·A)², which vanishes only at the apex; there the axis
+ * pointing away from the base is used. */
+static vec3 side_normal(vec3 Y, vec3 A, real m)
+{
+    vec3 g = v3_sub(Y, v3_scale(A, m * v3_dot(Y, A)));
+    return v3_dot(g, g) > 0 ? v3_norm(g) : v3_neg(A);
+}
+
+/*
+ * Stable: Kahan's compensated discriminant (solve.c) and the q-form roots,
+ * which keep the near root accurate when a is tiny, i.e. when V is almost
+ * parallel to a line of the cone: the naive (−b + √Δ)/2a then divides a
+ * difference of two nearly equal numbers by a number near zero. When a is
+ * exactly 0 the equation is linear, b·s + c = 0, in both families.
+ */
+static int side_roots(real a, real b, real c, rs_formula fm, real s[2], rs_trace_object *tr)
+{
+    if (a == 0) {
+        if (tr)
+            rs_trace_scalar(tr, "Δ", b * b);
+        if (b == 0)
+            return 0;
+        s[0] = -c / b;
+        return 1;
+    }
+    real disc = rs_discriminant(a, b, c, fm);
+    if (tr)
+        rs_trace_scalar(tr, "Δ", disc);
+    if (!(disc >= 0))
+        return 0;
+    return rs_quadratic_roots(a, b, c, disc, fm, s);
+}
+
+static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *hit,
+                     rs_trace_object *tr)
+{
+    vec3 C = o->u.cone.apex, A = o->u.cone.axis;
+    real r = o->u.cone.radius, h = o->u.cone.height;
+    real k = r / h, m = 1 + k * k;
+    vec3 f = v3_sub(P, C);
+    real fa = v3_dot(f, A), va = v3_dot(V, A);
+    real a = v3_dot(V, V) - m * va * va;
+    real b = 2 * (v3_dot(V, f) - m * va * fa);
+    real c = v3_dot(f, f) - m * fa * fa;
+    if (tr) {
+        tr->method = fm == RS_FORMULA_NAIVE
+                         ? "naive quadratic for the side, (−b ± √Δ)/2a, Δ = b² − 4ac; cap as a plane"
+                         : "stable quadratic for the side, compensated Δ, s = q/a and c/q; "
+                           "cap as a plane";
+        tr->substituted = "{a}·s² + {b}·s + {c} = 0";
+        rs_trace_vector(tr, "P", P);
+        rs_trace_vector(tr, "V", V);
+        rs_trace_vector(tr, "C", C);
+        rs_trace_vector(tr, "A", A);
+        rs_trace_scalar(tr, "r", r);
+        rs_trace_scalar(tr, "h", h);
+        rs_trace_scalar(tr, "m", m);
+        rs_trace_scalar(tr, "a", a);
+        rs_trace_scalar(tr, "b", b);
+        rs_trace_scalar(tr, "c", c);
+    }
+    if (v3_dot(V, V) == 0) {
+        if (tr)
+            rs_record_miss(tr, "V = 0: no line to intersect");
+        return 0;
+    }
+    cand l[3];
+    int n = 0;
+    real s[3];
+    int ns = side_roots(a, b, c, fm, s, tr);
+    for (int i = 0; i < ns; i++) {
+        real y = fa + s[i] * va; /* height along the axis; y < 0 is the mirrored cone */
+        if (y >= 0 && y <= h)
+            insert(l, &n, (cand){s[i], side_normal(v3_add(f, v3_scale(V, s[i])), A, m)});
+    }
+    if (va != 0) { /* the base cap Y·A = h */
+        real sc = (h - fa) / va;
+        vec3 Y = v3_add(f, v3_scale(V, sc));
+        vec3 w = v3_sub(Y, v3_scale(A, v3_dot(Y, A)));
+        if (tr)
+            rs_trace_scalar(tr, "s_base", sc);
+        if (v3_dot(w, w) <= r * r)
+            insert(l, &n, (cand){sc, A});
+    }
+    for (int i = 0; i < n; i++) {
+        s[i] = l[i].s;
+        if (tr)
+            rs_trace_root(tr, s[i]);
+    }
+    int i = rs_first_ahead(s, n);
+    if (i < 0) {
+        if (tr)
+            rs_record_miss(tr, rs_why_root(i, n, "all roots negative: the cone is behind the observer",
+                                           "the line misses the cone"));
+        return 0;
+    }
+    hit->s = s[i];
+    hit->point = v3_at(P, V, s[i]);
+    hit->normal = l[i].normal;
+    if (tr)
+        rs_record_hit(tr, hit, rs_why_root(i, n, "", ""));
+    return 1;
+}
+
+const rs_kind_info rs_kind_cone = {
+    .name = "cone",
+    .attrs = attrs,
+    .nattrs = 4,
+    .validate = validate,
+    .intersect = intersect,
+    .equation = "|Y|² = (1 + r²/h²)·(Y·A)², 0 ≤ Y·A ≤ h, cap Y·A = h; Y = P + s·V − C",
+};

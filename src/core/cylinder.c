@@ -1,0 +1,162 @@
+/*
+ * cylinder.c — core: the finite capped cylinder of base centre C, unit axis
+ * A, radius r and height h, and the line P + s·V.
+ *
+ * Layer: core (C11 + libm). Depends on object.h, solve.h, trace.h.
+ *
+ * Side: |Y − (Y·A)·A|² = r² with Y = X − C and 0 ≤ Y·A ≤ h. Caps: the disks
+ * Y·A = 0 and Y·A = h of radius r. Substituting X = P + s·V into the side
+ * with f = P − C and the parts across the axis V⊥ = V − (V·A)·A,
+ * f⊥ = f − (f·A)·A gives a·s² + b·s + c = 0, a = V⊥·V⊥, b = 2·V⊥·f⊥,
+ * c = f⊥·f⊥ − r² (docs/objects.md, "Cylinder").
+ */
+#include "solve.h"
+
+static const rs_attr attrs[] = {
+    {"base", RS_ATTR_VEC3, offsetof(rs_object, u.cylinder.base)},
+    {"axis", RS_ATTR_VEC3, offsetof(rs_object, u.cylinder.axis)},
+    {"radius", RS_ATTR_REAL, offsetof(rs_object, u.cylinder.radius)},
+    {"height", RS_ATTR_REAL, offsetof(rs_object, u.cylinder.height)},
+};
+
+/* A direction for the axis (stored unit), and a positive radius and height. */
+static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
+{
+    vec3 A = o->u.cylinder.axis;
+    real r = o->u.cylinder.radius, h = o->u.cylinder.height;
+    if (!(v3_dot(A, A) > 0) || !v3_isfinite(A)) {
+        *bad_attr = 1;
+        return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0, "cylinder axis must not be the zero vector");
+    }
+    if (!(r > 0) || !isfinite(r)) {
+        *bad_attr = 2;
+        return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
+                            "cylinder radius must be positive (got %Lg)", (long double)r);
+    }
+    if (!(h > 0) || !isfinite(h)) {
+        *bad_attr = 3;
+        return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
+                            "cylinder height must be positive (got %Lg)", (long double)h);
+    }
+    o->u.cylinder.axis = v3_norm(A);
+    *bad_attr = -1;
+    return RS_OK;
+}
+
+/* One point where the line meets the surface, with its normal. */
+typedef struct cand {
+    real s;
+    vec3 normal;
+} cand;
+
+/* Inserts c into the ascending list l of n candidates. */
+static void insert(cand *l, int *n, cand c)
+{
+    int i = (*n)++;
+    for (; i > 0 && l[i - 1].s > c.s; i--)
+        l[i] = l[i - 1];
+    l[i] = c;
+}
+
+/*
+ * The side's Δ. Naive: b² − 4ac. Stable: as for the sphere (Haines et al.),
+ * but across the axis: l = f⊥ − (V⊥·f⊥ / a)·V⊥ is the offset from the axis
+ * of the line's point nearest to it, Δ = 4a·(r − |l|)·(r + |l|).
+ */
+static real side_discriminant(vec3 fp, vec3 Vp, real a, real b, real c, real r, rs_formula fm)
+{
+    if (fm == RS_FORMULA_NAIVE)
+        return b * b - 4 * a * c;
+    real l = v3_len(v3_sub(fp, v3_scale(Vp, v3_dot(Vp, fp) / a)));
+    return 4 * a * (r - l) * (r + l);
+}
+
+static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *hit,
+                     rs_trace_object *tr)
+{
+    vec3 C = o->u.cylinder.base, A = o->u.cylinder.axis;
+    real r = o->u.cylinder.radius, h = o->u.cylinder.height;
+    vec3 f = v3_sub(P, C);
+    real fa = v3_dot(f, A), va = v3_dot(V, A);
+    vec3 fp = v3_sub(f, v3_scale(A, fa)), Vp = v3_sub(V, v3_scale(A, va));
+    real a = v3_dot(Vp, Vp), b = 2 * v3_dot(Vp, fp), c = v3_dot(fp, fp) - r * r;
+    if (tr) {
+        tr->method = fm == RS_FORMULA_NAIVE
+                         ? "naive quadratic for the side, (−b ± √Δ)/2a; caps as planes"
+                         : "stable quadratic for the side, Δ = 4a·(r² − |l|²), s = q/a and c/q; "
+                           "caps as planes";
+        tr->substituted = "{a}·s² + {b}·s + {c} = 0";
+        rs_trace_vector(tr, "P", P);
+        rs_trace_vector(tr, "V", V);
+        rs_trace_vector(tr, "C", C);
+        rs_trace_vector(tr, "A", A);
+        rs_trace_scalar(tr, "r", r);
+        rs_trace_scalar(tr, "h", h);
+        rs_trace_scalar(tr, "a", a);
+        rs_trace_scalar(tr, "b", b);
+        rs_trace_scalar(tr, "c", c);
+    }
+    if (v3_dot(V, V) == 0) {
+        if (tr)
+            rs_record_miss(tr, "V = 0: no line to intersect");
+        return 0;
+    }
+    cand l[4];
+    int n = 0;
+    /* The side, unless V ∥ A (a = 0): then the line never crosses it. */
+    if (a > 0) {
+        real disc = side_discriminant(fp, Vp, a, b, c, r, fm);
+        if (tr)
+            rs_trace_scalar(tr, "Δ", disc);
+        if (disc >= 0) {
+            real s[2];
+            int m = rs_quadratic_roots(a, b, c, disc, fm, s);
+            for (int i = 0; i < m; i++) {
+                real y = fa + s[i] * va; /* height of the point above the base */
+                if (y >= 0 && y <= h)
+                    insert(l, &n, (cand){s[i], v3_norm(v3_add(fp, v3_scale(Vp, s[i])))});
+            }
+        }
+    }
+    /* The caps Y·A = 0 and Y·A = h, unless V ⊥ A. */
+    if (va != 0) {
+        real sc[2] = {-fa / va, (h - fa) / va};
+        if (tr) {
+            rs_trace_scalar(tr, "s_base", sc[0]);
+            rs_trace_scalar(tr, "s_top", sc[1]);
+        }
+        for (int i = 0; i < 2; i++) {
+            vec3 w = v3_add(fp, v3_scale(Vp, sc[i]));
+            if (v3_dot(w, w) <= r * r)
+                insert(l, &n, (cand){sc[i], i == 0 ? v3_neg(A) : A});
+        }
+    }
+    real s[4];
+    for (int i = 0; i < n; i++) {
+        s[i] = l[i].s;
+        if (tr)
+            rs_trace_root(tr, s[i]);
+    }
+    int k = rs_first_ahead(s, n);
+    if (k < 0) {
+        if (tr)
+            rs_record_miss(tr, rs_why_root(k, n, "all roots negative: the cylinder is behind the observer",
+                                           "the line misses the cylinder"));
+        return 0;
+    }
+    hit->s = s[k];
+    hit->point = v3_at(P, V, s[k]);
+    hit->normal = l[k].normal;
+    if (tr)
+        rs_record_hit(tr, hit, rs_why_root(k, n, "", ""));
+    return 1;
+}
+
+const rs_kind_info rs_kind_cylinder = {
+    .name = "cylinder",
+    .attrs = attrs,
+    .nattrs = 4,
+    .validate = validate,
+    .intersect = intersect,
+    .equation = "|Y − (Y·A)·A|² = r², 0 ≤ Y·A ≤ h, caps Y·A ∈ {0, h}; Y = P + s·V − C",
+};

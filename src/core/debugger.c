@@ -1,0 +1,463 @@
+/*
+ * debugger.c — core: the debugger's controller (stepping both ways, running
+ * at a speed, breakpoints, reading toggles) and the names of its actions.
+ *
+ * Layer: core (C11 + libm). Depends on debugger.h, stepper.h, camera.h.
+ *
+ * The stepper makes a position one integer and any position reachable again
+ * from its row start, so every step here, forwards or backwards, is a seek to
+ * a target position: there is no history to keep and no limit on going back.
+ */
+#include "debugger.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+rs_status rs_debugger_init(rs_debugger *d, const rs_scene *scene, rs_reading r, rs_formula f,
+                           rs_error *e)
+{
+    memset(d, 0, sizeof *d);
+    rs_status s = rs_stepper_init(&d->st, scene, r, f, e);
+    if (s != RS_OK)
+        return s;
+    d->scene = scene;
+    d->reading = r;
+    d->formula = f;
+    d->speed = RS_DBG_SPEED_DEFAULT;
+    d->stop_object = -1;
+    return RS_OK;
+}
+
+void rs_debugger_free(rs_debugger *d)
+{
+    rs_stepper_free(&d->st);
+}
+
+/* Goes to position `to` and records the events of the sub-step that leads
+ * there (none at position 0), so the status bar can say what just happened
+ * whichever way the user came. */
+static void move_to(rs_debugger *d, long long to)
+{
+    rs_stepper *st = &d->st;
+    if (to > st->total)
+        to = st->total;
+    d->events = 0;
+    if (to <= 0) {
+        rs_stepper_seek(st, 0);
+        return;
+    }
+    rs_stepper_seek(st, to - 1);
+    d->events = rs_stepper_step(st);
+}
+
+/* Rebuilds the stepper for a new reading or formula and replays it to the
+ * position the user was at, so a slip toggled mid-frame shows at once what the
+ * printed lecture would have drawn up to here. On a camera error the old
+ * stepper stays. */
+static rs_status rebuild(rs_debugger *d, rs_reading r, rs_formula f, rs_error *e)
+{
+    rs_stepper fresh;
+    rs_status s = rs_stepper_init(&fresh, d->scene, r, f, e);
+    if (s != RS_OK)
+        return s;
+    const long long pos = d->st.pos;
+    rs_stepper_free(&d->st);
+    d->st = fresh;
+    d->reading = r;
+    d->formula = f;
+    move_to(d, pos);
+    return RS_OK;
+}
+
+/* Winner of the pixel to the left of the one being computed at the current
+ * position: an object, -1 for a miss, or -2 at the start of a row (no left
+ * neighbour). A seek there
+ * and back costs at most one pixel's replay: the stepper rebuilds both exactly. */
+static int left_winner(rs_debugger *d)
+{
+    rs_stepper *st = &d->st;
+    const long long pos = st->pos;
+    const long long p = pos / st->per_pixel; /* pixel being computed (or next) */
+    if (p % st->cam.d.Tx == 0 || p >= (long long)st->cam.d.Tx * st->cam.d.Ty)
+        return -2;
+    if (pos % st->per_pixel == 0)
+        return st->winner; /* pixel p−1 has just been written */
+    rs_stepper_seek(st, p * st->per_pixel);
+    const int w = st->winner;
+    rs_stepper_seek(st, pos);
+    return w;
+}
+
+/* Decides whether the sub-step just executed (events ev) meets an armed
+ * breakpoint, and records why. *left is the winner of the last pixel written
+ * in this row, kept up to date for the edge breakpoint. */
+static int should_stop(rs_debugger *d, unsigned ev, int *left)
+{
+    const rs_stepper *st = &d->st;
+    const long long i = (st->pos - 1) % st->per_pixel; /* sub-step index in its pixel */
+    const int k = (int)i - 1;                           /* object of a TEST sub-step */
+    d->stop_object = -1;
+    if ((ev & RS_EV_NAN) && d->on_nan) {
+        d->stop = RS_STOP_NAN;
+        d->stop_object = k >= 0 && k < st->scene->nobjects ? k : -1;
+        return 1;
+    }
+    if ((ev & RS_EV_NEG_ROOT) && d->on_neg_root) {
+        d->stop = RS_STOP_NEG_ROOT;
+        d->stop_object = k;
+        return 1;
+    }
+    if ((ev & RS_EV_HIT) && k < RS_DBG_HIT_BREAKS && (d->hit_mask >> k & 1u)) {
+        d->stop = RS_STOP_HIT;
+        d->stop_object = k;
+        return 1;
+    }
+    if ((ev & RS_EV_PIXEL) && d->on_edge) {
+        const long long p = (st->pos - 1) / st->per_pixel;
+        const int x = (int)(p % st->cam.d.Tx);
+        const int was = *left;
+        *left = st->winner;
+        if (x > 0 && was != st->winner) {
+            d->stop = RS_STOP_EDGE;
+            d->stop_object = st->winner;
+            return 1;
+        }
+    }
+    if (i == 0 && d->npixel && rs_debugger_breaks_at(d, st->x, st->y)) {
+        d->stop = RS_STOP_PIXEL;
+        return 1;
+    }
+    return 0;
+}
+
+long long rs_debugger_run(rs_debugger *d, long long n)
+{
+    rs_stepper *st = &d->st;
+    const long long start = st->pos;
+    int left = d->on_edge ? left_winner(d) : -2;
+    d->stop = RS_STOP_NONE;
+    d->stop_object = -1;
+    while (n-- > 0 && st->pos < st->total) {
+        const unsigned ev = rs_stepper_step(st);
+        d->events = ev;
+        if (should_stop(d, ev, &left))
+            break;
+    }
+    return st->pos - start;
+}
+
+int rs_debugger_tick(rs_debugger *d, double seconds)
+{
+    if (!d->running || seconds <= 0)
+        return 0;
+    rs_stepper *st = &d->st;
+    const long long before = st->pos;
+    const long long room = st->total - st->pos;
+    double want = d->speed * seconds + d->carry;
+    if (want > (double)room)
+        want = (double)room;
+    const long long n = (long long)want;
+    d->carry = want - (double)n;
+    if (n > 0)
+        rs_debugger_run(d, n);
+    if (d->stop != RS_STOP_NONE) {
+        d->running = 0;
+        d->carry = 0;
+    } else if (st->pos >= st->total) {
+        d->running = 0;
+        d->carry = 0;
+        d->stop = RS_STOP_FRAME_END;
+    }
+    return st->pos != before;
+}
+
+int rs_debugger_breaks_at(const rs_debugger *d, int x, int y)
+{
+    for (int i = 0; i < d->npixel; i++)
+        if (d->pixel[i].x == x && d->pixel[i].y == y)
+            return 1;
+    return 0;
+}
+
+/* Adds or removes the pixel breakpoint at (x, y). */
+static rs_status toggle_pixel_break(rs_debugger *d, int x, int y, rs_error *e)
+{
+    for (int i = 0; i < d->npixel; i++)
+        if (d->pixel[i].x == x && d->pixel[i].y == y) {
+            d->pixel[i] = d->pixel[--d->npixel];
+            return RS_OK;
+        }
+    if (d->npixel == RS_DBG_PIXEL_BREAKS)
+        return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0,
+                            "at most %d pixel breakpoints; clear some first", RS_DBG_PIXEL_BREAKS);
+    d->pixel[d->npixel].x = x;
+    d->pixel[d->npixel].y = y;
+    d->npixel++;
+    return RS_OK;
+}
+
+/* The speed ladder 1, 2, 5, 10, 20, 50, ...: the next rung above (dir > 0)
+ * or below (dir < 0) the current speed, within the limits. */
+static double speed_step(double speed, int dir)
+{
+    static const double mant[3] = {1, 2, 5};
+    double best = dir > 0 ? RS_DBG_SPEED_MAX : RS_DBG_SPEED_MIN;
+    for (double decade = 1; decade <= RS_DBG_SPEED_MAX; decade *= 10)
+        for (int i = 0; i < 3; i++) {
+            const double rung = mant[i] * decade;
+            if (rung > RS_DBG_SPEED_MAX)
+                break;
+            if (dir > 0 && rung > speed * 1.0001 && rung < best)
+                best = rung;
+            if (dir < 0 && rung < speed * 0.9999 && rung > best)
+                best = rung;
+        }
+    return best;
+}
+
+static int on_screen(const rs_stepper *st, int x, int y)
+{
+    return x >= 0 && y >= 0 && x < st->cam.d.Tx && y < st->cam.d.Ty;
+}
+
+/* The stepping and running actions: each ends paused except CONTINUE. */
+static rs_status apply_motion(rs_debugger *d, const rs_action *a, rs_error *e)
+{
+    rs_stepper *st = &d->st;
+    d->running = 0;
+    d->stop = RS_STOP_NONE;
+    d->stop_object = -1;
+    switch (a->kind) {
+    case RS_ACT_STEP_INTO: move_to(d, rs_stepper_target(st, RS_SIZE_SUB, +1)); break;
+    case RS_ACT_STEP_OVER: move_to(d, rs_stepper_target(st, RS_SIZE_PIXEL, +1)); break;
+    case RS_ACT_STEP_OUT:
+        /* at a pixel boundary the current pixel is already finished */
+        if (st->pos % st->per_pixel != 0)
+            move_to(d, rs_stepper_target(st, RS_SIZE_PIXEL, +1));
+        break;
+    case RS_ACT_NEXT_ROW: move_to(d, rs_stepper_target(st, RS_SIZE_ROW, +1)); break;
+    case RS_ACT_RUN_TO_END: move_to(d, st->total); break;
+    case RS_ACT_BACK_SUB: move_to(d, rs_stepper_target(st, RS_SIZE_SUB, -1)); break;
+    case RS_ACT_BACK_PIXEL: move_to(d, rs_stepper_target(st, RS_SIZE_PIXEL, -1)); break;
+    case RS_ACT_BACK_ROW: move_to(d, rs_stepper_target(st, RS_SIZE_ROW, -1)); break;
+    case RS_ACT_BACK_FRAME: move_to(d, 0); break;
+    case RS_ACT_RUN_TO_PIXEL:
+        if (!on_screen(st, a->x, a->y))
+            return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "pixel (%d, %d) is off the %d×%d screen",
+                                a->x, a->y, st->cam.d.Tx, st->cam.d.Ty);
+        move_to(d, rs_stepper_pixel_end(st, a->x, a->y));
+        break;
+    case RS_ACT_CONTINUE:
+        /* at the end, continuing means watching the frame again */
+        if (st->pos >= st->total)
+            move_to(d, 0);
+        d->running = 1;
+        d->carry = 0;
+        break;
+    default: break;
+    }
+    return RS_OK;
+}
+
+/* The breakpoint actions. */
+static rs_status apply_break(rs_debugger *d, const rs_action *a, rs_error *e)
+{
+    const rs_stepper *st = &d->st;
+    switch (a->kind) {
+    case RS_ACT_BREAK_PIXEL: {
+        int x = a->x, y = a->y;
+        if (x < 0) {
+            rs_stepper_current(st, &x, &y);
+            if (x < 0)
+                x = y = 0; /* nothing done yet: the first pixel */
+        }
+        if (!on_screen(st, x, y))
+            return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "pixel (%d, %d) is off the %d×%d screen",
+                                x, y, st->cam.d.Tx, st->cam.d.Ty);
+        return toggle_pixel_break(d, x, y, e);
+    }
+    case RS_ACT_BREAK_HIT:
+        if (a->index < 0 || a->index >= d->scene->nobjects || a->index >= RS_DBG_HIT_BREAKS)
+            return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "no object %d (the scene has %d)",
+                                a->index, d->scene->nobjects);
+        d->hit_mask ^= 1ull << a->index;
+        return RS_OK;
+    case RS_ACT_BREAK_EDGE: d->on_edge = !d->on_edge; return RS_OK;
+    case RS_ACT_BREAK_NEG_ROOT: d->on_neg_root = !d->on_neg_root; return RS_OK;
+    case RS_ACT_BREAK_NAN: d->on_nan = !d->on_nan; return RS_OK;
+    default: /* RS_ACT_BREAK_CLEAR */
+        d->npixel = 0;
+        d->hit_mask = 0;
+        d->on_edge = d->on_neg_root = d->on_nan = 0;
+        return RS_OK;
+    }
+}
+
+rs_status rs_debugger_apply(rs_debugger *d, const rs_action *a)
+{
+    rs_error *e = &d->error;
+    rs_reading r = d->reading;
+    switch (a->kind) {
+    case RS_ACT_PAUSE:
+        if (d->running) {
+            d->running = 0;
+            d->stop = RS_STOP_PAUSED;
+        }
+        return RS_OK;
+    case RS_ACT_RUN_PAUSE: {
+        rs_action c = *a;
+        c.kind = d->running ? RS_ACT_PAUSE : RS_ACT_CONTINUE;
+        return rs_debugger_apply(d, &c);
+    }
+    case RS_ACT_SPEED_UP: d->speed = speed_step(d->speed, +1); return RS_OK;
+    case RS_ACT_SPEED_DOWN: d->speed = speed_step(d->speed, -1); return RS_OK;
+    case RS_ACT_TOGGLE_SLIP:
+        if (a->index < 0 || a->index > 3)
+            return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "no slip %d (slips are 1 to 4)",
+                                a->index + 1);
+        r.errata ^= 1u << a->index;
+        return rebuild(d, r, d->formula, e);
+    case RS_ACT_TOGGLE_STEPPING:
+        r.stepping = r.stepping == RS_STEPPING_DIRECT ? RS_STEPPING_INCREMENTAL : RS_STEPPING_DIRECT;
+        return rebuild(d, r, d->formula, e);
+    case RS_ACT_TOGGLE_FORMULA:
+        return rebuild(d, r, d->formula == RS_FORMULA_STABLE ? RS_FORMULA_NAIVE : RS_FORMULA_STABLE,
+                       e);
+    case RS_ACT_BREAK_PIXEL:
+    case RS_ACT_BREAK_HIT:
+    case RS_ACT_BREAK_EDGE:
+    case RS_ACT_BREAK_NEG_ROOT:
+    case RS_ACT_BREAK_NAN:
+    case RS_ACT_BREAK_CLEAR:
+        return apply_break(d, a, e);
+    default:
+        if (a->kind == RS_ACT_NONE || rs_action_is_view(a->kind))
+            return RS_OK;
+        if (a->kind < 0 || a->kind >= RS_ACT_COUNT)
+            return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "unknown action %d", (int)a->kind);
+        return apply_motion(d, a, e);
+    }
+}
+
+int rs_action_is_view(rs_action_kind k)
+{
+    return k >= RS_ACT_IMAGE_ZOOM && k < RS_ACT_COUNT;
+}
+
+/* ---- action names --------------------------------------------------------- */
+
+/* Name and argument count (minimum, maximum) of every action, by kind. */
+static const struct {
+    const char *name;
+    int min, max;
+} names[RS_ACT_COUNT] = {
+    [RS_ACT_NONE] = {"none", 0, 0},
+    [RS_ACT_STEP_INTO] = {"step-into", 0, 0},
+    [RS_ACT_STEP_OVER] = {"step-over", 0, 0},
+    [RS_ACT_STEP_OUT] = {"step-out", 0, 0},
+    [RS_ACT_NEXT_ROW] = {"next-row", 0, 0},
+    [RS_ACT_RUN_TO_END] = {"run-to-end", 0, 0},
+    [RS_ACT_BACK_SUB] = {"back-sub", 0, 0},
+    [RS_ACT_BACK_PIXEL] = {"back-pixel", 0, 0},
+    [RS_ACT_BACK_ROW] = {"back-row", 0, 0},
+    [RS_ACT_BACK_FRAME] = {"back-frame", 0, 0},
+    [RS_ACT_CONTINUE] = {"continue", 0, 0},
+    [RS_ACT_PAUSE] = {"pause", 0, 0},
+    [RS_ACT_RUN_PAUSE] = {"run-pause", 0, 0},
+    [RS_ACT_SPEED_UP] = {"speed-up", 0, 0},
+    [RS_ACT_SPEED_DOWN] = {"speed-down", 0, 0},
+    [RS_ACT_RUN_TO_PIXEL] = {"run-to-pixel", 2, 2},
+    [RS_ACT_TOGGLE_SLIP] = {"toggle-slip", 1, 1},
+    [RS_ACT_TOGGLE_STEPPING] = {"toggle-stepping", 0, 0},
+    [RS_ACT_TOGGLE_FORMULA] = {"toggle-formula", 0, 0},
+    [RS_ACT_BREAK_PIXEL] = {"break-pixel", 0, 2},
+    [RS_ACT_BREAK_HIT] = {"break-hit", 1, 1},
+    [RS_ACT_BREAK_EDGE] = {"break-edge", 0, 0},
+    [RS_ACT_BREAK_NEG_ROOT] = {"break-neg-root", 0, 0},
+    [RS_ACT_BREAK_NAN] = {"break-nan", 0, 0},
+    [RS_ACT_BREAK_CLEAR] = {"break-clear", 0, 0},
+    [RS_ACT_IMAGE_ZOOM] = {"image-zoom", 1, 3},
+    [RS_ACT_IMAGE_PAN] = {"image-pan", 2, 2},
+    [RS_ACT_IMAGE_FIT] = {"image-fit", 0, 0},
+    [RS_ACT_ORBIT] = {"orbit", 2, 2},
+    [RS_ACT_SCHEMATIC_ZOOM] = {"schematic-zoom", 1, 1},
+    [RS_ACT_VIEW_RESET] = {"view-reset", 0, 0},
+    [RS_ACT_VIEW_PRESET] = {"view-preset", 0, 1},
+    [RS_ACT_FONT_LARGER] = {"font-larger", 0, 0},
+    [RS_ACT_FONT_SMALLER] = {"font-smaller", 0, 0},
+    [RS_ACT_FONT_RESET] = {"font-reset", 0, 0},
+    [RS_ACT_FULLSCREEN] = {"fullscreen", 0, 0},
+    [RS_ACT_THEME] = {"theme", 0, 0},
+    [RS_ACT_HELP] = {"help", 0, 0},
+    [RS_ACT_LANGUAGE] = {"language", 0, 0},
+    [RS_ACT_QUIT] = {"quit", 0, 0},
+};
+
+const char *rs_action_name(rs_action_kind k)
+{
+    return k >= 0 && k < RS_ACT_COUNT ? names[k].name : NULL;
+}
+
+/* Stores argument number i (from 0) of an action of kind a->kind. Slips are
+ * numbered from 1 as on the keys, and may also be named. */
+static int set_arg(rs_action *a, int i, const char *text)
+{
+    if (a->kind == RS_ACT_TOGGLE_SLIP)
+        for (int s = 0; s < 4; s++)
+            if (strcmp(text, rs_slip_names[s]) == 0) {
+                a->index = s;
+                return 1;
+            }
+    char *end;
+    const double v = strtod(text, &end);
+    if (end == text || *end != '\0')
+        return 0;
+    switch (a->kind) {
+    case RS_ACT_RUN_TO_PIXEL:
+    case RS_ACT_BREAK_PIXEL: *(i == 0 ? &a->x : &a->y) = (int)v; break;
+    case RS_ACT_TOGGLE_SLIP: a->index = (int)v - 1; break;
+    case RS_ACT_BREAK_HIT:
+    case RS_ACT_VIEW_PRESET: a->index = (int)v; break;
+    case RS_ACT_IMAGE_ZOOM: *(i == 0 ? &a->factor : i == 1 ? &a->mx : &a->my) = v; break;
+    case RS_ACT_SCHEMATIC_ZOOM: a->factor = v; break;
+    default: *(i == 0 ? &a->dx : &a->dy) = v; break; /* IMAGE_PAN, ORBIT */
+    }
+    return 1;
+}
+
+rs_status rs_action_parse(const char *word, size_t len, rs_action *a, rs_error *e)
+{
+    char buf[128];
+    if (len >= sizeof buf)
+        return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "action '%.40s...' is too long", word);
+    memcpy(buf, word, len);
+    buf[len] = '\0';
+    memset(a, 0, sizeof *a);
+    a->x = a->y = -1;     /* break-pixel with no pixel: the current one */
+    a->index = -1;        /* view-preset with no index: the next one */
+    a->mx = a->my = -1;   /* image-zoom with no point: the panel's centre */
+    char *args = strchr(buf, ':');
+    if (args)
+        *args++ = '\0';
+    int k = 0;
+    while (k < RS_ACT_COUNT && strcmp(names[k].name, buf) != 0)
+        k++;
+    if (k == RS_ACT_COUNT)
+        return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "unknown action '%s'", buf);
+    a->kind = (rs_action_kind)k;
+    int n = 0;
+    for (char *p = args; p; n++) {
+        char *next = strchr(p, ':');
+        if (next)
+            *next++ = '\0';
+        if (n >= names[k].max || !set_arg(a, n, p))
+            return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "action '%s': bad argument '%s'",
+                                names[k].name, p);
+        p = next;
+    }
+    if (n < names[k].min || (k == RS_ACT_BREAK_PIXEL && n == 1))
+        return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "action '%s' needs %d argument%s",
+                            names[k].name, names[k].max, names[k].max == 1 ? "" : "s");
+    return RS_OK;
+}

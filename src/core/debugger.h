@@ -1,0 +1,162 @@
+/*
+ * debugger.h — core: the debugger's controller, the stepper plus everything a
+ * teacher does with it (step at four sizes both ways, run at a speed, stop at
+ * breakpoints, switch the lecture's slips on and off mid-frame).
+ *
+ * Layer: core (C11 + libm). Depends on stepper.h, scene.h, camera.h, object.h.
+ *
+ * Every input of the window becomes an rs_action and goes through
+ * rs_debugger_apply, so a test or a lesson drives the debugger exactly as the
+ * keyboard and the mouse do, without a window. Actions that only change what
+ * is shown (zoom, orbit, theme...) are listed here too, so that one list names
+ * every input, but the controller leaves them to the host, which applies them
+ * to its own view state.
+ */
+#ifndef RS_DEBUGGER_H
+#define RS_DEBUGGER_H
+
+#include "camera.h"
+#include "error.h"
+#include "object.h"
+#include "scene.h"
+#include "stepper.h"
+
+/* Everything a user can ask for. Keys are the window's defaults (src/app/keys.c). */
+typedef enum rs_action_kind {
+    RS_ACT_NONE,
+    /* ---- stepping forwards ---- */
+    RS_ACT_STEP_INTO,  /* one sub-step (F11, '.') */
+    RS_ACT_STEP_OVER,  /* to the end of the next pixel (F10, PgDn, Right) */
+    RS_ACT_STEP_OUT,   /* finish the current pixel (Shift+F11) */
+    RS_ACT_NEXT_ROW,   /* to the end of the row (Down) */
+    RS_ACT_RUN_TO_END, /* to the end of the frame, ignoring breakpoints (End) */
+    /* ---- stepping backwards: no limit, any size, across the whole frame ---- */
+    RS_ACT_BACK_SUB,   /* one sub-step back (Backspace, ',') */
+    RS_ACT_BACK_PIXEL, /* to the end of the previous pixel (Shift+F10, PgUp, Left) */
+    RS_ACT_BACK_ROW,   /* to the end of the previous row (Up) */
+    RS_ACT_BACK_FRAME, /* to the start of the frame (Home) */
+    /* ---- running ---- */
+    RS_ACT_CONTINUE,    /* run at the speed until a breakpoint or the frame's end (F5) */
+    RS_ACT_PAUSE,       /* stop running */
+    RS_ACT_RUN_PAUSE,   /* continue if paused, pause if running (Space) */
+    RS_ACT_SPEED_UP,    /* next speed of the 1-2-5 ladder ('+', '=') */
+    RS_ACT_SPEED_DOWN,  /* previous speed ('-') */
+    RS_ACT_RUN_TO_PIXEL, /* to just after pixel (x, y) is written (click in the image) */
+    /* ---- the reading of the lecture: the scan re-runs to the same position ---- */
+    RS_ACT_TOGGLE_SLIP,     /* slip `index` (0..3, keys 1-4) */
+    RS_ACT_TOGGLE_STEPPING, /* direct <-> incremental (S) */
+    RS_ACT_TOGGLE_FORMULA,  /* stable <-> naive (Q) */
+    /* ---- breakpoints ---- */
+    RS_ACT_BREAK_PIXEL,    /* at pixel (x, y); x < 0: the current pixel (B, right click) */
+    RS_ACT_BREAK_HIT,      /* when object `index` is hit (Alt+0..9) */
+    RS_ACT_BREAK_EDGE,     /* where the winner changes along a row: a silhouette edge (E) */
+    RS_ACT_BREAK_NEG_ROOT, /* at a root s < 0: an object behind the observer (O) */
+    RS_ACT_BREAK_NAN,      /* at a NaN (N) */
+    RS_ACT_BREAK_CLEAR,    /* remove every breakpoint (Shift+B) */
+    /* ---- view actions: the host applies these to its view ---- */
+    RS_ACT_IMAGE_ZOOM,      /* image zoom by `factor` about window point (mx, my) (wheel) */
+    RS_ACT_IMAGE_PAN,       /* move the picture by (dx, dy) window units (drag, Ctrl+arrows) */
+    RS_ACT_IMAGE_FIT,       /* zoom 1, centred (Z) */
+    RS_ACT_ORBIT,           /* turn the schematic by dx (yaw) and dy (pitch) radians (drag) */
+    RS_ACT_SCHEMATIC_ZOOM,  /* schematic distance by `factor` (wheel) */
+    RS_ACT_VIEW_RESET,      /* the schematic's first preset and a fitted image (R) */
+    RS_ACT_VIEW_PRESET,     /* preset `index`, or the next one if index < 0 (V) */
+    RS_ACT_FONT_LARGER,     /* Ctrl+= */
+    RS_ACT_FONT_SMALLER,    /* Ctrl+- */
+    RS_ACT_FONT_RESET,      /* Ctrl+0 */
+    RS_ACT_FULLSCREEN,      /* F */
+    RS_ACT_THEME,           /* T */
+    RS_ACT_HELP,            /* '?', F1 */
+    RS_ACT_LANGUAGE,        /* L */
+    RS_ACT_QUIT,            /* Ctrl+Q; Esc (index 1) first closes the help, then fullscreen */
+    RS_ACT_COUNT
+} rs_action_kind;
+
+/* One input. Only the fields the kind names are read. */
+typedef struct rs_action {
+    rs_action_kind kind;
+    int x, y;       /* pixel of RUN_TO_PIXEL and BREAK_PIXEL */
+    int index;      /* slip, object or preset */
+    double dx, dy;  /* IMAGE_PAN (window units) and ORBIT (radians) */
+    double factor;  /* IMAGE_ZOOM, SCHEMATIC_ZOOM: > 1 enlarges */
+    double mx, my;  /* IMAGE_ZOOM: window point kept fixed */
+} rs_action;
+
+/* Why the debugger last stopped, for the status bar. */
+typedef enum rs_stop {
+    RS_STOP_NONE,       /* stepped, or never ran */
+    RS_STOP_PAUSED,     /* paused by the user */
+    RS_STOP_FRAME_END,  /* ran to the end of the frame */
+    RS_STOP_PIXEL,      /* pixel breakpoint (after that pixel's BUILD_V) */
+    RS_STOP_HIT,        /* object stop_object was hit */
+    RS_STOP_EDGE,       /* the pixel just written shows another object (or a miss) than its left neighbour */
+    RS_STOP_NEG_ROOT,   /* the object just tested has a root with s < 0 */
+    RS_STOP_NAN         /* a NaN appeared */
+} rs_stop;
+
+#define RS_DBG_PIXEL_BREAKS 32 /* pixel breakpoints at once */
+#define RS_DBG_HIT_BREAKS 64   /* objects 0..63 can carry a hit breakpoint */
+#define RS_DBG_SPEED_MIN 1.0   /* sub-steps per second at the bottom of the ladder */
+#define RS_DBG_SPEED_MAX 5e6   /* and at the top */
+#define RS_DBG_SPEED_DEFAULT 20.0
+
+/* The controller. Plain data: hosts read any field; only the functions change it. */
+typedef struct rs_debugger {
+    const rs_scene *scene; /* not owned; must outlive the debugger */
+    rs_stepper st;         /* the loop, built for `reading` and `formula` */
+    rs_reading reading;
+    rs_formula formula;
+    int running;           /* 1 while continuing at `speed` */
+    double speed;          /* sub-steps per second while running */
+    double carry;          /* fraction of a sub-step owed to the next tick */
+    /* Breakpoints. */
+    int npixel;
+    struct { int x, y; } pixel[RS_DBG_PIXEL_BREAKS];
+    unsigned long long hit_mask; /* bit k: stop when object k is hit */
+    int on_edge, on_neg_root, on_nan;
+    /* Last stop. */
+    rs_stop stop;
+    int stop_object;  /* object of RS_STOP_HIT / RS_STOP_NEG_ROOT / RS_STOP_NAN, -1 if none */
+    unsigned events;  /* RS_EV_* of the last sub-step executed by an action or a tick */
+    rs_error error;   /* why the last action that failed failed */
+} rs_debugger;
+
+/* Builds a debugger at position 0, paused, with no breakpoints. Errors are
+ * those of rs_stepper_init (a camera the reading cannot build). */
+rs_status rs_debugger_init(rs_debugger *d, const rs_scene *scene, rs_reading r, rs_formula f,
+                           rs_error *e);
+void rs_debugger_free(rs_debugger *d);
+
+/* Applies one action. View actions (RS_ACT_IMAGE_ZOOM and after) change
+ * nothing here and return RS_OK. A reading change that the camera cannot
+ * build (RS_ERR_CAMERA) leaves the debugger as it was and returns the error;
+ * a bad argument (slip index, pixel off the screen) returns RS_ERR_USAGE.
+ * Either way d->error says why, in one line. */
+rs_status rs_debugger_apply(rs_debugger *d, const rs_action *a);
+
+/* Advances a running debugger by `seconds` of wall time: speed·seconds
+ * sub-steps (fractions carry over), stopping at a breakpoint or the frame's
+ * end. Returns 1 if the position changed (the host should redraw). */
+int rs_debugger_tick(rs_debugger *d, double seconds);
+
+/* Continues for at most n sub-steps with the breakpoints armed, as a tick
+ * does; returns the sub-steps executed. Running state is not changed. */
+long long rs_debugger_run(rs_debugger *d, long long n);
+
+/* 1 if a pixel breakpoint is set at (x, y). */
+int rs_debugger_breaks_at(const rs_debugger *d, int x, int y);
+
+/* 1 for actions the host applies to its view rather than to the debugger. */
+int rs_action_is_view(rs_action_kind k);
+
+/* Action names for lessons, --actions and help texts: "step-into",
+ * "run-to-pixel", ... NULL for an unknown kind. */
+const char *rs_action_name(rs_action_kind k);
+
+/* Parses one action word: a name from rs_action_name, with its arguments
+ * after colons: "run-to-pixel:3:4", "break-pixel:3:4", "toggle-slip:2"
+ * (slips 1..4, as the keys), "break-hit:0", "view-preset:1". Returns
+ * RS_ERR_USAGE naming the word if it is not one. */
+rs_status rs_action_parse(const char *word, size_t len, rs_action *a, rs_error *e);
+
+#endif

@@ -1,0 +1,269 @@
+/*
+ * solve.c — core (private to the object kinds): quadratic and quartic root
+ * finders in the stable and naive formula families, and record closers.
+ *
+ * Layer: core (C11 + libm). Depends on solve.h. The derivations and the
+ * references for every method are in docs/objects.md.
+ */
+#include "solve.h"
+
+real rs_discriminant(real a, real b, real c, rs_formula f)
+{
+    if (f == RS_FORMULA_NAIVE)
+        return b * b - 4 * a * c;
+    /* p + dp is b² exactly and q + dq is 4ac exactly (fma rounds once), so
+     * the cancellation in p − q loses nothing the low parts cannot restore. */
+    real p = b * b;
+    real dp = r_fma(b, b, -p);
+    real q = 4 * a * c;
+    real dq = r_fma(4 * a, c, -q);
+    return (p - q) + (dp - dq);
+}
+
+int rs_quadratic_roots(real a, real b, real c, real disc, rs_formula f, real s[2])
+{
+    real sq = r_sqrt(disc);
+    if (f == RS_FORMULA_NAIVE) {
+        s[0] = (-b - sq) / (2 * a);
+        s[1] = (-b + sq) / (2 * a);
+    } else {
+        /* −b and −sign(b)·√Δ have the same sign, so q is a sum, never a
+         * difference; the second root comes from the product of the roots. */
+        real q = -(b + r_copysign(sq, b)) / 2;
+        if (q == 0) { /* b = 0 and Δ = 0: the double root s = 0 */
+            s[0] = s[1] = 0;
+        } else {
+            s[0] = q / a;
+            s[1] = c / q;
+        }
+    }
+    if (s[0] > s[1]) {
+        real t = s[0];
+        s[0] = s[1];
+        s[1] = t;
+    }
+    if (disc == 0) {
+        s[0] = (s[0] + s[1]) / 2;
+        return 1;
+    }
+    return 2;
+}
+
+/* ---- naive quartic: Ferrari's closed form --------------------------------- */
+
+/* The one real root of m³ + e2·m² + e1·m + e0 = 0 that Ferrari needs, the
+ * largest, by Cardano's formula (or its trigonometric form when there are
+ * three real roots). */
+static real cubic_largest_root(real e2, real e1, real e0)
+{
+    real P = e1 - e2 * e2 / 3;
+    real Q = 2 * e2 * e2 * e2 / 27 - e2 * e1 / 3 + e0;
+    real D = Q * Q / 4 + P * P * P / 27;
+    real z;
+    if (D >= 0) {
+        real sq = r_sqrt(D);
+        z = r_cbrt(-Q / 2 + sq) + r_cbrt(-Q / 2 - sq);
+    } else {
+        real k = 3 * Q / (2 * P) * r_sqrt(-3 / P);
+        if (k > 1)
+            k = 1;
+        if (k < -1)
+            k = -1;
+        z = 2 * r_sqrt(-P / 3) * r_cos(r_acos(k) / 3);
+    }
+    return z - e2 / 3;
+}
+
+/* Appends the real roots of y² + b·y + c = 0, as the textbook writes them. */
+static int naive_quadratic(real b, real c, real shift, real *out)
+{
+    real d = b * b - 4 * c;
+    if (d < 0)
+        return 0;
+    real sq = r_sqrt(d);
+    out[0] = (-b - sq) / 2 + shift;
+    out[1] = (-b + sq) / 2 + shift;
+    return 2;
+}
+
+static int ferrari(const real c[5], real t[4], rs_quartic_steps *st)
+{
+    real a = c[3] / c[4], b = c[2] / c[4], cc = c[1] / c[4], d = c[0] / c[4];
+    /* x = y − a/4 removes the cubic term: y⁴ + p·y² + q·y + r = 0. */
+    real p = b - 3 * a * a / 8;
+    real q = cc - a * b / 2 + a * a * a / 8;
+    real r = d - a * cc / 4 + a * a * b / 16 - 3 * a * a * a * a / 256;
+    real shift = -a / 4;
+    int n = 0;
+    if (st) {
+        st->p = p;
+        st->q = q;
+        st->r0 = r;
+        st->m = 0;
+    }
+    if (q == 0) { /* biquadratic: y² = (−p ± √(p² − 4r))/2 */
+        real u[2];
+        if (naive_quadratic(p, r, 0, u) == 2) {
+            for (int i = 0; i < 2; i++)
+                if (u[i] >= 0) {
+                    t[n++] = -r_sqrt(u[i]) + shift;
+                    t[n++] = r_sqrt(u[i]) + shift;
+                }
+        }
+    } else {
+        /* (y² + p/2 + m)² = 2m·(y − q/4m)² when m solves the resolvent;
+         * m > 0 because the cubic is −q²/8 < 0 at m = 0. */
+        real m = cubic_largest_root(p, p * p / 4 - r, -q * q / 8);
+        if (st)
+            st->m = m;
+        real w = r_sqrt(2 * m);
+        n += naive_quadratic(w, p / 2 + m - q / (2 * w), shift, t + n);
+        n += naive_quadratic(-w, p / 2 + m + q / (2 * w), shift, t + n);
+    }
+    for (int i = 1; i < n; i++) /* insertion sort: at most four roots */
+        for (int j = i; j > 0 && t[j - 1] > t[j]; j--) {
+            real x = t[j];
+            t[j] = t[j - 1];
+            t[j - 1] = x;
+        }
+    return n;
+}
+
+/* ---- stable quartic: isolation by critical points, then Newton–bisection -- */
+
+/* p(x) by Horner's rule for degree n, with p'(x) in *dp and in *bound a
+ * bound on the rounding error of p(x) (a running sum of |terms|). */
+static real horner(const real *c, int n, real x, real *dp, real *bound)
+{
+    real p = c[n], d = 0, m = r_fabs(c[n]);
+    for (int i = n - 1; i >= 0; i--) {
+        d = d * x + p;
+        p = p * x + c[i];
+        m = m * r_fabs(x) + r_fabs(c[i]);
+    }
+    *dp = d;
+    *bound = 4 * (real)n * RS_REAL_EPS * m;
+    return p;
+}
+
+/* The root in (lo, hi), where p(lo) and p(hi) have opposite signs: Newton
+ * steps that stay inside the bracket, bisection when one would leave it. */
+static real bracketed_root(const real *c, int n, real lo, real hi)
+{
+    real dp, bound;
+    int neg_lo = horner(c, n, lo, &dp, &bound) < 0;
+    real x = (lo + hi) / 2;
+    for (int it = 0; it < 256; it++) {
+        real p = horner(c, n, x, &dp, &bound);
+        if (p == 0)
+            return x;
+        if ((p < 0) == neg_lo)
+            lo = x;
+        else
+            hi = x;
+        real nx = dp != 0 ? x - p / dp : lo;
+        if (!(nx > lo && nx < hi))
+            nx = lo + (hi - lo) / 2;
+        if (nx == x || hi - lo <= RS_REAL_EPS * (r_fabs(lo) + r_fabs(hi)))
+            return nx;
+        x = nx;
+    }
+    return x;
+}
+
+/* All real roots of the degree-n polynomial c (2 ≤ n ≤ 4, c[n] ≠ 0),
+ * ascending. If st is not NULL, the critical points used to isolate them go
+ * into it. */
+static int isolate(const real *c, int n, real *out, rs_quartic_steps *st)
+{
+    if (n == 2) {
+        real disc = rs_discriminant(c[2], c[1], c[0], RS_FORMULA_STABLE);
+        if (disc < 0)
+            return 0;
+        return rs_quadratic_roots(c[2], c[1], c[0], disc, RS_FORMULA_STABLE, out);
+    }
+    real d[4] = {0}, crit[3];
+    for (int i = 0; i < n; i++)
+        d[i] = (real)(i + 1) * c[i + 1];
+    int nc = isolate(d, n - 1, crit, NULL);
+    if (st) {
+        st->ncrit = nc;
+        for (int i = 0; i < nc; i++)
+            st->crit[i] = crit[i];
+    }
+    /* Cauchy's bound: every root lies strictly inside (−B, B). */
+    real B = 0;
+    for (int i = 0; i < n; i++)
+        if (r_fabs(c[i] / c[n]) > B)
+            B = r_fabs(c[i] / c[n]);
+    B += 1;
+    real x[5], v[5];
+    int zero[5], np = 0;
+    x[np++] = -B;
+    for (int i = 0; i < nc; i++)
+        if (crit[i] > -B && crit[i] < B)
+            x[np++] = crit[i];
+    x[np++] = B;
+    for (int i = 0; i < np; i++) {
+        real dp, bound;
+        v[i] = horner(c, n, x[i], &dp, &bound);
+        /* Zero to rounding at a critical point: the polynomial touches 0. */
+        zero[i] = i > 0 && i < np - 1 && r_fabs(v[i]) <= bound;
+    }
+    int k = 0;
+    for (int i = 0; i < np; i++) {
+        if (zero[i])
+            out[k++] = x[i];
+        if (i + 1 < np && !zero[i] && !zero[i + 1] && (v[i] < 0) != (v[i + 1] < 0))
+            out[k++] = bracketed_root(c, n, x[i], x[i + 1]);
+    }
+    return k;
+}
+
+int rs_quartic_roots(const real c[5], rs_formula f, real t[4], rs_quartic_steps *st)
+{
+    return f == RS_FORMULA_NAIVE ? ferrari(c, t, st) : isolate(c, 4, t, st);
+}
+
+int rs_first_ahead(const real *s, int n)
+{
+    for (int i = 0; i < n; i++)
+        if (s[i] > RS_S_MIN)
+            return i;
+    return -1;
+}
+
+const char *rs_why_root(int i, int n, const char *behind, const char *none)
+{
+    if (i < 0)
+        return n > 0 ? behind : none;
+    if (i == 0)
+        return "nearest root with s > 0";
+    if (i % 2)
+        return "origin inside: the nearest root with s > 0";
+    return "nearest root with s > 0 (the roots behind the observer are skipped)";
+}
+
+/* ---- record closers ------------------------------------------------------- */
+
+void rs_record_hit(rs_trace_object *tr, const rs_hit *h, const char *why)
+{
+    tr->hit = 1;
+    tr->s = h->s;
+    tr->point = h->point;
+    tr->normal = h->normal;
+    tr->why = why;
+    tr->chosen = -1;
+    for (int i = 0; i < tr->nroots; i++)
+        if (tr->roots[i] == h->s) {
+            tr->chosen = i;
+            break;
+        }
+}
+
+void rs_record_miss(rs_trace_object *tr, const char *why)
+{
+    tr->hit = 0;
+    tr->chosen = -1;
+    tr->why = why;
+}

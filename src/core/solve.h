@@ -1,0 +1,63 @@
+/*
+ * solve.h — core (private to the object kinds): the root finders the
+ * intersections share, and the helpers that close a derivation record.
+ *
+ * Layer: core (C11 + libm). Depends on real.h, object.h, trace.h.
+ *
+ * Every kind substitutes the line P + s·V into its own equation and gets a
+ * polynomial in s; this is where the polynomial is solved, once, in both
+ * formula families (RS_FORMULA_STABLE and RS_FORMULA_NAIVE), so the kinds
+ * differ only in their geometry. docs/objects.md derives each method.
+ */
+#ifndef RS_SOLVE_H
+#define RS_SOLVE_H
+
+#include "object.h"
+
+/* b² − 4ac. Naive: as written. Stable: Kahan's compensated form, which
+ * recovers the low parts of b² and 4ac with fma so that a difference of two
+ * nearly equal products keeps its leading digits. */
+real rs_discriminant(real a, real b, real c, rs_formula f);
+
+/* Real roots of a·s² + b·s + c = 0 (a ≠ 0) given its discriminant disc ≥ 0,
+ * written ascending into s[]. Returns 1 for a double root (disc == 0), else 2.
+ * Naive: (−b ± √Δ)/2a. Stable: q = −(b + sign(b)·√Δ)/2, roots q/a and c/q,
+ * so neither root is the difference of two nearly equal numbers. */
+int rs_quadratic_roots(real a, real b, real c, real disc, rs_formula f, real s[2]);
+
+/* The intermediate numbers of a quartic solve, for a derivation record. */
+typedef struct rs_quartic_steps {
+    int ncrit;     /* stable: how many critical points (roots of the derivative) */
+    real crit[3];  /* stable: the critical points, ascending; they bracket the roots */
+    real p, q, r0; /* naive: the depressed quartic y⁴ + p·y² + q·y + r0, x = y − c3/4c4 */
+    real m;        /* naive: the root of Ferrari's resolvent cubic (0 if q = 0) */
+} rs_quartic_steps;
+
+/* Real roots of c[4]·t⁴ + c[3]·t³ + c[2]·t² + c[1]·t + c[0] = 0 (c[4] ≠ 0),
+ * ascending, into t[]; returns how many (0 to 4). Fills *st if not NULL.
+ * Naive: Ferrari's closed form through a resolvent cubic.
+ * Stable: the roots of the derivative (found the same way, one degree
+ * lower, down to a quadratic) split the axis into intervals on which the
+ * polynomial is monotonic; each interval whose ends differ in sign holds
+ * exactly one root, found by safeguarded Newton–bisection. A root where the
+ * polynomial only touches zero (a tangent line) is a critical point whose
+ * value is zero to rounding, and is kept as a double root once. */
+int rs_quartic_roots(const real c[5], rs_formula f, real t[4], rs_quartic_steps *st);
+
+/* Index of the first of the n ascending roots s[] with s > RS_S_MIN, or -1. */
+int rs_first_ahead(const real *s, int n);
+
+/* Why root i of n ascending roots of a closed surface was taken (i ≥ 0): the
+ * roots behind the observer are crossings already made, so an odd number of
+ * them puts the observer inside. For i < 0 returns `behind` if n > 0 and
+ * `none` if there is no root at all. */
+const char *rs_why_root(int i, int n, const char *behind, const char *none);
+
+/* Closes a record for a hit: hit, s, point, normal, chosen (the index of
+ * h->s among the recorded roots) and why. tr must not be NULL. */
+void rs_record_hit(rs_trace_object *tr, const rs_hit *h, const char *why);
+
+/* Closes a record for a miss with the reason why. tr must not be NULL. */
+void rs_record_miss(rs_trace_object *tr, const char *why);
+
+#endif

@@ -1,0 +1,120 @@
+/*
+ * sphere.c — core: the sphere, |X − C|² = r², and the line P + s·V.
+ *
+ * Layer: core (C11 + libm). Depends on object.h, solve.h, trace.h.
+ *
+ * Substituting X = P + s·V gives a·s² + b·s + c = 0 with f = P − C,
+ * a = V·V, b = 2·V·f, c = f·f − r² (docs/objects.md, "Sphere").
+ */
+#include "solve.h"
+
+static const rs_attr attrs[] = {
+    {"center", RS_ATTR_VEC3, offsetof(rs_object, u.sphere.center)},
+    {"radius", RS_ATTR_REAL, offsetof(rs_object, u.sphere.radius)},
+};
+
+/* A sphere needs a positive, finite radius; the centre can be anything. */
+static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
+{
+    real r = o->u.sphere.radius;
+    if (!(r > 0) || !isfinite(r)) {
+        *bad_attr = 1;
+        return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
+                            "sphere radius must be positive (got %Lg)", (long double)r);
+    }
+    *bad_attr = -1;
+    return RS_OK;
+}
+
+/*
+ * The discriminant Δ = b² − 4ac. Naive: as written, which cancels
+ * catastrophically when the sphere is small and far (b² ≈ 4ac, and c itself
+ * has already lost r² against f·f). Stable (Haines et al., Ray Tracing Gems,
+ * ch. 7): Δ = 4a·(r² − |l|²) where l = f − (V·f / V·V)·V is the vector from
+ * C to the point of the line nearest to it, so Δ is formed from the small
+ * quantities that decide a hit, never from the difference of two large ones.
+ */
+static real discriminant(vec3 f, vec3 V, real a, real b, real c, real r, rs_formula fm,
+                         rs_trace_object *tr)
+{
+    if (fm == RS_FORMULA_NAIVE)
+        return b * b - 4 * a * c;
+    vec3 l = v3_sub(f, v3_scale(V, v3_dot(V, f) / a));
+    if (tr)
+        rs_trace_vector(tr, "l", l);
+    return 4 * a * (r - v3_len(l)) * (r + v3_len(l));
+}
+
+static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *hit,
+                     rs_trace_object *tr)
+{
+    vec3 C = o->u.sphere.center;
+    real r = o->u.sphere.radius;
+    vec3 f = v3_sub(P, C);
+    real a = v3_dot(V, V), b = 2 * v3_dot(V, f), c = v3_dot(f, f) - r * r;
+    if (tr) {
+        tr->method = fm == RS_FORMULA_NAIVE
+                         ? "naive quadratic: s = (−b ± √Δ)/2a, Δ = b² − 4ac"
+                         : "stable quadratic: Δ = 4a·(r² − |l|²), q = −(b + sign(b)·√Δ)/2, "
+                           "s = q/a and c/q";
+        tr->substituted = "{a}·s² + {b}·s + {c} = 0";
+        rs_trace_vector(tr, "P", P);
+        rs_trace_vector(tr, "V", V);
+        rs_trace_vector(tr, "C", C);
+        rs_trace_scalar(tr, "r", r);
+        rs_trace_vector(tr, "f", f);
+    }
+    if (a == 0) {
+        if (tr)
+            rs_record_miss(tr, "V = 0: no line to intersect");
+        return 0;
+    }
+    real disc = discriminant(f, V, a, b, c, r, fm, tr);
+    if (tr) {
+        rs_trace_scalar(tr, "a", a);
+        rs_trace_scalar(tr, "b", b);
+        rs_trace_scalar(tr, "c", c);
+        rs_trace_scalar(tr, "Δ", disc);
+    }
+    if (!(disc >= 0)) {
+        if (tr)
+            rs_record_miss(tr, isnan(disc) ? "Δ is NaN: no intersection"
+                                           : "Δ < 0: the line misses the sphere");
+        return 0;
+    }
+    real s[2];
+    int n = rs_quadratic_roots(a, b, c, disc, fm, s);
+    if (tr)
+        for (int i = 0; i < n; i++)
+            rs_trace_root(tr, s[i]);
+    const char *why;
+    if (s[0] > RS_S_MIN)
+        why = n == 1 ? "Δ = 0: the line touches the sphere (one double root)"
+                     : "nearest root with s > 0";
+    else if (s[n - 1] > RS_S_MIN)
+        why = "origin inside: the far root";
+    else
+        why = n == 1 ? "Δ = 0: the line touches the sphere behind the observer"
+                     : "both roots negative: the sphere is behind the observer";
+    real sh = s[0] > RS_S_MIN ? s[0] : s[n - 1];
+    if (!(sh > RS_S_MIN)) {
+        if (tr)
+            rs_record_miss(tr, why);
+        return 0;
+    }
+    hit->s = sh;
+    hit->point = v3_at(P, V, sh);
+    hit->normal = v3_norm(v3_sub(hit->point, C));
+    if (tr)
+        rs_record_hit(tr, hit, why);
+    return 1;
+}
+
+const rs_kind_info rs_kind_sphere = {
+    .name = "sphere",
+    .attrs = attrs,
+    .nattrs = 2,
+    .validate = validate,
+    .intersect = intersect,
+    .equation = "|P + s·V − C|² = r²",
+};

@@ -1,0 +1,415 @@
+/*
+ * layout.c — draw: the whole window (four panels and the status bar), panel
+ * frames, tooltips, the key-help overlay and the view's own state.
+ *
+ * Layer: draw (cairo + pango). Depends on layout.h, text.h, theme.h.
+ *
+ * Layout on a landscape window: the picture over the schematic on the left
+ * (both near 4:3), the code in the middle column, the equations on the right,
+ * all at full height so the text can be large; a portrait or square window
+ * gets a 2×2 grid instead. The status bar runs along the bottom.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "draw/layout.h"
+#include "draw/text.h"
+
+/* ---- view state -------------------------------------------------------------- */
+
+void rs_view_init(rs_view *v)
+{
+    memset(v, 0, sizeof *v);
+    v->theme = RS_THEME_DARK;
+    v->lang = RS_LANG_EN;
+    v->font_scale = 1;
+    v->device_scale = 1;
+    v->zoom = 1;
+    v->pan_x = v->pan_y = -1;
+    v->frame_ms = -1;
+    rs_view_preset(v, RS_PRESET_BEHIND);
+}
+
+/* Behind the observer is turned a little aside and raised, or Po, Pa and the
+ * ray would all fall on one point of an orthographic view. */
+void rs_view_preset(rs_view *v, int preset)
+{
+    static const struct { double yaw, pitch; } p[RS_PRESET_COUNT] = {
+        [RS_PRESET_BEHIND] = {0.3, 0.45},
+        [RS_PRESET_SIDE] = {-RS_DRAW_PI / 2, 0},
+        [RS_PRESET_TOP] = {0, RS_DRAW_PI / 2},
+    };
+    if (preset < 0 || preset >= RS_PRESET_COUNT)
+        preset = RS_PRESET_BEHIND;
+    v->preset = (rs_preset)preset;
+    v->yaw = p[preset].yaw;
+    v->pitch = p[preset].pitch;
+    v->distance = 1;
+}
+
+void rs_view_font_step(rs_view *v, int dir)
+{
+    double s = dir > 0 ? v->font_scale * RS_FONT_SCALE_STEP
+             : dir < 0 ? v->font_scale / RS_FONT_SCALE_STEP : 1;
+    v->font_scale = fmax(RS_FONT_SCALE_MIN, fmin(RS_FONT_SCALE_MAX, s));
+}
+
+int rs_lang_parse(const char *name)
+{
+    if (!name)
+        return -1;
+    if (strncmp(name, "en", 2) == 0 && (name[2] == '\0' || name[2] == '_' || name[2] == '.'))
+        return RS_LANG_EN;
+    if (strncmp(name, "pt", 2) == 0 && (name[2] == '\0' || name[2] == '_' || name[2] == '.'))
+        return RS_LANG_PT;
+    return -1;
+}
+
+const char *rs_kind_name(int kind)
+{
+    if (kind < 0 || kind >= RS_KIND_COUNT || !rs_kinds[kind] || !rs_kinds[kind]->name)
+        return "?";
+    return rs_kinds[kind]->name;
+}
+
+/* ---- progress of the current pixel -------------------------------------------- */
+
+/* A pixel's sub-steps are build V, test 0..n−1, choose, write; `done` counts
+ * how many of them the last executed sub-step completes (1..n+3). */
+rs_progress rs_progress_of(const rs_stepper *st)
+{
+    rs_progress p = {-1, -1, 0, 0, 0, 0};
+    if (!st || st->pos <= 0)
+        return p;
+    rs_stepper_current(st, &p.x, &p.y);
+    long long done = (st->pos - 1) % st->per_pixel + 1;
+    long long n = st->per_pixel - 3;
+    p.built = 1;
+    p.tested = (int)(done - 1 < n ? done - 1 : n);
+    p.chosen = done >= n + 2;
+    p.written = done >= n + 3;
+    return p;
+}
+
+/* ---- window layout ------------------------------------------------------------ */
+
+static double status_height(double h) { return fmax(24, fmin(56, h / 24)); }
+
+rs_rect rs_layout_panel(double w, double h, int panel)
+{
+    const double g = fmax(4, fmin(w, h) / 160); /* gap between panels */
+    const double sb = status_height(h);
+    const double top = g, bottom = h - sb - g, H = bottom - top;
+    rs_rect r = {0, 0, 0, 0};
+    if (panel == RS_PANEL_STATUS) {
+        r.x = 0; r.y = h - sb; r.w = w; r.h = sb;
+        return r;
+    }
+    if (w >= 1.2 * h) {
+        /* Three columns: visuals, code, equations. */
+        const double W = w - 4 * g;
+        const double a = W * 0.34, b = W * 0.30, c = W - a - b;
+        const double half = (H - g) / 2;
+        switch (panel) {
+        case RS_PANEL_IMAGE: r = (rs_rect){g, top, a, half}; break;
+        case RS_PANEL_SCHEMATIC: r = (rs_rect){g, top + half + g, a, half}; break;
+        case RS_PANEL_CODE: r = (rs_rect){2 * g + a, top, b, H}; break;
+        case RS_PANEL_EQUATIONS: r = (rs_rect){3 * g + a + b, top, c, H}; break;
+        default: break;
+        }
+    } else {
+        const double cw = (w - 3 * g) / 2, ch = (H - g) / 2;
+        switch (panel) {
+        case RS_PANEL_IMAGE: r = (rs_rect){g, top, cw, ch}; break;
+        case RS_PANEL_SCHEMATIC: r = (rs_rect){2 * g + cw, top, cw, ch}; break;
+        case RS_PANEL_CODE: r = (rs_rect){g, top + ch + g, cw, ch}; break;
+        case RS_PANEL_EQUATIONS: r = (rs_rect){2 * g + cw, top + ch + g, cw, ch}; break;
+        default: break;
+        }
+    }
+    return r;
+}
+
+int rs_layout_hit(double w, double h, double mx, double my)
+{
+    for (int p = 0; p < RS_PANEL_COUNT; p++) {
+        rs_rect r = rs_layout_panel(w, h, p);
+        if (mx >= r.x && mx < r.x + r.w && my >= r.y && my < r.y + r.h)
+            return p;
+    }
+    return -1;
+}
+
+/* ---- frames and tooltips -------------------------------------------------------- */
+
+static void rounded(cairo_t *cr, double x, double y, double w, double h, double rad)
+{
+    rad = fmin(rad, fmin(w, h) / 2);
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, x + w - rad, y + rad, rad, -RS_DRAW_PI / 2, 0);
+    cairo_arc(cr, x + w - rad, y + h - rad, rad, 0, RS_DRAW_PI / 2);
+    cairo_arc(cr, x + rad, y + h - rad, rad, RS_DRAW_PI / 2, RS_DRAW_PI);
+    cairo_arc(cr, x + rad, y + rad, rad, RS_DRAW_PI, 1.5 * RS_DRAW_PI);
+    cairo_close_path(cr);
+}
+
+rs_rect rs_panel_frame(cairo_t *cr, rs_rect r, const rs_view *v, const char *title)
+{
+    const rs_theme *t = rs_theme_get(v->theme);
+    double em = rs_text_em(r, v);
+    double th = em * 1.55;
+    rounded(cr, r.x, r.y, r.w, r.h, em * 0.3);
+    rs_theme_rgb(cr, t->panel);
+    cairo_fill_preserve(cr);
+    rs_theme_rgb(cr, t->border);
+    cairo_set_line_width(cr, 1.0 / (v->device_scale > 0 ? v->device_scale : 1));
+    cairo_set_dash(cr, NULL, 0, 0);
+    cairo_stroke(cr);
+    cairo_save(cr);
+    cairo_rectangle(cr, r.x, r.y, r.w, th);
+    cairo_clip(cr);
+    char m[512];
+    snprintf(m, sizeof m, "<b>%s</b>", title ? title : "");
+    rs_text(cr, RS_FONT_SANS, em * 0.95, r.x + em * 0.6, r.y + em * 0.25, 0, t->title, m);
+    cairo_restore(cr);
+    rs_theme_rgb(cr, t->border);
+    cairo_move_to(cr, r.x + em * 0.3, r.y + th);
+    cairo_line_to(cr, r.x + r.w - em * 0.3, r.y + th);
+    cairo_stroke(cr);
+    rs_rect in = {r.x + em * 0.3, r.y + th + em * 0.2, r.w - em * 0.6, r.h - th - em * 0.4};
+    if (in.w < 0)
+        in.w = 0;
+    if (in.h < 0)
+        in.h = 0;
+    return in;
+}
+
+void rs_draw_tooltip(cairo_t *cr, rs_rect bounds, double x, double y, double em,
+                     const rs_view *v, const char *markup)
+{
+    const rs_theme *t = rs_theme_get(v->theme);
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_MONO, em, markup, 1);
+    if (!l)
+        return;
+    double w, h, pad = em * 0.4;
+    rs_text_extent(l, &w, &h);
+    double bx = x + em, by = y + em;
+    if (bx + w + 2 * pad > bounds.x + bounds.w)
+        bx = x - em - w - 2 * pad;
+    if (by + h + 2 * pad > bounds.y + bounds.h)
+        by = y - em - h - 2 * pad;
+    bx = fmax(bounds.x, bx);
+    by = fmax(bounds.y, by);
+    rounded(cr, bx, by, w + 2 * pad, h + 2 * pad, em * 0.3);
+    rs_theme_rgb(cr, t->tip_bg);
+    cairo_fill(cr);
+    rs_theme_rgb(cr, t->tip_fg);
+    cairo_move_to(cr, bx + pad, by + pad);
+    pango_cairo_show_layout(cr, l);
+}
+
+/* ---- status bar --------------------------------------------------------------- */
+
+void rs_status_text(const rs_view *v, char *buf, size_t n)
+{
+    buf[0] = '\0';
+    const rs_stepper *st = v->st;
+    if (!st) {
+        snprintf(buf, n, "%s", RS_TR(v, "no scene", "sem cena"));
+        return;
+    }
+    rs_reading r = st->cam.reading;
+    char raw[96], slips[128] = "";
+    rs_errata_format(r.errata, raw, sizeof raw);
+    for (const char *p = raw; *p; p++) /* "a,b" reads better as "a, b" */
+        rs_text_cat(slips, sizeof slips, *p == ',' ? ", " : "%c", *p);
+    if (r.errata == RS_SLIP_ALL && r.stepping == RS_STEPPING_INCREMENTAL)
+        rs_text_cat(buf, n, "%s (%s)", RS_TR(v, "as written", "como impresso"), slips);
+    else if (r.errata == 0)
+        rs_text_cat(buf, n, "%s", RS_TR(v, "fixed", "corrigido"));
+    else
+        rs_text_cat(buf, n, "%s: %s", RS_TR(v, "slips", "deslizes"), slips);
+    rs_text_cat(buf, n, " · %s · %s", r.stepping == RS_STEPPING_DIRECT ? RS_TR(v, "direct", "direto")
+                                                                          : RS_TR(v, "incremental", "incremental"),
+                rs_formula_name(st->formula));
+    rs_progress p = rs_progress_of(st);
+    if (p.x >= 0)
+        rs_text_cat(buf, n, "   %s (%d, %d)", RS_TR(v, "pixel", "pixel"), p.x, p.y);
+    else
+        rs_text_cat(buf, n, "   %s", RS_TR(v, "before the first pixel", "antes do primeiro pixel"));
+    rs_text_cat(buf, n, " %s %d×%d", RS_TR(v, "of", "de"), st->cam.d.Tx, st->cam.d.Ty);
+    rs_text_cat(buf, n, "   %s %lld/%lld", RS_TR(v, "step", "passo"), st->pos, st->total);
+    rs_text_cat(buf, n, "   %s %llu", RS_TR(v, "rays", "raios"), st->counts.primary);
+    if (st->counts.shadow || st->counts.reflected || st->counts.refracted)
+        rs_text_cat(buf, n, " (+%llu)", st->counts.shadow + st->counts.reflected + st->counts.refracted);
+    if (v->frame_ms >= 0)
+        rs_text_cat(buf, n, "   %s %.1f ms", RS_TR(v, "frame", "quadro"), v->frame_ms);
+    if (v->note && *v->note)
+        rs_text_cat(buf, n, "   %s", v->note);
+}
+
+void rs_draw_status(cairo_t *cr, rs_rect r, const rs_view *v)
+{
+    const rs_theme *t = rs_theme_get(v->theme);
+    rs_theme_rgb(cr, t->panel);
+    cairo_rectangle(cr, r.x, r.y, r.w, r.h);
+    cairo_fill(cr);
+    rs_theme_rgb(cr, t->border);
+    cairo_set_line_width(cr, 1.0 / (v->device_scale > 0 ? v->device_scale : 1));
+    cairo_move_to(cr, r.x, r.y + 0.5);
+    cairo_line_to(cr, r.x + r.w, r.y + 0.5);
+    cairo_stroke(cr);
+    char text[512], esc[768];
+    rs_status_text(v, text, sizeof text);
+    rs_text_escape(text, esc, sizeof esc);
+    const char *keys = RS_TR(v, "? keys", "? teclas");
+    double px = r.h * 0.5 * (v->font_scale > 0 ? fmin(v->font_scale, 1.3) : 1), w, kw;
+    /* Smaller type rather than a cut-off status: it says where the loop is. */
+    rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, keys, 0), &kw, NULL);
+    rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, esc, 1), &w, NULL);
+    double room = r.w - kw - px * 2.5;
+    if (w > room && w > 0)
+        px *= fmax(0.6, room / w);
+    cairo_save(cr);
+    cairo_rectangle(cr, r.x, r.y, r.w, r.h);
+    cairo_clip(cr);
+    rs_text(cr, RS_FONT_SANS, px, r.x + px * 0.6, r.y + (r.h - px * 1.2) / 2, 0, t->fg, esc);
+    rs_text(cr, RS_FONT_SANS, px, r.x + r.w - px * 0.6, r.y + (r.h - px * 1.2) / 2, 1, t->muted, keys);
+    cairo_restore(cr);
+}
+
+/* ---- key help ------------------------------------------------------------------ */
+
+/* Every key of the window, by topic. To add one, add a row: the keys as
+ * printed on the keyboard, then what they do in English and in Portuguese.
+ * A row without keys starts a topic. */
+const rs_key_help rs_key_help_table[] = {
+    {NULL, "Stepping", "Passo a passo", NULL},
+    {"F11  .", "step into: one sub-step", "entrar: um sub-passo", NULL},
+    {"F10  →  PgDn", "next pixel (step over)", "próximo pixel (passar)", NULL},
+    {"Shift+F11", "step out: finish the pixel", "sair: terminar o pixel", NULL},
+    {"↓  End", "to the end of the row / frame", "até o fim da linha / do quadro", NULL},
+    {"Backspace  ,", "one sub-step back", "um sub-passo para trás", NULL},
+    {"Shift+F10  ←  PgUp", "one pixel back", "um pixel para trás", NULL},
+    {"↑  Home", "back a row / to the start", "uma linha para trás / ao início", NULL},
+    {NULL, "Running", "Execução", NULL},
+    {"F5", "run / continue", "executar / continuar", NULL},
+    {"Space  P", "run or pause / pause", "executar ou pausar / pausar", "Espaço  P"},
+    {"+  -", "faster / slower", "mais rápido / mais lento", NULL},
+    {"click", "run to the pixel clicked", "executar até o pixel clicado", "clique"},
+    {NULL, "The lecture's reading", "Leitura da aula", NULL},
+    {"1  2  3  4", "slip: row-reset, upside-down, square-screen, corner-rays",
+     "deslize: row-reset, upside-down, square-screen, corner-rays", NULL},
+    {"S", "stepping: direct / incremental", "passo: direto / incremental", NULL},
+    {"Q", "formulas: stable / naive", "fórmulas: estáveis / ingênuas", NULL},
+    {NULL, "Breakpoints", "Pontos de parada", NULL},
+    {"B  right click", "at this pixel", "neste pixel", "B  clique direito"},
+    {"Alt+0…9", "when object k is hit", "quando o objeto k for atingido", NULL},
+    {"E  O  N", "at an edge / a root s < 0 / a NaN", "numa borda / raiz s < 0 / NaN", NULL},
+    {"Shift+B", "clear all", "remover todos", NULL},
+    {NULL, "View", "Visualização", NULL},
+    {"[  ]  wheel", "zoom the picture (Z: fit)", "ampliar a imagem (Z: ajustar)", "[  ]  roda"},
+    {"Ctrl+arrows  drag", "pan the picture", "mover a imagem", "Ctrl+setas  arrastar"},
+    {"Shift+arrows  drag", "turn the 3D view", "girar a vista 3D", "Shift+setas  arrastar"},
+    {"Shift+[  Shift+]", "zoom the 3D view", "ampliar a vista 3D", NULL},
+    {"V  R", "next preset view / reset", "próxima vista / restaurar", NULL},
+    {"Ctrl+=  Ctrl+-  Ctrl+0", "text larger / smaller / normal", "texto maior / menor / normal", NULL},
+    {"F  T  L", "fullscreen / theme / language", "tela cheia / tema / idioma", NULL},
+    {"?  F1", "this help", "esta ajuda", NULL},
+    {"Esc  Ctrl+Q", "close help / quit", "fechar ajuda / sair", NULL},
+};
+const int rs_key_help_count = (int)(sizeof rs_key_help_table / sizeof rs_key_help_table[0]);
+
+/* Width of the widest key text and description at size px. */
+static void help_widths(cairo_t *cr, const rs_view *v, double px, double *kw, double *dw)
+{
+    char m[256], esc[200];
+    double w;
+    *kw = *dw = 0;
+    for (int i = 0; i < rs_key_help_count; i++) {
+        const rs_key_help *k = &rs_key_help_table[i];
+        if (k->keys) {
+            rs_text_escape(RS_TR(v, k->keys, k->keys_pt ? k->keys_pt : k->keys), esc, sizeof esc);
+            snprintf(m, sizeof m, "<b>%s</b>", esc);
+            rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, m, 1), &w, NULL);
+            *kw = fmax(*kw, w);
+        }
+        rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, RS_TR(v, k->en, k->pt), 0), &w, NULL);
+        *dw = fmax(*dw, w);
+    }
+}
+
+/* The overlay: the table in two columns, split at a topic near the middle. */
+void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
+{
+    const rs_theme *t = rs_theme_get(v->theme);
+    rs_theme_rgba(cr, t->bg, 0.75);
+    cairo_rectangle(cr, r.x, r.y, r.w, r.h);
+    cairo_fill(cr);
+    int split = rs_key_help_count / 2;
+    while (split < rs_key_help_count && rs_key_help_table[split].keys)
+        split++;
+    const int rows = split > rs_key_help_count - split ? split : rs_key_help_count - split;
+    double px = fmax(9, fmin(r.h / (rows + 3.5) / 1.4, r.w / 80)) * (v->font_scale > 0 ? fmin(v->font_scale, 1.5) : 1);
+    double kw, dw;
+    help_widths(cr, v, px, &kw, &dw);
+    /* Shrink until both columns fit the width. */
+    while (2 * (kw + dw + px * 3) + px * 2 > r.w * 0.97 && px > 7) {
+        px *= 0.92;
+        help_widths(cr, v, px, &kw, &dw);
+    }
+    const double lh = px * 1.4, colw = kw + dw + px * 3;
+    double bw = 2 * colw + px * 2, bh = lh * (rows + 2.2);
+    double bx = r.x + (r.w - bw) / 2, by = r.y + (r.h - bh) / 2;
+    rounded(cr, bx, by, bw, bh, px * 0.5);
+    rs_theme_rgb(cr, t->panel);
+    cairo_fill_preserve(cr);
+    rs_theme_stroke_style(cr, t, RS_ROLE_VV, 1);
+    cairo_stroke(cr);
+    char m[256], esc[200];
+    snprintf(m, sizeof m, "<b>%s</b>", RS_TR(v, "Keys", "Teclas"));
+    rs_text(cr, RS_FONT_SANS, px * 1.15, bx + px, by + px * 0.4, 0, t->title, m);
+    for (int i = 0; i < rs_key_help_count; i++) {
+        const rs_key_help *k = &rs_key_help_table[i];
+        int col = i >= split, row = col ? i - split : i;
+        double x = bx + px + col * (colw + px * 0.5), y = by + lh * (1.6 + row);
+        rs_text_escape(RS_TR(v, k->en, k->pt), esc, sizeof esc);
+        if (!k->keys) {
+            snprintf(m, sizeof m, "<b>%s</b>", esc);
+            rs_text(cr, RS_FONT_SANS, px, x, y, 0, t->title, m);
+            continue;
+        }
+        char ke[200];
+        rs_text_escape(RS_TR(v, k->keys, k->keys_pt ? k->keys_pt : k->keys), ke, sizeof ke);
+        snprintf(m, sizeof m, "<b>%s</b>", ke);
+        rs_text(cr, RS_FONT_SANS, px, x + px, y, 0, t->role[RS_ROLE_CURRENT].rgb, m);
+        rs_text(cr, RS_FONT_SANS, px, x + px * 2 + kw, y, 0, t->fg, esc);
+    }
+}
+
+/* ---- the window ------------------------------------------------------------------ */
+
+void rs_draw_window(cairo_t *cr, double w, double h, const rs_view *v)
+{
+    const rs_theme *t = rs_theme_get(v->theme);
+    cairo_save(cr);
+    rs_theme_rgb(cr, t->bg);
+    cairo_rectangle(cr, 0, 0, w, h);
+    cairo_fill(cr);
+    static void (*const draw[RS_PANEL_COUNT])(cairo_t *, rs_rect, const rs_view *) = {
+        [RS_PANEL_IMAGE] = rs_draw_image,
+        [RS_PANEL_SCHEMATIC] = rs_draw_schematic,
+        [RS_PANEL_CODE] = rs_draw_code,
+        [RS_PANEL_EQUATIONS] = rs_draw_equations,
+        [RS_PANEL_STATUS] = rs_draw_status,
+    };
+    for (int p = 0; p < RS_PANEL_COUNT; p++) {
+        cairo_save(cr);
+        draw[p](cr, rs_layout_panel(w, h, p), v);
+        cairo_restore(cr);
+    }
+    if (v->show_help)
+        rs_draw_help(cr, (rs_rect){0, 0, w, h}, v);
+    cairo_restore(cr);
+}

@@ -1,0 +1,152 @@
+/*
+ * layout.h — draw: what the panels share, and the pieces of each panel that
+ * tests and exporters read without drawing.
+ *
+ * Layer: draw (cairo + pango). Depends on view.h, theme.h, project.h.
+ *
+ * The panels are drawn from data built here first (the code listing and its
+ * current line, the equations' lines, the picture's placement, the
+ * schematic's projection), so that what a panel shows can be checked as text
+ * and numbers, not only as pixels.
+ */
+#ifndef RS_DRAW_LAYOUT_H
+#define RS_DRAW_LAYOUT_H
+
+#include "draw/project.h"
+#include "draw/theme.h"
+#include "draw/view.h"
+
+/* A UI label in the view's language; the lecture's names are never translated. */
+#define RS_TR(v, en, pt) ((v) && (v)->lang == RS_LANG_PT ? (pt) : (en))
+
+/* ---- frames (layout.c) ---------------------------------------------------- */
+/* Fills panel r with the theme's panel colour, draws its frame and title
+ * (markup) and returns the rectangle left for the content. */
+rs_rect rs_panel_frame(cairo_t *cr, rs_rect r, const rs_view *v, const char *title);
+
+/* A tooltip box with markup text next to window point (x, y), kept inside bounds. */
+void rs_draw_tooltip(cairo_t *cr, rs_rect bounds, double x, double y, double em,
+                     const rs_view *v, const char *markup);
+
+/* Where the current pixel's work stands: the pixel the last executed sub-step
+ * belongs to, and how far its sub-steps have gone. */
+typedef struct rs_progress {
+    int x, y;    /* pixel (rs_stepper_current); −1, −1 before the first sub-step */
+    int built;   /* 1 once V has been built for it */
+    int tested;  /* objects tested so far (0..nobjects) */
+    int chosen;  /* 1 once the nearest hit has been chosen (st->winner valid) */
+    int written; /* 1 once putpixel has run */
+} rs_progress;
+rs_progress rs_progress_of(const rs_stepper *st);
+
+/* The statement name of an object kind ("sphere"), "?" for a kind not built. */
+const char *rs_kind_name(int kind);
+
+/* One key of the key-help overlay. */
+typedef struct rs_key_help {
+    const char *keys;    /* as printed on the keyboard: "Shift+F11"; NULL starts a topic */
+    const char *en;      /* what it does, in English (or the topic) */
+    const char *pt;      /* and in Portuguese */
+    const char *keys_pt; /* keys in Portuguese when they contain words ("right click"), or NULL */
+} rs_key_help;
+extern const rs_key_help rs_key_help_table[];
+extern const int rs_key_help_count;
+
+/* The status bar's text (plain UTF-8) into buf. */
+void rs_status_text(const rs_view *v, char *buf, size_t n);
+
+/* ---- image panel (panel_image.c) ------------------------------------------ */
+/* Where the picture goes inside panel r: its rectangle (possibly larger than
+ * the panel when zoomed) and the side of one pixel cell. Returns 0 if there
+ * is no picture to draw. */
+int rs_image_place(const rs_view *v, rs_rect panel, rs_rect *pic, double *cell);
+
+/* ---- schematic panel (panel_schematic.c) ---------------------------------- */
+/* The projection the schematic uses in panel r for v's orbit. Returns 0 if
+ * there is no stepper to show. */
+int rs_schematic_proj(const rs_view *v, rs_rect panel, rs_proj *p);
+
+/* ---- code panel (panel_code.c) -------------------------------------------- */
+#define RS_CODE_MAX_LINES 24
+
+/* The scan loop as shown for a reading: the lecture's code verbatim for the
+ * as-written reading, a corrected loop otherwise. */
+typedef enum rs_code_role {
+    RS_CODE_OTHER,  /* braces, loop heads, comments */
+    RS_CODE_START,  /* V = VV0 (or S): the first V */
+    RS_CODE_STEP,   /* V = V + DXTF: one pixel right */
+    RS_CODE_ROW,    /* the end-of-row code that starts the next row */
+    RS_CODE_DIRECT, /* V = VV0 + (x+½)·DXTF + (y+½)·DYTF */
+    RS_CODE_TEST    /* if (intersec(V)) putpixel(x,y,cor); */
+} rs_code_role;
+
+typedef struct rs_code {
+    int n;
+    const char *line[RS_CODE_MAX_LINES]; /* plain text, UTF-8 */
+    rs_code_role role[RS_CODE_MAX_LINES];
+    int verbatim; /* 1 if this is the printed text, extra brace and all */
+} rs_code;
+void rs_code_listing(rs_reading r, rs_lang lang, rs_code *c);
+
+/* The part of the listing that the next sub-step executes: lines
+ * line..line+nlines−1, and on a single line the byte columns col0..col1
+ * (col1 = −1: to the end). line = −1 when the frame is done. */
+typedef struct rs_code_mark {
+    int line, nlines;
+    int col0, col1;
+} rs_code_mark;
+rs_code_mark rs_code_current(const rs_stepper *st, const rs_code *c);
+int rs_code_current_line(const rs_stepper *st, rs_lang lang); /* mark.line for st's reading */
+
+/* ---- equations panel (panel_equations.c) ---------------------------------- */
+#define RS_EQ_MAX_LINES 64
+#define RS_EQ_MAX_VALUES 160
+
+/* How a line of the equations panel is set. */
+typedef enum rs_eq_kind {
+    RS_EQ_HEAD,   /* a heading: the pixel, an object */
+    RS_EQ_BODY,   /* an equation or a row of numbers */
+    RS_EQ_NOTE,   /* a remark in prose: why a root was taken, why the ray missed */
+    RS_EQ_WINNER, /* the line that says which object gives the colour */
+    RS_EQ_MISS    /* the line that says the ray hit nothing */
+} rs_eq_kind;
+
+/* A number shown rounded, with where it sits, for the full-precision tooltip. */
+typedef struct rs_eq_value {
+    int line;       /* index into lines */
+    int start, end; /* byte range in the line's plain text */
+    double v;
+    const char *name; /* what it is: "s", "Δ", "V.x" */
+} rs_eq_value;
+
+/* Tab stops a line is set with, so numbers line up from line to line. */
+typedef enum rs_eq_tabs {
+    RS_EQ_TABS_NONE,
+    RS_EQ_TABS_VECTOR, /* "name =⇥(⇥x,⇥y,⇥z)": components right-aligned in columns */
+    RS_EQ_TABS_SCALAR, /* "a = 1⇥b = 2⇥c = 3": three left-aligned columns */
+    RS_EQ_TABS_LINE    /* "X = Xp + s·Xv =⇥4⇥+ s·(−5.862)": Po's component right-aligned */
+} rs_eq_tabs;
+
+typedef struct rs_eq_line {
+    rs_eq_kind kind;
+    rs_eq_tabs tabs;
+    int object; /* object index it is about, −1 for the pixel's own lines */
+    int winner; /* 1 if it is about the winning object */
+    int missed; /* 1 if it says why an object was missed */
+    char markup[640];
+    int plain; /* bytes of plain text so far (markup with the tags left out) */
+} rs_eq_line;
+
+typedef struct rs_eq_text {
+    int n;
+    rs_eq_line lines[RS_EQ_MAX_LINES];
+    int nvalues;
+    rs_eq_value values[RS_EQ_MAX_VALUES];
+} rs_eq_text;
+
+/* Builds the equations panel's lines for the current pixel of st (nothing
+ * but a prompt before the first sub-step), numbers with `digits`
+ * significant digits. */
+void rs_equations_build(const rs_stepper *st, rs_lang lang, int digits, rs_eq_text *out);
+
+#endif

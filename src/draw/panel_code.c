@@ -1,0 +1,393 @@
+/*
+ * panel_code.c — draw: the code panel, the lecture's scan loop with the line
+ * the next sub-step executes highlighted and the loop's live variables.
+ *
+ * Layer: draw (cairo + pango). Depends on layout.h, text.h, theme.h.
+ *
+ * The as-written reading shows the loop exactly as the notes print it
+ * (component-wise additions, "V.x = VV0.x ;", the extra closing brace); any
+ * other reading shows the loop its switches amount to, so the listing is
+ * always the code that is running.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "draw/layout.h"
+#include "draw/text.h"
+
+/* One line of a listing: its text in each language and what it does. */
+typedef struct src_line {
+    const char *en, *pt; /* pt NULL: same as en */
+    rs_code_role role;
+} src_line;
+
+#define L(en, pt, role) {en, pt, role}
+
+static const src_line head_start[] = {L("V = VV0;", NULL, RS_CODE_START)};
+static const src_line head_centre[] = {
+    L("S = VV0 + ½·DXTF + ½·DYTF;", NULL, RS_CODE_START),
+    L("V = S;", NULL, RS_CODE_START),
+};
+static const src_line loop_y[] = {
+    L("for (y=0; y<TY; y++)", NULL, RS_CODE_OTHER),
+    L("{", NULL, RS_CODE_OTHER),
+};
+static const src_line loop_x[] = {
+    L("  for (x=0; x<TX; x++)", NULL, RS_CODE_OTHER),
+    L("  {", NULL, RS_CODE_OTHER),
+};
+static const src_line test[] = {L("    if (intersec(V)) putpixel(x,y,cor);", NULL, RS_CODE_TEST)};
+static const src_line step_printed[] = {
+    L("    V.x = V.x + DXTF.x; /* move V one */", "    V.x = V.x + DXTF.x; /* desloca V um */", RS_CODE_STEP),
+    L("    V.y = V.y + DXTF.y; /* point to the */", "    V.y = V.y + DXTF.y; /* ponto para */", RS_CODE_STEP),
+    L("    V.z = V.z + DXTF.z; /* right */", "    V.z = V.z + DXTF.z; /* direita */", RS_CODE_STEP),
+};
+static const src_line close_x[] = {L("  }", NULL, RS_CODE_OTHER)};
+static const src_line reset_printed[] = {
+    L("  V.x = VV0.x ; /* bring V back */", "  V.x = VV0.x ; /* volta V para */", RS_CODE_ROW),
+};
+static const src_line reset_centre[] = {
+    L("  V.x = S.x ;   /* bring V back */", "  V.x = S.x ;   /* volta V para */", RS_CODE_ROW),
+};
+static const src_line row_printed[] = {
+    L("                /* to the start of */", "                /* o inicio da */", RS_CODE_ROW),
+    L("                /* the line */", "                /* linha */", RS_CODE_ROW),
+    L("  V.x = V.x + DYTF.x; /* move V one */", "  V.x = V.x + DYTF.x; /* desloca V um */", RS_CODE_ROW),
+    L("  V.y = V.y + DYTF.y; /* point */", "  V.y = V.y + DYTF.y; /* ponto para */", RS_CODE_ROW),
+    L("  V.z = V.z + DYTF.z; /* down */", "  V.z = V.z + DYTF.z; /* baixo */", RS_CODE_ROW),
+};
+static const src_line row_save[] = {
+    L("  R = V;           /* start of the row */", "  R = V;           /* início da linha */", RS_CODE_OTHER),
+};
+static const src_line step_vector[] = {
+    L("    V = V + DXTF;  /* one pixel right */", "    V = V + DXTF;  /* um pixel à direita */", RS_CODE_STEP),
+};
+static const src_line row_vector[] = {
+    L("  V = R + DYTF;    /* next row, from its start */", "  V = R + DYTF;    /* próxima linha, do início */", RS_CODE_ROW),
+};
+static const src_line direct_centre[] = {
+    L("    V = VV0 + (x+½)·DXTF + (y+½)·DYTF;", NULL, RS_CODE_DIRECT),
+};
+static const src_line direct_corner[] = {
+    L("    V = VV0 + x·DXTF + y·DYTF;", NULL, RS_CODE_DIRECT),
+};
+static const src_line direct_drift[] = {
+    L("    /* + the printed row reset's drift */", "    /* + o desvio do V.x = VV0.x impresso */", RS_CODE_DIRECT),
+};
+static const src_line close_y[] = {L("}", NULL, RS_CODE_OTHER)};
+
+static void add(rs_code *c, rs_lang lang, const src_line *s, int n)
+{
+    for (int i = 0; i < n && c->n < RS_CODE_MAX_LINES; i++, c->n++) {
+        c->line[c->n] = lang == RS_LANG_PT && s[i].pt ? s[i].pt : s[i].en;
+        c->role[c->n] = s[i].role;
+    }
+}
+
+#define ADD(c, lang, arr) add(c, lang, arr, (int)(sizeof arr / sizeof arr[0]))
+
+void rs_code_listing(rs_reading r, rs_lang lang, rs_code *c)
+{
+    memset(c, 0, sizeof *c);
+    const int corner = (r.errata & RS_SLIP_CORNER_RAYS) != 0;
+    if (r.stepping == RS_STEPPING_DIRECT) {
+        /* V from its pixel's indices: no state carried from pixel to pixel. */
+        ADD(c, lang, loop_y);
+        ADD(c, lang, loop_x);
+        if (corner)
+            ADD(c, lang, direct_corner);
+        else
+            ADD(c, lang, direct_centre);
+        if (r.errata & RS_SLIP_ROW_RESET)
+            ADD(c, lang, direct_drift);
+        ADD(c, lang, test);
+        ADD(c, lang, close_x);
+        ADD(c, lang, close_y);
+        return;
+    }
+    if (corner)
+        ADD(c, lang, head_start);
+    else
+        ADD(c, lang, head_centre);
+    ADD(c, lang, loop_y);
+    if (r.errata & RS_SLIP_ROW_RESET) {
+        /* The printed loop, component by component. */
+        ADD(c, lang, loop_x);
+        ADD(c, lang, test);
+        ADD(c, lang, step_printed);
+        ADD(c, lang, close_x);
+        if (corner)
+            ADD(c, lang, reset_printed);
+        else
+            ADD(c, lang, reset_centre);
+        ADD(c, lang, row_printed);
+        ADD(c, lang, close_y);
+        c->verbatim = r.errata == RS_SLIP_ALL;
+        if (c->verbatim)
+            ADD(c, lang, close_y); /* the notes' extra brace, kept as printed */
+        return;
+    }
+    ADD(c, lang, row_save);
+    ADD(c, lang, loop_x);
+    ADD(c, lang, test);
+    ADD(c, lang, step_vector);
+    ADD(c, lang, close_x);
+    ADD(c, lang, row_vector);
+    ADD(c, lang, close_y);
+}
+
+/* The first run of lines with role `role`. */
+static rs_code_mark find_role(const rs_code *c, rs_code_role role)
+{
+    rs_code_mark m = {-1, 0, 0, -1};
+    for (int i = 0; i < c->n; i++)
+        if (c->role[i] == role) {
+            if (m.line < 0)
+                m.line = i;
+            m.nlines++;
+        } else if (m.line >= 0) {
+            break;
+        }
+    return m;
+}
+
+/* Narrows a single-line mark to the columns of `part` within its line. */
+static rs_code_mark narrow(rs_code_mark m, const rs_code *c, const char *part)
+{
+    if (m.line < 0)
+        return m;
+    const char *at = strstr(c->line[m.line], part);
+    if (at) {
+        m.col0 = (int)(at - c->line[m.line]);
+        m.col1 = m.col0 + (int)strlen(part);
+    }
+    return m;
+}
+
+/*
+ * The stepper's next sub-step, as a place in the listing. Building V is the
+ * start of the loop for pixel (0,0), the end-of-row code for the first pixel
+ * of any other row and the DXTF addition otherwise (with incremental
+ * stepping), or the direct formula; testing and choosing are the intersec(V)
+ * call; writing is putpixel.
+ */
+rs_code_mark rs_code_current(const rs_stepper *st, const rs_code *c)
+{
+    rs_code_mark none = {-1, 0, 0, -1};
+    if (!st || st->pos >= st->total || st->y >= st->cam.d.Ty)
+        return none;
+    switch (st->phase) {
+    case RS_PHASE_BUILD_V:
+        if (st->cam.reading.stepping == RS_STEPPING_DIRECT)
+            return find_role(c, RS_CODE_DIRECT);
+        if (st->x == 0 && st->y == 0)
+            return find_role(c, RS_CODE_START);
+        return find_role(c, st->x == 0 ? RS_CODE_ROW : RS_CODE_STEP);
+    case RS_PHASE_TEST:
+    case RS_PHASE_CHOOSE:
+        return narrow(find_role(c, RS_CODE_TEST), c, "if (intersec(V))");
+    case RS_PHASE_WRITE:
+        return narrow(find_role(c, RS_CODE_TEST), c, "putpixel(x,y,cor);");
+    }
+    return none;
+}
+
+int rs_code_current_line(const rs_stepper *st, rs_lang lang)
+{
+    if (!st)
+        return -1;
+    rs_code c;
+    rs_code_listing(st->cam.reading, lang, &c);
+    return rs_code_current(st, &c).line;
+}
+
+/* ---- drawing ---------------------------------------------------------------- */
+
+/* The colour a lecture name is printed in, matching the schematic's arrows. */
+static int name_role(const char *w, size_t len)
+{
+    static const struct { const char *name; rs_role role; } names[] = {
+        {"DXTF", RS_ROLE_DXTF}, {"DYTF", RS_ROLE_DYTF}, {"VV0", RS_ROLE_CORNER},
+        {"V", RS_ROLE_CURRENT}, {"S", RS_ROLE_CORNER}, {"R", RS_ROLE_CORNER},
+    };
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (strlen(names[i].name) == len && strncmp(w, names[i].name, len) == 0)
+            return (int)names[i].role;
+    return -1;
+}
+
+/* Pango markup for one line of code: comments muted and italic, keywords bold,
+ * the lecture's vectors in their schematic colours. The plain text (and so
+ * every byte column) is the line itself. */
+static void code_markup(const char *line, const rs_theme *t, char *out, size_t n)
+{
+    char hex[8], esc[256];
+    out[0] = '\0';
+    for (const char *p = line; *p;) {
+        if (p[0] == '/' && p[1] == '*') {
+            const char *e = strstr(p + 2, "*/");
+            size_t len = e ? (size_t)(e + 2 - p) : strlen(p);
+            char part[256];
+            snprintf(part, sizeof part, "%.*s", (int)len, p);
+            rs_text_escape(part, esc, sizeof esc);
+            rs_theme_hex(t->muted, hex);
+            rs_text_cat(out, n, "<span foreground='%s' style='italic'>%s</span>", hex, esc);
+            p += len;
+        } else if ((*p >= 'A' && *p <= 'Z') || (*p >= 'a' && *p <= 'z') || *p == '_') {
+            const char *e = p;
+            while ((*e >= 'A' && *e <= 'Z') || (*e >= 'a' && *e <= 'z') || (*e >= '0' && *e <= '9') || *e == '_')
+                e++;
+            size_t len = (size_t)(e - p);
+            int role = name_role(p, len);
+            int kw = (len == 3 && !strncmp(p, "for", 3)) || (len == 2 && !strncmp(p, "if", 2));
+            if (role >= 0) {
+                rs_theme_hex(t->role[role].rgb, hex);
+                rs_text_cat(out, n, "<span foreground='%s' weight='bold'>%.*s</span>", hex, (int)len, p);
+            } else if (kw) {
+                rs_text_cat(out, n, "<b>%.*s</b>", (int)len, p);
+            } else {
+                rs_text_cat(out, n, "%.*s", (int)len, p);
+            }
+            p = e;
+        } else {
+            char one[2] = {*p, 0};
+            rs_text_escape(one, esc, sizeof esc);
+            rs_text_cat(out, n, "%s", esc);
+            p++;
+        }
+    }
+}
+
+/* Width of the widest line at text size px, measured: the listing mixes
+ * bold and regular, and ½ or · may come from a fallback font. */
+static double widest(cairo_t *cr, const rs_code *c, const rs_theme *t, double px)
+{
+    char buf[1024];
+    double w = 0, lw;
+    for (int i = 0; i < c->n; i++) {
+        code_markup(c->line[i], t, buf, sizeof buf);
+        rs_text_extent(rs_text_layout(cr, RS_FONT_MONO, px, buf, 1), &lw, NULL);
+        w = fmax(w, lw);
+    }
+    return w;
+}
+
+static const char *reading_title(const rs_code *c, rs_reading r, const rs_view *v)
+{
+    if (c->verbatim)
+        return RS_TR(v, "Scan loop — as printed in the notes", "Laço de varredura — como impresso");
+    if (r.errata == 0)
+        return RS_TR(v, "Scan loop — fixed", "Laço de varredura — corrigido");
+    return RS_TR(v, "Scan loop — with some slips", "Laço de varredura — com alguns deslizes");
+}
+
+/* What the next sub-step does, in words, for the line under the listing. */
+static void next_words(const rs_stepper *st, const rs_view *v, char *buf, size_t n)
+{
+    const char *what = "";
+    char tmp[96];
+    if (st->pos >= st->total) {
+        snprintf(buf, n, "%s", RS_TR(v, "frame done", "quadro completo"));
+        return;
+    }
+    switch (st->phase) {
+    case RS_PHASE_BUILD_V: what = RS_TR(v, "build V", "montar V"); break;
+    case RS_PHASE_TEST:
+        snprintf(tmp, sizeof tmp, RS_TR(v, "intersec(V) with object %d (%s)", "intersec(V) com o objeto %d (%s)"),
+                 st->k, rs_kind_name(st->scene->objects[st->k].kind));
+        what = tmp;
+        break;
+    case RS_PHASE_CHOOSE: what = RS_TR(v, "choose the nearest hit", "escolher a interseção mais próxima"); break;
+    case RS_PHASE_WRITE: what = "putpixel(x,y,cor)"; break;
+    }
+    char esc[160];
+    rs_text_escape(what, esc, sizeof esc);
+    snprintf(buf, n, "%s %s", RS_TR(v, "next:", "próximo:"), esc);
+}
+
+void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
+{
+    const rs_theme *t = rs_theme_get(v->theme);
+    const rs_stepper *st = v->st;
+    rs_code c;
+    rs_code_listing(st ? st->cam.reading : rs_reading_fixed(), v->lang, &c);
+    rs_rect in = rs_panel_frame(cr, r, v, reading_title(&c, st ? st->cam.reading : rs_reading_fixed(), v));
+    cairo_save(cr);
+    cairo_rectangle(cr, in.x, in.y, in.w, in.h);
+    cairo_clip(cr);
+
+    /* Size: the panel's em, shrunk so that the listing and three lines of
+     * values fit, then the user's font scale. */
+    const int rows = c.n + 7;
+    const double gutter_ch = 2.8, ch = 0.602; /* DejaVu Sans Mono advance, in em */
+    const double ref = 20; /* text size at which the listing is measured */
+    double fit = fmin(in.h / (rows * 1.3), ref * in.w / (widest(cr, &c, t, ref) + ref * (gutter_ch + 1.2) * ch));
+    double px = fmin(rs_text_em(r, NULL) * 1.3, fit) * (v->font_scale > 0 ? v->font_scale : 1);
+    double lh = px * 1.3, x0 = in.x + px * gutter_ch * ch, y = in.y + px * 0.3;
+
+    rs_code_mark m = rs_code_current(st, &c);
+    char buf[1024], num[16];
+    for (int i = 0; i < c.n; i++, y += lh) {
+        int cur = m.line >= 0 && i >= m.line && i < m.line + m.nlines;
+        if (cur) {
+            rs_theme_rgb(cr, t->hl_bg);
+            cairo_rectangle(cr, in.x, y, in.w, lh);
+            cairo_fill(cr);
+            code_markup(c.line[i], t, buf, sizeof buf);
+            PangoLayout *l = rs_text_layout(cr, RS_FONT_MONO, px, buf, 1);
+            if (l && m.nlines == 1 && m.col1 >= 0) {
+                /* The part of the line the sub-step is about, boxed. */
+                PangoRectangle a, b;
+                pango_layout_index_to_pos(l, m.col0, &a);
+                pango_layout_index_to_pos(l, m.col1 - 1, &b);
+                double bx0 = x0 + (double)a.x / PANGO_SCALE;
+                double bx1 = x0 + (double)(b.x + b.width) / PANGO_SCALE;
+                rs_theme_stroke_style(cr, t, RS_ROLE_CURRENT, px / 10);
+                cairo_rectangle(cr, bx0 - px * 0.15, y + lh * 0.04, bx1 - bx0 + px * 0.3, lh * 0.92);
+                cairo_stroke(cr);
+            }
+            if (i == m.line)
+                rs_text(cr, RS_FONT_SANS, px * 0.9, in.x + px * 0.25, y + px * 0.1, 0,
+                        t->role[RS_ROLE_CURRENT].rgb, "▶");
+        } else {
+            snprintf(num, sizeof num, "%d", i + 1);
+            rs_text(cr, RS_FONT_MONO, px * 0.7, x0 - px * 0.5, y + px * 0.25, 1, t->muted, num);
+        }
+        code_markup(c.line[i], t, buf, sizeof buf);
+        rs_text(cr, RS_FONT_MONO, px, x0, y + (lh - px * 1.17) / 2, 0, t->fg, buf);
+    }
+
+    /* The loop's variables, as the next sub-step will find them, and the
+     * camera's vectors the loop adds, like a debugger's watch window. */
+    if (st) {
+        y += lh * 0.5;
+        rs_theme_rgb(cr, t->border);
+        cairo_set_line_width(cr, 1.0 / (v->device_scale > 0 ? v->device_scale : 1));
+        cairo_move_to(cr, in.x + px * 0.3, y - lh * 0.25);
+        cairo_line_to(cr, in.x + in.w - px * 0.3, y - lh * 0.25);
+        cairo_stroke(cr);
+        snprintf(buf, sizeof buf, "x    = <b>%d</b>   y = <b>%d</b>", st->x, st->y);
+        rs_text(cr, RS_FONT_MONO, px, x0, y, 0, t->fg, buf);
+        y += lh;
+        const struct { const char *name; vec3 val; rs_role role; } watch[] = {
+            {"V   ", st->V, RS_ROLE_CURRENT},
+            {"VV0 ", st->cam.VV0, RS_ROLE_CORNER},
+            {"DXTF", st->cam.DXTF, RS_ROLE_DXTF},
+            {"DYTF", st->cam.DYTF, RS_ROLE_DYTF},
+        };
+        for (size_t i = 0; i < sizeof watch / sizeof watch[0]; i++, y += lh) {
+            char hex[8], a[32], b[32], d[32];
+            rs_theme_hex(t->role[watch[i].role].rgb, hex);
+            rs_text_num((double)watch[i].val.x, 4, a, sizeof a);
+            rs_text_num((double)watch[i].val.y, 4, b, sizeof b);
+            rs_text_num((double)watch[i].val.z, 4, d, sizeof d);
+            snprintf(buf, sizeof buf, "<span foreground='%s' weight='bold'>%s</span> = (%s, %s, %s)", hex,
+                     watch[i].name, a, b, d);
+            rs_text(cr, RS_FONT_MONO, px, x0, y, 0, t->fg, buf);
+        }
+        next_words(st, v, buf, sizeof buf);
+        rs_text(cr, RS_FONT_SANS, px * 0.9, x0, y, 0, t->muted, buf);
+    }
+    cairo_restore(cr);
+}

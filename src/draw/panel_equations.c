@@ -1,0 +1,476 @@
+/*
+ * panel_equations.c — draw: the equations panel, the current pixel's maths.
+ *
+ * Layer: draw (cairo + pango). Depends on layout.h, text.h, theme.h.
+ *
+ * For the pixel the loop is on: the ray V⃗ and the lecture's parametric line
+ * X = Xp + s·Xv with numbers, then for each object tested so far its implicit
+ * equation, the equation with the line substituted, its coefficients,
+ * discriminant and roots, and which root was taken or why none; last, which
+ * object gives the pixel its colour, or that the ray hit nothing. The text is
+ * built first (rs_equations_build) so it can be checked without drawing;
+ * each number shown rounded remembers where it sits and its exact value, so
+ * the pointer over it shows all 17 digits.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "draw/layout.h"
+#include "draw/text.h"
+
+#define ARROW "\xE2\x83\x97" /* U+20D7 COMBINING RIGHT ARROW ABOVE */
+
+/* ---- building the text ---------------------------------------------------------- */
+
+/* Markup that adds no plain text. */
+static void tag(rs_eq_line *l, const char *markup) { rs_text_cat(l->markup, sizeof l->markup, "%s", markup); }
+
+/* Plain text, escaped; counts towards the byte columns of values. */
+static void text(rs_eq_line *l, const char *s)
+{
+    char esc[512];
+    rs_text_escape(s, esc, sizeof esc);
+    size_t before = strlen(l->markup);
+    rs_text_cat(l->markup, sizeof l->markup, "%s", esc);
+    if (strlen(l->markup) > before)
+        l->plain += (int)strlen(s);
+}
+
+static rs_eq_line *line(rs_eq_text *t, rs_eq_kind kind, int object)
+{
+    if (t->n >= RS_EQ_MAX_LINES)
+        return NULL;
+    rs_eq_line *l = &t->lines[t->n++];
+    memset(l, 0, sizeof *l);
+    l->kind = kind;
+    l->object = object;
+    return l;
+}
+
+/* A number rounded to `digits`, remembered with its place for the tooltip. */
+static void num(rs_eq_text *t, rs_eq_line *l, double v, int digits, const char *name)
+{
+    char s[64];
+    rs_text_num(v, digits, s, sizeof s);
+    int start = l->plain;
+    text(l, s);
+    if (t->nvalues < RS_EQ_MAX_VALUES) {
+        rs_eq_value *val = &t->values[t->nvalues++];
+        val->line = (int)(l - t->lines);
+        val->start = start;
+        val->end = l->plain;
+        val->v = v;
+        val->name = name;
+    }
+}
+
+/* A vector inline: "(x, y, z)". */
+static void vec(rs_eq_text *t, rs_eq_line *l, vec3 v, int digits, const char *name)
+{
+    text(l, "(");
+    num(t, l, (double)v.x, digits, name);
+    text(l, ", ");
+    num(t, l, (double)v.y, digits, name);
+    text(l, ", ");
+    num(t, l, (double)v.z, digits, name);
+    text(l, ")");
+}
+
+/* A vector in the columns of RS_EQ_TABS_VECTOR, after its "name =". */
+static void vec_cols(rs_eq_text *t, rs_eq_line *l, vec3 v, int digits, const char *name)
+{
+    l->tabs = RS_EQ_TABS_VECTOR;
+    text(l, "\t(\t");
+    num(t, l, (double)v.x, digits, name);
+    text(l, ",\t");
+    num(t, l, (double)v.y, digits, name);
+    text(l, ",\t");
+    num(t, l, (double)v.z, digits, name);
+    text(l, ")");
+}
+
+/* A term's name typeset: vectors of one letter get an arrow, a suffix after
+ * '_' or trailing digits become a subscript ("s_near" → s with "near" below,
+ * "s1" → s₁). */
+static void name(rs_eq_line *l, const char *nm, int dim)
+{
+    const char *us = strchr(nm, '_');
+    size_t base = us ? (size_t)(us - nm) : strlen(nm);
+    if (!us)
+        while (base > 1 && nm[base - 1] >= '0' && nm[base - 1] <= '9')
+            base--;
+    char b[64];
+    snprintf(b, sizeof b, "%.*s", (int)base, nm);
+    tag(l, "<i>");
+    text(l, b);
+    if (dim == 3 && g_utf8_strlen(b, -1) == 1)
+        text(l, ARROW);
+    tag(l, "</i>");
+    const char *sub = us ? us + 1 : nm + base;
+    if (*sub) {
+        tag(l, "<sub>");
+        text(l, sub);
+        tag(l, "</sub>");
+    }
+}
+
+/* An equation string of the core with an arrow over its one-letter vectors:
+ * capital letters standing alone that the record does not list as scalars. */
+static void equation(rs_eq_line *l, const char *eq, const rs_trace_object *tr)
+{
+    for (const char *p = eq ? eq : ""; *p;) {
+        int alone = *p >= 'A' && *p <= 'Z' && (p == eq || !((p[-1] >= 'A' && p[-1] <= 'Z') || (p[-1] >= 'a' && p[-1] <= 'z'))) &&
+                    !((p[1] >= 'A' && p[1] <= 'Z') || (p[1] >= 'a' && p[1] <= 'z') || (p[1] >= '0' && p[1] <= '9'));
+        char one[2] = {*p, 0};
+        text(l, one);
+        if (alone) {
+            const rs_term *m = rs_trace_find(tr, one);
+            if (!m || m->dim == 3)
+                text(l, ARROW);
+        }
+        p++;
+    }
+}
+
+/* The substituted template with each {term} as a rounded, remembered number;
+ * "+ {b}" with b < 0 is written "− |b|", as one would on the board. */
+static void substituted(rs_eq_text *t, rs_eq_line *l, const rs_trace_object *tr, int digits)
+{
+    const char *p = tr->substituted ? tr->substituted : "";
+    while (*p) {
+        const char *close = *p == '{' ? strchr(p, '}') : NULL;
+        if (!close) {
+            /* Hold back "+ " to see whether a negative field follows. */
+            if (p[0] == '+' && p[1] == ' ' && p[2] == '{') {
+                const char *c2 = strchr(p + 2, '}');
+                char nm[32];
+                size_t len = c2 ? (size_t)(c2 - p - 3) : 0;
+                const rs_term *m = NULL;
+                if (c2 && len < sizeof nm) {
+                    memcpy(nm, p + 3, len);
+                    nm[len] = '\0';
+                    m = rs_trace_find(tr, nm);
+                }
+                if (m && m->dim == 1 && m->v[0] < 0) {
+                    text(l, "− ");
+                    num(t, l, -(double)m->v[0], digits, m->name);
+                    p = c2 + 1;
+                    continue;
+                }
+            }
+            char one[2] = {*p, 0};
+            text(l, one);
+            p++;
+            continue;
+        }
+        char nm[32];
+        size_t len = (size_t)(close - p - 1);
+        const rs_term *m = NULL;
+        if (len < sizeof nm) {
+            memcpy(nm, p + 1, len);
+            nm[len] = '\0';
+            m = rs_trace_find(tr, nm);
+        }
+        if (m && m->dim == 3)
+            vec(t, l, v3(m->v[0], m->v[1], m->v[2]), digits, m->name);
+        else if (m)
+            num(t, l, (double)m->v[0], digits, m->name);
+        else
+            text(l, "?");
+        p = close + 1;
+    }
+}
+
+static int is_input(const char *nm) { return !strcmp(nm, "P") || !strcmp(nm, "V"); }
+
+/* The record's terms other than P and V (shown once for the pixel): vectors
+ * one to a line in columns, scalars three to a line. */
+static void terms(rs_eq_text *t, const rs_trace_object *tr, int k, int digits)
+{
+    rs_eq_line *row = NULL;
+    int on_row = 0;
+    for (int i = 0; i < tr->nterms; i++) {
+        const rs_term *m = &tr->terms[i];
+        if (is_input(m->name))
+            continue;
+        if (m->dim == 3) {
+            rs_eq_line *l = line(t, RS_EQ_BODY, k);
+            if (!l)
+                return;
+            name(l, m->name, 3);
+            text(l, " =");
+            vec_cols(t, l, v3(m->v[0], m->v[1], m->v[2]), digits, m->name);
+            row = NULL;
+            continue;
+        }
+        if (!row || on_row == 3) {
+            if (!(row = line(t, RS_EQ_BODY, k)))
+                return;
+            row->tabs = RS_EQ_TABS_SCALAR;
+            on_row = 0;
+        } else {
+            text(row, "\t");
+        }
+        name(row, m->name, 1);
+        text(row, " = ");
+        num(t, row, (double)m->v[0], digits, m->name);
+        on_row++;
+    }
+}
+
+/* One tested object: heading, equation, numbers, roots, outcome. compact:
+ * heading and outcome only. */
+static void object(rs_eq_text *t, const rs_stepper *st, int k, int winner, int digits, int compact,
+                   rs_lang lang)
+{
+    const rs_trace_object *tr = &st->trace[k];
+    const rs_view lv = {.lang = lang};
+    const rs_view *v = &lv;
+    char b[160];
+    rs_eq_line *l = line(t, RS_EQ_HEAD, k);
+    if (!l)
+        return;
+    l->winner = winner;
+    snprintf(b, sizeof b, "%s %s %d  ", winner ? "★" : tr->hit ? "●" : "○", RS_TR(v, "object", "objeto"), k);
+    text(l, b);
+    tag(l, "<b>");
+    text(l, tr->kind ? tr->kind : rs_kind_name(st->scene->objects[k].kind));
+    tag(l, "</b>");
+    if (tr->hit) {
+        text(l, RS_TR(v, "   hit at s = ", "   atingido em s = "));
+        num(t, l, (double)tr->s, digits, "s");
+    } else {
+        text(l, RS_TR(v, "   missed", "   não atingido"));
+    }
+    if (winner)
+        text(l, RS_TR(v, "   ★ nearest", "   ★ mais próximo"));
+    if (!compact) {
+        if ((l = line(t, RS_EQ_BODY, k)))
+            equation(l, tr->equation, tr);
+        terms(t, tr, k, digits);
+        if (tr->substituted && (l = line(t, RS_EQ_BODY, k)))
+            substituted(t, l, tr, digits);
+        if (tr->nroots > 0 && (l = line(t, RS_EQ_BODY, k))) {
+            l->tabs = RS_EQ_TABS_SCALAR;
+            for (int i = 0; i < tr->nroots; i++) {
+                char nm[16];
+                snprintf(nm, sizeof nm, "s%d", i + 1);
+                if (i > 0)
+                    text(l, "\t");
+                if (i == tr->chosen)
+                    tag(l, "<b>");
+                name(l, nm, 1);
+                text(l, " = ");
+                num(t, l, (double)tr->roots[i], digits, "s");
+                if (i == tr->chosen) {
+                    tag(l, "</b>");
+                    text(l, " ✔");
+                }
+            }
+        }
+    }
+    if (tr->why && *tr->why && (l = line(t, RS_EQ_NOTE, k))) {
+        l->winner = winner;
+        l->missed = !tr->hit;
+        text(l, "→ ");
+        text(l, tr->why);
+    }
+    if (!compact && tr->hit) {
+        if ((l = line(t, RS_EQ_BODY, k))) {
+            name(l, "X", 3);
+            text(l, " =");
+            vec_cols(t, l, tr->point, digits, "X");
+        }
+        if ((l = line(t, RS_EQ_BODY, k))) {
+            name(l, "N", 3);
+            text(l, " =");
+            vec_cols(t, l, tr->normal, digits, "N");
+        }
+    }
+}
+
+static void build(const rs_stepper *st, rs_lang lang, int digits, int compact, rs_eq_text *out)
+{
+    memset(out, 0, sizeof *out);
+    const rs_view lv = {.lang = lang};
+    const rs_view *v = &lv;
+    rs_eq_line *l;
+    rs_progress p = rs_progress_of(st);
+    if (!st || p.x < 0) {
+        if ((l = line(out, RS_EQ_NOTE, -1)))
+            text(l, RS_TR(v, "Step (F11) to build the first ray V.", "Avance (F11) para montar o primeiro raio V."));
+        return;
+    }
+    char b[160];
+    if ((l = line(out, RS_EQ_HEAD, -1))) {
+        snprintf(b, sizeof b, "Pixel (x, y) = (%d, %d)", p.x, p.y);
+        tag(l, "<b>");
+        text(l, b);
+        tag(l, "</b>");
+        text(l, RS_TR(v, "    the line P + s·V" ARROW ", P = Po", "    a reta P + s·V" ARROW ", P = Po"));
+    }
+    /* V of this pixel: the stepper's V until the loop moves on to the next pixel. */
+    vec3 V = st->V, P = st->cam.d.Po;
+    if ((l = line(out, RS_EQ_BODY, -1))) {
+        text(l, "V" ARROW " =");
+        vec_cols(out, l, V, digits, "V");
+    }
+    if ((l = line(out, RS_EQ_BODY, -1))) {
+        text(l, "Po =");
+        vec_cols(out, l, P, digits, "Po");
+    }
+    static const char *const axis[3] = {"X", "Y", "Z"};
+    const double pv[3] = {(double)P.x, (double)P.y, (double)P.z};
+    const double vv[3] = {(double)V.x, (double)V.y, (double)V.z};
+    static const char *const vname[3] = {"Xv", "Yv", "Zv"};
+    for (int i = 0; i < 3; i++) {
+        if (!(l = line(out, RS_EQ_BODY, -1)))
+            break;
+        l->tabs = RS_EQ_TABS_LINE;
+        snprintf(b, sizeof b, "%s = %s", axis[i], axis[i]);
+        text(l, b);
+        tag(l, "<sub>");
+        text(l, "p");
+        tag(l, "</sub>");
+        text(l, " + s·");
+        text(l, axis[i]);
+        tag(l, "<sub>");
+        text(l, "v");
+        tag(l, "</sub>");
+        text(l, " =\t");
+        num(out, l, pv[i], digits, axis[i]);
+        text(l, vv[i] < 0 ? "\t+ s·(" : "\t+ s·");
+        num(out, l, vv[i], digits, vname[i]);
+        if (vv[i] < 0)
+            text(l, ")");
+    }
+    const int n = st->scene->nobjects;
+    int focus = p.chosen ? st->winner : p.tested - 1;
+    for (int k = 0; k < p.tested && k < n; k++)
+        object(out, st, k, p.chosen && k == st->winner, digits, compact && k != focus, lang);
+    if (p.tested < n && (l = line(out, RS_EQ_NOTE, -1))) {
+        if (p.tested == n - 1)
+            snprintf(b, sizeof b, RS_TR(v, "object %d: not tested yet", "objeto %d: ainda não testado"), p.tested);
+        else
+            snprintf(b, sizeof b, RS_TR(v, "objects %d to %d: not tested yet", "objetos %d a %d: ainda não testados"),
+                     p.tested, n - 1);
+        text(l, b);
+    }
+    if (!p.chosen)
+        return;
+    if (st->winner >= 0) {
+        const rs_trace_object *w = &st->trace[st->winner];
+        if ((l = line(out, RS_EQ_WINNER, st->winner))) {
+            l->winner = 1;
+            snprintf(b, sizeof b, RS_TR(v, "★ object %d (%s) is nearest, at s = ", "★ objeto %d (%s) é o mais próximo, em s = "),
+                     st->winner, rs_kind_name(st->scene->objects[st->winner].kind));
+            text(l, b);
+            num(out, l, (double)w->s, digits, "s");
+            snprintf(b, sizeof b, ":  cor = #%06X", (unsigned)(st->color & 0xffffff));
+            text(l, b);
+        }
+    } else if ((l = line(out, RS_EQ_MISS, -1))) {
+        snprintf(b, sizeof b, RS_TR(v, "✘ no object hit: background, cor = #%06X", "✘ nenhum objeto atingido: fundo, cor = #%06X"),
+                 (unsigned)(st->color & 0xffffff));
+        text(l, b);
+    }
+}
+
+void rs_equations_build(const rs_stepper *st, rs_lang lang, int digits, rs_eq_text *out)
+{
+    build(st, lang, digits, 0, out);
+}
+
+/* ---- drawing ----------------------------------------------------------------------- */
+
+/* Tab stops of a line kind, in units of the text size. */
+static void set_tabs(PangoLayout *lay, rs_eq_tabs kind, double px)
+{
+    static const struct { int n; PangoTabAlign a[4]; double at[4]; } tabs[] = {
+        [RS_EQ_TABS_NONE] = {0, {PANGO_TAB_LEFT}, {0}},
+        [RS_EQ_TABS_VECTOR] = {4, {PANGO_TAB_LEFT, PANGO_TAB_RIGHT, PANGO_TAB_RIGHT, PANGO_TAB_RIGHT}, {3.0, 8.0, 12.8, 17.6}},
+        [RS_EQ_TABS_SCALAR] = {2, {PANGO_TAB_LEFT, PANGO_TAB_LEFT}, {7.5, 14.0}},
+        [RS_EQ_TABS_LINE] = {2, {PANGO_TAB_RIGHT, PANGO_TAB_LEFT}, {9.6, 9.8}},
+    };
+    if (kind == RS_EQ_TABS_NONE) {
+        pango_layout_set_tabs(lay, NULL);
+        return;
+    }
+    PangoTabArray *arr = pango_tab_array_new(tabs[kind].n, FALSE);
+    for (int i = 0; i < tabs[kind].n; i++)
+        pango_tab_array_set_tab(arr, i, tabs[kind].a[i], (int)(tabs[kind].at[i] * px * PANGO_SCALE));
+    pango_layout_set_tabs(lay, arr);
+    pango_tab_array_free(arr);
+}
+
+/* Height the lines take at text size px. */
+static double line_height(const rs_eq_text *eq, double px) { return eq->n * px * 1.42 + px * 0.5; }
+
+void rs_draw_equations(cairo_t *cr, rs_rect r, const rs_view *v)
+{
+    const rs_theme *t = rs_theme_get(v->theme);
+    rs_rect in = rs_panel_frame(cr, r, v, RS_TR(v, "The ray and the objects", "O raio e os objetos"));
+    rs_eq_text eq;
+    const double px = rs_text_em(r, v) * 0.82, lh = px * 1.42;
+    build(v->st, v->lang, 4, 0, &eq);
+    if (line_height(&eq, px) > in.h)
+        build(v->st, v->lang, 4, 1, &eq);
+    cairo_save(cr);
+    cairo_rectangle(cr, in.x, in.y, in.w, in.h);
+    cairo_clip(cr);
+    double y = in.y + px * 0.2, x0 = in.x + px * 0.4;
+    const rs_eq_value *tip = NULL;
+    for (int i = 0; i < eq.n; i++) {
+        const rs_eq_line *l = &eq.lines[i];
+        if (l->kind == RS_EQ_HEAD && i > 0)
+            y += lh * 0.3;
+        if (l->kind == RS_EQ_WINNER || l->kind == RS_EQ_MISS)
+            y += lh * 0.3;
+        uint32_t col = l->kind == RS_EQ_NOTE ? (l->missed ? t->role[RS_ROLE_MISS].rgb : t->muted)
+                     : l->kind == RS_EQ_WINNER ? t->role[RS_ROLE_WINNER].rgb
+                     : l->kind == RS_EQ_MISS ? t->role[RS_ROLE_MISS].rgb
+                     : l->kind == RS_EQ_HEAD && l->object >= 0 ? t->title : t->fg;
+        if (l->winner && l->kind == RS_EQ_HEAD) {
+            rs_theme_rgb(cr, t->hl_bg);
+            cairo_rectangle(cr, in.x, y, in.w, lh);
+            cairo_fill(cr);
+            rs_theme_rgb(cr, t->role[RS_ROLE_WINNER].rgb);
+            cairo_rectangle(cr, in.x, y, px * 0.25, lh);
+            cairo_fill(cr);
+        }
+        if (l->kind == RS_EQ_WINNER || l->kind == RS_EQ_MISS) {
+            /* The outcome, boxed in its colour and line style. */
+            rs_theme_stroke_style(cr, t, l->kind == RS_EQ_WINNER ? RS_ROLE_WINNER : RS_ROLE_MISS, 1);
+            cairo_rectangle(cr, in.x + px * 0.15, y - lh * 0.1, in.w - px * 0.3, lh * 1.2);
+            cairo_stroke(cr);
+        }
+        PangoLayout *lay = rs_text_layout(cr, RS_FONT_SANS, px, l->markup, 1);
+        if (!lay)
+            continue;
+        set_tabs(lay, l->tabs, px);
+        rs_theme_rgb(cr, col);
+        /* An object's own lines, and the line's equations, sit indented under their heading. */
+        const double lx = x0 + (l->kind != RS_EQ_HEAD && l->kind != RS_EQ_WINNER && l->kind != RS_EQ_MISS &&
+                                (l->object >= 0 || l->tabs == RS_EQ_TABS_LINE) ? px * 1.3 : 0);
+        cairo_move_to(cr, lx, y);
+        pango_cairo_show_layout(cr, lay);
+        /* The value under the pointer, if any, on this line. */
+        if (v->hover && !tip && v->mouse_y >= y && v->mouse_y < y + lh && v->mouse_x >= lx) {
+            int index, trailing;
+            if (pango_layout_xy_to_index(lay, (int)((v->mouse_x - lx) * PANGO_SCALE),
+                                         (int)((v->mouse_y - y) * PANGO_SCALE), &index, &trailing))
+                for (int j = 0; j < eq.nvalues && !tip; j++)
+                    if (eq.values[j].line == i && index >= eq.values[j].start && index < eq.values[j].end)
+                        tip = &eq.values[j];
+        }
+        y += lh * (l->kind == RS_EQ_WINNER || l->kind == RS_EQ_MISS ? 1.3 : 1);
+    }
+    cairo_restore(cr);
+    if (tip) {
+        char m[128], esc[200];
+        snprintf(m, sizeof m, "%s = %.17g", tip->name ? tip->name : "", tip->v);
+        rs_text_escape(m, esc, sizeof esc);
+        rs_draw_tooltip(cr, r, v->mouse_x, v->mouse_y, px, v, esc);
+    }
+}

@@ -1,0 +1,277 @@
+/*
+ * panel_image.c — draw: the physical screen, Tx × Ty pixels, as the scan loop
+ * has built it so far.
+ *
+ * Layer: draw (cairo). Depends on layout.h, text.h, theme.h.
+ *
+ * The stepper's pixel buffer is already cairo's RGB24 layout, so the picture
+ * is one image-surface source painted scaled with nearest-neighbour filtering,
+ * whatever its size. Pixels the loop has not reached (which may still hold an
+ * earlier run's colours) are covered by at most two hatched rectangles, the
+ * grid is one path, and the current pixel is outlined in the current colour
+ * over a dark halo so that it shows on any pixel colour.
+ */
+#include <math.h>
+#include <stdio.h>
+
+#include "draw/layout.h"
+#include "draw/text.h"
+
+/* Rulers (pixel numbers along the top and left) are drawn when cells are at
+ * least this many panel units wide. */
+#define RULER_MIN_CELL 14.0
+
+/* Inside the panel's content, room for the rulers when cells are large. */
+static rs_rect picture_area(rs_rect in, double em, int rulers)
+{
+    if (!rulers)
+        return in;
+    rs_rect a = {in.x + em * 1.6, in.y + em * 1.1, in.w - em * 1.6, in.h - em * 1.1};
+    return a;
+}
+
+/* The picture's rectangle in panel area a at v's zoom and pan. */
+static void place(const rs_view *v, rs_rect a, int Tx, int Ty, rs_rect *pic, double *cell)
+{
+    double s = fmin(a.w / Tx, a.h / Ty);
+    if (s >= 2)
+        s = floor(s); /* whole device-independent units keep the grid even */
+    s *= fmax(RS_ZOOM_MIN, fmin(RS_ZOOM_MAX, v->zoom));
+    double W = s * Tx, H = s * Ty;
+    /* The pixel at the panel's centre, clamped so that a zoomed picture still
+     * covers the panel rather than sliding out of it. */
+    double px = v->pan_x >= 0 ? v->pan_x : Tx / 2.0;
+    double py = v->pan_y >= 0 ? v->pan_y : Ty / 2.0;
+    double ox, oy;
+    if (W <= a.w)
+        ox = a.x + (a.w - W) / 2;
+    else
+        ox = fmin(a.x, fmax(a.x + a.w - W, a.x + a.w / 2 - px * s));
+    if (H <= a.h)
+        oy = a.y + (a.h - H) / 2;
+    else
+        oy = fmin(a.y, fmax(a.y + a.h - H, a.y + a.h / 2 - py * s));
+    *pic = (rs_rect){ox, oy, W, H};
+    *cell = s;
+}
+
+/* Content rectangle of the panel without drawing its frame: the same sums as
+ * rs_panel_frame, so that picking agrees with what was drawn. */
+static rs_rect content_of(rs_rect r, const rs_view *v)
+{
+    double em = rs_text_em(r, v), th = em * 1.55;
+    rs_rect in = {r.x + em * 0.3, r.y + th + em * 0.2, r.w - em * 0.6, r.h - th - em * 0.4};
+    return in;
+}
+
+/* Whether rulers fit: decided at zoom 1 so that zooming does not move the picture. */
+static int want_rulers(rs_rect in, double em, int Tx, int Ty)
+{
+    rs_rect a = picture_area(in, em, 1);
+    return fmin(a.w / Tx, a.h / Ty) >= RULER_MIN_CELL;
+}
+
+int rs_image_place(const rs_view *v, rs_rect panel, rs_rect *pic, double *cell)
+{
+    if (!v->st || v->st->image.w <= 0 || v->st->image.h <= 0)
+        return 0;
+    const int Tx = v->st->image.w, Ty = v->st->image.h;
+    rs_rect in = content_of(panel, v);
+    double em = rs_text_em(panel, v) * 0.7;
+    place(v, picture_area(in, em, want_rulers(in, em, Tx, Ty)), Tx, Ty, pic, cell);
+    return 1;
+}
+
+int rs_pick_pixel(const rs_view *v, rs_rect panel, double mx, double my, int *x, int *y)
+{
+    rs_rect pic;
+    double s;
+    if (!rs_image_place(v, panel, &pic, &s))
+        return 0;
+    rs_rect in = content_of(panel, v);
+    if (mx < in.x || my < in.y || mx >= in.x + in.w || my >= in.y + in.h)
+        return 0;
+    double fx = floor((mx - pic.x) / s), fy = floor((my - pic.y) / s);
+    if (fx < 0 || fy < 0 || fx >= v->st->image.w || fy >= v->st->image.h)
+        return 0;
+    *x = (int)fx;
+    *y = (int)fy;
+    return 1;
+}
+
+void rs_view_zoom_at(rs_view *v, rs_rect panel, double mx, double my, double k)
+{
+    rs_rect pic;
+    double s;
+    if (!rs_image_place(v, panel, &pic, &s) || !(k > 0))
+        return;
+    /* The picture point under the pointer, which must stay under it. */
+    double ix = (mx - pic.x) / s, iy = (my - pic.y) / s;
+    double z = fmax(RS_ZOOM_MIN, fmin(RS_ZOOM_MAX, v->zoom * k));
+    double s1 = s * z / v->zoom;
+    rs_rect in = content_of(panel, v);
+    double em = rs_text_em(panel, v) * 0.7;
+    rs_rect a = picture_area(in, em, want_rulers(in, em, v->st->image.w, v->st->image.h));
+    v->zoom = z;
+    v->pan_x = ix + (a.x + a.w / 2 - mx) / s1;
+    v->pan_y = iy + (a.y + a.h / 2 - my) / s1;
+    if (z <= RS_ZOOM_MIN)
+        v->pan_x = v->pan_y = -1;
+}
+
+/* Diagonal hatching over rectangle (x, y, w, h), clipped to it. */
+static void hatch(cairo_t *cr, double x, double y, double w, double h, double step)
+{
+    cairo_save(cr);
+    cairo_rectangle(cr, x, y, w, h);
+    cairo_clip(cr);
+    for (double d = -h; d < w; d += step) {
+        cairo_move_to(cr, x + d, y + h);
+        cairo_line_to(cr, x + d + h, y);
+    }
+    cairo_stroke(cr);
+    cairo_restore(cr);
+}
+
+/* Covers the pixels at index ≥ first (row-major) of the picture. */
+static void cover_unscanned(cairo_t *cr, const rs_theme *t, rs_rect pic, double s, int Tx, int Ty,
+                            long long first, double lw)
+{
+    if (first >= (long long)Tx * Ty)
+        return;
+    int fy = (int)(first / Tx), fx = (int)(first % Tx);
+    rs_rect part[2] = {{pic.x + fx * s, pic.y + fy * s, (Tx - fx) * s, s},
+                       {pic.x, pic.y + (fy + 1) * s, Tx * s, (Ty - fy - 1) * s}};
+    for (int i = 0; i < 2; i++) {
+        if (part[i].w <= 0 || part[i].h <= 0)
+            continue;
+        rs_theme_rgb(cr, t->unscanned);
+        cairo_rectangle(cr, part[i].x, part[i].y, part[i].w, part[i].h);
+        cairo_fill(cr);
+        rs_theme_rgba(cr, t->muted, 0.35);
+        cairo_set_line_width(cr, lw);
+        hatch(cr, part[i].x, part[i].y, part[i].w, part[i].h, fmax(6 * lw, 7));
+    }
+}
+
+/* Grid lines between cells, one path, thinned so lines stay ≥ 4 units apart. */
+static void grid(cairo_t *cr, const rs_theme *t, rs_rect pic, double s, int Tx, int Ty, rs_rect clip,
+                 double lw)
+{
+    if (s < 5)
+        return;
+    for (int x = 0; x <= Tx; x++) {
+        double gx = pic.x + x * s;
+        if (gx < clip.x - 1 || gx > clip.x + clip.w + 1)
+            continue;
+        cairo_move_to(cr, gx, fmax(pic.y, clip.y));
+        cairo_line_to(cr, gx, fmin(pic.y + pic.h, clip.y + clip.h));
+    }
+    for (int y = 0; y <= Ty; y++) {
+        double gy = pic.y + y * s;
+        if (gy < clip.y - 1 || gy > clip.y + clip.h + 1)
+            continue;
+        cairo_move_to(cr, fmax(pic.x, clip.x), gy);
+        cairo_line_to(cr, fmin(pic.x + pic.w, clip.x + clip.w), gy);
+    }
+    rs_theme_rgba(cr, t->role[RS_ROLE_GRID].rgb, s >= 12 ? 0.9 : 0.5);
+    cairo_set_line_width(cr, lw);
+    cairo_stroke(cr);
+}
+
+/* Pixel numbers along the top and the left edge, every k-th so they do not touch. */
+static void rulers(cairo_t *cr, const rs_theme *t, rs_rect pic, double s, int Tx, int Ty, rs_rect in,
+                   double px)
+{
+    int kx = (int)ceil(px * 1.6 / s), ky = (int)ceil(px * 1.2 / s);
+    char num[16];
+    cairo_save(cr);
+    cairo_rectangle(cr, in.x, in.y, in.w, in.h);
+    cairo_clip(cr);
+    for (int x = 0; x < Tx; x += kx < 1 ? 1 : kx) {
+        snprintf(num, sizeof num, "%d", x);
+        rs_text(cr, RS_FONT_MONO, px, pic.x + (x + 0.5) * s, pic.y - px * 1.35, 0.5, t->muted, num);
+    }
+    for (int y = 0; y < Ty; y += ky < 1 ? 1 : ky) {
+        snprintf(num, sizeof num, "%d", y);
+        rs_text(cr, RS_FONT_MONO, px, pic.x - px * 0.4, pic.y + (y + 0.5) * s - px * 0.6, 1, t->muted, num);
+    }
+    cairo_restore(cr);
+}
+
+void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
+{
+    const rs_theme *t = rs_theme_get(v->theme);
+    const rs_stepper *st = v->st;
+    char title[160];
+    if (st)
+        snprintf(title, sizeof title, "%s   Tx × Ty = %d × %d", RS_TR(v, "Physical screen", "Tela física"),
+                 st->image.w, st->image.h);
+    else
+        snprintf(title, sizeof title, "%s", RS_TR(v, "Physical screen", "Tela física"));
+    rs_rect in = rs_panel_frame(cr, r, v, title);
+    rs_rect pic;
+    double s;
+    if (!rs_image_place(v, r, &pic, &s))
+        return;
+    const int Tx = st->image.w, Ty = st->image.h;
+    const double ds = v->device_scale > 0 ? v->device_scale : 1, hair = 1 / ds;
+    double em = rs_text_em(r, v) * 0.7;
+    cairo_save(cr);
+    cairo_rectangle(cr, in.x, in.y, in.w, in.h);
+    cairo_clip(cr);
+
+    /* The pixels, one source for the whole buffer. */
+    cairo_surface_t *src = cairo_image_surface_create_for_data(
+        (unsigned char *)st->image.px, CAIRO_FORMAT_RGB24, Tx, Ty, Tx * 4);
+    cairo_save(cr);
+    cairo_rectangle(cr, pic.x, pic.y, pic.w, pic.h);
+    cairo_clip(cr);
+    cairo_translate(cr, pic.x, pic.y);
+    cairo_scale(cr, s, s);
+    cairo_set_source_surface(cr, src, 0, 0);
+    cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+    cairo_paint(cr);
+    cairo_restore(cr);
+    cairo_surface_destroy(src);
+
+    long long written = st->per_pixel > 0 ? st->pos / st->per_pixel : 0;
+    cover_unscanned(cr, t, pic, s, Tx, Ty, written, hair * 1.2);
+    grid(cr, t, pic, s, Tx, Ty, in, hair);
+    rs_theme_rgb(cr, t->border);
+    cairo_set_line_width(cr, hair);
+    cairo_rectangle(cr, pic.x, pic.y, pic.w, pic.h);
+    cairo_stroke(cr);
+
+    /* The current pixel: a halo, then the outline, never thinner than 2 units
+     * so a 320×240 picture still shows where the loop is. */
+    int cx, cy;
+    rs_stepper_current(st, &cx, &cy);
+    if (cx >= 0) {
+        double lw = fmax(2, fmin(4, s / 6));
+        double m = s >= 8 ? 0 : (8 - s) / 2; /* small cells get a larger box */
+        double bx = pic.x + cx * s - m, by = pic.y + cy * s - m, bw = s + 2 * m;
+        cairo_set_line_width(cr, lw + 2.5);
+        rs_theme_rgba(cr, v->theme == RS_THEME_DARK ? 0x000000 : 0xffffff, 0.85);
+        cairo_rectangle(cr, bx, by, bw, bw);
+        cairo_stroke(cr);
+        rs_theme_stroke_style(cr, t, RS_ROLE_CURRENT, 1);
+        cairo_set_line_width(cr, lw);
+        cairo_rectangle(cr, bx, by, bw, bw);
+        cairo_stroke(cr);
+    }
+    cairo_restore(cr);
+    if (s >= RULER_MIN_CELL && v->zoom <= RS_ZOOM_MIN)
+        rulers(cr, t, pic, s, Tx, Ty, in, em);
+
+    /* Tooltip: the pixel under the pointer and its colour. */
+    int hx, hy;
+    if (v->hover && rs_pick_pixel(v, r, v->mouse_x, v->mouse_y, &hx, &hy)) {
+        char m[160];
+        if (rs_stepper_written(st, hx, hy))
+            snprintf(m, sizeof m, "(%d, %d)  #%06X", hx, hy, (unsigned)(st->image.px[(size_t)hy * Tx + hx] & 0xffffff));
+        else
+            snprintf(m, sizeof m, "(%d, %d)  %s", hx, hy, RS_TR(v, "not scanned yet", "ainda não varrido"));
+        rs_draw_tooltip(cr, r, v->mouse_x, v->mouse_y, em, v, m);
+    }
+}

@@ -1,0 +1,659 @@
+/*
+ * panel_schematic.c — draw: the lecture's missing figure, in 3D.
+ *
+ * Layer: draw (cairo + pango). Depends on layout.h, project.h, text.h, theme.h.
+ *
+ * The observer Po, the target Pa, UP, the view vector VV, the virtual screen
+ * as Tx × Ty cells (with the picture so far painted on it), VV1 and VV0,
+ * DXTF and DYTF at the current pixel, the current ray V and where it hits,
+ * and the objects, seen through an orthographic orbit camera fitted to the
+ * figure. Vectors too short to see (DXTF is one pixel of the virtual screen)
+ * are drawn longer and say by how much, so the labels stay honest.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "draw/layout.h"
+#include "draw/project.h"
+#include "draw/text.h"
+
+#define MAX_FIT 64 /* points gathered to fit the view; objects past this are still drawn */
+
+/* A panel point. */
+typedef struct pt {
+    double x, y;
+} pt;
+
+/* What one frame of the schematic needs, worked out once. */
+typedef struct fig {
+    const rs_stepper *st;
+    const rs_camera *c;
+    const rs_theme *t;
+    rs_proj p;
+    rs_rect in;
+    double em;     /* label size */
+    double lw;     /* base line width */
+    double extent; /* radius of the fitted figure, scene units */
+    vec3 centre;   /* its centre */
+} fig;
+
+static pt at(const fig *f, vec3 q)
+{
+    pt r;
+    rs_proj_point(&f->p, q, &r.x, &r.y);
+    return r;
+}
+
+/* ---- the points that decide the fit ------------------------------------------------ */
+
+static void add_pt(vec3 *pts, int *n, vec3 q)
+{
+    if (*n < MAX_FIT && v3_isfinite(q))
+        pts[(*n)++] = q;
+}
+
+/* The corners of the virtual screen, in scene space: Po + VV0 and the three
+ * others, Tx·DXTF and Ty·DYTF away. */
+static void screen_corners(const rs_camera *c, vec3 q[4])
+{
+    vec3 o = v3_add(c->d.Po, c->VV0);
+    vec3 X = v3_scale(c->DXTF, (real)c->d.Tx), Y = v3_scale(c->DYTF, (real)c->d.Ty);
+    q[0] = o;
+    q[1] = v3_add(o, X);
+    q[2] = v3_add(v3_add(o, X), Y);
+    q[3] = v3_add(o, Y);
+}
+
+/* Points of object o's extent: enough for a bounding box. Planes are infinite
+ * and add nothing; their patch is sized from the rest of the figure. */
+static void object_points(const rs_object *o, vec3 *pts, int *n)
+{
+    vec3 ctr;
+    real rad = 0;
+    switch (o->kind) {
+    case RS_SPHERE: ctr = o->u.sphere.center; rad = o->u.sphere.radius; break;
+    case RS_DISK: ctr = o->u.disk.center; rad = o->u.disk.radius; break;
+    case RS_TRIANGLE:
+        add_pt(pts, n, o->u.triangle.a);
+        add_pt(pts, n, o->u.triangle.b);
+        add_pt(pts, n, o->u.triangle.c);
+        return;
+    case RS_BOX:
+        add_pt(pts, n, o->u.box.min);
+        add_pt(pts, n, o->u.box.max);
+        add_pt(pts, n, v3(o->u.box.min.x, o->u.box.max.y, o->u.box.min.z));
+        add_pt(pts, n, v3(o->u.box.max.x, o->u.box.min.y, o->u.box.max.z));
+        return;
+    case RS_CYLINDER:
+        ctr = v3_add(o->u.cylinder.base, v3_scale(o->u.cylinder.axis, o->u.cylinder.height / 2));
+        rad = r_sqrt(o->u.cylinder.radius * o->u.cylinder.radius + o->u.cylinder.height * o->u.cylinder.height / 4);
+        break;
+    case RS_CONE:
+        ctr = v3_add(o->u.cone.apex, v3_scale(o->u.cone.axis, o->u.cone.height / 2));
+        rad = r_sqrt(o->u.cone.radius * o->u.cone.radius + o->u.cone.height * o->u.cone.height / 4);
+        break;
+    case RS_TORUS: ctr = o->u.torus.center; rad = o->u.torus.major + o->u.torus.minor; break;
+    default: return;
+    }
+    for (int i = 0; i < 6; i++) {
+        vec3 d = v3(i / 2 == 0, i / 2 == 1, i / 2 == 2);
+        add_pt(pts, n, v3_add(ctr, v3_scale(d, i % 2 ? -rad : rad)));
+    }
+}
+
+static int gather(const rs_stepper *st, vec3 *pts)
+{
+    const rs_camera *c = &st->cam;
+    int n = 0;
+    vec3 q[4];
+    screen_corners(c, q);
+    add_pt(pts, &n, c->d.Po);
+    add_pt(pts, &n, c->d.Pa);
+    for (int i = 0; i < 4; i++)
+        add_pt(pts, &n, q[i]);
+    for (int k = 0; k < st->scene->nobjects; k++)
+        object_points(&st->scene->objects[k], pts, &n);
+    return n;
+}
+
+/* The panel's content rectangle, as rs_panel_frame computes it. */
+static rs_rect content_of(rs_rect r, const rs_view *v)
+{
+    double em = rs_text_em(r, v), th = em * 1.55;
+    rs_rect in = {r.x + em * 0.3, r.y + th + em * 0.2, r.w - em * 0.6, r.h - th - em * 0.4};
+    return in;
+}
+
+int rs_schematic_proj(const rs_view *v, rs_rect panel, rs_proj *p)
+{
+    if (!v->st)
+        return 0;
+    vec3 pts[MAX_FIT];
+    int n = gather(v->st, pts);
+    rs_proj_orient(p, v->st->cam.VV, v->st->cam.d.UP, v->yaw, v->pitch);
+    rs_proj_fit(p, pts, n, content_of(panel, v), 0.09, v->distance > 0 ? v->distance : 1);
+    return 1;
+}
+
+/* ---- drawing helpers ----------------------------------------------------------------- */
+
+/* A line from a to b with an arrowhead at b (size in panel units). */
+static void arrow(cairo_t *cr, pt a, pt b, double head)
+{
+    double dx = b.x - a.x, dy = b.y - a.y, len = hypot(dx, dy);
+    cairo_move_to(cr, a.x, a.y);
+    cairo_line_to(cr, b.x, b.y);
+    cairo_stroke(cr);
+    if (len < 1e-9)
+        return;
+    head = fmin(head, len * 0.6);
+    double ux = dx / len, uy = dy / len;
+    cairo_save(cr);
+    cairo_set_dash(cr, NULL, 0, 0);
+    cairo_move_to(cr, b.x, b.y);
+    cairo_line_to(cr, b.x - head * ux + head * 0.45 * uy, b.y - head * uy - head * 0.45 * ux);
+    cairo_line_to(cr, b.x - head * ux - head * 0.45 * uy, b.y - head * uy + head * 0.45 * ux);
+    cairo_close_path(cr);
+    cairo_fill(cr);
+    cairo_restore(cr);
+}
+
+/* A label near panel point q, pushed away from `from` so it does not sit on
+ * the line it names. */
+static void label(cairo_t *cr, const fig *f, pt q, pt from, rs_role role, const char *markup)
+{
+    double dx = q.x - from.x, dy = q.y - from.y, len = hypot(dx, dy);
+    if (len < 1e-6) {
+        dx = 1;
+        dy = -1;
+        len = sqrt(2);
+    }
+    double off = f->em * 0.95;
+    uint32_t col = f->t->role_labels && role != RS_ROLE_OBJECT ? f->t->role[role].rgb : f->t->fg;
+    rs_text_label(cr, RS_FONT_SANS, f->em, q.x + dx / len * off, q.y + dy / len * off, col, f->t->panel, 0.78,
+                  markup);
+}
+
+static void dot(cairo_t *cr, pt q, double r)
+{
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, q.x, q.y, r, 0, 2 * RS_DRAW_PI);
+    cairo_fill(cr);
+}
+
+/* A circle in 3D (centre, unit normal, radius) as a polyline. */
+static void circle3(cairo_t *cr, const fig *f, vec3 ctr, vec3 nrm, real rad)
+{
+    vec3 a = v3_cross(nrm, r_fabs(nrm.x) < 0.9 ? v3(1, 0, 0) : v3(0, 1, 0));
+    a = v3_norm(a);
+    vec3 b = v3_cross(nrm, a);
+    for (int i = 0; i <= 48; i++) {
+        real th = (real)i / 48 * 2 * RS_PI;
+        pt q = at(f, v3_add(ctr, v3_add(v3_scale(a, rad * r_cos(th)), v3_scale(b, rad * r_sin(th)))));
+        if (i == 0)
+            cairo_move_to(cr, q.x, q.y);
+        else
+            cairo_line_to(cr, q.x, q.y);
+    }
+}
+
+static void line3(cairo_t *cr, const fig *f, vec3 a, vec3 b)
+{
+    pt p = at(f, a), q = at(f, b);
+    cairo_move_to(cr, p.x, p.y);
+    cairo_line_to(cr, q.x, q.y);
+}
+
+static void set_rgb(cairo_t *cr, rs_color c, double alpha)
+{
+    cairo_set_source_rgba(cr, (double)c.r, (double)c.g, (double)c.b, alpha);
+}
+
+/* ---- objects ------------------------------------------------------------------------- */
+
+/* A finite patch of an infinite plane: a square around the point of the plane
+ * nearest the figure's centre, as wide as the figure, with grid lines. */
+static void draw_plane(cairo_t *cr, const fig *f, const rs_object *o)
+{
+    vec3 N = o->u.plane.normal, Q = o->u.plane.point;
+    vec3 C = v3_sub(f->centre, v3_scale(N, v3_dot(v3_sub(f->centre, Q), N)));
+    vec3 a = v3_norm(v3_cross(N, r_fabs(N.x) < 0.9 ? v3(1, 0, 0) : v3(0, 0, 1)));
+    vec3 b = v3_cross(N, a);
+    real h = (real)f->extent * 0.8;
+    vec3 q[4] = {v3_add(C, v3_add(v3_scale(a, -h), v3_scale(b, -h))),
+                 v3_add(C, v3_add(v3_scale(a, h), v3_scale(b, -h))),
+                 v3_add(C, v3_add(v3_scale(a, h), v3_scale(b, h))),
+                 v3_add(C, v3_add(v3_scale(a, -h), v3_scale(b, h)))};
+    for (int i = 0; i < 4; i++) {
+        pt p = at(f, q[i]);
+        if (i == 0)
+            cairo_move_to(cr, p.x, p.y);
+        else
+            cairo_line_to(cr, p.x, p.y);
+    }
+    cairo_close_path(cr);
+    set_rgb(cr, o->color, 0.18);
+    cairo_fill_preserve(cr);
+    set_rgb(cr, o->color, 0.7);
+    cairo_set_line_width(cr, f->lw);
+    cairo_set_dash(cr, NULL, 0, 0);
+    cairo_stroke(cr);
+    for (int i = 1; i < 8; i++) {
+        real s = -h + 2 * h * (real)i / 8;
+        line3(cr, f, v3_add(C, v3_add(v3_scale(a, s), v3_scale(b, -h))), v3_add(C, v3_add(v3_scale(a, s), v3_scale(b, h))));
+        line3(cr, f, v3_add(C, v3_add(v3_scale(a, -h), v3_scale(b, s))), v3_add(C, v3_add(v3_scale(a, h), v3_scale(b, s))));
+    }
+    set_rgb(cr, o->color, 0.3);
+    cairo_set_line_width(cr, f->lw * 0.7);
+    cairo_stroke(cr);
+}
+
+/* A sphere is a circle in orthographic projection; the radial fill, lit from
+ * the top left of the view, says it is round. */
+static void draw_sphere(cairo_t *cr, const fig *f, const rs_object *o)
+{
+    pt c = at(f, o->u.sphere.center);
+    double r = (double)o->u.sphere.radius * f->p.scale;
+    cairo_pattern_t *g = cairo_pattern_create_radial(c.x - r * 0.35, c.y - r * 0.4, r * 0.1, c.x, c.y, r);
+    cairo_pattern_add_color_stop_rgba(g, 0, fmin(1, o->color.r + 0.35), fmin(1, o->color.g + 0.35),
+                                      fmin(1, o->color.b + 0.35), 0.85);
+    cairo_pattern_add_color_stop_rgba(g, 1, o->color.r * 0.55, o->color.g * 0.55, o->color.b * 0.55, 0.75);
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, c.x, c.y, r, 0, 2 * RS_DRAW_PI);
+    cairo_set_source(cr, g);
+    cairo_fill_preserve(cr);
+    cairo_pattern_destroy(g);
+    rs_theme_stroke_style(cr, f->t, RS_ROLE_OBJECT, f->lw);
+    cairo_stroke(cr);
+}
+
+/* The other kinds as wireframes in their colour. */
+static void draw_wire(cairo_t *cr, const fig *f, const rs_object *o)
+{
+    switch (o->kind) {
+    case RS_DISK:
+        circle3(cr, f, o->u.disk.center, o->u.disk.normal, o->u.disk.radius);
+        set_rgb(cr, o->color, 0.35);
+        cairo_fill_preserve(cr);
+        break;
+    case RS_TRIANGLE: {
+        pt a = at(f, o->u.triangle.a), b = at(f, o->u.triangle.b), c = at(f, o->u.triangle.c);
+        cairo_move_to(cr, a.x, a.y);
+        cairo_line_to(cr, b.x, b.y);
+        cairo_line_to(cr, c.x, c.y);
+        cairo_close_path(cr);
+        set_rgb(cr, o->color, 0.4);
+        cairo_fill_preserve(cr);
+        break;
+    }
+    case RS_BOX: {
+        vec3 lo = o->u.box.min, hi = o->u.box.max;
+        for (int i = 0; i < 8; i++)
+            for (int b = 0; b < 3; b++) {
+                int j = i | (1 << b);
+                if (j == i)
+                    continue;
+                vec3 p = v3(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
+                vec3 q = v3(j & 1 ? hi.x : lo.x, j & 2 ? hi.y : lo.y, j & 4 ? hi.z : lo.z);
+                line3(cr, f, p, q);
+            }
+        break;
+    }
+    case RS_CYLINDER: {
+        vec3 B = o->u.cylinder.base, A = o->u.cylinder.axis, T = v3_add(B, v3_scale(A, o->u.cylinder.height));
+        real r = o->u.cylinder.radius;
+        circle3(cr, f, B, A, r);
+        circle3(cr, f, T, A, r);
+        vec3 a = v3_norm(v3_cross(A, r_fabs(A.x) < 0.9 ? v3(1, 0, 0) : v3(0, 1, 0))), b = v3_cross(A, a);
+        for (int i = 0; i < 8; i++) {
+            real th = (real)i / 8 * 2 * RS_PI;
+            vec3 d = v3_add(v3_scale(a, r * r_cos(th)), v3_scale(b, r * r_sin(th)));
+            line3(cr, f, v3_add(B, d), v3_add(T, d));
+        }
+        break;
+    }
+    case RS_CONE: {
+        vec3 P = o->u.cone.apex, A = o->u.cone.axis, B = v3_add(P, v3_scale(A, o->u.cone.height));
+        real r = o->u.cone.radius;
+        circle3(cr, f, B, A, r);
+        vec3 a = v3_norm(v3_cross(A, r_fabs(A.x) < 0.9 ? v3(1, 0, 0) : v3(0, 1, 0))), b = v3_cross(A, a);
+        for (int i = 0; i < 8; i++) {
+            real th = (real)i / 8 * 2 * RS_PI;
+            line3(cr, f, P, v3_add(B, v3_add(v3_scale(a, r * r_cos(th)), v3_scale(b, r * r_sin(th)))));
+        }
+        break;
+    }
+    case RS_TORUS: {
+        vec3 C = o->u.torus.center, A = o->u.torus.axis;
+        real R = o->u.torus.major, r = o->u.torus.minor;
+        circle3(cr, f, C, A, R + r);
+        circle3(cr, f, C, A, R - r);
+        circle3(cr, f, v3_add(C, v3_scale(A, r)), A, R);
+        circle3(cr, f, v3_sub(C, v3_scale(A, r)), A, R);
+        vec3 a = v3_norm(v3_cross(A, r_fabs(A.x) < 0.9 ? v3(1, 0, 0) : v3(0, 1, 0))), b = v3_cross(A, a);
+        for (int i = 0; i < 8; i++) {
+            real th = (real)i / 8 * 2 * RS_PI;
+            vec3 d = v3_add(v3_scale(a, r_cos(th)), v3_scale(b, r_sin(th)));
+            circle3(cr, f, v3_add(C, v3_scale(d, R)), v3_cross(A, d), r);
+        }
+        break;
+    }
+    default:
+        return;
+    }
+    cairo_set_line_width(cr, f->lw * 1.4);
+    cairo_set_dash(cr, NULL, 0, 0);
+    set_rgb(cr, o->color, 1);
+    cairo_stroke(cr);
+}
+
+/* Where object k's label goes: above its centre. */
+static vec3 object_anchor(const rs_object *o)
+{
+    switch (o->kind) {
+    case RS_SPHERE: return v3_add(o->u.sphere.center, v3(0, o->u.sphere.radius, 0));
+    case RS_DISK: return o->u.disk.center;
+    case RS_TRIANGLE: return v3_scale(v3_add(o->u.triangle.a, v3_add(o->u.triangle.b, o->u.triangle.c)), (real)(1.0 / 3));
+    case RS_BOX: return v3_scale(v3_add(o->u.box.min, o->u.box.max), (real)0.5);
+    case RS_CYLINDER: return o->u.cylinder.base;
+    case RS_CONE: return o->u.cone.apex;
+    case RS_TORUS: return o->u.torus.center;
+    default: return v3(0, 0, 0);
+    }
+}
+
+/* Draws the objects on one side of the virtual screen's depth (behind: 1
+ * for those farther from the viewer than Pa, planes included), far to near,
+ * so that the screen can be drawn between the two halves. */
+static void draw_objects(cairo_t *cr, const fig *f, int behind)
+{
+    const rs_scene *s = f->st->scene;
+    int order[256], n = s->nobjects < 256 ? s->nobjects : 256;
+    double depth[256];
+    for (int k = 0; k < n; k++) {
+        order[k] = k;
+        depth[k] = s->objects[k].kind == RS_PLANE ? INFINITY : rs_proj_depth(&f->p, object_anchor(&s->objects[k]));
+    }
+    /* Far to near (planes first), insertion sort: scenes have few objects. */
+    for (int i = 1; i < n; i++)
+        for (int j = i; j > 0 && depth[order[j]] > depth[order[j - 1]]; j--) {
+            int tmp = order[j];
+            order[j] = order[j - 1];
+            order[j - 1] = tmp;
+        }
+    const double screen = rs_proj_depth(&f->p, f->c->d.Pa);
+    for (int i = 0; i < n; i++) {
+        const rs_object *o = &s->objects[order[i]];
+        if ((depth[order[i]] >= screen) != behind)
+            continue;
+        if (o->kind == RS_PLANE)
+            draw_plane(cr, f, o);
+        else if (o->kind == RS_SPHERE)
+            draw_sphere(cr, f, o);
+        else
+            draw_wire(cr, f, o);
+    }
+}
+
+static void label_objects(cairo_t *cr, const fig *f)
+{
+    const rs_scene *s = f->st->scene;
+    char m[64];
+    for (int k = 0; k < s->nobjects; k++) {
+        const rs_object *o = &s->objects[k];
+        if (o->kind == RS_PLANE)
+            continue;
+        pt q = at(f, object_anchor(o));
+        snprintf(m, sizeof m, "%d", k);
+        rs_text_label(cr, RS_FONT_SANS, f->em * 0.8, q.x, q.y - f->em * 0.5, f->t->fg, f->t->panel, 0.6, m);
+    }
+}
+
+/* ---- the virtual screen ----------------------------------------------------------------- */
+
+/* The map from pixel space (x right, y down, one unit per pixel) to the panel:
+ * orthographic projection is affine, so a cairo matrix does it exactly.
+ * Returns 0 when the screen is seen edge-on and the map cannot be inverted. */
+static int screen_matrix(const fig *f, cairo_matrix_t *m)
+{
+    const rs_camera *c = f->c;
+    vec3 o = v3_add(c->d.Po, c->VV0);
+    pt O = at(f, o), X = at(f, v3_add(o, c->DXTF)), Y = at(f, v3_add(o, c->DYTF));
+    cairo_matrix_init(m, X.x - O.x, X.y - O.y, Y.x - O.x, Y.y - O.y, O.x, O.y);
+    double det = m->xx * m->yy - m->xy * m->yx;
+    double area = (double)c->d.Tx * c->d.Ty * fabs(det);
+    return area > 4.0; /* at least a few square panel units, or it is a line */
+}
+
+static void screen_path(cairo_t *cr, const fig *f, double x0, double y0, double x1, double y1)
+{
+    const rs_camera *c = f->c;
+    vec3 o = v3_add(c->d.Po, c->VV0);
+    vec3 q[4] = {v3_add(o, v3_add(v3_scale(c->DXTF, (real)x0), v3_scale(c->DYTF, (real)y0))),
+                 v3_add(o, v3_add(v3_scale(c->DXTF, (real)x1), v3_scale(c->DYTF, (real)y0))),
+                 v3_add(o, v3_add(v3_scale(c->DXTF, (real)x1), v3_scale(c->DYTF, (real)y1))),
+                 v3_add(o, v3_add(v3_scale(c->DXTF, (real)x0), v3_scale(c->DYTF, (real)y1)))};
+    for (int i = 0; i < 4; i++) {
+        pt p = at(f, q[i]);
+        if (i == 0)
+            cairo_move_to(cr, p.x, p.y);
+        else
+            cairo_line_to(cr, p.x, p.y);
+    }
+    cairo_close_path(cr);
+}
+
+/* Grid lines: every k-th, so at most ~24 lines each way; the current row and
+ * cell are always outlined, whatever the thinning, and a caption says how
+ * thin the grid is so no one counts its cells as pixels. */
+static void draw_screen(cairo_t *cr, const fig *f, int cx, int cy, const rs_view *v)
+{
+    const rs_stepper *st = f->st;
+    const int Tx = f->c->d.Tx, Ty = f->c->d.Ty;
+    cairo_matrix_t m;
+    screen_path(cr, f, 0, 0, Tx, Ty);
+    rs_theme_rgba(cr, f->t->panel, 0.35);
+    cairo_fill(cr);
+
+    /* The picture so far, painted onto the screen through the affine map. */
+    long long written = st->per_pixel > 0 ? st->pos / st->per_pixel : 0;
+    if (written > 0 && screen_matrix(f, &m)) {
+        cairo_surface_t *src = cairo_image_surface_create_for_data((unsigned char *)st->image.px,
+                                                                   CAIRO_FORMAT_RGB24, Tx, Ty, Tx * 4);
+        cairo_save(cr);
+        int fy = (int)(written / Tx), fx = (int)(written % Tx);
+        screen_path(cr, f, 0, 0, Tx, fy);
+        if (fx > 0 && fy < Ty)
+            screen_path(cr, f, 0, fy, fx, fy + 1);
+        cairo_clip(cr);
+        cairo_transform(cr, &m);
+        cairo_set_source_surface(cr, src, 0, 0);
+        cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+        cairo_paint_with_alpha(cr, 0.8);
+        cairo_restore(cr);
+        cairo_surface_destroy(src);
+    }
+
+    const int kx = Tx > 24 ? (Tx + 23) / 24 : 1, ky = Ty > 24 ? (Ty + 23) / 24 : 1;
+    const rs_camera *c = f->c;
+    vec3 o = v3_add(c->d.Po, c->VV0);
+    vec3 X = v3_scale(c->DXTF, (real)Tx), Y = v3_scale(c->DYTF, (real)Ty);
+    for (int i = 0; i <= Tx; i += kx) {
+        vec3 a = v3_add(o, v3_scale(c->DXTF, (real)i));
+        line3(cr, f, a, v3_add(a, Y));
+    }
+    for (int j = 0; j <= Ty; j += ky) {
+        vec3 a = v3_add(o, v3_scale(c->DYTF, (real)j));
+        line3(cr, f, a, v3_add(a, X));
+    }
+    rs_theme_stroke_style(cr, f->t, RS_ROLE_GRID, f->lw);
+    cairo_stroke(cr);
+    if (kx > 1 || ky > 1) {
+        char note[128];
+        snprintf(note, sizeof note, RS_TR(v, "virtual screen %d × %d: grid lines every %d × %d pixels",
+                                    "tela virtual %d × %d: linhas a cada %d × %d pixels"),
+                 Tx, Ty, kx, ky);
+        rs_text(cr, RS_FONT_SANS, f->em * 0.8, f->in.x + f->em * 0.3, f->in.y + f->in.h - f->em * 1.2, 0,
+                f->t->muted, note);
+    }
+    screen_path(cr, f, 0, 0, Tx, Ty);
+    rs_theme_stroke_style(cr, f->t, RS_ROLE_OBJECT, f->lw);
+    cairo_stroke(cr);
+    if (cy >= 0 && cy < Ty) {
+        screen_path(cr, f, 0, cy, Tx, cy + 1);
+        rs_theme_stroke_style(cr, f->t, RS_ROLE_CURRENT, f->lw * 0.5);
+        cairo_stroke(cr);
+        screen_path(cr, f, cx, cy, cx + 1, cy + 1);
+        rs_theme_rgba(cr, f->t->role[RS_ROLE_CURRENT].rgb, 0.55);
+        cairo_fill_preserve(cr);
+        rs_theme_stroke_style(cr, f->t, RS_ROLE_CURRENT, f->lw);
+        cairo_stroke(cr);
+    }
+}
+
+/* ---- vectors ------------------------------------------------------------------------------ */
+
+/* A factor 1, 2, 5, 10, 20, ... that makes a vector of panel length len at
+ * least `want` long. */
+static double magnify(double len, double want)
+{
+    if (!(len > 0) || len >= want)
+        return 1;
+    double k = 1;
+    static const double ladder[3] = {2, 5, 10};
+    for (double decade = 1; k * len < want && decade < 1e12; decade *= 10)
+        for (int i = 0; i < 3 && k * len < want; i++)
+            k = ladder[i] * decade;
+    return k;
+}
+
+/* A vector d drawn from scene point from, magnified to be visible, labelled
+ * with its name and the magnification. The factor is chosen from d's true
+ * length, not its projection, so a vector seen end-on stays short rather than
+ * being stretched a billion times. */
+static void vector_at(cairo_t *cr, const fig *f, vec3 from, vec3 d, rs_role role, const char *nm)
+{
+    pt a = at(f, from), b;
+    double k = magnify((double)v3_len(d) * f->p.scale, f->em * 2.6);
+    b = at(f, v3_add(from, v3_scale(d, (real)k)));
+    rs_theme_stroke_style(cr, f->t, role, f->lw);
+    arrow(cr, a, b, f->em * 0.6);
+    char m[64];
+    if (k > 1)
+        snprintf(m, sizeof m, "<b>%s</b> ×%g", nm, k);
+    else
+        snprintf(m, sizeof m, "<b>%s</b>", nm);
+    label(cr, f, b, a, role, m);
+}
+
+void rs_draw_schematic(cairo_t *cr, rs_rect r, const rs_view *v)
+{
+    fig f;
+    memset(&f, 0, sizeof f);
+    f.t = rs_theme_get(v->theme);
+    f.in = rs_panel_frame(cr, r, v, RS_TR(v, "Observer, virtual screen and objects", "Observador, tela virtual e objetos"));
+    if (!rs_schematic_proj(v, r, &f.p))
+        return;
+    f.st = v->st;
+    f.c = &v->st->cam;
+    f.em = rs_text_em(r, v) * 0.8;
+    f.lw = fmax(1, f.em / 12);
+    /* Centre and radius of the figure in scene space, for the plane's patch
+     * and the length of UP and the normal. */
+    vec3 pts[MAX_FIT];
+    int n = gather(f.st, pts);
+    vec3 lo = pts[0], hi = pts[0];
+    for (int i = 1; i < n; i++) {
+        lo = v3(fmin(lo.x, pts[i].x), fmin(lo.y, pts[i].y), fmin(lo.z, pts[i].z));
+        hi = v3(fmax(hi.x, pts[i].x), fmax(hi.y, pts[i].y), fmax(hi.z, pts[i].z));
+    }
+    f.centre = v3_scale(v3_add(lo, hi), (real)0.5);
+    f.extent = (double)v3_len(v3_sub(hi, lo)) / 2;
+    if (!(f.extent > 0))
+        f.extent = 1;
+
+    cairo_save(cr);
+    cairo_rectangle(cr, f.in.x, f.in.y, f.in.w, f.in.h);
+    cairo_clip(cr);
+    cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
+    cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
+
+    const rs_camera *c = f.c;
+    const vec3 Po = c->d.Po;
+    rs_progress pr = rs_progress_of(f.st);
+    draw_objects(cr, &f, 1);
+    draw_screen(cr, &f, pr.x, pr.y, v);
+    draw_objects(cr, &f, 0);
+
+    /* VV, VV1, VV0 from Po; UP at Po, one tenth of the figure long. */
+    pt po = at(&f, Po);
+    rs_theme_stroke_style(cr, f.t, RS_ROLE_CORNER, f.lw);
+    arrow(cr, po, at(&f, v3_add(Po, c->VV1)), f.em * 0.5);
+    arrow(cr, po, at(&f, v3_add(Po, c->VV0)), f.em * 0.5);
+    rs_theme_stroke_style(cr, f.t, RS_ROLE_VV, f.lw);
+    arrow(cr, po, at(&f, c->d.Pa), f.em * 0.7);
+    vec3 up = v3_scale(v3_norm(c->d.UP), (real)(f.extent * 0.22));
+    rs_theme_stroke_style(cr, f.t, RS_ROLE_UP, f.lw);
+    arrow(cr, po, at(&f, v3_add(Po, up)), f.em * 0.6);
+
+    /* The current ray: V from Po to the screen, then on along the line Po + s·V
+     * to the hit, or out of the figure on a miss. */
+    int have_ray = pr.built && pr.x >= 0;
+    vec3 V = f.st->V;
+    int hit = -1;
+    if (have_ray) {
+        hit = pr.chosen ? f.st->winner : f.st->best;
+        real s_end;
+        if (hit >= 0)
+            s_end = pr.chosen ? f.st->trace[hit].s : f.st->best_hit.s;
+        else
+            s_end = (real)(1 + 3 * f.extent / fmax(1e-300, (double)v3_len(V)));
+        pt ps = at(&f, v3_add(Po, V)), pe = at(&f, v3_at(Po, V, s_end));
+        if (hit >= 0) {
+            rs_theme_stroke_style(cr, f.t, RS_ROLE_CURRENT, f.lw * 0.6);
+        } else {
+            rs_theme_stroke_style(cr, f.t, RS_ROLE_MISS, f.lw * 0.8);
+        }
+        cairo_move_to(cr, ps.x, ps.y);
+        cairo_line_to(cr, pe.x, pe.y);
+        cairo_stroke(cr);
+        rs_theme_stroke_style(cr, f.t, RS_ROLE_CURRENT, f.lw);
+        arrow(cr, po, ps, f.em * 0.7);
+        if (hit >= 0) {
+            vec3 X = v3_at(Po, V, s_end);
+            vec3 N = pr.chosen ? f.st->trace[hit].normal : f.st->best_hit.normal;
+            pt px = at(&f, X);
+            rs_theme_stroke_style(cr, f.t, RS_ROLE_NORMAL, f.lw);
+            pt pn = at(&f, v3_add(X, v3_scale(N, (real)(f.extent * 0.18))));
+            arrow(cr, px, pn, f.em * 0.55);
+            rs_theme_rgb(cr, f.t->role[RS_ROLE_CURRENT].rgb);
+            dot(cr, px, f.em * 0.28);
+            rs_theme_rgb(cr, f.t->panel);
+            dot(cr, px, f.em * 0.12);
+            label(cr, &f, pn, px, RS_ROLE_NORMAL, "<b>N" "\xE2\x83\x97" "</b>");
+            label(cr, &f, px, pn, RS_ROLE_CURRENT, pr.chosen ? "<b>X</b>" : "<b>X</b>?");
+        }
+        /* DXTF and DYTF where V meets the screen. */
+        vector_at(cr, &f, v3_add(Po, V), c->DXTF, RS_ROLE_DXTF, "DXTF");
+        vector_at(cr, &f, v3_add(Po, V), c->DYTF, RS_ROLE_DYTF, "DYTF");
+        pt mid = {(po.x + ps.x) / 2, (po.y + ps.y) / 2};
+        label(cr, &f, mid, (pt){mid.x - (ps.y - po.y), mid.y + (ps.x - po.x)}, RS_ROLE_CURRENT, "<b>V</b>");
+    }
+
+    /* Points and labels last, over everything. */
+    label_objects(cr, &f);
+    rs_theme_rgb(cr, f.t->fg);
+    dot(cr, po, f.em * 0.25);
+    pt pa = at(&f, c->d.Pa);
+    dot(cr, pa, f.em * 0.2);
+    label(cr, &f, po, at(&f, v3_add(Po, v3_scale(c->VV, (real)0.3))), RS_ROLE_OBJECT, "<b>Po</b>");
+    label(cr, &f, pa, (pt){pa.x + f.em, pa.y + f.em}, RS_ROLE_OBJECT, "<b>Pa</b>");
+    pt vv_mid = at(&f, v3_add(Po, v3_scale(c->VV, (real)0.62)));
+    label(cr, &f, vv_mid, (pt){vv_mid.x, vv_mid.y + 1}, RS_ROLE_VV, "<b>VV</b>");
+    pt p1 = at(&f, v3_add(Po, c->VV1)), p0 = at(&f, v3_add(Po, c->VV0));
+    label(cr, &f, p1, po, RS_ROLE_CORNER, "<b>VV1</b>");
+    label(cr, &f, p0, po, RS_ROLE_CORNER, "<b>VV0</b>");
+    label(cr, &f, at(&f, v3_add(Po, up)), po, RS_ROLE_UP, "<b>UP</b>");
+    cairo_restore(cr);
+}

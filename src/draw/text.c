@@ -1,0 +1,206 @@
+/*
+ * text.c — draw: pango text on any cairo_t, with one cached layout per cairo_t.
+ *
+ * Layer: draw (cairo + pango). Depends on text.h, theme.h.
+ */
+#include "draw/text.h"
+
+#include <math.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "draw/theme.h"
+
+/* What is kept per cairo_t: the layout and one font description per face. */
+typedef struct text_cache {
+    PangoLayout *layout;
+    PangoFontDescription *fd[2];
+} text_cache;
+
+static const cairo_user_data_key_t cache_key;
+
+static void cache_free(void *p)
+{
+    text_cache *c = p;
+    if (c->layout)
+        g_object_unref(c->layout);
+    for (int i = 0; i < 2; i++)
+        if (c->fd[i])
+            pango_font_description_free(c->fd[i]);
+    g_free(c);
+}
+
+/* The cache of cr, made on first use. The layout is told of cr's current
+ * transformation each time, since panels translate and scale between calls. */
+static text_cache *cache_of(cairo_t *cr)
+{
+    text_cache *c = cairo_get_user_data(cr, &cache_key);
+    if (!c) {
+        c = g_new0(text_cache, 1);
+        c->layout = pango_cairo_create_layout(cr);
+        c->fd[RS_FONT_SANS] = pango_font_description_from_string("DejaVu Sans");
+        c->fd[RS_FONT_MONO] = pango_font_description_from_string("DejaVu Sans Mono");
+        if (cairo_set_user_data(cr, &cache_key, c, cache_free) != CAIRO_STATUS_SUCCESS) {
+            cache_free(c);
+            return NULL;
+        }
+    } else {
+        pango_cairo_update_layout(cr, c->layout);
+    }
+    return c;
+}
+
+double rs_text_em(rs_rect r, const rs_view *v)
+{
+    double em = fmin(r.h / 19.0, r.w / 30.0);
+    em = fmax(10.0, fmin(44.0, em));
+    return em * (v && v->font_scale > 0 ? v->font_scale : 1.0);
+}
+
+PangoLayout *rs_text_layout(cairo_t *cr, rs_font f, double px, const char *text, int markup)
+{
+    text_cache *c = cache_of(cr);
+    if (!c || !c->layout)
+        return NULL;
+    PangoFontDescription *fd = c->fd[f == RS_FONT_MONO];
+    pango_font_description_set_absolute_size(fd, px * PANGO_SCALE);
+    pango_layout_set_font_description(c->layout, fd);
+    pango_layout_set_width(c->layout, -1);
+    pango_layout_set_attributes(c->layout, NULL);
+    pango_layout_set_tabs(c->layout, NULL);
+    if (markup)
+        pango_layout_set_markup(c->layout, text, -1);
+    else
+        pango_layout_set_text(c->layout, text, -1);
+    return c->layout;
+}
+
+void rs_text_extent(PangoLayout *l, double *w, double *h)
+{
+    int iw = 0, ih = 0;
+    if (l)
+        pango_layout_get_size(l, &iw, &ih);
+    if (w)
+        *w = (double)iw / PANGO_SCALE;
+    if (h)
+        *h = (double)ih / PANGO_SCALE;
+}
+
+double rs_text(cairo_t *cr, rs_font f, double px, double x, double y, double ax, uint32_t rgb,
+               const char *markup)
+{
+    PangoLayout *l = rs_text_layout(cr, f, px, markup, 1);
+    if (!l)
+        return 0;
+    double w, h;
+    rs_text_extent(l, &w, &h);
+    rs_theme_rgb(cr, rgb);
+    cairo_move_to(cr, x - ax * w, y);
+    pango_cairo_show_layout(cr, l);
+    return w;
+}
+
+void rs_text_label(cairo_t *cr, rs_font f, double px, double x, double y, uint32_t rgb,
+                   uint32_t box, double box_alpha, const char *markup)
+{
+    PangoLayout *l = rs_text_layout(cr, f, px, markup, 1);
+    if (!l)
+        return;
+    double w, h, pad = px * 0.2;
+    rs_text_extent(l, &w, &h);
+    double bx = x - w / 2 - pad, by = y - h / 2, bw = w + 2 * pad, bh = h, rad = px * 0.25;
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, bx + bw - rad, by + rad, rad, -RS_DRAW_PI / 2, 0);
+    cairo_arc(cr, bx + bw - rad, by + bh - rad, rad, 0, RS_DRAW_PI / 2);
+    cairo_arc(cr, bx + rad, by + bh - rad, rad, RS_DRAW_PI / 2, RS_DRAW_PI);
+    cairo_arc(cr, bx + rad, by + rad, rad, RS_DRAW_PI, 1.5 * RS_DRAW_PI);
+    cairo_close_path(cr);
+    rs_theme_rgba(cr, box, box_alpha);
+    cairo_fill(cr);
+    rs_theme_rgb(cr, rgb);
+    cairo_move_to(cr, x - w / 2, y - h / 2);
+    pango_cairo_show_layout(cr, l);
+}
+
+void rs_text_escape(const char *text, char *buf, size_t n)
+{
+    size_t at = 0;
+    if (n == 0)
+        return;
+    for (const char *p = text ? text : ""; *p; p++) {
+        const char *rep = *p == '&' ? "&amp;" : *p == '<' ? "&lt;" : *p == '>' ? "&gt;"
+                        : *p == '"' ? "&quot;" : NULL;
+        size_t len = rep ? strlen(rep) : 1;
+        /* Never split a UTF-8 sequence: stop at the lead byte that does not fit. */
+        if (at + len >= n)
+            break;
+        if (!rep && ((unsigned char)*p & 0xC0) == 0xC0) {
+            size_t seq = 1;
+            while (((unsigned char)p[seq] & 0xC0) == 0x80)
+                seq++;
+            if (at + seq >= n)
+                break;
+            memcpy(buf + at, p, seq);
+            at += seq;
+            p += seq - 1;
+            continue;
+        }
+        memcpy(buf + at, rep ? rep : p, len);
+        at += len;
+    }
+    buf[at] = '\0';
+}
+
+void rs_text_cat(char *buf, size_t n, const char *fmt, ...)
+{
+    size_t at = strlen(buf);
+    if (at + 1 >= n)
+        return;
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf + at, n - at, fmt, ap);
+    va_end(ap);
+}
+
+/* Superscript digits and minus for exponents: "×10⁻⁵". */
+static const char *const sup[10] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+
+void rs_text_num(double v, int digits, char *buf, size_t n)
+{
+    if (n == 0)
+        return;
+    if (isnan(v)) {
+        snprintf(buf, n, "NaN");
+        return;
+    }
+    if (isinf(v)) {
+        snprintf(buf, n, "%s∞", v < 0 ? "−" : "");
+        return;
+    }
+    char raw[64];
+    snprintf(raw, sizeof raw, "%.*g", digits, v);
+    if (strcmp(raw, "-0") == 0)
+        snprintf(raw, sizeof raw, "0");
+    buf[0] = '\0';
+    const char *p = raw;
+    if (*p == '-') {
+        rs_text_cat(buf, n, "−");
+        p++;
+    }
+    const char *e = strchr(p, 'e');
+    if (!e) {
+        rs_text_cat(buf, n, "%s", p);
+        return;
+    }
+    rs_text_cat(buf, n, "%.*s×10", (int)(e - p), p);
+    e++;
+    if (*e == '-')
+        rs_text_cat(buf, n, "⁻");
+    if (*e == '-' || *e == '+')
+        e++;
+    while (*e == '0' && e[1])
+        e++;
+    for (; *e >= '0' && *e <= '9'; e++)
+        rs_text_cat(buf, n, "%s", sup[*e - '0']);
+}

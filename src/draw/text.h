@@ -1,0 +1,64 @@
+/*
+ * text.h — draw: text with pango, sized for a projector.
+ *
+ * Layer: draw (cairo + pango). Depends on view.h, theme.h.
+ *
+ * All panel text goes through here: DejaVu Sans for labels, DejaVu Sans Mono
+ * for code and numbers, pango markup for <sub>scripts</sub>, <b>old</b> and
+ * colour, and U+20D7 (combining arrow above) for vectors. One PangoLayout is
+ * kept per cairo_t (as cairo user data) and reused by every call, so a frame
+ * does not create and destroy a layout per label.
+ */
+#ifndef RS_DRAW_TEXT_H
+#define RS_DRAW_TEXT_H
+
+#include <stddef.h>
+
+#include <pango/pangocairo.h>
+
+#include "draw/view.h"
+
+typedef enum rs_font {
+    RS_FONT_SANS, /* DejaVu Sans: labels, titles, prose */
+    RS_FONT_MONO  /* DejaVu Sans Mono: code and aligned numbers */
+} rs_font;
+
+/* The panel's text size in logical units: grows with the panel (so a larger
+ * window or projector keeps the same proportions), times v->font_scale. */
+double rs_text_em(rs_rect r, const rs_view *v);
+
+/* Sets the reusable layout of cr to markup (or plain text if markup is 0) in
+ * font f at px logical units and returns it; owned by cr, valid until the next
+ * call on the same cr. Returns NULL only if pango cannot make a layout. */
+PangoLayout *rs_text_layout(cairo_t *cr, rs_font f, double px, const char *text, int markup);
+
+/* Logical size of a layout in cairo units. */
+void rs_text_extent(PangoLayout *l, double *w, double *h);
+
+/* Draws markup in font f at px with its top at y and its left edge at
+ * x − ax·width (ax 0 left, 0.5 centred, 1 right aligned) in colour rgb.
+ * Returns the width drawn. */
+double rs_text(cairo_t *cr, rs_font f, double px, double x, double y, double ax, uint32_t rgb,
+               const char *markup);
+
+/* Like rs_text, on a rounded box of colour box (alpha box_alpha) so that the
+ * label stays legible over lines; the box is centred at (x, y). */
+void rs_text_label(cairo_t *cr, rs_font f, double px, double x, double y, uint32_t rgb,
+                   uint32_t box, double box_alpha, const char *markup);
+
+/* Escapes &, <, > and quotes of text for pango markup into buf (n bytes,
+ * always NUL-terminated; truncated text is cut at a character boundary). */
+void rs_text_escape(const char *text, char *buf, size_t n);
+
+/* Appends printf-formatted text to buf (n bytes) at its current end. */
+void rs_text_cat(char *buf, size_t n, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+
+/* Formats v with `digits` significant digits for the panels: no "-0", "∞"
+ * and "NaN" spelled out, a proper minus sign (U+2212). */
+void rs_text_num(double v, int digits, char *buf, size_t n);
+
+#endif

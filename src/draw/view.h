@@ -1,0 +1,135 @@
+/*
+ * view.h — draw: the UI state the debugger's panels read, and the drawing API.
+ *
+ * Layer: draw (cairo + pango). Depends on core/stepper.h and cairo.
+ *
+ * Every panel is a function `rs_draw_<panel>(cairo_t *, rs_rect, const rs_view *)`
+ * that draws inside its rectangle onto whatever surface the cairo_t targets and
+ * never creates a surface of its own, so one code path draws the window, a PNG,
+ * an SVG and a PDF page. The host (the SDL2 window, an exporter, a test) owns
+ * the rs_view, changes it in response to actions, and redraws.
+ *
+ * Coordinates: all rectangles and mouse positions are in logical units, the
+ * units of the cairo_t as the host hands it over. On a HiDPI surface the host
+ * applies cairo_scale(cr, device_scale, device_scale) first and says so in
+ * device_scale, which the panels use only to keep hairlines one device pixel
+ * wide and grids legible.
+ */
+#ifndef RS_DRAW_VIEW_H
+#define RS_DRAW_VIEW_H
+
+#include <cairo.h>
+
+#include "core/stepper.h"
+
+struct rs_debugger; /* src/core/debugger.h; read only through its functions */
+
+#define RS_DRAW_PI 3.14159265358979323846 /* M_PI is not C11 */
+
+/* An axis-aligned rectangle in logical units (x, y is the top-left corner). */
+typedef struct rs_rect {
+    double x, y, w, h;
+} rs_rect;
+
+/* Colour themes; both use the Okabe-Ito palette and pair colour with line style. */
+typedef enum rs_theme_id {
+    RS_THEME_DARK,  /* dark background, for projectors (the default) */
+    RS_THEME_LIGHT, /* white background, for print and PDF handouts */
+    RS_THEME_COUNT
+} rs_theme_id;
+
+/* UI language. Labels translate; the lecture's names (Po, VV, DXTF...) never do. */
+typedef enum rs_lang {
+    RS_LANG_EN,
+    RS_LANG_PT,
+    RS_LANG_COUNT
+} rs_lang;
+
+/* The panels of the window, for rs_layout_panel and click routing. */
+typedef enum rs_panel {
+    RS_PANEL_IMAGE,     /* the physical screen, built in scan order */
+    RS_PANEL_SCHEMATIC, /* the lecture's figure in 3D */
+    RS_PANEL_CODE,      /* the scan loop with the current line */
+    RS_PANEL_EQUATIONS, /* the current pixel's line, equations, roots */
+    RS_PANEL_STATUS,    /* the status bar along the bottom */
+    RS_PANEL_COUNT
+} rs_panel;
+
+/* Preset views of the schematic's orbit camera. */
+typedef enum rs_preset {
+    RS_PRESET_BEHIND, /* from behind and a little above the observer, looking along VV */
+    RS_PRESET_SIDE,   /* from the side: VV runs left to right, UP points up */
+    RS_PRESET_TOP,    /* from above: looking down along −UP */
+    RS_PRESET_COUNT
+} rs_preset;
+
+/* Font scale limits and step (Ctrl+= and Ctrl+- multiply or divide by the step). */
+#define RS_FONT_SCALE_MIN 0.5
+#define RS_FONT_SCALE_MAX 3.0
+#define RS_FONT_SCALE_STEP 1.125
+
+/* Image zoom limits: 1 fits the whole picture in its panel. */
+#define RS_ZOOM_MIN 1.0
+#define RS_ZOOM_MAX 64.0
+
+/* What the panels draw from. Plain data: the host may change any field. */
+typedef struct rs_view {
+    const rs_stepper *st;           /* the loop being shown; may be NULL (empty panels) */
+    const struct rs_debugger *dbg;  /* breakpoints and run state; may be NULL */
+    rs_theme_id theme;
+    rs_lang lang;
+    double font_scale;   /* 1 = default text size (Ctrl+0); RS_FONT_SCALE_MIN..MAX */
+    double device_scale; /* device pixels per logical unit (2 on HiDPI), 1 by default */
+    /* Image panel. */
+    double zoom;         /* 1 = fit the panel; RS_ZOOM_MIN..MAX */
+    double pan_x, pan_y; /* image pixel shown at the panel's centre; <0 = the picture's centre */
+    /* Schematic panel: an orbit camera around the figure's centre. */
+    double yaw;      /* radians about UP; 0 looks along VV */
+    double pitch;    /* radians above the horizontal plane, within ±(π/2 − 0.01) */
+    double distance; /* zoom: 1 = the figure fits the panel, 2 = twice as large */
+    rs_preset preset; /* the preset last chosen (yaw/pitch may since have changed) */
+    /* Pointer, for full-precision tooltips: the value under it is shown with
+     * 17 significant digits. In the same logical units as the rectangles. */
+    int hover;             /* 1 if the pointer is inside the window */
+    double mouse_x, mouse_y;
+    int show_help;      /* 1: the key-help overlay is drawn over everything */
+    double frame_ms;    /* time the last frame took to draw, for the status bar; <0 hides it */
+    const char *note;   /* short run-state text for the status bar ("running", "breakpoint"), or NULL */
+} rs_view;
+
+/* ---- view state (layout.c) ------------------------------------------------ */
+void rs_view_init(rs_view *v);                 /* defaults: dark, English, scale 1, fit, behind */
+void rs_view_preset(rs_view *v, int preset);   /* sets yaw/pitch/distance of an RS_PRESET_* */
+void rs_view_font_step(rs_view *v, int dir);   /* dir > 0 larger, < 0 smaller, 0 reset to 1 */
+int rs_lang_parse(const char *name);           /* "en" or "pt" (also "pt_BR"...): RS_LANG_*, -1 if unknown */
+
+/* ---- whole window (layout.c) ---------------------------------------------- */
+/* Draws the four panels, the status bar and, if v->show_help, the key help,
+ * filling the w × h rectangle at the origin. */
+void rs_draw_window(cairo_t *cr, double w, double h, const rs_view *v);
+
+/* The rectangle of panel p (an RS_PANEL_*) in a w × h window, for routing clicks. */
+rs_rect rs_layout_panel(double w, double h, int panel);
+
+/* Panel under window point (mx, my), or -1. */
+int rs_layout_hit(double w, double h, double mx, double my);
+
+/* ---- panels --------------------------------------------------------------- */
+void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v);      /* panel_image.c */
+void rs_draw_schematic(cairo_t *cr, rs_rect r, const rs_view *v);  /* panel_schematic.c */
+void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v);       /* panel_code.c */
+void rs_draw_equations(cairo_t *cr, rs_rect r, const rs_view *v);  /* panel_equations.c */
+void rs_draw_status(cairo_t *cr, rs_rect r, const rs_view *v);     /* layout.c */
+void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v);       /* layout.c: key-help overlay */
+
+/* ---- picking -------------------------------------------------------------- */
+/* Maps window point (mx, my) to the pixel of the picture drawn in the image
+ * panel `panel` (as returned by rs_layout_panel). Returns 1 and sets *x, *y
+ * if the point is on the picture, 0 otherwise (x, y untouched). */
+int rs_pick_pixel(const rs_view *v, rs_rect panel, double mx, double my, int *x, int *y);
+
+/* Changes v->zoom by factor k keeping the picture point under (mx, my) fixed:
+ * mouse-wheel zoom in the image panel. */
+void rs_view_zoom_at(rs_view *v, rs_rect panel, double mx, double my, double k);
+
+#endif

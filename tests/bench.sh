@@ -1,0 +1,14 @@
+#!/bin/sh
+# tests/bench.sh — what `make bench` calls: the cost of one debugger step with
+# a full redraw of the window (step, draw every panel with cairo and pango,
+# upload the texture, present), on the lecture scene at 1280×720 and
+# 1920×1080. Prints the mean and the largest time per step; the budget is one
+# 60 Hz frame, 16 ms. Nothing is asserted.
+#
+# Usage: sh tests/bench.sh [BIN] [STEPS]   (BIN: build/raystep, STEPS: 300)
+# SDL_VIDEODRIVER defaults to dummy (SDL's software renderer, no screen), so
+# the numbers do not depend on a compositor or on vsync.
+BIN=${1:-build/raystep}
+STEPS=${2:-300}
+SDL_VIDEODRIVER=${SDL_VIDEODRIVER:-dummy} "$BIN" scenes/lecture.scene --bench "$STEPS" || exit 1
+echo "budget: 16 ms per step (one frame at 60 Hz)"

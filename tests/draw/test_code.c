@@ -1,0 +1,156 @@
+/*
+ * test_code.c — tests/draw: the code panel's listings and current line
+ * (panel_code.c).
+ *
+ * Layer: tests (Criterion). Depends on draw, core, cairo.
+ *
+ * The lecture scene has 4 objects, so a pixel takes 4 + 3 = 7 sub-steps:
+ * build V, test objects 0..3, choose, write. Position p·7 + k is sub-step k
+ * of pixel p; pixel 16 is (0, 1), the first of the second row.
+ */
+#include <string.h>
+
+#include <criterion/criterion.h>
+
+#include "draw/fixture.h"
+#include "draw/layout.h"
+
+static fixture f;
+
+static void teardown(void) { fixture_free(&f); }
+
+/* Loads with reading r and moves to position pos. */
+static void at(rs_reading r, long long pos)
+{
+    cr_assert(fixture_load(&f, r));
+    cr_assert_eq(f.st.per_pixel, 7);
+    rs_stepper_seek(&f.st, pos);
+}
+
+TestSuite(code, .fini = teardown);
+
+Test(code, as_written_is_the_printed_text)
+{
+    rs_code c;
+    rs_code_listing(rs_reading_as_written(), RS_LANG_EN, &c);
+    cr_expect(c.verbatim);
+    cr_assert_eq(c.n, 18, "17 lines and the extra brace");
+    cr_expect_str_eq(c.line[0], "V = VV0;");
+    cr_expect_str_eq(c.line[5], "    if (intersec(V)) putpixel(x,y,cor);");
+    cr_expect_str_eq(c.line[6], "    V.x = V.x + DXTF.x; /* move V one */");
+    cr_expect_str_eq(c.line[10], "  V.x = VV0.x ; /* bring V back */");
+    cr_expect_str_eq(c.line[16], "}");
+    cr_expect_str_eq(c.line[17], "}");
+    rs_code_listing(rs_reading_as_written(), RS_LANG_PT, &c);
+    cr_expect_str_eq(c.line[10], "  V.x = VV0.x ; /* volta V para */", "Portuguese: the notes' own comments");
+    cr_expect_str_eq(c.line[15], "  V.z = V.z + DYTF.z; /* baixo */");
+}
+
+Test(code, fixed_is_direct)
+{
+    rs_code c;
+    rs_code_listing(rs_reading_fixed(), RS_LANG_EN, &c);
+    cr_expect(!c.verbatim);
+    cr_assert_eq(c.n, 8);
+    cr_expect_str_eq(c.line[4], "    V = VV0 + (x+½)·DXTF + (y+½)·DYTF;");
+    for (int i = 0; i < c.n; i++)
+        cr_expect_null(strstr(c.line[i], "VV0.x"), "no row reset in the direct loop");
+}
+
+Test(code, row_reset_fixed_restarts_the_row)
+{
+    rs_code c;
+    rs_reading r = {RS_SLIP_ALL & ~RS_SLIP_ROW_RESET, RS_STEPPING_INCREMENTAL};
+    rs_code_listing(r, RS_LANG_EN, &c);
+    int saves = 0, restarts = 0;
+    for (int i = 0; i < c.n; i++) {
+        saves += strncmp(c.line[i], "  R = V;", 8) == 0;
+        restarts += strncmp(c.line[i], "  V = R + DYTF;", 15) == 0;
+        cr_expect_null(strstr(c.line[i], "V.x = VV0.x"));
+    }
+    cr_expect_eq(saves, 1);
+    cr_expect_eq(restarts, 1);
+}
+
+Test(code, pixel_centres_start_from_S)
+{
+    rs_code c;
+    rs_reading r = {RS_SLIP_ROW_RESET, RS_STEPPING_INCREMENTAL};
+    rs_code_listing(r, RS_LANG_EN, &c);
+    cr_expect_str_eq(c.line[0], "S = VV0 + ½·DXTF + ½·DYTF;");
+    cr_expect_str_eq(c.line[1], "V = S;");
+    int found = 0;
+    for (int i = 0; i < c.n; i++)
+        found |= strncmp(c.line[i], "  V.x = S.x ;", 13) == 0;
+    cr_expect(found, "the printed reset, to the first ray's x");
+}
+
+/* As written: building V is "V = VV0;" at (0,0), the DXTF lines within a
+ * row, the row's end code at the start of the next; testing and choosing are
+ * intersec(V); writing is putpixel. */
+Test(code, as_written_lines_follow_the_phase)
+{
+    at(rs_reading_as_written(), 0);
+    cr_expect_eq(rs_code_current_line(&f.st, RS_LANG_EN), 0);
+    rs_stepper_seek(&f.st, 1);
+    cr_expect_eq(f.st.phase, RS_PHASE_TEST);
+    cr_expect_eq(rs_code_current_line(&f.st, RS_LANG_EN), 5);
+    rs_stepper_seek(&f.st, 5);
+    cr_expect_eq(f.st.phase, RS_PHASE_CHOOSE);
+    cr_expect_eq(rs_code_current_line(&f.st, RS_LANG_EN), 5);
+    rs_stepper_seek(&f.st, 7);
+    cr_expect(f.st.phase == RS_PHASE_BUILD_V && f.st.x == 1);
+    rs_code c;
+    rs_code_listing(f.st.cam.reading, RS_LANG_EN, &c);
+    rs_code_mark m = rs_code_current(&f.st, &c);
+    cr_expect(m.line == 6 && m.nlines == 3, "V.x, V.y, V.z = V + DXTF: got %d+%d", m.line, m.nlines);
+    rs_stepper_seek(&f.st, 16 * 7);
+    m = rs_code_current(&f.st, &c);
+    cr_expect(f.st.x == 0 && f.st.y == 1);
+    cr_expect(m.line == 10 && m.nlines == 6, "V.x = VV0.x ; ... V.z + DYTF.z: got %d+%d", m.line, m.nlines);
+}
+
+Test(code, test_and_write_mark_their_part_of_the_line)
+{
+    at(rs_reading_fixed(), 2);
+    rs_code c;
+    rs_code_listing(f.st.cam.reading, RS_LANG_EN, &c);
+    rs_code_mark m = rs_code_current(&f.st, &c);
+    cr_expect_eq(m.line, 5);
+    cr_expect_eq(m.nlines, 1);
+    cr_expect_eq(strncmp(c.line[5] + m.col0, "if (intersec(V))", (size_t)(m.col1 - m.col0)), 0);
+    cr_expect_eq(m.col1 - m.col0, (int)strlen("if (intersec(V))"));
+    rs_stepper_seek(&f.st, 6);
+    cr_expect_eq(f.st.phase, RS_PHASE_WRITE);
+    m = rs_code_current(&f.st, &c);
+    cr_expect_eq(m.line, 5);
+    cr_expect_eq(strncmp(c.line[5] + m.col0, "putpixel(x,y,cor);", (size_t)(m.col1 - m.col0)), 0);
+    rs_stepper_seek(&f.st, 7 * 40);
+    cr_expect_eq(rs_code_current_line(&f.st, RS_LANG_EN), 4, "the direct formula builds V");
+    rs_stepper_seek(&f.st, f.st.total);
+    cr_expect_eq(rs_code_current_line(&f.st, RS_LANG_EN), -1, "nothing runs after the frame");
+}
+
+/* The highlighted line is drawn: the current-line colour fills a band at the
+ * height of line 5 and not at line 1. */
+Test(code, highlight_is_drawn_on_the_line)
+{
+    at(rs_reading_fixed(), 2);
+    cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 500, 700);
+    cairo_t *cr = cairo_create(sf);
+    rs_draw_code(cr, (rs_rect){0, 0, 500, 700}, &f.view);
+    cairo_destroy(cr);
+    const uint32_t hl = rs_theme_get(RS_THEME_DARK)->hl_bg;
+    long rows_lit = 0;
+    int first = -1;
+    for (int y = 0; y < 700; y++)
+        if (surface_rgb(sf, 2, y) == hl || surface_rgb(sf, 30, y) == hl) {
+            rows_lit++;
+            if (first < 0)
+                first = y;
+        }
+    cr_expect_gt(rows_lit, 10, "a band as tall as a line");
+    cr_expect_lt(rows_lit, 60, "one line, not the listing");
+    cr_expect_gt(first, 100, "below the title and the first lines");
+    cairo_surface_destroy(sf);
+}

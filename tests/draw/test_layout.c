@@ -1,0 +1,136 @@
+/*
+ * test_layout.c — tests/draw: window layout, view state, status bar and key
+ * help (layout.c).
+ *
+ * Layer: tests (Criterion). Depends on draw, core, cairo.
+ */
+#include <string.h>
+
+#include <criterion/criterion.h>
+
+#include "draw/fixture.h"
+#include "draw/layout.h"
+
+static int inside(rs_rect a, double w, double h) { return a.x >= 0 && a.y >= 0 && a.x + a.w <= w && a.y + a.h <= h; }
+
+static int overlap(rs_rect a, rs_rect b)
+{
+    return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
+}
+
+static void check_layout(double w, double h)
+{
+    for (int p = 0; p < RS_PANEL_COUNT; p++) {
+        rs_rect a = rs_layout_panel(w, h, p);
+        cr_expect(inside(a, w, h), "panel %d inside %g × %g", p, w, h);
+        cr_expect(a.w > 0 && a.h > 0);
+        for (int q = p + 1; q < RS_PANEL_COUNT; q++)
+            cr_expect(!overlap(a, rs_layout_panel(w, h, q)), "panels %d and %d overlap", p, q);
+        cr_expect_eq(rs_layout_hit(w, h, a.x + a.w / 2, a.y + a.h / 2), p);
+    }
+    rs_rect s = rs_layout_panel(w, h, RS_PANEL_STATUS);
+    cr_expect_eq(s.y + s.h, h, "the status bar runs along the bottom");
+    cr_expect_eq(s.w, w);
+}
+
+Test(layout, panels_tile_the_window)
+{
+    check_layout(1280, 720);
+    check_layout(1920, 1080);
+    check_layout(800, 800); /* square: the 2 × 2 grid */
+    cr_expect_eq(rs_layout_hit(1280, 720, -5, 10), -1);
+}
+
+Test(layout, picture_and_schematic_share_a_column)
+{
+    rs_rect i = rs_layout_panel(1280, 720, RS_PANEL_IMAGE), s = rs_layout_panel(1280, 720, RS_PANEL_SCHEMATIC);
+    rs_rect c = rs_layout_panel(1280, 720, RS_PANEL_CODE), e = rs_layout_panel(1280, 720, RS_PANEL_EQUATIONS);
+    cr_expect_eq(i.x, s.x);
+    cr_expect_lt(i.y, s.y);
+    cr_expect(i.x < c.x && c.x < e.x, "then the code, then the equations");
+    cr_expect_gt(c.h, 2 * i.h - 20, "code and equations get the full height");
+}
+
+Test(layout, view_defaults_and_steps)
+{
+    rs_view v;
+    rs_view_init(&v);
+    cr_expect(v.theme == RS_THEME_DARK && v.lang == RS_LANG_EN && v.font_scale == 1 && v.zoom == 1);
+    cr_expect(v.st == NULL && v.dbg == NULL && !v.show_help && v.frame_ms < 0);
+    for (int i = 0; i < 50; i++)
+        rs_view_font_step(&v, 1);
+    cr_expect_eq(v.font_scale, RS_FONT_SCALE_MAX);
+    rs_view_font_step(&v, -1);
+    cr_expect_lt(v.font_scale, RS_FONT_SCALE_MAX);
+    rs_view_font_step(&v, 0);
+    cr_expect_eq(v.font_scale, 1);
+    rs_view_preset(&v, RS_PRESET_TOP);
+    cr_expect(v.preset == RS_PRESET_TOP && v.pitch > 1.5);
+    rs_view_preset(&v, 99);
+    cr_expect_eq(v.preset, RS_PRESET_BEHIND, "an unknown preset is the first one");
+    cr_expect_eq(rs_lang_parse("pt_BR.UTF-8"), RS_LANG_PT);
+    cr_expect_eq(rs_lang_parse("en"), RS_LANG_EN);
+    cr_expect_eq(rs_lang_parse("fr"), -1);
+    cr_expect_eq(rs_lang_parse("english"), -1);
+}
+
+Test(layout, status_names_the_reading_and_the_pixel)
+{
+    fixture f;
+    char b[512];
+    cr_assert(fixture_load(&f, rs_reading_as_written()));
+    rs_stepper_seek(&f.st, rs_stepper_pixel_end(&f.st, 14, 8));
+    f.view.frame_ms = 2.25;
+    f.view.note = "paused";
+    rs_status_text(&f.view, b, sizeof b);
+    cr_expect(strstr(b, "as written (row-reset, upside-down, square-screen, corner-rays)"), "%s", b);
+    cr_expect(strstr(b, "incremental"));
+    cr_expect(strstr(b, "pixel (14, 8) of 16×12"), "%s", b);
+    cr_expect(strstr(b, "rays 143"), "8 rows of 16 and 15 more: %s", b);
+    cr_expect(strstr(b, "2.2 ms") || strstr(b, "2.3 ms"));
+    cr_expect(strstr(b, "paused"));
+    f.view.lang = RS_LANG_PT;
+    rs_status_text(&f.view, b, sizeof b);
+    cr_expect(strstr(b, "como impresso"));
+    fixture_free(&f);
+    cr_assert(fixture_load(&f, rs_reading_fixed()));
+    rs_status_text(&f.view, b, sizeof b);
+    cr_expect(strstr(b, "fixed · direct"), "%s", b);
+    cr_expect(strstr(b, "before the first pixel"));
+    fixture_free(&f);
+}
+
+Test(layout, key_help_lists_every_key)
+{
+    static const char *const keys[] = {"F10", "F11", "Shift+F11", "Shift+F10", "F5", "Space", "PgDn",
+                                       "PgUp", "Ctrl+=", "Ctrl+-", "Ctrl+0", "T", "?", "←", "→"};
+    for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) {
+        int found = 0;
+        for (int i = 0; i < rs_key_help_count && !found; i++) {
+            const char *s = rs_key_help_table[i].keys;
+            /* Keys are separated by two spaces in a row. */
+            for (const char *p = s ? strstr(s, keys[k]) : NULL; p && !found; p = strstr(p + 1, keys[k])) {
+                size_t n = strlen(keys[k]);
+                found = (p == s || p[-1] == ' ') && (p[n] == '\0' || p[n] == ' ');
+            }
+        }
+        cr_expect(found, "key %s is in the help", keys[k]);
+    }
+    for (int i = 0; i < rs_key_help_count; i++)
+        cr_expect(rs_key_help_table[i].en && rs_key_help_table[i].pt, "row %d has both languages", i);
+}
+
+Test(layout, progress_of_a_pixel)
+{
+    fixture f;
+    cr_assert(fixture_load(&f, rs_reading_fixed()));
+    rs_progress p = rs_progress_of(&f.st);
+    cr_expect(p.x == -1 && !p.built);
+    rs_stepper_seek(&f.st, 7 * 20 + 3); /* pixel 20 = (4, 1): V built, objects 0 and 1 tested */
+    p = rs_progress_of(&f.st);
+    cr_expect(p.x == 4 && p.y == 1 && p.built && p.tested == 2 && !p.chosen && !p.written);
+    rs_stepper_seek(&f.st, 7 * 21);
+    p = rs_progress_of(&f.st);
+    cr_expect(p.x == 4 && p.tested == 4 && p.chosen && p.written);
+    fixture_free(&f);
+}

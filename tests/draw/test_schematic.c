@@ -1,0 +1,128 @@
+/*
+ * test_schematic.c — tests/draw: the schematic's projection (project.c,
+ * panel_schematic.c).
+ *
+ * Layer: tests (Criterion). Depends on draw, core, cairo.
+ *
+ * Hand-worked numbers, lecture scene: Po = (4, 3, 10), Pa = (0, 1, 0), so
+ * VV = (−4, −2, −10). Made horizontal, VV is (−4, 0, −10), of length √116 =
+ * 10.7703; Po is 2 above Pa. From the side (VV left to right, UP up) Pa lies
+ * 10.7703·scale to the right of Po and 2·scale below it; from above, Pa lies
+ * straight up the panel from Po, 10.7703·scale away.
+ */
+#include <math.h>
+
+#include <criterion/criterion.h>
+
+#include "draw/fixture.h"
+#include "draw/layout.h"
+#include "draw/project.h"
+
+static fixture f;
+static const rs_rect panel = {0, 0, 800, 600};
+
+static void setup(void) { cr_assert(fixture_load(&f, rs_reading_fixed())); }
+static void teardown(void) { fixture_free(&f); }
+
+TestSuite(schematic, .init = setup, .fini = teardown);
+
+static void project(rs_proj *p, vec3 q, double *x, double *y) { rs_proj_point(p, q, x, y); }
+
+Test(schematic, side_view)
+{
+    rs_proj p;
+    double ox, oy, ax, ay;
+    rs_view_preset(&f.view, RS_PRESET_SIDE);
+    cr_assert(rs_schematic_proj(&f.view, panel, &p));
+    project(&p, f.st.cam.d.Po, &ox, &oy);
+    project(&p, f.st.cam.d.Pa, &ax, &ay);
+    cr_expect_float_eq(ax - ox, sqrt(116) * p.scale, 1e-6 * p.scale);
+    cr_expect_float_eq(ay - oy, 2 * p.scale, 1e-6 * p.scale, "Pa is below Po: y grows down the panel");
+}
+
+Test(schematic, top_view)
+{
+    rs_proj p;
+    double ox, oy, ax, ay;
+    rs_view_preset(&f.view, RS_PRESET_TOP);
+    cr_assert(rs_schematic_proj(&f.view, panel, &p));
+    project(&p, f.st.cam.d.Po, &ox, &oy);
+    project(&p, f.st.cam.d.Pa, &ax, &ay);
+    cr_expect_float_eq(ax, ox, 1e-6 * p.scale);
+    cr_expect_float_eq(oy - ay, sqrt(116) * p.scale, 1e-6 * p.scale);
+}
+
+Test(schematic, behind_view_puts_po_in_front_of_the_screen)
+{
+    rs_proj p;
+    rs_view_preset(&f.view, RS_PRESET_BEHIND);
+    cr_assert(rs_schematic_proj(&f.view, panel, &p));
+    cr_expect_lt(rs_proj_depth(&p, f.st.cam.d.Po), rs_proj_depth(&p, f.st.cam.d.Pa),
+                 "from behind the observer, Po is nearer the viewer than Pa");
+    double ox, oy, ax, ay;
+    project(&p, f.st.cam.d.Po, &ox, &oy);
+    project(&p, f.st.cam.d.Pa, &ax, &ay);
+    cr_expect_gt(oy, ay, "seen from above and behind, Po is lower on the panel than Pa");
+}
+
+Test(schematic, figure_fits_the_panel)
+{
+    rs_proj p;
+    cr_assert(rs_schematic_proj(&f.view, panel, &p));
+    const rs_camera *c = &f.st.cam;
+    vec3 o = v3_add(c->d.Po, c->VV0);
+    vec3 q[4] = {o, v3_add(o, v3_scale(c->DXTF, 16)), v3_add(o, v3_scale(c->DYTF, 12)),
+                 v3_add(o, v3_add(v3_scale(c->DXTF, 16), v3_scale(c->DYTF, 12)))};
+    for (int i = 0; i < 4; i++) {
+        double x, y;
+        project(&p, q[i], &x, &y);
+        cr_expect(x > 0 && x < panel.w && y > 0 && y < panel.h, "screen corner %d at (%g, %g)", i, x, y);
+    }
+    double x, y;
+    project(&p, c->d.Po, &x, &y);
+    cr_expect(x > 0 && x < panel.w && y > 0 && y < panel.h);
+}
+
+Test(schematic, zoom_scales_about_the_centre)
+{
+    rs_proj p1, p2;
+    cr_assert(rs_schematic_proj(&f.view, panel, &p1));
+    f.view.distance = 2;
+    cr_assert(rs_schematic_proj(&f.view, panel, &p2));
+    cr_expect_float_eq(p2.scale, 2 * p1.scale, 1e-9 * p1.scale);
+}
+
+Test(schematic, po_is_drawn_where_projected)
+{
+    rs_proj p;
+    double ox, oy;
+    rs_view_preset(&f.view, RS_PRESET_SIDE);
+    rs_stepper_seek(&f.st, rs_stepper_pixel_end(&f.st, 3, 4));
+    cr_assert(rs_schematic_proj(&f.view, panel, &p));
+    project(&p, f.st.cam.d.Po, &ox, &oy);
+    cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 800, 600);
+    cairo_t *cr = cairo_create(sf);
+    rs_draw_schematic(cr, panel, &f.view);
+    cr_expect_eq(cairo_status(cr), CAIRO_STATUS_SUCCESS);
+    cairo_destroy(cr);
+    cr_expect(surface_has_near(sf, ox, oy, 1, rs_theme_get(RS_THEME_DARK)->fg), "Po's dot at (%g, %g)", ox, oy);
+    cairo_surface_destroy(sf);
+}
+
+/* Seen edge-on, the virtual screen's map to the panel cannot be inverted;
+ * drawing must not put cairo into an error state. */
+Test(schematic, edge_on_screen_draws_cleanly)
+{
+    f.view.yaw = -RS_DRAW_PI / 2;
+    rs_stepper_seek(&f.st, rs_stepper_pixel_end(&f.st, 8, 6));
+    for (double pitch = -1.5; pitch <= 1.5; pitch += 0.25) {
+        f.view.pitch = pitch;
+        cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 400, 300);
+        cairo_t *cr = cairo_create(sf);
+        rs_draw_schematic(cr, (rs_rect){0, 0, 400, 300}, &f.view);
+        cr_expect_eq(cairo_status(cr), CAIRO_STATUS_SUCCESS, "pitch %g: %s", pitch,
+                     cairo_status_to_string(cairo_status(cr)));
+        cairo_destroy(cr);
+        cairo_surface_destroy(sf);
+    }
+}
