@@ -101,7 +101,7 @@ typedef struct rs_kind_info {
     const char *equation;     /* implicit equation in the lecture's notation */
 } rs_kind_info;
 
-/* The table, indexed by rs_kind. Rows for kinds not built yet have name NULL. */
+/* The table, indexed by rs_kind: one row per kind. */
 extern const rs_kind_info *const rs_kinds[RS_KIND_COUNT];
 
 /* Looks a statement name up; returns its kind or -1. */
