@@ -227,6 +227,8 @@ Test(app, breakpoint_keys)
     rs_app_iterate(app, 0);
     cr_expect(dbg()->on_edge && dbg()->on_neg_root && dbg()->on_nan);
     cr_expect_eq(dbg()->hit_mask, 2);
+    cr_expect(strstr(rs_app_view(app)->note, "break: hit 1, edge, s < 0, NaN"), "note: %s",
+              rs_app_view(app)->note);
     key(SDLK_b, KMOD_LSHIFT);
     rs_app_iterate(app, 0);
     cr_expect(!dbg()->on_edge && dbg()->hit_mask == 0);

@@ -1,6 +1,6 @@
 /*
- * test_reference.c — the lecture scene's picture against checked-in reference
- * PNGs, in the fixed reading and as written.
+ * test_reference.c — pictures against checked-in reference PNGs: the lecture
+ * scene in the fixed reading and as written, and a scene with every object kind.
  *
  * Tolerance: every channel within 2 of the reference, except that at most
  * 0.5% of the pixels may differ more. Colours are the lecture's flat `cor`, so
@@ -9,6 +9,7 @@
  * may round to the other object.
  *
  * Regenerate (after a deliberate change, and look at the pictures):
+ *   build/raystep render scenes/shapes.scene -o tests/ref/shapes.png
  *   build/raystep render scenes/lecture.scene -o tests/ref/lecture.png
  *   build/raystep render scenes/lecture.scene --as-written -o tests/ref/lecture-as-written.png
  */
@@ -18,13 +19,13 @@
 
 #include "core/render.h"
 
-static void compare(rs_reading r, const char *ref)
+static void compare(const char *scene, rs_reading r, const char *ref)
 {
     rs_scene s;
     rs_error e;
     rs_camera c;
     rs_image im;
-    cr_assert_eq(rs_scene_load(&s, "scenes/lecture.scene", &e), RS_OK, "%s", e.msg);
+    cr_assert_eq(rs_scene_load(&s, scene, &e), RS_OK, "%s", e.msg);
     cr_assert_eq(rs_scene_camera(&s, r, &c, &e), RS_OK, "%s", e.msg);
     cr_assert_eq(rs_image_init(&im, c.d.Tx, c.d.Ty, &e), RS_OK);
     rs_render(&s, &c, RS_FORMULA_STABLE, &im, NULL);
@@ -52,9 +53,18 @@ static void compare(rs_reading r, const char *ref)
     rs_scene_free(&s);
 }
 
-Test(reference, lecture_scene_fixed) { compare(rs_reading_fixed(), "tests/ref/lecture.png"); }
+Test(reference, lecture_scene_fixed)
+{
+    compare("scenes/lecture.scene", rs_reading_fixed(), "tests/ref/lecture.png");
+}
 
 Test(reference, lecture_scene_as_written)
 {
-    compare(rs_reading_as_written(), "tests/ref/lecture-as-written.png");
+    compare("scenes/lecture.scene", rs_reading_as_written(), "tests/ref/lecture-as-written.png");
+}
+
+/* One object of every kind: sphere, plane, disk, triangle, box, cylinder, cone, torus. */
+Test(reference, every_object_kind)
+{
+    compare("scenes/shapes.scene", rs_reading_fixed(), "tests/ref/shapes.png");
 }
