@@ -12,6 +12,7 @@
  * only when an action, a tick, the pointer or the window changed something.
  */
 #include "app/app.h"
+#include "core/options.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -108,23 +109,20 @@ static int parse_opts(app_opts *o, int argc, char **argv)
     for (int i = 0; i < argc; i++) {
         const char *opt = argv[i], *v = NULL;
         int missing = 0;
-        rs_error e;
-        if (strcmp(opt, "--as-written") == 0) {
-            o->reading = rs_reading_as_written();
-        } else if ((v = value_of("--errata", argc, argv, &i, &missing))) {
-            if (rs_errata_parse(v, &o->reading.errata, &e) != RS_OK) {
-                fprintf(stderr, "raystep: --errata: %s\n", e.msg);
-                return 2;
-            }
-        } else if ((v = value_of("--stepping", argc, argv, &i, &missing))) {
-            if (strcmp(v, "incremental") && strcmp(v, "direct"))
-                goto bad;
-            o->reading.stepping = v[0] == 'i' ? RS_STEPPING_INCREMENTAL : RS_STEPPING_DIRECT;
-        } else if ((v = value_of("--formula", argc, argv, &i, &missing))) {
-            if (strcmp(v, "stable") && strcmp(v, "naive"))
-                goto bad;
-            o->formula = v[0] == 'n' ? RS_FORMULA_NAIVE : RS_FORMULA_STABLE;
-        } else if ((v = value_of("--screenshot", argc, argv, &i, &missing))) {
+        rs_options ro = {o->reading, o->formula};
+        char msg[300];
+        rs_take took = rs_options_take(&ro, argc, argv, &i, msg, sizeof msg);
+        if (took == RS_TAKE_ERROR) {
+            fprintf(stderr, "raystep: %s\n", msg);
+            return 2;
+        }
+        if (took == RS_TAKE_YES) {
+            o->reading = ro.reading;
+            o->formula = ro.formula;
+            i--; /* the loop's i++ steps past what was taken */
+            continue;
+        }
+        if ((v = value_of("--screenshot", argc, argv, &i, &missing))) {
             o->screenshot = v;
         } else if ((v = value_of("--actions", argc, argv, &i, &missing))) {
             o->actions = v;
@@ -514,6 +512,9 @@ int rs_app_open(rs_app **out, int argc, char **argv)
         free(a);
         return 2;
     }
+    /* a desktop tool, not a game: keep the compositor and the screensaver */
+    SDL_SetHint(SDL_HINT_VIDEO_X11_NET_WM_BYPASS_COMPOSITOR, "0");
+    SDL_SetHint(SDL_HINT_VIDEO_ALLOW_SCREENSAVER, "1");
     if (!display_expected() || SDL_Init(SDL_INIT_VIDEO) != 0) {
         if (display_expected())
             fprintf(stderr, "raystep: SDL: %s\n", SDL_GetError());

@@ -163,7 +163,7 @@ static int drag(rs_pointer *p, double dx, double dy, rs_action *a)
         d.dy = dy;
     } else if (p->panel == RS_PANEL_SCHEMATIC) {
         d.kind = RS_ACT_ORBIT;
-        d.dx = -dx * ORBIT_PER_UNIT;
+        d.dx = dx * ORBIT_PER_UNIT; /* grab and turn: what is near follows the pointer */
         d.dy = dy * ORBIT_PER_UNIT;
     } else {
         return 0;

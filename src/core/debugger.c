@@ -72,8 +72,8 @@ static rs_status rebuild(rs_debugger *d, rs_reading r, rs_formula f, rs_error *e
 
 /* Winner of the pixel to the left of the one being computed at the current
  * position: an object, -1 for a miss, or -2 at the start of a row (no left
- * neighbour). A seek there
- * and back costs at most one pixel's replay: the stepper rebuilds both exactly. */
+ * neighbour). A seek there and back costs at most one pixel's replay, and
+ * the stepper rebuilds both positions exactly. */
 static int left_winner(rs_debugger *d)
 {
     rs_stepper *st = &d->st;

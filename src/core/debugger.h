@@ -11,6 +11,9 @@
  * is shown (zoom, orbit, theme...) are listed here too, so that one list names
  * every input, but the controller leaves them to the host, which applies them
  * to its own view state.
+ *
+ * Times and speeds are the host's wall clock, in double whatever `real` is:
+ * they pace the loop and never enter the lecture's formulas.
  */
 #ifndef RS_DEBUGGER_H
 #define RS_DEBUGGER_H

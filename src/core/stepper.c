@@ -103,6 +103,7 @@ unsigned rs_stepper_step(rs_stepper *st)
             st->V = v3_add(st->V, st->cam.DXTF);
         st->k = 0;
         st->best = st->winner = -1;
+        st->color = 0; /* chosen in RS_PHASE_CHOOSE */
         st->counts.primary++;
         if (!v3_isfinite(st->V))
             ev |= RS_EV_NAN;

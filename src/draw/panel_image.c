@@ -119,18 +119,25 @@ void rs_view_zoom_at(rs_view *v, rs_rect panel, double mx, double my, double k)
         v->pan_x = v->pan_y = -1;
 }
 
-/* Diagonal hatching over rectangle (x, y, w, h), clipped to it. */
-static void hatch(cairo_t *cr, double x, double y, double w, double h, double step)
+/* Diagonal hatching over rectangle (x, y, w, h): one fill with a repeating
+ * linear gradient of hard stops, so the cost does not grow with the number
+ * of stripes (stroking each stripe was most of the panel's time), and PDF and
+ * SVG pages get a single shading. */
+static void hatch(cairo_t *cr, uint32_t rgb, double alpha, double x, double y, double w, double h,
+                  double step, double lw)
 {
-    cairo_save(cr);
+    cairo_pattern_t *g = cairo_pattern_create_linear(x, y, x + step / 2, y + step / 2);
+    double r = ((rgb >> 16) & 0xff) / 255.0, gr = ((rgb >> 8) & 0xff) / 255.0, b = (rgb & 0xff) / 255.0;
+    double on = fmin(0.5, lw / (step * 0.7071));
+    cairo_pattern_add_color_stop_rgba(g, 0, r, gr, b, alpha);
+    cairo_pattern_add_color_stop_rgba(g, on, r, gr, b, alpha);
+    cairo_pattern_add_color_stop_rgba(g, on, r, gr, b, 0);
+    cairo_pattern_add_color_stop_rgba(g, 1, r, gr, b, 0);
+    cairo_pattern_set_extend(g, CAIRO_EXTEND_REPEAT);
     cairo_rectangle(cr, x, y, w, h);
-    cairo_clip(cr);
-    for (double d = -h; d < w; d += step) {
-        cairo_move_to(cr, x + d, y + h);
-        cairo_line_to(cr, x + d + h, y);
-    }
-    cairo_stroke(cr);
-    cairo_restore(cr);
+    cairo_set_source(cr, g);
+    cairo_fill(cr);
+    cairo_pattern_destroy(g);
 }
 
 /* Covers the pixels at index ≥ first (row-major) of the picture. */
@@ -148,24 +155,27 @@ static void cover_unscanned(cairo_t *cr, const rs_theme *t, rs_rect pic, double 
         rs_theme_rgb(cr, t->unscanned);
         cairo_rectangle(cr, part[i].x, part[i].y, part[i].w, part[i].h);
         cairo_fill(cr);
-        rs_theme_rgba(cr, t->muted, 0.35);
-        cairo_set_line_width(cr, lw);
-        hatch(cr, part[i].x, part[i].y, part[i].w, part[i].h, fmax(6 * lw, 7));
+        hatch(cr, t->muted, 0.35, part[i].x, part[i].y, part[i].w, part[i].h, fmax(6 * lw, 7), lw);
     }
 }
 
-/* Grid lines between cells, one path, thinned so lines stay ≥ 4 units apart. */
+/* Grid lines between cells, when cells are at least 5 units wide. */
 static void grid(cairo_t *cr, const rs_theme *t, rs_rect pic, double s, int Tx, int Ty, rs_rect clip,
                  double lw)
 {
     if (s < 5)
         return;
+    rs_theme_rgba(cr, t->role[RS_ROLE_GRID].rgb, s >= 12 ? 0.9 : 0.5);
+    cairo_set_line_width(cr, lw);
+    /* One stroke per line: cairo rasterises many short strokes faster than
+     * one path of crossing lines. */
     for (int x = 0; x <= Tx; x++) {
         double gx = pic.x + x * s;
         if (gx < clip.x - 1 || gx > clip.x + clip.w + 1)
             continue;
         cairo_move_to(cr, gx, fmax(pic.y, clip.y));
         cairo_line_to(cr, gx, fmin(pic.y + pic.h, clip.y + clip.h));
+        cairo_stroke(cr);
     }
     for (int y = 0; y <= Ty; y++) {
         double gy = pic.y + y * s;
@@ -173,10 +183,8 @@ static void grid(cairo_t *cr, const rs_theme *t, rs_rect pic, double s, int Tx, 
             continue;
         cairo_move_to(cr, fmax(pic.x, clip.x), gy);
         cairo_line_to(cr, fmin(pic.x + pic.w, clip.x + clip.w), gy);
+        cairo_stroke(cr);
     }
-    rs_theme_rgba(cr, t->role[RS_ROLE_GRID].rgb, s >= 12 ? 0.9 : 0.5);
-    cairo_set_line_width(cr, lw);
-    cairo_stroke(cr);
 }
 
 /* Pixel numbers along the top and the left edge, every k-th so they do not touch. */

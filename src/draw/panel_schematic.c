@@ -239,14 +239,15 @@ static void draw_plane(cairo_t *cr, const fig *f, const rs_object *o)
     cairo_set_line_width(cr, f->lw);
     cairo_set_dash(cr, NULL, 0, 0);
     cairo_stroke(cr);
+    set_rgb(cr, o->color, 0.3);
+    cairo_set_line_width(cr, f->lw * 0.7);
     for (int i = 1; i < 8; i++) {
         real s = -h + 2 * h * (real)i / 8;
         line3(cr, f, v3_add(C, v3_add(v3_scale(a, s), v3_scale(b, -h))), v3_add(C, v3_add(v3_scale(a, s), v3_scale(b, h))));
+        cairo_stroke(cr);
         line3(cr, f, v3_add(C, v3_add(v3_scale(a, -h), v3_scale(b, s))), v3_add(C, v3_add(v3_scale(a, h), v3_scale(b, s))));
+        cairo_stroke(cr);
     }
-    set_rgb(cr, o->color, 0.3);
-    cairo_set_line_width(cr, f->lw * 0.7);
-    cairo_stroke(cr);
 }
 
 /* A sphere is a circle in orthographic projection; the radial fill, lit from
@@ -479,16 +480,19 @@ static void draw_screen(cairo_t *cr, const fig *f, int cx, int cy, const rs_view
     const rs_camera *c = f->c;
     vec3 o = v3_add(c->d.Po, c->VV0);
     vec3 X = v3_scale(c->DXTF, (real)Tx), Y = v3_scale(c->DYTF, (real)Ty);
+    /* One stroke per line: cairo rasterises many short strokes faster than
+     * one path of crossing lines. */
+    rs_theme_stroke_style(cr, f->t, RS_ROLE_GRID, f->lw);
     for (int i = 0; i <= Tx; i += kx) {
         vec3 a = v3_add(o, v3_scale(c->DXTF, (real)i));
         line3(cr, f, a, v3_add(a, Y));
+        cairo_stroke(cr);
     }
     for (int j = 0; j <= Ty; j += ky) {
         vec3 a = v3_add(o, v3_scale(c->DYTF, (real)j));
         line3(cr, f, a, v3_add(a, X));
+        cairo_stroke(cr);
     }
-    rs_theme_stroke_style(cr, f->t, RS_ROLE_GRID, f->lw);
-    cairo_stroke(cr);
     if (kx > 1 || ky > 1) {
         char note[128];
         snprintf(note, sizeof note, RS_TR(v, "virtual screen %d × %d: grid lines every %d × %d pixels",

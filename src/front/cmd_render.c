@@ -15,7 +15,7 @@
 #include "core/render.h"
 #include "core/scene.h"
 #include "draw/png.h"
-#include "options.h"
+#include "core/options.h"
 
 /* Reads the command line into *o, *scene and *out. Returns 1, or prints the
  * problem and returns 0. */

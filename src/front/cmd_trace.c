@@ -19,7 +19,7 @@
 #include "commands.h"
 #include "core/stepper.h"
 #include "core/trace.h"
-#include "options.h"
+#include "core/options.h"
 
 #define TEXT_DIGITS 6  /* significant digits in the readable form */
 #define JSON_DIGITS 17 /* enough for every double to round-trip */

@@ -1,7 +1,7 @@
 /*
  * main.c — front: the raystep program, which dispatches to its commands.
  *
- * Layer: front (programs). Depends on commands.h, options.h, app/app.h.
+ * Layer: front (programs). Depends on commands.h, core/options.h, app/app.h.
  *
  *     raystep [SCENE] [reading options]        the debugger window
  *     raystep debug [SCENE] [reading options]  the same, by name
@@ -14,13 +14,12 @@
  */
 #include <stdarg.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "app/app.h"
 #include "commands.h"
-#include "options.h"
+#include "core/options.h"
 
 #define DEFAULT_SCENE "scenes/lecture.scene"
 
@@ -79,54 +78,6 @@ static void usage(FILE *f)
             rs_options_help);
 }
 
-/* The default scene: in the current directory (a source tree), else where
- * `make install` put it. The first is returned when neither exists, so the
- * window's message names the file a user would expect. */
-static const char *default_scene(void)
-{
-    static const char installed[] = RS_DATADIR "/" DEFAULT_SCENE;
-    if (access(DEFAULT_SCENE, R_OK) != 0 && access(installed, R_OK) == 0)
-        return installed;
-    return DEFAULT_SCENE;
-}
-
-/* Opens the window on args (the words after the command word). The reading
- * options are checked here first, so that the window refuses a bad one with
- * the same message as render and trace. When the words are reading options
- * only, no scene was named and the default one is put in front; any other
- * word is the scene or one of the window's own options, which it reads. */
-static int debug(int argc, char **argv)
-{
-    rs_options o = rs_options_default();
-    char msg[512];
-    int only_reading = 1;
-    for (int i = 0; i < argc;) {
-        rs_take t = rs_options_take(&o, argc, argv, &i, msg, sizeof msg);
-        if (t == RS_TAKE_ERROR) {
-            rs_report("%s", msg);
-            return RS_EXIT_INPUT;
-        }
-        if (t == RS_TAKE_NO) {
-            only_reading = 0;
-            i++;
-        }
-    }
-    if (!only_reading)
-        return rs_app_main(argc, argv);
-    char **args = malloc(((size_t)argc + 2) * sizeof *args);
-    if (!args) {
-        rs_report("out of memory");
-        return RS_EXIT_IO;
-    }
-    args[0] = (char *)default_scene();
-    for (int i = 0; i < argc; i++)
-        args[i + 1] = argv[i];
-    args[argc + 1] = NULL;
-    int status = rs_app_main(argc + 1, args);
-    free(args);
-    return status;
-}
-
 /* 1 if the word could name a scene file, so `raystep WORD` opens it rather
  * than calling a mistyped command a file. */
 static int looks_like_scene(const char *word)
@@ -139,7 +90,7 @@ static int looks_like_scene(const char *word)
 int main(int argc, char **argv)
 {
     if (argc < 2)
-        return debug(0, argv + 1);
+        return rs_app_main(0, argv + 1);
     const char *cmd = argv[1];
     if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0 || strcmp(cmd, "help") == 0) {
         usage(stdout);
@@ -154,9 +105,9 @@ int main(int argc, char **argv)
     if (strcmp(cmd, "trace") == 0)
         return rs_cmd_trace(argc - 2, argv + 2);
     if (strcmp(cmd, "debug") == 0)
-        return debug(argc - 2, argv + 2);
+        return rs_app_main(argc - 2, argv + 2);
     if (cmd[0] == '-' || looks_like_scene(cmd))
-        return debug(argc - 1, argv + 1);
+        return rs_app_main(argc - 1, argv + 1);
     rs_report("'%s' is neither a command nor a scene file "
               "(commands: debug, render, trace, help; see raystep --help)",
               cmd);

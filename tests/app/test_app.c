@@ -305,7 +305,7 @@ Test(app, wheel_and_drag)
     SDL_PushEvent(&m);
     mouse(SDL_MOUSEBUTTONUP, SDL_BUTTON_LEFT, cx + 50, cy);
     rs_app_iterate(app, 0);
-    cr_expect_float_eq(v->yaw, yaw - 0.5, 1e-9);
+    cr_expect_float_eq(v->yaw, yaw + 0.5, 1e-9);
     cr_expect_eq(dbg()->st.pos, 0);
 }
 

@@ -1,7 +1,7 @@
 /*
- * options.c — front: reading the options that choose a reading of the lecture.
+ * options.c — core: reading the options that choose a reading of the lecture.
  *
- * Layer: front (programs). Depends on options.h, core/camera.h, core/object.h.
+ * Layer: core (C11). Depends on options.h, camera.h, object.h.
  *
  * The messages here are part of the command line's contract (scripts and
  * lessons match them), so each names the option, the bad word and the words

@@ -1,7 +1,8 @@
 /*
- * options.h — front: the reading options every command shares.
+ * options.h — core: the reading options every command shares.
  *
- * Layer: front (programs). Depends on core/camera.h, core/object.h.
+ * Layer: core (C11). Depends on camera.h, object.h. It lives in the core, not
+ * in front/, because the window (app/) reads the same words.
  *
  * `--as-written`, `--errata LIST`, `--stepping incremental|direct` and
  * `--formula stable|naive` choose which reading of the lecture a command
@@ -11,8 +12,8 @@
 #ifndef RS_FRONT_OPTIONS_H
 #define RS_FRONT_OPTIONS_H
 
-#include "core/camera.h"
-#include "core/object.h"
+#include "camera.h"
+#include "object.h"
 
 /* Everything the reading options set; start from rs_options_default(). */
 typedef struct rs_options {
