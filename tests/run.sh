@@ -6,6 +6,9 @@
 # Crashing: C"; scripts print TAP lines ("ok ..." / "not ok ..."). A program
 # that dies without a synthesis line counts as one failure.
 passed=0; failed=0
+# Libraries below the window keep caches for the life of the process; in a
+# sanitizer build these are not raystep's leaks (see tests/lsan.supp).
+export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0}"
 log=${BUILD:-build}/test-logs; mkdir -p "$log"
 for t in "$@" $(ls tests/*/test_*.sh 2>/dev/null); do
   name=$(echo "$t" | sed 's|.*/tests/||; s|^tests/||')

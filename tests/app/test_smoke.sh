@@ -23,7 +23,7 @@ XVFB='-screen 0 1280x720x24'
 MAX_AE=921
 mkdir -p "$OUT"
 # Under SAN=1, the libraries' lifetime caches are not counted as leaks.
-LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/tests/app/lsan.supp:print_suppressions=0}
+LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0}
 export LSAN_OPTIONS
 n=0
 check() { # check DESCRIPTION COMMAND...: one TAP line for the command's status
