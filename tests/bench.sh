@@ -5,6 +5,9 @@
 # 1920×1080. Prints the mean and the largest time per step; the budget is one
 # 60 Hz frame, 16 ms. Nothing is asserted.
 #
+# Then the core's own figures (render against stepper, direct against
+# incremental, stable against naive) and the draw layer's per-panel times.
+#
 # Usage: sh tests/bench.sh [BIN] [STEPS]   (BIN: build/raystep, STEPS: 300)
 # SDL_VIDEODRIVER defaults to dummy (SDL's software renderer, no screen), so
 # the numbers do not depend on a compositor or on vsync.
@@ -12,3 +15,7 @@ BIN=${1:-build/raystep}
 STEPS=${2:-300}
 SDL_VIDEODRIVER=${SDL_VIDEODRIVER:-dummy} "$BIN" scenes/lecture.scene --bench "$STEPS" || exit 1
 echo "budget: 16 ms per step (one frame at 60 Hz)"
+B=${BUILD:-build}/tests
+"$B/core/bench_core" scenes/lecture.scene
+"$B/core/bench_core" scenes/shapes.scene
+"$B/draw/bench_draw"

@@ -154,6 +154,18 @@ static void rounded(cairo_t *cr, double x, double y, double w, double h, double 
     cairo_close_path(cr);
 }
 
+/* The title strip is 1.55 em high; the content keeps 0.3 em off the frame. */
+rs_rect rs_panel_content(rs_rect r, const rs_view *v)
+{
+    double em = rs_text_em(r, v), th = em * 1.55;
+    rs_rect in = {r.x + em * 0.3, r.y + th + em * 0.2, r.w - em * 0.6, r.h - th - em * 0.4};
+    if (in.w < 0)
+        in.w = 0;
+    if (in.h < 0)
+        in.h = 0;
+    return in;
+}
+
 rs_rect rs_panel_frame(cairo_t *cr, rs_rect r, const rs_view *v, const char *title)
 {
     const rs_theme *t = rs_theme_get(v->theme);
@@ -177,12 +189,7 @@ rs_rect rs_panel_frame(cairo_t *cr, rs_rect r, const rs_view *v, const char *tit
     cairo_move_to(cr, r.x + em * 0.3, r.y + th);
     cairo_line_to(cr, r.x + r.w - em * 0.3, r.y + th);
     cairo_stroke(cr);
-    rs_rect in = {r.x + em * 0.3, r.y + th + em * 0.2, r.w - em * 0.6, r.h - th - em * 0.4};
-    if (in.w < 0)
-        in.w = 0;
-    if (in.h < 0)
-        in.h = 0;
-    return in;
+    return rs_panel_content(r, v);
 }
 
 void rs_draw_tooltip(cairo_t *cr, rs_rect bounds, double x, double y, double em,

@@ -24,6 +24,10 @@
  * (markup) and returns the rectangle left for the content. */
 rs_rect rs_panel_frame(cairo_t *cr, rs_rect r, const rs_view *v, const char *title);
 
+/* The content rectangle rs_panel_frame returns for panel r, without drawing:
+ * for picking and fitting outside a draw. */
+rs_rect rs_panel_content(rs_rect r, const rs_view *v);
+
 /* A tooltip box with markup text next to window point (x, y), kept inside bounds. */
 void rs_draw_tooltip(cairo_t *cr, rs_rect bounds, double x, double y, double em,
                      const rs_view *v, const char *markup);

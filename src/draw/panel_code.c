@@ -344,7 +344,9 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
                 double bx0 = x0 + (double)a.x / PANGO_SCALE;
                 double bx1 = x0 + (double)(b.x + b.width) / PANGO_SCALE;
                 rs_theme_stroke_style(cr, t, RS_ROLE_CURRENT, px / 10);
-                cairo_rectangle(cr, bx0 - px * 0.15, y + lh * 0.04, bx1 - bx0 + px * 0.3, lh * 0.92);
+                bx0 = fmax(in.x + 1, bx0 - px * 0.15);
+                bx1 = fmin(in.x + in.w - 1.5, bx1 + px * 0.15);
+                cairo_rectangle(cr, bx0, y + lh * 0.04, bx1 - bx0, lh * 0.92);
                 cairo_stroke(cr);
             }
             if (i == m.line)

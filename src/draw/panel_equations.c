@@ -389,8 +389,8 @@ static void set_tabs(PangoLayout *lay, rs_eq_tabs kind, double px)
 {
     static const struct { int n; PangoTabAlign a[4]; double at[4]; } tabs[] = {
         [RS_EQ_TABS_NONE] = {0, {PANGO_TAB_LEFT}, {0}},
-        [RS_EQ_TABS_VECTOR] = {4, {PANGO_TAB_LEFT, PANGO_TAB_RIGHT, PANGO_TAB_RIGHT, PANGO_TAB_RIGHT}, {3.0, 8.0, 12.8, 17.6}},
-        [RS_EQ_TABS_SCALAR] = {2, {PANGO_TAB_LEFT, PANGO_TAB_LEFT}, {7.5, 14.0}},
+        [RS_EQ_TABS_VECTOR] = {4, {PANGO_TAB_LEFT, PANGO_TAB_RIGHT, PANGO_TAB_RIGHT, PANGO_TAB_RIGHT}, {3.0, 8.6, 14.2, 19.8}},
+        [RS_EQ_TABS_SCALAR] = {2, {PANGO_TAB_LEFT, PANGO_TAB_LEFT}, {8.0, 16.0}},
         [RS_EQ_TABS_LINE] = {2, {PANGO_TAB_RIGHT, PANGO_TAB_LEFT}, {9.6, 9.8}},
     };
     if (kind == RS_EQ_TABS_NONE) {

@@ -9,11 +9,13 @@
  * whatever its size. Pixels the loop has not reached (which may still hold an
  * earlier run's colours) are covered by at most two hatched rectangles, the
  * grid is one path, and the current pixel is outlined in the current colour
- * over a dark halo so that it shows on any pixel colour.
+ * over a dark halo so that it shows on any pixel colour. Pixel breakpoints,
+ * when the view has a debugger, are a vermillion dot in the cell's corner.
  */
 #include <math.h>
 #include <stdio.h>
 
+#include "core/debugger.h"
 #include "draw/layout.h"
 #include "draw/text.h"
 
@@ -55,15 +57,6 @@ static void place(const rs_view *v, rs_rect a, int Tx, int Ty, rs_rect *pic, dou
     *cell = s;
 }
 
-/* Content rectangle of the panel without drawing its frame: the same sums as
- * rs_panel_frame, so that picking agrees with what was drawn. */
-static rs_rect content_of(rs_rect r, const rs_view *v)
-{
-    double em = rs_text_em(r, v), th = em * 1.55;
-    rs_rect in = {r.x + em * 0.3, r.y + th + em * 0.2, r.w - em * 0.6, r.h - th - em * 0.4};
-    return in;
-}
-
 /* Whether rulers fit: decided at zoom 1 so that zooming does not move the picture. */
 static int want_rulers(rs_rect in, double em, int Tx, int Ty)
 {
@@ -76,7 +69,7 @@ int rs_image_place(const rs_view *v, rs_rect panel, rs_rect *pic, double *cell)
     if (!v->st || v->st->image.w <= 0 || v->st->image.h <= 0)
         return 0;
     const int Tx = v->st->image.w, Ty = v->st->image.h;
-    rs_rect in = content_of(panel, v);
+    rs_rect in = rs_panel_content(panel, v);
     double em = rs_text_em(panel, v) * 0.7;
     place(v, picture_area(in, em, want_rulers(in, em, Tx, Ty)), Tx, Ty, pic, cell);
     return 1;
@@ -88,7 +81,7 @@ int rs_pick_pixel(const rs_view *v, rs_rect panel, double mx, double my, int *x,
     double s;
     if (!rs_image_place(v, panel, &pic, &s))
         return 0;
-    rs_rect in = content_of(panel, v);
+    rs_rect in = rs_panel_content(panel, v);
     if (mx < in.x || my < in.y || mx >= in.x + in.w || my >= in.y + in.h)
         return 0;
     double fx = floor((mx - pic.x) / s), fy = floor((my - pic.y) / s);
@@ -109,7 +102,7 @@ void rs_view_zoom_at(rs_view *v, rs_rect panel, double mx, double my, double k)
     double ix = (mx - pic.x) / s, iy = (my - pic.y) / s;
     double z = fmax(RS_ZOOM_MIN, fmin(RS_ZOOM_MAX, v->zoom * k));
     double s1 = s * z / v->zoom;
-    rs_rect in = content_of(panel, v);
+    rs_rect in = rs_panel_content(panel, v);
     double em = rs_text_em(panel, v) * 0.7;
     rs_rect a = picture_area(in, em, want_rulers(in, em, v->st->image.w, v->st->image.h));
     v->zoom = z;
@@ -207,6 +200,31 @@ static void rulers(cairo_t *cr, const rs_theme *t, rs_rect pic, double s, int Tx
     cairo_restore(cr);
 }
 
+/* A dot in the top-right corner of every visible cell with a pixel
+ * breakpoint; cells smaller than 4 units are too small to mark. */
+static void breakpoints(cairo_t *cr, const rs_view *v, rs_rect pic, double s, rs_rect clip)
+{
+    if (!v->dbg || s < 4)
+        return;
+    const int Tx = v->st->image.w, Ty = v->st->image.h;
+    int x0 = (int)fmax(0, floor((clip.x - pic.x) / s)), x1 = (int)fmin(Tx - 1, floor((clip.x + clip.w - pic.x) / s));
+    int y0 = (int)fmax(0, floor((clip.y - pic.y) / s)), y1 = (int)fmin(Ty - 1, floor((clip.y + clip.h - pic.y) / s));
+    double rad = fmax(2, fmin(s * 0.2, 7));
+    for (int y = y0; y <= y1; y++)
+        for (int x = x0; x <= x1; x++) {
+            if (!rs_debugger_breaks_at(v->dbg, x, y))
+                continue;
+            double cx = pic.x + (x + 1) * s - rad * 1.3, cy = pic.y + y * s + rad * 1.3;
+            cairo_new_sub_path(cr);
+            cairo_arc(cr, cx, cy, rad, 0, 2 * RS_DRAW_PI);
+            rs_theme_rgb(cr, RS_OI_VERMILLION);
+            cairo_fill_preserve(cr);
+            rs_theme_rgb(cr, v->theme == RS_THEME_DARK ? 0x000000 : 0xffffff);
+            cairo_set_line_width(cr, 1);
+            cairo_stroke(cr);
+        }
+}
+
 void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
 {
     const rs_theme *t = rs_theme_get(v->theme);
@@ -246,6 +264,7 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     long long written = st->per_pixel > 0 ? st->pos / st->per_pixel : 0;
     cover_unscanned(cr, t, pic, s, Tx, Ty, written, hair * 1.2);
     grid(cr, t, pic, s, Tx, Ty, in, hair);
+    breakpoints(cr, v, pic, s, in);
     rs_theme_rgb(cr, t->border);
     cairo_set_line_width(cr, hair);
     cairo_rectangle(cr, pic.x, pic.y, pic.w, pic.h);

@@ -117,14 +117,6 @@ static int gather(const rs_stepper *st, vec3 *pts)
     return n;
 }
 
-/* The panel's content rectangle, as rs_panel_frame computes it. */
-static rs_rect content_of(rs_rect r, const rs_view *v)
-{
-    double em = rs_text_em(r, v), th = em * 1.55;
-    rs_rect in = {r.x + em * 0.3, r.y + th + em * 0.2, r.w - em * 0.6, r.h - th - em * 0.4};
-    return in;
-}
-
 int rs_schematic_proj(const rs_view *v, rs_rect panel, rs_proj *p)
 {
     if (!v->st)
@@ -132,11 +124,11 @@ int rs_schematic_proj(const rs_view *v, rs_rect panel, rs_proj *p)
     vec3 pts[MAX_FIT];
     int n = gather(v->st, pts);
     rs_proj_orient(p, v->st->cam.VV, v->st->cam.d.UP, v->yaw, v->pitch);
-    rs_proj_fit(p, pts, n, content_of(panel, v), 0.09, v->distance > 0 ? v->distance : 1);
+    rs_proj_fit(p, pts, n, rs_panel_content(panel, v), 0.09, v->distance > 0 ? v->distance : 1);
     return 1;
 }
 
-/* ---- drawing helpers ----------------------------------------------------------------- */
+/* ---- drawing primitives -------------------------------------------------------------- */
 
 /* A line from a to b with an arrowhead at b (size in panel units). */
 static void arrow(cairo_t *cr, pt a, pt b, double head)

@@ -75,7 +75,7 @@ typedef enum rs_preset {
 /* What the panels draw from. Plain data: the host may change any field. */
 typedef struct rs_view {
     const rs_stepper *st;           /* the loop being shown; may be NULL (empty panels) */
-    const struct rs_debugger *dbg;  /* breakpoints and run state; may be NULL */
+    const struct rs_debugger *dbg;  /* its pixel breakpoints are marked (rs_debugger_breaks_at); may be NULL */
     rs_theme_id theme;
     rs_lang lang;
     double font_scale;   /* 1 = default text size (Ctrl+0); RS_FONT_SCALE_MIN..MAX */
@@ -84,8 +84,8 @@ typedef struct rs_view {
     double zoom;         /* 1 = fit the panel; RS_ZOOM_MIN..MAX */
     double pan_x, pan_y; /* image pixel shown at the panel's centre; <0 = the picture's centre */
     /* Schematic panel: an orbit camera around the figure's centre. */
-    double yaw;      /* radians about UP; 0 looks along VV */
-    double pitch;    /* radians above the horizontal plane, within ±(π/2 − 0.01) */
+    double yaw;      /* radians about UP; 0 looks along VV (made horizontal) */
+    double pitch;    /* radians the viewer is raised above the horizontal, −π/2..π/2 (π/2: from above) */
     double distance; /* zoom: 1 = the figure fits the panel, 2 = twice as large */
     rs_preset preset; /* the preset last chosen (yaw/pitch may since have changed) */
     /* Pointer, for full-precision tooltips: the value under it is shown with

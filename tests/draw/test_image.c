@@ -12,6 +12,7 @@
  */
 #include <criterion/criterion.h>
 
+#include "core/debugger.h"
 #include "draw/fixture.h"
 #include "draw/layout.h"
 
@@ -152,4 +153,26 @@ Test(image, before_the_first_step_nothing_is_written)
     cell_centre(0, 0, &x, &y);
     rs_rect cell = {x - 8, y - 8, 16, 16};
     cr_expect_eq(surface_count(sf, cell, f.st.image.px[0] & 0xffffff), 0);
+}
+
+/* A pixel breakpoint is a vermillion dot in its cell, and only in its cell. */
+Test(image, breakpoints_are_marked)
+{
+    rs_debugger d;
+    rs_error e;
+    cr_assert_eq(rs_debugger_init(&d, &f.scene, rs_reading_fixed(), RS_FORMULA_STABLE, &e), RS_OK);
+    rs_action a = {.kind = RS_ACT_BREAK_PIXEL, .x = 9, .y = 10};
+    cr_assert_eq(rs_debugger_apply(&d, &a), RS_OK);
+    cr_assert(rs_debugger_breaks_at(&d, 9, 10));
+    f.view.dbg = &d;
+    draw();
+    rs_rect pic;
+    double s;
+    cr_assert(rs_image_place(&f.view, panel, &pic, &s));
+    rs_rect cell = {pic.x + 9 * s, pic.y + 10 * s, s, s};
+    rs_rect other = {pic.x + 8 * s, pic.y + 10 * s, s, s};
+    cr_expect_gt(surface_count(sf, cell, RS_OI_VERMILLION), 10);
+    cr_expect_eq(surface_count(sf, other, RS_OI_VERMILLION), 0);
+    f.view.dbg = NULL;
+    rs_debugger_free(&d);
 }

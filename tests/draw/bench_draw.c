@@ -4,16 +4,13 @@
  * Layer: tests (a program, not a unit test: it reports times and asserts
  * nothing). Depends on the core and draw libraries, cairo and pango.
  *
- * Build and run from the top of the tree:
- *   make build/libraystep-ui.a build/libraystep-core.a
- *   cc -std=c11 -D_POSIX_C_SOURCE=200809L -O2 -Isrc $(pkg-config --cflags cairo pangocairo) \
- *      tests/bench_draw.c -o build/bench_draw build/libraystep-ui.a build/libraystep-core.a \
- *      $(pkg-config --libs cairo pangocairo) -lm
- *   build/bench_draw [scene ...]
+ * `make bench` builds and runs it: build/tests/draw/bench_draw [scene ...]
  * For each scene (default: scenes/lecture.scene and scenes/lecture-16x12.scene)
  * and each window size (1280×720, 1920×1080) it draws the window, halfway
  * through the frame, into an image surface 50 times and prints the mean and
- * the worst time of one redraw, with the first (cold) draw reported apart.
+ * the worst time of one redraw, with the first (cold) draw reported apart,
+ * then the time of each panel alone. Times are the thread's CPU time, so that
+ * other work on the machine does not blur them.
  */
 #include <stdio.h>
 #include <time.h>
@@ -25,7 +22,7 @@
 static double now_ms(void)
 {
     struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
     return ts.tv_sec * 1e3 + ts.tv_nsec / 1e6;
 }
 
