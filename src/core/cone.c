@@ -43,20 +43,6 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
     return RS_OK;
 }
 
-/* One point where the line meets the surface, with its normal. */
-typedef struct cand {
-    real s;
-    vec3 normal;
-} cand;
-
-static void insert(cand *l, int *n, cand c)
-{
-    int i = (*n)++;
-    for (; i > 0 && l[i - 1].s > c.s; i--)
-        l[i] = l[i - 1];
-    l[i] = c;
-}
-
 /* The outward normal of the side at Y = X − C: the gradient of
  * |Y|² − m·(Y·A)², which vanishes only at the apex; there the axis
  * pointing away from the base is used. */
@@ -124,14 +110,14 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
             rs_record_miss(tr, "V = 0: no line to intersect");
         return 0;
     }
-    cand l[3];
+    rs_cand l[RS_CAND_MAX];
     int n = 0;
-    real s[3];
+    real s[2];
     int ns = side_roots(a, b, c, fm, s, tr);
     for (int i = 0; i < ns; i++) {
         real y = fa + s[i] * va; /* height along the axis; y < 0 is the mirrored cone */
         if (y >= 0 && y <= h)
-            insert(l, &n, (cand){s[i], side_normal(v3_add(f, v3_scale(V, s[i])), A, m)});
+            rs_cand_insert(l, &n, (rs_cand){s[i], side_normal(v3_add(f, v3_scale(V, s[i])), A, m)});
     }
     if (va != 0) { /* the base cap Y·A = h */
         real sc = (h - fa) / va;
@@ -140,26 +126,10 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
         if (tr)
             rs_trace_scalar(tr, "s_base", sc);
         if (v3_dot(w, w) <= r * r)
-            insert(l, &n, (cand){sc, A});
+            rs_cand_insert(l, &n, (rs_cand){sc, A});
     }
-    for (int i = 0; i < n; i++) {
-        s[i] = l[i].s;
-        if (tr)
-            rs_trace_root(tr, s[i]);
-    }
-    int i = rs_first_ahead(s, n);
-    if (i < 0) {
-        if (tr)
-            rs_record_miss(tr, rs_why_root(i, n, "all roots negative: the cone is behind the observer",
-                                           "the line misses the cone"));
-        return 0;
-    }
-    hit->s = s[i];
-    hit->point = v3_at(P, V, s[i]);
-    hit->normal = l[i].normal;
-    if (tr)
-        rs_record_hit(tr, hit, rs_why_root(i, n, "", ""));
-    return 1;
+    return rs_cand_close(l, n, P, V, "all roots negative: the cone is behind the observer",
+                         "the line misses the cone", hit, tr);
 }
 
 const rs_kind_info rs_kind_cone = {

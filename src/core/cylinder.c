@@ -43,21 +43,6 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
     return RS_OK;
 }
 
-/* One point where the line meets the surface, with its normal. */
-typedef struct cand {
-    real s;
-    vec3 normal;
-} cand;
-
-/* Inserts c into the ascending list l of n candidates. */
-static void insert(cand *l, int *n, cand c)
-{
-    int i = (*n)++;
-    for (; i > 0 && l[i - 1].s > c.s; i--)
-        l[i] = l[i - 1];
-    l[i] = c;
-}
-
 /*
  * The side's Δ. Naive: b² − 4ac. Stable: as for the sphere (Haines et al.),
  * but across the axis: l = f⊥ − (V⊥·f⊥ / a)·V⊥ is the offset from the axis
@@ -101,7 +86,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
             rs_record_miss(tr, "V = 0: no line to intersect");
         return 0;
     }
-    cand l[4];
+    rs_cand l[RS_CAND_MAX];
     int n = 0;
     /* The side, unless V ∥ A (a = 0): then the line never crosses it. */
     if (a > 0) {
@@ -114,7 +99,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
             for (int i = 0; i < m; i++) {
                 real y = fa + s[i] * va; /* height of the point above the base */
                 if (y >= 0 && y <= h)
-                    insert(l, &n, (cand){s[i], v3_norm(v3_add(fp, v3_scale(Vp, s[i])))});
+                    rs_cand_insert(l, &n, (rs_cand){s[i], v3_norm(v3_add(fp, v3_scale(Vp, s[i])))});
             }
         }
     }
@@ -128,28 +113,11 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
         for (int i = 0; i < 2; i++) {
             vec3 w = v3_add(fp, v3_scale(Vp, sc[i]));
             if (v3_dot(w, w) <= r * r)
-                insert(l, &n, (cand){sc[i], i == 0 ? v3_neg(A) : A});
+                rs_cand_insert(l, &n, (rs_cand){sc[i], i == 0 ? v3_neg(A) : A});
         }
     }
-    real s[4];
-    for (int i = 0; i < n; i++) {
-        s[i] = l[i].s;
-        if (tr)
-            rs_trace_root(tr, s[i]);
-    }
-    int k = rs_first_ahead(s, n);
-    if (k < 0) {
-        if (tr)
-            rs_record_miss(tr, rs_why_root(k, n, "all roots negative: the cylinder is behind the observer",
-                                           "the line misses the cylinder"));
-        return 0;
-    }
-    hit->s = s[k];
-    hit->point = v3_at(P, V, s[k]);
-    hit->normal = l[k].normal;
-    if (tr)
-        rs_record_hit(tr, hit, rs_why_root(k, n, "", ""));
-    return 1;
+    return rs_cand_close(l, n, P, V, "all roots negative: the cylinder is behind the observer",
+                         "the line misses the cylinder", hit, tr);
 }
 
 const rs_kind_info rs_kind_cylinder = {

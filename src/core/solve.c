@@ -1,6 +1,7 @@
 /*
  * solve.c — core (private to the object kinds): quadratic and quartic root
- * finders in the stable and naive formula families, and record closers.
+ * finders in the stable and naive formula families, record closers, and the
+ * candidate list of the piecewise surfaces (side and caps).
  *
  * Layer: core (C11 + libm). Depends on solve.h. The derivations and the
  * references for every method are in docs/objects.md.
@@ -266,4 +267,37 @@ void rs_record_miss(rs_trace_object *tr, const char *why)
     tr->hit = 0;
     tr->chosen = -1;
     tr->why = why;
+}
+
+/* ---- piecewise surfaces --------------------------------------------------- */
+
+void rs_cand_insert(rs_cand *l, int *n, rs_cand c)
+{
+    int i = (*n)++;
+    for (; i > 0 && l[i - 1].s > c.s; i--)
+        l[i] = l[i - 1];
+    l[i] = c;
+}
+
+int rs_cand_close(const rs_cand *l, int n, vec3 P, vec3 V, const char *behind, const char *none,
+                  rs_hit *hit, rs_trace_object *tr)
+{
+    real s[RS_CAND_MAX];
+    for (int i = 0; i < n; i++) {
+        s[i] = l[i].s;
+        if (tr)
+            rs_trace_root(tr, s[i]);
+    }
+    int k = rs_first_ahead(s, n);
+    if (k < 0) {
+        if (tr)
+            rs_record_miss(tr, rs_why_root(k, n, behind, none));
+        return 0;
+    }
+    hit->s = s[k];
+    hit->point = v3_at(P, V, s[k]);
+    hit->normal = l[k].normal;
+    if (tr)
+        rs_record_hit(tr, hit, rs_why_root(k, n, "", ""));
+    return 1;
 }

@@ -1,6 +1,7 @@
 /*
  * solve.h — core (private to the object kinds): the root finders the
- * intersections share, and the helpers that close a derivation record.
+ * intersections share, the helpers that close a derivation record, and the
+ * candidate list of the piecewise surfaces (cylinder, cone).
  *
  * Layer: core (C11 + libm). Depends on real.h, object.h, trace.h.
  *
@@ -59,5 +60,27 @@ void rs_record_hit(rs_trace_object *tr, const rs_hit *h, const char *why);
 
 /* Closes a record for a miss with the reason why. tr must not be NULL. */
 void rs_record_miss(rs_trace_object *tr, const char *why);
+
+/* The most candidates a piecewise surface (side and caps) can give a line. */
+#define RS_CAND_MAX 4
+
+/* One point where the line meets one piece of a piecewise surface, with the
+ * outward normal of that piece there. */
+typedef struct rs_cand {
+    real s;
+    vec3 normal;
+} rs_cand;
+
+/* Inserts c into the ascending list l of *n candidates (*n < RS_CAND_MAX),
+ * so that the pieces, found one after another, end up in line order. */
+void rs_cand_insert(rs_cand *l, int *n, rs_cand c);
+
+/* Closes the intersection of a piecewise surface from its n ascending
+ * candidates l[] (n ≤ RS_CAND_MAX): records them as roots, takes the first
+ * ahead of the observer into *hit (point P + s·V, the candidate's normal)
+ * and closes tr, if not NULL, with the hit or with rs_why_root's
+ * `behind`/`none` reason. Returns 1 on a hit, 0 on a miss. */
+int rs_cand_close(const rs_cand *l, int n, vec3 P, vec3 V, const char *behind, const char *none,
+                  rs_hit *hit, rs_trace_object *tr);
 
 #endif

@@ -1,7 +1,7 @@
 /*
  * test_box.c — tests for core/box.c.
  *
- * Layer: tests (Criterion). Depends on the core library.
+ * Layer: tests (Criterion). Depends on the core library and objects_fixture.h.
  *
  * The box is the unit cube min = (0,0,0), max = (1,1,1); on each axis the
  * line crosses the slab at s = (0 − Xp)/Xv and (1 − Xp)/Xv.
@@ -10,23 +10,7 @@
 #include <string.h>
 
 #include "core/object.h"
-
-#if defined(RS_REAL_FLOAT)
-#define EPS ((real)1e-4) /* hand-worked values hold to float's few digits */
-#else
-#define EPS ((real)1e-12)
-#endif
-#define cr_expect_near(x, y, tol)                                                            \
-    cr_expect(r_fabs((real)(x) - (real)(y)) <= (tol), "%s = %.17Lg, want %.17Lg", #x,      \
-              (long double)(x), (long double)(y))
-#define expect_vec(v, X, Y, Z)           \
-    do {                                 \
-        cr_expect_near((v).x, (X), EPS); \
-        cr_expect_near((v).y, (Y), EPS); \
-        cr_expect_near((v).z, (Z), EPS); \
-    } while (0)
-
-static const rs_formula formulas[] = {RS_FORMULA_STABLE, RS_FORMULA_NAIVE};
+#include "objects_fixture.h"
 
 static rs_object cube(void)
 {

@@ -1,7 +1,7 @@
 /*
  * test_cone.c — tests for core/cone.c.
  *
- * Layer: tests (Criterion). Depends on the core library.
+ * Layer: tests (Criterion). Depends on the core library and objects_fixture.h.
  *
  * The cone has its apex at C = (0,0,0), axis A = (0,0,1) towards the base,
  * r = 1, h = 1, so k = r/h = 1 and m = 1 + k² = 2: the side is
@@ -12,23 +12,8 @@
 #include <string.h>
 
 #include "core/object.h"
+#include "objects_fixture.h"
 
-#if defined(RS_REAL_FLOAT)
-#define EPS ((real)1e-4) /* hand-worked values hold to float's few digits */
-#else
-#define EPS ((real)1e-12)
-#endif
-#define cr_expect_near(x, y, tol)                                                            \
-    cr_expect(r_fabs((real)(x) - (real)(y)) <= (tol), "%s = %.17Lg, want %.17Lg", #x,      \
-              (long double)(x), (long double)(y))
-#define expect_vec(v, X, Y, Z)           \
-    do {                                 \
-        cr_expect_near((v).x, (X), EPS); \
-        cr_expect_near((v).y, (Y), EPS); \
-        cr_expect_near((v).z, (Z), EPS); \
-    } while (0)
-
-static const rs_formula formulas[] = {RS_FORMULA_STABLE, RS_FORMULA_NAIVE};
 #define H ((real)0.70710678118654752440L) /* 1/√2 */
 
 static rs_object cone(void)

@@ -1,7 +1,7 @@
 /*
  * test_cylinder.c — tests for core/cylinder.c.
  *
- * Layer: tests (Criterion). Depends on the core library.
+ * Layer: tests (Criterion). Depends on the core library and objects_fixture.h.
  *
  * The cylinder stands on C = (0,0,0) along A = (0,0,1) (given as (0,0,3),
  * normalised by validate), r = 1, h = 2. Side: with f = P − C and the parts
@@ -12,23 +12,7 @@
 #include <string.h>
 
 #include "core/object.h"
-
-#if defined(RS_REAL_FLOAT)
-#define EPS ((real)1e-4) /* hand-worked values hold to float's few digits */
-#else
-#define EPS ((real)1e-12)
-#endif
-#define cr_expect_near(x, y, tol)                                                            \
-    cr_expect(r_fabs((real)(x) - (real)(y)) <= (tol), "%s = %.17Lg, want %.17Lg", #x,      \
-              (long double)(x), (long double)(y))
-#define expect_vec(v, X, Y, Z)           \
-    do {                                 \
-        cr_expect_near((v).x, (X), EPS); \
-        cr_expect_near((v).y, (Y), EPS); \
-        cr_expect_near((v).z, (Z), EPS); \
-    } while (0)
-
-static const rs_formula formulas[] = {RS_FORMULA_STABLE, RS_FORMULA_NAIVE};
+#include "objects_fixture.h"
 
 static rs_object cylinder(vec3 C, vec3 A, real r, real h)
 {
@@ -37,10 +21,7 @@ static rs_object cylinder(vec3 C, vec3 A, real r, real h)
     o.u.cylinder.axis = A;
     o.u.cylinder.radius = r;
     o.u.cylinder.height = h;
-    int bad;
-    rs_error e;
-    cr_assert_eq(rs_kinds[RS_CYLINDER]->validate(&o, &bad, &e), RS_OK);
-    return o;
+    return validated(o);
 }
 
 static rs_object standard(void) { return cylinder(v3(0, 0, 0), v3(0, 0, 3), 1, 2); }

@@ -1,7 +1,7 @@
 /*
  * test_disk.c — tests for core/disk.c.
  *
- * Layer: tests (Criterion). Depends on the core library.
+ * Layer: tests (Criterion). Depends on the core library and objects_fixture.h.
  *
  * Expected numbers are worked by hand from a = N·V, b = N·(P − C), s = −b/a,
  * then |X − C|² ≤ r² with X = P + s·V.
@@ -10,23 +10,7 @@
 #include <string.h>
 
 #include "core/object.h"
-
-#if defined(RS_REAL_FLOAT)
-#define EPS ((real)1e-4) /* hand-worked values hold to float's few digits */
-#else
-#define EPS ((real)1e-12)
-#endif
-#define cr_expect_near(x, y, tol)                                                            \
-    cr_expect(r_fabs((real)(x) - (real)(y)) <= (tol), "%s = %.17Lg, want %.17Lg", #x,      \
-              (long double)(x), (long double)(y))
-#define expect_vec(v, X, Y, Z)           \
-    do {                                 \
-        cr_expect_near((v).x, (X), EPS); \
-        cr_expect_near((v).y, (Y), EPS); \
-        cr_expect_near((v).z, (Z), EPS); \
-    } while (0)
-
-static const rs_formula formulas[] = {RS_FORMULA_STABLE, RS_FORMULA_NAIVE};
+#include "objects_fixture.h"
 
 /* Builds a disk through the kind's own validate, which normalises N. */
 static rs_object disk(vec3 C, vec3 N, real r)
@@ -35,10 +19,7 @@ static rs_object disk(vec3 C, vec3 N, real r)
     o.u.disk.center = C;
     o.u.disk.normal = N;
     o.u.disk.radius = r;
-    int bad;
-    rs_error e;
-    cr_assert_eq(rs_kinds[RS_DISK]->validate(&o, &bad, &e), RS_OK);
-    return o;
+    return validated(o);
 }
 
 /* C = (0,0,5), N = (0,0,1), r = 1, P = 0, V = (0.1,0,1): a = 1, b = −5,

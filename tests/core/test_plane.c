@@ -1,7 +1,7 @@
 /*
  * test_plane.c — tests for core/plane.c.
  *
- * Layer: tests (Criterion). Depends on the core library.
+ * Layer: tests (Criterion). Depends on the core library and objects_fixture.h.
  *
  * Expected numbers are worked by hand from a = N·V, b = N·(P − Q), s = −b/a.
  */
@@ -9,23 +9,7 @@
 #include <string.h>
 
 #include "core/object.h"
-
-#if defined(RS_REAL_FLOAT)
-#define EPS ((real)1e-4) /* hand-worked values hold to float's few digits */
-#else
-#define EPS ((real)1e-12)
-#endif
-#define cr_expect_near(x, y, tol)                                                            \
-    cr_expect(r_fabs((real)(x) - (real)(y)) <= (tol), "%s = %.17Lg, want %.17Lg", #x,      \
-              (long double)(x), (long double)(y))
-#define expect_vec(v, X, Y, Z)           \
-    do {                                 \
-        cr_expect_near((v).x, (X), EPS); \
-        cr_expect_near((v).y, (Y), EPS); \
-        cr_expect_near((v).z, (Z), EPS); \
-    } while (0)
-
-static const rs_formula formulas[] = {RS_FORMULA_STABLE, RS_FORMULA_NAIVE};
+#include "objects_fixture.h"
 
 /* Builds a plane through the kind's own validate, which normalises N. */
 static rs_object plane(vec3 Q, vec3 N)
@@ -33,10 +17,7 @@ static rs_object plane(vec3 Q, vec3 N)
     rs_object o = {.kind = RS_PLANE};
     o.u.plane.point = Q;
     o.u.plane.normal = N;
-    int bad;
-    rs_error e;
-    cr_assert_eq(rs_kinds[RS_PLANE]->validate(&o, &bad, &e), RS_OK);
-    return o;
+    return validated(o);
 }
 
 /* Q = (0,0,5), N = (0,0,2) → (0,0,1), P = 0, V = (1,0,2): a = 2, b = −5,

@@ -1,7 +1,7 @@
 /*
  * test_sphere.c — tests for core/sphere.c and the dispatcher in core/object.c.
  *
- * Layer: tests (Criterion). Depends on the core library.
+ * Layer: tests (Criterion). Depends on the core library and objects_fixture.h.
  *
  * Every expected number is worked by hand in the comment above its test, from
  * f = P − C, a = V·V, b = 2·V·f, c = f·f − r², Δ = b² − 4ac, s = (−b ± √Δ)/2a.
@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "core/object.h"
+#include "objects_fixture.h"
 
 static rs_object sphere(vec3 C, real r)
 {
@@ -18,23 +19,6 @@ static rs_object sphere(vec3 C, real r)
     o.u.sphere.radius = r;
     return o;
 }
-
-#if defined(RS_REAL_FLOAT)
-#define EPS ((real)1e-4) /* hand-worked values hold to float's few digits */
-#else
-#define EPS ((real)1e-12)
-#endif
-#define cr_expect_near(x, y, tol)                                                            \
-    cr_expect(r_fabs((real)(x) - (real)(y)) <= (tol), "%s = %.17Lg, want %.17Lg", #x,      \
-              (long double)(x), (long double)(y))
-#define expect_vec(v, X, Y, Z)                  \
-    do {                                        \
-        cr_expect_near((v).x, (X), EPS);        \
-        cr_expect_near((v).y, (Y), EPS);        \
-        cr_expect_near((v).z, (Z), EPS);        \
-    } while (0)
-
-static const rs_formula formulas[] = {RS_FORMULA_STABLE, RS_FORMULA_NAIVE};
 
 /* C = (0,0,5), r = 1, P = 0, V = (0,0,2): f = (0,0,−5), a = 4, b = −20,
  * c = 24, Δ = 400 − 384 = 16, s = (20 ∓ 4)/8 = 2 and 3. V is not unit: the

@@ -2,7 +2,7 @@
  * test_torus.c — tests for core/torus.c and the quartic solvers of
  * core/solve.c.
  *
- * Layer: tests (Criterion). Depends on the core library.
+ * Layer: tests (Criterion). Depends on the core library and objects_fixture.h.
  *
  * The torus is centred at 0 with axis z, R = 2, r = 0.5. In its plane z = 0
  * the tube crosses the x axis at x = ±1.5 and ±2.5; at height z the tube's
@@ -12,23 +12,7 @@
 #include <string.h>
 
 #include "core/object.h"
-
-#if defined(RS_REAL_FLOAT)
-#define EPS ((real)1e-4) /* hand-worked values hold to float's few digits */
-#else
-#define EPS ((real)1e-12)
-#endif
-#define cr_expect_near(x, y, tol)                                                            \
-    cr_expect(r_fabs((real)(x) - (real)(y)) <= (tol), "%s = %.17Lg, want %.17Lg", #x,      \
-              (long double)(x), (long double)(y))
-#define expect_vec(v, X, Y, Z)           \
-    do {                                 \
-        cr_expect_near((v).x, (X), EPS); \
-        cr_expect_near((v).y, (Y), EPS); \
-        cr_expect_near((v).z, (Z), EPS); \
-    } while (0)
-
-static const rs_formula formulas[] = {RS_FORMULA_STABLE, RS_FORMULA_NAIVE};
+#include "objects_fixture.h"
 
 static rs_object torus(void)
 {
@@ -210,9 +194,7 @@ Test(torus, tilted_and_moved)
     rs_object o = torus();
     o.u.torus.center = v3(1, 2, 3);
     o.u.torus.axis = v3(0, 3, 3);
-    int bad;
-    rs_error e;
-    cr_assert_eq(rs_kinds[RS_TORUS]->validate(&o, &bad, &e), RS_OK);
+    o = validated(o);
     rs_hit h;
     cr_expect_eq(rs_object_intersect(&o, 0, v3(1, -3, -2), v3(0, 1, 1), RS_FORMULA_STABLE, &h, NULL), 0);
     cr_assert_eq(rs_object_intersect(&o, 0, v3(-9, 2, 3), v3(1, 0, 0), RS_FORMULA_STABLE, &h, NULL), 1);

@@ -1,0 +1,47 @@
+/*
+ * objects_fixture.h — the shared fixture of the object kind tests
+ * (tests/core/test_sphere.c, test_plane.c, test_disk.c, test_triangle.c,
+ * test_box.c, test_cylinder.c, test_cone.c, test_torus.c): the tolerance of
+ * the hand-worked values, the near-equality checks, both formula families,
+ * and the construction of an object through its kind's own validate.
+ *
+ * Layer: tests (Criterion). Depends on the core library (object.h).
+ */
+#ifndef RS_OBJECTS_FIXTURE_H
+#define RS_OBJECTS_FIXTURE_H
+
+#include <criterion/criterion.h>
+
+#include "core/object.h"
+
+#if defined(RS_REAL_FLOAT)
+#define EPS ((real)1e-4) /* hand-worked values hold to float's few digits */
+#else
+#define EPS ((real)1e-12)
+#endif
+#define cr_expect_near(x, y, tol)                                                            \
+    cr_expect(r_fabs((real)(x) - (real)(y)) <= (tol), "%s = %.17Lg, want %.17Lg", #x,      \
+              (long double)(x), (long double)(y))
+#define expect_vec(v, X, Y, Z)           \
+    do {                                 \
+        cr_expect_near((v).x, (X), EPS); \
+        cr_expect_near((v).y, (Y), EPS); \
+        cr_expect_near((v).z, (Z), EPS); \
+    } while (0)
+
+/* Every intersection test runs in both families, so a hand-worked value
+ * checks the stable and the naive method alike. */
+static const rs_formula formulas[] = {RS_FORMULA_STABLE, RS_FORMULA_NAIVE};
+
+/* Returns o after its kind's validate, which normalises directions as a
+ * parsed scene would; the test stops if validate rejects o, since every
+ * expected value below assumes a valid object. */
+static inline rs_object validated(rs_object o)
+{
+    int bad;
+    rs_error e;
+    cr_assert_eq(rs_kinds[o.kind]->validate(&o, &bad, &e), RS_OK);
+    return o;
+}
+
+#endif
