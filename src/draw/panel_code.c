@@ -322,7 +322,7 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
     const int rows = c.n + 7;
     const double gutter_ch = 2.8, ch = 0.602; /* DejaVu Sans Mono advance, in em */
     const double ref = 20; /* text size at which the listing is measured */
-    double fit = fmin(in.h / (rows * 1.3), ref * in.w / (widest(cr, &c, t, ref) + ref * (gutter_ch + 1.2) * ch));
+    double fit = fmin(in.h / (rows * 1.3), ref * in.w / (widest(cr, &c, t, ref) + ref * (gutter_ch + 3.0) * ch));
     double px = fmin(rs_text_em(r, NULL) * 1.3, fit) * (v->font_scale > 0 ? v->font_scale : 1);
     double lh = px * 1.3, x0 = in.x + px * gutter_ch * ch, y = in.y + px * 0.3;
 

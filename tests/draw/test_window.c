@@ -122,6 +122,19 @@ static void against_raster(const char *png)
     cairo_surface_destroy(img);
 }
 
+/* Draws the whole window onto a vector surface, finishes the file and takes
+ * the surface: the same drawing code as the window's, on a page. */
+static void draw_page(cairo_surface_t *sf)
+{
+    cairo_t *cr = cairo_create(sf);
+    rs_draw_window(cr, W, H, &f.view);
+    cr_expect_eq(cairo_status(cr), CAIRO_STATUS_SUCCESS);
+    cairo_destroy(cr);
+    cairo_surface_finish(sf);
+    cr_expect_eq(cairo_surface_status(sf), CAIRO_STATUS_SUCCESS);
+    cairo_surface_destroy(sf);
+}
+
 Test(window, pdf_page_matches_the_image)
 {
     if (!have("pdftoppm"))
@@ -131,15 +144,8 @@ Test(window, pdf_page_matches_the_image)
     char pdf[96], png[96], cmd[320];
     snprintf(pdf, sizeof pdf, "%s/window.pdf", dir);
     snprintf(png, sizeof png, "%s/window", dir);
-    cairo_surface_t *sf = cairo_pdf_surface_create(pdf, W, H);
-    cairo_t *cr = cairo_create(sf);
     f.view.theme = RS_THEME_DARK;
-    rs_draw_window(cr, W, H, &f.view);
-    cr_expect_eq(cairo_status(cr), CAIRO_STATUS_SUCCESS);
-    cairo_destroy(cr);
-    cairo_surface_finish(sf);
-    cr_expect_eq(cairo_surface_status(sf), CAIRO_STATUS_SUCCESS);
-    cairo_surface_destroy(sf);
+    draw_page(cairo_pdf_surface_create(pdf, W, H));
     snprintf(cmd, sizeof cmd, "pdftoppm -r 72 -png -singlefile '%s' '%s'", pdf, png);
     cr_assert_eq(run(cmd), 0, "%s", cmd);
     snprintf(png, sizeof png, "%s/window.png", dir);
@@ -157,14 +163,7 @@ Test(window, svg_page_matches_the_image)
     char svg[96], png[96], cmd[320];
     snprintf(svg, sizeof svg, "%s/window.svg", dir);
     snprintf(png, sizeof png, "%s/window.png", dir);
-    cairo_surface_t *sf = cairo_svg_surface_create(svg, W, H);
-    cairo_t *cr = cairo_create(sf);
-    rs_draw_window(cr, W, H, &f.view);
-    cr_expect_eq(cairo_status(cr), CAIRO_STATUS_SUCCESS);
-    cairo_destroy(cr);
-    cairo_surface_finish(sf);
-    cr_expect_eq(cairo_surface_status(sf), CAIRO_STATUS_SUCCESS);
-    cairo_surface_destroy(sf);
+    draw_page(cairo_svg_surface_create(svg, W, H));
     snprintf(cmd, sizeof cmd, "rsvg-convert -w %d -h %d -o '%s' '%s'", W, H, png, svg);
     cr_assert_eq(run(cmd), 0, "%s", cmd);
     against_raster(png);
