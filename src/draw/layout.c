@@ -239,7 +239,8 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
         rs_text_cat(buf, n, "%s: %s", RS_TR(v, "slips", "deslizes"), slips);
     rs_text_cat(buf, n, " · %s · %s", r.stepping == RS_STEPPING_DIRECT ? RS_TR(v, "direct", "direto")
                                                                           : RS_TR(v, "incremental", "incremental"),
-                rs_formula_name(st->formula));
+                st->formula == RS_FORMULA_STABLE ? RS_TR(v, "stable", "estável")
+                                                 : RS_TR(v, "naive", "ingênua"));
     rs_progress p = rs_progress_of(st);
     if (p.x >= 0)
         rs_text_cat(buf, n, "   %s (%d, %d)", RS_TR(v, "pixel", "pixel"), p.x, p.y);

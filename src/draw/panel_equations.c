@@ -18,6 +18,7 @@
 
 #include "draw/layout.h"
 #include "draw/text.h"
+#include "draw/why.h"
 
 #define ARROW "\xE2\x83\x97" /* U+20D7 COMBINING RIGHT ARROW ABOVE */
 
@@ -274,7 +275,7 @@ static void object(rs_eq_text *t, const rs_stepper *st, int k, int winner, int d
         l->winner = winner;
         l->missed = !tr->hit;
         text(l, "→ ");
-        text(l, tr->why);
+        text(l, rs_why_text(tr->why, lang));
     }
     if (!compact && tr->hit) {
         if ((l = line(t, RS_EQ_BODY, k))) {
