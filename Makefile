@@ -9,6 +9,7 @@ CC       ?= cc
 PREFIX   ?= /usr/local
 DESTDIR  ?=
 SAN      ?=            # SAN=1: AddressSanitizer + UndefinedBehaviorSanitizer build
+PREC     ?= double     # the precision of `real` in the libraries the tests link: float double long quad
 VERSION  := 0.1.0
 SCENE    ?= scenes/lecture.scene
 
@@ -20,6 +21,11 @@ PKGS      := sdl2 cairo pangocairo lua5.4 jansson
 
 WARN     := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
 CFLAGS   ?= -O2 -g
+# Reproducible arithmetic (docs/accuracy.md): every operation rounds as C says,
+# no contraction of a·b + c into an fma the source did not write, and never
+# -ffast-math. The compilers' defaults differ (GCC: off in ISO C mode, Clang:
+# on), so it is set here.
+FPFLAGS  := -ffp-contract=off -fno-fast-math
 ifeq ($(strip $(SAN)),1)
 BUILD    := build-san
 CFLAGS   += -O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
@@ -27,7 +33,17 @@ LDFLAGS  += -fsanitize=address,undefined
 else
 BUILD    := build
 endif
-ALL_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(CFLAGS) -MMD -MP -Isrc \
+PREC_float  := -DRS_REAL_FLOAT
+PREC_double :=
+PREC_long   := -DRS_REAL_LONG
+PREC_quad   := -DRS_REAL_QUAD
+ifneq ($(strip $(PREC)),double)
+BUILD    := $(BUILD)-$(strip $(PREC))
+endif
+ifeq ($(strip $(PREC)),quad)
+LIBQUAD  := -lquadmath
+endif
+ALL_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(CFLAGS) $(FPFLAGS) $(PREC_$(strip $(PREC))) -MMD -MP -Isrc \
              -DRS_VERSION='"$(VERSION)"' -DRS_DATADIR='"$(PREFIX)/share/raystep"'
 PC_CFLAGS  = $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PC_LIBS    = $(shell pkg-config --libs $(PKGS) 2>/dev/null)
@@ -89,17 +105,17 @@ $(BUILD)/libraystep-ui.a: $(UI_OBJ)
 	$(AR) rcs $@ $^
 
 $(BIN): $(FRONT_OBJ) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a
-	$(CC) $(LDFLAGS) -o $@ $(FRONT_OBJ) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) -lm
+	$(CC) $(LDFLAGS) -o $@ $(FRONT_OBJ) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(LIBQUAD) -lm
 
 # Tests mirror src/: tests/core/ links the core alone, tests/draw and others the UI too.
 $(BUILD)/tests/core/%: tests/core/%.c $(BUILD)/libraystep-core.a
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(BUILD)/libraystep-core.a $(CR_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(BUILD)/libraystep-core.a $(CR_LIBS) $(LIBQUAD) -lm
 
 $(BUILD)/tests/%: tests/%.c $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) \
-	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(CR_LIBS) -lm
+	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(CR_LIBS) $(LIBQUAD) -lm
 
 # ---- use --------------------------------------------------------------------
 run: all
@@ -129,6 +145,6 @@ uninstall:
 	rm -rf $(DESTDIR)$(PREFIX)/share/raystep
 
 clean:
-	rm -rf build build-san
+	rm -rf build build-* 
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

@@ -9,6 +9,7 @@
  * crossed (docs/objects.md, "Box").
  */
 #include "solve.h"
+#include "num.h"
 
 static const rs_attr attrs[] = {
     {"min", RS_ATTR_VEC3, offsetof(rs_object, u.box.min)},
@@ -27,8 +28,8 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
         if (!(lo < hi) || !isfinite(lo) || !isfinite(hi)) {
             *bad_attr = 1;
             return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
-                                "box is degenerate: min.%c (%Lg) must be less than max.%c (%Lg)",
-                                axis[i], (long double)lo, axis[i], (long double)hi);
+                                "box is degenerate: min.%c (%s) must be less than max.%c (%s)",
+                                axis[i], RS_G(lo), axis[i], RS_G(hi));
         }
     }
     *bad_attr = -1;

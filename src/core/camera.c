@@ -8,6 +8,7 @@
  * slip on changes exactly the line of the lecture it is about.
  */
 #include "camera.h"
+#include "num.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -73,8 +74,6 @@ void rs_errata_format(unsigned bits, char *buf, size_t n)
         snprintf(buf, n, "none");
 }
 
-#define G(v) (double)(v) /* messages print with %g whatever real is */
-
 static rs_status bad(rs_error *e, rs_camera_field *field, rs_camera_field which, const char *msg)
 {
     if (field)
@@ -97,15 +96,15 @@ rs_status rs_camera_check(const rs_camera_data *d, rs_camera_field *field, rs_er
     const vec3 *v[3] = {&d->Po, &d->Pa, &d->UP};
     for (int i = 0; i < 3; i++)
         if (!v3_isfinite(*v[i])) {
-            snprintf(m, sizeof m, "%s %s = (%g, %g, %g) is not finite; give three finite numbers",
-                     pts[i].name, pts[i].lecture, G(v[i]->x), G(v[i]->y), G(v[i]->z));
+            snprintf(m, sizeof m, "%s %s = (%s, %s, %s) is not finite; give three finite numbers",
+                     pts[i].name, pts[i].lecture, RS_G(v[i]->x), RS_G(v[i]->y), RS_G(v[i]->z));
             return bad(e, field, pts[i].f, m);
         }
     if (!isfinite(d->alpha) || !(d->alpha > 0 && d->alpha < 180)) {
         snprintf(m, sizeof m,
-                 "angle alpha = %g is outside (0°, 180°): no virtual screen has that width; "
+                 "angle alpha = %s is outside (0°, 180°): no virtual screen has that width; "
                  "use e.g. angle 60",
-                 G(d->alpha));
+                 RS_G(d->alpha));
         return bad(e, field, RS_FIELD_ANGLE, m);
     }
     if (d->Tx < 1 || d->Tx > RS_SCREEN_MAX || d->Ty < 1 || d->Ty > RS_SCREEN_MAX) {
@@ -117,9 +116,9 @@ rs_status rs_camera_check(const rs_camera_data *d, rs_camera_field *field, rs_er
     vec3 VV = v3_sub(d->Pa, d->Po);
     if (VV.x == 0 && VV.y == 0 && VV.z == 0) {
         snprintf(m, sizeof m,
-                 "observer Po = target Pa = (%g, %g, %g), so VV = Pa - Po = 0 points nowhere; "
+                 "observer Po = target Pa = (%s, %s, %s), so VV = Pa - Po = 0 points nowhere; "
                  "move the target away from the observer",
-                 G(d->Po.x), G(d->Po.y), G(d->Po.z));
+                 RS_G(d->Po.x), RS_G(d->Po.y), RS_G(d->Po.z));
         return bad(e, field, RS_FIELD_TARGET, m);
     }
     real lup = v3_len(d->UP);
@@ -127,9 +126,9 @@ rs_status rs_camera_check(const rs_camera_data *d, rs_camera_field *field, rs_er
         return bad(e, field, RS_FIELD_UP, "up UP = (0, 0, 0) has no direction; use e.g. up 0 1 0");
     if (!(v3_len(v3_cross(VV, d->UP)) > RS_PARALLEL_SINE * v3_len(VV) * lup)) {
         snprintf(m, sizeof m,
-                 "VV = Pa - Po = (%g, %g, %g) is parallel to UP = (%g, %g, %g), so VV × UP = 0 "
+                 "VV = Pa - Po = (%s, %s, %s) is parallel to UP = (%s, %s, %s), so VV × UP = 0 "
                  "and DXTV is undefined; move the target sideways or choose another 'up'",
-                 G(VV.x), G(VV.y), G(VV.z), G(d->UP.x), G(d->UP.y), G(d->UP.z));
+                 RS_G(VV.x), RS_G(VV.y), RS_G(VV.z), RS_G(d->UP.x), RS_G(d->UP.y), RS_G(d->UP.z));
         return bad(e, field, d->UP.x == 0 && d->UP.y == 1 && d->UP.z == 0 ? RS_FIELD_TARGET
                                                                            : RS_FIELD_UP, m);
     }

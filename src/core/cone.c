@@ -11,6 +11,7 @@
  * b = 2·(V·f − m·(V·A)(f·A)), c = f·f − m·(f·A)² (docs/objects.md, "Cone").
  */
 #include "solve.h"
+#include "num.h"
 
 static const rs_attr attrs[] = {
     {"apex", RS_ATTR_VEC3, offsetof(rs_object, u.cone.apex)},
@@ -31,12 +32,12 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
     if (!(r > 0) || !isfinite(r)) {
         *bad_attr = 2;
         return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
-                            "cone radius must be positive (got %Lg)", (long double)r);
+                            "cone radius must be positive (got %s)", RS_G(r));
     }
     if (!(h > 0) || !isfinite(h)) {
         *bad_attr = 3;
         return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
-                            "cone height must be positive (got %Lg)", (long double)h);
+                            "cone height must be positive (got %s)", RS_G(h));
     }
     o->u.cone.axis = v3_norm(A);
     *bad_attr = -1;

@@ -11,6 +11,7 @@
  * c = f⊥·f⊥ − r² (docs/objects.md, "Cylinder").
  */
 #include "solve.h"
+#include "num.h"
 
 static const rs_attr attrs[] = {
     {"base", RS_ATTR_VEC3, offsetof(rs_object, u.cylinder.base)},
@@ -31,12 +32,12 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
     if (!(r > 0) || !isfinite(r)) {
         *bad_attr = 2;
         return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
-                            "cylinder radius must be positive (got %Lg)", (long double)r);
+                            "cylinder radius must be positive (got %s)", RS_G(r));
     }
     if (!(h > 0) || !isfinite(h)) {
         *bad_attr = 3;
         return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
-                            "cylinder height must be positive (got %Lg)", (long double)h);
+                            "cylinder height must be positive (got %s)", RS_G(h));
     }
     o->u.cylinder.axis = v3_norm(A);
     *bad_attr = -1;

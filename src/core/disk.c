@@ -9,6 +9,7 @@
  * normal of the hit is N as given, whichever side the ray comes from.
  */
 #include "solve.h"
+#include "num.h"
 
 static const rs_attr attrs[] = {
     {"center", RS_ATTR_VEC3, offsetof(rs_object, u.disk.center)},
@@ -29,7 +30,7 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
     if (!(r > 0) || !isfinite(r)) {
         *bad_attr = 2;
         return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
-                            "disk radius must be positive (got %Lg)", (long double)r);
+                            "disk radius must be positive (got %s)", RS_G(r));
     }
     o->u.disk.normal = v3_norm(N);
     *bad_attr = -1;

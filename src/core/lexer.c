@@ -7,6 +7,7 @@
  * the text is just a byte of a word that matches nothing.
  */
 #include "lexer.h"
+#include "num.h"
 
 #include <limits.h>
 #include <locale.h>
@@ -14,15 +15,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-/* The C library's conversion for `real`, so a long double scene keeps its
- * digits and a float one is rounded once, not twice. */
-#if defined(RS_REAL_FLOAT)
-#define STRTOREAL strtof
-#elif defined(RS_REAL_LONG)
-#define STRTOREAL strtold
-#else
-#define STRTOREAL strtod
-#endif
 
 /* Spaces and tabs separate words; CR, VT and FF count as spaces too, so that
  * a file saved with CRLF line ends reads the same. */
@@ -210,7 +202,7 @@ rs_num rs_lex_real(const rs_word *w, real *out)
     }
     buf[o] = '\0';
     char *end;
-    real v = STRTOREAL(buf, &end);
+    real v = rs_num_parse(buf, &end); /* rounded once, to real */
     if (end != buf + o)
         return RS_NUM_NOT_NUMBER;
     if (!isfinite(v))

@@ -3,9 +3,11 @@
  *
  * Layer: core (C11 + libm). Every formula in core/ uses `real` and the r_*
  * wrappers below, never a concrete type, so the same source builds once per
- * precision: -DRS_REAL_FLOAT, (default) double, -DRS_REAL_LONG for long double.
+ * precision: -DRS_REAL_FLOAT, (default) double, -DRS_REAL_LONG for long double,
+ * -DRS_REAL_QUAD for IEEE binary128 (__float128, with libquadmath's maths).
  * This is what lets raystep show what accuracy costs without a second copy of
- * any formula.
+ * any formula. Numbers are printed and parsed only through num.h, which knows
+ * each type's full precision. docs/accuracy.md says why quad is __float128.
  */
 #ifndef RS_REAL_H
 #define RS_REAL_H
@@ -13,7 +15,28 @@
 #include <float.h>
 #include <math.h>
 
-#if defined(RS_REAL_FLOAT)
+#if defined(RS_REAL_QUAD)
+/* GCC and Clang both provide __float128 on x86-64; libquadmath's functions
+ * are declared here rather than through <quadmath.h>, which only GCC's own
+ * include directory holds (Clang links the same library). */
+__extension__ typedef __float128 real;
+#define RS_REAL_NAME "quad"
+#define RS_REAL_EPS ((real)1 / ((real)(1ULL << 56) * (real)(1ULL << 56))) /* 2^-112 */
+#define RS_REAL_DIG 36
+real sqrtq(real), fabsq(real), tanq(real), sinq(real), cosq(real), acosq(real),
+    atan2q(real, real), cbrtq(real), fmaq(real, real, real), floorq(real), copysignq(real, real);
+#define r_sqrt sqrtq
+#define r_fabs fabsq
+#define r_tan tanq
+#define r_sin sinq
+#define r_cos cosq
+#define r_acos acosq
+#define r_atan2 atan2q
+#define r_cbrt cbrtq
+#define r_fma fmaq
+#define r_floor floorq
+#define r_copysign copysignq
+#elif defined(RS_REAL_FLOAT)
 typedef float real;
 #define RS_REAL_NAME "float"
 #define RS_REAL_EPS FLT_EPSILON
@@ -31,7 +54,7 @@ typedef float real;
 #define r_copysign copysignf
 #elif defined(RS_REAL_LONG)
 typedef long double real;
-#define RS_REAL_NAME "long double"
+#define RS_REAL_NAME "long"
 #define RS_REAL_EPS LDBL_EPSILON
 #define RS_REAL_DIG 21
 #define r_sqrt sqrtl
@@ -63,6 +86,12 @@ typedef double real;
 #define r_copysign copysign
 #endif
 
+/* π to the precision of real. A long double literal holds only 64 bits, so
+ * quad adds the remainder π − (long double)π as a second term. */
+#if defined(RS_REAL_QUAD)
+#define RS_PI ((real)3.14159265358979323851280895940618620L + (real)-5.01655761266833202355732708e-20L)
+#else
 #define RS_PI ((real)3.14159265358979323846264338327950288L)
+#endif
 
 #endif

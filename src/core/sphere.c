@@ -7,6 +7,7 @@
  * a = V·V, b = 2·V·f, c = f·f − r² (docs/objects.md, "Sphere").
  */
 #include "solve.h"
+#include "num.h"
 
 static const rs_attr attrs[] = {
     {"center", RS_ATTR_VEC3, offsetof(rs_object, u.sphere.center)},
@@ -20,7 +21,7 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
     if (!(r > 0) || !isfinite(r)) {
         *bad_attr = 1;
         return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
-                            "sphere radius must be positive (got %Lg)", (long double)r);
+                            "sphere radius must be positive (got %s)", RS_G(r));
     }
     *bad_attr = -1;
     return RS_OK;

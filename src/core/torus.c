@@ -12,6 +12,7 @@
  * Naive: the quartic from P itself, by Ferrari's formula.
  */
 #include "solve.h"
+#include "num.h"
 
 static const rs_attr attrs[] = {
     {"center", RS_ATTR_VEC3, offsetof(rs_object, u.torus.center)},
@@ -33,18 +34,18 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
     if (!(R > 0) || !isfinite(R)) {
         *bad_attr = 2;
         return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
-                            "torus major radius must be positive (got %Lg)", (long double)R);
+                            "torus major radius must be positive (got %s)", RS_G(R));
     }
     if (!(r > 0) || !isfinite(r)) {
         *bad_attr = 3;
         return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
-                            "torus minor radius must be positive (got %Lg)", (long double)r);
+                            "torus minor radius must be positive (got %s)", RS_G(r));
     }
     if (r > R) {
         *bad_attr = 3;
         return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
-                            "torus minor radius %Lg must not exceed the major radius %Lg",
-                            (long double)r, (long double)R);
+                            "torus minor radius %s must not exceed the major radius %s",
+                            RS_G(r), RS_G(R));
     }
     o->u.torus.axis = v3_norm(A);
     *bad_attr = -1;

@@ -5,6 +5,7 @@
  * here is on the full-speed path.
  */
 #include "trace.h"
+#include "num.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -81,14 +82,10 @@ const rs_term *rs_trace_find(const rs_trace_object *t, const char *name)
     return NULL;
 }
 
-/* Appends printf output at *at, keeping the buffer NUL-terminated. */
-static void put(char *buf, size_t n, size_t *at, const char *fmt, long double a, long double b,
-                long double c, int dim, int digits)
+/* Appends the text t at *at, keeping the buffer NUL-terminated. */
+static void put(char *buf, size_t n, size_t *at, const char *t)
 {
-    if (*at + 1 >= n)
-        return;
-    int w = dim == 3 ? snprintf(buf + *at, n - *at, fmt, digits, a, digits, b, digits, c)
-                     : snprintf(buf + *at, n - *at, fmt, digits, a);
+    int w = *at + 1 < n ? snprintf(buf + *at, n - *at, "%s", t) : 0;
     if (w > 0)
         *at += (size_t)w < n - *at ? (size_t)w : n - *at - 1;
 }
@@ -110,12 +107,14 @@ void rs_trace_expand(const rs_trace_object *t, const char *tmpl, int digits, cha
                 name[len] = '\0';
                 m = rs_trace_find(t, name);
             }
+            char num[3 * RS_NUM_BUF];
             if (m && m->dim == 3)
-                put(buf, n, &at, "(%.*Lg, %.*Lg, %.*Lg)", m->v[0], m->v[1], m->v[2], 3, digits);
+                put(buf, n, &at, rs_num_format_vec(v3(m->v[0], m->v[1], m->v[2]), digits, num,
+                                                   sizeof num));
             else if (m)
-                put(buf, n, &at, "%.*Lg", m->v[0], 0, 0, 1, digits);
+                put(buf, n, &at, rs_num_format(m->v[0], digits, num, sizeof num));
             else
-                put(buf, n, &at, "?", 0, 0, 0, 0, digits);
+                put(buf, n, &at, "?");
             p = close + 1;
         } else {
             buf[at++] = *p++;

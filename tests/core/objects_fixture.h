@@ -13,12 +13,12 @@
 #include <criterion/criterion.h>
 
 #include "core/object.h"
+#include "prec.h"
 
-#if defined(RS_REAL_FLOAT)
-#define EPS ((real)1e-4) /* hand-worked values hold to float's few digits */
-#else
-#define EPS ((real)1e-12)
-#endif
+/* Hand-worked values of size up to ~10, reached in a few dozen operations from
+ * inputs written as double literals (so never better than double): 1024 units
+ * of rounding (absolute) hold them: 1.2e-4 in float, 2.3e-13 from double on. */
+#define EPS ((real)TOL_D(1024))
 #define cr_expect_near(x, y, tol)                                                            \
     cr_expect(r_fabs((real)(x) - (real)(y)) <= (tol), "%s = %.17Lg, want %.17Lg", #x,      \
               (long double)(x), (long double)(y))

@@ -7,8 +7,11 @@
 #include <string.h>
 
 #include "core/camera.h"
+#include "prec.h"
 
-#define EPS 1e-12
+/* The camera is a few dozen operations deep (a cross product, a norm, a tan):
+ * 64 units of rounding bound it, against values worked out in double here. */
+#define EPS TOL_D(64)
 
 static void expect_vec(vec3 got, double x, double y, double z, const char *what)
 {
@@ -167,7 +170,7 @@ Test(camera, incremental_matches_direct)
     for (int y = 0; y < 4; y++) {
         for (int x = 0; x < 6; x++) {
             vec3 d = rs_camera_ray(&c, x, y);
-            cr_expect(v3_len(v3_sub(V, d)) < 1e-13, "pixel %d,%d", x, y);
+            cr_expect((double)v3_len(v3_sub(V, d)) < TOL(64), "pixel %d,%d", x, y); /* ≤ 10 additions */
             V = v3_add(V, c.DXTF);
         }
         V = start = rs_camera_next_row(&c, V, start);

@@ -147,7 +147,7 @@ Test(cone, parallel_to_a_generator_is_linear)
  * Exact: s = 0.5/(2 + ε) = 0.24999999875. The naive (−b + √Δ)/2a divides
  * a cancelled difference by 2a and gets 0.25 (error 1.25·10⁻⁹); the q-form
  * c/q does not cancel. */
-#if !defined(RS_REAL_FLOAT) && !defined(RS_REAL_LONG)
+#if !defined(RS_REAL_FLOAT) && !defined(RS_REAL_LONG) && !defined(RS_REAL_QUAD) /* double's figures */
 Test(cone, stable_is_accurate_nearly_along_a_generator)
 {
     rs_object o = cone();

@@ -146,7 +146,7 @@ Test(cylinder, inside_and_behind)
  * (C = (−1,0,10⁵), A = x, h = 2), hit from 0 along z. Exact s = 10⁵ − 10⁻³.
  * The naive Δ cancels (error ~4·10⁻⁴); the stable one, from the offset l
  * of the line's nearest point to the axis, does not. */
-#if !defined(RS_REAL_FLOAT) && !defined(RS_REAL_LONG)
+#if !defined(RS_REAL_FLOAT) && !defined(RS_REAL_LONG) && !defined(RS_REAL_QUAD) /* double's figures */
 Test(cylinder, stable_is_accurate_on_a_thin_far_cylinder)
 {
     rs_object o = cylinder(v3(-1, 0, 1e5), v3(1, 0, 0), 1e-3, 2);

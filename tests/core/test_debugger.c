@@ -28,6 +28,7 @@
 
 #include "core/debugger.h"
 #include "core/render.h"
+#include "prec.h"
 
 #define SCENE16 "scenes/lecture-16x12.scene"
 #define PP 7               /* sub-steps per pixel */
@@ -238,7 +239,7 @@ static void expect_state_of(long long pos)
     cr_assert_eq(dbg.st.pos, pos);
     snap s = take(&dbg.st);
     const snap *r = &ref[pos];
-    cr_expect(memcmp(&s.V, &r->V, sizeof s.V) == 0 && s.x == r->x && s.y == r->y &&
+    cr_expect(s.V.x == r->V.x && s.V.y == r->V.y && s.V.z == r->V.z && /* not memcmp: long double has padding */ s.x == r->x && s.y == r->y &&
                   s.phase == r->phase && s.winner == r->winner &&
                   (s.color == r->color || s.phase == RS_PHASE_TEST || s.phase == RS_PHASE_CHOOSE) &&
                   (s.phase != RS_PHASE_TEST || s.k == r->k),
@@ -500,12 +501,13 @@ Test(breaks, full_pixel_list)
     cr_expect_eq(act_at(RS_ACT_BREAK_PIXEL, 0, 12), RS_ERR_USAGE);
 }
 
-/* A sphere of radius 1e200: r² overflows to +inf, so c = f·f − r² = −inf and,
- * with q = ∓inf, the root c/q is −inf/∓inf = NaN at the very first test. */
+/* A sphere of radius HUGE_TEXT (1e200 in double): r² overflows to +inf, so
+ * c = f·f − r² = −inf and, with q = ∓inf, the root c/q is −inf/∓inf = NaN
+ * at the very first test. */
 Test(nan_scene, stops_at_the_first_nan)
 {
     load_text("observer 0 0 10\ntarget 0 0 0\nangle 60\nscreen 4 2\nup 0 1 0\n"
-              "sphere center 0 0 0 radius 1e200 color 1 0 0\n");
+              "sphere center 0 0 0 radius " HUGE_TEXT " color 1 0 0\n");
     rs_debugger_run(&dbg, 1000);
     cr_expect_eq(dbg.st.pos, dbg.st.total, "no breakpoint armed: the whole frame");
     act(RS_ACT_BACK_FRAME);

@@ -100,7 +100,7 @@ Test(disk, normal_is_the_given_one)
 /* Hard case, as for the plane: N ∝ (1,1,1), C = (10⁸, 10⁸, 10⁸ + 1),
  * P = (10⁸, 10⁸, 10⁸), V = (1,2,3): exact s = 1/6. The naive N·P + d loses
  * ~8 digits; the stable N·(P − C) does not. */
-#if !defined(RS_REAL_FLOAT) && !defined(RS_REAL_LONG)
+#if !defined(RS_REAL_FLOAT) && !defined(RS_REAL_LONG) && !defined(RS_REAL_QUAD) /* double's figures */
 Test(disk, stable_is_accurate_far_from_the_origin)
 {
     vec3 P = v3(1e8, 1e8, 1e8);

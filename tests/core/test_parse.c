@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "core/scene.h"
+#include "prec.h"
 
 /* The four required statements, lines 1 to 4. */
 #define CAMERA "observer 0 1 10\ntarget 0 1 0\nangle 60\nscreen 32 24\n"
@@ -25,17 +26,19 @@ static rs_status parse(rs_scene *s, const char *text, rs_error *e)
     return rs_scene_parse(s, text, strlen(text), "t.scene", e);
 }
 
+/* Expected values are the literals' text read as the parser reads it, so
+ * they are exact in every precision (0.1 in long double is not (real)0.1). */
 #define expect_vec(v, X, Y, Z)                                                                  \
     do {                                                                                        \
-        cr_expect_eq((v).x, (real)(X), "%s.x = %Lg", #v, (long double)(v).x);                   \
-        cr_expect_eq((v).y, (real)(Y), "%s.y = %Lg", #v, (long double)(v).y);                   \
-        cr_expect_eq((v).z, (real)(Z), "%s.z = %Lg", #v, (long double)(v).z);                   \
+        cr_expect_eq((v).x, R(#X), "%s.x = %Lg", #v, (long double)(v).x);                       \
+        cr_expect_eq((v).y, R(#Y), "%s.y = %Lg", #v, (long double)(v).y);                       \
+        cr_expect_eq((v).z, R(#Z), "%s.z = %Lg", #v, (long double)(v).z);                       \
     } while (0)
-#define expect_color(c, R, G, B)                                                                \
+#define expect_color(c, Rc, Gc, Bc)                                                             \
     do {                                                                                        \
-        cr_expect_eq((c).r, (real)(R));                                                         \
-        cr_expect_eq((c).g, (real)(G));                                                         \
-        cr_expect_eq((c).b, (real)(B));                                                         \
+        cr_expect_eq((c).r, R(#Rc));                                                            \
+        cr_expect_eq((c).g, R(#Gc));                                                            \
+        cr_expect_eq((c).b, R(#Bc));                                                            \
     } while (0)
 
 /* A scene that failed must hold nothing to free. */
@@ -172,8 +175,8 @@ Test(parse, shapes_scene_has_every_kind)
     cr_assert_eq(s.nobjects, 8);
     for (int i = 0; i < 8; i++)
         cr_expect_eq(s.objects[i].kind, want[i], "object %d", i);
-    cr_expect_eq(s.objects[7].u.torus.major, 1.2);
-    cr_expect_eq(s.objects[7].u.torus.minor, 0.4);
+    cr_expect_eq(s.objects[7].u.torus.major, R("1.2"));
+    cr_expect_eq(s.objects[7].u.torus.minor, R("0.4"));
     rs_scene_free(&s);
 }
 
@@ -270,11 +273,11 @@ Test(parse, number_syntax)
     rs_scene s;
     rs_error e;
     cr_assert_eq(parse(&s, CAMERA "sphere center +1.5 -.25 3. radius 2.5e-1\n"
-                                  "sphere center 1E2 -0 1e-999 radius 1e+1\n", &e), RS_OK, "%s",
+                                  "sphere center 1E2 -0 1e-99999 radius 1e+1\n", &e), RS_OK, "%s",
                  e.msg);
     expect_vec(s.objects[0].u.sphere.center, 1.5, -0.25, 3);
     cr_expect_eq(s.objects[0].u.sphere.radius, 0.25);
-    expect_vec(s.objects[1].u.sphere.center, 100, 0, 0); /* 1e-999 underflows to 0 */
+    expect_vec(s.objects[1].u.sphere.center, 100, 0, 0); /* 1e-99999 underflows to 0 */
     cr_expect_eq(s.objects[1].u.sphere.radius, 10);
     rs_scene_free(&s);
 }
@@ -375,8 +378,8 @@ Test(parse, nan_and_inf_rejected)
     expect_error("screen INF 3\n", 1, 8, "non-finite number 'INF'");
     expect_error(CAMERA "sphere center 0 0 0 radius 1 color nan 0 0\n", 5, 36,
                  "non-finite number 'nan'");
-    expect_error(CAMERA "sphere center 0 0 0 radius 1e999\n", 5, 28,
-                 "number '1e999' is too large");
+    expect_error(CAMERA "sphere center 0 0 0 radius 1e99999\n", 5, 28,
+                 "number '1e99999' is too large");
     expect_error("angle nanx\n", 1, 7, "expected a number after 'angle', found 'nanx'");
 }
 

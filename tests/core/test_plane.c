@@ -107,7 +107,7 @@ Test(plane, stable_and_naive_agree_on_an_easy_case)
  * both about 1.7·10⁸, so the naive N·P + d keeps only ~8 correct digits
  * (error ~6·10⁻⁹); the stable P − Q = (0,0,−1) is exact and s is right to
  * the last bit or two. */
-#if !defined(RS_REAL_FLOAT) && !defined(RS_REAL_LONG)
+#if !defined(RS_REAL_FLOAT) && !defined(RS_REAL_LONG) && !defined(RS_REAL_QUAD) /* double's figures */
 Test(plane, stable_is_accurate_far_from_the_origin)
 {
     vec3 P = v3(1e8, 1e8, 1e8);

@@ -167,7 +167,7 @@ Test(sphere, stable_and_naive_agree_on_easy_cases)
  * difference of two numbers near 4·10¹⁰: it comes out 7.6·10⁻⁶ instead of
  * 4·10⁻⁶ and s is off by ~4·10⁻⁴, 38% of the radius. The stable Δ, from
  * |l| = 0, is exact, and s is within one unit of its last place. */
-#if !defined(RS_REAL_FLOAT) && !defined(RS_REAL_LONG)
+#if !defined(RS_REAL_FLOAT) && !defined(RS_REAL_LONG) && !defined(RS_REAL_QUAD) /* double's figures */
 Test(sphere, stable_is_accurate_on_a_tiny_far_sphere)
 {
     rs_object o = sphere(v3(0, 0, 1e5), 1e-3);

@@ -208,7 +208,7 @@ Test(torus, tilted_and_moved)
  * 10: its roots are off by ~4·10⁻⁷. Shifted to s0 = 10³, the stable
  * quartic has coefficients of the torus's size. At 10⁴ the naive quartic
  * loses every root; the stable one still finds them. */
-#if !defined(RS_REAL_FLOAT) && !defined(RS_REAL_LONG)
+#if !defined(RS_REAL_FLOAT) && !defined(RS_REAL_LONG) && !defined(RS_REAL_QUAD) /* double's figures */
 Test(torus, stable_is_accurate_far_away)
 {
     rs_object o = torus();

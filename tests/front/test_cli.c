@@ -23,7 +23,11 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#define REL 1e-12 /* relative agreement asked of the camera numbers */
+#include "prec.h"
+
+/* Relative agreement asked of the camera numbers: a few dozen operations in
+ * the binary's precision, against values worked out here in double. */
+#define REL TOL_D(64)
 #define PI 3.14159265358979323846
 
 /* ---- running the program --------------------------------------------------- */
@@ -551,17 +555,17 @@ Test(cli, trace_centre_ray_hand_worked)
     json_t *j = trace_json(scene, "20,20", NULL);
     double V[3], P[3], N[3];
     get_vec(json_object_get(json_object_get(j, "ray"), "V"), V, "V");
-    cr_expect(fabs(V[0]) < 1e-12 && fabs(V[1]) < 1e-12 && fabs(V[2] + 10) < 1e-12,
+    cr_expect(fabs(V[0]) < TOL_D(64) && fabs(V[1]) < TOL_D(64) && fabs(V[2] + 10) < TOL_D(64),
               "V = (%g, %g, %g)", V[0], V[1], V[2]);
     json_t *hit = json_object_get(j, "hit");
-    cr_expect(fabs(json_real_value(json_object_get(hit, "s")) - 0.8) < 1e-12);
+    cr_expect(fabs(json_real_value(json_object_get(hit, "s")) - 0.8) < TOL_D(64));
     get_vec(json_object_get(hit, "point"), P, "point");
     get_vec(json_object_get(hit, "normal"), N, "normal");
-    cr_expect(fabs(P[0]) < 1e-12 && fabs(P[1]) < 1e-12 && fabs(P[2] - 2) < 1e-12);
-    cr_expect(fabs(N[0]) < 1e-12 && fabs(N[1]) < 1e-12 && fabs(N[2] - 1) < 1e-12);
+    cr_expect(fabs(P[0]) < TOL_D(64) && fabs(P[1]) < TOL_D(64) && fabs(P[2] - 2) < TOL_D(64));
+    cr_expect(fabs(N[0]) < TOL_D(64) && fabs(N[1]) < TOL_D(64) && fabs(N[2] - 1) < TOL_D(64));
     json_t *roots = json_object_get(json_array_get(json_object_get(j, "objects"), 0), "roots");
-    cr_expect(fabs(json_real_value(json_array_get(roots, 0)) - 0.8) < 1e-12 &&
-              fabs(json_real_value(json_array_get(roots, 1)) - 1.2) < 1e-12);
+    cr_expect(fabs(json_real_value(json_array_get(roots, 0)) - 0.8) < TOL_D(64) &&
+              fabs(json_real_value(json_array_get(roots, 1)) - 1.2) < TOL_D(64));
     cr_expect_str_eq(json_string_value(json_object_get(json_object_get(j, "color"), "hex")),
                      "#00ff00");
     json_decref(j);
@@ -718,7 +722,7 @@ static const struct {
     {"Tx 0", "observer 0 0 10\ntarget 0 0 0\nangle 60\nscreen 0 30\nup 0 1 0\n"},
     {"Ty 16385", "observer 0 0 10\ntarget 0 0 0\nangle 60\nscreen 40 16385\nup 0 1 0\n"},
     {"NaN", "observer 0 nan 10\ntarget 0 0 0\nangle 60\nscreen 40 30\nup 0 1 0\n"},
-    {"infinity", "observer 0 0 1e999\ntarget 0 0 0\nangle 60\nscreen 40 30\nup 0 1 0\n"},
+    {"infinity", "observer 0 0 1e99999\ntarget 0 0 0\nangle 60\nscreen 40 30\nup 0 1 0\n"},
     {"inf angle", "observer 0 0 10\ntarget 0 0 0\nangle inf\nscreen 40 30\nup 0 1 0\n"},
     {"UP zero", "observer 0 0 10\ntarget 0 0 0\nangle 60\nscreen 40 30\nup 0 0 0\n"},
     {"unknown statement", "observer 0 0 10\ntarget 0 0 0\nangle 60\nscreen 40 30\nspheer\n"},
