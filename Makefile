@@ -43,8 +43,9 @@ endif
 ifeq ($(strip $(PREC)),quad)
 LIBQUAD  := -lquadmath
 endif
-ALL_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(CFLAGS) $(FPFLAGS) $(PREC_$(strip $(PREC))) -MMD -MP -Isrc \
+BASE_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(CFLAGS) $(FPFLAGS) -MMD -MP -Isrc \
              -DRS_VERSION='"$(VERSION)"' -DRS_DATADIR='"$(PREFIX)/share/raystep"'
+ALL_CFLAGS = $(BASE_CFLAGS) $(PREC_$(strip $(PREC)))
 PC_CFLAGS  = $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PC_LIBS    = $(shell pkg-config --libs $(PKGS) 2>/dev/null)
 CR_CFLAGS  = $(shell pkg-config --cflags criterion 2>/dev/null)
@@ -58,8 +59,13 @@ FRONT_SRC := $(wildcard src/front/*.c)
 CORE_OBJ  := $(CORE_SRC:%.c=$(BUILD)/%.o)
 UI_OBJ    := $(DRAW_SRC:%.c=$(BUILD)/%.o) $(APP_SRC:%.c=$(BUILD)/%.o)
 FRONT_OBJ := $(FRONT_SRC:%.c=$(BUILD)/%.o)
-TEST_SRC  := $(wildcard tests/*/test_*.c)
+TEST_SRC  := $(filter-out tests/core/test_hard.c,$(wildcard tests/*/test_*.c))
 TEST_BIN  := $(TEST_SRC:%.c=$(BUILD)/%)
+# Every precision, whatever PREC is: the core and the hard-case suite are
+# built once per precision (build/prec/P/), so `make test` runs the suite in
+# float, double, long double and quad.
+PRECS     := float double long quad
+HARD_BIN  := $(foreach P,$(PRECS),$(BUILD)/prec/$(P)/tests/core/test_hard)
 BENCH_SRC := $(wildcard tests/*/bench_*.c)
 BENCH_BIN := $(BENCH_SRC:%.c=$(BUILD)/%)
 BIN       := $(BUILD)/raystep
@@ -117,12 +123,28 @@ $(BUILD)/tests/%: tests/%.c $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) \
 	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(CR_LIBS) $(LIBQUAD) -lm
 
+# The core in precision $(1): objects, library and the hard-case suite.
+define PREC_RULES
+$(BUILD)/prec/$(1)/src/core/%.o: src/core/%.c
+	@mkdir -p $$(@D)
+	$$(CC) $$(BASE_CFLAGS) $$(PREC_$(1)) -c $$< -o $$@
+
+$(BUILD)/prec/$(1)/libraystep-core.a: $(CORE_SRC:%.c=$(BUILD)/prec/$(1)/%.o)
+	$$(AR) rcs $$@ $$^
+
+$(BUILD)/prec/$(1)/tests/core/test_hard: tests/core/test_hard.c $(BUILD)/prec/$(1)/libraystep-core.a
+	@mkdir -p $$(@D)
+	$$(CC) $$(BASE_CFLAGS) $$(PREC_$(1)) $$(CR_CFLAGS) -Itests $$< -o $$@ $$(LDFLAGS) \
+	  $(BUILD)/prec/$(1)/libraystep-core.a $$(CR_LIBS) $(if $(filter quad,$(1)),-lquadmath) -lm
+endef
+$(foreach P,$(PRECS),$(eval $(call PREC_RULES,$(P))))
+
 # ---- use --------------------------------------------------------------------
 run: all
 	@sh tests/run-window.sh $(BIN) $(SCENE)
 
-test: deps $(BIN) $(TEST_BIN) check-layers
-	@RAYSTEP=$(BIN) BUILD=$(BUILD) sh tests/run.sh $(TEST_BIN)
+test: deps $(BIN) $(TEST_BIN) $(HARD_BIN) check-layers
+	@RAYSTEP=$(BIN) BUILD=$(BUILD) sh tests/run.sh $(TEST_BIN) $(HARD_BIN)
 
 bench: all $(BENCH_BIN)
 	@BUILD=$(BUILD) sh tests/bench.sh $(BIN)

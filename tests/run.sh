@@ -11,7 +11,7 @@ passed=0; failed=0
 export LSAN_OPTIONS="${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0}"
 log=${BUILD:-build}/test-logs; mkdir -p "$log"
 for t in "$@" $(ls tests/*/test_*.sh 2>/dev/null); do
-  name=$(echo "$t" | sed 's|.*/tests/||; s|^tests/||')
+  name=$(echo "$t" | sed -E 's|.*/prec/([a-z]+)/tests/(.*)|\2-\1|; s|.*/tests/||; s|^tests/||')
   out="$log/$(echo "$name" | tr '/' '_').log"
   case "$t" in
     *.sh) sh "$t" >"$out" 2>&1 ;;

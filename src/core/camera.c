@@ -81,9 +81,11 @@ static rs_status bad(rs_error *e, rs_camera_field *field, rs_camera_field which,
     return rs_error_set(e, RS_ERR_CAMERA, NULL, 0, 0, "%s", msg);
 }
 
-/* |VV × UP| below this fraction of |VV|·|UP| means VV ∥ UP: the sine of the
- * angle between them is then under 1e-9, and DXTV would be mostly rounding. */
-#define RS_PARALLEL_SINE ((real)1e-9)
+/* |VV × UP| below this fraction of |VV|·|UP| means VV ∥ UP. DXTV = VV × UP
+ * normalised has a relative error of about ε/sine, so the sine must stay
+ * well above ε: 1e-9 in double and long double (error ≤ 2e-7), 1000ε in
+ * float, where 1e-9 would leave DXTV all rounding. */
+#define RS_PARALLEL_SINE ((real)1e-9 > 1000 * RS_REAL_EPS ? (real)1e-9 : 1000 * RS_REAL_EPS)
 
 rs_status rs_camera_check(const rs_camera_data *d, rs_camera_field *field, rs_error *e)
 {

@@ -9,6 +9,13 @@
  * 0 ≤ Y·A ≤ h. Cap: the disk Y·A = h of radius r. Substituting X = P + s·V
  * with f = P − C gives a·s² + b·s + c = 0 with a = V·V − m·(V·A)²,
  * b = 2·(V·f − m·(V·A)(f·A)), c = f·f − m·(f·A)² (docs/objects.md, "Cone").
+ *
+ * Stable: an observer far from the cone (|f| > 2(h + r)) first moves the
+ * line's origin to its point nearest the apex, P' = P + s0·V, as the torus
+ * does, so the coefficients are of the cone's size and not of |f|²; the
+ * coefficients are compensated dot products (rs_dot2); a line that passes
+ * the apex within the rounding of P' goes through it (f' = 0); and a Δ
+ * rounded just below zero is the apex's double root (rs_discriminant_clamped).
  */
 #include "solve.h"
 #include "num.h"
@@ -54,11 +61,12 @@ static vec3 side_normal(vec3 Y, vec3 A, real m)
 }
 
 /*
- * Stable: Kahan's compensated discriminant (solve.c) and the q-form roots,
- * which keep the near root accurate when a is tiny, i.e. when V is almost
- * parallel to a line of the cone: the naive (−b + √Δ)/2a then divides a
- * difference of two nearly equal numbers by a number near zero. When a is
- * exactly 0 the equation is linear, b·s + c = 0, in both families.
+ * Stable: Kahan's compensated discriminant, clamped at a double root
+ * (solve.c), and the q-form roots, which keep the near root accurate when a
+ * is tiny, i.e. when V is almost parallel to a line of the cone: the naive
+ * (−b + √Δ)/2a then divides a difference of two nearly equal numbers by a
+ * number near zero. When a is exactly 0 the equation is linear, b·s + c = 0,
+ * in both families.
  */
 static int side_roots(real a, real b, real c, rs_formula fm, real s[2], rs_trace_object *tr)
 {
@@ -70,12 +78,30 @@ static int side_roots(real a, real b, real c, rs_formula fm, real s[2], rs_trace
         s[0] = -c / b;
         return 1;
     }
-    real disc = rs_discriminant(a, b, c, fm);
+    real disc = rs_discriminant_clamped(a, b, c, fm);
     if (tr)
         rs_trace_scalar(tr, "Δ", disc);
     if (!(disc >= 0))
         return 0;
     return rs_quadratic_roots(a, b, c, disc, fm, s);
+}
+
+/* The coefficients of the side's quadratic for the line f + t·V (f relative
+ * to the apex): as written (naive) or by compensated dot products. */
+static void coefficients(vec3 f, vec3 V, vec3 A, real m, rs_formula fm, real q[3])
+{
+    real fa = v3_dot(f, A), va = v3_dot(V, A);
+    if (fm == RS_FORMULA_NAIVE) {
+        q[0] = v3_dot(V, V) - m * va * va;
+        q[1] = 2 * (v3_dot(V, f) - m * va * fa);
+        q[2] = v3_dot(f, f) - m * fa * fa;
+        return;
+    }
+    const real vx[4] = {V.x, V.y, V.z, m * va}, vy[4] = {V.x, V.y, V.z, -va};
+    const real fx[4] = {f.x, f.y, f.z, m * fa}, fy[4] = {f.x, f.y, f.z, -fa};
+    q[0] = rs_dot2(vx, vy, 4);
+    q[1] = 2 * rs_dot2(fx, vy, 4);
+    q[2] = rs_dot2(fx, fy, 4);
 }
 
 static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *hit,
@@ -84,17 +110,32 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     vec3 C = o->u.cone.apex, A = o->u.cone.axis;
     real r = o->u.cone.radius, h = o->u.cone.height;
     real k = r / h, m = 1 + k * k;
+    real al = v3_dot(V, V);
     vec3 f = v3_sub(P, C);
+    /* s0 = 0 keeps the origin at P; otherwise P' = P + s0·V is the point of
+     * the line nearest the apex, and every t below is s − s0. */
+    real s0 = 0;
+    if (fm != RS_FORMULA_NAIVE && al > 0 && v3_dot(f, f) > 4 * (h + r) * (h + r)) {
+        s0 = -v3_dot(f, V) / al;
+        vec3 f0 = v3_add(f, v3_scale(V, s0));
+        /* f0 carries the rounding of f + s0·V, a few ε of |f|: a line that
+         * close to the apex is a line through it. */
+        if (v3_len(f0) <= 8 * RS_REAL_EPS * v3_len(f))
+            f0 = v3(0, 0, 0);
+        f = f0;
+    }
     real fa = v3_dot(f, A), va = v3_dot(V, A);
-    real a = v3_dot(V, V) - m * va * va;
-    real b = 2 * (v3_dot(V, f) - m * va * fa);
-    real c = v3_dot(f, f) - m * fa * fa;
+    real q[3];
+    coefficients(f, V, A, m, fm, q);
+    real a = q[0], b = q[1], c = q[2];
     if (tr) {
         tr->method = fm == RS_FORMULA_NAIVE
                          ? "naive quadratic for the side, (−b ± √Δ)/2a, Δ = b² − 4ac; cap as a plane"
-                         : "stable quadratic for the side, compensated Δ, s = q/a and c/q; "
+                         : "stable quadratic for the side: origin moved near the apex when far "
+                           "(s = t + s0), compensated coefficients and Δ, s = q/a and c/q; "
                            "cap as a plane";
-        tr->substituted = "{a}·s² + {b}·s + {c} = 0";
+        tr->substituted = fm == RS_FORMULA_NAIVE ? "{a}·s² + {b}·s + {c} = 0"
+                                                 : "{a}·t² + {b}·t + {c} = 0,  s = t + {s0}";
         rs_trace_vector(tr, "P", P);
         rs_trace_vector(tr, "V", V);
         rs_trace_vector(tr, "C", C);
@@ -102,32 +143,34 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
         rs_trace_scalar(tr, "r", r);
         rs_trace_scalar(tr, "h", h);
         rs_trace_scalar(tr, "m", m);
+        if (fm != RS_FORMULA_NAIVE)
+            rs_trace_scalar(tr, "s0", s0);
         rs_trace_scalar(tr, "a", a);
         rs_trace_scalar(tr, "b", b);
         rs_trace_scalar(tr, "c", c);
     }
-    if (v3_dot(V, V) == 0) {
+    if (al == 0) {
         if (tr)
             rs_record_miss(tr, "V = 0: no line to intersect");
         return 0;
     }
     rs_cand l[RS_CAND_MAX];
     int n = 0;
-    real s[2];
-    int ns = side_roots(a, b, c, fm, s, tr);
+    real t[2];
+    int ns = side_roots(a, b, c, fm, t, tr);
     for (int i = 0; i < ns; i++) {
-        real y = fa + s[i] * va; /* height along the axis; y < 0 is the mirrored cone */
+        real y = fa + t[i] * va; /* height along the axis; y < 0 is the mirrored cone */
         if (y >= 0 && y <= h)
-            rs_cand_insert(l, &n, (rs_cand){s[i], side_normal(v3_add(f, v3_scale(V, s[i])), A, m)});
+            rs_cand_insert(l, &n, (rs_cand){s0 + t[i], side_normal(v3_add(f, v3_scale(V, t[i])), A, m)});
     }
     if (va != 0) { /* the base cap Y·A = h */
-        real sc = (h - fa) / va;
-        vec3 Y = v3_add(f, v3_scale(V, sc));
+        real tc = (h - fa) / va;
+        vec3 Y = v3_add(f, v3_scale(V, tc));
         vec3 w = v3_sub(Y, v3_scale(A, v3_dot(Y, A)));
         if (tr)
-            rs_trace_scalar(tr, "s_base", sc);
+            rs_trace_scalar(tr, "s_base", s0 + tc);
         if (v3_dot(w, w) <= r * r)
-            rs_cand_insert(l, &n, (rs_cand){sc, A});
+            rs_cand_insert(l, &n, (rs_cand){s0 + tc, A});
     }
     return rs_cand_close(l, n, P, V, "all roots negative: the cone is behind the observer",
                          "the line misses the cone", hit, tr);

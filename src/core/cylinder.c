@@ -65,12 +65,21 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     vec3 f = v3_sub(P, C);
     real fa = v3_dot(f, A), va = v3_dot(V, A);
     vec3 fp = v3_sub(f, v3_scale(A, fa)), Vp = v3_sub(V, v3_scale(A, va));
-    real a = v3_dot(Vp, Vp), b = 2 * v3_dot(Vp, fp), c = v3_dot(fp, fp) - r * r;
+    real a = v3_dot(Vp, Vp), b, c;
+    if (fm == RS_FORMULA_NAIVE) {
+        b = 2 * v3_dot(Vp, fp);
+        c = v3_dot(fp, fp) - r * r;
+    } else { /* c cancels when the observer is near the side of a wide cylinder */
+        const real fx[4] = {fp.x, fp.y, fp.z, r}, fy[4] = {fp.x, fp.y, fp.z, -r};
+        const real vx[3] = {Vp.x, Vp.y, Vp.z};
+        b = 2 * rs_dot2(vx, fx, 3);
+        c = rs_dot2(fx, fy, 4);
+    }
     if (tr) {
         tr->method = fm == RS_FORMULA_NAIVE
                          ? "naive quadratic for the side, (−b ± √Δ)/2a; caps as planes"
-                         : "stable quadratic for the side, Δ = 4a·(r² − |l|²), s = q/a and c/q; "
-                           "caps as planes";
+                         : "stable quadratic for the side, compensated b and c, "
+                           "Δ = 4a·(r² − |l|²), s = q/a and c/q; caps as planes";
         tr->substituted = "{a}·s² + {b}·s + {c} = 0";
         rs_trace_vector(tr, "P", P);
         rs_trace_vector(tr, "V", V);

@@ -21,6 +21,29 @@ real rs_discriminant(real a, real b, real c, rs_formula f)
     return (p - q) + (dp - dq);
 }
 
+real rs_dot2(const real *x, const real *y, int n)
+{
+    real p = 0, comp = 0;
+    for (int i = 0; i < n; i++) {
+        real h = x[i] * y[i];
+        real herr = r_fma(x[i], y[i], -h); /* x·y = h + herr exactly */
+        real q = p + h;
+        real z = q - p;
+        real serr = (p - (q - z)) + (h - z); /* p + h = q + serr exactly (TwoSum) */
+        p = q;
+        comp += herr + serr;
+    }
+    return p + comp;
+}
+
+real rs_discriminant_clamped(real a, real b, real c, rs_formula f)
+{
+    real d = rs_discriminant(a, b, c, f);
+    if (f != RS_FORMULA_NAIVE && d < 0 && -d <= 16 * RS_REAL_EPS * (b * b + 4 * r_fabs(a * c)))
+        return 0;
+    return d;
+}
+
 int rs_quadratic_roots(real a, real b, real c, real disc, rs_formula f, real s[2])
 {
     real sq = r_sqrt(disc);

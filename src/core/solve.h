@@ -15,6 +15,22 @@
 
 #include "object.h"
 
+/* Σ x[i]·y[i] (n ≥ 1) as accurately as if it were computed in twice the
+ * working precision and rounded once: Ogita, Rump and Oishi's Dot2 (2005),
+ * with each product's error recovered exactly by fma and each sum's by
+ * TwoSum. |error| ≤ ε·|Σ| + γ(n)²·Σ|x[i]·y[i]|, γ(n) = nε/(1 − nε), so a
+ * difference such as |f|² − r² keeps its leading digits even when the two
+ * terms agree in all but the last few (docs/objects.md). */
+real rs_dot2(const real *x, const real *y, int n);
+
+/* Kahan's compensated discriminant below, and one more rule: a Δ that is
+ * negative by less than its own rounding bound, 16ε·(b² + 4|ac|), is a
+ * double root (a tangent line, or a line through a cone's apex) that
+ * rounding pushed below zero, and is returned as 0. A double root is only
+ * determined to about √ε of the scale anyway; this keeps it from vanishing.
+ * The naive family does neither. */
+real rs_discriminant_clamped(real a, real b, real c, rs_formula f);
+
 /* b² − 4ac. Naive: as written. Stable: Kahan's compensated form, which
  * recovers the low parts of b² and 4ac with fma so that a difference of two
  * nearly equal products keeps its leading digits. */

@@ -5,6 +5,9 @@
  *
  * Substituting X = P + s·V gives a·s² + b·s + c = 0 with f = P − C,
  * a = V·V, b = 2·V·f, c = f·f − r² (docs/objects.md, "Sphere").
+ * Stable: c and b by the compensated dot product (rs_dot2), since c is the
+ * difference of two nearly equal numbers whenever the observer is close to
+ * the surface of a large sphere (|f| ≈ r); Δ from the offset l.
  */
 #include "solve.h"
 #include "num.h"
@@ -52,12 +55,21 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     vec3 C = o->u.sphere.center;
     real r = o->u.sphere.radius;
     vec3 f = v3_sub(P, C);
-    real a = v3_dot(V, V), b = 2 * v3_dot(V, f), c = v3_dot(f, f) - r * r;
+    real a = v3_dot(V, V), b, c;
+    if (fm == RS_FORMULA_NAIVE) {
+        b = 2 * v3_dot(V, f);
+        c = v3_dot(f, f) - r * r;
+    } else {
+        const real fx[4] = {f.x, f.y, f.z, r}, fy[4] = {f.x, f.y, f.z, -r};
+        const real vx[3] = {V.x, V.y, V.z};
+        b = 2 * rs_dot2(vx, fx, 3);
+        c = rs_dot2(fx, fy, 4);
+    }
     if (tr) {
         tr->method = fm == RS_FORMULA_NAIVE
                          ? "naive quadratic: s = (−b ± √Δ)/2a, Δ = b² − 4ac"
-                         : "stable quadratic: Δ = 4a·(r² − |l|²), q = −(b + sign(b)·√Δ)/2, "
-                           "s = q/a and c/q";
+                         : "stable quadratic: b, c by compensated dot products, "
+                           "Δ = 4a·(r² − |l|²), q = −(b + sign(b)·√Δ)/2, s = q/a and c/q";
         tr->substituted = "{a}·s² + {b}·s + {c} = 0";
         rs_trace_vector(tr, "P", P);
         rs_trace_vector(tr, "V", V);

@@ -1,0 +1,460 @@
+/*
+ * test_hard.c — the numerical hard cases: setups where a careless formula or
+ * a short type gives a visibly wrong answer, each with its exact setup, its
+ * tolerance, and the error bound that justifies the tolerance.
+ *
+ * Layer: tests (Criterion). Depends on the core library and prec.h. Built
+ * and run once per precision (build/prec/P/tests/core/test_hard): the
+ * default mode (stable formulas, direct stepping) passes every case in
+ * double, long double and quad; float and the naive formulas fail the cases
+ * they are known to fail, and the suite asserts those failures too, since
+ * they are why the stable methods exist. docs/accuracy.md and
+ * docs/objects.md give the bounds in full.
+ */
+#include <criterion/criterion.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "core/camera.h"
+#include "core/object.h"
+#include "core/scene.h"
+#include "prec.h"
+
+#if defined(RS_REAL_FLOAT)
+#define IS_FLOAT 1
+#else
+#define IS_FLOAT 0
+#endif
+#if !defined(RS_REAL_FLOAT) && !defined(RS_REAL_LONG) && !defined(RS_REAL_QUAD)
+#define IS_DOUBLE 1
+#else
+#define IS_DOUBLE 0
+#endif
+
+/* The reference arithmetic: the widest of long double and real, so that the
+ * expected values below carry no rounding of the precision under test. */
+#if defined(RS_REAL_QUAD)
+typedef real wide;
+static wide w_sqrt(wide x) { return r_sqrt(x); }
+#else
+typedef long double wide;
+static wide w_sqrt(wide x) { return sqrtl(x); }
+#endif
+
+static rs_object validated(rs_object o)
+{
+    int bad;
+    rs_error e;
+    cr_assert_eq(rs_kinds[o.kind]->validate(&o, &bad, &e), RS_OK, "%s", e.msg);
+    return o;
+}
+
+static rs_object sphere(vec3 C, real r)
+{
+    rs_object o = {.kind = RS_SPHERE};
+    o.u.sphere.center = C;
+    o.u.sphere.radius = r;
+    return validated(o);
+}
+
+/* s of the nearest hit, or NaN for a miss. */
+static real hit_s(const rs_object *o, vec3 P, vec3 V, rs_formula f)
+{
+    rs_hit h;
+    if (!rs_object_intersect(o, 0, P, V, f, &h, NULL))
+        return (real)NAN;
+    return h.s;
+}
+
+static double rel_err(real got, wide want)
+{
+    return (double)(r_fabs((real)((wide)got - want)) / r_fabs((real)want));
+}
+
+/* ---- telephoto: incremental against direct stepping ------------------------ */
+
+/* Drift, in pixels, of the rays of a Tx × Ty camera of angle alpha, as the
+ * largest |V − V*| / |DXTF| over the pixels, where V* = S + x·DXTF + y·DYTF
+ * evaluated in `wide` from the same camera vectors. Incremental: V advanced
+ * by DXTF per pixel and the row start by DYTF per row, as printed; direct:
+ * rs_camera_ray. Every row start is followed, and three whole rows (first,
+ * middle, last), since the error grows with x + y and is largest at the end. */
+static void drift(real alpha, int Tx, int Ty, double *inc, double *dir)
+{
+    rs_camera_data d = {v3(4, 3, 10), v3(0, 1, 0), alpha, Tx, Ty, v3(0, 1, 0)}; /* the lecture's */
+    rs_camera c;
+    rs_error e;
+    cr_assert_eq(rs_camera_build(&c, &d, rs_reading_fixed(), &e), RS_OK, "%s", e.msg);
+    const wide px = (wide)v3_len(c.DXTF);
+    *inc = *dir = 0;
+    vec3 start = c.S;
+    for (int y = 0; y < Ty; y++) {
+        int full = y == 0 || y == Ty / 2 || y == Ty - 1;
+        vec3 V = start;
+        for (int x = 0; x < (full ? Tx : 1); x++) {
+            wide ex[3] = {(wide)c.S.x + (wide)x * c.DXTF.x + (wide)y * c.DYTF.x,
+                          (wide)c.S.y + (wide)x * c.DXTF.y + (wide)y * c.DYTF.y,
+                          (wide)c.S.z + (wide)x * c.DXTF.z + (wide)y * c.DYTF.z};
+            vec3 D = rs_camera_ray(&c, x, y);
+            const vec3 got[2] = {V, D};
+            for (int k = 0; k < 2; k++) {
+                wide dx = got[k].x - ex[0], dy = got[k].y - ex[1], dz = got[k].z - ex[2];
+                double err = (double)(w_sqrt(dx * dx + dy * dy + dz * dz) / px);
+                double *m = k == 0 ? inc : dir;
+                if (err > *m)
+                    *m = err;
+            }
+            V = v3_add(V, c.DXTF);
+        }
+        start = v3_add(start, c.DYTF);
+    }
+}
+
+/* The lecture's camera (Po = (4,3,10), Pa = (0,1,0), so V has all three
+ * components of size |VV| ≈ 11). Each addition rounds V by up to ε·|V|, and
+ * as the same DXTF is added to nearly the same V the roundings do not
+ * cancel: after x + y of them incremental stepping has drifted by up to
+ * (x + y)·ε·|V|/|DXTF| pixels, with |V|/|DXTF| = Tx / (2·tan(α/2)) ≈ 1.1·10⁵
+ * at α = 1°, 1920 wide: in float (ε = 1.2·10⁻⁷) up to 40 px, in double
+ * 7·10⁻⁸ px. Direct stepping rounds three times whatever the pixel:
+ * 3ε·|V|/|DXTF| ≈ 0.04 px in float. The bounds below allow 1.5 times that. */
+Test(hard, telephoto_incremental_drifts_direct_does_not)
+{
+    static const struct { double alpha; int Tx, Ty; } cam[] = {
+        {1, 1920, 1080}, {1, 8192, 4608}, {0.1, 1920, 1080}, {0.1, 8192, 4608}};
+    for (size_t i = 0; i < sizeof cam / sizeof cam[0]; i++) {
+        double inc, dir;
+        drift((real)cam[i].alpha, cam[i].Tx, cam[i].Ty, &inc, &dir);
+        const double ratio = (double)cam[i].Tx / (2 * tan(cam[i].alpha * 3.14159265358979323846 / 360));
+        const double bound_inc = 2.0 * (cam[i].Tx + cam[i].Ty) * EPS_R * ratio * 1.5;
+        const double bound_dir = 4 * EPS_R * ratio * 1.5;
+        printf("%s alpha %g° %dx%d: incremental drifts %.3g px, direct %.3g px\n", RS_REAL_NAME,
+               cam[i].alpha, cam[i].Tx, cam[i].Ty, inc, dir);
+        cr_expect(inc <= bound_inc, "incremental %g px over its bound %g", inc, bound_inc);
+        cr_expect(dir <= bound_dir, "direct %g px over its bound %g", dir, bound_dir);
+        cr_expect(dir < 1, "direct stepping drifted %g px", dir);
+        if (IS_FLOAT && cam[i].alpha == 1 && cam[i].Tx == 1920)
+            cr_expect(inc > 1, "float incremental was expected to drift over 1 px, got %g", inc);
+        if (!IS_FLOAT)
+            cr_expect(inc < 1e-3, "incremental drifted %g px", inc);
+    }
+}
+
+/* ---- small spheres far away --------------------------------------------------- */
+
+/* r = 1 at C = (0, 0, d') with d' = d + 0.1 rounded to real (so that d'²
+ * is not exact), from 0 along V = (0, 0, 3) (not unit, as the lecture's V
+ * never is), and along a line 0.5 off the centre: s = (d' − 1)/3 and
+ * (d' − √0.75)/3. The stable form's error: c and b by Dot2
+ * (ε|c| + O(ε²)d²), Δ from |l| (2ε relative), q and the roots a few
+ * roundings more: |δs| ≤ 8ε·s. The naive Δ = b² − 4ac has an error of
+ * about 36ε·d² against a true Δ of 36: in double it has lost digits
+ * from d = 10⁷ on. */
+Test(hard, small_sphere_far_away)
+{
+    for (double d = 1e3; d <= 1e8; d *= 10) {
+        const real dz = (real)(d + 0.1);
+        rs_object o = sphere(v3(0, 0, dz), 1);
+        const vec3 P[2] = {v3(0, 0, 0), v3((real)0.5, 0, 0)};
+        const wide want[2] = {((wide)dz - 1) / 3, ((wide)dz - w_sqrt((wide)0.75)) / 3};
+        for (int k = 0; k < 2; k++) {
+            real s = hit_s(&o, P[k], v3(0, 0, 3), RS_FORMULA_STABLE);
+            cr_expect(!isnan(s) && rel_err(s, want[k]) <= TOL(8),
+                      "%s d = %g: stable s error %g", RS_REAL_NAME, d, rel_err(s, want[k]));
+            if (IS_DOUBLE && d >= 1e7) {
+                real sn = hit_s(&o, P[k], v3(0, 0, 3), RS_FORMULA_NAIVE);
+                cr_expect(isnan(sn) || rel_err(sn, want[k]) > 1e-12,
+                          "d = %g: the naive form was expected to lose digits, error %g", d,
+                          rel_err(sn, want[k]));
+            }
+        }
+    }
+}
+
+/* ---- very large spheres seen from close by ---------------------------------- */
+
+/* r = R at C = 0 with R = R0 + 0.3 rounded to real (so that R² is not
+ * exact), the observer 1 above the surface, P = (0, R + 1, 0):
+ * straight down, V = (0,−3,0), s = 1/3; at a slant, V = (3,−4,0),
+ * the near root of 25s² − 8(R + 1)s + 2R + 1 = 0. c = |f|² − R² = 2R + 1
+ * is the difference of two numbers near R²: by Dot2 it is exact to ε|c|,
+ * so the near root c/q is good to |δs| ≤ 8ε·s; formed directly, c has an
+ * error of ε·R², in double 10⁻⁵·c at R = 10¹², and c/q is off by as much
+ * (what the stable form did before Dot2). Float cannot even hold
+ * R + 1 for R ≥ 10⁸: its P is on the surface and the hit is lost. */
+Test(hard, large_sphere_from_close_by)
+{
+    for (double R0 = 1e6; R0 <= 1e12; R0 *= 100) {
+        const real R = (real)(R0 + 0.3);
+        rs_object o = sphere(v3(0, 0, 0), R);
+        vec3 P = v3(0, R + 1, 0);
+        const wide Rw = (wide)R;
+        const wide b = 8 * (Rw + 1), cc = 2 * Rw + 1;
+        wide disc = b * b - 100 * cc;
+        const wide want[2] = {(wide)1 / 3, 2 * cc / (b + w_sqrt(disc))};
+        const vec3 V[2] = {v3(0, -3, 0), v3(3, -4, 0)};
+        const int representable = (wide)(R + 1) == (wide)R + 1;
+        for (int k = 0; k < 2; k++) {
+            real s = hit_s(&o, P, V[k], RS_FORMULA_STABLE);
+            if (representable)
+                cr_expect(!isnan(s) && rel_err(s, want[k]) <= TOL(8),
+                          "%s R = %g: stable s error %g", RS_REAL_NAME, R0, rel_err(s, want[k]));
+            else
+                cr_expect(isnan(s) || rel_err(s, want[k]) > 0.1,
+                          "%s cannot hold R + 1 = %g: the hit was expected to be lost", RS_REAL_NAME,
+                          R0 + 1);
+        }
+    }
+}
+
+/* ---- tangent and grazing rays -------------------------------------------------- */
+
+/* C = (0, 1 + g, 5), r = 1, from 0 along z. g = 0: exactly tangent, Δ = 0
+ * in exact arithmetic and in the stable form (l = (0, −1, 0) is exact): one
+ * double root, s = 5. g = ∓10⁻⁹: |l| = 1 ± 10⁻⁹ is exact to ε, so the
+ * stable Δ = 4(1 − |l|)(1 + |l|) has the right sign: hit, miss. Float
+ * rounds 1 ± 10⁻⁹ to 1 and sees two tangents (its known failure). */
+Test(hard, tangent_and_grazing_rays)
+{
+    rs_object t = sphere(v3(0, 1, 5), 1);
+    rs_hit h;
+    for (int f = 0; f < 2; f++) {
+        cr_expect_eq(rs_object_intersect(&t, 0, v3(0, 0, 0), v3(0, 0, 1), (rs_formula)f, &h, NULL), 1,
+                     "the tangent line must touch");
+        cr_expect(r_fabs(h.s - 5) <= 4 * r_sqrt(RS_REAL_EPS) * 5, "tangent s = %g", (double)h.s);
+    }
+    rs_object in = sphere(v3(0, 1 - (real)1e-9, 5), 1), out = sphere(v3(0, 1 + (real)1e-9, 5), 1);
+    int hit_in = rs_object_intersect(&in, 0, v3(0, 0, 0), v3(0, 0, 1), RS_FORMULA_STABLE, &h, NULL);
+    int hit_out = rs_object_intersect(&out, 0, v3(0, 0, 0), v3(0, 0, 1), RS_FORMULA_STABLE, &h, NULL);
+    if (IS_FLOAT) {
+        cr_expect(hit_in && hit_out, "float was expected to see both grazing lines as tangents");
+    } else {
+        cr_expect(hit_in, "a line 1e-9 inside the silhouette hits");
+        cr_expect(!hit_out, "a line 1e-9 outside the silhouette misses");
+    }
+    /* The same pair at distance 10⁴: the naive Δ's error, 4ε·10⁸ ≈ 9·10⁻⁸,
+     * dwarfs the true Δ = ±8·10⁻⁹, and in double it calls both alike. */
+    if (IS_DOUBLE) {
+        rs_object fi = sphere(v3(0, 1 - (real)1e-9, 1e4), 1), fo = sphere(v3(0, 1 + (real)1e-9, 1e4), 1);
+        int ni = rs_object_intersect(&fi, 0, v3(0, 0, 0), v3(0, 0, 1), RS_FORMULA_NAIVE, &h, NULL);
+        int no = rs_object_intersect(&fo, 0, v3(0, 0, 0), v3(0, 0, 1), RS_FORMULA_NAIVE, &h, NULL);
+        cr_expect(ni == no, "the naive form was expected not to tell them apart");
+        cr_expect_eq(rs_object_intersect(&fi, 0, v3(0, 0, 0), v3(0, 0, 1), RS_FORMULA_STABLE, &h, NULL), 1);
+        cr_expect_eq(rs_object_intersect(&fo, 0, v3(0, 0, 0), v3(0, 0, 1), RS_FORMULA_STABLE, &h, NULL), 0);
+    }
+}
+
+/* ---- planes: parallel lines and origins on the plane ------------------------ */
+
+/* The plane y = 0. A line parallel to it (N·V = 0) misses, above it or in it;
+ * from an origin on the plane the root s = 0 is the surface it stands on and
+ * is skipped (s > RS_S_MIN). No NaN ever reaches the hit. */
+Test(hard, plane_parallel_and_origin_on_it)
+{
+    rs_object o = {.kind = RS_PLANE};
+    o.u.plane.point = v3(0, 0, 0);
+    o.u.plane.normal = v3(0, 1, 0);
+    o = validated(o);
+    rs_hit h;
+    for (int f = 0; f < 2; f++) {
+        cr_expect_eq(rs_object_intersect(&o, 0, v3(0, 1, 0), v3(1, 0, 0), (rs_formula)f, &h, NULL), 0);
+        cr_expect_eq(rs_object_intersect(&o, 0, v3(0, 0, 0), v3(1, 0, 0), (rs_formula)f, &h, NULL), 0);
+        cr_expect_eq(rs_object_intersect(&o, 0, v3(0, 0, 0), v3(1, 1, 0), (rs_formula)f, &h, NULL), 0);
+        cr_expect_eq(rs_object_intersect(&o, 0, v3(0, 0, 0), v3(1, -1, 0), (rs_formula)f, &h, NULL), 0);
+    }
+}
+
+/* ---- the torus: far away, and through its hole ------------------------------ */
+
+/* C = 0, axis z, R = 2, r = 0.5: the line z = 0.3 along x crosses the tube
+ * where (ρ − 2)² = 0.25 − 0.3², at ρ = 2 ± 0.4. From (−d, 0, 0.3) the first
+ * hit is s = d − 2.4 (with 0.3 as real rounds it). The stable quartic
+ * is solved at the point nearest C, so its coefficients are O(R⁴) whatever
+ * d, and the Newton polish on the torus's own equation leaves |δs| ≤ 8ε·s.
+ * The naive quartic from P has coefficients up to d⁴: in double it loses
+ * the roots entirely by d = 10⁴. Through the hole, along the axis and on a
+ * slant that stays within 0.05 of it, there is no root at all. */
+Test(hard, torus_far_and_through_the_hole)
+{
+    rs_object o = {.kind = RS_TORUS};
+    o.u.torus.center = v3(0, 0, 0);
+    o.u.torus.axis = v3(0, 0, 1);
+    o.u.torus.major = 2;
+    o.u.torus.minor = (real)0.5;
+    o = validated(o);
+    const real z = (real)0.3;
+    const wide rho = 2 + w_sqrt((wide)0.25 - (wide)z * (wide)z);
+    for (double d = 1e3; d <= 1e6; d *= 10) {
+        real s = hit_s(&o, v3(-(real)d, 0, z), v3(1, 0, 0), RS_FORMULA_STABLE);
+        cr_expect(!isnan(s) && rel_err(s, (wide)d - rho) <= TOL(8), "%s d = %g: stable s error %g",
+                  RS_REAL_NAME, d, rel_err(s, (wide)d - rho));
+    }
+    if (IS_DOUBLE) {
+        real sn = hit_s(&o, v3(-1e4, 0, z), v3(1, 0, 0), RS_FORMULA_NAIVE);
+        cr_expect(isnan(sn) || rel_err(sn, (wide)1e4 - rho) > 1e-9, "naive at 1e4: %g", (double)sn);
+    }
+    rs_hit h;
+    for (int f = 0; f < 2; f++) {
+        cr_expect_eq(rs_object_intersect(&o, 0, v3(0, 0, -10), v3(0, 0, 1), (rs_formula)f, &h, NULL), 0);
+        cr_expect_eq(rs_object_intersect(&o, 0, v3(-0.05f, 0, -10), v3(0.01f, 0, 1), (rs_formula)f, &h,
+                                         NULL), 0);
+    }
+    cr_expect_eq(rs_object_intersect(&o, 0, v3(0, 0, -1e5), v3(0, 0, 1), RS_FORMULA_STABLE, &h, NULL), 0);
+}
+
+/* ---- cones: far away, and a line through the apex --------------------------- */
+
+/* Apex (0, 0, d') with d' = d + 0.1 rounded to real, axis z, r = h = 1 (the
+ * side is x² + y² = (z − d')²), the line x = −0.5 along V = (0, 0, 3): it
+ * meets the side at height 0.5, s = (d' + 0.5)/3. From the origin the naive
+ * coefficients are of size d² and Δ is their difference: in double ~0.1
+ * wrong at d = 10⁷. The stable form moves the origin to the point nearest
+ * the apex, where a, b, c are of the cone's size; what is left is the
+ * rounding of s0 = d'/3 and of P' = P + s0·V, a few ε of d':
+ * |δs| ≤ 8ε·s. */
+Test(hard, cone_far_away)
+{
+    for (double d = 1e3; d <= 1e7; d *= 100) {
+        const real dz = (real)(d + 0.1);
+        rs_object o = {.kind = RS_CONE};
+        o.u.cone.apex = v3(0, 0, dz);
+        o.u.cone.axis = v3(0, 0, 1);
+        o.u.cone.radius = o.u.cone.height = 1;
+        o = validated(o);
+        const wide want = ((wide)dz + (wide)0.5) / 3;
+        real s = hit_s(&o, v3(-0.5f, 0, 0), v3(0, 0, 3), RS_FORMULA_STABLE);
+        cr_expect(!isnan(s) && rel_err(s, want) <= TOL(8), "%s d = %g: error %g", RS_REAL_NAME, d,
+                  rel_err(s, want));
+        if (IS_DOUBLE && d >= 1e7) {
+            real sn = hit_s(&o, v3(-0.5f, 0, 0), v3(0, 0, 3), RS_FORMULA_NAIVE);
+            cr_expect(isnan(sn) || rel_err(sn, want) > 1e-12, "naive error %g", rel_err(sn, want));
+        }
+    }
+}
+
+/* Apex C = (1, 1, 1), axis A = (1,2,2)/3, r = 0.7, h = 1 (none of A, r/h
+ * exact in binary), from P = C − D·V along V = (1,2,2): the line runs up
+ * the axis through the apex at s = D and leaves through the cap at
+ * s = D + 1/3. Δ is 0 in exact arithmetic and rounds to either side; the
+ * stable Δ counts any value within its rounding bound as the double root,
+ * so the apex is hit first, at s = D to within the √ε to which a double
+ * root is determined. D = 1: the coefficients at P; D = 10⁶/3: the origin
+ * is moved near the apex first and the line's offset from it, a few ε of
+ * 10⁶, is snapped to zero. */
+Test(hard, cone_line_through_the_apex)
+{
+    const real D[2] = {1, (real)1e6 / 3};
+    for (int i = 0; i < 2; i++) {
+        rs_object o = {.kind = RS_CONE};
+        vec3 V = v3(1, 2, 2), C = v3(1, 1, 1);
+        o.u.cone.apex = C;
+        o.u.cone.axis = V;
+        o.u.cone.radius = (real)0.7;
+        o.u.cone.height = 1;
+        o = validated(o);
+        real s = hit_s(&o, v3_sub(C, v3_scale(V, D[i])), V, RS_FORMULA_STABLE);
+        cr_expect(!isnan(s) && r_fabs(s - D[i]) <= 4 * r_sqrt(RS_REAL_EPS) * D[i],
+                  "%s D = %g: s = %.17g, want D (the apex, not the cap at D + 1/3)", RS_REAL_NAME,
+                  (double)D[i], (double)s);
+    }
+}
+
+/* ---- the camera: α near 0° and 180°, VV almost parallel to UP --------------- */
+
+/* α = 10⁻⁶° and 179.999°: the camera builds, DXTF is finite and non-zero,
+ * and DXTF ⊥ VV to 8ε (a normalised cross product). */
+Test(hard, alpha_near_0_and_180)
+{
+    const double al[2] = {1e-6, 179.999};
+    for (int i = 0; i < 2; i++) {
+        rs_camera_data d = {v3(1, 2, 10), v3(0, 0, 0), (real)al[i], 640, 480, v3(0, 1, 0)};
+        rs_camera c;
+        rs_error e;
+        cr_assert_eq(rs_camera_build(&c, &d, rs_reading_fixed(), &e), RS_OK, "%s", e.msg);
+        cr_expect(v3_isfinite(c.DXTF) && v3_len(c.DXTF) > 0 && v3_isfinite(c.VV0));
+        double cosang = (double)(v3_dot(c.DXTV, c.VV) / v3_len(c.VV));
+        cr_expect(fabs(cosang) <= TOL(8), "DXTV·VV/|VV| = %g", cosang);
+    }
+}
+
+/* VV = (0, 1, 10⁻⁶) against UP = (0, 1, 0): a sine of 10⁻⁶. DXTV is then
+ * known to ε/sine relative: the camera builds in double and wider, with
+ * DXTV ⊥ VV to 8ε/sine; float's ε/sine = 0.1 and the camera refuses it
+ * (RS_PARALLEL_SINE = 1000ε in float). A sine of 10⁻¹² is refused by all. */
+Test(hard, vv_almost_parallel_to_up)
+{
+    rs_camera_data d = {v3(0, 0, 0), v3(0, 1, (real)1e-6), 60, 64, 48, v3(0, 1, 0)};
+    rs_camera c;
+    rs_error e;
+    rs_status st = rs_camera_build(&c, &d, rs_reading_fixed(), &e);
+    if (IS_FLOAT) {
+        cr_expect_eq(st, RS_ERR_CAMERA);
+    } else {
+        cr_assert_eq(st, RS_OK, "%s", e.msg);
+        double cosang = (double)(v3_dot(c.DXTV, c.VV) / v3_len(c.VV));
+        cr_expect(fabs(cosang) <= TOL(8) / 1e-6, "DXTV·VV/|VV| = %g", cosang);
+    }
+    d.Pa = v3(0, 1, (real)1e-12);
+    cr_expect_eq(rs_camera_build(&c, &d, rs_reading_fixed(), &e), RS_ERR_CAMERA);
+}
+
+/* ---- large coordinates ------------------------------------------------------ */
+
+/* A unit sphere at T = (t, t, t) seen from T + (0, 0, 10) along
+ * V = (0.05, 0.02, −1): a scene of size 10 placed at t = 10⁶ … 10⁹. The hit
+ * point is P + s·V with P of size t, so it is known to about 2ε·t; relative
+ * to the scene's size that is 2ε·t/10: in double below 10⁻⁷ up to t = 10⁹;
+ * in float 0.02 already at 10⁶ (its known failure). Tolerance: 10⁻⁶ of the
+ * scene's size. */
+Test(hard, coordinates_of_1e6_and_more)
+{
+    for (double t = 1e6; t <= 1e9; t *= 10) {
+        vec3 T = v3((real)t, (real)t, (real)t);
+        rs_object o = sphere(T, 1);
+        vec3 P = v3_add(T, v3(0, 0, 10)), V = v3((real)0.05, (real)0.02, -1);
+        rs_hit h;
+        /* The same problem at the origin, in wide arithmetic: where the hit is
+         * relative to T. */
+        const wide vx = (real)0.05, vy = (real)0.02, a = vx * vx + vy * vy + 1, b = -20;
+        const wide cc = 99, disc = b * b - 4 * a * cc;
+        const wide s = 2 * cc / (-b + w_sqrt(disc));
+        const wide want[3] = {s * vx, s * vy, 10 - s};
+        int ok = rs_object_intersect(&o, 0, P, V, RS_FORMULA_STABLE, &h, NULL);
+        double err = 0;
+        const real got[3] = {h.point.x, h.point.y, h.point.z}, base[3] = {T.x, T.y, T.z};
+        for (int k = 0; ok && k < 3; k++) {
+            double dk = fabs((double)(((wide)got[k] - (wide)base[k]) - want[k]));
+            err = dk > err ? dk : err;
+        }
+        printf("%s t = %g: hit point off by %.3g of the scene's size\n", RS_REAL_NAME, t, err / 10);
+        if (IS_FLOAT)
+            cr_expect(!ok || err / 10 > 1e-6, "float was expected to lose the hit point at t = %g", t);
+        else
+            cr_expect(ok && err / 10 <= 1e-6, "t = %g: off by %g of the scene", t, err / 10);
+    }
+}
+
+/* ---- NaN and infinity are rejected ------------------------------------------ */
+
+Test(hard, nan_and_infinity_rejected)
+{
+    static const char *const bad[] = {
+        "observer 0 0 nan\ntarget 0 0 0\nangle 60\nscreen 8 6\nup 0 1 0\n",
+        "observer 0 0 10\ntarget 0 0 0\nangle inf\nscreen 8 6\nup 0 1 0\n",
+        "observer 0 0 10\ntarget 0 0 0\nangle 60\nscreen 8 6\nup 0 1 0\n"
+        "sphere center 0 0 -inf radius 1\n",
+        "observer 0 0 10\ntarget 0 0 0\nangle 60\nscreen 8 6\nup 0 1 0\n"
+        "sphere center 0 0 0 radius 1e99999\n",
+        "observer 0 0 10\ntarget 0 0 0\nangle 60\nscreen 8 6\nup 0 1 0\n"
+        "torus center 0 0 0 axis 0 0 1 major nan minor 1\n",
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        rs_scene s;
+        rs_error e;
+        rs_status st = rs_scene_parse(&s, bad[i], strlen(bad[i]), "t.scene", &e);
+        cr_expect_neq(st, RS_OK, "accepted: %s", bad[i]);
+        cr_expect(e.line > 0, "no line in '%s'", e.msg);
+        if (st == RS_OK)
+            rs_scene_free(&s);
+    }
+}
