@@ -33,6 +33,8 @@
 #define DEFAULT_H 720
 #define FRAME_S (1.0 / 60) /* a running debugger's frame: ticks come this often */
 #define MAX_TICK_S 0.1     /* longest time one tick may account for */
+#define FULL_SLICE_MS 12.0 /* time a full-speed run takes per frame, leaving some for drawing */
+#define FULL_CHUNK_S 2e-4  /* host seconds per slice: RS_DBG_SPEED_FULL·2e-4 = 20000 sub-steps */
 #define PI 3.14159265358979323846
 
 /* What the command line asked for. */
@@ -61,7 +63,13 @@ struct rs_app {
     rs_pointer ptr; /* clicks and drags in progress */
     char note[640];  /* the status bar's run-state text */
     char error[512]; /* why the last action failed, until the next one */
+    char said[160];  /* what the last breakpoint action did, until the next action */
 };
+
+static double ms_since(Uint64 t0)
+{
+    return 1e3 * (double)(SDL_GetPerformanceCounter() - t0) / (double)SDL_GetPerformanceFrequency();
+}
 
 /* ---- options ---------------------------------------------------------------- */
 
@@ -83,17 +91,54 @@ static const char *value_of(const char *name, int argc, char **argv, int *i, int
     return argv[++*i];
 }
 
-/* The default scene: in the current directory (a source tree), else where
- * `make install` put it, else the first, so that the error names the file a
- * user expects. */
-static const char *default_scene(void)
+/* The directory of the running program, with a trailing '/', or "" where
+ * the system does not say. */
+static void exe_dir(char *buf, size_t n)
 {
-#ifdef RS_DATADIR
-    static const char installed[] = RS_DATADIR "/" DEFAULT_SCENE;
-    if (access(DEFAULT_SCENE, R_OK) != 0 && access(installed, R_OK) == 0)
-        return installed;
+    buf[0] = '\0';
+#if defined(__linux__)
+    ssize_t len = readlink("/proc/self/exe", buf, n - 1);
+    if (len <= 0)
+        len = 0;
+    buf[len] = '\0';
+    char *slash = strrchr(buf, '/');
+    if (slash)
+        slash[1] = '\0';
+    else
+        buf[0] = '\0';
+#else
+    (void)n;
 #endif
-    return DEFAULT_SCENE;
+}
+
+/* The default scene, from any folder: in the current directory (a source
+ * tree), beside the program as `make install` and the Debian package lay it
+ * out (PREFIX/bin/raystep and PREFIX/share/raystep/scenes, so a DESTDIR
+ * copy works too), in a source tree's build/, or where PREFIX says. NULL if
+ * none can be read; `tried` then lists where it looked. */
+static const char *default_scene(char *tried, size_t n)
+{
+    static char found[1024];
+    char dir[800];
+    exe_dir(dir, sizeof dir);
+    const char *where[4][2] = {{"", DEFAULT_SCENE}, {NULL, NULL}, {NULL, NULL}, {NULL, NULL}};
+    int m = 1;
+    if (dir[0]) {
+        where[m][0] = dir, where[m++][1] = "../share/raystep/" DEFAULT_SCENE;
+        where[m][0] = dir, where[m++][1] = "../" DEFAULT_SCENE;
+    }
+#ifdef RS_DATADIR
+    where[m][0] = "", where[m++][1] = RS_DATADIR "/" DEFAULT_SCENE;
+#endif
+    tried[0] = '\0';
+    for (int i = 0; i < m; i++) {
+        snprintf(found, sizeof found, "%s%s", where[i][0], where[i][1]);
+        if (access(found, R_OK) == 0)
+            return found;
+        size_t at = strlen(tried);
+        snprintf(tried + at, n - at, "%s%s", at ? ", " : "", found);
+    }
+    return NULL;
 }
 
 /* Parses the words after the command word. Returns 0, or 2 after printing
@@ -101,13 +146,13 @@ static const char *default_scene(void)
 static int parse_opts(app_opts *o, int argc, char **argv)
 {
     memset(o, 0, sizeof *o);
-    o->scene = default_scene();
+    o->scene = NULL;
     o->reading = rs_reading_fixed();
     o->formula = RS_FORMULA_STABLE;
     o->theme = o->lang = -1;
     int have_scene = 0;
     for (int i = 0; i < argc; i++) {
-        const char *opt = argv[i], *v = NULL;
+        const char *opt = argv[i], *v = NULL, *valid = "";
         int missing = 0;
         rs_options ro = {o->reading, o->formula};
         char msg[300];
@@ -129,19 +174,27 @@ static int parse_opts(app_opts *o, int argc, char **argv)
         } else if ((v = value_of("--size", argc, argv, &i, &missing))) {
             char x;
             if (sscanf(v, "%d%c%d", &o->width, &x, &o->height) != 3 || x != 'x' ||
-                o->width < 64 || o->height < 64 || o->width > 8192 || o->height > 8192)
+                o->width < 64 || o->height < 64 || o->width > 8192 || o->height > 8192) {
+                valid = "WIDTHxHEIGHT, each 64 to 8192, e.g. 1024x768, 1280x720, 1920x1080";
                 goto bad;
+            }
         } else if ((v = value_of("--bench", argc, argv, &i, &missing))) {
             o->bench = atoi(v);
-            if (o->bench <= 0)
+            if (o->bench <= 0) {
+                valid = "a number of steps, 1 or more";
                 goto bad;
+            }
         } else if ((v = value_of("--theme", argc, argv, &i, &missing))) {
-            if (strcmp(v, "dark") && strcmp(v, "light"))
+            if (strcmp(v, "dark") && strcmp(v, "light")) {
+                valid = "dark, light";
                 goto bad;
+            }
             o->theme = v[0] == 'l' ? RS_THEME_LIGHT : RS_THEME_DARK;
         } else if ((v = value_of("--lang", argc, argv, &i, &missing))) {
-            if ((o->lang = rs_lang_parse(v)) < 0)
+            if ((o->lang = rs_lang_parse(v)) < 0) {
+                valid = "en, pt";
                 goto bad;
+            }
         } else if (missing) {
             fprintf(stderr, "raystep: %s needs a value\n", opt);
             return 2;
@@ -157,8 +210,17 @@ static int parse_opts(app_opts *o, int argc, char **argv)
         }
         continue;
     bad:
-        fprintf(stderr, "raystep: %.*s: bad value '%s'\n", (int)strcspn(opt, "="), opt, v);
+        fprintf(stderr, "raystep: %.*s: bad value '%s'; valid: %s\n", (int)strcspn(opt, "="), opt,
+                v, valid);
         return 2;
+    }
+    if (!o->scene) {
+        char tried[4096];
+        if (!(o->scene = default_scene(tried, sizeof tried))) {
+            fprintf(stderr, "raystep: no default scene (looked for %s); name a scene file\n",
+                    tried);
+            return 2;
+        }
     }
     return 0;
 }
@@ -216,8 +278,17 @@ static void update_note(rs_app *a)
     int k = d->stop_object;
     if (a->error[0]) {
         snprintf(b, n, "%s", a->error);
+    } else if (a->said[0]) {
+        snprintf(b, n, "%s", a->said);
+    } else if (v->confirm_quit) {
+        snprintf(b, n, "%s", RS_TR(v, "quit? Esc again quits, any other key stays",
+                                   "sair? Esc de novo sai, outra tecla fica"));
+    } else if (d->running && !d->animate) {
+        snprintf(b, n, "%s", RS_TR(v, "running at full speed: any key stops",
+                                   "executando a toda velocidade: qualquer tecla para"));
     } else if (d->running) {
-        snprintf(b, n, RS_TR(v, "running, %g sub-steps/s", "executando, %g sub-passos/s"),
+        snprintf(b, n, RS_TR(v, "animating, %g sub-steps/s (+ and - change it)",
+                             "animando, %g sub-passos/s (+ e - mudam)"),
                  d->speed);
     } else {
         switch (d->stop) {
@@ -260,7 +331,7 @@ static rs_rect panel_of(rs_app *a, int panel)
     int lw, lh;
     double scale;
     rs_window_size(&a->win, &lw, &lh, &scale);
-    return rs_layout_panel(lw, lh, panel);
+    return rs_layout_view_panel(&a->view, lw, lh, panel);
 }
 
 static double clamp(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
@@ -318,13 +389,33 @@ static void apply_view(rs_app *a, const rs_action *act)
     case RS_ACT_FULLSCREEN: rs_window_fullscreen(&a->win, !a->win.fullscreen); break;
     case RS_ACT_THEME: v->theme = (rs_theme_id)((v->theme + 1) % RS_THEME_COUNT); break;
     case RS_ACT_HELP: v->show_help = !v->show_help; break;
+    case RS_ACT_MAXIMIZE: {
+        int p = act->index;
+        if (p < 0 && v->maximized < 0) {
+            int lw, lh;
+            double scale;
+            rs_window_size(&a->win, &lw, &lh, &scale);
+            p = v->hover ? rs_layout_view_hit(v, lw, lh, v->mouse_x, v->mouse_y) : -1;
+            if (p < 0 || p >= RS_PANEL_STATUS)
+                p = RS_PANEL_SCHEMATIC; /* the panel a projector most needs large */
+        }
+        v->maximized = p < 0 || p >= RS_PANEL_STATUS || p == v->maximized ? -1 : p;
+        break;
+    }
+    case RS_ACT_EQ_SCROLL: v->eq_scroll = clamp(v->eq_scroll + act->dy, 0, RS_EQ_MAX_LINES); break;
+    case RS_ACT_EQ_EXPAND: v->eq_expand = !v->eq_expand; break;
     case RS_ACT_LANGUAGE: v->lang = (rs_lang)((v->lang + 1) % RS_LANG_COUNT); break;
     case RS_ACT_QUIT:
-        /* Esc backs out of the overlay and fullscreen before it closes */
+        /* Esc backs out of the overlay, fullscreen and a maximised panel
+         * before it closes, and asks first when there is a scan to lose */
         if (act->index == 1 && v->show_help)
             v->show_help = 0;
         else if (act->index == 1 && a->win.fullscreen)
             rs_window_fullscreen(&a->win, 0);
+        else if (act->index == 1 && v->maximized >= 0)
+            v->maximized = -1;
+        else if (act->index == 1 && st->pos > 0 && !v->confirm_quit)
+            v->confirm_quit = 1;
         else
             a->quit = 1;
         break;
@@ -336,13 +427,38 @@ int rs_app_apply(rs_app *a, const rs_action *act)
 {
     a->dirty = 1;
     a->error[0] = '\0';
+    const int asked = a->view.confirm_quit;
+    a->view.confirm_quit = 0; /* any other key than a second Esc means stay */
+    if (asked && act->kind == RS_ACT_QUIT && act->index == 1) {
+        a->quit = 1;
+        return RS_OK;
+    }
+    if (asked)
+        return RS_OK; /* the key answered the question; it does nothing else */
     if (rs_action_is_view(act->kind)) {
         apply_view(a, act);
         return RS_OK;
     }
+    a->said[0] = '\0';
+    const int had = a->dbg.npixel;
     rs_status st = rs_debugger_apply(&a->dbg, act);
     if (st != RS_OK)
         snprintf(a->error, sizeof a->error, "%s", a->dbg.error.msg);
+    else if (act->kind == RS_ACT_BREAK_PIXEL) {
+        /* say which way the toggle went: a removed marker is easy to miss */
+        const rs_view *v = &a->view;
+        int x = act->x, y = act->y;
+        if (a->dbg.npixel > had) {
+            x = a->dbg.pixel[a->dbg.npixel - 1].x;
+            y = a->dbg.pixel[a->dbg.npixel - 1].y;
+        } else if (x < 0) {
+            rs_stepper_current(&a->dbg.st, &x, &y);
+        }
+        if (a->dbg.npixel > had)
+            snprintf(a->said, sizeof a->said, RS_TR(v, "breakpoint set at (%d, %d)", "ponto de parada em (%d, %d)"), x, y);
+        else
+            snprintf(a->said, sizeof a->said, RS_TR(v, "breakpoint at (%d, %d) removed", "ponto de parada em (%d, %d) removido"), x, y);
+    }
     return st;
 }
 
@@ -359,6 +475,12 @@ static void handle(rs_app *a, const SDL_Event *ev)
     switch (ev->type) {
     case SDL_QUIT: a->quit = 1; return;
     case SDL_KEYDOWN:
+        if (a->dbg.running && !a->dbg.animate) {
+            /* a full-speed run stops at any key, which does nothing else */
+            rs_action pause = {.kind = RS_ACT_PAUSE, .x = -1, .y = -1, .index = -1};
+            rs_app_apply(a, &pause);
+            return;
+        }
         if (rs_keys_map(ev, &act))
             rs_app_apply(a, &act);
         return;
@@ -418,7 +540,13 @@ int rs_app_iterate(rs_app *a, int wait_ms)
     while (!a->quit && SDL_PollEvent(&ev))
         handle(a, &ev);
     const Uint64 now = SDL_GetPerformanceCounter();
-    if (a->dbg.running) {
+    if (a->dbg.running && !a->dbg.animate) {
+        /* full speed: short slices until the frame's time is used, so that
+         * keys are still read between frames */
+        while (a->dbg.running && ms_since(now) < FULL_SLICE_MS)
+            rs_debugger_tick(&a->dbg, FULL_CHUNK_S);
+        a->dirty = 1;
+    } else if (a->dbg.running) {
         /* the first tick of a run starts the clock, so idle time does not count */
         double dt = a->was_running ? (double)(now - a->last) / (double)SDL_GetPerformanceFrequency() : 0;
         if (rs_debugger_tick(&a->dbg, dt > MAX_TICK_S ? MAX_TICK_S : dt) || !a->dbg.running)
@@ -476,8 +604,10 @@ static int apply_list(rs_app *a, const char *list)
                 fprintf(stderr, "raystep: --actions: %s\n", e.msg);
                 return 2;
             }
-            if (rs_app_apply(a, &act) != RS_OK && act.kind != RS_ACT_QUIT)
-                fprintf(stderr, "raystep: --actions: %s\n", a->error);
+            if (rs_app_apply(a, &act) != RS_OK && act.kind != RS_ACT_QUIT) {
+                fprintf(stderr, "raystep: --actions: %.*s: %s\n", (int)len, p, a->error);
+                return 2;
+            }
         }
         p = end ? end + 1 : NULL;
     }
@@ -590,11 +720,6 @@ long rs_app_frame_pixel(const rs_app *a, double x, double y)
 }
 
 /* ---- the benchmark ---------------------------------------------------------------- */
-
-static double ms_since(Uint64 t0)
-{
-    return 1e3 * (double)(SDL_GetPerformanceCounter() - t0) / (double)SDL_GetPerformanceFrequency();
-}
 
 /* Times steps with a full redraw each at w × h: into, over, back by a pixel,
  * in turn, from the middle of the frame, where the picture, the schematic and

@@ -46,6 +46,7 @@ const rs_key rs_keys[] = {
     /* running */
     K("F5", SDLK_F5, 0, RS_ACT_CONTINUE),
     K("Space", SDLK_SPACE, 0, RS_ACT_RUN_PAUSE),
+    K("A", SDLK_a, 0, RS_ACT_ANIMATE),
     K("P", SDLK_p, 0, RS_ACT_PAUSE),
     K("+", SDLK_EQUALS, S, RS_ACT_SPEED_UP),
     K("=", SDLK_EQUALS, 0, RS_ACT_SPEED_UP),
@@ -99,6 +100,10 @@ const rs_key rs_keys[] = {
     K("Ctrl+-", SDLK_MINUS, C, RS_ACT_FONT_SMALLER),
     K("Ctrl+Keypad-", SDLK_KP_MINUS, C, RS_ACT_FONT_SMALLER),
     K("Ctrl+0", SDLK_0, C, RS_ACT_FONT_RESET),
+    KD("Ctrl+PgDn", SDLK_PAGEDOWN, C, RS_ACT_EQ_SCROLL, 0, 5),
+    KD("Ctrl+PgUp", SDLK_PAGEUP, C, RS_ACT_EQ_SCROLL, 0, -5),
+    K("X", SDLK_x, 0, RS_ACT_EQ_EXPAND),
+    K("M", SDLK_m, 0, RS_ACT_MAXIMIZE),
     K("F", SDLK_f, 0, RS_ACT_FULLSCREEN),
     K("T", SDLK_t, 0, RS_ACT_THEME),
     K("L", SDLK_l, 0, RS_ACT_LANGUAGE),
@@ -139,7 +144,7 @@ static int click(const rs_pointer *p, int button, const rs_view *v, double w, do
     int x, y;
     if (p->dragged || p->panel != RS_PANEL_IMAGE ||
         (button != SDL_BUTTON_LEFT && button != SDL_BUTTON_RIGHT) ||
-        !rs_pick_pixel(v, rs_layout_panel(w, h, RS_PANEL_IMAGE), p->x, p->y, &x, &y))
+        !rs_pick_pixel(v, rs_layout_view_panel(v, w, h, RS_PANEL_IMAGE), p->x, p->y, &x, &y))
         return 0;
     rs_action c = {.kind = button == SDL_BUTTON_LEFT ? RS_ACT_RUN_TO_PIXEL : RS_ACT_BREAK_PIXEL,
                    .x = x, .y = y, .index = -1, .mx = -1, .my = -1};
@@ -172,14 +177,20 @@ static int drag(rs_pointer *p, double dx, double dy, rs_action *a)
     return 1;
 }
 
-/* The wheel zooms the panel under the pointer, ZOOM per notch. */
-static int wheel(const rs_pointer *p, int notches, double w, double h, rs_action *a)
+/* The wheel zooms the picture or the schematic under the pointer, ZOOM per
+ * notch, and scrolls the equations three lines per notch (away: down). */
+static int wheel(const rs_pointer *p, int notches, const rs_view *v, double w, double h,
+                 rs_action *a)
 {
     rs_action z = {.kind = RS_ACT_NONE, .x = -1, .y = -1, .index = -1,
                    .factor = pow(ZOOM, notches), .mx = p->x, .my = p->y};
-    switch (rs_layout_hit(w, h, p->x, p->y)) {
+    switch (rs_layout_view_hit(v, w, h, p->x, p->y)) {
     case RS_PANEL_IMAGE: z.kind = RS_ACT_IMAGE_ZOOM; break;
     case RS_PANEL_SCHEMATIC: z.kind = RS_ACT_SCHEMATIC_ZOOM; break;
+    case RS_PANEL_EQUATIONS:
+        z.kind = RS_ACT_EQ_SCROLL;
+        z.dy = -3.0 * notches;
+        break;
     default: return 0;
     }
     *a = z;
@@ -194,7 +205,7 @@ int rs_pointer_map(rs_pointer *p, const SDL_Event *ev, const rs_view *v, double 
         p->x = p->x0 = ev->button.x;
         p->y = p->y0 = ev->button.y;
         p->button = ev->button.button;
-        p->panel = rs_layout_hit(w, h, p->x, p->y);
+        p->panel = rs_layout_view_hit(v, w, h, p->x, p->y);
         p->dragged = 0;
         return 0;
     case SDL_MOUSEBUTTONUP: {
@@ -211,7 +222,7 @@ int rs_pointer_map(rs_pointer *p, const SDL_Event *ev, const rs_view *v, double 
         return drag(p, ev->motion.xrel, ev->motion.yrel, a);
     case SDL_MOUSEWHEEL:
         return wheel(p, ev->wheel.direction == SDL_MOUSEWHEEL_FLIPPED ? -ev->wheel.y : ev->wheel.y,
-                     w, h, a);
+                     v, w, h, a);
     default:
         return 0;
     }

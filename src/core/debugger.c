@@ -154,7 +154,7 @@ int rs_debugger_tick(rs_debugger *d, double seconds)
     rs_stepper *st = &d->st;
     const long long before = st->pos;
     const long long room = st->total - st->pos;
-    double want = d->speed * seconds + d->carry;
+    double want = (d->animate ? d->speed : RS_DBG_SPEED_FULL) * seconds + d->carry;
     if (want > (double)room)
         want = (double)room;
     const long long n = (long long)want;
@@ -221,7 +221,41 @@ static int on_screen(const rs_stepper *st, int x, int y)
     return x >= 0 && y >= 0 && x < st->cam.d.Tx && y < st->cam.d.Ty;
 }
 
-/* The stepping and running actions: each ends paused except CONTINUE. */
+/* Position where pixel (x, y) begins: just after the pixel before it in scan order. */
+static long long pixel_start(const rs_stepper *st, int x, int y)
+{
+    if (x == 0 && y == 0)
+        return 0;
+    return x > 0 ? rs_stepper_pixel_end(st, x - 1, y) : rs_stepper_pixel_end(st, st->cam.d.Tx - 1, y - 1);
+}
+
+/* The position `dir` rows down (+1) or up (−1) at the same pixel column and
+ * the same sub-step within the pixel, so that Down then Up comes back to
+ * where it started. Before the first pixel the column is 0 and the place is
+ * the pixel's start; past the last row Down goes to the frame's end, above
+ * the first Up goes to its start. */
+static long long row_away(const rs_stepper *st, int dir)
+{
+    int x, y;
+    rs_stepper_current(st, &x, &y);
+    long long off = 0;
+    if (x < 0) {
+        x = 0;
+        y = dir > 0 ? -1 : 0;
+        off = rs_stepper_pixel_end(st, 0, 0); /* a whole pixel: its end */
+    } else {
+        off = st->pos - pixel_start(st, x, y);
+    }
+    const int to = y + dir;
+    if (to < 0)
+        return 0;
+    if (to >= st->cam.d.Ty)
+        return st->total;
+    const long long start = pixel_start(st, x, to), len = rs_stepper_pixel_end(st, x, to) - start;
+    return start + (off < len ? off : len);
+}
+
+/* The stepping and running actions: each ends paused except CONTINUE and ANIMATE. */
 static rs_status apply_motion(rs_debugger *d, const rs_action *a, rs_error *e)
 {
     rs_stepper *st = &d->st;
@@ -236,11 +270,11 @@ static rs_status apply_motion(rs_debugger *d, const rs_action *a, rs_error *e)
         if (st->pos % st->per_pixel != 0)
             move_to(d, rs_stepper_target(st, RS_SIZE_PIXEL, +1));
         break;
-    case RS_ACT_NEXT_ROW: move_to(d, rs_stepper_target(st, RS_SIZE_ROW, +1)); break;
+    case RS_ACT_NEXT_ROW: move_to(d, row_away(st, +1)); break;
     case RS_ACT_RUN_TO_END: move_to(d, st->total); break;
     case RS_ACT_BACK_SUB: move_to(d, rs_stepper_target(st, RS_SIZE_SUB, -1)); break;
     case RS_ACT_BACK_PIXEL: move_to(d, rs_stepper_target(st, RS_SIZE_PIXEL, -1)); break;
-    case RS_ACT_BACK_ROW: move_to(d, rs_stepper_target(st, RS_SIZE_ROW, -1)); break;
+    case RS_ACT_BACK_ROW: move_to(d, row_away(st, -1)); break;
     case RS_ACT_BACK_FRAME: move_to(d, 0); break;
     case RS_ACT_RUN_TO_PIXEL:
         if (!on_screen(st, a->x, a->y))
@@ -249,10 +283,12 @@ static rs_status apply_motion(rs_debugger *d, const rs_action *a, rs_error *e)
         move_to(d, rs_stepper_pixel_end(st, a->x, a->y));
         break;
     case RS_ACT_CONTINUE:
+    case RS_ACT_ANIMATE:
         /* at the end, continuing means watching the frame again */
         if (st->pos >= st->total)
             move_to(d, 0);
         d->running = 1;
+        d->animate = a->kind == RS_ACT_ANIMATE;
         d->carry = 0;
         break;
     default: break;
@@ -307,7 +343,7 @@ rs_status rs_debugger_apply(rs_debugger *d, const rs_action *a)
         return RS_OK;
     case RS_ACT_RUN_PAUSE: {
         rs_action c = *a;
-        c.kind = d->running ? RS_ACT_PAUSE : RS_ACT_CONTINUE;
+        c.kind = d->running ? RS_ACT_PAUSE : RS_ACT_ANIMATE;
         return rs_debugger_apply(d, &c);
     }
     case RS_ACT_SPEED_UP: d->speed = speed_step(d->speed, +1); return RS_OK;
@@ -368,6 +404,7 @@ static const struct {
     [RS_ACT_SPEED_UP] = {"speed-up", 0, 0},
     [RS_ACT_SPEED_DOWN] = {"speed-down", 0, 0},
     [RS_ACT_RUN_TO_PIXEL] = {"run-to-pixel", 2, 2},
+    [RS_ACT_ANIMATE] = {"animate", 0, 0},
     [RS_ACT_TOGGLE_SLIP] = {"toggle-slip", 1, 1},
     [RS_ACT_TOGGLE_STEPPING] = {"toggle-stepping", 0, 0},
     [RS_ACT_TOGGLE_FORMULA] = {"toggle-formula", 0, 0},
@@ -391,6 +428,9 @@ static const struct {
     [RS_ACT_THEME] = {"theme", 0, 0},
     [RS_ACT_HELP] = {"help", 0, 0},
     [RS_ACT_LANGUAGE] = {"language", 0, 0},
+    [RS_ACT_MAXIMIZE] = {"maximize", 0, 1},
+    [RS_ACT_EQ_SCROLL] = {"equations-scroll", 1, 1},
+    [RS_ACT_EQ_EXPAND] = {"equations-expand", 0, 0},
     [RS_ACT_QUIT] = {"quit", 0, 0},
 };
 
@@ -418,7 +458,9 @@ static int set_arg(rs_action *a, int i, const char *text)
     case RS_ACT_BREAK_PIXEL: *(i == 0 ? &a->x : &a->y) = (int)v; break;
     case RS_ACT_TOGGLE_SLIP: a->index = (int)v - 1; break;
     case RS_ACT_BREAK_HIT:
+    case RS_ACT_MAXIMIZE:
     case RS_ACT_VIEW_PRESET: a->index = (int)v; break;
+    case RS_ACT_EQ_SCROLL: a->dy = v; break;
     case RS_ACT_IMAGE_ZOOM: *(i == 0 ? &a->factor : i == 1 ? &a->mx : &a->my) = v; break;
     case RS_ACT_SCHEMATIC_ZOOM: a->factor = v; break;
     default: *(i == 0 ? &a->dx : &a->dy) = v; break; /* IMAGE_PAN, ORBIT */

@@ -31,20 +31,21 @@ typedef enum rs_action_kind {
     RS_ACT_STEP_INTO,  /* one sub-step (F11, '.') */
     RS_ACT_STEP_OVER,  /* to the end of the next pixel (F10, PgDn, Right) */
     RS_ACT_STEP_OUT,   /* finish the current pixel (Shift+F11) */
-    RS_ACT_NEXT_ROW,   /* to the end of the row (Down) */
+    RS_ACT_NEXT_ROW,   /* the same pixel and sub-step one row down (Down) */
     RS_ACT_RUN_TO_END, /* to the end of the frame, ignoring breakpoints (End) */
     /* ---- stepping backwards: no limit, any size, across the whole frame ---- */
     RS_ACT_BACK_SUB,   /* one sub-step back (Backspace, ',') */
     RS_ACT_BACK_PIXEL, /* to the end of the previous pixel (Shift+F10, PgUp, Left) */
-    RS_ACT_BACK_ROW,   /* to the end of the previous row (Up) */
+    RS_ACT_BACK_ROW,   /* the same pixel and sub-step one row up (Up): Down then Up returns */
     RS_ACT_BACK_FRAME, /* to the start of the frame (Home) */
     /* ---- running ---- */
-    RS_ACT_CONTINUE,    /* run at the speed until a breakpoint or the frame's end (F5) */
+    RS_ACT_CONTINUE,    /* run at full speed to a breakpoint, the frame's end or a key (F5) */
     RS_ACT_PAUSE,       /* stop running */
-    RS_ACT_RUN_PAUSE,   /* continue if paused, pause if running (Space) */
+    RS_ACT_RUN_PAUSE,   /* animate if paused, pause if running (Space) */
     RS_ACT_SPEED_UP,    /* next speed of the 1-2-5 ladder ('+', '=') */
     RS_ACT_SPEED_DOWN,  /* previous speed ('-') */
     RS_ACT_RUN_TO_PIXEL, /* to just after pixel (x, y) is written (click in the image) */
+    RS_ACT_ANIMATE,      /* run slowly, at the speed, so each sub-step can be watched (A) */
     /* ---- the reading of the lecture: the scan re-runs to the same position ---- */
     RS_ACT_TOGGLE_SLIP,     /* slip `index` (0..3, keys 1-4) */
     RS_ACT_TOGGLE_STEPPING, /* direct <-> incremental (S) */
@@ -71,7 +72,11 @@ typedef enum rs_action_kind {
     RS_ACT_THEME,           /* T */
     RS_ACT_HELP,            /* '?', F1 */
     RS_ACT_LANGUAGE,        /* L */
-    RS_ACT_QUIT,            /* Ctrl+Q; Esc (index 1) first closes the help, then fullscreen */
+    RS_ACT_MAXIMIZE,        /* panel `index` over the whole window, or back; <0: the one under the pointer (M) */
+    RS_ACT_EQ_SCROLL,       /* scroll the equations by dy lines, + down (wheel, Ctrl+PgDn, Ctrl+PgUp) */
+    RS_ACT_EQ_EXPAND,       /* missed objects: one line each, or their equations in full (X) */
+    RS_ACT_QUIT,            /* Ctrl+Q; Esc (index 1) closes the help, fullscreen, a maximised
+                               panel, then asks before it quits a scan under way */
     RS_ACT_COUNT
 } rs_action_kind;
 
@@ -102,6 +107,7 @@ typedef enum rs_stop {
 #define RS_DBG_SPEED_MIN 1.0   /* sub-steps per second at the bottom of the ladder */
 #define RS_DBG_SPEED_MAX 5e6   /* and at the top */
 #define RS_DBG_SPEED_DEFAULT 20.0
+#define RS_DBG_SPEED_FULL 1e8  /* sub-steps per second of host time a full-speed run is given */
 
 /* The controller. Plain data: hosts read any field; only the functions change it. */
 typedef struct rs_debugger {
@@ -109,7 +115,8 @@ typedef struct rs_debugger {
     rs_stepper st;         /* the loop, built for `reading` and `formula` */
     rs_reading reading;
     rs_formula formula;
-    int running;           /* 1 while continuing at `speed` */
+    int running;           /* 1 while running: at full speed, or at `speed` if animating */
+    int animate;           /* 1: the run goes at `speed` (A, Space); 0: at full speed (F5) */
     double speed;          /* sub-steps per second while running */
     double carry;          /* fraction of a sub-step owed to the next tick */
     /* Breakpoints. */
@@ -138,8 +145,11 @@ void rs_debugger_free(rs_debugger *d);
 rs_status rs_debugger_apply(rs_debugger *d, const rs_action *a);
 
 /* Advances a running debugger by `seconds` of wall time: speed·seconds
- * sub-steps (fractions carry over), stopping at a breakpoint or the frame's
- * end. Returns 1 if the position changed (the host should redraw). */
+ * sub-steps when animating (fractions carry over), RS_DBG_SPEED_FULL·seconds
+ * at full speed, stopping at a breakpoint or the frame's end. A host that
+ * runs at full speed hands out short slices between its events, so that a
+ * key press stops the run. Returns 1 if the position changed (the host
+ * should redraw). */
 int rs_debugger_tick(rs_debugger *d, double seconds);
 
 /* Continues for at most n sub-steps with the breakpoints armed, as a tick

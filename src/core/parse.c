@@ -134,6 +134,28 @@ static void list_names(const char *const *names, int n, char *buf, size_t size)
     }
 }
 
+/* A hint for a number written with a decimal comma, as in Portuguese
+ * ("0,5"): digits, one comma, digits. Empty for any other word. */
+static void comma_hint(const rs_word *w, char *buf, size_t n)
+{
+    size_t digits = 0, commas = 0, at = 0;
+    if (!w->p || w->len >= 40)
+        return;
+    for (size_t i = 0; i < w->len; i++) {
+        const char c = w->p[i];
+        if (c == ',')
+            commas++, at = i;
+        else if ((c >= '0' && c <= '9') || (i == 0 && (c == '-' || c == '+')))
+            digits += c >= '0' && c <= '9';
+        else
+            return;
+    }
+    if (commas != 1 || digits == 0 || at == 0 || at + 1 == w->len)
+        return;
+    snprintf(buf, n, "; write %.*s.%.*s (a decimal point, not a comma)", (int)at, w->p,
+             (int)(w->len - at - 1), w->p + at + 1);
+}
+
 /* Reports a word that should have been a number. `after` is the statement or
  * attribute name it follows; `count` and `names` say what was expected. */
 static rs_status number_error(parser *p, const rs_word *w, rs_num r, const rs_word *after,
@@ -150,11 +172,15 @@ static rs_status number_error(parser *p, const rs_word *w, rs_num r, const rs_wo
     case RS_NUM_TOO_LONG:
         return fail(p, w->line, w->col, "number %s has more than %d characters", what,
                     RS_NUM_MAX);
-    default:
+    default: {
+        char hint[96] = "";
+        comma_hint(w, hint, sizeof hint);
         if (count == 1)
-            return fail(p, w->line, w->col, "expected a number after '%s', found %s", a, what);
-        return fail(p, w->line, w->col, "expected %d numbers after '%s' (%s), found %s", count,
-                    a, names, what);
+            return fail(p, w->line, w->col, "expected a number after '%s', found %s%s", a, what,
+                        hint);
+        return fail(p, w->line, w->col, "expected %d numbers after '%s' (%s), found %s%s", count,
+                    a, names, what, hint);
+    }
     }
 }
 

@@ -28,6 +28,7 @@ void rs_view_init(rs_view *v)
     v->zoom = 1;
     v->pan_x = v->pan_y = -1;
     v->frame_ms = -1;
+    v->maximized = -1;
     rs_view_preset(v, RS_PRESET_BEHIND);
 }
 
@@ -135,6 +136,27 @@ int rs_layout_hit(double w, double h, double mx, double my)
 {
     for (int p = 0; p < RS_PANEL_COUNT; p++) {
         rs_rect r = rs_layout_panel(w, h, p);
+        if (mx >= r.x && mx < r.x + r.w && my >= r.y && my < r.y + r.h)
+            return p;
+    }
+    return -1;
+}
+
+rs_rect rs_layout_view_panel(const rs_view *v, double w, double h, int panel)
+{
+    const int m = v ? v->maximized : -1;
+    if (m < 0 || m >= RS_PANEL_STATUS || panel == RS_PANEL_STATUS)
+        return rs_layout_panel(w, h, panel);
+    if (panel != m)
+        return (rs_rect){0, 0, 0, 0};
+    const double g = fmax(4, fmin(w, h) / 160);
+    return (rs_rect){g, g, w - 2 * g, h - status_height(h) - 2 * g};
+}
+
+int rs_layout_view_hit(const rs_view *v, double w, double h, double mx, double my)
+{
+    for (int p = 0; p < RS_PANEL_COUNT; p++) {
+        rs_rect r = rs_layout_view_panel(v, w, h, p);
         if (mx >= r.x && mx < r.x + r.w && my >= r.y && my < r.y + r.h)
             return p;
     }
@@ -297,14 +319,14 @@ const rs_key_help rs_key_help_table[] = {
     {"F11  .", "step into: one sub-step", "entrar: um sub-passo", NULL},
     {"F10  →  PgDn", "next pixel (step over)", "próximo pixel (passar)", NULL},
     {"Shift+F11", "step out: finish the pixel", "sair: terminar o pixel", NULL},
-    {"↓  End", "to the end of the row / frame", "até o fim da linha / do quadro", NULL},
+    {"↓  End", "the same pixel a row down / to the end of the frame", "o mesmo pixel uma linha abaixo / até o fim do quadro", NULL},
     {"Backspace  ,", "one sub-step back", "um sub-passo para trás", NULL},
     {"Shift+F10  ←  PgUp", "one pixel back", "um pixel para trás", NULL},
-    {"↑  Home", "back a row / to the start", "uma linha para trás / ao início", NULL},
+    {"↑  Home", "the same pixel a row up / to the start", "o mesmo pixel uma linha acima / ao início", NULL},
     {NULL, "Running", "Execução", NULL},
-    {"F5", "run / continue", "executar / continuar", NULL},
-    {"Space  P", "run or pause / pause", "executar ou pausar / pausar", "Espaço  P"},
-    {"+  -", "faster / slower", "mais rápido / mais lento", NULL},
+    {"F5", "full speed to a breakpoint or the frame's end; any key stops", "a toda velocidade até um ponto de parada ou o fim; qualquer tecla para", NULL},
+    {"A  Space  P", "animate: a slow run / animate or pause / pause", "animar: execução lenta / animar ou pausar / pausar", "A  Espaço  P"},
+    {"+  -", "animation faster / slower", "animação mais rápida / mais lenta", NULL},
     {"click", "run to the pixel clicked", "executar até o pixel clicado", "clique"},
     {NULL, "The lecture's reading", "Leitura da aula", NULL},
     {"1  2  3  4", "slip: row-reset, upside-down, square-screen, corner-rays",
@@ -321,11 +343,14 @@ const rs_key_help rs_key_help_table[] = {
     {"Ctrl+arrows  drag", "pan the picture", "mover a imagem", "Ctrl+setas  arrastar"},
     {"Shift+arrows  drag", "turn the 3D view", "girar a vista 3D", "Shift+setas  arrastar"},
     {"Shift+[  Shift+]", "zoom the 3D view", "ampliar a vista 3D", NULL},
+    {"M", "the panel under the pointer over the whole window / back", "o painel sob o ponteiro na janela toda / voltar", NULL},
+    {"wheel  Ctrl+PgDn  Ctrl+PgUp", "scroll the equations", "rolar as equações", "roda  Ctrl+PgDn  Ctrl+PgUp"},
+    {"X", "missed objects: one line each / in full", "objetos não atingidos: uma linha / completos", NULL},
     {"V  R", "next preset view / reset", "próxima vista / restaurar", NULL},
     {"Ctrl+=  Ctrl+-  Ctrl+0", "text larger / smaller / normal", "texto maior / menor / normal", NULL},
     {"F  T  L", "fullscreen / theme / language", "tela cheia / tema / idioma", NULL},
     {"?  F1", "this help", "esta ajuda", NULL},
-    {"Esc  Ctrl+Q", "close help / quit", "fechar ajuda / sair", NULL},
+    {"Esc  Ctrl+Q", "close help, fullscreen, a panel; ask, then quit / quit", "fechar ajuda, tela cheia, painel; perguntar e sair / sair", NULL},
 };
 const int rs_key_help_count = (int)(sizeof rs_key_help_table / sizeof rs_key_help_table[0]);
 
@@ -396,6 +421,27 @@ void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
     }
 }
 
+/* A one-line question in a box at the middle of r, over everything. */
+void rs_draw_ask(cairo_t *cr, rs_rect r, const rs_view *v, const char *question)
+{
+    const rs_theme *t = rs_theme_get(v->theme);
+    char esc[512];
+    rs_text_escape(question, esc, sizeof esc);
+    double px = fmax(12, fmin(r.h / 24, r.w / 40)) * (v->font_scale > 0 ? fmin(v->font_scale, 1.5) : 1), tw, th;
+    rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, esc, 1), &tw, &th);
+    if (tw > r.w * 0.9) {
+        px *= r.w * 0.9 / tw;
+        rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, esc, 1), &tw, &th);
+    }
+    const double bw = tw + px * 2, bh = th + px * 1.4, bx = r.x + (r.w - bw) / 2, by = r.y + (r.h - bh) / 2;
+    rounded(cr, bx, by, bw, bh, px * 0.5);
+    rs_theme_rgb(cr, t->panel);
+    cairo_fill_preserve(cr);
+    rs_theme_stroke_style(cr, t, RS_ROLE_CURRENT, 2);
+    cairo_stroke(cr);
+    rs_text(cr, RS_FONT_SANS, px, bx + px, by + px * 0.7, 0, t->fg, esc);
+}
+
 /* ---- the window ------------------------------------------------------------------ */
 
 void rs_draw_window(cairo_t *cr, double w, double h, const rs_view *v)
@@ -413,10 +459,17 @@ void rs_draw_window(cairo_t *cr, double w, double h, const rs_view *v)
         [RS_PANEL_STATUS] = rs_draw_status,
     };
     for (int p = 0; p < RS_PANEL_COUNT; p++) {
+        const rs_rect r = rs_layout_view_panel(v, w, h, p);
+        if (r.w <= 0 || r.h <= 0)
+            continue;
         cairo_save(cr);
-        draw[p](cr, rs_layout_panel(w, h, p), v);
+        draw[p](cr, r, v);
         cairo_restore(cr);
     }
+    if (v->confirm_quit)
+        rs_draw_ask(cr, (rs_rect){0, 0, w, h}, v,
+                    RS_TR(v, "Quit raystep? Esc again quits; any other key stays.",
+                          "Sair do raystep? Esc de novo sai; outra tecla fica."));
     if (v->show_help)
         rs_draw_help(cr, (rs_rect){0, 0, w, h}, v);
     cairo_restore(cr);

@@ -102,6 +102,19 @@ typedef struct rs_code_mark {
 rs_code_mark rs_code_current(const rs_stepper *st, const rs_code *c);
 int rs_code_current_line(const rs_stepper *st, rs_lang lang); /* mark.line for st's reading */
 
+/* The statement the last executed sub-step ran (the panel lights it): the
+ * same pixel as the status bar and the equations. line = −1 at position 0;
+ * the last line (the loops' closing brace) at the frame's end. */
+rs_code_mark rs_code_done(const rs_stepper *st, const rs_code *c);
+
+/* The loop's variables as C holds them once the lit statement has run. */
+typedef struct rs_code_vars {
+    int set;  /* 0 at position 0: nothing has run, x, y and V hold no value */
+    int x, y; /* the pixel being computed; TX and TY once both loops have ended */
+    vec3 V;
+} rs_code_vars;
+rs_code_vars rs_code_state(const rs_stepper *st);
+
 /* ---- equations panel (panel_equations.c) ---------------------------------- */
 #define RS_EQ_MAX_LINES 64
 #define RS_EQ_MAX_VALUES 160

@@ -172,25 +172,66 @@ static rs_code_mark narrow(rs_code_mark m, const rs_code *c, const char *part)
  * stepping), or the direct formula; testing and choosing are the intersec(V)
  * call; writing is putpixel.
  */
-rs_code_mark rs_code_current(const rs_stepper *st, const rs_code *c)
+static rs_code_mark mark_at(const rs_stepper *st, const rs_code *c, rs_phase phase, int x, int y)
 {
-    rs_code_mark none = {-1, 0, 0, -1};
-    if (!st || st->pos >= st->total || st->y >= st->cam.d.Ty)
-        return none;
-    switch (st->phase) {
+    switch (phase) {
     case RS_PHASE_BUILD_V:
         if (st->cam.reading.stepping == RS_STEPPING_DIRECT)
             return find_role(c, RS_CODE_DIRECT);
-        if (st->x == 0 && st->y == 0)
+        if (x == 0 && y == 0)
             return find_role(c, RS_CODE_START);
-        return find_role(c, st->x == 0 ? RS_CODE_ROW : RS_CODE_STEP);
+        return find_role(c, x == 0 ? RS_CODE_ROW : RS_CODE_STEP);
     case RS_PHASE_TEST:
     case RS_PHASE_CHOOSE:
         return narrow(find_role(c, RS_CODE_TEST), c, "if (intersec(V))");
     case RS_PHASE_WRITE:
         return narrow(find_role(c, RS_CODE_TEST), c, "putpixel(x,y,cor);");
     }
+    rs_code_mark none = {-1, 0, 0, -1};
     return none;
+}
+
+rs_code_mark rs_code_current(const rs_stepper *st, const rs_code *c)
+{
+    rs_code_mark none = {-1, 0, 0, -1};
+    if (!st || st->pos >= st->total || st->y >= st->cam.d.Ty)
+        return none;
+    return mark_at(st, c, st->phase, st->x, st->y);
+}
+
+rs_code_mark rs_code_done(const rs_stepper *st, const rs_code *c)
+{
+    rs_code_mark m = {-1, 0, 0, -1};
+    if (!st || st->pos <= 0)
+        return m;
+    if (st->pos >= st->total) {
+        m.line = c->n - 1; /* the loops' closing brace: both loops have ended */
+        m.nlines = 1;
+        return m;
+    }
+    const rs_progress p = rs_progress_of(st);
+    const rs_phase ph = p.written ? RS_PHASE_WRITE : p.chosen ? RS_PHASE_CHOOSE
+                        : p.tested > 0 ? RS_PHASE_TEST : RS_PHASE_BUILD_V;
+    return mark_at(st, c, ph, p.x, p.y);
+}
+
+rs_code_vars rs_code_state(const rs_stepper *st)
+{
+    rs_code_vars s = {0, 0, 0, {0, 0, 0}};
+    if (!st || st->pos <= 0)
+        return s; /* nothing has run: x, y and V hold no value yet */
+    s.set = 1;
+    s.V = st->V;
+    if (st->pos >= st->total) {
+        /* after the loops, as C leaves them: x = TX from the last row, y = TY */
+        s.x = st->cam.d.Tx;
+        s.y = st->cam.d.Ty;
+        return s;
+    }
+    const rs_progress p = rs_progress_of(st);
+    s.x = p.x;
+    s.y = p.y;
+    return s;
 }
 
 int rs_code_current_line(const rs_stepper *st, rs_lang lang)
@@ -326,7 +367,9 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
     double px = fmin(rs_text_em(r, NULL) * 1.3, fit) * (v->font_scale > 0 ? v->font_scale : 1);
     double lh = px * 1.3, x0 = in.x + px * gutter_ch * ch, y = in.y + px * 0.3;
 
-    rs_code_mark m = rs_code_current(st, &c);
+    /* The statement that just ran is lit, as the status bar and the
+     * equations are about its pixel; the words below say what runs next. */
+    rs_code_mark m = rs_code_done(st, &c);
     char buf[1024], num[16];
     for (int i = 0; i < c.n; i++, y += lh) {
         int cur = m.line >= 0 && i >= m.line && i < m.line + m.nlines;
@@ -369,11 +412,15 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
         cairo_move_to(cr, in.x + px * 0.3, y - lh * 0.25);
         cairo_line_to(cr, in.x + in.w - px * 0.3, y - lh * 0.25);
         cairo_stroke(cr);
-        snprintf(buf, sizeof buf, "x    = <b>%d</b>   y = <b>%d</b>", st->x, st->y);
+        const rs_code_vars cv = rs_code_state(st);
+        if (cv.set)
+            snprintf(buf, sizeof buf, "x    = <b>%d</b>   y = <b>%d</b>", cv.x, cv.y);
+        else
+            snprintf(buf, sizeof buf, "x    = —   y = —");
         rs_text(cr, RS_FONT_MONO, px, x0, y, 0, t->fg, buf);
         y += lh;
         const struct { const char *name; vec3 val; rs_role role; } watch[] = {
-            {"V   ", st->V, RS_ROLE_CURRENT},
+            {"V   ", cv.V, RS_ROLE_CURRENT},
             {"VV0 ", st->cam.VV0, RS_ROLE_CORNER},
             {"DXTF", st->cam.DXTF, RS_ROLE_DXTF},
             {"DYTF", st->cam.DYTF, RS_ROLE_DYTF},
@@ -384,8 +431,12 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
             rs_text_num((double)watch[i].val.x, 4, a, sizeof a);
             rs_text_num((double)watch[i].val.y, 4, b, sizeof b);
             rs_text_num((double)watch[i].val.z, 4, d, sizeof d);
-            snprintf(buf, sizeof buf, "<span foreground='%s' weight='bold'>%s</span> = (%s, %s, %s)", hex,
-                     watch[i].name, a, b, d);
+            if (i == 0 && !cv.set)
+                snprintf(buf, sizeof buf, "<span foreground='%s' weight='bold'>%s</span> = —", hex,
+                         watch[i].name);
+            else
+                snprintf(buf, sizeof buf, "<span foreground='%s' weight='bold'>%s</span> = (%s, %s, %s)",
+                         hex, watch[i].name, a, b, d);
             rs_text(cr, RS_FONT_MONO, px, x0, y, 0, t->fg, buf);
         }
         next_words(st, v, buf, sizeof buf);

@@ -200,29 +200,45 @@ static void rulers(cairo_t *cr, const rs_theme *t, rs_rect pic, double s, int Tx
     cairo_restore(cr);
 }
 
-/* A dot in the top-right corner of every visible cell with a pixel
- * breakpoint; cells smaller than 4 units are too small to mark. */
-static void breakpoints(cairo_t *cr, const rs_view *v, rs_rect pic, double s, rs_rect clip)
+/* A marker on every pixel breakpoint: a dot in the cell's top-right corner
+ * when cells are large, else a ring around the pixel, at least 5 units
+ * across so that a breakpoint on a 320×240 picture is seen from the back of
+ * the room; both over a halo of the background's colour. */
+static void breakpoints(cairo_t *cr, const rs_view *v, rs_rect pic, double s)
 {
-    if (!v->dbg || s < 4)
+    const rs_debugger *d = v->dbg;
+    if (!d)
         return;
-    const int Tx = v->st->image.w, Ty = v->st->image.h;
-    int x0 = (int)fmax(0, floor((clip.x - pic.x) / s)), x1 = (int)fmin(Tx - 1, floor((clip.x + clip.w - pic.x) / s));
-    int y0 = (int)fmax(0, floor((clip.y - pic.y) / s)), y1 = (int)fmin(Ty - 1, floor((clip.y + clip.h - pic.y) / s));
-    double rad = fmax(2, fmin(s * 0.2, 7));
-    for (int y = y0; y <= y1; y++)
-        for (int x = x0; x <= x1; x++) {
-            if (!rs_debugger_breaks_at(v->dbg, x, y))
-                continue;
-            double cx = pic.x + (x + 1) * s - rad * 1.3, cy = pic.y + y * s + rad * 1.3;
-            cairo_new_sub_path(cr);
-            cairo_arc(cr, cx, cy, rad, 0, 2 * RS_DRAW_PI);
+    const uint32_t halo = v->theme == RS_THEME_DARK ? 0x000000 : 0xffffff;
+    for (int i = 0; i < d->npixel; i++) {
+        const int x = d->pixel[i].x, y = d->pixel[i].y;
+        double cx, cy, rad;
+        if (s >= 10) {
+            rad = fmin(s * 0.2, 7);
+            cx = pic.x + (x + 1) * s - rad * 1.3;
+            cy = pic.y + y * s + rad * 1.3;
+        } else {
+            rad = fmax(5, s * 0.9);
+            cx = pic.x + (x + 0.5) * s;
+            cy = pic.y + (y + 0.5) * s;
+        }
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, cx, cy, rad, 0, 2 * RS_DRAW_PI);
+        if (s >= 10) {
             rs_theme_rgb(cr, RS_OI_VERMILLION);
             cairo_fill_preserve(cr);
-            rs_theme_rgb(cr, v->theme == RS_THEME_DARK ? 0x000000 : 0xffffff);
+            rs_theme_rgb(cr, halo);
             cairo_set_line_width(cr, 1);
             cairo_stroke(cr);
+            continue;
         }
+        rs_theme_rgb(cr, halo);
+        cairo_set_line_width(cr, 4);
+        cairo_stroke_preserve(cr);
+        rs_theme_rgb(cr, RS_OI_VERMILLION);
+        cairo_set_line_width(cr, 2);
+        cairo_stroke(cr);
+    }
 }
 
 void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
@@ -264,7 +280,7 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     long long written = st->per_pixel > 0 ? st->pos / st->per_pixel : 0;
     cover_unscanned(cr, t, pic, s, Tx, Ty, written, hair * 1.2);
     grid(cr, t, pic, s, Tx, Ty, in, hair);
-    breakpoints(cr, v, pic, s, in);
+    breakpoints(cr, v, pic, s);
     rs_theme_rgb(cr, t->border);
     cairo_set_line_width(cr, hair);
     cairo_rectangle(cr, pic.x, pic.y, pic.w, pic.h);

@@ -93,6 +93,10 @@ typedef struct rs_view {
     int hover;             /* 1 if the pointer is inside the window */
     double mouse_x, mouse_y;
     int show_help;      /* 1: the key-help overlay is drawn over everything */
+    int confirm_quit;   /* 1: Esc was pressed away from the start; the next Esc quits */
+    int maximized;      /* RS_PANEL_* drawn over the whole window (M), −1: the four panels */
+    double eq_scroll;   /* equations panel: logical units scrolled past its top (wheel, Ctrl+PgDn) */
+    int eq_expand;      /* 1: missed objects' equations in full; 0: one line each (X) */
     double frame_ms;    /* time the last frame took to draw, for the status bar; <0 hides it */
     const char *note;   /* short run-state text for the status bar ("running", "breakpoint"), or NULL */
 } rs_view;
@@ -114,6 +118,11 @@ rs_rect rs_layout_panel(double w, double h, int panel);
 /* Panel under window point (mx, my), or -1. */
 int rs_layout_hit(double w, double h, double mx, double my);
 
+/* The same for the window as v shows it: with v->maximized ≥ 0 that panel
+ * takes the whole window above the status bar and the others are empty. */
+rs_rect rs_layout_view_panel(const rs_view *v, double w, double h, int panel);
+int rs_layout_view_hit(const rs_view *v, double w, double h, double mx, double my);
+
 /* ---- panels --------------------------------------------------------------- */
 void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v);      /* panel_image.c */
 void rs_draw_schematic(cairo_t *cr, rs_rect r, const rs_view *v);  /* panel_schematic.c */
@@ -121,6 +130,7 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v);       /* panel_code
 void rs_draw_equations(cairo_t *cr, rs_rect r, const rs_view *v);  /* panel_equations.c */
 void rs_draw_status(cairo_t *cr, rs_rect r, const rs_view *v);     /* layout.c */
 void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v);       /* layout.c: key-help overlay */
+void rs_draw_ask(cairo_t *cr, rs_rect r, const rs_view *v, const char *question); /* layout.c: a question box */
 
 /* ---- picking -------------------------------------------------------------- */
 /* Maps window point (mx, my) to the pixel of the picture drawn in the image

@@ -324,14 +324,37 @@ static const char *ray_formula(const rs_reading *r)
     return "VV0 + (x+½)·DXTF + (y+½)·DYTF";
 }
 
+/* The substituted equation as the window writes it, for reading: "+ -240"
+ * becomes "− 240" and a negative number's "-" the minus sign U+2212; an
+ * exponent's "e-11" stays. The JSON keeps plain ASCII numbers. */
+static void board_minus(const char *in, char *out, size_t n)
+{
+    size_t at = 0;
+    for (const char *p = in; *p && at + 4 < n; p++) {
+        const int start = p == in || p[-1] == ' ' || p[-1] == '(';
+        if (p[0] == '+' && p[1] == ' ' && p[2] == '-' && p[3] >= '0' && p[3] <= '9') {
+            memcpy(out + at, "\xE2\x88\x92 ", 4);
+            at += 4;
+            p += 2;
+        } else if (p[0] == '-' && start && p[1] >= '0' && p[1] <= '9') {
+            memcpy(out + at, "\xE2\x88\x92", 3);
+            at += 3;
+        } else {
+            out[at++] = *p;
+        }
+    }
+    out[at] = '\0';
+}
+
 static void text_record(const rs_trace_object *t)
 {
-    char eq[4096];
+    char eq[4096], shown_eq[4096 + 1024];
     printf("\nObject %d: %s (%s)\n", t->object, t->kind ? t->kind : "?",
            t->method ? t->method : "?");
     printf("  equation     %s\n", t->equation ? t->equation : "");
     rs_trace_expand(t, t->substituted, TEXT_DIGITS, eq, sizeof eq);
-    printf("  substituted  %s\n", eq);
+    board_minus(eq, shown_eq, sizeof shown_eq);
+    printf("  substituted  %s\n", shown_eq);
     for (int i = 0; i < t->nterms; i++) {
         const rs_term *m = &t->terms[i];
         printf("  %-12s ", i == 0 ? "terms" : "");

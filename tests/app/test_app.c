@@ -10,6 +10,7 @@
 #include <criterion/criterion.h>
 #include <SDL.h>
 #include <cairo.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
@@ -126,12 +127,18 @@ Test(app, keys_step_and_nothing_redraws_when_idle)
     rs_app_iterate(app, 0);
     cr_expect_eq(dbg()->st.pos, END(1, 0));
     cr_expect_eq(rs_app_frames(app), frames + 1);
+    key(SDLK_DOWN, 0); /* the same column one row down */
+    rs_app_iterate(app, 0);
+    cr_expect_eq(dbg()->st.pos, END(1, 1));
+    key(SDLK_UP, 0); /* and back: Down then Up returns */
+    rs_app_iterate(app, 0);
+    cr_expect_eq(dbg()->st.pos, END(1, 0));
     key(SDLK_DOWN, 0);
     key(SDLK_RIGHT, 0);
     key(SDLK_LEFT, 0);
     key(SDLK_LEFT, 0);
     rs_app_iterate(app, 0);
-    cr_expect_eq(dbg()->st.pos, END(14, 0));
+    cr_expect_eq(dbg()->st.pos, END(0, 1));
     key(SDLK_END, 0);
     rs_app_iterate(app, 0);
     cr_expect_eq(dbg()->st.pos, dbg()->st.total);
@@ -163,9 +170,8 @@ Test(app, the_picture_panel_shows_what_was_written)
 
 Test(app, unwritten_pixels_look_unwritten)
 {
-    key(SDLK_DOWN, 0);
-    key(SDLK_DOWN, 0);
-    key(SDLK_DOWN, 0);
+    for (int i = 0; i < 4; i++)
+        key(SDLK_DOWN, 0); /* (0, 0), (0, 1), (0, 2), (0, 3) */
     key(SDLK_RIGHT, 0);
     rs_app_iterate(app, 0);
     cr_expect_eq(cell_colour(0, 3), 0x8C8C8C);
@@ -185,26 +191,92 @@ Test(app, a_click_runs_to_the_pixel_and_a_right_click_sets_a_breakpoint)
     rs_app_iterate(app, 0);
     cr_expect(rs_debugger_breaks_at(dbg(), 3, 9));
     cr_expect_eq(dbg()->st.pos, END(8, 5), "a right click does not move");
-    key(SDLK_F5, 0);
-    rs_app_iterate(app, 0);
-    cr_expect(dbg()->running);
-    for (int i = 0; i < 20 && dbg()->running; i++) {
-        key(SDLK_EQUALS, 0); /* faster and faster */
-        rs_app_iterate(app, 0);
-        SDL_Delay(5);
-    }
-    for (int i = 0; i < 400 && dbg()->running; i++)
+    cr_expect(strstr(rs_app_view(app)->note, "breakpoint set at (3, 9)"), "note: %s",
+              rs_app_view(app)->note);
+    key(SDLK_F5, 0); /* full speed: the breakpoint, whatever the speed ladder says */
+    for (int i = 0; i < 400 && (i == 0 || dbg()->running); i++)
         rs_app_iterate(app, 0);
     cr_expect_eq(dbg()->stop, RS_STOP_PIXEL);
     cr_expect_eq(dbg()->st.x, 3);
     cr_expect_eq(dbg()->st.y, 9);
+    /* the marker is drawn: a vermillion ring on the pixel's cell */
+    rs_rect pic;
+    double cell, cx, cy;
+    cr_assert(rs_image_place(rs_app_view(app), rs_layout_panel(W, H, RS_PANEL_IMAGE), &pic, &cell));
+    cx = pic.x + (3 + 1) * cell - fmin(cell * 0.2, 7) * 1.3;
+    cy = pic.y + 9 * cell + fmin(cell * 0.2, 7) * 1.3;
+    cr_expect_eq(rs_app_frame_pixel(app, cx, cy), 0xD55E00, "breakpoint marker at (3, 9)");
+    /* a right click on it removes it, and the marker and the status say so */
+    cell_centre(3, 9, &x, &y);
+    click(SDL_BUTTON_RIGHT, x, y);
+    rs_app_iterate(app, 0);
+    cr_expect(!rs_debugger_breaks_at(dbg(), 3, 9));
+    cr_expect(strstr(rs_app_view(app)->note, "breakpoint at (3, 9) removed"), "note: %s",
+              rs_app_view(app)->note);
+    cr_expect_neq(rs_app_frame_pixel(app, cx, cy), 0xD55E00, "the marker is gone");
+}
+
+Test(app, a_key_stops_a_full_speed_run_and_does_nothing_else)
+{
+    key(SDLK_F5, 0);
+    key(SDLK_t, 0); /* would switch the theme */
+    rs_app_iterate(app, 0);
+    cr_expect(!dbg()->running);
+    cr_expect_eq(dbg()->stop, RS_STOP_PAUSED);
+    cr_expect_eq(dbg()->st.pos, 0, "stopped before the first slice");
+    cr_expect_eq(rs_app_view(app)->theme, RS_THEME_DARK);
+}
+
+Test(app, esc_asks_before_quitting_a_scan_under_way)
+{
+    key(SDLK_F10, 0);
+    key(SDLK_ESCAPE, 0);
+    cr_expect(rs_app_iterate(app, 0), "the first Esc asks");
+    cr_expect(rs_app_view(app)->confirm_quit);
+    cr_expect(strstr(rs_app_view(app)->note, "quit?"), "note: %s", rs_app_view(app)->note);
+    key(SDLK_F10, 0); /* any other key: stay, and that key does nothing else */
+    cr_expect(rs_app_iterate(app, 0));
+    cr_expect(!rs_app_view(app)->confirm_quit);
+    cr_expect_eq(dbg()->st.pos, END(0, 0));
+    key(SDLK_ESCAPE, 0);
+    key(SDLK_ESCAPE, 0);
+    cr_expect(!rs_app_iterate(app, 0), "the second Esc quits");
+}
+
+Test(app, esc_at_the_start_quits_at_once)
+{
+    key(SDLK_ESCAPE, 0);
+    cr_expect(!rs_app_iterate(app, 0));
+}
+
+Test(app, m_maximises_a_panel_and_back)
+{
+    rs_view *v = rs_app_view(app);
+    key(SDLK_m, 0);
+    rs_app_iterate(app, 0);
+    cr_expect_eq(v->maximized, RS_PANEL_SCHEMATIC, "no pointer: the schematic");
+    rs_rect r = rs_layout_view_panel(v, W, H, RS_PANEL_SCHEMATIC);
+    cr_expect(r.w > W * 0.95 && r.h > H * 0.85, "%gx%g", r.w, r.h);
+    cr_expect_eq(rs_layout_view_panel(v, W, H, RS_PANEL_IMAGE).w, 0);
+    key(SDLK_m, 0);
+    rs_app_iterate(app, 0);
+    cr_expect_eq(v->maximized, -1);
+    rs_rect eq = rs_layout_panel(W, H, RS_PANEL_EQUATIONS);
+    mouse(SDL_MOUSEMOTION, 0, eq.x + eq.w / 2, eq.y + eq.h / 2);
+    key(SDLK_m, 0);
+    rs_app_iterate(app, 0);
+    cr_expect_eq(v->maximized, RS_PANEL_EQUATIONS, "the panel under the pointer");
+    key(SDLK_ESCAPE, 0);
+    cr_expect(rs_app_iterate(app, 0), "Esc restores the panels first");
+    cr_expect_eq(v->maximized, -1);
 }
 
 Test(app, running_and_pausing)
 {
-    key(SDLK_F5, 0);
+    key(SDLK_a, 0); /* animate: the slow, visible run */
     rs_app_iterate(app, 0);
     cr_expect(dbg()->running);
+    cr_expect(dbg()->animate);
     SDL_Delay(120);
     rs_app_iterate(app, 0);
     const long long pos = dbg()->st.pos;
@@ -319,6 +391,10 @@ Test(app, actions_option_and_a_failed_action)
     cr_expect_eq(rs_app_apply(app, &bad), RS_ERR_USAGE);
     rs_app_iterate(app, 0);
     cr_expect(strstr(rs_app_view(app)->note, "off the"), "note: %s", rs_app_view(app)->note);
+    close_app();
+    char *off[] = {SCENE16, "--actions", "F10,run-to-pixel:999:5", NULL};
+    cr_expect_eq(rs_app_open(&app, 3, off), 2, "a pixel off the screen is a bad action");
+    cr_expect_null(app);
 }
 
 /* ---- rs_app_main's exits -------------------------------------------------- */

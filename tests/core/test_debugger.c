@@ -144,14 +144,23 @@ Test(forward, step_out_finishes_the_pixel_and_only_that)
     cr_expect_eq(dbg.st.pos, END(0, 0));
 }
 
-Test(forward, next_row_and_run_to_end)
+Test(forward, next_row_keeps_the_column_and_run_to_end)
 {
-    act(RS_ACT_NEXT_ROW);
-    cr_expect_eq(dbg.st.pos, END(15, 0));
-    cr_expect_eq(dbg.events, RS_EV_STEP | RS_EV_PIXEL | RS_EV_ROW);
+    act(RS_ACT_NEXT_ROW); /* from the start: pixel (0, 0) written */
+    cr_expect_eq(dbg.st.pos, END(0, 0));
+    cr_expect_eq(dbg.events, RS_EV_STEP | RS_EV_PIXEL);
     act(RS_ACT_STEP_OVER);
-    act(RS_ACT_NEXT_ROW); /* from inside row 1: to its end */
-    cr_expect_eq(dbg.st.pos, END(15, 1));
+    act(RS_ACT_NEXT_ROW); /* from the end of (1, 0): the end of (1, 1) */
+    cr_expect_eq(dbg.st.pos, END(1, 1));
+    act(RS_ACT_STEP_INTO);
+    act(RS_ACT_STEP_INTO); /* inside (2, 1), after its test of object 0 */
+    act(RS_ACT_NEXT_ROW);
+    cr_expect_eq(dbg.st.pos, END(1, 2) + 2, "the same sub-step of (2, 2)");
+    for (int i = 0; i < 9; i++)
+        act(RS_ACT_NEXT_ROW);
+    cr_expect_eq(dbg.st.pos, END(1, 11) + 2);
+    act(RS_ACT_NEXT_ROW); /* below the last row: the frame's end */
+    cr_expect_eq(dbg.st.pos, TOTAL);
     act(RS_ACT_RUN_TO_END);
     cr_expect_eq(dbg.st.pos, TOTAL);
     cr_expect_eq(dbg.events, RS_EV_STEP | RS_EV_PIXEL | RS_EV_ROW | RS_EV_FRAME);
@@ -292,11 +301,11 @@ Test(backward, by_row_and_to_the_frame_start)
 {
     act_at(RS_ACT_RUN_TO_PIXEL, 4, 5);
     act(RS_ACT_BACK_ROW);
-    cr_expect_eq(dbg.st.pos, END(15, 4));
+    cr_expect_eq(dbg.st.pos, END(4, 4));
     act(RS_ACT_BACK_ROW);
-    cr_expect_eq(dbg.st.pos, END(15, 3));
-    expect_state_of(END(15, 3));
-    cr_expect(!rs_stepper_written(&dbg.st, 0, 4));
+    cr_expect_eq(dbg.st.pos, END(4, 3));
+    expect_state_of(END(4, 3));
+    cr_expect(!rs_stepper_written(&dbg.st, 5, 3));
     for (int i = 0; i < 4; i++)
         act(RS_ACT_BACK_ROW);
     cr_expect_eq(dbg.st.pos, 0);
@@ -329,9 +338,21 @@ Test(backward, forward_again_after_going_back_matches)
 
 TestSuite(running, .init = load16, .fini = unload);
 
+Test(running, down_then_up_returns_from_anywhere)
+{
+    const long long starts[] = {0, 1, END(0, 0), END(3, 4) + 3, END(15, 7), END(9, 10) + 5};
+    for (size_t i = 0; i < sizeof starts / sizeof starts[0]; i++) {
+        rs_stepper_seek(&dbg.st, starts[i]);
+        act(RS_ACT_NEXT_ROW);
+        act(RS_ACT_BACK_ROW);
+        cr_expect_eq(dbg.st.pos, starts[i],
+                     "Down then Up from %lld", starts[i]);
+    }
+}
+
 Test(running, ticks_execute_speed_times_seconds)
 {
-    act(RS_ACT_CONTINUE);
+    act(RS_ACT_ANIMATE);
     cr_expect_eq(dbg.running, 1);
     cr_expect_eq(rs_debugger_tick(&dbg, 0.5), 1); /* 20 sub-steps/s · 0.5 s */
     cr_expect_eq(dbg.st.pos, 10);
@@ -349,11 +370,30 @@ Test(running, run_pause_toggles_and_a_step_pauses)
 {
     act(RS_ACT_RUN_PAUSE);
     cr_expect_eq(dbg.running, 1);
+    cr_expect_eq(dbg.animate, 1, "Space is the slow, visible run");
     act(RS_ACT_RUN_PAUSE);
     cr_expect_eq(dbg.running, 0);
     act(RS_ACT_CONTINUE);
     act(RS_ACT_STEP_OVER);
     cr_expect_eq(dbg.running, 0);
+}
+
+Test(running, continue_runs_at_full_speed_to_a_breakpoint)
+{
+    /* One tick of one second at full speed covers more than a whole 16×12
+     * frame; animated, it is 20 sub-steps. */
+    act_at(RS_ACT_BREAK_PIXEL, 14, 11);
+    act(RS_ACT_CONTINUE);
+    cr_expect_eq(dbg.animate, 0);
+    rs_debugger_tick(&dbg, 1.0);
+    cr_expect_eq(dbg.stop, RS_STOP_PIXEL);
+    cr_expect_eq(dbg.running, 0);
+    cr_expect(dbg.st.x == 14 && dbg.st.y == 11);
+    act(RS_ACT_BACK_FRAME);
+    act(RS_ACT_ANIMATE);
+    rs_debugger_tick(&dbg, 1.0);
+    cr_expect_eq(dbg.st.pos, 20);
+    cr_expect_eq(dbg.running, 1);
 }
 
 Test(running, stops_at_the_frame_end_and_continue_restarts)
@@ -641,7 +681,7 @@ Test(names, every_kind_round_trips)
         rs_action a;
         if (k == RS_ACT_RUN_TO_PIXEL || k == RS_ACT_TOGGLE_SLIP || k == RS_ACT_BREAK_HIT ||
             k == RS_ACT_IMAGE_ZOOM || k == RS_ACT_IMAGE_PAN || k == RS_ACT_ORBIT ||
-            k == RS_ACT_SCHEMATIC_ZOOM) {
+            k == RS_ACT_SCHEMATIC_ZOOM || k == RS_ACT_EQ_SCROLL) {
             cr_expect_eq(rs_action_parse(name, strlen(name), &a, NULL), RS_ERR_USAGE, "%s", name);
             continue;
         }
@@ -678,4 +718,24 @@ Test(names, arguments)
     cr_expect_eq(rs_action_parse("run-to-pixel:3:x", 16, &a, NULL), RS_ERR_USAGE);
     cr_expect_eq(rs_action_parse("step-into:1", 11, &a, NULL), RS_ERR_USAGE);
     cr_expect_eq(rs_action_parse("break-pixel:1", 13, &a, NULL), RS_ERR_USAGE);
+}
+
+/* ---- full speed across a whole frame ----------------------------------------- */
+
+static void load320(void) { load("scenes/lecture.scene"); }
+
+TestSuite(full_speed, .init = load320, .fini = unload);
+
+/* F5 on the 320 × 240 lecture scene with a breakpoint on the far side of the
+ * frame: one second of host time reaches it (the frame has 537600 sub-steps,
+ * far fewer than a second at RS_DBG_SPEED_FULL), where the animated run of
+ * the same second has done 20. */
+Test(full_speed, continue_reaches_the_far_side_of_a_320x240_frame)
+{
+    act_at(RS_ACT_BREAK_PIXEL, 310, 230);
+    act(RS_ACT_CONTINUE);
+    rs_debugger_tick(&dbg, 1.0);
+    cr_expect_eq(dbg.stop, RS_STOP_PIXEL);
+    cr_expect(dbg.st.x == 310 && dbg.st.y == 230, "stopped at (%d, %d)", dbg.st.x, dbg.st.y);
+    cr_expect(rs_stepper_written(&dbg.st, 309, 230) && !rs_stepper_written(&dbg.st, 310, 230));
 }

@@ -154,3 +154,34 @@ Test(code, highlight_is_drawn_on_the_line)
     cr_expect_gt(first, 100, "below the title and the first lines");
     cairo_surface_destroy(sf);
 }
+
+/* The panel shows C's state at the lit statement, the one that just ran:
+ * after pixel (9, 6) is written, x = 9 and y = 6 as in the status bar and
+ * putpixel is lit; before anything runs, no value and no line; at the
+ * frame's end x = TX and y = TY, as C leaves the loops, and the closing
+ * brace is lit. */
+Test(code, loop_state_is_the_pixel_shown)
+{
+    at(rs_reading_fixed(), 0);
+    rs_code c;
+    rs_code_listing(f.st.cam.reading, RS_LANG_EN, &c);
+    rs_code_vars s = rs_code_state(&f.st);
+    cr_expect_eq(s.set, 0, "at step 0 V has no value yet");
+    cr_expect_eq(rs_code_done(&f.st, &c).line, -1);
+    rs_stepper_seek(&f.st, rs_stepper_pixel_end(&f.st, 9, 6));
+    s = rs_code_state(&f.st);
+    rs_progress p = rs_progress_of(&f.st);
+    cr_expect(s.set && s.x == 9 && s.y == 6 && p.x == 9 && p.y == 6, "x = %d, y = %d", s.x, s.y);
+    const vec3 V96 = rs_camera_ray(&f.st.cam, 9, 6);
+    cr_expect(s.V.x == V96.x && s.V.y == V96.y && s.V.z == V96.z, "V of (9, 6)");
+    rs_code_mark m = rs_code_done(&f.st, &c);
+    cr_expect_eq(strncmp(c.line[m.line] + m.col0, "putpixel", 8), 0);
+    rs_stepper_seek(&f.st, rs_stepper_pixel_end(&f.st, 9, 6) + 1); /* V of (10, 6) built */
+    s = rs_code_state(&f.st);
+    cr_expect(s.x == 10 && s.y == 6);
+    cr_expect_eq(rs_code_done(&f.st, &c).line, 4, "the direct formula just ran");
+    rs_stepper_seek(&f.st, f.st.total);
+    s = rs_code_state(&f.st);
+    cr_expect(s.x == 16 && s.y == 12, "x = %d, y = %d", s.x, s.y);
+    cr_expect_eq(rs_code_done(&f.st, &c).line, c.n - 1);
+}
