@@ -15,7 +15,7 @@ SCENE    ?= scenes/lecture.scene
 # Debian packages: libraries to build with, then tools the tests use.
 DEB_BUILD := pkg-config libsdl2-dev libcairo2-dev libpango1.0-dev liblua5.4-dev \
              libjansson-dev libcriterion-dev fonts-dejavu-core
-DEB_TEST  := xvfb xauth poppler-utils librsvg2-bin imagemagick
+DEB_TEST  := xvfb xauth poppler-utils librsvg2-bin imagemagick libxml2-utils
 PKGS      := sdl2 cairo pangocairo lua5.4 jansson
 
 WARN     := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes

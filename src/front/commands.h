@@ -19,6 +19,7 @@ enum {
 /* Each takes the arguments after its command word and returns the exit status. */
 int rs_cmd_render(int argc, char **argv); /* raystep render SCENE -o OUT.png [options] */
 int rs_cmd_trace(int argc, char **argv);  /* raystep trace SCENE --pixel X,Y [--json] [options] */
+int rs_cmd_export(int argc, char **argv); /* raystep export SCENE -o FILE [options] */
 
 /* Prints a scene or camera error to stderr exactly as rs_error_format writes
  * it, so the line starts with the scene file name; an error that names no

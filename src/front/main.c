@@ -7,6 +7,7 @@
  *     raystep debug [SCENE] [reading options]  the same, by name
  *     raystep render SCENE -o OUT.png [...]    the picture as a PNG
  *     raystep trace SCENE --pixel X,Y [...]    one pixel's derivation
+ *     raystep export SCENE -o FILE [...]       any step, any panel as PNG, SVG or PDF
  *     raystep help | --help | -h | --version
  *
  * Only this layer prints and chooses exit statuses; everything below it
@@ -49,6 +50,7 @@ static void usage(FILE *f)
             "       raystep debug [SCENE] [reading options]\n"
             "       raystep render SCENE -o OUT.png [reading options]\n"
             "       raystep trace SCENE --pixel X,Y [--json] [reading options]\n"
+            "       raystep export SCENE -o FILE [export options] [reading options]\n"
             "       raystep help | --help | -h | --version\n"
             "\n"
             "The ray-casting lecture, one ray at a time.\n"
@@ -60,6 +62,9 @@ static void usage(FILE *f)
             "  trace      print the derivation of one pixel: the camera (VV, DXTV, DYTV,\n"
             "             RX, RY, DXTF, DYTF, VV1, VV0), the ray V, every object's\n"
             "             equation and roots, the nearest hit and the colour\n"
+            "  export     draw a step of the scan (the whole window or one panel) as a\n"
+            "             PNG, SVG or PDF file, or a range of steps as numbered files\n"
+            "             or the pages of one PDF (docs/export.md)\n"
             "  help       print this text\n"
             "\n"
             "render options:\n"
@@ -69,6 +74,25 @@ static void usage(FILE *f)
             "  --pixel X,Y           the pixel, x in 0..Tx-1 from the left, y in 0..Ty-1\n"
             "                        from the top\n"
             "  --json                one JSON object instead of the readable layout\n"
+            "\n"
+            "export options:\n"
+            "  -o, --output FILE     the file; a range writes FILE's stem-0001.ext, ...\n"
+            "                        (all or none of them), or the pages of one PDF\n"
+            "  --format FORMAT       png, svg or pdf (default: from FILE's extension)\n"
+            "  --pixel X,Y           after pixel (X, Y) is written (default: the whole frame)\n"
+            "  --substep N           with --pixel: after its first N sub-steps (1: V built,\n"
+            "                        2: object 0 tested, ...)\n"
+            "  --range FROM..TO      the steps from FROM to TO, each X,Y or X,Y:N\n"
+            "  --every sub|pixel|row one frame per sub-step, pixel (default) or row\n"
+            "  --panel PANEL         image, schematic, code, equations or all (default)\n"
+            "  --size WxH            page size (default 1280x720 for all, 800x600 a panel);\n"
+            "                        pixels for PNG and SVG, points for PDF\n"
+            "  --scale K             PNG only: K device pixels per unit (default 1)\n"
+            "  --theme light|dark    default light, for slides and paper\n"
+            "  --lang en|pt          the panels' language (default en)\n"
+            "  --view behind|side|top, --orbit YAW,PITCH[,ZOOM]\n"
+            "                        the schematic's view: a preset, or orbit angles in degrees\n"
+            "  --font-scale K        text size, 0.5 to 3 (default 1)\n"
             "\n"
             "reading options (all commands; a later option wins):\n"
             "%s"
@@ -104,12 +128,14 @@ int main(int argc, char **argv)
         return rs_cmd_render(argc - 2, argv + 2);
     if (strcmp(cmd, "trace") == 0)
         return rs_cmd_trace(argc - 2, argv + 2);
+    if (strcmp(cmd, "export") == 0)
+        return rs_cmd_export(argc - 2, argv + 2);
     if (strcmp(cmd, "debug") == 0)
         return rs_app_main(argc - 2, argv + 2);
     if (cmd[0] == '-' || looks_like_scene(cmd))
         return rs_app_main(argc - 1, argv + 1);
     rs_report("'%s' is neither a command nor a scene file "
-              "(commands: debug, render, trace, help; see raystep --help)",
+              "(commands: debug, render, trace, export, help; see raystep --help)",
               cmd);
     return RS_EXIT_INPUT;
 }

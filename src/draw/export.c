@@ -1,0 +1,368 @@
+/*
+ * export.c — draw: pages of the debugger as PNG, SVG or PDF files.
+ *
+ * Layer: draw (cairo + pango). Depends on export.h, file.h, layout.h,
+ * text.h, theme.h, cairo's PDF and SVG surfaces.
+ *
+ * One page is drawn by draw_page() onto whatever surface the format calls
+ * for; the formats differ only in how a page's surface is made and
+ * finished. Files of a sequence are kept under their temporary names in
+ * x->files until rs_export_close renames them all.
+ */
+#include "draw/export.h"
+
+#include <cairo-pdf.h>
+#include <cairo-svg.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <strings.h>
+#include <unistd.h>
+
+#include "draw/file.h"
+#include "draw/layout.h"
+#include "draw/text.h"
+
+#define MAX_SIDE 16384.0 /* cairo's largest image surface side, in device pixels */
+
+struct rs_export {
+    rs_export_opts o;
+    char *path;
+    rs_file *files;      /* finished files of a PNG or SVG sequence, in page order */
+    int nfiles, cap;
+    rs_file next;        /* the file the next PNG or SVG page goes to, once opened */
+    int have_next;
+    rs_file pdf;         /* the PDF file, open for the whole export */
+    int have_pdf;
+    cairo_surface_t *doc; /* the PDF surface, all pages */
+    int pages;
+    int failed;          /* a page failed: nothing may take its name */
+    char last[4096];     /* name of the last page's file */
+};
+
+static const char *const format_names[RS_FORMAT_COUNT] = {"png", "svg", "pdf"};
+
+int rs_format_parse(const char *name)
+{
+    for (int f = 0; name && f < RS_FORMAT_COUNT; f++)
+        if (strcasecmp(name, format_names[f]) == 0)
+            return f;
+    return -1;
+}
+
+const char *rs_format_name(rs_format f) { return f >= 0 && f < RS_FORMAT_COUNT ? format_names[f] : "?"; }
+
+/* The extension of path's last component ("png" of "a.b/c.png"), or NULL. */
+static const char *extension(const char *path)
+{
+    const char *base = strrchr(path, '/');
+    base = base ? base + 1 : path;
+    const char *dot = strrchr(base, '.');
+    return dot && dot != base ? dot + 1 : NULL;
+}
+
+int rs_format_of_path(const char *path)
+{
+    const char *ext = extension(path);
+    return ext ? rs_format_parse(ext) : -1;
+}
+
+int rs_export_panel_parse(const char *name)
+{
+    static const char *const names[] = {"image", "schematic", "code", "equations"};
+    static const int panels[] = {RS_PANEL_IMAGE, RS_PANEL_SCHEMATIC, RS_PANEL_CODE,
+                                 RS_PANEL_EQUATIONS};
+    if (name && strcmp(name, "all") == 0)
+        return RS_EXPORT_ALL;
+    for (int i = 0; name && i < 4; i++)
+        if (strcmp(name, names[i]) == 0)
+            return panels[i];
+    return -2;
+}
+
+void rs_export_default_size(int panel, double *w, double *h)
+{
+    *w = panel == RS_EXPORT_ALL ? 1280 : 800;
+    *h = panel == RS_EXPORT_ALL ? 720 : 600;
+}
+
+void rs_export_numbered(const char *path, int index, char *buf, size_t n)
+{
+    const char *ext = extension(path);
+    const int stem = ext ? (int)(ext - 1 - path) : (int)strlen(path);
+    snprintf(buf, n, "%.*s-%04d%s%s", stem, path, index + 1, ext ? "." : "", ext ? ext : "");
+}
+
+/* ---- drawing a page ------------------------------------------------------------ */
+
+/* The caption band: the text wrapped to the page's width, in the page's
+ * lower part; returns its height (0 without a caption), at most a third of
+ * the page, drawing it only when draw is set. */
+static double caption_band(cairo_t *cr, const rs_export_opts *o, const rs_view *v,
+                           const char *caption, int draw)
+{
+    if (!caption || !*caption)
+        return 0;
+    const rs_theme *t = rs_theme_get(v->theme);
+    const double em = fmax(12, fmin(o->w / 48, o->h / 24)) * (v->font_scale > 0 ? v->font_scale : 1);
+    const double pad = em * 0.8;
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, em, caption, 1);
+    if (!l)
+        return 0;
+    pango_layout_set_width(l, (int)((o->w - 2 * pad) * PANGO_SCALE));
+    pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
+    double tw, th;
+    rs_text_extent(l, &tw, &th);
+    const double band = fmin(th + 2 * pad, o->h / 3);
+    if (draw) {
+        cairo_save(cr);
+        cairo_rectangle(cr, 0, o->h - band, o->w, band);
+        cairo_clip(cr);
+        rs_theme_rgb(cr, t->border);
+        cairo_set_line_width(cr, 1);
+        cairo_move_to(cr, pad, o->h - band + 0.5);
+        cairo_line_to(cr, o->w - pad, o->h - band + 0.5);
+        cairo_stroke(cr);
+        rs_theme_rgb(cr, t->fg);
+        cairo_move_to(cr, pad, o->h - band + pad);
+        pango_cairo_show_layout(cr, l);
+        cairo_restore(cr);
+    }
+    pango_layout_set_wrap(l, PANGO_WRAP_WORD);
+    return band;
+}
+
+rs_rect rs_export_panel_rect(double w, double h)
+{
+    const double g = fmax(4, fmin(w, h) / 160); /* the window's gap between panels */
+    const rs_rect r = {g, g, w - 2 * g, h - 2 * g};
+    return r;
+}
+
+/* Draws one page at the origin, o->w × o->h logical units: the background,
+ * the panel (or the window) and the caption. The view is copied so that
+ * what belongs to a live window (pointer, key help, frame time) stays out. */
+static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, double device_scale,
+                      const char *caption)
+{
+    rs_view v = *v0;
+    v.device_scale = device_scale;
+    v.hover = 0;
+    v.show_help = 0;
+    v.frame_ms = -1;
+    const rs_theme *t = rs_theme_get(v.theme);
+    rs_theme_rgb(cr, t->bg);
+    cairo_paint(cr);
+    const double band = caption_band(cr, o, &v, caption, 1);
+    const double h = o->h - band;
+    if (o->panel == RS_EXPORT_ALL) {
+        rs_draw_window(cr, o->w, h, &v);
+        return;
+    }
+    const rs_rect r = rs_export_panel_rect(o->w, h);
+    switch (o->panel) {
+    case RS_PANEL_IMAGE: rs_draw_image(cr, r, &v); break;
+    case RS_PANEL_SCHEMATIC: rs_draw_schematic(cr, r, &v); break;
+    case RS_PANEL_CODE: rs_draw_code(cr, r, &v); break;
+    default: rs_draw_equations(cr, r, &v); break;
+    }
+}
+
+/* ---- formats --------------------------------------------------------------------- */
+
+/* One PNG page into f: an image surface of the page's size times the scale. */
+static cairo_status_t png_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption)
+{
+    const int pw = (int)ceil(o->w * o->scale), ph = (int)ceil(o->h * o->scale);
+    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, pw, ph);
+    cairo_t *cr = cairo_create(s);
+    cairo_scale(cr, o->scale, o->scale);
+    draw_page(cr, o, v, o->scale, caption);
+    cairo_status_t cs = cairo_status(cr);
+    cairo_destroy(cr);
+    if (cs == CAIRO_STATUS_SUCCESS)
+        cs = cairo_surface_write_to_png_stream(s, rs_file_write, f);
+    cairo_surface_destroy(s);
+    return cs;
+}
+
+/* One SVG page into f, in px so that its natural size is the PNG's at scale 1. */
+static cairo_status_t svg_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption)
+{
+    cairo_surface_t *s = cairo_svg_surface_create_for_stream(rs_file_write, f, o->w, o->h);
+    cairo_svg_surface_set_document_unit(s, CAIRO_SVG_UNIT_PX);
+    cairo_t *cr = cairo_create(s);
+    draw_page(cr, o, v, 1, caption);
+    cairo_status_t cs = cairo_status(cr);
+    cairo_destroy(cr);
+    cairo_surface_finish(s);
+    if (cs == CAIRO_STATUS_SUCCESS)
+        cs = cairo_surface_status(s);
+    cairo_surface_destroy(s);
+    return cs;
+}
+
+/* The file of the next PNG or SVG page, opened if it is not yet. */
+static rs_status next_file(rs_export *x, rs_error *e)
+{
+    if (x->have_next)
+        return RS_OK;
+    if (x->o.sequence)
+        rs_export_numbered(x->path, x->pages, x->last, sizeof x->last);
+    else
+        snprintf(x->last, sizeof x->last, "%s", x->path);
+    rs_status st = rs_file_open(&x->next, x->last, e);
+    x->have_next = st == RS_OK;
+    return st;
+}
+
+rs_status rs_export_open(rs_export **out, const rs_export_opts *o, const char *path, rs_error *e)
+{
+    *out = NULL;
+    if (!(o->w >= 1 && o->h >= 1 && o->scale > 0) ||
+        (o->format == RS_FORMAT_PNG && (o->w * o->scale > MAX_SIDE || o->h * o->scale > MAX_SIDE)))
+        return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0,
+                            "a page of %g × %g at scale %g cannot be made (at most %g pixels a side)",
+                            o->w, o->h, o->scale, MAX_SIDE);
+    rs_export *x = calloc(1, sizeof *x);
+    if (x)
+        x->path = malloc(strlen(path) + 1);
+    if (!x || !x->path) {
+        free(x);
+        return rs_error_set(e, RS_ERR_NOMEM, path, 0, 0, "cannot write: out of memory");
+    }
+    strcpy(x->path, path);
+    x->o = *o;
+    x->o.title = NULL;
+    rs_status st;
+    if (o->format == RS_FORMAT_PDF) {
+        snprintf(x->last, sizeof x->last, "%s", path);
+        st = rs_file_open(&x->pdf, path, e);
+        x->have_pdf = st == RS_OK;
+        if (st == RS_OK) {
+            x->doc = cairo_pdf_surface_create_for_stream(rs_file_write, &x->pdf, o->w, o->h);
+            cairo_pdf_surface_set_metadata(x->doc, CAIRO_PDF_METADATA_CREATOR, "raystep " RS_VERSION);
+            if (o->title)
+                cairo_pdf_surface_set_metadata(x->doc, CAIRO_PDF_METADATA_TITLE, o->title);
+        }
+    } else {
+        st = next_file(x, e);
+    }
+    if (st != RS_OK) {
+        free(x->path);
+        free(x);
+        return st;
+    }
+    *out = x;
+    return RS_OK;
+}
+
+/* Keeps a finished file of a sequence until rs_export_close. */
+static rs_status keep(rs_export *x, rs_error *e)
+{
+    if (x->nfiles == x->cap) {
+        int cap = x->cap ? 2 * x->cap : 16;
+        rs_file *grown = realloc(x->files, (size_t)cap * sizeof *grown);
+        if (!grown) {
+            rs_file_discard(&x->next);
+            return rs_error_set(e, RS_ERR_NOMEM, x->last, 0, 0, "cannot write: out of memory");
+        }
+        x->files = grown;
+        x->cap = cap;
+    }
+    x->files[x->nfiles++] = x->next;
+    return RS_OK;
+}
+
+rs_status rs_export_page(rs_export *x, const rs_view *v, const char *caption, rs_error *e)
+{
+    if (x->failed)
+        return rs_error_set(e, RS_ERR_IO, x->last, 0, 0, "cannot write: an earlier page failed");
+    if (x->pages > 0 && !x->o.sequence)
+        return rs_error_set(e, RS_ERR_USAGE, x->path, 0, 0, "cannot write: one page only");
+    rs_status st = RS_OK;
+    if (x->o.format == RS_FORMAT_PDF) {
+        cairo_t *cr = cairo_create(x->doc);
+        draw_page(cr, &x->o, v, 1, caption);
+        cairo_show_page(cr);
+        cairo_status_t cs = cairo_status(cr);
+        cairo_destroy(cr);
+        if (cs == CAIRO_STATUS_SUCCESS)
+            cs = cairo_surface_status(x->doc);
+        if (cs != CAIRO_STATUS_SUCCESS || x->pdf.failed)
+            st = rs_error_set(e, cs == CAIRO_STATUS_NO_MEMORY ? RS_ERR_NOMEM : RS_ERR_IO, x->path, 0,
+                              0, "cannot write: %s",
+                              x->pdf.err ? strerror(x->pdf.err) : cairo_status_to_string(cs));
+    } else {
+        st = next_file(x, e);
+        if (st == RS_OK) {
+            cairo_status_t cs = x->o.format == RS_FORMAT_PNG ? png_page(&x->next, &x->o, v, caption)
+                                                             : svg_page(&x->next, &x->o, v, caption);
+            x->have_next = 0;
+            st = rs_file_finish(&x->next, cs, e);
+            if (st == RS_OK)
+                st = keep(x, e);
+        }
+    }
+    if (st != RS_OK)
+        x->failed = 1;
+    else
+        x->pages++;
+    return st;
+}
+
+int rs_export_count(const rs_export *x) { return x->pages; }
+const char *rs_export_path(const rs_export *x) { return x->last; }
+
+void rs_export_discard(rs_export *x)
+{
+    if (!x)
+        return;
+    if (x->doc)
+        cairo_surface_destroy(x->doc); /* finishes into the temporary, which goes next */
+    if (x->have_pdf)
+        rs_file_discard(&x->pdf);
+    if (x->have_next)
+        rs_file_discard(&x->next);
+    for (int i = 0; i < x->nfiles; i++)
+        rs_file_discard(&x->files[i]); /* nothing left to do for a committed one */
+    free(x->files);
+    free(x->path);
+    free(x);
+}
+
+rs_status rs_export_close(rs_export *x, rs_error *e)
+{
+    if (x->failed) {
+        rs_export_discard(x);
+        return rs_error_set(e, RS_ERR_IO, NULL, 0, 0, "export abandoned: an earlier page failed");
+    }
+    rs_status st = RS_OK;
+    if (x->have_pdf) {
+        cairo_surface_finish(x->doc);
+        cairo_status_t cs = cairo_surface_status(x->doc);
+        cairo_surface_destroy(x->doc);
+        x->doc = NULL;
+        st = rs_file_finish(&x->pdf, cs, e);
+        if (st == RS_OK)
+            st = rs_file_commit(&x->pdf, e);
+        x->have_pdf = 0; /* committed, or already discarded by the failure */
+        rs_export_discard(x);
+        return st;
+    }
+    int done = 0;
+    while (done < x->nfiles && st == RS_OK)
+        st = rs_file_commit(&x->files[done++], e);
+    if (st != RS_OK) {
+        /* All or nothing: the names already given are taken back. Only a
+         * directory changed under the export can get here. */
+        for (int i = 0; i < done - 1; i++) {
+            char name[4096];
+            rs_export_numbered(x->path, i, name, sizeof name);
+            unlink(x->o.sequence ? name : x->path);
+        }
+    }
+    rs_export_discard(x);
+    return st;
+}

@@ -1,0 +1,84 @@
+/*
+ * export.h — draw: pictures of the debugger for slides and handouts, as PNG,
+ * SVG or PDF, one frame or a numbered sequence, written atomically.
+ *
+ * Layer: draw (cairo + pango). Depends on view.h, file.h, core/error.h.
+ *
+ * A page is drawn by the same panel functions as the window, onto a cairo
+ * image surface (PNG), an SVG surface or a PDF surface, so SVG and PDF are
+ * true vector output and the PDF keeps its text as text. A sequence is all or
+ * nothing: every file is written under a temporary name first and the whole
+ * set takes its names only once the last page is complete (rs_export_close).
+ */
+#ifndef RS_DRAW_EXPORT_H
+#define RS_DRAW_EXPORT_H
+
+#include "core/error.h"
+#include "draw/view.h"
+
+/* File formats. */
+typedef enum rs_format {
+    RS_FORMAT_PNG,
+    RS_FORMAT_SVG,
+    RS_FORMAT_PDF,
+    RS_FORMAT_COUNT
+} rs_format;
+
+#define RS_EXPORT_ALL (-1) /* panel: the whole window, four panels and the status bar */
+
+int rs_format_parse(const char *name);   /* "png", "svg", "pdf" (any case): RS_FORMAT_*, −1 if unknown */
+int rs_format_of_path(const char *path); /* from the name's extension, −1 if none is known */
+const char *rs_format_name(rs_format f); /* "png", "svg", "pdf" */
+int rs_export_panel_parse(const char *name); /* image|schematic|code|equations: RS_PANEL_*, all: RS_EXPORT_ALL; −2 if unknown */
+
+/* What to write and how large. */
+typedef struct rs_export_opts {
+    rs_format format;
+    int panel;         /* RS_PANEL_IMAGE … RS_PANEL_EQUATIONS, or RS_EXPORT_ALL */
+    double w, h;       /* page size in logical units: pixels at scale 1 (PNG), px (SVG), pt (PDF) */
+    double scale;      /* PNG only: device pixels per logical unit (2: twice as sharp); > 0 */
+    int sequence;      /* 0: one page, written to the path as given; 1: numbered files
+                        * (STEM-0001.EXT, STEM-0002.EXT…) or, for PDF, pages of one file */
+    const char *title; /* the PDF's title (document information), or NULL */
+} rs_export_opts;
+
+/* The default page size for a panel: 1280 × 720 for the whole window, 800 × 600 for one panel. */
+void rs_export_default_size(int panel, double *w, double *h);
+
+/* Where a single panel goes on a page of w × h units (without a caption):
+ * inset by the window's gap between panels. */
+rs_rect rs_export_panel_rect(double w, double h);
+
+/* The name of page `index` (0-based) of a sequence written to path: the
+ * extension kept, "-0001" (index + 1, at least four digits) before it:
+ * "out/frame.png" → "out/frame-0001.png". */
+void rs_export_numbered(const char *path, int index, char *buf, size_t n);
+
+typedef struct rs_export rs_export;
+
+/* Starts an export to path. Returns RS_OK and *out, or the error
+ * (RS_ERR_IO "cannot write: <reason>" with e->file = path; RS_ERR_USAGE for a
+ * size or scale cairo cannot make) and *out = NULL. A PDF file (or the one
+ * file of a single page) is opened here, so an unwritable path fails before
+ * any drawing. */
+rs_status rs_export_open(rs_export **out, const rs_export_opts *o, const char *path, rs_error *e);
+
+/* Draws v as the next page: the panel, or the whole window, and, when
+ * caption is not NULL, that text (pango markup) in a band along the bottom
+ * of the page, wrapped to its width. A second page of a non-sequence is an
+ * RS_ERR_USAGE. On any error the whole export is abandoned (nothing will be
+ * left behind) and the caller still calls rs_export_close or _discard. */
+rs_status rs_export_page(rs_export *x, const rs_view *v, const char *caption, rs_error *e);
+
+int rs_export_count(const rs_export *x);          /* pages drawn so far */
+const char *rs_export_path(const rs_export *x);   /* the file of the last page drawn, as it will be named */
+
+/* Finishes the export: every file takes its name, or, if any page failed or
+ * a rename fails, none does (the files already renamed are removed again)
+ * and the first error is returned. Frees x. */
+rs_status rs_export_close(rs_export *x, rs_error *e);
+
+/* Abandons an export: removes every temporary file, frees x. */
+void rs_export_discard(rs_export *x);
+
+#endif

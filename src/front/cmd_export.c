@@ -1,0 +1,324 @@
+/*
+ * cmd_export.c — front: `raystep export SCENE -o FILE [what] [how] [reading options]`.
+ *
+ * Layer: front (programs). Depends on commands.h, core/options.h,
+ * core/range.h, core/stepper.h, core/scene.h, draw/export.h, draw/layout.h.
+ *
+ * Any step of the scan, any panel or the whole window, as PNG, SVG or PDF,
+ * drawn by the same code as the window. A range of steps becomes numbered
+ * files or the pages of one PDF; it is written all or nothing.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "commands.h"
+#include "core/options.h"
+#include "core/range.h"
+#include "core/scene.h"
+#include "core/stepper.h"
+#include "draw/export.h"
+#include "draw/layout.h"
+
+#define PI 3.14159265358979323846
+
+/* What the command line asked for. */
+typedef struct export_args {
+    rs_options reading;
+    const char *scene, *out;
+    const char *pixel, *range; /* --pixel X,Y and --range A..B, as written */
+    int substep;               /* --substep N, 0 if not given */
+    int every;                 /* --every: RS_EVERY_* */
+    int format;                /* --format, −1: from the extension */
+    int panel;
+    double w, h, scale;        /* w = 0: the panel's default size */
+    rs_theme_id theme;
+    rs_lang lang;
+    int preset;                /* --view, −1: not given */
+    int orbit;                 /* 1 if --orbit was given */
+    double yaw, pitch, zoom;   /* --orbit YAW,PITCH[,ZOOM], degrees */
+    double font_scale;
+} export_args;
+
+/* The value of option `name` at argv[*i] ("--name VALUE" or "--name=VALUE"),
+ * advancing *i past it; NULL if argv[*i] is another word. *missing is set
+ * when the option is there without its value. */
+static const char *value_of(const char *name, int argc, char **argv, int *i, int *missing)
+{
+    size_t n = strlen(name);
+    if (strncmp(argv[*i], name, n) != 0)
+        return NULL;
+    if (argv[*i][n] == '=')
+        return argv[(*i)++] + n + 1;
+    if (argv[*i][n] != '\0')
+        return NULL;
+    if (*i + 1 >= argc) {
+        *missing = 1;
+        return NULL;
+    }
+    *i += 2;
+    return argv[*i - 1];
+}
+
+/* Reads one option that takes a value. Returns 1 if argv[*i] was one (and
+ * *i moved past it), 0 if it is not, −1 after reporting a bad value. */
+static int take_value(export_args *a, int argc, char **argv, int *i)
+{
+    int missing = 0;
+    const char *opt = argv[*i], *v;
+    char c;
+    if ((v = value_of("-o", argc, argv, i, &missing)) || (v = value_of("--output", argc, argv, i, &missing))) {
+        a->out = v;
+    } else if ((v = value_of("--pixel", argc, argv, i, &missing))) {
+        a->pixel = v;
+    } else if ((v = value_of("--substep", argc, argv, i, &missing))) {
+        if (sscanf(v, "%d%c", &a->substep, &c) != 1 || a->substep < 1)
+            goto bad;
+    } else if ((v = value_of("--range", argc, argv, i, &missing))) {
+        a->range = v;
+    } else if ((v = value_of("--every", argc, argv, i, &missing))) {
+        if ((a->every = rs_every_parse(v)) < 0)
+            goto bad;
+    } else if ((v = value_of("--format", argc, argv, i, &missing))) {
+        if ((a->format = rs_format_parse(v)) < 0)
+            goto bad;
+    } else if ((v = value_of("--panel", argc, argv, i, &missing))) {
+        if ((a->panel = rs_export_panel_parse(v)) == -2)
+            goto bad;
+    } else if ((v = value_of("--size", argc, argv, i, &missing))) {
+        int w, h;
+        if (sscanf(v, "%d%c%d%c", &w, &c, &h, &c) != 3 || (c != 'x' && c != 'X') || w < 64 ||
+            h < 64 || w > 16384 || h > 16384)
+            goto bad;
+        a->w = w;
+        a->h = h;
+    } else if ((v = value_of("--scale", argc, argv, i, &missing))) {
+        if (sscanf(v, "%lf%c", &a->scale, &c) != 1 || !(a->scale >= 0.25 && a->scale <= 8))
+            goto bad;
+    } else if ((v = value_of("--font-scale", argc, argv, i, &missing))) {
+        if (sscanf(v, "%lf%c", &a->font_scale, &c) != 1 ||
+            !(a->font_scale >= RS_FONT_SCALE_MIN && a->font_scale <= RS_FONT_SCALE_MAX))
+            goto bad;
+    } else if ((v = value_of("--theme", argc, argv, i, &missing))) {
+        if (strcmp(v, "light") == 0)
+            a->theme = RS_THEME_LIGHT;
+        else if (strcmp(v, "dark") == 0)
+            a->theme = RS_THEME_DARK;
+        else
+            goto bad;
+    } else if ((v = value_of("--lang", argc, argv, i, &missing))) {
+        int l = rs_lang_parse(v);
+        if (l < 0)
+            goto bad;
+        a->lang = (rs_lang)l;
+    } else if ((v = value_of("--view", argc, argv, i, &missing))) {
+        static const char *const names[RS_PRESET_COUNT] = {"behind", "side", "top"};
+        a->preset = -1;
+        for (int p = 0; p < RS_PRESET_COUNT; p++)
+            if (strcmp(v, names[p]) == 0)
+                a->preset = p;
+        if (a->preset < 0)
+            goto bad;
+    } else if ((v = value_of("--orbit", argc, argv, i, &missing))) {
+        a->zoom = 1;
+        int got = sscanf(v, "%lf,%lf%c", &a->yaw, &a->pitch, &c);
+        if (got == 3 && c == ',')
+            got = sscanf(v, "%lf,%lf,%lf%c", &a->yaw, &a->pitch, &a->zoom, &c) == 3 ? 2 : 0;
+        if (got != 2 || !isfinite(a->yaw) || !(fabs(a->pitch) <= 90) ||
+            !(a->zoom >= 0.25 && a->zoom <= 16))
+            goto bad;
+        a->orbit = 1;
+    } else if (missing) {
+        rs_report("export: %s: missing value (see raystep --help)", opt);
+        return -1;
+    } else {
+        return 0;
+    }
+    return 1;
+bad:
+    rs_report("export: %.*s: bad value '%s' (see raystep --help)", (int)strcspn(opt, "="), opt, v);
+    return -1;
+}
+
+/* Reads the command line. Returns 1, or reports the problem and returns 0. */
+static int parse_args(export_args *a, int argc, char **argv)
+{
+    char msg[512];
+    for (int i = 0; i < argc;) {
+        const char *arg = argv[i];
+        rs_take t = rs_options_take(&a->reading, argc, argv, &i, msg, sizeof msg);
+        if (t == RS_TAKE_ERROR) {
+            rs_report("%s", msg);
+            return 0;
+        }
+        if (t == RS_TAKE_YES)
+            continue;
+        int took = take_value(a, argc, argv, &i);
+        if (took < 0)
+            return 0;
+        if (took)
+            continue;
+        if (arg[0] == '-' && arg[1] != '\0') {
+            rs_report("export: unknown option '%s' (see raystep --help)", arg);
+            return 0;
+        }
+        if (a->scene) {
+            rs_report("export: one scene at a time ('%s' and '%s')", a->scene, arg);
+            return 0;
+        }
+        a->scene = arg;
+        i++;
+    }
+    if (!a->scene) {
+        rs_report("export: no scene given (usage: raystep export SCENE -o FILE)");
+        return 0;
+    }
+    if (!a->out || !*a->out) {
+        rs_report("export: no output file given (usage: raystep export SCENE -o FILE)");
+        return 0;
+    }
+    if (a->format < 0 && (a->format = rs_format_of_path(a->out)) < 0) {
+        rs_report("export: %s: cannot tell the format from the name (end it in .png, .svg or "
+                  ".pdf, or give --format png|svg|pdf)",
+                  a->out);
+        return 0;
+    }
+    if (a->range && (a->pixel || a->substep)) {
+        rs_report("export: --range and --pixel/--substep name different steps; give one of them");
+        return 0;
+    }
+    if (a->substep && !a->pixel) {
+        rs_report("export: --substep N needs --pixel X,Y");
+        return 0;
+    }
+    return 1;
+}
+
+/* Reports one page written, on a terminal only: "export: 12/240 frame-0012.png". */
+static void progress(int done, long total, const char *name, int last)
+{
+    if (total < 2 || !isatty(2))
+        return;
+    static struct timespec then;
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    const double since = (double)(now.tv_sec - then.tv_sec) + 1e-9 * (double)(now.tv_nsec - then.tv_nsec);
+    if (!last && done > 1 && since < 0.1)
+        return;
+    then = now;
+    fprintf(stderr, "\rraystep: export: %d/%ld %s\033[K%s", done, total, name, last ? "\n" : "");
+    fflush(stderr);
+}
+
+/* The stepper positions to draw: one, or a range's. */
+static rs_status positions(const export_args *a, rs_stepper *st, long long **pos, long *n, rs_error *e)
+{
+    rs_mark m0, m1;
+    long long p0, p1;
+    rs_status s = RS_OK;
+    if (a->range) {
+        s = rs_range_parse(a->range, &m0, &m1, e);
+        if (s == RS_OK)
+            s = rs_mark_pos(st, &m0, &p0, e);
+        if (s == RS_OK)
+            s = rs_mark_pos(st, &m1, &p1, e);
+        return s == RS_OK ? rs_range_positions(st, p0, p1, (rs_every)a->every, pos, n, e) : s;
+    }
+    *pos = malloc(sizeof **pos);
+    if (!*pos)
+        return rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory");
+    *n = 1;
+    **pos = st->total; /* no step named: the finished frame */
+    if (a->pixel) {
+        s = rs_mark_parse(a->pixel, strlen(a->pixel), &m0, e);
+        m0.sub = s == RS_OK && m0.sub < 0 && a->substep ? a->substep : m0.sub;
+        if (s == RS_OK)
+            s = rs_mark_pos(st, &m0, *pos, e);
+        if (s != RS_OK) {
+            free(*pos);
+            *pos = NULL;
+        }
+    }
+    return s;
+}
+
+/* Draws every position into the export and closes it. Returns the exit status. */
+static int write_pages(const export_args *a, rs_stepper *st, const long long *pos, long n, rs_view *v)
+{
+    rs_export_opts o = {(rs_format)a->format, a->panel, a->w, a->h, a->scale, a->range != NULL, a->scene};
+    if (o.w <= 0)
+        rs_export_default_size(a->panel, &o.w, &o.h);
+    rs_export *x;
+    rs_error e;
+    char line[1024];
+    rs_status s = rs_export_open(&x, &o, a->out, &e);
+    for (long i = 0; s == RS_OK && i < n; i++) {
+        rs_stepper_seek(st, pos[i]);
+        s = rs_export_page(x, v, NULL, &e);
+        if (s == RS_OK)
+            progress((int)(i + 1), n, rs_export_path(x), i + 1 == n);
+    }
+    if (x && s != RS_OK) {
+        if (isatty(2) && n > 1)
+            fputc('\n', stderr);
+        rs_export_discard(x);
+    } else if (x) {
+        s = rs_export_close(x, &e);
+    }
+    if (s == RS_OK)
+        return RS_EXIT_OK;
+    rs_error_format(&e, line, sizeof line);
+    rs_report("%s%s", line, n > 1 ? " (no file of the range was written)" : "");
+    return s == RS_ERR_USAGE ? RS_EXIT_INPUT : RS_EXIT_IO;
+}
+
+int rs_cmd_export(int argc, char **argv)
+{
+    export_args a = {.reading = rs_options_default(), .every = RS_EVERY_PIXEL, .format = -1,
+                     .panel = RS_EXPORT_ALL, .scale = 1, .theme = RS_THEME_LIGHT,
+                     .lang = RS_LANG_EN, .preset = -1, .font_scale = 1};
+    if (!parse_args(&a, argc, argv))
+        return RS_EXIT_INPUT;
+
+    rs_scene s;
+    rs_error e;
+    if (rs_scene_load(&s, a.scene, &e) != RS_OK) {
+        rs_report_scene_error(&e, a.scene);
+        return RS_EXIT_INPUT;
+    }
+    rs_stepper st;
+    if (rs_stepper_init(&st, &s, a.reading.reading, a.reading.formula, &e) != RS_OK) {
+        rs_report_scene_error(&e, a.scene);
+        rs_scene_free(&s);
+        return RS_EXIT_INPUT;
+    }
+    int status;
+    long long *pos = NULL;
+    long n = 0;
+    if (positions(&a, &st, &pos, &n, &e) != RS_OK) {
+        rs_report("export: %s", e.msg);
+        status = e.msg[0] && strstr(e.msg, "memory") ? RS_EXIT_IO : RS_EXIT_INPUT;
+    } else {
+        rs_view v;
+        rs_view_init(&v);
+        v.st = &st;
+        v.theme = a.theme;
+        v.lang = a.lang;
+        v.font_scale = a.font_scale;
+        if (a.preset >= 0)
+            rs_view_preset(&v, a.preset);
+        if (a.orbit) {
+            v.yaw = a.yaw * PI / 180;
+            v.pitch = a.pitch * PI / 180;
+            v.distance = a.zoom;
+        }
+        status = write_pages(&a, &st, pos, n, &v);
+    }
+    free(pos);
+    rs_stepper_free(&st);
+    rs_scene_free(&s);
+    return status;
+}

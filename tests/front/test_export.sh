@@ -1,0 +1,116 @@
+#!/bin/sh
+# tests/front/test_export.sh — `raystep export` from the outside: formats,
+# ranges, pages, text in the PDF, well-formed SVG, and failures that leave
+# nothing behind. Prints TAP lines ("ok N - ...", "not ok N - ...").
+#
+# The agreement of the PNG, SVG and PDF of one frame, pixel by pixel, is
+# tested in tests/draw/test_export.c; here the program's own behaviour is.
+# Tests run as root, whom permissions do not stop: unwritable places are a
+# path under a regular file, /proc, and /dev/full for a full disk.
+BIN=${RAYSTEP:-build/raystep}
+SCENE=scenes/lecture-16x12.scene
+T=$(mktemp -d /tmp/rs-export-cli-XXXXXX)
+trap 'rm -rf "$T"' EXIT
+n=0
+check() { # check DESCRIPTION COMMAND...: one TAP line for the command's status
+  d=$1; shift
+  n=$((n + 1))
+  if "$@" >"$T/log" 2>&1; then echo "ok $n - $d"; else echo "not ok $n - $d"; sed 's/^/# /' "$T/log"; fi
+}
+ex() { "$BIN" export "$SCENE" "$@"; }
+count() { ls -A "$1" | wc -l; }
+fails_cleanly() { # fails_cleanly WANT_MESSAGE DIR_TO_STAY_EMPTY ARGS...: exit 1, the message, nothing left
+  want=$1; where=$2; shift 2
+  before=$(count "$where")
+  ex "$@" 2>"$T/err"; st=$?
+  [ "$st" -eq 1 ] || { echo "exit status $st, not 1"; return 1; }
+  grep -qF "$want" "$T/err" || { echo "message: $(cat "$T/err"), wanted: $want"; return 1; }
+  [ "$(count "$where")" -eq "$before" ] || { echo "left behind in $where:"; ls -A "$where"; return 1; }
+}
+
+size() { identify -format '%wx%h' "$1"; }
+pages() { pdfinfo "$1" | sed -n 's/^Pages: *//p'; }
+
+pngs() {
+  ex --pixel 5,3 --substep 3 -o "$T/one.png" && [ "$(size "$T/one.png")" = 1280x720 ] &&
+  ex --panel code --size 640x480 --scale 2 -o "$T/code.png" && [ "$(size "$T/code.png")" = 1280x960 ]
+}
+# the light theme is the default: the page's background is the light grey
+light_default() {
+  ex --panel equations -o "$T/eq.png" &&
+  [ "$(convert "$T/eq.png" -format '%[hex:p{1,1}]' info:)" = E9E9E9 ] &&
+  ex --panel equations --theme dark -o "$T/eqd.png" &&
+  [ "$(convert "$T/eqd.png" -format '%[hex:p{1,1}]' info:)" = 121418 ]
+}
+svg_well_formed() {
+  ex --pixel 5,3 -o "$T/one.svg" && xmllint --noout "$T/one.svg" &&
+  ex --pixel 5,3 -o "$T/one.dat" --format svg && xmllint --noout "$T/one.dat" &&
+  grep -q 'width="1280px"' "$T/one.svg"
+}
+# text stays text: the panels' words and the lecture's numbers can be found
+pdf_text() {
+  ex --pixel 5,3 -o "$T/one.pdf" && pdftotext "$T/one.pdf" "$T/one.txt" &&
+  grep -q 'Pixel (x, y) = (5, 3)' "$T/one.txt" && grep -q 'Physical screen' "$T/one.txt" &&
+  grep -q 'Scan loop' "$T/one.txt" &&
+  ex --pixel 5,3 --lang pt -o "$T/pt.pdf" && pdftotext "$T/pt.pdf" - | grep -q 'Tela física'
+}
+range_files() {
+  mkdir "$T/seq" && ex --range 0,0..3,0 -o "$T/seq/frame.png" &&
+  [ "$(count "$T/seq")" -eq 4 ] && for i in 1 2 3 4; do [ -s "$T/seq/frame-000$i.png" ] || return 1; done &&
+  ! cmp -s "$T/seq/frame-0001.png" "$T/seq/frame-0004.png"
+}
+range_pages() {
+  ex --range 0,0..3,0 -o "$T/r.pdf" && [ "$(pages "$T/r.pdf")" = 4 ] &&
+  ex --range 1,0:1..1,0:7 --every sub -o "$T/sub.pdf" && [ "$(pages "$T/sub.pdf")" = 7 ] &&
+  ex --range 0,0..15,11 --every row -o "$T/rows.pdf" && [ "$(pages "$T/rows.pdf")" = 13 ]
+}
+# a later file of a range that cannot be written: no frame of the range appears
+range_all_or_nothing() {
+  mkdir -p "$T/aon/frame-0003.png" &&
+  fails_cleanly "frame-0003.png: cannot write: Is a directory" "$T/aon" --range 0,0..5,0 -o "$T/aon/frame.png"
+}
+usage_errors() {
+  for args in "-o $T/x.gif" "-o $T/x.png --panel window" "-o $T/x.png --pixel 16,0" \
+              "-o $T/x.png --pixel 5,3 --substep 8" "-o $T/x.png --substep 2" \
+              "-o $T/x.png --range 3,0..1,0" "-o $T/x.png --size 10x10" "-o $T/x.png --view front" \
+              "-o $T/x.png --errata nope" "--pixel 1,1"; do
+    # shellcheck disable=SC2086
+    ex $args 2>"$T/err"; st=$?
+    [ "$st" -eq 2 ] || { echo "'$args': exit $st"; return 1; }
+    grep -q '^raystep: ' "$T/err" || { echo "'$args': $(cat "$T/err")"; return 1; }
+  done
+  [ ! -e "$T/x.png" ] && [ ! -e "$T/x.gif" ]
+  ex -o "$T/x.png" --pixel 5,3 --substep 8 2>&1 | grep -q 'pixel (5, 3) has 7 sub-steps, not 8'
+}
+mkdir "$T/out"
+touch "$T/out/regular"
+under_a_file() { fails_cleanly "Not a directory" "$T/out" -o "$T/out/regular/x.png"; }
+in_proc() { fails_cleanly "/proc/raystep-x.pdf: cannot write: " "$T/out" -o /proc/raystep-x.pdf; }
+full_disk() {
+  for f in png svg pdf; do
+    fails_cleanly "/dev/full: cannot write: No space left on device" "$T/out" -o /dev/full --format $f || return 1
+  done
+  fails_cleanly "No space left on device" "$T/out" --range 0,0..3,0 -o /dev/full --format pdf &&
+  [ -c /dev/full ] && ! ls -A /dev | grep -q '^\.full\.' # written directly: no temporary beside it
+}
+replaces_whole() { # an existing file is replaced by the new one, whole
+  echo old > "$T/out/keep.png" && ex -o "$T/out/keep.png" && [ "$(size "$T/out/keep.png")" = 1280x720 ] &&
+  [ "$(count "$T/out")" -eq 2 ]
+}
+
+if ! command -v pdftotext >/dev/null || ! command -v xmllint >/dev/null || ! command -v identify >/dev/null; then
+  echo "ok 1 - # SKIP pdftotext (poppler-utils), xmllint (libxml2-utils) or ImageMagick missing"
+  exit 0
+fi
+check "PNG at its size, and --scale 2 doubles it" pngs
+check "light theme by default, dark on request" light_default
+check "SVG is well-formed XML, named or by --format" svg_well_formed
+check "PDF text can be extracted, in English and Portuguese" pdf_text
+check "a range writes numbered files" range_files
+check "a range in PDF is one page per frame, by pixel, sub-step and row" range_pages
+check "a range that fails at a later file writes none of it" range_all_or_nothing
+check "bad command lines exit 2 and write nothing" usage_errors
+check "a path under a regular file fails cleanly" under_a_file
+check "a path in /proc fails cleanly" in_proc
+check "a full disk (/dev/full) fails cleanly in every format" full_disk
+check "an existing file is replaced whole" replaces_whole
