@@ -78,12 +78,12 @@ static int left_winner(rs_debugger *d)
 {
     rs_stepper *st = &d->st;
     const long long pos = st->pos;
-    const long long p = pos / st->per_pixel; /* pixel being computed (or next) */
+    const long long p = rs_stepper_pixel_at(st, pos); /* pixel being computed (or next) */
     if (p % st->cam.d.Tx == 0 || p >= (long long)st->cam.d.Tx * st->cam.d.Ty)
         return -2;
-    if (pos % st->per_pixel == 0)
+    if (rs_stepper_at_pixel_boundary(st))
         return st->winner; /* pixel p−1 has just been written */
-    rs_stepper_seek(st, p * st->per_pixel);
+    rs_stepper_seek(st, rs_stepper_pixel_start(st, p));
     const int w = st->winner;
     rs_stepper_seek(st, pos);
     return w;
@@ -95,12 +95,12 @@ static int left_winner(rs_debugger *d)
 static int should_stop(rs_debugger *d, unsigned ev, int *left)
 {
     const rs_stepper *st = &d->st;
-    const long long i = (st->pos - 1) % st->per_pixel; /* sub-step index in its pixel */
-    const int k = (int)i - 1;                           /* object of a TEST sub-step */
+    const rs_substep *last = &st->last;
+    const int k = last->phase == RS_PHASE_TEST ? last->k : -1; /* object of a TEST sub-step */
     d->stop_object = -1;
     if ((ev & RS_EV_NAN) && d->on_nan) {
         d->stop = RS_STOP_NAN;
-        d->stop_object = k >= 0 && k < st->scene->nobjects ? k : -1;
+        d->stop_object = k;
         return 1;
     }
     if ((ev & RS_EV_NEG_ROOT) && d->on_neg_root) {
@@ -108,14 +108,14 @@ static int should_stop(rs_debugger *d, unsigned ev, int *left)
         d->stop_object = k;
         return 1;
     }
-    if ((ev & RS_EV_HIT) && k < RS_DBG_HIT_BREAKS && (d->hit_mask >> k & 1u)) {
+    if ((ev & RS_EV_HIT) && k >= 0 && k < RS_DBG_HIT_BREAKS && (d->hit_mask >> k & 1u)) {
         d->stop = RS_STOP_HIT;
         d->stop_object = k;
         return 1;
     }
     if ((ev & RS_EV_PIXEL) && d->on_edge) {
-        const long long p = (st->pos - 1) / st->per_pixel;
-        const int x = (int)(p % st->cam.d.Tx);
+        int x, y;
+        rs_stepper_current(st, &x, &y);
         const int was = *left;
         *left = st->winner;
         if (x > 0 && was != st->winner) {
@@ -124,7 +124,8 @@ static int should_stop(rs_debugger *d, unsigned ev, int *left)
             return 1;
         }
     }
-    if (i == 0 && d->npixel && rs_debugger_breaks_at(d, st->x, st->y)) {
+    if (last->phase == RS_PHASE_BUILD_V && last->ray == RS_RAY_PRIMARY && d->npixel &&
+        rs_debugger_breaks_at(d, st->x, st->y)) {
         d->stop = RS_STOP_PIXEL;
         return 1;
     }
@@ -233,7 +234,7 @@ static rs_status apply_motion(rs_debugger *d, const rs_action *a, rs_error *e)
     case RS_ACT_STEP_OVER: move_to(d, rs_stepper_target(st, RS_SIZE_PIXEL, +1)); break;
     case RS_ACT_STEP_OUT:
         /* at a pixel boundary the current pixel is already finished */
-        if (st->pos % st->per_pixel != 0)
+        if (!rs_stepper_at_pixel_boundary(st))
             move_to(d, rs_stepper_target(st, RS_SIZE_PIXEL, +1));
         break;
     case RS_ACT_NEXT_ROW: move_to(d, rs_stepper_target(st, RS_SIZE_ROW, +1)); break;

@@ -3,11 +3,13 @@
  *
  * Layer: core (C11 + libm). Depends on stepper.h, render.h, object.h.
  *
- * Positions are counted in sub-steps; every pixel has per_pixel of them, so
- * the pixel and phase of any position are arithmetic. Going back is replaying
- * forwards from the start of the target's pixel: V there is rebuilt from the
- * row start the reading's stepping produced (st->rows), by the same additions
- * in the same order, so it is bit for bit what the forward run had.
+ * Positions are counted in sub-steps. When every pixel has the same list
+ * (st->uniform), the pixel of any position is arithmetic; otherwise st->start
+ * holds each pixel's first position and a binary search finds it. Going back
+ * is replaying forwards from the start of the target's pixel: V there is
+ * rebuilt from the row start the reading's stepping produced (st->rows), by
+ * the same additions in the same order, so it is bit for bit what the forward
+ * run had.
  */
 #include "stepper.h"
 
@@ -24,8 +26,8 @@ rs_status rs_stepper_init(rs_stepper *st, const rs_scene *scene, rs_reading r, r
     const int Tx = st->cam.d.Tx, Ty = st->cam.d.Ty;
     st->scene = scene;
     st->formula = f;
-    st->per_pixel = scene->nobjects + 3;
-    st->total = st->per_pixel * Tx * Ty;
+    st->uniform = scene->nobjects + 3;
+    st->total = st->uniform * Tx * Ty;
     st->trace = calloc((size_t)scene->nobjects + 1, sizeof *st->trace);
     st->rows = calloc((size_t)Ty, sizeof *st->rows);
     if (!st->trace || !st->rows || rs_image_init(&st->image, Tx, Ty, e) != RS_OK) {
@@ -57,6 +59,8 @@ void rs_stepper_free(rs_stepper *st)
 {
     free(st->trace);
     free(st->rows);
+    free(st->start);
+    st->start = NULL;
     rs_image_free(&st->image);
     st->trace = NULL;
     st->rows = NULL;
@@ -69,10 +73,12 @@ static void restart_at_pixel(rs_stepper *st, long long p)
     const int Tx = st->cam.d.Tx;
     st->x = (int)(p % Tx);
     st->y = (int)(p / Tx);
-    st->pos = p * st->per_pixel;
+    st->pos = rs_stepper_pixel_start(st, p);
     st->phase = RS_PHASE_BUILD_V;
+    st->last = (rs_substep){RS_PHASE_BUILD_V, RS_RAY_PRIMARY, -1, 0};
     st->k = 0;
     st->best = st->winner = -1;
+    st->chosen = st->written = 0;
     st->color = 0;
     memset(&st->counts, 0, sizeof st->counts);
     st->counts.primary = (unsigned long long)p;
@@ -92,6 +98,7 @@ unsigned rs_stepper_step(rs_stepper *st)
     const rs_scene *s = st->scene;
     const int n = s->nobjects;
     unsigned ev = RS_EV_STEP;
+    st->last = (rs_substep){st->phase, RS_RAY_PRIMARY, st->phase == RS_PHASE_TEST ? st->k : -1, 0};
     switch (st->phase) {
     case RS_PHASE_BUILD_V:
         /* V = VV0 + ... directly, or V = V + DXTF / the row's end code */
@@ -103,6 +110,7 @@ unsigned rs_stepper_step(rs_stepper *st)
             st->V = v3_add(st->V, st->cam.DXTF);
         st->k = 0;
         st->best = st->winner = -1;
+        st->chosen = st->written = 0;
         st->color = 0; /* chosen in RS_PHASE_CHOOSE */
         st->counts.primary++;
         if (!v3_isfinite(st->V))
@@ -132,6 +140,7 @@ unsigned rs_stepper_step(rs_stepper *st)
     case RS_PHASE_CHOOSE:
         /* the nearest object in front of the observer gives `cor` */
         st->winner = st->best;
+        st->chosen = 1;
         st->color = st->winner >= 0 ? rs_color_pack(s->objects[st->winner].color)
                                     : rs_color_pack(s->background);
         st->phase = RS_PHASE_WRITE;
@@ -140,6 +149,7 @@ unsigned rs_stepper_step(rs_stepper *st)
         /* putpixel(x, y, cor), row 0 at the top */
         st->image.px[(size_t)st->y * (size_t)st->cam.d.Tx + (size_t)st->x] = st->color;
         ev |= RS_EV_PIXEL;
+        st->written = 1;
         if (++st->x == st->cam.d.Tx) {
             st->x = 0;
             ev |= RS_EV_ROW;
@@ -176,27 +186,101 @@ void rs_stepper_seek(rs_stepper *st, long long pos)
     if (pos < st->pos || pos == 0) {
         /* Replay the pixel that pos lies in; at a pixel boundary that is the
          * pixel just finished, so its records are there to be shown. */
-        long long p = pos / st->per_pixel;
-        if (pos % st->per_pixel == 0 && p > 0)
+        long long p = rs_stepper_pixel_at(st, pos);
+        if (p > 0 && rs_stepper_pixel_start(st, p) == pos)
             p--;
         restart_at_pixel(st, p);
     }
     rs_stepper_run(st, pos - st->pos, 0);
 }
 
-long long rs_stepper_target(const rs_stepper *st, rs_step_size size, int dir)
+long long rs_stepper_pixel_start(const rs_stepper *st, long long p)
 {
-    long long unit = size == RS_SIZE_SUB     ? 1
-                     : size == RS_SIZE_PIXEL ? st->per_pixel
-                     : size == RS_SIZE_ROW   ? st->per_pixel * st->cam.d.Tx
-                                             : st->total;
-    long long t = dir > 0 ? (st->pos / unit + 1) * unit : st->pos > 0 ? (st->pos - 1) / unit * unit : 0;
-    return t < 0 ? 0 : t > st->total ? st->total : t;
+    const long long n = (long long)st->cam.d.Tx * st->cam.d.Ty;
+    p = p < 0 ? 0 : p > n ? n : p;
+    return st->uniform ? p * st->uniform : st->start[p];
+}
+
+long long rs_stepper_pixel_at(const rs_stepper *st, long long pos)
+{
+    const long long n = (long long)st->cam.d.Tx * st->cam.d.Ty;
+    if (pos >= st->total)
+        return n;
+    if (pos < 0)
+        return 0;
+    if (st->uniform)
+        return pos / st->uniform;
+    /* the last p with start[p] <= pos */
+    long long lo = 0, hi = n - 1;
+    while (lo < hi) {
+        const long long mid = lo + (hi - lo + 1) / 2;
+        if (st->start[mid] <= pos)
+            lo = mid;
+        else
+            hi = mid - 1;
+    }
+    return lo;
+}
+
+long long rs_stepper_pixel_begin(const rs_stepper *st, int x, int y)
+{
+    return rs_stepper_pixel_start(st, (long long)y * st->cam.d.Tx + x);
 }
 
 long long rs_stepper_pixel_end(const rs_stepper *st, int x, int y)
 {
-    return ((long long)y * st->cam.d.Tx + x + 1) * st->per_pixel;
+    return rs_stepper_pixel_start(st, (long long)y * st->cam.d.Tx + x + 1);
+}
+
+long long rs_stepper_pixel_steps(const rs_stepper *st, int x, int y)
+{
+    return rs_stepper_pixel_end(st, x, y) - rs_stepper_pixel_begin(st, x, y);
+}
+
+/* The start of the unit (pixel, row, frame) that the sub-step executed from
+ * position q belongs to, and the start of the next one. */
+static void unit_bounds(const rs_stepper *st, rs_step_size size, long long q, long long *lo,
+                        long long *hi)
+{
+    const long long Tx = st->cam.d.Tx;
+    long long p = rs_stepper_pixel_at(st, q), n = 1;
+    if (size == RS_SIZE_ROW) {
+        p -= p % Tx;
+        n = Tx;
+    }
+    *lo = rs_stepper_pixel_start(st, p);
+    *hi = rs_stepper_pixel_start(st, p + n);
+}
+
+long long rs_stepper_target(const rs_stepper *st, rs_step_size size, int dir)
+{
+    long long lo, hi;
+    if (size == RS_SIZE_FRAME)
+        return dir > 0 ? st->total : 0;
+    if (size == RS_SIZE_SUB)
+        return dir > 0 ? (st->pos < st->total ? st->pos + 1 : st->total)
+                       : (st->pos > 0 ? st->pos - 1 : 0);
+    if (dir > 0) {
+        if (st->pos >= st->total)
+            return st->total;
+        unit_bounds(st, size, st->pos, &lo, &hi);
+        return hi;
+    }
+    if (st->pos <= 0)
+        return 0;
+    unit_bounds(st, size, st->pos - 1, &lo, &hi);
+    return lo;
+}
+
+long long rs_stepper_pixels_written(const rs_stepper *st)
+{
+    /* the pixels before the one whose sub-step comes next */
+    return rs_stepper_pixel_at(st, st->pos);
+}
+
+int rs_stepper_at_pixel_boundary(const rs_stepper *st)
+{
+    return st->pos >= st->total || rs_stepper_pixel_start(st, rs_stepper_pixel_at(st, st->pos)) == st->pos;
 }
 
 void rs_stepper_current(const rs_stepper *st, int *x, int *y)
@@ -205,12 +289,25 @@ void rs_stepper_current(const rs_stepper *st, int *x, int *y)
         *x = *y = -1;
         return;
     }
-    long long p = (st->pos - 1) / st->per_pixel;
+    long long p = rs_stepper_pixel_at(st, st->pos - 1);
     *x = (int)(p % st->cam.d.Tx);
     *y = (int)(p / st->cam.d.Tx);
 }
 
+rs_progress rs_stepper_progress(const rs_stepper *st)
+{
+    rs_progress p = {-1, -1, 0, 0, 0, 0};
+    if (st->pos <= 0)
+        return p;
+    rs_stepper_current(st, &p.x, &p.y);
+    p.built = 1;
+    p.tested = st->k;
+    p.chosen = st->chosen;
+    p.written = st->written;
+    return p;
+}
+
 int rs_stepper_written(const rs_stepper *st, int x, int y)
 {
-    return (long long)y * st->cam.d.Tx + x < st->pos / st->per_pixel;
+    return (long long)y * st->cam.d.Tx + x < rs_stepper_pixels_written(st);
 }

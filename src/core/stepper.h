@@ -5,14 +5,19 @@
  *
  * All state lives in one rs_stepper. rs_stepper_step() executes exactly one
  * sub-step of the loop; a host (the window, a lesson, a test) drives it and
- * draws it. Each pixel takes the same number of sub-steps,
+ * draws it. A pixel's sub-steps are a list whose length depends on the pixel:
  *
- *     build V · test object 0 … test object n−1 · choose the hit · write the pixel
+ *     build V · test object 0 … test object n−1 · choose the hit
+ *     · [effects: each shadow ray and its tests, each reflected or refracted
+ *        ray and its tests, recursively · shade] · write the pixel
  *
- * so a position in the frame is one integer, the count of sub-steps executed,
- * and any position can be reached again from the nearest row start: that is
- * what makes stepping back, at any size and across the whole frame, cost at
- * most one row of replay and no history.
+ * A position in the frame is one integer, the count of sub-steps executed.
+ * Where each pixel starts is known (arithmetic when every pixel has the same
+ * list, a table filled by one counting pass otherwise), so any position can
+ * be reached again by replaying its own pixel from that pixel's start: going
+ * back, at any size and across the whole frame, costs one pixel's replay and
+ * keeps no history. Hosts never compute positions themselves: they call the
+ * functions below.
  */
 #ifndef RS_STEPPER_H
 #define RS_STEPPER_H
@@ -29,6 +34,32 @@ typedef enum rs_phase {
     RS_PHASE_CHOOSE,  /* the nearest hit in front of the observer wins */
     RS_PHASE_WRITE    /* putpixel(x, y, cor), or the background */
 } rs_phase;
+
+/* The ray a sub-step works on. */
+typedef enum rs_ray_kind {
+    RS_RAY_PRIMARY, /* from the observer Po through the pixel */
+    RS_RAY_SHADOW,  /* from a hit towards a light */
+    RS_RAY_REFLECTION,
+    RS_RAY_REFRACTION,
+    RS_RAY_KIND_COUNT
+} rs_ray_kind;
+
+/* One executed sub-step, as hosts show it and breakpoints test it. */
+typedef struct rs_substep {
+    rs_phase phase;  /* what it did */
+    rs_ray_kind ray; /* on which ray */
+    int k;           /* object tested (RS_PHASE_TEST), else -1 */
+    int depth;       /* 0 on the primary ray, 1 on a ray it spawned, ... */
+} rs_substep;
+
+/* How far the current pixel's primary ray has got. */
+typedef struct rs_progress {
+    int x, y;    /* pixel (rs_stepper_current); −1, −1 before the first sub-step */
+    int built;   /* 1 once V has been built for it */
+    int tested;  /* objects tested so far (0..nobjects) */
+    int chosen;  /* 1 once the nearest hit has been chosen (st->winner valid) */
+    int written; /* 1 once putpixel has run */
+} rs_progress;
 
 /* Events a sub-step can raise, for breakpoints and hosts. */
 enum {
@@ -53,9 +84,11 @@ typedef struct rs_stepper {
     const rs_scene *scene; /* not owned; must outlive the stepper */
     rs_camera cam;
     rs_formula formula;
-    long long per_pixel; /* sub-steps per pixel: nobjects + 3 */
-    long long total;     /* sub-steps in the frame: per_pixel·Tx·Ty */
-    long long pos;       /* sub-steps executed since the frame began */
+    long long uniform; /* sub-steps of every pixel when they all have the same list, else 0 */
+    long long *start;  /* with uniform == 0: position of each pixel's first sub-step, Tx·Ty + 1 */
+    long long total;   /* sub-steps in the frame */
+    long long pos;     /* sub-steps executed since the frame began */
+    rs_substep last;   /* the sub-step that led to pos (phase BUILD_V, k −1 at pos 0) */
     /* The loop's variables, as the lecture names them. */
     int x, y;       /* pixel of the next sub-step (y == Ty at the end); see rs_stepper_current */
     rs_phase phase; /* next sub-step */
@@ -68,6 +101,7 @@ typedef struct rs_stepper {
     int best;               /* object nearest so far, -1 if none */
     rs_hit best_hit;
     int winner;          /* object chosen after RS_PHASE_CHOOSE, -1 for a miss */
+    int chosen, written; /* 1 once the current pixel's CHOOSE / WRITE has run */
     uint32_t color;      /* colour written (or about to be) */
     rs_ray_counts counts; /* rays cast since the frame began */
     rs_image image;       /* pixels of rows before the current position are final */
@@ -97,11 +131,34 @@ void rs_stepper_seek(rs_stepper *st, long long pos);
  * leads to; a pixel step ends when a pixel is written. */
 long long rs_stepper_target(const rs_stepper *st, rs_step_size size, int dir);
 
+/* Position of the first sub-step of pixel p = y·Tx + x (0 ≤ p ≤ Tx·Ty; p = Tx·Ty
+ * gives total). */
+long long rs_stepper_pixel_start(const rs_stepper *st, long long p);
+
+/* Pixel p of the sub-step executed from position pos to pos + 1 (0 ≤ pos < total);
+ * Tx·Ty for pos ≥ total. */
+long long rs_stepper_pixel_at(const rs_stepper *st, long long pos);
+
+/* Position of the first sub-step of pixel (x, y): where its BUILD_V starts. */
+long long rs_stepper_pixel_begin(const rs_stepper *st, int x, int y);
+
 /* Position just after pixel (x, y) is written: where "run to this pixel" goes. */
 long long rs_stepper_pixel_end(const rs_stepper *st, int x, int y);
 
+/* Number of sub-steps of pixel (x, y). */
+long long rs_stepper_pixel_steps(const rs_stepper *st, int x, int y);
+
+/* Pixels written at the current position (they are the first ones in scan order). */
+long long rs_stepper_pixels_written(const rs_stepper *st);
+
+/* 1 if the current position is between two pixels (or at the frame's ends). */
+int rs_stepper_at_pixel_boundary(const rs_stepper *st);
+
 /* The pixel the last executed sub-step belongs to (-1, -1 at position 0). */
 void rs_stepper_current(const rs_stepper *st, int *x, int *y);
+
+/* How far that pixel's primary ray has got: built, objects tested, chosen, written. */
+rs_progress rs_stepper_progress(const rs_stepper *st);
 
 /* 1 if pixel (x, y) has been written at the current position. */
 int rs_stepper_written(const rs_stepper *st, int x, int y);

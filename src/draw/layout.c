@@ -75,21 +75,10 @@ const char *rs_kind_name(int kind)
 
 /* ---- progress of the current pixel -------------------------------------------- */
 
-/* A pixel's sub-steps are build V, test 0..n−1, choose, write; `done` counts
- * how many of them the last executed sub-step completes (1..n+3). */
 rs_progress rs_progress_of(const rs_stepper *st)
 {
-    rs_progress p = {-1, -1, 0, 0, 0, 0};
-    if (!st || st->pos <= 0)
-        return p;
-    rs_stepper_current(st, &p.x, &p.y);
-    long long done = (st->pos - 1) % st->per_pixel + 1;
-    long long n = st->per_pixel - 3;
-    p.built = 1;
-    p.tested = (int)(done - 1 < n ? done - 1 : n);
-    p.chosen = done >= n + 2;
-    p.written = done >= n + 3;
-    return p;
+    rs_progress none = {-1, -1, 0, 0, 0, 0};
+    return st ? rs_stepper_progress(st) : none;
 }
 
 /* ---- window layout ------------------------------------------------------------ */

@@ -32,15 +32,7 @@ rs_rect rs_panel_content(rs_rect r, const rs_view *v);
 void rs_draw_tooltip(cairo_t *cr, rs_rect bounds, double x, double y, double em,
                      const rs_view *v, const char *markup);
 
-/* Where the current pixel's work stands: the pixel the last executed sub-step
- * belongs to, and how far its sub-steps have gone. */
-typedef struct rs_progress {
-    int x, y;    /* pixel (rs_stepper_current); −1, −1 before the first sub-step */
-    int built;   /* 1 once V has been built for it */
-    int tested;  /* objects tested so far (0..nobjects) */
-    int chosen;  /* 1 once the nearest hit has been chosen (st->winner valid) */
-    int written; /* 1 once putpixel has run */
-} rs_progress;
+/* Where the current pixel's work stands (rs_stepper_progress; st may be NULL). */
 rs_progress rs_progress_of(const rs_stepper *st);
 
 /* The statement name of an object kind ("sphere"), "?" for a kind not built. */

@@ -261,7 +261,7 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     cairo_restore(cr);
     cairo_surface_destroy(src);
 
-    long long written = st->per_pixel > 0 ? st->pos / st->per_pixel : 0;
+    long long written = rs_stepper_pixels_written(st);
     cover_unscanned(cr, t, pic, s, Tx, Ty, written, hair * 1.2);
     grid(cr, t, pic, s, Tx, Ty, in, hair);
     breakpoints(cr, v, pic, s, in);

@@ -450,7 +450,7 @@ static void draw_screen(cairo_t *cr, const fig *f, int cx, int cy, const rs_view
     cairo_fill(cr);
 
     /* The picture so far, painted onto the screen through the affine map. */
-    long long written = st->per_pixel > 0 ? st->pos / st->per_pixel : 0;
+    long long written = rs_stepper_pixels_written(st);
     if (written > 0 && screen_matrix(f, &m)) {
         cairo_surface_t *src = cairo_image_surface_create_for_data((unsigned char *)st->image.px,
                                                                    CAIRO_FORMAT_RGB24, Tx, Ty, Tx * 4);

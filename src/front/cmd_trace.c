@@ -448,7 +448,7 @@ int rs_cmd_trace(int argc, char **argv)
     /* Run to the pixel's first sub-step, then through it, so the counts of
      * this one derivation are the difference. */
     const long long end = rs_stepper_pixel_end(&st, a.x, a.y);
-    rs_stepper_seek(&st, end - st.per_pixel);
+    rs_stepper_seek(&st, rs_stepper_pixel_begin(&st, a.x, a.y));
     const rs_ray_counts before = st.counts;
     rs_stepper_seek(&st, end);
     pixel_run p = {a.scene, a.x, a.y, &st, counts_since(before, st.counts)};

@@ -526,7 +526,7 @@ Test(edge_scene, miss_to_hit_and_back)
     load_text("observer 0 0 10\ntarget 0 0 0\nangle 60\nscreen 8 6\nup 0 1 0\n"
               "sphere center 0 0 0 radius 2 color 1 0 0\n");
     act(RS_ACT_BREAK_EDGE);
-    const long long pp = dbg.st.per_pixel;
+    const long long pp = rs_stepper_pixel_steps(&dbg.st, 0, 0);
     const int want[4][3] = {{3, 2, 0}, {5, 2, -1}, {3, 3, 0}, {5, 3, -1}};
     for (int i = 0; i < 4; i++) {
         rs_debugger_run(&dbg, 10000);

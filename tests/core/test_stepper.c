@@ -103,7 +103,7 @@ static void expect_same_state(const rs_stepper *a, const rs_stepper *b)
         cr_expect_eq(a->trace[k].nroots, b->trace[k].nroots);
         cr_expect(a->trace[k].s == b->trace[k].s);
     }
-    long long written = a->pos / a->per_pixel;
+    long long written = rs_stepper_pixels_written(a);
     cr_expect_eq(memcmp(a->image.px, b->image.px, (size_t)written * sizeof *a->image.px), 0,
                  "written pixels differ at %lld", a->pos);
 }
@@ -140,7 +140,7 @@ Test(stepper, step_sizes_and_positions)
     rs_error e;
     cr_assert_eq(rs_stepper_init(&st, &scene, rs_reading_fixed(), RS_FORMULA_STABLE, &e), RS_OK);
     const long long pp = 4 + 3; /* build V, four tests, choose, write */
-    cr_assert_eq(st.per_pixel, pp);
+    cr_assert_eq(rs_stepper_pixel_steps(&st, 7, 5), pp);
     cr_assert_eq(st.total, pp * 16 * 12);
     int x, y;
     rs_stepper_current(&st, &x, &y);
@@ -188,7 +188,7 @@ Test(stepper, events_for_breakpoints)
     cr_assert_eq(rs_stepper_init(&st, &scene, rs_reading_fixed(), RS_FORMULA_STABLE, &e), RS_OK);
     unsigned ev = rs_stepper_run(&st, st.total, RS_EV_ROW);
     cr_expect(ev & RS_EV_PIXEL);
-    cr_expect_eq(st.pos, 16 * st.per_pixel, "stops after the first row");
+    cr_expect_eq(st.pos, 16 * rs_stepper_pixel_steps(&st, 0, 0), "stops after the first row");
     ev = rs_stepper_run(&st, st.total, RS_EV_FRAME);
     cr_expect(ev & RS_EV_HIT, "the scene is hit somewhere");
     cr_expect_eq(st.pos, st.total);

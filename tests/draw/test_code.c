@@ -23,7 +23,7 @@ static void teardown(void) { fixture_free(&f); }
 static void at(rs_reading r, long long pos)
 {
     cr_assert(fixture_load(&f, r));
-    cr_assert_eq(f.st.per_pixel, 7);
+    cr_assert_eq(rs_stepper_pixel_steps(&f.st, 0, 0), 7);
     rs_stepper_seek(&f.st, pos);
 }
 
