@@ -75,26 +75,11 @@ rs_status rs_mark_pos(rs_stepper *st, const rs_mark *m, long long *pos, rs_error
         rs_stepper_seek(st, *pos);
         return RS_OK;
     }
-    /* the pixel starts where the one before it in scan order ends */
-    const long long start = m->x == 0 && m->y == 0 ? 0
-                          : m->x == 0              ? rs_stepper_pixel_end(st, Tx - 1, m->y - 1)
-                                                   : rs_stepper_pixel_end(st, m->x - 1, m->y);
-    rs_stepper_seek(st, start);
-    int done = 0;
-    while (done < m->sub) {
-        int x, y;
-        if (!rs_stepper_step(st))
-            break;
-        rs_stepper_current(st, &x, &y);
-        if (x != m->x || y != m->y) {
-            rs_stepper_seek(st, st->pos - 1);
-            break;
-        }
-        done++;
-    }
-    if (done < m->sub)
-        return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0,
-                            "pixel (%d, %d) has %d sub-steps, not %d", m->x, m->y, done, m->sub);
+    const long long steps = rs_stepper_pixel_steps(st, m->x, m->y);
+    if (m->sub > steps)
+        return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "pixel (%d, %d) has %lld sub-steps, not %d",
+                            m->x, m->y, steps, m->sub);
+    rs_stepper_seek(st, rs_stepper_pixel_begin(st, m->x, m->y) + m->sub);
     *pos = st->pos;
     return RS_OK;
 }

@@ -7,9 +7,9 @@
  * A mark is "X,Y" (after pixel (X, Y) is written) or "X,Y:N" (after the
  * first N sub-steps of pixel (X, Y): 1 = V built, 2 = object 0 tested, …).
  * A range is "A..B", two marks, frames taken from A to B inclusive at every
- * sub-step, pixel or row. Positions are found by stepping the stepper, never
- * by arithmetic on sub-steps per pixel, so they stay right whatever number of
- * sub-steps a pixel takes.
+ * sub-step, pixel or row. Positions come from the stepper's own functions,
+ * never from arithmetic on sub-steps per pixel, so they stay right whatever
+ * number of sub-steps a pixel takes.
  */
 #ifndef RS_RANGE_H
 #define RS_RANGE_H
