@@ -222,12 +222,9 @@ static int on_screen(const rs_stepper *st, int x, int y)
     return x >= 0 && y >= 0 && x < st->cam.d.Tx && y < st->cam.d.Ty;
 }
 
-/* Position where pixel (x, y) begins: just after the pixel before it in scan order. */
 static long long pixel_start(const rs_stepper *st, int x, int y)
 {
-    if (x == 0 && y == 0)
-        return 0;
-    return x > 0 ? rs_stepper_pixel_end(st, x - 1, y) : rs_stepper_pixel_end(st, st->cam.d.Tx - 1, y - 1);
+    return rs_stepper_pixel_start(st, (long long)y * st->cam.d.Tx + x);
 }
 
 /* The position `dir` rows down (+1) or up (−1) at the same pixel column and
