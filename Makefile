@@ -1,6 +1,6 @@
 # raystep — the ray-casting lecture as a step-by-step visual debugger.
 #
-# Targets: all (default) run test bench install uninstall clean check-layers deps
+# Targets: all (default) run test bench install uninstall clean check-layers deps pot
 # Settings come first; every library is found with pkg-config; missing Debian
 # packages are installed by `make deps`, which every other target runs first.
 
@@ -14,7 +14,7 @@ SCENE    ?= scenes/lecture.scene
 
 # Debian packages: libraries to build with, then tools the tests use.
 DEB_BUILD := pkg-config libsdl2-dev libcairo2-dev libpango1.0-dev liblua5.4-dev \
-             libjansson-dev libcriterion-dev fonts-dejavu-core
+             libjansson-dev libcriterion-dev fonts-dejavu-core gettext
 DEB_TEST  := xvfb xauth poppler-utils librsvg2-bin imagemagick
 PKGS      := sdl2 cairo pangocairo lua5.4 jansson
 
@@ -28,7 +28,8 @@ else
 BUILD    := build
 endif
 ALL_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(CFLAGS) -MMD -MP -Isrc \
-             -DRS_VERSION='"$(VERSION)"' -DRS_DATADIR='"$(PREFIX)/share/raystep"'
+             -DRS_VERSION='"$(VERSION)"' -DRS_DATADIR='"$(PREFIX)/share/raystep"' \
+             -DRS_LOCALEDIR='"$(PREFIX)/share/locale"'
 PC_CFLAGS  = $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PC_LIBS    = $(shell pkg-config --libs $(PKGS) 2>/dev/null)
 CR_CFLAGS  = $(shell pkg-config --cflags criterion 2>/dev/null)
@@ -47,9 +48,20 @@ TEST_BIN  := $(TEST_SRC:%.c=$(BUILD)/%)
 BENCH_SRC := $(wildcard tests/*/bench_*.c)
 BENCH_BIN := $(BENCH_SRC:%.c=$(BUILD)/%)
 BIN       := $(BUILD)/raystep
+# Message catalogues: one po/LL.po per language, compiled where the program
+# finds them from the build tree (build/locale, beside build/raystep).
+PO_SRC    := $(wildcard po/*.po)
+MO        := $(PO_SRC:po/%.po=$(BUILD)/locale/%/LC_MESSAGES/raystep.mo)
+# xgettext keywords: _ and N_, the view's RS_TR, a message with a context,
+# and the functions whose format argument is a message.
+XGETTEXT_KEYS := -k_ -kN_ -kRS_TR:2 -kRS_C_:1c,2 -krs_error_set:6 -krs_error_setv:6 \
+                 -kfail:4 -kbad:4 -krs_report:1
+XGETTEXT  := xgettext --from-code=UTF-8 --language=C --add-comments=TRANSLATORS: \
+             --package-name=raystep --package-version=$(VERSION) --sort-by-file \
+             --no-wrap $(XGETTEXT_KEYS)
 
-.PHONY: all run test bench install uninstall clean check-layers deps
-all: deps $(BIN)
+.PHONY: all run test bench install uninstall clean check-layers deps pot
+all: deps $(BIN) $(MO)
 
 # ---- set-up -----------------------------------------------------------------
 # Installs what is missing, with apt-get as root or through sudo; elsewhere it
@@ -101,12 +113,22 @@ $(BUILD)/tests/%: tests/%.c $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) \
 	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(CR_LIBS) -lm
 
+# ---- messages ---------------------------------------------------------------
+# po/raystep.pot is extracted from the sources (make pot); po/README.md says
+# how to write a message and how to add a language.
+pot:
+	$(XGETTEXT) -o po/raystep.pot $$(ls src/*/*.[ch] | sort)
+
+$(BUILD)/locale/%/LC_MESSAGES/raystep.mo: po/%.po
+	@mkdir -p $(@D)
+	msgfmt -c -o $@ $<
+
 # ---- use --------------------------------------------------------------------
 run: all
 	@sh tests/run-window.sh $(BIN) $(SCENE)
 
-test: deps $(BIN) $(TEST_BIN) check-layers
-	@RAYSTEP=$(BIN) BUILD=$(BUILD) sh tests/run.sh $(TEST_BIN)
+test: deps $(BIN) $(MO) $(TEST_BIN) check-layers
+	@RAYSTEP=$(BIN) BUILD=$(BUILD) XGETTEXT="$(XGETTEXT)" sh tests/run.sh $(TEST_BIN)
 
 bench: all $(BENCH_BIN)
 	@BUILD=$(BUILD) sh tests/bench.sh $(BIN)
@@ -123,10 +145,14 @@ install: all
 	install -m 644 docs/raystep.1 $(DESTDIR)$(PREFIX)/share/man/man1/raystep.1
 	install -m 644 scenes/*.scene $(DESTDIR)$(PREFIX)/share/raystep/scenes/
 	for f in lessons/*.lua; do [ -e "$$f" ] && install -m 644 "$$f" $(DESTDIR)$(PREFIX)/share/raystep/lessons/; done; true
+	for m in $(MO); do l=$${m#$(BUILD)/locale/}; l=$${l%%/*}; \
+	  install -d $(DESTDIR)$(PREFIX)/share/locale/$$l/LC_MESSAGES && \
+	  install -m 644 $$m $(DESTDIR)$(PREFIX)/share/locale/$$l/LC_MESSAGES/raystep.mo || exit 1; done
 
 uninstall:
 	rm -f $(DESTDIR)$(PREFIX)/bin/raystep $(DESTDIR)$(PREFIX)/share/man/man1/raystep.1
 	rm -rf $(DESTDIR)$(PREFIX)/share/raystep
+	for p in $(PO_SRC); do l=$${p#po/}; rm -f $(DESTDIR)$(PREFIX)/share/locale/$${l%.po}/LC_MESSAGES/raystep.mo; done
 
 clean:
 	rm -rf build build-san

@@ -65,6 +65,14 @@ struct rs_app {
 
 /* ---- options ---------------------------------------------------------------- */
 
+/* Prints "raystep: " and the error in the current language to stderr. */
+static void report(const rs_error *e)
+{
+    char line[1536];
+    rs_error_format_tr(e, rs_tr, line, sizeof line);
+    fprintf(stderr, "raystep: %s\n", line);
+}
+
 /* The value of option `name` at argv[*i], as "--name VALUE" or "--name=VALUE";
  * NULL if argv[*i] is not that option. *missing is set when the value is. */
 static const char *value_of(const char *name, int argc, char **argv, int *i, int *missing)
@@ -110,10 +118,10 @@ static int parse_opts(app_opts *o, int argc, char **argv)
         const char *opt = argv[i], *v = NULL;
         int missing = 0;
         rs_options ro = {o->reading, o->formula};
-        char msg[300];
-        rs_take took = rs_options_take(&ro, argc, argv, &i, msg, sizeof msg);
+        rs_error msg;
+        rs_take took = rs_options_take(&ro, argc, argv, &i, &msg);
         if (took == RS_TAKE_ERROR) {
-            fprintf(stderr, "raystep: %s\n", msg);
+            report(&msg);
             return 2;
         }
         if (took == RS_TAKE_YES) {
@@ -143,13 +151,13 @@ static int parse_opts(app_opts *o, int argc, char **argv)
             if ((o->lang = rs_lang_parse(v)) < 0)
                 goto bad;
         } else if (missing) {
-            fprintf(stderr, "raystep: %s needs a value\n", opt);
+            fprintf(stderr, _("raystep: %s needs a value\n"), opt);
             return 2;
         } else if (opt[0] == '-' && opt[1] != '\0') {
-            fprintf(stderr, "raystep: unknown option '%s' for the window\n", opt);
+            fprintf(stderr, _("raystep: unknown option '%s' for the window\n"), opt);
             return 2;
         } else if (have_scene) {
-            fprintf(stderr, "raystep: one scene at a time ('%s' and '%s')\n", o->scene, opt);
+            fprintf(stderr, _("raystep: one scene at a time ('%s' and '%s')\n"), o->scene, opt);
             return 2;
         } else {
             o->scene = opt;
@@ -157,7 +165,7 @@ static int parse_opts(app_opts *o, int argc, char **argv)
         }
         continue;
     bad:
-        fprintf(stderr, "raystep: %.*s: bad value '%s'\n", (int)strcspn(opt, "="), opt, v);
+        fprintf(stderr, _("raystep: %.*s: bad value '%s'\n"), (int)strcspn(opt, "="), opt, v);
         return 2;
     }
     return 0;
@@ -174,7 +182,7 @@ static void item(const rs_view *v, char *b, size_t n, size_t *at, const char *fm
     ;
 static void item(const rs_view *v, char *b, size_t n, size_t *at, const char *fmt, ...)
 {
-    int w = snprintf(b + *at, n - *at, "%s", *at ? ", " : RS_TR(v, " · break: ", " · parar: "));
+    int w = snprintf(b + *at, n - *at, "%s", *at ? ", " : RS_TR(v, " · break: "));
     if (w > 0 && (size_t)w < n - *at)
         *at += (size_t)w;
     va_list ap;
@@ -197,9 +205,9 @@ static void breaks_note(const rs_app *a, char *b, size_t n)
         item(v, b, n, &at, "+%d", d->npixel - 4);
     for (int k = 0; k < RS_DBG_HIT_BREAKS; k++)
         if (d->hit_mask >> k & 1u)
-            item(v, b, n, &at, RS_TR(v, "hit %d", "acerto %d"), k);
+            item(v, b, n, &at, RS_TR(v, "hit %d"), k);
     if (d->on_edge)
-        item(v, b, n, &at, "%s", RS_TR(v, "edge", "borda"));
+        item(v, b, n, &at, "%s", RS_TR(v, "edge"));
     if (d->on_neg_root)
         item(v, b, n, &at, "s < 0");
     if (d->on_nan)
@@ -217,34 +225,33 @@ static void update_note(rs_app *a)
     if (a->error[0]) {
         snprintf(b, n, "%s", a->error);
     } else if (d->running) {
-        snprintf(b, n, RS_TR(v, "running, %g sub-steps/s", "executando, %g sub-passos/s"),
+        snprintf(b, n, RS_TR(v, "running, %g sub-steps/s"),
                  d->speed);
     } else {
         switch (d->stop) {
-        case RS_STOP_PAUSED: snprintf(b, n, "%s", RS_TR(v, "paused", "pausado")); break;
+        case RS_STOP_PAUSED: snprintf(b, n, "%s", RS_TR(v, "paused")); break;
         case RS_STOP_FRAME_END:
-            snprintf(b, n, "%s", RS_TR(v, "frame complete", "quadro completo"));
+            snprintf(b, n, "%s", RS_TR(v, "frame complete"));
             break;
         case RS_STOP_PIXEL:
-            snprintf(b, n, RS_TR(v, "breakpoint: pixel (%d, %d)", "ponto de parada: pixel (%d, %d)"),
+            snprintf(b, n, RS_TR(v, "breakpoint: pixel (%d, %d)"),
                      d->st.x, d->st.y);
             break;
         case RS_STOP_HIT:
-            snprintf(b, n, RS_TR(v, "breakpoint: object %d hit", "ponto de parada: objeto %d atingido"),
+            snprintf(b, n, RS_TR(v, "breakpoint: object %d hit"),
                      k);
             break;
         case RS_STOP_EDGE:
-            snprintf(b, n, "%s", RS_TR(v, "breakpoint: silhouette edge", "ponto de parada: borda"));
+            snprintf(b, n, "%s", RS_TR(v, "breakpoint: silhouette edge"));
             break;
         case RS_STOP_NEG_ROOT:
             snprintf(b, n,
-                     RS_TR(v, "breakpoint: object %d has a root s < 0 (behind the observer)",
-                           "ponto de parada: objeto %d tem raiz s < 0 (atrás do observador)"),
+                     RS_TR(v, "breakpoint: object %d has a root s < 0 (behind the observer)"),
                      k);
             break;
-        case RS_STOP_NAN: snprintf(b, n, "%s", RS_TR(v, "breakpoint: NaN", "ponto de parada: NaN")); break;
+        case RS_STOP_NAN: snprintf(b, n, "%s", RS_TR(v, "breakpoint: NaN")); break;
         default:
-            snprintf(b, n, RS_TR(v, "%g sub-steps/s", "%g sub-passos/s"),
+            snprintf(b, n, RS_TR(v, "%g sub-steps/s"),
                      d->speed);
             break;
         }
@@ -318,7 +325,10 @@ static void apply_view(rs_app *a, const rs_action *act)
     case RS_ACT_FULLSCREEN: rs_window_fullscreen(&a->win, !a->win.fullscreen); break;
     case RS_ACT_THEME: v->theme = (rs_theme_id)((v->theme + 1) % RS_THEME_COUNT); break;
     case RS_ACT_HELP: v->show_help = !v->show_help; break;
-    case RS_ACT_LANGUAGE: v->lang = (rs_lang)((v->lang + 1) % RS_LANG_COUNT); break;
+    case RS_ACT_LANGUAGE:
+        v->lang = (v->lang + 1) % rs_lang_count();
+        rs_lang_set(v->lang); /* messages formatted outside the panels follow */
+        break;
     case RS_ACT_QUIT:
         /* Esc backs out of the overlay and fullscreen before it closes */
         if (act->index == 1 && v->show_help)
@@ -342,7 +352,7 @@ int rs_app_apply(rs_app *a, const rs_action *act)
     }
     rs_status st = rs_debugger_apply(&a->dbg, act);
     if (st != RS_OK)
-        snprintf(a->error, sizeof a->error, "%s", a->dbg.error.msg);
+        rs_error_text(&a->dbg.error, rs_tr, a->error, sizeof a->error);
     return st;
 }
 
@@ -429,7 +439,7 @@ int rs_app_iterate(rs_app *a, int wait_ms)
     if (a->dirty && !a->quit) {
         rs_error e;
         if (draw(a, NULL, &e) != RS_OK)
-            fprintf(stderr, "raystep: %s\n", e.msg);
+            report(&e);
     }
     return !a->quit;
 }
@@ -437,8 +447,8 @@ int rs_app_iterate(rs_app *a, int wait_ms)
 /* ---- opening and closing ------------------------------------------------------ */
 
 static const char NO_DISPLAY[] =
-    "raystep: no display; try: xvfb-run -a build/raystep SCENE, or the CLI: "
-    "raystep render SCENE -o out.png / raystep trace SCENE --pixel X,Y\n";
+    N_("raystep: no display; try: xvfb-run -a build/raystep SCENE, or the CLI: "
+       "raystep render SCENE -o out.png / raystep trace SCENE --pixel X,Y\n");
 
 /* 1 if SDL can be expected to find a display: a driver was named, or an X11
  * or Wayland session is there. Elsewhere (macOS, Windows) SDL decides. */
@@ -473,11 +483,13 @@ static int apply_list(rs_app *a, const char *list)
         rs_error e;
         if (len) {
             if (rs_keys_parse_word(p, len, &act, &e) != RS_OK) {
-                fprintf(stderr, "raystep: --actions: %s\n", e.msg);
+                char m[sizeof e.msg * 2];
+                rs_error_text(&e, rs_tr, m, sizeof m);
+                fprintf(stderr, _("raystep: --actions: %s\n"), m);
                 return 2;
             }
             if (rs_app_apply(a, &act) != RS_OK && act.kind != RS_ACT_QUIT)
-                fprintf(stderr, "raystep: --actions: %s\n", a->error);
+                fprintf(stderr, _("raystep: --actions: %s\n"), a->error);
         }
         p = end ? end + 1 : NULL;
     }
@@ -489,7 +501,7 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     *out = NULL;
     rs_app *a = calloc(1, sizeof *a);
     if (!a) {
-        fprintf(stderr, "raystep: out of memory\n");
+        fprintf(stderr, _("raystep: out of memory\n"));
         return 1;
     }
     int status = parse_opts(&a->o, argc, argv);
@@ -500,13 +512,13 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     rs_error e;
     char line[1024];
     if (rs_scene_load(&a->scene, a->o.scene, &e) != RS_OK) {
-        rs_error_format(&e, line, sizeof line);
+        rs_error_format_tr(&e, rs_tr, line, sizeof line);
         fprintf(stderr, "%s\n", line);
         free(a);
         return 2;
     }
     if (rs_debugger_init(&a->dbg, &a->scene, a->o.reading, a->o.formula, &e) != RS_OK) {
-        rs_error_format(&e, line, sizeof line);
+        rs_error_format_tr(&e, rs_tr, line, sizeof line);
         fprintf(stderr, "%s\n", line);
         rs_scene_free(&a->scene);
         free(a);
@@ -517,8 +529,8 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     SDL_SetHint(SDL_HINT_VIDEO_ALLOW_SCREENSAVER, "1");
     if (!display_expected() || SDL_Init(SDL_INIT_VIDEO) != 0) {
         if (display_expected())
-            fprintf(stderr, "raystep: SDL: %s\n", SDL_GetError());
-        fputs(NO_DISPLAY, stderr);
+            fprintf(stderr, _("raystep: SDL: %s\n"), SDL_GetError());
+        fputs(_(NO_DISPLAY), stderr);
         rs_app_close(a);
         return 1;
     }
@@ -532,8 +544,8 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     char title[300];
     title_of(a->o.scene, title, sizeof title);
     if (rs_window_open(&a->win, title, w, h, &e) != RS_OK) {
-        fprintf(stderr, "raystep: %s\n", e.msg);
-        fputs(NO_DISPLAY, stderr);
+        report(&e);
+        fputs(_(NO_DISPLAY), stderr);
         rs_app_close(a);
         return 1;
     }
@@ -543,8 +555,9 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     a->view.dbg = &a->dbg;
     if (a->o.theme >= 0)
         a->view.theme = (rs_theme_id)a->o.theme;
-    if (a->o.lang >= 0)
-        a->view.lang = (rs_lang)a->o.lang;
+    /* --lang, else the environment (or the program's --lang, rs_lang_set) */
+    a->view.lang = a->o.lang >= 0 ? a->o.lang : rs_lang_current();
+    rs_lang_set(a->view.lang);
     a->dirty = 1;
     if ((status = apply_list(a, a->o.actions)) != 0) {
         rs_app_close(a);
@@ -662,9 +675,7 @@ int rs_app_main(int argc, char **argv)
         if (a->dbg.running)
             rs_debugger_tick(&a->dbg, 1e9);
         if (draw(a, a->o.screenshot, &e) != RS_OK) {
-            char line[800];
-            rs_error_format(&e, line, sizeof line);
-            fprintf(stderr, "raystep: %s\n", line);
+            report(&e);
             status = 1;
         }
     } else {

@@ -9,6 +9,7 @@
  * crossed (docs/objects.md, "Box").
  */
 #include "solve.h"
+#include "msg.h"
 
 static const rs_attr attrs[] = {
     {"min", RS_ATTR_VEC3, offsetof(rs_object, u.box.min)},
@@ -62,7 +63,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     }
     if (v3_dot(V, V) == 0) {
         if (tr)
-            rs_record_miss(tr, "V = 0: no line to intersect");
+            rs_record_miss(tr, N_("V = 0: no line to intersect"));
         return 0;
     }
     real s_near = -INFINITY, s_far = INFINITY;
@@ -73,7 +74,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
         if (fm == RS_FORMULA_STABLE && v == 0) {
             if (p < comp(lo, i) || p > comp(hi, i)) {
                 if (tr)
-                    rs_record_miss(tr, "V ∥ a slab that P is outside: the line misses the box");
+                    rs_record_miss(tr, N_("V ∥ a slab that P is outside: the line misses the box"));
                 return 0;
             }
             continue;
@@ -107,8 +108,8 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     }
     if (!(s_near <= s_far) || in_axis < 0 || out_axis < 0) {
         if (tr)
-            rs_record_miss(tr, in_axis < 0 || out_axis < 0 ? "a slab is NaN: no intersection"
-                                   : "s_near > s_far: the slabs do not overlap, the line misses the box");
+            rs_record_miss(tr, in_axis < 0 || out_axis < 0 ? N_("a slab is NaN: no intersection")
+                                   : N_("s_near > s_far: the slabs do not overlap, the line misses the box"));
         return 0;
     }
     real roots[2] = {s_near, s_far};
@@ -119,7 +120,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     int k = rs_first_ahead(roots, n);
     if (k < 0) {
         if (tr)
-            rs_record_miss(tr, rs_why_root(k, n, "both roots negative: the box is behind the observer", ""));
+            rs_record_miss(tr, rs_why_root(k, n, N_("both roots negative: the box is behind the observer"), ""));
         return 0;
     }
     int axis = k == 0 ? in_axis : out_axis;
@@ -133,7 +134,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
 }
 
 const rs_kind_info rs_kind_box = {
-    .name = "box",
+    .name = N_("box"), /* the statement, and the kind's name shown (translated there) */
     .attrs = attrs,
     .nattrs = 2,
     .validate = validate,

@@ -9,6 +9,7 @@
  */
 #include "camera.h"
 
+#include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -75,11 +76,25 @@ void rs_errata_format(unsigned bits, char *buf, size_t n)
 
 #define G(v) (double)(v) /* messages print with %g whatever real is */
 
-static rs_status bad(rs_error *e, rs_camera_field *field, rs_camera_field which, const char *msg)
+/* Marks the field at fault and fills e; the message stays a literal format,
+ * so that it can be shown in any language (error.h). */
+static rs_status bad(rs_error *e, rs_camera_field *field, rs_camera_field which, const char *fmt,
+                     ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+
+static rs_status bad(rs_error *e, rs_camera_field *field, rs_camera_field which, const char *fmt,
+                     ...)
 {
     if (field)
         *field = which;
-    return rs_error_set(e, RS_ERR_CAMERA, NULL, 0, 0, "%s", msg);
+    va_list ap;
+    va_start(ap, fmt);
+    rs_error_setv(e, RS_ERR_CAMERA, NULL, 0, 0, fmt, ap);
+    va_end(ap);
+    return RS_ERR_CAMERA;
 }
 
 /* |VV × UP| below this fraction of |VV|·|UP| means VV ∥ UP: the sine of the
@@ -88,7 +103,6 @@ static rs_status bad(rs_error *e, rs_camera_field *field, rs_camera_field which,
 
 rs_status rs_camera_check(const rs_camera_data *d, rs_camera_field *field, rs_error *e)
 {
-    char m[400];
     static const struct { const char *name, *lecture; rs_camera_field f; } pts[] = {
         {"observer", "Po", RS_FIELD_OBSERVER},
         {"target", "Pa", RS_FIELD_TARGET},
@@ -96,43 +110,35 @@ rs_status rs_camera_check(const rs_camera_data *d, rs_camera_field *field, rs_er
     };
     const vec3 *v[3] = {&d->Po, &d->Pa, &d->UP};
     for (int i = 0; i < 3; i++)
-        if (!v3_isfinite(*v[i])) {
-            snprintf(m, sizeof m, "%s %s = (%g, %g, %g) is not finite; give three finite numbers",
-                     pts[i].name, pts[i].lecture, G(v[i]->x), G(v[i]->y), G(v[i]->z));
-            return bad(e, field, pts[i].f, m);
-        }
-    if (!isfinite(d->alpha) || !(d->alpha > 0 && d->alpha < 180)) {
-        snprintf(m, sizeof m,
-                 "angle alpha = %g is outside (0°, 180°): no virtual screen has that width; "
-                 "use e.g. angle 60",
-                 G(d->alpha));
-        return bad(e, field, RS_FIELD_ANGLE, m);
-    }
+        if (!v3_isfinite(*v[i]))
+            return bad(e, field, pts[i].f,
+                       "%s %s = (%g, %g, %g) is not finite; give three finite numbers",
+                       pts[i].name, pts[i].lecture, G(v[i]->x), G(v[i]->y), G(v[i]->z));
+    if (!isfinite(d->alpha) || !(d->alpha > 0 && d->alpha < 180))
+        return bad(e, field, RS_FIELD_ANGLE,
+                   "angle alpha = %g is outside (0°, 180°): no virtual screen has that width; "
+                   "use e.g. angle 60",
+                   G(d->alpha));
     if (d->Tx < 1 || d->Tx > RS_SCREEN_MAX || d->Ty < 1 || d->Ty > RS_SCREEN_MAX) {
         int x_bad = d->Tx < 1 || d->Tx > RS_SCREEN_MAX;
-        snprintf(m, sizeof m, "screen %s = %d is outside 1..%d; use e.g. screen 320 240",
-                 x_bad ? "Tx" : "Ty", x_bad ? d->Tx : d->Ty, RS_SCREEN_MAX);
-        return bad(e, field, RS_FIELD_SCREEN, m);
+        return bad(e, field, RS_FIELD_SCREEN, "screen %s = %d is outside 1..%d; use e.g. screen 320 240",
+                   x_bad ? "Tx" : "Ty", x_bad ? d->Tx : d->Ty, RS_SCREEN_MAX);
     }
     vec3 VV = v3_sub(d->Pa, d->Po);
-    if (VV.x == 0 && VV.y == 0 && VV.z == 0) {
-        snprintf(m, sizeof m,
-                 "observer Po = target Pa = (%g, %g, %g), so VV = Pa - Po = 0 points nowhere; "
-                 "move the target away from the observer",
-                 G(d->Po.x), G(d->Po.y), G(d->Po.z));
-        return bad(e, field, RS_FIELD_TARGET, m);
-    }
+    if (VV.x == 0 && VV.y == 0 && VV.z == 0)
+        return bad(e, field, RS_FIELD_TARGET,
+                   "observer Po = target Pa = (%g, %g, %g), so VV = Pa - Po = 0 points nowhere; "
+                   "move the target away from the observer",
+                   G(d->Po.x), G(d->Po.y), G(d->Po.z));
     real lup = v3_len(d->UP);
     if (lup == 0)
         return bad(e, field, RS_FIELD_UP, "up UP = (0, 0, 0) has no direction; use e.g. up 0 1 0");
-    if (!(v3_len(v3_cross(VV, d->UP)) > RS_PARALLEL_SINE * v3_len(VV) * lup)) {
-        snprintf(m, sizeof m,
-                 "VV = Pa - Po = (%g, %g, %g) is parallel to UP = (%g, %g, %g), so VV × UP = 0 "
-                 "and DXTV is undefined; move the target sideways or choose another 'up'",
-                 G(VV.x), G(VV.y), G(VV.z), G(d->UP.x), G(d->UP.y), G(d->UP.z));
-        return bad(e, field, d->UP.x == 0 && d->UP.y == 1 && d->UP.z == 0 ? RS_FIELD_TARGET
-                                                                           : RS_FIELD_UP, m);
-    }
+    if (!(v3_len(v3_cross(VV, d->UP)) > RS_PARALLEL_SINE * v3_len(VV) * lup))
+        return bad(e, field,
+                   d->UP.x == 0 && d->UP.y == 1 && d->UP.z == 0 ? RS_FIELD_TARGET : RS_FIELD_UP,
+                   "VV = Pa - Po = (%g, %g, %g) is parallel to UP = (%g, %g, %g), so VV × UP = 0 "
+                   "and DXTV is undefined; move the target sideways or choose another 'up'",
+                   G(VV.x), G(VV.y), G(VV.z), G(d->UP.x), G(d->UP.y), G(d->UP.z));
     if (field)
         *field = RS_FIELD_NONE;
     return RS_OK;

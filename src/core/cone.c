@@ -11,6 +11,7 @@
  * b = 2·(V·f − m·(V·A)(f·A)), c = f·f − m·(f·A)² (docs/objects.md, "Cone").
  */
 #include "solve.h"
+#include "msg.h"
 
 static const rs_attr attrs[] = {
     {"apex", RS_ATTR_VEC3, offsetof(rs_object, u.cone.apex)},
@@ -107,7 +108,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     }
     if (v3_dot(V, V) == 0) {
         if (tr)
-            rs_record_miss(tr, "V = 0: no line to intersect");
+            rs_record_miss(tr, N_("V = 0: no line to intersect"));
         return 0;
     }
     rs_cand l[RS_CAND_MAX];
@@ -128,15 +129,15 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
         if (v3_dot(w, w) <= r * r)
             rs_cand_insert(l, &n, (rs_cand){sc, A});
     }
-    return rs_cand_close(l, n, P, V, "all roots negative: the cone is behind the observer",
-                         "the line misses the cone", hit, tr);
+    return rs_cand_close(l, n, P, V, N_("all roots negative: the cone is behind the observer"),
+                         N_("the line misses the cone"), hit, tr);
 }
 
 const rs_kind_info rs_kind_cone = {
-    .name = "cone",
+    .name = N_("cone"), /* the statement, and the kind's name shown (translated there) */
     .attrs = attrs,
     .nattrs = 4,
     .validate = validate,
     .intersect = intersect,
-    .equation = "|Y|² = (1 + r²/h²)·(Y·A)², 0 ≤ Y·A ≤ h, cap Y·A = h; Y = P + s·V − C",
+    .equation = N_("|Y|² = (1 + r²/h²)·(Y·A)², 0 ≤ Y·A ≤ h, cap Y·A = h; Y = P + s·V − C"), /* words in it: a message */
 };

@@ -11,6 +11,7 @@
  * c = f⊥·f⊥ − r² (docs/objects.md, "Cylinder").
  */
 #include "solve.h"
+#include "msg.h"
 
 static const rs_attr attrs[] = {
     {"base", RS_ATTR_VEC3, offsetof(rs_object, u.cylinder.base)},
@@ -83,7 +84,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     }
     if (v3_dot(V, V) == 0) {
         if (tr)
-            rs_record_miss(tr, "V = 0: no line to intersect");
+            rs_record_miss(tr, N_("V = 0: no line to intersect"));
         return 0;
     }
     rs_cand l[RS_CAND_MAX];
@@ -116,15 +117,15 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
                 rs_cand_insert(l, &n, (rs_cand){sc[i], i == 0 ? v3_neg(A) : A});
         }
     }
-    return rs_cand_close(l, n, P, V, "all roots negative: the cylinder is behind the observer",
-                         "the line misses the cylinder", hit, tr);
+    return rs_cand_close(l, n, P, V, N_("all roots negative: the cylinder is behind the observer"),
+                         N_("the line misses the cylinder"), hit, tr);
 }
 
 const rs_kind_info rs_kind_cylinder = {
-    .name = "cylinder",
+    .name = N_("cylinder"), /* the statement, and the kind's name shown (translated there) */
     .attrs = attrs,
     .nattrs = 4,
     .validate = validate,
     .intersect = intersect,
-    .equation = "|Y − (Y·A)·A|² = r², 0 ≤ Y·A ≤ h, caps Y·A ∈ {0, h}; Y = P + s·V − C",
+    .equation = N_("|Y − (Y·A)·A|² = r², 0 ≤ Y·A ≤ h, caps Y·A ∈ {0, h}; Y = P + s·V − C"), /* words in it: a message */
 };

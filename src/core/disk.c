@@ -9,6 +9,7 @@
  * normal of the hit is N as given, whichever side the ray comes from.
  */
 #include "solve.h"
+#include "msg.h"
 
 static const rs_attr attrs[] = {
     {"center", RS_ATTR_VEC3, offsetof(rs_object, u.disk.center)},
@@ -71,7 +72,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     }
     if (a == 0) {
         if (tr)
-            rs_record_miss(tr, "V ∥ disk: no intersection");
+            rs_record_miss(tr, N_("V ∥ disk: no intersection"));
         return 0;
     }
     real s = -b / a;
@@ -87,25 +88,25 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     }
     if (!on) {
         if (tr)
-            rs_record_miss(tr, "outside the disk: |X − C|² > r²");
+            rs_record_miss(tr, N_("outside the disk: |X − C|² > r²"));
         return 0;
     }
     if (!(s > RS_S_MIN)) {
         if (tr)
-            rs_record_miss(tr, isnan(s) ? "s is NaN: no intersection"
-                                        : "s ≤ 0: the disk is behind the observer");
+            rs_record_miss(tr, isnan(s) ? N_("s is NaN: no intersection")
+                                        : N_("s ≤ 0: the disk is behind the observer"));
         return 0;
     }
     hit->s = s;
     hit->point = X;
     hit->normal = N;
     if (tr)
-        rs_record_hit(tr, hit, "the one root, s > 0, inside the disk");
+        rs_record_hit(tr, hit, N_("the one root, s > 0, inside the disk"));
     return 1;
 }
 
 const rs_kind_info rs_kind_disk = {
-    .name = "disk",
+    .name = N_("disk"), /* the statement, and the kind's name shown (translated there) */
     .attrs = attrs,
     .nattrs = 3,
     .validate = validate,

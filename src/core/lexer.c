@@ -7,6 +7,7 @@
  * the text is just a byte of a word that matches nothing.
  */
 #include "lexer.h"
+#include "msg.h"
 
 #include <limits.h>
 #include <locale.h>
@@ -109,7 +110,7 @@ void rs_lex_quote(const rs_word *w, char *buf, size_t n)
     if (n == 0)
         return;
     if (!w->p) {
-        snprintf(buf, n, "%s", "the end of the line");
+        snprintf(buf, n, "%s", N_("the end of the line"));
         return;
     }
     size_t k = w->len;

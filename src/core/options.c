@@ -9,15 +9,17 @@
  */
 #include "options.h"
 
+#include "msg.h"
+
 #include <stdio.h>
 #include <string.h>
 
-const char rs_options_help[] =
+const char rs_options_help[] = N_(
     "  --as-written          the lecture as printed: all four slips, incremental stepping\n"
     "  --errata LIST         exactly these slips, comma-separated (or all, none):\n"
     "                        row-reset, upside-down, square-screen, corner-rays\n"
     "  --stepping MODE       direct (V = VV0 + x·DXTF + y·DYTF) or incremental (V = V + DXTF)\n"
-    "  --formula FAMILY      stable (default) or naive intersection formulas\n";
+    "  --formula FAMILY      stable (default) or naive intersection formulas\n");
 
 rs_options rs_options_default(void)
 {
@@ -46,14 +48,14 @@ static int match(const char *arg, const char *name, const char **value)
 /* The values each valued option accepts, as its messages list them. */
 static const char *const valued[] = {"--errata", "--stepping", "--formula"};
 static const char *const accepted[] = {
-    "slips: row-reset, upside-down, square-screen, corner-rays",
-    "steppings: direct, incremental",
-    "formulas: stable, naive",
+    N_("slips: row-reset, upside-down, square-screen, corner-rays"),
+    N_("steppings: direct, incremental"),
+    N_("formulas: stable, naive"),
 };
 
 /* Parses a comma list of slips word by word, so that a bad list is reported
  * by the word at fault in the command line's own terms. */
-static int parse_errata(const char *list, unsigned *bits, char *msg, size_t n)
+static int parse_errata(const char *list, unsigned *bits, rs_error *e)
 {
     unsigned out = 0;
     const char *p = list;
@@ -69,8 +71,8 @@ static int parse_errata(const char *list, unsigned *bits, char *msg, size_t n)
             ok = rs_errata_parse(word, &b, NULL) == RS_OK;
         }
         if (!ok) {
-            snprintf(msg, n, "--errata: unknown slip '%.*s' (%s)", (int)(len > 64 ? 64 : len), p,
-                     accepted[0]);
+            rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "--errata: unknown slip '%.*s' (%s)",
+                         (int)(len > 64 ? 64 : len), p, accepted[0]);
             return 0;
         }
         out |= b;
@@ -82,7 +84,7 @@ static int parse_errata(const char *list, unsigned *bits, char *msg, size_t n)
     return 1;
 }
 
-rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, char *msg, size_t n)
+rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, rs_error *e)
 {
     const char *arg = argv[*i];
     const char *value = NULL;
@@ -93,7 +95,7 @@ rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, char *msg,
         return RS_TAKE_YES;
     }
     if (form == 2) {
-        snprintf(msg, n, "--as-written: takes no value (got '%s')", value);
+        rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "--as-written: takes no value (got '%s')", value);
         return RS_TAKE_ERROR;
     }
     int which = -1;
@@ -106,7 +108,8 @@ rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, char *msg,
         return RS_TAKE_NO;
     if (form == 1) {
         if (*i + 1 >= argc) {
-            snprintf(msg, n, "%s: missing value (%s)", valued[which], accepted[which]);
+            rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "%s: missing value (%s)", valued[which],
+                         accepted[which]);
             return RS_TAKE_ERROR;
         }
         value = argv[*i + 1];
@@ -114,7 +117,7 @@ rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, char *msg,
     switch (which) {
     case 0: {
         unsigned bits;
-        if (!parse_errata(value, &bits, msg, n))
+        if (!parse_errata(value, &bits, e))
             return RS_TAKE_ERROR;
         o->reading.errata = bits;
         break;
@@ -125,7 +128,8 @@ rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, char *msg,
         else if (strcmp(value, "incremental") == 0)
             o->reading.stepping = RS_STEPPING_INCREMENTAL;
         else {
-            snprintf(msg, n, "--stepping: unknown stepping '%s' (%s)", value, accepted[1]);
+            rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "--stepping: unknown stepping '%s' (%s)",
+                         value, accepted[1]);
             return RS_TAKE_ERROR;
         }
         break;
@@ -135,7 +139,8 @@ rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, char *msg,
         else if (strcmp(value, rs_formula_name(RS_FORMULA_NAIVE)) == 0)
             o->formula = RS_FORMULA_NAIVE;
         else {
-            snprintf(msg, n, "--formula: unknown formula '%s' (%s)", value, accepted[2]);
+            rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "--formula: unknown formula '%s' (%s)",
+                         value, accepted[2]);
             return RS_TAKE_ERROR;
         }
         break;

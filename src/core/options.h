@@ -35,11 +35,12 @@ typedef enum rs_take {
  * `--name=VALUE`. Options apply in order, so a later one wins: --errata sets
  * exactly its list of slips, --as-written sets all four slips and incremental
  * stepping, --stepping and --formula set only themselves. On RS_TAKE_ERROR,
- * msg holds one line without the "raystep: " prefix, such as
+ * e holds one line without the "raystep: " prefix, such as
  * "--errata: unknown slip 'foo' (slips: row-reset, ...)". */
-rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, char *msg, size_t n);
+rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, rs_error *e);
 
-/* The reading options as they appear in --help, one per line, indented. */
+/* The reading options as they appear in --help, one per line, indented
+ * (a message: translated where it is printed). */
 extern const char rs_options_help[];
 
 #endif

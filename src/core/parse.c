@@ -87,12 +87,11 @@ static rs_status fail(parser *p, int line, int col, const char *fmt, ...)
 
 static rs_status fail(parser *p, int line, int col, const char *fmt, ...)
 {
-    char msg[sizeof p->e->msg];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
+    rs_error_setv(p->e, RS_ERR_PARSE, p->file, line, col, fmt, ap);
     va_end(ap);
-    return rs_error_set(p->e, RS_ERR_PARSE, p->file, line, col, "%s", msg);
+    return RS_ERR_PARSE;
 }
 
 /* "'abc'" for a word, "the end of the line" for none: what was found. */
@@ -383,7 +382,13 @@ static rs_status parse_object(parser *p, const rs_word *stmt, int k)
         memset(&ve, 0, sizeof ve);
         if (ki->validate(&o, &bad, &ve) != RS_OK) {
             int col = bad >= 0 && bad < n ? slots[bad].col : stmt->col;
-            return fail(p, stmt->line, col, "%s", ve.msg);
+            if (p->e) { /* the kind's message, placed at the attribute at fault */
+                *p->e = ve;
+                snprintf(p->e->file, sizeof p->e->file, "%s", p->file ? p->file : "");
+                p->e->line = stmt->line;
+                p->e->col = col;
+            }
+            return RS_ERR_PARSE;
         }
     }
     rs_object *q = grow(p->s->objects, &p->cap_objects, p->s->nobjects, sizeof *q);

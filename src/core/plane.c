@@ -8,6 +8,7 @@
  * given, whichever side the ray comes from.
  */
 #include "solve.h"
+#include "msg.h"
 
 static const rs_attr attrs[] = {
     {"point", RS_ATTR_VEC3, offsetof(rs_object, u.plane.point)},
@@ -62,7 +63,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     }
     if (a == 0) {
         if (tr)
-            rs_record_miss(tr, "V ∥ plane: no intersection");
+            rs_record_miss(tr, N_("V ∥ plane: no intersection"));
         return 0;
     }
     real s = -b / a;
@@ -70,20 +71,20 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
         rs_trace_root(tr, s);
     if (!(s > RS_S_MIN)) {
         if (tr)
-            rs_record_miss(tr, isnan(s) ? "s is NaN: no intersection"
-                                        : "s ≤ 0: the plane is met behind the observer");
+            rs_record_miss(tr, isnan(s) ? N_("s is NaN: no intersection")
+                                        : N_("s ≤ 0: the plane is met behind the observer"));
         return 0;
     }
     hit->s = s;
     hit->point = v3_at(P, V, s);
     hit->normal = N;
     if (tr)
-        rs_record_hit(tr, hit, "the one root, s > 0");
+        rs_record_hit(tr, hit, N_("the one root, s > 0"));
     return 1;
 }
 
 const rs_kind_info rs_kind_plane = {
-    .name = "plane",
+    .name = N_("plane"), /* the statement, and the kind's name shown (translated there) */
     .attrs = attrs,
     .nattrs = 2,
     .validate = validate,

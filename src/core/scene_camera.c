@@ -6,7 +6,7 @@
  */
 #include "scene.h"
 
-#include <string.h>
+#include <stdio.h>
 
 rs_status rs_scene_camera(const rs_scene *s, rs_reading r, rs_camera *c, rs_error *e)
 {
@@ -17,9 +17,10 @@ rs_status rs_scene_camera(const rs_scene *s, rs_reading r, rs_camera *c, rs_erro
     if (e) {
         const int lines[] = {0, s->lines.observer, s->lines.target, s->lines.angle,
                              s->lines.screen, s->lines.up};
-        char msg[sizeof e->msg];
-        memcpy(msg, e->msg, sizeof msg); /* e->msg is rewritten below */
-        rs_error_set(e, st, s->file, lines[field], 0, "%s", msg);
+        /* The message (and its arguments) stays; the place becomes the statement's. */
+        snprintf(e->file, sizeof e->file, "%s", s->file);
+        e->line = lines[field];
+        e->col = 0;
     }
     return st;
 }

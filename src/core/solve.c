@@ -7,6 +7,7 @@
  * references for every method are in docs/objects.md.
  */
 #include "solve.h"
+#include "msg.h"
 
 real rs_discriminant(real a, real b, real c, rs_formula f)
 {
@@ -239,10 +240,10 @@ const char *rs_why_root(int i, int n, const char *behind, const char *none)
     if (i < 0)
         return n > 0 ? behind : none;
     if (i == 0)
-        return "nearest root with s > 0";
+        return N_("nearest root with s > 0");
     if (i % 2)
-        return "origin inside: the nearest root with s > 0";
-    return "nearest root with s > 0 (the roots behind the observer are skipped)";
+        return N_("origin inside: the nearest root with s > 0");
+    return N_("nearest root with s > 0 (the roots behind the observer are skipped)");
 }
 
 /* ---- record closers ------------------------------------------------------- */

@@ -7,6 +7,7 @@
  * a = V·V, b = 2·V·f, c = f·f − r² (docs/objects.md, "Sphere").
  */
 #include "solve.h"
+#include "msg.h"
 
 static const rs_attr attrs[] = {
     {"center", RS_ATTR_VEC3, offsetof(rs_object, u.sphere.center)},
@@ -66,7 +67,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     }
     if (a == 0) {
         if (tr)
-            rs_record_miss(tr, "V = 0: no line to intersect");
+            rs_record_miss(tr, N_("V = 0: no line to intersect"));
         return 0;
     }
     real disc = discriminant(f, V, a, b, c, r, fm, tr);
@@ -78,8 +79,8 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     }
     if (!(disc >= 0)) {
         if (tr)
-            rs_record_miss(tr, isnan(disc) ? "Δ is NaN: no intersection"
-                                           : "Δ < 0: the line misses the sphere");
+            rs_record_miss(tr, isnan(disc) ? N_("Δ is NaN: no intersection")
+                                           : N_("Δ < 0: the line misses the sphere"));
         return 0;
     }
     real s[2];
@@ -89,13 +90,13 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
             rs_trace_root(tr, s[i]);
     const char *why;
     if (s[0] > RS_S_MIN)
-        why = n == 1 ? "Δ = 0: the line touches the sphere (one double root)"
-                     : "nearest root with s > 0";
+        why = n == 1 ? N_("Δ = 0: the line touches the sphere (one double root)")
+                     : N_("nearest root with s > 0");
     else if (s[n - 1] > RS_S_MIN)
-        why = "origin inside: the far root";
+        why = N_("origin inside: the far root");
     else
-        why = n == 1 ? "Δ = 0: the line touches the sphere behind the observer"
-                     : "both roots negative: the sphere is behind the observer";
+        why = n == 1 ? N_("Δ = 0: the line touches the sphere behind the observer")
+                     : N_("both roots negative: the sphere is behind the observer");
     real sh = s[0] > RS_S_MIN ? s[0] : s[n - 1];
     if (!(sh > RS_S_MIN)) {
         if (tr)
@@ -111,7 +112,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
 }
 
 const rs_kind_info rs_kind_sphere = {
-    .name = "sphere",
+    .name = N_("sphere"), /* the statement, and the kind's name shown (translated there) */
     .attrs = attrs,
     .nattrs = 2,
     .validate = validate,

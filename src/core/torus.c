@@ -12,6 +12,7 @@
  * Naive: the quartic from P itself, by Ferrari's formula.
  */
 #include "solve.h"
+#include "msg.h"
 
 static const rs_attr attrs[] = {
     {"center", RS_ATTR_VEC3, offsetof(rs_object, u.torus.center)},
@@ -148,7 +149,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     }
     if (al == 0) {
         if (tr)
-            rs_record_miss(tr, "V = 0: no line to intersect");
+            rs_record_miss(tr, N_("V = 0: no line to intersect"));
         return 0;
     }
     vec3 f = v3_sub(P, C);
@@ -193,8 +194,8 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     int k = rs_first_ahead(s, n);
     if (k < 0) {
         if (tr)
-            rs_record_miss(tr, rs_why_root(k, n, "all roots negative: the torus is behind the observer",
-                                           "no real root: the line misses the torus"));
+            rs_record_miss(tr, rs_why_root(k, n, N_("all roots negative: the torus is behind the observer"),
+                                           N_("no real root: the line misses the torus")));
         return 0;
     }
     hit->s = s[k];
@@ -206,7 +207,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
 }
 
 const rs_kind_info rs_kind_torus = {
-    .name = "torus",
+    .name = N_("torus"), /* the statement, and the kind's name shown (translated there) */
     .attrs = attrs,
     .nattrs = 4,
     .validate = validate,

@@ -12,6 +12,7 @@
  * the ray comes from (docs/objects.md, "Triangle").
  */
 #include "solve.h"
+#include "msg.h"
 
 static const rs_attr attrs[] = {
     {"a", RS_ATTR_VEC3, offsetof(rs_object, u.triangle.a)},
@@ -98,11 +99,11 @@ static bary woop(vec3 A, vec3 B, vec3 C, vec3 P, vec3 V)
         r.s = T / r.det;
     }
     if ((U < 0 || Vw < 0 || W < 0) && (U > 0 || Vw > 0 || W > 0))
-        r.miss = (U < 0) == (r.det > 0) && U != 0   ? "outside the triangle (barycentric w < 0)"
-                 : (Vw < 0) == (r.det > 0) && Vw != 0 ? "outside the triangle (barycentric u < 0)"
-                                                      : "outside the triangle (barycentric v < 0)";
+        r.miss = (U < 0) == (r.det > 0) && U != 0   ? N_("outside the triangle (barycentric w < 0)")
+                 : (Vw < 0) == (r.det > 0) && Vw != 0 ? N_("outside the triangle (barycentric u < 0)")
+                                                      : N_("outside the triangle (barycentric v < 0)");
     else if (r.det == 0)
-        r.miss = "V ∥ triangle (det = 0): no intersection";
+        r.miss = N_("V ∥ triangle (det = 0): no intersection");
     return r;
 }
 
@@ -116,7 +117,7 @@ static bary moller(vec3 A, vec3 B, vec3 C, vec3 P, vec3 V)
     vec3 p = v3_cross(V, E2);
     r.det = v3_dot(E1, p);
     if (r.det == 0) {
-        r.miss = "V ∥ triangle (det = 0): no intersection";
+        r.miss = N_("V ∥ triangle (det = 0): no intersection");
         return r;
     }
     vec3 T = v3_sub(P, A), q = v3_cross(T, E1);
@@ -125,11 +126,11 @@ static bary moller(vec3 A, vec3 B, vec3 C, vec3 P, vec3 V)
     r.w = 1 - r.u - r.v;
     r.s = v3_dot(E2, q) / r.det;
     if (r.u < 0)
-        r.miss = "outside the triangle (barycentric u < 0)";
+        r.miss = N_("outside the triangle (barycentric u < 0)");
     else if (r.v < 0)
-        r.miss = "outside the triangle (barycentric v < 0)";
+        r.miss = N_("outside the triangle (barycentric v < 0)");
     else if (r.u + r.v > 1)
-        r.miss = "outside the triangle (barycentric w < 0)";
+        r.miss = N_("outside the triangle (barycentric w < 0)");
     return r;
 }
 
@@ -150,7 +151,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     }
     if (v3_dot(V, V) == 0) {
         if (tr)
-            rs_record_miss(tr, "V = 0: no line to intersect");
+            rs_record_miss(tr, N_("V = 0: no line to intersect"));
         return 0;
     }
     bary r = fm == RS_FORMULA_NAIVE ? moller(A, B, C, P, V) : woop(A, B, C, P, V);
@@ -170,20 +171,20 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
         rs_trace_root(tr, r.s);
     if (!(r.s > RS_S_MIN)) {
         if (tr)
-            rs_record_miss(tr, isnan(r.s) ? "s is NaN: no intersection"
-                                          : "s ≤ 0: the triangle is behind the observer");
+            rs_record_miss(tr, isnan(r.s) ? N_("s is NaN: no intersection")
+                                          : N_("s ≤ 0: the triangle is behind the observer"));
         return 0;
     }
     hit->s = r.s;
     hit->point = v3_at(P, V, r.s);
     hit->normal = v3_norm(v3_cross(v3_sub(B, A), v3_sub(C, A)));
     if (tr)
-        rs_record_hit(tr, hit, "the one root, s > 0, inside the triangle");
+        rs_record_hit(tr, hit, N_("the one root, s > 0, inside the triangle"));
     return 1;
 }
 
 const rs_kind_info rs_kind_triangle = {
-    .name = "triangle",
+    .name = N_("triangle"), /* the statement, and the kind's name shown (translated there) */
     .attrs = attrs,
     .nattrs = 3,
     .validate = validate,

@@ -55,22 +55,11 @@ void rs_view_font_step(rs_view *v, int dir)
     v->font_scale = fmax(RS_FONT_SCALE_MIN, fmin(RS_FONT_SCALE_MAX, s));
 }
 
-int rs_lang_parse(const char *name)
-{
-    if (!name)
-        return -1;
-    if (strncmp(name, "en", 2) == 0 && (name[2] == '\0' || name[2] == '_' || name[2] == '.'))
-        return RS_LANG_EN;
-    if (strncmp(name, "pt", 2) == 0 && (name[2] == '\0' || name[2] == '_' || name[2] == '.'))
-        return RS_LANG_PT;
-    return -1;
-}
-
 const char *rs_kind_name(int kind)
 {
     if (kind < 0 || kind >= RS_KIND_COUNT || !rs_kinds[kind] || !rs_kinds[kind]->name)
         return "?";
-    return rs_kinds[kind]->name;
+    return rs_kinds[kind]->name; /* a message: the panels show rs_tr_in(lang, it) */
 }
 
 /* ---- progress of the current pixel -------------------------------------------- */
@@ -223,7 +212,7 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
     buf[0] = '\0';
     const rs_stepper *st = v->st;
     if (!st) {
-        snprintf(buf, n, "%s", RS_TR(v, "no scene", "sem cena"));
+        snprintf(buf, n, "%s", RS_TR(v, "no scene"));
         return;
     }
     rs_reading r = st->cam.reading;
@@ -232,27 +221,27 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
     for (const char *p = raw; *p; p++) /* "a,b" reads better as "a, b" */
         rs_text_cat(slips, sizeof slips, *p == ',' ? ", " : "%c", *p);
     if (r.errata == RS_SLIP_ALL && r.stepping == RS_STEPPING_INCREMENTAL)
-        rs_text_cat(buf, n, "%s (%s)", RS_TR(v, "as written", "como impresso"), slips);
+        rs_text_cat(buf, n, "%s (%s)", RS_TR(v, "as written"), slips);
     else if (r.errata == 0)
-        rs_text_cat(buf, n, "%s", RS_TR(v, "fixed", "corrigido"));
+        rs_text_cat(buf, n, "%s", RS_TR(v, "fixed"));
     else
-        rs_text_cat(buf, n, "%s: %s", RS_TR(v, "slips", "deslizes"), slips);
-    rs_text_cat(buf, n, " · %s · %s", r.stepping == RS_STEPPING_DIRECT ? RS_TR(v, "direct", "direto")
-                                                                          : RS_TR(v, "incremental", "incremental"),
-                st->formula == RS_FORMULA_STABLE ? RS_TR(v, "stable", "estável")
-                                                 : RS_TR(v, "naive", "ingênua"));
+        rs_text_cat(buf, n, "%s: %s", RS_TR(v, "slips"), slips);
+    rs_text_cat(buf, n, " · %s · %s", r.stepping == RS_STEPPING_DIRECT ? RS_TR(v, "direct")
+                                                                          : RS_TR(v, "incremental"),
+                st->formula == RS_FORMULA_STABLE ? RS_TR(v, "stable")
+                                                 : RS_TR(v, "naive"));
     rs_progress p = rs_progress_of(st);
     if (p.x >= 0)
-        rs_text_cat(buf, n, "   %s (%d, %d)", RS_TR(v, "pixel", "pixel"), p.x, p.y);
+        rs_text_cat(buf, n, "   %s (%d, %d)", RS_TR(v, "pixel"), p.x, p.y);
     else
-        rs_text_cat(buf, n, "   %s", RS_TR(v, "before the first pixel", "antes do primeiro pixel"));
-    rs_text_cat(buf, n, " %s %d×%d", RS_TR(v, "of", "de"), st->cam.d.Tx, st->cam.d.Ty);
-    rs_text_cat(buf, n, "   %s %lld/%lld", RS_TR(v, "step", "passo"), st->pos, st->total);
-    rs_text_cat(buf, n, "   %s %llu", RS_TR(v, "rays", "raios"), st->counts.primary);
+        rs_text_cat(buf, n, "   %s", RS_TR(v, "before the first pixel"));
+    rs_text_cat(buf, n, " %s %d×%d", RS_TR(v, "of"), st->cam.d.Tx, st->cam.d.Ty);
+    rs_text_cat(buf, n, "   %s %lld/%lld", RS_TR(v, "step"), st->pos, st->total);
+    rs_text_cat(buf, n, "   %s %llu", RS_TR(v, "rays"), st->counts.primary);
     if (st->counts.shadow || st->counts.reflected || st->counts.refracted)
         rs_text_cat(buf, n, " (+%llu)", st->counts.shadow + st->counts.reflected + st->counts.refracted);
     if (v->frame_ms >= 0)
-        rs_text_cat(buf, n, "   %s %.1f ms", RS_TR(v, "frame", "quadro"), v->frame_ms);
+        rs_text_cat(buf, n, "   %s %.1f ms", RS_TR(v, "frame"), v->frame_ms);
     if (v->note && *v->note)
         rs_text_cat(buf, n, "   %s", v->note);
 }
@@ -271,7 +260,7 @@ void rs_draw_status(cairo_t *cr, rs_rect r, const rs_view *v)
     char text[512], esc[768];
     rs_status_text(v, text, sizeof text);
     rs_text_escape(text, esc, sizeof esc);
-    const char *keys = RS_TR(v, "? keys", "? teclas");
+    const char *keys = RS_TR(v, "? keys");
     double px = r.h * 0.5 * (v->font_scale > 0 ? fmin(v->font_scale, 1.3) : 1), w, kw;
     /* Smaller type rather than a cut-off status: it says where the loop is. */
     rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, keys, 0), &kw, NULL);
@@ -290,42 +279,41 @@ void rs_draw_status(cairo_t *cr, rs_rect r, const rs_view *v)
 /* ---- key help ------------------------------------------------------------------ */
 
 /* Every key of the window, by topic. To add one, add a row: the keys as
- * printed on the keyboard, then what they do in English and in Portuguese.
- * A row without keys starts a topic. */
+ * printed on the keyboard (a message, N_(), when they hold words), then what
+ * they do (a message). A row without keys starts a topic. */
 const rs_key_help rs_key_help_table[] = {
-    {NULL, "Stepping", "Passo a passo", NULL},
-    {"F11  .", "step into: one sub-step", "entrar: um sub-passo", NULL},
-    {"F10  →  PgDn", "next pixel (step over)", "próximo pixel (passar)", NULL},
-    {"Shift+F11", "step out: finish the pixel", "sair: terminar o pixel", NULL},
-    {"↓  End", "to the end of the row / frame", "até o fim da linha / do quadro", NULL},
-    {"Backspace  ,", "one sub-step back", "um sub-passo para trás", NULL},
-    {"Shift+F10  ←  PgUp", "one pixel back", "um pixel para trás", NULL},
-    {"↑  Home", "back a row / to the start", "uma linha para trás / ao início", NULL},
-    {NULL, "Running", "Execução", NULL},
-    {"F5", "run / continue", "executar / continuar", NULL},
-    {"Space  P", "run or pause / pause", "executar ou pausar / pausar", "Espaço  P"},
-    {"+  -", "faster / slower", "mais rápido / mais lento", NULL},
-    {"click", "run to the pixel clicked", "executar até o pixel clicado", "clique"},
-    {NULL, "The lecture's reading", "Leitura da aula", NULL},
-    {"1  2  3  4", "slip: row-reset, upside-down, square-screen, corner-rays",
-     "deslize: row-reset, upside-down, square-screen, corner-rays", NULL},
-    {"S", "stepping: direct / incremental", "passo: direto / incremental", NULL},
-    {"Q", "formulas: stable / naive", "fórmulas: estáveis / ingênuas", NULL},
-    {NULL, "Breakpoints", "Pontos de parada", NULL},
-    {"B  right click", "at this pixel", "neste pixel", "B  clique direito"},
-    {"Alt+0…9", "when object k is hit", "quando o objeto k for atingido", NULL},
-    {"E  O  N", "at an edge / a root s < 0 / a NaN", "numa borda / raiz s < 0 / NaN", NULL},
-    {"Shift+B", "clear all", "remover todos", NULL},
-    {NULL, "View", "Visualização", NULL},
-    {"[  ]  wheel", "zoom the picture (Z: fit)", "ampliar a imagem (Z: ajustar)", "[  ]  roda"},
-    {"Ctrl+arrows  drag", "pan the picture", "mover a imagem", "Ctrl+setas  arrastar"},
-    {"Shift+arrows  drag", "turn the 3D view", "girar a vista 3D", "Shift+setas  arrastar"},
-    {"Shift+[  Shift+]", "zoom the 3D view", "ampliar a vista 3D", NULL},
-    {"V  R", "next preset view / reset", "próxima vista / restaurar", NULL},
-    {"Ctrl+=  Ctrl+-  Ctrl+0", "text larger / smaller / normal", "texto maior / menor / normal", NULL},
-    {"F  T  L", "fullscreen / theme / language", "tela cheia / tema / idioma", NULL},
-    {"?  F1", "this help", "esta ajuda", NULL},
-    {"Esc  Ctrl+Q", "close help / quit", "fechar ajuda / sair", NULL},
+    {NULL, N_("Stepping")},
+    {"F11  .", N_("step into: one sub-step")},
+    {"F10  →  PgDn", N_("next pixel (step over)")},
+    {"Shift+F11", N_("step out: finish the pixel")},
+    {"↓  End", N_("to the end of the row / frame")},
+    {"Backspace  ,", N_("one sub-step back")},
+    {"Shift+F10  ←  PgUp", N_("one pixel back")},
+    {"↑  Home", N_("back a row / to the start")},
+    {NULL, N_("Running")},
+    {"F5", N_("run / continue")},
+    {N_("Space  P"), N_("run or pause / pause")},
+    {"+  -", N_("faster / slower")},
+    {N_("click"), N_("run to the pixel clicked")},
+    {NULL, N_("The lecture's reading")},
+    {"1  2  3  4", N_("slip: row-reset, upside-down, square-screen, corner-rays")},
+    {"S", N_("stepping: direct / incremental")},
+    {"Q", N_("formulas: stable / naive")},
+    {NULL, N_("Breakpoints")},
+    {N_("B  right click"), N_("at this pixel")},
+    {"Alt+0…9", N_("when object k is hit")},
+    {"E  O  N", N_("at an edge / a root s < 0 / a NaN")},
+    {"Shift+B", N_("clear all")},
+    {NULL, N_("View")},
+    {N_("[  ]  wheel"), N_("zoom the picture (Z: fit)")},
+    {N_("Ctrl+arrows  drag"), N_("pan the picture")},
+    {N_("Shift+arrows  drag"), N_("turn the 3D view")},
+    {"Shift+[  Shift+]", N_("zoom the 3D view")},
+    {"V  R", N_("next preset view / reset")},
+    {"Ctrl+=  Ctrl+-  Ctrl+0", N_("text larger / smaller / normal")},
+    {"F  T  L", N_("fullscreen / theme / language")},
+    {"?  F1", N_("this help")},
+    {"Esc  Ctrl+Q", N_("close help / quit")},
 };
 const int rs_key_help_count = (int)(sizeof rs_key_help_table / sizeof rs_key_help_table[0]);
 
@@ -338,12 +326,12 @@ static void help_widths(cairo_t *cr, const rs_view *v, double px, double *kw, do
     for (int i = 0; i < rs_key_help_count; i++) {
         const rs_key_help *k = &rs_key_help_table[i];
         if (k->keys) {
-            rs_text_escape(RS_TR(v, k->keys, k->keys_pt ? k->keys_pt : k->keys), esc, sizeof esc);
+            rs_text_escape(RS_TR(v, k->keys), esc, sizeof esc);
             snprintf(m, sizeof m, "<b>%s</b>", esc);
             rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, m, 1), &w, NULL);
             *kw = fmax(*kw, w);
         }
-        rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, RS_TR(v, k->en, k->pt), 0), &w, NULL);
+        rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, RS_TR(v, k->what), 0), &w, NULL);
         *dw = fmax(*dw, w);
     }
 }
@@ -376,20 +364,20 @@ void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
     rs_theme_stroke_style(cr, t, RS_ROLE_VV, 1);
     cairo_stroke(cr);
     char m[256], esc[200];
-    snprintf(m, sizeof m, "<b>%s</b>", RS_TR(v, "Keys", "Teclas"));
+    snprintf(m, sizeof m, "<b>%s</b>", RS_TR(v, "Keys"));
     rs_text(cr, RS_FONT_SANS, px * 1.15, bx + px, by + px * 0.4, 0, t->title, m);
     for (int i = 0; i < rs_key_help_count; i++) {
         const rs_key_help *k = &rs_key_help_table[i];
         int col = i >= split, row = col ? i - split : i;
         double x = bx + px + col * (colw + px * 0.5), y = by + lh * (1.6 + row);
-        rs_text_escape(RS_TR(v, k->en, k->pt), esc, sizeof esc);
+        rs_text_escape(RS_TR(v, k->what), esc, sizeof esc);
         if (!k->keys) {
             snprintf(m, sizeof m, "<b>%s</b>", esc);
             rs_text(cr, RS_FONT_SANS, px, x, y, 0, t->title, m);
             continue;
         }
         char ke[200];
-        rs_text_escape(RS_TR(v, k->keys, k->keys_pt ? k->keys_pt : k->keys), ke, sizeof ke);
+        rs_text_escape(RS_TR(v, k->keys), ke, sizeof ke);
         snprintf(m, sizeof m, "<b>%s</b>", ke);
         rs_text(cr, RS_FONT_SANS, px, x + px, y, 0, t->role[RS_ROLE_CURRENT].rgb, m);
         rs_text(cr, RS_FONT_SANS, px, x + px * 2 + kw, y, 0, t->fg, esc);

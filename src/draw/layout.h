@@ -12,12 +12,14 @@
 #ifndef RS_DRAW_LAYOUT_H
 #define RS_DRAW_LAYOUT_H
 
+#include "draw/i18n.h"
 #include "draw/project.h"
 #include "draw/theme.h"
 #include "draw/view.h"
 
-/* A UI label in the view's language; the lecture's names are never translated. */
-#define RS_TR(v, en, pt) ((v) && (v)->lang == RS_LANG_PT ? (pt) : (en))
+/* A UI message in the view's language (po/README.md); the lecture's names
+ * are never translated. */
+#define RS_TR(v, msgid) rs_tr_in((v) ? (v)->lang : rs_lang_current(), (msgid))
 
 /* ---- frames (layout.c) ---------------------------------------------------- */
 /* Fills panel r with the theme's panel colour, draws its frame and title
@@ -48,10 +50,8 @@ const char *rs_kind_name(int kind);
 
 /* One key of the key-help overlay. */
 typedef struct rs_key_help {
-    const char *keys;    /* as printed on the keyboard: "Shift+F11"; NULL starts a topic */
-    const char *en;      /* what it does, in English (or the topic) */
-    const char *pt;      /* and in Portuguese */
-    const char *keys_pt; /* keys in Portuguese when they contain words ("right click"), or NULL */
+    const char *keys; /* as printed on the keyboard: "Shift+F11" (a message if it holds words); NULL starts a topic */
+    const char *what; /* what it does (or the topic), a message */
 } rs_key_help;
 extern const rs_key_help rs_key_help_table[];
 extern const int rs_key_help_count;

@@ -16,71 +16,72 @@
 #include "draw/layout.h"
 #include "draw/text.h"
 
-/* One line of a listing: its text in each language and what it does. */
+/* One line of a listing and what it does. A line with a comment is a
+ * message: in Portuguese it reads as the lecture printed it. */
 typedef struct src_line {
-    const char *en, *pt; /* pt NULL: same as en */
+    const char *text;
     rs_code_role role;
 } src_line;
 
-#define L(en, pt, role) {en, pt, role}
+#define L(text, role) {text, role}
 
-static const src_line head_start[] = {L("V = VV0;", NULL, RS_CODE_START)};
+static const src_line head_start[] = {L("V = VV0;", RS_CODE_START)};
 static const src_line head_centre[] = {
-    L("S = VV0 + ½·DXTF + ½·DYTF;", NULL, RS_CODE_START),
-    L("V = S;", NULL, RS_CODE_START),
+    L("S = VV0 + ½·DXTF + ½·DYTF;", RS_CODE_START),
+    L("V = S;", RS_CODE_START),
 };
 static const src_line loop_y[] = {
-    L("for (y=0; y<TY; y++)", NULL, RS_CODE_OTHER),
-    L("{", NULL, RS_CODE_OTHER),
+    L("for (y=0; y<TY; y++)", RS_CODE_OTHER),
+    L("{", RS_CODE_OTHER),
 };
 static const src_line loop_x[] = {
-    L("  for (x=0; x<TX; x++)", NULL, RS_CODE_OTHER),
-    L("  {", NULL, RS_CODE_OTHER),
+    L("  for (x=0; x<TX; x++)", RS_CODE_OTHER),
+    L("  {", RS_CODE_OTHER),
 };
-static const src_line test[] = {L("    if (intersec(V)) putpixel(x,y,cor);", NULL, RS_CODE_TEST)};
+static const src_line test[] = {L("    if (intersec(V)) putpixel(x,y,cor);", RS_CODE_TEST)};
 static const src_line step_printed[] = {
-    L("    V.x = V.x + DXTF.x; /* move V one */", "    V.x = V.x + DXTF.x; /* desloca V um */", RS_CODE_STEP),
-    L("    V.y = V.y + DXTF.y; /* point to the */", "    V.y = V.y + DXTF.y; /* ponto para */", RS_CODE_STEP),
-    L("    V.z = V.z + DXTF.z; /* right */", "    V.z = V.z + DXTF.z; /* direita */", RS_CODE_STEP),
+    L(N_("    V.x = V.x + DXTF.x; /* move V one */"), RS_CODE_STEP),
+    L(N_("    V.y = V.y + DXTF.y; /* point to the */"), RS_CODE_STEP),
+    L(N_("    V.z = V.z + DXTF.z; /* right */"), RS_CODE_STEP),
 };
-static const src_line close_x[] = {L("  }", NULL, RS_CODE_OTHER)};
+static const src_line close_x[] = {L("  }", RS_CODE_OTHER)};
 static const src_line reset_printed[] = {
-    L("  V.x = VV0.x ; /* bring V back */", "  V.x = VV0.x ; /* volta V para */", RS_CODE_ROW),
+    L(N_("  V.x = VV0.x ; /* bring V back */"), RS_CODE_ROW),
 };
 static const src_line reset_centre[] = {
-    L("  V.x = S.x ;   /* bring V back */", "  V.x = S.x ;   /* volta V para */", RS_CODE_ROW),
+    L(N_("  V.x = S.x ;   /* bring V back */"), RS_CODE_ROW),
 };
 static const src_line row_printed[] = {
-    L("                /* to the start of */", "                /* o inicio da */", RS_CODE_ROW),
-    L("                /* the line */", "                /* linha */", RS_CODE_ROW),
-    L("  V.x = V.x + DYTF.x; /* move V one */", "  V.x = V.x + DYTF.x; /* desloca V um */", RS_CODE_ROW),
-    L("  V.y = V.y + DYTF.y; /* point */", "  V.y = V.y + DYTF.y; /* ponto para */", RS_CODE_ROW),
-    L("  V.z = V.z + DYTF.z; /* down */", "  V.z = V.z + DYTF.z; /* baixo */", RS_CODE_ROW),
+    L(N_("                /* to the start of */"), RS_CODE_ROW),
+    L(N_("                /* the line */"), RS_CODE_ROW),
+    L(N_("  V.x = V.x + DYTF.x; /* move V one */"), RS_CODE_ROW),
+    L(N_("  V.y = V.y + DYTF.y; /* point */"), RS_CODE_ROW),
+    L(N_("  V.z = V.z + DYTF.z; /* down */"), RS_CODE_ROW),
 };
 static const src_line row_save[] = {
-    L("  R = V;           /* start of the row */", "  R = V;           /* início da linha */", RS_CODE_OTHER),
+    L(N_("  R = V;           /* start of the row */"), RS_CODE_OTHER),
 };
 static const src_line step_vector[] = {
-    L("    V = V + DXTF;  /* one pixel right */", "    V = V + DXTF;  /* um pixel à direita */", RS_CODE_STEP),
+    L(N_("    V = V + DXTF;  /* one pixel right */"), RS_CODE_STEP),
 };
 static const src_line row_vector[] = {
-    L("  V = R + DYTF;    /* next row, from its start */", "  V = R + DYTF;    /* próxima linha, do início */", RS_CODE_ROW),
+    L(N_("  V = R + DYTF;    /* next row, from its start */"), RS_CODE_ROW),
 };
 static const src_line direct_centre[] = {
-    L("    V = VV0 + (x+½)·DXTF + (y+½)·DYTF;", NULL, RS_CODE_DIRECT),
+    L("    V = VV0 + (x+½)·DXTF + (y+½)·DYTF;", RS_CODE_DIRECT),
 };
 static const src_line direct_corner[] = {
-    L("    V = VV0 + x·DXTF + y·DYTF;", NULL, RS_CODE_DIRECT),
+    L("    V = VV0 + x·DXTF + y·DYTF;", RS_CODE_DIRECT),
 };
 static const src_line direct_drift[] = {
-    L("    /* + the printed row reset's drift */", "    /* + o desvio do V.x = VV0.x impresso */", RS_CODE_DIRECT),
+    L(N_("    /* + the printed row reset's drift */"), RS_CODE_DIRECT),
 };
-static const src_line close_y[] = {L("}", NULL, RS_CODE_OTHER)};
+static const src_line close_y[] = {L("}", RS_CODE_OTHER)};
 
 static void add(rs_code *c, rs_lang lang, const src_line *s, int n)
 {
     for (int i = 0; i < n && c->n < RS_CODE_MAX_LINES; i++, c->n++) {
-        c->line[c->n] = lang == RS_LANG_PT && s[i].pt ? s[i].pt : s[i].en;
+        c->line[c->n] = rs_tr_in(lang, s[i].text);
         c->role[c->n] = s[i].role;
     }
 }
@@ -276,10 +277,10 @@ static double widest(cairo_t *cr, const rs_code *c, const rs_theme *t, double px
 static const char *reading_title(const rs_code *c, rs_reading r, const rs_view *v)
 {
     if (c->verbatim)
-        return RS_TR(v, "Scan loop — as printed in the notes", "Laço de varredura — como impresso");
+        return RS_TR(v, "Scan loop — as printed in the notes");
     if (r.errata == 0)
-        return RS_TR(v, "Scan loop — fixed", "Laço de varredura — corrigido");
-    return RS_TR(v, "Scan loop — with some slips", "Laço de varredura — com alguns deslizes");
+        return RS_TR(v, "Scan loop — fixed");
+    return RS_TR(v, "Scan loop — with some slips");
 }
 
 /* What the next sub-step does, in words, for the line under the listing. */
@@ -288,22 +289,22 @@ static void next_words(const rs_stepper *st, const rs_view *v, char *buf, size_t
     const char *what = "";
     char tmp[96];
     if (st->pos >= st->total) {
-        snprintf(buf, n, "%s", RS_TR(v, "frame done", "quadro completo"));
+        snprintf(buf, n, "%s", RS_TR(v, "frame done"));
         return;
     }
     switch (st->phase) {
-    case RS_PHASE_BUILD_V: what = RS_TR(v, "build V", "montar V"); break;
+    case RS_PHASE_BUILD_V: what = RS_TR(v, "build V"); break;
     case RS_PHASE_TEST:
-        snprintf(tmp, sizeof tmp, RS_TR(v, "intersec(V) with object %d (%s)", "intersec(V) com o objeto %d (%s)"),
-                 st->k, rs_kind_name(st->scene->objects[st->k].kind));
+        snprintf(tmp, sizeof tmp, RS_TR(v, "intersec(V) with object %d (%s)"),
+                 st->k, RS_TR(v, rs_kind_name(st->scene->objects[st->k].kind)));
         what = tmp;
         break;
-    case RS_PHASE_CHOOSE: what = RS_TR(v, "choose the nearest hit", "escolher a interseção mais próxima"); break;
+    case RS_PHASE_CHOOSE: what = RS_TR(v, "choose the nearest hit"); break;
     case RS_PHASE_WRITE: what = "putpixel(x,y,cor)"; break;
     }
     char esc[160];
     rs_text_escape(what, esc, sizeof esc);
-    snprintf(buf, n, "%s %s", RS_TR(v, "next:", "próximo:"), esc);
+    snprintf(buf, n, "%s %s", RS_TR(v, "next:"), esc);
 }
 
 void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)

@@ -18,7 +18,6 @@
 
 #include "draw/layout.h"
 #include "draw/text.h"
-#include "draw/why.h"
 
 #define ARROW "\xE2\x83\x97" /* U+20D7 COMBINING RIGHT ARROW ABOVE */
 
@@ -233,22 +232,22 @@ static void object(rs_eq_text *t, const rs_stepper *st, int k, int winner, int d
     if (!l)
         return;
     l->winner = winner;
-    snprintf(b, sizeof b, "%s %s %d  ", winner ? "★" : tr->hit ? "●" : "○", RS_TR(v, "object", "objeto"), k);
+    snprintf(b, sizeof b, "%s %s %d  ", winner ? "★" : tr->hit ? "●" : "○", RS_TR(v, "object"), k);
     text(l, b);
     tag(l, "<b>");
-    text(l, tr->kind ? tr->kind : rs_kind_name(st->scene->objects[k].kind));
+    text(l, rs_tr_in(lang, tr->kind ? tr->kind : rs_kind_name(st->scene->objects[k].kind)));
     tag(l, "</b>");
     if (tr->hit) {
-        text(l, RS_TR(v, "   hit at s = ", "   atingido em s = "));
+        text(l, RS_TR(v, "   hit at s = "));
         num(t, l, (double)tr->s, digits, "s");
     } else {
-        text(l, RS_TR(v, "   missed", "   não atingido"));
+        text(l, RS_TR(v, "   missed"));
     }
     if (winner)
-        text(l, RS_TR(v, "   ★ nearest", "   ★ mais próximo"));
+        text(l, RS_TR(v, "   ★ nearest"));
     if (!compact) {
         if ((l = line(t, RS_EQ_BODY, k)))
-            equation(l, tr->equation, tr);
+            equation(l, rs_tr_in(lang, tr->equation), tr);
         terms(t, tr, k, digits);
         if (tr->substituted && (l = line(t, RS_EQ_BODY, k)))
             substituted(t, l, tr, digits);
@@ -275,7 +274,7 @@ static void object(rs_eq_text *t, const rs_stepper *st, int k, int winner, int d
         l->winner = winner;
         l->missed = !tr->hit;
         text(l, "→ ");
-        text(l, rs_why_text(tr->why, lang));
+        text(l, rs_tr_in(lang, tr->why));
     }
     if (!compact && tr->hit) {
         if ((l = line(t, RS_EQ_BODY, k))) {
@@ -300,7 +299,7 @@ static void build(const rs_stepper *st, rs_lang lang, int digits, int compact, r
     rs_progress p = rs_progress_of(st);
     if (!st || p.x < 0) {
         if ((l = line(out, RS_EQ_NOTE, -1)))
-            text(l, RS_TR(v, "Step (F11) to build the first ray V.", "Avance (F11) para montar o primeiro raio V."));
+            text(l, RS_TR(v, "Step (F11) to build the first ray V."));
         return;
     }
     char b[160];
@@ -309,7 +308,7 @@ static void build(const rs_stepper *st, rs_lang lang, int digits, int compact, r
         tag(l, "<b>");
         text(l, b);
         tag(l, "</b>");
-        text(l, RS_TR(v, "    the line P + s·V" ARROW ", P = Po", "    a reta P + s·V" ARROW ", P = Po"));
+        text(l, RS_TR(v, "    the line P + s·V⃗, P = Po"));
     }
     /* V of this pixel: the stepper's V until the loop moves on to the next pixel. */
     vec3 V = st->V, P = st->cam.d.Po;
@@ -352,9 +351,9 @@ static void build(const rs_stepper *st, rs_lang lang, int digits, int compact, r
         object(out, st, k, p.chosen && k == st->winner, digits, compact && k != focus, lang);
     if (p.tested < n && (l = line(out, RS_EQ_NOTE, -1))) {
         if (p.tested == n - 1)
-            snprintf(b, sizeof b, RS_TR(v, "object %d: not tested yet", "objeto %d: ainda não testado"), p.tested);
+            snprintf(b, sizeof b, RS_TR(v, "object %d: not tested yet"), p.tested);
         else
-            snprintf(b, sizeof b, RS_TR(v, "objects %d to %d: not tested yet", "objetos %d a %d: ainda não testados"),
+            snprintf(b, sizeof b, RS_TR(v, "objects %d to %d: not tested yet"),
                      p.tested, n - 1);
         text(l, b);
     }
@@ -364,15 +363,15 @@ static void build(const rs_stepper *st, rs_lang lang, int digits, int compact, r
         const rs_trace_object *w = &st->trace[st->winner];
         if ((l = line(out, RS_EQ_WINNER, st->winner))) {
             l->winner = 1;
-            snprintf(b, sizeof b, RS_TR(v, "★ object %d (%s) is nearest, at s = ", "★ objeto %d (%s) é o mais próximo, em s = "),
-                     st->winner, rs_kind_name(st->scene->objects[st->winner].kind));
+            snprintf(b, sizeof b, RS_TR(v, "★ object %d (%s) is nearest, at s = "),
+                     st->winner, RS_TR(v, rs_kind_name(st->scene->objects[st->winner].kind)));
             text(l, b);
             num(out, l, (double)w->s, digits, "s");
             snprintf(b, sizeof b, ":  cor = #%06X", (unsigned)(st->color & 0xffffff));
             text(l, b);
         }
     } else if ((l = line(out, RS_EQ_MISS, -1))) {
-        snprintf(b, sizeof b, RS_TR(v, "✘ no object hit: background, cor = #%06X", "✘ nenhum objeto atingido: fundo, cor = #%06X"),
+        snprintf(b, sizeof b, RS_TR(v, "✘ no object hit: background, cor = #%06X"),
                  (unsigned)(st->color & 0xffffff));
         text(l, b);
     }
@@ -411,7 +410,7 @@ static double line_height(const rs_eq_text *eq, double px) { return eq->n * px *
 void rs_draw_equations(cairo_t *cr, rs_rect r, const rs_view *v)
 {
     const rs_theme *t = rs_theme_get(v->theme);
-    rs_rect in = rs_panel_frame(cr, r, v, RS_TR(v, "The ray and the objects", "O raio e os objetos"));
+    rs_rect in = rs_panel_frame(cr, r, v, RS_TR(v, "The ray and the objects"));
     rs_eq_text eq;
     const double px = rs_text_em(r, v) * 0.82, lh = px * 1.42;
     build(v->st, v->lang, 4, 0, &eq);

@@ -231,10 +231,10 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     const rs_stepper *st = v->st;
     char title[160];
     if (st)
-        snprintf(title, sizeof title, "%s   Tx × Ty = %d × %d", RS_TR(v, "Physical screen", "Tela física"),
+        snprintf(title, sizeof title, "%s   Tx × Ty = %d × %d", RS_TR(v, "Physical screen"),
                  st->image.w, st->image.h);
     else
-        snprintf(title, sizeof title, "%s", RS_TR(v, "Physical screen", "Tela física"));
+        snprintf(title, sizeof title, "%s", RS_TR(v, "Physical screen"));
     rs_rect in = rs_panel_frame(cr, r, v, title);
     rs_rect pic;
     double s;
@@ -298,7 +298,7 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
         if (rs_stepper_written(st, hx, hy))
             snprintf(m, sizeof m, "(%d, %d)  #%06X", hx, hy, (unsigned)(st->image.px[(size_t)hy * Tx + hx] & 0xffffff));
         else
-            snprintf(m, sizeof m, "(%d, %d)  %s", hx, hy, RS_TR(v, "not scanned yet", "ainda não varrido"));
+            snprintf(m, sizeof m, "(%d, %d)  %s", hx, hy, RS_TR(v, "not scanned yet"));
         rs_draw_tooltip(cr, r, v->mouse_x, v->mouse_y, em, v, m);
     }
 }

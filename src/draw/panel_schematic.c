@@ -487,8 +487,7 @@ static void draw_screen(cairo_t *cr, const fig *f, int cx, int cy, const rs_view
     }
     if (kx > 1 || ky > 1) {
         char note[128];
-        snprintf(note, sizeof note, RS_TR(v, "virtual screen %d × %d: grid lines every %d × %d pixels",
-                                    "tela virtual %d × %d: linhas a cada %d × %d pixels"),
+        snprintf(note, sizeof note, RS_TR(v, "virtual screen %d × %d: grid lines every %d × %d pixels"),
                  Tx, Ty, kx, ky);
         rs_text(cr, RS_FONT_SANS, f->em * 0.8, f->in.x + f->em * 0.3, f->in.y + f->in.h - f->em * 1.2, 0,
                 f->t->muted, note);
@@ -548,7 +547,7 @@ void rs_draw_schematic(cairo_t *cr, rs_rect r, const rs_view *v)
     fig f;
     memset(&f, 0, sizeof f);
     f.t = rs_theme_get(v->theme);
-    f.in = rs_panel_frame(cr, r, v, RS_TR(v, "Observer, virtual screen and objects", "Observador, tela virtual e objetos"));
+    f.in = rs_panel_frame(cr, r, v, RS_TR(v, "Observer, virtual screen and objects"));
     if (!rs_schematic_proj(v, r, &f.p))
         return;
     f.st = v->st;

@@ -21,6 +21,7 @@
 #include <cairo.h>
 
 #include "core/stepper.h"
+#include "draw/i18n.h" /* rs_lang: labels translate; the lecture's names never do */
 
 struct rs_debugger; /* src/core/debugger.h; read only through its functions */
 
@@ -38,12 +39,6 @@ typedef enum rs_theme_id {
     RS_THEME_COUNT
 } rs_theme_id;
 
-/* UI language. Labels translate; the lecture's names (Po, VV, DXTF...) never do. */
-typedef enum rs_lang {
-    RS_LANG_EN,
-    RS_LANG_PT,
-    RS_LANG_COUNT
-} rs_lang;
 
 /* The panels of the window, for rs_layout_panel and click routing. */
 typedef enum rs_panel {
@@ -101,7 +96,6 @@ typedef struct rs_view {
 void rs_view_init(rs_view *v);                 /* defaults: dark, English, scale 1, fit, behind */
 void rs_view_preset(rs_view *v, int preset);   /* sets yaw/pitch/distance of an RS_PRESET_* */
 void rs_view_font_step(rs_view *v, int dir);   /* dir > 0 larger, < 0 smaller, 0 reset to 1 */
-int rs_lang_parse(const char *name);           /* "en" or "pt" (also "pt_BR"...): RS_LANG_*, -1 if unknown */
 
 /* ---- whole window (layout.c) ---------------------------------------------- */
 /* Draws the four panels, the status bar and, if v->show_help, the key help,

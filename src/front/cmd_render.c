@@ -21,14 +21,14 @@
  * problem and returns 0. */
 static int parse_args(int argc, char **argv, rs_options *o, const char **scene, const char **out)
 {
-    char msg[512];
+    rs_error msg;
     for (int i = 0; i < argc;) {
         const char *arg = argv[i];
-        rs_take t = rs_options_take(o, argc, argv, &i, msg, sizeof msg);
+        rs_take t = rs_options_take(o, argc, argv, &i, &msg);
         if (t == RS_TAKE_YES)
             continue;
         if (t == RS_TAKE_ERROR) {
-            rs_report("%s", msg);
+            rs_report_error(&msg);
             return 0;
         }
         if (strcmp(arg, "-o") == 0 || strcmp(arg, "--output") == 0) {
@@ -85,17 +85,14 @@ int rs_cmd_render(int argc, char **argv)
     }
 
     int status = RS_EXIT_OK;
-    char line[1024];
     rs_image im;
     if (rs_image_init(&im, cam.d.Tx, cam.d.Ty, &e) != RS_OK) {
-        rs_error_format(&e, line, sizeof line);
-        rs_report("%s", line);
+        rs_report_error(&e);
         status = RS_EXIT_IO;
     } else {
         rs_render(&s, &cam, o.formula, &im, NULL);
         if (rs_png_write(&im, out, &e) != RS_OK) {
-            rs_error_format(&e, line, sizeof line);
-            rs_report("%s", line);
+            rs_report_error(&e);
             status = RS_EXIT_IO;
         }
         rs_image_free(&im);

@@ -63,14 +63,14 @@ typedef struct trace_args {
 /* Reads the command line into *a. Returns 1, or prints the problem and returns 0. */
 static int parse_args(int argc, char **argv, trace_args *a)
 {
-    char msg[512];
+    rs_error msg;
     for (int i = 0; i < argc;) {
         const char *arg = argv[i];
-        rs_take t = rs_options_take(&a->o, argc, argv, &i, msg, sizeof msg);
+        rs_take t = rs_options_take(&a->o, argc, argv, &i, &msg);
         if (t == RS_TAKE_YES)
             continue;
         if (t == RS_TAKE_ERROR) {
-            rs_report("%s", msg);
+            rs_report_error(&msg);
             return 0;
         }
         const char *value = NULL;
@@ -428,9 +428,7 @@ int rs_cmd_trace(int argc, char **argv)
     if (status != RS_OK) {
         rs_scene_free(&s);
         if (status == RS_ERR_NOMEM) {
-            char line[1024];
-            rs_error_format(&e, line, sizeof line);
-            rs_report("%s", line);
+            rs_report_error(&e);
             return RS_EXIT_IO;
         }
         rs_report_scene_error(&e, a.scene);

@@ -20,12 +20,18 @@ enum {
 int rs_cmd_render(int argc, char **argv); /* raystep render SCENE -o OUT.png [options] */
 int rs_cmd_trace(int argc, char **argv);  /* raystep trace SCENE --pixel X,Y [--json] [options] */
 
-/* Prints a scene or camera error to stderr exactly as rs_error_format writes
- * it, so the line starts with the scene file name; an error that names no
- * file is given `scene` as its file first. */
+/* Prints a scene or camera error to stderr as rs_error_format_tr writes it
+ * in the current language, so the line starts with the scene file name; an
+ * error that names no file is given `scene` as its file first. */
 void rs_report_scene_error(rs_error *e, const char *scene);
 
-/* Prints "raystep: " and the formatted message to stderr, with a newline. */
+/* Prints "raystep: " and the error's message (file:line:col first when it
+ * has them) in the current language to stderr, with a newline. */
+void rs_report_error(const rs_error *e);
+
+/* Prints "raystep: " and the message fmt, translated into the current
+ * language (fmt is a message id: a gettext keyword), formatted, to stderr,
+ * with a newline. */
 void rs_report(const char *fmt, ...)
 #if defined(__GNUC__)
     __attribute__((format(printf, 1, 2)))

@@ -9,6 +9,9 @@
  *     raystep trace SCENE --pixel X,Y [...]    one pixel's derivation
  *     raystep help | --help | -h | --version
  *
+ * --lang en|pt, anywhere on the line, chooses the language of every message
+ * (the environment's LANGUAGE, LC_ALL, LC_MESSAGES or LANG otherwise).
+ *
  * Only this layer prints and chooses exit statuses; everything below it
  * returns errors as values.
  */
@@ -20,32 +23,40 @@
 #include "app/app.h"
 #include "commands.h"
 #include "core/options.h"
+#include "draw/i18n.h"
 
-#define DEFAULT_SCENE "scenes/lecture.scene"
 
 void rs_report(const char *fmt, ...)
 {
     va_list ap;
     va_start(ap, fmt);
     fputs("raystep: ", stderr);
-    vfprintf(stderr, fmt, ap);
+    vfprintf(stderr, _(fmt), ap);
     fputc('\n', stderr);
     va_end(ap);
 }
 
+void rs_report_error(const rs_error *e)
+{
+    char line[1536];
+    rs_error_format_tr(e, rs_tr, line, sizeof line);
+    fprintf(stderr, "raystep: %s\n", line);
+}
+
 void rs_report_scene_error(rs_error *e, const char *scene)
 {
-    char line[1024];
+    char line[1536];
     if (!e->file[0])
         snprintf(e->file, sizeof e->file, "%s", scene);
-    rs_error_format(e, line, sizeof line);
+    rs_error_format_tr(e, rs_tr, line, sizeof line);
     fprintf(stderr, "%s\n", line);
 }
 
 static void usage(FILE *f)
 {
-    fprintf(f,
-            "usage: raystep [SCENE] [reading options]\n"
+    /* TRANSLATORS: keep the command and option names; %s is the list of
+     * reading options, translated on its own. */
+    fprintf(f, _("usage: raystep [SCENE] [reading options]\n"
             "       raystep debug [SCENE] [reading options]\n"
             "       raystep render SCENE -o OUT.png [reading options]\n"
             "       raystep trace SCENE --pixel X,Y [--json] [reading options]\n"
@@ -55,7 +66,7 @@ static void usage(FILE *f)
             "\n"
             "commands:\n"
             "  debug      open the step-by-step debugger window (the default);\n"
-            "             SCENE defaults to " DEFAULT_SCENE "\n"
+            "             SCENE defaults to scenes/lecture.scene\n"
             "  render     render the whole frame and write it as a PNG file\n"
             "  trace      print the derivation of one pixel: the camera (VV, DXTV, DYTV,\n"
             "             RX, RY, DXTF, DYTF, VV1, VV0), the ray V, every object's\n"
@@ -72,10 +83,12 @@ static void usage(FILE *f)
             "\n"
             "reading options (all commands; a later option wins):\n"
             "%s"
+            "  --lang en|pt          the language of every message (else LANGUAGE, LC_ALL,\n"
+            "                        LC_MESSAGES or LANG)\n"
             "\n"
             "exit status: 0 success, 1 a file could not be written, 2 bad command line,\n"
-            "scene or camera data.  See raystep(1).\n",
-            rs_options_help);
+            "scene or camera data.  See raystep(1).\n"),
+            _(rs_options_help));
 }
 
 /* 1 if the word could name a scene file, so `raystep WORD` opens it rather
@@ -87,8 +100,43 @@ static int looks_like_scene(const char *word)
            access(word, F_OK) == 0;
 }
 
+/* Takes --lang LL (or --lang=LL) out of argv wherever it is, for every
+ * command, and makes it the current language. Returns 0 on a bad value. */
+static int take_lang(int *argc, char **argv)
+{
+    for (int i = 1; i < *argc; i++) {
+        const char *v = NULL;
+        int used = 1;
+        if (strcmp(argv[i], "--lang") == 0) {
+            if (i + 1 >= *argc) {
+                rs_report("--lang needs a value (en or pt)");
+                return 0;
+            }
+            v = argv[i + 1];
+            used = 2;
+        } else if (strncmp(argv[i], "--lang=", 7) == 0) {
+            v = argv[i] + 7;
+        } else {
+            continue;
+        }
+        int l = rs_lang_parse(v);
+        if (l < 0) {
+            rs_report("--lang: unknown language '%s' (en or pt)", v);
+            return 0;
+        }
+        rs_lang_set(l);
+        memmove(argv + i, argv + i + used, (size_t)(*argc - i - used + 1) * sizeof *argv);
+        *argc -= used;
+        i--;
+    }
+    return 1;
+}
+
 int main(int argc, char **argv)
 {
+    rs_i18n_init();
+    if (!take_lang(&argc, argv))
+        return RS_EXIT_INPUT;
     if (argc < 2)
         return rs_app_main(0, argv + 1);
     const char *cmd = argv[1];

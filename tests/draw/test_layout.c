@@ -117,7 +117,9 @@ Test(layout, key_help_lists_every_key)
         cr_expect(found, "key %s is in the help", keys[k]);
     }
     for (int i = 0; i < rs_key_help_count; i++)
-        cr_expect(rs_key_help_table[i].en && rs_key_help_table[i].pt, "row %d has both languages", i);
+        cr_expect(rs_key_help_table[i].what && strcmp(rs_tr_in(RS_LANG_PT, rs_key_help_table[i].what),
+                                                      rs_key_help_table[i].what),
+                  "row %d has a Portuguese translation", i);
 }
 
 Test(layout, progress_of_a_pixel)
