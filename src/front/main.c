@@ -7,6 +7,7 @@
  *     raystep debug [SCENE] [reading options]  the same, by name
  *     raystep render SCENE -o OUT.png [...]    the picture as a PNG
  *     raystep trace SCENE --pixel X,Y [...]    one pixel's derivation
+ *     raystep export SCENE -o FILE [...]       any step, any panel as PNG, SVG or PDF
  *     raystep help | --help | -h | --version
  *
  * --lang en|pt, anywhere on the line, chooses the language of every message
@@ -52,43 +53,65 @@ void rs_report_scene_error(rs_error *e, const char *scene)
     fprintf(stderr, "%s\n", line);
 }
 
+/* The help, one message a section, so that a change to one command's
+ * options leaves the other sections' translations standing. */
 static void usage(FILE *f)
 {
-    /* TRANSLATORS: keep the command and option names; %s is the list of
-     * reading options, translated on its own. */
-    fprintf(f, _("usage: raystep [SCENE] [reading options]\n"
-            "       raystep debug [SCENE] [reading options]\n"
-            "       raystep render SCENE -o OUT.png [reading options]\n"
-            "       raystep trace SCENE --pixel X,Y [--json] [reading options]\n"
-            "       raystep help | --help | -h | --version\n"
-            "\n"
-            "The ray-casting lecture, one ray at a time.\n"
-            "\n"
-            "commands:\n"
-            "  debug      open the step-by-step debugger window (the default);\n"
-            "             SCENE defaults to scenes/lecture.scene\n"
-            "  render     render the whole frame and write it as a PNG file\n"
-            "  trace      print the derivation of one pixel: the camera (VV, DXTV, DYTV,\n"
-            "             RX, RY, DXTF, DYTF, VV1, VV0), the ray V, every object's\n"
-            "             equation and roots, the nearest hit and the colour\n"
-            "  help       print this text\n"
-            "\n"
-            "render options:\n"
-            "  -o, --output OUT.png  the file to write (replaced only once complete)\n"
-            "\n"
-            "trace options:\n"
-            "  --pixel X,Y           the pixel, x in 0..Tx-1 from the left, y in 0..Ty-1\n"
-            "                        from the top\n"
-            "  --json                one JSON object instead of the readable layout\n"
-            "\n"
-            "reading options (all commands; a later option wins):\n"
-            "%s"
-            "  --lang en|pt          the language of every message (else LANGUAGE, LC_ALL,\n"
-            "                        LC_MESSAGES or LANG)\n"
-            "\n"
-            "exit status: 0 success, 1 a file could not be written, 2 bad command line,\n"
-            "scene or camera data.  See raystep(1).\n"),
-            _(rs_options_help));
+    /* TRANSLATORS: in every section keep the command and option names. */
+    static const char *const sections[] = {
+        N_("usage: raystep [SCENE] [reading options]\n"
+           "       raystep debug [SCENE] [reading options]\n"
+           "       raystep render SCENE -o OUT.png [reading options]\n"
+           "       raystep trace SCENE --pixel X,Y [--json] [reading options]\n"
+           "       raystep export SCENE -o FILE [export options] [reading options]\n"
+           "       raystep help | --help | -h | --version\n"),
+        N_("The ray-casting lecture, one ray at a time.\n"),
+        N_("commands:\n"
+           "  debug      open the step-by-step debugger window (the default);\n"
+           "             SCENE defaults to scenes/lecture.scene\n"
+           "  render     render the whole frame and write it as a PNG file\n"
+           "  trace      print the derivation of one pixel: the camera (VV, DXTV, DYTV,\n"
+           "             RX, RY, DXTF, DYTF, VV1, VV0), the ray V, every object's\n"
+           "             equation and roots, the nearest hit and the colour\n"
+           "  export     draw a step of the scan (the whole window or one panel) as a\n"
+           "             PNG, SVG or PDF file, or a range of steps as numbered files\n"
+           "             or the pages of one PDF (docs/export.md)\n"
+           "  help       print this text\n"),
+        N_("render options:\n"
+           "  -o, --output OUT.png  the file to write (replaced only once complete)\n"),
+        N_("trace options:\n"
+           "  --pixel X,Y           the pixel, x in 0..Tx-1 from the left, y in 0..Ty-1\n"
+           "                        from the top\n"
+           "  --json                one JSON object instead of the readable layout\n"),
+        N_("export options:\n"
+           "  -o, --output FILE     the file; a range writes FILE's stem-0001.ext, ...\n"
+           "                        (all or none of them), or the pages of one PDF\n"
+           "  --format FORMAT       png, svg or pdf (default: from FILE's extension)\n"
+           "  --pixel X,Y           after pixel (X, Y) is written (default: the whole frame)\n"
+           "  --substep N           with --pixel: after its first N sub-steps (1: V built,\n"
+           "                        2: object 0 tested, ...)\n"
+           "  --range FROM..TO      the steps from FROM to TO, each X,Y or X,Y:N\n"
+           "  --every sub|pixel|row one frame per sub-step, pixel (default) or row\n"
+           "  --panel PANEL         image, schematic, code, equations or all (default)\n"
+           "  --size WxH            page size (default 1280x720 for all, 800x600 a panel);\n"
+           "                        pixels for PNG and SVG, points for PDF\n"
+           "  --scale K             PNG only: K device pixels per unit (default 1)\n"
+           "  --theme light|dark    default light, for slides and paper\n"
+           "  --view behind|side|top, --orbit YAW,PITCH[,ZOOM]\n"
+           "                        the schematic's view: a preset, or orbit angles in degrees\n"
+           "  --font-scale K        text size, 0.5 to 3 (default 1)\n"),
+        N_("exit status: 0 success, 1 a file could not be written, 2 bad command line,\n"
+           "scene or camera data.  See raystep(1).\n"),
+    };
+    const size_t n = sizeof sections / sizeof sections[0];
+    for (size_t i = 0; i < n; i++) {
+        if (i == n - 1) /* the options every command reads, before the exit status */
+            fprintf(f, "\n%s%s%s", _("reading options (all commands; a later option wins):\n"),
+                    _(rs_options_help),
+                    _("  --lang en|pt          the language of every message (else LANGUAGE, LC_ALL,\n"
+                      "                        LC_MESSAGES or LANG)\n"));
+        fprintf(f, "%s%s", i ? "\n" : "", _(sections[i]));
+    }
 }
 
 /* 1 if the word could name a scene file, so `raystep WORD` opens it rather
@@ -152,12 +175,14 @@ int main(int argc, char **argv)
         return rs_cmd_render(argc - 2, argv + 2);
     if (strcmp(cmd, "trace") == 0)
         return rs_cmd_trace(argc - 2, argv + 2);
+    if (strcmp(cmd, "export") == 0)
+        return rs_cmd_export(argc - 2, argv + 2);
     if (strcmp(cmd, "debug") == 0)
         return rs_app_main(argc - 2, argv + 2);
     if (cmd[0] == '-' || looks_like_scene(cmd))
         return rs_app_main(argc - 1, argv + 1);
     rs_report("'%s' is neither a command nor a scene file "
-              "(commands: debug, render, trace, help; see raystep --help)",
+              "(commands: debug, render, trace, export, help; see raystep --help)",
               cmd);
     return RS_EXIT_INPUT;
 }
