@@ -87,12 +87,11 @@ static rs_status fail(parser *p, int line, int col, const char *fmt, ...)
 
 static rs_status fail(parser *p, int line, int col, const char *fmt, ...)
 {
-    char msg[sizeof p->e->msg];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(msg, sizeof msg, fmt, ap);
+    rs_error_setv(p->e, RS_ERR_PARSE, p->file, line, col, fmt, ap);
     va_end(ap);
-    return rs_error_set(p->e, RS_ERR_PARSE, p->file, line, col, "%s", msg);
+    return RS_ERR_PARSE;
 }
 
 /* "'abc'" for a word, "the end of the line" for none: what was found. */
@@ -134,13 +133,14 @@ static void list_names(const char *const *names, int n, char *buf, size_t size)
     }
 }
 
-/* A hint for a number written with a decimal comma, as in Portuguese
- * ("0,5"): digits, one comma, digits. Empty for any other word. */
-static void comma_hint(const rs_word *w, char *buf, size_t n)
+/* The number a word means when it is written with a decimal comma, as in
+ * Portuguese ("0,5" gives "0.5" in buf): digits, one comma, digits. Returns
+ * 0 for any other word. */
+static int comma_number(const rs_word *w, char *buf, size_t n)
 {
     size_t digits = 0, commas = 0, at = 0;
     if (!w->p || w->len >= 40)
-        return;
+        return 0;
     for (size_t i = 0; i < w->len; i++) {
         const char c = w->p[i];
         if (c == ',')
@@ -148,12 +148,12 @@ static void comma_hint(const rs_word *w, char *buf, size_t n)
         else if ((c >= '0' && c <= '9') || (i == 0 && (c == '-' || c == '+')))
             digits += c >= '0' && c <= '9';
         else
-            return;
+            return 0;
     }
     if (commas != 1 || digits == 0 || at == 0 || at + 1 == w->len)
-        return;
-    snprintf(buf, n, "; write %.*s.%.*s (a decimal point, not a comma)", (int)at, w->p,
-             (int)(w->len - at - 1), w->p + at + 1);
+        return 0;
+    snprintf(buf, n, "%.*s.%.*s", (int)at, w->p, (int)(w->len - at - 1), w->p + at + 1);
+    return 1;
 }
 
 /* Reports a word that should have been a number. `after` is the statement or
@@ -173,13 +173,22 @@ static rs_status number_error(parser *p, const rs_word *w, rs_num r, const rs_wo
         return fail(p, w->line, w->col, "number %s has more than %d characters", what,
                     RS_NUM_MAX);
     default: {
-        char hint[96] = "";
-        comma_hint(w, hint, sizeof hint);
+        char fix[48];
+        if (comma_number(w, fix, sizeof fix)) {
+            if (count == 1)
+                return fail(p, w->line, w->col,
+                            "expected a number after '%s', found %s; write %s (a decimal point, "
+                            "not a comma)",
+                            a, what, fix);
+            return fail(p, w->line, w->col,
+                        "expected %d numbers after '%s' (%s), found %s; write %s (a decimal "
+                        "point, not a comma)",
+                        count, a, names, what, fix);
+        }
         if (count == 1)
-            return fail(p, w->line, w->col, "expected a number after '%s', found %s%s", a, what,
-                        hint);
-        return fail(p, w->line, w->col, "expected %d numbers after '%s' (%s), found %s%s", count,
-                    a, names, what, hint);
+            return fail(p, w->line, w->col, "expected a number after '%s', found %s", a, what);
+        return fail(p, w->line, w->col, "expected %d numbers after '%s' (%s), found %s", count,
+                    a, names, what);
     }
     }
 }
@@ -409,7 +418,13 @@ static rs_status parse_object(parser *p, const rs_word *stmt, int k)
         memset(&ve, 0, sizeof ve);
         if (ki->validate(&o, &bad, &ve) != RS_OK) {
             int col = bad >= 0 && bad < n ? slots[bad].col : stmt->col;
-            return fail(p, stmt->line, col, "%s", ve.msg);
+            if (p->e) { /* the kind's message, placed at the attribute at fault */
+                *p->e = ve;
+                snprintf(p->e->file, sizeof p->e->file, "%s", p->file ? p->file : "");
+                p->e->line = stmt->line;
+                p->e->col = col;
+            }
+            return RS_ERR_PARSE;
         }
     }
     rs_object *q = grow(p->s->objects, &p->cap_objects, p->s->nobjects, sizeof *q);

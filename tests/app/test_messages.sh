@@ -26,7 +26,7 @@ from_elsewhere() { # the default scene, run from a folder that has no scenes/
     [ -s "$OUT/elsewhere.png" ]
 }
 
-check "a bad --lang lists the valid ones" says 2 "bad value 'xx'; valid: en, pt" --lang xx
+check "a bad --lang lists the valid ones" says 2 "unknown language 'xx' (en or pt)" --lang xx
 check "a bad --theme lists the valid ones" says 2 "bad value 'blue'; valid: dark, light" --theme blue
 check "a bad --size lists what is valid" says 2 "valid: WIDTHxHEIGHT, each 64 to 8192" --size 3
 check "run-to-pixel off the screen exits 2, naming the action" \
