@@ -22,6 +22,7 @@
 #include <unistd.h>
 
 #include "app/keys.h"
+#include "app/save.h"
 #include "app/window.h"
 #include "core/debugger.h"
 #include "core/scene.h"
@@ -45,6 +46,8 @@ typedef struct app_opts {
     int width, height;      /* --size WxH; 0: the default */
     int bench;              /* --bench N: N timed steps per window size, then exit */
     int theme, lang;        /* --theme dark|light, --lang en|pt; −1: the default */
+    const char *export_dir; /* --export-dir DIR: where Ctrl+S and Ctrl+Shift+S write; "." */
+    rs_format export_format; /* --export-format png|svg|pdf; png */
 } app_opts;
 
 struct rs_app {
@@ -61,6 +64,8 @@ struct rs_app {
     rs_pointer ptr; /* clicks and drags in progress */
     char note[640];  /* the status bar's run-state text */
     char error[512]; /* why the last action failed, until the next one */
+    char told[640];  /* what the last export wrote, or why not, until the next action */
+    long long mark;  /* position marked for a range export (Ctrl+M), −1 if none */
 };
 
 /* ---- options ---------------------------------------------------------------- */
@@ -105,6 +110,8 @@ static int parse_opts(app_opts *o, int argc, char **argv)
     o->reading = rs_reading_fixed();
     o->formula = RS_FORMULA_STABLE;
     o->theme = o->lang = -1;
+    o->export_dir = ".";
+    o->export_format = RS_FORMAT_PNG;
     int have_scene = 0;
     for (int i = 0; i < argc; i++) {
         const char *opt = argv[i], *v = NULL;
@@ -142,6 +149,15 @@ static int parse_opts(app_opts *o, int argc, char **argv)
         } else if ((v = value_of("--lang", argc, argv, &i, &missing))) {
             if ((o->lang = rs_lang_parse(v)) < 0)
                 goto bad;
+        } else if ((v = value_of("--export-dir", argc, argv, &i, &missing))) {
+            if (!*v)
+                goto bad;
+            o->export_dir = v;
+        } else if ((v = value_of("--export-format", argc, argv, &i, &missing))) {
+            int f = rs_format_parse(v);
+            if (f < 0)
+                goto bad;
+            o->export_format = (rs_format)f;
         } else if (missing) {
             fprintf(stderr, "raystep: %s needs a value\n", opt);
             return 2;
@@ -216,6 +232,8 @@ static void update_note(rs_app *a)
     int k = d->stop_object;
     if (a->error[0]) {
         snprintf(b, n, "%s", a->error);
+    } else if (a->told[0]) {
+        snprintf(b, n, "%s", a->told);
     } else if (d->running) {
         snprintf(b, n, RS_TR(v, "running, %g sub-steps/s", "executando, %g sub-passos/s"),
                  d->speed);
@@ -250,6 +268,12 @@ static void update_note(rs_app *a)
         }
     }
     breaks_note(a, b + strlen(b), n - strlen(b));
+    if (a->mark >= 0 && strlen(b) + 40 < n) {
+        rs_stepper *st = &a->dbg.st;
+        const long long p = rs_stepper_pixel_at(st, a->mark > 0 ? a->mark - 1 : 0);
+        snprintf(b + strlen(b), n - strlen(b), RS_TR(v, " · mark: (%lld, %lld)", " · marca: (%lld, %lld)"),
+                 p % st->cam.d.Tx, p / st->cam.d.Tx);
+    }
     a->view.note = a->note;
 }
 
@@ -264,6 +288,53 @@ static rs_rect panel_of(rs_app *a, int panel)
 }
 
 static double clamp(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
+
+/* The window's export settings, for the frame as shown now. */
+static rs_save save_of(rs_app *a)
+{
+    int lw, lh;
+    double scale;
+    rs_window_size(&a->win, &lw, &lh, &scale);
+    rs_save s = {a->o.scene, a->o.export_dir, a->o.export_format, &a->dbg, &a->view, lw, lh,
+                 scale > 0 ? scale : 1};
+    return s;
+}
+
+/* Ctrl+M, Ctrl+S, Ctrl+Shift+S: mark, export the frame, export the range.
+ * The status bar says what was written, or why not (a->told). */
+static rs_status apply_export(rs_app *a, const rs_action *act)
+{
+    const rs_view *v = &a->view;
+    rs_save s = save_of(a);
+    rs_status st = RS_OK;
+    switch (act->kind) {
+    case RS_ACT_MARK:
+        a->mark = a->mark == a->dbg.st.pos ? -1 : a->dbg.st.pos;
+        snprintf(a->told, sizeof a->told, "%s",
+                 a->mark < 0 ? RS_TR(v, "mark removed", "marca removida")
+                             : RS_TR(v, "marked: Ctrl+Shift+S exports from here to where you stop",
+                                     "marcado: Ctrl+Shift+S exporta daqui até onde parar"));
+        break;
+    case RS_ACT_EXPORT_FRAME:
+        st = rs_save_frame(&s, a->told, sizeof a->told);
+        break;
+    default:
+        if (a->mark < 0) {
+            snprintf(a->told, sizeof a->told, "%s",
+                     RS_TR(v, "no mark: Ctrl+M marks where the range starts",
+                           "sem marca: Ctrl+M marca onde o intervalo começa"));
+            st = RS_ERR_USAGE;
+        } else {
+            st = rs_save_range(&s, a->mark, a->dbg.st.pos, a->told, sizeof a->told);
+        }
+        break;
+    }
+    if (st != RS_OK) { /* shown as the failure it is, and reported by --actions */
+        snprintf(a->error, sizeof a->error, "%.*s", (int)sizeof a->error - 1, a->told);
+        a->told[0] = '\0';
+    }
+    return st;
+}
 
 /* Applies an action that only changes what is shown. */
 static void apply_view(rs_app *a, const rs_action *act)
@@ -336,6 +407,10 @@ int rs_app_apply(rs_app *a, const rs_action *act)
 {
     a->dirty = 1;
     a->error[0] = '\0';
+    a->told[0] = '\0';
+    if (act->kind == RS_ACT_MARK || act->kind == RS_ACT_EXPORT_FRAME ||
+        act->kind == RS_ACT_EXPORT_RANGE)
+        return apply_export(a, act);
     if (rs_action_is_view(act->kind)) {
         apply_view(a, act);
         return RS_OK;
@@ -539,6 +614,7 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     }
     rs_view_init(&a->view);
     a->ptr.panel = -1;
+    a->mark = -1;
     a->view.st = &a->dbg.st;
     a->view.dbg = &a->dbg;
     if (a->o.theme >= 0)

@@ -102,6 +102,10 @@ const rs_key rs_keys[] = {
     K("F", SDLK_f, 0, RS_ACT_FULLSCREEN),
     K("T", SDLK_t, 0, RS_ACT_THEME),
     K("L", SDLK_l, 0, RS_ACT_LANGUAGE),
+    /* export */
+    K("Ctrl+S", SDLK_s, C, RS_ACT_EXPORT_FRAME),
+    K("Ctrl+Shift+S", SDLK_s, C | S, RS_ACT_EXPORT_RANGE),
+    K("Ctrl+M", SDLK_m, C, RS_ACT_MARK),
     K("?", SDLK_SLASH, S, RS_ACT_HELP),
     K("F1", SDLK_F1, 0, RS_ACT_HELP),
     KI("Esc", SDLK_ESCAPE, 0, RS_ACT_QUIT, 1),

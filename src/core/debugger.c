@@ -392,6 +392,9 @@ static const struct {
     [RS_ACT_THEME] = {"theme", 0, 0},
     [RS_ACT_HELP] = {"help", 0, 0},
     [RS_ACT_LANGUAGE] = {"language", 0, 0},
+    [RS_ACT_MARK] = {"mark", 0, 0},
+    [RS_ACT_EXPORT_FRAME] = {"export-frame", 0, 0},
+    [RS_ACT_EXPORT_RANGE] = {"export-range", 0, 0},
     [RS_ACT_QUIT] = {"quit", 0, 0},
 };
 

@@ -71,6 +71,9 @@ typedef enum rs_action_kind {
     RS_ACT_THEME,           /* T */
     RS_ACT_HELP,            /* '?', F1 */
     RS_ACT_LANGUAGE,        /* L */
+    RS_ACT_MARK,            /* mark this position as one end of the range to export (Ctrl+M) */
+    RS_ACT_EXPORT_FRAME,    /* write the frame shown into the export folder (Ctrl+S) */
+    RS_ACT_EXPORT_RANGE,    /* write the steps from the mark to here (Ctrl+Shift+S) */
     RS_ACT_QUIT,            /* Ctrl+Q; Esc (index 1) first closes the help, then fullscreen */
     RS_ACT_COUNT
 } rs_action_kind;

@@ -315,6 +315,10 @@ const rs_key_help rs_key_help_table[] = {
     {"F  T  L", "fullscreen / theme / language", "tela cheia / tema / idioma", NULL},
     {"?  F1", "this help", "esta ajuda", NULL},
     {"Esc  Ctrl+Q", "close help / quit", "fechar ajuda / sair", NULL},
+    {NULL, "Export (into --export-dir)", "Exportar (em --export-dir)", NULL},
+    {"Ctrl+S", "this frame, as a file", "este quadro, em arquivo", NULL},
+    {"Ctrl+M", "mark this step", "marcar este passo", NULL},
+    {"Ctrl+Shift+S", "the steps from the mark to here", "os passos da marca até aqui", NULL},
 };
 const int rs_key_help_count = (int)(sizeof rs_key_help_table / sizeof rs_key_help_table[0]);
 

@@ -1,0 +1,20 @@
+#!/bin/sh
+# Makes the example exports of docs/export.md, from the top of the tree:
+#     sh docs/img/export/make.sh
+# Needs build/raystep and, for the GIF, ImageMagick's convert.
+set -e
+B=build/raystep
+S=scenes/lecture-16x12.scene
+D=docs/img/export
+# one step of one pixel, the whole window, for a slide (PNG, and the same as PDF)
+$B export $S --pixel 5,3 --substep 3 -o $D/step-5-3.png
+$B export $S --pixel 5,3 --substep 3 -o $D/step-5-3.pdf
+# the 3D figure from the side, as a vector SVG
+$B export $S --pixel 5,3 --panel schematic --view side -o $D/schematic-side.svg
+# every sub-step of pixel (5, 3): the equations panel, one PDF page each, in Portuguese
+$B export $S --range 5,3:1..5,3:7 --every sub --panel equations --lang pt -o $D/pixel-5-3-pt.pdf
+# the picture being built along row 3, one frame per pixel, made into a GIF
+t=$(mktemp -d)
+$B export $S --range 0,3..15,3 --panel image --size 400x300 -o "$t/frame.png"
+convert -delay 40 -loop 0 "$t"/frame-*.png -layers Optimize $D/row-3.gif
+rm -rf "$t"

@@ -1,0 +1,153 @@
+/*
+ * save.c — app: the window's export keys, through draw/export.c.
+ *
+ * Layer: app. Depends on save.h, core/range.h, core/stepper.h, draw/layout.h.
+ */
+#include "app/save.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/range.h"
+#include "core/stepper.h"
+#include "draw/layout.h"
+
+/* The scene's file name without its folder and ".scene". */
+static void stem_of(const char *scene, char *buf, size_t n)
+{
+    const char *base = strrchr(scene, '/');
+    base = base ? base + 1 : scene;
+    size_t len = strlen(base);
+    if (len > 6 && strcmp(base + len - 6, ".scene") == 0)
+        len -= 6;
+    snprintf(buf, n, "%.*s", (int)len, base);
+}
+
+/* "x5-y3" for the pixel of position pos, "-s2" after it when only 2 of its
+ * sub-steps are done; "start" at position 0. */
+static void step_name(rs_stepper *st, long long pos, char *buf, size_t n)
+{
+    rs_stepper_seek(st, pos);
+    rs_progress p = rs_stepper_progress(st);
+    if (p.x < 0) {
+        snprintf(buf, n, "start");
+        return;
+    }
+    const long long done = pos - rs_stepper_pixel_begin(st, p.x, p.y);
+    if (p.written)
+        snprintf(buf, n, "x%d-y%d", p.x, p.y);
+    else
+        snprintf(buf, n, "x%d-y%d-s%lld", p.x, p.y, done);
+}
+
+/* Opens an export of the window's page to path, draws the positions given
+ * (none: the debugger's own frame), closes it. */
+static rs_status write_pages(const rs_save *s, const char *path, rs_stepper *st,
+                             const long long *pos, long npos, rs_error *e)
+{
+    rs_export_opts o = {s->format, RS_EXPORT_ALL, s->w, s->h, s->scale, pos != NULL, s->scene};
+    rs_export *x;
+    rs_status r = rs_export_open(&x, &o, path, e);
+    if (r != RS_OK)
+        return r;
+    rs_view v = *s->view;
+    v.note = NULL; /* the export's own message is not part of the picture */
+    if (!pos) {
+        r = rs_export_page(x, &v, NULL, e);
+    } else {
+        v.st = st;
+        for (long i = 0; i < npos && r == RS_OK; i++) {
+            rs_stepper_seek(st, pos[i]);
+            r = rs_export_page(x, &v, NULL, e);
+        }
+    }
+    if (r != RS_OK) {
+        rs_export_discard(x);
+        return r;
+    }
+    return rs_export_close(x, e);
+}
+
+static void say_error(const rs_error *e, char *msg, size_t n)
+{
+    char line[1024];
+    rs_error_format(e, line, sizeof line);
+    snprintf(msg, n, "%s", line);
+}
+
+rs_status rs_save_frame(const rs_save *s, char *msg, size_t n)
+{
+    rs_error e;
+    rs_stepper st;
+    const rs_debugger *d = s->dbg;
+    if (rs_stepper_init(&st, d->scene, d->reading, d->formula, &e) != RS_OK) {
+        say_error(&e, msg, n);
+        return RS_ERR_NOMEM;
+    }
+    char stem[256], step[64], path[4096];
+    stem_of(s->scene, stem, sizeof stem);
+    step_name(&st, d->st.pos, step, sizeof step);
+    rs_stepper_free(&st);
+    snprintf(path, sizeof path, "%s/%s-%s.%s", s->dir, stem, step, rs_format_name(s->format));
+    rs_status r = write_pages(s, path, NULL, NULL, 0, &e);
+    if (r == RS_OK)
+        snprintf(msg, n, RS_TR(s->view, "exported %s", "exportado %s"), path);
+    else
+        say_error(&e, msg, n);
+    return r;
+}
+
+rs_status rs_save_range(const rs_save *s, long long from, long long to, char *msg, size_t n)
+{
+    rs_error e;
+    rs_stepper st;
+    const rs_debugger *d = s->dbg;
+    if (from > to) {
+        long long t = from;
+        from = to;
+        to = t;
+    }
+    if (rs_stepper_init(&st, d->scene, d->reading, d->formula, &e) != RS_OK) {
+        say_error(&e, msg, n);
+        return RS_ERR_NOMEM;
+    }
+    /* one pixel's sub-steps, or one frame per pixel */
+    const long long pa = rs_stepper_pixel_at(&st, from > 0 ? from - 1 : 0);
+    const long long pb = rs_stepper_pixel_at(&st, to > 0 ? to - 1 : 0);
+    long long *pos = NULL;
+    long npos = 0;
+    rs_status r = rs_range_positions(&st, from, to, pa == pb ? RS_EVERY_SUB : RS_EVERY_PIXEL, &pos,
+                                     &npos, &e);
+    char stem[256], a[64], b[64], path[4096], first[4200];
+    stem_of(s->scene, stem, sizeof stem);
+    step_name(&st, from, a, sizeof a);
+    step_name(&st, to, b, sizeof b);
+    snprintf(path, sizeof path, "%s/%s-%s-to-%s.%s", s->dir, stem, a, b, rs_format_name(s->format));
+    if (r == RS_OK && npos > RS_SAVE_MAX_FRAMES) {
+        snprintf(msg, n,
+                 RS_TR(s->view, "%ld frames: more than %d, use raystep export --range",
+                       "%ld quadros: mais de %d, use raystep export --range"),
+                 npos, RS_SAVE_MAX_FRAMES);
+        r = RS_ERR_USAGE;
+    } else if (r == RS_OK) {
+        r = write_pages(s, path, &st, pos, npos, &e);
+        if (s->format == RS_FORMAT_PDF)
+            snprintf(first, sizeof first, "%s", path);
+        else
+            rs_export_numbered(path, 0, first, sizeof first);
+        if (r == RS_OK && s->format == RS_FORMAT_PDF)
+            snprintf(msg, n, RS_TR(s->view, "exported %ld pages: %s", "exportadas %ld páginas: %s"),
+                     npos, first);
+        else if (r == RS_OK)
+            snprintf(msg, n, RS_TR(s->view, "exported %ld files: %s …", "exportados %ld arquivos: %s …"),
+                     npos, first);
+        else
+            say_error(&e, msg, n);
+    } else {
+        say_error(&e, msg, n);
+    }
+    free(pos);
+    rs_stepper_free(&st);
+    return r;
+}
