@@ -72,7 +72,7 @@ static rs_status write_pages(const rs_save *s, const char *path, rs_stepper *st,
 static void say_error(const rs_error *e, char *msg, size_t n)
 {
     char line[1024];
-    rs_error_format(e, line, sizeof line);
+    rs_error_format_tr(e, rs_tr, line, sizeof line);
     snprintf(msg, n, "%s", line);
 }
 
@@ -92,7 +92,7 @@ rs_status rs_save_frame(const rs_save *s, char *msg, size_t n)
     snprintf(path, sizeof path, "%s/%s-%s.%s", s->dir, stem, step, rs_format_name(s->format));
     rs_status r = write_pages(s, path, NULL, NULL, 0, &e);
     if (r == RS_OK)
-        snprintf(msg, n, RS_TR(s->view, "exported %s", "exportado %s"), path);
+        snprintf(msg, n, RS_TR(s->view, "exported %s"), path);
     else
         say_error(&e, msg, n);
     return r;
@@ -126,8 +126,7 @@ rs_status rs_save_range(const rs_save *s, long long from, long long to, char *ms
     snprintf(path, sizeof path, "%s/%s-%s-to-%s.%s", s->dir, stem, a, b, rs_format_name(s->format));
     if (r == RS_OK && npos > RS_SAVE_MAX_FRAMES) {
         snprintf(msg, n,
-                 RS_TR(s->view, "%ld frames: more than %d, use raystep export --range",
-                       "%ld quadros: mais de %d, use raystep export --range"),
+                 RS_TR(s->view, "%ld frames: more than %d, use raystep export --range"),
                  npos, RS_SAVE_MAX_FRAMES);
         r = RS_ERR_USAGE;
     } else if (r == RS_OK) {
@@ -137,10 +136,10 @@ rs_status rs_save_range(const rs_save *s, long long from, long long to, char *ms
         else
             rs_export_numbered(path, 0, first, sizeof first);
         if (r == RS_OK && s->format == RS_FORMAT_PDF)
-            snprintf(msg, n, RS_TR(s->view, "exported %ld pages: %s", "exportadas %ld páginas: %s"),
+            snprintf(msg, n, RS_TR(s->view, "exported %ld pages: %s"),
                      npos, first);
         else if (r == RS_OK)
-            snprintf(msg, n, RS_TR(s->view, "exported %ld files: %s …", "exportados %ld arquivos: %s …"),
+            snprintf(msg, n, RS_TR(s->view, "exported %ld files: %s …"),
                      npos, first);
         else
             say_error(&e, msg, n);

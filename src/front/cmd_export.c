@@ -109,11 +109,6 @@ static int take_value(export_args *a, int argc, char **argv, int *i)
             a->theme = RS_THEME_DARK;
         else
             goto bad;
-    } else if ((v = value_of("--lang", argc, argv, i, &missing))) {
-        int l = rs_lang_parse(v);
-        if (l < 0)
-            goto bad;
-        a->lang = (rs_lang)l;
     } else if ((v = value_of("--view", argc, argv, i, &missing))) {
         static const char *const names[RS_PRESET_COUNT] = {"behind", "side", "top"};
         a->preset = -1;
@@ -146,12 +141,12 @@ bad:
 /* Reads the command line. Returns 1, or reports the problem and returns 0. */
 static int parse_args(export_args *a, int argc, char **argv)
 {
-    char msg[512];
+    rs_error msg;
     for (int i = 0; i < argc;) {
         const char *arg = argv[i];
-        rs_take t = rs_options_take(&a->reading, argc, argv, &i, msg, sizeof msg);
+        rs_take t = rs_options_take(&a->reading, argc, argv, &i, &msg);
         if (t == RS_TAKE_ERROR) {
-            rs_report("%s", msg);
+            rs_report_error(&msg);
             return 0;
         }
         if (t == RS_TAKE_YES)
@@ -270,8 +265,11 @@ static int write_pages(const export_args *a, rs_stepper *st, const long long *po
     }
     if (s == RS_OK)
         return RS_EXIT_OK;
-    rs_error_format(&e, line, sizeof line);
-    rs_report("%s%s", line, n > 1 ? " (no file of the range was written)" : "");
+    rs_error_format_tr(&e, rs_tr, line, sizeof line);
+    if (n > 1)
+        rs_report("%s (no file of the range was written)", line);
+    else
+        rs_report_error(&e);
     return s == RS_ERR_USAGE ? RS_EXIT_INPUT : RS_EXIT_IO;
 }
 
@@ -279,7 +277,8 @@ int rs_cmd_export(int argc, char **argv)
 {
     export_args a = {.reading = rs_options_default(), .every = RS_EVERY_PIXEL, .format = -1,
                      .panel = RS_EXPORT_ALL, .scale = 1, .theme = RS_THEME_LIGHT,
-                     .lang = RS_LANG_EN, .preset = -1, .font_scale = 1};
+                     .lang = rs_lang_current(), /* main() took --lang */
+                     .preset = -1, .font_scale = 1};
     if (!parse_args(&a, argc, argv))
         return RS_EXIT_INPUT;
 
@@ -299,7 +298,9 @@ int rs_cmd_export(int argc, char **argv)
     long long *pos = NULL;
     long n = 0;
     if (positions(&a, &st, &pos, &n, &e) != RS_OK) {
-        rs_report("export: %s", e.msg);
+        char m[sizeof e.msg * 2];
+        rs_error_text(&e, rs_tr, m, sizeof m);
+        rs_report("export: %s", m);
         status = e.msg[0] && strstr(e.msg, "memory") ? RS_EXIT_IO : RS_EXIT_INPUT;
     } else {
         rs_view v;

@@ -176,7 +176,7 @@ Test(save, the_key_help_lists_the_export_keys)
         int found = 0;
         for (int i = 0; i < rs_key_help_count; i++)
             found |= rs_key_help_table[i].keys && strcmp(rs_key_help_table[i].keys, keys[k]) == 0 &&
-                     rs_key_help_table[i].pt;
+                     rs_key_help_table[i].what;
         cr_expect(found, "%s is in the key help", keys[k]);
     }
 }
