@@ -22,6 +22,7 @@
 #include <unistd.h>
 
 #include "app/keys.h"
+#include "app/save.h"
 #include "app/window.h"
 #include "core/debugger.h"
 #include "core/scene.h"
@@ -47,6 +48,8 @@ typedef struct app_opts {
     int width, height;      /* --size WxH; 0: the default */
     int bench;              /* --bench N: N timed steps per window size, then exit */
     int theme, lang;        /* --theme dark|light, --lang en|pt; −1: the default */
+    const char *export_dir; /* --export-dir DIR: where Ctrl+S and Ctrl+Shift+S write; "." */
+    rs_format export_format; /* --export-format png|svg|pdf; png */
 } app_opts;
 
 struct rs_app {
@@ -64,6 +67,8 @@ struct rs_app {
     char note[640];  /* the status bar's run-state text */
     char error[512]; /* why the last action failed, until the next one */
     char said[160];  /* what the last breakpoint action did, until the next action */
+    char told[640];  /* what the last export wrote, or why not, until the next action */
+    long long mark;  /* position marked for a range export (Ctrl+M), −1 if none */
 };
 
 static double ms_since(Uint64 t0)
@@ -158,6 +163,8 @@ static int parse_opts(app_opts *o, int argc, char **argv)
     o->reading = rs_reading_fixed();
     o->formula = RS_FORMULA_STABLE;
     o->theme = o->lang = -1;
+    o->export_dir = ".";
+    o->export_format = RS_FORMAT_PNG;
     int have_scene = 0;
     for (int i = 0; i < argc; i++) {
         const char *opt = argv[i], *v = NULL, *valid = "";
@@ -203,6 +210,19 @@ static int parse_opts(app_opts *o, int argc, char **argv)
                 valid = "en, pt";
                 goto bad;
             }
+        } else if ((v = value_of("--export-dir", argc, argv, &i, &missing))) {
+            if (!*v) {
+                valid = "a folder";
+                goto bad;
+            }
+            o->export_dir = v;
+        } else if ((v = value_of("--export-format", argc, argv, &i, &missing))) {
+            int f = rs_format_parse(v);
+            if (f < 0) {
+                valid = "png, svg, pdf";
+                goto bad;
+            }
+            o->export_format = (rs_format)f;
         } else if (missing) {
             fprintf(stderr, _("raystep: %s needs a value\n"), opt);
             return 2;
@@ -288,6 +308,8 @@ static void update_note(rs_app *a)
         snprintf(b, n, "%s", a->error);
     } else if (a->said[0]) {
         snprintf(b, n, "%s", a->said);
+    } else if (a->told[0]) {
+        snprintf(b, n, "%s", a->told);
     } else if (v->confirm_quit) {
         snprintf(b, n, "%s", RS_TR(v, "quit? Esc again quits, any other key stays"));
     } else if (d->running && !d->animate) {
@@ -325,6 +347,12 @@ static void update_note(rs_app *a)
         }
     }
     breaks_note(a, b + strlen(b), n - strlen(b));
+    if (a->mark >= 0 && strlen(b) + 40 < n) {
+        rs_stepper *st = &a->dbg.st;
+        const long long p = rs_stepper_pixel_at(st, a->mark > 0 ? a->mark - 1 : 0);
+        snprintf(b + strlen(b), n - strlen(b), RS_TR(v, " · mark: (%lld, %lld)"),
+                 p % st->cam.d.Tx, p / st->cam.d.Tx);
+    }
     a->view.note = a->note;
 }
 
@@ -339,6 +367,51 @@ static rs_rect panel_of(rs_app *a, int panel)
 }
 
 static double clamp(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
+
+/* The window's export settings, for the frame as shown now. */
+static rs_save save_of(rs_app *a)
+{
+    int lw, lh;
+    double scale;
+    rs_window_size(&a->win, &lw, &lh, &scale);
+    rs_save s = {a->o.scene, a->o.export_dir, a->o.export_format, &a->dbg, &a->view, lw, lh,
+                 scale > 0 ? scale : 1};
+    return s;
+}
+
+/* Ctrl+M, Ctrl+S, Ctrl+Shift+S: mark, export the frame, export the range.
+ * The status bar says what was written, or why not (a->told). */
+static rs_status apply_export(rs_app *a, const rs_action *act)
+{
+    const rs_view *v = &a->view;
+    rs_save s = save_of(a);
+    rs_status st = RS_OK;
+    switch (act->kind) {
+    case RS_ACT_MARK:
+        a->mark = a->mark == a->dbg.st.pos ? -1 : a->dbg.st.pos;
+        snprintf(a->told, sizeof a->told, "%s",
+                 a->mark < 0 ? RS_TR(v, "mark removed")
+                             : RS_TR(v, "marked: Ctrl+Shift+S exports from here to where you stop"));
+        break;
+    case RS_ACT_EXPORT_FRAME:
+        st = rs_save_frame(&s, a->told, sizeof a->told);
+        break;
+    default:
+        if (a->mark < 0) {
+            snprintf(a->told, sizeof a->told, "%s",
+                     RS_TR(v, "no mark: Ctrl+M marks where the range starts"));
+            st = RS_ERR_USAGE;
+        } else {
+            st = rs_save_range(&s, a->mark, a->dbg.st.pos, a->told, sizeof a->told);
+        }
+        break;
+    }
+    if (st != RS_OK) { /* shown as the failure it is, and reported by --actions */
+        snprintf(a->error, sizeof a->error, "%.*s", (int)sizeof a->error - 1, a->told);
+        a->told[0] = '\0';
+    }
+    return st;
+}
 
 /* Applies an action that only changes what is shown. */
 static void apply_view(rs_app *a, const rs_action *act)
@@ -442,11 +515,15 @@ int rs_app_apply(rs_app *a, const rs_action *act)
     }
     if (asked)
         return RS_OK; /* the key answered the question; it does nothing else */
+    a->told[0] = '\0';
+    a->said[0] = '\0';
+    if (act->kind == RS_ACT_MARK || act->kind == RS_ACT_EXPORT_FRAME ||
+        act->kind == RS_ACT_EXPORT_RANGE)
+        return apply_export(a, act);
     if (rs_action_is_view(act->kind)) {
         apply_view(a, act);
         return RS_OK;
     }
-    a->said[0] = '\0';
     const int had = a->dbg.npixel;
     rs_status st = rs_debugger_apply(&a->dbg, act);
     if (st != RS_OK)
@@ -678,6 +755,7 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     }
     rs_view_init(&a->view);
     a->ptr.panel = -1;
+    a->mark = -1;
     a->view.st = &a->dbg.st;
     a->view.dbg = &a->dbg;
     if (a->o.theme >= 0)

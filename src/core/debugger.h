@@ -72,6 +72,9 @@ typedef enum rs_action_kind {
     RS_ACT_THEME,           /* T */
     RS_ACT_HELP,            /* '?', F1 */
     RS_ACT_LANGUAGE,        /* L */
+    RS_ACT_MARK,            /* mark this position as one end of the range to export (Ctrl+M) */
+    RS_ACT_EXPORT_FRAME,    /* write the frame shown into the export folder (Ctrl+S) */
+    RS_ACT_EXPORT_RANGE,    /* write the steps from the mark to here (Ctrl+Shift+S) */
     RS_ACT_MAXIMIZE,        /* panel `index` over the whole window, or back; <0: the one under the pointer (M) */
     RS_ACT_EQ_SCROLL,       /* scroll the equations by dy lines, + down (wheel, Ctrl+PgDn, Ctrl+PgUp) */
     RS_ACT_EQ_EXPAND,       /* missed objects: one line each, or their equations in full (X) */

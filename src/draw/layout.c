@@ -328,6 +328,10 @@ const rs_key_help rs_key_help_table[] = {
     {"F  T  L", N_("fullscreen / theme / language")},
     {"?  F1", N_("this help")},
     {"Esc  Ctrl+Q", N_("close help, fullscreen, a panel; ask, then quit / quit")},
+    {NULL, N_("Export (into --export-dir)")},
+    {"Ctrl+S", N_("this frame, as a file")},
+    {"Ctrl+M", N_("mark this step")},
+    {"Ctrl+Shift+S", N_("the steps from the mark to here")},
 };
 const int rs_key_help_count = (int)(sizeof rs_key_help_table / sizeof rs_key_help_table[0]);
 
