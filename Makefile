@@ -1,6 +1,6 @@
 # raystep — the ray-casting lecture as a step-by-step visual debugger.
 #
-# Targets: all (default) run test bench install uninstall clean check-layers deps pot
+# Targets: all (default) run test bench install uninstall deb clean check-layers deps pot
 # Settings come first; every library is found with pkg-config; missing Debian
 # packages are installed by `make deps`, which every other target runs first.
 
@@ -10,12 +10,15 @@ PREFIX   ?= /usr/local
 DESTDIR  ?=
 SAN      ?=            # SAN=1: AddressSanitizer + UndefinedBehaviorSanitizer build
 VERSION  := 0.1.0
+# The desktop entry's, the icon's and the AppStream id (files in data/).
+APP_ID   := io.github.raystep.Raystep
 SCENE    ?= scenes/lecture.scene
 
 # Debian packages: libraries to build with, then tools the tests use.
 DEB_BUILD := pkg-config libsdl2-dev libcairo2-dev libpango1.0-dev liblua5.4-dev \
              libjansson-dev libcriterion-dev fonts-dejavu-core gettext
-DEB_TEST  := xvfb xauth poppler-utils librsvg2-bin imagemagick libxml2-utils
+DEB_TEST  := xvfb xauth poppler-utils librsvg2-bin imagemagick libxml2-utils \
+             desktop-file-utils appstream dpkg-dev
 PKGS      := sdl2 cairo pangocairo lua5.4 jansson
 
 WARN     := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
@@ -60,7 +63,7 @@ XGETTEXT  := xgettext --from-code=UTF-8 --language=C --add-comments=TRANSLATORS:
              --package-name=raystep --package-version=$(VERSION) --sort-by-file \
              --no-wrap $(XGETTEXT_KEYS)
 
-.PHONY: all run test bench install uninstall clean check-layers deps pot
+.PHONY: all run test bench install uninstall deb clean check-layers deps pot
 all: deps $(BIN) $(MO)
 
 # ---- set-up -----------------------------------------------------------------
@@ -148,13 +151,46 @@ install: all
 	for m in $(MO); do l=$${m#$(BUILD)/locale/}; l=$${l%%/*}; \
 	  install -d $(DESTDIR)$(PREFIX)/share/locale/$$l/LC_MESSAGES && \
 	  install -m 644 $$m $(DESTDIR)$(PREFIX)/share/locale/$$l/LC_MESSAGES/raystep.mo || exit 1; done
+	install -d $(DESTDIR)$(PREFIX)/share/applications $(DESTDIR)$(PREFIX)/share/metainfo \
+	  $(DESTDIR)$(PREFIX)/share/icons/hicolor/scalable/apps
+	install -m 644 data/$(APP_ID).desktop $(DESTDIR)$(PREFIX)/share/applications/
+	install -m 644 data/$(APP_ID).metainfo.xml $(DESTDIR)$(PREFIX)/share/metainfo/
+	install -m 644 data/$(APP_ID).svg $(DESTDIR)$(PREFIX)/share/icons/hicolor/scalable/apps/
 
 uninstall:
 	rm -f $(DESTDIR)$(PREFIX)/bin/raystep $(DESTDIR)$(PREFIX)/share/man/man1/raystep.1
+	rm -f $(DESTDIR)$(PREFIX)/share/applications/$(APP_ID).desktop \
+	  $(DESTDIR)$(PREFIX)/share/metainfo/$(APP_ID).metainfo.xml \
+	  $(DESTDIR)$(PREFIX)/share/icons/hicolor/scalable/apps/$(APP_ID).svg
 	rm -rf $(DESTDIR)$(PREFIX)/share/raystep
 	for p in $(PO_SRC); do l=$${p#po/}; rm -f $(DESTDIR)$(PREFIX)/share/locale/$${l%.po}/LC_MESSAGES/raystep.mo; done
 
+# A Debian package for lab machines (`apt install ./raystep_*.deb`): a build
+# for PREFIX=/usr in its own folder, installed into a staging tree; Depends
+# are the libraries the binary links, as dpkg-shlibdeps finds them, and the
+# font the panels are set in.
+DEB_ARCH  = $(shell dpkg --print-architecture 2>/dev/null)
+DEB_FILE  = $(BUILD)/raystep_$(VERSION)_$(DEB_ARCH).deb
+deb: deps
+	rm -rf build-deb/stage
+	$(MAKE) BUILD=build-deb PREFIX=/usr DESTDIR=$(CURDIR)/build-deb/stage install
+	mkdir -p build-deb/stage/DEBIAN build-deb/shlibs/debian $(BUILD)
+	printf 'Source: raystep\n\nPackage: raystep\nArchitecture: any\n' >build-deb/shlibs/debian/control
+	cd build-deb/shlibs && dpkg-shlibdeps -O $(CURDIR)/build-deb/stage/usr/bin/raystep \
+	  | sed -n 's/^shlibs:Depends=//p' >../depends
+	test -s build-deb/depends
+	{ echo "Package: raystep"; echo "Version: $(VERSION)"; echo "Architecture: $(DEB_ARCH)"; \
+	  echo "Maintainer: raystep <raystep@localhost>"; \
+	  echo "Depends: $$(cat build-deb/depends), fonts-dejavu-core"; \
+	  echo "Section: education"; echo "Priority: optional"; \
+	  echo "Installed-Size: $$(du -sk build-deb/stage/usr | cut -f1)"; \
+	  echo "Description: the ray-casting lecture as a step-by-step visual debugger"; \
+	  echo " raystep runs the ray-casting lecture one ray at a time: the picture built"; \
+	  echo " pixel by pixel, the lecture's figure in 3D with the current ray, the scan"; \
+	  echo " loop and the intersection equations with live numbers."; } >build-deb/stage/DEBIAN/control
+	dpkg-deb --root-owner-group --build build-deb/stage $(DEB_FILE)
+
 clean:
-	rm -rf build build-san
+	rm -rf build build-san build-deb
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

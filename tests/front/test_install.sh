@@ -1,0 +1,67 @@
+#!/bin/sh
+# tests/front/test_install.sh — raystep installed as a desktop application:
+# `make install` into a DESTDIR puts the program, its man page, scenes,
+# lessons, translations, desktop entry, icon and AppStream metadata in place,
+# each valid for its validator; the installed program finds its default
+# scene from any folder; `make deb` builds a package that declares its
+# dependencies and holds the same files. Prints TAP lines.
+BIN=${RAYSTEP:-build/raystep}
+OUT=${BUILD:-build}/test-logs/install
+ID=io.github.raystep.Raystep
+rm -rf "$OUT"; mkdir -p "$OUT"
+OUT=$(cd "$OUT" && pwd)
+DEST=$OUT/dest
+LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0}
+export LSAN_OPTIONS
+n=0
+check() { # check DESCRIPTION COMMAND...: one TAP line for the command's status
+  d=$1; shift
+  n=$((n + 1))
+  if "$@" >"$OUT/$n.log" 2>&1; then echo "ok $n - $d"; else echo "not ok $n - $d"; sed 's/^/# /' "$OUT/$n.log"; fi
+}
+for tool in desktop-file-validate appstreamcli dpkg-deb dpkg-shlibdeps xmllint; do
+  command -v $tool >/dev/null 2>&1 || { echo "not ok 1 - $tool is not installed (make deps installs it)"; exit 0; }
+done
+
+install_it() { make -s --no-print-directory install DESTDIR="$DEST" PREFIX=/usr/local BUILD="${BUILD:-build}"; }
+has_files() { # the files a desktop installs, under the prefix $1
+  for f in bin/raystep share/man/man1/raystep.1 share/raystep/scenes/lecture.scene \
+           share/raystep/scenes/lecture-16x12.scene share/applications/$ID.desktop \
+           share/metainfo/$ID.metainfo.xml share/icons/hicolor/scalable/apps/$ID.svg \
+           share/locale/pt_BR/LC_MESSAGES/raystep.mo; do
+    [ -f "$1/$f" ] || { echo "missing $1/$f"; return 1; }
+  done
+  for l in lessons/*.lua; do
+    [ -e "$l" ] || continue
+    [ -f "$1/share/raystep/$l" ] || { echo "missing lesson $l"; return 1; }
+  done
+  find "$1" -type f | sed "s|^$1/||" | sort
+}
+desktop_ok() { out=$(desktop-file-validate "$1" 2>&1); echo "$out"; [ -z "$out" ]; }
+appstream_ok() { appstreamcli validate --no-net "$1"; }
+icon_ok() { xmllint --noout "$1" && { ! command -v rsvg-convert >/dev/null || rsvg-convert -w 64 "$1" -o "$OUT/icon.png"; }; }
+runs_from_elsewhere() { # the installed program, from /tmp, opens the installed default scene
+  (cd /tmp && SDL_VIDEODRIVER=dummy "$1/bin/raystep" --size 320x240 --actions End --screenshot "$OUT/installed.png") &&
+    [ -s "$OUT/installed.png" ]
+}
+build_deb() { make -s --no-print-directory deb BUILD="${BUILD:-build}" && ls "${BUILD:-build}"/raystep_*.deb; }
+deb_depends() { # Depends names the libraries the window links and the font it is set in
+  dep=$(dpkg-deb -f "${BUILD:-build}"/raystep_*.deb Depends); echo "Depends: $dep"
+  for p in libc6 libsdl2-2.0-0 libcairo2 libpango-1.0-0 libpangocairo-1.0-0 libjansson4 fonts-dejavu-core; do
+    echo "$dep" | grep -q "$p" || { echo "no $p"; return 1; }
+  done
+}
+deb_files() { # the package unpacked in a clean folder holds the same tree under /usr, and runs
+  rm -rf "$OUT/deb"; dpkg-deb -x "${BUILD:-build}"/raystep_*.deb "$OUT/deb" && has_files "$OUT/deb/usr" &&
+    runs_from_elsewhere "$OUT/deb/usr"
+}
+
+check "make install into a DESTDIR" install_it
+check "it installs the program, man page, scenes, lessons, translation, desktop entry, icon and metainfo" has_files "$DEST/usr/local"
+check "the desktop entry is valid for desktop-file-validate, with no hint" desktop_ok "$DEST/usr/local/share/applications/$ID.desktop"
+check "the AppStream metadata is valid for appstreamcli" appstream_ok "$DEST/usr/local/share/metainfo/$ID.metainfo.xml"
+check "the icon is a well-formed SVG that renders" icon_ok "$DEST/usr/local/share/icons/hicolor/scalable/apps/$ID.svg"
+check "the installed program finds its default scene from another folder" runs_from_elsewhere "$DEST/usr/local"
+check "make deb builds a Debian package" build_deb
+check "the package declares its dependencies" deb_depends
+check "the package holds every file, and runs from where it unpacks" deb_files
