@@ -96,40 +96,46 @@ void rs_export_numbered(const char *path, int index, char *buf, size_t n)
 
 /* ---- drawing a page ------------------------------------------------------------ */
 
-/* The caption band: the text wrapped to the page's width, in the page's
- * lower part; returns its height (0 without a caption), at most a third of
- * the page, drawing it only when draw is set. */
+/* The caption band: the text wrapped to the page's width along the page's
+ * bottom, at most MAX_CAPTION of the page's height (the text gets smaller
+ * until it fits, down to a legible minimum, and is clipped below that).
+ * Draws it and returns its height (0 without a caption). */
+#define MAX_CAPTION 0.4
+#define MIN_CAPTION_EM 9.0
 static double caption_band(cairo_t *cr, const rs_export_opts *o, const rs_view *v,
-                           const char *caption, int draw)
+                           const char *caption)
 {
     if (!caption || !*caption)
         return 0;
     const rs_theme *t = rs_theme_get(v->theme);
-    const double em = fmax(12, fmin(o->w / 48, o->h / 24)) * (v->font_scale > 0 ? v->font_scale : 1);
-    const double pad = em * 0.8;
-    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, em, caption, 1);
-    if (!l)
-        return 0;
-    pango_layout_set_width(l, (int)((o->w - 2 * pad) * PANGO_SCALE));
-    pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
-    double tw, th;
-    rs_text_extent(l, &tw, &th);
-    const double band = fmin(th + 2 * pad, o->h / 3);
-    if (draw) {
-        cairo_save(cr);
-        cairo_rectangle(cr, 0, o->h - band, o->w, band);
-        cairo_clip(cr);
-        rs_theme_rgb(cr, t->border);
-        cairo_set_line_width(cr, 1);
-        cairo_move_to(cr, pad, o->h - band + 0.5);
-        cairo_line_to(cr, o->w - pad, o->h - band + 0.5);
-        cairo_stroke(cr);
-        rs_theme_rgb(cr, t->fg);
-        cairo_move_to(cr, pad, o->h - band + pad);
-        pango_cairo_show_layout(cr, l);
-        cairo_restore(cr);
+    double em = fmax(12, fmin(o->w / 48, o->h / 24)) * (v->font_scale > 0 ? v->font_scale : 1);
+    PangoLayout *l = NULL;
+    double pad, th;
+    for (;;) {
+        pad = em * 0.8;
+        l = rs_text_layout(cr, RS_FONT_SANS, em, caption, 1);
+        if (!l)
+            return 0;
+        pango_layout_set_width(l, (int)((o->w - 2 * pad) * PANGO_SCALE));
+        pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
+        rs_text_extent(l, NULL, &th);
+        if (th + 2 * pad <= o->h * MAX_CAPTION || em <= MIN_CAPTION_EM)
+            break;
+        em = fmax(MIN_CAPTION_EM, em * 0.9);
     }
-    pango_layout_set_wrap(l, PANGO_WRAP_WORD);
+    const double band = fmin(th + 2 * pad, o->h * MAX_CAPTION);
+    cairo_save(cr);
+    cairo_rectangle(cr, 0, o->h - band, o->w, band);
+    cairo_clip(cr);
+    rs_theme_rgb(cr, t->border);
+    cairo_set_line_width(cr, 1);
+    cairo_move_to(cr, pad, o->h - band + 0.5);
+    cairo_line_to(cr, o->w - pad, o->h - band + 0.5);
+    cairo_stroke(cr);
+    rs_theme_rgb(cr, t->fg);
+    cairo_move_to(cr, pad, o->h - band + pad);
+    pango_cairo_show_layout(cr, l);
+    cairo_restore(cr);
     return band;
 }
 
@@ -154,7 +160,7 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
     const rs_theme *t = rs_theme_get(v.theme);
     rs_theme_rgb(cr, t->bg);
     cairo_paint(cr);
-    const double band = caption_band(cr, o, &v, caption, 1);
+    const double band = caption_band(cr, o, &v, caption);
     const double h = o->h - band;
     if (o->panel == RS_EXPORT_ALL) {
         rs_draw_window(cr, o->w, h, &v);

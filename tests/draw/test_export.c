@@ -21,6 +21,7 @@
  */
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -244,4 +245,31 @@ Test(export, full_disk_leaves_nothing)
         rs_export_discard(x);
     cr_expect_eq(st, RS_ERR_IO);
     cr_expect_str_eq(e.msg, "cannot write: No space left on device");
+}
+
+/* A caption (a lesson's narration) is text on the page, below the panels,
+ * wrapped and made smaller until it fits: all of a long one can be read
+ * back from the PDF. */
+Test(export, a_caption_is_text_below_the_panels)
+{
+    if (!have("pdftotext"))
+        cr_skip_test("pdftotext (poppler-utils) is missing");
+    rs_export_opts o = {RS_FORMAT_PDF, RS_EXPORT_ALL, 1280, 720, 1, 1, "caption"};
+    char path[128], long_text[2048] = "";
+    snprintf(path, sizeof path, "%s/c.pdf", dir);
+    for (int i = 0; i < 30; i++)
+        snprintf(long_text + strlen(long_text), sizeof long_text - strlen(long_text),
+                 "Sentence %d of the narration &amp; its words. ", i + 1);
+    rs_export *x;
+    rs_error e;
+    cr_assert_eq(rs_export_open(&x, &o, path, &e), RS_OK, "%s", e.msg);
+    cr_assert_eq(rs_export_page(x, &f.view, "The ray V = VV0 + (x+½)·DXTF", &e), RS_OK);
+    cr_assert_eq(rs_export_page(x, &f.view, long_text, &e), RS_OK);
+    cr_assert_eq(rs_export_close(x, &e), RS_OK, "%s", e.msg);
+    char cmd[640];
+    snprintf(cmd, sizeof cmd,
+             "pdftotext -f 1 -l 1 '%s' - | grep -q 'The ray V = VV0 + (x+½)·DXTF' && "
+             "pdftotext -f 2 -l 2 -raw '%s' - | tr '\\n' ' ' | grep -q 'Sentence 30 of the narration & its'",
+             path, path);
+    cr_expect_eq(system(cmd), 0, "%s", cmd);
 }

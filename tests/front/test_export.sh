@@ -82,6 +82,13 @@ usage_errors() {
   [ ! -e "$T/x.png" ] && [ ! -e "$T/x.gif" ]
   ex -o "$T/x.png" --pixel 5,3 --substep 8 2>&1 | grep -q 'pixel (5, 3) has 7 sub-steps, not 8'
 }
+# progress on a terminal only: through script(1)'s pseudo-terminal, and not into a pipe
+progress() {
+  command -v script >/dev/null || return 0
+  script -qec "$BIN export $SCENE --range 0,0..15,0 -o $T/p.pdf" /dev/null | tr '\r' '\n' |
+    grep -q 'raystep: export: 16/16 ' &&
+  [ -z "$(ex --range 0,0..15,0 -o "$T/p.pdf" 2>&1)" ]
+}
 mkdir "$T/out"
 touch "$T/out/regular"
 under_a_file() { fails_cleanly "Not a directory" "$T/out" -o "$T/out/regular/x.png"; }
@@ -114,3 +121,4 @@ check "a path under a regular file fails cleanly" under_a_file
 check "a path in /proc fails cleanly" in_proc
 check "a full disk (/dev/full) fails cleanly in every format" full_disk
 check "an existing file is replaced whole" replaces_whole
+check "a range reports its progress on a terminal, and only there" progress
