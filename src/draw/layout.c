@@ -28,6 +28,7 @@ void rs_view_init(rs_view *v)
     v->zoom = 1;
     v->pan_x = v->pan_y = -1;
     v->frame_ms = -1;
+    v->maximized = -1;
     rs_view_preset(v, RS_PRESET_BEHIND);
 }
 
@@ -113,6 +114,27 @@ int rs_layout_hit(double w, double h, double mx, double my)
 {
     for (int p = 0; p < RS_PANEL_COUNT; p++) {
         rs_rect r = rs_layout_panel(w, h, p);
+        if (mx >= r.x && mx < r.x + r.w && my >= r.y && my < r.y + r.h)
+            return p;
+    }
+    return -1;
+}
+
+rs_rect rs_layout_view_panel(const rs_view *v, double w, double h, int panel)
+{
+    const int m = v ? v->maximized : -1;
+    if (m < 0 || m >= RS_PANEL_STATUS || panel == RS_PANEL_STATUS)
+        return rs_layout_panel(w, h, panel);
+    if (panel != m)
+        return (rs_rect){0, 0, 0, 0};
+    const double g = fmax(4, fmin(w, h) / 160);
+    return (rs_rect){g, g, w - 2 * g, h - status_height(h) - 2 * g};
+}
+
+int rs_layout_view_hit(const rs_view *v, double w, double h, double mx, double my)
+{
+    for (int p = 0; p < RS_PANEL_COUNT; p++) {
+        rs_rect r = rs_layout_view_panel(v, w, h, p);
         if (mx >= r.x && mx < r.x + r.w && my >= r.y && my < r.y + r.h)
             return p;
     }
@@ -275,14 +297,14 @@ const rs_key_help rs_key_help_table[] = {
     {"F11  .", N_("step into: one sub-step")},
     {"F10  →  PgDn", N_("next pixel (step over)")},
     {"Shift+F11", N_("step out: finish the pixel")},
-    {"↓  End", N_("to the end of the row / frame")},
+    {"↓  End", N_("the same pixel a row down / to the end of the frame")},
     {"Backspace  ,", N_("one sub-step back")},
     {"Shift+F10  ←  PgUp", N_("one pixel back")},
-    {"↑  Home", N_("back a row / to the start")},
+    {"↑  Home", N_("the same pixel a row up / to the start")},
     {NULL, N_("Running")},
-    {"F5", N_("run / continue")},
-    {N_("Space  P"), N_("run or pause / pause")},
-    {"+  -", N_("faster / slower")},
+    {"F5", N_("full speed to a breakpoint or the frame's end; any key stops")},
+    {N_("A  Space  P"), N_("animate: a slow run / animate or pause / pause")},
+    {"+  -", N_("animation faster / slower")},
     {N_("click"), N_("run to the pixel clicked")},
     {NULL, N_("The lecture's reading")},
     {"1  2  3  4", N_("slip: row-reset, upside-down, square-screen, corner-rays")},
@@ -298,11 +320,14 @@ const rs_key_help rs_key_help_table[] = {
     {N_("Ctrl+arrows  drag"), N_("pan the picture")},
     {N_("Shift+arrows  drag"), N_("turn the 3D view")},
     {"Shift+[  Shift+]", N_("zoom the 3D view")},
+    {"M", N_("the panel under the pointer over the whole window / back")},
+    {N_("wheel  Ctrl+PgDn  Ctrl+PgUp"), N_("scroll the equations")},
+    {"X", N_("missed objects: one line each / in full")},
     {"V  R", N_("next preset view / reset")},
     {"Ctrl+=  Ctrl+-  Ctrl+0", N_("text larger / smaller / normal")},
     {"F  T  L", N_("fullscreen / theme / language")},
     {"?  F1", N_("this help")},
-    {"Esc  Ctrl+Q", N_("close help / quit")},
+    {"Esc  Ctrl+Q", N_("close help, fullscreen, a panel; ask, then quit / quit")},
     {NULL, N_("Export (into --export-dir)")},
     {"Ctrl+S", N_("this frame, as a file")},
     {"Ctrl+M", N_("mark this step")},
@@ -377,6 +402,27 @@ void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
     }
 }
 
+/* A one-line question in a box at the middle of r, over everything. */
+void rs_draw_ask(cairo_t *cr, rs_rect r, const rs_view *v, const char *question)
+{
+    const rs_theme *t = rs_theme_get(v->theme);
+    char esc[512];
+    rs_text_escape(question, esc, sizeof esc);
+    double px = fmax(12, fmin(r.h / 24, r.w / 40)) * (v->font_scale > 0 ? fmin(v->font_scale, 1.5) : 1), tw, th;
+    rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, esc, 1), &tw, &th);
+    if (tw > r.w * 0.9) {
+        px *= r.w * 0.9 / tw;
+        rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, esc, 1), &tw, &th);
+    }
+    const double bw = tw + px * 2, bh = th + px * 1.4, bx = r.x + (r.w - bw) / 2, by = r.y + (r.h - bh) / 2;
+    rounded(cr, bx, by, bw, bh, px * 0.5);
+    rs_theme_rgb(cr, t->panel);
+    cairo_fill_preserve(cr);
+    rs_theme_stroke_style(cr, t, RS_ROLE_CURRENT, 2);
+    cairo_stroke(cr);
+    rs_text(cr, RS_FONT_SANS, px, bx + px, by + px * 0.7, 0, t->fg, esc);
+}
+
 /* ---- the window ------------------------------------------------------------------ */
 
 void rs_draw_window(cairo_t *cr, double w, double h, const rs_view *v)
@@ -394,10 +440,16 @@ void rs_draw_window(cairo_t *cr, double w, double h, const rs_view *v)
         [RS_PANEL_STATUS] = rs_draw_status,
     };
     for (int p = 0; p < RS_PANEL_COUNT; p++) {
+        const rs_rect r = rs_layout_view_panel(v, w, h, p);
+        if (r.w <= 0 || r.h <= 0)
+            continue;
         cairo_save(cr);
-        draw[p](cr, rs_layout_panel(w, h, p), v);
+        draw[p](cr, r, v);
         cairo_restore(cr);
     }
+    if (v->confirm_quit)
+        rs_draw_ask(cr, (rs_rect){0, 0, w, h}, v,
+                    RS_TR(v, "Quit raystep? Esc again quits; any other key stays."));
     if (v->show_help)
         rs_draw_help(cr, (rs_rect){0, 0, w, h}, v);
     cairo_restore(cr);
