@@ -1,6 +1,6 @@
 # raystep — the ray-casting lecture as a step-by-step visual debugger.
 #
-# Targets: all (default) run test bench install uninstall clean check-layers deps
+# Targets: all (default) run test bench install uninstall deb clean check-layers deps pot
 # Settings come first; every library is found with pkg-config; missing Debian
 # packages are installed by `make deps`, which every other target runs first.
 
@@ -11,12 +11,15 @@ DESTDIR  ?=
 SAN      ?=            # SAN=1: AddressSanitizer + UndefinedBehaviorSanitizer build
 PREC     ?= double     # the precision of `real` in the libraries the tests link: float double long quad
 VERSION  := 0.1.0
+# The desktop entry's, the icon's and the AppStream id (files in data/).
+APP_ID   := io.github.raystep.Raystep
 SCENE    ?= scenes/lecture.scene
 
 # Debian packages: libraries to build with, then tools the tests use.
 DEB_BUILD := pkg-config libsdl2-dev libcairo2-dev libpango1.0-dev liblua5.4-dev \
-             libjansson-dev libcriterion-dev fonts-dejavu-core
-DEB_TEST  := xvfb xauth poppler-utils librsvg2-bin imagemagick
+             libjansson-dev libcriterion-dev fonts-dejavu-core gettext
+DEB_TEST  := xvfb xauth poppler-utils librsvg2-bin imagemagick libxml2-utils \
+             desktop-file-utils appstream dpkg-dev
 PKGS      := sdl2 cairo pangocairo lua5.4 jansson
 
 WARN     := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
@@ -44,7 +47,8 @@ ifeq ($(strip $(PREC)),quad)
 LIBQUAD  := -lquadmath
 endif
 BASE_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(CFLAGS) $(FPFLAGS) -MMD -MP -Isrc \
-             -DRS_VERSION='"$(VERSION)"' -DRS_DATADIR='"$(PREFIX)/share/raystep"'
+             -DRS_VERSION='"$(VERSION)"' -DRS_DATADIR='"$(PREFIX)/share/raystep"' \
+             -DRS_LOCALEDIR='"$(PREFIX)/share/locale"'
 ALL_CFLAGS = $(BASE_CFLAGS) $(PREC_$(strip $(PREC)))
 PC_CFLAGS  = $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PC_LIBS    = $(shell pkg-config --libs $(PKGS) 2>/dev/null)
@@ -69,9 +73,20 @@ HARD_BIN  := $(foreach P,$(PRECS),$(BUILD)/prec/$(P)/tests/core/test_hard)
 BENCH_SRC := $(wildcard tests/*/bench_*.c)
 BENCH_BIN := $(BENCH_SRC:%.c=$(BUILD)/%)
 BIN       := $(BUILD)/raystep
+# Message catalogues: one po/LL.po per language, compiled where the program
+# finds them from the build tree (build/locale, beside build/raystep).
+PO_SRC    := $(wildcard po/*.po)
+MO        := $(PO_SRC:po/%.po=$(BUILD)/locale/%/LC_MESSAGES/raystep.mo)
+# xgettext keywords: _ and N_, the view's RS_TR, a message with a context,
+# and the functions whose format argument is a message.
+XGETTEXT_KEYS := -k_ -kN_ -kRS_TR:2 -kRS_C_:1c,2 -krs_error_set:6 -krs_error_setv:6 \
+                 -kfail:4 -kbad:4 -krs_report:1
+XGETTEXT  := xgettext --from-code=UTF-8 --language=C --add-comments=TRANSLATORS: \
+             --package-name=raystep --package-version=$(VERSION) --sort-by-file \
+             --no-wrap $(XGETTEXT_KEYS)
 
-.PHONY: all run test bench install uninstall clean check-layers deps
-all: deps $(BIN)
+.PHONY: all run test bench install uninstall deb clean check-layers deps pot
+all: deps $(BIN) $(MO)
 
 # ---- set-up -----------------------------------------------------------------
 # Installs what is missing, with apt-get as root or through sudo; elsewhere it
@@ -139,12 +154,22 @@ $(BUILD)/prec/$(1)/tests/core/test_hard: tests/core/test_hard.c $(BUILD)/prec/$(
 endef
 $(foreach P,$(PRECS),$(eval $(call PREC_RULES,$(P))))
 
+# ---- messages ---------------------------------------------------------------
+# po/raystep.pot is extracted from the sources (make pot); po/README.md says
+# how to write a message and how to add a language.
+pot:
+	$(XGETTEXT) -o po/raystep.pot $$(ls src/*/*.[ch] | sort)
+
+$(BUILD)/locale/%/LC_MESSAGES/raystep.mo: po/%.po
+	@mkdir -p $(@D)
+	msgfmt -c -o $@ $<
+
 # ---- use --------------------------------------------------------------------
 run: all
 	@sh tests/run-window.sh $(BIN) $(SCENE)
 
-test: deps $(BIN) $(TEST_BIN) $(HARD_BIN) check-layers
-	@RAYSTEP=$(BIN) BUILD=$(BUILD) sh tests/run.sh $(TEST_BIN) $(HARD_BIN)
+test: deps $(BIN) $(MO) $(TEST_BIN) $(HARD_BIN) check-layers
+	@RAYSTEP=$(BIN) BUILD=$(BUILD) XGETTEXT="$(XGETTEXT)" sh tests/run.sh $(TEST_BIN) $(HARD_BIN)
 
 bench: all $(BENCH_BIN)
 	@BUILD=$(BUILD) sh tests/bench.sh $(BIN)
@@ -161,12 +186,49 @@ install: all
 	install -m 644 docs/raystep.1 $(DESTDIR)$(PREFIX)/share/man/man1/raystep.1
 	install -m 644 scenes/*.scene $(DESTDIR)$(PREFIX)/share/raystep/scenes/
 	for f in lessons/*.lua; do [ -e "$$f" ] && install -m 644 "$$f" $(DESTDIR)$(PREFIX)/share/raystep/lessons/; done; true
+	for m in $(MO); do l=$${m#$(BUILD)/locale/}; l=$${l%%/*}; \
+	  install -d $(DESTDIR)$(PREFIX)/share/locale/$$l/LC_MESSAGES && \
+	  install -m 644 $$m $(DESTDIR)$(PREFIX)/share/locale/$$l/LC_MESSAGES/raystep.mo || exit 1; done
+	install -d $(DESTDIR)$(PREFIX)/share/applications $(DESTDIR)$(PREFIX)/share/metainfo \
+	  $(DESTDIR)$(PREFIX)/share/icons/hicolor/scalable/apps
+	install -m 644 data/$(APP_ID).desktop $(DESTDIR)$(PREFIX)/share/applications/
+	install -m 644 data/$(APP_ID).metainfo.xml $(DESTDIR)$(PREFIX)/share/metainfo/
+	install -m 644 data/$(APP_ID).svg $(DESTDIR)$(PREFIX)/share/icons/hicolor/scalable/apps/
 
 uninstall:
 	rm -f $(DESTDIR)$(PREFIX)/bin/raystep $(DESTDIR)$(PREFIX)/share/man/man1/raystep.1
+	rm -f $(DESTDIR)$(PREFIX)/share/applications/$(APP_ID).desktop \
+	  $(DESTDIR)$(PREFIX)/share/metainfo/$(APP_ID).metainfo.xml \
+	  $(DESTDIR)$(PREFIX)/share/icons/hicolor/scalable/apps/$(APP_ID).svg
 	rm -rf $(DESTDIR)$(PREFIX)/share/raystep
+	for p in $(PO_SRC); do l=$${p#po/}; rm -f $(DESTDIR)$(PREFIX)/share/locale/$${l%.po}/LC_MESSAGES/raystep.mo; done
+
+# A Debian package for lab machines (`apt install ./raystep_*.deb`): a build
+# for PREFIX=/usr in its own folder, installed into a staging tree; Depends
+# are the libraries the binary links, as dpkg-shlibdeps finds them, and the
+# font the panels are set in.
+DEB_ARCH  = $(shell dpkg --print-architecture 2>/dev/null)
+DEB_FILE  = $(BUILD)/raystep_$(VERSION)_$(DEB_ARCH).deb
+deb: deps
+	rm -rf build-deb/stage
+	$(MAKE) BUILD=build-deb PREFIX=/usr DESTDIR=$(CURDIR)/build-deb/stage install
+	mkdir -p build-deb/stage/DEBIAN build-deb/shlibs/debian $(BUILD)
+	printf 'Source: raystep\n\nPackage: raystep\nArchitecture: any\n' >build-deb/shlibs/debian/control
+	cd build-deb/shlibs && dpkg-shlibdeps -O $(CURDIR)/build-deb/stage/usr/bin/raystep \
+	  | sed -n 's/^shlibs:Depends=//p' >../depends
+	test -s build-deb/depends
+	{ echo "Package: raystep"; echo "Version: $(VERSION)"; echo "Architecture: $(DEB_ARCH)"; \
+	  echo "Maintainer: raystep <raystep@localhost>"; \
+	  echo "Depends: $$(cat build-deb/depends), fonts-dejavu-core"; \
+	  echo "Section: education"; echo "Priority: optional"; \
+	  echo "Installed-Size: $$(du -sk build-deb/stage/usr | cut -f1)"; \
+	  echo "Description: the ray-casting lecture as a step-by-step visual debugger"; \
+	  echo " raystep runs the ray-casting lecture one ray at a time: the picture built"; \
+	  echo " pixel by pixel, the lecture's figure in 3D with the current ray, the scan"; \
+	  echo " loop and the intersection equations with live numbers."; } >build-deb/stage/DEBIAN/control
+	dpkg-deb --root-owner-group --build build-deb/stage $(DEB_FILE)
 
 clean:
-	rm -rf build build-* 
+	rm -rf build build-*
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

@@ -22,6 +22,7 @@
 #include <unistd.h>
 
 #include "app/keys.h"
+#include "app/save.h"
 #include "app/window.h"
 #include "core/debugger.h"
 #include "core/scene.h"
@@ -33,6 +34,8 @@
 #define DEFAULT_H 720
 #define FRAME_S (1.0 / 60) /* a running debugger's frame: ticks come this often */
 #define MAX_TICK_S 0.1     /* longest time one tick may account for */
+#define FULL_SLICE_MS 12.0 /* time a full-speed run takes per frame, leaving some for drawing */
+#define FULL_CHUNK_S 2e-4  /* host seconds per slice: RS_DBG_SPEED_FULL·2e-4 = 20000 sub-steps */
 #define PI 3.14159265358979323846
 
 /* What the command line asked for. */
@@ -45,6 +48,8 @@ typedef struct app_opts {
     int width, height;      /* --size WxH; 0: the default */
     int bench;              /* --bench N: N timed steps per window size, then exit */
     int theme, lang;        /* --theme dark|light, --lang en|pt; −1: the default */
+    const char *export_dir; /* --export-dir DIR: where Ctrl+S and Ctrl+Shift+S write; "." */
+    rs_format export_format; /* --export-format png|svg|pdf; png */
 } app_opts;
 
 struct rs_app {
@@ -61,9 +66,25 @@ struct rs_app {
     rs_pointer ptr; /* clicks and drags in progress */
     char note[640];  /* the status bar's run-state text */
     char error[512]; /* why the last action failed, until the next one */
+    char said[160];  /* what the last breakpoint action did, until the next action */
+    char told[640];  /* what the last export wrote, or why not, until the next action */
+    long long mark;  /* position marked for a range export (Ctrl+M), −1 if none */
 };
 
+static double ms_since(Uint64 t0)
+{
+    return 1e3 * (double)(SDL_GetPerformanceCounter() - t0) / (double)SDL_GetPerformanceFrequency();
+}
+
 /* ---- options ---------------------------------------------------------------- */
+
+/* Prints "raystep: " and the error in the current language to stderr. */
+static void report(const rs_error *e)
+{
+    char line[1536];
+    rs_error_format_tr(e, rs_tr, line, sizeof line);
+    fprintf(stderr, "raystep: %s\n", line);
+}
 
 /* The value of option `name` at argv[*i], as "--name VALUE" or "--name=VALUE";
  * NULL if argv[*i] is not that option. *missing is set when the value is. */
@@ -83,17 +104,54 @@ static const char *value_of(const char *name, int argc, char **argv, int *i, int
     return argv[++*i];
 }
 
-/* The default scene: in the current directory (a source tree), else where
- * `make install` put it, else the first, so that the error names the file a
- * user expects. */
-static const char *default_scene(void)
+/* The directory of the running program, with a trailing '/', or "" where
+ * the system does not say. */
+static void exe_dir(char *buf, size_t n)
 {
-#ifdef RS_DATADIR
-    static const char installed[] = RS_DATADIR "/" DEFAULT_SCENE;
-    if (access(DEFAULT_SCENE, R_OK) != 0 && access(installed, R_OK) == 0)
-        return installed;
+    buf[0] = '\0';
+#if defined(__linux__)
+    ssize_t len = readlink("/proc/self/exe", buf, n - 1);
+    if (len <= 0)
+        len = 0;
+    buf[len] = '\0';
+    char *slash = strrchr(buf, '/');
+    if (slash)
+        slash[1] = '\0';
+    else
+        buf[0] = '\0';
+#else
+    (void)n;
 #endif
-    return DEFAULT_SCENE;
+}
+
+/* The default scene, from any folder: in the current directory (a source
+ * tree), beside the program as `make install` and the Debian package lay it
+ * out (PREFIX/bin/raystep and PREFIX/share/raystep/scenes, so a DESTDIR
+ * copy works too), in a source tree's build/, or where PREFIX says. NULL if
+ * none can be read; `tried` then lists where it looked. */
+static const char *default_scene(char *tried, size_t n)
+{
+    static char found[1024];
+    char dir[800];
+    exe_dir(dir, sizeof dir);
+    const char *where[4][2] = {{"", DEFAULT_SCENE}, {NULL, NULL}, {NULL, NULL}, {NULL, NULL}};
+    int m = 1;
+    if (dir[0]) {
+        where[m][0] = dir, where[m++][1] = "../share/raystep/" DEFAULT_SCENE;
+        where[m][0] = dir, where[m++][1] = "../" DEFAULT_SCENE;
+    }
+#ifdef RS_DATADIR
+    where[m][0] = "", where[m++][1] = RS_DATADIR "/" DEFAULT_SCENE;
+#endif
+    tried[0] = '\0';
+    for (int i = 0; i < m; i++) {
+        snprintf(found, sizeof found, "%s%s", where[i][0], where[i][1]);
+        if (access(found, R_OK) == 0)
+            return found;
+        size_t at = strlen(tried);
+        snprintf(tried + at, n - at, "%s%s", at ? ", " : "", found);
+    }
+    return NULL;
 }
 
 /* Parses the words after the command word. Returns 0, or 2 after printing
@@ -101,19 +159,21 @@ static const char *default_scene(void)
 static int parse_opts(app_opts *o, int argc, char **argv)
 {
     memset(o, 0, sizeof *o);
-    o->scene = default_scene();
+    o->scene = NULL;
     o->reading = rs_reading_fixed();
     o->formula = RS_FORMULA_STABLE;
     o->theme = o->lang = -1;
+    o->export_dir = ".";
+    o->export_format = RS_FORMAT_PNG;
     int have_scene = 0;
     for (int i = 0; i < argc; i++) {
-        const char *opt = argv[i], *v = NULL;
+        const char *opt = argv[i], *v = NULL, *valid = "";
         int missing = 0;
         rs_options ro = {o->reading, o->formula};
-        char msg[300];
-        rs_take took = rs_options_take(&ro, argc, argv, &i, msg, sizeof msg);
+        rs_error msg;
+        rs_take took = rs_options_take(&ro, argc, argv, &i, &msg);
         if (took == RS_TAKE_ERROR) {
-            fprintf(stderr, "raystep: %s\n", msg);
+            report(&msg);
             return 2;
         }
         if (took == RS_TAKE_YES) {
@@ -129,27 +189,48 @@ static int parse_opts(app_opts *o, int argc, char **argv)
         } else if ((v = value_of("--size", argc, argv, &i, &missing))) {
             char x;
             if (sscanf(v, "%d%c%d", &o->width, &x, &o->height) != 3 || x != 'x' ||
-                o->width < 64 || o->height < 64 || o->width > 8192 || o->height > 8192)
+                o->width < 64 || o->height < 64 || o->width > 8192 || o->height > 8192) {
+                valid = "WIDTHxHEIGHT, each 64 to 8192, e.g. 1024x768, 1280x720, 1920x1080";
                 goto bad;
+            }
         } else if ((v = value_of("--bench", argc, argv, &i, &missing))) {
             o->bench = atoi(v);
-            if (o->bench <= 0)
+            if (o->bench <= 0) {
+                valid = "a number of steps, 1 or more";
                 goto bad;
+            }
         } else if ((v = value_of("--theme", argc, argv, &i, &missing))) {
-            if (strcmp(v, "dark") && strcmp(v, "light"))
+            if (strcmp(v, "dark") && strcmp(v, "light")) {
+                valid = "dark, light";
                 goto bad;
+            }
             o->theme = v[0] == 'l' ? RS_THEME_LIGHT : RS_THEME_DARK;
         } else if ((v = value_of("--lang", argc, argv, &i, &missing))) {
-            if ((o->lang = rs_lang_parse(v)) < 0)
+            if ((o->lang = rs_lang_parse(v)) < 0) {
+                valid = "en, pt";
                 goto bad;
+            }
+        } else if ((v = value_of("--export-dir", argc, argv, &i, &missing))) {
+            if (!*v) {
+                valid = "a folder";
+                goto bad;
+            }
+            o->export_dir = v;
+        } else if ((v = value_of("--export-format", argc, argv, &i, &missing))) {
+            int f = rs_format_parse(v);
+            if (f < 0) {
+                valid = "png, svg, pdf";
+                goto bad;
+            }
+            o->export_format = (rs_format)f;
         } else if (missing) {
-            fprintf(stderr, "raystep: %s needs a value\n", opt);
+            fprintf(stderr, _("raystep: %s needs a value\n"), opt);
             return 2;
         } else if (opt[0] == '-' && opt[1] != '\0') {
-            fprintf(stderr, "raystep: unknown option '%s' for the window\n", opt);
+            fprintf(stderr, _("raystep: unknown option '%s' for the window\n"), opt);
             return 2;
         } else if (have_scene) {
-            fprintf(stderr, "raystep: one scene at a time ('%s' and '%s')\n", o->scene, opt);
+            fprintf(stderr, _("raystep: one scene at a time ('%s' and '%s')\n"), o->scene, opt);
             return 2;
         } else {
             o->scene = opt;
@@ -157,8 +238,17 @@ static int parse_opts(app_opts *o, int argc, char **argv)
         }
         continue;
     bad:
-        fprintf(stderr, "raystep: %.*s: bad value '%s'\n", (int)strcspn(opt, "="), opt, v);
+        fprintf(stderr, _("raystep: %.*s: bad value '%s'; valid: %s\n"), (int)strcspn(opt, "="),
+                opt, v, valid);
         return 2;
+    }
+    if (!o->scene) {
+        char tried[4096];
+        if (!(o->scene = default_scene(tried, sizeof tried))) {
+            fprintf(stderr, _("raystep: no default scene (looked for %s); name a scene file\n"),
+                    tried);
+            return 2;
+        }
     }
     return 0;
 }
@@ -174,7 +264,7 @@ static void item(const rs_view *v, char *b, size_t n, size_t *at, const char *fm
     ;
 static void item(const rs_view *v, char *b, size_t n, size_t *at, const char *fmt, ...)
 {
-    int w = snprintf(b + *at, n - *at, "%s", *at ? ", " : RS_TR(v, " · break: ", " · parar: "));
+    int w = snprintf(b + *at, n - *at, "%s", *at ? ", " : RS_TR(v, " · break: "));
     if (w > 0 && (size_t)w < n - *at)
         *at += (size_t)w;
     va_list ap;
@@ -197,9 +287,9 @@ static void breaks_note(const rs_app *a, char *b, size_t n)
         item(v, b, n, &at, "+%d", d->npixel - 4);
     for (int k = 0; k < RS_DBG_HIT_BREAKS; k++)
         if (d->hit_mask >> k & 1u)
-            item(v, b, n, &at, RS_TR(v, "hit %d", "acerto %d"), k);
+            item(v, b, n, &at, RS_TR(v, "hit %d"), k);
     if (d->on_edge)
-        item(v, b, n, &at, "%s", RS_TR(v, "edge", "borda"));
+        item(v, b, n, &at, "%s", RS_TR(v, "edge"));
     if (d->on_neg_root)
         item(v, b, n, &at, "s < 0");
     if (d->on_nan)
@@ -216,40 +306,53 @@ static void update_note(rs_app *a)
     int k = d->stop_object;
     if (a->error[0]) {
         snprintf(b, n, "%s", a->error);
+    } else if (a->said[0]) {
+        snprintf(b, n, "%s", a->said);
+    } else if (a->told[0]) {
+        snprintf(b, n, "%s", a->told);
+    } else if (v->confirm_quit) {
+        snprintf(b, n, "%s", RS_TR(v, "quit? Esc again quits, any other key stays"));
+    } else if (d->running && !d->animate) {
+        snprintf(b, n, "%s", RS_TR(v, "running at full speed: any key stops"));
     } else if (d->running) {
-        snprintf(b, n, RS_TR(v, "running, %g sub-steps/s", "executando, %g sub-passos/s"),
+        snprintf(b, n, RS_TR(v, "animating, %g sub-steps/s (+ and - change it)"),
                  d->speed);
     } else {
         switch (d->stop) {
-        case RS_STOP_PAUSED: snprintf(b, n, "%s", RS_TR(v, "paused", "pausado")); break;
+        case RS_STOP_PAUSED: snprintf(b, n, "%s", RS_TR(v, "paused")); break;
         case RS_STOP_FRAME_END:
-            snprintf(b, n, "%s", RS_TR(v, "frame complete", "quadro completo"));
+            snprintf(b, n, "%s", RS_TR(v, "frame complete"));
             break;
         case RS_STOP_PIXEL:
-            snprintf(b, n, RS_TR(v, "breakpoint: pixel (%d, %d)", "ponto de parada: pixel (%d, %d)"),
+            snprintf(b, n, RS_TR(v, "breakpoint: pixel (%d, %d)"),
                      d->st.x, d->st.y);
             break;
         case RS_STOP_HIT:
-            snprintf(b, n, RS_TR(v, "breakpoint: object %d hit", "ponto de parada: objeto %d atingido"),
+            snprintf(b, n, RS_TR(v, "breakpoint: object %d hit"),
                      k);
             break;
         case RS_STOP_EDGE:
-            snprintf(b, n, "%s", RS_TR(v, "breakpoint: silhouette edge", "ponto de parada: borda"));
+            snprintf(b, n, "%s", RS_TR(v, "breakpoint: silhouette edge"));
             break;
         case RS_STOP_NEG_ROOT:
             snprintf(b, n,
-                     RS_TR(v, "breakpoint: object %d has a root s < 0 (behind the observer)",
-                           "ponto de parada: objeto %d tem raiz s < 0 (atrás do observador)"),
+                     RS_TR(v, "breakpoint: object %d has a root s < 0 (behind the observer)"),
                      k);
             break;
-        case RS_STOP_NAN: snprintf(b, n, "%s", RS_TR(v, "breakpoint: NaN", "ponto de parada: NaN")); break;
+        case RS_STOP_NAN: snprintf(b, n, "%s", RS_TR(v, "breakpoint: NaN")); break;
         default:
-            snprintf(b, n, RS_TR(v, "%g sub-steps/s", "%g sub-passos/s"),
+            snprintf(b, n, RS_TR(v, "%g sub-steps/s"),
                      d->speed);
             break;
         }
     }
     breaks_note(a, b + strlen(b), n - strlen(b));
+    if (a->mark >= 0 && strlen(b) + 40 < n) {
+        rs_stepper *st = &a->dbg.st;
+        const long long p = rs_stepper_pixel_at(st, a->mark > 0 ? a->mark - 1 : 0);
+        snprintf(b + strlen(b), n - strlen(b), RS_TR(v, " · mark: (%lld, %lld)"),
+                 p % st->cam.d.Tx, p / st->cam.d.Tx);
+    }
     a->view.note = a->note;
 }
 
@@ -260,10 +363,55 @@ static rs_rect panel_of(rs_app *a, int panel)
     int lw, lh;
     double scale;
     rs_window_size(&a->win, &lw, &lh, &scale);
-    return rs_layout_panel(lw, lh, panel);
+    return rs_layout_view_panel(&a->view, lw, lh, panel);
 }
 
 static double clamp(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
+
+/* The window's export settings, for the frame as shown now. */
+static rs_save save_of(rs_app *a)
+{
+    int lw, lh;
+    double scale;
+    rs_window_size(&a->win, &lw, &lh, &scale);
+    rs_save s = {a->o.scene, a->o.export_dir, a->o.export_format, &a->dbg, &a->view, lw, lh,
+                 scale > 0 ? scale : 1};
+    return s;
+}
+
+/* Ctrl+M, Ctrl+S, Ctrl+Shift+S: mark, export the frame, export the range.
+ * The status bar says what was written, or why not (a->told). */
+static rs_status apply_export(rs_app *a, const rs_action *act)
+{
+    const rs_view *v = &a->view;
+    rs_save s = save_of(a);
+    rs_status st = RS_OK;
+    switch (act->kind) {
+    case RS_ACT_MARK:
+        a->mark = a->mark == a->dbg.st.pos ? -1 : a->dbg.st.pos;
+        snprintf(a->told, sizeof a->told, "%s",
+                 a->mark < 0 ? RS_TR(v, "mark removed")
+                             : RS_TR(v, "marked: Ctrl+Shift+S exports from here to where you stop"));
+        break;
+    case RS_ACT_EXPORT_FRAME:
+        st = rs_save_frame(&s, a->told, sizeof a->told);
+        break;
+    default:
+        if (a->mark < 0) {
+            snprintf(a->told, sizeof a->told, "%s",
+                     RS_TR(v, "no mark: Ctrl+M marks where the range starts"));
+            st = RS_ERR_USAGE;
+        } else {
+            st = rs_save_range(&s, a->mark, a->dbg.st.pos, a->told, sizeof a->told);
+        }
+        break;
+    }
+    if (st != RS_OK) { /* shown as the failure it is, and reported by --actions */
+        snprintf(a->error, sizeof a->error, "%.*s", (int)sizeof a->error - 1, a->told);
+        a->told[0] = '\0';
+    }
+    return st;
+}
 
 /* Applies an action that only changes what is shown. */
 static void apply_view(rs_app *a, const rs_action *act)
@@ -318,13 +466,36 @@ static void apply_view(rs_app *a, const rs_action *act)
     case RS_ACT_FULLSCREEN: rs_window_fullscreen(&a->win, !a->win.fullscreen); break;
     case RS_ACT_THEME: v->theme = (rs_theme_id)((v->theme + 1) % RS_THEME_COUNT); break;
     case RS_ACT_HELP: v->show_help = !v->show_help; break;
-    case RS_ACT_LANGUAGE: v->lang = (rs_lang)((v->lang + 1) % RS_LANG_COUNT); break;
+    case RS_ACT_MAXIMIZE: {
+        int p = act->index;
+        if (p < 0 && v->maximized < 0) {
+            int lw, lh;
+            double scale;
+            rs_window_size(&a->win, &lw, &lh, &scale);
+            p = v->hover ? rs_layout_view_hit(v, lw, lh, v->mouse_x, v->mouse_y) : -1;
+            if (p < 0 || p >= RS_PANEL_STATUS)
+                p = RS_PANEL_SCHEMATIC; /* the panel a projector most needs large */
+        }
+        v->maximized = p < 0 || p >= RS_PANEL_STATUS || p == v->maximized ? -1 : p;
+        break;
+    }
+    case RS_ACT_EQ_SCROLL: v->eq_scroll = clamp(v->eq_scroll + act->dy, 0, RS_EQ_MAX_LINES); break;
+    case RS_ACT_EQ_EXPAND: v->eq_expand = !v->eq_expand; break;
+    case RS_ACT_LANGUAGE:
+        v->lang = (v->lang + 1) % rs_lang_count();
+        rs_lang_set(v->lang); /* messages formatted outside the panels follow */
+        break;
     case RS_ACT_QUIT:
-        /* Esc backs out of the overlay and fullscreen before it closes */
+        /* Esc backs out of the overlay, fullscreen and a maximised panel
+         * before it closes, and asks first when there is a scan to lose */
         if (act->index == 1 && v->show_help)
             v->show_help = 0;
         else if (act->index == 1 && a->win.fullscreen)
             rs_window_fullscreen(&a->win, 0);
+        else if (act->index == 1 && v->maximized >= 0)
+            v->maximized = -1;
+        else if (act->index == 1 && st->pos > 0 && !v->confirm_quit)
+            v->confirm_quit = 1;
         else
             a->quit = 1;
         break;
@@ -336,13 +507,42 @@ int rs_app_apply(rs_app *a, const rs_action *act)
 {
     a->dirty = 1;
     a->error[0] = '\0';
+    const int asked = a->view.confirm_quit;
+    a->view.confirm_quit = 0; /* any other key than a second Esc means stay */
+    if (asked && act->kind == RS_ACT_QUIT && act->index == 1) {
+        a->quit = 1;
+        return RS_OK;
+    }
+    if (asked)
+        return RS_OK; /* the key answered the question; it does nothing else */
+    a->told[0] = '\0';
+    a->said[0] = '\0';
+    if (act->kind == RS_ACT_MARK || act->kind == RS_ACT_EXPORT_FRAME ||
+        act->kind == RS_ACT_EXPORT_RANGE)
+        return apply_export(a, act);
     if (rs_action_is_view(act->kind)) {
         apply_view(a, act);
         return RS_OK;
     }
+    const int had = a->dbg.npixel;
     rs_status st = rs_debugger_apply(&a->dbg, act);
     if (st != RS_OK)
-        snprintf(a->error, sizeof a->error, "%s", a->dbg.error.msg);
+        rs_error_text(&a->dbg.error, rs_tr, a->error, sizeof a->error);
+    else if (act->kind == RS_ACT_BREAK_PIXEL) {
+        /* say which way the toggle went: a removed marker is easy to miss */
+        const rs_view *v = &a->view;
+        int x = act->x, y = act->y;
+        if (a->dbg.npixel > had) {
+            x = a->dbg.pixel[a->dbg.npixel - 1].x;
+            y = a->dbg.pixel[a->dbg.npixel - 1].y;
+        } else if (x < 0) {
+            rs_stepper_current(&a->dbg.st, &x, &y);
+        }
+        if (a->dbg.npixel > had)
+            snprintf(a->said, sizeof a->said, RS_TR(v, "breakpoint set at (%d, %d)"), x, y);
+        else
+            snprintf(a->said, sizeof a->said, RS_TR(v, "breakpoint at (%d, %d) removed"), x, y);
+    }
     return st;
 }
 
@@ -359,6 +559,12 @@ static void handle(rs_app *a, const SDL_Event *ev)
     switch (ev->type) {
     case SDL_QUIT: a->quit = 1; return;
     case SDL_KEYDOWN:
+        if (a->dbg.running && !a->dbg.animate) {
+            /* a full-speed run stops at any key, which does nothing else */
+            rs_action pause = {.kind = RS_ACT_PAUSE, .x = -1, .y = -1, .index = -1};
+            rs_app_apply(a, &pause);
+            return;
+        }
         if (rs_keys_map(ev, &act))
             rs_app_apply(a, &act);
         return;
@@ -418,7 +624,13 @@ int rs_app_iterate(rs_app *a, int wait_ms)
     while (!a->quit && SDL_PollEvent(&ev))
         handle(a, &ev);
     const Uint64 now = SDL_GetPerformanceCounter();
-    if (a->dbg.running) {
+    if (a->dbg.running && !a->dbg.animate) {
+        /* full speed: short slices until the frame's time is used, so that
+         * keys are still read between frames */
+        while (a->dbg.running && ms_since(now) < FULL_SLICE_MS)
+            rs_debugger_tick(&a->dbg, FULL_CHUNK_S);
+        a->dirty = 1;
+    } else if (a->dbg.running) {
         /* the first tick of a run starts the clock, so idle time does not count */
         double dt = a->was_running ? (double)(now - a->last) / (double)SDL_GetPerformanceFrequency() : 0;
         if (rs_debugger_tick(&a->dbg, dt > MAX_TICK_S ? MAX_TICK_S : dt) || !a->dbg.running)
@@ -429,7 +641,7 @@ int rs_app_iterate(rs_app *a, int wait_ms)
     if (a->dirty && !a->quit) {
         rs_error e;
         if (draw(a, NULL, &e) != RS_OK)
-            fprintf(stderr, "raystep: %s\n", e.msg);
+            report(&e);
     }
     return !a->quit;
 }
@@ -437,8 +649,8 @@ int rs_app_iterate(rs_app *a, int wait_ms)
 /* ---- opening and closing ------------------------------------------------------ */
 
 static const char NO_DISPLAY[] =
-    "raystep: no display; try: xvfb-run -a build/raystep SCENE, or the CLI: "
-    "raystep render SCENE -o out.png / raystep trace SCENE --pixel X,Y\n";
+    N_("raystep: no display; try: xvfb-run -a build/raystep SCENE, or the CLI: "
+       "raystep render SCENE -o out.png / raystep trace SCENE --pixel X,Y\n");
 
 /* 1 if SDL can be expected to find a display: a driver was named, or an X11
  * or Wayland session is there. Elsewhere (macOS, Windows) SDL decides. */
@@ -473,11 +685,15 @@ static int apply_list(rs_app *a, const char *list)
         rs_error e;
         if (len) {
             if (rs_keys_parse_word(p, len, &act, &e) != RS_OK) {
-                fprintf(stderr, "raystep: --actions: %s\n", e.msg);
+                char m[sizeof e.msg * 2];
+                rs_error_text(&e, rs_tr, m, sizeof m);
+                fprintf(stderr, _("raystep: --actions: %s\n"), m);
                 return 2;
             }
-            if (rs_app_apply(a, &act) != RS_OK && act.kind != RS_ACT_QUIT)
-                fprintf(stderr, "raystep: --actions: %s\n", a->error);
+            if (rs_app_apply(a, &act) != RS_OK && act.kind != RS_ACT_QUIT) {
+                fprintf(stderr, _("raystep: --actions: %.*s: %s\n"), (int)len, p, a->error);
+                return 2;
+            }
         }
         p = end ? end + 1 : NULL;
     }
@@ -489,7 +705,7 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     *out = NULL;
     rs_app *a = calloc(1, sizeof *a);
     if (!a) {
-        fprintf(stderr, "raystep: out of memory\n");
+        fprintf(stderr, _("raystep: out of memory\n"));
         return 1;
     }
     int status = parse_opts(&a->o, argc, argv);
@@ -500,13 +716,13 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     rs_error e;
     char line[1024];
     if (rs_scene_load(&a->scene, a->o.scene, &e) != RS_OK) {
-        rs_error_format(&e, line, sizeof line);
+        rs_error_format_tr(&e, rs_tr, line, sizeof line);
         fprintf(stderr, "%s\n", line);
         free(a);
         return 2;
     }
     if (rs_debugger_init(&a->dbg, &a->scene, a->o.reading, a->o.formula, &e) != RS_OK) {
-        rs_error_format(&e, line, sizeof line);
+        rs_error_format_tr(&e, rs_tr, line, sizeof line);
         fprintf(stderr, "%s\n", line);
         rs_scene_free(&a->scene);
         free(a);
@@ -517,8 +733,8 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     SDL_SetHint(SDL_HINT_VIDEO_ALLOW_SCREENSAVER, "1");
     if (!display_expected() || SDL_Init(SDL_INIT_VIDEO) != 0) {
         if (display_expected())
-            fprintf(stderr, "raystep: SDL: %s\n", SDL_GetError());
-        fputs(NO_DISPLAY, stderr);
+            fprintf(stderr, _("raystep: SDL: %s\n"), SDL_GetError());
+        fputs(_(NO_DISPLAY), stderr);
         rs_app_close(a);
         return 1;
     }
@@ -532,19 +748,21 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     char title[300];
     title_of(a->o.scene, title, sizeof title);
     if (rs_window_open(&a->win, title, w, h, &e) != RS_OK) {
-        fprintf(stderr, "raystep: %s\n", e.msg);
-        fputs(NO_DISPLAY, stderr);
+        report(&e);
+        fputs(_(NO_DISPLAY), stderr);
         rs_app_close(a);
         return 1;
     }
     rs_view_init(&a->view);
     a->ptr.panel = -1;
+    a->mark = -1;
     a->view.st = &a->dbg.st;
     a->view.dbg = &a->dbg;
     if (a->o.theme >= 0)
         a->view.theme = (rs_theme_id)a->o.theme;
-    if (a->o.lang >= 0)
-        a->view.lang = (rs_lang)a->o.lang;
+    /* --lang, else the environment (or the program's --lang, rs_lang_set) */
+    a->view.lang = a->o.lang >= 0 ? a->o.lang : rs_lang_current();
+    rs_lang_set(a->view.lang);
     a->dirty = 1;
     if ((status = apply_list(a, a->o.actions)) != 0) {
         rs_app_close(a);
@@ -590,11 +808,6 @@ long rs_app_frame_pixel(const rs_app *a, double x, double y)
 }
 
 /* ---- the benchmark ---------------------------------------------------------------- */
-
-static double ms_since(Uint64 t0)
-{
-    return 1e3 * (double)(SDL_GetPerformanceCounter() - t0) / (double)SDL_GetPerformanceFrequency();
-}
 
 /* Times steps with a full redraw each at w × h: into, over, back by a pixel,
  * in turn, from the middle of the frame, where the picture, the schematic and
@@ -662,9 +875,7 @@ int rs_app_main(int argc, char **argv)
         if (a->dbg.running)
             rs_debugger_tick(&a->dbg, 1e9);
         if (draw(a, a->o.screenshot, &e) != RS_OK) {
-            char line[800];
-            rs_error_format(&e, line, sizeof line);
-            fprintf(stderr, "raystep: %s\n", line);
+            report(&e);
             status = 1;
         }
     } else {

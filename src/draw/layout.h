@@ -12,12 +12,14 @@
 #ifndef RS_DRAW_LAYOUT_H
 #define RS_DRAW_LAYOUT_H
 
+#include "draw/i18n.h"
 #include "draw/project.h"
 #include "draw/theme.h"
 #include "draw/view.h"
 
-/* A UI label in the view's language; the lecture's names are never translated. */
-#define RS_TR(v, en, pt) ((v) && (v)->lang == RS_LANG_PT ? (pt) : (en))
+/* A UI message in the view's language (po/README.md); the lecture's names
+ * are never translated. */
+#define RS_TR(v, msgid) rs_tr_in((v) ? (v)->lang : rs_lang_current(), (msgid))
 
 /* ---- frames (layout.c) ---------------------------------------------------- */
 /* Fills panel r with the theme's panel colour, draws its frame and title
@@ -32,15 +34,7 @@ rs_rect rs_panel_content(rs_rect r, const rs_view *v);
 void rs_draw_tooltip(cairo_t *cr, rs_rect bounds, double x, double y, double em,
                      const rs_view *v, const char *markup);
 
-/* Where the current pixel's work stands: the pixel the last executed sub-step
- * belongs to, and how far its sub-steps have gone. */
-typedef struct rs_progress {
-    int x, y;    /* pixel (rs_stepper_current); −1, −1 before the first sub-step */
-    int built;   /* 1 once V has been built for it */
-    int tested;  /* objects tested so far (0..nobjects) */
-    int chosen;  /* 1 once the nearest hit has been chosen (st->winner valid) */
-    int written; /* 1 once putpixel has run */
-} rs_progress;
+/* Where the current pixel's work stands (rs_stepper_progress; st may be NULL). */
 rs_progress rs_progress_of(const rs_stepper *st);
 
 /* The statement name of an object kind ("sphere"), "?" for a kind not built. */
@@ -48,10 +42,8 @@ const char *rs_kind_name(int kind);
 
 /* One key of the key-help overlay. */
 typedef struct rs_key_help {
-    const char *keys;    /* as printed on the keyboard: "Shift+F11"; NULL starts a topic */
-    const char *en;      /* what it does, in English (or the topic) */
-    const char *pt;      /* and in Portuguese */
-    const char *keys_pt; /* keys in Portuguese when they contain words ("right click"), or NULL */
+    const char *keys; /* as printed on the keyboard: "Shift+F11" (a message if it holds words); NULL starts a topic */
+    const char *what; /* what it does (or the topic), a message */
 } rs_key_help;
 extern const rs_key_help rs_key_help_table[];
 extern const int rs_key_help_count;
@@ -101,6 +93,19 @@ typedef struct rs_code_mark {
 } rs_code_mark;
 rs_code_mark rs_code_current(const rs_stepper *st, const rs_code *c);
 int rs_code_current_line(const rs_stepper *st, rs_lang lang); /* mark.line for st's reading */
+
+/* The statement the last executed sub-step ran (the panel lights it): the
+ * same pixel as the status bar and the equations. line = −1 at position 0;
+ * the last line (the loops' closing brace) at the frame's end. */
+rs_code_mark rs_code_done(const rs_stepper *st, const rs_code *c);
+
+/* The loop's variables as C holds them once the lit statement has run. */
+typedef struct rs_code_vars {
+    int set;  /* 0 at position 0: nothing has run, x, y and V hold no value */
+    int x, y; /* the pixel being computed; TX and TY once both loops have ended */
+    vec3 V;
+} rs_code_vars;
+rs_code_vars rs_code_state(const rs_stepper *st);
 
 /* ---- equations panel (panel_equations.c) ---------------------------------- */
 #define RS_EQ_MAX_LINES 64

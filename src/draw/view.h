@@ -21,6 +21,7 @@
 #include <cairo.h>
 
 #include "core/stepper.h"
+#include "draw/i18n.h" /* rs_lang: labels translate; the lecture's names never do */
 
 struct rs_debugger; /* src/core/debugger.h; read only through its functions */
 
@@ -38,12 +39,6 @@ typedef enum rs_theme_id {
     RS_THEME_COUNT
 } rs_theme_id;
 
-/* UI language. Labels translate; the lecture's names (Po, VV, DXTF...) never do. */
-typedef enum rs_lang {
-    RS_LANG_EN,
-    RS_LANG_PT,
-    RS_LANG_COUNT
-} rs_lang;
 
 /* The panels of the window, for rs_layout_panel and click routing. */
 typedef enum rs_panel {
@@ -93,6 +88,10 @@ typedef struct rs_view {
     int hover;             /* 1 if the pointer is inside the window */
     double mouse_x, mouse_y;
     int show_help;      /* 1: the key-help overlay is drawn over everything */
+    int confirm_quit;   /* 1: Esc was pressed away from the start; the next Esc quits */
+    int maximized;      /* RS_PANEL_* drawn over the whole window (M), −1: the four panels */
+    double eq_scroll;   /* equations panel: logical units scrolled past its top (wheel, Ctrl+PgDn) */
+    int eq_expand;      /* 1: missed objects' equations in full; 0: one line each (X) */
     double frame_ms;    /* time the last frame took to draw, for the status bar; <0 hides it */
     const char *note;   /* short run-state text for the status bar ("running", "breakpoint"), or NULL */
 } rs_view;
@@ -101,7 +100,6 @@ typedef struct rs_view {
 void rs_view_init(rs_view *v);                 /* defaults: dark, English, scale 1, fit, behind */
 void rs_view_preset(rs_view *v, int preset);   /* sets yaw/pitch/distance of an RS_PRESET_* */
 void rs_view_font_step(rs_view *v, int dir);   /* dir > 0 larger, < 0 smaller, 0 reset to 1 */
-int rs_lang_parse(const char *name);           /* "en" or "pt" (also "pt_BR"...): RS_LANG_*, -1 if unknown */
 
 /* ---- whole window (layout.c) ---------------------------------------------- */
 /* Draws the four panels, the status bar and, if v->show_help, the key help,
@@ -114,6 +112,11 @@ rs_rect rs_layout_panel(double w, double h, int panel);
 /* Panel under window point (mx, my), or -1. */
 int rs_layout_hit(double w, double h, double mx, double my);
 
+/* The same for the window as v shows it: with v->maximized ≥ 0 that panel
+ * takes the whole window above the status bar and the others are empty. */
+rs_rect rs_layout_view_panel(const rs_view *v, double w, double h, int panel);
+int rs_layout_view_hit(const rs_view *v, double w, double h, double mx, double my);
+
 /* ---- panels --------------------------------------------------------------- */
 void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v);      /* panel_image.c */
 void rs_draw_schematic(cairo_t *cr, rs_rect r, const rs_view *v);  /* panel_schematic.c */
@@ -121,6 +124,7 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v);       /* panel_code
 void rs_draw_equations(cairo_t *cr, rs_rect r, const rs_view *v);  /* panel_equations.c */
 void rs_draw_status(cairo_t *cr, rs_rect r, const rs_view *v);     /* layout.c */
 void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v);       /* layout.c: key-help overlay */
+void rs_draw_ask(cairo_t *cr, rs_rect r, const rs_view *v, const char *question); /* layout.c: a question box */
 
 /* ---- picking -------------------------------------------------------------- */
 /* Maps window point (mx, my) to the pixel of the picture drawn in the image
