@@ -389,11 +389,13 @@ void rs_draw_window(cairo_t *cr, double w, double h, const rs_view *v)
         [RS_PANEL_EQUATIONS] = rs_draw_equations,
         [RS_PANEL_STATUS] = rs_draw_status,
     };
+    const double ph = h - rs_narration_height(cr, w, h, v); /* the panels' height */
     for (int p = 0; p < RS_PANEL_COUNT; p++) {
         cairo_save(cr);
-        draw[p](cr, rs_layout_panel(w, h, p), v);
+        draw[p](cr, rs_layout_panel(w, ph, p), v);
         cairo_restore(cr);
     }
+    rs_draw_narration(cr, w, h, v);
     if (v->show_help)
         rs_draw_help(cr, (rs_rect){0, 0, w, h}, v);
     cairo_restore(cr);

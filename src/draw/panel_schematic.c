@@ -30,6 +30,7 @@ typedef struct fig {
     const rs_stepper *st;
     const rs_camera *c;
     const rs_theme *t;
+    rs_theme emphasis; /* t with a lesson's highlighted roles made bolder (rs_theme_highlight) */
     rs_proj p;
     rs_rect in;
     double em;     /* label size */
@@ -546,7 +547,7 @@ void rs_draw_schematic(cairo_t *cr, rs_rect r, const rs_view *v)
 {
     fig f;
     memset(&f, 0, sizeof f);
-    f.t = rs_theme_get(v->theme);
+    f.t = rs_theme_highlight(rs_theme_get(v->theme), v->highlight, &f.emphasis);
     f.in = rs_panel_frame(cr, r, v, RS_TR(v, "Observer, virtual screen and objects"));
     if (!rs_schematic_proj(v, r, &f.p))
         return;

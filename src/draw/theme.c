@@ -87,4 +87,21 @@ void rs_theme_stroke_style(cairo_t *cr, const rs_theme *t, rs_role r, double lw)
     }
 }
 
+/* Three times as wide: bold enough to be seen from the back of a room next
+ * to the other lines, which keep their own widths. */
+#define HIGHLIGHT_WIDTH 3.0
+
+const rs_theme *rs_theme_highlight(const rs_theme *t, unsigned mask, rs_theme *copy)
+{
+    if (!mask)
+        return t;
+    *copy = *t;
+    for (int r = 0; r < RS_ROLE_COUNT; r++)
+        if (mask & (1u << r)) {
+            copy->role[r].width *= HIGHLIGHT_WIDTH;
+            copy->role[r].dash[0] = copy->role[r].dash[1] = 0;
+        }
+    return copy;
+}
+
 void rs_theme_hex(uint32_t rgb, char *buf) { snprintf(buf, 8, "#%06X", (unsigned)(rgb & 0xffffff)); }

@@ -72,6 +72,11 @@ void rs_theme_rgba(cairo_t *cr, uint32_t rgb, double alpha); /* sets a transluce
  * width) and dash of role r. */
 void rs_theme_stroke_style(cairo_t *cr, const rs_theme *t, rs_role r, double lw);
 
+/* The theme t with the roles in mask (bit 1 << RS_ROLE_*) drawn bolder and
+ * solid, as a lesson points at them: returns t itself for an empty mask,
+ * else *copy filled from t. */
+const rs_theme *rs_theme_highlight(const rs_theme *t, unsigned mask, rs_theme *copy);
+
 /* Writes "#RRGGBB" for pango markup into buf (at least 8 bytes). */
 void rs_theme_hex(uint32_t rgb, char *buf);
 

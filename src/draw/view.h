@@ -90,6 +90,8 @@ typedef struct rs_view {
     int show_help;      /* 1: the key-help overlay is drawn over everything */
     double frame_ms;    /* time the last frame took to draw, for the status bar; <0 hides it */
     const char *note;   /* short run-state text for the status bar ("running", "breakpoint"), or NULL */
+    unsigned highlight; /* bit 1 << RS_ROLE_*: schematic elements a lesson points at, drawn bolder */
+    const char *narration; /* a lesson's narration, drawn large over the panels' foot, or NULL */
 } rs_view;
 
 /* ---- view state (layout.c) ------------------------------------------------ */
@@ -98,9 +100,16 @@ void rs_view_preset(rs_view *v, int preset);   /* sets yaw/pitch/distance of an 
 void rs_view_font_step(rs_view *v, int dir);   /* dir > 0 larger, < 0 smaller, 0 reset to 1 */
 
 /* ---- whole window (layout.c) ---------------------------------------------- */
-/* Draws the four panels, the status bar and, if v->show_help, the key help,
- * filling the w × h rectangle at the origin. */
+/* Draws the four panels, the status bar, a lesson's narration under them
+ * and, if v->show_help, the key help, filling the w × h rectangle at the
+ * origin. */
 void rs_draw_window(cairo_t *cr, double w, double h, const rs_view *v);
+
+/* A lesson's narration v->narration (if any) in a band across the foot of
+ * a w × h window, and that band's height (0 without a narration);
+ * rs_draw_window lays the panels out above it (narration.c). */
+void rs_draw_narration(cairo_t *cr, double w, double h, const rs_view *v);
+double rs_narration_height(cairo_t *cr, double w, double h, const rs_view *v);
 
 /* The rectangle of panel p (an RS_PANEL_*) in a w × h window, for routing clicks. */
 rs_rect rs_layout_panel(double w, double h, int panel);

@@ -19,6 +19,7 @@ enum {
 /* Each takes the arguments after its command word and returns the exit status. */
 int rs_cmd_render(int argc, char **argv); /* raystep render SCENE -o OUT.png [options] */
 int rs_cmd_trace(int argc, char **argv);  /* raystep trace SCENE --pixel X,Y [--json] [options] */
+int rs_cmd_lesson(int argc, char **argv); /* raystep lesson [--check] FILE... */
 int rs_cmd_export(int argc, char **argv); /* raystep export SCENE -o FILE [options] */
 
 /* Prints a scene or camera error to stderr as rs_error_format_tr writes it

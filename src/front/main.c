@@ -8,6 +8,7 @@
  *     raystep render SCENE -o OUT.png [...]    the picture as a PNG
  *     raystep trace SCENE --pixel X,Y [...]    one pixel's derivation
  *     raystep export SCENE -o FILE [...]       any step, any panel as PNG, SVG or PDF
+ *     raystep lesson [--check] FILE...         a lesson in the window, or checked headless
  *     raystep help | --help | -h | --version
  *
  * --lang en|pt, anywhere on the line, chooses the language of every message
@@ -64,6 +65,7 @@ static void usage(FILE *f)
            "       raystep render SCENE -o OUT.png [reading options]\n"
            "       raystep trace SCENE --pixel X,Y [--json] [reading options]\n"
            "       raystep export SCENE -o FILE [export options] [reading options]\n"
+           "       raystep lesson [FILE] | raystep lesson --check FILE...\n"
            "       raystep help | --help | -h | --version\n"),
         N_("The ray-casting lecture, one ray at a time.\n"),
         N_("commands:\n"
@@ -76,6 +78,10 @@ static void usage(FILE *f)
            "  export     draw a step of the scan (the whole window or one panel) as a\n"
            "             PNG, SVG or PDF file, or a range of steps as numbered files\n"
            "             or the pages of one PDF (docs/export.md)\n"
+           "  lesson     play a lesson in the window (PgDn/Space/Right next, PgUp/Left/\n"
+           "             Backspace back, I the list of lessons/index), or --check it:\n"
+           "             run it headless, exit status 2 at a failed expectation\n"
+           "             (docs/lessons.md)\n"
            "  help       print this text\n"),
         N_("render options:\n"
            "  -o, --output OUT.png  the file to write (replaced only once complete)\n"),
@@ -175,6 +181,8 @@ int main(int argc, char **argv)
         return rs_cmd_render(argc - 2, argv + 2);
     if (strcmp(cmd, "trace") == 0)
         return rs_cmd_trace(argc - 2, argv + 2);
+    if (strcmp(cmd, "lesson") == 0)
+        return rs_cmd_lesson(argc - 2, argv + 2);
     if (strcmp(cmd, "export") == 0)
         return rs_cmd_export(argc - 2, argv + 2);
     if (strcmp(cmd, "debug") == 0)
@@ -182,7 +190,7 @@ int main(int argc, char **argv)
     if (cmd[0] == '-' || looks_like_scene(cmd))
         return rs_app_main(argc - 1, argv + 1);
     rs_report("'%s' is neither a command nor a scene file "
-              "(commands: debug, render, trace, export, help; see raystep --help)",
+              "(commands: debug, render, trace, export, lesson, help; see raystep --help)",
               cmd);
     return RS_EXIT_INPUT;
 }

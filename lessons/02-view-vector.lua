@@ -1,0 +1,32 @@
+-- 02-view-vector.lua — the view vector VV = ALVO − OBS.
+title { en = "2. The view vector VV", pt = "2. O Vetor de Visão VV" }
+scene "../scenes/lecture-16x12.scene"
+view { preset = "side", highlight = { "VV" } }
+say {
+  en = "The view vector VV points from the observer (OBS, Po) to the centre of the virtual screen, the target (ALVO, Pa).",
+  pt = "O Vetor de Visão (VV) aponta do observador (OBS, Po) para o centro da Tela Virtual, o alvo (ALVO, Pa).",
+}
+expect("Po", { 4, 3, 10 })
+expect("Pa", { 0, 1, 0 })
+slide()
+pause()
+
+say {
+  en = "VV = ALVO − OBS = (0, 1, 0) − (4, 3, 10).",
+  pt = "VV = ALVO − OBS = (0, 1, 0) − (4, 3, 10).",
+}
+expect("VV", { -4, -2, -10 })
+predict {
+  en = "The notes say: VV must not be a unit vector. How long is VV?",
+  pt = "A aula diz: VV não deve ser unitário. Qual é o comprimento de VV?",
+  answer = 10.9545, tolerance = 1e-4,
+  actual = function()
+    local v = value("VV")
+    return math.sqrt(v.x * v.x + v.y * v.y + v.z * v.z)
+  end,
+  explain = {
+    en = "|VV| = √120: its length sets the virtual screen's distance, and with α its width.",
+    pt = "|VV| = √120: seu comprimento dá a distância da Tela Virtual e, com α, a sua largura.",
+  },
+}
+slide()

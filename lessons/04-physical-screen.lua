@@ -1,0 +1,38 @@
+-- 04-physical-screen.lua — from the virtual screen to the physical one:
+-- RX, RY, DXTF and DYTF.
+title { en = "4. The physical screen: RX, RY, DXTF, DYTF", pt = "4. A tela física: RX, RY, DXTF, DYTF" }
+scene "../scenes/lecture-16x12.scene"
+view { preset = "behind", highlight = { "DXTF", "DYTF" } }
+say {
+  en = "RX = virtual width / physical width. The notes' figure for the width is lost; raystep reads it as W = 2·|VV|·tan(α/2), α horizontal (a reconstruction).",
+  pt = "RX = largura da Tela Virtual / largura da Tela Física. A figura da largura se perdeu; o raystep a lê como W = 2·|VV|·tan(α/2), α horizontal (uma reconstrução).",
+}
+-- W = 2·√120·tan 30° = 12.6491; RX = W / 16
+expect("W", 12.6491106, 1e-6)
+expect("RX", 0.7905694, 1e-7)
+expect("RY", 0.7905694, 1e-7) -- H = W·Ty/Tx, RY = H / 12: square pixels
+slide()
+pause()
+
+say {
+  en = "The vetores-deslocamento on the physical screen: DXTF = DXTV·RX and DYTF = DYTV·RY, one pixel right and one pixel down.",
+  pt = "Os vetores-deslocamento na Tela Física: DXTF = DXTV·RX e DYTF = DYTV·RY, um pixel para a direita e um para baixo.",
+}
+expect("DXTF", { 0.7340253, 0, -0.2936101 }, 1e-7)
+expect("DYTF", { 0.0536056, -0.7772816, 0.1340141 }, 1e-7)
+slide()
+pause()
+
+reading { errata = { "square-screen" } }
+predict {
+  en = "The text says \"Largura(=Altura)\". Read literally, with H = W, is RY larger or smaller than RX?",
+  pt = "O texto diz \"Largura(=Altura)\". Lido ao pé da letra, com H = W, RY é maior ou menor que RX?",
+  answer = 1, actual = function() return sign(value("RY") - value("RX")) end,
+  answer_text = { en = "larger: RY = W/12 = 1.054.", pt = "maior: RY = W/12 = 1,054." },
+  explain = {
+    en = "Pixels a third taller than wide: a sphere 56 pixels wide is 42 high on a 320 × 240 screen, the picture flattened.",
+    pt = "Pixels um terço mais altos que largos: uma esfera de 56 pixels de largura tem 42 de altura numa tela 320 × 240, a figura achatada.",
+  },
+}
+expect("RY", 1.0540926, 1e-7)
+slide()

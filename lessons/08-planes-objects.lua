@@ -1,0 +1,43 @@
+-- 08-planes-objects.lua — planes, and every other kind of object.
+title { en = "8. Planes and the other objects", pt = "8. Planos e os outros objetos" }
+scene "../scenes/lecture-16x12.scene"
+view { preset = "side", highlight = { "V", "normal" } }
+run_to_pixel(8, 11)
+say {
+  en = "A plane through Q with normal N: (P + s·V − Q)·N = 0 is linear in s, one root s = −N·(P − Q) / (N·V).",
+  pt = "Um plano por Q com normal N: (P + s·V − Q)·N = 0 é linear em s, uma raiz s = −N·(P − Q) / (N·V).",
+}
+-- N = (0, 1, 0), Q = 0: s = −3 / V.y = −3 / (−6.2750487)
+expect("object[0].s", 0.4780839, 1e-6)
+expect("winner", 0)
+expect("color", "#8C8C8C")
+slide()
+pause()
+
+scene "../scenes/shapes.scene"
+view { preset = "behind", highlight = { "objects" } }
+run_to_pixel(130, 130)
+say {
+  en = "Every kind has its own equation, and the same rule: the nearest root with s > 0 wins.",
+  pt = "Cada tipo tem sua equação, e a mesma regra: vence a raiz mais próxima com s > 0.",
+}
+predict {
+  en = "Pixel (130, 130) of this scene: which object does its ray meet?",
+  pt = "Pixel (130, 130) desta cena: qual objeto o seu raio atinge?",
+  answer = 2, actual = "winner",
+  answer_text = { en = "object 2, the box: s = 0.7965 on its top face.", pt = "o objeto 2, a caixa: s = 0,7965 na face de cima." },
+}
+expect("s", 0.796533, 1e-6) -- (1.5 − 5) / V.y, V.y = −4.39404
+slide()
+pause()
+
+say {
+  en = "The cylinder, the cone, the triangle, the disk, the torus: one pixel each.",
+  pt = "O cilindro, o cone, o triângulo, o disco, o toro: um pixel de cada.",
+}
+local kinds = { { 210, 130, 3 }, { 310, 130, 4 }, { 110, 90, 5 }, { 190, 70, 6 }, { 270, 70, 7 } }
+for _, k in ipairs(kinds) do
+  run_to_pixel(k[1], k[2])
+  expect("winner", k[3])
+end
+slide()

@@ -1,0 +1,57 @@
+/*
+ * cmd_lesson.c — front: `raystep lesson`, a lesson in the window or checked
+ * headless.
+ *
+ * Layer: front (programs). Depends on commands.h, lesson/lesson.h,
+ * app/presenter.h, draw/i18n.h.
+ *
+ *     raystep lesson [FILE]              the presenter window (FILE: the
+ *                                        first lesson of lessons/index)
+ *     raystep lesson --check FILE...     every step run headless; a failed
+ *                                        expectation or answer key is
+ *                                        "FILE:LINE: message", exit status 2
+ */
+#include <stdio.h>
+#include <string.h>
+
+#include "app/presenter.h"
+#include "commands.h"
+#include "draw/i18n.h"
+#include "lesson/lesson.h"
+
+/* Runs each lesson to its end; prints one line per lesson. */
+static int check(int argc, char **argv)
+{
+    if (argc == 0) {
+        rs_report("lesson --check: no lesson given (usage: raystep lesson --check FILE...)");
+        return RS_EXIT_INPUT;
+    }
+    int bad = 0;
+    for (int i = 0; i < argc; i++) {
+        rs_lesson *l;
+        rs_error e;
+        if (rs_lesson_open(&l, argv[i], rs_lang_current(), &e) != RS_OK) {
+            rs_report_error(&e);
+            bad = 1;
+            continue;
+        }
+        if (rs_lesson_run(l, NULL, NULL, &e) != RS_OK) {
+            fprintf(stderr, "%s\n", e.msg);
+            bad = 1;
+        } else {
+            printf(_("%s: %d steps, %d slides: every expectation holds\n"), argv[i],
+                   rs_lesson_steps(l), rs_lesson_slides(l));
+        }
+        rs_lesson_close(l);
+    }
+    if (fflush(stdout) != 0)
+        return RS_EXIT_IO;
+    return bad ? RS_EXIT_INPUT : RS_EXIT_OK;
+}
+
+int rs_cmd_lesson(int argc, char **argv)
+{
+    if (argc > 0 && strcmp(argv[0], "--check") == 0)
+        return check(argc - 1, argv + 1);
+    return rs_presenter_main(argc, argv);
+}

@@ -1,0 +1,214 @@
+/*
+ * lesson.c — lesson: opening a lesson, running it to its end or to a step,
+ * and reading the lessons' index.
+ *
+ * Layer: lesson. Depends on run.h, Lua 5.4.
+ *
+ * Each run starts from nothing: a new sandbox, no scene, the lesson's view
+ * reset. Going to step i runs the script again from its first line and
+ * stops it, uncatchably, when step i ends; the debugger and the view then
+ * hold that step's state. The debugger is deterministic, so a step reached
+ * again, forwards or backwards, is the same step.
+ */
+#include <errno.h>
+#include <lauxlib.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lesson/run.h"
+
+rs_status rs_lesson_open(rs_lesson **out, const char *path, rs_lang lang, rs_error *e)
+{
+    *out = NULL;
+    rs_lesson *l = calloc(1, sizeof *l);
+    if (!l)
+        return rs_error_set(e, RS_ERR_NOMEM, path, 0, 0, "out of memory");
+    snprintf(l->path, sizeof l->path, "%s", path);
+    l->lang = lang;
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        int err = errno;
+        free(l);
+        return rs_error_set(e, RS_ERR_IO, path, 0, 0, "cannot read: %s", strerror(err));
+    }
+    l->text = malloc(RS_LESSON_TEXT + 1);
+    if (!l->text) {
+        fclose(f);
+        free(l);
+        return rs_error_set(e, RS_ERR_NOMEM, path, 0, 0, "out of memory");
+    }
+    l->len = fread(l->text, 1, RS_LESSON_TEXT + 1, f);
+    int bad = ferror(f);
+    fclose(f);
+    if (bad || l->len > RS_LESSON_TEXT) {
+        rs_lesson_close(l);
+        return bad ? rs_error_set(e, RS_ERR_IO, path, 0, 0, "cannot read: read error")
+                   : rs_error_set(e, RS_ERR_IO, path, 0, 0, "a lesson is at most %u bytes",
+                                  RS_LESSON_TEXT);
+    }
+    rs_view_init(&l->view);
+    l->view.lang = lang;
+    *out = l;
+    return RS_OK;
+}
+
+static void drop_state(rs_lesson *l)
+{
+    if (l->have_dbg)
+        rs_debugger_free(&l->dbg);
+    if (l->have_scene)
+        rs_scene_free(&l->scene);
+    l->have_dbg = l->have_scene = 0;
+}
+
+void rs_lesson_close(rs_lesson *l)
+{
+    if (!l)
+        return;
+    rs_sandbox_close(l);
+    drop_state(l);
+    free(l->text);
+    free(l);
+}
+
+/* "FILE:LINE: message" into e, with e->file and e->line parsed back out so
+ * hosts can point at the line. */
+static rs_status failed(rs_lesson *l, const char *msg, rs_error *e)
+{
+    if (!e)
+        return RS_ERR_PARSE;
+    /* The message is Lua's or the runner's, already whole: it is kept as
+     * given (no format to translate), with a place if Lua gave none (a
+     * binary chunk is refused before any line). */
+    memset(e, 0, sizeof *e);
+    const char *c = strchr(msg, ':');
+    if (!(c && c[1] >= '0' && c[1] <= '9'))
+        snprintf(e->msg, sizeof e->msg, "%.255s:1: %.250s", l->path, msg);
+    else
+        snprintf(e->msg, sizeof e->msg, "%s", msg);
+    c = strchr(e->msg, ':');
+    if (c && c - e->msg < (long)sizeof e->file) {
+        snprintf(e->file, sizeof e->file, "%.*s", (int)(c - e->msg), e->msg);
+        e->line = atoi(c + 1);
+    }
+    return RS_ERR_PARSE;
+}
+
+/* The script's end closes its last step (in protected mode: the step may
+ * be the one to stop at, or a slide whose callback runs). */
+static int close_last(lua_State *L)
+{
+    rs_lesson *l = *(rs_lesson **)lua_getextraspace(L);
+    rs_api_end_step(L, l);
+    return 0;
+}
+
+/* One run from the first line: to the end (target −1) or to the end of step
+ * target. */
+static rs_status run(rs_lesson *l, int target, rs_lesson_slide_fn fn, void *user, rs_error *e)
+{
+    rs_sandbox_close(l);
+    drop_state(l);
+    rs_view_init(&l->view);
+    l->view.lang = l->lang;
+    l->opts = rs_options_default();
+    l->title[0] = l->narration[0] = '\0';
+    l->target = target;
+    l->step = l->slides = l->slide_marked = l->touched = 0;
+    l->reached = 0;
+    l->slide_fn = fn;
+    l->slide_user = user;
+    lua_State *L = rs_sandbox_open(l);
+    if (!L)
+        return rs_error_set(e, RS_ERR_NOMEM, l->path, 0, 0, "out of memory");
+    char chunk[520];
+    snprintf(chunk, sizeof chunk, "@%s", l->path);
+    int st = luaL_loadbufferx(L, l->text, l->len, chunk, "t");
+    if (st == LUA_OK)
+        st = lua_pcall(L, 0, 0, 0);
+    /* A last step that a pause has already closed is not a step of its own. */
+    if (st == LUA_OK && l->abort == RS_ABORT_NONE && (l->step == 0 || l->touched || l->slide_marked)) {
+        lua_pushcfunction(L, close_last);
+        st = lua_pcall(L, 0, 0, 0);
+    }
+    rs_status result = RS_OK;
+    if (l->abort == RS_ABORT_STOP)
+        result = RS_OK;
+    else if (l->abort != RS_ABORT_NONE)
+        result = failed(l, l->abort_msg, e);
+    else if (st != LUA_OK)
+        result = failed(l, lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1)
+                                                          : "the error raised is not a text", e);
+    if (result == RS_OK && l->abort != RS_ABORT_STOP) { /* a complete run */
+        l->nsteps = l->step;
+        l->nslides = l->slides;
+        l->reached = l->step > 0 ? l->step - 1 : 0;
+    } else if (result != RS_OK) {
+        l->reached = l->step;
+    }
+    rs_sandbox_close(l);
+    return result;
+}
+
+rs_status rs_lesson_run(rs_lesson *l, rs_lesson_slide_fn slide, void *user, rs_error *e)
+{
+    return run(l, -1, slide, user, e);
+}
+
+rs_status rs_lesson_goto(rs_lesson *l, int i, rs_error *e)
+{
+    if (l->nsteps == 0) { /* the number of steps: one complete run first */
+        rs_status st = run(l, -1, NULL, NULL, e);
+        if (st != RS_OK)
+            return st;
+    }
+    if (i < 0)
+        i = 0;
+    if (i >= l->nsteps)
+        i = l->nsteps - 1;
+    return run(l, i, NULL, NULL, e);
+}
+
+void rs_lesson_set_lang(rs_lesson *l, rs_lang lang) { l->lang = lang; }
+
+int rs_lesson_steps(const rs_lesson *l) { return l->nsteps; }
+int rs_lesson_step(const rs_lesson *l) { return l->reached; }
+int rs_lesson_slides(const rs_lesson *l) { return l->nslides; }
+const char *rs_lesson_path(const rs_lesson *l) { return l->path; }
+const rs_debugger *rs_lesson_debugger(const rs_lesson *l) { return l->have_dbg ? &l->dbg : NULL; }
+const rs_view *rs_lesson_view(const rs_lesson *l) { return &l->view; }
+const char *rs_lesson_narration(const rs_lesson *l) { return l->narration; }
+
+const char *rs_lesson_title(const rs_lesson *l)
+{
+    if (l->title[0])
+        return l->title;
+    const char *slash = strrchr(l->path, '/');
+    return slash ? slash + 1 : l->path;
+}
+
+int rs_lesson_index(const char *index, char (*paths)[512], int max, rs_error *e)
+{
+    FILE *f = fopen(index, "r");
+    if (!f)
+        return rs_error_set(e, RS_ERR_IO, index, 0, 0, "cannot read: %s", strerror(errno)), -1;
+    const char *slash = strrchr(index, '/');
+    int dir = slash ? (int)(slash - index + 1) : 0;
+    char line[600];
+    int n = 0;
+    while (n < max && fgets(line, sizeof line, f)) {
+        line[strcspn(line, "#\r\n")] = '\0';
+        char *p = line;
+        while (*p == ' ' || *p == '\t')
+            p++;
+        size_t len = strlen(p);
+        while (len && (p[len - 1] == ' ' || p[len - 1] == '\t'))
+            p[--len] = '\0';
+        if (!len)
+            continue;
+        snprintf(paths[n++], 512, "%.*s%.*s", dir, index, 500 - dir, p);
+    }
+    fclose(f);
+    return n;
+}

@@ -1,0 +1,83 @@
+/*
+ * lesson.h — lesson: running a lesson script (Lua 5.4, sandboxed) that
+ * drives the debugger, narrates in two languages and asserts the values it
+ * teaches. docs/lessons.md describes the script's API.
+ *
+ * Layer: lesson. Depends on core/debugger.h, draw/view.h (the rs_view a
+ * lesson sets up), draw/i18n.h; Lua 5.4 inside lesson/ only.
+ *
+ * A lesson is a sequence of steps: a step ends at each pause(), at each
+ * predict{} (the question is one step, the answer the next) and at the end
+ * of the script. One file serves three hosts:
+ *   - `raystep lesson --check FILE`: rs_lesson_run to the end; a failed
+ *     expect() or a wrong answer key is an error naming the file and line;
+ *   - the window: rs_lesson_goto(l, i) shows step i (the script is run again
+ *     from the start up to the end of step i, so going back is exact);
+ *   - the slide deck: rs_lesson_run with a callback, called once at the end
+ *     of every step the script marked with slide().
+ * Every run is a fresh sandbox: only base (without load, loadfile, dofile,
+ * require, collectgarbage, metatables, raw access, print), string (without
+ * dump), math, table and utf8; text chunks only; memory capped by the
+ * allocator; instructions and wall time capped by a hook that, once it
+ * fires, fires again at every instruction, so neither pcall nor a message
+ * handler can keep the lesson going. A lesson reads no file but the scenes
+ * it names (*.scene, relative to the lesson's own directory) and writes none.
+ */
+#ifndef RS_LESSON_H
+#define RS_LESSON_H
+
+#include "core/debugger.h"
+#include "core/error.h"
+#include "draw/view.h"
+
+/* Limits of one run. */
+#define RS_LESSON_MEMORY (16u << 20)       /* bytes the Lua state may hold: a lesson needs well under 1 MB */
+#define RS_LESSON_INSTRUCTIONS 20000000LL  /* Lua instructions per run */
+#define RS_LESSON_SECONDS 1.5              /* wall time per run, the debugger's work included; lessons take milliseconds */
+#define RS_LESSON_TEXT (1u << 20)          /* bytes of lesson text */
+#define RS_LESSON_NARRATION 4096           /* bytes of one step's narration */
+
+typedef struct rs_lesson rs_lesson;
+
+/* Called at the end of each step marked as a slide, in order: index counts
+ * the slides from 0; d and v are the debugger and the view as the lesson set
+ * them up (v->st and v->dbg point into d; v->lang is the lesson's language);
+ * narration is the step's text in that language (UTF-8, "" if none). All
+ * three are valid during the call only. */
+typedef void (*rs_lesson_slide_fn)(void *user, int index, const rs_debugger *d, const rs_view *v,
+                                   const char *narration);
+
+/* Reads the lesson at path (at most RS_LESSON_TEXT bytes) for language lang.
+ * Nothing runs yet. Returns RS_ERR_IO (or RS_ERR_NOMEM) with e set. */
+rs_status rs_lesson_open(rs_lesson **out, const char *path, rs_lang lang, rs_error *e);
+void rs_lesson_close(rs_lesson *l);
+void rs_lesson_set_lang(rs_lesson *l, rs_lang lang); /* for the next run */
+
+/* Runs the whole lesson, calling slide (may be NULL) at each slide. Returns
+ * RS_OK, or RS_ERR_PARSE with e holding "FILE:LINE: message" (in e->msg,
+ * e->file and e->line) for a syntax error, a runtime error, a failed
+ * expectation or answer key, an exceeded limit. */
+rs_status rs_lesson_run(rs_lesson *l, rs_lesson_slide_fn slide, void *user, rs_error *e);
+
+/* Runs the lesson from the start to the end of step i (0-based; clamped to
+ * the last step) and keeps that state for rs_lesson_debugger, _view and
+ * _narration. Errors as rs_lesson_run; the state shown is then the step
+ * where the error happened. */
+rs_status rs_lesson_goto(rs_lesson *l, int i, rs_error *e);
+
+int rs_lesson_steps(const rs_lesson *l);        /* steps of a complete run; 0 before one */
+int rs_lesson_step(const rs_lesson *l);         /* the step rs_lesson_goto last reached */
+int rs_lesson_slides(const rs_lesson *l);       /* slides of the last complete run */
+const char *rs_lesson_title(const rs_lesson *l); /* title{} in the lesson's language, or the file name */
+const char *rs_lesson_path(const rs_lesson *l);  /* the path it was opened with */
+const rs_debugger *rs_lesson_debugger(const rs_lesson *l); /* NULL before a scene is loaded */
+const rs_view *rs_lesson_view(const rs_lesson *l);         /* the lesson's view of the debugger */
+const char *rs_lesson_narration(const rs_lesson *l);       /* the reached step's narration */
+
+/* The lessons listed in an index file (lessons/index): one file name per
+ * line, relative to the index's directory, '#' starts a comment. Fills up
+ * to max paths (each n bytes) and returns how many, or −1 with e set if the
+ * index cannot be read. */
+int rs_lesson_index(const char *index, char (*paths)[512], int max, rs_error *e);
+
+#endif

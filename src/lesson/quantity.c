@@ -1,0 +1,209 @@
+/*
+ * quantity.c — lesson: the traced values a lesson can read and expect, by
+ * the lecture's names.
+ *
+ * Layer: lesson. Depends on run.h, core/stepper.h.
+ *
+ *   Po Pa UP VV DXTV DYTV DXTF DYTF VV1 VV0 S   the camera's vectors
+ *   alpha Tx Ty W H RX RY                       its numbers
+ *   V x y pos total                             the loop: the current ray, pixel, position
+ *   winner s color                              the pixel's nearest object, its s, "#RRGGBB"
+ *   object[K].NAME                              object K's record: a term ("a", "Δ", "C"...),
+ *                                               hit (0/1), s, roots, root1..root4
+ *   pixel[X,Y]                                  a written pixel's colour, "#RRGGBB"
+ *   rays.primary .shadow .reflected .refracted  rays cast since the frame began
+ * A vector's component is NAME.x, NAME.y or NAME.z; a colour's is color.r
+ * (0..255).
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "lesson/run.h"
+
+static void vec(rs_quantity *q, vec3 v)
+{
+    q->dim = 3;
+    q->v[0] = (double)v.x;
+    q->v[1] = (double)v.y;
+    q->v[2] = (double)v.z;
+}
+
+static void num(rs_quantity *q, double v)
+{
+    q->dim = 1;
+    q->v[0] = v;
+}
+
+static void hex(rs_quantity *q, uint32_t rgb)
+{
+    q->dim = 0;
+    snprintf(q->text, sizeof q->text, "#%06X", (unsigned)(rgb & 0xffffff));
+}
+
+/* A camera name, or 0. */
+static int camera(const rs_camera *c, const char *n, rs_quantity *q)
+{
+    static const struct { const char *name; size_t off; } v3s[] = {
+        {"Po", offsetof(rs_camera, d.Po)},  {"Pa", offsetof(rs_camera, d.Pa)},
+        {"UP", offsetof(rs_camera, d.UP)},  {"VV", offsetof(rs_camera, VV)},
+        {"DXTV", offsetof(rs_camera, DXTV)}, {"DYTV", offsetof(rs_camera, DYTV)},
+        {"DXTF", offsetof(rs_camera, DXTF)}, {"DYTF", offsetof(rs_camera, DYTF)},
+        {"VV1", offsetof(rs_camera, VV1)},  {"VV0", offsetof(rs_camera, VV0)},
+        {"S", offsetof(rs_camera, S)},
+    };
+    for (size_t i = 0; i < sizeof v3s / sizeof v3s[0]; i++)
+        if (strcmp(n, v3s[i].name) == 0) {
+            vec(q, *(const vec3 *)(const void *)((const char *)c + v3s[i].off));
+            return 1;
+        }
+    if (strcmp(n, "alpha") == 0) num(q, (double)c->d.alpha);
+    else if (strcmp(n, "Tx") == 0) num(q, c->d.Tx);
+    else if (strcmp(n, "Ty") == 0) num(q, c->d.Ty);
+    else if (strcmp(n, "W") == 0) num(q, (double)c->W);
+    else if (strcmp(n, "H") == 0) num(q, (double)c->H);
+    else if (strcmp(n, "RX") == 0) num(q, (double)c->RX);
+    else if (strcmp(n, "RY") == 0) num(q, (double)c->RY);
+    else return 0;
+    return 1;
+}
+
+/* object[K].NAME: a term of object K's record for the current pixel. */
+static int object(const rs_stepper *st, const char *n, rs_quantity *q, char *why, size_t wn)
+{
+    char *end;
+    long k = strtol(n + 7, &end, 10);
+    if (end == n + 7 || end[0] != ']' || end[1] != '.') {
+        snprintf(why, wn, "write object[K].NAME, e.g. object[1].Δ");
+        return 0;
+    }
+    if (k < 0 || k >= st->scene->nobjects) {
+        snprintf(why, wn, "there is no object %ld (the scene has %d)", k, st->scene->nobjects);
+        return 0;
+    }
+    const rs_trace_object *t = &st->trace[k];
+    const char *name = end + 2;
+    if (strcmp(name, "hit") == 0) {
+        num(q, t->hit);
+        return 1;
+    }
+    if (strcmp(name, "s") == 0 && t->hit) {
+        num(q, (double)t->s);
+        return 1;
+    }
+    if (strcmp(name, "roots") == 0) {
+        num(q, t->nroots);
+        return 1;
+    }
+    if (strncmp(name, "root", 4) == 0 && name[4] >= '1' && name[4] <= '4' && !name[5]) {
+        int i = name[4] - '1';
+        if (i >= t->nroots) {
+            snprintf(why, wn, "object %ld has %d roots for this ray", k, t->nroots);
+            return 0;
+        }
+        num(q, (double)t->roots[i]);
+        return 1;
+    }
+    for (int i = 0; i < t->nterms; i++)
+        if (t->terms[i].name && strcmp(t->terms[i].name, name) == 0) {
+            if (t->terms[i].dim == 3)
+                vec(q, v3(t->terms[i].v[0], t->terms[i].v[1], t->terms[i].v[2]));
+            else
+                num(q, (double)t->terms[i].v[0]);
+            return 1;
+        }
+    snprintf(why, wn, "object %ld has no '%s' for this ray (not tested yet, or no such term)", k,
+             name);
+    return 0;
+}
+
+/* The whole name, without a component suffix. */
+static int whole(const rs_lesson *l, const char *n, rs_quantity *q, char *why, size_t wn)
+{
+    if (!l->have_dbg) {
+        snprintf(why, wn, "no scene yet: call scene() first");
+        return 0;
+    }
+    const rs_stepper *st = &l->dbg.st;
+    if (camera(&st->cam, n, q))
+        return 1;
+    int cx, cy;
+    rs_stepper_current(st, &cx, &cy);
+    if (strcmp(n, "V") == 0) vec(q, st->V);
+    else if (strcmp(n, "x") == 0) num(q, cx);
+    else if (strcmp(n, "y") == 0) num(q, cy);
+    else if (strcmp(n, "pos") == 0) num(q, (double)st->pos);
+    else if (strcmp(n, "total") == 0) num(q, (double)st->total);
+    else if (strcmp(n, "rays.primary") == 0) num(q, (double)st->counts.primary);
+    else if (strcmp(n, "rays.shadow") == 0) num(q, (double)st->counts.shadow);
+    else if (strcmp(n, "rays.reflected") == 0) num(q, (double)st->counts.reflected);
+    else if (strcmp(n, "rays.refracted") == 0) num(q, (double)st->counts.refracted);
+    else if (strcmp(n, "winner") == 0 || strcmp(n, "s") == 0 || strcmp(n, "color") == 0) {
+        if (!st->chosen) {
+            snprintf(why, wn, "the pixel's nearest hit is not chosen yet (step further)");
+            return 0;
+        }
+        if (n[0] == 'w')
+            num(q, st->winner);
+        else if (n[0] == 'c')
+            hex(q, st->color);
+        else if (st->winner < 0) {
+            snprintf(why, wn, "the ray hit nothing: there is no s");
+            return 0;
+        } else
+            num(q, (double)st->trace[st->winner].s);
+    } else if (strncmp(n, "object[", 7) == 0) {
+        return object(st, n, q, why, wn);
+    } else if (strncmp(n, "pixel[", 6) == 0) {
+        int x, y;
+        char close;
+        if (sscanf(n + 6, "%d,%d%c", &x, &y, &close) != 3 || close != ']' || x < 0 || y < 0 ||
+            x >= st->cam.d.Tx || y >= st->cam.d.Ty) {
+            snprintf(why, wn, "write pixel[X,Y] with a pixel of the %d×%d screen", st->cam.d.Tx,
+                     st->cam.d.Ty);
+            return 0;
+        }
+        if (!rs_stepper_written(st, x, y)) {
+            snprintf(why, wn, "pixel (%d, %d) is not written yet", x, y);
+            return 0;
+        }
+        hex(q, st->image.px[(size_t)y * (size_t)st->image.w + (size_t)x]);
+    } else {
+        snprintf(why, wn, "no value is called '%s' (see docs/lessons.md)", n);
+        return 0;
+    }
+    return 1;
+}
+
+int rs_quantity_get(const rs_lesson *l, const char *name, rs_quantity *q, char *why, size_t n)
+{
+    memset(q, 0, sizeof *q);
+    why[0] = '\0';
+    if (whole(l, name, q, why, n))
+        return 1;
+    /* NAME.x, NAME.y, NAME.z of a vector; color.r, .g, .b */
+    size_t len = strlen(name);
+    if (len < 3 || name[len - 2] != '.' || len >= 96)
+        return 0;
+    char base[96];
+    memcpy(base, name, len - 2);
+    base[len - 2] = '\0';
+    char c = name[len - 1], w2[200];
+    rs_quantity b;
+    if (!whole(l, base, &b, w2, sizeof w2))
+        return 0;
+    const char *comp = b.dim == 3 ? "xyz" : b.dim == 0 && b.text[0] == '#' ? "rgb" : "";
+    const char *at = c ? strchr(comp, c) : NULL;
+    if (!at) {
+        snprintf(why, n, "'%s' has no component '%c'", base, c);
+        return 0;
+    }
+    why[0] = '\0';
+    if (b.dim == 3) {
+        num(q, b.v[at - comp]);
+    } else {
+        unsigned rgb = (unsigned)strtoul(b.text + 1, NULL, 16);
+        num(q, (double)((rgb >> (16 - 8 * (at - comp))) & 0xff));
+    }
+    return 1;
+}

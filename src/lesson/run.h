@@ -1,0 +1,87 @@
+/*
+ * run.h — lesson: what one run of a lesson holds, shared by the runner's
+ * files (lesson.c runs, sandbox.c guards, api.c is the script's API,
+ * quantity.c names the traced values). Not for hosts: they use lesson.h.
+ *
+ * Layer: lesson. Depends on lesson.h, Lua 5.4.
+ */
+#ifndef RS_LESSON_RUN_H
+#define RS_LESSON_RUN_H
+
+#include <lua.h>
+
+#include "core/options.h"
+#include "lesson/lesson.h"
+
+/* Why a run is being unwound: once set, the hook raises it at every
+ * instruction until the run is back in rs_lesson_run. */
+typedef enum rs_abort {
+    RS_ABORT_NONE,
+    RS_ABORT_STOP,  /* rs_lesson_goto's step was reached: not an error */
+    RS_ABORT_LIMIT, /* too many instructions, too long, too much memory */
+    RS_ABORT_FAIL   /* a failed expectation or answer key: raised as an error, kept uncatchable */
+} rs_abort;
+
+struct rs_lesson {
+    char path[512];
+    char *text;     /* the lesson file, read once */
+    size_t len;
+    rs_lang lang;
+    /* ---- one run ---- */
+    lua_State *L;
+    size_t mem_used;
+    long long instructions;
+    double t0;             /* start of the run, seconds (monotonic clock) */
+    rs_abort abort;
+    char abort_msg[600];   /* "FILE:LINE: message" of the first abort */
+    int abort_placed;      /* abort_msg has its "FILE:LINE: " */
+    int target;            /* rs_lesson_goto's step, −1: run to the end */
+    int step;              /* steps ended so far in this run */
+    int slide_marked;      /* slide() was called in the current step */
+    int touched;           /* the current step has done or said something */
+    int slides;            /* slides ended so far in this run */
+    rs_lesson_slide_fn slide_fn;
+    void *slide_user;
+    /* What the script set up. */
+    char title[256];
+    rs_options opts;       /* reading and formula for the next scene() */
+    rs_scene scene;
+    int have_scene;
+    rs_debugger dbg;
+    int have_dbg;
+    rs_view view;
+    char narration[RS_LESSON_NARRATION];
+    /* ---- across runs ---- */
+    int nsteps, nslides;   /* of the last complete run */
+    int reached;           /* the step the last goto stopped in */
+};
+
+/* sandbox.c: a fresh, guarded Lua state for l (l->L), or NULL if out of memory. */
+lua_State *rs_sandbox_open(rs_lesson *l);
+void rs_sandbox_close(rs_lesson *l);
+double rs_sandbox_now(void);   /* monotonic seconds */
+/* Starts unwinding the run for `why` with message msg at the current line
+ * (the first abort's message is kept); does not return. */
+int rs_sandbox_abort(lua_State *L, rs_lesson *l, rs_abort why, const char *msg);
+/* Raises the time limit as an abort if the run has used its wall time: the
+ * API's functions call it before work the hook cannot see. */
+void rs_sandbox_check_time(lua_State *L, rs_lesson *l);
+
+/* api.c: registers the lesson API's globals in L. */
+void rs_api_open(lua_State *L, rs_lesson *l);
+/* Ends the current step: calls the slide callback if marked, and stops the
+ * run (RS_ABORT_STOP) if it is rs_lesson_goto's step. */
+void rs_api_end_step(lua_State *L, rs_lesson *l);
+
+/* quantity.c: a traced value by name. */
+typedef struct rs_quantity {
+    int dim;          /* 1 a number, 3 a vector, 0 a string (text) */
+    double v[3];
+    char text[64];
+} rs_quantity;
+/* Fills q with the value `name` has now ("DXTF", "V.x", "object[1].Δ",
+ * "color", "rays.primary"...). Returns 0 and a reason in why if no such
+ * value exists (or not yet: no scene, no pixel). */
+int rs_quantity_get(const rs_lesson *l, const char *name, rs_quantity *q, char *why, size_t n);
+
+#endif

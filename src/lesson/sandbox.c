@@ -1,0 +1,211 @@
+/*
+ * sandbox.c — lesson: the Lua state a lesson runs in, and its guards.
+ *
+ * Layer: lesson. Depends on run.h, Lua 5.4, POSIX clock_gettime.
+ *
+ * Only the base, string, math, table and utf8 libraries are opened, and the
+ * base functions that reach outside the script (load, loadfile, dofile,
+ * require, print), that change the collector (collectgarbage) or that get
+ * past metatables (getmetatable, setmetatable, raw*) are removed, as is
+ * string.dump. An unknown global is an error naming it, so a misspelt API
+ * call says so instead of "attempt to call a nil value".
+ *
+ * Guards: the allocator refuses to hold more than RS_LESSON_MEMORY bytes;
+ * a count hook every HOOK_EVERY instructions checks the instruction and time
+ * limits. Once a limit is hit (or the run must stop at a step) the hook is
+ * re-armed with count 1, so every further instruction raises the abort
+ * again: a pcall or a message handler that catches it only meets it at its
+ * next instruction, and the run unwinds to rs_lesson_run. Threads created
+ * from this state inherit the hook (lua_newthread copies it), so the limits
+ * hold in every coroutine as well.
+ */
+#include <lauxlib.h>
+#include <lualib.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "lesson/run.h"
+
+#define HOOK_EVERY 1000 /* instructions between two checks of the limits */
+#define MAX_DEPTH 2000  /* nested calls: a lesson needs a handful; a runaway recursion is stopped here, long before Lua's own limit */
+
+double rs_sandbox_now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return (double)ts.tv_sec + (double)ts.tv_nsec * 1e-9;
+}
+
+static void where(lua_State *L, lua_Debug *ar, char *buf, size_t n);
+
+/* lua_Alloc with a cap. A refused allocation makes Lua raise "not enough
+ * memory"; the run is then also marked as over its limit, so that a pcall
+ * cannot retry its way to the cap again and again. */
+static void *capped_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
+{
+    rs_lesson *l = ud;
+    const size_t old = ptr ? osize : 0;
+    if (nsize == 0) {
+        free(ptr);
+        l->mem_used -= old;
+        return NULL;
+    }
+    if (nsize > old && l->mem_used - old + nsize > RS_LESSON_MEMORY) {
+        if (l->abort == RS_ABORT_NONE && l->L) {
+            /* Reading the call stack allocates nothing, so the place can be
+             * taken here, where the memory ran out (a C function such as
+             * string.rep may never reach the hook again). */
+            char at[200];
+            where(l->L, NULL, at, sizeof at);
+            l->abort = RS_ABORT_LIMIT;
+            l->abort_placed = 1;
+            snprintf(l->abort_msg, sizeof l->abort_msg, "%sthe lesson used more than %u MB of memory",
+                     at, RS_LESSON_MEMORY >> 20);
+            lua_sethook(l->L, lua_gethook(l->L), LUA_MASKCOUNT, 1);
+        }
+        return NULL;
+    }
+    void *p = realloc(ptr, nsize);
+    if (p)
+        l->mem_used = l->mem_used - old + nsize;
+    return p;
+}
+
+/* "FILE:LINE: " of the running Lua code, or "" outside it. */
+static void where(lua_State *L, lua_Debug *ar, char *buf, size_t n)
+{
+    lua_Debug d;
+    buf[0] = '\0';
+    if (ar && lua_getinfo(L, "Sl", ar) && ar->currentline > 0) {
+        snprintf(buf, n, "%s:%d: ", ar->short_src, ar->currentline);
+        return;
+    }
+    for (int level = 0; lua_getstack(L, level, &d); level++)
+        if (lua_getinfo(L, "Sl", &d) && d.currentline > 0) {
+            snprintf(buf, n, "%s:%d: ", d.short_src, d.currentline);
+            return;
+        }
+}
+
+/* Keeps the first abort's kind and message, with the place where it was
+ * met, and arms the hook at every instruction. */
+static void arm(lua_State *L, rs_lesson *l, lua_Debug *ar, rs_abort why, const char *msg)
+{
+    if (l->abort == RS_ABORT_NONE) {
+        l->abort = why;
+        snprintf(l->abort_msg, sizeof l->abort_msg, "%s", msg);
+        l->abort_placed = 0;
+    }
+    if (!l->abort_placed) {
+        char at[200], m[400];
+        where(L, ar, at, sizeof at);
+        snprintf(m, sizeof m, "%.399s", l->abort_msg);
+        snprintf(l->abort_msg, sizeof l->abort_msg, "%s%s", at, m);
+        l->abort_placed = 1;
+    }
+    lua_sethook(L, lua_gethook(L), LUA_MASKCOUNT, 1);
+}
+
+static void hook(lua_State *L, lua_Debug *ar)
+{
+    rs_lesson *l = *(rs_lesson **)lua_getextraspace(L);
+    if (l->abort == RS_ABORT_NONE) {
+        char m[120];
+        lua_Debug deep;
+        l->instructions += HOOK_EVERY;
+        if (lua_getstack(L, MAX_DEPTH, &deep))
+            snprintf(m, sizeof m, "runaway recursion (more than %d nested calls)", MAX_DEPTH);
+        else if (l->instructions > RS_LESSON_INSTRUCTIONS)
+            snprintf(m, sizeof m, "the lesson ran too long (more than %lld instructions)",
+                     RS_LESSON_INSTRUCTIONS);
+        else if (rs_sandbox_now() - l->t0 > RS_LESSON_SECONDS)
+            snprintf(m, sizeof m, "the lesson ran too long (more than %g s)", RS_LESSON_SECONDS);
+        else
+            return;
+        arm(L, l, ar, RS_ABORT_LIMIT, m);
+    } else {
+        arm(L, l, ar, l->abort, NULL); /* the allocator's abort gets its place here */
+    }
+    lua_pushstring(L, l->abort_msg);
+    lua_error(L);
+}
+
+int rs_sandbox_abort(lua_State *L, rs_lesson *l, rs_abort why, const char *msg)
+{
+    arm(L, l, NULL, why, msg);
+    lua_pushstring(L, l->abort_msg);
+    return lua_error(L);
+}
+
+void rs_sandbox_check_time(lua_State *L, rs_lesson *l)
+{
+    if (rs_sandbox_now() - l->t0 > RS_LESSON_SECONDS) {
+        char m[120];
+        snprintf(m, sizeof m, "the lesson ran too long (more than %g s)", RS_LESSON_SECONDS);
+        rs_sandbox_abort(L, l, RS_ABORT_LIMIT, m);
+    }
+}
+
+/* __index of the globals: a name the script never defined. */
+static int unknown_global(lua_State *L)
+{
+    const char *name = lua_tostring(L, 2);
+    return luaL_error(L, "unknown name '%s' (the lesson API is listed in docs/lessons.md)",
+                      name ? name : "?");
+}
+
+lua_State *rs_sandbox_open(rs_lesson *l)
+{
+    l->mem_used = 0;
+    l->instructions = 0;
+    l->abort = RS_ABORT_NONE;
+    l->abort_msg[0] = '\0';
+    l->abort_placed = 0;
+    l->L = NULL;
+    l->t0 = rs_sandbox_now();
+    lua_State *L = lua_newstate(capped_alloc, l);
+    l->L = L;
+    if (!L)
+        return NULL;
+    *(rs_lesson **)lua_getextraspace(L) = l;
+    static const luaL_Reg libs[] = {
+        {LUA_GNAME, luaopen_base},        {LUA_STRLIBNAME, luaopen_string},
+        {LUA_MATHLIBNAME, luaopen_math},  {LUA_TABLIBNAME, luaopen_table},
+        {LUA_UTF8LIBNAME, luaopen_utf8},
+    };
+    for (size_t i = 0; i < sizeof libs / sizeof libs[0]; i++) {
+        luaL_requiref(L, libs[i].name, libs[i].func, 1);
+        lua_pop(L, 1);
+    }
+    static const char *const removed[] = {"load", "loadfile", "dofile", "require", "print",
+                                          "collectgarbage", "getmetatable", "setmetatable",
+                                          "rawget", "rawset", "rawequal", "rawlen"};
+    for (size_t i = 0; i < sizeof removed / sizeof removed[0]; i++) {
+        lua_pushnil(L);
+        lua_setglobal(L, removed[i]);
+    }
+    lua_getglobal(L, LUA_STRLIBNAME);
+    lua_pushnil(L);
+    lua_setfield(L, -2, "dump");
+    lua_pop(L, 1);
+    /* package.loaded still lists the libraries; the script has no way to it
+     * without require, but it holds nothing outside the sandbox either. */
+    rs_api_open(L, l);
+    lua_pushglobaltable(L);
+    lua_newtable(L);
+    lua_pushcfunction(L, unknown_global);
+    lua_setfield(L, -2, "__index");
+    lua_setmetatable(L, -2);
+    lua_pop(L, 1);
+    lua_sethook(L, hook, LUA_MASKCOUNT, HOOK_EVERY);
+    return L;
+}
+
+void rs_sandbox_close(rs_lesson *l)
+{
+    if (l->L)
+        lua_close(l->L);
+    l->L = NULL;
+}

@@ -1,0 +1,2 @@
+local f = io.open("/etc/passwd")
+say { en = f:read("a") }

@@ -1,0 +1,2 @@
+local function deeper(n) return deeper(n + 1) + 1 end
+deeper(1)

@@ -1,0 +1,1 @@
+os.execute("touch HOSTILE-WAS-HERE")

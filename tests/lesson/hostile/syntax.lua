@@ -1,0 +1,2 @@
+say { en = "a syntax error on the next line" }
+if then

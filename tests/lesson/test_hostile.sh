@@ -1,0 +1,39 @@
+#!/bin/sh
+# tests/lesson/test_hostile.sh — lessons that try to escape or to run away
+# are refused: each within 2 seconds (a bound, `timeout 2`, not a speed
+# measurement), with exit status 2, a message "tests/lesson/hostile/NAME.lua:LINE: ..."
+# naming the cause, no crash, and nothing written. TAP output.
+BIN=${RAYSTEP:-build/raystep}
+D=tests/lesson/hostile
+n=0
+refused() { # refused NAME EXPECTED-TEXT
+  n=$((n + 1))
+  f=$D/$1.lua
+  out=$(cd "$tmp" && timeout 2 "$OLDPWD/$BIN" lesson --check "$OLDPWD/$f" 2>&1 >/dev/null)
+  rc=$?
+  first=$(echo "$out" | head -n 1)
+  case "$first" in
+    "$PWD/$f":[0-9]*": "*"$2"*) place=1 ;;
+    *) place=0 ;;
+  esac
+  if [ "$rc" -eq 2 ] && [ "$place" -eq 1 ] && [ -z "$(ls -A "$tmp")" ]; then
+    echo "ok $n - $1 refused: ${first#"$PWD/"}"
+  else
+    echo "not ok $n - $1: exit $rc (want 2; 124 is a time-out), message: $first (want FILE:LINE: ...$2...); files left: $(ls -A "$tmp")"
+  fi
+}
+tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
+refused syntax "unexpected symbol near 'then'"
+refused unknown-call "unknown name 'explode_the_scene'"
+refused read-file "unknown name 'io'"
+refused run-command "unknown name 'os'"
+refused load-code "unknown name 'load'"
+refused require "unknown name 'require'"
+refused endless-loop "the lesson ran too long"
+refused swallowed-loop "the lesson ran too long"
+refused recursion "runaway recursion"
+refused memory "the lesson used more than"
+refused big-string "the lesson used more than"
+refused scene-outside "is not a relative path to a .scene file"
+refused busy-debugger "the lesson ran too long"
+refused bytecode "attempt to load a binary chunk"

@@ -1,0 +1,139 @@
+/*
+ * test_lesson.c — the lesson runner: steps and going to a step (forwards
+ * and back give the same state), narration in the chosen language, slides
+ * and their callback, predictions and their answer key, expectations and
+ * the form of their message, the lessons' index.
+ */
+#include <criterion/criterion.h>
+#include <string.h>
+
+#include "draw/theme.h"
+#include "lesson/lesson.h"
+
+#define STEPS "tests/lesson/fixtures/steps.lua"
+
+static rs_lesson *open_lesson(const char *path, rs_lang lang)
+{
+    rs_lesson *l;
+    rs_error e;
+    cr_assert_eq(rs_lesson_open(&l, path, lang, &e), RS_OK, "%s", e.msg);
+    return l;
+}
+
+Test(lesson, a_complete_run_counts_steps_and_slides)
+{
+    rs_lesson *l = open_lesson(STEPS, RS_LANG_EN);
+    rs_error e;
+    cr_assert_eq(rs_lesson_run(l, NULL, NULL, &e), RS_OK, "%s", e.msg);
+    /* camera | V built + the question | the answer | run to (8, 5) */
+    cr_expect_eq(rs_lesson_steps(l), 4);
+    cr_expect_eq(rs_lesson_slides(l), 2);
+    cr_expect_str_eq(rs_lesson_title(l), "Steps");
+    rs_lesson_close(l);
+}
+
+Test(lesson, going_to_a_step_forwards_and_back)
+{
+    rs_lesson *l = open_lesson(STEPS, RS_LANG_EN);
+    rs_error e;
+    cr_assert_eq(rs_lesson_goto(l, 1, &e), RS_OK, "%s", e.msg);
+    cr_expect_eq(rs_lesson_step(l), 1);
+    const rs_debugger *d = rs_lesson_debugger(l);
+    cr_assert_not_null(d);
+    cr_expect_eq(d->st.pos, 2, "step_into(2): V built, object 0 tested");
+    cr_expect_str_eq(rs_lesson_narration(l),
+                     "V is built and the ground tested.\nPredict: Is the ground hit?");
+    cr_assert_eq(rs_lesson_goto(l, 3, &e), RS_OK, "%s", e.msg);
+    d = rs_lesson_debugger(l);
+    cr_expect_eq(d->st.pos, rs_stepper_pixel_end(&d->st, 8, 5));
+    cr_assert_eq(rs_lesson_goto(l, 0, &e), RS_OK, "%s", e.msg);
+    d = rs_lesson_debugger(l);
+    cr_expect_eq(d->st.pos, 0, "back at the first step: nothing stepped");
+    cr_expect_str_eq(rs_lesson_narration(l), "The camera first.");
+    const rs_view *v = rs_lesson_view(l);
+    cr_expect_eq(v->preset, RS_PRESET_SIDE);
+    cr_expect_eq(v->highlight, (1u << RS_ROLE_VV) | (1u << RS_ROLE_DXTF));
+    cr_expect_eq(v->st, &d->st, "the view shows the lesson's debugger");
+    cr_assert_eq(rs_lesson_goto(l, 99, &e), RS_OK, "%s", e.msg);
+    cr_expect_eq(rs_lesson_step(l), 3, "past the end: the last step");
+    rs_lesson_close(l);
+}
+
+Test(lesson, the_answer_is_revealed_on_the_next_step)
+{
+    rs_lesson *l = open_lesson(STEPS, RS_LANG_PT);
+    rs_error e;
+    cr_assert_eq(rs_lesson_goto(l, 2, &e), RS_OK, "%s", e.msg);
+    cr_expect_str_eq(rs_lesson_narration(l), "Resposta: não: s < 0");
+    cr_assert_eq(rs_lesson_goto(l, 1, &e), RS_OK, "%s", e.msg);
+    cr_expect_str_eq(rs_lesson_narration(l),
+                     "V montado e o chão testado.\nPreveja: O chão é atingido?");
+    cr_expect_str_eq(rs_lesson_title(l), "Passos");
+    rs_lesson_close(l);
+}
+
+typedef struct seen {
+    int n;
+    int index[8];
+    long long pos[8];
+    char narration[8][200];
+} seen;
+
+static void on_slide(void *user, int index, const rs_debugger *d, const rs_view *v,
+                     const char *narration)
+{
+    seen *s = user;
+    cr_assert_lt(s->n, 8);
+    cr_expect_eq(v->dbg, d);
+    s->index[s->n] = index;
+    s->pos[s->n] = d->st.pos;
+    snprintf(s->narration[s->n], sizeof s->narration[0], "%s", narration);
+    s->n++;
+}
+
+Test(lesson, each_slide_calls_the_host_once_at_its_end)
+{
+    rs_lesson *l = open_lesson(STEPS, RS_LANG_EN);
+    rs_error e;
+    seen s = {0};
+    cr_assert_eq(rs_lesson_run(l, on_slide, &s, &e), RS_OK, "%s", e.msg);
+    cr_assert_eq(s.n, 2);
+    cr_expect_eq(s.index[0], 0);
+    cr_expect_eq(s.index[1], 1);
+    cr_expect_eq(s.pos[0], 0);
+    cr_expect_eq(s.pos[1], 2);
+    cr_expect_str_eq(s.narration[0], "The camera first.");
+    cr_expect_str_eq(s.narration[1], "V is built and the ground tested.\nPredict: Is the ground hit?");
+    rs_lesson_close(l);
+}
+
+Test(lesson, a_failed_expectation_names_file_and_line)
+{
+    rs_lesson *l = open_lesson("tests/lesson/fixtures/fails.lua", RS_LANG_EN);
+    rs_error e;
+    cr_assert_eq(rs_lesson_run(l, NULL, NULL, &e), RS_ERR_PARSE);
+    /* DXTV.x is 10/√116 = 0.928477 for VV = (−4, −2, −10), UP = (0, 1, 0) */
+    cr_expect_str_eq(e.msg, "tests/lesson/fixtures/fails.lua:4: expected DXTV.x = 0.9487 ± 1e-4, got 0.9285");
+    cr_expect_str_eq(e.file, "tests/lesson/fixtures/fails.lua");
+    cr_expect_eq(e.line, 4);
+    cr_expect_eq(rs_lesson_goto(l, 0, &e), RS_ERR_PARSE, "a lesson that fails has no step count");
+    rs_lesson_close(l);
+}
+
+Test(lesson, a_missing_file)
+{
+    rs_lesson *l;
+    rs_error e;
+    cr_expect_eq(rs_lesson_open(&l, "tests/lesson/fixtures/none.lua", RS_LANG_EN, &e), RS_ERR_IO);
+    cr_expect(strstr(e.msg, "cannot read"), "%s", e.msg);
+}
+
+Test(lesson, the_index_lists_paths_beside_it)
+{
+    char paths[16][512];
+    rs_error e;
+    int n = rs_lesson_index("lessons/index", paths, 16, &e);
+    cr_assert_geq(n, 8, "%s", e.msg);
+    cr_expect_str_eq(paths[0], "lessons/01-virtual-screen.lua");
+    cr_expect_eq(rs_lesson_index("tests/lesson/none", paths, 16, &e), -1);
+}

@@ -1,0 +1,18 @@
+#!/bin/sh
+# tests/lesson/test_lessons.sh — every lesson passes `raystep lesson --check`
+# (each asserts the values it teaches), in English and in Portuguese; every
+# lessons/*.lua is listed in lessons/index and has its screenshot in
+# docs/lessons/. TAP output.
+BIN=${RAYSTEP:-build/raystep}
+n=0
+ok() { n=$((n + 1)); echo "ok $n - $1"; }
+no() { n=$((n + 1)); echo "not ok $n - $1"; }
+for f in lessons/*.lua; do
+  base=$(basename "$f" .lua)
+  for lang in en pt; do
+    if out=$("$BIN" --lang $lang lesson --check "$f" 2>&1); then ok "$f ($lang): $out"
+    else no "$f ($lang): $out"; fi
+  done
+  if grep -qx "$base.lua" lessons/index; then ok "$f is in lessons/index"; else no "$f is not in lessons/index"; fi
+  if [ -s "docs/lessons/$base.png" ]; then ok "$f has docs/lessons/$base.png"; else no "$f has no screenshot docs/lessons/$base.png"; fi
+done
