@@ -505,6 +505,10 @@ int rs_app_open(rs_app **out, int argc, char **argv)
         free(a);
         return 2;
     }
+    for (int i = 0; i < a->scene.nwarnings && i < RS_SCENE_WARNINGS; i++) {
+        rs_scene_warning_format(&a->scene, i, line, sizeof line);
+        fprintf(stderr, "%s\n", line);
+    }
     if (rs_debugger_init(&a->dbg, &a->scene, a->o.reading, a->o.formula, &e) != RS_OK) {
         rs_error_format(&e, line, sizeof line);
         fprintf(stderr, "%s\n", line);

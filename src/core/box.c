@@ -132,11 +132,19 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     return 1;
 }
 
+static int bounds(const rs_object *o, rs_bounds *b)
+{
+    b->min = o->u.box.min;
+    b->max = o->u.box.max;
+    return 1;
+}
+
 const rs_kind_info rs_kind_box = {
     .name = "box",
     .attrs = attrs,
     .nattrs = 2,
     .validate = validate,
     .intersect = intersect,
+    .bounds = bounds,
     .equation = "min ≤ P + s·V ≤ max",
 };

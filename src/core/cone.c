@@ -132,11 +132,29 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
                          "the line misses the cone", hit, tr);
 }
 
+/* Half the extent, along each axis, of a circle of radius r about unit axis A. */
+static vec3 disc_extent(vec3 A, real r)
+{
+    return v3(r * r_sqrt(r_fabs(1 - A.x * A.x)), r * r_sqrt(r_fabs(1 - A.y * A.y)),
+              r * r_sqrt(r_fabs(1 - A.z * A.z)));
+}
+
+/* The base circle's box, joined with the apex. */
+static int bounds(const rs_object *o, rs_bounds *b)
+{
+    const vec3 A = o->u.cone.axis, e = disc_extent(A, o->u.cone.radius);
+    const vec3 p = o->u.cone.apex, q = v3_at(p, A, o->u.cone.height);
+    b->min = v3(rs_rmin(p.x, q.x - e.x), rs_rmin(p.y, q.y - e.y), rs_rmin(p.z, q.z - e.z));
+    b->max = v3(rs_rmax(p.x, q.x + e.x), rs_rmax(p.y, q.y + e.y), rs_rmax(p.z, q.z + e.z));
+    return 1;
+}
+
 const rs_kind_info rs_kind_cone = {
     .name = "cone",
     .attrs = attrs,
     .nattrs = 4,
     .validate = validate,
     .intersect = intersect,
+    .bounds = bounds,
     .equation = "|Y|² = (1 + r²/h²)·(Y·A)², 0 ≤ Y·A ≤ h, cap Y·A = h; Y = P + s·V − C",
 };

@@ -120,11 +120,29 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
                          "the line misses the cylinder", hit, tr);
 }
 
+/* Half the extent, along each axis, of a circle of radius r about unit axis A. */
+static vec3 disc_extent(vec3 A, real r)
+{
+    return v3(r * r_sqrt(r_fabs(1 - A.x * A.x)), r * r_sqrt(r_fabs(1 - A.y * A.y)),
+              r * r_sqrt(r_fabs(1 - A.z * A.z)));
+}
+
+/* The boxes of the two end circles, joined. */
+static int bounds(const rs_object *o, rs_bounds *b)
+{
+    const vec3 A = o->u.cylinder.axis, e = disc_extent(A, o->u.cylinder.radius);
+    const vec3 p = o->u.cylinder.base, q = v3_at(p, A, o->u.cylinder.height);
+    b->min = v3_sub(v3(rs_rmin(p.x, q.x), rs_rmin(p.y, q.y), rs_rmin(p.z, q.z)), e);
+    b->max = v3_add(v3(rs_rmax(p.x, q.x), rs_rmax(p.y, q.y), rs_rmax(p.z, q.z)), e);
+    return 1;
+}
+
 const rs_kind_info rs_kind_cylinder = {
     .name = "cylinder",
     .attrs = attrs,
     .nattrs = 4,
     .validate = validate,
     .intersect = intersect,
+    .bounds = bounds,
     .equation = "|Y − (Y·A)·A|² = r², 0 ≤ Y·A ≤ h, caps Y·A ∈ {0, h}; Y = P + s·V − C",
 };

@@ -104,11 +104,27 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     return 1;
 }
 
+/* Half the extent, along each axis, of a circle of radius r about unit axis A. */
+static vec3 disc_extent(vec3 A, real r)
+{
+    return v3(r * r_sqrt(r_fabs(1 - A.x * A.x)), r * r_sqrt(r_fabs(1 - A.y * A.y)),
+              r * r_sqrt(r_fabs(1 - A.z * A.z)));
+}
+
+static int bounds(const rs_object *o, rs_bounds *b)
+{
+    const vec3 e = disc_extent(o->u.disk.normal, o->u.disk.radius);
+    b->min = v3_sub(o->u.disk.center, e);
+    b->max = v3_add(o->u.disk.center, e);
+    return 1;
+}
+
 const rs_kind_info rs_kind_disk = {
     .name = "disk",
     .attrs = attrs,
     .nattrs = 3,
     .validate = validate,
     .intersect = intersect,
+    .bounds = bounds,
     .equation = "(P + s·V − C)·N = 0,  |P + s·V − C|² ≤ r²",
 };

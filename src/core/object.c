@@ -44,7 +44,65 @@ int rs_object_intersect(const rs_object *o, int k, vec3 P, vec3 V, rs_formula f,
     const rs_kind_info *info = rs_kinds[o->kind];
     if (tr)
         rs_trace_begin(tr, k, info->name, NULL, info->equation, NULL);
-    return info->intersect(o, P, V, f, hit, tr);
+    if (!info->intersect(o, P, V, f, hit, tr))
+        return 0;
+    hit->object = k;
+    hit->mat = &o->mat;
+    return 1;
+}
+
+rs_material rs_material_default(void)
+{
+    rs_material m = {1, (real)0.5, 20, 0, 0, (real)1.5};
+    return m;
+}
+
+/* The slab test: the line's parameter interval inside each pair of planes,
+ * intersected; a NaN from 0·∞ (a ray in a slab's plane) keeps the interval. */
+static int meets_box(const rs_bounds *b, vec3 P, vec3 V, real smax)
+{
+    const real p[3] = {P.x, P.y, P.z}, v[3] = {V.x, V.y, V.z};
+    const real lo[3] = {b->min.x, b->min.y, b->min.z}, hi[3] = {b->max.x, b->max.y, b->max.z};
+    real t0 = 0, t1 = smax;
+    for (int i = 0; i < 3; i++) {
+        if (v[i] == 0) {
+            if (p[i] < lo[i] || p[i] > hi[i])
+                return 0;
+            continue;
+        }
+        real a = (lo[i] - p[i]) / v[i], c = (hi[i] - p[i]) / v[i];
+        if (a > c) {
+            const real t = a;
+            a = c;
+            c = t;
+        }
+        if (a > t0)
+            t0 = a;
+        if (c < t1)
+            t1 = c;
+    }
+    return t0 <= t1;
+}
+
+int rs_object_any_hit(const rs_object *o, vec3 P, vec3 V, real smax, rs_formula f)
+{
+    const rs_kind_info *info = rs_kinds[o->kind];
+    rs_bounds b;
+    if (info->bounds && info->bounds(o, &b)) {
+        /* widened by a relative margin so that rounding in the box never
+         * rejects a ray that grazes the object */
+        const vec3 pad = v3_scale(v3(1, 1, 1), 64 * RS_REAL_EPS *
+                                                   (r_fabs(b.min.x) + r_fabs(b.min.y) + r_fabs(b.min.z) +
+                                                    r_fabs(b.max.x) + r_fabs(b.max.y) + r_fabs(b.max.z) + 1));
+        b.min = v3_sub(b.min, pad);
+        b.max = v3_add(b.max, pad);
+        if (!meets_box(&b, P, V, smax))
+            return 0;
+    }
+    if (info->any_hit)
+        return info->any_hit(o, P, V, smax, f);
+    rs_hit h;
+    return info->intersect(o, P, V, f, &h, NULL) && h.s < smax;
 }
 
 const char *rs_formula_name(rs_formula f)

@@ -40,11 +40,31 @@ typedef enum rs_formula {
     RS_FORMULA_NAIVE   /* the textbook form, kept to show what it costs */
 } rs_formula;
 
+/* How a surface answers light, in the attributes every object kind accepts
+ * (docs/scene-format.md). Each is used only by the effect that needs it. */
+typedef struct rs_material {
+    real diffuse;   /* Lambert factor, lambert and phong (default 1) */
+    real specular;  /* highlight factor, phong (default 0.5) */
+    real shininess; /* highlight exponent, phong (default 20) */
+    real reflect;   /* share of the mirror ray, reflection (default 0: none cast) */
+    real transmit;  /* share of the refracted ray, refraction (default 0: none cast) */
+    real ior;       /* index of refraction, refraction (default 1.5) */
+} rs_material;
+
+/* The material attributes, in the order of rs_material's fields. */
+enum { RS_MAT_DIFFUSE, RS_MAT_SPECULAR, RS_MAT_SHININESS, RS_MAT_REFLECT, RS_MAT_TRANSMIT,
+       RS_MAT_IOR, RS_MAT_COUNT };
+
+/* The defaults above. */
+rs_material rs_material_default(void);
+
 /* One object of the scene. Geometry is in the union member of its kind. */
 typedef struct rs_object {
     rs_kind kind;
     rs_color color; /* the lecture's flat `cor` */
+    rs_material mat;
     int line;       /* scene line of the statement, for messages */
+    int mat_col[RS_MAT_COUNT]; /* column of each material attribute written, 0 if absent */
     union {
         struct { vec3 center; real radius; } sphere;
         struct { vec3 point, normal; } plane;          /* normal is unit after parsing */
@@ -62,7 +82,17 @@ typedef struct rs_hit {
     real s;      /* parameter: the hit is P + s·V */
     vec3 point;  /* P + s·V */
     vec3 normal; /* unit, facing outward */
+    int object;  /* index of the object hit (set by rs_object_intersect) */
+    const rs_material *mat; /* and its material */
 } rs_hit;
+
+/* An axis-aligned box around an object, for quick rejection of rays. */
+typedef struct rs_bounds {
+    vec3 min, max;
+} rs_bounds;
+
+static inline real rs_rmin(real a, real b) { return a < b ? a : b; }
+static inline real rs_rmax(real a, real b) { return a > b ? a : b; }
 
 /* Hits closer than this (in units of s) are ignored, so that a ray leaving a
  * surface does not hit that same surface again. */
@@ -91,6 +121,14 @@ typedef int (*rs_intersect_fn)(const rs_object *o, vec3 P, vec3 V, rs_formula f,
  * adds the file, line and column. */
 typedef rs_status (*rs_validate_fn)(rs_object *o, int *bad_attr, rs_error *e);
 
+/* Fills *b with a box that holds all of o and returns 1, or returns 0 for an
+ * object without bounds (the plane). */
+typedef int (*rs_bounds_fn)(const rs_object *o, rs_bounds *b);
+
+/* 1 if the line P + s·V meets o for some s in (RS_S_MIN, smax): the question a
+ * shadow ray asks, which needs neither the nearest root nor a normal. */
+typedef int (*rs_any_hit_fn)(const rs_object *o, vec3 P, vec3 V, real smax, rs_formula f);
+
 /* What the parser and the dispatcher know about one kind. */
 typedef struct rs_kind_info {
     const char *name;         /* scene statement: "sphere" */
@@ -99,6 +137,8 @@ typedef struct rs_kind_info {
     rs_validate_fn validate;
     rs_intersect_fn intersect;
     const char *equation;     /* implicit equation in the lecture's notation */
+    rs_bounds_fn bounds;      /* box around an object of the kind */
+    rs_any_hit_fn any_hit;    /* shadow-ray test; NULL: the nearest hit answers it */
 } rs_kind_info;
 
 /* The table, indexed by rs_kind: one row per kind. */
@@ -110,6 +150,10 @@ int rs_kind_lookup(const char *name, size_t len);
 /* Dispatches to the kind's intersection, beginning tr (if any) for index k. */
 int rs_object_intersect(const rs_object *o, int k, vec3 P, vec3 V, rs_formula f, rs_hit *hit,
                         rs_trace_object *tr);
+
+/* The shadow ray's question for object o: a hit with s in (RS_S_MIN, smax)?
+ * Rays that miss o's bounds are rejected before the kind's own test. */
+int rs_object_any_hit(const rs_object *o, vec3 P, vec3 V, real smax, rs_formula f);
 
 /* The formula family's name, as in `--formula`: "stable" or "naive". */
 const char *rs_formula_name(rs_formula f);

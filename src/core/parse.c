@@ -8,7 +8,10 @@
  * light and the object kinds take named attributes in any order. Object
  * statements are read from the kind table rs_kinds[], so a new kind needs no
  * change here. Every error names the line and the column of the word at
- * fault, and suggests the nearest known word for a typo. Camera geometry
+ * fault, and suggests the nearest known word for a typo. The effects and
+ * material statements (effects, ambient, and the material attributes every
+ * object takes) are read here too; a material attribute whose effect is off
+ * is not an error but a warning, kept in s->warnings. Camera geometry
  * (Po = Pa, VV ∥ UP, alpha, Tx and Ty ranges) is not judged here: the camera
  * check does that later and points at the statement's line in s->lines.
  */
@@ -39,7 +42,7 @@ typedef struct one_off {
     const char *missing; /* why it is needed and an example; NULL if optional */
 } one_off;
 
-enum { ST_OBSERVER, ST_TARGET, ST_ANGLE, ST_SCREEN, ST_UP, ST_BACKGROUND, ST_COUNT };
+enum { ST_OBSERVER, ST_TARGET, ST_ANGLE, ST_SCREEN, ST_UP, ST_BACKGROUND, ST_AMBIENT, ST_COUNT };
 
 static const one_off one_offs[ST_COUNT] = {
     [ST_OBSERVER] = {"observer", ARG_VEC3, offsetof(rs_scene, camera.Po),
@@ -52,6 +55,7 @@ static const one_off one_offs[ST_COUNT] = {
                    "(Tx \u00d7 Ty, the physical screen in pixels), e.g. screen 320 240"},
     [ST_UP] = {"up", ARG_VEC3, offsetof(rs_scene, camera.UP), NULL},
     [ST_BACKGROUND] = {"background", ARG_COLOR, offsetof(rs_scene, background), NULL},
+    [ST_AMBIENT] = {"ambient", ARG_REAL, offsetof(rs_scene, effects.ambient), NULL},
 };
 
 /* One named attribute of a light or object statement while it is read. */
@@ -63,10 +67,27 @@ typedef struct slot {
     int col; /* column of its name word; 0 until it is given */
 } slot;
 
-/* Attributes one statement can have: the kind's own plus "color". A kind
- * with more would need a larger bound, which the parser reports rather than
- * overrun. */
-#define MAX_SLOTS 16
+/* Attributes one statement can have: the kind's own plus "color" and the
+ * material's. A kind with more would need a larger bound, which the parser
+ * reports rather than overrun. */
+#define MAX_SLOTS 20
+
+/* The material attributes, in rs_material's order, with the effect each
+ * needs, the range it must lie in, and why, for messages. */
+static const struct {
+    const char *name;
+    unsigned effect;   /* RS_FX_* bits, any of which uses it */
+    const char *needs; /* the effect words, for the warning */
+    real lo, hi;       /* allowed range, inclusive unless lo_open */
+    int lo_open;
+} materials[RS_MAT_COUNT] = {
+    [RS_MAT_DIFFUSE] = {"diffuse", RS_FX_LAMBERT | RS_FX_PHONG, "lambert or phong", 0, 1, 0},
+    [RS_MAT_SPECULAR] = {"specular", RS_FX_PHONG, "phong", 0, 1, 0},
+    [RS_MAT_SHININESS] = {"shininess", RS_FX_PHONG, "phong", 0, 10000, 1},
+    [RS_MAT_REFLECT] = {"reflect", RS_FX_REFLECTION, "reflection DEPTH", 0, 1, 0},
+    [RS_MAT_TRANSMIT] = {"transmit", RS_FX_REFRACTION, "refraction DEPTH", 0, 1, 0},
+    [RS_MAT_IOR] = {"ior", RS_FX_REFRACTION, "refraction DEPTH", 0, 100, 1},
+};
 
 /* What the statements of one text share while it is read. */
 typedef struct parser {
@@ -75,6 +96,8 @@ typedef struct parser {
     const char *file;
     rs_error *e;
     int first[ST_COUNT]; /* line of each one-off statement, 0 until seen */
+    int ambient_col;     /* column of the ambient statement's word */
+    int effects_line;    /* line of the effects statement, 0 until seen */
     size_t cap_objects, cap_lights;
 } parser;
 
@@ -360,9 +383,9 @@ static rs_status parse_light(parser *p, const rs_word *stmt)
 static rs_status parse_object(parser *p, const rs_word *stmt, int k)
 {
     const rs_kind_info *ki = rs_kinds[k];
-    if (ki->nattrs < 0 || ki->nattrs > MAX_SLOTS - 1)
+    if (ki->nattrs < 0 || ki->nattrs > MAX_SLOTS - 1 - RS_MAT_COUNT)
         return fail(p, stmt->line, stmt->col, "%s: kind has %d attributes, more than %d", ki->name,
-                    ki->nattrs, MAX_SLOTS - 1);
+                    ki->nattrs, MAX_SLOTS - 1 - RS_MAT_COUNT);
     rs_object o;
     memset(&o, 0, sizeof o);
     o.kind = (rs_kind)k;
@@ -374,9 +397,23 @@ static rs_status parse_object(parser *p, const rs_word *stmt, int k)
         slots[i] = (slot){ki->attrs[i].name, ki->attrs[i].type == RS_ATTR_REAL ? ARG_REAL : ARG_VEC3,
                           (char *)&o + ki->attrs[i].offset, 1, 0};
     slots[n] = (slot){"color", ARG_COLOR, &o.color, 0, 0};
-    rs_status st = parse_attrs(p, ki->name, stmt, slots, n + 1);
+    o.mat = rs_material_default();
+    real *mat = &o.mat.diffuse; /* rs_material is RS_MAT_COUNT reals in order */
+    for (int i = 0; i < RS_MAT_COUNT; i++)
+        slots[n + 1 + i] = (slot){materials[i].name, ARG_REAL, mat + i, 0, 0};
+    rs_status st = parse_attrs(p, ki->name, stmt, slots, n + 1 + RS_MAT_COUNT);
     if (st)
         return st;
+    for (int i = 0; i < RS_MAT_COUNT; i++) {
+        const slot *sl = &slots[n + 1 + i];
+        o.mat_col[i] = sl->col;
+        const real v = mat[i];
+        if (sl->col && (v > materials[i].hi || v < materials[i].lo ||
+                        (materials[i].lo_open && v == materials[i].lo)))
+            return fail(p, stmt->line, sl->col, "%s: %s %Lg is outside %s%g..%g", ki->name,
+                        materials[i].name, (long double)v, materials[i].lo_open ? "(" : "",
+                        (double)materials[i].lo, (double)materials[i].hi);
+    }
     if (ki->validate) {
         rs_error ve;
         int bad = -1;
@@ -398,13 +435,14 @@ static rs_status parse_object(parser *p, const rs_word *stmt, int k)
 /* A statement name that is none of the known ones: suggest the nearest. */
 static rs_status unknown_statement(parser *p, const rs_word *w)
 {
-    const char *names[ST_COUNT + 1 + RS_KIND_COUNT];
+    const char *names[ST_COUNT + 2 + RS_KIND_COUNT];
     int n = 0;
-    char what[80], list[320];
+    char what[80], list[400];
     real ignored;
     for (int i = 0; i < ST_COUNT; i++)
         names[n++] = one_offs[i].name;
     names[n++] = "light";
+    names[n++] = "effects";
     for (int k = 0; k < RS_KIND_COUNT; k++)
         if (rs_kinds[k]->name)
             names[n++] = rs_kinds[k]->name;
@@ -420,14 +458,156 @@ static rs_status unknown_statement(parser *p, const rs_word *w)
     return fail(p, w->line, w->col, "unknown statement %s (the statements are %s)", what, list);
 }
 
+/* The effect words, in the order of their bits after "flat". */
+static const char *const effect_words[] = {"flat",      "lambert",   "phong",    "shadows",
+                                           "reflection", "refraction", "antialias"};
+enum { EW_FLAT, EW_LAMBERT, EW_PHONG, EW_SHADOWS, EW_REFLECTION, EW_REFRACTION, EW_ANTIALIAS,
+       EW_COUNT };
+
+/* The whole number after an effect word, in lo..hi. */
+static rs_status effect_number(parser *p, const rs_word *after, int lo, int hi, const char *what,
+                               int *out)
+{
+    rs_word w;
+    rs_lex_word(&p->lx, &w);
+    char q[80], a[64];
+    found(&w, q, sizeof q);
+    rs_lex_quote(after, a, sizeof a);
+    rs_num r = rs_lex_whole(&w, -1000000000L, 1000000000L, out);
+    if (r == RS_NUM_NOT_WHOLE)
+        return fail(p, w.line, w.col, "effects: %s %s must be a whole number", a, what);
+    if (r != RS_NUM_OK)
+        return fail(p, w.line, w.col, "effects: expected %s after '%s', found %s", what, a, q);
+    if (*out < lo || *out > hi)
+        return fail(p, w.line, w.col, "effects: %s %s %d is outside %d..%d", a, what, *out, lo, hi);
+    return RS_OK;
+}
+
+/* effects WORD...: which effects the scene asks for (docs/scene-format.md). */
+static rs_status parse_effects(parser *p, const rs_word *stmt)
+{
+    if (p->effects_line)
+        return fail(p, stmt->line, stmt->col,
+                    "duplicate 'effects' statement (the first is on line %d)", p->effects_line);
+    p->effects_line = stmt->line;
+    rs_effects *fx = &p->s->effects;
+    int seen[EW_COUNT] = {0}, nwords = 0;
+    rs_word w;
+    while (rs_lex_word(&p->lx, &w)) {
+        int i = 0;
+        while (i < EW_COUNT && !rs_lex_is(&w, effect_words[i]))
+            i++;
+        char what[80], list[160];
+        if (i == EW_COUNT) {
+            found(&w, what, sizeof what);
+            const char *near = suggest(&w, effect_words, EW_COUNT);
+            if (near)
+                return fail(p, w.line, w.col, "effects: unknown effect %s (did you mean '%s'?)",
+                            what, near);
+            list_names(effect_words, EW_COUNT, list, sizeof list);
+            return fail(p, w.line, w.col, "effects: unknown effect %s (the effects are %s)", what,
+                        list);
+        }
+        if (seen[i])
+            return fail(p, w.line, w.col, "effects: '%s' given twice", effect_words[i]);
+        seen[i] = w.col;
+        nwords++;
+        rs_status st = RS_OK;
+        switch (i) {
+        case EW_LAMBERT: fx->on |= RS_FX_LAMBERT; break;
+        case EW_PHONG: fx->on |= RS_FX_PHONG; break;
+        case EW_SHADOWS: fx->on |= RS_FX_SHADOWS; break;
+        case EW_REFLECTION:
+            fx->on |= RS_FX_REFLECTION;
+            st = effect_number(p, &w, 0, RS_DEPTH_MAX, "DEPTH", &fx->reflection_depth);
+            break;
+        case EW_REFRACTION:
+            fx->on |= RS_FX_REFRACTION;
+            st = effect_number(p, &w, 0, RS_DEPTH_MAX, "DEPTH", &fx->refraction_depth);
+            break;
+        case EW_ANTIALIAS:
+            st = effect_number(p, &w, 1, RS_ANTIALIAS_MAX, "N", &fx->antialias);
+            break;
+        default: break; /* flat: the lecture's colour, the default */
+        }
+        if (st)
+            return st;
+    }
+    if (!nwords) {
+        char list[160];
+        list_names(effect_words, EW_COUNT, list, sizeof list);
+        return fail(p, w.line, w.col, "effects: expected at least one effect (%s)", list);
+    }
+    if (seen[EW_FLAT] && (seen[EW_LAMBERT] || seen[EW_PHONG]))
+        return fail(p, stmt->line, seen[EW_LAMBERT] ? seen[EW_LAMBERT] : seen[EW_PHONG],
+                    "effects: '%s' shades surfaces, 'flat' does not: give one of them",
+                    seen[EW_LAMBERT] ? "lambert" : "phong");
+    if (seen[EW_SHADOWS] && !rs_effects_lit(fx))
+        return fail(p, stmt->line, seen[EW_SHADOWS],
+                    "effects: 'shadows' needs 'lambert' or 'phong' (a flat colour has no light to block)");
+    return RS_OK;
+}
+
+/* Warnings for what the scene says but its effects do not use. */
+static void warn(rs_scene *s, int line, int col, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+
+static void warn(rs_scene *s, int line, int col, const char *fmt, ...)
+{
+    if (s->nwarnings < RS_SCENE_WARNINGS) {
+        rs_warning *w = &s->warnings[s->nwarnings];
+        w->line = line;
+        w->col = col;
+        va_list ap;
+        va_start(ap, fmt);
+        vsnprintf(w->msg, sizeof w->msg, fmt, ap);
+        va_end(ap);
+    }
+    s->nwarnings++;
+}
+
+static void check_unused(parser *p)
+{
+    rs_scene *s = p->s;
+    const unsigned on = s->effects.on;
+    if (p->first[ST_AMBIENT] && !rs_effects_lit(&s->effects))
+        warn(s, p->first[ST_AMBIENT], p->ambient_col,
+             "'ambient' has no effect without 'effects lambert' or 'effects phong'");
+    for (int k = 0; k < s->nobjects; k++)
+        for (int i = 0; i < RS_MAT_COUNT; i++)
+            if (s->objects[k].mat_col[i] && !(on & materials[i].effect))
+                warn(s, s->objects[k].line, s->objects[k].mat_col[i],
+                     "%s: '%s' has no effect without 'effects %s'", rs_kinds[s->objects[k].kind]->name,
+                     materials[i].name, materials[i].needs);
+}
+
+void rs_scene_warning_format(const rs_scene *s, int i, char *buf, size_t n)
+{
+    const rs_warning *w = &s->warnings[i];
+    snprintf(buf, n, "%s:%d:%d: warning: %s", s->file, w->line, w->col, w->msg);
+}
+
+int rs_effects_flat(const rs_effects *fx)
+{
+    return fx->on == 0 && fx->antialias <= 1; /* 0: a scene built in code, not parsed */
+}
+
 /* One line that holds a word: dispatch on its first word. */
 static rs_status parse_statement(parser *p)
 {
     rs_word w;
     rs_lex_word(&p->lx, &w);
     for (int i = 0; i < ST_COUNT; i++)
-        if (rs_lex_is(&w, one_offs[i].name))
+        if (rs_lex_is(&w, one_offs[i].name)) {
+            if (i == ST_AMBIENT)
+                p->ambient_col = w.col;
             return parse_one_off(p, &w, i);
+        }
+    if (rs_lex_is(&w, "effects"))
+        return parse_effects(p, &w);
     if (rs_lex_is(&w, "light"))
         return parse_light(p, &w);
     int k = rs_kind_lookup(w.p, w.len);
@@ -454,6 +634,8 @@ rs_status rs_scene_parse(rs_scene *s, const char *text, size_t len, const char *
     snprintf(s->file, sizeof s->file, "%s", file ? file : "");
     s->camera.UP = v3(0, 1, 0);
     s->background = (rs_color){0, 0, 0};
+    s->effects.antialias = 1;
+    s->effects.ambient = (real)0.1;
 
     parser p;
     memset(&p, 0, sizeof p);
@@ -467,6 +649,11 @@ rs_status rs_scene_parse(rs_scene *s, const char *text, size_t len, const char *
         st = parse_statement(&p);
     if (st == RS_OK)
         st = check_required(&p);
+    if (st == RS_OK && (s->effects.ambient < 0 || s->effects.ambient > 1))
+        st = fail(&p, p.first[ST_AMBIENT], p.ambient_col, "ambient %Lg is outside 0..1",
+                  (long double)s->effects.ambient);
+    if (st == RS_OK)
+        check_unused(&p);
     if (st != RS_OK) {
         rs_scene_free(s);
         return st;

@@ -5,6 +5,8 @@
  */
 #include "render.h"
 
+#include "effects.h"
+
 int rs_scene_nearest(const rs_scene *s, vec3 P, vec3 V, rs_formula f, rs_hit *hit)
 {
     int best = -1;
@@ -17,9 +19,11 @@ int rs_scene_nearest(const rs_scene *s, vec3 P, vec3 V, rs_formula f, rs_hit *hi
     return best;
 }
 
-void rs_render(const rs_scene *s, const rs_camera *c, rs_formula f, rs_image *im,
-               rs_ray_counts *counts)
+rs_status rs_render(const rs_scene *s, const rs_camera *c, rs_formula f, rs_image *im,
+                    rs_ray_counts *counts)
 {
+    if (!rs_effects_flat(&s->effects))
+        return rs_render_effects(s, c, f, im, counts, NULL);
     const int Tx = c->d.Tx, Ty = c->d.Ty;
     const int incremental = c->reading.stepping == RS_STEPPING_INCREMENTAL;
     const uint32_t background = rs_color_pack(s->background);
@@ -45,4 +49,5 @@ void rs_render(const rs_scene *s, const rs_camera *c, rs_formula f, rs_image *im
     }
     if (counts)
         counts->primary += (unsigned long long)Tx * (unsigned long long)Ty;
+    return RS_OK;
 }

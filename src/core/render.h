@@ -18,8 +18,11 @@
 int rs_scene_nearest(const rs_scene *s, vec3 P, vec3 V, rs_formula f, rs_hit *hit);
 
 /* Renders s through camera c into im (which must be c->d.Tx × c->d.Ty), and
- * adds the rays cast to counts (which may be NULL). */
-void rs_render(const rs_scene *s, const rs_camera *c, rs_formula f, rs_image *im,
-               rs_ray_counts *counts);
+ * adds the rays cast to counts (which may be NULL). A scene without effects
+ * is the lecture's loop; one with effects goes to its effects path, chosen
+ * once for the frame (effects.h). Returns RS_ERR_NOMEM if the effects path
+ * cannot get memory, RS_OK otherwise. */
+rs_status rs_render(const rs_scene *s, const rs_camera *c, rs_formula f, rs_image *im,
+                    rs_ray_counts *counts);
 
 #endif

@@ -13,7 +13,8 @@
 #include "error.h"
 #include "object.h"
 
-/* A point light. Unused by the flat lecture colours; kept for shading. */
+/* A point light. Unused by the flat lecture colour; it does not fade with
+ * distance (as in POV-Ray by default). */
 typedef struct rs_light {
     vec3 position;
     rs_color color;
@@ -25,6 +26,41 @@ typedef struct rs_camera_lines {
     int observer, target, angle, screen, up; /* 0 if the statement was absent */
 } rs_camera_lines;
 
+/* The effects a scene asks for (the `effects` and `ambient` statements). */
+enum {
+    RS_FX_LAMBERT = 1 << 0,    /* diffuse shading from each light */
+    RS_FX_PHONG = 1 << 1,      /* diffuse plus a Blinn–Phong highlight */
+    RS_FX_SHADOWS = 1 << 2,    /* a shadow ray per light that a shaded hit faces */
+    RS_FX_REFLECTION = 1 << 3, /* mirror rays, up to reflection_depth on a path */
+    RS_FX_REFRACTION = 1 << 4  /* refracted rays, up to refraction_depth on a path */
+};
+typedef struct rs_effects {
+    unsigned on;          /* RS_FX_* bits */
+    int reflection_depth; /* reflection rays a path may hold (with RS_FX_REFLECTION) */
+    int refraction_depth; /* refraction rays a path may hold (with RS_FX_REFRACTION) */
+    int antialias;        /* N: N×N rays per pixel; 1 without `antialias` */
+    real ambient;         /* ambient factor K, 0.1 unless `ambient` says otherwise */
+} rs_effects;
+
+#define RS_DEPTH_MAX 16     /* largest reflection or refraction DEPTH */
+#define RS_ANTIALIAS_MAX 16 /* largest antialias N */
+
+/* 1 if the scene asks for nothing but the lecture's flat colour, one ray a pixel. */
+int rs_effects_flat(const rs_effects *fx);
+
+/* 1 if some effect lights surfaces (lambert or phong). */
+static inline int rs_effects_lit(const rs_effects *fx)
+{
+    return (fx->on & (RS_FX_LAMBERT | RS_FX_PHONG)) != 0;
+}
+
+/* A warning the parser gives while it goes on: file:line:col: warning: msg. */
+typedef struct rs_warning {
+    int line, col;
+    char msg[200];
+} rs_warning;
+#define RS_SCENE_WARNINGS 16 /* kept; more are counted in nwarnings only */
+
 /* A parsed scene. Owns its arrays; release with rs_scene_free. */
 typedef struct rs_scene {
     char file[256];        /* name used in messages ("scenes/lecture.scene") */
@@ -35,6 +71,9 @@ typedef struct rs_scene {
     int nobjects;
     rs_light *lights;
     int nlights;
+    rs_effects effects;
+    int nwarnings;                          /* warnings given (may exceed the kept ones) */
+    rs_warning warnings[RS_SCENE_WARNINGS]; /* the first ones */
 } rs_scene;
 
 /* Parses `len` bytes of scene text (not necessarily NUL-terminated). `file` is
@@ -43,6 +82,9 @@ typedef struct rs_scene {
  * *s holds nothing to free. */
 rs_status rs_scene_parse(rs_scene *s, const char *text, size_t len, const char *file,
                          rs_error *e);
+
+/* Writes warning i of s as "file:line:col: warning: msg" into buf. */
+void rs_scene_warning_format(const rs_scene *s, int i, char *buf, size_t n);
 
 /* Reads and parses the file at path (RS_ERR_IO if it cannot be read). */
 rs_status rs_scene_load(rs_scene *s, const char *path, rs_error *e);

@@ -110,11 +110,42 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     return 1;
 }
 
+/* The box of side 2r about C. */
+static int bounds(const rs_object *o, rs_bounds *b)
+{
+    const vec3 r = v3(o->u.sphere.radius, o->u.sphere.radius, o->u.sphere.radius);
+    b->min = v3_sub(o->u.sphere.center, r);
+    b->max = v3_add(o->u.sphere.center, r);
+    return 1;
+}
+
+/* The shadow ray's test: the same stable roots as intersect, without the
+ * normal or a record; any root in (RS_S_MIN, smax) blocks. */
+static int any_hit(const rs_object *o, vec3 P, vec3 V, real smax, rs_formula fm)
+{
+    vec3 f = v3_sub(P, o->u.sphere.center);
+    real r = o->u.sphere.radius;
+    real a = v3_dot(V, V), b = 2 * v3_dot(V, f), c = v3_dot(f, f) - r * r;
+    if (a == 0)
+        return 0;
+    real disc = discriminant(f, V, a, b, c, r, fm, NULL);
+    if (!(disc >= 0))
+        return 0;
+    real s[2];
+    int n = rs_quadratic_roots(a, b, c, disc, fm, s);
+    for (int i = 0; i < n; i++)
+        if (s[i] > RS_S_MIN && s[i] < smax)
+            return 1;
+    return 0;
+}
+
 const rs_kind_info rs_kind_sphere = {
     .name = "sphere",
     .attrs = attrs,
     .nattrs = 2,
     .validate = validate,
     .intersect = intersect,
+    .bounds = bounds,
+    .any_hit = any_hit,
     .equation = "|P + s·V − C|² = r²",
 };

@@ -13,8 +13,39 @@
  */
 #include "stepper.h"
 
+#include <limits.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "stepper_fx.h"
+
+static void restart_at_pixel(rs_stepper *st, long long p);
+
+/*
+ * The counting pass of a scene with effects: one forward run of the whole
+ * frame that notes where each pixel starts and the ray counts there. Its
+ * sub-steps are the ones a host will step through, so the table is exact;
+ * afterwards any position is one pixel's replay away.
+ */
+static rs_status count_pass(rs_stepper *st)
+{
+    const long long n = (long long)st->cam.d.Tx * st->cam.d.Ty;
+    st->start = calloc((size_t)n + 1, sizeof *st->start);
+    st->pixel_counts = calloc((size_t)n + 1, sizeof *st->pixel_counts);
+    if (!st->start || !st->pixel_counts)
+        return RS_ERR_NOMEM;
+    st->uniform = 0;
+    st->total = LLONG_MAX;
+    restart_at_pixel(st, 0);
+    for (long long p = 0; p < n;) {
+        if (rs_stepper_step(st) & RS_EV_PIXEL) {
+            st->start[++p] = st->pos;
+            st->pixel_counts[p] = st->counts;
+        }
+    }
+    st->total = st->start[n];
+    return RS_OK;
+}
 
 rs_status rs_stepper_init(rs_stepper *st, const rs_scene *scene, rs_reading r, rs_formula f,
                           rs_error *e)
@@ -28,9 +59,12 @@ rs_status rs_stepper_init(rs_stepper *st, const rs_scene *scene, rs_reading r, r
     st->formula = f;
     st->uniform = scene->nobjects + 3;
     st->total = st->uniform * Tx * Ty;
-    st->trace = calloc((size_t)scene->nobjects + 1, sizeof *st->trace);
+    st->fx = !rs_effects_flat(&scene->effects);
+    const size_t levels = st->fx ? RS_RAY_STACK : 1;
+    st->trace = calloc(levels * (size_t)scene->nobjects + 1, sizeof *st->trace);
     st->rows = calloc((size_t)Ty, sizeof *st->rows);
-    if (!st->trace || !st->rows || rs_image_init(&st->image, Tx, Ty, e) != RS_OK) {
+    if (!st->trace || !st->rows || rs_image_init(&st->image, Tx, Ty, e) != RS_OK ||
+        (st->fx && rs_stepper_fx_init(st) != RS_OK)) {
         rs_stepper_free(st);
         return rs_error_set(e, RS_ERR_NOMEM, scene->file, 0, 0, "out of memory for a %d×%d screen",
                             Tx, Ty);
@@ -51,6 +85,11 @@ rs_status rs_stepper_init(rs_stepper *st, const rs_scene *scene, rs_reading r, r
         for (int y = 0; y < Ty; y++)
             st->rows[y] = rs_camera_ray(&st->cam, 0, y);
     }
+    if (st->fx && count_pass(st) != RS_OK) {
+        rs_stepper_free(st);
+        return rs_error_set(e, RS_ERR_NOMEM, scene->file, 0, 0,
+                            "out of memory for the sub-steps of a %d×%d screen", Tx, Ty);
+    }
     rs_stepper_seek(st, 0);
     return RS_OK;
 }
@@ -60,7 +99,10 @@ void rs_stepper_free(rs_stepper *st)
     free(st->trace);
     free(st->rows);
     free(st->start);
+    free(st->pixel_counts);
+    rs_fx_release(&st->fxc);
     st->start = NULL;
+    st->pixel_counts = NULL;
     rs_image_free(&st->image);
     st->trace = NULL;
     st->rows = NULL;
@@ -75,13 +117,18 @@ static void restart_at_pixel(rs_stepper *st, long long p)
     st->y = (int)(p / Tx);
     st->pos = rs_stepper_pixel_start(st, p);
     st->phase = RS_PHASE_BUILD_V;
-    st->last = (rs_substep){RS_PHASE_BUILD_V, RS_RAY_PRIMARY, -1, 0};
+    st->last = (rs_substep){RS_PHASE_BUILD_V, RS_RAY_PRIMARY, -1, 0, -1};
     st->k = 0;
     st->best = st->winner = -1;
     st->chosen = st->written = 0;
     st->color = 0;
     memset(&st->counts, 0, sizeof st->counts);
     st->counts.primary = (unsigned long long)p;
+    if (st->fx) {
+        st->counts = st->pixel_counts[p];
+        st->sample = st->nrays = st->nsec = 0;
+        st->sum = (rs_color){0, 0, 0};
+    }
     if (st->y >= st->cam.d.Ty)
         return;
     st->row_start = st->rows[st->y];
@@ -91,14 +138,32 @@ static void restart_at_pixel(rs_stepper *st, long long p)
         st->V = v3_add(st->V, st->cam.DXTF);
 }
 
+unsigned rs_stepper_write_pixel(rs_stepper *st)
+{
+    /* putpixel(x, y, cor), row 0 at the top */
+    unsigned ev = RS_EV_PIXEL;
+    st->image.px[(size_t)st->y * (size_t)st->cam.d.Tx + (size_t)st->x] = st->color;
+    st->written = 1;
+    if (++st->x == st->cam.d.Tx) {
+        st->x = 0;
+        ev |= RS_EV_ROW;
+        if (++st->y == st->cam.d.Ty)
+            ev |= RS_EV_FRAME;
+    }
+    st->phase = RS_PHASE_BUILD_V;
+    return ev;
+}
+
 unsigned rs_stepper_step(rs_stepper *st)
 {
     if (st->pos >= st->total)
         return 0;
+    if (st->fx)
+        return rs_stepper_fx_step(st);
     const rs_scene *s = st->scene;
     const int n = s->nobjects;
     unsigned ev = RS_EV_STEP;
-    st->last = (rs_substep){st->phase, RS_RAY_PRIMARY, st->phase == RS_PHASE_TEST ? st->k : -1, 0};
+    st->last = (rs_substep){st->phase, RS_RAY_PRIMARY, st->phase == RS_PHASE_TEST ? st->k : -1, 0, -1};
     switch (st->phase) {
     case RS_PHASE_BUILD_V:
         /* V = VV0 + ... directly, or V = V + DXTF / the row's end code */
@@ -146,17 +211,9 @@ unsigned rs_stepper_step(rs_stepper *st)
         st->phase = RS_PHASE_WRITE;
         break;
     case RS_PHASE_WRITE:
-        /* putpixel(x, y, cor), row 0 at the top */
-        st->image.px[(size_t)st->y * (size_t)st->cam.d.Tx + (size_t)st->x] = st->color;
-        ev |= RS_EV_PIXEL;
-        st->written = 1;
-        if (++st->x == st->cam.d.Tx) {
-            st->x = 0;
-            ev |= RS_EV_ROW;
-            if (++st->y == st->cam.d.Ty)
-                ev |= RS_EV_FRAME;
-        }
-        st->phase = RS_PHASE_BUILD_V;
+        ev |= rs_stepper_write_pixel(st);
+        break;
+    default: /* the effects' phases: only in stepper_fx.c */
         break;
     }
     st->pos++;
@@ -310,4 +367,21 @@ rs_progress rs_stepper_progress(const rs_stepper *st)
 int rs_stepper_written(const rs_stepper *st, int x, int y)
 {
     return (long long)y * st->cam.d.Tx + x < rs_stepper_pixels_written(st);
+}
+
+const rs_trace_object *rs_stepper_record(const rs_stepper *st, int depth, int k)
+{
+    return &st->trace[(size_t)depth * (size_t)st->scene->nobjects + (size_t)k];
+}
+
+const rs_ray_frame *rs_stepper_ray(const rs_stepper *st)
+{
+    return st->fx && st->nrays > 0 ? &st->rays[st->nrays - 1] : NULL;
+}
+
+const char *rs_ray_kind_name(rs_ray_kind k)
+{
+    static const char *const names[RS_RAY_KIND_COUNT] = {"primary", "shadow", "reflection",
+                                                         "refraction"};
+    return k >= 0 && k < RS_RAY_KIND_COUNT ? names[k] : "?";
 }

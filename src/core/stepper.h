@@ -23,16 +23,23 @@
 #define RS_STEPPER_H
 
 #include "camera.h"
+#include "effects.h"
 #include "image.h"
 #include "scene.h"
+#include "shade.h"
 #include "trace.h"
 
 /* The sub-step that the next call to rs_stepper_step executes. */
 typedef enum rs_phase {
     RS_PHASE_BUILD_V, /* V for (x, y): from VV0, by V + DXTF, or by the row's end code */
-    RS_PHASE_TEST,    /* intersect the line Po + s·V with object k */
-    RS_PHASE_CHOOSE,  /* the nearest hit in front of the observer wins */
-    RS_PHASE_WRITE    /* putpixel(x, y, cor), or the background */
+    RS_PHASE_TEST,    /* intersect the current ray with object k */
+    RS_PHASE_CHOOSE,  /* the nearest hit in front of the ray's origin wins */
+    RS_PHASE_WRITE,   /* putpixel(x, y, cor), or the background */
+    /* with effects only (docs/effects.md): */
+    RS_PHASE_LIGHT,   /* light j at the hit: N·L, and its shadow ray if it faces it */
+    RS_PHASE_REFLECT, /* the mirror ray R = V − 2(V·N)N */
+    RS_PHASE_REFRACT, /* the refracted ray (Snell), or the mirror ray on total internal reflection */
+    RS_PHASE_SHADE    /* the ray's colour: ambient + lights + reflect·R + transmit·T */
 } rs_phase;
 
 /* The ray a sub-step works on. */
@@ -50,7 +57,47 @@ typedef struct rs_substep {
     rs_ray_kind ray; /* on which ray */
     int k;           /* object tested (RS_PHASE_TEST), else -1 */
     int depth;       /* 0 on the primary ray, 1 on a ray it spawned, ... */
+    int light;       /* light of RS_PHASE_LIGHT and of a shadow ray's tests, else -1 */
 } rs_substep;
+
+/* One ray of the current pixel's tree while it is followed: the primary ray
+ * at depth 0, and above it the chain of rays it spawned that are not done. */
+typedef struct rs_ray_frame {
+    rs_ray_kind kind;
+    vec3 P, V;       /* the ray P + s·V (V unit for secondary rays) */
+    real smax;       /* a shadow ray looks for blockers with s < smax, the light's distance */
+    int dr, dt;      /* reflection and refraction rays on the path so far */
+    rs_media media;  /* what it travels through */
+    int k;           /* objects tested so far */
+    int best;        /* nearest object hit so far, -1 if none; for a shadow ray, the blocker */
+    rs_hit hit;      /* its hit */
+    rs_surface sf;   /* after CHOOSE: the hit seen from this ray */
+    int light;       /* next light to consider */
+    rs_light_geom g; /* the light being considered */
+    rs_color c;      /* colour so far, linear (as written in a flat antialiased scene) */
+    int tir;         /* refraction: total internal reflection gave this ray */
+    real n1, n2;     /* refraction: indices on either side */
+    int sec;         /* its record in st->sec, -1 if none was kept */
+} rs_ray_frame;
+
+#define RS_RAY_STACK (2 * RS_DEPTH_MAX + 2) /* primary, every reflection and refraction, a shadow ray */
+#define RS_SECONDARY_MAX 64                 /* secondary rays recorded per pixel */
+
+/* A secondary ray of the current pixel, for traces and the panels. */
+typedef struct rs_secondary {
+    rs_ray_kind kind;
+    int depth;      /* of the ray (the primary is 0) */
+    int sample;     /* antialiasing sample it belongs to */
+    int from;       /* object whose surface it leaves */
+    int light;      /* shadow ray: the light, else -1 */
+    vec3 origin, dir;
+    real smax;      /* shadow ray: distance to the light */
+    int hit;        /* object hit (a shadow ray's blocker), -1 for none or not yet known */
+    real s;         /* parameter of that hit */
+    int done;       /* 1 once its tests are over */
+    int tir;        /* refraction: total internal reflection */
+    real n1, n2;    /* refraction: indices n1 → n2 */
+} rs_secondary;
 
 /* How far the current pixel's primary ray has got. */
 typedef struct rs_progress {
@@ -97,7 +144,7 @@ typedef struct rs_stepper {
     vec3 row_start; /* V at x = 0 of row y */
     vec3 *rows;     /* V at x = 0 of every row, as the reading's stepping produced it */
     /* The current pixel's work. */
-    rs_trace_object *trace; /* nobjects records for the current pixel */
+    rs_trace_object *trace; /* records of the current pixel: nobjects for each ray depth */
     int best;               /* object nearest so far, -1 if none */
     rs_hit best_hit;
     int winner;          /* object chosen after RS_PHASE_CHOOSE, -1 for a miss */
@@ -105,6 +152,17 @@ typedef struct rs_stepper {
     uint32_t color;      /* colour written (or about to be) */
     rs_ray_counts counts; /* rays cast since the frame began */
     rs_image image;       /* pixels of rows before the current position are final */
+    /* Effects (stepper_fx.c); fx is 0 and the rest unused for a flat scene. */
+    int fx;                   /* 1 if the scene asks for effects */
+    int linear;               /* 1 if colours are linear and encoded to sRGB at WRITE */
+    rs_fx_ctx fxc;            /* the scene's colours, decoded */
+    rs_ray_counts *pixel_counts; /* counts at each pixel's start, Tx·Ty entries */
+    int samples, sample;      /* N × N samples; the one being traced */
+    rs_color sum;             /* of the samples done */
+    int nrays;                /* rays on the stack; rays[nrays − 1] is the current one */
+    rs_ray_frame rays[RS_RAY_STACK];
+    int nsec;                 /* secondary rays cast for the current pixel (kept: ≤ RS_SECONDARY_MAX) */
+    rs_secondary sec[RS_SECONDARY_MAX];
 } rs_stepper;
 
 /* Builds the camera for reading r and a stepper at position 0. The stepper
@@ -162,5 +220,16 @@ rs_progress rs_stepper_progress(const rs_stepper *st);
 
 /* 1 if pixel (x, y) has been written at the current position. */
 int rs_stepper_written(const rs_stepper *st, int x, int y);
+
+/* The record of object k's test by the ray at depth `depth` of the stack
+ * (0: the primary ray, whose records are st->trace[0..nobjects)). */
+const rs_trace_object *rs_stepper_record(const rs_stepper *st, int depth, int k);
+
+/* The ray the next sub-step works on, NULL at a pixel boundary of a flat scene. */
+const rs_ray_frame *rs_stepper_ray(const rs_stepper *st);
+
+/* The ray kind's name, as in the counters and traces: "primary", "shadow",
+ * "reflection", "refraction". */
+const char *rs_ray_kind_name(rs_ray_kind k);
 
 #endif

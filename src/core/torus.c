@@ -205,11 +205,21 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     return 1;
 }
 
+/* The cube of half side R + r about C: loose, but never too small. */
+static int bounds(const rs_object *o, rs_bounds *b)
+{
+    const real k = o->u.torus.major + o->u.torus.minor;
+    b->min = v3_sub(o->u.torus.center, v3(k, k, k));
+    b->max = v3_add(o->u.torus.center, v3(k, k, k));
+    return 1;
+}
+
 const rs_kind_info rs_kind_torus = {
     .name = "torus",
     .attrs = attrs,
     .nattrs = 4,
     .validate = validate,
     .intersect = intersect,
+    .bounds = bounds,
     .equation = "(|Y|² + R² − r²)² = 4R²·(|Y|² − (Y·A)²),  Y = P + s·V − C",
 };

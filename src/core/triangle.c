@@ -182,11 +182,20 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     return 1;
 }
 
+static int bounds(const rs_object *o, rs_bounds *b)
+{
+    const vec3 A = o->u.triangle.a, B = o->u.triangle.b, C = o->u.triangle.c;
+    b->min = v3(rs_rmin(A.x, rs_rmin(B.x, C.x)), rs_rmin(A.y, rs_rmin(B.y, C.y)), rs_rmin(A.z, rs_rmin(B.z, C.z)));
+    b->max = v3(rs_rmax(A.x, rs_rmax(B.x, C.x)), rs_rmax(A.y, rs_rmax(B.y, C.y)), rs_rmax(A.z, rs_rmax(B.z, C.z)));
+    return 1;
+}
+
 const rs_kind_info rs_kind_triangle = {
     .name = "triangle",
     .attrs = attrs,
     .nattrs = 3,
     .validate = validate,
     .intersect = intersect,
+    .bounds = bounds,
     .equation = "P + s·V = A + u·(B − A) + v·(C − A),  u ≥ 0, v ≥ 0, u + v ≤ 1",
 };

@@ -238,8 +238,8 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
     rs_text_cat(buf, n, " %s %d×%d", RS_TR(v, "of", "de"), st->cam.d.Tx, st->cam.d.Ty);
     rs_text_cat(buf, n, "   %s %lld/%lld", RS_TR(v, "step", "passo"), st->pos, st->total);
     rs_text_cat(buf, n, "   %s %llu", RS_TR(v, "rays", "raios"), st->counts.primary);
-    if (st->counts.shadow || st->counts.reflected || st->counts.refracted)
-        rs_text_cat(buf, n, " (+%llu)", st->counts.shadow + st->counts.reflected + st->counts.refracted);
+    if (st->counts.shadow || st->counts.reflection || st->counts.refraction)
+        rs_text_cat(buf, n, " (+%llu)", st->counts.shadow + st->counts.reflection + st->counts.refraction);
     if (v->frame_ms >= 0)
         rs_text_cat(buf, n, "   %s %.1f ms", RS_TR(v, "frame", "quadro"), v->frame_ms);
     if (v->note && *v->note)

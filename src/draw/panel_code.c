@@ -189,6 +189,11 @@ rs_code_mark rs_code_current(const rs_stepper *st, const rs_code *c)
         return narrow(find_role(c, RS_CODE_TEST), c, "if (intersec(V))");
     case RS_PHASE_WRITE:
         return narrow(find_role(c, RS_CODE_TEST), c, "putpixel(x,y,cor);");
+    case RS_PHASE_LIGHT:
+    case RS_PHASE_REFLECT:
+    case RS_PHASE_REFRACT:
+    case RS_PHASE_SHADE:
+        return narrow(find_role(c, RS_CODE_TEST), c, "putpixel(x,y,cor);");
     }
     return none;
 }
@@ -300,6 +305,14 @@ static void next_words(const rs_stepper *st, const rs_view *v, char *buf, size_t
         break;
     case RS_PHASE_CHOOSE: what = RS_TR(v, "choose the nearest hit", "escolher a interseção mais próxima"); break;
     case RS_PHASE_WRITE: what = "putpixel(x,y,cor)"; break;
+    case RS_PHASE_LIGHT:
+        snprintf(tmp, sizeof tmp, RS_TR(v, "light %d: N·L and its shadow ray", "luz %d: N·L e seu raio de sombra"),
+                 st->nrays > 0 ? st->rays[st->nrays - 1].light : 0);
+        what = tmp;
+        break;
+    case RS_PHASE_REFLECT: what = RS_TR(v, "reflected ray R = V − 2(V·N)N", "raio refletido R = V − 2(V·N)N"); break;
+    case RS_PHASE_REFRACT: what = RS_TR(v, "refracted ray (Snell)", "raio refratado (Snell)"); break;
+    case RS_PHASE_SHADE: what = RS_TR(v, "shade: sum the terms", "sombrear: somar os termos"); break;
     }
     char esc[160];
     rs_text_escape(what, esc, sizeof esc);

@@ -5,10 +5,13 @@
  * core/render.h, core/image.h, draw/png.h.
  *
  * The whole frame at full speed (rs_render, no stepping, no trace), written
- * as a PNG that is either complete or absent.
+ * as a PNG that is either complete or absent. With --stats, one JSON object
+ * on standard output: the rays cast by kind and the render time.
  */
+#include <jansson.h>
 #include <stdio.h>
 #include <string.h>
+#include <time.h>
 
 #include "commands.h"
 #include "core/image.h"
@@ -19,7 +22,8 @@
 
 /* Reads the command line into *o, *scene and *out. Returns 1, or prints the
  * problem and returns 0. */
-static int parse_args(int argc, char **argv, rs_options *o, const char **scene, const char **out)
+static int parse_args(int argc, char **argv, rs_options *o, const char **scene, const char **out,
+                      int *stats)
 {
     char msg[512];
     for (int i = 0; i < argc;) {
@@ -40,7 +44,9 @@ static int parse_args(int argc, char **argv, rs_options *o, const char **scene, 
             i += 2;
             continue;
         }
-        if (strncmp(arg, "--output=", 9) == 0) {
+        if (strcmp(arg, "--stats") == 0) {
+            *stats = 1;
+        } else if (strncmp(arg, "--output=", 9) == 0) {
             *out = arg + 9;
         } else if (arg[0] == '-' && arg[1] != '\0') {
             rs_report("render: unknown option '%s' (see raystep --help)", arg);
@@ -64,11 +70,29 @@ static int parse_args(int argc, char **argv, rs_options *o, const char **scene, 
     return 1;
 }
 
+/* The --stats object: {"scene", "Tx", "Ty", "rays": {primary, shadow,
+ * reflection, refraction}, "time_ms"}. Returns 0 if it could not be written. */
+static int print_stats(const char *scene, const rs_camera *c, const rs_ray_counts *r,
+                       struct timespec t0, struct timespec t1)
+{
+    const double ms = (double)(t1.tv_sec - t0.tv_sec) * 1e3 + (double)(t1.tv_nsec - t0.tv_nsec) / 1e6;
+    json_t *j = json_pack("{s:s,s:i,s:i,s:{s:I,s:I,s:I,s:I},s:f}", "scene", scene, "Tx", c->d.Tx,
+                          "Ty", c->d.Ty, "rays", "primary", (json_int_t)r->primary, "shadow",
+                          (json_int_t)r->shadow, "reflection", (json_int_t)r->reflection,
+                          "refraction", (json_int_t)r->refraction, "time_ms", ms);
+    if (!j)
+        return 0;
+    int rc = json_dumpf(j, stdout, JSON_COMPACT | JSON_PRESERVE_ORDER);
+    json_decref(j);
+    return rc == 0 && fputc('\n', stdout) != EOF && fflush(stdout) == 0;
+}
+
 int rs_cmd_render(int argc, char **argv)
 {
     rs_options o = rs_options_default();
     const char *scene = NULL, *out = NULL;
-    if (!parse_args(argc, argv, &o, &scene, &out))
+    int stats = 0;
+    if (!parse_args(argc, argv, &o, &scene, &out, &stats))
         return RS_EXIT_INPUT;
 
     rs_scene s;
@@ -77,6 +101,7 @@ int rs_cmd_render(int argc, char **argv)
         rs_report_scene_error(&e, scene);
         return RS_EXIT_INPUT;
     }
+    rs_report_scene_warnings(&s);
     rs_camera cam;
     if (rs_scene_camera(&s, o.reading, &cam, &e) != RS_OK) {
         rs_report_scene_error(&e, scene);
@@ -92,10 +117,20 @@ int rs_cmd_render(int argc, char **argv)
         rs_report("%s", line);
         status = RS_EXIT_IO;
     } else {
-        rs_render(&s, &cam, o.formula, &im, NULL);
-        if (rs_png_write(&im, out, &e) != RS_OK) {
+        rs_ray_counts rays = {0, 0, 0, 0};
+        struct timespec t0, t1;
+        clock_gettime(CLOCK_MONOTONIC, &t0);
+        const rs_status rs = rs_render(&s, &cam, o.formula, &im, &rays);
+        clock_gettime(CLOCK_MONOTONIC, &t1);
+        if (rs != RS_OK) {
+            rs_report("render: out of memory for the effects of %s", scene);
+            status = RS_EXIT_IO;
+        } else if (rs_png_write(&im, out, &e) != RS_OK) {
             rs_error_format(&e, line, sizeof line);
             rs_report("%s", line);
+            status = RS_EXIT_IO;
+        } else if (stats && !print_stats(scene, &cam, &rays, t0, t1)) {
+            rs_report("render: cannot write the statistics to standard output");
             status = RS_EXIT_IO;
         }
         rs_image_free(&im);

@@ -231,9 +231,9 @@ static int emit_json(const pixel_run *p)
                                   "hex", hex));
     json_object_set_new(root, "rays",
                         json_pack("{s:I,s:I,s:I,s:I}", "primary", (json_int_t)p->rays.primary,
-                                  "shadow", (json_int_t)p->rays.shadow, "reflected",
-                                  (json_int_t)p->rays.reflected, "refracted",
-                                  (json_int_t)p->rays.refracted));
+                                  "shadow", (json_int_t)p->rays.shadow, "reflection",
+                                  (json_int_t)p->rays.reflection, "refraction",
+                                  (json_int_t)p->rays.refraction));
 
     int rc = json_dumpf(root, stdout, JSON_INDENT(2) | JSON_REAL_PRECISION(JSON_DIGITS));
     json_decref(root);
@@ -396,8 +396,8 @@ static int emit_text(const pixel_run *p)
     const unsigned cor = (unsigned)st->color;
     printf("  cor          #%06x = (%u, %u, %u)\n", cor, cor >> 16 & 255, cor >> 8 & 255,
            cor & 255);
-    printf("  rays         %llu primary, %llu shadow, %llu reflected, %llu refracted\n",
-           p->rays.primary, p->rays.shadow, p->rays.reflected, p->rays.refracted);
+    printf("  rays         %llu primary, %llu shadow, %llu reflection, %llu refraction\n",
+           p->rays.primary, p->rays.shadow, p->rays.reflection, p->rays.refraction);
     return fflush(stdout) == 0;
 }
 
@@ -406,8 +406,8 @@ static int emit_text(const pixel_run *p)
 /* Rays of b that a does not have, kind by kind. */
 static rs_ray_counts counts_since(rs_ray_counts a, rs_ray_counts b)
 {
-    rs_ray_counts d = {b.primary - a.primary, b.shadow - a.shadow, b.reflected - a.reflected,
-                       b.refracted - a.refracted};
+    rs_ray_counts d = {b.primary - a.primary, b.shadow - a.shadow, b.reflection - a.reflection,
+                       b.refraction - a.refraction};
     return d;
 }
 
@@ -423,6 +423,7 @@ int rs_cmd_trace(int argc, char **argv)
         rs_report_scene_error(&e, a.scene);
         return RS_EXIT_INPUT;
     }
+    rs_report_scene_warnings(&s);
     rs_stepper st;
     rs_status status = rs_stepper_init(&st, &s, a.o.reading, a.o.formula, &e);
     if (status != RS_OK) {

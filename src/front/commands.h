@@ -25,6 +25,11 @@ int rs_cmd_trace(int argc, char **argv);  /* raystep trace SCENE --pixel X,Y [--
  * file is given `scene` as its file first. */
 void rs_report_scene_error(rs_error *e, const char *scene);
 
+/* Prints the scene's warnings to stderr, one "file:line:col: warning: ..."
+ * a line, and how many more there were if not all were kept. */
+struct rs_scene;
+void rs_report_scene_warnings(const struct rs_scene *s);
+
 /* Prints "raystep: " and the formatted message to stderr, with a newline. */
 void rs_report(const char *fmt, ...)
 #if defined(__GNUC__)

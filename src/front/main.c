@@ -20,6 +20,7 @@
 #include "app/app.h"
 #include "commands.h"
 #include "core/options.h"
+#include "core/scene.h"
 
 #define DEFAULT_SCENE "scenes/lecture.scene"
 
@@ -42,12 +43,23 @@ void rs_report_scene_error(rs_error *e, const char *scene)
     fprintf(stderr, "%s\n", line);
 }
 
+void rs_report_scene_warnings(const rs_scene *s)
+{
+    char line[512];
+    for (int i = 0; i < s->nwarnings && i < RS_SCENE_WARNINGS; i++) {
+        rs_scene_warning_format(s, i, line, sizeof line);
+        fprintf(stderr, "%s\n", line);
+    }
+    if (s->nwarnings > RS_SCENE_WARNINGS)
+        fprintf(stderr, "%s: %d more warnings\n", s->file, s->nwarnings - RS_SCENE_WARNINGS);
+}
+
 static void usage(FILE *f)
 {
     fprintf(f,
             "usage: raystep [SCENE] [reading options]\n"
             "       raystep debug [SCENE] [reading options]\n"
-            "       raystep render SCENE -o OUT.png [reading options]\n"
+            "       raystep render SCENE -o OUT.png [--stats] [reading options]\n"
             "       raystep trace SCENE --pixel X,Y [--json] [reading options]\n"
             "       raystep help | --help | -h | --version\n"
             "\n"
@@ -64,6 +76,7 @@ static void usage(FILE *f)
             "\n"
             "render options:\n"
             "  -o, --output OUT.png  the file to write (replaced only once complete)\n"
+            "  --stats               print the rays cast by kind and the render time as JSON\n"
             "\n"
             "trace options:\n"
             "  --pixel X,Y           the pixel, x in 0..Tx-1 from the left, y in 0..Ty-1\n"

@@ -309,12 +309,12 @@ Test(parse, errors_with_line_and_column)
     expect_error(CAMERA "sphere center 0 0 0 raduis 1\n", 5, 21,
                  "sphere: unknown attribute 'raduis' (did you mean 'radius'?)");
     expect_error(CAMERA "sphere center 0 0 0 size 1\n", 5, 21,
-                 "sphere: unknown attribute 'size' (the attributes are center, radius, color)");
+                 "sphere: unknown attribute 'size' (the attributes are center, radius, color, diffuse, specular, shininess, reflect, transmit, ior)");
     /* One-letter names: "d" is as near to "a" as anything, so no suggestion. */
     expect_error(CAMERA "triangle a 0 0 0 b 1 0 0 d 0 1 0\n", 5, 26,
-                 "triangle: unknown attribute 'd' (the attributes are a, b, c, color)");
+                 "triangle: unknown attribute 'd' (the attributes are a, b, c, color, diffuse, specular, shininess, reflect, transmit, ior)");
     expect_error(CAMERA "sphere center 0 0 0 radius 1 2\n", 5, 30,
-                 "sphere: expected an attribute name (center, radius, color), found the number '2'");
+                 "sphere: expected an attribute name (center, radius, color, diffuse, specular, shininess, reflect, transmit, ior), found the number '2'");
     expect_error("observer 0 1 10 foo\n", 1, 17, "unexpected 'foo' after the statement");
     expect_error("angle 60 70\n", 1, 10, "unexpected '70' after the statement");
     expect_error("frobnicate 1 2 3\n", 1, 1, NULL);
@@ -508,10 +508,10 @@ Test(parse, odd_bytes_in_words)
     cr_assert_eq(parse(&s, line, &e), RS_ERR_PARSE);
     cr_expect_eq(strncmp(e.msg, "unknown statement 'qqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqq...' "
                                 "(the statements are observer, target, angle, screen, up, "
-                                "background, light, sphere, plane",
+                                "background, ambient, light, effects, sphere, plane",
                          strlen("unknown statement 'qqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqqq...' "
                                 "(the statements are observer, target, angle, screen, up, "
-                                "background, light, sphere, plane")),
+                                "background, ambient, light, effects, sphere, plane")),
                  0, "%s", e.msg);
 
     char num[200] = "angle ";

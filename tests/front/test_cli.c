@@ -496,7 +496,7 @@ Test(cli, trace_json_has_exactly_the_keys)
     KEYS(json_object_get(j, "ray"), "origin", "V");
     KEYS(json_object_get(j, "hit"), "object", "s", "point", "normal");
     KEYS(json_object_get(j, "color"), "r", "g", "b", "hex");
-    KEYS(json_object_get(j, "rays"), "primary", "shadow", "reflected", "refracted");
+    KEYS(json_object_get(j, "rays"), "primary", "shadow", "reflection", "refraction");
     KEYS(json_object_get(j, "reading"), "errata", "stepping");
     json_t *objs = json_object_get(j, "objects");
     cr_assert(json_is_array(objs) && json_array_size(objs) == 1, "one object expected");

@@ -1,0 +1,58 @@
+/*
+ * effects.h — core: the render paths of the effects, one per set of effects,
+ * chosen once per frame (docs/effects.md).
+ *
+ * Layer: core (C11 + libm). Depends on shade.h, scene.h, camera.h, image.h.
+ *
+ * A scene without effects never comes here: rs_render keeps the lecture's
+ * loop. Otherwise the enabled effects pick one of a family of tracers, each
+ * compiled with its effects fixed (effects_path.h), so that an effect that is
+ * off costs nothing, not even a test per pixel or per hit.
+ */
+#ifndef RS_EFFECTS_H
+#define RS_EFFECTS_H
+
+#include "camera.h"
+#include "image.h"
+#include "scene.h"
+#include "shade.h"
+#include "trace.h"
+
+/* What every tracer reads: the scene and its colours decoded once. */
+typedef struct rs_fx_ctx {
+    const rs_scene *s;
+    rs_formula f;
+    rs_color *albedo;     /* linear colour of each object */
+    rs_color *light;      /* linear colour of each light */
+    rs_color background;  /* linear background */
+    rs_ray_counts *counts; /* rays cast, added to */
+} rs_fx_ctx;
+
+/* Fills t for s (allocating its arrays); returns RS_ERR_NOMEM on failure. */
+rs_status rs_fx_prepare(rs_fx_ctx *t, const rs_scene *s, rs_formula f, rs_ray_counts *counts);
+void rs_fx_release(rs_fx_ctx *t);
+
+/* N: the sample grid is N × N (1 without `antialias`). */
+int rs_fx_samples(const rs_effects *fx);
+
+/* Ray direction of sample (i, j) of an N × N grid about the pixel's V:
+ * V + ((i + ½)/N − ½)·DXTF + ((j + ½)/N − ½)·DYTF; V itself for N = 1. */
+vec3 rs_fx_sample(const rs_camera *c, vec3 V, int i, int j, int N);
+
+/* 1 if some object blocks the shadow ray P + s·L, s in (0, dist): the
+ * any-hit test of each object in turn, stopping at the first. */
+int rs_fx_blocked(const rs_fx_ctx *t, vec3 P, vec3 L, real dist);
+
+/* The colour (linear) the primary ray Po + s·V brings back under the scene's
+ * effects; for a scene that only antialiases, the flat colour as written. */
+typedef rs_color (*rs_fx_trace_fn)(const rs_fx_ctx *t, vec3 P, vec3 V, int dr, int dt,
+                                   const rs_media *m);
+
+/* The tracer for the effects fx, chosen once per frame. */
+rs_fx_trace_fn rs_fx_tracer(const rs_effects *fx);
+
+/* Renders a scene with effects (rs_render calls this when the scene has any). */
+rs_status rs_render_effects(const rs_scene *s, const rs_camera *c, rs_formula f, rs_image *im,
+                            rs_ray_counts *counts, rs_error *e);
+
+#endif

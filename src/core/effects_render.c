@@ -1,0 +1,285 @@
+/*
+ * effects_render.c — core: the full-speed render of a scene with effects.
+ *
+ * Layer: core (C11 + libm). Depends on effects.h, effects_path.h, render.h.
+ *
+ * The tracers below are one body (effects_path.h) compiled once per set of
+ * effects; rs_fx_tracer picks one per frame from the scene's `effects`, and
+ * the frame loop calls it once per sample. Pixels are aimed exactly as the
+ * lecture's loop aims them (rs_render), so with one sample the primary rays
+ * are the same rays.
+ */
+#include "effects.h"
+
+#include <stdlib.h>
+#include <string.h>
+
+#include "render.h"
+
+rs_status rs_fx_prepare(rs_fx_ctx *t, const rs_scene *s, rs_formula f, rs_ray_counts *counts)
+{
+    memset(t, 0, sizeof *t);
+    t->s = s;
+    t->f = f;
+    t->counts = counts;
+    t->albedo = malloc(((size_t)s->nobjects + 1) * sizeof *t->albedo);
+    t->light = malloc(((size_t)s->nlights + 1) * sizeof *t->light);
+    if (!t->albedo || !t->light) {
+        rs_fx_release(t);
+        return RS_ERR_NOMEM;
+    }
+    for (int k = 0; k < s->nobjects; k++)
+        t->albedo[k] = rs_color_linear(s->objects[k].color);
+    for (int j = 0; j < s->nlights; j++)
+        t->light[j] = rs_color_linear(s->lights[j].color);
+    t->background = rs_color_linear(s->background);
+    return RS_OK;
+}
+
+void rs_fx_release(rs_fx_ctx *t)
+{
+    free(t->albedo);
+    free(t->light);
+    t->albedo = t->light = NULL;
+}
+
+int rs_fx_samples(const rs_effects *fx)
+{
+    return fx->antialias > 1 ? fx->antialias : 1;
+}
+
+vec3 rs_fx_sample(const rs_camera *c, vec3 V, int i, int j, int N)
+{
+    if (N == 1)
+        return V;
+    const real ox = ((real)i + (real)0.5) / (real)N - (real)0.5;
+    const real oy = ((real)j + (real)0.5) / (real)N - (real)0.5;
+    return v3_add(v3_add(V, v3_scale(c->DXTF, ox)), v3_scale(c->DYTF, oy));
+}
+
+int rs_fx_blocked(const rs_fx_ctx *t, vec3 P, vec3 L, real dist)
+{
+    for (int k = 0; k < t->s->nobjects; k++)
+        if (rs_object_any_hit(&t->s->objects[k], P, L, dist, t->f))
+            return 1;
+    return 0;
+}
+
+#define FX_NAME trace_l0s0r0t1
+#define FX_LIGHT 0
+#define FX_SHADOWS 0
+#define FX_REFLECT 0
+#define FX_REFRACT 1
+#include "effects_path.h"
+
+#define FX_NAME trace_l0s0r1t0
+#define FX_LIGHT 0
+#define FX_SHADOWS 0
+#define FX_REFLECT 1
+#define FX_REFRACT 0
+#include "effects_path.h"
+
+#define FX_NAME trace_l0s0r1t1
+#define FX_LIGHT 0
+#define FX_SHADOWS 0
+#define FX_REFLECT 1
+#define FX_REFRACT 1
+#include "effects_path.h"
+
+#define FX_NAME trace_l1s0r0t0
+#define FX_LIGHT 1
+#define FX_SHADOWS 0
+#define FX_REFLECT 0
+#define FX_REFRACT 0
+#include "effects_path.h"
+
+#define FX_NAME trace_l1s0r0t1
+#define FX_LIGHT 1
+#define FX_SHADOWS 0
+#define FX_REFLECT 0
+#define FX_REFRACT 1
+#include "effects_path.h"
+
+#define FX_NAME trace_l1s0r1t0
+#define FX_LIGHT 1
+#define FX_SHADOWS 0
+#define FX_REFLECT 1
+#define FX_REFRACT 0
+#include "effects_path.h"
+
+#define FX_NAME trace_l1s0r1t1
+#define FX_LIGHT 1
+#define FX_SHADOWS 0
+#define FX_REFLECT 1
+#define FX_REFRACT 1
+#include "effects_path.h"
+
+#define FX_NAME trace_l1s1r0t0
+#define FX_LIGHT 1
+#define FX_SHADOWS 1
+#define FX_REFLECT 0
+#define FX_REFRACT 0
+#include "effects_path.h"
+
+#define FX_NAME trace_l1s1r0t1
+#define FX_LIGHT 1
+#define FX_SHADOWS 1
+#define FX_REFLECT 0
+#define FX_REFRACT 1
+#include "effects_path.h"
+
+#define FX_NAME trace_l1s1r1t0
+#define FX_LIGHT 1
+#define FX_SHADOWS 1
+#define FX_REFLECT 1
+#define FX_REFRACT 0
+#include "effects_path.h"
+
+#define FX_NAME trace_l1s1r1t1
+#define FX_LIGHT 1
+#define FX_SHADOWS 1
+#define FX_REFLECT 1
+#define FX_REFRACT 1
+#include "effects_path.h"
+
+#define FX_NAME trace_l2s0r0t0
+#define FX_LIGHT 2
+#define FX_SHADOWS 0
+#define FX_REFLECT 0
+#define FX_REFRACT 0
+#include "effects_path.h"
+
+#define FX_NAME trace_l2s0r0t1
+#define FX_LIGHT 2
+#define FX_SHADOWS 0
+#define FX_REFLECT 0
+#define FX_REFRACT 1
+#include "effects_path.h"
+
+#define FX_NAME trace_l2s0r1t0
+#define FX_LIGHT 2
+#define FX_SHADOWS 0
+#define FX_REFLECT 1
+#define FX_REFRACT 0
+#include "effects_path.h"
+
+#define FX_NAME trace_l2s0r1t1
+#define FX_LIGHT 2
+#define FX_SHADOWS 0
+#define FX_REFLECT 1
+#define FX_REFRACT 1
+#include "effects_path.h"
+
+#define FX_NAME trace_l2s1r0t0
+#define FX_LIGHT 2
+#define FX_SHADOWS 1
+#define FX_REFLECT 0
+#define FX_REFRACT 0
+#include "effects_path.h"
+
+#define FX_NAME trace_l2s1r0t1
+#define FX_LIGHT 2
+#define FX_SHADOWS 1
+#define FX_REFLECT 0
+#define FX_REFRACT 1
+#include "effects_path.h"
+
+#define FX_NAME trace_l2s1r1t0
+#define FX_LIGHT 2
+#define FX_SHADOWS 1
+#define FX_REFLECT 1
+#define FX_REFRACT 0
+#include "effects_path.h"
+
+#define FX_NAME trace_l2s1r1t1
+#define FX_LIGHT 2
+#define FX_SHADOWS 1
+#define FX_REFLECT 1
+#define FX_REFRACT 1
+#include "effects_path.h"
+
+/* Tracers by [light model][shadows][reflection][refraction]; NULL where the
+ * parser allows no such set (shadows without light) or the lecture's loop
+ * serves (nothing but antialiasing). */
+static const rs_fx_trace_fn tracers[3][2][2][2] = {
+    [0][0][0][1] = trace_l0s0r0t1,
+    [0][0][1][0] = trace_l0s0r1t0,
+    [0][0][1][1] = trace_l0s0r1t1,
+    [1][0][0][0] = trace_l1s0r0t0,
+    [1][0][0][1] = trace_l1s0r0t1,
+    [1][0][1][0] = trace_l1s0r1t0,
+    [1][0][1][1] = trace_l1s0r1t1,
+    [1][1][0][0] = trace_l1s1r0t0,
+    [1][1][0][1] = trace_l1s1r0t1,
+    [1][1][1][0] = trace_l1s1r1t0,
+    [1][1][1][1] = trace_l1s1r1t1,
+    [2][0][0][0] = trace_l2s0r0t0,
+    [2][0][0][1] = trace_l2s0r0t1,
+    [2][0][1][0] = trace_l2s0r1t0,
+    [2][0][1][1] = trace_l2s0r1t1,
+    [2][1][0][0] = trace_l2s1r0t0,
+    [2][1][0][1] = trace_l2s1r0t1,
+    [2][1][1][0] = trace_l2s1r1t0,
+    [2][1][1][1] = trace_l2s1r1t1,
+};
+
+rs_fx_trace_fn rs_fx_tracer(const rs_effects *fx)
+{
+    const int L = fx->on & RS_FX_PHONG ? 2 : fx->on & RS_FX_LAMBERT ? 1 : 0;
+    return tracers[L][!!(fx->on & RS_FX_SHADOWS)][!!(fx->on & RS_FX_REFLECTION)]
+                  [!!(fx->on & RS_FX_REFRACTION)];
+}
+
+/* The flat colour as written (cor or the background) of the ray P + s·V:
+ * what an antialiased flat scene averages, in a tracer's shape. */
+static rs_color flat_written(const rs_fx_ctx *t, vec3 P, vec3 V, int dr, int dt, const rs_media *m)
+{
+    (void)dr;
+    (void)dt;
+    (void)m;
+    rs_hit h;
+    const int k = rs_scene_nearest(t->s, P, V, t->f, &h);
+    return k >= 0 ? t->s->objects[k].color : t->s->background;
+}
+
+rs_status rs_render_effects(const rs_scene *s, const rs_camera *c, rs_formula f, rs_image *im,
+                            rs_ray_counts *counts, rs_error *e)
+{
+    rs_ray_counts local = {0, 0, 0, 0};
+    rs_fx_ctx t;
+    if (rs_fx_prepare(&t, s, f, counts ? counts : &local) != RS_OK)
+        return rs_error_set(e, RS_ERR_NOMEM, s->file, 0, 0, "out of memory for the effects");
+    /* the path, chosen once: a tracer and how its colour becomes a pixel */
+    const rs_fx_trace_fn lit = rs_fx_tracer(&s->effects);
+    const rs_fx_trace_fn trace = lit ? lit : flat_written;
+    uint32_t (*const pack)(rs_color) = lit ? rs_color_pack_linear : rs_color_pack;
+    const int N = rs_fx_samples(&s->effects), Tx = c->d.Tx, Ty = c->d.Ty;
+    const int incremental = c->reading.stepping == RS_STEPPING_INCREMENTAL;
+    const real inv = 1 / (real)(N * N);
+    const rs_media air = {0, {0}};
+
+    /* V as the lecture's loop has it, then N × N samples about it */
+    vec3 V = c->S, start = c->S;
+    for (int y = 0; y < Ty; y++) {
+        for (int x = 0; x < Tx; x++) {
+            if (!incremental)
+                V = rs_camera_ray(c, x, y);
+            rs_color sum = {0, 0, 0};
+            for (int j = 0; j < N; j++)
+                for (int i = 0; i < N; i++) {
+                    const vec3 Vs = rs_fx_sample(c, V, i, j, N);
+                    sum = rs_rgb_add(sum, trace(&t, c->d.Po, Vs, 0, 0, &air));
+                }
+            sum = rs_rgb_scale(sum, inv);
+            im->px[(size_t)y * (size_t)Tx + (size_t)x] = pack(sum);
+            if (incremental)
+                V = v3_add(V, c->DXTF);
+        }
+        if (incremental)
+            V = start = rs_camera_next_row(c, V, start);
+    }
+    t.counts->primary += (unsigned long long)N * (unsigned long long)N * (unsigned long long)Tx *
+                         (unsigned long long)Ty;
+    rs_fx_release(&t);
+    return RS_OK;
+}

@@ -1,0 +1,341 @@
+/*
+ * stepper_fx.c — core: the sub-steps of a pixel under effects, each one an
+ * rs_stepper_step (docs/effects.md, "In the debugger").
+ *
+ * Layer: core (C11 + libm). Depends on stepper_fx.h, shade.h, effects.h.
+ *
+ * For each antialiasing sample: build V, test every object, choose; at a hit,
+ * one LIGHT sub-step per light (with its shadow ray's tests when the surface
+ * faces the light and shadows are on), then the mirror ray and the refracted
+ * ray with their own sub-steps, recursively, then SHADE; after the last
+ * sample, WRITE. The rays being followed form a stack (st->rays). Every
+ * colour is computed by the same calls in the same order as the tracers of
+ * effects_path.h, so a stepped frame equals the rendered one.
+ */
+#include "stepper_fx.h"
+
+#include <string.h>
+
+rs_status rs_stepper_fx_init(rs_stepper *st)
+{
+    st->linear = rs_fx_tracer(&st->scene->effects) != NULL;
+    st->samples = rs_fx_samples(&st->scene->effects);
+    return rs_fx_prepare(&st->fxc, st->scene, st->formula, &st->counts);
+}
+
+static rs_ray_frame *top(rs_stepper *st)
+{
+    return &st->rays[st->nrays - 1];
+}
+
+/* Pushes a ray leaving the current one's hit and keeps its record. */
+static rs_ray_frame *push(rs_stepper *st, rs_ray_kind kind, vec3 P, vec3 V, real smax)
+{
+    const rs_ray_frame *parent = top(st);
+    rs_ray_frame *f = &st->rays[st->nrays++];
+    memset(f, 0, sizeof *f);
+    f->kind = kind;
+    f->P = P;
+    f->V = V;
+    f->smax = smax;
+    f->dr = parent->dr;
+    f->dt = parent->dt;
+    f->media = parent->media;
+    f->best = -1;
+    f->sec = -1;
+    if (st->nsec < RS_SECONDARY_MAX) {
+        rs_secondary *r = &st->sec[st->nsec];
+        memset(r, 0, sizeof *r);
+        r->kind = kind;
+        r->depth = st->nrays - 1;
+        r->sample = st->sample;
+        r->from = parent->best;
+        r->light = kind == RS_RAY_SHADOW ? parent->light : -1;
+        r->origin = P;
+        r->dir = V;
+        r->smax = smax;
+        r->hit = -1;
+        f->sec = st->nsec;
+    }
+    st->nsec++;
+    st->phase = st->scene->nobjects > 0 ? RS_PHASE_TEST : RS_PHASE_CHOOSE;
+    return f;
+}
+
+static const rs_material *mat_of(const rs_ray_frame *f)
+{
+    return f->hit.mat;
+}
+
+/* After the lights: the mirror ray if the object reflects and the path has room. */
+static void after_reflect(rs_stepper *st)
+{
+    const rs_ray_frame *f = top(st);
+    const rs_effects *fx = &st->scene->effects;
+    st->phase = (fx->on & RS_FX_REFRACTION) && mat_of(f)->transmit > 0 &&
+                        f->dt < fx->refraction_depth
+                    ? RS_PHASE_REFRACT
+                    : RS_PHASE_SHADE;
+}
+
+static void after_lights(rs_stepper *st)
+{
+    const rs_ray_frame *f = top(st);
+    const rs_effects *fx = &st->scene->effects;
+    if ((fx->on & RS_FX_REFLECTION) && mat_of(f)->reflect > 0 && f->dr < fx->reflection_depth)
+        st->phase = RS_PHASE_REFLECT;
+    else
+        after_reflect(st);
+}
+
+static void next_light(rs_stepper *st)
+{
+    if (rs_effects_lit(&st->scene->effects) && top(st)->light < st->scene->nlights)
+        st->phase = RS_PHASE_LIGHT;
+    else
+        after_lights(st);
+}
+
+/* Light j's term at the current ray's hit, by the scene's light model. */
+static rs_color light_term(const rs_stepper *st, const rs_ray_frame *f)
+{
+    const int k = f->best, j = f->light;
+    return st->scene->effects.on & RS_FX_PHONG
+               ? rs_phong_term(&f->g, mat_of(f), st->fxc.albedo[k], st->fxc.light[j])
+               : rs_lambert_term(&f->g, mat_of(f), st->fxc.albedo[k], st->fxc.light[j]);
+}
+
+/* The current ray's colour is final: give it to the ray that cast it, or,
+ * for the primary ray, to the pixel's sum of samples. */
+static void finish_ray(rs_stepper *st)
+{
+    rs_ray_frame *f = top(st);
+    if (f->sec >= 0)
+        st->sec[f->sec].done = 1;
+    if (st->nrays == 1) {
+        st->sum = rs_rgb_add(st->sum, f->c);
+        if (++st->sample < st->samples * st->samples) {
+            st->phase = RS_PHASE_BUILD_V;
+            return;
+        }
+        const rs_color avg = rs_rgb_scale(st->sum, 1 / (real)(st->samples * st->samples));
+        st->color = st->linear ? rs_color_pack_linear(avg) : rs_color_pack(avg);
+        st->phase = RS_PHASE_WRITE;
+        return;
+    }
+    rs_ray_frame *parent = f - 1;
+    const rs_ray_kind kind = f->kind;
+    const real share = kind == RS_RAY_REFLECTION ? mat_of(parent)->reflect : mat_of(parent)->transmit;
+    parent->c = rs_rgb_add(parent->c, rs_rgb_scale(f->c, share));
+    st->nrays--;
+    if (kind == RS_RAY_REFLECTION)
+        after_reflect(st);
+    else
+        st->phase = RS_PHASE_SHADE;
+}
+
+/* A shadow ray's tests are over: the light adds its term unless blocked. */
+static void shadow_done(rs_stepper *st, int blocked)
+{
+    rs_ray_frame *f = top(st);
+    if (f->sec >= 0) {
+        st->sec[f->sec].done = 1;
+        st->sec[f->sec].hit = blocked ? f->best : -1;
+        st->sec[f->sec].s = f->hit.s;
+    }
+    st->nrays--;
+    rs_ray_frame *parent = top(st);
+    if (!blocked)
+        parent->c = rs_rgb_add(parent->c, light_term(st, parent));
+    parent->light++;
+    next_light(st);
+}
+
+/* The nearest hit of the current (non-shadow) ray decides what follows. */
+static void choose(rs_stepper *st)
+{
+    rs_ray_frame *f = top(st);
+    const rs_scene *s = st->scene;
+    if (st->nrays == 1) {
+        st->chosen = 1;
+        st->winner = f->best;
+    }
+    if (f->sec >= 0) {
+        st->sec[f->sec].hit = f->best;
+        st->sec[f->sec].s = f->best >= 0 ? f->hit.s : 0;
+    }
+    if (f->best < 0) {
+        f->c = st->linear ? st->fxc.background : s->background;
+        finish_ray(st);
+        return;
+    }
+    if (!st->linear) {
+        f->c = s->objects[f->best].color; /* antialiased flat: cor as written */
+        finish_ray(st);
+        return;
+    }
+    rs_surface_at(&f->sf, f->P, f->V, &f->hit);
+    f->c = rs_effects_lit(&s->effects) ? rs_rgb_scale(st->fxc.albedo[f->best], s->effects.ambient)
+                                       : st->fxc.albedo[f->best];
+    f->light = 0;
+    next_light(st);
+}
+
+/* BUILD_V: V as the lecture's loop has it (for the first sample), then the
+ * sample's direction about it. */
+static unsigned build_v(rs_stepper *st)
+{
+    unsigned ev = 0;
+    if (st->sample == 0) {
+        if (st->cam.reading.stepping == RS_STEPPING_DIRECT)
+            st->V = rs_camera_ray(&st->cam, st->x, st->y);
+        else if (st->x == 0)
+            st->V = st->row_start = st->rows[st->y];
+        else
+            st->V = v3_add(st->V, st->cam.DXTF);
+        st->sum = (rs_color){0, 0, 0};
+        st->nsec = 0;
+        st->written = 0;
+    }
+    const int N = st->samples;
+    st->nrays = 1;
+    rs_ray_frame *f = &st->rays[0];
+    memset(f, 0, sizeof *f);
+    f->kind = RS_RAY_PRIMARY;
+    f->P = st->cam.d.Po;
+    f->V = rs_fx_sample(&st->cam, st->V, st->sample % N, st->sample / N, N);
+    f->best = -1;
+    f->sec = -1;
+    st->chosen = 0;
+    st->winner = -1;
+    st->counts.primary++;
+    if (!v3_isfinite(f->V))
+        ev |= RS_EV_NAN;
+    st->phase = st->scene->nobjects > 0 ? RS_PHASE_TEST : RS_PHASE_CHOOSE;
+    return ev;
+}
+
+/* TEST: object k against the current ray; a shadow ray asks only whether
+ * something lies between the hit and the light. */
+static unsigned test(rs_stepper *st)
+{
+    rs_ray_frame *f = top(st);
+    const rs_scene *s = st->scene;
+    const int depth = st->nrays - 1, k = f->k;
+    rs_trace_object *tr = (rs_trace_object *)rs_stepper_record(st, depth, k);
+    rs_hit h;
+    unsigned ev = 0;
+    const int hit = rs_object_intersect(&s->objects[k], k, f->P, f->V, st->formula, &h, tr);
+    if (tr->negative_root)
+        ev |= RS_EV_NEG_ROOT;
+    if (tr->nan)
+        ev |= RS_EV_NAN;
+    if (f->kind == RS_RAY_SHADOW) {
+        /* the decision is the any-hit test's, as in the render; the record shows the derivation */
+        const int blocked = rs_object_any_hit(&s->objects[k], f->P, f->V, f->smax, st->formula);
+        if (blocked) {
+            ev |= RS_EV_HIT;
+            f->best = k;
+            f->hit = h;
+        }
+        if (blocked || ++f->k == s->nobjects)
+            shadow_done(st, blocked);
+        return ev;
+    }
+    if (hit) {
+        ev |= RS_EV_HIT;
+        if (f->best < 0 || h.s < f->hit.s) {
+            f->best = k;
+            f->hit = h;
+        }
+    }
+    if (++f->k == s->nobjects)
+        st->phase = RS_PHASE_CHOOSE;
+    return ev;
+}
+
+/* LIGHT j: N·L; a shadow ray if the surface faces the light and shadows are on. */
+static void light(rs_stepper *st)
+{
+    rs_ray_frame *f = top(st);
+    if (!rs_light_at(&f->g, &f->sf, &st->scene->lights[f->light])) {
+        f->light++;
+        next_light(st);
+        return;
+    }
+    if (st->scene->effects.on & RS_FX_SHADOWS) {
+        st->counts.shadow++;
+        const vec3 L = f->g.L;
+        push(st, RS_RAY_SHADOW, rs_ray_origin(&f->sf, L), L, f->g.dist);
+        if (st->scene->nobjects == 0)
+            shadow_done(st, 0);
+        return;
+    }
+    f->c = rs_rgb_add(f->c, light_term(st, f));
+    f->light++;
+    next_light(st);
+}
+
+static void reflect(rs_stepper *st)
+{
+    rs_ray_frame *f = top(st);
+    st->counts.reflection++;
+    const vec3 R = rs_reflect(f->sf.D, f->sf.N);
+    rs_ray_frame *c = push(st, RS_RAY_REFLECTION, rs_ray_origin(&f->sf, R), R, 0);
+    c->dr++;
+}
+
+static void refract(rs_stepper *st)
+{
+    rs_ray_frame *f = top(st);
+    st->counts.refraction++;
+    vec3 T;
+    rs_media mi;
+    real n1, n2;
+    int tir;
+    rs_transmit(&f->sf, mat_of(f)->ior, &f->media, &T, &mi, &n1, &n2, &tir);
+    rs_ray_frame *c = push(st, RS_RAY_REFRACTION, rs_ray_origin(&f->sf, T), T, 0);
+    c->dt++;
+    c->media = mi;
+    c->tir = tir;
+    c->n1 = n1;
+    c->n2 = n2;
+    if (c->sec >= 0) {
+        st->sec[c->sec].tir = tir;
+        st->sec[c->sec].n1 = n1;
+        st->sec[c->sec].n2 = n2;
+    }
+}
+
+unsigned rs_stepper_fx_step(rs_stepper *st)
+{
+    unsigned ev = RS_EV_STEP;
+    const rs_ray_frame *cur = st->phase == RS_PHASE_BUILD_V || st->nrays == 0 ? NULL : top(st);
+    st->last.phase = st->phase;
+    st->last.ray = cur ? cur->kind : RS_RAY_PRIMARY;
+    st->last.k = cur && st->phase == RS_PHASE_TEST ? cur->k : -1;
+    st->last.depth = cur ? st->nrays - 1 : 0;
+    st->last.light = !cur                           ? -1
+                     : st->phase == RS_PHASE_LIGHT  ? cur->light
+                     : cur->kind == RS_RAY_SHADOW   ? cur[-1].light
+                                                    : -1;
+    switch (st->phase) {
+    case RS_PHASE_BUILD_V: ev |= build_v(st); break;
+    case RS_PHASE_TEST: ev |= test(st); break;
+    case RS_PHASE_CHOOSE: choose(st); break;
+    case RS_PHASE_LIGHT: light(st); break;
+    case RS_PHASE_REFLECT: reflect(st); break;
+    case RS_PHASE_REFRACT: refract(st); break;
+    case RS_PHASE_SHADE: finish_ray(st); break;
+    case RS_PHASE_WRITE:
+        ev |= rs_stepper_write_pixel(st);
+        st->sample = 0;
+        break;
+    }
+    /* the primary ray's progress, where the panels read it */
+    st->k = st->rays[0].k;
+    st->best = st->rays[0].best;
+    st->best_hit = st->rays[0].hit;
+    st->pos++;
+    return ev;
+}
