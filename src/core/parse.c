@@ -576,12 +576,22 @@ static void check_unused(parser *p)
     if (p->first[ST_AMBIENT] && !rs_effects_lit(&s->effects))
         warn(s, p->first[ST_AMBIENT], p->ambient_col,
              "'ambient' has no effect without 'effects lambert' or 'effects phong'");
-    for (int k = 0; k < s->nobjects; k++)
-        for (int i = 0; i < RS_MAT_COUNT; i++)
-            if (s->objects[k].mat_col[i] && !(on & materials[i].effect))
-                warn(s, s->objects[k].line, s->objects[k].mat_col[i],
-                     "%s: '%s' has no effect without 'effects %s'", rs_kinds[s->objects[k].kind]->name,
-                     materials[i].name, materials[i].needs);
+    for (int k = 0; k < s->nobjects; k++) {
+        const rs_object *o = &s->objects[k];
+        /* in the order they stand on the line */
+        for (int after = 0;;) {
+            int i = -1;
+            for (int m = 0; m < RS_MAT_COUNT; m++)
+                if (o->mat_col[m] > after && (i < 0 || o->mat_col[m] < o->mat_col[i]))
+                    i = m;
+            if (i < 0)
+                break;
+            after = o->mat_col[i];
+            if (!(on & materials[i].effect))
+                warn(s, o->line, o->mat_col[i], "%s: '%s' has no effect without 'effects %s'",
+                     rs_kinds[o->kind]->name, materials[i].name, materials[i].needs);
+        }
+    }
 }
 
 void rs_scene_warning_format(const rs_scene *s, int i, char *buf, size_t n)

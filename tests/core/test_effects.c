@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "core/render.h"
+#include "core/shade.h"
 #include "core/stepper.h"
 
 static rs_scene scene;
@@ -175,4 +176,299 @@ Test(effects, seeking_back_is_exact_when_pixels_differ_in_length)
     cr_expect_eq(back.pos, rs_stepper_pixel_begin(&back, 10, 9));
     rs_stepper_free(&back);
     rs_stepper_free(&fwd);
+}
+
+/* ---- ray counts, exact ---------------------------------------------------- */
+
+/* Looking straight down at a floor that fills the screen. */
+#define FLOOR "observer 0 5 0.001\ntarget 0 0 0\nangle 40\nscreen 20 15\n" \
+              "plane point 0 0 0 normal 0 1 0 color 0.5 0.5 0.5\n"
+
+Test(effects, flat_casts_one_primary_ray_a_pixel_and_nothing_else)
+{
+    load(FLOOR "light position 0 3 0\n");
+    rs_ray_counts n;
+    rs_image im = render(rs_reading_fixed(), &n);
+    cr_expect(n.primary == 300 && n.shadow == 0 && n.reflection == 0 && n.refraction == 0);
+    rs_image_free(&im);
+}
+
+Test(effects, antialias_n_casts_n_squared_primary_rays_a_pixel)
+{
+    load(FLOOR "effects antialias 3\n");
+    rs_ray_counts n;
+    rs_image im = render(rs_reading_fixed(), &n);
+    cr_expect_eq(n.primary, 9u * 300u);
+    cr_expect(n.shadow == 0 && n.reflection == 0 && n.refraction == 0);
+    rs_image_free(&im);
+}
+
+/* One light above the floor, which every hit faces, and one below it, which
+ * none does: one shadow ray a pixel. Lambert without shadows casts none. */
+Test(effects, shadow_rays_one_per_light_a_hit_faces)
+{
+    load(FLOOR "effects lambert shadows\nlight position 1 3 1\nlight position 0 -2 0\n");
+    rs_ray_counts n;
+    rs_image im = render(rs_reading_fixed(), &n);
+    cr_expect_eq(n.primary, 300u);
+    cr_expect_eq(n.shadow, 300u);
+    rs_image_free(&im);
+    rs_scene_free(&scene);
+    load(FLOOR "effects lambert\nlight position 1 3 1\nlight position 0 -2 0\n");
+    im = render(rs_reading_fixed(), &n);
+    cr_expect_eq(n.shadow, 0u);
+    rs_image_free(&im);
+}
+
+/* The same rule counted independently: for each pixel's primary hit, the
+ * lights with N·L > 0, N turned towards the observer. */
+Test(effects, shadow_rays_follow_the_rule_on_curved_surfaces)
+{
+    load(HEAD "effects phong shadows\n" LIGHTS
+              "plane point 0 0 0 normal 0 1 0 color 0.8 0.8 0.7\n"
+              "sphere center 0 1 0 radius 1 color 0.9 0.3 0.2\n"
+              "torus center 1.8 0.5 0.5 axis 0.3 1 0.2 major 0.6 minor 0.2 color 1 1 0\n");
+    rs_ray_counts n;
+    rs_image im = render(rs_reading_fixed(), &n);
+    rs_camera c;
+    cr_assert_eq(rs_scene_camera(&scene, rs_reading_fixed(), &c, NULL), RS_OK);
+    unsigned long long want = 0;
+    for (int y = 0; y < c.d.Ty; y++)
+        for (int x = 0; x < c.d.Tx; x++) {
+            const vec3 V = rs_camera_ray(&c, x, y);
+            rs_hit h;
+            if (rs_scene_nearest(&scene, c.d.Po, V, RS_FORMULA_STABLE, &h) < 0)
+                continue;
+            const vec3 N = v3_dot(V, h.normal) > 0 ? v3_neg(h.normal) : h.normal;
+            for (int j = 0; j < scene.nlights; j++)
+                want += v3_dot(N, v3_sub(scene.lights[j].position, h.point)) > 0;
+        }
+    cr_expect_eq(n.shadow, want, "%llu shadow rays, the rule gives %llu", n.shadow, want);
+    cr_expect(want > 300, "the scene has hits lit by both lights (%llu)", want);
+    rs_image_free(&im);
+}
+
+/* Between two parallel mirrors every ray bounces for ever: each pixel stops
+ * at exactly DEPTH reflection rays. */
+Test(effects, facing_mirrors_stop_at_depth)
+{
+    for (int depth = 0; depth <= 6; depth += 3) {
+        char text[512];
+        snprintf(text, sizeof text,
+                 "observer 0 0 0.5\ntarget 0.2 0.1 -1\nangle 60\nscreen 16 12\n"
+                 "effects lambert reflection %d\nlight position 0 0 0\n"
+                 "plane point 0 0 -1 normal 0 0 1 color 0.2 0.2 0.2 reflect 0.9\n"
+                 "plane point 0 0 1 normal 0 0 -1 color 0.2 0.2 0.2 reflect 0.9\n",
+                 depth);
+        rs_scene_free(&scene);
+        load(text);
+        rs_ray_counts n;
+        rs_image im = render(rs_reading_fixed(), &n);
+        cr_expect_eq(n.reflection, (unsigned long long)depth * 192u, "DEPTH %d: %llu", depth,
+                     n.reflection);
+        rs_image_free(&im);
+        rs_stepper st;
+        cr_assert_eq(rs_stepper_init(&st, &scene, rs_reading_fixed(), RS_FORMULA_STABLE, NULL), RS_OK);
+        rs_stepper_seek(&st, rs_stepper_pixel_end(&st, 7, 5));
+        const rs_ray_counts a = st.counts;
+        rs_stepper_seek(&st, rs_stepper_pixel_end(&st, 8, 5));
+        cr_expect_eq(st.counts.reflection - a.reflection, (unsigned long long)depth);
+        rs_stepper_free(&st);
+    }
+}
+
+/* ---- self-intersection ---------------------------------------------------- */
+
+/* A lit sphere far from the origin: with shadows on, no point of it may
+ * shadow itself (acne), so the picture is the one without shadows. */
+Test(effects, no_acne_far_from_the_origin)
+{
+    const char *base = "observer 100002 -99998.5 30005\ntarget 100000 -100000 30000\nangle 40\n"
+                       "screen 48 36\nlight position 100010 -99990 30010\n"
+                       "sphere center 100000 -100000 30000 radius 1 color 0.9 0.9 0.9\n"
+                       "sphere center 100000.8 -99999.2 30000.4 radius 0.3 color 0.3 0.9 0.3\n";
+    char text[1024];
+    snprintf(text, sizeof text, "%seffects lambert\n", base);
+    load(text);
+    rs_ray_counts n;
+    rs_image plain = render(rs_reading_fixed(), &n);
+    rs_scene_free(&scene);
+    snprintf(text, sizeof text, "%seffects lambert shadows\n", base);
+    load(text);
+    rs_image shadowed = render(rs_reading_fixed(), &n);
+    /* the small sphere does shade part of the large one, so compare only
+     * pixels that no blocker can reach: count how many differ at all */
+    rs_stepper st;
+    cr_assert_eq(rs_stepper_init(&st, &scene, rs_reading_fixed(), RS_FORMULA_STABLE, NULL), RS_OK);
+    int self = 0, blocked = 0;
+    while (rs_stepper_step(&st))
+        for (int i = 0; i < st.nsec && i < RS_SECONDARY_MAX; i++)
+            if (st.sec[i].kind == RS_RAY_SHADOW && st.sec[i].done && st.sec[i].hit >= 0 &&
+                st.phase == RS_PHASE_WRITE) {
+                blocked++;
+                self += st.sec[i].hit == st.sec[i].from;
+            }
+    cr_expect_eq(self, 0, "%d shadow rays were blocked by the surface they leave", self);
+    cr_expect(blocked > 0, "the small sphere shades the large one");
+    cr_expect(count_diff(&plain, &shadowed) > 0);
+    rs_stepper_free(&st);
+    rs_image_free(&plain);
+    rs_image_free(&shadowed);
+}
+
+/* The origin of a ray leaving a sphere's surface, from many computed hits far
+ * from the origin: the line from it never meets the sphere again on the side
+ * it leaves to. */
+Test(effects, ray_origin_clears_the_surface)
+{
+    const vec3 C = v3(1e5, -1e5, 3e4);
+    const rs_object o = {.kind = RS_SPHERE, .u.sphere = {C, 1}};
+    unsigned seed = 7;
+    int fails = 0;
+    for (int i = 0; i < 2000; i++) {
+        seed = seed * 1103515245u + 12345u;
+        const real a = (real)(seed % 10000) / 10000 * 2 * RS_PI;
+        seed = seed * 1103515245u + 12345u;
+        const real b = (real)(seed % 10000) / 10000 * RS_PI / 2;
+        const vec3 P = v3_add(C, v3(5 * r_cos(a) * r_cos(b), 5 * r_sin(b), 5 * r_sin(a) * r_cos(b)));
+        const vec3 V = v3_sub(C, P);
+        rs_hit h;
+        if (!rs_object_intersect(&o, 0, P, V, RS_FORMULA_STABLE, &h, NULL))
+            continue;
+        rs_surface sf;
+        rs_surface_at(&sf, P, V, &h);
+        /* outwards: a shadow ray towards a light on this side */
+        const vec3 L = v3_norm(v3_add(h.normal, v3(0.3, 0.2, -0.1)));
+        if (v3_dot(L, h.normal) <= 0)
+            continue;
+        fails += rs_object_any_hit(&o, rs_ray_origin(&sf, L), L, 1e9, RS_FORMULA_STABLE);
+    }
+    cr_expect_eq(fails, 0, "%d of the rays hit the sphere they leave", fails);
+}
+
+/* A glass shell: two concentric spheres whose radii differ by 4·10⁻⁵, the
+ * outer of glass, the inner of air, both fully transmitting, black and
+ * without diffuse light, so they add nothing of their own. Light crosses both walls: the picture is the
+ * scene behind (up to the shift of rays grazing the rim), and a central
+ * pixel casts exactly four refraction rays. */
+Test(effects, light_crosses_a_thin_glass_shell)
+{
+    const char *base = "observer 0 0.3 6\ntarget 0 0 0\nangle 40\nscreen 40 30\n"
+                       "effects lambert refraction 8\nambient 0.2\n"
+                       "light position 3 5 8\n"
+                       "plane point 0 0 -3 normal 0 0 1 color 0.2 0.5 0.8\n"
+                       "sphere center -0.4 0.3 -2 radius 0.6 color 0.9 0.6 0.1\n"
+                       "box min 0.1 -0.9 -2.5 max 0.9 -0.1 -1.7 color 0.1 0.7 0.3\n";
+    load(base);
+    rs_ray_counts n;
+    rs_image open = render(rs_reading_fixed(), &n);
+    cr_expect_eq(n.refraction, 0u);
+    rs_scene_free(&scene);
+    char text[1024];
+    snprintf(text, sizeof text,
+             "%ssphere center 0 0 0 radius 1 color 0 0 0 transmit 1 ior 1.5 diffuse 0\n"
+             "sphere center 0 0 0 radius 0.99996 color 0 0 0 transmit 1 ior 1 diffuse 0\n",
+             base);
+    load(text);
+    rs_image shell = render(rs_reading_fixed(), &n);
+    const int off = count_off(&open, &shell, 2);
+    cr_expect(off <= 1200 / 100, "%d of 1200 pixels differ by more than 2/255", off);
+    rs_stepper st;
+    cr_assert_eq(rs_stepper_init(&st, &scene, rs_reading_fixed(), RS_FORMULA_STABLE, NULL), RS_OK);
+    rs_stepper_seek(&st, rs_stepper_pixel_begin(&st, 20, 15));
+    const rs_ray_counts a = st.counts;
+    rs_stepper_seek(&st, rs_stepper_pixel_end(&st, 20, 15));
+    cr_expect_eq(st.counts.refraction - a.refraction, 4u);
+    for (int i = 0; i < 4; i++)
+        cr_expect(st.sec[i].kind == RS_RAY_REFRACTION && !st.sec[i].tir &&
+                      st.sec[i].from == (i == 0 || i == 3 ? 3 : 4),
+                  "ray %d leaves object %d", i, st.sec[i].from);
+    cr_expect(st.sec[0].n1 == 1 && st.sec[0].n2 == (real)1.5 && st.sec[1].n1 == (real)1.5 &&
+              st.sec[1].n2 == 1 && st.sec[2].n1 == 1 && st.sec[2].n2 == (real)1.5 &&
+              st.sec[3].n1 == (real)1.5 && st.sec[3].n2 == 1);
+    rs_stepper_free(&st);
+    rs_image_free(&open);
+    rs_image_free(&shell);
+}
+
+/* ---- maths, against hand-worked numbers ----------------------------------- */
+
+Test(effects, mirror_and_snell_by_hand)
+{
+    /* 45° onto the floor: R = V − 2(V·N)N */
+    const vec3 D = v3_norm(v3(1, -1, 0)), N = v3(0, 1, 0);
+    const vec3 R = rs_reflect(D, N);
+    cr_expect(r_fabs(R.x - D.x) < 1e-15 && r_fabs(R.y + D.y) < 1e-15 && R.z == 0);
+    /* air to glass at 45°: sin θ2 = sin 45° / 1.5 = 0.4714045 */
+    vec3 T;
+    cr_assert(rs_refract(D, N, 1, 1.5, &T));
+    cr_expect(r_fabs(T.x - 0.47140452079103168) < 1e-12, "sin θ2 = %.17g", (double)T.x);
+    cr_expect(r_fabs(T.y + 0.88191710368819687) < 1e-12);
+    /* glass to air at 45°: sin θ2 = 1.06 > 1, total internal reflection */
+    cr_expect(!rs_refract(D, N, 1.5, 1, &T));
+    /* sRGB: 0.5 decodes to 0.2140411, and back */
+    cr_expect(r_fabs(rs_srgb_decode(0.5) - 0.21404114048223255) < 1e-12);
+    cr_expect(r_fabs(rs_srgb_encode(rs_srgb_decode(0.5)) - 0.5) < 1e-12);
+}
+
+/* ---- statements ----------------------------------------------------------- */
+
+static void expect_error(const char *text, int line, int col, const char *msg)
+{
+    rs_scene s;
+    rs_error e;
+    cr_assert_eq(rs_scene_parse(&s, text, strlen(text), "e.scene", &e), RS_ERR_PARSE, "%s", text);
+    cr_expect(e.line == line && e.col == col, "%s: at %d:%d, not %d:%d", e.msg, e.line, e.col, line, col);
+    cr_expect_str_eq(e.msg, msg);
+}
+
+#define CAM "observer 0 0 5\ntarget 0 0 0\nangle 60\nscreen 8 6\n"
+
+Test(effects, bad_effects_are_errors_with_suggestions)
+{
+    expect_error(CAM "effects phong shadws\n", 5, 15, "effects: unknown effect 'shadws' (did you mean 'shadows'?)");
+    expect_error(CAM "effects glow\n", 5, 9,
+                 "effects: unknown effect 'glow' (the effects are flat, lambert, phong, shadows, "
+                 "reflection, refraction, antialias)");
+    expect_error(CAM "effects lambert reflection -1\n", 5, 28,
+                 "effects: reflection DEPTH -1 is outside 0..16");
+    expect_error(CAM "effects antialias 0\n", 5, 19, "effects: antialias N 0 is outside 1..16");
+    expect_error(CAM "effects refraction\n", 5, 19,
+                 "effects: expected DEPTH after 'refraction', found the end of the line");
+    expect_error(CAM "effects lambert lambert\n", 5, 17, "effects: 'lambert' given twice");
+    expect_error(CAM "effects flat lambert\n", 5, 14,
+                 "effects: 'lambert' shades surfaces, 'flat' does not: give one of them");
+    expect_error(CAM "effects shadows\n", 5, 9,
+                 "effects: 'shadows' needs 'lambert' or 'phong' (a flat colour has no light to block)");
+    expect_error(CAM "effects lambert\neffects phong\n", 6, 1,
+                 "duplicate 'effects' statement (the first is on line 5)");
+    expect_error(CAM "effects refraction 2\nsphere center 0 0 0 radius 1 ior 0\n", 6, 30,
+                 "sphere: ior 0 is outside (0..100");
+    expect_error(CAM "sphere center 0 0 0 radius 1 reflet 0.5\n", 5, 30,
+                 "sphere: unknown attribute 'reflet' (did you mean 'reflect'?)");
+    expect_error(CAM "ambient 2\n", 5, 1, "ambient 2 is outside 0..1");
+    expect_error(CAM "effectz lambert\n", 5, 1, "unknown statement 'effectz' (did you mean 'effects'?)");
+}
+
+Test(effects, attributes_of_effects_that_are_off_are_warnings)
+{
+    load(CAM "light position 0 5 5\nsphere center 0 0 0 radius 1 reflect 0.5 specular 0.2\n"
+             "ambient 0.3\n");
+    cr_assert_eq(scene.nwarnings, 3);
+    char buf[512];
+    rs_scene_warning_format(&scene, 0, buf, sizeof buf);
+    cr_expect_str_eq(buf, "fx.scene:7:1: warning: 'ambient' has no effect without 'effects lambert' "
+                          "or 'effects phong'", "%s", buf);
+    rs_scene_free(&scene);
+    load(CAM "light position 0 5 5\nsphere center 0 0 0 radius 1 reflect 0.5 specular 0.2\n"
+             "effects lambert\n");
+    cr_assert_eq(scene.nwarnings, 2);
+    rs_scene_warning_format(&scene, 0, buf, sizeof buf);
+    cr_expect_str_eq(buf, "fx.scene:6:30: warning: sphere: 'reflect' has no effect without "
+                          "'effects reflection DEPTH'");
+    rs_scene_warning_format(&scene, 1, buf, sizeof buf);
+    cr_expect_str_eq(buf, "fx.scene:6:42: warning: sphere: 'specular' has no effect without "
+                          "'effects phong'");
+    cr_expect_eq(scene.effects.ambient, (real)0.1);
+    cr_expect(!rs_effects_flat(&scene.effects) && rs_effects_lit(&scene.effects));
 }
