@@ -54,12 +54,12 @@ static inline int rs_effects_lit(const rs_effects *fx)
     return (fx->on & (RS_FX_LAMBERT | RS_FX_PHONG)) != 0;
 }
 
-/* A warning the parser gives while it goes on: file:line:col: warning: msg. */
+/* A warning the parser gives while it goes on: file:line:col: warning: msg.
+ * It is an rs_error, so that it can be shown in any language. */
 typedef struct rs_warning {
-    int line, col;
-    char msg[200];
+    rs_error e;
 } rs_warning;
-#define RS_SCENE_WARNINGS 16 /* kept; more are counted in nwarnings only */
+#define RS_SCENE_WARNINGS 8 /* kept; more are counted in nwarnings only */
 
 /* A parsed scene. Owns its arrays; release with rs_scene_free. */
 typedef struct rs_scene {
@@ -83,7 +83,7 @@ typedef struct rs_scene {
 rs_status rs_scene_parse(rs_scene *s, const char *text, size_t len, const char *file,
                          rs_error *e);
 
-/* Writes warning i of s as "file:line:col: warning: msg" into buf. */
+/* Writes warning i of s as "file:line:col: warning: msg" into buf, in English. */
 void rs_scene_warning_format(const rs_scene *s, int i, char *buf, size_t n);
 
 /* Reads and parses the file at path (RS_ERR_IO if it cannot be read). */
