@@ -156,6 +156,29 @@ static void list_names(const char *const *names, int n, char *buf, size_t size)
     }
 }
 
+/* The number a word means when it is written with a decimal comma, as in
+ * Portuguese ("0,5" gives "0.5" in buf): digits, one comma, digits. Returns
+ * 0 for any other word. */
+static int comma_number(const rs_word *w, char *buf, size_t n)
+{
+    size_t digits = 0, commas = 0, at = 0;
+    if (!w->p || w->len >= 40)
+        return 0;
+    for (size_t i = 0; i < w->len; i++) {
+        const char c = w->p[i];
+        if (c == ',')
+            commas++, at = i;
+        else if ((c >= '0' && c <= '9') || (i == 0 && (c == '-' || c == '+')))
+            digits += c >= '0' && c <= '9';
+        else
+            return 0;
+    }
+    if (commas != 1 || digits == 0 || at == 0 || at + 1 == w->len)
+        return 0;
+    snprintf(buf, n, "%.*s.%.*s", (int)at, w->p, (int)(w->len - at - 1), w->p + at + 1);
+    return 1;
+}
+
 /* Reports a word that should have been a number. `after` is the statement or
  * attribute name it follows; `count` and `names` say what was expected. */
 static rs_status number_error(parser *p, const rs_word *w, rs_num r, const rs_word *after,
@@ -172,11 +195,24 @@ static rs_status number_error(parser *p, const rs_word *w, rs_num r, const rs_wo
     case RS_NUM_TOO_LONG:
         return fail(p, w->line, w->col, "number %s has more than %d characters", what,
                     RS_NUM_MAX);
-    default:
+    default: {
+        char fix[48];
+        if (comma_number(w, fix, sizeof fix)) {
+            if (count == 1)
+                return fail(p, w->line, w->col,
+                            "expected a number after '%s', found %s; write %s (a decimal point, "
+                            "not a comma)",
+                            a, what, fix);
+            return fail(p, w->line, w->col,
+                        "expected %d numbers after '%s' (%s), found %s; write %s (a decimal "
+                        "point, not a comma)",
+                        count, a, names, what, fix);
+        }
         if (count == 1)
             return fail(p, w->line, w->col, "expected a number after '%s', found %s", a, what);
         return fail(p, w->line, w->col, "expected %d numbers after '%s' (%s), found %s", count,
                     a, names, what);
+    }
     }
 }
 
