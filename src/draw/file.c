@@ -1,9 +1,11 @@
 /*
  * file.c — draw: files written atomically (temporary file, fsync, rename).
  *
- * Layer: draw (cairo). Depends on file.h, cairo, POSIX (mkstemp, fstat,
- * fchmod, fsync, rename).
+ * Layer: draw (cairo). Depends on file.h, cairo, POSIX (mkstemp, lstat,
+ * realpath, fchmod, fsync, rename).
  */
+#define _XOPEN_SOURCE 700 /* realpath is XSI, beyond the POSIX base the build asks for */
+
 #include "draw/file.h"
 
 #include <errno.h>
@@ -44,6 +46,21 @@ static rs_status fail(rs_file *f, rs_error *e, rs_status st, const char *why)
     return st;
 }
 
+/* The name the file is renamed to: path itself, or, when path is a symbolic
+ * link to an existing file, that file, so that the link stays a link (and
+ * /dev/stdout redirected to a file is never replaced by one). malloc'd. */
+static char *destination(const char *path)
+{
+    struct stat lb;
+    char *real = lstat(path, &lb) == 0 && S_ISLNK(lb.st_mode) ? realpath(path, NULL) : NULL;
+    if (real)
+        return real;
+    char *copy = malloc(strlen(path) + 1);
+    if (copy)
+        strcpy(copy, path);
+    return copy;
+}
+
 rs_status rs_file_open(rs_file *f, const char *path, rs_error *e)
 {
     memset(f, 0, sizeof *f);
@@ -54,12 +71,15 @@ rs_status rs_file_open(rs_file *f, const char *path, rs_error *e)
     f->path = malloc(strlen(path) + 1);
     if (f->path)
         strcpy(f->path, path);
-    if (!special)
-        f->tmp = temp_name(path);
+    if (!special) {
+        f->dest = destination(path);
+        f->tmp = f->dest ? temp_name(f->dest) : NULL;
+    }
     if (!f->path || (!special && !f->tmp)) {
         free(f->path);
+        free(f->dest);
         free(f->tmp);
-        f->path = f->tmp = NULL;
+        f->path = f->dest = f->tmp = NULL;
         return rs_error_set(e, RS_ERR_NOMEM, path, 0, 0, "cannot write: out of memory");
     }
     if (exists && S_ISDIR(sb.st_mode)) {
@@ -119,11 +139,12 @@ rs_status rs_file_finish(rs_file *f, cairo_status_t cs, rs_error *e)
 
 rs_status rs_file_commit(rs_file *f, rs_error *e)
 {
-    if (f->tmp && rename(f->tmp, f->path) != 0)
+    if (f->tmp && rename(f->tmp, f->dest) != 0)
         return fail(f, e, RS_ERR_IO, strerror(errno));
     free(f->tmp);
+    free(f->dest);
     free(f->path);
-    f->tmp = f->path = NULL;
+    f->tmp = f->dest = f->path = NULL;
     return RS_OK;
 }
 
@@ -135,6 +156,7 @@ void rs_file_discard(rs_file *f)
     if (f->tmp)
         unlink(f->tmp);
     free(f->tmp);
+    free(f->dest);
     free(f->path);
-    f->tmp = f->path = NULL;
+    f->tmp = f->dest = f->path = NULL;
 }

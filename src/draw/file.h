@@ -12,7 +12,9 @@
  *
  * A name that already exists and is not a regular file (a device such as
  * /dev/stdout or /dev/full, a pipe) cannot be replaced by a rename; it is
- * written directly, and write errors are reported just the same.
+ * written directly, and write errors are reported just the same. A symbolic
+ * link to a file is followed: the file it points to is replaced, the link
+ * stays.
  */
 #ifndef RS_DRAW_FILE_H
 #define RS_DRAW_FILE_H
@@ -23,7 +25,8 @@
 
 /* One file being written. Plain data; only the functions below change it. */
 typedef struct rs_file {
-    char *path;  /* final name (a copy) */
+    char *path;  /* the name asked for (a copy), as messages say it */
+    char *dest;  /* what is renamed over: path, or the file a symbolic link path points to */
     char *tmp;   /* the temporary beside it, NULL when writing directly */
     int fd;      /* −1 once closed */
     int err;     /* errno of the first failed write, 0 if none */

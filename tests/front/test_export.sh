@@ -82,6 +82,16 @@ usage_errors() {
   [ ! -e "$T/x.png" ] && [ ! -e "$T/x.gif" ]
   ex -o "$T/x.png" --pixel 5,3 --substep 8 2>&1 | grep -q 'pixel (5, 3) has 7 sub-steps, not 8'
 }
+# a symbolic link stays a link to the new file; /dev/stdout, a pipe or a redirected
+# file, is written through and stays what it was
+links_and_stdout() {
+  echo old > "$T/out/real.png" && ln -s real.png "$T/out/link.png" && ex -o "$T/out/link.png" &&
+  [ -L "$T/out/link.png" ] && [ "$(size "$T/out/real.png")" = 1280x720 ] &&
+  rm "$T/out/link.png" "$T/out/real.png" &&
+  ex -o /dev/stdout --format svg | xmllint --noout - &&
+  ex -o /dev/stdout --format svg > "$T/redirected.svg" && xmllint --noout "$T/redirected.svg" &&
+  [ -L /dev/stdout ] || [ -c /dev/stdout ]
+}
 # progress on a terminal only: through script(1)'s pseudo-terminal, and not into a pipe
 progress() {
   command -v script >/dev/null || return 0
@@ -121,4 +131,5 @@ check "a path under a regular file fails cleanly" under_a_file
 check "a path in /proc fails cleanly" in_proc
 check "a full disk (/dev/full) fails cleanly in every format" full_disk
 check "an existing file is replaced whole" replaces_whole
+check "a symbolic link is followed, /dev/stdout written through" links_and_stdout
 check "a range reports its progress on a terminal, and only there" progress
