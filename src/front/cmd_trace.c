@@ -231,9 +231,9 @@ static int emit_json(const pixel_run *p)
                                   "hex", hex));
     json_object_set_new(root, "rays",
                         json_pack("{s:I,s:I,s:I,s:I}", "primary", (json_int_t)p->rays.primary,
-                                  "shadow", (json_int_t)p->rays.shadow, "reflected",
-                                  (json_int_t)p->rays.reflected, "refracted",
-                                  (json_int_t)p->rays.refracted));
+                                  "shadow", (json_int_t)p->rays.shadow, "reflection",
+                                  (json_int_t)p->rays.reflection, "refraction",
+                                  (json_int_t)p->rays.refraction));
 
     int rc = json_dumpf(root, stdout, JSON_INDENT(2) | JSON_REAL_PRECISION(JSON_DIGITS));
     json_decref(root);
@@ -324,14 +324,37 @@ static const char *ray_formula(const rs_reading *r)
     return "VV0 + (x+½)·DXTF + (y+½)·DYTF";
 }
 
+/* The substituted equation as the window writes it, for reading: "+ -240"
+ * becomes "− 240" and a negative number's "-" the minus sign U+2212; an
+ * exponent's "e-11" stays. The JSON keeps plain ASCII numbers. */
+static void board_minus(const char *in, char *out, size_t n)
+{
+    size_t at = 0;
+    for (const char *p = in; *p && at + 4 < n; p++) {
+        const int start = p == in || p[-1] == ' ' || p[-1] == '(';
+        if (p[0] == '+' && p[1] == ' ' && p[2] == '-' && p[3] >= '0' && p[3] <= '9') {
+            memcpy(out + at, "\xE2\x88\x92 ", 4);
+            at += 4;
+            p += 2;
+        } else if (p[0] == '-' && start && p[1] >= '0' && p[1] <= '9') {
+            memcpy(out + at, "\xE2\x88\x92", 3);
+            at += 3;
+        } else {
+            out[at++] = *p;
+        }
+    }
+    out[at] = '\0';
+}
+
 static void text_record(const rs_trace_object *t)
 {
-    char eq[4096];
+    char eq[4096], shown_eq[4096 + 1024];
     printf("\nObject %d: %s (%s)\n", t->object, t->kind ? t->kind : "?",
            t->method ? t->method : "?");
     printf("  equation     %s\n", t->equation ? t->equation : "");
     rs_trace_expand(t, t->substituted, TEXT_DIGITS, eq, sizeof eq);
-    printf("  substituted  %s\n", eq);
+    board_minus(eq, shown_eq, sizeof shown_eq);
+    printf("  substituted  %s\n", shown_eq);
     for (int i = 0; i < t->nterms; i++) {
         const rs_term *m = &t->terms[i];
         printf("  %-12s ", i == 0 ? "terms" : "");
@@ -396,8 +419,8 @@ static int emit_text(const pixel_run *p)
     const unsigned cor = (unsigned)st->color;
     printf("  cor          #%06x = (%u, %u, %u)\n", cor, cor >> 16 & 255, cor >> 8 & 255,
            cor & 255);
-    printf("  rays         %llu primary, %llu shadow, %llu reflected, %llu refracted\n",
-           p->rays.primary, p->rays.shadow, p->rays.reflected, p->rays.refracted);
+    printf("  rays         %llu primary, %llu shadow, %llu reflection, %llu refraction\n",
+           p->rays.primary, p->rays.shadow, p->rays.reflection, p->rays.refraction);
     return fflush(stdout) == 0;
 }
 
@@ -406,8 +429,8 @@ static int emit_text(const pixel_run *p)
 /* Rays of b that a does not have, kind by kind. */
 static rs_ray_counts counts_since(rs_ray_counts a, rs_ray_counts b)
 {
-    rs_ray_counts d = {b.primary - a.primary, b.shadow - a.shadow, b.reflected - a.reflected,
-                       b.refracted - a.refracted};
+    rs_ray_counts d = {b.primary - a.primary, b.shadow - a.shadow, b.reflection - a.reflection,
+                       b.refraction - a.refraction};
     return d;
 }
 
@@ -423,6 +446,7 @@ int rs_cmd_trace(int argc, char **argv)
         rs_report_scene_error(&e, a.scene);
         return RS_EXIT_INPUT;
     }
+    rs_report_scene_warnings(&s);
     rs_stepper st;
     rs_status status = rs_stepper_init(&st, &s, a.o.reading, a.o.formula, &e);
     if (status != RS_OK) {

@@ -25,6 +25,7 @@
 #include "app/app.h"
 #include "commands.h"
 #include "core/options.h"
+#include "core/scene.h"
 #include "draw/i18n.h"
 
 
@@ -54,6 +55,18 @@ void rs_report_scene_error(rs_error *e, const char *scene)
     fprintf(stderr, "%s\n", line);
 }
 
+void rs_report_scene_warnings(const rs_scene *s)
+{
+    char msg[1024];
+    for (int i = 0; i < s->nwarnings && i < RS_SCENE_WARNINGS; i++) {
+        const rs_warning *w = &s->warnings[i];
+        rs_error_text(&w->e, rs_tr, msg, sizeof msg);
+        fprintf(stderr, "%s:%d:%d: %s %s\n", s->file, w->e.line, w->e.col, _("warning:"), msg);
+    }
+    if (s->nwarnings > RS_SCENE_WARNINGS)
+        fprintf(stderr, _("%s: %d more warnings\n"), s->file, s->nwarnings - RS_SCENE_WARNINGS);
+}
+
 /* The help, one message a section, so that a change to one command's
  * options leaves the other sections' translations standing. */
 static void usage(FILE *f)
@@ -62,7 +75,7 @@ static void usage(FILE *f)
     static const char *const sections[] = {
         N_("usage: raystep [SCENE] [reading options]\n"
            "       raystep debug [SCENE] [reading options]\n"
-           "       raystep render SCENE -o OUT.png [reading options]\n"
+           "       raystep render SCENE -o OUT.png [--stats] [reading options]\n"
            "       raystep trace SCENE --pixel X,Y [--json] [reading options]\n"
            "       raystep export SCENE -o FILE [export options] [reading options]\n"
            "       raystep lesson [FILE] | raystep lesson --check FILE...\n"
@@ -84,7 +97,8 @@ static void usage(FILE *f)
            "             (docs/lessons.md)\n"
            "  help       print this text\n"),
         N_("render options:\n"
-           "  -o, --output OUT.png  the file to write (replaced only once complete)\n"),
+           "  -o, --output OUT.png  the file to write (replaced only once complete)\n"
+           "  --stats               print the rays cast by kind and the render time as JSON\n"),
         N_("trace options:\n"
            "  --pixel X,Y           the pixel, x in 0..Tx-1 from the left, y in 0..Ty-1\n"
            "                        from the top\n"

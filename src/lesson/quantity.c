@@ -11,7 +11,7 @@
  *   object[K].NAME                              object K's record: a term ("a", "Δ", "C"...),
  *                                               hit (0/1), s, roots, root1..root4
  *   pixel[X,Y]                                  a written pixel's colour, "#RRGGBB"
- *   rays.primary .shadow .reflected .refracted  rays cast since the frame began
+ *   rays.primary .shadow .reflection .refraction  rays cast since the frame began
  * A vector's component is NAME.x, NAME.y or NAME.z; a colour's is color.r
  * (0..255).
  */
@@ -136,8 +136,8 @@ static int whole(const rs_lesson *l, const char *n, rs_quantity *q, char *why, s
     else if (strcmp(n, "total") == 0) num(q, (double)st->total);
     else if (strcmp(n, "rays.primary") == 0) num(q, (double)st->counts.primary);
     else if (strcmp(n, "rays.shadow") == 0) num(q, (double)st->counts.shadow);
-    else if (strcmp(n, "rays.reflected") == 0) num(q, (double)st->counts.reflected);
-    else if (strcmp(n, "rays.refracted") == 0) num(q, (double)st->counts.refracted);
+    else if (strcmp(n, "rays.reflection") == 0) num(q, (double)st->counts.reflection);
+    else if (strcmp(n, "rays.refraction") == 0) num(q, (double)st->counts.refraction);
     else if (strcmp(n, "winner") == 0 || strcmp(n, "s") == 0 || strcmp(n, "color") == 0) {
         if (!st->chosen) {
             snprintf(why, wn, "the pixel's nearest hit is not chosen yet (step further)");
