@@ -189,6 +189,33 @@ static json_t *json_record(const rs_trace_object *t)
     return j;
 }
 
+/* One secondary ray of the pixel: kind, where it starts and goes, what it
+ * met; a shadow ray's light and whether it was blocked; a refracted ray's
+ * indices and whether total internal reflection made it. */
+static json_t *json_secondary(const rs_secondary *r)
+{
+    json_t *j = json_object();
+    json_object_set_new(j, "kind", json_string(rs_ray_kind_name(r->kind)));
+    json_object_set_new(j, "depth", json_integer(r->depth));
+    json_object_set_new(j, "sample", json_integer(r->sample));
+    json_object_set_new(j, "from", json_integer(r->from));
+    json_object_set_new(j, "origin", jvec(r->origin));
+    json_object_set_new(j, "direction", jvec(r->dir));
+    json_object_set_new(j, "hit", r->hit >= 0 ? json_integer(r->hit) : json_null());
+    json_object_set_new(j, "s", r->hit >= 0 ? jnum(r->s) : json_null());
+    if (r->kind == RS_RAY_SHADOW) {
+        json_object_set_new(j, "light", json_integer(r->light));
+        json_object_set_new(j, "distance", jnum(r->smax));
+        json_object_set_new(j, "blocked", json_boolean(r->hit >= 0));
+    }
+    if (r->kind == RS_RAY_REFRACTION) {
+        json_object_set_new(j, "n1", jnum(r->n1));
+        json_object_set_new(j, "n2", jnum(r->n2));
+        json_object_set_new(j, "total_internal_reflection", json_boolean(r->tir));
+    }
+    return j;
+}
+
 static int emit_json(const pixel_run *p)
 {
     const rs_stepper *st = p->st;
@@ -234,6 +261,12 @@ static int emit_json(const pixel_run *p)
                                   "shadow", (json_int_t)p->rays.shadow, "reflection",
                                   (json_int_t)p->rays.reflection, "refraction",
                                   (json_int_t)p->rays.refraction));
+    json_t *sec = json_array();
+    for (int i = 0; i < st->nsec && i < RS_SECONDARY_MAX; i++)
+        json_array_append_new(sec, json_secondary(&st->sec[i]));
+    json_object_set_new(root, "secondary", sec);
+    if (st->nsec > RS_SECONDARY_MAX)
+        json_object_set_new(root, "secondary_not_listed", json_integer(st->nsec - RS_SECONDARY_MAX));
 
     int rc = json_dumpf(root, stdout, JSON_INDENT(2) | JSON_REAL_PRECISION(JSON_DIGITS));
     json_decref(root);
@@ -421,6 +454,22 @@ static int emit_text(const pixel_run *p)
            cor & 255);
     printf("  rays         %llu primary, %llu shadow, %llu reflection, %llu refraction\n",
            p->rays.primary, p->rays.shadow, p->rays.reflection, p->rays.refraction);
+    /* each secondary ray, indented by its depth */
+    for (int i = 0; i < st->nsec && i < RS_SECONDARY_MAX; i++) {
+        const rs_secondary *r = &st->sec[i];
+        printf("  %*s%-10s from object %d, direction (%.6g, %.6g, %.6g)", 2 * r->depth, "",
+               rs_ray_kind_name(r->kind), r->from, shown(r->dir.x), shown(r->dir.y), shown(r->dir.z));
+        if (r->kind == RS_RAY_SHADOW)
+            printf(" to light %d: %s", r->light, r->hit >= 0 ? "blocked" : "lit");
+        else if (r->hit >= 0)
+            printf(": hits object %d at s = %.6g", r->hit, shown(r->s));
+        else
+            printf(": misses");
+        if (r->kind == RS_RAY_REFRACTION)
+            printf(r->tir ? " (total internal reflection, n1 = %.4g, n2 = %.4g)" : " (n1 = %.4g, n2 = %.4g)",
+                   shown(r->n1), shown(r->n2));
+        putchar('\n');
+    }
     return fflush(stdout) == 0;
 }
 

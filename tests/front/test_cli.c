@@ -490,7 +490,8 @@ Test(cli, trace_json_has_exactly_the_keys)
 {
     const char *scene = write_file("a.scene", scene_text);
     json_t *j = trace_json(scene, "20,8", NULL);
-    KEYS(j, "camera", "ray", "objects", "hit", "color", "rays", "reading", "pixel", "scene");
+    KEYS(j, "camera", "ray", "objects", "hit", "color", "rays", "secondary", "reading", "pixel",
+         "scene");
     KEYS(json_object_get(j, "camera"), "Po", "Pa", "alpha", "Tx", "Ty", "UP", "VV", "DXTV",
          "DYTV", "RX", "RY", "DXTF", "DYTF", "VV1", "VV0");
     KEYS(json_object_get(j, "ray"), "origin", "V");
@@ -859,4 +860,91 @@ Test(cli, help_and_version)
     cr_expect_eq(u.status, 2, "a mistyped command");
     cr_expect(starts_with(u.err, "raystep: 'rendr'"), "got: %s", u.err);
     run_free(&u);
+}
+
+/* ---- effects ---------------------------------------------------------------- */
+
+/* Two facing mirrors, as in tests/core/test_effects.c: DEPTH reflection rays
+ * for every pixel, each one of them a record of the trace. */
+static const char mirrors[] = "observer 0 0 0.5\ntarget 0.2 0.1 -1\nangle 60\nscreen 16 12\n"
+                              "effects lambert shadows reflection 3\nlight position 0 0 0\n"
+                              "plane point 0 0 -1 normal 0 0 1 color 0.2 0.2 0.2 reflect 0.9\n"
+                              "plane point 0 0 1 normal 0 0 -1 color 0.2 0.2 0.2 reflect 0.9\n";
+
+Test(cli, render_stats_counts_rays_by_kind)
+{
+    const char *scene = write_file("m.scene", mirrors);
+    char png[128];
+    snprintf(png, sizeof png, "%s/m.png", dir);
+    run_result r = run("render", scene, "-o", png, "--stats", NULL);
+    cr_assert_eq(r.status, 0, "%s", r.err);
+    json_error_t je;
+    json_t *j = json_loads(r.out, 0, &je);
+    cr_assert_not_null(j, "--stats is not JSON: %s", je.text);
+    KEYS(j, "scene", "Tx", "Ty", "rays", "time_ms");
+    json_t *rays = json_object_get(j, "rays");
+    KEYS(rays, "primary", "shadow", "reflection", "refraction");
+    cr_expect_eq(json_integer_value(json_object_get(rays, "primary")), 192);
+    cr_expect_eq(json_integer_value(json_object_get(rays, "reflection")), 3 * 192);
+    /* the light sits between the mirrors: every hit, primary or mirrored, faces it */
+    cr_expect_eq(json_integer_value(json_object_get(rays, "shadow")), 4 * 192);
+    cr_expect_eq(json_integer_value(json_object_get(rays, "refraction")), 0);
+    cr_expect(json_real_value(json_object_get(j, "time_ms")) >= 0);
+    json_decref(j);
+    run_free(&r);
+}
+
+Test(cli, trace_json_lists_each_secondary_ray)
+{
+    const char *scene = write_file("m.scene", mirrors);
+    json_t *j = trace_json(scene, "8,6", NULL);
+    json_t *rays = json_object_get(j, "rays");
+    cr_expect_eq(json_integer_value(json_object_get(rays, "reflection")), 3);
+    cr_expect_eq(json_integer_value(json_object_get(rays, "shadow")), 4);
+    json_t *sec = json_object_get(j, "secondary");
+    cr_assert_eq(json_array_size(sec), 7);
+    /* shadow ray of the primary hit, then the mirror ray and its own shadow ray, ... */
+    const char *kinds[7] = {"shadow", "reflection", "shadow", "reflection", "shadow", "reflection", "shadow"};
+    for (int i = 0; i < 7; i++) {
+        json_t *s = json_array_get(sec, i);
+        cr_expect_str_eq(json_string_value(json_object_get(s, "kind")), kinds[i]);
+        if (i % 2 == 0) {
+            KEYS(s, "kind", "depth", "sample", "from", "origin", "direction", "hit", "s", "light",
+                 "distance", "blocked");
+            cr_expect(json_is_false(json_object_get(s, "blocked")));
+        } else {
+            /* mirrors alternate: the ray leaving plane 0 hits plane 1 and back */
+            cr_expect_eq(json_integer_value(json_object_get(s, "from")), i / 2 % 2);
+            cr_expect_eq(json_integer_value(json_object_get(s, "hit")), 1 - i / 2 % 2);
+            cr_expect_eq(json_integer_value(json_object_get(s, "depth")), i / 2 + 1);
+        }
+    }
+    json_decref(j);
+}
+
+Test(cli, effects_warnings_and_errors)
+{
+    char png[128];
+    snprintf(png, sizeof png, "%s/w.png", dir);
+    const char *scene = write_file("w.scene", "observer 0 0 5\ntarget 0 0 0\nangle 60\nscreen 8 6\n"
+                                              "sphere center 0 0 0 radius 1 transmit 0.5\n");
+    run_result r = run("render", scene, "-o", png, NULL);
+    cr_expect_eq(r.status, 0);
+    char want[256];
+    snprintf(want, sizeof want, "%s:5:30: warning: sphere: 'transmit' has no effect without "
+                                "'effects refraction DEPTH'\n", scene);
+    cr_expect_str_eq(r.err, want);
+    cr_expect_eq(access(png, F_OK), 0, "the picture is written");
+    run_free(&r);
+    unlink(png);
+
+    scene = write_file("x.scene", "observer 0 0 5\ntarget 0 0 0\nangle 60\nscreen 8 6\n"
+                                  "effects phong reflexion 2\n");
+    r = run("render", scene, "-o", png, NULL);
+    cr_expect_eq(r.status, 2);
+    snprintf(want, sizeof want, "%s:5:15: effects: unknown effect 'reflexion' (did you mean "
+                                "'reflection'?)\n", scene);
+    cr_expect_str_eq(r.err, want);
+    cr_expect_neq(access(png, F_OK), 0, "no picture from a bad scene");
+    run_free(&r);
 }
