@@ -12,10 +12,16 @@
  *   build/raystep render scenes/shapes.scene -o tests/ref/shapes.png
  *   build/raystep render scenes/lecture.scene -o tests/ref/lecture.png
  *   build/raystep render scenes/lecture.scene --as-written -o tests/ref/lecture-as-written.png
+ *   for s in lambert phong shadows reflection refraction antialias effects; do
+ *     build/raystep render scenes/$s.scene -o tests/ref/effects/$s.png; done
+ *
+ * The effects' pictures are shaded, so a pixel may also move by a rounding of
+ * the shading sums: the same tolerance holds them (2/255, 0.5% of pixels).
  */
 #include <cairo.h>
 #include <criterion/criterion.h>
 #include <stdlib.h>
+#include <stdio.h>
 
 #include "core/render.h"
 
@@ -67,4 +73,17 @@ Test(reference, lecture_scene_as_written)
 Test(reference, every_object_kind)
 {
     compare("scenes/shapes.scene", rs_reading_fixed(), "tests/ref/shapes.png");
+}
+
+/* One picture per effect, and one with them all (docs/effects.md). */
+Test(reference, each_effect)
+{
+    static const char *const names[] = {"lambert",    "phong",     "shadows", "reflection",
+                                        "refraction", "antialias", "effects"};
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++) {
+        char scene[64], ref[64];
+        snprintf(scene, sizeof scene, "scenes/%s.scene", names[i]);
+        snprintf(ref, sizeof ref, "tests/ref/effects/%s.png", names[i]);
+        compare(scene, rs_reading_fixed(), ref);
+    }
 }
