@@ -6,7 +6,8 @@
 # 60 Hz frame, 16 ms. Nothing is asserted.
 #
 # Then the core's own figures (render against stepper, direct against
-# incremental, stable against naive) and the draw layer's per-panel times.
+# incremental, stable against naive), the draw layer's per-panel times, and
+# the effects: one scene's frame under each set of effects, as ratios to flat.
 #
 # Usage: sh tests/bench.sh [BIN] [STEPS]   (BIN: build/raystep, STEPS: 300)
 # SDL_VIDEODRIVER defaults to dummy (SDL's software renderer, no screen), so
@@ -19,3 +20,5 @@ B=${BUILD:-build}/tests
 "$B/core/bench_core" scenes/lecture.scene
 "$B/core/bench_core" scenes/shapes.scene
 "$B/draw/bench_draw"
+"$B/core/bench_effects" scenes/lecture.scene
+"$B/core/bench_effects" scenes/effects.scene
