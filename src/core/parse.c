@@ -445,9 +445,13 @@ static rs_status parse_object(parser *p, const rs_word *stmt, int k)
         const real v = mat[i];
         if (sl->col && (v > materials[i].hi || v < materials[i].lo ||
                         (materials[i].lo_open && v == materials[i].lo)))
-            return fail(p, stmt->line, sl->col, "%s: %s %Lg is outside %s%g..%g", ki->name,
-                        materials[i].name, (long double)v, materials[i].lo_open ? "(" : "",
-                        (double)materials[i].lo, (double)materials[i].hi);
+            return materials[i].lo_open
+                       ? fail(p, stmt->line, sl->col, "%s: %s %Lg must be above %g and at most %g",
+                              ki->name, materials[i].name, (long double)v, (double)materials[i].lo,
+                              (double)materials[i].hi)
+                       : fail(p, stmt->line, sl->col, "%s: %s %Lg is outside %g..%g", ki->name,
+                              materials[i].name, (long double)v, (double)materials[i].lo,
+                              (double)materials[i].hi);
     }
     if (ki->validate) {
         rs_error ve;

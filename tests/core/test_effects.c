@@ -443,7 +443,7 @@ Test(effects, bad_effects_are_errors_with_suggestions)
     expect_error(CAM "effects lambert\neffects phong\n", 6, 1,
                  "duplicate 'effects' statement (the first is on line 5)");
     expect_error(CAM "effects refraction 2\nsphere center 0 0 0 radius 1 ior 0\n", 6, 30,
-                 "sphere: ior 0 is outside (0..100");
+                 "sphere: ior 0 must be above 0 and at most 100");
     expect_error(CAM "sphere center 0 0 0 radius 1 reflet 0.5\n", 5, 30,
                  "sphere: unknown attribute 'reflet' (did you mean 'reflect'?)");
     expect_error(CAM "ambient 2\n", 5, 1, "ambient 2 is outside 0..1");
