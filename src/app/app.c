@@ -479,7 +479,9 @@ static void apply_view(rs_app *a, const rs_action *act)
         v->maximized = p < 0 || p >= RS_PANEL_STATUS || p == v->maximized ? -1 : p;
         break;
     }
-    case RS_ACT_EQ_SCROLL: v->eq_scroll = clamp(v->eq_scroll + act->dy, 0, RS_EQ_MAX_LINES); break;
+    case RS_ACT_EQ_SCROLL:
+        v->eq_scroll = clamp(v->eq_scroll + act->dy, -RS_EQ_MAX_LINES, RS_EQ_MAX_LINES);
+        break;
     case RS_ACT_EQ_EXPAND: v->eq_expand = !v->eq_expand; break;
     case RS_ACT_LANGUAGE:
         v->lang = (v->lang + 1) % rs_lang_count();
@@ -525,6 +527,7 @@ int rs_app_apply(rs_app *a, const rs_action *act)
         return RS_OK;
     }
     const int had = a->dbg.npixel;
+    a->view.eq_scroll = 0; /* the equations follow the loop again */
     rs_status st = rs_debugger_apply(&a->dbg, act);
     if (st != RS_OK)
         rs_error_text(&a->dbg.error, rs_tr, a->error, sizeof a->error);

@@ -134,7 +134,7 @@ static double caption_band(cairo_t *cr, const rs_export_opts *o, const rs_view *
     cairo_stroke(cr);
     rs_theme_rgb(cr, t->fg);
     cairo_move_to(cr, pad, o->h - band + pad);
-    pango_cairo_show_layout(cr, l);
+    rs_text_show(cr, l);
     cairo_restore(cr);
     return band;
 }

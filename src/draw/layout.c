@@ -183,7 +183,12 @@ rs_rect rs_panel_frame(cairo_t *cr, rs_rect r, const rs_view *v, const char *tit
     cairo_clip(cr);
     char m[512];
     snprintf(m, sizeof m, "<b>%s</b>", title ? title : "");
-    rs_text(cr, RS_FONT_SANS, em * 0.95, r.x + em * 0.6, r.y + em * 0.25, 0, t->title, m);
+    /* a long title (Portuguese, large text) is set smaller, never cut */
+    double px = em * 0.95, tw;
+    rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, m, 1), &tw, NULL);
+    if (tw > r.w - em * 0.9 && tw > 0)
+        px *= (r.w - em * 0.9) / tw;
+    rs_text(cr, RS_FONT_SANS, px, r.x + em * 0.6, r.y + em * 0.25 + (em * 0.95 - px) * 0.6, 0, t->title, m);
     cairo_restore(cr);
     rs_theme_rgb(cr, t->border);
     cairo_move_to(cr, r.x + em * 0.3, r.y + th);
@@ -213,7 +218,7 @@ void rs_draw_tooltip(cairo_t *cr, rs_rect bounds, double x, double y, double em,
     cairo_fill(cr);
     rs_theme_rgb(cr, t->tip_fg);
     cairo_move_to(cr, bx + pad, by + pad);
-    pango_cairo_show_layout(cr, l);
+    rs_text_show(cr, l);
 }
 
 /* ---- status bar --------------------------------------------------------------- */

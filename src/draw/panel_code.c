@@ -348,6 +348,89 @@ static void next_words(const rs_stepper *st, const rs_view *v, char *buf, size_t
     snprintf(buf, n, "%s %s", RS_TR(v, "next:"), esc);
 }
 
+/* The watch lines' vectors with their components right-aligned in columns
+ * as wide as the widest of them (a monospaced font: columns are characters),
+ * so V, VV0, DXTF and DYTF read down as well as across. */
+static void watch_vectors(const vec3 *val, int nv, char out[][160])
+{
+    char c[4][3][32];
+    long wide = 0;
+    for (int i = 0; i < nv; i++) {
+        const double m = fmax(fabs((double)val[i].x), fmax(fabs((double)val[i].y), fabs((double)val[i].z)));
+        const double comp[3] = {(double)val[i].x, (double)val[i].y, (double)val[i].z};
+        for (int k = 0; k < 3; k++) {
+            rs_text_num(rs_text_denoise(comp[k], m), 4, c[i][k], sizeof c[i][k]);
+            wide = fmax(wide, g_utf8_strlen(c[i][k], -1));
+        }
+    }
+    for (int i = 0; i < nv; i++) {
+        out[i][0] = '\0';
+        for (int k = 0; k < 3; k++) {
+            rs_text_cat(out[i], 160, "%s%*s%s", k ? ", " : "(", (int)(wide - g_utf8_strlen(c[i][k], -1)), "",
+                        c[i][k]);
+        }
+        rs_text_cat(out[i], 160, ")");
+    }
+}
+
+/* One block of the panel: a line of markup in a font at a size, wrapped at
+ * the panel's width with a hanging indent, so that no text is ever cut. */
+typedef struct code_item {
+    char markup[1024];
+    rs_font font;
+    double size;  /* times the panel's text size */
+    uint32_t rgb;
+    int line;     /* listing line, −1 for the watch lines */
+    double gap;   /* space above, times the line height */
+    double h;     /* measured height */
+} code_item;
+
+/* The layout of item it at text size px, wrapped at width w. */
+static PangoLayout *item_layout(cairo_t *cr, const code_item *it, double px, double w)
+{
+    PangoLayout *l = rs_text_layout(cr, it->font, px * it->size, it->markup, 1);
+    if (!l)
+        return NULL;
+    pango_layout_set_width(l, (int)(fmax(w, px * 4) * PANGO_SCALE));
+    pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
+    pango_layout_set_indent(l, -(int)(px * 0.602 * 4 * PANGO_SCALE)); /* continuations: 4 characters in */
+    return l;
+}
+
+/* Height of all items at px in width w, each item's height in it->h. */
+static double measure_items(cairo_t *cr, code_item *it, int n, double px, double w)
+{
+    double sum = 0, lw;
+    for (int i = 0; i < n; i++) {
+        rs_text_extent(item_layout(cr, &it[i], px, w), &lw, &it[i].h);
+        it[i].h = fmax(it[i].h, px * 1.3 * (it[i].size < 1 ? 1 : it[i].size));
+        sum += it[i].h + it[i].gap * px * 1.3;
+    }
+    return sum;
+}
+
+/* Boxes the part of listing line `it` that the sub-step is about (byte
+ * columns col0..col1), on each visual line it spans once wrapped. */
+static void box_part(cairo_t *cr, PangoLayout *l, double x0, double y, rs_rect in, double px, int col0,
+                     int col1, const rs_theme *t)
+{
+    PangoRectangle a, b;
+    pango_layout_index_to_pos(l, col0, &a);
+    pango_layout_index_to_pos(l, col1 - 1, &b);
+    rs_theme_stroke_style(cr, t, RS_ROLE_CURRENT, px / 10);
+    const double lh = (double)a.height / PANGO_SCALE;
+    double ax = x0 + (double)a.x / PANGO_SCALE, ay = y + (double)a.y / PANGO_SCALE;
+    double bx = x0 + (double)(b.x + b.width) / PANGO_SCALE, by = y + (double)b.y / PANGO_SCALE;
+    const double left = in.x + 1, right = in.x + in.w - 1.5;
+    if (a.y == b.y) {
+        cairo_rectangle(cr, fmax(left, ax - px * 0.15), ay + lh * 0.04, fmin(right, bx + px * 0.15) - fmax(left, ax - px * 0.15), lh * 0.92);
+    } else { /* split by the wrap: the end of one visual line, the start of the next */
+        cairo_rectangle(cr, fmax(left, ax - px * 0.15), ay + lh * 0.04, right - fmax(left, ax - px * 0.15), lh * 0.92);
+        cairo_rectangle(cr, x0 + px * 0.602 * 4 - px * 0.15, by + lh * 0.04, fmin(right, bx + px * 0.15) - (x0 + px * 0.602 * 4 - px * 0.15), lh * 0.92);
+    }
+    cairo_stroke(cr);
+}
+
 void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
 {
     const rs_theme *t = rs_theme_get(v->theme);
@@ -359,89 +442,101 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
     cairo_rectangle(cr, in.x, in.y, in.w, in.h);
     cairo_clip(cr);
 
-    /* Size: the panel's em, shrunk so that the listing and three lines of
-     * values fit, then the user's font scale. */
-    const int rows = c.n + 7;
-    const double gutter_ch = 2.8, ch = 0.602; /* DejaVu Sans Mono advance, in em */
-    const double ref = 20; /* text size at which the listing is measured */
-    double fit = fmin(in.h / (rows * 1.3), ref * in.w / (widest(cr, &c, t, ref) + ref * (gutter_ch + 3.0) * ch));
-    double px = fmin(rs_text_em(r, NULL) * 1.3, fit) * (v->font_scale > 0 ? v->font_scale : 1);
-    double lh = px * 1.3, x0 = in.x + px * gutter_ch * ch, y = in.y + px * 0.3;
-
-    /* The statement that just ran is lit, as the status bar and the
-     * equations are about its pixel; the words below say what runs next. */
-    rs_code_mark m = rs_code_done(st, &c);
-    char buf[1024], num[16];
-    for (int i = 0; i < c.n; i++, y += lh) {
-        int cur = m.line >= 0 && i >= m.line && i < m.line + m.nlines;
-        if (cur) {
-            rs_theme_rgb(cr, t->hl_bg);
-            cairo_rectangle(cr, in.x, y, in.w, lh);
-            cairo_fill(cr);
-            code_markup(c.line[i], t, buf, sizeof buf);
-            PangoLayout *l = rs_text_layout(cr, RS_FONT_MONO, px, buf, 1);
-            if (l && m.nlines == 1 && m.col1 >= 0) {
-                /* The part of the line the sub-step is about, boxed. */
-                PangoRectangle a, b;
-                pango_layout_index_to_pos(l, m.col0, &a);
-                pango_layout_index_to_pos(l, m.col1 - 1, &b);
-                double bx0 = x0 + (double)a.x / PANGO_SCALE;
-                double bx1 = x0 + (double)(b.x + b.width) / PANGO_SCALE;
-                rs_theme_stroke_style(cr, t, RS_ROLE_CURRENT, px / 10);
-                bx0 = fmax(in.x + 1, bx0 - px * 0.15);
-                bx1 = fmin(in.x + in.w - 1.5, bx1 + px * 0.15);
-                cairo_rectangle(cr, bx0, y + lh * 0.04, bx1 - bx0, lh * 0.92);
-                cairo_stroke(cr);
-            }
-            if (i == m.line)
-                rs_text(cr, RS_FONT_SANS, px * 0.9, in.x + px * 0.25, y + px * 0.1, 0,
-                        t->role[RS_ROLE_CURRENT].rgb, "▶");
-        } else {
-            snprintf(num, sizeof num, "%d", i + 1);
-            rs_text(cr, RS_FONT_MONO, px * 0.7, x0 - px * 0.5, y + px * 0.25, 1, t->muted, num);
-        }
-        code_markup(c.line[i], t, buf, sizeof buf);
-        rs_text(cr, RS_FONT_MONO, px, x0, y + (lh - px * 1.17) / 2, 0, t->fg, buf);
+    /* What the panel shows: the listing, then the loop's variables as C
+     * holds them once the lit statement has run, and the camera's vectors
+     * the loop adds, like a debugger's watch window. */
+    static code_item it[RS_CODE_MAX_LINES + 8];
+    int n = 0;
+    for (int i = 0; i < c.n; i++, n++) {
+        code_markup(c.line[i], t, it[n].markup, sizeof it[n].markup);
+        it[n].font = RS_FONT_MONO, it[n].size = 1, it[n].rgb = t->fg, it[n].line = i, it[n].gap = 0;
     }
-
-    /* The loop's variables, as the next sub-step will find them, and the
-     * camera's vectors the loop adds, like a debugger's watch window. */
+    const rs_code_vars cv = rs_code_state(st);
     if (st) {
-        y += lh * 0.5;
-        rs_theme_rgb(cr, t->border);
-        cairo_set_line_width(cr, 1.0 / (v->device_scale > 0 ? v->device_scale : 1));
-        cairo_move_to(cr, in.x + px * 0.3, y - lh * 0.25);
-        cairo_line_to(cr, in.x + in.w - px * 0.3, y - lh * 0.25);
-        cairo_stroke(cr);
-        const rs_code_vars cv = rs_code_state(st);
+        code_item *x = &it[n++];
+        x->font = RS_FONT_MONO, x->size = 1, x->rgb = t->fg, x->line = -1, x->gap = 0.5;
         if (cv.set)
-            snprintf(buf, sizeof buf, "x    = <b>%d</b>   y = <b>%d</b>", cv.x, cv.y);
+            snprintf(x->markup, sizeof x->markup, "x    = <b>%d</b>   y = <b>%d</b>", cv.x, cv.y);
         else
-            snprintf(buf, sizeof buf, "x    = —   y = —");
-        rs_text(cr, RS_FONT_MONO, px, x0, y, 0, t->fg, buf);
-        y += lh;
+            snprintf(x->markup, sizeof x->markup, "x    = —   y = —");
         const struct { const char *name; vec3 val; rs_role role; } watch[] = {
             {"V   ", cv.V, RS_ROLE_CURRENT},
             {"VV0 ", st->cam.VV0, RS_ROLE_CORNER},
             {"DXTF", st->cam.DXTF, RS_ROLE_DXTF},
             {"DYTF", st->cam.DYTF, RS_ROLE_DYTF},
         };
-        for (size_t i = 0; i < sizeof watch / sizeof watch[0]; i++, y += lh) {
-            char hex[8], a[32], b[32], d[32];
+        vec3 vals[4];
+        char cols[4][160];
+        for (int i = 0; i < 4; i++)
+            vals[i] = watch[i].val;
+        watch_vectors(vals, 4, cols);
+        for (int i = 0; i < 4; i++, n++) {
+            char hex[8];
             rs_theme_hex(t->role[watch[i].role].rgb, hex);
-            rs_text_num((double)watch[i].val.x, 4, a, sizeof a);
-            rs_text_num((double)watch[i].val.y, 4, b, sizeof b);
-            rs_text_num((double)watch[i].val.z, 4, d, sizeof d);
+            it[n].font = RS_FONT_MONO, it[n].size = 1, it[n].rgb = t->fg, it[n].line = -1, it[n].gap = 0;
             if (i == 0 && !cv.set)
-                snprintf(buf, sizeof buf, "<span foreground='%s' weight='bold'>%s</span> = —", hex,
-                         watch[i].name);
+                snprintf(it[n].markup, sizeof it[n].markup, "<span foreground='%s' weight='bold'>%s</span> = —",
+                         hex, watch[i].name);
             else
-                snprintf(buf, sizeof buf, "<span foreground='%s' weight='bold'>%s</span> = (%s, %s, %s)",
-                         hex, watch[i].name, a, b, d);
-            rs_text(cr, RS_FONT_MONO, px, x0, y, 0, t->fg, buf);
+                snprintf(it[n].markup, sizeof it[n].markup,
+                         "<span foreground='%s' weight='bold'>%s</span> = %s", hex, watch[i].name, cols[i]);
         }
-        next_words(st, v, buf, sizeof buf);
-        rs_text(cr, RS_FONT_SANS, px * 0.9, x0, y, 0, t->muted, buf);
+        next_words(st, v, it[n].markup, sizeof it[n].markup);
+        it[n].font = RS_FONT_SANS, it[n].size = 0.9, it[n].rgb = t->muted, it[n].line = -1, it[n].gap = 0;
+        n++;
+    }
+
+    /* Size: the panel's em, shrunk so that the widest line fits unwrapped,
+     * times the user's font scale; lines wrap past that, and only if the
+     * wrapped panel is still too tall does the text shrink to fit. */
+    const double gutter_ch = 2.8, ch = 0.602; /* DejaVu Sans Mono advance, in em */
+    const double ref = 20; /* text size at which the listing is measured */
+    double fit = fmin(in.h / ((c.n + 7) * 1.3), ref * in.w / (widest(cr, &c, t, ref) + ref * (gutter_ch + 3.0) * ch));
+    double px = fmin(rs_text_em(r, NULL) * 1.3, fit) * (v->font_scale > 0 ? v->font_scale : 1);
+    double x0 = 0, w = 0;
+    for (int tries = 0; tries < 30; tries++, px *= 0.94) {
+        x0 = in.x + px * gutter_ch * ch;
+        w = in.x + in.w - px * 0.3 - x0;
+        if (measure_items(cr, it, n, px, w) + px * 0.5 <= in.h)
+            break;
+    }
+    const double lh = px * 1.3;
+
+    rs_code_mark m = rs_code_done(st, &c);
+    double y = in.y + px * 0.3;
+    char num[16];
+    for (int i = 0; i < n; i++) {
+        const int line = it[i].line;
+        y += it[i].gap * lh;
+        if (i == c.n) { /* the rule between the listing and the watch lines */
+            rs_theme_rgb(cr, t->border);
+            cairo_set_line_width(cr, 1.0 / (v->device_scale > 0 ? v->device_scale : 1));
+            cairo_move_to(cr, in.x + px * 0.3, y - lh * 0.25);
+            cairo_line_to(cr, in.x + in.w - px * 0.3, y - lh * 0.25);
+            cairo_stroke(cr);
+        }
+        const int cur = line >= 0 && m.line >= 0 && line >= m.line && line < m.line + m.nlines;
+        if (cur) {
+            rs_theme_rgb(cr, t->hl_bg);
+            cairo_rectangle(cr, in.x, y, in.w, it[i].h);
+            cairo_fill(cr);
+            PangoLayout *l = item_layout(cr, &it[i], px, w);
+            if (l && m.nlines == 1 && m.col1 >= 0)
+                box_part(cr, l, x0, y + (lh - px * 1.17) / 2, in, px, m.col0, m.col1, t);
+            if (line == m.line)
+                rs_text(cr, RS_FONT_SANS, px * 0.9, in.x + px * 0.25, y + px * 0.1, 0,
+                        t->role[RS_ROLE_CURRENT].rgb, "▶");
+        } else if (line >= 0) {
+            snprintf(num, sizeof num, "%d", line + 1);
+            rs_text(cr, RS_FONT_MONO, px * 0.7, x0 - px * 0.5, y + px * 0.25, 1, t->muted, num);
+        }
+        PangoLayout *l = item_layout(cr, &it[i], px, w);
+        if (l) {
+            rs_theme_rgb(cr, it[i].rgb);
+            cairo_move_to(cr, x0, y + (line >= 0 ? (lh - px * 1.17) / 2 : 0));
+            rs_text_show(cr, l);
+        }
+        y += it[i].h;
     }
     cairo_restore(cr);
 }

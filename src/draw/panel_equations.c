@@ -48,11 +48,14 @@ static rs_eq_line *line(rs_eq_text *t, rs_eq_kind kind, int object)
     return l;
 }
 
-/* A number rounded to `digits`, remembered with its place for the tooltip. */
-static void num(rs_eq_text *t, rs_eq_line *l, double v, int digits, const char *name)
+/* A number rounded to `digits`, remembered with its place and its exact
+ * value for the tooltip; round-off noise, a value below RS_TEXT_NOISE times
+ * `scale` (the largest of the numbers it is read with), is shown as 0. */
+static void num_in(rs_eq_text *t, rs_eq_line *l, double v, double scale, int digits,
+                   const char *name)
 {
     char s[64];
-    rs_text_num(v, digits, s, sizeof s);
+    rs_text_num(rs_text_denoise(v, scale), digits, s, sizeof s);
     int start = l->plain;
     text(l, s);
     if (t->nvalues < RS_EQ_MAX_VALUES) {
@@ -65,28 +68,37 @@ static void num(rs_eq_text *t, rs_eq_line *l, double v, int digits, const char *
     }
 }
 
+static void num(rs_eq_text *t, rs_eq_line *l, double v, int digits, const char *name)
+{
+    num_in(t, l, v, fabs(v), digits, name);
+}
+
+static double vmax(vec3 v) { return fmax(fabs((double)v.x), fmax(fabs((double)v.y), fabs((double)v.z))); }
+
 /* A vector inline: "(x, y, z)". */
 static void vec(rs_eq_text *t, rs_eq_line *l, vec3 v, int digits, const char *name)
 {
+    const double m = vmax(v);
     text(l, "(");
-    num(t, l, (double)v.x, digits, name);
+    num_in(t, l, (double)v.x, m, digits, name);
     text(l, ", ");
-    num(t, l, (double)v.y, digits, name);
+    num_in(t, l, (double)v.y, m, digits, name);
     text(l, ", ");
-    num(t, l, (double)v.z, digits, name);
+    num_in(t, l, (double)v.z, m, digits, name);
     text(l, ")");
 }
 
 /* A vector in the columns of RS_EQ_TABS_VECTOR, after its "name =". */
 static void vec_cols(rs_eq_text *t, rs_eq_line *l, vec3 v, int digits, const char *name)
 {
+    const double m = vmax(v);
     l->tabs = RS_EQ_TABS_VECTOR;
     text(l, "\t(\t");
-    num(t, l, (double)v.x, digits, name);
+    num_in(t, l, (double)v.x, m, digits, name);
     text(l, ",\t");
-    num(t, l, (double)v.y, digits, name);
+    num_in(t, l, (double)v.y, m, digits, name);
     text(l, ",\t");
-    num(t, l, (double)v.z, digits, name);
+    num_in(t, l, (double)v.z, m, digits, name);
     text(l, ")");
 }
 
@@ -135,8 +147,19 @@ static void equation(rs_eq_line *l, const char *eq, const rs_trace_object *tr)
 
 /* The substituted template with each {term} as a rounded, remembered number;
  * "+ {b}" with b < 0 is written "− |b|", as one would on the board. */
+/* The largest scalar of a record: what its coefficients are read against. */
+static double scalar_scale(const rs_trace_object *tr)
+{
+    double m = 0;
+    for (int i = 0; i < tr->nterms; i++)
+        if (tr->terms[i].dim == 1)
+            m = fmax(m, fabs((double)tr->terms[i].v[0]));
+    return m;
+}
+
 static void substituted(rs_eq_text *t, rs_eq_line *l, const rs_trace_object *tr, int digits)
 {
+    const double scale = scalar_scale(tr);
     const char *p = tr->substituted ? tr->substituted : "";
     while (*p) {
         const char *close = *p == '{' ? strchr(p, '}') : NULL;
@@ -152,9 +175,9 @@ static void substituted(rs_eq_text *t, rs_eq_line *l, const rs_trace_object *tr,
                     nm[len] = '\0';
                     m = rs_trace_find(tr, nm);
                 }
-                if (m && m->dim == 1 && m->v[0] < 0) {
+                if (m && m->dim == 1 && rs_text_denoise((double)m->v[0], scale) < 0) {
                     text(l, "− ");
-                    num(t, l, -(double)m->v[0], digits, m->name);
+                    num_in(t, l, -(double)m->v[0], scale, digits, m->name);
                     p = c2 + 1;
                     continue;
                 }
@@ -175,7 +198,7 @@ static void substituted(rs_eq_text *t, rs_eq_line *l, const rs_trace_object *tr,
         if (m && m->dim == 3)
             vec(t, l, v3(m->v[0], m->v[1], m->v[2]), digits, m->name);
         else if (m)
-            num(t, l, (double)m->v[0], digits, m->name);
+            num_in(t, l, (double)m->v[0], scale, digits, m->name);
         else
             text(l, "?");
         p = close + 1;
@@ -190,6 +213,7 @@ static void terms(rs_eq_text *t, const rs_trace_object *tr, int k, int digits)
 {
     rs_eq_line *row = NULL;
     int on_row = 0;
+    const double scale = scalar_scale(tr);
     for (int i = 0; i < tr->nterms; i++) {
         const rs_term *m = &tr->terms[i];
         if (is_input(m->name))
@@ -214,13 +238,13 @@ static void terms(rs_eq_text *t, const rs_trace_object *tr, int k, int digits)
         }
         name(row, m->name, 1);
         text(row, " = ");
-        num(t, row, (double)m->v[0], digits, m->name);
+        num_in(t, row, (double)m->v[0], scale, digits, m->name);
         on_row++;
     }
 }
 
 /* One tested object: heading, equation, numbers, roots, outcome. compact:
- * heading and outcome only. */
+ * heading and outcome only, and for a missed object both on one line. */
 static void object(rs_eq_text *t, const rs_stepper *st, int k, int winner, int digits, int compact,
                    rs_lang lang)
 {
@@ -269,6 +293,14 @@ static void object(rs_eq_text *t, const rs_stepper *st, int k, int winner, int d
                 }
             }
         }
+    }
+    if (compact && !tr->hit) {
+        l->missed = 1;
+        if (tr->why && *tr->why) {
+            text(l, "  → ");
+            text(l, rs_tr_in(lang, tr->why));
+        }
+        return;
     }
     if (tr->why && *tr->why && (l = line(t, RS_EQ_NOTE, k))) {
         l->winner = winner;
@@ -348,7 +380,8 @@ static void build(const rs_stepper *st, rs_lang lang, int digits, int compact, r
     const int n = st->scene->nobjects;
     int focus = p.chosen ? st->winner : p.tested - 1;
     for (int k = 0; k < p.tested && k < n; k++)
-        object(out, st, k, p.chosen && k == st->winner, digits, compact && k != focus, lang);
+        object(out, st, k, p.chosen && k == st->winner, digits,
+               k != focus && (compact >= 2 || (compact == 1 && !st->trace[k].hit)), lang);
     if (p.tested < n && (l = line(out, RS_EQ_NOTE, -1))) {
         if (p.tested == n - 1)
             snprintf(b, sizeof b, RS_TR(v, "object %d: not tested yet"), p.tested);
@@ -404,67 +437,218 @@ static void set_tabs(PangoLayout *lay, rs_eq_tabs kind, double px)
     pango_tab_array_free(arr);
 }
 
-/* Height the lines take at text size px. */
-static double line_height(const rs_eq_text *eq, double px) { return eq->n * px * 1.42 + px * 0.5; }
+/* How a line is set: its colour and its indent under its heading. */
+static uint32_t line_colour(const rs_eq_line *l, const rs_theme *t)
+{
+    return l->kind == RS_EQ_NOTE ? (l->missed ? t->role[RS_ROLE_MISS].rgb : t->muted)
+         : l->kind == RS_EQ_WINNER ? t->role[RS_ROLE_WINNER].rgb
+         : l->kind == RS_EQ_MISS ? t->role[RS_ROLE_MISS].rgb
+         : l->kind == RS_EQ_HEAD && l->missed ? t->role[RS_ROLE_MISS].rgb
+         : l->kind == RS_EQ_HEAD && l->object >= 0 ? t->title : t->fg;
+}
 
+static double line_indent(const rs_eq_line *l, double px)
+{
+    const int body = l->kind != RS_EQ_HEAD && l->kind != RS_EQ_WINNER && l->kind != RS_EQ_MISS;
+    return body && (l->object >= 0 || l->tabs == RS_EQ_TABS_LINE) ? px * 1.3 : 0;
+}
+
+/* The layout of line l wrapped at width w (units), at text size px. */
+static PangoLayout *line_layout(cairo_t *cr, const rs_eq_line *l, double px, double w)
+{
+    PangoLayout *lay = rs_text_layout(cr, RS_FONT_SANS, px, l->markup, 1);
+    if (!lay)
+        return NULL;
+    set_tabs(lay, l->tabs, px);
+    pango_layout_set_width(lay, (int)(fmax(w, px * 4) * PANGO_SCALE));
+    pango_layout_set_wrap(lay, PANGO_WRAP_WORD_CHAR);
+    pango_layout_set_indent(lay, -(int)(px * 1.5 * PANGO_SCALE)); /* continuations hang under the start */
+    return lay;
+}
+
+/* The space line i takes: its wrapped height and the gap above it. */
+typedef struct eq_box {
+    double gap, h;
+} eq_box;
+
+/* Lays out the lines of eq at size px in width w, into box[]; returns the
+ * height of lines 0..n−1 with their gaps. */
+static double measure(cairo_t *cr, const rs_eq_text *eq, int n, double px, double w, eq_box *box)
+{
+    double sum = 0;
+    for (int i = 0; i < n; i++) {
+        const rs_eq_line *l = &eq->lines[i];
+        double lw, h;
+        rs_text_extent(line_layout(cr, l, px, w - line_indent(l, px)), &lw, &h);
+        box[i].gap = l->kind == RS_EQ_HEAD && i > 0 ? px * 0.42 : 0;
+        box[i].h = fmax(h, px * 1.42);
+        sum += box[i].gap + box[i].h;
+    }
+    return sum;
+}
+
+/* The first line shown when lines 0..n−1 (heights box) do not all fit in
+ * height room: the user's scroll, counted in lines from the place where the
+ * line being worked on (`focus`) ends at the bottom, within the lines. *more
+ * gets the room one "more" line takes at each end. */
+static int first_shown(const eq_box *box, int n, int focus, double room, double more, double scroll)
+{
+    /* the lowest first line that still shows line `focus` whole */
+    int auto_first = 0;
+    double h = 0;
+    for (int i = focus; i >= 0; i--) {
+        h += box[i].h + (i < focus ? box[i + 1].gap : 0);
+        if (h > room - 2 * more) {
+            auto_first = i + 1;
+            break;
+        }
+    }
+    /* the last first line worth scrolling to: the end of the lines shows */
+    int max_first = 0;
+    h = 0;
+    for (int i = n - 1; i >= 0; i--) {
+        h += box[i].h + (i < n - 1 ? box[i + 1].gap : 0);
+        if (h > room - more) {
+            max_first = i + 1;
+            break;
+        }
+    }
+    int first = auto_first + (int)lround(scroll);
+    if (first > max_first)
+        first = max_first;
+    return first < 0 ? 0 : first;
+}
+
+/* One line of the panel at (x, y), wrapped in width w: its band if it is
+ * the winner's heading, its text, and the value under the pointer. */
+static void show_line(cairo_t *cr, const rs_eq_text *eq, int i, rs_rect in, double y, double h,
+                      double px, const rs_view *v, const rs_eq_value **tip)
+{
+    const rs_theme *t = rs_theme_get(v->theme);
+    const rs_eq_line *l = &eq->lines[i];
+    if (l->winner && l->kind == RS_EQ_HEAD) {
+        rs_theme_rgb(cr, t->hl_bg);
+        cairo_rectangle(cr, in.x, y, in.w, h);
+        cairo_fill(cr);
+        rs_theme_rgb(cr, t->role[RS_ROLE_WINNER].rgb);
+        cairo_rectangle(cr, in.x, y, px * 0.25, h);
+        cairo_fill(cr);
+    }
+    const double lx = in.x + px * 0.4 + line_indent(l, px);
+    PangoLayout *lay = line_layout(cr, l, px, in.x + in.w - px * 0.3 - lx);
+    if (!lay)
+        return;
+    rs_theme_rgb(cr, line_colour(l, t));
+    cairo_move_to(cr, lx, y);
+    rs_text_show(cr, lay);
+    if (v->hover && !*tip && v->mouse_y >= y && v->mouse_y < y + h && v->mouse_x >= lx) {
+        int index, trailing;
+        if (pango_layout_xy_to_index(lay, (int)((v->mouse_x - lx) * PANGO_SCALE),
+                                     (int)((v->mouse_y - y) * PANGO_SCALE), &index, &trailing))
+            for (int j = 0; j < eq->nvalues && !*tip; j++)
+                if (eq->values[j].line == i && index >= eq->values[j].start && index < eq->values[j].end)
+                    *tip = &eq->values[j];
+    }
+}
+
+/* A muted "more lines" note, in one line's height. */
+static void more_note(cairo_t *cr, rs_rect in, double y, double px, const rs_view *v, int up, int count)
+{
+    char b[160], esc[200];
+    snprintf(b, sizeof b, up ? RS_TR(v, "▲ %d more lines (wheel, Ctrl+PgUp)")
+                             : RS_TR(v, "▼ %d more lines (wheel, Ctrl+PgDn)"),
+             count);
+    rs_text_escape(b, esc, sizeof esc);
+    PangoLayout *lay = rs_text_layout(cr, RS_FONT_SANS, px * 0.85, esc, 1);
+    if (!lay)
+        return;
+    pango_layout_set_width(lay, (int)(fmax(in.w - px * 0.8, px * 4) * PANGO_SCALE));
+    pango_layout_set_ellipsize(lay, PANGO_ELLIPSIZE_NONE);
+    rs_theme_rgb(cr, rs_theme_get(v->theme)->muted);
+    cairo_move_to(cr, in.x + px * 0.4, y);
+    rs_text_show(cr, lay);
+}
+
+/*
+ * The panel: the lines in a scrolling area, and the outcome (which object
+ * gives the colour, or that the ray hit nothing) pinned in its box at the
+ * bottom, so the result never scrolls away. Missed objects other than the
+ * one just tested take one line each unless v->eq_expand; if the lines still
+ * do not fit, objects hit but not the nearest shrink to their heading too,
+ * then the area scrolls by whole lines (v->eq_scroll), following the object
+ * being worked on. Lines wrap at the panel's width: none is ever cut.
+ */
 void rs_draw_equations(cairo_t *cr, rs_rect r, const rs_view *v)
 {
     const rs_theme *t = rs_theme_get(v->theme);
     rs_rect in = rs_panel_frame(cr, r, v, RS_TR(v, "The ray and the objects"));
-    rs_eq_text eq;
+    static rs_eq_text eq; /* large; drawing is single-threaded per process */
+    eq_box box[RS_EQ_MAX_LINES];
     const double px = rs_text_em(r, v) * 0.82, lh = px * 1.42;
-    build(v->st, v->lang, 4, 0, &eq);
-    if (line_height(&eq, px) > in.h)
-        build(v->st, v->lang, 4, 1, &eq);
+    const double w = in.w - px * 0.7;
+    /* the outcome is the last line, when there is one */
+    int level = v->eq_expand ? 0 : 1, n, pinned;
+    double need, pin_h = 0;
+    for (;; level++) {
+        build(v->st, v->lang, 4, level, &eq);
+        pinned = eq.n > 0 && (eq.lines[eq.n - 1].kind == RS_EQ_WINNER || eq.lines[eq.n - 1].kind == RS_EQ_MISS);
+        n = eq.n - pinned;
+        need = measure(cr, &eq, n, px, w, box);
+        if (pinned) {
+            double lw, h;
+            rs_text_extent(line_layout(cr, &eq.lines[eq.n - 1], px, w), &lw, &h);
+            pin_h = fmax(h, lh) + px * 0.6;
+        }
+        if (need + pin_h + px * 0.6 <= in.h || level >= 2 || v->eq_expand)
+            break;
+    }
+    const double room = in.h - px * 0.2 - (pinned ? pin_h + px * 0.4 : 0);
+    /* the object being worked on: the winner once chosen, else the last tested */
+    const rs_progress pr = rs_progress_of(v->st);
+    const int fo = pr.chosen && v->st ? v->st->winner : pr.tested - 1;
+    int focus = n - 1;
+    for (int i = 0, seen = 0; i < n && fo >= 0; i++)
+        if (eq.lines[i].object == fo)
+            focus = i, seen = 1;
+        else if (seen)
+            break;
+    const int first = need <= room ? 0 : first_shown(box, n, focus, room, lh, v->eq_scroll);
+
     cairo_save(cr);
     cairo_rectangle(cr, in.x, in.y, in.w, in.h);
     cairo_clip(cr);
-    double y = in.y + px * 0.2, x0 = in.x + px * 0.4;
     const rs_eq_value *tip = NULL;
-    for (int i = 0; i < eq.n; i++) {
-        const rs_eq_line *l = &eq.lines[i];
-        if (l->kind == RS_EQ_HEAD && i > 0)
-            y += lh * 0.3;
-        if (l->kind == RS_EQ_WINNER || l->kind == RS_EQ_MISS)
-            y += lh * 0.3;
-        uint32_t col = l->kind == RS_EQ_NOTE ? (l->missed ? t->role[RS_ROLE_MISS].rgb : t->muted)
-                     : l->kind == RS_EQ_WINNER ? t->role[RS_ROLE_WINNER].rgb
-                     : l->kind == RS_EQ_MISS ? t->role[RS_ROLE_MISS].rgb
-                     : l->kind == RS_EQ_HEAD && l->object >= 0 ? t->title : t->fg;
-        if (l->winner && l->kind == RS_EQ_HEAD) {
-            rs_theme_rgb(cr, t->hl_bg);
-            cairo_rectangle(cr, in.x, y, in.w, lh);
-            cairo_fill(cr);
-            rs_theme_rgb(cr, t->role[RS_ROLE_WINNER].rgb);
-            cairo_rectangle(cr, in.x, y, px * 0.25, lh);
-            cairo_fill(cr);
-        }
-        if (l->kind == RS_EQ_WINNER || l->kind == RS_EQ_MISS) {
-            /* The outcome, boxed in its colour and line style. */
-            rs_theme_stroke_style(cr, t, l->kind == RS_EQ_WINNER ? RS_ROLE_WINNER : RS_ROLE_MISS, 1);
-            cairo_rectangle(cr, in.x + px * 0.15, y - lh * 0.1, in.w - px * 0.3, lh * 1.2);
-            cairo_stroke(cr);
-        }
-        PangoLayout *lay = rs_text_layout(cr, RS_FONT_SANS, px, l->markup, 1);
-        if (!lay)
-            continue;
-        set_tabs(lay, l->tabs, px);
-        rs_theme_rgb(cr, col);
-        /* An object's own lines, and the line's equations, sit indented under their heading. */
-        const double lx = x0 + (l->kind != RS_EQ_HEAD && l->kind != RS_EQ_WINNER && l->kind != RS_EQ_MISS &&
-                                (l->object >= 0 || l->tabs == RS_EQ_TABS_LINE) ? px * 1.3 : 0);
-        cairo_move_to(cr, lx, y);
-        pango_cairo_show_layout(cr, lay);
-        /* The value under the pointer, if any, on this line. */
-        if (v->hover && !tip && v->mouse_y >= y && v->mouse_y < y + lh && v->mouse_x >= lx) {
-            int index, trailing;
-            if (pango_layout_xy_to_index(lay, (int)((v->mouse_x - lx) * PANGO_SCALE),
-                                         (int)((v->mouse_y - y) * PANGO_SCALE), &index, &trailing))
-                for (int j = 0; j < eq.nvalues && !tip; j++)
-                    if (eq.values[j].line == i && index >= eq.values[j].start && index < eq.values[j].end)
-                        tip = &eq.values[j];
-        }
-        y += lh * (l->kind == RS_EQ_WINNER || l->kind == RS_EQ_MISS ? 1.3 : 1);
+    double y = in.y + px * 0.2;
+    const double bottom = in.y + px * 0.2 + room;
+    if (first > 0) {
+        more_note(cr, in, y, px, v, 1, first);
+        y += lh;
+    }
+    int i = first;
+    for (; i < n; i++) {
+        const double gap = i > first ? box[i].gap : 0;
+        /* keep a line for the "more" note unless this is the last line */
+        const double reserve = i < n - 1 ? lh : 0;
+        if (y + gap + box[i].h > bottom - reserve + 0.01 && !(i == n - 1 && y + gap + box[i].h <= bottom + 0.01))
+            break;
+        y += gap;
+        show_line(cr, &eq, i, in, y, box[i].h, px, v, &tip);
+        y += box[i].h;
+    }
+    if (i < n)
+        more_note(cr, in, y, px, v, 0, n - i);
+    if (pinned) {
+        /* the outcome, boxed in its colour and line style, at the bottom */
+        const rs_eq_line *l = &eq.lines[eq.n - 1];
+        const double by = in.y + in.h - pin_h - px * 0.1;
+        rs_theme_rgb(cr, t->panel);
+        cairo_rectangle(cr, in.x, by - px * 0.2, in.w, pin_h + px * 0.3);
+        cairo_fill(cr);
+        rs_theme_stroke_style(cr, t, l->kind == RS_EQ_WINNER ? RS_ROLE_WINNER : RS_ROLE_MISS, 1);
+        cairo_rectangle(cr, in.x + px * 0.15, by, in.w - px * 0.3, pin_h);
+        cairo_stroke(cr);
+        show_line(cr, &eq, eq.n - 1, (rs_rect){in.x, by + px * 0.3, in.w, pin_h}, by + px * 0.3,
+                  pin_h - px * 0.6, px, v, &tip);
     }
     cairo_restore(cr);
     if (tip) {

@@ -67,6 +67,8 @@ PangoLayout *rs_text_layout(cairo_t *cr, rs_font f, double px, const char *text,
     pango_font_description_set_absolute_size(fd, px * PANGO_SCALE);
     pango_layout_set_font_description(c->layout, fd);
     pango_layout_set_width(c->layout, -1);
+    pango_layout_set_indent(c->layout, 0);
+    pango_layout_set_wrap(c->layout, PANGO_WRAP_WORD);
     pango_layout_set_attributes(c->layout, NULL);
     pango_layout_set_tabs(c->layout, NULL);
     if (markup)
@@ -87,6 +89,45 @@ void rs_text_extent(PangoLayout *l, double *w, double *h)
         *h = (double)ih / PANGO_SCALE;
 }
 
+static const cairo_user_data_key_t audit_key;
+
+void rs_text_audit_attach(cairo_t *cr, rs_text_audit *a)
+{
+    cairo_set_user_data(cr, &audit_key, a, NULL);
+}
+
+/* Records l, about to be shown at the current point, in cr's audit. */
+static void audit(cairo_t *cr, PangoLayout *l, rs_text_audit *a)
+{
+    PangoRectangle ink;
+    pango_layout_get_extents(l, &ink, NULL);
+    if (ink.width <= 0 || ink.height <= 0)
+        return; /* spaces only: nothing to cut */
+    double x, y, x1, y1, x2, y2;
+    cairo_get_current_point(cr, &x, &y);
+    cairo_clip_extents(cr, &x1, &y1, &x2, &y2);
+    const double ix = x + (double)ink.x / PANGO_SCALE, iy = y + (double)ink.y / PANGO_SCALE;
+    const double iw = (double)ink.width / PANGO_SCALE, ih = (double)ink.height / PANGO_SCALE;
+    const double tol = 0.5;
+    a->shown++;
+    if (ix >= x1 - tol && iy >= y1 - tol && ix + iw <= x2 + tol && iy + ih <= y2 + tol)
+        return;
+    if (a->clipped++ == 0) {
+        snprintf(a->first, sizeof a->first, "%s", pango_layout_get_text(l));
+        const double box[4] = {x1, y1, x2 - x1, y2 - y1}, in[4] = {ix, iy, iw, ih};
+        memcpy(a->box, box, sizeof box);
+        memcpy(a->ink, in, sizeof in);
+    }
+}
+
+void rs_text_show(cairo_t *cr, PangoLayout *l)
+{
+    rs_text_audit *a = cairo_get_user_data(cr, &audit_key);
+    if (a)
+        audit(cr, l, a);
+    pango_cairo_show_layout(cr, l);
+}
+
 double rs_text(cairo_t *cr, rs_font f, double px, double x, double y, double ax, uint32_t rgb,
                const char *markup)
 {
@@ -97,7 +138,7 @@ double rs_text(cairo_t *cr, rs_font f, double px, double x, double y, double ax,
     rs_text_extent(l, &w, &h);
     rs_theme_rgb(cr, rgb);
     cairo_move_to(cr, x - ax * w, y);
-    pango_cairo_show_layout(cr, l);
+    rs_text_show(cr, l);
     return w;
 }
 
@@ -120,7 +161,7 @@ void rs_text_label(cairo_t *cr, rs_font f, double px, double x, double y, uint32
     cairo_fill(cr);
     rs_theme_rgb(cr, rgb);
     cairo_move_to(cr, x - w / 2, y - h / 2);
-    pango_cairo_show_layout(cr, l);
+    rs_text_show(cr, l);
 }
 
 void rs_text_escape(const char *text, char *buf, size_t n)
@@ -165,6 +206,11 @@ void rs_text_cat(char *buf, size_t n, const char *fmt, ...)
 
 /* Superscript digits and minus for exponents: "×10⁻⁵". */
 static const char *const sup[10] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+
+double rs_text_denoise(double v, double scale)
+{
+    return v != 0 && isfinite(v) && fabs(v) <= RS_TEXT_NOISE * fabs(scale) ? 0.0 : v;
+}
 
 void rs_text_num(double v, int digits, char *buf, size_t n)
 {

@@ -46,6 +46,24 @@ double rs_text(cairo_t *cr, rs_font f, double px, double x, double y, double ax,
 void rs_text_label(cairo_t *cr, rs_font f, double px, double x, double y, uint32_t rgb,
                    uint32_t box, double box_alpha, const char *markup);
 
+/* Shows layout l at the current point, as pango_cairo_show_layout does; every
+ * panel shows its text through here, so that an audit can see it. */
+void rs_text_show(cairo_t *cr, PangoLayout *l);
+
+/* A check that no text is cut: attached to a cairo_t, it measures every text
+ * shown through rs_text_show against the clip in force (the text's box) and
+ * counts the texts whose ink leaves it by more than half a unit. */
+typedef struct rs_text_audit {
+    int shown;         /* texts shown */
+    int clipped;       /* of which cut by their box */
+    char first[200];   /* the first text cut, as plain text */
+    double box[4];     /* its box: x, y, w, h */
+    double ink[4];     /* and its ink */
+} rs_text_audit;
+
+/* Attaches audit a to cr (NULL detaches); a must outlive the drawing. */
+void rs_text_audit_attach(cairo_t *cr, rs_text_audit *a);
+
 /* Escapes &, <, > and quotes of text for pango markup into buf (n bytes,
  * always NUL-terminated; truncated text is cut at a character boundary). */
 void rs_text_escape(const char *text, char *buf, size_t n);
@@ -56,6 +74,14 @@ void rs_text_cat(char *buf, size_t n, const char *fmt, ...)
     __attribute__((format(printf, 3, 4)))
 #endif
     ;
+
+/* Round-off noise: a value this small relative to the numbers it is read
+ * with (2.2e-12 of the largest) is what cancellation leaves of a zero. */
+#define RS_TEXT_NOISE 2.2e-12
+
+/* v, or 0 if |v| ≤ RS_TEXT_NOISE·scale: −4.441e-16 beside 5.152 and 3.587
+ * reads as the 0 it is; the exact value stays in the tooltip. */
+double rs_text_denoise(double v, double scale);
 
 /* Formats v with `digits` significant digits for the panels: no "-0", "∞"
  * and "NaN" spelled out, a proper minus sign (U+2212). */

@@ -90,7 +90,8 @@ typedef struct rs_view {
     int show_help;      /* 1: the key-help overlay is drawn over everything */
     int confirm_quit;   /* 1: Esc was pressed away from the start; the next Esc quits */
     int maximized;      /* RS_PANEL_* drawn over the whole window (M), −1: the four panels */
-    double eq_scroll;   /* equations panel: logical units scrolled past its top (wheel, Ctrl+PgDn) */
+    double eq_scroll;   /* equations panel: lines scrolled down (+) or up (−) from where the
+                           object being worked on shows (wheel, Ctrl+PgDn, Ctrl+PgUp) */
     int eq_expand;      /* 1: missed objects' equations in full; 0: one line each (X) */
     double frame_ms;    /* time the last frame took to draw, for the status bar; <0 hides it */
     const char *note;   /* short run-state text for the status bar ("running", "breakpoint"), or NULL */

@@ -448,3 +448,27 @@ Test(main, reading_options_reach_the_debugger)
     cr_expect_eq(dbg()->formula, RS_FORMULA_NAIVE);
     close_app();
 }
+
+Test(app, the_wheel_and_keys_scroll_the_equations)
+{
+    rs_view *v = rs_app_view(app);
+    rs_rect eq = rs_layout_panel(W, H, RS_PANEL_EQUATIONS);
+    mouse(SDL_MOUSEMOTION, 0, eq.x + eq.w / 2, eq.y + eq.h / 2);
+    SDL_Event ev;
+    memset(&ev, 0, sizeof ev);
+    ev.type = SDL_MOUSEWHEEL;
+    ev.wheel.y = -1; /* towards the user: down */
+    SDL_PushEvent(&ev);
+    rs_app_iterate(app, 0);
+    cr_expect_float_eq(v->eq_scroll, 3, 1e-9, "one notch, three lines");
+    key(SDLK_PAGEUP, KMOD_LCTRL);
+    rs_app_iterate(app, 0);
+    cr_expect_float_eq(v->eq_scroll, -2, 1e-9);
+    cr_expect_eq(dbg()->st.pos, 0, "Ctrl+PgUp is not PgUp: no step");
+    key(SDLK_x, 0);
+    rs_app_iterate(app, 0);
+    cr_expect(v->eq_expand);
+    key(SDLK_F10, 0);
+    rs_app_iterate(app, 0);
+    cr_expect_float_eq(v->eq_scroll, 0, 1e-9, "a step: the equations follow the loop again");
+}
