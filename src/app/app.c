@@ -724,6 +724,11 @@ int rs_app_open(rs_app **out, int argc, char **argv)
         free(a);
         return 2;
     }
+    for (int i = 0; i < a->scene.nwarnings && i < RS_SCENE_WARNINGS; i++) {
+        const rs_error *w = &a->scene.warnings[i].e;
+        rs_error_text(w, rs_tr, line, sizeof line);
+        fprintf(stderr, "%s:%d:%d: %s %s\n", a->scene.file, w->line, w->col, _("warning:"), line);
+    }
     if (rs_debugger_init(&a->dbg, &a->scene, a->o.reading, a->o.formula, &e) != RS_OK) {
         rs_error_format_tr(&e, rs_tr, line, sizeof line);
         fprintf(stderr, "%s\n", line);

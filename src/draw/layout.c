@@ -253,9 +253,17 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
         rs_text_cat(buf, n, "   %s", RS_TR(v, "before the first pixel"));
     rs_text_cat(buf, n, " %s %d×%d", RS_TR(v, "of"), st->cam.d.Tx, st->cam.d.Ty);
     rs_text_cat(buf, n, "   %s %lld/%lld", RS_TR(v, "step"), st->pos, st->total);
+    /* rays by kind: the primary ones, then each kind the scene's effects cast */
+    const unsigned fx = st->scene ? st->scene->effects.on : 0;
     rs_text_cat(buf, n, "   %s %llu", RS_TR(v, "rays"), st->counts.primary);
-    if (st->counts.shadow || st->counts.reflected || st->counts.refracted)
-        rs_text_cat(buf, n, " (+%llu)", st->counts.shadow + st->counts.reflected + st->counts.refracted);
+    if (fx)
+        rs_text_cat(buf, n, " %s", RS_TR(v, "primary"));
+    if (fx & RS_FX_SHADOWS)
+        rs_text_cat(buf, n, " · %llu %s", st->counts.shadow, RS_TR(v, "shadow"));
+    if (fx & RS_FX_REFLECTION)
+        rs_text_cat(buf, n, " · %llu %s", st->counts.reflection, RS_TR(v, "reflection"));
+    if (fx & RS_FX_REFRACTION)
+        rs_text_cat(buf, n, " · %llu %s", st->counts.refraction, RS_TR(v, "refraction"));
     if (v->frame_ms >= 0)
         rs_text_cat(buf, n, "   %s %.1f ms", RS_TR(v, "frame"), v->frame_ms);
     if (v->note && *v->note)

@@ -187,6 +187,11 @@ static rs_code_mark mark_at(const rs_stepper *st, const rs_code *c, rs_phase pha
         return narrow(find_role(c, RS_CODE_TEST), c, "if (intersec(V))");
     case RS_PHASE_WRITE:
         return narrow(find_role(c, RS_CODE_TEST), c, "putpixel(x,y,cor);");
+    case RS_PHASE_LIGHT:
+    case RS_PHASE_REFLECT:
+    case RS_PHASE_REFRACT:
+    case RS_PHASE_SHADE:
+        return narrow(find_role(c, RS_CODE_TEST), c, "putpixel(x,y,cor);");
     }
     rs_code_mark none = {-1, 0, 0, -1};
     return none;
@@ -342,6 +347,14 @@ static void next_words(const rs_stepper *st, const rs_view *v, char *buf, size_t
         break;
     case RS_PHASE_CHOOSE: what = RS_TR(v, "choose the nearest hit"); break;
     case RS_PHASE_WRITE: what = "putpixel(x,y,cor)"; break;
+    case RS_PHASE_LIGHT:
+        snprintf(tmp, sizeof tmp, RS_TR(v, "light %d: N·L and its shadow ray"),
+                 st->nrays > 0 ? st->rays[st->nrays - 1].light : 0);
+        what = tmp;
+        break;
+    case RS_PHASE_REFLECT: what = RS_TR(v, "reflected ray R = V − 2(V·N)N"); break;
+    case RS_PHASE_REFRACT: what = RS_TR(v, "refracted ray (Snell)"); break;
+    case RS_PHASE_SHADE: what = RS_TR(v, "shade: sum the terms"); break;
     }
     char esc[160];
     rs_text_escape(what, esc, sizeof esc);

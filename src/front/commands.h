@@ -26,6 +26,11 @@ int rs_cmd_export(int argc, char **argv); /* raystep export SCENE -o FILE [optio
  * error that names no file is given `scene` as its file first. */
 void rs_report_scene_error(rs_error *e, const char *scene);
 
+/* Prints the scene's warnings to stderr, one "file:line:col: warning: ..."
+ * a line, and how many more there were if not all were kept. */
+struct rs_scene;
+void rs_report_scene_warnings(const struct rs_scene *s);
+
 /* Prints "raystep: " and the error's message (file:line:col first when it
  * has them) in the current language to stderr, with a newline. */
 void rs_report_error(const rs_error *e);
