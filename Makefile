@@ -19,7 +19,7 @@ SCENE    ?= scenes/lecture.scene
 DEB_BUILD := pkg-config libsdl2-dev libcairo2-dev libpango1.0-dev liblua5.4-dev \
              libjansson-dev libcriterion-dev fonts-dejavu-core gettext
 DEB_TEST  := xvfb xauth poppler-utils librsvg2-bin imagemagick libxml2-utils \
-             desktop-file-utils appstream dpkg-dev
+             desktop-file-utils appstream dpkg-dev povray
 PKGS      := sdl2 cairo pangocairo lua5.4 jansson
 
 WARN     := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
@@ -59,9 +59,10 @@ CR_LIBS    = $(shell pkg-config --libs criterion 2>/dev/null)
 CORE_SRC  := $(wildcard src/core/*.c)
 DRAW_SRC  := $(wildcard src/draw/*.c)
 APP_SRC   := $(wildcard src/app/*.c)
+LESSON_SRC := $(wildcard src/lesson/*.c)
 FRONT_SRC := $(wildcard src/front/*.c)
 CORE_OBJ  := $(CORE_SRC:%.c=$(BUILD)/%.o)
-UI_OBJ    := $(DRAW_SRC:%.c=$(BUILD)/%.o) $(APP_SRC:%.c=$(BUILD)/%.o)
+UI_OBJ    := $(DRAW_SRC:%.c=$(BUILD)/%.o) $(APP_SRC:%.c=$(BUILD)/%.o) $(LESSON_SRC:%.c=$(BUILD)/%.o)
 FRONT_OBJ := $(FRONT_SRC:%.c=$(BUILD)/%.o)
 TEST_SRC  := $(filter-out tests/core/test_hard.c,$(wildcard tests/*/test_*.c))
 TEST_BIN  := $(TEST_SRC:%.c=$(BUILD)/%)
@@ -80,7 +81,7 @@ MO        := $(PO_SRC:po/%.po=$(BUILD)/locale/%/LC_MESSAGES/raystep.mo)
 # xgettext keywords: _ and N_, the view's RS_TR, a message with a context,
 # and the functions whose format argument is a message.
 XGETTEXT_KEYS := -k_ -kN_ -kRS_TR:2 -kRS_C_:1c,2 -krs_error_set:6 -krs_error_setv:6 \
-                 -kfail:4 -kbad:4 -krs_report:1
+                 -kfail:4 -kbad:4 -kwarn:4 -krs_report:1
 XGETTEXT  := xgettext --from-code=UTF-8 --language=C --add-comments=TRANSLATORS: \
              --package-name=raystep --package-version=$(VERSION) --sort-by-file \
              --no-wrap $(XGETTEXT_KEYS)
@@ -185,7 +186,7 @@ install: all
 	install -m 755 $(BIN) $(DESTDIR)$(PREFIX)/bin/raystep
 	install -m 644 docs/raystep.1 $(DESTDIR)$(PREFIX)/share/man/man1/raystep.1
 	install -m 644 scenes/*.scene $(DESTDIR)$(PREFIX)/share/raystep/scenes/
-	for f in lessons/*.lua; do [ -e "$$f" ] && install -m 644 "$$f" $(DESTDIR)$(PREFIX)/share/raystep/lessons/; done; true
+	install -m 644 lessons/*.lua lessons/index $(DESTDIR)$(PREFIX)/share/raystep/lessons/
 	for m in $(MO); do l=$${m#$(BUILD)/locale/}; l=$${l%%/*}; \
 	  install -d $(DESTDIR)$(PREFIX)/share/locale/$$l/LC_MESSAGES && \
 	  install -m 644 $$m $(DESTDIR)$(PREFIX)/share/locale/$$l/LC_MESSAGES/raystep.mo || exit 1; done

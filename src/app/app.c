@@ -479,7 +479,9 @@ static void apply_view(rs_app *a, const rs_action *act)
         v->maximized = p < 0 || p >= RS_PANEL_STATUS || p == v->maximized ? -1 : p;
         break;
     }
-    case RS_ACT_EQ_SCROLL: v->eq_scroll = clamp(v->eq_scroll + act->dy, 0, RS_EQ_MAX_LINES); break;
+    case RS_ACT_EQ_SCROLL:
+        v->eq_scroll = clamp(v->eq_scroll + act->dy, -RS_EQ_MAX_LINES, RS_EQ_MAX_LINES);
+        break;
     case RS_ACT_EQ_EXPAND: v->eq_expand = !v->eq_expand; break;
     case RS_ACT_LANGUAGE:
         v->lang = (v->lang + 1) % rs_lang_count();
@@ -525,6 +527,7 @@ int rs_app_apply(rs_app *a, const rs_action *act)
         return RS_OK;
     }
     const int had = a->dbg.npixel;
+    a->view.eq_scroll = 0; /* the equations follow the loop again */
     rs_status st = rs_debugger_apply(&a->dbg, act);
     if (st != RS_OK)
         rs_error_text(&a->dbg.error, rs_tr, a->error, sizeof a->error);
@@ -720,6 +723,11 @@ int rs_app_open(rs_app **out, int argc, char **argv)
         fprintf(stderr, "%s\n", line);
         free(a);
         return 2;
+    }
+    for (int i = 0; i < a->scene.nwarnings && i < RS_SCENE_WARNINGS; i++) {
+        const rs_error *w = &a->scene.warnings[i].e;
+        rs_error_text(w, rs_tr, line, sizeof line);
+        fprintf(stderr, "%s:%d:%d: %s %s\n", a->scene.file, w->line, w->col, _("warning:"), line);
     }
     if (rs_debugger_init(&a->dbg, &a->scene, a->o.reading, a->o.formula, &e) != RS_OK) {
         rs_error_format_tr(&e, rs_tr, line, sizeof line);

@@ -19,12 +19,18 @@ enum {
 /* Each takes the arguments after its command word and returns the exit status. */
 int rs_cmd_render(int argc, char **argv); /* raystep render SCENE -o OUT.png [options] */
 int rs_cmd_trace(int argc, char **argv);  /* raystep trace SCENE --pixel X,Y [--json] [options] */
+int rs_cmd_lesson(int argc, char **argv); /* raystep lesson [--check] FILE... */
 int rs_cmd_export(int argc, char **argv); /* raystep export SCENE -o FILE [options] */
 
 /* Prints a scene or camera error to stderr as rs_error_format_tr writes it
  * in the current language, so the line starts with the scene file name; an
  * error that names no file is given `scene` as its file first. */
 void rs_report_scene_error(rs_error *e, const char *scene);
+
+/* Prints the scene's warnings to stderr, one "file:line:col: warning: ..."
+ * a line, and how many more there were if not all were kept. */
+struct rs_scene;
+void rs_report_scene_warnings(const struct rs_scene *s);
 
 /* Prints "raystep: " and the error's message (file:line:col first when it
  * has them) in the current language to stderr, with a newline. */
