@@ -3,19 +3,20 @@
 # Xvfb, driven by its keys as a presenter's remote sends them: forwards
 # (PgDn, Space, Right) and back (PgUp, Left, Backspace) reach the same
 # step, pixel for pixel, however they get there; the narration is in the
-# screenshot (compared with the checked-in reference); I opens the list of
+# screenshot (its band compared with the checked-in reference); I opens the list of
 # lessons/index and Enter plays the chosen one; L switches the language.
 # TAP output.
 #
-# Tolerance for the reference: as tests/app/test_smoke.sh, a channel off by
-# more than 2% makes a pixel differ, at most 921 of the 1280×720 may.
-# Regenerate it (after a deliberate change) with:
+# The reference is the narration's band only (the bottom 140 of the 720
+# rows), so that the panels above may change without touching it. Tolerance
+# as tests/app/test_smoke.sh: a channel off by more than 2% makes a pixel
+# differ, at most 921 may. Regenerate it (after a deliberate change) with:
 #   xvfb-run -a -s "-screen 0 1280x720x24" env SDL_VIDEODRIVER=x11 build/raystep \
-#     lesson lessons/01-virtual-screen.lua --size 1280x720 --actions PgDn \
-#     --screenshot tests/app/ref/lesson-01-step2.png
+#     lesson lessons/01-virtual-screen.lua --size 1280x720 --actions PgDn --screenshot s.png
+#   convert s.png -crop 1280x140+0+580 +repage tests/app/ref/lesson-01-step2-narration.png
 BIN=${RAYSTEP:-build/raystep}
 OUT=${BUILD:-build}/test-logs/presenter
-REF=tests/app/ref/lesson-01-step2.png
+REF=tests/app/ref/lesson-01-step2-narration.png
 L1=lessons/01-virtual-screen.lua
 MAX_AE=921
 mkdir -p "$OUT"
@@ -60,6 +61,7 @@ check "the list of lessons opens over the window" 'differ step0 list'
 check "Enter plays the lesson chosen in the list" 'same chosen lesson2'
 check "L switches to Portuguese at the same step" 'differ step2 pt && same pt pt-direct'
 n=$((n + 1))
-a=$(ae "$OUT/step2.png" "$REF")
+convert "$OUT/step2.png" -crop 1280x140+0+580 +repage "$OUT/step2-narration.png"
+a=$(ae "$OUT/step2-narration.png" "$REF")
 if [ -n "$a" ] && [ "$a" -le "$MAX_AE" ]; then echo "ok $n - the narration as in the reference ($a pixels differ)"
-else echo "not ok $n - step 2 differs from $REF in ${a:-?} pixels (at most $MAX_AE): see $OUT/diff.png"; fi
+else echo "not ok $n - step 2's narration differs from $REF in ${a:-?} pixels (at most $MAX_AE): see $OUT/diff.png"; fi
