@@ -6,6 +6,9 @@
 
 # ---- settings ---------------------------------------------------------------
 CC       ?= cc
+LD       ?= ld
+NM       ?= nm
+OBJCOPY  ?= objcopy
 PREFIX   ?= /usr/local
 DESTDIR  ?=
 SAN      ?=            # SAN=1: AddressSanitizer + UndefinedBehaviorSanitizer build
@@ -126,8 +129,41 @@ $(BUILD)/libraystep-ui.a: $(UI_OBJ)
 	@mkdir -p $(@D)
 	$(AR) rcs $@ $^
 
-$(BIN): $(FRONT_OBJ) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a
-	$(CC) $(LDFLAGS) -o $@ $(FRONT_OBJ) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(LIBQUAD) -lm
+# ---- one binary, every precision -----------------------------------------------
+# Everything but src/one/main.c is compiled once per precision P (build/prec/P/,
+# or the objects above for P = PREC), partially linked into one object, and
+# every global symbol that object defines is renamed P_name (objcopy
+# --redefine-syms, the list from nm), so the four builds link side by side
+# with no second copy of any source. src/one/main.c picks one by --precision.
+ALLP_SRC  := $(CORE_SRC) $(DRAW_SRC) $(APP_SRC) $(LESSON_SRC) $(FRONT_SRC)
+prec_objs  = $(if $(filter $(1),$(strip $(PREC))),$(ALLP_SRC:%.c=$(BUILD)/%.o),$(ALLP_SRC:%.c=$(BUILD)/prec/$(1)/%.o))
+PREC_PARTS := $(foreach P,$(PRECS),$(BUILD)/prec/$(P)/raystep-$(P).o)
+ONE_OBJ   := $(BUILD)/src/one/main.o
+PREC_DEFAULT_float  := RS_PREC_FLOAT
+PREC_DEFAULT_double := RS_PREC_DOUBLE
+PREC_DEFAULT_long   := RS_PREC_LONG
+PREC_DEFAULT_quad   := RS_PREC_QUAD
+
+define PREC_PROGRAM
+$(BUILD)/prec/$(1)/src/%.o: src/%.c
+	@mkdir -p $$(@D)
+	$$(CC) $$(BASE_CFLAGS) $$(PREC_$(1)) $$(PC_CFLAGS) -c $$< -o $$@
+
+$(BUILD)/prec/$(1)/raystep-$(1).o: $(call prec_objs,$(1))
+	@mkdir -p $$(@D)
+	$$(LD) -r -o $$@.all $$^
+	$$(NM) -g --defined-only $$@.all | awk '{ print $$$$3 " $(1)_" $$$$3 }' >$$@.map
+	$$(OBJCOPY) --redefine-syms=$$@.map $$@.all $$@
+	@rm -f $$@.all
+endef
+$(foreach P,$(PRECS),$(eval $(call PREC_PROGRAM,$(P))))
+
+$(ONE_OBJ): src/one/main.c
+	@mkdir -p $(@D)
+	$(CC) $(BASE_CFLAGS) -DRS_DEFAULT_PRECISION=$(PREC_DEFAULT_$(strip $(PREC))) -c $< -o $@
+
+$(BIN): $(ONE_OBJ) $(PREC_PARTS)
+	$(CC) $(LDFLAGS) -o $@ $(ONE_OBJ) $(PREC_PARTS) $(PC_LIBS) -lquadmath -lm
 
 # Tests mirror src/: tests/core/ links the core alone, tests/draw and others the UI too.
 $(BUILD)/tests/core/%: tests/core/%.c $(BUILD)/libraystep-core.a

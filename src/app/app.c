@@ -169,7 +169,7 @@ static int parse_opts(app_opts *o, int argc, char **argv)
     for (int i = 0; i < argc; i++) {
         const char *opt = argv[i], *v = NULL, *valid = "";
         int missing = 0;
-        rs_options ro = {o->reading, o->formula};
+        rs_options ro = {o->reading, o->formula, -1};
         rs_error msg;
         rs_take took = rs_options_take(&ro, argc, argv, &i, &msg);
         if (took == RS_TAKE_ERROR) {

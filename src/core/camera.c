@@ -214,3 +214,46 @@ vec3 rs_camera_next_row(const rs_camera *c, vec3 V_end, vec3 start)
     }
     return v3_add(start, c->DYTF);
 }
+
+vec3 rs_camera_next_row_step(const rs_camera *c, vec3 V_end, vec3 start, vec3 *comp)
+{
+    if (c->reading.stepping != RS_STEPPING_KAHAN || (c->reading.errata & RS_SLIP_ROW_RESET))
+        return rs_camera_next_row(c, V_end, start);
+    return rs_kahan_add(start, c->DYTF, comp);
+}
+
+const char *rs_stepping_name(rs_stepping s)
+{
+    return s == RS_STEPPING_KAHAN ? "kahan" : s == RS_STEPPING_INCREMENTAL ? "incremental" : "direct";
+}
+
+void rs_walk_begin(rs_walk *w, const rs_camera *c)
+{
+    w->c = c;
+    w->x = w->y = 0;
+    w->V = w->start = c->S;
+    w->comp = w->comp_row = v3(0, 0, 0);
+}
+
+void rs_walk_next(rs_walk *w)
+{
+    const rs_camera *c = w->c;
+    const int incremental = c->reading.stepping != RS_STEPPING_DIRECT;
+    /* V = V + DXTF: one point to the right */
+    if (incremental)
+        w->V = rs_camera_step(c, w->V, &w->comp);
+    if (++w->x < c->d.Tx) {
+        if (!incremental)
+            w->V = rs_camera_ray(c, w->x, w->y);
+        return;
+    }
+    /* back to the start of the line, then V = V + DYTF: one point down */
+    w->x = 0;
+    w->y++;
+    if (incremental) {
+        w->V = w->start = rs_camera_next_row_step(c, w->V, w->start, &w->comp_row);
+        w->comp = v3(0, 0, 0);
+    } else if (w->y < c->d.Ty) {
+        w->V = rs_camera_ray(c, 0, w->y);
+    }
+}

@@ -27,9 +27,13 @@ enum {
 
 /* How V is advanced from one pixel to the next. */
 typedef enum rs_stepping {
-    RS_STEPPING_DIRECT,     /* V = VV0 + (x+½)·DXTF + (y+½)·DYTF for every pixel */
-    RS_STEPPING_INCREMENTAL /* V = V + DXTF per pixel and + DYTF per row, as printed */
+    RS_STEPPING_DIRECT,      /* V = VV0 + (x+½)·DXTF + (y+½)·DYTF for every pixel */
+    RS_STEPPING_INCREMENTAL, /* V = V + DXTF per pixel and + DYTF per row, as printed */
+    RS_STEPPING_KAHAN        /* the same additions, Kahan-compensated (docs/accuracy.md) */
 } rs_stepping;
+
+/* The stepping's name, as in `--stepping`: "direct", "incremental", "kahan". */
+const char *rs_stepping_name(rs_stepping s);
 
 /* Which reading of the lecture is in force. */
 typedef struct rs_reading {
@@ -105,5 +109,43 @@ vec3 rs_camera_ray(const rs_camera *c, int x, int y);
  * after its final V = V + DXTF) and the start of row y: the printed loop's end-of-
  * row code, with or without the row-reset slip. */
 vec3 rs_camera_next_row(const rs_camera *c, vec3 V_end, vec3 row_start);
+
+/* Kahan's compensated sum V + D, component by component: *comp holds what
+ * rounding took from the earlier additions (start it at 0), and is added
+ * back before each new one, so n additions err by about 2ε·|V| in all
+ * instead of n·ε·|V| (Kahan 1965; Higham, Accuracy and Stability of
+ * Numerical Algorithms, 2002, §4.3). Needs -ffp-contract=off (Makefile). */
+static inline vec3 rs_kahan_add(vec3 V, vec3 D, vec3 *comp)
+{
+    vec3 y = v3_sub(D, *comp), t = v3_add(V, y);
+    *comp = v3_sub(v3_sub(t, V), y);
+    return t;
+}
+
+/* V = V + DXTF for the incremental steppings: plain, or compensated under
+ * RS_STEPPING_KAHAN with *comp the row's compensation (0 at x = 0). */
+static inline vec3 rs_camera_step(const rs_camera *c, vec3 V, vec3 *comp)
+{
+    return c->reading.stepping == RS_STEPPING_KAHAN ? rs_kahan_add(V, c->DXTF, comp)
+                                                    : v3_add(V, c->DXTF);
+}
+
+/* rs_camera_next_row for the incremental steppings. Under RS_STEPPING_KAHAN
+ * the row starts are summed with their own compensation *comp (0 at the
+ * first row); the row-reset slip's printed code is kept as it is. */
+vec3 rs_camera_next_row_step(const rs_camera *c, vec3 V_end, vec3 row_start, vec3 *comp);
+
+/* The scan loop's walk over the pixels, row by row, with V as the reading's
+ * stepping builds it: for loops that need no stepper (full-speed render,
+ * accuracy samples). */
+typedef struct rs_walk {
+    const rs_camera *c;
+    int x, y;                    /* the current pixel; y == Ty at the end */
+    vec3 V;                      /* its ray */
+    vec3 start, comp, comp_row;  /* row start and the Kahan compensations */
+} rs_walk;
+
+void rs_walk_begin(rs_walk *w, const rs_camera *c); /* at pixel (0, 0) */
+void rs_walk_next(rs_walk *w);                      /* to the next pixel */
 
 #endif

@@ -353,7 +353,10 @@ rs_status rs_debugger_apply(rs_debugger *d, const rs_action *a)
         r.errata ^= 1u << a->index;
         return rebuild(d, r, d->formula, e);
     case RS_ACT_TOGGLE_STEPPING:
-        r.stepping = r.stepping == RS_STEPPING_DIRECT ? RS_STEPPING_INCREMENTAL : RS_STEPPING_DIRECT;
+        /* direct → incremental → kahan → direct */
+        r.stepping = r.stepping == RS_STEPPING_DIRECT        ? RS_STEPPING_INCREMENTAL
+                     : r.stepping == RS_STEPPING_INCREMENTAL ? RS_STEPPING_KAHAN
+                                                              : RS_STEPPING_DIRECT;
         return rebuild(d, r, d->formula, e);
     case RS_ACT_TOGGLE_FORMULA:
         return rebuild(d, r, d->formula == RS_FORMULA_STABLE ? RS_FORMULA_NAIVE : RS_FORMULA_STABLE,

@@ -254,12 +254,12 @@ rs_status rs_render_effects(const rs_scene *s, const rs_camera *c, rs_formula f,
     const rs_fx_trace_fn trace = lit ? lit : flat_written;
     uint32_t (*const pack)(rs_color) = lit ? rs_color_pack_linear : rs_color_pack;
     const int N = rs_fx_samples(&s->effects), Tx = c->d.Tx, Ty = c->d.Ty;
-    const int incremental = c->reading.stepping == RS_STEPPING_INCREMENTAL;
+    const int incremental = c->reading.stepping != RS_STEPPING_DIRECT;
     const real inv = 1 / (real)(N * N);
     const rs_media air = {0, {0}};
 
     /* V as the lecture's loop has it, then N × N samples about it */
-    vec3 V = c->S, start = c->S;
+    vec3 V = c->S, start = c->S, comp_row = {0, 0, 0}, comp = comp_row;
     for (int y = 0; y < Ty; y++) {
         for (int x = 0; x < Tx; x++) {
             if (!incremental)
@@ -273,10 +273,12 @@ rs_status rs_render_effects(const rs_scene *s, const rs_camera *c, rs_formula f,
             sum = rs_rgb_scale(sum, inv);
             im->px[(size_t)y * (size_t)Tx + (size_t)x] = pack(sum);
             if (incremental)
-                V = v3_add(V, c->DXTF);
+                V = rs_camera_step(c, V, &comp);
         }
-        if (incremental)
-            V = start = rs_camera_next_row(c, V, start);
+        if (incremental) {
+            V = start = rs_camera_next_row_step(c, V, start, &comp_row);
+            comp = (vec3){0, 0, 0};
+        }
     }
     t.counts->primary += (unsigned long long)N * (unsigned long long)N * (unsigned long long)Tx *
                          (unsigned long long)Ty;

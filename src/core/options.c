@@ -18,14 +18,17 @@ const char rs_options_help[] = N_(
     "  --as-written          the lecture as printed: all four slips, incremental stepping\n"
     "  --errata LIST         exactly these slips, comma-separated (or all, none):\n"
     "                        row-reset, upside-down, square-screen, corner-rays\n"
-    "  --stepping MODE       direct (V = VV0 + x·DXTF + y·DYTF) or incremental (V = V + DXTF)\n"
-    "  --formula FAMILY      stable (default) or naive intersection formulas\n");
+    "  --stepping MODE       direct (V = VV0 + x·DXTF + y·DYTF), incremental (V = V + DXTF)\n"
+    "                        or kahan (the same additions, Kahan-compensated)\n"
+    "  --formula FAMILY      stable (default) or naive intersection formulas\n"
+    "  --precision P         float, double (default), long or quad arithmetic\n");
 
 rs_options rs_options_default(void)
 {
     rs_options o;
     o.reading = rs_reading_fixed();
     o.formula = RS_FORMULA_STABLE;
+    o.precision = -1;
     return o;
 }
 
@@ -46,11 +49,12 @@ static int match(const char *arg, const char *name, const char **value)
 }
 
 /* The values each valued option accepts, as its messages list them. */
-static const char *const valued[] = {"--errata", "--stepping", "--formula"};
+static const char *const valued[] = {"--errata", "--stepping", "--formula", "--precision"};
 static const char *const accepted[] = {
     N_("slips: row-reset, upside-down, square-screen, corner-rays"),
-    N_("steppings: direct, incremental"),
+    N_("steppings: direct, incremental, kahan"),
     N_("formulas: stable, naive"),
+    N_("precisions: float, double, long, quad"),
 };
 
 /* Parses a comma list of slips word by word, so that a bad list is reported
@@ -99,7 +103,7 @@ rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, rs_error *
         return RS_TAKE_ERROR;
     }
     int which = -1;
-    for (int k = 0; k < 3 && which < 0; k++) {
+    for (int k = 0; k < 4 && which < 0; k++) {
         form = match(arg, valued[k], &value);
         if (form)
             which = k;
@@ -127,9 +131,20 @@ rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, rs_error *
             o->reading.stepping = RS_STEPPING_DIRECT;
         else if (strcmp(value, "incremental") == 0)
             o->reading.stepping = RS_STEPPING_INCREMENTAL;
+        else if (strcmp(value, "kahan") == 0)
+            o->reading.stepping = RS_STEPPING_KAHAN;
         else {
             rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "--stepping: unknown stepping '%s' (%s)",
                          value, accepted[1]);
+            return RS_TAKE_ERROR;
+        }
+        break;
+    case 3:
+        /* The program's main has already chosen the build by this word;
+         * here it is only checked and kept. */
+        if ((o->precision = rs_precision_lookup(value)) < 0) {
+            rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "--precision: unknown precision '%s' (%s)",
+                         value, accepted[3]);
             return RS_TAKE_ERROR;
         }
         break;

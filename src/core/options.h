@@ -4,8 +4,8 @@
  * Layer: core (C11). Depends on camera.h, object.h. It lives in the core, not
  * in front/, because the window (app/) reads the same words.
  *
- * `--as-written`, `--errata LIST`, `--stepping incremental|direct` and
- * `--formula stable|naive` choose which reading of the lecture a command
+ * `--as-written`, `--errata LIST`, `--stepping direct|incremental|kahan`,
+ * `--formula stable|naive` and `--precision float|double|long|quad` choose which reading of the lecture a command
  * shows. render, trace and the debugger window read them with the same code,
  * so a picture, a trace and the window always agree for the same words.
  */
@@ -14,11 +14,13 @@
 
 #include "camera.h"
 #include "object.h"
+#include "precision.h"
 
 /* Everything the reading options set; start from rs_options_default(). */
 typedef struct rs_options {
     rs_reading reading; /* slips and stepping */
     rs_formula formula; /* intersection formulas */
+    int precision;      /* rs_precision named by --precision, -1 if none */
 } rs_options;
 
 /* The fixed reading (no slips, direct stepping) with the stable formulas. */

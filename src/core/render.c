@@ -25,27 +25,16 @@ rs_status rs_render(const rs_scene *s, const rs_camera *c, rs_formula f, rs_imag
     if (!rs_effects_flat(&s->effects))
         return rs_render_effects(s, c, f, im, counts, NULL);
     const int Tx = c->d.Tx, Ty = c->d.Ty;
-    const int incremental = c->reading.stepping == RS_STEPPING_INCREMENTAL;
     const uint32_t background = rs_color_pack(s->background);
     rs_hit hit;
 
-    /* V = VV0; (or the first pixel centre) */
-    vec3 V = c->S, start = c->S;
-    for (int y = 0; y < Ty; y++) {
-        for (int x = 0; x < Tx; x++) {
-            if (!incremental)
-                V = rs_camera_ray(c, x, y);
-            /* if (intersec(V)) putpixel(x,y,cor); */
-            int k = rs_scene_nearest(s, c->d.Po, V, f, &hit);
-            im->px[(size_t)y * (size_t)Tx + (size_t)x] =
-                k >= 0 ? rs_color_pack(s->objects[k].color) : background;
-            /* V = V + DXTF: one point to the right */
-            if (incremental)
-                V = v3_add(V, c->DXTF);
-        }
-        /* back to the start of the line, then V = V + DYTF: one point down */
-        if (incremental)
-            V = start = rs_camera_next_row(c, V, start);
+    /* V = VV0; (or the first pixel centre), then along each row and down */
+    rs_walk w;
+    for (rs_walk_begin(&w, c); w.y < Ty; rs_walk_next(&w)) {
+        /* if (intersec(V)) putpixel(x,y,cor); */
+        int k = rs_scene_nearest(s, c->d.Po, w.V, f, &hit);
+        im->px[(size_t)w.y * (size_t)Tx + (size_t)w.x] =
+            k >= 0 ? rs_color_pack(s->objects[k].color) : background;
     }
     if (counts)
         counts->primary += (unsigned long long)Tx * (unsigned long long)Ty;

@@ -9,6 +9,26 @@
 #include "solve.h"
 #include "msg.h"
 
+/* The rounding error of the product h = a·b, exactly: a·b − h. float and
+ * double have a hardware fma; long double's and quad's are software and
+ * slow, so there Dekker's TwoProduct (Veltkamp's split of each factor into
+ * halves whose products are exact; Dekker 1971) does it in 17 operations. */
+static inline real product_error(real a, real b, real h)
+{
+#if defined(RS_REAL_LONG) || defined(RS_REAL_QUAD)
+#if defined(RS_REAL_LONG)
+    const real split = (real)4294967297.0L; /* 2^32 + 1, for a 64-bit significand */
+#else
+    const real split = (real)144115188075855873.0L; /* 2^57 + 1, for 113 bits */
+#endif
+    real ca = split * a, cb = split * b;
+    real ah = ca - (ca - a), al = a - ah, bh = cb - (cb - b), bl = b - bh;
+    return ((ah * bh - h) + ah * bl + al * bh) + al * bl;
+#else
+    return r_fma(a, b, -h);
+#endif
+}
+
 real rs_discriminant(real a, real b, real c, rs_formula f)
 {
     if (f == RS_FORMULA_NAIVE)
@@ -16,9 +36,9 @@ real rs_discriminant(real a, real b, real c, rs_formula f)
     /* p + dp is b² exactly and q + dq is 4ac exactly (fma rounds once), so
      * the cancellation in p − q loses nothing the low parts cannot restore. */
     real p = b * b;
-    real dp = r_fma(b, b, -p);
+    real dp = product_error(b, b, p);
     real q = 4 * a * c;
-    real dq = r_fma(4 * a, c, -q);
+    real dq = product_error(4 * a, c, q);
     return (p - q) + (dp - dq);
 }
 
@@ -27,7 +47,7 @@ real rs_dot2(const real *x, const real *y, int n)
     real p = 0, comp = 0;
     for (int i = 0; i < n; i++) {
         real h = x[i] * y[i];
-        real herr = r_fma(x[i], y[i], -h); /* x·y = h + herr exactly */
+        real herr = product_error(x[i], y[i], h); /* x·y = h + herr exactly */
         real q = p + h;
         real z = q - p;
         real serr = (p - (q - z)) + (h - z); /* p + h = q + serr exactly (TwoSum) */

@@ -47,7 +47,8 @@ static real discriminant(vec3 f, vec3 V, real a, real b, real c, real r, rs_form
     vec3 l = v3_sub(f, v3_scale(V, v3_dot(V, f) / a));
     if (tr)
         rs_trace_vector(tr, "l", l);
-    return 4 * a * (r - v3_len(l)) * (r + v3_len(l));
+    real ll = v3_len(l);
+    return 4 * a * (r - ll) * (r + ll);
 }
 
 static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *hit,

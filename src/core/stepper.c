@@ -72,14 +72,14 @@ rs_status rs_stepper_init(rs_stepper *st, const rs_scene *scene, rs_reading r, r
 
     /* Row starts, as the scan loop reaches them: incrementally after Tx
      * additions of DXTF and the end-of-row code, or directly. */
-    if (r.stepping == RS_STEPPING_INCREMENTAL) {
-        vec3 start = st->cam.S;
+    if (r.stepping != RS_STEPPING_DIRECT) {
+        vec3 start = st->cam.S, comp_row = {0, 0, 0};
         for (int y = 0; y < Ty; y++) {
             st->rows[y] = start;
-            vec3 V = start;
+            vec3 V = start, comp = {0, 0, 0};
             for (int x = 0; x < Tx; x++)
-                V = v3_add(V, st->cam.DXTF);
-            start = rs_camera_next_row(&st->cam, V, start);
+                V = rs_camera_step(&st->cam, V, &comp);
+            start = rs_camera_next_row_step(&st->cam, V, start, &comp_row);
         }
     } else {
         for (int y = 0; y < Ty; y++)
@@ -134,8 +134,9 @@ static void restart_at_pixel(rs_stepper *st, long long p)
     st->row_start = st->rows[st->y];
     /* V of the previous pixel, which BUILD_V advances by DXTF. */
     st->V = st->row_start;
+    st->Vc = (vec3){0, 0, 0};
     for (int x = 1; x < st->x; x++)
-        st->V = v3_add(st->V, st->cam.DXTF);
+        st->V = rs_camera_step(&st->cam, st->V, &st->Vc);
 }
 
 unsigned rs_stepper_write_pixel(rs_stepper *st)
@@ -169,10 +170,11 @@ unsigned rs_stepper_step(rs_stepper *st)
         /* V = VV0 + ... directly, or V = V + DXTF / the row's end code */
         if (st->cam.reading.stepping == RS_STEPPING_DIRECT)
             st->V = rs_camera_ray(&st->cam, st->x, st->y);
-        else if (st->x == 0)
+        else if (st->x == 0) {
             st->V = st->row_start = st->rows[st->y];
-        else
-            st->V = v3_add(st->V, st->cam.DXTF);
+            st->Vc = (vec3){0, 0, 0};
+        } else
+            st->V = rs_camera_step(&st->cam, st->V, &st->Vc);
         st->k = 0;
         st->best = st->winner = -1;
         st->chosen = st->written = 0;

@@ -141,6 +141,7 @@ typedef struct rs_stepper {
     rs_phase phase; /* next sub-step */
     int k;          /* objects tested so far for the current pixel (next to test) */
     vec3 V;         /* the current ray direction */
+    vec3 Vc;        /* Kahan stepping: what rounding took from the row's additions so far */
     vec3 row_start; /* V at x = 0 of row y */
     vec3 *rows;     /* V at x = 0 of every row, as the reading's stepping produced it */
     /* The current pixel's work. */

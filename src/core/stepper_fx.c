@@ -189,10 +189,11 @@ static unsigned build_v(rs_stepper *st)
     if (st->sample == 0) {
         if (st->cam.reading.stepping == RS_STEPPING_DIRECT)
             st->V = rs_camera_ray(&st->cam, st->x, st->y);
-        else if (st->x == 0)
+        else if (st->x == 0) {
             st->V = st->row_start = st->rows[st->y];
-        else
-            st->V = v3_add(st->V, st->cam.DXTF);
+            st->Vc = (vec3){0, 0, 0};
+        } else
+            st->V = rs_camera_step(&st->cam, st->V, &st->Vc);
         st->sum = (rs_color){0, 0, 0};
         st->nsec = 0;
         st->written = 0;

@@ -242,10 +242,15 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
         rs_text_cat(buf, n, "%s", RS_TR(v, "fixed"));
     else
         rs_text_cat(buf, n, "%s: %s", RS_TR(v, "slips"), slips);
-    rs_text_cat(buf, n, " · %s · %s", r.stepping == RS_STEPPING_DIRECT ? RS_TR(v, "direct")
-                                                                          : RS_TR(v, "incremental"),
-                st->formula == RS_FORMULA_STABLE ? RS_TR(v, "stable")
-                                                 : RS_TR(v, "naive"));
+    rs_text_cat(buf, n, " · %s · %s",
+                r.stepping == RS_STEPPING_DIRECT        ? RS_TR(v, "direct")
+                : r.stepping == RS_STEPPING_INCREMENTAL ? RS_TR(v, "incremental")
+                                                        : RS_TR(v, "kahan"),
+                st->formula == RS_FORMULA_STABLE ? RS_TR(v, "stable") : RS_TR(v, "naive"));
+#if defined(RS_REAL_FLOAT) || defined(RS_REAL_LONG) || defined(RS_REAL_QUAD)
+    /* the arithmetic, when it is not the default double (--precision) */
+    rs_text_cat(buf, n, " · %s", RS_REAL_NAME);
+#endif
     rs_progress p = rs_progress_of(st);
     if (p.x >= 0)
         rs_text_cat(buf, n, "   %s (%d, %d)", RS_TR(v, "pixel"), p.x, p.y);

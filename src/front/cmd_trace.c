@@ -230,8 +230,7 @@ static int emit_json(const pixel_run *p)
             json_array_append_new(errata, json_string(rs_slip_names[i]));
     json_object_set_new(root, "reading",
                         json_pack("{s:o,s:s}", "errata", errata, "stepping",
-                                  c->reading.stepping == RS_STEPPING_INCREMENTAL ? "incremental"
-                                                                                 : "direct"));
+                                  rs_stepping_name(c->reading.stepping)));
     json_object_set_new(root, "camera", json_camera(c));
     json_object_set_new(root, "ray",
                         json_pack("{s:o,s:o}", "origin", jvec(c->d.Po), "V", jvec(st->V)));
@@ -350,6 +349,8 @@ static const char *ray_formula(const rs_reading *r)
 {
     if (r->stepping == RS_STEPPING_INCREMENTAL)
         return "V + DXTF, along row y";
+    if (r->stepping == RS_STEPPING_KAHAN)
+        return "V + DXTF, Kahan-compensated, along row y";
     if (r->errata & RS_SLIP_ROW_RESET)
         return "the printed loop's V(x, y)";
     if (r->errata & RS_SLIP_CORNER_RAYS)
@@ -426,7 +427,7 @@ static int emit_text(const pixel_run *p)
     rs_errata_format(c->reading.errata, slips, sizeof slips);
     printf("Pixel (x, y) = (%d, %d) of %s\n", p->x, p->y, p->scene);
     printf("Reading: errata %s; stepping %s; formula %s\n", slips,
-           c->reading.stepping == RS_STEPPING_INCREMENTAL ? "incremental" : "direct",
+           rs_stepping_name(c->reading.stepping),
            rs_formula_name(st->formula));
     text_camera(c);
 

@@ -8,6 +8,7 @@
 #define RS_FRONT_COMMANDS_H
 
 #include "core/error.h"
+#include "core/precision.h"
 
 /* Exit statuses, as documented in raystep(1). */
 enum {
@@ -21,6 +22,17 @@ int rs_cmd_render(int argc, char **argv); /* raystep render SCENE -o OUT.png [op
 int rs_cmd_trace(int argc, char **argv);  /* raystep trace SCENE --pixel X,Y [--json] [options] */
 int rs_cmd_lesson(int argc, char **argv); /* raystep lesson [--check] FILE... */
 int rs_cmd_export(int argc, char **argv); /* raystep export SCENE -o FILE [options] */
+int rs_cmd_bench(int argc, char **argv);  /* raystep bench --accuracy SCENE [--json] [--chart F] */
+
+/* The whole program in this build's precision (main.c); `all` holds every
+ * precision's build (src/one/main.c, the program's real main). */
+int rs_front_main(int argc, char **argv, const rs_prec_build *const *all);
+
+/* Every precision's build, as the program's main passed them (prec.c). */
+extern const rs_prec_build *const *rs_prec_builds;
+
+/* This build's entry points (prec.c): what the other builds call. */
+extern const rs_prec_build rs_prec_this;
 
 /* Prints a scene or camera error to stderr as rs_error_format_tr writes it
  * in the current language, so the line starts with the scene file name; an

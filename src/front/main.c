@@ -79,6 +79,7 @@ static void usage(FILE *f)
            "       raystep trace SCENE --pixel X,Y [--json] [reading options]\n"
            "       raystep export SCENE -o FILE [export options] [reading options]\n"
            "       raystep lesson [FILE] | raystep lesson --check FILE...\n"
+           "       raystep bench --accuracy SCENE [--json] [--chart FILE.png|FILE.svg]\n"
            "       raystep help | --help | -h | --version\n"),
         N_("The ray-casting lecture, one ray at a time.\n"),
         N_("commands:\n"
@@ -120,6 +121,14 @@ static void usage(FILE *f)
            "  --view behind|side|top, --orbit YAW,PITCH[,ZOOM]\n"
            "                        the schematic's view: a preset, or orbit angles in degrees\n"
            "  --font-scale K        text size, 0.5 to 3 (default 1)\n"),
+        N_("bench options:\n"
+           "  --accuracy            every combination of --precision, --stepping and\n"
+           "                        --formula: median time per frame, Mrays/s, and the\n"
+           "                        error against quad (direct, stable); each of the three\n"
+           "                        takes a comma list to choose a subset\n"
+           "  --json                the table as {\"rows\": [...]}\n"
+           "  --chart FILE          error against time, PNG or SVG by FILE's extension\n"
+           "  --reps N              frames timed per combination (default 5)\n"),
         N_("exit status: 0 success, 1 a file could not be written, 2 bad command line,\n"
            "scene or camera data.  See raystep(1).\n"),
     };
@@ -175,8 +184,9 @@ static int take_lang(int *argc, char **argv)
     return 1;
 }
 
-int main(int argc, char **argv)
+int rs_front_main(int argc, char **argv, const rs_prec_build *const *all)
 {
+    rs_prec_builds = all;
     rs_i18n_init();
     if (!take_lang(&argc, argv))
         return RS_EXIT_INPUT;
@@ -199,12 +209,14 @@ int main(int argc, char **argv)
         return rs_cmd_lesson(argc - 2, argv + 2);
     if (strcmp(cmd, "export") == 0)
         return rs_cmd_export(argc - 2, argv + 2);
+    if (strcmp(cmd, "bench") == 0)
+        return rs_cmd_bench(argc - 2, argv + 2);
     if (strcmp(cmd, "debug") == 0)
         return rs_app_main(argc - 2, argv + 2);
     if (cmd[0] == '-' || looks_like_scene(cmd))
         return rs_app_main(argc - 1, argv + 1);
     rs_report("'%s' is neither a command nor a scene file "
-              "(commands: debug, render, trace, export, lesson, help; see raystep --help)",
+              "(commands: debug, render, trace, export, lesson, bench, help; see raystep --help)",
               cmd);
     return RS_EXIT_INPUT;
 }

@@ -319,7 +319,8 @@ static int l_reading(lua_State *L)
         const char *s = lua_tostring(L, -1);
         if (s && strcmp(s, "direct") == 0) o.reading.stepping = RS_STEPPING_DIRECT;
         else if (s && strcmp(s, "incremental") == 0) o.reading.stepping = RS_STEPPING_INCREMENTAL;
-        else return luaL_error(L, "reading: stepping is \"direct\" or \"incremental\"");
+        else if (s && strcmp(s, "kahan") == 0) o.reading.stepping = RS_STEPPING_KAHAN;
+        else return luaL_error(L, "reading: stepping is \"direct\", \"incremental\" or \"kahan\"");
     }
     lua_pop(L, 1);
     lua_getfield(L, 1, "formula");

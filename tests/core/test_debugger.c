@@ -659,8 +659,12 @@ Test(reading, stepping_and_formula_toggle)
     cr_expect_eq(dbg.st.formula, RS_FORMULA_NAIVE);
     cr_expect_eq(dbg.st.pos, END(8, 5));
     act(RS_ACT_TOGGLE_FORMULA);
-    act(RS_ACT_TOGGLE_STEPPING);
+    act(RS_ACT_TOGGLE_STEPPING); /* direct → incremental → kahan → direct */
     cr_expect_eq(dbg.formula, RS_FORMULA_STABLE);
+    cr_expect_eq(dbg.reading.stepping, RS_STEPPING_KAHAN);
+    cr_expect_eq(dbg.st.cam.reading.stepping, RS_STEPPING_KAHAN);
+    cr_expect_eq(dbg.st.pos, END(8, 5));
+    act(RS_ACT_TOGGLE_STEPPING);
     cr_expect_eq(dbg.reading.stepping, RS_STEPPING_DIRECT);
 }
 

@@ -371,7 +371,7 @@ Test(cli, bad_option_values)
          "raystep: --errata: unknown slip 'upsidedown' (slips: row-reset, upside-down, "
          "square-screen, corner-rays)\n"},
         {"--stepping", "sideways",
-         "raystep: --stepping: unknown stepping 'sideways' (steppings: direct, incremental)\n"},
+         "raystep: --stepping: unknown stepping 'sideways' (steppings: direct, incremental, kahan)\n"},
         {"--formula", "magic",
          "raystep: --formula: unknown formula 'magic' (formulas: stable, naive)\n"},
     };

@@ -1,0 +1,34 @@
+/*
+ * accuracy.h — core: a frame as precision-neutral samples, and its error
+ * against this precision's own reference (direct stepping, stable
+ * formulas): what `raystep bench --accuracy` and the window's error view
+ * measure.
+ *
+ * Layer: core (C11 + libm). Depends on precision.h, scene.h, camera.h,
+ * render.h. Built once per precision like the rest of the core; the quad
+ * build's rs_accuracy_compare is the reference every precision is
+ * measured against (docs/accuracy.md).
+ */
+#ifndef RS_ACCURACY_H
+#define RS_ACCURACY_H
+
+#include "precision.h"
+
+/* Tx·Ty of the scene at path, or 0 with a one-line message in err. */
+size_t rs_accuracy_pixels(const char *scene, char *err, size_t errn);
+
+/* Renders the scene at path with stepping and formula (rs_stepping,
+ * rs_formula) into out[0 .. Tx·Ty − 1], row by row; n must be Tx·Ty.
+ * Returns 0, or 1 with a one-line message in err. */
+int rs_accuracy_samples(const char *scene, int stepping, int formula, rs_sample *out, size_t n,
+                        char *err, size_t errn);
+
+/* Renders the reference (direct stepping, stable formulas) in this
+ * precision and compares got[] with it: ray error in pixels (|V − V*| over
+ * |DXTF*|), hit-point error relative to the scene's size |VV| = |Pa − Po|,
+ * over the pixels where both hit the same object, and the pixels whose
+ * hit, miss or object differs. Returns 0, or 1 with a message in err. */
+int rs_accuracy_compare(const char *scene, const rs_sample *got, size_t n, rs_sample_error *out,
+                        char *err, size_t errn);
+
+#endif

@@ -1,0 +1,80 @@
+/*
+ * precision.h — core: the precisions one raystep binary holds, named as
+ * `--precision` names them, and what each build offers the others.
+ *
+ * Layer: core (C11). Precision-neutral: it never mentions `real`, so the
+ * same declarations serve the float, double, long double and quad builds
+ * of the core and the one program that links all four (docs/accuracy.md).
+ */
+#ifndef RS_PRECISION_H
+#define RS_PRECISION_H
+
+#include <stddef.h>
+#include <string.h>
+
+typedef enum rs_precision {
+    RS_PREC_FLOAT,  /* IEEE binary32 */
+    RS_PREC_DOUBLE, /* IEEE binary64, the default */
+    RS_PREC_LONG,   /* x87 80-bit extended (long double on x86-64) */
+    RS_PREC_QUAD,   /* IEEE binary128 (__float128 with libquadmath): the reference */
+    RS_PREC_COUNT
+} rs_precision;
+
+/* "float", "double", "long", "quad" (inline: the program's main, which
+ * belongs to no precision, needs them too). */
+static inline const char *rs_precision_name(int p)
+{
+    static const char *const names[RS_PREC_COUNT] = {"float", "double", "long", "quad"};
+    return p >= 0 && p < RS_PREC_COUNT ? names[p] : "?";
+}
+
+/* The precision named by word, or -1. */
+static inline int rs_precision_lookup(const char *word)
+{
+    for (int p = 0; p < RS_PREC_COUNT; p++)
+        if (strcmp(word, rs_precision_name(p)) == 0)
+            return p;
+    return -1;
+}
+
+/* One pixel of a frame, as a precision-neutral record: the ray and what it
+ * hit, each number as the sum hi + lo of two long doubles, which holds any
+ * of the four types exactly (lo = 0 but for quad, whose 113 bits take
+ * 64 + 64), so a comparison made in quad loses nothing. */
+typedef struct rs_sample {
+    long double V[3][2]; /* the ray's direction V as the stepping produced it */
+    long double X[3][2]; /* the hit point Po + s·V (0 for a miss) */
+    int object;          /* the object hit, -1 for the background */
+} rs_sample;
+
+/* The error of a frame of samples against a reference frame. */
+typedef struct rs_sample_error {
+    double ray_max_px, ray_mean_px; /* |V − V_ref| in pixels (units of |DXTF_ref|) */
+    double hit_max_rel;             /* max |X − X_ref| / scene size, over pixels both hit */
+    long long pixels_differ;        /* pixels whose hit, miss or object differs */
+} rs_sample_error;
+
+/* What each precision's build offers the program and the other builds.
+ * Every function runs entirely in its build's precision. */
+typedef struct rs_prec_build {
+    const char *name; /* as rs_precision_name */
+    /* The whole program (commands and window) in this precision; `all` is
+     * every build, indexed by rs_precision. */
+    int (*main)(int argc, char **argv, const struct rs_prec_build *const *all);
+    /* Renders SCENE with stepping and formula (rs_stepping, rs_formula as
+     * ints) into n = Tx·Ty samples; returns 0, or 1 with a message in err. */
+    int (*samples)(const char *scene, int stepping, int formula, rs_sample *out, size_t n,
+                   char *err, size_t errn);
+    /* Times `reps` full-speed renders (rs_render) of SCENE; the median
+     * frame in *median_ms and the rays per frame in *rays. 0 or 1 as above. */
+    int (*time)(const char *scene, int stepping, int formula, int reps, double *median_ms,
+                double *rays, char *err, size_t errn);
+    /* Tx·Ty of SCENE, or 0 with a message in err. */
+    size_t (*pixels)(const char *scene, char *err, size_t errn);
+    /* Compares got[] with this build's own reference render of SCENE
+     * (direct stepping, stable formulas), in this precision. */
+    int (*compare)(const char *scene, const rs_sample *got, size_t n, rs_sample_error *out,
+                   char *err, size_t errn);
+} rs_prec_build;
+
+#endif
