@@ -147,6 +147,7 @@ typedef struct rs_eq_line {
 } rs_eq_line;
 
 typedef struct rs_eq_text {
+    rs_lang lang; /* numbers with its decimal separator, vectors with its list separator */
     int n;
     rs_eq_line lines[RS_EQ_MAX_LINES];
     int nvalues;

@@ -364,7 +364,7 @@ static void next_words(const rs_stepper *st, const rs_view *v, char *buf, size_t
 /* The watch lines' vectors with their components right-aligned in columns
  * as wide as the widest of them (a monospaced font: columns are characters),
  * so V, VV0, DXTF and DYTF read down as well as across. */
-static void watch_vectors(const vec3 *val, int nv, char out[][160])
+static void watch_vectors(const vec3 *val, int nv, rs_lang lang, char out[][160])
 {
     char c[4][3][32];
     long wide = 0;
@@ -373,13 +373,14 @@ static void watch_vectors(const vec3 *val, int nv, char out[][160])
         const double comp[3] = {(double)val[i].x, (double)val[i].y, (double)val[i].z};
         for (int k = 0; k < 3; k++) {
             rs_text_num(rs_text_denoise(comp[k], m), 4, c[i][k], sizeof c[i][k]);
+            rs_lang_localize_number(lang, c[i][k], sizeof c[i][k]);
             wide = fmax(wide, g_utf8_strlen(c[i][k], -1));
         }
     }
     for (int i = 0; i < nv; i++) {
         out[i][0] = '\0';
         for (int k = 0; k < 3; k++) {
-            rs_text_cat(out[i], 160, "%s%*s%s", k ? ", " : "(", (int)(wide - g_utf8_strlen(c[i][k], -1)), "",
+            rs_text_cat(out[i], 160, "%s%*s%s", k ? rs_lang_list_sep(lang) : "(", (int)(wide - g_utf8_strlen(c[i][k], -1)), "",
                         c[i][k]);
         }
         rs_text_cat(out[i], 160, ")");
@@ -472,6 +473,11 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
             snprintf(x->markup, sizeof x->markup, "x    = <b>%d</b>   y = <b>%d</b>", cv.x, cv.y);
         else
             snprintf(x->markup, sizeof x->markup, "x    = —   y = —");
+        /* The lecture's names for its vectors, as legends: Vetor de Visão,
+         * ALVO − OBS; Vetor Inicial; vetores-deslocamento. */
+        x = &it[n++];
+        x->font = RS_FONT_SANS, x->size = 0.9, x->rgb = t->muted, x->line = -1, x->gap = 0;
+        snprintf(x->markup, sizeof x->markup, "%s", RS_TR(v, "VV = ALVO − OBS = Pa − Po: the view vector"));
         const struct { const char *name; vec3 val; rs_role role; } watch[] = {
             {"V   ", cv.V, RS_ROLE_CURRENT},
             {"VV0 ", st->cam.VV0, RS_ROLE_CORNER},
@@ -482,7 +488,7 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
         char cols[4][160];
         for (int i = 0; i < 4; i++)
             vals[i] = watch[i].val;
-        watch_vectors(vals, 4, cols);
+        watch_vectors(vals, 4, v->lang, cols);
         for (int i = 0; i < 4; i++, n++) {
             char hex[8];
             rs_theme_hex(t->role[watch[i].role].rgb, hex);
@@ -493,6 +499,13 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
             else
                 snprintf(it[n].markup, sizeof it[n].markup,
                          "<span foreground='%s' weight='bold'>%s</span> = %s", hex, watch[i].name, cols[i]);
+            /* the lecture's names for them: Vetor Inicial, vetores-deslocamento */
+            if (i >= 1) {
+                char mu[8];
+                rs_theme_hex(t->muted, mu);
+                rs_text_cat(it[n].markup, sizeof it[n].markup, "  <span foreground='%s'>%s</span>", mu,
+                            i == 1 ? RS_TR(v, "the initial vector") : RS_TR(v, "displacement vectors"));
+            }
         }
         next_words(st, v, it[n].markup, sizeof it[n].markup);
         it[n].font = RS_FONT_SANS, it[n].size = 0.9, it[n].rgb = t->muted, it[n].line = -1, it[n].gap = 0;

@@ -56,6 +56,7 @@ static void num_in(rs_eq_text *t, rs_eq_line *l, double v, double scale, int dig
 {
     char s[64];
     rs_text_num(rs_text_denoise(v, scale), digits, s, sizeof s);
+    rs_lang_localize_number(t->lang, s, sizeof s);
     int start = l->plain;
     text(l, s);
     if (t->nvalues < RS_EQ_MAX_VALUES) {
@@ -81,9 +82,9 @@ static void vec(rs_eq_text *t, rs_eq_line *l, vec3 v, int digits, const char *na
     const double m = vmax(v);
     text(l, "(");
     num_in(t, l, (double)v.x, m, digits, name);
-    text(l, ", ");
+    text(l, rs_lang_list_sep(t->lang));
     num_in(t, l, (double)v.y, m, digits, name);
-    text(l, ", ");
+    text(l, rs_lang_list_sep(t->lang));
     num_in(t, l, (double)v.z, m, digits, name);
     text(l, ")");
 }
@@ -93,11 +94,13 @@ static void vec_cols(rs_eq_text *t, rs_eq_line *l, vec3 v, int digits, const cha
 {
     const double m = vmax(v);
     l->tabs = RS_EQ_TABS_VECTOR;
+    /* the separator's first character: "," or ";" where the comma is the decimal one */
+    const char sep[3] = {rs_lang_list_sep(t->lang)[0], '\t', '\0'};
     text(l, "\t(\t");
     num_in(t, l, (double)v.x, m, digits, name);
-    text(l, ",\t");
+    text(l, sep);
     num_in(t, l, (double)v.y, m, digits, name);
-    text(l, ",\t");
+    text(l, sep);
     num_in(t, l, (double)v.z, m, digits, name);
     text(l, ")");
 }
@@ -325,6 +328,7 @@ static void object(rs_eq_text *t, const rs_stepper *st, int k, int winner, int d
 static void build(const rs_stepper *st, rs_lang lang, int digits, int compact, rs_eq_text *out)
 {
     memset(out, 0, sizeof *out);
+    out->lang = lang;
     const rs_view lv = {.lang = lang};
     const rs_view *v = &lv;
     rs_eq_line *l;
@@ -652,8 +656,10 @@ void rs_draw_equations(cairo_t *cr, rs_rect r, const rs_view *v)
     }
     cairo_restore(cr);
     if (tip) {
-        char m[128], esc[200];
-        snprintf(m, sizeof m, "%s = %.17g", tip->name ? tip->name : "", tip->v);
+        char m[128], esc[200], full[40];
+        snprintf(full, sizeof full, "%.17g", tip->v);
+        rs_lang_localize_number(v->lang, full, sizeof full);
+        snprintf(m, sizeof m, "%s = %s", tip->name ? tip->name : "", full);
         rs_text_escape(m, esc, sizeof esc);
         rs_draw_tooltip(cr, r, v->mouse_x, v->mouse_y, px, v, esc);
     }
