@@ -10,6 +10,7 @@
  */
 #include "solve.h"
 #include "msg.h"
+#include "num.h"
 
 static const rs_attr attrs[] = {
     {"center", RS_ATTR_VEC3, offsetof(rs_object, u.disk.center)},
@@ -30,7 +31,7 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
     if (!(r > 0) || !isfinite(r)) {
         *bad_attr = 2;
         return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
-                            "disk radius must be positive (got %Lg)", (long double)r);
+                            "disk radius must be positive (got %s)", RS_G(r));
     }
     o->u.disk.normal = v3_norm(N);
     *bad_attr = -1;
