@@ -17,6 +17,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "msg.h"
 #include "stepper_fx.h"
 
 static void restart_at_pixel(rs_stepper *st, long long p);
@@ -381,7 +382,7 @@ const rs_ray_frame *rs_stepper_ray(const rs_stepper *st)
 
 const char *rs_ray_kind_name(rs_ray_kind k)
 {
-    static const char *const names[RS_RAY_KIND_COUNT] = {"primary", "shadow", "reflection",
-                                                         "refraction"};
+    static const char *const names[RS_RAY_KIND_COUNT] = {N_("primary"), N_("shadow"),
+                                                         N_("reflection"), N_("refraction")};
     return k >= 0 && k < RS_RAY_KIND_COUNT ? names[k] : "?";
 }

@@ -74,6 +74,7 @@ typedef struct rs_ray_frame {
     rs_surface sf;   /* after CHOOSE: the hit seen from this ray */
     int light;       /* next light to consider */
     rs_light_geom g; /* the light being considered */
+    unsigned long long lit; /* bit j: light j added its term (lights 0..63) */
     rs_color c;      /* colour so far, linear (as written in a flat antialiased scene) */
     int tir;         /* refraction: total internal reflection gave this ray */
     real n1, n2;     /* refraction: indices on either side */

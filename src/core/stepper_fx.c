@@ -145,8 +145,11 @@ static void shadow_done(rs_stepper *st, int blocked)
     }
     st->nrays--;
     rs_ray_frame *parent = top(st);
-    if (!blocked)
+    if (!blocked) {
         parent->c = rs_rgb_add(parent->c, light_term(st, parent));
+        if (parent->light < 64)
+            parent->lit |= 1ull << parent->light;
+    }
     parent->light++;
     next_light(st);
 }
@@ -272,6 +275,8 @@ static void light(rs_stepper *st)
         return;
     }
     f->c = rs_rgb_add(f->c, light_term(st, f));
+    if (f->light < 64)
+        f->lit |= 1ull << f->light;
     f->light++;
     next_light(st);
 }

@@ -63,7 +63,7 @@ int rs_image_place(const rs_view *v, rs_rect panel, rs_rect *pic, double *cell);
 int rs_schematic_proj(const rs_view *v, rs_rect panel, rs_proj *p);
 
 /* ---- code panel (panel_code.c) -------------------------------------------- */
-#define RS_CODE_MAX_LINES 24
+#define RS_CODE_MAX_LINES 40
 
 /* The scan loop as shown for a reading: the lecture's code verbatim for the
  * as-written reading, a corrected loop otherwise. */
@@ -73,7 +73,14 @@ typedef enum rs_code_role {
     RS_CODE_STEP,   /* V = V + DXTF: one pixel right */
     RS_CODE_ROW,    /* the end-of-row code that starts the next row */
     RS_CODE_DIRECT, /* V = VV0 + (x+½)·DXTF + (y+½)·DYTF */
-    RS_CODE_TEST    /* if (intersec(V)) putpixel(x,y,cor); */
+    RS_CODE_TEST,   /* if (intersec(V)) putpixel(x,y,cor); with effects, cor = trace(Po, V, 0) */
+    /* with effects, the trace function that replaces putpixel's flat cor: */
+    RS_CODE_WRITE,  /* putpixel(x,y,cor); */
+    RS_CODE_HIT,    /* X = the nearest hit of P + s·V (a secondary ray's tests) */
+    RS_CODE_LIGHT,  /* the loop over the lights, with the shadow ray */
+    RS_CODE_REFLECT, /* the mirror ray */
+    RS_CODE_REFRACT, /* the refracted ray */
+    RS_CODE_SHADE    /* return c: the sum */
 } rs_code_role;
 
 typedef struct rs_code {
@@ -83,6 +90,11 @@ typedef struct rs_code {
     int verbatim; /* 1 if this is the printed text, extra brace and all */
 } rs_code;
 void rs_code_listing(rs_reading r, rs_lang lang, rs_code *c);
+
+/* For a scene with effects: replaces the listing's putpixel(x,y,cor) by the
+ * call of a trace function, listed after the loops, whose lines are the
+ * effects fx asks for. Nothing changes for a flat scene. */
+void rs_code_listing_effects(const rs_effects *fx, rs_code *c);
 
 /* The part of the listing that the next sub-step executes: lines
  * line..line+nlines−1, and on a single line the byte columns col0..col1

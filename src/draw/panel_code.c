@@ -138,6 +138,77 @@ void rs_code_listing(rs_reading r, rs_lang lang, rs_code *c)
     ADD(c, lang, close_y);
 }
 
+/* The loop that replaces putpixel(x,y,cor) when the scene asks for effects. */
+static const src_line fx_call[] = {
+    L("    cor = trace(Po, V, 0);", RS_CODE_TEST),
+    L("    putpixel(x,y,cor);", RS_CODE_WRITE),
+};
+static const src_line fx_head[] = {
+    L("trace(P, V, d):", RS_CODE_OTHER),
+    L("  X = nearest hit of P + s·V;", RS_CODE_HIT),
+};
+static const src_line fx_flat[] = {L("  c = cor;", RS_CODE_HIT)};
+static const src_line fx_lit[] = {L("  c = ambient·cor;", RS_CODE_HIT)};
+static const src_line fx_lights[] = {L("  for (j = 0; j < lights; j++)", RS_CODE_LIGHT)};
+static const src_line fx_shadow_test[] = {L("    if (N·L > 0 && !blocked(X, L))", RS_CODE_LIGHT)};
+static const src_line fx_facing[] = {L("    if (N·L > 0)", RS_CODE_LIGHT)};
+static const src_line fx_lambert[] = {L("      c += diffuse·(N·L)·cor·light;", RS_CODE_LIGHT)};
+static const src_line fx_phong[] = {
+    L("      c += diffuse·(N·L)·cor·light", RS_CODE_LIGHT),
+    L("         + specular·(N·H)^n·light;", RS_CODE_LIGHT),
+};
+static const src_line fx_reflect[] = {
+    L("  if (reflect > 0 && d < DEPTH)", RS_CODE_REFLECT),
+    L("    c += reflect·trace(X, V − 2(V·N)N, d+1);", RS_CODE_REFLECT),
+};
+static const src_line fx_refract[] = {
+    L("  if (transmit > 0 && d < DEPTH)", RS_CODE_REFRACT),
+    L("    c += transmit·trace(X, T(Snell), d+1);", RS_CODE_REFRACT),
+};
+static const src_line fx_return[] = {L("  return c;", RS_CODE_SHADE)};
+
+void rs_code_listing_effects(const rs_effects *fx, rs_code *c)
+{
+    if (rs_effects_flat(fx))
+        return;
+    /* the call where putpixel was */
+    int at = 0;
+    while (at < c->n && c->role[at] != RS_CODE_TEST)
+        at++;
+    if (at == c->n || c->n + 1 >= RS_CODE_MAX_LINES)
+        return;
+    for (int i = c->n; i > at + 1; i--) {
+        c->line[i] = c->line[i - 1];
+        c->role[i] = c->role[i - 1];
+    }
+    c->n++;
+    for (int i = 0; i < 2; i++) {
+        c->line[at + i] = fx_call[i].text;
+        c->role[at + i] = fx_call[i].role;
+    }
+    /* the trace function, after the loops */
+    ADD(c, RS_LANG_EN, fx_head);
+    if (rs_effects_lit(fx)) {
+        ADD(c, RS_LANG_EN, fx_lit);
+        ADD(c, RS_LANG_EN, fx_lights);
+        if (fx->on & RS_FX_SHADOWS)
+            ADD(c, RS_LANG_EN, fx_shadow_test);
+        else
+            ADD(c, RS_LANG_EN, fx_facing);
+        if (fx->on & RS_FX_PHONG)
+            ADD(c, RS_LANG_EN, fx_phong);
+        else
+            ADD(c, RS_LANG_EN, fx_lambert);
+    } else {
+        ADD(c, RS_LANG_EN, fx_flat);
+    }
+    if (fx->on & RS_FX_REFLECTION)
+        ADD(c, RS_LANG_EN, fx_reflect);
+    if (fx->on & RS_FX_REFRACTION)
+        ADD(c, RS_LANG_EN, fx_refract);
+    ADD(c, RS_LANG_EN, fx_return);
+}
+
 /* The first run of lines with role `role`. */
 static rs_code_mark find_role(const rs_code *c, rs_code_role role)
 {
@@ -184,14 +255,25 @@ static rs_code_mark mark_at(const rs_stepper *st, const rs_code *c, rs_phase pha
         return find_role(c, x == 0 ? RS_CODE_ROW : RS_CODE_STEP);
     case RS_PHASE_TEST:
     case RS_PHASE_CHOOSE:
+        if (st->fx) {
+            /* the primary ray's tests are the call; a secondary ray's, the hit in trace,
+             * and a shadow ray's, the blocked() test */
+            const rs_ray_frame *f = rs_stepper_ray(st);
+            if (!f || f->kind == RS_RAY_PRIMARY)
+                return narrow(find_role(c, RS_CODE_TEST), c, "trace(Po, V, 0)");
+            if (f->kind == RS_RAY_SHADOW)
+                return narrow(find_role(c, RS_CODE_LIGHT), c, "blocked(X, L)");
+            return find_role(c, RS_CODE_HIT);
+        }
         return narrow(find_role(c, RS_CODE_TEST), c, "if (intersec(V))");
     case RS_PHASE_WRITE:
+        if (st->fx)
+            return find_role(c, RS_CODE_WRITE);
         return narrow(find_role(c, RS_CODE_TEST), c, "putpixel(x,y,cor);");
-    case RS_PHASE_LIGHT:
-    case RS_PHASE_REFLECT:
-    case RS_PHASE_REFRACT:
-    case RS_PHASE_SHADE:
-        return narrow(find_role(c, RS_CODE_TEST), c, "putpixel(x,y,cor);");
+    case RS_PHASE_LIGHT: return find_role(c, RS_CODE_LIGHT);
+    case RS_PHASE_REFLECT: return find_role(c, RS_CODE_REFLECT);
+    case RS_PHASE_REFRACT: return find_role(c, RS_CODE_REFRACT);
+    case RS_PHASE_SHADE: return find_role(c, RS_CODE_SHADE);
     }
     rs_code_mark none = {-1, 0, 0, -1};
     return none;
@@ -216,6 +298,8 @@ rs_code_mark rs_code_done(const rs_stepper *st, const rs_code *c)
         return m;
     }
     const rs_progress p = rs_progress_of(st);
+    if (st->fx)
+        return mark_at(st, c, st->last.phase, p.x, p.y); /* what the last sub-step ran */
     const rs_phase ph = p.written ? RS_PHASE_WRITE : p.chosen ? RS_PHASE_CHOOSE
                         : p.tested > 0 ? RS_PHASE_TEST : RS_PHASE_BUILD_V;
     return mark_at(st, c, ph, p.x, p.y);
@@ -246,6 +330,7 @@ int rs_code_current_line(const rs_stepper *st, rs_lang lang)
         return -1;
     rs_code c;
     rs_code_listing(st->cam.reading, lang, &c);
+    rs_code_listing_effects(&st->scene->effects, &c);
     return rs_code_current(st, &c).line;
 }
 
@@ -340,11 +425,20 @@ static void next_words(const rs_stepper *st, const rs_view *v, char *buf, size_t
     }
     switch (st->phase) {
     case RS_PHASE_BUILD_V: what = RS_TR(v, "build V"); break;
-    case RS_PHASE_TEST:
-        snprintf(tmp, sizeof tmp, RS_TR(v, "intersec(V) with object %d (%s)"),
-                 st->k, RS_TR(v, rs_kind_name(st->scene->objects[st->k].kind)));
+    case RS_PHASE_TEST: {
+        /* with effects, the ray being followed may be a secondary one */
+        const rs_ray_frame *f = rs_stepper_ray(st);
+        const int k = f ? f->k : st->k;
+        if (f && f->kind != RS_RAY_PRIMARY)
+            snprintf(tmp, sizeof tmp, RS_TR(v, "%s ray: intersec with object %d (%s)"),
+                     RS_TR(v, rs_ray_kind_name(f->kind)), k,
+                     RS_TR(v, rs_kind_name(st->scene->objects[k].kind)));
+        else
+            snprintf(tmp, sizeof tmp, RS_TR(v, "intersec(V) with object %d (%s)"), k,
+                     RS_TR(v, rs_kind_name(st->scene->objects[k].kind)));
         what = tmp;
         break;
+    }
     case RS_PHASE_CHOOSE: what = RS_TR(v, "choose the nearest hit"); break;
     case RS_PHASE_WRITE: what = "putpixel(x,y,cor)"; break;
     case RS_PHASE_LIGHT:
@@ -367,6 +461,8 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
     const rs_stepper *st = v->st;
     rs_code c;
     rs_code_listing(st ? st->cam.reading : rs_reading_fixed(), v->lang, &c);
+    if (st)
+        rs_code_listing_effects(&st->scene->effects, &c);
     rs_rect in = rs_panel_frame(cr, r, v, reading_title(&c, st ? st->cam.reading : rs_reading_fixed(), v));
     cairo_save(cr);
     cairo_rectangle(cr, in.x, in.y, in.w, in.h);
