@@ -62,6 +62,20 @@ int rs_image_place(const rs_view *v, rs_rect panel, rs_rect *pic, double *cell);
  * there is no stepper to show. */
 int rs_schematic_proj(const rs_view *v, rs_rect panel, rs_proj *p);
 
+/* Where one label of the schematic went: its box (x, y, w, h) and markup. */
+#define RS_SCHEMATIC_MAX_LABELS 48
+typedef struct rs_label_box {
+    double x, y, w, h;
+    char text[32];
+    int priority; /* higher: placed first, dropped last */
+} rs_label_box;
+
+/* Draws the schematic as rs_draw_schematic does and reports where its
+ * labels went (up to max boxes into out). Returns the labels placed: the
+ * boxes lie inside the panel's content and no two overlap; labels with no
+ * room left are dropped, the least important first. */
+int rs_schematic_labels(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int max);
+
 /* ---- code panel (panel_code.c) -------------------------------------------- */
 #define RS_CODE_MAX_LINES 24
 

@@ -36,6 +36,17 @@ typedef struct fig {
     double lw;     /* base line width */
     double extent; /* radius of the fitted figure, scene units */
     vec3 centre;   /* its centre */
+    int have_x;    /* 1 when the current ray has a hit, at xhit */
+    vec3 xhit;
+    int nlab;      /* labels asked for so far, placed together at the end */
+    struct lab {
+        pt q, from;      /* the point named, and the point the label is pushed away from */
+        rs_role role;
+        char markup[96];
+        int prio;        /* higher is placed first, and dropped last */
+        double size;     /* times em */
+        int tag;         /* 1: an object's number, on a plain box */
+    } lab[RS_SCHEMATIC_MAX_LABELS];
 } fig;
 
 static pt at(const fig *f, vec3 q)
@@ -151,20 +162,109 @@ static void arrow(cairo_t *cr, pt a, pt b, double head)
     cairo_restore(cr);
 }
 
-/* A label near panel point q, pushed away from `from` so it does not sit on
- * the line it names. */
-static void label(cairo_t *cr, const fig *f, pt q, pt from, rs_role role, const char *markup)
+/* Asks for a label naming panel point q, preferably on the side away from
+ * `from` (so it does not sit on the line it names), with priority prio;
+ * labels are placed together once everything is drawn (place_labels). */
+static void label(cairo_t *cr, fig *f, pt q, pt from, rs_role role, const char *markup)
 {
-    double dx = q.x - from.x, dy = q.y - from.y, len = hypot(dx, dy);
-    if (len < 1e-6) {
-        dx = 1;
-        dy = -1;
-        len = sqrt(2);
+    (void)cr;
+    static const struct { const char *name; int prio; } prios[] = {
+        {"<b>Po</b>", 12}, {"<b>V</b>", 11}, {"<b>X</b>", 10}, {"<b>X</b>?", 10}, {"<b>Pa</b>", 9},
+        {"<b>VV</b>", 8}, {"<b>N" "\xE2\x83\x97" "</b>", 7}, {"<b>DXTF", 6}, {"<b>DYTF", 6},
+        {"<b>UP</b>", 5}, {"<b>VV0</b>", 4}, {"<b>VV1</b>", 4},
+    };
+    if (f->nlab >= RS_SCHEMATIC_MAX_LABELS)
+        return;
+    struct lab *l = &f->lab[f->nlab++];
+    l->q = q;
+    l->from = from;
+    l->role = role;
+    l->size = 1;
+    l->tag = 0;
+    l->prio = 1;
+    for (size_t i = 0; i < sizeof prios / sizeof prios[0]; i++)
+        if (strncmp(markup, prios[i].name, strlen(prios[i].name)) == 0)
+            l->prio = prios[i].prio;
+    snprintf(l->markup, sizeof l->markup, "%s", markup);
+}
+
+/* 1 if boxes a and b (x, y, w, h) overlap. */
+static int overlap(const rs_label_box *a, const rs_label_box *b)
+{
+    return a->x < b->x + b->w && b->x < a->x + a->w && a->y < b->y + b->h && b->y < a->y + a->h;
+}
+
+/* Places the labels asked for: the most important first, each at the first
+ * of 16 candidate places around its point (two rings of eight directions,
+ * starting with the one away from `from`) where its box lies inside the
+ * panel and meets no label placed before; a label placed on the outer ring
+ * gets a leader line to its point; a label with no free place is dropped,
+ * so the least important go first. Draws them, and returns the boxes in out
+ * (up to max) for tests. */
+static int place_labels(cairo_t *cr, fig *f, rs_label_box *out, int max)
+{
+    int order[RS_SCHEMATIC_MAX_LABELS];
+    for (int i = 0; i < f->nlab; i++)
+        order[i] = i;
+    for (int i = 1; i < f->nlab; i++) /* by priority, stable */
+        for (int j = i; j > 0 && f->lab[order[j]].prio > f->lab[order[j - 1]].prio; j--) {
+            int tmp = order[j];
+            order[j] = order[j - 1];
+            order[j - 1] = tmp;
+        }
+    rs_label_box placed[RS_SCHEMATIC_MAX_LABELS];
+    int np = 0;
+    const double pad = f->em * 0.2;
+    for (int oi = 0; oi < f->nlab; oi++) {
+        struct lab *l = &f->lab[order[oi]];
+        const double px = f->em * l->size;
+        double w, h;
+        rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, l->markup, 1), &w, &h);
+        w += 2 * pad;
+        double dx = l->q.x - l->from.x, dy = l->q.y - l->from.y, len = hypot(dx, dy);
+        if (len < 1e-6)
+            dx = 1, dy = -1, len = sqrt(2);
+        const double a0 = atan2(dy / len, dx / len);
+        int done = 0;
+        for (int ring = 0; ring < 3 && !done; ring++)
+            for (int k = 0; k < 8 && !done; k++) {
+                /* away from `from` first, then alternately either side of it */
+                const int turn = (k + 1) / 2 * (k % 2 ? 1 : -1);
+                const double a = a0 + turn * RS_DRAW_PI / 4;
+                const double off = (l->tag ? f->em * 0.5 : f->em * 0.95) * (1 + ring * 1.1);
+                /* the box's centre: far enough that its edge, not its centre, is `off` away */
+                const double cx = l->q.x + cos(a) * (off + w * 0.5 * fabs(cos(a)) * (ring > 0));
+                const double cy = l->q.y + sin(a) * (off + h * 0.5 * fabs(sin(a)) * (ring > 0));
+                rs_label_box b = {cx - w / 2, cy - h / 2, w, h, "", l->prio};
+                if (b.x < f->in.x || b.y < f->in.y || b.x + b.w > f->in.x + f->in.w ||
+                    b.y + b.h > f->in.y + f->in.h)
+                    continue;
+                int free = 1;
+                for (int j = 0; j < np && free; j++)
+                    free = !overlap(&b, &placed[j]);
+                if (!free)
+                    continue;
+                snprintf(b.text, sizeof b.text, "%s", l->markup);
+                placed[np++] = b;
+                done = 1;
+                if (ring > 0) { /* a leader line from the point to the box */
+                    rs_theme_rgba(cr, f->t->muted, 0.9);
+                    cairo_set_line_width(cr, fmax(1, f->lw * 0.6));
+                    cairo_set_dash(cr, NULL, 0, 0);
+                    const double ex = fmax(b.x, fmin(l->q.x, b.x + b.w)), ey = fmax(b.y, fmin(l->q.y, b.y + b.h));
+                    cairo_move_to(cr, l->q.x, l->q.y);
+                    cairo_line_to(cr, ex, ey);
+                    cairo_stroke(cr);
+                }
+                const uint32_t col = l->tag ? f->t->fg
+                                   : f->t->role_labels && l->role != RS_ROLE_OBJECT ? f->t->role[l->role].rgb
+                                                                                      : f->t->fg;
+                rs_text_label(cr, RS_FONT_SANS, px, cx, cy, col, f->t->panel, l->tag ? 0.6 : 0.78, l->markup);
+            }
     }
-    double off = f->em * 0.95;
-    uint32_t col = f->t->role_labels && role != RS_ROLE_OBJECT ? f->t->role[role].rgb : f->t->fg;
-    rs_text_label(cr, RS_FONT_SANS, f->em, q.x + dx / len * off, q.y + dy / len * off, col, f->t->panel, 0.78,
-                  markup);
+    for (int i = 0; i < np && i < max && out; i++)
+        out[i] = placed[i];
+    return np;
 }
 
 static void dot(cairo_t *cr, pt q, double r)
@@ -213,6 +313,12 @@ static void draw_plane(cairo_t *cr, const fig *f, const rs_object *o)
     vec3 a = v3_norm(v3_cross(N, r_fabs(N.x) < 0.9 ? v3(1, 0, 0) : v3(0, 0, 1)));
     vec3 b = v3_cross(N, a);
     real h = (real)f->extent * 0.8;
+    /* a hit far out on the plane lies on the patch, not in the air beyond it */
+    if (f->have_x && r_fabs(v3_dot(v3_sub(f->xhit, Q), N)) < (real)1e-6 * (real)(1 + f->extent)) {
+        const vec3 d = v3_sub(f->xhit, C);
+        const real far = rs_rmax(r_fabs(v3_dot(d, a)), r_fabs(v3_dot(d, b))) * (real)1.1;
+        h = rs_rmin(rs_rmax(h, far), (real)f->extent * 6);
+    }
     vec3 q[4] = {v3_add(C, v3_add(v3_scale(a, -h), v3_scale(b, -h))),
                  v3_add(C, v3_add(v3_scale(a, h), v3_scale(b, -h))),
                  v3_add(C, v3_add(v3_scale(a, h), v3_scale(b, h))),
@@ -389,19 +495,86 @@ static void draw_objects(cairo_t *cr, const fig *f, int behind)
     }
 }
 
-static void label_objects(cairo_t *cr, const fig *f)
+/* Each object's number, the least important labels, above its anchor. */
+static void label_objects(cairo_t *cr, fig *f)
 {
     const rs_scene *s = f->st->scene;
     char m[64];
-    for (int k = 0; k < s->nobjects; k++) {
+    for (int k = 0; k < s->nobjects && f->nlab < RS_SCHEMATIC_MAX_LABELS; k++) {
         const rs_object *o = &s->objects[k];
         if (o->kind == RS_PLANE)
             continue;
         pt q = at(f, object_anchor(o));
         snprintf(m, sizeof m, "%d", k);
-        rs_text_label(cr, RS_FONT_SANS, f->em * 0.8, q.x, q.y - f->em * 0.5, f->t->fg, f->t->panel, 0.6, m);
+        label(cr, f, q, (pt){q.x, q.y + 1}, RS_ROLE_OBJECT, m);
+        f->lab[f->nlab - 1].tag = 1;
+        f->lab[f->nlab - 1].size = 0.8;
+        f->lab[f->nlab - 1].prio = 0;
     }
 }
+
+/* ---- what hides what ------------------------------------------------------------------ */
+
+/* 1 if scene point q is hidden from the viewer by a sphere (the one kind the
+ * schematic fills opaquely): q's projection falls on the sphere's disc and q
+ * lies behind the sphere's near surface there. */
+static int hidden(const fig *f, vec3 q)
+{
+    const rs_scene *s = f->st->scene;
+    const pt p = at(f, q);
+    const double dq = rs_proj_depth(&f->p, q);
+    for (int k = 0; k < s->nobjects; k++) {
+        const rs_object *o = &s->objects[k];
+        if (o->kind != RS_SPHERE)
+            continue;
+        const pt c = at(f, o->u.sphere.center);
+        const double r = (double)o->u.sphere.radius * f->p.scale, d = hypot(p.x - c.x, p.y - c.y);
+        if (d >= r * 0.999)
+            continue;
+        const double front = rs_proj_depth(&f->p, o->u.sphere.center) - sqrt(r * r - d * d) / f->p.scale;
+        if (dq > front + 1e-9 * (1 + fabs(front)))
+            return 1;
+    }
+    return 0;
+}
+
+/* The segment from scene point a to b, solid where it is seen and dashed
+ * where a sphere hides it, in pieces. The caller sets the colour and width. */
+static void seen_segment(cairo_t *cr, const fig *f, vec3 a, vec3 b)
+{
+    enum { PIECES = 40 };
+    const double dash[2] = {f->lw * 2.5, f->lw * 2.5};
+    int i = 0;
+    while (i < PIECES) {
+        const int hid = hidden(f, v3_add(a, v3_scale(v3_sub(b, a), (real)((i + 0.5) / PIECES))));
+        int j = i + 1;
+        while (j < PIECES && hidden(f, v3_add(a, v3_scale(v3_sub(b, a), (real)((j + 0.5) / PIECES)))) == hid)
+            j++;
+        const pt p = at(f, v3_add(a, v3_scale(v3_sub(b, a), (real)((double)i / PIECES))));
+        const pt q = at(f, v3_add(a, v3_scale(v3_sub(b, a), (real)((double)j / PIECES))));
+        cairo_set_dash(cr, hid ? dash : NULL, hid ? 2 : 0, 0);
+        cairo_move_to(cr, p.x, p.y);
+        cairo_line_to(cr, q.x, q.y);
+        cairo_stroke(cr);
+        i = j;
+    }
+    cairo_set_dash(cr, NULL, 0, 0);
+}
+
+/* Where the segment from panel point a (inside r) to b (outside) leaves r. */
+static pt exit_point(pt a, pt b, rs_rect r)
+{
+    double t = 1;
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    if (dx > 0) t = fmin(t, (r.x + r.w - a.x) / dx);
+    if (dx < 0) t = fmin(t, (r.x - a.x) / dx);
+    if (dy > 0) t = fmin(t, (r.y + r.h - a.y) / dy);
+    if (dy < 0) t = fmin(t, (r.y - a.y) / dy);
+    t = fmax(0, t);
+    return (pt){a.x + dx * t, a.y + dy * t};
+}
+
+static int inside(pt q, rs_rect r) { return q.x >= r.x && q.y >= r.y && q.x <= r.x + r.w && q.y <= r.y + r.h; }
 
 /* ---- the virtual screen ----------------------------------------------------------------- */
 
@@ -527,7 +700,7 @@ static double magnify(double len, double want)
  * with its name and the magnification. The factor is chosen from d's true
  * length, not its projection, so a vector seen end-on stays short rather than
  * being stretched a billion times. */
-static void vector_at(cairo_t *cr, const fig *f, vec3 from, vec3 d, rs_role role, const char *nm)
+static void vector_at(cairo_t *cr, fig *f, vec3 from, vec3 d, rs_role role, const char *nm)
 {
     pt a = at(f, from), b;
     double k = magnify((double)v3_len(d) * f->p.scale, f->em * 2.6);
@@ -542,14 +715,15 @@ static void vector_at(cairo_t *cr, const fig *f, vec3 from, vec3 d, rs_role role
     label(cr, f, b, a, role, m);
 }
 
-void rs_draw_schematic(cairo_t *cr, rs_rect r, const rs_view *v)
+/* Draws the schematic into panel r; its labels' boxes go to out (up to max). */
+static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int max)
 {
-    fig f;
+    static fig f; /* large; drawing is single-threaded per process */
     memset(&f, 0, sizeof f);
     f.t = rs_theme_get(v->theme);
     f.in = rs_panel_frame(cr, r, v, RS_TR(v, "Observer, virtual screen and objects"));
     if (!rs_schematic_proj(v, r, &f.p))
-        return;
+        return 0;
     f.st = v->st;
     f.c = &v->st->cam;
     f.em = rs_text_em(r, v) * 0.8;
@@ -577,6 +751,13 @@ void rs_draw_schematic(cairo_t *cr, rs_rect r, const rs_view *v)
     const rs_camera *c = f.c;
     const vec3 Po = c->d.Po;
     rs_progress pr = rs_progress_of(f.st);
+    if (pr.built && pr.x >= 0) {
+        const int h = pr.chosen ? f.st->winner : f.st->best;
+        if (h >= 0) {
+            f.have_x = 1;
+            f.xhit = v3_at(Po, f.st->V, pr.chosen ? f.st->trace[h].s : f.st->best_hit.s);
+        }
+    }
     draw_objects(cr, &f, 1);
     draw_screen(cr, &f, pr.x, pr.y, v);
     draw_objects(cr, &f, 0);
@@ -610,22 +791,47 @@ void rs_draw_schematic(cairo_t *cr, rs_rect r, const rs_view *v)
         } else {
             rs_theme_stroke_style(cr, f.t, RS_ROLE_MISS, f.lw * 0.8);
         }
-        cairo_move_to(cr, ps.x, ps.y);
-        cairo_line_to(cr, pe.x, pe.y);
-        cairo_stroke(cr);
+        if (hit >= 0)
+            seen_segment(cr, &f, v3_add(Po, V), v3_at(Po, V, s_end)); /* dashed behind spheres */
+        else {
+            cairo_move_to(cr, ps.x, ps.y);
+            cairo_line_to(cr, pe.x, pe.y);
+            cairo_stroke(cr);
+        }
         rs_theme_stroke_style(cr, f.t, RS_ROLE_CURRENT, f.lw);
         arrow(cr, po, ps, f.em * 0.7);
-        if (hit >= 0) {
+        if (hit >= 0 && !inside(pe, f.in)) {
+            /* the hit lies outside the view: an arrowhead where the ray leaves it, and a label that says so */
+            const pt e = exit_point(ps, pe, f.in);
+            const double d = hypot(pe.x - ps.x, pe.y - ps.y);
+            const pt back = {e.x - (pe.x - ps.x) / d * f.em * 1.2, e.y - (pe.y - ps.y) / d * f.em * 1.2};
+            rs_theme_stroke_style(cr, f.t, RS_ROLE_CURRENT, f.lw);
+            arrow(cr, back, e, f.em * 0.8);
+            label(cr, &f, back, e, RS_ROLE_CURRENT, RS_TR(v, "<b>X</b> off view"));
+        } else if (hit >= 0) {
             vec3 X = v3_at(Po, V, s_end);
             vec3 N = pr.chosen ? f.st->trace[hit].normal : f.st->best_hit.normal;
+            const int hid = hidden(&f, X);
             pt px = at(&f, X);
             rs_theme_stroke_style(cr, f.t, RS_ROLE_NORMAL, f.lw);
             pt pn = at(&f, v3_add(X, v3_scale(N, (real)(f.extent * 0.18))));
+            if (hid) {
+                const double dash[2] = {f.lw * 2, f.lw * 2};
+                cairo_set_dash(cr, dash, 2, 0);
+            }
             arrow(cr, px, pn, f.em * 0.55);
+            cairo_set_dash(cr, NULL, 0, 0);
             rs_theme_rgb(cr, f.t->role[RS_ROLE_CURRENT].rgb);
-            dot(cr, px, f.em * 0.28);
-            rs_theme_rgb(cr, f.t->panel);
-            dot(cr, px, f.em * 0.12);
+            if (hid) { /* hidden behind a sphere: a ring, not a dot */
+                cairo_new_sub_path(cr);
+                cairo_arc(cr, px.x, px.y, f.em * 0.28, 0, 2 * RS_DRAW_PI);
+                cairo_set_line_width(cr, f.lw);
+                cairo_stroke(cr);
+            } else {
+                dot(cr, px, f.em * 0.28);
+                rs_theme_rgb(cr, f.t->panel);
+                dot(cr, px, f.em * 0.12);
+            }
             label(cr, &f, pn, px, RS_ROLE_NORMAL, "<b>N" "\xE2\x83\x97" "</b>");
             label(cr, &f, px, pn, RS_ROLE_CURRENT, pr.chosen ? "<b>X</b>" : "<b>X</b>?");
         }
@@ -650,5 +856,14 @@ void rs_draw_schematic(cairo_t *cr, rs_rect r, const rs_view *v)
     label(cr, &f, p1, po, RS_ROLE_CORNER, "<b>VV1</b>");
     label(cr, &f, p0, po, RS_ROLE_CORNER, "<b>VV0</b>");
     label(cr, &f, at(&f, v3_add(Po, up)), po, RS_ROLE_UP, "<b>UP</b>");
+    const int placed = place_labels(cr, &f, out, max);
     cairo_restore(cr);
+    return placed;
+}
+
+void rs_draw_schematic(cairo_t *cr, rs_rect r, const rs_view *v) { draw(cr, r, v, NULL, 0); }
+
+int rs_schematic_labels(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int max)
+{
+    return draw(cr, r, v, out, max);
 }

@@ -11,6 +11,7 @@
  * straight up the panel from Po, 10.7703·scale away.
  */
 #include <math.h>
+#include <string.h>
 
 #include <criterion/criterion.h>
 
@@ -125,4 +126,91 @@ Test(schematic, edge_on_screen_draws_cleanly)
         cairo_destroy(cr);
         cairo_surface_destroy(sf);
     }
+}
+
+/* The labels of the schematic at `pixel` of the 320 × 240 lecture scene,
+ * for every preset view and three panel sizes: every box inside the panel's
+ * content, no two overlapping, Po and V always among them. Returns the
+ * labels of the last drawing in *out. */
+static int labels_fit(int px, int py, rs_label_box *out)
+{
+    rs_scene scene;
+    rs_stepper st;
+    rs_error e;
+    cr_assert_eq(rs_scene_load(&scene, "scenes/lecture.scene", &e), RS_OK);
+    cr_assert_eq(rs_stepper_init(&st, &scene, rs_reading_fixed(), RS_FORMULA_STABLE, &e), RS_OK);
+    rs_stepper_seek(&st, rs_stepper_pixel_end(&st, px, py));
+    static const rs_rect panels[] = {{0, 0, 340, 360}, {0, 0, 426, 333}, {0, 0, 1900, 1000}};
+    int n = 0;
+    for (int preset = 0; preset < RS_PRESET_COUNT; preset++)
+        for (size_t k = 0; k < sizeof panels / sizeof panels[0]; k++) {
+            rs_view v;
+            rs_view_init(&v);
+            v.st = &st;
+            rs_view_preset(&v, preset);
+            const rs_rect r = panels[k];
+            cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)r.w, (int)r.h);
+            cairo_t *cr = cairo_create(sf);
+            n = rs_schematic_labels(cr, r, &v, out, RS_SCHEMATIC_MAX_LABELS);
+            cairo_destroy(cr);
+            cairo_surface_destroy(sf);
+            const rs_rect in = rs_panel_content(r, &v);
+            int po = 0, vv = 0;
+            for (int i = 0; i < n; i++) {
+                const rs_label_box *b = &out[i];
+                cr_expect(b->x >= in.x && b->y >= in.y && b->x + b->w <= in.x + in.w && b->y + b->h <= in.y + in.h,
+                          "preset %d, %gx%g: label %s at (%.1f, %.1f) %.1fx%.1f leaves the panel", preset, r.w,
+                          r.h, b->text, b->x, b->y, b->w, b->h);
+                for (int j = 0; j < i; j++)
+                    cr_expect(!(b->x < out[j].x + out[j].w && out[j].x < b->x + b->w && b->y < out[j].y + out[j].h &&
+                                out[j].y < b->y + b->h),
+                              "preset %d, %gx%g: labels %s and %s overlap", preset, r.w, r.h, b->text, out[j].text);
+                po |= strcmp(b->text, "<b>Po</b>") == 0;
+                vv |= strcmp(b->text, "<b>V</b>") == 0;
+            }
+            cr_expect(po && vv, "preset %d, %gx%g: Po and V are labelled", preset, r.w, r.h);
+            cr_expect_gt(n, 8, "most labels find room");
+        }
+    rs_stepper_free(&st);
+    rs_scene_free(&scene);
+    return n;
+}
+
+/* The pixel of the bug report: UP, DXTF, VV, the tags and the hit's N, V and
+ * X all crowd the green sphere. */
+Test(schematic, labels_never_overlap_and_stay_inside)
+{
+    rs_label_box b[RS_SCHEMATIC_MAX_LABELS];
+    labels_fit(159, 120, b);
+    labels_fit(0, 0, b);
+    labels_fit(319, 239, b);
+}
+
+/* A ground hit far to the left lies outside the default view: the ray is
+ * marked where it leaves the panel, and the label says so. */
+Test(schematic, a_hit_out_of_view_is_marked)
+{
+    rs_label_box b[RS_SCHEMATIC_MAX_LABELS];
+    const int n = labels_fit(5, 125, b); /* the last drawing: the whole window at 1900x1000, top view */
+    (void)n;
+    rs_scene scene;
+    rs_stepper st;
+    rs_error e;
+    cr_assert_eq(rs_scene_load(&scene, "scenes/lecture.scene", &e), RS_OK);
+    cr_assert_eq(rs_stepper_init(&st, &scene, rs_reading_fixed(), RS_FORMULA_STABLE, &e), RS_OK);
+    rs_stepper_seek(&st, rs_stepper_pixel_end(&st, 5, 125));
+    rs_view v;
+    rs_view_init(&v);
+    v.st = &st;
+    cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 426, 333);
+    cairo_t *cr = cairo_create(sf);
+    const int m = rs_schematic_labels(cr, (rs_rect){0, 0, 426, 333}, &v, b, RS_SCHEMATIC_MAX_LABELS);
+    cairo_destroy(cr);
+    cairo_surface_destroy(sf);
+    int off = 0;
+    for (int i = 0; i < m; i++)
+        off |= strstr(b[i].text, "off view") != NULL;
+    cr_expect(off, "the hit is marked off view");
+    rs_stepper_free(&st);
+    rs_scene_free(&scene);
 }
