@@ -452,14 +452,16 @@ void rs_draw_window(cairo_t *cr, double w, double h, const rs_view *v)
         [RS_PANEL_EQUATIONS] = rs_draw_equations,
         [RS_PANEL_STATUS] = rs_draw_status,
     };
+    const double ph = h - rs_narration_height(cr, w, h, v); /* the panels' height */
     for (int p = 0; p < RS_PANEL_COUNT; p++) {
-        const rs_rect r = rs_layout_view_panel(v, w, h, p);
+        const rs_rect r = rs_layout_view_panel(v, w, ph, p);
         if (r.w <= 0 || r.h <= 0)
             continue;
         cairo_save(cr);
         draw[p](cr, r, v);
         cairo_restore(cr);
     }
+    rs_draw_narration(cr, w, h, v);
     if (v->confirm_quit)
         rs_draw_ask(cr, (rs_rect){0, 0, w, h}, v,
                     RS_TR(v, "Quit raystep? Esc again quits; any other key stays."));
