@@ -1,6 +1,7 @@
 # raystep — the ray-casting lecture as a step-by-step visual debugger.
 #
 # Targets: all (default) run test bench install uninstall deb clean check-layers deps pot
+#          fuzz fuzz-save
 # Settings come first; every library is found with pkg-config; missing Debian
 # packages are installed by `make deps`, which every other target runs first.
 
@@ -51,6 +52,12 @@ TEST_BIN  := $(TEST_SRC:%.c=$(BUILD)/%)
 BENCH_SRC := $(wildcard tests/*/bench_*.c)
 BENCH_BIN := $(BENCH_SRC:%.c=$(BUILD)/%)
 BIN       := $(BUILD)/raystep
+# Fuzz targets (tests/fuzz/fuzz_NAME.c): gcc-built replays of their saved
+# inputs run in `make test`; `make fuzz` builds them with libFuzzer (FUZZER=1).
+FUZZ_TARGETS := scene options cli
+FUZZ_BIN  := $(FUZZ_TARGETS:%=$(BUILD)/tests/fuzz/fuzz-%)
+FUZZ_SECONDS ?= 60
+FUZZ_CC   ?= clang-14
 # Message catalogues: one po/LL.po per language, compiled where the program
 # finds them from the build tree (build/locale, beside build/raystep).
 PO_SRC    := $(wildcard po/*.po)
@@ -63,7 +70,7 @@ XGETTEXT  := xgettext --from-code=UTF-8 --language=C --add-comments=TRANSLATORS:
              --package-name=raystep --package-version=$(VERSION) --sort-by-file \
              --no-wrap $(XGETTEXT_KEYS)
 
-.PHONY: all run test bench install uninstall deb clean check-layers deps pot
+.PHONY: all run test bench install uninstall deb clean check-layers deps pot fuzz fuzz-save
 all: deps $(BIN) $(MO)
 
 # ---- set-up -----------------------------------------------------------------
@@ -116,6 +123,55 @@ $(BUILD)/tests/%: tests/%.c $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) \
 	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(CR_LIBS) -lm
 
+# A fuzz target with replay.c's main, or with libFuzzer's under FUZZER=1.
+ifeq ($(strip $(FUZZER)),1)
+FUZZ_MAIN :=
+FUZZ_LINK := -fsanitize=fuzzer
+else
+FUZZ_MAIN := tests/fuzz/replay.c
+FUZZ_LINK :=
+endif
+$(BUILD)/tests/fuzz/fuzz-scene $(BUILD)/tests/fuzz/fuzz-options: $(BUILD)/tests/fuzz/fuzz-%: \
+  tests/fuzz/fuzz_%.c $(FUZZ_MAIN) $(BUILD)/libraystep-core.a
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -Itests $< $(FUZZ_MAIN) -o $@ $(LDFLAGS) $(FUZZ_LINK) $(BUILD)/libraystep-core.a -lm
+
+# The command line target runs main() itself, built under another name.
+$(BUILD)/tests/fuzz/main.o: src/front/main.c
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -Dmain=rs_main -c $< -o $@
+
+$(BUILD)/tests/fuzz/fuzz-cli: tests/fuzz/fuzz_cli.c $(FUZZ_MAIN) $(BUILD)/tests/fuzz/main.o \
+  $(filter-out %/main.o,$(FRONT_OBJ)) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a
+	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -Itests $< $(FUZZ_MAIN) -o $@ $(LDFLAGS) $(FUZZ_LINK) \
+	  $(BUILD)/tests/fuzz/main.o $(filter-out %/main.o,$(FRONT_OBJ)) \
+	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) -lm
+
+# make fuzz FUZZ_SECONDS=N: each target for N seconds with libFuzzer, from its
+# saved corpus and dictionary; new inputs go to build-fuzz/corpus/, findings
+# to build-fuzz/crashes/ (fixed ones are kept in tests/fuzz/crashes/).
+# make fuzz-save merges what the runs found into the saved corpus.
+FUZZ_MAKE = $(MAKE) --no-print-directory BUILD=build-fuzz FUZZER=1 CC=$(FUZZ_CC) \
+            CFLAGS="-O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
+            LDFLAGS="-fsanitize=address,undefined"
+fuzz: deps
+	@$(FUZZ_MAKE) $(FUZZ_TARGETS:%=build-fuzz/tests/fuzz/fuzz-%)
+	@mkdir -p build-fuzz/crashes; fail=0; for t in $(FUZZ_TARGETS); do \
+	  mkdir -p build-fuzz/corpus/$$t; echo "fuzz $$t: $(FUZZ_SECONDS) s"; \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/fuzz/lsan-fuzz.supp:print_suppressions=0 \
+	  build-fuzz/tests/fuzz/fuzz-$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=1024 \
+	    -max_len=4096 -close_fd_mask=3 -print_final_stats=1 -dict=$(CURDIR)/tests/fuzz/$$t.dict \
+	    -artifact_prefix=$(CURDIR)/build-fuzz/crashes/$$t- \
+	    $(CURDIR)/build-fuzz/corpus/$$t $(CURDIR)/tests/fuzz/$$t \
+	    >build-fuzz/fuzz-$$t.log 2>&1 || fail=1; \
+	  grep -E '^stat::number_of_executed_units|^stat::new_units_added|^==[0-9]+==ERROR|^SUMMARY' build-fuzz/fuzz-$$t.log; \
+	done; ls build-fuzz/crashes; exit $$fail
+
+fuzz-save:
+	@for t in $(FUZZ_TARGETS); do \
+	  build-fuzz/tests/fuzz/fuzz-$$t -merge=1 -close_fd_mask=3 $(CURDIR)/tests/fuzz/$$t \
+	    $(CURDIR)/build-fuzz/corpus/$$t || exit 1; done
+
 # ---- messages ---------------------------------------------------------------
 # po/raystep.pot is extracted from the sources (make pot); po/README.md says
 # how to write a message and how to add a language.
@@ -130,7 +186,7 @@ $(BUILD)/locale/%/LC_MESSAGES/raystep.mo: po/%.po
 run: all
 	@sh tests/run-window.sh $(BIN) $(SCENE)
 
-test: deps $(BIN) $(MO) $(TEST_BIN) check-layers
+test: deps $(BIN) $(MO) $(TEST_BIN) $(FUZZ_BIN) check-layers
 	@RAYSTEP=$(BIN) BUILD=$(BUILD) XGETTEXT="$(XGETTEXT)" sh tests/run.sh $(TEST_BIN)
 
 bench: all $(BENCH_BIN)
@@ -191,6 +247,6 @@ deb: deps
 	dpkg-deb --root-owner-group --build build-deb/stage $(DEB_FILE)
 
 clean:
-	rm -rf build build-san build-deb
+	rm -rf build build-san build-deb build-fuzz
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

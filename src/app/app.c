@@ -23,9 +23,11 @@
 
 #include "app/keys.h"
 #include "app/save.h"
+#include "app/watch.h"
 #include "app/window.h"
 #include "core/debugger.h"
 #include "core/scene.h"
+#include "core/utf8.h"
 #include "draw/layout.h"
 #include "draw/view.h"
 
@@ -37,6 +39,7 @@
 #define FULL_SLICE_MS 12.0 /* time a full-speed run takes per frame, leaving some for drawing */
 #define FULL_CHUNK_S 2e-4  /* host seconds per slice: RS_DBG_SPEED_FULL·2e-4 = 20000 sub-steps */
 #define PI 3.14159265358979323846
+#define WATCH_MS 100       /* longest idle sleep while the scene file is watched: a save shows this soon */
 
 /* What the command line asked for. */
 typedef struct app_opts {
@@ -69,6 +72,8 @@ struct rs_app {
     char said[160];  /* what the last breakpoint action did, until the next action */
     char told[640];  /* what the last export wrote, or why not, until the next action */
     long long mark;  /* position marked for a range export (Ctrl+M), −1 if none */
+    rs_watch watch;  /* the scene file's folder: a save reloads the scene */
+    char reload_error[640]; /* why the file as saved is not shown, until a save fixes it */
 };
 
 static double ms_since(Uint64 t0)
@@ -304,7 +309,9 @@ static void update_note(rs_app *a)
     char *b = a->note;
     const size_t n = sizeof a->note;
     int k = d->stop_object;
-    if (a->error[0]) {
+    if (a->reload_error[0]) {
+        snprintf(b, n, "%s", a->reload_error);
+    } else if (a->error[0]) {
         snprintf(b, n, "%s", a->error);
     } else if (a->said[0]) {
         snprintf(b, n, "%s", a->said);
@@ -585,6 +592,87 @@ static void handle(rs_app *a, const SDL_Event *ev)
     }
 }
 
+/* ---- live reload ---------------------------------------------------------------- */
+
+/* The pixel and the sub-step within it of a debugger, so that a reloaded
+ * scene opens where the old one was. */
+typedef struct place {
+    int x, y;         /* pixel of the last sub-step executed; x < 0 at position 0 */
+    long long within; /* sub-steps of that pixel executed */
+} place;
+
+static place place_of(const rs_stepper *st)
+{
+    place p = {-1, -1, 0};
+    rs_stepper_current(st, &p.x, &p.y);
+    if (p.x >= 0)
+        p.within = st->pos - rs_stepper_pixel_begin(st, p.x, p.y);
+    return p;
+}
+
+/* The same place in another stepper: the same pixel (if the new screen has
+ * it) and as many of its sub-steps as it still has. */
+static void go_to_place(rs_stepper *st, place p)
+{
+    if (p.x < 0 || p.x >= st->cam.d.Tx || p.y >= st->cam.d.Ty)
+        return;
+    long long steps = rs_stepper_pixel_steps(st, p.x, p.y);
+    rs_stepper_seek(st, rs_stepper_pixel_begin(st, p.x, p.y) + (p.within < steps ? p.within : steps));
+}
+
+/* Reads the scene file again after a save. A scene that parses and builds a
+ * camera replaces the one shown, at the same pixel and sub-step, with the
+ * same reading, breakpoints, speed and view. One that does not leaves the
+ * last good scene on screen and its error (file:line:col: message) in the
+ * status bar until a later save is good. */
+static void reload(rs_app *a)
+{
+    rs_scene ns;
+    rs_error e;
+    a->dirty = 1;
+    rs_status st = rs_scene_load(&ns, a->o.scene, &e);
+    if (st == RS_OK) {
+        /* The old scene and debugger are kept aside until the new ones work. */
+        const rs_scene old_scene = a->scene;
+        const rs_debugger old = a->dbg;
+        const place at = place_of(&old.st);
+        a->scene = ns;
+        st = rs_debugger_init(&a->dbg, &a->scene, old.reading, old.formula, &e);
+        if (st != RS_OK) {
+            rs_scene_free(&a->scene);
+            a->scene = old_scene;
+            a->dbg = old;
+        } else {
+            rs_debugger *d = &a->dbg;
+            d->running = old.running;
+            d->animate = old.animate;
+            d->speed = old.speed;
+            d->npixel = old.npixel;
+            memcpy(d->pixel, old.pixel, sizeof d->pixel);
+            d->hit_mask = old.hit_mask;
+            d->on_edge = old.on_edge;
+            d->on_neg_root = old.on_neg_root;
+            d->on_nan = old.on_nan;
+            go_to_place(&d->st, at);
+            rs_debugger old_dbg = old;
+            rs_debugger_free(&old_dbg);
+            rs_scene old_s = old_scene;
+            rs_scene_free(&old_s);
+            if (a->mark > d->st.total)
+                a->mark = -1;
+            a->reload_error[0] = '\0';
+            return;
+        }
+    }
+    if (!e.file[0])
+        snprintf(e.file, sizeof e.file, "%s", a->o.scene);
+    char line[1024], shown[560];
+    rs_error_format_tr(&e, rs_tr, line, sizeof line);
+    rs_utf8_escape(line, strlen(line), shown, sizeof shown);
+    snprintf(a->reload_error, sizeof a->reload_error, RS_TR(&a->view, "%s (the last good scene is shown)"),
+             shown);
+}
+
 /* ---- frames ------------------------------------------------------------------- */
 
 /* Draws the window and presents it; with shot, also writes it as a PNG file. */
@@ -617,12 +705,14 @@ int rs_app_iterate(rs_app *a, int wait_ms)
                          (double)SDL_GetPerformanceFrequency();
     int wait = a->dirty || wait_ms == 0 ? 0
                : a->dbg.running         ? (int)(1e3 * (FRAME_S - since))
-               : wait_ms < 0            ? 500
+               : wait_ms < 0            ? (a->watch.fd >= 0 ? WATCH_MS : 500)
                                         : wait_ms;
     if (wait > 0 && SDL_WaitEventTimeout(&ev, wait))
         handle(a, &ev);
     while (!a->quit && SDL_PollEvent(&ev))
         handle(a, &ev);
+    if (rs_watch_saved(&a->watch))
+        reload(a);
     const Uint64 now = SDL_GetPerformanceCounter();
     if (a->dbg.running && !a->dbg.animate) {
         /* full speed: short slices until the frame's time is used, so that
@@ -708,6 +798,7 @@ int rs_app_open(rs_app **out, int argc, char **argv)
         fprintf(stderr, _("raystep: out of memory\n"));
         return 1;
     }
+    a->watch.fd = -1;
     int status = parse_opts(&a->o, argc, argv);
     if (status) {
         free(a);
@@ -769,6 +860,8 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     a->view.lang = a->o.lang >= 0 ? a->o.lang : rs_lang_current();
     rs_lang_set(a->view.lang);
     a->dirty = 1;
+    if (!a->o.screenshot && !a->o.bench)
+        rs_watch_open(&a->watch, a->o.scene); /* without it, no live reload, but a window */
     if ((status = apply_list(a, a->o.actions)) != 0) {
         rs_app_close(a);
         return status;
@@ -785,6 +878,7 @@ void rs_app_close(rs_app *a)
         rs_window_close(&a->win);
     if (SDL_WasInit(SDL_INIT_VIDEO))
         SDL_Quit();
+    rs_watch_close(&a->watch);
     rs_debugger_free(&a->dbg);
     rs_scene_free(&a->scene);
     free(a);

@@ -8,6 +8,7 @@
  */
 #include "lexer.h"
 #include "msg.h"
+#include "utf8.h"
 
 #include <limits.h>
 #include <locale.h>
@@ -121,11 +122,10 @@ void rs_lex_quote(const rs_word *w, char *buf, size_t n)
             k--; /* w->p[k] continues a character that started before the cut */
         cut = 1;
     }
-    size_t o = 0;
-    for (size_t i = 0; i < k && o + 1 < n; i++) {
-        unsigned char c = (unsigned char)w->p[i];
-        buf[o++] = (c < 0x20 || c == 0x7F) ? '?' : (char)c;
-    }
+    /* room for the three dots of a cut, which escapes may make too */
+    if (rs_utf8_escape(w->p, k, buf, n > 3 ? n - 3 : n) < k)
+        cut = 1;
+    size_t o = strlen(buf);
     for (int i = 0; cut && i < 3 && o + 1 < n; i++)
         buf[o++] = '.';
     buf[o] = '\0';

@@ -51,7 +51,8 @@ int rs_lex_word(rs_lexer *lx, rs_word *w);
 int rs_lex_is(const rs_word *w, const char *s);
 
 /* Writes w for a message: at most about 40 bytes (then "..."), each control
- * byte shown as '?', so a message stays one printable line. "the end of the
+ * byte and each byte that is not UTF-8 shown as "\xNN" (utf8.h), so a
+ * message stays one printable line of valid UTF-8. "the end of the
  * line" for a NULL word. */
 void rs_lex_quote(const rs_word *w, char *buf, size_t n);
 

@@ -10,6 +10,7 @@
 #include "options.h"
 
 #include "msg.h"
+#include "utf8.h"
 
 #include <stdio.h>
 #include <string.h>
@@ -27,6 +28,15 @@ rs_options rs_options_default(void)
     o.reading = rs_reading_fixed();
     o.formula = RS_FORMULA_STABLE;
     return o;
+}
+
+/* The user's word v as a message shows it: at most 64 bytes, anything not
+ * printable UTF-8 as "\xNN" (utf8.h). */
+static const char *shown(const char *v, char *buf, size_t n)
+{
+    size_t len = strlen(v);
+    rs_utf8_escape(v, len > 64 ? 64 : len, buf, n);
+    return buf;
 }
 
 /* Matches arg against `--name` or `--name=VALUE`. Returns 0 if it is neither,
@@ -71,8 +81,10 @@ static int parse_errata(const char *list, unsigned *bits, rs_error *e)
             ok = rs_errata_parse(word, &b, NULL) == RS_OK;
         }
         if (!ok) {
+            char w[300];
+            rs_utf8_escape(p, len > 64 ? 64 : len, w, sizeof w);
             rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "--errata: unknown slip '%.*s' (%s)",
-                         (int)(len > 64 ? 64 : len), p, accepted[0]);
+                         (int)strlen(w), w, accepted[0]);
             return 0;
         }
         out |= b;
@@ -88,6 +100,7 @@ rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, rs_error *
 {
     const char *arg = argv[*i];
     const char *value = NULL;
+    char w[300]; /* the value as a message shows it */
     int form = match(arg, "--as-written", &value);
     if (form == 1) {
         o->reading = rs_reading_as_written();
@@ -95,7 +108,8 @@ rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, rs_error *
         return RS_TAKE_YES;
     }
     if (form == 2) {
-        rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "--as-written: takes no value (got '%s')", value);
+        rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "--as-written: takes no value (got '%s')",
+                     shown(value, w, sizeof w));
         return RS_TAKE_ERROR;
     }
     int which = -1;
@@ -129,7 +143,7 @@ rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, rs_error *
             o->reading.stepping = RS_STEPPING_INCREMENTAL;
         else {
             rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "--stepping: unknown stepping '%s' (%s)",
-                         value, accepted[1]);
+                         shown(value, w, sizeof w), accepted[1]);
             return RS_TAKE_ERROR;
         }
         break;
@@ -140,7 +154,7 @@ rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, rs_error *
             o->formula = RS_FORMULA_NAIVE;
         else {
             rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "--formula: unknown formula '%s' (%s)",
-                         value, accepted[2]);
+                         shown(value, w, sizeof w), accepted[2]);
             return RS_TAKE_ERROR;
         }
         break;

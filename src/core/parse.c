@@ -718,9 +718,11 @@ rs_status rs_scene_parse(rs_scene *s, const char *text, size_t len, const char *
     return RS_OK;
 }
 
-/* Reads all of f into a new buffer (*text, *len). Returns 0 with errno set on
- * a read error or when memory runs out. */
-static int read_all(FILE *f, char **text, size_t *len)
+/* Reads all of f into a new buffer (*text, *len), but no more than max + 1
+ * bytes, so that a stream with no end (/dev/zero) or a huge file is refused
+ * without first filling memory. Returns 0 with errno set on a read error or
+ * when memory runs out. */
+static int read_all(FILE *f, size_t max, char **text, size_t *len)
 {
     size_t cap = 4096, n = 0;
     char *buf = malloc(cap);
@@ -734,7 +736,7 @@ static int read_all(FILE *f, char **text, size_t *len)
             errno = err;
             return 0;
         }
-        if (feof(f))
+        if (feof(f) || n > max)
             break;
         if (n == cap) {
             char *q = cap > SIZE_MAX / 2 ? NULL : realloc(buf, cap * 2);
@@ -759,7 +761,7 @@ rs_status rs_scene_load(rs_scene *s, const char *path, rs_error *e)
     FILE *f = fopen(path, "rb");
     char *text = NULL;
     size_t len = 0;
-    if (!f || !read_all(f, &text, &len)) {
+    if (!f || !read_all(f, RS_SCENE_MAX_BYTES, &text, &len)) {
         int err = errno ? errno : EIO;
         if (f)
             fclose(f);
@@ -767,6 +769,12 @@ rs_status rs_scene_load(rs_scene *s, const char *path, rs_error *e)
                             "cannot read: %s", strerror(err));
     }
     fclose(f);
+    if (len > RS_SCENE_MAX_BYTES) {
+        free(text);
+        return rs_error_set(e, RS_ERR_PARSE, path, 0, 0,
+                            "the file is larger than %d MiB, too large for a scene",
+                            RS_SCENE_MAX_BYTES >> 20);
+    }
     rs_status st = rs_scene_parse(s, text, len, path, e);
     free(text);
     return st;

@@ -86,7 +86,12 @@ rs_status rs_scene_parse(rs_scene *s, const char *text, size_t len, const char *
 /* Writes warning i of s as "file:line:col: warning: msg" into buf, in English. */
 void rs_scene_warning_format(const rs_scene *s, int i, char *buf, size_t n);
 
-/* Reads and parses the file at path (RS_ERR_IO if it cannot be read). */
+/* Largest scene file rs_scene_load reads: far above any scene written by
+ * hand or by a script, far below what would strain memory. */
+#define RS_SCENE_MAX_BYTES (16 << 20)
+
+/* Reads and parses the file at path (RS_ERR_IO if it cannot be read,
+ * RS_ERR_PARSE if it is larger than RS_SCENE_MAX_BYTES). */
 rs_status rs_scene_load(rs_scene *s, const char *path, rs_error *e);
 
 /* Builds the camera of s for reading r; camera errors carry the scene's file

@@ -289,10 +289,11 @@ int rs_cmd_export(int argc, char **argv)
         return RS_EXIT_INPUT;
     }
     rs_stepper st;
-    if (rs_stepper_init(&st, &s, a.reading.reading, a.reading.formula, &e) != RS_OK) {
+    const rs_status init = rs_stepper_init(&st, &s, a.reading.reading, a.reading.formula, &e);
+    if (init != RS_OK) {
         rs_report_scene_error(&e, a.scene);
         rs_scene_free(&s);
-        return RS_EXIT_INPUT;
+        return init == RS_ERR_NOMEM ? RS_EXIT_IO : RS_EXIT_INPUT;
     }
     int status;
     long long *pos = NULL;

@@ -16,6 +16,7 @@
  * Only this layer prints and chooses exit statuses; everything below it
  * returns errors as values.
  */
+#include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
@@ -25,24 +26,38 @@
 #include "commands.h"
 #include "core/options.h"
 #include "core/scene.h"
+#include "core/utf8.h"
 #include "draw/i18n.h"
 
 
+/* Writes one line of a message to stderr with its newline. A file name, an
+ * argument or a word from a file may hold any bytes: those that are not
+ * UTF-8, and control characters, are written as "\xNN" (core/utf8.h), so
+ * that nothing raw reaches the terminal. */
+static void put_message(const char *text)
+{
+    char out[4 * 1536 + 1];
+    rs_utf8_escape(text, strlen(text), out, sizeof out);
+    fprintf(stderr, "%s\n", out);
+}
+
 void rs_report(const char *fmt, ...)
 {
+    char line[1536];
     va_list ap;
     va_start(ap, fmt);
-    fputs("raystep: ", stderr);
-    vfprintf(stderr, _(fmt), ap);
-    fputc('\n', stderr);
+    int n = snprintf(line, sizeof line, "raystep: ");
+    vsnprintf(line + n, sizeof line - (size_t)n, _(fmt), ap);
     va_end(ap);
+    put_message(line);
 }
 
 void rs_report_error(const rs_error *e)
 {
     char line[1536];
-    rs_error_format_tr(e, rs_tr, line, sizeof line);
-    fprintf(stderr, "raystep: %s\n", line);
+    int n = snprintf(line, sizeof line, "raystep: ");
+    rs_error_format_tr(e, rs_tr, line + n, sizeof line - (size_t)n);
+    put_message(line);
 }
 
 void rs_report_scene_error(rs_error *e, const char *scene)
@@ -51,19 +66,25 @@ void rs_report_scene_error(rs_error *e, const char *scene)
     if (!e->file[0])
         snprintf(e->file, sizeof e->file, "%s", scene);
     rs_error_format_tr(e, rs_tr, line, sizeof line);
-    fprintf(stderr, "%s\n", line);
+    put_message(line);
 }
 
 void rs_report_scene_warnings(const rs_scene *s)
 {
-    char msg[1024];
+    char msg[1024], line[1536];
     for (int i = 0; i < s->nwarnings && i < RS_SCENE_WARNINGS; i++) {
         const rs_warning *w = &s->warnings[i];
         rs_error_text(&w->e, rs_tr, msg, sizeof msg);
-        fprintf(stderr, "%s:%d:%d: %s %s\n", s->file, w->e.line, w->e.col, _("warning:"), msg);
+        snprintf(line, sizeof line, "%s:%d:%d: %s %s", s->file, w->e.line, w->e.col,
+                 _("warning:"), msg);
+        put_message(line);
     }
-    if (s->nwarnings > RS_SCENE_WARNINGS)
-        fprintf(stderr, _("%s: %d more warnings\n"), s->file, s->nwarnings - RS_SCENE_WARNINGS);
+    if (s->nwarnings > RS_SCENE_WARNINGS) {
+        snprintf(line, sizeof line, _("%s: %d more warnings\n"), s->file,
+                 s->nwarnings - RS_SCENE_WARNINGS);
+        line[strcspn(line, "\n")] = '\0';
+        put_message(line);
+    }
 }
 
 /* The help, one message a section, so that a change to one command's
@@ -169,6 +190,16 @@ static int take_lang(int *argc, char **argv)
     return 1;
 }
 
+/* The exit status once standard output is flushed: a full disk or a closed
+ * pipe is said, not silently ignored. */
+static int flushed(void)
+{
+    if (fflush(stdout) == 0 && !ferror(stdout))
+        return RS_EXIT_OK;
+    rs_report("cannot write to standard output: %s", strerror(errno));
+    return RS_EXIT_IO;
+}
+
 int main(int argc, char **argv)
 {
     rs_i18n_init();
@@ -179,11 +210,11 @@ int main(int argc, char **argv)
     const char *cmd = argv[1];
     if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0 || strcmp(cmd, "help") == 0) {
         usage(stdout);
-        return fflush(stdout) == 0 ? RS_EXIT_OK : RS_EXIT_IO;
+        return flushed();
     }
     if (strcmp(cmd, "--version") == 0) {
         printf("raystep %s\n", RS_VERSION);
-        return fflush(stdout) == 0 ? RS_EXIT_OK : RS_EXIT_IO;
+        return flushed();
     }
     if (strcmp(cmd, "render") == 0)
         return rs_cmd_render(argc - 2, argv + 2);

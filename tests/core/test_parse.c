@@ -493,14 +493,14 @@ Test(parse, reads_only_len_bytes)
 }
 
 /* A NUL or control byte is part of a word: it matches nothing, and shows as
- * '?' so the message stays printable. A long word is cut with "...". */
+ * "\x00" so the message stays printable. A long word is cut with "...". */
 Test(parse, odd_bytes_in_words)
 {
     const char text[] = "sph\0re center 0 0 0 radius 1\n";
     rs_scene s;
     rs_error e;
     cr_assert_eq(rs_scene_parse(&s, text, sizeof text - 1, "t.scene", &e), RS_ERR_PARSE);
-    cr_expect_str_eq(e.msg, "unknown statement 'sph?re' (did you mean 'sphere'?)");
+    cr_expect_str_eq(e.msg, "unknown statement 'sph\\x00re' (did you mean 'sphere'?)");
 
     char line[200];
     memset(line, 'q', 100);

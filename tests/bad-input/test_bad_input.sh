@@ -1,0 +1,130 @@
+#!/bin/sh
+# tests/bad-input/test_bad_input.sh — hostile input, one case per kind of it
+# (docs/robustness.md): each case runs raystep and expects its exit status,
+# the exact first line of its message, a message that is printable UTF-8
+# (no raw byte of the input reaches the terminal), and no output file left
+# behind. The scenes are beside this script; the huge ones are made here.
+# Prints TAP lines.
+R=${RAYSTEP:-build/raystep}
+D=tests/bad-input
+T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
+export LANG=C.UTF-8 LC_ALL= LANGUAGE=
+n=0
+
+# case NAME STATUS 'EXPECTED FIRST LINE' COMMAND... : runs the command with
+# stdout to $T/stdout (or where OUT says), stderr to $T/err.
+case_() {
+  name=$1 want=$2 line=$3; shift 3
+  n=$((n + 1))
+  rm -f "$T/out.png" "$T/out.svg" "$T/out.pdf"
+  "$@" >"${OUT:-$T/stdout}" 2>"$T/err"
+  got=$?
+  first=$(head -n 1 "$T/err")
+  why=""
+  [ "$got" -eq "$want" ] || why="exit $got, expected $want"
+  [ "$first" = "$line" ] || why="$why; message: $first"
+  # every byte of the message is valid UTF-8, and no control character but the newline
+  iconv -f UTF-8 -t UTF-8 "$T/err" >/dev/null 2>&1 || why="$why; the message is not UTF-8"
+  tr -d '\n' <"$T/err" | LC_ALL=C grep -q '[[:cntrl:]]' && why="$why; a control byte in the message"
+  for f in "$T"/out.*; do [ -e "$f" ] && why="$why; $f left behind"; done
+  if [ -z "$why" ]; then echo "ok $n - $name"; else echo "not ok $n - $name: $why"; fi
+}
+render() { case_ "$1" "$2" "$3" "$R" render "$4" -o "$T/out.png"; }
+
+# ---- malformed numbers ----------------------------------------------------
+render "malformed number: two points" 2 \
+  "$D/malformed-number.scene:5:28: expected a number after 'radius', found '1.2.5'" "$D/malformed-number.scene"
+render "malformed number: a letter for a digit" 2 \
+  "$D/malformed-letter.scene:3:7: expected a number after 'angle', found '6O'" "$D/malformed-letter.scene"
+render "malformed number: too large for a real" 2 \
+  "$D/overflow.scene:5:28: number '1e999' is too large" "$D/overflow.scene"
+
+# ---- huge files and lines of megabytes --------------------------------------
+head -c 17000000 /dev/zero | tr '\0' '#' >"$T/huge.scene"
+render "huge file (17 MB)" 2 "$T/huge.scene: the file is larger than 16 MiB, too large for a scene" "$T/huge.scene"
+render "endless file (/dev/zero)" 2 "/dev/zero: the file is larger than 16 MiB, too large for a scene" /dev/zero
+{ printf 'observer 0 0 5\ntarget 0 0 0\nangle 60\nscreen 4 3\nsphere center 0 0 0 radius 1'
+  head -c 3000000 /dev/zero | tr '\0' ' '; printf 'colour 1 0 0\n'; } >"$T/wide.scene"
+render "a line of 3 MB" 2 \
+  "$T/wide.scene:5:3000029: sphere: unknown attribute 'colour' (did you mean 'color'?)" "$T/wide.scene"
+{ printf 'observer 0 0 5\ntarget 0 0 0\nscreen 4 3\nangle '
+  head -c 2000000 /dev/zero | tr '\0' '7'; printf '\n'; } >"$T/long-number.scene"
+render "a number of 2 MB" 2 "$T/long-number.scene:4:7: number '7777777777777777777777777777777777777777...' has more than 63 characters" \
+  "$T/long-number.scene"
+
+# ---- binary garbage and bytes that are not UTF-8 -----------------------------
+render "binary garbage, shown escaped" 2 \
+  "$D/binary-garbage.scene:1:1: unknown statement '\\x7FELF\\x02\\x01\\x01\\x00\\xF2\\x89\\xB3I\\xC3\\x05\\xBF\\xF7\\x8C\\xEB...' (the statements are observer, target, angle, screen, up, background, ambient, light, effects, sphere, plane, disk, triangle, box, cylinder, cone, torus)" \
+  "$D/binary-garbage.scene"
+render "a Latin-1 word, shown escaped" 2 \
+  "$D/latin1-word.scene:5:30: sphere: unknown attribute 'c\\xF4r' (the attributes are center, radius, color, diffuse, specular, shininess, reflect, transmit, ior)" \
+  "$D/latin1-word.scene"
+bad=$(printf '%s/\377\001.scene' "$T")
+render "a file name that is not UTF-8, shown escaped" 2 \
+  "$T/\\xFF\\x01.scene: cannot read: No such file or directory" "$bad"
+case_ "an option value that is not UTF-8, shown escaped" 2 \
+  "raystep: --formula: unknown formula '\\xFFx' (formulas: stable, naive)" \
+  "$R" render "$D/good.scene" -o "$T/out.png" "--formula=$(printf '\377x')"
+case_ "a command word that is not UTF-8, shown escaped" 2 \
+  "raystep: '\\xE9\\x1B[31m' is neither a command nor a scene file (commands: debug, render, trace, export, help; see raystep --help)" \
+  "$R" "$(printf '\351\033[31m')"
+
+# ---- missing attributes, unknown statements, NaN and infinity ----------------
+render "missing attribute" 2 "$D/missing-attribute.scene:5:1: sphere: missing attribute 'radius'" \
+  "$D/missing-attribute.scene"
+render "missing statement" 2 \
+  "$D/missing-screen.scene: missing 'screen' statement (Tx × Ty, the physical screen in pixels), e.g. screen 320 240" \
+  "$D/missing-screen.scene"
+render "unknown statement, did you mean" 2 \
+  "$D/unknown-statement.scene:5:1: unknown statement 'spehre' (did you mean 'sphere'?)" "$D/unknown-statement.scene"
+render "unknown kind, did you mean" 2 \
+  "$D/unknown-kind.scene:5:1: unknown statement 'cilinder' (did you mean 'cylinder'?)" "$D/unknown-kind.scene"
+render "NaN" 2 "$D/nan.scene:1:14: non-finite number 'NaN'" "$D/nan.scene"
+render "infinity" 2 "$D/infinity.scene:5:18: non-finite number '-inf'" "$D/infinity.scene"
+render "VV parallel to UP" 2 \
+  "$D/vv-parallel-up.scene:5: VV = Pa - Po = (0, 0, -5) is parallel to UP = (0, 0, 1), so VV × UP = 0 and DXTV is undefined; move the target sideways or choose another 'up'" \
+  "$D/vv-parallel-up.scene"
+# There is no include statement, so a scene cannot include itself: the word is refused.
+render "a scene that includes itself" 2 \
+  "$D/self-include.scene:2:1: unknown statement 'include' (the statements are observer, target, angle, screen, up, background, ambient, light, effects, sphere, plane, disk, triangle, box, cylinder, cone, torus)" \
+  "$D/self-include.scene"
+
+# ---- Tx × Ty too large for memory --------------------------------------------
+# 16384 × 16384 pixels is a valid screen, but 1 GiB of image: with 400 MB of
+# address space the render and the export must say so. The sanitizers need
+# terabytes of address space, so a sanitizer build skips these.
+case "${BUILD:-build}" in
+*san*) n=$((n + 2)); echo "ok $((n - 1)) # skip screen too large for memory (sanitizer build)"
+       echo "ok $n # skip screen too large for memory (sanitizer build)" ;;
+*)
+  case_ "render: Tx × Ty too large for memory" 1 "raystep: out of memory for a 16384×16384 image" \
+    sh -c 'ulimit -v 400000; exec "$@"' sh "$R" render "$D/screen-too-large.scene" -o "$T/out.png"
+  case_ "export: Tx × Ty too large for memory" 1 \
+    "$D/screen-too-large.scene: out of memory for a 16384×16384 screen" \
+    sh -c 'ulimit -v 600000; exec "$@"' sh "$R" export "$D/screen-too-large.scene" --panel image -o "$T/out.png" ;;
+esac
+
+# ---- unwritable outputs and a full disk ----------------------------------------
+case_ "render into a folder that does not exist" 1 "raystep: $T/none/out.png: cannot write: No such file or directory" \
+  "$R" render "$D/good.scene" -o "$T/none/out.png"
+case_ "render into a path under a file" 1 "raystep: $D/good.scene/out.png: cannot write: Not a directory" \
+  "$R" render "$D/good.scene" -o "$D/good.scene/out.png"
+case_ "render onto a full disk" 1 "raystep: /dev/full: cannot write: No space left on device" \
+  "$R" render "$D/good.scene" -o /dev/full
+case_ "export onto a full disk" 1 "raystep: /dev/full: cannot write: No space left on device" \
+  "$R" export "$D/good.scene" --format svg --panel code -o /dev/full
+OUT=/dev/full case_ "trace onto a full standard output" 1 "raystep: trace: cannot write the trace to standard output" \
+  "$R" trace "$D/good.scene" --pixel 1,1
+OUT=/dev/full case_ "trace --json onto a full standard output" 1 "raystep: trace: cannot write the trace to standard output" \
+  "$R" trace "$D/good.scene" --pixel 1,1 --json
+OUT=/dev/full case_ "render --stats onto a full standard output" 1 \
+  "raystep: render: cannot write the statistics to standard output" \
+  "$R" render "$D/good.scene" -o "$T/stats.png" --stats
+OUT=/dev/full case_ "help onto a full standard output" 1 "raystep: cannot write to standard output: No space left on device" \
+  "$R" --help
+# A failed render leaves the previous picture as it was.
+"$R" render "$D/good.scene" -o "$T/keep.png" 2>/dev/null; cp "$T/keep.png" "$T/keep0.png"
+"$R" render "$D/nan.scene" -o "$T/keep.png" 2>/dev/null
+n=$((n + 1))
+if cmp -s "$T/keep.png" "$T/keep0.png"; then echo "ok $n - a failed render keeps the old output"
+else echo "not ok $n - a failed render changed the old output"; fi
