@@ -183,7 +183,12 @@ rs_rect rs_panel_frame(cairo_t *cr, rs_rect r, const rs_view *v, const char *tit
     cairo_clip(cr);
     char m[512];
     snprintf(m, sizeof m, "<b>%s</b>", title ? title : "");
-    rs_text(cr, RS_FONT_SANS, em * 0.95, r.x + em * 0.6, r.y + em * 0.25, 0, t->title, m);
+    /* a long title (Portuguese, large text) is set smaller, never cut */
+    double px = em * 0.95, tw;
+    rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, m, 1), &tw, NULL);
+    if (tw > r.w - em * 0.9 && tw > 0)
+        px *= (r.w - em * 0.9) / tw;
+    rs_text(cr, RS_FONT_SANS, px, r.x + em * 0.6, r.y + em * 0.25 + (em * 0.95 - px) * 0.6, 0, t->title, m);
     cairo_restore(cr);
     rs_theme_rgb(cr, t->border);
     cairo_move_to(cr, r.x + em * 0.3, r.y + th);
@@ -213,7 +218,7 @@ void rs_draw_tooltip(cairo_t *cr, rs_rect bounds, double x, double y, double em,
     cairo_fill(cr);
     rs_theme_rgb(cr, t->tip_fg);
     cairo_move_to(cr, bx + pad, by + pad);
-    pango_cairo_show_layout(cr, l);
+    rs_text_show(cr, l);
 }
 
 /* ---- status bar --------------------------------------------------------------- */
@@ -447,14 +452,16 @@ void rs_draw_window(cairo_t *cr, double w, double h, const rs_view *v)
         [RS_PANEL_EQUATIONS] = rs_draw_equations,
         [RS_PANEL_STATUS] = rs_draw_status,
     };
+    const double ph = h - rs_narration_height(cr, w, h, v); /* the panels' height */
     for (int p = 0; p < RS_PANEL_COUNT; p++) {
-        const rs_rect r = rs_layout_view_panel(v, w, h, p);
+        const rs_rect r = rs_layout_view_panel(v, w, ph, p);
         if (r.w <= 0 || r.h <= 0)
             continue;
         cairo_save(cr);
         draw[p](cr, r, v);
         cairo_restore(cr);
     }
+    rs_draw_narration(cr, w, h, v);
     if (v->confirm_quit)
         rs_draw_ask(cr, (rs_rect){0, 0, w, h}, v,
                     RS_TR(v, "Quit raystep? Esc again quits; any other key stays."));
