@@ -18,8 +18,10 @@ SCENE    ?= scenes/lecture.scene
 # Debian packages: libraries to build with, then tools the tests use.
 DEB_BUILD := pkg-config libsdl2-dev libcairo2-dev libpango1.0-dev liblua5.4-dev \
              libjansson-dev libcriterion-dev fonts-dejavu-core gettext
-DEB_TEST  := xvfb xauth poppler-utils librsvg2-bin imagemagick libxml2-utils \
+DEB_TEST  := valgrind xvfb xauth poppler-utils librsvg2-bin imagemagick libxml2-utils \
              desktop-file-utils appstream dpkg-dev povray
+# Only for `make fuzz`: libFuzzer comes with clang.
+DEB_FUZZ  := clang-14 libclang-rt-14-dev
 PKGS      := sdl2 cairo pangocairo lua5.4 jansson
 
 WARN     := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
@@ -55,7 +57,7 @@ BENCH_BIN := $(BENCH_SRC:%.c=$(BUILD)/%)
 BIN       := $(BUILD)/raystep
 # Fuzz targets (tests/fuzz/fuzz_NAME.c): gcc-built replays of their saved
 # inputs run in `make test`; `make fuzz` builds them with libFuzzer (FUZZER=1).
-FUZZ_TARGETS := scene options cli
+FUZZ_TARGETS := scene options cli lesson
 FUZZ_BIN  := $(FUZZ_TARGETS:%=$(BUILD)/tests/fuzz/fuzz-%)
 FUZZ_SECONDS ?= 60
 FUZZ_CC   ?= clang-14
@@ -71,14 +73,14 @@ XGETTEXT  := xgettext --from-code=UTF-8 --language=C --add-comments=TRANSLATORS:
              --package-name=raystep --package-version=$(VERSION) --sort-by-file \
              --no-wrap $(XGETTEXT_KEYS)
 
-.PHONY: all run test bench install uninstall deb clean check-layers deps pot fuzz fuzz-save
+.PHONY: test-valgrind all run test bench install uninstall deb clean check-layers deps pot fuzz fuzz-save
 all: deps $(BIN) $(MO)
 
 # ---- set-up -----------------------------------------------------------------
 # Installs what is missing, with apt-get as root or through sudo; elsewhere it
 # names the packages and stops.
 deps:
-	@missing=""; for p in $(DEB_BUILD) $(DEB_TEST); do \
+	@missing=""; for p in $(DEB_BUILD) $(DEB_TEST) $(DEB_EXTRA); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'ok installed' || missing="$$missing $$p"; \
 	done; \
 	if [ -n "$$missing" ]; then \
@@ -148,6 +150,13 @@ $(BUILD)/tests/fuzz/fuzz-cli: tests/fuzz/fuzz_cli.c $(FUZZ_MAIN) $(BUILD)/tests/
 	  $(BUILD)/tests/fuzz/main.o $(filter-out %/main.o,$(FRONT_OBJ)) \
 	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) -lm
 
+# The lesson target runs the lesson runner and its sandbox (in the UI library).
+$(BUILD)/tests/fuzz/fuzz-lesson: tests/fuzz/fuzz_lesson.c $(FUZZ_MAIN) $(BUILD)/libraystep-ui.a \
+  $(BUILD)/libraystep-core.a
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -Itests $< $(FUZZ_MAIN) -o $@ $(LDFLAGS) $(FUZZ_LINK) \
+	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) -lm
+
 # make fuzz FUZZ_SECONDS=N: each target for N seconds with libFuzzer, from its
 # saved corpus and dictionary; new inputs go to build-fuzz/corpus/, findings
 # to build-fuzz/crashes/ (fixed ones are kept in tests/fuzz/crashes/).
@@ -155,7 +164,8 @@ $(BUILD)/tests/fuzz/fuzz-cli: tests/fuzz/fuzz_cli.c $(FUZZ_MAIN) $(BUILD)/tests/
 FUZZ_MAKE = $(MAKE) --no-print-directory BUILD=build-fuzz FUZZER=1 CC=$(FUZZ_CC) \
             CFLAGS="-O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
             LDFLAGS="-fsanitize=address,undefined"
-fuzz: deps
+fuzz:
+	@$(MAKE) --no-print-directory deps DEB_EXTRA="$(DEB_FUZZ)"
 	@$(FUZZ_MAKE) $(FUZZ_TARGETS:%=build-fuzz/tests/fuzz/fuzz-%)
 	@mkdir -p build-fuzz/crashes; fail=0; for t in $(FUZZ_TARGETS); do \
 	  mkdir -p build-fuzz/corpus/$$t; echo "fuzz $$t: $(FUZZ_SECONDS) s"; \
@@ -189,6 +199,11 @@ run: all
 
 test: deps $(BIN) $(MO) $(TEST_BIN) $(FUZZ_BIN) check-layers
 	@RAYSTEP=$(BIN) BUILD=$(BUILD) XGETTEXT="$(XGETTEXT)" sh tests/run.sh $(TEST_BIN)
+
+# A render, a trace, a lesson check and exports under valgrind's memcheck:
+# no error and no lost block of raystep's own (tests/valgrind.supp).
+test-valgrind: all
+	@sh tests/valgrind.sh $(BIN)
 
 bench: all $(BENCH_BIN)
 	@BUILD=$(BUILD) sh tests/bench.sh $(BIN)

@@ -16,6 +16,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "core/utf8.h"
 #include "draw/i18n.h"
 #include "draw/theme.h"
 #include "lesson/run.h"
@@ -26,10 +27,34 @@ static rs_lesson *self(lua_State *L) { return *(rs_lesson **)lua_getextraspace(L
 
 /* The string of table t (at index idx) for the lesson's language: its code
  * ("pt_BR"), its language ("pt"), then English. A plain string is itself. */
+/* Refuses a text that is not UTF-8, in whichever language it is written,
+ * so `lesson --check` finds it before a class sees it garbled. */
+static void check_utf8(lua_State *L, int idx, const char *what, const char *lang)
+{
+    size_t n;
+    const char *s = lua_tolstring(L, idx, &n);
+    const size_t at = rs_utf8_check(s, n);
+    if (at < n) {
+        char m[200]; /* Lua's own formats have no %X */
+        snprintf(m, sizeof m, "%.40s: the text%s%.20s%s is not UTF-8 (byte %zu is 0x%02X); save the "
+                 "lesson as UTF-8", what, lang ? " in '" : "", lang ? lang : "", lang ? "'" : "",
+                 at + 1, (unsigned)(unsigned char)s[at]);
+        luaL_error(L, "%s", m);
+    }
+}
+
 static const char *pick(lua_State *L, rs_lesson *l, int idx, const char *what)
 {
-    if (lua_type(L, idx) == LUA_TSTRING)
+    idx = lua_absindex(L, idx);
+    if (lua_type(L, idx) == LUA_TSTRING) {
+        check_utf8(L, idx, what, NULL);
         return lua_tostring(L, idx);
+    }
+    if (lua_istable(L, idx)) {
+        for (lua_pushnil(L); lua_next(L, idx); lua_pop(L, 1))
+            if (lua_type(L, -1) == LUA_TSTRING && lua_type(L, -2) == LUA_TSTRING)
+                check_utf8(L, -1, what, lua_tostring(L, -2));
+    }
     if (!lua_istable(L, idx)) {
         luaL_error(L, "%s: give a text, or a table of texts by language {en = ..., pt = ...}", what);
         return NULL;

@@ -16,6 +16,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/utf8.h"
 #include "lesson/run.h"
 
 rs_status rs_lesson_open(rs_lesson **out, const char *path, rs_lang lang, rs_error *e)
@@ -83,10 +84,14 @@ static rs_status failed(rs_lesson *l, const char *msg, rs_error *e)
      * binary chunk is refused before any line). */
     memset(e, 0, sizeof *e);
     const char *c = strchr(msg, ':');
+    char whole[sizeof e->msg];
     if (!(c && c[1] >= '0' && c[1] <= '9'))
-        snprintf(e->msg, sizeof e->msg, "%.255s:1: %.250s", l->path, msg);
+        snprintf(whole, sizeof whole, "%.255s:1: %.250s", l->path, msg);
     else
-        snprintf(e->msg, sizeof e->msg, "%s", msg);
+        snprintf(whole, sizeof whole, "%s", msg);
+    /* A lesson's own words (error("..."), a bad name) may hold any bytes:
+     * shown as "\xNN" where they are not printable UTF-8. */
+    rs_utf8_escape(whole, strlen(whole), e->msg, sizeof e->msg);
     c = strchr(e->msg, ':');
     if (c && c - e->msg < (long)sizeof e->file) {
         snprintf(e->file, sizeof e->file, "%.*s", (int)(c - e->msg), e->msg);

@@ -66,7 +66,7 @@ case_ "an option value that is not UTF-8, shown escaped" 2 \
   "raystep: --formula: unknown formula '\\xFFx' (formulas: stable, naive)" \
   "$R" render "$D/good.scene" -o "$T/out.png" "--formula=$(printf '\377x')"
 case_ "a command word that is not UTF-8, shown escaped" 2 \
-  "raystep: '\\xE9\\x1B[31m' is neither a command nor a scene file (commands: debug, render, trace, export, help; see raystep --help)" \
+  "raystep: '\\xE9\\x1B[31m' is neither a command nor a scene file (commands: debug, render, trace, export, lesson, help; see raystep --help)" \
   "$R" "$(printf '\351\033[31m')"
 
 # ---- missing attributes, unknown statements, NaN and infinity ----------------
@@ -128,3 +128,13 @@ OUT=/dev/full case_ "help onto a full standard output" 1 "raystep: cannot write 
 n=$((n + 1))
 if cmp -s "$T/keep.png" "$T/keep0.png"; then echo "ok $n - a failed render keeps the old output"
 else echo "not ok $n - a failed render changed the old output"; fi
+
+# ---- lessons -------------------------------------------------------------------
+case_ "broken UTF-8 in a narration" 2 \
+  "$D/narration-not-utf8.lua:4: say: the text in 'pt' is not UTF-8 (byte 29 is 0xE3); save the lesson as UTF-8" \
+  "$R" lesson --check "$D/narration-not-utf8.lua"
+case_ "a lesson's own error, shown escaped" 2 "$D/lesson-error-bytes.lua:2: \\xFF\\x1B[31m" \
+  "$R" lesson --check "$D/lesson-error-bytes.lua"
+case_ "a lesson that names itself as its scene" 2 \
+  "$D/lesson-self.lua:2: scene: 'lesson-self.lua' is not a relative path to a .scene file" \
+  "$R" lesson --check "$D/lesson-self.lua"

@@ -8,7 +8,7 @@ B=${BUILD:-build}/tests/fuzz
 # cairo loses a pattern of its own at some page sizes (see lsan-fuzz.supp).
 FUZZ_LSAN="suppressions=$(pwd)/tests/fuzz/lsan-fuzz.supp:print_suppressions=0"
 n=0
-for t in scene options cli; do
+for t in scene options cli lesson; do
   for set in "tests/fuzz/$t" "tests/fuzz/crashes/$t"; do
     files=$(find "$set" -type f 2>/dev/null | sort)
     [ -z "$files" ] && continue

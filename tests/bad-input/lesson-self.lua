@@ -1,0 +1,2 @@
+-- a lesson that names itself where a scene belongs
+scene "lesson-self.lua"
