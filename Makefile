@@ -10,6 +10,7 @@ CC       ?= cc
 PREFIX   ?= /usr/local
 DESTDIR  ?=
 SAN      ?=            # SAN=1: AddressSanitizer + UndefinedBehaviorSanitizer build
+TSAN     ?=            # TSAN=1: ThreadSanitizer build (the render threads, the window's worker)
 PREC     ?= double     # the precision of `real` in the libraries the tests link: float double long quad
 VERSION  := 0.1.0
 # The desktop entry's, the icon's and the AppStream id (files in data/).
@@ -36,6 +37,10 @@ ifeq ($(strip $(SAN)),1)
 BUILD    := build-san
 CFLAGS   += -O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 LDFLAGS  += -fsanitize=address,undefined
+else ifeq ($(strip $(TSAN)),1)
+BUILD    := build-tsan
+CFLAGS   += -O1 -fsanitize=thread -fno-omit-frame-pointer
+LDFLAGS  += -fsanitize=thread
 else
 BUILD    := build
 endif
