@@ -318,6 +318,12 @@ rs_status rs_export_page(rs_export *x, const rs_view *v, const char *caption, rs
     return st;
 }
 
+void rs_export_title(rs_export *x, const char *title)
+{
+    if (x->doc && title && *title)
+        cairo_pdf_surface_set_metadata(x->doc, CAIRO_PDF_METADATA_TITLE, title);
+}
+
 int rs_export_count(const rs_export *x) { return x->pages; }
 const char *rs_export_path(const rs_export *x) { return x->last; }
 

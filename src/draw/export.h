@@ -70,6 +70,10 @@ rs_status rs_export_open(rs_export **out, const rs_export_opts *o, const char *p
  * left behind) and the caller still calls rs_export_close or _discard. */
 rs_status rs_export_page(rs_export *x, const rs_view *v, const char *caption, rs_error *e);
 
+/* Sets the PDF's title (document information) before rs_export_close;
+ * nothing for the other formats. */
+void rs_export_title(rs_export *x, const char *title);
+
 int rs_export_count(const rs_export *x);          /* pages drawn so far */
 const char *rs_export_path(const rs_export *x);   /* the file of the last page drawn, as it will be named */
 

@@ -1,18 +1,18 @@
 /*
- * cmd_export.c — front: `raystep export SCENE -o FILE [what] [how] [reading options]`.
+ * cmd_export.c — front: `raystep export SCENE|LESSON.lua -o FILE [what] [how] [reading options]`.
  *
  * Layer: front (programs). Depends on commands.h, core/options.h,
  * core/range.h, core/stepper.h, core/scene.h, draw/export.h, draw/layout.h.
  *
  * Any step of the scan, any panel or the whole window, as PNG, SVG or PDF,
  * drawn by the same code as the window. A range of steps becomes numbered
- * files or the pages of one PDF; it is written all or nothing.
+ * files or the pages of one PDF; it is written all or nothing. A lesson
+ * goes to deck.c.
  */
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "commands.h"
@@ -22,6 +22,7 @@
 #include "core/stepper.h"
 #include "draw/export.h"
 #include "draw/layout.h"
+#include "front/deck.h"
 
 #define PI 3.14159265358979323846
 
@@ -41,6 +42,8 @@ typedef struct export_args {
     int orbit;                 /* 1 if --orbit was given */
     double yaw, pitch, zoom;   /* --orbit YAW,PITCH[,ZOOM], degrees */
     double font_scale;
+    int reading_given;         /* 1 once a reading option was read */
+    int every_given;
 } export_args;
 
 /* The value of option `name` at argv[*i] ("--name VALUE" or "--name=VALUE"),
@@ -82,6 +85,7 @@ static int take_value(export_args *a, int argc, char **argv, int *i)
     } else if ((v = value_of("--every", argc, argv, i, &missing))) {
         if ((a->every = rs_every_parse(v)) < 0)
             goto bad;
+        a->every_given = 1;
     } else if ((v = value_of("--format", argc, argv, i, &missing))) {
         if ((a->format = rs_format_parse(v)) < 0)
             goto bad;
@@ -138,6 +142,13 @@ bad:
     return -1;
 }
 
+/* 1 if the file names a lesson (a Lua script) rather than a scene. */
+static int is_lesson(const char *path)
+{
+    const size_t n = strlen(path);
+    return n > 4 && strcmp(path + n - 4, ".lua") == 0;
+}
+
 /* Reads the command line. Returns 1, or reports the problem and returns 0. */
 static int parse_args(export_args *a, int argc, char **argv)
 {
@@ -149,8 +160,10 @@ static int parse_args(export_args *a, int argc, char **argv)
             rs_report_error(&msg);
             return 0;
         }
-        if (t == RS_TAKE_YES)
+        if (t == RS_TAKE_YES) {
+            a->reading_given = 1;
             continue;
+        }
         int took = take_value(a, argc, argv, &i);
         if (took < 0)
             return 0;
@@ -168,17 +181,29 @@ static int parse_args(export_args *a, int argc, char **argv)
         i++;
     }
     if (!a->scene) {
-        rs_report("export: no scene given (usage: raystep export SCENE -o FILE)");
+        rs_report("export: no scene given (usage: raystep export SCENE|LESSON.lua -o FILE)");
         return 0;
     }
     if (!a->out || !*a->out) {
-        rs_report("export: no output file given (usage: raystep export SCENE -o FILE)");
+        rs_report("export: no output file given (usage: raystep export SCENE|LESSON.lua -o FILE)");
         return 0;
     }
     if (a->format < 0 && (a->format = rs_format_of_path(a->out)) < 0) {
         rs_report("export: %s: cannot tell the format from the name (end it in .png, .svg or "
                   ".pdf, or give --format png|svg|pdf)",
                   a->out);
+        return 0;
+    }
+    if (is_lesson(a->scene) && (a->pixel || a->substep || a->range || a->every_given)) {
+        rs_report("export: %s: a lesson's slides are its own steps (--pixel, --substep, --range "
+                  "and --every are for scenes)",
+                  a->scene);
+        return 0;
+    }
+    if (is_lesson(a->scene) && a->reading_given) {
+        rs_report("export: %s: a lesson chooses its own reading (the reading options are for "
+                  "scenes)",
+                  a->scene);
         return 0;
     }
     if (a->range && (a->pixel || a->substep)) {
@@ -190,22 +215,6 @@ static int parse_args(export_args *a, int argc, char **argv)
         return 0;
     }
     return 1;
-}
-
-/* Reports one page written, on a terminal only: "export: 12/240 frame-0012.png". */
-static void progress(int done, long total, const char *name, int last)
-{
-    if (total < 2 || !isatty(2))
-        return;
-    static struct timespec then;
-    struct timespec now;
-    clock_gettime(CLOCK_MONOTONIC, &now);
-    const double since = (double)(now.tv_sec - then.tv_sec) + 1e-9 * (double)(now.tv_nsec - then.tv_nsec);
-    if (!last && done > 1 && since < 0.1)
-        return;
-    then = now;
-    fprintf(stderr, "\rraystep: export: %d/%ld %s\033[K%s", done, total, name, last ? "\n" : "");
-    fflush(stderr);
 }
 
 /* The stepper positions to draw: one, or a range's. */
@@ -254,7 +263,7 @@ static int write_pages(const export_args *a, rs_stepper *st, const long long *po
         rs_stepper_seek(st, pos[i]);
         s = rs_export_page(x, v, NULL, &e);
         if (s == RS_OK)
-            progress((int)(i + 1), n, rs_export_path(x), i + 1 == n);
+            rs_report_progress((int)(i + 1), n, rs_export_path(x), i + 1 == n);
     }
     if (x && s != RS_OK) {
         if (isatty(2) && n > 1)
@@ -281,6 +290,14 @@ int rs_cmd_export(int argc, char **argv)
                      .preset = -1, .font_scale = 1};
     if (!parse_args(&a, argc, argv))
         return RS_EXIT_INPUT;
+    if (is_lesson(a.scene)) {
+        rs_export_opts o = {(rs_format)a.format, a.panel, a.w, a.h, a.scale, 1, NULL};
+        if (o.w <= 0)
+            rs_export_default_size(a.panel, &o.w, &o.h);
+        rs_deck_look look = {a.theme, a.font_scale, a.preset, a.orbit, a.yaw * PI / 180,
+                             a.pitch * PI / 180, a.zoom};
+        return rs_export_deck(a.scene, a.out, &o, &look);
+    }
 
     rs_scene s;
     rs_error e;

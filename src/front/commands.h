@@ -32,6 +32,12 @@ void rs_report_scene_error(rs_error *e, const char *scene);
 struct rs_scene;
 void rs_report_scene_warnings(const struct rs_scene *s);
 
+/* Shows "raystep: export: 12/240 NAME" on stderr, over the line before,
+ * when stderr is a terminal and there is more than one page (total < 0: a
+ * count not known ahead, shown as "12 NAME"); at most ten updates a second,
+ * the last one (last = 1) always, ending the line. */
+void rs_report_progress(int done, long total, const char *name, int last);
+
 /* Prints "raystep: " and the error's message (file:line:col first when it
  * has them) in the current language to stderr, with a newline. */
 void rs_report_error(const rs_error *e);

@@ -20,6 +20,7 @@
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "app/app.h"
@@ -37,6 +38,24 @@ void rs_report(const char *fmt, ...)
     vfprintf(stderr, _(fmt), ap);
     fputc('\n', stderr);
     va_end(ap);
+}
+
+void rs_report_progress(int done, long total, const char *name, int last)
+{
+    if (total == 1 || total == 0 || !isatty(2))
+        return;
+    static struct timespec then;
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    const double since = (double)(now.tv_sec - then.tv_sec) + 1e-9 * (double)(now.tv_nsec - then.tv_nsec);
+    if (!last && done > 1 && since < 0.1) /* a terminal needs no more than ten lines a second */
+        return;
+    then = now;
+    if (total > 0)
+        fprintf(stderr, "\rraystep: export: %d/%ld %s\033[K%s", done, total, name, last ? "\n" : "");
+    else
+        fprintf(stderr, "\rraystep: export: %d %s\033[K%s", done, name, last ? "\n" : "");
+    fflush(stderr);
 }
 
 void rs_report_error(const rs_error *e)
@@ -77,7 +96,7 @@ static void usage(FILE *f)
            "       raystep debug [SCENE] [reading options]\n"
            "       raystep render SCENE -o OUT.png [--stats] [reading options]\n"
            "       raystep trace SCENE --pixel X,Y [--json] [reading options]\n"
-           "       raystep export SCENE -o FILE [export options] [reading options]\n"
+           "       raystep export SCENE|LESSON.lua -o FILE [export options] [reading options]\n"
            "       raystep lesson [FILE] | raystep lesson --check FILE...\n"
            "       raystep help | --help | -h | --version\n"),
         N_("The ray-casting lecture, one ray at a time.\n"),
@@ -90,7 +109,8 @@ static void usage(FILE *f)
            "             equation and roots, the nearest hit and the colour\n"
            "  export     draw a step of the scan (the whole window or one panel) as a\n"
            "             PNG, SVG or PDF file, or a range of steps as numbered files\n"
-           "             or the pages of one PDF (docs/export.md)\n"
+           "             or the pages of one PDF; a lesson (LESSON.lua) as a slide deck,\n"
+           "             a page per slide with its narration (docs/export.md)\n"
            "  lesson     play a lesson in the window (PgDn/Space/Right next, PgUp/Left/\n"
            "             Backspace back, I the list of lessons/index), or --check it:\n"
            "             run it headless, exit status 2 at a failed expectation\n"

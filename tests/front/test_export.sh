@@ -99,6 +99,63 @@ progress() {
     grep -q 'raystep: export: 16/16 ' &&
   [ -z "$(ex --range 0,0..15,0 -o "$T/p.pdf" 2>&1)" ]
 }
+# a lesson of four steps, three of them marked as slides
+cp "$SCENE" "$T/deck.scene"
+cat > "$T/deck.lua" <<'LUA'
+title { en = "Deck test", pt = "Teste do baralho" }
+scene "deck.scene"
+say { en = "First slide: before the first pixel.", pt = "Primeiro slide: antes do primeiro pixel." }
+slide()
+pause()
+step_into()
+say { en = "Not a slide.", pt = "Nenhum slide." }
+pause()
+step_over()
+say { en = "Second slide: pixel (0, 0) written.", pt = "Segundo slide: pixel (0, 0) escrito." }
+slide()
+pause()
+run_to_pixel(5, 3)
+say { en = "Third slide: pixel (5, 3).", pt = "Terceiro slide: pixel (5, 3)." }
+expect("Po", { 4, 3, 10 })
+slide()
+LUA
+sed 's/expect("Po", { 4, 3, 10 })/expect("Po", { 4, 3, 11 })/' "$T/deck.lua" > "$T/wrong.lua"
+grep -v 'slide()' "$T/deck.lua" > "$T/none.lua"
+deck_pages() {
+  "$BIN" export "$T/deck.lua" -o "$T/deck.pdf" && [ "$(pages "$T/deck.pdf")" = 3 ] &&
+  pdfinfo "$T/deck.pdf" | grep -q 'Title: *Deck test' &&
+  pdftotext "$T/deck.pdf" "$T/deck.txt" &&
+  grep -q 'First slide: before the first pixel.' "$T/deck.txt" &&
+  grep -q 'Second slide: pixel (0, 0) written.' "$T/deck.txt" &&
+  grep -q 'Third slide: pixel (5, 3).' "$T/deck.txt" && ! grep -q 'Not a slide' "$T/deck.txt" &&
+  pdftotext -f 3 -l 3 "$T/deck.pdf" - | grep -q 'Pixel (x, y) = (5, 3)'
+}
+deck_portuguese() {
+  "$BIN" export "$T/deck.lua" --lang pt -o "$T/deck-pt.pdf" && [ "$(pages "$T/deck-pt.pdf")" = 3 ] &&
+  pdftotext "$T/deck-pt.pdf" - | grep -q 'Segundo slide: pixel (0, 0) escrito.' &&
+  pdftotext "$T/deck-pt.pdf" - | grep -q 'Tela física'
+}
+deck_files() {
+  mkdir "$T/pngdeck" && "$BIN" export "$T/deck.lua" -o "$T/pngdeck/slide.png" &&
+  [ "$(count "$T/pngdeck")" -eq 3 ] && [ "$(size "$T/pngdeck/slide-0003.png")" = 1280x720 ]
+}
+# a lesson of the course: a page for each slide() it calls
+deck_of_the_course() {
+  want=$(grep -c '^slide()' lessons/02-view-vector.lua) &&
+  "$BIN" export lessons/02-view-vector.lua -o "$T/course.pdf" && [ "$(pages "$T/course.pdf")" = "$want" ]
+}
+deck_failures() {
+  mkdir "$T/bad" &&
+  "$BIN" export "$T/wrong.lua" -o "$T/bad/x.pdf" 2>"$T/err"; st=$?
+  [ "$st" -eq 2 ] && grep -q 'wrong.lua:' "$T/err" && [ "$(count "$T/bad")" -eq 0 ] || { echo "wrong: $st $(cat "$T/err")"; return 1; }
+  "$BIN" export "$T/none.lua" -o "$T/bad/x.pdf" 2>"$T/err"; st=$?
+  [ "$st" -eq 2 ] && grep -q 'marks no step as a slide' "$T/err" && [ "$(count "$T/bad")" -eq 0 ] || { echo "none: $st $(cat "$T/err")"; return 1; }
+  "$BIN" export "$T/deck.lua" --pixel 1,1 -o "$T/bad/x.pdf" 2>/dev/null; [ $? -eq 2 ] || return 1
+  "$BIN" export "$T/deck.lua" --as-written -o "$T/bad/x.pdf" 2>/dev/null; [ $? -eq 2 ] || return 1
+  "$BIN" export "$T/deck.lua" -o /dev/full --format pdf 2>"$T/err"; st=$?
+  [ "$st" -eq 1 ] && grep -q 'No space left on device' "$T/err" || { echo "full: $st $(cat "$T/err")"; return 1; }
+  [ "$(count "$T/bad")" -eq 0 ]
+}
 mkdir "$T/out"
 touch "$T/out/regular"
 under_a_file() { fails_cleanly "Not a directory" "$T/out" -o "$T/out/regular/x.png"; }
@@ -132,4 +189,9 @@ check "a path in /proc fails cleanly" in_proc
 check "a full disk (/dev/full) fails cleanly in every format" full_disk
 check "an existing file is replaced whole" replaces_whole
 check "a symbolic link is followed, /dev/stdout written through" links_and_stdout
+check "a lesson deck: a page per slide, its narration as text" deck_pages
+check "a lesson deck in Portuguese" deck_portuguese
+check "a lesson deck as numbered PNG files" deck_files
+check "a deck of one of the course's lessons" deck_of_the_course
+check "a failing lesson, a lesson without slides, bad options, a full disk: no deck" deck_failures
 check "a range reports its progress on a terminal, and only there" progress

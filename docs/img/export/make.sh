@@ -13,6 +13,8 @@ $B export $S --pixel 5,3 --substep 3 -o $D/step-5-3.pdf
 $B export $S --pixel 5,3 --panel schematic --view side -o $D/schematic-side.svg
 # every sub-step of pixel (5, 3): the equations panel, one PDF page each, in Portuguese
 $B export $S --range 5,3:1..5,3:7 --every sub --panel equations --lang pt -o $D/pixel-5-3-pt.pdf
+# a lesson as a slide deck, in Portuguese
+$B export lessons/02-view-vector.lua --lang pt -o $D/lesson-02-pt.pdf
 # the picture being built along row 3, one frame per pixel, made into a GIF
 t=$(mktemp -d)
 $B export $S --range 0,3..15,3 --panel image --size 400x300 -o "$t/frame.png"
