@@ -9,6 +9,7 @@ CC       ?= cc
 PREFIX   ?= /usr/local
 DESTDIR  ?=
 SAN      ?=            # SAN=1: AddressSanitizer + UndefinedBehaviorSanitizer build
+PREC     ?= double     # the precision of `real` in the libraries the tests link: float double long quad
 VERSION  := 0.1.0
 # The desktop entry's, the icon's and the AppStream id (files in data/).
 APP_ID   := io.github.raystep.Raystep
@@ -23,6 +24,11 @@ PKGS      := sdl2 cairo pangocairo lua5.4 jansson
 
 WARN     := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
 CFLAGS   ?= -O2 -g
+# Reproducible arithmetic (docs/accuracy.md): every operation rounds as C says,
+# no contraction of a·b + c into an fma the source did not write, and never
+# -ffast-math. The compilers' defaults differ (GCC: off in ISO C mode, Clang:
+# on), so it is set here.
+FPFLAGS  := -ffp-contract=off -fno-fast-math
 ifeq ($(strip $(SAN)),1)
 BUILD    := build-san
 CFLAGS   += -O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
@@ -30,9 +36,20 @@ LDFLAGS  += -fsanitize=address,undefined
 else
 BUILD    := build
 endif
-ALL_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(CFLAGS) -MMD -MP -Isrc \
+PREC_float  := -DRS_REAL_FLOAT
+PREC_double :=
+PREC_long   := -DRS_REAL_LONG
+PREC_quad   := -DRS_REAL_QUAD
+ifneq ($(strip $(PREC)),double)
+BUILD    := $(BUILD)-$(strip $(PREC))
+endif
+ifeq ($(strip $(PREC)),quad)
+LIBQUAD  := -lquadmath
+endif
+BASE_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(CFLAGS) $(FPFLAGS) -MMD -MP -Isrc \
              -DRS_VERSION='"$(VERSION)"' -DRS_DATADIR='"$(PREFIX)/share/raystep"' \
              -DRS_LOCALEDIR='"$(PREFIX)/share/locale"'
+ALL_CFLAGS = $(BASE_CFLAGS) $(PREC_$(strip $(PREC)))
 PC_CFLAGS  = $(shell pkg-config --cflags $(PKGS) 2>/dev/null)
 PC_LIBS    = $(shell pkg-config --libs $(PKGS) 2>/dev/null)
 CR_CFLAGS  = $(shell pkg-config --cflags criterion 2>/dev/null)
@@ -47,8 +64,13 @@ FRONT_SRC := $(wildcard src/front/*.c)
 CORE_OBJ  := $(CORE_SRC:%.c=$(BUILD)/%.o)
 UI_OBJ    := $(DRAW_SRC:%.c=$(BUILD)/%.o) $(APP_SRC:%.c=$(BUILD)/%.o) $(LESSON_SRC:%.c=$(BUILD)/%.o)
 FRONT_OBJ := $(FRONT_SRC:%.c=$(BUILD)/%.o)
-TEST_SRC  := $(wildcard tests/*/test_*.c)
+TEST_SRC  := $(filter-out tests/core/test_hard.c,$(wildcard tests/*/test_*.c))
 TEST_BIN  := $(TEST_SRC:%.c=$(BUILD)/%)
+# Every precision, whatever PREC is: the core and the hard-case suite are
+# built once per precision (build/prec/P/), so `make test` runs the suite in
+# float, double, long double and quad.
+PRECS     := float double long quad
+HARD_BIN  := $(foreach P,$(PRECS),$(BUILD)/prec/$(P)/tests/core/test_hard)
 BENCH_SRC := $(wildcard tests/*/bench_*.c)
 BENCH_BIN := $(BENCH_SRC:%.c=$(BUILD)/%)
 BIN       := $(BUILD)/raystep
@@ -105,17 +127,33 @@ $(BUILD)/libraystep-ui.a: $(UI_OBJ)
 	$(AR) rcs $@ $^
 
 $(BIN): $(FRONT_OBJ) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a
-	$(CC) $(LDFLAGS) -o $@ $(FRONT_OBJ) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) -lm
+	$(CC) $(LDFLAGS) -o $@ $(FRONT_OBJ) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(LIBQUAD) -lm
 
 # Tests mirror src/: tests/core/ links the core alone, tests/draw and others the UI too.
 $(BUILD)/tests/core/%: tests/core/%.c $(BUILD)/libraystep-core.a
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(BUILD)/libraystep-core.a $(CR_LIBS) -lm
+	$(CC) $(ALL_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(BUILD)/libraystep-core.a $(CR_LIBS) $(LIBQUAD) -lm
 
 $(BUILD)/tests/%: tests/%.c $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) \
-	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(CR_LIBS) -lm
+	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(CR_LIBS) $(LIBQUAD) -lm
+
+# The core in precision $(1): objects, library and the hard-case suite.
+define PREC_RULES
+$(BUILD)/prec/$(1)/src/core/%.o: src/core/%.c
+	@mkdir -p $$(@D)
+	$$(CC) $$(BASE_CFLAGS) $$(PREC_$(1)) -c $$< -o $$@
+
+$(BUILD)/prec/$(1)/libraystep-core.a: $(CORE_SRC:%.c=$(BUILD)/prec/$(1)/%.o)
+	$$(AR) rcs $$@ $$^
+
+$(BUILD)/prec/$(1)/tests/core/test_hard: tests/core/test_hard.c $(BUILD)/prec/$(1)/libraystep-core.a
+	@mkdir -p $$(@D)
+	$$(CC) $$(BASE_CFLAGS) $$(PREC_$(1)) $$(CR_CFLAGS) -Itests $$< -o $$@ $$(LDFLAGS) \
+	  $(BUILD)/prec/$(1)/libraystep-core.a $$(CR_LIBS) $(if $(filter quad,$(1)),-lquadmath) -lm
+endef
+$(foreach P,$(PRECS),$(eval $(call PREC_RULES,$(P))))
 
 # ---- messages ---------------------------------------------------------------
 # po/raystep.pot is extracted from the sources (make pot); po/README.md says
@@ -131,8 +169,8 @@ $(BUILD)/locale/%/LC_MESSAGES/raystep.mo: po/%.po
 run: all
 	@sh tests/run-window.sh $(BIN) $(SCENE)
 
-test: deps $(BIN) $(MO) $(TEST_BIN) check-layers
-	@RAYSTEP=$(BIN) BUILD=$(BUILD) XGETTEXT="$(XGETTEXT)" sh tests/run.sh $(TEST_BIN)
+test: deps $(BIN) $(MO) $(TEST_BIN) $(HARD_BIN) check-layers
+	@RAYSTEP=$(BIN) BUILD=$(BUILD) XGETTEXT="$(XGETTEXT)" sh tests/run.sh $(TEST_BIN) $(HARD_BIN)
 
 bench: all $(BENCH_BIN)
 	@BUILD=$(BUILD) sh tests/bench.sh $(BIN)
@@ -192,6 +230,6 @@ deb: deps
 	dpkg-deb --root-owner-group --build build-deb/stage $(DEB_FILE)
 
 clean:
-	rm -rf build build-san build-deb
+	rm -rf build build-*
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

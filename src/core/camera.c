@@ -8,6 +8,7 @@
  * slip on changes exactly the line of the lecture it is about.
  */
 #include "camera.h"
+#include "num.h"
 
 #include <stdarg.h>
 #include <stdio.h>
@@ -74,8 +75,6 @@ void rs_errata_format(unsigned bits, char *buf, size_t n)
         snprintf(buf, n, "none");
 }
 
-#define G(v) (double)(v) /* messages print with %g whatever real is */
-
 /* Marks the field at fault and fills e; the message stays a literal format,
  * so that it can be shown in any language (error.h). */
 static rs_status bad(rs_error *e, rs_camera_field *field, rs_camera_field which, const char *fmt,
@@ -97,9 +96,11 @@ static rs_status bad(rs_error *e, rs_camera_field *field, rs_camera_field which,
     return RS_ERR_CAMERA;
 }
 
-/* |VV × UP| below this fraction of |VV|·|UP| means VV ∥ UP: the sine of the
- * angle between them is then under 1e-9, and DXTV would be mostly rounding. */
-#define RS_PARALLEL_SINE ((real)1e-9)
+/* |VV × UP| below this fraction of |VV|·|UP| means VV ∥ UP. DXTV = VV × UP
+ * normalised has a relative error of about ε/sine, so the sine must stay
+ * well above ε: 1e-9 in double and long double (error ≤ 2e-7), 1000ε in
+ * float, where 1e-9 would leave DXTV all rounding. */
+#define RS_PARALLEL_SINE ((real)1e-9 > 1000 * RS_REAL_EPS ? (real)1e-9 : 1000 * RS_REAL_EPS)
 
 rs_status rs_camera_check(const rs_camera_data *d, rs_camera_field *field, rs_error *e)
 {
@@ -112,13 +113,13 @@ rs_status rs_camera_check(const rs_camera_data *d, rs_camera_field *field, rs_er
     for (int i = 0; i < 3; i++)
         if (!v3_isfinite(*v[i]))
             return bad(e, field, pts[i].f,
-                       "%s %s = (%g, %g, %g) is not finite; give three finite numbers",
-                       pts[i].name, pts[i].lecture, G(v[i]->x), G(v[i]->y), G(v[i]->z));
+                       "%s %s = (%s, %s, %s) is not finite; give three finite numbers",
+                       pts[i].name, pts[i].lecture, RS_G(v[i]->x), RS_G(v[i]->y), RS_G(v[i]->z));
     if (!isfinite(d->alpha) || !(d->alpha > 0 && d->alpha < 180))
         return bad(e, field, RS_FIELD_ANGLE,
-                   "angle alpha = %g is outside (0°, 180°): no virtual screen has that width; "
+                   "angle alpha = %s is outside (0°, 180°): no virtual screen has that width; "
                    "use e.g. angle 60",
-                   G(d->alpha));
+                   RS_G(d->alpha));
     if (d->Tx < 1 || d->Tx > RS_SCREEN_MAX || d->Ty < 1 || d->Ty > RS_SCREEN_MAX) {
         int x_bad = d->Tx < 1 || d->Tx > RS_SCREEN_MAX;
         return bad(e, field, RS_FIELD_SCREEN, "screen %s = %d is outside 1..%d; use e.g. screen 320 240",
@@ -127,18 +128,18 @@ rs_status rs_camera_check(const rs_camera_data *d, rs_camera_field *field, rs_er
     vec3 VV = v3_sub(d->Pa, d->Po);
     if (VV.x == 0 && VV.y == 0 && VV.z == 0)
         return bad(e, field, RS_FIELD_TARGET,
-                   "observer Po = target Pa = (%g, %g, %g), so VV = Pa - Po = 0 points nowhere; "
+                   "observer Po = target Pa = (%s, %s, %s), so VV = Pa - Po = 0 points nowhere; "
                    "move the target away from the observer",
-                   G(d->Po.x), G(d->Po.y), G(d->Po.z));
+                   RS_G(d->Po.x), RS_G(d->Po.y), RS_G(d->Po.z));
     real lup = v3_len(d->UP);
     if (lup == 0)
         return bad(e, field, RS_FIELD_UP, "up UP = (0, 0, 0) has no direction; use e.g. up 0 1 0");
     if (!(v3_len(v3_cross(VV, d->UP)) > RS_PARALLEL_SINE * v3_len(VV) * lup))
         return bad(e, field,
                    d->UP.x == 0 && d->UP.y == 1 && d->UP.z == 0 ? RS_FIELD_TARGET : RS_FIELD_UP,
-                   "VV = Pa - Po = (%g, %g, %g) is parallel to UP = (%g, %g, %g), so VV × UP = 0 "
+                   "VV = Pa - Po = (%s, %s, %s) is parallel to UP = (%s, %s, %s), so VV × UP = 0 "
                    "and DXTV is undefined; move the target sideways or choose another 'up'",
-                   G(VV.x), G(VV.y), G(VV.z), G(d->UP.x), G(d->UP.y), G(d->UP.z));
+                   RS_G(VV.x), RS_G(VV.y), RS_G(VV.z), RS_G(d->UP.x), RS_G(d->UP.y), RS_G(d->UP.z));
     if (field)
         *field = RS_FIELD_NONE;
     return RS_OK;

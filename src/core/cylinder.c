@@ -12,6 +12,7 @@
  */
 #include "solve.h"
 #include "msg.h"
+#include "num.h"
 
 static const rs_attr attrs[] = {
     {"base", RS_ATTR_VEC3, offsetof(rs_object, u.cylinder.base)},
@@ -32,12 +33,12 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
     if (!(r > 0) || !isfinite(r)) {
         *bad_attr = 2;
         return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
-                            "cylinder radius must be positive (got %Lg)", (long double)r);
+                            "cylinder radius must be positive (got %s)", RS_G(r));
     }
     if (!(h > 0) || !isfinite(h)) {
         *bad_attr = 3;
         return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
-                            "cylinder height must be positive (got %Lg)", (long double)h);
+                            "cylinder height must be positive (got %s)", RS_G(h));
     }
     o->u.cylinder.axis = v3_norm(A);
     *bad_attr = -1;
@@ -65,12 +66,21 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     vec3 f = v3_sub(P, C);
     real fa = v3_dot(f, A), va = v3_dot(V, A);
     vec3 fp = v3_sub(f, v3_scale(A, fa)), Vp = v3_sub(V, v3_scale(A, va));
-    real a = v3_dot(Vp, Vp), b = 2 * v3_dot(Vp, fp), c = v3_dot(fp, fp) - r * r;
+    real a = v3_dot(Vp, Vp), b, c;
+    if (fm == RS_FORMULA_NAIVE) {
+        b = 2 * v3_dot(Vp, fp);
+        c = v3_dot(fp, fp) - r * r;
+    } else { /* c cancels when the observer is near the side of a wide cylinder */
+        const real fx[4] = {fp.x, fp.y, fp.z, r}, fy[4] = {fp.x, fp.y, fp.z, -r};
+        const real vx[3] = {Vp.x, Vp.y, Vp.z};
+        b = 2 * rs_dot2(vx, fx, 3);
+        c = rs_dot2(fx, fy, 4);
+    }
     if (tr) {
         tr->method = fm == RS_FORMULA_NAIVE
                          ? "naive quadratic for the side, (−b ± √Δ)/2a; caps as planes"
-                         : "stable quadratic for the side, Δ = 4a·(r² − |l|²), s = q/a and c/q; "
-                           "caps as planes";
+                         : "stable quadratic for the side, compensated b and c, "
+                           "Δ = 4a·(r² − |l|²), s = q/a and c/q; caps as planes";
         tr->substituted = "{a}·s² + {b}·s + {c} = 0";
         rs_trace_vector(tr, "P", P);
         rs_trace_vector(tr, "V", V);
