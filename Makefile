@@ -1,6 +1,7 @@
 # raystep — the ray-casting lecture as a step-by-step visual debugger.
 #
 # Targets: all (default) run test bench install uninstall deb clean check-layers deps pot
+#          fuzz fuzz-save
 # Settings come first; every library is found with pkg-config; missing Debian
 # packages are installed by `make deps`, which every other target runs first.
 
@@ -12,6 +13,7 @@ OBJCOPY  ?= objcopy
 PREFIX   ?= /usr/local
 DESTDIR  ?=
 SAN      ?=            # SAN=1: AddressSanitizer + UndefinedBehaviorSanitizer build
+TSAN     ?=            # TSAN=1: ThreadSanitizer build (the render threads, the window's worker)
 PREC     ?= double     # the precision of `real` in the libraries the tests link: float double long quad
 VERSION  := 0.1.0
 # The desktop entry's, the icon's and the AppStream id (files in data/).
@@ -21,8 +23,10 @@ SCENE    ?= scenes/lecture.scene
 # Debian packages: libraries to build with, then tools the tests use.
 DEB_BUILD := pkg-config libsdl2-dev libcairo2-dev libpango1.0-dev liblua5.4-dev \
              libjansson-dev libcriterion-dev fonts-dejavu-core gettext
-DEB_TEST  := xvfb xauth poppler-utils librsvg2-bin imagemagick libxml2-utils \
+DEB_TEST  := valgrind xvfb xauth poppler-utils librsvg2-bin imagemagick libxml2-utils \
              desktop-file-utils appstream dpkg-dev povray
+# Only for `make fuzz`: libFuzzer comes with clang.
+DEB_FUZZ  := clang-14 libclang-rt-14-dev
 PKGS      := sdl2 cairo pangocairo lua5.4 jansson
 
 WARN     := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
@@ -36,6 +40,10 @@ ifeq ($(strip $(SAN)),1)
 BUILD    := build-san
 CFLAGS   += -O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 LDFLAGS  += -fsanitize=address,undefined
+else ifeq ($(strip $(TSAN)),1)
+BUILD    := build-tsan
+CFLAGS   += -O1 -fsanitize=thread -fno-omit-frame-pointer
+LDFLAGS  += -fsanitize=thread
 else
 BUILD    := build
 endif
@@ -77,6 +85,12 @@ HARD_BIN  := $(foreach P,$(PRECS),$(BUILD)/prec/$(P)/tests/core/test_hard)
 BENCH_SRC := $(wildcard tests/*/bench_*.c)
 BENCH_BIN := $(BENCH_SRC:%.c=$(BUILD)/%)
 BIN       := $(BUILD)/raystep
+# Fuzz targets (tests/fuzz/fuzz_NAME.c): gcc-built replays of their saved
+# inputs run in `make test`; `make fuzz` builds them with libFuzzer (FUZZER=1).
+FUZZ_TARGETS := scene options cli lesson
+FUZZ_BIN  := $(FUZZ_TARGETS:%=$(BUILD)/tests/fuzz/fuzz-%)
+FUZZ_SECONDS ?= 60
+FUZZ_CC   ?= clang-14
 # Message catalogues: one po/LL.po per language, compiled where the program
 # finds them from the build tree (build/locale, beside build/raystep).
 PO_SRC    := $(wildcard po/*.po)
@@ -89,14 +103,14 @@ XGETTEXT  := xgettext --from-code=UTF-8 --language=C --add-comments=TRANSLATORS:
              --package-name=raystep --package-version=$(VERSION) --sort-by-file \
              --no-wrap $(XGETTEXT_KEYS)
 
-.PHONY: all run test bench install uninstall deb clean check-layers deps pot
+.PHONY: test-valgrind all run test bench install uninstall deb clean check-layers deps pot fuzz fuzz-save
 all: deps $(BIN) $(MO)
 
 # ---- set-up -----------------------------------------------------------------
 # Installs what is missing, with apt-get as root or through sudo; elsewhere it
 # names the packages and stops.
 deps:
-	@missing=""; for p in $(DEB_BUILD) $(DEB_TEST); do \
+	@missing=""; for p in $(DEB_BUILD) $(DEB_TEST) $(DEB_EXTRA); do \
 	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'ok installed' || missing="$$missing $$p"; \
 	done; \
 	if [ -n "$$missing" ]; then \
@@ -191,6 +205,63 @@ $(BUILD)/prec/$(1)/tests/core/test_hard: tests/core/test_hard.c $(BUILD)/prec/$(
 endef
 $(foreach P,$(PRECS),$(eval $(call PREC_RULES,$(P))))
 
+# A fuzz target with replay.c's main, or with libFuzzer's under FUZZER=1.
+ifeq ($(strip $(FUZZER)),1)
+FUZZ_MAIN :=
+FUZZ_LINK := -fsanitize=fuzzer
+else
+FUZZ_MAIN := tests/fuzz/replay.c
+FUZZ_LINK :=
+endif
+$(BUILD)/tests/fuzz/fuzz-scene $(BUILD)/tests/fuzz/fuzz-options: $(BUILD)/tests/fuzz/fuzz-%: \
+  tests/fuzz/fuzz_%.c $(FUZZ_MAIN) $(BUILD)/libraystep-core.a
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -Itests $< $(FUZZ_MAIN) -o $@ $(LDFLAGS) $(FUZZ_LINK) $(BUILD)/libraystep-core.a $(LIBQUAD) -lm
+
+# The command line target runs main() itself, built under another name.
+$(BUILD)/tests/fuzz/main.o: src/front/main.c
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -Dmain=rs_main -c $< -o $@
+
+$(BUILD)/tests/fuzz/fuzz-cli: tests/fuzz/fuzz_cli.c $(FUZZ_MAIN) $(BUILD)/tests/fuzz/main.o \
+  $(filter-out %/main.o,$(FRONT_OBJ)) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a
+	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -Itests $< $(FUZZ_MAIN) -o $@ $(LDFLAGS) $(FUZZ_LINK) \
+	  $(BUILD)/tests/fuzz/main.o $(filter-out %/main.o,$(FRONT_OBJ)) \
+	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(LIBQUAD) -lm
+
+# The lesson target runs the lesson runner and its sandbox (in the UI library).
+$(BUILD)/tests/fuzz/fuzz-lesson: tests/fuzz/fuzz_lesson.c $(FUZZ_MAIN) $(BUILD)/libraystep-ui.a \
+  $(BUILD)/libraystep-core.a
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -Itests $< $(FUZZ_MAIN) -o $@ $(LDFLAGS) $(FUZZ_LINK) \
+	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(LIBQUAD) -lm
+
+# make fuzz FUZZ_SECONDS=N: each target for N seconds with libFuzzer, from its
+# saved corpus and dictionary; new inputs go to build-fuzz/corpus/, findings
+# to build-fuzz/crashes/ (fixed ones are kept in tests/fuzz/crashes/).
+# make fuzz-save merges what the runs found into the saved corpus.
+FUZZ_MAKE = $(MAKE) --no-print-directory BUILD=build-fuzz FUZZER=1 CC=$(FUZZ_CC) \
+            CFLAGS="-O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
+            LDFLAGS="-fsanitize=address,undefined"
+fuzz:
+	@$(MAKE) --no-print-directory deps DEB_EXTRA="$(DEB_FUZZ)"
+	@$(FUZZ_MAKE) $(FUZZ_TARGETS:%=build-fuzz/tests/fuzz/fuzz-%)
+	@mkdir -p build-fuzz/crashes; fail=0; for t in $(FUZZ_TARGETS); do \
+	  mkdir -p build-fuzz/corpus/$$t; echo "fuzz $$t: $(FUZZ_SECONDS) s"; \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/fuzz/lsan-fuzz.supp:print_suppressions=0 \
+	  build-fuzz/tests/fuzz/fuzz-$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=1024 \
+	    -max_len=4096 -close_fd_mask=3 -print_final_stats=1 -dict=$(CURDIR)/tests/fuzz/$$t.dict \
+	    -artifact_prefix=$(CURDIR)/build-fuzz/crashes/$$t- \
+	    $(CURDIR)/build-fuzz/corpus/$$t $(CURDIR)/tests/fuzz/$$t \
+	    >build-fuzz/fuzz-$$t.log 2>&1 || fail=1; \
+	  grep -E '^stat::number_of_executed_units|^stat::new_units_added|^==[0-9]+==ERROR|^SUMMARY' build-fuzz/fuzz-$$t.log; \
+	done; ls build-fuzz/crashes; exit $$fail
+
+fuzz-save:
+	@for t in $(FUZZ_TARGETS); do \
+	  build-fuzz/tests/fuzz/fuzz-$$t -merge=1 -close_fd_mask=3 $(CURDIR)/tests/fuzz/$$t \
+	    $(CURDIR)/build-fuzz/corpus/$$t || exit 1; done
+
 # ---- messages ---------------------------------------------------------------
 # po/raystep.pot is extracted from the sources (make pot); po/README.md says
 # how to write a message and how to add a language.
@@ -205,8 +276,13 @@ $(BUILD)/locale/%/LC_MESSAGES/raystep.mo: po/%.po
 run: all
 	@sh tests/run-window.sh $(BIN) $(SCENE)
 
-test: deps $(BIN) $(MO) $(TEST_BIN) $(HARD_BIN) check-layers
+test: deps $(BIN) $(MO) $(TEST_BIN) $(HARD_BIN) $(FUZZ_BIN) check-layers
 	@RAYSTEP=$(BIN) BUILD=$(BUILD) XGETTEXT="$(XGETTEXT)" sh tests/run.sh $(TEST_BIN) $(HARD_BIN)
+
+# A render, a trace, a lesson check and exports under valgrind's memcheck:
+# no error and no lost block of raystep's own (tests/valgrind.supp).
+test-valgrind: all
+	@sh tests/valgrind.sh $(BIN)
 
 bench: all $(BENCH_BIN)
 	@BUILD=$(BUILD) sh tests/bench.sh $(BIN)

@@ -17,33 +17,67 @@
  * Only this layer prints and chooses exit statuses; everything below it
  * returns errors as values.
  */
+#include <errno.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "app/app.h"
 #include "commands.h"
 #include "core/options.h"
 #include "core/scene.h"
+#include "core/utf8.h"
 #include "draw/i18n.h"
 
 
+/* Writes one line of a message to stderr with its newline. A file name, an
+ * argument or a word from a file may hold any bytes: those that are not
+ * UTF-8, and control characters, are written as "\xNN" (core/utf8.h), so
+ * that nothing raw reaches the terminal. */
+static void put_message(const char *text)
+{
+    char out[4 * 1536 + 1];
+    rs_utf8_escape(text, strlen(text), out, sizeof out);
+    fprintf(stderr, "%s\n", out);
+}
+
 void rs_report(const char *fmt, ...)
 {
+    char line[1536];
     va_list ap;
     va_start(ap, fmt);
-    fputs("raystep: ", stderr);
-    vfprintf(stderr, _(fmt), ap);
-    fputc('\n', stderr);
+    int n = snprintf(line, sizeof line, "raystep: ");
+    vsnprintf(line + n, sizeof line - (size_t)n, _(fmt), ap);
     va_end(ap);
+    put_message(line);
+}
+
+void rs_report_progress(int done, long total, const char *name, int last)
+{
+    if (total == 1 || total == 0 || !isatty(2))
+        return;
+    static struct timespec then;
+    struct timespec now;
+    clock_gettime(CLOCK_MONOTONIC, &now);
+    const double since = (double)(now.tv_sec - then.tv_sec) + 1e-9 * (double)(now.tv_nsec - then.tv_nsec);
+    if (!last && done > 1 && since < 0.1) /* a terminal needs no more than ten lines a second */
+        return;
+    then = now;
+    if (total > 0)
+        fprintf(stderr, "\rraystep: export: %d/%ld %s\033[K%s", done, total, name, last ? "\n" : "");
+    else
+        fprintf(stderr, "\rraystep: export: %d %s\033[K%s", done, name, last ? "\n" : "");
+    fflush(stderr);
 }
 
 void rs_report_error(const rs_error *e)
 {
     char line[1536];
-    rs_error_format_tr(e, rs_tr, line, sizeof line);
-    fprintf(stderr, "raystep: %s\n", line);
+    int n = snprintf(line, sizeof line, "raystep: ");
+    rs_error_format_tr(e, rs_tr, line + n, sizeof line - (size_t)n);
+    put_message(line);
 }
 
 void rs_report_scene_error(rs_error *e, const char *scene)
@@ -52,19 +86,25 @@ void rs_report_scene_error(rs_error *e, const char *scene)
     if (!e->file[0])
         snprintf(e->file, sizeof e->file, "%s", scene);
     rs_error_format_tr(e, rs_tr, line, sizeof line);
-    fprintf(stderr, "%s\n", line);
+    put_message(line);
 }
 
 void rs_report_scene_warnings(const rs_scene *s)
 {
-    char msg[1024];
+    char msg[1024], line[1536];
     for (int i = 0; i < s->nwarnings && i < RS_SCENE_WARNINGS; i++) {
         const rs_warning *w = &s->warnings[i];
         rs_error_text(&w->e, rs_tr, msg, sizeof msg);
-        fprintf(stderr, "%s:%d:%d: %s %s\n", s->file, w->e.line, w->e.col, _("warning:"), msg);
+        snprintf(line, sizeof line, "%s:%d:%d: %s %s", s->file, w->e.line, w->e.col,
+                 _("warning:"), msg);
+        put_message(line);
     }
-    if (s->nwarnings > RS_SCENE_WARNINGS)
-        fprintf(stderr, _("%s: %d more warnings\n"), s->file, s->nwarnings - RS_SCENE_WARNINGS);
+    if (s->nwarnings > RS_SCENE_WARNINGS) {
+        snprintf(line, sizeof line, _("%s: %d more warnings\n"), s->file,
+                 s->nwarnings - RS_SCENE_WARNINGS);
+        line[strcspn(line, "\n")] = '\0';
+        put_message(line);
+    }
 }
 
 /* The help, one message a section, so that a change to one command's
@@ -77,7 +117,7 @@ static void usage(FILE *f)
            "       raystep debug [SCENE] [reading options]\n"
            "       raystep render SCENE -o OUT.png [--stats] [reading options]\n"
            "       raystep trace SCENE --pixel X,Y [--json] [reading options]\n"
-           "       raystep export SCENE -o FILE [export options] [reading options]\n"
+           "       raystep export SCENE|LESSON.lua -o FILE [export options] [reading options]\n"
            "       raystep lesson [FILE] | raystep lesson --check FILE...\n"
            "       raystep bench --accuracy SCENE [--json] [--chart FILE.png|FILE.svg]\n"
            "       raystep help | --help | -h | --version\n"),
@@ -91,7 +131,8 @@ static void usage(FILE *f)
            "             equation and roots, the nearest hit and the colour\n"
            "  export     draw a step of the scan (the whole window or one panel) as a\n"
            "             PNG, SVG or PDF file, or a range of steps as numbered files\n"
-           "             or the pages of one PDF (docs/export.md)\n"
+           "             or the pages of one PDF; a lesson (LESSON.lua) as a slide deck,\n"
+           "             a page per slide with its narration (docs/export.md)\n"
            "  lesson     play a lesson in the window (PgDn/Space/Right next, PgUp/Left/\n"
            "             Backspace back, I the list of lessons/index), or --check it:\n"
            "             run it headless, exit status 2 at a failed expectation\n"
@@ -184,6 +225,16 @@ static int take_lang(int *argc, char **argv)
     return 1;
 }
 
+/* The exit status once standard output is flushed: a full disk or a closed
+ * pipe is said, not silently ignored. */
+static int flushed(void)
+{
+    if (fflush(stdout) == 0 && !ferror(stdout))
+        return RS_EXIT_OK;
+    rs_report("cannot write to standard output: %s", strerror(errno));
+    return RS_EXIT_IO;
+}
+
 int rs_front_main(int argc, char **argv, const rs_prec_build *const *all)
 {
     rs_prec_builds = all;
@@ -195,11 +246,11 @@ int rs_front_main(int argc, char **argv, const rs_prec_build *const *all)
     const char *cmd = argv[1];
     if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0 || strcmp(cmd, "help") == 0) {
         usage(stdout);
-        return fflush(stdout) == 0 ? RS_EXIT_OK : RS_EXIT_IO;
+        return flushed();
     }
     if (strcmp(cmd, "--version") == 0) {
         printf("raystep %s\n", RS_VERSION);
-        return fflush(stdout) == 0 ? RS_EXIT_OK : RS_EXIT_IO;
+        return flushed();
     }
     if (strcmp(cmd, "render") == 0)
         return rs_cmd_render(argc - 2, argv + 2);
