@@ -221,7 +221,7 @@ $(BUILD)/tests/fuzz/fuzz-scene $(BUILD)/tests/fuzz/fuzz-options: $(BUILD)/tests/
 # The command line target runs main() itself, built under another name.
 $(BUILD)/tests/fuzz/main.o: src/front/main.c
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -Dmain=rs_main -c $< -o $@
+	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -c $< -o $@
 
 $(BUILD)/tests/fuzz/fuzz-cli: tests/fuzz/fuzz_cli.c $(FUZZ_MAIN) $(BUILD)/tests/fuzz/main.o \
   $(filter-out %/main.o,$(FRONT_OBJ)) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a

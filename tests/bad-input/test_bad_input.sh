@@ -66,7 +66,7 @@ case_ "an option value that is not UTF-8, shown escaped" 2 \
   "raystep: --formula: unknown formula '\\xFFx' (formulas: stable, naive)" \
   "$R" render "$D/good.scene" -o "$T/out.png" "--formula=$(printf '\377x')"
 case_ "a command word that is not UTF-8, shown escaped" 2 \
-  "raystep: '\\xE9\\x1B[31m' is neither a command nor a scene file (commands: debug, render, trace, export, lesson, help; see raystep --help)" \
+  "raystep: '\\xE9\\x1B[31m' is neither a command nor a scene file (commands: debug, render, trace, export, lesson, bench, help; see raystep --help)" \
   "$R" "$(printf '\351\033[31m')"
 
 # ---- missing attributes, unknown statements, NaN and infinity ----------------

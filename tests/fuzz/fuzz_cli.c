@@ -4,7 +4,7 @@
  * The first input byte picks the command word (render, trace, export, help,
  * --help, --version, or a mistyped one); the rest is its arguments separated
  * by NUL bytes. main() itself runs (front/main.c is built with main renamed
- * rs_main), so --lang handling and the dispatch are fuzzed too. It runs in a
+ * rs_front_main), so --lang handling and the dispatch are fuzzed too. It runs in a
  * scratch folder that holds three scenes (a.scene, fx.scene, bad.scene);
  * an argument holding '/' is refused before the run, so a written file can
  * only land in that folder, which is emptied of everything else after each
@@ -19,7 +19,7 @@
 
 #include "draw/i18n.h"
 
-int rs_main(int argc, char **argv);
+#include "front/commands.h" /* rs_front_main: the program in this precision */
 
 #define ARGS_MAX 24
 
@@ -92,7 +92,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     argv[argc] = NULL;
     rs_lang_set(0);
-    int status = rs_main(argc, argv);
+    int status = rs_front_main(argc, argv, NULL);
     FUZZ_CHECK(status >= 0 && status <= 2, "exit status %d", status);
     clean();
     free(buf);
