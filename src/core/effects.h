@@ -5,7 +5,7 @@
  * Layer: core (C11 + libm). Depends on shade.h, scene.h, camera.h, image.h.
  *
  * A scene without effects never comes here: rs_render keeps the lecture's
- * loop. Otherwise the enabled effects pick one of a family of tracers, each
+ * loop; one with effects has its rows drawn by render.c with these tracers. Otherwise the enabled effects pick one of a family of tracers, each
  * compiled with its effects fixed (effects_path.h), so that an effect that is
  * off costs nothing, not even a test per pixel or per hit.
  */
@@ -22,11 +22,18 @@
 typedef struct rs_fx_ctx {
     const rs_scene *s;
     rs_formula f;
-    rs_color *albedo;     /* linear colour of each object */
+    rs_color *albedo;     /* linear colours of object k: [2k] its cor, [2k + 1] its checker's second */
     rs_color *light;      /* linear colour of each light */
     rs_color background;  /* linear background */
     rs_ray_counts *counts; /* rays cast, added to */
+    const struct rs_accel *accel; /* the full-speed layout (accel.h); NULL: ask every object */
 } rs_fx_ctx;
+
+/* The linear colour of object k at its surface point X (rs_object_color_at). */
+static inline rs_color rs_fx_albedo(const rs_fx_ctx *t, int k, vec3 X)
+{
+    return t->albedo[2 * k + rs_object_odd(&t->s->objects[k], X)];
+}
 
 /* Fills t for s (allocating its arrays); returns RS_ERR_NOMEM on failure. */
 rs_status rs_fx_prepare(rs_fx_ctx *t, const rs_scene *s, rs_formula f, rs_ray_counts *counts);
@@ -40,7 +47,8 @@ int rs_fx_samples(const rs_effects *fx);
 vec3 rs_fx_sample(const rs_camera *c, vec3 V, int i, int j, int N);
 
 /* 1 if some object blocks the shadow ray P + s·L, s in (0, dist): the
- * any-hit test of each object in turn, stopping at the first. */
+ * any-hit test of each object in turn, stopping at the first (through
+ * t->accel when there is one, with the same answer). */
 int rs_fx_blocked(const rs_fx_ctx *t, vec3 P, vec3 L, real dist);
 
 /* The colour (linear) the primary ray Po + s·V brings back under the scene's
@@ -50,9 +58,5 @@ typedef rs_color (*rs_fx_trace_fn)(const rs_fx_ctx *t, vec3 P, vec3 V, int dr, i
 
 /* The tracer for the effects fx, chosen once per frame. */
 rs_fx_trace_fn rs_fx_tracer(const rs_effects *fx);
-
-/* Renders a scene with effects (rs_render calls this when the scene has any). */
-rs_status rs_render_effects(const rs_scene *s, const rs_camera *c, rs_formula f, rs_image *im,
-                            rs_ray_counts *counts, rs_error *e);
 
 #endif

@@ -17,14 +17,16 @@
 static rs_color FX_NAME(const rs_fx_ctx *t, vec3 P, vec3 V, int dr, int dt, const rs_media *m)
 {
     rs_hit h;
-    const int k = rs_scene_nearest(t->s, P, V, t->f, &h);
+    const int k = t->accel ? rs_accel_nearest(t->accel, t->s, P, V, t->f, &h)
+                           : rs_scene_nearest(t->s, P, V, t->f, &h);
     if (k < 0)
         return t->background;
     rs_surface sf;
     rs_surface_at(&sf, P, V, &h);
+    const rs_color albedo = rs_fx_albedo(t, k, h.point);
 #if FX_LIGHT
     /* ambient K · cor, then each light the surface faces and sees */
-    rs_color c = rs_rgb_scale(t->albedo[k], t->s->effects.ambient);
+    rs_color c = rs_rgb_scale(albedo, t->s->effects.ambient);
     for (int j = 0; j < t->s->nlights; j++) {
         rs_light_geom g;
         if (!rs_light_at(&g, &sf, &t->s->lights[j]))
@@ -35,13 +37,13 @@ static rs_color FX_NAME(const rs_fx_ctx *t, vec3 P, vec3 V, int dr, int dt, cons
             continue;
 #endif
 #if FX_LIGHT == 2
-        c = rs_rgb_add(c, rs_phong_term(&g, h.mat, t->albedo[k], t->light[j]));
+        c = rs_rgb_add(c, rs_phong_term(&g, h.mat, albedo, t->light[j]));
 #else
-        c = rs_rgb_add(c, rs_lambert_term(&g, h.mat, t->albedo[k], t->light[j]));
+        c = rs_rgb_add(c, rs_lambert_term(&g, h.mat, albedo, t->light[j]));
 #endif
     }
 #else
-    rs_color c = t->albedo[k];
+    rs_color c = albedo;
 #endif
 #if FX_REFLECT
     /* R = V − 2(V·N)N, from objects that reflect, while the path has room */

@@ -5,15 +5,16 @@
  *
  * The tracers below are one body (effects_path.h) compiled once per set of
  * effects; rs_fx_tracer picks one per frame from the scene's `effects`, and
- * the frame loop calls it once per sample. Pixels are aimed exactly as the
- * lecture's loop aims them (rs_render), so with one sample the primary rays
- * are the same rays.
+ * the frame loop (render.c) calls it once per sample. Pixels are aimed
+ * exactly as the lecture's loop aims them, so with one sample the primary
+ * rays are the same rays.
  */
 #include "effects.h"
 
 #include <stdlib.h>
 #include <string.h>
 
+#include "accel.h"
 #include "render.h"
 
 rs_status rs_fx_prepare(rs_fx_ctx *t, const rs_scene *s, rs_formula f, rs_ray_counts *counts)
@@ -22,14 +23,17 @@ rs_status rs_fx_prepare(rs_fx_ctx *t, const rs_scene *s, rs_formula f, rs_ray_co
     t->s = s;
     t->f = f;
     t->counts = counts;
-    t->albedo = malloc(((size_t)s->nobjects + 1) * sizeof *t->albedo);
+    t->albedo = malloc((2 * (size_t)s->nobjects + 1) * sizeof *t->albedo);
     t->light = malloc(((size_t)s->nlights + 1) * sizeof *t->light);
     if (!t->albedo || !t->light) {
         rs_fx_release(t);
         return RS_ERR_NOMEM;
     }
     for (int k = 0; k < s->nobjects; k++)
-        t->albedo[k] = rs_color_linear(s->objects[k].color);
+    {
+        t->albedo[2 * k] = rs_color_linear(s->objects[k].color);
+        t->albedo[2 * k + 1] = rs_color_linear(s->objects[k].color2);
+    }
     for (int j = 0; j < s->nlights; j++)
         t->light[j] = rs_color_linear(s->lights[j].color);
     t->background = rs_color_linear(s->background);
@@ -59,6 +63,8 @@ vec3 rs_fx_sample(const rs_camera *c, vec3 V, int i, int j, int N)
 
 int rs_fx_blocked(const rs_fx_ctx *t, vec3 P, vec3 L, real dist)
 {
+    if (t->accel)
+        return rs_accel_blocked(t->accel, t->s, P, L, dist, t->f);
     for (int k = 0; k < t->s->nobjects; k++)
         if (rs_object_any_hit(&t->s->objects[k], P, L, dist, t->f))
             return 1;
@@ -228,58 +234,4 @@ rs_fx_trace_fn rs_fx_tracer(const rs_effects *fx)
     const int L = fx->on & RS_FX_PHONG ? 2 : fx->on & RS_FX_LAMBERT ? 1 : 0;
     return tracers[L][!!(fx->on & RS_FX_SHADOWS)][!!(fx->on & RS_FX_REFLECTION)]
                   [!!(fx->on & RS_FX_REFRACTION)];
-}
-
-/* The flat colour as written (cor or the background) of the ray P + s·V:
- * what an antialiased flat scene averages, in a tracer's shape. */
-static rs_color flat_written(const rs_fx_ctx *t, vec3 P, vec3 V, int dr, int dt, const rs_media *m)
-{
-    (void)dr;
-    (void)dt;
-    (void)m;
-    rs_hit h;
-    const int k = rs_scene_nearest(t->s, P, V, t->f, &h);
-    return k >= 0 ? t->s->objects[k].color : t->s->background;
-}
-
-rs_status rs_render_effects(const rs_scene *s, const rs_camera *c, rs_formula f, rs_image *im,
-                            rs_ray_counts *counts, rs_error *e)
-{
-    rs_ray_counts local = {0, 0, 0, 0};
-    rs_fx_ctx t;
-    if (rs_fx_prepare(&t, s, f, counts ? counts : &local) != RS_OK)
-        return rs_error_set(e, RS_ERR_NOMEM, s->file, 0, 0, "out of memory for the effects");
-    /* the path, chosen once: a tracer and how its colour becomes a pixel */
-    const rs_fx_trace_fn lit = rs_fx_tracer(&s->effects);
-    const rs_fx_trace_fn trace = lit ? lit : flat_written;
-    uint32_t (*const pack)(rs_color) = lit ? rs_color_pack_linear : rs_color_pack;
-    const int N = rs_fx_samples(&s->effects), Tx = c->d.Tx, Ty = c->d.Ty;
-    const int incremental = c->reading.stepping == RS_STEPPING_INCREMENTAL;
-    const real inv = 1 / (real)(N * N);
-    const rs_media air = {0, {0}};
-
-    /* V as the lecture's loop has it, then N × N samples about it */
-    vec3 V = c->S, start = c->S;
-    for (int y = 0; y < Ty; y++) {
-        for (int x = 0; x < Tx; x++) {
-            if (!incremental)
-                V = rs_camera_ray(c, x, y);
-            rs_color sum = {0, 0, 0};
-            for (int j = 0; j < N; j++)
-                for (int i = 0; i < N; i++) {
-                    const vec3 Vs = rs_fx_sample(c, V, i, j, N);
-                    sum = rs_rgb_add(sum, trace(&t, c->d.Po, Vs, 0, 0, &air));
-                }
-            sum = rs_rgb_scale(sum, inv);
-            im->px[(size_t)y * (size_t)Tx + (size_t)x] = pack(sum);
-            if (incremental)
-                V = v3_add(V, c->DXTF);
-        }
-        if (incremental)
-            V = start = rs_camera_next_row(c, V, start);
-    }
-    t.counts->primary += (unsigned long long)N * (unsigned long long)N * (unsigned long long)Tx *
-                         (unsigned long long)Ty;
-    rs_fx_release(&t);
-    return RS_OK;
 }

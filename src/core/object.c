@@ -105,6 +105,20 @@ int rs_object_any_hit(const rs_object *o, vec3 P, vec3 V, real smax, rs_formula 
     return info->intersect(o, P, V, f, &h, NULL) && h.s < smax;
 }
 
+int rs_object_odd(const rs_object *o, vec3 X)
+{
+    if (!o->checker)
+        return 0;
+    const real d = (real)1e-6, S = o->square;
+    const real n = r_floor(X.x / S + d) + r_floor(X.y / S + d) + r_floor(X.z / S + d);
+    return r_fabs(n - 2 * r_floor(n / 2)) == 1;
+}
+
+rs_color rs_object_color_at(const rs_object *o, vec3 X)
+{
+    return rs_object_odd(o, X) ? o->color2 : o->color;
+}
+
 const char *rs_formula_name(rs_formula f)
 {
     return f == RS_FORMULA_NAIVE ? "naive" : "stable";

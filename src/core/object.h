@@ -65,6 +65,9 @@ typedef struct rs_object {
     rs_material mat;
     int line;       /* scene line of the statement, for messages */
     int mat_col[RS_MAT_COUNT]; /* column of each material attribute written, 0 if absent */
+    int checker;    /* column of `checker` if written: squares of color and color2 */
+    rs_color color2; /* the checker's second colour */
+    real square;    /* the checker's square side (`square`, default 1) */
     union {
         struct { vec3 center; real radius; } sphere;
         struct { vec3 point, normal; } plane;          /* normal is unit after parsing */
@@ -154,6 +157,14 @@ int rs_object_intersect(const rs_object *o, int k, vec3 P, vec3 V, rs_formula f,
 /* The shadow ray's question for object o: a hit with s in (RS_S_MIN, smax)?
  * Rays that miss o's bounds are rejected before the kind's own test. */
 int rs_object_any_hit(const rs_object *o, vec3 P, vec3 V, real smax, rs_formula f);
+
+/* The colour of o at the point X of its surface: `cor`, or on a checkered
+ * object the colour of the square X lies in. The squares are the unit cubes
+ * of side `square` (POV-Ray's checker pattern): X is on a color2 square when
+ * ⌊x/S + δ⌋ + ⌊y/S + δ⌋ + ⌊z/S + δ⌋ is odd, δ = 10⁻⁶ keeping a plane laid on a
+ * cube face (y = −4, S = 2) on one side of it despite the hit's rounding. */
+int rs_object_odd(const rs_object *o, vec3 X);
+rs_color rs_object_color_at(const rs_object *o, vec3 X);
 
 /* The formula family's name, as in `--formula`: "stable" or "naive". */
 const char *rs_formula_name(rs_formula f);

@@ -23,6 +23,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "accel.h"
 #include "lexer.h"
 #include "scene.h"
 
@@ -418,9 +419,9 @@ static rs_status parse_light(parser *p, const rs_word *stmt)
 static rs_status parse_object(parser *p, const rs_word *stmt, int k)
 {
     const rs_kind_info *ki = rs_kinds[k];
-    if (ki->nattrs < 0 || ki->nattrs > MAX_SLOTS - 1 - RS_MAT_COUNT)
+    if (ki->nattrs < 0 || ki->nattrs > MAX_SLOTS - 3 - RS_MAT_COUNT)
         return fail(p, stmt->line, stmt->col, "%s: kind has %d attributes, more than %d", ki->name,
-                    ki->nattrs, MAX_SLOTS - 1 - RS_MAT_COUNT);
+                    ki->nattrs, MAX_SLOTS - 3 - RS_MAT_COUNT);
     rs_object o;
     memset(&o, 0, sizeof o);
     o.kind = (rs_kind)k;
@@ -436,9 +437,17 @@ static rs_status parse_object(parser *p, const rs_word *stmt, int k)
     real *mat = &o.mat.diffuse; /* rs_material is RS_MAT_COUNT reals in order */
     for (int i = 0; i < RS_MAT_COUNT; i++)
         slots[n + 1 + i] = (slot){materials[i].name, ARG_REAL, mat + i, 0, 0};
-    rs_status st = parse_attrs(p, ki->name, stmt, slots, n + 1 + RS_MAT_COUNT);
+    o.square = 1;
+    const int nc = n + 1 + RS_MAT_COUNT; /* then the checker's two */
+    slots[nc] = (slot){"checker", ARG_COLOR, &o.color2, 0, 0};
+    slots[nc + 1] = (slot){"square", ARG_REAL, &o.square, 0, 0};
+    rs_status st = parse_attrs(p, ki->name, stmt, slots, nc + 2);
     if (st)
         return st;
+    o.checker = slots[nc].col;
+    if (!(o.square > 0) || !isfinite(o.square))
+        return fail(p, stmt->line, slots[nc + 1].col, "%s: square %Lg must be above 0", ki->name,
+                    (long double)o.square);
     for (int i = 0; i < RS_MAT_COUNT; i++) {
         const slot *sl = &slots[n + 1 + i];
         o.mat_col[i] = sl->col;
@@ -715,6 +724,14 @@ rs_status rs_scene_parse(rs_scene *s, const char *text, size_t len, const char *
     s->lines.angle = p.first[ST_ANGLE];
     s->lines.screen = p.first[ST_SCREEN];
     s->lines.up = p.first[ST_UP];
+    /* the bounding volume hierarchy and the arrays by kind, once, at load */
+    s->accel = malloc(sizeof *s->accel);
+    if (!s->accel || rs_accel_build(s->accel, s) != RS_OK) {
+        free(s->accel);
+        s->accel = NULL;
+        rs_scene_free(s);
+        return rs_error_set(e, RS_ERR_NOMEM, s->file, 0, 0, "out of memory");
+    }
     return RS_OK;
 }
 
@@ -774,6 +791,10 @@ rs_status rs_scene_load(rs_scene *s, const char *path, rs_error *e)
 
 void rs_scene_free(rs_scene *s)
 {
+    if (s->accel)
+        rs_accel_free(s->accel);
+    free(s->accel);
+    s->accel = NULL;
     free(s->objects);
     free(s->lights);
     s->objects = NULL;

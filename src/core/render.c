@@ -1,10 +1,22 @@
 /*
- * render.c — core: the scan loop at full speed ("Algoritmo de Varredura da Tela").
+ * render.c — core: the scan loop at full speed ("Algoritmo de Varredura da Tela"),
+ * on as many threads as asked.
  *
- * Layer: core (C11 + libm). Depends on render.h, object.h.
+ * Layer: core (C11 + libm, C11 threads). Depends on render.h, accel.h, effects.h.
+ *
+ * A frame is cut into rows; each thread takes the next few rows not yet taken
+ * (an atomic counter), so a thread that drew cheap rows (sky) takes more and
+ * none waits for the slowest share. Every pixel is computed exactly as on one
+ * thread: rows are independent in the direct reading, and in the printed
+ * reading (V = V + DXTF) each row's starting V is first found by the printed
+ * loop's own additions, so a row drawn out of order starts where it would.
  */
 #include "render.h"
 
+#include <stdlib.h>
+#include <threads.h>
+
+#include "accel.h"
 #include "effects.h"
 
 int rs_scene_nearest(const rs_scene *s, vec3 P, vec3 V, rs_formula f, rs_hit *hit)
@@ -19,35 +31,237 @@ int rs_scene_nearest(const rs_scene *s, vec3 P, vec3 V, rs_formula f, rs_hit *hi
     return best;
 }
 
+/* Rows a thread takes at a time: few enough to share a frame's uneven rows
+ * out evenly, enough that the counter is touched rarely. */
+#define ROWS 2
+
+/* What all threads of one frame share. */
+typedef struct frame {
+    const rs_scene *s;
+    const rs_camera *c;
+    const rs_accel *A;
+    rs_formula f;
+    rs_image *im;
+    const vec3 *row_start;    /* incremental stepping: V at the start of each row */
+    const uint32_t *packed;   /* flat: object k's cor [2k] and checker colour [2k + 1], packed once */
+    uint32_t background;      /* flat: the background, packed */
+    int effects;              /* 0: the lecture's flat loop; 1: the effects path */
+    rs_fx_trace_fn trace;     /* effects: the frame's tracer */
+    int lit;                  /* effects: 1 if the tracer returns linear light */
+    atomic_int next;          /* first row no thread has taken yet */
+    atomic_int *rows_done;
+    const atomic_int *cancel;
+} frame;
+
+/* One thread's share: its own copy of the effects context, so that the ray
+ * counters it adds to are its own. */
+typedef struct worker {
+    frame *fr;
+    rs_fx_ctx t;
+    rs_ray_counts counts;
+} worker;
+
+/* The flat colour as written (cor or the background) of the ray P + s·V:
+ * what an antialiased flat scene averages, in a tracer's shape. */
+static rs_color flat_written(const rs_fx_ctx *t, vec3 P, vec3 V, int dr, int dt, const rs_media *m)
+{
+    (void)dr;
+    (void)dt;
+    (void)m;
+    rs_hit h;
+    const int k = rs_accel_nearest(t->accel, t->s, P, V, t->f, &h);
+    return k >= 0 ? rs_object_color_at(&t->s->objects[k], h.point) : t->s->background;
+}
+
+/* Row y of the lecture's flat loop. */
+static void flat_row(const frame *fr, int y)
+{
+    const rs_camera *c = fr->c;
+    const int Tx = c->d.Tx, incremental = fr->row_start != NULL;
+    uint32_t *px = fr->im->px + (size_t)y * (size_t)Tx;
+    vec3 V = incremental ? fr->row_start[y] : c->S;
+    rs_hit hit;
+    for (int x = 0; x < Tx; x++) {
+        if (!incremental)
+            V = rs_camera_ray(c, x, y);
+        /* if (intersec(V)) putpixel(x,y,cor); */
+        const int k = rs_accel_nearest(fr->A, fr->s, c->d.Po, V, fr->f, &hit);
+        px[x] = k >= 0 ? fr->packed[2 * k + rs_object_odd(&fr->s->objects[k], hit.point)]
+                       : fr->background;
+        /* V = V + DXTF: one point to the right */
+        if (incremental)
+            V = v3_add(V, c->DXTF);
+    }
+}
+
+/* Row y under effects: N × N samples about each pixel's V, averaged. */
+static void effects_row(const frame *fr, const rs_fx_ctx *t, int y)
+{
+    const rs_camera *c = fr->c;
+    const int Tx = c->d.Tx, incremental = fr->row_start != NULL;
+    const int N = rs_fx_samples(&fr->s->effects);
+    const real inv = 1 / (real)(N * N);
+    const rs_media air = {0, {0}};
+    uint32_t *px = fr->im->px + (size_t)y * (size_t)Tx;
+    vec3 V = incremental ? fr->row_start[y] : c->S;
+    for (int x = 0; x < Tx; x++) {
+        if (!incremental)
+            V = rs_camera_ray(c, x, y);
+        rs_color sum = {0, 0, 0};
+        for (int j = 0; j < N; j++)
+            for (int i = 0; i < N; i++) {
+                const vec3 Vs = rs_fx_sample(c, V, i, j, N);
+                sum = rs_rgb_add(sum, fr->trace(t, c->d.Po, Vs, 0, 0, &air));
+            }
+        sum = rs_rgb_scale(sum, inv);
+        px[x] = fr->lit ? rs_accel_pack_linear(fr->A, sum) : rs_color_pack(sum);
+        if (incremental)
+            V = v3_add(V, c->DXTF);
+    }
+}
+
+static int work(void *arg)
+{
+    worker *w = arg;
+    frame *fr = w->fr;
+    const int Ty = fr->c->d.Ty;
+    for (;;) {
+        if (fr->cancel && atomic_load(fr->cancel))
+            break;
+        const int y0 = atomic_fetch_add(&fr->next, ROWS);
+        if (y0 >= Ty)
+            break;
+        const int y1 = y0 + ROWS < Ty ? y0 + ROWS : Ty;
+        for (int y = y0; y < y1; y++) {
+            if (fr->effects)
+                effects_row(fr, &w->t, y);
+            else
+                flat_row(fr, y);
+        }
+        if (fr->rows_done)
+            atomic_fetch_add(fr->rows_done, y1 - y0);
+    }
+    return 0;
+}
+
+/* V at the start of every row under incremental stepping: the printed loop's
+ * own additions (Tx times V = V + DXTF, then its end-of-row code), in order. */
+static vec3 *row_starts(const rs_camera *c)
+{
+    vec3 *r = malloc((size_t)c->d.Ty * sizeof *r);
+    if (!r)
+        return NULL;
+    vec3 start = c->S;
+    for (int y = 0; y < c->d.Ty; y++) {
+        r[y] = start;
+        vec3 V = start;
+        for (int x = 0; x < c->d.Tx; x++)
+            V = v3_add(V, c->DXTF);
+        start = rs_camera_next_row(c, V, start);
+    }
+    return r;
+}
+
+#define THREADS_MAX 256
+
+static rs_status run(frame *fr, rs_ray_counts *counts, int threads)
+{
+    worker ws[THREADS_MAX];
+    thrd_t th[THREADS_MAX];
+    rs_fx_ctx base;
+    if (fr->effects) {
+        if (rs_fx_prepare(&base, fr->s, fr->f, NULL) != RS_OK)
+            return RS_ERR_NOMEM;
+        base.accel = fr->A;
+    }
+    int started = 1;
+    for (int i = 0; i < threads; i++) {
+        ws[i].fr = fr;
+        ws[i].counts = (rs_ray_counts){0, 0, 0, 0};
+        if (fr->effects) {
+            ws[i].t = base;
+            ws[i].t.counts = &ws[i].counts;
+        }
+    }
+    /* thread 0 is the caller; a thread that cannot start leaves its rows to the others */
+    for (int i = 1; i < threads; i++) {
+        if (thrd_create(&th[i], work, &ws[i]) != thrd_success)
+            break;
+        started++;
+    }
+    work(&ws[0]);
+    for (int i = 1; i < started; i++)
+        thrd_join(th[i], NULL);
+    if (counts) {
+        const int N = fr->effects ? rs_fx_samples(&fr->s->effects) : 1;
+        counts->primary += (unsigned long long)N * (unsigned long long)N *
+                           (unsigned long long)fr->c->d.Tx * (unsigned long long)fr->c->d.Ty;
+        for (int i = 0; i < started; i++) {
+            counts->shadow += ws[i].counts.shadow;
+            counts->reflection += ws[i].counts.reflection;
+            counts->refraction += ws[i].counts.refraction;
+        }
+    }
+    if (fr->effects)
+        rs_fx_release(&base);
+    return RS_OK;
+}
+
+rs_status rs_render_with(const rs_scene *s, const rs_camera *c, rs_formula f, rs_image *im,
+                         rs_ray_counts *counts, const rs_render_opts *o)
+{
+    rs_accel own;
+    const rs_accel *A = s->accel;
+    if (!A || !rs_accel_fits(A, s)) {
+        /* a scene put together by hand, or changed since it was loaded */
+        if (rs_accel_build(&own, s) != RS_OK)
+            return RS_ERR_NOMEM;
+        A = &own;
+    }
+    frame fr = {.s = s, .c = c, .A = A, .f = f, .im = im};
+    atomic_init(&fr.next, 0);
+    fr.rows_done = o ? o->rows_done : NULL;
+    fr.cancel = o ? o->cancel : NULL;
+    int threads = o && o->threads > 1 ? o->threads : 1;
+    if (threads > THREADS_MAX)
+        threads = THREADS_MAX;
+    if (threads > c->d.Ty)
+        threads = c->d.Ty;
+
+    rs_status st = RS_ERR_NOMEM;
+    vec3 *starts = NULL;
+    uint32_t *packed = NULL;
+    if (c->reading.stepping == RS_STEPPING_INCREMENTAL && !(starts = row_starts(c)))
+        goto out;
+    fr.row_start = starts;
+    if (rs_effects_flat(&s->effects)) {
+        packed = malloc((2 * (size_t)s->nobjects + 1) * sizeof *packed);
+        if (!packed)
+            goto out;
+        for (int k = 0; k < s->nobjects; k++) {
+            packed[2 * k] = rs_color_pack(s->objects[k].color);
+            packed[2 * k + 1] = rs_color_pack(s->objects[k].color2);
+        }
+        fr.packed = packed;
+        fr.background = rs_color_pack(s->background);
+    } else {
+        /* the path, chosen once: a tracer and how its colour becomes a pixel */
+        const rs_fx_trace_fn lit = rs_fx_tracer(&s->effects);
+        fr.effects = 1;
+        fr.trace = lit ? lit : flat_written;
+        fr.lit = lit != NULL;
+    }
+    st = run(&fr, counts, threads);
+out:
+    free(starts);
+    free(packed);
+    if (A == &own)
+        rs_accel_free(&own);
+    return st;
+}
+
 rs_status rs_render(const rs_scene *s, const rs_camera *c, rs_formula f, rs_image *im,
                     rs_ray_counts *counts)
 {
-    if (!rs_effects_flat(&s->effects))
-        return rs_render_effects(s, c, f, im, counts, NULL);
-    const int Tx = c->d.Tx, Ty = c->d.Ty;
-    const int incremental = c->reading.stepping == RS_STEPPING_INCREMENTAL;
-    const uint32_t background = rs_color_pack(s->background);
-    rs_hit hit;
-
-    /* V = VV0; (or the first pixel centre) */
-    vec3 V = c->S, start = c->S;
-    for (int y = 0; y < Ty; y++) {
-        for (int x = 0; x < Tx; x++) {
-            if (!incremental)
-                V = rs_camera_ray(c, x, y);
-            /* if (intersec(V)) putpixel(x,y,cor); */
-            int k = rs_scene_nearest(s, c->d.Po, V, f, &hit);
-            im->px[(size_t)y * (size_t)Tx + (size_t)x] =
-                k >= 0 ? rs_color_pack(s->objects[k].color) : background;
-            /* V = V + DXTF: one point to the right */
-            if (incremental)
-                V = v3_add(V, c->DXTF);
-        }
-        /* back to the start of the line, then V = V + DYTF: one point down */
-        if (incremental)
-            V = start = rs_camera_next_row(c, V, start);
-    }
-    if (counts)
-        counts->primary += (unsigned long long)Tx * (unsigned long long)Ty;
-    return RS_OK;
+    return rs_render_with(s, c, f, im, counts, NULL);
 }

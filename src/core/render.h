@@ -4,24 +4,41 @@
  * Layer: core (C11 + libm). Depends on scene.h, camera.h, image.h.
  *
  * The same loop as the stepper, written straight so it is fast and so that
- * the two can be checked against each other pixel for pixel.
+ * the two can be checked against each other pixel for pixel. Rows are shared
+ * among threads (C11 <threads.h>) as they come free, and objects are asked
+ * through the scene's layout by kind (accel.h); neither changes a pixel.
  */
 #ifndef RS_RENDER_H
 #define RS_RENDER_H
+
+#include <stdatomic.h>
 
 #include "camera.h"
 #include "image.h"
 #include "scene.h"
 
 /* Nearest hit of Po + s·V among the scene's objects: returns its index, or -1
- * for a miss. The colour of a pixel is that object's colour or the background. */
+ * for a miss. The colour of a pixel is that object's colour or the background.
+ * This is the lecture's loop, every object asked in turn: the reference the
+ * full-speed layout (rs_accel_nearest) answers exactly as. */
 int rs_scene_nearest(const rs_scene *s, vec3 P, vec3 V, rs_formula f, rs_hit *hit);
+
+/* How a frame is rendered; every field may be left 0. */
+typedef struct rs_render_opts {
+    int threads;              /* threads sharing the rows; ≤ 1: the calling thread alone */
+    atomic_int *rows_done;    /* if not NULL: rows finished, counted up as they finish */
+    const atomic_int *cancel; /* if not NULL: once non-zero, rows not yet begun are skipped */
+} rs_render_opts;
 
 /* Renders s through camera c into im (which must be c->d.Tx × c->d.Ty), and
  * adds the rays cast to counts (which may be NULL). A scene without effects
  * is the lecture's loop; one with effects goes to its effects path, chosen
- * once for the frame (effects.h). Returns RS_ERR_NOMEM if the effects path
- * cannot get memory, RS_OK otherwise. */
+ * once for the frame (effects.h). o may be NULL (one thread). Returns
+ * RS_ERR_NOMEM if the render cannot get memory, RS_OK otherwise. */
+rs_status rs_render_with(const rs_scene *s, const rs_camera *c, rs_formula f, rs_image *im,
+                         rs_ray_counts *counts, const rs_render_opts *o);
+
+/* rs_render_with on the calling thread alone. */
 rs_status rs_render(const rs_scene *s, const rs_camera *c, rs_formula f, rs_image *im,
                     rs_ray_counts *counts);
 

@@ -61,6 +61,8 @@ typedef struct rs_warning {
 } rs_warning;
 #define RS_SCENE_WARNINGS 8 /* kept; more are counted in nwarnings only */
 
+struct rs_accel;
+
 /* A parsed scene. Owns its arrays; release with rs_scene_free. */
 typedef struct rs_scene {
     char file[256];        /* name used in messages ("scenes/lecture.scene") */
@@ -74,6 +76,9 @@ typedef struct rs_scene {
     rs_effects effects;
     int nwarnings;                          /* warnings given (may exceed the kept ones) */
     rs_warning warnings[RS_SCENE_WARNINGS]; /* the first ones */
+    struct rs_accel *accel; /* the objects laid out for the full-speed render (accel.h),
+                               built by the parser; NULL in a scene made by hand, which
+                               the render then lays out for itself each frame */
 } rs_scene;
 
 /* Parses `len` bytes of scene text (not necessarily NUL-terminated). `file` is

@@ -206,8 +206,9 @@ unsigned rs_stepper_step(rs_stepper *st)
         /* the nearest object in front of the observer gives `cor` */
         st->winner = st->best;
         st->chosen = 1;
-        st->color = st->winner >= 0 ? rs_color_pack(s->objects[st->winner].color)
-                                    : rs_color_pack(s->background);
+        st->color = st->winner >= 0
+                        ? rs_color_pack(rs_object_color_at(&s->objects[st->winner], st->best_hit.point))
+                        : rs_color_pack(s->background);
         st->phase = RS_PHASE_WRITE;
         break;
     case RS_PHASE_WRITE:

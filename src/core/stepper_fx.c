@@ -100,9 +100,10 @@ static void next_light(rs_stepper *st)
 static rs_color light_term(const rs_stepper *st, const rs_ray_frame *f)
 {
     const int k = f->best, j = f->light;
+    const rs_color albedo = rs_fx_albedo(&st->fxc, k, f->hit.point);
     return st->scene->effects.on & RS_FX_PHONG
-               ? rs_phong_term(&f->g, mat_of(f), st->fxc.albedo[k], st->fxc.light[j])
-               : rs_lambert_term(&f->g, mat_of(f), st->fxc.albedo[k], st->fxc.light[j]);
+               ? rs_phong_term(&f->g, mat_of(f), albedo, st->fxc.light[j])
+               : rs_lambert_term(&f->g, mat_of(f), albedo, st->fxc.light[j]);
 }
 
 /* The current ray's colour is final: give it to the ray that cast it, or,
@@ -170,13 +171,13 @@ static void choose(rs_stepper *st)
         return;
     }
     if (!st->linear) {
-        f->c = s->objects[f->best].color; /* antialiased flat: cor as written */
+        f->c = rs_object_color_at(&s->objects[f->best], f->hit.point); /* antialiased flat: cor as written */
         finish_ray(st);
         return;
     }
     rs_surface_at(&f->sf, f->P, f->V, &f->hit);
-    f->c = rs_effects_lit(&s->effects) ? rs_rgb_scale(st->fxc.albedo[f->best], s->effects.ambient)
-                                       : st->fxc.albedo[f->best];
+    const rs_color albedo = rs_fx_albedo(&st->fxc, f->best, f->hit.point);
+    f->c = rs_effects_lit(&s->effects) ? rs_rgb_scale(albedo, s->effects.ambient) : albedo;
     f->light = 0;
     next_light(st);
 }

@@ -309,12 +309,12 @@ Test(parse, errors_with_line_and_column)
     expect_error(CAMERA "sphere center 0 0 0 raduis 1\n", 5, 21,
                  "sphere: unknown attribute 'raduis' (did you mean 'radius'?)");
     expect_error(CAMERA "sphere center 0 0 0 size 1\n", 5, 21,
-                 "sphere: unknown attribute 'size' (the attributes are center, radius, color, diffuse, specular, shininess, reflect, transmit, ior)");
+                 "sphere: unknown attribute 'size' (the attributes are center, radius, color, diffuse, specular, shininess, reflect, transmit, ior, checker, square)");
     /* One-letter names: "d" is as near to "a" as anything, so no suggestion. */
     expect_error(CAMERA "triangle a 0 0 0 b 1 0 0 d 0 1 0\n", 5, 26,
-                 "triangle: unknown attribute 'd' (the attributes are a, b, c, color, diffuse, specular, shininess, reflect, transmit, ior)");
+                 "triangle: unknown attribute 'd' (the attributes are a, b, c, color, diffuse, specular, shininess, reflect, transmit, ior, checker, square)");
     expect_error(CAMERA "sphere center 0 0 0 radius 1 2\n", 5, 30,
-                 "sphere: expected an attribute name (center, radius, color, diffuse, specular, shininess, reflect, transmit, ior), found the number '2'");
+                 "sphere: expected an attribute name (center, radius, color, diffuse, specular, shininess, reflect, transmit, ior, checker, square), found the number '2'");
     expect_error("observer 0 1 10 foo\n", 1, 17, "unexpected 'foo' after the statement");
     expect_error("angle 60 70\n", 1, 10, "unexpected '70' after the statement");
     expect_error("frobnicate 1 2 3\n", 1, 1, NULL);
