@@ -18,7 +18,7 @@ SCENE    ?= scenes/lecture.scene
 DEB_BUILD := pkg-config libsdl2-dev libcairo2-dev libpango1.0-dev liblua5.4-dev \
              libjansson-dev libcriterion-dev fonts-dejavu-core gettext
 DEB_TEST  := xvfb xauth poppler-utils librsvg2-bin imagemagick libxml2-utils \
-             desktop-file-utils appstream dpkg-dev povray
+             desktop-file-utils appstream dpkg-dev povray python3 time
 PKGS      := sdl2 cairo pangocairo lua5.4 jansson
 
 WARN     := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes

@@ -274,7 +274,7 @@ static int channel_of(real lin)
  * the 255 places where it steps up; each is found by bisection down to
  * neighbouring floating-point numbers, with the packing function itself as
  * the judge, so the table answers exactly as that function does. */
-static void srgb8_table(real *t)
+static void srgb8_table(real *t, unsigned char *bin)
 {
     t[0] = -(real)INFINITY;
     for (int i = 1; i < 256; i++) {
@@ -290,23 +290,35 @@ static void srgb8_table(real *t)
         }
         t[i] = hi;
     }
+    t[256] = (real)INFINITY;
+    /* the value at each bin's lower end, by the thresholds */
+    for (int j = 0, i = 0; j <= RS_SRGB8_BINS; j++) {
+        const real v = (real)j / RS_SRGB8_BINS;
+        while (i < 255 && v >= t[i + 1])
+            i++;
+        bin[j] = (unsigned char)i;
+    }
 }
 
-static uint32_t channel8(const real *t, real v)
+/* The largest i with v ≥ t[i]: start from the value at v's bin and step to
+ * the threshold; a step or two at most, so the branches are predictable. */
+static uint32_t channel8(const rs_accel *A, real v)
 {
-    /* the largest i with v ≥ t[i], by halving: 128 + 64 + … + 1 = 255 at most;
-     * NaN is ≥ nothing and packs as 0, as it does in shade.c */
-    int i = 0;
-    for (int step = 128; step > 0; step >>= 1)
-        if (v >= t[i + step])
-            i += step;
+    if (!(v > 0)) /* NaN too, as in shade.c */
+        return 0;
+    if (v >= 1)
+        return 255;
+    int i = A->srgb8_bin[(int)(v * RS_SRGB8_BINS)];
+    while (i > 0 && v < A->srgb8[i])
+        i--;
+    while (v >= A->srgb8[i + 1])
+        i++;
     return (uint32_t)i;
 }
 
 uint32_t rs_accel_pack_linear(const rs_accel *A, rs_color lin)
 {
-    return channel8(A->srgb8, lin.r) << 16 | channel8(A->srgb8, lin.g) << 8 |
-           channel8(A->srgb8, lin.b);
+    return channel8(A, lin.r) << 16 | channel8(A, lin.g) << 8 | channel8(A, lin.b);
 }
 
 /* ---- building --------------------------------------------------------------- */
@@ -345,7 +357,7 @@ rs_status rs_accel_build(rs_accel *A, const rs_scene *s)
             A->rk[A->nrest++] = k;
         }
     }
-    srgb8_table(A->srgb8);
+    srgb8_table(A->srgb8, A->srgb8_bin);
     if (A->nsph >= RS_BVH_MIN && rs_bvh_build(A) != RS_OK) {
         rs_accel_free(A);
         return RS_ERR_NOMEM;

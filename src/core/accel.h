@@ -20,6 +20,10 @@
 
 #include "scene.h"
 
+/* Bins of the linear range [0, 1] for the 8-bit sRGB look-up: fine enough
+ * that a bin spans at most two 8-bit values, even where sRGB is steepest. */
+#define RS_SRGB8_BINS 4096
+
 /* One node of the bounding volume hierarchy: a box and either two children
  * (first, first + 1) or a run of spheres (start .. start + count − 1 in the
  * arrays' order). */
@@ -40,7 +44,8 @@ typedef struct rs_accel {
     int *rk;                  /* their object indices */
     int nnodes;               /* 0: no hierarchy, every sphere is tested */
     rs_bvh_node *nodes;
-    real srgb8[256];          /* srgb8[i]: least linear value packed to 8-bit i (i ≥ 1) */
+    real srgb8[257];          /* srgb8[i]: least linear value packed to 8-bit i (1..255) */
+    unsigned char srgb8_bin[RS_SRGB8_BINS + 1]; /* the 8-bit value at linear j / RS_SRGB8_BINS */
 } rs_accel;
 
 /* Spheres from which a hierarchy is built: below it, one vectorised pass

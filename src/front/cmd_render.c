@@ -4,7 +4,8 @@
  * Layer: front (programs). Depends on commands.h, options.h, core/scene.h,
  * core/render.h, core/image.h, draw/png.h.
  *
- * The whole frame at full speed (rs_render, no stepping, no trace), written
+ * The whole frame at full speed (rs_render_with on every core unless
+ * --threads says otherwise; no stepping, no trace), written
  * as a PNG that is either complete or absent. With --stats, one JSON object
  * on standard output: the rays cast by kind and the render time.
  */
@@ -23,7 +24,7 @@
 /* Reads the command line into *o, *scene and *out. Returns 1, or prints the
  * problem and returns 0. */
 static int parse_args(int argc, char **argv, rs_options *o, const char **scene, const char **out,
-                      int *stats)
+                      int *stats, int *threads)
 {
     rs_error msg;
     for (int i = 0; i < argc;) {
@@ -41,6 +42,14 @@ static int parse_args(int argc, char **argv, rs_options *o, const char **scene, 
                 return 0;
             }
             *out = argv[i + 1];
+            i += 2;
+            continue;
+        }
+        if (strcmp(arg, "--threads") == 0) {
+            if (i + 1 >= argc || !rs_threads_parse(argv[i + 1], threads)) {
+                rs_report("render: --threads needs a whole number of threads, 1..%d", RS_THREADS_MAX);
+                return 0;
+            }
             i += 2;
             continue;
         }
@@ -91,8 +100,8 @@ int rs_cmd_render(int argc, char **argv)
 {
     rs_options o = rs_options_default();
     const char *scene = NULL, *out = NULL;
-    int stats = 0;
-    if (!parse_args(argc, argv, &o, &scene, &out, &stats))
+    int stats = 0, threads = rs_cores();
+    if (!parse_args(argc, argv, &o, &scene, &out, &stats, &threads))
         return RS_EXIT_INPUT;
 
     rs_scene s;
@@ -118,7 +127,8 @@ int rs_cmd_render(int argc, char **argv)
         rs_ray_counts rays = {0, 0, 0, 0};
         struct timespec t0, t1;
         clock_gettime(CLOCK_MONOTONIC, &t0);
-        const rs_status rs = rs_render(&s, &cam, o.formula, &im, &rays);
+        const rs_render_opts ro = {threads, NULL, NULL};
+        const rs_status rs = rs_render_with(&s, &cam, o.formula, &im, &rays, &ro);
         clock_gettime(CLOCK_MONOTONIC, &t1);
         if (rs != RS_OK) {
             rs_report("render: out of memory for the effects of %s", scene);

@@ -20,6 +20,13 @@ enum {
 int rs_cmd_render(int argc, char **argv); /* raystep render SCENE -o OUT.png [options] */
 int rs_cmd_trace(int argc, char **argv);  /* raystep trace SCENE --pixel X,Y [--json] [options] */
 int rs_cmd_export(int argc, char **argv); /* raystep export SCENE -o FILE [options] */
+int rs_cmd_bench(int argc, char **argv);  /* raystep bench SCENE [--frames N] [--threads N] [--json] */
+
+/* Threads of a full-speed render: the cores online (at most RS_THREADS_MAX),
+ * and `--threads N` read from text (1..RS_THREADS_MAX; returns 0 otherwise). */
+#define RS_THREADS_MAX 256
+int rs_cores(void);
+int rs_threads_parse(const char *text, int *n);
 
 /* Prints a scene or camera error to stderr as rs_error_format_tr writes it
  * in the current language, so the line starts with the scene file name; an

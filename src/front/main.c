@@ -77,6 +77,7 @@ static void usage(FILE *f)
            "       raystep render SCENE -o OUT.png [--stats] [reading options]\n"
            "       raystep trace SCENE --pixel X,Y [--json] [reading options]\n"
            "       raystep export SCENE -o FILE [export options] [reading options]\n"
+           "       raystep bench SCENE [--frames N] [--threads N] [--json] [reading options]\n"
            "       raystep help | --help | -h | --version\n"),
         N_("The ray-casting lecture, one ray at a time.\n"),
         N_("commands:\n"
@@ -89,10 +90,19 @@ static void usage(FILE *f)
            "  export     draw a step of the scan (the whole window or one panel) as a\n"
            "             PNG, SVG or PDF file, or a range of steps as numbered files\n"
            "             or the pages of one PDF (docs/export.md)\n"
+           "  bench      time the full-speed render loop: median and least frame time,\n"
+           "             Mrays/s by ray kind, on every core and on one thread\n"
            "  help       print this text\n"),
         N_("render options:\n"
            "  -o, --output OUT.png  the file to write (replaced only once complete)\n"
-           "  --stats               print the rays cast by kind and the render time as JSON\n"),
+           "  --stats               print the rays cast by kind and the render time as JSON\n"
+           "  --threads N           threads sharing the rows (default: every core)\n"),
+        N_("bench options:\n"
+           "  --frames N            timed frames (default 50); one more warms up first\n"
+           "  --threads N           only this many threads (default: every core, then one)\n"
+           "  --screen TxxTy        this screen instead of the scene's (e.g. 1920x1080)\n"
+           "  --json                one JSON object: median_ms, min_ms, threads, frames,\n"
+           "                        mrays_per_s, mrays_per_s_by_kind, ...\n"),
         N_("trace options:\n"
            "  --pixel X,Y           the pixel, x in 0..Tx-1 from the left, y in 0..Ty-1\n"
            "                        from the top\n"
@@ -187,6 +197,8 @@ int main(int argc, char **argv)
     }
     if (strcmp(cmd, "render") == 0)
         return rs_cmd_render(argc - 2, argv + 2);
+    if (strcmp(cmd, "bench") == 0)
+        return rs_cmd_bench(argc - 2, argv + 2);
     if (strcmp(cmd, "trace") == 0)
         return rs_cmd_trace(argc - 2, argv + 2);
     if (strcmp(cmd, "export") == 0)
@@ -196,7 +208,7 @@ int main(int argc, char **argv)
     if (cmd[0] == '-' || looks_like_scene(cmd))
         return rs_app_main(argc - 1, argv + 1);
     rs_report("'%s' is neither a command nor a scene file "
-              "(commands: debug, render, trace, export, help; see raystep --help)",
+              "(commands: debug, render, trace, export, bench, help; see raystep --help)",
               cmd);
     return RS_EXIT_INPUT;
 }

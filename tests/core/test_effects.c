@@ -22,7 +22,8 @@ static void load(const char *text)
                  e.line, e.col, e.msg);
 }
 
-/* Renders at full speed with reading r; the rays cast go to *n. */
+/* Renders at full speed with reading r, on three threads (more than the
+ * cores of a small machine, so rows finish out of order); the rays cast go to *n. */
 static rs_image render(rs_reading r, rs_ray_counts *n)
 {
     rs_camera c;
@@ -31,7 +32,8 @@ static rs_image render(rs_reading r, rs_ray_counts *n)
     cr_assert_eq(rs_scene_camera(&scene, r, &c, &e), RS_OK, "%s", e.msg);
     cr_assert_eq(rs_image_init(&im, c.d.Tx, c.d.Ty, &e), RS_OK);
     memset(n, 0, sizeof *n);
-    cr_assert_eq(rs_render(&scene, &c, RS_FORMULA_STABLE, &im, n), RS_OK);
+    const rs_render_opts o = {3, NULL, NULL};
+    cr_assert_eq(rs_render_with(&scene, &c, RS_FORMULA_STABLE, &im, n, &o), RS_OK);
     return im;
 }
 
@@ -61,7 +63,7 @@ static int count_off(const rs_image *a, const rs_image *b, int tol)
 #define HEAD "observer 1.5 2.5 7\ntarget 0 0.6 0\nangle 55\nscreen 24 18\n"
 #define LIGHTS "light position 4 6 5 color 1 1 1\nlight position -5 3 2 color 0.4 0.5 0.6\n"
 #define OBJECTS                                                                                  \
-    "plane point 0 0 0 normal 0 1 0 color 0.8 0.8 0.7 reflect 0.3\n"                             \
+    "plane point 0 0 0 normal 0 1 0 color 0.8 0.8 0.7 checker 0.3 0.3 0.5 square 0.5 reflect 0.3\n" \
     "sphere center 0 1 0 radius 1 color 0.9 0.3 0.2 reflect 0.4 specular 0.8 shininess 40\n"     \
     "sphere center 1.7 0.6 0.8 radius 0.6 color 0.7 0.9 1 transmit 0.8 ior 1.5 diffuse 0.2\n"    \
     "box min -2.5 0 -1 max -1.5 1.2 0 color 0.2 0.6 0.3\n"
