@@ -57,7 +57,7 @@ render "binary garbage, shown escaped" 2 \
   "$D/binary-garbage.scene:1:1: unknown statement '\\x7FELF\\x02\\x01\\x01\\x00\\xF2\\x89\\xB3I\\xC3\\x05\\xBF\\xF7\\x8C\\xEB...' (the statements are observer, target, angle, screen, up, background, ambient, light, effects, sphere, plane, disk, triangle, box, cylinder, cone, torus)" \
   "$D/binary-garbage.scene"
 render "a Latin-1 word, shown escaped" 2 \
-  "$D/latin1-word.scene:5:30: sphere: unknown attribute 'c\\xF4r' (the attributes are center, radius, color, diffuse, specular, shininess, reflect, transmit, ior)" \
+  "$D/latin1-word.scene:5:30: sphere: unknown attribute 'c\\xF4r' (the attributes are center, radius, color, diffuse, specular, shininess, reflect, transmit, ior, checker, square)" \
   "$D/latin1-word.scene"
 bad=$(printf '%s/\377\001.scene' "$T")
 render "a file name that is not UTF-8, shown escaped" 2 \
@@ -66,7 +66,7 @@ case_ "an option value that is not UTF-8, shown escaped" 2 \
   "raystep: --formula: unknown formula '\\xFFx' (formulas: stable, naive)" \
   "$R" render "$D/good.scene" -o "$T/out.png" "--formula=$(printf '\377x')"
 case_ "a command word that is not UTF-8, shown escaped" 2 \
-  "raystep: '\\xE9\\x1B[31m' is neither a command nor a scene file (commands: debug, render, trace, export, lesson, help; see raystep --help)" \
+  "raystep: '\\xE9\\x1B[31m' is neither a command nor a scene file (commands: debug, render, trace, export, bench, lesson, help; see raystep --help)" \
   "$R" "$(printf '\351\033[31m')"
 
 # ---- missing attributes, unknown statements, NaN and infinity ----------------
