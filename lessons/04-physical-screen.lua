@@ -30,8 +30,8 @@ predict {
   answer = 1, actual = function() return sign(value("RY") - value("RX")) end,
   answer_text = { en = "larger: RY = W/12 = 1.054.", pt = "maior: RY = W/12 = 1,054." },
   explain = {
-    en = "Pixels a third taller than wide: a sphere 56 pixels wide is 42 high on a 320 × 240 screen, the picture flattened.",
-    pt = "Pixels um terço mais altos que largos: uma esfera de 56 pixels de largura tem 42 de altura numa tela 320 × 240, a figura achatada.",
+    en = "Pixels a third taller than wide: on the 320 × 240 screen the orange sphere covers 50 × 38 pixels instead of 50 × 50, the picture flattened.",
+    pt = "Pixels um terço mais altos que largos: na tela 320 × 240 a esfera laranja ocupa 50 × 38 pixels em vez de 50 × 50, a figura achatada.",
   },
 }
 expect("RY", 1.0540926, 1e-7)

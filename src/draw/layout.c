@@ -232,16 +232,22 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
         return;
     }
     rs_reading r = st->cam.reading;
-    char raw[96], slips[128] = "";
-    rs_errata_format(r.errata, raw, sizeof raw);
-    for (const char *p = raw; *p; p++) /* "a,b" reads better as "a, b" */
-        rs_text_cat(slips, sizeof slips, *p == ',' ? ", " : "%c", *p);
+    /* The switches by the names the UI's language gives them (the options
+     * keep theirs: --errata row-reset). */
+    static const char *const shown[4] = {
+        /* TRANSLATORS: the four switches of the lecture's reading, as the status bar names them */
+        N_("row-reset"), N_("upside-down"), N_("square-screen"), N_("corner-rays"),
+    };
+    char slips[200] = "";
+    for (int i = 0; i < 4; i++)
+        if (r.errata & (1u << i))
+            rs_text_cat(slips, sizeof slips, "%s%s", slips[0] ? ", " : "", RS_TR(v, shown[i]));
     if (r.errata == RS_SLIP_ALL && r.stepping == RS_STEPPING_INCREMENTAL)
         rs_text_cat(buf, n, "%s (%s)", RS_TR(v, "as written"), slips);
     else if (r.errata == 0)
         rs_text_cat(buf, n, "%s", RS_TR(v, "fixed"));
     else
-        rs_text_cat(buf, n, "%s: %s", RS_TR(v, "slips"), slips);
+        rs_text_cat(buf, n, "%s: %s", RS_TR(v, "errata"), slips);
     rs_text_cat(buf, n, " · %s · %s", r.stepping == RS_STEPPING_DIRECT ? RS_TR(v, "direct")
                                                                           : RS_TR(v, "incremental"),
                 st->formula == RS_FORMULA_STABLE ? RS_TR(v, "stable")
@@ -320,7 +326,7 @@ const rs_key_help rs_key_help_table[] = {
     {"+  -", N_("animation faster / slower")},
     {N_("click"), N_("run to the pixel clicked")},
     {NULL, N_("The lecture's reading")},
-    {"1  2  3  4", N_("slip: row-reset, upside-down, square-screen, corner-rays")},
+    {"1  2  3  4", N_("the text's slips: row reset, upside down; its readings: square screen, corner rays")},
     {"S", N_("stepping: direct / incremental")},
     {"Q", N_("formulas: stable / naive")},
     {NULL, N_("Breakpoints")},

@@ -411,7 +411,7 @@ static const char *reading_title(const rs_code *c, rs_reading r, const rs_view *
         return RS_TR(v, "Scan loop — as printed in the notes");
     if (r.errata == 0)
         return RS_TR(v, "Scan loop — fixed");
-    return RS_TR(v, "Scan loop — with some slips");
+    return RS_TR(v, "Scan loop — some readings of the text");
 }
 
 /* What the next sub-step does, in words, for the line under the listing. */

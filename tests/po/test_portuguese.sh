@@ -1,0 +1,38 @@
+#!/bin/sh
+# tests/po/test_portuguese.sh — the window in Portuguese shows no English:
+# the whole window is exported as a PDF page (the window's own drawing
+# code) in English and in Portuguese at the same step, its text read back
+# with pdftotext, and every word of the Portuguese page that the English
+# page also has must be one of the lecture's names, a word of the C
+# listing, or a word both languages spell alike. TAP output.
+BIN=${RAYSTEP:-build/raystep}
+OUT=${BUILD:-build}/test-logs/portuguese
+mkdir -p "$OUT"
+# The lecture's names, the C listing's words, and words the same in both.
+# (Also Portuguese words spelt as in English: pixels, real, cone; and the
+# equations' subscripted names, s_near read back as "snear".)
+ALLOWED="Po Pa UP VV DXTV DYTV DXTF DYTF VV0 VV1 RX RY Tx Ty TX TY OBS ALVO
+  for if intersec putpixel cor pixel Pixel virtual NaN
+  pixels incremental real cone min max snear sfar sx sy sz sxmin sxmax symin symax szmin szmax"
+if ! command -v pdftotext >/dev/null 2>&1; then echo "ok 1 - # SKIP pdftotext is not installed"; exit 0; fi
+n=0
+page() { # page NAME LANG ARGS...: the window's text at a step
+  name=$1; lang=$2; shift 2
+  "$BIN" --lang "$lang" export "$@" -o "$OUT/$name-$lang.pdf" >/dev/null 2>&1 &&
+    pdftotext "$OUT/$name-$lang.pdf" "$OUT/$name-$lang.txt"
+}
+words() { grep -oE '[[:alpha:]]{2,}' "$1" | sort -u; }
+check() { # check NAME ARGS...
+  name=$1; shift
+  n=$((n + 1))
+  if ! page "$name" en "$@" || ! page "$name" pt "$@"; then echo "not ok $n - $name: export failed"; return; fi
+  words "$OUT/$name-en.txt" >"$OUT/$name-en.words"
+  english=$(words "$OUT/$name-pt.txt" | grep -Fx -f "$OUT/$name-en.words" | grep -Fxv "$(echo $ALLOWED | tr ' ' '\n')")
+  total=$(words "$OUT/$name-pt.txt" | wc -l)
+  if [ -z "$english" ] && [ "$total" -gt 20 ]; then echo "ok $n - $name: $total words, none English"
+  else echo "not ok $n - $name: English in the Portuguese window: $(echo $english) ($total words)"; fi
+}
+check stepping scenes/lecture-16x12.scene --pixel 8,6 --substep 3
+check as-written scenes/lecture-16x12.scene --as-written --pixel 3,2
+check objects scenes/shapes.scene --pixel 130,130
+check frame-end scenes/lecture.scene
