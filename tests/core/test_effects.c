@@ -114,11 +114,13 @@ TestSuite(effects, .fini = unload);
 Test(effects, stepper_equals_render_in_every_set_and_reading)
 {
     memset(&scene, 0, sizeof scene);
+    /* every set, in every reading: each combination of slips, both steppings */
     for (int i = 0; i < (int)(sizeof sets / sizeof sets[0]); i++) {
         load_set(i);
-        check_stepper(rs_reading_fixed(), sets[i]);
-        check_stepper(rs_reading_as_written(), sets[i]);
-        check_stepper((rs_reading){0, RS_STEPPING_INCREMENTAL}, sets[i]);
+        for (unsigned bits = 0; bits <= RS_SLIP_ALL; bits++) {
+            check_stepper((rs_reading){bits, RS_STEPPING_DIRECT}, sets[i]);
+            check_stepper((rs_reading){bits, RS_STEPPING_INCREMENTAL}, sets[i]);
+        }
     }
 }
 
