@@ -44,11 +44,9 @@ int rs_object_intersect(const rs_object *o, int k, vec3 P, vec3 V, rs_formula f,
     const rs_kind_info *info = rs_kinds[o->kind];
     if (tr)
         rs_trace_begin(tr, k, info->name, NULL, info->equation, NULL);
-    if (!info->intersect(o, P, V, f, hit, tr))
-        return 0;
-    hit->object = k;
-    hit->mat = &o->mat;
-    return 1;
+    /* a tail call: the hit's object and material are the caller's to note,
+     * once for the nearest hit, so the lecture's loop pays nothing for them */
+    return info->intersect(o, P, V, f, hit, tr);
 }
 
 rs_material rs_material_default(void)

@@ -82,8 +82,8 @@ typedef struct rs_hit {
     real s;      /* parameter: the hit is P + s·V */
     vec3 point;  /* P + s·V */
     vec3 normal; /* unit, facing outward */
-    int object;  /* index of the object hit (set by rs_object_intersect) */
-    const rs_material *mat; /* and its material */
+    int object;  /* index of the object hit (set by rs_scene_nearest for the nearest hit) */
+    const rs_material *mat; /* and its material (likewise) */
 } rs_hit;
 
 /* An axis-aligned box around an object, for quick rejection of rays. */

@@ -16,6 +16,10 @@ int rs_scene_nearest(const rs_scene *s, vec3 P, vec3 V, rs_formula f, rs_hit *hi
             best = k;
             *hit = h;
         }
+    if (best >= 0) {
+        hit->object = best;
+        hit->mat = &s->objects[best].mat;
+    }
     return best;
 }
 

@@ -14,7 +14,8 @@
 #include "scene.h"
 
 /* Nearest hit of Po + s·V among the scene's objects: returns its index, or -1
- * for a miss. The colour of a pixel is that object's colour or the background. */
+ * for a miss, and fills *hit, with the object and its material. The colour of
+ * a pixel is that object's colour or the background. */
 int rs_scene_nearest(const rs_scene *s, vec3 P, vec3 V, rs_formula f, rs_hit *hit);
 
 /* Renders s through camera c into im (which must be c->d.Tx × c->d.Ty), and

@@ -248,6 +248,8 @@ static unsigned test(rs_stepper *st)
     if (hit) {
         ev |= RS_EV_HIT;
         if (f->best < 0 || h.s < f->hit.s) {
+            h.object = k;
+            h.mat = &s->objects[k].mat;
             f->best = k;
             f->hit = h;
         }

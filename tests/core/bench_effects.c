@@ -12,30 +12,57 @@
 
 #include "core/render.h"
 
+/* CPU time of this process: on a shared machine, time spent descheduled
+ * would otherwise land on whichever frame was running. */
 static double now(void)
 {
     struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
+    clock_gettime(CLOCK_PROCESS_CPUTIME_ID, &t);
     return (double)t.tv_sec + 1e-9 * (double)t.tv_nsec;
 }
 
-/* The lecture's loop before effects: the kinds' intersections called
- * straight, the nearest hit's flat colour, nothing else. */
+/* The dispatcher and the nearest-hit search as they were before effects:
+ * no hit record of object and material. Out of line and not specialised, as
+ * the real ones are (object.c, render.c), so that the comparison is call for
+ * call. */
+#if defined(__GNUC__) && !defined(__clang__)
+#define OUT_OF_LINE __attribute__((noinline, noclone))
+#elif defined(__GNUC__)
+#define OUT_OF_LINE __attribute__((noinline))
+#else
+#define OUT_OF_LINE
+#endif
+OUT_OF_LINE static int intersect_before(const rs_object *o, int k, vec3 P, vec3 V, rs_formula f,
+                                        rs_hit *hit, rs_trace_object *tr)
+{
+    const rs_kind_info *info = rs_kinds[o->kind];
+    if (tr)
+        rs_trace_begin(tr, k, info->name, NULL, info->equation, NULL);
+    return info->intersect(o, P, V, f, hit, tr);
+}
+
+OUT_OF_LINE static int nearest_before(const rs_scene *s, vec3 P, vec3 V, rs_formula f, rs_hit *hit)
+{
+    int best = -1;
+    rs_hit h;
+    for (int k = 0; k < s->nobjects; k++)
+        if (intersect_before(&s->objects[k], k, P, V, f, &h, NULL) && (best < 0 || h.s < hit->s)) {
+            best = k;
+            *hit = h;
+        }
+    return best;
+}
+
+/* The lecture's loop before effects (direct stepping): the nearest hit's
+ * flat colour, nothing else. */
 static void render_before(const rs_scene *s, const rs_camera *c, rs_image *im)
 {
     const uint32_t background = rs_color_pack(s->background);
     for (int y = 0; y < c->d.Ty; y++)
         for (int x = 0; x < c->d.Tx; x++) {
             const vec3 V = rs_camera_ray(c, x, y);
-            int best = -1;
-            rs_hit h, hit;
-            for (int k = 0; k < s->nobjects; k++)
-                if (rs_kinds[s->objects[k].kind]->intersect(&s->objects[k], c->d.Po, V,
-                                                            RS_FORMULA_STABLE, &h, NULL) &&
-                    (best < 0 || h.s < hit.s)) {
-                    best = k;
-                    hit = h;
-                }
+            rs_hit hit;
+            const int best = nearest_before(s, c->d.Po, V, RS_FORMULA_STABLE, &hit);
             im->px[(size_t)y * (size_t)c->d.Tx + (size_t)x] =
                 best >= 0 ? rs_color_pack(s->objects[best].color) : background;
         }
@@ -97,8 +124,21 @@ int main(int argc, char **argv)
     printf("effects bench: %s, %d×%d, %d objects, %d lights, %s, best of %d\n", argv[1], c.d.Tx,
            c.d.Ty, s.nobjects, s.nlights, RS_REAL_NAME, reps);
     s.effects = sets[0].fx;
-    const double before = frame_ms(&s, &c, &im, reps, 1, &n);
-    const double flat = frame_ms(&s, &c, &im, reps, 0, &n);
+    /* interleaved, so that a busy moment weighs on both alike */
+    double before = 1e30, flat = 1e30;
+    for (int i = 0; i < reps; i++) {
+        /* and in turns first, so that neither always finds the caches warm */
+        double a, b;
+        if (i % 2) {
+            b = frame_ms(&s, &c, &im, 1, 1, &n);
+            a = frame_ms(&s, &c, &im, 1, 0, &n);
+        } else {
+            a = frame_ms(&s, &c, &im, 1, 0, &n);
+            b = frame_ms(&s, &c, &im, 1, 1, &n);
+        }
+        before = b < before ? b : before;
+        flat = a < flat ? a : flat;
+    }
     printf("  flat with lights: the loop before effects %8.3f ms, now %8.3f ms  (%.2f)\n", before,
            flat, flat / before);
     printf("  %-52s %9s  %5s  %s\n", "effects", "ms", "ratio", "rays: primary shadow reflection refraction");
