@@ -228,6 +228,10 @@ int rs_accel_nearest(const rs_accel *A, const rs_scene *s, vec3 P, vec3 V, rs_fo
         spheres_nearest(A, s, 0, A->nsph, P, V, a, f, &best, hit);
     for (int i = 0; i < A->nrest; i++)
         ask(s, A->rk[i], P, V, f, &best, hit);
+    if (best >= 0) {
+        hit->object = best;
+        hit->mat = &s->objects[best].mat;
+    }
     return best;
 }
 

@@ -18,7 +18,8 @@
 #include "scene.h"
 
 /* Nearest hit of Po + s·V among the scene's objects: returns its index, or -1
- * for a miss. The colour of a pixel is that object's colour or the background.
+ * for a miss, and fills *hit, with the object and its material. The colour of
+ * a pixel is that object's colour or the background.
  * This is the lecture's loop, every object asked in turn: the reference the
  * full-speed layout (rs_accel_nearest) answers exactly as. */
 int rs_scene_nearest(const rs_scene *s, vec3 P, vec3 V, rs_formula f, rs_hit *hit);
