@@ -33,7 +33,7 @@
 /* Limits of one run. */
 #define RS_LESSON_MEMORY (16u << 20)       /* bytes the Lua state may hold: a lesson needs well under 1 MB */
 #define RS_LESSON_INSTRUCTIONS 20000000LL  /* Lua instructions per run */
-#define RS_LESSON_SECONDS 1.5              /* wall time per run, the debugger's work included; lessons take milliseconds */
+#define RS_LESSON_SECONDS 1.0              /* wall time per run, the debugger's work included; lessons take milliseconds */
 #define RS_LESSON_TEXT (1u << 20)          /* bytes of lesson text */
 #define RS_LESSON_NARRATION 4096           /* bytes of one step's narration */
 
