@@ -1,7 +1,7 @@
 #!/bin/sh
 # tests/bench.sh — what `make bench` calls: the cost of one debugger step with
 # a full redraw of the window (step, draw every panel with cairo and pango,
-# upload the texture, present), on the lecture scene at 1280×720 and
+# upload the texture, present), on the lecture scene at 1024×768 and
 # 1920×1080. Prints the mean and the largest time per step; the budget is one
 # 60 Hz frame, 16 ms. Nothing is asserted.
 #

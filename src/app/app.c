@@ -19,6 +19,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "app/keys.h"
@@ -821,6 +822,15 @@ long rs_app_frame_pixel(const rs_app *a, double x, double y)
  * in turn, from the middle of the frame, where the picture, the schematic and
  * the equations all have the most to show. Each step is split into the
  * debugger's work, drawing the panels, and uploading and presenting. */
+/* This thread's CPU time in ms: unlike the wall clock, it does not grow
+ * when other programs share the machine. */
+static double cpu_ms(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &ts);
+    return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec / 1e6;
+}
+
 static void bench_size(rs_app *a, int w, int h)
 {
     static const rs_action_kind cycle[3] = {RS_ACT_STEP_INTO, RS_ACT_STEP_OVER, RS_ACT_BACK_PIXEL};
@@ -830,8 +840,9 @@ static void bench_size(rs_app *a, int w, int h)
     rs_app_apply(a, &mid);
     rs_error e;
     draw(a, NULL, &e); /* the first frame allocates the surface and loads the fonts */
-    double sum = 0, max = 0, part[3] = {0, 0, 0};
+    double sum = 0, max = 0, part[3] = {0, 0, 0}, cpu = 0;
     for (int i = 0; i < a->o.bench; i++) {
+        const double c0 = cpu_ms();
         const Uint64 t0 = SDL_GetPerformanceCounter();
         rs_action act = {.kind = cycle[i % 3]};
         rs_app_apply(a, &act);
@@ -845,6 +856,7 @@ static void bench_size(rs_app *a, int w, int h)
         const double t_draw = ms_since(t0);
         rs_window_end(&a->win, cr, NULL, &e);
         const double ms = ms_since(t0);
+        cpu += cpu_ms() - c0;
         part[0] += t_step;
         part[1] += t_draw - t_step;
         part[2] += ms - t_draw;
@@ -853,9 +865,9 @@ static void bench_size(rs_app *a, int w, int h)
     }
     const double n = a->o.bench;
     printf("window %dx%d (%dx%d pixels): %d steps with a full redraw, mean %.2f ms, max %.2f ms"
-           " (step %.2f, draw %.2f, upload and present %.2f)\n",
+           " (step %.2f, draw %.2f, upload and present %.2f); CPU time %.2f ms per step\n",
            w, h, a->win.px_w, a->win.px_h, a->o.bench, sum / n, max, part[0] / n, part[1] / n,
-           part[2] / n);
+           part[2] / n, cpu / n);
 }
 
 int rs_app_main(int argc, char **argv)
@@ -875,7 +887,7 @@ int rs_app_main(int argc, char **argv)
         if (a->o.width) {
             bench_size(a, a->o.width, a->o.height);
         } else {
-            bench_size(a, 1280, 720);
+            bench_size(a, 1024, 768);
             bench_size(a, 1920, 1080);
         }
     } else if (a->o.screenshot) {

@@ -22,6 +22,7 @@ typedef struct rs_window {
     SDL_Renderer *ren;
     SDL_Texture *tex;         /* streaming, SDL_PIXELFORMAT_ARGB8888, px_w × px_h */
     cairo_surface_t *surface; /* CAIRO_FORMAT_RGB24, px_w × px_h: what was last drawn */
+    cairo_t *cr;              /* on surface, kept from frame to frame (its text cache with it) */
     int px_w, px_h;           /* drawable size in pixels */
     int fullscreen;           /* 1 while in desktop fullscreen */
 } rs_window;
@@ -36,11 +37,12 @@ void rs_window_close(rs_window *w);
 void rs_window_size(const rs_window *w, int *lw, int *lh, double *scale);
 
 /* Starts a frame: (re)allocates the surface and texture to the drawable's
- * current size and returns a cairo context on the surface, scaled so that
- * drawing is in logical units. NULL if memory ran out. */
+ * current size and returns the window's cairo context on the surface (kept
+ * across frames, state saved), scaled so that drawing is in logical units.
+ * NULL if memory ran out. */
 cairo_t *rs_window_begin(rs_window *w);
 
-/* Ends a frame begun with rs_window_begin: destroys cr, uploads the surface,
+/* Ends a frame begun with rs_window_begin: restores cr's state, uploads the surface,
  * copies it to the window and presents it. If shot is not NULL, the frame is
  * read back from the renderer before presenting (what the window shows, not
  * what was drawn) and written to that PNG file. */

@@ -329,7 +329,7 @@ const rs_key_help rs_key_help_table[] = {
     {"E  O  N", N_("at an edge / a root s < 0 / a NaN")},
     {"Shift+B", N_("clear all")},
     {NULL, N_("View")},
-    {N_("[  ]  wheel"), N_("zoom the picture (Z: fit)")},
+    {N_("[  ]  Z  wheel"), N_("zoom the picture / fit it")},
     {N_("Ctrl+arrows  drag"), N_("pan the picture")},
     {N_("Shift+arrows  drag"), N_("turn the 3D view")},
     {"Shift+[  Shift+]", N_("zoom the 3D view")},

@@ -18,7 +18,7 @@
 #include "draw/project.h"
 #include "draw/text.h"
 
-#define MAX_FIT 64 /* points gathered to fit the view; objects past this are still drawn */
+#define MAX_FIT 256 /* points gathered to fit the view (8 per object); objects past this are still drawn */
 
 /* A panel point. */
 typedef struct pt {
@@ -77,41 +77,16 @@ static void screen_corners(const rs_camera *c, vec3 q[4])
     q[3] = v3_add(o, Y);
 }
 
-/* Points of object o's extent: enough for a bounding box. Planes are infinite
- * and add nothing; their patch is sized from the rest of the figure. */
+/* Points of object o's extent: the corners of the box its kind says holds
+ * it (the kind table's bounds). Planes are infinite and add nothing; their
+ * patch is sized from the rest of the figure. */
 static void object_points(const rs_object *o, vec3 *pts, int *n)
 {
-    vec3 ctr;
-    real rad = 0;
-    switch (o->kind) {
-    case RS_SPHERE: ctr = o->u.sphere.center; rad = o->u.sphere.radius; break;
-    case RS_DISK: ctr = o->u.disk.center; rad = o->u.disk.radius; break;
-    case RS_TRIANGLE:
-        add_pt(pts, n, o->u.triangle.a);
-        add_pt(pts, n, o->u.triangle.b);
-        add_pt(pts, n, o->u.triangle.c);
+    rs_bounds b;
+    if (!rs_kinds[o->kind] || !rs_kinds[o->kind]->bounds || !rs_kinds[o->kind]->bounds(o, &b))
         return;
-    case RS_BOX:
-        add_pt(pts, n, o->u.box.min);
-        add_pt(pts, n, o->u.box.max);
-        add_pt(pts, n, v3(o->u.box.min.x, o->u.box.max.y, o->u.box.min.z));
-        add_pt(pts, n, v3(o->u.box.max.x, o->u.box.min.y, o->u.box.max.z));
-        return;
-    case RS_CYLINDER:
-        ctr = v3_add(o->u.cylinder.base, v3_scale(o->u.cylinder.axis, o->u.cylinder.height / 2));
-        rad = r_sqrt(o->u.cylinder.radius * o->u.cylinder.radius + o->u.cylinder.height * o->u.cylinder.height / 4);
-        break;
-    case RS_CONE:
-        ctr = v3_add(o->u.cone.apex, v3_scale(o->u.cone.axis, o->u.cone.height / 2));
-        rad = r_sqrt(o->u.cone.radius * o->u.cone.radius + o->u.cone.height * o->u.cone.height / 4);
-        break;
-    case RS_TORUS: ctr = o->u.torus.center; rad = o->u.torus.major + o->u.torus.minor; break;
-    default: return;
-    }
-    for (int i = 0; i < 6; i++) {
-        vec3 d = v3(i / 2 == 0, i / 2 == 1, i / 2 == 2);
-        add_pt(pts, n, v3_add(ctr, v3_scale(d, i % 2 ? -rad : rad)));
-    }
+    for (int i = 0; i < 8; i++)
+        add_pt(pts, n, v3(i & 1 ? b.max.x : b.min.x, i & 2 ? b.max.y : b.min.y, i & 4 ? b.max.z : b.min.z));
 }
 
 static int gather(const rs_stepper *st, vec3 *pts)

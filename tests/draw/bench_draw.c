@@ -6,7 +6,7 @@
  *
  * `make bench` builds and runs it: build/tests/draw/bench_draw [scene ...]
  * For each scene (default: scenes/lecture.scene and scenes/lecture-16x12.scene)
- * and each window size (1280×720, 1920×1080) it draws the window, halfway
+ * and each window size (1024×768, 1920×1080) it draws the window, halfway
  * through the frame, into an image surface 50 times and prints the mean and
  * the worst time of one redraw, with the first (cold) draw reported apart,
  * then the time of each panel alone. Times are the thread's CPU time, so that
@@ -83,7 +83,7 @@ int main(int argc, char **argv)
     const char *const *scenes = argc > 1 ? (const char *const *)argv + 1 : def;
     int ns = argc > 1 ? argc - 1 : 2, bad = 0;
     for (int i = 0; i < ns; i++) {
-        bad |= bench(scenes[i], 1280, 720);
+        bad |= bench(scenes[i], 1024, 768);
         bad |= bench(scenes[i], 1920, 1080);
     }
     return bad;
