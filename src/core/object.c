@@ -44,11 +44,9 @@ int rs_object_intersect(const rs_object *o, int k, vec3 P, vec3 V, rs_formula f,
     const rs_kind_info *info = rs_kinds[o->kind];
     if (tr)
         rs_trace_begin(tr, k, info->name, NULL, info->equation, NULL);
-    if (!info->intersect(o, P, V, f, hit, tr))
-        return 0;
-    hit->object = k;
-    hit->mat = &o->mat;
-    return 1;
+    /* a tail call: the hit's object and material are the caller's to note,
+     * once for the nearest hit, so the lecture's loop pays nothing for them */
+    return info->intersect(o, P, V, f, hit, tr);
 }
 
 rs_material rs_material_default(void)
@@ -103,6 +101,20 @@ int rs_object_any_hit(const rs_object *o, vec3 P, vec3 V, real smax, rs_formula 
         return info->any_hit(o, P, V, smax, f);
     rs_hit h;
     return info->intersect(o, P, V, f, &h, NULL) && h.s < smax;
+}
+
+int rs_object_odd(const rs_object *o, vec3 X)
+{
+    if (!o->checker)
+        return 0;
+    const real d = (real)1e-6, S = o->square;
+    const real n = r_floor(X.x / S + d) + r_floor(X.y / S + d) + r_floor(X.z / S + d);
+    return r_fabs(n - 2 * r_floor(n / 2)) == 1;
+}
+
+rs_color rs_object_color_at(const rs_object *o, vec3 X)
+{
+    return rs_object_odd(o, X) ? o->color2 : o->color;
 }
 
 const char *rs_formula_name(rs_formula f)

@@ -118,8 +118,9 @@ static void usage(FILE *f)
            "       raystep render SCENE -o OUT.png [--stats] [reading options]\n"
            "       raystep trace SCENE --pixel X,Y [--json] [reading options]\n"
            "       raystep export SCENE|LESSON.lua -o FILE [export options] [reading options]\n"
-           "       raystep lesson [FILE] | raystep lesson --check FILE...\n"
+           "       raystep bench SCENE [--frames N] [--threads N] [--json] [reading options]\n"
            "       raystep bench --accuracy SCENE [--json] [--chart FILE.png|FILE.svg]\n"
+           "       raystep lesson [FILE] | raystep lesson --check FILE...\n"
            "       raystep help | --help | -h | --version\n"),
         N_("The ray-casting lecture, one ray at a time.\n"),
         N_("commands:\n"
@@ -133,6 +134,10 @@ static void usage(FILE *f)
            "             PNG, SVG or PDF file, or a range of steps as numbered files\n"
            "             or the pages of one PDF; a lesson (LESSON.lua) as a slide deck,\n"
            "             a page per slide with its narration (docs/export.md)\n"
+           "  bench      time the full-speed render loop: median and least frame time,\n"
+           "             Mrays/s by ray kind, on every core and on one thread; with\n"
+           "             --accuracy, what each precision, stepping and formula costs\n"
+           "             in time and gains in accuracy against quad (docs/accuracy.md)\n"
            "  lesson     play a lesson in the window (PgDn/Space/Right next, PgUp/Left/\n"
            "             Backspace back, I the list of lessons/index), or --check it:\n"
            "             run it headless, exit status 2 at a failed expectation\n"
@@ -140,7 +145,22 @@ static void usage(FILE *f)
            "  help       print this text\n"),
         N_("render options:\n"
            "  -o, --output OUT.png  the file to write (replaced only once complete)\n"
-           "  --stats               print the rays cast by kind and the render time as JSON\n"),
+           "  --stats               print the rays cast by kind and the render time as JSON\n"
+           "  --threads N           threads sharing the rows (default: every core)\n"),
+        N_("bench options:\n"
+           "  --frames N            timed frames (default 50); one more warms up first\n"
+           "  --threads N           only this many threads (default: every core, then one)\n"
+           "  --screen TxxTy        this screen instead of the scene's (e.g. 1920x1080)\n"
+           "  --json                one JSON object: median_ms, min_ms, threads, frames,\n"
+           "                        mrays_per_s, mrays_per_s_by_kind, ...\n"),
+        N_("bench --accuracy options:\n"
+           "  --accuracy            every combination of --precision, --stepping and\n"
+           "                        --formula: median time per frame, Mrays/s, and the\n"
+           "                        error against quad (direct, stable); each of the three\n"
+           "                        takes a comma list to choose a subset\n"
+           "  --json                the table as {\"rows\": [...]}\n"
+           "  --chart FILE          error against time, PNG or SVG by FILE's extension\n"
+           "  --reps N              frames timed per combination (default 5)\n"),
         N_("trace options:\n"
            "  --pixel X,Y           the pixel, x in 0..Tx-1 from the left, y in 0..Ty-1\n"
            "                        from the top\n"
@@ -162,14 +182,6 @@ static void usage(FILE *f)
            "  --view behind|side|top, --orbit YAW,PITCH[,ZOOM]\n"
            "                        the schematic's view: a preset, or orbit angles in degrees\n"
            "  --font-scale K        text size, 0.5 to 3 (default 1)\n"),
-        N_("bench options:\n"
-           "  --accuracy            every combination of --precision, --stepping and\n"
-           "                        --formula: median time per frame, Mrays/s, and the\n"
-           "                        error against quad (direct, stable); each of the three\n"
-           "                        takes a comma list to choose a subset\n"
-           "  --json                the table as {\"rows\": [...]}\n"
-           "  --chart FILE          error against time, PNG or SVG by FILE's extension\n"
-           "  --reps N              frames timed per combination (default 5)\n"),
         N_("exit status: 0 success, 1 a file could not be written, 2 bad command line,\n"
            "scene or camera data.  See raystep(1).\n"),
     };
@@ -254,20 +266,20 @@ int rs_front_main(int argc, char **argv, const rs_prec_build *const *all)
     }
     if (strcmp(cmd, "render") == 0)
         return rs_cmd_render(argc - 2, argv + 2);
+    if (strcmp(cmd, "bench") == 0)
+        return rs_cmd_bench(argc - 2, argv + 2);
     if (strcmp(cmd, "trace") == 0)
         return rs_cmd_trace(argc - 2, argv + 2);
     if (strcmp(cmd, "lesson") == 0)
         return rs_cmd_lesson(argc - 2, argv + 2);
     if (strcmp(cmd, "export") == 0)
         return rs_cmd_export(argc - 2, argv + 2);
-    if (strcmp(cmd, "bench") == 0)
-        return rs_cmd_bench(argc - 2, argv + 2);
     if (strcmp(cmd, "debug") == 0)
         return rs_app_main(argc - 2, argv + 2);
     if (cmd[0] == '-' || looks_like_scene(cmd))
         return rs_app_main(argc - 1, argv + 1);
     rs_report("'%s' is neither a command nor a scene file "
-              "(commands: debug, render, trace, export, lesson, bench, help; see raystep --help)",
+              "(commands: debug, render, trace, export, bench, lesson, help; see raystep --help)",
               cmd);
     return RS_EXIT_INPUT;
 }
