@@ -5,6 +5,7 @@
  * the form of their message, the lessons' index.
  */
 #include <criterion/criterion.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "draw/theme.h"

@@ -4,7 +4,7 @@
 # Portuguese translation that is neither missing nor fuzzy, po/raystep.pot
 # is current, and each catalogue compiles with msgfmt's format checks.
 # TAP output. Needs gettext (xgettext, msgmerge, msgfmt).
-XGETTEXT=${XGETTEXT:-xgettext --from-code=UTF-8 --language=C --add-comments=TRANSLATORS: --no-wrap -k_ -kN_ -kRS_TR:2 -kRS_C_:1c,2 -krs_error_set:6 -krs_error_setv:6 -kfail:4 -kbad:4 -kwarn:4 -krs_report:1}
+XGETTEXT=${XGETTEXT:-xgettext --from-code=UTF-8 --language=C --add-comments=TRANSLATORS: --add-location=file --no-wrap -k_ -kN_ -kRS_TR:2 -kRS_C_:1c,2 -krs_error_set:6 -krs_error_setv:6 -kfail:4 -kbad:4 -kwarn:4 -krs_report:1}
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 n=0
 ok() { n=$((n + 1)); echo "ok $n - $1"; }
@@ -19,6 +19,12 @@ else
   no "po/raystep.pot is stale: run make pot (then msgmerge -U po/pt_BR.po po/raystep.pot)"
   diff "$tmp/fresh.pot" po/raystep.pot | grep '^[<>] msgid' | head -n 20
 fi
+
+# Locations name the file only (--add-location=file): a line number would
+# change with every edit above a message and make every merge conflict.
+lined=$(grep -l '^#:.*:[0-9]' po/raystep.pot po/*.po)
+if [ -z "$lined" ]; then ok "the catalogues' #: comments name files, not lines"
+else no "line numbers in #: comments of $lined: run make pot, then msgmerge -U"; fi
 
 for po in po/*.po; do
   lang=$(basename "$po" .po)
