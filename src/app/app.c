@@ -22,6 +22,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "app/accuracy_view.h"
 #include "app/keys.h"
 #include "app/save.h"
 #include "app/watch.h"
@@ -75,6 +76,10 @@ struct rs_app {
     long long mark;  /* position marked for a range export (Ctrl+M), −1 if none */
     rs_watch watch;  /* the scene file's folder: a save reloads the scene */
     char reload_error[640]; /* why the file as saved is not shown, until a save fixes it */
+    long generation;        /* scene reloads so far: what the accuracy views were made of */
+    rs_accuracy_view acc;   /* the error map (H) and the side-by-side numbers (C) */
+    int hand_to;            /* Shift+P: the precision the window goes on in; −1 while it stays */
+    const char *actions_left; /* the --actions after the one that handed the window over */
 };
 
 static double ms_since(Uint64 t0)
@@ -491,6 +496,8 @@ static void apply_view(rs_app *a, const rs_action *act)
         v->eq_scroll = clamp(v->eq_scroll + act->dy, -RS_EQ_MAX_LINES, RS_EQ_MAX_LINES);
         break;
     case RS_ACT_EQ_EXPAND: v->eq_expand = !v->eq_expand; break;
+    case RS_ACT_ERROR_VIEW: v->error_view = !v->error_view; break;
+    case RS_ACT_EQ_COMPARE: v->eq_compare = !v->eq_compare; break;
     case RS_ACT_LANGUAGE:
         v->lang = (v->lang + 1) % rs_lang_count();
         rs_lang_set(v->lang); /* messages formatted outside the panels follow */
@@ -513,6 +520,24 @@ static void apply_view(rs_app *a, const rs_action *act)
     }
 }
 
+/* Shift+P: the window goes on in the next precision's build, or the one
+ * named (precision:quad): the loop ends here, and rs_app_main hands the
+ * window over (hand_over). */
+static rs_status apply_precision(rs_app *a, const rs_action *act)
+{
+    if (!rs_prec_builds) {
+        snprintf(a->error, sizeof a->error, "%s", RS_TR(&a->view, "this program holds one precision only"));
+        return RS_ERR_USAGE;
+    }
+    const int here = rs_prec_current();
+    const int to = act->index >= 0 && act->index < RS_PREC_COUNT ? act->index : (here + 1) % RS_PREC_COUNT;
+    if (to != here) {
+        a->hand_to = to;
+        a->quit = 1;
+    }
+    return RS_OK;
+}
+
 int rs_app_apply(rs_app *a, const rs_action *act)
 {
     a->dirty = 1;
@@ -530,6 +555,8 @@ int rs_app_apply(rs_app *a, const rs_action *act)
     if (act->kind == RS_ACT_MARK || act->kind == RS_ACT_EXPORT_FRAME ||
         act->kind == RS_ACT_EXPORT_RANGE)
         return apply_export(a, act);
+    if (act->kind == RS_ACT_PRECISION)
+        return apply_precision(a, act);
     if (rs_action_is_view(act->kind)) {
         apply_view(a, act);
         return RS_OK;
@@ -665,6 +692,7 @@ static void reload(rs_app *a)
             if (a->mark > d->st.total)
                 a->mark = -1;
             a->reload_error[0] = '\0';
+            a->generation++;
             return;
         }
     }
@@ -679,6 +707,35 @@ static void reload(rs_app *a)
 
 /* ---- frames ------------------------------------------------------------------- */
 
+/* The error map and the side-by-side numbers, when shown, brought up to
+ * date; a failure shows in the status bar and turns the view off. */
+static void refresh_accuracy(rs_app *a)
+{
+    rs_view *v = &a->view;
+    char err[640] = "";
+    v->error_map = NULL;
+    v->compare[0] = v->compare[1] = NULL;
+    if (v->error_view && rs_accuracy_view_map(&a->acc, a->o.scene, a->generation, a->dbg.reading,
+                                              a->dbg.formula, err, sizeof err) == 0)
+        v->error_map = a->acc.map;
+    else if (v->error_view)
+        v->error_view = 0;
+    int x, y;
+    rs_stepper_current(&a->dbg.st, &x, &y);
+    if (v->eq_compare && x >= 0 &&
+        rs_accuracy_view_numbers(&a->acc, a->o.scene, a->generation, a->dbg.reading,
+                                 a->dbg.formula, x, y, err, sizeof err) == 0) {
+        for (int i = 0; i < 2; i++) {
+            v->compare[i] = &a->acc.num[i];
+            v->compare_name[i] = rs_precision_name(a->acc.num_prec[i]);
+        }
+    } else if (v->eq_compare && x >= 0) {
+        v->eq_compare = 0;
+    }
+    if (err[0])
+        snprintf(a->error, sizeof a->error, "%.*s", (int)sizeof a->error - 1, err);
+}
+
 /* Draws the window and presents it; with shot, also writes it as a PNG file. */
 static rs_status draw(rs_app *a, const char *shot, rs_error *e)
 {
@@ -688,6 +745,7 @@ static rs_status draw(rs_app *a, const char *shot, rs_error *e)
     int lw, lh;
     const Uint64 t0 = SDL_GetPerformanceCounter();
     rs_window_size(&a->win, &lw, &lh, &a->view.device_scale);
+    refresh_accuracy(a);
     update_note(a);
     rs_draw_window(cr, lw, lh, &a->view);
     rs_status st = rs_window_end(&a->win, cr, shot, e);
@@ -788,6 +846,10 @@ static int apply_list(rs_app *a, const char *list)
                 fprintf(stderr, _("raystep: --actions: %.*s: %s\n"), (int)len, p, a->error);
                 return 2;
             }
+            if (a->hand_to >= 0) { /* the rest is applied in the next precision */
+                a->actions_left = end ? end + 1 : NULL;
+                return 0;
+            }
         }
         p = end ? end + 1 : NULL;
     }
@@ -799,10 +861,12 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     *out = NULL;
     rs_app *a = calloc(1, sizeof *a);
     if (!a) {
-        fprintf(stderr, _("raystep: out of memory\n"));
+        fputs(_("raystep: out of memory\n"), stderr);
         return 1;
     }
     a->watch.fd = -1;
+    a->hand_to = -1;
+    rs_accuracy_view_init(&a->acc);
     int status = parse_opts(&a->o, argc, argv);
     if (status) {
         free(a);
@@ -874,6 +938,16 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     return 0;
 }
 
+/* Frees what the app holds but the window and SDL. */
+static void release(rs_app *a)
+{
+    rs_watch_close(&a->watch);
+    rs_accuracy_view_free(&a->acc);
+    rs_debugger_free(&a->dbg);
+    rs_scene_free(&a->scene);
+    free(a);
+}
+
 void rs_app_close(rs_app *a)
 {
     if (!a)
@@ -882,10 +956,7 @@ void rs_app_close(rs_app *a)
         rs_window_close(&a->win);
     if (SDL_WasInit(SDL_INIT_VIDEO))
         SDL_Quit();
-    rs_watch_close(&a->watch);
-    rs_debugger_free(&a->dbg);
-    rs_scene_free(&a->scene);
-    free(a);
+    release(a);
 }
 
 struct rs_debugger *rs_app_debugger(rs_app *a) { return &a->dbg; }
@@ -964,14 +1035,15 @@ static void bench_size(rs_app *a, int w, int h)
            part[2] / n, cpu / n);
 }
 
-int rs_app_main(int argc, char **argv)
+/* Runs the window as the command line asked: the benchmark, one
+ * screenshot, or the interactive loop until it is closed or handed over. */
+static int run(rs_app *a)
 {
-    rs_app *a;
-    int status = rs_app_open(&a, argc, argv);
-    if (status)
-        return status;
     rs_error e;
-    if (a->o.bench) {
+    int status = 0;
+    if (a->hand_to >= 0) {
+        /* --actions handed the window over: the next build goes on */
+    } else if (a->o.bench) {
         SDL_RendererInfo info;
         if (SDL_GetRendererInfo(a->win.ren, &info) != 0)
             info.name = "?";
@@ -996,6 +1068,174 @@ int rs_app_main(int argc, char **argv)
         while (rs_app_iterate(a, -1))
             ;
     }
-    rs_app_close(a);
+    return status;
+}
+
+/* ---- another precision --------------------------------------------------------- */
+
+/* What the window carries from one precision's build to another (Shift+P):
+ * all but the scene, the debugger and the accuracy views, which hold `real`
+ * and are built again from the file. Nothing here holds `real` (app_opts,
+ * rs_window and rs_view do not), so the record is laid out alike in the four
+ * builds, compiled from this one source, and the next reads what this one
+ * wrote. */
+typedef struct carry {
+    app_opts o;    /* the command line, with the reading and formula now in force */
+    rs_window win; /* the open window */
+    rs_view view;  /* every view setting */
+    place at;      /* the pixel and sub-step shown */
+    int animate;
+    double speed;
+    int npixel;
+    int pixel[RS_DBG_PIXEL_BREAKS][2];
+    unsigned long long hit_mask;
+    int on_edge, on_neg_root, on_nan;
+    long long mark;
+    int frames;
+    int from;            /* the precision it comes from */
+    int bounced;         /* 1: the build it went to could not take it, and why: */
+    char refused[640];
+} carry;
+
+/* Fills c from a and frees a, all but the window. */
+static void hand_over(rs_app *a, carry *c)
+{
+    const rs_debugger *d = &a->dbg;
+    c->o = a->o;
+    c->o.reading = d->reading;
+    c->o.formula = d->formula;
+    c->o.actions = a->actions_left;
+    c->win = a->win;
+    c->view = a->view;
+    c->at = place_of(&d->st);
+    c->animate = d->animate;
+    c->speed = d->speed;
+    c->npixel = d->npixel;
+    for (int i = 0; i < d->npixel && i < RS_DBG_PIXEL_BREAKS; i++) {
+        c->pixel[i][0] = d->pixel[i].x;
+        c->pixel[i][1] = d->pixel[i].y;
+    }
+    c->hit_mask = d->hit_mask;
+    c->on_edge = d->on_edge;
+    c->on_neg_root = d->on_neg_root;
+    c->on_nan = d->on_nan;
+    c->mark = a->mark;
+    c->frames = a->frames;
+    c->from = rs_prec_current();
+    release(a);
+}
+
+/* The app of this build around the window c carries: the scene loaded again
+ * and the debugger at the same place, with the same breakpoints. NULL, with
+ * the reason in c->refused, if the scene no longer loads. */
+static rs_app *take_over(carry *c)
+{
+    rs_app *a = calloc(1, sizeof *a);
+    rs_error e;
+    if (!a) {
+        snprintf(c->refused, sizeof c->refused, "%s", _("out of memory"));
+        return NULL;
+    }
+    a->watch.fd = -1;
+    a->hand_to = -1;
+    rs_accuracy_view_init(&a->acc);
+    a->o = c->o;
+    if (rs_scene_load(&a->scene, a->o.scene, &e) != RS_OK) {
+        rs_error_format_tr(&e, rs_tr, c->refused, sizeof c->refused);
+        free(a);
+        return NULL;
+    }
+    if (rs_debugger_init(&a->dbg, &a->scene, a->o.reading, a->o.formula, &e) != RS_OK) {
+        rs_error_format_tr(&e, rs_tr, c->refused, sizeof c->refused);
+        rs_scene_free(&a->scene);
+        free(a);
+        return NULL;
+    }
+    rs_debugger *d = &a->dbg;
+    d->animate = c->animate;
+    d->speed = c->speed;
+    d->npixel = c->npixel;
+    for (int i = 0; i < c->npixel && i < RS_DBG_PIXEL_BREAKS; i++) {
+        d->pixel[i].x = c->pixel[i][0];
+        d->pixel[i].y = c->pixel[i][1];
+    }
+    d->hit_mask = c->hit_mask;
+    d->on_edge = c->on_edge;
+    d->on_neg_root = c->on_neg_root;
+    d->on_nan = c->on_nan;
+    go_to_place(&d->st, c->at);
+    a->win = c->win;
+    a->view = c->view;
+    a->view.st = &d->st;
+    a->view.dbg = d;
+    a->mark = c->mark <= d->st.total ? c->mark : -1;
+    a->frames = c->frames;
+    a->ptr.panel = -1;
+    a->dirty = 1;
+    if (!a->o.screenshot && !a->o.bench)
+        rs_watch_open(&a->watch, a->o.scene);
+    return a;
+}
+
+int rs_app_resume(void *cv, int *to, const struct rs_prec_build *const *all)
+{
+    carry *c = cv;
+    rs_prec_builds = all;
+    rs_i18n_init();
+    rs_lang_set(c->view.lang);
+    *to = -1;
+    rs_app *a = take_over(c);
+    if (!a && !c->bounced) {
+        /* back to the build it came from, whose status bar says why */
+        c->bounced = 1;
+        *to = c->from;
+        c->from = rs_prec_current();
+        return 0;
+    }
+    if (!a) { /* the scene loads in neither */
+        fprintf(stderr, "raystep: %s\n", c->refused);
+        rs_window_close(&c->win);
+        SDL_Quit();
+        return 2;
+    }
+    if (c->bounced)
+        snprintf(a->error, sizeof a->error, "%.*s", (int)sizeof a->error - 1, c->refused);
+    c->bounced = 0;
+    int status = apply_list(a, a->o.actions);
+    if (status == 0)
+        status = run(a);
+    if (a->hand_to >= 0 && status == 0) {
+        *to = a->hand_to;
+        hand_over(a, c);
+    } else {
+        rs_app_close(a);
+    }
+    return status;
+}
+
+int rs_app_main(int argc, char **argv)
+{
+    rs_app *a;
+    int status = rs_app_open(&a, argc, argv);
+    if (status)
+        return status;
+    status = run(a);
+    if (a->hand_to < 0 || status) {
+        rs_app_close(a);
+        return status;
+    }
+    /* Shift+P: each build in turn goes on with the window until one closes it */
+    carry *c = calloc(1, sizeof *c);
+    if (!c) {
+        fputs(_("raystep: out of memory\n"), stderr);
+        rs_app_close(a);
+        return 1;
+    }
+    int to = a->hand_to;
+    hand_over(a, c);
+    const rs_prec_build *const *all = rs_prec_builds;
+    while (to >= 0)
+        status = all[to]->window(c, &to, all);
+    free(c);
     return status;
 }

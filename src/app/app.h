@@ -14,6 +14,13 @@
  */
 int rs_app_main(int argc, char **argv);
 
+/* Goes on with a window another precision's build of the program handed
+ * over (Shift+P; core/precision.h, rs_prec_build.window): carry is that
+ * window's record, all every build. Runs until the window is closed (*to =
+ * −1) or handed over again (*to, the precision). Returns the exit status. */
+struct rs_prec_build;
+int rs_app_resume(void *carry, int *to, const struct rs_prec_build *const *all);
+
 /* ---- the loop, one iteration at a time (for tests and other hosts) ------- */
 
 typedef struct rs_app rs_app;

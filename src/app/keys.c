@@ -60,6 +60,9 @@ const rs_key rs_keys[] = {
     KI("4", SDLK_4, 0, RS_ACT_TOGGLE_SLIP, 3),
     K("S", SDLK_s, 0, RS_ACT_TOGGLE_STEPPING),
     K("Q", SDLK_q, 0, RS_ACT_TOGGLE_FORMULA),
+    K("Shift+P", SDLK_p, S, RS_ACT_PRECISION),
+    K("H", SDLK_h, 0, RS_ACT_ERROR_VIEW),
+    K("C", SDLK_c, 0, RS_ACT_EQ_COMPARE),
     /* breakpoints */
     K("B", SDLK_b, 0, RS_ACT_BREAK_PIXEL),
     K("Shift+B", SDLK_b, S, RS_ACT_BREAK_CLEAR),

@@ -9,12 +9,21 @@
 #include "accuracy.h"
 
 #include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
+#include "num.h"
 #include "render.h"
 #include "scene.h"
 
-/* Loads the scene and builds its camera for the reading with `stepping`. */
-static int load(const char *path, int stepping, rs_scene *s, rs_camera *c, char *err, size_t errn)
+const rs_prec_build *const *rs_prec_builds;
+
+int rs_prec_current(void) { return rs_precision_lookup(RS_REAL_NAME); }
+
+/* Loads the scene and builds its camera for the reading with the slips
+ * `errata` and `stepping`. */
+static int load(const char *path, unsigned errata, int stepping, rs_scene *s, rs_camera *c,
+                char *err, size_t errn)
 {
     rs_error e;
     if (rs_scene_load(s, path, &e) != RS_OK) {
@@ -22,6 +31,7 @@ static int load(const char *path, int stepping, rs_scene *s, rs_camera *c, char 
         return 1;
     }
     rs_reading r = rs_reading_fixed();
+    r.errata = errata;
     r.stepping = (rs_stepping)stepping;
     if (rs_scene_camera(s, r, c, &e) != RS_OK) {
         rs_error_format(&e, err, errn);
@@ -35,7 +45,7 @@ size_t rs_accuracy_pixels(const char *path, char *err, size_t errn)
 {
     rs_scene s;
     rs_camera c;
-    if (load(path, RS_STEPPING_DIRECT, &s, &c, err, errn))
+    if (load(path, 0, RS_STEPPING_DIRECT, &s, &c, err, errn))
         return 0;
     rs_scene_free(&s);
     return (size_t)c.d.Tx * (size_t)c.d.Ty;
@@ -67,12 +77,12 @@ static void render(const rs_scene *s, const rs_camera *c, rs_formula f, rs_sampl
     }
 }
 
-int rs_accuracy_samples(const char *path, int stepping, int formula, rs_sample *out, size_t n,
-                        char *err, size_t errn)
+int rs_accuracy_samples(const char *path, unsigned errata, int stepping, int formula,
+                        rs_sample *out, size_t n, char *err, size_t errn)
 {
     rs_scene s;
     rs_camera c;
-    if (load(path, stepping, &s, &c, err, errn))
+    if (load(path, errata, stepping, &s, &c, err, errn))
         return 1;
     int bad = n != (size_t)c.d.Tx * (size_t)c.d.Ty;
     if (bad)
@@ -83,12 +93,12 @@ int rs_accuracy_samples(const char *path, int stepping, int formula, rs_sample *
     return bad;
 }
 
-int rs_accuracy_compare(const char *path, const rs_sample *got, size_t n, rs_sample_error *out,
-                        char *err, size_t errn)
+int rs_accuracy_errors(const char *path, unsigned errata, const rs_sample *got, size_t n,
+                       rs_pixel_error *out, char *err, size_t errn)
 {
     rs_scene s;
     rs_camera c;
-    if (load(path, RS_STEPPING_DIRECT, &s, &c, err, errn))
+    if (load(path, errata, RS_STEPPING_DIRECT, &s, &c, err, errn))
         return 1;
     if (n != (size_t)c.d.Tx * (size_t)c.d.Ty) {
         snprintf(err, errn, "%s: %d×%d pixels, not %zu", path, c.d.Tx, c.d.Ty, n);
@@ -99,28 +109,86 @@ int rs_accuracy_compare(const char *path, const rs_sample *got, size_t n, rs_sam
      * samples are read into real: exact for every narrower type, so in the
      * quad build nothing of the reference is rounded to long double. */
     const real px = v3_len(c.DXTF), size = v3_len(c.VV);
-    real ray_max = 0, ray_sum = 0, hit_max = 0;
-    long long differ = 0;
     rs_walk w;
     for (rs_walk_begin(&w, &c); w.y < c.d.Ty; rs_walk_next(&w)) {
         size_t i = (size_t)w.y * (size_t)c.d.Tx + (size_t)w.x;
         rs_hit hit;
         int k = rs_scene_nearest(&s, c.d.Po, w.V, RS_FORMULA_STABLE, &hit);
         const rs_sample *g = &got[i];
-        real dV = v3_len(v3_sub(v3(join(g->V[0]), join(g->V[1]), join(g->V[2])), w.V)) / px;
-        ray_sum += dV;
-        ray_max = dV > ray_max ? dV : ray_max;
-        if (got[i].object != k) {
-            differ++;
-        } else if (k >= 0) {
-            real dX = v3_len(v3_sub(v3(join(g->X[0]), join(g->X[1]), join(g->X[2])), hit.point)) / size;
-            hit_max = dX > hit_max ? dX : hit_max;
-        }
+        rs_pixel_error *o = &out[i];
+        o->ray_px = (double)(v3_len(v3_sub(v3(join(g->V[0]), join(g->V[1]), join(g->V[2])), w.V)) / px);
+        o->hit_rel = 0;
+        o->state = g->object != k ? RS_PIXEL_DIFFERS : k >= 0 ? RS_PIXEL_HIT : RS_PIXEL_MISS;
+        if (o->state == RS_PIXEL_HIT)
+            o->hit_rel = (double)(v3_len(v3_sub(v3(join(g->X[0]), join(g->X[1]), join(g->X[2])),
+                                                hit.point)) /
+                                  size);
     }
-    out->ray_max_px = (double)ray_max;
-    out->ray_mean_px = (double)(ray_sum / (real)n);
-    out->hit_max_rel = (double)hit_max;
-    out->pixels_differ = differ;
     rs_scene_free(&s);
     return 0;
+}
+
+int rs_accuracy_compare(const char *path, const rs_sample *got, size_t n, rs_sample_error *out,
+                        char *err, size_t errn)
+{
+    rs_pixel_error *e = n ? malloc(n * sizeof *e) : NULL;
+    if (!e) {
+        snprintf(err, errn, "%s: out of memory for %zu pixels", path, n);
+        return 1;
+    }
+    if (rs_accuracy_errors(path, 0, got, n, e, err, errn)) {
+        free(e);
+        return 1;
+    }
+    double ray_max = 0, ray_sum = 0, hit_max = 0;
+    long long differ = 0;
+    for (size_t i = 0; i < n; i++) {
+        ray_sum += e[i].ray_px;
+        ray_max = e[i].ray_px > ray_max ? e[i].ray_px : ray_max;
+        hit_max = e[i].hit_rel > hit_max ? e[i].hit_rel : hit_max;
+        differ += e[i].state == RS_PIXEL_DIFFERS;
+    }
+    out->ray_max_px = ray_max;
+    out->ray_mean_px = ray_sum / (double)n;
+    out->hit_max_rel = hit_max;
+    out->pixels_differ = differ;
+    free(e);
+    return 0;
+}
+
+/* v with every digit, into a field of rs_pixel_numbers. */
+static void digits(real v, char out[RS_PIXEL_DIGITS])
+{
+    rs_num_format(v, RS_NUM_FULL, out, RS_PIXEL_DIGITS);
+}
+
+int rs_accuracy_pixel(const char *path, unsigned errata, int stepping, int formula, int x, int y,
+                      rs_pixel_numbers *out, char *err, size_t errn)
+{
+    rs_scene s;
+    rs_camera c;
+    if (load(path, errata, stepping, &s, &c, err, errn))
+        return 1;
+    int bad = x < 0 || y < 0 || x >= c.d.Tx || y >= c.d.Ty;
+    if (bad)
+        snprintf(err, errn, "%s: no pixel (%d, %d) on a %d×%d screen", path, x, y, c.d.Tx, c.d.Ty);
+    rs_walk w;
+    for (rs_walk_begin(&w, &c); !bad && (w.y < y || (w.y == y && w.x < x)); rs_walk_next(&w))
+        ;
+    if (!bad) {
+        rs_hit hit;
+        memset(out, 0, sizeof *out);
+        out->object = rs_scene_nearest(&s, c.d.Po, w.V, (rs_formula)formula, &hit);
+        digits(w.V.x, out->V[0]);
+        digits(w.V.y, out->V[1]);
+        digits(w.V.z, out->V[2]);
+        if (out->object >= 0) {
+            digits(hit.s, out->s);
+            digits(hit.point.x, out->X[0]);
+            digits(hit.point.y, out->X[1]);
+            digits(hit.point.z, out->X[2]);
+        }
+    }
+    rs_scene_free(&s);
+    return bad;
 }

@@ -14,14 +14,23 @@
 
 #include "precision.h"
 
+/* Every precision's build, indexed by rs_precision, as the program's main
+ * passed them (one/main.c through front/main.c, or a handed-over window);
+ * NULL in a program that holds this precision alone (the tests). */
+extern const rs_prec_build *const *rs_prec_builds;
+
+/* This build's precision, an rs_precision. */
+int rs_prec_current(void);
+
 /* Tx·Ty of the scene at path, or 0 with a one-line message in err. */
 size_t rs_accuracy_pixels(const char *scene, char *err, size_t errn);
 
-/* Renders the scene at path with stepping and formula (rs_stepping,
- * rs_formula) into out[0 .. Tx·Ty − 1], row by row; n must be Tx·Ty.
+/* Renders the scene at path, read with the slips `errata`, with stepping
+ * and formula (rs_stepping, rs_formula) into out[0 .. Tx·Ty − 1], row by
+ * row; n must be Tx·Ty.
  * Returns 0, or 1 with a one-line message in err. */
-int rs_accuracy_samples(const char *scene, int stepping, int formula, rs_sample *out, size_t n,
-                        char *err, size_t errn);
+int rs_accuracy_samples(const char *scene, unsigned errata, int stepping, int formula,
+                        rs_sample *out, size_t n, char *err, size_t errn);
 
 /* Renders the reference (direct stepping, stable formulas) in this
  * precision and compares got[] with it: ray error in pixels (|V − V*| over
@@ -30,5 +39,16 @@ int rs_accuracy_samples(const char *scene, int stepping, int formula, rs_sample 
  * hit, miss or object differs. Returns 0, or 1 with a message in err. */
 int rs_accuracy_compare(const char *scene, const rs_sample *got, size_t n, rs_sample_error *out,
                         char *err, size_t errn);
+
+/* The same, pixel by pixel, the reference read with the slips `errata`:
+ * what the aggregate of rs_accuracy_compare is taken over (errata 0). */
+int rs_accuracy_errors(const char *scene, unsigned errata, const rs_sample *got, size_t n,
+                       rs_pixel_error *out, char *err, size_t errn);
+
+/* Pixel (x, y)'s ray, nearest object, s and hit point in this precision,
+ * every digit (num.h), with the stepping and formula as rs_accuracy_samples
+ * has them. 0, or 1 with a message in err (a pixel off the screen too). */
+int rs_accuracy_pixel(const char *scene, unsigned errata, int stepping, int formula, int x, int y,
+                      rs_pixel_numbers *out, char *err, size_t errn);
 
 #endif

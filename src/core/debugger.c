@@ -14,6 +14,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "precision.h"
+
 rs_status rs_debugger_init(rs_debugger *d, const rs_scene *scene, rs_reading r, rs_formula f,
                            rs_error *e)
 {
@@ -432,6 +434,9 @@ static const struct {
     [RS_ACT_MAXIMIZE] = {"maximize", 0, 1},
     [RS_ACT_EQ_SCROLL] = {"equations-scroll", 1, 1},
     [RS_ACT_EQ_EXPAND] = {"equations-expand", 0, 0},
+    [RS_ACT_PRECISION] = {"precision", 0, 1},
+    [RS_ACT_ERROR_VIEW] = {"error-view", 0, 0},
+    [RS_ACT_EQ_COMPARE] = {"equations-compare", 0, 0},
     [RS_ACT_MARK] = {"mark", 0, 0},
     [RS_ACT_EXPORT_FRAME] = {"export-frame", 0, 0},
     [RS_ACT_EXPORT_RANGE] = {"export-range", 0, 0},
@@ -453,6 +458,8 @@ static int set_arg(rs_action *a, int i, const char *text)
                 a->index = s;
                 return 1;
             }
+    if (a->kind == RS_ACT_PRECISION) /* by name: precision:quad */
+        return (a->index = rs_precision_lookup(text)) >= 0;
     char *end;
     const double v = strtod(text, &end);
     if (end == text || *end != '\0')

@@ -54,6 +54,25 @@ typedef struct rs_sample_error {
     long long pixels_differ;        /* pixels whose hit, miss or object differs */
 } rs_sample_error;
 
+/* The error of one pixel against the reference. */
+typedef struct rs_pixel_error {
+    double ray_px;  /* |V − V_ref| in pixels (units of |DXTF_ref|) */
+    double hit_rel; /* |X − X_ref| / scene size where both hit the same object, else 0 */
+    int state;      /* RS_PIXEL_HIT, RS_PIXEL_MISS (both missed) or RS_PIXEL_DIFFERS */
+} rs_pixel_error;
+
+enum { RS_PIXEL_MISS, RS_PIXEL_HIT, RS_PIXEL_DIFFERS /* hit, miss or object differs */ };
+
+/* One pixel's numbers as its build prints them, every digit of its
+ * precision (num.h): the equations panel sets two builds side by side. */
+#define RS_PIXEL_DIGITS 64
+typedef struct rs_pixel_numbers {
+    char V[3][RS_PIXEL_DIGITS]; /* the ray V as the stepping built it */
+    int object;                 /* the nearest object hit, −1 for none */
+    char s[RS_PIXEL_DIGITS];    /* its parameter s ("" for none) */
+    char X[3][RS_PIXEL_DIGITS]; /* the hit point Po + s·V ("" for none) */
+} rs_pixel_numbers;
+
 /* What each precision's build offers the program and the other builds.
  * Every function runs entirely in its build's precision. */
 typedef struct rs_prec_build {
@@ -61,10 +80,11 @@ typedef struct rs_prec_build {
     /* The whole program (commands and window) in this precision; `all` is
      * every build, indexed by rs_precision. */
     int (*main)(int argc, char **argv, const struct rs_prec_build *const *all);
-    /* Renders SCENE with stepping and formula (rs_stepping, rs_formula as
-     * ints) into n = Tx·Ty samples; returns 0, or 1 with a message in err. */
-    int (*samples)(const char *scene, int stepping, int formula, rs_sample *out, size_t n,
-                   char *err, size_t errn);
+    /* Renders SCENE read with the slips `errata` (RS_SLIP_* bits), stepping
+     * and formula (rs_stepping, rs_formula as ints) into n = Tx·Ty samples;
+     * returns 0, or 1 with a message in err. */
+    int (*samples)(const char *scene, unsigned errata, int stepping, int formula, rs_sample *out,
+                   size_t n, char *err, size_t errn);
     /* Times `reps` full-speed renders (rs_render) of SCENE; the median
      * frame in *median_ms and the rays per frame in *rays. 0 or 1 as above. */
     int (*time)(const char *scene, int stepping, int formula, int reps, double *median_ms,
@@ -75,6 +95,17 @@ typedef struct rs_prec_build {
      * (direct stepping, stable formulas), in this precision. */
     int (*compare)(const char *scene, const rs_sample *got, size_t n, rs_sample_error *out,
                    char *err, size_t errn);
+    /* The same comparison pixel by pixel, against the reference read with
+     * the slips `errata`, into out[0 .. n − 1]. 0 or 1 as above. */
+    int (*errors)(const char *scene, unsigned errata, const rs_sample *got, size_t n,
+                  rs_pixel_error *out, char *err, size_t errn);
+    /* Pixel (x, y)'s numbers in this precision, read as `samples` reads. */
+    int (*pixel)(const char *scene, unsigned errata, int stepping, int formula, int x, int y,
+                 rs_pixel_numbers *out, char *err, size_t errn);
+    /* Goes on with a debugger window another build hands over (carry, the
+     * window's own record: app.c), until it is closed, or handed over again
+     * to *to (−1: closed). Returns the exit status. */
+    int (*window)(void *carry, int *to, const struct rs_prec_build *const *all);
 } rs_prec_build;
 
 #endif

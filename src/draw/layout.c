@@ -253,10 +253,8 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
                 : r.stepping == RS_STEPPING_INCREMENTAL ? RS_TR(v, "incremental")
                                                         : RS_TR(v, "kahan"),
                 st->formula == RS_FORMULA_STABLE ? RS_TR(v, "stable") : RS_TR(v, "naive"));
-#if defined(RS_REAL_FLOAT) || defined(RS_REAL_LONG) || defined(RS_REAL_QUAD)
-    /* the arithmetic, when it is not the default double (--precision) */
+    /* the arithmetic: float, double, long or quad (--precision, Shift+P) */
     rs_text_cat(buf, n, " · %s", RS_REAL_NAME);
-#endif
     rs_progress p = rs_progress_of(st);
     if (p.x >= 0)
         rs_text_cat(buf, n, "   %s (%d, %d)", RS_TR(v, "pixel"), p.x, p.y);
@@ -332,8 +330,11 @@ const rs_key_help rs_key_help_table[] = {
     {N_("click"), N_("run to the pixel clicked")},
     {NULL, N_("The lecture's reading")},
     {"1  2  3  4", N_("the text's slips: row reset, upside down; its readings: square screen, corner rays")},
-    {"S", N_("stepping: direct / incremental")},
+    {"S", N_("stepping: direct / incremental / kahan")},
     {"Q", N_("formulas: stable / naive")},
+    {"Shift+P", N_("precision: float / double / long / quad")},
+    {"H", N_("the picture / its error against quad, as a heat map")},
+    {"C", N_("the pixel's numbers in this precision and in quad, side by side")},
     {NULL, N_("Breakpoints")},
     {N_("B  right click"), N_("at this pixel")},
     {"Alt+0…9", N_("when object k is hit")},

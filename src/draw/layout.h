@@ -57,6 +57,23 @@ void rs_status_text(const rs_view *v, char *buf, size_t n);
  * is no picture to draw. */
 int rs_image_place(const rs_view *v, rs_rect panel, rs_rect *pic, double *cell);
 
+/* The error view (panel_error.c): the decades [lo, hi] the colours span for
+ * the n errors of m, a pixel's colour, the room the legend takes at the
+ * foot of the picture panel (0 when the view is off), the map painted into
+ * the picture's rectangle, and the legend in that room of content area in. */
+void rs_error_range(const rs_pixel_error *m, size_t n, double *lo, double *hi);
+uint32_t rs_error_rgb(const rs_pixel_error *e, double lo, double hi, const rs_view *v);
+double rs_error_legend_height(rs_rect panel, const rs_view *v);
+void rs_draw_error_picture(cairo_t *cr, rs_rect pic, double cell, int Tx, int Ty, const rs_view *v);
+void rs_draw_error_legend(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view *v, int Tx, int Ty);
+
+/* The two precisions side by side (panel_compare.c): how many leading
+ * characters two printed numbers share, the room the table takes at the top
+ * of the equations panel (0 when v->compare is not set), and the table. */
+size_t rs_compare_common(const char *a, const char *b);
+double rs_compare_height(rs_rect panel, const rs_view *v);
+void rs_draw_compare(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view *v);
+
 /* ---- schematic panel (panel_schematic.c) ---------------------------------- */
 /* The projection the schematic uses in panel r for v's orbit. Returns 0 if
  * there is no stepper to show. */

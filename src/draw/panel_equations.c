@@ -790,6 +790,10 @@ void rs_draw_equations(cairo_t *cr, rs_rect r, const rs_view *v)
 {
     const rs_theme *t = rs_theme_get(v->theme);
     rs_rect in = rs_panel_frame(cr, r, v, RS_TR(v, "The ray and the objects"));
+    const double cmp_h = rs_compare_height(r, v); /* C: two precisions side by side, on top */
+    rs_draw_compare(cr, r, in, v);
+    in.y += cmp_h;
+    in.h -= cmp_h;
     static rs_eq_text eq; /* large; drawing is single-threaded per process */
     eq_box box[RS_EQ_MAX_LINES];
     const double px = rs_text_em(r, v) * 0.82, lh = px * 1.42;

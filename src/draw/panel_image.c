@@ -57,6 +57,14 @@ static void place(const rs_view *v, rs_rect a, int Tx, int Ty, rs_rect *pic, dou
     *cell = s;
 }
 
+/* The panel's content less the error view's legend at its foot. */
+static rs_rect picture_content(rs_rect panel, const rs_view *v)
+{
+    rs_rect in = rs_panel_content(panel, v);
+    in.h -= rs_error_legend_height(panel, v);
+    return in;
+}
+
 /* Whether rulers fit: decided at zoom 1 so that zooming does not move the picture. */
 static int want_rulers(rs_rect in, double em, int Tx, int Ty)
 {
@@ -69,7 +77,7 @@ int rs_image_place(const rs_view *v, rs_rect panel, rs_rect *pic, double *cell)
     if (!v->st || v->st->image.w <= 0 || v->st->image.h <= 0)
         return 0;
     const int Tx = v->st->image.w, Ty = v->st->image.h;
-    rs_rect in = rs_panel_content(panel, v);
+    rs_rect in = picture_content(panel, v);
     double em = rs_text_em(panel, v) * 0.7;
     place(v, picture_area(in, em, want_rulers(in, em, Tx, Ty)), Tx, Ty, pic, cell);
     return 1;
@@ -81,7 +89,7 @@ int rs_pick_pixel(const rs_view *v, rs_rect panel, double mx, double my, int *x,
     double s;
     if (!rs_image_place(v, panel, &pic, &s))
         return 0;
-    rs_rect in = rs_panel_content(panel, v);
+    rs_rect in = picture_content(panel, v);
     if (mx < in.x || my < in.y || mx >= in.x + in.w || my >= in.y + in.h)
         return 0;
     double fx = floor((mx - pic.x) / s), fy = floor((my - pic.y) / s);
@@ -102,7 +110,7 @@ void rs_view_zoom_at(rs_view *v, rs_rect panel, double mx, double my, double k)
     double ix = (mx - pic.x) / s, iy = (my - pic.y) / s;
     double z = fmax(RS_ZOOM_MIN, fmin(RS_ZOOM_MAX, v->zoom * k));
     double s1 = s * z / v->zoom;
-    rs_rect in = rs_panel_content(panel, v);
+    rs_rect in = picture_content(panel, v);
     double em = rs_text_em(panel, v) * 0.7;
     rs_rect a = picture_area(in, em, want_rulers(in, em, v->st->image.w, v->st->image.h));
     v->zoom = z;
@@ -246,12 +254,16 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     const rs_theme *t = rs_theme_get(v->theme);
     const rs_stepper *st = v->st;
     char title[160];
-    if (st)
+    if (st && v->error_map)
+        snprintf(title, sizeof title, "%s   Tx × Ty = %d × %d",
+                 RS_TR(v, "Error against quad (H: the picture)"), st->image.w, st->image.h);
+    else if (st)
         snprintf(title, sizeof title, "%s   Tx × Ty = %d × %d", RS_TR(v, "Physical screen"),
                  st->image.w, st->image.h);
     else
         snprintf(title, sizeof title, "%s", RS_TR(v, "Physical screen"));
-    rs_rect in = rs_panel_frame(cr, r, v, title);
+    rs_rect in = rs_panel_frame(cr, r, v, title), whole = in;
+    in.h -= rs_error_legend_height(r, v);
     rs_rect pic;
     double s;
     if (!rs_image_place(v, r, &pic, &s))
@@ -278,7 +290,10 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     cairo_surface_destroy(src);
 
     long long written = rs_stepper_pixels_written(st);
-    cover_unscanned(cr, t, pic, s, Tx, Ty, written, hair * 1.2);
+    if (v->error_map) /* the whole frame's error, wherever the loop is */
+        rs_draw_error_picture(cr, pic, s, Tx, Ty, v);
+    else
+        cover_unscanned(cr, t, pic, s, Tx, Ty, written, hair * 1.2);
     grid(cr, t, pic, s, Tx, Ty, in, hair);
     breakpoints(cr, v, pic, s);
     rs_theme_rgb(cr, t->border);
@@ -306,12 +321,18 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     cairo_restore(cr);
     if (s >= RULER_MIN_CELL && v->zoom <= RS_ZOOM_MIN)
         rulers(cr, t, pic, s, Tx, Ty, in, em);
+    if (v->error_map)
+        rs_draw_error_legend(cr, r, whole, v, Tx, Ty);
 
     /* Tooltip: the pixel under the pointer and its colour. */
     int hx, hy;
     if (v->hover && rs_pick_pixel(v, r, v->mouse_x, v->mouse_y, &hx, &hy)) {
         char m[160];
-        if (rs_stepper_written(st, hx, hy))
+        const rs_pixel_error *pe = v->error_map ? &v->error_map[(size_t)hy * Tx + hx] : NULL;
+        if (pe)
+            snprintf(m, sizeof m, RS_TR(v, "(%d, %d)  ray off by %.3g px, hit point by %.3g of |VV|"),
+                     hx, hy, pe->ray_px, pe->hit_rel);
+        else if (rs_stepper_written(st, hx, hy))
             snprintf(m, sizeof m, "(%d, %d)  #%06X", hx, hy, (unsigned)(st->image.px[(size_t)hy * Tx + hx] & 0xffffff));
         else
             snprintf(m, sizeof m, "(%d, %d)  %s", hx, hy, RS_TR(v, "not scanned yet"));

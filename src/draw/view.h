@@ -21,6 +21,7 @@
 #include <cairo.h>
 
 #include "core/stepper.h"
+#include "core/precision.h" /* rs_pixel_error, rs_pixel_numbers */
 #include "draw/i18n.h" /* rs_lang: labels translate; the lecture's names never do */
 
 struct rs_debugger; /* src/core/debugger.h; read only through its functions */
@@ -97,6 +98,13 @@ typedef struct rs_view {
     const char *note;   /* short run-state text for the status bar ("running", "breakpoint"), or NULL */
     unsigned highlight; /* bit 1 << RS_ROLE_*: schematic elements a lesson points at, drawn bolder */
     const char *narration; /* a lesson's narration, drawn large over the panels' foot, or NULL */
+    /* Accuracy against quad (core/precision.h, which holds no `real`, so the
+     * view stays alike in every precision's build and can be handed over). */
+    int error_view;                    /* H: the picture panel shows the error map */
+    const rs_pixel_error *error_map;   /* Tx·Ty errors to show, or NULL (not computed) */
+    int eq_compare;                    /* C: the equations panel sets two precisions side by side */
+    const rs_pixel_numbers *compare[2]; /* the current pixel in each, or NULL */
+    const char *compare_name[2];       /* their names: "double", "quad" */
 } rs_view;
 
 /* ---- view state (layout.c) ------------------------------------------------ */

@@ -17,12 +17,15 @@
 #include <string.h>
 
 #include "commands.h"
+#include "core/num.h"
+#include "core/options.h"
 #include "core/stepper.h"
 #include "core/trace.h"
-#include "core/options.h"
 
 #define TEXT_DIGITS 6  /* significant digits in the readable form */
 #define JSON_DIGITS 17 /* enough for every double to round-trip */
+/* digits of the numbers in the substituted equations: all of this precision's */
+#define EQ_DIGITS (RS_REAL_DIG > JSON_DIGITS ? RS_REAL_DIG : JSON_DIGITS)
 
 /* One finished pixel: the stepper just after it was written, and what it cost. */
 typedef struct pixel_run {
@@ -116,11 +119,48 @@ static int parse_args(int argc, char **argv, trace_args *a)
 
 /* ---- JSON ---------------------------------------------------------------------- */
 
-/* A number as a JSON real; NaN and infinity, which JSON cannot spell, as null. */
+/* A number as a JSON real with every digit of this build's precision; NaN
+ * and infinity, which JSON cannot spell, as null. jansson's reals are
+ * doubles, so where `real` has more digits than a double (long double, quad)
+ * the number goes into the tree as its digits behind NUM_MARK, a string no
+ * scene can hold (the lexer refuses control characters), and write_json
+ * takes the quotes and the mark off again: a JSON number of RS_REAL_DIG
+ * digits. */
+#define WIDE_NUMBERS (RS_REAL_DIG > 17)
+#define NUM_MARK "\001rs-num:"
+#define NUM_MARK_JSON "\"\\u0001rs-num:" /* as jansson writes it, with the opening quote */
+
 static json_t *jnum(real v)
 {
-    const double d = (double)v;
-    return isfinite(d) ? json_real(d) : json_null();
+    if (!isfinite(v))
+        return json_null();
+    if (!WIDE_NUMBERS)
+        return json_real((double)v);
+    char b[RS_NUM_BUF + 16] = NUM_MARK;
+    rs_num_format(v, RS_NUM_FULL, b + strlen(b), sizeof b - strlen(b));
+    return json_string(b);
+}
+
+/* Writes root to stdout, the marked numbers as numbers. Returns 1, or 0 if
+ * it could not be written. */
+static int write_json(json_t *root)
+{
+    char *text = json_dumps(root, JSON_INDENT(2) | JSON_REAL_PRECISION(JSON_DIGITS));
+    if (!text)
+        return 0;
+    const size_t mark = strlen(NUM_MARK_JSON);
+    for (char *p = text, *hit; p; p = hit) {
+        hit = WIDE_NUMBERS ? strstr(p, NUM_MARK_JSON) : NULL;
+        fwrite(p, 1, hit ? (size_t)(hit - p) : strlen(p), stdout);
+        if (hit) {
+            hit += mark;
+            const size_t digits = strcspn(hit, "\"");
+            fwrite(hit, 1, digits, stdout);
+            hit += digits + 1; /* past the closing quote */
+        }
+    }
+    free(text);
+    return fputc('\n', stdout) != EOF;
 }
 
 static json_t *jvec(vec3 v)
@@ -162,7 +202,7 @@ static json_t *json_camera(const rs_camera *c)
 static json_t *json_record(const rs_trace_object *t)
 {
     char eq[4096];
-    rs_trace_expand(t, t->substituted, JSON_DIGITS, eq, sizeof eq);
+    rs_trace_expand(t, t->substituted, EQ_DIGITS, eq, sizeof eq);
     json_t *terms = json_object();
     for (int i = 0; i < t->nterms; i++) {
         const rs_term *m = &t->terms[i];
@@ -267,12 +307,9 @@ static int emit_json(const pixel_run *p)
     if (st->nsec > RS_SECONDARY_MAX)
         json_object_set_new(root, "secondary_not_listed", json_integer(st->nsec - RS_SECONDARY_MAX));
 
-    int rc = json_dumpf(root, stdout, JSON_INDENT(2) | JSON_REAL_PRECISION(JSON_DIGITS));
+    const int ok = write_json(root);
     json_decref(root);
-    if (rc != 0)
-        return 0;
-    fputc('\n', stdout);
-    return 1;
+    return ok;
 }
 
 /* ---- text ---------------------------------------------------------------------- */

@@ -29,9 +29,6 @@ int rs_cmd_bench_accuracy(int argc, char **argv); /* raystep bench --accuracy SC
  * precision's build (src/one/main.c, the program's real main). */
 int rs_front_main(int argc, char **argv, const rs_prec_build *const *all);
 
-/* Every precision's build, as the program's main passed them (prec.c). */
-extern const rs_prec_build *const *rs_prec_builds;
-
 /* This build's entry points (prec.c): what the other builds call. */
 extern const rs_prec_build rs_prec_this;
 

@@ -26,6 +26,7 @@
 
 #include "app/app.h"
 #include "commands.h"
+#include "core/accuracy.h"
 #include "core/options.h"
 #include "core/scene.h"
 #include "core/utf8.h"

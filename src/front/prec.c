@@ -1,22 +1,22 @@
 /*
  * prec.c — front: what this precision's build offers the program and the
  * other builds (core/precision.h): the program itself, samples of a frame,
- * timed renders, and the comparison with this build's reference.
+ * timed renders, the comparison with this build's reference, one pixel's
+ * numbers, and the debugger window handed over from another build.
  *
- * Layer: front (programs). Depends on commands.h, core/accuracy.h,
- * core/render.h. Compiled once per precision, like everything but
+ * Layer: front (programs). Depends on commands.h, app/app.h,
+ * core/accuracy.h, core/render.h. Compiled once per precision, like everything but
  * src/one/main.c; the Makefile gives each build's symbols its prefix.
  */
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
 
+#include "app/app.h"
 #include "commands.h"
 #include "core/accuracy.h"
 #include "core/render.h"
 #include "core/scene.h"
-
-const rs_prec_build *const *rs_prec_builds;
 
 static double now_ms(void)
 {
@@ -78,4 +78,7 @@ const rs_prec_build rs_prec_this = {
     .time = time_render,
     .pixels = rs_accuracy_pixels,
     .compare = rs_accuracy_compare,
+    .errors = rs_accuracy_errors,
+    .pixel = rs_accuracy_pixel,
+    .window = rs_app_resume,
 };

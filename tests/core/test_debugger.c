@@ -692,7 +692,7 @@ Test(names, every_kind_round_trips)
             continue;
         }
         cr_expect_eq(rs_action_parse(name, strlen(name), &a, NULL), RS_OK, "%s", name);
-        cr_expect_eq(a.kind, k);
+        cr_expect_eq((int)a.kind, k);
     }
     cr_expect_null(rs_action_name(RS_ACT_COUNT));
 }

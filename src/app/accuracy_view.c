@@ -1,0 +1,103 @@
+/*
+ * accuracy_view.c — app: the error map and the side-by-side numbers of the
+ * window (see accuracy_view.h).
+ *
+ * Layer: app. Depends on accuracy_view.h, draw/i18n.h.
+ *
+ * The map is this build's samples (rs_accuracy_samples, the numbers its
+ * picture is made of) compared pixel by pixel with the quad build's
+ * reference, direct stepping and stable formulas, read with the same slips:
+ * the error of the mode alone, as `raystep bench --accuracy` measures it.
+ */
+#include "app/accuracy_view.h"
+
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "draw/i18n.h"
+
+void rs_accuracy_view_init(rs_accuracy_view *av)
+{
+    memset(av, 0, sizeof *av);
+    av->map_generation = av->num_generation = -1;
+    av->num_x = -1;
+}
+
+void rs_accuracy_view_free(rs_accuracy_view *av)
+{
+    free(av->map);
+    rs_accuracy_view_init(av);
+}
+
+static int same_reading(rs_reading a, rs_reading b)
+{
+    return a.errata == b.errata && a.stepping == b.stepping;
+}
+
+/* 0 if the program holds every precision, else 1 with the reason. */
+static int have_builds(char *err, size_t errn)
+{
+    if (rs_prec_builds)
+        return 0;
+    snprintf(err, errn, "%s", _("this program holds one precision only"));
+    return 1;
+}
+
+int rs_accuracy_view_map(rs_accuracy_view *av, const char *scene, long generation, rs_reading r,
+                         rs_formula f, char *err, size_t errn)
+{
+    if (av->map && av->map_generation == generation && same_reading(av->map_reading, r) &&
+        av->map_formula == f)
+        return 0;
+    if (have_builds(err, errn))
+        return 1;
+    const rs_prec_build *quad = rs_prec_builds[RS_PREC_QUAD];
+    const size_t n = quad->pixels(scene, err, errn);
+    if (n == 0)
+        return 1;
+    rs_sample *sm = malloc(n * sizeof *sm);
+    rs_pixel_error *map = malloc(n * sizeof *map);
+    int bad = !sm || !map;
+    if (bad)
+        snprintf(err, errn, _("out of memory for the error map of %zu pixels"), n);
+    else
+        bad = rs_accuracy_samples(scene, r.errata, (int)r.stepping, (int)f, sm, n, err, errn) ||
+              quad->errors(scene, r.errata, sm, n, map, err, errn);
+    free(sm);
+    if (bad) {
+        free(map);
+        return 1;
+    }
+    free(av->map);
+    av->map = map;
+    av->n = n;
+    av->map_generation = generation;
+    av->map_reading = r;
+    av->map_formula = f;
+    return 0;
+}
+
+int rs_accuracy_view_numbers(rs_accuracy_view *av, const char *scene, long generation,
+                             rs_reading r, rs_formula f, int x, int y, char *err, size_t errn)
+{
+    if (av->num_x == x && av->num_y == y && av->num_generation == generation &&
+        same_reading(av->num_reading, r) && av->num_formula == f)
+        return 0;
+    if (have_builds(err, errn))
+        return 1;
+    const int here = rs_prec_current();
+    av->num_prec[0] = here;
+    av->num_prec[1] = here == RS_PREC_QUAD ? RS_PREC_DOUBLE : RS_PREC_QUAD;
+    av->num_x = -1;
+    for (int i = 0; i < 2; i++)
+        if (rs_prec_builds[av->num_prec[i]]->pixel(scene, r.errata, (int)r.stepping, (int)f, x, y,
+                                                   &av->num[i], err, errn))
+            return 1;
+    av->num_x = x;
+    av->num_y = y;
+    av->num_generation = generation;
+    av->num_reading = r;
+    av->num_formula = f;
+    return 0;
+}
