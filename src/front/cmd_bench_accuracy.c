@@ -7,7 +7,7 @@
  * Layer: front (programs). Depends on commands.h, core/precision.h,
  * draw/file.h, cairo, jansson.
  *
- * Each row has the median time of `--reps` full-speed frames (rs_render)
+ * Each row has the median CPU time of `--reps` full-speed frames (rs_render
  * and Mrays/s from it, and the error against the reference, quad with
  * direct stepping and stable formulas: the maximum and mean ray-direction
  * error in pixels, the maximum hit-point error relative to the scene's size
@@ -305,7 +305,7 @@ static void draw_chart(cairo_t *cr, const row *rows, int n, const char *scene)
     cairo_rectangle(cr, L, T, pw, ph);
     cairo_stroke(cr);
     cairo_move_to(cr, L + pw / 2 - 110, CHART_H - 18);
-    cairo_show_text(cr, _("median time per frame, ms (log scale)"));
+    cairo_show_text(cr, _("median CPU time per frame, ms (log scale)"));
     cairo_save(cr);
     cairo_move_to(cr, 22, T + ph / 2 + 150);
     cairo_rotate(cr, -RS_CHART_PI / 2);
@@ -361,8 +361,11 @@ static void draw_chart(cairo_t *cr, const row *rows, int n, const char *scene)
     }
     cairo_set_font_size(cr, 12);
     cairo_set_source_rgb(cr, 0, 0x72 / 255.0, 0xB2 / 255.0);
-    cairo_move_to(cr, L + pw - 200, T + 20);
-    cairo_show_text(cr, _("● Pareto front: nothing both faster and more accurate"));
+    cairo_text_extents_t ext; /* right-aligned in the plot, so it never runs off the page */
+    const char *front_label = _("● Pareto front: nothing both faster and more accurate");
+    cairo_text_extents(cr, front_label, &ext);
+    cairo_move_to(cr, L + pw - ext.x_advance - 10, T + 20);
+    cairo_show_text(cr, front_label);
 #undef PX
 #undef PY
 }

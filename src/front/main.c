@@ -156,7 +156,7 @@ static void usage(FILE *f)
            "                        mrays_per_s, mrays_per_s_by_kind, ...\n"),
         N_("bench --accuracy options:\n"
            "  --accuracy            every combination of --precision, --stepping and\n"
-           "                        --formula: median time per frame, Mrays/s, and the\n"
+           "                        --formula: median CPU time per frame, Mrays/s, and the\n"
            "                        error against quad (direct, stable); each of the three\n"
            "                        takes a comma list to choose a subset\n"
            "  --json                the table as {\"rows\": [...]}\n"

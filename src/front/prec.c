@@ -18,10 +18,13 @@
 #include "core/render.h"
 #include "core/scene.h"
 
+/* This thread's CPU time: the render below runs on the calling thread
+ * alone, and unlike the wall clock its CPU time does not grow when other
+ * programs share the machine. */
 static double now_ms(void)
 {
     struct timespec t;
-    clock_gettime(CLOCK_MONOTONIC, &t);
+    clock_gettime(CLOCK_THREAD_CPUTIME_ID, &t);
     return 1e3 * (double)t.tv_sec + 1e-6 * (double)t.tv_nsec;
 }
 
@@ -31,8 +34,8 @@ static int cmp_double(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
-/* The full-speed render (rs_render), exactly as `raystep render` runs it,
- * `reps` times; the median frame time. */
+/* The full-speed render (rs_render, on one thread), as `raystep render
+ * --threads 1` runs it, `reps` times; the median frame's CPU time. */
 static int time_render(const char *path, int stepping, int formula, int reps, double *median_ms,
                        double *rays, char *err, size_t errn)
 {
