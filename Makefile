@@ -14,7 +14,7 @@ TSAN     ?=            # TSAN=1: ThreadSanitizer build (the render threads, the 
 PREC     ?= double     # the precision of `real` in the libraries the tests link: float double long quad
 VERSION  := 0.1.0
 # The desktop entry's, the icon's and the AppStream id (files in data/).
-APP_ID   := io.github.raystep.Raystep
+APP_ID   := io.github.raystep.raystep
 SCENE    ?= scenes/lecture.scene
 
 # Debian packages: libraries to build with, then tools the tests use.
@@ -271,13 +271,15 @@ install: all
 	install -m 644 data/$(APP_ID).desktop $(DESTDIR)$(PREFIX)/share/applications/
 	install -m 644 data/$(APP_ID).metainfo.xml $(DESTDIR)$(PREFIX)/share/metainfo/
 	install -m 644 data/$(APP_ID).svg $(DESTDIR)$(PREFIX)/share/icons/hicolor/scalable/apps/
+	install -d $(DESTDIR)$(PREFIX)/share/doc/raystep
+	install -m 644 LICENSE $(DESTDIR)$(PREFIX)/share/doc/raystep/copyright
 
 uninstall:
 	rm -f $(DESTDIR)$(PREFIX)/bin/raystep $(DESTDIR)$(PREFIX)/share/man/man1/raystep.1
 	rm -f $(DESTDIR)$(PREFIX)/share/applications/$(APP_ID).desktop \
 	  $(DESTDIR)$(PREFIX)/share/metainfo/$(APP_ID).metainfo.xml \
 	  $(DESTDIR)$(PREFIX)/share/icons/hicolor/scalable/apps/$(APP_ID).svg
-	rm -rf $(DESTDIR)$(PREFIX)/share/raystep
+	rm -rf $(DESTDIR)$(PREFIX)/share/raystep $(DESTDIR)$(PREFIX)/share/doc/raystep
 	for p in $(PO_SRC); do l=$${p#po/}; rm -f $(DESTDIR)$(PREFIX)/share/locale/$${l%.po}/LC_MESSAGES/raystep.mo; done
 
 # A Debian package for lab machines (`apt install ./raystep_*.deb`): a build

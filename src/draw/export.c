@@ -148,7 +148,8 @@ rs_rect rs_export_panel_rect(double w, double h)
 
 /* Draws one page at the origin, o->w × o->h logical units: the background,
  * the panel (or the window) and the caption. The view is copied so that
- * what belongs to a live window (pointer, key help, frame time) stays out. */
+ * what belongs to a live window (pointer, key help, the quit question, the
+ * frame time, the "? keys" hint) stays out. */
 static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, double device_scale,
                       const char *caption)
 {
@@ -156,6 +157,8 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
     v.device_scale = device_scale;
     v.hover = 0;
     v.show_help = 0;
+    v.confirm_quit = 0;
+    v.page = 1;
     v.frame_ms = -1;
     const rs_theme *t = rs_theme_get(v.theme);
     rs_theme_rgb(cr, t->bg);

@@ -290,7 +290,8 @@ void rs_draw_status(cairo_t *cr, rs_rect r, const rs_view *v)
     char text[512], esc[768];
     rs_status_text(v, text, sizeof text);
     rs_text_escape(text, esc, sizeof esc);
-    const char *keys = RS_TR(v, "? keys");
+    /* The hint names a key of the window: a page has none to press. */
+    const char *keys = v->page ? "" : RS_TR(v, "? keys");
     double px = r.h * 0.5 * (v->font_scale > 0 ? fmin(v->font_scale, 1.3) : 1), w, kw;
     /* Smaller type rather than a cut-off status: it says where the loop is. */
     rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, keys, 0), &kw, NULL);
@@ -302,7 +303,8 @@ void rs_draw_status(cairo_t *cr, rs_rect r, const rs_view *v)
     cairo_rectangle(cr, r.x, r.y, r.w, r.h);
     cairo_clip(cr);
     rs_text(cr, RS_FONT_SANS, px, r.x + px * 0.6, r.y + (r.h - px * 1.2) / 2, 0, t->fg, esc);
-    rs_text(cr, RS_FONT_SANS, px, r.x + r.w - px * 0.6, r.y + (r.h - px * 1.2) / 2, 1, t->muted, keys);
+    if (*keys)
+        rs_text(cr, RS_FONT_SANS, px, r.x + r.w - px * 0.6, r.y + (r.h - px * 1.2) / 2, 1, t->muted, keys);
     cairo_restore(cr);
 }
 

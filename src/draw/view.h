@@ -89,6 +89,7 @@ typedef struct rs_view {
     double mouse_x, mouse_y;
     int show_help;      /* 1: the key-help overlay is drawn over everything */
     int confirm_quit;   /* 1: Esc was pressed away from the start; the next Esc quits */
+    int page;           /* 1: drawn for a page (export), not a window: no window-only hint ("? keys") */
     int maximized;      /* RS_PANEL_* drawn over the whole window (M), −1: the four panels */
     double eq_scroll;   /* equations panel: lines scrolled down (+) or up (−) from where the
                            object being worked on shows (wheel, Ctrl+PgDn, Ctrl+PgUp) */

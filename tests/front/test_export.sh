@@ -54,6 +54,14 @@ pdf_text() {
   grep -q 'Scan loop' "$T/one.txt" &&
   ex --pixel 5,3 --lang pt -o "$T/pt.pdf" && pdftotext "$T/pt.pdf" - | grep -q 'Tela física'
 }
+# the status bar is on the page, the window's "? keys" hint is not: a page has no keys
+no_key_hint() {
+  for lang in en pt; do
+    ex --pixel 5,3 --lang $lang -o "$T/hint.pdf" && pdftotext "$T/hint.pdf" "$T/hint.txt" || return 1
+    grep -q '(5, 3) ' "$T/hint.txt" || { echo "$lang: no status bar"; return 1; }
+    if grep -E '\? (keys|teclas)' "$T/hint.txt"; then echo "$lang: the key hint is on the page"; return 1; fi
+  done
+}
 range_files() {
   mkdir "$T/seq" && ex --range 0,0..3,0 -o "$T/seq/frame.png" &&
   [ "$(count "$T/seq")" -eq 4 ] && for i in 1 2 3 4; do [ -s "$T/seq/frame-000$i.png" ] || return 1; done &&
@@ -180,6 +188,7 @@ check "PNG at its size, and --scale 2 doubles it" pngs
 check "light theme by default, dark on request" light_default
 check "SVG is well-formed XML, named or by --format" svg_well_formed
 check "PDF text can be extracted, in English and Portuguese" pdf_text
+check "a page has the status bar but not the window's key hint" no_key_hint
 check "a range writes numbered files" range_files
 check "a range in PDF is one page per frame, by pixel, sub-step and row" range_pages
 check "a range that fails at a later file writes none of it" range_all_or_nothing

@@ -1,13 +1,13 @@
 #!/bin/sh
 # tests/front/test_install.sh — raystep installed as a desktop application:
 # `make install` into a DESTDIR puts the program, its man page, scenes,
-# lessons, translations, desktop entry, icon and AppStream metadata in place,
-# each valid for its validator; the installed program finds its default
-# scene from any folder; `make deb` builds a package that declares its
+# lessons, translations, desktop entry, icon, AppStream metadata and licence
+# in place, each valid for its validator; the installed program finds its
+# default scene from any folder; `make deb` builds a package that declares its
 # dependencies and holds the same files. Prints TAP lines.
 BIN=${RAYSTEP:-build/raystep}
 OUT=${BUILD:-build}/test-logs/install
-ID=io.github.raystep.Raystep
+ID=io.github.raystep.raystep
 rm -rf "$OUT"; mkdir -p "$OUT"
 OUT=$(cd "$OUT" && pwd)
 DEST=$OUT/dest
@@ -28,7 +28,7 @@ has_files() { # the files a desktop installs, under the prefix $1
   for f in bin/raystep share/man/man1/raystep.1 share/raystep/scenes/lecture.scene \
            share/raystep/scenes/lecture-16x12.scene share/applications/$ID.desktop \
            share/metainfo/$ID.metainfo.xml share/icons/hicolor/scalable/apps/$ID.svg \
-           share/locale/pt_BR/LC_MESSAGES/raystep.mo; do
+           share/locale/pt_BR/LC_MESSAGES/raystep.mo share/doc/raystep/copyright; do
     [ -f "$1/$f" ] || { echo "missing $1/$f"; return 1; }
   done
   for l in lessons/*.lua; do
@@ -38,7 +38,12 @@ has_files() { # the files a desktop installs, under the prefix $1
   find "$1" -type f | sed "s|^$1/||" | sort
 }
 desktop_ok() { out=$(desktop-file-validate "$1" 2>&1); echo "$out"; [ -z "$out" ]; }
-appstream_ok() { appstreamcli validate --no-net "$1"; }
+appstream_ok() { # valid with no pedantic note, the licence the one LICENSE grants
+  out=$(appstreamcli validate --pedantic --no-net "$1" 2>&1); st=$?; echo "$out"
+  [ $st -eq 0 ] && ! echo "$out" | grep -q '^[EWIP]:' &&
+  grep -q '<metadata_license>CC0-1.0</metadata_license>' "$1" &&
+  grep -q '<project_license>MIT</project_license>' "$1" && head -n 1 LICENSE | grep -qx 'MIT License'
+}
 icon_ok() { xmllint --noout "$1" && { ! command -v rsvg-convert >/dev/null || rsvg-convert -w 64 "$1" -o "$OUT/icon.png"; }; }
 runs_from_elsewhere() { # the installed program, from /tmp, opens the installed default scene
   (cd /tmp && SDL_VIDEODRIVER=dummy "$1/bin/raystep" --size 320x240 --actions End --screenshot "$OUT/installed.png") &&
@@ -59,7 +64,7 @@ deb_files() { # the package unpacked in a clean folder holds the same tree under
 check "make install into a DESTDIR" install_it
 check "it installs the program, man page, scenes, lessons, translation, desktop entry, icon and metainfo" has_files "$DEST/usr/local"
 check "the desktop entry is valid for desktop-file-validate, with no hint" desktop_ok "$DEST/usr/local/share/applications/$ID.desktop"
-check "the AppStream metadata is valid for appstreamcli" appstream_ok "$DEST/usr/local/share/metainfo/$ID.metainfo.xml"
+check "the AppStream metadata is valid for appstreamcli --pedantic and declares its licences" appstream_ok "$DEST/usr/local/share/metainfo/$ID.metainfo.xml"
 check "the icon is a well-formed SVG that renders" icon_ok "$DEST/usr/local/share/icons/hicolor/scalable/apps/$ID.svg"
 check "the installed program finds its default scene from another folder" runs_from_elsewhere "$DEST/usr/local"
 check "make deb builds a Debian package" build_deb

@@ -1,10 +1,12 @@
 <?xml version="1.0" encoding="UTF-8"?>
 <!-- AppStream metadata: what software centres show about raystep. -->
 <component type="desktop-application">
-  <id>io.github.raystep.Raystep</id>
+  <id>io.github.raystep.raystep</id>
   <metadata_license>CC0-1.0</metadata_license>
+  <project_license>MIT</project_license>
   <name>raystep</name>
   <summary>Step through the ray-casting lecture one ray at a time</summary>
+  <developer_name>The raystep authors</developer_name>
   <summary xml:lang="pt-BR">A aula de traçado de raios passo a passo, um raio por vez</summary>
   <description>
     <p>
@@ -19,7 +21,7 @@
       switch per slip, so students see why each fix matters.
     </p>
   </description>
-  <launchable type="desktop-id">io.github.raystep.Raystep.desktop</launchable>
+  <launchable type="desktop-id">io.github.raystep.raystep.desktop</launchable>
   <provides>
     <binary>raystep</binary>
   </provides>
