@@ -119,6 +119,7 @@ static void usage(FILE *f)
            "       raystep trace SCENE --pixel X,Y [--json] [reading options]\n"
            "       raystep export SCENE|LESSON.lua -o FILE [export options] [reading options]\n"
            "       raystep bench SCENE [--frames N] [--threads N] [--json] [reading options]\n"
+           "       raystep bench --accuracy SCENE [--json] [--chart FILE.png|FILE.svg]\n"
            "       raystep lesson [FILE] | raystep lesson --check FILE...\n"
            "       raystep help | --help | -h | --version\n"),
         N_("The ray-casting lecture, one ray at a time.\n"),
@@ -134,7 +135,9 @@ static void usage(FILE *f)
            "             or the pages of one PDF; a lesson (LESSON.lua) as a slide deck,\n"
            "             a page per slide with its narration (docs/export.md)\n"
            "  bench      time the full-speed render loop: median and least frame time,\n"
-           "             Mrays/s by ray kind, on every core and on one thread\n"
+           "             Mrays/s by ray kind, on every core and on one thread; with\n"
+           "             --accuracy, what each precision, stepping and formula costs\n"
+           "             in time and gains in accuracy against quad (docs/accuracy.md)\n"
            "  lesson     play a lesson in the window (PgDn/Space/Right next, PgUp/Left/\n"
            "             Backspace back, I the list of lessons/index), or --check it:\n"
            "             run it headless, exit status 2 at a failed expectation\n"
@@ -150,6 +153,14 @@ static void usage(FILE *f)
            "  --screen TxxTy        this screen instead of the scene's (e.g. 1920x1080)\n"
            "  --json                one JSON object: median_ms, min_ms, threads, frames,\n"
            "                        mrays_per_s, mrays_per_s_by_kind, ...\n"),
+        N_("bench --accuracy options:\n"
+           "  --accuracy            every combination of --precision, --stepping and\n"
+           "                        --formula: median time per frame, Mrays/s, and the\n"
+           "                        error against quad (direct, stable); each of the three\n"
+           "                        takes a comma list to choose a subset\n"
+           "  --json                the table as {\"rows\": [...]}\n"
+           "  --chart FILE          error against time, PNG or SVG by FILE's extension\n"
+           "  --reps N              frames timed per combination (default 5)\n"),
         N_("trace options:\n"
            "  --pixel X,Y           the pixel, x in 0..Tx-1 from the left, y in 0..Ty-1\n"
            "                        from the top\n"
@@ -236,8 +247,9 @@ static int flushed(void)
     return RS_EXIT_IO;
 }
 
-int main(int argc, char **argv)
+int rs_front_main(int argc, char **argv, const rs_prec_build *const *all)
 {
+    rs_prec_builds = all;
     rs_i18n_init();
     if (!take_lang(&argc, argv))
         return RS_EXIT_INPUT;
