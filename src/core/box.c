@@ -141,6 +141,22 @@ static int bounds(const rs_object *o, rs_bounds *b)
     return 1;
 }
 
+/* The twelve edges, its number at its centre: from each corner i, the edges
+ * to the corners that differ from it in one more bit (x 1, y 2, z 4). */
+static void outline(const rs_object *o, const rs_outline *out)
+{
+    const vec3 lo = o->u.box.min, hi = o->u.box.max;
+    out->anchor(out->ctx, v3_scale(v3_add(lo, hi), (real)0.5));
+    for (int i = 0; i < 8; i++)
+        for (int b = 0; b < 3; b++) {
+            const int j = i | (1 << b);
+            if (j == i)
+                continue;
+            out->segment(out->ctx, v3(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z),
+                         v3(j & 1 ? hi.x : lo.x, j & 2 ? hi.y : lo.y, j & 4 ? hi.z : lo.z));
+        }
+}
+
 const rs_kind_info rs_kind_box = {
     .name = N_("box"), /* the statement, and the kind's name shown (translated there) */
     .attrs = attrs,
@@ -149,4 +165,5 @@ const rs_kind_info rs_kind_box = {
     .intersect = intersect,
     .bounds = bounds,
     .equation = "min ≤ P + s·V ≤ max",
+    .outline = outline,
 };

@@ -194,6 +194,21 @@ static int bounds(const rs_object *o, rs_bounds *b)
     return 1;
 }
 
+/* The rim of the base and eight lines from the apex to it, its number at the apex. */
+static void outline(const rs_object *o, const rs_outline *out)
+{
+    const vec3 P = o->u.cone.apex, A = o->u.cone.axis, B = v3_add(P, v3_scale(A, o->u.cone.height));
+    const real r = o->u.cone.radius;
+    out->anchor(out->ctx, P);
+    out->circle(out->ctx, B, A, r);
+    vec3 b;
+    const vec3 a = rs_outline_across(A, &b);
+    for (int i = 0; i < 8; i++) {
+        const real th = (real)i / 8 * 2 * RS_PI;
+        out->segment(out->ctx, P, v3_add(B, v3_add(v3_scale(a, r * r_cos(th)), v3_scale(b, r * r_sin(th)))));
+    }
+}
+
 const rs_kind_info rs_kind_cone = {
     .name = N_("cone"), /* the statement, and the kind's name shown (translated there) */
     .attrs = attrs,
@@ -202,4 +217,5 @@ const rs_kind_info rs_kind_cone = {
     .intersect = intersect,
     .bounds = bounds,
     .equation = N_("|Y|² = (1 + r²/h²)·(Y·A)², 0 ≤ Y·A ≤ h, cap Y·A = h; Y = P + s·V − C"), /* words in it: a message */
+    .outline = outline,
 };

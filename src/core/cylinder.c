@@ -148,6 +148,23 @@ static int bounds(const rs_object *o, rs_bounds *b)
     return 1;
 }
 
+/* The two rims and eight lines along the side, its number at the base. */
+static void outline(const rs_object *o, const rs_outline *out)
+{
+    const vec3 B = o->u.cylinder.base, A = o->u.cylinder.axis, T = v3_add(B, v3_scale(A, o->u.cylinder.height));
+    const real r = o->u.cylinder.radius;
+    out->anchor(out->ctx, B);
+    out->circle(out->ctx, B, A, r);
+    out->circle(out->ctx, T, A, r);
+    vec3 b;
+    const vec3 a = rs_outline_across(A, &b);
+    for (int i = 0; i < 8; i++) {
+        const real th = (real)i / 8 * 2 * RS_PI;
+        const vec3 d = v3_add(v3_scale(a, r * r_cos(th)), v3_scale(b, r * r_sin(th)));
+        out->segment(out->ctx, v3_add(B, d), v3_add(T, d));
+    }
+}
+
 const rs_kind_info rs_kind_cylinder = {
     .name = N_("cylinder"), /* the statement, and the kind's name shown (translated there) */
     .attrs = attrs,
@@ -156,4 +173,5 @@ const rs_kind_info rs_kind_cylinder = {
     .intersect = intersect,
     .bounds = bounds,
     .equation = N_("|Y − (Y·A)·A|² = r², 0 ≤ Y·A ≤ h, caps Y·A ∈ {0, h}; Y = P + s·V − C"), /* words in it: a message */
+    .outline = outline,
 };

@@ -121,6 +121,13 @@ static int bounds(const rs_object *o, rs_bounds *b)
     return 1;
 }
 
+/* A filled disc, its number at its centre. */
+static void outline(const rs_object *o, const rs_outline *out)
+{
+    out->anchor(out->ctx, o->u.disk.center);
+    out->disc(out->ctx, o->u.disk.center, o->u.disk.normal, o->u.disk.radius);
+}
+
 const rs_kind_info rs_kind_disk = {
     .name = N_("disk"), /* the statement, and the kind's name shown (translated there) */
     .attrs = attrs,
@@ -129,4 +136,5 @@ const rs_kind_info rs_kind_disk = {
     .intersect = intersect,
     .bounds = bounds,
     .equation = "(P + s·V − C)·N = 0,  |P + s·V − C|² ≤ r²",
+    .outline = outline,
 };

@@ -117,6 +117,13 @@ rs_color rs_object_color_at(const rs_object *o, vec3 X)
     return rs_object_odd(o, X) ? o->color2 : o->color;
 }
 
+vec3 rs_outline_across(vec3 A, vec3 *b)
+{
+    const vec3 a = v3_norm(v3_cross(A, r_fabs(A.x) < (real)0.9 ? v3(1, 0, 0) : v3(0, 1, 0)));
+    *b = v3_cross(A, a);
+    return a;
+}
+
 const char *rs_formula_name(rs_formula f)
 {
     return f == RS_FORMULA_NAIVE ? "naive" : "stable";

@@ -6,7 +6,8 @@
  *
  * Each kind lives in its own file (sphere.c, plane.c, ...) and exports one
  * rs_kind_info; the scene parser and the dispatcher only read the table
- * rs_kinds[], so adding a kind is adding a file and a table row.
+ * rs_kinds[], and so does the schematic (each kind's outline), so adding a
+ * kind is adding a file and a table row.
  */
 #ifndef RS_OBJECT_H
 #define RS_OBJECT_H
@@ -132,6 +133,29 @@ typedef int (*rs_bounds_fn)(const rs_object *o, rs_bounds *b);
  * shadow ray asks, which needs neither the nearest root nor a normal. */
 typedef int (*rs_any_hit_fn)(const rs_object *o, vec3 P, vec3 V, real smax, rs_formula f);
 
+/* A kind's 3D outline, in scene space, for the schematic (draw/panel_schematic.c):
+ * the kind calls the pens that make its shape, the drawing side projects and
+ * strokes them, so the core says what the shape is and draw/ how it looks. A
+ * host fills every pen (a pen it does not need does nothing). */
+typedef struct rs_outline {
+    void *ctx;                                         /* the drawing side's own state */
+    void (*anchor)(void *ctx, vec3 q);                 /* where the object's number is written */
+    void (*segment)(void *ctx, vec3 a, vec3 b);        /* an edge from a to b */
+    void (*circle)(void *ctx, vec3 c, vec3 n, real r); /* a ring: centre, unit normal, radius */
+    void (*disc)(void *ctx, vec3 c, vec3 n, real r);   /* a flat disc, filled */
+    void (*polygon)(void *ctx, const vec3 *q, int n);  /* a flat polygon of n corners, filled */
+    void (*ball)(void *ctx, vec3 c, real r);           /* a solid sphere: it hides what is behind it */
+    void (*plane)(void *ctx, vec3 q, vec3 n);          /* an infinite plane through q, unit normal n */
+} rs_outline;
+
+/* Draws o's outline with out's pens: its anchor first, then its shape. */
+typedef void (*rs_outline_fn)(const rs_object *o, const rs_outline *out);
+
+/* Two unit vectors a and *b across the unit axis A (a = A × x̂ or A × ŷ,
+ * normalised; b = A × a): the frame rings and the lines along a surface of
+ * revolution are drawn in. */
+vec3 rs_outline_across(vec3 A, vec3 *b);
+
 /* What the parser and the dispatcher know about one kind. */
 typedef struct rs_kind_info {
     const char *name;         /* scene statement: "sphere" */
@@ -142,6 +166,7 @@ typedef struct rs_kind_info {
     const char *equation;     /* implicit equation in the lecture's notation */
     rs_bounds_fn bounds;      /* box around an object of the kind */
     rs_any_hit_fn any_hit;    /* shadow-ray test; NULL: the nearest hit answers it */
+    rs_outline_fn outline;    /* its 3D outline, for the schematic */
 } rs_kind_info;
 
 /* The table, indexed by rs_kind: one row per kind. */

@@ -83,6 +83,12 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     return 1;
 }
 
+/* The plane itself, without a number: the schematic draws a patch of it. */
+static void outline(const rs_object *o, const rs_outline *out)
+{
+    out->plane(out->ctx, o->u.plane.point, o->u.plane.normal);
+}
+
 const rs_kind_info rs_kind_plane = {
     .name = N_("plane"), /* the statement, and the kind's name shown (translated there) */
     .attrs = attrs,
@@ -90,4 +96,5 @@ const rs_kind_info rs_kind_plane = {
     .validate = validate,
     .intersect = intersect,
     .equation = "(P + s·V − Q)·N = 0",
+    .outline = outline,
 };

@@ -154,6 +154,13 @@ static int any_hit(const rs_object *o, vec3 P, vec3 V, real smax, rs_formula fm)
     return 0;
 }
 
+/* A solid ball, its number above its top. */
+static void outline(const rs_object *o, const rs_outline *out)
+{
+    out->anchor(out->ctx, v3_add(o->u.sphere.center, v3(0, o->u.sphere.radius, 0)));
+    out->ball(out->ctx, o->u.sphere.center, o->u.sphere.radius);
+}
+
 const rs_kind_info rs_kind_sphere = {
     .name = N_("sphere"), /* the statement, and the kind's name shown (translated there) */
     .attrs = attrs,
@@ -163,4 +170,5 @@ const rs_kind_info rs_kind_sphere = {
     .bounds = bounds,
     .any_hit = any_hit,
     .equation = "|P + s·V − C|² = r²",
+    .outline = outline,
 };

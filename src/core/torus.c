@@ -216,6 +216,26 @@ static int bounds(const rs_object *o, rs_bounds *b)
     return 1;
 }
 
+/* The outer and inner equators, the top and bottom rings, and eight cross
+ * sections of the tube; its number at the centre. */
+static void outline(const rs_object *o, const rs_outline *out)
+{
+    const vec3 C = o->u.torus.center, A = o->u.torus.axis;
+    const real R = o->u.torus.major, r = o->u.torus.minor;
+    out->anchor(out->ctx, C);
+    out->circle(out->ctx, C, A, R + r);
+    out->circle(out->ctx, C, A, R - r);
+    out->circle(out->ctx, v3_add(C, v3_scale(A, r)), A, R);
+    out->circle(out->ctx, v3_sub(C, v3_scale(A, r)), A, R);
+    vec3 b;
+    const vec3 a = rs_outline_across(A, &b);
+    for (int i = 0; i < 8; i++) {
+        const real th = (real)i / 8 * 2 * RS_PI;
+        const vec3 d = v3_add(v3_scale(a, r_cos(th)), v3_scale(b, r_sin(th)));
+        out->circle(out->ctx, v3_add(C, v3_scale(d, R)), v3_cross(A, d), r);
+    }
+}
+
 const rs_kind_info rs_kind_torus = {
     .name = N_("torus"), /* the statement, and the kind's name shown (translated there) */
     .attrs = attrs,
@@ -224,4 +244,5 @@ const rs_kind_info rs_kind_torus = {
     .intersect = intersect,
     .bounds = bounds,
     .equation = "(|Y|² + R² − r²)² = 4R²·(|Y|² − (Y·A)²),  Y = P + s·V − C",
+    .outline = outline,
 };

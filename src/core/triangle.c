@@ -191,6 +191,14 @@ static int bounds(const rs_object *o, rs_bounds *b)
     return 1;
 }
 
+/* The filled triangle, its number at its centroid. */
+static void outline(const rs_object *o, const rs_outline *out)
+{
+    const vec3 q[3] = {o->u.triangle.a, o->u.triangle.b, o->u.triangle.c};
+    out->anchor(out->ctx, v3_scale(v3_add(q[0], v3_add(q[1], q[2])), (real)(1.0 / 3)));
+    out->polygon(out->ctx, q, 3);
+}
+
 const rs_kind_info rs_kind_triangle = {
     .name = N_("triangle"), /* the statement, and the kind's name shown (translated there) */
     .attrs = attrs,
@@ -199,4 +207,5 @@ const rs_kind_info rs_kind_triangle = {
     .intersect = intersect,
     .bounds = bounds,
     .equation = "P + s·V = A + u·(B − A) + v·(C − A),  u ≥ 0, v ≥ 0, u + v ≤ 1",
+    .outline = outline,
 };

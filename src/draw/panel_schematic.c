@@ -7,7 +7,9 @@
  * as Tx × Ty cells (with the picture so far painted on it), VV1 and VV0,
  * DXTF and DYTF at the current pixel, the current ray V and where it hits,
  * and the objects, seen through an orthographic orbit camera fitted to the
- * figure. Vectors too short to see (DXTF is one pixel of the virtual screen)
+ * figure. Each object is drawn as its kind outlines it (the outline of its
+ * row of rs_kinds: edges, rings, faces, a ball, a plane), so a new kind needs
+ * nothing here. Vectors too short to see (DXTF is one pixel of the virtual screen)
  * are drawn longer and say by how much, so the labels stay honest.
  */
 #include <math.h>
@@ -19,6 +21,7 @@
 #include "draw/text.h"
 
 #define MAX_FIT 256 /* points gathered to fit the view (8 per object); objects past this are still drawn */
+#define MAX_DRAWN 256 /* objects drawn (and able to hide what is behind them); the rest are left out */
 
 /* A panel point. */
 typedef struct pt {
@@ -39,6 +42,14 @@ typedef struct fig {
     vec3 centre;   /* its centre */
     int have_x;    /* 1 when the current ray has a hit, at xhit */
     vec3 xhit;
+    int ndrawn;                /* objects drawn: the scene's first MAX_DRAWN */
+    vec3 anchor[MAX_DRAWN];    /* where each one's number goes (its outline's anchor), */
+    int anchored[MAX_DRAWN];   /* if it has one (a plane has not) */
+    int nball;                 /* the solid balls of the outlines, which hide what lies behind them */
+    struct ball {
+        vec3 c;
+        real r;
+    } ball[MAX_DRAWN];
     int nlab;      /* labels asked for so far, placed together at the end */
     struct lab {
         pt q, from;      /* the point named, and the point the label is pushed away from */
@@ -256,9 +267,8 @@ static void dot(cairo_t *cr, pt q, double r)
 /* A circle in 3D (centre, unit normal, radius) as a polyline. */
 static void circle3(cairo_t *cr, const fig *f, vec3 ctr, vec3 nrm, real rad)
 {
-    vec3 a = v3_cross(nrm, r_fabs(nrm.x) < 0.9 ? v3(1, 0, 0) : v3(0, 1, 0));
-    a = v3_norm(a);
-    vec3 b = v3_cross(nrm, a);
+    vec3 b;
+    const vec3 a = rs_outline_across(nrm, &b);
     for (int i = 0; i <= 48; i++) {
         real th = (real)i / 48 * 2 * RS_PI;
         pt q = at(f, v3_add(ctr, v3_add(v3_scale(a, rad * r_cos(th)), v3_scale(b, rad * r_sin(th)))));
@@ -285,9 +295,8 @@ static void set_rgb(cairo_t *cr, rs_color c, double alpha)
 
 /* A finite patch of an infinite plane: a square around the point of the plane
  * nearest the figure's centre, as wide as the figure, with grid lines. */
-static void draw_plane(cairo_t *cr, const fig *f, const rs_object *o)
+static void draw_plane(cairo_t *cr, const fig *f, vec3 Q, vec3 N, rs_color color)
 {
-    vec3 N = o->u.plane.normal, Q = o->u.plane.point;
     vec3 C = v3_sub(f->centre, v3_scale(N, v3_dot(v3_sub(f->centre, Q), N)));
     vec3 a = v3_norm(v3_cross(N, r_fabs(N.x) < 0.9 ? v3(1, 0, 0) : v3(0, 0, 1)));
     vec3 b = v3_cross(N, a);
@@ -310,13 +319,13 @@ static void draw_plane(cairo_t *cr, const fig *f, const rs_object *o)
             cairo_line_to(cr, p.x, p.y);
     }
     cairo_close_path(cr);
-    set_rgb(cr, o->color, 0.18);
+    set_rgb(cr, color, 0.18);
     cairo_fill_preserve(cr);
-    set_rgb(cr, o->color, 0.7);
+    set_rgb(cr, color, 0.7);
     cairo_set_line_width(cr, f->lw);
     cairo_set_dash(cr, NULL, 0, 0);
     cairo_stroke(cr);
-    set_rgb(cr, o->color, 0.3);
+    set_rgb(cr, color, 0.3);
     cairo_set_line_width(cr, f->lw * 0.7);
     for (int i = 1; i < 8; i++) {
         real s = -h + 2 * h * (real)i / 8;
@@ -329,14 +338,14 @@ static void draw_plane(cairo_t *cr, const fig *f, const rs_object *o)
 
 /* A sphere is a circle in orthographic projection; the radial fill, lit from
  * the top left of the view, says it is round. */
-static void draw_sphere(cairo_t *cr, const fig *f, const rs_object *o)
+static void draw_sphere(cairo_t *cr, const fig *f, vec3 centre, real radius, rs_color color)
 {
-    pt c = at(f, o->u.sphere.center);
-    double r = (double)o->u.sphere.radius * f->p.scale;
+    pt c = at(f, centre);
+    double r = (double)radius * f->p.scale;
     cairo_pattern_t *g = cairo_pattern_create_radial(c.x - r * 0.35, c.y - r * 0.4, r * 0.1, c.x, c.y, r);
-    cairo_pattern_add_color_stop_rgba(g, 0, fmin(1, o->color.r + 0.35), fmin(1, o->color.g + 0.35),
-                                      fmin(1, o->color.b + 0.35), 0.85);
-    cairo_pattern_add_color_stop_rgba(g, 1, o->color.r * 0.55, o->color.g * 0.55, o->color.b * 0.55, 0.75);
+    cairo_pattern_add_color_stop_rgba(g, 0, fmin(1, color.r + 0.35), fmin(1, color.g + 0.35),
+                                      fmin(1, color.b + 0.35), 0.85);
+    cairo_pattern_add_color_stop_rgba(g, 1, color.r * 0.55, color.g * 0.55, color.b * 0.55, 0.75);
     cairo_new_sub_path(cr);
     cairo_arc(cr, c.x, c.y, r, 0, 2 * RS_DRAW_PI);
     cairo_set_source(cr, g);
@@ -346,98 +355,117 @@ static void draw_sphere(cairo_t *cr, const fig *f, const rs_object *o)
     cairo_stroke(cr);
 }
 
-/* The other kinds as wireframes in their colour. */
-static void draw_wire(cairo_t *cr, const fig *f, const rs_object *o)
+/* The pens an object's outline is drawn with (its kind's row of rs_kinds):
+ * edges, rings and the outlines of flat faces gather into one path, stroked
+ * in the object's colour once the outline is done; faces are filled lightly
+ * as they come, a ball is shaded and the plane gets a patch at once. */
+typedef struct pen {
+    cairo_t *cr;
+    const fig *f;
+    const rs_object *o;
+    int wire; /* 1 once the path holds something to stroke */
+} pen;
+
+static void pen_anchor(void *ctx, vec3 q) { (void)ctx, (void)q; }
+static void pen_segment(void *ctx, vec3 a, vec3 b)
 {
-    switch (o->kind) {
-    case RS_DISK:
-        circle3(cr, f, o->u.disk.center, o->u.disk.normal, o->u.disk.radius);
-        set_rgb(cr, o->color, 0.35);
-        cairo_fill_preserve(cr);
-        break;
-    case RS_TRIANGLE: {
-        pt a = at(f, o->u.triangle.a), b = at(f, o->u.triangle.b), c = at(f, o->u.triangle.c);
-        cairo_move_to(cr, a.x, a.y);
-        cairo_line_to(cr, b.x, b.y);
-        cairo_line_to(cr, c.x, c.y);
-        cairo_close_path(cr);
-        set_rgb(cr, o->color, 0.4);
-        cairo_fill_preserve(cr);
-        break;
+    pen *p = ctx;
+    line3(p->cr, p->f, a, b);
+    p->wire = 1;
+}
+static void pen_circle(void *ctx, vec3 c, vec3 n, real r)
+{
+    pen *p = ctx;
+    circle3(p->cr, p->f, c, n, r);
+    p->wire = 1;
+}
+static void pen_disc(void *ctx, vec3 c, vec3 n, real r)
+{
+    pen *p = ctx;
+    circle3(p->cr, p->f, c, n, r);
+    set_rgb(p->cr, p->o->color, 0.35);
+    cairo_fill_preserve(p->cr);
+    p->wire = 1;
+}
+static void pen_polygon(void *ctx, const vec3 *q, int n)
+{
+    pen *p = ctx;
+    for (int i = 0; i < n; i++) {
+        const pt a = at(p->f, q[i]);
+        if (i == 0)
+            cairo_move_to(p->cr, a.x, a.y);
+        else
+            cairo_line_to(p->cr, a.x, a.y);
     }
-    case RS_BOX: {
-        vec3 lo = o->u.box.min, hi = o->u.box.max;
-        for (int i = 0; i < 8; i++)
-            for (int b = 0; b < 3; b++) {
-                int j = i | (1 << b);
-                if (j == i)
-                    continue;
-                vec3 p = v3(i & 1 ? hi.x : lo.x, i & 2 ? hi.y : lo.y, i & 4 ? hi.z : lo.z);
-                vec3 q = v3(j & 1 ? hi.x : lo.x, j & 2 ? hi.y : lo.y, j & 4 ? hi.z : lo.z);
-                line3(cr, f, p, q);
-            }
-        break;
-    }
-    case RS_CYLINDER: {
-        vec3 B = o->u.cylinder.base, A = o->u.cylinder.axis, T = v3_add(B, v3_scale(A, o->u.cylinder.height));
-        real r = o->u.cylinder.radius;
-        circle3(cr, f, B, A, r);
-        circle3(cr, f, T, A, r);
-        vec3 a = v3_norm(v3_cross(A, r_fabs(A.x) < 0.9 ? v3(1, 0, 0) : v3(0, 1, 0))), b = v3_cross(A, a);
-        for (int i = 0; i < 8; i++) {
-            real th = (real)i / 8 * 2 * RS_PI;
-            vec3 d = v3_add(v3_scale(a, r * r_cos(th)), v3_scale(b, r * r_sin(th)));
-            line3(cr, f, v3_add(B, d), v3_add(T, d));
-        }
-        break;
-    }
-    case RS_CONE: {
-        vec3 P = o->u.cone.apex, A = o->u.cone.axis, B = v3_add(P, v3_scale(A, o->u.cone.height));
-        real r = o->u.cone.radius;
-        circle3(cr, f, B, A, r);
-        vec3 a = v3_norm(v3_cross(A, r_fabs(A.x) < 0.9 ? v3(1, 0, 0) : v3(0, 1, 0))), b = v3_cross(A, a);
-        for (int i = 0; i < 8; i++) {
-            real th = (real)i / 8 * 2 * RS_PI;
-            line3(cr, f, P, v3_add(B, v3_add(v3_scale(a, r * r_cos(th)), v3_scale(b, r * r_sin(th)))));
-        }
-        break;
-    }
-    case RS_TORUS: {
-        vec3 C = o->u.torus.center, A = o->u.torus.axis;
-        real R = o->u.torus.major, r = o->u.torus.minor;
-        circle3(cr, f, C, A, R + r);
-        circle3(cr, f, C, A, R - r);
-        circle3(cr, f, v3_add(C, v3_scale(A, r)), A, R);
-        circle3(cr, f, v3_sub(C, v3_scale(A, r)), A, R);
-        vec3 a = v3_norm(v3_cross(A, r_fabs(A.x) < 0.9 ? v3(1, 0, 0) : v3(0, 1, 0))), b = v3_cross(A, a);
-        for (int i = 0; i < 8; i++) {
-            real th = (real)i / 8 * 2 * RS_PI;
-            vec3 d = v3_add(v3_scale(a, r_cos(th)), v3_scale(b, r_sin(th)));
-            circle3(cr, f, v3_add(C, v3_scale(d, R)), v3_cross(A, d), r);
-        }
-        break;
-    }
-    default:
+    cairo_close_path(p->cr);
+    set_rgb(p->cr, p->o->color, 0.4);
+    cairo_fill_preserve(p->cr);
+    p->wire = 1;
+}
+static void pen_ball(void *ctx, vec3 c, real r)
+{
+    pen *p = ctx;
+    draw_sphere(p->cr, p->f, c, r, p->o->color);
+}
+static void pen_plane(void *ctx, vec3 q, vec3 n)
+{
+    pen *p = ctx;
+    draw_plane(p->cr, p->f, q, n, p->o->color);
+}
+
+/* Draws object o as its kind outlines it. */
+static void draw_object(cairo_t *cr, const fig *f, const rs_object *o)
+{
+    if (!rs_kinds[o->kind] || !rs_kinds[o->kind]->outline)
         return;
-    }
+    pen p = {cr, f, o, 0};
+    const rs_outline out = {&p, pen_anchor, pen_segment, pen_circle, pen_disc, pen_polygon, pen_ball, pen_plane};
+    rs_kinds[o->kind]->outline(o, &out);
+    if (!p.wire)
+        return;
     cairo_set_line_width(cr, f->lw * 1.4);
     cairo_set_dash(cr, NULL, 0, 0);
     set_rgb(cr, o->color, 1);
     cairo_stroke(cr);
 }
 
-/* Where object k's label goes: above its centre. */
-static vec3 object_anchor(const rs_object *o)
+/* The survey: each object's outline read once per frame for its anchor and
+ * its balls, which the depth order, the numbers and hidden() use. */
+typedef struct survey {
+    fig *f;
+    int k; /* the object being read */
+} survey;
+
+static void survey_anchor(void *ctx, vec3 q)
 {
-    switch (o->kind) {
-    case RS_SPHERE: return v3_add(o->u.sphere.center, v3(0, o->u.sphere.radius, 0));
-    case RS_DISK: return o->u.disk.center;
-    case RS_TRIANGLE: return v3_scale(v3_add(o->u.triangle.a, v3_add(o->u.triangle.b, o->u.triangle.c)), (real)(1.0 / 3));
-    case RS_BOX: return v3_scale(v3_add(o->u.box.min, o->u.box.max), (real)0.5);
-    case RS_CYLINDER: return o->u.cylinder.base;
-    case RS_CONE: return o->u.cone.apex;
-    case RS_TORUS: return o->u.torus.center;
-    default: return v3(0, 0, 0);
+    survey *s = ctx;
+    s->f->anchor[s->k] = q;
+    s->f->anchored[s->k] = 1;
+}
+static void survey_ball(void *ctx, vec3 c, real r)
+{
+    survey *s = ctx;
+    s->f->ball[s->f->nball].c = c;
+    s->f->ball[s->f->nball].r = r;
+    s->f->nball++;
+}
+static void no_segment(void *ctx, vec3 a, vec3 b) { (void)ctx, (void)a, (void)b; }
+static void no_ring(void *ctx, vec3 c, vec3 n, real r) { (void)ctx, (void)c, (void)n, (void)r; }
+static void no_polygon(void *ctx, const vec3 *q, int n) { (void)ctx, (void)q, (void)n; }
+static void no_plane(void *ctx, vec3 q, vec3 n) { (void)ctx, (void)q, (void)n; }
+
+static void survey_objects(fig *f)
+{
+    const rs_scene *sc = f->st->scene;
+    f->ndrawn = sc->nobjects < MAX_DRAWN ? sc->nobjects : MAX_DRAWN;
+    f->nball = 0;
+    survey s = {f, 0};
+    const rs_outline out = {&s, survey_anchor, no_segment, no_ring, no_ring, no_polygon, survey_ball, no_plane};
+    for (s.k = 0; s.k < f->ndrawn; s.k++) {
+        const rs_object *o = &sc->objects[s.k];
+        f->anchored[s.k] = 0;
+        if (rs_kinds[o->kind] && rs_kinds[o->kind]->outline && f->nball < MAX_DRAWN)
+            rs_kinds[o->kind]->outline(o, &out);
     }
 }
 
@@ -447,13 +475,14 @@ static vec3 object_anchor(const rs_object *o)
 static void draw_objects(cairo_t *cr, const fig *f, int behind)
 {
     const rs_scene *s = f->st->scene;
-    int order[256], n = s->nobjects < 256 ? s->nobjects : 256;
-    double depth[256];
+    int order[MAX_DRAWN], n = f->ndrawn;
+    double depth[MAX_DRAWN];
     for (int k = 0; k < n; k++) {
         order[k] = k;
-        depth[k] = s->objects[k].kind == RS_PLANE ? INFINITY : rs_proj_depth(&f->p, object_anchor(&s->objects[k]));
+        depth[k] = f->anchored[k] ? rs_proj_depth(&f->p, f->anchor[k]) : INFINITY;
     }
-    /* Far to near (planes first), insertion sort: scenes have few objects. */
+    /* Far to near (what has no anchor, the planes, first), insertion sort:
+     * scenes have few objects. */
     for (int i = 1; i < n; i++)
         for (int j = i; j > 0 && depth[order[j]] > depth[order[j - 1]]; j--) {
             int tmp = order[j];
@@ -465,25 +494,18 @@ static void draw_objects(cairo_t *cr, const fig *f, int behind)
         const rs_object *o = &s->objects[order[i]];
         if ((depth[order[i]] >= screen) != behind)
             continue;
-        if (o->kind == RS_PLANE)
-            draw_plane(cr, f, o);
-        else if (o->kind == RS_SPHERE)
-            draw_sphere(cr, f, o);
-        else
-            draw_wire(cr, f, o);
+        draw_object(cr, f, o);
     }
 }
 
 /* Each object's number, the least important labels, above its anchor. */
 static void label_objects(cairo_t *cr, fig *f)
 {
-    const rs_scene *s = f->st->scene;
     char m[64];
-    for (int k = 0; k < s->nobjects && f->nlab < RS_SCHEMATIC_MAX_LABELS; k++) {
-        const rs_object *o = &s->objects[k];
-        if (o->kind == RS_PLANE)
+    for (int k = 0; k < f->ndrawn && f->nlab < RS_SCHEMATIC_MAX_LABELS; k++) {
+        if (!f->anchored[k])
             continue;
-        pt q = at(f, object_anchor(o));
+        pt q = at(f, f->anchor[k]);
         snprintf(m, sizeof m, "%d", k);
         label(cr, f, q, (pt){q.x, q.y + 1}, RS_ROLE_OBJECT, m);
         f->lab[f->nlab - 1].tag = 1;
@@ -494,23 +516,19 @@ static void label_objects(cairo_t *cr, fig *f)
 
 /* ---- what hides what ------------------------------------------------------------------ */
 
-/* 1 if scene point q is hidden from the viewer by a sphere (the one kind the
- * schematic fills opaquely): q's projection falls on the sphere's disc and q
- * lies behind the sphere's near surface there. */
+/* 1 if scene point q is hidden from the viewer by a ball of an outline (the
+ * one shape the schematic fills opaquely): q's projection falls on the
+ * ball's disc and q lies behind the ball's near surface there. */
 static int hidden(const fig *f, vec3 q)
 {
-    const rs_scene *s = f->st->scene;
     const pt p = at(f, q);
     const double dq = rs_proj_depth(&f->p, q);
-    for (int k = 0; k < s->nobjects; k++) {
-        const rs_object *o = &s->objects[k];
-        if (o->kind != RS_SPHERE)
-            continue;
-        const pt c = at(f, o->u.sphere.center);
-        const double r = (double)o->u.sphere.radius * f->p.scale, d = hypot(p.x - c.x, p.y - c.y);
+    for (int k = 0; k < f->nball; k++) {
+        const pt c = at(f, f->ball[k].c);
+        const double r = (double)f->ball[k].r * f->p.scale, d = hypot(p.x - c.x, p.y - c.y);
         if (d >= r * 0.999)
             continue;
-        const double front = rs_proj_depth(&f->p, o->u.sphere.center) - sqrt(r * r - d * d) / f->p.scale;
+        const double front = rs_proj_depth(&f->p, f->ball[k].c) - sqrt(r * r - d * d) / f->p.scale;
         if (dq > front + 1e-9 * (1 + fabs(front)))
             return 1;
     }
@@ -784,6 +802,7 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     f.extent = (double)v3_len(v3_sub(hi, lo)) / 2;
     if (!(f.extent > 0))
         f.extent = 1;
+    survey_objects(&f);
 
     cairo_save(cr);
     cairo_rectangle(cr, f.in.x, f.in.y, f.in.w, f.in.h);
