@@ -356,7 +356,9 @@ static void draw_chart(cairo_t *cr, const row *rows, int n, const char *scene)
         snprintf(buf, sizeof buf, "%s·%s·%s", rs_precision_name(r->prec),
                  r->stepping == 0 ? "dir" : r->stepping == 1 ? "inc" : "kah",
                  r->formula == 0 ? "stable" : "naive");
-        cairo_move_to(cr, x + 7, y - 4 - 9 * (i % 3));
+        /* above the point, or below it near the top, never over the title */
+        const double above = y - 4 - 9 * (i % 3);
+        cairo_move_to(cr, x + 7, above > T + 8 ? above : y + 14 + 9 * (i % 3));
         cairo_show_text(cr, buf);
     }
     cairo_set_font_size(cr, 12);
