@@ -74,18 +74,19 @@ colour_count() { # colour_count FILE #RRGGBB: pixels of that colour in the pictu
     -format '%[fx:round(mean*w*h)]' info:
 }
 A="run-to-pixel:8:5,F11"
+D="--precision double" # named: make test PREC=float builds a program whose default is float
 hand_over() { # Shift+P from double: the frame of a window opened in long
-  shot "$OUT/p.png" --actions "$A,Shift+P" && shot "$OUT/long.png" --precision long --actions "$A" &&
+  shot "$OUT/p.png" $D --actions "$A,Shift+P" && shot "$OUT/long.png" --precision long --actions "$A" &&
   same "$OUT/p.png" "$OUT/long.png"
 }
 status_bar_only() { # double and long differ in the status bar alone (it names the precision)
-  shot "$OUT/double.png" --actions "$A" || return 1
+  shot "$OUT/double.png" $D --actions "$A" || return 1
   diff_px=$(ae "$OUT/double.png" "$OUT/long.png"); echo "whole window: $diff_px pixels differ"
   [ "$diff_px" -gt 0 ] || return 1
   top "$OUT/double.png" "$OUT/dt.png" && top "$OUT/long.png" "$OUT/lt.png" && same "$OUT/dt.png" "$OUT/lt.png"
 }
 round_trip() { # four presses go float, double... back to double, at the same step
-  shot "$OUT/p4.png" --actions "$A,Shift+P,Shift+P,Shift+P,Shift+P" && same "$OUT/p4.png" "$OUT/double.png"
+  shot "$OUT/p4.png" $D --actions "$A,Shift+P,Shift+P,Shift+P,Shift+P" && same "$OUT/p4.png" "$OUT/double.png"
 }
 by_name() { # precision:quad, and the keys after it pressed in quad
   shot "$OUT/q1.png" --actions "run-to-pixel:8:5,precision:quad,F11" &&
@@ -98,7 +99,7 @@ error_view() { # H: quad against itself is all the scale's bottom; float is not
   [ "$q" -gt 30000 ] && [ "$f" -lt "$((q / 4))" ] && ! same "$OUT/hq.png" "$OUT/q2.png" >/dev/null
 }
 compare_view() { # C: the equations panel changes, the picture does not
-  shot "$OUT/c.png" --actions "$A,C" || return 1
+  shot "$OUT/c.png" $D --actions "$A,C" || return 1
   convert "$OUT/c.png" -crop 430x340+0+0 +repage "$OUT/ci.png" &&
   convert "$OUT/double.png" -crop 430x340+0+0 +repage "$OUT/di.png" && same "$OUT/ci.png" "$OUT/di.png" || return 1
   convert "$OUT/c.png" -crop 440x660+830+30 +repage "$OUT/ce.png" &&

@@ -8,12 +8,14 @@
 BIN=${RAYSTEP:-build/raystep}
 OUT=${BUILD:-build}/test-logs/portuguese
 mkdir -p "$OUT"
-# The lecture's names, the C listing's words, and words the same in both.
+# The lecture's names, the C listing's words, the precisions' names (as
+# --precision spells them, in the status bar), and words the same in both.
 # (Also Portuguese words spelt as in English: pixels, real, cone; and the
 # equations' subscripted names, s_near read back as "snear".)
 ALLOWED="Po Pa UP VV DXTV DYTV DXTF DYTF VV0 VV1 RX RY Tx Ty TX TY OBS ALVO
   for if intersec putpixel cor pixel Pixel virtual NaN
-  pixels incremental real cone min max snear sfar sx sy sz sxmin sxmax symin symax szmin szmax"
+  pixels incremental real cone min max snear sfar sx sy sz sxmin sxmax symin symax szmin szmax
+  float double long quad"
 if ! command -v pdftotext >/dev/null 2>&1; then echo "ok 1 - # SKIP pdftotext is not installed"; exit 0; fi
 n=0
 page() { # page NAME LANG ARGS...: the window's text at a step
