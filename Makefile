@@ -39,7 +39,9 @@ CFLAGS   += -O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-saniti
 LDFLAGS  += -fsanitize=address,undefined
 else ifeq ($(strip $(TSAN)),1)
 BUILD    := build-tsan
-CFLAGS   += -O1 -fsanitize=thread -fno-omit-frame-pointer
+# No target_clones (accel.h): their ifunc resolvers run while the program is
+# being loaded, before ThreadSanitizer's runtime is up, and crash in its hooks.
+CFLAGS   += -O1 -fsanitize=thread -fno-omit-frame-pointer -DRS_NO_CLONES
 LDFLAGS  += -fsanitize=thread
 else
 BUILD    := build
@@ -53,6 +55,14 @@ BUILD    := $(BUILD)-$(strip $(PREC))
 endif
 ifeq ($(strip $(PREC)),quad)
 LIBQUAD  := -lquadmath
+endif
+# TSAN=1: the C11 thread calls go through the POSIX ones ThreadSanitizer
+# intercepts (tests/tsan/threads.c, put into every core library).
+ifeq ($(strip $(TSAN)),1)
+TSAN_WRAP := thrd_create thrd_join mtx_init mtx_lock mtx_trylock mtx_unlock mtx_destroy \
+             cnd_init cnd_signal cnd_broadcast cnd_wait cnd_timedwait cnd_destroy
+LDFLAGS  += $(TSAN_WRAP:%=-Wl,--wrap=%)
+TSAN_OBJ := $(BUILD)/tests/tsan/threads.o
 endif
 BASE_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(CFLAGS) $(FPFLAGS) -MMD -MP -Isrc \
              -DRS_VERSION='"$(VERSION)"' -DRS_DATADIR='"$(PREFIX)/share/raystep"' \
@@ -133,8 +143,12 @@ $(BUILD)/src/%.o: src/%.c
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -c $< -o $@
 
-$(BUILD)/libraystep-core.a: $(CORE_OBJ)
+$(BUILD)/libraystep-core.a: $(CORE_OBJ) $(TSAN_OBJ)
 	$(AR) rcs $@ $^
+
+$(BUILD)/tests/tsan/threads.o: tests/tsan/threads.c
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
 
 $(BUILD)/libraystep-ui.a: $(UI_OBJ)
 	@mkdir -p $(@D)
@@ -159,7 +173,7 @@ $(BUILD)/prec/$(1)/src/core/%.o: src/core/%.c
 	@mkdir -p $$(@D)
 	$$(CC) $$(BASE_CFLAGS) $$(PREC_$(1)) -c $$< -o $$@
 
-$(BUILD)/prec/$(1)/libraystep-core.a: $(CORE_SRC:%.c=$(BUILD)/prec/$(1)/%.o)
+$(BUILD)/prec/$(1)/libraystep-core.a: $(CORE_SRC:%.c=$(BUILD)/prec/$(1)/%.o) $(TSAN_OBJ)
 	$$(AR) rcs $$@ $$^
 
 $(BUILD)/prec/$(1)/tests/core/test_hard: tests/core/test_hard.c $(BUILD)/prec/$(1)/libraystep-core.a
@@ -240,8 +254,15 @@ $(BUILD)/locale/%/LC_MESSAGES/raystep.mo: po/%.po
 run: all
 	@sh tests/run-window.sh $(BIN) $(SCENE)
 
+ifeq ($(strip $(TSAN)),1)
+# Criterion cannot start under ThreadSanitizer: TSAN=1 runs the threaded
+# paths through the program itself (tests/tsan/threads.sh).
+test: deps $(BIN) $(MO) $(BUILD)/tests/tsan/race
+	@RAYSTEP=$(BIN) BUILD=$(BUILD) sh tests/tsan/threads.sh
+else
 test: deps $(BIN) $(MO) $(TEST_BIN) $(HARD_BIN) $(FUZZ_BIN) check-layers
 	@RAYSTEP=$(BIN) BUILD=$(BUILD) XGETTEXT="$(XGETTEXT)" sh tests/run.sh $(TEST_BIN) $(HARD_BIN)
+endif
 
 # A render, a trace, a lesson check and exports under valgrind's memcheck:
 # no error and no lost block of raystep's own (tests/valgrind.supp).
