@@ -19,14 +19,43 @@
 #include "core/utf8.h"
 #include "lesson/run.h"
 
+/* The wall time a run may take: RS_LESSON_SECONDS, or the environment's
+ * RAYSTEP_LESSON_SECONDS for a machine on which the debugger's work is much
+ * slower (under valgrind, `lesson --check` takes about 20 times as long).
+ * The lesson cannot change it. Returns NULL, or the variable's text if it
+ * is anything but a number of seconds above 0 and at most
+ * RS_LESSON_SECONDS_MAX (and then *s is left alone). */
+static const char *time_limit(double *s)
+{
+    const char *v = getenv("RAYSTEP_LESSON_SECONDS");
+    if (!v)
+        return NULL;
+    char *end;
+    const double t = strtod(v, &end);
+    if (end == v || *end != '\0' || !(t > 0 && t <= RS_LESSON_SECONDS_MAX))
+        return v;
+    *s = t;
+    return NULL;
+}
+
 rs_status rs_lesson_open(rs_lesson **out, const char *path, rs_lang lang, rs_error *e)
 {
     *out = NULL;
+    double seconds = RS_LESSON_SECONDS;
+    const char *limit = time_limit(&seconds);
+    if (limit) {
+        char shown[64];
+        rs_utf8_escape(limit, strlen(limit), shown, sizeof shown);
+        return rs_error_set(e, RS_ERR_USAGE, path, 0, 0,
+                            "RAYSTEP_LESSON_SECONDS must be a number of seconds above 0 and at most %g, not '%s'",
+                            RS_LESSON_SECONDS_MAX, shown);
+    }
     rs_lesson *l = calloc(1, sizeof *l);
     if (!l)
         return rs_error_set(e, RS_ERR_NOMEM, path, 0, 0, "out of memory");
     snprintf(l->path, sizeof l->path, "%s", path);
     l->lang = lang;
+    l->seconds = seconds;
     FILE *f = fopen(path, "rb");
     if (!f) {
         int err = errno;

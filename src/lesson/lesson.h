@@ -34,6 +34,7 @@
 #define RS_LESSON_MEMORY (16u << 20)       /* bytes the Lua state may hold: a lesson needs well under 1 MB */
 #define RS_LESSON_INSTRUCTIONS 20000000LL  /* Lua instructions per run */
 #define RS_LESSON_SECONDS 1.0              /* wall time per run, the debugger's work included; lessons take milliseconds */
+#define RS_LESSON_SECONDS_MAX 3600.0       /* the most RAYSTEP_LESSON_SECONDS may give a run */
 #define RS_LESSON_TEXT (1u << 20)          /* bytes of lesson text */
 #define RS_LESSON_NARRATION 4096           /* bytes of one step's narration */
 

@@ -32,6 +32,7 @@ struct rs_lesson {
     size_t mem_used;
     long long instructions;
     double t0;             /* start of the run, seconds (monotonic clock) */
+    double seconds;        /* wall time a run may take: RS_LESSON_SECONDS or RAYSTEP_LESSON_SECONDS */
     rs_abort abort;
     char abort_msg[600];   /* "FILE:LINE: message" of the first abort */
     int abort_placed;      /* abort_msg has its "FILE:LINE: " */

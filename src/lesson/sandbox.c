@@ -120,8 +120,8 @@ static void hook(lua_State *L, lua_Debug *ar)
         else if (l->instructions > RS_LESSON_INSTRUCTIONS)
             snprintf(m, sizeof m, "the lesson ran too long (more than %lld instructions)",
                      RS_LESSON_INSTRUCTIONS);
-        else if (rs_sandbox_now() - l->t0 > RS_LESSON_SECONDS)
-            snprintf(m, sizeof m, "the lesson ran too long (more than %g s)", RS_LESSON_SECONDS);
+        else if (rs_sandbox_now() - l->t0 > l->seconds)
+            snprintf(m, sizeof m, "the lesson ran too long (more than %g s)", l->seconds);
         else
             return;
         arm(L, l, ar, RS_ABORT_LIMIT, m);
@@ -141,9 +141,9 @@ int rs_sandbox_abort(lua_State *L, rs_lesson *l, rs_abort why, const char *msg)
 
 void rs_sandbox_check_time(lua_State *L, rs_lesson *l)
 {
-    if (rs_sandbox_now() - l->t0 > RS_LESSON_SECONDS) {
+    if (rs_sandbox_now() - l->t0 > l->seconds) {
         char m[120];
-        snprintf(m, sizeof m, "the lesson ran too long (more than %g s)", RS_LESSON_SECONDS);
+        snprintf(m, sizeof m, "the lesson ran too long (more than %g s)", l->seconds);
         rs_sandbox_abort(L, l, RS_ABORT_LIMIT, m);
     }
 }

@@ -138,3 +138,15 @@ case_ "a lesson's own error, shown escaped" 2 "$D/lesson-error-bytes.lua:2: \\xF
 case_ "a lesson that names itself as its scene" 2 \
   "$D/lesson-self.lua:2: scene: 'lesson-self.lua' is not a relative path to a .scene file" \
   "$R" lesson --check "$D/lesson-self.lua"
+# The wall-time limit is the environment's RAYSTEP_LESSON_SECONDS when set
+# (make test-valgrind raises it): a microsecond stops a lesson that passes
+# in the default second, and a value that is not a time is refused.
+case_ "the same lesson in the default time" 0 "" "$R" lesson --check "$D/time-limit.lua"
+case_ "a lesson past RAYSTEP_LESSON_SECONDS" 2 "$D/time-limit.lua:3: the lesson ran too long (more than 1e-06 s)" \
+  env RAYSTEP_LESSON_SECONDS=0.000001 "$R" lesson --check "$D/time-limit.lua"
+case_ "RAYSTEP_LESSON_SECONDS that is not a time" 2 \
+  "raystep: $D/time-limit.lua: RAYSTEP_LESSON_SECONDS must be a number of seconds above 0 and at most 3600, not '\\xFFs'" \
+  env RAYSTEP_LESSON_SECONDS="$(printf '\377s')" "$R" lesson --check "$D/time-limit.lua"
+case_ "RAYSTEP_LESSON_SECONDS of 0" 2 \
+  "raystep: $D/time-limit.lua: RAYSTEP_LESSON_SECONDS must be a number of seconds above 0 and at most 3600, not '0'" \
+  env RAYSTEP_LESSON_SECONDS=0 "$R" lesson --check "$D/time-limit.lua"
