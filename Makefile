@@ -226,7 +226,7 @@ fuzz:
 	@$(FUZZ_MAKE) $(FUZZ_TARGETS:%=build-fuzz/tests/fuzz/fuzz-%)
 	@mkdir -p build-fuzz/crashes; fail=0; for t in $(FUZZ_TARGETS); do \
 	  mkdir -p build-fuzz/corpus/$$t; echo "fuzz $$t: $(FUZZ_SECONDS) s"; \
-	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/fuzz/lsan-fuzz.supp:print_suppressions=0 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	  build-fuzz/tests/fuzz/fuzz-$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=1024 \
 	    -max_len=4096 -close_fd_mask=3 -print_final_stats=1 -dict=$(CURDIR)/tests/fuzz/$$t.dict \
 	    -artifact_prefix=$(CURDIR)/build-fuzz/crashes/$$t- \

@@ -34,6 +34,9 @@ vg "lesson --check" 0 "$R" lesson --check lessons/01-virtual-screen.lua
 vg "export PNG" 0 "$R" export "$S" -o "$T/e.png" --pixel 7,5
 vg "export SVG" 0 "$R" export "$S" -o "$T/e.svg" --panel schematic
 vg "export PDF range" 0 "$R" export "$S" -o "$T/e.pdf" --range 0,0..2,0 --size 640x360
+# A page too small for the picture panel's content (it once put cairo in
+# an error state, in which cairo 1.16 loses the patterns it is given).
+vg "export PDF on a small page" 0 "$R" export "$S" -o "$T/small.pdf" --range 0,0..1,0 --size 200x71
 vg "a scene error" 2 "$R" render tests/bad-input/unknown-statement.scene -o "$T/bad.png"
 vg "a lesson error" 2 "$R" lesson --check tests/bad-input/narration-not-utf8.lua
 echo "$passed passed, $failed failed"

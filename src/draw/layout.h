@@ -54,7 +54,7 @@ void rs_status_text(const rs_view *v, char *buf, size_t n);
 /* ---- image panel (panel_image.c) ------------------------------------------ */
 /* Where the picture goes inside panel r: its rectangle (possibly larger than
  * the panel when zoomed) and the side of one pixel cell. Returns 0 if there
- * is no picture to draw. */
+ * is no picture to draw, or no room to draw it in. */
 int rs_image_place(const rs_view *v, rs_rect panel, rs_rect *pic, double *cell);
 
 /* ---- schematic panel (panel_schematic.c) ---------------------------------- */

@@ -72,7 +72,9 @@ int rs_image_place(const rs_view *v, rs_rect panel, rs_rect *pic, double *cell)
     rs_rect in = rs_panel_content(panel, v);
     double em = rs_text_em(panel, v) * 0.7;
     place(v, picture_area(in, em, want_rulers(in, em, Tx, Ty)), Tx, Ty, pic, cell);
-    return 1;
+    /* A panel too small for its title leaves no room: a cell of side 0 would
+     * make the picture's scale, and so the whole page, fail in cairo. */
+    return *cell > 0;
 }
 
 int rs_pick_pixel(const rs_view *v, rs_rect panel, double mx, double my, int *x, int *y)

@@ -167,6 +167,12 @@ full_disk() {
   fails_cleanly "No space left on device" "$T/out" --range 0,0..3,0 -o /dev/full --format pdf &&
   [ -c /dev/full ] && ! ls -A /dev | grep -q '^\.full\.' # written directly: no temporary beside it
 }
+small_pages() { # pages too small for a panel's content are still drawn: panels too low for a picture leave it out
+  for f in png pdf svg; do ex --range 0,0..1,0 --size 200x71 -o "$T/small.$f" || return 1; done
+  [ "$(pages "$T/small.pdf")" = 2 ] && pdfinfo "$T/small.pdf" | grep -q 'Page size: *200 x 71 pts' &&
+    [ "$(size "$T/small-0001.png")" = 200x71 ] && [ -s "$T/small-0002.svg" ] &&
+    for p in image schematic code equations; do ex --pixel 1,0 --panel "$p" --size 200x64 -o "$T/p.png" || return 1; done
+}
 replaces_whole() { # an existing file is replaced by the new one, whole
   echo old > "$T/out/keep.png" && ex -o "$T/out/keep.png" && [ "$(size "$T/out/keep.png")" = 1280x720 ] &&
   [ "$(count "$T/out")" -eq 2 ]
@@ -188,6 +194,7 @@ check "a path under a regular file fails cleanly" under_a_file
 check "a path in /proc fails cleanly" in_proc
 check "a full disk (/dev/full) fails cleanly in every format" full_disk
 check "an existing file is replaced whole" replaces_whole
+check "a page of 200 × 71, too small for the picture, is drawn in every format" small_pages
 check "a symbolic link is followed, /dev/stdout written through" links_and_stdout
 check "a lesson deck: a page per slide, its narration as text" deck_pages
 check "a lesson deck in Portuguese" deck_portuguese

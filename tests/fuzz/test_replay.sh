@@ -4,9 +4,9 @@
 # (tests/fuzz/TARGET/) and every input that ever made it fail
 # (tests/fuzz/crashes/TARGET/): one TAP line per target and per set.
 B=${BUILD:-build}/tests/fuzz
-# Under SAN=1 the command line's replay needs the fuzzer's suppressions:
-# cairo loses a pattern of its own at some page sizes (see lsan-fuzz.supp).
-FUZZ_LSAN="suppressions=$(pwd)/tests/fuzz/lsan-fuzz.supp:print_suppressions=0"
+# Under SAN=1, the window libraries' lifetime caches are not leaks (tests/lsan.supp).
+LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0}
+export LSAN_OPTIONS
 n=0
 for t in scene options cli lesson; do
   for set in "tests/fuzz/$t" "tests/fuzz/crashes/$t"; do
@@ -14,7 +14,7 @@ for t in scene options cli lesson; do
     [ -z "$files" ] && continue
     n=$((n + 1)); count=$(echo "$files" | wc -l)
     # shellcheck disable=SC2086 # one argument per file; the names have no spaces
-    if LSAN_OPTIONS=$FUZZ_LSAN "$B/fuzz-$t" $files >"$B/replay-$t.log" 2>&1 &&
+    if "$B/fuzz-$t" $files >"$B/replay-$t.log" 2>&1 &&
        [ "$(grep -c '^ok ' "$B/replay-$t.log")" -eq "$count" ]; then
       echo "ok $n - $t: $count inputs of $set replayed"
     else
