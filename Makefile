@@ -3,7 +3,9 @@
 # Targets: all (default) run test bench install uninstall deb clean check-layers deps pot
 #          fuzz fuzz-save
 # Settings come first; every library is found with pkg-config; missing Debian
-# packages are installed by `make deps`, which every other target runs first.
+# packages are installed by `make deps`, which every other target runs first:
+# each rule that compiles has deps as an order-only prerequisite, so that
+# `make -j2` never starts a compiler before the packages are in.
 
 # ---- settings ---------------------------------------------------------------
 CC       ?= cc
@@ -135,18 +137,18 @@ deps:
 	fi
 
 # ---- build ------------------------------------------------------------------
-$(BUILD)/src/core/%.o: src/core/%.c
+$(BUILD)/src/core/%.o: src/core/%.c | deps
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -c $< -o $@
 
-$(BUILD)/src/%.o: src/%.c
+$(BUILD)/src/%.o: src/%.c | deps
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -c $< -o $@
 
 $(BUILD)/libraystep-core.a: $(CORE_OBJ) $(TSAN_OBJ)
 	$(AR) rcs $@ $^
 
-$(BUILD)/tests/tsan/threads.o: tests/tsan/threads.c
+$(BUILD)/tests/tsan/threads.o: tests/tsan/threads.c | deps
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -c $< -o $@
 
@@ -158,18 +160,18 @@ $(BIN): $(FRONT_OBJ) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a
 	$(CC) $(LDFLAGS) -o $@ $(FRONT_OBJ) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(LIBQUAD) -lm
 
 # Tests mirror src/: tests/core/ links the core alone, tests/draw and others the UI too.
-$(BUILD)/tests/core/%: tests/core/%.c $(BUILD)/libraystep-core.a
+$(BUILD)/tests/core/%: tests/core/%.c $(BUILD)/libraystep-core.a | deps
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(BUILD)/libraystep-core.a $(CR_LIBS) $(LIBQUAD) -lm
 
-$(BUILD)/tests/%: tests/%.c $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a
+$(BUILD)/tests/%: tests/%.c $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a | deps
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) \
 	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(CR_LIBS) $(LIBQUAD) -lm
 
 # The core in precision $(1): objects, library and the hard-case suite.
 define PREC_RULES
-$(BUILD)/prec/$(1)/src/core/%.o: src/core/%.c
+$(BUILD)/prec/$(1)/src/core/%.o: src/core/%.c | deps
 	@mkdir -p $$(@D)
 	$$(CC) $$(BASE_CFLAGS) $$(PREC_$(1)) -c $$< -o $$@
 
@@ -197,7 +199,7 @@ $(BUILD)/tests/fuzz/fuzz-scene $(BUILD)/tests/fuzz/fuzz-options: $(BUILD)/tests/
 	$(CC) $(ALL_CFLAGS) -Itests $< $(FUZZ_MAIN) -o $@ $(LDFLAGS) $(FUZZ_LINK) $(BUILD)/libraystep-core.a $(LIBQUAD) -lm
 
 # The command line target runs main() itself, built under another name.
-$(BUILD)/tests/fuzz/main.o: src/front/main.c
+$(BUILD)/tests/fuzz/main.o: src/front/main.c | deps
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -Dmain=rs_main -c $< -o $@
 
@@ -246,7 +248,7 @@ fuzz-save:
 pot:
 	$(XGETTEXT) -o po/raystep.pot $$(ls src/*/*.[ch] | sort)
 
-$(BUILD)/locale/%/LC_MESSAGES/raystep.mo: po/%.po
+$(BUILD)/locale/%/LC_MESSAGES/raystep.mo: po/%.po | deps
 	@mkdir -p $(@D)
 	msgfmt -c -o $@ $<
 
