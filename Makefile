@@ -62,7 +62,8 @@ ifeq ($(strip $(PREC)),quad)
 LIBQUAD  := -lquadmath
 endif
 # TSAN=1: the C11 thread calls go through the POSIX ones ThreadSanitizer
-# intercepts (tests/tsan/threads.c, put into every core library).
+# intercepts (tests/tsan/threads.c, linked into the program and put into
+# every core library).
 ifeq ($(strip $(TSAN)),1)
 TSAN_WRAP := thrd_create thrd_join mtx_init mtx_lock mtx_trylock mtx_unlock mtx_destroy \
              cnd_init cnd_signal cnd_broadcast cnd_wait cnd_timedwait cnd_destroy
@@ -175,7 +176,7 @@ PREC_DEFAULT_long   := RS_PREC_LONG
 PREC_DEFAULT_quad   := RS_PREC_QUAD
 
 define PREC_PROGRAM
-$(BUILD)/prec/$(1)/src/%.o: src/%.c
+$(BUILD)/prec/$(1)/src/%.o: src/%.c | deps
 	@mkdir -p $$(@D)
 	$$(CC) $$(BASE_CFLAGS) $$(PREC_$(1)) $$(PC_CFLAGS) -c $$< -o $$@
 
@@ -188,12 +189,12 @@ $(BUILD)/prec/$(1)/raystep-$(1).o: $(call prec_objs,$(1))
 endef
 $(foreach P,$(PRECS),$(eval $(call PREC_PROGRAM,$(P))))
 
-$(ONE_OBJ): src/one/main.c
+$(ONE_OBJ): src/one/main.c | deps
 	@mkdir -p $(@D)
 	$(CC) $(BASE_CFLAGS) -DRS_DEFAULT_PRECISION=$(PREC_DEFAULT_$(strip $(PREC))) -c $< -o $@
 
-$(BIN): $(ONE_OBJ) $(PREC_PARTS)
-	$(CC) $(LDFLAGS) -o $@ $(ONE_OBJ) $(PREC_PARTS) $(PC_LIBS) -lquadmath -lm
+$(BIN): $(ONE_OBJ) $(PREC_PARTS) $(TSAN_OBJ)
+	$(CC) $(LDFLAGS) -o $@ $(ONE_OBJ) $(PREC_PARTS) $(TSAN_OBJ) $(PC_LIBS) -lquadmath -lm
 
 # Tests mirror src/: tests/core/ links the core alone, tests/draw and others the UI too.
 $(BUILD)/tests/core/%: tests/core/%.c $(BUILD)/libraystep-core.a | deps

@@ -6,8 +6,8 @@
 # map), so the threaded code is driven through the program itself:
 #   - a race on purpose (race.c) must be reported, or a clean run proves nothing;
 #   - render --threads 4 of flat, effects, antialiased and many-sphere (BVH)
-#     scenes, in the direct and the printed (incremental) readings, equals
-#     --threads 1 byte for byte;
+#     scenes, in the direct, the printed (incremental) and the compensated
+#     steppings and in every precision, equals --threads 1 byte for byte;
 #   - bench with two threads and with every core;
 #   - the debugger window, under Xvfb, running a scan and writing a screenshot.
 # Prints TAP lines and a closing "N passed, N failed".
@@ -45,6 +45,10 @@ for s in lecture shadows reflection refraction antialias effects; do
 done
 check "render --threads 4 --as-written (rows started by the printed additions)" \
   same_picture scenes/lecture.scene --as-written
+check "render --threads 4 with Kahan-compensated stepping" same_picture scenes/lecture.scene --stepping kahan
+for p in float long quad; do
+  check "render --threads 4 in --precision $p" same_picture scenes/shadows.scene --precision $p
+done
 # 576 spheres in a 24 × 24 grid, lit and shadowed: the scene is searched
 # through its bounding volume hierarchy (accel.c builds one from RS_BVH_MIN).
 { echo "observer 0 0 30"; echo "target 0 0 0"; echo "angle 60"; echo "screen 160 120"; echo "up 0 1 0"
