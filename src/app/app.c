@@ -7,7 +7,10 @@
  * core/debugger.h, core/scene.h, draw/view.h, draw/layout.h.
  *
  * Every input becomes an rs_action (keys.c maps keys and the mouse), applied
- * to the debugger or, for view actions, to the rs_view here.
+ * to the debugger or, for view actions, to the rs_view here. A move that
+ * needs the whole frame rendered (to the end, a slip toggled, F5 on a long
+ * frame) goes to a render job on its own thread (worker.c) while the window
+ * keeps answering, and shows its progress.
  * The loop sleeps in SDL_WaitEventTimeout while nothing runs, and redraws
  * only when an action, a tick, the pointer or the window changed something.
  */
@@ -26,6 +29,7 @@
 #include "app/save.h"
 #include "app/watch.h"
 #include "app/window.h"
+#include "app/worker.h"
 #include "core/debugger.h"
 #include "core/scene.h"
 #include "core/utf8.h"
@@ -75,6 +79,8 @@ struct rs_app {
     long long mark;  /* position marked for a range export (Ctrl+M), −1 if none */
     rs_watch watch;  /* the scene file's folder: a save reloads the scene */
     char reload_error[640]; /* why the file as saved is not shown, until a save fixes it */
+    rs_worker job;   /* the full-speed render under way, if job.active */
+    rs_image frame;  /* the last one finished: dbg.frame while its reading is shown */
 };
 
 static double ms_since(Uint64 t0)
@@ -320,6 +326,9 @@ static void update_note(rs_app *a)
         snprintf(b, n, "%s", a->told);
     } else if (v->confirm_quit) {
         snprintf(b, n, "%s", RS_TR(v, "quit? Esc again quits, any other key stays"));
+    } else if (a->job.active) {
+        snprintf(b, n, RS_TR(v, "rendering the frame at full speed: %d%% (any key stops)"),
+                 (int)(100LL * rs_worker_rows_done(&a->job) / (a->job.rows > 0 ? a->job.rows : 1)));
     } else if (d->running && !d->animate) {
         snprintf(b, n, "%s", RS_TR(v, "running at full speed: any key stops"));
     } else if (d->running) {
@@ -513,6 +522,79 @@ static void apply_view(rs_app *a, const rs_action *act)
     }
 }
 
+/* ---- full-speed renders ------------------------------------------------------ */
+
+/* F5 on a long frame with no breakpoint armed: nothing can stop the run
+ * before the end, so it is the frame's render, and the end at once. */
+static int full_run(const rs_app *a, const rs_action *act)
+{
+    return act->kind == RS_ACT_CONTINUE && !rs_debugger_armed(&a->dbg) && rs_worker_long(&a->dbg);
+}
+
+/* 1 if act must wait for a render of the whole frame. */
+static int needs_job(const rs_app *a, const rs_action *act)
+{
+    return rs_worker_wants(&a->dbg, act) || (full_run(a, act) && !a->dbg.frame);
+}
+
+/* Applies a debugger action, a full run as the jump to the end it is. */
+static rs_status debugger_apply(rs_app *a, const rs_action *act)
+{
+    if (full_run(a, act) && a->dbg.frame) {
+        const rs_action end = {.kind = RS_ACT_RUN_TO_END, .x = -1, .y = -1, .index = -1};
+        const rs_status st = rs_debugger_apply(&a->dbg, &end);
+        a->dbg.stop = RS_STOP_FRAME_END;
+        return st;
+    }
+    return rs_debugger_apply(&a->dbg, act);
+}
+
+/* Puts a failed job's error where a failed action's goes. */
+static void job_failed(rs_app *a, const rs_error *e)
+{
+    a->dbg.error = *e;
+    rs_error_text(e, rs_tr, a->error, sizeof a->error);
+}
+
+/* Takes a finished job's frame (and a toggle's new reading), then makes the
+ * move it was started for. */
+static rs_status collect_job(rs_app *a)
+{
+    const rs_action act = a->job.act;
+    const int rebuild = a->job.rebuild;
+    rs_error e;
+    a->dirty = 1;
+    rs_status st = rs_worker_collect(&a->job, &a->dbg, &a->frame, &e);
+    if (st != RS_OK)
+        job_failed(a, &e);
+    else if (!rebuild && (st = debugger_apply(a, &act)) != RS_OK)
+        rs_error_text(&a->dbg.error, rs_tr, a->error, sizeof a->error);
+    return st;
+}
+
+/* Starts the job act needs: on its own thread if `here` is 0 and the frame
+ * is long, else done before returning. */
+static rs_status start_job(rs_app *a, const rs_action *act, int here)
+{
+    rs_error e;
+    a->view.eq_scroll = 0; /* the equations follow the loop again */
+    rs_status st = rs_worker_start(&a->job, &a->dbg, act, 0, here, &e);
+    if (st != RS_OK)
+        job_failed(a, &e);
+    else if (!a->job.threaded)
+        st = collect_job(a);
+    return st;
+}
+
+/* A key or a click while a render runs stops it, as it stops a full-speed
+ * run, and does nothing else. */
+static void stop_job(rs_app *a)
+{
+    rs_worker_cancel(&a->job);
+    a->dbg.stop = RS_STOP_PAUSED;
+    a->dirty = 1;
+}
+
 int rs_app_apply(rs_app *a, const rs_action *act)
 {
     a->dirty = 1;
@@ -534,9 +616,13 @@ int rs_app_apply(rs_app *a, const rs_action *act)
         apply_view(a, act);
         return RS_OK;
     }
+    if (a->job.active)
+        rs_worker_cancel(&a->job); /* the action replaces the render under way */
+    if (needs_job(a, act))
+        return start_job(a, act, 1);
     const int had = a->dbg.npixel;
     a->view.eq_scroll = 0; /* the equations follow the loop again */
-    rs_status st = rs_debugger_apply(&a->dbg, act);
+    rs_status st = debugger_apply(a, act);
     if (st != RS_OK)
         rs_error_text(&a->dbg.error, rs_tr, a->error, sizeof a->error);
     else if (act->kind == RS_ACT_BREAK_PIXEL) {
@@ -559,6 +645,26 @@ int rs_app_apply(rs_app *a, const rs_action *act)
 
 /* ---- events -------------------------------------------------------------------- */
 
+/* An action from the keyboard or the mouse: a move that needs the frame's
+ * render starts it on its own thread. While one runs, the mouse's view
+ * actions (orbit, zoom, pan) apply and a click in the picture stops it;
+ * keys stop it before they get here. */
+static void submit(rs_app *a, const rs_action *act)
+{
+    const int view = rs_action_is_view(act->kind) && act->kind != RS_ACT_QUIT;
+    if (a->job.active && !view) {
+        stop_job(a);
+        return;
+    }
+    if (!a->view.confirm_quit && needs_job(a, act)) {
+        a->dirty = 1;
+        a->error[0] = a->told[0] = a->said[0] = '\0';
+        start_job(a, act, 0);
+        return;
+    }
+    rs_app_apply(a, act);
+}
+
 /* Every event that means something becomes an action; the pointer's
  * position is also kept in the view, for the equations' tooltips. */
 static void handle(rs_app *a, const SDL_Event *ev)
@@ -570,6 +676,10 @@ static void handle(rs_app *a, const SDL_Event *ev)
     switch (ev->type) {
     case SDL_QUIT: a->quit = 1; return;
     case SDL_KEYDOWN:
+        if (a->job.active) {
+            stop_job(a);
+            return;
+        }
         if (a->dbg.running && !a->dbg.animate) {
             /* a full-speed run stops at any key, which does nothing else */
             rs_action pause = {.kind = RS_ACT_PAUSE, .x = -1, .y = -1, .index = -1};
@@ -577,7 +687,7 @@ static void handle(rs_app *a, const SDL_Event *ev)
             return;
         }
         if (rs_keys_map(ev, &act))
-            rs_app_apply(a, &act);
+            submit(a, &act);
         return;
     case SDL_WINDOWEVENT:
         if (ev->window.event == SDL_WINDOWEVENT_LEAVE)
@@ -587,7 +697,7 @@ static void handle(rs_app *a, const SDL_Event *ev)
     default: break;
     }
     if (rs_pointer_map(&a->ptr, ev, &a->view, lw, lh, &act))
-        rs_app_apply(a, &act);
+        submit(a, &act);
     if (ev->type == SDL_MOUSEMOTION) {
         a->view.hover = 1;
         a->view.mouse_x = a->ptr.x;
@@ -634,6 +744,8 @@ static void reload(rs_app *a)
     rs_scene ns;
     rs_error e;
     a->dirty = 1;
+    if (a->job.active)
+        stop_job(a); /* it reads the scene about to be replaced */
     rs_status st = rs_scene_load(&ns, a->o.scene, &e);
     if (st == RS_OK) {
         /* The old scene and debugger are kept aside until the new ones work. */
@@ -707,8 +819,8 @@ int rs_app_iterate(rs_app *a, int wait_ms)
      * that a slow run neither spins nor answers keys late. */
     const double since = (double)(SDL_GetPerformanceCounter() - a->last) /
                          (double)SDL_GetPerformanceFrequency();
-    int wait = a->dirty || wait_ms == 0 ? 0
-               : a->dbg.running         ? (int)(1e3 * (FRAME_S - since))
+    int wait = a->dirty || wait_ms == 0      ? 0
+               : a->dbg.running || a->job.active ? (int)(1e3 * (FRAME_S - since))
                : wait_ms < 0            ? (a->watch.fd >= 0 ? WATCH_MS : 500)
                                         : wait_ms;
     if (wait > 0 && SDL_WaitEventTimeout(&ev, wait))
@@ -717,6 +829,10 @@ int rs_app_iterate(rs_app *a, int wait_ms)
         handle(a, &ev);
     if (rs_watch_saved(&a->watch))
         reload(a);
+    if (rs_worker_ready(&a->job))
+        collect_job(a);
+    else if (a->job.active)
+        a->dirty = 1; /* the progress moves on */
     const Uint64 now = SDL_GetPerformanceCounter();
     if (a->dbg.running && !a->dbg.animate) {
         /* full speed: short slices until the frame's time is used, so that
@@ -878,6 +994,8 @@ void rs_app_close(rs_app *a)
 {
     if (!a)
         return;
+    rs_worker_cancel(&a->job);
+    rs_image_free(&a->frame);
     if (a->win.win)
         rs_window_close(&a->win);
     if (SDL_WasInit(SDL_INIT_VIDEO))
@@ -891,6 +1009,7 @@ void rs_app_close(rs_app *a)
 struct rs_debugger *rs_app_debugger(rs_app *a) { return &a->dbg; }
 struct rs_view *rs_app_view(rs_app *a) { return &a->view; }
 int rs_app_frames(const rs_app *a) { return a->frames; }
+int rs_app_rendering(const rs_app *a) { return a->job.active; }
 
 long rs_app_frame_pixel(const rs_app *a, double x, double y)
 {

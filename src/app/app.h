@@ -40,6 +40,7 @@ int rs_app_apply(rs_app *a, const struct rs_action *act);
 struct rs_debugger *rs_app_debugger(rs_app *a);
 struct rs_view *rs_app_view(rs_app *a);
 int rs_app_frames(const rs_app *a); /* frames drawn since the window opened */
+int rs_app_rendering(const rs_app *a); /* 1 while a full-speed render runs on its thread */
 
 /* Colour 0xRRGGBB of the last frame drawn at window point (x, y) in logical
  * units, or -1 outside the window. */

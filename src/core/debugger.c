@@ -47,7 +47,7 @@ static void move_to(rs_debugger *d, long long to)
         rs_stepper_seek(st, 0);
         return;
     }
-    rs_stepper_seek(st, to - 1);
+    rs_stepper_seek_with(st, to - 1, d->frame);
     d->events = rs_stepper_step(st);
 }
 
@@ -61,13 +61,47 @@ static rs_status rebuild(rs_debugger *d, rs_reading r, rs_formula f, rs_error *e
     rs_status s = rs_stepper_init(&fresh, d->scene, r, f, e);
     if (s != RS_OK)
         return s;
+    rs_debugger_adopt(d, &fresh, NULL);
+    return RS_OK;
+}
+
+void rs_debugger_adopt(rs_debugger *d, rs_stepper *fresh, const rs_image *frame)
+{
     const long long pos = d->st.pos;
     rs_stepper_free(&d->st);
-    d->st = fresh;
-    d->reading = r;
-    d->formula = f;
+    d->st = *fresh;
+    d->reading = fresh->cam.reading;
+    d->formula = fresh->formula;
+    d->frame = frame;
     move_to(d, pos);
-    return RS_OK;
+}
+
+rs_status rs_debugger_reading_for(const rs_debugger *d, const rs_action *a, rs_reading *r,
+                                  rs_formula *f, rs_error *e)
+{
+    *r = d->reading;
+    *f = d->formula;
+    switch (a->kind) {
+    case RS_ACT_TOGGLE_SLIP:
+        if (a->index < 0 || a->index > 3)
+            return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "no slip %d (slips are 1 to 4)",
+                                a->index + 1);
+        r->errata ^= 1u << a->index;
+        return RS_OK;
+    case RS_ACT_TOGGLE_STEPPING:
+        r->stepping = r->stepping == RS_STEPPING_DIRECT ? RS_STEPPING_INCREMENTAL : RS_STEPPING_DIRECT;
+        return RS_OK;
+    case RS_ACT_TOGGLE_FORMULA:
+        *f = *f == RS_FORMULA_STABLE ? RS_FORMULA_NAIVE : RS_FORMULA_STABLE;
+        return RS_OK;
+    default:
+        return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "action %d changes no reading", (int)a->kind);
+    }
+}
+
+int rs_debugger_armed(const rs_debugger *d)
+{
+    return d->npixel || d->hit_mask || d->on_edge || d->on_neg_root || d->on_nan;
 }
 
 /* Winner of the pixel to the left of the one being computed at the current
@@ -347,17 +381,12 @@ rs_status rs_debugger_apply(rs_debugger *d, const rs_action *a)
     case RS_ACT_SPEED_UP: d->speed = speed_step(d->speed, +1); return RS_OK;
     case RS_ACT_SPEED_DOWN: d->speed = speed_step(d->speed, -1); return RS_OK;
     case RS_ACT_TOGGLE_SLIP:
-        if (a->index < 0 || a->index > 3)
-            return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "no slip %d (slips are 1 to 4)",
-                                a->index + 1);
-        r.errata ^= 1u << a->index;
-        return rebuild(d, r, d->formula, e);
     case RS_ACT_TOGGLE_STEPPING:
-        r.stepping = r.stepping == RS_STEPPING_DIRECT ? RS_STEPPING_INCREMENTAL : RS_STEPPING_DIRECT;
-        return rebuild(d, r, d->formula, e);
-    case RS_ACT_TOGGLE_FORMULA:
-        return rebuild(d, r, d->formula == RS_FORMULA_STABLE ? RS_FORMULA_NAIVE : RS_FORMULA_STABLE,
-                       e);
+    case RS_ACT_TOGGLE_FORMULA: {
+        rs_formula f;
+        const rs_status st = rs_debugger_reading_for(d, a, &r, &f, e);
+        return st != RS_OK ? st : rebuild(d, r, f, e);
+    }
     case RS_ACT_BREAK_PIXEL:
     case RS_ACT_BREAK_HIT:
     case RS_ACT_BREAK_EDGE:

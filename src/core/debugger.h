@@ -132,6 +132,10 @@ typedef struct rs_debugger {
     int stop_object;  /* object of RS_STOP_HIT / RS_STOP_NEG_ROOT / RS_STOP_NAN, -1 if none */
     unsigned events;  /* RS_EV_* of the last sub-step executed by an action or a tick */
     rs_error error;   /* why the last action that failed failed */
+    /* Not owned: the full-speed render of the scene in the current reading
+     * and formula, or NULL. Forward moves take the pixels they pass over
+     * from it (rs_stepper_seek_with); a reading change drops it. */
+    const rs_image *frame;
 } rs_debugger;
 
 /* Builds a debugger at position 0, paused, with no breakpoints. Errors are
@@ -146,6 +150,22 @@ void rs_debugger_free(rs_debugger *d);
  * a bad argument (slip index, pixel off the screen) returns RS_ERR_USAGE.
  * Either way d->error says why, in one line. */
 rs_status rs_debugger_apply(rs_debugger *d, const rs_action *a);
+
+/* The reading and formula a TOGGLE_SLIP, TOGGLE_STEPPING or TOGGLE_FORMULA
+ * action asks for; RS_ERR_USAGE for a slip that does not exist or another
+ * action. */
+rs_status rs_debugger_reading_for(const rs_debugger *d, const rs_action *a, rs_reading *r,
+                                  rs_formula *f, rs_error *e);
+
+/* Replaces the stepper by *fresh (built on the same scene for another
+ * reading or formula, perhaps on another thread) and moves it to the old
+ * position, as a reading toggle does; the old stepper is freed and *fresh
+ * belongs to d. frame (may be NULL) is fresh's full-speed render, kept as
+ * d->frame, so that the move costs one pixel's replay. */
+void rs_debugger_adopt(rs_debugger *d, rs_stepper *fresh, const rs_image *frame);
+
+/* 1 if any breakpoint is armed. */
+int rs_debugger_armed(const rs_debugger *d);
 
 /* Advances a running debugger by `seconds` of wall time: speed·seconds
  * sub-steps when animating (fractions carry over), RS_DBG_SPEED_FULL·seconds

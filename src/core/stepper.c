@@ -253,6 +253,27 @@ void rs_stepper_seek(rs_stepper *st, long long pos)
     rs_stepper_run(st, pos - st->pos, 0);
 }
 
+void rs_stepper_seek_with(rs_stepper *st, long long pos, const rs_image *frame)
+{
+    if (pos > st->total)
+        pos = st->total;
+    if (!frame || frame->w != st->cam.d.Tx || frame->h != st->cam.d.Ty || pos <= st->pos) {
+        rs_stepper_seek(st, pos);
+        return;
+    }
+    /* The pixel pos lies in (at a boundary, the one just finished) is
+     * replayed; every pixel before it is final, and equal to the frame's. */
+    long long p = rs_stepper_pixel_at(st, pos);
+    if (p > 0 && rs_stepper_pixel_start(st, p) == pos)
+        p--;
+    if (rs_stepper_pixel_start(st, p) > st->pos) {
+        const long long done = rs_stepper_pixels_written(st);
+        memcpy(st->image.px + done, frame->px + done, (size_t)(p - done) * sizeof *st->image.px);
+        restart_at_pixel(st, p);
+    }
+    rs_stepper_run(st, pos - st->pos, 0);
+}
+
 long long rs_stepper_pixel_start(const rs_stepper *st, long long p)
 {
     const long long n = (long long)st->cam.d.Tx * st->cam.d.Ty;

@@ -186,6 +186,14 @@ unsigned rs_stepper_run(rs_stepper *st, long long n, unsigned stop_mask);
  * exactly what a forward run would have left. */
 void rs_stepper_seek(rs_stepper *st, long long pos);
 
+/* rs_stepper_seek forwards with the whole pixels it passes over taken from
+ * frame, the full-speed render of this stepper's scene, camera and formula
+ * (rs_render_with gives the stepped pixels bit for bit, tests/core): only
+ * the pixel pos lies in is stepped, so a jump across a frame costs one
+ * pixel's replay. A frame of another size, or a move backwards, is a plain
+ * rs_stepper_seek. */
+void rs_stepper_seek_with(rs_stepper *st, long long pos, const rs_image *frame);
+
 /* The position a step of `size` forwards (dir > 0) or backwards (dir < 0)
  * leads to; a pixel step ends when a pixel is written. */
 long long rs_stepper_target(const rs_stepper *st, rs_step_size size, int dir);

@@ -182,6 +182,38 @@ Test(effects, seeking_back_is_exact_when_pixels_differ_in_length)
     rs_stepper_free(&fwd);
 }
 
+/* A jump forwards with the rendered frame (rs_stepper_seek_with) leaves
+ * exactly what a forward run leaves, in pixels of different lengths and in
+ * both steppings. */
+Test(effects, jumping_with_the_rendered_frame_is_exact)
+{
+    memset(&scene, 0, sizeof scene);
+    const int set[2] = {2, 7};
+    const rs_reading readings[2] = {rs_reading_fixed(), rs_reading_as_written()};
+    for (int i = 0; i < 2; i++)
+        for (int j = 0; j < 2; j++) {
+            load_set(set[i]);
+            rs_ray_counts n;
+            rs_image frame = render(readings[j], &n);
+            rs_stepper jump, fwd;
+            cr_assert_eq(rs_stepper_init(&jump, &scene, readings[j], RS_FORMULA_STABLE, NULL), RS_OK);
+            cr_assert_eq(rs_stepper_init(&fwd, &scene, readings[j], RS_FORMULA_STABLE, NULL), RS_OK);
+            unsigned seed = 7;
+            for (long long p = 0; p < jump.total; p += 1 + (seed = seed * 1103515245u + 12345u) % 3000) {
+                rs_stepper_seek_with(&jump, p, &frame);
+                rs_stepper_run(&fwd, p - fwd.pos, 0);
+                expect_same(&jump, &fwd);
+            }
+            rs_stepper_seek_with(&jump, jump.total, &frame);
+            rs_stepper_run(&fwd, fwd.total - fwd.pos, 0);
+            expect_same(&jump, &fwd);
+            cr_expect_eq(count_diff(&jump.image, &frame), 0, "the whole frame, %s", sets[set[i]]);
+            rs_stepper_free(&jump);
+            rs_stepper_free(&fwd);
+            rs_image_free(&frame);
+        }
+}
+
 /* ---- ray counts, exact ---------------------------------------------------- */
 
 /* Looking straight down at a floor that fills the screen. */

@@ -134,6 +134,33 @@ Test(stepper, seeking_back_matches_a_forward_run)
     }
 }
 
+Test(stepper, jumping_with_the_rendered_frame_matches_a_forward_run)
+{
+    make_scene(16, 12, v3(4, 3, 10));
+    for (unsigned bits = 0; bits <= RS_SLIP_ALL; bits++)
+        for (int inc = 0; inc < 2; inc++) {
+            const rs_reading r = {bits, inc ? RS_STEPPING_INCREMENTAL : RS_STEPPING_DIRECT};
+            rs_image frame = render(r);
+            rs_stepper jump, fwd;
+            rs_error e;
+            cr_assert_eq(rs_stepper_init(&jump, &scene, r, RS_FORMULA_STABLE, &e), RS_OK);
+            cr_assert_eq(rs_stepper_init(&fwd, &scene, r, RS_FORMULA_STABLE, &e), RS_OK);
+            unsigned seed = 321;
+            for (long long p = 0; p <= jump.total; p += 1 + (seed = seed * 1103515245u + 12345u) % 61) {
+                rs_stepper_seek_with(&jump, p, &frame);
+                rs_stepper_run(&fwd, p - fwd.pos, 0);
+                expect_same_state(&jump, &fwd);
+            }
+            /* backwards it is a plain seek */
+            rs_stepper_seek_with(&jump, 5, &frame);
+            rs_stepper_seek(&fwd, 5);
+            expect_same_state(&jump, &fwd);
+            rs_stepper_free(&jump);
+            rs_stepper_free(&fwd);
+            rs_image_free(&frame);
+        }
+}
+
 Test(stepper, step_sizes_and_positions)
 {
     make_scene(16, 12, v3(4, 3, 10));
