@@ -500,6 +500,7 @@ static void apply_view(rs_app *a, const rs_action *act)
         v->eq_scroll = clamp(v->eq_scroll + act->dy, -RS_EQ_MAX_LINES, RS_EQ_MAX_LINES);
         break;
     case RS_ACT_EQ_EXPAND: v->eq_expand = !v->eq_expand; break;
+    case RS_ACT_BOXES: v->show_boxes = !v->show_boxes; break;
     case RS_ACT_LANGUAGE:
         v->lang = (v->lang + 1) % rs_lang_count();
         rs_lang_set(v->lang); /* messages formatted outside the panels follow */

@@ -103,6 +103,7 @@ const rs_key rs_keys[] = {
     KD("Ctrl+PgDn", SDLK_PAGEDOWN, C, RS_ACT_EQ_SCROLL, 0, 5),
     KD("Ctrl+PgUp", SDLK_PAGEUP, C, RS_ACT_EQ_SCROLL, 0, -5),
     K("X", SDLK_x, 0, RS_ACT_EQ_EXPAND),
+    K("H", SDLK_h, 0, RS_ACT_BOXES),
     K("M", SDLK_m, 0, RS_ACT_MAXIMIZE),
     K("F", SDLK_f, 0, RS_ACT_FULLSCREEN),
     K("T", SDLK_t, 0, RS_ACT_THEME),

@@ -458,6 +458,7 @@ static const struct {
     [RS_ACT_MAXIMIZE] = {"maximize", 0, 1},
     [RS_ACT_EQ_SCROLL] = {"equations-scroll", 1, 1},
     [RS_ACT_EQ_EXPAND] = {"equations-expand", 0, 0},
+    [RS_ACT_BOXES] = {"show-boxes", 0, 0},
     [RS_ACT_MARK] = {"mark", 0, 0},
     [RS_ACT_EXPORT_FRAME] = {"export-frame", 0, 0},
     [RS_ACT_EXPORT_RANGE] = {"export-range", 0, 0},

@@ -78,6 +78,7 @@ typedef enum rs_action_kind {
     RS_ACT_MAXIMIZE,        /* panel `index` over the whole window, or back; <0: the one under the pointer (M) */
     RS_ACT_EQ_SCROLL,       /* scroll the equations by dy lines, + down (wheel, Ctrl+PgDn, Ctrl+PgUp) */
     RS_ACT_EQ_EXPAND,       /* missed objects: one line each, or their equations in full (X) */
+    RS_ACT_BOXES,           /* the hierarchy's boxes the current ray enters, in the schematic, or not (H) */
     RS_ACT_QUIT,            /* Ctrl+Q; Esc (index 1) closes the help, fullscreen, a maximised
                                panel, then asks before it quits a scan under way */
     RS_ACT_COUNT

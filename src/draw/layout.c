@@ -342,6 +342,7 @@ const rs_key_help rs_key_help_table[] = {
     {"M", N_("the panel under the pointer over the whole window / back")},
     {N_("wheel  Ctrl+PgDn  Ctrl+PgUp"), N_("scroll the equations")},
     {"X", N_("missed objects: one line each / in full")},
+    {"H", N_("the hierarchy's boxes the ray enters (512 spheres or more)")},
     {"V  R", N_("next preset view / reset")},
     {"Ctrl+=  Ctrl+-  Ctrl+0", N_("text larger / smaller / normal")},
     {"F  T  L", N_("fullscreen / theme / language")},

@@ -93,6 +93,7 @@ typedef struct rs_view {
     double eq_scroll;   /* equations panel: lines scrolled down (+) or up (−) from where the
                            object being worked on shows (wheel, Ctrl+PgDn, Ctrl+PgUp) */
     int eq_expand;      /* 1: missed objects' equations in full; 0: one line each (X) */
+    int show_boxes;     /* 1: the schematic draws the hierarchy's boxes the current ray enters (H) */
     double frame_ms;    /* time the last frame took to draw, for the status bar; <0 hides it */
     const char *note;   /* short run-state text for the status bar ("running", "breakpoint"), or NULL */
     unsigned highlight; /* bit 1 << RS_ROLE_*: schematic elements a lesson points at, drawn bolder */

@@ -440,6 +440,16 @@ static int l_view(lua_State *L)
     return 0;
 }
 
+/* show_boxes(true | false): the schematic draws the hierarchy's boxes the
+ * current ray enters, as key H does; show_boxes() is show_boxes(true). */
+static int l_show_boxes(lua_State *L)
+{
+    rs_lesson *l = self(L);
+    l->view.show_boxes = lua_isnoneornil(L, 1) ? 1 : lua_toboolean(L, 1);
+    l->touched = 1;
+    return 0;
+}
+
 /* ---- narration and steps ---------------------------------------------------------- */
 
 static int l_title(lua_State *L)
@@ -740,6 +750,7 @@ void rs_api_open(lua_State *L, rs_lesson *l)
         {"break_edge", l_break_edge}, {"break_neg_root", l_break_neg_root},
         {"break_nan", l_break_nan},   {"clear_breaks", l_clear_breaks},
         {"toggle_slip", l_toggle_slip}, {"view", l_view},
+        {"show_boxes", l_show_boxes},
         {"say", l_say},               {"pause", l_pause},
         {"slide", l_slide},           {"predict", l_predict},
         {"expect", l_expect},         {"value", l_value},

@@ -2,7 +2,7 @@
  * quantity.c — lesson: the traced values a lesson can read and expect, by
  * the lecture's names.
  *
- * Layer: lesson. Depends on run.h, core/stepper.h.
+ * Layer: lesson. Depends on run.h, core/stepper.h, core/accel.h.
  *
  *   Po Pa UP VV DXTV DYTV DXTF DYTF VV1 VV0 S   the camera's vectors
  *   alpha Tx Ty W H RX RY                       its numbers
@@ -12,6 +12,7 @@
  *                                               hit (0/1), s, roots, root1..root4
  *   pixel[X,Y]                                  a written pixel's colour, "#RRGGBB"
  *   rays.primary .shadow .reflection .refraction  rays cast since the frame began
+ *   boxes                                       hierarchy boxes the current ray enters
  * A vector's component is NAME.x, NAME.y or NAME.z; a colour's is color.r
  * (0..255).
  */
@@ -19,6 +20,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/accel.h"
 #include "lesson/run.h"
 
 static void vec(rs_quantity *q, vec3 v)
@@ -138,6 +140,14 @@ static int whole(const rs_lesson *l, const char *n, rs_quantity *q, char *why, s
     else if (strcmp(n, "rays.shadow") == 0) num(q, (double)st->counts.shadow);
     else if (strcmp(n, "rays.reflection") == 0) num(q, (double)st->counts.reflection);
     else if (strcmp(n, "rays.refraction") == 0) num(q, (double)st->counts.refraction);
+    else if (strcmp(n, "boxes") == 0) {
+        const rs_accel *A = st->scene->accel;
+        if (!A || !rs_accel_fits(A, st->scene) || A->nnodes == 0) {
+            snprintf(why, wn, "the scene has no hierarchy (it needs %d spheres or more)", RS_BVH_MIN);
+            return 0;
+        }
+        num(q, rs_accel_boxes_visited(A, st->scene, st->cam.d.Po, st->V, st->formula, NULL, 0));
+    }
     else if (strcmp(n, "winner") == 0 || strcmp(n, "s") == 0 || strcmp(n, "color") == 0) {
         if (!st->chosen) {
             snprintf(why, wn, "the pixel's nearest hit is not chosen yet (step further)");

@@ -11,10 +11,12 @@
  * straight up the panel from Po, 10.7703·scale away.
  */
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include <criterion/criterion.h>
 
+#include "core/accel.h"
 #include "draw/fixture.h"
 #include "draw/layout.h"
 #include "draw/project.h"
@@ -213,4 +215,62 @@ Test(schematic, a_hit_out_of_view_is_marked)
     cr_expect(off, "the hit is marked off view");
     rs_stepper_free(&st);
     rs_scene_free(&scene);
+}
+
+/* 512 spheres in a row along x (centres 0 … 511, radius 0.6), the observer
+ * above sphere 100: pixel (8, 6)'s ray meets it and enters 7 boxes of the
+ * hierarchy, the last the leaf of spheres 96 … 103 (x from 95.4 to 103.6).
+ * With show_boxes the schematic strokes that leaf in the winner's colour,
+ * two base lines wide, around its outline seen from above. */
+Test(schematic, show_boxes_strokes_the_leaf_the_ray_enters)
+{
+    char text[512 * 64 + 128];
+    size_t at = (size_t)snprintf(text, sizeof text,
+                                 "observer 100 0 10\ntarget 100 0 0\nangle 60\nscreen 16 12\n");
+    for (int i = 0; i < 512; i++)
+        at += (size_t)snprintf(text + at, sizeof text - at,
+                               "sphere center %d 0 0 radius 0.6 color 0.5 0.5 0.5\n", i);
+    rs_scene s;
+    rs_stepper st;
+    rs_error e;
+    cr_assert_eq(rs_scene_parse(&s, text, at, "row.scene", &e), RS_OK, "%s", e.msg);
+    cr_assert_eq(rs_stepper_init(&st, &s, rs_reading_fixed(), RS_FORMULA_STABLE, &e), RS_OK);
+    rs_stepper_seek(&st, rs_stepper_pixel_end(&st, 8, 6));
+    cr_assert_eq(st.winner, 100);
+    int idx[16];
+    const rs_accel *A = s.accel;
+    cr_assert_not_null(A);
+    cr_assert_eq(rs_accel_boxes_visited(A, &s, st.cam.d.Po, st.V, st.formula, idx, 16), 7);
+    const rs_bvh_node *leaf = &A->nodes[idx[6]];
+    cr_assert_eq(leaf->count, 8);
+    cr_expect(leaf->lo[0] < 95.41 && leaf->lo[0] > 95.39 && leaf->hi[0] > 103.59 && leaf->hi[0] < 103.61,
+              "leaf x from %g to %g", (double)leaf->lo[0], (double)leaf->hi[0]);
+
+    rs_view v;
+    rs_view_init(&v);
+    v.st = &st;
+    rs_view_preset(&v, RS_PRESET_TOP);
+    const uint32_t winner = rs_theme_get(RS_THEME_DARK)->role[RS_ROLE_WINNER].rgb;
+    long count[2];
+    rs_proj p;
+    cr_assert(rs_schematic_proj(&v, panel, &p));
+    double x0, y0, x1, y1;
+    rs_proj_point(&p, v3(leaf->lo[0], 0, leaf->lo[2]), &x0, &y0);
+    rs_proj_point(&p, v3(leaf->hi[0], 0, leaf->hi[2]), &x1, &y1);
+    const rs_rect around = {fmin(x0, x1) - 4, fmin(y0, y1) - 4, fabs(x1 - x0) + 8, fabs(y1 - y0) + 8};
+    for (int on = 0; on < 2; on++) {
+        v.show_boxes = on;
+        cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 800, 600);
+        cairo_t *cr = cairo_create(sf);
+        rs_draw_schematic(cr, panel, &v);
+        cr_expect_eq(cairo_status(cr), CAIRO_STATUS_SUCCESS);
+        cairo_destroy(cr);
+        count[on] = surface_count(sf, around, winner);
+        cairo_surface_destroy(sf);
+    }
+    const double perimeter = 2 * (fabs(x1 - x0) + fabs(y1 - y0));
+    cr_expect_gt(count[1] - count[0], perimeter, "the leaf's outline: %ld more pixels of the "
+                 "winner's colour around it (perimeter %.0f)", count[1] - count[0], perimeter);
+    rs_stepper_free(&st);
+    rs_scene_free(&s);
 }

@@ -5,6 +5,7 @@
  * the form of their message, the lessons' index.
  */
 #include <criterion/criterion.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "draw/theme.h"
@@ -104,6 +105,18 @@ Test(lesson, each_slide_calls_the_host_once_at_its_end)
     cr_expect_eq(s.pos[1], 2);
     cr_expect_str_eq(s.narration[0], "The camera first.");
     cr_expect_str_eq(s.narration[1], "V is built and the ground tested.\nPredict: Is the ground hit?");
+    rs_lesson_close(l);
+}
+
+Test(lesson, show_boxes_draws_the_boxes_a_ray_enters)
+{
+    rs_lesson *l = open_lesson("tests/lesson/fixtures/boxes.lua", RS_LANG_EN);
+    rs_error e;
+    cr_assert_eq(rs_lesson_run(l, NULL, NULL, &e), RS_OK, "%s", e.msg);
+    cr_assert_eq(rs_lesson_goto(l, 0, &e), RS_OK, "%s", e.msg);
+    cr_expect(rs_lesson_view(l)->show_boxes, "show_boxes(true) turns them on");
+    cr_assert_eq(rs_lesson_goto(l, 1, &e), RS_OK, "%s", e.msg);
+    cr_expect(!rs_lesson_view(l)->show_boxes, "show_boxes(false) turns them off");
     rs_lesson_close(l);
 }
 
