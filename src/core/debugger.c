@@ -89,7 +89,10 @@ rs_status rs_debugger_reading_for(const rs_debugger *d, const rs_action *a, rs_r
         r->errata ^= 1u << a->index;
         return RS_OK;
     case RS_ACT_TOGGLE_STEPPING:
-        r->stepping = r->stepping == RS_STEPPING_DIRECT ? RS_STEPPING_INCREMENTAL : RS_STEPPING_DIRECT;
+        /* direct → incremental → kahan → direct */
+        r->stepping = r->stepping == RS_STEPPING_DIRECT        ? RS_STEPPING_INCREMENTAL
+                      : r->stepping == RS_STEPPING_INCREMENTAL ? RS_STEPPING_KAHAN
+                                                               : RS_STEPPING_DIRECT;
         return RS_OK;
     case RS_ACT_TOGGLE_FORMULA:
         *f = *f == RS_FORMULA_STABLE ? RS_FORMULA_NAIVE : RS_FORMULA_STABLE;

@@ -12,6 +12,8 @@
  * runs on every core and then on one thread, so the two can be compared in
  * one run. A flat scene without a hierarchy tests every primary ray against
  * every sphere, so there the ray–sphere tests a second are exact and shown.
+ * A command line with --accuracy is the other bench, every precision against
+ * quad (cmd_bench_accuracy.c).
  */
 #include <jansson.h>
 #include <stdio.h>
@@ -235,6 +237,9 @@ static void print_text(const bench_args *a, const rs_scene *s, const rs_camera *
 
 int rs_cmd_bench(int argc, char **argv)
 {
+    for (int i = 0; i < argc; i++)
+        if (strcmp(argv[i], "--accuracy") == 0)
+            return rs_cmd_bench_accuracy(argc, argv);
     bench_args a = {.o = rs_options_default(), .frames = 50};
     if (!parse_args(argc, argv, &a))
         return RS_EXIT_INPUT;

@@ -8,6 +8,7 @@
 #define RS_FRONT_COMMANDS_H
 
 #include "core/error.h"
+#include "core/precision.h"
 
 /* Exit statuses, as documented in raystep(1). */
 enum {
@@ -22,6 +23,17 @@ int rs_cmd_trace(int argc, char **argv);  /* raystep trace SCENE --pixel X,Y [--
 int rs_cmd_lesson(int argc, char **argv); /* raystep lesson [--check] FILE... */
 int rs_cmd_export(int argc, char **argv); /* raystep export SCENE -o FILE [options] */
 int rs_cmd_bench(int argc, char **argv);  /* raystep bench SCENE [--frames N] [--threads N] [--json] */
+int rs_cmd_bench_accuracy(int argc, char **argv); /* raystep bench --accuracy SCENE [--json] [--chart F] */
+
+/* The whole program in this build's precision (main.c); `all` holds every
+ * precision's build (src/one/main.c, the program's real main). */
+int rs_front_main(int argc, char **argv, const rs_prec_build *const *all);
+
+/* Every precision's build, as the program's main passed them (prec.c). */
+extern const rs_prec_build *const *rs_prec_builds;
+
+/* This build's entry points (prec.c): what the other builds call. */
+extern const rs_prec_build rs_prec_this;
 
 /* Threads of a full-speed render: the cores online (at most RS_THREADS_MAX),
  * and `--threads N` read from text (1..RS_THREADS_MAX; returns 0 otherwise). */
