@@ -138,8 +138,10 @@ Test(stepper, jumping_with_the_rendered_frame_matches_a_forward_run)
 {
     make_scene(16, 12, v3(4, 3, 10));
     for (unsigned bits = 0; bits <= RS_SLIP_ALL; bits++)
-        for (int inc = 0; inc < 2; inc++) {
-            const rs_reading r = {bits, inc ? RS_STEPPING_INCREMENTAL : RS_STEPPING_DIRECT};
+        for (int k = 0; k < 3; k++) {
+            static const rs_stepping steppings[3] = {RS_STEPPING_DIRECT, RS_STEPPING_INCREMENTAL,
+                                                     RS_STEPPING_KAHAN};
+            const rs_reading r = {bits, steppings[k]};
             rs_image frame = render(r);
             rs_stepper jump, fwd;
             rs_error e;
