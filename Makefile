@@ -296,7 +296,7 @@ run: all
 ifeq ($(strip $(TSAN)),1)
 # Criterion cannot start under ThreadSanitizer: TSAN=1 runs the threaded
 # paths through the program itself (tests/tsan/threads.sh).
-test: deps $(BIN) $(MO) $(BUILD)/tests/tsan/race
+test: deps $(BIN) $(MO) $(BUILD)/tests/tsan/race $(BUILD)/tests/tsan/window
 	@RAYSTEP=$(BIN) BUILD=$(BUILD) sh tests/tsan/threads.sh
 else
 test: deps $(BIN) $(MO) $(TEST_BIN) $(HARD_BIN) $(FUZZ_BIN) check-layers

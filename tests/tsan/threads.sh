@@ -9,6 +9,7 @@
 #     scenes, in the direct, the printed (incremental) and the compensated
 #     steppings and in every precision, equals --threads 1 byte for byte;
 #   - bench with two threads and with every core;
+#   - the window's render worker (window.c), through SDL's dummy driver;
 #   - the debugger window, under Xvfb, running a scan and writing a screenshot.
 # Prints TAP lines and a closing "N passed, N failed".
 BIN=${RAYSTEP:-build-tsan/raystep}
@@ -59,6 +60,8 @@ done
 check "render --threads 4 of 576 spheres through the hierarchy" same_picture "$T/grid.scene"
 check "bench --threads 2: no race" clean "$BIN" bench scenes/shadows.scene --frames 2 --threads 2 --screen 80x60
 check "bench on every core and on one: no race" clean "$BIN" bench scenes/lecture.scene --frames 2 --screen 80x60
+check "the window's render worker (SDL's dummy driver): started, stopped, installed, adopted; no race" \
+  clean "$B/tests/tsan/window"
 if command -v xvfb-run >/dev/null 2>&1; then
   window() {
     clean xvfb-run -a -s "-screen 0 1280x720x24" env SDL_VIDEODRIVER=x11 "$BIN" scenes/effects.scene \
