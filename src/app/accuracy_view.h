@@ -1,6 +1,6 @@
 /*
  * accuracy_view.h — app: what the window shows of accuracy: the error map
- * of the current precision, stepping and formula against quad (H), and the
+ * of the current precision, stepping and formula against quad (Shift+H), and the
  * current pixel's numbers in this precision and another (C).
  *
  * Layer: app. Depends on core/accuracy.h, core/camera.h, core/object.h.

@@ -61,7 +61,7 @@ const rs_key rs_keys[] = {
     K("S", SDLK_s, 0, RS_ACT_TOGGLE_STEPPING),
     K("Q", SDLK_q, 0, RS_ACT_TOGGLE_FORMULA),
     K("Shift+P", SDLK_p, S, RS_ACT_PRECISION),
-    K("H", SDLK_h, 0, RS_ACT_ERROR_VIEW),
+    K("Shift+H", SDLK_h, S, RS_ACT_ERROR_VIEW),
     K("C", SDLK_c, 0, RS_ACT_EQ_COMPARE),
     /* breakpoints */
     K("B", SDLK_b, 0, RS_ACT_BREAK_PIXEL),
@@ -106,6 +106,7 @@ const rs_key rs_keys[] = {
     KD("Ctrl+PgDn", SDLK_PAGEDOWN, C, RS_ACT_EQ_SCROLL, 0, 5),
     KD("Ctrl+PgUp", SDLK_PAGEUP, C, RS_ACT_EQ_SCROLL, 0, -5),
     K("X", SDLK_x, 0, RS_ACT_EQ_EXPAND),
+    K("H", SDLK_h, 0, RS_ACT_BOXES),
     K("M", SDLK_m, 0, RS_ACT_MAXIMIZE),
     K("F", SDLK_f, 0, RS_ACT_FULLSCREEN),
     K("T", SDLK_t, 0, RS_ACT_THEME),

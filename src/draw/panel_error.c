@@ -1,5 +1,5 @@
 /*
- * panel_error.c — draw: the error view of the picture panel (H): each pixel
+ * panel_error.c — draw: the error view of the picture panel (Shift+H): each pixel
  * coloured by how far its hit point is from the quad reference's, with the
  * legend that reads the colours.
  *

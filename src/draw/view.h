@@ -95,13 +95,14 @@ typedef struct rs_view {
     double eq_scroll;   /* equations panel: lines scrolled down (+) or up (−) from where the
                            object being worked on shows (wheel, Ctrl+PgDn, Ctrl+PgUp) */
     int eq_expand;      /* 1: missed objects' equations in full; 0: one line each (X) */
+    int show_boxes;     /* 1: the schematic draws the hierarchy's boxes the current ray enters (H) */
     double frame_ms;    /* time the last frame took to draw, for the status bar; <0 hides it */
     const char *note;   /* short run-state text for the status bar ("running", "breakpoint"), or NULL */
     unsigned highlight; /* bit 1 << RS_ROLE_*: schematic elements a lesson points at, drawn bolder */
     const char *narration; /* a lesson's narration, drawn large over the panels' foot, or NULL */
     /* Accuracy against quad (core/precision.h, which holds no `real`, so the
      * view stays alike in every precision's build and can be handed over). */
-    int error_view;                    /* H: the picture panel shows the error map */
+    int error_view;                    /* Shift+H: the picture panel shows the error map */
     const rs_pixel_error *error_map;   /* Tx·Ty errors to show, or NULL (not computed) */
     int eq_compare;                    /* C: the equations panel sets two precisions side by side */
     const rs_pixel_numbers *compare[2]; /* the current pixel in each, or NULL */

@@ -2,7 +2,7 @@
 # tests/app/test_precision.sh — the one program's precisions from the
 # outside: the window handed from build to build by Shift+P (the same frame
 # as a window opened in that precision, the status bar naming it), the error
-# view (H) and the numbers side by side (C) under Xvfb, and `trace --json`
+# view (Shift+H) and the numbers side by side (C) under Xvfb, and `trace --json`
 # with every digit of long and quad. Prints TAP lines.
 #
 # Screenshots are compared exactly (ImageMagick `compare -metric AE`, no
@@ -92,8 +92,8 @@ by_name() { # precision:quad, and the keys after it pressed in quad
   shot "$OUT/q1.png" --actions "run-to-pixel:8:5,precision:quad,F11" &&
   shot "$OUT/q2.png" --precision quad --actions "$A" && same "$OUT/q1.png" "$OUT/q2.png"
 }
-error_view() { # H: quad against itself is all the scale's bottom; float is not
-  shot "$OUT/hq.png" --precision quad --actions "$A,H" && shot "$OUT/hf.png" --precision float --actions "$A,H" || return 1
+error_view() { # Shift+H: quad against itself is all the scale's bottom; float is not
+  shot "$OUT/hq.png" --precision quad --actions "$A,Shift+H" && shot "$OUT/hf.png" --precision float --actions "$A,Shift+H" || return 1
   q=$(colour_count "$OUT/hq.png" '#440154'); f=$(colour_count "$OUT/hf.png" '#440154')
   echo "pixels at the scale's bottom (#440154): quad $q, float $f"
   [ "$q" -gt 30000 ] && [ "$f" -lt "$((q / 4))" ] && ! same "$OUT/hq.png" "$OUT/q2.png" >/dev/null
@@ -109,5 +109,5 @@ check "Shift+P hands the window to the next precision at the same step" hand_ove
 check "the status bar names the precision, nothing else changes" status_bar_only
 check "four Shift+P come back to double at the same step" round_trip
 check "precision:quad names the precision; later keys act in quad" by_name
-check "H: the error map, exact in quad, not in float" error_view
+check "Shift+H: the error map, exact in quad, not in float" error_view
 check "C: the numbers side by side in the equations panel" compare_view
