@@ -16,4 +16,5 @@ shot 05-initial-vector next,next,next
 shot 06-scan-loop next,next,next
 shot 07-sphere next
 shot 08-planes-objects next,next
+shot 09-light next,next,next,next,next
 shot 07-sphere next pt

@@ -602,6 +602,31 @@ static rs_status parse_effects(parser *p, const rs_word *stmt)
     return RS_OK;
 }
 
+rs_status rs_effects_parse(rs_effects *fx, const char *text, size_t len, const char *file,
+                           rs_error *e)
+{
+    rs_scene s;
+    memset(&s, 0, sizeof s);
+    snprintf(s.file, sizeof s.file, "%s", file ? file : "");
+    s.effects.antialias = 1;
+    s.effects.ambient = fx->ambient;
+    parser p;
+    memset(&p, 0, sizeof p);
+    p.s = &s;
+    p.file = s.file;
+    p.e = e;
+    rs_lex_init(&p.lx, text, len);
+    rs_word w = {0};
+    if (!rs_lex_line(&p.lx) || (rs_lex_word(&p.lx, &w), !rs_lex_is(&w, "effects")))
+        return fail(&p, 1, w.col ? w.col : 1, "expected an 'effects' statement");
+    rs_status st = parse_effects(&p, &w);
+    if (st == RS_OK && rs_lex_line(&p.lx))
+        return fail(&p, 1, 1, "one 'effects' statement, on one line");
+    if (st == RS_OK)
+        *fx = s.effects;
+    return st;
+}
+
 /* Warnings for what the scene says but its effects do not use. */
 static void warn(rs_scene *s, int line, int col, const char *fmt, ...)
 #if defined(__GNUC__)

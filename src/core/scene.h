@@ -88,6 +88,13 @@ typedef struct rs_scene {
 rs_status rs_scene_parse(rs_scene *s, const char *text, size_t len, const char *file,
                          rs_error *e);
 
+/* Reads one `effects` statement, "effects phong shadows ...", by the scene
+ * file's rules, into fx (its ambient is kept): for a host that chooses the
+ * effects of a scene already loaded, as a lesson does. On RS_ERR_PARSE, e
+ * holds the message, at line 1 of `file`; fx is unchanged. */
+rs_status rs_effects_parse(rs_effects *fx, const char *text, size_t len, const char *file,
+                           rs_error *e);
+
 /* Writes warning i of s as "file:line:col: warning: msg" into buf, in English. */
 void rs_scene_warning_format(const rs_scene *s, int i, char *buf, size_t n);
 

@@ -23,6 +23,21 @@
 
 static rs_lesson *self(lua_State *L) { return *(rs_lesson **)lua_getextraspace(L); }
 
+/* The runner's own message msgid (marked with N_) in the lesson's language. */
+static const char *tr(lua_State *L, const char *msgid) { return rs_tr_in(self(L)->lang, msgid); }
+
+/* A core error's message (rs_error keeps its format and arguments) in the
+ * lesson's language. Hosts run a lesson in the current language (rs_lang_set),
+ * whose catalogue rs_error_text can read; in any other it stays English. */
+static void core_text(const rs_lesson *l, const rs_error *e, int where, char *b, size_t n)
+{
+    const rs_translate_fn t = l->lang == rs_lang_current() ? rs_tr : NULL;
+    if (where)
+        rs_error_format_tr(e, t, b, n);
+    else
+        rs_error_text(e, t, b, n);
+}
+
 /* ---- text in the lesson's language -------------------------------------------- */
 
 /* The string of table t (at index idx) for the lesson's language: its code
@@ -36,9 +51,12 @@ static void check_utf8(lua_State *L, int idx, const char *what, const char *lang
     const size_t at = rs_utf8_check(s, n);
     if (at < n) {
         char m[200]; /* Lua's own formats have no %X */
-        snprintf(m, sizeof m, "%.40s: the text%s%.20s%s is not UTF-8 (byte %zu is 0x%02X); save the "
-                 "lesson as UTF-8", what, lang ? " in '" : "", lang ? lang : "", lang ? "'" : "",
-                 at + 1, (unsigned)(unsigned char)s[at]);
+        char in[40] = "";
+        if (lang)
+            snprintf(in, sizeof in, tr(L, N_(" in '%.20s'")), lang);
+        snprintf(m, sizeof m, tr(L, N_("%.40s: the text%s is not UTF-8 (byte %zu is 0x%02X); save the "
+                                      "lesson as UTF-8")),
+                 what, in, at + 1, (unsigned)(unsigned char)s[at]);
         luaL_error(L, "%s", m);
     }
 }
@@ -56,7 +74,7 @@ static const char *pick(lua_State *L, rs_lesson *l, int idx, const char *what)
                 check_utf8(L, -1, what, lua_tostring(L, -2));
     }
     if (!lua_istable(L, idx)) {
-        luaL_error(L, "%s: give a text, or a table of texts by language {en = ..., pt = ...}", what);
+        luaL_error(L, tr(L, N_("%s: give a text, or a table of texts by language {en = ..., pt = ...}")), what);
         return NULL;
     }
     const char *code = rs_lang_code(l->lang);
@@ -71,7 +89,7 @@ static const char *pick(lua_State *L, rs_lesson *l, int idx, const char *what)
         }
         lua_pop(L, 1);
     }
-    luaL_error(L, "%s: no text in English (en = ...)", what);
+    luaL_error(L, tr(L, N_("%s: no text in English (en = ...)")), what);
     return NULL;
 }
 
@@ -89,7 +107,7 @@ static void narrate(rs_lesson *l, const char *s)
 static rs_debugger *need_dbg(lua_State *L, rs_lesson *l)
 {
     if (!l->have_dbg)
-        luaL_error(L, "no scene yet: call scene() or scene_text() first");
+        luaL_error(L, "%s", tr(L, N_("no scene yet: call scene() or scene_text() first")));
     rs_sandbox_check_time(L, l);
     return &l->dbg;
 }
@@ -98,8 +116,11 @@ static void act(lua_State *L, rs_lesson *l, rs_action a)
 {
     rs_debugger *d = need_dbg(L, l);
     l->touched = 1;
-    if (rs_debugger_apply(d, &a) != RS_OK)
-        luaL_error(L, "%s", d->error.msg);
+    if (rs_debugger_apply(d, &a) != RS_OK) {
+        char m[1200];
+        core_text(l, &d->error, 0, m, sizeof m);
+        luaL_error(L, "%s", m);
+    }
     if (d->running) { /* continue: headless, the run goes to its stop at once */
         rs_debugger_tick(d, 1e12);
         d->running = 0;
@@ -118,7 +139,7 @@ static int repeat(lua_State *L, rs_action_kind k)
     lua_Integer n = luaL_optinteger(L, 1, 1);
     rs_lesson *l = self(L);
     if (n < 0 || n > 1000000)
-        return luaL_error(L, "a count from 0 to 1000000, not %d", (int)n);
+        return luaL_error(L, tr(L, N_("a count from 0 to 1000000, not %d")), (int)n);
     for (lua_Integer i = 0; i < n; i++)
         act(L, l, action(k));
     return 0;
@@ -165,8 +186,8 @@ static int l_toggle_slip(lua_State *L)
     const char *name = luaL_checkstring(L, 1);
     unsigned bits;
     if (rs_errata_parse(name, &bits, NULL) != RS_OK || bits == 0 || (bits & (bits - 1)))
-        return luaL_error(L, "toggle_slip: '%s' is not one slip (row-reset, upside-down, "
-                             "square-screen, corner-rays)", name);
+        return luaL_error(L, tr(L, N_("toggle_slip: '%s' is not one slip (row-reset, upside-down, "
+                             "square-screen, corner-rays)")), name);
     rs_action a = action(RS_ACT_TOGGLE_SLIP);
     for (a.index = 0; !(bits & (1u << a.index)); a.index++)
         ;
@@ -202,11 +223,14 @@ static int l_action(lua_State *L)
     rs_lesson *l = self(L);
     rs_action a;
     rs_error e;
-    if (rs_action_parse(w, len, &a, &e) != RS_OK)
-        return luaL_error(L, "action: %s", e.msg);
+    if (rs_action_parse(w, len, &a, &e) != RS_OK) {
+        char m[1200];
+        core_text(l, &e, 0, m, sizeof m);
+        return luaL_error(L, tr(L, N_("action: %s")), m);
+    }
     if (rs_action_is_view(a.kind)) {
         if (!view_action(l, &a))
-            return luaL_error(L, "action: '%s' has no meaning in a lesson", w);
+            return luaL_error(L, tr(L, N_("action: '%s' has no meaning in a lesson")), w);
         return 0;
     }
     if (a.kind == RS_ACT_PAUSE || a.kind == RS_ACT_SPEED_UP || a.kind == RS_ACT_SPEED_DOWN)
@@ -226,7 +250,7 @@ static void start(lua_State *L, rs_lesson *l)
     rs_error e;
     if (rs_debugger_init(&l->dbg, &l->scene, l->opts.reading, l->opts.formula, &e) != RS_OK) {
         char m[1200];
-        rs_error_format(&e, m, sizeof m);
+        core_text(l, &e, 1, m, sizeof m);
         luaL_error(L, "%s", m);
     }
     l->have_dbg = 1;
@@ -250,7 +274,7 @@ static void parsed(lua_State *L, rs_lesson *l, rs_status st, rs_error *e)
     l->touched = 1;
     if (st != RS_OK) {
         char m[1200];
-        rs_error_format(e, m, sizeof m);
+        core_text(l, e, 1, m, sizeof m);
         luaL_error(L, "%s", m);
     }
     l->have_scene = 1;
@@ -265,7 +289,7 @@ static int l_scene(lua_State *L)
     const char *name = luaL_checkstring(L, 1);
     size_t n = strlen(name);
     if (n < 7 || strcmp(name + n - 6, ".scene") != 0 || name[0] == '/')
-        return luaL_error(L, "scene: '%s' is not a relative path to a .scene file", name);
+        return luaL_error(L, tr(L, N_("scene: '%s' is not a relative path to a .scene file")), name);
     char path[1100];
     const char *slash = strrchr(l->path, '/');
     int dir = slash ? (int)(slash - l->path + 1) : 0;
@@ -324,19 +348,19 @@ static int l_reading(lua_State *L)
     lua_getfield(L, 1, "errata");
     if (lua_type(L, -1) == LUA_TSTRING) {
         if (rs_errata_parse(lua_tostring(L, -1), &o.reading.errata, NULL) != RS_OK)
-            return luaL_error(L, "reading: unknown errata '%s'", lua_tostring(L, -1));
+            return luaL_error(L, tr(L, N_("reading: unknown errata '%s'")), lua_tostring(L, -1));
     } else if (lua_istable(L, -1)) {
         o.reading.errata = 0;
         for (lua_Integer i = 1; lua_rawgeti(L, -1, i) == LUA_TSTRING; i++) {
             unsigned b;
             if (rs_errata_parse(lua_tostring(L, -1), &b, NULL) != RS_OK)
-                return luaL_error(L, "reading: unknown slip '%s'", lua_tostring(L, -1));
+                return luaL_error(L, tr(L, N_("reading: unknown slip '%s'")), lua_tostring(L, -1));
             o.reading.errata |= b;
             lua_pop(L, 1);
         }
         lua_pop(L, 1);
     } else if (!lua_isnil(L, -1)) {
-        return luaL_error(L, "reading: errata is a list of slips or \"all\" / \"none\"");
+        return luaL_error(L, "%s", tr(L, N_("reading: errata is a list of slips or \"all\" / \"none\"")));
     }
     lua_pop(L, 1);
     lua_getfield(L, 1, "stepping");
@@ -344,7 +368,7 @@ static int l_reading(lua_State *L)
         const char *s = lua_tostring(L, -1);
         if (s && strcmp(s, "direct") == 0) o.reading.stepping = RS_STEPPING_DIRECT;
         else if (s && strcmp(s, "incremental") == 0) o.reading.stepping = RS_STEPPING_INCREMENTAL;
-        else return luaL_error(L, "reading: stepping is \"direct\" or \"incremental\"");
+        else return luaL_error(L, "%s", tr(L, N_("reading: stepping is \"direct\" or \"incremental\"")));
     }
     lua_pop(L, 1);
     lua_getfield(L, 1, "formula");
@@ -352,7 +376,7 @@ static int l_reading(lua_State *L)
         const char *s = lua_tostring(L, -1);
         if (s && strcmp(s, "stable") == 0) o.formula = RS_FORMULA_STABLE;
         else if (s && strcmp(s, "naive") == 0) o.formula = RS_FORMULA_NAIVE;
-        else return luaL_error(L, "reading: formula is \"stable\" or \"naive\"");
+        else return luaL_error(L, "%s", tr(L, N_("reading: formula is \"stable\" or \"naive\"")));
     }
     lua_pop(L, 1);
     set_reading(L, l, o);
@@ -374,6 +398,55 @@ static int l_fixed(lua_State *L)
     rs_options o = l->opts;
     o.reading = rs_reading_fixed();
     set_reading(L, l, o);
+    return 0;
+}
+
+/* effects "phong shadows", effects{"lambert", "shadows", ambient = 0}: the
+ * effects of the scene loaded, in the words of the scene's `effects`
+ * statement (docs/effects.md), and its ambient factor. The frame starts
+ * again from its first sub-step, as with a new scene: the pixels' lists of
+ * sub-steps change with the effects. */
+static int l_effects(lua_State *L)
+{
+    rs_lesson *l = self(L);
+    if (!l->have_scene)
+        return luaL_error(L, "%s", tr(L, N_("effects: no scene yet: call scene() or scene_text() first")));
+    char text[400] = "effects";
+    size_t at = strlen(text);
+    rs_effects fx = l->scene.effects;
+    if (lua_type(L, 1) == LUA_TSTRING) {
+        at += (size_t)snprintf(text + at, sizeof text - at, " %s", lua_tostring(L, 1));
+    } else if (lua_istable(L, 1)) {
+        for (lua_Integer i = 1; lua_geti(L, 1, i) != LUA_TNIL && at < sizeof text; i++) {
+            if (!lua_isstring(L, -1))
+                return luaL_error(L, "%s", tr(L, N_("effects: the effects are words, {\"phong\", \"shadows\"}")));
+            at += (size_t)snprintf(text + at, sizeof text - at, " %s", lua_tostring(L, -1));
+            lua_pop(L, 1);
+        }
+        lua_pop(L, 1);
+        lua_getfield(L, 1, "ambient");
+        if (!lua_isnil(L, -1)) {
+            const double k = luaL_checknumber(L, -1);
+            if (!(k >= 0 && k <= 1))
+                return luaL_error(L, "%s", tr(L, N_("effects: ambient is a number in 0..1")));
+            fx.ambient = (real)k;
+        }
+        lua_pop(L, 1);
+    } else {
+        return luaL_error(L, "%s", tr(L, N_("effects: give the effects' words, \"phong shadows\" or "
+                             "{\"lambert\", ambient = 0}")));
+    }
+    if (at >= sizeof text)
+        return luaL_error(L, "%s", tr(L, N_("effects: too many words")));
+    rs_error e;
+    if (rs_effects_parse(&fx, text, at, "effects", &e) != RS_OK) {
+        char m[1200];
+        core_text(l, &e, 0, m, sizeof m);
+        return luaL_error(L, "%s", m);
+    }
+    l->touched = 1;
+    l->scene.effects = fx;
+    start(L, l);
     return 0;
 }
 
@@ -409,14 +482,14 @@ static int l_view(lua_State *L)
             while (k < sizeof hl / sizeof hl[0] && strcmp(hl[k].name, s) != 0)
                 k++;
             if (k == sizeof hl / sizeof hl[0])
-                return luaL_error(L, "view: cannot highlight '%s' (VV, DXTF, DYTF, UP, VV0, VV1, "
-                                     "V, normal, objects, grid)", s);
+                return luaL_error(L, tr(L, N_("view: cannot highlight '%s' (VV, DXTF, DYTF, UP, VV0, VV1, "
+                                     "V, normal, objects, grid)")), s);
             v->highlight |= 1u << hl[k].role;
             lua_pop(L, 1);
         }
         lua_pop(L, 1);
     } else if (!lua_isnil(L, -1)) {
-        return luaL_error(L, "view: highlight is a list of names, {\"VV\", \"DXTF\"}");
+        return luaL_error(L, "%s", tr(L, N_("view: highlight is a list of names, {\"VV\", \"DXTF\"}")));
     }
     lua_pop(L, 1);
     static const char *const nums[] = {"zoom", "yaw", "pitch", "distance"};
@@ -425,7 +498,7 @@ static int l_view(lua_State *L)
         if (!lua_isnil(L, -1)) {
             double x = luaL_checknumber(L, -1);
             if (!isfinite(x))
-                return luaL_error(L, "view: %s must be a finite number", nums[i]);
+                return luaL_error(L, tr(L, N_("view: %s must be a finite number")), nums[i]);
             if (i == 0) v->zoom = fmax(RS_ZOOM_MIN, fmin(RS_ZOOM_MAX, x));
             if (i == 1) v->yaw = x * RS_DRAW_PI / 180;
             if (i == 2) v->pitch = fmax(-90, fmin(90, x)) * RS_DRAW_PI / 180;
@@ -494,7 +567,7 @@ static void operand(lua_State *L, rs_lesson *l, int idx, rs_quantity *q, char *n
                     int lookup)
 {
     memset(q, 0, sizeof *q);
-    snprintf(name, n, "value");
+    snprintf(name, n, "%s", tr(L, N_("value")));
     switch (lua_type(L, idx)) {
     case LUA_TNUMBER:
         q->dim = 1;
@@ -527,13 +600,13 @@ static void operand(lua_State *L, rs_lesson *l, int idx, rs_quantity *q, char *n
                 lua_rawgeti(L, idx, i + 1);
             }
             if (!lua_isnumber(L, -1))
-                luaL_error(L, "a vector is {x, y, z} or {x = ..., y = ..., z = ...}");
+                luaL_error(L, "%s", tr(L, N_("a vector is {x, y, z} or {x = ..., y = ..., z = ...}")));
             q->v[i] = lua_tonumber(L, -1);
             lua_pop(L, 1);
         }
         return;
     }
-    default: luaL_error(L, "expected a value's name, a number, a vector or a text"); return;
+    default: luaL_error(L, "%s", tr(L, N_("expected a value's name, a number, a vector or a text"))); return;
     }
 }
 
@@ -551,27 +624,37 @@ static void tol_text(double tol, char *b, size_t n)
     snprintf(b, n, "%g", tol);
 }
 
+/* printf's number text in language lang: "0,9285" in Portuguese. */
+static void number(rs_lang lang, char *b, size_t n, const char *fmt, int prec, double v)
+{
+    snprintf(b, n, fmt, prec, v);
+    rs_lang_localize_number(lang, b, n);
+}
+
 /* Compares got with want to tolerance tol; on a difference writes
- * "NAME = WANT ± TOL, got GOT" (the component's name for a vector) into m. */
-static int same(const rs_quantity *got, const rs_quantity *want, double tol, const char *name,
-                char *m, size_t n)
+ * "NAME = WANT ± TOL, got GOT" (the component's name for a vector) into m,
+ * in language lang, its numbers with that language's decimal separator. */
+static int same(rs_lang lang, const rs_quantity *got, const rs_quantity *want, double tol,
+                const char *name, char *m, size_t n)
 {
     static const char xyz[] = "xyz";
+    static const char *const kinds[] = {N_("a text"), N_("a number"), N_("a vector")};
     if (got->dim != want->dim) {
-        snprintf(m, n, "%s is a %s, not a %s", name, got->dim == 3 ? "vector" : got->dim ? "number" : "text",
-                 want->dim == 3 ? "vector" : want->dim ? "number" : "text");
+        snprintf(m, n, rs_tr_in(lang, N_("%s is %s, not %s")), name,
+                 rs_tr_in(lang, kinds[got->dim == 3 ? 2 : got->dim]),
+                 rs_tr_in(lang, kinds[want->dim == 3 ? 2 : want->dim]));
         return 0;
     }
     if (got->dim == 0) {
         if (strcasecmp(got->text, want->text) == 0)
             return 1;
-        snprintf(m, n, "%s = %s, got %s", name, want->text, got->text);
+        snprintf(m, n, rs_tr_in(lang, N_("%s = %s, got %s")), name, want->text, got->text);
         return 0;
     }
     for (int i = 0; i < got->dim; i++)
         if (!(fabs(got->v[i] - want->v[i]) <= tol) &&
             !(isnan(got->v[i]) && isnan(want->v[i]))) {
-            char comp[120];
+            char comp[120], w[40], g[40];
             if (got->dim == 3)
                 snprintf(comp, sizeof comp, "%s.%c", name, xyz[i]);
             else
@@ -580,12 +663,18 @@ static int same(const rs_quantity *got, const rs_quantity *want, double tol, con
             const int dec = tol > 0 ? (int)fmin(12, fmax(0, ceil(-log10(tol)))) : 17;
             char t[32];
             tol_text(tol, t, sizeof t);
-            if (want->v[i] == floor(want->v[i]) && got->v[i] == floor(got->v[i]) && tol < 0.5)
-                snprintf(m, n, "%s = %.17g, got %.17g", comp, want->v[i], got->v[i]); /* counts, signs */
-            else if (tol > 0)
-                snprintf(m, n, "%s = %.10g ± %s, got %.*f", comp, want->v[i], t, dec, got->v[i]);
+            rs_lang_localize_number(lang, t, sizeof t);
+            const int exact = (want->v[i] == floor(want->v[i]) && got->v[i] == floor(got->v[i]) &&
+                               tol < 0.5) || !(tol > 0); /* counts, signs, exact values */
+            number(lang, w, sizeof w, "%.*g", exact ? 17 : 10, want->v[i]);
+            if (exact)
+                number(lang, g, sizeof g, "%.*g", 17, got->v[i]);
             else
-                snprintf(m, n, "%s = %.17g, got %.17g", comp, want->v[i], got->v[i]);
+                number(lang, g, sizeof g, "%.*f", dec, got->v[i]);
+            if (exact)
+                snprintf(m, n, rs_tr_in(lang, N_("%s = %s, got %s")), comp, w, g);
+            else
+                snprintf(m, n, rs_tr_in(lang, N_("%s = %s ± %s, got %s")), comp, w, t, g);
             return 0;
         }
     return 1;
@@ -608,10 +697,10 @@ static int l_expect(lua_State *L)
     operand(L, l, 2, &want, wname, sizeof wname, 0);
     double tol = luaL_optnumber(L, 3, 1e-9);
     if (!(tol >= 0))
-        return luaL_error(L, "expect: the tolerance must be a number ≥ 0");
+        return luaL_error(L, "%s", tr(L, N_("expect: the tolerance must be a number ≥ 0")));
     l->touched = 1;
-    if (!same(&got, &want, tol, name, m, sizeof m)) {
-        snprintf(msg, sizeof msg, "expected %s", m);
+    if (!same(l->lang, &got, &want, tol, name, m, sizeof m)) {
+        snprintf(msg, sizeof msg, tr(L, N_("expected %s")), m);
         fail(L, l, msg);
     }
     return 0;
@@ -680,7 +769,7 @@ static int l_predict(lua_State *L)
     narrate(l, line);
     lua_getfield(L, 1, "answer");
     if (lua_isnil(L, -1))
-        return luaL_error(L, "predict: give the answer key (answer = ...)");
+        return luaL_error(L, "%s", tr(L, N_("predict: give the answer key (answer = ...)")));
     lua_pop(L, 1);
     rs_api_end_step(L, l);
     lua_getfield(L, 1, "reveal");
@@ -696,17 +785,17 @@ static int l_predict(lua_State *L)
     if (lua_isfunction(L, -1)) {
         lua_call(L, 0, 1);
         operand(L, l, lua_gettop(L), &got, name, sizeof name, 0);
-        snprintf(name, sizeof name, "the answer");
+        snprintf(name, sizeof name, "%s", tr(L, N_("the answer")));
     } else if (lua_type(L, -1) == LUA_TSTRING) {
         operand(L, l, lua_gettop(L), &got, name, sizeof name, 1);
     } else {
-        return luaL_error(L, "predict: actual is a value's name or a function that computes it");
+        return luaL_error(L, "%s", tr(L, N_("predict: actual is a value's name or a function that computes it")));
     }
     lua_getfield(L, 1, "tolerance");
     double tol = luaL_optnumber(L, -1, 1e-9);
-    if (!same(&got, &want, tol, name, m, sizeof m)) {
+    if (!same(l->lang, &got, &want, tol, name, m, sizeof m)) {
         char msg[480];
-        snprintf(msg, sizeof msg, "the answer key says %s", m);
+        snprintf(msg, sizeof msg, tr(L, N_("the answer key says %s")), m);
         fail(L, l, msg);
     }
     char shown[200];
@@ -743,7 +832,7 @@ void rs_api_open(lua_State *L, rs_lesson *l)
         {"say", l_say},               {"pause", l_pause},
         {"slide", l_slide},           {"predict", l_predict},
         {"expect", l_expect},         {"value", l_value},
-        {"sign", l_sign},
+        {"sign", l_sign},             {"effects", l_effects},
     };
     for (size_t i = 0; i < sizeof api / sizeof api[0]; i++) {
         lua_pushcfunction(L, api[i].func);

@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "core/utf8.h"
+#include "draw/i18n.h"
 #include "lesson/run.h"
 
 rs_status rs_lesson_open(rs_lesson **out, const char *path, rs_lang lang, rs_error *e)
@@ -129,7 +130,14 @@ static rs_status run(rs_lesson *l, int target, rs_lesson_slide_fn fn, void *user
         return rs_error_set(e, RS_ERR_NOMEM, l->path, 0, 0, "out of memory");
     char chunk[520];
     snprintf(chunk, sizeof chunk, "@%s", l->path);
-    int st = luaL_loadbufferx(L, l->text, l->len, chunk, "t");
+    /* Text only ("t"): bytecode could break the sandbox. It is named here,
+     * in the lesson's language, before Lua would refuse it in its own words. */
+    int st = LUA_ERRSYNTAX;
+    if (l->len && l->text[0] == LUA_SIGNATURE[0])
+        lua_pushstring(L, rs_tr_in(l->lang, N_("the file is compiled Lua (bytecode): a lesson is "
+                                               "read as text only")));
+    else
+        st = luaL_loadbufferx(L, l->text, l->len, chunk, "t");
     if (st == LUA_OK)
         st = lua_pcall(L, 0, 0, 0);
     /* A last step that a pause has already closed is not a step of its own. */
@@ -144,7 +152,7 @@ static rs_status run(rs_lesson *l, int target, rs_lesson_slide_fn fn, void *user
         result = failed(l, l->abort_msg, e);
     else if (st != LUA_OK)
         result = failed(l, lua_type(L, -1) == LUA_TSTRING ? lua_tostring(L, -1)
-                                                          : "the error raised is not a text", e);
+                                                          : rs_tr_in(l->lang, N_("the error raised is not a text")), e);
     if (result == RS_OK && l->abort != RS_ABORT_STOP) { /* a complete run */
         l->nsteps = l->step;
         l->nslides = l->slides;

@@ -12,6 +12,11 @@
  *                                               hit (0/1), s, roots, root1..root4
  *   pixel[X,Y]                                  a written pixel's colour, "#RRGGBB"
  *   rays.primary .shadow .reflection .refraction  rays cast since the frame began
+ *   hit.X hit.N                                 under effects: the pixel's primary hit and
+ *                                               its normal, turned towards the ray
+ *   light[J].NAME                               light J seen from that hit: L, N·L, H, N·H,
+ *                                               dist, lit (0/1: its term was added),
+ *                                               blocker (the object on its shadow ray, −1)
  * A vector's component is NAME.x, NAME.y or NAME.z; a colour's is color.r
  * (0..255).
  */
@@ -19,6 +24,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "draw/i18n.h"
 #include "lesson/run.h"
 
 static void vec(rs_quantity *q, vec3 v)
@@ -69,16 +75,16 @@ static int camera(const rs_camera *c, const char *n, rs_quantity *q)
 }
 
 /* object[K].NAME: a term of object K's record for the current pixel. */
-static int object(const rs_stepper *st, const char *n, rs_quantity *q, char *why, size_t wn)
+static int object(rs_lang lang, const rs_stepper *st, const char *n, rs_quantity *q, char *why, size_t wn)
 {
     char *end;
     long k = strtol(n + 7, &end, 10);
     if (end == n + 7 || end[0] != ']' || end[1] != '.') {
-        snprintf(why, wn, "write object[K].NAME, e.g. object[1].Δ");
+        snprintf(why, wn, "%s", rs_tr_in(lang, N_("write object[K].NAME, e.g. object[1].Δ")));
         return 0;
     }
     if (k < 0 || k >= st->scene->nobjects) {
-        snprintf(why, wn, "there is no object %ld (the scene has %d)", k, st->scene->nobjects);
+        snprintf(why, wn, rs_tr_in(lang, N_("there is no object %ld (the scene has %d)")), k, st->scene->nobjects);
         return 0;
     }
     const rs_trace_object *t = &st->trace[k];
@@ -98,7 +104,7 @@ static int object(const rs_stepper *st, const char *n, rs_quantity *q, char *why
     if (strncmp(name, "root", 4) == 0 && name[4] >= '1' && name[4] <= '4' && !name[5]) {
         int i = name[4] - '1';
         if (i >= t->nroots) {
-            snprintf(why, wn, "object %ld has %d roots for this ray", k, t->nroots);
+            snprintf(why, wn, rs_tr_in(lang, N_("object %ld has %d roots for this ray")), k, t->nroots);
             return 0;
         }
         num(q, (double)t->roots[i]);
@@ -112,16 +118,95 @@ static int object(const rs_stepper *st, const char *n, rs_quantity *q, char *why
                 num(q, (double)t->terms[i].v[0]);
             return 1;
         }
-    snprintf(why, wn, "object %ld has no '%s' for this ray (not tested yet, or no such term)", k,
+    snprintf(why, wn, rs_tr_in(lang, N_("object %ld has no '%s' for this ray (not tested yet, or no such term)")), k,
              name);
     return 0;
+}
+
+/* The primary ray of the current pixel once its hit is chosen and the
+ * scene's effects have made its surface (docs/effects.md), or NULL and why. */
+static const rs_ray_frame *hit_frame(rs_lang lang, const rs_stepper *st, char *why, size_t wn)
+{
+    if (!st->fx || !st->linear) {
+        snprintf(why, wn, "%s", rs_tr_in(lang, N_("hit and light values need effects that shade (effects lambert or phong)")));
+        return NULL;
+    }
+    if (!st->chosen) {
+        snprintf(why, wn, "%s", rs_tr_in(lang, N_("the pixel's nearest hit is not chosen yet (step further)")));
+        return NULL;
+    }
+    if (st->winner < 0) {
+        snprintf(why, wn, "%s", rs_tr_in(lang, N_("the ray hit nothing: there is no hit point")));
+        return NULL;
+    }
+    return &st->rays[0];
+}
+
+/* The shadow ray light j cast from the primary hit, or NULL. */
+static const rs_secondary *shadow_ray(const rs_stepper *st, int j)
+{
+    const int n = st->nsec < RS_SECONDARY_MAX ? st->nsec : RS_SECONDARY_MAX;
+    for (int i = n - 1; i >= 0; i--)
+        if (st->sec[i].kind == RS_RAY_SHADOW && st->sec[i].depth == 1 && st->sec[i].light == j)
+            return &st->sec[i];
+    return NULL;
+}
+
+/* light[J].NAME: light J seen from the primary hit, by the same rs_light_at
+ * the stepper shades with. */
+static int light(rs_lang lang, const rs_stepper *st, const char *n, rs_quantity *q, char *why, size_t wn)
+{
+    char *end;
+    long j = strtol(n + 6, &end, 10);
+    if (end == n + 6 || end[0] != ']' || end[1] != '.') {
+        snprintf(why, wn, "%s", rs_tr_in(lang, N_("write light[J].NAME, e.g. light[0].N·L")));
+        return 0;
+    }
+    if (j < 0 || j >= st->scene->nlights) {
+        snprintf(why, wn, rs_tr_in(lang, N_("there is no light %ld (the scene has %d)")), j, st->scene->nlights);
+        return 0;
+    }
+    const rs_ray_frame *f = hit_frame(lang, st, why, wn);
+    if (!f)
+        return 0;
+    const char *name = end + 2;
+    rs_light_geom g;
+    rs_light_at(&g, &f->sf, &st->scene->lights[j]);
+    if (strcmp(name, "L") == 0) vec(q, g.L);
+    else if (strcmp(name, "H") == 0) vec(q, g.H);
+    else if (strcmp(name, "N·L") == 0) num(q, (double)g.NL);
+    else if (strcmp(name, "N·H") == 0) num(q, (double)g.NH);
+    else if (strcmp(name, "dist") == 0) num(q, (double)g.dist);
+    else if (strcmp(name, "lit") == 0) {
+        if (!rs_effects_lit(&st->scene->effects) || f->light <= j) {
+            snprintf(why, wn, rs_tr_in(lang, N_("light %ld is not shaded yet at this hit (step further)")), j);
+            return 0;
+        }
+        num(q, j < 64 ? (double)((f->lit >> j) & 1) : 0);
+    } else if (strcmp(name, "blocker") == 0) {
+        const rs_secondary *r = shadow_ray(st, (int)j);
+        if (!r) {
+            snprintf(why, wn, rs_tr_in(lang, N_("light %ld cast no shadow ray from this hit (shadows off, or N·L ≤ 0)")), j);
+            return 0;
+        }
+        if (!r->done) {
+            snprintf(why, wn, rs_tr_in(lang, N_("the shadow ray to light %ld is not traced yet (step further)")), j);
+            return 0;
+        }
+        num(q, r->hit);
+    } else {
+        snprintf(why, wn, rs_tr_in(lang, N_("a light has L, N·L, H, N·H, dist, lit and blocker, not '%s'")), name);
+        return 0;
+    }
+    return 1;
 }
 
 /* The whole name, without a component suffix. */
 static int whole(const rs_lesson *l, const char *n, rs_quantity *q, char *why, size_t wn)
 {
+    const rs_lang lang = l->lang;
     if (!l->have_dbg) {
-        snprintf(why, wn, "no scene yet: call scene() first");
+        snprintf(why, wn, "%s", rs_tr_in(lang, N_("no scene yet: call scene() first")));
         return 0;
     }
     const rs_stepper *st = &l->dbg.st;
@@ -140,7 +225,7 @@ static int whole(const rs_lesson *l, const char *n, rs_quantity *q, char *why, s
     else if (strcmp(n, "rays.refraction") == 0) num(q, (double)st->counts.refraction);
     else if (strcmp(n, "winner") == 0 || strcmp(n, "s") == 0 || strcmp(n, "color") == 0) {
         if (!st->chosen) {
-            snprintf(why, wn, "the pixel's nearest hit is not chosen yet (step further)");
+            snprintf(why, wn, "%s", rs_tr_in(lang, N_("the pixel's nearest hit is not chosen yet (step further)")));
             return 0;
         }
         if (n[0] == 'w')
@@ -148,28 +233,35 @@ static int whole(const rs_lesson *l, const char *n, rs_quantity *q, char *why, s
         else if (n[0] == 'c')
             hex(q, st->color);
         else if (st->winner < 0) {
-            snprintf(why, wn, "the ray hit nothing: there is no s");
+            snprintf(why, wn, "%s", rs_tr_in(lang, N_("the ray hit nothing: there is no s")));
             return 0;
         } else
             num(q, (double)st->trace[st->winner].s);
+    } else if (strcmp(n, "hit.X") == 0 || strcmp(n, "hit.N") == 0) {
+        const rs_ray_frame *f = hit_frame(lang, st, why, wn);
+        if (!f)
+            return 0;
+        vec(q, n[4] == 'X' ? f->sf.X : f->sf.N);
+    } else if (strncmp(n, "light[", 6) == 0) {
+        return light(lang, st, n, q, why, wn);
     } else if (strncmp(n, "object[", 7) == 0) {
-        return object(st, n, q, why, wn);
+        return object(lang, st, n, q, why, wn);
     } else if (strncmp(n, "pixel[", 6) == 0) {
         int x, y;
         char close;
         if (sscanf(n + 6, "%d,%d%c", &x, &y, &close) != 3 || close != ']' || x < 0 || y < 0 ||
             x >= st->cam.d.Tx || y >= st->cam.d.Ty) {
-            snprintf(why, wn, "write pixel[X,Y] with a pixel of the %d×%d screen", st->cam.d.Tx,
+            snprintf(why, wn, rs_tr_in(lang, N_("write pixel[X,Y] with a pixel of the %d×%d screen")), st->cam.d.Tx,
                      st->cam.d.Ty);
             return 0;
         }
         if (!rs_stepper_written(st, x, y)) {
-            snprintf(why, wn, "pixel (%d, %d) is not written yet", x, y);
+            snprintf(why, wn, rs_tr_in(lang, N_("pixel (%d, %d) is not written yet")), x, y);
             return 0;
         }
         hex(q, st->image.px[(size_t)y * (size_t)st->image.w + (size_t)x]);
     } else {
-        snprintf(why, wn, "no value is called '%s' (see docs/lessons.md)", n);
+        snprintf(why, wn, rs_tr_in(lang, N_("no value is called '%s' (see docs/lessons.md)")), n);
         return 0;
     }
     return 1;
@@ -177,6 +269,7 @@ static int whole(const rs_lesson *l, const char *n, rs_quantity *q, char *why, s
 
 int rs_quantity_get(const rs_lesson *l, const char *name, rs_quantity *q, char *why, size_t n)
 {
+    const rs_lang lang = l->lang;
     memset(q, 0, sizeof *q);
     why[0] = '\0';
     if (whole(l, name, q, why, n))
@@ -195,7 +288,7 @@ int rs_quantity_get(const rs_lesson *l, const char *name, rs_quantity *q, char *
     const char *comp = b.dim == 3 ? "xyz" : b.dim == 0 && b.text[0] == '#' ? "rgb" : "";
     const char *at = c ? strchr(comp, c) : NULL;
     if (!at) {
-        snprintf(why, n, "'%s' has no component '%c'", base, c);
+        snprintf(why, n, rs_tr_in(lang, N_("'%s' has no component '%c'")), base, c);
         return 0;
     }
     why[0] = '\0';

@@ -26,6 +26,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "draw/i18n.h"
 #include "lesson/run.h"
 
 #define HOOK_EVERY 1000 /* instructions between two checks of the limits */
@@ -61,7 +62,7 @@ static void *capped_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
             where(l->L, NULL, at, sizeof at);
             l->abort = RS_ABORT_LIMIT;
             l->abort_placed = 1;
-            snprintf(l->abort_msg, sizeof l->abort_msg, "%sthe lesson used more than %u MB of memory",
+            snprintf(l->abort_msg, sizeof l->abort_msg, rs_tr_in(l->lang, N_("%sthe lesson used more than %u MB of memory")),
                      at, RS_LESSON_MEMORY >> 20);
             lua_sethook(l->L, lua_gethook(l->L), LUA_MASKCOUNT, 1);
         }
@@ -116,12 +117,14 @@ static void hook(lua_State *L, lua_Debug *ar)
         lua_Debug deep;
         l->instructions += HOOK_EVERY;
         if (lua_getstack(L, MAX_DEPTH, &deep))
-            snprintf(m, sizeof m, "runaway recursion (more than %d nested calls)", MAX_DEPTH);
+            snprintf(m, sizeof m, rs_tr_in(l->lang, N_("runaway recursion (more than %d nested calls)")),
+                     MAX_DEPTH);
         else if (l->instructions > RS_LESSON_INSTRUCTIONS)
-            snprintf(m, sizeof m, "the lesson ran too long (more than %lld instructions)",
+            snprintf(m, sizeof m, rs_tr_in(l->lang, N_("the lesson ran too long (more than %lld instructions)")),
                      RS_LESSON_INSTRUCTIONS);
         else if (rs_sandbox_now() - l->t0 > RS_LESSON_SECONDS)
-            snprintf(m, sizeof m, "the lesson ran too long (more than %g s)", RS_LESSON_SECONDS);
+            snprintf(m, sizeof m, rs_tr_in(l->lang, N_("the lesson ran too long (more than %g s)")),
+                     RS_LESSON_SECONDS);
         else
             return;
         arm(L, l, ar, RS_ABORT_LIMIT, m);
@@ -143,7 +146,8 @@ void rs_sandbox_check_time(lua_State *L, rs_lesson *l)
 {
     if (rs_sandbox_now() - l->t0 > RS_LESSON_SECONDS) {
         char m[120];
-        snprintf(m, sizeof m, "the lesson ran too long (more than %g s)", RS_LESSON_SECONDS);
+        snprintf(m, sizeof m, rs_tr_in(l->lang, N_("the lesson ran too long (more than %g s)")),
+                     RS_LESSON_SECONDS);
         rs_sandbox_abort(L, l, RS_ABORT_LIMIT, m);
     }
 }
@@ -152,7 +156,8 @@ void rs_sandbox_check_time(lua_State *L, rs_lesson *l)
 static int unknown_global(lua_State *L)
 {
     const char *name = lua_tostring(L, 2);
-    return luaL_error(L, "unknown name '%s' (the lesson API is listed in docs/lessons.md)",
+    const rs_lesson *l = *(rs_lesson **)lua_getextraspace(L);
+    return luaL_error(L, rs_tr_in(l->lang, N_("unknown name '%s' (the lesson API is listed in docs/lessons.md)")),
                       name ? name : "?");
 }
 

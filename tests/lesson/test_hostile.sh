@@ -6,10 +6,10 @@
 BIN=${RAYSTEP:-build/raystep}
 D=tests/lesson/hostile
 n=0
-refused() { # refused NAME EXPECTED-TEXT
+refused() { # refused NAME EXPECTED-TEXT [LANGUAGE]
   n=$((n + 1))
   f=$D/$1.lua
-  out=$(cd "$tmp" && timeout 2 "$OLDPWD/$BIN" lesson --check "$OLDPWD/$f" 2>&1 >/dev/null)
+  out=$(cd "$tmp" && timeout 2 "$OLDPWD/$BIN" --lang "${3:-en}" lesson --check "$OLDPWD/$f" 2>&1 >/dev/null)
   rc=$?
   first=$(echo "$out" | head -n 1)
   case "$first" in
@@ -17,7 +17,7 @@ refused() { # refused NAME EXPECTED-TEXT
     *) place=0 ;;
   esac
   if [ "$rc" -eq 2 ] && [ "$place" -eq 1 ] && [ -z "$(ls -A "$tmp")" ]; then
-    echo "ok $n - $1 refused: ${first#"$PWD/"}"
+    echo "ok $n - $1 refused${3:+ ($3)}: ${first#"$PWD/"}"
   else
     echo "not ok $n - $1: exit $rc (want 2; 124 is a time-out), message: $first (want FILE:LINE: ...$2...); files left: $(ls -A "$tmp")"
   fi
@@ -36,4 +36,11 @@ refused memory "the lesson used more than"
 refused big-string "the lesson used more than"
 refused scene-outside "is not a relative path to a .scene file"
 refused busy-debugger "the lesson ran too long"
-refused bytecode "attempt to load a binary chunk"
+refused bytecode "the file is compiled Lua (bytecode): a lesson is read as text only"
+# The runner's own messages in the lesson's language (Lua's parser keeps its English).
+refused unknown-call "nome desconhecido 'explode_the_scene'" pt
+refused endless-loop "a lição rodou por tempo demais" pt
+refused recursion "recursão descontrolada" pt
+refused memory "a lição usou mais de 16 MB de memória" pt
+refused scene-outside "não é um caminho relativo para um arquivo .scene" pt
+refused bytecode "o arquivo é Lua compilado (bytecode)" pt

@@ -6,6 +6,7 @@
  */
 #include <criterion/criterion.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "draw/theme.h"
@@ -137,4 +138,79 @@ Test(lesson, the_index_lists_paths_beside_it)
     cr_assert_geq(n, 8, "%s", e.msg);
     cr_expect_str_eq(paths[0], "lessons/01-virtual-screen.lua");
     cr_expect_eq(rs_lesson_index("tests/lesson/none", paths, 16, &e), -1);
+}
+
+Test(lesson, effects_and_the_light_seen_from_a_hit)
+{
+    rs_lesson *l = open_lesson("tests/lesson/fixtures/light.lua", RS_LANG_EN);
+    rs_error e;
+    cr_expect_eq(rs_lesson_run(l, NULL, NULL, &e), RS_OK, "%s", e.msg);
+    rs_lesson_close(l);
+}
+
+/* Runs a lesson made of the lecture-like ball scene and then `tail`; returns
+ * its error message (empty if it ran). */
+static void run_tail(const char *tail, rs_lang lang, char *msg, size_t n)
+{
+    char path[] = "/tmp/raystep-lesson-XXXXXX";
+    int fd = mkstemp(path);
+    cr_assert_geq(fd, 0);
+    FILE *f = fdopen(fd, "w");
+    fprintf(f, "scene_text [[\nobserver 0 0 5\ntarget 0 0 0\nangle 40\nscreen 21 21\n"
+               "sphere center 0 0 0 radius 1\n]]\n%s\n", tail);
+    fclose(f);
+    rs_lesson *l = open_lesson(path, lang);
+    rs_error e;
+    msg[0] = '\0';
+    if (rs_lesson_run(l, NULL, NULL, &e) != RS_OK)
+        snprintf(msg, n, "%s", strchr(e.msg, ':') ? strchr(e.msg, ':') + 1 : e.msg);
+    rs_lesson_close(l);
+    remove(path);
+}
+
+Test(lesson, bad_effects_are_refused_with_the_line)
+{
+    static const char *const cases[][2] = {
+        {"effects \"fong\"", "8: effects: unknown effect 'fong' (did you mean 'phong'?)"},
+        {"effects \"shadows\"",
+         "8: effects: 'shadows' needs 'lambert' or 'phong' (a flat colour has no light to block)"},
+        {"effects { \"lambert\", ambient = 2 }", "8: effects: ambient is a number in 0..1"},
+        {"effects \"reflection\"", "8: effects: expected DEPTH after 'reflection', found the end of the line"},
+        {"effects \"lambert\"\nrun_to_pixel(10, 10)\nexpect(\"light[0].N·L\", 1)",
+         "10: there is no light 0 (the scene has 0)"},
+        {"run_to_pixel(10, 10)\nexpect(\"hit.N\", {0, 0, 1})",
+         "9: hit and light values need effects that shade (effects lambert or phong)"},
+    };
+    char msg[600];
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        run_tail(cases[i][0], RS_LANG_EN, msg, sizeof msg);
+        cr_expect_str_eq(msg, cases[i][1], "%s", cases[i][0]);
+    }
+}
+
+/* The runner's own messages follow the lesson's language, numbers with its
+ * decimal comma; the lecture's names and the author's words stay as written. */
+Test(lesson, the_runners_messages_in_portuguese)
+{
+    rs_lesson *l = open_lesson("tests/lesson/fixtures/fails.lua", RS_LANG_PT);
+    rs_error e;
+    cr_assert_eq(rs_lesson_run(l, NULL, NULL, &e), RS_ERR_PARSE);
+    cr_expect_str_eq(e.msg, "tests/lesson/fixtures/fails.lua:4: esperado DXTV.x = 0,9487 ± 1e-4, obtido 0,9285");
+    rs_lesson_close(l);
+    static const char *const cases[][2] = {
+        {"expect(\"VV\", 3)", "8: esperado VV é um vetor, não um número"},
+        {"expect(\"Tx\", 22)", "8: esperado Tx = 22, obtido 21"},
+        {"explode()", "8: nome desconhecido 'explode' (a API das lições está em docs/lessons.md)"},
+        {"effects \"fong\"", "8: effects: efeito desconhecido 'fong' (você quis dizer 'phong'?)"},
+        {"expect(\"light[0].N·L\", 1)", "8: não há luz 0 (a cena tem 0)"},
+        {"predict { en = \"?\", answer = 0.5, actual = \"W\", tolerance = 1e-3 }",
+         "8: o gabarito diz W = 0,5 ± 1e-3, obtido 3,640"},
+    };
+    char msg[600];
+    rs_lang_set(RS_LANG_PT); /* as the hosts do: the core's errors are read in the current language */
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        run_tail(cases[i][0], RS_LANG_PT, msg, sizeof msg);
+        cr_expect_str_eq(msg, cases[i][1], "%s", cases[i][0]);
+    }
+    rs_lang_set(RS_LANG_EN);
 }
