@@ -83,7 +83,7 @@ static void flat_row(const frame *fr, int y)
     const rs_camera *c = fr->c;
     const int Tx = c->d.Tx, incremental = fr->row_start != NULL;
     uint32_t *px = fr->im->px + (size_t)y * (size_t)Tx;
-    vec3 V = incremental ? fr->row_start[y] : c->S;
+    vec3 V = incremental ? fr->row_start[y] : c->S, comp = {0, 0, 0};
     rs_hit hit;
     for (int x = 0; x < Tx; x++) {
         if (!incremental)
@@ -92,9 +92,9 @@ static void flat_row(const frame *fr, int y)
         const int k = rs_accel_nearest(fr->A, fr->s, c->d.Po, V, fr->f, &hit);
         px[x] = k >= 0 ? fr->packed[2 * k + rs_object_odd(&fr->s->objects[k], hit.point)]
                        : fr->background;
-        /* V = V + DXTF: one point to the right */
+        /* V = V + DXTF: one point to the right (Kahan-compensated under kahan) */
         if (incremental)
-            V = v3_add(V, c->DXTF);
+            V = rs_camera_step(c, V, &comp);
     }
 }
 
@@ -107,7 +107,7 @@ static void effects_row(const frame *fr, const rs_fx_ctx *t, int y)
     const real inv = 1 / (real)(N * N);
     const rs_media air = {0, {0}};
     uint32_t *px = fr->im->px + (size_t)y * (size_t)Tx;
-    vec3 V = incremental ? fr->row_start[y] : c->S;
+    vec3 V = incremental ? fr->row_start[y] : c->S, comp = {0, 0, 0};
     for (int x = 0; x < Tx; x++) {
         if (!incremental)
             V = rs_camera_ray(c, x, y);
@@ -120,7 +120,7 @@ static void effects_row(const frame *fr, const rs_fx_ctx *t, int y)
         sum = rs_rgb_scale(sum, inv);
         px[x] = fr->lit ? rs_accel_pack_linear(fr->A, sum) : rs_color_pack(sum);
         if (incremental)
-            V = v3_add(V, c->DXTF);
+            V = rs_camera_step(c, V, &comp);
     }
 }
 
@@ -148,20 +148,21 @@ static int work(void *arg)
     return 0;
 }
 
-/* V at the start of every row under incremental stepping: the printed loop's
- * own additions (Tx times V = V + DXTF, then its end-of-row code), in order. */
+/* V at the start of every row under the incremental steppings: the printed
+ * loop's own additions (Tx times V = V + DXTF, then its end-of-row code), in
+ * order, compensated as the stepping says. */
 static vec3 *row_starts(const rs_camera *c)
 {
     vec3 *r = malloc((size_t)c->d.Ty * sizeof *r);
     if (!r)
         return NULL;
-    vec3 start = c->S;
+    vec3 start = c->S, comp_row = {0, 0, 0};
     for (int y = 0; y < c->d.Ty; y++) {
         r[y] = start;
-        vec3 V = start;
+        vec3 V = start, comp = {0, 0, 0};
         for (int x = 0; x < c->d.Tx; x++)
-            V = v3_add(V, c->DXTF);
-        start = rs_camera_next_row(c, V, start);
+            V = rs_camera_step(c, V, &comp);
+        start = rs_camera_next_row_step(c, V, start, &comp_row);
     }
     return r;
 }
@@ -235,7 +236,7 @@ rs_status rs_render_with(const rs_scene *s, const rs_camera *c, rs_formula f, rs
     rs_status st = RS_ERR_NOMEM;
     vec3 *starts = NULL;
     uint32_t *packed = NULL;
-    if (c->reading.stepping == RS_STEPPING_INCREMENTAL && !(starts = row_starts(c)))
+    if (c->reading.stepping != RS_STEPPING_DIRECT && !(starts = row_starts(c)))
         goto out;
     fr.row_start = starts;
     if (rs_effects_flat(&s->effects)) {
