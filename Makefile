@@ -24,7 +24,7 @@ SCENE    ?= scenes/lecture.scene
 DEB_BUILD := pkg-config libsdl2-dev libcairo2-dev libpango1.0-dev liblua5.4-dev \
              libjansson-dev libcriterion-dev fonts-dejavu-core gettext
 DEB_TEST  := valgrind xvfb xauth poppler-utils librsvg2-bin imagemagick libxml2-utils \
-             desktop-file-utils appstream dpkg-dev povray python3 time
+             desktop-file-utils appstream dpkg-dev povray python3 time groff-base
 # Only for `make fuzz`: libFuzzer comes with clang.
 DEB_FUZZ  := clang-14 libclang-rt-14-dev
 PKGS      := sdl2 cairo pangocairo lua5.4 jansson
@@ -294,9 +294,11 @@ check-layers:
 
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1 \
+	  $(DESTDIR)$(PREFIX)/share/man/pt_BR/man1 \
 	  $(DESTDIR)$(PREFIX)/share/raystep/scenes $(DESTDIR)$(PREFIX)/share/raystep/lessons
 	install -m 755 $(BIN) $(DESTDIR)$(PREFIX)/bin/raystep
 	install -m 644 docs/raystep.1 $(DESTDIR)$(PREFIX)/share/man/man1/raystep.1
+	install -m 644 docs/raystep.pt_BR.1 $(DESTDIR)$(PREFIX)/share/man/pt_BR/man1/raystep.1
 	install -m 644 scenes/*.scene $(DESTDIR)$(PREFIX)/share/raystep/scenes/
 	install -m 644 lessons/*.lua lessons/index $(DESTDIR)$(PREFIX)/share/raystep/lessons/
 	for m in $(MO); do l=$${m#$(BUILD)/locale/}; l=$${l%%/*}; \
@@ -311,7 +313,8 @@ install: all
 	install -m 644 LICENSE $(DESTDIR)$(PREFIX)/share/doc/raystep/copyright
 
 uninstall:
-	rm -f $(DESTDIR)$(PREFIX)/bin/raystep $(DESTDIR)$(PREFIX)/share/man/man1/raystep.1
+	rm -f $(DESTDIR)$(PREFIX)/bin/raystep $(DESTDIR)$(PREFIX)/share/man/man1/raystep.1 \
+	  $(DESTDIR)$(PREFIX)/share/man/pt_BR/man1/raystep.1
 	rm -f $(DESTDIR)$(PREFIX)/share/applications/$(APP_ID).desktop \
 	  $(DESTDIR)$(PREFIX)/share/metainfo/$(APP_ID).metainfo.xml \
 	  $(DESTDIR)$(PREFIX)/share/icons/hicolor/scalable/apps/$(APP_ID).svg

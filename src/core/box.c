@@ -54,8 +54,8 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     vec3 lo = o->u.box.min, hi = o->u.box.max;
     if (tr) {
         tr->method = fm == RS_FORMULA_NAIVE
-                         ? "naive slabs: s = (min − Xp)/Xv, (max − Xp)/Xv per axis"
-                         : "stable slabs: per axis, Xv = 0 tested without dividing";
+                         ? N_("naive slabs: s = (min − Xp)/Xv, (max − Xp)/Xv per axis")
+                         : N_("stable slabs: per axis, Xv = 0 tested without dividing");
         tr->substituted = "{s_near} ≤ s ≤ {s_far}";
         rs_trace_vector(tr, "P", P);
         rs_trace_vector(tr, "V", V);

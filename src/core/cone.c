@@ -131,10 +131,10 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     real a = q[0], b = q[1], c = q[2];
     if (tr) {
         tr->method = fm == RS_FORMULA_NAIVE
-                         ? "naive quadratic for the side, (−b ± √Δ)/2a, Δ = b² − 4ac; cap as a plane"
-                         : "stable quadratic for the side: origin moved near the apex when far "
+                         ? N_("naive quadratic for the side, (−b ± √Δ)/2a, Δ = b² − 4ac; cap as a plane")
+                         : N_("stable quadratic for the side: origin moved near the apex when far "
                            "(s = t + s0), compensated coefficients and Δ, s = q/a and c/q; "
-                           "cap as a plane";
+                           "cap as a plane");
         tr->substituted = fm == RS_FORMULA_NAIVE ? "{a}·s² + {b}·s + {c} = 0"
                                                  : "{a}·t² + {b}·t + {c} = 0,  s = t + {s0}";
         rs_trace_vector(tr, "P", P);

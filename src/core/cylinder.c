@@ -78,9 +78,9 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     }
     if (tr) {
         tr->method = fm == RS_FORMULA_NAIVE
-                         ? "naive quadratic for the side, (−b ± √Δ)/2a; caps as planes"
-                         : "stable quadratic for the side, compensated b and c, "
-                           "Δ = 4a·(r² − |l|²), s = q/a and c/q; caps as planes";
+                         ? N_("naive quadratic for the side, (−b ± √Δ)/2a; caps as planes")
+                         : N_("stable quadratic for the side, compensated b and c, "
+                           "Δ = 4a·(r² − |l|²), s = q/a and c/q; caps as planes");
         tr->substituted = "{a}·s² + {b}·s + {c} = 0";
         rs_trace_vector(tr, "P", P);
         rs_trace_vector(tr, "V", V);

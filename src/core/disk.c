@@ -50,8 +50,8 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     real a = v3_dot(N, V), b;
     if (tr) {
         tr->method = fm == RS_FORMULA_NAIVE
-                         ? "naive linear: N·X + d = 0, s = −(N·P + d)/(N·V), then |X − C|² ≤ r²"
-                         : "stable linear: s = −N·(P − C)/(N·V), then |X − C|² ≤ r²";
+                         ? N_("naive linear: N·X + d = 0, s = −(N·P + d)/(N·V), then |X − C|² ≤ r²")
+                         : N_("stable linear: s = −N·(P − C)/(N·V), then |X − C|² ≤ r²");
         tr->substituted = "{a}·s + {b} = 0";
         rs_trace_vector(tr, "P", P);
         rs_trace_vector(tr, "V", V);

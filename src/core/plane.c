@@ -41,8 +41,8 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     vec3 Q = o->u.plane.point, N = o->u.plane.normal;
     real a = v3_dot(N, V), b;
     if (tr) {
-        tr->method = fm == RS_FORMULA_NAIVE ? "naive linear: N·X + d = 0, s = −(N·P + d)/(N·V)"
-                                            : "stable linear: s = −N·(P − Q)/(N·V)";
+        tr->method = fm == RS_FORMULA_NAIVE ? N_("naive linear: N·X + d = 0, s = −(N·P + d)/(N·V)")
+                                            : N_("stable linear: s = −N·(P − Q)/(N·V)");
         tr->substituted = "{a}·s + {b} = 0";
         rs_trace_vector(tr, "P", P);
         rs_trace_vector(tr, "V", V);

@@ -69,9 +69,9 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     }
     if (tr) {
         tr->method = fm == RS_FORMULA_NAIVE
-                         ? "naive quadratic: s = (−b ± √Δ)/2a, Δ = b² − 4ac"
-                         : "stable quadratic: b, c by compensated dot products, "
-                           "Δ = 4a·(r² − |l|²), q = −(b + sign(b)·√Δ)/2, s = q/a and c/q";
+                         ? N_("naive quadratic: s = (−b ± √Δ)/2a, Δ = b² − 4ac")
+                         : N_("stable quadratic: b, c by compensated dot products, "
+                           "Δ = 4a·(r² − |l|²), q = −(b + sign(b)·√Δ)/2, s = q/a and c/q");
         tr->substituted = "{a}·s² + {b}·s + {c} = 0";
         rs_trace_vector(tr, "P", P);
         rs_trace_vector(tr, "V", V);

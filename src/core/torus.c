@@ -134,10 +134,10 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     real al = v3_dot(V, V);
     if (tr) {
         tr->method = fm == RS_FORMULA_NAIVE
-                         ? "naive quartic: coefficients from P, Ferrari's closed form"
-                         : "stable quartic: origin moved to the point nearest C (s = t + s0), "
+                         ? N_("naive quartic: coefficients from P, Ferrari's closed form")
+                         : N_("stable quartic: origin moved to the point nearest C (s = t + s0), "
                            "roots isolated between critical points, Newton–bisection, "
-                           "Newton polish on the torus equation";
+                           "Newton polish on the torus equation");
         tr->substituted = fm == RS_FORMULA_NAIVE
                               ? "{a}·s⁴ + {b}·s³ + {c}·s² + {d}·s + {e} = 0"
                               : "{a}·t⁴ + {b}·t³ + {c}·t² + {d}·t + {e} = 0,  s = t + {s0}";

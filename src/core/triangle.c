@@ -140,8 +140,8 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     vec3 A = o->u.triangle.a, B = o->u.triangle.b, C = o->u.triangle.c;
     if (tr) {
         tr->method = fm == RS_FORMULA_NAIVE
-                         ? "naive: Möller–Trumbore (Cramer's rule)"
-                         : "stable: watertight shear-and-scale test (Woop, Benthin, Wald 2013)";
+                         ? N_("naive: Möller–Trumbore (Cramer's rule)")
+                         : N_("stable: watertight shear-and-scale test (Woop, Benthin, Wald 2013)");
         tr->substituted = "P + {s}·V = {w}·A + {u}·B + {v}·C";
         rs_trace_vector(tr, "P", P);
         rs_trace_vector(tr, "V", V);

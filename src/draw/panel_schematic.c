@@ -30,6 +30,7 @@ typedef struct pt {
 
 /* What one frame of the schematic needs, worked out once. */
 typedef struct fig {
+    const rs_view *v;
     const rs_stepper *st;
     const rs_camera *c;
     const rs_theme *t;
@@ -176,6 +177,22 @@ static void label(cairo_t *cr, fig *f, pt q, pt from, rs_role role, const char *
         if (strncmp(markup, prios[i].name, strlen(prios[i].name)) == 0)
             l->prio = prios[i].prio;
     snprintf(l->markup, sizeof l->markup, "%s", markup);
+}
+
+/* A legend beside a symbol: the lecture's name for what it shows, "Vetor de
+ * Visão (VV)", a little smaller. It is placed after every symbol (priority 3),
+ * so that in a crowded view a legend gives way and the symbols stay. */
+static void legend(cairo_t *cr, fig *f, pt q, pt from, rs_role role, const char *text,
+                   const char *names)
+{
+    char m[96];
+    snprintf(m, sizeof m, "%s (<b>%s</b>)", text, names);
+    const int n = f->nlab;
+    label(cr, f, q, from, role, m);
+    if (f->nlab > n) {
+        f->lab[n].prio = 3;
+        f->lab[n].size = 0.85;
+    }
 }
 
 /* 1 if boxes a and b (x, y, w, h) overlap. */
@@ -696,8 +713,8 @@ static double magnify(double len, double want)
 /* A vector d drawn from scene point from, magnified to be visible, labelled
  * with its name and the magnification. The factor is chosen from d's true
  * length, not its projection, so a vector seen end-on stays short rather than
- * being stretched a billion times. */
-static void vector_at(cairo_t *cr, fig *f, vec3 from, vec3 d, rs_role role, const char *nm)
+ * being stretched a billion times. Returns its tip, in the panel. */
+static pt vector_at(cairo_t *cr, fig *f, vec3 from, vec3 d, rs_role role, const char *nm)
 {
     pt a = at(f, from), b;
     double k = magnify((double)v3_len(d) * f->p.scale, f->em * 2.6);
@@ -710,6 +727,7 @@ static void vector_at(cairo_t *cr, fig *f, vec3 from, vec3 d, rs_role role, cons
     else
         snprintf(m, sizeof m, "<b>%s</b>", nm);
     label(cr, f, b, a, role, m);
+    return b;
 }
 
 /* How a secondary ray is drawn: by dashes and a label, never by colour
@@ -740,8 +758,9 @@ static void draw_secondary(cairo_t *cr, fig *f)
             pt q = at(f, s->lights[j].position);
             rs_theme_rgb(cr, f->t->fg);
             dot(cr, q, f->em * 0.3);
-            char m[48];
-            snprintf(m, sizeof m, "<b>light %d</b>", j);
+            char n[40], m[48];
+            snprintf(n, sizeof n, RS_TR(f->v, "light %d"), j);
+            snprintf(m, sizeof m, "<b>%s</b>", n);
             label(cr, f, q, (pt){q.x, q.y + f->em}, RS_ROLE_OBJECT, m);
         }
     for (int i = 0; i < st->nsec && i < RS_SECONDARY_MAX; i++) {
@@ -781,6 +800,7 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
 {
     static fig f; /* large; drawing is single-threaded per process */
     memset(&f, 0, sizeof f);
+    f.v = v;
     f.t = rs_theme_highlight(rs_theme_get(v->theme), v->highlight, &f.emphasis);
     f.in = rs_panel_frame(cr, r, v, RS_TR(v, "Observer, virtual screen and objects"));
     if (!rs_schematic_proj(v, r, &f.p))
@@ -898,8 +918,9 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
             label(cr, &f, px, pn, RS_ROLE_CURRENT, pr.chosen ? "<b>X</b>" : "<b>X</b>?");
         }
         /* DXTF and DYTF where V meets the screen. */
-        vector_at(cr, &f, v3_add(Po, V), c->DXTF, RS_ROLE_DXTF, "DXTF");
+        const pt tip = vector_at(cr, &f, v3_add(Po, V), c->DXTF, RS_ROLE_DXTF, "DXTF");
         vector_at(cr, &f, v3_add(Po, V), c->DYTF, RS_ROLE_DYTF, "DYTF");
+        legend(cr, &f, tip, ps, RS_ROLE_DXTF, RS_TR(v, "displacement vectors"), "DXTF, DYTF");
         pt mid = {(po.x + ps.x) / 2, (po.y + ps.y) / 2};
         label(cr, &f, mid, (pt){mid.x - (ps.y - po.y), mid.y + (ps.x - po.x)}, RS_ROLE_CURRENT, "<b>V</b>");
     }
@@ -920,6 +941,11 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     label(cr, &f, p1, po, RS_ROLE_CORNER, "<b>VV1</b>");
     label(cr, &f, p0, po, RS_ROLE_CORNER, "<b>VV0</b>");
     label(cr, &f, at(&f, v3_add(Po, up)), po, RS_ROLE_UP, "<b>UP</b>");
+    /* the lecture's own names beside the symbols (OBS and ALVO are its words for Po and Pa) */
+    legend(cr, &f, vv_mid, (pt){vv_mid.x, vv_mid.y + 1}, RS_ROLE_VV, RS_TR(v, "view vector"), "VV");
+    legend(cr, &f, p0, po, RS_ROLE_CORNER, RS_TR(v, "initial vector"), "VV0");
+    legend(cr, &f, po, at(&f, v3_add(Po, v3_scale(c->VV, (real)0.3))), RS_ROLE_OBJECT, "OBS", "Po");
+    legend(cr, &f, pa, (pt){pa.x + f.em, pa.y + f.em}, RS_ROLE_OBJECT, "ALVO", "Pa");
     const int placed = place_labels(cr, &f, out, max);
     cairo_restore(cr);
     return placed;

@@ -17,6 +17,7 @@
 #include <string.h>
 
 #include "commands.h"
+#include "draw/i18n.h"
 #include "core/stepper.h"
 #include "core/trace.h"
 #include "core/options.h"
@@ -294,7 +295,63 @@ static void put_padded(const char *s, int width)
     printf("%s%*s", s, cols < width ? width - cols : 0, "");
 }
 
-/* One line of a table: "  NAME  = FORMULA  = value". */
+/* ---- numbers in the reader's language ---------------------------------------
+ * The readable form writes numbers as the window does: in Portuguese with the
+ * decimal comma and "; " between a vector's components, (−2,59; −2,486; −10,47).
+ * The JSON keeps plain ASCII numbers in every language. */
+
+typedef struct numtext {
+    char s[48];
+} numtext;
+
+static numtext num_g(double v, int digits)
+{
+    numtext t;
+    snprintf(t.s, sizeof t.s, "%.*g", digits, v + 0.0);
+    rs_lang_localize_number(rs_lang_current(), t.s, sizeof t.s);
+    return t;
+}
+
+static numtext num(real v) { return num_g(shown(v), TEXT_DIGITS); }
+
+typedef struct vectext {
+    char s[160];
+} vectext;
+
+static vectext vec_g(vec3 v, int digits)
+{
+    vectext t;
+    const char *sep = rs_lang_list_sep(rs_lang_current());
+    snprintf(t.s, sizeof t.s, "(%s%s%s%s%s)", num_g(shown(v.x), digits).s, sep,
+             num_g(shown(v.y), digits).s, sep, num_g(shown(v.z), digits).s);
+    return t;
+}
+
+static vectext vec(vec3 v) { return vec_g(v, TEXT_DIGITS); }
+
+/* The decimal points of the numbers in a text (an expanded equation) in the
+ * reader's language: a point between two digits. */
+static void localize_text(char *s, size_t n)
+{
+    const char *d = rs_lang_decimal(rs_lang_current());
+    if (strcmp(d, ".") == 0)
+        return;
+    for (char *p = s; *p; p++)
+        if (*p == '.' && p > s && p[-1] >= '0' && p[-1] <= '9' && p[1] >= '0' && p[1] <= '9') {
+            char num[64];
+            snprintf(num, sizeof num, "0.%c", p[1]);
+            rs_lang_localize_number(rs_lang_current(), num, sizeof num);
+            const size_t dl = strlen(num) - 2, tail = strlen(p + 1);
+            if ((size_t)(p - s) + dl + tail + 1 > n)
+                return;
+            memmove(p + dl, p + 1, tail + 1);
+            memcpy(p, num + 1, dl);
+            p += dl - 1;
+        }
+}
+
+/* One line of a table: "  NAME  = FORMULA  = value". The formula is the
+ * lecture's (not translated) or a description (translated by the caller). */
 static void put_name(const char *name, const char *formula)
 {
     printf("  ");
@@ -307,35 +364,42 @@ static void put_name(const char *name, const char *formula)
 static void put_vec(const char *name, const char *formula, vec3 v)
 {
     put_name(name, formula);
-    printf("(%.*g, %.*g, %.*g)\n", TEXT_DIGITS, shown(v.x), TEXT_DIGITS, shown(v.y),
-           TEXT_DIGITS, shown(v.z));
+    printf("%s\n", vec(v).s);
 }
 
 static void put_num(const char *name, const char *formula, real v)
 {
     put_name(name, formula);
-    printf("%.*g\n", TEXT_DIGITS, shown(v));
+    printf("%s\n", num(v).s);
+}
+
+/* "  LABEL        ": a record's label, translated, in 13 columns. */
+static void put_label(const char *label)
+{
+    printf("  ");
+    put_padded(label[0] ? _(label) : "", 12);
+    printf(" ");
 }
 
 static void text_camera(const rs_camera *c)
 {
     const unsigned slips = c->reading.errata;
-    printf("\nThe lecture's data\n");
-    put_vec("Po", "observer", c->d.Po);
-    put_vec("Pa", "target", c->d.Pa);
-    put_num("alpha", "viewing angle, degrees", c->d.alpha);
-    put_name("Tx×Ty", "physical screen, pixels");
+    printf("\n%s\n", _("The lecture's data"));
+    put_vec("Po", _("observer"), c->d.Po);
+    put_vec("Pa", _("target"), c->d.Pa);
+    put_num("alpha", _("viewing angle, degrees"), c->d.alpha);
+    put_name("Tx×Ty", _("physical screen, pixels"));
     printf("%d × %d\n", c->d.Tx, c->d.Ty);
-    put_vec("UP", "up", c->d.UP);
+    put_vec("UP", _("up"), c->d.UP);
 
-    printf("\nThe camera\n");
+    printf("\n%s\n", _("The camera"));
     put_vec("VV", "Pa − Po", c->VV);
     put_vec("DXTV", "VV × UP / |VV × UP|", c->DXTV);
     put_vec("DYTV",
             slips & RS_SLIP_UPSIDE_DOWN ? "DXTV × VV / |DXTV × VV|" : "VV × DXTV / |VV × DXTV|",
             c->DYTV);
     put_num("W", "2·|VV|·tan(alpha/2)", c->W);
-    put_num("H", slips & RS_SLIP_SQUARE_SCREEN ? "W (width = height)" : "W·Ty/Tx", c->H);
+    put_num("H", slips & RS_SLIP_SQUARE_SCREEN ? _("W (width = height)") : "W·Ty/Tx", c->H);
     put_num("RX", "W / Tx", c->RX);
     put_num("RY", "H / Ty", c->RY);
     put_vec("DXTF", "DXTV·RX", c->DXTF);
@@ -348,11 +412,11 @@ static void text_camera(const rs_camera *c)
 static const char *ray_formula(const rs_reading *r)
 {
     if (r->stepping == RS_STEPPING_INCREMENTAL)
-        return "V + DXTF, along row y";
+        return _("V + DXTF, along row y");
     if (r->stepping == RS_STEPPING_KAHAN)
-        return "V + DXTF, Kahan-compensated, along row y";
+        return _("V + DXTF, Kahan-compensated, along row y");
     if (r->errata & RS_SLIP_ROW_RESET)
-        return "the printed loop's V(x, y)";
+        return _("the printed loop's V(x, y)");
     if (r->errata & RS_SLIP_CORNER_RAYS)
         return "VV0 + x·DXTF + y·DYTF";
     return "VV0 + (x+½)·DXTF + (y+½)·DYTF";
@@ -383,40 +447,43 @@ static void board_minus(const char *in, char *out, size_t n)
 static void text_record(const rs_trace_object *t)
 {
     char eq[4096], shown_eq[4096 + 1024];
-    printf("\nObject %d: %s (%s)\n", t->object, t->kind ? t->kind : "?",
-           t->method ? t->method : "?");
-    printf("  equation     %s\n", t->equation ? t->equation : "");
+    printf("\n");
+    printf(_("Object %d: %s (%s)"), t->object, t->kind ? _(t->kind) : "?",
+           t->method ? _(t->method) : "?");
+    printf("\n");
+    put_label(N_("equation"));
+    printf("%s\n", t->equation ? t->equation : "");
     rs_trace_expand(t, t->substituted, TEXT_DIGITS, eq, sizeof eq);
     board_minus(eq, shown_eq, sizeof shown_eq);
-    printf("  substituted  %s\n", shown_eq);
+    localize_text(shown_eq, sizeof shown_eq);
+    put_label(N_("substituted"));
+    printf("%s\n", shown_eq);
     for (int i = 0; i < t->nterms; i++) {
         const rs_term *m = &t->terms[i];
-        printf("  %-12s ", i == 0 ? "terms" : "");
+        put_label(i == 0 ? N_("terms") : "");
         if (m->dim == 3)
-            printf("%s = (%.*g, %.*g, %.*g)\n", m->name, TEXT_DIGITS, shown(m->v[0]),
-                   TEXT_DIGITS, shown(m->v[1]), TEXT_DIGITS, shown(m->v[2]));
+            printf("%s = %s\n", m->name, vec(v3(m->v[0], m->v[1], m->v[2])).s);
         else
-            printf("%s = %.*g\n", m->name, TEXT_DIGITS, shown(m->v[0]));
+            printf("%s = %s\n", m->name, num(m->v[0]).s);
     }
-    printf("  roots        ");
+    put_label(N_("roots"));
     if (t->nroots == 0)
-        printf("none");
+        printf("%s", _("none"));
     for (int i = 0; i < t->nroots; i++)
-        printf("%ss = %.*g", i ? ", " : "", TEXT_DIGITS, shown(t->roots[i]));
+        printf("%ss = %s", i ? rs_lang_list_sep(rs_lang_current()) : "", num(t->roots[i]).s);
     printf("\n");
+    put_label(N_("chosen"));
     if (t->chosen >= 0)
-        printf("  chosen       s = %.*g", TEXT_DIGITS, shown(t->roots[t->chosen]));
+        printf("s = %s", num(t->roots[t->chosen]).s);
     else
-        printf("  chosen       none");
-    printf("%s%s\n", t->why && t->why[0] ? ": " : "", t->why ? t->why : "");
+        printf("%s", _("none"));
+    printf("%s%s\n", t->why && t->why[0] ? ": " : "", t->why && t->why[0] ? _(t->why) : "");
+    put_label(N_("hit"));
     if (t->hit)
-        printf("  hit          s = %.*g, P + s·V = (%.*g, %.*g, %.*g), normal (%.*g, %.*g, %.*g)\n",
-               TEXT_DIGITS, shown(t->s), TEXT_DIGITS, shown(t->point.x), TEXT_DIGITS,
-               shown(t->point.y), TEXT_DIGITS, shown(t->point.z), TEXT_DIGITS,
-               shown(t->normal.x), TEXT_DIGITS, shown(t->normal.y), TEXT_DIGITS,
-               shown(t->normal.z));
+        printf(_("s = %s, P + s·V = %s, normal %s\n"), num(t->s).s, vec(t->point).s,
+               vec(t->normal).s);
     else
-        printf("  hit          no\n");
+        printf("%s\n", _("no"));
 }
 
 static int emit_text(const pixel_run *p)
@@ -425,50 +492,59 @@ static int emit_text(const pixel_run *p)
     const rs_camera *c = &st->cam;
     char slips[128];
     rs_errata_format(c->reading.errata, slips, sizeof slips);
-    printf("Pixel (x, y) = (%d, %d) of %s\n", p->x, p->y, p->scene);
-    printf("Reading: errata %s; stepping %s; formula %s\n", slips,
+    printf(_("Pixel (x, y) = (%d, %d) of %s\n"), p->x, p->y, p->scene);
+    printf(_("Reading: errata %s; stepping %s; formula %s\n"), slips,
            rs_stepping_name(c->reading.stepping),
            rs_formula_name(st->formula));
     text_camera(c);
 
-    printf("\nThe ray  P + s·V\n");
+    printf("\n%s  P + s·V\n", _("The ray"));
     put_vec("P", "Po", c->d.Po);
     put_vec("V", ray_formula(&c->reading), st->V);
 
     for (int k = 0; k < st->scene->nobjects; k++)
         text_record(&st->trace[k]);
 
-    printf("\nResult\n");
+    printf("\n%s\n", _("Result"));
     if (st->winner >= 0) {
         const rs_trace_object *w = &st->trace[st->winner];
-        printf("  nearest      object %d (%s), s = %.*g\n", st->winner, w->kind ? w->kind : "?",
-               TEXT_DIGITS, shown(w->s));
-        printf("  point        (%.*g, %.*g, %.*g)\n", TEXT_DIGITS, shown(w->point.x),
-               TEXT_DIGITS, shown(w->point.y), TEXT_DIGITS, shown(w->point.z));
-        printf("  normal       (%.*g, %.*g, %.*g)\n", TEXT_DIGITS, shown(w->normal.x),
-               TEXT_DIGITS, shown(w->normal.y), TEXT_DIGITS, shown(w->normal.z));
+        put_label(N_("nearest"));
+        printf(_("object %d (%s), s = %s\n"), st->winner, w->kind ? _(w->kind) : "?",
+               num(w->s).s);
+        put_label(N_("point"));
+        printf("%s\n", vec(w->point).s);
+        put_label(N_("normal"));
+        printf("%s\n", vec(w->normal).s);
     } else {
-        printf("  nearest      none: the background\n");
+        put_label(N_("nearest"));
+        printf("%s\n", _("none: the background"));
     }
     const unsigned cor = (unsigned)st->color;
-    printf("  cor          #%06x = (%u, %u, %u)\n", cor, cor >> 16 & 255, cor >> 8 & 255,
-           cor & 255);
-    printf("  rays         %llu primary, %llu shadow, %llu reflection, %llu refraction\n",
-           p->rays.primary, p->rays.shadow, p->rays.reflection, p->rays.refraction);
+    put_label("cor");
+    printf("#%06x = (%u%s%u%s%u)\n", cor, cor >> 16 & 255, rs_lang_list_sep(rs_lang_current()),
+           cor >> 8 & 255, rs_lang_list_sep(rs_lang_current()), cor & 255);
+    put_label(N_("rays"));
+    printf(_("%llu primary, %llu shadow, %llu reflection, %llu refraction\n"), p->rays.primary,
+           p->rays.shadow, p->rays.reflection, p->rays.refraction);
     /* each secondary ray, indented by its depth */
     for (int i = 0; i < st->nsec && i < RS_SECONDARY_MAX; i++) {
         const rs_secondary *r = &st->sec[i];
-        printf("  %*s%-10s from object %d, direction (%.6g, %.6g, %.6g)", 2 * r->depth, "",
-               rs_ray_kind_name(r->kind), r->from, shown(r->dir.x), shown(r->dir.y), shown(r->dir.z));
+        printf("  %*s", 2 * r->depth, "");
+        put_padded(_(rs_ray_kind_name(r->kind)), 10);
+        printf(_(" from object %d, direction %s"), r->from, vec_g(r->dir, 6).s);
         if (r->kind == RS_RAY_SHADOW)
-            printf(" to light %d: %s", r->light, r->hit >= 0 ? "blocked" : "lit");
+            printf(_(" to light %d: %s"), r->light, r->hit >= 0 ? _("blocked") : _("lit"));
         else if (r->hit >= 0)
-            printf(": hits object %d at s = %.6g", r->hit, shown(r->s));
+            printf(_(": hits object %d at s = %s"), r->hit, num_g(shown(r->s), 6).s);
         else
-            printf(": misses");
-        if (r->kind == RS_RAY_REFRACTION)
-            printf(r->tir ? " (total internal reflection, n1 = %.4g, n2 = %.4g)" : " (n1 = %.4g, n2 = %.4g)",
-                   shown(r->n1), shown(r->n2));
+            printf("%s", _(": misses"));
+        if (r->kind == RS_RAY_REFRACTION) {
+            if (r->tir)
+                printf(_(" (total internal reflection, n1 = %s, n2 = %s)"), num_g(shown(r->n1), 4).s,
+                       num_g(shown(r->n2), 4).s);
+            else
+                printf(" (n1 = %s, n2 = %s)", num_g(shown(r->n1), 4).s, num_g(shown(r->n2), 4).s);
+        }
         putchar('\n');
     }
     return fflush(stdout) == 0;

@@ -214,3 +214,37 @@ Test(schematic, a_hit_out_of_view_is_marked)
     rs_stepper_free(&st);
     rs_scene_free(&scene);
 }
+
+/* The lecture's names beside its symbols, in the view's language, placed by
+ * the same layout (labels_fit checks that no label leaves the panel or meets
+ * another, legends included). Pixel (159, 120), seen from the side in a large
+ * panel: room for every legend. */
+Test(schematic, legends_name_the_lectures_vectors)
+{
+    rs_label_box b[RS_SCHEMATIC_MAX_LABELS];
+    static const char *const want[][2] = {
+        {"view vector (<b>VV</b>)", "Vetor de Visão (<b>VV</b>)"},
+        {"displacement vectors (<b>DXTF, DYTF</b>)", "vetores-deslocamento (<b>DXTF, DYTF</b>)"},
+        {"initial vector (<b>VV0</b>)", "Vetor Inicial (<b>VV0</b>)"},
+        {"OBS (<b>Po</b>)", "OBS (<b>Po</b>)"},
+        {"ALVO (<b>Pa</b>)", "ALVO (<b>Pa</b>)"},
+    };
+    rs_stepper_seek(&f.st, rs_stepper_pixel_end(&f.st, 8, 6));
+    for (int lang = 0; lang < 2; lang++) {
+        f.view.lang = lang ? RS_LANG_PT : RS_LANG_EN;
+        rs_view_preset(&f.view, RS_PRESET_SIDE);
+        cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1600, 1000);
+        cairo_t *cr = cairo_create(sf);
+        const int n = rs_schematic_labels(cr, (rs_rect){0, 0, 1600, 1000}, &f.view, b, RS_SCHEMATIC_MAX_LABELS);
+        cairo_destroy(cr);
+        cairo_surface_destroy(sf);
+        for (size_t k = 0; k < sizeof want / sizeof want[0]; k++) {
+            int found = 0;
+            /* a box keeps the first sizeof text − 1 bytes of its label */
+            const size_t len = strlen(want[k][lang]), keep = sizeof b[0].text - 1;
+            for (int i = 0; i < n; i++)
+                found |= strncmp(b[i].text, want[k][lang], len < keep ? len + 1 : keep) == 0;
+            cr_expect(found, "the legend %s is not in the schematic", want[k][lang]);
+        }
+    }
+}

@@ -829,6 +829,50 @@ Test(cli, trace_text_names_the_lecture)
     run_free(&r);
 }
 
+/* The readable trace in Portuguese, chosen by --lang or by LANG: the labels
+ * translated, numbers with the decimal comma and "; " between components, the
+ * lecture's names and formulas as they are; the JSON the same in every language. */
+Test(cli, trace_text_in_portuguese)
+{
+    const char *scene = "scenes/lecture-16x12.scene";
+    unsetenv("LANGUAGE");
+    unsetenv("LC_ALL");
+    unsetenv("LC_MESSAGES");
+    setenv("LANG", "pt_BR.UTF-8", 1);
+    run_result r = run("trace", scene, "--pixel", "8,6", NULL);
+    cr_assert_eq(r.status, 0, "%s", r.err);
+    static const char *const pt[] = {
+        "Pixel (x, y) = (8, 6) de scenes/lecture-16x12.scene",
+        "Os dados da aula",
+        "  Po    = observador                       = (4; 3; 10)",
+        /* DXTV = (10, 0, −4)/√116, hand-worked in test_camera.c */
+        "  DXTV  = VV × UP / |VV × UP|              = (0,928477; 0; -0,371391)",
+        "Objeto 1: esfera (quadrática estável",
+        "  substituída  120,312·s² − 240·s + 119 = 0",
+        "  raízes       s = 0,921765; s = 1,07304",
+        "  escolhida    s = 0,921765: raiz mais próxima com s > 0",
+        "  mais próximo objeto 1 (esfera); s = 0,921765",
+        "  raios        1 primários, 0 de sombra, 0 de reflexão, 0 de refração",
+    };
+    for (size_t i = 0; i < sizeof pt / sizeof pt[0]; i++)
+        cr_expect_not_null(strstr(r.out, pt[i]), "the Portuguese trace lacks '%s':\n%s", pt[i], r.out);
+    static const char *const english[] = {"The lecture's data", "observer", "roots", "nearest",
+                                          "primary", "0.928477"};
+    for (size_t i = 0; i < sizeof english / sizeof english[0]; i++)
+        cr_expect_null(strstr(r.out, english[i]), "English '%s' in the Portuguese trace", english[i]);
+    run_result j = run("trace", scene, "--pixel", "8,6", "--json", NULL);
+    unsetenv("LANG");
+    run_result e = run("--lang", "en", "trace", scene, "--pixel", "8,6", "--json", NULL);
+    run_result p = run("--lang", "pt", "trace", scene, "--pixel", "8,6", NULL);
+    cr_expect_eq(j.status, 0);
+    cr_expect_str_eq(j.out, e.out, "the JSON does not depend on the language");
+    cr_expect_str_eq(p.out, r.out, "--lang pt and LANG=pt_BR.UTF-8 give the same trace");
+    run_free(&r);
+    run_free(&j);
+    run_free(&e);
+    run_free(&p);
+}
+
 Test(cli, help_and_version)
 {
     run_result a = run("--help", NULL), b = run("-h", NULL), c = run("help", NULL);

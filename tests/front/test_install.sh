@@ -25,7 +25,8 @@ done
 
 install_it() { make -s --no-print-directory install DESTDIR="$DEST" PREFIX=/usr/local BUILD="${BUILD:-build}"; }
 has_files() { # the files a desktop installs, under the prefix $1
-  for f in bin/raystep share/man/man1/raystep.1 share/raystep/scenes/lecture.scene \
+  for f in bin/raystep share/man/man1/raystep.1 share/man/pt_BR/man1/raystep.1 \
+           share/raystep/scenes/lecture.scene \
            share/raystep/scenes/lecture-16x12.scene share/applications/$ID.desktop \
            share/metainfo/$ID.metainfo.xml share/icons/hicolor/scalable/apps/$ID.svg \
            share/locale/pt_BR/LC_MESSAGES/raystep.mo share/doc/raystep/copyright; do
