@@ -355,7 +355,7 @@ int rs_presenter_main(int argc, char **argv)
         return 2;
     presenter *p = calloc(1, sizeof *p);
     if (!p) {
-        fprintf(stderr, _("raystep: out of memory\n"));
+        fputs(_("raystep: out of memory\n"), stderr);
         return 1;
     }
     p->lang = rs_lang_current();
