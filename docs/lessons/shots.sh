@@ -17,4 +17,5 @@ shot 06-scan-loop next,next,next
 shot 07-sphere next
 shot 08-planes-objects next,next
 shot 09-light next,next,next,next,next
+shot 10-accuracy next,next
 shot 07-sphere next pt

@@ -16,6 +16,7 @@
 
 #include "app/presenter.h"
 #include "commands.h"
+#include "core/precision.h"
 #include "draw/i18n.h"
 #include "lesson/lesson.h"
 
@@ -49,8 +50,37 @@ static int check(int argc, char **argv)
     return bad ? RS_EXIT_INPUT : RS_EXIT_OK;
 }
 
+/* `--precision P` has already chosen the build this runs in (src/one/main.c):
+ * it is taken out of the lesson's own arguments here, and a P that names no
+ * precision is refused. Returns 0 after reporting a bad one. */
+static int drop_precision(int *argc, char **argv)
+{
+    int n = 0;
+    for (int i = 0; i < *argc; i++) {
+        const char *a = argv[i], *v;
+        if (strcmp(a, "--precision") == 0 && i + 1 < *argc)
+            v = argv[++i];
+        else if (strncmp(a, "--precision=", 12) == 0)
+            v = a + 12;
+        else if (strcmp(a, "--precision") == 0)
+            v = "";
+        else {
+            argv[n++] = argv[i];
+            continue;
+        }
+        if (rs_precision_lookup(v) < 0) {
+            rs_report("--precision: '%s' is not float, double, long or quad", v);
+            return 0;
+        }
+    }
+    *argc = n;
+    return 1;
+}
+
 int rs_cmd_lesson(int argc, char **argv)
 {
+    if (!drop_precision(&argc, argv))
+        return RS_EXIT_INPUT;
     if (argc > 0 && strcmp(argv[0], "--check") == 0)
         return check(argc - 1, argv + 1);
     return rs_presenter_main(argc, argv);

@@ -30,6 +30,7 @@
 #include "core/scene.h"
 #include "core/utf8.h"
 #include "draw/i18n.h"
+#include "lesson/lesson.h"
 
 
 /* Writes one line of a message to stderr with its newline. A file name, an
@@ -250,6 +251,7 @@ static int flushed(void)
 int rs_front_main(int argc, char **argv, const rs_prec_build *const *all)
 {
     rs_prec_builds = all;
+    rs_lesson_use_builds(all);
     rs_i18n_init();
     if (!take_lang(&argc, argv))
         return RS_EXIT_INPUT;

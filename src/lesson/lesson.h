@@ -28,6 +28,7 @@
 
 #include "core/debugger.h"
 #include "core/error.h"
+#include "core/precision.h"
 #include "draw/view.h"
 
 /* Limits of one run. */
@@ -74,6 +75,11 @@ const char *rs_lesson_path(const rs_lesson *l);  /* the path it was opened with 
 const rs_debugger *rs_lesson_debugger(const rs_lesson *l); /* NULL before a scene is loaded */
 const rs_view *rs_lesson_view(const rs_lesson *l);         /* the lesson's view of the debugger */
 const char *rs_lesson_narration(const rs_lesson *l);       /* the reached step's narration */
+
+/* The builds of every precision the program holds (core/precision.h), for a
+ * lesson's accuracy{}: the program's entry gives them once, before any
+ * lesson runs. Without them accuracy{} is refused with a message. */
+void rs_lesson_use_builds(const rs_prec_build *const *all);
 
 /* The lessons listed in an index file (lessons/index): one file name per
  * line, relative to the index's directory, '#' starts a comment. Fills up

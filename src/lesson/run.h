@@ -13,6 +13,8 @@
 #include "core/options.h"
 #include "lesson/lesson.h"
 
+#define RS_LESSON_ACCURACY 24 /* accuracy{} combinations a lesson may measure */
+
 /* Why a run is being unwound: once set, the hook raises it at every
  * instruction until the run is back in rs_lesson_run. */
 typedef enum rs_abort {
@@ -51,9 +53,18 @@ struct rs_lesson {
     rs_debugger dbg;
     int have_dbg;
     rs_view view;
+    char scene_path[1100]; /* the scene() file of the debugger, "" for scene_text */
     char narration[RS_LESSON_NARRATION];
     /* ---- across runs ---- */
     int nsteps, nslides;   /* of the last complete run */
+    /* accuracy{} results, kept so that the window's replay of every step
+     * from the first line measures each combination once */
+    struct rs_lesson_accuracy {
+        char scene[1100];
+        int prec, stepping, formula;
+        rs_sample_error err;
+    } acc[RS_LESSON_ACCURACY];
+    int nacc;
     int reached;           /* the step the last goto stopped in */
 };
 

@@ -192,6 +192,9 @@ Test(lesson, bad_effects_are_refused_with_the_line)
          "10: there is no light 0 (the scene has 0)"},
         {"run_to_pixel(10, 10)\nexpect(\"hit.N\", {0, 0, 1})",
          "9: hit and light values need effects that shade (effects lambert or phong)"},
+        {"accuracy { precision = \"float\" }",
+         "8: accuracy: measures a scene file: call scene(\"...\") first"},
+        {"accuracy { precision = \"half\" }", "8: accuracy: precision is one of float, double, long, quad"},
     };
     char msg[600];
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {

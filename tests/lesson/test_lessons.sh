@@ -16,3 +16,12 @@ for f in lessons/*.lua; do
   if grep -qx "$base.lua" lessons/index; then ok "$f is in lessons/index"; else no "$f is not in lessons/index"; fi
   if [ -s "docs/lessons/$base.png" ]; then ok "$f has docs/lessons/$base.png"; else no "$f has no screenshot docs/lessons/$base.png"; fi
 done
+# precision() names the build --precision chose; a bad one is refused.
+P=tests/lesson/fixtures/precision.lua
+if out=$("$BIN" lesson --check $P --precision float 2>&1); then ok "lesson --check ... --precision float runs in float: $out"
+else no "lesson --check ... --precision float: $out"; fi
+out=$("$BIN" lesson --check $P 2>&1)
+case "$out" in "$P:1: runs in double") ok "without --precision it runs in double: $out" ;;
+  *) no "without --precision: $out" ;; esac
+if "$BIN" lesson --check $P --precision half >/dev/null 2>&1; then no "--precision half is accepted"
+else ok "--precision half is refused"; fi
