@@ -938,12 +938,13 @@ int rs_app_open(rs_app **out, int argc, char **argv)
         rs_error_text(w, rs_tr, line, sizeof line);
         fprintf(stderr, "%s:%d:%d: %s %s\n", a->scene.file, w->line, w->col, _("warning:"), line);
     }
-    if (rs_debugger_init(&a->dbg, &a->scene, a->o.reading, a->o.formula, &e) != RS_OK) {
+    const rs_status dst = rs_debugger_init(&a->dbg, &a->scene, a->o.reading, a->o.formula, &e);
+    if (dst != RS_OK) {
         rs_error_format_tr(&e, rs_tr, line, sizeof line);
         fprintf(stderr, "%s\n", line);
         rs_scene_free(&a->scene);
         free(a);
-        return 2;
+        return dst == RS_ERR_NOMEM ? 1 : 2; /* memory, as render says it; else the scene's camera */
     }
     /* a desktop tool, not a game: keep the compositor and the screensaver */
     SDL_SetHint(SDL_HINT_VIDEO_X11_NET_WM_BYPASS_COMPOSITOR, "0");

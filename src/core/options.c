@@ -158,7 +158,7 @@ rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, rs_error *
          * here it is only checked and kept. */
         if ((o->precision = rs_precision_lookup(value)) < 0) {
             rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "--precision: unknown precision '%s' (%s)",
-                         value, accepted[3]);
+                         shown(value, w, sizeof w), accepted[3]);
             return RS_TAKE_ERROR;
         }
         break;

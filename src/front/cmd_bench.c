@@ -213,8 +213,9 @@ static int print_json(const bench_args *a, const rs_scene *s, const rs_camera *c
     return rc == 0 && fputc('\n', stdout) != EOF && fflush(stdout) == 0;
 }
 
-static void print_text(const bench_args *a, const rs_scene *s, const rs_camera *c,
-                       const bench_run *runs, int nruns)
+/* The figures as text; returns 0 if standard output could not take them. */
+static int print_text(const bench_args *a, const rs_scene *s, const rs_camera *c,
+                      const bench_run *runs, int nruns)
 {
     printf("bench: %s, %d×%d, %d objects (%d BVH nodes), %s, %s vectors, %d frames\n", a->scene,
            c->d.Tx, c->d.Ty, s->nobjects, s->accel ? s->accel->nnodes : 0, RS_REAL_NAME,
@@ -233,6 +234,7 @@ static void print_text(const bench_args *a, const rs_scene *s, const rs_camera *
     }
     if (nruns > 1 && runs[0].median_ms > 0)
         printf("  speed-up on %d threads: %.2f\n", runs[0].threads, runs[1].median_ms / runs[0].median_ms);
+    return fflush(stdout) == 0 && !ferror(stdout);
 }
 
 int rs_cmd_bench(int argc, char **argv)
@@ -273,13 +275,9 @@ int rs_cmd_bench(int argc, char **argv)
         (a.threads == 0 && run(&s, &cam, a.o.formula, &im, a.frames, 1, &runs[nruns++]) != RS_OK)) {
         rs_report("bench: out of memory for the frames of %s", a.scene);
         status = RS_EXIT_IO;
-    } else if (a.json) {
-        if (!print_json(&a, &s, &cam, runs, nruns)) {
-            rs_report("bench: cannot write the figures to standard output");
-            status = RS_EXIT_IO;
-        }
-    } else {
-        print_text(&a, &s, &cam, runs, nruns);
+    } else if (!(a.json ? print_json(&a, &s, &cam, runs, nruns) : print_text(&a, &s, &cam, runs, nruns))) {
+        rs_report("bench: cannot write the figures to standard output");
+        status = RS_EXIT_IO;
     }
     rs_image_free(&im);
     rs_scene_free(&s);

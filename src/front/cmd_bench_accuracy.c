@@ -409,9 +409,10 @@ int rs_cmd_bench_accuracy(int argc, char **argv)
     int n = measure(&a, rows);
     if (n < 0)
         return RS_EXIT_INPUT;
-    if (a.json ? print_json(rows, n) != 0 : (print_table(rows, n), 0))
+    if ((a.json ? print_json(rows, n) != 0 : (print_table(rows, n), 0)) || fflush(stdout) != 0 ||
+        ferror(stdout)) {
+        rs_report("bench: cannot write the figures to standard output");
         return RS_EXIT_IO;
-    if (fflush(stdout) != 0)
-        return RS_EXIT_IO;
+    }
     return a.chart ? write_chart(a.chart, rows, n, a.scene) : RS_EXIT_OK;
 }

@@ -11,6 +11,7 @@
  *                                        expectation or answer key is
  *                                        "FILE:LINE: message", exit status 2
  */
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -44,8 +45,10 @@ static int check(int argc, char **argv)
         }
         rs_lesson_close(l);
     }
-    if (fflush(stdout) != 0)
+    if (fflush(stdout) != 0 || ferror(stdout)) { /* a full disk or a closed pipe is said */
+        rs_report("cannot write to standard output: %s", strerror(errno));
         return RS_EXIT_IO;
+    }
     return bad ? RS_EXIT_INPUT : RS_EXIT_OK;
 }
 

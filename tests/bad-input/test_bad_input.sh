@@ -65,6 +65,9 @@ render "a file name that is not UTF-8, shown escaped" 2 \
 case_ "an option value that is not UTF-8, shown escaped" 2 \
   "raystep: --formula: unknown formula '\\xFFx' (formulas: stable, naive)" \
   "$R" render "$D/good.scene" -o "$T/out.png" "--formula=$(printf '\377x')"
+case_ "a --precision value with control bytes, shown escaped" 2 \
+  "raystep: --precision: unknown precision '\\x09=2\\x1B' (precisions: float, double, long, quad)" \
+  "$R" render "$D/good.scene" -o "$T/out.png" --precision "$(printf '\t=2\033')"
 case_ "a command word that is not UTF-8, shown escaped" 2 \
   "raystep: '\\xE9\\x1B[31m' is neither a command nor a scene file (commands: debug, render, trace, export, bench, lesson, help; see raystep --help)" \
   "$R" "$(printf '\351\033[31m')"
@@ -94,14 +97,20 @@ render "a scene that includes itself" 2 \
 # address space the render and the export must say so. The sanitizers need
 # terabytes of address space, so a sanitizer build skips these.
 case "${BUILD:-build}" in
-*san*) n=$((n + 2)); echo "ok $((n - 1)) # skip screen too large for memory (sanitizer build)"
-       echo "ok $n # skip screen too large for memory (sanitizer build)" ;;
+*san*) for i in 1 2 3 4 5; do n=$((n + 1)); echo "ok $n # skip screen too large for memory (sanitizer build)"; done ;;
 *)
   case_ "render: Tx × Ty too large for memory" 1 "raystep: out of memory for a 16384×16384 image" \
     sh -c 'ulimit -v 400000; exec "$@"' sh "$R" render "$D/screen-too-large.scene" -o "$T/out.png"
   case_ "export: Tx × Ty too large for memory" 1 \
     "$D/screen-too-large.scene: out of memory for a 16384×16384 screen" \
-    sh -c 'ulimit -v 600000; exec "$@"' sh "$R" export "$D/screen-too-large.scene" --panel image -o "$T/out.png" ;;
+    sh -c 'ulimit -v 600000; exec "$@"' sh "$R" export "$D/screen-too-large.scene" --panel image -o "$T/out.png"
+  case_ "trace: Tx × Ty too large for memory" 1 "raystep: $D/screen-too-large.scene: out of memory for a 16384×16384 screen" \
+    sh -c 'ulimit -v 400000; exec "$@"' sh "$R" trace "$D/screen-too-large.scene" --pixel 1,1
+  case_ "bench: Tx × Ty too large for memory" 1 "raystep: out of memory for a 16384×16384 image" \
+    sh -c 'ulimit -v 400000; exec "$@"' sh "$R" bench "$D/screen-too-large.scene" --frames 1
+  case_ "the window: Tx × Ty too large for memory" 1 "$D/screen-too-large.scene: out of memory for a 16384×16384 screen" \
+    sh -c 'ulimit -v 400000; exec "$@"' sh env SDL_VIDEODRIVER=dummy "$R" "$D/screen-too-large.scene" \
+    --screenshot "$T/out.png" ;;
 esac
 
 # ---- unwritable outputs and a full disk ----------------------------------------
@@ -120,6 +129,31 @@ OUT=/dev/full case_ "trace --json onto a full standard output" 1 "raystep: trace
 OUT=/dev/full case_ "render --stats onto a full standard output" 1 \
   "raystep: render: cannot write the statistics to standard output" \
   "$R" render "$D/good.scene" -o "$T/stats.png" --stats
+OUT=/dev/full case_ "bench onto a full standard output" 1 "raystep: bench: cannot write the figures to standard output" \
+  "$R" bench "$D/good.scene" --frames 1
+OUT=/dev/full case_ "bench --accuracy onto a full standard output" 1 \
+  "raystep: bench: cannot write the figures to standard output" "$R" bench --accuracy "$D/good.scene"
+OUT=/dev/full case_ "lesson --check onto a full standard output" 1 \
+  "raystep: cannot write to standard output: No space left on device" "$R" lesson --check "$D/time-limit.lua"
+case_ "the window's screenshot onto a full disk" 1 "raystep: /dev/full: cannot write: No space left on device" \
+  env SDL_VIDEODRIVER=dummy "$R" "$D/good.scene" --screenshot /dev/full
+case_ "the window's screenshot into a folder that does not exist" 1 \
+  "raystep: $T/none/out.png: cannot write: No such file or directory" \
+  env SDL_VIDEODRIVER=dummy "$R" "$D/good.scene" --screenshot "$T/none/out.png"
+# A disk that fills part of the way through a file: a file-size limit of
+# 20 KiB (the signal it raises ignored, so write() fails with EFBIG) under a
+# 1280 × 720 export of about 140 KB. The old file stays, byte for byte, and
+# no temporary file is left in the folder.
+mkdir "$T/fill"
+"$R" export scenes/lecture.scene -o "$T/fill/page.png" 2>/dev/null; cp "$T/fill/page.png" "$T/page0.png"
+for f in png pdf svg; do
+  case_ "a disk full part of the way through a $f export" 1 "raystep: $T/fill/page.$f: cannot write: File too large" \
+    sh -c 'trap "" XFSZ; ulimit -f 40; exec "$@"' sh "$R" export scenes/lecture.scene --pixel 3,3 -o "$T/fill/page.$f"
+done
+n=$((n + 1))
+if cmp -s "$T/fill/page.png" "$T/page0.png" && [ "$(ls -A "$T/fill")" = page.png ]; then
+  echo "ok $n - a disk full part of the way keeps the old file and leaves nothing else"
+else echo "not ok $n - after a disk full part of the way: $(ls -A "$T/fill" | tr '\n' ' ')"; fi
 OUT=/dev/full case_ "help onto a full standard output" 1 "raystep: cannot write to standard output: No space left on device" \
   "$R" --help
 # A failed render leaves the previous picture as it was.
