@@ -524,7 +524,7 @@ static int l_accuracy(lua_State *L)
         char m[400] = "";
         const size_t n = builds[p]->pixels(l->scene_path, m, sizeof m);
         rs_sample *sm = n ? malloc(n * sizeof *sm) : NULL;
-        const int bad = !n || !sm || builds[p]->samples(l->scene_path, st, fm, sm, n, m, sizeof m) ||
+        const int bad = !n || !sm || builds[p]->samples(l->scene_path, 0, st, fm, sm, n, m, sizeof m) ||
                         builds[RS_PREC_QUAD]->compare(l->scene_path, sm, n, &a->err, m, sizeof m);
         free(sm);
         if (bad)
