@@ -20,6 +20,18 @@
 /* Spheres filtered in one pass; a multiple of every vector width. */
 #define CHUNK 64
 
+/* The filter works in whole blocks of LANES spheres (one AVX-512 vector of
+ * doubles, two AVX2 ones), reading past the last sphere into the arrays'
+ * zeroed tail (rs_accel_build) and leaving those answers unread: a loop of
+ * a known count has no scalar prologue or epilogue, which for a scene of
+ * four spheres cost more than the tests themselves. Types no vector unit
+ * holds (long double, __float128) take one sphere at a time. */
+#if defined(RS_REAL_LONG) || defined(RS_REAL_QUAD)
+#define LANES 1
+#else
+#define LANES 8
+#endif
+
 /*
  * The certain-miss filter for spheres i0 .. i0 + n − 1 (n ≤ CHUNK): d[i] > 0
  * means the line P + s·V surely misses sphere i0 + i, so neither its nearest
@@ -45,7 +57,8 @@ static void sphere_filter(const rs_accel *A, int i0, int n, vec3 P, vec3 V, real
     const real *restrict cx = A->cx + i0, *restrict cy = A->cy + i0, *restrict cz = A->cz + i0;
     const real *restrict r2 = A->r2 + i0;
     const real margin = 512 * RS_REAL_EPS;
-    for (int i = 0; i < n; i++) {
+    const int whole = (n + LANES - 1) & -LANES;
+    for (int i = 0; i < whole; i++) {
         const real fx = P.x - cx[i], fy = P.y - cy[i], fz = P.z - cz[i];
         const real vf = V.x * fx + V.y * fy + V.z * fz;
         const real ff = fx * fx + fy * fy + fz * fz;
@@ -73,6 +86,46 @@ static void ask(const rs_scene *s, int k, vec3 P, vec3 V, rs_formula f, int *bes
     rs_hit h;
     if (rs_object_intersect(&s->objects[k], k, P, V, f, &h, NULL))
         keep(k, &h, best, hit);
+}
+
+/* Nearest hits among the planes and the other objects that are not
+ * spheres. A plane's stable test is inlined here: the call through the
+ * kind table, and the copies of P and V it makes, cost more than the test. */
+static void rest_nearest(const rs_accel *A, const rs_scene *s, vec3 P, vec3 V, rs_formula f,
+                         int *best, rs_hit *hit)
+{
+    for (int i = 0; i < A->nplane; i++) {
+        const int k = A->pk[i];
+        const rs_object *o = &s->objects[k];
+        rs_hit h;
+        if (f != RS_FORMULA_STABLE)
+            ask(s, k, P, V, f, best, hit);
+        else if (rs_plane_hit(o->u.plane.point, o->u.plane.normal, P, V, &h))
+            keep(k, &h, best, hit);
+    }
+    for (int i = 0; i < A->nrest; i++)
+        ask(s, A->rk[i], P, V, f, best, hit);
+}
+
+/* 1 if a plane or another object that is not a sphere blocks P + s·L for
+ * s in (RS_S_MIN, dist). */
+static int rest_blocked(const rs_accel *A, const rs_scene *s, vec3 P, vec3 L, real dist,
+                        rs_formula f)
+{
+    for (int i = 0; i < A->nplane; i++) {
+        const rs_object *o = &s->objects[A->pk[i]];
+        rs_hit h;
+        if (f != RS_FORMULA_STABLE) {
+            if (rs_object_any_hit(o, P, L, dist, f))
+                return 1;
+        } else if (rs_plane_hit(o->u.plane.point, o->u.plane.normal, P, L, &h) && h.s < dist) {
+            return 1;
+        }
+    }
+    for (int i = 0; i < A->nrest; i++)
+        if (rs_object_any_hit(&s->objects[A->rk[i]], P, L, dist, f))
+            return 1;
+    return 0;
 }
 
 /* Nearest hits among spheres i0 .. i0 + n − 1. The naive formulas are asked
@@ -226,8 +279,7 @@ int rs_accel_nearest(const rs_accel *A, const rs_scene *s, vec3 P, vec3 V, rs_fo
         bvh_nearest(A, s, P, V, a, f, &best, hit, NULL, 0);
     else
         spheres_nearest(A, s, 0, A->nsph, P, V, a, f, &best, hit);
-    for (int i = 0; i < A->nrest; i++)
-        ask(s, A->rk[i], P, V, f, &best, hit);
+    rest_nearest(A, s, P, V, f, &best, hit);
     if (best >= 0) {
         hit->object = best;
         hit->mat = &s->objects[best].mat;
@@ -238,9 +290,8 @@ int rs_accel_nearest(const rs_accel *A, const rs_scene *s, vec3 P, vec3 V, rs_fo
 int rs_accel_blocked(const rs_accel *A, const rs_scene *s, vec3 P, vec3 L, real dist,
                      rs_formula f)
 {
-    for (int i = 0; i < A->nrest; i++)
-        if (rs_object_any_hit(&s->objects[A->rk[i]], P, L, dist, f))
-            return 1;
+    if (rest_blocked(A, s, P, L, dist, f))
+        return 1;
     const real a = v3_dot(L, L);
     if (a == 0 || !isfinite(a)) {
         for (int i = 0; i < A->nsph; i++)
@@ -261,8 +312,7 @@ int rs_accel_boxes_visited(const rs_accel *A, const rs_scene *s, vec3 P, vec3 V,
         return 0;
     int best = -1;
     rs_hit hit;
-    for (int i = 0; i < A->nrest; i++)
-        ask(s, A->rk[i], P, V, f, &best, &hit);
+    rest_nearest(A, s, P, V, f, &best, &hit);
     return bvh_nearest(A, s, P, V, a, f, &best, &hit, out, n);
 }
 
@@ -337,14 +387,16 @@ rs_status rs_accel_build(rs_accel *A, const rs_scene *s)
     int nsph = 0;
     for (int k = 0; k < s->nobjects; k++)
         nsph += s->objects[k].kind == RS_SPHERE;
-    const size_t ns = (size_t)nsph + 1, nr = (size_t)(s->nobjects - nsph) + 1;
-    A->cx = malloc(ns * sizeof *A->cx);
-    A->cy = malloc(ns * sizeof *A->cy);
-    A->cz = malloc(ns * sizeof *A->cz);
-    A->r2 = malloc(ns * sizeof *A->r2);
+    /* room for the filter's last block (LANES) */
+    const size_t ns = (size_t)nsph + LANES, nr = (size_t)(s->nobjects - nsph) + 1;
+    A->pk = malloc(nr * sizeof *A->pk);
+    A->cx = calloc(ns, sizeof *A->cx);
+    A->cy = calloc(ns, sizeof *A->cy);
+    A->cz = calloc(ns, sizeof *A->cz);
+    A->r2 = calloc(ns, sizeof *A->r2);
     A->sk = malloc(ns * sizeof *A->sk);
     A->rk = malloc(nr * sizeof *A->rk);
-    if (!A->cx || !A->cy || !A->cz || !A->r2 || !A->sk || !A->rk) {
+    if (!A->cx || !A->cy || !A->cz || !A->r2 || !A->sk || !A->rk || !A->pk) {
         rs_accel_free(A);
         return RS_ERR_NOMEM;
     }
@@ -357,6 +409,8 @@ rs_status rs_accel_build(rs_accel *A, const rs_scene *s)
             /* r·r as sphere.c forms c = f·f − r·r */
             A->r2[A->nsph] = o->u.sphere.radius * o->u.sphere.radius;
             A->sk[A->nsph++] = k;
+        } else if (o->kind == RS_PLANE) {
+            A->pk[A->nplane++] = k;
         } else {
             A->rk[A->nrest++] = k;
         }
@@ -377,6 +431,7 @@ void rs_accel_free(rs_accel *A)
     free(A->r2);
     free(A->sk);
     free(A->rk);
+    free(A->pk);
     free(A->nodes);
     memset(A, 0, sizeof *A);
 }

@@ -40,6 +40,8 @@ typedef struct rs_accel {
     int nsph;                 /* spheres, in scene order (or BVH leaf order) */
     real *cx, *cy, *cz, *r2;  /* their centres and squared radii */
     int *sk;                  /* the object index of each */
+    int nplane;               /* planes, in scene order, tested inline (rs_plane_hit) */
+    int *pk;                  /* their object indices */
     int nrest;                /* every other object, in scene order */
     int *rk;                  /* their object indices */
     int nnodes;               /* 0: no hierarchy, every sphere is tested */

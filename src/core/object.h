@@ -102,6 +102,25 @@ static inline real rs_rmax(real a, real b) { return a > b ? a : b; }
  * surface does not hit that same surface again. */
 #define RS_S_MIN ((real)1e-9)
 
+/* The stable plane test, without a record: the line P + s·V against the
+ * plane through Q with unit normal N, s = −N·(P − Q)/(N·V). Fills hit's s,
+ * point and normal and returns 1 for s > RS_S_MIN, else 0. plane.c answers
+ * through it, and the full-speed render calls it inline, so both compute
+ * the same numbers in the same order. */
+static inline int rs_plane_hit(vec3 Q, vec3 N, vec3 P, vec3 V, rs_hit *hit)
+{
+    const real a = v3_dot(N, V), b = v3_dot(N, v3_sub(P, Q));
+    if (a == 0)
+        return 0;
+    const real s = -b / a;
+    if (!(s > RS_S_MIN))
+        return 0;
+    hit->s = s;
+    hit->point = v3_at(P, V, s);
+    hit->normal = N;
+    return 1;
+}
+
 /* Attribute kinds a statement can carry. */
 typedef enum rs_attr_type { RS_ATTR_REAL, RS_ATTR_VEC3 } rs_attr_type;
 

@@ -39,6 +39,8 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
                      rs_trace_object *tr)
 {
     vec3 Q = o->u.plane.point, N = o->u.plane.normal;
+    if (!tr && fm == RS_FORMULA_STABLE)
+        return rs_plane_hit(Q, N, P, V, hit);
     real a = v3_dot(N, V), b;
     if (tr) {
         tr->method = fm == RS_FORMULA_NAIVE ? "naive linear: N·X + d = 0, s = −(N·P + d)/(N·V)"

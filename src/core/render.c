@@ -112,12 +112,18 @@ static void effects_row(const frame *fr, const rs_fx_ctx *t, int y)
         if (!incremental)
             V = rs_camera_ray(c, x, y);
         rs_color sum = {0, 0, 0};
-        for (int j = 0; j < N; j++)
-            for (int i = 0; i < N; i++) {
-                const vec3 Vs = rs_fx_sample(c, V, i, j, N);
-                sum = rs_rgb_add(sum, fr->trace(t, c->d.Po, Vs, 0, 0, &air));
-            }
-        sum = rs_rgb_scale(sum, inv);
+        if (N == 1) {
+            /* one sample, as it is: adding it to 0 and scaling by 1 would
+             * change no bit that packing keeps (−0 packs as +0 does) */
+            sum = fr->trace(t, c->d.Po, V, 0, 0, &air);
+        } else {
+            for (int j = 0; j < N; j++)
+                for (int i = 0; i < N; i++) {
+                    const vec3 Vs = rs_fx_sample(c, V, i, j, N);
+                    sum = rs_rgb_add(sum, fr->trace(t, c->d.Po, Vs, 0, 0, &air));
+                }
+            sum = rs_rgb_scale(sum, inv);
+        }
         px[x] = fr->lit ? rs_accel_pack_linear(fr->A, sum) : rs_color_pack(sum);
         if (incremental)
             V = rs_camera_step(c, V, &comp);
