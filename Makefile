@@ -3,7 +3,9 @@
 # Targets: all (default) run test bench install uninstall deb clean check-layers deps pot
 #          fuzz fuzz-save
 # Settings come first; every library is found with pkg-config; missing Debian
-# packages are installed by `make deps`, which every other target runs first.
+# packages are installed by `make deps`, which every other target runs first:
+# each rule that compiles has deps as an order-only prerequisite, so that
+# `make -j2` never starts a compiler before the packages are in.
 
 # ---- settings ---------------------------------------------------------------
 CC       ?= cc
@@ -42,7 +44,9 @@ CFLAGS   += -O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-saniti
 LDFLAGS  += -fsanitize=address,undefined
 else ifeq ($(strip $(TSAN)),1)
 BUILD    := build-tsan
-CFLAGS   += -O1 -fsanitize=thread -fno-omit-frame-pointer
+# No target_clones (accel.h): their ifunc resolvers run while the program is
+# being loaded, before ThreadSanitizer's runtime is up, and crash in its hooks.
+CFLAGS   += -O1 -fsanitize=thread -fno-omit-frame-pointer -DRS_NO_CLONES
 LDFLAGS  += -fsanitize=thread
 else
 BUILD    := build
@@ -56,6 +60,15 @@ BUILD    := $(BUILD)-$(strip $(PREC))
 endif
 ifeq ($(strip $(PREC)),quad)
 LIBQUAD  := -lquadmath
+endif
+# TSAN=1: the C11 thread calls go through the POSIX ones ThreadSanitizer
+# intercepts (tests/tsan/threads.c, linked into the program and put into
+# every core library).
+ifeq ($(strip $(TSAN)),1)
+TSAN_WRAP := thrd_create thrd_join mtx_init mtx_lock mtx_trylock mtx_unlock mtx_destroy \
+             cnd_init cnd_signal cnd_broadcast cnd_wait cnd_timedwait cnd_destroy
+LDFLAGS  += $(TSAN_WRAP:%=-Wl,--wrap=%)
+TSAN_OBJ := $(BUILD)/tests/tsan/threads.o
 endif
 BASE_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(CFLAGS) $(FPFLAGS) -MMD -MP -Isrc \
              -DRS_VERSION='"$(VERSION)"' -DRS_DATADIR='"$(PREFIX)/share/raystep"' \
@@ -128,16 +141,20 @@ deps:
 	fi
 
 # ---- build ------------------------------------------------------------------
-$(BUILD)/src/core/%.o: src/core/%.c
+$(BUILD)/src/core/%.o: src/core/%.c | deps
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -c $< -o $@
 
-$(BUILD)/src/%.o: src/%.c
+$(BUILD)/src/%.o: src/%.c | deps
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -c $< -o $@
 
-$(BUILD)/libraystep-core.a: $(CORE_OBJ)
+$(BUILD)/libraystep-core.a: $(CORE_OBJ) $(TSAN_OBJ)
 	$(AR) rcs $@ $^
+
+$(BUILD)/tests/tsan/threads.o: tests/tsan/threads.c | deps
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -c $< -o $@
 
 $(BUILD)/libraystep-ui.a: $(UI_OBJ)
 	@mkdir -p $(@D)
@@ -159,7 +176,7 @@ PREC_DEFAULT_long   := RS_PREC_LONG
 PREC_DEFAULT_quad   := RS_PREC_QUAD
 
 define PREC_PROGRAM
-$(BUILD)/prec/$(1)/src/%.o: src/%.c
+$(BUILD)/prec/$(1)/src/%.o: src/%.c | deps
 	@mkdir -p $$(@D)
 	$$(CC) $$(BASE_CFLAGS) $$(PREC_$(1)) $$(PC_CFLAGS) -c $$< -o $$@
 
@@ -172,30 +189,30 @@ $(BUILD)/prec/$(1)/raystep-$(1).o: $(call prec_objs,$(1))
 endef
 $(foreach P,$(PRECS),$(eval $(call PREC_PROGRAM,$(P))))
 
-$(ONE_OBJ): src/one/main.c
+$(ONE_OBJ): src/one/main.c | deps
 	@mkdir -p $(@D)
 	$(CC) $(BASE_CFLAGS) -DRS_DEFAULT_PRECISION=$(PREC_DEFAULT_$(strip $(PREC))) -c $< -o $@
 
-$(BIN): $(ONE_OBJ) $(PREC_PARTS)
-	$(CC) $(LDFLAGS) -o $@ $(ONE_OBJ) $(PREC_PARTS) $(PC_LIBS) -lquadmath -lm
+$(BIN): $(ONE_OBJ) $(PREC_PARTS) $(TSAN_OBJ)
+	$(CC) $(LDFLAGS) -o $@ $(ONE_OBJ) $(PREC_PARTS) $(TSAN_OBJ) $(PC_LIBS) -lquadmath -lm
 
 # Tests mirror src/: tests/core/ links the core alone, tests/draw and others the UI too.
-$(BUILD)/tests/core/%: tests/core/%.c $(BUILD)/libraystep-core.a
+$(BUILD)/tests/core/%: tests/core/%.c $(BUILD)/libraystep-core.a | deps
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(BUILD)/libraystep-core.a $(CR_LIBS) $(LIBQUAD) -lm
 
-$(BUILD)/tests/%: tests/%.c $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a
+$(BUILD)/tests/%: tests/%.c $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a | deps
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) \
 	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(CR_LIBS) $(LIBQUAD) -lm
 
 # The core in precision $(1): objects, library and the hard-case suite.
 define PREC_RULES
-$(BUILD)/prec/$(1)/src/core/%.o: src/core/%.c
+$(BUILD)/prec/$(1)/src/core/%.o: src/core/%.c | deps
 	@mkdir -p $$(@D)
 	$$(CC) $$(BASE_CFLAGS) $$(PREC_$(1)) -c $$< -o $$@
 
-$(BUILD)/prec/$(1)/libraystep-core.a: $(CORE_SRC:%.c=$(BUILD)/prec/$(1)/%.o)
+$(BUILD)/prec/$(1)/libraystep-core.a: $(CORE_SRC:%.c=$(BUILD)/prec/$(1)/%.o) $(TSAN_OBJ)
 	$$(AR) rcs $$@ $$^
 
 $(BUILD)/prec/$(1)/tests/core/test_hard: tests/core/test_hard.c $(BUILD)/prec/$(1)/libraystep-core.a
@@ -219,7 +236,7 @@ $(BUILD)/tests/fuzz/fuzz-scene $(BUILD)/tests/fuzz/fuzz-options: $(BUILD)/tests/
 	$(CC) $(ALL_CFLAGS) -Itests $< $(FUZZ_MAIN) -o $@ $(LDFLAGS) $(FUZZ_LINK) $(BUILD)/libraystep-core.a $(LIBQUAD) -lm
 
 # The command line target runs main() itself, built under another name.
-$(BUILD)/tests/fuzz/main.o: src/front/main.c
+$(BUILD)/tests/fuzz/main.o: src/front/main.c | deps
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -c $< -o $@
 
@@ -248,7 +265,7 @@ fuzz:
 	@$(FUZZ_MAKE) $(FUZZ_TARGETS:%=build-fuzz/tests/fuzz/fuzz-%)
 	@mkdir -p build-fuzz/crashes; fail=0; for t in $(FUZZ_TARGETS); do \
 	  mkdir -p build-fuzz/corpus/$$t; echo "fuzz $$t: $(FUZZ_SECONDS) s"; \
-	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/fuzz/lsan-fuzz.supp:print_suppressions=0 \
+	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
 	  build-fuzz/tests/fuzz/fuzz-$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=1024 \
 	    -max_len=4096 -close_fd_mask=3 -print_final_stats=1 -dict=$(CURDIR)/tests/fuzz/$$t.dict \
 	    -artifact_prefix=$(CURDIR)/build-fuzz/crashes/$$t- \
@@ -268,7 +285,7 @@ fuzz-save:
 pot:
 	$(XGETTEXT) -o po/raystep.pot $$(ls src/*/*.[ch] | sort)
 
-$(BUILD)/locale/%/LC_MESSAGES/raystep.mo: po/%.po
+$(BUILD)/locale/%/LC_MESSAGES/raystep.mo: po/%.po | deps
 	@mkdir -p $(@D)
 	msgfmt -c -o $@ $<
 
@@ -276,8 +293,15 @@ $(BUILD)/locale/%/LC_MESSAGES/raystep.mo: po/%.po
 run: all
 	@sh tests/run-window.sh $(BIN) $(SCENE)
 
+ifeq ($(strip $(TSAN)),1)
+# Criterion cannot start under ThreadSanitizer: TSAN=1 runs the threaded
+# paths through the program itself (tests/tsan/threads.sh).
+test: deps $(BIN) $(MO) $(BUILD)/tests/tsan/race $(BUILD)/tests/tsan/window
+	@RAYSTEP=$(BIN) BUILD=$(BUILD) sh tests/tsan/threads.sh
+else
 test: deps $(BIN) $(MO) $(TEST_BIN) $(HARD_BIN) $(FUZZ_BIN) check-layers
 	@RAYSTEP=$(BIN) BUILD=$(BUILD) XGETTEXT="$(XGETTEXT)" sh tests/run.sh $(TEST_BIN) $(HARD_BIN)
+endif
 
 # A render, a trace, a lesson check and exports under valgrind's memcheck:
 # no error and no lost block of raystep's own (tests/valgrind.supp).
