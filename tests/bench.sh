@@ -1,9 +1,11 @@
 #!/bin/sh
-# tests/bench.sh — what `make bench` calls: the cost of one debugger step with
-# a full redraw of the window (step, draw every panel with cairo and pango,
-# upload the texture, present), on the lecture scene at 1024×768 and
-# 1920×1080. Prints the mean and the largest time per step; the budget is one
-# 60 Hz frame, 16 ms. Nothing is asserted.
+# tests/bench.sh — what `make bench` calls: the cost of one debugger step and
+# its redraw (step, draw with cairo and pango, upload the texture, present),
+# on the lecture scene at 1024×768 and 1920×1080, twice in the same run: with
+# the window drawn whole each step, and as the window draws, only what
+# changed (the panels whose inputs changed, a few cells of the picture); then
+# the ratio of their CPU times. Prints the mean and the largest time per
+# step; the budget is one 60 Hz frame, 16 ms. Nothing is asserted.
 #
 # Then the core's own figures (render against stepper, direct against
 # incremental, stable against naive), the draw layer's per-panel times, and

@@ -9,7 +9,8 @@
  * Every input becomes an rs_action (keys.c maps keys and the mouse), applied
  * to the debugger or, for view actions, to the rs_view here.
  * The loop sleeps in SDL_WaitEventTimeout while nothing runs, and redraws
- * only when an action, a tick, the pointer or the window changed something.
+ * only when an action, a tick, the pointer or the window changed something,
+ * and then only what changed (rs_draw_window_changes).
  */
 #include "app/app.h"
 #include "core/options.h"
@@ -62,6 +63,7 @@ struct rs_app {
     rs_debugger dbg;
     rs_view view;
     rs_window win;
+    rs_redraw redraw; /* what the last frame was drawn from: the next draws only what changed */
     int dirty;     /* something changed since the last frame */
     int quit;
     int frames;
@@ -582,7 +584,8 @@ static void handle(rs_app *a, const SDL_Event *ev)
     case SDL_WINDOWEVENT:
         if (ev->window.event == SDL_WINDOWEVENT_LEAVE)
             a->view.hover = 0;
-        a->dirty = 1; /* resized, exposed, restored...: draw again */
+        a->dirty = 1; /* resized, exposed, restored...: draw again, all of it */
+        rs_redraw_reset(&a->redraw);
         return;
     default: break;
     }
@@ -634,6 +637,7 @@ static void reload(rs_app *a)
     rs_scene ns;
     rs_error e;
     a->dirty = 1;
+    rs_redraw_reset(&a->redraw); /* the same stepper, another scene in it */
     rs_status st = rs_scene_load(&ns, a->o.scene, &e);
     if (st == RS_OK) {
         /* The old scene and debugger are kept aside until the new ones work. */
@@ -679,18 +683,24 @@ static void reload(rs_app *a)
 
 /* ---- frames ------------------------------------------------------------------- */
 
-/* Draws the window and presents it; with shot, also writes it as a PNG file. */
+/* Draws what changed in the window since the last frame and presents it;
+ * with shot, also writes it as a PNG file. A new surface (the first frame,
+ * a new size) starts from nothing, so it is drawn whole. */
 static rs_status draw(rs_app *a, const char *shot, rs_error *e)
 {
     cairo_t *cr = rs_window_begin(&a->win);
     if (!cr)
         return rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory for the window");
+    if (a->win.fresh)
+        rs_redraw_reset(&a->redraw);
+    a->win.fresh = 0;
     int lw, lh;
     const Uint64 t0 = SDL_GetPerformanceCounter();
     rs_window_size(&a->win, &lw, &lh, &a->view.device_scale);
     update_note(a);
-    rs_draw_window(cr, lw, lh, &a->view);
-    rs_status st = rs_window_end(&a->win, cr, shot, e);
+    rs_rect changed[RS_REDRAW_RECTS];
+    const int n = rs_draw_window_changes(cr, lw, lh, &a->view, &a->redraw, changed, RS_REDRAW_RECTS);
+    rs_status st = rs_window_end_rects(&a->win, cr, changed, n, shot, e);
     a->frames++;
     a->dirty = 0;
     /* shown in the next frame; screenshots leave it out so they can be compared */
@@ -912,10 +922,6 @@ long rs_app_frame_pixel(const rs_app *a, double x, double y)
 
 /* ---- the benchmark ---------------------------------------------------------------- */
 
-/* Times steps with a full redraw each at w × h: into, over, back by a pixel,
- * in turn, from the middle of the frame, where the picture, the schematic and
- * the equations all have the most to show. Each step is split into the
- * debugger's work, drawing the panels, and uploading and presenting. */
 /* This thread's CPU time in ms: unlike the wall clock, it does not grow
  * when other programs share the machine. */
 static double cpu_ms(void)
@@ -925,7 +931,13 @@ static double cpu_ms(void)
     return (double)ts.tv_sec * 1e3 + (double)ts.tv_nsec / 1e6;
 }
 
-static void bench_size(rs_app *a, int w, int h)
+/* Times steps with a redraw each at w × h: into, over, back by a pixel, in
+ * turn, from the middle of the frame, where the picture, the schematic and
+ * the equations all have the most to show. whole: every frame drawn and
+ * uploaded whole, as before the window drew only what changed; else as the
+ * window draws. Each step is split into the debugger's work, drawing, and
+ * uploading and presenting. Returns the mean CPU time per step. */
+static double bench_size(rs_app *a, int w, int h, int whole)
 {
     static const rs_action_kind cycle[3] = {RS_ACT_STEP_INTO, RS_ACT_STEP_OVER, RS_ACT_BACK_PIXEL};
     SDL_SetWindowSize(a->win.win, w, h);
@@ -945,10 +957,13 @@ static void bench_size(rs_app *a, int w, int h)
         int lw, lh;
         rs_window_size(&a->win, &lw, &lh, &a->view.device_scale);
         update_note(a);
-        rs_draw_window(cr, lw, lh, &a->view);
+        if (whole)
+            rs_redraw_reset(&a->redraw);
+        rs_rect changed[RS_REDRAW_RECTS];
+        const int n = rs_draw_window_changes(cr, lw, lh, &a->view, &a->redraw, changed, RS_REDRAW_RECTS);
         cairo_surface_flush(a->win.surface);
         const double t_draw = ms_since(t0);
-        rs_window_end(&a->win, cr, NULL, &e);
+        rs_window_end_rects(&a->win, cr, changed, n, NULL, &e);
         const double ms = ms_since(t0);
         cpu += cpu_ms() - c0;
         part[0] += t_step;
@@ -958,10 +973,19 @@ static void bench_size(rs_app *a, int w, int h)
         max = ms > max ? ms : max;
     }
     const double n = a->o.bench;
-    printf("window %dx%d (%dx%d pixels): %d steps with a full redraw, mean %.2f ms, max %.2f ms"
+    printf("window %dx%d (%dx%d pixels), %s: %d steps, mean %.2f ms, max %.2f ms"
            " (step %.2f, draw %.2f, upload and present %.2f); CPU time %.2f ms per step\n",
-           w, h, a->win.px_w, a->win.px_h, a->o.bench, sum / n, max, part[0] / n, part[1] / n,
-           part[2] / n, cpu / n);
+           w, h, a->win.px_w, a->win.px_h, whole ? "whole redraw" : "redraw of what changed", a->o.bench,
+           sum / n, max, part[0] / n, part[1] / n, part[2] / n, cpu / n);
+    return cpu / n;
+}
+
+/* Both ways at one size, in one run, and their ratio. */
+static void bench_both(rs_app *a, int w, int h)
+{
+    const double whole = bench_size(a, w, h, 1), changed = bench_size(a, w, h, 0);
+    printf("window %dx%d: drawing only what changed takes %.2f of the whole redraw's CPU time"
+           " (%.2f against %.2f ms per step)\n", w, h, whole > 0 ? changed / whole : 0, changed, whole);
 }
 
 int rs_app_main(int argc, char **argv)
@@ -979,10 +1003,10 @@ int rs_app_main(int argc, char **argv)
                a->dbg.st.cam.d.Tx, a->dbg.st.cam.d.Ty, a->scene.nobjects,
                SDL_GetCurrentVideoDriver(), info.name);
         if (a->o.width) {
-            bench_size(a, a->o.width, a->o.height);
+            bench_both(a, a->o.width, a->o.height);
         } else {
-            bench_size(a, 1024, 768);
-            bench_size(a, 1920, 1080);
+            bench_both(a, 1024, 768);
+            bench_both(a, 1920, 1080);
         }
     } else if (a->o.screenshot) {
         /* a run the actions started goes on, as if time passed, to where it stops */

@@ -11,6 +11,7 @@
  */
 #include "app/window.h"
 
+#include <math.h>
 #include <string.h>
 
 #include "core/image.h"
@@ -86,6 +87,7 @@ static int fit(rs_window *w, int pw, int ph)
     SDL_SetTextureBlendMode(w->tex, SDL_BLENDMODE_NONE);
     w->px_w = pw;
     w->px_h = ph;
+    w->fresh = 1;
     return 1;
 }
 
@@ -129,10 +131,39 @@ static rs_status read_back(rs_window *w, const char *path, rs_error *e)
 
 rs_status rs_window_end(rs_window *w, cairo_t *cr, const char *shot, rs_error *e)
 {
+    static const rs_rect all = {0, 0, 1e9, 1e9}; /* cut to the surface */
+    return rs_window_end_rects(w, cr, &all, 1, shot, e);
+}
+
+/* Logical rectangle r as the device pixels that hold it, inside the surface. */
+static SDL_Rect device_rect(const rs_window *w, rs_rect r, double scale)
+{
+    int x0 = (int)floor(r.x * scale), y0 = (int)floor(r.y * scale);
+    int x1 = (int)ceil((r.x + r.w) * scale), y1 = (int)ceil((r.y + r.h) * scale);
+    x0 = x0 < 0 ? 0 : x0;
+    y0 = y0 < 0 ? 0 : y0;
+    x1 = x1 > w->px_w ? w->px_w : x1;
+    y1 = y1 > w->px_h ? w->px_h : y1;
+    return (SDL_Rect){x0, y0, x1 > x0 ? x1 - x0 : 0, y1 > y0 ? y1 - y0 : 0};
+}
+
+rs_status rs_window_end_rects(rs_window *w, cairo_t *cr, const rs_rect *rects, int n, const char *shot,
+                              rs_error *e)
+{
     cairo_restore(cr);
+    if (n == 0 && !shot)
+        return RS_OK; /* nothing changed: the window shows the frame already */
     cairo_surface_flush(w->surface);
-    SDL_UpdateTexture(w->tex, NULL, cairo_image_surface_get_data(w->surface),
-                      cairo_image_surface_get_stride(w->surface));
+    int lw, lh;
+    double scale;
+    rs_window_size(w, &lw, &lh, &scale);
+    const unsigned char *px = cairo_image_surface_get_data(w->surface);
+    const int stride = cairo_image_surface_get_stride(w->surface);
+    for (int i = 0; i < n; i++) {
+        const SDL_Rect d = device_rect(w, rects[i], scale);
+        if (d.w > 0 && d.h > 0)
+            SDL_UpdateTexture(w->tex, &d, px + (size_t)d.y * (size_t)stride + (size_t)d.x * 4, stride);
+    }
     SDL_RenderClear(w->ren);
     SDL_RenderCopy(w->ren, w->tex, NULL, NULL);
     rs_status st = shot ? read_back(w, shot, e) : RS_OK;

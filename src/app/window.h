@@ -16,6 +16,7 @@
 #include <cairo.h>
 
 #include "core/error.h"
+#include "draw/view.h"
 
 typedef struct rs_window {
     SDL_Window *win;
@@ -25,6 +26,7 @@ typedef struct rs_window {
     cairo_t *cr;              /* on surface, kept from frame to frame (its text cache with it) */
     int px_w, px_h;           /* drawable size in pixels */
     int fullscreen;           /* 1 while in desktop fullscreen */
+    int fresh;                /* 1 once the surface is (re)made: it holds no frame yet (the host clears it) */
 } rs_window;
 
 /* Opens a resizable, HiDPI-aware window of w × h logical units, shown, with
@@ -47,6 +49,12 @@ cairo_t *rs_window_begin(rs_window *w);
  * read back from the renderer before presenting (what the window shows, not
  * what was drawn) and written to that PNG file. */
 rs_status rs_window_end(rs_window *w, cairo_t *cr, const char *shot, rs_error *e);
+
+/* The same, uploading only the n rectangles of the surface that changed
+ * (logical units, as rs_draw_window_changes gives them); with n = 0 and no
+ * shot nothing changed and nothing is presented. */
+rs_status rs_window_end_rects(rs_window *w, cairo_t *cr, const rs_rect *rects, int n, const char *shot,
+                              rs_error *e);
 
 /* Switches desktop fullscreen on or off. */
 void rs_window_fullscreen(rs_window *w, int on);

@@ -57,6 +57,18 @@ void rs_status_text(const rs_view *v, char *buf, size_t n);
  * is no picture to draw. */
 int rs_image_place(const rs_view *v, rs_rect panel, rs_rect *pic, double *cell);
 
+/* Where the picture in panel `panel` changed since it showed `written0`
+ * pixels written and the current pixel (cx0, cy0) (−1: none), with nothing
+ * else changed: up to RS_IMAGE_DAMAGE_MAX rectangles into out (max ≥ that)
+ * that hold every changed unit — the cells written or unwritten since, the
+ * hatching over the rest of their row (it starts at the first unscanned
+ * cell), the old and the new outline of the current pixel. Returns their
+ * count (0: nothing changed), or −1 when the whole panel must be drawn (a
+ * tooltip under the pointer, no picture). */
+#define RS_IMAGE_DAMAGE_MAX 3
+int rs_image_damage(const rs_view *v, rs_rect panel, long long written0, int cx0, int cy0, rs_rect *out,
+                    int max);
+
 /* ---- schematic panel (panel_schematic.c) ---------------------------------- */
 /* The projection the schematic uses in panel r for v's orbit. Returns 0 if
  * there is no stepper to show. */

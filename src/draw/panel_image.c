@@ -318,3 +318,51 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
         rs_draw_tooltip(cr, r, v->mouse_x, v->mouse_y, em, v, m);
     }
 }
+
+/* The box the current-pixel outline of cell (cx, cy) covers, halo included. */
+static rs_rect marker_box(rs_rect pic, double s, int cx, int cy)
+{
+    const double lw = fmax(2, fmin(4, s / 6)), m = s >= 8 ? 0 : (8 - s) / 2, grow = m + (lw + 2.5) / 2 + 1;
+    return (rs_rect){pic.x + cx * s - grow, pic.y + cy * s - grow, s + 2 * grow, s + 2 * grow};
+}
+
+int rs_image_damage(const rs_view *v, rs_rect panel, long long written0, int cx0, int cy0, rs_rect *out,
+                    int max)
+{
+    rs_rect pic;
+    double s;
+    if (max < 3 || !rs_image_place(v, panel, &pic, &s))
+        return -1;
+    rs_rect in = rs_panel_content(panel, v);
+    if (v->hover && v->mouse_x >= panel.x && v->mouse_y >= panel.y && v->mouse_x < panel.x + panel.w &&
+        v->mouse_y < panel.y + panel.h)
+        return -1; /* the tooltip under the pointer may say "not scanned yet" no more */
+    const rs_stepper *st = v->st;
+    const int Tx = st->image.w;
+    const long long written = rs_stepper_pixels_written(st);
+    int cx, cy, n = 0;
+    rs_stepper_current(st, &cx, &cy);
+    /* The cells written or unwritten since, and the hatching over the rest
+     * of their row, which starts at the first unscanned cell: the rest of
+     * one row, or every row from the first that changed down. */
+    if (written != written0) {
+        const long long lo = written < written0 ? written : written0;
+        const int fy0 = (int)(written0 / Tx), fy1 = (int)(written / Tx), fy = (int)(lo / Tx);
+        const double x0 = fy0 == fy1 ? pic.x + (double)(lo % Tx) * s - 1 : in.x;
+        const double y1 = fy0 == fy1 ? pic.y + (fy + 1) * s + 1 : in.y + in.h;
+        out[n++] = (rs_rect){x0, pic.y + fy * s - 1, in.x + in.w - x0, y1 - (pic.y + fy * s - 1)};
+    }
+    if (cx != cx0 || cy != cy0) {
+        if (cx0 >= 0)
+            out[n++] = marker_box(pic, s, cx0, cy0);
+        if (cx >= 0)
+            out[n++] = marker_box(pic, s, cx, cy);
+    }
+    /* Only what lies inside the picture's clip is ever drawn. */
+    for (int i = 0; i < n; i++) {
+        const double x0 = fmax(out[i].x, in.x), y0 = fmax(out[i].y, in.y);
+        const double x1 = fmin(out[i].x + out[i].w, in.x + in.w), y1 = fmin(out[i].y + out[i].h, in.y + in.h);
+        out[i] = (rs_rect){x0, y0, fmax(0, x1 - x0), fmax(0, y1 - y0)};
+    }
+    return n;
+}

@@ -1,5 +1,5 @@
 /*
- * text.c — draw: pango text on any cairo_t, with one cached layout per cairo_t.
+ * text.c — draw: pango text on any cairo_t, with its recent layouts kept per cairo_t.
  *
  * Layer: draw (cairo + pango). Depends on text.h, theme.h.
  */
@@ -7,48 +7,79 @@
 
 #include <math.h>
 #include <stdarg.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "draw/theme.h"
 
-/* What is kept per cairo_t: the layout and one font description per face. */
+/* Layouts kept per cairo_t: one per recent text, font and size. Shaping a
+ * text (harfbuzz, pango) was a quarter of a redraw, and most texts of a
+ * frame (the code, the titles, the labels, a text measured and then drawn)
+ * are the ones the frame before showed; a kept layout is not shaped again. */
+#define LAYOUTS 512
+
+typedef struct slot {
+    PangoLayout *layout; /* NULL: empty */
+    char *text;          /* what it holds, in this font and size */
+    int font, markup;
+    double px;
+} slot;
+
+/* What is kept per cairo_t: the layouts and one font description per face. */
 typedef struct text_cache {
-    PangoLayout *layout;
+    slot s[LAYOUTS];
     PangoFontDescription *fd[2];
 } text_cache;
 
 static const cairo_user_data_key_t cache_key;
 
+static void slot_free(slot *s)
+{
+    if (s->layout)
+        g_object_unref(s->layout);
+    g_free(s->text);
+    memset(s, 0, sizeof *s);
+}
+
 static void cache_free(void *p)
 {
     text_cache *c = p;
-    if (c->layout)
-        g_object_unref(c->layout);
+    for (int i = 0; i < LAYOUTS; i++)
+        slot_free(&c->s[i]);
     for (int i = 0; i < 2; i++)
         if (c->fd[i])
             pango_font_description_free(c->fd[i]);
     g_free(c);
 }
 
-/* The cache of cr, made on first use. The layout is told of cr's current
- * transformation each time, since panels translate and scale between calls. */
+/* The cache of cr, made on first use. */
 static text_cache *cache_of(cairo_t *cr)
 {
     text_cache *c = cairo_get_user_data(cr, &cache_key);
     if (!c) {
         c = g_new0(text_cache, 1);
-        c->layout = pango_cairo_create_layout(cr);
         c->fd[RS_FONT_SANS] = pango_font_description_from_string("DejaVu Sans");
         c->fd[RS_FONT_MONO] = pango_font_description_from_string("DejaVu Sans Mono");
         if (cairo_set_user_data(cr, &cache_key, c, cache_free) != CAIRO_STATUS_SUCCESS) {
             cache_free(c);
             return NULL;
         }
-    } else {
-        pango_cairo_update_layout(cr, c->layout);
     }
     return c;
+}
+
+/* FNV-1a of the text, the face, the size and whether it is markup. */
+static unsigned slot_of(rs_font f, double px, const char *text, int markup)
+{
+    uint64_t h = 0xcbf29ce484222325ull;
+    for (const unsigned char *p = (const unsigned char *)text; *p; p++)
+        h = (h ^ *p) * 0x100000001b3ull;
+    const unsigned char *b = (const unsigned char *)&px;
+    for (size_t i = 0; i < sizeof px; i++)
+        h = (h ^ b[i]) * 0x100000001b3ull;
+    h = (h ^ (unsigned)(f * 2 + !!markup)) * 0x100000001b3ull;
+    return (unsigned)(h % LAYOUTS);
 }
 
 double rs_text_em(rs_rect r, const rs_view *v)
@@ -61,21 +92,40 @@ double rs_text_em(rs_rect r, const rs_view *v)
 PangoLayout *rs_text_layout(cairo_t *cr, rs_font f, double px, const char *text, int markup)
 {
     text_cache *c = cache_of(cr);
-    if (!c || !c->layout)
+    if (!c)
         return NULL;
-    PangoFontDescription *fd = c->fd[f == RS_FONT_MONO];
-    pango_font_description_set_absolute_size(fd, px * PANGO_SCALE);
-    pango_layout_set_font_description(c->layout, fd);
-    pango_layout_set_width(c->layout, -1);
-    pango_layout_set_indent(c->layout, 0);
-    pango_layout_set_wrap(c->layout, PANGO_WRAP_WORD);
-    pango_layout_set_attributes(c->layout, NULL);
-    pango_layout_set_tabs(c->layout, NULL);
-    if (markup)
-        pango_layout_set_markup(c->layout, text, -1);
-    else
-        pango_layout_set_text(c->layout, text, -1);
-    return c->layout;
+    slot *s = &c->s[slot_of(f, px, text, markup)];
+    const int same = s->layout && s->font == (int)f && s->markup == !!markup && s->px == px &&
+                     strcmp(s->text, text) == 0;
+    if (!same) {
+        slot_free(s);
+        s->layout = pango_cairo_create_layout(cr);
+        if (!s->layout)
+            return NULL;
+        s->text = g_strdup(text);
+        s->font = (int)f;
+        s->markup = !!markup;
+        s->px = px;
+        PangoFontDescription *fd = c->fd[f == RS_FONT_MONO];
+        pango_font_description_set_absolute_size(fd, px * PANGO_SCALE);
+        pango_layout_set_font_description(s->layout, fd);
+        if (markup)
+            pango_layout_set_markup(s->layout, text, -1);
+        else
+            pango_layout_set_text(s->layout, text, -1);
+    } else {
+        /* panels translate and scale between calls; pango lays out again
+         * only if that changed what it sees (the scale, the font options) */
+        pango_cairo_update_layout(cr, s->layout);
+    }
+    /* What a caller may have set on it last time, back to the defaults
+     * (each a no-op when unchanged, so a kept layout stays laid out). */
+    pango_layout_set_width(s->layout, -1);
+    pango_layout_set_indent(s->layout, 0);
+    pango_layout_set_wrap(s->layout, PANGO_WRAP_WORD);
+    pango_layout_set_ellipsize(s->layout, PANGO_ELLIPSIZE_NONE);
+    pango_layout_set_tabs(s->layout, NULL);
+    return s->layout;
 }
 
 void rs_text_extent(PangoLayout *l, double *w, double *h)

@@ -27,9 +27,11 @@ typedef enum rs_font {
  * window or projector keeps the same proportions), times v->font_scale. */
 double rs_text_em(rs_rect r, const rs_view *v);
 
-/* Sets the reusable layout of cr to markup (or plain text if markup is 0) in
- * font f at px logical units and returns it; owned by cr, valid until the next
- * call on the same cr. Returns NULL only if pango cannot make a layout. */
+/* A layout of markup (or plain text if markup is 0) in font f at px logical
+ * units, kept by cr for the next time the same text is asked for (so it is
+ * not shaped again), with width, indent, wrap, ellipsis and tabs at their
+ * defaults; owned by cr, valid until the next call on the same cr. Returns
+ * NULL only if pango cannot make a layout. */
 PangoLayout *rs_text_layout(cairo_t *cr, rs_font f, double px, const char *text, int markup);
 
 /* Logical size of a layout in cairo units. */

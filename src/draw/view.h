@@ -19,6 +19,7 @@
 #define RS_DRAW_VIEW_H
 
 #include <cairo.h>
+#include <stdint.h>
 
 #include "core/stepper.h"
 #include "draw/i18n.h" /* rs_lang: labels translate; the lecture's names never do */
@@ -127,6 +128,34 @@ int rs_layout_hit(double w, double h, double mx, double my);
  * takes the whole window above the status bar and the others are empty. */
 rs_rect rs_layout_view_panel(const rs_view *v, double w, double h, int panel);
 int rs_layout_view_hit(const rs_view *v, double w, double h, double mx, double my);
+
+/* ---- redrawing what changed (redraw.c) ------------------------------------ */
+/* What the last frame was drawn from, so that the next draws again only the
+ * panels whose inputs changed, and of the picture only the cells the scan
+ * moved over. Zeroed (or rs_redraw_reset) it draws the next frame whole. */
+#define RS_REDRAW_RECTS 8 /* rectangles a frame's changes are reported in, at most */
+typedef struct rs_redraw {
+    int valid;                      /* 0: the next frame is drawn whole */
+    double w, h;                    /* the window it was drawn at */
+    uint64_t window;                /* key of what covers or moves every panel */
+    uint64_t panel[RS_PANEL_COUNT]; /* key of each panel's inputs */
+    uint64_t picture;               /* the picture panel's key, less the scan's progress */
+    long long written;              /* pixels written at that frame */
+    int cx, cy;                     /* its current pixel, −1 if none */
+} rs_redraw;
+
+/* The next frame is drawn whole: after anything the keys do not see (a
+ * scene reloaded into the same stepper, a surface that lost its pixels). */
+void rs_redraw_reset(rs_redraw *m);
+
+/* Draws the window as rs_draw_window does, onto cr whose surface still
+ * holds the frame last drawn with m, but only where it differs from it.
+ * The rectangles drawn (logical units, widened to whole device pixels) go
+ * to out, up to max (past max the last one grows to hold the rest), and
+ * their count is returned: 0 when nothing changed, 1 (the window) when it
+ * was drawn whole. */
+int rs_draw_window_changes(cairo_t *cr, double w, double h, const rs_view *v, rs_redraw *m, rs_rect *out,
+                           int max);
 
 /* ---- panels --------------------------------------------------------------- */
 void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v);      /* panel_image.c */
