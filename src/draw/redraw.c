@@ -41,16 +41,29 @@ static uint64_t mix_d(uint64_t h, double d) { return mix(h, &d, sizeof d); }
 static uint64_t mix_i(uint64_t h, long long i) { return mix(h, &i, sizeof i); }
 static uint64_t mix_s(uint64_t h, const char *s) { return s ? mix(h, s, strlen(s) + 1) : mix_i(h, -1); }
 
-/* What every panel is drawn from: the look, and where the loop is. */
+/* What every panel is drawn from: the view, less the fields only some
+ * panels read (keyed by those panels below), and where the loop is. The
+ * view is hashed whole, so that a field added to it later, which no panel
+ * key names yet, redraws every panel rather than none. */
 static uint64_t common_key(const rs_view *v)
 {
-    uint64_t h = 0xcbf29ce484222325ull;
-    h = mix_i(h, v->theme);
-    h = mix_i(h, v->lang);
-    h = mix_d(h, v->font_scale);
-    h = mix_d(h, v->device_scale);
-    h = mix_i(h, v->page);
-    h = mix(h, &v->st, sizeof v->st);
+    rs_view c;
+    memcpy(&c, v, sizeof c); /* with its padding, which rs_view_init zeroed */
+    c.hover = 0;
+    c.mouse_x = c.mouse_y = 0;
+    c.yaw = c.pitch = c.distance = 0;
+    c.preset = RS_PRESET_BEHIND;
+    c.zoom = c.pan_x = c.pan_y = 0;
+    c.eq_scroll = 0;
+    c.eq_expand = 0;
+    c.show_boxes = 0;
+    c.highlight = 0;
+    c.frame_ms = 0;
+    c.note = NULL;
+    c.show_help = c.confirm_quit = 0;
+    c.maximized = 0;
+    c.narration = NULL;
+    uint64_t h = mix(0xcbf29ce484222325ull, &c, sizeof c);
     const rs_stepper *st = v->st;
     if (st) {
         h = mix(h, &st->scene, sizeof st->scene);
@@ -82,14 +95,14 @@ static uint64_t pointer_key(uint64_t h, const rs_view *v, rs_rect r)
     return mix_d(mix_d(h, v->mouse_x), v->mouse_y);
 }
 
-/* The picture's key without the scan's progress: its frame, zoom, pan,
- * breakpoints and the pointer. */
+/* The picture's key without the scan's progress: the common inputs but the
+ * step, and its frame, zoom, pan, breakpoints and the pointer. */
 static uint64_t picture_key(const rs_view *v, rs_rect r)
 {
-    uint64_t h = rect_key(mix_i(0x1234, v->theme), r);
-    h = mix_i(h, v->lang);
-    h = mix_d(h, v->font_scale);
-    h = mix_d(h, v->device_scale);
+    rs_view c;
+    memcpy(&c, v, sizeof c);
+    c.st = NULL; /* the stepper's position is the progress */
+    uint64_t h = rect_key(common_key(&c), r);
     h = mix(h, &v->st, sizeof v->st);
     if (v->st) {
         h = mix(h, &v->st->scene, sizeof v->st->scene);
@@ -117,7 +130,7 @@ static uint64_t panel_key(const rs_view *v, int p, rs_rect r, uint64_t common)
         break;
     case RS_PANEL_SCHEMATIC:
         h = mix_d(mix_d(mix_d(h, v->yaw), v->pitch), v->distance);
-        h = mix_i(h, v->highlight);
+        h = mix_i(mix_i(h, v->highlight), v->show_boxes);
         break;
     case RS_PANEL_EQUATIONS:
         h = mix_d(mix_i(h, v->eq_expand), v->eq_scroll);
