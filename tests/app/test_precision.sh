@@ -14,6 +14,12 @@ XVFB='-screen 0 1280x720x24'
 mkdir -p "$OUT"
 LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0}
 export LSAN_OPTIONS
+# Under X11 SDL opens and closes X's extension libraries itself, and what they
+# keep is reported after they are unloaded, with no name left to suppress it
+# by. So the X11 runs check memory errors only; the dummy-driver runs (and
+# make test-valgrind) check leaks.
+LSAN_X11="$LSAN_OPTIONS:detect_leaks=0"
+export LSAN_X11
 n=0
 check() { # check DESCRIPTION COMMAND...: one TAP line for the command's status
   d=$1; shift
@@ -64,7 +70,7 @@ fi
 shot() { # shot FILE ARGS...: the window after ARGS under Xvfb
   f=$1; shift
   rm -f "$f"
-  xvfb-run -a -s "$XVFB" env SDL_VIDEODRIVER=x11 "$BIN" "$SCENE" --size 1280x720 "$@" --screenshot "$f"
+  xvfb-run -a -s "$XVFB" env LSAN_OPTIONS="$LSAN_X11" SDL_VIDEODRIVER=x11 "$BIN" "$SCENE" --size 1280x720 "$@" --screenshot "$f"
 }
 ae() { compare -metric AE "$1" "$2" "$OUT/diff.png" 2>&1 >/dev/null; }
 same() { a=$(ae "$1" "$2"); echo "$a pixels differ"; [ "$a" = 0 ]; }
