@@ -22,6 +22,12 @@ MAX_AE=921
 mkdir -p "$OUT"
 LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0}
 export LSAN_OPTIONS
+# Under X11 SDL opens and closes X's extension libraries itself, and what they
+# keep is reported after they are unloaded, with no name left to suppress it
+# by. So the X11 runs check memory errors only; the dummy-driver runs (and
+# make test-valgrind) check leaks.
+LSAN_X11="$LSAN_OPTIONS:detect_leaks=0"
+export LSAN_X11
 if ! command -v xvfb-run >/dev/null 2>&1 || ! command -v compare >/dev/null 2>&1; then
   echo "ok 1 - # SKIP xvfb-run or ImageMagick's compare is not installed"
   exit 0
@@ -30,7 +36,7 @@ fi
 xvfb-run -a -s "-screen 0 1280x720x24" sh -c '
   bin=$1; out=$2; shift 2
   while [ $# -ge 3 ]; do
-    SDL_VIDEODRIVER=x11 "$bin" --lang "$4" lesson "$2" --size 1280x720 --actions "$3" \
+    LSAN_OPTIONS="$LSAN_X11" SDL_VIDEODRIVER=x11 "$bin" --lang "$4" lesson "$2" --size 1280x720 --actions "$3" \
       --screenshot "$out/$1.png" >"$out/$1.log" 2>&1 || echo "exit $?" >>"$out/$1.log"
     shift 4
   done' sh "$BIN" "$OUT" \

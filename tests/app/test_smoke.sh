@@ -25,6 +25,12 @@ mkdir -p "$OUT"
 # Under SAN=1, the libraries' lifetime caches are not counted as leaks.
 LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0}
 export LSAN_OPTIONS
+# Under X11 SDL opens and closes X's extension libraries itself, and what they
+# keep is reported after they are unloaded, with no name left to suppress it
+# by. So the X11 runs check memory errors only; the dummy-driver runs (and
+# make test-valgrind) check leaks.
+LSAN_X11="$LSAN_OPTIONS:detect_leaks=0"
+export LSAN_X11
 n=0
 check() { # check DESCRIPTION COMMAND...: one TAP line for the command's status
   d=$1; shift
@@ -39,7 +45,7 @@ fi
 
 shot() { # shot DRIVER FILE: the stepped frame through SDL's DRIVER under Xvfb
   rm -f "$2"
-  xvfb-run -a -s "$XVFB" env SDL_VIDEODRIVER="$1" "$BIN" "$SCENE" --size 1280x720 \
+  xvfb-run -a -s "$XVFB" env LSAN_OPTIONS="$(if [ "$1" = x11 ]; then echo "$LSAN_X11"; else echo "$LSAN_OPTIONS"; fi)" SDL_VIDEODRIVER="$1" "$BIN" "$SCENE" --size 1280x720 \
     --actions "$ACTIONS" --screenshot "$2"
 }
 size_is() { [ "$(identify -format '%wx%h' "$1")" = "$2" ]; }
@@ -50,7 +56,7 @@ same() { # same A B: at most MAX_AE pixels differ by more than 2%
 }
 closes_on_term() { # the interactive loop runs, then quits cleanly on SIGTERM (SDL_QUIT)
   xvfb-run -a -s "$XVFB" sh -c '
-    SDL_VIDEODRIVER=x11 "$0" "$1" & pid=$!
+    LSAN_OPTIONS="$LSAN_X11" SDL_VIDEODRIVER=x11 "$0" "$1" & pid=$!
     sleep 1.5
     kill -0 $pid || exit 3
     kill -TERM $pid
