@@ -206,6 +206,15 @@ $(BUILD)/tests/%: tests/%.c $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a 
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) \
 	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(CR_LIBS) $(LIBQUAD) -lm
 
+# The window's reference pictures show double's numbers: whatever PREC is,
+# its test draws with double's build, as the binary's tests say --precision double.
+ifneq ($(strip $(PREC)),double)
+WINDOW_OBJ := $(filter $(BUILD)/prec/double/src/core/% $(BUILD)/prec/double/src/draw/%,$(call prec_objs,double))
+$(BUILD)/tests/draw/test_window: tests/draw/test_window.c $(WINDOW_OBJ) | deps
+	@mkdir -p $(@D)
+	$(CC) $(BASE_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(WINDOW_OBJ) $(PC_LIBS) $(CR_LIBS) -lm
+endif
+
 # The core in precision $(1): objects, library and the hard-case suite.
 define PREC_RULES
 $(BUILD)/prec/$(1)/src/core/%.o: src/core/%.c | deps
@@ -300,7 +309,7 @@ test: deps $(BIN) $(MO) $(BUILD)/tests/tsan/race $(BUILD)/tests/tsan/window
 	@RAYSTEP=$(BIN) BUILD=$(BUILD) sh tests/tsan/threads.sh
 else
 test: deps $(BIN) $(MO) $(TEST_BIN) $(HARD_BIN) $(FUZZ_BIN) check-layers
-	@RAYSTEP=$(BIN) BUILD=$(BUILD) XGETTEXT="$(XGETTEXT)" sh tests/run.sh $(TEST_BIN) $(HARD_BIN)
+	@RAYSTEP=$(BIN) BUILD=$(BUILD) PREC=$(strip $(PREC)) XGETTEXT="$(XGETTEXT)" sh tests/run.sh $(TEST_BIN) $(HARD_BIN)
 endif
 
 # A render, a trace, a lesson check and exports under valgrind's memcheck:

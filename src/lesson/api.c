@@ -17,6 +17,7 @@
 #include <string.h>
 #include <strings.h>
 
+#include "core/real.h"
 #include "core/utf8.h"
 #include "draw/i18n.h"
 #include "draw/theme.h"
@@ -788,6 +789,24 @@ static int same(rs_lang lang, const rs_quantity *got, const rs_quantity *want, d
     return 1;
 }
 
+/* The tolerance an expectation is checked with: the author's, but never
+ * less than this precision can hold, 64ε times the largest of the expected
+ * value's components. A lesson's expected values are worked out by hand or in
+ * double; run in float (--precision float) the same traced value is off by
+ * rounding alone: the camera's vectors are some twenty roundings from the
+ * scene's numbers (a normalisation, tan(α/2), cross products), the first rows
+ * of a scan a few dozen more, each relative to the vector's size. 64ε bounds
+ * those, and in double, long and quad it is below every tolerance the
+ * lessons write (1.4·10⁻¹⁴ of the value in double), so there the author's
+ * stands. A tolerance of 0 asks for an exact value and stays exact. */
+static double held(double tol, const rs_quantity *want)
+{
+    double m = 0;
+    for (int i = 0; i < want->dim; i++)
+        m = fmax(m, fabs(want->v[i]));
+    return tol > 0 ? fmax(tol, 64 * (double)RS_REAL_EPS * m) : tol;
+}
+
 static void fail(lua_State *L, rs_lesson *l, const char *msg)
 {
     rs_sandbox_abort(L, l, RS_ABORT_FAIL, msg);
@@ -807,7 +826,7 @@ static int l_expect(lua_State *L)
     if (!(tol >= 0))
         return luaL_error(L, "%s", tr(L, N_("expect: the tolerance must be a number ≥ 0")));
     l->touched = 1;
-    if (!same(l->lang, &got, &want, tol, name, m, sizeof m)) {
+    if (!same(l->lang, &got, &want, held(tol, &want), name, m, sizeof m)) {
         snprintf(msg, sizeof msg, tr(L, N_("expected %s")), m);
         fail(L, l, msg);
     }
@@ -901,7 +920,7 @@ static int l_predict(lua_State *L)
     }
     lua_getfield(L, 1, "tolerance");
     double tol = luaL_optnumber(L, -1, 1e-9);
-    if (!same(l->lang, &got, &want, tol, name, m, sizeof m)) {
+    if (!same(l->lang, &got, &want, held(tol, &want), name, m, sizeof m)) {
         char msg[480];
         snprintf(msg, sizeof msg, tr(L, N_("the answer key says %s")), m);
         fail(L, l, msg);

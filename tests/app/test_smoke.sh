@@ -11,7 +11,7 @@
 #
 # Regenerate the reference (after a deliberate change to the window) with:
 #   xvfb-run -a -s "-screen 0 1280x720x24" env SDL_VIDEODRIVER=x11 build/raystep \
-#     scenes/lecture-16x12.scene --size 1280x720 --actions "$ACTIONS" \
+#     scenes/lecture-16x12.scene --size 1280x720 --precision double --actions "$ACTIONS" \
 #     --screenshot tests/app/ref/lecture-16x12-step.png
 # with ACTIONS as below.
 BIN=${RAYSTEP:-build/raystep}
@@ -43,10 +43,12 @@ if ! command -v xvfb-run >/dev/null 2>&1 || ! command -v compare >/dev/null 2>&1
   exit 0
 fi
 
+# The reference shows double's numbers: --precision double is named, since
+# `make test PREC=float` builds a program whose default is float.
 shot() { # shot DRIVER FILE: the stepped frame through SDL's DRIVER under Xvfb
   rm -f "$2"
   xvfb-run -a -s "$XVFB" env LSAN_OPTIONS="$(if [ "$1" = x11 ]; then echo "$LSAN_X11"; else echo "$LSAN_OPTIONS"; fi)" SDL_VIDEODRIVER="$1" "$BIN" "$SCENE" --size 1280x720 \
-    --actions "$ACTIONS" --screenshot "$2"
+    --precision double --actions "$ACTIONS" --screenshot "$2"
 }
 size_is() { [ "$(identify -format '%wx%h' "$1")" = "$2" ]; }
 same() { # same A B: at most MAX_AE pixels differ by more than 2%

@@ -11,6 +11,7 @@
 #include "core/render.h"
 #include "core/shade.h"
 #include "core/stepper.h"
+#include "prec.h"
 
 static rs_scene scene;
 
@@ -431,20 +432,30 @@ Test(effects, light_crosses_a_thin_glass_shell)
 
 Test(effects, mirror_and_snell_by_hand)
 {
-    /* 45° onto the floor: R = V − 2(V·N)N */
+    /* 45° onto the floor: R = V − 2(V·N)N. With N = (0, 1, 0), V·N is V.y
+     * and 2(V·N)N is 2V.y on y alone: every operation is exact, so is R. */
     const vec3 D = v3_norm(v3(1, -1, 0)), N = v3(0, 1, 0);
     const vec3 R = rs_reflect(D, N);
-    cr_expect(r_fabs(R.x - D.x) < 1e-15 && r_fabs(R.y + D.y) < 1e-15 && R.z == 0);
-    /* air to glass at 45°: sin θ2 = sin 45° / 1.5 = 0.4714045 */
+    cr_expect(R.x == D.x && R.y == -D.y && R.z == 0);
+    /* air to glass at 45°: sin θ2 = sin 45° / 1.5 = 0.4714045. D's
+     * normalisation (a square root and a division), then η·D and
+     * η·cos θ1 − √(1 − η²(1 − cos²θ1)): about ten roundings of values below 1,
+     * against values worked out in double: 16ε. */
     vec3 T;
     cr_assert(rs_refract(D, N, 1, 1.5, &T));
-    cr_expect(r_fabs(T.x - 0.47140452079103168) < 1e-12, "sin θ2 = %.17g", (double)T.x);
-    cr_expect(r_fabs(T.y + 0.88191710368819687) < 1e-12);
+    cr_expect(fabs((double)T.x - 0.47140452079103168) < TOL_D(16), "sin θ2 = %.17g", (double)T.x);
+    cr_expect(fabs((double)T.y + 0.88191710368819687) < TOL_D(16), "cos θ2 = %.17g", (double)T.y);
     /* glass to air at 45°: sin θ2 = 1.06 > 1, total internal reflection */
     cr_expect(!rs_refract(D, N, 1.5, 1, &T));
-    /* sRGB: 0.5 decodes to 0.2140411, and back */
-    cr_expect(r_fabs(rs_srgb_decode(0.5) - 0.21404114048223255) < 1e-12);
-    cr_expect(r_fabs(rs_srgb_encode(rs_srgb_decode(0.5)) - 0.5) < 1e-12);
+    /* sRGB: 0.5 decodes to 0.2140411, and back. (v + 0.055) / 1.055 is off
+     * by 3ε relatively (its constants rounded to real, an addition and a
+     * division), the power 2.4 multiplies that by 2.4 and rounds once more:
+     * 8ε of 0.214, under 2ε absolutely; 4ε. Back again the power 1/2.4 divides
+     * that by 2.4, and 1.055·x − 0.055 rounds three times more, of 0.5: 8ε. */
+    cr_expect(fabs((double)rs_srgb_decode((real)0.5) - 0.21404114048223255) < TOL_D(4),
+              "decode(0.5) = %.17g", (double)rs_srgb_decode((real)0.5));
+    cr_expect(fabs((double)rs_srgb_encode(rs_srgb_decode((real)0.5)) - 0.5) < TOL_D(8),
+              "encode(decode(0.5)) = %.17g", (double)rs_srgb_encode(rs_srgb_decode((real)0.5)));
 }
 
 /* ---- statements ----------------------------------------------------------- */

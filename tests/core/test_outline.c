@@ -16,9 +16,14 @@
 #include <criterion/criterion.h>
 
 #include "core/object.h"
+#include "prec.h"
 
 #define MAXP 32
-#define EPS 1e-12
+/* Every coordinate checked is at most 4 in magnitude (the shapes' sizes), and
+ * each is a centre plus a radius times a sine or cosine, or a sum of two such
+ * terms: at most four roundings of a value below 4, 16ε, against values
+ * worked out in double (TOL_D: never below double's ε). Twice that. */
+#define EPS TOL_D(32)
 
 /* What one outline drew. */
 typedef struct rec {
