@@ -355,14 +355,16 @@ uninstall:
 	for p in $(PO_SRC); do l=$${p#po/}; rm -f $(DESTDIR)$(PREFIX)/share/locale/$${l%.po}/LC_MESSAGES/raystep.mo; done
 
 # A Debian package for lab machines (`apt install ./raystep_*.deb`): a build
-# for PREFIX=/usr in its own folder, installed into a staging tree; Depends
+# for PREFIX=/usr in its own folder, whose default precision is double
+# whatever PREC is (one folder must never hold two precisions' objects),
+# installed into a staging tree; Depends
 # are the libraries the binary links, as dpkg-shlibdeps finds them, and the
 # font the panels are set in.
 DEB_ARCH  = $(shell dpkg --print-architecture 2>/dev/null)
 DEB_FILE  = $(BUILD)/raystep_$(VERSION)_$(DEB_ARCH).deb
 deb: deps
 	rm -rf build-deb/stage
-	$(MAKE) BUILD=build-deb PREFIX=/usr DESTDIR=$(CURDIR)/build-deb/stage install
+	$(MAKE) BUILD=build-deb PREC=double PREFIX=/usr DESTDIR=$(CURDIR)/build-deb/stage install
 	mkdir -p build-deb/stage/DEBIAN build-deb/shlibs/debian $(BUILD)
 	printf 'Source: raystep\n\nPackage: raystep\nArchitecture: any\n' >build-deb/shlibs/debian/control
 	cd build-deb/shlibs && dpkg-shlibdeps -O $(CURDIR)/build-deb/stage/usr/bin/raystep \

@@ -10,6 +10,9 @@
  *     raystep lesson --check FILE...     every step run headless; a failed
  *                                        expectation or answer key is
  *                                        "FILE:LINE: message", exit status 2
+ *
+ * Both take the reading options (core/options.h) anywhere: the lesson starts
+ * in that reading, and its own reading{} goes on from there.
  */
 #include <errno.h>
 #include <stdio.h>
@@ -53,36 +56,33 @@ static int check(int argc, char **argv)
     return bad ? RS_EXIT_INPUT : RS_EXIT_OK;
 }
 
-/* `--precision P` has already chosen the build this runs in (src/one/main.c):
- * it is taken out of the lesson's own arguments here, and a P that names no
- * precision is refused. Returns 0 after reporting a bad one. */
-static int drop_precision(int *argc, char **argv)
+/* Takes the reading options out of the lesson's own arguments, wherever
+ * they are, and makes them what every lesson starts with (a lesson's
+ * reading{} still changes them); `--precision P` has already chosen the
+ * build this runs in (src/one/main.c) and is only checked here. Returns 0
+ * after reporting a bad one. */
+static int take_reading(int *argc, char **argv)
 {
+    rs_options o = rs_options_default();
     int n = 0;
-    for (int i = 0; i < *argc; i++) {
-        const char *a = argv[i], *v;
-        if (strcmp(a, "--precision") == 0 && i + 1 < *argc)
-            v = argv[++i];
-        else if (strncmp(a, "--precision=", 12) == 0)
-            v = a + 12;
-        else if (strcmp(a, "--precision") == 0)
-            v = "";
-        else {
-            argv[n++] = argv[i];
-            continue;
-        }
-        if (rs_precision_lookup(v) < 0) {
-            rs_report("--precision: '%s' is not float, double, long or quad", v);
+    for (int i = 0; i < *argc;) {
+        rs_error e;
+        rs_take t = rs_options_take(&o, *argc, argv, &i, &e);
+        if (t == RS_TAKE_ERROR) {
+            rs_report_error(&e);
             return 0;
         }
+        if (t == RS_TAKE_NO)
+            argv[n++] = argv[i++];
     }
     *argc = n;
+    rs_lesson_use_options(&o);
     return 1;
 }
 
 int rs_cmd_lesson(int argc, char **argv)
 {
-    if (!drop_precision(&argc, argv))
+    if (!take_reading(&argc, argv))
         return RS_EXIT_INPUT;
     if (argc > 0 && strcmp(argv[0], "--check") == 0)
         return check(argc - 1, argv + 1);

@@ -12,7 +12,9 @@
  *     raystep help | --help | -h | --version
  *
  * --lang en|pt, anywhere on the line, chooses the language of every message
- * (the environment's LANGUAGE, LC_ALL, LC_MESSAGES or LANG otherwise).
+ * (the environment's LANGUAGE, LC_ALL, LC_MESSAGES or LANG otherwise). The
+ * reading options (--precision, --stepping, --formula, --errata,
+ * --as-written) may also come before the command word.
  *
  * Only this layer prints and chooses exit statuses; everything below it
  * returns errors as values.
@@ -239,6 +241,43 @@ static int take_lang(int *argc, char **argv)
     return 1;
 }
 
+/* The number of words the reading option at argv[i] takes (`--precision P`
+ * 2, `--precision=P` or `--as-written` 1; 1 too for a valued option with
+ * its value missing, which the command then reports), or 0 if argv[i] is
+ * not one. Its value is not checked here: every command's parser does that
+ * (bench --accuracy reads lists), in its own words. */
+static int reading_words(int argc, char **argv, int i)
+{
+    static const char *const valued[] = {"--precision", "--stepping", "--formula", "--errata"};
+    if (strcmp(argv[i], "--as-written") == 0)
+        return 1;
+    for (size_t k = 0; k < sizeof valued / sizeof valued[0]; k++) {
+        const size_t n = strlen(valued[k]);
+        if (strncmp(argv[i], valued[k], n) == 0 && argv[i][n] == '=')
+            return 1;
+        if (strcmp(argv[i], valued[k]) == 0)
+            return i + 1 < argc ? 2 : 1;
+    }
+    return 0;
+}
+
+/* Reading options before the command word (`raystep --precision float
+ * lesson FILE`; src/one/main.c has already chosen the build by
+ * --precision): the command word is moved in front of them, so that the
+ * command reads them as its first arguments and a later option still wins.
+ * Without a command word after them (the window) nothing moves. */
+static void command_first(int argc, char **argv)
+{
+    int k = 1, w;
+    while (k < argc && (w = reading_words(argc, argv, k)) > 0)
+        k += w;
+    if (k == 1 || k >= argc)
+        return;
+    char *cmd = argv[k];
+    memmove(argv + 2, argv + 1, (size_t)(k - 1) * sizeof *argv);
+    argv[1] = cmd;
+}
+
 /* The exit status once standard output is flushed: a full disk or a closed
  * pipe is said, not silently ignored. */
 static int flushed(void)
@@ -258,6 +297,7 @@ int rs_front_main(int argc, char **argv, const rs_prec_build *const *all)
         return RS_EXIT_INPUT;
     if (argc < 2)
         return rs_app_main(0, argv + 1);
+    command_first(argc, argv);
     const char *cmd = argv[1];
     if (strcmp(cmd, "--help") == 0 || strcmp(cmd, "-h") == 0 || strcmp(cmd, "help") == 0) {
         usage(stdout);

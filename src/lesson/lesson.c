@@ -139,6 +139,15 @@ static int close_last(lua_State *L)
     return 0;
 }
 
+static rs_options start;   /* the reading a run starts with (rs_lesson_use_options) */
+static int start_given;    /* 0: rs_options_default() */
+
+void rs_lesson_use_options(const rs_options *o)
+{
+    start = *o;
+    start_given = 1;
+}
+
 /* One run from the first line: to the end (target −1) or to the end of step
  * target. */
 static rs_status run(rs_lesson *l, int target, rs_lesson_slide_fn fn, void *user, rs_error *e)
@@ -147,7 +156,7 @@ static rs_status run(rs_lesson *l, int target, rs_lesson_slide_fn fn, void *user
     drop_state(l);
     rs_view_init(&l->view);
     l->view.lang = l->lang;
-    l->opts = rs_options_default();
+    l->opts = start_given ? start : rs_options_default();
     l->title[0] = l->narration[0] = '\0';
     l->target = target;
     l->step = l->slides = l->slide_marked = l->touched = 0;

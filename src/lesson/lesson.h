@@ -28,6 +28,7 @@
 
 #include "core/debugger.h"
 #include "core/error.h"
+#include "core/options.h"
 #include "core/precision.h"
 #include "draw/view.h"
 
@@ -80,6 +81,12 @@ const char *rs_lesson_narration(const rs_lesson *l);       /* the reached step's
  * lesson's accuracy{}: the program's entry gives them once, before any
  * lesson runs. Without them accuracy{} is refused with a message. */
 void rs_lesson_use_builds(const rs_prec_build *const *all);
+
+/* The reading every lesson starts with, before its own reading{},
+ * as_written() or fixed() change it: the command line's reading options
+ * (`raystep --stepping incremental lesson FILE`). rs_options_default() until
+ * this is called; the program's front calls it once, before any lesson runs. */
+void rs_lesson_use_options(const rs_options *o);
 
 /* The lessons listed in an index file (lessons/index): one file name per
  * line, relative to the index's directory, '#' starts a comment. Fills up
