@@ -8,6 +8,10 @@
 # `make -j2` never starts a compiler before the packages are in.
 
 # ---- settings ---------------------------------------------------------------
+# As many compilers at once as there are cores, unless -j is given.
+ifeq ($(filter -j%,$(MAKEFLAGS)),)
+MAKEFLAGS += -j$(shell nproc 2>/dev/null || echo 2)
+endif
 CC       ?= cc
 LD       ?= ld
 NM       ?= nm
@@ -206,7 +210,9 @@ $(BUILD)/tests/%: tests/%.c $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a 
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) \
 	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(CR_LIBS) $(LIBQUAD) -lm
 
-# The core in precision $(1): objects, library and the hard-case suite.
+# The core in precision $(1): objects, library and the hard-case suite; in
+# the precision PREC names, the library the other tests link.
+prec_core = $(if $(filter $(1),$(strip $(PREC))),$(BUILD)/libraystep-core.a,$(BUILD)/prec/$(1)/libraystep-core.a)
 define PREC_RULES
 $(BUILD)/prec/$(1)/src/core/%.o: src/core/%.c | deps
 	@mkdir -p $$(@D)
@@ -215,10 +221,10 @@ $(BUILD)/prec/$(1)/src/core/%.o: src/core/%.c | deps
 $(BUILD)/prec/$(1)/libraystep-core.a: $(CORE_SRC:%.c=$(BUILD)/prec/$(1)/%.o) $(TSAN_OBJ)
 	$$(AR) rcs $$@ $$^
 
-$(BUILD)/prec/$(1)/tests/core/test_hard: tests/core/test_hard.c $(BUILD)/prec/$(1)/libraystep-core.a
+$(BUILD)/prec/$(1)/tests/core/test_hard: tests/core/test_hard.c $(call prec_core,$(1))
 	@mkdir -p $$(@D)
 	$$(CC) $$(BASE_CFLAGS) $$(PREC_$(1)) $$(CR_CFLAGS) -Itests $$< -o $$@ $$(LDFLAGS) \
-	  $(BUILD)/prec/$(1)/libraystep-core.a $$(CR_LIBS) $(if $(filter quad,$(1)),-lquadmath) -lm
+	  $(call prec_core,$(1)) $$(CR_LIBS) $(if $(filter quad,$(1)),-lquadmath) -lm
 endef
 $(foreach P,$(PRECS),$(eval $(call PREC_RULES,$(P))))
 
@@ -345,30 +351,31 @@ uninstall:
 	rm -rf $(DESTDIR)$(PREFIX)/share/raystep $(DESTDIR)$(PREFIX)/share/doc/raystep
 	for p in $(PO_SRC); do l=$${p#po/}; rm -f $(DESTDIR)$(PREFIX)/share/locale/$${l%.po}/LC_MESSAGES/raystep.mo; done
 
-# A Debian package for lab machines (`apt install ./raystep_*.deb`): a build
-# for PREFIX=/usr in its own folder, installed into a staging tree; Depends
-# are the libraries the binary links, as dpkg-shlibdeps finds them, and the
-# font the panels are set in.
+# A Debian package for lab machines (`apt install ./raystep_*.deb`): the
+# build installed for PREFIX=/usr into a staging tree (the program finds its
+# files beside itself, src/draw/where.h, so no second build is needed);
+# Depends are the libraries the binary links, as dpkg-shlibdeps finds them,
+# and the font the panels are set in.
 DEB_ARCH  = $(shell dpkg --print-architecture 2>/dev/null)
 DEB_FILE  = $(BUILD)/raystep_$(VERSION)_$(DEB_ARCH).deb
 deb: deps
-	rm -rf build-deb/stage
-	$(MAKE) BUILD=build-deb PREFIX=/usr DESTDIR=$(CURDIR)/build-deb/stage install
-	mkdir -p build-deb/stage/DEBIAN build-deb/shlibs/debian $(BUILD)
-	printf 'Source: raystep\n\nPackage: raystep\nArchitecture: any\n' >build-deb/shlibs/debian/control
-	cd build-deb/shlibs && dpkg-shlibdeps -O $(CURDIR)/build-deb/stage/usr/bin/raystep \
+	rm -rf $(BUILD)/deb/stage
+	$(MAKE) PREFIX=/usr DESTDIR=$(CURDIR)/$(BUILD)/deb/stage install
+	mkdir -p $(BUILD)/deb/stage/DEBIAN $(BUILD)/deb/shlibs/debian $(BUILD)
+	printf 'Source: raystep\n\nPackage: raystep\nArchitecture: any\n' >$(BUILD)/deb/shlibs/debian/control
+	cd $(BUILD)/deb/shlibs && dpkg-shlibdeps -O $(CURDIR)/$(BUILD)/deb/stage/usr/bin/raystep \
 	  | sed -n 's/^shlibs:Depends=//p' >../depends
-	test -s build-deb/depends
+	test -s $(BUILD)/deb/depends
 	{ echo "Package: raystep"; echo "Version: $(VERSION)"; echo "Architecture: $(DEB_ARCH)"; \
 	  echo "Maintainer: raystep <raystep@localhost>"; \
-	  echo "Depends: $$(cat build-deb/depends), fonts-dejavu-core"; \
+	  echo "Depends: $$(cat $(BUILD)/deb/depends), fonts-dejavu-core"; \
 	  echo "Section: education"; echo "Priority: optional"; \
-	  echo "Installed-Size: $$(du -sk build-deb/stage/usr | cut -f1)"; \
+	  echo "Installed-Size: $$(du -sk $(BUILD)/deb/stage/usr | cut -f1)"; \
 	  echo "Description: the ray-casting lecture as a step-by-step visual debugger"; \
 	  echo " raystep runs the ray-casting lecture one ray at a time: the picture built"; \
 	  echo " pixel by pixel, the lecture's figure in 3D with the current ray, the scan"; \
-	  echo " loop and the intersection equations with live numbers."; } >build-deb/stage/DEBIAN/control
-	dpkg-deb --root-owner-group --build build-deb/stage $(DEB_FILE)
+	  echo " loop and the intersection equations with live numbers."; } >$(BUILD)/deb/stage/DEBIAN/control
+	dpkg-deb --root-owner-group --build $(BUILD)/deb/stage $(DEB_FILE)
 
 clean:
 	rm -rf build build-*

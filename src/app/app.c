@@ -37,6 +37,7 @@
 #include "core/utf8.h"
 #include "draw/layout.h"
 #include "draw/view.h"
+#include "draw/where.h"
 
 #define DEFAULT_SCENE "scenes/lecture.scene"
 #define DEFAULT_W 1280
@@ -123,26 +124,6 @@ static const char *value_of(const char *name, int argc, char **argv, int *i, int
     return argv[++*i];
 }
 
-/* The directory of the running program, with a trailing '/', or "" where
- * the system does not say. */
-static void exe_dir(char *buf, size_t n)
-{
-    buf[0] = '\0';
-#if defined(__linux__)
-    ssize_t len = readlink("/proc/self/exe", buf, n - 1);
-    if (len <= 0)
-        len = 0;
-    buf[len] = '\0';
-    char *slash = strrchr(buf, '/');
-    if (slash)
-        slash[1] = '\0';
-    else
-        buf[0] = '\0';
-#else
-    (void)n;
-#endif
-}
-
 /* The default scene, from any folder: in the current directory (a source
  * tree), beside the program as `make install` and the Debian package lay it
  * out (PREFIX/bin/raystep and PREFIX/share/raystep/scenes, so a DESTDIR
@@ -152,7 +133,7 @@ static const char *default_scene(char *tried, size_t n)
 {
     static char found[1024];
     char dir[800];
-    exe_dir(dir, sizeof dir);
+    rs_exe_dir(dir, sizeof dir);
     const char *where[4][2] = {{"", DEFAULT_SCENE}, {NULL, NULL}, {NULL, NULL}, {NULL, NULL}};
     int m = 1;
     if (dir[0]) {

@@ -23,6 +23,7 @@
 #include "app/window.h"
 #include "draw/i18n.h"
 #include "draw/layout.h"
+#include "draw/where.h"
 #include "draw/text.h"
 #include "lesson/lesson.h"
 
@@ -362,8 +363,9 @@ int rs_presenter_main(int argc, char **argv)
     p->theme = (rs_theme_id)o.theme;
     p->font_scale = 1;
     /* lessons/index from the working directory (a clone), else the installed one */
+    char installed[1100];
     if (strcmp(o.index, DEFAULT_INDEX) == 0 && access(DEFAULT_INDEX, R_OK) != 0)
-        o.index = RS_DATADIR "/" DEFAULT_INDEX;
+        o.index = rs_share_path(DEFAULT_INDEX, installed, sizeof installed);
     snprintf(p->index, sizeof p->index, "%s", o.index);
     int status = 0;
     if (!o.lesson) { /* the index's first lesson */

@@ -1,14 +1,16 @@
 /*
  * i18n.c — draw: locale set-up, the languages found, and gettext lookups.
  *
- * Layer: draw. Depends on i18n.h, libintl, POSIX (setenv, readlink, dirent).
+ * Layer: draw. Depends on i18n.h, where.h, libintl, POSIX (setenv, dirent).
  *
  * The catalogues are looked for, in order, in $RAYSTEP_LOCALEDIR, in
  * locale/ beside the program (the build tree: build/raystep finds
  * build/locale), two levels up from it (the test programs in
- * build/tests/<layer>/), and in the installed RS_LOCALEDIR.
+ * build/tests/<layer>/), in share/locale beside an installed program's bin/
+ * (where.h), and in the compiled-in RS_LOCALEDIR.
  */
 #include "draw/i18n.h"
+#include "draw/where.h"
 
 #include <dirent.h>
 #include <libintl.h>
@@ -50,20 +52,15 @@ static int has_catalogue(const char *dir, const char *code)
  * catalogue (or any, failing that); the installed one when none does. */
 static void locale_dir(char *out, size_t n)
 {
-    char exe[PATH_MAX], cand[4][PATH_MAX];
+    char exe[PATH_MAX - 32], cand[5][PATH_MAX];
     int k = 0;
     const char *env = getenv("RAYSTEP_LOCALEDIR");
     if (env && *env)
         snprintf(cand[k++], PATH_MAX, "%.*s", PATH_MAX - 1, env);
-    ssize_t len = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (len > 0) {
-        exe[len] = '\0';
-        char *slash = strrchr(exe, '/');
-        if (slash) {
-            *slash = '\0';
-            snprintf(cand[k++], PATH_MAX, "%.*s/locale", PATH_MAX - 8, exe);
-            snprintf(cand[k++], PATH_MAX, "%.*s/../../locale", PATH_MAX - 16, exe);
-        }
+    if (rs_exe_dir(exe, sizeof exe)[0]) {
+        snprintf(cand[k++], PATH_MAX, "%slocale", exe);
+        snprintf(cand[k++], PATH_MAX, "%s../../locale", exe);
+        snprintf(cand[k++], PATH_MAX, "%s../share/locale", exe);
     }
     snprintf(cand[k++], PATH_MAX, "%s", RS_LOCALEDIR);
     for (int i = 0; i < k; i++)

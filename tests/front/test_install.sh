@@ -50,6 +50,10 @@ runs_from_elsewhere() { # the installed program, from /tmp, opens the installed 
   (cd /tmp && SDL_VIDEODRIVER=dummy "$1/bin/raystep" --size 320x240 --actions End --screenshot "$OUT/installed.png") &&
     [ -s "$OUT/installed.png" ]
 }
+speaks_portuguese() { # the unpacked program finds its catalogue in share/locale beside its bin/
+  msg=$(cd /tmp && "$1/bin/raystep" --lang pt render /no-such.scene -o /tmp/no-such.png 2>&1); echo "$msg"
+  echo "$msg" | grep -q 'não foi possível ler'
+}
 build_deb() { make -s --no-print-directory deb BUILD="${BUILD:-build}" && ls "${BUILD:-build}"/raystep_*.deb; }
 deb_depends() { # Depends names the libraries the window links and the font it is set in
   dep=$(dpkg-deb -f "${BUILD:-build}"/raystep_*.deb Depends); echo "Depends: $dep"
@@ -71,3 +75,4 @@ check "the installed program finds its default scene from another folder" runs_f
 check "make deb builds a Debian package" build_deb
 check "the package declares its dependencies" deb_depends
 check "the package holds every file, and runs from where it unpacks" deb_files
+check "the unpacked package speaks Portuguese, its catalogue found beside it" speaks_portuguese "$OUT/deb/usr"
