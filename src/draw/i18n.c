@@ -184,27 +184,49 @@ rs_lang rs_lang_from_env(void)
     return RS_LANG_EN;
 }
 
+/* Points gettext at language lang (1 ≤ lang < L.n). */
+static void use_lang(rs_lang lang)
+{
+    if (L.active == lang)
+        return;
+    /* gettext follows LANGUAGE; setting the locale again tells it that its
+     * cached lookups are stale. */
+    char list[80];
+    snprintf(list, sizeof list, "%s:%.2s", L.code[lang], L.code[lang]);
+    setenv("LANGUAGE", list, 1);
+    const char *cur = setlocale(LC_MESSAGES, NULL);
+    char keep[64];
+    snprintf(keep, sizeof keep, "%s", cur ? cur : "C.UTF-8");
+    setlocale(LC_MESSAGES, keep);
+    L.active = lang;
+}
+
 const char *rs_tr_in(rs_lang lang, const char *msgid)
 {
     rs_i18n_init();
     if (!msgid || !*msgid || lang <= 0 || lang >= L.n) /* "" would give the catalogue header */
         return msgid;
-    if (L.active != lang) {
-        /* gettext follows LANGUAGE; setting the locale again tells it that
-         * its cached lookups are stale. */
-        char list[80];
-        snprintf(list, sizeof list, "%s:%.2s", L.code[lang], L.code[lang]);
-        setenv("LANGUAGE", list, 1);
-        const char *cur = setlocale(LC_MESSAGES, NULL);
-        char keep[64];
-        snprintf(keep, sizeof keep, "%s", cur ? cur : "C.UTF-8");
-        setlocale(LC_MESSAGES, keep);
-        L.active = lang;
-    }
+    use_lang(lang);
     return dgettext(DOMAIN, msgid);
 }
 
+const char *rs_ntr_in(rs_lang lang, const char *msgid, const char *plural, unsigned long long n)
+{
+    rs_i18n_init();
+    if (lang <= 0 || lang >= L.n)
+        return n == 1 ? msgid : plural;
+    use_lang(lang);
+    /* ngettext takes an unsigned long: beyond it, the plural rule's answer
+     * for every large count is the same as for ULONG_MAX's. */
+    return dngettext(DOMAIN, msgid, plural, n > ULONG_MAX ? ULONG_MAX : (unsigned long)n);
+}
+
 const char *rs_tr(const char *msgid) { return rs_tr_in(rs_lang_current(), msgid); }
+
+const char *rs_ntr(const char *msgid, const char *plural, unsigned long long n)
+{
+    return rs_ntr_in(rs_lang_current(), msgid, plural, n);
+}
 
 /* A message with a context (gettext's msgctxt), for one-character messages
  * that would otherwise be ambiguous. */

@@ -43,6 +43,10 @@ void rs_i18n_init(void);
 
 const char *rs_tr(const char *msgid);                /* msgid in the current language */
 const char *rs_tr_in(rs_lang lang, const char *msgid); /* msgid in language lang */
+/* The form of msgid (singular) or plural that language lang uses for a count
+ * of n, as ngettext chooses it. */
+const char *rs_ntr_in(rs_lang lang, const char *msgid, const char *plural, unsigned long long n);
+const char *rs_ntr(const char *msgid, const char *plural, unsigned long long n); /* in the current one */
 
 void rs_lang_set(rs_lang lang);        /* the current language; out-of-range values mean English */
 rs_lang rs_lang_current(void);         /* the current language */

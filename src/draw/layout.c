@@ -264,15 +264,20 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
     rs_text_cat(buf, n, "   %s %lld/%lld", RS_TR(v, "step"), st->pos, st->total);
     /* rays by kind: the primary ones, then each kind the scene's effects cast */
     const unsigned fx = st->scene ? st->scene->effects.on : 0;
-    rs_text_cat(buf, n, "   %s %llu", RS_TR(v, "rays"), st->counts.primary);
-    if (fx)
-        rs_text_cat(buf, n, " %s", RS_TR(v, "primary"));
+    const rs_ray_counts *c = &st->counts;
+    rs_text_cat(buf, n, "   %s ", RS_TR(v, "rays"));
+    if (!fx)
+        rs_text_cat(buf, n, "%llu", c->primary);
+    else
+        rs_text_cat(buf, n, RS_NTR(v, "%llu primary", "%llu primary", c->primary), c->primary);
     if (fx & RS_FX_SHADOWS)
-        rs_text_cat(buf, n, " · %llu %s", st->counts.shadow, RS_TR(v, "shadow"));
+        rs_text_cat(buf, n, RS_NTR(v, " · %llu shadow", " · %llu shadow", c->shadow), c->shadow);
     if (fx & RS_FX_REFLECTION)
-        rs_text_cat(buf, n, " · %llu %s", st->counts.reflection, RS_TR(v, "reflection"));
+        rs_text_cat(buf, n, RS_NTR(v, " · %llu reflection", " · %llu reflection", c->reflection),
+                    c->reflection);
     if (fx & RS_FX_REFRACTION)
-        rs_text_cat(buf, n, " · %llu %s", st->counts.refraction, RS_TR(v, "refraction"));
+        rs_text_cat(buf, n, RS_NTR(v, " · %llu refraction", " · %llu refraction", c->refraction),
+                    c->refraction);
     if (v->frame_ms >= 0)
         rs_text_cat(buf, n, "   %s %.1f ms", RS_TR(v, "frame"), v->frame_ms);
     if (v->note && *v->note)

@@ -20,6 +20,9 @@
 /* A UI message in the view's language (po/README.md); the lecture's names
  * are never translated. */
 #define RS_TR(v, msgid) rs_tr_in((v) ? (v)->lang : rs_lang_current(), (msgid))
+/* The same for a message with a count n, in its singular or plural form. */
+#define RS_NTR(v, msgid, plural, n) \
+    rs_ntr_in((v) ? (v)->lang : rs_lang_current(), (msgid), (plural), (n))
 
 /* ---- frames (layout.c) ---------------------------------------------------- */
 /* Fills panel r with the theme's panel colour, draws its frame and title

@@ -561,8 +561,12 @@ static int emit_text(const pixel_run *p)
     printf("#%06x = (%u%s%u%s%u)\n", cor, cor >> 16 & 255, rs_lang_list_sep(rs_lang_current()),
            cor >> 8 & 255, rs_lang_list_sep(rs_lang_current()), cor & 255);
     put_label(N_("rays"));
-    printf(_("%llu primary, %llu shadow, %llu reflection, %llu refraction\n"), p->rays.primary,
-           p->rays.shadow, p->rays.reflection, p->rays.refraction);
+    const rs_ray_counts *n = &p->rays;
+    printf(rs_ntr("%llu primary", "%llu primary", n->primary), n->primary);
+    printf(rs_ntr(", %llu shadow", ", %llu shadow", n->shadow), n->shadow);
+    printf(rs_ntr(", %llu reflection", ", %llu reflection", n->reflection), n->reflection);
+    printf(rs_ntr(", %llu refraction", ", %llu refraction", n->refraction), n->refraction);
+    putchar('\n');
     /* each secondary ray, indented by its depth */
     for (int i = 0; i < st->nsec && i < RS_SECONDARY_MAX; i++) {
         const rs_secondary *r = &st->sec[i];

@@ -100,6 +100,31 @@ Test(layout, status_names_the_reading_and_the_pixel)
     fixture_free(&f);
 }
 
+/* The counts of rays by kind take the singular or plural form the language
+ * asks for: Portuguese says "1 primário" but "2 primários" (n > 1 is
+ * plural there), and "de sombra" after any count. */
+Test(layout, status_counts_rays_in_the_right_number)
+{
+    fixture f;
+    char b[512];
+    cr_assert(fixture_load(&f, rs_reading_fixed()));
+    f.scene.effects.on = RS_FX_SHADOWS | RS_FX_REFLECTION;
+    f.st.counts.primary = 1, f.st.counts.shadow = 1, f.st.counts.reflection = 0;
+    rs_status_text(&f.view, b, sizeof b);
+    cr_expect(strstr(b, "rays 1 primary · 1 shadow · 0 reflection"), "%s", b);
+    f.view.lang = RS_LANG_PT;
+    rs_status_text(&f.view, b, sizeof b);
+    cr_expect(strstr(b, "raios 1 primário · 1 de sombra · 0 de reflexão"), "%s", b);
+    f.st.counts.primary = 2, f.st.counts.shadow = 12;
+    rs_status_text(&f.view, b, sizeof b);
+    cr_expect(strstr(b, "raios 2 primários · 12 de sombra"), "%s", b);
+    f.scene.effects.on = 0;
+    rs_status_text(&f.view, b, sizeof b);
+    cr_expect(strstr(b, "raios 2"), "%s", b);
+    cr_expect_null(strstr(b, "primári"), "no kind named without effects: %s", b);
+    fixture_free(&f);
+}
+
 Test(layout, key_help_lists_every_key)
 {
     static const char *const keys[] = {"F10", "F11", "Shift+F11", "Shift+F10", "F5", "Space", "PgDn",

@@ -852,7 +852,7 @@ Test(cli, trace_text_in_portuguese)
         "  raízes       s = 0,921765; s = 1,07304",
         "  escolhida    s = 0,921765: raiz mais próxima com s > 0",
         "  mais próximo objeto 1 (esfera); s = 0,921765",
-        "  raios        1 primários, 0 de sombra, 0 de reflexão, 0 de refração",
+        "  raios        1 primário, 0 de sombra, 0 de reflexão, 0 de refração",
     };
     for (size_t i = 0; i < sizeof pt / sizeof pt[0]; i++)
         cr_expect_not_null(strstr(r.out, pt[i]), "the Portuguese trace lacks '%s':\n%s", pt[i], r.out);
