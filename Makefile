@@ -38,6 +38,8 @@ CFLAGS   ?= -O2 -g
 # -ffast-math. The compilers' defaults differ (GCC: off in ISO C mode, Clang:
 # on), so it is set here.
 FPFLAGS  := -ffp-contract=off -fno-fast-math
+# The packet lanes vectorise only without errno and traps; no value changes (src/core/packet.h).
+%/src/core/packet_hit.o %/src/core/packet_shade.o: FPFLAGS += -fno-math-errno -fno-trapping-math
 ifeq ($(strip $(SAN)),1)
 BUILD    := build-san
 CFLAGS   += -O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
@@ -94,7 +96,8 @@ TEST_BIN  := $(TEST_SRC:%.c=$(BUILD)/%)
 # built once per precision (build/prec/P/), so `make test` runs the suite in
 # float, double, long double and quad.
 PRECS     := float double long quad
-HARD_BIN  := $(foreach P,$(PRECS),$(BUILD)/prec/$(P)/tests/core/test_hard)
+HARD_BIN  := $(foreach P,$(PRECS),$(BUILD)/prec/$(P)/tests/core/test_hard) \
+             $(BUILD)/prec/float/tests/core/test_packet
 BENCH_SRC := $(wildcard tests/*/bench_*.c)
 BENCH_BIN := $(BENCH_SRC:%.c=$(BUILD)/%)
 BIN       := $(BUILD)/raystep
@@ -215,7 +218,7 @@ $(BUILD)/prec/$(1)/src/core/%.o: src/core/%.c | deps
 $(BUILD)/prec/$(1)/libraystep-core.a: $(CORE_SRC:%.c=$(BUILD)/prec/$(1)/%.o) $(TSAN_OBJ)
 	$$(AR) rcs $$@ $$^
 
-$(BUILD)/prec/$(1)/tests/core/test_hard: tests/core/test_hard.c $(BUILD)/prec/$(1)/libraystep-core.a
+$(BUILD)/prec/$(1)/tests/core/test_%: tests/core/test_%.c $(BUILD)/prec/$(1)/libraystep-core.a
 	@mkdir -p $$(@D)
 	$$(CC) $$(BASE_CFLAGS) $$(PREC_$(1)) $$(CR_CFLAGS) -Itests $$< -o $$@ $$(LDFLAGS) \
 	  $(BUILD)/prec/$(1)/libraystep-core.a $$(CR_LIBS) $(if $(filter quad,$(1)),-lquadmath) -lm

@@ -328,7 +328,7 @@ static int channel_of(real lin)
  * the 255 places where it steps up; each is found by bisection down to
  * neighbouring floating-point numbers, with the packing function itself as
  * the judge, so the table answers exactly as that function does. */
-static void srgb8_table(real *t, unsigned char *bin)
+static void srgb8_table(real *t, int *bin)
 {
     t[0] = -(real)INFINITY;
     for (int i = 1; i < 256; i++) {
@@ -350,7 +350,7 @@ static void srgb8_table(real *t, unsigned char *bin)
         const real v = (real)j / RS_SRGB8_BINS;
         while (i < 255 && v >= t[i + 1])
             i++;
-        bin[j] = (unsigned char)i;
+        bin[j] = i;
     }
 }
 

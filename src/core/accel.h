@@ -47,7 +47,7 @@ typedef struct rs_accel {
     int nnodes;               /* 0: no hierarchy, every sphere is tested */
     rs_bvh_node *nodes;
     real srgb8[257];          /* srgb8[i]: least linear value packed to 8-bit i (1..255) */
-    unsigned char srgb8_bin[RS_SRGB8_BINS + 1]; /* the 8-bit value at linear j / RS_SRGB8_BINS */
+    int srgb8_bin[RS_SRGB8_BINS + 1]; /* the 8-bit value at linear j / RS_SRGB8_BINS (int: lanes gather it) */
 } rs_accel;
 
 /* Spheres from which a hierarchy is built: below it, one vectorised pass

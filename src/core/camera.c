@@ -191,7 +191,7 @@ rs_status rs_camera_build(rs_camera *c, const rs_camera_data *d, rs_reading r, r
  * V.y and V.z at the end of the row (Tx additions of DXTF) and sets V.x back
  * to the first ray's x before adding DYTF, so each row drifts by Tx·DXTF in y
  * and z and only ever carries one DYTF in x. */
-static vec3 row_start(const rs_camera *c, int y)
+vec3 rs_camera_row_start(const rs_camera *c, int y)
 {
     if (!(c->reading.errata & RS_SLIP_ROW_RESET))
         return v3_add(c->S, v3_scale(c->DYTF, (real)y));
@@ -202,7 +202,7 @@ static vec3 row_start(const rs_camera *c, int y)
 
 vec3 rs_camera_ray(const rs_camera *c, int x, int y)
 {
-    return v3_add(row_start(c, y), v3_scale(c->DXTF, (real)x));
+    return v3_add(rs_camera_row_start(c, y), v3_scale(c->DXTF, (real)x));
 }
 
 vec3 rs_camera_next_row(const rs_camera *c, vec3 V_end, vec3 start)

@@ -105,6 +105,10 @@ rs_status rs_camera_build(rs_camera *c, const rs_camera_data *d, rs_reading r, r
  * row's Tx·DXTF). Incremental stepping must agree with it up to rounding. */
 vec3 rs_camera_ray(const rs_camera *c, int x, int y);
 
+/* The start of row y that rs_camera_ray adds x·DXTF to, for a caller that
+ * forms many rays of one row (the packets of packet.c). */
+vec3 rs_camera_row_start(const rs_camera *c, int y);
+
 /* V at the start of row y+1 given V just after the last pixel of row y (that is,
  * after its final V = V + DXTF) and the start of row y: the printed loop's end-of-
  * row code, with or without the row-reset slip. */

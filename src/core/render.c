@@ -18,6 +18,7 @@
 
 #include "accel.h"
 #include "effects.h"
+#include "packet.h"
 
 int rs_scene_nearest(const rs_scene *s, vec3 P, vec3 V, rs_formula f, rs_hit *hit)
 {
@@ -47,6 +48,7 @@ typedef struct frame {
     rs_formula f;
     rs_image *im;
     const vec3 *row_start;    /* incremental stepping: V at the start of each row */
+    const rs_packet_frame *packet; /* if not NULL: rows are drawn in packets (packet.h) */
     const uint32_t *packed;   /* flat: object k's cor [2k] and checker colour [2k + 1], packed once */
     uint32_t background;      /* flat: the background, packed */
     int effects;              /* 0: the lecture's flat loop; 1: the effects path */
@@ -143,7 +145,10 @@ static int work(void *arg)
             break;
         const int y1 = y0 + ROWS < Ty ? y0 + ROWS : Ty;
         for (int y = y0; y < y1; y++) {
-            if (fr->effects)
+            if (fr->packet)
+                rs_packet_row(fr->packet, y, fr->row_start ? fr->row_start[y] : fr->c->S,
+                              fr->im->px + (size_t)y * (size_t)fr->c->d.Tx, &w->counts.shadow);
+            else if (fr->effects)
                 effects_row(fr, &w->t, y);
             else
                 flat_row(fr, y);
@@ -245,7 +250,12 @@ rs_status rs_render_with(const rs_scene *s, const rs_camera *c, rs_formula f, rs
     if (c->reading.stepping != RS_STEPPING_DIRECT && !(starts = row_starts(c)))
         goto out;
     fr.row_start = starts;
-    if (rs_effects_flat(&s->effects)) {
+    rs_packet_frame pf;
+    if (rs_packet_serves(s, A, c, f)) {
+        if (rs_packet_prepare(&pf, s, A, c) != RS_OK)
+            goto out;
+        fr.packet = &pf;
+    } else if (rs_effects_flat(&s->effects)) {
         packed = malloc((2 * (size_t)s->nobjects + 1) * sizeof *packed);
         if (!packed)
             goto out;
@@ -263,6 +273,8 @@ rs_status rs_render_with(const rs_scene *s, const rs_camera *c, rs_formula f, rs
         fr.lit = lit != NULL;
     }
     st = run(&fr, counts, threads);
+    if (fr.packet)
+        rs_packet_release(&pf);
 out:
     free(starts);
     free(packed);

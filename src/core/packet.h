@@ -1,0 +1,154 @@
+/*
+ * packet.h — core: the full-speed render of several neighbouring pixels at
+ * once (docs/performance.md, "Packets").
+ *
+ * Layer: core (C11 + libm). Depends on accel.h, camera.h, effects.h.
+ *
+ * The engine of accel.c follows one ray at a time and vectorises across
+ * spheres. Here RS_PW consecutive pixels of a row travel together: every
+ * step of the lecture's loop (the nearest hit, the surface, each light, the
+ * shadow ray, the 8-bit sRGB value) is a loop over the lanes of a packet,
+ * `for (l = 0; l < RS_PW; l++)`, over arrays the compiler turns into vector
+ * registers. Each lane performs exactly the operations, in exactly the
+ * order, of the scalar code it stands for (sphere.c, plane.c, solve.c,
+ * shade.c, object.c): IEEE +, −, ×, /, √ and fma round correctly in a vector
+ * unit as in a scalar one, and the build contracts nothing into an fma, so a
+ * lane's numbers are the stepper's bit for bit. A branch of the scalar code
+ * becomes both sides computed and one chosen per lane, chosen by the same
+ * comparison, so NaNs and ties go the way they go there.
+ *
+ * The packets serve the scenes the benchmarks draw and leave the rest to
+ * the per-ray engine (rs_packet_serves says which): spheres and planes
+ * only, no hierarchy, the stable formulas, one sample a pixel, the flat
+ * colour or Lambert's shading with or without hard shadows, in float or
+ * double.
+ */
+#ifndef RS_PACKET_H
+#define RS_PACKET_H
+
+#include <stdint.h>
+
+#include "accel.h"
+#include "camera.h"
+#include "effects.h"
+
+/* Pixels a packet holds: one 64-byte vector of each number (8 doubles,
+ * 16 floats), the width of AVX-512. */
+#if defined(RS_REAL_FLOAT)
+#define RS_PW 16
+#else
+#define RS_PW 8
+#endif
+
+/* Runtime choice of vector width for the lane loops, as RS_CLONES (accel.h),
+ * by x86-64 level: v3 and v4 have fma, which the compensated dot products
+ * use for every lane. Their files are built with -fno-math-errno and
+ * -fno-trapping-math (Makefile): a square root then needs no errno test,
+ * and an operation the scalar code does on one side of a branch may be done
+ * in every lane and the result chosen, so the loops vectorise. Neither
+ * changes a value (rounding is IEEE's either way), only errno and the
+ * floating-point exception flags, which nothing reads. */
+#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(RS_NO_CLONES)
+#define RS_PACKET_CLONES                                                                    \
+    __attribute__((target_clones("arch=x86-64-v4", "arch=x86-64-v3", "default"),             \
+                   optimize("vect-cost-model=dynamic")))
+#else
+#define RS_PACKET_CLONES
+#endif
+
+/* The lane loops' helpers are inlined into each clone, so that they are
+ * compiled for its vector width rather than called at the baseline one. */
+#if defined(__GNUC__)
+#define RS_LANES_INLINE static inline __attribute__((always_inline))
+#else
+#define RS_LANES_INLINE static inline
+#endif
+
+/* A packet's rays, one array per coordinate, and their origins. */
+typedef struct rs_packet {
+    real px[RS_PW], py[RS_PW], pz[RS_PW]; /* origins P */
+    real vx[RS_PW], vy[RS_PW], vz[RS_PW]; /* directions V */
+} rs_packet;
+
+/* What the lanes read for one frame: the scene's spheres and planes with
+ * everything that depends only on the observer Po worked out once, and each
+ * object's shading numbers, indexed by object + 1 (entry 0 stands for a
+ * miss, so a lane's look-up never leaves the arrays). */
+typedef struct rs_packet_frame {
+    const rs_scene *s;
+    const rs_accel *A;
+    const rs_camera *c;
+    int lit;                   /* 0: flat colour; 1: Lambert */
+    int shadows;               /* 1: a shadow ray per light a hit faces */
+    int nsph, nplane, nlights;
+    /* spheres, in the layout's order */
+    int *sk;                   /* object index */
+    real *cx, *cy, *cz, *r, *r2;
+    real *fx, *fy, *fz;        /* f = Po − C */
+    real *ff, *c0, *ffr;       /* |f|², c = f·f − r² by rs_dot2, |f|² − r² */
+    real *lo[3], *hi[3];       /* the widened box rs_object_any_hit tests first */
+    /* planes */
+    int *pk;
+    real *qx, *qy, *qz, *nx, *ny, *nz;
+    real *bq;                  /* N·(Po − Q) */
+    /* per object + 1 */
+    int *sphere;               /* 1 for a sphere, 0 for a plane */
+    real *ox, *oy, *oz;        /* a sphere's centre, a plane's unit normal */
+    int *checker;
+    real *square, *diffuse;
+    uint32_t *packed;          /* flat: [2(k+1)] cor, [2(k+1) + 1] the checker's colour */
+    real *alr, *alg, *alb;     /* Lambert: linear albedo, [2(k+1)] and [2(k+1) + 1] */
+    /* lights */
+    real *lpx, *lpy, *lpz, *lr, *lg, *lb;
+    real ambient;
+    real bgr, bgg, bgb;        /* the linear background */
+    uint32_t background;       /* flat: the background as written, packed */
+    void *block;               /* the one allocation all arrays live in */
+} rs_packet_frame;
+
+/* 1 if the packets draw s through c with formula f exactly as the per-ray
+ * engine does, with its layout A; 0 for a scene they leave to it. */
+int rs_packet_serves(const rs_scene *s, const rs_accel *A, const rs_camera *c, rs_formula f);
+
+/* Fills F for one frame of s through c (rs_packet_serves must hold).
+ * Returns RS_ERR_NOMEM if memory runs out (F then holds nothing to free). */
+rs_status rs_packet_prepare(rs_packet_frame *F, const rs_scene *s, const rs_accel *A,
+                            const rs_camera *c);
+void rs_packet_release(rs_packet_frame *F);
+
+/* Row y of the frame into px (Tx pixels): V of pixel 0 is V0 under the
+ * incremental steppings (the printed loop's start of the row), ignored under
+ * direct stepping. Adds the shadow rays cast to *shadow_rays. */
+void rs_packet_row(const rs_packet_frame *F, int y, vec3 V0, uint32_t *px,
+                   unsigned long long *shadow_rays);
+
+/* ---- the lane loops (packet_hit.c, packet_shade.c), for the row and the tests -- */
+
+/* The nearest hit of each ray Po + s·V of p (its origins are Po): the
+ * object's index in best[l] (−1 for none) and its s in bs[l], as
+ * rs_accel_nearest answers. a[l] = V·V must be finite and not 0. */
+void rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const real *a, int *best,
+                       real *bs);
+
+/* blocked[l] = 1 if some object blocks P + s·L for s in (RS_S_MIN, dist[l]),
+ * as rs_accel_blocked answers, for the lanes with on[l]; p holds P and L.
+ * Lanes with on[l] = 0 get 0. */
+void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real *dist,
+                       const int *on, int *blocked);
+
+/* The flat colour as written of each lane (cor, its checker's colour, or
+ * the background), packed as rs_render's flat loop packs it. */
+void rs_packet_flat(const rs_packet_frame *F, const rs_packet *p, const int *best, const real *bs,
+                    uint32_t *out);
+
+/* Lambert's shading of the lanes below n, as the effects tracer with
+ * `lambert` (and `shadows` if F->shadows) computes it: linear light into
+ * r, g, b; the shadow rays cast are added to *shadow_rays. */
+void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *p, int n, const int *best,
+                       const real *bs, real *r, real *g, real *b, unsigned long long *shadow_rays);
+
+/* out[l] = rs_color_pack_linear of (r[l], g[l], b[l]), by the thresholds of A. */
+void rs_packet_pack(const rs_accel *A, const real *r, const real *g, const real *b,
+                    uint32_t *out);
+
+#endif

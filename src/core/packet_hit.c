@@ -1,0 +1,216 @@
+/*
+ * packet_hit.c — core: which object each ray of a packet meets first, and
+ * whether anything blocks each shadow ray of a packet (packet.h).
+ *
+ * Layer: core (C11 + libm). Depends on packet.h.
+ *
+ * Each lane repeats the scalar code it stands for operation by operation:
+ * sphere.c's intersect (b by rs_dot2, Δ = 4a(r − |l|)(r + |l|),
+ * rs_quadratic_roots' stable q) for the nearest hit, sphere.c's any_hit
+ * behind rs_object_any_hit's widened box for a shadow ray, and rs_plane_hit
+ * for planes. A sphere is skipped for the whole packet only when accel.c's
+ * certain-miss filter rules it out for every lane; otherwise every lane
+ * computes the exact answer, which for a lane the filter rules out is a
+ * miss (docs/performance.md proves the filter's margin), so the answers are
+ * the per-ray engine's.
+ */
+#include "packet.h"
+
+#define W RS_PW
+
+/* The filter's margin (accel.c, sphere_filter). */
+#define MARGIN (512 * RS_REAL_EPS)
+
+/* One term of rs_dot2 (solve.c): p + comp accumulates x·y, the product's
+ * rounding error recovered by fma and the sum's by TwoSum. */
+#define DOT2_TERM(p, comp, x, y)                                                              \
+    do {                                                                                      \
+        const real h_ = (x) * (y);                                                            \
+        const real herr_ = r_fma((x), (y), -h_);                                              \
+        const real q_ = (p) + h_;                                                             \
+        const real z_ = q_ - (p);                                                             \
+        const real serr_ = ((p) - (q_ - z_)) + (h_ - z_);                                     \
+        (p) = q_;                                                                             \
+        (comp) += herr_ + serr_;                                                              \
+    } while (0)
+
+/* The stable quadratic's roots as sphere.c takes them (rs_quadratic_roots,
+ * then the nearest root ahead): the ascending roots lo ≤ hi (lo the double
+ * root when Δ = 0) of a·s² + b·s + c with discriminant disc. */
+RS_LANES_INLINE void roots(real a, real b, real c, real disc, real *lo, real *hi)
+{
+    const real sq = r_sqrt(disc);
+    const real q = -(b + r_copysign(sq, b)) / 2;
+    /* both quotients are formed, then chosen: a select, not a branch around a division */
+    const real qa = q / a, cq = c / q;
+    const real s0 = q == 0 ? 0 : qa, s1 = q == 0 ? 0 : cq;
+    const int swap = s0 > s1;
+    const real l = swap ? s1 : s0, h = swap ? s0 : s1;
+    *lo = disc == 0 ? (l + h) / 2 : l;
+    *hi = h;
+}
+
+RS_PACKET_CLONES
+void rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const real *restrict a,
+                       int *restrict best, real *restrict bs)
+{
+    const real *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
+    for (int l = 0; l < W; l++) {
+        best[l] = -1;
+        bs[l] = 0;
+    }
+    for (int i = 0; i < F->nsph; i++) {
+        const real fx = F->fx[i], fy = F->fy[i], fz = F->fz[i];
+        const real ff = F->ff[i], r = F->r[i], r2 = F->r2[i], ffr = F->ffr[i], c = F->c0[i];
+        const int k = F->sk[i];
+        /* the certain-miss filter, lane by lane: skip the sphere if it holds for all */
+        real vf[W];
+        int ask = 0;
+        for (int l = 0; l < W; l++) {
+            vf[l] = vx[l] * fx + vy[l] * fy + vz[l] * fz;
+            const real aff = a[l] * ff, ar2 = a[l] * r2;
+            const real M = aff - vf[l] * vf[l] - ar2;
+            const real far = M - MARGIN * (aff + ar2);
+            ask |= !(far > 0) & !((vf[l] > 0) & (ffr > 0));
+        }
+        if (!ask)
+            continue;
+        for (int l = 0; l < W; l++) {
+            /* b = 2·V·f by the compensated dot product */
+            real pp = 0, comp = 0;
+            DOT2_TERM(pp, comp, vx[l], fx);
+            DOT2_TERM(pp, comp, vy[l], fy);
+            DOT2_TERM(pp, comp, vz[l], fz);
+            const real b = 2 * (pp + comp);
+            /* Δ = 4a(r − |l|)(r + |l|), l = f − (V·f / a)·V */
+            const real t = vf[l] / a[l];
+            const real lx = fx - vx[l] * t, ly = fy - vy[l] * t, lz = fz - vz[l] * t;
+            const real ll = r_sqrt(lx * lx + ly * ly + lz * lz);
+            const real disc = 4 * a[l] * (r - ll) * (r + ll);
+            real lo, hi;
+            roots(a[l], b, c, disc, &lo, &hi);
+            const real sh = (lo > RS_S_MIN) | (disc == 0) ? lo : hi;
+            const int hit = (disc >= 0) & (sh > RS_S_MIN);
+            /* accel.c's keep(): nearer, or as near with a lower index */
+            const int take = hit & ((best[l] < 0) | (sh < bs[l]) | ((sh == bs[l]) & (k < best[l])));
+            best[l] = take ? k : best[l];
+            bs[l] = take ? sh : bs[l];
+        }
+    }
+    for (int i = 0; i < F->nplane; i++) {
+        const real nx = F->nx[i], ny = F->ny[i], nz = F->nz[i], bq = F->bq[i];
+        const int k = F->pk[i];
+        for (int l = 0; l < W; l++) {
+            /* rs_plane_hit: s = −N·(P − Q) / N·V */
+            const real an = nx * vx[l] + ny * vy[l] + nz * vz[l];
+            const real s = -bq / an;
+            const int hit = (an != 0) & (s > RS_S_MIN);
+            const int take = hit & ((best[l] < 0) | (s < bs[l]) | ((s == bs[l]) & (k < best[l])));
+            best[l] = take ? k : best[l];
+            bs[l] = take ? s : bs[l];
+        }
+    }
+}
+
+/* rs_object_any_hit's box test (object.c, meets_box) of the rays of p
+ * against sphere i's widened box, for s in [0, smax]: 1 if a lane's ray
+ * enters it. */
+RS_LANES_INLINE void box_lanes(const rs_packet_frame *F, int i, const rs_packet *p,
+                             const real *smax, int *in)
+{
+    const real *P[3] = {p->px, p->py, p->pz}, *V[3] = {p->vx, p->vy, p->vz};
+    real t0[W], t1[W];
+    for (int l = 0; l < W; l++) {
+        t0[l] = 0;
+        t1[l] = smax[l];
+        in[l] = 1;
+    }
+    for (int d = 0; d < 3; d++) {
+        const real lo = F->lo[d][i], hi = F->hi[d][i];
+        for (int l = 0; l < W; l++) {
+            const real pd = P[d][l], vd = V[d][l];
+            const real u0 = (lo - pd) / vd, w0 = (hi - pd) / vd;
+            const int swap = u0 > w0;
+            const real u = swap ? w0 : u0, w = swap ? u0 : w0;
+            const int flat = vd == 0;
+            /* a ray parallel to the slab is inside it or misses the box */
+            in[l] &= !(flat & ((pd < lo) | (pd > hi)));
+            t0[l] = !flat & (u > t0[l]) ? u : t0[l];
+            t1[l] = !flat & (w < t1[l]) ? w : t1[l];
+        }
+    }
+    for (int l = 0; l < W; l++)
+        in[l] &= t0[l] <= t1[l];
+}
+
+RS_PACKET_CLONES
+void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real *restrict dist,
+                       const int *on, int *restrict blocked)
+{
+    const real *restrict px = p->px, *restrict py = p->py, *restrict pz = p->pz;
+    const real *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
+    real a[W];
+    int act[W], any = 0, odd = 0;
+    for (int l = 0; l < W; l++) {
+        blocked[l] = 0;
+        a[l] = vx[l] * vx[l] + vy[l] * vy[l] + vz[l] * vz[l];
+        const int line = (a[l] != 0) & (a[l] < (real)INFINITY);
+        act[l] = on[l] & line;
+        any |= act[l];
+        odd |= on[l] & !line;
+    }
+    /* an L of no length or beyond the range: rs_accel_blocked's other way */
+    if (odd)
+        for (int l = 0; l < W; l++)
+            if (on[l] && !act[l])
+                blocked[l] = rs_accel_blocked(F->A, F->s, v3(px[l], py[l], pz[l]),
+                                              v3(vx[l], vy[l], vz[l]), dist[l], RS_FORMULA_STABLE);
+    if (!any)
+        return;
+    on = act;
+    /* planes first, as rs_accel_blocked asks them: rs_plane_hit with s < dist */
+    for (int i = 0; i < F->nplane; i++) {
+        const real nx = F->nx[i], ny = F->ny[i], nz = F->nz[i];
+        const real qx = F->qx[i], qy = F->qy[i], qz = F->qz[i];
+        for (int l = 0; l < W; l++) {
+            const real an = nx * vx[l] + ny * vy[l] + nz * vz[l];
+            const real b = nx * (px[l] - qx) + ny * (py[l] - qy) + nz * (pz[l] - qz);
+            const real s = -b / an;
+            blocked[l] |= on[l] & (an != 0) & (s > RS_S_MIN) & (s < dist[l]);
+        }
+    }
+    for (int i = 0; i < F->nsph; i++) {
+        const real cx = F->cx[i], cy = F->cy[i], cz = F->cz[i];
+        const real r = F->r[i], r2 = F->r2[i];
+        real fx[W], fy[W], fz[W], vf[W], ff[W];
+        int ask = 0;
+        for (int l = 0; l < W; l++) {
+            fx[l] = px[l] - cx;
+            fy[l] = py[l] - cy;
+            fz[l] = pz[l] - cz;
+            vf[l] = vx[l] * fx[l] + vy[l] * fy[l] + vz[l] * fz[l];
+            ff[l] = fx[l] * fx[l] + fy[l] * fy[l] + fz[l] * fz[l];
+            const real aff = a[l] * ff[l], ar2 = a[l] * r2;
+            const real M = aff - vf[l] * vf[l] - ar2;
+            const real far = M - MARGIN * (aff + ar2);
+            ask |= on[l] & !blocked[l] & !(far > 0) & !((vf[l] > 0) & (ff[l] - r2 > 0));
+        }
+        if (!ask)
+            continue;
+        int in[W];
+        box_lanes(F, i, p, dist, in);
+        for (int l = 0; l < W; l++) {
+            /* sphere.c's any_hit: plain b and c, the stable Δ and roots */
+            const real b = 2 * vf[l], c = ff[l] - r2;
+            const real t = vf[l] / a[l];
+            const real lx = fx[l] - vx[l] * t, ly = fy[l] - vy[l] * t, lz = fz[l] - vz[l] * t;
+            const real ll = r_sqrt(lx * lx + ly * ly + lz * lz);
+            const real disc = 4 * a[l] * (r - ll) * (r + ll);
+            real lo, hi;
+            roots(a[l], b, c, disc, &lo, &hi);
+            const int first = (lo > RS_S_MIN) & (lo < dist[l]);
+            const int second = (disc != 0) & (hi > RS_S_MIN) & (hi < dist[l]);
+            blocked[l] |= on[l] & in[l] & (a[l] != 0) & (disc >= 0) & (first | second);
+        }
+    }
+}

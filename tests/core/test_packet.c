@@ -1,0 +1,305 @@
+/*
+ * test_packet.c — the packets (src/core/packet.h) draw the stepper's picture
+ * bit for bit: the benchmark scenes at small sizes whose widths the packet
+ * width does not divide (rows of one pixel too), in every reading; scenes
+ * of ties, tangents, an observer on and inside a sphere, the checker's
+ * boundaries and shadow edges; the lane loops against the per-ray engine
+ * on random rays; and the 8-bit packing against pow. Built in double (the
+ * suite's precision) and in float (Makefile: HARD_BIN).
+ */
+#include <criterion/criterion.h>
+#include <stdio.h>
+#include <string.h>
+#include <tgmath.h> /* nextafter on real, whatever its precision */
+
+#include "core/packet.h"
+#include "core/render.h"
+#include "core/shade.h"
+#include "core/stepper.h"
+
+static rs_scene scene;
+
+static void unload(void) { rs_scene_free(&scene); }
+
+TestSuite(packet, .fini = unload);
+
+/* The readings a frame is checked in: fixed, each slip, each stepping. */
+static rs_reading readings(int i)
+{
+    static const rs_reading r[] = {
+        {0, RS_STEPPING_DIRECT},
+        {0, RS_STEPPING_INCREMENTAL},
+        {0, RS_STEPPING_KAHAN},
+        {RS_SLIP_ROW_RESET, RS_STEPPING_INCREMENTAL},
+        {RS_SLIP_ROW_RESET, RS_STEPPING_DIRECT},
+        {RS_SLIP_UPSIDE_DOWN, RS_STEPPING_DIRECT},
+        {RS_SLIP_SQUARE_SCREEN, RS_STEPPING_DIRECT},
+        {RS_SLIP_CORNER_RAYS, RS_STEPPING_KAHAN},
+        {RS_SLIP_ALL, RS_STEPPING_INCREMENTAL},
+    };
+    return r[i];
+}
+#define NREADINGS 9
+
+/* The scene at Tx × Ty, rendered at full speed on three threads (rows
+ * finish out of order) and stepped through, compared pixel by pixel and
+ * ray count by ray count. Returns the pixels that differ. */
+static int check(int Tx, int Ty, rs_reading r, const char *what)
+{
+    scene.camera.Tx = Tx;
+    scene.camera.Ty = Ty;
+    rs_camera c;
+    rs_image im;
+    rs_error e;
+    cr_assert_eq(rs_scene_camera(&scene, r, &c, &e), RS_OK, "%s", e.msg);
+#if !defined(RS_REAL_LONG) && !defined(RS_REAL_QUAD)
+    cr_assert(rs_packet_serves(&scene, scene.accel, &c, RS_FORMULA_STABLE),
+              "%s is drawn in packets", what);
+#endif
+    cr_assert_eq(rs_image_init(&im, Tx, Ty, &e), RS_OK);
+    rs_ray_counts n = {0, 0, 0, 0};
+    const rs_render_opts o = {3, NULL, NULL};
+    cr_assert_eq(rs_render_with(&scene, &c, RS_FORMULA_STABLE, &im, &n, &o), RS_OK);
+    rs_stepper st;
+    cr_assert_eq(rs_stepper_init(&st, &scene, r, RS_FORMULA_STABLE, &e), RS_OK, "%s", e.msg);
+    while (rs_stepper_step(&st))
+        ;
+    int diff = 0, first = -1;
+    for (int i = 0; i < Tx * Ty; i++)
+        if (im.px[i] != st.image.px[i]) {
+            diff++;
+            if (first < 0)
+                first = i;
+        }
+    char slips[64];
+    rs_errata_format(r.errata, slips, sizeof slips);
+    cr_expect_eq(diff, 0, "%s %d×%d, %s, %s: %d pixels differ, first (%d, %d): %06x against %06x",
+                 what, Tx, Ty, slips, rs_stepping_name(r.stepping), diff,
+                 first < 0 ? 0 : first % Tx, first < 0 ? 0 : first / Tx,
+                 first < 0 ? 0 : im.px[first], first < 0 ? 0 : st.image.px[first]);
+    cr_expect(n.primary == st.counts.primary && n.shadow == st.counts.shadow,
+              "%s %d×%d: rays %llu/%llu primary, %llu/%llu shadow", what, Tx, Ty, n.primary,
+              st.counts.primary, n.shadow, st.counts.shadow);
+    rs_stepper_free(&st);
+    rs_image_free(&im);
+    return diff;
+}
+
+static void load_file(const char *path)
+{
+    rs_error e;
+    rs_scene_free(&scene);
+    memset(&scene, 0, sizeof scene);
+    cr_assert_eq(rs_scene_load(&scene, path, &e), RS_OK, "%s:%d: %s", e.file, e.line, e.msg);
+}
+
+static void load_text(const char *text)
+{
+    rs_error e;
+    rs_scene_free(&scene);
+    memset(&scene, 0, sizeof scene);
+    cr_assert_eq(rs_scene_parse(&scene, text, strlen(text), "packet.scene", &e), RS_OK,
+                 "%d:%d: %s", e.line, e.col, e.msg);
+}
+
+/* Sizes: widths below, at, between and above packet widths, and rows and
+ * columns of one pixel. */
+static const int sizes[][2] = {{37, 13}, {1, 7}, {9, 1}, {16, 3}, {17, 2}, {33, 9}};
+#define NSIZES 6
+
+static void check_file(const char *path)
+{
+    load_file(path);
+    for (int i = 0; i < NSIZES; i++)
+        check(sizes[i][0], sizes[i][1], readings(i % NREADINGS), path);
+    for (int i = 0; i < NREADINGS; i++)
+        check(29, 11, readings(i), path);
+}
+
+Test(packet, benchmark_scene_equals_the_stepper) { check_file("scenes/bench-spheres.scene"); }
+Test(packet, lit_lecture_scene_equals_the_stepper) { check_file("scenes/bench-1080.scene"); }
+Test(packet, flat_lecture_scene_equals_the_stepper) { check_file("scenes/lecture.scene"); }
+Test(packet, wall_of_256_spheres_equals_the_stepper)
+{
+    load_file("scenes/bench-256.scene");
+    check(37, 13, readings(0), "bench-256");
+    check(17, 5, readings(8), "bench-256");
+}
+
+/* Ties (twin spheres: the lower index wins), the observer on a sphere's
+ * surface (it lies behind, its roots 0 and negative), a plane through the observer (every s is 0)
+ * and one the rays run along, a checkered floor met at its squares' edges
+ * (y = −4, side 2, as the benchmark) and lights whose shadows fall across
+ * it, one inside a sphere and one level with the floor. */
+#define EDGES                                                                                   \
+    "observer 0 1 4\ntarget 0 0 0\nangle 70\nscreen 40 30\nup 0 1 0\n"                         \
+    "background 0.2 0.3 0.4\nambient 0.15\n"                                                   \
+    "sphere center 0 0 0 radius 1 color 0.9 0.5 0.1\n"                                         \
+    "sphere center 0 0 0 radius 1 color 0.1 0.5 0.9\n"                                         \
+    "sphere center 0 1 5 radius 1 color 0.3 0.9 0.3\n"                                         \
+    "sphere center 1.5 -0.5 0.5 radius 0.5 color 0.6 0.2 0.7\n"                                \
+    "sphere center -1.2 0 0 radius 0.2 color 1 1 1\n"                                          \
+    "plane point 0 -4 0 normal 0 1 0 color 0.6 0.6 0.6 checker 0.2 0.2 0.2 square 2\n"         \
+    "plane point 0 1 4 normal 1 0 0 color 0.5 0.1 0.1\n"                                       \
+    "plane point 0 0 -6 normal 0 0 1 color 0.4 0.4 0.6 checker 0.9 0.9 0.9 square 0.5\n"
+
+Test(packet, edge_cases_flat_equal_the_stepper)
+{
+    load_text(EDGES);
+    for (int i = 0; i < NREADINGS; i++)
+        check(23, 7, readings(i), "edges, flat");
+}
+
+Test(packet, edge_cases_lit_and_shadowed_equal_the_stepper)
+{
+    load_text(EDGES "effects lambert shadows\n"
+                    "light position 3 5 2 color 1 1 1\n"
+                    "light position 0 0 0 color 0.5 0.5 0.5\n"
+                    "light position 8 -4 1 color 0.3 0.6 0.2\n");
+    for (int i = 0; i < NREADINGS; i++)
+        check(23, 7, readings(i), "edges, lambert shadows");
+    load_text(EDGES "effects lambert\nlight position 3 5 2 color 1 1 1\n");
+    check(41, 9, readings(0), "edges, lambert");
+}
+
+/* A camera inside the big sphere looking out past the small ones: every
+ * ray starts inside one sphere (the far root) and grazes the others. */
+Test(packet, from_inside_a_sphere_equals_the_stepper)
+{
+    load_text("observer 0 0 0\ntarget 0 0 -1\nangle 120\nscreen 30 20\nup 0 1 0\n"
+              "effects lambert shadows\nambient 0\n"
+              "sphere center 0 0 0 radius 10 color 0.5 0.5 0.5\n"
+              "sphere center 0 0 -3 radius 1 color 0.9 0.1 0.1\n"
+              "sphere center 2 0 -3 radius 1 color 0.1 0.9 0.1\n"
+              "plane point 0 -1 0 normal 0 1 0 color 0.7 0.7 0.7 checker 0.3 0.3 0.3\n"
+              "light position 0 5 -3 color 1 1 1\n");
+    for (int i = 0; i < NREADINGS; i++)
+        check(30, 20, readings(i), "inside");
+}
+
+/* ---- the lane loops against the per-ray engine ---------------------------------- */
+
+static unsigned long long seed = 99;
+static real uniform(real lo, real hi)
+{
+    seed = seed * 6364136223846793005ULL + 1442695040888963407ULL;
+    return lo + (hi - lo) * (real)(seed >> 11) / (real)(1ULL << 53);
+}
+
+#if !defined(RS_REAL_LONG) && !defined(RS_REAL_QUAD)
+/* 120 spheres (twins among them) and two planes; packets of rays from Po
+ * in random directions, and shadow packets from random points to random
+ * distances, some starting on a sphere's surface. */
+Test(packet, lanes_answer_as_the_per_ray_engine)
+{
+    char text[16384];
+    int at = snprintf(text, sizeof text,
+                      "observer 0 0 12\ntarget 0 0 0\nangle 60\nscreen 8 8\nup 0 1 0\n");
+    for (int i = 0; i < 120; i++) {
+        const real x = uniform(-6, 6), y = uniform(-6, 6), z = uniform(-6, 6), r = uniform(0.1, 1.5);
+        for (int twin = 0; twin < 1 + (i % 10 == 3); twin++)
+            at += snprintf(text + at, sizeof text - (size_t)at,
+                           "sphere center %.17g %.17g %.17g radius %.17g color 1 1 1\n",
+                           (double)x, (double)y, (double)z, (double)r);
+    }
+    snprintf(text + at, sizeof text - (size_t)at,
+             "plane point 0 -7 0 normal 0 1 0 color 1 1 1\nplane point 0 0 -8 normal 0.1 0.2 1 color 1 1 1\n");
+    load_text(text);
+    rs_camera c;
+    rs_error e;
+    cr_assert_eq(rs_scene_camera(&scene, rs_reading_fixed(), &c, &e), RS_OK, "%s", e.msg);
+    rs_packet_frame F;
+    cr_assert_eq(rs_packet_prepare(&F, &scene, scene.accel, &c), RS_OK);
+    int hits = 0, blocked = 0;
+    for (int t = 0; t < 400; t++) {
+        rs_packet p;
+        real a[RS_PW], bs[RS_PW], dist[RS_PW];
+        int best[RS_PW], on[RS_PW], bl[RS_PW];
+        /* a packet of neighbouring directions, as a row's */
+        const real dx = uniform(-1, 1), dy = uniform(-1, 1), step = uniform(0, (real)0.02);
+        for (int l = 0; l < RS_PW; l++) {
+            p.px[l] = c.d.Po.x;
+            p.py[l] = c.d.Po.y;
+            p.pz[l] = c.d.Po.z;
+            p.vx[l] = dx + step * (real)l;
+            p.vy[l] = dy;
+            p.vz[l] = -1;
+            a[l] = p.vx[l] * p.vx[l] + p.vy[l] * p.vy[l] + p.vz[l] * p.vz[l];
+        }
+        rs_packet_nearest(&F, &p, a, best, bs);
+        for (int l = 0; l < RS_PW; l++) {
+            rs_hit h;
+            const int k = rs_accel_nearest(scene.accel, &scene, c.d.Po, v3(p.vx[l], p.vy[l], p.vz[l]),
+                                           RS_FORMULA_STABLE, &h);
+            cr_assert_eq(best[l], k, "packet %d lane %d: object %d, per ray %d", t, l, best[l], k);
+            if (k >= 0)
+                cr_assert(bs[l] == h.s, "packet %d lane %d: s differs", t, l);
+            hits += k >= 0;
+        }
+        /* shadow rays: from points near and on surfaces, towards random points */
+        for (int l = 0; l < RS_PW; l++) {
+            const rs_object *o = &scene.objects[(t * RS_PW + l) % 120];
+            vec3 P = v3(uniform(-7, 7), uniform(-7, 7), uniform(-7, 7));
+            if (l % 3 == 0) /* on the surface, as a hit point is */
+                P = v3_add(o->u.sphere.center, v3_scale(v3_norm(v3(uniform(-1, 1), uniform(-1, 1), 1)),
+                                                         o->u.sphere.radius));
+            const vec3 L = v3_norm(v3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)));
+            p.px[l] = P.x;
+            p.py[l] = P.y;
+            p.pz[l] = P.z;
+            p.vx[l] = L.x;
+            p.vy[l] = L.y;
+            p.vz[l] = L.z;
+            dist[l] = uniform(0, 20);
+            on[l] = l % 5 != 4;
+        }
+        rs_packet_blocked(&F, &p, dist, on, bl);
+        for (int l = 0; l < RS_PW; l++) {
+            const int want = on[l] && rs_accel_blocked(scene.accel, &scene, v3(p.px[l], p.py[l], p.pz[l]),
+                                                       v3(p.vx[l], p.vy[l], p.vz[l]), dist[l],
+                                                       RS_FORMULA_STABLE);
+            cr_assert_eq(bl[l], want, "shadow packet %d lane %d: %d, per ray %d", t, l, bl[l], want);
+            blocked += want;
+        }
+    }
+    cr_expect_gt(hits, 400, "the rays meet objects (%d hits)", hits);
+    cr_expect_gt(blocked, 200, "the shadow rays are blocked often (%d)", blocked);
+    rs_packet_release(&F);
+}
+#endif
+
+/* ---- 8-bit sRGB ---------------------------------------------------------------- */
+
+Test(packet, packing_by_thresholds_is_pow_exactly)
+{
+    load_text("observer 0 0 1\ntarget 0 0 0\nangle 60\nscreen 4 4\nup 0 1 0\n");
+    const rs_accel *A = scene.accel;
+    for (int j = 0; j < RS_SRGB8_BINS; j++)
+        cr_assert_leq(A->srgb8_bin[j + 1] - A->srgb8_bin[j], 2,
+                      "bin %d spans at most two steps, as the lanes assume", j);
+    real v[3][RS_PW];
+    int n = 0;
+    const real specials[] = {0, -0.0, -1, 1, 2, (real)NAN, (real)INFINITY, -(real)INFINITY,
+                             RS_REAL_EPS, 1 - RS_REAL_EPS};
+    for (int i = 1; i < 256 + 10 + 200; i++) {
+        real x;
+        if (i < 256) /* each threshold and its neighbours */
+            x = (i % 3 == 0 ? A->srgb8[i] : i % 3 == 1 ? nextafter(A->srgb8[i], (real)0)
+                                                       : nextafter(A->srgb8[i], (real)1));
+        else if (i < 266)
+            x = specials[i - 256];
+        else
+            x = uniform(-(real)0.1, (real)1.1);
+        v[n % 3][n / 3 % RS_PW] = x;
+        if (++n == 3 * RS_PW) {
+            uint32_t out[RS_PW];
+            rs_packet_pack(A, v[0], v[1], v[2], out);
+            for (int l = 0; l < RS_PW; l++) {
+                const uint32_t want = rs_color_pack_linear((rs_color){v[0][l], v[1][l], v[2][l]});
+                cr_assert_eq(out[l], want, "(%g, %g, %g): %06x, pow %06x", (double)v[0][l],
+                             (double)v[1][l], (double)v[2][l], out[l], want);
+            }
+            n = 0;
+        }
+    }
+}
