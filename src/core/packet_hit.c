@@ -89,7 +89,7 @@ void rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const real 
             const real disc = 4 * a[l] * (r - ll) * (r + ll);
             real lo, hi;
             roots(a[l], b, c, disc, &lo, &hi);
-            const real sh = (lo > RS_S_MIN) | (disc == 0) ? lo : hi;
+            const real sh = ((lo > RS_S_MIN) | (disc == 0)) ? lo : hi;
             const int hit = (disc >= 0) & (sh > RS_S_MIN);
             /* accel.c's keep(): nearer, or as near with a lower index */
             const int take = hit & ((best[l] < 0) | (sh < bs[l]) | ((sh == bs[l]) & (k < best[l])));
@@ -135,8 +135,8 @@ RS_LANES_INLINE void box_lanes(const rs_packet_frame *F, int i, const rs_packet 
             const int flat = vd == 0;
             /* a ray parallel to the slab is inside it or misses the box */
             in[l] &= !(flat & ((pd < lo) | (pd > hi)));
-            t0[l] = !flat & (u > t0[l]) ? u : t0[l];
-            t1[l] = !flat & (w < t1[l]) ? w : t1[l];
+            t0[l] = (!flat & (u > t0[l])) ? u : t0[l];
+            t1[l] = (!flat & (w < t1[l])) ? w : t1[l];
         }
     }
     for (int l = 0; l < W; l++)
