@@ -1,14 +1,16 @@
 /*
  * i18n.c — draw: locale set-up, the languages found, and gettext lookups.
  *
- * Layer: draw. Depends on i18n.h, libintl, POSIX (setenv, readlink, dirent).
+ * Layer: draw. Depends on i18n.h, where.h, libintl, POSIX (setenv, dirent).
  *
  * The catalogues are looked for, in order, in $RAYSTEP_LOCALEDIR, in
  * locale/ beside the program (the build tree: build/raystep finds
  * build/locale), two levels up from it (the test programs in
- * build/tests/<layer>/), and in the installed RS_LOCALEDIR.
+ * build/tests/<layer>/), in share/locale beside an installed program's bin/
+ * (where.h), and in the compiled-in RS_LOCALEDIR.
  */
 #include "draw/i18n.h"
+#include "draw/where.h"
 
 #include <dirent.h>
 #include <libintl.h>
@@ -50,20 +52,15 @@ static int has_catalogue(const char *dir, const char *code)
  * catalogue (or any, failing that); the installed one when none does. */
 static void locale_dir(char *out, size_t n)
 {
-    char exe[PATH_MAX], cand[4][PATH_MAX];
+    char exe[PATH_MAX - 32], cand[5][PATH_MAX];
     int k = 0;
     const char *env = getenv("RAYSTEP_LOCALEDIR");
     if (env && *env)
         snprintf(cand[k++], PATH_MAX, "%.*s", PATH_MAX - 1, env);
-    ssize_t len = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (len > 0) {
-        exe[len] = '\0';
-        char *slash = strrchr(exe, '/');
-        if (slash) {
-            *slash = '\0';
-            snprintf(cand[k++], PATH_MAX, "%.*s/locale", PATH_MAX - 8, exe);
-            snprintf(cand[k++], PATH_MAX, "%.*s/../../locale", PATH_MAX - 16, exe);
-        }
+    if (rs_exe_dir(exe, sizeof exe)[0]) {
+        snprintf(cand[k++], PATH_MAX, "%slocale", exe);
+        snprintf(cand[k++], PATH_MAX, "%s../../locale", exe);
+        snprintf(cand[k++], PATH_MAX, "%s../share/locale", exe);
     }
     snprintf(cand[k++], PATH_MAX, "%s", RS_LOCALEDIR);
     for (int i = 0; i < k; i++)
@@ -187,27 +184,49 @@ rs_lang rs_lang_from_env(void)
     return RS_LANG_EN;
 }
 
+/* Points gettext at language lang (1 ≤ lang < L.n). */
+static void use_lang(rs_lang lang)
+{
+    if (L.active == lang)
+        return;
+    /* gettext follows LANGUAGE; setting the locale again tells it that its
+     * cached lookups are stale. */
+    char list[80];
+    snprintf(list, sizeof list, "%s:%.2s", L.code[lang], L.code[lang]);
+    setenv("LANGUAGE", list, 1);
+    const char *cur = setlocale(LC_MESSAGES, NULL);
+    char keep[64];
+    snprintf(keep, sizeof keep, "%s", cur ? cur : "C.UTF-8");
+    setlocale(LC_MESSAGES, keep);
+    L.active = lang;
+}
+
 const char *rs_tr_in(rs_lang lang, const char *msgid)
 {
     rs_i18n_init();
     if (!msgid || !*msgid || lang <= 0 || lang >= L.n) /* "" would give the catalogue header */
         return msgid;
-    if (L.active != lang) {
-        /* gettext follows LANGUAGE; setting the locale again tells it that
-         * its cached lookups are stale. */
-        char list[80];
-        snprintf(list, sizeof list, "%s:%.2s", L.code[lang], L.code[lang]);
-        setenv("LANGUAGE", list, 1);
-        const char *cur = setlocale(LC_MESSAGES, NULL);
-        char keep[64];
-        snprintf(keep, sizeof keep, "%s", cur ? cur : "C.UTF-8");
-        setlocale(LC_MESSAGES, keep);
-        L.active = lang;
-    }
+    use_lang(lang);
     return dgettext(DOMAIN, msgid);
 }
 
+const char *rs_ntr_in(rs_lang lang, const char *msgid, const char *plural, unsigned long long n)
+{
+    rs_i18n_init();
+    if (lang <= 0 || lang >= L.n)
+        return n == 1 ? msgid : plural;
+    use_lang(lang);
+    /* ngettext takes an unsigned long: beyond it, the plural rule's answer
+     * for every large count is the same as for ULONG_MAX's. */
+    return dngettext(DOMAIN, msgid, plural, n > ULONG_MAX ? ULONG_MAX : (unsigned long)n);
+}
+
 const char *rs_tr(const char *msgid) { return rs_tr_in(rs_lang_current(), msgid); }
+
+const char *rs_ntr(const char *msgid, const char *plural, unsigned long long n)
+{
+    return rs_ntr_in(rs_lang_current(), msgid, plural, n);
+}
 
 /* A message with a context (gettext's msgctxt), for one-character messages
  * that would otherwise be ambiguous. */
