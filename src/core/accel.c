@@ -328,7 +328,7 @@ static int channel_of(real lin)
  * the 255 places where it steps up; each is found by bisection down to
  * neighbouring floating-point numbers, with the packing function itself as
  * the judge, so the table answers exactly as that function does. */
-static void srgb8_table(real *t, int *bin)
+static void srgb8_table(real *t, unsigned char *bin, real *step)
 {
     t[0] = -(real)INFINITY;
     for (int i = 1; i < 256; i++) {
@@ -350,7 +350,10 @@ static void srgb8_table(real *t, int *bin)
         const real v = (real)j / RS_SRGB8_BINS;
         while (i < 255 && v >= t[i + 1])
             i++;
-        bin[j] = i;
+        bin[j] = (unsigned char)i;
+        step[3 * j] = (real)i;
+        step[3 * j + 1] = t[i + 1];
+        step[3 * j + 2] = i + 2 <= 256 ? t[i + 2] : (real)INFINITY;
     }
 }
 
@@ -396,7 +399,8 @@ rs_status rs_accel_build(rs_accel *A, const rs_scene *s)
     A->r2 = calloc(ns, sizeof *A->r2);
     A->sk = malloc(ns * sizeof *A->sk);
     A->rk = malloc(nr * sizeof *A->rk);
-    if (!A->cx || !A->cy || !A->cz || !A->r2 || !A->sk || !A->rk || !A->pk) {
+    A->srgb8_step = malloc(3 * (RS_SRGB8_BINS + 1) * sizeof *A->srgb8_step);
+    if (!A->cx || !A->cy || !A->cz || !A->r2 || !A->sk || !A->rk || !A->pk || !A->srgb8_step) {
         rs_accel_free(A);
         return RS_ERR_NOMEM;
     }
@@ -415,7 +419,7 @@ rs_status rs_accel_build(rs_accel *A, const rs_scene *s)
             A->rk[A->nrest++] = k;
         }
     }
-    srgb8_table(A->srgb8, A->srgb8_bin);
+    srgb8_table(A->srgb8, A->srgb8_bin, A->srgb8_step);
     if (A->nsph >= RS_BVH_MIN && rs_bvh_build(A) != RS_OK) {
         rs_accel_free(A);
         return RS_ERR_NOMEM;
@@ -433,6 +437,7 @@ void rs_accel_free(rs_accel *A)
     free(A->rk);
     free(A->pk);
     free(A->nodes);
+    free(A->srgb8_step);
     memset(A, 0, sizeof *A);
 }
 

@@ -47,7 +47,9 @@ typedef struct rs_accel {
     int nnodes;               /* 0: no hierarchy, every sphere is tested */
     rs_bvh_node *nodes;
     real srgb8[257];          /* srgb8[i]: least linear value packed to 8-bit i (1..255) */
-    int srgb8_bin[RS_SRGB8_BINS + 1]; /* the 8-bit value at linear j / RS_SRGB8_BINS (int: lanes gather it) */
+    unsigned char srgb8_bin[RS_SRGB8_BINS + 1]; /* the 8-bit value at linear j / RS_SRGB8_BINS */
+    real *srgb8_step;         /* per bin j: [3j] srgb8_bin[j], [3j + 1] and [3j + 2] the next two
+                                 thresholds (∞ past 255), for the packets (packet_shade.c) */
 } rs_accel;
 
 /* Spheres from which a hierarchy is built: below it, one vectorised pass

@@ -60,7 +60,7 @@ static size_t layout(rs_packet_frame *F, char *base, int ns, int np, int no, int
     F->sphere = carve(&at, O, sizeof(int));
     F->checker = carve(&at, O, sizeof(int));
     F->packed = carve(&at, 2 * O, sizeof(uint32_t));
-    real **orr[] = {&F->ox, &F->oy, &F->oz, &F->square, &F->diffuse};
+    real **orr[] = {&F->ox, &F->oy, &F->oz, &F->square, &F->per_square, &F->diffuse};
     for (size_t i = 0; i < sizeof orr / sizeof *orr; i++)
         *orr[i] = carve(&at, O, sizeof(real));
     real **al[] = {&F->alr, &F->alg, &F->alb};
@@ -70,6 +70,18 @@ static size_t layout(rs_packet_frame *F, char *base, int ns, int np, int no, int
     for (size_t i = 0; i < sizeof lr / sizeof *lr; i++)
         *lr[i] = carve(&at, L, sizeof(real));
     return (size_t)(at - base);
+}
+
+/* 1 if S is 2ⁿ for some whole n (halving and doubling are exact). */
+static int power_of_two(real S)
+{
+    if (!(S > 0) || !isfinite(S))
+        return 0;
+    while (S >= 2)
+        S /= 2;
+    while (S < 1)
+        S *= 2;
+    return S == 1;
 }
 
 rs_status rs_packet_prepare(rs_packet_frame *F, const rs_scene *s, const rs_accel *A,
@@ -140,7 +152,8 @@ rs_status rs_packet_prepare(rs_packet_frame *F, const rs_scene *s, const rs_acce
         F->bq[i] = v3_dot(N, v3_sub(Po, Q));
     }
     /* entry 0: a miss, with numbers that keep its lanes' arithmetic quiet */
-    F->square[0] = 1;
+    F->square[0] = F->per_square[0] = 1;
+    F->checkers = RS_CHECKERS_NONE;
     for (int k = 0; k < s->nobjects; k++) {
         const rs_object *o = &s->objects[k];
         const int j = k + 1;
@@ -151,6 +164,11 @@ rs_status rs_packet_prepare(rs_packet_frame *F, const rs_scene *s, const rs_acce
         F->oz[j] = q.z;
         F->checker[j] = o->checker != 0;
         F->square[j] = o->checker ? o->square : 1;
+        F->per_square[j] = 1 / F->square[j];
+        if (o->checker)
+            F->checkers = power_of_two(o->square) && F->checkers != RS_CHECKERS_ANY
+                              ? RS_CHECKERS_POW2
+                              : RS_CHECKERS_ANY;
         F->diffuse[j] = o->mat.diffuse;
         F->packed[2 * j] = rs_color_pack(o->color);
         F->packed[2 * j + 1] = rs_color_pack(o->color2);
@@ -177,6 +195,7 @@ rs_status rs_packet_prepare(rs_packet_frame *F, const rs_scene *s, const rs_acce
     F->bgg = bg.g;
     F->bgb = bg.b;
     F->background = rs_color_pack(s->background);
+    F->lit_background = rs_accel_pack_linear(A, bg);
     return RS_OK;
 }
 
@@ -184,18 +203,6 @@ void rs_packet_release(rs_packet_frame *F)
 {
     free(F->block);
     memset(F, 0, sizeof *F);
-}
-
-/* 1 if every lane's V·V is a real line's: neither 0 nor beyond the range,
- * where rs_accel_nearest takes another way. */
-static int lines(const rs_packet *p, real *a)
-{
-    int ok = 1;
-    for (int l = 0; l < W; l++) {
-        a[l] = p->vx[l] * p->vx[l] + p->vy[l] * p->vy[l] + p->vz[l] * p->vz[l];
-        ok &= (a[l] != 0) & (a[l] < (real)INFINITY);
-    }
-    return ok;
 }
 
 void rs_packet_row(const rs_packet_frame *F, int y, vec3 V0, uint32_t *px,
@@ -238,11 +245,9 @@ void rs_packet_row(const rs_packet_frame *F, int y, vec3 V0, uint32_t *px,
             p.vy[l] = p.vy[n - 1];
             p.vz[l] = p.vz[n - 1];
         }
-        real a[W], bs[W];
+        real bs[W];
         int best[W];
-        if (lines(&p, a)) {
-            rs_packet_nearest(F, &p, a, best, bs);
-        } else {
+        if (!rs_packet_nearest(F, &p, best, bs)) {
             for (int l = 0; l < W; l++) {
                 rs_hit h;
                 best[l] = rs_accel_nearest(F->A, F->s, Po, v3(p.vx[l], p.vy[l], p.vz[l]),
@@ -251,7 +256,14 @@ void rs_packet_row(const rs_packet_frame *F, int y, vec3 V0, uint32_t *px,
             }
         }
         uint32_t out[W];
-        if (F->lit) {
+        int sky = 1;
+        for (int l = 0; l < W; l++)
+            sky &= best[l] < 0;
+        if (sky) {
+            /* every ray missed: the background, as each would have packed it */
+            for (int l = 0; l < W; l++)
+                out[l] = F->lit ? F->lit_background : F->background;
+        } else if (F->lit) {
             real r[W], g[W], b[W];
             rs_packet_lambert(F, &p, n, best, bs, r, g, b, shadow_rays);
             rs_packet_pack(F->A, r, g, b, out);

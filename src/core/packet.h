@@ -70,6 +70,10 @@ typedef struct rs_packet {
     real vx[RS_PW], vy[RS_PW], vz[RS_PW]; /* directions V */
 } rs_packet;
 
+/* The scene's checkers: none, every side a power of two (x/S is then
+ * x·(1/S) exactly), or some other side. */
+enum { RS_CHECKERS_NONE, RS_CHECKERS_POW2, RS_CHECKERS_ANY };
+
 /* What the lanes read for one frame: the scene's spheres and planes with
  * everything that depends only on the observer Po worked out once, and each
  * object's shading numbers, indexed by object + 1 (entry 0 stands for a
@@ -95,7 +99,9 @@ typedef struct rs_packet_frame {
     int *sphere;               /* 1 for a sphere, 0 for a plane */
     real *ox, *oy, *oz;        /* a sphere's centre, a plane's unit normal */
     int *checker;
-    real *square, *diffuse;
+    real *square, *per_square; /* the checker's side S, and 1/S */
+    real *diffuse;
+    int checkers;              /* RS_CHECKERS_*: which checker arithmetic the lanes need */
     uint32_t *packed;          /* flat: [2(k+1)] cor, [2(k+1) + 1] the checker's colour */
     real *alr, *alg, *alb;     /* Lambert: linear albedo, [2(k+1)] and [2(k+1) + 1] */
     /* lights */
@@ -103,6 +109,7 @@ typedef struct rs_packet_frame {
     real ambient;
     real bgr, bgg, bgb;        /* the linear background */
     uint32_t background;       /* flat: the background as written, packed */
+    uint32_t lit_background;   /* Lambert: the linear background, packed */
     void *block;               /* the one allocation all arrays live in */
 } rs_packet_frame;
 
@@ -126,9 +133,9 @@ void rs_packet_row(const rs_packet_frame *F, int y, vec3 V0, uint32_t *px,
 
 /* The nearest hit of each ray Po + s·V of p (its origins are Po): the
  * object's index in best[l] (−1 for none) and its s in bs[l], as
- * rs_accel_nearest answers. a[l] = V·V must be finite and not 0. */
-void rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const real *a, int *best,
-                       real *bs);
+ * rs_accel_nearest answers, and 1; or 0, with nothing found, if some
+ * lane's V·V is 0 or not finite (rs_accel_nearest answers those its own way). */
+int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, int *best, real *bs);
 
 /* blocked[l] = 1 if some object blocks P + s·L for s in (RS_S_MIN, dist[l]),
  * as rs_accel_blocked answers, for the lanes with on[l]; p holds P and L.

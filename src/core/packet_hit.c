@@ -51,14 +51,21 @@ RS_LANES_INLINE void roots(real a, real b, real c, real disc, real *lo, real *hi
 }
 
 RS_PACKET_CLONES
-void rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const real *restrict a,
-                       int *restrict best, real *restrict bs)
+int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, int *restrict best,
+                      real *restrict bs)
 {
     const real *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
+    real a[W];
+    int lines = 1;
     for (int l = 0; l < W; l++) {
         best[l] = -1;
         bs[l] = 0;
+        a[l] = vx[l] * vx[l] + vy[l] * vy[l] + vz[l] * vz[l];
+        lines &= (a[l] != 0) & (a[l] < (real)INFINITY);
     }
+    /* V·V = 0 or beyond the range: rs_accel_nearest's other way */
+    if (!lines)
+        return 0;
     for (int i = 0; i < F->nsph; i++) {
         const real fx = F->fx[i], fy = F->fy[i], fz = F->fz[i];
         const real ff = F->ff[i], r = F->r[i], r2 = F->r2[i], ffr = F->ffr[i], c = F->c0[i];
@@ -110,6 +117,7 @@ void rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const real 
             bs[l] = take ? s : bs[l];
         }
     }
+    return 1;
 }
 
 /* rs_object_any_hit's box test (object.c, meets_box) of the rays of p
@@ -197,8 +205,7 @@ void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real 
         }
         if (!ask)
             continue;
-        int in[W];
-        box_lanes(F, i, p, dist, in);
+        int hit[W], some = 0;
         for (int l = 0; l < W; l++) {
             /* sphere.c's any_hit: plain b and c, the stable Δ and roots */
             const real b = 2 * vf[l], c = ff[l] - r2;
@@ -210,7 +217,16 @@ void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real 
             roots(a[l], b, c, disc, &lo, &hi);
             const int first = (lo > RS_S_MIN) & (lo < dist[l]);
             const int second = (disc != 0) & (hi > RS_S_MIN) & (hi < dist[l]);
-            blocked[l] |= on[l] & in[l] & (a[l] != 0) & (disc >= 0) & (first | second);
+            hit[l] = on[l] & (a[l] != 0) & (disc >= 0) & (first | second);
+            some |= hit[l];
         }
+        /* rs_object_any_hit asks the box first; it can only turn a hit down,
+         * so it is asked only of the lanes the sphere blocks */
+        if (!some)
+            continue;
+        int in[W];
+        box_lanes(F, i, p, dist, in);
+        for (int l = 0; l < W; l++)
+            blocked[l] |= hit[l] & in[l];
     }
 }

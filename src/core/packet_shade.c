@@ -35,18 +35,34 @@ RS_LANES_INLINE void hits_at(const rs_packet_frame *F, const rs_packet *restrict
                            const int *restrict best, const real *restrict bs, int normals,
                            hits *restrict h)
 {
-    const real *restrict square = F->square;
+    const real *restrict square = F->square, *restrict per = F->per_square;
     const int *restrict checker = F->checker;
+    const real d = (real)1e-6;
     for (int l = 0; l < W; l++) {
         const int j = best[l] + 1;
         h->j[l] = j;
         h->x[l] = p->px[l] + bs[l] * p->vx[l];
         h->y[l] = p->py[l] + bs[l] * p->vy[l];
         h->z[l] = p->pz[l] + bs[l] * p->vz[l];
-        /* ⌊x/S + δ⌋ + ⌊y/S + δ⌋ + ⌊z/S + δ⌋ odd, δ = 10⁻⁶ (object.c) */
-        const real S = square[j], d = (real)1e-6;
-        const real n = r_floor(h->x[l] / S + d) + r_floor(h->y[l] / S + d) + r_floor(h->z[l] / S + d);
-        h->odd[l] = checker[j] & (r_fabs(n - 2 * r_floor(n / 2)) == 1);
+        h->odd[l] = 0;
+    }
+    /* ⌊x/S + δ⌋ + ⌊y/S + δ⌋ + ⌊z/S + δ⌋ odd, δ = 10⁻⁶ (object.c). When every
+     * side S is a power of two, x/S and x·(1/S) are the same number (1/S is
+     * exact, and both round the same real), and a product is far cheaper. */
+    if (F->checkers == RS_CHECKERS_POW2) {
+        for (int l = 0; l < W; l++) {
+            const int j = h->j[l];
+            const real n = r_floor(h->x[l] * per[j] + d) + r_floor(h->y[l] * per[j] + d) +
+                           r_floor(h->z[l] * per[j] + d);
+            h->odd[l] = checker[j] & (r_fabs(n - 2 * r_floor(n / 2)) == 1);
+        }
+    } else if (F->checkers == RS_CHECKERS_ANY) {
+        for (int l = 0; l < W; l++) {
+            const int j = h->j[l];
+            const real S = square[j];
+            const real n = r_floor(h->x[l] / S + d) + r_floor(h->y[l] / S + d) + r_floor(h->z[l] / S + d);
+            h->odd[l] = checker[j] & (r_fabs(n - 2 * r_floor(n / 2)) == 1);
+        }
     }
     if (!normals)
         return;
@@ -157,29 +173,29 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
     }
 }
 
-/* accel.c's channel8: the 8-bit value at v's bin, then up to the threshold
- * v has reached. A bin spans at most two steps of the 8-bit value
- * (tests/core/test_packet.c checks the table), so two steps always arrive,
- * and from the bin's lower end none is ever needed down. It stays a scalar
- * per lane: gcc vectorises neither the byte nor the int gathers here, and
- * the branches, taken alike by neighbouring pixels, cost less than selects. */
-static inline uint32_t channel(const int *bin, const real *t, real v)
+/* accel.c's channel8 for each lane. Its value for v in bin j is the bin's
+ * value plus the steps up to the thresholds v has reached, and a bin spans
+ * at most two steps (tests/core/test_packet.c checks the table), so it is
+ * bin + [v ≥ t1] + [v ≥ t2] with the bin's next two thresholds t1 ≤ t2:
+ * three numbers side by side (accel.h, srgb8_step), read at once rather
+ * than a chain of reads each waiting for the last. It stays scalar: gcc
+ * would gather the three with one scalar load per lane (gathers are slow
+ * on this CPU family), which measured slower than these branches, which
+ * neighbouring pixels take alike. */
+static inline uint32_t channel(const real *step, real v)
 {
     if (!(v > 0)) /* NaN too */
         return 0;
     if (v >= 1)
         return 255;
-    int i = bin[(int)(v * RS_SRGB8_BINS)];
-    i += v >= t[i + 1];
-    i += v >= t[i + 1];
-    return (uint32_t)i;
+    const real *st = step + 3 * (int)(v * RS_SRGB8_BINS);
+    return (uint32_t)st[0] + (v >= st[1]) + (v >= st[2]);
 }
 
 void rs_packet_pack(const rs_accel *A, const real *r, const real *g, const real *b,
                     uint32_t *restrict out)
 {
-    const int *bin = A->srgb8_bin;
-    const real *t = A->srgb8;
+    const real *step = A->srgb8_step;
     for (int l = 0; l < W; l++)
-        out[l] = channel(bin, t, r[l]) << 16 | channel(bin, t, g[l]) << 8 | channel(bin, t, b[l]);
+        out[l] = channel(step, r[l]) << 16 | channel(step, g[l]) << 8 | channel(step, b[l]);
 }

@@ -213,7 +213,7 @@ Test(packet, lanes_answer_as_the_per_ray_engine)
     int hits = 0, blocked = 0;
     for (int t = 0; t < 400; t++) {
         rs_packet p;
-        real a[RS_PW], bs[RS_PW], dist[RS_PW];
+        real bs[RS_PW], dist[RS_PW];
         int best[RS_PW], on[RS_PW], bl[RS_PW];
         /* a packet of neighbouring directions, as a row's */
         const real dx = uniform(-1, 1), dy = uniform(-1, 1), step = uniform(0, (real)0.02);
@@ -224,9 +224,8 @@ Test(packet, lanes_answer_as_the_per_ray_engine)
             p.vx[l] = dx + step * (real)l;
             p.vy[l] = dy;
             p.vz[l] = -1;
-            a[l] = p.vx[l] * p.vx[l] + p.vy[l] * p.vy[l] + p.vz[l] * p.vz[l];
         }
-        rs_packet_nearest(&F, &p, a, best, bs);
+        cr_assert(rs_packet_nearest(&F, &p, best, bs));
         for (int l = 0; l < RS_PW; l++) {
             rs_hit h;
             const int k = rs_accel_nearest(scene.accel, &scene, c.d.Po, v3(p.vx[l], p.vy[l], p.vz[l]),
