@@ -32,13 +32,13 @@
 #include "camera.h"
 #include "effects.h"
 
-/* Pixels a packet holds: one 64-byte vector of each number (8 doubles,
- * 16 floats), the width of AVX-512. */
-#if defined(RS_REAL_FLOAT)
-#define RS_PW 16
-#else
-#define RS_PW 8
-#endif
+/* Pixels a packet holds. Wider than a vector register: each lane loop is
+ * then a few vector operations in a row, and what a packet pays once (the
+ * loop over the objects, their numbers broadcast, the test that skips an
+ * object for the whole packet, the calls) is shared by more pixels. On the
+ * benchmark scene 32 took 0.68 of the time of 8 and 0.94 of 16
+ * (docs/performance.md). */
+#define RS_PW 32
 
 /* Runtime choice of vector width for the lane loops, as RS_CLONES (accel.h),
  * by x86-64 level: v3 and v4 have fma, which the compensated dot products

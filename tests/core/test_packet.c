@@ -104,8 +104,8 @@ static void load_text(const char *text)
 
 /* Sizes: widths below, at, between and above packet widths, and rows and
  * columns of one pixel. */
-static const int sizes[][2] = {{37, 13}, {1, 7}, {9, 1}, {16, 3}, {17, 2}, {33, 9}};
-#define NSIZES 6
+static const int sizes[][2] = {{37, 13}, {1, 7}, {9, 1}, {16, 3}, {17, 2}, {33, 9}, {70, 3}};
+#define NSIZES 7
 
 static void check_file(const char *path)
 {
