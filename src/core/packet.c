@@ -49,7 +49,7 @@ static size_t layout(rs_packet_frame *F, char *base, int ns, int np, int no, int
     const size_t S = (size_t)ns + 1, P = (size_t)np + 1, O = (size_t)no + 1, L = (size_t)nl + 1;
     F->sk = carve(&at, S, sizeof(int));
     real **sr[] = {&F->cx, &F->cy, &F->cz, &F->r, &F->r2, &F->fx, &F->fy, &F->fz, &F->ff,
-                   &F->c0, &F->ffr, &F->lo[0], &F->lo[1], &F->lo[2], &F->hi[0], &F->hi[1],
+                   &F->c0, &F->ffr, &F->kmiss, &F->lo[0], &F->lo[1], &F->lo[2], &F->hi[0], &F->hi[1],
                    &F->hi[2]};
     for (size_t i = 0; i < sizeof sr / sizeof *sr; i++)
         *sr[i] = carve(&at, S, sizeof(real));
@@ -121,6 +121,7 @@ rs_status rs_packet_prepare(rs_packet_frame *F, const rs_scene *s, const rs_acce
         F->fz[i] = f.z;
         F->ff[i] = f.x * f.x + f.y * f.y + f.z * f.z;
         F->ffr[i] = F->ff[i] - F->r2[i];
+        F->kmiss[i] = F->ffr[i] - 512 * RS_REAL_EPS * (F->ff[i] + F->r2[i]);
         /* sphere.c's c = f·f − r², compensated, for rays from Po */
         const real fa[4] = {f.x, f.y, f.z, r}, fb[4] = {f.x, f.y, f.z, -r};
         F->c0[i] = rs_dot2(fa, fb, 4);

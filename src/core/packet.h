@@ -90,6 +90,7 @@ typedef struct rs_packet_frame {
     real *cx, *cy, *cz, *r, *r2;
     real *fx, *fy, *fz;        /* f = Po − C */
     real *ff, *c0, *ffr;       /* |f|², c = f·f − r² by rs_dot2, |f|² − r² */
+    real *kmiss;               /* |f|² − r² − 512ε·(|f|² + r²): the filter's K (packet_hit.c) */
     real *lo[3], *hi[3];       /* the widened box rs_object_any_hit tests first */
     /* planes */
     int *pk;

@@ -68,17 +68,23 @@ int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, int *restric
         return 0;
     for (int i = 0; i < F->nsph; i++) {
         const real fx = F->fx[i], fy = F->fy[i], fz = F->fz[i];
-        const real ff = F->ff[i], r = F->r[i], r2 = F->r2[i], ffr = F->ffr[i], c = F->c0[i];
+        const real r = F->r[i], ffr = F->ffr[i], c = F->c0[i];
         const int k = F->sk[i];
-        /* the certain-miss filter, lane by lane: skip the sphere if it holds for all */
+        /* The certain-miss filter, lane by lane: skip the sphere if it holds
+         * for all. From Po, f and |f|² are the sphere's own, so accel.c's
+         * M − margin·(a|f|² + a r²) is formed as a·K − (V·f)², K = |f|² − r² −
+         * margin·(|f|² + r²) once per frame (packet.c): the same quantity with
+         * fewer roundings, each within a few ε·a(|f|² + r²), far inside the
+         * margin of 512ε (docs/performance.md). Behind the origin: V·f > 0
+         * from outside the sphere. */
+        const real K = F->kmiss[i];
+        const int outside = ffr > 0;
         real vf[W];
         int ask = 0;
         for (int l = 0; l < W; l++) {
             vf[l] = vx[l] * fx + vy[l] * fy + vz[l] * fz;
-            const real aff = a[l] * ff, ar2 = a[l] * r2;
-            const real M = aff - vf[l] * vf[l] - ar2;
-            const real far = M - MARGIN * (aff + ar2);
-            ask |= !(far > 0) & !((vf[l] > 0) & (ffr > 0));
+            const real far = a[l] * K - vf[l] * vf[l];
+            ask |= !(far > 0) & !((vf[l] > 0) & outside);
         }
         if (!ask)
             continue;
