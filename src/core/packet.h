@@ -32,13 +32,13 @@
 #include "camera.h"
 #include "effects.h"
 
-/* Pixels a packet holds: one 64-byte vector of each number (8 doubles,
- * 16 floats), the width of AVX-512. */
-#if defined(RS_REAL_FLOAT)
-#define RS_PW 16
-#else
-#define RS_PW 8
-#endif
+/* Pixels a packet holds. Wider than a vector register: each lane loop is
+ * then a few vector operations in a row, and what a packet pays once (the
+ * loop over the objects, their numbers broadcast, the test that skips an
+ * object for the whole packet, the calls) is shared by more pixels. On the
+ * benchmark scene 32 took 0.68 of the time of 8 and 0.94 of 16
+ * (docs/performance.md). */
+#define RS_PW 32
 
 /* Runtime choice of vector width for the lane loops, as RS_CLONES (accel.h),
  * by x86-64 level: v3 and v4 have fma, which the compensated dot products
@@ -70,6 +70,10 @@ typedef struct rs_packet {
     real vx[RS_PW], vy[RS_PW], vz[RS_PW]; /* directions V */
 } rs_packet;
 
+/* The scene's checkers: none, every side a power of two (x/S is then
+ * x·(1/S) exactly), or some other side. */
+enum { RS_CHECKERS_NONE, RS_CHECKERS_POW2, RS_CHECKERS_ANY };
+
 /* What the lanes read for one frame: the scene's spheres and planes with
  * everything that depends only on the observer Po worked out once, and each
  * object's shading numbers, indexed by object + 1 (entry 0 stands for a
@@ -86,6 +90,7 @@ typedef struct rs_packet_frame {
     real *cx, *cy, *cz, *r, *r2;
     real *fx, *fy, *fz;        /* f = Po − C */
     real *ff, *c0, *ffr;       /* |f|², c = f·f − r² by rs_dot2, |f|² − r² */
+    real *kmiss;               /* |f|² − r² − 512ε·(|f|² + r²): the filter's K (packet_hit.c) */
     real *lo[3], *hi[3];       /* the widened box rs_object_any_hit tests first */
     /* planes */
     int *pk;
@@ -95,7 +100,9 @@ typedef struct rs_packet_frame {
     int *sphere;               /* 1 for a sphere, 0 for a plane */
     real *ox, *oy, *oz;        /* a sphere's centre, a plane's unit normal */
     int *checker;
-    real *square, *diffuse;
+    real *square, *per_square; /* the checker's side S, and 1/S */
+    real *diffuse;
+    int checkers;              /* RS_CHECKERS_*: which checker arithmetic the lanes need */
     uint32_t *packed;          /* flat: [2(k+1)] cor, [2(k+1) + 1] the checker's colour */
     real *alr, *alg, *alb;     /* Lambert: linear albedo, [2(k+1)] and [2(k+1) + 1] */
     /* lights */
@@ -103,6 +110,7 @@ typedef struct rs_packet_frame {
     real ambient;
     real bgr, bgg, bgb;        /* the linear background */
     uint32_t background;       /* flat: the background as written, packed */
+    uint32_t lit_background;   /* Lambert: the linear background, packed */
     void *block;               /* the one allocation all arrays live in */
 } rs_packet_frame;
 
@@ -126,9 +134,9 @@ void rs_packet_row(const rs_packet_frame *F, int y, vec3 V0, uint32_t *px,
 
 /* The nearest hit of each ray Po + s·V of p (its origins are Po): the
  * object's index in best[l] (−1 for none) and its s in bs[l], as
- * rs_accel_nearest answers. a[l] = V·V must be finite and not 0. */
-void rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const real *a, int *best,
-                       real *bs);
+ * rs_accel_nearest answers, and 1; or 0, with nothing found, if some
+ * lane's V·V is 0 or not finite (rs_accel_nearest answers those its own way). */
+int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, int *best, real *bs);
 
 /* blocked[l] = 1 if some object blocks P + s·L for s in (RS_S_MIN, dist[l]),
  * as rs_accel_blocked answers, for the lanes with on[l]; p holds P and L.
