@@ -5,7 +5,7 @@
  * subset that --precision, --stepping and --formula list), one row each.
  *
  * Layer: front (programs). Depends on commands.h, core/precision.h,
- * draw/file.h, cairo, jansson.
+ * draw/chart.h, draw/file.h, cairo, jansson.
  *
  * Each row has the median CPU time of `--reps` full-speed frames (rs_render
  * and Mrays/s from it, and the error against the reference, quad with
@@ -29,6 +29,7 @@
 #include "commands.h"
 #include "core/accuracy.h"
 #include "core/msg.h"
+#include "draw/chart.h"
 #include "draw/file.h"
 #include "draw/i18n.h"
 
@@ -231,145 +232,22 @@ static void print_table(const row *rows, int n)
 
 /* ---- chart -------------------------------------------------------------------- */
 
-#define CHART_W 960
-#define CHART_H 600
-#define ERR_FLOOR 1e-36 /* an error of 0 (the reference itself) is drawn here */
-#define RS_CHART_PI 3.14159265358979323846
-
-/* The error a row is placed at: its worst hit-point error relative to the
- * scene's size, or, if some pixel changed object, 1 (the whole scene). */
-static double row_error(const row *r)
-{
-    double e = r->err.pixels_differ > 0 ? 1 : r->err.hit_max_rel;
-    return e > ERR_FLOOR ? e : ERR_FLOOR;
-}
-
-/* 1 if no other row is both at least as fast and at least as accurate, and
- * better in one of the two. */
-static int on_front(const row *rows, int n, int i)
-{
-    for (int j = 0; j < n; j++) {
-        if (j == i)
-            continue;
-        double ti = rows[i].median_ms, tj = rows[j].median_ms;
-        double ei = row_error(&rows[i]), ej = row_error(&rows[j]);
-        if (tj <= ti && ej <= ei && (tj < ti || ej < ei))
-            return 0;
-    }
-    return 1;
-}
-
+/* The rows as the chart shows them (draw/chart.h): a row that changed some
+ * pixel's object is drawn at an error of 1, the whole scene. */
 static void draw_chart(cairo_t *cr, const row *rows, int n, const char *scene)
 {
-    const double L = 90, R = 30, T = 50, B = 60, pw = CHART_W - L - R, ph = CHART_H - T - B;
-    double tmin = 1e300, tmax = 0;
-    for (int i = 0; i < n; i++) {
-        tmin = fmin(tmin, rows[i].median_ms);
-        tmax = fmax(tmax, rows[i].median_ms);
-    }
-    double lt0 = floor(log10(fmax(tmin, 1e-3))), lt1 = ceil(log10(fmax(tmax, 1e-3)));
-    if (lt1 <= lt0)
-        lt1 = lt0 + 1;
-    const double le0 = -36, le1 = 0;
-#define PX(t) (L + (log10(fmax(t, 1e-3)) - lt0) / (lt1 - lt0) * pw)
-#define PY(e) (T + (le1 - log10(e)) / (le1 - le0) * ph)
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_paint(cr);
-    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr, 12);
-    cairo_set_line_width(cr, 1);
-    char buf[160];
-    /* grid and axis labels: decades of time and of error */
-    for (double lt = lt0; lt <= lt1; lt++) {
-        double x = L + (lt - lt0) / (lt1 - lt0) * pw;
-        cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
-        cairo_move_to(cr, x, T);
-        cairo_line_to(cr, x, T + ph);
-        cairo_stroke(cr);
-        cairo_set_source_rgb(cr, 0, 0, 0);
-        snprintf(buf, sizeof buf, "%g", pow(10, lt));
-        cairo_move_to(cr, x - 10, T + ph + 18);
-        cairo_show_text(cr, buf);
-    }
-    for (double le = le0; le <= le1; le += 4) {
-        double y = T + (le1 - le) / (le1 - le0) * ph;
-        cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
-        cairo_move_to(cr, L, y);
-        cairo_line_to(cr, L + pw, y);
-        cairo_stroke(cr);
-        cairo_set_source_rgb(cr, 0, 0, 0);
-        snprintf(buf, sizeof buf, le == le0 ? "0" : "1e%g", le);
-        cairo_move_to(cr, L - 45, y + 4);
-        cairo_show_text(cr, buf);
-    }
-    cairo_rectangle(cr, L, T, pw, ph);
-    cairo_stroke(cr);
-    cairo_move_to(cr, L + pw / 2 - 110, CHART_H - 18);
-    cairo_show_text(cr, _("median CPU time per frame, ms (log scale)"));
-    cairo_save(cr);
-    cairo_move_to(cr, 22, T + ph / 2 + 150);
-    cairo_rotate(cr, -RS_CHART_PI / 2);
-    cairo_show_text(cr, _("max hit-point error / scene size (log; 1 = a pixel changed object)"));
-    cairo_restore(cr);
-    cairo_set_font_size(cr, 15);
-    snprintf(buf, sizeof buf, _("What accuracy costs in time: %s"), scene);
-    cairo_move_to(cr, L, 30);
-    cairo_show_text(cr, buf);
-    /* the Pareto front, fastest first: a thick blue (#0072B2) line */
-    int order[64], m = 0;
-    for (int i = 0; i < n && m < 64; i++)
-        if (on_front(rows, n, i))
-            order[m++] = i;
-    for (int i = 1; i < m; i++)
-        for (int j = i; j > 0 && rows[order[j - 1]].median_ms > rows[order[j]].median_ms; j--) {
-            int t = order[j];
-            order[j] = order[j - 1];
-            order[j - 1] = t;
-        }
-    cairo_set_source_rgb(cr, 0, 0x72 / 255.0, 0xB2 / 255.0);
-    cairo_set_line_width(cr, 3);
-    for (int i = 0; i < m; i++) {
-        double x = PX(rows[order[i]].median_ms), y = PY(row_error(&rows[order[i]]));
-        if (i == 0)
-            cairo_move_to(cr, x, y);
-        else
-            cairo_line_to(cr, x, y);
-    }
-    cairo_stroke(cr);
-    /* every point, labelled; the front's filled, the others hollow (vermillion) */
-    cairo_set_font_size(cr, 10);
+    static const char *const short_step[3] = {"dir", "inc", "kah"};
+    char labels[RS_CHART_MAX][48];
+    rs_chart_point p[RS_CHART_MAX];
+    n = n < RS_CHART_MAX ? n : RS_CHART_MAX;
     for (int i = 0; i < n; i++) {
         const row *r = &rows[i];
-        double x = PX(r->median_ms), y = PY(row_error(r));
-        int front = on_front(rows, n, i);
-        cairo_new_sub_path(cr);
-        cairo_arc(cr, x, y, 5, 0, 2 * RS_CHART_PI);
-        if (front) {
-            cairo_set_source_rgb(cr, 0, 0x72 / 255.0, 0xB2 / 255.0);
-            cairo_fill(cr);
-        } else {
-            cairo_set_source_rgb(cr, 0xD5 / 255.0, 0x5E / 255.0, 0);
-            cairo_set_line_width(cr, 1.5);
-            cairo_stroke(cr);
-        }
-        cairo_set_source_rgb(cr, 0, 0, 0);
-        snprintf(buf, sizeof buf, "%s·%s·%s", rs_precision_name(r->prec),
-                 r->stepping == 0 ? "dir" : r->stepping == 1 ? "inc" : "kah",
-                 r->formula == 0 ? "stable" : "naive");
-        /* above the point, or below it near the top, never over the title */
-        const double above = y - 4 - 9 * (i % 3);
-        cairo_move_to(cr, x + 7, above > T + 8 ? above : y + 14 + 9 * (i % 3));
-        cairo_show_text(cr, buf);
+        snprintf(labels[i], sizeof labels[i], "%s·%s·%s", rs_precision_name(r->prec),
+                 short_step[r->stepping], formulas[r->formula]);
+        p[i] = (rs_chart_point){labels[i], r->median_ms,
+                                r->err.pixels_differ > 0 ? 1 : r->err.hit_max_rel};
     }
-    cairo_set_font_size(cr, 12);
-    cairo_set_source_rgb(cr, 0, 0x72 / 255.0, 0xB2 / 255.0);
-    cairo_text_extents_t ext; /* right-aligned in the plot, so it never runs off the page */
-    const char *front_label = _("● Pareto front: nothing both faster and more accurate");
-    cairo_text_extents(cr, front_label, &ext);
-    cairo_move_to(cr, L + pw - ext.x_advance - 10, T + 20);
-    cairo_show_text(cr, front_label);
-#undef PX
-#undef PY
+    rs_chart_accuracy(cr, p, n, scene, NULL);
 }
 
 /* Writes the chart to path (PNG or SVG by its extension), atomically. */
@@ -383,8 +261,8 @@ static int write_chart(const char *path, const row *rows, int n, const char *sce
     }
     size_t len = strlen(path);
     int svg = strcmp(path + len - 4, ".svg") == 0;
-    cairo_surface_t *s = svg ? cairo_svg_surface_create_for_stream(rs_file_write, &f, CHART_W, CHART_H)
-                             : cairo_image_surface_create(CAIRO_FORMAT_RGB24, CHART_W, CHART_H);
+    cairo_surface_t *s = svg ? cairo_svg_surface_create_for_stream(rs_file_write, &f, RS_CHART_W, RS_CHART_H)
+                             : cairo_image_surface_create(CAIRO_FORMAT_RGB24, RS_CHART_W, RS_CHART_H);
     cairo_t *cr = cairo_create(s);
     draw_chart(cr, rows, n, scene);
     cairo_status_t cs = cairo_status(cr);
