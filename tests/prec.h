@@ -16,6 +16,7 @@
 
 #include <float.h>
 #include <math.h>
+#include <stddef.h>
 
 #include "core/num.h"
 #include "core/real.h"
@@ -24,6 +25,33 @@
 #define TOL(k) ((k) * EPS_R)                                   /* k units of real's rounding */
 #define TOL_D(k) ((k) * (EPS_R > DBL_EPSILON ? EPS_R : DBL_EPSILON)) /* against a double-worked value */
 #define R(text) rs_num_parse((text), NULL) /* the real nearest a decimal, as a scene reads it */
+
+/* 1 if the reals at a and b, n bytes of them (a struct of reals only: a
+ * vec3, a colour, a union of vectors and reals), are equal one by one.
+ * memcmp would also compare long double's six bytes of padding in each,
+ * which hold whatever the stack held. */
+static inline int same_reals(const void *a, const void *b, size_t n)
+{
+    const real *x = a, *y = b;
+    for (size_t i = 0; i < n / sizeof(real); i++)
+        if (!(x[i] == y[i]))
+            return 0;
+    return 1;
+}
+
+/* The real next to x towards y, nextafter in real's precision (tgmath.h
+ * knows no __float128; libquadmath's nextafterq is declared here as real.h
+ * declares the others). */
+#if defined(RS_REAL_QUAD)
+real nextafterq(real, real);
+#define r_next_after nextafterq
+#elif defined(RS_REAL_FLOAT)
+#define r_next_after nextafterf
+#elif defined(RS_REAL_LONG)
+#define r_next_after nextafterl
+#else
+#define r_next_after nextafter
+#endif
 
 /* A number whose square overflows real: "1e30" in float, "1e200" in double,
  * "1e4000" in long double and quad (both reach 1.19e4932). */

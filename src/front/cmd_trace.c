@@ -139,6 +139,10 @@ static json_t *jnum(real v)
         return json_real((double)v);
     char b[RS_NUM_BUF + 16] = NUM_MARK;
     rs_num_format(v, RS_NUM_FULL, b + strlen(b), sizeof b - strlen(b));
+    /* a whole number as a real, "4.0" as jansson writes double's: a reader
+     * finds the same JSON type in every precision */
+    if (!strpbrk(b + strlen(NUM_MARK), ".eE") && strlen(b) + 3 <= sizeof b)
+        strcat(b, ".0");
     return json_string(b);
 }
 

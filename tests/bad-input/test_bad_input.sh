@@ -37,7 +37,7 @@ render "malformed number: two points" 2 \
 render "malformed number: a letter for a digit" 2 \
   "$D/malformed-letter.scene:3:7: expected a number after 'angle', found '6O'" "$D/malformed-letter.scene"
 render "malformed number: too large for a real" 2 \
-  "$D/overflow.scene:5:28: number '1e999' is too large" "$D/overflow.scene"
+  "$D/overflow.scene:5:28: number '1e99999' is too large" "$D/overflow.scene"
 
 # ---- huge files and lines of megabytes --------------------------------------
 head -c 17000000 /dev/zero | tr '\0' '#' >"$T/huge.scene"

@@ -140,7 +140,7 @@ static void expect_same(const rs_stepper *a, const rs_stepper *b)
               a->pos);
     if (a->nrays > 0) {
         const rs_ray_frame *fa = rs_stepper_ray(a), *fb = rs_stepper_ray(b);
-        cr_expect(memcmp(&fa->V, &fb->V, sizeof fa->V) == 0 && fa->kind == fb->kind &&
+        cr_expect(same_reals(&fa->V, &fb->V, sizeof fa->V) && fa->kind == fb->kind &&
                       fa->c.r == fb->c.r && fa->c.g == fb->c.g && fa->c.b == fb->c.b,
                   "current ray differs at %lld", a->pos);
     }

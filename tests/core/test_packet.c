@@ -8,14 +8,15 @@
  * suite's precision) and in float (Makefile: HARD_BIN).
  */
 #include <criterion/criterion.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
-#include <tgmath.h> /* nextafter on real, whatever its precision */
 
 #include "core/packet.h"
 #include "core/render.h"
 #include "core/shade.h"
 #include "core/stepper.h"
+#include "prec.h"
 
 static rs_scene scene;
 
@@ -283,8 +284,8 @@ Test(packet, packing_by_thresholds_is_pow_exactly)
     for (int i = 1; i < 256 + 10 + 200; i++) {
         real x;
         if (i < 256) /* each threshold and its neighbours */
-            x = (i % 3 == 0 ? A->srgb8[i] : i % 3 == 1 ? nextafter(A->srgb8[i], (real)0)
-                                                       : nextafter(A->srgb8[i], (real)1));
+            x = (i % 3 == 0 ? A->srgb8[i] : i % 3 == 1 ? r_next_after(A->srgb8[i], (real)0)
+                                                       : r_next_after(A->srgb8[i], (real)1));
         else if (i < 266)
             x = specials[i - 256];
         else

@@ -42,6 +42,24 @@ static rs_status parse(rs_scene *s, const char *text, rs_error *e)
     } while (0)
 
 /* A scene that failed must hold nothing to free. */
+/* Two cameras, or two objects, hold the same values (not memcmp: see
+ * same_reals in prec.h). */
+static int same_camera(const rs_camera_data *a, const rs_camera_data *b)
+{
+    return same_reals(&a->Po, &b->Po, sizeof a->Po) && same_reals(&a->Pa, &b->Pa, sizeof a->Pa) &&
+           a->alpha == b->alpha && a->Tx == b->Tx && a->Ty == b->Ty &&
+           same_reals(&a->UP, &b->UP, sizeof a->UP);
+}
+
+static int same_object(const rs_object *a, const rs_object *b)
+{
+    return a->kind == b->kind && same_reals(&a->color, &b->color, sizeof a->color) &&
+           same_reals(&a->mat, &b->mat, sizeof a->mat) && a->line == b->line &&
+           memcmp(a->mat_col, b->mat_col, sizeof a->mat_col) == 0 && a->checker == b->checker &&
+           same_reals(&a->color2, &b->color2, sizeof a->color2) && a->square == b->square &&
+           same_reals(&a->u, &b->u, sizeof a->u);
+}
+
 static void expect_empty(const rs_scene *s)
 {
     cr_expect_null(s->objects);
@@ -126,12 +144,12 @@ Test(parse, lecture_16x12_is_the_lecture_scene_on_a_small_screen)
     cr_expect_eq(b.camera.Ty, 12);
     b.camera.Tx = a.camera.Tx;
     b.camera.Ty = a.camera.Ty;
-    cr_expect_eq(memcmp(&a.camera, &b.camera, sizeof a.camera), 0);
-    cr_expect_eq(memcmp(&a.background, &b.background, sizeof a.background), 0);
+    cr_expect(same_camera(&a.camera, &b.camera));
+    cr_expect(same_reals(&a.background, &b.background, sizeof a.background));
     cr_assert_eq(a.nobjects, b.nobjects);
     for (int i = 0; i < a.nobjects; i++) {
         b.objects[i].line = a.objects[i].line; /* the header comment differs by a line */
-        cr_expect_eq(memcmp(&a.objects[i], &b.objects[i], sizeof a.objects[i]), 0, "object %d", i);
+        cr_expect(same_object(&a.objects[i], &b.objects[i]), "object %d", i);
     }
     rs_scene_free(&a);
     rs_scene_free(&b);
@@ -194,7 +212,7 @@ Test(parse, attributes_in_any_order)
     expect_vec(b.objects[0].u.sphere.center, 1, 2, 3);
     cr_expect_eq(b.objects[0].u.sphere.radius, 0.5);
     expect_color(b.objects[0].color, 0, 0.5, 1);
-    cr_expect_eq(memcmp(&a.objects[0], &b.objects[0], sizeof a.objects[0]), 0);
+    cr_expect(same_object(&a.objects[0], &b.objects[0]));
     rs_scene_free(&a);
     rs_scene_free(&b);
 

@@ -6,13 +6,14 @@
  * on many threads (cancelled or not) is the frame on one.
  */
 #include <criterion/criterion.h>
+#include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <tgmath.h> /* nextafter on real, whatever its precision */
 
 #include "core/accel.h"
 #include "core/effects.h"
 #include "core/render.h"
+#include "prec.h"
 #include "core/shade.h"
 
 /* A deterministic generator, so a failure names a reproducible ray. */
@@ -68,7 +69,7 @@ Test(render, hierarchy_finds_the_nearest_hit_and_blockers_of_asking_every_object
         const int kb = rs_scene_nearest(&s, P, V, RS_FORMULA_STABLE, &b);
         cr_assert_eq(ka, kb, "ray %d: object %d, the lecture's loop %d", i, ka, kb);
         if (kb >= 0)
-            cr_assert(a.s == b.s && memcmp(&a.normal, &b.normal, sizeof a.normal) == 0, "ray %d", i);
+            cr_assert(a.s == b.s && same_reals(&a.normal, &b.normal, sizeof a.normal), "ray %d", i);
         hits += kb >= 0;
         const real dist = uniform(0, 25);
         const int ba = rs_accel_blocked(&A, &s, P, V, dist, RS_FORMULA_STABLE);
@@ -127,7 +128,7 @@ Test(render, srgb_thresholds_pack_as_pow_does)
     /* at every threshold and one step either side of it */
     for (int i = 1; i < 256; i++) {
         const real t = A.srgb8[i];
-        const real v[3] = {t, nextafter(t, (real)0), nextafter(t, (real)2)};
+        const real v[3] = {t, r_next_after(t, (real)0), r_next_after(t, (real)2)};
         for (int j = 0; j < 3; j++) {
             const rs_color c = {v[j], v[j], v[j]};
             cr_assert_eq(rs_accel_pack_linear(&A, c), rs_color_pack_linear(c), "at %d, %d", i, j);

@@ -4,6 +4,15 @@
 # lessons/*.lua is listed in lessons/index and has its screenshot in
 # docs/lessons/. TAP output.
 BIN=${RAYSTEP:-build/raystep}
+# A lesson's wall-time guard is 1 s (docs/lessons.md), room enough in
+# double; long double's x87 arithmetic is a few times slower and quad's, done
+# in software, 30 to 80 times (docs/accuracy.md), so where make test
+# PREC=long or PREC=quad makes them the default the guard grows with them,
+# as make test-valgrind raises it for valgrind's slowness.
+case ${PREC:-double} in
+  long) RAYSTEP_LESSON_SECONDS=${RAYSTEP_LESSON_SECONDS:-10}; export RAYSTEP_LESSON_SECONDS ;;
+  quad) RAYSTEP_LESSON_SECONDS=${RAYSTEP_LESSON_SECONDS:-100}; export RAYSTEP_LESSON_SECONDS ;;
+esac
 n=0
 ok() { n=$((n + 1)); echo "ok $n - $1"; }
 no() { n=$((n + 1)); echo "not ok $n - $1"; }
