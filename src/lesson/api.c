@@ -123,9 +123,17 @@ static void act(lua_State *L, rs_lesson *l, rs_action a)
         core_text(l, &d->error, 0, m, sizeof m);
         luaL_error(L, "%s", m);
     }
-    if (d->running) { /* continue: headless, the run goes to its stop at once */
-        rs_debugger_tick(d, 1e12);
-        d->running = 0;
+    /* continue: headless, the run goes to its stop at once, in slices of
+     * 10⁴ sub-steps between which the wall-time guard looks: a frame takes
+     * seconds in quad, longer than the whole run may */
+    const double slice = 1e4 / (d->animate ? d->speed : RS_DBG_SPEED_FULL);
+    while (d->running) {
+        rs_debugger_tick(d, slice);
+        const int more = d->running;
+        d->running = 0; /* stopped, should the guard end the run here */
+        if (more)
+            rs_sandbox_check_time(L, l);
+        d->running = more;
     }
 }
 
