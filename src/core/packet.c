@@ -206,6 +206,9 @@ void rs_packet_release(rs_packet_frame *F)
     memset(F, 0, sizeof *F);
 }
 
+/* Cloned for the vector widths too: its lane loops (the rays of direct
+ * stepping, the test for a packet of sky) are vectorised like the others. */
+RS_PACKET_CLONES
 void rs_packet_row(const rs_packet_frame *F, int y, vec3 V0, uint32_t *px,
                    unsigned long long *shadow_rays)
 {
