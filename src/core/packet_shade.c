@@ -37,7 +37,9 @@ RS_LANES_INLINE void hits_at(const rs_packet_frame *F, const rs_packet *restrict
 {
     const real *restrict square = F->square, *restrict per = F->per_square;
     const int *restrict checker = F->checker;
+    const int *restrict sphere = F->sphere;
     const real d = (real)1e-6;
+    int checkered = 0, round = 0; /* some lane on a checkered object, on a sphere */
     for (int l = 0; l < W; l++) {
         const int j = best[l] + 1;
         h->j[l] = j;
@@ -45,18 +47,20 @@ RS_LANES_INLINE void hits_at(const rs_packet_frame *F, const rs_packet *restrict
         h->y[l] = p->py[l] + bs[l] * p->vy[l];
         h->z[l] = p->pz[l] + bs[l] * p->vz[l];
         h->odd[l] = 0;
+        checkered |= checker[j];
+        round |= sphere[j];
     }
     /* ⌊x/S + δ⌋ + ⌊y/S + δ⌋ + ⌊z/S + δ⌋ odd, δ = 10⁻⁶ (object.c). When every
      * side S is a power of two, x/S and x·(1/S) are the same number (1/S is
      * exact, and both round the same real), and a product is far cheaper. */
-    if (F->checkers == RS_CHECKERS_POW2) {
+    if (checkered && F->checkers == RS_CHECKERS_POW2) {
         for (int l = 0; l < W; l++) {
             const int j = h->j[l];
             const real n = r_floor(h->x[l] * per[j] + d) + r_floor(h->y[l] * per[j] + d) +
                            r_floor(h->z[l] * per[j] + d);
             h->odd[l] = checker[j] & (r_fabs(n - 2 * r_floor(n / 2)) == 1);
         }
-    } else if (F->checkers == RS_CHECKERS_ANY) {
+    } else if (checkered && F->checkers == RS_CHECKERS_ANY) {
         for (int l = 0; l < W; l++) {
             const int j = h->j[l];
             const real S = square[j];
@@ -67,7 +71,16 @@ RS_LANES_INLINE void hits_at(const rs_packet_frame *F, const rs_packet *restrict
     if (!normals)
         return;
     const real *restrict ox = F->ox, *restrict oy = F->oy, *restrict oz = F->oz;
-    const int *restrict sphere = F->sphere;
+    if (!round) {
+        /* planes only: their normals as given, no square root to take */
+        for (int l = 0; l < W; l++) {
+            const int j = h->j[l];
+            h->nx[l] = ox[j];
+            h->ny[l] = oy[j];
+            h->nz[l] = oz[j];
+        }
+        return;
+    }
     for (int l = 0; l < W; l++) {
         const int j = h->j[l];
         const real dx = h->x[l] - ox[j], dy = h->y[l] - oy[j], dz = h->z[l] - oz[j];
