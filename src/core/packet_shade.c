@@ -191,10 +191,10 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
  * at most two steps (tests/core/test_packet.c checks the table), so it is
  * bin + [v ≥ t1] + [v ≥ t2] with the bin's next two thresholds t1 ≤ t2:
  * three numbers side by side (accel.h, srgb8_step), read at once rather
- * than a chain of reads each waiting for the last. It stays scalar: gcc
- * would gather the three with one scalar load per lane (gathers are slow
- * on this CPU family), which measured slower than these branches, which
- * neighbouring pixels take alike. */
+ * than a chain of reads each waiting for the last. It stays scalar: gcc's
+ * vector form gathers the three with one load per lane (or with vgatherdpd
+ * under -mtune-ctrl=use_gather), and neither measured faster than these
+ * branches, which neighbouring pixels take alike (docs/performance.md). */
 static inline uint32_t channel(const real *step, real v)
 {
     if (!(v > 0)) /* NaN too */

@@ -141,7 +141,7 @@ Test(packet, wall_of_256_spheres_equals_the_stepper)
     "sphere center -1.2 0 0 radius 0.2 color 1 1 1\n"                                          \
     "plane point 0 -4 0 normal 0 1 0 color 0.6 0.6 0.6 checker 0.2 0.2 0.2 square 2\n"         \
     "plane point 0 1 4 normal 1 0 0 color 0.5 0.1 0.1\n"                                       \
-    "plane point 0 0 -6 normal 0 0 1 color 0.4 0.4 0.6 checker 0.9 0.9 0.9 square 0.5\n"
+    "plane point 0 0 -6 normal 0 0 1 color 0.4 0.4 0.6 checker 0.9 0.9 0.9 square 0.3\n"
 
 Test(packet, edge_cases_flat_equal_the_stepper)
 {
