@@ -191,24 +191,36 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
  * at most two steps (tests/core/test_packet.c checks the table), so it is
  * bin + [v ≥ t1] + [v ≥ t2] with the bin's next two thresholds t1 ≤ t2:
  * three numbers side by side (accel.h, srgb8_step), read at once rather
- * than a chain of reads each waiting for the last. It stays scalar: gcc's
- * vector form gathers the three with one load per lane (or with vgatherdpd
- * under -mtune-ctrl=use_gather), and neither measured faster than these
- * branches, which neighbouring pixels take alike (docs/performance.md). */
-static inline uint32_t channel(const real *step, real v)
-{
-    if (!(v > 0)) /* NaN too */
-        return 0;
-    if (v >= 1)
-        return 255;
-    const real *st = step + 3 * (int)(v * RS_SRGB8_BINS);
-    return (uint32_t)st[0] + (v >= st[1]) + (v >= st[2]);
-}
-
+ * than a chain of reads each waiting for the last. The bins and the sums
+ * are vector loops; the reads between them are a plain loop of loads, as
+ * gcc would gather them one load per lane anyway (docs/performance.md). */
+RS_PACKET_CLONES
 void rs_packet_pack(const rs_accel *A, const real *r, const real *g, const real *b,
                     uint32_t *restrict out)
 {
-    const real *step = A->srgb8_step;
+    const real *restrict step = A->srgb8_step;
+    const real *v[3] = {r, g, b};
+    real u[3][W], t0[3][W], t1[3][W], t2[3][W];
+    int j[3][W];
+    for (int ch = 0; ch < 3; ch++)
+        for (int l = 0; l < W; l++) {
+            const real x = v[ch][l];
+            u[ch][l] = x > 0 ? (x < 1 ? x : 0) : 0; /* NaN: 0, as channel8 */
+            j[ch][l] = 3 * (int)(u[ch][l] * RS_SRGB8_BINS);
+        }
+    for (int ch = 0; ch < 3; ch++)
+        for (int l = 0; l < W; l++) {
+            const real *st = step + j[ch][l];
+            t0[ch][l] = st[0];
+            t1[ch][l] = st[1];
+            t2[ch][l] = st[2];
+        }
     for (int l = 0; l < W; l++)
-        out[l] = channel(step, r[l]) << 16 | channel(step, g[l]) << 8 | channel(step, b[l]);
+        out[l] = 0;
+    for (int ch = 0; ch < 3; ch++)
+        for (int l = 0; l < W; l++) {
+            const real x = v[ch][l], w = u[ch][l];
+            const real i = t0[ch][l] + (w >= t1[ch][l] ? 1 : 0) + (w >= t2[ch][l] ? 1 : 0);
+            out[l] |= (uint32_t)(int)(x >= 1 ? 255 : x > 0 ? i : 0) << (16 - 8 * ch);
+        }
 }
