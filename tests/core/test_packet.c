@@ -10,7 +10,6 @@
 #include <criterion/criterion.h>
 #include <stdio.h>
 #include <string.h>
-#include <tgmath.h> /* nextafter on real, whatever its precision */
 
 #include "core/packet.h"
 #include "core/render.h"
@@ -269,6 +268,17 @@ Test(packet, lanes_answer_as_the_per_ray_engine)
 
 /* ---- 8-bit sRGB ---------------------------------------------------------------- */
 
+/* The floating-point number next to t towards `toward`, in any precision
+ * (tgmath's nextafter has no __float128): the step that still moves t. */
+static real neighbour(real t, real toward)
+{
+    const real s = toward > t ? 1 : -1;
+    real d = r_fabs(t) * RS_REAL_EPS;
+    while (t + s * (d / 2) != t)
+        d /= 2;
+    return t + s * d;
+}
+
 Test(packet, packing_by_thresholds_is_pow_exactly)
 {
     load_text("observer 0 0 1\ntarget 0 0 0\nangle 60\nscreen 4 4\nup 0 1 0\n");
@@ -283,8 +293,8 @@ Test(packet, packing_by_thresholds_is_pow_exactly)
     for (int i = 1; i < 256 + 10 + 200; i++) {
         real x;
         if (i < 256) /* each threshold and its neighbours */
-            x = (i % 3 == 0 ? A->srgb8[i] : i % 3 == 1 ? nextafter(A->srgb8[i], (real)0)
-                                                       : nextafter(A->srgb8[i], (real)1));
+            x = (i % 3 == 0 ? A->srgb8[i] : i % 3 == 1 ? neighbour(A->srgb8[i], 0)
+                                                       : neighbour(A->srgb8[i], 1));
         else if (i < 266)
             x = specials[i - 256];
         else
