@@ -18,6 +18,15 @@
 
 #define W RS_PW
 
+/* A lane's yes or no as wide as its real, so that a comparison's vector
+ * mask is one without a change of width (an OR of narrower ints took gcc
+ * a pack per vector). */
+#if defined(RS_REAL_FLOAT)
+typedef int flag;
+#else
+typedef long long flag;
+#endif
+
 /* The filter's margin (accel.c, sphere_filter). */
 #define MARGIN (512 * RS_REAL_EPS)
 
@@ -80,11 +89,11 @@ int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, int *restric
         const real K = F->kmiss[i];
         const int outside = ffr > 0;
         real vf[W];
-        int ask = 0;
+        flag ask = 0;
         for (int l = 0; l < W; l++) {
             vf[l] = vx[l] * fx + vy[l] * fy + vz[l] * fz;
             const real far = a[l] * K - vf[l] * vf[l];
-            ask |= !(far > 0) & !((vf[l] > 0) & outside);
+            ask |= (flag)(!(far > 0) & !((vf[l] > 0) & outside));
         }
         if (!ask)
             continue;
@@ -197,7 +206,7 @@ void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real 
         const real cx = F->cx[i], cy = F->cy[i], cz = F->cz[i];
         const real r = F->r[i], r2 = F->r2[i];
         real fx[W], fy[W], fz[W], vf[W], ff[W];
-        int ask = 0;
+        flag ask = 0;
         for (int l = 0; l < W; l++) {
             fx[l] = px[l] - cx;
             fy[l] = py[l] - cy;
@@ -207,7 +216,7 @@ void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real 
             const real aff = a[l] * ff[l], ar2 = a[l] * r2;
             const real M = aff - vf[l] * vf[l] - ar2;
             const real far = M - MARGIN * (aff + ar2);
-            ask |= on[l] & !blocked[l] & !(far > 0) & !((vf[l] > 0) & (ff[l] - r2 > 0));
+            ask |= (flag)(on[l] & !blocked[l] & !(far > 0) & !((vf[l] > 0) & (ff[l] - r2 > 0)));
         }
         if (!ask)
             continue;
