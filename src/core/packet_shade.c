@@ -37,7 +37,9 @@ RS_LANES_INLINE void hits_at(const rs_packet_frame *F, const rs_packet *restrict
 {
     const real *restrict square = F->square, *restrict per = F->per_square;
     const int *restrict checker = F->checker;
+    const int *restrict sphere = F->sphere;
     const real d = (real)1e-6;
+    int checkered = 0, round = 0; /* some lane on a checkered object, on a sphere */
     for (int l = 0; l < W; l++) {
         const int j = best[l] + 1;
         h->j[l] = j;
@@ -45,18 +47,20 @@ RS_LANES_INLINE void hits_at(const rs_packet_frame *F, const rs_packet *restrict
         h->y[l] = p->py[l] + bs[l] * p->vy[l];
         h->z[l] = p->pz[l] + bs[l] * p->vz[l];
         h->odd[l] = 0;
+        checkered |= checker[j];
+        round |= sphere[j];
     }
     /* ⌊x/S + δ⌋ + ⌊y/S + δ⌋ + ⌊z/S + δ⌋ odd, δ = 10⁻⁶ (object.c). When every
      * side S is a power of two, x/S and x·(1/S) are the same number (1/S is
      * exact, and both round the same real), and a product is far cheaper. */
-    if (F->checkers == RS_CHECKERS_POW2) {
+    if (checkered && F->checkers == RS_CHECKERS_POW2) {
         for (int l = 0; l < W; l++) {
             const int j = h->j[l];
             const real n = r_floor(h->x[l] * per[j] + d) + r_floor(h->y[l] * per[j] + d) +
                            r_floor(h->z[l] * per[j] + d);
             h->odd[l] = checker[j] & (r_fabs(n - 2 * r_floor(n / 2)) == 1);
         }
-    } else if (F->checkers == RS_CHECKERS_ANY) {
+    } else if (checkered && F->checkers == RS_CHECKERS_ANY) {
         for (int l = 0; l < W; l++) {
             const int j = h->j[l];
             const real S = square[j];
@@ -67,7 +71,16 @@ RS_LANES_INLINE void hits_at(const rs_packet_frame *F, const rs_packet *restrict
     if (!normals)
         return;
     const real *restrict ox = F->ox, *restrict oy = F->oy, *restrict oz = F->oz;
-    const int *restrict sphere = F->sphere;
+    if (!round) {
+        /* planes only: their normals as given, no square root to take */
+        for (int l = 0; l < W; l++) {
+            const int j = h->j[l];
+            h->nx[l] = ox[j];
+            h->ny[l] = oy[j];
+            h->nz[l] = oz[j];
+        }
+        return;
+    }
     for (int l = 0; l < W; l++) {
         const int j = h->j[l];
         const real dx = h->x[l] - ox[j], dy = h->y[l] - oy[j], dz = h->z[l] - oz[j];
@@ -178,24 +191,36 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
  * at most two steps (tests/core/test_packet.c checks the table), so it is
  * bin + [v ≥ t1] + [v ≥ t2] with the bin's next two thresholds t1 ≤ t2:
  * three numbers side by side (accel.h, srgb8_step), read at once rather
- * than a chain of reads each waiting for the last. It stays scalar: gcc
- * would gather the three with one scalar load per lane (gathers are slow
- * on this CPU family), which measured slower than these branches, which
- * neighbouring pixels take alike. */
-static inline uint32_t channel(const real *step, real v)
-{
-    if (!(v > 0)) /* NaN too */
-        return 0;
-    if (v >= 1)
-        return 255;
-    const real *st = step + 3 * (int)(v * RS_SRGB8_BINS);
-    return (uint32_t)st[0] + (v >= st[1]) + (v >= st[2]);
-}
-
+ * than a chain of reads each waiting for the last. The bins and the sums
+ * are vector loops; the reads between them are a plain loop of loads, as
+ * gcc would gather them one load per lane anyway (docs/performance.md). */
+RS_PACKET_CLONES
 void rs_packet_pack(const rs_accel *A, const real *r, const real *g, const real *b,
                     uint32_t *restrict out)
 {
-    const real *step = A->srgb8_step;
+    const real *restrict step = A->srgb8_step;
+    const real *v[3] = {r, g, b};
+    real u[3][W], t0[3][W], t1[3][W], t2[3][W];
+    int j[3][W];
+    for (int ch = 0; ch < 3; ch++)
+        for (int l = 0; l < W; l++) {
+            const real x = v[ch][l];
+            u[ch][l] = x > 0 ? (x < 1 ? x : 0) : 0; /* NaN: 0, as channel8 */
+            j[ch][l] = 3 * (int)(u[ch][l] * RS_SRGB8_BINS);
+        }
+    for (int ch = 0; ch < 3; ch++)
+        for (int l = 0; l < W; l++) {
+            const real *st = step + j[ch][l];
+            t0[ch][l] = st[0];
+            t1[ch][l] = st[1];
+            t2[ch][l] = st[2];
+        }
     for (int l = 0; l < W; l++)
-        out[l] = channel(step, r[l]) << 16 | channel(step, g[l]) << 8 | channel(step, b[l]);
+        out[l] = 0;
+    for (int ch = 0; ch < 3; ch++)
+        for (int l = 0; l < W; l++) {
+            const real x = v[ch][l], w = u[ch][l];
+            const real i = t0[ch][l] + (w >= t1[ch][l] ? 1 : 0) + (w >= t2[ch][l] ? 1 : 0);
+            out[l] |= (uint32_t)(int)(x >= 1 ? 255 : x > 0 ? i : 0) << (16 - 8 * ch);
+        }
 }

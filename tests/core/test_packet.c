@@ -8,7 +8,6 @@
  * suite's precision) and in float (Makefile: HARD_BIN).
  */
 #include <criterion/criterion.h>
-#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -16,7 +15,6 @@
 #include "core/render.h"
 #include "core/shade.h"
 #include "core/stepper.h"
-#include "prec.h"
 
 static rs_scene scene;
 
@@ -142,7 +140,7 @@ Test(packet, wall_of_256_spheres_equals_the_stepper)
     "sphere center -1.2 0 0 radius 0.2 color 1 1 1\n"                                          \
     "plane point 0 -4 0 normal 0 1 0 color 0.6 0.6 0.6 checker 0.2 0.2 0.2 square 2\n"         \
     "plane point 0 1 4 normal 1 0 0 color 0.5 0.1 0.1\n"                                       \
-    "plane point 0 0 -6 normal 0 0 1 color 0.4 0.4 0.6 checker 0.9 0.9 0.9 square 0.5\n"
+    "plane point 0 0 -6 normal 0 0 1 color 0.4 0.4 0.6 checker 0.9 0.9 0.9 square 0.3\n"
 
 Test(packet, edge_cases_flat_equal_the_stepper)
 {
@@ -270,6 +268,17 @@ Test(packet, lanes_answer_as_the_per_ray_engine)
 
 /* ---- 8-bit sRGB ---------------------------------------------------------------- */
 
+/* The floating-point number next to t towards `toward`, in any precision
+ * (tgmath's nextafter has no __float128): the step that still moves t. */
+static real neighbour(real t, real toward)
+{
+    const real s = toward > t ? 1 : -1;
+    real d = r_fabs(t) * RS_REAL_EPS;
+    while (t + s * (d / 2) != t)
+        d /= 2;
+    return t + s * d;
+}
+
 Test(packet, packing_by_thresholds_is_pow_exactly)
 {
     load_text("observer 0 0 1\ntarget 0 0 0\nangle 60\nscreen 4 4\nup 0 1 0\n");
@@ -284,8 +293,8 @@ Test(packet, packing_by_thresholds_is_pow_exactly)
     for (int i = 1; i < 256 + 10 + 200; i++) {
         real x;
         if (i < 256) /* each threshold and its neighbours */
-            x = (i % 3 == 0 ? A->srgb8[i] : i % 3 == 1 ? r_next_after(A->srgb8[i], (real)0)
-                                                       : r_next_after(A->srgb8[i], (real)1));
+            x = (i % 3 == 0 ? A->srgb8[i] : i % 3 == 1 ? neighbour(A->srgb8[i], 0)
+                                                       : neighbour(A->srgb8[i], 1));
         else if (i < 266)
             x = specials[i - 256];
         else
