@@ -217,6 +217,7 @@ void rs_packet_row(const rs_packet_frame *F, int y, vec3 V0, uint32_t *px,
     const vec3 Po = c->d.Po;
     const vec3 S = rs_camera_row_start(c, y), D = c->DXTF;
     vec3 V = V0, comp = {0, 0, 0};
+    unsigned long long cast = 0; /* shadow rays, added to *shadow_rays once, at the row's end */
     rs_packet p;
     for (int l = 0; l < W; l++) {
         p.px[l] = Po.x;
@@ -269,11 +270,12 @@ void rs_packet_row(const rs_packet_frame *F, int y, vec3 V0, uint32_t *px,
                 out[l] = F->lit ? F->lit_background : F->background;
         } else if (F->lit) {
             real r[W], g[W], b[W];
-            rs_packet_lambert(F, &p, n, best, bs, r, g, b, shadow_rays);
+            rs_packet_lambert(F, &p, n, best, bs, r, g, b, &cast);
             rs_packet_pack(F->A, r, g, b, out);
         } else {
             rs_packet_flat(F, &p, best, bs, out);
         }
         memcpy(px + x0, out, (size_t)n * sizeof *out);
     }
+    *shadow_rays += cast;
 }

@@ -64,7 +64,7 @@ typedef struct frame {
 typedef struct worker {
     frame *fr;
     rs_fx_ctx t;
-    rs_ray_counts counts;
+    _Alignas(64) rs_ray_counts counts; /* a cache line of its own: the threads add to theirs */
 } worker;
 
 /* The flat colour as written (cor or the background) of the ray P + s·V:
