@@ -1,15 +1,17 @@
 #!/bin/sh
 # tests/lesson/test_hostile.sh — lessons that try to escape or to run away
 # are refused: each within 2 seconds (a bound, `timeout 2`, not a speed
-# measurement), with exit status 2, a message "tests/lesson/hostile/NAME.lua:LINE: ..."
+# measurement; 10 in a sanitizer build, which runs several times slower),
+# with exit status 2, a message "tests/lesson/hostile/NAME.lua:LINE: ..."
 # naming the cause, no crash, and nothing written. TAP output.
 BIN=${RAYSTEP:-build/raystep}
+case ${BUILD:-build} in *san*) bound=10 ;; *) bound=2 ;; esac
 D=tests/lesson/hostile
 n=0
 refused() { # refused NAME EXPECTED-TEXT [LANGUAGE]
   n=$((n + 1))
   f=$D/$1.lua
-  out=$(cd "$tmp" && timeout 2 "$OLDPWD/$BIN" --lang "${3:-en}" lesson --check "$OLDPWD/$f" 2>&1 >/dev/null)
+  out=$(cd "$tmp" && timeout "$bound" "$OLDPWD/$BIN" --lang "${3:-en}" lesson --check "$OLDPWD/$f" 2>&1 >/dev/null)
   rc=$?
   first=$(echo "$out" | head -n 1)
   case "$first" in
