@@ -123,9 +123,9 @@ static void act(lua_State *L, rs_lesson *l, rs_action a)
         core_text(l, &d->error, 0, m, sizeof m);
         luaL_error(L, "%s", m);
     }
-    /* continue: headless, the run goes to its stop at once, in slices of
-     * 10⁴ sub-steps between which the wall-time guard looks: a frame takes
-     * seconds in quad, longer than the whole run may */
+    /* continue (run()): headless, the run goes to its stop at once, in
+     * slices of 10⁴ sub-steps between which the wall-time guard looks: to a
+     * breakpoint can be a whole frame, about a second in quad */
     const double slice = 1e4 / (d->animate ? d->speed : RS_DBG_SPEED_FULL);
     while (d->running) {
         rs_debugger_tick(d, slice);

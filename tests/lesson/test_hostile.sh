@@ -1,11 +1,15 @@
 #!/bin/sh
 # tests/lesson/test_hostile.sh — lessons that try to escape or to run away
 # are refused: each within 2 seconds (a bound, `timeout 2`, not a speed
-# measurement; 10 in a sanitizer build, which runs several times slower),
-# with exit status 2, a message "tests/lesson/hostile/NAME.lua:LINE: ..."
-# naming the cause, no crash, and nothing written. TAP output.
+# measurement; 10 in a sanitizer build, which runs several times slower; 5
+# where make test PREC=quad makes quad the default: the wall-time guard, 1 s,
+# is looked at between the debugger's actions, and one action, a run to the
+# end of the lecture's frame, takes about a second in quad's software
+# arithmetic), with exit status 2, a message
+# "tests/lesson/hostile/NAME.lua:LINE: ..." naming the cause, no crash, and
+# nothing written. TAP output.
 BIN=${RAYSTEP:-build/raystep}
-case ${BUILD:-build} in *san*) bound=10 ;; *) bound=2 ;; esac
+case ${BUILD:-build}:${PREC:-double} in *san*) bound=10 ;; *:quad) bound=5 ;; *) bound=2 ;; esac
 D=tests/lesson/hostile
 n=0
 refused() { # refused NAME EXPECTED-TEXT [LANGUAGE]
