@@ -5,14 +5,7 @@
 # options that fail with a message. Prints TAP lines.
 BIN=${RAYSTEP:-build/raystep}
 SCENE=scenes/lecture-16x12.scene
-T=$(mktemp -d /tmp/rs-bench-cli-XXXXXX)
-trap 'rm -rf "$T"' EXIT
-n=0
-check() { # check DESCRIPTION COMMAND...: one TAP line for the command's status
-  d=$1; shift
-  n=$((n + 1))
-  if "$@" >"$T/log" 2>&1; then echo "ok $n - $d"; else echo "not ok $n - $d"; sed 's/^/# /' "$T/log"; fi
-}
+TAP_NAME=bench-cli . tests/tap.sh # $T, n and check (one TAP line a command)
 json_ok() { # one object, the contract's keys, 3 frames on 2 threads, one frame's rays
   "$BIN" bench "$SCENE" --frames 3 --threads 2 --json >"$T/j" || return 1
   python3 - "$T/j" <<'PY'

@@ -9,14 +9,7 @@
 # path under a regular file, /proc, and /dev/full for a full disk.
 BIN=${RAYSTEP:-build/raystep}
 SCENE=scenes/lecture-16x12.scene
-T=$(mktemp -d /tmp/rs-export-cli-XXXXXX)
-trap 'rm -rf "$T"' EXIT
-n=0
-check() { # check DESCRIPTION COMMAND...: one TAP line for the command's status
-  d=$1; shift
-  n=$((n + 1))
-  if "$@" >"$T/log" 2>&1; then echo "ok $n - $d"; else echo "not ok $n - $d"; sed 's/^/# /' "$T/log"; fi
-}
+TAP_NAME=export-cli . tests/tap.sh # $T, n and check (one TAP line a command)
 ex() { "$BIN" export "$SCENE" "$@"; }
 count() { ls -A "$1" | wc -l; }
 fails_cleanly() { # fails_cleanly WANT_MESSAGE DIR_TO_STAY_EMPTY ARGS...: exit 1, the message, nothing left

@@ -10,14 +10,7 @@
 BIN=${RAYSTEP:-build/raystep}
 S=scenes/lecture-16x12.scene
 P=tests/lesson/fixtures/precision.lua
-T=$(mktemp -d /tmp/rs-leading-XXXXXX)
-trap 'rm -rf "$T"' EXIT
-n=0
-check() { # check DESCRIPTION COMMAND...: one TAP line for the command's status
-  d=$1; shift
-  n=$((n + 1))
-  if "$@" >"$T/log" 2>&1; then echo "ok $n - $d"; else echo "not ok $n - $d"; sed 's/^/# /' "$T/log"; fi
-}
+TAP_NAME=leading . tests/tap.sh # $T, n and check (one TAP line a command)
 refused() { # refused WANT ARGS...: exit status 2, WANT in the message, nothing in $T/out
   want=$1; shift
   rm -rf "$T/out"; mkdir "$T/out"
