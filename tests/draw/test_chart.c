@@ -25,18 +25,18 @@
 #include "draw/chart.h"
 
 static const rs_chart_point lecture[] = {
-    {"float·dir·stable", 4.825, 4.56e-05},   {"float·dir·naive", 5.927, 4.56e-05},
-    {"float·inc·stable", 4.294, 0.00536},    {"float·inc·naive", 3.990, 0.00536},
-    {"float·kah·stable", 2.935, 8.19e-05},   {"float·kah·naive", 5.782, 8.19e-05},
-    {"double·dir·stable", 4.689, 1.42e-13},  {"double·dir·naive", 5.741, 1.42e-13},
-    {"double·inc·stable", 4.111, 7.78e-12},  {"double·inc·naive", 5.520, 7.78e-12},
-    {"double·kah·stable", 4.404, 4.49e-13},  {"double·kah·naive", 5.666, 4.49e-13},
-    {"long·dir·stable", 13.987, 1.06e-15},   {"long·dir·naive", 24.496, 1.06e-15},
-    {"long·inc·stable", 15.542, 3.57e-15},   {"long·inc·naive", 21.010, 3.57e-15},
-    {"long·kah·stable", 17.471, 1.16e-15},   {"long·kah·naive", 23.359, 1.16e-15},
-    {"quad·dir·stable", 149.929, 0},         {"quad·dir·naive", 151.735, 3.53e-32},
-    {"quad·inc·stable", 160.492, 8.4e-30},   {"quad·inc·naive", 140.833, 8.4e-30},
-    {"quad·kah·stable", 159.139, 3.73e-31},  {"quad·kah·naive", 157.922, 3.73e-31},
+    {"float·dir·stable", 0.323, 4.56e-05},   {"float·dir·naive", 6.538, 4.56e-05},
+    {"float·inc·stable", 0.433, 0.00536},    {"float·inc·naive", 6.341, 0.00536},
+    {"float·kah·stable", 0.932, 8.19e-05},   {"float·kah·naive", 6.628, 8.19e-05},
+    {"double·dir·stable", 0.390, 1.42e-13},  {"double·dir·naive", 6.905, 1.42e-13},
+    {"double·inc·stable", 0.511, 7.78e-12},  {"double·inc·naive", 6.547, 7.78e-12},
+    {"double·kah·stable", 0.983, 4.49e-13},  {"double·kah·naive", 6.736, 4.49e-13},
+    {"long·dir·stable", 17.473, 1.06e-15},   {"long·dir·naive", 24.636, 1.06e-15},
+    {"long·inc·stable", 15.548, 3.57e-15},   {"long·inc·naive", 24.110, 3.57e-15},
+    {"long·kah·stable", 17.186, 1.16e-15},   {"long·kah·naive", 26.740, 1.16e-15},
+    {"quad·dir·stable", 181.412, 0},         {"quad·dir·naive", 178.981, 3.53e-32},
+    {"quad·inc·stable", 167.481, 8.4e-30},   {"quad·inc·naive", 166.377, 8.4e-30},
+    {"quad·kah·stable", 192.388, 3.73e-31},  {"quad·kah·naive", 190.939, 3.73e-31},
 };
 
 static const rs_chart_point far[] = {
