@@ -7,14 +7,7 @@ case "$BIN" in /*) ;; *) BIN=$(pwd)/$BIN ;; esac
 OUT=${BUILD:-build}/test-logs/messages
 mkdir -p "$OUT"
 OUT=$(cd "$OUT" && pwd)
-LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0}
-export LSAN_OPTIONS
-n=0
-check() { # check DESCRIPTION COMMAND...: one TAP line for the command's status
-  d=$1; shift
-  n=$((n + 1))
-  if "$@" >"$OUT/$n.log" 2>&1; then echo "ok $n - $d"; else echo "not ok $n - $d"; sed 's/^/# /' "$OUT/$n.log"; fi
-}
+TAP_DIR=$OUT . tests/tap.sh # T = $OUT, n, check, LSAN_OPTIONS, LSAN_X11
 says() { # says STATUS TEXT ARGS...: exits with STATUS and prints TEXT on stderr
   want=$1 text=$2; shift 2
   msg=$(SDL_VIDEODRIVER=dummy "$BIN" "$@" 2>&1 >/dev/null); st=$?

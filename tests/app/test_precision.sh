@@ -12,20 +12,7 @@ OUT=${BUILD:-build}/test-logs/precision
 SCENE=scenes/lecture-16x12.scene
 XVFB='-screen 0 1280x720x24'
 mkdir -p "$OUT"
-LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0}
-export LSAN_OPTIONS
-# Under X11 SDL opens and closes X's extension libraries itself, and what they
-# keep is reported after they are unloaded, with no name left to suppress it
-# by. So the X11 runs check memory errors only; the dummy-driver runs (and
-# make test-valgrind) check leaks.
-LSAN_X11="$LSAN_OPTIONS:detect_leaks=0"
-export LSAN_X11
-n=0
-check() { # check DESCRIPTION COMMAND...: one TAP line for the command's status
-  d=$1; shift
-  n=$((n + 1))
-  if "$@" >"$OUT/$n.log" 2>&1; then echo "ok $n - $d"; else echo "not ok $n - $d"; sed 's/^/# /' "$OUT/$n.log"; fi
-}
+TAP_DIR=$OUT . tests/tap.sh # T = $OUT, n, check, LSAN_OPTIONS, LSAN_X11
 
 # ---- trace --json: every digit ------------------------------------------------
 digits() { # digits PRECISION: significant digits of V's x in trace --json

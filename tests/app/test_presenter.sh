@@ -20,14 +20,7 @@ REF=tests/app/ref/lesson-01-step2-narration.png
 L1=lessons/01-virtual-screen.lua
 MAX_AE=921
 mkdir -p "$OUT"
-LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0}
-export LSAN_OPTIONS
-# Under X11 SDL opens and closes X's extension libraries itself, and what they
-# keep is reported after they are unloaded, with no name left to suppress it
-# by. So the X11 runs check memory errors only; the dummy-driver runs (and
-# make test-valgrind) check leaks.
-LSAN_X11="$LSAN_OPTIONS:detect_leaks=0"
-export LSAN_X11
+TAP_DIR=$OUT . tests/tap.sh # LSAN_OPTIONS, LSAN_X11
 if ! command -v xvfb-run >/dev/null 2>&1 || ! command -v compare >/dev/null 2>&1; then
   echo "ok 1 - # SKIP xvfb-run or ImageMagick's compare is not installed"
   exit 0

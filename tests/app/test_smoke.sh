@@ -22,21 +22,7 @@ ACTIONS="run-to-pixel:8:5,F11,F11"   # into pixel (9, 5): V built, the ground te
 XVFB='-screen 0 1280x720x24'
 MAX_AE=921
 mkdir -p "$OUT"
-# Under SAN=1, the libraries' lifetime caches are not counted as leaks.
-LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0}
-export LSAN_OPTIONS
-# Under X11 SDL opens and closes X's extension libraries itself, and what they
-# keep is reported after they are unloaded, with no name left to suppress it
-# by. So the X11 runs check memory errors only; the dummy-driver runs (and
-# make test-valgrind) check leaks.
-LSAN_X11="$LSAN_OPTIONS:detect_leaks=0"
-export LSAN_X11
-n=0
-check() { # check DESCRIPTION COMMAND...: one TAP line for the command's status
-  d=$1; shift
-  n=$((n + 1))
-  if "$@" >"$OUT/$n.log" 2>&1; then echo "ok $n - $d"; else echo "not ok $n - $d"; sed 's/^/# /' "$OUT/$n.log"; fi
-}
+TAP_DIR=$OUT . tests/tap.sh # T = $OUT, n, check, LSAN_OPTIONS, LSAN_X11
 
 if ! command -v xvfb-run >/dev/null 2>&1 || ! command -v compare >/dev/null 2>&1; then
   echo "ok 1 - # SKIP xvfb-run or ImageMagick's compare is not installed"

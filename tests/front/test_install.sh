@@ -11,14 +11,7 @@ ID=io.github.raystep.raystep
 rm -rf "$OUT"; mkdir -p "$OUT"
 OUT=$(cd "$OUT" && pwd)
 DEST=$OUT/dest
-LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0}
-export LSAN_OPTIONS
-n=0
-check() { # check DESCRIPTION COMMAND...: one TAP line for the command's status
-  d=$1; shift
-  n=$((n + 1))
-  if "$@" >"$OUT/$n.log" 2>&1; then echo "ok $n - $d"; else echo "not ok $n - $d"; sed 's/^/# /' "$OUT/$n.log"; fi
-}
+TAP_DIR=$OUT . tests/tap.sh # T = $OUT, n, check, LSAN_OPTIONS, LSAN_X11
 for tool in desktop-file-validate appstreamcli dpkg-deb dpkg-shlibdeps xmllint; do
   command -v $tool >/dev/null 2>&1 || { echo "not ok 1 - $tool is not installed (make deps installs it)"; exit 0; }
 done
