@@ -20,7 +20,7 @@
 void rs_accuracy_view_init(rs_accuracy_view *av)
 {
     memset(av, 0, sizeof *av);
-    av->map_generation = av->num_generation = -1;
+    av->map_key.generation = av->num_key.generation = -1;
     av->num_x = -1;
 }
 
@@ -30,9 +30,10 @@ void rs_accuracy_view_free(rs_accuracy_view *av)
     rs_accuracy_view_init(av);
 }
 
-static int same_reading(rs_reading a, rs_reading b)
+static int same_key(rs_accuracy_key a, long generation, rs_reading r, rs_formula f)
 {
-    return a.errata == b.errata && a.stepping == b.stepping;
+    return a.generation == generation && a.reading.errata == r.errata &&
+           a.reading.stepping == r.stepping && a.formula == f;
 }
 
 /* 0 if the program holds every precision, else 1 with the reason. */
@@ -47,8 +48,7 @@ static int have_builds(char *err, size_t errn)
 int rs_accuracy_view_map(rs_accuracy_view *av, const char *scene, long generation, rs_reading r,
                          rs_formula f, char *err, size_t errn)
 {
-    if (av->map && av->map_generation == generation && same_reading(av->map_reading, r) &&
-        av->map_formula == f)
+    if (av->map && same_key(av->map_key, generation, r, f))
         return 0;
     if (have_builds(err, errn))
         return 1;
@@ -72,17 +72,14 @@ int rs_accuracy_view_map(rs_accuracy_view *av, const char *scene, long generatio
     free(av->map);
     av->map = map;
     av->n = n;
-    av->map_generation = generation;
-    av->map_reading = r;
-    av->map_formula = f;
+    av->map_key = (rs_accuracy_key){generation, r, f};
     return 0;
 }
 
 int rs_accuracy_view_numbers(rs_accuracy_view *av, const char *scene, long generation,
                              rs_reading r, rs_formula f, int x, int y, char *err, size_t errn)
 {
-    if (av->num_x == x && av->num_y == y && av->num_generation == generation &&
-        same_reading(av->num_reading, r) && av->num_formula == f)
+    if (av->num_x == x && av->num_y == y && same_key(av->num_key, generation, r, f))
         return 0;
     if (have_builds(err, errn))
         return 1;
@@ -96,8 +93,6 @@ int rs_accuracy_view_numbers(rs_accuracy_view *av, const char *scene, long gener
             return 1;
     av->num_x = x;
     av->num_y = y;
-    av->num_generation = generation;
-    av->num_reading = r;
-    av->num_formula = f;
+    av->num_key = (rs_accuracy_key){generation, r, f};
     return 0;
 }

@@ -19,18 +19,22 @@
 #include "core/camera.h"
 #include "core/object.h"
 
+/* What a result was computed for: the scene file's generation (a count of
+ * reloads; −1: nothing yet), the reading and the formula. */
+typedef struct rs_accuracy_key {
+    long generation;
+    rs_reading reading;
+    rs_formula formula;
+} rs_accuracy_key;
+
 typedef struct rs_accuracy_view {
     rs_pixel_error *map; /* Tx·Ty errors of the mode below, or NULL */
     size_t n;
-    rs_reading map_reading;
-    rs_formula map_formula;
-    long map_generation;
+    rs_accuracy_key map_key;
     rs_pixel_numbers num[2]; /* [0] this precision, [1] the other (quad, or double in quad) */
     int num_prec[2];
     int num_x, num_y;        /* the pixel they are of; num_x < 0: none */
-    rs_reading num_reading;
-    rs_formula num_formula;
-    long num_generation;
+    rs_accuracy_key num_key;
 } rs_accuracy_view;
 
 void rs_accuracy_view_init(rs_accuracy_view *av);

@@ -60,6 +60,10 @@ void rs_status_text(const rs_view *v, char *buf, size_t n);
  * is no picture to draw, or no room to draw it in. */
 int rs_image_place(const rs_view *v, rs_rect panel, rs_rect *pic, double *cell);
 
+/* Paints img, one texel a screen pixel, into pic at cell units a pixel,
+ * each pixel a sharp square (nearest filter), clipped to pic. */
+void rs_image_paint_cells(cairo_t *cr, rs_rect pic, double cell, cairo_surface_t *img);
+
 /* The error view (panel_error.c): the decades [lo, hi] the colours span for
  * the n errors of m, a pixel's colour, the room the legend takes at the
  * foot of the picture panel (0 when the view is off), the map painted into

@@ -94,15 +94,7 @@ void rs_draw_error_picture(cairo_t *cr, rs_rect pic, double cell, int Tx, int Ty
             row[x] = rs_error_rgb(&v->error_map[(size_t)y * (size_t)Tx + (size_t)x], lo, hi, v);
     }
     cairo_surface_mark_dirty(img);
-    cairo_save(cr);
-    cairo_rectangle(cr, pic.x, pic.y, pic.w, pic.h);
-    cairo_clip(cr);
-    cairo_translate(cr, pic.x, pic.y);
-    cairo_scale(cr, cell, cell);
-    cairo_set_source_surface(cr, img, 0, 0);
-    cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
-    cairo_paint(cr);
-    cairo_restore(cr);
+    rs_image_paint_cells(cr, pic, cell, img);
     cairo_surface_destroy(img);
 }
 

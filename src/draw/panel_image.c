@@ -72,6 +72,19 @@ static int want_rulers(rs_rect in, double em, int Tx, int Ty)
     return fmin(a.w / Tx, a.h / Ty) >= RULER_MIN_CELL;
 }
 
+void rs_image_paint_cells(cairo_t *cr, rs_rect pic, double cell, cairo_surface_t *img)
+{
+    cairo_save(cr);
+    cairo_rectangle(cr, pic.x, pic.y, pic.w, pic.h);
+    cairo_clip(cr);
+    cairo_translate(cr, pic.x, pic.y);
+    cairo_scale(cr, cell, cell);
+    cairo_set_source_surface(cr, img, 0, 0);
+    cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+    cairo_paint(cr);
+    cairo_restore(cr);
+}
+
 int rs_image_place(const rs_view *v, rs_rect panel, rs_rect *pic, double *cell)
 {
     if (!v->st || v->st->image.w <= 0 || v->st->image.h <= 0)
@@ -280,15 +293,7 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     /* The pixels, one source for the whole buffer. */
     cairo_surface_t *src = cairo_image_surface_create_for_data(
         (unsigned char *)st->image.px, CAIRO_FORMAT_RGB24, Tx, Ty, Tx * 4);
-    cairo_save(cr);
-    cairo_rectangle(cr, pic.x, pic.y, pic.w, pic.h);
-    cairo_clip(cr);
-    cairo_translate(cr, pic.x, pic.y);
-    cairo_scale(cr, s, s);
-    cairo_set_source_surface(cr, src, 0, 0);
-    cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
-    cairo_paint(cr);
-    cairo_restore(cr);
+    rs_image_paint_cells(cr, pic, s, src);
     cairo_surface_destroy(src);
 
     long long written = rs_stepper_pixels_written(st);
