@@ -1,6 +1,6 @@
 /*
- * app.c — app: the debugger window's main loop: options, events to
- * actions, view actions, the status note, redraws, screenshots and the
+ * app.c — app: the debugger window's main loop (its options: app_opts.c):
+ * events to actions, view actions, the status note, redraws, screenshots and the
  * window benchmark.
  *
  * Layer: app (SDL2 + cairo). Depends on app.h, window.h, keys.h,
@@ -16,7 +16,6 @@
  * and then only what changed (rs_draw_window_changes).
  */
 #include "app/app.h"
-#include "core/options.h"
 
 #include <math.h>
 #include <stdarg.h>
@@ -27,6 +26,7 @@
 #include <unistd.h>
 
 #include "app/accuracy_view.h"
+#include "app/app_opts.h"
 #include "app/keys.h"
 #include "app/save.h"
 #include "app/watch.h"
@@ -37,9 +37,7 @@
 #include "core/utf8.h"
 #include "draw/layout.h"
 #include "draw/view.h"
-#include "draw/where.h"
 
-#define DEFAULT_SCENE "scenes/lecture.scene"
 #define DEFAULT_W 1280
 #define DEFAULT_H 720
 #define FRAME_S (1.0 / 60) /* a running debugger's frame: ticks come this often */
@@ -48,20 +46,6 @@
 #define FULL_CHUNK_S 2e-4  /* host seconds per slice: RS_DBG_SPEED_FULL·2e-4 = 20000 sub-steps */
 #define PI 3.14159265358979323846
 #define WATCH_MS 100       /* longest idle sleep while the scene file is watched: a save shows this soon */
-
-/* What the command line asked for. */
-typedef struct app_opts {
-    const char *scene;
-    rs_reading reading;
-    rs_formula formula;
-    const char *screenshot; /* --screenshot FILE.png: apply --actions, write the frame, exit */
-    const char *actions;    /* --actions "F10,F10,run-to-pixel:3:4" */
-    int width, height;      /* --size WxH; 0: the default */
-    int bench;              /* --bench N: N timed steps per window size, then exit */
-    int theme, lang;        /* --theme dark|light, --lang en|pt; −1: the default */
-    const char *export_dir; /* --export-dir DIR: where Ctrl+S and Ctrl+Shift+S write; "." */
-    rs_format export_format; /* --export-format png|svg|pdf; png */
-} app_opts;
 
 struct rs_app {
     app_opts o;
@@ -94,163 +78,6 @@ struct rs_app {
 static double ms_since(Uint64 t0)
 {
     return 1e3 * (double)(SDL_GetPerformanceCounter() - t0) / (double)SDL_GetPerformanceFrequency();
-}
-
-/* ---- options ---------------------------------------------------------------- */
-
-/* Prints "raystep: " and the error in the current language to stderr. */
-static void report(const rs_error *e)
-{
-    char line[1536];
-    rs_error_format_tr(e, rs_tr, line, sizeof line);
-    fprintf(stderr, "raystep: %s\n", line);
-}
-
-/* The value of option `name` at argv[*i], as "--name VALUE" or "--name=VALUE";
- * NULL if argv[*i] is not that option. *missing is set when the value is. */
-static const char *value_of(const char *name, int argc, char **argv, int *i, int *missing)
-{
-    size_t n = strlen(name);
-    if (strncmp(argv[*i], name, n) != 0)
-        return NULL;
-    if (argv[*i][n] == '=')
-        return argv[*i] + n + 1;
-    if (argv[*i][n] != '\0')
-        return NULL;
-    if (*i + 1 >= argc) {
-        *missing = 1;
-        return NULL;
-    }
-    return argv[++*i];
-}
-
-/* The default scene, from any folder: in the current directory (a source
- * tree), beside the program as `make install` and the Debian package lay it
- * out (PREFIX/bin/raystep and PREFIX/share/raystep/scenes, so a DESTDIR
- * copy works too), in a source tree's build/, or where PREFIX says. NULL if
- * none can be read; `tried` then lists where it looked. */
-static const char *default_scene(char *tried, size_t n)
-{
-    static char found[1024];
-    char dir[800];
-    rs_exe_dir(dir, sizeof dir);
-    const char *where[4][2] = {{"", DEFAULT_SCENE}, {NULL, NULL}, {NULL, NULL}, {NULL, NULL}};
-    int m = 1;
-    if (dir[0]) {
-        where[m][0] = dir, where[m++][1] = "../share/raystep/" DEFAULT_SCENE;
-        where[m][0] = dir, where[m++][1] = "../" DEFAULT_SCENE;
-    }
-#ifdef RS_DATADIR
-    where[m][0] = "", where[m++][1] = RS_DATADIR "/" DEFAULT_SCENE;
-#endif
-    tried[0] = '\0';
-    for (int i = 0; i < m; i++) {
-        snprintf(found, sizeof found, "%s%s", where[i][0], where[i][1]);
-        if (access(found, R_OK) == 0)
-            return found;
-        size_t at = strlen(tried);
-        snprintf(tried + at, n - at, "%s%s", at ? ", " : "", found);
-    }
-    return NULL;
-}
-
-/* Parses the words after the command word. Returns 0, or 2 after printing
- * why the command line is wrong. */
-static int parse_opts(app_opts *o, int argc, char **argv)
-{
-    memset(o, 0, sizeof *o);
-    o->scene = NULL;
-    o->reading = rs_reading_fixed();
-    o->formula = RS_FORMULA_STABLE;
-    o->theme = o->lang = -1;
-    o->export_dir = ".";
-    o->export_format = RS_FORMAT_PNG;
-    int have_scene = 0;
-    for (int i = 0; i < argc; i++) {
-        const char *opt = argv[i], *v = NULL, *valid = "";
-        int missing = 0;
-        rs_options ro = {o->reading, o->formula, -1};
-        rs_error msg;
-        rs_take took = rs_options_take(&ro, argc, argv, &i, &msg);
-        if (took == RS_TAKE_ERROR) {
-            report(&msg);
-            return 2;
-        }
-        if (took == RS_TAKE_YES) {
-            o->reading = ro.reading;
-            o->formula = ro.formula;
-            i--; /* the loop's i++ steps past what was taken */
-            continue;
-        }
-        if ((v = value_of("--screenshot", argc, argv, &i, &missing))) {
-            o->screenshot = v;
-        } else if ((v = value_of("--actions", argc, argv, &i, &missing))) {
-            o->actions = v;
-        } else if ((v = value_of("--size", argc, argv, &i, &missing))) {
-            char x;
-            if (sscanf(v, "%d%c%d", &o->width, &x, &o->height) != 3 || x != 'x' ||
-                o->width < 64 || o->height < 64 || o->width > 8192 || o->height > 8192) {
-                valid = "WIDTHxHEIGHT, each 64 to 8192, e.g. 1024x768, 1280x720, 1920x1080";
-                goto bad;
-            }
-        } else if ((v = value_of("--bench", argc, argv, &i, &missing))) {
-            o->bench = atoi(v);
-            if (o->bench <= 0) {
-                valid = "a number of steps, 1 or more";
-                goto bad;
-            }
-        } else if ((v = value_of("--theme", argc, argv, &i, &missing))) {
-            if (strcmp(v, "dark") && strcmp(v, "light")) {
-                valid = "dark, light";
-                goto bad;
-            }
-            o->theme = v[0] == 'l' ? RS_THEME_LIGHT : RS_THEME_DARK;
-        } else if ((v = value_of("--lang", argc, argv, &i, &missing))) {
-            if ((o->lang = rs_lang_parse(v)) < 0) {
-                valid = "en, pt";
-                goto bad;
-            }
-        } else if ((v = value_of("--export-dir", argc, argv, &i, &missing))) {
-            if (!*v) {
-                valid = "a folder";
-                goto bad;
-            }
-            o->export_dir = v;
-        } else if ((v = value_of("--export-format", argc, argv, &i, &missing))) {
-            int f = rs_format_parse(v);
-            if (f < 0) {
-                valid = "png, svg, pdf";
-                goto bad;
-            }
-            o->export_format = (rs_format)f;
-        } else if (missing) {
-            fprintf(stderr, _("raystep: %s needs a value\n"), opt);
-            return 2;
-        } else if (opt[0] == '-' && opt[1] != '\0') {
-            fprintf(stderr, _("raystep: unknown option '%s' for the window\n"), opt);
-            return 2;
-        } else if (have_scene) {
-            fprintf(stderr, _("raystep: one scene at a time ('%s' and '%s')\n"), o->scene, opt);
-            return 2;
-        } else {
-            o->scene = opt;
-            have_scene = 1;
-        }
-        continue;
-    bad:
-        fprintf(stderr, _("raystep: %.*s: bad value '%s'; valid: %s\n"), (int)strcspn(opt, "="),
-                opt, v, valid);
-        return 2;
-    }
-    if (!o->scene) {
-        char tried[4096];
-        if (!(o->scene = default_scene(tried, sizeof tried))) {
-            fprintf(stderr, _("raystep: no default scene (looked for %s); name a scene file\n"),
-                    tried);
-            return 2;
-        }
-    }
-    return 0;
 }
 
 /* ---- the status note ------------------------------------------------------------ */
@@ -902,7 +729,7 @@ int rs_app_iterate(rs_app *a, int wait_ms)
     if (a->dirty && !a->quit) {
         rs_error e;
         if (draw(a, NULL, &e) != RS_OK)
-            report(&e);
+            rs_app_report(&e);
     }
     return !a->quit;
 }
@@ -976,7 +803,7 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     a->watch.fd = -1;
     a->hand_to = -1;
     rs_accuracy_view_init(&a->acc);
-    int status = parse_opts(&a->o, argc, argv);
+    int status = rs_app_parse_opts(&a->o, argc, argv);
     if (status) {
         free(a);
         return status;
@@ -1022,7 +849,7 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     char title[300];
     title_of(a->o.scene, title, sizeof title);
     if (rs_window_open(&a->win, title, w, h, &e) != RS_OK) {
-        report(&e);
+        rs_app_report(&e);
         fputs(_(NO_DISPLAY), stderr);
         rs_app_close(a);
         return 1;
@@ -1189,7 +1016,7 @@ static int run(rs_app *a)
         if (a->dbg.running)
             rs_debugger_tick(&a->dbg, 1e9);
         if (draw(a, a->o.screenshot, &e) != RS_OK) {
-            report(&e);
+            rs_app_report(&e);
             status = 1;
         }
     } else {
