@@ -26,20 +26,64 @@ RS_LANES_INLINE real max3(real x, real y, real z)
  * on a second-colour square (rs_object_odd). j[l] = best[l] + 1 indexes the
  * frame's per-object arrays, 0 for a miss. */
 typedef struct hits {
+    int one;                  /* 1: every lane on the same object (or every one a miss) */
     int j[W], odd[W];
     real x[W], y[W], z[W];    /* X */
     real nx[W], ny[W], nz[W]; /* the outward normal */
 } hits;
 
+/* out[l] = t[j[l]]: an object's number for each lane. When every lane is
+ * on the same object (most packets: 32 pixels side by side on the floor,
+ * in the sky or inside one sphere) it is one read broadcast, not a read
+ * per lane, which the vector units can only do one lane at a time. */
+RS_LANES_INLINE void fetch(const real *restrict t, const int *restrict j, int one,
+                           real *restrict out)
+{
+    if (one) {
+        const real v = t[j[0]];
+        for (int l = 0; l < W; l++)
+            out[l] = v;
+    } else {
+        for (int l = 0; l < W; l++)
+            out[l] = t[j[l]];
+    }
+}
+
+RS_LANES_INLINE void fetch_int(const int *restrict t, const int *restrict j, int one,
+                               int *restrict out)
+{
+    if (one) {
+        const int v = t[j[0]];
+        for (int l = 0; l < W; l++)
+            out[l] = v;
+    } else {
+        for (int l = 0; l < W; l++)
+            out[l] = t[j[l]];
+    }
+}
+
+/* out[l] = t[2j[l] + odd[l]]: the colour of a lane's square, the first or
+ * the checker's; on one object, its two colours broadcast and chosen. */
+RS_LANES_INLINE void fetch_square(const real *restrict t, const hits *restrict h,
+                                  real *restrict out)
+{
+    if (h->one) {
+        const real v0 = t[2 * h->j[0]], v1 = t[2 * h->j[0] + 1];
+        for (int l = 0; l < W; l++)
+            out[l] = h->odd[l] ? v1 : v0;
+    } else {
+        for (int l = 0; l < W; l++)
+            out[l] = t[2 * h->j[l] + h->odd[l]];
+    }
+}
+
 RS_LANES_INLINE void hits_at(const rs_packet_frame *F, const rs_packet *restrict p,
                            const int *restrict best, const real *restrict bs, int normals,
                            hits *restrict h)
 {
-    const real *restrict square = F->square, *restrict per = F->per_square;
-    const int *restrict checker = F->checker;
-    const int *restrict sphere = F->sphere;
     const real d = (real)1e-6;
-    int checkered = 0, round = 0; /* some lane on a checkered object, on a sphere */
+    const int j0 = best[0] + 1;
+    int one = 1;
     for (int l = 0; l < W; l++) {
         const int j = best[l] + 1;
         h->j[l] = j;
@@ -47,48 +91,60 @@ RS_LANES_INLINE void hits_at(const rs_packet_frame *F, const rs_packet *restrict
         h->y[l] = p->py[l] + bs[l] * p->vy[l];
         h->z[l] = p->pz[l] + bs[l] * p->vz[l];
         h->odd[l] = 0;
-        checkered |= checker[j];
-        round |= sphere[j];
+        one &= j == j0;
+    }
+    h->one = one;
+    /* some lane on a checkered object, on a sphere */
+    int checker[W], sphere[W], checkered = 0, round = 0;
+    fetch_int(F->checker, h->j, one, checker);
+    fetch_int(F->sphere, h->j, one, sphere);
+    for (int l = 0; l < W; l++) {
+        checkered |= checker[l];
+        round |= sphere[l];
     }
     /* ⌊x/S + δ⌋ + ⌊y/S + δ⌋ + ⌊z/S + δ⌋ odd, δ = 10⁻⁶ (object.c). When every
      * side S is a power of two, x/S and x·(1/S) are the same number (1/S is
      * exact, and both round the same real), and a product is far cheaper. */
     if (checkered && F->checkers == RS_CHECKERS_POW2) {
+        real per[W];
+        fetch(F->per_square, h->j, one, per);
         for (int l = 0; l < W; l++) {
-            const int j = h->j[l];
-            const real n = r_floor(h->x[l] * per[j] + d) + r_floor(h->y[l] * per[j] + d) +
-                           r_floor(h->z[l] * per[j] + d);
-            h->odd[l] = checker[j] & (r_fabs(n - 2 * r_floor(n / 2)) == 1);
+            const real n = r_floor(h->x[l] * per[l] + d) + r_floor(h->y[l] * per[l] + d) +
+                           r_floor(h->z[l] * per[l] + d);
+            h->odd[l] = checker[l] & (r_fabs(n - 2 * r_floor(n / 2)) == 1);
         }
     } else if (checkered && F->checkers == RS_CHECKERS_ANY) {
+        real S[W];
+        fetch(F->square, h->j, one, S);
         for (int l = 0; l < W; l++) {
-            const int j = h->j[l];
-            const real S = square[j];
-            const real n = r_floor(h->x[l] / S + d) + r_floor(h->y[l] / S + d) + r_floor(h->z[l] / S + d);
-            h->odd[l] = checker[j] & (r_fabs(n - 2 * r_floor(n / 2)) == 1);
+            const real n =
+                r_floor(h->x[l] / S[l] + d) + r_floor(h->y[l] / S[l] + d) + r_floor(h->z[l] / S[l] + d);
+            h->odd[l] = checker[l] & (r_fabs(n - 2 * r_floor(n / 2)) == 1);
         }
     }
     if (!normals)
         return;
-    const real *restrict ox = F->ox, *restrict oy = F->oy, *restrict oz = F->oz;
+    /* a sphere's centre, a plane's unit normal */
+    real ox[W], oy[W], oz[W];
+    fetch(F->ox, h->j, one, ox);
+    fetch(F->oy, h->j, one, oy);
+    fetch(F->oz, h->j, one, oz);
     if (!round) {
         /* planes only: their normals as given, no square root to take */
         for (int l = 0; l < W; l++) {
-            const int j = h->j[l];
-            h->nx[l] = ox[j];
-            h->ny[l] = oy[j];
-            h->nz[l] = oz[j];
+            h->nx[l] = ox[l];
+            h->ny[l] = oy[l];
+            h->nz[l] = oz[l];
         }
         return;
     }
     for (int l = 0; l < W; l++) {
-        const int j = h->j[l];
-        const real dx = h->x[l] - ox[j], dy = h->y[l] - oy[j], dz = h->z[l] - oz[j];
+        const real dx = h->x[l] - ox[l], dy = h->y[l] - oy[l], dz = h->z[l] - oz[l];
         const real inv = 1 / r_sqrt(dx * dx + dy * dy + dz * dz);
-        const int sph = sphere[j];
-        h->nx[l] = sph ? dx * inv : ox[j];
-        h->ny[l] = sph ? dy * inv : oy[j];
-        h->nz[l] = sph ? dz * inv : oz[j];
+        const int sph = sphere[l];
+        h->nx[l] = sph ? dx * inv : ox[l];
+        h->ny[l] = sph ? dy * inv : oy[l];
+        h->nz[l] = sph ? dz * inv : oz[l];
     }
 }
 
@@ -100,8 +156,14 @@ void rs_packet_flat(const rs_packet_frame *F, const rs_packet *p, const int *bes
     hits_at(F, p, best, bs, 0, &h);
     const uint32_t *restrict packed = F->packed, background = F->background;
     /* if (intersec(V)) putpixel(x,y,cor); */
-    for (int l = 0; l < W; l++)
-        out[l] = best[l] < 0 ? background : packed[2 * h.j[l] + h.odd[l]];
+    if (h.one) {
+        const uint32_t c0 = packed[2 * h.j[0]], c1 = packed[2 * h.j[0] + 1];
+        for (int l = 0; l < W; l++)
+            out[l] = best[l] < 0 ? background : h.odd[l] ? c1 : c0;
+    } else {
+        for (int l = 0; l < W; l++)
+            out[l] = best[l] < 0 ? background : packed[2 * h.j[l] + h.odd[l]];
+    }
 }
 
 /* Lambert's shading of the lanes below n (effects_path.h with FX_LIGHT 1):
@@ -115,12 +177,14 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
 {
     hits h;
     hits_at(F, p, best, bs, 1, &h);
-    const real *restrict alr = F->alr, *restrict alg = F->alg, *restrict alb = F->alb;
-    const real *restrict diffuse = F->diffuse, ambient = F->ambient;
+    const real ambient = F->ambient;
     real Nx[W], Ny[W], Nz[W], ar[W], ag[W], ab[W], kd[W], off[W];
     int hit[W];
+    fetch_square(F->alr, &h, ar);
+    fetch_square(F->alg, &h, ag);
+    fetch_square(F->alb, &h, ab);
+    fetch(F->diffuse, h.j, h.one, kd);
     for (int l = 0; l < W; l++) {
-        const int j = h.j[l], a = 2 * j + h.odd[l];
         hit[l] = (best[l] >= 0) & (l < n);
         /* rs_surface_at: N turned towards the ray's side, and the scale of X */
         const int inside = p->vx[l] * h.nx[l] + p->vy[l] * h.ny[l] + p->vz[l] * h.nz[l] > 0;
@@ -131,10 +195,6 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
         const real scale = sa > sb ? sa : sb;
         /* rs_ray_origin's offset, 16 ulps of the scale */
         off[l] = 16 * RS_REAL_EPS * (scale > (real)1 / 32 ? scale : (real)1 / 32);
-        ar[l] = alr[a];
-        ag[l] = alg[a];
-        ab[l] = alb[a];
-        kd[l] = diffuse[j];
         r[l] = ar[l] * ambient;
         g[l] = ag[l] * ambient;
         b[l] = ab[l] * ambient;
