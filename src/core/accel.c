@@ -328,7 +328,7 @@ static int channel_of(real lin)
  * the 255 places where it steps up; each is found by bisection down to
  * neighbouring floating-point numbers, with the packing function itself as
  * the judge, so the table answers exactly as that function does. */
-static void srgb8_table(real *t, unsigned char *bin, real *step)
+static void srgb8_table(real *t, unsigned char *bin)
 {
     t[0] = -(real)INFINITY;
     for (int i = 1; i < 256; i++) {
@@ -351,15 +351,12 @@ static void srgb8_table(real *t, unsigned char *bin, real *step)
         while (i < 255 && v >= t[i + 1])
             i++;
         bin[j] = (unsigned char)i;
-        step[3 * j] = (real)i;
-        step[3 * j + 1] = t[i + 1];
-        step[3 * j + 2] = i + 2 <= 256 ? t[i + 2] : (real)INFINITY;
     }
 }
 
 /* The largest i with v ≥ t[i]: start from the value at v's bin and step to
  * the threshold; a step or two at most, so the branches are predictable. */
-static uint32_t channel8(const rs_accel *A, real v)
+uint32_t rs_accel_channel8(const rs_accel *A, real v)
 {
     if (!(v > 0)) /* NaN too, as in shade.c */
         return 0;
@@ -375,7 +372,8 @@ static uint32_t channel8(const rs_accel *A, real v)
 
 uint32_t rs_accel_pack_linear(const rs_accel *A, rs_color lin)
 {
-    return channel8(A, lin.r) << 16 | channel8(A, lin.g) << 8 | channel8(A, lin.b);
+    return rs_accel_channel8(A, lin.r) << 16 | rs_accel_channel8(A, lin.g) << 8 |
+           rs_accel_channel8(A, lin.b);
 }
 
 /* ---- building --------------------------------------------------------------- */
@@ -399,8 +397,7 @@ rs_status rs_accel_build(rs_accel *A, const rs_scene *s)
     A->r2 = calloc(ns, sizeof *A->r2);
     A->sk = malloc(ns * sizeof *A->sk);
     A->rk = malloc(nr * sizeof *A->rk);
-    A->srgb8_step = malloc(3 * (RS_SRGB8_BINS + 1) * sizeof *A->srgb8_step);
-    if (!A->cx || !A->cy || !A->cz || !A->r2 || !A->sk || !A->rk || !A->pk || !A->srgb8_step) {
+    if (!A->cx || !A->cy || !A->cz || !A->r2 || !A->sk || !A->rk || !A->pk) {
         rs_accel_free(A);
         return RS_ERR_NOMEM;
     }
@@ -419,7 +416,7 @@ rs_status rs_accel_build(rs_accel *A, const rs_scene *s)
             A->rk[A->nrest++] = k;
         }
     }
-    srgb8_table(A->srgb8, A->srgb8_bin, A->srgb8_step);
+    srgb8_table(A->srgb8, A->srgb8_bin);
     if (A->nsph >= RS_BVH_MIN && rs_bvh_build(A) != RS_OK) {
         rs_accel_free(A);
         return RS_ERR_NOMEM;
@@ -437,7 +434,6 @@ void rs_accel_free(rs_accel *A)
     free(A->rk);
     free(A->pk);
     free(A->nodes);
-    free(A->srgb8_step);
     memset(A, 0, sizeof *A);
 }
 

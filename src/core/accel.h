@@ -48,8 +48,6 @@ typedef struct rs_accel {
     rs_bvh_node *nodes;
     real srgb8[257];          /* srgb8[i]: least linear value packed to 8-bit i (1..255) */
     unsigned char srgb8_bin[RS_SRGB8_BINS + 1]; /* the 8-bit value at linear j / RS_SRGB8_BINS */
-    real *srgb8_step;         /* per bin j: [3j] srgb8_bin[j], [3j + 1] and [3j + 2] the next two
-                                 thresholds (∞ past 255), for the packets (packet_shade.c) */
 } rs_accel;
 
 /* Spheres from which a hierarchy is built: below it, one vectorised pass
@@ -83,6 +81,9 @@ int rs_accel_boxes_visited(const rs_accel *a, const rs_scene *s, vec3 P, vec3 V,
 /* Packs a linear colour as rs_color_pack_linear does, by searching the
  * thresholds a->srgb8 instead of calling pow per channel. */
 uint32_t rs_accel_pack_linear(const rs_accel *a, rs_color lin);
+
+/* One channel of it: the 8-bit value of linear v. */
+uint32_t rs_accel_channel8(const rs_accel *a, real v);
 
 /* Runtime choice of vector width: the loops marked with it are compiled for
  * several x86-64 levels and the best one the CPU has is picked at load. */

@@ -29,8 +29,9 @@ int rs_packet_serves(const rs_scene *s, const rs_accel *A, const rs_camera *c, r
     (void)c;
     const rs_effects *fx = &s->effects;
     const int lambert = (fx->on & ~(unsigned)RS_FX_SHADOWS) == RS_FX_LAMBERT;
-    return f == RS_FORMULA_STABLE && A->nnodes == 0 && A->nrest == 0 && fx->antialias <= 1 &&
-           (fx->on == 0 || lambert);
+    /* fewer spheres than a hierarchy is built for: a row lists them on the stack */
+    return f == RS_FORMULA_STABLE && A->nnodes == 0 && A->nsph < RS_BVH_MIN && A->nrest == 0 &&
+           fx->antialias <= 1 && (fx->on == 0 || lambert);
 #endif
 }
 
@@ -206,6 +207,50 @@ void rs_packet_release(rs_packet_frame *F)
     memset(F, 0, sizeof *F);
 }
 
+static real norm1(vec3 a)
+{
+    return r_fabs(a.x) + r_fabs(a.y) + r_fabs(a.z);
+}
+
+/* A row's rays lie in the plane through Po spanned by S and DXTF, but for
+ * their rounding: each component of a computed V is off S + x·DXTF by at
+ * most 2ε(|S|₁ + Tx|DXTF|₁) under direct stepping, and by Tx times that
+ * after Tx sums (Kahan's compensation only makes it less). So a ray's
+ * direction leaves the plane by an angle θ ≤ that, times √3 < 2, over the
+ * least |V| of the row. Where a ray meets a sphere it is within |f| + r of
+ * Po, hence within (|f| + r)·θ of the plane, and the sphere's centre C is
+ * within r of it: a sphere with dist(C, plane) > r + 2(|f| + r)·θ is met by
+ * no ray of the row. The distance is computed as |n·f|/|n|, n = S × DXTF,
+ * within 64ε·|S||DXTF|/|n|·|f| of its value, which the margin adds. */
+int rs_packet_row_spheres(const rs_packet_frame *F, vec3 S, int incremental, int *list)
+{
+    const rs_camera *c = F->c;
+    const vec3 D = c->DXTF;
+    const real Tx = (real)c->d.Tx;
+    const vec3 n = v3_cross(S, D);
+    const real nl = v3_len(n), sl = v3_len(S), dl = v3_len(D);
+    /* the least |S + x·DXTF| for x in [0, Tx]: from Po to the row's segment */
+    real x = -v3_dot(S, D) / v3_dot(D, D);
+    x = x > 0 ? (x < Tx ? x : Tx) : 0;
+    const real vmin = v3_len(v3_add(S, v3_scale(D, x)));
+    const real off = 2 * (incremental ? Tx + 1 : 1) * RS_REAL_EPS * (norm1(S) + Tx * norm1(D));
+    const real theta = 2 * off / (vmin - off) + 64 * RS_REAL_EPS * sl * dl / nl;
+    int k = 0;
+    if (!(vmin > 2 * off) || !(theta < (real)1e-3) || !(nl > 0)) {
+        /* a degenerate or far-from-ordinary row: ask every sphere */
+        for (int i = 0; i < F->nsph; i++)
+            list[k++] = i;
+        return k;
+    }
+    for (int i = 0; i < F->nsph; i++) {
+        const real fl = r_sqrt(F->ff[i]), r = F->r[i];
+        const real h = r_fabs(n.x * F->fx[i] + n.y * F->fy[i] + n.z * F->fz[i]) / nl;
+        if (!(h > r + 2 * (fl + r) * theta))
+            list[k++] = i;
+    }
+    return k;
+}
+
 /* Cloned for the vector widths too: its lane loops (the rays of direct
  * stepping, the test for a packet of sky) are vectorised like the others. */
 RS_PACKET_CLONES
@@ -218,6 +263,10 @@ void rs_packet_row(const rs_packet_frame *F, int y, vec3 V0, uint32_t *px,
     const vec3 S = rs_camera_row_start(c, y), D = c->DXTF;
     vec3 V = V0, comp = {0, 0, 0};
     unsigned long long cast = 0; /* shadow rays, added to *shadow_rays once, at the row's end */
+    /* the spheres this row's rays can meet: a sphere above or below the
+     * row is asked by none of its packets */
+    int sph[RS_BVH_MIN];
+    const int nsph = rs_packet_row_spheres(F, incremental ? V0 : S, incremental, sph);
     rs_packet p;
     for (int l = 0; l < W; l++) {
         p.px[l] = Po.x;
@@ -252,7 +301,7 @@ void rs_packet_row(const rs_packet_frame *F, int y, vec3 V0, uint32_t *px,
         }
         real bs[W];
         int best[W];
-        if (!rs_packet_nearest(F, &p, best, bs)) {
+        if (!rs_packet_nearest(F, &p, sph, nsph, best, bs)) {
             for (int l = 0; l < W; l++) {
                 rs_hit h;
                 best[l] = rs_accel_nearest(F->A, F->s, Po, v3(p.vx[l], p.vy[l], p.vz[l]),
@@ -275,7 +324,12 @@ void rs_packet_row(const rs_packet_frame *F, int y, vec3 V0, uint32_t *px,
         } else {
             rs_packet_flat(F, &p, best, bs, out);
         }
-        memcpy(px + x0, out, (size_t)n * sizeof *out);
+        /* a whole packet by a copy of known size: a few vector moves, where
+         * one of n elements was a string instruction slow to start */
+        if (n == W)
+            memcpy(px + x0, out, sizeof out);
+        else
+            memcpy(px + x0, out, (size_t)n * sizeof *out);
     }
     *shadow_rays += cast;
 }

@@ -64,6 +64,15 @@
 #define RS_LANES_INLINE static inline
 #endif
 
+/* A lane's yes or no as wide as its real, so that a comparison's vector
+ * mask is one without a change of width (an OR of narrower ints took gcc
+ * a pack per vector). */
+#if defined(RS_REAL_FLOAT)
+typedef int flag;
+#else
+typedef long long flag;
+#endif
+
 /* A packet's rays, one array per coordinate, and their origins. */
 typedef struct rs_packet {
     real px[RS_PW], py[RS_PW], pz[RS_PW]; /* origins P */
@@ -132,11 +141,20 @@ void rs_packet_row(const rs_packet_frame *F, int y, vec3 V0, uint32_t *px,
 
 /* ---- the lane loops (packet_hit.c, packet_shade.c), for the row and the tests -- */
 
-/* The nearest hit of each ray Po + s·V of p (its origins are Po): the
+/* The nearest hit of each ray Po + s·V of p (its origins are Po) among
+ * the planes and the nsph spheres sph[0 ..] (indices into F's arrays): the
  * object's index in best[l] (−1 for none) and its s in bs[l], as
  * rs_accel_nearest answers, and 1; or 0, with nothing found, if some
  * lane's V·V is 0 or not finite (rs_accel_nearest answers those its own way). */
-int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, int *best, real *bs);
+int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const int *sph, int nsph,
+                      int *best, real *bs);
+
+/* The spheres (indices into F's arrays, ascending) that some ray of a row
+ * can meet, into list; returns their number. The row's rays are
+ * S + x·DXTF for x in [0, Tx), or its sums V = V + DXTF from S when
+ * incremental. A sphere left out is missed by every one of them, so asking
+ * only those listed changes no answer (docs/performance.md). */
+int rs_packet_row_spheres(const rs_packet_frame *F, vec3 S, int incremental, int *list);
 
 /* blocked[l] = 1 if some object blocks P + s·L for s in (RS_S_MIN, dist[l]),
  * as rs_accel_blocked answers, for the lanes with on[l]; p holds P and L.
@@ -155,8 +173,14 @@ void rs_packet_flat(const rs_packet_frame *F, const rs_packet *p, const int *bes
 void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *p, int n, const int *best,
                        const real *bs, real *r, real *g, real *b, unsigned long long *shadow_rays);
 
-/* out[l] = rs_color_pack_linear of (r[l], g[l], b[l]), by the thresholds of A. */
+/* out[l] = rs_color_pack_linear of (r[l], g[l], b[l]): each channel by
+ * rs_packet_srgb_y, or by the thresholds of A when that is too near a step. */
 void rs_packet_pack(const rs_accel *A, const real *r, const real *g, const real *b,
                     uint32_t *out);
+
+/* y[l] ≈ 255·enc(x[l]) + ½ for the 3·RS_PW values x[l] in (0.0031308, 1)
+ * (a packet's three channels), as rs_packet_pack forms it (enc: the sRGB
+ * transfer of shade.c's rs_srgb_encode). */
+void rs_packet_srgb_y(const float *x, float *y);
 
 #endif

@@ -18,15 +18,6 @@
 
 #define W RS_PW
 
-/* A lane's yes or no as wide as its real, so that a comparison's vector
- * mask is one without a change of width (an OR of narrower ints took gcc
- * a pack per vector). */
-#if defined(RS_REAL_FLOAT)
-typedef int flag;
-#else
-typedef long long flag;
-#endif
-
 /* The filter's margin (accel.c, sphere_filter). */
 #define MARGIN (512 * RS_REAL_EPS)
 
@@ -60,8 +51,8 @@ RS_LANES_INLINE void roots(real a, real b, real c, real disc, real *lo, real *hi
 }
 
 RS_PACKET_CLONES
-int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, int *restrict best,
-                      real *restrict bs)
+int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const int *sph, int nsph,
+                      int *restrict best, real *restrict bs)
 {
     const real *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
     real a[W];
@@ -75,7 +66,8 @@ int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, int *restric
     /* V·V = 0 or beyond the range: rs_accel_nearest's other way */
     if (!lines)
         return 0;
-    for (int i = 0; i < F->nsph; i++) {
+    for (int q = 0; q < nsph; q++) {
+        const int i = sph[q];
         const real fx = F->fx[i], fy = F->fy[i], fz = F->fz[i];
         const real r = F->r[i], ffr = F->ffr[i], c = F->c0[i];
         const int k = F->sk[i];
@@ -122,6 +114,16 @@ int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, int *restric
     for (int i = 0; i < F->nplane; i++) {
         const real nx = F->nx[i], ny = F->ny[i], nz = F->nz[i], bq = F->bq[i];
         const int k = F->pk[i];
+        /* s = −bq/an > RS_S_MIN > 0 needs bq and an of opposite signs (a
+         * quotient's sign is exact): the rays going away from the plane,
+         * such as the sky's from above a floor, skip the division */
+        flag ask = 0;
+        for (int l = 0; l < W; l++) {
+            const real an = nx * vx[l] + ny * vy[l] + nz * vz[l];
+            ask |= (flag)(((bq > 0) & (an < 0)) | ((bq < 0) & (an > 0)));
+        }
+        if (!ask)
+            continue;
         for (int l = 0; l < W; l++) {
             /* rs_plane_hit: s = −N·(P − Q) / N·V */
             const real an = nx * vx[l] + ny * vy[l] + nz * vz[l];
@@ -195,11 +197,21 @@ void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real 
     for (int i = 0; i < F->nplane; i++) {
         const real nx = F->nx[i], ny = F->ny[i], nz = F->nz[i];
         const real qx = F->qx[i], qy = F->qy[i], qz = F->qz[i];
+        /* as for primary rays (rs_packet_nearest): only b and an of
+         * opposite signs can give s > RS_S_MIN, so a packet whose rays all
+         * leave the plane, the light on their side, divides nothing */
+        real an[W], b[W];
+        flag ask = 0;
         for (int l = 0; l < W; l++) {
-            const real an = nx * vx[l] + ny * vy[l] + nz * vz[l];
-            const real b = nx * (px[l] - qx) + ny * (py[l] - qy) + nz * (pz[l] - qz);
-            const real s = -b / an;
-            blocked[l] |= on[l] & (an != 0) & (s > RS_S_MIN) & (s < dist[l]);
+            an[l] = nx * vx[l] + ny * vy[l] + nz * vz[l];
+            b[l] = nx * (px[l] - qx) + ny * (py[l] - qy) + nz * (pz[l] - qz);
+            ask |= (flag)(on[l] & (((b[l] > 0) & (an[l] < 0)) | ((b[l] < 0) & (an[l] > 0))));
+        }
+        if (!ask)
+            continue;
+        for (int l = 0; l < W; l++) {
+            const real s = -b[l] / an[l];
+            blocked[l] |= on[l] & (an[l] != 0) & (s > RS_S_MIN) & (s < dist[l]);
         }
     }
     for (int i = 0; i < F->nsph; i++) {

@@ -12,6 +12,8 @@
  */
 #include "packet.h"
 
+#include <string.h>
+
 #define W RS_PW
 
 /* max(|x|, |y|, |z|) as shade.c's max3 chooses it. */
@@ -246,41 +248,101 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
     }
 }
 
-/* accel.c's channel8 for each lane. Its value for v in bin j is the bin's
- * value plus the steps up to the thresholds v has reached, and a bin spans
- * at most two steps (tests/core/test_packet.c checks the table), so it is
- * bin + [v ≥ t1] + [v ≥ t2] with the bin's next two thresholds t1 ≤ t2:
- * three numbers side by side (accel.h, srgb8_step), read at once rather
- * than a chain of reads each waiting for the last. The bins and the sums
- * are vector loops; the reads between them are a plain loop of loads, as
- * gcc would gather them one load per lane anyway (docs/performance.md). */
+/* The 8-bit sRGB value of each lane, as shade.c's channel() gives it:
+ * ⌊255·enc(v) + ½⌋, enc(v) = 12.92·v up to 0.0031308 and 1.055·v^(1/2.4) −
+ * 0.055 above. The linear part is computed as channel() computes it. For
+ * the power, pow itself is out of the vector units' reach, so each lane
+ * forms y ≈ 255·enc(v) + ½ in single precision, v = 2^e·m with
+ * v^(1/2.4) = 2^((e + log2 m)/2.4), log2 and 2^x by polynomials; y is
+ * within 3·10⁻⁴ of the true value (tests/core/test_packet.c measures it
+ * over every float of (0.0031308, 1), docs/performance.md), so when y lies
+ * farther than UNSURE from a whole number, ⌊y⌋ is channel()'s value. A lane
+ * nearer than that (about 1 in 250) asks the thresholds of rs_accel, found
+ * with pow itself (accel.c). */
+#define UNSURE 5e-4f
+
+/* y for N values of v in (0.0031308, 1), as float. The polynomials are
+ * taken by Estrin's scheme, in pairs and squares, not by Horner's chain,
+ * and a packet's three channels go through at once: each step then waits
+ * on few others, where a chain of a dozen dependent operations per lane
+ * kept the vector units idle. */
+#define NY (3 * W)
+
+RS_LANES_INLINE void srgb_approx(const float *restrict x, float *restrict y)
+{
+    uint32_t u[NY];
+    float m[NY], k[NY], f[NY], two_k[NY];
+    int32_t e[NY];
+    memcpy(u, x, sizeof u);
+    for (int l = 0; l < NY; l++) {
+        /* v = 2^e·m, m in [1, 2), then in [√½, √2) for a polynomial about 1 */
+        e[l] = (int32_t)(u[l] >> 23) - 127;
+        u[l] = (u[l] & 0x7fffffu) | 0x3f800000u;
+    }
+    memcpy(m, u, sizeof m);
+    for (int l = 0; l < NY; l++) {
+        const int big = m[l] > 1.41421356f;
+        const float z = (big ? m[l] * 0.5f : m[l]) - 1; /* exact: within a factor 2 of 1 */
+        /* log2(1 + z) = z·P(z): Chebyshev interpolation on [√½ − 1, √2 − 1], error 6·10⁻⁷ */
+        const float z2 = z * z, z4 = z2 * z2;
+        const float P = (1.44269652f + z * -0.721360179f) + z2 * (0.480613125f + z * -0.359524455f) +
+                        z4 * ((0.296119557f + z * -0.267963871f) + z2 * 0.168186591f);
+        const float w = ((float)(e[l] + big) + z * P) * (1 / 2.4f); /* log2(v^(1/2.4)), in (−3.5, 0] */
+        k[l] = floorf(w + 0.5f);
+        f[l] = w - k[l]; /* in [−½, ½] */
+        u[l] = (uint32_t)((int32_t)k[l] + 127) << 23; /* 2^k, k in [−4, 0] */
+    }
+    memcpy(two_k, u, sizeof two_k);
+    for (int l = 0; l < NY; l++) {
+        /* 2^t on [−½, ½]: Chebyshev interpolation, relative error 10⁻⁷ */
+        const float t = f[l], t2 = t * t;
+        const float E2 = (1.00000008f + t * 0.693147188f) + t2 * (0.240221075f + t * 0.0555035711f) +
+                         t2 * t2 * (0.00967603192f + t * 0.00133908634f);
+        /* 255·(1.055·p − 0.055) + ½ */
+        y[l] = E2 * two_k[l] * (255 * 1.055f) + (0.5f - 255 * 0.055f);
+    }
+}
+
+RS_PACKET_CLONES
+void rs_packet_srgb_y(const float *x, float *y)
+{
+    srgb_approx(x, y);
+}
+
 RS_PACKET_CLONES
 void rs_packet_pack(const rs_accel *A, const real *r, const real *g, const real *b,
                     uint32_t *restrict out)
 {
-    const real *restrict step = A->srgb8_step;
     const real *v[3] = {r, g, b};
-    real u[3][W], t0[3][W], t1[3][W], t2[3][W];
-    int j[3][W];
+    float xf[NY], y[NY], p[NY];
+    int val[NY], near[NY];
     for (int ch = 0; ch < 3; ch++)
-        for (int l = 0; l < W; l++) {
-            const real x = v[ch][l];
-            u[ch][l] = x > 0 ? (x < 1 ? x : 0) : 0; /* NaN: 0, as channel8 */
-            j[ch][l] = 3 * (int)(u[ch][l] * RS_SRGB8_BINS);
-        }
-    for (int ch = 0; ch < 3; ch++)
-        for (int l = 0; l < W; l++) {
-            const real *st = step + j[ch][l];
-            t0[ch][l] = st[0];
-            t1[ch][l] = st[1];
-            t2[ch][l] = st[2];
-        }
+        for (int l = 0; l < W; l++)
+            xf[ch * W + l] = (float)v[ch][l];
+    for (int i = 0; i < NY; i++) /* a lane off the power's range takes a quiet 0.5 through it */
+        p[i] = (xf[i] > 0.0031308f) & (xf[i] < 1) ? xf[i] : 0.5f;
+    srgb_approx(p, y);
+    flag unsure = 0;
+    for (int i = 0; i < NY; i++) {
+        const float x = xf[i];
+        /* the linear part, 12.92·v, within 10⁻⁵ of channel()'s value in
+         * single precision; a v within float's rounding of the bend may sit
+         * on the other side of it, and asks the thresholds */
+        const float yi = x <= 0.0031308f ? x * (12.92f * 255) + 0.5f : y[i];
+        const int k = (int)yi;
+        const float fr = yi - (float)k;
+        const int part = (x > 0) & (x < 1);
+        const int bend = (x > 0.0031308f - 1e-9f) & (x < 0.0031308f + 1e-9f);
+        near[i] = part & ((fr < UNSURE) | (fr > 1 - UNSURE) | bend);
+        unsure |= (flag)near[i];
+        /* channel(): 0 for v ≤ 0 and NaN, 255 from 1 (and from the v below 1
+         * that round to 1 in float: their y is 255.5 less a trifle) */
+        val[i] = x >= 1 ? 255 : part ? k : 0;
+    }
+    if (unsure)
+        for (int i = 0; i < NY; i++)
+            if (near[i])
+                val[i] = (int)rs_accel_channel8(A, v[i / W][i % W]);
     for (int l = 0; l < W; l++)
-        out[l] = 0;
-    for (int ch = 0; ch < 3; ch++)
-        for (int l = 0; l < W; l++) {
-            const real x = v[ch][l], w = u[ch][l];
-            const real i = t0[ch][l] + (w >= t1[ch][l] ? 1 : 0) + (w >= t2[ch][l] ? 1 : 0);
-            out[l] |= (uint32_t)(int)(x >= 1 ? 255 : x > 0 ? i : 0) << (16 - 8 * ch);
-        }
+        out[l] = (uint32_t)val[l] << 16 | (uint32_t)val[W + l] << 8 | (uint32_t)val[2 * W + l];
 }

@@ -209,6 +209,9 @@ Test(packet, lanes_answer_as_the_per_ray_engine)
     cr_assert_eq(rs_scene_camera(&scene, rs_reading_fixed(), &c, &e), RS_OK, "%s", e.msg);
     rs_packet_frame F;
     cr_assert_eq(rs_packet_prepare(&F, &scene, scene.accel, &c), RS_OK);
+    int all[RS_BVH_MIN];
+    for (int i = 0; i < F.nsph; i++)
+        all[i] = i;
     int hits = 0, blocked = 0;
     for (int t = 0; t < 400; t++) {
         rs_packet p;
@@ -224,7 +227,7 @@ Test(packet, lanes_answer_as_the_per_ray_engine)
             p.vy[l] = dy;
             p.vz[l] = -1;
         }
-        cr_assert(rs_packet_nearest(&F, &p, best, bs));
+        cr_assert(rs_packet_nearest(&F, &p, all, F.nsph, best, bs));
         for (int l = 0; l < RS_PW; l++) {
             rs_hit h;
             const int k = rs_accel_nearest(scene.accel, &scene, c.d.Po, v3(p.vx[l], p.vy[l], p.vz[l]),
@@ -279,13 +282,10 @@ static real neighbour(real t, real toward)
     return t + s * d;
 }
 
-Test(packet, packing_by_thresholds_is_pow_exactly)
+Test(packet, packing_is_pow_exactly)
 {
     load_text("observer 0 0 1\ntarget 0 0 0\nangle 60\nscreen 4 4\nup 0 1 0\n");
     const rs_accel *A = scene.accel;
-    for (int j = 0; j < RS_SRGB8_BINS; j++)
-        cr_assert_leq(A->srgb8_bin[j + 1] - A->srgb8_bin[j], 2,
-                      "bin %d spans at most two steps, as the lanes assume", j);
     real v[3][RS_PW];
     int n = 0;
     const real specials[] = {0, -0.0, -1, 1, 2, (real)NAN, (real)INFINITY, -(real)INFINITY,
@@ -311,4 +311,106 @@ Test(packet, packing_by_thresholds_is_pow_exactly)
             n = 0;
         }
     }
+}
+
+/* rs_packet_pack trusts its single-precision y ≈ 255·enc(v) + ½ when y is
+ * at least 2·10⁻³ from a whole number: that holds only if y is never off by
+ * as much. Every 7th float of (0.0031308, 1), about 10 million, against
+ * pow in double: the error stays below 4·10⁻⁴, five times inside. */
+Test(packet, srgb_y_is_within_its_margin)
+{
+    float x[3 * RS_PW], y[3 * RS_PW];
+    for (int l = 0; l < 3 * RS_PW; l++)
+        x[l] = 0.5f; /* the lanes past a last, short batch */
+    double worst = 0, at = 0;
+    int n = 0;
+    for (float f = nextafterf(0.0031308f, 1); f < 1; f = nextafterf(f, 2)) {
+        for (int k = 0; k < 6 && f < 1; k++)
+            f = nextafterf(f, 2);
+        if (!(f < 1))
+            break;
+        x[n++] = f;
+        if (n == 3 * RS_PW || !(nextafterf(f, 2) < 1)) {
+            rs_packet_srgb_y(x, y);
+            for (int l = 0; l < n; l++) {
+                const double want = 255 * (1.055 * pow((double)x[l], 1 / 2.4) - 0.055) + 0.5;
+                const double err = fabs((double)y[l] - want);
+                if (err > worst)
+                    worst = err, at = x[l];
+            }
+            n = 0;
+        }
+    }
+    cr_assert_lt(worst, 4e-4, "y off by %g at v = %.9g", worst, at);
+}
+
+/* Dense values across the power's range, a packet at a time, against
+ * rs_color_pack_linear: the lanes near a step take the thresholds. */
+Test(packet, packing_matches_pow_across_the_range)
+{
+    load_text("observer 0 0 1\ntarget 0 0 0\nangle 60\nscreen 4 4\nup 0 1 0\n");
+    const rs_accel *A = scene.accel;
+    real v[3][RS_PW];
+    int unequal = 0;
+    for (int i = 0; i < 200000; i++) {
+        for (int ch = 0; ch < 3; ch++)
+            for (int l = 0; l < RS_PW; l++)
+                v[ch][l] = (real)pow(10.0, uniform(-3, 0)); /* log-uniform, 0.001 .. 1 */
+        uint32_t out[RS_PW];
+        rs_packet_pack(A, v[0], v[1], v[2], out);
+        for (int l = 0; l < RS_PW; l++)
+            unequal += out[l] != rs_color_pack_linear((rs_color){v[0][l], v[1][l], v[2][l]});
+    }
+    cr_assert_eq(unequal, 0, "%d of 6.4 million pixels differ from pow", unequal);
+}
+
+/* A row asks only the spheres its rays can meet: every sphere it leaves
+ * out is missed by each of its rays, in every reading, and most are left
+ * out (spheres of radius 0.1 to 0.5 over a 12-unit field, 30 rows). */
+Test(packet, rows_leave_out_only_spheres_their_rays_miss)
+{
+    char text[16384];
+    int at = snprintf(text, sizeof text,
+                      "observer 0 0 12\ntarget 0 0 0\nangle 60\nscreen 40 30\nup 0 1 0\n");
+    for (int i = 0; i < 80; i++)
+        at += snprintf(text + at, sizeof text - (size_t)at,
+                       "sphere center %.17g %.17g %.17g radius %.17g color 1 1 1\n",
+                       (double)uniform(-6, 6), (double)uniform(-5, 5), (double)uniform(-6, 6),
+                       (double)uniform(0.1, 0.5));
+    load_text(text);
+    long kept = 0, asked = 0;
+    for (int i = 0; i < NREADINGS; i++) {
+        const rs_reading r = readings(i);
+        const int incremental = r.stepping != RS_STEPPING_DIRECT;
+        rs_camera c;
+        rs_error e;
+        cr_assert_eq(rs_scene_camera(&scene, r, &c, &e), RS_OK, "%s", e.msg);
+        rs_packet_frame F;
+        cr_assert_eq(rs_packet_prepare(&F, &scene, scene.accel, &c), RS_OK);
+        for (int y = 0; y < c.d.Ty; y++) {
+            const vec3 S = incremental ? rs_camera_ray(&c, 0, y) : rs_camera_row_start(&c, y);
+            int list[RS_BVH_MIN], in[RS_BVH_MIN] = {0};
+            const int n = rs_packet_row_spheres(&F, S, incremental, list);
+            for (int q = 0; q < n; q++)
+                in[list[q]] = 1;
+            kept += n;
+            asked += F.nsph;
+            vec3 V = S, comp = {0, 0, 0};
+            for (int x = 0; x < c.d.Tx; x++) {
+                if (!incremental)
+                    V = v3(S.x + c.DXTF.x * (real)x, S.y + c.DXTF.y * (real)x, S.z + c.DXTF.z * (real)x);
+                for (int k = 0; k < F.nsph; k++) {
+                    rs_hit h;
+                    cr_assert(in[k] || !rs_object_intersect(&scene.objects[F.sk[k]], F.sk[k], c.d.Po, V,
+                                                            RS_FORMULA_STABLE, &h, NULL),
+                              "reading %d row %d: sphere %d left out, but pixel %d meets it", i, y,
+                              F.sk[k], x);
+                }
+                if (incremental)
+                    V = rs_camera_step(&c, V, &comp);
+            }
+        }
+        rs_packet_release(&F);
+    }
+    cr_assert_lt(kept, asked / 4, "rows keep %ld of %ld spheres", kept, asked);
 }
