@@ -254,6 +254,25 @@ Test(packet, lanes_answer_as_the_per_ray_engine)
             dist[l] = uniform(0, 20);
             on[l] = l % 5 != 4;
         }
+        if (t % 2) {
+            /* or, as a row's are, from neighbouring points to one light */
+            const vec3 P0 = v3(uniform(-7, 7), uniform(-7, 7), uniform(-7, 7));
+            const vec3 u = v3_scale(v3_norm(v3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1))),
+                                    uniform((real)0.001, (real)0.1));
+            const vec3 Q = v3(uniform(-12, 12), uniform(-12, 12), uniform(-12, 12));
+            for (int l = 0; l < RS_PW; l++) {
+                const vec3 P = v3_add(P0, v3_scale(u, (real)l));
+                const vec3 d = v3_sub(Q, P);
+                const vec3 L = v3_norm(d);
+                p.px[l] = P.x;
+                p.py[l] = P.y;
+                p.pz[l] = P.z;
+                p.vx[l] = L.x;
+                p.vy[l] = L.y;
+                p.vz[l] = L.z;
+                dist[l] = v3_len(d);
+            }
+        }
         rs_packet_blocked(&F, &p, dist, on, bl);
         for (int l = 0; l < RS_PW; l++) {
             const int want = on[l] && rs_accel_blocked(scene.accel, &scene, v3(p.px[l], p.py[l], p.pz[l]),
