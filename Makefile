@@ -43,7 +43,8 @@ CFLAGS   ?= -O2 -g
 # on), so it is set here.
 FPFLAGS  := -ffp-contract=off -fno-fast-math
 # The packet lanes vectorise only without errno and traps; no value changes (src/core/packet.h).
-%/src/core/packet_hit.o %/src/core/packet_shade.o: FPFLAGS += -fno-math-errno -fno-trapping-math
+# Their loops are short and of one length (RS_PW): -O3 unrolls them whole (docs/performance.md).
+%/src/core/packet_hit.o %/src/core/packet_shade.o: FPFLAGS += -fno-math-errno -fno-trapping-math -O3
 ifeq ($(strip $(SAN)),1)
 BUILD    := build-san
 CFLAGS   += -O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined

@@ -12,8 +12,6 @@
  */
 #include "packet.h"
 
-#include <string.h>
-
 #define W RS_PW
 
 /* max(|x|, |y|, |z|) as shade.c's max3 chooses it. */
@@ -268,21 +266,27 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
  * kept the vector units idle. */
 #define NY (3 * W)
 
+/* A lane's float and its bits, the same storage read either way (C11
+ * 6.5.2.3): no copy between them. */
+typedef union lanes_bits {
+    float f[NY];
+    uint32_t u[NY];
+} lanes_bits;
+
 RS_LANES_INLINE void srgb_approx(const float *restrict x, float *restrict y)
 {
-    uint32_t u[NY];
-    float m[NY], k[NY], f[NY], two_k[NY];
+    lanes_bits m, two_k;
+    float k[NY], f[NY];
     int32_t e[NY];
-    memcpy(u, x, sizeof u);
     for (int l = 0; l < NY; l++) {
         /* v = 2^e·m, m in [1, 2), then in [√½, √2) for a polynomial about 1 */
-        e[l] = (int32_t)(u[l] >> 23) - 127;
-        u[l] = (u[l] & 0x7fffffu) | 0x3f800000u;
+        m.f[l] = x[l];
+        e[l] = (int32_t)(m.u[l] >> 23) - 127;
+        m.u[l] = (m.u[l] & 0x7fffffu) | 0x3f800000u;
     }
-    memcpy(m, u, sizeof m);
     for (int l = 0; l < NY; l++) {
-        const int big = m[l] > 1.41421356f;
-        const float z = (big ? m[l] * 0.5f : m[l]) - 1; /* exact: within a factor 2 of 1 */
+        const int big = m.f[l] > 1.41421356f;
+        const float z = (big ? m.f[l] * 0.5f : m.f[l]) - 1; /* exact: within a factor 2 of 1 */
         /* log2(1 + z) = z·P(z): Chebyshev interpolation on [√½ − 1, √2 − 1], error 6·10⁻⁷ */
         const float z2 = z * z, z4 = z2 * z2;
         const float P = (1.44269652f + z * -0.721360179f) + z2 * (0.480613125f + z * -0.359524455f) +
@@ -290,16 +294,15 @@ RS_LANES_INLINE void srgb_approx(const float *restrict x, float *restrict y)
         const float w = ((float)(e[l] + big) + z * P) * (1 / 2.4f); /* log2(v^(1/2.4)), in (−3.5, 0] */
         k[l] = floorf(w + 0.5f);
         f[l] = w - k[l]; /* in [−½, ½] */
-        u[l] = (uint32_t)((int32_t)k[l] + 127) << 23; /* 2^k, k in [−4, 0] */
+        two_k.u[l] = (uint32_t)((int32_t)k[l] + 127) << 23; /* 2^k, k in [−4, 0] */
     }
-    memcpy(two_k, u, sizeof two_k);
     for (int l = 0; l < NY; l++) {
         /* 2^t on [−½, ½]: Chebyshev interpolation, relative error 10⁻⁷ */
         const float t = f[l], t2 = t * t;
         const float E2 = (1.00000008f + t * 0.693147188f) + t2 * (0.240221075f + t * 0.0555035711f) +
                          t2 * t2 * (0.00967603192f + t * 0.00133908634f);
         /* 255·(1.055·p − 0.055) + ½ */
-        y[l] = E2 * two_k[l] * (255 * 1.055f) + (0.5f - 255 * 0.055f);
+        y[l] = E2 * two_k.f[l] * (255 * 1.055f) + (0.5f - 255 * 0.055f);
     }
 }
 
