@@ -14,11 +14,11 @@
 #include "render.h"
 
 #include <stdlib.h>
-#include <threads.h>
 
 #include "accel.h"
 #include "effects.h"
 #include "packet.h"
+#include "pool.h"
 
 int rs_scene_nearest(const rs_scene *s, vec3 P, vec3 V, rs_formula f, rs_hit *hit)
 {
@@ -183,14 +183,13 @@ static vec3 *row_starts(const rs_camera *c)
 static rs_status run(frame *fr, rs_ray_counts *counts, int threads)
 {
     worker ws[THREADS_MAX];
-    thrd_t th[THREADS_MAX];
     rs_fx_ctx base;
     if (fr->effects) {
         if (rs_fx_prepare(&base, fr->s, fr->f, NULL) != RS_OK)
             return RS_ERR_NOMEM;
         base.accel = fr->A;
     }
-    int started = 1;
+    void *arg[THREADS_MAX];
     for (int i = 0; i < threads; i++) {
         ws[i].fr = fr;
         ws[i].counts = (rs_ray_counts){0, 0, 0, 0};
@@ -198,16 +197,10 @@ static rs_status run(frame *fr, rs_ray_counts *counts, int threads)
             ws[i].t = base;
             ws[i].t.counts = &ws[i].counts;
         }
+        arg[i] = &ws[i];
     }
     /* thread 0 is the caller; a thread that cannot start leaves its rows to the others */
-    for (int i = 1; i < threads; i++) {
-        if (thrd_create(&th[i], work, &ws[i]) != thrd_success)
-            break;
-        started++;
-    }
-    work(&ws[0]);
-    for (int i = 1; i < started; i++)
-        thrd_join(th[i], NULL);
+    const int started = rs_pool_run(work, arg, threads);
     if (counts) {
         const int N = fr->effects ? rs_fx_samples(&fr->s->effects) : 1;
         counts->primary += (unsigned long long)N * (unsigned long long)N *
