@@ -93,7 +93,7 @@ void rs_draw_compare(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view *v);
 int rs_image_damage(const rs_view *v, rs_rect panel, long long written0, int cx0, int cy0, rs_rect *out,
                     int max);
 
-/* ---- schematic panel (panel_schematic.c) ---------------------------------- */
+/* ---- schematic panel (panel_schematic.c; the fit: schematic_fit.c) -------- */
 /* The projection the schematic uses in panel r for v's orbit. Returns 0 if
  * there is no stepper to show. */
 int rs_schematic_proj(const rs_view *v, rs_rect panel, rs_proj *p);

@@ -1,0 +1,140 @@
+/*
+ * schematic_internal.h — draw: private to the schematic panel; the record of
+ * one frame of the figure and what its files share.
+ *
+ * Layer: draw (cairo + pango). Depends on layout.h (project.h, theme.h,
+ * view.h through it).
+ *
+ * The panel is drawn by panel_schematic.c in layers, each from its own file:
+ * the fit of the figure to the panel (schematic_fit.c), the objects and what
+ * they hide (schematic_objects.c), the virtual screen (schematic_screen.c),
+ * the lecture's vectors and the current ray (schematic_vectors.c), the
+ * secondary rays (schematic_secondary.c), the hierarchy's boxes
+ * (schematic_boxes.c), with the primitives of schematic_shapes.c; every label
+ * is asked for as it comes and placed at the end (schematic_labels.c).
+ */
+#ifndef RS_DRAW_SCHEMATIC_INTERNAL_H
+#define RS_DRAW_SCHEMATIC_INTERNAL_H
+
+#include "draw/layout.h"
+
+#define MAX_DRAWN 256 /* objects drawn (and able to hide what is behind them); the rest are left out */
+
+/* A panel point. */
+typedef struct pt {
+    double x, y;
+} pt;
+
+/* What one frame of the schematic needs, worked out once. */
+typedef struct fig {
+    const rs_view *v;
+    const rs_stepper *st;
+    const rs_camera *c;
+    const rs_theme *t;
+    rs_theme emphasis; /* t with a lesson's highlighted roles made bolder (rs_theme_highlight) */
+    rs_proj p;
+    rs_rect in;
+    double em;     /* label size */
+    double lw;     /* base line width */
+    double extent; /* radius of the fitted figure, scene units */
+    vec3 centre;   /* its centre */
+    int have_x;    /* 1 when the current ray has a hit, at xhit */
+    vec3 xhit;
+    int ndrawn;                /* objects drawn: the scene's first MAX_DRAWN */
+    vec3 anchor[MAX_DRAWN];    /* where each one's number goes (its outline's anchor), */
+    int anchored[MAX_DRAWN];   /* if it has one (a plane has not) */
+    int nball;                 /* the solid balls of the outlines, which hide what lies behind them */
+    struct ball {
+        vec3 c;
+        real r;
+    } ball[MAX_DRAWN];
+    int nlab;      /* labels asked for so far, placed together at the end */
+    struct lab {
+        pt q, from;      /* the point named, and the point the label is pushed away from */
+        rs_role role;
+        char markup[96];
+        int prio;        /* higher is placed first, and dropped last */
+        double size;     /* times em */
+        int tag;         /* 1: an object's number, on a plain box */
+    } lab[RS_SCHEMATIC_MAX_LABELS];
+} fig;
+
+/* The panel point of scene point q. */
+static inline pt at(const fig *f, vec3 q)
+{
+    pt r;
+    rs_proj_point(&f->p, q, &r.x, &r.y);
+    return r;
+}
+
+/* ---- the fit (schematic_fit.c) ------------------------------------------------------ */
+
+/* Sets f->centre and f->extent: the centre and radius, in scene space, of
+ * the points the view is fitted to (the plane's patch and the lengths of UP
+ * and the normal are sized from them). */
+void rs_sch_measure(fig *f);
+
+/* ---- primitives (schematic_shapes.c) ------------------------------------------------ */
+
+void rs_sch_arrow(cairo_t *cr, pt a, pt b, double head);        /* a to b, arrowhead at b */
+void rs_sch_dot(cairo_t *cr, pt q, double r);                   /* a filled disc */
+void rs_sch_line3(cairo_t *cr, const fig *f, vec3 a, vec3 b);   /* the path of a segment */
+void rs_sch_circle3(cairo_t *cr, const fig *f, vec3 ctr, vec3 nrm, real rad); /* a 3D circle's path */
+void rs_sch_poly3(cairo_t *cr, const fig *f, const vec3 *q, int n); /* a closed polygon's path */
+void rs_sch_set_rgb(cairo_t *cr, rs_color c, double alpha);     /* a scene colour as the source */
+
+/* ---- labels (schematic_labels.c) ---------------------------------------------------- */
+
+/* Asks for a label naming panel point q, on the side away from `from`. */
+void rs_sch_label(fig *f, pt q, pt from, rs_role role, const char *markup);
+
+/* Asks for a legend "text (<b>names</b>)": the lecture's words for a symbol. */
+void rs_sch_legend(fig *f, pt q, pt from, rs_role role, const char *text, const char *names);
+
+/* Places and draws every label asked for; their boxes go to out (up to max).
+ * Returns the labels placed. */
+int rs_sch_place_labels(cairo_t *cr, fig *f, rs_label_box *out, int max);
+
+/* ---- objects (schematic_objects.c) -------------------------------------------------- */
+
+/* Reads each object's outline once for its anchor and its balls. */
+void rs_sch_survey_objects(fig *f);
+
+/* Draws the objects behind the virtual screen (behind = 1) or before it. */
+void rs_sch_draw_objects(cairo_t *cr, const fig *f, int behind);
+
+/* Asks for each object's number, above its anchor. */
+void rs_sch_label_objects(fig *f);
+
+/* 1 if scene point q is hidden from the viewer by a ball of an outline. */
+int rs_sch_hidden(const fig *f, vec3 q);
+
+/* The path a to b stroked solid where seen, dashed where a ball hides it. */
+void rs_sch_seen_segment(cairo_t *cr, const fig *f, vec3 a, vec3 b);
+
+/* ---- the virtual screen (schematic_screen.c) ---------------------------------------- */
+
+/* The screen's cells, the picture so far on them, the current row and pixel
+ * (cx, cy). */
+void rs_sch_draw_screen(cairo_t *cr, const fig *f, int cx, int cy, const rs_view *v);
+
+/* ---- the lecture's vectors (schematic_vectors.c) ------------------------------------ */
+
+/* VV, VV1, VV0 and UP from Po. */
+void rs_sch_draw_camera(cairo_t *cr, const fig *f);
+
+/* The current ray V of progress pr, its hit X and normal, DXTF and DYTF. */
+void rs_sch_draw_ray(cairo_t *cr, fig *f, rs_progress pr);
+
+/* The dots of Po and Pa, and the names of the camera's points and vectors. */
+void rs_sch_name_camera(cairo_t *cr, fig *f);
+
+/* ---- effects and the hierarchy (schematic_secondary.c, schematic_boxes.c) ----------- */
+
+/* The lights and the current sample's secondary rays. */
+void rs_sch_draw_secondary(cairo_t *cr, fig *f);
+
+/* The hierarchy's boxes that the current ray enters. */
+void rs_sch_draw_boxes(cairo_t *cr, fig *f, const rs_view *v);
+
+#endif

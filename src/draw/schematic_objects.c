@@ -1,0 +1,270 @@
+/*
+ * schematic_objects.c — draw: the scene's objects in the schematic, and
+ * what they hide: each object drawn as its kind outlines it, in depth order
+ * on either side of the virtual screen, with its number; the segments and
+ * points that a ball hides are told apart.
+ *
+ * Layer: draw (cairo). Depends on schematic_internal.h, theme.h,
+ * core/object.h (rs_kinds and their outlines).
+ *
+ * Each object is drawn as its kind outlines it (the outline of its row of
+ * rs_kinds: edges, rings, faces, a ball, a plane), so a new kind needs
+ * nothing here.
+ */
+#include <math.h>
+#include <stdio.h>
+
+#include "draw/schematic_internal.h"
+
+/* A finite patch of an infinite plane: a square around the point of the plane
+ * nearest the figure's centre, as wide as the figure, with grid lines. */
+static void draw_plane(cairo_t *cr, const fig *f, vec3 Q, vec3 N, rs_color color)
+{
+    vec3 C = v3_sub(f->centre, v3_scale(N, v3_dot(v3_sub(f->centre, Q), N)));
+    vec3 a = v3_norm(v3_cross(N, r_fabs(N.x) < 0.9 ? v3(1, 0, 0) : v3(0, 0, 1)));
+    vec3 b = v3_cross(N, a);
+    real h = (real)f->extent * 0.8;
+    /* a hit far out on the plane lies on the patch, not in the air beyond it */
+    if (f->have_x && r_fabs(v3_dot(v3_sub(f->xhit, Q), N)) < (real)1e-6 * (real)(1 + f->extent)) {
+        const vec3 d = v3_sub(f->xhit, C);
+        const real far = rs_rmax(r_fabs(v3_dot(d, a)), r_fabs(v3_dot(d, b))) * (real)1.1;
+        h = rs_rmin(rs_rmax(h, far), (real)f->extent * 6);
+    }
+    vec3 q[4] = {v3_add(C, v3_add(v3_scale(a, -h), v3_scale(b, -h))),
+                 v3_add(C, v3_add(v3_scale(a, h), v3_scale(b, -h))),
+                 v3_add(C, v3_add(v3_scale(a, h), v3_scale(b, h))),
+                 v3_add(C, v3_add(v3_scale(a, -h), v3_scale(b, h)))};
+    rs_sch_poly3(cr, f, q, 4);
+    rs_sch_set_rgb(cr, color, 0.18);
+    cairo_fill_preserve(cr);
+    rs_sch_set_rgb(cr, color, 0.7);
+    cairo_set_line_width(cr, f->lw);
+    cairo_set_dash(cr, NULL, 0, 0);
+    cairo_stroke(cr);
+    rs_sch_set_rgb(cr, color, 0.3);
+    cairo_set_line_width(cr, f->lw * 0.7);
+    for (int i = 1; i < 8; i++) {
+        real s = -h + 2 * h * (real)i / 8;
+        rs_sch_line3(cr, f, v3_add(C, v3_add(v3_scale(a, s), v3_scale(b, -h))),
+                     v3_add(C, v3_add(v3_scale(a, s), v3_scale(b, h))));
+        cairo_stroke(cr);
+        rs_sch_line3(cr, f, v3_add(C, v3_add(v3_scale(a, -h), v3_scale(b, s))),
+                     v3_add(C, v3_add(v3_scale(a, h), v3_scale(b, s))));
+        cairo_stroke(cr);
+    }
+}
+
+/* A sphere is a circle in orthographic projection; the radial fill, lit from
+ * the top left of the view, says it is round. */
+static void draw_sphere(cairo_t *cr, const fig *f, vec3 centre, real radius, rs_color color)
+{
+    pt c = at(f, centre);
+    double r = (double)radius * f->p.scale;
+    cairo_pattern_t *g = cairo_pattern_create_radial(c.x - r * 0.35, c.y - r * 0.4, r * 0.1, c.x, c.y, r);
+    cairo_pattern_add_color_stop_rgba(g, 0, fmin(1, color.r + 0.35), fmin(1, color.g + 0.35),
+                                      fmin(1, color.b + 0.35), 0.85);
+    cairo_pattern_add_color_stop_rgba(g, 1, color.r * 0.55, color.g * 0.55, color.b * 0.55, 0.75);
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, c.x, c.y, r, 0, 2 * RS_DRAW_PI);
+    cairo_set_source(cr, g);
+    cairo_fill_preserve(cr);
+    cairo_pattern_destroy(g);
+    rs_theme_stroke_style(cr, f->t, RS_ROLE_OBJECT, f->lw);
+    cairo_stroke(cr);
+}
+
+/* The pens an object's outline is drawn with (its kind's row of rs_kinds):
+ * edges, rings and the outlines of flat faces gather into one path, stroked
+ * in the object's colour once the outline is done; faces are filled lightly
+ * as they come, a ball is shaded and the plane gets a patch at once. */
+typedef struct pen {
+    cairo_t *cr;
+    const fig *f;
+    const rs_object *o;
+    int wire; /* 1 once the path holds something to stroke */
+} pen;
+
+static void pen_anchor(void *ctx, vec3 q) { (void)ctx, (void)q; }
+static void pen_segment(void *ctx, vec3 a, vec3 b)
+{
+    pen *p = ctx;
+    rs_sch_line3(p->cr, p->f, a, b);
+    p->wire = 1;
+}
+static void pen_circle(void *ctx, vec3 c, vec3 n, real r)
+{
+    pen *p = ctx;
+    rs_sch_circle3(p->cr, p->f, c, n, r);
+    p->wire = 1;
+}
+static void pen_disc(void *ctx, vec3 c, vec3 n, real r)
+{
+    pen *p = ctx;
+    rs_sch_circle3(p->cr, p->f, c, n, r);
+    rs_sch_set_rgb(p->cr, p->o->color, 0.35);
+    cairo_fill_preserve(p->cr);
+    p->wire = 1;
+}
+static void pen_polygon(void *ctx, const vec3 *q, int n)
+{
+    pen *p = ctx;
+    rs_sch_poly3(p->cr, p->f, q, n);
+    rs_sch_set_rgb(p->cr, p->o->color, 0.4);
+    cairo_fill_preserve(p->cr);
+    p->wire = 1;
+}
+static void pen_ball(void *ctx, vec3 c, real r)
+{
+    pen *p = ctx;
+    draw_sphere(p->cr, p->f, c, r, p->o->color);
+}
+static void pen_plane(void *ctx, vec3 q, vec3 n)
+{
+    pen *p = ctx;
+    draw_plane(p->cr, p->f, q, n, p->o->color);
+}
+
+/* Draws object o as its kind outlines it. */
+static void draw_object(cairo_t *cr, const fig *f, const rs_object *o)
+{
+    if (!rs_kinds[o->kind] || !rs_kinds[o->kind]->outline)
+        return;
+    pen p = {cr, f, o, 0};
+    const rs_outline out = {&p, pen_anchor, pen_segment, pen_circle, pen_disc, pen_polygon, pen_ball, pen_plane};
+    rs_kinds[o->kind]->outline(o, &out);
+    if (!p.wire)
+        return;
+    cairo_set_line_width(cr, f->lw * 1.4);
+    cairo_set_dash(cr, NULL, 0, 0);
+    rs_sch_set_rgb(cr, o->color, 1);
+    cairo_stroke(cr);
+}
+
+/* The survey: each object's outline read once per frame for its anchor and
+ * its balls, which the depth order, the numbers and rs_sch_hidden use. */
+typedef struct survey {
+    fig *f;
+    int k; /* the object being read */
+} survey;
+
+static void survey_anchor(void *ctx, vec3 q)
+{
+    survey *s = ctx;
+    s->f->anchor[s->k] = q;
+    s->f->anchored[s->k] = 1;
+}
+static void survey_ball(void *ctx, vec3 c, real r)
+{
+    survey *s = ctx;
+    s->f->ball[s->f->nball].c = c;
+    s->f->ball[s->f->nball].r = r;
+    s->f->nball++;
+}
+static void no_segment(void *ctx, vec3 a, vec3 b) { (void)ctx, (void)a, (void)b; }
+static void no_ring(void *ctx, vec3 c, vec3 n, real r) { (void)ctx, (void)c, (void)n, (void)r; }
+static void no_polygon(void *ctx, const vec3 *q, int n) { (void)ctx, (void)q, (void)n; }
+static void no_plane(void *ctx, vec3 q, vec3 n) { (void)ctx, (void)q, (void)n; }
+
+void rs_sch_survey_objects(fig *f)
+{
+    const rs_scene *sc = f->st->scene;
+    f->ndrawn = sc->nobjects < MAX_DRAWN ? sc->nobjects : MAX_DRAWN;
+    f->nball = 0;
+    survey s = {f, 0};
+    const rs_outline out = {&s, survey_anchor, no_segment, no_ring, no_ring, no_polygon, survey_ball, no_plane};
+    for (s.k = 0; s.k < f->ndrawn; s.k++) {
+        const rs_object *o = &sc->objects[s.k];
+        f->anchored[s.k] = 0;
+        if (rs_kinds[o->kind] && rs_kinds[o->kind]->outline && f->nball < MAX_DRAWN)
+            rs_kinds[o->kind]->outline(o, &out);
+    }
+}
+
+/* Draws the objects on one side of the virtual screen's depth (behind: 1
+ * for those farther from the viewer than Pa, planes included), far to near,
+ * so that the screen can be drawn between the two halves. */
+void rs_sch_draw_objects(cairo_t *cr, const fig *f, int behind)
+{
+    const rs_scene *s = f->st->scene;
+    int order[MAX_DRAWN], n = f->ndrawn;
+    double depth[MAX_DRAWN];
+    for (int k = 0; k < n; k++) {
+        order[k] = k;
+        depth[k] = f->anchored[k] ? rs_proj_depth(&f->p, f->anchor[k]) : INFINITY;
+    }
+    /* Far to near (what has no anchor, the planes, first), insertion sort:
+     * scenes have few objects. */
+    for (int i = 1; i < n; i++)
+        for (int j = i; j > 0 && depth[order[j]] > depth[order[j - 1]]; j--) {
+            int tmp = order[j];
+            order[j] = order[j - 1];
+            order[j - 1] = tmp;
+        }
+    const double screen = rs_proj_depth(&f->p, f->c->d.Pa);
+    for (int i = 0; i < n; i++) {
+        const rs_object *o = &s->objects[order[i]];
+        if ((depth[order[i]] >= screen) != behind)
+            continue;
+        draw_object(cr, f, o);
+    }
+}
+
+/* Each object's number, the least important labels, above its anchor. */
+void rs_sch_label_objects(fig *f)
+{
+    char m[64];
+    for (int k = 0; k < f->ndrawn && f->nlab < RS_SCHEMATIC_MAX_LABELS; k++) {
+        if (!f->anchored[k])
+            continue;
+        pt q = at(f, f->anchor[k]);
+        snprintf(m, sizeof m, "%d", k);
+        rs_sch_label(f, q, (pt){q.x, q.y + 1}, RS_ROLE_OBJECT, m);
+        f->lab[f->nlab - 1].tag = 1;
+        f->lab[f->nlab - 1].size = 0.8;
+        f->lab[f->nlab - 1].prio = 0;
+    }
+}
+
+/* ---- what hides what ------------------------------------------------------------------ */
+
+/* 1 if scene point q is hidden from the viewer by a ball of an outline (the
+ * one shape the schematic fills opaquely): q's projection falls on the
+ * ball's disc and q lies behind the ball's near surface there. */
+int rs_sch_hidden(const fig *f, vec3 q)
+{
+    const pt p = at(f, q);
+    const double dq = rs_proj_depth(&f->p, q);
+    for (int k = 0; k < f->nball; k++) {
+        const pt c = at(f, f->ball[k].c);
+        const double r = (double)f->ball[k].r * f->p.scale, d = hypot(p.x - c.x, p.y - c.y);
+        if (d >= r * 0.999)
+            continue;
+        const double front = rs_proj_depth(&f->p, f->ball[k].c) - sqrt(r * r - d * d) / f->p.scale;
+        if (dq > front + 1e-9 * (1 + fabs(front)))
+            return 1;
+    }
+    return 0;
+}
+
+/* The segment from scene point a to b, solid where it is seen and dashed
+ * where a sphere hides it, in pieces. The caller sets the colour and width. */
+void rs_sch_seen_segment(cairo_t *cr, const fig *f, vec3 a, vec3 b)
+{
+    enum { PIECES = 40 };
+    const double dash[2] = {f->lw * 2.5, f->lw * 2.5};
+    int i = 0;
+    while (i < PIECES) {
+        const int hid = rs_sch_hidden(f, v3_add(a, v3_scale(v3_sub(b, a), (real)((i + 0.5) / PIECES))));
+        int j = i + 1;
+        while (j < PIECES && rs_sch_hidden(f, v3_add(a, v3_scale(v3_sub(b, a), (real)((j + 0.5) / PIECES)))) == hid)
+            j++;
+        const pt p = at(f, v3_add(a, v3_scale(v3_sub(b, a), (real)((double)i / PIECES))));
+        const pt q = at(f, v3_add(a, v3_scale(v3_sub(b, a), (real)((double)j / PIECES))));
+        cairo_set_dash(cr, hid ? dash : NULL, hid ? 2 : 0, 0);
+        cairo_move_to(cr, p.x, p.y);
+        cairo_line_to(cr, q.x, q.y);
+        cairo_stroke(cr);
+        i = j;
+    }
+    cairo_set_dash(cr, NULL, 0, 0);
+}

@@ -1,0 +1,109 @@
+/*
+ * schematic_screen.c — draw: the virtual screen in the schematic: Tx × Ty
+ * cells from Po + VV0 along DXTF and DYTF, the picture so far painted on
+ * them, the grid, and the current row and pixel.
+ *
+ * Layer: draw (cairo + pango). Depends on schematic_internal.h, text.h,
+ * theme.h.
+ */
+#include <math.h>
+#include <stdio.h>
+
+#include "draw/schematic_internal.h"
+#include "draw/text.h"
+
+/* The map from pixel space (x right, y down, one unit per pixel) to the panel:
+ * orthographic projection is affine, so a cairo matrix does it exactly.
+ * Returns 0 when the screen is seen edge-on and the map cannot be inverted. */
+static int screen_matrix(const fig *f, cairo_matrix_t *m)
+{
+    const rs_camera *c = f->c;
+    vec3 o = v3_add(c->d.Po, c->VV0);
+    pt O = at(f, o), X = at(f, v3_add(o, c->DXTF)), Y = at(f, v3_add(o, c->DYTF));
+    cairo_matrix_init(m, X.x - O.x, X.y - O.y, Y.x - O.x, Y.y - O.y, O.x, O.y);
+    double det = m->xx * m->yy - m->xy * m->yx;
+    double area = (double)c->d.Tx * c->d.Ty * fabs(det);
+    return area > 4.0; /* at least a few square panel units, or it is a line */
+}
+
+/* The block of cells x0..x1 × y0..y1 (in pixels) as a closed path. */
+static void screen_path(cairo_t *cr, const fig *f, double x0, double y0, double x1, double y1)
+{
+    const rs_camera *c = f->c;
+    vec3 o = v3_add(c->d.Po, c->VV0);
+    vec3 q[4] = {v3_add(o, v3_add(v3_scale(c->DXTF, (real)x0), v3_scale(c->DYTF, (real)y0))),
+                 v3_add(o, v3_add(v3_scale(c->DXTF, (real)x1), v3_scale(c->DYTF, (real)y0))),
+                 v3_add(o, v3_add(v3_scale(c->DXTF, (real)x1), v3_scale(c->DYTF, (real)y1))),
+                 v3_add(o, v3_add(v3_scale(c->DXTF, (real)x0), v3_scale(c->DYTF, (real)y1)))};
+    rs_sch_poly3(cr, f, q, 4);
+}
+
+/* Grid lines: every k-th, so at most ~24 lines each way; the current row and
+ * cell are always outlined, whatever the thinning, and a caption says how
+ * thin the grid is so no one counts its cells as pixels. */
+void rs_sch_draw_screen(cairo_t *cr, const fig *f, int cx, int cy, const rs_view *v)
+{
+    const rs_stepper *st = f->st;
+    const int Tx = f->c->d.Tx, Ty = f->c->d.Ty;
+    cairo_matrix_t m;
+    screen_path(cr, f, 0, 0, Tx, Ty);
+    rs_theme_rgba(cr, f->t->panel, 0.35);
+    cairo_fill(cr);
+
+    /* The picture so far, painted onto the screen through the affine map. */
+    long long written = rs_stepper_pixels_written(st);
+    if (written > 0 && screen_matrix(f, &m)) {
+        cairo_surface_t *src = cairo_image_surface_create_for_data((unsigned char *)st->image.px,
+                                                                   CAIRO_FORMAT_RGB24, Tx, Ty, Tx * 4);
+        cairo_save(cr);
+        int fy = (int)(written / Tx), fx = (int)(written % Tx);
+        screen_path(cr, f, 0, 0, Tx, fy);
+        if (fx > 0 && fy < Ty)
+            screen_path(cr, f, 0, fy, fx, fy + 1);
+        cairo_clip(cr);
+        cairo_transform(cr, &m);
+        cairo_set_source_surface(cr, src, 0, 0);
+        cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
+        cairo_paint_with_alpha(cr, 0.8);
+        cairo_restore(cr);
+        cairo_surface_destroy(src);
+    }
+
+    const int kx = Tx > 24 ? (Tx + 23) / 24 : 1, ky = Ty > 24 ? (Ty + 23) / 24 : 1;
+    const rs_camera *c = f->c;
+    vec3 o = v3_add(c->d.Po, c->VV0);
+    vec3 X = v3_scale(c->DXTF, (real)Tx), Y = v3_scale(c->DYTF, (real)Ty);
+    /* One stroke per line: cairo rasterises many short strokes faster than
+     * one path of crossing lines. */
+    rs_theme_stroke_style(cr, f->t, RS_ROLE_GRID, f->lw);
+    for (int i = 0; i <= Tx; i += kx) {
+        vec3 a = v3_add(o, v3_scale(c->DXTF, (real)i));
+        rs_sch_line3(cr, f, a, v3_add(a, Y));
+        cairo_stroke(cr);
+    }
+    for (int j = 0; j <= Ty; j += ky) {
+        vec3 a = v3_add(o, v3_scale(c->DYTF, (real)j));
+        rs_sch_line3(cr, f, a, v3_add(a, X));
+        cairo_stroke(cr);
+    }
+    if (kx > 1 || ky > 1) {
+        char note[128];
+        snprintf(note, sizeof note, RS_TR(v, "virtual screen %d × %d: grid lines every %d × %d pixels"),
+                 Tx, Ty, kx, ky);
+        rs_text(cr, RS_FONT_SANS, f->em * 0.8, f->in.x + f->em * 0.3, f->in.y + f->in.h - f->em * 1.2, 0,
+                f->t->muted, note);
+    }
+    screen_path(cr, f, 0, 0, Tx, Ty);
+    rs_theme_stroke_style(cr, f->t, RS_ROLE_OBJECT, f->lw);
+    cairo_stroke(cr);
+    if (cy >= 0 && cy < Ty) {
+        screen_path(cr, f, 0, cy, Tx, cy + 1);
+        rs_theme_stroke_style(cr, f->t, RS_ROLE_CURRENT, f->lw * 0.5);
+        cairo_stroke(cr);
+        screen_path(cr, f, cx, cy, cx + 1, cy + 1);
+        rs_theme_rgba(cr, f->t->role[RS_ROLE_CURRENT].rgb, 0.55);
+        cairo_fill_preserve(cr);
+        rs_theme_stroke_style(cr, f->t, RS_ROLE_CURRENT, f->lw);
+        cairo_stroke(cr);
+    }
+}

@@ -1,0 +1,186 @@
+/*
+ * schematic_vectors.c — draw: the lecture's vectors in the schematic: VV from
+ * Po to Pa, UP, VV1 and VV0 to the virtual screen's corners, the current ray
+ * V along the line Po + s·V to its hit X and the normal there, DXTF and DYTF
+ * at the current pixel, and the names of them all.
+ *
+ * Layer: draw (cairo). Depends on schematic_internal.h, theme.h.
+ *
+ * Vectors too short to see (DXTF is one pixel of the virtual screen) are
+ * drawn longer and say by how much, so the labels stay honest.
+ */
+#include <math.h>
+#include <stdio.h>
+
+#include "draw/schematic_internal.h"
+
+/* UP as drawn at Po: one tenth of the figure long. */
+static vec3 up_of(const fig *f)
+{
+    return v3_scale(v3_norm(f->c->d.UP), (real)(f->extent * 0.22));
+}
+
+void rs_sch_draw_camera(cairo_t *cr, const fig *f)
+{
+    const rs_camera *c = f->c;
+    const vec3 Po = c->d.Po;
+    const pt po = at(f, Po);
+    rs_theme_stroke_style(cr, f->t, RS_ROLE_CORNER, f->lw);
+    rs_sch_arrow(cr, po, at(f, v3_add(Po, c->VV1)), f->em * 0.5);
+    rs_sch_arrow(cr, po, at(f, v3_add(Po, c->VV0)), f->em * 0.5);
+    rs_theme_stroke_style(cr, f->t, RS_ROLE_VV, f->lw);
+    rs_sch_arrow(cr, po, at(f, c->d.Pa), f->em * 0.7);
+    rs_theme_stroke_style(cr, f->t, RS_ROLE_UP, f->lw);
+    rs_sch_arrow(cr, po, at(f, v3_add(Po, up_of(f))), f->em * 0.6);
+}
+
+/* A factor 1, 2, 5, 10, 20, ... that makes a vector of panel length len at
+ * least `want` long. */
+static double magnify(double len, double want)
+{
+    if (!(len > 0) || len >= want)
+        return 1;
+    double k = 1;
+    static const double ladder[3] = {2, 5, 10};
+    for (double decade = 1; k * len < want && decade < 1e12; decade *= 10)
+        for (int i = 0; i < 3 && k * len < want; i++)
+            k = ladder[i] * decade;
+    return k;
+}
+
+/* A vector d drawn from scene point from, magnified to be visible, labelled
+ * with its name and the magnification. The factor is chosen from d's true
+ * length, not its projection, so a vector seen end-on stays short rather than
+ * being stretched a billion times. Returns its tip, in the panel. */
+static pt vector_at(cairo_t *cr, fig *f, vec3 from, vec3 d, rs_role role, const char *nm)
+{
+    pt a = at(f, from), b;
+    double k = magnify((double)v3_len(d) * f->p.scale, f->em * 2.6);
+    b = at(f, v3_add(from, v3_scale(d, (real)k)));
+    rs_theme_stroke_style(cr, f->t, role, f->lw);
+    rs_sch_arrow(cr, a, b, f->em * 0.6);
+    char m[64];
+    if (k > 1)
+        snprintf(m, sizeof m, "<b>%s</b> ×%g", nm, k);
+    else
+        snprintf(m, sizeof m, "<b>%s</b>", nm);
+    rs_sch_label(f, b, a, role, m);
+    return b;
+}
+
+/* Where the segment from panel point a (inside r) to b (outside) leaves r. */
+static pt exit_point(pt a, pt b, rs_rect r)
+{
+    double t = 1;
+    const double dx = b.x - a.x, dy = b.y - a.y;
+    if (dx > 0) t = fmin(t, (r.x + r.w - a.x) / dx);
+    if (dx < 0) t = fmin(t, (r.x - a.x) / dx);
+    if (dy > 0) t = fmin(t, (r.y + r.h - a.y) / dy);
+    if (dy < 0) t = fmin(t, (r.y - a.y) / dy);
+    t = fmax(0, t);
+    return (pt){a.x + dx * t, a.y + dy * t};
+}
+
+static int inside(pt q, rs_rect r) { return q.x >= r.x && q.y >= r.y && q.x <= r.x + r.w && q.y <= r.y + r.h; }
+
+/* The current ray's hit X (the winner's if chosen, else the nearest so far,
+ * marked "X?") and the normal N there: dashed, and X a ring rather than a
+ * dot, when a ball hides it. */
+static void draw_hit(cairo_t *cr, fig *f, vec3 X, vec3 N, int chosen)
+{
+    const int hid = rs_sch_hidden(f, X);
+    pt px = at(f, X);
+    rs_theme_stroke_style(cr, f->t, RS_ROLE_NORMAL, f->lw);
+    pt pn = at(f, v3_add(X, v3_scale(N, (real)(f->extent * 0.18))));
+    if (hid) {
+        const double dash[2] = {f->lw * 2, f->lw * 2};
+        cairo_set_dash(cr, dash, 2, 0);
+    }
+    rs_sch_arrow(cr, px, pn, f->em * 0.55);
+    cairo_set_dash(cr, NULL, 0, 0);
+    rs_theme_rgb(cr, f->t->role[RS_ROLE_CURRENT].rgb);
+    if (hid) { /* hidden behind a sphere: a ring, not a dot */
+        cairo_new_sub_path(cr);
+        cairo_arc(cr, px.x, px.y, f->em * 0.28, 0, 2 * RS_DRAW_PI);
+        cairo_set_line_width(cr, f->lw);
+        cairo_stroke(cr);
+    } else {
+        rs_sch_dot(cr, px, f->em * 0.28);
+        rs_theme_rgb(cr, f->t->panel);
+        rs_sch_dot(cr, px, f->em * 0.12);
+    }
+    rs_sch_label(f, pn, px, RS_ROLE_NORMAL, "<b>N" "\xE2\x83\x97" "</b>");
+    rs_sch_label(f, px, pn, RS_ROLE_CURRENT, chosen ? "<b>X</b>" : "<b>X</b>?");
+}
+
+/* The current ray: V from Po to the screen, then on along the line Po + s·V
+ * to the hit (the nearest so far while the objects are being tested, the
+ * winner once chosen), or out of the figure on a miss; DXTF and DYTF where
+ * V meets the screen. pr must have the ray built. */
+void rs_sch_draw_ray(cairo_t *cr, fig *f, rs_progress pr)
+{
+    const rs_camera *c = f->c;
+    const vec3 Po = c->d.Po, V = f->st->V;
+    const pt po = at(f, Po);
+    const int hit = pr.chosen ? f->st->winner : f->st->best;
+    real s_end;
+    if (hit >= 0)
+        s_end = pr.chosen ? f->st->trace[hit].s : f->st->best_hit.s;
+    else
+        s_end = (real)(1 + 3 * f->extent / fmax(1e-300, (double)v3_len(V)));
+    pt ps = at(f, v3_add(Po, V)), pe = at(f, v3_at(Po, V, s_end));
+    if (hit >= 0) {
+        rs_theme_stroke_style(cr, f->t, RS_ROLE_CURRENT, f->lw * 0.6);
+        rs_sch_seen_segment(cr, f, v3_add(Po, V), v3_at(Po, V, s_end)); /* dashed behind spheres */
+    } else {
+        rs_theme_stroke_style(cr, f->t, RS_ROLE_MISS, f->lw * 0.8);
+        cairo_move_to(cr, ps.x, ps.y);
+        cairo_line_to(cr, pe.x, pe.y);
+        cairo_stroke(cr);
+    }
+    rs_theme_stroke_style(cr, f->t, RS_ROLE_CURRENT, f->lw);
+    rs_sch_arrow(cr, po, ps, f->em * 0.7);
+    if (hit >= 0 && !inside(pe, f->in)) {
+        /* the hit lies outside the view: an arrowhead where the ray leaves it, and a label that says so */
+        const pt e = exit_point(ps, pe, f->in);
+        const double d = hypot(pe.x - ps.x, pe.y - ps.y);
+        const pt back = {e.x - (pe.x - ps.x) / d * f->em * 1.2, e.y - (pe.y - ps.y) / d * f->em * 1.2};
+        rs_theme_stroke_style(cr, f->t, RS_ROLE_CURRENT, f->lw);
+        rs_sch_arrow(cr, back, e, f->em * 0.8);
+        rs_sch_label(f, back, e, RS_ROLE_CURRENT, RS_TR(f->v, "<b>X</b> off view"));
+    } else if (hit >= 0) {
+        draw_hit(cr, f, v3_at(Po, V, s_end), pr.chosen ? f->st->trace[hit].normal : f->st->best_hit.normal,
+                 pr.chosen);
+    }
+    const pt tip = vector_at(cr, f, v3_add(Po, V), c->DXTF, RS_ROLE_DXTF, "DXTF");
+    vector_at(cr, f, v3_add(Po, V), c->DYTF, RS_ROLE_DYTF, "DYTF");
+    rs_sch_legend(f, tip, ps, RS_ROLE_DXTF, RS_TR(f->v, "displacement vectors"), "DXTF, DYTF");
+    pt mid = {(po.x + ps.x) / 2, (po.y + ps.y) / 2};
+    rs_sch_label(f, mid, (pt){mid.x - (ps.y - po.y), mid.y + (ps.x - po.x)}, RS_ROLE_CURRENT, "<b>V</b>");
+}
+
+/* Po and Pa as dots, and the names of the camera's points and vectors, with
+ * the lecture's own names beside the symbols (OBS and ALVO are its words for
+ * Po and Pa). Drawn last, over everything. */
+void rs_sch_name_camera(cairo_t *cr, fig *f)
+{
+    const rs_camera *c = f->c;
+    const vec3 Po = c->d.Po;
+    const pt po = at(f, Po);
+    rs_theme_rgb(cr, f->t->fg);
+    rs_sch_dot(cr, po, f->em * 0.25);
+    pt pa = at(f, c->d.Pa);
+    rs_sch_dot(cr, pa, f->em * 0.2);
+    rs_sch_label(f, po, at(f, v3_add(Po, v3_scale(c->VV, (real)0.3))), RS_ROLE_OBJECT, "<b>Po</b>");
+    rs_sch_label(f, pa, (pt){pa.x + f->em, pa.y + f->em}, RS_ROLE_OBJECT, "<b>Pa</b>");
+    pt vv_mid = at(f, v3_add(Po, v3_scale(c->VV, (real)0.62)));
+    rs_sch_label(f, vv_mid, (pt){vv_mid.x, vv_mid.y + 1}, RS_ROLE_VV, "<b>VV</b>");
+    pt p1 = at(f, v3_add(Po, c->VV1)), p0 = at(f, v3_add(Po, c->VV0));
+    rs_sch_label(f, p1, po, RS_ROLE_CORNER, "<b>VV1</b>");
+    rs_sch_label(f, p0, po, RS_ROLE_CORNER, "<b>VV0</b>");
+    rs_sch_label(f, at(f, v3_add(Po, up_of(f))), po, RS_ROLE_UP, "<b>UP</b>");
+    rs_sch_legend(f, vv_mid, (pt){vv_mid.x, vv_mid.y + 1}, RS_ROLE_VV, RS_TR(f->v, "view vector"), "VV");
+    rs_sch_legend(f, p0, po, RS_ROLE_CORNER, RS_TR(f->v, "initial vector"), "VV0");
+    rs_sch_legend(f, po, at(f, v3_add(Po, v3_scale(c->VV, (real)0.3))), RS_ROLE_OBJECT, "OBS", "Po");
+    rs_sch_legend(f, pa, (pt){pa.x + f->em, pa.y + f->em}, RS_ROLE_OBJECT, "ALVO", "Pa");
+}
