@@ -1,0 +1,58 @@
+/*
+ * app_export.c — app: the window's exports: Ctrl+M marks a step, Ctrl+S
+ * writes the frame shown, Ctrl+Shift+S the steps from the mark to here; the
+ * status bar says what was written, or why not.
+ *
+ * Layer: app. Depends on app_internal.h, save.h, window.h, draw/layout.h
+ * (RS_TR).
+ */
+#include <stdio.h>
+
+#include "app/app_internal.h"
+#include "app/save.h"
+#include "draw/layout.h"
+
+/* The window's export settings, for the frame as shown now. */
+static rs_save save_of(rs_app *a)
+{
+    int lw, lh;
+    double scale;
+    rs_window_size(&a->win, &lw, &lh, &scale);
+    rs_save s = {a->o.scene, a->o.export_dir, a->o.export_format, &a->dbg, &a->view, lw, lh,
+                 scale > 0 ? scale : 1};
+    return s;
+}
+
+/* Ctrl+M, Ctrl+S, Ctrl+Shift+S: mark, export the frame, export the range.
+ * The status bar says what was written, or why not (a->told). */
+rs_status rs_app_apply_export(rs_app *a, const rs_action *act)
+{
+    const rs_view *v = &a->view;
+    rs_save s = save_of(a);
+    rs_status st = RS_OK;
+    switch (act->kind) {
+    case RS_ACT_MARK:
+        a->mark = a->mark == a->dbg.st.pos ? -1 : a->dbg.st.pos;
+        snprintf(a->told, sizeof a->told, "%s",
+                 a->mark < 0 ? RS_TR(v, "mark removed")
+                             : RS_TR(v, "marked: Ctrl+Shift+S exports from here to where you stop"));
+        break;
+    case RS_ACT_EXPORT_FRAME:
+        st = rs_save_frame(&s, a->told, sizeof a->told);
+        break;
+    default:
+        if (a->mark < 0) {
+            snprintf(a->told, sizeof a->told, "%s",
+                     RS_TR(v, "no mark: Ctrl+M marks where the range starts"));
+            st = RS_ERR_USAGE;
+        } else {
+            st = rs_save_range(&s, a->mark, a->dbg.st.pos, a->told, sizeof a->told);
+        }
+        break;
+    }
+    if (st != RS_OK) { /* shown as the failure it is, and reported by --actions */
+        snprintf(a->error, sizeof a->error, "%.*s", (int)sizeof a->error - 1, a->told);
+        a->told[0] = '\0';
+    }
+    return st;
+}

@@ -1,0 +1,112 @@
+/*
+ * app_internal.h — app: private to the debugger window's loop; the rs_app
+ * record and what the loop's files share.
+ *
+ * Layer: app (SDL2 + cairo). Depends on app_opts.h, accuracy_view.h, keys.h,
+ * watch.h, window.h, worker.h, core/debugger.h, core/scene.h, draw/view.h.
+ *
+ * app.c runs the loop (events to actions, frames) and app_open.c opens and
+ * closes it (the command line: app_opts.c); the actions the window applies
+ * itself are in app_view.c (what is shown) and app_export.c (Ctrl+S and its
+ * kin), the full-speed renders in app_job.c, the status note in app_note.c,
+ * the live reload in app_reload.c, the benchmark in app_bench.c, and the
+ * hand-over to another precision's build (Shift+P) in app_prec.c.
+ */
+#ifndef RS_APP_INTERNAL_H
+#define RS_APP_INTERNAL_H
+
+#include "app/accuracy_view.h"
+#include "app/app.h"
+#include "app/app_opts.h"
+#include "app/keys.h"
+#include "app/watch.h"
+#include "app/window.h"
+#include "app/worker.h"
+#include "core/debugger.h"
+#include "core/scene.h"
+#include "draw/view.h"
+
+struct rs_app {
+    app_opts o;
+    rs_scene scene;
+    rs_debugger dbg;
+    rs_view view;
+    rs_window win;
+    rs_redraw redraw; /* what the last frame was drawn from: the next draws only what changed */
+    int dirty;     /* something changed since the last frame */
+    int quit;
+    int frames;
+    int was_running;
+    Uint64 last;   /* performance counter at the last tick */
+    rs_pointer ptr; /* clicks and drags in progress */
+    char note[640];  /* the status bar's run-state text */
+    char error[512]; /* why the last action failed, until the next one */
+    char said[160];  /* what the last breakpoint action did, until the next action */
+    char told[640];  /* what the last export wrote, or why not, until the next action */
+    long long mark;  /* position marked for a range export (Ctrl+M), −1 if none */
+    rs_watch watch;  /* the scene file's folder: a save reloads the scene */
+    char reload_error[640]; /* why the file as saved is not shown, until a save fixes it */
+    long generation;        /* scene reloads so far: what the accuracy views were made of */
+    rs_accuracy_view acc;   /* the error map (Shift+H) and the side-by-side numbers (C) */
+    int hand_to;            /* Shift+P: the precision the window goes on in; −1 while it stays */
+    const char *actions_left; /* the --actions after the one that handed the window over */
+    rs_worker job;   /* the full-speed render under way, if job.active */
+    rs_image frame;  /* the last one finished: dbg.frame while its reading is shown */
+};
+
+/* Milliseconds since performance counter t0. */
+static inline double rs_app_ms_since(Uint64 t0)
+{
+    return 1e3 * (double)(SDL_GetPerformanceCounter() - t0) / (double)SDL_GetPerformanceFrequency();
+}
+
+/* ---- the loop (app.c) ---------------------------------------------------------- */
+
+/* Draws what changed and presents it; with shot, also writes it as a PNG. */
+rs_status rs_app_draw(rs_app *a, const char *shot, rs_error *e);
+
+/* The benchmark, one screenshot, or the interactive loop, as asked. */
+int rs_app_run(rs_app *a);
+
+/* ---- opening and closing (app_open.c) ------------------------------------------ */
+
+/* Applies the --actions list; 0, or 2 after printing the word at fault. */
+int rs_app_apply_list(rs_app *a, const char *list);
+
+/* Frees what the app holds but the window and SDL. */
+void rs_app_release(rs_app *a);
+
+/* ---- what the window applies itself (app_view.c, app_export.c, app_note.c) ------ */
+
+void rs_app_apply_view(rs_app *a, const rs_action *act);        /* an action that changes only what is shown */
+rs_status rs_app_apply_export(rs_app *a, const rs_action *act); /* Ctrl+M, Ctrl+S, Ctrl+Shift+S */
+void rs_app_update_note(rs_app *a);                             /* the status bar's text, from the state */
+
+/* ---- full-speed renders (app_job.c) -------------------------------------------- */
+
+int rs_app_needs_job(const rs_app *a, const rs_action *act);        /* 1 if act waits for a render */
+rs_status rs_app_debugger_apply(rs_app *a, const rs_action *act);   /* act, a full run as the jump it is */
+rs_status rs_app_start_job(rs_app *a, const rs_action *act, int here); /* the render act needs */
+rs_status rs_app_collect_job(rs_app *a);                            /* a finished render, then its move */
+void rs_app_stop_job(rs_app *a);                                    /* a key stops the render */
+
+/* ---- the place shown, across a reload or a hand-over (app_reload.c) ------------- */
+
+/* The pixel and the sub-step within it of a debugger, so that a reloaded
+ * scene opens where the old one was. */
+typedef struct app_place {
+    int x, y;         /* pixel of the last sub-step executed; x < 0 at position 0 */
+    long long within; /* sub-steps of that pixel executed */
+} app_place;
+
+app_place rs_app_place_of(const rs_stepper *st);
+void rs_app_go_to_place(rs_stepper *st, app_place p);
+void rs_app_reload(rs_app *a); /* the scene file again, after a save */
+
+/* ---- the benchmark (app_bench.c) and another precision (app_prec.c) ------------- */
+
+void rs_app_bench(rs_app *a);                                     /* --bench N */
+rs_status rs_app_apply_precision(rs_app *a, const rs_action *act); /* Shift+P */
+int rs_app_pass_on(rs_app *a); /* after Shift+P: the builds in turn, until one closes the window */
+
+#endif

@@ -1,0 +1,83 @@
+/*
+ * app_job.c — app: the window's full-speed renders: a move that needs the
+ * whole frame (to the end, a slip toggled, F5 with nothing to stop it) is
+ * started on the render worker's thread, collected when done and then made;
+ * a key stops it.
+ *
+ * Layer: app. Depends on app_internal.h, worker.h, core/debugger.h,
+ * draw/i18n.h (rs_tr).
+ */
+#include "app/app_internal.h"
+#include "draw/i18n.h"
+
+/* F5 on a long frame with no breakpoint armed: nothing can stop the run
+ * before the end, so it is the frame's render, and the end at once. */
+static int full_run(const rs_app *a, const rs_action *act)
+{
+    return act->kind == RS_ACT_CONTINUE && !rs_debugger_armed(&a->dbg) && rs_worker_long(&a->dbg);
+}
+
+/* 1 if act must wait for a render of the whole frame. */
+int rs_app_needs_job(const rs_app *a, const rs_action *act)
+{
+    return rs_worker_wants(&a->dbg, act) || (full_run(a, act) && !a->dbg.frame);
+}
+
+/* Applies a debugger action, a full run as the jump to the end it is. */
+rs_status rs_app_debugger_apply(rs_app *a, const rs_action *act)
+{
+    if (full_run(a, act) && a->dbg.frame) {
+        const rs_action end = {.kind = RS_ACT_RUN_TO_END, .x = -1, .y = -1, .index = -1};
+        const rs_status st = rs_debugger_apply(&a->dbg, &end);
+        a->dbg.stop = RS_STOP_FRAME_END;
+        return st;
+    }
+    return rs_debugger_apply(&a->dbg, act);
+}
+
+/* Puts a failed job's error where a failed action's goes. */
+static void job_failed(rs_app *a, const rs_error *e)
+{
+    a->dbg.error = *e;
+    rs_error_text(e, rs_tr, a->error, sizeof a->error);
+}
+
+/* Takes a finished job's frame (and a toggle's new reading), then makes the
+ * move it was started for. */
+rs_status rs_app_collect_job(rs_app *a)
+{
+    const rs_action act = a->job.act;
+    const int rebuild = a->job.rebuild;
+    rs_error e;
+    a->dirty = 1;
+    rs_redraw_reset(&a->redraw); /* perhaps a new stepper, where the old one was */
+    rs_status st = rs_worker_collect(&a->job, &a->dbg, &a->frame, &e);
+    if (st != RS_OK)
+        job_failed(a, &e);
+    else if (!rebuild && (st = rs_app_debugger_apply(a, &act)) != RS_OK)
+        rs_error_text(&a->dbg.error, rs_tr, a->error, sizeof a->error);
+    return st;
+}
+
+/* Starts the job act needs: on its own thread if `here` is 0 and the frame
+ * is long, else done before returning. */
+rs_status rs_app_start_job(rs_app *a, const rs_action *act, int here)
+{
+    rs_error e;
+    a->view.eq_scroll = 0; /* the equations follow the loop again */
+    rs_status st = rs_worker_start(&a->job, &a->dbg, act, 0, here, &e);
+    if (st != RS_OK)
+        job_failed(a, &e);
+    else if (!a->job.threaded)
+        st = rs_app_collect_job(a);
+    return st;
+}
+
+/* A key or a click while a render runs stops it, as it stops a full-speed
+ * run, and does nothing else. */
+void rs_app_stop_job(rs_app *a)
+{
+    rs_worker_cancel(&a->job);
+    a->dbg.stop = RS_STOP_PAUSED;
+    a->dirty = 1;
+}

@@ -1,0 +1,120 @@
+/*
+ * app_note.c — app: the status bar's note: what the debugger is doing, the
+ * breakpoints armed and the mark, in the view's language; or why the last
+ * action failed, what it did or wrote.
+ *
+ * Layer: app. Depends on app_internal.h, core/debugger.h, draw/layout.h
+ * (RS_TR).
+ */
+#include <stdarg.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "app/app_internal.h"
+#include "draw/layout.h"
+
+/* Appends one item to the list in b (n bytes, *at used): the heading before
+ * the first item, a comma before the others. Output that does not fit is cut. */
+static void item(const rs_view *v, char *b, size_t n, size_t *at, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 5, 6)))
+#endif
+    ;
+static void item(const rs_view *v, char *b, size_t n, size_t *at, const char *fmt, ...)
+{
+    int w = snprintf(b + *at, n - *at, "%s", *at ? ", " : RS_TR(v, " · break: "));
+    if (w > 0 && (size_t)w < n - *at)
+        *at += (size_t)w;
+    va_list ap;
+    va_start(ap, fmt);
+    w = vsnprintf(b + *at, n - *at, fmt, ap);
+    va_end(ap);
+    if (w > 0 && (size_t)w < n - *at)
+        *at += (size_t)w;
+}
+
+/* Appends the armed breakpoints to the note: " · break: (3, 9), hit 1, edge". */
+static void breaks_note(const rs_app *a, char *b, size_t n)
+{
+    const rs_debugger *d = &a->dbg;
+    const rs_view *v = &a->view;
+    size_t at = 0;
+    for (int i = 0; i < d->npixel && i < 4; i++)
+        item(v, b, n, &at, "(%d, %d)", d->pixel[i].x, d->pixel[i].y);
+    if (d->npixel > 4)
+        item(v, b, n, &at, "+%d", d->npixel - 4);
+    for (int k = 0; k < RS_DBG_HIT_BREAKS; k++)
+        if (d->hit_mask >> k & 1u)
+            item(v, b, n, &at, RS_TR(v, "hit %d"), k);
+    if (d->on_edge)
+        item(v, b, n, &at, "%s", RS_TR(v, "edge"));
+    if (d->on_neg_root)
+        item(v, b, n, &at, "s < 0");
+    if (d->on_nan)
+        item(v, b, n, &at, "NaN");
+}
+
+/* What the debugger is doing, in the view's language, for the status bar. */
+void rs_app_update_note(rs_app *a)
+{
+    const rs_debugger *d = &a->dbg;
+    const rs_view *v = &a->view;
+    char *b = a->note;
+    const size_t n = sizeof a->note;
+    int k = d->stop_object;
+    if (a->reload_error[0]) {
+        snprintf(b, n, "%s", a->reload_error);
+    } else if (a->error[0]) {
+        snprintf(b, n, "%s", a->error);
+    } else if (a->said[0]) {
+        snprintf(b, n, "%s", a->said);
+    } else if (a->told[0]) {
+        snprintf(b, n, "%s", a->told);
+    } else if (v->confirm_quit) {
+        snprintf(b, n, "%s", RS_TR(v, "quit? Esc again quits, any other key stays"));
+    } else if (a->job.active) {
+        snprintf(b, n, RS_TR(v, "rendering the frame at full speed: %d%% (any key stops)"),
+                 (int)(100LL * rs_worker_rows_done(&a->job) / (a->job.rows > 0 ? a->job.rows : 1)));
+    } else if (d->running && !d->animate) {
+        snprintf(b, n, "%s", RS_TR(v, "running at full speed: any key stops"));
+    } else if (d->running) {
+        snprintf(b, n, RS_TR(v, "animating, %g sub-steps/s (+ and - change it)"),
+                 d->speed);
+    } else {
+        switch (d->stop) {
+        case RS_STOP_PAUSED: snprintf(b, n, "%s", RS_TR(v, "paused")); break;
+        case RS_STOP_FRAME_END:
+            snprintf(b, n, "%s", RS_TR(v, "frame complete"));
+            break;
+        case RS_STOP_PIXEL:
+            snprintf(b, n, RS_TR(v, "breakpoint: pixel (%d, %d)"),
+                     d->st.x, d->st.y);
+            break;
+        case RS_STOP_HIT:
+            snprintf(b, n, RS_TR(v, "breakpoint: object %d hit"),
+                     k);
+            break;
+        case RS_STOP_EDGE:
+            snprintf(b, n, "%s", RS_TR(v, "breakpoint: silhouette edge"));
+            break;
+        case RS_STOP_NEG_ROOT:
+            snprintf(b, n,
+                     RS_TR(v, "breakpoint: object %d has a root s < 0 (behind the observer)"),
+                     k);
+            break;
+        case RS_STOP_NAN: snprintf(b, n, "%s", RS_TR(v, "breakpoint: NaN")); break;
+        default:
+            snprintf(b, n, RS_TR(v, "%g sub-steps/s"),
+                     d->speed);
+            break;
+        }
+    }
+    breaks_note(a, b + strlen(b), n - strlen(b));
+    if (a->mark >= 0 && strlen(b) + 40 < n) {
+        rs_stepper *st = &a->dbg.st;
+        const long long p = rs_stepper_pixel_at(st, a->mark > 0 ? a->mark - 1 : 0);
+        snprintf(b + strlen(b), n - strlen(b), RS_TR(v, " · mark: (%lld, %lld)"),
+                 p % st->cam.d.Tx, p / st->cam.d.Tx);
+    }
+    a->view.note = a->note;
+}

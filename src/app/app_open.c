@@ -1,0 +1,205 @@
+/*
+ * app_open.c — app: opening and closing the debugger window: the command
+ * line, the scene and its warnings, the debugger, SDL and the window at a
+ * size that fits the screen, the --actions list; and the loop's accessors
+ * for tests and other hosts.
+ *
+ * Layer: app (SDL2 + cairo). Depends on app_internal.h, app_opts.h, keys.h,
+ * watch.h, window.h, core/debugger.h, core/scene.h, draw/i18n.h.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "app/app_internal.h"
+#include "draw/i18n.h"
+
+#define DEFAULT_W 1280
+#define DEFAULT_H 720
+
+static const char NO_DISPLAY[] =
+    N_("raystep: no display; try: xvfb-run -a build/raystep SCENE, or the CLI: "
+       "raystep render SCENE -o out.png / raystep trace SCENE --pixel X,Y\n");
+
+/* 1 if SDL can be expected to find a display: a driver was named, or an X11
+ * or Wayland session is there. Elsewhere (macOS, Windows) SDL decides. */
+static int display_expected(void)
+{
+#if defined(__unix__) && !defined(__APPLE__)
+    return getenv("SDL_VIDEODRIVER") || getenv("DISPLAY") || getenv("WAYLAND_DISPLAY");
+#else
+    return 1;
+#endif
+}
+
+/* The window's title: "raystep — lecture.scene". */
+static void title_of(const char *path, char *buf, size_t n)
+{
+    const char *base = strrchr(path, '/');
+    snprintf(buf, n, "raystep \u2014 %s", base ? base + 1 : path);
+}
+
+/* Applies the --actions list, word by word. Returns 0, or 2 after printing
+ * the word that is not an action. */
+int rs_app_apply_list(rs_app *a, const char *list)
+{
+    for (const char *p = list; p && *p;) {
+        const char *end = strchr(p, ',');
+        size_t len = end ? (size_t)(end - p) : strlen(p);
+        while (len && *p == ' ')
+            p++, len--;
+        while (len && p[len - 1] == ' ')
+            len--;
+        rs_action act;
+        rs_error e;
+        if (len) {
+            if (rs_keys_parse_word(p, len, &act, &e) != RS_OK) {
+                char m[sizeof e.msg * 2];
+                rs_error_text(&e, rs_tr, m, sizeof m);
+                fprintf(stderr, _("raystep: --actions: %s\n"), m);
+                return 2;
+            }
+            if (rs_app_apply(a, &act) != RS_OK && act.kind != RS_ACT_QUIT) {
+                fprintf(stderr, _("raystep: --actions: %.*s: %s\n"), (int)len, p, a->error);
+                return 2;
+            }
+            if (a->hand_to >= 0) { /* the rest is applied in the next precision */
+                a->actions_left = end ? end + 1 : NULL;
+                return 0;
+            }
+        }
+        p = end ? end + 1 : NULL;
+    }
+    return 0;
+}
+
+int rs_app_open(rs_app **out, int argc, char **argv)
+{
+    *out = NULL;
+    rs_app *a = calloc(1, sizeof *a);
+    if (!a) {
+        fputs(_("raystep: out of memory\n"), stderr);
+        return 1;
+    }
+    a->watch.fd = -1;
+    a->hand_to = -1;
+    rs_accuracy_view_init(&a->acc);
+    int status = rs_app_parse_opts(&a->o, argc, argv);
+    if (status) {
+        free(a);
+        return status;
+    }
+    rs_error e;
+    char line[1024];
+    if (rs_scene_load(&a->scene, a->o.scene, &e) != RS_OK) {
+        rs_error_format_tr(&e, rs_tr, line, sizeof line);
+        fprintf(stderr, "%s\n", line);
+        free(a);
+        return 2;
+    }
+    for (int i = 0; i < a->scene.nwarnings && i < RS_SCENE_WARNINGS; i++) {
+        const rs_error *w = &a->scene.warnings[i].e;
+        rs_error_text(w, rs_tr, line, sizeof line);
+        fprintf(stderr, "%s:%d:%d: %s %s\n", a->scene.file, w->line, w->col, _("warning:"), line);
+    }
+    const rs_status dst = rs_debugger_init(&a->dbg, &a->scene, a->o.reading, a->o.formula, &e);
+    if (dst != RS_OK) {
+        rs_error_format_tr(&e, rs_tr, line, sizeof line);
+        fprintf(stderr, "%s\n", line);
+        rs_scene_free(&a->scene);
+        free(a);
+        return dst == RS_ERR_NOMEM ? 1 : 2; /* memory, as render says it; else the scene's camera */
+    }
+    /* a desktop tool, not a game: keep the compositor and the screensaver */
+    SDL_SetHint(SDL_HINT_VIDEO_X11_NET_WM_BYPASS_COMPOSITOR, "0");
+    SDL_SetHint(SDL_HINT_VIDEO_ALLOW_SCREENSAVER, "1");
+    if (!display_expected() || SDL_Init(SDL_INIT_VIDEO) != 0) {
+        if (display_expected())
+            fprintf(stderr, _("raystep: SDL: %s\n"), SDL_GetError());
+        fputs(_(NO_DISPLAY), stderr);
+        rs_app_close(a);
+        return 1;
+    }
+    int w = a->o.width ? a->o.width : DEFAULT_W, h = a->o.height ? a->o.height : DEFAULT_H;
+    SDL_Rect usable;
+    if (!a->o.width && SDL_GetDisplayUsableBounds(0, &usable) == 0 && usable.w > 0 &&
+        (usable.w < w || usable.h < h)) {
+        w = usable.w * 9 / 10;
+        h = usable.h * 9 / 10;
+    }
+    char title[300];
+    title_of(a->o.scene, title, sizeof title);
+    if (rs_window_open(&a->win, title, w, h, &e) != RS_OK) {
+        rs_app_report(&e);
+        fputs(_(NO_DISPLAY), stderr);
+        rs_app_close(a);
+        return 1;
+    }
+    rs_view_init(&a->view);
+    a->ptr.panel = -1;
+    a->mark = -1;
+    a->view.st = &a->dbg.st;
+    a->view.dbg = &a->dbg;
+    if (a->o.theme >= 0)
+        a->view.theme = (rs_theme_id)a->o.theme;
+    /* --lang, else the environment (or the program's --lang, rs_lang_set) */
+    a->view.lang = a->o.lang >= 0 ? a->o.lang : rs_lang_current();
+    rs_lang_set(a->view.lang);
+    a->dirty = 1;
+    if (!a->o.screenshot && !a->o.bench)
+        rs_watch_open(&a->watch, a->o.scene); /* without it, no live reload, but a window */
+    if ((status = rs_app_apply_list(a, a->o.actions)) != 0) {
+        rs_app_close(a);
+        return status;
+    }
+    *out = a;
+    return 0;
+}
+
+/* Stops a render under way and frees what the app holds but the window
+ * and SDL. */
+void rs_app_release(rs_app *a)
+{
+    rs_worker_cancel(&a->job);
+    rs_image_free(&a->frame);
+    rs_watch_close(&a->watch);
+    rs_accuracy_view_free(&a->acc);
+    rs_debugger_free(&a->dbg);
+    rs_scene_free(&a->scene);
+    free(a);
+}
+
+void rs_app_close(rs_app *a)
+{
+    if (!a)
+        return;
+    if (a->win.win)
+        rs_window_close(&a->win);
+    if (SDL_WasInit(SDL_INIT_VIDEO))
+        SDL_Quit();
+    rs_app_release(a);
+}
+
+struct rs_debugger *rs_app_debugger(rs_app *a) { return &a->dbg; }
+struct rs_view *rs_app_view(rs_app *a) { return &a->view; }
+int rs_app_frames(const rs_app *a) { return a->frames; }
+int rs_app_rendering(const rs_app *a) { return a->job.active; }
+
+long rs_app_frame_pixel(const rs_app *a, double x, double y)
+{
+    if (!a->win.surface)
+        return -1;
+    int lw, lh;
+    double scale;
+    rs_window_size(&a->win, &lw, &lh, &scale);
+    const int px = (int)floor(x * scale), py = (int)floor(y * scale);
+    if (px < 0 || py < 0 || px >= a->win.px_w || py >= a->win.px_h)
+        return -1;
+    cairo_surface_flush(a->win.surface);
+    const unsigned char *row = cairo_image_surface_get_data(a->win.surface) +
+                               (size_t)py * (size_t)cairo_image_surface_get_stride(a->win.surface);
+    uint32_t v;
+    memcpy(&v, row + (size_t)px * 4, 4);
+    return (long)(v & 0xFFFFFFu);
+}

@@ -1,0 +1,193 @@
+/*
+ * app_prec.c — app: the window handed to another precision's build (Shift+P):
+ * the loop of one build ends, and the next goes on with the same window, at
+ * the same step, with the same breakpoints and view.
+ *
+ * Layer: app (SDL2). Depends on app_internal.h, window.h, watch.h,
+ * core/accuracy.h (rs_prec_builds), core/debugger.h, core/scene.h,
+ * draw/layout.h (RS_TR, the messages).
+ */
+#include <stdio.h>
+#include <stdlib.h>
+
+#include "app/app_internal.h"
+#include "draw/layout.h"
+
+/* Shift+P: the window goes on in the next precision's build, or the one
+ * named (precision:quad): the loop ends here, and rs_app_main hands the
+ * window over (rs_app_pass_on). */
+rs_status rs_app_apply_precision(rs_app *a, const rs_action *act)
+{
+    if (!rs_prec_builds) {
+        snprintf(a->error, sizeof a->error, "%s", RS_TR(&a->view, "this program holds one precision only"));
+        return RS_ERR_USAGE;
+    }
+    const int here = rs_prec_current();
+    const int to = act->index >= 0 && act->index < RS_PREC_COUNT ? act->index : (here + 1) % RS_PREC_COUNT;
+    if (to != here) {
+        a->hand_to = to;
+        a->quit = 1;
+    }
+    return RS_OK;
+}
+
+/* What the window carries from one precision's build to another (Shift+P):
+ * all but the scene, the debugger and the accuracy views, which hold `real`
+ * and are built again from the file. Nothing here holds `real` (app_opts,
+ * rs_window and rs_view do not), so the record is laid out alike in the four
+ * builds, compiled from this one source, and the next reads what this one
+ * wrote. */
+typedef struct carry {
+    app_opts o;    /* the command line, with the reading and formula now in force */
+    rs_window win; /* the open window */
+    rs_view view;  /* every view setting */
+    app_place at;  /* the pixel and sub-step shown */
+    int animate;
+    double speed;
+    int npixel;
+    int pixel[RS_DBG_PIXEL_BREAKS][2];
+    unsigned long long hit_mask;
+    int on_edge, on_neg_root, on_nan;
+    long long mark;
+    int frames;
+    int from;            /* the precision it comes from */
+    int bounced;         /* 1: the build it went to could not take it, and why: */
+    char refused[640];
+} carry;
+
+/* Fills c from a and frees a, all but the window. */
+static void hand_over(rs_app *a, carry *c)
+{
+    const rs_debugger *d = &a->dbg;
+    c->o = a->o;
+    c->o.reading = d->reading;
+    c->o.formula = d->formula;
+    c->o.actions = a->actions_left;
+    c->win = a->win;
+    c->view = a->view;
+    c->at = rs_app_place_of(&d->st);
+    c->animate = d->animate;
+    c->speed = d->speed;
+    c->npixel = d->npixel;
+    for (int i = 0; i < d->npixel && i < RS_DBG_PIXEL_BREAKS; i++) {
+        c->pixel[i][0] = d->pixel[i].x;
+        c->pixel[i][1] = d->pixel[i].y;
+    }
+    c->hit_mask = d->hit_mask;
+    c->on_edge = d->on_edge;
+    c->on_neg_root = d->on_neg_root;
+    c->on_nan = d->on_nan;
+    c->mark = a->mark;
+    c->frames = a->frames;
+    c->from = rs_prec_current();
+    rs_app_release(a);
+}
+
+/* The app of this build around the window c carries: the scene loaded again
+ * and the debugger at the same place, with the same breakpoints. NULL, with
+ * the reason in c->refused, if the scene no longer loads. */
+static rs_app *take_over(carry *c)
+{
+    rs_app *a = calloc(1, sizeof *a);
+    rs_error e;
+    if (!a) {
+        snprintf(c->refused, sizeof c->refused, "%s", _("out of memory"));
+        return NULL;
+    }
+    a->watch.fd = -1;
+    a->hand_to = -1;
+    rs_accuracy_view_init(&a->acc);
+    a->o = c->o;
+    if (rs_scene_load(&a->scene, a->o.scene, &e) != RS_OK) {
+        rs_error_format_tr(&e, rs_tr, c->refused, sizeof c->refused);
+        free(a);
+        return NULL;
+    }
+    if (rs_debugger_init(&a->dbg, &a->scene, a->o.reading, a->o.formula, &e) != RS_OK) {
+        rs_error_format_tr(&e, rs_tr, c->refused, sizeof c->refused);
+        rs_scene_free(&a->scene);
+        free(a);
+        return NULL;
+    }
+    rs_debugger *d = &a->dbg;
+    d->animate = c->animate;
+    d->speed = c->speed;
+    d->npixel = c->npixel;
+    for (int i = 0; i < c->npixel && i < RS_DBG_PIXEL_BREAKS; i++) {
+        d->pixel[i].x = c->pixel[i][0];
+        d->pixel[i].y = c->pixel[i][1];
+    }
+    d->hit_mask = c->hit_mask;
+    d->on_edge = c->on_edge;
+    d->on_neg_root = c->on_neg_root;
+    d->on_nan = c->on_nan;
+    rs_app_go_to_place(&d->st, c->at);
+    a->win = c->win;
+    a->view = c->view;
+    a->view.st = &d->st;
+    a->view.dbg = d;
+    a->mark = c->mark <= d->st.total ? c->mark : -1;
+    a->frames = c->frames;
+    a->ptr.panel = -1;
+    a->dirty = 1;
+    if (!a->o.screenshot && !a->o.bench)
+        rs_watch_open(&a->watch, a->o.scene);
+    return a;
+}
+
+int rs_app_resume(void *cv, int *to, const struct rs_prec_build *const *all)
+{
+    carry *c = cv;
+    rs_prec_builds = all;
+    rs_i18n_init();
+    rs_lang_set(c->view.lang);
+    *to = -1;
+    rs_app *a = take_over(c);
+    if (!a && !c->bounced) {
+        /* back to the build it came from, whose status bar says why */
+        c->bounced = 1;
+        *to = c->from;
+        c->from = rs_prec_current();
+        return 0;
+    }
+    if (!a) { /* the scene loads in neither */
+        fprintf(stderr, "raystep: %s\n", c->refused);
+        rs_window_close(&c->win);
+        SDL_Quit();
+        return 2;
+    }
+    if (c->bounced)
+        snprintf(a->error, sizeof a->error, "%.*s", (int)sizeof a->error - 1, c->refused);
+    c->bounced = 0;
+    int status = rs_app_apply_list(a, a->o.actions);
+    if (status == 0)
+        status = rs_app_run(a);
+    if (a->hand_to >= 0 && status == 0) {
+        *to = a->hand_to;
+        hand_over(a, c);
+    } else {
+        rs_app_close(a);
+    }
+    return status;
+}
+
+/* Shift+P: each build in turn goes on with the window until one closes it.
+ * Takes a, whose loop has ended with a->hand_to set; returns the exit
+ * status of the last build. */
+int rs_app_pass_on(rs_app *a)
+{
+    carry *c = calloc(1, sizeof *c);
+    if (!c) {
+        fputs(_("raystep: out of memory\n"), stderr);
+        rs_app_close(a);
+        return 1;
+    }
+    int status = 0;
+    int to = a->hand_to;
+    hand_over(a, c);
+    const rs_prec_build *const *all = rs_prec_builds;
+    while (to >= 0)
+        status = all[to]->window(c, &to, all);
+    free(c);
+    return status;
+}

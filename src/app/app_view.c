@@ -1,0 +1,119 @@
+/*
+ * app_view.c — app: the actions that change only what is shown: the
+ * picture's zoom and pan, the schematic's orbit, zoom and preset views, the
+ * font size, fullscreen, theme, help, a maximised panel, the equations'
+ * scrolling, the error views, the language, and Esc backing out.
+ *
+ * Layer: app (SDL2). Depends on app_internal.h, window.h, draw/layout.h,
+ * draw/view.h.
+ */
+#include <math.h>
+
+#include "app/app_internal.h"
+#include "draw/layout.h"
+
+/* Panel `panel`'s rectangle in the window as it is now. */
+static rs_rect panel_of(rs_app *a, int panel)
+{
+    int lw, lh;
+    double scale;
+    rs_window_size(&a->win, &lw, &lh, &scale);
+    return rs_layout_view_panel(&a->view, lw, lh, panel);
+}
+
+static double clamp(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
+
+/* Applies an action that only changes what is shown. */
+void rs_app_apply_view(rs_app *a, const rs_action *act)
+{
+    rs_view *v = &a->view;
+    const rs_stepper *st = &a->dbg.st;
+    rs_rect img = panel_of(a, RS_PANEL_IMAGE);
+    switch (act->kind) {
+    case RS_ACT_IMAGE_ZOOM: {
+        double mx = act->mx >= 0 ? act->mx : img.x + img.w / 2;
+        double my = act->my >= 0 ? act->my : img.y + img.h / 2;
+        if (act->factor > 0)
+            rs_view_zoom_at(v, img, mx, my, act->factor);
+        break;
+    }
+    case RS_ACT_IMAGE_PAN: {
+        rs_rect pic;
+        double cell;
+        if (!rs_image_place(v, img, &pic, &cell) || cell <= 0)
+            break;
+        if (v->pan_x < 0 || v->pan_y < 0) {
+            v->pan_x = st->cam.d.Tx / 2.0;
+            v->pan_y = st->cam.d.Ty / 2.0;
+        }
+        v->pan_x = clamp(v->pan_x - act->dx / cell, 0, st->cam.d.Tx);
+        v->pan_y = clamp(v->pan_y - act->dy / cell, 0, st->cam.d.Ty);
+        break;
+    }
+    case RS_ACT_IMAGE_FIT:
+        v->zoom = 1;
+        v->pan_x = v->pan_y = -1;
+        break;
+    case RS_ACT_ORBIT:
+        v->yaw = fmod(v->yaw + act->dx, 2 * RS_DRAW_PI);
+        v->pitch = clamp(v->pitch + act->dy, -(RS_DRAW_PI / 2 - 0.01), RS_DRAW_PI / 2 - 0.01);
+        break;
+    case RS_ACT_SCHEMATIC_ZOOM:
+        if (act->factor > 0)
+            v->distance = clamp(v->distance * act->factor, 0.25, 16);
+        break;
+    case RS_ACT_VIEW_RESET:
+        rs_view_preset(v, RS_PRESET_BEHIND);
+        v->zoom = 1;
+        v->pan_x = v->pan_y = -1;
+        break;
+    case RS_ACT_VIEW_PRESET:
+        rs_view_preset(v, act->index >= 0 ? act->index : ((int)v->preset + 1) % RS_PRESET_COUNT);
+        break;
+    case RS_ACT_FONT_LARGER: rs_view_font_step(v, +1); break;
+    case RS_ACT_FONT_SMALLER: rs_view_font_step(v, -1); break;
+    case RS_ACT_FONT_RESET: rs_view_font_step(v, 0); break;
+    case RS_ACT_FULLSCREEN: rs_window_fullscreen(&a->win, !a->win.fullscreen); break;
+    case RS_ACT_THEME: v->theme = (rs_theme_id)((v->theme + 1) % RS_THEME_COUNT); break;
+    case RS_ACT_HELP: v->show_help = !v->show_help; break;
+    case RS_ACT_MAXIMIZE: {
+        int p = act->index;
+        if (p < 0 && v->maximized < 0) {
+            int lw, lh;
+            double scale;
+            rs_window_size(&a->win, &lw, &lh, &scale);
+            p = v->hover ? rs_layout_view_hit(v, lw, lh, v->mouse_x, v->mouse_y) : -1;
+            if (p < 0 || p >= RS_PANEL_STATUS)
+                p = RS_PANEL_SCHEMATIC; /* the panel a projector most needs large */
+        }
+        v->maximized = p < 0 || p >= RS_PANEL_STATUS || p == v->maximized ? -1 : p;
+        break;
+    }
+    case RS_ACT_EQ_SCROLL:
+        v->eq_scroll = clamp(v->eq_scroll + act->dy, -RS_EQ_MAX_LINES, RS_EQ_MAX_LINES);
+        break;
+    case RS_ACT_EQ_EXPAND: v->eq_expand = !v->eq_expand; break;
+    case RS_ACT_ERROR_VIEW: v->error_view = !v->error_view; break;
+    case RS_ACT_EQ_COMPARE: v->eq_compare = !v->eq_compare; break;
+    case RS_ACT_BOXES: v->show_boxes = !v->show_boxes; break;
+    case RS_ACT_LANGUAGE:
+        v->lang = (v->lang + 1) % rs_lang_count();
+        rs_lang_set(v->lang); /* messages formatted outside the panels follow */
+        break;
+    case RS_ACT_QUIT:
+        /* Esc backs out of the overlay, fullscreen and a maximised panel
+         * before it closes, and asks first when there is a scan to lose */
+        if (act->index == 1 && v->show_help)
+            v->show_help = 0;
+        else if (act->index == 1 && a->win.fullscreen)
+            rs_window_fullscreen(&a->win, 0);
+        else if (act->index == 1 && v->maximized >= 0)
+            v->maximized = -1;
+        else if (act->index == 1 && st->pos > 0 && !v->confirm_quit)
+            v->confirm_quit = 1;
+        else
+            a->quit = 1;
+        break;
+    default: break;
+    }
+}
