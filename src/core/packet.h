@@ -117,6 +117,7 @@ typedef struct rs_packet_frame {
     /* lights */
     real *lpx, *lpy, *lpz, *lr, *lg, *lb;
     real ambient;
+    real po_scale;             /* max(|Po.x|, |Po.y|, |Po.z|): rs_surface_at's scale of P */
     real bgr, bgg, bgb;        /* the linear background */
     uint32_t background;       /* flat: the background as written, packed */
     uint32_t lit_background;   /* Lambert: the linear background, packed */
@@ -167,9 +168,10 @@ void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real 
 void rs_packet_flat(const rs_packet_frame *F, const rs_packet *p, const int *best, const real *bs,
                     uint32_t *out);
 
-/* Lambert's shading of the lanes below n, as the effects tracer with
- * `lambert` (and `shadows` if F->shadows) computes it: linear light into
- * r, g, b; the shadow rays cast are added to *shadow_rays. */
+/* Lambert's shading of the lanes below n of p (its origins are Po), as the
+ * effects tracer with `lambert` (and `shadows` if F->shadows) computes it:
+ * linear light into r, g, b; the shadow rays cast are added to
+ * *shadow_rays. */
 void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *p, int n, const int *best,
                        const real *bs, real *r, real *g, real *b, unsigned long long *shadow_rays);
 

@@ -177,7 +177,8 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
 {
     hits h;
     hits_at(F, p, best, bs, 1, &h);
-    const real ambient = F->ambient;
+    /* rs_surface_at's scale takes the larger of max3(P) and max3(X); P is Po */
+    const real ambient = F->ambient, sa = F->po_scale;
     real Nx[W], Ny[W], Nz[W], ar[W], ag[W], ab[W], kd[W], off[W];
     int hit[W];
     fetch_square(F->alr, &h, ar);
@@ -191,7 +192,7 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
         Nx[l] = inside ? -h.nx[l] : h.nx[l];
         Ny[l] = inside ? -h.ny[l] : h.ny[l];
         Nz[l] = inside ? -h.nz[l] : h.nz[l];
-        const real sa = max3(p->px[l], p->py[l], p->pz[l]), sb = max3(h.x[l], h.y[l], h.z[l]);
+        const real sb = max3(h.x[l], h.y[l], h.z[l]);
         const real scale = sa > sb ? sa : sb;
         /* rs_ray_origin's offset, 16 ulps of the scale */
         off[l] = 16 * RS_REAL_EPS * (scale > (real)1 / 32 ? scale : (real)1 / 32);
