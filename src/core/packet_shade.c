@@ -249,15 +249,14 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
 
 /* The 8-bit sRGB value of each lane, as shade.c's channel() gives it:
  * ⌊255·enc(v) + ½⌋, enc(v) = 12.92·v up to 0.0031308 and 1.055·v^(1/2.4) −
- * 0.055 above. The linear part is computed as channel() computes it. For
- * the power, pow itself is out of the vector units' reach, so each lane
- * forms y ≈ 255·enc(v) + ½ in single precision, v = 2^e·m with
+ * 0.055 above. pow is out of the vector units' reach, so each lane forms
+ * y ≈ 255·enc(v) + ½ in single precision, v = 2^e·m with
  * v^(1/2.4) = 2^((e + log2 m)/2.4), log2 and 2^x by polynomials; y is
- * within 3·10⁻⁴ of the true value (tests/core/test_packet.c measures it
- * over every float of (0.0031308, 1), docs/performance.md), so when y lies
- * farther than UNSURE from a whole number, ⌊y⌋ is channel()'s value. A lane
- * nearer than that (about 1 in 250) asks the thresholds of rs_accel, found
- * with pow itself (accel.c). */
+ * within 10⁻⁴ of the true value (7.6·10⁻⁵ at worst over every 7th float of
+ * (0.0031308, 1), tests/core/test_packet.c; docs/performance.md), and the
+ * linear part within 10⁻⁵, so when y lies farther than UNSURE from a whole
+ * number, ⌊y⌋ is channel()'s value. A lane nearer than that (about 1 in
+ * 1 000) asks the thresholds of rs_accel, found with pow itself (accel.c). */
 #define UNSURE 5e-4f
 
 /* y for N values of v in (0.0031308, 1), as float. The polynomials are
@@ -332,10 +331,12 @@ void rs_packet_pack(const rs_accel *A, const real *r, const real *g, const real 
         /* the linear part, 12.92·v, within 10⁻⁵ of channel()'s value in
          * single precision; a v within float's rounding of the bend may sit
          * on the other side of it, and asks the thresholds */
-        const float yi = x <= 0.0031308f ? x * (12.92f * 255) + 0.5f : y[i];
+        const int part = (x > 0) & (x < 1);
+        /* off (0, 1) (NaN, ±∞ too) y is not used: 0 there, so that the
+         * conversion to int always has a value in its range */
+        const float yi = !part ? 0 : x <= 0.0031308f ? x * (12.92f * 255) + 0.5f : y[i];
         const int k = (int)yi;
         const float fr = yi - (float)k;
-        const int part = (x > 0) & (x < 1);
         const int bend = (x > 0.0031308f - 1e-9f) & (x < 0.0031308f + 1e-9f);
         near[i] = part & ((fr < UNSURE) | (fr > 1 - UNSURE) | bend);
         unsure |= (flag)near[i];
