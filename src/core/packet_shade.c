@@ -35,32 +35,23 @@ typedef struct hits {
 /* out[l] = t[j[l]]: an object's number for each lane. When every lane is
  * on the same object (most packets: 32 pixels side by side on the floor,
  * in the sky or inside one sphere) it is one read broadcast, not a read
- * per lane, which the vector units can only do one lane at a time. */
-RS_LANES_INLINE void fetch(const real *restrict t, const int *restrict j, int one,
-                           real *restrict out)
-{
-    if (one) {
-        const real v = t[j[0]];
-        for (int l = 0; l < W; l++)
-            out[l] = v;
-    } else {
-        for (int l = 0; l < W; l++)
-            out[l] = t[j[l]];
+ * per lane, which the vector units can only do one lane at a time. One
+ * body for the reals and for the flags. */
+#define FETCH(name, T)                                                                        \
+    RS_LANES_INLINE void name(const T *restrict t, const int *restrict j, int one,           \
+                              T *restrict out)                                                \
+    {                                                                                         \
+        if (one) {                                                                            \
+            const T v = t[j[0]];                                                              \
+            for (int l = 0; l < W; l++)                                                       \
+                out[l] = v;                                                                   \
+        } else {                                                                              \
+            for (int l = 0; l < W; l++)                                                       \
+                out[l] = t[j[l]];                                                             \
+        }                                                                                     \
     }
-}
-
-RS_LANES_INLINE void fetch_int(const int *restrict t, const int *restrict j, int one,
-                               int *restrict out)
-{
-    if (one) {
-        const int v = t[j[0]];
-        for (int l = 0; l < W; l++)
-            out[l] = v;
-    } else {
-        for (int l = 0; l < W; l++)
-            out[l] = t[j[l]];
-    }
-}
+FETCH(fetch, real)
+FETCH(fetch_int, int)
 
 /* out[l] = t[2j[l] + odd[l]]: the colour of a lane's square, the first or
  * the checker's; on one object, its two colours broadcast and chosen. */

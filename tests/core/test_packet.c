@@ -186,6 +186,17 @@ static real uniform(real lo, real hi)
 }
 
 #if !defined(RS_REAL_LONG) && !defined(RS_REAL_QUAD)
+/* Lane l of p: the ray P + s·L. */
+static void put_ray(rs_packet *p, int l, vec3 P, vec3 L)
+{
+    p->px[l] = P.x;
+    p->py[l] = P.y;
+    p->pz[l] = P.z;
+    p->vx[l] = L.x;
+    p->vy[l] = L.y;
+    p->vz[l] = L.z;
+}
+
 /* 120 spheres (twins among them) and two planes; packets of rays from Po
  * in random directions, and shadow packets from random points to random
  * distances, some starting on a sphere's surface. */
@@ -245,12 +256,7 @@ Test(packet, lanes_answer_as_the_per_ray_engine)
                 P = v3_add(o->u.sphere.center, v3_scale(v3_norm(v3(uniform(-1, 1), uniform(-1, 1), 1)),
                                                          o->u.sphere.radius));
             const vec3 L = v3_norm(v3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)));
-            p.px[l] = P.x;
-            p.py[l] = P.y;
-            p.pz[l] = P.z;
-            p.vx[l] = L.x;
-            p.vy[l] = L.y;
-            p.vz[l] = L.z;
+            put_ray(&p, l, P, L);
             dist[l] = uniform(0, 20);
             on[l] = l % 5 != 4;
         }
@@ -264,12 +270,7 @@ Test(packet, lanes_answer_as_the_per_ray_engine)
                 const vec3 P = v3_add(P0, v3_scale(u, (real)l));
                 const vec3 d = v3_sub(Q, P);
                 const vec3 L = v3_norm(d);
-                p.px[l] = P.x;
-                p.py[l] = P.y;
-                p.pz[l] = P.z;
-                p.vx[l] = L.x;
-                p.vy[l] = L.y;
-                p.vz[l] = L.z;
+                put_ray(&p, l, P, L);
                 dist[l] = v3_len(d);
             }
         }
