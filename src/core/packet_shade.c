@@ -321,13 +321,15 @@ void rs_packet_pack(const rs_accel *A, const real *r, const real *g, const real 
         const float x = xf[i];
         /* the linear part, 12.92·v, within 10⁻⁵ of channel()'s value in
          * single precision; a v within float's rounding of the bend may sit
-         * on the other side of it, and asks the thresholds */
-        const int part = (x > 0) & (x < 1);
-        /* off (0, 1) (NaN, ±∞ too) y is not used: 0 there, so that the
-         * conversion to int always has a value in its range */
-        const float yi = !part ? 0 : x <= 0.0031308f ? x * (12.92f * 255) + 0.5f : y[i];
+         * on the other side of it, and asks the thresholds. Off (0, 1) (NaN
+         * and ±∞ too) y is not used: it is the linear part's of 0 or the
+         * power's of 0.5 there, so that the conversion to int always has a
+         * value in its range. */
+        const float xs = x > 0 ? x : 0;
+        const float yi = x <= 0.0031308f ? xs * (12.92f * 255) + 0.5f : y[i];
         const int k = (int)yi;
         const float fr = yi - (float)k;
+        const int part = (x > 0) & (x < 1);
         const int bend = (x > 0.0031308f - 1e-9f) & (x < 0.0031308f + 1e-9f);
         near[i] = part & ((fr < UNSURE) | (fr > 1 - UNSURE) | bend);
         unsure |= (flag)near[i];
