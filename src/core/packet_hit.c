@@ -168,68 +168,6 @@ RS_LANES_INLINE void box_lanes(const rs_packet_frame *F, int i, const rs_packet 
         in[l] &= t0[l] <= t1[l];
 }
 
-/* Where the lanes' shadow segments P + s·L, s in [0, dist], lie: within ρ
- * of the segment from B, the start P of the first lane on, to E, its end
- * P + dist·L (each segment's points are weighted means of its two ends,
- * each end within ρ of B or E). *rho < 0 if no lane is on. */
-typedef struct capsule {
-    real bx, by, bz, ex, ey, ez, rho;
-} capsule;
-
-/* the largest of m[0 .. W − 1], halving: each step a vector loop, where a
- * running maximum is a chain gcc keeps scalar */
-RS_LANES_INLINE real lanes_max(real *restrict m)
-{
-    for (int h = W / 2; h > 0; h /= 2)
-        for (int l = 0; l < h; l++)
-            m[l] = m[l + h] > m[l] ? m[l + h] : m[l];
-    return m[0];
-}
-
-RS_LANES_INLINE capsule shadow_capsule(const rs_packet *restrict p, const real *restrict dist,
-                                       const int *restrict on)
-{
-    capsule k = {0, 0, 0, 0, 0, 0, -1};
-    int f = 0;
-    while (f < W && !on[f])
-        f++;
-    if (f == W)
-        return k;
-    k.bx = p->px[f], k.by = p->py[f], k.bz = p->pz[f];
-    k.ex = k.bx + dist[f] * p->vx[f], k.ey = k.by + dist[f] * p->vy[f], k.ez = k.bz + dist[f] * p->vz[f];
-    real m[W];
-    for (int l = 0; l < W; l++) {
-        const real ex = p->px[l] + dist[l] * p->vx[l], ey = p->py[l] + dist[l] * p->vy[l],
-                   ez = p->pz[l] + dist[l] * p->vz[l];
-        const real dbx = p->px[l] - k.bx, dby = p->py[l] - k.by, dbz = p->pz[l] - k.bz;
-        const real dex = ex - k.ex, dey = ey - k.ey, dez = ez - k.ez;
-        const real b2 = dbx * dbx + dby * dby + dbz * dbz, e2 = dex * dex + dey * dey + dez * dez;
-        m[l] = on[l] ? (b2 > e2 ? b2 : e2) : 0;
-    }
-    k.rho = r_sqrt(lanes_max(m));
-    return k;
-}
-
-/* 1 if sphere (C, r) certainly meets no segment of the capsule k: its
- * distance from B–E exceeds r + ρ by a margin of 1024ε of the scene's
- * sizes there, far more than the rounding of the lanes' segments (their
- * ends P + dist·L, the means) and of the exact test, whose computed hit
- * needs the line within r + 8ε|f| of C (docs/performance.md). */
-static int capsule_misses(const capsule *k, real cx, real cy, real cz, real r)
-{
-    if (!(k->rho >= 0))
-        return 0;
-    const real ux = k->ex - k->bx, uy = k->ey - k->by, uz = k->ez - k->bz;
-    const real wx = cx - k->bx, wy = cy - k->by, wz = cz - k->bz;
-    const real uu = ux * ux + uy * uy + uz * uz, wu = wx * ux + wy * uy + wz * uz;
-    real t = uu > 0 ? wu / uu : 0;
-    t = t > 0 ? (t < 1 ? t : 1) : 0;
-    const real dx = wx - t * ux, dy = wy - t * uy, dz = wz - t * uz;
-    const real d = r_sqrt(dx * dx + dy * dy + dz * dz);
-    const real size = r_sqrt(uu) + r_sqrt(wx * wx + wy * wy + wz * wz) + r + k->rho;
-    return d > r + k->rho + 1024 * RS_REAL_EPS * size;
-}
-
 RS_PACKET_CLONES
 void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real *restrict dist,
                        const int *on, int *restrict blocked)
@@ -276,15 +214,9 @@ void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real 
             blocked[l] |= on[l] & (an[l] != 0) & (s > RS_S_MIN) & (s < dist[l]);
         }
     }
-    /* a sphere away from every lane's segment is not asked at all: for a
-     * packet of neighbouring pixels the segments to a light lie close
-     * together, and most spheres are far from them */
-    const capsule k = shadow_capsule(p, dist, on);
     for (int i = 0; i < F->nsph; i++) {
         const real cx = F->cx[i], cy = F->cy[i], cz = F->cz[i];
         const real r = F->r[i], r2 = F->r2[i];
-        if (capsule_misses(&k, cx, cy, cz, r))
-            continue;
         real fx[W], fy[W], fz[W], vf[W], ff[W];
         flag ask = 0;
         for (int l = 0; l < W; l++) {
