@@ -170,7 +170,8 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
     hits_at(F, p, best, bs, 1, &h);
     /* rs_surface_at's scale takes the larger of max3(P) and max3(X); P is Po */
     const real ambient = F->ambient, sa = F->po_scale;
-    real Nx[W], Ny[W], Nz[W], ar[W], ag[W], ab[W], kd[W], off[W];
+    real ar[W], ag[W], ab[W], kd[W], off[W];
+    int inside[W];
     int hit[W];
     fetch_square(F->alr, &h, ar);
     fetch_square(F->alg, &h, ag);
@@ -179,10 +180,7 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
     for (int l = 0; l < W; l++) {
         hit[l] = (best[l] >= 0) & (l < n);
         /* rs_surface_at: N turned towards the ray's side, and the scale of X */
-        const int inside = p->vx[l] * h.nx[l] + p->vy[l] * h.ny[l] + p->vz[l] * h.nz[l] > 0;
-        Nx[l] = inside ? -h.nx[l] : h.nx[l];
-        Ny[l] = inside ? -h.ny[l] : h.ny[l];
-        Nz[l] = inside ? -h.nz[l] : h.nz[l];
+        inside[l] = p->vx[l] * h.nx[l] + p->vy[l] * h.ny[l] + p->vz[l] * h.nz[l] > 0;
         const real sb = max3(h.x[l], h.y[l], h.z[l]);
         const real scale = sa > sb ? sa : sb;
         /* rs_ray_origin's offset, 16 ulps of the scale */
@@ -205,11 +203,14 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
             sh.vx[l] = tx * inv;
             sh.vy[l] = ty * inv;
             sh.vz[l] = tz * inv;
-            NL[l] = Nx[l] * sh.vx[l] + Ny[l] * sh.vy[l] + Nz[l] * sh.vz[l];
+            /* N·L with N = ±n, the normal turned to the ray's side: each
+             * product and sum of (−n)·L is that of n·L negated, exactly, so
+             * N·L is ±(L·n), the dot product rs_ray_origin takes below */
+            const real ld = sh.vx[l] * h.nx[l] + sh.vy[l] * h.ny[l] + sh.vz[l] * h.nz[l];
+            NL[l] = inside[l] ? -ld : ld;
             on[l] = hit[l] & (NL[l] > 0) & (NL[l] < (real)INFINITY);
             cast += (unsigned)on[l];
             /* rs_ray_origin: X moved off the surface to the side L goes */
-            const real ld = sh.vx[l] * h.nx[l] + sh.vy[l] * h.ny[l] + sh.vz[l] * h.nz[l];
             const real o = ld > 0 ? off[l] : -off[l];
             sh.px[l] = h.x[l] + h.nx[l] * o;
             sh.py[l] = h.y[l] + h.ny[l] * o;

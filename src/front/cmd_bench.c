@@ -10,8 +10,10 @@
  * the median and the least frame time, and millions of rays a second by ray
  * kind (the rays one frame casts over the median time). Without --threads it
  * runs on every core and then on one thread, so the two can be compared in
- * one run. A flat scene without a hierarchy tests every primary ray against
- * every sphere, so there the ray–sphere tests a second are exact and shown.
+ * one run. For a flat scene without a hierarchy the lecture's loop asks
+ * every primary ray about every sphere: those ray–sphere questions a second
+ * are shown (primary rays × spheres over the median time), each answered
+ * by the engine, most of them without a test (docs/performance.md).
  * A command line with --accuracy is the other bench, every precision against
  * quad (cmd_bench_accuracy.c).
  */
@@ -150,8 +152,9 @@ static double mrays(unsigned long long n, const bench_run *r)
     return r->median_ms > 0 ? (double)n / (r->median_ms * 1e3) : 0;
 }
 
-/* Ray–sphere tests a second when each is exactly primary rays × spheres (a
- * flat scene, no hierarchy), or 0 when the count would be a guess. */
+/* The lecture's ray–sphere questions a second, primary rays × spheres, for
+ * a flat scene without a hierarchy (where that is what its loop asks), or
+ * 0 when the count would be a guess. */
 static double sphere_tests(const rs_scene *s, const bench_run *r)
 {
     if (!s->accel || s->accel->nnodes > 0 || !rs_effects_flat(&s->effects) || r->median_ms <= 0)
@@ -229,7 +232,7 @@ static int print_text(const bench_args *a, const rs_scene *s, const rs_camera *c
                mrays(r->rays.reflection, r), mrays(r->rays.refraction, r));
         const double st = sphere_tests(s, r);
         if (st > 0)
-            printf("  %.2f G ray-sphere tests/s", st / 1e9);
+            printf("  %.2f G ray-sphere questions/s", st / 1e9);
         putchar('\n');
     }
     if (nruns > 1 && runs[0].median_ms > 0)
