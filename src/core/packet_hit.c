@@ -117,18 +117,18 @@ int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const int *s
         /* s = −bq/an > RS_S_MIN > 0 needs bq and an of opposite signs (a
          * quotient's sign is exact): the rays going away from the plane,
          * such as the sky's from above a floor, skip the division */
+        real an[W];
         flag ask = 0;
         for (int l = 0; l < W; l++) {
-            const real an = nx * vx[l] + ny * vy[l] + nz * vz[l];
-            ask |= (flag)(((bq > 0) & (an < 0)) | ((bq < 0) & (an > 0)));
+            an[l] = nx * vx[l] + ny * vy[l] + nz * vz[l];
+            ask |= (flag)(((bq > 0) & (an[l] < 0)) | ((bq < 0) & (an[l] > 0)));
         }
         if (!ask)
             continue;
         for (int l = 0; l < W; l++) {
             /* rs_plane_hit: s = −N·(P − Q) / N·V */
-            const real an = nx * vx[l] + ny * vy[l] + nz * vz[l];
-            const real s = -bq / an;
-            const int hit = (an != 0) & (s > RS_S_MIN);
+            const real s = -bq / an[l];
+            const int hit = (an[l] != 0) & (s > RS_S_MIN);
             const int take = hit & ((best[l] < 0) | (s < bs[l]) | ((s == bs[l]) & (k < best[l])));
             best[l] = take ? k : best[l];
             bs[l] = take ? s : bs[l];
