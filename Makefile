@@ -72,7 +72,7 @@ endif
 # intercepts (tests/tsan/threads.c, linked into the program and put into
 # every core library).
 ifeq ($(strip $(TSAN)),1)
-TSAN_WRAP := thrd_create thrd_join mtx_init mtx_lock mtx_trylock mtx_unlock mtx_destroy \
+TSAN_WRAP := thrd_create thrd_join thrd_detach call_once mtx_init mtx_lock mtx_trylock mtx_unlock mtx_destroy \
              cnd_init cnd_signal cnd_broadcast cnd_wait cnd_timedwait cnd_destroy
 LDFLAGS  += $(TSAN_WRAP:%=-Wl,--wrap=%)
 TSAN_OBJ := $(BUILD)/tests/tsan/threads.o

@@ -89,7 +89,7 @@ static void find_languages(const char *dir)
         if (c[0] == '.' || strlen(c) >= sizeof L.code[0] || strcmp(c, "pt_BR") == 0 ||
             strcmp(c, "en") == 0 || !has_catalogue(dir, c))
             continue;
-        snprintf(L.code[L.n++], sizeof L.code[0], "%s", c);
+        memcpy(L.code[L.n++], c, strlen(c) + 1); /* it fits: its length was checked */
     }
     closedir(d);
     qsort(L.code[2], (size_t)(L.n - 2), sizeof L.code[0], by_code);

@@ -41,6 +41,8 @@ static int status(int e)
 
 int __wrap_thrd_create(thrd_t *t, thrd_start_t func, void *arg);
 int __wrap_thrd_join(thrd_t t, int *res);
+int __wrap_thrd_detach(thrd_t t);
+void __wrap_call_once(once_flag *f, void (*fn)(void));
 int __wrap_mtx_init(mtx_t *m, int type);
 int __wrap_mtx_lock(mtx_t *m);
 int __wrap_mtx_trylock(mtx_t *m);
@@ -73,6 +75,11 @@ int __wrap_thrd_join(thrd_t t, int *res)
         *res = (int)(intptr_t)r;
     return status(e);
 }
+
+int __wrap_thrd_detach(thrd_t t) { return status(pthread_detach(t)); }
+
+/* glibc's once_flag holds its pthread_once_t */
+void __wrap_call_once(once_flag *f, void (*fn)(void)) { pthread_once((pthread_once_t *)f, fn); }
 
 int __wrap_mtx_init(mtx_t *m, int type)
 {
