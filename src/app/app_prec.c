@@ -42,12 +42,7 @@ typedef struct carry {
     rs_window win; /* the open window */
     rs_view view;  /* every view setting */
     app_place at;  /* the pixel and sub-step shown */
-    int animate;
-    double speed;
-    int npixel;
-    int pixel[RS_DBG_PIXEL_BREAKS][2];
-    unsigned long long hit_mask;
-    int on_edge, on_neg_root, on_nan;
+    rs_dbg_settings dbg; /* how it runs and where it stops */
     long long mark;
     int frames;
     int from;            /* the precision it comes from */
@@ -66,17 +61,7 @@ static void hand_over(rs_app *a, carry *c)
     c->win = a->win;
     c->view = a->view;
     c->at = rs_app_place_of(&d->st);
-    c->animate = d->animate;
-    c->speed = d->speed;
-    c->npixel = d->npixel;
-    for (int i = 0; i < d->npixel && i < RS_DBG_PIXEL_BREAKS; i++) {
-        c->pixel[i][0] = d->pixel[i].x;
-        c->pixel[i][1] = d->pixel[i].y;
-    }
-    c->hit_mask = d->hit_mask;
-    c->on_edge = d->on_edge;
-    c->on_neg_root = d->on_neg_root;
-    c->on_nan = d->on_nan;
+    c->dbg = rs_debugger_settings(d);
     c->mark = a->mark;
     c->frames = a->frames;
     c->from = rs_prec_current();
@@ -110,17 +95,7 @@ static rs_app *take_over(carry *c)
         return NULL;
     }
     rs_debugger *d = &a->dbg;
-    d->animate = c->animate;
-    d->speed = c->speed;
-    d->npixel = c->npixel;
-    for (int i = 0; i < c->npixel && i < RS_DBG_PIXEL_BREAKS; i++) {
-        d->pixel[i].x = c->pixel[i][0];
-        d->pixel[i].y = c->pixel[i][1];
-    }
-    d->hit_mask = c->hit_mask;
-    d->on_edge = c->on_edge;
-    d->on_neg_root = c->on_neg_root;
-    d->on_nan = c->on_nan;
+    rs_debugger_set_settings(d, &c->dbg);
     rs_app_go_to_place(&d->st, c->at);
     a->win = c->win;
     a->view = c->view;

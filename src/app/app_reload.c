@@ -62,15 +62,9 @@ void rs_app_reload(rs_app *a)
             a->dbg = old;
         } else {
             rs_debugger *d = &a->dbg;
+            const rs_dbg_settings kept = rs_debugger_settings(&old);
+            rs_debugger_set_settings(d, &kept);
             d->running = old.running;
-            d->animate = old.animate;
-            d->speed = old.speed;
-            d->npixel = old.npixel;
-            memcpy(d->pixel, old.pixel, sizeof d->pixel);
-            d->hit_mask = old.hit_mask;
-            d->on_edge = old.on_edge;
-            d->on_neg_root = old.on_neg_root;
-            d->on_nan = old.on_nan;
             rs_app_go_to_place(&d->st, at);
             rs_debugger old_dbg = old;
             rs_debugger_free(&old_dbg);

@@ -109,6 +109,32 @@ int rs_debugger_armed(const rs_debugger *d)
     return d->npixel || d->hit_mask || d->on_edge || d->on_neg_root || d->on_nan;
 }
 
+rs_dbg_settings rs_debugger_settings(const rs_debugger *d)
+{
+    rs_dbg_settings s = {d->animate, d->speed, d->npixel, {{0, 0}}, d->hit_mask,
+                         d->on_edge, d->on_neg_root, d->on_nan};
+    for (int i = 0; i < d->npixel && i < RS_DBG_PIXEL_BREAKS; i++) {
+        s.pixel[i].x = d->pixel[i].x;
+        s.pixel[i].y = d->pixel[i].y;
+    }
+    return s;
+}
+
+void rs_debugger_set_settings(rs_debugger *d, const rs_dbg_settings *s)
+{
+    d->animate = s->animate;
+    d->speed = s->speed;
+    d->npixel = s->npixel < 0 ? 0 : s->npixel < RS_DBG_PIXEL_BREAKS ? s->npixel : RS_DBG_PIXEL_BREAKS;
+    for (int i = 0; i < d->npixel; i++) {
+        d->pixel[i].x = s->pixel[i].x;
+        d->pixel[i].y = s->pixel[i].y;
+    }
+    d->hit_mask = s->hit_mask;
+    d->on_edge = s->on_edge;
+    d->on_neg_root = s->on_neg_root;
+    d->on_nan = s->on_nan;
+}
+
 /* Winner of the pixel to the left of the one being computed at the current
  * position: an object, -1 for a miss, or -2 at the start of a row (no left
  * neighbour). A seek there and back costs at most one pixel's replay, and

@@ -171,6 +171,22 @@ void rs_debugger_adopt(rs_debugger *d, rs_stepper *fresh, const rs_image *frame)
 /* 1 if any breakpoint is armed. */
 int rs_debugger_armed(const rs_debugger *d);
 
+/* What the teacher has set that outlives one debugger: how it runs and where
+ * it stops. Plain numbers, laid out alike whatever `real` is, so that a
+ * reload keeps them and Shift+P carries them to another precision's build. */
+typedef struct rs_dbg_settings {
+    int animate;
+    double speed;
+    int npixel;
+    struct { int x, y; } pixel[RS_DBG_PIXEL_BREAKS];
+    unsigned long long hit_mask;
+    int on_edge, on_neg_root, on_nan;
+} rs_dbg_settings;
+
+rs_dbg_settings rs_debugger_settings(const rs_debugger *d);
+/* Sets them on d (a debugger just built, for another scene or precision). */
+void rs_debugger_set_settings(rs_debugger *d, const rs_dbg_settings *s);
+
 /* Advances a running debugger by `seconds` of wall time: speed·seconds
  * sub-steps when animating (fractions carry over), RS_DBG_SPEED_FULL·seconds
  * at full speed, stopping at a breakpoint or the frame's end. A host that

@@ -445,6 +445,37 @@ Test(breaks, pixel_stops_after_its_build_v)
     cr_expect(!rs_debugger_breaks_at(&dbg, 3, 4));
 }
 
+/* The settings a reload or Shift+P carries: taken from one debugger and set
+ * on a fresh one, it runs and stops as the first did. */
+Test(breaks, settings_move_to_a_fresh_debugger)
+{
+    act_at(RS_ACT_BREAK_PIXEL, 3, 4);
+    act_at(RS_ACT_BREAK_PIXEL, 9, 2);
+    act_index(RS_ACT_BREAK_HIT, 1);
+    act(RS_ACT_BREAK_EDGE);
+    act(RS_ACT_ANIMATE);
+    act(RS_ACT_SPEED_UP);
+    const rs_dbg_settings s = rs_debugger_settings(&dbg);
+    cr_expect_eq(s.npixel, 2);
+    cr_expect_eq(s.hit_mask, 1ULL << 1);
+    rs_debugger fresh;
+    rs_error e;
+    cr_assert_eq(rs_debugger_init(&fresh, &scene, rs_reading_fixed(), RS_FORMULA_STABLE, &e), RS_OK);
+    cr_expect(!rs_debugger_armed(&fresh));
+    rs_debugger_set_settings(&fresh, &s);
+    cr_expect(rs_debugger_breaks_at(&fresh, 3, 4) && rs_debugger_breaks_at(&fresh, 9, 2));
+    cr_expect(!rs_debugger_breaks_at(&fresh, 4, 3));
+    cr_expect_eq(fresh.hit_mask, dbg.hit_mask);
+    cr_expect(fresh.on_edge && !fresh.on_neg_root && !fresh.on_nan);
+    cr_expect(fresh.animate == dbg.animate && fresh.speed == dbg.speed);
+    cr_expect(fresh.speed != RS_DBG_SPEED_DEFAULT, "the speed was raised");
+    rs_dbg_settings odd = s;
+    odd.npixel = RS_DBG_PIXEL_BREAKS + 5; /* a record from elsewhere: kept in bounds */
+    rs_debugger_set_settings(&fresh, &odd);
+    cr_expect_eq(fresh.npixel, RS_DBG_PIXEL_BREAKS);
+    rs_debugger_free(&fresh);
+}
+
 Test(breaks, pixel_at_the_current_one_and_through_ticks)
 {
     act_at(RS_ACT_RUN_TO_PIXEL, 2, 0);
