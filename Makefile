@@ -43,13 +43,17 @@ CFLAGS   ?= -O2 -g
 # on), so it is set here.
 FPFLAGS  := -ffp-contract=off -fno-fast-math
 # The packet lanes vectorise only without errno and traps; no value changes (src/core/packet.h).
-# Their loops are short and of one length (RS_PW): -O3 unrolls them whole (docs/performance.md).
-%/src/core/packet_hit.o %/src/core/packet_shade.o: FPFLAGS += -fno-math-errno -fno-trapping-math -O3
+# Their loops are short and of one length (RS_PW): -O3 unrolls them whole (docs/performance.md),
+# but in the sanitizers' builds, which check rather than time and would compile them 3 times slower.
+PACKET_OPT := -O3
+%/src/core/packet_hit.o %/src/core/packet_shade.o: FPFLAGS += -fno-math-errno -fno-trapping-math $(PACKET_OPT)
 ifeq ($(strip $(SAN)),1)
+PACKET_OPT :=
 BUILD    := build-san
 CFLAGS   += -O1 -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined
 LDFLAGS  += -fsanitize=address,undefined
 else ifeq ($(strip $(TSAN)),1)
+PACKET_OPT :=
 BUILD    := build-tsan
 # No target_clones (accel.h): their ifunc resolvers run while the program is
 # being loaded, before ThreadSanitizer's runtime is up, and crash in its hooks.
