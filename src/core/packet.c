@@ -192,9 +192,7 @@ rs_status rs_packet_prepare(rs_packet_frame *F, const rs_scene *s, const rs_acce
         F->lb[i] = lc.b;
     }
     F->ambient = s->effects.ambient;
-    /* shade.c's max3, in its order */
-    const real ax = r_fabs(Po.x), ay = r_fabs(Po.y), az = r_fabs(Po.z);
-    F->po_scale = ax > ay ? (ax > az ? ax : az) : (ay > az ? ay : az);
+    F->po_scale = rs_lanes_max3(Po.x, Po.y, Po.z);
     const rs_color bg = rs_color_linear(s->background);
     F->bgr = bg.r;
     F->bgg = bg.g;

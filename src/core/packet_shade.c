@@ -14,13 +14,6 @@
 
 #define W RS_PW
 
-/* max(|x|, |y|, |z|) as shade.c's max3 chooses it. */
-RS_LANES_INLINE real max3(real x, real y, real z)
-{
-    const real ax = r_fabs(x), ay = r_fabs(y), az = r_fabs(z);
-    return ax > ay ? (ax > az ? ax : az) : (ay > az ? ay : az);
-}
-
 /* The hit point X = P + s·V of each lane, its object's unit outward normal
  * (sphere.c: (X − C)/|X − C|; a plane's N) and whether the checker puts it
  * on a second-colour square (rs_object_odd). j[l] = best[l] + 1 indexes the
@@ -181,7 +174,7 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
         hit[l] = (best[l] >= 0) & (l < n);
         /* rs_surface_at: N turned towards the ray's side, and the scale of X */
         inside[l] = p->vx[l] * h.nx[l] + p->vy[l] * h.ny[l] + p->vz[l] * h.nz[l] > 0;
-        const real sb = max3(h.x[l], h.y[l], h.z[l]);
+        const real sb = rs_lanes_max3(h.x[l], h.y[l], h.z[l]);
         const real scale = sa > sb ? sa : sb;
         /* rs_ray_origin's offset, 16 ulps of the scale */
         off[l] = 16 * RS_REAL_EPS * (scale > (real)1 / 32 ? scale : (real)1 / 32);
