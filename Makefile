@@ -46,7 +46,7 @@ FPFLAGS  := -ffp-contract=off -fno-fast-math
 # Their loops are short and of one length (RS_PW): -O3 unrolls them whole (docs/performance.md),
 # but in the sanitizers' builds, which check rather than time and would compile them 3 times slower.
 PACKET_OPT := -O3
-%/src/core/packet_hit.o %/src/core/packet_shade.o: FPFLAGS += -fno-math-errno -fno-trapping-math $(PACKET_OPT)
+%/src/core/packet_hit.o %/src/core/packet_shade.o %/src/core/packet_pack.o: FPFLAGS += -fno-math-errno -fno-trapping-math $(PACKET_OPT)
 ifeq ($(strip $(SAN)),1)
 PACKET_OPT :=
 BUILD    := build-san

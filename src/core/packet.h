@@ -168,7 +168,7 @@ int rs_packet_row_spheres(const rs_packet_frame *F, vec3 S, int incremental, int
  * as rs_accel_blocked answers, for the lanes with on[l]; p holds P and L.
  * Lanes with on[l] = 0 get 0. */
 void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real *dist,
-                       const int *on, int *blocked);
+                       const flag *on, flag *blocked);
 
 /* The flat colour as written of each lane (cor, its checker's colour, or
  * the background), packed as rs_render's flat loop packs it. */
@@ -189,7 +189,10 @@ void rs_packet_pack(const rs_accel *A, const real *r, const real *g, const real 
 
 /* y[l] ≈ 255·enc(x[l]) + ½ for the 3·RS_PW values x[l] in (0.0031308, 1)
  * (a packet's three channels), as rs_packet_pack forms it (enc: the sRGB
- * transfer of shade.c's rs_srgb_encode). */
-void rs_packet_srgb_y(const float *x, float *y);
+ * transfer of shade.c's rs_srgb_encode): by polynomials if table is 0, by
+ * the table in vector registers that rs_packet_pack takes on machines
+ * with AVX-512 if 1. Returns 0, with y untouched, if this machine has no
+ * such table. */
+int rs_packet_srgb_y(const float *x, float *y, int table);
 
 #endif

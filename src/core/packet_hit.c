@@ -138,10 +138,10 @@ int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const int *s
 }
 
 /* rs_object_any_hit's box test (object.c, meets_box) of the rays of p
- * against sphere i's widened box, for s in [0, smax]: 1 if a lane's ray
- * enters it. */
+ * against sphere i's widened box, for s in [0, smax]: in[l] = 1 if a
+ * lane's ray enters it. */
 RS_LANES_INLINE void box_lanes(const rs_packet_frame *F, int i, const rs_packet *p,
-                             const real *smax, int *in)
+                             const real *smax, flag *in)
 {
     const real *P[3] = {p->px, p->py, p->pz}, *V[3] = {p->vx, p->vy, p->vz};
     real t0[W], t1[W];
@@ -155,9 +155,9 @@ RS_LANES_INLINE void box_lanes(const rs_packet_frame *F, int i, const rs_packet 
         for (int l = 0; l < W; l++) {
             const real pd = P[d][l], vd = V[d][l];
             const real u0 = (lo - pd) / vd, w0 = (hi - pd) / vd;
-            const int swap = u0 > w0;
+            const flag swap = u0 > w0;
             const real u = swap ? w0 : u0, w = swap ? u0 : w0;
-            const int flat = vd == 0;
+            const flag flat = vd == 0;
             /* a ray parallel to the slab is inside it or misses the box */
             in[l] &= !(flat & ((pd < lo) | (pd > hi)));
             t0[l] = (!flat & (u > t0[l])) ? u : t0[l];
@@ -170,16 +170,16 @@ RS_LANES_INLINE void box_lanes(const rs_packet_frame *F, int i, const rs_packet 
 
 RS_PACKET_CLONES
 void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real *restrict dist,
-                       const int *on, int *restrict blocked)
+                       const flag *on, flag *restrict blocked)
 {
     const real *restrict px = p->px, *restrict py = p->py, *restrict pz = p->pz;
     const real *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
     real a[W];
-    int act[W], any = 0, odd = 0;
+    flag act[W], any = 0, odd = 0;
     for (int l = 0; l < W; l++) {
         blocked[l] = 0;
         a[l] = vx[l] * vx[l] + vy[l] * vy[l] + vz[l] * vz[l];
-        const int line = (a[l] != 0) & (a[l] < (real)INFINITY);
+        const flag line = (a[l] != 0) & (a[l] < (real)INFINITY);
         act[l] = on[l] & line;
         any |= act[l];
         odd |= on[l] & !line;
@@ -205,7 +205,7 @@ void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real 
         for (int l = 0; l < W; l++) {
             an[l] = nx * vx[l] + ny * vy[l] + nz * vz[l];
             b[l] = nx * (px[l] - qx) + ny * (py[l] - qy) + nz * (pz[l] - qz);
-            ask |= (flag)(on[l] & (((b[l] > 0) & (an[l] < 0)) | ((b[l] < 0) & (an[l] > 0))));
+            ask |= on[l] & (((b[l] > 0) & (an[l] < 0)) | ((b[l] < 0) & (an[l] > 0)));
         }
         if (!ask)
             continue;
@@ -228,11 +228,11 @@ void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real 
             const real aff = a[l] * ff[l], ar2 = a[l] * r2;
             const real M = aff - vf[l] * vf[l] - ar2;
             const real far = M - MARGIN * (aff + ar2);
-            ask |= (flag)(on[l] & !blocked[l] & !(far > 0) & !((vf[l] > 0) & (ff[l] - r2 > 0)));
+            ask |= on[l] & !blocked[l] & !(far > 0) & !((vf[l] > 0) & (ff[l] - r2 > 0));
         }
         if (!ask)
             continue;
-        int hit[W], some = 0;
+        flag hit[W], some = 0;
         for (int l = 0; l < W; l++) {
             /* sphere.c's any_hit: plain b and c, the stable Δ and roots */
             const real b = 2 * vf[l], c = ff[l] - r2;
@@ -242,8 +242,8 @@ void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real 
             const real disc = 4 * a[l] * (r - ll) * (r + ll);
             real lo, hi;
             roots(a[l], b, c, disc, &lo, &hi);
-            const int first = (lo > RS_S_MIN) & (lo < dist[l]);
-            const int second = (disc != 0) & (hi > RS_S_MIN) & (hi < dist[l]);
+            const flag first = (lo > RS_S_MIN) & (lo < dist[l]);
+            const flag second = (disc != 0) & (hi > RS_S_MIN) & (hi < dist[l]);
             hit[l] = on[l] & (a[l] != 0) & (disc >= 0) & (first | second);
             some |= hit[l];
         }
@@ -251,7 +251,7 @@ void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real 
          * so it is asked only of the lanes the sphere blocks */
         if (!some)
             continue;
-        int in[W];
+        flag in[W];
         box_lanes(F, i, p, dist, in);
         for (int l = 0; l < W; l++)
             blocked[l] |= hit[l] & in[l];

@@ -1,14 +1,13 @@
 /*
  * packet_shade.c — core: the colour of each pixel of a packet once its
  * nearest hits are known (packet.h): the flat colour, or Lambert's shading
- * with its shadow rays, and the 8-bit sRGB value.
+ * with its shadow rays (the 8-bit value is packet_pack.c's).
  *
  * Layer: core (C11 + libm). Depends on packet.h.
  *
  * Each lane repeats, operation by operation, what the per-ray engine does
  * for its pixel: sphere.c's normal, rs_object_odd's checker, rs_surface_at,
- * rs_light_at, rs_ray_origin, rs_lambert_term in effects_path.h's order, and
- * channel8 of accel.c for the 8-bit value.
+ * rs_light_at, rs_ray_origin, rs_lambert_term in effects_path.h's order.
  */
 #include "packet.h"
 
@@ -164,8 +163,8 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
     /* rs_surface_at's scale takes the larger of max3(P) and max3(X); P is Po */
     const real ambient = F->ambient, sa = F->po_scale;
     real ar[W], ag[W], ab[W], kd[W], off[W];
-    int inside[W];
-    int hit[W];
+    flag inside[W];
+    flag hit[W];
     fetch_square(F->alr, &h, ar);
     fetch_square(F->alg, &h, ag);
     fetch_square(F->alb, &h, ab);
@@ -185,7 +184,7 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
     for (int i = 0; i < F->nlights; i++) {
         const real qx = F->lpx[i], qy = F->lpy[i], qz = F->lpz[i];
         real NL[W], dist[W];
-        int on[W], blocked[W];
+        flag on[W], blocked[W];
         rs_packet sh;
         unsigned cast = 0;
         for (int l = 0; l < W; l++) {
@@ -230,111 +229,4 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
         g[l] = best[l] < 0 ? bgg : g[l];
         b[l] = best[l] < 0 ? bgb : b[l];
     }
-}
-
-/* The 8-bit sRGB value of each lane, as shade.c's channel() gives it:
- * ⌊255·enc(v) + ½⌋, enc(v) = 12.92·v up to 0.0031308 and 1.055·v^(1/2.4) −
- * 0.055 above. pow is out of the vector units' reach, so each lane forms
- * y ≈ 255·enc(v) + ½ in single precision, v = 2^e·m with
- * v^(1/2.4) = 2^((e + log2 m)/2.4), log2 and 2^x by polynomials; y is
- * within 10⁻⁴ of the true value (7.6·10⁻⁵ at worst over every 7th float of
- * (0.0031308, 1), tests/core/test_packet.c; docs/performance.md), and the
- * linear part within 10⁻⁵, so when y lies farther than UNSURE from a whole
- * number, ⌊y⌋ is channel()'s value. A lane nearer than that (about 1 in
- * 1 000) asks the thresholds of rs_accel, found with pow itself (accel.c). */
-#define UNSURE 5e-4f
-
-/* y for N values of v in (0.0031308, 1), as float. The polynomials are
- * taken by Estrin's scheme, in pairs and squares, not by Horner's chain,
- * and a packet's three channels go through at once: each step then waits
- * on few others, where a chain of a dozen dependent operations per lane
- * kept the vector units idle. */
-#define NY (3 * W)
-
-/* A lane's float and its bits, the same storage read either way (C11
- * 6.5.2.3): no copy between them. */
-typedef union lanes_bits {
-    float f[NY];
-    uint32_t u[NY];
-} lanes_bits;
-
-RS_LANES_INLINE void srgb_approx(const float *restrict x, float *restrict y)
-{
-    lanes_bits m, two_k;
-    float k[NY], f[NY];
-    int32_t e[NY];
-    for (int l = 0; l < NY; l++) {
-        /* v = 2^e·m, m in [1, 2), then in [√½, √2) for a polynomial about 1 */
-        m.f[l] = x[l];
-        e[l] = (int32_t)(m.u[l] >> 23) - 127;
-        m.u[l] = (m.u[l] & 0x7fffffu) | 0x3f800000u;
-    }
-    for (int l = 0; l < NY; l++) {
-        const int big = m.f[l] > 1.41421356f;
-        const float z = (big ? m.f[l] * 0.5f : m.f[l]) - 1; /* exact: within a factor 2 of 1 */
-        /* log2(1 + z) = z·P(z): Chebyshev interpolation on [√½ − 1, √2 − 1], error 6·10⁻⁷ */
-        const float z2 = z * z, z4 = z2 * z2;
-        const float P = (1.44269652f + z * -0.721360179f) + z2 * (0.480613125f + z * -0.359524455f) +
-                        z4 * ((0.296119557f + z * -0.267963871f) + z2 * 0.168186591f);
-        const float w = ((float)(e[l] + big) + z * P) * (1 / 2.4f); /* log2(v^(1/2.4)), in (−3.5, 0] */
-        k[l] = floorf(w + 0.5f);
-        f[l] = w - k[l]; /* in [−½, ½] */
-        two_k.u[l] = (uint32_t)((int32_t)k[l] + 127) << 23; /* 2^k, k in [−4, 0] */
-    }
-    for (int l = 0; l < NY; l++) {
-        /* 2^t on [−½, ½]: Chebyshev interpolation, relative error 10⁻⁷ */
-        const float t = f[l], t2 = t * t;
-        const float E2 = (1.00000008f + t * 0.693147188f) + t2 * (0.240221075f + t * 0.0555035711f) +
-                         t2 * t2 * (0.00967603192f + t * 0.00133908634f);
-        /* 255·(1.055·p − 0.055) + ½ */
-        y[l] = E2 * two_k.f[l] * (255 * 1.055f) + (0.5f - 255 * 0.055f);
-    }
-}
-
-RS_PACKET_CLONES
-void rs_packet_srgb_y(const float *x, float *y)
-{
-    srgb_approx(x, y);
-}
-
-RS_PACKET_CLONES
-void rs_packet_pack(const rs_accel *A, const real *r, const real *g, const real *b,
-                    uint32_t *restrict out)
-{
-    const real *v[3] = {r, g, b};
-    float xf[NY], y[NY], p[NY];
-    int val[NY], near[NY];
-    for (int ch = 0; ch < 3; ch++)
-        for (int l = 0; l < W; l++)
-            xf[ch * W + l] = (float)v[ch][l];
-    for (int i = 0; i < NY; i++) /* a lane off the power's range takes a quiet 0.5 through it */
-        p[i] = (xf[i] > 0.0031308f) & (xf[i] < 1) ? xf[i] : 0.5f;
-    srgb_approx(p, y);
-    flag unsure = 0;
-    for (int i = 0; i < NY; i++) {
-        const float x = xf[i];
-        /* the linear part, 12.92·v, within 10⁻⁵ of channel()'s value in
-         * single precision; a v within float's rounding of the bend may sit
-         * on the other side of it, and asks the thresholds. Off (0, 1) (NaN
-         * and ±∞ too) y is not used: it is the linear part's of 0 or the
-         * power's of 0.5 there, so that the conversion to int always has a
-         * value in its range. */
-        const float xs = x > 0 ? x : 0;
-        const float yi = x <= 0.0031308f ? xs * (12.92f * 255) + 0.5f : y[i];
-        const int k = (int)yi;
-        const float fr = yi - (float)k;
-        const int part = (x > 0) & (x < 1);
-        const int bend = (x > 0.0031308f - 1e-9f) & (x < 0.0031308f + 1e-9f);
-        near[i] = part & ((fr < UNSURE) | (fr > 1 - UNSURE) | bend);
-        unsure |= (flag)near[i];
-        /* channel(): 0 for v ≤ 0 and NaN, 255 from 1 (and from the v below 1
-         * that round to 1 in float: their y is 255.5 less a trifle) */
-        val[i] = x >= 1 ? 255 : part ? k : 0;
-    }
-    if (unsure)
-        for (int i = 0; i < NY; i++)
-            if (near[i])
-                val[i] = (int)rs_accel_channel8(A, v[i / W][i % W]);
-    for (int l = 0; l < W; l++)
-        out[l] = (uint32_t)val[l] << 16 | (uint32_t)val[W + l] << 8 | (uint32_t)val[2 * W + l];
 }

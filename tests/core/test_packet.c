@@ -227,7 +227,8 @@ Test(packet, lanes_answer_as_the_per_ray_engine)
     for (int t = 0; t < 400; t++) {
         rs_packet p;
         real bs[RS_PW], dist[RS_PW];
-        int best[RS_PW], on[RS_PW], bl[RS_PW];
+        int best[RS_PW];
+        flag on[RS_PW], bl[RS_PW];
         /* a packet of neighbouring directions, as a row's */
         const real dx = uniform(-1, 1), dy = uniform(-1, 1), step = uniform(0, (real)0.02);
         for (int l = 0; l < RS_PW; l++) {
@@ -279,7 +280,7 @@ Test(packet, lanes_answer_as_the_per_ray_engine)
             const int want = on[l] && rs_accel_blocked(scene.accel, &scene, v3(p.px[l], p.py[l], p.pz[l]),
                                                        v3(p.vx[l], p.vy[l], p.vz[l]), dist[l],
                                                        RS_FORMULA_STABLE);
-            cr_assert_eq(bl[l], want, "shadow packet %d lane %d: %d, per ray %d", t, l, bl[l], want);
+            cr_assert_eq(bl[l], (flag)want, "shadow packet %d lane %d: %d, per ray %d", t, l, (int)bl[l], want);
             blocked += want;
         }
     }
@@ -337,12 +338,13 @@ Test(packet, packing_is_pow_exactly)
  * at least 2·10⁻³ from a whole number: that holds only if y is never off by
  * as much. Every 7th float of (0.0031308, 1), about 10 million, against
  * pow in double: the error stays below 4·10⁻⁴, five times inside. */
-Test(packet, srgb_y_is_within_its_margin)
+/* y's error over every 7th float of the power's range, by one way. */
+static double srgb_y_worst(int table, float *at)
 {
     float x[3 * RS_PW], y[3 * RS_PW];
     for (int l = 0; l < 3 * RS_PW; l++)
         x[l] = 0.5f; /* the lanes past a last, short batch */
-    double worst = 0, at = 0;
+    double worst = 0;
     int n = 0;
     for (float f = nextafterf(0.0031308f, 1); f < 1; f = nextafterf(f, 2)) {
         for (int k = 0; k < 6 && f < 1; k++)
@@ -351,17 +353,30 @@ Test(packet, srgb_y_is_within_its_margin)
             break;
         x[n++] = f;
         if (n == 3 * RS_PW || !(nextafterf(f, 2) < 1)) {
-            rs_packet_srgb_y(x, y);
+            if (!rs_packet_srgb_y(x, y, table))
+                return -1;
             for (int l = 0; l < n; l++) {
                 const double want = 255 * (1.055 * pow((double)x[l], 1 / 2.4) - 0.055) + 0.5;
                 const double err = fabs((double)y[l] - want);
                 if (err > worst)
-                    worst = err, at = x[l];
+                    worst = err, *at = x[l];
             }
             n = 0;
         }
     }
-    cr_assert_lt(worst, 4e-4, "y off by %g at v = %.9g", worst, at);
+    return worst;
+}
+
+Test(packet, srgb_y_is_within_its_margin)
+{
+    float at = 0;
+    const double poly = srgb_y_worst(0, &at);
+    cr_assert_lt(poly, 4e-4, "polynomials: y off by %g at v = %.9g", poly, (double)at);
+    const double table = srgb_y_worst(1, &at);
+    if (table < 0)
+        cr_log_info("no AVX-512 here: the table's y is not checked");
+    else
+        cr_assert_lt(table, 4e-4, "table: y off by %g at v = %.9g", table, (double)at);
 }
 
 /* Dense values across the power's range, a packet at a time, against
