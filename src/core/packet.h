@@ -86,6 +86,9 @@ typedef struct rs_packet {
     real vx[RS_PW], vy[RS_PW], vz[RS_PW]; /* directions V */
 } rs_packet;
 
+/* The reals a frame's array is carved in (packet.c): a vector's worth. */
+#define RS_VEC (64 / (int)sizeof(real))
+
 /* The scene's checkers: none, every side a power of two (x/S is then
  * x·(1/S) exactly), or some other side. */
 enum { RS_CHECKERS_NONE, RS_CHECKERS_POW2, RS_CHECKERS_ANY };
@@ -166,9 +169,20 @@ int rs_packet_row_spheres(const rs_packet_frame *F, vec3 S, int incremental, int
 
 /* blocked[l] = 1 if some object blocks P + s·L for s in (RS_S_MIN, dist[l]),
  * as rs_accel_blocked answers, for the lanes with on[l]; p holds P and L.
- * Lanes with on[l] = 0 get 0. */
+ * Of the spheres only the nsph listed in sph (indices into F's arrays) are
+ * asked, all of them or rs_packet_shadow_spheres' list. Lanes with on[l] = 0
+ * get 0. */
 void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real *dist,
-                       const flag *on, flag *blocked);
+                       const flag *on, const int *sph, int nsph, flag *blocked);
+
+/* The spheres (indices into F's arrays, ascending) that may block a shadow
+ * ray of the lanes with on[l], when every one is cast from the surface
+ * towards the light Q: P = rs_ray_origin's X, L and dist[l] Q − X's
+ * direction and length, as rs_packet_lambert forms them. Into list;
+ * returns their number. A sphere left out blocks none of those rays
+ * (docs/performance.md). */
+int rs_packet_shadow_spheres(const rs_packet_frame *F, vec3 Q, const rs_packet *p,
+                             const real *dist, const flag *on, int *list);
 
 /* The flat colour as written of each lane (cor, its checker's colour, or
  * the background), packed as rs_render's flat loop packs it. */

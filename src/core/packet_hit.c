@@ -168,9 +168,81 @@ RS_LANES_INLINE void box_lanes(const rs_packet_frame *F, int i, const rs_packet 
         in[l] &= t0[l] <= t1[l];
 }
 
+/* The spheres that may block a shadow ray of p, all cast towards the one
+ * light Q (docs/performance.md, "The shadow rays' cone"). A lane's ray
+ * P + s·L, s in (RS_S_MIN, dist), runs within e of the segment from Q
+ * back along −L (P is X moved off its surface by rs_ray_origin's offset, L
+ * and dist are Q − X's direction and length, each rounded), so every ray
+ * of the packet lies within e of the cone from Q round an axis â whose
+ * half-angle β has cos β ≥ cb. A sphere is left out if its centre C is
+ * farther from that cone than r and every rounding allows, or nearer Q
+ * than none of the rays reaches: |w|·sin(α − β) ≤ the distance from C to
+ * the cone (w = C − Q, α its angle to â), formed from a lower bound of
+ * |w × â| and an upper one of w·â and sin β.
+ *
+ * The axis halves the first and the last lane's −L, and cb and the longest
+ * ray are those two lanes'; every lane cast is then checked to lie inside
+ * (a packet of a row's floor or of one sphere has its directions from Q on
+ * an arc between its two ends), which is a few comparisons a lane where a
+ * minimum over the lanes would be a chain of them. A lane outside gives up
+ * the cone, or the length, and keeps every sphere. */
+RS_PACKET_CLONES
+int rs_packet_shadow_spheres(const rs_packet_frame *F, vec3 Q, const rs_packet *p,
+                             const real *restrict dist, const flag *restrict on, int *restrict list)
+{
+    const real *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
+    const int z = W - 1;
+    real ax = -(vx[0] + vx[z]), ay = -(vy[0] + vy[z]), az = -(vz[0] + vz[z]);
+    const real al = r_sqrt(ax * ax + ay * ay + az * az), inv = 1 / al;
+    ax *= inv;
+    ay *= inv;
+    az *= inv;
+    /* |L| and |â| are 1 within 3ε and a dot product rounds: a lane whose
+     * −L·â is at least c0 + 32ε is within the angle β of cos β = c0 */
+    const real c0 = -(vx[0] * ax + vy[0] * ay + vz[0] * az), cz = -(vx[z] * ax + vy[z] * ay + vz[z] * az);
+    const real cb = (c0 < cz ? c0 : cz) - 64 * RS_REAL_EPS, dmax = dist[0] > dist[z] ? dist[0] : dist[z];
+    flag wide = 0, long_ = 0;
+    for (int l = 0; l < W; l++) {
+        const real cl = -(vx[l] * ax + vy[l] * ay + vz[l] * az);
+        wide |= on[l] & !(cl - 32 * RS_REAL_EPS >= cb);
+        long_ |= on[l] & !(dist[l] <= dmax);
+    }
+    int k = 0;
+    if (!wide && al > (real)0.5 && cb > 0) {
+        const real sb = r_sqrt(1 - cb * cb + 4 * RS_REAL_EPS); /* ≥ sin β */
+        const real reach = long_ ? (real)INFINITY : dmax;
+        const real R = dmax + rs_lanes_max3(Q.x, Q.y, Q.z) + F->po_scale + 1;
+        /* a vector's worth of spheres at a time: the frame's arrays are
+         * carved in whole vectors, the spheres past the last read as zeros
+         * (radius 0) and are never listed */
+        const int nv = (F->nsph + RS_VEC - 1) / RS_VEC * RS_VEC;
+        flag keep[RS_BVH_MIN + RS_VEC];
+        for (int i = 0; i < nv; i++) {
+            const real wx = F->cx[i] - Q.x, wy = F->cy[i] - Q.y, wz = F->cz[i] - Q.z;
+            const real wl = r_sqrt(wx * wx + wy * wy + wz * wz), r = F->r[i];
+            /* e, the rays' rounding and the exact test's, which may answer a
+             * hit for a line that passes within 256ε(|f|² + r²)/r of r */
+            const real far = R + wl + r;
+            const real tol = 1024 * RS_REAL_EPS * (far + far * far / r);
+            const real cx = wy * az - wz * ay, cy = wz * ax - wx * az, cz2 = wx * ay - wy * ax;
+            const real sa = r_sqrt(cx * cx + cy * cy + cz2 * cz2) - 16 * RS_REAL_EPS * wl;
+            const real ca = wx * ax + wy * ay + wz * az + 16 * RS_REAL_EPS * wl;
+            const real gap = sa * cb - ca * sb;
+            keep[i] = !(gap > r + tol) & !(wl - r > reach + tol);
+        }
+        for (int i = 0; i < F->nsph; i++)
+            if (keep[i])
+                list[k++] = i;
+        return k;
+    }
+    for (int i = 0; i < F->nsph; i++)
+        list[k++] = i;
+    return k;
+}
+
 RS_PACKET_CLONES
 void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real *restrict dist,
-                       const flag *on, flag *restrict blocked)
+                       const flag *on, const int *sph, int nsph, flag *restrict blocked)
 {
     const real *restrict px = p->px, *restrict py = p->py, *restrict pz = p->pz;
     const real *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
@@ -214,7 +286,8 @@ void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real 
             blocked[l] |= on[l] & (an[l] != 0) & (s > RS_S_MIN) & (s < dist[l]);
         }
     }
-    for (int i = 0; i < F->nsph; i++) {
+    for (int q = 0; q < nsph; q++) {
+        const int i = sph[q];
         const real cx = F->cx[i], cy = F->cy[i], cz = F->cz[i];
         const real r = F->r[i], r2 = F->r2[i];
         real fx[W], fy[W], fz[W], vf[W], ff[W];

@@ -208,9 +208,11 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
             sh.py[l] = h.y[l] + h.ny[l] * o;
             sh.pz[l] = h.z[l] + h.nz[l] * o;
         }
-        if (F->shadows) {
+        if (F->shadows && cast) {
             *shadow_rays += cast;
-            rs_packet_blocked(F, &sh, dist, on, blocked);
+            int sph[RS_BVH_MIN];
+            const int nsph = rs_packet_shadow_spheres(F, v3(qx, qy, qz), &sh, dist, on, sph);
+            rs_packet_blocked(F, &sh, dist, on, sph, nsph, blocked);
             for (int l = 0; l < W; l++)
                 on[l] &= !blocked[l];
         }

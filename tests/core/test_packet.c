@@ -261,8 +261,11 @@ Test(packet, lanes_answer_as_the_per_ray_engine)
             dist[l] = uniform(0, 20);
             on[l] = l % 5 != 4;
         }
+        int list[RS_BVH_MIN], nlist = F.nsph;
+        memcpy(list, all, sizeof list);
         if (t % 2) {
-            /* or, as a row's are, from neighbouring points to one light */
+            /* or, as a row's are, from neighbouring points to one light,
+             * which asks only the spheres round their cone */
             const vec3 P0 = v3(uniform(-7, 7), uniform(-7, 7), uniform(-7, 7));
             const vec3 u = v3_scale(v3_norm(v3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1))),
                                     uniform((real)0.001, (real)0.1));
@@ -274,8 +277,9 @@ Test(packet, lanes_answer_as_the_per_ray_engine)
                 put_ray(&p, l, P, L);
                 dist[l] = v3_len(d);
             }
+            nlist = rs_packet_shadow_spheres(&F, Q, &p, dist, on, list);
         }
-        rs_packet_blocked(&F, &p, dist, on, bl);
+        rs_packet_blocked(&F, &p, dist, on, list, nlist, bl);
         for (int l = 0; l < RS_PW; l++) {
             const int want = on[l] && rs_accel_blocked(scene.accel, &scene, v3(p.px[l], p.py[l], p.pz[l]),
                                                        v3(p.vx[l], p.vy[l], p.vz[l]), dist[l],
@@ -448,4 +452,80 @@ Test(packet, rows_leave_out_only_spheres_their_rays_miss)
         rs_packet_release(&F);
     }
     cr_assert_lt(kept, asked / 4, "rows keep %ld of %ld spheres", kept, asked);
+}
+
+/* A shadow packet asks only the spheres round its cone: every sphere it
+ * leaves out blocks none of its rays, in this build's precision, and most
+ * are left out. Packets of 32 neighbouring points on a floor, on a sphere
+ * or anywhere, each moved off its surface as rs_ray_origin does, towards
+ * a light; 80 spheres of radius 0.1 to 0.5 over a 12-unit field. */
+Test(packet, shadow_packets_leave_out_only_spheres_their_rays_miss)
+{
+    char text[16384];
+    int at = snprintf(text, sizeof text,
+                      "observer 0 0 12\ntarget 0 0 0\nangle 60\nscreen 8 8\nup 0 1 0\n");
+    for (int i = 0; i < 80; i++)
+        at += snprintf(text + at, sizeof text - (size_t)at,
+                       "sphere center %.17g %.17g %.17g radius %.17g color 1 1 1\n",
+                       (double)uniform(-6, 6), (double)uniform(-5, 5), (double)uniform(-6, 6),
+                       (double)uniform(0.1, 0.5));
+    load_text(text);
+    rs_camera c;
+    rs_error e;
+    cr_assert_eq(rs_scene_camera(&scene, rs_reading_fixed(), &c, &e), RS_OK, "%s", e.msg);
+    rs_packet_frame F;
+    cr_assert_eq(rs_packet_prepare(&F, &scene, scene.accel, &c), RS_OK);
+    long kept = 0, asked = 0, blocked = 0;
+    for (int t = 0; t < 3000; t++) {
+        const vec3 Q = v3(uniform(-15, 15), uniform(4, 20), uniform(-15, 15));
+        /* a row of the floor y = −6, a patch of one sphere, or a line anywhere */
+        const int kind = t % 3;
+        const vec3 P0 = v3(uniform(-12, 12), kind == 0 ? (real)-6 : uniform(-6, 6), uniform(-12, 12));
+        const vec3 u = v3_scale(v3_norm(v3(uniform(-1, 1), kind == 0 ? 0 : uniform(-1, 1), uniform(-1, 1))),
+                                uniform((real)0.001, (real)0.2));
+        const rs_object *o = &scene.objects[t % scene.nobjects];
+        const vec3 n0 = v3_norm(v3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)));
+        const vec3 dn = v3_scale(v3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)), (real)0.01);
+        rs_packet p;
+        real dist[RS_PW];
+        flag on[RS_PW];
+        for (int l = 0; l < RS_PW; l++) {
+            vec3 X = v3_add(P0, v3_scale(u, (real)l)), n = v3(0, 1, 0);
+            if (kind == 1) {
+                n = v3_norm(v3_add(n0, v3_scale(dn, (real)l)));
+                X = v3_add(o->u.sphere.center, v3_scale(n, o->u.sphere.radius));
+            }
+            const vec3 d = v3_sub(Q, X);
+            const real len = v3_len(d);
+            const vec3 L = v3_scale(d, 1 / len);
+            const rs_surface sf = {.X = X, .N = n, .Ngeo = n, .scale = rs_lanes_max3(X.x, X.y, X.z)};
+            put_ray(&p, l, rs_ray_origin(&sf, L), L);
+            dist[l] = len;
+            on[l] = v3_dot(n, L) > 0 && l % 7 != 3;
+        }
+        int list[RS_BVH_MIN];
+        const int n = rs_packet_shadow_spheres(&F, Q, &p, dist, on, list);
+        asked += F.nsph;
+        kept += n;
+        for (int i = 0, q = 0; i < F.nsph; i++) {
+            if (q < n && list[q] == i) {
+                q++;
+                continue;
+            }
+            for (int l = 0; l < RS_PW; l++) {
+                const int hit = on[l] && rs_object_any_hit(&scene.objects[F.sk[i]], v3(p.px[l], p.py[l], p.pz[l]),
+                                                           v3(p.vx[l], p.vy[l], p.vz[l]), dist[l],
+                                                           RS_FORMULA_STABLE);
+                cr_assert(!hit, "packet %d lane %d: sphere %d left out, but it blocks the ray", t, l, i);
+            }
+        }
+        for (int q = 0; q < n; q++)
+            for (int l = 0; l < RS_PW; l++)
+                blocked += on[l] && rs_object_any_hit(&scene.objects[F.sk[list[q]]], v3(p.px[l], p.py[l], p.pz[l]),
+                                                      v3(p.vx[l], p.vy[l], p.vz[l]), dist[l],
+                                                      RS_FORMULA_STABLE);
+    }
+    cr_expect_gt(blocked, 2000, "the spheres listed block rays often (%ld)", blocked);
+    cr_expect_lt(kept, asked / 5, "the packets keep %ld of %ld spheres", kept, asked);
+    rs_packet_release(&F);
 }
