@@ -173,14 +173,16 @@ RS_LANES_INLINE void box_lanes(const rs_packet_frame *F, int i, const rs_packet 
  * P + s·L, s in (RS_S_MIN, dist), runs within e of the segment from Q
  * back along −L (P is X moved off its surface by rs_ray_origin's offset, L
  * and dist are Q − X's direction and length, each rounded), so every ray
- * of the packet lies within e of the cone from Q round an axis â whose
- * half-angle β has cos β ≥ cb. A sphere is left out if its centre C is
+ * of the packet lies within e of the cone from Q round an axis A whose
+ * half-angle β has cos β = cb/|A|. A sphere is left out if its centre C is
  * farther from that cone than r and every rounding allows, or nearer Q
  * than none of the rays reaches: |w|·sin(α − β) ≤ the distance from C to
- * the cone (w = C − Q, α its angle to â), formed from a lower bound of
- * |w × â| and an upper one of w·â and sin β.
+ * the cone (w = C − Q, α its angle to A), which times |A|² is
+ * |w × A|·cb − (w·A)·√(|A|² − cb²), formed from bounds that can only make
+ * it smaller. A is not made a unit vector: a square root and a division
+ * fewer on the path every shadow packet waits on.
  *
- * The axis halves the first and the last lane's −L, and cb and the longest
+ * A is the sum of the first and the last lane's −L, and cb and the longest
  * ray are those two lanes'; every lane cast is then checked to lie inside
  * (a packet of a row's floor or of one sphere has its directions from Q on
  * an arc between its two ends), which is a few comparisons a lane where a
@@ -192,13 +194,11 @@ int rs_packet_shadow_spheres(const rs_packet_frame *F, vec3 Q, const rs_packet *
 {
     const real *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
     const int z = W - 1;
-    real ax = -(vx[0] + vx[z]), ay = -(vy[0] + vy[z]), az = -(vz[0] + vz[z]);
-    const real al = r_sqrt(ax * ax + ay * ay + az * az), inv = 1 / al;
-    ax *= inv;
-    ay *= inv;
-    az *= inv;
-    /* |L| and |â| are 1 within 3ε and a dot product rounds: a lane whose
-     * −L·â is at least c0 + 32ε is within the angle β of cos β = c0 */
+    const real ax = -(vx[0] + vx[z]), ay = -(vy[0] + vy[z]), az = -(vz[0] + vz[z]);
+    const real a2 = ax * ax + ay * ay + az * az;
+    /* |L| is 1 within 3ε, |A| at most 2 within as much, and a dot product
+     * rounds by 3ε|L||A|: a lane whose −L·A is at least cb + 32ε is within
+     * the angle β of the axis */
     const real c0 = -(vx[0] * ax + vy[0] * ay + vz[0] * az), cz = -(vx[z] * ax + vy[z] * ay + vz[z] * az);
     const real cb = (c0 < cz ? c0 : cz) - 64 * RS_REAL_EPS, dmax = dist[0] > dist[z] ? dist[0] : dist[z];
     flag wide = 0, long_ = 0;
@@ -208,8 +208,8 @@ int rs_packet_shadow_spheres(const rs_packet_frame *F, vec3 Q, const rs_packet *
         long_ |= on[l] & !(dist[l] <= dmax);
     }
     int k = 0;
-    if (!wide && al > (real)0.5 && cb > 0) {
-        const real sb = r_sqrt(1 - cb * cb + 4 * RS_REAL_EPS); /* ≥ sin β */
+    if (!wide && a2 > (real)0.25 && a2 < 5 && cb > 0) {
+        const real sb = r_sqrt(a2 - cb * cb + 16 * RS_REAL_EPS * a2); /* ≥ |A|·sin β */
         const real reach = long_ ? (real)INFINITY : dmax;
         const real R = dmax + rs_lanes_max3(Q.x, Q.y, Q.z) + F->po_scale + 1;
         /* a vector's worth of spheres at a time: the frame's arrays are
@@ -224,11 +224,13 @@ int rs_packet_shadow_spheres(const rs_packet_frame *F, vec3 Q, const rs_packet *
              * hit for a line that passes within 256ε(|f|² + r²)/r of r */
             const real far = R + wl + r;
             const real tol = 1024 * RS_REAL_EPS * (far + far * far / r);
+            /* |w × A| from below and w·A from above, each within 64ε|w| */
             const real cx = wy * az - wz * ay, cy = wz * ax - wx * az, cz2 = wx * ay - wy * ax;
-            const real sa = r_sqrt(cx * cx + cy * cy + cz2 * cz2) - 16 * RS_REAL_EPS * wl;
-            const real ca = wx * ax + wy * ay + wz * az + 16 * RS_REAL_EPS * wl;
-            const real gap = sa * cb - ca * sb;
-            keep[i] = !(gap > r + tol) & !(wl - r > reach + tol);
+            const real sa = r_sqrt(cx * cx + cy * cy + cz2 * cz2) - 64 * RS_REAL_EPS * wl;
+            const real ca = wx * ax + wy * ay + wz * az + 64 * RS_REAL_EPS * wl;
+            /* a centre behind the light (w·A < 0) is at least |w|·sin α·cos β away */
+            const real gap = sa * cb - (ca > 0 ? ca : 0) * sb;
+            keep[i] = !(gap > (r + tol) * a2) & !(wl - r > reach + tol);
         }
         for (int i = 0; i < F->nsph; i++)
             if (keep[i])
