@@ -56,7 +56,7 @@ int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const int *s
 {
     const real *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
     real a[W];
-    int lines = 1;
+    flag lines = 1;
     for (int l = 0; l < W; l++) {
         best[l] = -1;
         bs[l] = 0;
