@@ -107,9 +107,10 @@ typedef struct rs_label_box {
 } rs_label_box;
 
 /* Draws the schematic as rs_draw_schematic does and reports where its
- * labels went (up to max boxes into out). Returns the labels placed: the
- * boxes lie inside the panel's content and no two overlap; labels with no
- * room left are dropped, the least important first. */
+ * labels went (up to max boxes into out), after the virtual screen's
+ * caption when its grid is thinned. Returns the boxes: they lie inside the
+ * panel's content and no two overlap; labels with no room left are
+ * dropped, the least important first. */
 int rs_schematic_labels(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int max);
 
 /* ---- code panel (panel_code.c) -------------------------------------------- */

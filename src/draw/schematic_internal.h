@@ -48,6 +48,7 @@ typedef struct fig {
         vec3 c;
         real r;
     } ball[MAX_DRAWN];
+    rs_label_box caption;      /* the screen's caption, which labels keep off (w 0: none) */
     int nlab;      /* labels asked for so far, placed together at the end */
     struct lab {
         pt q, from;      /* the point named, and the point the label is pushed away from */
@@ -115,8 +116,8 @@ void rs_sch_seen_segment(cairo_t *cr, const fig *f, vec3 a, vec3 b);
 /* ---- the virtual screen (schematic_screen.c) ---------------------------------------- */
 
 /* The screen's cells, the picture so far on them, the current row and pixel
- * (cx, cy). */
-void rs_sch_draw_screen(cairo_t *cr, const fig *f, int cx, int cy, const rs_view *v);
+ * (cx, cy); the caption of a thinned grid, kept in f->caption. */
+void rs_sch_draw_screen(cairo_t *cr, fig *f, int cx, int cy, const rs_view *v);
 
 /* ---- the lecture's vectors (schematic_vectors.c) ------------------------------------ */
 

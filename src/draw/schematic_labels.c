@@ -70,7 +70,7 @@ static int overlap(const rs_label_box *a, const rs_label_box *b)
  * panel and meets no label placed before; a label placed on the outer ring
  * gets a leader line to its point; a label with no free place is dropped,
  * so the least important go first. Draws them, and returns the boxes in out
- * (up to max) for tests. */
+ * (up to max) for tests, the screen's caption first when there is one. */
 int rs_sch_place_labels(cairo_t *cr, fig *f, rs_label_box *out, int max)
 {
     int order[RS_SCHEMATIC_MAX_LABELS];
@@ -82,8 +82,10 @@ int rs_sch_place_labels(cairo_t *cr, fig *f, rs_label_box *out, int max)
             order[j] = order[j - 1];
             order[j - 1] = tmp;
         }
-    rs_label_box placed[RS_SCHEMATIC_MAX_LABELS];
+    rs_label_box placed[RS_SCHEMATIC_MAX_LABELS + 1];
     int np = 0;
+    if (f->caption.w > 0) /* drawn already: the labels keep off it */
+        placed[np++] = f->caption;
     const double pad = f->em * 0.2;
     for (int oi = 0; oi < f->nlab; oi++) {
         struct lab *l = &f->lab[order[oi]];

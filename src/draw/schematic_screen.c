@@ -41,7 +41,7 @@ static void screen_path(cairo_t *cr, const fig *f, double x0, double y0, double 
 /* Grid lines: every k-th, so at most ~24 lines each way; the current row and
  * cell are always outlined, whatever the thinning, and a caption says how
  * thin the grid is so no one counts its cells as pixels. */
-void rs_sch_draw_screen(cairo_t *cr, const fig *f, int cx, int cy, const rs_view *v)
+void rs_sch_draw_screen(cairo_t *cr, fig *f, int cx, int cy, const rs_view *v)
 {
     const rs_stepper *st = f->st;
     const int Tx = f->c->d.Tx, Ty = f->c->d.Ty;
@@ -90,8 +90,12 @@ void rs_sch_draw_screen(cairo_t *cr, const fig *f, int cx, int cy, const rs_view
         char note[128];
         snprintf(note, sizeof note, RS_TR(v, "virtual screen %d × %d: grid lines every %d × %d pixels"),
                  Tx, Ty, kx, ky);
-        rs_text(cr, RS_FONT_SANS, f->em * 0.8, f->in.x + f->em * 0.3, f->in.y + f->in.h - f->em * 1.2, 0,
-                f->t->muted, note);
+        const double px = f->em * 0.8, x = f->in.x + f->em * 0.3, y = f->in.y + f->in.h - f->em * 1.2;
+        double w, h;
+        rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, note, 1), &w, &h);
+        rs_text(cr, RS_FONT_SANS, px, x, y, 0, f->t->muted, note);
+        f->caption = (rs_label_box){x, y, w, h, "", 100};
+        snprintf(f->caption.text, sizeof f->caption.text, "%.*s", (int)sizeof f->caption.text - 1, note);
     }
     screen_path(cr, f, 0, 0, Tx, Ty);
     rs_theme_stroke_style(cr, f->t, RS_ROLE_OBJECT, f->lw);

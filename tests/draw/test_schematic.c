@@ -188,6 +188,37 @@ Test(schematic, labels_never_overlap_and_stay_inside)
     labels_fit(319, 239, b);
 }
 
+/* The benchmark scene's 640×480 screen is drawn with a thinned grid and
+ * says so in a caption at the panel's foot; pixel (320, 300), exported at
+ * 800×600, crowds the labels down there, and none may lie on the caption
+ * (the legend of VV0 once did). */
+Test(schematic, labels_keep_off_the_screens_caption)
+{
+    rs_scene scene;
+    rs_stepper st;
+    rs_error e;
+    cr_assert_eq(rs_scene_load(&scene, "scenes/bench-spheres.scene", &e), RS_OK);
+    cr_assert_eq(rs_stepper_init(&st, &scene, rs_reading_fixed(), RS_FORMULA_STABLE, &e), RS_OK);
+    rs_stepper_seek(&st, rs_stepper_pixel_end(&st, 320, 300));
+    rs_view v;
+    rs_view_init(&v);
+    v.st = &st;
+    rs_label_box b[RS_SCHEMATIC_MAX_LABELS];
+    cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 800, 600);
+    cairo_t *cr = cairo_create(sf);
+    const int n = rs_schematic_labels(cr, (rs_rect){0, 0, 800, 600}, &v, b, RS_SCHEMATIC_MAX_LABELS);
+    cairo_destroy(cr);
+    cairo_surface_destroy(sf);
+    cr_assert_gt(n, 8);
+    cr_assert(strncmp(b[0].text, "virtual screen 640", 18) == 0, "the caption comes first: %s", b[0].text);
+    for (int i = 1; i < n; i++)
+        cr_expect(!(b[i].x < b[0].x + b[0].w && b[0].x < b[i].x + b[i].w && b[i].y < b[0].y + b[0].h &&
+                    b[0].y < b[i].y + b[i].h),
+                  "label %s lies on the caption", b[i].text);
+    rs_stepper_free(&st);
+    rs_scene_free(&scene);
+}
+
 /* A ground hit far to the left lies outside the default view: the ray is
  * marked where it leaves the panel, and the label says so. */
 Test(schematic, a_hit_out_of_view_is_marked)
