@@ -1,0 +1,108 @@
+/*
+ * equations_lines.c — draw: the lines of the equations panel laid out and
+ * drawn one at a time: tab stops by kind of line, colour and indent, the
+ * height each takes once wrapped, and which number lies under the pointer.
+ *
+ * Layer: draw (cairo + pango). Depends on equations_internal.h, text.h
+ * (layouts), theme.h (the roles' colours).
+ */
+#include <math.h>
+
+#include "draw/equations_internal.h"
+
+/* Tab stops of a line kind, in units of the text size. */
+static void set_tabs(PangoLayout *lay, rs_eq_tabs kind, double px)
+{
+    static const struct { int n; PangoTabAlign a[4]; double at[4]; } tabs[] = {
+        [RS_EQ_TABS_NONE] = {0, {PANGO_TAB_LEFT}, {0}},
+        [RS_EQ_TABS_VECTOR] = {4, {PANGO_TAB_LEFT, PANGO_TAB_RIGHT, PANGO_TAB_RIGHT, PANGO_TAB_RIGHT}, {3.0, 8.6, 14.2, 19.8}},
+        [RS_EQ_TABS_SCALAR] = {2, {PANGO_TAB_LEFT, PANGO_TAB_LEFT}, {8.0, 16.0}},
+        [RS_EQ_TABS_LINE] = {2, {PANGO_TAB_RIGHT, PANGO_TAB_LEFT}, {9.6, 9.8}},
+    };
+    if (kind == RS_EQ_TABS_NONE) {
+        pango_layout_set_tabs(lay, NULL);
+        return;
+    }
+    PangoTabArray *arr = pango_tab_array_new(tabs[kind].n, FALSE);
+    for (int i = 0; i < tabs[kind].n; i++)
+        pango_tab_array_set_tab(arr, i, tabs[kind].a[i], (int)(tabs[kind].at[i] * px * PANGO_SCALE));
+    pango_layout_set_tabs(lay, arr);
+    pango_tab_array_free(arr);
+}
+
+/* How a line is set: its colour and its indent under its heading. */
+static uint32_t line_colour(const rs_eq_line *l, const rs_theme *t)
+{
+    return l->kind == RS_EQ_NOTE ? (l->missed ? t->role[RS_ROLE_MISS].rgb : t->muted)
+         : l->kind == RS_EQ_WINNER ? t->role[RS_ROLE_WINNER].rgb
+         : l->kind == RS_EQ_MISS ? t->role[RS_ROLE_MISS].rgb
+         : l->kind == RS_EQ_HEAD && l->missed ? t->role[RS_ROLE_MISS].rgb
+         : l->kind == RS_EQ_HEAD && l->object >= 0 ? t->title : t->fg;
+}
+
+static double line_indent(const rs_eq_line *l, double px)
+{
+    const int body = l->kind != RS_EQ_HEAD && l->kind != RS_EQ_WINNER && l->kind != RS_EQ_MISS;
+    return body && (l->object >= 0 || l->tabs == RS_EQ_TABS_LINE) ? px * 1.3 : 0;
+}
+
+/* The layout of line l wrapped at width w (units), at text size px. */
+PangoLayout *rs_eq_line_layout(cairo_t *cr, const rs_eq_line *l, double px, double w)
+{
+    PangoLayout *lay = rs_text_layout(cr, RS_FONT_SANS, px, l->markup, 1);
+    if (!lay)
+        return NULL;
+    set_tabs(lay, l->tabs, px);
+    pango_layout_set_width(lay, (int)(fmax(w, px * 4) * PANGO_SCALE));
+    pango_layout_set_wrap(lay, PANGO_WRAP_WORD_CHAR);
+    pango_layout_set_indent(lay, -(int)(px * 1.5 * PANGO_SCALE)); /* continuations hang under the start */
+    return lay;
+}
+
+/* Lays out the lines of eq at size px in width w, into box[]; returns the
+ * height of lines 0..n−1 with their gaps. */
+double rs_eq_measure(cairo_t *cr, const rs_eq_text *eq, int n, double px, double w, eq_box *box)
+{
+    double sum = 0;
+    for (int i = 0; i < n; i++) {
+        const rs_eq_line *l = &eq->lines[i];
+        double lw, h;
+        rs_text_extent(rs_eq_line_layout(cr, l, px, w - line_indent(l, px)), &lw, &h);
+        box[i].gap = l->kind == RS_EQ_HEAD && i > 0 ? px * 0.42 : 0;
+        box[i].h = fmax(h, px * 1.42);
+        sum += box[i].gap + box[i].h;
+    }
+    return sum;
+}
+
+/* One line of the panel at (x, y), wrapped in width w: its band if it is
+ * the winner's heading, its text, and the value under the pointer. */
+void rs_eq_show_line(cairo_t *cr, const rs_eq_text *eq, int i, rs_rect in, double y, double h,
+                     double px, const rs_view *v, const rs_eq_value **tip)
+{
+    const rs_theme *t = rs_theme_get(v->theme);
+    const rs_eq_line *l = &eq->lines[i];
+    if (l->winner && l->kind == RS_EQ_HEAD) {
+        rs_theme_rgb(cr, t->hl_bg);
+        cairo_rectangle(cr, in.x, y, in.w, h);
+        cairo_fill(cr);
+        rs_theme_rgb(cr, t->role[RS_ROLE_WINNER].rgb);
+        cairo_rectangle(cr, in.x, y, px * 0.25, h);
+        cairo_fill(cr);
+    }
+    const double lx = in.x + px * 0.4 + line_indent(l, px);
+    PangoLayout *lay = rs_eq_line_layout(cr, l, px, in.x + in.w - px * 0.3 - lx);
+    if (!lay)
+        return;
+    rs_theme_rgb(cr, line_colour(l, t));
+    cairo_move_to(cr, lx, y);
+    rs_text_show(cr, lay);
+    if (v->hover && !*tip && v->mouse_y >= y && v->mouse_y < y + h && v->mouse_x >= lx) {
+        int index, trailing;
+        if (pango_layout_xy_to_index(lay, (int)((v->mouse_x - lx) * PANGO_SCALE),
+                                     (int)((v->mouse_y - y) * PANGO_SCALE), &index, &trailing))
+            for (int j = 0; j < eq->nvalues && !*tip; j++)
+                if (eq->values[j].line == i && index >= eq->values[j].start && index < eq->values[j].end)
+                    *tip = &eq->values[j];
+    }
+}

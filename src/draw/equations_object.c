@@ -1,0 +1,212 @@
+/*
+ * equations_object.c — draw: one tested object in the equations panel: its
+ * heading, the implicit equation, the record's terms, the equation with the
+ * line substituted, the roots, which one was taken or why none, X and N.
+ *
+ * Layer: draw (pango markup, no drawing). Depends on equations_internal.h,
+ * core/trace.h (the derivation records), core/stepper.h (rs_stepper_record),
+ * i18n.h.
+ *
+ * A record holds numbers, never text: its equations are strings with {term}
+ * fields, typeset here with the record's numbers rounded.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "draw/equations_internal.h"
+
+/* An equation string of the core with an arrow over its one-letter vectors:
+ * capital letters standing alone that the record does not list as scalars. */
+static void equation(rs_eq_line *l, const char *eq, const rs_trace_object *tr)
+{
+    for (const char *p = eq ? eq : ""; *p;) {
+        int alone = *p >= 'A' && *p <= 'Z' && (p == eq || !((p[-1] >= 'A' && p[-1] <= 'Z') || (p[-1] >= 'a' && p[-1] <= 'z'))) &&
+                    !((p[1] >= 'A' && p[1] <= 'Z') || (p[1] >= 'a' && p[1] <= 'z') || (p[1] >= '0' && p[1] <= '9'));
+        char one[2] = {*p, 0};
+        rs_eq_plain(l, one);
+        if (alone) {
+            const rs_term *m = rs_trace_find(tr, one);
+            if (!m || m->dim == 3)
+                rs_eq_plain(l, ARROW);
+        }
+        p++;
+    }
+}
+
+/* The largest scalar of a record: what its coefficients are read against. */
+static double scalar_scale(const rs_trace_object *tr)
+{
+    double m = 0;
+    for (int i = 0; i < tr->nterms; i++)
+        if (tr->terms[i].dim == 1)
+            m = fmax(m, fabs((double)tr->terms[i].v[0]));
+    return m;
+}
+
+/* The term named by the field open..close ("{name}") of a template; NULL
+ * if the record has none of that name. */
+static const rs_term *field(const rs_trace_object *tr, const char *open, const char *close)
+{
+    char nm[32];
+    const size_t len = (size_t)(close - open - 1);
+    if (len >= sizeof nm)
+        return NULL;
+    memcpy(nm, open + 1, len);
+    nm[len] = '\0';
+    return rs_trace_find(tr, nm);
+}
+
+/* The substituted template with each {term} as a rounded, remembered number;
+ * "+ {b}" with b < 0 is written "− |b|", as one would on the board. */
+static void substituted(rs_eq_text *t, rs_eq_line *l, const rs_trace_object *tr, int digits)
+{
+    const double scale = scalar_scale(tr);
+    const char *p = tr->substituted ? tr->substituted : "";
+    while (*p) {
+        const char *close = *p == '{' ? strchr(p, '}') : NULL;
+        if (!close) {
+            /* Hold back "+ " to see whether a negative field follows. */
+            if (p[0] == '+' && p[1] == ' ' && p[2] == '{') {
+                const char *c2 = strchr(p + 2, '}');
+                const rs_term *m = c2 ? field(tr, p + 2, c2) : NULL;
+                if (m && m->dim == 1 && rs_text_denoise((double)m->v[0], scale) < 0) {
+                    rs_eq_plain(l, "− ");
+                    rs_eq_num_in(t, l, -(double)m->v[0], scale, digits, m->name);
+                    p = c2 + 1;
+                    continue;
+                }
+            }
+            char one[2] = {*p, 0};
+            rs_eq_plain(l, one);
+            p++;
+            continue;
+        }
+        const rs_term *m = field(tr, p, close);
+        if (m && m->dim == 3)
+            rs_eq_vec(t, l, v3(m->v[0], m->v[1], m->v[2]), digits, m->name);
+        else if (m)
+            rs_eq_num_in(t, l, (double)m->v[0], scale, digits, m->name);
+        else
+            rs_eq_plain(l, "?");
+        p = close + 1;
+    }
+}
+
+static int is_input(const char *nm) { return !strcmp(nm, "P") || !strcmp(nm, "V"); }
+
+/* The record's terms other than P and V (shown once for the pixel): vectors
+ * one to a line in columns, scalars three to a line. */
+static void terms(rs_eq_text *t, const rs_trace_object *tr, int k, int digits)
+{
+    rs_eq_line *row = NULL;
+    int on_row = 0;
+    const double scale = scalar_scale(tr);
+    for (int i = 0; i < tr->nterms; i++) {
+        const rs_term *m = &tr->terms[i];
+        if (is_input(m->name))
+            continue;
+        if (m->dim == 3) {
+            rs_eq_line *l = rs_eq_add_line(t, RS_EQ_BODY, k);
+            if (!l)
+                return;
+            rs_eq_name(l, m->name, 3);
+            rs_eq_plain(l, " =");
+            rs_eq_vec_cols(t, l, v3(m->v[0], m->v[1], m->v[2]), digits, m->name);
+            row = NULL;
+            continue;
+        }
+        if (!row || on_row == 3) {
+            if (!(row = rs_eq_add_line(t, RS_EQ_BODY, k)))
+                return;
+            row->tabs = RS_EQ_TABS_SCALAR;
+            on_row = 0;
+        } else {
+            rs_eq_plain(row, "\t");
+        }
+        rs_eq_name(row, m->name, 1);
+        rs_eq_plain(row, " = ");
+        rs_eq_num_in(t, row, (double)m->v[0], scale, digits, m->name);
+        on_row++;
+    }
+}
+
+/* One tested object: heading, equation, numbers, roots, outcome. compact:
+ * heading and outcome only, and for a missed object both on one line. The
+ * record is that of the ray at stack depth `depth` (0: the primary ray). */
+void rs_eq_object(rs_eq_text *t, const rs_stepper *st, int depth, int k, int winner, int digits,
+                  int compact, rs_lang lang)
+{
+    const rs_trace_object *tr = rs_stepper_record(st, depth, k);
+    const rs_view lv = {.lang = lang};
+    const rs_view *v = &lv;
+    char b[160];
+    rs_eq_line *l = rs_eq_add_line(t, RS_EQ_HEAD, k);
+    if (!l)
+        return;
+    l->winner = winner;
+    snprintf(b, sizeof b, "%s %s %d  ", winner ? "★" : tr->hit ? "●" : "○", RS_TR(v, "object"), k);
+    rs_eq_plain(l, b);
+    rs_eq_tag(l, "<b>");
+    rs_eq_plain(l, rs_tr_in(lang, tr->kind ? tr->kind : rs_kind_name(st->scene->objects[k].kind)));
+    rs_eq_tag(l, "</b>");
+    if (tr->hit) {
+        rs_eq_plain(l, RS_TR(v, "   hit at s = "));
+        rs_eq_num(t, l, (double)tr->s, digits, "s");
+    } else {
+        rs_eq_plain(l, RS_TR(v, "   missed"));
+    }
+    if (winner)
+        rs_eq_plain(l, RS_TR(v, "   ★ nearest"));
+    if (!compact) {
+        if ((l = rs_eq_add_line(t, RS_EQ_BODY, k)))
+            equation(l, rs_tr_in(lang, tr->equation), tr);
+        terms(t, tr, k, digits);
+        if (tr->substituted && (l = rs_eq_add_line(t, RS_EQ_BODY, k)))
+            substituted(t, l, tr, digits);
+        if (tr->nroots > 0 && (l = rs_eq_add_line(t, RS_EQ_BODY, k))) {
+            l->tabs = RS_EQ_TABS_SCALAR;
+            for (int i = 0; i < tr->nroots; i++) {
+                char nm[16];
+                snprintf(nm, sizeof nm, "s%d", i + 1);
+                if (i > 0)
+                    rs_eq_plain(l, "\t");
+                if (i == tr->chosen)
+                    rs_eq_tag(l, "<b>");
+                rs_eq_name(l, nm, 1);
+                rs_eq_plain(l, " = ");
+                rs_eq_num(t, l, (double)tr->roots[i], digits, "s");
+                if (i == tr->chosen) {
+                    rs_eq_tag(l, "</b>");
+                    rs_eq_plain(l, " ✔");
+                }
+            }
+        }
+    }
+    if (compact && !tr->hit) {
+        l->missed = 1;
+        if (tr->why && *tr->why) {
+            rs_eq_plain(l, "  → ");
+            rs_eq_plain(l, rs_tr_in(lang, tr->why));
+        }
+        return;
+    }
+    if (tr->why && *tr->why && (l = rs_eq_add_line(t, RS_EQ_NOTE, k))) {
+        l->winner = winner;
+        l->missed = !tr->hit;
+        rs_eq_plain(l, "→ ");
+        rs_eq_plain(l, rs_tr_in(lang, tr->why));
+    }
+    if (!compact && tr->hit) {
+        if ((l = rs_eq_add_line(t, RS_EQ_BODY, k))) {
+            rs_eq_name(l, "X", 3);
+            rs_eq_plain(l, " =");
+            rs_eq_vec_cols(t, l, tr->point, digits, "X");
+        }
+        if ((l = rs_eq_add_line(t, RS_EQ_BODY, k))) {
+            rs_eq_name(l, "N", 3);
+            rs_eq_plain(l, " =");
+            rs_eq_vec_cols(t, l, tr->normal, digits, "N");
+        }
+    }
+}
