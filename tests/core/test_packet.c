@@ -403,20 +403,27 @@ Test(packet, packing_matches_pow_across_the_range)
     cr_assert_eq(unequal, 0, "%d of 6.4 million pixels differ from pow", unequal);
 }
 
-/* A row asks only the spheres its rays can meet: every sphere it leaves
- * out is missed by each of its rays, in every reading, and most are left
- * out (spheres of radius 0.1 to 0.5 over a 12-unit field, 30 rows). */
-Test(packet, rows_leave_out_only_spheres_their_rays_miss)
+/* 80 spheres of radius 0.1 to 0.5 over a 12-unit field, seen from (0, 0, 12)
+ * on a screen of Tx × Ty. */
+static void load_field(int Tx, int Ty)
 {
     char text[16384];
     int at = snprintf(text, sizeof text,
-                      "observer 0 0 12\ntarget 0 0 0\nangle 60\nscreen 40 30\nup 0 1 0\n");
+                      "observer 0 0 12\ntarget 0 0 0\nangle 60\nscreen %d %d\nup 0 1 0\n", Tx, Ty);
     for (int i = 0; i < 80; i++)
         at += snprintf(text + at, sizeof text - (size_t)at,
                        "sphere center %.17g %.17g %.17g radius %.17g color 1 1 1\n",
                        (double)uniform(-6, 6), (double)uniform(-5, 5), (double)uniform(-6, 6),
                        (double)uniform(0.1, 0.5));
     load_text(text);
+}
+
+/* A row asks only the spheres its rays can meet: every sphere it leaves
+ * out is missed by each of its rays, in every reading, and most are left
+ * out (spheres of radius 0.1 to 0.5 over a 12-unit field, 30 rows). */
+Test(packet, rows_leave_out_only_spheres_their_rays_miss)
+{
+    load_field(40, 30);
     long kept = 0, asked = 0;
     for (int i = 0; i < NREADINGS; i++) {
         const rs_reading r = readings(i);
@@ -461,15 +468,7 @@ Test(packet, rows_leave_out_only_spheres_their_rays_miss)
  * a light; 80 spheres of radius 0.1 to 0.5 over a 12-unit field. */
 Test(packet, shadow_packets_leave_out_only_spheres_their_rays_miss)
 {
-    char text[16384];
-    int at = snprintf(text, sizeof text,
-                      "observer 0 0 12\ntarget 0 0 0\nangle 60\nscreen 8 8\nup 0 1 0\n");
-    for (int i = 0; i < 80; i++)
-        at += snprintf(text + at, sizeof text - (size_t)at,
-                       "sphere center %.17g %.17g %.17g radius %.17g color 1 1 1\n",
-                       (double)uniform(-6, 6), (double)uniform(-5, 5), (double)uniform(-6, 6),
-                       (double)uniform(0.1, 0.5));
-    load_text(text);
+    load_field(8, 8);
     rs_camera c;
     rs_error e;
     cr_assert_eq(rs_scene_camera(&scene, rs_reading_fixed(), &c, &e), RS_OK, "%s", e.msg);

@@ -188,35 +188,43 @@ Test(schematic, labels_never_overlap_and_stay_inside)
     labels_fit(319, 239, b);
 }
 
+/* The labels of scene's schematic at the end of pixel (x, y), in the
+ * default view, on a panel of w × h: into b; returns how many. */
+static int labels_at(const char *path, int x, int y, int w, int h, rs_label_box *b)
+{
+    rs_scene scene;
+    rs_stepper st;
+    rs_error e;
+    cr_assert_eq(rs_scene_load(&scene, path, &e), RS_OK);
+    cr_assert_eq(rs_stepper_init(&st, &scene, rs_reading_fixed(), RS_FORMULA_STABLE, &e), RS_OK);
+    rs_stepper_seek(&st, rs_stepper_pixel_end(&st, x, y));
+    rs_view v;
+    rs_view_init(&v);
+    v.st = &st;
+    cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
+    cairo_t *cr = cairo_create(sf);
+    const int n = rs_schematic_labels(cr, (rs_rect){0, 0, w, h}, &v, b, RS_SCHEMATIC_MAX_LABELS);
+    cairo_destroy(cr);
+    cairo_surface_destroy(sf);
+    rs_stepper_free(&st);
+    rs_scene_free(&scene);
+    return n;
+}
+
 /* The benchmark scene's 640×480 screen is drawn with a thinned grid and
  * says so in a caption at the panel's foot; pixel (320, 300), exported at
  * 800×600, crowds the labels down there, and none may lie on the caption
  * (the legend of VV0 once did). */
 Test(schematic, labels_keep_off_the_screens_caption)
 {
-    rs_scene scene;
-    rs_stepper st;
-    rs_error e;
-    cr_assert_eq(rs_scene_load(&scene, "scenes/bench-spheres.scene", &e), RS_OK);
-    cr_assert_eq(rs_stepper_init(&st, &scene, rs_reading_fixed(), RS_FORMULA_STABLE, &e), RS_OK);
-    rs_stepper_seek(&st, rs_stepper_pixel_end(&st, 320, 300));
-    rs_view v;
-    rs_view_init(&v);
-    v.st = &st;
     rs_label_box b[RS_SCHEMATIC_MAX_LABELS];
-    cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 800, 600);
-    cairo_t *cr = cairo_create(sf);
-    const int n = rs_schematic_labels(cr, (rs_rect){0, 0, 800, 600}, &v, b, RS_SCHEMATIC_MAX_LABELS);
-    cairo_destroy(cr);
-    cairo_surface_destroy(sf);
+    const int n = labels_at("scenes/bench-spheres.scene", 320, 300, 800, 600, b);
     cr_assert_gt(n, 8);
     cr_assert(strncmp(b[0].text, "virtual screen 640", 18) == 0, "the caption comes first: %s", b[0].text);
     for (int i = 1; i < n; i++)
         cr_expect(!(b[i].x < b[0].x + b[0].w && b[0].x < b[i].x + b[i].w && b[i].y < b[0].y + b[0].h &&
                     b[0].y < b[i].y + b[i].h),
                   "label %s lies on the caption", b[i].text);
-    rs_stepper_free(&st);
-    rs_scene_free(&scene);
 }
 
 /* A ground hit far to the left lies outside the default view: the ray is
@@ -224,28 +232,12 @@ Test(schematic, labels_keep_off_the_screens_caption)
 Test(schematic, a_hit_out_of_view_is_marked)
 {
     rs_label_box b[RS_SCHEMATIC_MAX_LABELS];
-    const int n = labels_fit(5, 125, b); /* the last drawing: the whole window at 1900x1000, top view */
-    (void)n;
-    rs_scene scene;
-    rs_stepper st;
-    rs_error e;
-    cr_assert_eq(rs_scene_load(&scene, "scenes/lecture.scene", &e), RS_OK);
-    cr_assert_eq(rs_stepper_init(&st, &scene, rs_reading_fixed(), RS_FORMULA_STABLE, &e), RS_OK);
-    rs_stepper_seek(&st, rs_stepper_pixel_end(&st, 5, 125));
-    rs_view v;
-    rs_view_init(&v);
-    v.st = &st;
-    cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 426, 333);
-    cairo_t *cr = cairo_create(sf);
-    const int m = rs_schematic_labels(cr, (rs_rect){0, 0, 426, 333}, &v, b, RS_SCHEMATIC_MAX_LABELS);
-    cairo_destroy(cr);
-    cairo_surface_destroy(sf);
+    labels_fit(5, 125, b); /* the last drawing: the whole window at 1900x1000, top view */
+    const int m = labels_at("scenes/lecture.scene", 5, 125, 426, 333, b);
     int off = 0;
     for (int i = 0; i < m; i++)
         off |= strstr(b[i].text, "off view") != NULL;
     cr_expect(off, "the hit is marked off view");
-    rs_stepper_free(&st);
-    rs_scene_free(&scene);
 }
 
 /* The lecture's names beside its symbols, in the view's language, placed by
