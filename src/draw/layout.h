@@ -170,7 +170,7 @@ typedef struct rs_code_vars {
 } rs_code_vars;
 rs_code_vars rs_code_state(const rs_stepper *st);
 
-/* ---- equations panel (panel_equations.c) ---------------------------------- */
+/* ---- equations panel (panel_equations.c, equations_*.c) ------------------- */
 #define RS_EQ_MAX_LINES 64
 #define RS_EQ_MAX_VALUES 160
 
