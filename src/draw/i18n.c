@@ -36,6 +36,7 @@ static struct {
     char code[MAX_LANGS][32]; /* "en", "pt_BR", ... */
     rs_lang current;          /* what _() translates into */
     rs_lang active;           /* what LANGUAGE is set to now (−1: not yet) */
+    char dir[PATH_MAX];       /* where the catalogues were looked for */
 } L;
 
 /* 1 if dir/code/LC_MESSAGES/raystep.mo exists. */
@@ -112,11 +113,10 @@ void rs_i18n_init(void)
     L.active = -1;
     locale_from_env(LC_CTYPE);
     locale_from_env(LC_MESSAGES);
-    char dir[PATH_MAX];
-    locale_dir(dir, sizeof dir);
-    bindtextdomain(DOMAIN, dir);
+    locale_dir(L.dir, sizeof L.dir);
+    bindtextdomain(DOMAIN, L.dir);
     bind_textdomain_codeset(DOMAIN, "UTF-8"); /* whatever LC_CTYPE says */
-    find_languages(dir);
+    find_languages(L.dir);
     L.current = rs_lang_from_env();
 }
 
@@ -130,6 +130,12 @@ const char *rs_lang_code(rs_lang lang)
 {
     rs_i18n_init();
     return L.code[lang > 0 && lang < L.n ? lang : 0];
+}
+
+const char *rs_lang_missing(rs_lang lang)
+{
+    rs_i18n_init();
+    return lang > 0 && lang < L.n && !has_catalogue(L.dir, L.code[lang]) ? L.dir : NULL;
 }
 
 void rs_lang_set(rs_lang lang)

@@ -52,6 +52,10 @@ void rs_lang_set(rs_lang lang);        /* the current language; out-of-range val
 rs_lang rs_lang_current(void);         /* the current language */
 int rs_lang_count(void);               /* languages found, English included (≥ 1) */
 const char *rs_lang_code(rs_lang lang); /* "en", "pt_BR": the catalogue's name */
+/* NULL if lang's messages can be shown (English always can); else the
+ * directory where its catalogue was looked for and not found, so that the
+ * messages stay in English. */
+const char *rs_lang_missing(rs_lang lang);
 
 /* "en", "pt", "pt_BR", "pt_BR.UTF-8"...: the language it names, −1 if no
  * catalogue matches. A bare language ("pt") matches its first country. */

@@ -234,6 +234,10 @@ static int take_lang(int *argc, char **argv)
             return 0;
         }
         rs_lang_set(l);
+        const char *where = rs_lang_missing(l);
+        if (where)
+            rs_report("--lang %s: no catalogue %s/%s/LC_MESSAGES/raystep.mo; the messages stay in English",
+                      v, where, rs_lang_code(l));
         memmove(argv + i, argv + i + used, (size_t)(*argc - i - used + 1) * sizeof *argv);
         *argc -= used;
         i--;
