@@ -1,6 +1,6 @@
 /*
  * run.h — lesson: what one run of a lesson holds, shared by the runner's
- * files (lesson.c runs, sandbox.c guards, api.c is the script's API,
+ * files (lesson.c runs, sandbox.c guards, api*.c are the script's API,
  * quantity.c names the traced values). Not for hosts: they use lesson.h.
  *
  * Layer: lesson. Depends on lesson.h, Lua 5.4.
@@ -81,8 +81,8 @@ void rs_sandbox_check_time(lua_State *L, rs_lesson *l);
 
 /* api.c: registers the lesson API's globals in L. */
 void rs_api_open(lua_State *L, rs_lesson *l);
-/* Ends the current step: calls the slide callback if marked, and stops the
- * run (RS_ABORT_STOP) if it is rs_lesson_goto's step. */
+/* api_steps.c: ends the current step: calls the slide callback if marked,
+ * and stops the run (RS_ABORT_STOP) if it is rs_lesson_goto's step. */
 void rs_api_end_step(lua_State *L, rs_lesson *l);
 
 /* quantity.c: a traced value by name. */

@@ -1,0 +1,165 @@
+/*
+ * api_debugger.c — lesson: the debugger's actions a lesson sends: stepping,
+ * going back, running, breakpoints, the slips, and any action of the window
+ * by its name (action()).
+ *
+ * Layer: lesson. Depends on api_internal.h, core/debugger.h, core/camera.h
+ * (rs_errata_parse), draw/view.h, Lua 5.4.
+ *
+ * Every stepping function is an rs_action sent to the debugger, exactly as
+ * a key of the window sends it, so a lesson can do what a teacher can.
+ */
+#include <math.h>
+
+#include "lesson/api_internal.h"
+
+static rs_debugger *need_dbg(lua_State *L, rs_lesson *l)
+{
+    if (!l->have_dbg)
+        luaL_error(L, "%s", tr(L, N_("no scene yet: call scene() or scene_text() first")));
+    rs_sandbox_check_time(L, l);
+    return &l->dbg;
+}
+
+void rs_api_act(lua_State *L, rs_lesson *l, rs_action a)
+{
+    rs_debugger *d = need_dbg(L, l);
+    l->touched = 1;
+    if (rs_debugger_apply(d, &a) != RS_OK) {
+        char m[1200];
+        rs_api_core_text(l, &d->error, 0, m, sizeof m);
+        luaL_error(L, "%s", m);
+    }
+    /* continue (run()): headless, the run goes to its stop at once, in
+     * slices of 10⁴ sub-steps between which the wall-time guard looks: to a
+     * breakpoint can be a whole frame, about a second in quad */
+    const double slice = 1e4 / (d->animate ? d->speed : RS_DBG_SPEED_FULL);
+    while (d->running) {
+        rs_debugger_tick(d, slice);
+        const int more = d->running;
+        d->running = 0; /* stopped, should the guard end the run here */
+        if (more)
+            rs_sandbox_check_time(L, l);
+        d->running = more;
+    }
+}
+
+/* Repeats action k n times (the optional first argument, default 1). */
+static int repeat(lua_State *L, rs_action_kind k)
+{
+    lua_Integer n = luaL_optinteger(L, 1, 1);
+    rs_lesson *l = self(L);
+    if (n < 0 || n > 1000000)
+        return luaL_error(L, tr(L, N_("a count from 0 to 1000000, not %d")), (int)n);
+    for (lua_Integer i = 0; i < n; i++)
+        rs_api_act(L, l, action(k));
+    return 0;
+}
+
+static int l_step_into(lua_State *L) { return repeat(L, RS_ACT_STEP_INTO); }
+static int l_step_over(lua_State *L) { return repeat(L, RS_ACT_STEP_OVER); }
+static int l_step_out(lua_State *L) { return repeat(L, RS_ACT_STEP_OUT); }
+static int l_next_row(lua_State *L) { return repeat(L, RS_ACT_NEXT_ROW); }
+static int l_run_to_end(lua_State *L) { return repeat(L, RS_ACT_RUN_TO_END); }
+static int l_back(lua_State *L) { return repeat(L, RS_ACT_BACK_SUB); }
+static int l_back_pixel(lua_State *L) { return repeat(L, RS_ACT_BACK_PIXEL); }
+static int l_back_row(lua_State *L) { return repeat(L, RS_ACT_BACK_ROW); }
+static int l_back_to_start(lua_State *L) { return repeat(L, RS_ACT_BACK_FRAME); }
+static int l_run(lua_State *L) { return repeat(L, RS_ACT_CONTINUE); }
+static int l_break_edge(lua_State *L) { return repeat(L, RS_ACT_BREAK_EDGE); }
+static int l_break_neg_root(lua_State *L) { return repeat(L, RS_ACT_BREAK_NEG_ROOT); }
+static int l_break_nan(lua_State *L) { return repeat(L, RS_ACT_BREAK_NAN); }
+static int l_clear_breaks(lua_State *L) { return repeat(L, RS_ACT_BREAK_CLEAR); }
+
+static int xy_action(lua_State *L, rs_action_kind k)
+{
+    rs_action a = action(k);
+    a.x = (int)luaL_checkinteger(L, 1);
+    a.y = (int)luaL_checkinteger(L, 2);
+    rs_api_act(L, self(L), a);
+    return 0;
+}
+
+static int l_run_to_pixel(lua_State *L) { return xy_action(L, RS_ACT_RUN_TO_PIXEL); }
+static int l_break_at(lua_State *L) { return xy_action(L, RS_ACT_BREAK_PIXEL); }
+
+static int l_break_hit(lua_State *L)
+{
+    rs_action a = action(RS_ACT_BREAK_HIT);
+    a.index = (int)luaL_checkinteger(L, 1);
+    rs_api_act(L, self(L), a);
+    return 0;
+}
+
+/* toggle_slip("row-reset"): a slip by its option name, as keys 1-4 do. */
+static int l_toggle_slip(lua_State *L)
+{
+    const char *name = luaL_checkstring(L, 1);
+    unsigned bits;
+    if (rs_errata_parse(name, &bits, NULL) != RS_OK || bits == 0 || (bits & (bits - 1)))
+        return luaL_error(L, tr(L, N_("toggle_slip: '%s' is not one slip (row-reset, upside-down, "
+                             "square-screen, corner-rays)")), name);
+    rs_action a = action(RS_ACT_TOGGLE_SLIP);
+    for (a.index = 0; !(bits & (1u << a.index)); a.index++)
+        ;
+    rs_api_act(L, self(L), a);
+    return 0;
+}
+
+/* The view actions a lesson may send with action(). */
+static int view_action(rs_lesson *l, const rs_action *a)
+{
+    rs_view *v = &l->view;
+    switch (a->kind) {
+    case RS_ACT_VIEW_PRESET: rs_view_preset(v, a->index >= 0 ? a->index : ((int)v->preset + 1) % RS_PRESET_COUNT); break;
+    case RS_ACT_VIEW_RESET: rs_view_preset(v, RS_PRESET_BEHIND); v->zoom = 1; v->pan_x = v->pan_y = -1; break;
+    case RS_ACT_IMAGE_FIT: v->zoom = 1; v->pan_x = v->pan_y = -1; break;
+    case RS_ACT_ORBIT: v->yaw += a->dx; v->pitch = fmax(-RS_DRAW_PI / 2, fmin(RS_DRAW_PI / 2, v->pitch + a->dy)); break;
+    case RS_ACT_SCHEMATIC_ZOOM: v->distance *= a->factor; break;
+    case RS_ACT_FONT_LARGER: rs_view_font_step(v, 1); break;
+    case RS_ACT_FONT_SMALLER: rs_view_font_step(v, -1); break;
+    case RS_ACT_FONT_RESET: rs_view_font_step(v, 0); break;
+    case RS_ACT_HELP: v->show_help = !v->show_help; break;
+    default: return 0;
+    }
+    return 1;
+}
+
+/* action("step-into"), action("run-to-pixel:3:4"): any action of the
+ * window by the name --actions and the key help use. */
+static int l_action(lua_State *L)
+{
+    size_t len;
+    const char *w = luaL_checklstring(L, 1, &len);
+    rs_lesson *l = self(L);
+    rs_action a;
+    rs_error e;
+    if (rs_action_parse(w, len, &a, &e) != RS_OK) {
+        char m[1200];
+        rs_api_core_text(l, &e, 0, m, sizeof m);
+        return luaL_error(L, tr(L, N_("action: %s")), m);
+    }
+    if (rs_action_is_view(a.kind)) {
+        if (!view_action(l, &a))
+            return luaL_error(L, tr(L, N_("action: '%s' has no meaning in a lesson")), w);
+        return 0;
+    }
+    if (a.kind == RS_ACT_PAUSE || a.kind == RS_ACT_SPEED_UP || a.kind == RS_ACT_SPEED_DOWN)
+        return 0; /* a lesson runs to its stops at once: no speed, nothing to pause */
+    rs_api_act(L, l, a);
+    return 0;
+}
+
+const luaL_Reg rs_api_debugger_fns[] = {
+    {"action", l_action},            {"step_into", l_step_into},
+    {"step_over", l_step_over},      {"step_out", l_step_out},
+    {"next_row", l_next_row},        {"run_to_end", l_run_to_end},
+    {"back", l_back},                {"back_pixel", l_back_pixel},
+    {"back_row", l_back_row},        {"back_to_start", l_back_to_start},
+    {"run", l_run},                  {"run_to_pixel", l_run_to_pixel},
+    {"break_at", l_break_at},        {"break_hit", l_break_hit},
+    {"break_edge", l_break_edge},    {"break_neg_root", l_break_neg_root},
+    {"break_nan", l_break_nan},      {"clear_breaks", l_clear_breaks},
+    {"toggle_slip", l_toggle_slip},
+    {NULL, NULL},
+};

@@ -1,0 +1,201 @@
+/*
+ * api_expect.c — lesson: the values a lesson reads and the ones it asserts:
+ * value(), sign(), expect() and predict{}.
+ *
+ * Layer: lesson. Depends on api_internal.h, quantity.c (rs_quantity_get),
+ * draw/i18n.h, Lua 5.4.
+ *
+ * A failed expectation or answer key is raised through the sandbox's abort,
+ * so that a pcall in the script cannot hide it.
+ */
+#include <stdio.h>
+#include <string.h>
+
+#include "lesson/api_internal.h"
+
+/* What is at idx as a quantity: a name looked up, a number, a vector table
+ * ({x=, y=, z=} or {1, 2, 3}), a string. `name` gets what to call it. */
+static void operand(lua_State *L, rs_lesson *l, int idx, rs_quantity *q, char *name, size_t n,
+                    int lookup)
+{
+    memset(q, 0, sizeof *q);
+    snprintf(name, n, "%s", tr(L, N_("value")));
+    switch (lua_type(L, idx)) {
+    case LUA_TNUMBER:
+        q->dim = 1;
+        q->v[0] = lua_tonumber(L, idx);
+        return;
+    case LUA_TBOOLEAN:
+        q->dim = 1;
+        q->v[0] = lua_toboolean(L, idx);
+        return;
+    case LUA_TSTRING: {
+        const char *s = lua_tostring(L, idx);
+        char why[200];
+        if (!lookup) {
+            q->dim = 0;
+            snprintf(q->text, sizeof q->text, "%s", s);
+            return;
+        }
+        if (!rs_quantity_get(l, s, q, why, sizeof why))
+            luaL_error(L, "%s", why);
+        snprintf(name, n, "%s", s);
+        return;
+    }
+    case LUA_TTABLE: {
+        static const char *const xyz[] = {"x", "y", "z"};
+        q->dim = 3;
+        for (int i = 0; i < 3; i++) {
+            lua_getfield(L, idx, xyz[i]);
+            if (lua_isnil(L, -1)) {
+                lua_pop(L, 1);
+                lua_rawgeti(L, idx, i + 1);
+            }
+            if (!lua_isnumber(L, -1))
+                luaL_error(L, "%s", tr(L, N_("a vector is {x, y, z} or {x = ..., y = ..., z = ...}")));
+            q->v[i] = lua_tonumber(L, -1);
+            lua_pop(L, 1);
+        }
+        return;
+    }
+    default: luaL_error(L, "%s", tr(L, N_("expected a value's name, a number, a vector or a text"))); return;
+    }
+}
+
+static void fail(lua_State *L, rs_lesson *l, const char *msg)
+{
+    rs_sandbox_abort(L, l, RS_ABORT_FAIL, msg);
+}
+
+/* expect(q, expected, tolerance): q is a value's name ("DXTF", "V.x",
+ * "object[1].Δ", "color") or a number; tolerance defaults to 1e-9. */
+static int l_expect(lua_State *L)
+{
+    rs_lesson *l = self(L);
+    rs_quantity got, want;
+    char name[120], wname[120], m[400], msg[480];
+    luaL_checkany(L, 2);
+    operand(L, l, 1, &got, name, sizeof name, 1);
+    operand(L, l, 2, &want, wname, sizeof wname, 0);
+    double tol = luaL_optnumber(L, 3, 1e-9);
+    if (!(tol >= 0))
+        return luaL_error(L, "%s", tr(L, N_("expect: the tolerance must be a number ≥ 0")));
+    l->touched = 1;
+    if (!rs_api_same(l->lang, &got, &want, rs_api_held(tol, &want), name, m, sizeof m)) {
+        snprintf(msg, sizeof msg, tr(L, N_("expected %s")), m);
+        fail(L, l, msg);
+    }
+    return 0;
+}
+
+/* value(q): the value now, a number, a table {x, y, z} or a text. */
+static int l_value(lua_State *L)
+{
+    rs_lesson *l = self(L);
+    rs_quantity q;
+    char name[120];
+    luaL_checktype(L, 1, LUA_TSTRING);
+    operand(L, l, 1, &q, name, sizeof name, 1);
+    if (q.dim == 0) {
+        lua_pushstring(L, q.text);
+    } else if (q.dim == 1) {
+        lua_pushnumber(L, q.v[0]);
+    } else {
+        lua_createtable(L, 0, 3);
+        static const char *const xyz[] = {"x", "y", "z"};
+        for (int i = 0; i < 3; i++) {
+            lua_pushnumber(L, q.v[i]);
+            lua_setfield(L, -2, xyz[i]);
+        }
+    }
+    return 1;
+}
+
+static int l_sign(lua_State *L)
+{
+    double x = luaL_checknumber(L, 1);
+    lua_pushinteger(L, x > 0 ? 1 : x < 0 ? -1 : 0);
+    return 1;
+}
+
+/* A quantity as the class reads it: "(−2,59; −2,486; −10,47)" in Portuguese. */
+static void show(const rs_lesson *l, const rs_quantity *q, char *b, size_t n)
+{
+    if (q->dim == 0) {
+        snprintf(b, n, "%s", q->text);
+        return;
+    }
+    size_t at = 0;
+    if (q->dim == 3)
+        at += (size_t)snprintf(b, n, "(");
+    for (int i = 0; i < q->dim && at < n; i++) {
+        char c[40];
+        snprintf(c, sizeof c, "%.4g", q->v[i]);
+        rs_lang_localize_number(l->lang, c, sizeof c);
+        at += (size_t)snprintf(b + at, n - at, "%s%s", i ? rs_lang_list_sep(l->lang) : "", c);
+    }
+    if (q->dim == 3 && at < n)
+        snprintf(b + at, n - at, ")");
+}
+
+/* predict{en = question, pt = ..., answer = key, actual = name or function,
+ * reveal = function, tolerance = 1e-9, explain = {en = ..., pt = ...},
+ * answer_text = {en = ..., pt = ...}}: the question ends a step; the next
+ * step runs reveal(), checks the answer key against actual and shows it. */
+static int l_predict(lua_State *L)
+{
+    rs_lesson *l = self(L);
+    luaL_checktype(L, 1, LUA_TTABLE);
+    char line[1200];
+    snprintf(line, sizeof line, "%s%s", rs_tr_in(l->lang, N_("Predict: ")), rs_api_pick(L, l, 1, "predict"));
+    rs_api_narrate(l, line);
+    lua_getfield(L, 1, "answer");
+    if (lua_isnil(L, -1))
+        return luaL_error(L, "%s", tr(L, N_("predict: give the answer key (answer = ...)")));
+    lua_pop(L, 1);
+    rs_api_end_step(L, l);
+    lua_getfield(L, 1, "reveal");
+    if (lua_isfunction(L, -1))
+        lua_call(L, 0, 0);
+    else
+        lua_pop(L, 1);
+    rs_quantity want, got;
+    char name[120], m[400];
+    lua_getfield(L, 1, "answer");
+    operand(L, l, lua_gettop(L), &want, name, sizeof name, 0);
+    lua_getfield(L, 1, "actual");
+    if (lua_isfunction(L, -1)) {
+        lua_call(L, 0, 1);
+        operand(L, l, lua_gettop(L), &got, name, sizeof name, 0);
+        snprintf(name, sizeof name, "%s", tr(L, N_("the answer")));
+    } else if (lua_type(L, -1) == LUA_TSTRING) {
+        operand(L, l, lua_gettop(L), &got, name, sizeof name, 1);
+    } else {
+        return luaL_error(L, "%s", tr(L, N_("predict: actual is a value's name or a function that computes it")));
+    }
+    lua_getfield(L, 1, "tolerance");
+    double tol = luaL_optnumber(L, -1, 1e-9);
+    if (!rs_api_same(l->lang, &got, &want, rs_api_held(tol, &want), name, m, sizeof m)) {
+        char msg[480];
+        snprintf(msg, sizeof msg, tr(L, N_("the answer key says %s")), m);
+        fail(L, l, msg);
+    }
+    char shown[200];
+    lua_getfield(L, 1, "answer_text");
+    if (lua_isnil(L, -1))
+        show(l, &got, shown, sizeof shown);
+    else
+        snprintf(shown, sizeof shown, "%s", rs_api_pick(L, l, lua_gettop(L), "answer_text"));
+    snprintf(line, sizeof line, "%s%s", rs_tr_in(l->lang, N_("Answer: ")), shown);
+    rs_api_narrate(l, line);
+    lua_getfield(L, 1, "explain");
+    if (!lua_isnil(L, -1))
+        rs_api_narrate(l, rs_api_pick(L, l, lua_gettop(L), "predict: explain"));
+    return 0;
+}
+
+const luaL_Reg rs_api_expect_fns[] = {
+    {"predict", l_predict},  {"expect", l_expect},
+    {"value", l_value},      {"sign", l_sign},
+    {NULL, NULL},
+};

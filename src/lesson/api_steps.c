@@ -1,0 +1,60 @@
+/*
+ * api_steps.c — lesson: the title, the narration and the end of a step:
+ * title{}, say(), pause(), slide(), and rs_api_end_step, which the runner
+ * calls at the end of the script too.
+ *
+ * Layer: lesson. Depends on api_internal.h, Lua 5.4.
+ */
+#include <stdio.h>
+
+#include "lesson/api_internal.h"
+
+static int l_title(lua_State *L)
+{
+    rs_lesson *l = self(L);
+    snprintf(l->title, sizeof l->title, "%s", rs_api_pick(L, l, 1, "title"));
+    return 0;
+}
+
+static int l_say(lua_State *L)
+{
+    rs_lesson *l = self(L);
+    rs_api_narrate(l, rs_api_pick(L, l, 1, "say"));
+    return 0;
+}
+
+void rs_api_end_step(lua_State *L, rs_lesson *l)
+{
+    if (l->slide_marked) {
+        if (l->slide_fn)
+            l->slide_fn(l->slide_user, l->slides, l->have_dbg ? &l->dbg : NULL, &l->view,
+                        l->narration);
+        l->slides++;
+        l->slide_marked = 0;
+    }
+    if (l->target >= 0 && l->step >= l->target) {
+        l->reached = l->step;
+        rs_sandbox_abort(L, l, RS_ABORT_STOP, "stopped at the step asked for");
+    }
+    l->step++;
+    l->narration[0] = '\0';
+    l->touched = 0;
+}
+
+static int l_pause(lua_State *L)
+{
+    rs_api_end_step(L, self(L));
+    return 0;
+}
+
+static int l_slide(lua_State *L)
+{
+    self(L)->slide_marked = 1;
+    return 0;
+}
+
+const luaL_Reg rs_api_steps_fns[] = {
+    {"title", l_title},  {"say", l_say},
+    {"pause", l_pause},  {"slide", l_slide},
+    {NULL, NULL},
+};

@@ -1,0 +1,89 @@
+/*
+ * api_view.c — lesson: how the lesson's view shows the debugger: the
+ * schematic's preset, angles, zoom and highlighted vectors, the help
+ * (view{}), and the hierarchy's boxes (show_boxes()).
+ *
+ * Layer: lesson. Depends on api_internal.h, draw/view.h, draw/theme.h
+ * (rs_role), Lua 5.4.
+ */
+#include <math.h>
+#include <string.h>
+
+#include "draw/theme.h"
+#include "lesson/api_internal.h"
+
+/* view{preset = "side", highlight = {"VV", "DXTF"}, zoom = 2, yaw = 30, pitch = 20,
+ * distance = 1.5, help = false}: angles in degrees. */
+static int l_view(lua_State *L)
+{
+    rs_lesson *l = self(L);
+    rs_view *v = &l->view;
+    luaL_checktype(L, 1, LUA_TTABLE);
+    l->touched = 1;
+    lua_getfield(L, 1, "preset");
+    if (!lua_isnil(L, -1)) {
+        static const char *const names[] = {"behind", "side", "top", NULL};
+        v->preset = (rs_preset)luaL_checkoption(L, -1, NULL, names);
+        rs_view_preset(v, (int)v->preset);
+    }
+    lua_pop(L, 1);
+    lua_getfield(L, 1, "highlight");
+    if (lua_istable(L, -1)) {
+        static const struct { const char *name; rs_role role; } hl[] = {
+            {"VV", RS_ROLE_VV},         {"DXTF", RS_ROLE_DXTF},  {"DXTV", RS_ROLE_DXTF},
+            {"DYTF", RS_ROLE_DYTF},     {"DYTV", RS_ROLE_DYTF},  {"UP", RS_ROLE_UP},
+            {"VV0", RS_ROLE_CORNER},    {"VV1", RS_ROLE_CORNER}, {"V", RS_ROLE_CURRENT},
+            {"normal", RS_ROLE_NORMAL}, {"objects", RS_ROLE_OBJECT}, {"grid", RS_ROLE_GRID},
+        };
+        v->highlight = 0;
+        for (lua_Integer i = 1; lua_rawgeti(L, -1, i) == LUA_TSTRING; i++) {
+            const char *s = lua_tostring(L, -1);
+            size_t k = 0;
+            while (k < sizeof hl / sizeof hl[0] && strcmp(hl[k].name, s) != 0)
+                k++;
+            if (k == sizeof hl / sizeof hl[0])
+                return luaL_error(L, tr(L, N_("view: cannot highlight '%s' (VV, DXTF, DYTF, UP, VV0, VV1, "
+                                     "V, normal, objects, grid)")), s);
+            v->highlight |= 1u << hl[k].role;
+            lua_pop(L, 1);
+        }
+        lua_pop(L, 1);
+    } else if (!lua_isnil(L, -1)) {
+        return luaL_error(L, "%s", tr(L, N_("view: highlight is a list of names, {\"VV\", \"DXTF\"}")));
+    }
+    lua_pop(L, 1);
+    static const char *const nums[] = {"zoom", "yaw", "pitch", "distance"};
+    for (int i = 0; i < 4; i++) {
+        lua_getfield(L, 1, nums[i]);
+        if (!lua_isnil(L, -1)) {
+            double x = luaL_checknumber(L, -1);
+            if (!isfinite(x))
+                return luaL_error(L, tr(L, N_("view: %s must be a finite number")), nums[i]);
+            if (i == 0) v->zoom = fmax(RS_ZOOM_MIN, fmin(RS_ZOOM_MAX, x));
+            if (i == 1) v->yaw = x * RS_DRAW_PI / 180;
+            if (i == 2) v->pitch = fmax(-90, fmin(90, x)) * RS_DRAW_PI / 180;
+            if (i == 3) v->distance = fmax(0.1, fmin(20, x));
+        }
+        lua_pop(L, 1);
+    }
+    lua_getfield(L, 1, "help");
+    if (!lua_isnil(L, -1))
+        v->show_help = lua_toboolean(L, -1);
+    lua_pop(L, 1);
+    return 0;
+}
+
+/* show_boxes(true | false): the schematic draws the hierarchy's boxes the
+ * current ray enters, as key H does; show_boxes() is show_boxes(true). */
+static int l_show_boxes(lua_State *L)
+{
+    rs_lesson *l = self(L);
+    l->view.show_boxes = lua_isnoneornil(L, 1) ? 1 : lua_toboolean(L, 1);
+    l->touched = 1;
+    return 0;
+}
+
+const luaL_Reg rs_api_view_fns[] = {
+    {"view", l_view},  {"show_boxes", l_show_boxes},
+    {NULL, NULL},
+};
