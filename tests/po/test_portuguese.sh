@@ -38,3 +38,21 @@ check stepping scenes/lecture-16x12.scene --pixel 8,6 --substep 3
 check as-written scenes/lecture-16x12.scene --as-written --pixel 3,2
 check objects scenes/shapes.scene --pixel 130,130
 check frame-end scenes/lecture.scene
+# Where no Portuguese catalogue is found (the program alone in a folder,
+# the one named by RAYSTEP_LOCALEDIR empty, nothing installed), --lang pt
+# says which catalogue it missed, and the command still does its work, in
+# English.
+n=$((n + 1))
+lone=$(mktemp -d /tmp/rs-lone-XXXXXX)
+mkdir "$lone/none"
+cp "$BIN" "$lone/raystep"
+if [ -f /usr/local/share/locale/pt_BR/LC_MESSAGES/raystep.mo ]; then
+  echo "ok $n - # SKIP a catalogue is installed in /usr/local"
+elif RAYSTEP_LOCALEDIR="$lone/none" "$lone/raystep" --lang pt render scenes/lecture-16x12.scene \
+       -o "$lone/out.png" 2>"$lone/err" && [ -s "$lone/out.png" ] &&
+     grep -qF "raystep: --lang pt: no catalogue $lone/none/pt_BR/LC_MESSAGES/raystep.mo; the messages stay in English" "$lone/err"; then
+  echo "ok $n - no catalogue: --lang pt says where it looked, and renders in English"
+else
+  echo "not ok $n - no catalogue: --lang pt: $(cat "$lone/err")"
+fi
+rm -rf "$lone"
