@@ -13,11 +13,13 @@
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
+#include <errno.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "draw/file.h"
@@ -226,6 +228,27 @@ static rs_status next_file(rs_export *x, rs_error *e)
     return st;
 }
 
+/* The date a PDF says it was made, from SOURCE_DATE_EPOCH (seconds since
+ * 1970, as reproducible builds set it) as ISO 8601, so that the same
+ * export gives the same bytes (cairo otherwise stamps the time of the
+ * run). 1 with the date in out, 0 if it is unset, −1 if it is not a whole
+ * number of seconds (reproducible-builds.org asks that to be an error). */
+static int source_date(char *out, size_t n)
+{
+    const char *s = getenv("SOURCE_DATE_EPOCH");
+    if (!s || !*s)
+        return 0;
+    char *end;
+    errno = 0;
+    const long long t = strtoll(s, &end, 10);
+    const time_t tt = (time_t)t;
+    struct tm tm;
+    return !*end && errno == 0 && t >= 0 && (long long)tt == t && gmtime_r(&tt, &tm) &&
+                   strftime(out, n, "%Y-%m-%dT%H:%M:%SZ", &tm) > 0
+               ? 1
+               : -1;
+}
+
 rs_status rs_export_open(rs_export **out, const rs_export_opts *o, const char *path, rs_error *e)
 {
     *out = NULL;
@@ -234,6 +257,12 @@ rs_status rs_export_open(rs_export **out, const rs_export_opts *o, const char *p
         return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0,
                             "a page of %g × %g at scale %g cannot be made (at most %g pixels a side)",
                             o->w, o->h, o->scale, MAX_SIDE);
+    char made[32];
+    const int dated = o->format == RS_FORMAT_PDF ? source_date(made, sizeof made) : 0;
+    if (dated < 0)
+        return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0,
+                            "SOURCE_DATE_EPOCH: '%s' is not a whole number of seconds since 1970",
+                            getenv("SOURCE_DATE_EPOCH"));
     rs_export *x = calloc(1, sizeof *x);
     if (x)
         x->path = malloc(strlen(path) + 1);
@@ -254,6 +283,10 @@ rs_status rs_export_open(rs_export **out, const rs_export_opts *o, const char *p
             cairo_pdf_surface_set_metadata(x->doc, CAIRO_PDF_METADATA_CREATOR, "raystep " RS_VERSION);
             if (o->title)
                 cairo_pdf_surface_set_metadata(x->doc, CAIRO_PDF_METADATA_TITLE, o->title);
+            if (dated) {
+                cairo_pdf_surface_set_metadata(x->doc, CAIRO_PDF_METADATA_CREATE_DATE, made);
+                cairo_pdf_surface_set_metadata(x->doc, CAIRO_PDF_METADATA_MOD_DATE, made);
+            }
         }
     } else {
         st = next_file(x, e);

@@ -35,6 +35,19 @@ light_default() {
   ex --panel equations --theme dark -o "$T/eqd.png" &&
   [ "$(convert "$T/eqd.png" -format '%[hex:p{1,1}]' info:)" = 121418 ]
 }
+# SOURCE_DATE_EPOCH dates a PDF, so that the same export twice (a second
+# apart) is the same file; without it the PDF says when it was made; a
+# value that is no number of seconds is refused, and nothing written
+reproducible() {
+  SOURCE_DATE_EPOCH=1700000000 ex --pixel 5,3 -o "$T/a.pdf" && sleep 1 &&
+  SOURCE_DATE_EPOCH=1700000000 ex --pixel 5,3 -o "$T/b.pdf" && cmp "$T/a.pdf" "$T/b.pdf" &&
+  pdfinfo "$T/a.pdf" | grep -q '^CreationDate: *Tue Nov 14 22:13:20 2023' &&
+  ex --pixel 5,3 -o "$T/c.pdf" && ! pdfinfo "$T/c.pdf" | grep -q 'Nov 14 22:13:20 2023' &&
+  mkdir "$T/soon" && SOURCE_DATE_EPOCH=soon ex --pixel 5,3 -o "$T/soon/d.pdf" 2>"$T/err"; st=$?
+  echo "status $st: $(cat "$T/err")"
+  [ $st -eq 2 ] && grep -qF "SOURCE_DATE_EPOCH: 'soon' is not a whole number of seconds since 1970" "$T/err" &&
+  [ "$(count "$T/soon")" -eq 0 ] && SOURCE_DATE_EPOCH=soon ex --pixel 5,3 -o "$T/soon/e.png"
+}
 svg_well_formed() {
   ex --pixel 5,3 -o "$T/one.svg" && xmllint --noout "$T/one.svg" &&
   ex --pixel 5,3 -o "$T/one.dat" --format svg && xmllint --noout "$T/one.dat" &&
@@ -186,6 +199,7 @@ fi
 check "PNG at its size, and --scale 2 doubles it" pngs
 check "light theme by default, dark on request" light_default
 check "SVG is well-formed XML, named or by --format" svg_well_formed
+check "PDF dated by SOURCE_DATE_EPOCH: the same export is the same bytes" reproducible
 check "PDF text can be extracted, in English and Portuguese" pdf_text
 check "a page has the status bar but not the window's key hint" no_key_hint
 check "a range writes numbered files" range_files
