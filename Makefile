@@ -123,7 +123,7 @@ MO        := $(PO_SRC:po/%.po=$(BUILD)/locale/%/LC_MESSAGES/raystep.mo)
 # xgettext keywords: _ and N_, the view's RS_TR (RS_NTR with a count), a
 # message with a context, and the functions whose format argument is a message.
 XGETTEXT_KEYS := -k_ -kN_ -kRS_TR:2 -kRS_NTR:2,3 -krs_ntr:1,2 -kRS_C_:1c,2 -krs_error_set:6 -krs_error_setv:6 \
-                 -kfail:4 -kbad:4 -kwarn:4 -krs_report:1
+                 -krs_parse_fail:4 -kbad:4 -kwarn:4 -krs_report:1
 XGETTEXT  := xgettext --from-code=UTF-8 --language=C --add-comments=TRANSLATORS: --add-location=file \
              --package-name=raystep --package-version=$(VERSION) --sort-by-file \
              --no-wrap $(XGETTEXT_KEYS)

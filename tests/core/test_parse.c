@@ -1,5 +1,5 @@
 /*
- * test_parse.c — tests for core/parse.c and core/lexer.c: the scene format.
+ * test_parse.c — tests for the scene parser (core/parse*.c) and core/lexer.c: the scene format.
  *
  * Layer: tests (Criterion). Depends on the core library and on the example
  * scenes in scenes/ (the tests run from the top of the tree, as `make test`

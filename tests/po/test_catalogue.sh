@@ -4,7 +4,7 @@
 # Portuguese translation that is neither missing nor fuzzy, po/raystep.pot
 # is current, and each catalogue compiles with msgfmt's format checks.
 # TAP output. Needs gettext (xgettext, msgmerge, msgfmt).
-XGETTEXT=${XGETTEXT:-xgettext --from-code=UTF-8 --language=C --add-comments=TRANSLATORS: --add-location=file --no-wrap -k_ -kN_ -kRS_TR:2 -kRS_NTR:2,3 -krs_ntr:1,2 -kRS_C_:1c,2 -krs_error_set:6 -krs_error_setv:6 -kfail:4 -kbad:4 -kwarn:4 -krs_report:1}
+XGETTEXT=${XGETTEXT:-xgettext --from-code=UTF-8 --language=C --add-comments=TRANSLATORS: --add-location=file --no-wrap -k_ -kN_ -kRS_TR:2 -kRS_NTR:2,3 -krs_ntr:1,2 -kRS_C_:1c,2 -krs_error_set:6 -krs_error_setv:6 -krs_parse_fail:4 -kbad:4 -kwarn:4 -krs_report:1}
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
 n=0
 ok() { n=$((n + 1)); echo "ok $n - $1"; }

@@ -1,0 +1,96 @@
+/*
+ * parse_internal.h — core: private to the scene parser; what its files share.
+ *
+ * Layer: core (C11 + libm). Depends on lexer.h (the words of a line) and
+ * scene.h (what is read into).
+ *
+ * The scene text (docs/scene-format.md) is read a line at a time by
+ * parse.c, which dispatches on a line's first word, reads the one-off
+ * statements and checks the text as a whole. The others are read by
+ * parse_object.c (light and the object kinds, with named attributes) and
+ * parse_effects.c (effects); the numbers of a statement or an attribute by
+ * parse_number.c; the warnings for what the effects leave unused by
+ * parse_warn.c; a file by parse_file.c. The messages' shared pieces (where,
+ * what was found, the nearest known name) are in parse_message.c.
+ */
+#ifndef RS_CORE_PARSE_INTERNAL_H
+#define RS_CORE_PARSE_INTERNAL_H
+
+#include <stddef.h>
+
+#include "lexer.h"
+#include "scene.h"
+
+/* How the numbers after a statement or attribute name are read. */
+typedef enum arg_type {
+    ARG_REAL,   /* one number */
+    ARG_VEC3,   /* three numbers X Y Z */
+    ARG_COLOR,  /* three numbers R G B, each in [0, 1] */
+    ARG_SCREEN  /* two whole numbers Tx Ty */
+} arg_type;
+
+/* The statements that may appear at most once (their table is in parse.c). */
+enum { ST_OBSERVER, ST_TARGET, ST_ANGLE, ST_SCREEN, ST_UP, ST_BACKGROUND, ST_AMBIENT, ST_COUNT };
+
+/* What the statements of one text share while it is read. */
+typedef struct parser {
+    rs_scene *s;
+    rs_lexer lx;
+    const char *file;
+    rs_error *e;
+    int first[ST_COUNT]; /* line of each one-off statement, 0 until seen */
+    int ambient_col;     /* column of the ambient statement's word */
+    int effects_line;    /* line of the effects statement, 0 until seen */
+    size_t cap_objects, cap_lights;
+} parser;
+
+/* A material attribute with the effect it needs, the range it must lie in,
+ * and why, for messages. */
+typedef struct material_attr {
+    const char *name;
+    unsigned effect;   /* RS_FX_* bits, any of which uses it */
+    const char *needs; /* the effect words, for the warning */
+    real lo, hi;       /* allowed range, inclusive unless lo_open */
+    int lo_open;
+} material_attr;
+
+/* The material attributes, in rs_material's order (parse_object.c). */
+extern const material_attr rs_parse_materials[RS_MAT_COUNT];
+
+/* ---- messages (parse_message.c) ------------------------------------------------------ */
+
+/* Fills the error with the file and position and returns RS_ERR_PARSE. */
+rs_status rs_parse_fail(parser *p, int line, int col, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 4, 5)))
+#endif
+    ;
+
+/* "'abc'" for a word, "the end of the line" for none: what was found. */
+void rs_parse_found(const rs_word *w, char *buf, size_t n);
+
+/* The closest of names[0..n) to w, or NULL if none is close enough to be a typo of it. */
+const char *rs_parse_suggest(const rs_word *w, const char *const *names, int n);
+
+/* Writes names[0..n) as "a, b, c" for a message. */
+void rs_parse_list_names(const char *const *names, int n, char *buf, size_t size);
+
+/* ---- the statements (parse_number.c, parse_object.c, parse_effects.c) ---------------- */
+
+/* Reads the numbers of one argument of type t, which follows the word
+ * `after`, into dest. */
+rs_status rs_parse_arg(parser *p, const rs_word *after, arg_type t, void *dest);
+
+/* The rest of a light statement, or of an object statement of kind k. */
+rs_status rs_parse_light(parser *p, const rs_word *stmt);
+rs_status rs_parse_object(parser *p, const rs_word *stmt, int k);
+
+/* The rest of an effects statement (at most one a text). */
+rs_status rs_parse_effects(parser *p, const rs_word *stmt);
+
+/* ---- after the last line (parse_warn.c) ---------------------------------------------- */
+
+/* Warnings in p->s for what the scene says but its effects do not use. */
+void rs_parse_check_unused(parser *p);
+
+#endif
