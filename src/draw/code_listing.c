@@ -1,0 +1,208 @@
+/*
+ * code_listing.c — draw: the code panel's listing, the lecture's scan loop
+ * as a reading amounts to, and the trace function a scene with effects adds.
+ *
+ * Layer: draw (cairo + pango). Depends on layout.h (i18n.h: the listing's
+ * comments are messages).
+ *
+ * The as-written reading shows the loop exactly as the notes print it
+ * (component-wise additions, "V.x = VV0.x ;", the extra closing brace); any
+ * other reading shows the loop its switches amount to, so the listing is
+ * always the code that is running.
+ */
+#include <string.h>
+
+#include "draw/layout.h"
+
+/* One line of a listing and what it does. A line with a comment is a
+ * message: in Portuguese it reads as the lecture printed it. */
+typedef struct src_line {
+    const char *text;
+    rs_code_role role;
+} src_line;
+
+#define L(text, role) {text, role}
+
+static const src_line head_start[] = {L("V = VV0;", RS_CODE_START)};
+static const src_line head_centre[] = {
+    L("S = VV0 + ½·DXTF + ½·DYTF;", RS_CODE_START),
+    L("V = S;", RS_CODE_START),
+};
+static const src_line loop_y[] = {
+    L("for (y=0; y<TY; y++)", RS_CODE_OTHER),
+    L("{", RS_CODE_OTHER),
+};
+static const src_line loop_x[] = {
+    L("  for (x=0; x<TX; x++)", RS_CODE_OTHER),
+    L("  {", RS_CODE_OTHER),
+};
+static const src_line test[] = {L("    if (intersec(V)) putpixel(x,y,cor);", RS_CODE_TEST)};
+static const src_line step_printed[] = {
+    L(N_("    V.x = V.x + DXTF.x; /* move V one */"), RS_CODE_STEP),
+    L(N_("    V.y = V.y + DXTF.y; /* point to the */"), RS_CODE_STEP),
+    L(N_("    V.z = V.z + DXTF.z; /* right */"), RS_CODE_STEP),
+};
+static const src_line close_x[] = {L("  }", RS_CODE_OTHER)};
+static const src_line reset_printed[] = {
+    L(N_("  V.x = VV0.x ; /* bring V back */"), RS_CODE_ROW),
+};
+static const src_line reset_centre[] = {
+    L(N_("  V.x = S.x ;   /* bring V back */"), RS_CODE_ROW),
+};
+static const src_line row_printed[] = {
+    L(N_("                /* to the start of */"), RS_CODE_ROW),
+    L(N_("                /* the line */"), RS_CODE_ROW),
+    L(N_("  V.x = V.x + DYTF.x; /* move V one */"), RS_CODE_ROW),
+    L(N_("  V.y = V.y + DYTF.y; /* point */"), RS_CODE_ROW),
+    L(N_("  V.z = V.z + DYTF.z; /* down */"), RS_CODE_ROW),
+};
+static const src_line row_save[] = {
+    L(N_("  R = V;           /* start of the row */"), RS_CODE_OTHER),
+};
+static const src_line step_vector[] = {
+    L(N_("    V = V + DXTF;  /* one pixel right */"), RS_CODE_STEP),
+};
+static const src_line row_vector[] = {
+    L(N_("  V = R + DYTF;    /* next row, from its start */"), RS_CODE_ROW),
+};
+static const src_line direct_centre[] = {
+    L("    V = VV0 + (x+½)·DXTF + (y+½)·DYTF;", RS_CODE_DIRECT),
+};
+static const src_line direct_corner[] = {
+    L("    V = VV0 + x·DXTF + y·DYTF;", RS_CODE_DIRECT),
+};
+static const src_line direct_drift[] = {
+    L(N_("    /* + the printed row reset's drift */"), RS_CODE_DIRECT),
+};
+static const src_line close_y[] = {L("}", RS_CODE_OTHER)};
+
+static void add(rs_code *c, rs_lang lang, const src_line *s, int n)
+{
+    for (int i = 0; i < n && c->n < RS_CODE_MAX_LINES; i++, c->n++) {
+        c->line[c->n] = rs_tr_in(lang, s[i].text);
+        c->role[c->n] = s[i].role;
+    }
+}
+
+#define ADD(c, lang, arr) add(c, lang, arr, (int)(sizeof arr / sizeof arr[0]))
+
+void rs_code_listing(rs_reading r, rs_lang lang, rs_code *c)
+{
+    memset(c, 0, sizeof *c);
+    const int corner = (r.errata & RS_SLIP_CORNER_RAYS) != 0;
+    if (r.stepping == RS_STEPPING_DIRECT) {
+        /* V from its pixel's indices: no state carried from pixel to pixel. */
+        ADD(c, lang, loop_y);
+        ADD(c, lang, loop_x);
+        if (corner)
+            ADD(c, lang, direct_corner);
+        else
+            ADD(c, lang, direct_centre);
+        if (r.errata & RS_SLIP_ROW_RESET)
+            ADD(c, lang, direct_drift);
+        ADD(c, lang, test);
+        ADD(c, lang, close_x);
+        ADD(c, lang, close_y);
+        return;
+    }
+    if (corner)
+        ADD(c, lang, head_start);
+    else
+        ADD(c, lang, head_centre);
+    ADD(c, lang, loop_y);
+    if (r.errata & RS_SLIP_ROW_RESET) {
+        /* The printed loop, component by component. */
+        ADD(c, lang, loop_x);
+        ADD(c, lang, test);
+        ADD(c, lang, step_printed);
+        ADD(c, lang, close_x);
+        if (corner)
+            ADD(c, lang, reset_printed);
+        else
+            ADD(c, lang, reset_centre);
+        ADD(c, lang, row_printed);
+        ADD(c, lang, close_y);
+        c->verbatim = r.errata == RS_SLIP_ALL;
+        if (c->verbatim)
+            ADD(c, lang, close_y); /* the notes' extra brace, kept as printed */
+        return;
+    }
+    ADD(c, lang, row_save);
+    ADD(c, lang, loop_x);
+    ADD(c, lang, test);
+    ADD(c, lang, step_vector);
+    ADD(c, lang, close_x);
+    ADD(c, lang, row_vector);
+    ADD(c, lang, close_y);
+}
+
+/* The loop that replaces putpixel(x,y,cor) when the scene asks for effects. */
+static const src_line fx_call[] = {
+    L("    cor = trace(Po, V, 0);", RS_CODE_TEST),
+    L("    putpixel(x,y,cor);", RS_CODE_WRITE),
+};
+static const src_line fx_head[] = {
+    L("trace(P, V, d):", RS_CODE_OTHER),
+    L("  X = nearest hit of P + s·V;", RS_CODE_HIT),
+};
+static const src_line fx_flat[] = {L("  c = cor;", RS_CODE_HIT)};
+static const src_line fx_lit[] = {L("  c = ambient·cor;", RS_CODE_HIT)};
+static const src_line fx_lights[] = {L("  for (j = 0; j < lights; j++)", RS_CODE_LIGHT)};
+static const src_line fx_shadow_test[] = {L("    if (N·L > 0 && !blocked(X, L))", RS_CODE_LIGHT)};
+static const src_line fx_facing[] = {L("    if (N·L > 0)", RS_CODE_LIGHT)};
+static const src_line fx_lambert[] = {L("      c += diffuse·(N·L)·cor·light;", RS_CODE_LIGHT)};
+static const src_line fx_phong[] = {
+    L("      c += diffuse·(N·L)·cor·light", RS_CODE_LIGHT),
+    L("         + specular·(N·H)^n·light;", RS_CODE_LIGHT),
+};
+static const src_line fx_reflect[] = {
+    L("  if (reflect > 0 && d < DEPTH)", RS_CODE_REFLECT),
+    L("    c += reflect·trace(X, V − 2(V·N)N, d+1);", RS_CODE_REFLECT),
+};
+static const src_line fx_refract[] = {
+    L("  if (transmit > 0 && d < DEPTH)", RS_CODE_REFRACT),
+    L("    c += transmit·trace(X, T(Snell), d+1);", RS_CODE_REFRACT),
+};
+static const src_line fx_return[] = {L("  return c;", RS_CODE_SHADE)};
+
+void rs_code_listing_effects(const rs_effects *fx, rs_code *c)
+{
+    if (rs_effects_flat(fx))
+        return;
+    /* the call where putpixel was */
+    int at = 0;
+    while (at < c->n && c->role[at] != RS_CODE_TEST)
+        at++;
+    if (at == c->n || c->n + 1 >= RS_CODE_MAX_LINES)
+        return;
+    for (int i = c->n; i > at + 1; i--) {
+        c->line[i] = c->line[i - 1];
+        c->role[i] = c->role[i - 1];
+    }
+    c->n++;
+    for (int i = 0; i < 2; i++) {
+        c->line[at + i] = fx_call[i].text;
+        c->role[at + i] = fx_call[i].role;
+    }
+    /* the trace function, after the loops */
+    ADD(c, RS_LANG_EN, fx_head);
+    if (rs_effects_lit(fx)) {
+        ADD(c, RS_LANG_EN, fx_lit);
+        ADD(c, RS_LANG_EN, fx_lights);
+        if (fx->on & RS_FX_SHADOWS)
+            ADD(c, RS_LANG_EN, fx_shadow_test);
+        else
+            ADD(c, RS_LANG_EN, fx_facing);
+        if (fx->on & RS_FX_PHONG)
+            ADD(c, RS_LANG_EN, fx_phong);
+        else
+            ADD(c, RS_LANG_EN, fx_lambert);
+    } else {
+        ADD(c, RS_LANG_EN, fx_flat);
+    }
+    if (fx->on & RS_FX_REFLECTION)
+        ADD(c, RS_LANG_EN, fx_reflect);
+    if (fx->on & RS_FX_REFRACTION)
+        ADD(c, RS_LANG_EN, fx_refract);
+    ADD(c, RS_LANG_EN, fx_return);
+}
