@@ -30,17 +30,6 @@ static void start(lua_State *L, rs_lesson *l)
     l->view.dbg = &l->dbg;
 }
 
-static void drop_scene(rs_lesson *l)
-{
-    if (l->have_dbg)
-        rs_debugger_free(&l->dbg);
-    if (l->have_scene)
-        rs_scene_free(&l->scene);
-    l->have_dbg = l->have_scene = 0;
-    l->view.st = NULL;
-    l->view.dbg = NULL;
-}
-
 static void parsed(lua_State *L, rs_lesson *l, rs_status st, rs_error *e)
 {
     l->touched = 1;
@@ -66,7 +55,7 @@ static int l_scene(lua_State *L)
     const char *slash = strrchr(l->path, '/');
     int dir = slash ? (int)(slash - l->path + 1) : 0;
     snprintf(path, sizeof path, "%.*s%s", dir, l->path, name);
-    drop_scene(l);
+    rs_lesson_drop_scene(l);
     rs_error e;
     parsed(L, l, rs_scene_load(&l->scene, path, &e), &e);
     snprintf(l->scene_path, sizeof l->scene_path, "%s", path);
@@ -83,7 +72,7 @@ static int l_scene_text(lua_State *L)
     char name[300] = "lesson";
     if (lua_getstack(L, 1, &ar) && lua_getinfo(L, "Sl", &ar))
         snprintf(name, sizeof name, "%s:%d: scene_text", ar.short_src, ar.currentline);
-    drop_scene(l);
+    rs_lesson_drop_scene(l);
     l->scene_path[0] = '\0';
     rs_error e;
     parsed(L, l, rs_scene_parse(&l->scene, text, len, name, &e), &e);

@@ -84,13 +84,15 @@ rs_status rs_lesson_open(rs_lesson **out, const char *path, rs_lang lang, rs_err
     return RS_OK;
 }
 
-static void drop_state(rs_lesson *l)
+void rs_lesson_drop_scene(rs_lesson *l)
 {
     if (l->have_dbg)
         rs_debugger_free(&l->dbg);
     if (l->have_scene)
         rs_scene_free(&l->scene);
     l->have_dbg = l->have_scene = 0;
+    l->view.st = NULL;
+    l->view.dbg = NULL;
 }
 
 void rs_lesson_close(rs_lesson *l)
@@ -98,7 +100,7 @@ void rs_lesson_close(rs_lesson *l)
     if (!l)
         return;
     rs_sandbox_close(l);
-    drop_state(l);
+    rs_lesson_drop_scene(l);
     free(l->text);
     free(l);
 }
@@ -153,7 +155,7 @@ void rs_lesson_use_options(const rs_options *o)
 static rs_status run(rs_lesson *l, int target, rs_lesson_slide_fn fn, void *user, rs_error *e)
 {
     rs_sandbox_close(l);
-    drop_state(l);
+    rs_lesson_drop_scene(l);
     rs_view_init(&l->view);
     l->view.lang = l->lang;
     l->opts = start_given ? start : rs_options_default();

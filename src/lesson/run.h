@@ -68,6 +68,10 @@ struct rs_lesson {
     int reached;           /* the step the last goto stopped in */
 };
 
+/* lesson.c: frees l's debugger and scene, if it has them, and unhooks the
+ * view from them. */
+void rs_lesson_drop_scene(rs_lesson *l);
+
 /* sandbox.c: a fresh, guarded Lua state for l (l->L), or NULL if out of memory. */
 lua_State *rs_sandbox_open(rs_lesson *l);
 void rs_sandbox_close(rs_lesson *l);
