@@ -85,16 +85,15 @@ static rs_status unknown_statement(parser *p, const rs_word *w)
     rs_parse_found(w, what, sizeof what);
     if (rs_lex_real(w, &ignored) == RS_NUM_OK)
         return rs_parse_fail(p, w->line, w->col,
-                             "expected a statement name, found the number %s (a statement fits on "
-                             "one line)",
-                             what);
+                             "expected a statement name, found the number %s (a statement fits "
+                             "on one line)", what);
     const char *near = rs_parse_suggest(w, names, n);
     if (near)
-        return rs_parse_fail(p, w->line, w->col, "unknown statement %s (did you mean '%s'?)", what,
-                             near);
+        return rs_parse_fail(p, w->line, w->col, "unknown statement %s (did you mean '%s'?)",
+                             what, near);
     rs_parse_list_names(names, n, list, sizeof list);
-    return rs_parse_fail(p, w->line, w->col, "unknown statement %s (the statements are %s)", what,
-                         list);
+    return rs_parse_fail(p, w->line, w->col, "unknown statement %s (the statements are %s)",
+                         what, list);
 }
 
 /* One line that holds a word: dispatch on its first word. */

@@ -29,11 +29,11 @@ static rs_status effect_number(parser *p, const rs_word *after, int lo, int hi, 
     if (r == RS_NUM_NOT_WHOLE)
         return rs_parse_fail(p, w.line, w.col, "effects: %s %s must be a whole number", a, what);
     if (r != RS_NUM_OK)
-        return rs_parse_fail(p, w.line, w.col, "effects: expected %s after '%s', found %s", what, a,
-                             q);
+        return rs_parse_fail(p, w.line, w.col, "effects: expected %s after '%s', found %s",
+                             what, a, q);
     if (*out < lo || *out > hi)
-        return rs_parse_fail(p, w.line, w.col, "effects: %s %s %d is outside %d..%d", a, what, *out,
-                             lo, hi);
+        return rs_parse_fail(p, w.line, w.col, "effects: %s %s %d is outside %d..%d", a, what,
+                             *out, lo, hi);
     return RS_OK;
 }
 

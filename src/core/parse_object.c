@@ -59,8 +59,8 @@ static rs_status unknown_attr(parser *p, const char *stmt, const rs_word *w, con
     rs_parse_list_names(names, n, list, sizeof list);
     if (rs_lex_real(w, &ignored) == RS_NUM_OK)
         return rs_parse_fail(p, w->line, w->col,
-                             "%s: expected an attribute name (%s), found the number %s", stmt, list,
-                             what);
+                             "%s: expected an attribute name (%s), found the number %s", stmt,
+                             list, what);
     return rs_parse_fail(p, w->line, w->col, "%s: unknown attribute %s (the attributes are %s)",
                          stmt, what, list);
 }
