@@ -2,7 +2,8 @@
 # tests/po/test_catalogue.sh — the message catalogues are complete: every
 # message in the sources (extracted afresh, as `make pot` does) has a
 # Portuguese translation that is neither missing nor fuzzy, po/raystep.pot
-# is current, and each catalogue compiles with msgfmt's format checks.
+# is current and names only files that exist, and each catalogue compiles
+# with msgfmt's format checks.
 # TAP output. Needs gettext (xgettext, msgmerge, msgfmt).
 XGETTEXT=${XGETTEXT:-xgettext --from-code=UTF-8 --language=C --add-comments=TRANSLATORS: --add-location=file --no-wrap -k_ -kN_ -kRS_TR:2 -kRS_NTR:2,3 -krs_ntr:1,2 -kRS_C_:1c,2 -krs_error_set:6 -krs_error_setv:6 -krs_parse_fail:4 -kbad:4 -kwarn:4 -krs_report:1}
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -25,6 +26,13 @@ fi
 lined=$(grep -l '^#:.*:[0-9]' po/raystep.pot po/*.po)
 if [ -z "$lined" ]; then ok "the catalogues' #: comments name files, not lines"
 else no "line numbers in #: comments of $lined: run make pot, then msgmerge -U"; fi
+
+# Every file a #: comment names exists: a catalogue that still names a file
+# since split or renamed was not regenerated with the sources.
+gone=$(grep -h '^#: ' po/raystep.pot po/*.po | cut -c4- | tr ' ' '\n' | sort -u |
+  while read -r f; do [ -n "$f" ] && [ ! -f "$f" ] && echo "$f"; done)
+if [ -z "$gone" ]; then ok "the catalogues' #: comments name files that exist"
+else no "#: comments name files that do not exist: $(echo $gone): run make pot, then msgmerge -U"; fi
 
 for po in po/*.po; do
   lang=$(basename "$po" .po)
