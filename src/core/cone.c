@@ -116,14 +116,20 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     /* s0 = 0 keeps the origin at P; otherwise P' = P + s0·V is the point of
      * the line nearest the apex, and every t below is s − s0. */
     real s0 = 0;
-    if (fm != RS_FORMULA_NAIVE && al > 0 && v3_dot(f, f) > 4 * (h + r) * (h + r)) {
-        s0 = -v3_dot(f, V) / al;
-        vec3 f0 = v3_add(f, v3_scale(V, s0));
-        /* f0 carries the rounding of f + s0·V, a few ε of |f|: a line that
-         * close to the apex is a line through it. */
-        if (v3_len(f0) <= 8 * RS_REAL_EPS * v3_len(f))
-            f0 = v3(0, 0, 0);
-        f = f0;
+    const real lf = v3_len(f);
+    if (fm != RS_FORMULA_NAIVE && al > 0) {
+        const real sn = -v3_dot(f, V) / al;
+        vec3 f0 = v3_add(f, v3_scale(V, sn));
+        const real l0 = v3_len(f0);
+        /* Far away, or passing the apex within an eighth of |f|: solved
+         * about the point nearest the apex, where the cone is homogeneous
+         * (a, b, c scale as 1, |f0|, |f0|²) and the roots near the apex are
+         * as exact as f0 itself. f0 carries the rounding of f + s0·V, a few
+         * ε of |f|: a line that close to the apex is a line through it. */
+        if (lf > 2 * (h + r) || l0 <= lf / 8) {
+            s0 = sn;
+            f = l0 <= 8 * RS_REAL_EPS * lf ? v3(0, 0, 0) : f0;
+        }
     }
     real fa = v3_dot(f, A), va = v3_dot(V, A);
     real q[3];
@@ -173,8 +179,14 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
         if (v3_dot(w, w) <= r * r)
             rs_cand_insert(l, &n, (rs_cand){s0 + tc, A});
     }
-    return rs_cand_close(l, n, P, V, N_("all roots negative: the cone is behind the observer"),
-                         N_("the line misses the cone"), hit, tr);
+    const int got = rs_cand_close(l, n, P, V, N_("all roots negative: the cone is behind the observer"),
+                                  N_("the line misses the cone"), hit, tr);
+    /* The stable root's point lies within a few ε of |P − C| + h + r of the
+     * surface (docs/objects.md, "Cone"): the bound a secondary ray's start
+     * must clear. */
+    if (got && fm != RS_FORMULA_NAIVE)
+        hit->err = 4 * RS_REAL_EPS * (lf + 5 * (h + r));
+    return got;
 }
 
 /* Half the extent, along each axis, of a circle of radius r about unit axis A. */

@@ -45,7 +45,9 @@ int rs_object_intersect(const rs_object *o, int k, vec3 P, vec3 V, rs_formula f,
     if (tr)
         rs_trace_begin(tr, k, info->name, NULL, info->equation, NULL);
     /* a tail call: the hit's object and material are the caller's to note,
-     * once for the nearest hit, so the lecture's loop pays nothing for them */
+     * once for the nearest hit, so the lecture's loop pays nothing for them;
+     * err is 0 unless the kind (cone, torus) bounds its own */
+    hit->err = 0;
     return info->intersect(o, P, V, f, hit, tr);
 }
 

@@ -86,6 +86,8 @@ typedef struct rs_hit {
     real s;      /* parameter: the hit is P + s·V */
     vec3 point;  /* P + s·V */
     vec3 normal; /* unit, facing outward */
+    real err;    /* a bound on the point's distance from the true surface, where the kind's
+                    own rounding can exceed what rs_ray_origin's offset covers; else 0 */
     int object;  /* index of the object hit (set by rs_scene_nearest for the nearest hit) */
     const rs_material *mat; /* and its material (likewise) */
 } rs_hit;
@@ -118,6 +120,7 @@ static inline int rs_plane_hit(vec3 Q, vec3 N, vec3 P, vec3 V, rs_hit *hit)
     hit->s = s;
     hit->point = v3_at(P, V, s);
     hit->normal = N;
+    hit->err = 0;
     return 1;
 }
 

@@ -58,6 +58,7 @@ void rs_surface_at(rs_surface *sf, vec3 P, vec3 V, const rs_hit *h)
     sf->N = sf->inside ? v3_neg(h->normal) : h->normal;
     const real a = max3(P), b = max3(h->point);
     sf->scale = a > b ? a : b;
+    sf->err = h->err;
 }
 
 /*
@@ -68,11 +69,17 @@ void rs_surface_at(rs_surface *sf, vec3 P, vec3 V, const rs_hit *h)
  * with a wide margin, yet stays a few hundred-millionths of a unit at unit
  * scale in double precision, far below any feature a scene can draw (a glass
  * shell 4·10⁻⁵ thick keeps both of its surfaces). A tiny absolute floor keeps
- * a point at the very origin off its surface too.
+ * a point at the very origin off its surface too. A kind whose root is good
+ * only to a bound of its own, err, larger than that (the cone and the torus:
+ * a few ε of their distance from P and of their size, not of X's
+ * coordinates) needs twice err: once for X, once for the root the new ray
+ * finds again where it leaves. err is 0 for the other kinds, whose offset
+ * is then the same number as before, bit for bit, as the packets compute it.
  */
 vec3 rs_ray_origin(const rs_surface *sf, vec3 dir)
 {
-    const real d = 16 * RS_REAL_EPS * (sf->scale > (real)1 / 32 ? sf->scale : (real)1 / 32);
+    const real d0 = 16 * RS_REAL_EPS * (sf->scale > (real)1 / 32 ? sf->scale : (real)1 / 32);
+    const real d = 2 * sf->err > d0 ? 2 * sf->err : d0;
     return v3_add(sf->X, v3_scale(sf->Ngeo, v3_dot(dir, sf->Ngeo) > 0 ? d : -d));
 }
 

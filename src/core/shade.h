@@ -49,6 +49,7 @@ typedef struct rs_surface {
     vec3 D;      /* unit ray direction V/|V| */
     int inside;  /* 1 if the ray arrived from inside the object (V·Ngeo > 0) */
     real scale;  /* max(|P|∞, |X|∞): the magnitude that bounds X's rounding error */
+    real err;    /* the hit's own bound on X's distance from the surface (rs_hit's err) */
 } rs_surface;
 
 /* Fills sf for the hit h of the ray P + s·V. */
@@ -58,9 +59,10 @@ void rs_surface_at(rs_surface *sf, vec3 P, vec3 V, const rs_hit *h);
  * Where a secondary ray leaving sf in direction dir starts: X moved off the
  * surface, to the side dir goes, by 2^4 ulps of sf->scale (after Wächter and
  * Binder, "A Fast and Robust Method for Avoiding Self-Intersection", Ray
- * Tracing Gems, ch. 6). The computed X is within a few ulps of that
- * magnitude of the true point, so the new ray cannot find the surface it
- * leaves, however far from the origin it lies.
+ * Tracing Gems, ch. 6), or by 2·sf->err where the kind's own bound is
+ * larger. The computed X is within a few ulps of that magnitude of the true
+ * point, or within err, so the new ray cannot find the surface it leaves,
+ * however far from the origin it lies.
  */
 vec3 rs_ray_origin(const rs_surface *sf, vec3 dir);
 

@@ -1,7 +1,8 @@
 /*
- * solve.c — core (private to the object kinds): quadratic and quartic root
- * finders in the stable and naive formula families, record closers, and the
- * candidate list of the piecewise surfaces (side and caps).
+ * solve.c — core (private to the object kinds): quadratic root finders in
+ * the stable and naive formula families, the naive quartic's closed form,
+ * record closers, and the candidate list of the piecewise surfaces (side
+ * and caps).
  *
  * Layer: core (C11 + libm). Depends on solve.h. The derivations and the
  * references for every method are in docs/objects.md.
@@ -174,100 +175,9 @@ static int ferrari(const real c[5], real t[4], rs_quartic_steps *st)
     return n;
 }
 
-/* ---- stable quartic: isolation by critical points, then Newton–bisection -- */
-
-/* p(x) by Horner's rule for degree n, with p'(x) in *dp and in *bound a
- * bound on the rounding error of p(x) (a running sum of |terms|). */
-static real horner(const real *c, int n, real x, real *dp, real *bound)
+int rs_quartic_roots(const real c[5], real t[4], rs_quartic_steps *st)
 {
-    real p = c[n], d = 0, m = r_fabs(c[n]);
-    for (int i = n - 1; i >= 0; i--) {
-        d = d * x + p;
-        p = p * x + c[i];
-        m = m * r_fabs(x) + r_fabs(c[i]);
-    }
-    *dp = d;
-    *bound = 4 * (real)n * RS_REAL_EPS * m;
-    return p;
-}
-
-/* The root in (lo, hi), where p(lo) and p(hi) have opposite signs: Newton
- * steps that stay inside the bracket, bisection when one would leave it. */
-static real bracketed_root(const real *c, int n, real lo, real hi)
-{
-    real dp, bound;
-    int neg_lo = horner(c, n, lo, &dp, &bound) < 0;
-    real x = (lo + hi) / 2;
-    for (int it = 0; it < 256; it++) {
-        real p = horner(c, n, x, &dp, &bound);
-        if (p == 0)
-            return x;
-        if ((p < 0) == neg_lo)
-            lo = x;
-        else
-            hi = x;
-        real nx = dp != 0 ? x - p / dp : lo;
-        if (!(nx > lo && nx < hi))
-            nx = lo + (hi - lo) / 2;
-        if (nx == x || hi - lo <= RS_REAL_EPS * (r_fabs(lo) + r_fabs(hi)))
-            return nx;
-        x = nx;
-    }
-    return x;
-}
-
-/* All real roots of the degree-n polynomial c (2 ≤ n ≤ 4, c[n] ≠ 0),
- * ascending. If st is not NULL, the critical points used to isolate them go
- * into it. */
-static int isolate(const real *c, int n, real *out, rs_quartic_steps *st)
-{
-    if (n == 2) {
-        real disc = rs_discriminant(c[2], c[1], c[0], RS_FORMULA_STABLE);
-        if (disc < 0)
-            return 0;
-        return rs_quadratic_roots(c[2], c[1], c[0], disc, RS_FORMULA_STABLE, out);
-    }
-    real d[4] = {0}, crit[3];
-    for (int i = 0; i < n; i++)
-        d[i] = (real)(i + 1) * c[i + 1];
-    int nc = isolate(d, n - 1, crit, NULL);
-    if (st) {
-        st->ncrit = nc;
-        for (int i = 0; i < nc; i++)
-            st->crit[i] = crit[i];
-    }
-    /* Cauchy's bound: every root lies strictly inside (−B, B). */
-    real B = 0;
-    for (int i = 0; i < n; i++)
-        if (r_fabs(c[i] / c[n]) > B)
-            B = r_fabs(c[i] / c[n]);
-    B += 1;
-    real x[5], v[5];
-    int zero[5], np = 0;
-    x[np++] = -B;
-    for (int i = 0; i < nc; i++)
-        if (crit[i] > -B && crit[i] < B)
-            x[np++] = crit[i];
-    x[np++] = B;
-    for (int i = 0; i < np; i++) {
-        real dp, bound;
-        v[i] = horner(c, n, x[i], &dp, &bound);
-        /* Zero to rounding at a critical point: the polynomial touches 0. */
-        zero[i] = i > 0 && i < np - 1 && r_fabs(v[i]) <= bound;
-    }
-    int k = 0;
-    for (int i = 0; i < np; i++) {
-        if (zero[i])
-            out[k++] = x[i];
-        if (i + 1 < np && !zero[i] && !zero[i + 1] && (v[i] < 0) != (v[i + 1] < 0))
-            out[k++] = bracketed_root(c, n, x[i], x[i + 1]);
-    }
-    return k;
-}
-
-int rs_quartic_roots(const real c[5], rs_formula f, real t[4], rs_quartic_steps *st)
-{
-    return f == RS_FORMULA_NAIVE ? ferrari(c, t, st) : isolate(c, 4, t, st);
+    return ferrari(c, t, st);
 }
 
 int rs_first_ahead(const real *s, int n)

@@ -8,7 +8,9 @@
  * Every kind substitutes the line P + s·V into its own equation and gets a
  * polynomial in s; this is where the polynomial is solved, once, in both
  * formula families (RS_FORMULA_STABLE and RS_FORMULA_NAIVE), so the kinds
- * differ only in their geometry. docs/objects.md derives each method.
+ * differ only in their geometry. The stable torus is the exception: its
+ * quartic cancels on a thin tube, so torus.c solves the tube's distance
+ * form instead. docs/objects.md derives each method.
  */
 #ifndef RS_SOLVE_H
 #define RS_SOLVE_H
@@ -42,24 +44,18 @@ real rs_discriminant(real a, real b, real c, rs_formula f);
  * so neither root is the difference of two nearly equal numbers. */
 int rs_quadratic_roots(real a, real b, real c, real disc, rs_formula f, real s[2]);
 
-/* The intermediate numbers of a quartic solve, for a derivation record. */
+/* The intermediate numbers of Ferrari's solve, for a derivation record. */
 typedef struct rs_quartic_steps {
-    int ncrit;     /* stable: how many critical points (roots of the derivative) */
-    real crit[3];  /* stable: the critical points, ascending; they bracket the roots */
-    real p, q, r0; /* naive: the depressed quartic y⁴ + p·y² + q·y + r0, x = y − c3/4c4 */
-    real m;        /* naive: the root of Ferrari's resolvent cubic (0 if q = 0) */
+    real p, q, r0; /* the depressed quartic y⁴ + p·y² + q·y + r0, x = y − c3/4c4 */
+    real m;        /* the root of Ferrari's resolvent cubic (0 if q = 0) */
 } rs_quartic_steps;
 
 /* Real roots of c[4]·t⁴ + c[3]·t³ + c[2]·t² + c[1]·t + c[0] = 0 (c[4] ≠ 0),
  * ascending, into t[]; returns how many (0 to 4). Fills *st if not NULL.
- * Naive: Ferrari's closed form through a resolvent cubic.
- * Stable: the roots of the derivative (found the same way, one degree
- * lower, down to a quadratic) split the axis into intervals on which the
- * polynomial is monotonic; each interval whose ends differ in sign holds
- * exactly one root, found by safeguarded Newton–bisection. A root where the
- * polynomial only touches zero (a tangent line) is a critical point whose
- * value is zero to rounding, and is kept as a double root once. */
-int rs_quartic_roots(const real c[5], rs_formula f, real t[4], rs_quartic_steps *st);
+ * Ferrari's closed form through a resolvent cubic, as the textbook writes
+ * it: the naive torus's solver (the stable torus solves its distance form
+ * instead, torus.c). */
+int rs_quartic_roots(const real c[5], real t[4], rs_quartic_steps *st);
 
 /* Index of the first of the n ascending roots s[] with s > RS_S_MIN, or -1. */
 int rs_first_ahead(const real *s, int n);

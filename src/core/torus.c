@@ -70,32 +70,159 @@ static void quartic(vec3 f, vec3 V, vec3 A, real R, real r, real c[5])
     c[0] = e * e - R4 * (ga - fa * fa);
 }
 
-/* The torus function F(Y) = (|Y|² + R² − r²)² − 4R²·(|Y|² − (Y·A)²) at
- * Y = f + s·V, and its derivative in s in *dF. Evaluated from Y itself, not
- * from the coefficients, so it carries none of their cancellation. */
-static real torus_F(vec3 f, vec3 V, vec3 A, real R, real r, real s, real *dF)
+/*
+ * The stable family solves the torus on its distance form. Relative to C,
+ * the line is Y(t) = f' + t·V; across the axis it is Y⊥(t) = p + t·w
+ * (p = f' − z0·A, w = V − vz·A), along it Y·A = z0 + t·vz. With ρ = |Y⊥|
+ * the distance of Y from the circle of the tube's centres is
+ * √((ρ − R)² + (Y·A)²), and the roots of the quartic are those of
+ *     h(t) = (ρ − R)² + (Y·A)² − r²,
+ * the quartic's F being h·((ρ + R)² + (Y·A)² − r²), whose second factor is
+ * near 4R² and never 0 on the tube. F's two terms are of size R⁴ where the
+ * tube is r thin, so F at a point of the tube is a cancellation of R²/r² of
+ * its digits; h has none beyond ρ − R (docs/objects.md, "Torus").
+ */
+typedef struct tube_line {
+    vec3 p, w;     /* Y⊥(t) = p + t·w */
+    real z0, vz;   /* Y·A = z0 + t·vz */
+    real aw, al;   /* w·w and V·V */
+    real pn, wn;   /* |p| and |w|, for the rounding bound */
+    real R, r;
+} tube_line;
+
+/* h(t), with h'(t) in *dh, h''(t) in *ddh and in *bound a bound on the
+ * rounding error of h: ρ − R and Y·A are each good to δ, a few ε of the
+ * numbers they are formed from, so h is good to 2(|ρ − R| + |Y·A|)·δ + δ²
+ * and the rounding of its own sum. ρ' = (Y⊥·w)/ρ and ρ'' = (w·w − ρ'²)/ρ; on the axis (ρ = 0), where
+ * ρ has a kink, ρ' is its limit from the side `side` (−1 before, +1 after). */
+static real tube_h(const tube_line *L, real t, int side, real *dh, real *ddh, real *bound)
 {
-    vec3 Y = v3_add(f, v3_scale(V, s));
-    real yy = v3_dot(Y, Y), ya = v3_dot(Y, A), yv = v3_dot(Y, V), va = v3_dot(V, A);
-    real g = yy + R * R - r * r;
-    *dF = 4 * g * yv - 8 * R * R * (yv - ya * va);
-    return g * g - 4 * R * R * (yy - ya * ya);
+    const vec3 y = v3_add(L->p, v3_scale(L->w, t));
+    const real rho = v3_len(y), z = L->z0 + t * L->vz, d = rho - L->R;
+    const real drho = rho > 0 ? v3_dot(y, L->w) / rho : side * r_sqrt(L->aw);
+    *dh = 2 * (d * drho + z * L->vz);
+    *ddh = 2 * L->al - (rho > 0 ? 2 * L->R * (L->aw - drho * drho) / rho : 0);
+    const real del = 2 * RS_REAL_EPS * (L->pn + r_fabs(t) * L->wn + r_fabs(L->z0) + r_fabs(t * L->vz) + L->R);
+    *bound = 2 * (r_fabs(d) + r_fabs(z)) * del + del * del + 2 * RS_REAL_EPS * (d * d + z * z + L->r * L->r);
+    return d * d + (z - L->r) * (z + L->r);
 }
 
-/* A few Newton steps on F, each kept only if it lowers |F|. */
-static real polish(vec3 f, vec3 V, vec3 A, real R, real r, real s)
+/* The root of h (deriv 0) or of h' (deriv 1) in the bracket (lo, hi), at
+ * whose ends it has opposite signs: Newton steps that stay inside the
+ * bracket, bisection when one would leave it (Press et al., §9.4). */
+static real tube_root(const tube_line *L, int deriv, real lo, real hi)
 {
-    real dF, F = torus_F(f, V, A, R, r, s, &dF);
-    for (int it = 0; it < 4 && F != 0 && dF != 0; it++) {
-        real ns = s - F / dF, ndF;
-        real nF = torus_F(f, V, A, R, r, ns, &ndF);
-        if (!(r_fabs(nF) < r_fabs(F)))
-            break;
-        s = ns;
-        F = nF;
-        dF = ndF;
+    real dh, ddh, bound;
+    const real hl = tube_h(L, lo, 1, &dh, &ddh, &bound);
+    const int neg_lo = (deriv ? dh : hl) < 0;
+    real x = lo + (hi - lo) / 2;
+    for (int it = 0; it < 256; it++) {
+        const real h = tube_h(L, x, 1, &dh, &ddh, &bound);
+        const real g = deriv ? dh : h, dg = deriv ? ddh : dh;
+        if (g == 0)
+            return x;
+        if ((g < 0) == neg_lo)
+            lo = x;
+        else
+            hi = x;
+        real nx = dg != 0 ? x - g / dg : lo;
+        if (!(nx > lo && nx < hi))
+            nx = lo + (hi - lo) / 2;
+        if (nx == x || hi - lo <= RS_REAL_EPS * (r_fabs(lo) + r_fabs(hi)))
+            return nx;
+        x = nx;
     }
-    return s;
+    return x;
+}
+
+/* The points that cut [lo, hi] into pieces on which h' is monotonic, into
+ * x[] after lo (ascending; returns how many). With ρm the line's least
+ * distance from the axis, at t = tm, h'' = 2V·V − 2R·(w·w)·ρm²/ρ³ grows
+ * with |t − tm|: h is concave where ρ < ρ* = (R·(w·w)·ρm²/V·V)^(1/3) and
+ * convex outside, so h' falls on [tm − u, tm + u] (ρ = ρ* at its ends) and
+ * rises on either side; tm itself is cut too, for the kink of ρ on the axis. */
+static int tube_cuts(const tube_line *L, real lo, real hi, real *x)
+{
+    if (!(L->aw > 0))
+        return 0;
+    const real tm = -v3_dot(L->p, L->w) / L->aw;
+    const real rm = v3_len(v3_add(L->p, v3_scale(L->w, tm)));
+    const real rs = r_cbrt(L->R * (L->aw / L->al) * rm * rm);
+    const real u = rs > rm ? r_sqrt((rs - rm) * (rs + rm) / L->aw) : 0;
+    const real c[3] = {tm - u, tm, tm + u};
+    int n = 0;
+    for (int i = 0; i < 3; i++)
+        if (c[i] > lo && c[i] < hi && (n == 0 || c[i] > x[n - 1]))
+            x[n++] = c[i];
+    return n;
+}
+
+/*
+ * The roots t of h, ascending, into t[] (at most 4; returns how many), and
+ * the critical points of h between them into crit[] (*ncrit of them).
+ * Outside the ball |Y| ≤ R + 2r and the slab |Y·A| ≤ 2r the line is at
+ * least 2r from the tube's circle, h ≥ 3r², so the roots lie in that
+ * interval [lo, hi], at whose ends h is clearly positive. Its pieces
+ * (tube_cuts) hold one critical point each at most, where h' changes sign;
+ * between consecutive critical points and cuts h is monotonic and holds a
+ * root exactly when its ends differ in sign. A critical point or cut where
+ * h is zero to rounding is a root touched, not crossed: a grazing line,
+ * kept once.
+ */
+static int tube_roots(const tube_line *L, real ff, real t[4], real crit[3], int *ncrit)
+{
+    *ncrit = 0;
+    const real R2 = L->R + 2 * L->r;
+    if (!(ff < R2))
+        return 0;
+    real lo, hi;
+    lo = -(hi = r_sqrt((R2 - ff) * (R2 + ff) / L->al));
+    if (L->vz != 0) {
+        real a = (-2 * L->r - L->z0) / L->vz, b = (2 * L->r - L->z0) / L->vz;
+        if (a > b) {
+            const real x = a;
+            a = b;
+            b = x;
+        }
+        lo = a > lo ? a : lo;
+        hi = b < hi ? b : hi;
+    } else if (!(r_fabs(L->z0) <= 2 * L->r)) {
+        return 0;
+    }
+    if (!(lo < hi))
+        return 0;
+    real cut[5], x[9], v[9], before[5], after[5], dd, bound;
+    int nc = 0, np = 0, zero[9];
+    cut[nc++] = lo;
+    nc += tube_cuts(L, lo, hi, cut + 1);
+    cut[nc++] = hi;
+    for (int i = 0; i < nc; i++) { /* h' on either side of each cut: the kink */
+        (void)tube_h(L, cut[i], -1, &before[i], &dd, &bound);
+        (void)tube_h(L, cut[i], 1, &after[i], &dd, &bound);
+    }
+    for (int i = 0; i < nc; i++) {
+        x[np++] = cut[i];
+        const real a = after[i], b = i + 1 < nc ? before[i + 1] : 0;
+        if ((a < 0 && b > 0) || (a > 0 && b < 0)) {
+            x[np] = tube_root(L, 1, cut[i], cut[i + 1]);
+            if (*ncrit < 3)
+                crit[(*ncrit)++] = x[np];
+            np++;
+        }
+    }
+    for (int i = 0; i < np; i++) {
+        real dh;
+        v[i] = tube_h(L, x[i], 1, &dh, &dd, &bound);
+        zero[i] = i > 0 && i < np - 1 && r_fabs(v[i]) <= bound;
+    }
+    int k = 0;
+    for (int i = 0; i < np && k < 4; i++) {
+        if (zero[i])
+            t[k++] = x[i];
+        if (k < 4 && i + 1 < np && !zero[i] && !zero[i + 1] && (v[i] < 0) != (v[i + 1] < 0))
+            t[k++] = tube_root(L, 0, x[i], x[i + 1]);
+    }
+    return k;
 }
 
 /* The gradient of F at Y, normalised: 4g·Y − 8R²·(Y − (Y·A)·A). */
@@ -109,21 +236,85 @@ static vec3 torus_normal(vec3 Y, vec3 A, real R, real r)
 static const char *const t_names[4] = {"t1", "t2", "t3", "t4"};
 static const char *const crit_names[3] = {"τ1", "τ2", "τ3"};
 
-/* Records the root-finding steps of the quartic. */
-static void record_steps(rs_trace_object *tr, rs_formula fm, const rs_quartic_steps *st,
-                         const real *t, int n)
+/* Records the naive solve's intermediate numbers. */
+static void record_ferrari(rs_trace_object *tr, const rs_quartic_steps *st)
 {
-    if (fm == RS_FORMULA_NAIVE) {
-        rs_trace_scalar(tr, "p", st->p);
-        rs_trace_scalar(tr, "q", st->q);
-        rs_trace_scalar(tr, "r0", st->r0);
-        rs_trace_scalar(tr, "m", st->m);
-        return;
-    }
-    for (int i = 0; i < st->ncrit; i++)
-        rs_trace_scalar(tr, crit_names[i], st->crit[i]);
+    rs_trace_scalar(tr, "p", st->p);
+    rs_trace_scalar(tr, "q", st->q);
+    rs_trace_scalar(tr, "r0", st->r0);
+    rs_trace_scalar(tr, "m", st->m);
+}
+
+/* Records the stable solve's critical points and roots in t. */
+static void record_tube(rs_trace_object *tr, const real *crit, int nc, const real *t, int n)
+{
+    for (int i = 0; i < nc; i++)
+        rs_trace_scalar(tr, crit_names[i], crit[i]);
     for (int i = 0; i < n; i++)
         rs_trace_scalar(tr, t_names[i], t[i]);
+}
+
+/*
+ * The stable roots s of the line f + s·V (f relative to C), ascending, into
+ * s[]; returns how many. The origin is moved to the line's point nearest C,
+ * f' = f + s0·V, so every number below is of the size of the torus, and h
+ * is solved in t = s − s0. Records s0, P' and, for the lecture's view, the
+ * quartic's coefficients at P' (the equation whose roots these are).
+ */
+static int stable_roots(vec3 P, vec3 f, vec3 V, vec3 A, real R, real r, real s[4],
+                        rs_trace_object *tr)
+{
+    const real al = v3_dot(V, V), s0 = -v3_dot(f, V) / al;
+    const vec3 f0 = v3_add(f, v3_scale(V, s0));
+    if (tr) {
+        real c[5];
+        quartic(f0, V, A, R, r, c);
+        rs_trace_scalar(tr, "s0", s0);
+        rs_trace_vector(tr, "P'", v3_add(P, v3_scale(V, s0)));
+        rs_trace_scalar(tr, "a", c[4]);
+        rs_trace_scalar(tr, "b", c[3]);
+        rs_trace_scalar(tr, "c", c[2]);
+        rs_trace_scalar(tr, "d", c[1]);
+        rs_trace_scalar(tr, "e", c[0]);
+    }
+    tube_line L;
+    L.z0 = v3_dot(f0, A);
+    L.vz = v3_dot(V, A);
+    L.p = v3_sub(f0, v3_scale(A, L.z0));
+    L.w = v3_sub(V, v3_scale(A, L.vz));
+    L.aw = v3_dot(L.w, L.w);
+    L.pn = v3_len(L.p);
+    L.wn = r_sqrt(L.aw);
+    L.al = al;
+    L.R = R;
+    L.r = r;
+    real t[4], crit[3];
+    int nc;
+    const int n = tube_roots(&L, v3_len(f0), t, crit, &nc);
+    if (tr)
+        record_tube(tr, crit, nc, t, n);
+    for (int i = 0; i < n; i++)
+        s[i] = t[i] + s0;
+    return n;
+}
+
+/* The naive roots: the quartic from P itself, by Ferrari's formula. */
+static int naive_roots(vec3 f, vec3 V, vec3 A, real R, real r, real s[4], rs_trace_object *tr)
+{
+    real c[5];
+    quartic(f, V, A, R, r, c);
+    if (tr) {
+        rs_trace_scalar(tr, "a", c[4]);
+        rs_trace_scalar(tr, "b", c[3]);
+        rs_trace_scalar(tr, "c", c[2]);
+        rs_trace_scalar(tr, "d", c[1]);
+        rs_trace_scalar(tr, "e", c[0]);
+    }
+    rs_quartic_steps st;
+    const int n = rs_quartic_roots(c, s, tr ? &st : NULL);
+    if (tr)
+        record_ferrari(tr, &st);
+    return n;
 }
 
 static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *hit,
@@ -131,13 +322,12 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
 {
     vec3 C = o->u.torus.center, A = o->u.torus.axis;
     real R = o->u.torus.major, r = o->u.torus.minor;
-    real al = v3_dot(V, V);
     if (tr) {
         tr->method = fm == RS_FORMULA_NAIVE
                          ? N_("naive quartic: coefficients from P, Ferrari's closed form")
-                         : N_("stable quartic: origin moved to the point nearest C (s = t + s0), "
-                           "roots isolated between critical points, Newton–bisection, "
-                           "Newton polish on the torus equation");
+                         : N_("stable: origin moved to the point nearest C (s = t + s0), the "
+                           "quartic's roots found on the distance form (ρ − R)² + (Y·A)² = r², "
+                           "isolated between its critical points, Newton–bisection");
         tr->substituted = fm == RS_FORMULA_NAIVE
                               ? "{a}·s⁴ + {b}·s³ + {c}·s² + {d}·s + {e} = 0"
                               : "{a}·t⁴ + {b}·t³ + {c}·t² + {d}·t + {e} = 0,  s = t + {s0}";
@@ -148,47 +338,15 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
         rs_trace_scalar(tr, "R", R);
         rs_trace_scalar(tr, "r", r);
     }
-    if (al == 0) {
+    if (v3_dot(V, V) == 0) {
         if (tr)
             rs_record_miss(tr, N_("V = 0: no line to intersect"));
         return 0;
     }
-    vec3 f = v3_sub(P, C);
-    /* Stable: s0 puts the new origin P' = P + s0·V as near C as the line goes,
-     * so every coefficient is of the size of the torus, not of |P − C|. */
-    real s0 = fm == RS_FORMULA_NAIVE ? 0 : -v3_dot(f, V) / al;
-    vec3 f0 = v3_add(f, v3_scale(V, s0));
-    real c[5];
-    quartic(f0, V, A, R, r, c);
-    if (tr) {
-        if (fm != RS_FORMULA_NAIVE) {
-            rs_trace_scalar(tr, "s0", s0);
-            rs_trace_vector(tr, "P'", v3_add(P, v3_scale(V, s0)));
-        }
-        rs_trace_scalar(tr, "a", c[4]);
-        rs_trace_scalar(tr, "b", c[3]);
-        rs_trace_scalar(tr, "c", c[2]);
-        rs_trace_scalar(tr, "d", c[1]);
-        rs_trace_scalar(tr, "e", c[0]);
-    }
-    real t[4], s[4];
-    rs_quartic_steps st;
-    int n = rs_quartic_roots(c, fm, t, tr ? &st : NULL);
-    if (tr)
-        record_steps(tr, fm, &st, t, n);
-    for (int i = 0; i < n; i++) {
-        s[i] = t[i] + s0;
-        if (fm != RS_FORMULA_NAIVE)
-            s[i] = polish(f, V, A, R, r, s[i]);
-    }
-    /* Polishing moves each root by a rounding-sized step, which can swap two
-     * nearly equal roots: sort again so the record stays ascending. */
-    for (int i = 1; i < n; i++)
-        for (int j = i; j > 0 && s[j - 1] > s[j]; j--) {
-            real x = s[j];
-            s[j] = s[j - 1];
-            s[j - 1] = x;
-        }
+    const vec3 f = v3_sub(P, C);
+    real s[4];
+    const int n = fm == RS_FORMULA_NAIVE ? naive_roots(f, V, A, R, r, s, tr)
+                                         : stable_roots(P, f, V, A, R, r, s, tr);
     if (tr)
         for (int i = 0; i < n; i++)
             rs_trace_root(tr, s[i]);
@@ -202,6 +360,10 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     hit->s = s[k];
     hit->point = v3_at(P, V, s[k]);
     hit->normal = torus_normal(v3_add(f, v3_scale(V, s[k])), A, R, r);
+    /* The stable root's point lies within a few ε of |P − C| + R + r of the
+     * tube (docs/objects.md, "Torus"): the bound a secondary ray's start
+     * must clear. The naive one keeps the common offset, and its acne. */
+    hit->err = fm == RS_FORMULA_NAIVE ? 0 : 4 * RS_REAL_EPS * (v3_len(f) + 5 * (R + r));
     if (tr)
         rs_record_hit(tr, hit, rs_why_root(k, n, "", ""));
     return 1;

@@ -62,8 +62,10 @@ Test(torus, diameter_gives_four_roots_ascending)
  * 426.5625 (= 2.5·3.5·6.5·7.5). Ferrari: x = y + 5 gives the depressed
  * y⁴ − 8.5y² + 14.0625 (p = −8.5, q = 0, r0 = 14.0625), biquadratic.
  * Stable: s0 = −f·V/V·V = 5, P' = 0, f' = 0: α = 1, β = γ = 0, e = 3.75:
- * 1, 0, 7.5 − 16 = −8.5, 0, 14.0625; roots t = ±1.5, ±2.5, and the
- * critical points 0 and ±√4.25.
+ * 1, 0, 7.5 − 16 = −8.5, 0, 14.0625, recorded; the roots are found on the
+ * distance form h(t) = (|t| − 2)² − 0.25 (ρ = |t|, Y·A = 0), t = ±1.5,
+ * ±2.5, between its critical points ±2 (the circle of the tube's centres;
+ * t = 0, on the axis, is the kink of ρ, cut but no critical point).
  */
 Test(torus, record_holds_the_hand_worked_coefficients)
 {
@@ -93,9 +95,9 @@ Test(torus, record_holds_the_hand_worked_coefficients)
     cr_expect_near(term(&t, "c"), -8.5, EPS);
     cr_expect_near(term(&t, "d"), 0, EPS);
     cr_expect_near(term(&t, "e"), 14.0625, EPS);
-    cr_expect_near(term(&t, "τ1"), -r_sqrt(4.25), EPS);
-    cr_expect_near(term(&t, "τ2"), 0, EPS);
-    cr_expect_near(term(&t, "τ3"), r_sqrt(4.25), EPS);
+    cr_expect_near(term(&t, "τ1"), -2, EPS);
+    cr_expect_near(term(&t, "τ2"), 2, EPS);
+    cr_expect_null(rs_trace_find(&t, "τ3"));
     cr_expect_near(term(&t, "t1"), -2.5, EPS);
     cr_expect_near(term(&t, "t4"), 2.5, EPS);
     cr_expect(strstr(t.method, "stable") != NULL);
