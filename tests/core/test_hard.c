@@ -18,6 +18,7 @@
 #include "core/camera.h"
 #include "core/object.h"
 #include "core/scene.h"
+#include "core/shade.h"
 #include "prec.h"
 
 #if defined(RS_REAL_FLOAT)
@@ -337,10 +338,11 @@ Test(hard, cone_far_away)
  * the axis through the apex at s = D and leaves through the cap at
  * s = D + 1/3. Δ is 0 in exact arithmetic and rounds to either side; the
  * stable Δ counts any value within its rounding bound as the double root,
- * so the apex is hit first, at s = D to within the √ε to which a double
- * root is determined. D = 1: the coefficients at P; D = 10⁶/3: the origin
- * is moved near the apex first and the line's offset from it, a few ε of
- * 10⁶, is snapped to zero. */
+ * so the apex is hit first. Both lines pass the apex within the rounding of
+ * P, far below |f|/8, so the origin is moved to the point nearest it, where
+ * a, b, c vanish with the line's offset from it (snapped to zero when below
+ * the rounding of P'): s = D to a few ε, not the √ε of a double root solved
+ * from P. */
 Test(hard, cone_line_through_the_apex)
 {
     const real D[2] = {1, (real)1e6 / 3};
@@ -353,10 +355,169 @@ Test(hard, cone_line_through_the_apex)
         o.u.cone.height = 1;
         o = validated(o);
         real s = hit_s(&o, v3_sub(C, v3_scale(V, D[i])), V, RS_FORMULA_STABLE);
-        cr_expect(!isnan(s) && r_fabs(s - D[i]) <= 4 * r_sqrt(RS_REAL_EPS) * D[i],
+        cr_expect(!isnan(s) && r_fabs(s - D[i]) <= TOL(8) * D[i],
                   "%s D = %g: s = %.17g, want D (the apex, not the cap at D + 1/3)", RS_REAL_NAME,
                   (double)D[i], (double)s);
     }
+}
+
+/* ---- thin and large tori, lines through and near a cone's apex -------------- */
+
+/* The distance of the hit point from the surface, and the error of s, are
+ * measured in units of ε·size, the rounding the inputs themselves carry:
+ * size = |P − C| + (the object's size). The stable forms promise a small
+ * multiple of it whatever the object's proportions (docs/objects.md). */
+
+static rs_object torus(vec3 C, vec3 A, real R, real r)
+{
+    rs_object o = {.kind = RS_TORUS};
+    o.u.torus.center = C;
+    o.u.torus.axis = A;
+    o.u.torus.major = R;
+    o.u.torus.minor = r;
+    return validated(o);
+}
+
+/* A thin torus, R = 1 and r = 10⁻², 10⁻⁴, 10⁻⁶, centre C = (0.5, −0.25, 2),
+ * axis (2, −1, 2)/3, and the line P + s·V through C with V = (1, 2, 0) ⊥ A
+ * (|V| = √5), from P = C − 2V (exact in binary): in the torus's plane, along
+ * a line through its centre, the tube is crossed at distances R + r and
+ * R − r from C, so the first hit is at s = 2 − (R + r)/√5, and from C itself
+ * the inner wall at s = (R − r)/√5, both head-on (the normal along V). The
+ * quartic expanded about C cancels R²/r² of its digits at the tube, and a
+ * root polished on it is ~10⁵ ε·size off at r = 10⁻⁶ in double (8·10⁴
+ * measured), a whole tube radius at 10⁻⁸. The distance form keeps |δs|·|V| within 4ε·size (ε: RS_REAL_EPS, as
+ * TOL counts it). */
+Test(hard, thin_torus_keeps_its_bound)
+{
+    const vec3 C = v3(0.5f, -0.25f, 2), V = v3(1, 2, 0);
+    const vec3 P = v3_sub(C, v3_scale(V, 2));
+    const wide nv = w_sqrt(5);
+    for (int k = 2; k <= 6; k += 2) {
+        const real r = (real)pow(10, -k);
+        const rs_object o = torus(C, v3(2, -1, 2), 1, r);
+        const double size = (double)v3_len(v3_sub(P, C)) + 1 + (double)r;
+        const wide want[2] = {2 - (1 + (wide)r) / nv, (1 - (wide)r) / nv};
+        const vec3 from[2] = {P, C};
+        for (int i = 0; i < 2; i++) {
+            const real s = hit_s(&o, from[i], V, RS_FORMULA_STABLE);
+            const double err = (double)(r_fabs((real)((wide)s - want[i])) * (real)nv) / size;
+            printf("%s R/r = 1e%d, %s: |δs|·|V| = %.3g ε·size\n", RS_REAL_NAME, k,
+                   i ? "inner wall" : "outer wall", err / EPS_R);
+            cr_expect(!isnan(s) && err <= TOL(4), "%s R/r = 1e%d, %s: %g ε·size", RS_REAL_NAME, k,
+                      i ? "from C" : "from P", err / EPS_R);
+        }
+    }
+}
+
+/* The ring R = 10⁴, r = 1 (centre 0, axis z), seen from 6 units off the
+ * tube, (10007, 0, 1) towards (10000, 0, 0), and lit from 50 units above
+ * it, (10000, 0, 50). The ring is the only object, and a point of it that
+ * faces the light (N·L > 0) sends its shadow ray out of the tube's convex
+ * section and up, out of the slab |z| ≤ r within a few units, where the
+ * ring bends by 10⁻³ of a unit: no shadow ray can meet the torus, and every
+ * one that does is the surface it leaves, found again (acne). The quartic
+ * expanded about C puts the root ~10⁻⁸ off in double, above an offset of
+ * 16ε·10⁴, and about half of the lit top's rays are then blocked (520 of
+ * 1080 measured); the distance form's root is within its err, and
+ * rs_ray_origin clears twice err. */
+Test(hard, large_ring_does_not_shadow_itself)
+{
+    const rs_object o = torus(v3(0, 0, 0), v3(0, 0, 1), 10000, 1);
+    rs_camera_data d = {v3(10007, 0, 1), v3(10000, 0, 0), 40, 80, 60, v3(0, 1, 0)};
+    rs_camera c;
+    rs_error e;
+    cr_assert_eq(rs_camera_build(&c, &d, rs_reading_fixed(), &e), RS_OK, "%s", e.msg);
+    const rs_light light = {.position = v3(10000, 0, 50)};
+    int lit = 0, self = 0;
+    for (int y = 0; y < d.Ty; y++)
+        for (int x = 0; x < d.Tx; x++) {
+            const vec3 V = rs_camera_ray(&c, x, y);
+            rs_hit h;
+            if (!rs_object_intersect(&o, 0, d.Po, V, RS_FORMULA_STABLE, &h, NULL))
+                continue;
+            rs_surface sf;
+            rs_surface_at(&sf, d.Po, V, &h);
+            rs_light_geom g;
+            if (!rs_light_at(&g, &sf, &light))
+                continue;
+            lit++;
+            self += rs_object_any_hit(&o, rs_ray_origin(&sf, g.L), g.L, g.dist, RS_FORMULA_STABLE);
+        }
+    printf("%s ring of 1e4: %d of %d shadow rays blocked by the ring itself\n", RS_REAL_NAME, self, lit);
+    cr_expect(lit > 500, "%d lit points", lit);
+    cr_expect_eq(self, 0, "%s: %d of %d shadow rays blocked by the surface they leave", RS_REAL_NAME,
+                 self, lit);
+}
+
+/* The distance of X from the side of the cone of apex C, unit axis A and
+ * half-angle θ (tan θ = r/h), in wide arithmetic: with y = Y·A and
+ * ρ = |Y − y·A|, |ρ·cos θ − y·sin θ| where the foot of the perpendicular is
+ * on the nappe (ρ·sin θ + y·cos θ ≥ 0), |Y| (the apex) otherwise. */
+static wide cone_distance(vec3 X, vec3 C, vec3 A, real r, real h)
+{
+    const wide Y[3] = {(wide)X.x - C.x, (wide)X.y - C.y, (wide)X.z - C.z}, a[3] = {A.x, A.y, A.z};
+    const wide y = Y[0] * a[0] + Y[1] * a[1] + Y[2] * a[2];
+    const wide p[3] = {Y[0] - y * a[0], Y[1] - y * a[1], Y[2] - y * a[2]};
+    const wide rho = w_sqrt(p[0] * p[0] + p[1] * p[1] + p[2] * p[2]), l = w_sqrt((wide)r * r + (wide)h * h);
+    const wide cs = h / l, sn = r / l;
+    if (rho * sn + y * cs < 0)
+        return w_sqrt(Y[0] * Y[0] + Y[1] * Y[1] + Y[2] * Y[2]);
+    const wide dd = rho * cs - y * sn;
+    return dd < 0 ? -dd : dd;
+}
+
+/* Lines through and near the apex C = (0.3, −1.7, 2.2) of cones with
+ * oblique axes (1, 2, 2)/3, (2, −3, 6)/7, (−4, 1, 8)/9, r = 0.7, h = 1.
+ * The cone is homogeneous about its apex: a line at distance δ from it
+ * meets it at points O(δ) from it, as well determined as the line itself.
+ * Each line enters the cone at Q, a point of a generator at distance δ from
+ * the apex (δ = 0, 10⁻³, 10⁻⁶, 10⁻⁹), along V = −n + 0.4·A (n the outward
+ * normal at Q; δ = 0: V = A + 0.1·u, inside the cone's angle), from
+ * P = Q − D·V, D = 1 and 10⁶/3: the first hit is Q, within the rounding of
+ * P. Solved from the observer, near by, the two roots near the apex are a
+ * double root determined to √ε: 2·10⁻⁸ off the surface in double.
+ * Solved about the line's point nearest the apex, the hit is within 4ε·size
+ * of the surface and of Q (ε: RS_REAL_EPS, as TOL counts it). */
+Test(hard, cone_lines_through_and_near_the_apex)
+{
+    static const int axes[3][4] = {{1, 2, 2, 3}, {2, -3, 6, 7}, {-4, 1, 8, 9}};
+    const vec3 C = v3(0.3f, -1.7f, 2.2f);
+    const real r = 0.7f, h = 1, D[2] = {1, (real)1e6 / 3};
+    double worst = 0;
+    for (int i = 0; i < 3; i++) {
+        const vec3 A0 = v3(axes[i][0], axes[i][1], axes[i][2]);
+        rs_object o = {.kind = RS_CONE};
+        o.u.cone.apex = C;
+        o.u.cone.axis = A0;
+        o.u.cone.radius = r;
+        o.u.cone.height = h;
+        o = validated(o);
+        const vec3 A = o.u.cone.axis;
+        vec3 b;
+        const vec3 u = rs_outline_across(A, &b);
+        const real l = r_sqrt(r * r + h * h), cs = h / l, sn = r / l;
+        const vec3 g = v3_add(v3_scale(A, cs), v3_scale(u, sn)); /* along a generator */
+        const vec3 n = v3_sub(v3_scale(u, cs), v3_scale(A, sn));  /* outward, across it */
+        for (int j = 0; j < 4; j++) {
+            const real delta = j == 0 ? 0 : (real)pow(10, -3 * j);
+            const vec3 Q = v3_add(C, v3_scale(g, delta));
+            const vec3 V = j == 0 ? v3_add(A, v3_scale(u, 0.1f)) : v3_add(v3_neg(n), v3_scale(A, 0.4f));
+            for (int k = 0; k < 2; k++) {
+                const vec3 P = v3_sub(Q, v3_scale(V, D[k]));
+                rs_hit hh;
+                const int ok = rs_object_intersect(&o, 0, P, V, RS_FORMULA_STABLE, &hh, NULL);
+                const double size = (double)(v3_len(v3_sub(P, C)) + r + h);
+                const double off = ok ? (double)cone_distance(hh.point, C, A, r, h) / size : 1;
+                const double fromq = ok ? (double)v3_len(v3_sub(hh.point, Q)) / size : 1;
+                worst = off > worst ? off : worst;
+                cr_expect(off <= TOL(4) && fromq <= TOL(4),
+                          "%s axis %d, δ = %g, D = %g: %g ε·size off the surface, %g from Q",
+                          RS_REAL_NAME, i, (double)delta, (double)D[k], off / EPS_R, fromq / EPS_R);
+            }
+        }
+    }
+    printf("%s cone near the apex: at most %.3g ε·size off the surface\n", RS_REAL_NAME, worst / EPS_R);
 }
 
 /* ---- the camera: α near 0° and 180°, VV almost parallel to UP --------------- */
