@@ -90,12 +90,13 @@ typedef struct tube_line {
     real R, r;
 } tube_line;
 
-/* h(t), with h'(t) in *dh, h''(t) in *ddh and in *bound a bound on the
- * rounding error of h: ρ − R and Y·A are each good to δ, a few ε of the
- * numbers they are formed from, so h is good to 2(|ρ − R| + |Y·A|)·δ + δ²
- * and the rounding of its own sum. ρ' = (Y⊥·w)/ρ and ρ'' = (w·w − ρ'²)/ρ; on the axis (ρ = 0), where
+/* h(t), with h'(t) in *dh, h''(t) in *ddh and in bound[0] and bound[1]
+ * bounds on the rounding errors of h and h': ρ − R and Y·A are each good to
+ * δ, a few ε of the numbers they are formed from, so h is good to
+ * 2(|ρ − R| + |Y·A|)·δ + δ² and the rounding of its own sum, and
+ * h' = 2((ρ − R)·ρ' + (Y·A)·vz) to 2(|ρ'| + |vz|)·δ and a few roundings. ρ' = (Y⊥·w)/ρ and ρ'' = (w·w − ρ'²)/ρ; on the axis (ρ = 0), where
  * ρ has a kink, ρ' is its limit from the side `side` (−1 before, +1 after). */
-static real tube_h(const tube_line *L, real t, int side, real *dh, real *ddh, real *bound)
+static real tube_h(const tube_line *L, real t, int side, real *dh, real *ddh, real bound[2])
 {
     const vec3 y = v3_add(L->p, v3_scale(L->w, t));
     const real rho = v3_len(y), z = L->z0 + t * L->vz, d = rho - L->R;
@@ -103,23 +104,27 @@ static real tube_h(const tube_line *L, real t, int side, real *dh, real *ddh, re
     *dh = 2 * (d * drho + z * L->vz);
     *ddh = 2 * L->al - (rho > 0 ? 2 * L->R * (L->aw - drho * drho) / rho : 0);
     const real del = 2 * RS_REAL_EPS * (L->pn + r_fabs(t) * L->wn + r_fabs(L->z0) + r_fabs(t * L->vz) + L->R);
-    *bound = 2 * (r_fabs(d) + r_fabs(z)) * del + del * del + 2 * RS_REAL_EPS * (d * d + z * z + L->r * L->r);
+    bound[0] = 2 * (r_fabs(d) + r_fabs(z)) * del + del * del + 2 * RS_REAL_EPS * (d * d + z * z + L->r * L->r);
+    bound[1] = 2 * (r_fabs(drho) + r_fabs(L->vz)) * del + 8 * RS_REAL_EPS * (r_fabs(d * drho) + r_fabs(z * L->vz));
     return d * d + (z - L->r) * (z + L->r);
 }
 
 /* The root of h (deriv 0) or of h' (deriv 1) in the bracket (lo, hi), at
- * whose ends it has opposite signs: Newton steps that stay inside the
- * bracket, bisection when one would leave it (Press et al., §9.4). */
-static real tube_root(const tube_line *L, int deriv, real lo, real hi)
+ * whose ends it has opposite signs, from the guess x: Newton steps that
+ * stay inside the bracket, bisection when one would leave it (Press et al.,
+ * §9.4); done where the function is zero to its rounding, beyond which no
+ * step can see, or when a step no longer moves x by more than its own. */
+static real tube_root(const tube_line *L, int deriv, real lo, real hi, real x)
 {
-    real dh, ddh, bound;
-    const real hl = tube_h(L, lo, 1, &dh, &ddh, &bound);
+    real dh, ddh, bound[2];
+    const real hl = tube_h(L, lo, 1, &dh, &ddh, bound);
     const int neg_lo = (deriv ? dh : hl) < 0;
-    real x = lo + (hi - lo) / 2;
+    if (!(x > lo && x < hi))
+        x = lo + (hi - lo) / 2;
     for (int it = 0; it < 256; it++) {
-        const real h = tube_h(L, x, 1, &dh, &ddh, &bound);
+        const real h = tube_h(L, x, 1, &dh, &ddh, bound);
         const real g = deriv ? dh : h, dg = deriv ? ddh : dh;
-        if (g == 0)
+        if (r_fabs(g) <= bound[deriv])
             return x;
         if ((g < 0) == neg_lo)
             lo = x;
@@ -128,11 +133,20 @@ static real tube_root(const tube_line *L, int deriv, real lo, real hi)
         real nx = dg != 0 ? x - g / dg : lo;
         if (!(nx > lo && nx < hi))
             nx = lo + (hi - lo) / 2;
+        else if (r_fabs(nx - x) <= RS_REAL_EPS * r_fabs(nx))
+            return nx;
         if (nx == x || hi - lo <= RS_REAL_EPS * (r_fabs(lo) + r_fabs(hi)))
             return nx;
         x = nx;
     }
     return x;
+}
+
+/* The guess for a root of g between a and b, where g is ga and gb: where the
+ * chord crosses 0 (regula falsi). */
+static real chord(real a, real b, real ga, real gb)
+{
+    return a + ga / (ga - gb) * (b - a);
 }
 
 /* The points that cut [lo, hi] into pieces on which h' is monotonic, into
@@ -191,20 +205,22 @@ static int tube_roots(const tube_line *L, real ff, real t[4], real crit[3], int 
     }
     if (!(lo < hi))
         return 0;
-    real cut[5], x[9], v[9], before[5], after[5], dd, bound;
-    int nc = 0, np = 0, zero[9];
+    real cut[5], x[9], v[9], k2[9], before[5], after[5], dd, bound[2];
+    int nc = 0, np = 0, zero[9], ext[9];
     cut[nc++] = lo;
     nc += tube_cuts(L, lo, hi, cut + 1);
     cut[nc++] = hi;
     for (int i = 0; i < nc; i++) { /* h' on either side of each cut: the kink */
-        (void)tube_h(L, cut[i], -1, &before[i], &dd, &bound);
-        (void)tube_h(L, cut[i], 1, &after[i], &dd, &bound);
+        (void)tube_h(L, cut[i], -1, &before[i], &dd, bound);
+        (void)tube_h(L, cut[i], 1, &after[i], &dd, bound);
     }
     for (int i = 0; i < nc; i++) {
+        ext[np] = 0;
         x[np++] = cut[i];
         const real a = after[i], b = i + 1 < nc ? before[i + 1] : 0;
         if ((a < 0 && b > 0) || (a > 0 && b < 0)) {
-            x[np] = tube_root(L, 1, cut[i], cut[i + 1]);
+            x[np] = tube_root(L, 1, cut[i], cut[i + 1], chord(cut[i], cut[i + 1], a, b));
+            ext[np] = 1;
             if (*ncrit < 3)
                 crit[(*ncrit)++] = x[np];
             np++;
@@ -212,15 +228,21 @@ static int tube_roots(const tube_line *L, real ff, real t[4], real crit[3], int 
     }
     for (int i = 0; i < np; i++) {
         real dh;
-        v[i] = tube_h(L, x[i], 1, &dh, &dd, &bound);
-        zero[i] = i > 0 && i < np - 1 && r_fabs(v[i]) <= bound;
+        v[i] = tube_h(L, x[i], 1, &dh, &k2[i], bound);
+        zero[i] = i > 0 && i < np - 1 && r_fabs(v[i]) <= bound[0];
     }
     int k = 0;
     for (int i = 0; i < np && k < 4; i++) {
         if (zero[i])
             t[k++] = x[i];
-        if (k < 4 && i + 1 < np && !zero[i] && !zero[i + 1] && (v[i] < 0) != (v[i + 1] < 0))
-            t[k++] = tube_root(L, 0, x[i], x[i + 1]);
+        if (k < 4 && i + 1 < np && !zero[i] && !zero[i + 1] && (v[i] < 0) != (v[i + 1] < 0)) {
+            /* Beside an extremum h is nearly its parabola, whose root is the
+             * guess; elsewhere the chord's. */
+            const int e = ext[i] && v[i] * k2[i] < 0 ? i : ext[i + 1] && v[i + 1] * k2[i + 1] < 0 ? i + 1 : -1;
+            const real g = e < 0 ? chord(x[i], x[i + 1], v[i], v[i + 1])
+                                 : x[e] + (e == i ? 1 : -1) * r_sqrt(-2 * v[e] / k2[e]);
+            t[k++] = tube_root(L, 0, x[i], x[i + 1], g);
+        }
     }
     return k;
 }
