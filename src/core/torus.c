@@ -6,10 +6,11 @@
  *
  * With Y = X − C: (|Y|² + R² − r²)² = 4R²·(|Y|² − (Y·A)²). Substituting
  * Y = f + s·V (f = P − C) gives a quartic in s (docs/objects.md, "Torus").
- * Stable: the line's origin is first moved to its point nearest C, the
- * quartic is solved there by isolating its roots between the critical
- * points, and every root is polished by Newton on the torus's own equation.
- * Naive: the quartic from P itself, by Ferrari's formula.
+ * Naive: the quartic from P itself, by Ferrari's formula. Stable: the
+ * line's origin is first moved to its point nearest C, and the quartic's
+ * roots are found as those of the tube's distance form, which does not
+ * cancel on a thin tube as the quartic does, isolated between its critical
+ * points.
  */
 #include "solve.h"
 #include "msg.h"
@@ -247,12 +248,19 @@ static int tube_roots(const tube_line *L, real ff, real t[4], real crit[3], int 
     return k;
 }
 
-/* The gradient of F at Y, normalised: 4g·Y − 8R²·(Y − (Y·A)·A). */
-static vec3 torus_normal(vec3 Y, vec3 A, real R, real r)
+/* The outward normal at Y on the tube: from the circle of the tube's
+ * centres to Y, (ρ − R)·Y⊥/ρ + (Y·A)·A, normalised. On the torus it is the
+ * direction of F's gradient 4g·Y − 8R²·Y⊥ (g = |Y|² + R² − r² = 2Rρ there),
+ * without that form's cancellation of 4g − 8R², whose digits a thin tube
+ * loses as F's. On the axis (a horn torus's centre) ±A. */
+static vec3 torus_normal(vec3 Y, vec3 A, real R)
 {
-    real g = v3_dot(Y, Y) + R * R - r * r;
-    vec3 radial = v3_sub(Y, v3_scale(A, v3_dot(Y, A)));
-    return v3_norm(v3_sub(v3_scale(Y, 4 * g), v3_scale(radial, 8 * R * R)));
+    const real z = v3_dot(Y, A);
+    const vec3 radial = v3_sub(Y, v3_scale(A, z));
+    const real rho = v3_len(radial);
+    if (!(rho > 0))
+        return z < 0 ? v3_neg(A) : A;
+    return v3_norm(v3_add(v3_scale(radial, (rho - R) / rho), v3_scale(A, z)));
 }
 
 static const char *const t_names[4] = {"t1", "t2", "t3", "t4"};
@@ -381,7 +389,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     }
     hit->s = s[k];
     hit->point = v3_at(P, V, s[k]);
-    hit->normal = torus_normal(v3_add(f, v3_scale(V, s[k])), A, R, r);
+    hit->normal = torus_normal(v3_add(f, v3_scale(V, s[k])), A, R);
     /* The stable root's point lies within a few ε of |P − C| + R + r of the
      * tube (docs/objects.md, "Torus"): the bound a secondary ray's start
      * must clear. The naive one keeps the common offset, and its acne. */
