@@ -95,8 +95,9 @@ typedef struct tube_line {
  * bounds on the rounding errors of h and h': ρ − R and Y·A are each good to
  * δ, a few ε of the numbers they are formed from, so h is good to
  * 2(|ρ − R| + |Y·A|)·δ + δ² and the rounding of its own sum, and
- * h' = 2((ρ − R)·ρ' + (Y·A)·vz) to 2(|ρ'| + |vz|)·δ and a few roundings. ρ' = (Y⊥·w)/ρ and ρ'' = (w·w − ρ'²)/ρ; on the axis (ρ = 0), where
- * ρ has a kink, ρ' is its limit from the side `side` (−1 before, +1 after). */
+ * h' = 2((ρ − R)·ρ' + (Y·A)·vz) to 2(|ρ'| + |vz|)·δ and a few roundings.
+ * ρ' = (Y⊥·w)/ρ and ρ'' = (w·w − ρ'²)/ρ; on the axis (ρ = 0), where ρ has a
+ * kink, ρ' is its limit from the side `side` (−1 before, +1 after). */
 static real tube_h(const tube_line *L, real t, int side, real *dh, real *ddh, real bound[2])
 {
     const vec3 y = v3_add(L->p, v3_scale(L->w, t));
