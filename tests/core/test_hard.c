@@ -269,9 +269,10 @@ Test(hard, plane_parallel_and_origin_on_it)
 
 /* C = 0, axis z, R = 2, r = 0.5: the line z = 0.3 along x crosses the tube
  * where (ρ − 2)² = 0.25 − 0.3², at ρ = 2 ± 0.4. From (−d, 0, 0.3) the first
- * hit is s = d − 2.4 (with 0.3 as real rounds it). The stable quartic
- * is solved at the point nearest C, so its coefficients are O(R⁴) whatever
- * d, and the Newton polish on the torus's own equation leaves |δs| ≤ 8ε·s.
+ * hit is s = d − 2.4 (with 0.3 as real rounds it). The stable distance
+ * form is solved about the point nearest C, so its numbers are of the
+ * torus's size whatever d, and what is left is the rounding of P' and of
+ * s = t + s0, a few ε of d: |δs| ≤ 8ε·s.
  * The naive quartic from P has coefficients up to d⁴: in double it loses
  * the roots entirely by d = 10⁴. Through the hole, along the axis and on a
  * slant that stays within 0.05 of it, there is no root at all. */

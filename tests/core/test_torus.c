@@ -1,5 +1,5 @@
 /*
- * test_torus.c — tests for core/torus.c and the quartic solvers of
+ * test_torus.c — tests for core/torus.c and the naive quartic's solver of
  * core/solve.c.
  *
  * Layer: tests (Criterion). Depends on the core library and objects_fixture.h.
@@ -208,8 +208,8 @@ Test(torus, tilted_and_moved)
  * section gives ρ = 2 ± 0.4, so s = 10³ − 2.4, 10³ − 1.6, 10³ + 1.6,
  * 10³ + 2.4. The naive coefficients reach 10¹² and cancel to numbers near
  * 10: its roots are off by ~4·10⁻⁷. Shifted to s0 = 10³, the stable
- * quartic has coefficients of the torus's size. At 10⁴ the naive quartic
- * loses every root; the stable one still finds them. */
+ * distance form is made of numbers of the torus's size. At 10⁴ the naive
+ * quartic loses every root; the stable one still finds them. */
 #if !defined(RS_REAL_FLOAT) && !defined(RS_REAL_LONG) && !defined(RS_REAL_QUAD) /* double's figures */
 Test(torus, stable_is_accurate_far_away)
 {
