@@ -74,7 +74,8 @@ void rs_surface_at(rs_surface *sf, vec3 P, vec3 V, const rs_hit *h)
  * a few ε of their distance from P and of their size, not of X's
  * coordinates) needs twice err: once for X, once for the root the new ray
  * finds again where it leaves. err is 0 for the other kinds, whose offset
- * is then the same number as before, bit for bit, as the packets compute it.
+ * is then 16 ulps of the scale alone, bit for bit the number the packets
+ * compute (packet_shade.c).
  */
 vec3 rs_ray_origin(const rs_surface *sf, vec3 dir)
 {
