@@ -411,6 +411,32 @@ Test(hard, thin_torus_keeps_its_bound)
     }
 }
 
+/* Of the pixels of the Tx × Ty camera d whose primary ray meets o and faces
+ * the light at Q, how many send a shadow ray (from rs_ray_origin, as the
+ * effects cast it) that o blocks, into *self; their number into *lit. */
+static void self_shadowed(const rs_object *o, rs_camera_data d, vec3 Q, int *lit, int *self)
+{
+    rs_camera c;
+    rs_error e;
+    cr_assert_eq(rs_camera_build(&c, &d, rs_reading_fixed(), &e), RS_OK, "%s", e.msg);
+    const rs_light light = {.position = Q};
+    *lit = *self = 0;
+    for (int y = 0; y < d.Ty; y++)
+        for (int x = 0; x < d.Tx; x++) {
+            const vec3 V = rs_camera_ray(&c, x, y);
+            rs_hit h;
+            if (!rs_object_intersect(o, 0, d.Po, V, RS_FORMULA_STABLE, &h, NULL))
+                continue;
+            rs_surface sf;
+            rs_surface_at(&sf, d.Po, V, &h);
+            rs_light_geom g;
+            if (!rs_light_at(&g, &sf, &light))
+                continue;
+            (*lit)++;
+            *self += rs_object_any_hit(o, rs_ray_origin(&sf, g.L), g.L, g.dist, RS_FORMULA_STABLE);
+        }
+}
+
 /* The ring R = 10⁴, r = 1 (centre 0, axis z), seen from 6 units off the
  * tube, (10007, 0, 1) towards (10000, 0, 0), and lit from 50 units above
  * it, (10000, 0, 50). The ring is the only object, and a point of it that
@@ -421,34 +447,57 @@ Test(hard, thin_torus_keeps_its_bound)
  * expanded about C puts the root ~10⁻⁸ off in double, above an offset of
  * 16ε·10⁴, and about half of the lit top's rays are then blocked (520 of
  * 1080 measured); the distance form's root is within its err, and
- * rs_ray_origin clears twice err. */
+ * rs_ray_origin clears twice err. The same scene moved by (−10⁴, 0, 0), so
+ * that the tube passes the origin, has coordinates of a few units near the
+ * hit while the root is still good only to a few ε of 10⁴: there 16 ulps of
+ * the coordinates do not clear it, and the hit's own err must (without it,
+ * float blocks 683 of 1080 rays there). */
 Test(hard, large_ring_does_not_shadow_itself)
 {
-    const rs_object o = torus(v3(0, 0, 0), v3(0, 0, 1), 10000, 1);
-    rs_camera_data d = {v3(10007, 0, 1), v3(10000, 0, 0), 40, 80, 60, v3(0, 1, 0)};
-    rs_camera c;
-    rs_error e;
-    cr_assert_eq(rs_camera_build(&c, &d, rs_reading_fixed(), &e), RS_OK, "%s", e.msg);
-    const rs_light light = {.position = v3(10000, 0, 50)};
-    int lit = 0, self = 0;
-    for (int y = 0; y < d.Ty; y++)
-        for (int x = 0; x < d.Tx; x++) {
-            const vec3 V = rs_camera_ray(&c, x, y);
-            rs_hit h;
-            if (!rs_object_intersect(&o, 0, d.Po, V, RS_FORMULA_STABLE, &h, NULL))
-                continue;
-            rs_surface sf;
-            rs_surface_at(&sf, d.Po, V, &h);
-            rs_light_geom g;
-            if (!rs_light_at(&g, &sf, &light))
-                continue;
-            lit++;
-            self += rs_object_any_hit(&o, rs_ray_origin(&sf, g.L), g.L, g.dist, RS_FORMULA_STABLE);
-        }
-    printf("%s ring of 1e4: %d of %d shadow rays blocked by the ring itself\n", RS_REAL_NAME, self, lit);
+    for (int placed = 0; placed < 2; placed++) {
+        const vec3 T = v3(placed ? -10000 : 0, 0, 0);
+        const rs_object o = torus(T, v3(0, 0, 1), 10000, 1);
+        const rs_camera_data d = {v3_add(T, v3(10007, 0, 1)), v3_add(T, v3(10000, 0, 0)), 40, 80, 60,
+                                  v3(0, 1, 0)};
+        int lit, self;
+        self_shadowed(&o, d, v3_add(T, v3(10000, 0, 50)), &lit, &self);
+        printf("%s ring of 1e4 centred at x = %g: %d of %d shadow rays blocked by the ring itself\n",
+               RS_REAL_NAME, (double)T.x, self, lit);
+        cr_expect(lit > 500, "%d lit points", lit);
+        cr_expect_eq(self, 0, "%s, centre x = %g: %d of %d shadow rays blocked by the surface they leave",
+                     RS_REAL_NAME, (double)T.x, self, lit);
+    }
+}
+
+/* A right cone (r = h = 10⁴) whose apex is 10⁴ from the origin,
+ * C = (−6000, −8000, 0), with the generator through the origin along
+ * g = (0.6, 0.8, 0) and the axis g turned by 45° about z: seen from 6 units
+ * off its side at the origin and lit from 50 units out along the outward
+ * normal n there. Near the hit the coordinates are a few units, but
+ * f = P − C is rounded to ε·10⁴ across the surface: the hit and the root a
+ * shadow ray finds again are that far from the surface, which 16 ulps of the
+ * coordinates do not clear (without err, float blocks 3379 of 4800). The
+ * cone's side is convex, so a ray leaving it towards a light it faces never
+ * meets it again. */
+Test(hard, cone_far_from_its_apex_does_not_shadow_itself)
+{
+    const real c45 = r_sqrt((real)0.5);
+    const vec3 g = v3(0.6f, 0.8f, 0), A = v3(c45 * (g.x - g.y), c45 * (g.x + g.y), 0);
+    rs_object o = {.kind = RS_CONE};
+    o.u.cone.apex = v3(-6000, -8000, 0);
+    o.u.cone.axis = A;
+    o.u.cone.radius = o.u.cone.height = 10000;
+    o = validated(o);
+    const vec3 n = v3_norm(v3_sub(g, v3_scale(A, 2 * v3_dot(g, A)))); /* g mirrored about A's normal */
+    const vec3 N = v3_dot(n, v3_sub(v3(0, 0, 0), v3_add(o.u.cone.apex, v3_scale(A, 10000)))) > 0 ? n : v3_neg(n);
+    const rs_camera_data d = {v3_add(v3_scale(N, 6), v3(0, 0, 1)), v3(0, 0, 0), 40, 80, 60, v3(0, 0, 1)};
+    int lit, self;
+    self_shadowed(&o, d, v3_scale(N, 50), &lit, &self);
+    printf("%s cone, apex 1e4 away: %d of %d shadow rays blocked by the cone itself\n", RS_REAL_NAME, self,
+           lit);
     cr_expect(lit > 500, "%d lit points", lit);
-    cr_expect_eq(self, 0, "%s: %d of %d shadow rays blocked by the surface they leave", RS_REAL_NAME,
-                 self, lit);
+    cr_expect_eq(self, 0, "%s: %d of %d shadow rays blocked by the surface they leave", RS_REAL_NAME, self,
+                 lit);
 }
 
 /* The distance of X from the side of the cone of apex C, unit axis A and
