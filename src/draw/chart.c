@@ -1,371 +1,293 @@
 /*
- * chart.c — draw: the accuracy chart (chart.h): axes, the Pareto front, the
- * points, and labels placed so that none covers another, a point, a leader
- * line, the front's line or the legend.
+ * chart.c — draw: the accuracy chart (chart.h): a page of two panels, each
+ * with its axes, its Pareto front, the points and their labels, which
+ * chart_place.c places.
  *
- * Layer: draw (cairo). Depends on chart.h, i18n.h, cairo, libm.
+ * Layer: draw (cairo). Depends on chart.h, chart_place.h, i18n.h, cairo,
+ * libm.
  *
- * Points whose dots overlap (the same figures, or nearly) form a group,
- * labelled by one block: a line per point. The blocks are placed greedily,
- * the most crowded first: each takes the first free place among candidates
- * ordered by distance, first the eight places touching its dots (right of
- * them preferred, where a reader looks first), then rings 12 pixels apart,
- * 24 directions each, out to the plot's diagonal, joined to its dots by a
- * leader line. A place is free when the block lies inside the plot, off every
- * dot, block, leader, the front's line and the legend, and its own leader
- * crosses no block, no other group's dot and not the legend. A greedy order
- * can wall a crowd in, so other fixed orders are tried until one places
- * every block; failing them all, leaders may cross blocks, and a block with
- * no free place at all goes beside its dots. The chart's test
- * (tests/draw/test_chart.c) checks the rules on real charts and on a pile.
+ * The page is a projector's 1920 × 1080, its text 16 pixels and up. The
+ * error axis of each panel spans the decades its points need, from a
+ * decade below the smallest error that is not 0 (0 goes on the bottom
+ * line) to the largest, at least 1 (the whole scene, a whole pixel), so
+ * that a hit error larger than the scene is drawn where it is and not cut
+ * at the frame.
  */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "draw/chart.h"
+#include "draw/chart_place.h"
 #include "draw/i18n.h"
 
-#define ERR_FLOOR 1e-36 /* an error of 0 (the reference itself) is drawn here */
 #define CHART_PI 3.14159265358979323846
-#define LABEL_FONT 10
-#define RING 12.0     /* pixels between rings of candidate places */
-#define DIRECTIONS 24 /* candidate directions on a ring */
+#define TITLE_FONT 30
+#define PANEL_FONT 22
+#define AXIS_FONT 18
+#define LABEL_FONT 16
+#define PAD 34 /* pixels between the frame and the error axis' first and last lines */
+#define BLUE 0, 0x72 / 255.0, 0xB2 / 255.0         /* the front (Okabe–Ito blue) */
+#define VERMILLION 0xD5 / 255.0, 0x5E / 255.0, 0 /* the other points (Okabe–Ito vermillion) */
 
-/* The height a point is drawn at. */
-static double height_of(double e) { return e > ERR_FLOOR ? e : ERR_FLOOR; }
+double rs_chart_height(double e, double e0, double e1, double y0, double h)
+{
+    const double le = !isfinite(e) ? e1 : e > 0 ? fmin(fmax(log10(e), e0), e1) : e0;
+    return y0 + (e1 - le) / (e1 - e0) * h;
+}
+
+/* Point i's error on this panel. */
+static double error_of(const rs_chart_point *p, rs_chart_axis axis)
+{
+    return axis == RS_CHART_HIT ? p->hit_error : p->ray_error;
+}
+
+/* 1 if a is at least as accurate as b on this panel, 2 if strictly more.
+ * On the hit panel fewer differing pixels come first: an error over the
+ * pixels that agree says nothing of those that do not. */
+static int as_accurate(const rs_chart_point *a, const rs_chart_point *b, rs_chart_axis axis)
+{
+    if (axis == RS_CHART_HIT && a->differ != b->differ)
+        return a->differ < b->differ ? 2 : 0;
+    const double ea = error_of(a, axis), eb = error_of(b, axis);
+    return ea < eb ? 2 : ea == eb;
+}
 
 /* 1 if no other point is both at least as fast and at least as accurate, and
  * better in one of the two. */
-static int on_front(const rs_chart_point *p, int n, int i)
+static int on_front(const rs_chart_point *p, int n, int i, rs_chart_axis axis)
 {
     for (int j = 0; j < n; j++) {
         if (j == i)
             continue;
         const double ti = p[i].time_ms, tj = p[j].time_ms;
-        const double ei = height_of(p[i].error), ej = height_of(p[j].error);
-        if (tj <= ti && ej <= ei && (tj < ti || ej < ei))
+        const int acc = as_accurate(&p[j], &p[i], axis);
+        if (tj <= ti && acc && (tj < ti || acc == 2))
             return 0;
     }
     return 1;
 }
 
-int rs_chart_overlap(rs_chart_box a, rs_chart_box b)
+/* The decades the error axis spans (see the banner), each a multiple of
+ * the grid's step, which is returned: 1, 2 or 4 decades, for at most a
+ * dozen lines. */
+static int error_range(const rs_chart_point *p, int n, rs_chart_axis axis, double *e0, double *e1)
 {
-    return a.x < b.x + b.w && b.x < a.x + a.w && a.y < b.y + b.h && b.y < a.y + a.h;
-}
-
-static int inside(rs_chart_box outer, rs_chart_box b)
-{
-    return b.x >= outer.x && b.y >= outer.y && b.x + b.w <= outer.x + outer.w &&
-           b.y + b.h <= outer.y + outer.h;
-}
-
-/* 1 if the segment (x0, y0)–(x1, y1) passes through the inside of b
- * (Liang and Barsky's clipping of the segment's parameter to b's slabs). */
-static int crosses(double x0, double y0, double x1, double y1, rs_chart_box b)
-{
-    const double dx = x1 - x0, dy = y1 - y0;
-    const double p[4] = {-dx, dx, -dy, dy};
-    const double q[4] = {x0 - b.x, b.x + b.w - x0, y0 - b.y, b.y + b.h - y0};
-    double t0 = 0, t1 = 1;
-    for (int k = 0; k < 4; k++) {
-        if (p[k] == 0) {
-            if (q[k] <= 0)
-                return 0;
-            continue;
-        }
-        const double t = q[k] / p[k];
-        if (p[k] < 0 && t > t0)
-            t0 = t;
-        else if (p[k] > 0 && t < t1)
-            t1 = t;
-    }
-    return t0 < t1;
-}
-
-/* A point's dot, with the hollow ring's stroke and a pixel around it. */
-static rs_chart_box dot_box(double x, double y)
-{
-    const double r = RS_CHART_DOT + 1;
-    return (rs_chart_box){x - r, y - r, 2 * r, 2 * r};
-}
-
-/* The blocks being placed, and the leaders of those already placed. */
-typedef struct placer {
-    rs_chart_layout *lay;
-    int strict;                /* 0: leaders may cross blocks and dots */
-    int placed[RS_CHART_MAX];  /* per group */
-} placer;
-
-/* Where group g's leader runs to box b: from the edge of its dots' circle to
- * b's nearest point. */
-static void leader_of(const rs_chart_layout *lay, int g, rs_chart_box b, double *seg)
-{
-    const double x = lay->gx[g], y = lay->gy[g];
-    seg[2] = fmin(fmax(x, b.x), b.x + b.w);
-    seg[3] = fmin(fmax(y, b.y), b.y + b.h);
-    const double d = hypot(seg[2] - x, seg[3] - y);
-    seg[0] = d > 0 ? x + (seg[2] - x) / d * lay->gr[g] : x;
-    seg[1] = d > 0 ? y + (seg[3] - y) / d * lay->gr[g] : y;
-}
-
-/* 1 if group g's block may go at b (with a leader when lead is set). */
-static int free_at(const placer *pl, int g, rs_chart_box b, int lead)
-{
-    const rs_chart_layout *lay = pl->lay;
-    if (!inside(lay->plot, b) || rs_chart_overlap(b, lay->legend))
-        return 0;
-    for (int j = 0; j < lay->n; j++)
-        if (rs_chart_overlap(b, dot_box(lay->px[j], lay->py[j])))
-            return 0;
-    for (int f = 1; f < lay->nfront; f++) { /* the front's line, 3 pixels wide */
-        const int a = lay->front[f - 1], z = lay->front[f];
-        const rs_chart_box wide = {b.x - 1.5, b.y - 1.5, b.w + 3, b.h + 3};
-        if (crosses(lay->px[a], lay->py[a], lay->px[z], lay->py[z], wide))
-            return 0;
-    }
-    for (int h = 0; h < lay->ngroups; h++) {
-        if (!pl->placed[h])
-            continue;
-        if (rs_chart_overlap(b, lay->block[h]))
-            return 0;
-        const double *s = lay->lead[h];
-        if (lay->leads[h] && crosses(s[0], s[1], s[2], s[3], b))
-            return 0;
-    }
-    if (!lead || !pl->strict)
-        return 1;
-    double s[4];
-    leader_of(lay, g, b, s);
-    if (crosses(s[0], s[1], s[2], s[3], lay->legend))
-        return 0;
-    for (int j = 0; j < lay->n; j++)
-        if (lay->group[j] != g && crosses(s[0], s[1], s[2], s[3], dot_box(lay->px[j], lay->py[j])))
-            return 0;
-    for (int h = 0; h < lay->ngroups; h++)
-        if (pl->placed[h] && crosses(s[0], s[1], s[2], s[3], lay->block[h]))
-            return 0;
-    return 1;
-}
-
-/* Group g's block of w × h at candidate k: 0..7 touch its dots, then ring
- * by ring. Returns 0 past the last candidate. */
-static int candidate(const rs_chart_layout *lay, int g, double w, double h, int k, rs_chart_box *b,
-                     int *lead)
-{
-    const double x = lay->gx[g], y = lay->gy[g], gap = lay->gr[g] + 2, c = gap * 0.7;
-    static const double near[8][2] = {{1, 0}, {1, -1}, {1, 1}, {0, -1}, {0, 1}, {-1, -1}, {-1, 1}, {-1, 0}};
-    *lead = k >= 8;
-    if (k < 8) {
-        const double ux = near[k][0], uy = near[k][1], d = ux && uy ? c : gap;
-        b->x = ux > 0 ? x + d : ux < 0 ? x - d - w : x - w / 2;
-        b->y = uy > 0 ? y + d : uy < 0 ? y - d - h : y - h / 2;
-    } else {
-        const int ring = (k - 8) / DIRECTIONS + 1, dir = (k - 8) % DIRECTIONS;
-        const double d = gap + RING * ring;
-        if (d > hypot(lay->plot.w, lay->plot.h))
-            return 0;
-        /* directions from the right, alternately below and above it */
-        const double a = (dir % 2 ? 1 : -1) * ((dir + 1) / 2) * 2 * CHART_PI / DIRECTIONS;
-        b->x = x + (d + w / 2) * cos(a) - w / 2;
-        b->y = y + (d + h / 2) * sin(a) - h / 2;
-    }
-    b->w = w;
-    b->h = h;
-    return 1;
-}
-
-/* One greedy pass over the groups in the given order; with strict = 0 a
- * leader may cross blocks and dots (a block never covers a block or a dot).
- * Returns how many blocks found no free place and went beside their dots
- * regardless. */
-static int pass(rs_chart_layout *lay, const double *w, const double *h, const int *order, int strict)
-{
-    placer pl;
-    memset(&pl, 0, sizeof pl);
-    pl.lay = lay;
-    pl.strict = strict;
-    int missed = 0;
-    for (int o = 0; o < lay->ngroups; o++) {
-        const int g = order[o];
-        rs_chart_box b;
-        int lead, found = 0;
-        for (int k = 0; !found && candidate(lay, g, w[g], h[g], k, &b, &lead); k++)
-            found = free_at(&pl, g, b, lead);
-        if (!found) {
-            candidate(lay, g, w[g], h[g], 0, &b, &lead);
-            missed++;
-        }
-        lay->block[g] = b;
-        lay->leads[g] = lead;
-        if (lead)
-            leader_of(lay, g, b, lay->lead[g]);
-        pl.placed[g] = 1;
-    }
-    return missed;
-}
-
-/* Places every group's block of w[g] × h[g] (the groups already made). A
- * greedy pass can wall a crowd in: the first blocks, beside their dots,
- * leave no way out for the leaders of the rest. So passes are tried in
- * several orders — the most crowded first, the least, by x and by y either
- * way, then shuffles from a fixed seed, the same chart every time — until
- * one places every block; failing all of them, leaders may cross blocks. */
-static void place(rs_chart_layout *lay, const double *w, const double *h)
-{
-    const int n = lay->ngroups;
-    int order[RS_CHART_MAX];
-    double key[RS_CHART_MAX];
-    unsigned seed = 1;
-    for (int attempt = 0; attempt < 48; attempt++) {
-        for (int g = 0; g < n; g++) {
-            int crowd = 0; /* other groups within 50 pixels */
-            for (int e = 0; e < n; e++)
-                crowd += e != g && hypot(lay->gx[g] - lay->gx[e], lay->gy[g] - lay->gy[e]) < 50;
-            seed = seed * 1103515245u + 12345u;
-            const double k[6] = {-crowd, crowd, lay->gx[g], -lay->gx[g], lay->gy[g], -lay->gy[g]};
-            key[g] = attempt < 6 ? k[attempt] : (double)(seed >> 8);
-            order[g] = g;
-        }
-        for (int a = 1; a < n; a++) /* stable: ties keep the groups' order */
-            for (int b = a; b > 0 && key[order[b - 1]] > key[order[b]]; b--) {
-                const int t = order[b];
-                order[b] = order[b - 1];
-                order[b - 1] = t;
-            }
-        if (pass(lay, w, h, order, 1) == 0)
-            return;
-    }
-    for (int g = 0; g < n; g++)
-        order[g] = g;
-    pass(lay, w, h, order, 0);
-}
-
-/* Groups the points whose dots overlap (the same figures, or nearly: a
- * leader could not tell them apart), transitively: each group is labelled by
- * one block, a line per point in the points' order. Sets group, ngroups and
- * each group's centre and radius (its dots' reach from the centre). */
-static void make_groups(rs_chart_layout *lay)
-{
-    const int n = lay->n;
-    for (int i = 0; i < n; i++)
-        lay->group[i] = -1;
-    lay->ngroups = 0;
+    double lo = INFINITY, hi = 0;
     for (int i = 0; i < n; i++) {
-        if (lay->group[i] >= 0)
-            continue;
-        const int g = lay->ngroups++;
-        lay->group[i] = g;
-        for (int grew = 1; grew;) { /* add every dot overlapping one of g's */
-            grew = 0;
-            for (int j = 0; j < n; j++)
-                for (int k = 0; lay->group[j] < 0 && k < n; k++)
-                    if (lay->group[k] == g &&
-                        rs_chart_overlap(dot_box(lay->px[j], lay->py[j]), dot_box(lay->px[k], lay->py[k]))) {
-                        lay->group[j] = g;
-                        grew = 1;
-                    }
+        const double e = error_of(&p[i], axis);
+        if (isfinite(e) && e > 0) {
+            lo = fmin(lo, e);
+            hi = fmax(hi, e);
         }
-        double sx = 0, sy = 0;
-        int m = 0;
-        for (int j = 0; j < n; j++)
-            if (lay->group[j] == g) {
-                sx += lay->px[j];
-                sy += lay->py[j];
-                m++;
-            }
-        lay->gx[g] = sx / m;
-        lay->gy[g] = sy / m;
-        lay->gr[g] = 0;
-        for (int j = 0; j < n; j++)
-            if (lay->group[j] == g)
-                lay->gr[g] = fmax(lay->gr[g], hypot(lay->px[j] - lay->gx[g], lay->py[j] - lay->gy[g]) + RS_CHART_DOT);
+    }
+    const double top = hi > 0 ? fmax(0, ceil(log10(hi))) : 0;
+    const double bottom = lo < INFINITY ? floor(log10(lo)) - 1 : top - 4;
+    const int step = top - bottom > 24 ? 4 : top - bottom > 10 ? 2 : 1;
+    *e0 = step * floor(bottom / step);
+    *e1 = step * ceil(top / step);
+    if (*e1 <= *e0)
+        *e1 = *e0 + step;
+    return step;
+}
+
+/* 10 to the power k, with superscript digits: "10⁻¹²", "1" for k = 0. */
+static void power_of_ten(int k, char *out, size_t n)
+{
+    static const char *const sup[10] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
+    if (k == 0) {
+        snprintf(out, n, "1");
+        return;
+    }
+    char digits[16];
+    snprintf(digits, sizeof digits, "%d", k < 0 ? -k : k);
+    size_t len = (size_t)snprintf(out, n, "10%s", k < 0 ? "⁻" : "");
+    for (const char *d = digits; *d && len < n; d++)
+        len += (size_t)snprintf(out + len, n - len, "%s", sup[*d - '0']);
+}
+
+/* text at (x, y), its left (align 0), centre (0.5) or right (1) there. */
+static void show(cairo_t *cr, double x, double y, double align, const char *text)
+{
+    cairo_text_extents_t ext;
+    cairo_text_extents(cr, text, &ext);
+    cairo_move_to(cr, x - align * ext.x_advance, y);
+    cairo_show_text(cr, text);
+}
+
+/* A point's mark: a disc, or a square for a row that changes pixels;
+ * filled blue on the front, else a hollow vermillion ring. */
+static void mark(cairo_t *cr, double x, double y, int square, int front)
+{
+    const double r = RS_CHART_DOT;
+    cairo_new_sub_path(cr);
+    if (square)
+        cairo_rectangle(cr, x - r, y - r, 2 * r, 2 * r);
+    else
+        cairo_arc(cr, x, y, r, 0, 2 * CHART_PI);
+    if (front) {
+        cairo_set_source_rgb(cr, BLUE);
+        cairo_fill(cr);
+    } else {
+        cairo_set_source_rgb(cr, VERMILLION);
+        cairo_set_line_width(cr, 2);
+        cairo_stroke(cr);
     }
 }
 
-void rs_chart_accuracy(cairo_t *cr, const rs_chart_point *pts, int n, const char *scene,
-                       rs_chart_layout *out)
+/* The grid, the ticks, the frame and the three titles of one panel. */
+static void axes(cairo_t *cr, rs_chart_box where, const rs_chart_layout *lay, double lt0, double lt1,
+                 int step, rs_chart_axis axis)
+{
+    const rs_chart_box pl = lay->plot;
+    char buf[64];
+    cairo_set_line_width(cr, 1);
+    cairo_set_font_size(cr, AXIS_FONT);
+    for (double lt = lt0; lt <= lt1; lt++) {
+        const double x = pl.x + (lt - lt0) / (lt1 - lt0) * pl.w;
+        cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
+        cairo_move_to(cr, x, pl.y);
+        cairo_line_to(cr, x, pl.y + pl.h);
+        cairo_stroke(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        snprintf(buf, sizeof buf, "%g", pow(10, lt));
+        show(cr, x, pl.y + pl.h + 26, 0.5, buf);
+    }
+    for (double le = lay->e0; le <= lay->e1; le += step) {
+        const double y = rs_chart_height(pow(10, le), lay->e0, lay->e1, lay->y1, lay->y0 - lay->y1);
+        cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
+        cairo_move_to(cr, pl.x, y);
+        cairo_line_to(cr, pl.x + pl.w, y);
+        cairo_stroke(cr);
+        cairo_set_source_rgb(cr, 0, 0, 0);
+        if (le == lay->e0)
+            snprintf(buf, sizeof buf, "0");
+        else
+            power_of_ten((int)le, buf, sizeof buf);
+        show(cr, pl.x - 8, y + 6, 1, buf);
+    }
+    cairo_rectangle(cr, pl.x, pl.y, pl.w, pl.h);
+    cairo_stroke(cr);
+    show(cr, pl.x + pl.w / 2, where.y + where.h - 16, 0.5, _("median CPU time per frame, ms (log scale)"));
+    cairo_save(cr);
+    cairo_translate(cr, where.x + 30, pl.y + pl.h / 2);
+    cairo_rotate(cr, -CHART_PI / 2);
+    show(cr, 0, 0, 0.5,
+         axis == RS_CHART_HIT ? _("largest |X − X*| / scene size (log scale)")
+                              : _("largest |V − V*|, pixels (log scale)"));
+    cairo_restore(cr);
+    cairo_set_font_size(cr, PANEL_FONT);
+    show(cr, pl.x, where.y + 30, 0,
+         axis == RS_CHART_HIT ? _("Hit-point error, on the pixels that hit the same object")
+                              : _("Ray error: what the stepping buys"));
+}
+
+/* The legend's lines, in the first corner of the plot where they cover no
+ * point and not the front's line: top right, bottom left (fast and exact:
+ * empty on most charts), top left, bottom right; the top right if none is
+ * clear. Sets lay->legend to their box. */
+static void legend(cairo_t *cr, rs_chart_layout *lay, int squares, rs_chart_axis axis)
+{
+    const char *lines[2] = {_("● Pareto front: nothing both faster and more accurate"),
+                            axis == RS_CHART_HIT
+                                ? _("■ (N px differ): pixels on another object; the error is over the rest")
+                                : _("■ a row with pixels on another object (see the left panel)")};
+    const int nl = squares ? 2 : 1;
+    cairo_set_font_size(cr, AXIS_FONT);
+    cairo_font_extents_t fe;
+    cairo_font_extents(cr, &fe);
+    double w = 0;
+    cairo_text_extents_t ext;
+    for (int k = 0; k < nl; k++) {
+        cairo_text_extents(cr, lines[k], &ext);
+        w = fmax(w, ext.x_advance);
+    }
+    const double lh = AXIS_FONT * 1.4, h = (nl - 1) * lh + fe.ascent + fe.descent + 8;
+    const rs_chart_box pl = lay->plot;
+    const double left = pl.x + 12, right = pl.x + pl.w - w - 20, top = pl.y + 10, bottom = pl.y + pl.h - h - 10;
+    const double corner[4][2] = {{right, top}, {left, bottom}, {left, top}, {right, bottom}};
+    lay->legend = (rs_chart_box){right, top, w + 8, h};
+    for (int c = 0; c < 4; c++) {
+        const rs_chart_box b = {corner[c][0], corner[c][1], w + 8, h};
+        if (rs_chart_clear(lay, b)) {
+            lay->legend = b;
+            break;
+        }
+    }
+    for (int k = 0; k < nl; k++) {
+        if (k == 0)
+            cairo_set_source_rgb(cr, BLUE);
+        else
+            cairo_set_source_rgb(cr, 0, 0, 0);
+        cairo_move_to(cr, lay->legend.x + 4, lay->legend.y + 4 + fe.ascent + k * lh);
+        cairo_show_text(cr, lines[k]);
+    }
+}
+
+/* Text measured and drawn without hinting, so that a label is as wide on
+ * an image as on an SVG page and the labels go to the same places on both
+ * (hinted advances round to whole pixels on an image only). */
+static void unhinted(cairo_t *cr)
+{
+    cairo_font_options_t *fo = cairo_font_options_create();
+    cairo_font_options_set_hint_metrics(fo, CAIRO_HINT_METRICS_OFF);
+    cairo_font_options_set_hint_style(fo, CAIRO_HINT_STYLE_NONE);
+    cairo_set_font_options(cr, fo);
+    cairo_font_options_destroy(fo);
+}
+
+/* The time axis, which both panels share: whole decades around the points. */
+static void time_range(const rs_chart_point *p, int n, double *lt0, double *lt1)
+{
+    double tmin = 1e300, tmax = 0;
+    for (int i = 0; i < n; i++) {
+        tmin = fmin(tmin, p[i].time_ms);
+        tmax = fmax(tmax, p[i].time_ms);
+    }
+    *lt0 = floor(log10(fmax(tmin, 1e-3)));
+    *lt1 = ceil(log10(fmax(tmax, 1e-3)));
+    if (*lt1 <= *lt0)
+        *lt1 = *lt0 + 1;
+}
+
+void rs_chart_panel(cairo_t *cr, rs_chart_box where, const rs_chart_point *pts, int n,
+                    rs_chart_axis axis, rs_chart_layout *out)
 {
     rs_chart_layout own; /* when the caller wants no layout back */
     rs_chart_layout *lay = out ? out : &own;
     memset(lay, 0, sizeof *lay);
     n = n < RS_CHART_MAX ? n : RS_CHART_MAX;
-    const double L = 90, R = 30, T = 50, B = 60, pw = RS_CHART_W - L - R, ph = RS_CHART_H - T - B;
-    lay->plot = (rs_chart_box){L, T, pw, ph};
+    const double L = 130, R = 24, T = 50, B = 70;
+    lay->plot = (rs_chart_box){where.x + L, where.y + T, where.w - L - R, where.h - T - B};
     lay->n = n;
-    double tmin = 1e300, tmax = 0;
-    for (int i = 0; i < n; i++) {
-        tmin = fmin(tmin, pts[i].time_ms);
-        tmax = fmax(tmax, pts[i].time_ms);
-    }
-    double lt0 = floor(log10(fmax(tmin, 1e-3))), lt1 = ceil(log10(fmax(tmax, 1e-3)));
-    if (lt1 <= lt0)
-        lt1 = lt0 + 1;
-    const double le0 = -36, le1 = 0;
-#define PX(t) (L + (log10(fmax(t, 1e-3)) - lt0) / (lt1 - lt0) * pw)
-#define PY(e) (T + (le1 - log10(e)) / (le1 - le0) * ph)
-    cairo_set_source_rgb(cr, 1, 1, 1);
-    cairo_paint(cr);
-    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr, 12);
-    cairo_set_line_width(cr, 1);
-    char buf[160];
-    /* grid and axis labels: decades of time and of error */
-    for (double lt = lt0; lt <= lt1; lt++) {
-        const double x = L + (lt - lt0) / (lt1 - lt0) * pw;
-        cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
-        cairo_move_to(cr, x, T);
-        cairo_line_to(cr, x, T + ph);
-        cairo_stroke(cr);
-        cairo_set_source_rgb(cr, 0, 0, 0);
-        snprintf(buf, sizeof buf, "%g", pow(10, lt));
-        cairo_move_to(cr, x - 10, T + ph + 18);
-        cairo_show_text(cr, buf);
-    }
-    for (double le = le0; le <= le1; le += 4) {
-        const double y = T + (le1 - le) / (le1 - le0) * ph;
-        cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
-        cairo_move_to(cr, L, y);
-        cairo_line_to(cr, L + pw, y);
-        cairo_stroke(cr);
-        cairo_set_source_rgb(cr, 0, 0, 0);
-        snprintf(buf, sizeof buf, le == le0 ? "0" : "1e%g", le);
-        cairo_move_to(cr, L - 45, y + 4);
-        cairo_show_text(cr, buf);
-    }
-    cairo_rectangle(cr, L, T, pw, ph);
-    cairo_stroke(cr);
-    cairo_move_to(cr, L + pw / 2 - 110, RS_CHART_H - 18);
-    cairo_show_text(cr, _("median CPU time per frame, ms (log scale)"));
+    double lt0, lt1;
+    time_range(pts, n, &lt0, &lt1);
+    const int step = error_range(pts, n, axis, &lay->e0, &lay->e1);
+    const rs_chart_box pl = lay->plot;
+    lay->y1 = pl.y + PAD;
+    lay->y0 = pl.y + pl.h - PAD;
     cairo_save(cr);
-    cairo_move_to(cr, 22, T + ph / 2 + 150);
-    cairo_rotate(cr, -CHART_PI / 2);
-    cairo_show_text(cr, _("max hit-point error / scene size (log; 1 = a pixel changed object)"));
-    cairo_restore(cr);
-    cairo_set_font_size(cr, 15);
-    snprintf(buf, sizeof buf, _("What accuracy costs in time: %s"), scene);
-    cairo_move_to(cr, L, 30);
-    cairo_show_text(cr, buf);
-    /* the legend, right-aligned in the plot so that it never runs off the page */
-    cairo_set_font_size(cr, 12);
-    cairo_text_extents_t ext;
-    const char *front_label = _("● Pareto front: nothing both faster and more accurate");
-    cairo_text_extents(cr, front_label, &ext);
-    const double gx = L + pw - ext.x_advance - 10, gy = T + 20;
-    lay->legend = (rs_chart_box){gx + ext.x_bearing - 2, gy + ext.y_bearing - 2, ext.width + 4, ext.height + 4};
-    cairo_set_source_rgb(cr, 0, 0x72 / 255.0, 0xB2 / 255.0);
-    cairo_move_to(cr, gx, gy);
-    cairo_show_text(cr, front_label);
+    unhinted(cr);
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    axes(cr, where, lay, lt0, lt1, step, axis);
+    int squares = 0;
+    for (int i = 0; i < n; i++)
+        squares += lay->square[i] = pts[i].differ > 0;
     /* the labels' places, before anything is drawn over the plot: a block
      * per group of overlapping dots, a line of the same height per point */
     double iw[RS_CHART_MAX], bx[RS_CHART_MAX], asc[RS_CHART_MAX], desc[RS_CHART_MAX];
     double gw[RS_CHART_MAX], gh[RS_CHART_MAX], lh[RS_CHART_MAX], gasc[RS_CHART_MAX];
+    cairo_text_extents_t ext;
     cairo_set_font_size(cr, LABEL_FONT);
     for (int i = 0; i < n; i++) {
-        lay->px[i] = PX(pts[i].time_ms);
-        lay->py[i] = PY(height_of(pts[i].error));
-        cairo_text_extents(cr, pts[i].label, &ext);
+        lay->px[i] = pl.x + (log10(fmax(pts[i].time_ms, 1e-3)) - lt0) / (lt1 - lt0) * pl.w;
+        lay->py[i] = rs_chart_height(error_of(&pts[i], axis), lay->e0, lay->e1, lay->y1, lay->y0 - lay->y1);
+        if (axis == RS_CHART_HIT && lay->square[i])
+            snprintf(lay->text[i], sizeof lay->text[i], _("%s (%lld px differ)"), pts[i].label,
+                     pts[i].differ);
+        else
+            snprintf(lay->text[i], sizeof lay->text[i], "%s", pts[i].label);
+        cairo_text_extents(cr, lay->text[i], &ext);
         iw[i] = ext.width + 2;
         bx[i] = ext.x_bearing;
         asc[i] = -ext.y_bearing;
@@ -374,7 +296,7 @@ void rs_chart_accuracy(cairo_t *cr, const rs_chart_point *pts, int n, const char
     /* the Pareto front, fastest first, which the labels keep clear of too */
     int nf = 0;
     for (int i = 0; i < n; i++)
-        if (on_front(pts, n, i))
+        if (on_front(pts, n, i, axis))
             lay->front[nf++] = i;
     for (int i = 1; i < nf; i++)
         for (int j = i; j > 0 && pts[lay->front[j - 1]].time_ms > pts[lay->front[j]].time_ms; j--) {
@@ -383,7 +305,9 @@ void rs_chart_accuracy(cairo_t *cr, const rs_chart_point *pts, int n, const char
             lay->front[j - 1] = t;
         }
     lay->nfront = nf;
-    make_groups(lay);
+    legend(cr, lay, squares, axis);
+    cairo_set_font_size(cr, LABEL_FONT);
+    rs_chart_group(lay);
     for (int g = 0; g < lay->ngroups; g++) {
         double a = 0, d = 0;
         gw[g] = 0;
@@ -395,20 +319,20 @@ void rs_chart_accuracy(cairo_t *cr, const rs_chart_point *pts, int n, const char
                 d = fmax(d, desc[i]);
                 m++;
             }
-        lh[g] = a + d + 2;
+        lh[g] = a + d + 3;
         gh[g] = m * lh[g];
         gasc[g] = a;
     }
-    place(lay, gw, gh);
+    rs_chart_place(lay, gw, gh);
     for (int g = 0; g < lay->ngroups; g++) {
         int line = 0;
         for (int i = 0; i < n; i++)
             if (lay->group[i] == g)
                 lay->label[i] = (rs_chart_box){lay->block[g].x, lay->block[g].y + line++ * lh[g], iw[i], lh[g]};
     }
-    /* the Pareto front: a thick blue (#0072B2) line */
-    cairo_set_source_rgb(cr, 0, 0x72 / 255.0, 0xB2 / 255.0);
-    cairo_set_line_width(cr, 3);
+    /* the Pareto front: a thick blue line */
+    cairo_set_source_rgb(cr, BLUE);
+    cairo_set_line_width(cr, 4);
     for (int i = 0; i < lay->nfront; i++) {
         const int f = lay->front[i];
         if (i == 0)
@@ -417,33 +341,44 @@ void rs_chart_accuracy(cairo_t *cr, const rs_chart_point *pts, int n, const char
             cairo_line_to(cr, lay->px[f], lay->py[f]);
     }
     cairo_stroke(cr);
-    /* leaders (thin grey), under the dots */
+    /* leaders (thin grey), under the marks */
     cairo_set_source_rgb(cr, 0.45, 0.45, 0.45);
-    cairo_set_line_width(cr, 0.8);
+    cairo_set_line_width(cr, 1);
     for (int g = 0; g < lay->ngroups; g++)
         if (lay->leads[g]) {
             cairo_move_to(cr, lay->lead[g][0], lay->lead[g][1]);
             cairo_line_to(cr, lay->lead[g][2], lay->lead[g][3]);
             cairo_stroke(cr);
         }
-    /* every point: the front's filled blue, the others hollow vermillion */
-    for (int i = 0; i < n; i++) {
-        cairo_new_sub_path(cr);
-        cairo_arc(cr, lay->px[i], lay->py[i], RS_CHART_DOT, 0, 2 * CHART_PI);
-        if (on_front(pts, n, i)) {
-            cairo_set_source_rgb(cr, 0, 0x72 / 255.0, 0xB2 / 255.0);
-            cairo_fill(cr);
-        } else {
-            cairo_set_source_rgb(cr, 0xD5 / 255.0, 0x5E / 255.0, 0);
-            cairo_set_line_width(cr, 1.5);
-            cairo_stroke(cr);
-        }
-    }
+    int on[RS_CHART_MAX] = {0};
+    for (int f = 0; f < lay->nfront; f++)
+        on[lay->front[f]] = 1;
+    for (int i = 0; i < n; i++)
+        mark(cr, lay->px[i], lay->py[i], lay->square[i], on[i]);
     cairo_set_source_rgb(cr, 0, 0, 0);
     for (int i = 0; i < n; i++) {
         cairo_move_to(cr, lay->label[i].x + 1 - bx[i], lay->label[i].y + 1 + gasc[lay->group[i]]);
-        cairo_show_text(cr, pts[i].label);
+        cairo_show_text(cr, lay->text[i]);
     }
-#undef PX
-#undef PY
+    cairo_restore(cr);
+}
+
+void rs_chart_accuracy(cairo_t *cr, const rs_chart_point *pts, int n, const char *scene,
+                       rs_chart_layout out[RS_CHART_PANELS])
+{
+    cairo_save(cr);
+    unhinted(cr);
+    cairo_set_source_rgb(cr, 1, 1, 1);
+    cairo_paint(cr);
+    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
+    cairo_set_font_size(cr, TITLE_FONT);
+    cairo_set_source_rgb(cr, 0, 0, 0);
+    char buf[160];
+    snprintf(buf, sizeof buf, _("What accuracy costs in time: %s"), scene);
+    show(cr, 40, 46, 0, buf);
+    const double top = 66, w = RS_CHART_W / 2.0;
+    for (int a = 0; a < RS_CHART_PANELS; a++)
+        rs_chart_panel(cr, (rs_chart_box){a * w, top, w, RS_CHART_H - top}, pts, n, (rs_chart_axis)a,
+                       out ? &out[a] : NULL);
+    cairo_restore(cr);
 }

@@ -232,8 +232,8 @@ static void print_table(const row *rows, int n)
 
 /* ---- chart -------------------------------------------------------------------- */
 
-/* The rows as the chart shows them (draw/chart.h): a row that changed some
- * pixel's object is drawn at an error of 1, the whole scene. */
+/* The rows as the chart shows them (draw/chart.h): both errors, and the
+ * pixels that differ, which the chart marks. */
 static void draw_chart(cairo_t *cr, const row *rows, int n, const char *scene)
 {
     static const char *const short_step[3] = {"dir", "inc", "kah"};
@@ -244,8 +244,8 @@ static void draw_chart(cairo_t *cr, const row *rows, int n, const char *scene)
         const row *r = &rows[i];
         snprintf(labels[i], sizeof labels[i], "%s·%s·%s", rs_precision_name(r->prec),
                  short_step[r->stepping], formulas[r->formula]);
-        p[i] = (rs_chart_point){labels[i], r->median_ms,
-                                r->err.pixels_differ > 0 ? 1 : r->err.hit_max_rel};
+        p[i] = (rs_chart_point){labels[i], r->median_ms, r->err.hit_max_rel, r->err.ray_max_px,
+                                r->err.pixels_differ};
     }
     rs_chart_accuracy(cr, p, n, scene, NULL);
 }
