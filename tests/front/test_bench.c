@@ -11,6 +11,7 @@
 #include <cairo.h>
 #include <criterion/criterion.h>
 #include <jansson.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -89,7 +90,7 @@ TestSuite(bench, .init = setup, .fini = teardown, .timeout = 120);
  * others are measured against it: float's direct ray error is of float's
  * rounding (above 1e-8 px, below 1e-3), double's far below; the naive
  * formulas move float's hit points more than the stable ones. The chart is
- * a 960 × 600 PNG. */
+ * a 1920 × 1080 PNG (draw/chart.h: a projector's page). */
 Test(bench, accuracy_json_has_every_precision_and_quad_is_exact)
 {
     char args[512];
@@ -121,8 +122,58 @@ Test(bench, accuracy_json_has_every_precision_and_quad_is_exact)
     snprintf(path, sizeof path, "%s/chart.png", dir);
     cairo_surface_t *s = cairo_image_surface_create_from_png(path);
     cr_expect_eq(cairo_surface_status(s), CAIRO_STATUS_SUCCESS, "chart.png is not a PNG");
-    cr_expect_eq(cairo_image_surface_get_width(s), 960);
-    cr_expect_eq(cairo_image_surface_get_height(s), 600);
+    cr_expect_eq(cairo_image_surface_get_width(s), 1920);
+    cr_expect_eq(cairo_image_surface_get_height(s), 1080);
+    cairo_surface_destroy(s);
+}
+
+/* What the chart's two panels show, measured on scenes/far.scene (160 ×
+ * 120, α = 10°, every coordinate about 10⁶) against quad.
+ *
+ * Ray error. A pixel is |DXTF| = 2·|VV|·tan(α/2)/Tx of the screen, so
+ * |V|/|DXTF| = Tx / (2 tan 5°) = 914 at the centre, 920 at a corner, and a
+ * rounding of V by u·|V| (u = 2⁻⁵³) is 1.0e-13 px. Direct stepping rounds
+ * three times per pixel, on top of the camera's own vectors, which differ
+ * from quad's by a few u; Kahan's compensated sum leaves V within about 2u
+ * of the exact sum of those same vectors, so its largest error is at most
+ * direct's plus 2u·920 px = 2.0e-13 px. Incremental stepping adds the same
+ * DXTF to a V of the same binade, which rounds the same way each time: a
+ * drift that grows with x + y, up to 278 additions here, so its largest
+ * error is many times Kahan's (the ratio falls below 10 only if each
+ * addition lost under 1/28 of what the first did).
+ *
+ * Hit error. float holds 10⁶ to 2⁻⁴ = 0.0625: a hit point near 10⁶ is
+ * rounded by up to 0.03 per coordinate, 6.7e-4 of the scene's size |VV| =
+ * |(20, 14, 40)| = 46.9, so on the pixels that agree float's hit error
+ * exceeds 1e-4 and is far above double's, and float's rows change pixels;
+ * double's stable formulas change none. */
+Test(bench, far_scene_ray_error_separates_the_steppings_and_float_has_a_hit_error)
+{
+    char args[512];
+    snprintf(args, sizeof args,
+             "bench --accuracy scenes/far.scene --json --reps 1 --precision float,double --formula stable "
+             "--chart '%s/far.png'", dir);
+    cr_assert_eq(run(args), 0);
+    json_t *rows = rows_of();
+    cr_expect_eq(json_array_size(rows), 6);
+    const double u = 0x1p-53, px_per_u = 920 * u;
+    json_t *dir_ = find(rows, "double", "direct", "stable"), *inc = find(rows, "double", "incremental", "stable");
+    json_t *kah = find(rows, "double", "kahan", "stable");
+    const double ed = num(dir_, "ray_error_max_px"), ei = num(inc, "ray_error_max_px"),
+                 ek = num(kah, "ray_error_max_px");
+    cr_expect(ek <= ed + 2 * px_per_u, "Kahan %g px, direct %g px", ek, ed);
+    cr_expect(ei > 10 * ek, "incremental %g px against Kahan's %g px", ei, ek);
+    json_t *f = find(rows, "float", "direct", "stable");
+    const double hf = num(f, "hit_error_max_rel"), hd = num(dir_, "hit_error_max_rel");
+    cr_expect(isfinite(hf) && hf > 1e-4, "float's hit error %g", hf);
+    cr_expect(hf > 1e4 * hd, "float's hit error %g against double's %g", hf, hd);
+    cr_expect_gt(num(f, "pixels_differ"), 0);
+    cr_expect_eq(num(dir_, "pixels_differ"), 0);
+    json_decref(rows);
+    char path[128];
+    snprintf(path, sizeof path, "%s/far.png", dir);
+    cairo_surface_t *s = cairo_image_surface_create_from_png(path);
+    cr_expect_eq(cairo_surface_status(s), CAIRO_STATUS_SUCCESS, "far.png is not a PNG");
     cairo_surface_destroy(s);
 }
 
