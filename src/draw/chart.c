@@ -3,8 +3,8 @@
  * with its axes, its Pareto front, the points and their labels, which
  * chart_place.c places.
  *
- * Layer: draw (cairo). Depends on chart.h, chart_place.h, i18n.h, cairo,
- * libm.
+ * Layer: draw (cairo, pango). Depends on chart.h, chart_place.h, i18n.h,
+ * text.h, cairo, libm.
  *
  * The page is a projector's 1920 × 1080, its text 16 pixels and up. The
  * error axis of each panel spans the decades its points need, from a
@@ -20,6 +20,7 @@
 #include "draw/chart.h"
 #include "draw/chart_place.h"
 #include "draw/i18n.h"
+#include "draw/text.h"
 
 #define CHART_PI 3.14159265358979323846
 #define TITLE_FONT 30
@@ -106,13 +107,48 @@ static void power_of_ten(int k, char *out, size_t n)
         len += (size_t)snprintf(out + len, n - len, "%s", sup[*d - '0']);
 }
 
-/* text at (x, y), its left (align 0), centre (0.5) or right (1) there. */
-static void show(cairo_t *cr, double x, double y, double align, const char *text)
+/* text's ink and advance in DejaVu Sans at px (plain text: a scene's path
+ * may hold '<' or '&'), as cairo_text_extents gives them, the bearings
+ * from the left end of the baseline; *ascent and *descent (may be NULL)
+ * the line's. All zero if pango can lay out nothing. */
+static cairo_text_extents_t measure(cairo_t *cr, double px, const char *text, double *ascent,
+                                    double *descent)
 {
-    cairo_text_extents_t ext;
-    cairo_text_extents(cr, text, &ext);
-    cairo_move_to(cr, x - align * ext.x_advance, y);
-    cairo_show_text(cr, text);
+    cairo_text_extents_t e = {0, 0, 0, 0, 0, 0};
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, text, 0);
+    PangoRectangle ink = {0, 0, 0, 0}, logical = {0, 0, 0, 0};
+    int base = 0;
+    if (l) {
+        pango_layout_get_extents(l, &ink, &logical);
+        base = pango_layout_get_baseline(l);
+    }
+    e.x_bearing = (double)ink.x / PANGO_SCALE;
+    e.y_bearing = (double)(ink.y - base) / PANGO_SCALE;
+    e.width = (double)ink.width / PANGO_SCALE;
+    e.height = (double)ink.height / PANGO_SCALE;
+    e.x_advance = (double)logical.width / PANGO_SCALE;
+    if (ascent)
+        *ascent = (double)base / PANGO_SCALE;
+    if (descent)
+        *descent = (double)(logical.height - base) / PANGO_SCALE;
+    return e;
+}
+
+/* text at px, the left end of its baseline at (x, y). */
+static void show_at(cairo_t *cr, double px, double x, double y, const char *text)
+{
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, text, 0);
+    if (!l)
+        return;
+    cairo_move_to(cr, x, y - (double)pango_layout_get_baseline(l) / PANGO_SCALE);
+    rs_text_show(cr, l);
+}
+
+/* text at px on the baseline y, its left (align 0), centre (0.5) or right
+ * (1) at x. */
+static void show(cairo_t *cr, double px, double x, double y, double align, const char *text)
+{
+    show_at(cr, px, x - align * measure(cr, px, text, NULL, NULL).x_advance, y, text);
 }
 
 /* A point's mark: a disc, or a square for a row that changes pixels;
@@ -142,7 +178,6 @@ static void axes(cairo_t *cr, rs_chart_box where, const rs_chart_layout *lay, do
     const rs_chart_box pl = lay->plot;
     char buf[64];
     cairo_set_line_width(cr, 1);
-    cairo_set_font_size(cr, AXIS_FONT);
     for (double lt = lt0; lt <= lt1; lt++) {
         const double x = pl.x + (lt - lt0) / (lt1 - lt0) * pl.w;
         cairo_set_source_rgb(cr, 0.85, 0.85, 0.85);
@@ -151,7 +186,7 @@ static void axes(cairo_t *cr, rs_chart_box where, const rs_chart_layout *lay, do
         cairo_stroke(cr);
         cairo_set_source_rgb(cr, 0, 0, 0);
         snprintf(buf, sizeof buf, "%g", pow(10, lt));
-        show(cr, x, pl.y + pl.h + 26, 0.5, buf);
+        show(cr, AXIS_FONT, x, pl.y + pl.h + 26, 0.5, buf);
     }
     for (double le = lay->e0; le <= lay->e1; le += step) {
         const double y = rs_chart_height(pow(10, le), lay->e0, lay->e1, lay->y1, lay->y0 - lay->y1);
@@ -164,20 +199,20 @@ static void axes(cairo_t *cr, rs_chart_box where, const rs_chart_layout *lay, do
             snprintf(buf, sizeof buf, "0");
         else
             power_of_ten((int)le, buf, sizeof buf);
-        show(cr, pl.x - 8, y + 6, 1, buf);
+        show(cr, AXIS_FONT, pl.x - 8, y + 6, 1, buf);
     }
     cairo_rectangle(cr, pl.x, pl.y, pl.w, pl.h);
     cairo_stroke(cr);
-    show(cr, pl.x + pl.w / 2, where.y + where.h - 16, 0.5, _("median CPU time per frame, ms (log scale)"));
+    show(cr, AXIS_FONT, pl.x + pl.w / 2, where.y + where.h - 16, 0.5,
+         _("median CPU time per frame, ms (log scale)"));
     cairo_save(cr);
     cairo_translate(cr, where.x + 30, pl.y + pl.h / 2);
     cairo_rotate(cr, -CHART_PI / 2);
-    show(cr, 0, 0, 0.5,
+    show(cr, AXIS_FONT, 0, 0, 0.5,
          axis == RS_CHART_HIT ? _("largest |X − X*| / scene size (log scale)")
                               : _("largest |V − V*|, pixels (log scale)"));
     cairo_restore(cr);
-    cairo_set_font_size(cr, PANEL_FONT);
-    show(cr, pl.x, where.y + 30, 0,
+    show(cr, PANEL_FONT, pl.x, where.y + 30, 0,
          axis == RS_CHART_HIT ? _("Hit-point error, on the pixels that hit the same object")
                               : _("Ray error: what the stepping buys"));
 }
@@ -193,16 +228,10 @@ static void legend(cairo_t *cr, rs_chart_layout *lay, int squares, rs_chart_axis
                                 ? _("■ (N px differ): pixels on another object; the error is over the rest")
                                 : _("■ a row with pixels on another object (see the left panel)")};
     const int nl = squares ? 2 : 1;
-    cairo_set_font_size(cr, AXIS_FONT);
-    cairo_font_extents_t fe;
-    cairo_font_extents(cr, &fe);
-    double w = 0;
-    cairo_text_extents_t ext;
-    for (int k = 0; k < nl; k++) {
-        cairo_text_extents(cr, lines[k], &ext);
-        w = fmax(w, ext.x_advance);
-    }
-    const double lh = AXIS_FONT * 1.4, h = (nl - 1) * lh + fe.ascent + fe.descent + 8;
+    double w = 0, ascent = 0, descent = 0;
+    for (int k = 0; k < nl; k++)
+        w = fmax(w, measure(cr, AXIS_FONT, lines[k], k ? NULL : &ascent, k ? NULL : &descent).x_advance);
+    const double lh = AXIS_FONT * 1.4, h = (nl - 1) * lh + ascent + descent + 8;
     const rs_chart_box pl = lay->plot;
     const double left = pl.x + 12, right = pl.x + pl.w - w - 20, top = pl.y + 10, bottom = pl.y + pl.h - h - 10;
     const double corner[4][2] = {{right, top}, {left, bottom}, {left, top}, {right, bottom}};
@@ -219,8 +248,7 @@ static void legend(cairo_t *cr, rs_chart_layout *lay, int squares, rs_chart_axis
             cairo_set_source_rgb(cr, BLUE);
         else
             cairo_set_source_rgb(cr, 0, 0, 0);
-        cairo_move_to(cr, lay->legend.x + 4, lay->legend.y + 4 + fe.ascent + k * lh);
-        cairo_show_text(cr, lines[k]);
+        show_at(cr, AXIS_FONT, lay->legend.x + 4, lay->legend.y + 4 + ascent + k * lh, lines[k]);
     }
 }
 
@@ -268,7 +296,6 @@ void rs_chart_panel(cairo_t *cr, rs_chart_box where, const rs_chart_point *pts, 
     lay->y0 = pl.y + pl.h - PAD;
     cairo_save(cr);
     unhinted(cr);
-    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
     axes(cr, where, lay, lt0, lt1, step, axis);
     int squares = 0;
     for (int i = 0; i < n; i++)
@@ -277,8 +304,6 @@ void rs_chart_panel(cairo_t *cr, rs_chart_box where, const rs_chart_point *pts, 
      * per group of overlapping dots, a line of the same height per point */
     double iw[RS_CHART_MAX], bx[RS_CHART_MAX], asc[RS_CHART_MAX], desc[RS_CHART_MAX];
     double gw[RS_CHART_MAX], gh[RS_CHART_MAX], lh[RS_CHART_MAX], gasc[RS_CHART_MAX];
-    cairo_text_extents_t ext;
-    cairo_set_font_size(cr, LABEL_FONT);
     for (int i = 0; i < n; i++) {
         lay->px[i] = pl.x + (log10(fmax(pts[i].time_ms, 1e-3)) - lt0) / (lt1 - lt0) * pl.w;
         lay->py[i] = rs_chart_height(error_of(&pts[i], axis), lay->e0, lay->e1, lay->y1, lay->y0 - lay->y1);
@@ -287,7 +312,7 @@ void rs_chart_panel(cairo_t *cr, rs_chart_box where, const rs_chart_point *pts, 
                      pts[i].differ);
         else
             snprintf(lay->text[i], sizeof lay->text[i], "%s", pts[i].label);
-        cairo_text_extents(cr, lay->text[i], &ext);
+        const cairo_text_extents_t ext = measure(cr, LABEL_FONT, lay->text[i], NULL, NULL);
         iw[i] = ext.width + 2;
         bx[i] = ext.x_bearing;
         asc[i] = -ext.y_bearing;
@@ -306,7 +331,6 @@ void rs_chart_panel(cairo_t *cr, rs_chart_box where, const rs_chart_point *pts, 
         }
     lay->nfront = nf;
     legend(cr, lay, squares, axis);
-    cairo_set_font_size(cr, LABEL_FONT);
     rs_chart_group(lay);
     for (int g = 0; g < lay->ngroups; g++) {
         double a = 0, d = 0;
@@ -357,8 +381,8 @@ void rs_chart_panel(cairo_t *cr, rs_chart_box where, const rs_chart_point *pts, 
         mark(cr, lay->px[i], lay->py[i], lay->square[i], on[i]);
     cairo_set_source_rgb(cr, 0, 0, 0);
     for (int i = 0; i < n; i++) {
-        cairo_move_to(cr, lay->label[i].x + 1 - bx[i], lay->label[i].y + 1 + gasc[lay->group[i]]);
-        cairo_show_text(cr, lay->text[i]);
+        show_at(cr, LABEL_FONT, lay->label[i].x + 1 - bx[i], lay->label[i].y + 1 + gasc[lay->group[i]],
+                lay->text[i]);
     }
     cairo_restore(cr);
 }
@@ -370,12 +394,10 @@ void rs_chart_accuracy(cairo_t *cr, const rs_chart_point *pts, int n, const char
     unhinted(cr);
     cairo_set_source_rgb(cr, 1, 1, 1);
     cairo_paint(cr);
-    cairo_select_font_face(cr, "DejaVu Sans", CAIRO_FONT_SLANT_NORMAL, CAIRO_FONT_WEIGHT_NORMAL);
-    cairo_set_font_size(cr, TITLE_FONT);
     cairo_set_source_rgb(cr, 0, 0, 0);
     char buf[160];
     snprintf(buf, sizeof buf, _("What accuracy costs in time: %s"), scene);
-    show(cr, 40, 46, 0, buf);
+    show(cr, TITLE_FONT, 40, 46, 0, buf);
     const double top = 66, w = RS_CHART_W / 2.0;
     for (int a = 0; a < RS_CHART_PANELS; a++)
         rs_chart_panel(cr, (rs_chart_box){a * w, top, w, RS_CHART_H - top}, pts, n, (rs_chart_axis)a,

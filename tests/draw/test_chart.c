@@ -429,6 +429,7 @@ Test(chart, far_page_as_svg_matches_the_image)
     cr_assert_eq(cairo_surface_status(vec), CAIRO_STATUS_SUCCESS, "%s", png);
     const cmp_result r = cmp_surfaces(img, vec, 48);
     cr_expect(r.same_size, "%s is not %d × %d", png, RS_CHART_W, RS_CHART_H);
+    cr_log_info("SVG against image: %ld pixels off by more than 48, mean %g", r.bad, r.mean);
     cr_expect_leq(r.bad, (long)RS_CHART_W * RS_CHART_H * 3 / 100, "%s: %ld pixels off by more than 48", png,
                   r.bad);
     cr_expect_lt(r.mean, 2.0, "%s: mean difference %g", png, r.mean);
