@@ -37,7 +37,7 @@ double rs_chart_height(double e, double e0, double e1, double y0, double h)
     return y0 + (e1 - le) / (e1 - e0) * h;
 }
 
-/* Point i's error on this panel. */
+/* A point's error on this panel. */
 static double error_of(const rs_chart_point *p, rs_chart_axis axis)
 {
     return axis == RS_CHART_HIT ? p->hit_error : p->ray_error;

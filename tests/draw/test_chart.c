@@ -286,6 +286,27 @@ Test(chart, far_scene_axes_span_the_decades_of_their_points)
         cr_expect(lay[a].y1 >= lay[a].plot.y + 16 && lay[a].y0 <= lay[a].plot.y + lay[a].plot.h - 16);
 }
 
+/* An error above 1 is drawn where it is, not cut at the frame: a hit
+ * error of 30 scene sizes (the top line is then 10², the decade above it)
+ * and a ray error of 1500 px (float's incremental stepping at a telephoto
+ * angle reaches whole pixels: docs/accuracy.md), 10⁴ on top. The bottoms:
+ * a decade below the smallest, 10⁻⁵ → 10⁻⁶ (8 decades in all: a line
+ * every decade) and 10⁻⁶ px → 10⁻⁷, rounded down to 10⁻⁸ (11 decades: a
+ * line every 2). */
+Test(chart, an_error_above_one_raises_the_axis)
+{
+    const rs_chart_point p[] = {{"A", 1, 30, 1500, 0}, {"B", 10, 1e-5, 1e-6, 0}};
+    cairo_surface_destroy(draw(p, 2, "two points", lay));
+    const rs_chart_layout *hit = &lay[RS_CHART_HIT], *ray = &lay[RS_CHART_RAY];
+    cr_expect_eq(hit->e1, 2);
+    cr_expect_eq(hit->e0, -6);
+    cr_expect_eq(ray->e1, 4);
+    cr_expect_eq(ray->e0, -8);
+    cr_expect_float_eq(hit->py[0], height(hit, 30), 1e-9);
+    cr_expect_float_eq(ray->py[0], height(ray, 1500), 1e-9);
+    cr_expect_gt(hit->py[0], hit->y1 + 0.5 * (hit->y0 - hit->y1) / 8, "30 is drawn on the top line");
+}
+
 /* On the far scene all three double·stable rows have the same hit-point
  * error, 3.57e-11 of the scene's size (the stable formulas' error on
  * coordinates of 10⁶ dwarfs the stepping's), so the hit panel draws them at
