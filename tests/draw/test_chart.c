@@ -423,7 +423,8 @@ Test(chart, far_page_matches_its_reference)
     cairo_surface_destroy(got);
 }
 
-/* The same page as SVG, rasterised by rsvg-convert, is the image: every
+/* The same page as SVG lays its labels out as the image does, and
+ * rasterised by rsvg-convert it is the image: every
  * channel within 48 in all but 3 % of the pixels, mean under 2 (the two
  * rasterisers place glyphs to a pixel and to a fraction of one: the text's
  * edges differ, nothing else). */
@@ -438,7 +439,8 @@ Test(chart, far_page_as_svg_matches_the_image)
     snprintf(png, sizeof png, "%s/chart.png", dir);
     cairo_surface_t *vs = cairo_svg_surface_create(svg, RS_CHART_W, RS_CHART_H);
     cairo_t *cr = cairo_create(vs);
-    rs_chart_accuracy(cr, far, N(far), "scenes/far.scene", NULL);
+    rs_chart_layout vlay[RS_CHART_PANELS];
+    rs_chart_accuracy(cr, far, N(far), "scenes/far.scene", vlay);
     cr_expect_eq(cairo_status(cr), CAIRO_STATUS_SUCCESS);
     cairo_destroy(cr);
     cairo_surface_finish(vs);
@@ -446,6 +448,14 @@ Test(chart, far_page_as_svg_matches_the_image)
     snprintf(cmd, sizeof cmd, "rsvg-convert -w %d -h %d -b white -o '%s' '%s'", RS_CHART_W, RS_CHART_H, png, svg);
     cr_assert_eq(system(cmd), 0, "%s", cmd);
     cairo_surface_t *img = draw(far, N(far), "scenes/far.scene", lay);
+    /* the same places for every label on both surfaces */
+    for (int p = 0; p < RS_CHART_PANELS; p++)
+        for (int i = 0; i < N(far); i++) {
+            const rs_chart_box a = lay[p].label[i], b = vlay[p].label[i];
+            cr_expect(fabs(a.x - b.x) < 0.5 && fabs(a.y - b.y) < 0.5 && fabs(a.w - b.w) < 0.5,
+                      "%s's label at (%g, %g) on the image, (%g, %g) on the SVG page", far[i].label, a.x, a.y,
+                      b.x, b.y);
+        }
     cairo_surface_t *vec = cairo_image_surface_create_from_png(png);
     cr_assert_eq(cairo_surface_status(vec), CAIRO_STATUS_SUCCESS, "%s", png);
     const cmp_result r = cmp_surfaces(img, vec, 48);
