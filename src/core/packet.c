@@ -35,42 +35,45 @@ int rs_packet_serves(const rs_scene *s, const rs_accel *A, const rs_camera *c, r
 #endif
 }
 
-/* Carves n elements of size sz out of *at (kept aligned for vectors). */
-static void *carve(char **at, size_t n, size_t sz)
+/* Carves n elements of size sz at offset *at of base (the offset kept aligned
+ * for vectors). base NULL only counts: the offset is a number, never a
+ * pointer past NULL, which C leaves undefined. */
+static void *carve(char *base, size_t *at, size_t n, size_t sz)
 {
-    void *p = *at;
+    void *p = base ? base + *at : NULL;
     *at += (n * sz + 63) & ~(size_t)63;
     return p;
 }
 
-/* The frame's arrays, carved from one block of `bytes` (NULL: just count). */
+/* The frame's arrays, carved from one block of the bytes it returns (base
+ * NULL: just count them). */
 static size_t layout(rs_packet_frame *F, char *base, int ns, int np, int no, int nl)
 {
-    char *at = base;
+    size_t at = 0;
     const size_t S = (size_t)ns + 1, P = (size_t)np + 1, O = (size_t)no + 1, L = (size_t)nl + 1;
-    F->sk = carve(&at, S, sizeof(int));
+    F->sk = carve(base, &at, S, sizeof(int));
     real **sr[] = {&F->cx, &F->cy, &F->cz, &F->r, &F->r2, &F->fx, &F->fy, &F->fz, &F->ff,
                    &F->c0, &F->ffr, &F->kmiss, &F->lo[0], &F->lo[1], &F->lo[2], &F->hi[0], &F->hi[1],
                    &F->hi[2]};
     for (size_t i = 0; i < sizeof sr / sizeof *sr; i++)
-        *sr[i] = carve(&at, S, sizeof(real));
-    F->pk = carve(&at, P, sizeof(int));
+        *sr[i] = carve(base, &at, S, sizeof(real));
+    F->pk = carve(base, &at, P, sizeof(int));
     real **pr[] = {&F->qx, &F->qy, &F->qz, &F->nx, &F->ny, &F->nz, &F->bq};
     for (size_t i = 0; i < sizeof pr / sizeof *pr; i++)
-        *pr[i] = carve(&at, P, sizeof(real));
-    F->sphere = carve(&at, O, sizeof(int));
-    F->checker = carve(&at, O, sizeof(int));
-    F->packed = carve(&at, 2 * O, sizeof(uint32_t));
+        *pr[i] = carve(base, &at, P, sizeof(real));
+    F->sphere = carve(base, &at, O, sizeof(int));
+    F->checker = carve(base, &at, O, sizeof(int));
+    F->packed = carve(base, &at, 2 * O, sizeof(uint32_t));
     real **orr[] = {&F->ox, &F->oy, &F->oz, &F->square, &F->per_square, &F->diffuse};
     for (size_t i = 0; i < sizeof orr / sizeof *orr; i++)
-        *orr[i] = carve(&at, O, sizeof(real));
+        *orr[i] = carve(base, &at, O, sizeof(real));
     real **al[] = {&F->alr, &F->alg, &F->alb};
     for (size_t i = 0; i < sizeof al / sizeof *al; i++)
-        *al[i] = carve(&at, 2 * O, sizeof(real));
+        *al[i] = carve(base, &at, 2 * O, sizeof(real));
     real **lr[] = {&F->lpx, &F->lpy, &F->lpz, &F->lr, &F->lg, &F->lb};
     for (size_t i = 0; i < sizeof lr / sizeof *lr; i++)
-        *lr[i] = carve(&at, L, sizeof(real));
-    return (size_t)(at - base);
+        *lr[i] = carve(base, &at, L, sizeof(real));
+    return at;
 }
 
 /* 1 if S is 2ⁿ for some whole n (halving and doubling are exact). */
