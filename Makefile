@@ -31,7 +31,7 @@ DEB_BUILD := pkg-config libsdl2-dev libcairo2-dev libpango1.0-dev liblua5.4-dev 
              libjansson-dev libcriterion-dev fonts-dejavu-core gettext
 DEB_TEST  := valgrind xvfb xauth poppler-utils librsvg2-bin imagemagick libxml2-utils \
              desktop-file-utils appstream dpkg-dev povray python3 time groff-base
-# Only for `make fuzz`: libFuzzer comes with clang.
+# For `make fuzz` and CC=clang-14: clang, and libFuzzer and the sanitizers' runtimes.
 DEB_FUZZ  := clang-14 libclang-rt-14-dev
 PKGS      := sdl2 cairo pangocairo lua5.4 jansson
 
@@ -61,6 +61,12 @@ CFLAGS   += -O1 -fsanitize=thread -fno-omit-frame-pointer -DRS_NO_CLONES
 LDFLAGS  += -fsanitize=thread
 else
 BUILD    := build
+endif
+# clang (CC=clang-14) builds beside gcc in its own folder (build-san-clang for
+# SAN=1: clang's sanitizers find what gcc's miss); `make deps` installs it.
+ifneq ($(findstring clang,$(CC)),)
+BUILD    := $(BUILD)-clang
+DEB_EXTRA += $(DEB_FUZZ)
 endif
 PREC_float  := -DRS_REAL_FLOAT
 PREC_double :=
