@@ -2,7 +2,8 @@
  * parse_file.c — core: a scene file read whole and parsed, with a bound on
  * its size.
  *
- * Layer: core (C11 + libm). Depends on scene.h (rs_scene_parse), error.h.
+ * Layer: core (C11 + libm). Depends on scene.h (rs_scene_parse), error.h,
+ * input.h (regular files only: a FIFO or a device is refused, never waited on).
  */
 #include <errno.h>
 #include <stdint.h>
@@ -10,6 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "input.h"
 #include "scene.h"
 
 /* Reads all of f into a new buffer (*text, *len), but no more than max + 1
@@ -51,14 +53,16 @@ static int read_all(FILE *f, size_t max, char **text, size_t *len)
 rs_status rs_scene_load(rs_scene *s, const char *path, rs_error *e)
 {
     memset(s, 0, sizeof *s);
-    errno = 0;
-    FILE *f = fopen(path, "rb");
+    FILE *f;
+    const rs_status opened = rs_input_open(&f, path, e);
+    if (opened != RS_OK)
+        return opened;
     char *text = NULL;
     size_t len = 0;
-    if (!f || !read_all(f, RS_SCENE_MAX_BYTES, &text, &len)) {
+    errno = 0;
+    if (!read_all(f, RS_SCENE_MAX_BYTES, &text, &len)) {
         int err = errno ? errno : EIO;
-        if (f)
-            fclose(f);
+        fclose(f);
         return rs_error_set(e, err == ENOMEM ? RS_ERR_NOMEM : RS_ERR_IO, path, 0, 0,
                             "cannot read: %s", strerror(err));
     }

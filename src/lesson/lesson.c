@@ -2,7 +2,7 @@
  * lesson.c — lesson: opening a lesson, running it to its end or to a step,
  * and reading the lessons' index.
  *
- * Layer: lesson. Depends on run.h, Lua 5.4.
+ * Layer: lesson. Depends on run.h, core/input.h (regular files only), Lua 5.4.
  *
  * Each run starts from nothing: a new sandbox, no scene, the lesson's view
  * reset. Going to step i runs the script again from its first line and
@@ -10,12 +10,12 @@
  * hold that step's state. The debugger is deterministic, so a step reached
  * again, forwards or backwards, is the same step.
  */
-#include <errno.h>
 #include <lauxlib.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/input.h"
 #include "core/utf8.h"
 #include "draw/i18n.h"
 #include "lesson/run.h"
@@ -57,11 +57,11 @@ rs_status rs_lesson_open(rs_lesson **out, const char *path, rs_lang lang, rs_err
     snprintf(l->path, sizeof l->path, "%s", path);
     l->lang = lang;
     l->seconds = seconds;
-    FILE *f = fopen(path, "rb");
-    if (!f) {
-        int err = errno;
+    FILE *f;
+    const rs_status opened = rs_input_open(&f, path, e);
+    if (opened != RS_OK) {
         free(l);
-        return rs_error_set(e, RS_ERR_IO, path, 0, 0, "cannot read: %s", strerror(err));
+        return opened;
     }
     l->text = malloc(RS_LESSON_TEXT + 1);
     if (!l->text) {
@@ -243,9 +243,9 @@ const char *rs_lesson_title(const rs_lesson *l)
 
 int rs_lesson_index(const char *index, char (*paths)[512], int max, rs_error *e)
 {
-    FILE *f = fopen(index, "r");
-    if (!f)
-        return rs_error_set(e, RS_ERR_IO, index, 0, 0, "cannot read: %s", strerror(errno)), -1;
+    FILE *f;
+    if (rs_input_open(&f, index, e) != RS_OK)
+        return -1;
     const char *slash = strrchr(index, '/');
     int dir = slash ? (int)(slash - index + 1) : 0;
     char line[600];

@@ -8,12 +8,15 @@
  * save (a new file renamed over the old one) and the way a plain write
  * does; each save must be applied at the same pixel and sub-step, with the
  * breakpoints and the view kept; a bad save must leave the last good scene
- * and show file:line:col: message until a good save clears it.
+ * and show file:line:col: message until a good save clears it. A named
+ * pipe (FIFO) renamed over the scene must neither block the loop (a plain
+ * fopen waits for a writer for ever) nor replace the scene.
  */
 #include <criterion/criterion.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -138,6 +141,48 @@ Test(reload, a_save_applies_at_once_and_a_bad_one_keeps_the_last_good_scene)
 
     rs_app_close(a);
     unlink(other);
+    unlink(path);
+    rmdir(dir);
+}
+
+/* `mkfifo f; mv f scene.scene` beside the open window: the reload reads no
+ * byte of it and returns at once (the test's timeout fails it otherwise),
+ * the last good scene stays with the reason in the status bar, and the
+ * window still takes a later good save. */
+Test(reload, a_fifo_renamed_over_the_scene_neither_blocks_nor_replaces_it, .timeout = 30)
+{
+    setenv("SDL_VIDEODRIVER", "dummy", 1);
+    snprintf(dir, sizeof dir, "/tmp/raystep-reload-XXXXXX");
+    cr_assert_not_null(mkdtemp(dir));
+    snprintf(path, sizeof path, "%s/scene.scene", dir);
+    write_file(path, HEAD "sphere center 0 0 0 radius 1 color 0 1 0\n");
+    rs_app *a;
+    char *argv[] = {path, "--size", "640x480", NULL};
+    cr_assert_eq(rs_app_open(&a, 3, argv), 0);
+    rs_app_iterate(a, 0);
+    rs_action to = {.kind = RS_ACT_RUN_TO_PIXEL, .x = 3, .y = 2};
+    cr_assert_eq(rs_app_apply(a, &to), RS_OK);
+    const long long pos = rs_app_debugger(a)->st.pos;
+
+    char fifo[128];
+    snprintf(fifo, sizeof fifo, "%s/f.fifo", dir);
+    cr_assert_eq(mkfifo(fifo, 0600), 0);
+    cr_assert_eq(rename(fifo, path), 0);
+    ITERATE_UNTIL(a, strstr(note(a), "not a regular file"));
+    char want[256];
+    snprintf(want, sizeof want, "%s: cannot read: a named pipe (FIFO), not a regular file", path);
+    cr_expect(strstr(note(a), want) != NULL, "status bar: %s", note(a));
+    cr_expect(green(a), "the last good scene is kept");
+    cr_expect_eq(rs_app_debugger(a)->st.pos, pos);
+    rs_action into = {.kind = RS_ACT_STEP_INTO};
+    cr_assert_eq(rs_app_apply(a, &into), RS_OK);
+    cr_expect_eq(rs_app_debugger(a)->st.pos, pos + 1, "stepping goes on");
+
+    rename_save(HEAD "sphere center 0 0 0 radius 1 color 0 0 1\n");
+    ITERATE_UNTIL(a, blue(a));
+    cr_expect(blue(a), "a good save after the FIFO was not reloaded");
+    cr_expect(strstr(note(a), "not a regular file") == NULL, "the error is cleared: %s", note(a));
+    rs_app_close(a);
     unlink(path);
     rmdir(dir);
 }

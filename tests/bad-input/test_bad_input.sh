@@ -42,7 +42,6 @@ render "malformed number: too large for a real" 2 \
 # ---- huge files and lines of megabytes --------------------------------------
 head -c 17000000 /dev/zero | tr '\0' '#' >"$T/huge.scene"
 render "huge file (17 MB)" 2 "$T/huge.scene: the file is larger than 16 MiB, too large for a scene" "$T/huge.scene"
-render "endless file (/dev/zero)" 2 "/dev/zero: the file is larger than 16 MiB, too large for a scene" /dev/zero
 { printf 'observer 0 0 5\ntarget 0 0 0\nangle 60\nscreen 4 3\nsphere center 0 0 0 radius 1'
   head -c 3000000 /dev/zero | tr '\0' ' '; printf 'colour 1 0 0\n'; } >"$T/wide.scene"
 render "a line of 3 MB" 2 \
@@ -51,6 +50,28 @@ render "a line of 3 MB" 2 \
   head -c 2000000 /dev/zero | tr '\0' '7'; printf '\n'; } >"$T/long-number.scene"
 render "a number of 2 MB" 2 "$T/long-number.scene:4:7: number '7777777777777777777777777777777777777777...' has more than 63 characters" \
   "$T/long-number.scene"
+
+# ---- inputs that are not regular files -----------------------------------------
+# A named pipe (FIFO) with no writer would block a plain open for ever and a
+# device never ends: each is refused before a byte is read, at once
+# (timeout's 124 fails the case if it hangs), naming the file and what it is.
+mkfifo "$T/pipe.scene" "$T/pipe.lua"
+fifo="cannot read: a named pipe (FIFO), not a regular file"
+case_ "render: a FIFO as the scene" 2 "$T/pipe.scene: $fifo" timeout 20 "$R" render "$T/pipe.scene" -o "$T/out.png"
+case_ "trace: a FIFO as the scene" 2 "$T/pipe.scene: $fifo" timeout 20 "$R" trace "$T/pipe.scene" --pixel 1,1
+case_ "export: a FIFO as the scene" 2 "$T/pipe.scene: $fifo" timeout 20 "$R" export "$T/pipe.scene" -o "$T/out.png"
+case_ "the window: a FIFO as the scene" 2 "$T/pipe.scene: $fifo" \
+  timeout 20 env SDL_VIDEODRIVER=dummy "$R" "$T/pipe.scene" --screenshot "$T/out.png"
+case_ "lesson --check: a FIFO as the lesson" 2 "raystep: $T/pipe.lua: $fifo" timeout 20 "$R" lesson --check "$T/pipe.lua"
+printf 'title { en = "a FIFO for a scene" }\nscene "pipe.scene"\n' >"$T/fifo-scene.lua"
+case_ "lesson --check: scene() naming a FIFO" 2 "$T/fifo-scene.lua:2: $T/pipe.scene: $fifo" \
+  timeout 20 "$R" lesson --check "$T/fifo-scene.lua"
+case_ "export: a lesson whose scene() names a FIFO" 2 "$T/fifo-scene.lua:2: $T/pipe.scene: $fifo" \
+  timeout 20 "$R" export "$T/fifo-scene.lua" -o "$T/out.pdf"
+case_ "a device as the scene (/dev/zero)" 2 "/dev/zero: cannot read: a device, not a regular file" \
+  timeout 20 "$R" render /dev/zero -o "$T/out.png"
+case_ "a directory as the scene" 2 "$D: cannot read: a directory, not a regular file" \
+  timeout 20 "$R" render "$D" -o "$T/out.png"
 
 # ---- binary garbage and bytes that are not UTF-8 -----------------------------
 render "binary garbage, shown escaped" 2 \
