@@ -5,7 +5,8 @@
  * for tests and other hosts.
  *
  * Layer: app (SDL2 + cairo). Depends on app_internal.h, app_opts.h, keys.h,
- * watch.h, window.h, core/debugger.h, core/scene.h, draw/i18n.h.
+ * watch.h, window.h, core/debugger.h, core/scene.h, draw/file.h (the
+ * scene named as an input), draw/i18n.h.
  */
 #include <math.h>
 #include <stdio.h>
@@ -13,6 +14,7 @@
 #include <string.h>
 
 #include "app/app_internal.h"
+#include "draw/file.h"
 #include "draw/i18n.h"
 
 #define DEFAULT_W 1280
@@ -92,6 +94,7 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     }
     rs_error e;
     char line[1024];
+    rs_file_input(a->o.scene); /* by name: what a reload puts there is protected too */
     if (rs_scene_load(&a->scene, a->o.scene, &e) != RS_OK) {
         rs_error_format_tr(&e, rs_tr, line, sizeof line);
         fprintf(stderr, "%s\n", line);

@@ -46,7 +46,8 @@ static void step_name(rs_stepper *st, long long pos, char *buf, size_t n)
 static rs_status write_pages(const rs_save *s, const char *path, rs_stepper *st,
                              const long long *pos, long npos, rs_error *e)
 {
-    rs_export_opts o = {s->format, RS_EXPORT_ALL, s->w, s->h, s->scale, pos != NULL, s->scene};
+    rs_export_opts o = {s->format, RS_EXPORT_ALL, s->w, s->h, s->scale, pos != NULL, s->scene,
+                        0 /* no --force in the window */};
     rs_export *x;
     rs_status r = rs_export_open(&x, &o, path, e);
     if (r != RS_OK)

@@ -7,7 +7,8 @@
  * One page is drawn by draw_page() onto whatever surface the format calls
  * for; the formats differ only in how a page's surface is made and
  * finished. Files of a sequence are kept under their temporary names in
- * x->files until rs_export_close renames them all.
+ * x->files until rs_export_close renames them all, or until
+ * RS_EXPORT_STAGED of them are, when that batch takes its names.
  */
 #include "draw/export.h"
 
@@ -31,8 +32,9 @@
 struct rs_export {
     rs_export_opts o;
     char *path;
-    rs_file *files;      /* finished files of a PNG or SVG sequence, in page order */
-    int nfiles, cap;
+    rs_file files[RS_EXPORT_STAGED]; /* finished files of a PNG or SVG sequence not yet named, in page order */
+    int nfiles;
+    int named;           /* files of earlier batches, already under their names */
     rs_file next;        /* the file the next PNG or SVG page goes to, once opened */
     int have_next;
     rs_file pdf;         /* the PDF file, open for the whole export */
@@ -223,7 +225,7 @@ static rs_status next_file(rs_export *x, rs_error *e)
         rs_export_numbered(x->path, x->pages, x->last, sizeof x->last);
     else
         snprintf(x->last, sizeof x->last, "%s", x->path);
-    rs_status st = rs_file_open(&x->next, x->last, e);
+    rs_status st = rs_file_open(&x->next, x->last, x->o.force, e);
     x->have_next = st == RS_OK;
     return st;
 }
@@ -276,7 +278,7 @@ rs_status rs_export_open(rs_export **out, const rs_export_opts *o, const char *p
     rs_status st;
     if (o->format == RS_FORMAT_PDF) {
         snprintf(x->last, sizeof x->last, "%s", path);
-        st = rs_file_open(&x->pdf, path, e);
+        st = rs_file_open(&x->pdf, path, o->force, e);
         x->have_pdf = st == RS_OK;
         if (st == RS_OK) {
             x->doc = cairo_pdf_surface_create_for_stream(rs_file_write, &x->pdf, o->w, o->h);
@@ -300,21 +302,37 @@ rs_status rs_export_open(rs_export **out, const rs_export_opts *o, const char *p
     return RS_OK;
 }
 
-/* Keeps a finished file of a sequence until rs_export_close. */
+/* Gives the kept files their names, all or none: if a rename fails, the
+ * names this batch already gave are taken back. Only a folder changed
+ * under the export, or an input put at one of the names meanwhile, can
+ * make one fail. The files are committed or discarded either way. */
+static rs_status name_batch(rs_export *x, rs_error *e)
+{
+    rs_status st = RS_OK;
+    int done = 0;
+    while (done < x->nfiles && st == RS_OK)
+        st = rs_file_commit(&x->files[done++], e);
+    if (st != RS_OK) {
+        for (int i = 0; i < done - 1; i++) {
+            char name[4096];
+            rs_export_numbered(x->path, x->named + i, name, sizeof name);
+            unlink(x->o.sequence ? name : x->path);
+        }
+        for (int i = done; i < x->nfiles; i++)
+            rs_file_discard(&x->files[i]);
+    } else {
+        x->named += x->nfiles;
+    }
+    x->nfiles = 0;
+    return st;
+}
+
+/* Keeps a finished file of a sequence until rs_export_close, or, once
+ * RS_EXPORT_STAGED are kept, gives that batch its names. */
 static rs_status keep(rs_export *x, rs_error *e)
 {
-    if (x->nfiles == x->cap) {
-        int cap = x->cap ? 2 * x->cap : 16;
-        rs_file *grown = realloc(x->files, (size_t)cap * sizeof *grown);
-        if (!grown) {
-            rs_file_discard(&x->next);
-            return rs_error_set(e, RS_ERR_NOMEM, x->last, 0, 0, "cannot write: out of memory");
-        }
-        x->files = grown;
-        x->cap = cap;
-    }
     x->files[x->nfiles++] = x->next;
-    return RS_OK;
+    return x->nfiles == RS_EXPORT_STAGED ? name_batch(x, e) : RS_OK;
 }
 
 rs_status rs_export_page(rs_export *x, const rs_view *v, const char *caption, rs_error *e)
@@ -361,6 +379,7 @@ void rs_export_title(rs_export *x, const char *title)
 }
 
 int rs_export_count(const rs_export *x) { return x->pages; }
+int rs_export_named(const rs_export *x) { return x->named; }
 const char *rs_export_path(const rs_export *x) { return x->last; }
 
 void rs_export_discard(rs_export *x)
@@ -374,8 +393,7 @@ void rs_export_discard(rs_export *x)
     if (x->have_next)
         rs_file_discard(&x->next);
     for (int i = 0; i < x->nfiles; i++)
-        rs_file_discard(&x->files[i]); /* nothing left to do for a committed one */
-    free(x->files);
+        rs_file_discard(&x->files[i]);
     free(x->path);
     free(x);
 }
@@ -399,18 +417,7 @@ rs_status rs_export_close(rs_export *x, rs_error *e)
         rs_export_discard(x);
         return st;
     }
-    int done = 0;
-    while (done < x->nfiles && st == RS_OK)
-        st = rs_file_commit(&x->files[done++], e);
-    if (st != RS_OK) {
-        /* All or nothing: the names already given are taken back. Only a
-         * directory changed under the export can get here. */
-        for (int i = 0; i < done - 1; i++) {
-            char name[4096];
-            rs_export_numbered(x->path, i, name, sizeof name);
-            unlink(x->o.sequence ? name : x->path);
-        }
-    }
+    st = name_batch(x, e);
     rs_export_discard(x);
     return st;
 }

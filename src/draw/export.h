@@ -6,9 +6,13 @@
  *
  * A page is drawn by the same panel functions as the window, onto a cairo
  * image surface (PNG), an SVG surface or a PDF surface, so SVG and PDF are
- * true vector output and the PDF keeps its text as text. A sequence is all or
- * nothing: every file is written under a temporary name first and the whole
- * set takes its names only once the last page is complete (rs_export_close).
+ * true vector output and the PDF keeps its text as text. A sequence of up to
+ * RS_EXPORT_STAGED files is all or nothing: every file is written under a
+ * temporary name first and the whole set takes its names only once the last
+ * page is complete (rs_export_close). A longer one takes its names
+ * RS_EXPORT_STAGED files at a time as it goes, so that it never holds more
+ * temporaries than that; what it leaves when it fails or is interrupted is
+ * the files of the batches already named, each whole.
  */
 #ifndef RS_DRAW_EXPORT_H
 #define RS_DRAW_EXPORT_H
@@ -25,6 +29,7 @@ typedef enum rs_format {
 } rs_format;
 
 #define RS_EXPORT_ALL (-1) /* panel: the whole window, four panels and the status bar */
+#define RS_EXPORT_STAGED 64 /* files of a sequence held under temporary names at most */
 
 int rs_format_parse(const char *name);   /* "png", "svg", "pdf" (any case): RS_FORMAT_*, −1 if unknown */
 int rs_format_of_path(const char *path); /* from the name's extension, −1 if none is known */
@@ -40,6 +45,7 @@ typedef struct rs_export_opts {
     int sequence;      /* 0: one page, written to the path as given; 1: numbered files
                         * (STEM-0001.EXT, STEM-0002.EXT…) or, for PDF, pages of one file */
     const char *title; /* the PDF's title (document information), or NULL */
+    int force;         /* 1: a read-only file may be replaced (file.h); an input never is */
 } rs_export_opts;
 
 /* The default page size for a panel: 1280 × 720 for the whole window, 800 × 600 for one panel. */
@@ -75,14 +81,16 @@ rs_status rs_export_page(rs_export *x, const rs_view *v, const char *caption, rs
 void rs_export_title(rs_export *x, const char *title);
 
 int rs_export_count(const rs_export *x);          /* pages drawn so far */
+int rs_export_named(const rs_export *x);          /* files of a sequence that have taken their names */
 const char *rs_export_path(const rs_export *x);   /* the file of the last page drawn, as it will be named */
 
 /* Finishes the export: every file takes its name, or, if any page failed or
- * a rename fails, none does (the files already renamed are removed again)
- * and the first error is returned. Frees x. */
+ * a rename fails, none of the last batch does (its files already renamed
+ * are removed again) and the first error is returned. Frees x. */
 rs_status rs_export_close(rs_export *x, rs_error *e);
 
-/* Abandons an export: removes every temporary file, frees x. */
+/* Abandons an export: removes every temporary file, frees x (the files of
+ * batches already named, rs_export_named, stay). */
 void rs_export_discard(rs_export *x);
 
 #endif

@@ -38,10 +38,10 @@ static cairo_surface_t *surface_of(const rs_image *im)
     return s;
 }
 
-rs_status rs_png_write(const rs_image *im, const char *path, rs_error *e)
+rs_status rs_png_write(const rs_image *im, const char *path, int force, rs_error *e)
 {
     rs_file f;
-    rs_status st = rs_file_open(&f, path, e);
+    rs_status st = rs_file_open(&f, path, force, e);
     if (st != RS_OK)
         return st;
     cairo_surface_t *s = surface_of(im);

@@ -70,6 +70,7 @@ typedef struct bench_args {
     const char *scene, *chart;
     int accuracy, json, reps;
     unsigned precs, steps, forms; /* masks of the combinations to run */
+    int force; /* --force: a read-only chart file may be replaced */
 } bench_args;
 
 static int parse_args(int argc, char **argv, bench_args *a)
@@ -82,8 +83,8 @@ static int parse_args(int argc, char **argv, bench_args *a)
         const char *value = eq && arg[0] == '-' ? eq + 1 : (i + 1 < argc ? argv[i + 1] : NULL);
         int joined = eq && arg[0] == '-';
 #define IS(name) (nlen == strlen(name) && strncmp(arg, name, nlen) == 0)
-        if (IS("--accuracy") || IS("--json")) {
-            *(IS("--json") ? &a->json : &a->accuracy) = 1;
+        if (IS("--accuracy") || IS("--json") || IS("--force")) {
+            *(IS("--json") ? &a->json : IS("--force") ? &a->force : &a->accuracy) = 1;
             continue;
         }
         if (IS("--precision") || IS("--stepping") || IS("--formula") || IS("--chart") ||
@@ -251,11 +252,11 @@ static void draw_chart(cairo_t *cr, const row *rows, int n, const char *scene)
 }
 
 /* Writes the chart to path (PNG or SVG by its extension), atomically. */
-static int write_chart(const char *path, const row *rows, int n, const char *scene)
+static int write_chart(const char *path, int force, const row *rows, int n, const char *scene)
 {
     rs_file f;
     rs_error e;
-    if (rs_file_open(&f, path, &e) != RS_OK) {
+    if (rs_file_open(&f, path, force, &e) != RS_OK) {
         rs_report_error(&e);
         return RS_EXIT_IO;
     }
@@ -282,9 +283,15 @@ static int write_chart(const char *path, const row *rows, int n, const char *sce
 
 int rs_cmd_bench_accuracy(int argc, char **argv)
 {
-    bench_args a = {NULL, NULL, 0, 0, 5, (1u << RS_PREC_COUNT) - 1, 7, 3};
+    bench_args a = {NULL, NULL, 0, 0, 5, (1u << RS_PREC_COUNT) - 1, 7, 3, 0};
     if (!parse_args(argc, argv, &a))
         return RS_EXIT_INPUT;
+    rs_file_input(a.scene);
+    rs_error e;
+    if (a.chart && rs_file_check(a.chart, a.force, &e) != RS_OK) {
+        rs_report_error(&e); /* before minutes of measuring */
+        return RS_EXIT_IO;
+    }
     if (!rs_prec_builds) {
         rs_report("bench --accuracy: this program holds one precision only");
         return RS_EXIT_INPUT;
@@ -298,5 +305,5 @@ int rs_cmd_bench_accuracy(int argc, char **argv)
         rs_report("bench: cannot write the figures to standard output");
         return RS_EXIT_IO;
     }
-    return a.chart ? write_chart(a.chart, rows, n, a.scene) : RS_EXIT_OK;
+    return a.chart ? write_chart(a.chart, a.force, rows, n, a.scene) : RS_EXIT_OK;
 }

@@ -2,7 +2,8 @@
  * cmd_export.c — front: `raystep export SCENE|LESSON.lua -o FILE [what] [how] [reading options]`.
  *
  * Layer: front (programs). Depends on commands.h, core/options.h,
- * core/range.h, core/stepper.h, core/scene.h, draw/export.h, draw/layout.h.
+ * core/range.h, core/stepper.h, core/scene.h, draw/export.h, draw/file.h,
+ * draw/layout.h.
  *
  * Any step of the scan, any panel or the whole window, as PNG, SVG or PDF,
  * drawn by the same code as the window. A range of steps becomes numbered
@@ -21,6 +22,7 @@
 #include "core/scene.h"
 #include "core/stepper.h"
 #include "draw/export.h"
+#include "draw/file.h"
 #include "draw/layout.h"
 #include "front/deck.h"
 
@@ -42,6 +44,7 @@ typedef struct export_args {
     int orbit;                 /* 1 if --orbit was given */
     double yaw, pitch, zoom;   /* --orbit YAW,PITCH[,ZOOM], degrees */
     double font_scale;
+    int force;                 /* --force: a read-only file may be replaced */
     int reading_given;         /* 1 once a reading option was read */
     int every_given;
 } export_args;
@@ -164,6 +167,11 @@ static int parse_args(export_args *a, int argc, char **argv)
             a->reading_given = 1;
             continue;
         }
+        if (strcmp(arg, "--force") == 0) {
+            a->force = 1;
+            i++;
+            continue;
+        }
         int took = take_value(a, argc, argv, &i);
         if (took < 0)
             return 0;
@@ -252,7 +260,8 @@ static rs_status positions(const export_args *a, rs_stepper *st, long long **pos
 /* Draws every position into the export and closes it. Returns the exit status. */
 static int write_pages(const export_args *a, rs_stepper *st, const long long *pos, long n, rs_view *v)
 {
-    rs_export_opts o = {(rs_format)a->format, a->panel, a->w, a->h, a->scale, a->range != NULL, a->scene};
+    rs_export_opts o = {(rs_format)a->format, a->panel, a->w, a->h, a->scale, a->range != NULL, a->scene,
+                        a->force};
     if (o.w <= 0)
         rs_export_default_size(a->panel, &o.w, &o.h);
     rs_export *x;
@@ -265,6 +274,7 @@ static int write_pages(const export_args *a, rs_stepper *st, const long long *po
         if (s == RS_OK)
             rs_report_progress((int)(i + 1), n, rs_export_path(x), i + 1 == n);
     }
+    const int named = x ? rs_export_named(x) : 0; /* batches of a long range, each file whole */
     if (x && s != RS_OK) {
         if (isatty(2) && n > 1)
             fputc('\n', stderr);
@@ -275,10 +285,16 @@ static int write_pages(const export_args *a, rs_stepper *st, const long long *po
     if (s == RS_OK)
         return RS_EXIT_OK;
     rs_error_format_tr(&e, rs_tr, line, sizeof line);
-    if (n > 1)
-        rs_report("%s (no file of the range was written)", line);
-    else
+    if (n > 1) {
+        if (named > 0)
+            rs_report("%s (the range's first %d files were written, the rest not)", line, named);
+        else
+            rs_report("%s (no file of the range was written)", line);
+        if (rs_file_read_only(&e))
+            rs_report("--force replaces a read-only file (its permissions are kept)");
+    } else {
         rs_report_error(&e);
+    }
     return s == RS_ERR_USAGE ? RS_EXIT_INPUT : RS_EXIT_IO;
 }
 
@@ -291,7 +307,7 @@ int rs_cmd_export(int argc, char **argv)
     if (!parse_args(&a, argc, argv))
         return RS_EXIT_INPUT;
     if (is_lesson(a.scene)) {
-        rs_export_opts o = {(rs_format)a.format, a.panel, a.w, a.h, a.scale, 1, NULL};
+        rs_export_opts o = {(rs_format)a.format, a.panel, a.w, a.h, a.scale, 1, NULL, a.force};
         if (o.w <= 0)
             rs_export_default_size(a.panel, &o.w, &o.h);
         rs_deck_look look = {a.theme, a.font_scale, a.preset, a.orbit, a.yaw * PI / 180,
@@ -301,6 +317,7 @@ int rs_cmd_export(int argc, char **argv)
 
     rs_scene s;
     rs_error e;
+    rs_file_input(a.scene);
     if (rs_scene_load(&s, a.scene, &e) != RS_OK) {
         rs_report_scene_error(&e, a.scene);
         return RS_EXIT_INPUT;

@@ -2,11 +2,12 @@
  * cmd_render.c — front: `raystep render SCENE -o OUT.png [reading options]`.
  *
  * Layer: front (programs). Depends on commands.h, options.h, core/scene.h,
- * core/render.h, core/image.h, draw/png.h.
+ * core/render.h, core/image.h, draw/file.h, draw/png.h.
  *
  * The whole frame at full speed (rs_render_with on every core unless
  * --threads says otherwise; no stepping, no trace), written
- * as a PNG that is either complete or absent. With --stats, one JSON object
+ * as a PNG that is either complete or absent, never over the scene itself
+ * and over a read-only file only with --force. With --stats, one JSON object
  * on standard output: the rays cast by kind and the render time.
  */
 #include <jansson.h>
@@ -18,13 +19,14 @@
 #include "core/image.h"
 #include "core/render.h"
 #include "core/scene.h"
+#include "draw/file.h"
 #include "draw/png.h"
 #include "core/options.h"
 
-/* Reads the command line into *o, *scene and *out. Returns 1, or prints the
- * problem and returns 0. */
+/* Reads the command line into *o, *scene, *out and the flags. Returns 1,
+ * or prints the problem and returns 0. */
 static int parse_args(int argc, char **argv, rs_options *o, const char **scene, const char **out,
-                      int *stats, int *threads)
+                      int *stats, int *force, int *threads)
 {
     rs_error msg;
     for (int i = 0; i < argc;) {
@@ -55,6 +57,8 @@ static int parse_args(int argc, char **argv, rs_options *o, const char **scene, 
         }
         if (strcmp(arg, "--stats") == 0) {
             *stats = 1;
+        } else if (strcmp(arg, "--force") == 0) {
+            *force = 1;
         } else if (strncmp(arg, "--output=", 9) == 0) {
             *out = arg + 9;
         } else if (arg[0] == '-' && arg[1] != '\0') {
@@ -100,12 +104,17 @@ int rs_cmd_render(int argc, char **argv)
 {
     rs_options o = rs_options_default();
     const char *scene = NULL, *out = NULL;
-    int stats = 0, threads = rs_cores();
-    if (!parse_args(argc, argv, &o, &scene, &out, &stats, &threads))
+    int stats = 0, force = 0, threads = rs_cores();
+    if (!parse_args(argc, argv, &o, &scene, &out, &stats, &force, &threads))
         return RS_EXIT_INPUT;
 
     rs_scene s;
     rs_error e;
+    rs_file_input(scene);
+    if (rs_file_check(out, force, &e) != RS_OK) {
+        rs_report_error(&e); /* before the render, which may take long */
+        return RS_EXIT_IO;
+    }
     if (rs_scene_load(&s, scene, &e) != RS_OK) {
         rs_report_scene_error(&e, scene);
         return RS_EXIT_INPUT;
@@ -133,7 +142,7 @@ int rs_cmd_render(int argc, char **argv)
         if (rs != RS_OK) {
             rs_report("render: out of memory for the effects of %s", scene);
             status = RS_EXIT_IO;
-        } else if (rs_png_write(&im, out, &e) != RS_OK) {
+        } else if (rs_png_write(&im, out, force, &e) != RS_OK) {
             rs_report_error(&e);
             status = RS_EXIT_IO;
         } else if (stats && !print_stats(scene, &cam, &rays, t0, t1)) {

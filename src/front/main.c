@@ -32,6 +32,7 @@
 #include "core/options.h"
 #include "core/scene.h"
 #include "core/utf8.h"
+#include "draw/file.h"
 #include "draw/i18n.h"
 #include "lesson/lesson.h"
 
@@ -82,6 +83,8 @@ void rs_report_error(const rs_error *e)
     int n = snprintf(line, sizeof line, "raystep: ");
     rs_error_format_tr(e, rs_tr, line + n, sizeof line - (size_t)n);
     put_message(line);
+    if (rs_file_read_only(e))
+        rs_report("--force replaces a read-only file (its permissions are kept)");
 }
 
 void rs_report_scene_error(rs_error *e, const char *scene)

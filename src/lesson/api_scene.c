@@ -3,7 +3,7 @@
  * (scene()) or written in it (scene_text()), and its effects (effects()).
  *
  * Layer: lesson. Depends on api_internal.h, core/scene.h, core/debugger.h,
- * Lua 5.4.
+ * draw/file.h, Lua 5.4.
  *
  * A new scene, or new effects, rebuild the debugger at position 0 with the
  * reading set so far (api_reading.c).
@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "draw/file.h"
 #include "lesson/api_internal.h"
 
 /* (Re)builds the debugger on l->scene with l->opts at position 0. */
@@ -56,6 +57,7 @@ static int l_scene(lua_State *L)
     int dir = slash ? (int)(slash - l->path + 1) : 0;
     snprintf(path, sizeof path, "%.*s%s", dir, l->path, name);
     rs_lesson_drop_scene(l);
+    rs_file_input(path); /* a deck of this lesson may not replace it */
     rs_error e;
     parsed(L, l, rs_scene_load(&l->scene, path, &e), &e);
     snprintf(l->scene_path, sizeof l->scene_path, "%s", path);

@@ -2,7 +2,8 @@
  * lesson.c — lesson: opening a lesson, running it to its end or to a step,
  * and reading the lessons' index.
  *
- * Layer: lesson. Depends on run.h, core/input.h (regular files only), Lua 5.4.
+ * Layer: lesson. Depends on run.h, core/input.h (regular files only),
+ * draw/file.h (the lesson named as an input no output may replace), Lua 5.4.
  *
  * Each run starts from nothing: a new sandbox, no scene, the lesson's view
  * reset. Going to step i runs the script again from its first line and
@@ -17,6 +18,7 @@
 
 #include "core/input.h"
 #include "core/utf8.h"
+#include "draw/file.h"
 #include "draw/i18n.h"
 #include "lesson/run.h"
 
@@ -57,6 +59,7 @@ rs_status rs_lesson_open(rs_lesson **out, const char *path, rs_lang lang, rs_err
     snprintf(l->path, sizeof l->path, "%s", path);
     l->lang = lang;
     l->seconds = seconds;
+    rs_file_input(path); /* no output of this run may replace it */
     FILE *f;
     const rs_status opened = rs_input_open(&f, path, e);
     if (opened != RS_OK) {

@@ -68,7 +68,7 @@ static int have(const char *tool)
 /* Writes the frame as one page of format fmt to dir/name. */
 static void write_one(rs_format fmt, const char *name, double scale)
 {
-    rs_export_opts o = {fmt, RS_PANEL_IMAGE, W, H, scale, 0, "test"};
+    rs_export_opts o = {fmt, RS_PANEL_IMAGE, W, H, scale, 0, "test", 0};
     char path[128];
     snprintf(path, sizeof path, "%s/%s", dir, name);
     rs_export *x;
@@ -187,7 +187,7 @@ static int entries(void)
  * first failure, or of rs_export_close. */
 static rs_status sequence(rs_format fmt, int pages, rs_error *e)
 {
-    rs_export_opts o = {fmt, RS_PANEL_CODE, 320, 240, 1, 1, NULL};
+    rs_export_opts o = {fmt, RS_PANEL_CODE, 320, 240, 1, 1, NULL, 0};
     char path[128];
     snprintf(path, sizeof path, "%s/s.%s", dir, rs_format_name(fmt));
     rs_export *x;
@@ -232,7 +232,7 @@ Test(export, sequence_is_all_or_nothing)
 
 Test(export, full_disk_leaves_nothing)
 {
-    rs_export_opts o = {RS_FORMAT_PDF, RS_EXPORT_ALL, 640, 360, 1, 1, NULL};
+    rs_export_opts o = {RS_FORMAT_PDF, RS_EXPORT_ALL, 640, 360, 1, 1, NULL, 0};
     rs_export *x;
     rs_error e;
     rs_status st = rs_export_open(&x, &o, "/dev/full", &e);
@@ -254,7 +254,7 @@ Test(export, a_caption_is_text_below_the_panels)
 {
     if (!have("pdftotext"))
         cr_skip_test("pdftotext (poppler-utils) is missing");
-    rs_export_opts o = {RS_FORMAT_PDF, RS_EXPORT_ALL, 1280, 720, 1, 1, "caption"};
+    rs_export_opts o = {RS_FORMAT_PDF, RS_EXPORT_ALL, 1280, 720, 1, 1, "caption", 0};
     char path[128], long_text[2048] = "";
     snprintf(path, sizeof path, "%s/c.pdf", dir);
     for (int i = 0; i < 30; i++)
