@@ -153,7 +153,8 @@ static void usage(FILE *f)
         N_("render options:\n"
            "  -o, --output OUT.png  the file to write (replaced only once complete)\n"
            "  --stats               print the rays cast by kind and the render time as JSON\n"
-           "  --threads N           threads sharing the rows (default: every core)\n"),
+           "  --threads N           threads sharing the rows (default: every core)\n"
+           "  --force               replace OUT.png even if it is read-only (its mode is kept)\n"),
         N_("bench options:\n"
            "  --frames N            timed frames (default 50); one more warms up first\n"
            "  --threads N           only this many threads (default: every core, then one)\n"
@@ -167,14 +168,17 @@ static void usage(FILE *f)
            "                        takes a comma list to choose a subset\n"
            "  --json                the table as {\"rows\": [...]}\n"
            "  --chart FILE          error against time, PNG or SVG by FILE's extension\n"
-           "  --reps N              frames timed per combination (default 5)\n"),
+           "  --reps N              frames timed per combination (default 5)\n"
+           "  --force               replace the chart even if it is read-only\n"),
         N_("trace options:\n"
            "  --pixel X,Y           the pixel, x in 0..Tx-1 from the left, y in 0..Ty-1\n"
            "                        from the top\n"
            "  --json                one JSON object instead of the readable layout\n"),
         N_("export options:\n"
            "  -o, --output FILE     the file; a range writes FILE's stem-0001.ext, ...\n"
-           "                        (all or none of them), or the pages of one PDF\n"
+           "                        (named 64 at a time, each batch all or none), or the\n"
+           "                        pages of one PDF; never the scene or lesson itself\n"
+           "  --force               replace read-only files too (their mode is kept)\n"
            "  --format FORMAT       png, svg or pdf (default: from FILE's extension)\n"
            "  --pixel X,Y           after pixel (X, Y) is written (default: the whole frame)\n"
            "  --substep N           with --pixel: after its first N sub-steps (1: V built,\n"
