@@ -13,6 +13,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "app/app.h"
@@ -173,6 +174,36 @@ Test(save, an_unwritable_folder_is_reported)
     rs_app_iterate(app, 0);
     cr_expect(strstr(note(), "cannot write: Not a directory"), "status bar: %s", note());
     cr_expect_eq(entries(dir), 1, "nothing but the regular file");
+}
+
+/* Ctrl+S over a file already there: a 0600 one keeps its mode, a read-only
+ * one is left as it was (the window has no --force) and the status bar
+ * says why. At position 0 the frame's name is STEM-start.png. */
+Test(save, a_file_already_there_keeps_its_mode_or_is_refused_if_read_only)
+{
+    char path[96];
+    snprintf(path, sizeof path, "%s/lecture-16x12-start.png", dir);
+    FILE *f = fopen(path, "w");
+    cr_assert_not_null(f);
+    fputs("old", f);
+    fclose(f);
+    cr_assert_eq(chmod(path, 0600), 0);
+    key(SDLK_s, KMOD_LCTRL);
+    rs_app_iterate(app, 0);
+    struct stat sb;
+    cr_assert_eq(stat(path, &sb), 0);
+    cr_expect_eq(sb.st_mode & 0777, 0600, "mode %o", (unsigned)(sb.st_mode & 0777));
+    cr_expect_gt(sb.st_size, 3, "the picture replaced the old file");
+
+    cr_assert_eq(chmod(path, 0444), 0);
+    const off_t size = sb.st_size;
+    key(SDLK_s, KMOD_LCTRL);
+    rs_app_iterate(app, 0);
+    cr_expect(strstr(note(), "cannot write: the file is read-only"), "status bar: %s", note());
+    cr_assert_eq(stat(path, &sb), 0);
+    cr_expect_eq(sb.st_mode & 0777, 0444);
+    cr_expect_eq(sb.st_size, size, "the read-only file is unchanged");
+    cr_expect_eq(entries(dir), 1, "no temporary is left");
 }
 
 /* The key help names the three keys, in both languages. */

@@ -14,6 +14,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "core/scene.h"
 #include "prec.h"
@@ -589,10 +591,31 @@ Test(parse, load_errors)
     cr_expect_str_eq(buf, want);
     expect_empty(&s);
 
+    /* only regular files are read: a directory is named as one */
     cr_assert_eq(rs_scene_load(&s, "scenes", &e), RS_ERR_IO);
-    snprintf(want, sizeof want, "cannot read: %s", strerror(EISDIR));
-    cr_expect_str_eq(e.msg, want);
+    cr_expect_str_eq(e.msg, "cannot read: a directory, not a regular file");
     expect_empty(&s);
+}
+
+/* A named pipe with no writer: fopen would wait for one for ever (the
+ * timeout fails the test then); it is refused at once, and so is a device
+ * that never ends. */
+Test(parse, load_refuses_a_fifo_and_a_device_at_once, .timeout = 20)
+{
+    char dir[] = "/tmp/raystep-fifo-XXXXXX", path[64];
+    cr_assert_not_null(mkdtemp(dir));
+    snprintf(path, sizeof path, "%s/pipe.scene", dir);
+    cr_assert_eq(mkfifo(path, 0600), 0);
+    rs_scene s;
+    rs_error e;
+    cr_expect_eq(rs_scene_load(&s, path, &e), RS_ERR_IO);
+    cr_expect_str_eq(e.file, path);
+    cr_expect_str_eq(e.msg, "cannot read: a named pipe (FIFO), not a regular file");
+    expect_empty(&s);
+    cr_expect_eq(rs_scene_load(&s, "/dev/zero", &e), RS_ERR_IO);
+    cr_expect_str_eq(e.msg, "cannot read: a device, not a regular file");
+    unlink(path);
+    rmdir(dir);
 }
 
 /* A parse error from a file carries the file's name. */
