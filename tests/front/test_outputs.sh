@@ -109,10 +109,11 @@ check "export: a read-only file is refused, and replaced with --force" read_only
 # background jobs. Afterwards: the signal's exit status, no temporary, and
 # only whole files.
 printf 'observer 0 0 5\ntarget 0 0 0\nangle 60\nscreen 8192 8192\nsphere center 0 0 0 radius 1 color 1 0 0\n' >"$T/big.scene"
-# wait_for DIR PATTERN PID: until a name in DIR matches PATTERN, or the process ends (1)
+# wait_for DIR PATTERN PID: until a name in DIR matches PATTERN (0), or the
+# process ends or 150 s pass (1): a sanitizer build renders slowly
 wait_for() {
   i=0
-  while [ $i -lt 1200 ]; do
+  while [ $i -lt 3000 ]; do
     ls -A "$1" | grep -q "$2" && return 0
     kill -0 "$3" 2>/dev/null || return 1
     sleep 0.05; i=$((i + 1))
