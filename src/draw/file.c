@@ -82,8 +82,9 @@ static void install(void)
 
 /* Creates the temporary from template t (mkstemp) and names it in a slot.
  * The three signals are held off in this thread meanwhile, so the file
- * cannot exist unnamed when one arrives here. Returns the descriptor (−1
- * with errno set) and the slot in *slot. */
+ * cannot exist unnamed when one arrives here. (One that another thread
+ * takes in those few instructions, a render's idle worker, would miss it.)
+ * Returns the descriptor (−1 with errno set) and the slot in *slot. */
 static int create_temp(char *t, int *slot)
 {
     *slot = -1;
@@ -122,7 +123,8 @@ static int create_temp(char *t, int *slot)
     return fd;
 }
 
-/* Forgets slot i, once its temporary is gone (renamed or removed). */
+/* Forgets the slot *slot names, once its temporary is gone (renamed or
+ * removed). */
 static void release(int *slot)
 {
     if (*slot >= 0)
