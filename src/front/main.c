@@ -154,7 +154,7 @@ static void usage(FILE *f)
            "  -o, --output OUT.png  the file to write (replaced only once complete)\n"
            "  --stats               print the rays cast by kind and the render time as JSON\n"
            "  --threads N           threads sharing the rows (default: every core)\n"
-           "  --force               replace OUT.png even if it is read-only (its mode is kept)\n"),
+           "  --force               replace OUT.png even if read-only (its mode is kept)\n"),
         N_("bench options:\n"
            "  --frames N            timed frames (default 50); one more warms up first\n"
            "  --threads N           only this many threads (default: every core, then one)\n"
