@@ -25,6 +25,8 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     f.v = v;
     f.t = rs_theme_highlight(rs_theme_get(v->theme), v->highlight, &f.emphasis);
     f.in = rs_panel_frame(cr, r, v, RS_TR(v, "Observer, virtual screen and objects"));
+    const double side = fmax(f.in.w, f.in.h);
+    f.guard = (rs_rect){f.in.x - side, f.in.y - side, f.in.w + 2 * side, f.in.h + 2 * side};
     if (!rs_schematic_proj(v, r, &f.p))
         return 0;
     f.st = v->st;

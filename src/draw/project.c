@@ -62,6 +62,8 @@ void rs_proj_fit(rs_proj *p, const vec3 *pts, int n, rs_rect r, double margin, d
         if (!v3_isfinite(pts[i]))
             continue;
         double a = dot(p->right, pts[i]), b = dot(p->up, pts[i]);
+        if (!isfinite(a) || !isfinite(b)) /* a point near the largest double, turned */
+            continue;
         x0 = fmin(x0, a);
         x1 = fmax(x1, a);
         y0 = fmin(y0, b);
@@ -72,7 +74,8 @@ void rs_proj_fit(rs_proj *p, const vec3 *pts, int n, rs_rect r, double margin, d
         x1 = y1 = 1;
     }
     double m = margin * fmin(r.w, r.h);
-    double sw = x1 - x0, sh = y1 - y0;
+    /* half extents, which cannot overflow however far apart the points are */
+    double sw = x1 / 2 - x0 / 2, sh = y1 / 2 - y0 / 2;
     double ext = fmax(sw, sh);
     if (!(ext > 0))
         ext = 1;
@@ -80,11 +83,11 @@ void rs_proj_fit(rs_proj *p, const vec3 *pts, int n, rs_rect r, double margin, d
      * the smaller extent is floored at a tenth of the larger. */
     sw = fmax(sw, ext * 0.1);
     sh = fmax(sh, ext * 0.1);
-    double s = fmin((r.w - 2 * m) / sw, (r.h - 2 * m) / sh);
+    double s = fmin((r.w - 2 * m) / 2 / sw, (r.h - 2 * m) / 2 / sh);
     if (!(s > 0))
         s = 1;
     s *= zoom > 0 ? zoom : 1;
-    double mx = (x0 + x1) / 2, my = (y0 + y1) / 2;
+    double mx = x0 / 2 + x1 / 2, my = y0 / 2 + y1 / 2;
     p->scale = s;
     p->cx = r.x + r.w / 2 - s * mx;
     p->cy = r.y + r.h / 2 + s * my;

@@ -10,7 +10,8 @@
  * they hide (schematic_objects.c), the virtual screen (schematic_screen.c),
  * the lecture's vectors and the current ray (schematic_vectors.c), the
  * secondary rays (schematic_secondary.c), the hierarchy's boxes
- * (schematic_boxes.c), with the primitives of schematic_shapes.c; every label
+ * (schematic_boxes.c), with the primitives of schematic_shapes.c, which cut
+ * every shape to a box around the panel (schematic_clip.c); every label
  * is asked for as it comes and placed at the end (schematic_labels.c).
  */
 #ifndef RS_DRAW_SCHEMATIC_INTERNAL_H
@@ -34,6 +35,7 @@ typedef struct fig {
     rs_theme emphasis; /* t with a lesson's highlighted roles made bolder (rs_theme_highlight) */
     rs_proj p;
     rs_rect in;
+    rs_rect guard; /* in widened by its larger side all round: what is drawn is cut to it (schematic_clip.c) */
     double em;     /* label size */
     double lw;     /* base line width */
     double extent; /* radius of the fitted figure, scene units */
@@ -75,10 +77,28 @@ static inline pt at(const fig *f, vec3 q)
  * and the normal are sized from them). */
 void rs_sch_measure(fig *f);
 
+/* ---- the guard box (schematic_clip.c) ---------------------------------------------- */
+
+#define RS_SCH_POLY_MAX 64 /* vertices of a polygon rs_sch_polygon takes */
+
+/* What rs_sch_disc made of a disc. */
+enum {
+    RS_SCH_DISC_NONE,   /* nothing: it misses the guard box, or is not a number */
+    RS_SCH_DISC_WHOLE,  /* its whole circle, as cairo_arc draws it */
+    RS_SCH_DISC_ARC,    /* a circle far larger than the box: its arc across it, closed inside */
+    RS_SCH_DISC_COVERS, /* the guard box, which it covers */
+};
+
+int rs_sch_in_guard(const fig *f, pt p);                        /* 1 if p lies in the guard box */
+int rs_sch_clip_segment(const fig *f, pt *a, pt *b);            /* cuts a–b to the box; 0: nothing left */
+void rs_sch_segment(cairo_t *cr, const fig *f, pt a, pt b);     /* the path of a–b, cut to the box */
+void rs_sch_polygon(cairo_t *cr, const fig *f, const pt *q, int n); /* a closed path, cut to the box */
+int rs_sch_disc(cairo_t *cr, const fig *f, pt c, double r);    /* a disc's path in the box: RS_SCH_DISC_* */
+
 /* ---- primitives (schematic_shapes.c) ------------------------------------------------ */
 
-void rs_sch_arrow(cairo_t *cr, pt a, pt b, double head);        /* a to b, arrowhead at b */
-void rs_sch_dot(cairo_t *cr, pt q, double r);                   /* a filled disc */
+void rs_sch_arrow(cairo_t *cr, const fig *f, pt a, pt b, double head); /* a to b, arrowhead at b */
+void rs_sch_dot(cairo_t *cr, const fig *f, pt q, double r);     /* a filled disc */
 void rs_sch_line3(cairo_t *cr, const fig *f, vec3 a, vec3 b);   /* the path of a segment */
 void rs_sch_circle3(cairo_t *cr, const fig *f, vec3 ctr, vec3 nrm, real rad); /* a 3D circle's path */
 void rs_sch_poly3(cairo_t *cr, const fig *f, const vec3 *q, int n); /* a closed polygon's path */

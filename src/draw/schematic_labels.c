@@ -28,8 +28,8 @@ void rs_sch_label(fig *f, pt q, pt from, rs_role role, const char *markup)
         {"<b>VV</b>", 8}, {"<b>N" "\xE2\x83\x97" "</b>", 7}, {"<b>DXTF", 6}, {"<b>DYTF", 6},
         {"<b>UP</b>", 5}, {"<b>VV0</b>", 4}, {"<b>VV1</b>", 4},
     };
-    if (f->nlab >= RS_SCHEMATIC_MAX_LABELS)
-        return;
+    if (f->nlab >= RS_SCHEMATIC_MAX_LABELS || !isfinite(q.x) || !isfinite(q.y))
+        return; /* a point not a number (an overflowing scene) is named nowhere */
     struct lab *l = &f->lab[f->nlab++];
     l->q = q;
     l->from = from;
@@ -94,7 +94,7 @@ int rs_sch_place_labels(cairo_t *cr, fig *f, rs_label_box *out, int max)
         rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, l->markup, 1), &w, &h);
         w += 2 * pad;
         double dx = l->q.x - l->from.x, dy = l->q.y - l->from.y, len = hypot(dx, dy);
-        if (len < 1e-6)
+        if (!(len >= 1e-6 && isfinite(len))) /* on its point, far away or not a number: above right */
             dx = 1, dy = -1, len = sqrt(2);
         const double a0 = atan2(dy / len, dx / len);
         int done = 0;

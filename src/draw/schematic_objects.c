@@ -54,21 +54,49 @@ static void draw_plane(cairo_t *cr, const fig *f, vec3 Q, vec3 N, rs_color color
     }
 }
 
+/* The shading's gradient (below) runs from the lit circle about
+ * c − (0.35, 0.4)·r of radius 0.1·r to the rim; the fraction t (0 to 1) of
+ * it at point q is where the circle interpolated between the two passes
+ * through q: |p − t·e| = 0.1 + 0.9·t with p = (q − c)/r + (0.35, 0.4) and
+ * e = (0.35, 0.4), the larger root (as cairo takes it), in units of r so
+ * that it holds for any radius. */
+static double shade_at(pt q, pt c, double r)
+{
+    const double px = (q.x / 2 - c.x / 2) * 2 / r + 0.35, py = (q.y / 2 - c.y / 2) * 2 / r + 0.4;
+    const double a = 0.35 * 0.35 + 0.4 * 0.4 - 0.81, b = -2 * (px * 0.35 + py * 0.4 + 0.09);
+    const double k = px * px + py * py - 0.01, disc = b * b - 4 * a * k;
+    if (!(disc >= 0))
+        return 1;
+    return fmax(0, fmin(1, (-b - sqrt(disc)) / (2 * a))); /* a < 0: the larger root */
+}
+
 /* A sphere is a circle in orthographic projection; the radial fill, lit from
- * the top left of the view, says it is round. */
+ * the top left of the view, says it is round. A circle far larger than the
+ * guard box varies by less than a 64th of its gradient across the panel: it
+ * is filled with the gradient's colour at the box's centre. */
 static void draw_sphere(cairo_t *cr, const fig *f, vec3 centre, real radius, rs_color color)
 {
     pt c = at(f, centre);
     double r = (double)radius * f->p.scale;
-    cairo_pattern_t *g = cairo_pattern_create_radial(c.x - r * 0.35, c.y - r * 0.4, r * 0.1, c.x, c.y, r);
-    cairo_pattern_add_color_stop_rgba(g, 0, fmin(1, color.r + 0.35), fmin(1, color.g + 0.35),
-                                      fmin(1, color.b + 0.35), 0.85);
-    cairo_pattern_add_color_stop_rgba(g, 1, color.r * 0.55, color.g * 0.55, color.b * 0.55, 0.75);
-    cairo_new_sub_path(cr);
-    cairo_arc(cr, c.x, c.y, r, 0, 2 * RS_DRAW_PI);
-    cairo_set_source(cr, g);
-    cairo_fill_preserve(cr);
-    cairo_pattern_destroy(g);
+    const int shape = rs_sch_disc(cr, f, c, r);
+    if (shape == RS_SCH_DISC_NONE)
+        return;
+    const double lit[4] = {fmin(1, color.r + 0.35), fmin(1, color.g + 0.35), fmin(1, color.b + 0.35), 0.85};
+    const double dark[4] = {color.r * 0.55, color.g * 0.55, color.b * 0.55, 0.75};
+    if (shape == RS_SCH_DISC_WHOLE) {
+        cairo_pattern_t *g = cairo_pattern_create_radial(c.x - r * 0.35, c.y - r * 0.4, r * 0.1, c.x, c.y, r);
+        cairo_pattern_add_color_stop_rgba(g, 0, lit[0], lit[1], lit[2], lit[3]);
+        cairo_pattern_add_color_stop_rgba(g, 1, dark[0], dark[1], dark[2], dark[3]);
+        cairo_set_source(cr, g);
+        cairo_fill_preserve(cr);
+        cairo_pattern_destroy(g);
+    } else {
+        const rs_rect b = f->guard;
+        const double t = shade_at((pt){b.x + b.w / 2, b.y + b.h / 2}, c, r);
+        cairo_set_source_rgba(cr, lit[0] + (dark[0] - lit[0]) * t, lit[1] + (dark[1] - lit[1]) * t,
+                              lit[2] + (dark[2] - lit[2]) * t, lit[3] + (dark[3] - lit[3]) * t);
+        cairo_fill_preserve(cr);
+    }
     rs_theme_stroke_style(cr, f->t, RS_ROLE_OBJECT, f->lw);
     cairo_stroke(cr);
 }
@@ -261,8 +289,7 @@ void rs_sch_seen_segment(cairo_t *cr, const fig *f, vec3 a, vec3 b)
         const pt p = at(f, v3_add(a, v3_scale(v3_sub(b, a), (real)((double)i / PIECES))));
         const pt q = at(f, v3_add(a, v3_scale(v3_sub(b, a), (real)((double)j / PIECES))));
         cairo_set_dash(cr, hid ? dash : NULL, hid ? 2 : 0, 0);
-        cairo_move_to(cr, p.x, p.y);
-        cairo_line_to(cr, q.x, q.y);
+        rs_sch_segment(cr, f, p, q);
         cairo_stroke(cr);
         i = j;
     }

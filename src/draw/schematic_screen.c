@@ -14,7 +14,8 @@
 
 /* The map from pixel space (x right, y down, one unit per pixel) to the panel:
  * orthographic projection is affine, so a cairo matrix does it exactly.
- * Returns 0 when the screen is seen edge-on and the map cannot be inverted. */
+ * Returns 0 when the screen is seen edge-on and the map cannot be inverted,
+ * or lies out of the numbers cairo holds. */
 static int screen_matrix(const fig *f, cairo_matrix_t *m)
 {
     const rs_camera *c = f->c;
@@ -23,6 +24,13 @@ static int screen_matrix(const fig *f, cairo_matrix_t *m)
     cairo_matrix_init(m, X.x - O.x, X.y - O.y, Y.x - O.x, Y.y - O.y, O.x, O.y);
     double det = m->xx * m->yy - m->xy * m->yx;
     double area = (double)c->d.Tx * c->d.Ty * fabs(det);
+    /* cairo and pixman hold coordinates in fixed point: a map that puts the
+     * screen's corner or a pixel's side beyond ±2²² panel units (only where
+     * the figure overflowed its fit) is not painted */
+    const double big = 4194304;
+    if (!(fabs(O.x) < big && fabs(O.y) < big && fabs(m->xx) < big && fabs(m->yx) < big &&
+          fabs(m->xy) < big && fabs(m->yy) < big))
+        return 0;
     return area > 4.0; /* at least a few square panel units, or it is a line */
 }
 

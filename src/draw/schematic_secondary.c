@@ -37,7 +37,7 @@ void rs_sch_draw_secondary(cairo_t *cr, fig *f)
         for (int j = 0; j < s->nlights; j++) {
             pt q = at(f, s->lights[j].position);
             rs_theme_rgb(cr, f->t->fg);
-            rs_sch_dot(cr, q, f->em * 0.3);
+            rs_sch_dot(cr, f, q, f->em * 0.3);
             char n[40], m[48];
             snprintf(n, sizeof n, RS_TR(f->v, "light %d"), j);
             snprintf(m, sizeof m, "<b>%s</b>", n);
@@ -62,7 +62,7 @@ void rs_sch_draw_secondary(cairo_t *cr, fig *f)
         rs_theme_rgb(cr, f->t->fg);
         cairo_set_line_width(cr, w);
         cairo_set_dash(cr, d, ray_style[r->kind].ndash, 0);
-        rs_sch_arrow(cr, a, b, f->em * 0.45);
+        rs_sch_arrow(cr, f, a, b, f->em * 0.45);
         cairo_set_dash(cr, NULL, 0, 0);
         char m[64];
         const char *blocked = r->kind == RS_RAY_SHADOW && r->done && r->hit >= 0 ? " ✕" : "";

@@ -1,7 +1,8 @@
 /*
  * schematic_shapes.c — draw: the schematic's primitives: arrows and dots in
  * the panel, and the paths of scene-space segments, circles and polygons
- * through the fitted projection.
+ * through the fitted projection, each cut to the guard box around the panel
+ * (schematic_clip.c) before cairo sees it.
  *
  * Layer: draw (cairo). Depends on schematic_internal.h, core/object.h
  * (rs_outline_across).
@@ -10,13 +11,17 @@
 
 #include "draw/schematic_internal.h"
 
-/* A line from a to b with an arrowhead at b (size in panel units). */
-void rs_sch_arrow(cairo_t *cr, pt a, pt b, double head)
+/* A line from a to b with an arrowhead at b (size in panel units); the head
+ * only if b lies in the guard box, for outside it nothing shows. */
+void rs_sch_arrow(cairo_t *cr, const fig *f, pt a, pt b, double head)
 {
-    double dx = b.x - a.x, dy = b.y - a.y, len = hypot(dx, dy);
-    cairo_move_to(cr, a.x, a.y);
-    cairo_line_to(cr, b.x, b.y);
+    rs_sch_segment(cr, f, a, b);
     cairo_stroke(cr);
+    /* a far away (or not a number) is brought in along the line, so the
+     * head's direction comes from coordinates that cannot overflow */
+    if (!rs_sch_in_guard(f, b) || !rs_sch_clip_segment(f, &a, &b))
+        return;
+    double dx = b.x - a.x, dy = b.y - a.y, len = hypot(dx, dy);
     if (len < 1e-9)
         return;
     head = fmin(head, len * 0.6);
@@ -31,8 +36,10 @@ void rs_sch_arrow(cairo_t *cr, pt a, pt b, double head)
     cairo_restore(cr);
 }
 
-void rs_sch_dot(cairo_t *cr, pt q, double r)
+void rs_sch_dot(cairo_t *cr, const fig *f, pt q, double r)
 {
+    if (!rs_sch_in_guard(f, q))
+        return;
     cairo_new_sub_path(cr);
     cairo_arc(cr, q.x, q.y, r, 0, 2 * RS_DRAW_PI);
     cairo_fill(cr);
@@ -43,35 +50,26 @@ void rs_sch_circle3(cairo_t *cr, const fig *f, vec3 ctr, vec3 nrm, real rad)
 {
     vec3 b;
     const vec3 a = rs_outline_across(nrm, &b);
-    for (int i = 0; i <= 48; i++) {
+    pt q[48];
+    for (int i = 0; i < 48; i++) {
         real th = (real)i / 48 * 2 * RS_PI;
-        pt q = at(f, v3_add(ctr, v3_add(v3_scale(a, rad * r_cos(th)), v3_scale(b, rad * r_sin(th)))));
-        if (i == 0)
-            cairo_move_to(cr, q.x, q.y);
-        else
-            cairo_line_to(cr, q.x, q.y);
+        q[i] = at(f, v3_add(ctr, v3_add(v3_scale(a, rad * r_cos(th)), v3_scale(b, rad * r_sin(th)))));
     }
+    rs_sch_polygon(cr, f, q, 48);
 }
 
-void rs_sch_line3(cairo_t *cr, const fig *f, vec3 a, vec3 b)
-{
-    pt p = at(f, a), q = at(f, b);
-    cairo_move_to(cr, p.x, p.y);
-    cairo_line_to(cr, q.x, q.y);
-}
+void rs_sch_line3(cairo_t *cr, const fig *f, vec3 a, vec3 b) { rs_sch_segment(cr, f, at(f, a), at(f, b)); }
 
 /* The polygon q[0..n) in scene space as one closed sub-path: a flat face, a
  * plane's patch, a block of the virtual screen's cells. */
 void rs_sch_poly3(cairo_t *cr, const fig *f, const vec3 *q, int n)
 {
-    for (int i = 0; i < n; i++) {
-        const pt p = at(f, q[i]);
-        if (i == 0)
-            cairo_move_to(cr, p.x, p.y);
-        else
-            cairo_line_to(cr, p.x, p.y);
-    }
-    cairo_close_path(cr);
+    pt p[RS_SCH_POLY_MAX];
+    if (n > RS_SCH_POLY_MAX)
+        n = RS_SCH_POLY_MAX;
+    for (int i = 0; i < n; i++)
+        p[i] = at(f, q[i]);
+    rs_sch_polygon(cr, f, p, n);
 }
 
 void rs_sch_set_rgb(cairo_t *cr, rs_color c, double alpha)

@@ -26,12 +26,12 @@ void rs_sch_draw_camera(cairo_t *cr, const fig *f)
     const vec3 Po = c->d.Po;
     const pt po = at(f, Po);
     rs_theme_stroke_style(cr, f->t, RS_ROLE_CORNER, f->lw);
-    rs_sch_arrow(cr, po, at(f, v3_add(Po, c->VV1)), f->em * 0.5);
-    rs_sch_arrow(cr, po, at(f, v3_add(Po, c->VV0)), f->em * 0.5);
+    rs_sch_arrow(cr, f, po, at(f, v3_add(Po, c->VV1)), f->em * 0.5);
+    rs_sch_arrow(cr, f, po, at(f, v3_add(Po, c->VV0)), f->em * 0.5);
     rs_theme_stroke_style(cr, f->t, RS_ROLE_VV, f->lw);
-    rs_sch_arrow(cr, po, at(f, c->d.Pa), f->em * 0.7);
+    rs_sch_arrow(cr, f, po, at(f, c->d.Pa), f->em * 0.7);
     rs_theme_stroke_style(cr, f->t, RS_ROLE_UP, f->lw);
-    rs_sch_arrow(cr, po, at(f, v3_add(Po, up_of(f))), f->em * 0.6);
+    rs_sch_arrow(cr, f, po, at(f, v3_add(Po, up_of(f))), f->em * 0.6);
 }
 
 /* A factor 1, 2, 5, 10, 20, ... that makes a vector of panel length len at
@@ -58,7 +58,7 @@ static pt vector_at(cairo_t *cr, fig *f, vec3 from, vec3 d, rs_role role, const 
     double k = magnify((double)v3_len(d) * f->p.scale, f->em * 2.6);
     b = at(f, v3_add(from, v3_scale(d, (real)k)));
     rs_theme_stroke_style(cr, f->t, role, f->lw);
-    rs_sch_arrow(cr, a, b, f->em * 0.6);
+    rs_sch_arrow(cr, f, a, b, f->em * 0.6);
     char m[64];
     if (k > 1)
         snprintf(m, sizeof m, "<b>%s</b> ×%g", nm, k);
@@ -96,18 +96,18 @@ static void draw_hit(cairo_t *cr, fig *f, vec3 X, vec3 N, int chosen)
         const double dash[2] = {f->lw * 2, f->lw * 2};
         cairo_set_dash(cr, dash, 2, 0);
     }
-    rs_sch_arrow(cr, px, pn, f->em * 0.55);
+    rs_sch_arrow(cr, f, px, pn, f->em * 0.55);
     cairo_set_dash(cr, NULL, 0, 0);
     rs_theme_rgb(cr, f->t->role[RS_ROLE_CURRENT].rgb);
-    if (hid) { /* hidden behind a sphere: a ring, not a dot */
+    if (hid && rs_sch_in_guard(f, px)) { /* hidden behind a sphere: a ring, not a dot */
         cairo_new_sub_path(cr);
         cairo_arc(cr, px.x, px.y, f->em * 0.28, 0, 2 * RS_DRAW_PI);
         cairo_set_line_width(cr, f->lw);
         cairo_stroke(cr);
-    } else {
-        rs_sch_dot(cr, px, f->em * 0.28);
+    } else if (!hid) {
+        rs_sch_dot(cr, f, px, f->em * 0.28);
         rs_theme_rgb(cr, f->t->panel);
-        rs_sch_dot(cr, px, f->em * 0.12);
+        rs_sch_dot(cr, f, px, f->em * 0.12);
     }
     rs_sch_label(f, pn, px, RS_ROLE_NORMAL, "<b>N" "\xE2\x83\x97" "</b>");
     rs_sch_label(f, px, pn, RS_ROLE_CURRENT, chosen ? "<b>X</b>" : "<b>X</b>?");
@@ -134,19 +134,18 @@ void rs_sch_draw_ray(cairo_t *cr, fig *f, rs_progress pr)
         rs_sch_seen_segment(cr, f, v3_add(Po, V), v3_at(Po, V, s_end)); /* dashed behind spheres */
     } else {
         rs_theme_stroke_style(cr, f->t, RS_ROLE_MISS, f->lw * 0.8);
-        cairo_move_to(cr, ps.x, ps.y);
-        cairo_line_to(cr, pe.x, pe.y);
+        rs_sch_segment(cr, f, ps, pe);
         cairo_stroke(cr);
     }
     rs_theme_stroke_style(cr, f->t, RS_ROLE_CURRENT, f->lw);
-    rs_sch_arrow(cr, po, ps, f->em * 0.7);
+    rs_sch_arrow(cr, f, po, ps, f->em * 0.7);
     if (hit >= 0 && !inside(pe, f->in)) {
         /* the hit lies outside the view: an arrowhead where the ray leaves it, and a label that says so */
         const pt e = exit_point(ps, pe, f->in);
         const double d = hypot(pe.x - ps.x, pe.y - ps.y);
         const pt back = {e.x - (pe.x - ps.x) / d * f->em * 1.2, e.y - (pe.y - ps.y) / d * f->em * 1.2};
         rs_theme_stroke_style(cr, f->t, RS_ROLE_CURRENT, f->lw);
-        rs_sch_arrow(cr, back, e, f->em * 0.8);
+        rs_sch_arrow(cr, f, back, e, f->em * 0.8);
         rs_sch_label(f, back, e, RS_ROLE_CURRENT, RS_TR(f->v, "<b>X</b> off view"));
     } else if (hit >= 0) {
         draw_hit(cr, f, v3_at(Po, V, s_end), pr.chosen ? f->st->trace[hit].normal : f->st->best_hit.normal,
@@ -168,9 +167,9 @@ void rs_sch_name_camera(cairo_t *cr, fig *f)
     const vec3 Po = c->d.Po;
     const pt po = at(f, Po);
     rs_theme_rgb(cr, f->t->fg);
-    rs_sch_dot(cr, po, f->em * 0.25);
+    rs_sch_dot(cr, f, po, f->em * 0.25);
     pt pa = at(f, c->d.Pa);
-    rs_sch_dot(cr, pa, f->em * 0.2);
+    rs_sch_dot(cr, f, pa, f->em * 0.2);
     rs_sch_label(f, po, at(f, v3_add(Po, v3_scale(c->VV, (real)0.3))), RS_ROLE_OBJECT, "<b>Po</b>");
     rs_sch_label(f, pa, (pt){pa.x + f->em, pa.y + f->em}, RS_ROLE_OBJECT, "<b>Pa</b>");
     pt vv_mid = at(f, v3_add(Po, v3_scale(c->VV, (real)0.62)));
