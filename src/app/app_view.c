@@ -60,7 +60,7 @@ void rs_app_apply_view(rs_app *a, const rs_action *act)
         break;
     case RS_ACT_SCHEMATIC_ZOOM:
         if (act->factor > 0)
-            v->distance = clamp(v->distance * act->factor, 0.25, 16);
+            v->distance = clamp(v->distance * act->factor, RS_DISTANCE_MIN, RS_DISTANCE_MAX);
         break;
     case RS_ACT_VIEW_RESET:
         rs_view_preset(v, RS_PRESET_BEHIND);
@@ -116,4 +116,5 @@ void rs_app_apply_view(rs_app *a, const rs_action *act)
         break;
     default: break;
     }
+    rs_view_clamp(v); /* an action's argument (--actions) may be anything */
 }

@@ -10,6 +10,8 @@
  */
 #include "debugger.h"
 
+#include <limits.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -518,8 +520,20 @@ static int set_arg(rs_action *a, int i, const char *text)
         return (a->index = rs_precision_lookup(text)) >= 0;
     char *end;
     const double v = strtod(text, &end);
-    if (end == text || *end != '\0')
-        return 0;
+    if (end == text || *end != '\0' || !isfinite(v))
+        return 0; /* "orbit:nan:0" would turn the view into nothing */
+    switch (a->kind) {
+    case RS_ACT_RUN_TO_PIXEL:
+    case RS_ACT_BREAK_PIXEL:
+    case RS_ACT_TOGGLE_SLIP:
+    case RS_ACT_BREAK_HIT:
+    case RS_ACT_MAXIMIZE:
+    case RS_ACT_VIEW_PRESET:
+        if (v != floor(v) || fabs(v) > INT_MAX - 1)
+            return 0; /* a whole number that an int holds, or 2^32 + 3 would run to pixel 3 */
+        break;
+    default: break;
+    }
     switch (a->kind) {
     case RS_ACT_RUN_TO_PIXEL:
     case RS_ACT_BREAK_PIXEL: *(i == 0 ? &a->x : &a->y) = (int)v; break;

@@ -162,6 +162,7 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
     v.confirm_quit = 0;
     v.page = 1;
     v.frame_ms = -1;
+    rs_view_clamp(&v); /* a view from a lesson or the options is drawn within its ranges */
     const rs_theme *t = rs_theme_get(v.theme);
     rs_theme_rgb(cr, t->bg);
     cairo_paint(cr);

@@ -56,6 +56,30 @@ void rs_view_font_step(rs_view *v, int dir)
     v->font_scale = fmax(RS_FONT_SCALE_MIN, fmin(RS_FONT_SCALE_MAX, s));
 }
 
+/* v clamped to lo..hi, or def if it is not a number. */
+static double within(double v, double lo, double hi, double def)
+{
+    return isnan(v) ? def : v < lo ? lo : v > hi ? hi : v;
+}
+
+void rs_view_clamp(rs_view *v)
+{
+    v->zoom = within(v->zoom, RS_ZOOM_MIN, RS_ZOOM_MAX, 1);
+    v->distance = within(v->distance, RS_DISTANCE_MIN, RS_DISTANCE_MAX, 1);
+    v->font_scale = within(v->font_scale, RS_FONT_SCALE_MIN, RS_FONT_SCALE_MAX, 1);
+    v->pitch = within(v->pitch, -RS_DRAW_PI / 2, RS_DRAW_PI / 2, 0);
+    v->yaw = isfinite(v->yaw) ? fmod(v->yaw, 2 * RS_DRAW_PI) : 0;
+    v->eq_scroll = within(v->eq_scroll, -RS_EQ_MAX_LINES, RS_EQ_MAX_LINES, 0);
+    /* pan: an image pixel, or < 0 for the picture's centre */
+    const double w = v->st ? v->st->cam.d.Tx : 0, h = v->st ? v->st->cam.d.Ty : 0;
+    if (!(v->pan_x >= 0 && v->pan_y >= 0)) /* NaN too */
+        v->pan_x = v->pan_y = -1;
+    else if (v->st) {
+        v->pan_x = fmin(v->pan_x, w);
+        v->pan_y = fmin(v->pan_y, h);
+    }
+}
+
 const char *rs_kind_name(int kind)
 {
     if (kind < 0 || kind >= RS_KIND_COUNT || !rs_kinds[kind] || !rs_kinds[kind]->name)

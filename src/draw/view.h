@@ -69,6 +69,10 @@ typedef enum rs_preset {
 #define RS_ZOOM_MIN 1.0
 #define RS_ZOOM_MAX 64.0
 
+/* Schematic zoom limits (the orbit camera's distance): 1 fits the figure. */
+#define RS_DISTANCE_MIN 0.25
+#define RS_DISTANCE_MAX 16.0
+
 /* What the panels draw from. Plain data: the host may change any field. */
 typedef struct rs_view {
     const rs_stepper *st;           /* the loop being shown; may be NULL (empty panels) */
@@ -114,6 +118,12 @@ typedef struct rs_view {
 void rs_view_init(rs_view *v);                 /* defaults: dark, English, scale 1, fit, behind */
 void rs_view_preset(rs_view *v, int preset);   /* sets yaw/pitch/distance of an RS_PRESET_* */
 void rs_view_font_step(rs_view *v, int dir);   /* dir > 0 larger, < 0 smaller, 0 reset to 1 */
+/* Brings every factor of the view into its range, wherever it came from (a
+ * key, an action's argument, a lesson, an option): zoom RS_ZOOM_*, distance
+ * RS_DISTANCE_*, font_scale RS_FONT_SCALE_*, pitch −π/2..π/2, yaw modulo 2π,
+ * pan onto the picture, eq_scroll ±RS_EQ_MAX_LINES; a factor that is not a
+ * number takes its default. */
+void rs_view_clamp(rs_view *v);
 
 /* ---- whole window (layout.c) ---------------------------------------------- */
 /* Draws the four panels, the status bar, a lesson's narration under them

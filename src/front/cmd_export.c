@@ -127,7 +127,7 @@ static int take_value(export_args *a, int argc, char **argv, int *i)
         if (got == 3 && c == ',')
             got = sscanf(v, "%lf,%lf,%lf%c", &a->yaw, &a->pitch, &a->zoom, &c) == 3 ? 2 : 0;
         if (got != 2 || !isfinite(a->yaw) || !(fabs(a->pitch) <= 90) ||
-            !(a->zoom >= 0.25 && a->zoom <= 16))
+            !(a->zoom >= RS_DISTANCE_MIN && a->zoom <= RS_DISTANCE_MAX))
             goto bad;
         a->orbit = 1;
     } else if (missing) {
@@ -334,6 +334,7 @@ int rs_cmd_export(int argc, char **argv)
             v.pitch = a.pitch * PI / 180;
             v.distance = a.zoom;
         }
+        rs_view_clamp(&v);
         status = write_pages(&a, &st, pos, n, &v);
     }
     free(pos);

@@ -44,6 +44,7 @@ static void on_slide(void *user, int index, const rs_debugger *d, const rs_view 
         view.pitch = k->look->pitch;
         view.distance = k->look->zoom;
     }
+    rs_view_clamp(&view);
     char caption[RS_LESSON_NARRATION * 2]; /* room for the escapes */
     rs_text_escape(narration ? narration : "", caption, sizeof caption);
     k->st = rs_export_page(k->x, &view, caption[0] ? caption : NULL, &k->e);

@@ -122,6 +122,7 @@ static int view_action(rs_lesson *l, const rs_action *a)
     case RS_ACT_HELP: v->show_help = !v->show_help; break;
     default: return 0;
     }
+    rs_view_clamp(v); /* "schematic-zoom:1e308" zooms as far as the window's keys do */
     return 1;
 }
 

@@ -62,7 +62,7 @@ static int l_view(lua_State *L)
             if (i == 0) v->zoom = fmax(RS_ZOOM_MIN, fmin(RS_ZOOM_MAX, x));
             if (i == 1) v->yaw = x * RS_DRAW_PI / 180;
             if (i == 2) v->pitch = fmax(-90, fmin(90, x)) * RS_DRAW_PI / 180;
-            if (i == 3) v->distance = fmax(0.1, fmin(20, x));
+            if (i == 3) v->distance = fmax(RS_DISTANCE_MIN, fmin(RS_DISTANCE_MAX, x));
         }
         lua_pop(L, 1);
     }
@@ -70,6 +70,7 @@ static int l_view(lua_State *L)
     if (!lua_isnil(L, -1))
         v->show_help = lua_toboolean(L, -1);
     lua_pop(L, 1);
+    rs_view_clamp(v); /* yaw = 1e300 turns as yaw = fmod(1e300, 360) does */
     return 0;
 }
 

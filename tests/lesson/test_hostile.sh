@@ -50,3 +50,21 @@ refused recursion "recursão descontrolada" pt
 refused memory "a lição usou mais de 16 MB de memória" pt
 refused scene-outside "não é um caminho relativo para um arquivo .scene" pt
 refused bytecode "o arquivo é Lua compilado (bytecode)" pt
+
+# View factors far out of range (view-factors.lua) are drawn at their limits:
+# its deck is written within the bound, and each odd page is the same image
+# as the next, which asks for the limit itself (schematic-zoom:1e308 is
+# distance 16, the window's Shift+] limit; 1e-308 is 0.25; pitch 1e300 is 90).
+n=$((n + 1))
+(cd "$tmp" && timeout "$bound" "$OLDPWD/$BIN" export "$OLDPWD/$D/view-factors.lua" -o deck.png \
+  --panel schematic --size 400x300 >/dev/null 2>&1)
+rc=$?
+pages=$(ls "$tmp" | grep -c '^deck-000[1-7]\.png$')
+same=1
+for p in 1 3 5; do cmp -s "$tmp/deck-000$p.png" "$tmp/deck-000$((p + 1)).png" || same=0; done
+if [ "$rc" -eq 0 ] && [ "$pages" -eq 7 ] && [ "$same" -eq 1 ]; then
+  echo "ok $n - view-factors drawn at their limits: 7 pages, 1=2, 3=4, 5=6"
+else
+  echo "not ok $n - view-factors: exit $rc (124 is a time-out), $pages of 7 pages, pages equal in pairs: $same"
+fi
+rm -rf "${tmp:?}"/*
