@@ -57,11 +57,11 @@ int rs_app_apply_list(rs_app *a, const char *list)
             if (rs_keys_parse_word(p, len, &act, &e) != RS_OK) {
                 char m[sizeof e.msg * 2];
                 rs_error_text(&e, rs_tr, m, sizeof m);
-                fprintf(stderr, _("raystep: --actions: %s\n"), m);
+                rs_app_say(_("raystep: --actions: %s\n"), m);
                 return 2;
             }
             if (rs_app_apply(a, &act) != RS_OK && act.kind != RS_ACT_QUIT) {
-                fprintf(stderr, _("raystep: --actions: %.*s: %s\n"), (int)len, p, a->error);
+                rs_app_say(_("raystep: --actions: %.*s: %s\n"), (int)len, p, a->error);
                 return 2;
             }
             if (a->hand_to >= 0) { /* the rest is applied in the next precision */
@@ -79,7 +79,7 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     *out = NULL;
     rs_app *a = calloc(1, sizeof *a);
     if (!a) {
-        fputs(_("raystep: out of memory\n"), stderr);
+        rs_app_say("%s", _("raystep: out of memory\n"));
         return 1;
     }
     a->watch.fd = -1;
@@ -94,19 +94,19 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     char line[1024];
     if (rs_scene_load(&a->scene, a->o.scene, &e) != RS_OK) {
         rs_error_format_tr(&e, rs_tr, line, sizeof line);
-        fprintf(stderr, "%s\n", line);
+        rs_app_say("%s\n", line);
         free(a);
         return 2;
     }
     for (int i = 0; i < a->scene.nwarnings && i < RS_SCENE_WARNINGS; i++) {
         const rs_error *w = &a->scene.warnings[i].e;
         rs_error_text(w, rs_tr, line, sizeof line);
-        fprintf(stderr, "%s:%d:%d: %s %s\n", a->scene.file, w->line, w->col, _("warning:"), line);
+        rs_app_say("%s:%d:%d: %s %s\n", a->scene.file, w->line, w->col, _("warning:"), line);
     }
     const rs_status dst = rs_debugger_init(&a->dbg, &a->scene, a->o.reading, a->o.formula, &e);
     if (dst != RS_OK) {
         rs_error_format_tr(&e, rs_tr, line, sizeof line);
-        fprintf(stderr, "%s\n", line);
+        rs_app_say("%s\n", line);
         rs_scene_free(&a->scene);
         free(a);
         return dst == RS_ERR_NOMEM ? 1 : 2; /* memory, as render says it; else the scene's camera */
@@ -116,8 +116,8 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     SDL_SetHint(SDL_HINT_VIDEO_ALLOW_SCREENSAVER, "1");
     if (!display_expected() || SDL_Init(SDL_INIT_VIDEO) != 0) {
         if (display_expected())
-            fprintf(stderr, _("raystep: SDL: %s\n"), SDL_GetError());
-        fputs(_(NO_DISPLAY), stderr);
+            rs_app_say(_("raystep: SDL: %s\n"), SDL_GetError());
+        rs_app_say("%s", _(NO_DISPLAY));
         rs_app_close(a);
         return 1;
     }
@@ -132,7 +132,7 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     title_of(a->o.scene, title, sizeof title);
     if (rs_window_open(&a->win, title, w, h, &e) != RS_OK) {
         rs_app_report(&e);
-        fputs(_(NO_DISPLAY), stderr);
+        rs_app_say("%s", _(NO_DISPLAY));
         rs_app_close(a);
         return 1;
     }

@@ -7,12 +7,15 @@
  */
 #include "app/app_opts.h"
 
+#include <errno.h>
+#include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
 #include "core/options.h"
+#include "core/utf8.h"
 #include "draw/i18n.h"
 #include "draw/where.h"
 
@@ -22,7 +25,44 @@ void rs_app_report(const rs_error *e)
 {
     char line[1536];
     rs_error_format_tr(e, rs_tr, line, sizeof line);
-    fprintf(stderr, "raystep: %s\n", line);
+    rs_app_say("raystep: %s\n", line);
+}
+
+void rs_app_say(const char *fmt, ...)
+{
+    char line[1536], out[4 * sizeof line + 1];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(line, sizeof line, fmt, ap);
+    va_end(ap);
+    size_t n = strlen(line);
+    if (n && line[n - 1] == '\n')
+        line[--n] = '\0';
+    rs_utf8_escape(line, n, out, sizeof out);
+    fprintf(stderr, "%s\n", out);
+}
+
+int rs_app_int(const char *s, long lo, long hi, int *out)
+{
+    char *end;
+    errno = 0;
+    const long v = strtol(s, &end, 10);
+    if (end == s || *end != '\0' || errno == ERANGE || v < lo || v > hi)
+        return 0;
+    *out = (int)v; /* lo..hi lie within int: the callers' ranges */
+    return 1;
+}
+
+int rs_app_size(const char *v, int *w, int *h)
+{
+    char a[16], b[16];
+    const char *x = strchr(v, 'x');
+    if (!x || (size_t)(x - v) >= sizeof a || strlen(x + 1) >= sizeof b)
+        return 0;
+    memcpy(a, v, (size_t)(x - v));
+    a[x - v] = '\0';
+    strcpy(b, x + 1);
+    return rs_app_int(a, 64, 8192, w) && rs_app_int(b, 64, 8192, h);
 }
 
 /* The value of option `name` at argv[*i], as "--name VALUE" or "--name=VALUE";
@@ -104,16 +144,13 @@ int rs_app_parse_opts(app_opts *o, int argc, char **argv)
         } else if ((v = value_of("--actions", argc, argv, &i, &missing))) {
             o->actions = v;
         } else if ((v = value_of("--size", argc, argv, &i, &missing))) {
-            char x;
-            if (sscanf(v, "%d%c%d", &o->width, &x, &o->height) != 3 || x != 'x' ||
-                o->width < 64 || o->height < 64 || o->width > 8192 || o->height > 8192) {
+            if (!rs_app_size(v, &o->width, &o->height)) {
                 valid = "WIDTHxHEIGHT, each 64 to 8192, e.g. 1024x768, 1280x720, 1920x1080";
                 goto bad;
             }
         } else if ((v = value_of("--bench", argc, argv, &i, &missing))) {
-            o->bench = atoi(v);
-            if (o->bench <= 0) {
-                valid = "a number of steps, 1 or more";
+            if (!rs_app_int(v, 1, 1000000, &o->bench)) {
+                valid = "a number of steps, 1 to 1000000";
                 goto bad;
             }
         } else if ((v = value_of("--theme", argc, argv, &i, &missing))) {
@@ -141,13 +178,13 @@ int rs_app_parse_opts(app_opts *o, int argc, char **argv)
             }
             o->export_format = (rs_format)f;
         } else if (missing) {
-            fprintf(stderr, _("raystep: %s needs a value\n"), opt);
+            rs_app_say(_("raystep: %s needs a value\n"), opt);
             return 2;
         } else if (opt[0] == '-' && opt[1] != '\0') {
-            fprintf(stderr, _("raystep: unknown option '%s' for the window\n"), opt);
+            rs_app_say(_("raystep: unknown option '%s' for the window\n"), opt);
             return 2;
         } else if (have_scene) {
-            fprintf(stderr, _("raystep: one scene at a time ('%s' and '%s')\n"), o->scene, opt);
+            rs_app_say(_("raystep: one scene at a time ('%s' and '%s')\n"), o->scene, opt);
             return 2;
         } else {
             o->scene = opt;
@@ -155,14 +192,14 @@ int rs_app_parse_opts(app_opts *o, int argc, char **argv)
         }
         continue;
     bad:
-        fprintf(stderr, _("raystep: %.*s: bad value '%s'; valid: %s\n"), (int)strcspn(opt, "="),
+        rs_app_say(_("raystep: %.*s: bad value '%s'; valid: %s\n"), (int)strcspn(opt, "="),
                 opt, v, valid);
         return 2;
     }
     if (!o->scene) {
         char tried[4096];
         if (!(o->scene = default_scene(tried, sizeof tried))) {
-            fprintf(stderr, _("raystep: no default scene (looked for %s); name a scene file\n"),
+            rs_app_say(_("raystep: no default scene (looked for %s); name a scene file\n"),
                     tried);
             return 2;
         }

@@ -34,4 +34,22 @@ int rs_app_parse_opts(app_opts *o, int argc, char **argv);
 /* Prints "raystep: " and the error in the current language to stderr. */
 void rs_app_report(const rs_error *e);
 
+/* Prints a message (already translated, printf's format) to stderr, with
+ * the bytes it quotes from the command line, a file or a lesson that are
+ * not UTF-8, and every control character, as "\xNN" (rs_utf8_escape), as
+ * the other commands' messages are; one trailing newline is kept. */
+void rs_app_say(const char *fmt, ...)
+#ifdef __GNUC__
+    __attribute__((format(printf, 1, 2)))
+#endif
+    ;
+
+/* The whole decimal number s, if it lies in lo..hi, in *out: returns 1, or
+ * 0 (*out untouched) for anything else: "", "12x", "4294967299", "-1". */
+int rs_app_int(const char *s, long lo, long hi, int *out);
+
+/* --size "WxH", each side 64..8192, into *w and *h: 1, or 0 for anything
+ * else (a side an int cannot hold too). */
+int rs_app_size(const char *v, int *w, int *h);
+
 #endif

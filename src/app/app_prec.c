@@ -126,7 +126,7 @@ int rs_app_resume(void *cv, int *to, const struct rs_prec_build *const *all)
         return 0;
     }
     if (!a) { /* the scene loads in neither */
-        fprintf(stderr, "raystep: %s\n", c->refused);
+        rs_app_say("raystep: %s\n", c->refused);
         rs_window_close(&c->win);
         SDL_Quit();
         return 2;
@@ -153,7 +153,7 @@ int rs_app_pass_on(rs_app *a)
 {
     carry *c = calloc(1, sizeof *c);
     if (!c) {
-        fputs(_("raystep: out of memory\n"), stderr);
+        rs_app_say("%s", _("raystep: out of memory\n"));
         rs_app_close(a);
         return 1;
     }

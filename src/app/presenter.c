@@ -20,6 +20,7 @@
 #include <strings.h>
 #include <unistd.h>
 
+#include "app/app_opts.h"
 #include "app/window.h"
 #include "draw/i18n.h"
 #include "draw/layout.h"
@@ -83,7 +84,7 @@ static void show(presenter *p, int i)
     p->error[0] = '\0';
     if (rs_lesson_goto(p->lesson, i, &e) != RS_OK) {
         snprintf(p->error, sizeof p->error, "%s", e.msg);
-        fprintf(stderr, "raystep: %s\n", e.msg);
+        rs_app_say("raystep: %s\n", e.msg);
     }
     p->step = rs_lesson_step(p->lesson);
     p->view = *rs_lesson_view(p->lesson);
@@ -105,7 +106,7 @@ static int play(presenter *p, const char *path)
     if (rs_lesson_open(&l, path, p->lang, &e) != RS_OK) {
         char m[1200];
         rs_error_format_tr(&e, rs_tr, m, sizeof m);
-        fprintf(stderr, "raystep: %s\n", m);
+        rs_app_say("raystep: %s\n", m);
         return 0;
     }
     rs_lesson_close(p->lesson);
@@ -294,16 +295,14 @@ static int parse(opts *o, int argc, char **argv)
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (slot || strcmp(a, "--size") == 0 || strcmp(a, "--theme") == 0) {
             if (!v) {
-                fprintf(stderr, _("raystep: %s needs a value\n"), a);
+                rs_app_say(_("raystep: %s needs a value\n"), a);
                 return 0;
             }
             i++;
             if (slot) {
                 *slot = v;
             } else if (a[2] == 's') {
-                char x;
-                if (sscanf(v, "%d%c%d", &o->width, &x, &o->height) != 3 || x != 'x' ||
-                    o->width < 64 || o->height < 64 || o->width > 8192 || o->height > 8192)
+                if (!rs_app_size(v, &o->width, &o->height))
                     goto bad;
             } else if (strcmp(v, "dark") == 0 || strcmp(v, "light") == 0) {
                 o->theme = v[0] == 'l' ? RS_THEME_LIGHT : RS_THEME_DARK;
@@ -312,11 +311,11 @@ static int parse(opts *o, int argc, char **argv)
             }
             continue;
         bad:
-            fprintf(stderr, _("raystep: %.*s: bad value '%s'\n"), (int)strlen(a), a, v);
+            rs_app_say(_("raystep: %.*s: bad value '%s'\n"), (int)strlen(a), a, v);
             return 0;
         }
         if (a[0] == '-' || o->lesson) {
-            fprintf(stderr, _("raystep: lesson: unknown argument '%s' (see raystep --help)\n"), a);
+            rs_app_say(_("raystep: lesson: unknown argument '%s' (see raystep --help)\n"), a);
             return 0;
         }
         o->lesson = a;
@@ -338,7 +337,7 @@ static int run_actions(presenter *p, const char *list)
         int index = -1;
         if (n) {
             if (!parse_word(w, n, &a, &index)) {
-                fprintf(stderr, _("raystep: --actions: '%.*s' is not a key or action of the lesson window\n"),
+                rs_app_say(_("raystep: --actions: '%.*s' is not a key or action of the lesson window\n"),
                         (int)n, w);
                 return 0;
             }
@@ -357,7 +356,7 @@ int rs_presenter_main(int argc, char **argv)
         return 2;
     presenter *p = calloc(1, sizeof *p);
     if (!p) {
-        fputs(_("raystep: out of memory\n"), stderr);
+        rs_app_say("%s", _("raystep: out of memory\n"));
         return 1;
     }
     p->lang = rs_lang_current();
@@ -373,7 +372,7 @@ int rs_presenter_main(int argc, char **argv)
         rs_error e;
         p->nlessons = rs_lesson_index(p->index, p->paths, MAX_LESSONS, &e);
         if (p->nlessons <= 0) {
-            fprintf(stderr, _("raystep: lesson: no lesson given and none listed in %s\n"), p->index);
+            rs_app_say(_("raystep: lesson: no lesson given and none listed in %s\n"), p->index);
             free(p);
             return 2;
         }
@@ -384,7 +383,7 @@ int rs_presenter_main(int argc, char **argv)
         return 2;
     }
     if (SDL_Init(SDL_INIT_VIDEO) != 0) {
-        fprintf(stderr, _("raystep: SDL: %s\n"), SDL_GetError());
+        rs_app_say(_("raystep: SDL: %s\n"), SDL_GetError());
         rs_lesson_close(p->lesson);
         free(p);
         return 1;
@@ -393,7 +392,7 @@ int rs_presenter_main(int argc, char **argv)
     if (rs_window_open(&p->win, rs_lesson_title(p->lesson), o.width, o.height, &e) != RS_OK) {
         char m[1200];
         rs_error_format_tr(&e, rs_tr, m, sizeof m);
-        fprintf(stderr, "raystep: %s\n", m);
+        rs_app_say("raystep: %s\n", m);
         status = 1;
     } else if (!run_actions(p, o.actions)) {
         status = 2;
@@ -401,7 +400,7 @@ int rs_presenter_main(int argc, char **argv)
         if (draw(p, o.shot, &e) != RS_OK) {
             char m[1200];
             rs_error_format_tr(&e, rs_tr, m, sizeof m);
-            fprintf(stderr, "raystep: %s\n", m);
+            rs_app_say("raystep: %s\n", m);
             status = 1;
         }
     } else {
