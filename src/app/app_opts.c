@@ -53,16 +53,19 @@ int rs_app_int(const char *s, long lo, long hi, int *out)
     return 1;
 }
 
-int rs_app_size(const char *v, int *w, int *h)
+int rs_app_pair(const char *v, long lo, long hi, int *a, int *b)
 {
-    char a[16], b[16];
-    const char *x = strchr(v, 'x');
-    if (!x || (size_t)(x - v) >= sizeof a || strlen(x + 1) >= sizeof b)
+    char first[24];
+    const size_t n = strcspn(v, "xX");
+    if (v[n] == '\0' || n >= sizeof first)
         return 0;
-    memcpy(a, v, (size_t)(x - v));
-    a[x - v] = '\0';
-    strcpy(b, x + 1);
-    return rs_app_int(a, 64, 8192, w) && rs_app_int(b, 64, 8192, h);
+    memcpy(first, v, n);
+    first[n] = '\0';
+    int x, y;
+    if (!rs_app_int(first, lo, hi, &x) || !rs_app_int(v + n + 1, lo, hi, &y))
+        return 0;
+    *a = x, *b = y;
+    return 1;
 }
 
 /* The value of option `name` at argv[*i], as "--name VALUE" or "--name=VALUE";
@@ -144,7 +147,7 @@ int rs_app_parse_opts(app_opts *o, int argc, char **argv)
         } else if ((v = value_of("--actions", argc, argv, &i, &missing))) {
             o->actions = v;
         } else if ((v = value_of("--size", argc, argv, &i, &missing))) {
-            if (!rs_app_size(v, &o->width, &o->height)) {
+            if (!rs_app_pair(v, 64, 8192, &o->width, &o->height)) {
                 valid = "WIDTHxHEIGHT, each 64 to 8192, e.g. 1024x768, 1280x720, 1920x1080";
                 goto bad;
             }

@@ -48,8 +48,8 @@ void rs_app_say(const char *fmt, ...)
  * 0 (*out untouched) for anything else: "", "12x", "4294967299", "-1". */
 int rs_app_int(const char *s, long lo, long hi, int *out);
 
-/* --size "WxH", each side 64..8192, into *w and *h: 1, or 0 for anything
- * else (a side an int cannot hold too). */
-int rs_app_size(const char *v, int *w, int *h);
+/* "AxB" (or "AXB"), each a whole number in lo..hi, into *a and *b: 1, or 0
+ * for anything else (a side an int cannot hold too): --size, --screen. */
+int rs_app_pair(const char *v, long lo, long hi, int *a, int *b);
 
 #endif

@@ -302,7 +302,7 @@ static int parse(opts *o, int argc, char **argv)
             if (slot) {
                 *slot = v;
             } else if (a[2] == 's') {
-                if (!rs_app_size(v, &o->width, &o->height))
+                if (!rs_app_pair(v, 64, 8192, &o->width, &o->height))
                     goto bad;
             } else if (strcmp(v, "dark") == 0 || strcmp(v, "light") == 0) {
                 o->theme = v[0] == 'l' ? RS_THEME_LIGHT : RS_THEME_DARK;

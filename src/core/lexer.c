@@ -45,6 +45,11 @@ static void skip_blanks(rs_lexer *lx)
 
 void rs_lex_init(rs_lexer *lx, const char *text, size_t len)
 {
+    /* A byte order mark (U+FEFF, as some Windows editors begin a UTF-8
+     * file) is not part of the text: skipped, the columns of line 1 count
+     * from after it, as an editor shows them. */
+    if (text && len >= 3 && memcmp(text, "\xEF\xBB\xBF", 3) == 0)
+        text += 3, len -= 3;
     lx->text = text;
     lx->len = text ? len : 0;
     lx->pos = lx->bol = lx->eol = lx->last_end = 0;

@@ -23,6 +23,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "app/app_opts.h" /* rs_app_int, rs_app_pair */
 #include "commands.h"
 #include "core/accel.h"
 #include "core/options.h"
@@ -77,9 +78,7 @@ static int parse_args(int argc, char **argv, bench_args *a)
             }
             i++;
         } else if (strcmp(arg, "--screen") == 0) {
-            char x;
-            if (!has_value || sscanf(argv[i + 1], "%d%c%d", &a->Tx, &x, &a->Ty) != 3 || x != 'x' ||
-                a->Tx < 1 || a->Ty < 1 || a->Tx > RS_SCREEN_MAX || a->Ty > RS_SCREEN_MAX) {
+            if (!has_value || !rs_app_pair(argv[i + 1], 1, RS_SCREEN_MAX, &a->Tx, &a->Ty)) {
                 rs_report("bench: --screen needs TxxTy, each 1..%d (for example 1920x1080)",
                           RS_SCREEN_MAX);
                 return 0;

@@ -9,12 +9,14 @@
  * files or the pages of one PDF; it is written all or nothing. A lesson
  * goes to deck.c.
  */
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <unistd.h>
 
+#include "app/app_opts.h" /* rs_app_int, rs_app_pair */
 #include "commands.h"
 #include "core/options.h"
 #include "core/range.h"
@@ -78,7 +80,7 @@ static int take_value(export_args *a, int argc, char **argv, int *i)
     } else if ((v = value_of("--pixel", argc, argv, i, &missing))) {
         a->pixel = v;
     } else if ((v = value_of("--substep", argc, argv, i, &missing))) {
-        if (sscanf(v, "%d%c", &a->substep, &c) != 1 || a->substep < 1)
+        if (!rs_app_int(v, 1, INT_MAX, &a->substep))
             goto bad;
     } else if ((v = value_of("--range", argc, argv, i, &missing))) {
         a->range = v;
@@ -94,8 +96,7 @@ static int take_value(export_args *a, int argc, char **argv, int *i)
             goto bad;
     } else if ((v = value_of("--size", argc, argv, i, &missing))) {
         int w, h;
-        if (sscanf(v, "%d%c%d%c", &w, &c, &h, &c) != 3 || (c != 'x' && c != 'X') || w < 64 ||
-            h < 64 || w > 16384 || h > 16384)
+        if (!rs_app_pair(v, 64, 16384, &w, &h))
             goto bad;
         a->w = w;
         a->h = h;

@@ -30,6 +30,10 @@ static void tol_text(double tol, char *b, size_t n)
 /* printf's number text in language lang: "0,9285" in Portuguese. */
 static void number(rs_lang lang, char *b, size_t n, const char *fmt, int prec, double v)
 {
+    if (isnan(v)) { /* printf's "-nan" has a sign NaN does not have */
+        snprintf(b, n, "nan");
+        return;
+    }
     snprintf(b, n, fmt, prec, v);
     rs_lang_localize_number(lang, b, n);
 }

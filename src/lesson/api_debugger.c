@@ -9,7 +9,9 @@
  * Every stepping function is an rs_action sent to the debugger, exactly as
  * a key of the window sends it, so a lesson can do what a teacher can.
  */
+#include <limits.h>
 #include <math.h>
+#include <stdio.h>
 
 #include "lesson/api_internal.h"
 
@@ -49,8 +51,11 @@ static int repeat(lua_State *L, rs_action_kind k)
 {
     lua_Integer n = luaL_optinteger(L, 1, 1);
     rs_lesson *l = self(L);
-    if (n < 0 || n > 1000000)
-        return luaL_error(L, tr(L, N_("a count from 0 to 1000000, not %d")), (int)n);
+    if (n < 0 || n > 1000000) {
+        char m[128];
+        snprintf(m, sizeof m, tr(L, N_("a count from 0 to 1000000, not %lld")), (long long)n);
+        return luaL_error(L, "%s", m);
+    }
     for (lua_Integer i = 0; i < n; i++)
         rs_api_act(L, l, action(k));
     return 0;
@@ -71,12 +76,23 @@ static int l_break_neg_root(lua_State *L) { return repeat(L, RS_ACT_BREAK_NEG_RO
 static int l_break_nan(lua_State *L) { return repeat(L, RS_ACT_BREAK_NAN); }
 static int l_clear_breaks(lua_State *L) { return repeat(L, RS_ACT_BREAK_CLEAR); }
 
+/* run_to_pixel(x, y), break_at(x, y): a pixel an int cannot hold is off
+ * every screen, and said so in full rather than narrowed (2^32 + 3 is not 3). */
 static int xy_action(lua_State *L, rs_action_kind k)
 {
     rs_action a = action(k);
-    a.x = (int)luaL_checkinteger(L, 1);
-    a.y = (int)luaL_checkinteger(L, 2);
-    rs_api_act(L, self(L), a);
+    const lua_Integer x = luaL_checkinteger(L, 1), y = luaL_checkinteger(L, 2);
+    rs_lesson *l = self(L);
+    if (x < INT_MIN || x > INT_MAX || y < INT_MIN || y > INT_MAX) {
+        const rs_debugger *d = need_dbg(L, l);
+        char m[160];
+        snprintf(m, sizeof m, tr(L, N_("pixel (%lld, %lld) is off the %d×%d screen")), (long long)x,
+                 (long long)y, d->st.cam.d.Tx, d->st.cam.d.Ty);
+        return luaL_error(L, "%s", m);
+    }
+    a.x = (int)x;
+    a.y = (int)y;
+    rs_api_act(L, l, a);
     return 0;
 }
 
@@ -86,8 +102,16 @@ static int l_break_at(lua_State *L) { return xy_action(L, RS_ACT_BREAK_PIXEL); }
 static int l_break_hit(lua_State *L)
 {
     rs_action a = action(RS_ACT_BREAK_HIT);
-    a.index = (int)luaL_checkinteger(L, 1);
-    rs_api_act(L, self(L), a);
+    const lua_Integer k = luaL_checkinteger(L, 1);
+    rs_lesson *l = self(L);
+    if (k < 0 || k > INT_MAX) {
+        const rs_debugger *d = need_dbg(L, l);
+        char m[128];
+        snprintf(m, sizeof m, tr(L, N_("no object %lld (the scene has %d)")), (long long)k, d->scene->nobjects);
+        return luaL_error(L, "%s", m);
+    }
+    a.index = (int)k;
+    rs_api_act(L, l, a);
     return 0;
 }
 

@@ -68,14 +68,11 @@ static int l_scene_text(lua_State *L)
     rs_lesson *l = self(L);
     size_t len;
     const char *text = luaL_checklstring(L, 1, &len);
-    lua_Debug ar;
-    char name[300] = "lesson";
-    if (lua_getstack(L, 1, &ar) && lua_getinfo(L, "Sl", &ar))
-        snprintf(name, sizeof name, "%s:%d: scene_text", ar.short_src, ar.currentline);
     rs_lesson_drop_scene(l);
     l->scene_path[0] = '\0';
     rs_error e;
-    parsed(L, l, rs_scene_parse(&l->scene, text, len, name, &e), &e);
+    /* named "scene_text": luaL_error puts the lesson's FILE:LINE before it */
+    parsed(L, l, rs_scene_parse(&l->scene, text, len, "scene_text", &e), &e);
     return 0;
 }
 

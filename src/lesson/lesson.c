@@ -172,12 +172,15 @@ static rs_status run(rs_lesson *l, int target, rs_lesson_slide_fn fn, void *user
     snprintf(chunk, sizeof chunk, "@%s", l->path);
     /* Text only ("t"): bytecode could break the sandbox. It is named here,
      * in the lesson's language, before Lua would refuse it in its own words. */
+    /* A byte order mark, as some editors begin a UTF-8 file, is not Lua:
+     * skipped, as luaL_loadfile skips it. */
+    const size_t bom = l->len >= 3 && memcmp(l->text, "\xEF\xBB\xBF", 3) == 0 ? 3 : 0;
     int st = LUA_ERRSYNTAX;
-    if (l->len && l->text[0] == LUA_SIGNATURE[0])
+    if (l->len > bom && l->text[bom] == LUA_SIGNATURE[0])
         lua_pushstring(L, rs_tr_in(l->lang, N_("the file is compiled Lua (bytecode): a lesson is "
                                                "read as text only")));
     else
-        st = luaL_loadbufferx(L, l->text, l->len, chunk, "t");
+        st = luaL_loadbufferx(L, l->text + bom, l->len - bom, chunk, "t");
     if (st == LUA_OK)
         st = lua_pcall(L, 0, 0, 0);
     /* A last step that a pause has already closed is not a step of its own. */

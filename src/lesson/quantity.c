@@ -257,16 +257,23 @@ static int whole(const rs_lesson *l, const char *n, rs_quantity *q, char *why, s
     } else if (strncmp(n, "object[", 7) == 0) {
         return object(lang, st, n, q, why, wn);
     } else if (strncmp(n, "pixel[", 6) == 0) {
-        int x, y;
-        char close;
-        if (sscanf(n + 6, "%d,%d%c", &x, &y, &close) != 3 || close != ']' || x < 0 || y < 0 ||
-            x >= st->cam.d.Tx || y >= st->cam.d.Ty) {
+        /* read as long, so that pixel[4294967299,1] is off the screen, not (3, 1) */
+        const char *xs = n + 6, *ys = NULL;
+        char *end;
+        const long x = strtol(xs, &end, 10);
+        long y = -1;
+        if (end != xs && *end == ',') {
+            ys = end + 1;
+            y = strtol(ys, &end, 10);
+        }
+        if (!ys || end == ys || end[0] != ']' || end[1] != '\0' || x < 0 || y < 0 || x >= st->cam.d.Tx ||
+            y >= st->cam.d.Ty) {
             snprintf(why, wn, rs_tr_in(lang, N_("write pixel[X,Y] with a pixel of the %d×%d screen")), st->cam.d.Tx,
                      st->cam.d.Ty);
             return 0;
         }
-        if (!rs_stepper_written(st, x, y)) {
-            snprintf(why, wn, rs_tr_in(lang, N_("pixel (%d, %d) is not written yet")), x, y);
+        if (!rs_stepper_written(st, (int)x, (int)y)) {
+            snprintf(why, wn, rs_tr_in(lang, N_("pixel (%d, %d) is not written yet")), (int)x, (int)y);
             return 0;
         }
         hex(q, st->image.px[(size_t)y * (size_t)st->image.w + (size_t)x]);
