@@ -28,3 +28,44 @@ check "the default scene is found from another folder" from_elsewhere
 printf 'sphere center 0 1 0 radius 0,5 color 1 1 1\n' >"$OUT/comma.scene"
 check "a decimal comma gets a hint to write 0.5" \
   says 2 "comma.scene:1:28: expected a number after 'radius', found '0,5'; write 0.5" "$OUT/comma.scene"
+
+# A value with control bytes and a byte that is not UTF-8 is quoted escaped,
+# "\xNN" as rs_utf8_escape writes it, in the exact line each option says;
+# and a whole number an int cannot hold is refused, not wrapped (4294967360
+# is 2^32 + 64, which an int narrows to 64).
+says_line() { # says_line STATUS LINE ARGS...: exits with STATUS, stderr is exactly LINE
+  want=$1 line=$2; shift 2
+  msg=$(SDL_VIDEODRIVER=dummy "$BIN" "$@" 2>&1 >/dev/null); st=$?
+  echo "$msg (status $st)"
+  [ "$st" -eq "$want" ] && [ "$msg" = "$line" ]
+}
+hostile=$(printf 'a\033[31mb\377')
+check "--theme quotes its value escaped" says_line 2 \
+  "raystep: --theme: bad value 'a\\x1B[31mb\\xFF'; valid: dark, light" --theme "$hostile"
+check "--size quotes its value escaped" says_line 2 \
+  "raystep: --size: bad value 'a\\x1B[31mb\\xFF'; valid: WIDTHxHEIGHT, each 64 to 8192, e.g. 1024x768, 1280x720, 1920x1080" \
+  --size "$hostile"
+check "--export-format quotes its value escaped" says_line 2 \
+  "raystep: --export-format: bad value 'a\\x1B[31mb\\xFF'; valid: png, svg, pdf" --export-format "$hostile"
+check "--bench quotes its value escaped" says_line 2 \
+  "raystep: --bench: bad value 'a\\x1B[31mb\\xFF'; valid: a number of steps, 1 to 1000000" --bench "$hostile"
+check "an unknown option is quoted escaped" says_line 2 \
+  "raystep: unknown option '-a\\x1B[31mb\\xFF' for the window" "-$hostile"
+check "the lesson window's --theme quotes its value escaped" says_line 2 \
+  "raystep: --theme: bad value 'a\\x1B[31mb\\xFF'" lesson --theme "$hostile"
+check "--size 4294967360x100 is refused, not read as 64x100" says_line 2 \
+  "raystep: --size: bad value '4294967360x100'; valid: WIDTHxHEIGHT, each 64 to 8192, e.g. 1024x768, 1280x720, 1920x1080" \
+  --size 4294967360x100
+check "--bench 4294967297 is refused, not read as 1" says_line 2 \
+  "raystep: --bench: bad value '4294967297'; valid: a number of steps, 1 to 1000000" --bench 4294967297
+check "the lesson window's --size 100x4294967360 is refused" says_line 2 \
+  "raystep: --size: bad value '100x4294967360'" lesson --size 100x4294967360
+check "--actions with an int's overflow is refused" says_line 2 \
+  "raystep: --actions: 'run-to-pixel:4294967299:1' is neither a key (F10, Shift+F11, Space...) nor an action (step-into, run-to-pixel:X:Y...)" \
+  --size 320x240 --actions "run-to-pixel:4294967299:1"
+check "--actions orbit:nan:0 is refused" says_line 2 \
+  "raystep: --actions: 'orbit:nan:0' is neither a key (F10, Shift+F11, Space...) nor an action (step-into, run-to-pixel:X:Y...)" \
+  --size 320x240 --actions "orbit:nan:0"
+check "--actions schematic-zoom:1e308 is drawn at the limit, at once" \
+  sh -c 'SDL_VIDEODRIVER=dummy timeout 20 "$0" --size 320x240 --actions "schematic-zoom:1e308" --screenshot "$1" && [ -s "$1" ]' \
+  "$BIN" "$OUT/zoomed.png"

@@ -184,3 +184,25 @@ case_ "RAYSTEP_LESSON_SECONDS that is not a time" 2 \
 case_ "RAYSTEP_LESSON_SECONDS of 0" 2 \
   "raystep: $D/time-limit.lua: RAYSTEP_LESSON_SECONDS must be a number of seconds above 0 and at most 3600, not '0'" \
   env RAYSTEP_LESSON_SECONDS=0 "$R" lesson --check "$D/time-limit.lua"
+
+# ---- a byte order mark (U+FEFF, EF BB BF) at the start -------------------------
+# It is skipped: the scene draws the same picture as without it, an error on
+# line 1 counts its column from after it, and a lesson runs.
+{ printf '\357\273\277'; cat "$D/good.scene"; } >"$T/bom.scene"
+n=$((n + 1))
+"$R" render "$D/good.scene" -o "$T/plain.png" 2>/dev/null
+"$R" render "$T/bom.scene" -o "$T/bom.png" 2>"$T/err"
+st=$?
+if [ "$st" -eq 0 ] && [ ! -s "$T/err" ] && cmp -s "$T/plain.png" "$T/bom.png"; then
+  echo "ok $n - a scene that starts with a byte order mark draws as without it"
+else
+  echo "not ok $n - a scene with a byte order mark: exit $st, $(head -n 1 "$T/err")"
+fi
+rm -f "$T/plain.png" "$T/bom.png"
+printf '\357\273\277bogus 1\n' >"$T/bom-bad.scene"
+render "after a byte order mark, line 1's columns count from after it" 2 \
+  "$T/bom-bad.scene:1:1: unknown statement 'bogus' (did you mean 'torus'?)" "$T/bom-bad.scene"
+cp "$D/good.scene" "$T/beside.scene"
+printf '\357\273\277scene "beside.scene"\nexpect("Tx", %s)\n' \
+  "$(sed -n 's/^screen \([0-9]*\) .*/\1/p' "$D/good.scene")" >"$T/bom.lua"
+case_ "a lesson that starts with a byte order mark runs" 0 "" "$R" lesson --check "$T/bom.lua"

@@ -203,6 +203,47 @@ Test(lesson, bad_effects_are_refused_with_the_line)
     }
 }
 
+/* A whole number is checked against its range before it is narrowed to an
+ * int, and quoted in full: 2^32 + 3 is not pixel 3, 2^31 not −2^31. Values
+ * that are not whole numbers are Lua's to refuse. The lesson's scene has
+ * 21 × 21 pixels and one object; its tail starts on line 8. */
+Test(lesson, whole_numbers_are_checked_before_they_are_narrowed)
+{
+    static const char *const cases[][2] = {
+        {"run_to_pixel(2^32 + 3, 1)", "8: pixel (4294967299, 1) is off the 21×21 screen"},
+        {"run_to_pixel(2^31, -1)", "8: pixel (2147483648, -1) is off the 21×21 screen"},
+        {"run_to_pixel(-1, 0)", "8: pixel (-1, 0) is off the 21×21 screen"},
+        {"break_at(2^32 + 3, 1)", "8: pixel (4294967299, 1) is off the 21×21 screen"},
+        {"break_at(1, -2^63)", "8: pixel (1, -9223372036854775808) is off the 21×21 screen"},
+        {"break_hit(2^32)", "8: no object 4294967296 (the scene has 1)"},
+        {"break_hit(-1)", "8: no object -1 (the scene has 1)"},
+        {"step_into(2^40)", "8: a count from 0 to 1000000, not 1099511627776"},
+        {"next_row(-1)", "8: a count from 0 to 1000000, not -1"},
+        {"run_to_pixel(1e300, 1)", "8: bad argument #1 to 'run_to_pixel' (number has no integer representation)"},
+        {"break_at(0, 0/0)", "8: bad argument #2 to 'break_at' (number has no integer representation)"},
+        {"action(\"run-to-pixel:4294967299:1\")", "8: action: action 'run-to-pixel': bad argument '4294967299'"},
+        {"action(\"orbit:nan:0\")", "8: action: action 'orbit': bad argument 'nan'"},
+        {"run_to_end()\nexpect(\"pixel[4294967299,1]\", \"#000000\")",
+         "9: write pixel[X,Y] with a pixel of the 21×21 screen"},
+    };
+    char msg[600];
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        run_tail(cases[i][0], RS_LANG_EN, msg, sizeof msg);
+        cr_expect_str_eq(msg, cases[i][1], "%s", cases[i][0]);
+    }
+}
+
+/* A scene_text error says the lesson's place once, then the place in the
+ * text; an expected NaN reads "nan" (printf writes "-nan" for 0/0). */
+Test(lesson, scene_text_places_and_nan_read_once)
+{
+    char msg[600];
+    run_tail("scene_text(\"observer 0 0 1\\nbogus\")", RS_LANG_EN, msg, sizeof msg);
+    cr_expect_str_eq(msg, "8: scene_text:2:1: unknown statement 'bogus' (did you mean 'torus'?)");
+    run_tail("expect(\"Tx\", 0/0)", RS_LANG_EN, msg, sizeof msg);
+    cr_expect_str_eq(msg, "8: expected Tx = nan ± 1e-9, got 21.000000000");
+}
+
 /* The runner's own messages follow the lesson's language, numbers with its
  * decimal comma; the lecture's names and the author's words stay as written. */
 Test(lesson, the_runners_messages_in_portuguese)
