@@ -52,6 +52,15 @@ done
 drawn "sphere of radius 1e308: the window's --screenshot" "$T/shot.png" \
   env SDL_VIDEODRIVER=dummy "$R" "$T/huge.scene" --size 640x480 --screenshot "$T/shot.png"
 
+# Beyond double: long and quad hold 1e400 and 1e4000, which the schematic
+# (drawn in double) sees as infinite.
+printf '%s\nsphere center 0 0 0 radius 1e400\nplane point 0 0 -1e400 normal 0 1 1\n' "$head" >"$T/long.scene"
+printf 'torus center 1e300 0 0 axis 0 1 0 major 1e4000 minor 1\n' >>"$T/long.scene"
+for p in long quad; do
+  drawn "radius 1e400 and major 1e4000 in $p: export .png" "$T/o.png" \
+    "$R" export "$T/long.scene" -o "$T/o.png" --precision $p
+done
+
 # Every kind, huge, tiny and far, alone and past the fit.
 for k in sphere plane box cylinder cone disk torus triangle; do
   # a triangle's test of its area squares size² (parse_object.c): its
