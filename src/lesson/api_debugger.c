@@ -139,7 +139,7 @@ static int view_action(rs_lesson *l, const rs_action *a)
     case RS_ACT_VIEW_RESET: rs_view_preset(v, RS_PRESET_BEHIND); v->zoom = 1; v->pan_x = v->pan_y = -1; break;
     case RS_ACT_IMAGE_FIT: v->zoom = 1; v->pan_x = v->pan_y = -1; break;
     case RS_ACT_ORBIT: v->yaw += a->dx; v->pitch = fmax(-RS_DRAW_PI / 2, fmin(RS_DRAW_PI / 2, v->pitch + a->dy)); break;
-    case RS_ACT_SCHEMATIC_ZOOM: v->distance *= a->factor; break;
+    case RS_ACT_SCHEMATIC_ZOOM: if (a->factor > 0) v->distance *= a->factor; break; /* as the window */
     case RS_ACT_FONT_LARGER: rs_view_font_step(v, 1); break;
     case RS_ACT_FONT_SMALLER: rs_view_font_step(v, -1); break;
     case RS_ACT_FONT_RESET: rs_view_font_step(v, 0); break;
