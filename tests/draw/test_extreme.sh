@@ -35,7 +35,7 @@ drawn() { # drawn NAME OUT COMMAND...: exit 0 within the bound, OUT written
   n=$((n + 1))
   name=$1 out=$2; shift 2
   rm -f "$out"
-  timeout "$bound" "$@" >"$T/log" 2>&1
+  timeout -k 5 "$bound" "$@" >"$T/log" 2>&1 # -k: a hung window ignores SIGTERM
   rc=$?
   if [ "$rc" -eq 0 ] && [ -s "$out" ]; then
     echo "ok $n - $name"
