@@ -81,30 +81,31 @@ static void keep(int k, const rs_hit *h, int *best, rs_hit *hit)
     }
 }
 
-static void ask(const rs_scene *s, int k, vec3 P, vec3 V, rs_formula f, int *best, rs_hit *hit)
+static void ask(const rs_scene *s, int k, vec3 P, vec3 V, real smin, rs_formula f, int *best,
+                rs_hit *hit)
 {
     rs_hit h;
-    if (rs_object_intersect(&s->objects[k], k, P, V, f, &h, NULL))
+    if (rs_object_intersect_from(&s->objects[k], k, P, V, smin, f, &h, NULL))
         keep(k, &h, best, hit);
 }
 
 /* Nearest hits among the planes and the other objects that are not
  * spheres. A plane's stable test is inlined here: the call through the
  * kind table, and the copies of P and V it makes, cost more than the test. */
-static void rest_nearest(const rs_accel *A, const rs_scene *s, vec3 P, vec3 V, rs_formula f,
-                         int *best, rs_hit *hit)
+static void rest_nearest(const rs_accel *A, const rs_scene *s, vec3 P, vec3 V, real smin,
+                         rs_formula f, int *best, rs_hit *hit)
 {
     for (int i = 0; i < A->nplane; i++) {
         const int k = A->pk[i];
         const rs_object *o = &s->objects[k];
         rs_hit h;
         if (f != RS_FORMULA_STABLE)
-            ask(s, k, P, V, f, best, hit);
-        else if (rs_plane_hit(o->u.plane.point, o->u.plane.normal, P, V, &h))
+            ask(s, k, P, V, smin, f, best, hit);
+        else if (rs_plane_hit(o->u.plane.point, o->u.plane.normal, P, V, smin, &h))
             keep(k, &h, best, hit);
     }
     for (int i = 0; i < A->nrest; i++)
-        ask(s, A->rk[i], P, V, f, best, hit);
+        ask(s, A->rk[i], P, V, smin, f, best, hit);
 }
 
 /* 1 if a plane or another object that is not a sphere blocks P + s·L for
@@ -118,7 +119,7 @@ static int rest_blocked(const rs_accel *A, const rs_scene *s, vec3 P, vec3 L, re
         if (f != RS_FORMULA_STABLE) {
             if (rs_object_any_hit(o, P, L, dist, f))
                 return 1;
-        } else if (rs_plane_hit(o->u.plane.point, o->u.plane.normal, P, L, &h) && h.s < dist) {
+        } else if (rs_plane_hit(o->u.plane.point, o->u.plane.normal, P, L, RS_S_MIN, &h) && h.s < dist) {
             return 1;
         }
     }
@@ -132,7 +133,7 @@ static int rest_blocked(const rs_accel *A, const rs_scene *s, vec3 P, vec3 L, re
  * of every sphere: their own rounding is what they are kept to show, so no
  * filter can be sure of them. */
 static void spheres_nearest(const rs_accel *A, const rs_scene *s, int i0, int n, vec3 P, vec3 V,
-                            real a, rs_formula f, int *best, rs_hit *hit)
+                            real a, real smin, rs_formula f, int *best, rs_hit *hit)
 {
     real d[CHUNK];
     for (int c = 0; c < n; c += CHUNK) {
@@ -141,10 +142,10 @@ static void spheres_nearest(const rs_accel *A, const rs_scene *s, int i0, int n,
             sphere_filter(A, i0 + c, m, P, V, a, d);
             for (int i = 0; i < m; i++)
                 if (!(d[i] > 0))
-                    ask(s, A->sk[i0 + c + i], P, V, f, best, hit);
+                    ask(s, A->sk[i0 + c + i], P, V, smin, f, best, hit);
         } else {
             for (int i = 0; i < m; i++)
-                ask(s, A->sk[i0 + c + i], P, V, f, best, hit);
+                ask(s, A->sk[i0 + c + i], P, V, smin, f, best, hit);
         }
     }
 }
@@ -210,8 +211,8 @@ static real box_entry(const rs_bvh_node *b, const box_ray *r, real smax)
  * lies beyond the best hit so far. A box entered exactly at the best hit is
  * still opened, so an equally near sphere with a lower index is found. When
  * out is not NULL, the boxes opened are listed in it (the debugger's view). */
-static int bvh_nearest(const rs_accel *A, const rs_scene *s, vec3 P, vec3 V, real a, rs_formula f,
-                       int *best, rs_hit *hit, int *out, int nout)
+static int bvh_nearest(const rs_accel *A, const rs_scene *s, vec3 P, vec3 V, real a, real smin,
+                       rs_formula f, int *best, rs_hit *hit, int *out, int nout)
 {
     const box_ray r = box_ray_of(P, V);
     int stack[STACK], sp = 0, visited = 0;
@@ -225,7 +226,7 @@ static int bvh_nearest(const rs_accel *A, const rs_scene *s, vec3 P, vec3 V, rea
             out[visited] = (int)(b - A->nodes);
         visited++;
         if (b->count > 0) {
-            spheres_nearest(A, s, b->start, b->count, P, V, a, f, best, hit);
+            spheres_nearest(A, s, b->start, b->count, P, V, a, smin, f, best, hit);
             continue;
         }
         const real smax = *best >= 0 ? hit->s : (real)INFINITY;
@@ -267,19 +268,19 @@ static int bvh_blocked(const rs_accel *A, const rs_scene *s, vec3 P, vec3 L, rea
 
 /* ---- the questions ---------------------------------------------------------- */
 
-int rs_accel_nearest(const rs_accel *A, const rs_scene *s, vec3 P, vec3 V, rs_formula f,
-                     rs_hit *hit)
+int rs_accel_nearest(const rs_accel *A, const rs_scene *s, vec3 P, vec3 V, real smin,
+                     rs_formula f, rs_hit *hit)
 {
     int best = -1;
     const real a = v3_dot(V, V);
     /* a = 0 is no line: every sphere says so itself, so only real lines are filtered */
     if (a == 0 || !isfinite(a))
-        return rs_scene_nearest(s, P, V, f, hit);
+        return rs_scene_nearest(s, P, V, smin, f, hit);
     if (A->nnodes > 0)
-        bvh_nearest(A, s, P, V, a, f, &best, hit, NULL, 0);
+        bvh_nearest(A, s, P, V, a, smin, f, &best, hit, NULL, 0);
     else
-        spheres_nearest(A, s, 0, A->nsph, P, V, a, f, &best, hit);
-    rest_nearest(A, s, P, V, f, &best, hit);
+        spheres_nearest(A, s, 0, A->nsph, P, V, a, smin, f, &best, hit);
+    rest_nearest(A, s, P, V, smin, f, &best, hit);
     if (best >= 0) {
         hit->object = best;
         hit->mat = &s->objects[best].mat;
@@ -312,8 +313,8 @@ int rs_accel_boxes_visited(const rs_accel *A, const rs_scene *s, vec3 P, vec3 V,
         return 0;
     int best = -1;
     rs_hit hit;
-    rest_nearest(A, s, P, V, f, &best, &hit);
-    return bvh_nearest(A, s, P, V, a, f, &best, &hit, out, n);
+    rest_nearest(A, s, P, V, RS_S_EYE, f, &best, &hit);
+    return bvh_nearest(A, s, P, V, a, RS_S_EYE, f, &best, &hit, out, n);
 }
 
 /* ---- 8-bit sRGB without pow ------------------------------------------------- */

@@ -62,10 +62,10 @@ void rs_accel_free(rs_accel *a);
 /* 1 if a was built from s's objects as they are now laid out. */
 int rs_accel_fits(const rs_accel *a, const rs_scene *s);
 
-/* The nearest hit of P + s·V among the objects: its index and *hit, or -1,
- * exactly as rs_scene_nearest answers. */
-int rs_accel_nearest(const rs_accel *a, const rs_scene *s, vec3 P, vec3 V, rs_formula f,
-                     rs_hit *hit);
+/* The nearest hit of P + s·V, s > smin, among the objects: its index and
+ * *hit, or -1, exactly as rs_scene_nearest answers. */
+int rs_accel_nearest(const rs_accel *a, const rs_scene *s, vec3 P, vec3 V, real smin,
+                     rs_formula f, rs_hit *hit);
 
 /* 1 if some object blocks P + s·L for s in (RS_S_MIN, dist), as rs_fx_blocked
  * answers. */

@@ -66,7 +66,7 @@ static void render(const rs_scene *s, const rs_camera *c, rs_formula f, rs_sampl
     for (rs_walk_begin(&w, c); w.y < c->d.Ty; rs_walk_next(&w)) {
         rs_hit hit;
         rs_sample *o = &out[(size_t)w.y * (size_t)c->d.Tx + (size_t)w.x];
-        o->object = rs_scene_nearest(s, c->d.Po, w.V, f, &hit);
+        o->object = rs_scene_nearest(s, c->d.Po, w.V, RS_S_EYE, f, &hit);
         vec3 X = o->object >= 0 ? hit.point : v3(0, 0, 0);
         split(w.V.x, o->V[0]);
         split(w.V.y, o->V[1]);
@@ -113,7 +113,7 @@ int rs_accuracy_errors(const char *path, unsigned errata, const rs_sample *got, 
     for (rs_walk_begin(&w, &c); w.y < c.d.Ty; rs_walk_next(&w)) {
         size_t i = (size_t)w.y * (size_t)c.d.Tx + (size_t)w.x;
         rs_hit hit;
-        int k = rs_scene_nearest(&s, c.d.Po, w.V, RS_FORMULA_STABLE, &hit);
+        int k = rs_scene_nearest(&s, c.d.Po, w.V, RS_S_EYE, RS_FORMULA_STABLE, &hit);
         const rs_sample *g = &got[i];
         rs_pixel_error *o = &out[i];
         o->ray_px = (double)(v3_len(v3_sub(v3(join(g->V[0]), join(g->V[1]), join(g->V[2])), w.V)) / px);
@@ -178,7 +178,7 @@ int rs_accuracy_pixel(const char *path, unsigned errata, int stepping, int formu
     if (!bad) {
         rs_hit hit;
         memset(out, 0, sizeof *out);
-        out->object = rs_scene_nearest(&s, c.d.Po, w.V, (rs_formula)formula, &hit);
+        out->object = rs_scene_nearest(&s, c.d.Po, w.V, RS_S_EYE, (rs_formula)formula, &hit);
         digits(w.V.x, out->V[0]);
         digits(w.V.y, out->V[1]);
         digits(w.V.z, out->V[2]);

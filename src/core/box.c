@@ -48,7 +48,7 @@ static const char *const slab_names[3][2] = {
  * Xv = 0 (either sign) is tested directly, P inside it or not, and never
  * divided by (Williams et al., 2005).
  */
-static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *hit,
+static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula fm, rs_hit *hit,
                      rs_trace_object *tr)
 {
     vec3 lo = o->u.box.min, hi = o->u.box.max;
@@ -118,7 +118,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     if (tr)
         for (int i = 0; i < n; i++)
             rs_trace_root(tr, roots[i]);
-    int k = rs_first_ahead(roots, n);
+    int k = rs_first_ahead(roots, n, smin);
     if (k < 0) {
         if (tr)
             rs_record_miss(tr, rs_why_root(k, n, N_("both roots negative: the box is behind the observer"), ""));

@@ -105,7 +105,7 @@ static void coefficients(vec3 f, vec3 V, vec3 A, real m, rs_formula fm, real q[3
     q[2] = rs_dot2(fx, fy, 4);
 }
 
-static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *hit,
+static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula fm, rs_hit *hit,
                      rs_trace_object *tr)
 {
     vec3 C = o->u.cone.apex, A = o->u.cone.axis;
@@ -173,7 +173,8 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
         if (v3_dot(w, w) <= r * r)
             rs_cand_insert(l, &n, (rs_cand){s0 + tc, A});
     }
-    return rs_cand_close(l, n, P, V, N_("all roots negative: the cone is behind the observer"),
+    return rs_cand_close(l, n, P, V, smin,
+                         N_("all roots negative: the cone is behind the observer"),
                          N_("the line misses the cone"), hit, tr);
 }
 

@@ -58,7 +58,7 @@ static real side_discriminant(vec3 fp, vec3 Vp, real a, real b, real c, real r, 
     return 4 * a * (r - l) * (r + l);
 }
 
-static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *hit,
+static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula fm, rs_hit *hit,
                      rs_trace_object *tr)
 {
     vec3 C = o->u.cylinder.base, A = o->u.cylinder.axis;
@@ -127,7 +127,8 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
                 rs_cand_insert(l, &n, (rs_cand){sc[i], i == 0 ? v3_neg(A) : A});
         }
     }
-    return rs_cand_close(l, n, P, V, N_("all roots negative: the cylinder is behind the observer"),
+    return rs_cand_close(l, n, P, V, smin,
+                         N_("all roots negative: the cylinder is behind the observer"),
                          N_("the line misses the cylinder"), hit, tr);
 }
 

@@ -42,7 +42,7 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
  * the origin; the stable b = N·(P − C) does not. The plane's root is a term
  * "s_plane"; it becomes a root of the record only if it falls on the disk,
  * so that the roots are always points of the object itself. */
-static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *hit,
+static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula fm, rs_hit *hit,
                      rs_trace_object *tr)
 {
     vec3 C = o->u.disk.center, N = o->u.disk.normal;
@@ -92,10 +92,10 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
             rs_record_miss(tr, N_("outside the disk: |X − C|² > r²"));
         return 0;
     }
-    if (!(s > RS_S_MIN)) {
+    if (!(s > smin)) {
         if (tr)
             rs_record_miss(tr, isnan(s) ? N_("s is NaN: no intersection")
-                                        : N_("s ≤ 0: the disk is behind the observer"));
+                                        : s > 0 ? RS_WHY_CUT : N_("s ≤ 0: the disk is behind the observer"));
         return 0;
     }
     hit->s = s;

@@ -17,8 +17,10 @@
 static rs_color FX_NAME(const rs_fx_ctx *t, vec3 P, vec3 V, int dr, int dt, const rs_media *m)
 {
     rs_hit h;
-    const int k = t->accel ? rs_accel_nearest(t->accel, t->s, P, V, t->f, &h)
-                           : rs_scene_nearest(t->s, P, V, t->f, &h);
+    /* a ray from the observer (no bounce yet) leaves no surface */
+    const real smin = dr + dt == 0 ? RS_S_EYE : RS_S_MIN;
+    const int k = t->accel ? rs_accel_nearest(t->accel, t->s, P, V, smin, t->f, &h)
+                           : rs_scene_nearest(t->s, P, V, smin, t->f, &h);
     if (k < 0)
         return t->background;
     rs_surface sf;

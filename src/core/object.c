@@ -38,15 +38,21 @@ int rs_kind_lookup(const char *name, size_t len)
 
 /* Begins the record with the kind's own name and equation, so every kind's
  * routine only adds its method, its template and its numbers. */
-int rs_object_intersect(const rs_object *o, int k, vec3 P, vec3 V, rs_formula f, rs_hit *hit,
-                        rs_trace_object *tr)
+int rs_object_intersect_from(const rs_object *o, int k, vec3 P, vec3 V, real smin, rs_formula f,
+                             rs_hit *hit, rs_trace_object *tr)
 {
     const rs_kind_info *info = rs_kinds[o->kind];
     if (tr)
         rs_trace_begin(tr, k, info->name, NULL, info->equation, NULL);
     /* a tail call: the hit's object and material are the caller's to note,
      * once for the nearest hit, so the lecture's loop pays nothing for them */
-    return info->intersect(o, P, V, f, hit, tr);
+    return info->intersect(o, P, V, smin, f, hit, tr);
+}
+
+int rs_object_intersect(const rs_object *o, int k, vec3 P, vec3 V, rs_formula f, rs_hit *hit,
+                        rs_trace_object *tr)
+{
+    return rs_object_intersect_from(o, k, P, V, RS_S_EYE, f, hit, tr);
 }
 
 rs_material rs_material_default(void)
@@ -100,7 +106,7 @@ int rs_object_any_hit(const rs_object *o, vec3 P, vec3 V, real smax, rs_formula 
     if (info->any_hit)
         return info->any_hit(o, P, V, smax, f);
     rs_hit h;
-    return info->intersect(o, P, V, f, &h, NULL) && h.s < smax;
+    return info->intersect(o, P, V, RS_S_MIN, f, &h, NULL) && h.s < smax;
 }
 
 int rs_object_odd(const rs_object *o, vec3 X)

@@ -98,22 +98,29 @@ typedef struct rs_bounds {
 static inline real rs_rmin(real a, real b) { return a < b ? a : b; }
 static inline real rs_rmax(real a, real b) { return a > b ? a : b; }
 
-/* Hits closer than this (in units of s) are ignored, so that a ray leaving a
- * surface does not hit that same surface again. */
+/* The cutoff of a ray that leaves a surface (a shadow, mirror or refracted
+ * ray): its roots at s <= RS_S_MIN are the surface it leaves, not a hit. Such
+ * a ray's V is unit, so s is a distance and the cutoff is 10^-9 scene units,
+ * beyond the ray's origin, which is already offset off the surface
+ * (rs_ray_origin). A ray from the observer leaves no surface, and its V is
+ * the lecture's, of any length: it takes every root s > 0 (RS_S_EYE), so the
+ * picture does not depend on where Pa lies along the view line
+ * (docs/objects.md, "Conventions"). */
 #define RS_S_MIN ((real)1e-9)
+#define RS_S_EYE ((real)0)
 
 /* The stable plane test, without a record: the line P + s·V against the
  * plane through Q with unit normal N, s = −N·(P − Q)/(N·V). Fills hit's s,
- * point and normal and returns 1 for s > RS_S_MIN, else 0. plane.c answers
+ * point and normal and returns 1 for s > smin (RS_S_EYE or RS_S_MIN), else 0. plane.c answers
  * through it, and the full-speed render calls it inline, so both compute
  * the same numbers in the same order. */
-static inline int rs_plane_hit(vec3 Q, vec3 N, vec3 P, vec3 V, rs_hit *hit)
+static inline int rs_plane_hit(vec3 Q, vec3 N, vec3 P, vec3 V, real smin, rs_hit *hit)
 {
     const real a = v3_dot(N, V), b = v3_dot(N, v3_sub(P, Q));
     if (a == 0)
         return 0;
     const real s = -b / a;
-    if (!(s > RS_S_MIN))
+    if (!(s > smin))
         return 0;
     hit->s = s;
     hit->point = v3_at(P, V, s);
@@ -132,11 +139,12 @@ typedef struct rs_attr {
 } rs_attr;
 
 /* Intersects the line P + s·V with o. Returns 1 and fills *hit with the
- * nearest hit with s > RS_S_MIN, or returns 0. When tr is not NULL, records the
- * derivation in it (tr has already been begun by the caller for this object:
- * the routine only calls rs_trace_begin itself to set its own strings). */
-typedef int (*rs_intersect_fn)(const rs_object *o, vec3 P, vec3 V, rs_formula f, rs_hit *hit,
-                               rs_trace_object *tr);
+ * nearest hit with s > smin (RS_S_EYE from the observer, RS_S_MIN from a
+ * surface), or returns 0. When tr is not NULL, records the derivation in it
+ * (tr has already been begun by the caller for this object: the routine only
+ * calls rs_trace_begin itself to set its own strings). */
+typedef int (*rs_intersect_fn)(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula f,
+                               rs_hit *hit, rs_trace_object *tr);
 
 /* Checks (and normalises) a parsed object. On bad data returns RS_ERR_PARSE
  * with a message in e->msg and sets *bad_attr to the index of the offending
@@ -194,9 +202,15 @@ extern const rs_kind_info *const rs_kinds[RS_KIND_COUNT];
 /* Looks a statement name up; returns its kind or -1. */
 int rs_kind_lookup(const char *name, size_t len);
 
-/* Dispatches to the kind's intersection, beginning tr (if any) for index k. */
+/* Dispatches to the kind's intersection, beginning tr (if any) for index k:
+ * the hit of a ray from the observer (cutoff RS_S_EYE). */
 int rs_object_intersect(const rs_object *o, int k, vec3 P, vec3 V, rs_formula f, rs_hit *hit,
                         rs_trace_object *tr);
+
+/* The same for any ray: roots at s <= smin are not taken (RS_S_MIN for a ray
+ * that leaves a surface). */
+int rs_object_intersect_from(const rs_object *o, int k, vec3 P, vec3 V, real smin, rs_formula f,
+                             rs_hit *hit, rs_trace_object *tr);
 
 /* The shadow ray's question for object o: a hit with s in (RS_S_MIN, smax)?
  * Rays that miss o's bounds are rejected before the kind's own test. */

@@ -306,7 +306,7 @@ void rs_packet_row(const rs_packet_frame *F, int y, vec3 V0, uint32_t *px,
             for (int l = 0; l < W; l++) {
                 rs_hit h;
                 best[l] = rs_accel_nearest(F->A, F->s, Po, v3(p.vx[l], p.vy[l], p.vz[l]),
-                                           RS_FORMULA_STABLE, &h);
+                                           RS_S_EYE, RS_FORMULA_STABLE, &h);
                 bs[l] = best[l] >= 0 ? h.s : 0;
             }
         }

@@ -103,8 +103,9 @@ int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const int *s
             const real disc = 4 * a[l] * (r - ll) * (r + ll);
             real lo, hi;
             roots(a[l], b, c, disc, &lo, &hi);
-            const real sh = ((lo > RS_S_MIN) | (disc == 0)) ? lo : hi;
-            const int hit = (disc >= 0) & (sh > RS_S_MIN);
+            /* rays from the observer: every root s > 0 (RS_S_EYE) */
+            const real sh = ((lo > RS_S_EYE) | (disc == 0)) ? lo : hi;
+            const int hit = (disc >= 0) & (sh > RS_S_EYE);
             /* accel.c's keep(): nearer, or as near with a lower index */
             const int take = hit & ((best[l] < 0) | (sh < bs[l]) | ((sh == bs[l]) & (k < best[l])));
             best[l] = take ? k : best[l];
@@ -114,7 +115,7 @@ int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const int *s
     for (int i = 0; i < F->nplane; i++) {
         const real nx = F->nx[i], ny = F->ny[i], nz = F->nz[i], bq = F->bq[i];
         const int k = F->pk[i];
-        /* s = −bq/an > RS_S_MIN > 0 needs bq and an of opposite signs (a
+        /* s = −bq/an > RS_S_EYE = 0 needs bq and an of opposite signs (a
          * quotient's sign is exact): the rays going away from the plane,
          * such as the sky's from above a floor, skip the division */
         real an[W];
@@ -128,7 +129,7 @@ int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const int *s
         for (int l = 0; l < W; l++) {
             /* rs_plane_hit: s = −N·(P − Q) / N·V */
             const real s = -bq / an[l];
-            const int hit = (an[l] != 0) & (s > RS_S_MIN);
+            const int hit = (an[l] != 0) & (s > RS_S_EYE);
             const int take = hit & ((best[l] < 0) | (s < bs[l]) | ((s == bs[l]) & (k < best[l])));
             best[l] = take ? k : best[l];
             bs[l] = take ? s : bs[l];

@@ -35,12 +35,12 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
  * the origin but near each other. Stable: P − Q first, a small vector formed
  * exactly when P and Q are close, then its dot product with N.
  */
-static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *hit,
+static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula fm, rs_hit *hit,
                      rs_trace_object *tr)
 {
     vec3 Q = o->u.plane.point, N = o->u.plane.normal;
     if (!tr && fm == RS_FORMULA_STABLE)
-        return rs_plane_hit(Q, N, P, V, hit);
+        return rs_plane_hit(Q, N, P, V, smin, hit);
     real a = v3_dot(N, V), b;
     if (tr) {
         tr->method = fm == RS_FORMULA_NAIVE ? N_("naive linear: N·X + d = 0, s = −(N·P + d)/(N·V)")
@@ -71,10 +71,10 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     real s = -b / a;
     if (tr)
         rs_trace_root(tr, s);
-    if (!(s > RS_S_MIN)) {
+    if (!(s > smin)) {
         if (tr)
             rs_record_miss(tr, isnan(s) ? N_("s is NaN: no intersection")
-                                        : N_("s ≤ 0: the plane is met behind the observer"));
+                                        : s > 0 ? RS_WHY_CUT : N_("s ≤ 0: the plane is met behind the observer"));
         return 0;
     }
     hit->s = s;

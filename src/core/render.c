@@ -20,12 +20,13 @@
 #include "packet.h"
 #include "pool.h"
 
-int rs_scene_nearest(const rs_scene *s, vec3 P, vec3 V, rs_formula f, rs_hit *hit)
+int rs_scene_nearest(const rs_scene *s, vec3 P, vec3 V, real smin, rs_formula f, rs_hit *hit)
 {
     int best = -1;
     rs_hit h;
     for (int k = 0; k < s->nobjects; k++)
-        if (rs_object_intersect(&s->objects[k], k, P, V, f, &h, NULL) && (best < 0 || h.s < hit->s)) {
+        if (rs_object_intersect_from(&s->objects[k], k, P, V, smin, f, &h, NULL) &&
+            (best < 0 || h.s < hit->s)) {
             best = k;
             *hit = h;
         }
@@ -75,7 +76,7 @@ static rs_color flat_written(const rs_fx_ctx *t, vec3 P, vec3 V, int dr, int dt,
     (void)dt;
     (void)m;
     rs_hit h;
-    const int k = rs_accel_nearest(t->accel, t->s, P, V, t->f, &h);
+    const int k = rs_accel_nearest(t->accel, t->s, P, V, RS_S_EYE, t->f, &h);
     return k >= 0 ? rs_object_color_at(&t->s->objects[k], h.point) : t->s->background;
 }
 
@@ -91,7 +92,7 @@ static void flat_row(const frame *fr, int y)
         if (!incremental)
             V = rs_camera_ray(c, x, y);
         /* if (intersec(V)) putpixel(x,y,cor); */
-        const int k = rs_accel_nearest(fr->A, fr->s, c->d.Po, V, fr->f, &hit);
+        const int k = rs_accel_nearest(fr->A, fr->s, c->d.Po, V, RS_S_EYE, fr->f, &hit);
         px[x] = k >= 0 ? fr->packed[2 * k + rs_object_odd(&fr->s->objects[k], hit.point)]
                        : fr->background;
         /* V = V + DXTF: one point to the right (Kahan-compensated under kahan) */

@@ -17,12 +17,14 @@
 #include "image.h"
 #include "scene.h"
 
-/* Nearest hit of Po + s·V among the scene's objects: returns its index, or -1
- * for a miss, and fills *hit, with the object and its material. The colour of
- * a pixel is that object's colour or the background.
+/* Nearest hit of P + s·V, s > smin, among the scene's objects: returns its
+ * index, or -1 for a miss, and fills *hit, with the object and its material.
+ * smin is RS_S_EYE for a ray from the observer Po, RS_S_MIN for a ray that
+ * leaves a surface (object.h). The colour of a pixel is that object's colour
+ * or the background.
  * This is the lecture's loop, every object asked in turn: the reference the
  * full-speed layout (rs_accel_nearest) answers exactly as. */
-int rs_scene_nearest(const rs_scene *s, vec3 P, vec3 V, rs_formula f, rs_hit *hit);
+int rs_scene_nearest(const rs_scene *s, vec3 P, vec3 V, real smin, rs_formula f, rs_hit *hit);
 
 /* How a frame is rendered; every field may be left 0. */
 typedef struct rs_render_opts {

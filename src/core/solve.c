@@ -270,16 +270,18 @@ int rs_quartic_roots(const real c[5], rs_formula f, real t[4], rs_quartic_steps 
     return f == RS_FORMULA_NAIVE ? ferrari(c, t, st) : isolate(c, 4, t, st);
 }
 
-int rs_first_ahead(const real *s, int n)
+int rs_first_ahead(const real *s, int n, real smin)
 {
     for (int i = 0; i < n; i++)
-        if (s[i] > RS_S_MIN)
+        if (s[i] > smin)
             return i;
-    return -1;
+    return n > 0 && s[n - 1] > 0 ? RS_AHEAD_CUT : -1;
 }
 
 const char *rs_why_root(int i, int n, const char *behind, const char *none)
 {
+    if (i == RS_AHEAD_CUT)
+        return RS_WHY_CUT;
     if (i < 0)
         return n > 0 ? behind : none;
     if (i == 0)
@@ -323,8 +325,8 @@ void rs_cand_insert(rs_cand *l, int *n, rs_cand c)
     l[i] = c;
 }
 
-int rs_cand_close(const rs_cand *l, int n, vec3 P, vec3 V, const char *behind, const char *none,
-                  rs_hit *hit, rs_trace_object *tr)
+int rs_cand_close(const rs_cand *l, int n, vec3 P, vec3 V, real smin, const char *behind,
+                  const char *none, rs_hit *hit, rs_trace_object *tr)
 {
     real s[RS_CAND_MAX];
     for (int i = 0; i < n; i++) {
@@ -332,7 +334,7 @@ int rs_cand_close(const rs_cand *l, int n, vec3 P, vec3 V, const char *behind, c
         if (tr)
             rs_trace_root(tr, s[i]);
     }
-    int k = rs_first_ahead(s, n);
+    int k = rs_first_ahead(s, n, smin);
     if (k < 0) {
         if (tr)
             rs_record_miss(tr, rs_why_root(k, n, behind, none));

@@ -13,6 +13,7 @@
 #ifndef RS_SOLVE_H
 #define RS_SOLVE_H
 
+#include "msg.h"
 #include "object.h"
 
 /* Σ x[i]·y[i] (n ≥ 1) as accurately as if it were computed in twice the
@@ -61,13 +62,20 @@ typedef struct rs_quartic_steps {
  * value is zero to rounding, and is kept as a double root once. */
 int rs_quartic_roots(const real c[5], rs_formula f, real t[4], rs_quartic_steps *st);
 
-/* Index of the first of the n ascending roots s[] with s > RS_S_MIN, or -1. */
-int rs_first_ahead(const real *s, int n);
+/* Index of the first of the n ascending roots s[] with s > smin, or, when
+ * there is none: RS_AHEAD_CUT if some root lies in (0, smin] (the surface a
+ * ray leaves), else -1. */
+enum { RS_AHEAD_CUT = -2 };
+int rs_first_ahead(const real *s, int n, real smin);
+
+/* The reason for a miss whose only roots ahead lie within RS_S_MIN of the
+ * ray's start: the surface the ray leaves. */
+#define RS_WHY_CUT N_("the only roots ahead are within 10⁻⁹ of the ray's start: the surface it leaves")
 
 /* Why root i of n ascending roots of a closed surface was taken (i ≥ 0): the
  * roots behind the observer are crossings already made, so an odd number of
- * them puts the observer inside. For i < 0 returns `behind` if n > 0 and
- * `none` if there is no root at all. */
+ * them puts the observer inside. For i = RS_AHEAD_CUT returns RS_WHY_CUT;
+ * for i = -1, `behind` if n > 0 and `none` if there is no root at all. */
 const char *rs_why_root(int i, int n, const char *behind, const char *none);
 
 /* Closes a record for a hit: hit, s, point, normal, chosen (the index of
@@ -93,10 +101,10 @@ void rs_cand_insert(rs_cand *l, int *n, rs_cand c);
 
 /* Closes the intersection of a piecewise surface from its n ascending
  * candidates l[] (n ≤ RS_CAND_MAX): records them as roots, takes the first
- * ahead of the observer into *hit (point P + s·V, the candidate's normal)
+ * with s > smin into *hit (point P + s·V, the candidate's normal)
  * and closes tr, if not NULL, with the hit or with rs_why_root's
  * `behind`/`none` reason. Returns 1 on a hit, 0 on a miss. */
-int rs_cand_close(const rs_cand *l, int n, vec3 P, vec3 V, const char *behind, const char *none,
-                  rs_hit *hit, rs_trace_object *tr);
+int rs_cand_close(const rs_cand *l, int n, vec3 P, vec3 V, real smin, const char *behind,
+                  const char *none, rs_hit *hit, rs_trace_object *tr);
 
 #endif

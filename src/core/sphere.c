@@ -51,7 +51,7 @@ static real discriminant(vec3 f, vec3 V, real a, real b, real c, real r, rs_form
     return 4 * a * (r - ll) * (r + ll);
 }
 
-static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *hit,
+static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula fm, rs_hit *hit,
                      rs_trace_object *tr)
 {
     vec3 C = o->u.sphere.center;
@@ -103,16 +103,18 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
         for (int i = 0; i < n; i++)
             rs_trace_root(tr, s[i]);
     const char *why;
-    if (s[0] > RS_S_MIN)
+    if (s[0] > smin)
         why = n == 1 ? N_("Δ = 0: the line touches the sphere (one double root)")
                      : N_("nearest root with s > 0");
-    else if (s[n - 1] > RS_S_MIN)
+    else if (s[n - 1] > smin)
         why = N_("origin inside: the far root");
+    else if (s[n - 1] > 0)
+        why = RS_WHY_CUT;
     else
         why = n == 1 ? N_("Δ = 0: the line touches the sphere behind the observer")
                      : N_("both roots negative: the sphere is behind the observer");
-    real sh = s[0] > RS_S_MIN ? s[0] : s[n - 1];
-    if (!(sh > RS_S_MIN)) {
+    real sh = s[0] > smin ? s[0] : s[n - 1];
+    if (!(sh > smin)) {
         if (tr)
             rs_record_miss(tr, why);
         return 0;

@@ -230,7 +230,8 @@ static unsigned test(rs_stepper *st)
     rs_trace_object *tr = (rs_trace_object *)rs_stepper_record(st, depth, k);
     rs_hit h;
     unsigned ev = 0;
-    const int hit = rs_object_intersect(&s->objects[k], k, f->P, f->V, st->formula, &h, tr);
+    const real smin = f->kind == RS_RAY_PRIMARY ? RS_S_EYE : RS_S_MIN;
+    const int hit = rs_object_intersect_from(&s->objects[k], k, f->P, f->V, smin, st->formula, &h, tr);
     if (tr->negative_root)
         ev |= RS_EV_NEG_ROOT;
     if (tr->nan)

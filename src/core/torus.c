@@ -126,7 +126,7 @@ static void record_steps(rs_trace_object *tr, rs_formula fm, const rs_quartic_st
         rs_trace_scalar(tr, t_names[i], t[i]);
 }
 
-static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *hit,
+static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula fm, rs_hit *hit,
                      rs_trace_object *tr)
 {
     vec3 C = o->u.torus.center, A = o->u.torus.axis;
@@ -192,7 +192,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     if (tr)
         for (int i = 0; i < n; i++)
             rs_trace_root(tr, s[i]);
-    int k = rs_first_ahead(s, n);
+    int k = rs_first_ahead(s, n, smin);
     if (k < 0) {
         if (tr)
             rs_record_miss(tr, rs_why_root(k, n, N_("all roots negative: the torus is behind the observer"),

@@ -134,7 +134,7 @@ static bary moller(vec3 A, vec3 B, vec3 C, vec3 P, vec3 V)
     return r;
 }
 
-static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *hit,
+static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula fm, rs_hit *hit,
                      rs_trace_object *tr)
 {
     vec3 A = o->u.triangle.a, B = o->u.triangle.b, C = o->u.triangle.c;
@@ -169,10 +169,10 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, rs_formula fm, rs_hit *
     }
     if (tr)
         rs_trace_root(tr, r.s);
-    if (!(r.s > RS_S_MIN)) {
+    if (!(r.s > smin)) {
         if (tr)
             rs_record_miss(tr, isnan(r.s) ? N_("s is NaN: no intersection")
-                                          : N_("s ≤ 0: the triangle is behind the observer"));
+                               : r.s > 0 ? RS_WHY_CUT : N_("s ≤ 0: the triangle is behind the observer"));
         return 0;
     }
     hit->s = r.s;

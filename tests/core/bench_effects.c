@@ -38,7 +38,7 @@ OUT_OF_LINE static int intersect_before(const rs_object *o, int k, vec3 P, vec3 
     const rs_kind_info *info = rs_kinds[o->kind];
     if (tr)
         rs_trace_begin(tr, k, info->name, NULL, info->equation, NULL);
-    return info->intersect(o, P, V, f, hit, tr);
+    return info->intersect(o, P, V, RS_S_EYE, f, hit, tr);
 }
 
 OUT_OF_LINE static int nearest_before(const rs_scene *s, vec3 P, vec3 V, rs_formula f, rs_hit *hit)

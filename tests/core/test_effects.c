@@ -274,7 +274,7 @@ Test(effects, shadow_rays_follow_the_rule_on_curved_surfaces)
         for (int x = 0; x < c.d.Tx; x++) {
             const vec3 V = rs_camera_ray(&c, x, y);
             rs_hit h;
-            if (rs_scene_nearest(&scene, c.d.Po, V, RS_FORMULA_STABLE, &h) < 0)
+            if (rs_scene_nearest(&scene, c.d.Po, V, RS_S_EYE, RS_FORMULA_STABLE, &h) < 0)
                 continue;
             const vec3 N = v3_dot(V, h.normal) > 0 ? v3_neg(h.normal) : h.normal;
             for (int j = 0; j < scene.nlights; j++)

@@ -243,7 +243,7 @@ Test(packet, lanes_answer_as_the_per_ray_engine)
         for (int l = 0; l < RS_PW; l++) {
             rs_hit h;
             const int k = rs_accel_nearest(scene.accel, &scene, c.d.Po, v3(p.vx[l], p.vy[l], p.vz[l]),
-                                           RS_FORMULA_STABLE, &h);
+                                           RS_S_EYE, RS_FORMULA_STABLE, &h);
             cr_assert_eq(best[l], k, "packet %d lane %d: object %d, per ray %d", t, l, best[l], k);
             if (k >= 0)
                 cr_assert(bs[l] == h.s, "packet %d lane %d: s differs", t, l);

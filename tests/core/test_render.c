@@ -65,8 +65,10 @@ Test(render, hierarchy_finds_the_nearest_hit_and_blockers_of_asking_every_object
         const vec3 P = i % 2 ? v3(uniform(-30, 30), uniform(-30, 30), 30) : v3(uniform(-9, 9), uniform(-9, 9), uniform(-9, 9));
         const vec3 V = v3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
         rs_hit a, b;
-        const int ka = rs_accel_nearest(&A, &s, P, V, RS_FORMULA_STABLE, &a);
-        const int kb = rs_scene_nearest(&s, P, V, RS_FORMULA_STABLE, &b);
+        /* as from the observer, and as leaving a surface */
+        const real smin = i % 4 ? RS_S_MIN : RS_S_EYE;
+        const int ka = rs_accel_nearest(&A, &s, P, V, smin, RS_FORMULA_STABLE, &a);
+        const int kb = rs_scene_nearest(&s, P, V, smin, RS_FORMULA_STABLE, &b);
         cr_assert_eq(ka, kb, "ray %d: object %d, the lecture's loop %d", i, ka, kb);
         if (kb >= 0)
             cr_assert(a.s == b.s && same_reals(&a.normal, &b.normal, sizeof a.normal), "ray %d", i);
@@ -94,7 +96,8 @@ Test(render, filter_without_hierarchy_and_naive_formulas_agree_too)
         const vec3 V = v3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1));
         const rs_formula f = i % 3 ? RS_FORMULA_STABLE : RS_FORMULA_NAIVE;
         rs_hit a, b;
-        cr_assert_eq(rs_accel_nearest(&A, &s, P, V, f, &a), rs_scene_nearest(&s, P, V, f, &b),
+        const real smin = i % 2 ? RS_S_MIN : RS_S_EYE;
+        cr_assert_eq(rs_accel_nearest(&A, &s, P, V, smin, f, &a), rs_scene_nearest(&s, P, V, smin, f, &b),
                      "ray %d (%s)", i, rs_formula_name(f));
     }
     rs_accel_free(&A);
