@@ -115,6 +115,16 @@ rs_status rs_camera_check(const rs_camera_data *d, rs_camera_field *field, rs_er
             return bad(e, field, pts[i].f,
                        "%s %s = (%s, %s, %s) is not finite; give three finite numbers",
                        pts[i].name, pts[i].lecture, RS_G(v[i]->x), RS_G(v[i]->y), RS_G(v[i]->z));
+    /* the scene parser refuses such numbers at their place; a camera given
+     * otherwise must not reach |VV × UP| = ∞ and be called parallel */
+    for (int i = 0; i < 3; i++)
+        if (!(r_fabs(v[i]->x) <= RS_REAL_LIMIT && r_fabs(v[i]->y) <= RS_REAL_LIMIT &&
+              r_fabs(v[i]->z) <= RS_REAL_LIMIT))
+            return bad(e, field, pts[i].f,
+                       "%s %s = (%s, %s, %s) is beyond ±%s, the largest a coordinate can be in %s "
+                       "(the intersections raise lengths to the fourth power)",
+                       pts[i].name, pts[i].lecture, RS_G(v[i]->x), RS_G(v[i]->y), RS_G(v[i]->z),
+                       RS_G(RS_REAL_LIMIT), RS_REAL_NAME);
     if (!isfinite(d->alpha) || !(d->alpha > 0 && d->alpha < 180))
         return bad(e, field, RS_FIELD_ANGLE,
                    "angle alpha = %s is outside (0°, 180°): no virtual screen has that width; "
@@ -140,6 +150,17 @@ rs_status rs_camera_check(const rs_camera_data *d, rs_camera_field *field, rs_er
                    "VV = Pa - Po = (%s, %s, %s) is parallel to UP = (%s, %s, %s), so VV × UP = 0 "
                    "and DXTV is undefined; move the target sideways or choose another 'up'",
                    RS_G(VV.x), RS_G(VV.y), RS_G(VV.z), RS_G(d->UP.x), RS_G(d->UP.y), RS_G(d->UP.z));
+    /* Every ray V = VV + offsets on the screen, of half-width W/2 = |VV|·tan(alpha/2) and
+     * half-height at most that times max(1, Ty/Tx) (either reading), is at most as long
+     * as a corner's: the formulas stay finite for |V| ≤ 8·RS_REAL_LIMIT (precision.h). */
+    const real t = r_tan(d->alpha * RS_PI / 360), m = d->Ty > d->Tx ? (real)d->Ty / (real)d->Tx : 1;
+    const real Vmax = v3_len(VV) * (1 + t * r_sqrt(1 + m * m));
+    if (!(Vmax <= 8 * RS_REAL_LIMIT))
+        return bad(e, field, RS_FIELD_ANGLE,
+                   "the rays V reach |V| = %s at the screen's corners, beyond %s, the longest a "
+                   "ray can be in %s (8 times its largest number); narrow the angle or bring the "
+                   "target nearer",
+                   RS_G(Vmax), RS_G(8 * RS_REAL_LIMIT), RS_REAL_NAME);
     if (field)
         *field = RS_FIELD_NONE;
     return RS_OK;

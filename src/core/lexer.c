@@ -175,6 +175,45 @@ static int decimal_syntax(const char *p, size_t n, int *whole)
     return i == n;
 }
 
+/* The number word w as the C library reads it, NUL-terminated in buf[n]:
+ * the syntax is checked by the caller, and the library only converts. It
+ * reads the locale's decimal point, so the scene's '.' is written as that
+ * point. Returns the length, or 0 if buf is too short. */
+static size_t c_text(const rs_word *w, char *buf, size_t n)
+{
+    const char *point = localeconv()->decimal_point;
+    const size_t plen = strlen(point);
+    size_t o = 0;
+    for (size_t i = 0; i < w->len; i++) {
+        const char *piece = w->p[i] == '.' ? point : &w->p[i];
+        const size_t k = w->p[i] == '.' ? plen : 1;
+        if (o + k >= n)
+            return 0;
+        memcpy(buf + o, piece, k);
+        o += k;
+    }
+    buf[o] = '\0';
+    return o;
+}
+
+long double rs_lex_magnitude(const rs_word *w)
+{
+    char buf[RS_NUM_MAX + 16];
+    if (!w->p || w->len > RS_NUM_MAX || !c_text(w, buf, sizeof buf))
+        return 0;
+    return fabsl(strtold(buf, NULL));
+}
+
+/* 1 if the digits before the exponent of a number word are not all 0: a
+ * number that reads as 0 only because the type cannot hold it. */
+static int nonzero_digits(const rs_word *w)
+{
+    for (size_t i = 0; i < w->len && w->p[i] != 'e' && w->p[i] != 'E'; i++)
+        if (w->p[i] >= '1' && w->p[i] <= '9')
+            return 1;
+    return 0;
+}
+
 rs_num rs_lex_real(const rs_word *w, real *out)
 {
     int whole;
@@ -186,28 +225,18 @@ rs_num rs_lex_real(const rs_word *w, real *out)
         return RS_NUM_NOT_NUMBER;
     if (w->len > RS_NUM_MAX)
         return RS_NUM_TOO_LONG;
-
-    /* The syntax is checked above; the C library only converts. It reads the
-     * locale's decimal point, so the scene's '.' is written as that point. */
-    const char *point = localeconv()->decimal_point;
-    size_t plen = strlen(point);
     char buf[RS_NUM_MAX + 16];
-    size_t o = 0;
-    for (size_t i = 0; i < w->len; i++) {
-        const char *piece = w->p[i] == '.' ? point : &w->p[i];
-        size_t k = w->p[i] == '.' ? plen : 1;
-        if (o + k >= sizeof buf)
-            return RS_NUM_TOO_LONG;
-        memcpy(buf + o, piece, k);
-        o += k;
-    }
-    buf[o] = '\0';
+    const size_t o = c_text(w, buf, sizeof buf);
+    if (!o)
+        return RS_NUM_TOO_LONG;
     char *end;
     real v = rs_num_parse(buf, &end); /* rounded once, to real */
     if (end != buf + o)
         return RS_NUM_NOT_NUMBER;
     if (!isfinite(v))
         return RS_NUM_OVERFLOW;
+    if (r_fabs(v) < RS_REAL_TINY && nonzero_digits(w))
+        return RS_NUM_UNDERFLOW;
     *out = v;
     return RS_NUM_OK;
 }

@@ -62,6 +62,7 @@ typedef enum rs_num {
     RS_NUM_NOT_NUMBER, /* not decimal syntax (or the end of the line) */
     RS_NUM_NONFINITE,  /* nan, inf, infinity, with any case and sign */
     RS_NUM_OVERFLOW,   /* decimal, but too large for `real` (1e999) */
+    RS_NUM_UNDERFLOW,  /* decimal and not 0, but below real's smallest normal number (1e-50 in float) */
     RS_NUM_TOO_LONG,   /* decimal-looking, but longer than RS_NUM_MAX bytes */
     RS_NUM_NOT_WHOLE,  /* a number, but not a whole one (rs_lex_whole only) */
     RS_NUM_RANGE       /* a whole number outside the range asked for */
@@ -74,6 +75,10 @@ typedef enum rs_num {
  * the C library's other spellings are refused, so a scene means the same on
  * every system, whatever the locale's decimal point is. */
 rs_num rs_lex_real(const rs_word *w, real *out);
+
+/* |w| as a long double, for a word rs_lex_real found too large or too small
+ * for real: which wider precision could hold it (0 if w is not a number). */
+long double rs_lex_magnitude(const rs_word *w);
 
 /* Reads w as a whole number [+-] digits in lo..hi. A decimal that is not in
  * that syntax (320.5, 3e2) gives RS_NUM_NOT_WHOLE. */

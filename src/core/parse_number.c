@@ -12,6 +12,45 @@
 #include <stdio.h>
 
 #include "parse_internal.h"
+#include "precision.h"
+
+/* The first precision wider than real's that holds a number of magnitude m
+ * (beyond real's limit if big, below its smallest normal if not), or -1. */
+static int wider_holds(long double m, int big)
+{
+    for (int q = RS_REAL_PREC + 1; q < RS_PREC_COUNT; q++)
+        if (big ? m <= rs_precision_limit(q) : m >= rs_precision_tiny(q))
+            return q;
+    return -1;
+}
+
+/* Reports the number word w, out of real's range: too large to be written
+ * in it or to be raised to the fourth power in it (big), or so small that it
+ * underflows. Names the limit, and the precision that can hold it if any. */
+static rs_status range_error(parser *p, const rs_word *w, const char *what, int big)
+{
+    const int q = wider_holds(rs_lex_magnitude(w), big);
+    const long double lim = big ? rs_precision_limit(RS_REAL_PREC) : rs_precision_tiny(RS_REAL_PREC);
+    if (big && q >= 0)
+        return rs_parse_fail(p, w->line, w->col,
+                             "number %s is beyond ±%.2Lg, the largest a scene's number can be in "
+                             "%s (the intersections raise lengths to the fourth power); "
+                             "--precision %s can hold it",
+                             what, lim, RS_REAL_NAME, rs_precision_name(q));
+    if (big)
+        return rs_parse_fail(p, w->line, w->col,
+                             "number %s is beyond ±%.2Lg, the largest a scene's number can be in "
+                             "%s (the intersections raise lengths to the fourth power)",
+                             what, lim, RS_REAL_NAME);
+    if (q >= 0)
+        return rs_parse_fail(p, w->line, w->col,
+                             "number %s underflows in %s: its smallest normal number is %.2Lg; "
+                             "--precision %s can hold it",
+                             what, RS_REAL_NAME, lim, rs_precision_name(q));
+    return rs_parse_fail(p, w->line, w->col,
+                         "number %s underflows in %s: its smallest normal number is %.2Lg", what,
+                         RS_REAL_NAME, lim);
+}
 
 /* The number a word means when it is written with a decimal comma, as in
  * Portuguese ("0,5" gives "0.5" in buf): digits, one comma, digits. Returns
@@ -48,7 +87,8 @@ static rs_status number_error(parser *p, const rs_word *w, rs_num r, const rs_wo
     case RS_NUM_NONFINITE:
         return rs_parse_fail(p, w->line, w->col, "non-finite number %s", what);
     case RS_NUM_OVERFLOW:
-        return rs_parse_fail(p, w->line, w->col, "number %s is too large", what);
+    case RS_NUM_UNDERFLOW:
+        return range_error(p, w, what, r == RS_NUM_OVERFLOW);
     case RS_NUM_TOO_LONG:
         return rs_parse_fail(p, w->line, w->col, "number %s has more than %d characters", what,
                              RS_NUM_MAX);
@@ -81,7 +121,14 @@ static rs_status read_real(parser *p, const rs_word *after, int count, const cha
     rs_word w;
     rs_lex_word(&p->lx, &w);
     rs_num r = rs_lex_real(&w, out);
-    return r == RS_NUM_OK ? RS_OK : number_error(p, &w, r, after, count, names);
+    if (r != RS_NUM_OK)
+        return number_error(p, &w, r, after, count, names);
+    if (r_fabs(*out) > RS_REAL_LIMIT) {
+        char what[80];
+        rs_parse_found(&w, what, sizeof what);
+        return range_error(p, &w, what, 1);
+    }
+    return RS_OK;
 }
 
 static rs_status read_vec3(parser *p, const rs_word *after, vec3 *v)

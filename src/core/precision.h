@@ -37,6 +37,33 @@ static inline int rs_precision_lookup(const char *word)
     return -1;
 }
 
+/*
+ * The largest magnitude L a number of a scene may have in precision p
+ * (real.h's RS_REAL_LIMIT, there as a real). The intersections raise
+ * lengths to the fourth power: the quadratics' Δ = b² − 4ac with a = V·V and
+ * c of the order of |P − C|², the torus's quartic. With every coordinate and
+ * length at most L, a difference such as P − C is below 4L, and the camera
+ * keeps every ray's |V| at most 8L (camera.c), so a product of four lengths
+ * is at most 2¹²·L⁴ and, with the formulas' small factors and sums (below
+ * 2⁸), every quantity stays below 2²⁰·L⁴. L = 2^((e − 24)/4), where 2^e is
+ * the type's overflow threshold, keeps that below 2^(e − 4): 2²⁶ ≈ 6.7·10⁷
+ * in float, 2²⁵⁰ ≈ 1.8·10⁷⁵ in double, 2⁴⁰⁹⁰ ≈ 1.6·10¹²³¹ in long double
+ * and quad, which share one exponent range.
+ * The smallest is the smallest normal number: below it a number keeps fewer
+ * digits than the type has, or none (underflow to 0).
+ */
+static inline long double rs_precision_limit(int p)
+{
+    static const long double lim[RS_PREC_COUNT] = {0x1p26L, 0x1p250L, 0x1p4090L, 0x1p4090L};
+    return p >= 0 && p < RS_PREC_COUNT ? lim[p] : 0;
+}
+
+static inline long double rs_precision_tiny(int p)
+{
+    static const long double tiny[RS_PREC_COUNT] = {0x1p-126L, 0x1p-1022L, 0x1p-16382L, 0x1p-16382L};
+    return p >= 0 && p < RS_PREC_COUNT ? tiny[p] : 0;
+}
+
 /* One pixel of a frame, as a precision-neutral record: the ray and what it
  * hit, each number as the sum hi + lo of two long doubles, which holds any
  * of the four types exactly (lo = 0 but for quad, whose 113 bits take

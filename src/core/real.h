@@ -21,6 +21,9 @@
  * include directory holds (Clang links the same library). */
 __extension__ typedef __float128 real;
 #define RS_REAL_NAME "quad"
+#define RS_REAL_PREC 3 /* its rs_precision (precision.h) */
+#define RS_REAL_LIMIT ((real)0x1p4090L) /* largest scene number (precision.h) */
+#define RS_REAL_TINY ((real)0x1p-16382L) /* smallest normal number */
 #define RS_REAL_EPS ((real)1 / ((real)(1ULL << 56) * (real)(1ULL << 56))) /* 2^-112 */
 #define RS_REAL_DIG 36
 real sqrtq(real), fabsq(real), tanq(real), sinq(real), cosq(real), acosq(real),
@@ -39,6 +42,9 @@ real sqrtq(real), fabsq(real), tanq(real), sinq(real), cosq(real), acosq(real),
 #elif defined(RS_REAL_FLOAT)
 typedef float real;
 #define RS_REAL_NAME "float"
+#define RS_REAL_PREC 0
+#define RS_REAL_LIMIT 0x1p26f
+#define RS_REAL_TINY FLT_MIN
 #define RS_REAL_EPS FLT_EPSILON
 #define RS_REAL_DIG 9 /* digits that round-trip a float */
 #define r_sqrt sqrtf
@@ -55,6 +61,9 @@ typedef float real;
 #elif defined(RS_REAL_LONG)
 typedef long double real;
 #define RS_REAL_NAME "long"
+#define RS_REAL_PREC 2
+#define RS_REAL_LIMIT 0x1p4090L
+#define RS_REAL_TINY LDBL_MIN
 #define RS_REAL_EPS LDBL_EPSILON
 #define RS_REAL_DIG 21
 #define r_sqrt sqrtl
@@ -71,6 +80,9 @@ typedef long double real;
 #else
 typedef double real;
 #define RS_REAL_NAME "double"
+#define RS_REAL_PREC 1
+#define RS_REAL_LIMIT 0x1p250
+#define RS_REAL_TINY DBL_MIN
 #define RS_REAL_EPS DBL_EPSILON
 #define RS_REAL_DIG 17
 #define r_sqrt sqrt

@@ -320,10 +320,11 @@ static int emit_json(const pixel_run *p)
 /* ---- text ---------------------------------------------------------------------- */
 
 /* A number as the readable form shows it: a negative zero, which the cross
- * products produce and which means nothing to a reader, becomes 0. */
-static double shown(real v)
+ * products produce and which means nothing to a reader, becomes 0. It stays
+ * a real: long double and quad hold numbers beyond a double's range. */
+static real shown(real v)
 {
-    return (double)v + 0.0;
+    return v + 0;
 }
 
 /* Prints s left-aligned in `width` columns. printf pads by bytes, which
@@ -345,10 +346,10 @@ typedef struct numtext {
     char s[48];
 } numtext;
 
-static numtext num_g(double v, int digits)
+static numtext num_g(real v, int digits)
 {
     numtext t;
-    snprintf(t.s, sizeof t.s, "%.*g", digits, v + 0.0);
+    rs_num_format(v, digits, t.s, sizeof t.s);
     rs_lang_localize_number(rs_lang_current(), t.s, sizeof t.s);
     return t;
 }

@@ -37,7 +37,31 @@ render "malformed number: two points" 2 \
 render "malformed number: a letter for a digit" 2 \
   "$D/malformed-letter.scene:3:7: expected a number after 'angle', found '6O'" "$D/malformed-letter.scene"
 render "malformed number: too large for a real" 2 \
-  "$D/overflow.scene:5:28: number '1e99999' is too large" "$D/overflow.scene"
+  "$D/overflow.scene:5:28: number '1e99999' is beyond ±1.8e+75, the largest a scene's number can be in double (the intersections raise lengths to the fourth power)" \
+  "$D/overflow.scene"
+
+# ---- numbers whose powers overflow, or that underflow (precision.h) ----------
+# 2^250 ≈ 1.8e75 in double, 2^26 ≈ 6.7e7 in float: the fourth power of a
+# length stays finite; long double's 2^4090 holds 1e200, double's 1e20.
+render "a sphere at 1e200: its |f|² overflows in double" 2 \
+  "$D/huge-sphere.scene:5:19: number '-1e200' is beyond ±1.8e+75, the largest a scene's number can be in double (the intersections raise lengths to the fourth power); --precision long can hold it" \
+  "$D/huge-sphere.scene"
+render "the camera at 1e160: refused for its size, not called parallel to UP" 2 \
+  "$D/far-camera.scene:1:10: number '1e160' is beyond ±1.8e+75, the largest a scene's number can be in double (the intersections raise lengths to the fourth power); --precision long can hold it" \
+  "$D/far-camera.scene"
+case_ "a sphere at 1e20 in float" 2 \
+  "$D/far-sphere-float.scene:7:19: number '-1e20' is beyond ±6.7e+07, the largest a scene's number can be in float (the intersections raise lengths to the fourth power); --precision double can hold it" \
+  "$R" render "$D/far-sphere-float.scene" -o "$T/out.png" --precision float
+case_ "the same sphere in double: lit, as --precision float says" 0 "" \
+  "$R" trace "$D/far-sphere-float.scene" --pixel 0,0
+grep -q '^  nearest      object 0 (sphere), s = 9e+19$' "$T/stdout" && n=$((n + 1)) && echo "ok $n - double hits it at s = 9e19" ||
+  { n=$((n + 1)); echo "not ok $n - double hits it at s = 9e19: $(grep nearest "$T/stdout")"; }
+case_ "a radius that underflows in float says so" 2 \
+  "$D/tiny-radius-float.scene:5:28: number '1e-50' underflows in float: its smallest normal number is 1.2e-38; --precision double can hold it" \
+  "$R" render "$D/tiny-radius-float.scene" -o "$T/out.png" --precision float
+render "rays too long for the formulas at a wide angle" 2 \
+  "$D/wide-rays.scene:3: the rays V reach |V| = 1.63053e+77 at the screen's corners, beyond 1.4474e+76, the longest a ray can be in double (8 times its largest number); narrow the angle or bring the target nearer" \
+  "$D/wide-rays.scene"
 
 # ---- huge files and lines of megabytes --------------------------------------
 head -c 17000000 /dev/zero | tr '\0' '#' >"$T/huge.scene"

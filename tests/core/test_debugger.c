@@ -574,11 +574,18 @@ Test(breaks, full_pixel_list)
 
 /* A sphere of radius HUGE_TEXT (1e200 in double): r² overflows to +inf, so
  * c = f·f − r² = −inf and, with q = ∓inf, the root c/q is −inf/∓inf = NaN
- * at the very first test. */
+ * at the very first test. The scene parser refuses such a radius (its
+ * limit, precision.h), so it is set after parsing: the breakpoint is for
+ * what gets past every check. */
 Test(nan_scene, stops_at_the_first_nan)
 {
-    load_text("observer 0 0 10\ntarget 0 0 0\nangle 60\nscreen 4 2\nup 0 1 0\n"
-              "sphere center 0 0 0 radius " HUGE_TEXT " color 1 0 0\n");
+    const char *text = "observer 0 0 10\ntarget 0 0 0\nangle 60\nscreen 4 2\nup 0 1 0\n"
+                       "sphere center 0 0 0 radius 1 color 1 0 0\n";
+    rs_error e;
+    cr_assert_eq(rs_scene_parse(&scene, text, strlen(text), "test.scene", &e), RS_OK, "%s", e.msg);
+    scene.objects[0].u.sphere.radius = R(HUGE_TEXT);
+    cr_assert_eq(rs_debugger_init(&dbg, &scene, rs_reading_fixed(), RS_FORMULA_STABLE, &e), RS_OK,
+                 "%s", e.msg);
     rs_debugger_run(&dbg, 1000);
     cr_expect_eq(dbg.st.pos, dbg.st.total, "no breakpoint armed: the whole frame");
     act(RS_ACT_BACK_FRAME);
