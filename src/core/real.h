@@ -27,7 +27,9 @@ __extension__ typedef __float128 real;
 #define RS_REAL_EPS ((real)1 / ((real)(1ULL << 56) * (real)(1ULL << 56))) /* 2^-112 */
 #define RS_REAL_DIG 36
 real sqrtq(real), fabsq(real), tanq(real), sinq(real), cosq(real), acosq(real),
-    atan2q(real, real), cbrtq(real), fmaq(real, real, real), floorq(real), copysignq(real, real);
+    atan2q(real, real), cbrtq(real), fmaq(real, real, real), floorq(real), copysignq(real, real),
+    scalbnq(real, int);
+int ilogbq(real);
 #define r_sqrt sqrtq
 #define r_fabs fabsq
 #define r_tan tanq
@@ -38,6 +40,8 @@ real sqrtq(real), fabsq(real), tanq(real), sinq(real), cosq(real), acosq(real),
 #define r_cbrt cbrtq
 #define r_fma fmaq
 #define r_floor floorq
+#define r_scalbn scalbnq
+#define r_ilogb ilogbq
 #define r_copysign copysignq
 #elif defined(RS_REAL_FLOAT)
 typedef float real;
@@ -57,6 +61,8 @@ typedef float real;
 #define r_cbrt cbrtf
 #define r_fma fmaf
 #define r_floor floorf
+#define r_scalbn scalbnf
+#define r_ilogb ilogbf
 #define r_copysign copysignf
 #elif defined(RS_REAL_LONG)
 typedef long double real;
@@ -76,6 +82,8 @@ typedef long double real;
 #define r_cbrt cbrtl
 #define r_fma fmal
 #define r_floor floorl
+#define r_scalbn scalbnl
+#define r_ilogb ilogbl
 #define r_copysign copysignl
 #else
 typedef double real;
@@ -95,6 +103,8 @@ typedef double real;
 #define r_cbrt cbrt
 #define r_fma fma
 #define r_floor floor
+#define r_scalbn scalbn
+#define r_ilogb ilogb
 #define r_copysign copysign
 #endif
 

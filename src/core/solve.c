@@ -7,6 +7,9 @@
  * references for every method are in docs/objects.md.
  */
 #include "solve.h"
+
+#include <limits.h>
+
 #include "msg.h"
 
 /* The rounding error of the product h = a·b, exactly: a·b − h. float and
@@ -265,9 +268,50 @@ static int isolate(const real *c, int n, real *out, rs_quartic_steps *st)
     return k;
 }
 
+/* floor(a / b) for b > 0. */
+static int floor_div(int a, int b)
+{
+    return a >= 0 ? a / b : -((-a + b - 1) / b);
+}
+
+/*
+ * The stable solve, balanced first by powers of two, which are exact: t =
+ * 2^k·u with 2^k about the largest |c[i]/c[4]|^(1/(4 − i)) (Fujiwara's bound
+ * on the roots, so the roots u are O(1)), and the u-polynomial divided by
+ * the power of two that brings its leading coefficient to [1, 2). The
+ * coefficients of a ray's quartic carry |V|⁴ down to |V|⁰ (a = (V·V)², ...),
+ * so without this the isolation's products of coefficients overflow when V
+ * is long (a far target, in float already at |VV| = 2²⁵) and the roots
+ * depend on where Pa lies; with it a V scaled by a power of two gives the
+ * same u-polynomial bit for bit, and the roots t scale exactly.
+ */
+static int balanced(const real c[5], real t[4], rs_quartic_steps *st)
+{
+    const int e4 = r_ilogb(c[4]);
+    int k = INT_MIN;
+    for (int i = 0; i < 4; i++)
+        if (c[i] != 0) {
+            const int ki = floor_div(r_ilogb(c[i]) - e4, 4 - i);
+            k = ki > k ? ki : k;
+        }
+    if (k == INT_MIN) /* c[4]·t⁴ = 0: the one root 0 */
+        k = 0;
+    real u[5];
+    const int m = e4 + 4 * k;
+    for (int i = 0; i <= 4; i++)
+        u[i] = r_scalbn(c[i], i * k - m); /* |u[i]| < 2⁴: the exponents were chosen so */
+    const int n = isolate(u, 4, t, st);
+    for (int i = 0; i < n; i++)
+        t[i] = r_scalbn(t[i], k);
+    if (st)
+        for (int i = 0; i < st->ncrit; i++)
+            st->crit[i] = r_scalbn(st->crit[i], k);
+    return n;
+}
+
 int rs_quartic_roots(const real c[5], rs_formula f, real t[4], rs_quartic_steps *st)
 {
-    return f == RS_FORMULA_NAIVE ? ferrari(c, t, st) : isolate(c, 4, t, st);
+    return f == RS_FORMULA_NAIVE ? ferrari(c, t, st) : balanced(c, t, st);
 }
 
 int rs_first_ahead(const real *s, int n, real smin)

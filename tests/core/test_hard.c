@@ -17,7 +17,10 @@
 
 #include "core/camera.h"
 #include "core/object.h"
+#include "core/render.h"
 #include "core/scene.h"
+#include "core/solve.h"
+#include "core/stepper.h"
 #include "prec.h"
 
 #if defined(RS_REAL_FLOAT)
@@ -457,4 +460,261 @@ Test(hard, nan_and_infinity_rejected)
         if (st == RS_OK)
             rs_scene_free(&s);
     }
+}
+
+/* ==== far targets, and the numbers each precision can hold ===================
+ *
+ * The lecture's VV = Pa − Po is not unit length, so a ray from the observer
+ * measures s in units of a V as long as VV: moving Pa along the view line
+ * shrinks every s and must change nothing else. Each kind below stands at
+ * g = 2⁻¹⁰ scale in front of the observer at the origin, seen along −z with
+ * the target at Po − g·ẑ (near) and at Po − 2²⁵·ẑ (far). 2³⁵ is a power of
+ * two, so the far camera's VV, RX, DXTF, DYTF, VV0 and every pixel's V are
+ * the near ones times 2³⁵ exactly (DXTV and DYTV are unchanged: both the
+ * cross product and its length scale by 2³⁵). Every intersection is
+ * homogeneous in V (a quadratic's a, b, c scale by 2⁷⁰, 2³⁵, 1; its roots
+ * by 2⁻³⁵; s·V does not change), so the far picture and hit points are the
+ * near ones bit for bit, and the far s of a hit 4g away is 4·2⁻³⁵ ≈ 1.2·10⁻¹⁰:
+ * below the old absolute cutoff of 10⁻⁹, which made every far ray a miss.
+ * g keeps the far target (2²⁵) and its rays (1.8·2²⁵) within float's limits
+ * (precision.h), so the same case runs in all four precisions.
+ */
+
+#define G "0.0009765625" /* g = 2⁻¹⁰, written exactly */
+static const real g = (real)1 / 1024;
+
+/* One object of each kind, and the exact first point X* of the line x = y = 0
+ * from the origin along −z on it, in units of g: a sphere of radius g about
+ * −5g (its near pole, −4g); a plane, a disk and a triangle in z = −4g; a box
+ * whose near face is z = −4g; a cylinder along x of radius g about the line
+ * z = −5g (its side at −4g); a cone along x from its apex at (−2g, 0, −5g),
+ * half-angle 45°, so 2g from the apex its radius is 2g (−3g); a torus about
+ * the y axis at −5g with R = 2g, r = g, whose tube reaches R + r = 3g (−2g). */
+static const struct {
+    const char *kind, *text;
+    int z; /* X* = (0, 0, z·g) */
+} far_kinds[] = {
+    {"sphere", "sphere center 0 0 -0.0048828125 radius " G, -4},
+    {"plane", "plane point 0 0 -0.00390625 normal 0 0 1", -4},
+    {"disk", "disk center 0 0 -0.00390625 normal 0 0 1 radius " G, -4},
+    {"triangle", "triangle a -" G " -" G " -0.00390625 b " G " -" G " -0.00390625 c 0 " G
+                 " -0.00390625", -4},
+    {"box", "box min -" G " -" G " -0.0048828125 max " G " " G " -0.00390625", -4},
+    {"cylinder", "cylinder base -" G " 0 -0.0048828125 axis 1 0 0 radius " G
+                 " height 0.001953125", -4},
+    {"cone", "cone apex -0.001953125 0 -0.0048828125 axis 1 0 0 radius 0.00390625 height "
+             "0.00390625", -3},
+    {"torus", "torus center 0 0 -0.0048828125 axis 0 1 0 major 0.001953125 minor " G, -2},
+};
+
+/* The scene of far_kinds[i] on a Tx × Ty screen, the target at distance d. */
+static void far_scene(rs_scene *s, size_t i, const char *d, int Tx, int Ty)
+{
+    char text[512];
+    snprintf(text, sizeof text,
+             "observer 0 0 0\ntarget 0 0 -%s\nangle 60\nscreen %d %d\nup 0 1 0\n%s color 1 0 0\n",
+             d, Tx, Ty, far_kinds[i].text);
+    rs_error e;
+    cr_assert_eq(rs_scene_parse(s, text, strlen(text), "far.scene", &e), RS_OK, "%s: %s",
+                 far_kinds[i].kind, e.msg);
+}
+
+/* The frame of s as the full-speed render draws it, and as the stepper does. */
+static void far_frames(const rs_scene *s, rs_image *fast, rs_image *stepped)
+{
+    rs_camera c;
+    rs_error e;
+    cr_assert_eq(rs_scene_camera(s, rs_reading_fixed(), &c, &e), RS_OK, "%s", e.msg);
+    cr_assert_eq(rs_image_init(fast, c.d.Tx, c.d.Ty, &e), RS_OK);
+    cr_assert_eq(rs_render(s, &c, RS_FORMULA_STABLE, fast, NULL), RS_OK);
+    rs_stepper st;
+    cr_assert_eq(rs_stepper_init(&st, s, rs_reading_fixed(), RS_FORMULA_STABLE, &e), RS_OK, "%s",
+                 e.msg);
+    rs_stepper_run(&st, st.total, 0);
+    cr_assert_eq(rs_image_init(stepped, c.d.Tx, c.d.Ty, &e), RS_OK);
+    memcpy(stepped->px, st.image.px, (size_t)c.d.Tx * (size_t)c.d.Ty * sizeof *st.image.px);
+    rs_stepper_free(&st);
+}
+
+/* The hit of the one pixel of a 1 × 1 screen (its ray is VV to rounding). */
+static int far_hit(const rs_scene *s, rs_hit *h)
+{
+    rs_camera c;
+    rs_error e;
+    cr_assert_eq(rs_scene_camera(s, rs_reading_fixed(), &c, &e), RS_OK, "%s", e.msg);
+    return rs_scene_nearest(s, c.d.Po, rs_camera_ray(&c, 0, 0), RS_S_EYE, RS_FORMULA_STABLE, h);
+}
+
+/* The centre ray's hit is X* within 64ε·6g a component: the stable roots are
+ * within a few ε of s (the torus's within 8ε·s, docs/objects.md), and the
+ * ray is off the axis by the rounding of VV0 + ½DXTF + ½DYTF, about
+ * 2ε·|DXTF| ≈ 2.3ε·|VV|, so X = s·V is off it by about 10ε·g. Near and far
+ * give the same hit and the same 8 × 6 picture, bit for bit, in the render
+ * and in the stepper. */
+Test(hard, far_target_every_kind)
+{
+    for (size_t i = 0; i < sizeof far_kinds / sizeof far_kinds[0]; i++) {
+        const char *kind = far_kinds[i].kind;
+        rs_scene near1, far1, near8, far8;
+        far_scene(&near1, i, G, 1, 1);
+        far_scene(&far1, i, "33554432", 1, 1);
+        rs_hit hn, hf;
+        cr_assert_eq(far_hit(&near1, &hn), 0, "%s: the near target's ray misses", kind);
+        cr_assert_eq(far_hit(&far1, &hf), 0, "%s: the far target's ray misses", kind);
+        const real want[3] = {0, 0, (real)far_kinds[i].z * g};
+        const real got[3] = {hf.point.x, hf.point.y, hf.point.z};
+        for (int k = 0; k < 3; k++)
+            cr_expect(r_fabs(got[k] - want[k]) <= (real)TOL(64) * 6 * g,
+                      "%s: X[%d] = %Lg, want %Lg", kind, k, (long double)got[k],
+                      (long double)want[k]);
+        cr_expect(same_reals(&hn.point, &hf.point, sizeof hn.point),
+                  "%s: the far hit is not the near one", kind);
+        cr_expect(hf.s * (real)33554432 == hn.s * g, "%s: s·|VV| differs", kind);
+
+        far_scene(&near8, i, G, 8, 6);
+        far_scene(&far8, i, "33554432", 8, 6);
+        rs_image nf, ns, ff, fs;
+        far_frames(&near8, &nf, &ns);
+        far_frames(&far8, &ff, &fs);
+        int lit = 0;
+        for (int p = 0; p < 48; p++)
+            lit += ff.px[p] == 0xff0000;
+        cr_expect_gt(lit, 0, "%s: the far picture is all background", kind);
+        cr_expect_eq(memcmp(nf.px, ff.px, 48 * sizeof *ff.px), 0, "%s: far and near pictures differ",
+                     kind);
+        cr_expect_eq(memcmp(ff.px, fs.px, 48 * sizeof *ff.px), 0,
+                     "%s: the stepper's far picture is not the render's", kind);
+        rs_image_free(&nf);
+        rs_image_free(&ns);
+        rs_image_free(&ff);
+        rs_image_free(&fs);
+        rs_scene_free(&near1);
+        rs_scene_free(&far1);
+        rs_scene_free(&near8);
+        rs_scene_free(&far8);
+    }
+}
+
+/* A ray that leaves a surface keeps the cutoff RS_S_MIN = 10⁻⁹ (its V is
+ * unit, so s is a distance) and says why it takes no root in (0, 10⁻⁹]; a
+ * ray from the observer takes it. C = (0, 0, −5h), r = h = 2⁻³³, P = 0,
+ * V = −ẑ: s² − 10h·s + 24h² = 0, roots 4h ≈ 4.7·10⁻¹⁰ and 6h ≈ 7·10⁻¹⁰,
+ * exact in every precision (l = 0, Δ = 4h², q = 6h, c/q = 4h). */
+Test(hard, cutoff_only_for_rays_that_leave_a_surface)
+{
+    const real h = (real)1 / ((real)(1u << 31) * 4);
+    const rs_object o = sphere(v3(0, 0, -5 * h), h);
+    rs_hit hit;
+    rs_trace_object tr;
+    rs_trace_begin(&tr, 0, "sphere", NULL, "", NULL);
+    cr_expect_eq(rs_object_intersect_from(&o, 0, v3(0, 0, 0), v3(0, 0, -1), RS_S_MIN,
+                                          RS_FORMULA_STABLE, &hit, &tr), 0);
+    cr_expect_str_eq(tr.why, RS_WHY_CUT);
+    cr_assert_eq(rs_object_intersect(&o, 0, v3(0, 0, 0), v3(0, 0, -1), RS_FORMULA_STABLE, &hit, NULL),
+                 1);
+    cr_expect(hit.s == 4 * h, "s = %Lg, want 4h", (long double)hit.s);
+}
+
+/* Scene texts per precision: a number just beyond its limit (precision.h:
+ * 2²⁶ ≈ 6.71·10⁷, 2²⁵⁰ ≈ 1.81·10⁷⁵, 2⁴⁰⁹⁰ ≈ 1.62·10¹²³¹), one just within it,
+ * the message for the first, and a number that underflows. */
+#if defined(RS_REAL_FLOAT)
+#define OVER "6.8e7"
+#define UNDER_LIMIT "6.7e7"
+#define OVER_MSG "number '6.8e7' is beyond ±6.7e+07, the largest a scene's number can be in float " \
+                 "(the intersections raise lengths to the fourth power); --precision double can hold it"
+#define TINY "1e-40"
+#define TINY_MSG "number '1e-40' underflows in float: its smallest normal number is 1.2e-38; " \
+                 "--precision double can hold it"
+#elif defined(RS_REAL_LONG) || defined(RS_REAL_QUAD)
+#define OVER "1.7e1231"
+#define UNDER_LIMIT "1.6e1231"
+#define OVER_MSG "number '1.7e1231' is beyond ±1.6e+1231, the largest a scene's number can be in " \
+                 RS_REAL_NAME " (the intersections raise lengths to the fourth power)"
+#define TINY "1e-4940"
+#define TINY_MSG "number '1e-4940' underflows in " RS_REAL_NAME ": its smallest normal number is " \
+                 "3.4e-4932"
+#else
+#define OVER "1.9e75"
+#define UNDER_LIMIT "1.8e75"
+#define OVER_MSG "number '1.9e75' is beyond ±1.8e+75, the largest a scene's number can be in double " \
+                 "(the intersections raise lengths to the fourth power); --precision long can hold it"
+#define TINY "1e-310"
+#define TINY_MSG "number '1e-310' underflows in double: its smallest normal number is 2.2e-308; " \
+                 "--precision long can hold it"
+#endif
+
+#define FAR_CAMERA "observer 0 0 0\ntarget 0 0 -1\nangle 60\nscreen 1 1\nup 0 1 0\n"
+
+static void expect_refused(const char *text, int line, int col, const char *msg)
+{
+    rs_scene s;
+    rs_error e;
+    memset(&e, 0, sizeof e);
+    cr_assert_eq(rs_scene_parse(&s, text, strlen(text), "t.scene", &e), RS_ERR_PARSE,
+                 "accepted in %s: %s", RS_REAL_NAME, text);
+    cr_expect_eq(e.line, line, "line %d, want %d: %s", e.line, line, e.msg);
+    cr_expect_eq(e.col, col, "col %d, want %d: %s", e.col, col, e.msg);
+    if (msg)
+        cr_expect_str_eq(e.msg, msg);
+}
+
+/* A number beyond the limit is refused where it is written, with the limit
+ * and the precision that can hold it; so is one that underflows, and so
+ * are the sphere at 10²⁰⁰ and the camera at 10¹⁶⁰ where the precision
+ * cannot hold them (long double and quad can). */
+Test(hard, overflow_refused_per_precision)
+{
+    expect_refused(FAR_CAMERA "sphere center 0 0 " OVER " radius 1\n", 6, 19, OVER_MSG);
+    expect_refused(FAR_CAMERA "sphere center 0 0 -5 radius " TINY "\n", 6, 29, TINY_MSG);
+    expect_refused("observer " OVER " 0 0\ntarget 0 0 0\nangle 60\nscreen 1 1\n", 1, 10, NULL);
+    const char *huge = FAR_CAMERA "sphere center 0 0 -1e200 radius 1e199\n";
+    const char *cam = "observer 1e160 0 0\ntarget 0 0 0\nangle 60\nscreen 1 1\nup 0 1 0\n";
+    rs_scene s;
+    rs_error e;
+    if (RS_REAL_DIG <= 17) {
+        expect_refused(huge, 6, 19, NULL);
+        expect_refused(cam, 1, 10, NULL);
+        return;
+    }
+    /* long double and quad: the sphere's near pole at s = 9·10¹⁹⁹, finite */
+    cr_assert_eq(rs_scene_parse(&s, huge, strlen(huge), "t.scene", &e), RS_OK, "%s", e.msg);
+    rs_hit h;
+    cr_assert_eq(far_hit(&s, &h), 0);
+    cr_expect(r_fabs(h.s - R("9e199")) <= (real)TOL(16) * R("9e199"), "s = %Lg", (long double)h.s);
+    rs_scene_free(&s);
+    cr_assert_eq(rs_scene_parse(&s, cam, strlen(cam), "t.scene", &e), RS_OK, "%s", e.msg);
+    rs_camera c;
+    cr_expect_eq(rs_scene_camera(&s, rs_reading_fixed(), &c, &e), RS_OK, "%s", e.msg);
+    rs_scene_free(&s);
+}
+
+/* A camera given to the core without the parser (a host's own numbers) is
+ * refused for its size, not for VV ∥ UP: |VV × UP| would overflow to ∞. */
+Test(hard, camera_beyond_the_limit_is_not_parallel)
+{
+    rs_camera_data d = {.Po = v3(R(HUGE_TEXT), 0, 0), .Pa = v3(0, 0, 0), .alpha = 60, .Tx = 4,
+                        .Ty = 3, .UP = v3(0, 1, 0)};
+    rs_camera c;
+    rs_error e;
+    cr_assert_eq(rs_camera_build(&c, &d, rs_reading_fixed(), &e), RS_ERR_CAMERA);
+    cr_expect(strstr(e.msg, "is beyond ±") && !strstr(e.msg, "parallel"), "%s", e.msg);
+    cr_expect(strstr(e.msg, RS_REAL_NAME) != NULL, "%s", e.msg);
+}
+
+/* Just within the limit L the hit is finite and right: a sphere about −L·ẑ
+ * of radius L/2 (halved exactly after parsing) seen from the origin has its
+ * near pole at s = L/2 (V = −ẑ: VV of length 1 on a 1 × 1 screen). */
+Test(hard, numbers_at_the_limit_stay_finite)
+{
+    const char *text = FAR_CAMERA "sphere center 0 0 -" UNDER_LIMIT " radius " UNDER_LIMIT "\n";
+    rs_scene s;
+    rs_error e;
+    cr_assert_eq(rs_scene_parse(&s, text, strlen(text), "t.scene", &e), RS_OK, "%s", e.msg);
+    s.objects[0].u.sphere.radius /= 2;
+    rs_hit h;
+    cr_assert_eq(far_hit(&s, &h), 0);
+    const real L = R(UNDER_LIMIT);
+    cr_expect(isfinite(h.s) && r_fabs(h.s - L / 2) <= (real)TOL(16) * L, "s = %Lg", (long double)h.s);
+    rs_scene_free(&s);
 }
