@@ -22,6 +22,7 @@ const char rs_options_help[] = N_(
     "  --stepping MODE       direct (V = VV0 + x·DXTF + y·DYTF), incremental (V = V + DXTF)\n"
     "                        or kahan (the same additions, Kahan-compensated)\n"
     "  --formula FAMILY      stable (default) or naive intersection formulas\n"
+    "                        (a lit naive torus shadows itself, even at the origin)\n"
     "  --precision P         float, double (default), long or quad arithmetic\n");
 
 rs_options rs_options_default(void)
