@@ -287,6 +287,12 @@ static int floor_div(int a, int b)
  */
 static int balanced(const real c[5], real t[4], rs_quartic_steps *st)
 {
+    /* ilogb of 0, NaN or ∞ is no exponent: such a polynomial is solved as it is */
+    for (int i = 0; i <= 4; i++)
+        if (!isfinite(c[i]))
+            return isolate(c, 4, t, st);
+    if (c[4] == 0)
+        return isolate(c, 4, t, st);
     const int e4 = r_ilogb(c[4]);
     int k = INT_MIN;
     for (int i = 0; i < 4; i++)
