@@ -81,7 +81,7 @@ TSAN_WRAP := thrd_create thrd_join thrd_detach call_once mtx_init mtx_lock mtx_t
 LDFLAGS  += $(TSAN_WRAP:%=-Wl,--wrap=%)
 TSAN_OBJ := $(BUILD)/tests/tsan/threads.o
 endif
-BASE_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(CFLAGS) $(FPFLAGS) -MMD -MP -Isrc \
+BASE_CFLAGS = -std=c11 -D_POSIX_C_SOURCE=200809L $(WARN) $(CFLAGS) $(FPFLAGS) -MMD -MP -Isrc -Iinclude \
              -DRS_VERSION='"$(VERSION)"' -DRS_DATADIR='"$(PREFIX)/share/raystep"' \
              -DRS_LOCALEDIR='"$(PREFIX)/share/locale"'
 ALL_CFLAGS = $(BASE_CFLAGS) $(PREC_$(strip $(PREC)))
@@ -348,6 +348,9 @@ install: all
 	install -m 644 docs/raystep.pt_BR.1 $(DESTDIR)$(PREFIX)/share/man/pt_BR/man1/raystep.1
 	install -m 644 scenes/*.scene $(DESTDIR)$(PREFIX)/share/raystep/scenes/
 	install -m 644 lessons/*.lua lessons/index $(DESTDIR)$(PREFIX)/share/raystep/lessons/
+	install -d $(DESTDIR)$(PREFIX)/include/raystep $(DESTDIR)$(PREFIX)/share/raystep/students
+	install -m 644 include/raystep/student.h $(DESTDIR)$(PREFIX)/include/raystep/
+	install -m 644 students/starter.c $(DESTDIR)$(PREFIX)/share/raystep/students/
 	for m in $(MO); do l=$${m#$(BUILD)/locale/}; l=$${l%%/*}; \
 	  install -d $(DESTDIR)$(PREFIX)/share/locale/$$l/LC_MESSAGES && \
 	  install -m 644 $$m $(DESTDIR)$(PREFIX)/share/locale/$$l/LC_MESSAGES/raystep.mo || exit 1; done
@@ -360,6 +363,7 @@ install: all
 	install -m 644 LICENSE $(DESTDIR)$(PREFIX)/share/doc/raystep/copyright
 
 uninstall:
+	rm -f $(DESTDIR)$(PREFIX)/include/raystep/student.h
 	rm -f $(DESTDIR)$(PREFIX)/bin/raystep $(DESTDIR)$(PREFIX)/share/man/man1/raystep.1 \
 	  $(DESTDIR)$(PREFIX)/share/man/pt_BR/man1/raystep.1
 	rm -f $(DESTDIR)$(PREFIX)/share/applications/$(APP_ID).desktop \

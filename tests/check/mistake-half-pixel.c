@@ -1,0 +1,3 @@
+/* One planted mistake in the worked answer (solution.c). */
+#define MISTAKE_HALF_PIXEL
+#include "solution.c"

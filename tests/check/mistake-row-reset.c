@@ -1,0 +1,3 @@
+/* One planted mistake in the worked answer (solution.c). */
+#define MISTAKE_ROW_RESET
+#include "solution.c"
