@@ -24,6 +24,7 @@ int rs_cmd_lesson(int argc, char **argv); /* raystep lesson [--check] FILE... */
 int rs_cmd_export(int argc, char **argv); /* raystep export SCENE -o FILE [options] */
 int rs_cmd_bench(int argc, char **argv);  /* raystep bench SCENE [--frames N] [--threads N] [--json] */
 int rs_cmd_bench_accuracy(int argc, char **argv); /* raystep bench --accuracy SCENE [--json] [--chart F] */
+int rs_cmd_check(int argc, char **argv);  /* raystep check STUDENT.c [SCENE] | --values F | --grade */
 
 /* The whole program in this build's precision (main.c); `all` holds every
  * precision's build (src/one/main.c, the program's real main). */
