@@ -50,6 +50,7 @@ static struct {
     vec3 Po;
     object *objects;
     int n;
+    int Tx;
     rs_chk_rec buf[256];
     int nbuf;
 } C;
@@ -133,7 +134,11 @@ static void cast(int x, int y, vec3 V)
     int k = C.f.intersec(C.Po, V, C.objects, C.n, &s);
     put(RS_Q_NEAREST, x, y, -1, k < 0 ? -1 : k, k < 0 ? 0 : s, 0, 0);
     flush();
-    at(RS_Q_V, x, y, -1); /* back in the student's scan, before its next pixel */
+    /* back in the student's scan, on its way to the next pixel */
+    if (x + 1 < C.Tx)
+        at(RS_Q_V, x + 1, y, -1);
+    else
+        at(RS_Q_V, 0, y + 1, -1);
 }
 
 /* Looks every function up; names the first one missing in where->msg. */
@@ -194,6 +199,7 @@ int rs_chk_child(const char *so, const rs_chk_scene *sc, int fd, rs_chk_where *w
     C.Po = v3d(sc->Po);
     const vec3 Pa = v3d(sc->Pa), UP = v3d(sc->UP);
     const int Tx = sc->Tx, Ty = sc->Ty;
+    C.Tx = Tx;
 
     /* The camera, each step from the student's own earlier ones. */
     at(RS_Q_VV, -1, -1, -1);

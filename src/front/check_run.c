@@ -94,22 +94,23 @@ static double now(void)
 }
 
 /* Reads records from fd until the end, a stop from take, or the wall-clock
- * limit. Returns 0 at the end of the stream before RS_Q_END, 1 stopped,
- * 2 out of time, 3 at RS_Q_END. */
-static int pump(int fd, double deadline, int (*take)(void *, const rs_chk_rec *), void *ctx)
+ * limit, which counts only the time spent waiting for the child (not the
+ * comparison's, however large the scene). Returns 0 at the end of the
+ * stream before RS_Q_END, 1 stopped, 2 out of time, 3 at RS_Q_END. */
+static int pump(int fd, double wall, int (*take)(void *, const rs_chk_rec *), void *ctx)
 {
     char buf[sizeof(rs_chk_rec) * 512];
     size_t have = 0;
+    double waited = 0;
     for (;;) {
-        const double left = deadline - now();
-        if (left <= 0)
+        if (waited >= wall)
             return 2;
         struct pollfd p = {fd, POLLIN, 0};
-        int r = poll(&p, 1, (int)(left * 1000) + 1);
-        if (r < 0 && errno == EINTR)
-            continue;
+        const double t0 = now();
+        int r = poll(&p, 1, (int)((wall - waited) * 1000) + 1);
+        waited += now() - t0;
         if (r <= 0)
-            continue; /* the deadline is tested above */
+            continue; /* EINTR, or the time is up: tested above */
         ssize_t n = read(fd, buf + have, sizeof buf - have);
         if (n < 0 && errno == EINTR)
             continue;
@@ -166,7 +167,7 @@ void rs_chk_run(const char *so, const char *dir, const rs_chk_scene *sc,
         return;
     }
     setpgid(pid, pid); /* as the child does, whichever runs first */
-    const int how = pump(fds[0], now() + lim->wall_s, take, ctx);
+    const int how = pump(fds[0], lim->wall_s, take, ctx);
     kill(-pid, SIGKILL); /* the child's group: whatever it left running */
     kill(pid, SIGKILL);
     int status = 0;

@@ -2,7 +2,8 @@
  * solution.c — a worked answer to students/starter.c, the lecture's fixed
  * reading (pixel centres, DYTV = VV × DXTV, H = W·Ty/Tx, V computed
  * directly), for the tests of `raystep check`. The files beside it define
- * one MISTAKE_* before including it, each planting one mistake students make.
+ * one MISTAKE_* before including it, each planting one mistake students make;
+ * those in hostile/ define HOOK_VV or HOOK_SCAN to misbehave at one place.
  */
 #include <math.h>
 
@@ -19,7 +20,18 @@ static vec3 cross(vec3 a, vec3 b)
 }
 static vec3 unit(vec3 a) { return mul(a, 1 / sqrt(dot(a, a))); }
 
-vec3 calc_VV(vec3 Po, vec3 Pa) { return sub(Pa, Po); }
+#ifndef HOOK_VV
+#define HOOK_VV
+#endif
+#ifndef HOOK_SCAN
+#define HOOK_SCAN(x, y)
+#endif
+
+vec3 calc_VV(vec3 Po, vec3 Pa)
+{
+    HOOK_VV;
+    return sub(Pa, Po);
+}
 
 vec3 calc_DXTV(vec3 VV, vec3 UP)
 {
@@ -98,6 +110,7 @@ void scan(vec3 VV0, vec3 DXTF, vec3 DYTF, int Tx, int Ty, void (*cast)(int x, in
 #else
             const double cx = x + 0.5, cy = y + 0.5;
 #endif
+            HOOK_SCAN(x, y);
             cast(x, y, add(VV0, add(mul(DXTF, cx), mul(DYTF, cy))));
         }
 #endif
