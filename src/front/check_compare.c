@@ -76,6 +76,8 @@ struct rs_chk_cmp {
     vec3 V;
     obj_ref *ref[2];            /* [formula][object] */
     real s_got;                 /* the student's last nearest s, where hit_point is taken */
+    real dV, ds;                /* values file: what the printed digits of V and of s_got may
+                                   be off by, carried into the references computed from them */
 };
 
 static int cam_index(unsigned slips, int incremental) { return (int)slips * 2 + incremental; }
@@ -289,6 +291,7 @@ static void take_ray(struct rs_chk_cmp *c, const rs_chk_rec *r)
     c->pixels++;
     c->have_V = 1, c->vx = r->x, c->vy = r->y;
     c->V = to_v(r->v);
+    c->dV = (real)r->printed * (real)1.7320508075688772;
     memset(c->ref[0], 0, sizeof(obj_ref) * (size_t)c->s->nobjects);
     memset(c->ref[1], 0, sizeof(obj_ref) * (size_t)c->s->nobjects);
     for (int i = 0; i < NCAM; i++) {
@@ -326,8 +329,8 @@ static const obj_ref *object_ref(struct rs_chk_cmp *c, int f, int k)
     if (ob->kind == RS_SPHERE) {
         const vec3 fv = v3_sub(P, ob->u.sphere.center);
         const real r = ob->u.sphere.radius, lf = v3_len(fv), m = lf * lf + r * r;
-        o->ta = k16 * lv * lv;
-        o->tb = k16 * 2 * lv * lf;
+        o->ta = k16 * lv * lv + 2 * lv * c->dV;
+        o->tb = k16 * 2 * lv * lf + 2 * lf * c->dV;
         o->tc = k16 * m;
         o->tdelta = k16 * (o->b * o->b + 4 * r_abs(o->a) * m) + 2 * r_abs(o->b) * o->tb +
                     4 * r_abs(o->a) * o->tc + 4 * r_abs(o->c) * o->ta;
@@ -338,7 +341,7 @@ static const obj_ref *object_ref(struct rs_chk_cmp *c, int f, int k)
         o->ts = o->a > 0 ? (o->tb + r_sqrt(o->tdelta)) / (2 * o->a) + big * (o->ta / o->a + k16) : 0;
     } else {
         const real lp = v3_len(P) + v3_len(ob->u.plane.point);
-        o->ta = k16 * lv;
+        o->ta = k16 * lv + c->dV;
         o->tb = k16 * lp;
         o->unsure_n = r_abs(o->a) <= o->ta;
         const real s = o->n ? r_abs(o->roots[0]) : 0;
@@ -399,7 +402,8 @@ static void take_point(struct rs_chk_cmp *c, const rs_chk_rec *r, real s_got)
 {
     const vec3 P = c->s->camera.Po, X = v3_at(P, c->V, s_got);
     const real e[3] = {X.x, X.y, X.z};
-    const real tol = c->k * (v3_len(P) + r_abs(s_got) * v3_len(c->V));
+    const real tol = c->k * (v3_len(P) + r_abs(s_got) * v3_len(c->V)) + r_abs(s_got) * c->dV +
+                     c->ds * v3_len(c->V);
     if (!near(r, e, 3, tol))
         for (int i = 0; i < NREAD; i++)
             if ((c->alive >> i) & 1)
@@ -475,7 +479,7 @@ int rs_chk_cmp_take(void *cmp, const rs_chk_rec *r)
                r->x == c->vx && r->y == c->vy) {
         const int sphere = c->s->objects[r->obj].kind == RS_SPHERE;
         if (r->q == RS_Q_S)
-            c->s_got = (real)r->v[0];
+            c->s_got = (real)r->v[0], c->ds = (real)r->printed;
         if ((r->q == RS_Q_C || r->q == RS_Q_DELTA) && !sphere)
             return c->alive == 0;
         for (int f = 0; f < 2; f++) {
