@@ -125,6 +125,8 @@ static void usage(FILE *f)
            "       raystep bench SCENE [--frames N] [--threads N] [--json] [reading options]\n"
            "       raystep bench --accuracy SCENE [--json] [--chart FILE.png|FILE.svg]\n"
            "       raystep lesson [FILE] | raystep lesson --check FILE...\n"
+           "       raystep check STUDENT.c [SCENE] | --values FILE [SCENE]\n"
+           "       raystep check --grade FILE.c... [--scenes LIST] --json|--csv\n"
            "       raystep help | --help | -h | --version\n"),
         N_("The ray-casting lecture, one ray at a time.\n"),
         N_("commands:\n"
@@ -146,6 +148,10 @@ static void usage(FILE *f)
            "             Backspace back, I the list of lessons/index), or --check it:\n"
            "             run it headless, exit status 2 at a failed expectation\n"
            "             (docs/lessons.md)\n"
+           "  check      compile a student's ray caster (raystep/student.h) and compare\n"
+           "             every number with the lecture's: the first divergence, its step,\n"
+           "             pixel and formula; exit 0 all agree, 1 a divergence or a\n"
+           "             submission stopped, 2 does not compile (docs/students.md)\n"
            "  help       print this text\n"),
         N_("render options:\n"
            "  -o, --output OUT.png  the file to write (replaced only once complete)\n"
@@ -186,6 +192,12 @@ static void usage(FILE *f)
            "  --view behind|side|top, --orbit YAW,PITCH[,ZOOM]\n"
            "                        the schematic's view: a preset, or orbit angles in degrees\n"
            "  --font-scale K        text size, 0.5 to 3 (default 1)\n"),
+        N_("check options:\n"
+           "  --values FILE         a text file of the student's numbers instead of C\n"
+           "  --grade FILE.c...     every submission, one row each, with --json or --csv\n"
+           "  --scenes LIST         --grade: a comma list of scenes (default the lecture's)\n"
+           "  --time S              CPU seconds a submission may take (default 10)\n"
+           "  --memory MIB          memory it may add (default 512)\n"),
         N_("exit status: 0 success, 1 a file could not be written, 2 bad command line,\n"
            "scene or camera data.  See raystep(1).\n"),
     };
@@ -328,7 +340,7 @@ int rs_front_main(int argc, char **argv, const rs_prec_build *const *all)
     if (cmd[0] == '-' || looks_like_scene(cmd))
         return rs_app_main(argc - 1, argv + 1);
     rs_report("'%s' is neither a command nor a scene file "
-              "(commands: debug, render, trace, export, bench, lesson, help; see raystep --help)",
+              "(commands: debug, render, trace, export, bench, lesson, check, help; see raystep --help)",
               cmd);
     return RS_EXIT_INPUT;
 }

@@ -146,3 +146,9 @@ run 0 --grade "$D/solution.c" "$D/mistake-cross.c" --scenes scenes/lecture-16x12
 [ "$(wc -l <"$T/out")" -eq 5 ] || why="$why; $(wc -l <"$T/out") lines"
 grep -q "^$D/mistake-cross.c,scenes/telephoto.scene,yes,diverges," "$T/out" || why="$why; no row: $(cat "$T/out")"
 ok "--grade --csv: a row per submission and scene" "$why"
+
+# ---- in Portuguese ---------------------------------------------------------
+LANGUAGE=pt_BR run 1 "$D/mistake-cross.c"
+has "  passo:       os deslocamentos virtuais"
+has "  dica:        a ordem do produto vetorial VV × UP (UP × VV aponta para a esquerda)"
+ok "the report in Portuguese" "$why"
