@@ -33,6 +33,11 @@ run 0 "$D/as-printed.c"
 has "  your program follows the lecture as printed (--as-written)"
 ok "the lecture as printed is recognised as that reading, and then agrees" "$why"
 
+run 1 "$D/as-printed-discriminant.c"
+has "  your numbers follow the lecture as printed (--as-written); compared on that reading:"
+has "  quantity:  Δ of object 1 (sphere) at pixel (0, 0)"
+ok "a mistake under the lecture as printed is found on that reading" "$why"
+
 run 1 students/starter.c
 has "  quantity:  VV"
 ok "the starter file diverges at its first step, VV" "$why"
