@@ -135,8 +135,13 @@ static int parse_args(int argc, char **argv, check_args *a)
         rs_report("check: --grade needs one of --json and --csv");
         return 0;
     }
-    if (a->nscenes == 0)
-        a->scenes[a->nscenes++] = "scenes/lecture.scene";
+    if (a->nscenes == 0) {
+        /* the lecture's scene: here, else the installed one */
+        static char share[4096];
+        a->scenes[a->nscenes++] = access("scenes/lecture.scene", R_OK) == 0
+                                      ? "scenes/lecture.scene"
+                                      : rs_share_path("scenes/lecture.scene", share, sizeof share);
+    }
     a->lim.wall_s = 3 * a->lim.cpu_s + 5;
     a->lim.quiet = a->grade;
     return 1;

@@ -22,7 +22,8 @@ has_files() { # the files a desktop installs, under the prefix $1
            share/raystep/scenes/lecture.scene \
            share/raystep/scenes/lecture-16x12.scene share/applications/$ID.desktop \
            share/metainfo/$ID.metainfo.xml share/icons/hicolor/scalable/apps/$ID.svg \
-           share/locale/pt_BR/LC_MESSAGES/raystep.mo share/doc/raystep/copyright; do
+           share/locale/pt_BR/LC_MESSAGES/raystep.mo share/doc/raystep/copyright \
+           include/raystep/student.h share/raystep/students/starter.c; do
     [ -f "$1/$f" ] || { echo "missing $1/$f"; return 1; }
   done
   for l in lessons/*.lua; do
@@ -47,6 +48,10 @@ speaks_portuguese() { # the unpacked program finds its catalogue in share/locale
   msg=$(cd /tmp && "$1/bin/raystep" --lang pt render /no-such.scene -o /tmp/no-such.png 2>&1); echo "$msg"
   echo "$msg" | grep -q 'não foi possível ler'
 }
+checks_a_student() { # the installed check compiles the installed starter with the installed header
+  out=$(cd /tmp && "$1/bin/raystep" check "$1/share/raystep/students/starter.c" 2>&1); st=$?; echo "$out"
+  [ $st -eq 1 ] && echo "$out" | grep -qx '  quantity:  VV'
+}
 build_deb() { make -s --no-print-directory deb BUILD="${BUILD:-build}" && ls "${BUILD:-build}"/raystep_*.deb; }
 deb_depends() { # Depends names the libraries the window links and the font it is set in
   dep=$(dpkg-deb -f "${BUILD:-build}"/raystep_*.deb Depends); echo "Depends: $dep"
@@ -65,6 +70,7 @@ check "the desktop entry is valid for desktop-file-validate, with no hint" deskt
 check "the AppStream metadata is valid for appstreamcli --pedantic and declares its licences" appstream_ok "$DEST/usr/local/share/metainfo/$ID.metainfo.xml"
 check "the icon is a well-formed SVG that renders" icon_ok "$DEST/usr/local/share/icons/hicolor/scalable/apps/$ID.svg"
 check "the installed program finds its default scene from another folder" runs_from_elsewhere "$DEST/usr/local"
+check "the installed raystep check compiles the starter file against the installed header" checks_a_student "$DEST/usr/local"
 check "make deb builds a Debian package" build_deb
 check "the package declares its dependencies" deb_depends
 check "the package holds every file, and runs from where it unpacks" deb_files
