@@ -103,22 +103,25 @@ grep -q "broken.c:2:.*error" "$T/err" || why="$why; no compiler message: $(cat "
 ok "a file that does not compile: the compiler's message, exit 2" "$why"
 
 # ---- hostile submissions ---------------------------------------------------
-# each: exit 1, the reason, within the time given (CPU limit 2 s; the margin
-# is for a loaded machine), nothing left in TMPDIR but the test's own files
+# each: exit 1, the reason (an extended regular expression), within the time
+# given (CPU limit 2 s; the margin is for a loaded machine), nothing left in
+# TMPDIR but the test's own files
 hostile() {
   name=$1 text=$2 limit=$3
   t0=$(date +%s)
   run 1 "$D/hostile/$name.c" --time 2
   secs=$(($(date +%s) - t0))
-  grep -qF -- "$text" "$T/out" || why="$why; no '$text' in: $(cat "$T/out")"
+  grep -qE -- "$text" "$T/out" || why="$why; no '$text' in: $(cat "$T/out")"
   [ "$secs" -le "$limit" ] || why="$why; took $secs s"
   ls "$T" | grep -q '^raystep-check-' && why="$why; a temporary folder left behind"
   ok "hostile $name: stopped and reported" "$why"
 }
 echo keep >"$T/decoy"
-hostile segfault "segmentation fault (SIGSEGV) at pixel (7, 3), in scan" 20
-hostile loop "over its 2 s of CPU time (an endless loop?) at pixel (7, 3), in scan" 30
-hostile alloc "segmentation fault (SIGSEGV) at pixel (7, 3), in scan; memory is limited to 512 MiB" 20
+hostile segfault "segmentation fault \(SIGSEGV\) at pixel \(7, 3\), in scan" 20
+# on a loaded machine 2 s of CPU can take longer than the wall-clock limit (3·2 + 5 s)
+hostile loop "(over its 2 s of CPU time \(an endless loop\?\)|still running after 11 s \(an endless loop, or one that waits\?\)) at pixel \(7, 3\), in scan" 30
+hostile sleep "still running after 11 s \(an endless loop, or one that waits\?\) at pixel \(7, 3\), in scan" 30
+hostile alloc "segmentation fault \(SIGSEGV\) at pixel \(7, 3\), in scan; memory is limited to 512 MiB" 20
 hostile fork "stopped at a forbidden system call, clone" 20
 sleep 1
 # a forked child would carry raystep's command line (pattern escaped so as not to match grep itself)
@@ -131,7 +134,7 @@ ok "the decoy outside the folder is intact" "$why"
 hostile write "stopped at a forbidden system call, openat" 20
 [ -e "$T/written" ] && why="a file was written outside the folder" || why=""
 ok "no file written outside the folder" "$why"
-hostile exit "ended the program itself (exit status 0) before the scan was over, in calc_VV" 20
+hostile exit "ended the program itself \(exit status 0\) before the scan was over, in calc_VV" 20
 
 # ---- a teacher's batch -----------------------------------------------------
 run 0 --grade "$D/solution.c" "$D/mistake-cross.c" "$T/broken.c" "$D/hostile/segfault.c" \
