@@ -138,7 +138,6 @@ typedef struct rs_chk_reading {
 typedef struct rs_chk_result {
     int agrees;          /* 1: every quantity agreed on the reading below */
     rs_chk_reading reading; /* the reading the numbers follow furthest */
-    int ambiguous_stepping; /* 1: direct and incremental stepping both fit */
     rs_chk_div div;      /* the first divergence on that reading (agrees = 0) */
     long compared;       /* quantities compared before it, or in all */
     int pixels;          /* pixels whose ray was compared */

@@ -515,9 +515,6 @@ void rs_chk_cmp_result(const struct rs_chk_cmp *c, rs_chk_result *out)
     out->reading.slips = (unsigned)(best / 4);
     out->reading.stepping = (best / 2) % 2 ? RS_STEPPING_INCREMENTAL : RS_STEPPING_DIRECT;
     out->reading.formula = best % 2 ? RS_FORMULA_NAIVE : RS_FORMULA_STABLE;
-    const int other = (best ^ 2);
-    out->ambiguous_stepping = out->agrees ? (int)((c->alive >> other) & 1)
-                                          : c->died[other] == c->died[best];
     if (!out->agrees)
         out->div = c->div[best];
     out->compared = out->agrees ? c->taken : c->died[best];

@@ -30,6 +30,7 @@
 
 #include "check.h"
 #include "commands.h"
+#include "core/options.h"
 #include "core/scene.h"
 #include "draw/i18n.h"
 #include "draw/where.h"
@@ -86,6 +87,25 @@ static int parse_args(int argc, char **argv, check_args *a)
     for (int i = 0; i < argc; i++) {
         const char *arg = argv[i];
         const char *next = i + 1 < argc ? argv[i + 1] : NULL;
+        rs_options o = rs_options_default();
+        rs_error msg;
+        int at = i;
+        const rs_take t = rs_options_take(&o, argc, argv, &at, &msg);
+        if (t == RS_TAKE_ERROR) {
+            rs_report_error(&msg);
+            return 0;
+        }
+        if (t == RS_TAKE_YES) {
+            /* --precision has chosen the build already (src/one/main.c); the
+             * others would narrow what check tries on its own */
+            if (strncmp(arg, "--precision", 11) != 0) {
+                rs_report("check: %s: check tries every reading of the lecture itself "
+                          "(docs/students.md); only --precision applies", arg);
+                return 0;
+            }
+            i = at - 1;
+            continue;
+        }
         if (strcmp(arg, "--values") == 0) {
             a->values = 1;
         } else if (strcmp(arg, "--grade") == 0) {
@@ -311,14 +331,43 @@ static int check_one(const check_args *a, loaded *l)
     return g.res.agrees ? RS_EXIT_OK : 1;
 }
 
+/* A values file's records on their way to the comparison: a pixel off the
+ * screen or an object the scene does not have is bad input, said with the
+ * file's line. */
+typedef struct values_gate {
+    struct rs_chk_cmp *cmp;
+    const loaded *l;
+    const char *path;
+    int bad;
+} values_gate;
+
+static int gate(void *ctx, const rs_chk_rec *r)
+{
+    values_gate *g = ctx;
+    const rs_scene *s = &g->l->s;
+    if (r->x >= 0 && (r->x >= s->camera.Tx || r->y < 0 || r->y >= s->camera.Ty)) {
+        rs_report("%s:%d: pixel %d %d is off the screen of %s (%d × %d)", g->path, r->line, r->x,
+                  r->y, s->file, s->camera.Tx, s->camera.Ty);
+        return g->bad = 1;
+    }
+    const int k = r->q == RS_Q_NEAREST ? r->n : r->obj;
+    if (k >= s->nobjects) {
+        rs_report("%s:%d: object %d: %s has %d objects, numbered from 0", g->path, r->line, k,
+                  s->file, s->nobjects);
+        return g->bad = 1;
+    }
+    return rs_chk_cmp_take(g->cmp, r);
+}
+
 static int check_values(const check_args *a, loaded *l)
 {
-    struct rs_chk_cmp *cmp = rs_chk_cmp_new(&l->s, 1);
+    values_gate g = {rs_chk_cmp_new(&l->s, 1), l, a->file, 0};
+    struct rs_chk_cmp *cmp = g.cmp;
     if (!cmp) {
         rs_report("check: out of memory");
         return RS_EXIT_IO;
     }
-    if (rs_chk_values(a->file, rs_chk_cmp_take, cmp)) {
+    if (rs_chk_values(a->file, gate, &g) || g.bad) {
         rs_chk_cmp_free(cmp);
         return RS_EXIT_INPUT;
     }
