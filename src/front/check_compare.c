@@ -338,7 +338,11 @@ static const obj_ref *object_ref(struct rs_chk_cmp *c, int f, int k)
         real big = 0;
         for (int j = 0; j < o->n; j++)
             big = rs_rmax(big, r_abs(o->roots[j]));
-        o->ts = o->a > 0 ? (o->tb + r_sqrt(o->tdelta)) / (2 * o->a) + big * (o->ta / o->a + k16) : 0;
+        /* |√x − √Δ| ≤ √|x − Δ|, and ≤ |x − Δ|/√Δ away from tangency */
+        real droot = r_sqrt(o->tdelta);
+        if (o->delta > 0)
+            droot = rs_rmin(droot, o->tdelta / r_sqrt(o->delta));
+        o->ts = o->a > 0 ? (o->tb + droot) / (2 * o->a) + big * (o->ta / o->a + k16) : 0;
     } else {
         const real lp = v3_len(P) + v3_len(ob->u.plane.point);
         o->ta = k16 * lv + c->dV;
