@@ -446,11 +446,14 @@ static void take_nearest(struct rs_chk_cmp *c, const rs_chk_rec *r)
         else if (r->n < 0 || r->n >= c->s->nobjects)
             ok = best >= 0 && c->ref[f][best].unsure_hit;
         else {
-            /* another object: a tie within both tolerances, or a root at 0 */
+            /* another object: a tie within both tolerances; or its root at 0,
+             * taken as in front; or the nearest one's root at 0, taken as behind */
             const obj_ref *o = object_ref(c, f, r->n);
             const real t2 = rs_rmax(tol, o->ts);
-            ok = (o->hit && best >= 0 && r_abs(o->s - e[0]) <= t2 && near(r, &o->s, 1, o->ts)) ||
-                 (o->unsure_hit && (best < 0 || (c->ref[f][best].unsure_hit)));
+            ok = o->hit && best >= 0 && r_abs(o->s - e[0]) <= t2 && near(r, &o->s, 1, o->ts);
+            for (int j = 0; j < o->n && o->unsure_hit; j++)
+                ok |= near(r, &o->roots[j], 1, o->ts);
+            ok |= best >= 0 && c->ref[f][best].unsure_hit && o->hit && near(r, &o->s, 1, o->ts);
         }
         if (!ok)
             diverge_formula(c, f, r, 1, e, tol, best);

@@ -103,8 +103,13 @@ void scan(vec3 VV0, vec3 DXTF, vec3 DYTF, int Tx, int Ty, void (*cast)(int x, in
         V = add(V, DYTF);
     }
 #else
+#ifdef MISTAKE_COLUMNS
+    for (int x = 0; x < Tx; x++)
+        for (int y = 0; y < Ty; y++) {
+#else
     for (int y = 0; y < Ty; y++)
         for (int x = 0; x < Tx; x++) {
+#endif
 #ifdef MISTAKE_HALF_PIXEL
             const double cx = x + 0.5, cy = y;
 #else

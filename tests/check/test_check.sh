@@ -64,6 +64,13 @@ mistake larger-root "intersec: the nearest root" "s of object $3 (sphere) at pix
 set -- $(python3 "$D/lecture.py" first-behind)
 mistake no-s-test "intersec: the nearest root" "s of object 0 (plane) at pixel ($1, $2)"
 
+run 1 "$D/mistake-short-scan.c"
+has "  the scan loop: it stopped before pixel (0, 5); every pixel, row by row, must be cast once"
+ok "a scan that stops early: the first pixel it left out" "$why"
+run 1 "$D/mistake-columns.c"
+has "  the scan loop: pixel (0, 1) came where pixel (1, 0) was due; row by row from the top, each row from the left"
+ok "a scan by columns: the first pixel out of the lecture's order" "$why"
+
 # ---- every scene of spheres and planes -------------------------------------
 # the bench-* scenes hold the same kinds on larger screens; they take minutes
 for s in scenes/*.scene; do
