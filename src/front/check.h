@@ -60,6 +60,7 @@ typedef struct rs_chk_where {
     int32_t q, x, y, obj; /* the quantity being computed, or −1 before any */
     int32_t syscall;      /* the forbidden system call it made, or −1 */
     int32_t filtered;     /* 1 once the system-call filter is in force */
+    int32_t exit_status;  /* the status the submission gave exit(), or −1 */
     char msg[256];        /* why the shared object would not load */
 } rs_chk_where;
 

@@ -17,12 +17,13 @@
  *   - and raystep's wall-clock limit, which catches a loop that sleeps.
  * Only then is the shared object loaded, so its constructors run contained.
  */
-#define _GNU_SOURCE /* close_range, pipe2 */
+#define _GNU_SOURCE /* close_range, pipe2, on_exit */
 #include <errno.h>
 #include <fcntl.h>
 #include <poll.h>
 #include <signal.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 #include <sys/mman.h>
 #include <sys/prctl.h>
@@ -53,6 +54,18 @@ static void limit(int what, rlim_t soft, rlim_t hard)
     setrlimit(what, &r);
 }
 
+/* exit() called by the submission: its status goes to raystep through the
+ * shared record, and the process ends at once, before the handlers that a
+ * sanitizer's runtime registered first (LeakSanitizer's would start a
+ * thread, which the filter forbids). */
+static rs_chk_where *exiting;
+static void on_exit_call(int status, void *arg)
+{
+    (void)arg;
+    exiting->exit_status = status;
+    _exit(8);
+}
+
 /* The child, up to the student's code. Never returns. */
 static void child(const char *so, const char *dir, const rs_chk_scene *sc,
                   const rs_chk_limits *lim, int fd, rs_chk_where *at)
@@ -69,12 +82,9 @@ static void child(const char *so, const char *dir, const rs_chk_scene *sc,
         _exit(7);
     if (dup2(lim->quiet ? null : 2, 1) < 0 || (lim->quiet && dup2(null, 2) < 0))
         _exit(7);
-#ifdef SYS_close_range
-    close_range(4, ~0u, 0);
-#else
-    for (int i = 4; i < 1024; i++)
-        close(i);
-#endif
+    if (close_range(4, ~0u, 0) != 0) /* a kernel before 5.9 */
+        for (int i = 4; i < 1024; i++)
+            close(i);
     const rlim_t cpu = (rlim_t)lim->cpu_s;
     limit(RLIMIT_CPU, cpu, cpu + 1);
     const unsigned long long as = vm_size() + ((unsigned long long)lim->mem_mib << 20);
@@ -82,6 +92,8 @@ static void child(const char *so, const char *dir, const rs_chk_scene *sc,
     limit(RLIMIT_FSIZE, 1 << 20, 1 << 20);
     limit(RLIMIT_CORE, 0, 0);
     limit(RLIMIT_NOFILE, 64, 64);
+    exiting = at;
+    on_exit(on_exit_call, NULL);
     at->filtered = rs_chk_filter(at);
     _exit(rs_chk_child(so, sc, 3, at));
 }
@@ -145,7 +157,7 @@ void rs_chk_run(const char *so, const char *dir, const rs_chk_scene *sc,
         return;
     }
     memset(at, 0, sizeof *at);
-    at->q = at->x = at->y = at->obj = at->syscall = -1;
+    at->q = at->x = at->y = at->obj = at->syscall = at->exit_status = -1;
     if (pipe2(fds, O_CLOEXEC) != 0) {
         out->end = RS_END_SETUP;
         snprintf(out->msg, sizeof out->msg, "pipe: %s", strerror(errno));
@@ -194,6 +206,7 @@ void rs_chk_run(const char *so, const char *dir, const rs_chk_scene *sc,
         snprintf(out->msg, sizeof out->msg, "%s", at->msg);
         out->sig = WEXITSTATUS(status);
     } else
-        out->end = RS_END_EXIT, out->sig = WIFEXITED(status) ? WEXITSTATUS(status) : 0;
+        out->end = RS_END_EXIT, out->sig = at->exit_status >= 0 ? at->exit_status
+                                          : WIFEXITED(status) ? WEXITSTATUS(status) : 0;
     munmap(at, sizeof *at);
 }
