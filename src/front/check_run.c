@@ -74,7 +74,11 @@ static void child(const char *so, const char *dir, const rs_chk_scene *sc,
     prctl(PR_SET_PDEATHSIG, SIGKILL);
     if (getppid() == 1) /* raystep died before the line above */
         _exit(7);
-    signal(SIGPIPE, SIG_DFL);
+    /* a crash kills the child with its signal, even where a sanitizer's
+     * runtime would catch it, report it and exit */
+    const int crashes[] = {SIGPIPE, SIGSEGV, SIGBUS, SIGFPE, SIGILL};
+    for (size_t i = 0; i < sizeof crashes / sizeof crashes[0]; i++)
+        signal(crashes[i], SIG_DFL);
     if (chdir(dir) != 0)
         _exit(7);
     const int null = open("/dev/null", O_RDWR);

@@ -128,6 +128,8 @@ hostile segfault "segmentation fault \(SIGSEGV\) at pixel \(7, 3\), in scan" 20
 # on a loaded machine 2 s of CPU can take longer than the wall-clock limit (3·2 + 5 s)
 hostile loop "(over its 2 s of CPU time \(an endless loop\?\)|still running after 11 s \(an endless loop, or one that waits\?\)) at pixel \(7, 3\), in scan" 30
 hostile sleep "still running after 11 s \(an endless loop, or one that waits\?\) at pixel \(7, 3\), in scan" 30
+# a sanitizer's allocator would end the process at a failed allocation: let it return NULL
+ASAN_OPTIONS="${ASAN_OPTIONS:+$ASAN_OPTIONS:}allocator_may_return_null=1" \
 hostile alloc "segmentation fault \(SIGSEGV\) at pixel \(7, 3\), in scan; memory is limited to 512 MiB" 20
 hostile fork "stopped at a forbidden system call, clone" 20
 sleep 1
