@@ -247,6 +247,18 @@ static void values(const rs_chk_div *d, char *e, char *g, size_t n)
     }
 }
 
+/* The formula of q as the reading's slips have it, where they change it. */
+static const char *reading_formula(int q, int kind, unsigned slips)
+{
+    if (q == RS_Q_DYTV && (slips & RS_SLIP_UPSIDE_DOWN))
+        return "DYTV = (DXTV × VV)/|DXTV × VV|";
+    if (q == RS_Q_H && (slips & RS_SLIP_SQUARE_SCREEN))
+        return "H = W";
+    if (q == RS_Q_V && (slips & RS_SLIP_CORNER_RAYS))
+        return "V = VV0 + x·DXTF + y·DYTF";
+    return rs_chk_formula(q, kind);
+}
+
 void rs_chk_print(const char *who, const char *scene, const rs_chk_result *res, const int *kinds)
 {
     char reading[256];
@@ -291,6 +303,6 @@ void rs_chk_print(const char *who, const char *scene, const rs_chk_result *res, 
     printf(_("  got:       %s\n"), g);
     if (d->dim > 0 && d->tol > 0)
         printf(_("  tolerance: %.3g\n"), d->tol);
-    printf(_("  formula:   %s\n"), rs_chk_formula(d->q, kind));
+    printf(_("  formula:   %s\n"), reading_formula(d->q, kind, res->reading.slips));
     printf(_("  hint:      %s\n"), rs_chk_hint(d->q, kind, d->x, d->y));
 }
