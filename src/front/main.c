@@ -32,6 +32,7 @@
 #include "core/options.h"
 #include "core/scene.h"
 #include "core/utf8.h"
+#include "draw/file.h"
 #include "draw/i18n.h"
 #include "lesson/lesson.h"
 
@@ -82,6 +83,8 @@ void rs_report_error(const rs_error *e)
     int n = snprintf(line, sizeof line, "raystep: ");
     rs_error_format_tr(e, rs_tr, line + n, sizeof line - (size_t)n);
     put_message(line);
+    if (rs_file_read_only(e))
+        rs_report("--force replaces a read-only file (its permissions are kept)");
 }
 
 void rs_report_scene_error(rs_error *e, const char *scene)
@@ -156,7 +159,8 @@ static void usage(FILE *f)
         N_("render options:\n"
            "  -o, --output OUT.png  the file to write (replaced only once complete)\n"
            "  --stats               print the rays cast by kind and the render time as JSON\n"
-           "  --threads N           threads sharing the rows (default: every core)\n"),
+           "  --threads N           threads sharing the rows (default: every core)\n"
+           "  --force               replace OUT.png even if read-only (its mode is kept)\n"),
         N_("bench options:\n"
            "  --frames N            timed frames (default 50); one more warms up first\n"
            "  --threads N           only this many threads (default: every core, then one)\n"
@@ -170,14 +174,17 @@ static void usage(FILE *f)
            "                        takes a comma list to choose a subset\n"
            "  --json                the table as {\"rows\": [...]}\n"
            "  --chart FILE          error against time, PNG or SVG by FILE's extension\n"
-           "  --reps N              frames timed per combination (default 5)\n"),
+           "  --reps N              frames timed per combination (default 5)\n"
+           "  --force               replace the chart even if it is read-only\n"),
         N_("trace options:\n"
            "  --pixel X,Y           the pixel, x in 0..Tx-1 from the left, y in 0..Ty-1\n"
            "                        from the top\n"
            "  --json                one JSON object instead of the readable layout\n"),
         N_("export options:\n"
            "  -o, --output FILE     the file; a range writes FILE's stem-0001.ext, ...\n"
-           "                        (all or none of them), or the pages of one PDF\n"
+           "                        (named 64 at a time, each batch all or none), or the\n"
+           "                        pages of one PDF; never the scene or lesson itself\n"
+           "  --force               replace read-only files too (their mode is kept)\n"
            "  --format FORMAT       png, svg or pdf (default: from FILE's extension)\n"
            "  --pixel X,Y           after pixel (X, Y) is written (default: the whole frame)\n"
            "  --substep N           with --pixel: after its first N sub-steps (1: V built,\n"

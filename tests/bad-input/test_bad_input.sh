@@ -42,7 +42,6 @@ render "malformed number: too large for a real" 2 \
 # ---- huge files and lines of megabytes --------------------------------------
 head -c 17000000 /dev/zero | tr '\0' '#' >"$T/huge.scene"
 render "huge file (17 MB)" 2 "$T/huge.scene: the file is larger than 16 MiB, too large for a scene" "$T/huge.scene"
-render "endless file (/dev/zero)" 2 "/dev/zero: the file is larger than 16 MiB, too large for a scene" /dev/zero
 { printf 'observer 0 0 5\ntarget 0 0 0\nangle 60\nscreen 4 3\nsphere center 0 0 0 radius 1'
   head -c 3000000 /dev/zero | tr '\0' ' '; printf 'colour 1 0 0\n'; } >"$T/wide.scene"
 render "a line of 3 MB" 2 \
@@ -51,6 +50,28 @@ render "a line of 3 MB" 2 \
   head -c 2000000 /dev/zero | tr '\0' '7'; printf '\n'; } >"$T/long-number.scene"
 render "a number of 2 MB" 2 "$T/long-number.scene:4:7: number '7777777777777777777777777777777777777777...' has more than 63 characters" \
   "$T/long-number.scene"
+
+# ---- inputs that are not regular files -----------------------------------------
+# A named pipe (FIFO) with no writer would block a plain open for ever and a
+# device never ends: each is refused before a byte is read, at once
+# (timeout's 124 fails the case if it hangs), naming the file and what it is.
+mkfifo "$T/pipe.scene" "$T/pipe.lua"
+fifo="cannot read: a named pipe (FIFO), not a regular file"
+case_ "render: a FIFO as the scene" 2 "$T/pipe.scene: $fifo" timeout 20 "$R" render "$T/pipe.scene" -o "$T/out.png"
+case_ "trace: a FIFO as the scene" 2 "$T/pipe.scene: $fifo" timeout 20 "$R" trace "$T/pipe.scene" --pixel 1,1
+case_ "export: a FIFO as the scene" 2 "$T/pipe.scene: $fifo" timeout 20 "$R" export "$T/pipe.scene" -o "$T/out.png"
+case_ "the window: a FIFO as the scene" 2 "$T/pipe.scene: $fifo" \
+  timeout 20 env SDL_VIDEODRIVER=dummy "$R" "$T/pipe.scene" --screenshot "$T/out.png"
+case_ "lesson --check: a FIFO as the lesson" 2 "raystep: $T/pipe.lua: $fifo" timeout 20 "$R" lesson --check "$T/pipe.lua"
+printf 'title { en = "a FIFO for a scene" }\nscene "pipe.scene"\n' >"$T/fifo-scene.lua"
+case_ "lesson --check: scene() naming a FIFO" 2 "$T/fifo-scene.lua:2: $T/pipe.scene: $fifo" \
+  timeout 20 "$R" lesson --check "$T/fifo-scene.lua"
+case_ "export: a lesson whose scene() names a FIFO" 2 "$T/fifo-scene.lua:2: $T/pipe.scene: $fifo" \
+  timeout 20 "$R" export "$T/fifo-scene.lua" -o "$T/out.pdf"
+case_ "a device as the scene (/dev/zero)" 2 "/dev/zero: cannot read: a device, not a regular file" \
+  timeout 20 "$R" render /dev/zero -o "$T/out.png"
+case_ "a directory as the scene" 2 "$D: cannot read: a directory, not a regular file" \
+  timeout 20 "$R" render "$D" -o "$T/out.png"
 
 # ---- binary garbage and bytes that are not UTF-8 -----------------------------
 render "binary garbage, shown escaped" 2 \
@@ -184,3 +205,25 @@ case_ "RAYSTEP_LESSON_SECONDS that is not a time" 2 \
 case_ "RAYSTEP_LESSON_SECONDS of 0" 2 \
   "raystep: $D/time-limit.lua: RAYSTEP_LESSON_SECONDS must be a number of seconds above 0 and at most 3600, not '0'" \
   env RAYSTEP_LESSON_SECONDS=0 "$R" lesson --check "$D/time-limit.lua"
+
+# ---- a byte order mark (U+FEFF, EF BB BF) at the start -------------------------
+# It is skipped: the scene draws the same picture as without it, an error on
+# line 1 counts its column from after it, and a lesson runs.
+{ printf '\357\273\277'; cat "$D/good.scene"; } >"$T/bom.scene"
+n=$((n + 1))
+"$R" render "$D/good.scene" -o "$T/plain.png" 2>/dev/null
+"$R" render "$T/bom.scene" -o "$T/bom.png" 2>"$T/err"
+st=$?
+if [ "$st" -eq 0 ] && [ ! -s "$T/err" ] && cmp -s "$T/plain.png" "$T/bom.png"; then
+  echo "ok $n - a scene that starts with a byte order mark draws as without it"
+else
+  echo "not ok $n - a scene with a byte order mark: exit $st, $(head -n 1 "$T/err")"
+fi
+rm -f "$T/plain.png" "$T/bom.png"
+printf '\357\273\277bogus 1\n' >"$T/bom-bad.scene"
+render "after a byte order mark, line 1's columns count from after it" 2 \
+  "$T/bom-bad.scene:1:1: unknown statement 'bogus' (did you mean 'torus'?)" "$T/bom-bad.scene"
+cp "$D/good.scene" "$T/beside.scene"
+printf '\357\273\277scene "beside.scene"\nexpect("Tx", %s)\n' \
+  "$(sed -n 's/^screen \([0-9]*\) .*/\1/p' "$D/good.scene")" >"$T/bom.lua"
+case_ "a lesson that starts with a byte order mark runs" 0 "" "$R" lesson --check "$T/bom.lua"

@@ -1,5 +1,5 @@
 /*
- * test_torus.c — tests for core/torus.c and the quartic solvers of
+ * test_torus.c — tests for core/torus.c and the naive quartic's solver of
  * core/solve.c.
  *
  * Layer: tests (Criterion). Depends on the core library and objects_fixture.h.
@@ -62,8 +62,10 @@ Test(torus, diameter_gives_four_roots_ascending)
  * 426.5625 (= 2.5·3.5·6.5·7.5). Ferrari: x = y + 5 gives the depressed
  * y⁴ − 8.5y² + 14.0625 (p = −8.5, q = 0, r0 = 14.0625), biquadratic.
  * Stable: s0 = −f·V/V·V = 5, P' = 0, f' = 0: α = 1, β = γ = 0, e = 3.75:
- * 1, 0, 7.5 − 16 = −8.5, 0, 14.0625; roots t = ±1.5, ±2.5, and the
- * critical points 0 and ±√4.25.
+ * 1, 0, 7.5 − 16 = −8.5, 0, 14.0625, recorded; the roots are found on the
+ * distance form h(t) = (|t| − 2)² − 0.25 (ρ = |t|, Y·A = 0), t = ±1.5,
+ * ±2.5, between its critical points ±2 (the circle of the tube's centres;
+ * t = 0, on the axis, is the kink of ρ, cut but no critical point).
  */
 Test(torus, record_holds_the_hand_worked_coefficients)
 {
@@ -93,9 +95,9 @@ Test(torus, record_holds_the_hand_worked_coefficients)
     cr_expect_near(term(&t, "c"), -8.5, EPS);
     cr_expect_near(term(&t, "d"), 0, EPS);
     cr_expect_near(term(&t, "e"), 14.0625, EPS);
-    cr_expect_near(term(&t, "τ1"), -r_sqrt(4.25), EPS);
-    cr_expect_near(term(&t, "τ2"), 0, EPS);
-    cr_expect_near(term(&t, "τ3"), r_sqrt(4.25), EPS);
+    cr_expect_near(term(&t, "τ1"), -2, EPS);
+    cr_expect_near(term(&t, "τ2"), 2, EPS);
+    cr_expect_null(rs_trace_find(&t, "τ3"));
     cr_expect_near(term(&t, "t1"), -2.5, EPS);
     cr_expect_near(term(&t, "t4"), 2.5, EPS);
     cr_expect(strstr(t.method, "stable") != NULL);
@@ -206,8 +208,8 @@ Test(torus, tilted_and_moved)
  * section gives ρ = 2 ± 0.4, so s = 10³ − 2.4, 10³ − 1.6, 10³ + 1.6,
  * 10³ + 2.4. The naive coefficients reach 10¹² and cancel to numbers near
  * 10: its roots are off by ~4·10⁻⁷. Shifted to s0 = 10³, the stable
- * quartic has coefficients of the torus's size. At 10⁴ the naive quartic
- * loses every root; the stable one still finds them. */
+ * distance form is made of numbers of the torus's size. At 10⁴ the naive
+ * quartic loses every root; the stable one still finds them. */
 #if !defined(RS_REAL_FLOAT) && !defined(RS_REAL_LONG) && !defined(RS_REAL_QUAD) /* double's figures */
 Test(torus, stable_is_accurate_far_away)
 {
