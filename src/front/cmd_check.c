@@ -237,9 +237,12 @@ static int compile(const char *file, const char *dir, int quiet, char *so, size_
     fflush(NULL);
     const pid_t pid = fork();
     if (pid == 0) {
-        struct rlimit cpu = {60, 61};
+        /* the compiler reads the student's file: a minute of CPU, 4 GiB of
+         * address space, and no terminal to wait on (an #include of /dev/stdin) */
+        struct rlimit cpu = {60, 61}, as = {(rlim_t)4 << 30, (rlim_t)4 << 30};
         setrlimit(RLIMIT_CPU, &cpu);
-        if (quiet && !freopen("/dev/null", "w", stderr))
+        setrlimit(RLIMIT_AS, &as);
+        if (!freopen("/dev/null", "r", stdin) || (quiet && !freopen("/dev/null", "w", stderr)))
             _exit(127);
         dup2(2, 1);
         execlp("cc", "cc", "-std=c11", "-O1", "-fPIC", "-shared", "-Wall", inc, "-o", so, file,

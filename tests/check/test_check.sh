@@ -109,6 +109,16 @@ run 2 "$T/broken.c"
 grep -q "broken.c:2:.*error" "$T/err" || why="$why; no compiler message: $(cat "$T/err")"
 ok "a file that does not compile: the compiler's message, exit 2" "$why"
 
+printf '#include "/dev/stdin"\n#include <raystep/student.h>\nvec3 calc_VV(vec3 Po, vec3 Pa) { (void)Pa; return Po; }\n' >"$T/partial.c"
+# raystep's standard input a pipe that stays open for 30 s: the compiler must not read it
+mkfifo "$T/fifo"; sleep 30 >"$T/fifo" & writer=$!
+t0=$(date +%s)
+run 2 "$T/partial.c" <"$T/fifo"
+secs=$(($(date +%s) - t0)); kill "$writer" 2>/dev/null
+grep -qF "the file does not define calc_DXTV (see raystep/student.h)" "$T/err" || why="$why; message: $(cat "$T/err")"
+[ "$secs" -le 20 ] || why="$why; took $secs s: the compiler read raystep's standard input"
+ok "a file without every function: the first one missing, exit 2; the compiler reads no input" "$why"
+
 # ---- hostile submissions ---------------------------------------------------
 # each: exit 1, the reason (an extended regular expression), within the time
 # given (CPU limit 2 s; the margin is for a loaded machine), nothing left in
