@@ -370,6 +370,7 @@ install: all
 
 uninstall:
 	rm -f $(DESTDIR)$(PREFIX)/include/raystep/student.h
+	rmdir $(DESTDIR)$(PREFIX)/include/raystep 2>/dev/null || true
 	rm -f $(DESTDIR)$(PREFIX)/bin/raystep $(DESTDIR)$(PREFIX)/share/man/man1/raystep.1 \
 	  $(DESTDIR)$(PREFIX)/share/man/pt_BR/man1/raystep.1
 	rm -f $(DESTDIR)$(PREFIX)/share/applications/$(APP_ID).desktop \
