@@ -266,8 +266,14 @@ void rs_chk_print(const char *who, const char *scene, const rs_chk_result *res, 
     const int usual = res->reading.slips == 0 && res->reading.stepping == RS_STEPPING_DIRECT &&
                       res->reading.formula == RS_FORMULA_STABLE;
     if (res->agrees) {
-        printf(_("%s: every quantity agrees with the lecture on %s (%ld quantities, %d pixels)\n"),
-               who, scene, res->compared, res->pixels);
+        char counts[160], q[64], px[64];
+        snprintf(q, sizeof q, rs_ntr("%llu quantity", "%llu quantities",
+                                     (unsigned long long)res->compared),
+                 (unsigned long long)res->compared);
+        snprintf(px, sizeof px, rs_ntr("%llu pixel", "%llu pixels", (unsigned long long)res->pixels),
+                 (unsigned long long)res->pixels);
+        snprintf(counts, sizeof counts, "%s, %s", q, px);
+        printf(_("%s: every quantity agrees with the lecture on %s (%s)\n"), who, scene, counts);
         if (!usual)
             printf(_("  your program follows %s\n"), reading);
         return;
