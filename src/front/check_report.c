@@ -128,6 +128,9 @@ void rs_chk_reading_name(const rs_chk_reading *r, char *buf, size_t n)
     const char *formula = r->formula == RS_FORMULA_NAIVE ? _(", with the naive formulas") : "";
     if (r->slips == 0 && r->stepping == RS_STEPPING_DIRECT)
         snprintf(buf, n, _("the fixed reading (raystep's default)%s"), formula);
+    else if (r->slips == 0)
+        snprintf(buf, n, _("the fixed reading with V stepped by additions (--stepping %s)%s"),
+                 rs_stepping_name((rs_stepping)r->stepping), formula);
     else if (r->slips == RS_SLIP_ALL && r->stepping == RS_STEPPING_INCREMENTAL)
         snprintf(buf, n, _("the lecture as printed (--as-written)%s"), formula);
     else {

@@ -1,7 +1,8 @@
 /*
  * solution.c — a worked answer to students/starter.c, the lecture's fixed
  * reading (pixel centres, DYTV = VV × DXTV, H = W·Ty/Tx, V computed
- * directly), for the tests of `raystep check`. The files beside it define
+ * directly), for the tests of `raystep check`; STEPPED steps V by additions
+ * instead, from pixel (0, 0)'s centre. The files beside it define
  * one MISTAKE_* before including it, each planting one mistake students make;
  * those in hostile/ define HOOK_VV or HOOK_SCAN to misbehave at one place.
  */
@@ -84,12 +85,15 @@ vec3 calc_VV0(vec3 VV1, vec3 DYTF, int Ty) { return sub(VV1, mul(DYTF, Ty / 2.0)
 
 void scan(vec3 VV0, vec3 DXTF, vec3 DYTF, int Tx, int Ty, void (*cast)(int x, int y, vec3 V))
 {
-#if defined(AS_PRINTED) || defined(MISTAKE_ROW_RESET)
-    /* the printed loop: V stepped by additions from the corner */
-#ifdef MISTAKE_ROW_RESET
+#if defined(AS_PRINTED) || defined(MISTAKE_ROW_RESET) || defined(STEPPED)
+    /* V stepped by additions, as printed */
+#if defined(MISTAKE_ROW_RESET) || defined(STEPPED)
     vec3 V = add(VV0, mul(add(DXTF, DYTF), 0.5)); /* from the centre of pixel (0, 0) */
 #else
     vec3 V = VV0;
+#endif
+#ifdef STEPPED
+    vec3 start = V;
 #endif
     for (int y = 0; y < Ty; y++) {
         for (int x = 0; x < Tx; x++) {
@@ -99,8 +103,14 @@ void scan(vec3 VV0, vec3 DXTF, vec3 DYTF, int Tx, int Ty, void (*cast)(int x, in
 #ifdef AS_PRINTED
         V.x = VV0.x;
 #endif
+#ifdef STEPPED
+        V = start; /* back to the start of the row */
+#endif
         /* MISTAKE_ROW_RESET: V is not taken back to the start of the row */
         V = add(V, DYTF);
+#ifdef STEPPED
+        start = V;
+#endif
     }
 #else
 #ifdef MISTAKE_COLUMNS

@@ -33,6 +33,14 @@ run 0 "$D/as-printed.c"
 has "  your program follows the lecture as printed (--as-written)"
 ok "the lecture as printed is recognised as that reading, and then agrees" "$why"
 
+# 4096 additions a row on wide.scene: the rounding of stepped V is told from direct V's
+run 0 "$D/stepped.c" "$D/wide.scene"
+has "  your program follows the fixed reading with V stepped by additions (--stepping incremental)"
+ok "V stepped by additions is recognised as the incremental stepping" "$why"
+run 0 "$D/solution.c" "$D/wide.scene"
+[ "$(wc -l <"$T/out")" -eq 1 ] || why="$why; a reading named for direct V: $(cat "$T/out")"
+ok "V computed directly is the fixed reading on the same scene" "$why"
+
 run 1 "$D/as-printed-discriminant.c"
 has "  your numbers follow the lecture as printed (--as-written); compared on that reading:"
 has "  quantity:  Δ of object 1 (sphere) at pixel (0, 0)"
