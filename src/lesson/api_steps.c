@@ -26,9 +26,15 @@ static int l_say(lua_State *L)
 void rs_api_end_step(lua_State *L, rs_lesson *l)
 {
     if (l->slide_marked) {
-        if (l->slide_fn)
+        if (l->slide_fn) {
+            /* Drawing and writing the page is the host's work, not the
+             * lesson's: the wall-time clock stands still meanwhile, so a
+             * deck of many slides has the time `lesson --check` has. */
+            const double t = rs_sandbox_now();
             l->slide_fn(l->slide_user, l->slides, l->have_dbg ? &l->dbg : NULL, &l->view,
                         l->narration);
+            l->t0 += rs_sandbox_now() - t;
+        }
         l->slides++;
         l->slide_marked = 0;
     }

@@ -33,7 +33,7 @@ struct rs_lesson {
     lua_State *L;
     size_t mem_used;
     long long instructions;
-    double t0;             /* start of the run, seconds (monotonic clock) */
+    double t0;             /* start of the run, seconds (monotonic clock), moved on by the time slides took to draw */
     double seconds;        /* wall time a run may take: RS_LESSON_SECONDS or RAYSTEP_LESSON_SECONDS */
     rs_abort abort;
     char abort_msg[600];   /* "FILE:LINE: message" of the first abort */

@@ -50,3 +50,15 @@ refused recursion "recursão descontrolada" pt
 refused memory "a lição usou mais de 16 MB de memória" pt
 refused scene-outside "não é um caminho relativo para um arquivo .scene" pt
 refused bytecode "o arquivo é Lua compilado (bytecode)" pt
+# The limit is the lesson's own work: a deck's pages are drawn and written
+# with the lesson's clock stopped, so a lesson of 100 slides (a few
+# milliseconds of its own, seconds of drawing) exports whole.
+n=$((n + 1))
+deck=tests/lesson/fixtures/many-slides.lua
+if out=$("$BIN" export "$deck" -o "$tmp/deck.pdf" 2>&1) &&
+   [ "$(pdfinfo "$tmp/deck.pdf" | sed -n 's/^Pages: *//p')" = 100 ]; then
+  echo "ok $n - a lesson of 100 slides exports a deck of 100 pages"
+else
+  echo "not ok $n - a lesson of 100 slides: $(echo "$out" | tail -n 1)"
+fi
+rm -f "$tmp/deck.pdf"
