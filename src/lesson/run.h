@@ -83,6 +83,12 @@ int rs_sandbox_abort(lua_State *L, rs_lesson *l, rs_abort why, const char *msg);
  * API's functions call it before work the hook cannot see. */
 void rs_sandbox_check_time(lua_State *L, rs_lesson *l);
 
+/* strings.c, tables.c: the string and table functions whose C loops the
+ * hook cannot see, replaced in L's libraries by versions that look at the
+ * lesson's clock as they work. */
+void rs_strings_open(lua_State *L);
+void rs_tables_open(lua_State *L);
+
 /* api.c: registers the lesson API's globals in L. */
 void rs_api_open(lua_State *L, rs_lesson *l);
 /* api_steps.c: ends the current step: calls the slide callback if marked,

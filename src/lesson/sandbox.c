@@ -195,6 +195,8 @@ lua_State *rs_sandbox_open(rs_lesson *l)
     lua_pushnil(L);
     lua_setfield(L, -2, "dump");
     lua_pop(L, 1);
+    rs_strings_open(L);
+    rs_tables_open(L);
     /* package.loaded still lists the libraries; the script has no way to it
      * without require, but it holds nothing outside the sandbox either. */
     rs_api_open(L, l);

@@ -14,6 +14,7 @@ D=tests/lesson/hostile
 n=0
 refused() { # refused NAME EXPECTED-TEXT [LANGUAGE]
   n=$((n + 1))
+  load=${busy1:+ beside busy loops}
   f=$D/$1.lua
   out=$(cd "$tmp" && timeout "$bound" "$OLDPWD/$BIN" --lang "${3:-en}" lesson --check "$OLDPWD/$f" 2>&1 >/dev/null)
   rc=$?
@@ -23,9 +24,9 @@ refused() { # refused NAME EXPECTED-TEXT [LANGUAGE]
     *) place=0 ;;
   esac
   if [ "$rc" -eq 2 ] && [ "$place" -eq 1 ] && [ -z "$(ls -A "$tmp")" ]; then
-    echo "ok $n - $1 refused${3:+ ($3)}: ${first#"$PWD/"}"
+    echo "ok $n - $1 refused${3:+ ($3)}$load: ${first#"$PWD/"}"
   else
-    echo "not ok $n - $1: exit $rc (want 2; 124 is a time-out), message: $first (want FILE:LINE: ...$2...); files left: $(ls -A "$tmp")"
+    echo "not ok $n - $1$load: exit $rc (want 2; 124 is a time-out), message: $first (want FILE:LINE: ...$2...); files left: $(ls -A "$tmp")"
   fi
 }
 tmp=$(mktemp -d); trap 'rm -rf "$tmp"' EXIT
@@ -43,6 +44,12 @@ refused big-string "the lesson used more than"
 refused scene-outside "is not a relative path to a .scene file"
 refused busy-debugger "the lesson ran too long"
 refused bytecode "the file is compiled Lua (bytecode): a lesson is read as text only"
+# Work inside one call of a string or table function, which the instruction
+# hook never sees: the functions look at the clock as they go.
+for f in pattern-find pattern-match pattern-gmatch pattern-gsub pattern-pcall plain-find \
+         gsub-replacement table-move table-insert table-sort; do
+  refused $f "the lesson ran too long (more than 1 s)"
+done
 # The runner's own messages in the lesson's language (Lua's parser keeps its English).
 refused unknown-call "nome desconhecido 'explode_the_scene'" pt
 refused endless-loop "a lição rodou por tempo demais" pt
@@ -50,6 +57,15 @@ refused recursion "recursão descontrolada" pt
 refused memory "a lição usou mais de 16 MB de memória" pt
 refused scene-outside "não é um caminho relativo para um arquivo .scene" pt
 refused bytecode "o arquivo é Lua compilado (bytecode)" pt
+# The limit is wall time, and holds on a loaded machine: the same lessons
+# beside two busy loops (one per core of a two-core machine).
+sh -c 'while :; do :; done' & busy1=$!
+sh -c 'while :; do :; done' & busy2=$!
+trap 'kill $busy1 $busy2 2>/dev/null; rm -rf "$tmp"' EXIT
+for f in swallowed-loop busy-debugger pattern-find pattern-gsub table-move; do
+  refused $f "the lesson ran too long"
+done
+kill $busy1 $busy2; wait $busy1 $busy2 2>/dev/null
 # The limit is the lesson's own work: a deck's pages are drawn and written
 # with the lesson's clock stopped, so a lesson of 100 slides (a few
 # milliseconds of its own, seconds of drawing) exports whole.
