@@ -60,10 +60,14 @@ static void split(real x, long double out[2])
 
 static real join(const long double in[2]) { return (real)in[0] + (real)in[1]; }
 
-static void render(const rs_scene *s, const rs_camera *c, rs_formula f, rs_sample *out)
+/* The frame into out; 1 if cancel stopped it (asked at each row's start). */
+static int render(const rs_scene *s, const rs_camera *c, rs_formula f, rs_sample *out,
+                  const rs_cancel *cancel)
 {
     rs_walk w;
     for (rs_walk_begin(&w, c); w.y < c->d.Ty; rs_walk_next(&w)) {
+        if (w.x == 0 && rs_cancel_asked(cancel))
+            return 1;
         rs_hit hit;
         rs_sample *o = &out[(size_t)w.y * (size_t)c->d.Tx + (size_t)w.x];
         o->object = rs_scene_nearest(s, c->d.Po, w.V, f, &hit);
@@ -75,10 +79,25 @@ static void render(const rs_scene *s, const rs_camera *c, rs_formula f, rs_sampl
         split(X.y, o->X[1]);
         split(X.z, o->X[2]);
     }
+    return 0;
+}
+
+/* The message of a measurement the host stopped. */
+static int stopped(const char *path, char *err, size_t errn)
+{
+    snprintf(err, errn, "%s: stopped before the frame was measured", path);
+    return 1;
 }
 
 int rs_accuracy_samples(const char *path, unsigned errata, int stepping, int formula,
                         rs_sample *out, size_t n, char *err, size_t errn)
+{
+    return rs_accuracy_samples_cancel(path, errata, stepping, formula, out, n, NULL, err, errn);
+}
+
+int rs_accuracy_samples_cancel(const char *path, unsigned errata, int stepping, int formula,
+                               rs_sample *out, size_t n, const rs_cancel *cancel, char *err,
+                               size_t errn)
 {
     rs_scene s;
     rs_camera c;
@@ -87,14 +106,15 @@ int rs_accuracy_samples(const char *path, unsigned errata, int stepping, int for
     int bad = n != (size_t)c.d.Tx * (size_t)c.d.Ty;
     if (bad)
         snprintf(err, errn, "%s: %d×%d pixels, not %zu", path, c.d.Tx, c.d.Ty, n);
-    else
-        render(&s, &c, (rs_formula)formula, out);
+    else if (render(&s, &c, (rs_formula)formula, out, cancel))
+        bad = stopped(path, err, errn);
     rs_scene_free(&s);
     return bad;
 }
 
-int rs_accuracy_errors(const char *path, unsigned errata, const rs_sample *got, size_t n,
-                       rs_pixel_error *out, char *err, size_t errn)
+/* rs_accuracy_errors, with cancel asked at each row's start. */
+static int errors(const char *path, unsigned errata, const rs_sample *got, size_t n,
+                  rs_pixel_error *out, const rs_cancel *cancel, char *err, size_t errn)
 {
     rs_scene s;
     rs_camera c;
@@ -111,6 +131,10 @@ int rs_accuracy_errors(const char *path, unsigned errata, const rs_sample *got, 
     const real px = v3_len(c.DXTF), size = v3_len(c.VV);
     rs_walk w;
     for (rs_walk_begin(&w, &c); w.y < c.d.Ty; rs_walk_next(&w)) {
+        if (w.x == 0 && rs_cancel_asked(cancel)) {
+            rs_scene_free(&s);
+            return stopped(path, err, errn);
+        }
         size_t i = (size_t)w.y * (size_t)c.d.Tx + (size_t)w.x;
         rs_hit hit;
         int k = rs_scene_nearest(&s, c.d.Po, w.V, RS_FORMULA_STABLE, &hit);
@@ -128,15 +152,28 @@ int rs_accuracy_errors(const char *path, unsigned errata, const rs_sample *got, 
     return 0;
 }
 
+int rs_accuracy_errors(const char *path, unsigned errata, const rs_sample *got, size_t n,
+                       rs_pixel_error *out, char *err, size_t errn)
+{
+    return errors(path, errata, got, n, out, NULL, err, errn);
+}
+
 int rs_accuracy_compare(const char *path, const rs_sample *got, size_t n, rs_sample_error *out,
                         char *err, size_t errn)
+{
+    return rs_accuracy_compare_cancel(path, got, n, out, NULL, err, errn);
+}
+
+int rs_accuracy_compare_cancel(const char *path, const rs_sample *got, size_t n,
+                               rs_sample_error *out, const rs_cancel *cancel, char *err,
+                               size_t errn)
 {
     rs_pixel_error *e = n ? malloc(n * sizeof *e) : NULL;
     if (!e) {
         snprintf(err, errn, "%s: out of memory for %zu pixels", path, n);
         return 1;
     }
-    if (rs_accuracy_errors(path, 0, got, n, e, err, errn)) {
+    if (errors(path, 0, got, n, e, cancel, err, errn)) {
         free(e);
         return 1;
     }

@@ -31,6 +31,11 @@ size_t rs_accuracy_pixels(const char *scene, char *err, size_t errn);
  * Returns 0, or 1 with a one-line message in err. */
 int rs_accuracy_samples(const char *scene, unsigned errata, int stepping, int formula,
                         rs_sample *out, size_t n, char *err, size_t errn);
+/* The same, cancel (cancel.h, may be NULL) asked at every row: 1 with a
+ * message if it stopped the render. */
+int rs_accuracy_samples_cancel(const char *scene, unsigned errata, int stepping, int formula,
+                               rs_sample *out, size_t n, const rs_cancel *cancel, char *err,
+                               size_t errn);
 
 /* Renders the reference (direct stepping, stable formulas) in this
  * precision and compares got[] with it: ray error in pixels (|V − V*| over
@@ -39,6 +44,10 @@ int rs_accuracy_samples(const char *scene, unsigned errata, int stepping, int fo
  * hit, miss or object differs. Returns 0, or 1 with a message in err. */
 int rs_accuracy_compare(const char *scene, const rs_sample *got, size_t n, rs_sample_error *out,
                         char *err, size_t errn);
+/* The same, cancel asked at every row of the reference. */
+int rs_accuracy_compare_cancel(const char *scene, const rs_sample *got, size_t n,
+                               rs_sample_error *out, const rs_cancel *cancel, char *err,
+                               size_t errn);
 
 /* The same, pixel by pixel, the reference read with the slips `errata`:
  * what the aggregate of rs_accuracy_compare is taken over (errata 0). */

@@ -19,8 +19,14 @@
 rs_status rs_debugger_init(rs_debugger *d, const rs_scene *scene, rs_reading r, rs_formula f,
                            rs_error *e)
 {
+    return rs_debugger_init_cancel(d, scene, r, f, NULL, e);
+}
+
+rs_status rs_debugger_init_cancel(rs_debugger *d, const rs_scene *scene, rs_reading r,
+                                  rs_formula f, const rs_cancel *cancel, rs_error *e)
+{
     memset(d, 0, sizeof *d);
-    rs_status s = rs_stepper_init(&d->st, scene, r, f, e);
+    rs_status s = rs_stepper_init_cancel(&d->st, scene, r, f, cancel, e);
     if (s != RS_OK)
         return s;
     d->scene = scene;
@@ -60,7 +66,7 @@ static void move_to(rs_debugger *d, long long to)
 static rs_status rebuild(rs_debugger *d, rs_reading r, rs_formula f, rs_error *e)
 {
     rs_stepper fresh;
-    rs_status s = rs_stepper_init(&fresh, d->scene, r, f, e);
+    rs_status s = rs_stepper_init_cancel(&fresh, d->scene, r, f, d->st.cancel, e);
     if (s != RS_OK)
         return s;
     rs_debugger_adopt(d, &fresh, NULL);
@@ -70,8 +76,10 @@ static rs_status rebuild(rs_debugger *d, rs_reading r, rs_formula f, rs_error *e
 void rs_debugger_adopt(rs_debugger *d, rs_stepper *fresh, const rs_image *frame)
 {
     const long long pos = d->st.pos;
+    const rs_cancel *cancel = d->st.cancel; /* the host's, whoever built fresh */
     rs_stepper_free(&d->st);
     d->st = *fresh;
+    d->st.cancel = cancel;
     d->reading = fresh->cam.reading;
     d->formula = fresh->formula;
     d->frame = frame;
@@ -204,7 +212,9 @@ long long rs_debugger_run(rs_debugger *d, long long n)
     int left = d->on_edge ? left_winner(d) : -2;
     d->stop = RS_STOP_NONE;
     d->stop_object = -1;
-    while (n-- > 0 && st->pos < st->total) {
+    for (long long i = 0; i < n && st->pos < st->total; i++) {
+        if (i % RS_CANCEL_SLICE == RS_CANCEL_SLICE - 1 && rs_cancel_asked(st->cancel))
+            break;
         const unsigned ev = rs_stepper_step(st);
         d->events = ev;
         if (should_stop(d, ev, &left))

@@ -146,6 +146,12 @@ typedef struct rs_debugger {
  * those of rs_stepper_init (a camera the reading cannot build). */
 rs_status rs_debugger_init(rs_debugger *d, const rs_scene *scene, rs_reading r, rs_formula f,
                            rs_error *e);
+/* rs_debugger_init with a host's cancel (cancel.h; may be NULL, not owned,
+ * must outlive the debugger), asked as the stepper is built
+ * (RS_ERR_STOPPED if it stops that) and in every long move or run after:
+ * a move it stops ends short of its target, at a valid position. */
+rs_status rs_debugger_init_cancel(rs_debugger *d, const rs_scene *scene, rs_reading r,
+                                  rs_formula f, const rs_cancel *cancel, rs_error *e);
 void rs_debugger_free(rs_debugger *d);
 
 /* Applies one action. View actions (RS_ACT_IMAGE_ZOOM and after) change

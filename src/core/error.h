@@ -25,7 +25,8 @@ typedef enum rs_status {
     RS_ERR_CAMERA, /* camera data with no virtual screen (VV ∥ UP, α out of range...) */
     RS_ERR_IO,     /* a file that cannot be read or written */
     RS_ERR_USAGE,  /* a bad option value */
-    RS_ERR_NOMEM
+    RS_ERR_NOMEM,
+    RS_ERR_STOPPED /* the host's rs_cancel (cancel.h) asked to stop before the end */
 } rs_status;
 
 #define RS_ERROR_ARGS 8 /* arguments a message keeps for translation */

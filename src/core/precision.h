@@ -12,6 +12,8 @@
 #include <stddef.h>
 #include <string.h>
 
+#include "cancel.h"
+
 typedef enum rs_precision {
     RS_PREC_FLOAT,  /* IEEE binary32 */
     RS_PREC_DOUBLE, /* IEEE binary64, the default */
@@ -82,9 +84,10 @@ typedef struct rs_prec_build {
     int (*main)(int argc, char **argv, const struct rs_prec_build *const *all);
     /* Renders SCENE read with the slips `errata` (RS_SLIP_* bits), stepping
      * and formula (rs_stepping, rs_formula as ints) into n = Tx·Ty samples;
-     * returns 0, or 1 with a message in err. */
+     * cancel (may be NULL) is asked at every row. Returns 0, or 1 with a
+     * message in err. */
     int (*samples)(const char *scene, unsigned errata, int stepping, int formula, rs_sample *out,
-                   size_t n, char *err, size_t errn);
+                   size_t n, const rs_cancel *cancel, char *err, size_t errn);
     /* Times `reps` full-speed renders (rs_render) of SCENE; the median
      * frame in *median_ms and the rays per frame in *rays. 0 or 1 as above. */
     int (*time)(const char *scene, int stepping, int formula, int reps, double *median_ms,
@@ -92,9 +95,10 @@ typedef struct rs_prec_build {
     /* Tx·Ty of SCENE, or 0 with a message in err. */
     size_t (*pixels)(const char *scene, char *err, size_t errn);
     /* Compares got[] with this build's own reference render of SCENE
-     * (direct stepping, stable formulas), in this precision. */
+     * (direct stepping, stable formulas), in this precision; cancel as for
+     * samples. */
     int (*compare)(const char *scene, const rs_sample *got, size_t n, rs_sample_error *out,
-                   char *err, size_t errn);
+                   const rs_cancel *cancel, char *err, size_t errn);
     /* The same comparison pixel by pixel, against the reference read with
      * the slips `errata`, into out[0 .. n − 1]. 0 or 1 as above. */
     int (*errors)(const char *scene, unsigned errata, const rs_sample *got, size_t n,

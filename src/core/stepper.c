@@ -30,6 +30,7 @@ static void restart_at_pixel(rs_stepper *st, long long p);
  */
 static rs_status count_pass(rs_stepper *st)
 {
+    long long slice = 0;
     const long long n = (long long)st->cam.d.Tx * st->cam.d.Ty;
     st->start = calloc((size_t)n + 1, sizeof *st->start);
     st->pixel_counts = calloc((size_t)n + 1, sizeof *st->pixel_counts);
@@ -39,6 +40,8 @@ static rs_status count_pass(rs_stepper *st)
     st->total = LLONG_MAX;
     restart_at_pixel(st, 0);
     for (long long p = 0; p < n;) {
+        if (++slice % RS_CANCEL_SLICE == 0 && rs_cancel_asked(st->cancel))
+            return RS_ERR_STOPPED;
         if (rs_stepper_step(st) & RS_EV_PIXEL) {
             st->start[++p] = st->pos;
             st->pixel_counts[p] = st->counts;
@@ -51,7 +54,22 @@ static rs_status count_pass(rs_stepper *st)
 rs_status rs_stepper_init(rs_stepper *st, const rs_scene *scene, rs_reading r, rs_formula f,
                           rs_error *e)
 {
+    return rs_stepper_init_cancel(st, scene, r, f, NULL, e);
+}
+
+/* The stepper's stop, as rs_stepper_init_cancel reports it. */
+static rs_status stopped(rs_stepper *st, rs_error *e)
+{
+    const char *file = st->scene->file;
+    rs_stepper_free(st);
+    return rs_error_set(e, RS_ERR_STOPPED, file, 0, 0, "stopped before the frame was ready");
+}
+
+rs_status rs_stepper_init_cancel(rs_stepper *st, const rs_scene *scene, rs_reading r, rs_formula f,
+                                 const rs_cancel *cancel, rs_error *e)
+{
     memset(st, 0, sizeof *st);
+    st->cancel = cancel;
     rs_status status = rs_scene_camera(scene, r, &st->cam, e);
     if (status != RS_OK)
         return status;
@@ -76,6 +94,8 @@ rs_status rs_stepper_init(rs_stepper *st, const rs_scene *scene, rs_reading r, r
     if (r.stepping != RS_STEPPING_DIRECT) {
         vec3 start = st->cam.S, comp_row = {0, 0, 0};
         for (int y = 0; y < Ty; y++) {
+            if (rs_cancel_asked(cancel))
+                return stopped(st, e);
             st->rows[y] = start;
             vec3 V = start, comp = {0, 0, 0};
             for (int x = 0; x < Tx; x++)
@@ -86,7 +106,10 @@ rs_status rs_stepper_init(rs_stepper *st, const rs_scene *scene, rs_reading r, r
         for (int y = 0; y < Ty; y++)
             st->rows[y] = rs_camera_ray(&st->cam, 0, y);
     }
-    if (st->fx && count_pass(st) != RS_OK) {
+    const rs_status counted = st->fx ? count_pass(st) : RS_OK;
+    if (counted == RS_ERR_STOPPED)
+        return stopped(st, e);
+    if (counted != RS_OK) {
         rs_stepper_free(st);
         return rs_error_set(e, RS_ERR_NOMEM, scene->file, 0, 0,
                             "out of memory for the sub-steps of a %d×%d screen", Tx, Ty);
@@ -228,6 +251,8 @@ unsigned rs_stepper_run(rs_stepper *st, long long n, unsigned stop_mask)
 {
     unsigned all = 0;
     for (long long i = 0; i < n; i++) {
+        if (i % RS_CANCEL_SLICE == RS_CANCEL_SLICE - 1 && rs_cancel_asked(st->cancel))
+            break;
         unsigned ev = rs_stepper_step(st);
         if (!ev)
             break;

@@ -1,7 +1,8 @@
 /*
  * stepper.h — core: the lecture's scan loop as a resumable state machine.
  *
- * Layer: core (C11 + libm). Depends on scene.h, camera.h, image.h, trace.h.
+ * Layer: core (C11 + libm). Depends on scene.h, camera.h, image.h, trace.h,
+ * cancel.h.
  *
  * All state lives in one rs_stepper. rs_stepper_step() executes exactly one
  * sub-step of the loop; a host (the window, a lesson, a test) drives it and
@@ -23,6 +24,7 @@
 #define RS_STEPPER_H
 
 #include "camera.h"
+#include "cancel.h"
 #include "effects.h"
 #include "image.h"
 #include "scene.h"
@@ -137,6 +139,7 @@ typedef struct rs_stepper {
     long long total;   /* sub-steps in the frame */
     long long pos;     /* sub-steps executed since the frame began */
     rs_substep last;   /* the sub-step that led to pos (phase BUILD_V, k −1 at pos 0) */
+    const rs_cancel *cancel; /* not owned, may be NULL: asked between slices of a long run */
     /* The loop's variables, as the lecture names them. */
     int x, y;       /* pixel of the next sub-step (y == Ty at the end); see rs_stepper_current */
     rs_phase phase; /* next sub-step */
@@ -172,6 +175,12 @@ typedef struct rs_stepper {
  * rs_scene_camera. */
 rs_status rs_stepper_init(rs_stepper *st, const rs_scene *scene, rs_reading r, rs_formula f,
                           rs_error *e);
+/* rs_stepper_init, with cancel (may be NULL; not owned, kept for the
+ * stepper's runs) asked as the frame's row starts and, with effects, the
+ * counting pass are made: if it asks to stop, nothing is built and the
+ * result is RS_ERR_STOPPED. */
+rs_status rs_stepper_init_cancel(rs_stepper *st, const rs_scene *scene, rs_reading r, rs_formula f,
+                                 const rs_cancel *cancel, rs_error *e);
 void rs_stepper_free(rs_stepper *st);
 
 /* Executes one sub-step; returns RS_EV_STEP with the other RS_EV_* events it
@@ -179,7 +188,8 @@ void rs_stepper_free(rs_stepper *st);
 unsigned rs_stepper_step(rs_stepper *st);
 
 /* Executes at most n sub-steps, stopping after the first whose events meet
- * stop_mask (0: never). Returns the union of the events raised. */
+ * stop_mask (0: never), or where st->cancel asks to stop (asked every
+ * RS_CANCEL_SLICE sub-steps). Returns the union of the events raised. */
 unsigned rs_stepper_run(rs_stepper *st, long long n, unsigned stop_mask);
 
 /* Goes to position pos (clamped to 0..total), forwards or backwards, replaying

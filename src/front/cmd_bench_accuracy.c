@@ -179,8 +179,8 @@ static int measure(const bench_args *a, row *rows)
                 double rays = 0;
                 *r = (row){p, s, f, 0, 0, {0, 0, 0, 0}};
                 if (b[p]->time(a->scene, s, f, a->reps, &r->median_ms, &rays, err, sizeof err) ||
-                    b[p]->samples(a->scene, 0, s, f, sm, n, err, sizeof err) ||
-                    b[RS_PREC_QUAD]->compare(a->scene, sm, n, &r->err, err, sizeof err)) {
+                    b[p]->samples(a->scene, 0, s, f, sm, n, NULL, err, sizeof err) ||
+                    b[RS_PREC_QUAD]->compare(a->scene, sm, n, &r->err, NULL, err, sizeof err)) {
                     if (tty)
                         fputc('\n', stderr);
                     fprintf(stderr, "%s\n", err);

@@ -77,10 +77,10 @@ static int time_render(const char *path, int stepping, int formula, int reps, do
 const rs_prec_build rs_prec_this = {
     .name = RS_REAL_NAME,
     .main = rs_front_main,
-    .samples = rs_accuracy_samples,
+    .samples = rs_accuracy_samples_cancel,
     .time = time_render,
     .pixels = rs_accuracy_pixels,
-    .compare = rs_accuracy_compare,
+    .compare = rs_accuracy_compare_cancel,
     .errors = rs_accuracy_errors,
     .pixel = rs_accuracy_pixel,
     .window = rs_app_resume,

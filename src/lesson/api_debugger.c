@@ -26,6 +26,7 @@ void rs_api_act(lua_State *L, rs_lesson *l, rs_action a)
     rs_debugger *d = need_dbg(L, l);
     l->touched = 1;
     if (rs_debugger_apply(d, &a) != RS_OK) {
+        rs_sandbox_check_time(L, l); /* a rebuild the time limit stopped */
         char m[1200];
         rs_api_core_text(l, &d->error, 0, m, sizeof m);
         luaL_error(L, "%s", m);
@@ -42,6 +43,7 @@ void rs_api_act(lua_State *L, rs_lesson *l, rs_action a)
             rs_sandbox_check_time(L, l);
         d->running = more;
     }
+    rs_sandbox_check_time(L, l); /* a move the time limit cut short */
 }
 
 /* Repeats action k n times (the optional first argument, default 1). */

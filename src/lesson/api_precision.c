@@ -81,9 +81,12 @@ static int l_accuracy(lua_State *L)
         char m[400] = "";
         const size_t n = builds[p]->pixels(l->scene_path, m, sizeof m);
         rs_sample *sm = n ? malloc(n * sizeof *sm) : NULL;
-        const int bad = !n || !sm || builds[p]->samples(l->scene_path, 0, st, fm, sm, n, m, sizeof m) ||
-                        builds[RS_PREC_QUAD]->compare(l->scene_path, sm, n, &a->err, m, sizeof m);
+        const int bad =
+            !n || !sm || builds[p]->samples(l->scene_path, 0, st, fm, sm, n, &l->cancel, m, sizeof m) ||
+            builds[RS_PREC_QUAD]->compare(l->scene_path, sm, n, &a->err, &l->cancel, m, sizeof m);
         free(sm);
+        if (bad)
+            rs_sandbox_check_time(L, l); /* the time limit stopped a render */
         if (bad)
             return luaL_error(L, "accuracy: %s", m[0] ? m : tr(L, N_("out of memory")));
         snprintf(a->scene, sizeof a->scene, "%s", l->scene_path);

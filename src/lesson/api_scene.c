@@ -20,7 +20,9 @@ static void start(lua_State *L, rs_lesson *l)
         rs_debugger_free(&l->dbg);
     l->have_dbg = 0;
     rs_error e;
-    if (rs_debugger_init(&l->dbg, &l->scene, l->opts.reading, l->opts.formula, &e) != RS_OK) {
+    if (rs_debugger_init_cancel(&l->dbg, &l->scene, l->opts.reading, l->opts.formula, &l->cancel,
+                                &e) != RS_OK) {
+        rs_sandbox_check_time(L, l); /* the time limit stopped the build */
         char m[1200];
         rs_api_core_text(l, &e, 1, m, sizeof m);
         luaL_error(L, "%s", m);
@@ -39,6 +41,7 @@ static void parsed(lua_State *L, rs_lesson *l, rs_status st, rs_error *e)
         luaL_error(L, "%s", m);
     }
     l->have_scene = 1;
+    rs_sandbox_check_time(L, l); /* a scene of many objects takes a while to read */
     start(L, l);
 }
 

@@ -35,6 +35,7 @@ struct rs_lesson {
     long long instructions;
     double t0;             /* start of the run, seconds (monotonic clock), moved on by the time slides took to draw */
     double seconds;        /* wall time a run may take: RS_LESSON_SECONDS or RAYSTEP_LESSON_SECONDS */
+    rs_cancel cancel;      /* asks the core's long work to stop once the run is over its time */
     rs_abort abort;
     char abort_msg[600];   /* "FILE:LINE: message" of the first abort */
     int abort_placed;      /* abort_msg has its "FILE:LINE: " */

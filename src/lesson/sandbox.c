@@ -12,7 +12,10 @@
  *
  * Guards: the allocator refuses to hold more than RS_LESSON_MEMORY bytes;
  * a count hook every HOOK_EVERY instructions checks the instruction and time
- * limits. Once a limit is hit (or the run must stop at a step) the hook is
+ * limits; the core's long work asks l->cancel between slices, and the
+ * string and table functions with loops of their own look at the clock as
+ * they go (strings.c, tables.c), since the hook only runs between
+ * instructions. Once a limit is hit (or the run must stop at a step) the hook is
  * re-armed with count 1, so every further instruction raises the abort
  * again: a pcall or a message handler that catches it only meets it at its
  * next instruction, and the run unwinds to rs_lesson_run. Threads created
@@ -152,6 +155,14 @@ void rs_sandbox_check_time(lua_State *L, rs_lesson *l)
     }
 }
 
+/* rs_cancel's question for the core's long work (a run of a frame, a
+ * stepper built, accuracy{}'s renders): has the run used its time? */
+static int over_time(void *user)
+{
+    const rs_lesson *l = user;
+    return rs_sandbox_now() - l->t0 > l->seconds;
+}
+
 /* __index of the globals: a name the script never defined. */
 static int unknown_global(lua_State *L)
 {
@@ -170,6 +181,7 @@ lua_State *rs_sandbox_open(rs_lesson *l)
     l->abort_placed = 0;
     l->L = NULL;
     l->t0 = rs_sandbox_now();
+    l->cancel = (rs_cancel){over_time, l};
     lua_State *L = lua_newstate(capped_alloc, l);
     l->L = L;
     if (!L)

@@ -50,6 +50,11 @@ for f in pattern-find pattern-match pattern-gmatch pattern-gsub pattern-pcall pl
          gsub-replacement table-move table-insert table-sort; do
   refused $f "the lesson ran too long (more than 1 s)"
 done
+# One action or one accuracy{} of a heavy frame: the core asks the lesson's
+# clock between slices of its work (core/cancel.h).
+for f in heavy-run heavy-accuracy huge-frame huge-effects; do
+  refused $f "the lesson ran too long (more than 1 s)"
+done
 # The runner's own messages in the lesson's language (Lua's parser keeps its English).
 refused unknown-call "nome desconhecido 'explode_the_scene'" pt
 refused endless-loop "a lição rodou por tempo demais" pt
@@ -62,7 +67,7 @@ refused bytecode "o arquivo é Lua compilado (bytecode)" pt
 sh -c 'while :; do :; done' & busy1=$!
 sh -c 'while :; do :; done' & busy2=$!
 trap 'kill $busy1 $busy2 2>/dev/null; rm -rf "$tmp"' EXIT
-for f in swallowed-loop busy-debugger pattern-find pattern-gsub table-move; do
+for f in swallowed-loop busy-debugger pattern-find pattern-gsub table-move huge-frame heavy-accuracy; do
   refused $f "the lesson ran too long"
 done
 kill $busy1 $busy2; wait $busy1 $busy2 2>/dev/null

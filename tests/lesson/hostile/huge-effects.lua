@@ -1,0 +1,13 @@
+-- A frame of 16384 × 16384 pixels with effects: building the debugger
+-- alone walks every sub-step of the frame once.
+scene_text [[
+observer 4 3 10
+target 0 1 0
+angle 60
+screen 16384 16384
+up 0 1 0
+effects lambert shadows
+plane point 0 0 0 normal 0 1 0 color 0.55 0.55 0.55
+sphere center 0 1 0 radius 1 color 0.902 0.624 0.000
+light position 5 8 6 color 1 1 1
+]]
