@@ -1,13 +1,16 @@
 #!/bin/sh
 # tests/lesson/test_hostile.sh — lessons that try to escape or to run away
 # are refused: each within 2 seconds (a bound, `timeout 2`, not a speed
-# measurement; 10 in a sanitizer build, which runs several times slower; 5
-# where make test PREC=quad makes quad the default: the wall-time guard, 1 s,
-# is looked at between the debugger's actions, and one action, a run to the
-# end of the lecture's frame, takes about a second in quad's software
-# arithmetic), with exit status 2, a message
+# measurement; the wall-time guard is 1 s, and is looked at within a long
+# call too, a pattern's backtracking, a table's moves, the debugger's run of
+# a heavy frame, an accuracy{} render, every few hundred microseconds; 10 in
+# a sanitizer build, which runs several times slower; 5 where make test
+# PREC=quad makes quad the default, whose software arithmetic makes every
+# slice of work slower), with exit status 2, a message
 # "tests/lesson/hostile/NAME.lua:LINE: ..." naming the cause, no crash, and
-# nothing written. TAP output.
+# nothing written; some of them again beside two busy loops, the limit being
+# wall time; and a deck of 100 slides, whose drawing is not the lesson's
+# time, exports whole. TAP output.
 BIN=${RAYSTEP:-build/raystep}
 case ${BUILD:-build}:${PREC:-double} in *san*) bound=10 ;; *:quad) bound=5 ;; *) bound=2 ;; esac
 D=tests/lesson/hostile
