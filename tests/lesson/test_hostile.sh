@@ -55,7 +55,7 @@ for f in pattern-find pattern-match pattern-gmatch pattern-gsub pattern-pcall pl
 done
 # One action or one accuracy{} of a heavy frame: the core asks the lesson's
 # clock between slices of its work (core/cancel.h).
-for f in heavy-run heavy-accuracy huge-frame huge-effects; do
+for f in heavy-run heavy-accuracy huge-frame effects-frame; do
   refused $f "the lesson ran too long (more than 1 s)"
 done
 # The runner's own messages in the lesson's language (Lua's parser keeps its English).
