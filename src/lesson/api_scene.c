@@ -41,7 +41,6 @@ static void parsed(lua_State *L, rs_lesson *l, rs_status st, rs_error *e)
         luaL_error(L, "%s", m);
     }
     l->have_scene = 1;
-    rs_sandbox_check_time(L, l); /* a scene of many objects takes a while to read */
     start(L, l);
 }
 
