@@ -27,7 +27,8 @@ static rs_lesson *owner(lua_State *L) { return *(rs_lesson **)lua_getextraspace(
 
 static const char *say(lua_State *L, const char *msgid) { return rs_tr_in(owner(L)->lang, msgid); }
 
-/* t[to] = t2[from] ... one move, counted. */
+/* dst[to] = src[from], counted: every TABLE_SLICE moves the clock is
+ * looked at (the time-limit abort does not return). */
 static void move_one(lua_State *L, int src, lua_Integer from, int dst, lua_Integer to,
                      lua_Unsigned *count)
 {
