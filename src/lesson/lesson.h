@@ -35,7 +35,7 @@
 /* Limits of one run. */
 #define RS_LESSON_MEMORY (16u << 20)       /* bytes the Lua state may hold: a lesson needs well under 1 MB */
 #define RS_LESSON_INSTRUCTIONS 20000000LL  /* Lua instructions per run */
-#define RS_LESSON_SECONDS 1.0              /* wall time per run, the debugger's work included; lessons take milliseconds */
+#define RS_LESSON_SECONDS 1.0              /* wall time per run, the debugger's work included, a slide callback's not; lessons take milliseconds */
 #define RS_LESSON_SECONDS_MAX 3600.0       /* the most RAYSTEP_LESSON_SECONDS may give a run */
 #define RS_LESSON_TEXT (1u << 20)          /* bytes of lesson text */
 #define RS_LESSON_NARRATION 4096           /* bytes of one step's narration */
@@ -46,7 +46,8 @@ typedef struct rs_lesson rs_lesson;
  * the slides from 0; d and v are the debugger and the view as the lesson set
  * them up (v->st and v->dbg point into d; v->lang is the lesson's language);
  * narration is the step's text in that language (UTF-8, "" if none). All
- * three are valid during the call only. */
+ * three are valid during the call only. The call's time (drawing and
+ * writing a page) is not the lesson's: its wall-time clock stands still. */
 typedef void (*rs_lesson_slide_fn)(void *user, int index, const rs_debugger *d, const rs_view *v,
                                    const char *narration);
 
