@@ -8,6 +8,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <time.h>
 
 #include "draw/theme.h"
 #include "lesson/lesson.h"
@@ -106,6 +107,28 @@ Test(lesson, each_slide_calls_the_host_once_at_its_end)
     cr_expect_eq(s.pos[1], 2);
     cr_expect_str_eq(s.narration[0], "The camera first.");
     cr_expect_str_eq(s.narration[1], "V is built and the ground tested.\nPredict: Is the ground hit?");
+    rs_lesson_close(l);
+}
+
+/* A host that takes 0.6 s to draw each page. */
+static void slow_slide(void *user, int index, const rs_debugger *d, const rs_view *v,
+                       const char *narration)
+{
+    (void)index, (void)d, (void)v, (void)narration;
+    ++*(int *)user;
+    const struct timespec pause = {0, 600000000L};
+    nanosleep(&pause, NULL);
+}
+
+/* Two pages of 0.6 s each, 1.2 s in all, past the lesson's 1 s: the time
+ * is the host's, the lesson's own work a few milliseconds. */
+Test(lesson, the_slides_drawing_is_not_the_lessons_time)
+{
+    rs_lesson *l = open_lesson(STEPS, RS_LANG_EN);
+    rs_error e;
+    int pages = 0;
+    cr_expect_eq(rs_lesson_run(l, slow_slide, &pages, &e), RS_OK, "%s", e.msg);
+    cr_expect_eq(pages, 2);
     rs_lesson_close(l);
 }
 
