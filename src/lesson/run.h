@@ -33,8 +33,9 @@ struct rs_lesson {
     lua_State *L;
     size_t mem_used;
     long long instructions;
-    double t0;             /* start of the run, seconds (monotonic clock) */
+    double t0;             /* start of the run, seconds (monotonic clock), moved on by the time slides took to draw */
     double seconds;        /* wall time a run may take: RS_LESSON_SECONDS or RAYSTEP_LESSON_SECONDS */
+    rs_cancel cancel;      /* asks the core's long work to stop once the run is over its time */
     rs_abort abort;
     char abort_msg[600];   /* "FILE:LINE: message" of the first abort */
     int abort_placed;      /* abort_msg has its "FILE:LINE: " */
@@ -82,6 +83,12 @@ int rs_sandbox_abort(lua_State *L, rs_lesson *l, rs_abort why, const char *msg);
 /* Raises the time limit as an abort if the run has used its wall time: the
  * API's functions call it before work the hook cannot see. */
 void rs_sandbox_check_time(lua_State *L, rs_lesson *l);
+
+/* strings.c, tables.c: the string and table functions whose C loops the
+ * hook cannot see, replaced in L's libraries by versions that look at the
+ * lesson's clock as they work. */
+void rs_strings_open(lua_State *L);
+void rs_tables_open(lua_State *L);
 
 /* api.c: registers the lesson API's globals in L. */
 void rs_api_open(lua_State *L, rs_lesson *l);
