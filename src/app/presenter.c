@@ -115,6 +115,18 @@ static int play(presenter *p, const char *path)
     return 1;
 }
 
+/* A menu entry's text, cut to its size: copied by hand, where snprintf
+   from one of the presenter's arrays into another is one gcc cannot tell
+   apart from an overlapping copy. */
+static void set_title(char *dst, size_t size, const char *src)
+{
+    size_t n = strlen(src);
+    if (n >= size)
+        n = size - 1;
+    memcpy(dst, src, n);
+    dst[n] = '\0';
+}
+
 /* Reads the index and each lesson's title (one run each). */
 static void load_index(presenter *p)
 {
@@ -124,11 +136,11 @@ static void load_index(presenter *p)
         p->nlessons = 0;
     for (int i = 0; i < p->nlessons; i++) {
         rs_lesson *l;
-        snprintf(p->titles[i], sizeof p->titles[i], "%s", p->paths[i]);
+        set_title(p->titles[i], sizeof p->titles[i], p->paths[i]);
         if (rs_lesson_open(&l, p->paths[i], p->lang, &e) != RS_OK)
             continue;
         rs_lesson_run(l, NULL, NULL, &e);
-        snprintf(p->titles[i], sizeof p->titles[i], "%s", rs_lesson_title(l));
+        set_title(p->titles[i], sizeof p->titles[i], rs_lesson_title(l));
         rs_lesson_close(l);
     }
 }

@@ -254,7 +254,7 @@ Test(chart, far_scene_labels_never_overlap) { check(far, N(far), "scenes/far.sce
 Test(chart, a_pile_of_points_spreads_its_labels)
 {
     rs_chart_point pile[24];
-    char names[24][16];
+    char names[24][24];
     for (int i = 0; i < 24; i++) {
         snprintf(names[i], sizeof names[i], "point %d", i);
         pile[i] = (rs_chart_point){names[i], 10, 1e-12, 1e-9, 0};
