@@ -92,12 +92,13 @@ CR_LIBS    = $(shell pkg-config --libs criterion 2>/dev/null)
 
 # ---- sources ----------------------------------------------------------------
 CORE_SRC  := $(wildcard src/core/*.c)
+BASE_SRC  := $(wildcard src/base/*.c)
 DRAW_SRC  := $(wildcard src/draw/*.c)
 APP_SRC   := $(wildcard src/app/*.c)
 LESSON_SRC := $(wildcard src/lesson/*.c)
 FRONT_SRC := $(wildcard src/front/*.c)
 CORE_OBJ  := $(CORE_SRC:%.c=$(BUILD)/%.o)
-UI_OBJ    := $(DRAW_SRC:%.c=$(BUILD)/%.o) $(APP_SRC:%.c=$(BUILD)/%.o) $(LESSON_SRC:%.c=$(BUILD)/%.o)
+UI_OBJ    := $(BASE_SRC:%.c=$(BUILD)/%.o) $(DRAW_SRC:%.c=$(BUILD)/%.o) $(APP_SRC:%.c=$(BUILD)/%.o) $(LESSON_SRC:%.c=$(BUILD)/%.o)
 FRONT_OBJ := $(FRONT_SRC:%.c=$(BUILD)/%.o)
 TEST_SRC  := $(filter-out tests/core/test_hard.c,$(wildcard tests/*/test_*.c))
 TEST_BIN  := $(TEST_SRC:%.c=$(BUILD)/%)
@@ -178,7 +179,7 @@ $(BUILD)/libraystep-ui.a: $(UI_OBJ)
 # every global symbol that object defines is renamed P_name (objcopy
 # --redefine-syms, the list from nm), so the four builds link side by side
 # with no second copy of any source. src/one/main.c picks one by --precision.
-ALLP_SRC  := $(CORE_SRC) $(DRAW_SRC) $(APP_SRC) $(LESSON_SRC) $(FRONT_SRC)
+ALLP_SRC  := $(CORE_SRC) $(BASE_SRC) $(DRAW_SRC) $(APP_SRC) $(LESSON_SRC) $(FRONT_SRC)
 prec_objs  = $(if $(filter $(1),$(strip $(PREC))),$(ALLP_SRC:%.c=$(BUILD)/%.o),$(ALLP_SRC:%.c=$(BUILD)/prec/$(1)/%.o))
 PREC_PARTS := $(foreach P,$(PRECS),$(BUILD)/prec/$(P)/raystep-$(P).o)
 ONE_OBJ   := $(BUILD)/src/one/main.o
@@ -221,7 +222,7 @@ $(BUILD)/tests/%: tests/%.c $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a 
 # The window's reference pictures show double's numbers: whatever PREC is,
 # its test draws with double's build, as the binary's tests say --precision double.
 ifneq ($(strip $(PREC)),double)
-WINDOW_OBJ := $(filter $(BUILD)/prec/double/src/core/% $(BUILD)/prec/double/src/draw/%,$(call prec_objs,double))
+WINDOW_OBJ := $(filter $(BUILD)/prec/double/src/core/% $(BUILD)/prec/double/src/base/% $(BUILD)/prec/double/src/draw/%,$(call prec_objs,double))
 $(BUILD)/tests/draw/test_window: tests/draw/test_window.c $(WINDOW_OBJ) | deps
 	@mkdir -p $(@D)
 	$(CC) $(BASE_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(WINDOW_OBJ) $(PC_LIBS) $(CR_LIBS) -lm
@@ -370,7 +371,7 @@ uninstall:
 
 # A Debian package for lab machines (`apt install ./raystep_*.deb`): the
 # build installed for PREFIX=/usr into a staging tree (the program finds its
-# files beside itself, src/draw/where.h, so no second build is needed);
+# files beside itself, src/base/where.h, so no second build is needed);
 # Depends are the libraries the binary links, as dpkg-shlibdeps finds them,
 # and the font the panels are set in.
 DEB_ARCH  = $(shell dpkg --print-architecture 2>/dev/null)

@@ -15,7 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "draw/i18n.h"
+#include "base/i18n.h"
 
 void rs_accuracy_view_init(rs_accuracy_view *av)
 {

@@ -8,7 +8,7 @@
  * draw/i18n.h (rs_tr).
  */
 #include "app/app_internal.h"
-#include "draw/i18n.h"
+#include "base/i18n.h"
 
 /* F5 on a long frame with no breakpoint armed: nothing can stop the run
  * before the end, so it is the frame's render, and the end at once. */

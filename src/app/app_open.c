@@ -13,7 +13,7 @@
 #include <string.h>
 
 #include "app/app_internal.h"
-#include "draw/i18n.h"
+#include "base/i18n.h"
 
 #define DEFAULT_W 1280
 #define DEFAULT_H 720

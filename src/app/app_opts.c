@@ -13,8 +13,8 @@
 #include <unistd.h>
 
 #include "core/options.h"
-#include "draw/i18n.h"
-#include "draw/where.h"
+#include "base/i18n.h"
+#include "base/where.h"
 
 #define DEFAULT_SCENE "scenes/lecture.scene"
 

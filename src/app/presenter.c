@@ -21,9 +21,9 @@
 #include <unistd.h>
 
 #include "app/window.h"
-#include "draw/i18n.h"
+#include "base/i18n.h"
 #include "draw/layout.h"
-#include "draw/where.h"
+#include "base/where.h"
 #include "draw/text.h"
 #include "lesson/lesson.h"
 

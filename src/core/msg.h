@@ -5,7 +5,7 @@
  * its messages in English and marks the ones that are not passed straight to
  * rs_error_set (tables of reasons, kind names) with N_() so that xgettext
  * finds them; the layer that shows a message translates it there
- * (draw/i18n.h), and rs_error keeps its format and arguments apart so that
+ * (base/i18n.h), and rs_error keeps its format and arguments apart so that
  * an error can be shown in any language (error.h).
  */
 #ifndef RS_MSG_H

@@ -24,7 +24,7 @@
 #include <string.h>
 
 #include "draw/chart.h"
-#include "draw/i18n.h"
+#include "base/i18n.h"
 
 #define ERR_FLOOR 1e-36 /* an error of 0 (the reference itself) is drawn here */
 #define CHART_PI 3.14159265358979323846

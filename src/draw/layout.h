@@ -12,7 +12,7 @@
 #ifndef RS_DRAW_LAYOUT_H
 #define RS_DRAW_LAYOUT_H
 
-#include "draw/i18n.h"
+#include "base/i18n.h"
 #include "draw/project.h"
 #include "draw/theme.h"
 #include "draw/view.h"

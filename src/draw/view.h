@@ -23,7 +23,7 @@
 
 #include "core/stepper.h"
 #include "core/precision.h" /* rs_pixel_error, rs_pixel_numbers */
-#include "draw/i18n.h" /* rs_lang: labels translate; the lecture's names never do */
+#include "base/i18n.h" /* rs_lang: labels translate; the lecture's names never do */
 
 struct rs_debugger; /* src/core/debugger.h; read only through its functions */
 

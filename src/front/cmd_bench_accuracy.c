@@ -31,7 +31,7 @@
 #include "core/msg.h"
 #include "draw/chart.h"
 #include "draw/file.h"
-#include "draw/i18n.h"
+#include "base/i18n.h"
 
 /* One combination and what it measured. */
 typedef struct row {

@@ -21,7 +21,7 @@
 #include "app/presenter.h"
 #include "commands.h"
 #include "core/precision.h"
-#include "draw/i18n.h"
+#include "base/i18n.h"
 #include "lesson/lesson.h"
 
 /* Runs each lesson to its end; prints one line per lesson. */

@@ -21,7 +21,7 @@
 #include "core/options.h"
 #include "core/stepper.h"
 #include "core/trace.h"
-#include "draw/i18n.h"
+#include "base/i18n.h"
 
 #define TEXT_DIGITS 6  /* significant digits in the readable form */
 #define JSON_DIGITS 17 /* enough for every double to round-trip */

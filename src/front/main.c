@@ -32,7 +32,7 @@
 #include "core/options.h"
 #include "core/scene.h"
 #include "core/utf8.h"
-#include "draw/i18n.h"
+#include "base/i18n.h"
 #include "lesson/lesson.h"
 
 

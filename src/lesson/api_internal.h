@@ -16,7 +16,7 @@
 
 #include <lauxlib.h>
 
-#include "draw/i18n.h"
+#include "base/i18n.h"
 #include "lesson/run.h"
 
 static inline rs_lesson *self(lua_State *L) { return *(rs_lesson **)lua_getextraspace(L); }

@@ -17,7 +17,7 @@
 #include <string.h>
 
 #include "core/utf8.h"
-#include "draw/i18n.h"
+#include "base/i18n.h"
 #include "lesson/run.h"
 
 /* The wall time a run may take: RS_LESSON_SECONDS, or the environment's

@@ -26,7 +26,7 @@
 #include <string.h>
 
 #include "core/accel.h"
-#include "draw/i18n.h"
+#include "base/i18n.h"
 #include "lesson/run.h"
 
 static void vec(rs_quantity *q, vec3 v)

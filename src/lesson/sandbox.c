@@ -26,7 +26,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "draw/i18n.h"
+#include "base/i18n.h"
 #include "lesson/run.h"
 
 #define HOOK_EVERY 1000 /* instructions between two checks of the limits */

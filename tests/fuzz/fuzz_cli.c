@@ -17,7 +17,7 @@
 #include <fcntl.h>
 #include <unistd.h>
 
-#include "draw/i18n.h"
+#include "base/i18n.h"
 
 #include "front/commands.h" /* rs_front_main: the program in this precision */
 

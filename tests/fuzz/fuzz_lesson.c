@@ -12,7 +12,7 @@
 
 #include <unistd.h>
 
-#include "draw/i18n.h"
+#include "base/i18n.h"
 #include "lesson/lesson.h"
 
 static char path[64];

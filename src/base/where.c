@@ -1,10 +1,10 @@
 /*
- * where.c — draw: the program's own folder, and the installed files beside it
+ * where.c — base: the program's own folder, and the installed files beside it
  * (where.h).
  *
- * Layer: draw. Depends on where.h, POSIX.
+ * Layer: base. Depends on where.h, POSIX.
  */
-#include "draw/where.h"
+#include "base/where.h"
 
 #include <stdio.h>
 #include <string.h>

@@ -1,7 +1,7 @@
 /*
- * i18n.h — draw: the UI's language, and its messages through gettext.
+ * i18n.h — base: the UI's language, and its messages through gettext.
  *
- * Layer: draw. Depends on libintl (part of the C library on Debian) and
+ * Layer: base. Depends on libintl (part of the C library on Debian) and
  * core/msg.h. Used by draw/, app/, lesson/ and front/: every message that a
  * person reads (window, command line, the core's reasons and errors) is
  * written in English in the source and translated through the "raystep"
@@ -19,8 +19,8 @@
  * locale has to be generated. LC_NUMERIC is never set, so printf and strtod
  * keep the decimal point that scene files and the C listing use.
  */
-#ifndef RS_DRAW_I18N_H
-#define RS_DRAW_I18N_H
+#ifndef RS_BASE_I18N_H
+#define RS_BASE_I18N_H
 
 #include <stddef.h>
 

@@ -9,7 +9,7 @@
 
 #include "core/error.h"
 #include "core/stepper.h"
-#include "draw/i18n.h"
+#include "base/i18n.h"
 
 static int untranslated_in(const char *file, rs_formula f)
 {

@@ -1,7 +1,7 @@
 /*
- * i18n.c — draw: locale set-up, the languages found, and gettext lookups.
+ * i18n.c — base: locale set-up, the languages found, and gettext lookups.
  *
- * Layer: draw. Depends on i18n.h, where.h, libintl, POSIX (setenv, dirent).
+ * Layer: base. Depends on i18n.h, where.h, libintl, POSIX (setenv, dirent).
  *
  * The catalogues are looked for, in order, in $RAYSTEP_LOCALEDIR, in
  * locale/ beside the program (the build tree: build/raystep finds
@@ -9,8 +9,8 @@
  * build/tests/<layer>/), in share/locale beside an installed program's bin/
  * (where.h), and in the compiled-in RS_LOCALEDIR.
  */
-#include "draw/i18n.h"
-#include "draw/where.h"
+#include "base/i18n.h"
+#include "base/where.h"
 
 #include <dirent.h>
 #include <libintl.h>

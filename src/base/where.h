@@ -1,8 +1,8 @@
 /*
- * where.h — draw: where the installed files are, found from the program's
+ * where.h — base: where the installed files are, found from the program's
  * own place.
  *
- * Layer: draw. Depends on POSIX (readlink of /proc/self/exe on Linux).
+ * Layer: base. Depends on POSIX (readlink of /proc/self/exe on Linux).
  *
  * An installed program lives in PREFIX/bin and its files in
  * PREFIX/share/raystep and PREFIX/share/locale, so they are looked for
@@ -10,8 +10,8 @@
  * /usr (the Debian package) or from an unpacked folder, whatever PREFIX it
  * was compiled with. The compiled-in RS_DATADIR is the last resort.
  */
-#ifndef RS_DRAW_WHERE_H
-#define RS_DRAW_WHERE_H
+#ifndef RS_BASE_WHERE_H
+#define RS_BASE_WHERE_H
 
 #include <stddef.h>
 
