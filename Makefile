@@ -335,10 +335,11 @@ test-valgrind: all
 bench: all $(BENCH_BIN)
 	@BUILD=$(BUILD) sh tests/bench.sh $(BIN)
 
-# The core must stay C11 + libm: no window, drawing or script headers.
+# The includes keep to the layers: the core C11 + libm only, base no drawing,
+# window or script library, draw nothing of app, lesson or front
+# (mk/check-layers.sh states the rule; docs/architecture.md the layers).
 check-layers:
-	@if grep -nE '#include *[<"](SDL|cairo|pango|lua|lauxlib|lualib|jansson)' src/core/*.[ch]; then \
-	  echo "check-layers: src/core must not include UI or script headers"; exit 1; fi
+	@sh mk/check-layers.sh src
 
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1 \

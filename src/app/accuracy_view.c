@@ -2,8 +2,6 @@
  * accuracy_view.c — app: the error map and the side-by-side numbers of the
  * window (see accuracy_view.h).
  *
- * Layer: app. Depends on accuracy_view.h, draw/i18n.h.
- *
  * The map is this build's samples (rs_accuracy_samples, the numbers its
  * picture is made of) compared pixel by pixel with the quad build's
  * reference, direct stepping and stable formulas, read with the same slips:

@@ -3,8 +3,6 @@
  * of the current precision, stepping and formula against quad (Shift+H), and the
  * current pixel's numbers in this precision and another (C).
  *
- * Layer: app. Depends on core/accuracy.h, core/camera.h, core/object.h.
- *
  * Both are asked of the builds of the one program (rs_prec_builds): the
  * samples of this build, the reference of the quad build, the numbers of
  * each build in its own precision. Results are kept until what they depend

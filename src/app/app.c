@@ -3,10 +3,6 @@
  * frames, and the run the command line asks for (the benchmark, one
  * screenshot, or the interactive loop).
  *
- * Layer: app (SDL2 + cairo). Depends on app_internal.h (the loop's other
- * files), keys.h, worker.h, watch.h, window.h, core/debugger.h, draw/layout.h,
- * draw/view.h.
- *
  * Every input becomes an rs_action (keys.c maps keys and the mouse), applied
  * to the debugger or, for view actions, to the rs_view (app_view.c). A move
  * that needs the whole frame rendered (to the end, a slip toggled, F5 on a

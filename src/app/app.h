@@ -1,7 +1,7 @@
 /*
  * app.h — entry point of the interactive debugger window.
- * Layer: src/app (SDL2 host). Depends on nothing in this header: the loop's
- * state stays opaque, so front/ needs no SDL or cairo headers to call it.
+ * The loop's state stays opaque, so front/ needs no SDL or cairo headers to
+ * call it.
  */
 #ifndef RS_APP_H
 #define RS_APP_H

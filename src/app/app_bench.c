@@ -3,9 +3,6 @@
  * runs): N steps with their redraw at each size, drawn whole and drawn as
  * the window does (only what changed), their time split into the step, the
  * drawing and the upload, and the ratio of the two ways' CPU time.
- *
- * Layer: app (SDL2 + cairo). Depends on app_internal.h, window.h,
- * draw/view.h, POSIX (clock_gettime).
  */
 #include <stdio.h>
 #include <time.h>

@@ -2,9 +2,6 @@
  * app_export.c — app: the window's exports: Ctrl+M marks a step, Ctrl+S
  * writes the frame shown, Ctrl+Shift+S the steps from the mark to here; the
  * status bar says what was written, or why not.
- *
- * Layer: app. Depends on app_internal.h, save.h, window.h, draw/layout.h
- * (RS_TR).
  */
 #include <stdio.h>
 

@@ -2,9 +2,6 @@
  * app_internal.h — app: private to the debugger window's loop; the rs_app
  * record and what the loop's files share.
  *
- * Layer: app (SDL2 + cairo). Depends on app_opts.h, accuracy_view.h, keys.h,
- * watch.h, window.h, worker.h, core/debugger.h, core/scene.h, draw/view.h.
- *
  * app.c runs the loop (events to actions, frames) and app_open.c opens and
  * closes it (the command line: app_opts.c); the actions the window applies
  * itself are in app_view.c (what is shown) and app_export.c (Ctrl+S and its

@@ -3,9 +3,6 @@
  * whole frame (to the end, a slip toggled, F5 with nothing to stop it) is
  * started on the render worker's thread, collected when done and then made;
  * a key stops it.
- *
- * Layer: app. Depends on app_internal.h, worker.h, core/debugger.h,
- * draw/i18n.h (rs_tr).
  */
 #include "app/app_internal.h"
 #include "base/i18n.h"

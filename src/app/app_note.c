@@ -2,9 +2,6 @@
  * app_note.c — app: the status bar's note: what the debugger is doing, the
  * breakpoints armed and the mark, in the view's language; or why the last
  * action failed, what it did or wrote.
- *
- * Layer: app. Depends on app_internal.h, core/debugger.h, draw/layout.h
- * (RS_TR).
  */
 #include <stdarg.h>
 #include <stdio.h>

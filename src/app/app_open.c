@@ -3,9 +3,6 @@
  * line, the scene and its warnings, the debugger, SDL and the window at a
  * size that fits the screen, the --actions list; and the loop's accessors
  * for tests and other hosts.
- *
- * Layer: app (SDL2 + cairo). Depends on app_internal.h, app_opts.h, keys.h,
- * watch.h, window.h, core/debugger.h, core/scene.h, draw/i18n.h.
  */
 #include <math.h>
 #include <stdio.h>

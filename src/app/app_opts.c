@@ -1,9 +1,6 @@
 /*
  * app_opts.c — app: the window's command line (app_opts.h): its options, and
  * the default scene looked for from any folder.
- *
- * Layer: app. Depends on app_opts.h, core/options.h, draw/i18n.h,
- * draw/where.h, POSIX (access).
  */
 #include "app/app_opts.h"
 

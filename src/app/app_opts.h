@@ -1,9 +1,6 @@
 /*
  * app_opts.h — app: the window's command line: what it asks for, and where
  * the default scene is found.
- *
- * Layer: app. Depends on core/camera.h, core/object.h, core/error.h,
- * draw/export.h.
  */
 #ifndef RS_APP_OPTS_H
 #define RS_APP_OPTS_H

@@ -2,10 +2,6 @@
  * app_prec.c — app: the window handed to another precision's build (Shift+P):
  * the loop of one build ends, and the next goes on with the same window, at
  * the same step, with the same breakpoints and view.
- *
- * Layer: app (SDL2). Depends on app_internal.h, window.h, watch.h,
- * core/accuracy.h (rs_prec_builds), core/debugger.h, core/scene.h,
- * draw/layout.h (RS_TR, the messages).
  */
 #include <stdio.h>
 #include <stdlib.h>

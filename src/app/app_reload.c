@@ -3,9 +3,6 @@
  * new scene at the same pixel and sub-step, with the same reading,
  * breakpoints and view; a scene that does not load leaves the last good one
  * on screen and says why.
- *
- * Layer: app. Depends on app_internal.h, core/debugger.h, core/scene.h,
- * core/utf8.h, draw/layout.h (RS_TR).
  */
 #include <stdio.h>
 #include <string.h>

@@ -3,9 +3,6 @@
  * picture's zoom and pan, the schematic's orbit, zoom and preset views, the
  * font size, fullscreen, theme, help, a maximised panel, the equations'
  * scrolling, the error views, the language, and Esc backing out.
- *
- * Layer: app (SDL2). Depends on app_internal.h, window.h, draw/layout.h,
- * draw/view.h.
  */
 #include <math.h>
 

@@ -2,8 +2,6 @@
  * keys.c — app: the key bindings, from SDL key presses and from key names,
  * and the mouse's clicks, drags and wheel turns.
  *
- * Layer: app (SDL2). Depends on keys.h, core/debugger.h, draw/view.h.
- *
  * Stepping follows the debuggers teachers already know (F10 over, F11 into,
  * Shift+F11 out, F5 continue) and doubles on keys every keyboard has (arrows,
  * PgUp/PgDn), since laptops and desktops often take the F-keys for themselves.

@@ -1,9 +1,6 @@
 /*
  * keys.h — app: SDL events as actions (the keyboard and the mouse).
  *
- * Layer: app (SDL2). Depends on SDL2, core/debugger.h, core/error.h,
- * draw/view.h (which panel is where, which picture pixel is under a point).
- *
  * One table binds each key (with its modifiers) to an rs_action, and gives
  * it the name printed in the help and accepted by --actions ("F10",
  * "Shift+F11", "Ctrl+=", "Space", "1"). Key presses and key names go through

@@ -1,9 +1,6 @@
 /*
  * presenter.c — app: the lesson presenter window.
  *
- * Layer: app (SDL2). Depends on presenter.h, window.h, lesson/lesson.h,
- * draw/view.h, draw/layout.h, draw/text.h, draw/i18n.h.
- *
  * The window shows the debugger's four panels as the lesson set them up at
  * its current step, with the step's narration in large type across the
  * foot. Going forwards or backwards re-runs the lesson to that step

@@ -1,9 +1,6 @@
 /*
  * presenter.h — app: a lesson played in the window, for a class.
  *
- * Layer: app (SDL2). Depends on nothing in this header (the loop's state
- * stays opaque, as in app.h).
- *
  * Keys (a presenter remote's included): PgDn, Space, Right: next step;
  * PgUp, Left, Backspace: previous step; Home / End: first / last step;
  * I: the lessons of lessons/index (Up, Down, Enter or 1-9 to choose one);

@@ -1,7 +1,5 @@
 /*
  * save.c — app: the window's export keys, through draw/export.c.
- *
- * Layer: app. Depends on save.h, core/range.h, core/stepper.h, draw/layout.h.
  */
 #include "app/save.h"
 

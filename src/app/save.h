@@ -2,8 +2,6 @@
  * save.h — app: the window's export keys: the frame on screen, or the
  * marked range of steps, written into the export folder.
  *
- * Layer: app. Depends on core/debugger.h, draw/view.h, draw/export.h.
- *
  * What is written is what the window shows (its size, theme, language,
  * views), without the pointer's tooltip or the key help, through the same
  * exporter as `raystep export`.

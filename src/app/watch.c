@@ -1,8 +1,8 @@
 /*
  * watch.c — app: the scene file's folder watched with inotify (see watch.h).
  *
- * Layer: app. Uses Linux's inotify(7); on other systems rs_watch_open says
- * it cannot watch.
+ * Uses Linux's inotify(7); on other systems rs_watch_open says it cannot
+ * watch.
  */
 #include "app/watch.h"
 

@@ -1,9 +1,6 @@
 /*
  * watch.h — app: noticing that the window's scene file was saved.
  *
- * Layer: app (Linux inotify; elsewhere a watch that never fires). Depends on
- * nothing else.
- *
  * The watch is on the file's folder, not the file: an editor that saves by
  * writing a new file and renaming it over the old one replaces the file the
  * window opened, and a watch on that file would see only its deletion. A

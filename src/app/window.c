@@ -2,8 +2,6 @@
  * window.c — app: the SDL2 window, its streaming texture and the cairo
  * surface drawn into it.
  *
- * Layer: app (SDL2 + cairo). Depends on window.h, core/image.h, draw/png.h.
- *
  * SDL_PIXELFORMAT_ARGB8888 is a 32-bit word 0xAARRGGBB in native byte order,
  * the layout of cairo's RGB24/ARGB32 on every machine, so the surface's rows
  * go to the texture as they are. RGB24 leaves the top byte undefined, hence

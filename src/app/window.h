@@ -1,8 +1,6 @@
 /*
  * window.h — app: one SDL2 window that shows a cairo image surface.
  *
- * Layer: app (SDL2 + cairo). Depends on SDL2, cairo, core/error.h.
- *
  * The window is drawn in logical units (SDL's window coordinates, those of
  * mouse events) onto an image surface the size of the drawable, which on a
  * HiDPI screen has more pixels than the window has units; the surface is

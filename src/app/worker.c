@@ -1,9 +1,6 @@
 /*
  * worker.c — app: the window's full-speed renders, on a thread of their own.
  *
- * Layer: app (C11 <threads.h>, <stdatomic.h>, POSIX sysconf). Depends on
- * worker.h, core/render.h, core/stepper.h.
- *
  * See worker.h for who may touch what while a job runs.
  */
 #include "app/worker.h"

@@ -2,9 +2,6 @@
  * worker.h — app: the window's full-speed renders, on a thread of their own,
  * so that the window keeps answering while a long frame is computed.
  *
- * Layer: app (C11 <threads.h>, <stdatomic.h>). Depends on core/debugger.h,
- * core/render.h.
- *
  * A job renders the whole frame at full speed on every core (rs_render_with)
  * for the debugger's reading, or, for a reading toggle, first builds the new
  * reading's stepper and renders that. The window then installs the result:

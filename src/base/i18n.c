@@ -1,8 +1,6 @@
 /*
  * i18n.c — base: locale set-up, the languages found, and gettext lookups.
  *
- * Layer: base. Depends on i18n.h, where.h, libintl, POSIX (setenv, dirent).
- *
  * The catalogues are looked for, in order, in $RAYSTEP_LOCALEDIR, in
  * locale/ beside the program (the build tree: build/raystep finds
  * build/locale), two levels up from it (the test programs in

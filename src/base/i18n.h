@@ -1,11 +1,10 @@
 /*
  * i18n.h — base: the UI's language, and its messages through gettext.
  *
- * Layer: base. Depends on libintl (part of the C library on Debian) and
- * core/msg.h. Used by draw/, app/, lesson/ and front/: every message that a
- * person reads (window, command line, the core's reasons and errors) is
- * written in English in the source and translated through the "raystep"
- * gettext domain (po/README.md says how to write one).
+ * Used by draw/, app/, lesson/ and front/: every message that a person reads
+ * (window, command line, the core's reasons and errors) is written in English
+ * in the source and translated through the "raystep" gettext domain
+ * (po/README.md says how to write one).
  *
  * Languages are found at start-up: English (the messages as written) is
  * always language 0; every catalogue raystep.mo under the locale directory

@@ -1,8 +1,6 @@
 /*
  * where.c — base: the program's own folder, and the installed files beside it
  * (where.h).
- *
- * Layer: base. Depends on where.h, POSIX.
  */
 #include "base/where.h"
 

@@ -2,8 +2,6 @@
  * where.h — base: where the installed files are, found from the program's
  * own place.
  *
- * Layer: base. Depends on POSIX (readlink of /proc/self/exe on Linux).
- *
  * An installed program lives in PREFIX/bin and its files in
  * PREFIX/share/raystep and PREFIX/share/locale, so they are looked for
  * beside the program first: the same build then runs from /usr/local, from

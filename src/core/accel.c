@@ -3,8 +3,6 @@
  * first?" and "does anything block this shadow ray?", asked of the scene laid
  * out by kind (accel.h), and the 8-bit sRGB encoding without pow.
  *
- * Layer: core (C11 + libm). Depends on accel.h, shade.h.
- *
  * Every answer is the lecture's loop's answer: a sphere is left out only when
  * it certainly misses (sphere_filter), and every other one is asked through
  * its kind's own routine (rs_object_intersect, rs_object_any_hit).

@@ -1,8 +1,6 @@
 /*
  * accel.h — core: the scene laid out for the full-speed render (docs/performance.md).
  *
- * Layer: core (C11 + libm). Depends on scene.h, object.h.
- *
  * The lecture's loop asks every object "do you meet V?" through the kind
  * table. That is the right shape for the stepper, which shows each question;
  * at full speed most of those questions are certain misses. Here the spheres

@@ -1,10 +1,9 @@
 /*
  * accuracy.c — core: frames as samples and their error (see accuracy.h).
  *
- * Layer: core (C11 + libm). Depends on accuracy.h, scene.h, render.h. The
- * samples come from the same walk (rs_walk) and the same nearest-hit search
- * (rs_scene_nearest) as the full-speed render, so they are the numbers the
- * picture is made of.
+ * The samples come from the same walk (rs_walk) and the same nearest-hit
+ * search (rs_scene_nearest) as the full-speed render, so they are the numbers
+ * the picture is made of.
  */
 #include "accuracy.h"
 

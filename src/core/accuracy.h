@@ -4,10 +4,9 @@
  * formulas): what `raystep bench --accuracy` and the window's error view
  * measure.
  *
- * Layer: core (C11 + libm). Depends on precision.h, scene.h, camera.h,
- * render.h. Built once per precision like the rest of the core; the quad
- * build's rs_accuracy_compare is the reference every precision is
- * measured against (docs/accuracy.md).
+ * Built once per precision like the rest of the core; the quad build's
+ * rs_accuracy_compare is the reference every precision is measured against
+ * (docs/accuracy.md).
  */
 #ifndef RS_ACCURACY_H
 #define RS_ACCURACY_H

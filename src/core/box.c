@@ -1,8 +1,6 @@
 /*
  * box.c — core: the axis-aligned box min ≤ X ≤ max, and the line P + s·V.
  *
- * Layer: core (C11 + libm). Depends on object.h, solve.h, trace.h.
- *
  * Each axis is a slab min ≤ X ≤ max, crossed where Xp + s·Xv equals min and
  * max; the line is inside the box on the overlap [s_near, s_far] of the
  * three intervals (Kay and Kajiya 1986). The normal is that of the face

@@ -2,8 +2,6 @@
  * bvh.c — core: the bounding volume hierarchy over a scene's spheres, built
  * once when the scene is loaded (accel.h; walked in accel.c).
  *
- * Layer: core (C11 + libm). Depends on accel.h.
- *
  * Each node's box holds its spheres; a node is split at the median of its
  * spheres' centres along the widest axis of those centres, so each level
  * halves the count and the tree is about log2(n / LEAF) deep. The spheres are

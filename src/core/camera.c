@@ -1,8 +1,6 @@
 /*
  * camera.c — core: the lecture's camera ("Como calcular os raios?").
  *
- * Layer: core (C11 + libm). Depends on camera.h.
- *
  * One set of formulas serves both readings of the lecture: each slip of the
  * printed text is a branch on its own bit of rs_reading.errata, so turning a
  * slip on changes exactly the line of the lecture it is about.

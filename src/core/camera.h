@@ -3,8 +3,6 @@
  * UP) to the vectors that aim every ray (VV, DXTV, DYTV, RX, RY, DXTF, DYTF,
  * VV1, VV0).
  *
- * Layer: core (C11 + libm). Depends on vec3.h, error.h.
- *
  * Two readings of the lecture are built from one set of formulas: the fixed
  * reading (default) and the lecture as printed, with each of its slips behind
  * its own switch (rs_reading.errata), so a student can turn one slip on at a

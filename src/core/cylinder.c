@@ -2,8 +2,6 @@
  * cylinder.c — core: the finite capped cylinder of base centre C, unit axis
  * A, radius r and height h, and the line P + s·V.
  *
- * Layer: core (C11 + libm). Depends on object.h, solve.h, trace.h.
- *
  * Side: |Y − (Y·A)·A|² = r² with Y = X − C and 0 ≤ Y·A ≤ h. Caps: the disks
  * Y·A = 0 and Y·A = h of radius r. Substituting X = P + s·V into the side
  * with f = P − C and the parts across the axis V⊥ = V − (V·A)·A,

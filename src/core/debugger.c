@@ -2,8 +2,6 @@
  * debugger.c — core: the debugger's controller (stepping both ways, running
  * at a speed, breakpoints, reading toggles) and the names of its actions.
  *
- * Layer: core (C11 + libm). Depends on debugger.h, stepper.h, camera.h.
- *
  * The stepper makes a position one integer and any position reachable again
  * from its row start, so every step here, forwards or backwards, is a seek to
  * a target position: there is no history to keep and no limit on going back.

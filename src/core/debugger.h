@@ -3,8 +3,6 @@
  * teacher does with it (step at four sizes both ways, run at a speed, stop at
  * breakpoints, switch the lecture's slips on and off mid-frame).
  *
- * Layer: core (C11 + libm). Depends on stepper.h, scene.h, camera.h, object.h.
- *
  * Every input of the window becomes an rs_action and goes through
  * rs_debugger_apply, so a test or a lesson drives the debugger exactly as the
  * keyboard and the mouse do, without a window. Actions that only change what

@@ -2,8 +2,6 @@
  * disk.c — core: the flat disk, (X − C)·N = 0 with |X − C| ≤ r, and the
  * line P + s·V.
  *
- * Layer: core (C11 + libm). Depends on object.h, solve.h, trace.h.
- *
  * The plane's linear a·s + b = 0 (a = N·V, b = N·(P − C)), then the root is
  * kept only if its point lies within r of C (docs/objects.md, "Disk"). The
  * normal of the hit is N as given, whichever side the ray comes from.

@@ -2,8 +2,6 @@
  * effects.h — core: the render paths of the effects, one per set of effects,
  * chosen once per frame (docs/effects.md).
  *
- * Layer: core (C11 + libm). Depends on shade.h, scene.h, camera.h, image.h.
- *
  * A scene without effects never comes here: rs_render keeps the lecture's
  * loop; one with effects has its rows drawn by render.c with these tracers. Otherwise the enabled effects pick one of a family of tracers, each
  * compiled with its effects fixed (effects_path.h), so that an effect that is

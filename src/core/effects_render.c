@@ -1,8 +1,6 @@
 /*
  * effects_render.c — core: the full-speed render of a scene with effects.
  *
- * Layer: core (C11 + libm). Depends on effects.h, effects_path.h, render.h.
- *
  * The tracers below are one body (effects_path.h) compiled once per set of
  * effects; rs_fx_tracer picks one per frame from the scene's `effects`, and
  * the frame loop (render.c) calls it once per sample. Pixels are aimed

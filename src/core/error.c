@@ -1,8 +1,6 @@
 /*
  * error.c — core: filling, translating and formatting rs_error values.
  *
- * Layer: core (C11).
- *
  * rs_error_set formats the English message as printf would and also keeps
  * each argument formatted by its own conversion ("%.*s" with 40 becomes
  * "%.40s" applied alone). rs_error_text then walks the translated format and

@@ -1,11 +1,11 @@
 /*
  * error.h — core: errors as values.
  *
- * Layer: core (C11). A function that can fail returns RS_OK or an rs_status
- * and fills an rs_error with a message and, where the error is about a file,
- * the file name, line and column. Nothing below front/ exits, and the core
- * never prints: the hosts that talk to a person (front/, and app/ for the
- * window's own options and actions) show the message.
+ * A function that can fail returns RS_OK or an rs_status and fills an
+ * rs_error with a message and, where the error is about a file, the file
+ * name, line and column. Nothing below front/ exits, and the core never
+ * prints: the hosts that talk to a person (front/, and app/ for the window's
+ * own options and actions) show the message.
  *
  * Messages are written in English; the error also keeps the message's format
  * (a string literal, extracted for translation because rs_error_set is a

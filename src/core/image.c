@@ -1,7 +1,5 @@
 /*
  * image.c — core: the physical screen's pixel buffer.
- *
- * Layer: core (C11).
  */
 #include "image.h"
 

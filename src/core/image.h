@@ -1,9 +1,9 @@
 /*
  * image.h — core: the physical screen, Tx × Ty pixels, row 0 at the top.
  *
- * Layer: core (C11). Pixels are packed 0x00RRGGBB in native byte order, which
- * is cairo's CAIRO_FORMAT_RGB24 layout, so draw/ can wrap the buffer without
- * converting it.
+ * Pixels are packed 0x00RRGGBB in native byte order, which is cairo's
+ * CAIRO_FORMAT_RGB24 layout, so draw/ can wrap the buffer without converting
+ * it.
  */
 #ifndef RS_IMAGE_H
 #define RS_IMAGE_H

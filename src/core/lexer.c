@@ -1,7 +1,7 @@
 /*
  * lexer.c — core: lines, words and numbers of a scene text (see lexer.h).
  *
- * Layer: core (C11 + libm). Depends on lexer.h. Private to the scene parser (parse*.c).
+ * Private to the scene parser (parse*.c).
  *
  * Every scan is bounded by the text's length, never by a NUL byte: a NUL in
  * the text is just a byte of a word that matches nothing.

@@ -1,7 +1,7 @@
 /*
  * lexer.h — core: the words of a scene text, private to the scene parser.
  *
- * Layer: core (C11 + libm). Depends on real.h. Used only by the scene parser (parse*.c).
+ * Used only by the scene parser (parse*.c).
  *
  * A scene text is read one line at a time; a line is split into words at
  * spaces and tabs, and `#` ends it early. The lexer never reads past the

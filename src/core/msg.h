@@ -1,12 +1,12 @@
 /*
  * msg.h — core: marking messages for translation.
  *
- * Layer: core (C11). No dependencies: the core never translates. It writes
- * its messages in English and marks the ones that are not passed straight to
- * rs_error_set (tables of reasons, kind names) with N_() so that xgettext
- * finds them; the layer that shows a message translates it there
- * (base/i18n.h), and rs_error keeps its format and arguments apart so that
- * an error can be shown in any language (error.h).
+ * The core never translates. It writes its messages in English and marks the
+ * ones that are not passed straight to rs_error_set (tables of reasons, kind
+ * names) with N_() so that xgettext finds them; the layer that shows a
+ * message translates it there (base/i18n.h), and rs_error keeps its format
+ * and arguments apart so that an error can be shown in any language
+ * (error.h).
  */
 #ifndef RS_MSG_H
 #define RS_MSG_H

@@ -1,7 +1,5 @@
 /*
  * num.c — core: printing and parsing a `real` (see num.h).
- *
- * Layer: core (C11 + libm; libquadmath in the quad build). Depends on num.h.
  */
 #include "num.h"
 

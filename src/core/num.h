@@ -2,8 +2,6 @@
  * num.h — core: every printing and parsing of a `real`, at the precision the
  * core was built in.
  *
- * Layer: core (C11 + libm; libquadmath in the quad build). Depends on real.h.
- *
  * float, double and long double print with printf's %g family and parse
  * with strtof, strtod and strtold; quad needs libquadmath's
  * quadmath_snprintf and strtoflt128. Keeping the four behind one pair of

@@ -1,10 +1,6 @@
 /*
  * object.c — core: the table of object kinds, statement look-up, and the
  * intersection dispatcher.
- *
- * Layer: core (C11 + libm). Depends on object.h and on the rs_kind_<name>
- * rows exported by sphere.c, plane.c, disk.c, triangle.c, box.c,
- * cylinder.c, cone.c and torus.c.
  */
 #include "object.h"
 

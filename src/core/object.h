@@ -2,8 +2,6 @@
  * object.h — core: the objects a ray can hit, and the table that describes
  * each kind (its scene statement, attributes, checks and intersection).
  *
- * Layer: core (C11 + libm). Depends on vec3.h, trace.h, error.h.
- *
  * Each kind lives in its own file (sphere.c, plane.c, ...) and exports one
  * rs_kind_info; the scene parser and the dispatcher only read the table
  * rs_kinds[], and so does the schematic (each kind's outline), so adding a

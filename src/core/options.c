@@ -1,8 +1,6 @@
 /*
  * options.c — core: reading the options that choose a reading of the lecture.
  *
- * Layer: core (C11). Depends on options.h, camera.h, object.h.
- *
  * The messages here are part of the command line's contract (scripts and
  * lessons match them), so each names the option, the bad word and the words
  * that would have been accepted.

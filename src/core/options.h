@@ -1,8 +1,8 @@
 /*
  * options.h — core: the reading options every command shares.
  *
- * Layer: core (C11). Depends on camera.h, object.h. It lives in the core, not
- * in front/, because the window (app/) reads the same words.
+ * It lives in the core, not in front/, because the window (app/) reads the
+ * same words.
  *
  * `--as-written`, `--errata LIST`, `--stepping direct|incremental|kahan`,
  * `--formula stable|naive` and `--precision float|double|long|quad` choose which reading of the lecture a command

@@ -2,8 +2,6 @@
  * packet.h — core: the full-speed render of several neighbouring pixels at
  * once (docs/performance.md, "Packets").
  *
- * Layer: core (C11 + libm). Depends on accel.h, camera.h, effects.h.
- *
  * The engine of accel.c follows one ray at a time and vectorises across
  * spheres. Here RS_PW consecutive pixels of a row travel together: every
  * step of the lecture's loop (the nearest hit, the surface, each light, the
@@ -35,9 +33,8 @@
 /* Pixels a packet holds. Wider than a vector register: each lane loop is
  * then a few vector operations in a row, and what a packet pays once (the
  * loop over the objects, their numbers broadcast, the test that skips an
- * object for the whole packet, the calls) is shared by more pixels. On the
- * benchmark scene 32 took 0.68 of the time of 8 and 0.94 of 16
- * (docs/performance.md). */
+ * object for the whole packet, the calls) is shared by more pixels; the
+ * widths tried and their times are in docs/performance.md. */
 #define RS_PW 32
 
 /* Runtime choice of vector width for the lane loops, as RS_CLONES (accel.h),

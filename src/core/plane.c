@@ -1,8 +1,6 @@
 /*
  * plane.c — core: the infinite plane, (X − Q)·N = 0, and the line P + s·V.
  *
- * Layer: core (C11 + libm). Depends on object.h, solve.h, trace.h.
- *
  * Substituting X = P + s·V gives the linear a·s + b = 0 with a = N·V and
  * b = N·(P − Q) (docs/objects.md, "Plane"). The normal of the hit is N as
  * given, whichever side the ray comes from.

@@ -1,11 +1,9 @@
 /*
  * pool.c — core: threads kept waiting between frames (pool.h).
  *
- * Layer: core (C11 <threads.h>). Depends on pool.h.
- *
- * Starting and joining a thread took about 40 µs on the benchmark machine
- * (docs/performance.md), a fortieth of a frame of the benchmark scene on
- * two cores; a kept thread is woken by a condition variable. The threads
+ * Starting and joining threads for every frame costs a noticeable part of
+ * a short frame (docs/performance.md has the figures); a kept thread is
+ * woken by a condition variable. The threads
  * wait for the whole life of the process: one who never calls
  * rs_pool_run has none.
  */

@@ -1,8 +1,6 @@
 /*
  * pool.h — core: threads kept waiting between frames, so that a frame on
  * every core does not pay for starting and joining its threads.
- *
- * Layer: core (C11 <threads.h>).
  */
 #ifndef RS_POOL_H
 #define RS_POOL_H

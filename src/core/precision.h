@@ -2,9 +2,9 @@
  * precision.h — core: the precisions one raystep binary holds, named as
  * `--precision` names them, and what each build offers the others.
  *
- * Layer: core (C11). Precision-neutral: it never mentions `real`, so the
- * same declarations serve the float, double, long double and quad builds
- * of the core and the one program that links all four (docs/accuracy.md).
+ * Precision-neutral: it never mentions `real`, so the same declarations serve
+ * the float, double, long double and quad builds of the core and the one
+ * program that links all four (docs/accuracy.md).
  */
 #ifndef RS_PRECISION_H
 #define RS_PRECISION_H

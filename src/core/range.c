@@ -1,7 +1,5 @@
 /*
  * range.c — core: marks and ranges of the scan, as stepper positions.
- *
- * Layer: core (C11). Depends on range.h, stepper.h.
  */
 #include "range.h"
 

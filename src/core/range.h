@@ -2,8 +2,6 @@
  * range.h — core: the steps an export shows, named the way a teacher names
  * them (a pixel, a sub-step of a pixel, a range of either).
  *
- * Layer: core (C11). Depends on stepper.h, error.h.
- *
  * A mark is "X,Y" (after pixel (X, Y) is written) or "X,Y:N" (after the
  * first N sub-steps of pixel (X, Y): 1 = V built, 2 = object 0 tested, …).
  * A range is "A..B", two marks, frames taken from A to B inclusive at every

@@ -1,9 +1,9 @@
 /*
  * real.h — core: the one floating type all of raystep's maths is written over.
  *
- * Layer: core (C11 + libm). Every formula in core/ uses `real` and the r_*
- * wrappers below, never a concrete type, so the same source builds once per
- * precision: -DRS_REAL_FLOAT, (default) double, -DRS_REAL_LONG for long double,
+ * Every formula in core/ uses `real` and the r_* wrappers below, never a
+ * concrete type, so the same source builds once per precision:
+ * -DRS_REAL_FLOAT, (default) double, -DRS_REAL_LONG for long double,
  * -DRS_REAL_QUAD for IEEE binary128 (__float128, with libquadmath's maths).
  * This is what lets raystep show what accuracy costs without a second copy of
  * any formula. Numbers are printed and parsed only through num.h, which knows

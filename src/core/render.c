@@ -2,8 +2,6 @@
  * render.c — core: the scan loop at full speed ("Algoritmo de Varredura da Tela"),
  * on as many threads as asked.
  *
- * Layer: core (C11 + libm, C11 threads). Depends on render.h, accel.h, effects.h.
- *
  * A frame is cut into rows; each thread takes the next few rows not yet taken
  * (an atomic counter), so a thread that drew cheap rows (sky) takes more and
  * none waits for the slowest share. Every pixel is computed exactly as on one

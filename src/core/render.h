@@ -1,8 +1,6 @@
 /*
  * render.h — core: the scan loop at full speed, with no stepping and no trace.
  *
- * Layer: core (C11 + libm). Depends on scene.h, camera.h, image.h.
- *
  * The same loop as the stepper, written straight so it is fast and so that
  * the two can be checked against each other pixel for pixel. Rows are shared
  * among threads (C11 <threads.h>) as they come free, and objects are asked

@@ -1,8 +1,6 @@
 /*
  * scene.h — core: a scene (the lecture's data plus objects and lights) and
  * its text format, documented in docs/scene-format.md.
- *
- * Layer: core (C11 + libm). Depends on camera.h, object.h, error.h.
  */
 #ifndef RS_SCENE_H
 #define RS_SCENE_H

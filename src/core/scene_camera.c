@@ -1,8 +1,6 @@
 /*
  * scene_camera.c — core: a scene's camera, with errors that point at the
  * scene statement at fault.
- *
- * Layer: core (C11 + libm). Depends on scene.h, camera.h.
  */
 #include "scene.h"
 

@@ -2,8 +2,6 @@
  * shade.c — core: colour transfer, surface geometry, ray origins, mirror and
  * Snell directions, and the lighting terms of the effects.
  *
- * Layer: core (C11 + libm). Depends on shade.h.
- *
  * Every function here is pure and is called, in the same order, by the
  * full-speed paths (effects_render.c) and by the stepper, so a stepped
  * frame is the rendered frame bit for bit.

@@ -3,8 +3,6 @@
  * full-speed render and the stepper so that both compute every colour by the
  * same operations in the same order.
  *
- * Layer: core (C11 + libm). Depends on object.h, scene.h.
- *
  * Colour convention: a scene's colours are written as sRGB values in [0, 1].
  * The flat lecture colour is shown exactly as written. Every other effect
  * works in linear light: colours are decoded from sRGB, shaded, summed and

@@ -3,8 +3,7 @@
  * finders in the stable and naive formula families, record closers, and the
  * candidate list of the piecewise surfaces (side and caps).
  *
- * Layer: core (C11 + libm). Depends on solve.h. The derivations and the
- * references for every method are in docs/objects.md.
+ * The derivations and the references for every method are in docs/objects.md.
  */
 #include "solve.h"
 #include "msg.h"

@@ -3,8 +3,6 @@
  * intersections share, the helpers that close a derivation record, and the
  * candidate list of the piecewise surfaces (cylinder, cone).
  *
- * Layer: core (C11 + libm). Depends on real.h, object.h, trace.h.
- *
  * Every kind substitutes the line P + s·V into its own equation and gets a
  * polynomial in s; this is where the polynomial is solved, once, in both
  * formula families (RS_FORMULA_STABLE and RS_FORMULA_NAIVE), so the kinds

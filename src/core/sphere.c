@@ -1,8 +1,6 @@
 /*
  * sphere.c — core: the sphere, |X − C|² = r², and the line P + s·V.
  *
- * Layer: core (C11 + libm). Depends on object.h, solve.h, trace.h.
- *
  * Substituting X = P + s·V gives a·s² + b·s + c = 0 with f = P − C,
  * a = V·V, b = 2·V·f, c = f·f − r² (docs/objects.md, "Sphere").
  * Stable: c and b by the compensated dot product (rs_dot2), since c is the

@@ -1,8 +1,6 @@
 /*
  * stepper.c — core: the scan loop as a resumable state machine.
  *
- * Layer: core (C11 + libm). Depends on stepper.h, render.h, object.h.
- *
  * Positions are counted in sub-steps. When every pixel has the same list
  * (st->uniform), the pixel of any position is arithmetic; otherwise st->start
  * holds each pixel's first position and a binary search finds it. Going back

@@ -1,8 +1,6 @@
 /*
  * stepper.h — core: the lecture's scan loop as a resumable state machine.
  *
- * Layer: core (C11 + libm). Depends on scene.h, camera.h, image.h, trace.h.
- *
  * All state lives in one rs_stepper. rs_stepper_step() executes exactly one
  * sub-step of the loop; a host (the window, a lesson, a test) drives it and
  * draws it. A pixel's sub-steps are a list whose length depends on the pixel:

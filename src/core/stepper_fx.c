@@ -2,8 +2,6 @@
  * stepper_fx.c — core: the sub-steps of a pixel under effects, each one an
  * rs_stepper_step (docs/effects.md, "In the debugger").
  *
- * Layer: core (C11 + libm). Depends on stepper_fx.h, shade.h, effects.h.
- *
  * For each antialiasing sample: build V, test every object, choose; at a hit,
  * one LIGHT sub-step per light (with its shadow ray's tests when the surface
  * faces the light and shadows are on), then the mirror ray and the refracted

@@ -2,8 +2,6 @@
  * stepper_fx.h — core: private to the stepper; the sub-steps of a pixel when
  * the scene asks for effects (stepper_fx.c), and what they share with the
  * flat loop (stepper.c).
- *
- * Layer: core (C11 + libm). Depends on stepper.h.
  */
 #ifndef RS_STEPPER_FX_H
 #define RS_STEPPER_FX_H

@@ -1,8 +1,8 @@
 /*
  * trace.c — core: building and expanding derivation records.
  *
- * Layer: core (C11). Called only when a host asked for a record, so nothing
- * here is on the full-speed path.
+ * Called only when a host asked for a record, so nothing here is on the
+ * full-speed path.
  */
 #include "trace.h"
 #include "num.h"

@@ -1,13 +1,13 @@
 /*
  * trace.h — core: derivation records, the numbers behind one ray's hit.
  *
- * Layer: core (C11). Intersection routines take an rs_trace_object pointer
- * that may be NULL: with one, they record their equation, its coefficients,
- * the discriminant or root-finding steps, every root and the choice; without
- * one they record nothing, so the full-speed render pays nothing for the
- * debugger. Records hold numbers, never formatted text: the `substituted`
- * equation is a template whose {name} fields name terms, so each front end
- * (JSON, the equations panel, a slide) rounds and typesets them its own way.
+ * Intersection routines take an rs_trace_object pointer that may be NULL:
+ * with one, they record their equation, its coefficients, the discriminant or
+ * root-finding steps, every root and the choice; without one they record
+ * nothing, so the full-speed render pays nothing for the debugger. Records
+ * hold numbers, never formatted text: the `substituted` equation is a
+ * template whose {name} fields name terms, so each front end (JSON, the
+ * equations panel, a slide) rounds and typesets them its own way.
  */
 #ifndef RS_TRACE_H
 #define RS_TRACE_H

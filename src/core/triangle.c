@@ -2,8 +2,6 @@
  * triangle.c — core: the triangle ABC, X = A + u·(B − A) + v·(C − A) with
  * u, v ≥ 0 and u + v ≤ 1, and the line P + s·V.
  *
- * Layer: core (C11 + libm). Depends on object.h, solve.h, trace.h.
- *
  * Stable: the watertight test of Woop, Benthin and Wald (JCGT 2013), which
  * never lets a line slip between two triangles that share an edge. Naive:
  * Möller and Trumbore (1997). Both report the barycentric weights u (of B),

@@ -1,8 +1,8 @@
 /*
  * utf8.c — core: UTF-8 checks and escapes (see utf8.h).
  *
- * Layer: core (C11). The rules are those of RFC 3629, section 4: the
- * shortest form only, no surrogates (U+D800–U+DFFF), nothing above U+10FFFF.
+ * The rules are those of RFC 3629, section 4: the shortest form only, no
+ * surrogates (U+D800–U+DFFF), nothing above U+10FFFF.
  */
 #include "utf8.h"
 

@@ -1,8 +1,6 @@
 /*
  * utf8.h — core: checking UTF-8 and showing any bytes as printable text.
  *
- * Layer: core (C11). Depends on nothing.
- *
  * A scene, a lesson or a file name may hold any bytes. Whatever reaches a
  * terminal, the window or a JSON string goes through rs_utf8_escape first, so
  * a binary file's bytes are shown as "\xNN" and never echoed raw: a byte that

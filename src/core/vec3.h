@@ -1,8 +1,8 @@
 /*
  * vec3.h — core: three-component vectors, the lecture's V(Xv, Yv, Zv).
  *
- * Layer: core (C11 + libm). Header-only so that the scan loop's additions
- * (V = V + DXTF) inline into the hot path.
+ * Header-only so that the scan loop's additions (V = V + DXTF) inline into
+ * the hot path.
  */
 #ifndef RS_VEC3_H
 #define RS_VEC3_H

@@ -3,8 +3,6 @@
  * points, and labels placed so that none covers another, a point, a leader
  * line, the front's line or the legend.
  *
- * Layer: draw (cairo). Depends on chart.h, i18n.h, cairo, libm.
- *
  * Points whose dots overlap (the same figures, or nearly) form a group,
  * labelled by one block: a line per point. The blocks are placed greedily,
  * the most crowded first: each takes the first free place among candidates

@@ -2,8 +2,8 @@
  * chart.h — draw: the chart of `raystep bench --accuracy --chart`, error
  * against time, with every point labelled and no two labels overlapping.
  *
- * Layer: draw (cairo). Depends on cairo. Holds no `real`: the figures arrive
- * as doubles from every precision's build.
+ * Holds no `real`: the figures arrive as doubles from every precision's
+ * build.
  *
  * Both axes are logarithmic: the median CPU time per frame, and the largest
  * hit-point error relative to the scene's size (1: a pixel changed object;

@@ -1,9 +1,6 @@
 /*
  * code_internal.h — draw: private to the code panel; what its files share.
  *
- * Layer: draw (cairo + pango). Depends on layout.h (the listing and its
- * marks; theme.h, view.h through it) and text.h (pango's layouts).
- *
  * The listing (code_listing.c) and the stepper's place in it (code_mark.c)
  * are public, in layout.h. To draw them the panel (panel_code.c) turns every
  * listing line into markup (code_markup.c), adds the watch lines

@@ -1,9 +1,6 @@
 /*
  * code_layout.c — draw: the code panel's blocks laid out: each one wrapped
  * at the panel's width, and the text size at which all of them fit.
- *
- * Layer: draw (cairo + pango). Depends on code_internal.h, text.h
- * (layouts and their extents).
  */
 #include <math.h>
 

@@ -2,9 +2,6 @@
  * code_listing.c — draw: the code panel's listing, the lecture's scan loop
  * as a reading amounts to, and the trace function a scene with effects adds.
  *
- * Layer: draw (cairo + pango). Depends on layout.h (i18n.h: the listing's
- * comments are messages).
- *
  * The as-written reading shows the loop exactly as the notes print it
  * (component-wise additions, "V.x = VV0.x ;", the extra closing brace); any
  * other reading shows the loop its switches amount to, so the listing is

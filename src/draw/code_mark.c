@@ -2,9 +2,6 @@
  * code_mark.c — draw: where the stepper stands in the code panel's listing:
  * the part the next sub-step executes, the statement the last one ran, and
  * the loop's variables as C holds them.
- *
- * Layer: draw (cairo + pango). Depends on layout.h (the listing, the
- * stepper through view.h).
  */
 #include <string.h>
 

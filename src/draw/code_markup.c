@@ -1,9 +1,6 @@
 /*
  * code_markup.c — draw: one line of the code panel's listing as pango
  * markup, coloured the way the rest of the window colours the lecture.
- *
- * Layer: draw (cairo + pango). Depends on code_internal.h, text.h
- * (escaping), theme.h (the roles' colours).
  */
 #include <stdio.h>
 #include <string.h>

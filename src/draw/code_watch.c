@@ -2,10 +2,6 @@
  * code_watch.c — draw: the code panel's watch lines under the listing: x and
  * y, the lecture's vectors V, VV0, DXTF and DYTF with their names, and the
  * next sub-step in words.
- *
- * Layer: draw (cairo + pango). Depends on code_internal.h, text.h (numbers
- * and escaping), theme.h (the roles' colours), i18n.h (numbers as the
- * language writes them).
  */
 #include <math.h>
 #include <stdio.h>

@@ -4,9 +4,6 @@
  * with numbers, each object tested so far, the objects not tested yet, and
  * last which object gives the pixel its colour, or that the ray hit nothing.
  *
- * Layer: draw (pango markup, no drawing). Depends on equations_internal.h,
- * core/stepper.h (the pixel's progress), i18n.h.
- *
  * The text is built before it is drawn (rs_equations_build) so it can be
  * checked without drawing; with effects, the ray being followed and the
  * shading replace or follow the primary ray's lines (equations_effects.c).

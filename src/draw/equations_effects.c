@@ -3,10 +3,6 @@
  * ray being followed (shadow, reflected, refracted) with its tests, and the
  * shading of the hit: each light's terms, the mirror direction, Snell's law,
  * and the sum that is the ray's colour.
- *
- * Layer: draw (pango markup, no drawing). Depends on equations_internal.h,
- * core/stepper.h (the stack of rays and the phase), core/shade.h (the
- * shading terms, worked out again with the numbers shown), i18n.h.
  */
 #include <stdio.h>
 

@@ -2,9 +2,6 @@
  * equations_internal.h — draw: private to the equations panel; what its
  * files share.
  *
- * Layer: draw (cairo + pango). Depends on layout.h (project.h, theme.h,
- * view.h through it) and text.h (pango's layouts).
- *
  * The panel's text is built first, line by line, into an rs_eq_text: the
  * pieces of a line (equations_text.c), one tested object
  * (equations_object.c), the secondary rays and the shading of effects

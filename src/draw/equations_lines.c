@@ -2,9 +2,6 @@
  * equations_lines.c — draw: the lines of the equations panel laid out and
  * drawn one at a time: tab stops by kind of line, colour and indent, the
  * height each takes once wrapped, and which number lies under the pointer.
- *
- * Layer: draw (cairo + pango). Depends on equations_internal.h, text.h
- * (layouts), theme.h (the roles' colours).
  */
 #include <math.h>
 

@@ -3,10 +3,6 @@
  * heading, the implicit equation, the record's terms, the equation with the
  * line substituted, the roots, which one was taken or why none, X and N.
  *
- * Layer: draw (pango markup, no drawing). Depends on equations_internal.h,
- * core/trace.h (the derivation records), core/stepper.h (rs_stepper_record),
- * i18n.h.
- *
  * A record holds numbers, never text: its equations are strings with {term}
  * fields, typeset here with the record's numbers rounded.
  */

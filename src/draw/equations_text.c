@@ -3,10 +3,6 @@
  * markup, plain text, the lecture's names typeset, and numbers that remember
  * where they sit and their exact value.
  *
- * Layer: draw (pango markup, no drawing). Depends on equations_internal.h,
- * text.h (escaping, rounding), i18n.h (the language's decimal comma and
- * list separator).
- *
  * A line's markup grows piece by piece; `plain` counts the bytes of its text
  * without the markup, which are the columns pango reports under the pointer,
  * so that each number shown rounded can be found again for its tooltip.

@@ -1,9 +1,6 @@
 /*
  * export.c — draw: pages of the debugger as PNG, SVG or PDF files.
  *
- * Layer: draw (cairo + pango). Depends on export.h, file.h, layout.h,
- * text.h, theme.h, cairo's PDF and SVG surfaces.
- *
  * One page is drawn by draw_page() onto whatever surface the format calls
  * for; the formats differ only in how a page's surface is made and
  * finished. Files of a sequence are kept under their temporary names in

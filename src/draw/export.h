@@ -2,8 +2,6 @@
  * export.h — draw: pictures of the debugger for slides and handouts, as PNG,
  * SVG or PDF, one frame or a numbered sequence, written atomically.
  *
- * Layer: draw (cairo + pango). Depends on view.h, file.h, core/error.h.
- *
  * A page is drawn by the same panel functions as the window, onto a cairo
  * image surface (PNG), an SVG surface or a PDF surface, so SVG and PDF are
  * true vector output and the PDF keeps its text as text. A sequence is all or

@@ -1,8 +1,5 @@
 /*
  * file.c — draw: files written atomically (temporary file, fsync, rename).
- *
- * Layer: draw (cairo). Depends on file.h, cairo, POSIX (mkstemp, lstat,
- * realpath, fchmod, fsync, rename).
  */
 #define _XOPEN_SOURCE 700 /* realpath is XSI, beyond the POSIX base the build asks for */
 

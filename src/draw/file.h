@@ -1,8 +1,6 @@
 /*
  * file.h — draw: files written atomically, through cairo's stream writers.
  *
- * Layer: draw (cairo). Depends on core/error.h, cairo, POSIX.
- *
  * Every file raystep writes (PNG, SVG, PDF) goes first to a new file beside
  * its final name and is renamed over that name only once every byte is
  * written and on disk, so the name is either untouched or the whole file,

@@ -2,8 +2,6 @@
  * layout.c — draw: the whole window (four panels and the status bar), panel
  * frames, tooltips, the key-help overlay and the view's own state.
  *
- * Layer: draw (cairo + pango). Depends on layout.h, text.h, theme.h.
- *
  * Layout on a landscape window: the picture over the schematic on the left
  * (both near 4:3), the code in the middle column, the equations on the right,
  * all at full height so the text can be large; a portrait or square window

@@ -2,8 +2,6 @@
  * layout.h — draw: what the panels share, and the pieces of each panel that
  * tests and exporters read without drawing.
  *
- * Layer: draw (cairo + pango). Depends on view.h, theme.h, project.h.
- *
  * The panels are drawn from data built here first (the code listing and its
  * current line, the equations' lines, the picture's placement, the
  * schematic's projection), so that what a panel shows can be checked as text

@@ -2,8 +2,6 @@
  * narration.c — draw: a lesson's narration, large enough to read from the
  * back of a classroom, in a band across the foot of the window.
  *
- * Layer: draw (cairo + pango). Depends on view.h, text.h, theme.h.
- *
  * The text is set at a twenty-second of the window's height (33 units on a
  * 720-unit window), wrapped to its width, and shrinks only if the narration
  * would otherwise take more than a third of the window. rs_draw_window

@@ -2,9 +2,6 @@
  * panel_code.c — draw: the code panel, the lecture's scan loop with the line
  * the next sub-step executes highlighted and the loop's live variables.
  *
- * Layer: draw (cairo + pango). Depends on code_internal.h (the listing as
- * markup, the watch lines, the fit of the text), layout.h, text.h, theme.h.
- *
  * The listing is the code that is running (code_listing.c); this file
  * frames it under the reading's title, lights the statement the last
  * sub-step ran (code_mark.c) with the part it is about boxed, and numbers

@@ -2,8 +2,6 @@
  * panel_compare.c — draw: the current pixel's numbers in two precisions side
  * by side (C), at the top of the equations panel.
  *
- * Layer: draw (cairo + pango). Depends on layout.h, text.h, theme.h.
- *
  * Each precision's build prints its own numbers with every digit it holds
  * (core/num.h: 9 for float, 17 for double, 21 for long, 36 for quad), so the
  * columns are as long as the precisions are deep. The digits after the two

@@ -1,9 +1,6 @@
 /*
  * panel_equations.c — draw: the equations panel, the current pixel's maths.
  *
- * Layer: draw (cairo + pango). Depends on equations_internal.h (the files
- * that build the text and draw its lines), layout.h, text.h, theme.h.
- *
  * The intersection equations of the pixel the loop is on, with the live
  * numbers substituted: the text is built first (rs_equations_build, in
  * equations_build.c) so it can be checked without drawing. This file fits

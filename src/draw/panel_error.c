@@ -3,8 +3,6 @@
  * coloured by how far its hit point is from the quad reference's, with the
  * legend that reads the colours.
  *
- * Layer: draw (cairo + pango). Depends on layout.h, text.h, theme.h.
- *
  * The error of a pixel is |X − X_quad| / |VV|, the hit point of the current
  * precision, stepping and formula against that of quad with direct stepping
  * and stable formulas, relative to the scene's size (what `raystep bench

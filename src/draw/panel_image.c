@@ -2,8 +2,6 @@
  * panel_image.c — draw: the physical screen, Tx × Ty pixels, as the scan loop
  * has built it so far.
  *
- * Layer: draw (cairo). Depends on layout.h, text.h, theme.h.
- *
  * The stepper's pixel buffer is already cairo's RGB24 layout, so the picture
  * is one image-surface source painted scaled with nearest-neighbour filtering,
  * whatever its size. Pixels the loop has not reached (which may still hold an

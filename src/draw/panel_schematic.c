@@ -1,9 +1,6 @@
 /*
  * panel_schematic.c — draw: the lecture's missing figure, in 3D.
  *
- * Layer: draw (cairo + pango). Depends on schematic_internal.h (the files
- * that draw each layer of the figure), layout.h, text.h, theme.h.
- *
  * The observer Po, the target Pa, UP, the view vector VV, the virtual screen
  * as Tx × Ty cells (with the picture so far painted on it), VV1 and VV0,
  * DXTF and DYTF at the current pixel, the current ray V and where it hits,

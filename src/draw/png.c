@@ -1,8 +1,6 @@
 /*
  * png.c — draw: the physical screen as a PNG file, written through cairo.
  *
- * Layer: draw (cairo). Depends on png.h, file.h, core/image.h, cairo.
- *
  * rs_image's pixels are 0x00RRGGBB words, which is exactly cairo's
  * CAIRO_FORMAT_RGB24, so the buffer is wrapped rather than converted whenever
  * cairo's row stride allows it.

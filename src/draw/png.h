@@ -1,7 +1,5 @@
 /*
  * png.h — draw: writing the physical screen to a PNG file through cairo.
- *
- * Layer: draw (cairo). Depends on core/image.h, core/error.h.
  */
 #ifndef RS_DRAW_PNG_H
 #define RS_DRAW_PNG_H

@@ -1,7 +1,5 @@
 /*
  * project.c — draw: orthographic orbit projection for the schematic.
- *
- * Layer: draw. Depends on project.h.
  */
 #include "draw/project.h"
 

@@ -1,8 +1,6 @@
 /*
  * project.h — draw: the schematic's orbit camera, scene space to panel space.
  *
- * Layer: draw. Depends on view.h (and core/vec3.h through it).
- *
  * The schematic is drawn in orthographic projection: parallel lines of the
  * lecture's figure (the virtual screen's rows, DXTF at every pixel) stay
  * parallel, circles of spheres stay circles, and the projection of a grid is

@@ -2,8 +2,6 @@
  * redraw.c — draw: the window drawn again only where it changed since the
  * frame before.
  *
- * Layer: draw (cairo + pango). Depends on layout.h, core/debugger.h.
- *
  * A panel is drawn from a few inputs: its rectangle, the theme, the language
  * and the type size, the step the loop is at, and the view's fields of its
  * own (the schematic's orbit, the picture's zoom and pan, the equations'

@@ -2,9 +2,6 @@
  * schematic_boxes.c — draw: the bounding volume hierarchy in the schematic
  * (H): the boxes the current ray enters, in the order the nearest-hit search
  * opens them, and how many there are.
- *
- * Layer: draw (cairo). Depends on schematic_internal.h, theme.h,
- * core/accel.h (the hierarchy and rs_accel_boxes_visited).
  */
 #include <stdio.h>
 

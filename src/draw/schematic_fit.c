@@ -3,9 +3,6 @@
  * points that must be seen (Po, Pa, the virtual screen's corners, every
  * object's box, the lights), the orbit camera fitted to them, and the
  * figure's centre and size.
- *
- * Layer: draw. Depends on schematic_internal.h, project.h (rs_proj_orient,
- * rs_proj_fit).
  */
 #include <math.h>
 

@@ -2,9 +2,6 @@
  * schematic_internal.h — draw: private to the schematic panel; the record of
  * one frame of the figure and what its files share.
  *
- * Layer: draw (cairo + pango). Depends on layout.h (project.h, theme.h,
- * view.h through it).
- *
  * The panel is drawn by panel_schematic.c in layers, each from its own file:
  * the fit of the figure to the panel (schematic_fit.c), the objects and what
  * they hide (schematic_objects.c), the virtual screen (schematic_screen.c),

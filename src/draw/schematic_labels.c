@@ -3,9 +3,6 @@
  * figure is drawn, each with a priority, then placed together where they
  * fit, the most important first.
  *
- * Layer: draw (cairo + pango). Depends on schematic_internal.h, text.h,
- * theme.h.
- *
  * A label is placed away from the line it names, never over another label
  * nor out of the panel; one that finds no room is dropped, so in a crowded
  * view the legends give way first and the lecture's symbols stay.

@@ -4,9 +4,6 @@
  * on either side of the virtual screen, with its number; the segments and
  * points that a ball hides are told apart.
  *
- * Layer: draw (cairo). Depends on schematic_internal.h, theme.h,
- * core/object.h (rs_kinds and their outlines).
- *
  * Each object is drawn as its kind outlines it (the outline of its row of
  * rs_kinds: edges, rings, faces, a ball, a plane), so a new kind needs
  * nothing here.

@@ -2,9 +2,6 @@
  * schematic_screen.c — draw: the virtual screen in the schematic: Tx × Ty
  * cells from Po + VV0 along DXTF and DYTF, the picture so far painted on
  * them, the grid, and the current row and pixel.
- *
- * Layer: draw (cairo + pango). Depends on schematic_internal.h, text.h,
- * theme.h.
  */
 #include <math.h>
 #include <stdio.h>

@@ -2,9 +2,6 @@
  * schematic_secondary.c — draw: the effects in the schematic: the lights,
  * and the secondary rays of the current pixel's sample (shadow, mirror and
  * refracted rays), told apart by dashes and labels, never by colour alone.
- *
- * Layer: draw (cairo). Depends on schematic_internal.h, theme.h,
- * core/stepper.h (the stepper's secondary rays).
  */
 #include <stdio.h>
 

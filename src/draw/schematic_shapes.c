@@ -2,9 +2,6 @@
  * schematic_shapes.c — draw: the schematic's primitives: arrows and dots in
  * the panel, and the paths of scene-space segments, circles and polygons
  * through the fitted projection.
- *
- * Layer: draw (cairo). Depends on schematic_internal.h, core/object.h
- * (rs_outline_across).
  */
 #include <math.h>
 

@@ -4,8 +4,6 @@
  * V along the line Po + s·V to its hit X and the normal there, DXTF and DYTF
  * at the current pixel, and the names of them all.
  *
- * Layer: draw (cairo). Depends on schematic_internal.h, theme.h.
- *
  * Vectors too short to see (DXTF is one pixel of the virtual screen) are
  * drawn longer and say by how much, so the labels stay honest.
  */

@@ -1,7 +1,5 @@
 /*
  * text.c — draw: pango text on any cairo_t, with its recent layouts kept per cairo_t.
- *
- * Layer: draw (cairo + pango). Depends on text.h, theme.h.
  */
 #include "draw/text.h"
 

@@ -1,8 +1,6 @@
 /*
  * text.h — draw: text with pango, sized for a projector.
  *
- * Layer: draw (cairo + pango). Depends on view.h, theme.h.
- *
  * All panel text goes through here: DejaVu Sans for labels, DejaVu Sans Mono
  * for code and numbers, pango markup for <sub>scripts</sub>, <b>old</b> and
  * colour, and U+20D7 (combining arrow above) for vectors. One PangoLayout is

@@ -1,8 +1,6 @@
 /*
  * theme.c — draw: the dark (projector) and light (print) themes.
  *
- * Layer: draw (cairo). Depends on theme.h.
- *
  * The dark theme gives every role its own Okabe-Ito colour; yellow, the
  * brightest, marks what is current. The light theme keeps only blue and
  * vermillion for thin lines (the other hues are too pale on white) and tells

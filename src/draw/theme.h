@@ -1,8 +1,6 @@
 /*
  * theme.h — draw: the colours and line styles of the two themes.
  *
- * Layer: draw (cairo). Depends on view.h.
- *
  * Every element of the panels has a role (the current pixel, VV, DXTF, ...),
  * and a theme gives each role a colour and a dash pattern. Colours come from
  * the Okabe-Ito palette, which stays distinguishable under the common kinds of

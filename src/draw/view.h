@@ -1,8 +1,6 @@
 /*
  * view.h — draw: the UI state the debugger's panels read, and the drawing API.
  *
- * Layer: draw (cairo + pango). Depends on core/stepper.h and cairo.
- *
  * Every panel is a function `rs_draw_<panel>(cairo_t *, rs_rect, const rs_view *)`
  * that draws inside its rectangle onto whatever surface the cairo_t targets and
  * never creates a surface of its own, so one code path draws the window, a PNG,

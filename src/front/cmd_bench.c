@@ -2,8 +2,6 @@
  * cmd_bench.c — front: `raystep bench SCENE [--frames N] [--threads N] [--json]
  * [--screen TxxTy] [reading options]`: what the full-speed render loop costs.
  *
- * Layer: front (programs). Depends on commands.h, core/render.h, core/accel.h.
- *
  * The scene is loaded once; one frame warms the caches, then every one of
  * N frames (50 by default) is timed on its own around rs_render_with alone,
  * so parsing, the camera and writing a file are not in the figure. Reported:

@@ -4,9 +4,6 @@
  * rendered in every combination of precision, stepping and formula (or the
  * subset that --precision, --stepping and --formula list), one row each.
  *
- * Layer: front (programs). Depends on commands.h, core/precision.h,
- * draw/chart.h, draw/file.h, cairo, jansson.
- *
  * Each row has the median CPU time of `--reps` full-speed frames (rs_render
  * and Mrays/s from it, and the error against the reference, quad with
  * direct stepping and stable formulas: the maximum and mean ray-direction

@@ -1,9 +1,6 @@
 /*
  * cmd_export.c — front: `raystep export SCENE|LESSON.lua -o FILE [what] [how] [reading options]`.
  *
- * Layer: front (programs). Depends on commands.h, core/options.h,
- * core/range.h, core/stepper.h, core/scene.h, draw/export.h, draw/layout.h.
- *
  * Any step of the scan, any panel or the whole window, as PNG, SVG or PDF,
  * drawn by the same code as the window. A range of steps becomes numbered
  * files or the pages of one PDF; it is written all or nothing. A lesson

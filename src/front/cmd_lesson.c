@@ -2,9 +2,6 @@
  * cmd_lesson.c — front: `raystep lesson`, a lesson in the window or checked
  * headless.
  *
- * Layer: front (programs). Depends on commands.h, lesson/lesson.h,
- * app/presenter.h, draw/i18n.h.
- *
  *     raystep lesson [FILE]              the presenter window (FILE: the
  *                                        first lesson of lessons/index)
  *     raystep lesson --check FILE...     every step run headless; a failed

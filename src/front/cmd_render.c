@@ -1,9 +1,6 @@
 /*
  * cmd_render.c — front: `raystep render SCENE -o OUT.png [reading options]`.
  *
- * Layer: front (programs). Depends on commands.h, options.h, core/scene.h,
- * core/render.h, core/image.h, draw/png.h.
- *
  * The whole frame at full speed (rs_render_with on every core unless
  * --threads says otherwise; no stepping, no trace), written
  * as a PNG that is either complete or absent. With --stats, one JSON object

@@ -2,9 +2,6 @@
  * cmd_trace.c — front: `raystep trace SCENE --pixel X,Y [--json] [options]`,
  * the whole derivation of one pixel, as text or as one JSON object.
  *
- * Layer: front (programs). Depends on commands.h, options.h, core/stepper.h,
- * core/trace.h, jansson.
- *
  * The numbers come from the stepper run to the end of the pixel, so a trace
  * shows exactly what the debugger window and the scan loop compute: the
  * camera, the ray V, each object's derivation record and the chosen hit.

@@ -1,8 +1,6 @@
 /*
  * commands.h — front: the sub-commands of the raystep program and what they
  * share (exit statuses, error reporting).
- *
- * Layer: front (programs). Depends on core/error.h.
  */
 #ifndef RS_FRONT_COMMANDS_H
 #define RS_FRONT_COMMANDS_H

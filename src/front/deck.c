@@ -2,9 +2,6 @@
  * deck.c — front: a lesson as a slide deck, one page per step the lesson
  * marks with slide().
  *
- * Layer: front (programs). Depends on deck.h, commands.h, lesson/lesson.h,
- * draw/export.h, draw/text.h.
- *
  * The lesson runs headless to its end (rs_lesson_run); at each slide the
  * callback draws a page from the debugger and the view the lesson set up,
  * with the step's narration in the lesson's language as the caption.

@@ -1,7 +1,5 @@
 /*
  * deck.h — front: a lesson as a slide deck (`raystep export LESSON -o FILE`).
- *
- * Layer: front (programs). Depends on draw/export.h, draw/view.h.
  */
 #ifndef RS_FRONT_DECK_H
 #define RS_FRONT_DECK_H

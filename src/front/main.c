@@ -1,8 +1,6 @@
 /*
  * main.c — front: the raystep program, which dispatches to its commands.
  *
- * Layer: front (programs). Depends on commands.h, core/options.h, app/app.h.
- *
  *     raystep [SCENE] [reading options]        the debugger window
  *     raystep debug [SCENE] [reading options]  the same, by name
  *     raystep render SCENE -o OUT.png [...]    the picture as a PNG

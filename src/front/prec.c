@@ -4,9 +4,8 @@
  * timed renders, the comparison with this build's reference, one pixel's
  * numbers, and the debugger window handed over from another build.
  *
- * Layer: front (programs). Depends on commands.h, app/app.h,
- * core/accuracy.h, core/render.h. Compiled once per precision, like everything but
- * src/one/main.c; the Makefile gives each build's symbols its prefix.
+ * Compiled once per precision, like everything but src/one/main.c; the
+ * Makefile gives each build's symbols its prefix.
  */
 #include <stdio.h>
 #include <stdlib.h>

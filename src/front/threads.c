@@ -1,8 +1,6 @@
 /*
  * threads.c — front: how many threads a full-speed render uses (`--threads N`,
  * default all cores), for render and bench alike.
- *
- * Layer: front (programs). Depends on commands.h; POSIX sysconf.
  */
 #include <stdlib.h>
 #include <unistd.h>

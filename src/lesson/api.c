@@ -2,9 +2,6 @@
  * api.c — lesson: the functions a lesson script calls (docs/lessons.md),
  * registered as the script's globals.
  *
- * Layer: lesson. Depends on api_internal.h (each file's list of functions),
- * Lua 5.4.
- *
  * Each of the API's files lists the functions it defines (api_internal.h
  * says which file holds what). Errors are Lua errors with the lesson's file
  * and line; a failed expectation or answer key is raised through the

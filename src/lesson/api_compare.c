@@ -2,9 +2,6 @@
  * api_compare.c — lesson: how an expectation compares a value with the one
  * expected, to which tolerance, and how a difference reads, in the lesson's
  * language.
- *
- * Layer: lesson. Depends on api_internal.h, core/real.h (RS_REAL_EPS),
- * draw/i18n.h.
  */
 #include <math.h>
 #include <stdio.h>

@@ -3,9 +3,6 @@
  * going back, running, breakpoints, the slips, and any action of the window
  * by its name (action()).
  *
- * Layer: lesson. Depends on api_internal.h, core/debugger.h, core/camera.h
- * (rs_errata_parse), draw/view.h, Lua 5.4.
- *
  * Every stepping function is an rs_action sent to the debugger, exactly as
  * a key of the window sends it, so a lesson can do what a teacher can.
  */

@@ -2,9 +2,6 @@
  * api_expect.c — lesson: the values a lesson reads and the ones it asserts:
  * value(), sign(), expect() and predict{}.
  *
- * Layer: lesson. Depends on api_internal.h, quantity.c (rs_quantity_get),
- * draw/i18n.h, Lua 5.4.
- *
  * A failed expectation or answer key is raised through the sandbox's abort,
  * so that a pcall in the script cannot hide it.
  */

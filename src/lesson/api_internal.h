@@ -2,8 +2,6 @@
  * api_internal.h — lesson: private to the lesson API's files; what the
  * functions a lesson script calls share.
  *
- * Layer: lesson. Depends on run.h, draw/i18n.h, Lua 5.4 (lauxlib.h).
- *
  * api.c registers the script's functions, each file's list in turn: the
  * debugger's actions (api_debugger.c), the scene (api_scene.c) and its
  * reading (api_reading.c), precision() and accuracy{} (api_precision.c), the

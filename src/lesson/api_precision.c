@@ -2,9 +2,6 @@
  * api_precision.c — lesson: the precision a lesson computes in
  * (precision()) and what the others cost in accuracy (accuracy{}), measured
  * in each precision's own build.
- *
- * Layer: lesson. Depends on api_internal.h, core/precision.h, core/real.h,
- * Lua 5.4.
  */
 #include <stdio.h>
 #include <stdlib.h>

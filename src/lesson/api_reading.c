@@ -2,9 +2,6 @@
  * api_reading.c — lesson: the reading of the lecture a lesson computes with:
  * the slips, the stepping and the formula (reading{}, as_written(),
  * fixed()).
- *
- * Layer: lesson. Depends on api_internal.h, core/camera.h, core/options.h,
- * Lua 5.4.
  */
 #include <string.h>
 

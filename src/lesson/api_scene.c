@@ -2,9 +2,6 @@
  * api_scene.c — lesson: the scene a lesson shows, from a file beside it
  * (scene()) or written in it (scene_text()), and its effects (effects()).
  *
- * Layer: lesson. Depends on api_internal.h, core/scene.h, core/debugger.h,
- * Lua 5.4.
- *
  * A new scene, or new effects, rebuild the debugger at position 0 with the
  * reading set so far (api_reading.c).
  */

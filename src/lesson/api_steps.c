@@ -2,8 +2,6 @@
  * api_steps.c — lesson: the title, the narration and the end of a step:
  * title{}, say(), pause(), slide(), and rs_api_end_step, which the runner
  * calls at the end of the script too.
- *
- * Layer: lesson. Depends on api_internal.h, Lua 5.4.
  */
 #include <stdio.h>
 

@@ -2,8 +2,6 @@
  * api_text.c — lesson: text in the lesson's language: a core error's
  * message, an author's text picked by language (and refused if it is not
  * UTF-8), the step's narration.
- *
- * Layer: lesson. Depends on api_internal.h, core/utf8.h, draw/i18n.h, Lua 5.4.
  */
 #include <stdio.h>
 #include <string.h>

@@ -2,9 +2,6 @@
  * api_view.c — lesson: how the lesson's view shows the debugger: the
  * schematic's preset, angles, zoom and highlighted vectors, the help
  * (view{}), and the hierarchy's boxes (show_boxes()).
- *
- * Layer: lesson. Depends on api_internal.h, draw/view.h, draw/theme.h
- * (rs_role), Lua 5.4.
  */
 #include <math.h>
 #include <string.h>

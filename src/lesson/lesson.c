@@ -2,8 +2,6 @@
  * lesson.c — lesson: opening a lesson, running it to its end or to a step,
  * and reading the lessons' index.
  *
- * Layer: lesson. Depends on run.h, Lua 5.4.
- *
  * Each run starts from nothing: a new sandbox, no scene, the lesson's view
  * reset. Going to step i runs the script again from its first line and
  * stops it, uncatchably, when step i ends; the debugger and the view then

@@ -3,8 +3,7 @@
  * drives the debugger, narrates in two languages and asserts the values it
  * teaches. docs/lessons.md describes the script's API.
  *
- * Layer: lesson. Depends on core/debugger.h, draw/view.h (the rs_view a
- * lesson sets up), draw/i18n.h; Lua 5.4 inside lesson/ only.
+ * Lua's headers are included inside lesson/ only: this header needs none.
  *
  * A lesson is a sequence of steps: a step ends at each pause(), at each
  * predict{} (the question is one step, the answer the next) and at the end

@@ -2,8 +2,6 @@
  * quantity.c — lesson: the traced values a lesson can read and expect, by
  * the lecture's names.
  *
- * Layer: lesson. Depends on run.h, core/stepper.h, core/accel.h.
- *
  *   Po Pa UP VV DXTV DYTV DXTF DYTF VV1 VV0 S   the camera's vectors
  *   alpha Tx Ty W H RX RY                       its numbers
  *   V x y pos total                             the loop: the current ray, pixel, position

@@ -2,8 +2,6 @@
  * run.h — lesson: what one run of a lesson holds, shared by the runner's
  * files (lesson.c runs, sandbox.c guards, api*.c are the script's API,
  * quantity.c names the traced values). Not for hosts: they use lesson.h.
- *
- * Layer: lesson. Depends on lesson.h, Lua 5.4.
  */
 #ifndef RS_LESSON_RUN_H
 #define RS_LESSON_RUN_H

@@ -1,8 +1,6 @@
 /*
  * sandbox.c — lesson: the Lua state a lesson runs in, and its guards.
  *
- * Layer: lesson. Depends on run.h, Lua 5.4, POSIX clock_gettime.
- *
  * Only the base, string, math, table and utf8 libraries are opened, and the
  * base functions that reach outside the script (load, loadfile, dofile,
  * require, print), that change the collector (collectgarbage) or that get

@@ -2,13 +2,12 @@
  * main.c — the raystep program's entry: every precision's build in one
  * binary, and the choice between them.
  *
- * Layer: one (the program; above front/). Depends on core/precision.h only:
- * this file belongs to no precision. Everything else (core, draw, app,
+ * This file belongs to no precision. Everything else (core, draw, app,
  * lesson, front) is compiled once per precision and each build's global
  * symbols get its prefix (float_, double_, long_, quad_; Makefile, "one
- * binary"), so the four builds sit side by side and this file hands the
- * whole command line to the one that `--precision` names, default double.
- * Nothing is dispatched per pixel: a build runs entirely in its precision.
+ * binary"), so the four builds sit side by side and this file hands the whole
+ * command line to the one that `--precision` names, default double. Nothing
+ * is dispatched per pixel: a build runs entirely in its precision.
  * docs/accuracy.md says why it is done this way.
  */
 #include <string.h>

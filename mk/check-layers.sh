@@ -1,0 +1,78 @@
+#!/bin/sh
+# mk/check-layers.sh — `make check-layers`: the includes of src/ keep to the
+# layers (docs/architecture.md). Each file's #include lines are the map of
+# what it depends on; this script is the rule they are held to:
+#
+#   core    C11 and libm only: includes nothing outside core/
+#   base    core; libintl, no drawing, window or script library
+#   draw    base, core; cairo and pango
+#   lesson  draw, base, core; Lua 5.4
+#   app     lesson, draw, base, core; SDL2 and cairo
+#   front   app, lesson, draw, base, core; cairo and jansson
+#   one     core (core/precision.h: the one program above the four builds)
+#
+# An include of another folder's header ("draw/view.h") must name a layer
+# the file's own layer may use; an include without a folder ("view.h") is of
+# the file's own folder. Of the libraries' headers (<SDL.h>, <cairo.h>,
+# <pango/...>, <lua.h>, <lauxlib.h>, <lualib.h>, <jansson.h>,
+# <libintl.h>) only those listed for the layer may be included; the C and
+# POSIX headers may be included anywhere. Every include that breaks the
+# rule is printed as FILE:LINE with the rule, and the exit status is 1.
+#
+#   sh mk/check-layers.sh [SRC]     (SRC defaults to src)
+SRC=${1:-src}
+
+# layer: the layers it may include (itself first) | the libraries it may include
+RULES='
+core:   core                          |
+base:   base core                     | intl
+draw:   draw base core                | cairo pango
+lesson: lesson draw base core         | lua
+app:    app lesson draw base core     | sdl cairo
+front:  front app lesson draw base core | cairo jansson
+one:    one core                      |
+'
+# shellcheck disable=SC2046
+out=$(printf '%s\n' "$SRC"/*/*.[ch] | awk -v rules="$RULES" '
+  BEGIN {
+    n = split(rules, r, "\n")
+    for (i = 1; i <= n; i++) {
+      if (r[i] !~ /:/) continue
+      split(r[i], half, "|"); split(half[1], head, ":")
+      L = head[1]; known[L] = 1; may[L] = trim(head[2]); libs[L] = trim(half[2])
+      m = split(head[2], a, " "); for (j = 1; j <= m; j++) layer_ok[L, a[j]] = 1
+      m = split(half[2], a, " "); for (j = 1; j <= m; j++) lib_ok[L, a[j]] = 1
+    }
+  }
+  function trim(s) { gsub(/[ \t]+/, " ", s); sub(/^ /, "", s); sub(/ $/, "", s); return s }
+  function library(h) {
+    if (h ~ /^SDL/) return "sdl"
+    if (h ~ /^cairo/) return "cairo"
+    if (h ~ /^pango\//) return "pango"
+    if (h ~ /^(lua|lauxlib|lualib|luaconf)\.h$/) return "lua"
+    if (h ~ /^jansson/) return "jansson"
+    if (h == "libintl.h") return "intl"
+    return ""
+  }
+  {
+    f = $0; k = split(f, p, "/"); L = p[k - 1]
+    if (!(L in known)) { print f ": no layer of mk/check-layers.sh"; next }
+    line = 0
+    while ((getline t < f) > 0) {
+      line++
+      if (t !~ /^[ \t]*#[ \t]*include/) continue
+      sub(/^[ \t]*#[ \t]*include[ \t]*/, "", t)
+      if (t ~ /^"[^"\/]*\//) {
+        to = substr(t, 2); sub(/\/.*/, "", to)
+        if (!layer_ok[L, to]) print f ":" line ": #include " t ": " L " may include only " may[L]
+      } else if (t ~ /^</) {
+        h = substr(t, 2); sub(/>.*/, "", h); lib = library(h)
+        if (lib != "" && !lib_ok[L, lib]) print f ":" line ": #include " t ": " L " may use only these libraries: " (libs[L] != "" ? libs[L] : "none")
+      }
+    }
+    close(f)
+  }')
+[ -z "$out" ] && exit 0
+echo "$out"
+echo "check-layers: includes that cross the layers (mk/check-layers.sh, docs/architecture.md)"
+exit 1
