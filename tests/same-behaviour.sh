@@ -31,12 +31,14 @@
 # before it: a run that differs is run again with both binaries, and when
 # they then agree it is counted as unstable, not as a difference.
 #
-# The pixels keep each run short: trace and export replay the pixels before
-# the one asked for, and quad's software arithmetic does so about 30 times
-# slower than double. So long and quad trace the centre only of screens of
-# at most 2000 pixels, double and float of at most 80000, and the others
-# the middle of the third row. It takes a few minutes on two idle cores. It
-# is not part of `make test`, which tests one build.
+# What keeps it short: a scene that cannot be read gets its messages only;
+# the pixels traced are (0, 0), the end of the first row and the centre
+# (on a screen of more than 80000 pixels a pixel of the third row), since
+# trace and export replay the pixels before the one asked for, and quad's
+# software arithmetic does so some 30 times slower than double; the
+# benchmark scenes (scenes/bench-*), large on purpose, run in double only.
+# It takes a few minutes on two idle cores. It is not part of `make test`,
+# which tests one build.
 set -u
 [ $# -ge 2 ] || { echo "usage: sh tests/same-behaviour.sh OLD_RAYSTEP NEW_RAYSTEP [DIR]" >&2; exit 2; }
 abs() { case "$1" in /*) echo "$1" ;; *) echo "$PWD/$1" ;; esac; }
@@ -95,31 +97,52 @@ size() {
 scene() { # scene FILE
   f=$1
   set -- $(size "$f"); tx=$1; ty=$2
-  for p in $PRECS; do
-    # (0, 0), the end of the first row, and the centre of a screen of at
-    # most 80000 pixels (2000 in long and quad), else the middle of the third
-    # row; a render of at most 320000 pixels (20000 in long and quad).
-    lim=80000; rlim=320000; case $p in long | quad) lim=2000; rlim=20000 ;; esac
-    if [ $((tx * ty)) -le $lim ]; then mid="$((tx / 2)),$((ty / 2))"; else mid="$((tx / 2)),2"; fi
-    # Every run in English; in Portuguese those in double: the digits do not
-    # depend on the language, nor the words on the precision.
-    langs=en; [ $p = double ] && langs="en pt"
-    for l in $langs; do
-      for x in 0,0 "$((tx - 1)),0" "$mid"; do
-        run --lang $l --precision $p trace "$f" --pixel "$x"
-        run --lang $l --precision $p trace "$f" --pixel "$x" --json
-      done
-      run --lang $l --precision $p trace "$f" --pixel 100000,0
-      [ $((tx * ty)) -le $rlim ] && run --lang $l --precision $p render "$f" -o out.png
-      run --lang $l --precision $p export "$f" --pixel "$mid" -o out.svg
-      if [ $p = double ]; then
-        run --lang $l export "$f" --pixel "$mid" -o out.png
-        run --lang $l export "$f" --pixel "$mid" -o out.pdf
-      fi
-    done
-  done
-  # The panels one by one, between the sub-steps of a pixel, and a range of sub-steps.
   if [ $((tx * ty)) -le 80000 ]; then mid="$((tx / 2)),$((ty / 2))"; else mid="$((tx / 2)),2"; fi
+  # A scene that cannot be read: its messages, in every precision and both languages.
+  if ! (cd "$W" && "$OLD" trace "$f" --pixel 0,0 >/dev/null 2>&1); then
+    for p in $PRECS; do
+      run --lang en --precision $p trace "$f" --pixel 0,0
+      run --lang en --precision $p trace "$f" --pixel 0,0 --json
+    done
+    for l in en pt; do
+      run --lang $l trace "$f" --pixel 0,0
+      run --lang $l render "$f" -o out.png
+      run --lang $l export "$f" -o out.svg
+    done
+    return
+  fi
+  # The benchmark scenes are large on purpose: with effects, reaching any
+  # pixel first counts the sub-steps of the whole frame, seconds in double
+  # and minutes in quad. They run in double only, and render below 320000 pixels.
+  case $(basename "$f") in
+    bench-*)
+      run trace "$f" --pixel 0,0
+      run trace "$f" --pixel 0,0 --json
+      run export "$f" --pixel 0,0 -o out.svg
+      [ $((tx * ty)) -le 320000 ] && run render "$f" -o out.png
+      return ;;
+  esac
+  # (0, 0), the end of the first row, the centre; in English in every
+  # precision, in Portuguese in double (the digits do not depend on the
+  # language, nor the words on the precision); the pixel's own sub-steps
+  # with each panel; a range of sub-steps.
+  for l in en pt; do
+    for x in 0,0 "$((tx - 1)),0" "$mid"; do
+      run --lang $l trace "$f" --pixel "$x"
+      run --lang $l trace "$f" --pixel "$x" --json
+    done
+    run --lang $l trace "$f" --pixel 100000,0
+    run --lang $l render "$f" -o out.png
+    run --lang $l export "$f" --pixel "$mid" -o out.svg
+  done
+  run export "$f" --pixel "$mid" -o out.png
+  run export "$f" --pixel "$mid" -o out.pdf
+  for p in float long quad; do
+    for x in 0,0 "$((tx - 1)),0" "$mid"; do run --precision $p trace "$f" --pixel "$x"; done
+    run --precision $p trace "$f" --pixel "$mid" --json
+    run --precision $p render "$f" -o out.png
+    run --precision $p export "$f" --pixel "$mid" -o out.svg
+  done
   for n in 1 2; do
     for panel in code equations schematic; do
       run --lang pt export "$f" --pixel "$mid" --substep $n --panel $panel -o sub.svg
