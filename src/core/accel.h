@@ -76,6 +76,10 @@ int rs_accel_blocked(const rs_accel *a, const rs_scene *s, vec3 P, vec3 L, real 
 int rs_accel_boxes_visited(const rs_accel *a, const rs_scene *s, vec3 P, vec3 V, rs_formula f,
                            int *out, int n);
 
+/* Fills the thresholds of the 8-bit sRGB look-up (rs_accel's srgb8 and
+ * srgb8_bin, srgb8.c) so that they answer exactly as rs_color_pack_linear. */
+void rs_srgb8_table(real *t, unsigned char *bin);
+
 /* Packs a linear colour as rs_color_pack_linear does, by searching the
  * thresholds a->srgb8 instead of calling pow per channel. */
 uint32_t rs_accel_pack_linear(const rs_accel *a, rs_color lin);

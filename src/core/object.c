@@ -32,6 +32,13 @@ int rs_kind_lookup(const char *name, size_t len)
     return -1;
 }
 
+const char *rs_kind_name(int kind)
+{
+    if (kind < 0 || kind >= RS_KIND_COUNT || !rs_kinds[kind] || !rs_kinds[kind]->name)
+        return "?";
+    return rs_kinds[kind]->name; /* a message: the panels show rs_tr_in(lang, it) */
+}
+
 /* Begins the record with the kind's own name and equation, so every kind's
  * routine only adds its method, its template and its numbers. */
 int rs_object_intersect(const rs_object *o, int k, vec3 P, vec3 V, rs_formula f, rs_hit *hit,

@@ -192,6 +192,9 @@ extern const rs_kind_info *const rs_kinds[RS_KIND_COUNT];
 /* Looks a statement name up; returns its kind or -1. */
 int rs_kind_lookup(const char *name, size_t len);
 
+/* The statement name of an object kind ("sphere"), "?" for a kind not built. */
+const char *rs_kind_name(int kind);
+
 /* Dispatches to the kind's intersection, beginning tr (if any) for index k. */
 int rs_object_intersect(const rs_object *o, int k, vec3 P, vec3 V, rs_formula f, rs_hit *hit,
                         rs_trace_object *tr);

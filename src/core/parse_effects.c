@@ -128,8 +128,3 @@ rs_status rs_effects_parse(rs_effects *fx, const char *text, size_t len, const c
         *fx = s.effects;
     return st;
 }
-
-int rs_effects_flat(const rs_effects *fx)
-{
-    return fx->on == 0 && fx->antialias <= 1; /* 0: a scene built in code, not parsed */
-}

@@ -44,7 +44,10 @@ typedef struct rs_effects {
 #define RS_ANTIALIAS_MAX 16 /* largest antialias N */
 
 /* 1 if the scene asks for nothing but the lecture's flat colour, one ray a pixel. */
-int rs_effects_flat(const rs_effects *fx);
+static inline int rs_effects_flat(const rs_effects *fx)
+{
+    return fx->on == 0 && fx->antialias <= 1; /* 0: a scene built in code, not parsed */
+}
 
 /* 1 if some effect lights surfaces (lambert or phong). */
 static inline int rs_effects_lit(const rs_effects *fx)

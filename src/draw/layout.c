@@ -54,13 +54,6 @@ void rs_view_font_step(rs_view *v, int dir)
     v->font_scale = fmax(RS_FONT_SCALE_MIN, fmin(RS_FONT_SCALE_MAX, s));
 }
 
-const char *rs_kind_name(int kind)
-{
-    if (kind < 0 || kind >= RS_KIND_COUNT || !rs_kinds[kind] || !rs_kinds[kind]->name)
-        return "?";
-    return rs_kinds[kind]->name; /* a message: the panels show rs_tr_in(lang, it) */
-}
-
 /* ---- progress of the current pixel -------------------------------------------- */
 
 rs_progress rs_progress_of(const rs_stepper *st)

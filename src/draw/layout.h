@@ -38,9 +38,6 @@ void rs_draw_tooltip(cairo_t *cr, rs_rect bounds, double x, double y, double em,
 /* Where the current pixel's work stands (rs_stepper_progress; st may be NULL). */
 rs_progress rs_progress_of(const rs_stepper *st);
 
-/* The statement name of an object kind ("sphere"), "?" for a kind not built. */
-const char *rs_kind_name(int kind);
-
 /* One key of the key-help overlay. */
 typedef struct rs_key_help {
     const char *keys; /* as printed on the keyboard: "Shift+F11" (a message if it holds words); NULL starts a topic */
