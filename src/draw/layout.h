@@ -108,7 +108,7 @@ typedef struct rs_label_box {
  * dropped, the least important first. */
 int rs_schematic_labels(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int max);
 
-/* ---- code panel (code_listing.c, code_mark.c) ----------------------------- */
+/* ---- code panel (code_listing.c) ----------------------------------------- */
 #define RS_CODE_MAX_LINES 40
 
 /* The scan loop as shown for a reading: the lecture's code verbatim for the

@@ -2,15 +2,282 @@
  * panel_code.c — draw: the code panel, the lecture's scan loop with the line
  * the next sub-step executes highlighted and the loop's live variables.
  *
- * The listing is the code that is running (code_listing.c); this file
- * frames it under the reading's title, lights the statement the last
- * sub-step ran (code_mark.c) with the part it is about boxed, and numbers
- * the other lines.
+ * The listing is the code that is running (code_listing.c); this file turns
+ * every line of it into markup coloured as the rest of the window colours
+ * the lecture, adds the watch lines under it (x and y, the vectors V, VV0,
+ * DXTF and DYTF, the next sub-step in words), finds the text size at which
+ * all of them fit, and draws them a block at a time: framed under the
+ * reading's title, the statement the last sub-step ran lit with the part it
+ * is about boxed, the other lines numbered.
  */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 
-#include "draw/code_internal.h"
+#include "draw/layout.h"
+#include "draw/text.h"
+
+/* One block of the panel: a line of markup in a font at a size, wrapped at
+ * the panel's width with a hanging indent, so that no text is ever cut. */
+typedef struct code_item {
+    char markup[1024];
+    rs_font font;
+    double size;  /* times the panel's text size */
+    uint32_t rgb;
+    int line;     /* listing line, −1 for the watch lines */
+    double gap;   /* space above, times the line height */
+    double h;     /* measured height */
+} code_item;
+
+/* The text size the panel's blocks are drawn at and where they go. */
+typedef struct code_fit {
+    double px; /* text size */
+    double x0; /* left edge of the text, past the line numbers' gutter */
+    double w;  /* width the text wraps at */
+} code_fit;
+
+/* ---- a listing line as markup -------------------------------------------- */
+
+/* The colour a lecture name is printed in, matching the schematic's arrows. */
+static int name_role(const char *w, size_t len)
+{
+    static const struct { const char *name; rs_role role; } names[] = {
+        {"DXTF", RS_ROLE_DXTF}, {"DYTF", RS_ROLE_DYTF}, {"VV0", RS_ROLE_CORNER},
+        {"V", RS_ROLE_CURRENT}, {"S", RS_ROLE_CORNER}, {"R", RS_ROLE_CORNER},
+    };
+    for (size_t i = 0; i < sizeof names / sizeof names[0]; i++)
+        if (strlen(names[i].name) == len && strncmp(w, names[i].name, len) == 0)
+            return (int)names[i].role;
+    return -1;
+}
+
+/* Pango markup for one line of code: comments muted and italic, keywords bold,
+ * the lecture's vectors in their schematic colours. The plain text (and so
+ * every byte column) is the line itself. */
+static void line_markup(const char *line, const rs_theme *t, char *out, size_t n)
+{
+    char hex[8], esc[256];
+    out[0] = '\0';
+    for (const char *p = line; *p;) {
+        if (p[0] == '/' && p[1] == '*') {
+            const char *e = strstr(p + 2, "*/");
+            size_t len = e ? (size_t)(e + 2 - p) : strlen(p);
+            char part[256];
+            snprintf(part, sizeof part, "%.*s", (int)len, p);
+            rs_text_escape(part, esc, sizeof esc);
+            rs_theme_hex(t->muted, hex);
+            rs_text_cat(out, n, "<span foreground='%s' style='italic'>%s</span>", hex, esc);
+            p += len;
+        } else if ((*p >= 'A' && *p <= 'Z') || (*p >= 'a' && *p <= 'z') || *p == '_') {
+            const char *e = p;
+            while ((*e >= 'A' && *e <= 'Z') || (*e >= 'a' && *e <= 'z') || (*e >= '0' && *e <= '9') || *e == '_')
+                e++;
+            size_t len = (size_t)(e - p);
+            int role = name_role(p, len);
+            int kw = (len == 3 && !strncmp(p, "for", 3)) || (len == 2 && !strncmp(p, "if", 2));
+            if (role >= 0) {
+                rs_theme_hex(t->role[role].rgb, hex);
+                rs_text_cat(out, n, "<span foreground='%s' weight='bold'>%.*s</span>", hex, (int)len, p);
+            } else if (kw) {
+                rs_text_cat(out, n, "<b>%.*s</b>", (int)len, p);
+            } else {
+                rs_text_cat(out, n, "%.*s", (int)len, p);
+            }
+            p = e;
+        } else {
+            char one[2] = {*p, 0};
+            rs_text_escape(one, esc, sizeof esc);
+            rs_text_cat(out, n, "%s", esc);
+            p++;
+        }
+    }
+}
+
+/* ---- the watch lines ----------------------------------------------------- */
+
+/* What the next sub-step does, in words, for the line under the listing. */
+static void next_words(const rs_stepper *st, const rs_view *v, char *buf, size_t n)
+{
+    const char *what = "";
+    char tmp[96];
+    if (st->pos >= st->total) {
+        snprintf(buf, n, "%s", RS_TR(v, "frame done"));
+        return;
+    }
+    switch (st->phase) {
+    case RS_PHASE_BUILD_V: what = RS_TR(v, "build V"); break;
+    case RS_PHASE_TEST: {
+        /* with effects, the ray being followed may be a secondary one */
+        const rs_ray_frame *f = rs_stepper_ray(st);
+        const int k = f ? f->k : st->k;
+        if (f && f->kind != RS_RAY_PRIMARY)
+            snprintf(tmp, sizeof tmp, RS_TR(v, "%s ray: intersec with object %d (%s)"),
+                     RS_TR(v, rs_ray_kind_name(f->kind)), k,
+                     RS_TR(v, rs_kind_name(st->scene->objects[k].kind)));
+        else
+            snprintf(tmp, sizeof tmp, RS_TR(v, "intersec(V) with object %d (%s)"), k,
+                     RS_TR(v, rs_kind_name(st->scene->objects[k].kind)));
+        what = tmp;
+        break;
+    }
+    case RS_PHASE_CHOOSE: what = RS_TR(v, "choose the nearest hit"); break;
+    case RS_PHASE_WRITE: what = "putpixel(x,y,cor)"; break;
+    case RS_PHASE_LIGHT:
+        snprintf(tmp, sizeof tmp, RS_TR(v, "light %d: N·L and its shadow ray"),
+                 st->nrays > 0 ? st->rays[st->nrays - 1].light : 0);
+        what = tmp;
+        break;
+    case RS_PHASE_REFLECT: what = RS_TR(v, "reflected ray R = V − 2(V·N)N"); break;
+    case RS_PHASE_REFRACT: what = RS_TR(v, "refracted ray (Snell)"); break;
+    case RS_PHASE_SHADE: what = RS_TR(v, "shade: sum the terms"); break;
+    }
+    char esc[160];
+    rs_text_escape(what, esc, sizeof esc);
+    snprintf(buf, n, "%s %s", RS_TR(v, "next:"), esc);
+}
+
+/* The watch lines' vectors with their components right-aligned in columns
+ * as wide as the widest of them (a monospaced font: columns are characters),
+ * so V, VV0, DXTF and DYTF read down as well as across. */
+static void watch_vectors(const vec3 *val, int nv, rs_lang lang, char out[][160])
+{
+    char c[4][3][32];
+    long wide = 0;
+    for (int i = 0; i < nv; i++) {
+        const double m = fmax(fabs((double)val[i].x), fmax(fabs((double)val[i].y), fabs((double)val[i].z)));
+        const double comp[3] = {(double)val[i].x, (double)val[i].y, (double)val[i].z};
+        for (int k = 0; k < 3; k++) {
+            rs_text_num(rs_text_denoise(comp[k], m), 4, c[i][k], sizeof c[i][k]);
+            rs_lang_localize_number(lang, c[i][k], sizeof c[i][k]);
+            wide = fmax(wide, g_utf8_strlen(c[i][k], -1));
+        }
+    }
+    for (int i = 0; i < nv; i++) {
+        out[i][0] = '\0';
+        for (int k = 0; k < 3; k++) {
+            rs_text_cat(out[i], 160, "%s%*s%s", k ? rs_lang_list_sep(lang) : "(", (int)(wide - g_utf8_strlen(c[i][k], -1)), "",
+                        c[i][k]);
+        }
+        rs_text_cat(out[i], 160, ")");
+    }
+}
+
+/* Fills it with the watch lines of v's stepper (not NULL) in theme t;
+ * returns how many (7). */
+static int watch_lines(const rs_view *v, const rs_theme *t, code_item *it)
+{
+    const rs_stepper *st = v->st;
+    const rs_code_vars cv = rs_code_state(st);
+    int n = 0;
+    code_item *x = &it[n++];
+    x->font = RS_FONT_MONO, x->size = 1, x->rgb = t->fg, x->line = -1, x->gap = 0.5;
+    if (cv.set)
+        snprintf(x->markup, sizeof x->markup, "x    = <b>%d</b>   y = <b>%d</b>", cv.x, cv.y);
+    else
+        snprintf(x->markup, sizeof x->markup, "x    = —   y = —");
+    /* The lecture's names for its vectors, as legends: Vetor de Visão,
+     * ALVO − OBS; Vetor Inicial; vetores-deslocamento. */
+    x = &it[n++];
+    x->font = RS_FONT_SANS, x->size = 0.9, x->rgb = t->muted, x->line = -1, x->gap = 0;
+    snprintf(x->markup, sizeof x->markup, "%s", RS_TR(v, "VV = ALVO − OBS = Pa − Po: the view vector"));
+    const struct { const char *name; vec3 val; rs_role role; } watch[] = {
+        {"V   ", cv.V, RS_ROLE_CURRENT},
+        {"VV0 ", st->cam.VV0, RS_ROLE_CORNER},
+        {"DXTF", st->cam.DXTF, RS_ROLE_DXTF},
+        {"DYTF", st->cam.DYTF, RS_ROLE_DYTF},
+    };
+    vec3 vals[4];
+    char cols[4][160];
+    for (int i = 0; i < 4; i++)
+        vals[i] = watch[i].val;
+    watch_vectors(vals, 4, v->lang, cols);
+    for (int i = 0; i < 4; i++, n++) {
+        char hex[8];
+        rs_theme_hex(t->role[watch[i].role].rgb, hex);
+        it[n].font = RS_FONT_MONO, it[n].size = 1, it[n].rgb = t->fg, it[n].line = -1, it[n].gap = 0;
+        if (i == 0 && !cv.set)
+            snprintf(it[n].markup, sizeof it[n].markup, "<span foreground='%s' weight='bold'>%s</span> = —",
+                     hex, watch[i].name);
+        else
+            snprintf(it[n].markup, sizeof it[n].markup,
+                     "<span foreground='%s' weight='bold'>%s</span> = %s", hex, watch[i].name, cols[i]);
+        /* the lecture's names for them: Vetor Inicial, vetores-deslocamento */
+        if (i >= 1) {
+            char mu[8];
+            rs_theme_hex(t->muted, mu);
+            rs_text_cat(it[n].markup, sizeof it[n].markup, "  <span foreground='%s'>%s</span>", mu,
+                        i == 1 ? RS_TR(v, "the initial vector") : RS_TR(v, "displacement vectors"));
+        }
+    }
+    next_words(st, v, it[n].markup, sizeof it[n].markup);
+    it[n].font = RS_FONT_SANS, it[n].size = 0.9, it[n].rgb = t->muted, it[n].line = -1, it[n].gap = 0;
+    return n + 1;
+}
+
+/* ---- the blocks laid out ------------------------------------------------- */
+
+/* Width of the widest line at text size px, measured: the listing mixes
+ * bold and regular, and ½ or · may come from a fallback font. */
+static double widest(cairo_t *cr, const rs_code *c, const rs_theme *t, double px)
+{
+    char buf[1024];
+    double w = 0, lw;
+    for (int i = 0; i < c->n; i++) {
+        line_markup(c->line[i], t, buf, sizeof buf);
+        rs_text_extent(rs_text_layout(cr, RS_FONT_MONO, px, buf, 1), &lw, NULL);
+        w = fmax(w, lw);
+    }
+    return w;
+}
+
+/* The layout of item it at text size px, wrapped at width w. */
+static PangoLayout *item_layout(cairo_t *cr, const code_item *it, double px, double w)
+{
+    PangoLayout *l = rs_text_layout(cr, it->font, px * it->size, it->markup, 1);
+    if (!l)
+        return NULL;
+    pango_layout_set_width(l, (int)(fmax(w, px * 4) * PANGO_SCALE));
+    pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
+    pango_layout_set_indent(l, -(int)(px * 0.602 * 4 * PANGO_SCALE)); /* continuations: 4 characters in */
+    return l;
+}
+
+/* Height of all items at px in width w, each item's height in it->h. */
+static double measure_items(cairo_t *cr, code_item *it, int n, double px, double w)
+{
+    double sum = 0, lw;
+    for (int i = 0; i < n; i++) {
+        rs_text_extent(item_layout(cr, &it[i], px, w), &lw, &it[i].h);
+        it[i].h = fmax(it[i].h, px * 1.3 * (it[i].size < 1 ? 1 : it[i].size));
+        sum += it[i].h + it[i].gap * px * 1.3;
+    }
+    return sum;
+}
+
+/* The text size at which the n items it (the listing c first) fit content
+ * rectangle in of panel r, with each item's height measured into it->h. */
+static code_fit fit_items(cairo_t *cr, rs_rect r, rs_rect in, const rs_view *v, const rs_theme *t,
+                          const rs_code *c, code_item *it, int n)
+{
+    /* Size: the panel's em, shrunk so that the widest line fits unwrapped,
+     * times the user's font scale; lines wrap past that, and only if the
+     * wrapped panel is still too tall does the text shrink to fit. */
+    const double gutter_ch = 2.8, ch = 0.602; /* DejaVu Sans Mono advance, in em */
+    const double ref = 20; /* text size at which the listing is measured */
+    double fit = fmin(in.h / ((c->n + 7) * 1.3), ref * in.w / (widest(cr, c, t, ref) + ref * (gutter_ch + 3.0) * ch));
+    double px = fmin(rs_text_em(r, NULL) * 1.3, fit) * (v->font_scale > 0 ? v->font_scale : 1);
+    double x0 = 0, w = 0;
+    for (int tries = 0; tries < 30; tries++, px *= 0.94) {
+        x0 = in.x + px * gutter_ch * ch;
+        w = in.x + in.w - px * 0.3 - x0;
+        if (measure_items(cr, it, n, px, w) + px * 0.5 <= in.h)
+            break;
+    }
+    const code_fit f = {px, x0, w};
+    return f;
+}
+
+/* ---- the panel ----------------------------------------------------------- */
 
 /* The panel's title: which reading the listing is. */
 static const char *reading_title(const rs_code *c, rs_reading r, const rs_view *v)
@@ -63,12 +330,12 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
     static code_item it[RS_CODE_MAX_LINES + 8];
     int n = 0;
     for (int i = 0; i < c.n; i++, n++) {
-        rs_code_markup(c.line[i], t, it[n].markup, sizeof it[n].markup);
+        line_markup(c.line[i], t, it[n].markup, sizeof it[n].markup);
         it[n].font = RS_FONT_MONO, it[n].size = 1, it[n].rgb = t->fg, it[n].line = i, it[n].gap = 0;
     }
     if (st)
-        n += rs_code_watch(v, t, it + n);
-    const code_fit f = rs_code_fit(cr, r, in, v, t, &c, it, n);
+        n += watch_lines(v, t, it + n);
+    const code_fit f = fit_items(cr, r, in, v, t, &c, it, n);
     const double px = f.px, x0 = f.x0, w = f.w;
     const double lh = px * 1.3;
 
@@ -90,7 +357,7 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
             rs_theme_rgb(cr, t->hl_bg);
             cairo_rectangle(cr, in.x, y, in.w, it[i].h);
             cairo_fill(cr);
-            PangoLayout *l = rs_code_item_layout(cr, &it[i], px, w);
+            PangoLayout *l = item_layout(cr, &it[i], px, w);
             if (l && m.nlines == 1 && m.col1 >= 0)
                 box_part(cr, l, x0, y + (lh - px * 1.17) / 2, in, px, m.col0, m.col1, t);
             if (line == m.line)
@@ -100,7 +367,7 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
             snprintf(num, sizeof num, "%d", line + 1);
             rs_text(cr, RS_FONT_MONO, px * 0.7, x0 - px * 0.5, y + px * 0.25, 1, t->muted, num);
         }
-        PangoLayout *l = rs_code_item_layout(cr, &it[i], px, w);
+        PangoLayout *l = item_layout(cr, &it[i], px, w);
         if (l) {
             rs_theme_rgb(cr, it[i].rgb);
             cairo_move_to(cr, x0, y + (line >= 0 ? (lh - px * 1.17) / 2 : 0));

@@ -1,6 +1,6 @@
 /*
  * test_code.c — tests/draw: the code panel's listings and current line
- * (code_listing.c, code_mark.c).
+ * (code_listing.c).
  *
  * Layer: tests (Criterion). Depends on draw, core, cairo.
  *
