@@ -2,9 +2,11 @@
 #
 # Targets: all (default) run test bench install uninstall deb clean check-layers deps pot
 #          fuzz fuzz-save
-# Settings come first; every library is found with pkg-config; missing Debian
-# packages are installed by `make deps`, which every other target runs first:
-# each rule that compiles has deps as an order-only prerequisite, so that
+# Settings come first, then the sources and the build; the rules of the four
+# precisions, the fuzz targets, installing the packages, and install and the
+# Debian package are in mk/*.mk, included where they are needed. Every
+# library is found with pkg-config; missing Debian packages are installed by
+# `make deps`, which every other target runs first: each rule that compiles has deps as an order-only prerequisite, so that
 # `make -j2` never starts a compiler before the packages are in.
 
 # ---- settings ---------------------------------------------------------------
@@ -111,12 +113,6 @@ HARD_BIN  := $(foreach P,$(PRECS),$(BUILD)/prec/$(P)/tests/core/test_hard) \
 BENCH_SRC := $(wildcard tests/*/bench_*.c)
 BENCH_BIN := $(BENCH_SRC:%.c=$(BUILD)/%)
 BIN       := $(BUILD)/raystep
-# Fuzz targets (tests/fuzz/fuzz_NAME.c): gcc-built replays of their saved
-# inputs run in `make test`; `make fuzz` builds them with libFuzzer (FUZZER=1).
-FUZZ_TARGETS := scene options cli lesson
-FUZZ_BIN  := $(FUZZ_TARGETS:%=$(BUILD)/tests/fuzz/fuzz-%)
-FUZZ_SECONDS ?= 60
-FUZZ_CC   ?= clang-14
 # Message catalogues: one po/LL.po per language, compiled where the program
 # finds them from the build tree (build/locale, beside build/raystep).
 PO_SRC    := $(wildcard po/*.po)
@@ -132,26 +128,8 @@ XGETTEXT  := xgettext --from-code=UTF-8 --language=C --add-comments=TRANSLATORS:
 .PHONY: test-valgrind all run test bench install uninstall deb clean check-layers deps pot fuzz fuzz-save
 all: deps $(BIN) $(MO)
 
-# ---- set-up -----------------------------------------------------------------
-# Installs what is missing, with apt-get as root or through sudo; elsewhere it
-# names the packages and stops.
-deps:
-	@missing=""; for p in $(DEB_BUILD) $(DEB_TEST) $(DEB_EXTRA); do \
-	  dpkg-query -W -f='$${Status}' $$p 2>/dev/null | grep -q 'ok installed' || missing="$$missing $$p"; \
-	done; \
-	if [ -n "$$missing" ]; then \
-	  if ! command -v apt-get >/dev/null 2>&1; then \
-	    echo "raystep: missing packages:$$missing"; \
-	    echo "raystep: this system has no apt-get; install SDL2, cairo, pango, Lua 5.4, jansson, Criterion and pkg-config by hand"; exit 1; \
-	  fi; \
-	  if [ "$$(id -u)" = 0 ]; then SUDO=""; \
-	  elif command -v sudo >/dev/null 2>&1; then SUDO="sudo"; \
-	  else echo "raystep: missing packages:$$missing; run as root: apt-get install$$missing"; exit 1; fi; \
-	  echo "raystep: installing$$missing"; \
-	  $$SUDO apt-get update -qq && \
-	  DEBIAN_FRONTEND=noninteractive $$SUDO apt-get install -y -qq --no-install-recommends $$missing >/dev/null || \
-	  { echo "raystep: apt-get install$$missing failed"; exit 1; }; \
-	fi
+# Installing what is missing (deps), before anything compiles.
+include mk/deps.mk
 
 # ---- build ------------------------------------------------------------------
 $(BUILD)/src/core/%.o: src/core/%.c | deps
@@ -173,42 +151,6 @@ $(BUILD)/libraystep-ui.a: $(UI_OBJ)
 	@mkdir -p $(@D)
 	$(AR) rcs $@ $^
 
-# ---- one binary, every precision -----------------------------------------------
-# Everything but src/one/main.c is compiled once per precision P (build/prec/P/,
-# or the objects above for P = PREC), partially linked into one object, and
-# every global symbol that object defines is renamed P_name (objcopy
-# --redefine-syms, the list from nm), so the four builds link side by side
-# with no second copy of any source. src/one/main.c picks one by --precision.
-ALLP_SRC  := $(CORE_SRC) $(BASE_SRC) $(DRAW_SRC) $(APP_SRC) $(LESSON_SRC) $(FRONT_SRC)
-prec_objs  = $(if $(filter $(1),$(strip $(PREC))),$(ALLP_SRC:%.c=$(BUILD)/%.o),$(ALLP_SRC:%.c=$(BUILD)/prec/$(1)/%.o))
-PREC_PARTS := $(foreach P,$(PRECS),$(BUILD)/prec/$(P)/raystep-$(P).o)
-ONE_OBJ   := $(BUILD)/src/one/main.o
-PREC_DEFAULT_float  := RS_PREC_FLOAT
-PREC_DEFAULT_double := RS_PREC_DOUBLE
-PREC_DEFAULT_long   := RS_PREC_LONG
-PREC_DEFAULT_quad   := RS_PREC_QUAD
-
-define PREC_PROGRAM
-$(BUILD)/prec/$(1)/src/%.o: src/%.c | deps
-	@mkdir -p $$(@D)
-	$$(CC) $$(BASE_CFLAGS) $$(PREC_$(1)) $$(PC_CFLAGS) -c $$< -o $$@
-
-$(BUILD)/prec/$(1)/raystep-$(1).o: $(call prec_objs,$(1))
-	@mkdir -p $$(@D)
-	$$(LD) -r -o $$@.all $$^
-	$$(NM) -g --defined-only $$@.all | awk '{ print $$$$3 " $(1)_" $$$$3 }' >$$@.map
-	$$(OBJCOPY) --redefine-syms=$$@.map $$@.all $$@
-	@rm -f $$@.all
-endef
-$(foreach P,$(PRECS),$(eval $(call PREC_PROGRAM,$(P))))
-
-$(ONE_OBJ): src/one/main.c | deps
-	@mkdir -p $(@D)
-	$(CC) $(BASE_CFLAGS) -DRS_DEFAULT_PRECISION=$(PREC_DEFAULT_$(strip $(PREC))) -c $< -o $@
-
-$(BIN): $(ONE_OBJ) $(PREC_PARTS) $(TSAN_OBJ)
-	$(CC) $(LDFLAGS) -o $@ $(ONE_OBJ) $(PREC_PARTS) $(TSAN_OBJ) $(PC_LIBS) -lquadmath -lm
-
 # Tests mirror src/: tests/core/ links the core alone, tests/draw and others the UI too.
 $(BUILD)/tests/core/%: tests/core/%.c $(BUILD)/libraystep-core.a | deps
 	@mkdir -p $(@D)
@@ -219,89 +161,9 @@ $(BUILD)/tests/%: tests/%.c $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a 
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) \
 	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(CR_LIBS) $(LIBQUAD) -lm
 
-# The window's reference pictures show double's numbers: whatever PREC is,
-# its test draws with double's build, as the binary's tests say --precision double.
-ifneq ($(strip $(PREC)),double)
-WINDOW_OBJ := $(filter $(BUILD)/prec/double/src/core/% $(BUILD)/prec/double/src/base/% $(BUILD)/prec/double/src/draw/%,$(call prec_objs,double))
-$(BUILD)/tests/draw/test_window: tests/draw/test_window.c $(WINDOW_OBJ) | deps
-	@mkdir -p $(@D)
-	$(CC) $(BASE_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(WINDOW_OBJ) $(PC_LIBS) $(CR_LIBS) -lm
-endif
-
-# The core in precision $(1): objects, library and the hard-case suite; in
-# the precision PREC names, the library the other tests link.
-prec_core = $(if $(filter $(1),$(strip $(PREC))),$(BUILD)/libraystep-core.a,$(BUILD)/prec/$(1)/libraystep-core.a)
-define PREC_RULES
-$(BUILD)/prec/$(1)/src/core/%.o: src/core/%.c | deps
-	@mkdir -p $$(@D)
-	$$(CC) $$(BASE_CFLAGS) $$(PREC_$(1)) -c $$< -o $$@
-
-$(BUILD)/prec/$(1)/libraystep-core.a: $(CORE_SRC:%.c=$(BUILD)/prec/$(1)/%.o) $(TSAN_OBJ)
-	$$(AR) rcs $$@ $$^
-
-$(BUILD)/prec/$(1)/tests/core/test_%: tests/core/test_%.c $(call prec_core,$(1))
-	@mkdir -p $$(@D)
-	$$(CC) $$(BASE_CFLAGS) $$(PREC_$(1)) $$(CR_CFLAGS) -Itests $$< -o $$@ $$(LDFLAGS) \
-	  $(call prec_core,$(1)) $$(CR_LIBS) $(if $(filter quad,$(1)),-lquadmath) -lm
-endef
-$(foreach P,$(PRECS),$(eval $(call PREC_RULES,$(P))))
-
-# A fuzz target with replay.c's main, or with libFuzzer's under FUZZER=1.
-ifeq ($(strip $(FUZZER)),1)
-FUZZ_MAIN :=
-FUZZ_LINK := -fsanitize=fuzzer
-else
-FUZZ_MAIN := tests/fuzz/replay.c
-FUZZ_LINK :=
-endif
-$(BUILD)/tests/fuzz/fuzz-scene $(BUILD)/tests/fuzz/fuzz-options: $(BUILD)/tests/fuzz/fuzz-%: \
-  tests/fuzz/fuzz_%.c $(FUZZ_MAIN) $(BUILD)/libraystep-core.a
-	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) -Itests $< $(FUZZ_MAIN) -o $@ $(LDFLAGS) $(FUZZ_LINK) $(BUILD)/libraystep-core.a $(LIBQUAD) -lm
-
-# The command line target runs main() itself, built under another name.
-$(BUILD)/tests/fuzz/main.o: src/front/main.c | deps
-	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -c $< -o $@
-
-$(BUILD)/tests/fuzz/fuzz-cli: tests/fuzz/fuzz_cli.c $(FUZZ_MAIN) $(BUILD)/tests/fuzz/main.o \
-  $(filter-out %/main.o,$(FRONT_OBJ)) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a
-	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -Itests $< $(FUZZ_MAIN) -o $@ $(LDFLAGS) $(FUZZ_LINK) \
-	  $(BUILD)/tests/fuzz/main.o $(filter-out %/main.o,$(FRONT_OBJ)) \
-	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(LIBQUAD) -lm
-
-# The lesson target runs the lesson runner and its sandbox (in the UI library).
-$(BUILD)/tests/fuzz/fuzz-lesson: tests/fuzz/fuzz_lesson.c $(FUZZ_MAIN) $(BUILD)/libraystep-ui.a \
-  $(BUILD)/libraystep-core.a
-	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -Itests $< $(FUZZ_MAIN) -o $@ $(LDFLAGS) $(FUZZ_LINK) \
-	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(LIBQUAD) -lm
-
-# make fuzz FUZZ_SECONDS=N: each target for N seconds with libFuzzer, from its
-# saved corpus and dictionary; new inputs go to build-fuzz/corpus/, findings
-# to build-fuzz/crashes/ (fixed ones are kept in tests/fuzz/crashes/).
-# make fuzz-save merges what the runs found into the saved corpus.
-FUZZ_MAKE = $(MAKE) --no-print-directory BUILD=build-fuzz FUZZER=1 CC=$(FUZZ_CC) \
-            CFLAGS="-O1 -g -fsanitize=fuzzer-no-link,address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
-            LDFLAGS="-fsanitize=address,undefined"
-fuzz:
-	@$(MAKE) --no-print-directory deps DEB_EXTRA="$(DEB_FUZZ)"
-	@$(FUZZ_MAKE) $(FUZZ_TARGETS:%=build-fuzz/tests/fuzz/fuzz-%)
-	@mkdir -p build-fuzz/crashes; fail=0; for t in $(FUZZ_TARGETS); do \
-	  mkdir -p build-fuzz/corpus/$$t; echo "fuzz $$t: $(FUZZ_SECONDS) s"; \
-	  LSAN_OPTIONS=suppressions=$(CURDIR)/tests/lsan.supp:print_suppressions=0 \
-	  build-fuzz/tests/fuzz/fuzz-$$t -max_total_time=$(FUZZ_SECONDS) -timeout=10 -rss_limit_mb=1024 \
-	    -max_len=4096 -close_fd_mask=3 -print_final_stats=1 -dict=$(CURDIR)/tests/fuzz/$$t.dict \
-	    -artifact_prefix=$(CURDIR)/build-fuzz/crashes/$$t- \
-	    $(CURDIR)/build-fuzz/corpus/$$t $(CURDIR)/tests/fuzz/$$t \
-	    >build-fuzz/fuzz-$$t.log 2>&1 || fail=1; \
-	  grep -E '^stat::number_of_executed_units|^stat::new_units_added|^==[0-9]+==ERROR|^SUMMARY' build-fuzz/fuzz-$$t.log; \
-	done; ls build-fuzz/crashes; exit $$fail
-
-fuzz-save:
-	@for t in $(FUZZ_TARGETS); do \
-	  build-fuzz/tests/fuzz/fuzz-$$t -merge=1 -close_fd_mask=3 $(CURDIR)/tests/fuzz/$$t \
-	    $(CURDIR)/build-fuzz/corpus/$$t || exit 1; done
+# The program, every precision in one binary; the fuzz targets.
+include mk/precision.mk
+include mk/fuzz.mk
 
 # ---- messages ---------------------------------------------------------------
 # po/raystep.pot is extracted from the sources (make pot); po/README.md says
@@ -341,60 +203,8 @@ bench: all $(BENCH_BIN)
 check-layers:
 	@sh mk/check-layers.sh src
 
-install: all
-	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/share/man/man1 \
-	  $(DESTDIR)$(PREFIX)/share/man/pt_BR/man1 \
-	  $(DESTDIR)$(PREFIX)/share/raystep/scenes $(DESTDIR)$(PREFIX)/share/raystep/lessons
-	install -m 755 $(BIN) $(DESTDIR)$(PREFIX)/bin/raystep
-	install -m 644 docs/raystep.1 $(DESTDIR)$(PREFIX)/share/man/man1/raystep.1
-	install -m 644 docs/raystep.pt_BR.1 $(DESTDIR)$(PREFIX)/share/man/pt_BR/man1/raystep.1
-	install -m 644 scenes/*.scene $(DESTDIR)$(PREFIX)/share/raystep/scenes/
-	install -m 644 lessons/*.lua lessons/index $(DESTDIR)$(PREFIX)/share/raystep/lessons/
-	for m in $(MO); do l=$${m#$(BUILD)/locale/}; l=$${l%%/*}; \
-	  install -d $(DESTDIR)$(PREFIX)/share/locale/$$l/LC_MESSAGES && \
-	  install -m 644 $$m $(DESTDIR)$(PREFIX)/share/locale/$$l/LC_MESSAGES/raystep.mo || exit 1; done
-	install -d $(DESTDIR)$(PREFIX)/share/applications $(DESTDIR)$(PREFIX)/share/metainfo \
-	  $(DESTDIR)$(PREFIX)/share/icons/hicolor/scalable/apps
-	install -m 644 data/$(APP_ID).desktop $(DESTDIR)$(PREFIX)/share/applications/
-	install -m 644 data/$(APP_ID).metainfo.xml $(DESTDIR)$(PREFIX)/share/metainfo/
-	install -m 644 data/$(APP_ID).svg $(DESTDIR)$(PREFIX)/share/icons/hicolor/scalable/apps/
-	install -d $(DESTDIR)$(PREFIX)/share/doc/raystep
-	install -m 644 LICENSE $(DESTDIR)$(PREFIX)/share/doc/raystep/copyright
-
-uninstall:
-	rm -f $(DESTDIR)$(PREFIX)/bin/raystep $(DESTDIR)$(PREFIX)/share/man/man1/raystep.1 \
-	  $(DESTDIR)$(PREFIX)/share/man/pt_BR/man1/raystep.1
-	rm -f $(DESTDIR)$(PREFIX)/share/applications/$(APP_ID).desktop \
-	  $(DESTDIR)$(PREFIX)/share/metainfo/$(APP_ID).metainfo.xml \
-	  $(DESTDIR)$(PREFIX)/share/icons/hicolor/scalable/apps/$(APP_ID).svg
-	rm -rf $(DESTDIR)$(PREFIX)/share/raystep $(DESTDIR)$(PREFIX)/share/doc/raystep
-	for p in $(PO_SRC); do l=$${p#po/}; rm -f $(DESTDIR)$(PREFIX)/share/locale/$${l%.po}/LC_MESSAGES/raystep.mo; done
-
-# A Debian package for lab machines (`apt install ./raystep_*.deb`): the
-# build installed for PREFIX=/usr into a staging tree (the program finds its
-# files beside itself, src/base/where.h, so no second build is needed);
-# Depends are the libraries the binary links, as dpkg-shlibdeps finds them,
-# and the font the panels are set in.
-DEB_ARCH  = $(shell dpkg --print-architecture 2>/dev/null)
-DEB_FILE  = $(BUILD)/raystep_$(VERSION)_$(DEB_ARCH).deb
-deb: deps
-	rm -rf $(BUILD)/deb/stage
-	$(MAKE) PREFIX=/usr DESTDIR=$(CURDIR)/$(BUILD)/deb/stage install
-	mkdir -p $(BUILD)/deb/stage/DEBIAN $(BUILD)/deb/shlibs/debian $(BUILD)
-	printf 'Source: raystep\n\nPackage: raystep\nArchitecture: any\n' >$(BUILD)/deb/shlibs/debian/control
-	cd $(BUILD)/deb/shlibs && dpkg-shlibdeps -O $(CURDIR)/$(BUILD)/deb/stage/usr/bin/raystep \
-	  | sed -n 's/^shlibs:Depends=//p' >../depends
-	test -s $(BUILD)/deb/depends
-	{ echo "Package: raystep"; echo "Version: $(VERSION)"; echo "Architecture: $(DEB_ARCH)"; \
-	  echo "Maintainer: raystep <raystep@localhost>"; \
-	  echo "Depends: $$(cat $(BUILD)/deb/depends), fonts-dejavu-core"; \
-	  echo "Section: education"; echo "Priority: optional"; \
-	  echo "Installed-Size: $$(du -sk $(BUILD)/deb/stage/usr | cut -f1)"; \
-	  echo "Description: the ray-casting lecture as a step-by-step visual debugger"; \
-	  echo " raystep runs the ray-casting lecture one ray at a time: the picture built"; \
-	  echo " pixel by pixel, the lecture's figure in 3D with the current ray, the scan"; \
-	  echo " loop and the intersection equations with live numbers."; } >$(BUILD)/deb/stage/DEBIAN/control
-	dpkg-deb --root-owner-group --build $(BUILD)/deb/stage $(DEB_FILE)
+# install, uninstall, deb.
+include mk/install.mk
 
 clean:
 	rm -rf build build-*
