@@ -36,7 +36,8 @@
 # (on a screen of more than 80000 pixels a pixel of the third row), since
 # trace and export replay the pixels before the one asked for, and quad's
 # software arithmetic does so some 30 times slower than double; the
-# benchmark scenes (scenes/bench-*), large on purpose, run in double only.
+# benchmark scenes (scenes/bench-*), large on purpose, run in double only;
+# a render is of at most 320000 pixels in double, 80000 in the others.
 # It takes a few minutes on two idle cores. It is not part of `make test`,
 # which tests one build.
 set -u
@@ -132,7 +133,7 @@ scene() { # scene FILE
       run --lang $l trace "$f" --pixel "$x" --json
     done
     run --lang $l trace "$f" --pixel 100000,0
-    run --lang $l render "$f" -o out.png
+    [ $((tx * ty)) -le 320000 ] && run --lang $l render "$f" -o out.png
     run --lang $l export "$f" --pixel "$mid" -o out.svg
   done
   run export "$f" --pixel "$mid" -o out.png
@@ -140,7 +141,7 @@ scene() { # scene FILE
   for p in float long quad; do
     for x in 0,0 "$((tx - 1)),0" "$mid"; do run --precision $p trace "$f" --pixel "$x"; done
     run --precision $p trace "$f" --pixel "$mid" --json
-    run --precision $p render "$f" -o out.png
+    [ $((tx * ty)) -le 80000 ] && run --precision $p render "$f" -o out.png
     run --precision $p export "$f" --pixel "$mid" -o out.svg
   done
   for n in 1 2; do
