@@ -3,10 +3,6 @@
  * line, the scene and its warnings, the debugger, SDL and the window at a
  * size that fits the screen, the --actions list; and the loop's accessors
  * for tests and other hosts.
- *
- * Layer: app (SDL2 + cairo). Depends on app_internal.h, app_opts.h, keys.h,
- * watch.h, window.h, core/debugger.h, core/scene.h, draw/file.h (the
- * scene named as an input), draw/i18n.h.
  */
 #include <math.h>
 #include <stdio.h>
@@ -15,7 +11,7 @@
 
 #include "app/app_internal.h"
 #include "draw/file.h"
-#include "draw/i18n.h"
+#include "base/i18n.h"
 
 #define DEFAULT_W 1280
 #define DEFAULT_H 720

@@ -1,9 +1,6 @@
 /*
  * app_opts.c — app: the window's command line (app_opts.h): its options, and
  * the default scene looked for from any folder.
- *
- * Layer: app. Depends on app_opts.h, core/options.h, draw/i18n.h,
- * draw/where.h, POSIX (access).
  */
 #include "app/app_opts.h"
 
@@ -16,8 +13,8 @@
 
 #include "core/options.h"
 #include "core/utf8.h"
-#include "draw/i18n.h"
-#include "draw/where.h"
+#include "base/i18n.h"
+#include "base/where.h"
 
 #define DEFAULT_SCENE "scenes/lecture.scene"
 

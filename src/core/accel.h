@@ -1,8 +1,6 @@
 /*
  * accel.h — core: the scene laid out for the full-speed render (docs/performance.md).
  *
- * Layer: core (C11 + libm). Depends on scene.h, object.h.
- *
  * The lecture's loop asks every object "do you meet V?" through the kind
  * table. That is the right shape for the stepper, which shows each question;
  * at full speed most of those questions are certain misses. Here the spheres
@@ -77,6 +75,10 @@ int rs_accel_blocked(const rs_accel *a, const rs_scene *s, vec3 P, vec3 L, real 
  * visited as the result (which may exceed n). For the debugger. */
 int rs_accel_boxes_visited(const rs_accel *a, const rs_scene *s, vec3 P, vec3 V, rs_formula f,
                            int *out, int n);
+
+/* Fills the thresholds of the 8-bit sRGB look-up (rs_accel's srgb8 and
+ * srgb8_bin, srgb8.c) so that they answer exactly as rs_color_pack_linear. */
+void rs_srgb8_table(real *t, unsigned char *bin);
 
 /* Packs a linear colour as rs_color_pack_linear does, by searching the
  * thresholds a->srgb8 instead of calling pow per channel. */

@@ -2,8 +2,6 @@
  * cancel.h — core: a host's way to stop long work before its end, such as
  * a lesson's wall-time limit stopping a run of a whole heavy frame.
  *
- * Layer: core (C11). Precision-neutral. Depends on nothing.
- *
  * The core has no clock and no threads; a host that must bound the time of
  * a call hands it an rs_cancel, which the long loops (a run of sub-steps,
  * the counting pass of a scene with effects, the row starts of incremental

@@ -2,8 +2,6 @@
  * cone.c — core: the finite cone of apex C, unit axis A (apex → base),
  * base radius r and height h, capped at the base, and the line P + s·V.
  *
- * Layer: core (C11 + libm). Depends on object.h, solve.h, trace.h.
- *
  * Side: with Y = X − C and k = r/h, the radius at height Y·A is k·(Y·A), so
  * |Y|² − (Y·A)² = k²·(Y·A)², i.e. |Y|² = m·(Y·A)² with m = 1 + k², and
  * 0 ≤ Y·A ≤ h. Cap: the disk Y·A = h of radius r. Substituting X = P + s·V

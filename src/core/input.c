@@ -1,9 +1,6 @@
 /*
  * input.c — core: a file opened to be read, regular files only (see
  * input.h).
- *
- * Layer: core (C11 + POSIX open, fstat, fcntl, fdopen). Depends on input.h,
- * msg.h.
  */
 #include "input.h"
 

@@ -2,8 +2,6 @@
  * input.h — core: a file opened to be read (a scene, a lesson, a list of
  * lessons), regular files only.
  *
- * Layer: core (C11 + POSIX open/fstat). Depends on error.h.
- *
  * C's fopen blocks until a writer comes when the name is a named pipe
  * (FIFO), and a device such as /dev/zero or a terminal never ends or waits
  * for typing: a window reloading its scene, or a lesson loading one, would

@@ -1,10 +1,6 @@
 /*
  * object.c — core: the table of object kinds, statement look-up, and the
  * intersection dispatcher.
- *
- * Layer: core (C11 + libm). Depends on object.h and on the rs_kind_<name>
- * rows exported by sphere.c, plane.c, disk.c, triangle.c, box.c,
- * cylinder.c, cone.c and torus.c.
  */
 #include "object.h"
 
@@ -34,6 +30,13 @@ int rs_kind_lookup(const char *name, size_t len)
             return k;
     }
     return -1;
+}
+
+const char *rs_kind_name(int kind)
+{
+    if (kind < 0 || kind >= RS_KIND_COUNT || !rs_kinds[kind] || !rs_kinds[kind]->name)
+        return "?";
+    return rs_kinds[kind]->name; /* a message: the panels show rs_tr_in(lang, it) */
 }
 
 /* Begins the record with the kind's own name and equation, so every kind's

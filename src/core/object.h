@@ -2,8 +2,6 @@
  * object.h — core: the objects a ray can hit, and the table that describes
  * each kind (its scene statement, attributes, checks and intersection).
  *
- * Layer: core (C11 + libm). Depends on vec3.h, trace.h, error.h.
- *
  * Each kind lives in its own file (sphere.c, plane.c, ...) and exports one
  * rs_kind_info; the scene parser and the dispatcher only read the table
  * rs_kinds[], and so does the schematic (each kind's outline), so adding a
@@ -204,6 +202,9 @@ extern const rs_kind_info *const rs_kinds[RS_KIND_COUNT];
 
 /* Looks a statement name up; returns its kind or -1. */
 int rs_kind_lookup(const char *name, size_t len);
+
+/* The statement name of an object kind ("sphere"), "?" for a kind not built. */
+const char *rs_kind_name(int kind);
 
 /* Dispatches to the kind's intersection, beginning tr (if any) for index k:
  * the hit of a ray from the observer (cutoff RS_S_EYE). */

@@ -2,8 +2,6 @@
  * packet.c — core: a row of the frame drawn RS_PW pixels at a time
  * (packet.h), and what the lanes read, laid out once per frame.
  *
- * Layer: core (C11 + libm). Depends on packet.h, render.h, solve.h, shade.h.
- *
  * The rays of a packet are aimed exactly as the lecture's loop aims them
  * (V = V + DXTF in order under the incremental steppings, rs_camera_ray
  * under direct stepping); only then are they traced side by side.

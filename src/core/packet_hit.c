@@ -2,8 +2,6 @@
  * packet_hit.c — core: which object each ray of a packet meets first, and
  * whether anything blocks each shadow ray of a packet (packet.h).
  *
- * Layer: core (C11 + libm). Depends on packet.h.
- *
  * Each lane repeats the scalar code it stands for operation by operation:
  * sphere.c's intersect (b by rs_dot2, Δ = 4a(r − |l|)(r + |l|),
  * rs_quadratic_roots' stable q) for the nearest hit, sphere.c's any_hit

@@ -1,8 +1,6 @@
 /*
  * packet_pack.c — core: the 8-bit sRGB value of each pixel of a packet
  * (packet.h, rs_packet_pack), as the per-ray engine packs linear light.
- *
- * Layer: core (C11 + libm). Depends on packet.h.
  */
 #include "packet.h"
 

@@ -3,8 +3,6 @@
  * nearest hits are known (packet.h): the flat colour, or Lambert's shading
  * with its shadow rays (the 8-bit value is packet_pack.c's).
  *
- * Layer: core (C11 + libm). Depends on packet.h.
- *
  * Each lane repeats, operation by operation, what the per-ray engine does
  * for its pixel: sphere.c's normal, rs_object_odd's checker, rs_surface_at,
  * rs_light_at, rs_ray_origin, rs_lambert_term in effects_path.h's order.

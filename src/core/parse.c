@@ -1,9 +1,6 @@
 /*
  * parse.c — core: the scene text format (docs/scene-format.md) into an rs_scene.
  *
- * Layer: core (C11 + libm). Depends on parse_internal.h (the parser's other
- * files), lexer.h, scene.h, object.h (the kind table), accel.h.
- *
  * One statement a line. The camera statements (observer, target, angle,
  * screen, up) and background are one-offs with numbers in a fixed order,
  * read here; light and the object kinds take named attributes in any order

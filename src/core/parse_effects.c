@@ -2,8 +2,6 @@
  * parse_effects.c — core: the effects statement of a scene text, which
  * effects to compute (docs/scene-format.md, docs/effects.md), also read
  * alone for a host that chooses the effects of a scene already loaded.
- *
- * Layer: core (C11 + libm). Depends on parse_internal.h, scene.h (rs_effects).
  */
 #include <stdio.h>
 #include <string.h>
@@ -127,9 +125,4 @@ rs_status rs_effects_parse(rs_effects *fx, const char *text, size_t len, const c
     if (st == RS_OK)
         *fx = s.effects;
     return st;
-}
-
-int rs_effects_flat(const rs_effects *fx)
-{
-    return fx->on == 0 && fx->antialias <= 1; /* 0: a scene built in code, not parsed */
 }

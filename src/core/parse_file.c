@@ -1,9 +1,6 @@
 /*
  * parse_file.c — core: a scene file read whole and parsed, with a bound on
  * its size.
- *
- * Layer: core (C11 + libm). Depends on scene.h (rs_scene_parse), error.h,
- * input.h (regular files only: a FIFO or a device is refused, never waited on).
  */
 #include <errno.h>
 #include <stdint.h>

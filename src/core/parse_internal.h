@@ -1,9 +1,6 @@
 /*
  * parse_internal.h — core: private to the scene parser; what its files share.
  *
- * Layer: core (C11 + libm). Depends on lexer.h (the words of a line) and
- * scene.h (what is read into).
- *
  * The scene text (docs/scene-format.md) is read a line at a time by
  * parse.c, which dispatches on a line's first word, reads the one-off
  * statements and checks the text as a whole. The others are read by

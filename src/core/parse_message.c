@@ -2,9 +2,6 @@
  * parse_message.c — core: the pieces the scene parser's messages share:
  * the file and position of an error, the word that was found, and the
  * nearest known name for a typo.
- *
- * Layer: core (C11 + libm). Depends on parse_internal.h, lexer.h (quoting
- * a word, the edit distance), error.h.
  */
 #include <limits.h>
 #include <stdarg.h>

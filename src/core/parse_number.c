@@ -2,9 +2,6 @@
  * parse_number.c — core: the numbers after a statement or attribute name in
  * a scene text: one number, X Y Z, a colour R G B, a screen Tx Ty.
  *
- * Layer: core (C11 + libm). Depends on parse_internal.h, lexer.h (a word
- * read as a number), scene.h.
- *
  * A word that is not the number expected is reported with what was
  * expected after which name; a Portuguese decimal comma ("0,5") gets the
  * number written with a point.

@@ -3,9 +3,6 @@
  * attributes: light and the object kinds, with the material attributes
  * every object takes.
  *
- * Layer: core (C11 + libm). Depends on parse_internal.h, object.h (the kind
- * table rs_kinds[], each kind's attributes and check), scene.h.
- *
  * An object statement is read from its kind's entry in rs_kinds[], so a new
  * kind needs no change here. Attributes come in any order, each at most
  * once; a complaint from the kind's check points at the attribute it names.

@@ -2,9 +2,6 @@
  * parse_warn.c — core: the warnings of a scene text: what it says that its
  * effects do not use (ambient without a shading effect, a material
  * attribute whose effect is off). The scene is read all the same.
- *
- * Layer: core (C11 + libm). Depends on parse_internal.h, error.h, scene.h
- * (s->warnings).
  */
 #include <stdarg.h>
 #include <stdio.h>

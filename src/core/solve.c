@@ -4,8 +4,7 @@
  * record closers, and the candidate list of the piecewise surfaces (side
  * and caps).
  *
- * Layer: core (C11 + libm). Depends on solve.h. The derivations and the
- * references for every method are in docs/objects.md.
+ * The derivations and the references for every method are in docs/objects.md.
  */
 #include "solve.h"
 #include "msg.h"

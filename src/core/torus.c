@@ -2,8 +2,6 @@
  * torus.c — core: the torus of centre C, unit axis A, major radius R and
  * minor radius r, and the line P + s·V.
  *
- * Layer: core (C11 + libm). Depends on object.h, solve.h, trace.h.
- *
  * With Y = X − C: (|Y|² + R² − r²)² = 4R²·(|Y|² − (Y·A)²). Substituting
  * Y = f + s·V (f = P − C) gives a quartic in s (docs/objects.md, "Torus").
  * Naive: the quartic from P itself, by Ferrari's formula. Stable: the

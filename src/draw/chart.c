@@ -3,9 +3,6 @@
  * with its axes, its Pareto front, the points and their labels, which
  * chart_place.c places.
  *
- * Layer: draw (cairo, pango). Depends on chart.h, chart_place.h, i18n.h,
- * text.h, cairo, libm.
- *
  * The page is a projector's 1920 × 1080, its text 16 pixels and up. The
  * error axis of each panel spans the decades its points need, from a
  * decade below the smallest error that is not 0 (0 goes on the bottom
@@ -19,7 +16,7 @@
 
 #include "draw/chart.h"
 #include "draw/chart_place.h"
-#include "draw/i18n.h"
+#include "base/i18n.h"
 #include "draw/text.h"
 
 #define CHART_PI 3.14159265358979323846

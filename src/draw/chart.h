@@ -3,8 +3,8 @@
  * against time in two panels side by side, with every point labelled and
  * no two labels overlapping.
  *
- * Layer: draw (cairo). Depends on cairo. Holds no `real`: the figures arrive
- * as doubles from every precision's build.
+ * Holds no `real`: the figures arrive as doubles from every precision's
+ * build.
  *
  * Both panels share the time axis, the median CPU time per frame. The left
  * one's height is the largest hit-point error relative to the scene's size,

@@ -4,8 +4,6 @@
  * placed so that none covers another, a point, a leader line, the front's
  * line or the legend.
  *
- * Layer: draw. Depends on chart.h, chart_place.h, libm; no drawing.
- *
  * Points whose dots overlap (the same figures, or nearly) form a group,
  * labelled by one block: a line per point. The blocks are placed greedily,
  * the most crowded first: each takes the first free place among candidates

@@ -1,8 +1,6 @@
 /*
  * chart_place.h — draw: the accuracy chart's label placement (chart_place.c),
  * shared by the panel that draws them (chart.c) and nothing else.
- *
- * Layer: draw. Depends on chart.h.
  */
 #ifndef RS_DRAW_CHART_PLACE_H
 #define RS_DRAW_CHART_PLACE_H

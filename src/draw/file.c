@@ -1,9 +1,6 @@
 /*
  * file.c — draw: files written atomically (temporary file, fsync, rename),
  * never over an input, and no temporary left by a signal.
- *
- * Layer: draw (cairo). Depends on file.h, cairo, POSIX (mkstemp, stat,
- * realpath, fchmod, fsync, rename, sigaction, pthread_sigmask), C11 atomics.
  */
 #define _XOPEN_SOURCE 700 /* realpath is XSI, beyond the POSIX base the build asks for */
 

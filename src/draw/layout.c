@@ -2,8 +2,6 @@
  * layout.c — draw: the whole window (four panels and the status bar), panel
  * frames, tooltips, the key-help overlay and the view's own state.
  *
- * Layer: draw (cairo + pango). Depends on layout.h, text.h, theme.h.
- *
  * Layout on a landscape window: the picture over the schematic on the left
  * (both near 4:3), the code in the middle column, the equations on the right,
  * all at full height so the text can be large; a portrait or square window
@@ -78,13 +76,6 @@ void rs_view_clamp(rs_view *v)
         v->pan_x = fmin(v->pan_x, w);
         v->pan_y = fmin(v->pan_y, h);
     }
-}
-
-const char *rs_kind_name(int kind)
-{
-    if (kind < 0 || kind >= RS_KIND_COUNT || !rs_kinds[kind] || !rs_kinds[kind]->name)
-        return "?";
-    return rs_kinds[kind]->name; /* a message: the panels show rs_tr_in(lang, it) */
 }
 
 /* ---- progress of the current pixel -------------------------------------------- */

@@ -2,8 +2,6 @@
  * layout.h — draw: what the panels share, and the pieces of each panel that
  * tests and exporters read without drawing.
  *
- * Layer: draw (cairo + pango). Depends on view.h, theme.h, project.h.
- *
  * The panels are drawn from data built here first (the code listing and its
  * current line, the equations' lines, the picture's placement, the
  * schematic's projection), so that what a panel shows can be checked as text
@@ -12,7 +10,7 @@
 #ifndef RS_DRAW_LAYOUT_H
 #define RS_DRAW_LAYOUT_H
 
-#include "draw/i18n.h"
+#include "base/i18n.h"
 #include "draw/project.h"
 #include "draw/theme.h"
 #include "draw/view.h"
@@ -39,9 +37,6 @@ void rs_draw_tooltip(cairo_t *cr, rs_rect bounds, double x, double y, double em,
 
 /* Where the current pixel's work stands (rs_stepper_progress; st may be NULL). */
 rs_progress rs_progress_of(const rs_stepper *st);
-
-/* The statement name of an object kind ("sphere"), "?" for a kind not built. */
-const char *rs_kind_name(int kind);
 
 /* One key of the key-help overlay. */
 typedef struct rs_key_help {
@@ -113,7 +108,7 @@ typedef struct rs_label_box {
  * dropped, the least important first. */
 int rs_schematic_labels(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int max);
 
-/* ---- code panel (code_listing.c, code_mark.c) ----------------------------- */
+/* ---- code panel (code_listing.c) ----------------------------------------- */
 #define RS_CODE_MAX_LINES 40
 
 /* The scan loop as shown for a reading: the lecture's code verbatim for the

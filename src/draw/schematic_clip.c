@@ -2,8 +2,6 @@
  * schematic_clip.c — draw: every shape of the schematic bounded to a guard
  * box around its panel before cairo sees it: segments, polygons and discs.
  *
- * Layer: draw (cairo). Depends on schematic_internal.h.
- *
  * A scene may hold a sphere of radius 1e300, a plane far out or an object
  * the fit leaves out (past its first points), and a zoom magnifies them all:
  * their panel coordinates can be anything up to infinity. cairo takes

@@ -3,9 +3,6 @@
  * the panel, and the paths of scene-space segments, circles and polygons
  * through the fitted projection, each cut to the guard box around the panel
  * (schematic_clip.c) before cairo sees it.
- *
- * Layer: draw (cairo). Depends on schematic_internal.h, core/object.h
- * (rs_outline_across).
  */
 #include <math.h>
 

@@ -1,8 +1,6 @@
 /*
  * view.h — draw: the UI state the debugger's panels read, and the drawing API.
  *
- * Layer: draw (cairo + pango). Depends on core/stepper.h and cairo.
- *
  * Every panel is a function `rs_draw_<panel>(cairo_t *, rs_rect, const rs_view *)`
  * that draws inside its rectangle onto whatever surface the cairo_t targets and
  * never creates a surface of its own, so one code path draws the window, a PNG,
@@ -23,7 +21,7 @@
 
 #include "core/stepper.h"
 #include "core/precision.h" /* rs_pixel_error, rs_pixel_numbers */
-#include "draw/i18n.h" /* rs_lang: labels translate; the lecture's names never do */
+#include "base/i18n.h" /* rs_lang: labels translate; the lecture's names never do */
 
 struct rs_debugger; /* src/core/debugger.h; read only through its functions */
 

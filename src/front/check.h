@@ -4,10 +4,6 @@
  * runs the submission (check_child.c, check_run.c) or from a values file
  * (check_values.c) to the comparison with the lecture's reference
  * (check_compare.c), which cmd_check.c reports.
- *
- * Layer: front (programs). Plain C and doubles only: check_child.c includes
- * raystep/student.h, whose vec3 is not the core's, so nothing here names a
- * core type.
  */
 #ifndef RS_FRONT_CHECK_H
 #define RS_FRONT_CHECK_H

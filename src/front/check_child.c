@@ -3,11 +3,6 @@
  * shared object loaded, its functions called in the lecture's order, each
  * value written to raystep as a record (check.h).
  *
- * Layer: front (programs). Depends on check.h, raystep/student.h, <dlfcn.h>.
- * It runs only in the contained child (check_run.c), after the limits and
- * the system-call filter are in force, so that nothing of the student's
- * code, not even a constructor, runs before them.
- *
  * The camera is the student's own chain (each function gets what the
  * student's earlier ones computed), as the student's program would run;
  * intersec's functions get the ray V that the student's scan made, and the

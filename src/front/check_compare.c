@@ -2,9 +2,6 @@
  * check_compare.c — front: a student's numbers against the lecture's
  * reference, every reading of the lecture at once.
  *
- * Layer: front (programs). Depends on check.h, core/camera.h, core/scene.h,
- * core/object.h, core/trace.h.
- *
  * The reference is raystep's own core: the camera of each reading
  * (rs_camera_build), the rays of its stepping (rs_camera_ray, rs_walk), and
  * each object's intersection with its derivation record

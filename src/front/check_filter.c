@@ -3,9 +3,6 @@
  * runs under (seccomp, Linux's own, no privilege needed once
  * PR_SET_NO_NEW_PRIVS is set).
  *
- * Layer: front (programs). Depends on check.h, <linux/seccomp.h>,
- * <linux/filter.h>, <linux/audit.h>.
- *
  * The submission is a student's ray caster: it needs memory and arithmetic,
  * nothing else. raystep runs as root on lab machines, where neither file
  * permissions nor RLIMIT_NPROC hold, so the filter forbids what could reach

@@ -2,8 +2,6 @@
  * check_report.c — front: the words of `raystep check`: each quantity's
  * step of the lecture, formula and hint, the readings' names, why a run
  * stopped, and the report of a comparison.
- *
- * Layer: front (programs). Depends on check.h, core/camera.h, draw/i18n.h.
  */
 #include <signal.h>
 #include <stdio.h>
@@ -12,7 +10,7 @@
 #include "check.h"
 #include "core/camera.h"
 #include "core/object.h"
-#include "draw/i18n.h"
+#include "base/i18n.h"
 
 const char *rs_chk_step(int q, int kind)
 {

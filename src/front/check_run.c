@@ -2,9 +2,6 @@
  * check_run.c — front: a student's submission run in a contained child
  * process, its records passed on as they come.
  *
- * Layer: front (programs). Depends on check.h and POSIX/Linux calls (fork,
- * setrlimit, prctl, poll, mmap).
- *
  * What holds, in order of set-up in the child (docs/students.md):
  *   - its own process group, which raystep kills whole at the end, and
  *     PR_SET_PDEATHSIG, so that it dies with raystep;

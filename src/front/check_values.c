@@ -3,8 +3,6 @@
  * caster written in any language, one quantity a line, read into the
  * records a C submission's child sends (check.h).
  *
- * Layer: front (programs). Depends on check.h, commands.h.
- *
  *     VV -4 -2 -10                      a camera quantity: VV DXTV DYTV W H
  *                                       RX RY DXTF DYTF VV1 VV0
  *     pixel 160 120 V -0.1 -0.3 -1      the ray of pixel (x, y)

@@ -2,9 +2,6 @@
  * cmd_check.c — front: `raystep check`, a student's own ray caster stepped
  * against the lecture's.
  *
- * Layer: front (programs). Depends on check.h, commands.h, core/scene.h,
- * draw/where.h, jansson.
- *
  *     raystep check STUDENT.c [SCENE] [--time S] [--memory MIB]
  *     raystep check --values FILE [SCENE]
  *     raystep check --grade FILE.c... [--scenes LIST] --json|--csv
@@ -32,8 +29,8 @@
 #include "commands.h"
 #include "core/options.h"
 #include "core/scene.h"
-#include "draw/i18n.h"
-#include "draw/where.h"
+#include "base/i18n.h"
+#include "base/where.h"
 
 #define MAX_SCENES 64
 

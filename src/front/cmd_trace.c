@@ -2,9 +2,6 @@
  * cmd_trace.c — front: `raystep trace SCENE --pixel X,Y [--json] [options]`,
  * the whole derivation of one pixel, as text or as one JSON object.
  *
- * Layer: front (programs). Depends on commands.h, options.h, core/stepper.h,
- * core/trace.h, jansson.
- *
  * The numbers come from the stepper run to the end of the pixel, so a trace
  * shows exactly what the debugger window and the scan loop compute: the
  * camera, the ray V, each object's derivation record and the chosen hit.
@@ -21,7 +18,7 @@
 #include "core/options.h"
 #include "core/stepper.h"
 #include "core/trace.h"
-#include "draw/i18n.h"
+#include "base/i18n.h"
 
 #define TEXT_DIGITS 6  /* significant digits in the readable form */
 #define JSON_DIGITS 17 /* enough for every double to round-trip */

@@ -2,9 +2,6 @@
  * lesson.c — lesson: opening a lesson, running it to its end or to a step,
  * and reading the lessons' index.
  *
- * Layer: lesson. Depends on run.h, core/input.h (regular files only),
- * draw/file.h (the lesson named as an input no output may replace), Lua 5.4.
- *
  * Each run starts from nothing: a new sandbox, no scene, the lesson's view
  * reset. Going to step i runs the script again from its first line and
  * stops it, uncatchably, when step i ends; the debugger and the view then
@@ -19,7 +16,7 @@
 #include "core/input.h"
 #include "core/utf8.h"
 #include "draw/file.h"
-#include "draw/i18n.h"
+#include "base/i18n.h"
 #include "lesson/run.h"
 
 /* The wall time a run may take: RS_LESSON_SECONDS, or the environment's

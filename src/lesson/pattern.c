@@ -2,8 +2,6 @@
  * pattern.c — lesson: Lua's patterns matched with the work counted (see
  * pattern.h).
  *
- * Layer: lesson. Depends on pattern.h, run.h, draw/i18n.h, Lua 5.4.
- *
  * The rules are the reference manual's (§6.4.1): single-character classes
  * (a byte, '.', %a %c %d %g %l %p %s %u %w %x %z and their upper-case
  * complements, %x for a non-alphanumeric x, sets [...] and [^...] with
@@ -22,7 +20,7 @@
 #include <lauxlib.h>
 #include <string.h>
 
-#include "draw/i18n.h"
+#include "base/i18n.h"
 
 #define ESC '%'
 

@@ -3,8 +3,6 @@
  * with the work counted against the lesson's wall time, for the sandbox's
  * string.find, match, gmatch and gsub (strings.c).
  *
- * Layer: lesson. Depends on run.h (the wall-time guard), Lua 5.4.
- *
  * Lua's own matcher backtracks without bound inside one C call, where the
  * instruction hook never runs: ("a"):rep(400):find(("a-"):rep(3) .. "b")
  * takes seconds, and with 30 000 a's it does not end. This matcher follows

@@ -1,8 +1,6 @@
 /*
  * sandbox.c — lesson: the Lua state a lesson runs in, and its guards.
  *
- * Layer: lesson. Depends on run.h, Lua 5.4, POSIX clock_gettime.
- *
  * Only the base, string, math, table and utf8 libraries are opened, and the
  * base functions that reach outside the script (load, loadfile, dofile,
  * require, print), that change the collector (collectgarbage) or that get
@@ -29,7 +27,7 @@
 #include <string.h>
 #include <time.h>
 
-#include "draw/i18n.h"
+#include "base/i18n.h"
 #include "lesson/run.h"
 
 #define HOOK_EVERY 1000 /* instructions between two checks of the limits */

@@ -4,8 +4,6 @@
  * find, match, gmatch and gsub on the counted matcher (pattern.c), rep of
  * an empty string without its loop.
  *
- * Layer: lesson. Depends on pattern.h, run.h, Lua 5.4.
- *
  * The hook runs between the script's instructions, so a C function runs to
  * its end unseen: Lua's pattern matcher backtracking through
  * ("a"):rep(30000):find(("a-"):rep(3) .. "b"), or string.rep("", 2^62)
@@ -20,7 +18,7 @@
 #include <lualib.h>
 #include <string.h>
 
-#include "draw/i18n.h"
+#include "base/i18n.h"
 #include "lesson/pattern.h"
 
 /* A 1-based start position as Lua reads it: 0 and anything before the

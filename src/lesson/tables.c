@@ -3,8 +3,6 @@
  * instruction hook cannot see, in versions that look at the lesson's clock
  * as they go: insert, remove, move, and sort's comparisons.
  *
- * Layer: lesson. Depends on run.h, draw/i18n.h, Lua 5.4.
- *
  * The length of a table is any border of it, and a table of a few dozen
  * keys (1, 2, 4, ... 2^40) has one near 2^40: table.insert(t, 1, x) then
  * shifts 2^40 entries, and table.move({}, 1, math.maxinteger - 1, 2) walks
@@ -18,7 +16,7 @@
 #include <lauxlib.h>
 #include <lualib.h>
 
-#include "draw/i18n.h"
+#include "base/i18n.h"
 #include "lesson/run.h"
 
 #define TABLE_SLICE 4096 /* moves or comparisons between two looks at the clock */
