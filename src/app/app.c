@@ -48,6 +48,8 @@ int rs_app_apply(rs_app *a, const rs_action *act)
         return rs_app_apply_export(a, act);
     if (act->kind == RS_ACT_PRECISION)
         return rs_app_apply_precision(a, act);
+    if (act->kind == RS_ACT_NEXT_DIVERGENCE)
+        return rs_app_next_divergence(a);
     if (rs_action_is_view(act->kind)) {
         rs_app_apply_view(a, act);
         return RS_OK;

@@ -21,6 +21,11 @@ int rs_app_main(int argc, char **argv);
 struct rs_prec_build;
 int rs_app_resume(void *carry, int *to, const struct rs_prec_build *const *all);
 
+/* raystep check --debug: the student's divergences (draw/student.h), shown
+ * by the windows opened from now on; s must outlive them. NULL: none. */
+struct rs_student_view;
+void rs_app_set_student(const struct rs_student_view *s);
+
 /* ---- the loop, one iteration at a time (for tests and other hosts) ------- */
 
 typedef struct rs_app rs_app;

@@ -107,6 +107,11 @@ void rs_app_reload(rs_app *a); /* the scene file again, after a save */
 
 void rs_app_bench(rs_app *a);                                     /* --bench N */
 rs_status rs_app_apply_precision(rs_app *a, const rs_action *act); /* Shift+P */
+
+/* ---- a student's divergences (app_student.c) ------------------------------ */
+
+const struct rs_student_view *rs_app_student(void); /* what rs_app_set_student handed over */
+rs_status rs_app_next_divergence(rs_app *a);        /* D: run to the next pixel that differs */
 int rs_app_pass_on(rs_app *a); /* after Shift+P: the builds in turn, until one closes the window */
 
 #endif

@@ -144,6 +144,7 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     a->mark = -1;
     a->view.st = &a->dbg.st;
     a->view.dbg = &a->dbg;
+    a->view.student = rs_app_student(); /* raystep check --debug, else NULL */
     if (a->o.theme >= 0)
         a->view.theme = (rs_theme_id)a->o.theme;
     /* --lang, else the environment (or the program's --lang, rs_lang_set) */

@@ -63,6 +63,7 @@ const rs_key rs_keys[] = {
     K("Shift+P", SDLK_p, S, RS_ACT_PRECISION),
     K("Shift+H", SDLK_h, S, RS_ACT_ERROR_VIEW),
     K("C", SDLK_c, 0, RS_ACT_EQ_COMPARE),
+    K("D", SDLK_d, 0, RS_ACT_NEXT_DIVERGENCE),
     /* breakpoints */
     K("B", SDLK_b, 0, RS_ACT_BREAK_PIXEL),
     K("Shift+B", SDLK_b, S, RS_ACT_BREAK_CLEAR),

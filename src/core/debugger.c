@@ -505,6 +505,7 @@ static const struct {
     [RS_ACT_ERROR_VIEW] = {"error-view", 0, 0},
     [RS_ACT_EQ_COMPARE] = {"equations-compare", 0, 0},
     [RS_ACT_BOXES] = {"show-boxes", 0, 0},
+    [RS_ACT_NEXT_DIVERGENCE] = {"next-divergence", 0, 0},
     [RS_ACT_MARK] = {"mark", 0, 0},
     [RS_ACT_EXPORT_FRAME] = {"export-frame", 0, 0},
     [RS_ACT_EXPORT_RANGE] = {"export-range", 0, 0},

@@ -82,6 +82,7 @@ typedef enum rs_action_kind {
     RS_ACT_ERROR_VIEW,      /* the picture, or the heat map of its error against quad (Shift+H) */
     RS_ACT_EQ_COMPARE,      /* the pixel's numbers in this precision and another, side by side (C) */
     RS_ACT_BOXES,           /* the hierarchy's boxes the current ray enters, in the schematic, or not (H) */
+    RS_ACT_NEXT_DIVERGENCE, /* raystep check --debug: to the next pixel where the student's numbers differ (D) */
     RS_ACT_QUIT,            /* Ctrl+Q; Esc (index 1) closes the help, fullscreen, a maximised
                                panel, then asks before it quits a scan under way */
     RS_ACT_COUNT

@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "draw/layout.h"
+#include "draw/student.h"
 #include "draw/text.h"
 
 /* ---- view state -------------------------------------------------------------- */
@@ -306,6 +307,11 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
         rs_text_cat(buf, n, "   %s %.1f ms", RS_TR(v, "frame"), v->frame_ms);
     if (v->note && *v->note)
         rs_text_cat(buf, n, "   %s", v->note);
+    if (v->student) {
+        const int k = rs_student_pixels(v->student);
+        rs_text_cat(buf, n, "   ");
+        rs_text_cat(buf, n, RS_NTR(v, "%d pixel differs (D: the next)", "%d pixels differ (D: the next)", k), k);
+    }
 }
 
 void rs_draw_status(cairo_t *cr, rs_rect r, const rs_view *v)
@@ -366,6 +372,7 @@ const rs_key_help rs_key_help_table[] = {
     {"Shift+P", N_("precision: float / double / long / quad")},
     {"Shift+H", N_("the picture / its error against quad, as a heat map")},
     {"C", N_("the pixel's numbers in this precision and in quad, side by side")},
+    {"D", N_("raystep check --debug: the next pixel where the student's numbers differ")},
     {NULL, N_("Breakpoints")},
     {N_("B  right click"), N_("at this pixel")},
     {"Alt+0…9", N_("when object k is hit")},

@@ -81,6 +81,12 @@ size_t rs_compare_common(const char *a, const char *b);
 double rs_compare_height(rs_rect panel, const rs_view *v);
 void rs_draw_compare(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view *v);
 
+/* A student's value beside the lecture's (panel_student.c): the height it
+ * takes at the top of the equations panel (0 without v->student), and the
+ * lines. */
+double rs_student_height(rs_rect panel, const rs_view *v);
+void rs_draw_student(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view *v);
+
 /* Where the picture in panel `panel` changed since it showed `written0`
  * pixels written and the current pixel (cx0, cy0) (−1: none), with nothing
  * else changed: up to RS_IMAGE_DAMAGE_MAX rectangles into out (max ≥ that)

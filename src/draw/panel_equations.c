@@ -82,6 +82,10 @@ void rs_draw_equations(cairo_t *cr, rs_rect r, const rs_view *v)
     rs_draw_compare(cr, r, in, v);
     in.y += cmp_h;
     in.h -= cmp_h;
+    const double stu_h = rs_student_height(r, v); /* raystep check --debug: the student's value */
+    rs_draw_student(cr, r, in, v);
+    in.y += stu_h;
+    in.h -= stu_h;
     static rs_eq_text eq; /* large; drawing is single-threaded per process */
     eq_box box[RS_EQ_MAX_LINES];
     const double px = rs_text_em(r, v) * 0.82, lh = px * 1.42;

@@ -58,6 +58,8 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     rs_sch_draw_camera(cr, &f);
     if (have_ray)
         rs_sch_draw_ray(cr, &f, pr);
+    if (have_ray)
+        rs_sch_draw_student(cr, &f, pr);
     rs_sch_draw_secondary(cr, &f);
     if (v->show_boxes && have_ray)
         rs_sch_draw_boxes(cr, &f, v);

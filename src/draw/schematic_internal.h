@@ -147,6 +147,10 @@ void rs_sch_draw_camera(cairo_t *cr, const fig *f);
 /* The current ray V of progress pr, its hit X and normal, DXTF and DYTF. */
 void rs_sch_draw_ray(cairo_t *cr, fig *f, rs_progress pr);
 
+/* A student's own V at this pixel, beside the ray, when v->student has one
+ * (schematic_student.c). */
+void rs_sch_draw_student(cairo_t *cr, fig *f, rs_progress pr);
+
 /* The dots of Po and Pa, and the names of the camera's points and vectors. */
 void rs_sch_name_camera(cairo_t *cr, fig *f);
 

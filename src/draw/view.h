@@ -112,6 +112,8 @@ typedef struct rs_view {
     int eq_compare;                    /* C: the equations panel sets two precisions side by side */
     const rs_pixel_numbers *compare[2]; /* the current pixel in each, or NULL */
     const char *compare_name[2];       /* their names: "double", "quad" */
+    const struct rs_student_view *student; /* raystep check --debug: a student's divergences
+                                              (draw/student.h), or NULL */
 } rs_view;
 
 /* ---- view state (layout.c) ------------------------------------------------ */

@@ -155,6 +155,13 @@ int rs_chk_cmp_take(void *cmp, const rs_chk_rec *r); /* 1 once every reading has
 void rs_chk_cmp_result(const struct rs_chk_cmp *c, rs_chk_result *out);
 void rs_chk_cmp_free(struct rs_chk_cmp *c);
 
+/* Follows reading r alone past each of its divergences (`check --debug`):
+ * seen(ctx, d, V) is told of every one as it comes, with the student's V
+ * of its pixel (NULL for the camera's, or before a pixel's V), and the
+ * comparison goes on to the end. Call before the first record. */
+void rs_chk_cmp_follow(struct rs_chk_cmp *c, const rs_chk_reading *r,
+                       void (*seen)(void *ctx, const rs_chk_div *d, const double *V), void *ctx);
+
 /* ---- the report (check_report.c) ------------------------------------------ */
 
 /* The lecture's step a quantity belongs to, its name, its formula and a
@@ -180,6 +187,25 @@ void rs_chk_stop_text(const rs_chk_outcome *o, const int *kinds, const rs_chk_li
 /* Prints the comparison's finding for `who` (a file) on scene to stdout. */
 void rs_chk_print(const char *who, const char *scene, const rs_chk_result *res,
                   const int *kinds);
+
+/* ---- the window (check_debug.c) -------------------------------------------- */
+
+/* Every pixel's first divergence on one reading, for the window. */
+typedef struct rs_chk_debug rs_chk_debug;
+rs_chk_debug *rs_chk_debug_new(void); /* NULL if memory is short */
+void rs_chk_debug_free(rs_chk_debug *d);
+
+/* A comparison of scene s that follows res's reading past its divergences
+ * into d (rs_chk_cmp_follow). NULL if memory is short. */
+struct rs_chk_cmp *rs_chk_debug_cmp(const struct rs_scene *s, int loose, const rs_chk_result *res,
+                                    rs_chk_debug *d);
+
+/* Opens the debugger window on scene (Tx pixels a row) at res's first
+ * divergence, on its reading, with d's numbers beside the reference; win
+ * holds the window's own options (--screenshot, --actions, ...). Returns the
+ * window's exit status. */
+int rs_chk_debug_open(const char *who, const char *scene, int Tx, const rs_chk_result *res,
+                      rs_chk_debug *d, int nwin, char **win);
 
 /* ---- values files (check_values.c) ----------------------------------------- */
 

@@ -78,6 +78,10 @@ struct rs_chk_cmp {
     real s_got;                 /* the student's last nearest s, where hit_point is taken */
     real dV, ds;                /* values file: what the printed digits of V and of s_got may
                                    be off by, carried into the references computed from them */
+    int follow;                 /* rs_chk_cmp_follow: the reading followed past its divergences, */
+    int pending;                /* which diverged at the record being taken */
+    void (*seen)(void *ctx, const rs_chk_div *d, const double *V);
+    void *seen_ctx;
 };
 
 static int cam_index(unsigned slips, int incremental) { return (int)slips * 2 + incremental; }
@@ -183,6 +187,8 @@ static void diverge(struct rs_chk_cmp *c, int i, const rs_chk_rec *r, int dim, c
     d->tol = (double)tol;
     c->died[i] = c->taken;
     c->alive &= ~(1ull << i);
+    if (c->seen && i == c->follow)
+        c->pending = 1; /* told, and the reading revived, once the record is done */
 }
 
 /* |got − expected| ≤ tol, for dim numbers (Euclidean for vectors); false for
@@ -460,9 +466,34 @@ static void take_nearest(struct rs_chk_cmp *c, const rs_chk_rec *r)
     }
 }
 
+static int take_one(struct rs_chk_cmp *c, const rs_chk_rec *r);
+
 int rs_chk_cmp_take(void *cmp, const rs_chk_rec *r)
 {
     struct rs_chk_cmp *c = cmp;
+    const int stop = take_one(c, r);
+    if (!c->pending)
+        return stop;
+    c->pending = 0;
+    c->alive |= 1ull << c->follow;
+    const int mine = c->have_V && r->x == c->vx && r->y == c->vy;
+    const double V[3] = {(double)c->V.x, (double)c->V.y, (double)c->V.z};
+    c->seen(c->seen_ctx, &c->div[c->follow], mine ? V : NULL);
+    return 0;
+}
+
+void rs_chk_cmp_follow(struct rs_chk_cmp *c, const rs_chk_reading *r,
+                       void (*seen)(void *ctx, const rs_chk_div *d, const double *V), void *ctx)
+{
+    c->follow = (int)r->slips * 4 + (r->stepping == RS_STEPPING_INCREMENTAL) * 2 +
+                (r->formula == RS_FORMULA_NAIVE);
+    c->alive &= 1ull << c->follow;
+    c->seen = seen;
+    c->seen_ctx = ctx;
+}
+
+static int take_one(struct rs_chk_cmp *c, const rs_chk_rec *r)
+{
     if (r->q <= RS_Q_VV0 && r->q >= 0) {
         take_camera(c, r);
     } else if (r->q == RS_Q_V) {

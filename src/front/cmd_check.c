@@ -8,6 +8,7 @@
  *     raystep check STUDENT.c [SCENE] [--time S] [--memory MIB]
  *     raystep check --values FILE [SCENE]
  *     raystep check --grade FILE.c... [--scenes LIST] --json|--csv
+ *     raystep check STUDENT.c|--values FILE [SCENE] --debug [window options]
  *
  * The file is compiled with the system's C compiler (cc) into a shared
  * object in a temporary folder, run contained (check_run.c), and its
@@ -42,6 +43,9 @@ typedef struct check_args {
     const char *scenes[MAX_SCENES];
     int nscenes;
     int values, grade, json, csv;
+    int debug;                   /* --debug: the window at the first divergence */
+    char *win[16];               /* the window's options given with it */
+    int nwin;
     const char **files;          /* --grade: the submissions */
     int nfiles;
     rs_chk_limits lim;
@@ -110,6 +114,22 @@ static int parse_args(int argc, char **argv, check_args *a)
             a->values = 1;
         } else if (strcmp(arg, "--grade") == 0) {
             a->grade = 1;
+        } else if (strcmp(arg, "--debug") == 0) {
+            a->debug = 1;
+        } else if (strcmp(arg, "--screenshot") == 0 || strcmp(arg, "--actions") == 0 ||
+                   strcmp(arg, "--size") == 0 || strcmp(arg, "--theme") == 0 ||
+                   strcmp(arg, "--export-dir") == 0 || strcmp(arg, "--export-format") == 0) {
+            /* the window's own, passed on with --debug and checked there */
+            if (!next) {
+                rs_report("check: %s needs a value", arg);
+                return 0;
+            }
+            if (a->nwin + 2 > (int)(sizeof a->win / sizeof a->win[0])) {
+                rs_report("check: %s: too many window options", arg);
+                return 0;
+            }
+            a->win[a->nwin++] = argv[i];
+            a->win[a->nwin++] = argv[++i];
         } else if (strcmp(arg, "--json") == 0) {
             a->json = 1;
         } else if (strcmp(arg, "--csv") == 0) {
@@ -149,6 +169,14 @@ static int parse_args(int argc, char **argv, check_args *a)
     if (a->grade ? a->nfiles == 0 : !a->file) {
         rs_report("check: no file given (usage: raystep check STUDENT.c [SCENE], raystep "
                   "check --values FILE [SCENE], raystep check --grade FILE.c... --json|--csv)");
+        return 0;
+    }
+    if (a->nwin && !a->debug) {
+        rs_report("check: %s is the window's: it needs --debug", a->win[0]);
+        return 0;
+    }
+    if (a->debug && a->grade) {
+        rs_report("check: --debug opens one submission's window: not with --grade");
         return 0;
     }
     if (a->grade && a->json == a->csv) {
@@ -268,7 +296,8 @@ typedef struct graded {
 
 /* Compiles and runs file on scene l, filling g. Returns 0, or 2 when the
  * temporary folder cannot be made. */
-static int check_file(const char *file, loaded *l, const rs_chk_limits *lim, graded *g)
+static int check_file(const char *file, loaded *l, const rs_chk_limits *lim, graded *g,
+                      const rs_chk_result *follow, rs_chk_debug *dbg)
 {
     memset(g, 0, sizeof *g);
     struct timespec t0, t1;
@@ -283,7 +312,8 @@ static int check_file(const char *file, loaded *l, const rs_chk_limits *lim, gra
     g->compiled = compile(file, dir, lim->quiet, so, sizeof so);
     snprintf(work, sizeof work, "%s/work", dir);
     if (g->compiled && mkdir(work, 0700) == 0) {
-        struct rs_chk_cmp *cmp = rs_chk_cmp_new(&l->s, 0);
+        struct rs_chk_cmp *cmp = follow ? rs_chk_debug_cmp(&l->s, 0, follow, dbg)
+                                        : rs_chk_cmp_new(&l->s, 0);
         if (cmp) {
             rs_chk_run(so, work, &l->cs, lim, rs_chk_cmp_take, cmp, &g->run);
             rs_chk_cmp_result(cmp, &g->res);
@@ -305,10 +335,27 @@ static int stopped(const graded *g)
     return g->run.end != RS_END_DONE && g->run.end != RS_END_STOPPED;
 }
 
+/* --debug: the window at the first divergence, the student's numbers
+ * collected by a second run that follows the reading found (check_debug.c).
+ * A submission that agrees opens the window on its reading all the same. */
+static int debug_file(const check_args *a, loaded *l, const rs_chk_result *res)
+{
+    rs_chk_debug *d = rs_chk_debug_new();
+    graded g;
+    if (!d || check_file(a->file, l, &a->lim, &g, res, d)) {
+        rs_chk_debug_free(d);
+        return RS_EXIT_INPUT;
+    }
+    const int st = rs_chk_debug_open(a->file, l->s.file, l->s.camera.Tx, res, d, a->nwin,
+                                     (char **)a->win);
+    rs_chk_debug_free(d);
+    return st ? st : res->agrees ? RS_EXIT_OK : 1;
+}
+
 static int check_one(const check_args *a, loaded *l)
 {
     graded g;
-    if (check_file(a->file, l, &a->lim, &g))
+    if (check_file(a->file, l, &a->lim, &g, NULL, NULL))
         return RS_EXIT_INPUT;
     if (!g.compiled) {
         rs_report("check: %s does not compile", a->file);
@@ -331,6 +378,8 @@ static int check_one(const check_args *a, loaded *l)
         return 1;
     }
     rs_chk_print(a->file, l->s.file, &g.res, l->kinds);
+    if (a->debug)
+        return debug_file(a, l, &g.res);
     return g.res.agrees ? RS_EXIT_OK : 1;
 }
 
@@ -362,6 +411,25 @@ static int gate(void *ctx, const rs_chk_rec *r)
     return rs_chk_cmp_take(g->cmp, r);
 }
 
+/* --debug for a values file: read a second time, following the reading found. */
+static int debug_values(const check_args *a, loaded *l, const rs_chk_result *res)
+{
+    rs_chk_debug *d = rs_chk_debug_new();
+    values_gate g = {d ? rs_chk_debug_cmp(&l->s, 1, res, d) : NULL, l, a->file, 0};
+    if (!g.cmp) {
+        rs_chk_debug_free(d);
+        rs_report("check: out of memory");
+        return RS_EXIT_IO;
+    }
+    const int bad = rs_chk_values(a->file, gate, &g) || g.bad;
+    rs_chk_cmp_free(g.cmp);
+    const int st = bad ? RS_EXIT_INPUT
+                       : rs_chk_debug_open(a->file, l->s.file, l->s.camera.Tx, res, d, a->nwin,
+                                           (char **)a->win);
+    rs_chk_debug_free(d);
+    return st ? st : 1;
+}
+
 static int check_values(const check_args *a, loaded *l)
 {
     values_gate g = {rs_chk_cmp_new(&l->s, 1), l, a->file, 0};
@@ -378,6 +446,8 @@ static int check_values(const check_args *a, loaded *l)
     rs_chk_cmp_result(cmp, &res);
     rs_chk_cmp_free(cmp);
     rs_chk_print(a->file, l->s.file, &res, l->kinds);
+    if (a->debug && !res.agrees)
+        return debug_values(a, l, &res);
     return res.agrees ? RS_EXIT_OK : 1;
 }
 
@@ -458,7 +528,7 @@ static int check_grade(const check_args *a, loaded *scenes, int nscenes)
         for (int k = 0; k < nscenes; k++) {
             progress(done, total, a->files[f]);
             graded g;
-            if (check_file(a->files[f], &scenes[k], &a->lim, &g)) {
+            if (check_file(a->files[f], &scenes[k], &a->lim, &g, NULL, NULL)) {
                 json_decref(rows);
                 return RS_EXIT_INPUT;
             }
