@@ -4,8 +4,9 @@
 # file of the camera and of pixel (160, 120); `python3 lecture.py first-hit`
 # prints the first pixel, in scan order, whose ray meets a sphere at two
 # roots in front that differ by more than a millionth (where the larger root
-# is wrong beyond any tolerance), and its object; `first-behind` the first
-# pixel whose ray meets the plane behind the observer (s < 0).
+# is wrong beyond any tolerance), and its object (`first-hit N`: the first
+# N such pixels, one a line; `first-hit all`: all of them); `first-behind`
+# the first pixel whose ray meets the plane behind the observer (s < 0).
 import math, sys
 
 Po, Pa, UP, alpha, Tx, Ty = (4, 3, 10), (0, 1, 0), (0, 1, 0), 60.0, 320, 240
@@ -56,13 +57,18 @@ if sys.argv[1] == "values":
     print("pixel", x, y, "object 1 s", g(roots[0]))
     print("pixel", x, y, "object 1 point", g(add(Po, mul(V, roots[0]))))
 elif sys.argv[1] == "first-hit":
+    left = 1 if len(sys.argv) < 3 else -1 if sys.argv[2] == "all" else int(sys.argv[2])
     for y in range(Ty):
         for x in range(Tx):
             for k, o in enumerate(objects):
                 if o[0] == "sphere":
                     roots = sphere(ray(x, y), o[1], o[2])[4]
                     if roots and roots[0] > 0 and roots[1] - roots[0] > 1e-6 * roots[1]:
-                        print(x, y, k); sys.exit(0)
+                        print(x, y, k, "%.6g" % roots[1], "%.6g" % roots[0])
+                        left -= 1
+                        if left == 0:
+                            sys.exit(0)
+                        break
 elif sys.argv[1] == "first-behind":
     for y in range(Ty):
         for x in range(Tx):
