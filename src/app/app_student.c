@@ -28,7 +28,8 @@ rs_status rs_app_next_divergence(rs_app *a)
     const rs_student_div *d = rs_student_next(v->student, p.x, p.y, &rank);
     if (!d) {
         snprintf(a->said, sizeof a->said, "%s",
-                 RS_TR(v, v->student ? "no pixel differs" : "no student's numbers (raystep check --debug)"));
+                 v->student ? RS_TR(v, "no pixel differs")
+                            : RS_TR(v, "no student's numbers (raystep check --debug)"));
         return RS_OK;
     }
     const rs_action run = {.kind = RS_ACT_RUN_TO_PIXEL, .x = d->x, .y = d->y};

@@ -204,7 +204,10 @@ static void usage(FILE *f)
            "  --grade FILE.c...     every submission, one row each, with --json or --csv\n"
            "  --scenes LIST         --grade: a comma list of scenes (default the lecture's)\n"
            "  --time S              CPU seconds a submission may take (default 10)\n"
-           "  --memory MIB          memory it may add (default 512)\n"),
+           "  --memory MIB          memory it may add (default 512)\n"
+           "  --debug               the window at the first divergence, the student's numbers\n"
+           "                        beside the lecture's (and the window's --screenshot, --actions,\n"
+           "                        --size, --theme, --export-dir, --export-format)\n"),
         N_("exit status: 0 success, 1 a file could not be written, 2 bad command line,\n"
            "scene or camera data.  See raystep(1).\n"),
     };
