@@ -2,8 +2,8 @@
  * panel_student.c — draw: a student's value beside the lecture's, at the
  * top of the equations panel (`raystep check --debug`).
  *
- * Layer: draw (cairo + pango). Depends on layout.h, student.h, text.h,
- * theme.h.
+ * Layer: draw (cairo + pango). Depends on i18n.h, layout.h, student.h,
+ * text.h, theme.h.
  *
  * One line for a camera quantity that diverged (it holds at every pixel),
  * one for the first quantity of the current pixel that did, in vermillion,
@@ -13,24 +13,37 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "draw/i18n.h"
 #include "draw/layout.h"
 #include "draw/student.h"
 #include "draw/text.h"
 #include "draw/theme.h"
 
-/* The numbers of a divergence's side, "(x, y, z)", "2.5" or a count. */
-static void numbers(const rs_student_div *d, int got, char *buf, size_t n)
+/* One number as the panel's other numbers are written in v's language. */
+static void number(const rs_view *v, double x, char *buf, size_t n)
 {
-    const double *v = got ? d->got : d->exp;
+    snprintf(buf, n, "%.6g", x);
+    rs_lang_localize_number(v->lang, buf, n);
+}
+
+/* The numbers of a divergence's side, "(x, y, z)", "2.5" or a count. */
+static void numbers(const rs_view *v, const rs_student_div *d, int got, char *buf, size_t n)
+{
+    const double *x = got ? d->got : d->exp;
     const int count = got ? d->got_n : d->exp_n;
+    const char *sep = rs_lang_list_sep(v->lang);
+    char a[40], b[40], c[40];
+    number(v, x[0], a, sizeof a);
+    number(v, x[1], b, sizeof b);
+    number(v, x[2], c, sizeof c);
     if (d->dim == 0)
         snprintf(buf, n, "%d", count);
     else if (d->dim == 1)
-        snprintf(buf, n, "%.6g", v[0]);
-    else if (d->dim == 2)
-        snprintf(buf, n, "%d: %.6g, %.6g", count, v[0], v[1]);
+        snprintf(buf, n, "%s", a);
+    else if (d->dim == 2) /* the roots: how many, then each */
+        snprintf(buf, n, "%d: %s%s%s", count, a, sep, b);
     else
-        snprintf(buf, n, "(%.6g, %.6g, %.6g)", v[0], v[1], v[2]);
+        snprintf(buf, n, "(%s%s%s%s%s)", a, sep, b, sep, c);
 }
 
 /* The lines to show for the current pixel: the camera's divergence and the
@@ -72,8 +85,8 @@ void rs_draw_student(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view *v)
         if (!shown[i])
             continue;
         y += lh;
-        numbers(shown[i], 1, got, sizeof got);
-        numbers(shown[i], 0, exp, sizeof exp);
+        numbers(v, shown[i], 1, got, sizeof got);
+        numbers(v, shown[i], 0, exp, sizeof exp);
         /* two lines, so that three numbers each fit a narrow panel */
         snprintf(m, sizeof m, RS_TR(v, "your value: %s = %s"), shown[i]->name, got);
         rs_text_escape(m, esc, sizeof esc);

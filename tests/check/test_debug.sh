@@ -15,12 +15,12 @@ n=0
 ok() { n=$((n + 1)); if [ -z "$2" ]; then echo "ok $n - $1"; else echo "not ok $n - $1: $2"; fi; }
 if ! command -v pdftotext >/dev/null 2>&1; then echo "ok 1 - # SKIP pdftotext is not installed"; exit 0; fi
 
-# window WANT ACTIONS ARGS...: raystep check ARGS --debug, ACTIONS then the
+# window WANT ACTIONS ARGS...: raystep $PRE check ARGS --debug, ACTIONS then the
 # frame exported; its text in $T/frame.txt (the last frame written); sets why
 window() {
   want=$1; acts=$2; shift 2
   rm -rf "$T/x"; mkdir -p "$T/x"
-  "$R" check "$@" --debug --size 1280x720 --export-dir "$T/x" --export-format pdf \
+  "$R" $PRE check "$@" --debug --size 1280x720 --export-dir "$T/x" --export-format pdf \
     --actions "$acts${acts:+,}export-frame" --screenshot "$T/shot.png" >"$T/out" 2>"$T/err"
   got=$?
   why=""
@@ -55,6 +55,13 @@ x0=$((x1 - 1))
 shows "pixel ($x0, $y1) of 320×240"
 grep -qF "your value:" "$T/frame.txt" && why="$why; a value shown at a pixel that agrees"
 ok "a pixel back, where the numbers agree, no value is shown" "$why"
+
+# the same in Portuguese: the numbers with a decimal comma, as the panel's others
+PRE="--lang pt" window 1 "" "$D/mistake-larger-root.c"
+shows "seu valor: s [$k1] = $(echo "$got1" | tr . ,)"
+shows "(esperado $(echo "$exp1" | tr . ,))"
+shows "$total pixels diferem (D: o próximo)"
+ok "in Portuguese: the student's value with a decimal comma" "$why"
 
 # ---- the camera: DXTV's sign holds at every pixel ---------------------------
 set -- $(python3 -c '
