@@ -336,8 +336,7 @@ static int stopped(const graded *g)
 }
 
 /* --debug: the window at the first divergence, the student's numbers
- * collected by a second run that follows the reading found (check_debug.c).
- * A submission that agrees opens the window on its reading all the same. */
+ * collected by a second run that follows the reading found (check_debug.c). */
 static int debug_file(const check_args *a, loaded *l, const rs_chk_result *res)
 {
     rs_chk_debug *d = rs_chk_debug_new();
@@ -349,7 +348,7 @@ static int debug_file(const check_args *a, loaded *l, const rs_chk_result *res)
     const int st = rs_chk_debug_open(a->file, l->s.file, l->s.camera.Tx, res, d, a->nwin,
                                      (char **)a->win);
     rs_chk_debug_free(d);
-    return st ? st : res->agrees ? RS_EXIT_OK : 1;
+    return st ? st : 1;
 }
 
 static int check_one(const check_args *a, loaded *l)
@@ -378,7 +377,7 @@ static int check_one(const check_args *a, loaded *l)
         return 1;
     }
     rs_chk_print(a->file, l->s.file, &g.res, l->kinds);
-    if (a->debug)
+    if (a->debug && !g.res.agrees)
         return debug_file(a, l, &g.res);
     return g.res.agrees ? RS_EXIT_OK : 1;
 }

@@ -88,6 +88,14 @@ shows "(expected $full)"
 shows "1 pixel differs (D: the next)"
 ok "a values file: the window opens at its pixel with the student's b" "$why"
 
+# ---- a submission that agrees: the report, no window ------------------------
+"$R" check "$D/solution.c" --debug --screenshot "$T/none.png" >"$T/out" 2>"$T/err"
+got=$? why=""
+[ "$got" -eq 0 ] || why="exit $got: $(cat "$T/err")"
+grep -qF "every quantity agrees" "$T/out" || why="$why; report: $(cat "$T/out")"
+[ -e "$T/none.png" ] && why="$why; a window opened"
+ok "a submission that agrees: exit 0 and no window" "$why"
+
 # ---- the window's options need --debug ---------------------------------------
 "$R" check "$D/mistake-cross.c" --screenshot "$T/no.png" >"$T/out" 2>"$T/err"
 got=$? why=""
