@@ -63,6 +63,13 @@ shows "(esperado $(echo "$exp1" | tr . ,))"
 shows "$total pixels diferem (D: o próximo)"
 ok "in Portuguese: the student's value with a decimal comma" "$why"
 
+# ---- the lecture as printed: the window opens on that reading ---------------
+window 1 "" "$D/as-printed-discriminant.c"
+shows "as written (row-reset, upside-down, square-screen, corner-rays) · incremental · stable"
+shows "pixel (0, 0) of 320×240"
+shows "your value: Δ [1] = "
+ok "a mistake under the lecture as printed: the window is on that reading, at Δ" "$why"
+
 # ---- the camera: DXTV's sign holds at every pixel ---------------------------
 set -- $(python3 -c '
 import runpy, sys
