@@ -76,8 +76,10 @@ void rs_draw_student(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view *v)
     char m[512], esc[1024], got[128], exp[128];
     double y = in.y + em * 0.2;
     const int k = rs_student_pixels(v->student);
+    /* the file's name only: its folder is in the terminal's report */
+    const char *who = strrchr(v->student->who, '/') ? strrchr(v->student->who, '/') + 1 : v->student->who;
     snprintf(m, sizeof m, RS_NTR(v, "Your numbers (%s): %d pixel differs", "Your numbers (%s): %d pixels differ", k),
-             v->student->who, k);
+             who, k);
     rs_text_escape(m, esc, sizeof esc);
     rs_text(cr, RS_FONT_SANS, em, in.x + em * 0.4, y, 0, t->title, esc);
     const rs_student_div *shown[2] = {cam, px};

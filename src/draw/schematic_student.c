@@ -4,10 +4,11 @@
  *
  * Layer: draw (cairo + pango). Depends on schematic_internal.h, student.h.
  *
- * Drawn at a pixel whose numbers diverge, when the student's scan gave it a
- * V: an arrow from Po to Po + V in vermillion (what is wrong, as in the
- * other panels) and dashed, so that it stays apart from the current ray's
- * solid line where the two lie close, labelled "your V".
+ * Drawn at a pixel whose V diverges: an arrow from Po to Po + V in
+ * vermillion (what is wrong, as in the other panels) and dashed, so that it
+ * stays apart from the current ray's solid line where the two lie close,
+ * labelled "your V"; at one whose s diverges (the root taken, the object
+ * chosen), the student's point Po + s·V as a vermillion ring, "your X".
  */
 #include "draw/schematic_internal.h"
 #include <stdio.h>
@@ -17,17 +18,30 @@
 void rs_sch_draw_student(cairo_t *cr, fig *f, rs_progress pr)
 {
     const rs_student_div *d = pr.x >= 0 ? rs_student_at(f->v->student, pr.x, pr.y) : NULL;
-    if (!d || !d->have_V)
+    if (!d || !d->have_V || (!d->V_differs && !d->have_s))
         return;
     const vec3 Po = f->c->d.Po, V = v3((real)d->V[0], (real)d->V[1], (real)d->V[2]);
     const pt po = at(f, Po), ps = at(f, v3_add(Po, V));
-    const double dash[2] = {f->lw * 4, f->lw * 3};
+    char m[96];
+    if (d->V_differs) {
+        const double dash[2] = {f->lw * 4, f->lw * 3};
+        rs_theme_rgb(cr, RS_OI_VERMILLION);
+        cairo_set_line_width(cr, f->lw);
+        cairo_set_dash(cr, dash, 2, 0);
+        rs_sch_arrow(cr, f, po, ps, f->em * 0.7);
+        cairo_set_dash(cr, NULL, 0, 0);
+        snprintf(m, sizeof m, "<span foreground=\"#D55E00\"><b>%s</b></span>", RS_TR(f->v, "your V"));
+        rs_sch_label(f, ps, po, RS_ROLE_MISS, m);
+        return;
+    }
+    /* V agrees (intersec is compared on the student's own V): their point
+     * X = Po + s·V at their s, a ring beside the reference's */
+    const pt x = at(f, v3_at(Po, V, (real)d->s));
     rs_theme_rgb(cr, RS_OI_VERMILLION);
     cairo_set_line_width(cr, f->lw);
-    cairo_set_dash(cr, dash, 2, 0);
-    rs_sch_arrow(cr, f, po, ps, f->em * 0.7);
-    cairo_set_dash(cr, NULL, 0, 0);
-    char m[96];
-    snprintf(m, sizeof m, "<span foreground=\"#D55E00\"><b>%s</b></span>", RS_TR(f->v, "your V"));
-    rs_sch_label(f, ps, po, RS_ROLE_MISS, m);
+    cairo_new_sub_path(cr);
+    cairo_arc(cr, x.x, x.y, f->em * 0.35, 0, 2 * RS_DRAW_PI);
+    cairo_stroke(cr);
+    snprintf(m, sizeof m, "<span foreground=\"#D55E00\"><b>%s</b></span>", RS_TR(f->v, "your X"));
+    rs_sch_label(f, x, po, RS_ROLE_MISS, m);
 }

@@ -19,6 +19,9 @@ typedef struct rs_student_div {
     int got_n, exp_n;  /* roots found, hit or not, the object chosen: as the quantity says */
     int have_V;        /* 1: V is the student's ray of this pixel */
     double V[3];
+    int V_differs;     /* 1: the divergence is V itself */
+    int have_s;        /* 1: the divergence is the student's s (nearest_s, intersec), in s */
+    double s;
 } rs_student_div;
 
 /* Every divergence, one per pixel at most, the camera's first, then the

@@ -79,6 +79,10 @@ static void seen(void *ctx, const rs_chk_div *d, const double *V)
         s->have_V = 1;
         memcpy(s->V, V, sizeof s->V);
     }
+    s->V_differs = d->q == RS_Q_V && !d->order;
+    /* the student's s, where their point X lies: a root taken, an object chosen */
+    s->have_s = (d->q == RS_Q_S && d->got_n > 0) || (d->q == RS_Q_NEAREST && d->got_n >= 0);
+    s->s = d->got[0];
 }
 
 struct rs_chk_cmp *rs_chk_debug_cmp(const struct rs_scene *s, int loose, const rs_chk_result *res,
