@@ -1,8 +1,6 @@
 /*
  * compare.h — tests/draw: comparing a rendering with a reference PNG.
  *
- * Layer: tests (header only). Depends on cairo.
- *
  * Two images match when they have the same size and, channel by channel,
  * differ by at most `tol` (0..255) everywhere except in at most `max_bad`
  * pixels. The allowance is for text: freetype and pango versions rasterise
@@ -53,5 +51,32 @@ static inline cmp_result cmp_surfaces(cairo_surface_t *a, cairo_surface_t *b, in
     r.mean = sum / (3.0 * w * h);
     return r;
 }
+
+/* Holds `got` against the reference PNG `name` with the reference
+ * pictures' tolerance: every channel within 24 in all but 0.2 % of the
+ * pixels, mean difference under 1. With RS_REGEN_REF set, `got` is written
+ * as the new reference instead. On a mismatch `got` is kept as `keep` (if
+ * not NULL) to be looked at. For Criterion tests: the file including this
+ * includes <criterion/criterion.h> first. */
+#ifdef cr_expect
+static inline void cmp_expect_reference(cairo_surface_t *got, const char *name, const char *keep)
+{
+    const int w = cairo_image_surface_get_width(got), h = cairo_image_surface_get_height(got);
+    if (getenv("RS_REGEN_REF")) {
+        cr_assert_eq(cairo_surface_write_to_png(got, name), CAIRO_STATUS_SUCCESS, "writing %s", name);
+        return;
+    }
+    cairo_surface_t *ref = cairo_image_surface_create_from_png(name);
+    cr_assert_eq(cairo_surface_status(ref), CAIRO_STATUS_SUCCESS, "%s: cannot read it", name);
+    const cmp_result r = cmp_surfaces(got, ref, 24);
+    const long allowed = (long)w * h / 500;
+    cr_expect(r.same_size, "%s: not %d × %d", name, w, h);
+    cr_expect_leq(r.bad, allowed, "%s: %ld pixels off by more than 24 (worst %d)", name, r.bad, r.worst);
+    cr_expect_lt(r.mean, 1.0, "%s: mean difference %g", name, r.mean);
+    if (keep && (!r.same_size || r.bad > allowed || r.mean >= 1.0))
+        cairo_surface_write_to_png(got, keep);
+    cairo_surface_destroy(ref);
+}
+#endif
 
 #endif

@@ -405,21 +405,8 @@ Test(chart, fewer_differing_pixels_come_first_on_the_hit_panels_front)
 /* The far scene's page against its reference image (see the banner). */
 Test(chart, far_page_matches_its_reference)
 {
-    const char *name = REF_DIR "chart-far.png";
     cairo_surface_t *got = draw(far, N(far), "scenes/far.scene", lay);
-    if (getenv("RS_REGEN_REF")) {
-        cr_assert_eq(cairo_surface_write_to_png(got, name), CAIRO_STATUS_SUCCESS, "writing %s", name);
-        cairo_surface_destroy(got);
-        return;
-    }
-    cairo_surface_t *ref = cairo_image_surface_create_from_png(name);
-    cr_assert_eq(cairo_surface_status(ref), CAIRO_STATUS_SUCCESS, "%s: cannot read it", name);
-    const cmp_result r = cmp_surfaces(got, ref, 24);
-    const long area = (long)RS_CHART_W * RS_CHART_H;
-    cr_expect(r.same_size, "%s: not %d × %d", name, RS_CHART_W, RS_CHART_H);
-    cr_expect_leq(r.bad, area / 500, "%s: %ld pixels off by more than 24 (worst %d)", name, r.bad, r.worst);
-    cr_expect_lt(r.mean, 1.0, "%s: mean difference %g", name, r.mean);
-    cairo_surface_destroy(ref);
+    cmp_expect_reference(got, REF_DIR "chart-far.png", "build/test-chart-got.png");
     cairo_surface_destroy(got);
 }
 

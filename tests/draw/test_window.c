@@ -65,20 +65,7 @@ static cairo_surface_t *render(rs_theme_id theme)
 static void against_reference(rs_theme_id theme, const char *name)
 {
     cairo_surface_t *got = render(theme);
-    if (getenv("RS_REGEN_REF")) {
-        cr_assert_eq(cairo_surface_write_to_png(got, name), CAIRO_STATUS_SUCCESS, "writing %s", name);
-        cairo_surface_destroy(got);
-        return;
-    }
-    cairo_surface_t *ref = cairo_image_surface_create_from_png(name);
-    cr_assert_eq(cairo_surface_status(ref), CAIRO_STATUS_SUCCESS, "%s: cannot read it", name);
-    cmp_result r = cmp_surfaces(got, ref, 24);
-    cr_expect(r.same_size, "%s: not %d × %d", name, W, H);
-    cr_expect_leq(r.bad, W * H / 500, "%s: %ld pixels off by more than 24 (worst %d)", name, r.bad, r.worst);
-    cr_expect_lt(r.mean, 1.0, "%s: mean difference %g", name, r.mean);
-    if (r.bad > W * H / 500 || r.mean >= 1.0)
-        cairo_surface_write_to_png(got, "build/test-window-got.png");
-    cairo_surface_destroy(ref);
+    cmp_expect_reference(got, name, "build/test-window-got.png");
     cairo_surface_destroy(got);
 }
 
