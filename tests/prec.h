@@ -3,8 +3,6 @@
  * in (`make test PREC=float|double|long|quad`), and decimals read as the
  * scene parser reads them.
  *
- * Layer: tests. Depends on core/real.h, core/num.h.
- *
  * A test that checks a computed number states its tolerance as k units of
  * rounding, k·ε, with k from the error bound of the computation (a few
  * operations: k of order 10; a formula with cancellation: as docs/objects.md

@@ -2,9 +2,6 @@
  * test_save.c — the window's export keys (save.c): Ctrl+S writes the frame
  * shown, Ctrl+M marks a step, Ctrl+Shift+S writes the steps from the mark to
  * here, into --export-dir; the status bar says what was written or why not.
- *
- * Layer: tests (Criterion). SDL's dummy video driver; the scene is the
- * 16 × 12 lecture scene, 7 sub-steps per pixel.
  */
 #include <criterion/criterion.h>
 #include <SDL.h>

@@ -4,8 +4,6 @@
  * test_box.c, test_cylinder.c, test_cone.c, test_torus.c): the tolerance of
  * the hand-worked values, the near-equality checks, both formula families,
  * and the construction of an object through its kind's own validate.
- *
- * Layer: tests (Criterion). Depends on the core library (object.h).
  */
 #ifndef RS_OBJECTS_FIXTURE_H
 #define RS_OBJECTS_FIXTURE_H

@@ -2,12 +2,6 @@
  * test_accuracy.c — tests/core: frames as samples and their error against
  * the reference, pixel by pixel and in aggregate (core/accuracy.c), and one
  * pixel's numbers as the equations panel sets them side by side.
- *
- * Layer: tests (Criterion). Depends on the core alone. Runs in the
- * precision the core was built in, on tests/front/accuracy.scene (32 × 24,
- * a plane, a sphere, a cone and a torus). The reference here is this
- * precision's own; `raystep bench --accuracy` (tests/front/test_bench.c)
- * measures the other precisions against quad.
  */
 #include <criterion/criterion.h>
 #include <math.h>

@@ -1,8 +1,6 @@
 /*
  * test_box.c — tests for core/box.c.
  *
- * Layer: tests (Criterion). Depends on the core library and objects_fixture.h.
- *
  * The box is the unit cube min = (0,0,0), max = (1,1,1); on each axis the
  * line crosses the slab at s = (0 − Xp)/Xv and (1 − Xp)/Xv.
  */

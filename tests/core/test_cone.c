@@ -1,8 +1,6 @@
 /*
  * test_cone.c — tests for core/cone.c.
  *
- * Layer: tests (Criterion). Depends on the core library and objects_fixture.h.
- *
  * The cone has its apex at C = (0,0,0), axis A = (0,0,1) towards the base,
  * r = 1, h = 1, so k = r/h = 1 and m = 1 + k² = 2: the side is
  * x² + y² = z² for 0 ≤ z ≤ 1, the cap the unit disk at z = 1. With f = P − C:

@@ -1,8 +1,6 @@
 /*
  * test_cylinder.c — tests for core/cylinder.c.
  *
- * Layer: tests (Criterion). Depends on the core library and objects_fixture.h.
- *
  * The cylinder stands on C = (0,0,0) along A = (0,0,1) (given as (0,0,3),
  * normalised by validate), r = 1, h = 2. Side: with f = P − C and the parts
  * across the axis f⊥, V⊥: a = V⊥·V⊥, b = 2·V⊥·f⊥, c = f⊥·f⊥ − r²; caps at

@@ -1,8 +1,6 @@
 /*
  * test_disk.c — tests for core/disk.c.
  *
- * Layer: tests (Criterion). Depends on the core library and objects_fixture.h.
- *
  * Expected numbers are worked by hand from a = N·V, b = N·(P − C), s = −b/a,
  * then |X − C|² ≤ r² with X = P + s·V.
  */

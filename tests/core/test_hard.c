@@ -2,14 +2,6 @@
  * test_hard.c — the numerical hard cases: setups where a careless formula or
  * a short type gives a visibly wrong answer, each with its exact setup, its
  * tolerance, and the error bound that justifies the tolerance.
- *
- * Layer: tests (Criterion). Depends on the core library and prec.h. Built
- * and run once per precision (build/prec/P/tests/core/test_hard): the
- * default mode (stable formulas, direct stepping) passes every case in
- * double, long double and quad; float and the naive formulas fail the cases
- * they are known to fail, and the suite asserts those failures too, since
- * they are why the stable methods exist. docs/accuracy.md and
- * docs/objects.md give the bounds in full.
  */
 #include <criterion/criterion.h>
 #include <stdio.h>

@@ -3,8 +3,6 @@
  * kind table gives it to the schematic (the outline functions of sphere.c,
  * plane.c, disk.c, triangle.c, box.c, cylinder.c, cone.c, torus.c).
  *
- * Layer: tests (Criterion). Depends on the core only.
- *
  * A recording set of pens keeps what each outline draws; the shapes are
  * checked against hand-worked values: the anchors, the ball's centre and
  * radius, the box's twelve edges of lengths 1, 2 and 3, the rims and lines

@@ -1,10 +1,6 @@
 /*
  * test_parse.c — tests for the scene parser (core/parse*.c) and core/lexer.c: the scene format.
  *
- * Layer: tests (Criterion). Depends on the core library and on the example
- * scenes in scenes/ (the tests run from the top of the tree, as `make test`
- * runs them).
- *
  * Columns are 1-based byte columns, counted by hand in the comment or the
  * string above each expectation.
  */

@@ -1,8 +1,6 @@
 /*
  * test_plane.c — tests for core/plane.c.
  *
- * Layer: tests (Criterion). Depends on the core library and objects_fixture.h.
- *
  * Expected numbers are worked by hand from a = N·V, b = N·(P − Q), s = −b/a.
  */
 #include <criterion/criterion.h>

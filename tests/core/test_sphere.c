@@ -1,8 +1,6 @@
 /*
  * test_sphere.c — tests for core/sphere.c and the dispatcher in core/object.c.
  *
- * Layer: tests (Criterion). Depends on the core library and objects_fixture.h.
- *
  * Every expected number is worked by hand in the comment above its test, from
  * f = P − C, a = V·V, b = 2·V·f, c = f·f − r², Δ = b² − 4ac, s = (−b ± √Δ)/2a.
  */

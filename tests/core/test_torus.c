@@ -2,8 +2,6 @@
  * test_torus.c — tests for core/torus.c and the naive quartic's solver of
  * core/solve.c.
  *
- * Layer: tests (Criterion). Depends on the core library and objects_fixture.h.
- *
  * The torus is centred at 0 with axis z, R = 2, r = 0.5. In its plane z = 0
  * the tube crosses the x axis at x = ±1.5 and ±2.5; at height z the tube's
  * section is (ρ − 2)² + z² = 0.25.

@@ -2,8 +2,6 @@
  * test_triangle.c — tests for core/triangle.c: hand-worked hits and misses
  * in both methods, and a closed mesh that a line must never slip through.
  *
- * Layer: tests (Criterion). Depends on the core library and objects_fixture.h.
- *
  * The triangle A = (0,0,5), B = (1,0,5), C = (0,1,5) lies in z = 5; a point
  * (x, y, 5) of its plane has weights u = x (of B), v = y (of C) and
  * w = 1 − x − y (of A).

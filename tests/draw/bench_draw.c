@@ -1,9 +1,6 @@
 /*
  * bench_draw.c — times a full redraw of the debugger window (draw layer).
  *
- * Layer: tests (a program, not a unit test: it reports times and asserts
- * nothing). Depends on the core and draw libraries, cairo and pango.
- *
  * `make bench` builds and runs it: build/tests/draw/bench_draw [scene ...]
  * For each scene (default: scenes/lecture.scene and scenes/lecture-16x12.scene)
  * and each window size (1024×768, 1920×1080) it draws the window, halfway

@@ -2,9 +2,6 @@
  * fixture.h — tests/draw: the lecture's 16 × 12 scene at a known position,
  * and reading pixels back from image surfaces.
  *
- * Layer: tests (header only, included by tests/draw/test_*.c). Depends on
- * core (scene, stepper), draw/view.h, cairo.
- *
  * Tests run from the top of the tree (make test), where scenes/ is.
  */
 #ifndef RS_TESTS_DRAW_FIXTURE_H

@@ -2,8 +2,6 @@
  * test_accuracy_views.c — tests/draw: the error view (panel_error.c) and the
  * two precisions side by side (panel_compare.c).
  *
- * Layer: tests (Criterion). Depends on draw, core, cairo.
- *
  * The 16 × 12 lecture scene's stepper (draw/fixture.h) with a made-up error
  * map: the colour of a cell is its error's decade on the viridis scale
  * between the smallest and the largest decade of the frame, vermillion

@@ -8,8 +8,6 @@
  * pixels is drawn at its error on the pixels that agree, as a square, with
  * the count in its label; the page matches its reference image and its SVG.
  *
- * Layer: tests (Criterion). Depends on draw, cairo.
- *
  * The points are the two tables of docs/accuracy.md as `raystep bench
  * --accuracy` measured them (the lecture's scene and scenes/far.scene: their
  * times, hit-point errors over the pixels that agree, ray errors and pixels

@@ -2,8 +2,6 @@
  * test_code.c — tests/draw: the code panel's listings and current line
  * (code_listing.c).
  *
- * Layer: tests (Criterion). Depends on draw, core, cairo.
- *
  * The lecture scene has 4 objects, so a pixel takes 4 + 3 = 7 sub-steps:
  * build V, test objects 0..3, choose, write. Position p·7 + k is sub-step k
  * of pixel p; pixel 16 is (0, 1), the first of the second row.

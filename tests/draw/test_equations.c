@@ -2,8 +2,6 @@
  * test_equations.c — tests/draw: the equations panel's text
  * (panel_equations.c).
  *
- * Layer: tests (Criterion). Depends on draw, core, cairo.
- *
  * Hand-worked, lecture scene 16 × 12, fixed reading: VV = (−4, −2, −10),
  * W = 2·√120·tan 30° = 12.649, RX = RY = W/16 = 0.79057,
  * DXTF = RX·(10, 0, −4)/√116 = (0.73403, 0, −0.29361),

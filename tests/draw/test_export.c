@@ -3,9 +3,6 @@
  * with itself, numbered sequences, and a sequence written all or nothing
  * (export.c, file.c).
  *
- * Layer: tests (Criterion). Depends on draw, core, cairo; rsvg-convert
- * (librsvg2-bin) and pdftoppm (poppler-utils) rasterise the vector files.
- *
  * The frame: the 16 × 12 lecture scene, fixed reading, scan finished, the
  * image panel alone on an 800 × 600 light page. Two comparisons, for two
  * reasons:

@@ -1,8 +1,6 @@
 /*
  * test_image.c — tests/draw: the image panel (panel_image.c).
  *
- * Layer: tests (Criterion). Depends on draw, core, cairo.
- *
  * The 16 × 12 lecture scene is rendered to the end, then the stepper is sent
  * back to just after pixel (14, 8) is written, so the pixel buffer still holds
  * the whole frame's colours: the panel must show them only where the loop has

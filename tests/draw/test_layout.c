@@ -1,8 +1,6 @@
 /*
  * test_layout.c — tests/draw: window layout, view state, status bar and key
  * help (layout.c).
- *
- * Layer: tests (Criterion). Depends on draw, core, cairo.
  */
 #include <string.h>
 

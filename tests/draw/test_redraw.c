@@ -3,8 +3,6 @@
  * window drawn whole, pixel for pixel, and a step draws a few cells of the
  * picture, not the picture (redraw.c, rs_image_damage in panel_image.c).
  *
- * Layer: tests (Criterion). Depends on draw, core, cairo.
- *
  * One surface keeps every frame and gets only rs_draw_window_changes; a
  * second is drawn whole with rs_draw_window each time. After every change
  * of state (steps into, over and back, a row later, the frame's end, the

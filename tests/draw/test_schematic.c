@@ -2,8 +2,6 @@
  * test_schematic.c — tests/draw: the schematic's projection (project.c,
  * panel_schematic.c).
  *
- * Layer: tests (Criterion). Depends on draw, core, cairo.
- *
  * Hand-worked numbers, lecture scene: Po = (4, 3, 10), Pa = (0, 1, 0), so
  * VV = (−4, −2, −10). Made horizontal, VV is (−4, 0, −10), of length √116 =
  * 10.7703; Po is 2 above Pa. From the side (VV left to right, UP up) Pa lies

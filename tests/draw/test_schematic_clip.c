@@ -2,8 +2,6 @@
  * test_schematic_clip.c — tests/draw: the schematic's shapes cut to the
  * guard box before cairo sees them (schematic_clip.c).
  *
- * Layer: tests (Criterion). Depends on draw (schematic_internal.h), cairo.
- *
  * The guard box is 0..100 × 0..100 (half its diagonal R = 70.7). Every
  * expected value is where the shape meets the box, worked out by hand from
  * the shape's equation; cairo reads back the path that was built.

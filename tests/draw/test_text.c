@@ -1,7 +1,5 @@
 /*
  * test_text.c — tests/draw: number formatting and markup escaping (text.c).
- *
- * Layer: tests (Criterion). Depends on draw, pango.
  */
 #include <math.h>
 

@@ -2,9 +2,6 @@
  * test_window.c — tests/draw: the whole window against reference images,
  * and the same drawing on PDF and SVG pages (layout.c and every panel).
  *
- * Layer: tests (Criterion). Depends on draw, core, cairo; pdftoppm
- * (poppler-utils) and rsvg-convert (librsvg2-bin) for the vector outputs.
- *
  * The state drawn: the 16 × 12 lecture scene, fixed reading, with pixel
  * (14, 8) built, tested against all four objects and chosen (the ground),
  * about to be written; no pointer, no frame time.

@@ -3,10 +3,6 @@
  * precision's row present, quad against itself exactly zero, float and the
  * naive formulas measurably worse, the chart written as PNG and SVG, and bad
  * command lines refused without output.
- *
- * Layer: tests (Criterion). Depends on jansson and cairo (to read the
- * chart). Runs the built program named by $RAYSTEP on
- * tests/front/accuracy.scene (32 × 24, so the whole table takes seconds).
  */
 #include <cairo.h>
 #include <criterion/criterion.h>

@@ -1,12 +1,6 @@
 /*
  * test_cli.c — the raystep program from the outside: render, trace, the
  * reading options, --help and --version, and every kind of bad input.
- *
- * Layer: tests/front. Depends on Criterion, cairo (to read PNGs back) and
- * jansson (to read traces). Runs the built program named by $RAYSTEP
- * (default build/raystep), each run in a temporary directory of its own.
- * The camera numbers of a trace are checked against the lecture's formulas
- * recomputed here in plain double, independently of src/core/.
  */
 #include <cairo.h>
 #include <criterion/criterion.h>

@@ -1,8 +1,6 @@
 /*
  * race.c — tests: a data race on purpose, for `make test TSAN=1` to see.
  *
- * Layer: test support (TSAN=1 build only). Depends on C11 <threads.h>.
- *
  * Two threads made by thrd_create add to one plain int with no ordering
  * between them. tests/tsan/threads.sh requires ThreadSanitizer to report
  * it: the suite's clean runs mean something only if a race in C11 threads,

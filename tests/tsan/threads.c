@@ -1,9 +1,6 @@
 /*
  * threads.c — tests: C11 threads seen by ThreadSanitizer (`make test TSAN=1`).
  *
- * Layer: test support, linked into every program of the TSAN=1 build only.
- * Depends on POSIX threads.
- *
  * glibc's <threads.h> functions call the POSIX thread functions inside the C
  * library, past the entry points ThreadSanitizer intercepts (gcc 12's and
  * clang 14's runtimes alike): a thread made by thrd_create is unknown to it

@@ -3,9 +3,6 @@
  * `make test TSAN=1` (Criterion cannot start there, so this is a program of
  * its own that prints TAP lines).
  *
- * Layer: test support (TSAN=1 build only). Depends on app/app.h, SDL2 (its
- * dummy video driver), core/render.h.
- *
  * It drives the real window loop as tests/app/test_worker.c does, through
  * the paths on which the window and the worker share something: a long
  * frame (1920×1080, 300 spheres) started with End while the schematic is
