@@ -107,10 +107,30 @@ void rs_lesson_close(rs_lesson *l)
 
 /* "FILE:LINE: message" into e, with e->file and e->line parsed back out so
  * hosts can point at the line. */
+/* Lua shortens a chunk's name to its last few dozen bytes behind "...": a
+ * message that begins with the tail of the lesson's path gets the whole
+ * path back, so that its file:line names the file wherever it lies. */
+static const char *whole_place(const rs_lesson *l, const char *msg, char *buf, size_t n)
+{
+    if (strncmp(msg, "...", 3) != 0)
+        return msg;
+    const size_t plen = strlen(l->path);
+    for (const char *c = strchr(msg + 3, ':'); c; c = strchr(c + 1, ':')) {
+        const size_t tail = (size_t)(c - (msg + 3));
+        if (c[1] >= '0' && c[1] <= '9' && tail <= plen && memcmp(l->path + plen - tail, msg + 3, tail) == 0) {
+            snprintf(buf, n, "%s%s", l->path, c);
+            return buf;
+        }
+    }
+    return msg;
+}
+
 static rs_status failed(rs_lesson *l, const char *msg, rs_error *e)
 {
     if (!e)
         return RS_ERR_PARSE;
+    char placed[sizeof e->msg];
+    msg = whole_place(l, msg, placed, sizeof placed);
     /* The message is Lua's or the runner's, already whole: it is kept as
      * given (no format to translate), with a place if Lua gave none (a
      * binary chunk is refused before any line). */

@@ -75,18 +75,24 @@ static void *capped_alloc(void *ud, void *ptr, size_t osize, size_t nsize)
     return p;
 }
 
+/* A chunk's file name whole: short_src is cut to its last few dozen bytes. */
+static const char *file_of(const lua_Debug *d)
+{
+    return d->source && d->source[0] == '@' ? d->source + 1 : d->short_src;
+}
+
 /* "FILE:LINE: " of the running Lua code, or "" outside it. */
 static void where(lua_State *L, lua_Debug *ar, char *buf, size_t n)
 {
     lua_Debug d;
     buf[0] = '\0';
     if (ar && lua_getinfo(L, "Sl", ar) && ar->currentline > 0) {
-        snprintf(buf, n, "%s:%d: ", ar->short_src, ar->currentline);
+        snprintf(buf, n, "%s:%d: ", file_of(ar), ar->currentline);
         return;
     }
     for (int level = 0; lua_getstack(L, level, &d); level++)
         if (lua_getinfo(L, "Sl", &d) && d.currentline > 0) {
-            snprintf(buf, n, "%s:%d: ", d.short_src, d.currentline);
+            snprintf(buf, n, "%s:%d: ", file_of(&d), d.currentline);
             return;
         }
 }

@@ -48,3 +48,18 @@ for p in float double long quad; do
   case "$st:$out" in "2:$T:13: expected DXTV.x = 0.92848669"*) ok "in $p the first expectation holds, the second fails: $out" ;;
     *) no "in $p (status $st): $out" ;; esac
 done
+# A lesson deep in a folder is named whole in its messages: Lua cuts a
+# chunk's name to its last few dozen bytes behind "...", in its own errors
+# and in the runner's (the time limit's "FILE:LINE:").
+D=$(mktemp -d "/tmp/rs-a-course-folder-with-a-rather-long-name-XXXXXX")
+mkdir -p "$D/lessons/week-03-the-nearest-hit"
+L=$D/lessons/week-03-the-nearest-hit/bad.lua
+printf 'title{en="t", pt="t"}\nlocal t = nil\nlocal y = t.y\n' >"$L"
+out=$("$BIN" lesson --check "$L" 2>&1)
+case "$out" in "$L:3: "*) ok "an error of Lua's names the whole path: $out" ;;
+  *) no "an error of Lua's names its file: $out" ;; esac
+printf 'title{en="t", pt="t"}\nwhile true do end\n' >"$L"
+out=$(RAYSTEP_LESSON_SECONDS=0.2 "$BIN" lesson --check "$L" 2>&1)
+case "$out" in "$L:2: "*) ok "the time limit names the whole path: $out" ;;
+  *) no "the time limit names its file: $out" ;; esac
+rm -rf "$D"
