@@ -283,6 +283,17 @@ static void record_tube(rs_trace_object *tr, const real *crit, int nc, const rea
         rs_trace_scalar(tr, t_names[i], t[i]);
 }
 
+/* The quartic's coefficients a..e (c[4]..c[0]) in the record, as both
+ * formulas show them. */
+static void trace_quartic(rs_trace_object *tr, const real c[5])
+{
+    rs_trace_scalar(tr, "a", c[4]);
+    rs_trace_scalar(tr, "b", c[3]);
+    rs_trace_scalar(tr, "c", c[2]);
+    rs_trace_scalar(tr, "d", c[1]);
+    rs_trace_scalar(tr, "e", c[0]);
+}
+
 /*
  * The stable roots s of the line f + s·V (f relative to C), ascending, into
  * s[]; returns how many. The origin is moved to the line's point nearest C,
@@ -300,11 +311,7 @@ static int stable_roots(vec3 P, vec3 f, vec3 V, vec3 A, real R, real r, real s[4
         quartic(f0, V, A, R, r, c);
         rs_trace_scalar(tr, "s0", s0);
         rs_trace_vector(tr, "P'", v3_add(P, v3_scale(V, s0)));
-        rs_trace_scalar(tr, "a", c[4]);
-        rs_trace_scalar(tr, "b", c[3]);
-        rs_trace_scalar(tr, "c", c[2]);
-        rs_trace_scalar(tr, "d", c[1]);
-        rs_trace_scalar(tr, "e", c[0]);
+        trace_quartic(tr, c);
     }
     tube_line L;
     L.z0 = v3_dot(f0, A);
@@ -333,11 +340,7 @@ static int naive_roots(vec3 f, vec3 V, vec3 A, real R, real r, real s[4], rs_tra
     real c[5];
     quartic(f, V, A, R, r, c);
     if (tr) {
-        rs_trace_scalar(tr, "a", c[4]);
-        rs_trace_scalar(tr, "b", c[3]);
-        rs_trace_scalar(tr, "c", c[2]);
-        rs_trace_scalar(tr, "d", c[1]);
-        rs_trace_scalar(tr, "e", c[0]);
+        trace_quartic(tr, c);
     }
     rs_quartic_steps st;
     const int n = rs_quartic_roots(c, s, tr ? &st : NULL);
