@@ -12,46 +12,9 @@
 #define RS_CAMERA_H
 
 #include "error.h"
+#include "step.h"
 #include "vec3.h"
 
-/* The lecture's slips, one bit each, named as in `--errata`. */
-enum {
-    RS_SLIP_ROW_RESET = 1 << 0,     /* "V.x = VV0.x": only x is reset at the end of a row */
-    RS_SLIP_UPSIDE_DOWN = 1 << 1,   /* DYTV = DXTV × VV points up, yet row 0 is drawn on top */
-    RS_SLIP_SQUARE_SCREEN = 1 << 2, /* "width (= height)": H = W even when Tx ≠ Ty */
-    RS_SLIP_CORNER_RAYS = 1 << 3,   /* rays through grid corners, not pixel centres */
-    RS_SLIP_ALL = (1 << 4) - 1
-};
-
-/* How V is advanced from one pixel to the next. */
-typedef enum rs_stepping {
-    RS_STEPPING_DIRECT,      /* V = VV0 + (x+½)·DXTF + (y+½)·DYTF for every pixel */
-    RS_STEPPING_INCREMENTAL, /* V = V + DXTF per pixel and + DYTF per row, as printed */
-    RS_STEPPING_KAHAN        /* the same additions, Kahan-compensated (docs/accuracy.md) */
-} rs_stepping;
-
-/* The stepping's name, as in `--stepping`: "direct", "incremental", "kahan". */
-const char *rs_stepping_name(rs_stepping s);
-
-/* Which reading of the lecture is in force. */
-typedef struct rs_reading {
-    unsigned errata;      /* RS_SLIP_* bits that are on */
-    rs_stepping stepping; /* how V is advanced */
-} rs_reading;
-
-rs_reading rs_reading_fixed(void);      /* no slips, direct stepping (the default) */
-rs_reading rs_reading_as_written(void); /* all four slips, incremental stepping */
-
-/* Parses a comma-separated list of slip names ("row-reset,upside-down") into
- * RS_SLIP_* bits. An empty list is no slips. Returns RS_ERR_USAGE naming the
- * unknown word otherwise. */
-rs_status rs_errata_parse(const char *list, unsigned *bits, rs_error *e);
-
-/* Writes the slip names of `bits`, comma-separated ("none" for 0), into buf. */
-void rs_errata_format(unsigned bits, char *buf, size_t n);
-
-/* Names of the slips in bit order, for help texts and the UI. */
-extern const char *const rs_slip_names[4];
 
 /* The lecture's data ("Dados"). */
 typedef struct rs_camera_data {
@@ -62,7 +25,6 @@ typedef struct rs_camera_data {
     vec3 UP;    /* the scene's up direction, (0,1,0) in the lecture */
 } rs_camera_data;
 
-#define RS_SCREEN_MAX 16384
 
 /* Everything the lecture computes before the scan loop, under its names. */
 typedef struct rs_camera {

@@ -135,7 +135,3 @@ vec3 rs_outline_across(vec3 A, vec3 *b)
     return a;
 }
 
-const char *rs_formula_name(rs_formula f)
-{
-    return f == RS_FORMULA_NAIVE ? "naive" : "stable";
-}

@@ -16,28 +16,12 @@
 #include "trace.h"
 #include "vec3.h"
 
-typedef enum rs_kind {
-    RS_SPHERE,
-    RS_PLANE,
-    RS_DISK,
-    RS_TRIANGLE,
-    RS_BOX,
-    RS_CYLINDER,
-    RS_CONE,
-    RS_TORUS,
-    RS_KIND_COUNT
-} rs_kind;
 
 /* A colour with channels in [0, 1]. */
 typedef struct rs_color {
     real r, g, b;
 } rs_color;
 
-/* Which family of formulas an intersection uses. */
-typedef enum rs_formula {
-    RS_FORMULA_STABLE, /* cancellation-free (default); see docs/objects.md */
-    RS_FORMULA_NAIVE   /* the textbook form, kept to show what it costs */
-} rs_formula;
 
 /* How a surface answers light, in the attributes every object kind accepts
  * (docs/scene-format.md). Each is used only by the effect that needs it. */
@@ -50,9 +34,6 @@ typedef struct rs_material {
     real ior;       /* index of refraction, refraction (default 1.5) */
 } rs_material;
 
-/* The material attributes, in the order of rs_material's fields. */
-enum { RS_MAT_DIFFUSE, RS_MAT_SPECULAR, RS_MAT_SHININESS, RS_MAT_REFLECT, RS_MAT_TRANSMIT,
-       RS_MAT_IOR, RS_MAT_COUNT };
 
 /* The defaults above. */
 rs_material rs_material_default(void);
@@ -228,7 +209,5 @@ int rs_object_any_hit(const rs_object *o, vec3 P, vec3 V, real smax, rs_formula 
 int rs_object_odd(const rs_object *o, vec3 X);
 rs_color rs_object_color_at(const rs_object *o, vec3 X);
 
-/* The formula family's name, as in `--formula`: "stable" or "naive". */
-const char *rs_formula_name(rs_formula f);
 
 #endif

@@ -24,14 +24,6 @@ typedef struct rs_camera_lines {
     int observer, target, angle, screen, up; /* 0 if the statement was absent */
 } rs_camera_lines;
 
-/* The effects a scene asks for (the `effects` and `ambient` statements). */
-enum {
-    RS_FX_LAMBERT = 1 << 0,    /* diffuse shading from each light */
-    RS_FX_PHONG = 1 << 1,      /* diffuse plus a Blinn–Phong highlight */
-    RS_FX_SHADOWS = 1 << 2,    /* a shadow ray per light that a shaded hit faces */
-    RS_FX_REFLECTION = 1 << 3, /* mirror rays, up to reflection_depth on a path */
-    RS_FX_REFRACTION = 1 << 4  /* refracted rays, up to refraction_depth on a path */
-};
 typedef struct rs_effects {
     unsigned on;          /* RS_FX_* bits */
     int reflection_depth; /* reflection rays a path may hold (with RS_FX_REFLECTION) */
@@ -40,8 +32,6 @@ typedef struct rs_effects {
     real ambient;         /* ambient factor K, 0.1 unless `ambient` says otherwise */
 } rs_effects;
 
-#define RS_DEPTH_MAX 16     /* largest reflection or refraction DEPTH */
-#define RS_ANTIALIAS_MAX 16 /* largest antialias N */
 
 /* 1 if the scene asks for nothing but the lecture's flat colour, one ray a pixel. */
 static inline int rs_effects_flat(const rs_effects *fx)

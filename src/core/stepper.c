@@ -427,9 +427,3 @@ const rs_ray_frame *rs_stepper_ray(const rs_stepper *st)
     return st->fx && st->nrays > 0 ? &st->rays[st->nrays - 1] : NULL;
 }
 
-const char *rs_ray_kind_name(rs_ray_kind k)
-{
-    static const char *const names[RS_RAY_KIND_COUNT] = {N_("primary"), N_("shadow"),
-                                                         N_("reflection"), N_("refraction")};
-    return k >= 0 && k < RS_RAY_KIND_COUNT ? names[k] : "?";
-}

@@ -28,36 +28,6 @@
 #include "shade.h"
 #include "trace.h"
 
-/* The sub-step that the next call to rs_stepper_step executes. */
-typedef enum rs_phase {
-    RS_PHASE_BUILD_V, /* V for (x, y): from VV0, by V + DXTF, or by the row's end code */
-    RS_PHASE_TEST,    /* intersect the current ray with object k */
-    RS_PHASE_CHOOSE,  /* the nearest hit in front of the ray's origin wins */
-    RS_PHASE_WRITE,   /* putpixel(x, y, cor), or the background */
-    /* with effects only (docs/effects.md): */
-    RS_PHASE_LIGHT,   /* light j at the hit: N·L, and its shadow ray if it faces it */
-    RS_PHASE_REFLECT, /* the mirror ray R = V − 2(V·N)N */
-    RS_PHASE_REFRACT, /* the refracted ray (Snell), or the mirror ray on total internal reflection */
-    RS_PHASE_SHADE    /* the ray's colour: ambient + lights + reflect·R + transmit·T */
-} rs_phase;
-
-/* The ray a sub-step works on. */
-typedef enum rs_ray_kind {
-    RS_RAY_PRIMARY, /* from the observer Po through the pixel */
-    RS_RAY_SHADOW,  /* from a hit towards a light */
-    RS_RAY_REFLECTION,
-    RS_RAY_REFRACTION,
-    RS_RAY_KIND_COUNT
-} rs_ray_kind;
-
-/* One executed sub-step, as hosts show it and breakpoints test it. */
-typedef struct rs_substep {
-    rs_phase phase;  /* what it did */
-    rs_ray_kind ray; /* on which ray */
-    int k;           /* object tested (RS_PHASE_TEST), else -1 */
-    int depth;       /* 0 on the primary ray, 1 on a ray it spawned, ... */
-    int light;       /* light of RS_PHASE_LIGHT and of a shadow ray's tests, else -1 */
-} rs_substep;
 
 /* One ray of the current pixel's tree while it is followed: the primary ray
  * at depth 0, and above it the chain of rays it spawned that are not done. */
@@ -80,8 +50,6 @@ typedef struct rs_ray_frame {
     int sec;         /* its record in st->sec, -1 if none was kept */
 } rs_ray_frame;
 
-#define RS_RAY_STACK (2 * RS_DEPTH_MAX + 2) /* primary, every reflection and refraction, a shadow ray */
-#define RS_SECONDARY_MAX 64                 /* secondary rays recorded per pixel */
 
 /* A secondary ray of the current pixel, for traces and the panels. */
 typedef struct rs_secondary {
@@ -99,33 +67,6 @@ typedef struct rs_secondary {
     real n1, n2;    /* refraction: indices n1 → n2 */
 } rs_secondary;
 
-/* How far the current pixel's primary ray has got. */
-typedef struct rs_progress {
-    int x, y;    /* pixel (rs_stepper_current); −1, −1 before the first sub-step */
-    int built;   /* 1 once V has been built for it */
-    int tested;  /* objects tested so far (0..nobjects) */
-    int chosen;  /* 1 once the nearest hit has been chosen (st->winner valid) */
-    int written; /* 1 once putpixel has run */
-} rs_progress;
-
-/* Events a sub-step can raise, for breakpoints and hosts. */
-enum {
-    RS_EV_PIXEL = 1 << 0,    /* a pixel was written */
-    RS_EV_ROW = 1 << 1,      /* the last pixel of a row was written */
-    RS_EV_FRAME = 1 << 2,    /* the last pixel of the frame was written */
-    RS_EV_HIT = 1 << 3,      /* the object just tested was hit */
-    RS_EV_NEG_ROOT = 1 << 4, /* the object just tested has a root with s < 0 */
-    RS_EV_NAN = 1 << 5,      /* a NaN appeared in V or in the object's numbers */
-    RS_EV_STEP = 1 << 6      /* a sub-step was executed: set on every step but past the end */
-};
-
-/* Granularity of a step, forwards or backwards. */
-typedef enum rs_step_size {
-    RS_SIZE_SUB,   /* one sub-step */
-    RS_SIZE_PIXEL, /* to the end of a pixel */
-    RS_SIZE_ROW,   /* to the end of a row */
-    RS_SIZE_FRAME  /* to the end of the frame */
-} rs_step_size;
 
 typedef struct rs_stepper {
     const rs_scene *scene; /* not owned; must outlive the stepper */
@@ -245,8 +186,5 @@ const rs_trace_object *rs_stepper_record(const rs_stepper *st, int depth, int k)
 /* The ray the next sub-step works on, NULL at a pixel boundary of a flat scene. */
 const rs_ray_frame *rs_stepper_ray(const rs_stepper *st);
 
-/* The ray kind's name, as in the counters and traces: "primary", "shadow",
- * "reflection", "refraction". */
-const char *rs_ray_kind_name(rs_ray_kind k);
 
 #endif

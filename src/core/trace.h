@@ -14,10 +14,10 @@
 
 #include <stddef.h>
 
+#include "step.h"
+
 #include "vec3.h"
 
-#define RS_TRACE_TERMS 24 /* the torus needs the most: origin shift, 5 coefficients, steps */
-#define RS_TRACE_ROOTS 4  /* a quartic has at most four real roots */
 
 /* One named number (dim 1) or vector (dim 3) of a derivation. */
 typedef struct rs_term {
@@ -60,12 +60,5 @@ const rs_term *rs_trace_find(const rs_trace_object *t, const char *name); /* NUL
  * Writes at most n bytes, always NUL-terminated. */
 void rs_trace_expand(const rs_trace_object *t, const char *tmpl, int digits, char *buf, size_t n);
 
-/* Rays cast, by kind, under the rules of docs/effects.md. */
-typedef struct rs_ray_counts {
-    unsigned long long primary;    /* Tx·Ty·N² (N of `antialias`, 1 without) */
-    unsigned long long shadow;     /* one per light that a shaded hit faces (with shadows) */
-    unsigned long long reflection; /* one per hit on a reflect > 0 object with depth left */
-    unsigned long long refraction; /* one per hit on a transmit > 0 object with depth left */
-} rs_ray_counts;
 
 #endif
