@@ -19,6 +19,7 @@
 #include <cairo.h>
 #include <stdint.h>
 
+#include "core/snap.h"
 #include "core/stepper.h"
 #include "core/precision.h" /* rs_pixel_error, rs_pixel_numbers */
 #include "base/i18n.h" /* rs_lang: labels translate; the lecture's names never do */
@@ -74,6 +75,7 @@ typedef enum rs_preset {
 /* What the panels draw from. Plain data: the host may change any field. */
 typedef struct rs_view {
     const rs_stepper *st;           /* the loop being shown; may be NULL (empty panels) */
+    const rs_snap *snap;            /* its snapshot, filled by the host; NULL: made from st */
     const struct rs_debugger *dbg;  /* its pixel breakpoints are marked (rs_debugger_breaks_at); may be NULL */
     rs_theme_id theme;
     rs_lang lang;
@@ -113,6 +115,11 @@ typedef struct rs_view {
     const struct rs_student_view *student; /* raystep check --debug: a student's divergences
                                               (draw/student.h), or NULL */
 } rs_view;
+
+/* The snapshot the panels draw from: v->snap, or one filled from v->st for
+ * this thread and kept until the next call (snap_view.c); its scene is NULL
+ * when there is nothing to show. */
+const rs_snap *rs_view_snap(const rs_view *v);
 
 /* ---- view state (layout.c) ------------------------------------------------ */
 void rs_view_init(rs_view *v);                 /* defaults: dark, English, scale 1, fit, behind */
