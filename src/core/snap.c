@@ -153,6 +153,7 @@ static rs_status fill_scene(rs_snap *snap, const rs_stepper *st, rs_error *e)
     s->ambient = (double)sc->effects.ambient;
     s->hierarchy_boxes =
         sc->accel && rs_accel_fits(sc->accel, sc) ? sc->accel->nnodes : 0;
+    s->hierarchy_min = RS_BVH_MIN;
     s->nstrokes = s->ncorners = 0;
     if (!grow(&s->objects, &snap->objects_cap, (size_t)sc->nobjects, sizeof *s->objects) ||
         !grow(&s->lights, &snap->lights_cap, (size_t)sc->nlights, sizeof *s->lights))
@@ -307,6 +308,20 @@ static void fill_secondary(rs_snap_secondary *o, const rs_secondary *r)
     o->n2 = (double)r->n2;
 }
 
+/* The hit the current ray shows (rs_snap's hit): the winner's record once
+ * chosen, else the nearest hit so far. */
+static void fill_hit(rs_snap *o, const rs_stepper *st)
+{
+    o->hit = o->progress.chosen ? st->winner : st->best;
+    o->hit_s = 0;
+    o->hit_normal = d3(0, 0, 0);
+    if (o->hit < 0)
+        return;
+    const rs_trace_object *t = rs_stepper_record(st, 0, o->hit);
+    o->hit_s = (double)(o->progress.chosen ? t->s : st->best_hit.s);
+    o->hit_normal = dv(o->progress.chosen ? t->normal : st->best_hit.normal);
+}
+
 /* The hierarchy's boxes the current ray enters, as its nearest-hit search
  * opens them (rs_accel_boxes_visited). */
 static void fill_boxes(rs_snap *o, const rs_stepper *st)
@@ -380,5 +395,6 @@ rs_status rs_snap_fill(rs_snap *o, const rs_stepper *st, rs_error *e)
     for (int i = 0; i < st->nsec && i < RS_SECONDARY_MAX; i++)
         fill_secondary(&o->sec[i], &st->sec[i]);
     fill_boxes(o, st);
+    fill_hit(o, st);
     return RS_OK;
 }

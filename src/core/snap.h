@@ -114,6 +114,7 @@ typedef struct rs_snap_scene {
     int ncorners;
     dvec3 *corners;
     int hierarchy_boxes;   /* boxes of the full-speed render's hierarchy, 0 without one */
+    int hierarchy_min;     /* spheres a scene needs before it gets a hierarchy (RS_BVH_MIN) */
 } rs_snap_scene;
 
 /* ---- the step's part ------------------------------------------------------------- */
@@ -232,6 +233,11 @@ typedef struct rs_snap {
     int nboxes;                 /* the first of them, at most RS_SNAP_BOXES */
     rs_snap_box boxes[RS_SNAP_BOXES];
     size_t objects_cap, lights_cap, strokes_cap, corners_cap; /* the scene part's arrays */
+    /* the current ray's hit as the panels show it: the winner once chosen
+     * (its record's s and normal), else the nearest so far (best_s, best_normal) */
+    int hit;                    /* its object, −1 for none */
+    double hit_s;
+    dvec3 hit_normal;
 } rs_snap;
 
 /* Releases what a filled snapshot holds, leaving it empty (snap_free.c,
