@@ -24,10 +24,9 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     f.in = rs_panel_frame(cr, r, v, RS_TR(v, "Observer, virtual screen and objects"));
     const double side = fmax(f.in.w, f.in.h);
     f.guard = (rs_rect){f.in.x - side, f.in.y - side, f.in.w + 2 * side, f.in.h + 2 * side};
-    if (!rs_schematic_proj(v, r, &f.p))
+    f.s = rs_view_snap(v);
+    if (!rs_sch_proj(v, f.s, r, &f.p))
         return 0;
-    f.st = v->st;
-    f.c = &v->st->cam;
     f.em = rs_text_em(r, v) * 0.8;
     f.lw = fmax(1, f.em / 12);
     rs_sch_measure(&f);
@@ -39,14 +38,11 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
 
-    const rs_progress pr = rs_progress_of(f.st);
+    const rs_progress pr = f.s->progress;
     const int have_ray = pr.built && pr.x >= 0;
-    if (have_ray) {
-        const int h = pr.chosen ? f.st->winner : f.st->best;
-        if (h >= 0) {
-            f.have_x = 1;
-            f.xhit = v3_at(f.c->d.Po, f.st->V, pr.chosen ? f.st->trace[h].s : f.st->best_hit.s);
-        }
+    if (have_ray && f.s->hit >= 0) {
+        f.have_x = 1;
+        f.xhit = d3_at(f.s->scene->cam.Po, f.s->V, f.s->hit_s);
     }
     /* the screen between the objects behind it and those before it */
     rs_sch_draw_objects(cr, &f, 1);

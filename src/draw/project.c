@@ -25,10 +25,10 @@ static void unit(double v[3])
  * down (pitch = ±π/2), where dir × u would vanish. VV ∥ UP never reaches
  * here: the camera refuses it.
  */
-void rs_proj_orient(rs_proj *p, vec3 fwd, vec3 upv, double yaw, double pitch)
+void rs_proj_orient(rs_proj *p, dvec3 fwd, dvec3 upv, double yaw, double pitch)
 {
-    double f[3] = {(double)fwd.x, (double)fwd.y, (double)fwd.z};
-    double u[3] = {(double)upv.x, (double)upv.y, (double)upv.z};
+    double f[3] = {fwd.x, fwd.y, fwd.z};
+    double u[3] = {upv.x, upv.y, upv.z};
     unit(u);
     double fu = f[0] * u[0] + f[1] * u[1] + f[2] * u[2];
     for (int i = 0; i < 3; i++)
@@ -48,16 +48,13 @@ void rs_proj_orient(rs_proj *p, vec3 fwd, vec3 upv, double yaw, double pitch)
     p->up[2] = a[0] * b[1] - a[1] * b[0];
 }
 
-static double dot(const double a[3], vec3 q)
-{
-    return a[0] * (double)q.x + a[1] * (double)q.y + a[2] * (double)q.z;
-}
+static double dot(const double a[3], dvec3 q) { return a[0] * q.x + a[1] * q.y + a[2] * q.z; }
 
-void rs_proj_fit(rs_proj *p, const vec3 *pts, int n, rs_rect r, double margin, double zoom)
+void rs_proj_fit(rs_proj *p, const dvec3 *pts, int n, rs_rect r, double margin, double zoom)
 {
     double x0 = INFINITY, x1 = -INFINITY, y0 = INFINITY, y1 = -INFINITY;
     for (int i = 0; i < n; i++) {
-        if (!v3_isfinite(pts[i]))
+        if (!d3_isfinite(pts[i]))
             continue;
         double a = dot(p->right, pts[i]), b = dot(p->up, pts[i]);
         if (!isfinite(a) || !isfinite(b)) /* a point near the largest double, turned */
@@ -91,10 +88,10 @@ void rs_proj_fit(rs_proj *p, const vec3 *pts, int n, rs_rect r, double margin, d
     p->cy = r.y + r.h / 2 + s * my;
 }
 
-void rs_proj_point(const rs_proj *p, vec3 q, double *x, double *y)
+void rs_proj_point(const rs_proj *p, dvec3 q, double *x, double *y)
 {
     *x = p->cx + p->scale * dot(p->right, q);
     *y = p->cy - p->scale * dot(p->up, q);
 }
 
-double rs_proj_depth(const rs_proj *p, vec3 q) { return dot(p->dir, q); }
+double rs_proj_depth(const rs_proj *p, dvec3 q) { return dot(p->dir, q); }

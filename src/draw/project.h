@@ -24,17 +24,17 @@ typedef struct rs_proj {
 /* The orbit's axes for yaw and pitch about the frame (VV, UP): fills right,
  * up and dir of p, leaves cx, cy and scale. fwd and upv need not be unit and
  * must not be parallel; fwd is made perpendicular to upv. */
-void rs_proj_orient(rs_proj *p, vec3 fwd, vec3 upv, double yaw, double pitch);
+void rs_proj_orient(rs_proj *p, dvec3 fwd, dvec3 upv, double yaw, double pitch);
 
 /* Sets cx, cy and scale so that the n points pts fit rectangle r with a
  * margin (a fraction of r's smaller side), then zooms by `zoom` about the
  * points' centre. */
-void rs_proj_fit(rs_proj *p, const vec3 *pts, int n, rs_rect r, double margin, double zoom);
+void rs_proj_fit(rs_proj *p, const dvec3 *pts, int n, rs_rect r, double margin, double zoom);
 
 /* Panel coordinates of scene point q. */
-void rs_proj_point(const rs_proj *p, vec3 q, double *x, double *y);
+void rs_proj_point(const rs_proj *p, dvec3 q, double *x, double *y);
 
 /* Depth of q along the viewing direction (larger is farther from the viewer). */
-double rs_proj_depth(const rs_proj *p, vec3 q);
+double rs_proj_depth(const rs_proj *p, dvec3 q);
 
 #endif

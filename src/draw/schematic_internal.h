@@ -26,8 +26,7 @@ typedef struct pt {
 /* What one frame of the schematic needs, worked out once. */
 typedef struct fig {
     const rs_view *v;
-    const rs_stepper *st;
-    const rs_camera *c;
+    const rs_snap *s; /* the position drawn; its scene is not NULL */
     const rs_theme *t;
     rs_theme emphasis; /* t with a lesson's highlighted roles made bolder (rs_theme_highlight) */
     rs_proj p;
@@ -36,16 +35,16 @@ typedef struct fig {
     double em;     /* label size */
     double lw;     /* base line width */
     double extent; /* radius of the fitted figure, scene units */
-    vec3 centre;   /* its centre */
+    dvec3 centre;  /* its centre */
     int have_x;    /* 1 when the current ray has a hit, at xhit */
-    vec3 xhit;
+    dvec3 xhit;
     int ndrawn;                /* objects drawn: the scene's first MAX_DRAWN */
-    vec3 anchor[MAX_DRAWN];    /* where each one's number goes (its outline's anchor), */
+    dvec3 anchor[MAX_DRAWN];   /* where each one's number goes (its outline's anchor), */
     int anchored[MAX_DRAWN];   /* if it has one (a plane has not) */
     int nball;                 /* the solid balls of the outlines, which hide what lies behind them */
     struct ball {
-        vec3 c;
-        real r;
+        dvec3 c;
+        double r;
     } ball[MAX_DRAWN];
     rs_label_box caption;      /* the screen's caption, which labels keep off (w 0: none) */
     int nlab;      /* labels asked for so far, placed together at the end */
@@ -60,7 +59,7 @@ typedef struct fig {
 } fig;
 
 /* The panel point of scene point q. */
-static inline pt at(const fig *f, vec3 q)
+static inline pt at(const fig *f, dvec3 q)
 {
     pt r;
     rs_proj_point(&f->p, q, &r.x, &r.y);
@@ -73,6 +72,9 @@ static inline pt at(const fig *f, vec3 q)
  * the points the view is fitted to (the plane's patch and the lengths of UP
  * and the normal are sized from them). */
 void rs_sch_measure(fig *f);
+
+/* The view of v fitted to panel, from snapshot s (rs_schematic_proj). */
+int rs_sch_proj(const rs_view *v, const rs_snap *s, rs_rect panel, rs_proj *p);
 
 /* ---- the guard box (schematic_clip.c) ---------------------------------------------- */
 
@@ -96,10 +98,10 @@ int rs_sch_disc(cairo_t *cr, const fig *f, pt c, double r);    /* a disc's path 
 
 void rs_sch_arrow(cairo_t *cr, const fig *f, pt a, pt b, double head); /* a to b, arrowhead at b */
 void rs_sch_dot(cairo_t *cr, const fig *f, pt q, double r);     /* a filled disc */
-void rs_sch_line3(cairo_t *cr, const fig *f, vec3 a, vec3 b);   /* the path of a segment */
-void rs_sch_circle3(cairo_t *cr, const fig *f, vec3 ctr, vec3 nrm, real rad); /* a 3D circle's path */
-void rs_sch_poly3(cairo_t *cr, const fig *f, const vec3 *q, int n); /* a closed polygon's path */
-void rs_sch_set_rgb(cairo_t *cr, rs_color c, double alpha);     /* a scene colour as the source */
+void rs_sch_line3(cairo_t *cr, const fig *f, dvec3 a, dvec3 b);   /* the path of a segment */
+void rs_sch_circle3(cairo_t *cr, const fig *f, dvec3 ctr, dvec3 nrm, double rad); /* a 3D circle's path */
+void rs_sch_poly3(cairo_t *cr, const fig *f, const dvec3 *q, int n); /* a closed polygon's path */
+void rs_sch_set_rgb(cairo_t *cr, dcolor c, double alpha);      /* a scene colour as the source */
 
 /* ---- labels (schematic_labels.c) ---------------------------------------------------- */
 
@@ -125,10 +127,10 @@ void rs_sch_draw_objects(cairo_t *cr, const fig *f, int behind);
 void rs_sch_label_objects(fig *f);
 
 /* 1 if scene point q is hidden from the viewer by a ball of an outline. */
-int rs_sch_hidden(const fig *f, vec3 q);
+int rs_sch_hidden(const fig *f, dvec3 q);
 
 /* The path a to b stroked solid where seen, dashed where a ball hides it. */
-void rs_sch_seen_segment(cairo_t *cr, const fig *f, vec3 a, vec3 b);
+void rs_sch_seen_segment(cairo_t *cr, const fig *f, dvec3 a, dvec3 b);
 
 /* ---- the virtual screen (schematic_screen.c) ---------------------------------------- */
 

@@ -4,33 +4,36 @@
  * on either side of the virtual screen, with its number; the segments and
  * points that a ball hides are told apart.
  *
- * Each object is drawn as its kind outlines it (the outline of its row of
- * rs_kinds: edges, rings, faces, a ball, a plane), so a new kind needs
- * nothing here.
+ * Each object is drawn as its kind outlined it (edges, rings, faces, a
+ * ball, a plane: the strokes the snapshot recorded from its kind's outline),
+ * so a new kind needs nothing here.
  */
 #include <math.h>
 #include <stdio.h>
 
 #include "draw/schematic_internal.h"
 
+static double larger(double a, double b) { return a > b ? a : b; }
+static double smaller(double a, double b) { return a < b ? a : b; }
+
 /* A finite patch of an infinite plane: a square around the point of the plane
  * nearest the figure's centre, as wide as the figure, with grid lines. */
-static void draw_plane(cairo_t *cr, const fig *f, vec3 Q, vec3 N, rs_color color)
+static void draw_plane(cairo_t *cr, const fig *f, dvec3 Q, dvec3 N, dcolor color)
 {
-    vec3 C = v3_sub(f->centre, v3_scale(N, v3_dot(v3_sub(f->centre, Q), N)));
-    vec3 a = v3_norm(v3_cross(N, r_fabs(N.x) < 0.9 ? v3(1, 0, 0) : v3(0, 0, 1)));
-    vec3 b = v3_cross(N, a);
-    real h = (real)f->extent * 0.8;
+    dvec3 C = d3_sub(f->centre, d3_scale(N, d3_dot(d3_sub(f->centre, Q), N)));
+    dvec3 a = d3_norm(d3_cross(N, fabs(N.x) < 0.9 ? d3(1, 0, 0) : d3(0, 0, 1)));
+    dvec3 b = d3_cross(N, a);
+    double h = f->extent * 0.8;
     /* a hit far out on the plane lies on the patch, not in the air beyond it */
-    if (f->have_x && r_fabs(v3_dot(v3_sub(f->xhit, Q), N)) < (real)1e-6 * (real)(1 + f->extent)) {
-        const vec3 d = v3_sub(f->xhit, C);
-        const real far = rs_rmax(r_fabs(v3_dot(d, a)), r_fabs(v3_dot(d, b))) * (real)1.1;
-        h = rs_rmin(rs_rmax(h, far), (real)f->extent * 6);
+    if (f->have_x && fabs(d3_dot(d3_sub(f->xhit, Q), N)) < 1e-6 * (1 + f->extent)) {
+        const dvec3 d = d3_sub(f->xhit, C);
+        const double far = larger(fabs(d3_dot(d, a)), fabs(d3_dot(d, b))) * 1.1;
+        h = smaller(larger(h, far), f->extent * 6);
     }
-    vec3 q[4] = {v3_add(C, v3_add(v3_scale(a, -h), v3_scale(b, -h))),
-                 v3_add(C, v3_add(v3_scale(a, h), v3_scale(b, -h))),
-                 v3_add(C, v3_add(v3_scale(a, h), v3_scale(b, h))),
-                 v3_add(C, v3_add(v3_scale(a, -h), v3_scale(b, h)))};
+    dvec3 q[4] = {d3_add(C, d3_add(d3_scale(a, -h), d3_scale(b, -h))),
+                  d3_add(C, d3_add(d3_scale(a, h), d3_scale(b, -h))),
+                  d3_add(C, d3_add(d3_scale(a, h), d3_scale(b, h))),
+                  d3_add(C, d3_add(d3_scale(a, -h), d3_scale(b, h)))};
     rs_sch_poly3(cr, f, q, 4);
     rs_sch_set_rgb(cr, color, 0.18);
     cairo_fill_preserve(cr);
@@ -41,12 +44,12 @@ static void draw_plane(cairo_t *cr, const fig *f, vec3 Q, vec3 N, rs_color color
     rs_sch_set_rgb(cr, color, 0.3);
     cairo_set_line_width(cr, f->lw * 0.7);
     for (int i = 1; i < 8; i++) {
-        real s = -h + 2 * h * (real)i / 8;
-        rs_sch_line3(cr, f, v3_add(C, v3_add(v3_scale(a, s), v3_scale(b, -h))),
-                     v3_add(C, v3_add(v3_scale(a, s), v3_scale(b, h))));
+        double s = -h + 2 * h * (double)i / 8;
+        rs_sch_line3(cr, f, d3_add(C, d3_add(d3_scale(a, s), d3_scale(b, -h))),
+                     d3_add(C, d3_add(d3_scale(a, s), d3_scale(b, h))));
         cairo_stroke(cr);
-        rs_sch_line3(cr, f, v3_add(C, v3_add(v3_scale(a, -h), v3_scale(b, s))),
-                     v3_add(C, v3_add(v3_scale(a, h), v3_scale(b, s))));
+        rs_sch_line3(cr, f, d3_add(C, d3_add(d3_scale(a, -h), d3_scale(b, s))),
+                     d3_add(C, d3_add(d3_scale(a, h), d3_scale(b, s))));
         cairo_stroke(cr);
     }
 }
@@ -71,10 +74,10 @@ static double shade_at(pt q, pt c, double r)
  * the top left of the view, says it is round. A circle far larger than the
  * guard box varies by less than a 64th of its gradient across the panel: it
  * is filled with the gradient's colour at the box's centre. */
-static void draw_sphere(cairo_t *cr, const fig *f, vec3 centre, real radius, rs_color color)
+static void draw_sphere(cairo_t *cr, const fig *f, dvec3 centre, double radius, dcolor color)
 {
     pt c = at(f, centre);
-    double r = (double)radius * f->p.scale;
+    double r = radius * f->p.scale;
     const int shape = rs_sch_disc(cr, f, c, r);
     if (shape == RS_SCH_DISC_NONE)
         return;
@@ -98,66 +101,49 @@ static void draw_sphere(cairo_t *cr, const fig *f, vec3 centre, real radius, rs_
     cairo_stroke(cr);
 }
 
-/* The pens an object's outline is drawn with (its kind's row of rs_kinds):
- * edges, rings and the outlines of flat faces gather into one path, stroked
- * in the object's colour once the outline is done; faces are filled lightly
- * as they come, a ball is shaded and the plane gets a patch at once. */
-typedef struct pen {
-    cairo_t *cr;
-    const fig *f;
-    const rs_object *o;
-    int wire; /* 1 once the path holds something to stroke */
-} pen;
-
-static void pen_anchor(void *ctx, vec3 q) { (void)ctx, (void)q; }
-static void pen_segment(void *ctx, vec3 a, vec3 b)
+/* Draws object o by replaying its outline's strokes (snap.h), in the order
+ * its kind's outline made them: edges, rings and the outlines of flat faces
+ * gather into one path, stroked in the object's colour once the outline is
+ * done; faces are filled lightly as they come, a ball is shaded and the
+ * plane gets a patch at once. */
+static void draw_object(cairo_t *cr, const fig *f, const rs_snap_object *o)
 {
-    pen *p = ctx;
-    rs_sch_line3(p->cr, p->f, a, b);
-    p->wire = 1;
-}
-static void pen_circle(void *ctx, vec3 c, vec3 n, real r)
-{
-    pen *p = ctx;
-    rs_sch_circle3(p->cr, p->f, c, n, r);
-    p->wire = 1;
-}
-static void pen_disc(void *ctx, vec3 c, vec3 n, real r)
-{
-    pen *p = ctx;
-    rs_sch_circle3(p->cr, p->f, c, n, r);
-    rs_sch_set_rgb(p->cr, p->o->color, 0.35);
-    cairo_fill_preserve(p->cr);
-    p->wire = 1;
-}
-static void pen_polygon(void *ctx, const vec3 *q, int n)
-{
-    pen *p = ctx;
-    rs_sch_poly3(p->cr, p->f, q, n);
-    rs_sch_set_rgb(p->cr, p->o->color, 0.4);
-    cairo_fill_preserve(p->cr);
-    p->wire = 1;
-}
-static void pen_ball(void *ctx, vec3 c, real r)
-{
-    pen *p = ctx;
-    draw_sphere(p->cr, p->f, c, r, p->o->color);
-}
-static void pen_plane(void *ctx, vec3 q, vec3 n)
-{
-    pen *p = ctx;
-    draw_plane(p->cr, p->f, q, n, p->o->color);
-}
-
-/* Draws object o as its kind outlines it. */
-static void draw_object(cairo_t *cr, const fig *f, const rs_object *o)
-{
-    if (!rs_kinds[o->kind] || !rs_kinds[o->kind]->outline)
-        return;
-    pen p = {cr, f, o, 0};
-    const rs_outline out = {&p, pen_anchor, pen_segment, pen_circle, pen_disc, pen_polygon, pen_ball, pen_plane};
-    rs_kinds[o->kind]->outline(o, &out);
-    if (!p.wire)
+    const rs_snap_scene *sc = f->s->scene;
+    int wire = 0; /* 1 once the path holds something to stroke */
+    for (int i = o->first; i < o->first + o->nstrokes; i++) {
+        const rs_snap_stroke *k = &sc->strokes[i];
+        switch (k->pen) {
+        case RS_PEN_ANCHOR:
+            break;
+        case RS_PEN_SEGMENT:
+            rs_sch_line3(cr, f, k->a, k->b);
+            wire = 1;
+            break;
+        case RS_PEN_CIRCLE:
+            rs_sch_circle3(cr, f, k->a, k->b, k->r);
+            wire = 1;
+            break;
+        case RS_PEN_DISC:
+            rs_sch_circle3(cr, f, k->a, k->b, k->r);
+            rs_sch_set_rgb(cr, o->color, 0.35);
+            cairo_fill_preserve(cr);
+            wire = 1;
+            break;
+        case RS_PEN_POLYGON:
+            rs_sch_poly3(cr, f, &sc->corners[k->first], k->n);
+            rs_sch_set_rgb(cr, o->color, 0.4);
+            cairo_fill_preserve(cr);
+            wire = 1;
+            break;
+        case RS_PEN_BALL:
+            draw_sphere(cr, f, k->a, k->r, o->color);
+            break;
+        case RS_PEN_PLANE:
+            draw_plane(cr, f, k->a, k->b, o->color);
+            break;
+        }
+    }
+    if (!wire)
         return;
     cairo_set_line_width(cr, f->lw * 1.4);
     cairo_set_dash(cr, NULL, 0, 0);
@@ -167,41 +153,27 @@ static void draw_object(cairo_t *cr, const fig *f, const rs_object *o)
 
 /* The survey: each object's outline read once per frame for its anchor and
  * its balls, which the depth order, the numbers and rs_sch_hidden use. */
-typedef struct survey {
-    fig *f;
-    int k; /* the object being read */
-} survey;
-
-static void survey_anchor(void *ctx, vec3 q)
-{
-    survey *s = ctx;
-    s->f->anchor[s->k] = q;
-    s->f->anchored[s->k] = 1;
-}
-static void survey_ball(void *ctx, vec3 c, real r)
-{
-    survey *s = ctx;
-    s->f->ball[s->f->nball].c = c;
-    s->f->ball[s->f->nball].r = r;
-    s->f->nball++;
-}
-static void no_segment(void *ctx, vec3 a, vec3 b) { (void)ctx, (void)a, (void)b; }
-static void no_ring(void *ctx, vec3 c, vec3 n, real r) { (void)ctx, (void)c, (void)n, (void)r; }
-static void no_polygon(void *ctx, const vec3 *q, int n) { (void)ctx, (void)q, (void)n; }
-static void no_plane(void *ctx, vec3 q, vec3 n) { (void)ctx, (void)q, (void)n; }
-
 void rs_sch_survey_objects(fig *f)
 {
-    const rs_scene *sc = f->st->scene;
+    const rs_snap_scene *sc = f->s->scene;
     f->ndrawn = sc->nobjects < MAX_DRAWN ? sc->nobjects : MAX_DRAWN;
     f->nball = 0;
-    survey s = {f, 0};
-    const rs_outline out = {&s, survey_anchor, no_segment, no_ring, no_ring, no_polygon, survey_ball, no_plane};
-    for (s.k = 0; s.k < f->ndrawn; s.k++) {
-        const rs_object *o = &sc->objects[s.k];
-        f->anchored[s.k] = 0;
-        if (rs_kinds[o->kind] && rs_kinds[o->kind]->outline && f->nball < MAX_DRAWN)
-            rs_kinds[o->kind]->outline(o, &out);
+    for (int k = 0; k < f->ndrawn; k++) {
+        const rs_snap_object *o = &sc->objects[k];
+        f->anchored[k] = 0;
+        if (f->nball >= MAX_DRAWN)
+            continue;
+        for (int i = o->first; i < o->first + o->nstrokes; i++) {
+            const rs_snap_stroke *t = &sc->strokes[i];
+            if (t->pen == RS_PEN_ANCHOR) {
+                f->anchor[k] = t->a;
+                f->anchored[k] = 1;
+            } else if (t->pen == RS_PEN_BALL && f->nball < MAX_DRAWN) {
+                f->ball[f->nball].c = t->a;
+                f->ball[f->nball].r = t->r;
+                f->nball++;
+            }
+        }
     }
 }
 
@@ -210,7 +182,7 @@ void rs_sch_survey_objects(fig *f)
  * so that the screen can be drawn between the two halves. */
 void rs_sch_draw_objects(cairo_t *cr, const fig *f, int behind)
 {
-    const rs_scene *s = f->st->scene;
+    const rs_snap_scene *s = f->s->scene;
     int order[MAX_DRAWN], n = f->ndrawn;
     double depth[MAX_DRAWN];
     for (int k = 0; k < n; k++) {
@@ -225,9 +197,9 @@ void rs_sch_draw_objects(cairo_t *cr, const fig *f, int behind)
             order[j] = order[j - 1];
             order[j - 1] = tmp;
         }
-    const double screen = rs_proj_depth(&f->p, f->c->d.Pa);
+    const double screen = rs_proj_depth(&f->p, s->cam.Pa);
     for (int i = 0; i < n; i++) {
-        const rs_object *o = &s->objects[order[i]];
+        const rs_snap_object *o = &s->objects[order[i]];
         if ((depth[order[i]] >= screen) != behind)
             continue;
         draw_object(cr, f, o);
@@ -255,13 +227,13 @@ void rs_sch_label_objects(fig *f)
 /* 1 if scene point q is hidden from the viewer by a ball of an outline (the
  * one shape the schematic fills opaquely): q's projection falls on the
  * ball's disc and q lies behind the ball's near surface there. */
-int rs_sch_hidden(const fig *f, vec3 q)
+int rs_sch_hidden(const fig *f, dvec3 q)
 {
     const pt p = at(f, q);
     const double dq = rs_proj_depth(&f->p, q);
     for (int k = 0; k < f->nball; k++) {
         const pt c = at(f, f->ball[k].c);
-        const double r = (double)f->ball[k].r * f->p.scale, d = hypot(p.x - c.x, p.y - c.y);
+        const double r = f->ball[k].r * f->p.scale, d = hypot(p.x - c.x, p.y - c.y);
         if (d >= r * 0.999)
             continue;
         const double front = rs_proj_depth(&f->p, f->ball[k].c) - sqrt(r * r - d * d) / f->p.scale;
@@ -273,18 +245,18 @@ int rs_sch_hidden(const fig *f, vec3 q)
 
 /* The segment from scene point a to b, solid where it is seen and dashed
  * where a sphere hides it, in pieces. The caller sets the colour and width. */
-void rs_sch_seen_segment(cairo_t *cr, const fig *f, vec3 a, vec3 b)
+void rs_sch_seen_segment(cairo_t *cr, const fig *f, dvec3 a, dvec3 b)
 {
     enum { PIECES = 40 };
     const double dash[2] = {f->lw * 2.5, f->lw * 2.5};
     int i = 0;
     while (i < PIECES) {
-        const int hid = rs_sch_hidden(f, v3_add(a, v3_scale(v3_sub(b, a), (real)((i + 0.5) / PIECES))));
+        const int hid = rs_sch_hidden(f, d3_add(a, d3_scale(d3_sub(b, a), ((i + 0.5) / PIECES))));
         int j = i + 1;
-        while (j < PIECES && rs_sch_hidden(f, v3_add(a, v3_scale(v3_sub(b, a), (real)((j + 0.5) / PIECES)))) == hid)
+        while (j < PIECES && rs_sch_hidden(f, d3_add(a, d3_scale(d3_sub(b, a), ((j + 0.5) / PIECES)))) == hid)
             j++;
-        const pt p = at(f, v3_add(a, v3_scale(v3_sub(b, a), (real)((double)i / PIECES))));
-        const pt q = at(f, v3_add(a, v3_scale(v3_sub(b, a), (real)((double)j / PIECES))));
+        const pt p = at(f, d3_add(a, d3_scale(d3_sub(b, a), ((double)i / PIECES))));
+        const pt q = at(f, d3_add(a, d3_scale(d3_sub(b, a), ((double)j / PIECES))));
         cairo_set_dash(cr, hid ? dash : NULL, hid ? 2 : 0, 0);
         rs_sch_segment(cr, f, p, q);
         cairo_stroke(cr);

@@ -15,12 +15,12 @@
  * or lies out of the numbers cairo holds. */
 static int screen_matrix(const fig *f, cairo_matrix_t *m)
 {
-    const rs_camera *c = f->c;
-    vec3 o = v3_add(c->d.Po, c->VV0);
-    pt O = at(f, o), X = at(f, v3_add(o, c->DXTF)), Y = at(f, v3_add(o, c->DYTF));
+    const rs_snap_camera *c = &f->s->scene->cam;
+    dvec3 o = d3_add(c->Po, c->VV0);
+    pt O = at(f, o), X = at(f, d3_add(o, c->DXTF)), Y = at(f, d3_add(o, c->DYTF));
     cairo_matrix_init(m, X.x - O.x, X.y - O.y, Y.x - O.x, Y.y - O.y, O.x, O.y);
     double det = m->xx * m->yy - m->xy * m->yx;
-    double area = (double)c->d.Tx * c->d.Ty * fabs(det);
+    double area = (double)c->Tx * c->Ty * fabs(det);
     /* cairo and pixman hold coordinates in fixed point: a map that puts the
      * screen's corner or a pixel's side beyond ±2²² panel units (only where
      * the figure overflowed its fit) is not painted */
@@ -34,12 +34,12 @@ static int screen_matrix(const fig *f, cairo_matrix_t *m)
 /* The block of cells x0..x1 × y0..y1 (in pixels) as a closed path. */
 static void screen_path(cairo_t *cr, const fig *f, double x0, double y0, double x1, double y1)
 {
-    const rs_camera *c = f->c;
-    vec3 o = v3_add(c->d.Po, c->VV0);
-    vec3 q[4] = {v3_add(o, v3_add(v3_scale(c->DXTF, (real)x0), v3_scale(c->DYTF, (real)y0))),
-                 v3_add(o, v3_add(v3_scale(c->DXTF, (real)x1), v3_scale(c->DYTF, (real)y0))),
-                 v3_add(o, v3_add(v3_scale(c->DXTF, (real)x1), v3_scale(c->DYTF, (real)y1))),
-                 v3_add(o, v3_add(v3_scale(c->DXTF, (real)x0), v3_scale(c->DYTF, (real)y1)))};
+    const rs_snap_camera *c = &f->s->scene->cam;
+    dvec3 o = d3_add(c->Po, c->VV0);
+    dvec3 q[4] = {d3_add(o, d3_add(d3_scale(c->DXTF, x0), d3_scale(c->DYTF, y0))),
+                  d3_add(o, d3_add(d3_scale(c->DXTF, x1), d3_scale(c->DYTF, y0))),
+                  d3_add(o, d3_add(d3_scale(c->DXTF, x1), d3_scale(c->DYTF, y1))),
+                  d3_add(o, d3_add(d3_scale(c->DXTF, x0), d3_scale(c->DYTF, y1)))};
     rs_sch_poly3(cr, f, q, 4);
 }
 
@@ -48,17 +48,18 @@ static void screen_path(cairo_t *cr, const fig *f, double x0, double y0, double 
  * thin the grid is so no one counts its cells as pixels. */
 void rs_sch_draw_screen(cairo_t *cr, fig *f, int cx, int cy, const rs_view *v)
 {
-    const rs_stepper *st = f->st;
-    const int Tx = f->c->d.Tx, Ty = f->c->d.Ty;
+    const rs_snap *s = f->s;
+    const rs_snap_camera *c = &s->scene->cam;
+    const int Tx = c->Tx, Ty = c->Ty;
     cairo_matrix_t m;
     screen_path(cr, f, 0, 0, Tx, Ty);
     rs_theme_rgba(cr, f->t->panel, 0.35);
     cairo_fill(cr);
 
     /* The picture so far, painted onto the screen through the affine map. */
-    long long written = rs_stepper_pixels_written(st);
+    long long written = s->written_pixels;
     if (written > 0 && screen_matrix(f, &m)) {
-        cairo_surface_t *src = cairo_image_surface_create_for_data((unsigned char *)st->image.px,
+        cairo_surface_t *src = cairo_image_surface_create_for_data((unsigned char *)s->px,
                                                                    CAIRO_FORMAT_RGB24, Tx, Ty, Tx * 4);
         cairo_save(cr);
         int fy = (int)(written / Tx), fx = (int)(written % Tx);
@@ -75,20 +76,19 @@ void rs_sch_draw_screen(cairo_t *cr, fig *f, int cx, int cy, const rs_view *v)
     }
 
     const int kx = Tx > 24 ? (Tx + 23) / 24 : 1, ky = Ty > 24 ? (Ty + 23) / 24 : 1;
-    const rs_camera *c = f->c;
-    vec3 o = v3_add(c->d.Po, c->VV0);
-    vec3 X = v3_scale(c->DXTF, (real)Tx), Y = v3_scale(c->DYTF, (real)Ty);
+    dvec3 o = d3_add(c->Po, c->VV0);
+    dvec3 X = d3_scale(c->DXTF, (double)Tx), Y = d3_scale(c->DYTF, (double)Ty);
     /* One stroke per line: cairo rasterises many short strokes faster than
      * one path of crossing lines. */
     rs_theme_stroke_style(cr, f->t, RS_ROLE_GRID, f->lw);
     for (int i = 0; i <= Tx; i += kx) {
-        vec3 a = v3_add(o, v3_scale(c->DXTF, (real)i));
-        rs_sch_line3(cr, f, a, v3_add(a, Y));
+        dvec3 a = d3_add(o, d3_scale(c->DXTF, (double)i));
+        rs_sch_line3(cr, f, a, d3_add(a, Y));
         cairo_stroke(cr);
     }
     for (int j = 0; j <= Ty; j += ky) {
-        vec3 a = v3_add(o, v3_scale(c->DYTF, (real)j));
-        rs_sch_line3(cr, f, a, v3_add(a, X));
+        dvec3 a = d3_add(o, d3_scale(c->DYTF, (double)j));
+        rs_sch_line3(cr, f, a, d3_add(a, X));
         cairo_stroke(cr);
     }
     if (kx > 1 || ky > 1) {

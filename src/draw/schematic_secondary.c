@@ -26,13 +26,13 @@ static const struct {
  * with the depth as an index beyond the first generation. */
 void rs_sch_draw_secondary(cairo_t *cr, fig *f)
 {
-    const rs_stepper *st = f->st;
-    if (!st->fx)
+    const rs_snap *s = f->s;
+    if (!s->fx)
         return;
-    const rs_scene *s = st->scene;
-    if (rs_effects_lit(&s->effects))
-        for (int j = 0; j < s->nlights; j++) {
-            pt q = at(f, s->lights[j].position);
+    const rs_snap_scene *sc = s->scene;
+    if (sc->effects & (RS_FX_LAMBERT | RS_FX_PHONG)) /* lit: the lights shade */
+        for (int j = 0; j < sc->nlights; j++) {
+            pt q = at(f, sc->lights[j].position);
             rs_theme_rgb(cr, f->t->fg);
             rs_sch_dot(cr, f, q, f->em * 0.3);
             char n[40], m[48];
@@ -40,18 +40,18 @@ void rs_sch_draw_secondary(cairo_t *cr, fig *f)
             snprintf(m, sizeof m, "<b>%s</b>", n);
             rs_sch_label(f, q, (pt){q.x, q.y + f->em}, RS_ROLE_OBJECT, m);
         }
-    for (int i = 0; i < st->nsec && i < RS_SECONDARY_MAX; i++) {
-        const rs_secondary *r = &st->sec[i];
-        if (r->sample != st->sample && st->phase != RS_PHASE_WRITE)
+    for (int i = 0; i < s->nsec && i < RS_SECONDARY_MAX; i++) {
+        const rs_snap_secondary *r = &s->sec[i];
+        if (r->sample != s->sample && s->phase != RS_PHASE_WRITE)
             continue;
-        real len;
+        double len;
         if (r->kind == RS_RAY_SHADOW)
             len = r->hit >= 0 && r->done ? r->s : r->smax;
         else if (r->hit >= 0)
             len = r->s;
         else
-            len = (real)(2 * f->extent);
-        const pt a = at(f, r->origin), b = at(f, v3_at(r->origin, r->dir, len));
+            len = 2 * f->extent;
+        const pt a = at(f, r->origin), b = at(f, d3_at(r->origin, r->dir, len));
         double d[4];
         const double w = f->lw * 0.8;
         for (int k = 0; k < ray_style[r->kind].ndash; k++)

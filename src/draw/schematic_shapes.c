@@ -42,24 +42,27 @@ void rs_sch_dot(cairo_t *cr, const fig *f, pt q, double r)
     cairo_fill(cr);
 }
 
-/* A circle in 3D (centre, unit normal, radius) as a polyline. */
-void rs_sch_circle3(cairo_t *cr, const fig *f, vec3 ctr, vec3 nrm, real rad)
+/* A circle in 3D (centre, unit normal, radius) as a polyline, from the two
+ * unit vectors across the normal that the core's outlines use
+ * (rs_outline_across): a = normalised n × (x, or y when n is near x),
+ * b = n × a. */
+void rs_sch_circle3(cairo_t *cr, const fig *f, dvec3 ctr, dvec3 nrm, double rad)
 {
-    vec3 b;
-    const vec3 a = rs_outline_across(nrm, &b);
+    const dvec3 a = d3_norm(d3_cross(nrm, fabs(nrm.x) < 0.9 ? d3(1, 0, 0) : d3(0, 1, 0)));
+    const dvec3 b = d3_cross(nrm, a);
     pt q[48];
     for (int i = 0; i < 48; i++) {
-        real th = (real)i / 48 * 2 * RS_PI;
-        q[i] = at(f, v3_add(ctr, v3_add(v3_scale(a, rad * r_cos(th)), v3_scale(b, rad * r_sin(th)))));
+        double th = (double)i / 48 * 2 * RS_DRAW_PI;
+        q[i] = at(f, d3_add(ctr, d3_add(d3_scale(a, rad * cos(th)), d3_scale(b, rad * sin(th)))));
     }
     rs_sch_polygon(cr, f, q, 48);
 }
 
-void rs_sch_line3(cairo_t *cr, const fig *f, vec3 a, vec3 b) { rs_sch_segment(cr, f, at(f, a), at(f, b)); }
+void rs_sch_line3(cairo_t *cr, const fig *f, dvec3 a, dvec3 b) { rs_sch_segment(cr, f, at(f, a), at(f, b)); }
 
 /* The polygon q[0..n) in scene space as one closed sub-path: a flat face, a
  * plane's patch, a block of the virtual screen's cells. */
-void rs_sch_poly3(cairo_t *cr, const fig *f, const vec3 *q, int n)
+void rs_sch_poly3(cairo_t *cr, const fig *f, const dvec3 *q, int n)
 {
     pt p[RS_SCH_POLY_MAX];
     if (n > RS_SCH_POLY_MAX)
@@ -69,7 +72,4 @@ void rs_sch_poly3(cairo_t *cr, const fig *f, const vec3 *q, int n)
     rs_sch_polygon(cr, f, p, n);
 }
 
-void rs_sch_set_rgb(cairo_t *cr, rs_color c, double alpha)
-{
-    cairo_set_source_rgba(cr, (double)c.r, (double)c.g, (double)c.b, alpha);
-}
+void rs_sch_set_rgb(cairo_t *cr, dcolor c, double alpha) { cairo_set_source_rgba(cr, c.r, c.g, c.b, alpha); }

@@ -13,23 +13,23 @@
 #include "draw/schematic_internal.h"
 
 /* UP as drawn at Po: one tenth of the figure long. */
-static vec3 up_of(const fig *f)
+static dvec3 up_of(const fig *f)
 {
-    return v3_scale(v3_norm(f->c->d.UP), (real)(f->extent * 0.22));
+    return d3_scale(d3_norm(f->s->scene->cam.UP), f->extent * 0.22);
 }
 
 void rs_sch_draw_camera(cairo_t *cr, const fig *f)
 {
-    const rs_camera *c = f->c;
-    const vec3 Po = c->d.Po;
+    const rs_snap_camera *c = &f->s->scene->cam;
+    const dvec3 Po = c->Po;
     const pt po = at(f, Po);
     rs_theme_stroke_style(cr, f->t, RS_ROLE_CORNER, f->lw);
-    rs_sch_arrow(cr, f, po, at(f, v3_add(Po, c->VV1)), f->em * 0.5);
-    rs_sch_arrow(cr, f, po, at(f, v3_add(Po, c->VV0)), f->em * 0.5);
+    rs_sch_arrow(cr, f, po, at(f, d3_add(Po, c->VV1)), f->em * 0.5);
+    rs_sch_arrow(cr, f, po, at(f, d3_add(Po, c->VV0)), f->em * 0.5);
     rs_theme_stroke_style(cr, f->t, RS_ROLE_VV, f->lw);
-    rs_sch_arrow(cr, f, po, at(f, c->d.Pa), f->em * 0.7);
+    rs_sch_arrow(cr, f, po, at(f, c->Pa), f->em * 0.7);
     rs_theme_stroke_style(cr, f->t, RS_ROLE_UP, f->lw);
-    rs_sch_arrow(cr, f, po, at(f, v3_add(Po, up_of(f))), f->em * 0.6);
+    rs_sch_arrow(cr, f, po, at(f, d3_add(Po, up_of(f))), f->em * 0.6);
 }
 
 /* A factor 1, 2, 5, 10, 20, ... that makes a vector of panel length len at
@@ -50,11 +50,11 @@ static double magnify(double len, double want)
  * with its name and the magnification. The factor is chosen from d's true
  * length, not its projection, so a vector seen end-on stays short rather than
  * being stretched a billion times. Returns its tip, in the panel. */
-static pt vector_at(cairo_t *cr, fig *f, vec3 from, vec3 d, rs_role role, const char *nm)
+static pt vector_at(cairo_t *cr, fig *f, dvec3 from, dvec3 d, rs_role role, const char *nm)
 {
     pt a = at(f, from), b;
-    double k = magnify((double)v3_len(d) * f->p.scale, f->em * 2.6);
-    b = at(f, v3_add(from, v3_scale(d, (real)k)));
+    double k = magnify(d3_len(d) * f->p.scale, f->em * 2.6);
+    b = at(f, d3_add(from, d3_scale(d, k)));
     rs_theme_stroke_style(cr, f->t, role, f->lw);
     rs_sch_arrow(cr, f, a, b, f->em * 0.6);
     char m[64];
@@ -84,12 +84,12 @@ static int inside(pt q, rs_rect r) { return q.x >= r.x && q.y >= r.y && q.x <= r
 /* The current ray's hit X (the winner's if chosen, else the nearest so far,
  * marked "X?") and the normal N there: dashed, and X a ring rather than a
  * dot, when a ball hides it. */
-static void draw_hit(cairo_t *cr, fig *f, vec3 X, vec3 N, int chosen)
+static void draw_hit(cairo_t *cr, fig *f, dvec3 X, dvec3 N, int chosen)
 {
     const int hid = rs_sch_hidden(f, X);
     pt px = at(f, X);
     rs_theme_stroke_style(cr, f->t, RS_ROLE_NORMAL, f->lw);
-    pt pn = at(f, v3_add(X, v3_scale(N, (real)(f->extent * 0.18))));
+    pt pn = at(f, d3_add(X, d3_scale(N, f->extent * 0.18)));
     if (hid) {
         const double dash[2] = {f->lw * 2, f->lw * 2};
         cairo_set_dash(cr, dash, 2, 0);
@@ -117,19 +117,19 @@ static void draw_hit(cairo_t *cr, fig *f, vec3 X, vec3 N, int chosen)
  * V meets the screen. pr must have the ray built. */
 void rs_sch_draw_ray(cairo_t *cr, fig *f, rs_progress pr)
 {
-    const rs_camera *c = f->c;
-    const vec3 Po = c->d.Po, V = f->st->V;
+    const rs_snap_camera *c = &f->s->scene->cam;
+    const dvec3 Po = c->Po, V = f->s->V;
     const pt po = at(f, Po);
-    const int hit = pr.chosen ? f->st->winner : f->st->best;
-    real s_end;
+    const int hit = f->s->hit;
+    double s_end;
     if (hit >= 0)
-        s_end = pr.chosen ? f->st->trace[hit].s : f->st->best_hit.s;
+        s_end = f->s->hit_s;
     else
-        s_end = (real)(1 + 3 * f->extent / fmax(1e-300, (double)v3_len(V)));
-    pt ps = at(f, v3_add(Po, V)), pe = at(f, v3_at(Po, V, s_end));
+        s_end = 1 + 3 * f->extent / fmax(1e-300, d3_len(V));
+    pt ps = at(f, d3_add(Po, V)), pe = at(f, d3_at(Po, V, s_end));
     if (hit >= 0) {
         rs_theme_stroke_style(cr, f->t, RS_ROLE_CURRENT, f->lw * 0.6);
-        rs_sch_seen_segment(cr, f, v3_add(Po, V), v3_at(Po, V, s_end)); /* dashed behind spheres */
+        rs_sch_seen_segment(cr, f, d3_add(Po, V), d3_at(Po, V, s_end)); /* dashed behind spheres */
     } else {
         rs_theme_stroke_style(cr, f->t, RS_ROLE_MISS, f->lw * 0.8);
         rs_sch_segment(cr, f, ps, pe);
@@ -146,11 +146,10 @@ void rs_sch_draw_ray(cairo_t *cr, fig *f, rs_progress pr)
         rs_sch_arrow(cr, f, back, e, f->em * 0.8);
         rs_sch_label(f, back, e, RS_ROLE_CURRENT, RS_TR(f->v, "<b>X</b> off view"));
     } else if (hit >= 0) {
-        draw_hit(cr, f, v3_at(Po, V, s_end), pr.chosen ? f->st->trace[hit].normal : f->st->best_hit.normal,
-                 pr.chosen);
+        draw_hit(cr, f, d3_at(Po, V, s_end), f->s->hit_normal, pr.chosen);
     }
-    const pt tip = vector_at(cr, f, v3_add(Po, V), c->DXTF, RS_ROLE_DXTF, "DXTF");
-    vector_at(cr, f, v3_add(Po, V), c->DYTF, RS_ROLE_DYTF, "DYTF");
+    const pt tip = vector_at(cr, f, d3_add(Po, V), c->DXTF, RS_ROLE_DXTF, "DXTF");
+    vector_at(cr, f, d3_add(Po, V), c->DYTF, RS_ROLE_DYTF, "DYTF");
     rs_sch_legend(f, tip, ps, RS_ROLE_DXTF, RS_TR(f->v, "displacement vectors"), "DXTF, DYTF");
     pt mid = {(po.x + ps.x) / 2, (po.y + ps.y) / 2};
     rs_sch_label(f, mid, (pt){mid.x - (ps.y - po.y), mid.y + (ps.x - po.x)}, RS_ROLE_CURRENT, "<b>V</b>");
@@ -161,23 +160,23 @@ void rs_sch_draw_ray(cairo_t *cr, fig *f, rs_progress pr)
  * Po and Pa). Drawn last, over everything. */
 void rs_sch_name_camera(cairo_t *cr, fig *f)
 {
-    const rs_camera *c = f->c;
-    const vec3 Po = c->d.Po;
+    const rs_snap_camera *c = &f->s->scene->cam;
+    const dvec3 Po = c->Po;
     const pt po = at(f, Po);
     rs_theme_rgb(cr, f->t->fg);
     rs_sch_dot(cr, f, po, f->em * 0.25);
-    pt pa = at(f, c->d.Pa);
+    pt pa = at(f, c->Pa);
     rs_sch_dot(cr, f, pa, f->em * 0.2);
-    rs_sch_label(f, po, at(f, v3_add(Po, v3_scale(c->VV, (real)0.3))), RS_ROLE_OBJECT, "<b>Po</b>");
+    rs_sch_label(f, po, at(f, d3_add(Po, d3_scale(c->VV, 0.3))), RS_ROLE_OBJECT, "<b>Po</b>");
     rs_sch_label(f, pa, (pt){pa.x + f->em, pa.y + f->em}, RS_ROLE_OBJECT, "<b>Pa</b>");
-    pt vv_mid = at(f, v3_add(Po, v3_scale(c->VV, (real)0.62)));
+    pt vv_mid = at(f, d3_add(Po, d3_scale(c->VV, 0.62)));
     rs_sch_label(f, vv_mid, (pt){vv_mid.x, vv_mid.y + 1}, RS_ROLE_VV, "<b>VV</b>");
-    pt p1 = at(f, v3_add(Po, c->VV1)), p0 = at(f, v3_add(Po, c->VV0));
+    pt p1 = at(f, d3_add(Po, c->VV1)), p0 = at(f, d3_add(Po, c->VV0));
     rs_sch_label(f, p1, po, RS_ROLE_CORNER, "<b>VV1</b>");
     rs_sch_label(f, p0, po, RS_ROLE_CORNER, "<b>VV0</b>");
-    rs_sch_label(f, at(f, v3_add(Po, up_of(f))), po, RS_ROLE_UP, "<b>UP</b>");
+    rs_sch_label(f, at(f, d3_add(Po, up_of(f))), po, RS_ROLE_UP, "<b>UP</b>");
     rs_sch_legend(f, vv_mid, (pt){vv_mid.x, vv_mid.y + 1}, RS_ROLE_VV, RS_TR(f->v, "view vector"), "VV");
     rs_sch_legend(f, p0, po, RS_ROLE_CORNER, RS_TR(f->v, "initial vector"), "VV0");
-    rs_sch_legend(f, po, at(f, v3_add(Po, v3_scale(c->VV, (real)0.3))), RS_ROLE_OBJECT, "OBS", "Po");
+    rs_sch_legend(f, po, at(f, d3_add(Po, d3_scale(c->VV, 0.3))), RS_ROLE_OBJECT, "OBS", "Po");
     rs_sch_legend(f, pa, (pt){pa.x + f->em, pa.y + f->em}, RS_ROLE_OBJECT, "ALVO", "Pa");
 }

@@ -27,7 +27,9 @@ static void teardown(void) { fixture_free(&f); }
 
 TestSuite(schematic, .init = setup, .fini = teardown);
 
-static void project(rs_proj *p, vec3 q, double *x, double *y) { rs_proj_point(p, q, x, y); }
+/* The panel point of a scene point of the stepper's (the projection takes doubles). */
+static dvec3 dv(vec3 q) { return d3((double)q.x, (double)q.y, (double)q.z); }
+static void project(rs_proj *p, vec3 q, double *x, double *y) { rs_proj_point(p, dv(q), x, y); }
 
 Test(schematic, side_view)
 {
@@ -58,7 +60,7 @@ Test(schematic, behind_view_puts_po_in_front_of_the_screen)
     rs_proj p;
     rs_view_preset(&f.view, RS_PRESET_BEHIND);
     cr_assert(rs_schematic_proj(&f.view, panel, &p));
-    cr_expect_lt(rs_proj_depth(&p, f.st.cam.d.Po), rs_proj_depth(&p, f.st.cam.d.Pa),
+    cr_expect_lt(rs_proj_depth(&p, dv(f.st.cam.d.Po)), rs_proj_depth(&p, dv(f.st.cam.d.Pa)),
                  "from behind the observer, Po is nearer the viewer than Pa");
     double ox, oy, ax, ay;
     project(&p, f.st.cam.d.Po, &ox, &oy);
@@ -310,8 +312,8 @@ Test(schematic, show_boxes_strokes_the_leaf_the_ray_enters)
     rs_proj p;
     cr_assert(rs_schematic_proj(&v, panel, &p));
     double x0, y0, x1, y1;
-    rs_proj_point(&p, v3(leaf->lo[0], 0, leaf->lo[2]), &x0, &y0);
-    rs_proj_point(&p, v3(leaf->hi[0], 0, leaf->hi[2]), &x1, &y1);
+    project(&p, v3(leaf->lo[0], 0, leaf->lo[2]), &x0, &y0);
+    project(&p, v3(leaf->hi[0], 0, leaf->hi[2]), &x1, &y1);
     const rs_rect around = {fmin(x0, x1) - 4, fmin(y0, y1) - 4, fabs(x1 - x0) + 8, fabs(y1 - y0) + 8};
     for (int on = 0; on < 2; on++) {
         v.show_boxes = on;
