@@ -17,7 +17,7 @@
 /* Draws the schematic into panel r; its labels' boxes go to out (up to max). */
 static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int max)
 {
-    static fig f; /* large; drawing is single-threaded per process */
+    static rs_figure f; /* large; drawing is single-threaded per process */
     memset(&f, 0, sizeof f);
     f.v = v;
     f.t = rs_theme_highlight(rs_theme_get(v->theme), v->highlight, &f.emphasis);

@@ -8,7 +8,7 @@
 #include "draw/schematic_internal.h"
 
 /* The box lo..hi as its twelve edges. */
-static void box_edges(cairo_t *cr, const fig *f, dvec3 lo, dvec3 hi)
+static void box_edges(cairo_t *cr, const rs_figure *f, dvec3 lo, dvec3 hi)
 {
     for (int i = 0; i < 4; i++) {
         const int u = i & 1, w = i >> 1; /* which side of the two other axes */
@@ -25,10 +25,10 @@ static void box_edges(cairo_t *cr, const fig *f, dvec3 lo, dvec3 hi)
  * snapshot's boxes, the first RS_SNAP_BOXES of them): inner boxes dashed,
  * leaves (their spheres are the ones asked) solid and wider, and how many
  * there were. A scene without a hierarchy says why. */
-void rs_sch_draw_boxes(cairo_t *cr, fig *f, const rs_view *v)
+void rs_sch_draw_boxes(cairo_t *cr, rs_figure *f, const rs_view *v)
 {
     const rs_snap *s = f->s;
-    const pt po = at(f, s->scene->cam.Po);
+    const pt po = panel_point(f, s->scene->cam.Po);
     char m[96];
     if (s->boxes_entered < 0) {
         snprintf(m, sizeof m, RS_TR(v, "no hierarchy: fewer than %d spheres"), s->scene->hierarchy_min);

@@ -28,7 +28,7 @@ static double clampd(double v, double lo, double hi) { return v < lo ? lo : v > 
 
 static pt clamp_pt(rs_rect g, pt p) { return (pt){clampd(p.x, g.x, g.x + g.w), clampd(p.y, g.y, g.y + g.h)}; }
 
-int rs_sch_in_guard(const fig *f, pt p)
+int rs_sch_in_guard(const rs_figure *f, pt p)
 {
     const rs_rect g = f->guard;
     return p.x >= g.x && p.y >= g.y && p.x <= g.x + g.w && p.y <= g.y + g.h;
@@ -50,7 +50,7 @@ static int narrow(double m, double h, double lo, double hi, double *t0, double *
     return *t0 <= *t1;
 }
 
-int rs_sch_clip_segment(const fig *f, pt *a, pt *b)
+int rs_sch_clip_segment(const rs_figure *f, pt *a, pt *b)
 {
     if (!finite_pt(*a) || !finite_pt(*b))
         return 0;
@@ -64,7 +64,7 @@ int rs_sch_clip_segment(const fig *f, pt *a, pt *b)
     return 1;
 }
 
-void rs_sch_segment(cairo_t *cr, const fig *f, pt a, pt b)
+void rs_sch_segment(cairo_t *cr, const rs_figure *f, pt a, pt b)
 {
     if (!rs_sch_clip_segment(f, &a, &b))
         return;
@@ -94,7 +94,7 @@ static int cut(const pt *in, int n, int axis, double at, int side, pt *out)
     return k;
 }
 
-void rs_sch_polygon(cairo_t *cr, const fig *f, const pt *q, int n)
+void rs_sch_polygon(cairo_t *cr, const rs_figure *f, const pt *q, int n)
 {
     enum { MAX = RS_SCH_POLY_MAX };
     pt a[16 * MAX], b[16 * MAX]; /* each pass at most doubles the vertices */
@@ -127,14 +127,14 @@ void rs_sch_polygon(cairo_t *cr, const fig *f, const pt *q, int n)
 }
 
 /* The guard box's centre and half its diagonal. */
-static pt guard_centre(const fig *f, double *R)
+static pt guard_centre(const rs_figure *f, double *R)
 {
     const rs_rect g = f->guard;
     *R = hypot(g.w, g.h) / 2;
     return (pt){g.x + g.w / 2, g.y + g.h / 2};
 }
 
-int rs_sch_disc(cairo_t *cr, const fig *f, pt c, double r)
+int rs_sch_disc(cairo_t *cr, const rs_figure *f, pt c, double r)
 {
     if (!(r > 0) || !finite_pt(c))
         return RS_SCH_DISC_NONE;

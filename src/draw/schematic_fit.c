@@ -75,7 +75,7 @@ int rs_schematic_proj(const rs_view *v, rs_rect panel, rs_proj *p)
 
 /* The box of the fitted points: its centre, and half its diagonal (1 if
  * the points are all one). */
-void rs_sch_measure(fig *f)
+void rs_sch_measure(rs_figure *f)
 {
     dvec3 pts[MAX_FIT];
     int n = gather(f->s->scene, pts);

@@ -24,7 +24,7 @@ typedef struct pt {
 } pt;
 
 /* What one frame of the schematic needs, worked out once. */
-typedef struct fig {
+typedef struct rs_figure {
     const rs_view *v;
     const rs_snap *s; /* the position drawn; its scene is not NULL */
     const rs_theme *t;
@@ -56,10 +56,10 @@ typedef struct fig {
         double size;     /* times em */
         int tag;         /* 1: an object's number, on a plain box */
     } lab[RS_SCHEMATIC_MAX_LABELS];
-} fig;
+} rs_figure;
 
 /* The panel point of scene point q. */
-static inline pt at(const fig *f, dvec3 q)
+static inline pt panel_point(const rs_figure *f, dvec3 q)
 {
     pt r;
     rs_proj_point(&f->p, q, &r.x, &r.y);
@@ -71,7 +71,7 @@ static inline pt at(const fig *f, dvec3 q)
 /* Sets f->centre and f->extent: the centre and radius, in scene space, of
  * the points the view is fitted to (the plane's patch and the lengths of UP
  * and the normal are sized from them). */
-void rs_sch_measure(fig *f);
+void rs_sch_measure(rs_figure *f);
 
 /* The view of v fitted to panel, from snapshot s (rs_schematic_proj). */
 int rs_sch_proj(const rs_view *v, const rs_snap *s, rs_rect panel, rs_proj *p);
@@ -88,77 +88,77 @@ enum {
     RS_SCH_DISC_COVERS, /* the guard box, which it covers */
 };
 
-int rs_sch_in_guard(const fig *f, pt p);                        /* 1 if p lies in the guard box */
-int rs_sch_clip_segment(const fig *f, pt *a, pt *b);            /* cuts a–b to the box; 0: nothing left */
-void rs_sch_segment(cairo_t *cr, const fig *f, pt a, pt b);     /* the path of a–b, cut to the box */
-void rs_sch_polygon(cairo_t *cr, const fig *f, const pt *q, int n); /* a closed path, cut to the box */
-int rs_sch_disc(cairo_t *cr, const fig *f, pt c, double r);    /* a disc's path in the box: RS_SCH_DISC_* */
+int rs_sch_in_guard(const rs_figure *f, pt p);                                   /* 1 if p lies in the guard box */
+int rs_sch_clip_segment(const rs_figure *f, pt *a, pt *b);                       /* cuts a–b to the box; 0: nothing left */
+void rs_sch_segment(cairo_t *cr, const rs_figure *f, pt a, pt b);                /* the path of a–b, cut to the box */
+void rs_sch_polygon(cairo_t *cr, const rs_figure *f, const pt *q, int n);        /* a closed path, cut to the box */
+int rs_sch_disc(cairo_t *cr, const rs_figure *f, pt c, double r);                /* a disc's path in the box: RS_SCH_DISC_* */
 
 /* ---- primitives (schematic_shapes.c) ------------------------------------------------ */
 
-void rs_sch_arrow(cairo_t *cr, const fig *f, pt a, pt b, double head); /* a to b, arrowhead at b */
-void rs_sch_dot(cairo_t *cr, const fig *f, pt q, double r);     /* a filled disc */
-void rs_sch_line3(cairo_t *cr, const fig *f, dvec3 a, dvec3 b);   /* the path of a segment */
-void rs_sch_circle3(cairo_t *cr, const fig *f, dvec3 ctr, dvec3 nrm, double rad); /* a 3D circle's path */
-void rs_sch_poly3(cairo_t *cr, const fig *f, const dvec3 *q, int n); /* a closed polygon's path */
-void rs_sch_set_rgb(cairo_t *cr, dcolor c, double alpha);      /* a scene colour as the source */
+void rs_sch_arrow(cairo_t *cr, const rs_figure *f, pt a, pt b, double head);     /* a to b, arrowhead at b */
+void rs_sch_dot(cairo_t *cr, const rs_figure *f, pt q, double r);                /* a filled disc */
+void rs_sch_line3(cairo_t *cr, const rs_figure *f, dvec3 a, dvec3 b);            /* the path of a segment */
+void rs_sch_circle3(cairo_t *cr, const rs_figure *f, dvec3 ctr, dvec3 nrm, double rad); /* a 3D circle's path */
+void rs_sch_poly3(cairo_t *cr, const rs_figure *f, const dvec3 *q, int n);       /* a closed polygon's path */
+void rs_sch_set_rgb(cairo_t *cr, dcolor c, double alpha);                        /* a scene colour as the source */
 
 /* ---- labels (schematic_labels.c) ---------------------------------------------------- */
 
 /* Asks for a label naming panel point q, on the side away from `from`. */
-void rs_sch_label(fig *f, pt q, pt from, rs_role role, const char *markup);
+void rs_sch_label(rs_figure *f, pt q, pt from, rs_role role, const char *markup);
 
 /* Asks for a legend "text (<b>names</b>)": the lecture's words for a symbol. */
-void rs_sch_legend(fig *f, pt q, pt from, rs_role role, const char *text, const char *names);
+void rs_sch_legend(rs_figure *f, pt q, pt from, rs_role role, const char *text, const char *names);
 
 /* Places and draws every label asked for; their boxes go to out (up to max).
  * Returns the labels placed. */
-int rs_sch_place_labels(cairo_t *cr, fig *f, rs_label_box *out, int max);
+int rs_sch_place_labels(cairo_t *cr, rs_figure *f, rs_label_box *out, int max);
 
 /* ---- objects (schematic_objects.c) -------------------------------------------------- */
 
 /* Reads each object's outline once for its anchor and its balls. */
-void rs_sch_survey_objects(fig *f);
+void rs_sch_survey_objects(rs_figure *f);
 
 /* Draws the objects behind the virtual screen (behind = 1) or before it. */
-void rs_sch_draw_objects(cairo_t *cr, const fig *f, int behind);
+void rs_sch_draw_objects(cairo_t *cr, const rs_figure *f, int behind);
 
 /* Asks for each object's number, above its anchor. */
-void rs_sch_label_objects(fig *f);
+void rs_sch_label_objects(rs_figure *f);
 
 /* 1 if scene point q is hidden from the viewer by a ball of an outline. */
-int rs_sch_hidden(const fig *f, dvec3 q);
+int rs_sch_hidden(const rs_figure *f, dvec3 q);
 
 /* The path a to b stroked solid where seen, dashed where a ball hides it. */
-void rs_sch_seen_segment(cairo_t *cr, const fig *f, dvec3 a, dvec3 b);
+void rs_sch_seen_segment(cairo_t *cr, const rs_figure *f, dvec3 a, dvec3 b);
 
 /* ---- the virtual screen (schematic_screen.c) ---------------------------------------- */
 
 /* The screen's cells, the picture so far on them, the current row and pixel
  * (cx, cy); the caption of a thinned grid, kept in f->caption. */
-void rs_sch_draw_screen(cairo_t *cr, fig *f, int cx, int cy, const rs_view *v);
+void rs_sch_draw_screen(cairo_t *cr, rs_figure *f, int cx, int cy, const rs_view *v);
 
 /* ---- the lecture's vectors (schematic_vectors.c) ------------------------------------ */
 
 /* VV, VV1, VV0 and UP from Po. */
-void rs_sch_draw_camera(cairo_t *cr, const fig *f);
+void rs_sch_draw_camera(cairo_t *cr, const rs_figure *f);
 
 /* The current ray V of progress pr, its hit X and normal, DXTF and DYTF. */
-void rs_sch_draw_ray(cairo_t *cr, fig *f, rs_progress pr);
+void rs_sch_draw_ray(cairo_t *cr, rs_figure *f, rs_progress pr);
 
 /* A student's own V at this pixel, beside the ray, when v->student has one
  * (schematic_student.c). */
-void rs_sch_draw_student(cairo_t *cr, fig *f, rs_progress pr);
+void rs_sch_draw_student(cairo_t *cr, rs_figure *f, rs_progress pr);
 
 /* The dots of Po and Pa, and the names of the camera's points and vectors. */
-void rs_sch_name_camera(cairo_t *cr, fig *f);
+void rs_sch_name_camera(cairo_t *cr, rs_figure *f);
 
 /* ---- effects and the hierarchy (schematic_secondary.c, schematic_boxes.c) ----------- */
 
 /* The lights and the current sample's secondary rays. */
-void rs_sch_draw_secondary(cairo_t *cr, fig *f);
+void rs_sch_draw_secondary(cairo_t *cr, rs_figure *f);
 
 /* The hierarchy's boxes that the current ray enters. */
-void rs_sch_draw_boxes(cairo_t *cr, fig *f, const rs_view *v);
+void rs_sch_draw_boxes(cairo_t *cr, rs_figure *f, const rs_view *v);
 
 #endif

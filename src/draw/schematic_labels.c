@@ -18,7 +18,7 @@
  * `from` (so it does not sit on the line it names), with the priority of
  * the symbol it names (prios; any other label gets 1); labels are placed
  * together once everything is drawn (rs_sch_place_labels). */
-void rs_sch_label(fig *f, pt q, pt from, rs_role role, const char *markup)
+void rs_sch_label(rs_figure *f, pt q, pt from, rs_role role, const char *markup)
 {
     static const struct { const char *name; int prio; } prios[] = {
         {"<b>Po</b>", 12}, {"<b>V</b>", 11}, {"<b>X</b>", 10}, {"<b>X</b>?", 10}, {"<b>Pa</b>", 9},
@@ -43,7 +43,7 @@ void rs_sch_label(fig *f, pt q, pt from, rs_role role, const char *markup)
 /* A legend beside a symbol: the lecture's name for what it shows, "Vetor de
  * Visão (VV)", a little smaller. It is placed after every symbol (priority 3),
  * so that in a crowded view a legend gives way and the symbols stay. */
-void rs_sch_legend(fig *f, pt q, pt from, rs_role role, const char *text, const char *names)
+void rs_sch_legend(rs_figure *f, pt q, pt from, rs_role role, const char *text, const char *names)
 {
     char m[96];
     snprintf(m, sizeof m, "%s (<b>%s</b>)", text, names);
@@ -68,7 +68,7 @@ static int overlap(const rs_label_box *a, const rs_label_box *b)
  * gets a leader line to its point; a label with no free place is dropped,
  * so the least important go first. Draws them, and returns the boxes in out
  * (up to max) for tests, the screen's caption first when there is one. */
-int rs_sch_place_labels(cairo_t *cr, fig *f, rs_label_box *out, int max)
+int rs_sch_place_labels(cairo_t *cr, rs_figure *f, rs_label_box *out, int max)
 {
     int order[RS_SCHEMATIC_MAX_LABELS];
     for (int i = 0; i < f->nlab; i++)

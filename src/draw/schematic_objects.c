@@ -18,7 +18,7 @@ static double smaller(double a, double b) { return a < b ? a : b; }
 
 /* A finite patch of an infinite plane: a square around the point of the plane
  * nearest the figure's centre, as wide as the figure, with grid lines. */
-static void draw_plane(cairo_t *cr, const fig *f, dvec3 Q, dvec3 N, dcolor color)
+static void draw_plane(cairo_t *cr, const rs_figure *f, dvec3 Q, dvec3 N, dcolor color)
 {
     dvec3 C = d3_sub(f->centre, d3_scale(N, d3_dot(d3_sub(f->centre, Q), N)));
     dvec3 a = d3_norm(d3_cross(N, fabs(N.x) < 0.9 ? d3(1, 0, 0) : d3(0, 0, 1)));
@@ -74,9 +74,9 @@ static double shade_at(pt q, pt c, double r)
  * the top left of the view, says it is round. A circle far larger than the
  * guard box varies by less than a 64th of its gradient across the panel: it
  * is filled with the gradient's colour at the box's centre. */
-static void draw_sphere(cairo_t *cr, const fig *f, dvec3 centre, double radius, dcolor color)
+static void draw_sphere(cairo_t *cr, const rs_figure *f, dvec3 centre, double radius, dcolor color)
 {
-    pt c = at(f, centre);
+    pt c = panel_point(f, centre);
     double r = radius * f->p.scale;
     const int shape = rs_sch_disc(cr, f, c, r);
     if (shape == RS_SCH_DISC_NONE)
@@ -106,7 +106,7 @@ static void draw_sphere(cairo_t *cr, const fig *f, dvec3 centre, double radius, 
  * gather into one path, stroked in the object's colour once the outline is
  * done; faces are filled lightly as they come, a ball is shaded and the
  * plane gets a patch at once. */
-static void draw_object(cairo_t *cr, const fig *f, const rs_snap_object *o)
+static void draw_object(cairo_t *cr, const rs_figure *f, const rs_snap_object *o)
 {
     const rs_snap_scene *sc = f->s->scene;
     int wire = 0; /* 1 once the path holds something to stroke */
@@ -153,7 +153,7 @@ static void draw_object(cairo_t *cr, const fig *f, const rs_snap_object *o)
 
 /* The survey: each object's outline read once per frame for its anchor and
  * its balls, which the depth order, the numbers and rs_sch_hidden use. */
-void rs_sch_survey_objects(fig *f)
+void rs_sch_survey_objects(rs_figure *f)
 {
     const rs_snap_scene *sc = f->s->scene;
     f->ndrawn = sc->nobjects < MAX_DRAWN ? sc->nobjects : MAX_DRAWN;
@@ -180,7 +180,7 @@ void rs_sch_survey_objects(fig *f)
 /* Draws the objects on one side of the virtual screen's depth (behind: 1
  * for those farther from the viewer than Pa, planes included), far to near,
  * so that the screen can be drawn between the two halves. */
-void rs_sch_draw_objects(cairo_t *cr, const fig *f, int behind)
+void rs_sch_draw_objects(cairo_t *cr, const rs_figure *f, int behind)
 {
     const rs_snap_scene *s = f->s->scene;
     int order[MAX_DRAWN], n = f->ndrawn;
@@ -207,13 +207,13 @@ void rs_sch_draw_objects(cairo_t *cr, const fig *f, int behind)
 }
 
 /* Each object's number, the least important labels, above its anchor. */
-void rs_sch_label_objects(fig *f)
+void rs_sch_label_objects(rs_figure *f)
 {
     char m[64];
     for (int k = 0; k < f->ndrawn && f->nlab < RS_SCHEMATIC_MAX_LABELS; k++) {
         if (!f->anchored[k])
             continue;
-        pt q = at(f, f->anchor[k]);
+        pt q = panel_point(f, f->anchor[k]);
         snprintf(m, sizeof m, "%d", k);
         rs_sch_label(f, q, (pt){q.x, q.y + 1}, RS_ROLE_OBJECT, m);
         f->lab[f->nlab - 1].tag = 1;
@@ -227,12 +227,12 @@ void rs_sch_label_objects(fig *f)
 /* 1 if scene point q is hidden from the viewer by a ball of an outline (the
  * one shape the schematic fills opaquely): q's projection falls on the
  * ball's disc and q lies behind the ball's near surface there. */
-int rs_sch_hidden(const fig *f, dvec3 q)
+int rs_sch_hidden(const rs_figure *f, dvec3 q)
 {
-    const pt p = at(f, q);
+    const pt p = panel_point(f, q);
     const double dq = rs_proj_depth(&f->p, q);
     for (int k = 0; k < f->nball; k++) {
-        const pt c = at(f, f->ball[k].c);
+        const pt c = panel_point(f, f->ball[k].c);
         const double r = f->ball[k].r * f->p.scale, d = hypot(p.x - c.x, p.y - c.y);
         if (d >= r * 0.999)
             continue;
@@ -245,7 +245,7 @@ int rs_sch_hidden(const fig *f, dvec3 q)
 
 /* The segment from scene point a to b, solid where it is seen and dashed
  * where a sphere hides it, in pieces. The caller sets the colour and width. */
-void rs_sch_seen_segment(cairo_t *cr, const fig *f, dvec3 a, dvec3 b)
+void rs_sch_seen_segment(cairo_t *cr, const rs_figure *f, dvec3 a, dvec3 b)
 {
     enum { PIECES = 40 };
     const double dash[2] = {f->lw * 2.5, f->lw * 2.5};
@@ -255,8 +255,8 @@ void rs_sch_seen_segment(cairo_t *cr, const fig *f, dvec3 a, dvec3 b)
         int j = i + 1;
         while (j < PIECES && rs_sch_hidden(f, d3_add(a, d3_scale(d3_sub(b, a), ((j + 0.5) / PIECES)))) == hid)
             j++;
-        const pt p = at(f, d3_add(a, d3_scale(d3_sub(b, a), ((double)i / PIECES))));
-        const pt q = at(f, d3_add(a, d3_scale(d3_sub(b, a), ((double)j / PIECES))));
+        const pt p = panel_point(f, d3_add(a, d3_scale(d3_sub(b, a), ((double)i / PIECES))));
+        const pt q = panel_point(f, d3_add(a, d3_scale(d3_sub(b, a), ((double)j / PIECES))));
         cairo_set_dash(cr, hid ? dash : NULL, hid ? 2 : 0, 0);
         rs_sch_segment(cr, f, p, q);
         cairo_stroke(cr);

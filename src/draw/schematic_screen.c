@@ -13,11 +13,11 @@
  * orthographic projection is affine, so a cairo matrix does it exactly.
  * Returns 0 when the screen is seen edge-on and the map cannot be inverted,
  * or lies out of the numbers cairo holds. */
-static int screen_matrix(const fig *f, cairo_matrix_t *m)
+static int screen_matrix(const rs_figure *f, cairo_matrix_t *m)
 {
     const rs_snap_camera *c = &f->s->scene->cam;
     dvec3 o = d3_add(c->Po, c->VV0);
-    pt O = at(f, o), X = at(f, d3_add(o, c->DXTF)), Y = at(f, d3_add(o, c->DYTF));
+    pt O = panel_point(f, o), X = panel_point(f, d3_add(o, c->DXTF)), Y = panel_point(f, d3_add(o, c->DYTF));
     cairo_matrix_init(m, X.x - O.x, X.y - O.y, Y.x - O.x, Y.y - O.y, O.x, O.y);
     double det = m->xx * m->yy - m->xy * m->yx;
     double area = (double)c->Tx * c->Ty * fabs(det);
@@ -32,7 +32,7 @@ static int screen_matrix(const fig *f, cairo_matrix_t *m)
 }
 
 /* The block of cells x0..x1 × y0..y1 (in pixels) as a closed path. */
-static void screen_path(cairo_t *cr, const fig *f, double x0, double y0, double x1, double y1)
+static void screen_path(cairo_t *cr, const rs_figure *f, double x0, double y0, double x1, double y1)
 {
     const rs_snap_camera *c = &f->s->scene->cam;
     dvec3 o = d3_add(c->Po, c->VV0);
@@ -46,7 +46,7 @@ static void screen_path(cairo_t *cr, const fig *f, double x0, double y0, double 
 /* Grid lines: every k-th, so at most ~24 lines each way; the current row and
  * cell are always outlined, whatever the thinning, and a caption says how
  * thin the grid is so no one counts its cells as pixels. */
-void rs_sch_draw_screen(cairo_t *cr, fig *f, int cx, int cy, const rs_view *v)
+void rs_sch_draw_screen(cairo_t *cr, rs_figure *f, int cx, int cy, const rs_view *v)
 {
     const rs_snap *s = f->s;
     const rs_snap_camera *c = &s->scene->cam;

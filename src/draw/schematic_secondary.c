@@ -24,7 +24,7 @@ static const struct {
  * sample: each from its origin to what it hits, to its light, or out of the
  * figure, dashed by kind and labelled L (shadow), R (mirror), T (refracted),
  * with the depth as an index beyond the first generation. */
-void rs_sch_draw_secondary(cairo_t *cr, fig *f)
+void rs_sch_draw_secondary(cairo_t *cr, rs_figure *f)
 {
     const rs_snap *s = f->s;
     if (!s->fx)
@@ -32,7 +32,7 @@ void rs_sch_draw_secondary(cairo_t *cr, fig *f)
     const rs_snap_scene *sc = s->scene;
     if (sc->effects & (RS_FX_LAMBERT | RS_FX_PHONG)) /* lit: the lights shade */
         for (int j = 0; j < sc->nlights; j++) {
-            pt q = at(f, sc->lights[j].position);
+            pt q = panel_point(f, sc->lights[j].position);
             rs_theme_rgb(cr, f->t->fg);
             rs_sch_dot(cr, f, q, f->em * 0.3);
             char n[40], m[48];
@@ -51,7 +51,7 @@ void rs_sch_draw_secondary(cairo_t *cr, fig *f)
             len = r->s;
         else
             len = 2 * f->extent;
-        const pt a = at(f, r->origin), b = at(f, d3_at(r->origin, r->dir, len));
+        const pt a = panel_point(f, r->origin), b = panel_point(f, d3_at(r->origin, r->dir, len));
         double d[4];
         const double w = f->lw * 0.8;
         for (int k = 0; k < ray_style[r->kind].ndash; k++)

@@ -10,7 +10,7 @@
 
 /* A line from a to b with an arrowhead at b (size in panel units); the head
  * only if b lies in the guard box, for outside it nothing shows. */
-void rs_sch_arrow(cairo_t *cr, const fig *f, pt a, pt b, double head)
+void rs_sch_arrow(cairo_t *cr, const rs_figure *f, pt a, pt b, double head)
 {
     rs_sch_segment(cr, f, a, b);
     cairo_stroke(cr);
@@ -33,7 +33,7 @@ void rs_sch_arrow(cairo_t *cr, const fig *f, pt a, pt b, double head)
     cairo_restore(cr);
 }
 
-void rs_sch_dot(cairo_t *cr, const fig *f, pt q, double r)
+void rs_sch_dot(cairo_t *cr, const rs_figure *f, pt q, double r)
 {
     if (!rs_sch_in_guard(f, q))
         return;
@@ -46,29 +46,32 @@ void rs_sch_dot(cairo_t *cr, const fig *f, pt q, double r)
  * unit vectors across the normal that the core's outlines use
  * (rs_outline_across): a = normalised n × (x, or y when n is near x),
  * b = n × a. */
-void rs_sch_circle3(cairo_t *cr, const fig *f, dvec3 ctr, dvec3 nrm, double rad)
+void rs_sch_circle3(cairo_t *cr, const rs_figure *f, dvec3 ctr, dvec3 nrm, double rad)
 {
     const dvec3 a = d3_norm(d3_cross(nrm, fabs(nrm.x) < 0.9 ? d3(1, 0, 0) : d3(0, 1, 0)));
     const dvec3 b = d3_cross(nrm, a);
     pt q[48];
     for (int i = 0; i < 48; i++) {
         double th = (double)i / 48 * 2 * RS_DRAW_PI;
-        q[i] = at(f, d3_add(ctr, d3_add(d3_scale(a, rad * cos(th)), d3_scale(b, rad * sin(th)))));
+        q[i] = panel_point(f, d3_add(ctr, d3_add(d3_scale(a, rad * cos(th)), d3_scale(b, rad * sin(th)))));
     }
     rs_sch_polygon(cr, f, q, 48);
 }
 
-void rs_sch_line3(cairo_t *cr, const fig *f, dvec3 a, dvec3 b) { rs_sch_segment(cr, f, at(f, a), at(f, b)); }
+void rs_sch_line3(cairo_t *cr, const rs_figure *f, dvec3 a, dvec3 b)
+{
+    rs_sch_segment(cr, f, panel_point(f, a), panel_point(f, b));
+}
 
 /* The polygon q[0..n) in scene space as one closed sub-path: a flat face, a
  * plane's patch, a block of the virtual screen's cells. */
-void rs_sch_poly3(cairo_t *cr, const fig *f, const dvec3 *q, int n)
+void rs_sch_poly3(cairo_t *cr, const rs_figure *f, const dvec3 *q, int n)
 {
     pt p[RS_SCH_POLY_MAX];
     if (n > RS_SCH_POLY_MAX)
         n = RS_SCH_POLY_MAX;
     for (int i = 0; i < n; i++)
-        p[i] = at(f, q[i]);
+        p[i] = panel_point(f, q[i]);
     rs_sch_polygon(cr, f, p, n);
 }
 

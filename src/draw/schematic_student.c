@@ -13,13 +13,13 @@
 
 #include "draw/student.h"
 
-void rs_sch_draw_student(cairo_t *cr, fig *f, rs_progress pr)
+void rs_sch_draw_student(cairo_t *cr, rs_figure *f, rs_progress pr)
 {
     const rs_student_div *d = pr.x >= 0 ? rs_student_at(f->v->student, pr.x, pr.y) : NULL;
     if (!d || !d->have_V || (!d->V_differs && !d->have_s))
         return;
     const dvec3 Po = f->s->scene->cam.Po, V = d3(d->V[0], d->V[1], d->V[2]);
-    const pt po = at(f, Po), ps = at(f, d3_add(Po, V));
+    const pt po = panel_point(f, Po), ps = panel_point(f, d3_add(Po, V));
     char m[96];
     if (d->V_differs) {
         const double dash[2] = {f->lw * 4, f->lw * 3};
@@ -34,7 +34,7 @@ void rs_sch_draw_student(cairo_t *cr, fig *f, rs_progress pr)
     }
     /* V agrees (intersec is compared on the student's own V): their point
      * X = Po + s·V at their s, a ring beside the reference's */
-    const pt x = at(f, d3_at(Po, V, d->s));
+    const pt x = panel_point(f, d3_at(Po, V, d->s));
     rs_theme_rgb(cr, RS_OI_VERMILLION);
     cairo_set_line_width(cr, f->lw);
     cairo_new_sub_path(cr);

@@ -13,23 +13,23 @@
 #include "draw/schematic_internal.h"
 
 /* UP as drawn at Po: one tenth of the figure long. */
-static dvec3 up_of(const fig *f)
+static dvec3 up_of(const rs_figure *f)
 {
     return d3_scale(d3_norm(f->s->scene->cam.UP), f->extent * 0.22);
 }
 
-void rs_sch_draw_camera(cairo_t *cr, const fig *f)
+void rs_sch_draw_camera(cairo_t *cr, const rs_figure *f)
 {
     const rs_snap_camera *c = &f->s->scene->cam;
     const dvec3 Po = c->Po;
-    const pt po = at(f, Po);
+    const pt po = panel_point(f, Po);
     rs_theme_stroke_style(cr, f->t, RS_ROLE_CORNER, f->lw);
-    rs_sch_arrow(cr, f, po, at(f, d3_add(Po, c->VV1)), f->em * 0.5);
-    rs_sch_arrow(cr, f, po, at(f, d3_add(Po, c->VV0)), f->em * 0.5);
+    rs_sch_arrow(cr, f, po, panel_point(f, d3_add(Po, c->VV1)), f->em * 0.5);
+    rs_sch_arrow(cr, f, po, panel_point(f, d3_add(Po, c->VV0)), f->em * 0.5);
     rs_theme_stroke_style(cr, f->t, RS_ROLE_VV, f->lw);
-    rs_sch_arrow(cr, f, po, at(f, c->Pa), f->em * 0.7);
+    rs_sch_arrow(cr, f, po, panel_point(f, c->Pa), f->em * 0.7);
     rs_theme_stroke_style(cr, f->t, RS_ROLE_UP, f->lw);
-    rs_sch_arrow(cr, f, po, at(f, d3_add(Po, up_of(f))), f->em * 0.6);
+    rs_sch_arrow(cr, f, po, panel_point(f, d3_add(Po, up_of(f))), f->em * 0.6);
 }
 
 /* A factor 1, 2, 5, 10, 20, ... that makes a vector of panel length len at
@@ -50,11 +50,11 @@ static double magnify(double len, double want)
  * with its name and the magnification. The factor is chosen from d's true
  * length, not its projection, so a vector seen end-on stays short rather than
  * being stretched a billion times. Returns its tip, in the panel. */
-static pt vector_at(cairo_t *cr, fig *f, dvec3 from, dvec3 d, rs_role role, const char *nm)
+static pt vector_at(cairo_t *cr, rs_figure *f, dvec3 from, dvec3 d, rs_role role, const char *nm)
 {
-    pt a = at(f, from), b;
+    pt a = panel_point(f, from), b;
     double k = magnify(d3_len(d) * f->p.scale, f->em * 2.6);
-    b = at(f, d3_add(from, d3_scale(d, k)));
+    b = panel_point(f, d3_add(from, d3_scale(d, k)));
     rs_theme_stroke_style(cr, f->t, role, f->lw);
     rs_sch_arrow(cr, f, a, b, f->em * 0.6);
     char m[64];
@@ -84,12 +84,12 @@ static int inside(pt q, rs_rect r) { return q.x >= r.x && q.y >= r.y && q.x <= r
 /* The current ray's hit X (the winner's if chosen, else the nearest so far,
  * marked "X?") and the normal N there: dashed, and X a ring rather than a
  * dot, when a ball hides it. */
-static void draw_hit(cairo_t *cr, fig *f, dvec3 X, dvec3 N, int chosen)
+static void draw_hit(cairo_t *cr, rs_figure *f, dvec3 X, dvec3 N, int chosen)
 {
     const int hid = rs_sch_hidden(f, X);
-    pt px = at(f, X);
+    pt px = panel_point(f, X);
     rs_theme_stroke_style(cr, f->t, RS_ROLE_NORMAL, f->lw);
-    pt pn = at(f, d3_add(X, d3_scale(N, f->extent * 0.18)));
+    pt pn = panel_point(f, d3_add(X, d3_scale(N, f->extent * 0.18)));
     if (hid) {
         const double dash[2] = {f->lw * 2, f->lw * 2};
         cairo_set_dash(cr, dash, 2, 0);
@@ -115,18 +115,18 @@ static void draw_hit(cairo_t *cr, fig *f, dvec3 X, dvec3 N, int chosen)
  * to the hit (the nearest so far while the objects are being tested, the
  * winner once chosen), or out of the figure on a miss; DXTF and DYTF where
  * V meets the screen. pr must have the ray built. */
-void rs_sch_draw_ray(cairo_t *cr, fig *f, rs_progress pr)
+void rs_sch_draw_ray(cairo_t *cr, rs_figure *f, rs_progress pr)
 {
     const rs_snap_camera *c = &f->s->scene->cam;
     const dvec3 Po = c->Po, V = f->s->V;
-    const pt po = at(f, Po);
+    const pt po = panel_point(f, Po);
     const int hit = f->s->hit;
     double s_end;
     if (hit >= 0)
         s_end = f->s->hit_s;
     else
         s_end = 1 + 3 * f->extent / fmax(1e-300, d3_len(V));
-    pt ps = at(f, d3_add(Po, V)), pe = at(f, d3_at(Po, V, s_end));
+    pt ps = panel_point(f, d3_add(Po, V)), pe = panel_point(f, d3_at(Po, V, s_end));
     if (hit >= 0) {
         rs_theme_stroke_style(cr, f->t, RS_ROLE_CURRENT, f->lw * 0.6);
         rs_sch_seen_segment(cr, f, d3_add(Po, V), d3_at(Po, V, s_end)); /* dashed behind spheres */
@@ -158,25 +158,25 @@ void rs_sch_draw_ray(cairo_t *cr, fig *f, rs_progress pr)
 /* Po and Pa as dots, and the names of the camera's points and vectors, with
  * the lecture's own names beside the symbols (OBS and ALVO are its words for
  * Po and Pa). Drawn last, over everything. */
-void rs_sch_name_camera(cairo_t *cr, fig *f)
+void rs_sch_name_camera(cairo_t *cr, rs_figure *f)
 {
     const rs_snap_camera *c = &f->s->scene->cam;
     const dvec3 Po = c->Po;
-    const pt po = at(f, Po);
+    const pt po = panel_point(f, Po);
     rs_theme_rgb(cr, f->t->fg);
     rs_sch_dot(cr, f, po, f->em * 0.25);
-    pt pa = at(f, c->Pa);
+    pt pa = panel_point(f, c->Pa);
     rs_sch_dot(cr, f, pa, f->em * 0.2);
-    rs_sch_label(f, po, at(f, d3_add(Po, d3_scale(c->VV, 0.3))), RS_ROLE_OBJECT, "<b>Po</b>");
+    rs_sch_label(f, po, panel_point(f, d3_add(Po, d3_scale(c->VV, 0.3))), RS_ROLE_OBJECT, "<b>Po</b>");
     rs_sch_label(f, pa, (pt){pa.x + f->em, pa.y + f->em}, RS_ROLE_OBJECT, "<b>Pa</b>");
-    pt vv_mid = at(f, d3_add(Po, d3_scale(c->VV, 0.62)));
+    pt vv_mid = panel_point(f, d3_add(Po, d3_scale(c->VV, 0.62)));
     rs_sch_label(f, vv_mid, (pt){vv_mid.x, vv_mid.y + 1}, RS_ROLE_VV, "<b>VV</b>");
-    pt p1 = at(f, d3_add(Po, c->VV1)), p0 = at(f, d3_add(Po, c->VV0));
+    pt p1 = panel_point(f, d3_add(Po, c->VV1)), p0 = panel_point(f, d3_add(Po, c->VV0));
     rs_sch_label(f, p1, po, RS_ROLE_CORNER, "<b>VV1</b>");
     rs_sch_label(f, p0, po, RS_ROLE_CORNER, "<b>VV0</b>");
-    rs_sch_label(f, at(f, d3_add(Po, up_of(f))), po, RS_ROLE_UP, "<b>UP</b>");
+    rs_sch_label(f, panel_point(f, d3_add(Po, up_of(f))), po, RS_ROLE_UP, "<b>UP</b>");
     rs_sch_legend(f, vv_mid, (pt){vv_mid.x, vv_mid.y + 1}, RS_ROLE_VV, RS_TR(f->v, "view vector"), "VV");
     rs_sch_legend(f, p0, po, RS_ROLE_CORNER, RS_TR(f->v, "initial vector"), "VV0");
-    rs_sch_legend(f, po, at(f, d3_add(Po, d3_scale(c->VV, 0.3))), RS_ROLE_OBJECT, "OBS", "Po");
+    rs_sch_legend(f, po, panel_point(f, d3_add(Po, d3_scale(c->VV, 0.3))), RS_ROLE_OBJECT, "OBS", "Po");
     rs_sch_legend(f, pa, (pt){pa.x + f->em, pa.y + f->em}, RS_ROLE_OBJECT, "ALVO", "Pa");
 }

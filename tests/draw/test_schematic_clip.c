@@ -12,7 +12,7 @@
 
 #include "draw/schematic_internal.h"
 
-static fig f;
+static rs_figure f;
 static cairo_surface_t *surface;
 static cairo_t *cr;
 
