@@ -16,7 +16,9 @@
 
 #include "draw/layout.h"
 
-#define MAX_DRAWN 256 /* objects drawn (and able to hide what is behind them); the rest are left out */
+/* Objects drawn (and able to hide what is behind them): those whose outlines
+ * the snapshot records; the rest are left out. */
+#define MAX_DRAWN RS_SNAP_OUTLINED
 
 /* A panel point. */
 typedef struct pt {
