@@ -15,6 +15,7 @@
 #include <criterion/criterion.h>
 
 #include "core/accel.h"
+#include "core/snap_fill.h"
 #include "draw/fixture.h"
 #include "draw/layout.h"
 #include "draw/project.h"
@@ -330,4 +331,40 @@ Test(schematic, show_boxes_strokes_the_leaf_the_ray_enters)
                  "winner's colour around it (perimeter %.0f)", count[1] - count[0], perimeter);
     rs_stepper_free(&st);
     rs_scene_free(&s);
+}
+
+/* The hit the figure draws (rs_snap's hit): the nearest so far while the
+ * objects are tested, the winner once chosen. Pixel (8, 6), V = (−3.60618,
+ * −2.38864, −10.0798) from Po = (4, 3, 10): the plane y = 0 is met at
+ * s = 3/2.38864 = 1.2560; the orange sphere (centre (0, 1, 0), radius 1)
+ * from |(4, 2, 10) + s·V|² = 1, i.e. 120.312·s² − 240.00·s + 119 = 0, at
+ * s = (240.00 − √331.5)/240.624 = 0.9218, where the normal is X − C. */
+Test(schematic, the_hit_drawn_is_the_nearest_so_far_then_the_winner)
+{
+    static rs_snap s;
+    static const struct { int substep, tested, chosen, hit; double hit_s; } want[] = {
+        {1, 0, 0, -1, 0},     /* V built: nothing tested */
+        {2, 1, 0, 0, 1.2560}, /* the plane: the nearest so far */
+        {3, 2, 0, 1, 0.9218}, /* the orange sphere, nearer */
+    };
+    const long long before = rs_stepper_pixel_end(&f.st, 7, 6);
+    for (size_t i = 0; i < sizeof want / sizeof want[0]; i++) {
+        rs_stepper_seek(&f.st, before + want[i].substep);
+        cr_assert_eq(rs_snap_fill(&s, &f.st, NULL), RS_OK);
+        cr_assert_eq(s.progress.tested, want[i].tested);
+        cr_assert_eq(s.progress.chosen, want[i].chosen);
+        cr_expect_eq(s.hit, want[i].hit, "sub-step %d: hit %d", want[i].substep, s.hit);
+        if (want[i].hit >= 0)
+            cr_expect_float_eq(s.hit_s, want[i].hit_s, 1e-4, "sub-step %d: s = %g", want[i].substep, s.hit_s);
+    }
+    rs_stepper_seek(&f.st, rs_stepper_pixel_end(&f.st, 8, 6));
+    cr_assert_eq(rs_snap_fill(&s, &f.st, NULL), RS_OK);
+    cr_assert(s.progress.chosen);
+    cr_expect_eq(s.hit, 1);
+    cr_expect_float_eq(s.hit_s, 0.9218, 1e-4);
+    const dvec3 X = d3_at(s.scene->cam.Po, s.V, s.hit_s), N = d3_sub(X, d3(0, 1, 0));
+    cr_expect_float_eq(s.hit_normal.x, N.x, 1e-9);
+    cr_expect_float_eq(s.hit_normal.y, N.y, 1e-9);
+    cr_expect_float_eq(s.hit_normal.z, N.z, 1e-9);
+    rs_snap_free(&s);
 }
