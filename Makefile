@@ -99,12 +99,21 @@ CR_CFLAGS  = $(shell pkg-config --cflags criterion 2>/dev/null)
 CR_LIBS    = $(shell pkg-config --libs criterion 2>/dev/null)
 
 # ---- sources ----------------------------------------------------------------
-CORE_SRC  := $(wildcard src/core/*.c)
+# Compiled once for every precision (ONCE_SRC, with RS_NEUTRAL: real.h
+# refuses them): the core's precision-neutral files and the layers that
+# draw from the core's snapshot. The rest of the core is compiled once per
+# precision (mk/precision.mk), and so, until they too reach the core only
+# through its snapshot, are app, lesson and front.
+NEUTRAL_SRC := src/core/step.c src/core/snap_free.c src/core/error.c src/core/utf8.c src/core/input.c
+CORE_SRC  := $(filter-out $(NEUTRAL_SRC),$(wildcard src/core/*.c))
 BASE_SRC  := $(wildcard src/base/*.c)
 DRAW_SRC  := $(wildcard src/draw/*.c)
 APP_SRC   := $(wildcard src/app/*.c)
 LESSON_SRC := $(wildcard src/lesson/*.c)
 FRONT_SRC := $(wildcard src/front/*.c)
+ONCE_SRC  := $(NEUTRAL_SRC) $(BASE_SRC)
+ONCE_OBJ  := $(ONCE_SRC:%.c=$(BUILD)/%.o)
+NEUTRAL_OBJ := $(NEUTRAL_SRC:%.c=$(BUILD)/%.o)
 CORE_OBJ  := $(CORE_SRC:%.c=$(BUILD)/%.o)
 UI_OBJ    := $(BASE_SRC:%.c=$(BUILD)/%.o) $(DRAW_SRC:%.c=$(BUILD)/%.o) $(APP_SRC:%.c=$(BUILD)/%.o) $(LESSON_SRC:%.c=$(BUILD)/%.o)
 FRONT_OBJ := $(FRONT_SRC:%.c=$(BUILD)/%.o)
@@ -138,6 +147,10 @@ all: deps $(BIN) $(MO)
 include mk/deps.mk
 
 # ---- build ------------------------------------------------------------------
+$(ONCE_OBJ): $(BUILD)/%.o: %.c | deps
+	@mkdir -p $(@D)
+	$(CC) $(BASE_CFLAGS) -DRS_NEUTRAL $(PC_CFLAGS) -c $< -o $@
+
 $(BUILD)/src/core/%.o: src/core/%.c | deps
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) -c $< -o $@
@@ -146,7 +159,7 @@ $(BUILD)/src/%.o: src/%.c | deps
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -c $< -o $@
 
-$(BUILD)/libraystep-core.a: $(CORE_OBJ) $(TSAN_OBJ)
+$(BUILD)/libraystep-core.a: $(CORE_OBJ) $(NEUTRAL_OBJ) $(TSAN_OBJ)
 	$(AR) rcs $@ $^
 
 $(BUILD)/tests/tsan/threads.o: tests/tsan/threads.c | deps

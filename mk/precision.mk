@@ -5,12 +5,13 @@
 # Included by the Makefile, which sets every variable used here.
 
 # ---- one binary, every precision -----------------------------------------------
-# Everything but src/one/main.c is compiled once per precision P (build/prec/P/,
-# or the objects above for P = PREC), partially linked into one object, and
-# every global symbol that object defines is renamed P_name (objcopy
-# --redefine-syms, the list from nm), so the four builds link side by side
-# with no second copy of any source. src/one/main.c picks one by --precision.
-ALLP_SRC  := $(CORE_SRC) $(BASE_SRC) $(DRAW_SRC) $(APP_SRC) $(LESSON_SRC) $(FRONT_SRC)
+# ALLP_SRC is compiled once per precision P (build/prec/P/, or the objects
+# above for P = PREC), partially linked into one object, and every global
+# symbol that object defines is renamed P_name (objcopy --redefine-syms, the
+# list from nm), so the four builds link side by side with no second copy of
+# any source; what they call of ONCE_SRC, compiled once, keeps its name.
+# src/one/main.c picks one by --precision.
+ALLP_SRC  := $(CORE_SRC) $(DRAW_SRC) $(APP_SRC) $(LESSON_SRC) $(FRONT_SRC)
 prec_objs  = $(if $(filter $(1),$(strip $(PREC))),$(ALLP_SRC:%.c=$(BUILD)/%.o),$(ALLP_SRC:%.c=$(BUILD)/prec/$(1)/%.o))
 PREC_PARTS := $(foreach P,$(PRECS),$(BUILD)/prec/$(P)/raystep-$(P).o)
 ONE_OBJ   := $(BUILD)/src/one/main.o
@@ -37,14 +38,15 @@ $(ONE_OBJ): src/one/main.c | deps
 	@mkdir -p $(@D)
 	$(CC) $(BASE_CFLAGS) -DRS_DEFAULT_PRECISION=$(PREC_DEFAULT_$(strip $(PREC))) -c $< -o $@
 
-$(BIN): $(ONE_OBJ) $(PREC_PARTS) $(TSAN_OBJ)
-	$(CC) $(LDFLAGS) -o $@ $(ONE_OBJ) $(PREC_PARTS) $(TSAN_OBJ) $(PC_LIBS) -lquadmath -lm
+$(BIN): $(ONE_OBJ) $(PREC_PARTS) $(ONCE_OBJ) $(TSAN_OBJ)
+	$(CC) $(LDFLAGS) -o $@ $(ONE_OBJ) $(PREC_PARTS) $(ONCE_OBJ) $(TSAN_OBJ) $(PC_LIBS) -lquadmath -lm
 
 
 # The window's reference pictures show double's numbers: whatever PREC is,
 # its test draws with double's build, as the binary's tests say --precision double.
 ifneq ($(strip $(PREC)),double)
-WINDOW_OBJ := $(filter $(BUILD)/prec/double/src/core/% $(BUILD)/prec/double/src/base/% $(BUILD)/prec/double/src/draw/%,$(call prec_objs,double))
+WINDOW_OBJ := $(filter $(BUILD)/prec/double/src/core/% $(BUILD)/prec/double/src/draw/%,$(call prec_objs,double)) \
+              $(ONCE_OBJ)
 $(BUILD)/tests/draw/test_window: tests/draw/test_window.c $(WINDOW_OBJ) | deps
 	@mkdir -p $(@D)
 	$(CC) $(BASE_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(WINDOW_OBJ) $(PC_LIBS) $(CR_LIBS) -lm
@@ -58,7 +60,7 @@ $(BUILD)/prec/$(1)/src/core/%.o: src/core/%.c | deps
 	@mkdir -p $$(@D)
 	$$(CC) $$(BASE_CFLAGS) $$(PREC_$(1)) -c $$< -o $$@
 
-$(BUILD)/prec/$(1)/libraystep-core.a: $(CORE_SRC:%.c=$(BUILD)/prec/$(1)/%.o) $(TSAN_OBJ)
+$(BUILD)/prec/$(1)/libraystep-core.a: $(CORE_SRC:%.c=$(BUILD)/prec/$(1)/%.o) $(NEUTRAL_OBJ) $(TSAN_OBJ)
 	$$(AR) rcs $$@ $$^
 
 $(BUILD)/prec/$(1)/tests/core/test_%: tests/core/test_%.c $(call prec_core,$(1))

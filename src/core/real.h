@@ -15,6 +15,13 @@
 #include <float.h>
 #include <math.h>
 
+/* The sources compiled once for every precision (the Makefile's ONCE_SRC)
+ * are compiled with RS_NEUTRAL: a `real` reaching one of them is an error
+ * the compiler reports, not a value read in the wrong precision. */
+#ifdef RS_NEUTRAL
+#error "real.h in a source compiled once: it may include only precision-neutral headers (step.h, snap.h, error.h, precision.h)"
+#endif
+
 #if defined(RS_REAL_QUAD)
 /* GCC and Clang both provide __float128 on x86-64; libquadmath's functions
  * are declared here rather than through <quadmath.h>, which only GCC's own
