@@ -21,7 +21,7 @@ const struct rs_student_view *rs_app_student(void) { return handed; }
 rs_status rs_app_next_divergence(rs_app *a)
 {
     const rs_view *v = &a->view;
-    const rs_progress p = rs_progress_of(&a->dbg.st);
+    const rs_progress p = rs_stepper_progress(&a->dbg.st);
     int rank = 0;
     const rs_student_div *d = rs_student_next(v->student, p.x, p.y, &rank);
     if (!d) {

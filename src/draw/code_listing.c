@@ -165,9 +165,9 @@ static const src_line fx_refract[] = {
 };
 static const src_line fx_return[] = {L("  return c;", RS_CODE_SHADE)};
 
-void rs_code_listing_effects(const rs_effects *fx, rs_code *c)
+void rs_code_listing_effects(unsigned on, int antialias, rs_code *c)
 {
-    if (rs_effects_flat(fx))
+    if (on == 0 && antialias <= 1) /* the lecture's flat colour, one ray a pixel */
         return;
     /* the call where putpixel was */
     int at = 0;
@@ -186,23 +186,23 @@ void rs_code_listing_effects(const rs_effects *fx, rs_code *c)
     }
     /* the trace function, after the loops */
     ADD(c, RS_LANG_EN, fx_head);
-    if (rs_effects_lit(fx)) {
+    if (on & (RS_FX_LAMBERT | RS_FX_PHONG)) {
         ADD(c, RS_LANG_EN, fx_lit);
         ADD(c, RS_LANG_EN, fx_lights);
-        if (fx->on & RS_FX_SHADOWS)
+        if (on & RS_FX_SHADOWS)
             ADD(c, RS_LANG_EN, fx_shadow_test);
         else
             ADD(c, RS_LANG_EN, fx_facing);
-        if (fx->on & RS_FX_PHONG)
+        if (on & RS_FX_PHONG)
             ADD(c, RS_LANG_EN, fx_phong);
         else
             ADD(c, RS_LANG_EN, fx_lambert);
     } else {
         ADD(c, RS_LANG_EN, fx_flat);
     }
-    if (fx->on & RS_FX_REFLECTION)
+    if (on & RS_FX_REFLECTION)
         ADD(c, RS_LANG_EN, fx_reflect);
-    if (fx->on & RS_FX_REFRACTION)
+    if (on & RS_FX_REFRACTION)
         ADD(c, RS_LANG_EN, fx_refract);
     ADD(c, RS_LANG_EN, fx_return);
 }
@@ -244,21 +244,21 @@ static rs_code_mark narrow(rs_code_mark m, const rs_code *c, const char *part)
  * stepping), or the direct formula; testing and choosing are the intersec(V)
  * call; writing is putpixel.
  */
-static rs_code_mark mark_at(const rs_stepper *st, const rs_code *c, rs_phase phase, int x, int y)
+static rs_code_mark mark_at(const rs_snap *s, const rs_code *c, rs_phase phase, int x, int y)
 {
     switch (phase) {
     case RS_PHASE_BUILD_V:
-        if (st->cam.reading.stepping == RS_STEPPING_DIRECT)
+        if (s->scene->cam.reading.stepping == RS_STEPPING_DIRECT)
             return find_role(c, RS_CODE_DIRECT);
         if (x == 0 && y == 0)
             return find_role(c, RS_CODE_START);
         return find_role(c, x == 0 ? RS_CODE_ROW : RS_CODE_STEP);
     case RS_PHASE_TEST:
     case RS_PHASE_CHOOSE:
-        if (st->fx) {
+        if (s->fx) {
             /* the primary ray's tests are the call; a secondary ray's, the hit in trace,
              * and a shadow ray's, the blocked() test */
-            const rs_ray_frame *f = rs_stepper_ray(st);
+            const rs_snap_ray *f = rs_snap_ray_now(s);
             if (!f || f->kind == RS_RAY_PRIMARY)
                 return narrow(find_role(c, RS_CODE_TEST), c, "trace(Po, V, 0)");
             if (f->kind == RS_RAY_SHADOW)
@@ -267,7 +267,7 @@ static rs_code_mark mark_at(const rs_stepper *st, const rs_code *c, rs_phase pha
         }
         return narrow(find_role(c, RS_CODE_TEST), c, "if (intersec(V))");
     case RS_PHASE_WRITE:
-        if (st->fx)
+        if (s->fx)
             return find_role(c, RS_CODE_WRITE);
         return narrow(find_role(c, RS_CODE_TEST), c, "putpixel(x,y,cor);");
     case RS_PHASE_LIGHT: return find_role(c, RS_CODE_LIGHT);
@@ -279,57 +279,57 @@ static rs_code_mark mark_at(const rs_stepper *st, const rs_code *c, rs_phase pha
     return none;
 }
 
-rs_code_mark rs_code_current(const rs_stepper *st, const rs_code *c)
+rs_code_mark rs_code_current(const rs_snap *s, const rs_code *c)
 {
     rs_code_mark none = {-1, 0, 0, -1};
-    if (!st || st->pos >= st->total || st->y >= st->cam.d.Ty)
+    if (!s || !s->scene || s->pos >= s->total || s->y >= s->scene->cam.Ty)
         return none;
-    return mark_at(st, c, st->phase, st->x, st->y);
+    return mark_at(s, c, s->phase, s->x, s->y);
 }
 
-rs_code_mark rs_code_done(const rs_stepper *st, const rs_code *c)
+rs_code_mark rs_code_done(const rs_snap *s, const rs_code *c)
 {
     rs_code_mark m = {-1, 0, 0, -1};
-    if (!st || st->pos <= 0)
+    if (!s || !s->scene || s->pos <= 0)
         return m;
-    if (st->pos >= st->total) {
+    if (s->pos >= s->total) {
         m.line = c->n - 1; /* the loops' closing brace: both loops have ended */
         m.nlines = 1;
         return m;
     }
-    const rs_progress p = rs_progress_of(st);
-    if (st->fx)
-        return mark_at(st, c, st->last.phase, p.x, p.y); /* what the last sub-step ran */
+    const rs_progress p = rs_progress_of(s);
+    if (s->fx)
+        return mark_at(s, c, s->last.phase, p.x, p.y); /* what the last sub-step ran */
     const rs_phase ph = p.written ? RS_PHASE_WRITE : p.chosen ? RS_PHASE_CHOOSE
                         : p.tested > 0 ? RS_PHASE_TEST : RS_PHASE_BUILD_V;
-    return mark_at(st, c, ph, p.x, p.y);
+    return mark_at(s, c, ph, p.x, p.y);
 }
 
-rs_code_vars rs_code_state(const rs_stepper *st)
+rs_code_vars rs_code_state(const rs_snap *s)
 {
-    rs_code_vars s = {0, 0, 0, {0, 0, 0}};
-    if (!st || st->pos <= 0)
-        return s; /* nothing has run: x, y and V hold no value yet */
-    s.set = 1;
-    s.V = st->V;
-    if (st->pos >= st->total) {
+    rs_code_vars cv = {0, 0, 0, {0, 0, 0}};
+    if (!s || !s->scene || s->pos <= 0)
+        return cv; /* nothing has run: x, y and V hold no value yet */
+    cv.set = 1;
+    cv.V = s->V;
+    if (s->pos >= s->total) {
         /* after the loops, as C leaves them: x = TX from the last row, y = TY */
-        s.x = st->cam.d.Tx;
-        s.y = st->cam.d.Ty;
-        return s;
+        cv.x = s->scene->cam.Tx;
+        cv.y = s->scene->cam.Ty;
+        return cv;
     }
-    const rs_progress p = rs_progress_of(st);
-    s.x = p.x;
-    s.y = p.y;
-    return s;
+    const rs_progress p = rs_progress_of(s);
+    cv.x = p.x;
+    cv.y = p.y;
+    return cv;
 }
 
-int rs_code_current_line(const rs_stepper *st, rs_lang lang)
+int rs_code_current_line(const rs_snap *s, rs_lang lang)
 {
-    if (!st)
+    if (!s || !s->scene)
         return -1;
     rs_code c;
-    rs_code_listing(st->cam.reading, lang, &c);
-    rs_code_listing_effects(&st->scene->effects, &c);
-    return rs_code_current(st, &c).line;
+    rs_code_listing(s->scene->cam.reading, lang, &c);
+    rs_code_listing_effects(s->scene->effects, s->scene->antialias, &c);
+    return rs_code_current(s, &c).line;
 }

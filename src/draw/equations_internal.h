@@ -34,8 +34,8 @@ void rs_eq_num_in(rs_eq_text *t, rs_eq_line *l, double v, double scale, int digi
 void rs_eq_num(rs_eq_text *t, rs_eq_line *l, double v, int digits, const char *name);
 
 /* A vector inline, "(x, y, z)"; in the columns of RS_EQ_TABS_VECTOR. */
-void rs_eq_vec(rs_eq_text *t, rs_eq_line *l, vec3 v, int digits, const char *name);
-void rs_eq_vec_cols(rs_eq_text *t, rs_eq_line *l, vec3 v, int digits, const char *name);
+void rs_eq_vec(rs_eq_text *t, rs_eq_line *l, dvec3 v, int digits, const char *name);
+void rs_eq_vec_cols(rs_eq_text *t, rs_eq_line *l, dvec3 v, int digits, const char *name);
 
 /* A term's name typeset, as a vector (dim 3) or a scalar (dim 1). */
 void rs_eq_name(rs_eq_line *l, const char *nm, int dim);
@@ -44,18 +44,18 @@ void rs_eq_name(rs_eq_line *l, const char *nm, int dim);
 
 /* One tested object k of the ray at stack depth `depth`: heading, equation,
  * numbers, roots, outcome (compact: heading and outcome only). */
-void rs_eq_object(rs_eq_text *t, const rs_stepper *st, int depth, int k, int winner, int digits,
+void rs_eq_object(rs_eq_text *t, const rs_snap *s, int depth, int k, int winner, int digits,
                   int compact, rs_lang lang);
 
 /* With effects: the secondary ray being followed and the shading of the hit;
  * 1 if they replace the primary ray's lines. */
-int rs_eq_effects(rs_eq_text *out, const rs_stepper *st, int digits, int compact,
+int rs_eq_effects(rs_eq_text *out, const rs_snap *s, int digits, int compact,
                   const rs_view *v);
 
-/* Builds the lines of st's current pixel into out, objects shown in full
+/* Builds the lines of s's current pixel into out, objects shown in full
  * (compact 0), missed ones other than the one in focus as their heading
  * (1), or every one but that one as its heading (2). */
-void rs_eq_build(const rs_stepper *st, rs_lang lang, int digits, int compact, rs_eq_text *out);
+void rs_eq_build(const rs_snap *s, rs_lang lang, int digits, int compact, rs_eq_text *out);
 
 /* ---- laying out and drawing the lines (equations_lines.c) --------------------------- */
 

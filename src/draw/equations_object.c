@@ -14,7 +14,7 @@
 
 /* An equation string of the core with an arrow over its one-letter vectors:
  * capital letters standing alone that the record does not list as scalars. */
-static void equation(rs_eq_line *l, const char *eq, const rs_trace_object *tr)
+static void equation(rs_eq_line *l, const char *eq, const rs_snap_record *tr)
 {
     for (const char *p = eq ? eq : ""; *p;) {
         int alone = *p >= 'A' && *p <= 'Z' && (p == eq || !((p[-1] >= 'A' && p[-1] <= 'Z') || (p[-1] >= 'a' && p[-1] <= 'z'))) &&
@@ -22,7 +22,7 @@ static void equation(rs_eq_line *l, const char *eq, const rs_trace_object *tr)
         char one[2] = {*p, 0};
         rs_eq_plain(l, one);
         if (alone) {
-            const rs_term *m = rs_trace_find(tr, one);
+            const rs_snap_term *m = rs_snap_term_find(tr, one);
             if (!m || m->dim == 3)
                 rs_eq_plain(l, ARROW);
         }
@@ -31,18 +31,18 @@ static void equation(rs_eq_line *l, const char *eq, const rs_trace_object *tr)
 }
 
 /* The largest scalar of a record: what its coefficients are read against. */
-static double scalar_scale(const rs_trace_object *tr)
+static double scalar_scale(const rs_snap_record *tr)
 {
     double m = 0;
     for (int i = 0; i < tr->nterms; i++)
         if (tr->terms[i].dim == 1)
-            m = fmax(m, fabs((double)tr->terms[i].v[0]));
+            m = fmax(m, fabs(tr->terms[i].v[0]));
     return m;
 }
 
 /* The term named by the field open..close ("{name}") of a template; NULL
  * if the record has none of that name. */
-static const rs_term *field(const rs_trace_object *tr, const char *open, const char *close)
+static const rs_snap_term *field(const rs_snap_record *tr, const char *open, const char *close)
 {
     char nm[32];
     const size_t len = (size_t)(close - open - 1);
@@ -50,12 +50,12 @@ static const rs_term *field(const rs_trace_object *tr, const char *open, const c
         return NULL;
     memcpy(nm, open + 1, len);
     nm[len] = '\0';
-    return rs_trace_find(tr, nm);
+    return rs_snap_term_find(tr, nm);
 }
 
 /* The substituted template with each {term} as a rounded, remembered number;
  * "+ {b}" with b < 0 is written "− |b|", as one would on the board. */
-static void substituted(rs_eq_text *t, rs_eq_line *l, const rs_trace_object *tr, int digits)
+static void substituted(rs_eq_text *t, rs_eq_line *l, const rs_snap_record *tr, int digits)
 {
     const double scale = scalar_scale(tr);
     const char *p = tr->substituted ? tr->substituted : "";
@@ -65,10 +65,10 @@ static void substituted(rs_eq_text *t, rs_eq_line *l, const rs_trace_object *tr,
             /* Hold back "+ " to see whether a negative field follows. */
             if (p[0] == '+' && p[1] == ' ' && p[2] == '{') {
                 const char *c2 = strchr(p + 2, '}');
-                const rs_term *m = c2 ? field(tr, p + 2, c2) : NULL;
-                if (m && m->dim == 1 && rs_text_denoise((double)m->v[0], scale) < 0) {
+                const rs_snap_term *m = c2 ? field(tr, p + 2, c2) : NULL;
+                if (m && m->dim == 1 && rs_text_denoise(m->v[0], scale) < 0) {
                     rs_eq_plain(l, "− ");
-                    rs_eq_num_in(t, l, -(double)m->v[0], scale, digits, m->name);
+                    rs_eq_num_in(t, l, -m->v[0], scale, digits, m->name);
                     p = c2 + 1;
                     continue;
                 }
@@ -78,11 +78,11 @@ static void substituted(rs_eq_text *t, rs_eq_line *l, const rs_trace_object *tr,
             p++;
             continue;
         }
-        const rs_term *m = field(tr, p, close);
+        const rs_snap_term *m = field(tr, p, close);
         if (m && m->dim == 3)
-            rs_eq_vec(t, l, v3(m->v[0], m->v[1], m->v[2]), digits, m->name);
+            rs_eq_vec(t, l, d3(m->v[0], m->v[1], m->v[2]), digits, m->name);
         else if (m)
-            rs_eq_num_in(t, l, (double)m->v[0], scale, digits, m->name);
+            rs_eq_num_in(t, l, m->v[0], scale, digits, m->name);
         else
             rs_eq_plain(l, "?");
         p = close + 1;
@@ -93,13 +93,13 @@ static int is_input(const char *nm) { return !strcmp(nm, "P") || !strcmp(nm, "V"
 
 /* The record's terms other than P and V (shown once for the pixel): vectors
  * one to a line in columns, scalars three to a line. */
-static void terms(rs_eq_text *t, const rs_trace_object *tr, int k, int digits)
+static void terms(rs_eq_text *t, const rs_snap_record *tr, int k, int digits)
 {
     rs_eq_line *row = NULL;
     int on_row = 0;
     const double scale = scalar_scale(tr);
     for (int i = 0; i < tr->nterms; i++) {
-        const rs_term *m = &tr->terms[i];
+        const rs_snap_term *m = &tr->terms[i];
         if (is_input(m->name))
             continue;
         if (m->dim == 3) {
@@ -108,7 +108,7 @@ static void terms(rs_eq_text *t, const rs_trace_object *tr, int k, int digits)
                 return;
             rs_eq_name(l, m->name, 3);
             rs_eq_plain(l, " =");
-            rs_eq_vec_cols(t, l, v3(m->v[0], m->v[1], m->v[2]), digits, m->name);
+            rs_eq_vec_cols(t, l, d3(m->v[0], m->v[1], m->v[2]), digits, m->name);
             row = NULL;
             continue;
         }
@@ -122,7 +122,7 @@ static void terms(rs_eq_text *t, const rs_trace_object *tr, int k, int digits)
         }
         rs_eq_name(row, m->name, 1);
         rs_eq_plain(row, " = ");
-        rs_eq_num_in(t, row, (double)m->v[0], scale, digits, m->name);
+        rs_eq_num_in(t, row, m->v[0], scale, digits, m->name);
         on_row++;
     }
 }
@@ -130,10 +130,10 @@ static void terms(rs_eq_text *t, const rs_trace_object *tr, int k, int digits)
 /* One tested object: heading, equation, numbers, roots, outcome. compact:
  * heading and outcome only, and for a missed object both on one line. The
  * record is that of the ray at stack depth `depth` (0: the primary ray). */
-void rs_eq_object(rs_eq_text *t, const rs_stepper *st, int depth, int k, int winner, int digits,
+void rs_eq_object(rs_eq_text *t, const rs_snap *s, int depth, int k, int winner, int digits,
                   int compact, rs_lang lang)
 {
-    const rs_trace_object *tr = rs_stepper_record(st, depth, k);
+    const rs_snap_record *tr = rs_snap_record_at(s, depth, k);
     const rs_view lv = {.lang = lang};
     const rs_view *v = &lv;
     char b[160];
@@ -144,11 +144,11 @@ void rs_eq_object(rs_eq_text *t, const rs_stepper *st, int depth, int k, int win
     snprintf(b, sizeof b, "%s %s %d  ", winner ? "★" : tr->hit ? "●" : "○", RS_TR(v, "object"), k);
     rs_eq_plain(l, b);
     rs_eq_tag(l, "<b>");
-    rs_eq_plain(l, rs_tr_in(lang, tr->kind ? tr->kind : rs_kind_name(st->scene->objects[k].kind)));
+    rs_eq_plain(l, rs_tr_in(lang, tr->kind ? tr->kind : s->scene->objects[k].name));
     rs_eq_tag(l, "</b>");
     if (tr->hit) {
         rs_eq_plain(l, RS_TR(v, "   hit at s = "));
-        rs_eq_num(t, l, (double)tr->s, digits, "s");
+        rs_eq_num(t, l, tr->s, digits, "s");
     } else {
         rs_eq_plain(l, RS_TR(v, "   missed"));
     }
@@ -171,7 +171,7 @@ void rs_eq_object(rs_eq_text *t, const rs_stepper *st, int depth, int k, int win
                     rs_eq_tag(l, "<b>");
                 rs_eq_name(l, nm, 1);
                 rs_eq_plain(l, " = ");
-                rs_eq_num(t, l, (double)tr->roots[i], digits, "s");
+                rs_eq_num(t, l, tr->roots[i], digits, "s");
                 if (i == tr->chosen) {
                     rs_eq_tag(l, "</b>");
                     rs_eq_plain(l, " ✔");

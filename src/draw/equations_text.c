@@ -64,34 +64,34 @@ void rs_eq_num(rs_eq_text *t, rs_eq_line *l, double v, int digits, const char *n
     rs_eq_num_in(t, l, v, fabs(v), digits, name);
 }
 
-static double vmax(vec3 v) { return fmax(fabs((double)v.x), fmax(fabs((double)v.y), fabs((double)v.z))); }
+static double vmax(dvec3 v) { return fmax(fabs(v.x), fmax(fabs(v.y), fabs(v.z))); }
 
 /* A vector inline: "(x, y, z)". */
-void rs_eq_vec(rs_eq_text *t, rs_eq_line *l, vec3 v, int digits, const char *name)
+void rs_eq_vec(rs_eq_text *t, rs_eq_line *l, dvec3 v, int digits, const char *name)
 {
     const double m = vmax(v);
     rs_eq_plain(l, "(");
-    rs_eq_num_in(t, l, (double)v.x, m, digits, name);
+    rs_eq_num_in(t, l, v.x, m, digits, name);
     rs_eq_plain(l, rs_lang_list_sep(t->lang));
-    rs_eq_num_in(t, l, (double)v.y, m, digits, name);
+    rs_eq_num_in(t, l, v.y, m, digits, name);
     rs_eq_plain(l, rs_lang_list_sep(t->lang));
-    rs_eq_num_in(t, l, (double)v.z, m, digits, name);
+    rs_eq_num_in(t, l, v.z, m, digits, name);
     rs_eq_plain(l, ")");
 }
 
 /* A vector in the columns of RS_EQ_TABS_VECTOR, after its "name =". */
-void rs_eq_vec_cols(rs_eq_text *t, rs_eq_line *l, vec3 v, int digits, const char *name)
+void rs_eq_vec_cols(rs_eq_text *t, rs_eq_line *l, dvec3 v, int digits, const char *name)
 {
     const double m = vmax(v);
     l->tabs = RS_EQ_TABS_VECTOR;
     /* the separator's first character: "," or ";" where the comma is the decimal one */
     const char sep[3] = {rs_lang_list_sep(t->lang)[0], '\t', '\0'};
     rs_eq_plain(l, "\t(\t");
-    rs_eq_num_in(t, l, (double)v.x, m, digits, name);
+    rs_eq_num_in(t, l, v.x, m, digits, name);
     rs_eq_plain(l, sep);
-    rs_eq_num_in(t, l, (double)v.y, m, digits, name);
+    rs_eq_num_in(t, l, v.y, m, digits, name);
     rs_eq_plain(l, sep);
-    rs_eq_num_in(t, l, (double)v.z, m, digits, name);
+    rs_eq_num_in(t, l, v.z, m, digits, name);
     rs_eq_plain(l, ")");
 }
 

@@ -81,10 +81,10 @@ void rs_view_clamp(rs_view *v)
 
 /* ---- progress of the current pixel -------------------------------------------- */
 
-rs_progress rs_progress_of(const rs_stepper *st)
+rs_progress rs_progress_of(const rs_snap *s)
 {
     rs_progress none = {-1, -1, 0, 0, 0, 0};
-    return st ? rs_stepper_progress(st) : none;
+    return s && s->scene ? s->progress : none;
 }
 
 /* ---- window layout ------------------------------------------------------------ */
@@ -271,7 +271,7 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
                 st->formula == RS_FORMULA_STABLE ? RS_TR(v, "stable") : RS_TR(v, "naive"));
     /* the arithmetic: float, double, long or quad (--precision, Shift+P) */
     rs_text_cat(buf, n, " · %s", RS_REAL_NAME);
-    rs_progress p = rs_progress_of(st);
+    rs_progress p = rs_progress_of(rs_view_snap(v));
     if (p.x >= 0)
         rs_text_cat(buf, n, "   %s (%d, %d)", RS_TR(v, "pixel"), p.x, p.y);
     else

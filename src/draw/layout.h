@@ -35,8 +35,9 @@ rs_rect rs_panel_content(rs_rect r, const rs_view *v);
 void rs_draw_tooltip(cairo_t *cr, rs_rect bounds, double x, double y, double em,
                      const rs_view *v, const char *markup);
 
-/* Where the current pixel's work stands (rs_stepper_progress; st may be NULL). */
-rs_progress rs_progress_of(const rs_stepper *st);
+/* Where the current pixel's work stands (the snapshot's progress; s may be
+ * NULL or empty). */
+rs_progress rs_progress_of(const rs_snap *s);
 
 /* One key of the key-help overlay. */
 typedef struct rs_key_help {
@@ -145,8 +146,9 @@ void rs_code_listing(rs_reading r, rs_lang lang, rs_code *c);
 
 /* For a scene with effects: replaces the listing's putpixel(x,y,cor) by the
  * call of a trace function, listed after the loops, whose lines are the
- * effects fx asks for. Nothing changes for a flat scene. */
-void rs_code_listing_effects(const rs_effects *fx, rs_code *c);
+ * effects `on` (RS_FX_* bits) asks for. Nothing changes for a flat scene
+ * (no effect and one ray a pixel: antialias ≤ 1). */
+void rs_code_listing_effects(unsigned on, int antialias, rs_code *c);
 
 /* The part of the listing that the next sub-step executes: lines
  * line..line+nlines−1, and on a single line the byte columns col0..col1
@@ -155,21 +157,21 @@ typedef struct rs_code_mark {
     int line, nlines;
     int col0, col1;
 } rs_code_mark;
-rs_code_mark rs_code_current(const rs_stepper *st, const rs_code *c);
-int rs_code_current_line(const rs_stepper *st, rs_lang lang); /* mark.line for st's reading */
+rs_code_mark rs_code_current(const rs_snap *s, const rs_code *c);
+int rs_code_current_line(const rs_snap *s, rs_lang lang); /* mark.line for s's reading */
 
 /* The statement the last executed sub-step ran (the panel lights it): the
  * same pixel as the status bar and the equations. line = −1 at position 0;
  * the last line (the loops' closing brace) at the frame's end. */
-rs_code_mark rs_code_done(const rs_stepper *st, const rs_code *c);
+rs_code_mark rs_code_done(const rs_snap *s, const rs_code *c);
 
 /* The loop's variables as C holds them once the lit statement has run. */
 typedef struct rs_code_vars {
     int set;  /* 0 at position 0: nothing has run, x, y and V hold no value */
     int x, y; /* the pixel being computed; TX and TY once both loops have ended */
-    vec3 V;
+    dvec3 V;
 } rs_code_vars;
-rs_code_vars rs_code_state(const rs_stepper *st);
+rs_code_vars rs_code_state(const rs_snap *s);
 
 /* ---- equations panel (panel_equations.c, equations_*.c) ------------------- */
 #define RS_EQ_MAX_LINES 64
@@ -221,6 +223,6 @@ typedef struct rs_eq_text {
 /* Builds the equations panel's lines for the current pixel of st (nothing
  * but a prompt before the first sub-step), numbers with `digits`
  * significant digits. */
-void rs_equations_build(const rs_stepper *st, rs_lang lang, int digits, rs_eq_text *out);
+void rs_equations_build(const rs_snap *s, rs_lang lang, int digits, rs_eq_text *out);
 
 #endif

@@ -96,27 +96,27 @@ static void line_markup(const char *line, const rs_theme *t, char *out, size_t n
 /* ---- the watch lines ----------------------------------------------------- */
 
 /* What the next sub-step does, in words, for the line under the listing. */
-static void next_words(const rs_stepper *st, const rs_view *v, char *buf, size_t n)
+static void next_words(const rs_snap *s, const rs_view *v, char *buf, size_t n)
 {
     const char *what = "";
     char tmp[96];
-    if (st->pos >= st->total) {
+    if (s->pos >= s->total) {
         snprintf(buf, n, "%s", RS_TR(v, "frame done"));
         return;
     }
-    switch (st->phase) {
+    switch (s->phase) {
     case RS_PHASE_BUILD_V: what = RS_TR(v, "build V"); break;
     case RS_PHASE_TEST: {
         /* with effects, the ray being followed may be a secondary one */
-        const rs_ray_frame *f = rs_stepper_ray(st);
-        const int k = f ? f->k : st->k;
+        const rs_snap_ray *f = rs_snap_ray_now(s);
+        const int k = f ? f->k : s->k;
         if (f && f->kind != RS_RAY_PRIMARY)
             snprintf(tmp, sizeof tmp, RS_TR(v, "%s ray: intersec with object %d (%s)"),
                      RS_TR(v, rs_ray_kind_name(f->kind)), k,
-                     RS_TR(v, rs_kind_name(st->scene->objects[k].kind)));
+                     RS_TR(v, s->scene->objects[k].name));
         else
             snprintf(tmp, sizeof tmp, RS_TR(v, "intersec(V) with object %d (%s)"), k,
-                     RS_TR(v, rs_kind_name(st->scene->objects[k].kind)));
+                     RS_TR(v, s->scene->objects[k].name));
         what = tmp;
         break;
     }
@@ -124,7 +124,7 @@ static void next_words(const rs_stepper *st, const rs_view *v, char *buf, size_t
     case RS_PHASE_WRITE: what = "putpixel(x,y,cor)"; break;
     case RS_PHASE_LIGHT:
         snprintf(tmp, sizeof tmp, RS_TR(v, "light %d: N·L and its shadow ray"),
-                 st->nrays > 0 ? st->rays[st->nrays - 1].light : 0);
+                 s->nrays > 0 ? s->rays[s->nrays - 1].light : 0);
         what = tmp;
         break;
     case RS_PHASE_REFLECT: what = RS_TR(v, "reflected ray R = V − 2(V·N)N"); break;
@@ -139,13 +139,13 @@ static void next_words(const rs_stepper *st, const rs_view *v, char *buf, size_t
 /* The watch lines' vectors with their components right-aligned in columns
  * as wide as the widest of them (a monospaced font: columns are characters),
  * so V, VV0, DXTF and DYTF read down as well as across. */
-static void watch_vectors(const vec3 *val, int nv, rs_lang lang, char out[][160])
+static void watch_vectors(const dvec3 *val, int nv, rs_lang lang, char out[][160])
 {
     char c[4][3][32];
     long wide = 0;
     for (int i = 0; i < nv; i++) {
-        const double m = fmax(fabs((double)val[i].x), fmax(fabs((double)val[i].y), fabs((double)val[i].z)));
-        const double comp[3] = {(double)val[i].x, (double)val[i].y, (double)val[i].z};
+        const double m = fmax(fabs(val[i].x), fmax(fabs(val[i].y), fabs(val[i].z)));
+        const double comp[3] = {val[i].x, val[i].y, val[i].z};
         for (int k = 0; k < 3; k++) {
             rs_text_num(rs_text_denoise(comp[k], m), 4, c[i][k], sizeof c[i][k]);
             rs_lang_localize_number(lang, c[i][k], sizeof c[i][k]);
@@ -162,12 +162,11 @@ static void watch_vectors(const vec3 *val, int nv, rs_lang lang, char out[][160]
     }
 }
 
-/* Fills it with the watch lines of v's stepper (not NULL) in theme t;
+/* Fills it with the watch lines of snapshot s (with a scene) in theme t;
  * returns how many (7). */
-static int watch_lines(const rs_view *v, const rs_theme *t, code_item *it)
+static int watch_lines(const rs_view *v, const rs_snap *s, const rs_theme *t, code_item *it)
 {
-    const rs_stepper *st = v->st;
-    const rs_code_vars cv = rs_code_state(st);
+    const rs_code_vars cv = rs_code_state(s);
     int n = 0;
     code_item *x = &it[n++];
     x->font = RS_FONT_MONO, x->size = 1, x->rgb = t->fg, x->line = -1, x->gap = 0.5;
@@ -180,13 +179,13 @@ static int watch_lines(const rs_view *v, const rs_theme *t, code_item *it)
     x = &it[n++];
     x->font = RS_FONT_SANS, x->size = 0.9, x->rgb = t->muted, x->line = -1, x->gap = 0;
     snprintf(x->markup, sizeof x->markup, "%s", RS_TR(v, "VV = ALVO − OBS = Pa − Po: the view vector"));
-    const struct { const char *name; vec3 val; rs_role role; } watch[] = {
+    const struct { const char *name; dvec3 val; rs_role role; } watch[] = {
         {"V   ", cv.V, RS_ROLE_CURRENT},
-        {"VV0 ", st->cam.VV0, RS_ROLE_CORNER},
-        {"DXTF", st->cam.DXTF, RS_ROLE_DXTF},
-        {"DYTF", st->cam.DYTF, RS_ROLE_DYTF},
+        {"VV0 ", s->scene->cam.VV0, RS_ROLE_CORNER},
+        {"DXTF", s->scene->cam.DXTF, RS_ROLE_DXTF},
+        {"DYTF", s->scene->cam.DYTF, RS_ROLE_DYTF},
     };
-    vec3 vals[4];
+    dvec3 vals[4];
     char cols[4][160];
     for (int i = 0; i < 4; i++)
         vals[i] = watch[i].val;
@@ -209,7 +208,7 @@ static int watch_lines(const rs_view *v, const rs_theme *t, code_item *it)
                         i == 1 ? RS_TR(v, "the initial vector") : RS_TR(v, "displacement vectors"));
         }
     }
-    next_words(st, v, it[n].markup, sizeof it[n].markup);
+    next_words(s, v, it[n].markup, sizeof it[n].markup);
     it[n].font = RS_FONT_SANS, it[n].size = 0.9, it[n].rgb = t->muted, it[n].line = -1, it[n].gap = 0;
     return n + 1;
 }
@@ -314,12 +313,13 @@ static void box_part(cairo_t *cr, PangoLayout *l, double x0, double y, rs_rect i
 void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
 {
     const rs_theme *t = rs_theme_get(v->theme);
-    const rs_stepper *st = v->st;
+    const rs_snap *s = rs_view_snap(v);
+    const rs_snap_scene *sc = s->scene;
     rs_code c;
-    rs_code_listing(st ? st->cam.reading : rs_reading_fixed(), v->lang, &c);
-    if (st)
-        rs_code_listing_effects(&st->scene->effects, &c);
-    rs_rect in = rs_panel_frame(cr, r, v, reading_title(&c, st ? st->cam.reading : rs_reading_fixed(), v));
+    rs_code_listing(sc ? sc->cam.reading : rs_reading_fixed(), v->lang, &c);
+    if (sc)
+        rs_code_listing_effects(sc->effects, sc->antialias, &c);
+    rs_rect in = rs_panel_frame(cr, r, v, reading_title(&c, sc ? sc->cam.reading : rs_reading_fixed(), v));
     cairo_save(cr);
     cairo_rectangle(cr, in.x, in.y, in.w, in.h);
     cairo_clip(cr);
@@ -333,13 +333,13 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
         line_markup(c.line[i], t, it[n].markup, sizeof it[n].markup);
         it[n].font = RS_FONT_MONO, it[n].size = 1, it[n].rgb = t->fg, it[n].line = i, it[n].gap = 0;
     }
-    if (st)
-        n += watch_lines(v, t, it + n);
+    if (sc)
+        n += watch_lines(v, s, t, it + n);
     const code_fit f = fit_items(cr, r, in, v, t, &c, it, n);
     const double px = f.px, x0 = f.x0, w = f.w;
     const double lh = px * 1.3;
 
-    rs_code_mark m = rs_code_done(st, &c);
+    rs_code_mark m = rs_code_done(s, &c);
     double y = in.y + px * 0.3;
     char num[16];
     for (int i = 0; i < n; i++) {

@@ -83,6 +83,7 @@ void rs_draw_equations(cairo_t *cr, rs_rect r, const rs_view *v)
     rs_draw_student(cr, r, in, v);
     in.y += stu_h;
     in.h -= stu_h;
+    const rs_snap *s = rs_view_snap(v);
     static rs_eq_text eq; /* large; drawing is single-threaded per process */
     eq_box box[RS_EQ_MAX_LINES];
     const double px = rs_text_em(r, v) * 0.82, lh = px * 1.42;
@@ -91,7 +92,7 @@ void rs_draw_equations(cairo_t *cr, rs_rect r, const rs_view *v)
     int level = v->eq_expand ? 0 : 1, n, pinned;
     double need, pin_h = 0;
     for (;; level++) {
-        rs_eq_build(v->st, v->lang, 4, level, &eq);
+        rs_eq_build(s, v->lang, 4, level, &eq);
         pinned = eq.n > 0 && (eq.lines[eq.n - 1].kind == RS_EQ_WINNER || eq.lines[eq.n - 1].kind == RS_EQ_MISS);
         n = eq.n - pinned;
         need = rs_eq_measure(cr, &eq, n, px, w, box);
@@ -105,8 +106,8 @@ void rs_draw_equations(cairo_t *cr, rs_rect r, const rs_view *v)
     }
     const double room = in.h - px * 0.2 - (pinned ? pin_h + px * 0.4 : 0);
     /* the object being worked on: the winner once chosen, else the last tested */
-    const rs_progress pr = rs_progress_of(v->st);
-    const int fo = pr.chosen && v->st ? v->st->winner : pr.tested - 1;
+    const rs_progress pr = rs_progress_of(s);
+    const int fo = pr.chosen && s->scene ? s->winner : pr.tested - 1;
     int focus = n - 1;
     for (int i = 0, seen = 0; i < n && fo >= 0; i++)
         if (eq.lines[i].object == fo)

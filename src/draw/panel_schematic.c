@@ -39,7 +39,7 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
 
-    const rs_progress pr = rs_progress_of(f.st);
+    const rs_progress pr = rs_progress_of(rs_view_snap(v));
     const int have_ray = pr.built && pr.x >= 0;
     if (have_ray) {
         const int h = pr.chosen ? f.st->winner : f.st->best;

@@ -51,7 +51,7 @@ static int lines(const rs_view *v, const rs_student_div **cam, const rs_student_
     if (!v->student)
         return 0;
     *cam = rs_student_camera(v->student);
-    const rs_progress p = rs_progress_of(v->st);
+    const rs_progress p = rs_progress_of(rs_view_snap(v));
     *px = p.x >= 0 ? rs_student_at(v->student, p.x, p.y) : NULL;
     return 1 + 2 * (*cam != NULL) + 2 * (*px != NULL); /* the title, two lines each */
 }

@@ -22,6 +22,7 @@
 #include "app/app.h"
 #include "core/debugger.h"
 #include "draw/layout.h"
+#include "draw/snap_of.h"
 #include "draw/text.h"
 #include "draw/view.h"
 
@@ -100,10 +101,10 @@ Test(classroom, pixel_159_120_at_the_four_sizes)
         char status[512];
         rs_status_text(v, status, sizeof status);
         cr_expect(strstr(status, "pixel (159, 120)"), "%dx%d: status: %s", w, h, status);
-        const rs_code_vars c = rs_code_state(&dbg()->st);
+        const rs_code_vars c = rs_code_state(snap_of(&dbg()->st));
         cr_expect(c.set && c.x == 159 && c.y == 120, "%dx%d: the loop panel says x = %d, y = %d", w, h, c.x,
                   c.y);
-        const rs_progress p = rs_progress_of(&dbg()->st);
+        const rs_progress p = rs_progress_of(snap_of(&dbg()->st));
         cr_expect(p.x == 159 && p.y == 120, "%dx%d: the equations' pixel (%d, %d)", w, h, p.x, p.y);
         char what[96];
         for (int lang = 0; lang < 2; lang++)
@@ -153,7 +154,7 @@ Test(classroom, down_then_up_returns_and_esc_asks)
     const long long at = dbg()->st.pos;
     key(SDLK_DOWN);
     rs_app_iterate(app, 0);
-    cr_expect_eq(rs_progress_of(&dbg()->st).y, 121);
+    cr_expect_eq(rs_progress_of(snap_of(&dbg()->st)).y, 121);
     key(SDLK_UP);
     rs_app_iterate(app, 0);
     cr_expect_eq(dbg()->st.pos, at, "Down then Up returns to (159, 120)");

@@ -12,6 +12,7 @@
 
 #include "draw/fixture.h"
 #include "draw/layout.h"
+#include "draw/snap_of.h"
 
 static fixture f;
 
@@ -89,21 +90,21 @@ Test(code, pixel_centres_start_from_S)
 Test(code, as_written_lines_follow_the_phase)
 {
     at(rs_reading_as_written(), 0);
-    cr_expect_eq(rs_code_current_line(&f.st, RS_LANG_EN), 0);
+    cr_expect_eq(rs_code_current_line(snap_of(&f.st), RS_LANG_EN), 0);
     rs_stepper_seek(&f.st, 1);
     cr_expect_eq(f.st.phase, RS_PHASE_TEST);
-    cr_expect_eq(rs_code_current_line(&f.st, RS_LANG_EN), 5);
+    cr_expect_eq(rs_code_current_line(snap_of(&f.st), RS_LANG_EN), 5);
     rs_stepper_seek(&f.st, 5);
     cr_expect_eq(f.st.phase, RS_PHASE_CHOOSE);
-    cr_expect_eq(rs_code_current_line(&f.st, RS_LANG_EN), 5);
+    cr_expect_eq(rs_code_current_line(snap_of(&f.st), RS_LANG_EN), 5);
     rs_stepper_seek(&f.st, 7);
     cr_expect(f.st.phase == RS_PHASE_BUILD_V && f.st.x == 1);
     rs_code c;
     rs_code_listing(f.st.cam.reading, RS_LANG_EN, &c);
-    rs_code_mark m = rs_code_current(&f.st, &c);
+    rs_code_mark m = rs_code_current(snap_of(&f.st), &c);
     cr_expect(m.line == 6 && m.nlines == 3, "V.x, V.y, V.z = V + DXTF: got %d+%d", m.line, m.nlines);
     rs_stepper_seek(&f.st, 16 * 7);
-    m = rs_code_current(&f.st, &c);
+    m = rs_code_current(snap_of(&f.st), &c);
     cr_expect(f.st.x == 0 && f.st.y == 1);
     cr_expect(m.line == 10 && m.nlines == 6, "V.x = VV0.x ; ... V.z + DYTF.z: got %d+%d", m.line, m.nlines);
 }
@@ -113,20 +114,20 @@ Test(code, test_and_write_mark_their_part_of_the_line)
     at(rs_reading_fixed(), 2);
     rs_code c;
     rs_code_listing(f.st.cam.reading, RS_LANG_EN, &c);
-    rs_code_mark m = rs_code_current(&f.st, &c);
+    rs_code_mark m = rs_code_current(snap_of(&f.st), &c);
     cr_expect_eq(m.line, 5);
     cr_expect_eq(m.nlines, 1);
     cr_expect_eq(strncmp(c.line[5] + m.col0, "if (intersec(V))", (size_t)(m.col1 - m.col0)), 0);
     cr_expect_eq(m.col1 - m.col0, (int)strlen("if (intersec(V))"));
     rs_stepper_seek(&f.st, 6);
     cr_expect_eq(f.st.phase, RS_PHASE_WRITE);
-    m = rs_code_current(&f.st, &c);
+    m = rs_code_current(snap_of(&f.st), &c);
     cr_expect_eq(m.line, 5);
     cr_expect_eq(strncmp(c.line[5] + m.col0, "putpixel(x,y,cor);", (size_t)(m.col1 - m.col0)), 0);
     rs_stepper_seek(&f.st, 7 * 40);
-    cr_expect_eq(rs_code_current_line(&f.st, RS_LANG_EN), 4, "the direct formula builds V");
+    cr_expect_eq(rs_code_current_line(snap_of(&f.st), RS_LANG_EN), 4, "the direct formula builds V");
     rs_stepper_seek(&f.st, f.st.total);
-    cr_expect_eq(rs_code_current_line(&f.st, RS_LANG_EN), -1, "nothing runs after the frame");
+    cr_expect_eq(rs_code_current_line(snap_of(&f.st), RS_LANG_EN), -1, "nothing runs after the frame");
 }
 
 /* The highlighted line is drawn: the current-line colour fills a band at the
@@ -163,23 +164,23 @@ Test(code, loop_state_is_the_pixel_shown)
     at(rs_reading_fixed(), 0);
     rs_code c;
     rs_code_listing(f.st.cam.reading, RS_LANG_EN, &c);
-    rs_code_vars s = rs_code_state(&f.st);
+    rs_code_vars s = rs_code_state(snap_of(&f.st));
     cr_expect_eq(s.set, 0, "at step 0 V has no value yet");
-    cr_expect_eq(rs_code_done(&f.st, &c).line, -1);
+    cr_expect_eq(rs_code_done(snap_of(&f.st), &c).line, -1);
     rs_stepper_seek(&f.st, rs_stepper_pixel_end(&f.st, 9, 6));
-    s = rs_code_state(&f.st);
-    rs_progress p = rs_progress_of(&f.st);
+    s = rs_code_state(snap_of(&f.st));
+    rs_progress p = rs_progress_of(snap_of(&f.st));
     cr_expect(s.set && s.x == 9 && s.y == 6 && p.x == 9 && p.y == 6, "x = %d, y = %d", s.x, s.y);
     const vec3 V96 = rs_camera_ray(&f.st.cam, 9, 6);
     cr_expect(s.V.x == V96.x && s.V.y == V96.y && s.V.z == V96.z, "V of (9, 6)");
-    rs_code_mark m = rs_code_done(&f.st, &c);
+    rs_code_mark m = rs_code_done(snap_of(&f.st), &c);
     cr_expect_eq(strncmp(c.line[m.line] + m.col0, "putpixel", 8), 0);
     rs_stepper_seek(&f.st, rs_stepper_pixel_end(&f.st, 9, 6) + 1); /* V of (10, 6) built */
-    s = rs_code_state(&f.st);
+    s = rs_code_state(snap_of(&f.st));
     cr_expect(s.x == 10 && s.y == 6);
-    cr_expect_eq(rs_code_done(&f.st, &c).line, 4, "the direct formula just ran");
+    cr_expect_eq(rs_code_done(snap_of(&f.st), &c).line, 4, "the direct formula just ran");
     rs_stepper_seek(&f.st, f.st.total);
-    s = rs_code_state(&f.st);
+    s = rs_code_state(snap_of(&f.st));
     cr_expect(s.x == 16 && s.y == 12, "x = %d, y = %d", s.x, s.y);
-    cr_expect_eq(rs_code_done(&f.st, &c).line, c.n - 1);
+    cr_expect_eq(rs_code_done(snap_of(&f.st), &c).line, c.n - 1);
 }

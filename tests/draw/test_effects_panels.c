@@ -10,6 +10,7 @@
 
 #include "core/stepper.h"
 #include "draw/layout.h"
+#include "draw/snap_of.h"
 
 static rs_scene scene;
 static rs_stepper st;
@@ -49,7 +50,7 @@ Test(effects_panels, listing_follows_the_effects)
     rs_code_listing(st.cam.reading, RS_LANG_EN, &c);
     const int flat_lines = c.n;
     cr_expect(has_line(&c, "    if (intersec(V)) putpixel(x,y,cor);"));
-    rs_code_listing_effects(&scene.effects, &c);
+    rs_code_listing_effects(scene.effects.on, scene.effects.antialias, &c);
     cr_expect(!has_line(&c, "    if (intersec(V)) putpixel(x,y,cor);"), "putpixel(x,y,cor) is replaced");
     cr_expect(has_line(&c, "    cor = trace(Po, V, 0);") && has_line(&c, "    putpixel(x,y,cor);"));
     cr_expect(has_line(&c, "    if (N·L > 0 && !blocked(X, L))"), "shadows: the blocked() test");
@@ -70,7 +71,7 @@ Test(effects_panels, listing_follows_the_effects)
     while (st.pos < rs_stepper_pixel_end(&st, 4, 3)) {
         for (int i = 0; i < 4; i++)
             if (st.phase == want[i].phase) {
-                const rs_code_mark m = rs_code_current(&st, &c);
+                const rs_code_mark m = rs_code_current(snap_of(&st), &c);
                 cr_assert(m.line >= 0);
                 cr_expect_str_eq(c.line[m.line], want[i].line);
                 seen[i] = 1;
@@ -88,7 +89,7 @@ Test(effects_panels, flat_listing_is_unchanged)
     rs_code a, b;
     rs_code_listing(st.cam.reading, RS_LANG_EN, &a);
     b = a;
-    rs_code_listing_effects(&scene.effects, &b);
+    rs_code_listing_effects(scene.effects.on, scene.effects.antialias, &b);
     cr_expect_eq(memcmp(&a, &b, sizeof a), 0);
 }
 
@@ -112,7 +113,7 @@ Test(effects_panels, equations_show_shading_terms_and_secondary_rays)
     int saw_shadow = 0, saw_sum = 0, saw_mirror = 0;
     while (st.pos < rs_stepper_pixel_end(&st, 4, 3)) {
         rs_stepper_step(&st);
-        rs_equations_build(&st, RS_LANG_EN, 4, &eq);
+        rs_equations_build(snap_of(&st), RS_LANG_EN, 4, &eq);
         const rs_ray_frame *f = rs_stepper_ray(&st);
         if (f && f->kind == RS_RAY_SHADOW) {
             cr_expect(find(&eq, "Shadow ray towards light 0") >= 0);

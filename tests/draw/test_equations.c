@@ -19,6 +19,7 @@
 
 #include "draw/fixture.h"
 #include "draw/layout.h"
+#include "draw/snap_of.h"
 
 static fixture f;
 static rs_eq_text eq;
@@ -42,7 +43,7 @@ static int has(const char *s) { return find(s) >= 0; }
 Test(equations, pixel_14_8_hits_the_ground)
 {
     rs_stepper_seek(&f.st, rs_stepper_pixel_end(&f.st, 14, 8));
-    rs_equations_build(&f.st, RS_LANG_EN, 4, &eq);
+    rs_equations_build(snap_of(&f.st), RS_LANG_EN, 4, &eq);
     cr_expect(has("Pixel (x, y) = (14, 8)"));
     cr_expect(has("0.9052") && has("−3.943") && has("−11.57"), "V, with proper minus signs");
     cr_expect(has("Y<sub>v</sub> =\t3\t+ s·(−3.943)"), "the parametric Y line, with numbers");
@@ -59,7 +60,7 @@ Test(equations, pixel_14_8_hits_the_ground)
 Test(equations, the_sphere_is_missed_and_says_why)
 {
     rs_stepper_seek(&f.st, rs_stepper_pixel_end(&f.st, 14, 8));
-    rs_equations_build(&f.st, RS_LANG_EN, 4, &eq);
+    rs_equations_build(snap_of(&f.st), RS_LANG_EN, 4, &eq);
     cr_expect(has("150.3"), "a = V·V");
     cr_expect(has("b</i> = −240"), "b = 2·V·f");
     cr_expect(has("c</i> = 119"), "c = f·f − r²");
@@ -75,7 +76,7 @@ Test(equations, the_sphere_is_missed_and_says_why)
 Test(equations, values_keep_full_precision_and_place)
 {
     rs_stepper_seek(&f.st, rs_stepper_pixel_end(&f.st, 14, 8));
-    rs_equations_build(&f.st, RS_LANG_EN, 4, &eq);
+    rs_equations_build(snap_of(&f.st), RS_LANG_EN, 4, &eq);
     const rs_eq_value *s = NULL;
     for (int i = 0; i < eq.nvalues && !s; i++)
         if (eq.values[i].name && !strcmp(eq.values[i].name, "s") && eq.lines[eq.values[i].line].kind == RS_EQ_WINNER)
@@ -89,7 +90,7 @@ Test(equations, values_keep_full_precision_and_place)
 Test(equations, half_way_through_a_pixel)
 {
     rs_stepper_seek(&f.st, (8 * 16 + 14) * 7 + 2); /* built V, tested object 0 */
-    rs_equations_build(&f.st, RS_LANG_EN, 4, &eq);
+    rs_equations_build(snap_of(&f.st), RS_LANG_EN, 4, &eq);
     cr_expect(has("0.7608"));
     cr_expect(has("objects 1 to 3: not tested yet"));
     cr_expect(!has("is nearest"), "nothing chosen yet");
@@ -100,17 +101,17 @@ Test(equations, a_miss_says_so)
 {
     rs_stepper_seek(&f.st, rs_stepper_pixel_end(&f.st, 0, 0));
     cr_assert_eq(f.st.winner, -1, "the top-left ray goes over everything");
-    rs_equations_build(&f.st, RS_LANG_EN, 4, &eq);
+    rs_equations_build(snap_of(&f.st), RS_LANG_EN, 4, &eq);
     int m = find("no object hit");
     cr_assert_geq(m, 0);
     cr_expect_eq(eq.lines[m].kind, RS_EQ_MISS);
-    rs_equations_build(&f.st, RS_LANG_PT, 4, &eq);
+    rs_equations_build(snap_of(&f.st), RS_LANG_PT, 4, &eq);
     cr_expect(has("nenhum objeto atingido"));
 }
 
 Test(equations, before_the_first_step)
 {
-    rs_equations_build(&f.st, RS_LANG_EN, 4, &eq);
+    rs_equations_build(snap_of(&f.st), RS_LANG_EN, 4, &eq);
     cr_expect_eq(eq.n, 1);
     cr_expect(has("F11"));
 }

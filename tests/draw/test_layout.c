@@ -8,6 +8,7 @@
 
 #include "draw/fixture.h"
 #include "draw/layout.h"
+#include "draw/snap_of.h"
 
 static int inside(rs_rect a, double w, double h) { return a.x >= 0 && a.y >= 0 && a.x + a.w <= w && a.y + a.h <= h; }
 
@@ -149,13 +150,13 @@ Test(layout, progress_of_a_pixel)
 {
     fixture f;
     cr_assert(fixture_load(&f, rs_reading_fixed()));
-    rs_progress p = rs_progress_of(&f.st);
+    rs_progress p = rs_progress_of(snap_of(&f.st));
     cr_expect(p.x == -1 && !p.built);
     rs_stepper_seek(&f.st, 7 * 20 + 3); /* pixel 20 = (4, 1): V built, objects 0 and 1 tested */
-    p = rs_progress_of(&f.st);
+    p = rs_progress_of(snap_of(&f.st));
     cr_expect(p.x == 4 && p.y == 1 && p.built && p.tested == 2 && !p.chosen && !p.written);
     rs_stepper_seek(&f.st, 7 * 21);
-    p = rs_progress_of(&f.st);
+    p = rs_progress_of(snap_of(&f.st));
     cr_expect(p.x == 4 && p.tested == 4 && p.chosen && p.written);
     fixture_free(&f);
 }
