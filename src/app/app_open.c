@@ -140,6 +140,8 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     a->mark = -1;
     a->view.st = &a->dbg.st;
     a->view.dbg = &a->dbg;
+    a->view.break_xy = &a->dbg.pixel[0].x;
+    a->view.nbreak = &a->dbg.npixel;
     a->view.student = rs_app_student(); /* raystep check --debug, else NULL */
     if (a->o.theme >= 0)
         a->view.theme = (rs_theme_id)a->o.theme;

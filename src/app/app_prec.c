@@ -97,6 +97,8 @@ static rs_app *take_over(carry *c)
     a->view = c->view;
     a->view.st = &d->st;
     a->view.dbg = d;
+    a->view.break_xy = &d->pixel[0].x;
+    a->view.nbreak = &d->npixel;
     a->mark = c->mark <= d->st.total ? c->mark : -1;
     a->frames = c->frames;
     a->ptr.panel = -1;

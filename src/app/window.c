@@ -121,7 +121,7 @@ static rs_status read_back(rs_window *w, const char *path, rs_error *e)
     } else {
         for (size_t i = 0; i < (size_t)im.w * (size_t)im.h; i++)
             im.px[i] &= 0xFFFFFFu; /* the alpha byte is not part of rs_image */
-        st = rs_png_write(&im, path, 0, e); /* the window has no --force */
+        st = rs_png_write(im.w, im.h, im.px, path, 0, e); /* the window has no --force */
     }
     rs_image_free(&im);
     return st;

@@ -70,10 +70,11 @@ void rs_view_clamp(rs_view *v)
     v->yaw = isfinite(v->yaw) ? fmod(v->yaw, 2 * RS_DRAW_PI) : 0;
     v->eq_scroll = within(v->eq_scroll, -RS_EQ_MAX_LINES, RS_EQ_MAX_LINES, 0);
     /* pan: an image pixel, or < 0 for the picture's centre */
-    const double w = v->st ? v->st->cam.d.Tx : 0, h = v->st ? v->st->cam.d.Ty : 0;
+    const rs_snap_scene *sc = rs_view_snap(v)->scene;
+    const double w = sc ? sc->cam.Tx : 0, h = sc ? sc->cam.Ty : 0;
     if (!(v->pan_x >= 0 && v->pan_y >= 0)) /* NaN too */
         v->pan_x = v->pan_y = -1;
-    else if (v->st) {
+    else if (sc) {
         v->pan_x = fmin(v->pan_x, w);
         v->pan_y = fmin(v->pan_y, h);
     }
@@ -242,12 +243,12 @@ void rs_draw_tooltip(cairo_t *cr, rs_rect bounds, double x, double y, double em,
 void rs_status_text(const rs_view *v, char *buf, size_t n)
 {
     buf[0] = '\0';
-    const rs_stepper *st = v->st;
-    if (!st) {
+    const rs_snap *s = rs_view_snap(v);
+    if (!s->scene) {
         snprintf(buf, n, "%s", RS_TR(v, "no scene"));
         return;
     }
-    rs_reading r = st->cam.reading;
+    rs_reading r = s->scene->cam.reading;
     /* The switches by the names the UI's language gives them (the options
      * keep theirs: --errata row-reset). */
     static const char *const shown[4] = {
@@ -268,19 +269,19 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
                 r.stepping == RS_STEPPING_DIRECT        ? RS_TR(v, "direct")
                 : r.stepping == RS_STEPPING_INCREMENTAL ? RS_TR(v, "incremental")
                                                         : RS_TR(v, "kahan"),
-                st->formula == RS_FORMULA_STABLE ? RS_TR(v, "stable") : RS_TR(v, "naive"));
+                s->formula == RS_FORMULA_STABLE ? RS_TR(v, "stable") : RS_TR(v, "naive"));
     /* the arithmetic: float, double, long or quad (--precision, Shift+P) */
-    rs_text_cat(buf, n, " · %s", RS_REAL_NAME);
-    rs_progress p = rs_progress_of(rs_view_snap(v));
+    rs_text_cat(buf, n, " · %s", rs_precision_name(s->precision));
+    rs_progress p = rs_progress_of(s);
     if (p.x >= 0)
         rs_text_cat(buf, n, "   %s (%d, %d)", RS_TR(v, "pixel"), p.x, p.y);
     else
         rs_text_cat(buf, n, "   %s", RS_TR(v, "before the first pixel"));
-    rs_text_cat(buf, n, " %s %d×%d", RS_TR(v, "of"), st->cam.d.Tx, st->cam.d.Ty);
-    rs_text_cat(buf, n, "   %s %lld/%lld", RS_TR(v, "step"), st->pos, st->total);
+    rs_text_cat(buf, n, " %s %d×%d", RS_TR(v, "of"), s->scene->cam.Tx, s->scene->cam.Ty);
+    rs_text_cat(buf, n, "   %s %lld/%lld", RS_TR(v, "step"), s->pos, s->total);
     /* rays by kind: the primary ones, then each kind the scene's effects cast */
-    const unsigned fx = st->scene ? st->scene->effects.on : 0;
-    const rs_ray_counts *c = &st->counts;
+    const unsigned fx = s->scene->effects;
+    const rs_ray_counts *c = &s->counts;
     rs_text_cat(buf, n, "   %s ", RS_TR(v, "rays"));
     if (!fx)
         rs_text_cat(buf, n, "%llu", c->primary);

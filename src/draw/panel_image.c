@@ -8,12 +8,11 @@
  * earlier run's colours) are covered by at most two hatched rectangles, the
  * grid is one path, and the current pixel is outlined in the current colour
  * over a dark halo so that it shows on any pixel colour. Pixel breakpoints,
- * when the view has a debugger, are a vermillion dot in the cell's corner.
+ * when the view has some, are a vermillion dot in the cell's corner.
  */
 #include <math.h>
 #include <stdio.h>
 
-#include "core/debugger.h"
 #include "draw/layout.h"
 #include "draw/text.h"
 
@@ -85,9 +84,10 @@ void rs_image_paint_cells(cairo_t *cr, rs_rect pic, double cell, cairo_surface_t
 
 int rs_image_place(const rs_view *v, rs_rect panel, rs_rect *pic, double *cell)
 {
-    if (!v->st || v->st->image.w <= 0 || v->st->image.h <= 0)
+    const rs_snap *sn = rs_view_snap(v);
+    if (!sn->scene || sn->w <= 0 || sn->h <= 0)
         return 0;
-    const int Tx = v->st->image.w, Ty = v->st->image.h;
+    const int Tx = sn->w, Ty = sn->h;
     rs_rect in = picture_content(panel, v);
     double em = rs_text_em(panel, v) * 0.7;
     place(v, picture_area(in, em, want_rulers(in, em, Tx, Ty)), Tx, Ty, pic, cell);
@@ -106,7 +106,8 @@ int rs_pick_pixel(const rs_view *v, rs_rect panel, double mx, double my, int *x,
     if (mx < in.x || my < in.y || mx >= in.x + in.w || my >= in.y + in.h)
         return 0;
     double fx = floor((mx - pic.x) / s), fy = floor((my - pic.y) / s);
-    if (fx < 0 || fy < 0 || fx >= v->st->image.w || fy >= v->st->image.h)
+    const rs_snap *sn = rs_view_snap(v);
+    if (fx < 0 || fy < 0 || fx >= sn->w || fy >= sn->h)
         return 0;
     *x = (int)fx;
     *y = (int)fy;
@@ -125,7 +126,8 @@ void rs_view_zoom_at(rs_view *v, rs_rect panel, double mx, double my, double k)
     double s1 = s * z / v->zoom;
     rs_rect in = picture_content(panel, v);
     double em = rs_text_em(panel, v) * 0.7;
-    rs_rect a = picture_area(in, em, want_rulers(in, em, v->st->image.w, v->st->image.h));
+    const rs_snap *sn = rs_view_snap(v);
+    rs_rect a = picture_area(in, em, want_rulers(in, em, sn->w, sn->h));
     v->zoom = z;
     v->pan_x = ix + (a.x + a.w / 2 - mx) / s1;
     v->pan_y = iy + (a.y + a.h / 2 - my) / s1;
@@ -227,12 +229,11 @@ static void rulers(cairo_t *cr, const rs_theme *t, rs_rect pic, double s, int Tx
  * the room; both over a halo of the background's colour. */
 static void breakpoints(cairo_t *cr, const rs_view *v, rs_rect pic, double s)
 {
-    const rs_debugger *d = v->dbg;
-    if (!d)
+    if (!v->break_xy || !v->nbreak)
         return;
     const uint32_t halo = v->theme == RS_THEME_DARK ? 0x000000 : 0xffffff;
-    for (int i = 0; i < d->npixel; i++) {
-        const int x = d->pixel[i].x, y = d->pixel[i].y;
+    for (int i = 0; i < *v->nbreak; i++) {
+        const int x = v->break_xy[2 * i], y = v->break_xy[2 * i + 1];
         double cx, cy, rad;
         if (s >= 10) {
             rad = fmin(s * 0.2, 7);
@@ -265,14 +266,14 @@ static void breakpoints(cairo_t *cr, const rs_view *v, rs_rect pic, double s)
 void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
 {
     const rs_theme *t = rs_theme_get(v->theme);
-    const rs_stepper *st = v->st;
+    const rs_snap *sn = rs_view_snap(v);
     char title[160];
-    if (st && v->error_map)
+    if (sn->scene && v->error_map)
         snprintf(title, sizeof title, "%s   Tx × Ty = %d × %d",
-                 RS_TR(v, "Error against quad (Shift+H: the picture)"), st->image.w, st->image.h);
-    else if (st)
+                 RS_TR(v, "Error against quad (Shift+H: the picture)"), sn->w, sn->h);
+    else if (sn->scene)
         snprintf(title, sizeof title, "%s   Tx × Ty = %d × %d", RS_TR(v, "Physical screen"),
-                 st->image.w, st->image.h);
+                 sn->w, sn->h);
     else
         snprintf(title, sizeof title, "%s", RS_TR(v, "Physical screen"));
     rs_rect in = rs_panel_frame(cr, r, v, title), whole = in;
@@ -281,7 +282,7 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     double s;
     if (!rs_image_place(v, r, &pic, &s))
         return;
-    const int Tx = st->image.w, Ty = st->image.h;
+    const int Tx = sn->w, Ty = sn->h;
     const double ds = v->device_scale > 0 ? v->device_scale : 1, hair = 1 / ds;
     double em = rs_text_em(r, v) * 0.7;
     cairo_save(cr);
@@ -290,11 +291,11 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
 
     /* The pixels, one source for the whole buffer. */
     cairo_surface_t *src = cairo_image_surface_create_for_data(
-        (unsigned char *)st->image.px, CAIRO_FORMAT_RGB24, Tx, Ty, Tx * 4);
+        (unsigned char *)sn->px, CAIRO_FORMAT_RGB24, Tx, Ty, Tx * 4);
     rs_image_paint_cells(cr, pic, s, src);
     cairo_surface_destroy(src);
 
-    long long written = rs_stepper_pixels_written(st);
+    long long written = sn->written_pixels;
     if (v->error_map) /* the whole frame's error, wherever the loop is */
         rs_draw_error_picture(cr, pic, s, Tx, Ty, v);
     else
@@ -309,7 +310,7 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     /* The current pixel: a halo, then the outline, never thinner than 2 units
      * so a 320×240 picture still shows where the loop is. */
     int cx, cy;
-    rs_stepper_current(st, &cx, &cy);
+    rs_snap_current(sn, &cx, &cy);
     if (cx >= 0) {
         double lw = fmax(2, fmin(4, s / 6));
         double m = s >= 8 ? 0 : (8 - s) / 2; /* small cells get a larger box */
@@ -337,8 +338,8 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
         if (pe)
             snprintf(m, sizeof m, RS_TR(v, "(%d, %d)  ray off by %.3g px, hit point by %.3g of |VV|"),
                      hx, hy, pe->ray_px, pe->hit_rel);
-        else if (rs_stepper_written(st, hx, hy))
-            snprintf(m, sizeof m, "(%d, %d)  #%06X", hx, hy, (unsigned)(st->image.px[(size_t)hy * Tx + hx] & 0xffffff));
+        else if (rs_snap_written(sn, hx, hy))
+            snprintf(m, sizeof m, "(%d, %d)  #%06X", hx, hy, (unsigned)(sn->px[(size_t)hy * Tx + hx] & 0xffffff));
         else
             snprintf(m, sizeof m, "(%d, %d)  %s", hx, hy, RS_TR(v, "not scanned yet"));
         rs_draw_tooltip(cr, r, v->mouse_x, v->mouse_y, em, v, m);
@@ -363,11 +364,11 @@ int rs_image_damage(const rs_view *v, rs_rect panel, long long written0, int cx0
     if (v->hover && v->mouse_x >= panel.x && v->mouse_y >= panel.y && v->mouse_x < panel.x + panel.w &&
         v->mouse_y < panel.y + panel.h)
         return -1; /* the tooltip under the pointer may say "not scanned yet" no more */
-    const rs_stepper *st = v->st;
-    const int Tx = st->image.w;
-    const long long written = rs_stepper_pixels_written(st);
+    const rs_snap *sn = rs_view_snap(v);
+    const int Tx = sn->w;
+    const long long written = sn->written_pixels;
     int cx, cy, n = 0;
-    rs_stepper_current(st, &cx, &cy);
+    rs_snap_current(sn, &cx, &cy);
     /* The cells written or unwritten since, and the hatching over the rest
      * of their row, which starts at the first unscanned cell: the rest of
      * one row, or every row from the first that changed down. */

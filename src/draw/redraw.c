@@ -24,7 +24,6 @@
 #include <stdint.h>
 #include <string.h>
 
-#include "core/debugger.h"
 #include "draw/layout.h"
 
 /* FNV-1a, 64 bits: a key of bytes, good enough to tell inputs apart. */
@@ -39,11 +38,34 @@ static uint64_t mix_d(uint64_t h, double d) { return mix(h, &d, sizeof d); }
 static uint64_t mix_i(uint64_t h, long long i) { return mix(h, &i, sizeof i); }
 static uint64_t mix_s(uint64_t h, const char *s) { return s ? mix(h, s, strlen(s) + 1) : mix_i(h, -1); }
 
+/* What the panels show of the snapshot s that a step may leave alone: the
+ * scene it is of, the frame's length, the reading, the formula and the
+ * precision; with `step`, where the loop is and the effects too. */
+static uint64_t snap_key(uint64_t h, const rs_snap *s, int step)
+{
+    h = mix_i(h, s->scene != NULL);
+    if (!s->scene)
+        return h;
+    h = mix(h, &s->scene->file, sizeof s->scene->file); /* a scene loaded anew is named anew */
+    h = mix_i(h, s->scene->nobjects);
+    h = mix_i(h, s->precision);
+    h = mix_i(h, s->total);
+    h = mix_i(h, s->scene->cam.reading.errata);
+    h = mix_i(h, s->scene->cam.reading.stepping);
+    h = mix_i(h, s->formula);
+    if (step) {
+        h = mix_i(h, s->pos);
+        h = mix_i(h, s->fx);
+        h = mix_i(h, s->scene->effects);
+    }
+    return h;
+}
+
 /* What every panel is drawn from: the view, less the fields only some
  * panels read (keyed by those panels below), and where the loop is. The
  * view is hashed whole, so that a field added to it later, which no panel
  * key names yet, redraws every panel rather than none. */
-static uint64_t common_key(const rs_view *v)
+static uint64_t common_key(const rs_view *v, int step)
 {
     rs_view c;
     memcpy(&c, v, sizeof c); /* with its padding, which rs_view_init zeroed */
@@ -62,19 +84,7 @@ static uint64_t common_key(const rs_view *v)
     c.maximized = 0;
     c.narration = NULL;
     uint64_t h = mix(0xcbf29ce484222325ull, &c, sizeof c);
-    const rs_stepper *st = v->st;
-    if (st) {
-        h = mix(h, &st->scene, sizeof st->scene);
-        h = mix_i(h, st->pos);
-        h = mix_i(h, st->total);
-        h = mix_i(h, st->cam.reading.errata);
-        h = mix_i(h, st->cam.reading.stepping);
-        h = mix_i(h, st->formula);
-        h = mix_i(h, st->fx);
-        if (st->scene)
-            h = mix_i(h, st->scene->effects.on);
-    }
-    return h;
+    return step ? snap_key(h, rs_view_snap(v), 1) : h;
 }
 
 static uint64_t rect_key(uint64_t h, rs_rect r)
@@ -97,24 +107,13 @@ static uint64_t pointer_key(uint64_t h, const rs_view *v, rs_rect r)
  * step, and its frame, zoom, pan, breakpoints and the pointer. */
 static uint64_t picture_key(const rs_view *v, rs_rect r)
 {
-    rs_view c;
-    memcpy(&c, v, sizeof c);
-    c.st = NULL; /* the stepper's position is the progress */
-    uint64_t h = rect_key(common_key(&c), r);
-    h = mix(h, &v->st, sizeof v->st);
-    if (v->st) {
-        h = mix(h, &v->st->scene, sizeof v->st->scene);
-        h = mix_i(h, v->st->total);
-        h = mix_i(h, v->st->cam.reading.errata);
-        h = mix_i(h, v->st->cam.reading.stepping);
-        h = mix_i(h, v->st->formula);
-    }
+    uint64_t h = rect_key(common_key(v, 0), r); /* the loop's position is the progress */
+    h = snap_key(h, rs_view_snap(v), 0);
     h = mix_d(mix_d(mix_d(h, v->zoom), v->pan_x), v->pan_y);
-    h = mix(h, &v->dbg, sizeof v->dbg);
-    if (v->dbg) {
-        h = mix_i(h, v->dbg->npixel);
-        h = mix(h, v->dbg->pixel, sizeof v->dbg->pixel[0] * (size_t)v->dbg->npixel);
-    }
+    const int nbreak = v->break_xy && v->nbreak ? *v->nbreak : 0;
+    h = mix_i(h, nbreak);
+    if (nbreak > 0)
+        h = mix(h, v->break_xy, 2 * sizeof *v->break_xy * (size_t)nbreak);
     return pointer_key(h, v, r);
 }
 
@@ -217,17 +216,18 @@ int rs_draw_window_changes(cairo_t *cr, double w, double h, const rs_view *v, rs
 {
     const double ds = v->device_scale > 0 ? v->device_scale : 1;
     const double ph = h - rs_narration_height(cr, w, h, v);
-    const uint64_t whole = window_key(v, w, h), common = common_key(v);
+    const uint64_t whole = window_key(v, w, h), common = common_key(v, 1);
     rs_rect r[RS_PANEL_COUNT];
     uint64_t key[RS_PANEL_COUNT];
     for (int p = 0; p < RS_PANEL_COUNT; p++) {
         r[p] = rs_layout_view_panel(v, w, ph, p);
         key[p] = panel_key(v, p, r[p], common);
     }
-    long long written = v->st ? rs_stepper_pixels_written(v->st) : 0;
+    const rs_snap *s = rs_view_snap(v);
+    long long written = s->scene ? s->written_pixels : 0;
     int cx = -1, cy = -1;
-    if (v->st)
-        rs_stepper_current(v->st, &cx, &cy);
+    if (s->scene)
+        rs_snap_current(s, &cx, &cy);
     const uint64_t picture = picture_key(v, r[RS_PANEL_IMAGE]);
     int n = 0;
     /* Anything over the panels is drawn whole, every frame. */

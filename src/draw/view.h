@@ -76,7 +76,12 @@ typedef enum rs_preset {
 typedef struct rs_view {
     const rs_stepper *st;           /* the loop being shown; may be NULL (empty panels) */
     const rs_snap *snap;            /* its snapshot, filled by the host; NULL: made from st */
-    const struct rs_debugger *dbg;  /* its pixel breakpoints are marked (rs_debugger_breaks_at); may be NULL */
+    const struct rs_debugger *dbg;  /* the debugger showing it, for the host; may be NULL */
+    /* Pixel breakpoints to mark in the picture: *nbreak pairs x, y at break_xy
+     * (the debugger's own list, so one set or cleared shows at the next frame);
+     * either NULL: none. */
+    const int *break_xy;
+    const int *nbreak;
     rs_theme_id theme;
     rs_lang lang;
     double font_scale;   /* 1 = default text size (Ctrl+0); RS_FONT_SCALE_MIN..MAX */

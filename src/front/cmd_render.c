@@ -139,7 +139,7 @@ int rs_cmd_render(int argc, char **argv)
         if (rs != RS_OK) {
             rs_report("render: out of memory for the effects of %s", scene);
             status = RS_EXIT_IO;
-        } else if (rs_png_write(&im, out, force, &e) != RS_OK) {
+        } else if (rs_png_write(im.w, im.h, im.px, out, force, &e) != RS_OK) {
             rs_report_error(&e);
             status = RS_EXIT_IO;
         } else if (stats && !print_stats(scene, &cam, &rays, t0, t1)) {

@@ -28,6 +28,8 @@ static void start(lua_State *L, rs_lesson *l)
     l->have_dbg = 1;
     l->view.st = &l->dbg.st;
     l->view.dbg = &l->dbg;
+    l->view.break_xy = &l->dbg.pixel[0].x;
+    l->view.nbreak = &l->dbg.npixel;
 }
 
 static void parsed(lua_State *L, rs_lesson *l, rs_status st, rs_error *e)

@@ -93,6 +93,7 @@ void rs_lesson_drop_scene(rs_lesson *l)
     l->have_dbg = l->have_scene = 0;
     l->view.st = NULL;
     l->view.dbg = NULL;
+    l->view.break_xy = l->view.nbreak = NULL;
 }
 
 void rs_lesson_close(rs_lesson *l)

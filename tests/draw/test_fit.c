@@ -77,6 +77,8 @@ static void check_place(const place *p, int help)
     rs_view_init(&v);
     v.st = &d.st;
     v.dbg = &d;
+    v.break_xy = &d.pixel[0].x;
+    v.nbreak = &d.npixel;
     v.show_help = help;
     for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; s++)
         for (int lang = 0; lang < 2; lang++)

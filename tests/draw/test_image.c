@@ -162,7 +162,8 @@ Test(image, breakpoints_are_marked)
     rs_action a = {.kind = RS_ACT_BREAK_PIXEL, .x = 9, .y = 10};
     cr_assert_eq(rs_debugger_apply(&d, &a), RS_OK);
     cr_assert(rs_debugger_breaks_at(&d, 9, 10));
-    f.view.dbg = &d;
+    f.view.break_xy = &d.pixel[0].x;
+    f.view.nbreak = &d.npixel;
     draw();
     rs_rect pic;
     double s;
@@ -171,6 +172,6 @@ Test(image, breakpoints_are_marked)
     rs_rect other = {pic.x + 8 * s, pic.y + 10 * s, s, s};
     cr_expect_gt(surface_count(sf, cell, RS_OI_VERMILLION), 10);
     cr_expect_eq(surface_count(sf, other, RS_OI_VERMILLION), 0);
-    f.view.dbg = NULL;
+    f.view.break_xy = f.view.nbreak = NULL;
     rs_debugger_free(&d);
 }
