@@ -3,7 +3,7 @@
  * against time in two panels side by side, with every point labelled and
  * no two labels overlapping.
  *
- * Holds no `real`: the figures arrive as doubles from every precision's
+ * Precision-neutral: the figures arrive as doubles from every precision's
  * build.
  *
  * Both panels share the time axis, the median CPU time per frame. The left

@@ -16,7 +16,7 @@
  * can wall a crowd in, so other fixed orders are tried until one places
  * every block; failing them all, leaders may cross blocks, and a block with
  * no free place at all goes beside its dots. The chart's test
- * (tests/draw/test_chart.c) checks the rules on real charts and on a pile.
+ * (tests/draw/test_chart.c) checks the rules on the charts raystep draws and on a pile.
  */
 #include <math.h>
 #include <string.h>

@@ -236,9 +236,9 @@ static rs_status fail(rs_file *f, rs_error *e, rs_status st, const char *why)
 static char *destination(const char *path)
 {
     struct stat lb;
-    char *real = lstat(path, &lb) == 0 && S_ISLNK(lb.st_mode) ? realpath(path, NULL) : NULL;
-    if (real)
-        return real;
+    char *target = lstat(path, &lb) == 0 && S_ISLNK(lb.st_mode) ? realpath(path, NULL) : NULL;
+    if (target)
+        return target;
     char *copy = malloc(strlen(path) + 1);
     if (copy)
         strcpy(copy, path);
