@@ -6,8 +6,8 @@
  * One surface keeps every frame and gets only rs_draw_window_changes; a
  * second is drawn whole with rs_draw_window each time. After every change
  * of state (steps into, over and back, a row later, the frame's end, the
- * start, the pointer over the picture and away, the schematic turned, the
- * equations scrolled, the theme, the key help, the size of the text) the
+ * start, the pointer over the picture and away, pixel breakpoints set and
+ * cleared, the schematic turned, the equations scrolled, the theme, the key help, the size of the text) the
  * two must agree within 8 in every channel of every pixel, with a mean
  * difference under 0.01. The allowance is cairo's: a gradient or an
  * antialiased edge drawn under a clip starts its scanlines elsewhere and
@@ -105,6 +105,19 @@ Test(redraw, every_frame_equals_the_whole_redraw)
     both("the pointer over the code", out, RS_REDRAW_RECTS);
     f.view.hover = 0;
     both("the pointer gone", out, RS_REDRAW_RECTS);
+    /* the view reads the breakpoints where the host keeps them: a change there shows */
+    int breaks[4] = {3, 4, 9, 10}, nbreak = 0;
+    f.view.break_xy = breaks;
+    f.view.nbreak = &nbreak;
+    both("no pixel breakpoint", out, RS_REDRAW_RECTS);
+    nbreak = 1;
+    both("a pixel breakpoint set", out, RS_REDRAW_RECTS);
+    nbreak = 2;
+    both("a second one", out, RS_REDRAW_RECTS);
+    breaks[0] = 5;
+    both("the first one moved", out, RS_REDRAW_RECTS);
+    nbreak = 0;
+    both("both cleared", out, RS_REDRAW_RECTS);
     f.view.yaw += 0.3;
     both("the schematic turned", out, RS_REDRAW_RECTS);
     f.view.eq_scroll = 2;
