@@ -10,7 +10,8 @@
 
 /* st's snapshot at its present position (empty if st is NULL), in one
  * snapshot refilled at each call: what it returned before is stale once
- * the stepper moves. snap_of_free releases it. */
+ * the stepper moves. Like rs_view_snap's, it lives as long as the test
+ * program. */
 static rs_snap snap_of_one;
 
 static inline const rs_snap *snap_of(const rs_stepper *st)
@@ -20,7 +21,5 @@ static inline const rs_snap *snap_of(const rs_stepper *st)
         snap_of_one.scene = NULL;
     return &snap_of_one;
 }
-
-static inline void snap_of_free(void) { rs_snap_free(&snap_of_one); }
 
 #endif
