@@ -38,7 +38,7 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     cairo_set_line_cap(cr, CAIRO_LINE_CAP_ROUND);
     cairo_set_line_join(cr, CAIRO_LINE_JOIN_ROUND);
 
-    const rs_progress pr = f.s->progress;
+    const rs_progress pr = rs_progress_of(f.s);
     const int have_ray = pr.built && pr.x >= 0;
     if (have_ray && f.s->hit >= 0) {
         f.have_x = 1;
