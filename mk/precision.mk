@@ -11,7 +11,7 @@
 # list from nm), so the four builds link side by side with no second copy of
 # any source; what they call of ONCE_SRC, compiled once, keeps its name.
 # src/one/main.c picks one by --precision.
-ALLP_SRC  := $(CORE_SRC) $(DRAW_SRC) $(APP_SRC) $(LESSON_SRC) $(FRONT_SRC)
+ALLP_SRC  := $(CORE_SRC) $(APP_SRC) $(LESSON_SRC) $(FRONT_SRC)
 prec_objs  = $(if $(filter $(1),$(strip $(PREC))),$(ALLP_SRC:%.c=$(BUILD)/%.o),$(ALLP_SRC:%.c=$(BUILD)/prec/$(1)/%.o))
 PREC_PARTS := $(foreach P,$(PRECS),$(BUILD)/prec/$(P)/raystep-$(P).o)
 ONE_OBJ   := $(BUILD)/src/one/main.o
@@ -45,8 +45,7 @@ $(BIN): $(ONE_OBJ) $(PREC_PARTS) $(ONCE_OBJ) $(TSAN_OBJ)
 # The window's reference pictures show double's numbers: whatever PREC is,
 # its test draws with double's build, as the binary's tests say --precision double.
 ifneq ($(strip $(PREC)),double)
-WINDOW_OBJ := $(filter $(BUILD)/prec/double/src/core/% $(BUILD)/prec/double/src/draw/%,$(call prec_objs,double)) \
-              $(ONCE_OBJ)
+WINDOW_OBJ := $(filter $(BUILD)/prec/double/src/core/%,$(call prec_objs,double)) $(ONCE_OBJ)
 $(BUILD)/tests/draw/test_window: tests/draw/test_window.c $(WINDOW_OBJ) | deps
 	@mkdir -p $(@D)
 	$(CC) $(BASE_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(WINDOW_OBJ) $(PC_LIBS) $(CR_LIBS) -lm

@@ -10,6 +10,7 @@
 #include <string.h>
 
 #include "app/app_internal.h"
+#include "core/snap_fill.h"
 #include "draw/file.h"
 #include "base/i18n.h"
 
@@ -138,7 +139,8 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     rs_view_init(&a->view);
     a->ptr.panel = -1;
     a->mark = -1;
-    a->view.st = &a->dbg.st;
+    a->view.core = &a->dbg.st;
+    a->view.fill = rs_snap_fill_from;
     a->view.dbg = &a->dbg;
     a->view.break_xy = &a->dbg.pixel[0].x;
     a->view.nbreak = &a->dbg.npixel;

@@ -7,6 +7,7 @@
 #include <stdlib.h>
 
 #include "app/app_internal.h"
+#include "core/snap_fill.h"
 #include "draw/layout.h"
 
 /* Shift+P: the window goes on in the next precision's build, or the one
@@ -95,7 +96,8 @@ static rs_app *take_over(carry *c)
     rs_app_go_to_place(&d->st, c->at);
     a->win = c->win;
     a->view = c->view;
-    a->view.st = &d->st;
+    a->view.core = &d->st;
+    a->view.fill = rs_snap_fill_from;
     a->view.dbg = d;
     a->view.break_xy = &d->pixel[0].x;
     a->view.nbreak = &d->npixel;

@@ -2,6 +2,7 @@
  * save.c — app: the window's export keys, through draw/export.c.
  */
 #include "app/save.h"
+#include "core/snap_fill.h"
 
 #include <stdio.h>
 #include <stdlib.h>
@@ -55,7 +56,8 @@ static rs_status write_pages(const rs_save *s, const char *path, rs_stepper *st,
     if (!pos) {
         r = rs_export_page(x, &v, NULL, e);
     } else {
-        v.st = st;
+        v.core = st;
+        v.fill = rs_snap_fill_from;
         for (long i = 0; i < npos && r == RS_OK; i++) {
             rs_stepper_seek(st, pos[i]);
             r = rs_export_page(x, &v, NULL, e);

@@ -398,3 +398,8 @@ rs_status rs_snap_fill(rs_snap *o, const rs_stepper *st, rs_error *e)
     fill_hit(o, st);
     return RS_OK;
 }
+
+rs_status rs_snap_fill_from(rs_snap *o, const void *stepper, rs_error *e)
+{
+    return rs_snap_fill(o, stepper, e);
+}

@@ -240,6 +240,11 @@ typedef struct rs_snap {
     dvec3 hit_normal;
 } rs_snap;
 
+/* How a host's core fills a snapshot of its position: a door the layers
+ * compiled once call without knowing the core's precision (as a view's
+ * fill, draw/view.h). Returns as rs_snap_fill does (snap_fill.h). */
+typedef rs_status (*rs_snap_fill_fn)(rs_snap *o, const void *core, rs_error *e);
+
 /* Releases what a filled snapshot holds, leaving it empty (snap_free.c,
  * compiled once: a snapshot filled by one precision's core is released by
  * whoever holds it). */

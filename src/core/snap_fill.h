@@ -15,4 +15,8 @@
  * texts): it is valid while st is and until st moves. */
 rs_status rs_snap_fill(rs_snap *o, const rs_stepper *st, rs_error *e);
 
+/* rs_snap_fill for a stepper held as an opaque pointer: an rs_snap_fill_fn,
+ * what a host hands a view (draw/view.h's fill) with the stepper as core. */
+rs_status rs_snap_fill_from(rs_snap *o, const void *stepper, rs_error *e);
+
 #endif

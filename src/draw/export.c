@@ -333,8 +333,9 @@ static rs_status keep(rs_export *x, rs_error *e)
     return x->nfiles == RS_EXPORT_STAGED ? name_batch(x, e) : RS_OK;
 }
 
-rs_status rs_export_page(rs_export *x, const rs_view *v, const char *caption, rs_error *e)
+rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption, rs_error *e)
 {
+    const rs_view snapped = rs_view_snapped(view), *v = &snapped;
     if (x->failed)
         return rs_error_set(e, RS_ERR_IO, x->last, 0, 0, "cannot write: an earlier page failed");
     if (x->pages > 0 && !x->o.sequence)

@@ -481,8 +481,9 @@ void rs_draw_ask(cairo_t *cr, rs_rect r, const rs_view *v, const char *question)
 
 /* ---- the window ------------------------------------------------------------------ */
 
-void rs_draw_window(cairo_t *cr, double w, double h, const rs_view *v)
+void rs_draw_window(cairo_t *cr, double w, double h, const rs_view *view)
 {
+    const rs_view snapped = rs_view_snapped(view), *v = &snapped;
     const rs_theme *t = rs_theme_get(v->theme);
     cairo_save(cr);
     rs_theme_rgb(cr, t->bg);

@@ -211,9 +211,10 @@ static void redraw_in(cairo_t *cr, const rs_view *v, int p, rs_rect r, const rs_
     cairo_restore(cr);
 }
 
-int rs_draw_window_changes(cairo_t *cr, double w, double h, const rs_view *v, rs_redraw *m, rs_rect *out,
+int rs_draw_window_changes(cairo_t *cr, double w, double h, const rs_view *view, rs_redraw *m, rs_rect *out,
                            int max)
 {
+    const rs_view snapped = rs_view_snapped(view), *v = &snapped;
     const double ds = v->device_scale > 0 ? v->device_scale : 1;
     const double ph = h - rs_narration_height(cr, w, h, v);
     const uint64_t whole = window_key(v, w, h), common = common_key(v, 1);

@@ -20,7 +20,6 @@
 #include <stdint.h>
 
 #include "core/snap.h"
-#include "core/stepper.h"
 #include "core/precision.h" /* rs_pixel_error, rs_pixel_numbers */
 #include "base/i18n.h" /* rs_lang: labels translate; the lecture's names never do */
 
@@ -74,8 +73,12 @@ typedef enum rs_preset {
 
 /* What the panels draw from. Plain data: the host may change any field. */
 typedef struct rs_view {
-    const rs_stepper *st;           /* the loop being shown; may be NULL (empty panels) */
-    const rs_snap *snap;            /* its snapshot, filled by the host; NULL: made from st */
+    /* The loop being shown: a snapshot the host filled, or the host's core
+     * and how it fills one (core/snap.h), which the panels call once a frame
+     * or a page. Neither (NULL): empty panels. */
+    const rs_snap *snap;
+    const void *core;
+    rs_snap_fill_fn fill;
     const struct rs_debugger *dbg;  /* the debugger showing it, for the host; may be NULL */
     /* Pixel breakpoints to mark in the picture: *nbreak pairs x, y at break_xy
      * (the debugger's own list, so one set or cleared shows at the next frame);
@@ -121,10 +124,14 @@ typedef struct rs_view {
                                               (draw/student.h), or NULL */
 } rs_view;
 
-/* The snapshot the panels draw from: v->snap, or one filled from v->st for
- * this thread and kept until the next call (snap_view.c); its scene is NULL
- * when there is nothing to show. */
+/* The snapshot the panels draw from: v->snap, or one v->fill fills from
+ * v->core for this thread, kept until the next call (snap_view.c); its
+ * scene is NULL when there is nothing to show. */
 const rs_snap *rs_view_snap(const rs_view *v);
+
+/* A copy of v whose snap is rs_view_snap(v): what a whole window or page is
+ * drawn from, so that its panels share one snapshot. */
+rs_view rs_view_snapped(const rs_view *v);
 
 /* ---- view state (layout.c) ------------------------------------------------ */
 void rs_view_init(rs_view *v);                 /* defaults: dark, English, scale 1, fit, behind */

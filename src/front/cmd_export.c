@@ -15,6 +15,7 @@
 
 #include "app/app_opts.h" /* rs_app_int, rs_app_pair */
 #include "commands.h"
+#include "core/snap_fill.h"
 #include "core/options.h"
 #include "core/range.h"
 #include "core/scene.h"
@@ -337,7 +338,8 @@ int rs_cmd_export(int argc, char **argv)
     } else {
         rs_view v;
         rs_view_init(&v);
-        v.st = &st;
+        v.core = &st;
+        v.fill = rs_snap_fill_from;
         v.theme = a.theme;
         v.lang = a.lang;
         v.font_scale = a.font_scale;

@@ -9,6 +9,7 @@
 #include <string.h>
 
 #include "draw/file.h"
+#include "core/snap_fill.h"
 #include "lesson/api_internal.h"
 
 /* (Re)builds the debugger on l->scene with l->opts at position 0. */
@@ -26,7 +27,8 @@ static void start(lua_State *L, rs_lesson *l)
         luaL_error(L, "%s", m);
     }
     l->have_dbg = 1;
-    l->view.st = &l->dbg.st;
+    l->view.core = &l->dbg.st;
+    l->view.fill = rs_snap_fill_from;
     l->view.dbg = &l->dbg;
     l->view.break_xy = &l->dbg.pixel[0].x;
     l->view.nbreak = &l->dbg.npixel;

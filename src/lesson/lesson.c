@@ -91,7 +91,7 @@ void rs_lesson_drop_scene(rs_lesson *l)
     if (l->have_scene)
         rs_scene_free(&l->scene);
     l->have_dbg = l->have_scene = 0;
-    l->view.st = NULL;
+    l->view.core = NULL;
     l->view.dbg = NULL;
     l->view.break_xy = l->view.nbreak = NULL;
 }

@@ -13,6 +13,7 @@
 #include <time.h>
 
 #include "core/scene.h"
+#include "core/snap_fill.h"
 #include "core/stepper.h"
 #include "draw/view.h"
 
@@ -38,7 +39,8 @@ static int bench(const char *path, int w, int h)
     rs_stepper_seek(&st, st.total / 2 + 2);
     rs_view v;
     rs_view_init(&v);
-    v.st = &st;
+    v.core = &st;
+    v.fill = rs_snap_fill_from;
     cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
     cairo_t *cr = cairo_create(sf);
     const int n = 50;

@@ -10,6 +10,7 @@
 #include <stdint.h>
 
 #include "core/scene.h"
+#include "core/snap_fill.h"
 #include "core/stepper.h"
 #include "draw/view.h"
 
@@ -33,7 +34,8 @@ static inline int fixture_load(fixture *f, rs_reading r)
         return 0;
     }
     rs_view_init(&f->view);
-    f->view.st = &f->st;
+    f->view.core = &f->st;
+    f->view.fill = rs_snap_fill_from;
     return 1;
 }
 

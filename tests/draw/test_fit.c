@@ -12,6 +12,7 @@
 #include <stdio.h>
 
 #include "core/debugger.h"
+#include "core/snap_fill.h"
 #include "core/scene.h"
 #include "draw/text.h"
 #include "draw/layout.h"
@@ -75,7 +76,8 @@ static void check_place(const place *p, int help)
     }
     rs_view v;
     rs_view_init(&v);
-    v.st = &d.st;
+    v.core = &d.st;
+    v.fill = rs_snap_fill_from;
     v.dbg = &d;
     v.break_xy = &d.pixel[0].x;
     v.nbreak = &d.npixel;
@@ -119,7 +121,8 @@ Test(fit, the_equations_scroll_and_keep_their_result)
     cr_assert_eq(rs_debugger_apply(&d, &a), RS_OK);
     rs_view v;
     rs_view_init(&v);
-    v.st = &d.st;
+    v.core = &d.st;
+    v.fill = rs_snap_fill_from;
     const rs_rect r = {0, 0, 420, 320};
     const uint32_t win = rs_theme_get(RS_THEME_DARK)->role[RS_ROLE_WINNER].rgb;
     cairo_surface_t *sf[2];

@@ -20,6 +20,7 @@
 #include <stdio.h>
 
 #include "draw/compare.h"
+#include "core/snap_fill.h"
 #include "draw/fixture.h"
 #include "draw/layout.h"
 
@@ -149,7 +150,8 @@ Test(redraw, a_step_draws_a_few_cells_of_the_picture)
     cr_assert_eq(rs_scene_load(&f.scene, "scenes/lecture.scene", &e), RS_OK);
     cr_assert_eq(rs_stepper_init(&f.st, &f.scene, rs_reading_fixed(), RS_FORMULA_STABLE, &e), RS_OK);
     rs_view_init(&f.view);
-    f.view.st = &f.st;
+    f.view.core = &f.st;
+    f.view.fill = rs_snap_fill_from;
     rs_rect out[RS_REDRAW_RECTS];
     rs_stepper_seek(&f.st, f.st.total / 2 + 2);
     both("the first frame", out, RS_REDRAW_RECTS);

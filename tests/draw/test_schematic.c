@@ -149,7 +149,8 @@ static int labels_fit(int px, int py, rs_label_box *out)
         for (size_t k = 0; k < sizeof panels / sizeof panels[0]; k++) {
             rs_view v;
             rs_view_init(&v);
-            v.st = &st;
+            v.core = &st;
+            v.fill = rs_snap_fill_from;
             rs_view_preset(&v, preset);
             const rs_rect r = panels[k];
             cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)r.w, (int)r.h);
@@ -201,7 +202,8 @@ static int labels_at(const char *path, int x, int y, int w, int h, rs_label_box 
     rs_stepper_seek(&st, rs_stepper_pixel_end(&st, x, y));
     rs_view v;
     rs_view_init(&v);
-    v.st = &st;
+    v.core = &st;
+    v.fill = rs_snap_fill_from;
     cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
     cairo_t *cr = cairo_create(sf);
     const int n = rs_schematic_labels(cr, (rs_rect){0, 0, w, h}, &v, b, RS_SCHEMATIC_MAX_LABELS);
@@ -306,7 +308,8 @@ Test(schematic, show_boxes_strokes_the_leaf_the_ray_enters)
 
     rs_view v;
     rs_view_init(&v);
-    v.st = &st;
+    v.core = &st;
+    v.fill = rs_snap_fill_from;
     rs_view_preset(&v, RS_PRESET_TOP);
     const uint32_t winner = rs_theme_get(RS_THEME_DARK)->role[RS_ROLE_WINNER].rgb;
     long count[2];
