@@ -44,11 +44,11 @@ CFLAGS   ?= -O2 -g
 # -ffast-math. The compilers' defaults differ (GCC: off in ISO C mode, Clang:
 # on), so it is set here.
 FPFLAGS  := -ffp-contract=off -fno-fast-math
-# The packet lanes vectorise only without errno and traps; no value changes (src/core/packet.h).
+# The packet lanes vectorise only without errno and traps; no value changes (src/core/fast/packet.h).
 # Their loops are short and of one length (RS_PW): -O3 unrolls them whole (docs/performance.md),
 # but in the sanitizers' builds, which check rather than time and would compile them 3 times slower.
 PACKET_OPT := -O3
-%/src/core/packet_hit.o %/src/core/packet_shade.o %/src/core/packet_pack.o: FPFLAGS += -fno-math-errno -fno-trapping-math $(PACKET_OPT)
+%/src/core/fast/packet_hit.o %/src/core/fast/packet_shade.o %/src/core/fast/packet_pack.o: FPFLAGS += -fno-math-errno -fno-trapping-math $(PACKET_OPT)
 ifeq ($(strip $(SAN)),1)
 PACKET_OPT :=
 BUILD    := build-san
@@ -99,7 +99,7 @@ CR_CFLAGS  = $(shell pkg-config --cflags criterion 2>/dev/null)
 CR_LIBS    = $(shell pkg-config --libs criterion 2>/dev/null)
 
 # ---- sources ----------------------------------------------------------------
-CORE_SRC  := $(wildcard src/core/*.c)
+CORE_SRC  := $(wildcard src/core/*.c src/core/fast/*.c)
 BASE_SRC  := $(wildcard src/base/*.c)
 DRAW_SRC  := $(wildcard src/draw/*.c)
 APP_SRC   := $(wildcard src/app/*.c)
@@ -175,7 +175,7 @@ include mk/fuzz.mk
 # po/raystep.pot is extracted from the sources (make pot); po/README.md says
 # how to write a message and how to add a language.
 pot:
-	$(XGETTEXT) -o po/raystep.pot $$(ls src/*/*.[ch] | sort)
+	$(XGETTEXT) -o po/raystep.pot $$(ls src/*/*.[ch] src/*/*/*.[ch] | sort)
 
 $(BUILD)/locale/%/LC_MESSAGES/raystep.mo: po/%.po | deps
 	@mkdir -p $(@D)

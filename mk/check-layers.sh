@@ -12,6 +12,11 @@
 #           students' interface, plain C11); cairo and jansson
 #   one     core (core/precision.h: the one program above the four builds)
 #
+# A folder inside a layer's folder is part of that layer (core/fast/, the
+# full-speed engine, is core). The headers of core/fast/ are its own: a file
+# outside core/fast/ reaches the engine through core/render.h and
+# core/accel.h, never by including core/fast/*.h.
+#
 # An include of another folder's header ("draw/view.h") must name a layer
 # the file's own layer may use; an include without a folder ("view.h") is of
 # the file's own folder. Of the libraries' headers (<SDL.h>, <cairo.h>,
@@ -34,7 +39,8 @@ front:  front app lesson draw base core raystep | cairo jansson
 one:    one core                      |
 '
 # shellcheck disable=SC2046
-out=$(printf '%s\n' "$SRC"/*/*.[ch] | awk -v rules="$RULES" '
+out=$(for f in "$SRC"/*/*.[ch] "$SRC"/*/*/*.[ch]; do [ -f "$f" ] && printf '%s\n' "$f"; done |
+  awk -v rules="$RULES" -v src="$SRC" '
   BEGIN {
     n = split(rules, r, "\n")
     for (i = 1; i <= n; i++) {
@@ -56,7 +62,8 @@ out=$(printf '%s\n' "$SRC"/*/*.[ch] | awk -v rules="$RULES" '
     return ""
   }
   {
-    f = $0; k = split(f, p, "/"); L = p[k - 1]
+    f = $0; split(substr(f, length(src) + 2), p, "/"); L = p[1]
+    fast = p[1] "/" p[2] == "core/fast"
     if (!(L in known)) { print f ": no layer of mk/check-layers.sh"; next }
     line = 0
     while ((getline t < f) > 0) {
@@ -66,6 +73,8 @@ out=$(printf '%s\n' "$SRC"/*/*.[ch] | awk -v rules="$RULES" '
       if (t ~ /^"[^"\/]*\//) {
         to = substr(t, 2); sub(/\/.*/, "", to)
         if (!layer_ok[L, to]) print f ":" line ": #include " t ": " L " may include only " may[L]
+        else if (t ~ /^"core\/fast\// && !fast)
+          print f ":" line ": #include " t ": core/fast/ may be included only from core/fast/ (core/render.h and core/accel.h are its doors)"
       } else if (t ~ /^</) {
         h = substr(t, 2); sub(/>.*/, "", h); lib = library(h)
         if (lib != "" && !lib_ok[L, lib]) print f ":" line ": #include " t ": " L " may use only these libraries: " (libs[L] != "" ? libs[L] : "none")

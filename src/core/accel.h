@@ -10,6 +10,11 @@
  * that remain are asked through their kind's own routine, which is why the
  * answers are those of the lecture's loop bit for bit. Scenes with many
  * spheres also get a bounding volume hierarchy (bvh.c) over them.
+ *
+ * The public half of the full-speed engine's layout, beside render.h: what
+ * the parser (which builds it with the scene), the schematic and the lessons
+ * (which show the hierarchy's boxes) read. The searches through it are the
+ * engine's own (core/fast/fast.h); the code is core/fast/accel.c and bvh.c.
  */
 #ifndef RS_ACCEL_H
 #define RS_ACCEL_H
@@ -60,40 +65,10 @@ void rs_accel_free(rs_accel *a);
 /* 1 if a was built from s's objects as they are now laid out. */
 int rs_accel_fits(const rs_accel *a, const rs_scene *s);
 
-/* The nearest hit of P + s·V, s > smin, among the objects: its index and
- * *hit, or -1, exactly as rs_scene_nearest answers. */
-int rs_accel_nearest(const rs_accel *a, const rs_scene *s, vec3 P, vec3 V, real smin,
-                     rs_formula f, rs_hit *hit);
-
-/* 1 if some object blocks P + s·L for s in (RS_S_MIN, dist), as rs_fx_blocked
- * answers. */
-int rs_accel_blocked(const rs_accel *a, const rs_scene *s, vec3 P, vec3 L, real dist,
-                     rs_formula f);
-
 /* The hierarchy's boxes the ray P + s·V enters, in the order a nearest-hit
  * search visits them: their node indices into out (at most n), the count
  * visited as the result (which may exceed n). For the debugger. */
 int rs_accel_boxes_visited(const rs_accel *a, const rs_scene *s, vec3 P, vec3 V, rs_formula f,
                            int *out, int n);
-
-/* Fills the thresholds of the 8-bit sRGB look-up (rs_accel's srgb8 and
- * srgb8_bin, srgb8.c) so that they answer exactly as rs_color_pack_linear. */
-void rs_srgb8_table(real *t, unsigned char *bin);
-
-/* Packs a linear colour as rs_color_pack_linear does, by searching the
- * thresholds a->srgb8 instead of calling pow per channel. */
-uint32_t rs_accel_pack_linear(const rs_accel *a, rs_color lin);
-
-/* One channel of it: the 8-bit value of linear v. */
-uint32_t rs_accel_channel8(const rs_accel *a, real v);
-
-/* Runtime choice of vector width: the loops marked with it are compiled for
- * several x86-64 levels and the best one the CPU has is picked at load. */
-#if defined(__x86_64__) && defined(__GNUC__) && !defined(__clang__) && !defined(RS_NO_CLONES)
-#define RS_CLONES                                                                          \
-    __attribute__((target_clones("avx512f", "avx2", "default"), optimize("vect-cost-model=dynamic")))
-#else
-#define RS_CLONES
-#endif
 
 #endif

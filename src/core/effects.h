@@ -3,9 +3,13 @@
  * chosen once per frame (docs/effects.md).
  *
  * A scene without effects never comes here: rs_render keeps the lecture's
- * loop; one with effects has its rows drawn by render.c with these tracers. Otherwise the enabled effects pick one of a family of tracers, each
- * compiled with its effects fixed (effects_path.h), so that an effect that is
- * off costs nothing, not even a test per pixel or per hit.
+ * loop; one with effects has its rows drawn by core/fast/render.c with these
+ * tracers. Otherwise the enabled effects pick one of a family of tracers, each
+ * compiled with its effects fixed (core/fast/effects_path.h), so that an effect
+ * that is off costs nothing, not even a test per pixel or per hit.
+ *
+ * The context (rs_fx_prepare) is the stepper's as well as the render's
+ * (effects.c); the tracers are the full-speed engine's (core/fast/).
  */
 #ifndef RS_EFFECTS_H
 #define RS_EFFECTS_H
@@ -43,11 +47,6 @@ int rs_fx_samples(const rs_effects *fx);
 /* Ray direction of sample (i, j) of an N × N grid about the pixel's V:
  * V + ((i + ½)/N − ½)·DXTF + ((j + ½)/N − ½)·DYTF; V itself for N = 1. */
 vec3 rs_fx_sample(const rs_camera *c, vec3 V, int i, int j, int N);
-
-/* 1 if some object blocks the shadow ray P + s·L, s in (0, dist): the
- * any-hit test of each object in turn, stopping at the first (through
- * t->accel when there is one, with the same answer). */
-int rs_fx_blocked(const rs_fx_ctx *t, vec3 P, vec3 L, real dist);
 
 /* The colour (linear) the primary ray Po + s·V brings back under the scene's
  * effects; for a scene that only antialiases, the flat colour as written. */

@@ -5,6 +5,12 @@
  * the two can be checked against each other pixel for pixel. Rows are shared
  * among threads (C11 <threads.h>) as they come free, and objects are asked
  * through the scene's layout by kind (accel.h); neither changes a pixel.
+ *
+ * The one entry to the full-speed engine, whose code is core/fast/: the
+ * program, the stepper (rs_stepper_seek_with takes a frame rendered here) and
+ * the accuracy code include this header, and core/accel.h for the layout's
+ * boxes the schematic and the lessons show (rs_accel_boxes_visited,
+ * rs_accel_fits). The headers in core/fast/ are the engine's own.
  */
 #ifndef RS_RENDER_H
 #define RS_RENDER_H

@@ -1,5 +1,5 @@
 /*
- * test_packet.c — the packets (src/core/packet.h) draw the stepper's picture
+ * test_packet.c — the packets (src/core/fast/packet.h) draw the stepper's picture
  * bit for bit: the benchmark scenes at small sizes whose widths the packet
  * width does not divide (rows of one pixel too), in every reading; scenes
  * of ties, tangents, an observer on and inside a sphere, the checker's
@@ -11,7 +11,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "core/packet.h"
+#include "core/fast/packet.h"
 #include "core/render.h"
 #include "core/shade.h"
 #include "core/stepper.h"

@@ -12,6 +12,7 @@
 
 #include "core/accel.h"
 #include "core/effects.h"
+#include "core/fast/fast.h"
 #include "core/render.h"
 #include "prec.h"
 #include "core/shade.h"

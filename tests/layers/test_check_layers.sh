@@ -67,6 +67,22 @@ refused app '"front/commands.h"'
 refused app '<jansson.h>'
 refused one '"draw/view.h"'
 
+# core/fast/ is core: held to core's rules, and its headers are its own.
+tree; mkdir -p "$tmp/src/core/fast"; printf '#include "x.h"\n#include "core/fast/x.h"\n#include <SDL.h>\n' >"$tmp/src/core/fast/y.c"
+out=$(sh mk/check-layers.sh "$tmp/src"); rc=$?
+case "$out" in *"src/core/fast/y.c:3: #include <SDL.h>: core may use only"*) where=1 ;; *) where=0 ;; esac
+case "$out" in *"src/core/fast/y.c:2:"*) where=0 ;; esac
+if [ "$rc" -eq 1 ] && [ "$where" -eq 1 ]; then ok "core/fast/ keeps to core's rules"
+else no "core/fast/ keeps to core's rules: exit $rc (want 1), said: $out"; fi
+for who in core draw; do
+  tree; printf '#include "core/fast/packet.h"\n' >>"$tmp/src/$who/x.c"
+  last=$(wc -l <"$tmp/src/$who/x.c" | tr -d ' ')
+  out=$(sh mk/check-layers.sh "$tmp/src"); rc=$?
+  case "$out" in *"src/$who/x.c:$last: #include \"core/fast/packet.h\": core/fast/ may be included only from core/fast/"*) where=1 ;; *) where=0 ;; esac
+  if [ "$rc" -eq 1 ] && [ "$where" -eq 1 ]; then ok "$who may not include core/fast/'s headers"
+  else no "$who may not include core/fast/'s headers: exit $rc (want 1), said: $out"; fi
+done
+
 # A folder the rule does not know is a layer nobody placed.
 tree; mkdir -p "$tmp/src/extra"; printf '#include "core/x.h"\n' >"$tmp/src/extra/y.c"
 out=$(sh mk/check-layers.sh "$tmp/src"); rc=$?

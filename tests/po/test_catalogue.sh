@@ -12,7 +12,7 @@ ok() { n=$((n + 1)); echo "ok $n - $1"; }
 no() { n=$((n + 1)); echo "not ok $n - $1"; }
 
 # shellcheck disable=SC2086
-$XGETTEXT -o "$tmp/fresh.pot" $(ls src/*/*.[ch] | sort) || { no "xgettext runs"; exit 0; }
+$XGETTEXT -o "$tmp/fresh.pot" $(ls src/*/*.[ch] src/*/*/*.[ch] | sort) || { no "xgettext runs"; exit 0; }
 ids() { msgcat --no-wrap --sort-output "$1" 2>/dev/null | grep -E '^(msgctxt|msgid) ' | grep -v '^msgid ""$'; }
 if [ "$(ids "$tmp/fresh.pot")" = "$(ids po/raystep.pot)" ]; then
   ok "po/raystep.pot lists every message of the sources"

@@ -1,12 +1,12 @@
 /*
- * srgb8.c — core: the 8-bit sRGB encoding of a linear colour without pow,
+ * srgb8.c — core/fast: the 8-bit sRGB encoding of a linear colour without pow,
  * by thresholds computed once per scene (rs_accel's srgb8, accel.h), for the
  * full-speed render.
  */
 #include <math.h>
 
-#include "accel.h"
-#include "shade.h"
+#include "core/shade.h"
+#include "fast.h"
 
 static int channel_of(real lin)
 {

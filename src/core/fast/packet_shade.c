@@ -1,5 +1,5 @@
 /*
- * packet_shade.c — core: the colour of each pixel of a packet once its
+ * packet_shade.c — core/fast: the colour of each pixel of a packet once its
  * nearest hits are known (packet.h): the flat colour, or Lambert's shading
  * with its shadow rays (the 8-bit value is packet_pack.c's).
  *

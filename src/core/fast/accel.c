@@ -1,5 +1,5 @@
 /*
- * accel.c — core: the full-speed questions "which object does this ray meet
+ * accel.c — core/fast: the full-speed questions "which object does this ray meet
  * first?" and "does anything block this shadow ray?", asked of the scene laid
  * out by kind (accel.h).
  *
@@ -7,13 +7,14 @@
  * it certainly misses (sphere_filter), and every other one is asked through
  * its kind's own routine (rs_object_intersect, rs_object_any_hit).
  */
-#include "accel.h"
+#include "core/accel.h"
 
 #include <stdlib.h>
 #include <string.h>
 
-#include "render.h"
-#include "shade.h"
+#include "core/render.h"
+#include "core/shade.h"
+#include "fast.h"
 
 /* Spheres filtered in one pass; a multiple of every vector width. */
 #define CHUNK 64

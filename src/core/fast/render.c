@@ -1,5 +1,5 @@
 /*
- * render.c — core: the scan loop at full speed ("Algoritmo de Varredura da Tela"),
+ * render.c — core/fast: the scan loop at full speed ("Algoritmo de Varredura da Tela"),
  * on as many threads as asked.
  *
  * A frame is cut into rows; each thread takes the next few rows not yet taken
@@ -9,14 +9,14 @@
  * reading (V = V + DXTF) each row's starting V is first found by the printed
  * loop's own additions, so a row drawn out of order starts where it would.
  */
-#include "render.h"
+#include "core/render.h"
 
 #include <stdlib.h>
 
-#include "accel.h"
-#include "effects.h"
+#include "core/effects.h"
+#include "core/pool.h"
+#include "fast.h"
 #include "packet.h"
-#include "pool.h"
 
 int rs_scene_nearest(const rs_scene *s, vec3 P, vec3 V, real smin, rs_formula f, rs_hit *hit)
 {

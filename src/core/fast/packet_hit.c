@@ -1,5 +1,5 @@
 /*
- * packet_hit.c — core: which object each ray of a packet meets first, and
+ * packet_hit.c — core/fast: which object each ray of a packet meets first, and
  * whether anything blocks each shadow ray of a packet (packet.h).
  *
  * Each lane repeats the scalar code it stands for operation by operation:

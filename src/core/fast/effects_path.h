@@ -1,5 +1,5 @@
 /*
- * effects_path.h — core: the body of one tracer with its effects fixed at
+ * effects_path.h — core/fast: the body of one tracer with its effects fixed at
  * compile time. Not a header to include anywhere but effects_render.c,
  * which includes it once per set of effects with these defined:
  *

@@ -1,5 +1,5 @@
 /*
- * bvh.c — core: the bounding volume hierarchy over a scene's spheres, built
+ * bvh.c — core/fast: the bounding volume hierarchy over a scene's spheres, built
  * once when the scene is loaded (accel.h; walked in accel.c).
  *
  * Each node's box holds its spheres; a node is split at the median of its
@@ -8,7 +8,7 @@
  * reordered so that a leaf's spheres sit side by side in the arrays, where
  * the vectorised filter reads them in one pass.
  */
-#include "accel.h"
+#include "fast.h"
 
 #include <stdlib.h>
 #include <string.h>

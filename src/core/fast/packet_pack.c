@@ -1,5 +1,5 @@
 /*
- * packet_pack.c — core: the 8-bit sRGB value of each pixel of a packet
+ * packet_pack.c — core/fast: the 8-bit sRGB value of each pixel of a packet
  * (packet.h, rs_packet_pack), as the per-ray engine packs linear light.
  */
 #include "packet.h"

@@ -1,5 +1,5 @@
 /*
- * packet.c — core: a row of the frame drawn RS_PW pixels at a time
+ * packet.c — core/fast: a row of the frame drawn RS_PW pixels at a time
  * (packet.h), and what the lanes read, laid out once per frame.
  *
  * The rays of a packet are aimed exactly as the lecture's loop aims them
@@ -11,9 +11,9 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "render.h"
-#include "shade.h"
-#include "solve.h"
+#include "core/render.h"
+#include "core/shade.h"
+#include "core/solve.h"
 
 #define W RS_PW
 

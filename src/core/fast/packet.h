@@ -1,5 +1,5 @@
 /*
- * packet.h — core: the full-speed render of several neighbouring pixels at
+ * packet.h — core/fast: the full-speed render of several neighbouring pixels at
  * once (docs/performance.md, "Packets").
  *
  * The engine of accel.c follows one ray at a time and vectorises across
@@ -26,9 +26,9 @@
 
 #include <stdint.h>
 
-#include "accel.h"
-#include "camera.h"
-#include "effects.h"
+#include "core/camera.h"
+#include "core/effects.h"
+#include "fast.h"
 
 /* Pixels a packet holds. Wider than a vector register: each lane loop is
  * then a few vector operations in a row, and what a packet pays once (the
