@@ -6,6 +6,8 @@
 
 #include <string.h>
 
+#include "kernel.h"
+
 extern const rs_kind_info rs_kind_sphere, rs_kind_plane, rs_kind_disk, rs_kind_triangle,
     rs_kind_box, rs_kind_cylinder, rs_kind_cone, rs_kind_torus;
 
@@ -118,9 +120,8 @@ int rs_object_odd(const rs_object *o, vec3 X)
 {
     if (!o->checker)
         return 0;
-    const real d = (real)1e-6, S = o->square;
-    const real n = r_floor(X.x / S + d) + r_floor(X.y / S + d) + r_floor(X.z / S + d);
-    return r_fabs(n - 2 * r_floor(n / 2)) == 1;
+    const real S = o->square;
+    return rs_checker_odd(X.x / S, X.y / S, X.z / S);
 }
 
 rs_color rs_object_color_at(const rs_object *o, vec3 X)

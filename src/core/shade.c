@@ -3,10 +3,13 @@
  * Snell directions, and the lighting terms of the effects.
  *
  * Every function here is pure and is called, in the same order, by the
- * full-speed paths (effects_render.c) and by the stepper, so a stepped
- * frame is the rendered frame bit for bit.
+ * full-speed paths (core/fast/effects_render.c) and by the stepper, so a
+ * stepped frame is the rendered frame bit for bit; the packets' lanes share
+ * its scale and offset through kernel.h.
  */
 #include "shade.h"
+
+#include "kernel.h"
 
 real rs_srgb_decode(real v)
 {
@@ -40,12 +43,6 @@ uint32_t rs_color_pack_linear(rs_color lin)
     return channel(lin.r) << 16 | channel(lin.g) << 8 | channel(lin.b);
 }
 
-static real max3(vec3 a)
-{
-    return r_fabs(a.x) > r_fabs(a.y) ? (r_fabs(a.x) > r_fabs(a.z) ? r_fabs(a.x) : r_fabs(a.z))
-                                     : (r_fabs(a.y) > r_fabs(a.z) ? r_fabs(a.y) : r_fabs(a.z));
-}
-
 void rs_surface_at(rs_surface *sf, vec3 P, vec3 V, const rs_hit *h)
 {
     sf->X = h->point;
@@ -54,7 +51,7 @@ void rs_surface_at(rs_surface *sf, vec3 P, vec3 V, const rs_hit *h)
     sf->E = v3_neg(sf->D);
     sf->inside = v3_dot(V, h->normal) > 0;
     sf->N = sf->inside ? v3_neg(h->normal) : h->normal;
-    const real a = max3(P), b = max3(h->point);
+    const real a = rs_max3(P.x, P.y, P.z), b = rs_max3(h->point.x, h->point.y, h->point.z);
     sf->scale = a > b ? a : b;
     sf->err = h->err;
 }
@@ -77,7 +74,7 @@ void rs_surface_at(rs_surface *sf, vec3 P, vec3 V, const rs_hit *h)
  */
 vec3 rs_ray_origin(const rs_surface *sf, vec3 dir)
 {
-    const real d0 = 16 * RS_REAL_EPS * (sf->scale > (real)1 / 32 ? sf->scale : (real)1 / 32);
+    const real d0 = rs_origin_offset(sf->scale);
     const real d = 2 * sf->err > d0 ? 2 * sf->err : d0;
     return v3_add(sf->X, v3_scale(sf->Ngeo, v3_dot(dir, sf->Ngeo) > 0 ? d : -d));
 }

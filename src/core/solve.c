@@ -7,27 +7,8 @@
  * The derivations and the references for every method are in docs/objects.md.
  */
 #include "solve.h"
+#include "kernel.h"
 #include "msg.h"
-
-/* The rounding error of the product h = a·b, exactly: a·b − h. float and
- * double have a hardware fma; long double's and quad's are software and
- * slow, so there Dekker's TwoProduct (Veltkamp's split of each factor into
- * halves whose products are exact; Dekker 1971) does it in 17 operations. */
-static inline real product_error(real a, real b, real h)
-{
-#if defined(RS_REAL_LONG) || defined(RS_REAL_QUAD)
-#if defined(RS_REAL_LONG)
-    const real split = (real)4294967297.0L; /* 2^32 + 1, for a 64-bit significand */
-#else
-    const real split = (real)144115188075855873.0L; /* 2^57 + 1, for 113 bits */
-#endif
-    real ca = split * a, cb = split * b;
-    real ah = ca - (ca - a), al = a - ah, bh = cb - (cb - b), bl = b - bh;
-    return ((ah * bh - h) + ah * bl + al * bh) + al * bl;
-#else
-    return r_fma(a, b, -h);
-#endif
-}
 
 real rs_discriminant(real a, real b, real c, rs_formula f)
 {
@@ -36,24 +17,17 @@ real rs_discriminant(real a, real b, real c, rs_formula f)
     /* p + dp is b² exactly and q + dq is 4ac exactly (fma rounds once), so
      * the cancellation in p − q loses nothing the low parts cannot restore. */
     real p = b * b;
-    real dp = product_error(b, b, p);
+    real dp = rs_product_error(b, b, p);
     real q = 4 * a * c;
-    real dq = product_error(4 * a, c, q);
+    real dq = rs_product_error(4 * a, c, q);
     return (p - q) + (dp - dq);
 }
 
 real rs_dot2(const real *x, const real *y, int n)
 {
     real p = 0, comp = 0;
-    for (int i = 0; i < n; i++) {
-        real h = x[i] * y[i];
-        real herr = product_error(x[i], y[i], h); /* x·y = h + herr exactly */
-        real q = p + h;
-        real z = q - p;
-        real serr = (p - (q - z)) + (h - z); /* p + h = q + serr exactly (TwoSum) */
-        p = q;
-        comp += herr + serr;
-    }
+    for (int i = 0; i < n; i++)
+        rs_dot2_term(&p, &comp, x[i], y[i]);
     return p + comp;
 }
 
@@ -67,31 +41,13 @@ real rs_discriminant_clamped(real a, real b, real c, rs_formula f)
 
 int rs_quadratic_roots(real a, real b, real c, real disc, rs_formula f, real s[2])
 {
-    real sq = r_sqrt(disc);
     if (f == RS_FORMULA_NAIVE) {
-        s[0] = (-b - sq) / (2 * a);
-        s[1] = (-b + sq) / (2 * a);
+        const real sq = r_sqrt(disc);
+        rs_roots_ordered((-b - sq) / (2 * a), (-b + sq) / (2 * a), disc, &s[0], &s[1]);
     } else {
-        /* −b and −sign(b)·√Δ have the same sign, so q is a sum, never a
-         * difference; the second root comes from the product of the roots. */
-        real q = -(b + r_copysign(sq, b)) / 2;
-        if (q == 0) { /* b = 0 and Δ = 0: the double root s = 0 */
-            s[0] = s[1] = 0;
-        } else {
-            s[0] = q / a;
-            s[1] = c / q;
-        }
+        rs_roots_stable(a, b, c, disc, &s[0], &s[1]);
     }
-    if (s[0] > s[1]) {
-        real t = s[0];
-        s[0] = s[1];
-        s[1] = t;
-    }
-    if (disc == 0) {
-        s[0] = (s[0] + s[1]) / 2;
-        return 1;
-    }
-    return 2;
+    return disc == 0 ? 1 : 2;
 }
 
 /* ---- naive quartic: Ferrari's closed form --------------------------------- */

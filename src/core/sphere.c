@@ -8,6 +8,7 @@
  * the surface of a large sphere (|f| ≈ r); Δ from the offset l.
  */
 #include "solve.h"
+#include "kernel.h"
 #include "msg.h"
 #include "num.h"
 
@@ -35,18 +36,20 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
  * has already lost r² against f·f). Stable (Haines et al., Ray Tracing Gems,
  * ch. 7): Δ = 4a·(r² − |l|²) where l = f − (V·f / V·V)·V is the vector from
  * C to the point of the line nearest to it, so Δ is formed from the small
- * quantities that decide a hit, never from the difference of two large ones.
+ * quantities that decide a hit, never from the difference of two large ones
+ * (rs_sphere_disc, kernel.h, which the packet lanes run too).
  */
 static real discriminant(vec3 f, vec3 V, real a, real b, real c, real r, rs_formula fm,
                          rs_trace_object *tr)
 {
     if (fm == RS_FORMULA_NAIVE)
         return b * b - 4 * a * c;
-    vec3 l = v3_sub(f, v3_scale(V, v3_dot(V, f) / a));
+    vec3 l;
+    const real disc =
+        rs_sphere_disc(f.x, f.y, f.z, V.x, V.y, V.z, a, v3_dot(V, f), r, &l.x, &l.y, &l.z);
     if (tr)
         rs_trace_vector(tr, "l", l);
-    real ll = v3_len(l);
-    return 4 * a * (r - ll) * (r + ll);
+    return disc;
 }
 
 static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula fm, rs_hit *hit,
@@ -111,7 +114,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula f
     else
         why = n == 1 ? N_("Δ = 0: the line touches the sphere behind the observer")
                      : N_("both roots negative: the sphere is behind the observer");
-    real sh = s[0] > smin ? s[0] : s[n - 1];
+    real sh = rs_sphere_root(s[0], s[1], disc, smin);
     if (!(sh > smin)) {
         if (tr)
             rs_record_miss(tr, why);
@@ -147,11 +150,8 @@ static int any_hit(const rs_object *o, vec3 P, vec3 V, real smax, rs_formula fm)
     if (!(disc >= 0))
         return 0;
     real s[2];
-    int n = rs_quadratic_roots(a, b, c, disc, fm, s);
-    for (int i = 0; i < n; i++)
-        if (s[i] > RS_S_MIN && s[i] < smax)
-            return 1;
-    return 0;
+    rs_quadratic_roots(a, b, c, disc, fm, s);
+    return rs_sphere_blocks(s[0], s[1], disc, RS_S_MIN, smax);
 }
 
 /* A solid ball, its number above its top. */

@@ -497,7 +497,7 @@ Test(packet, shadow_packets_leave_out_only_spheres_their_rays_miss)
             const vec3 d = v3_sub(Q, X);
             const real len = v3_len(d);
             const vec3 L = v3_scale(d, 1 / len);
-            const rs_surface sf = {.X = X, .N = n, .Ngeo = n, .scale = rs_lanes_max3(X.x, X.y, X.z)};
+            const rs_surface sf = {.X = X, .N = n, .Ngeo = n, .scale = rs_max3(X.x, X.y, X.z)};
             put_ray(&p, l, rs_ray_origin(&sf, L), L);
             dist[l] = len;
             on[l] = v3_dot(n, L) > 0 && l % 7 != 3;

@@ -193,7 +193,7 @@ rs_status rs_packet_prepare(rs_packet_frame *F, const rs_scene *s, const rs_acce
         F->lb[i] = lc.b;
     }
     F->ambient = s->effects.ambient;
-    F->po_scale = rs_lanes_max3(Po.x, Po.y, Po.z);
+    F->po_scale = rs_max3(Po.x, Po.y, Po.z);
     const rs_color bg = rs_color_linear(s->background);
     F->bgr = bg.r;
     F->bgg = bg.g;

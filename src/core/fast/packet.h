@@ -28,6 +28,7 @@
 
 #include "core/camera.h"
 #include "core/effects.h"
+#include "core/kernel.h"
 #include "fast.h"
 
 /* Pixels a packet holds. Wider than a vector register: each lane loop is
@@ -60,13 +61,6 @@
 #else
 #define RS_LANES_INLINE static inline
 #endif
-
-/* max(|x|, |y|, |z|) as shade.c's max3 chooses it: rs_surface_at's scale. */
-RS_LANES_INLINE real rs_lanes_max3(real x, real y, real z)
-{
-    const real ax = r_fabs(x), ay = r_fabs(y), az = r_fabs(z);
-    return ax > ay ? (ax > az ? ax : az) : (ay > az ? ay : az);
-}
 
 /* A lane's yes or no as wide as its real, so that a comparison's vector
  * mask is one without a change of width (an OR of narrower ints took gcc

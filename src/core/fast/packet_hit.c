@@ -2,11 +2,12 @@
  * packet_hit.c — core/fast: which object each ray of a packet meets first, and
  * whether anything blocks each shadow ray of a packet (packet.h).
  *
- * Each lane repeats the scalar code it stands for operation by operation:
- * sphere.c's intersect (b by rs_dot2, Δ = 4a(r − |l|)(r + |l|),
- * rs_quadratic_roots' stable q) for the nearest hit, sphere.c's any_hit
- * behind rs_object_any_hit's widened box for a shadow ray, and rs_plane_hit
- * for planes. A sphere is skipped for the whole packet only when accel.c's
+ * Each lane runs the scalar code it stands for operation by operation, the
+ * sphere's through the very functions sphere.c calls (kernel.h: rs_dot2's
+ * term for b, rs_sphere_disc's Δ = 4a(r − |l|)(r + |l|), rs_roots_stable,
+ * and the root taken): sphere.c's intersect for the nearest hit, its
+ * any_hit behind rs_object_any_hit's widened box for a shadow ray, and
+ * rs_plane_hit for planes. A sphere is skipped for the whole packet only when accel.c's
  * certain-miss filter rules it out for every lane; otherwise every lane
  * computes the exact answer, which for a lane the filter rules out is a
  * miss (docs/performance.md proves the filter's margin), so the answers are
@@ -18,35 +19,6 @@
 
 /* The filter's margin (accel.c, sphere_filter). */
 #define MARGIN (512 * RS_REAL_EPS)
-
-/* One term of rs_dot2 (solve.c): p + comp accumulates x·y, the product's
- * rounding error recovered by fma and the sum's by TwoSum. */
-#define DOT2_TERM(p, comp, x, y)                                                              \
-    do {                                                                                      \
-        const real h_ = (x) * (y);                                                            \
-        const real herr_ = r_fma((x), (y), -h_);                                              \
-        const real q_ = (p) + h_;                                                             \
-        const real z_ = q_ - (p);                                                             \
-        const real serr_ = ((p) - (q_ - z_)) + (h_ - z_);                                     \
-        (p) = q_;                                                                             \
-        (comp) += herr_ + serr_;                                                              \
-    } while (0)
-
-/* The stable quadratic's roots as sphere.c takes them (rs_quadratic_roots,
- * then the nearest root ahead): the ascending roots lo ≤ hi (lo the double
- * root when Δ = 0) of a·s² + b·s + c with discriminant disc. */
-RS_LANES_INLINE void roots(real a, real b, real c, real disc, real *lo, real *hi)
-{
-    const real sq = r_sqrt(disc);
-    const real q = -(b + r_copysign(sq, b)) / 2;
-    /* both quotients are formed, then chosen: a select, not a branch around a division */
-    const real qa = q / a, cq = c / q;
-    const real s0 = q == 0 ? 0 : qa, s1 = q == 0 ? 0 : cq;
-    const int swap = s0 > s1;
-    const real l = swap ? s1 : s0, h = swap ? s0 : s1;
-    *lo = disc == 0 ? (l + h) / 2 : l;
-    *hi = h;
-}
 
 RS_PACKET_CLONES
 int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const int *sph, int nsph,
@@ -90,19 +62,16 @@ int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const int *s
         for (int l = 0; l < W; l++) {
             /* b = 2·V·f by the compensated dot product */
             real pp = 0, comp = 0;
-            DOT2_TERM(pp, comp, vx[l], fx);
-            DOT2_TERM(pp, comp, vy[l], fy);
-            DOT2_TERM(pp, comp, vz[l], fz);
+            rs_dot2_term(&pp, &comp, vx[l], fx);
+            rs_dot2_term(&pp, &comp, vy[l], fy);
+            rs_dot2_term(&pp, &comp, vz[l], fz);
             const real b = 2 * (pp + comp);
-            /* Δ = 4a(r − |l|)(r + |l|), l = f − (V·f / a)·V */
-            const real t = vf[l] / a[l];
-            const real lx = fx - vx[l] * t, ly = fy - vy[l] * t, lz = fz - vz[l] * t;
-            const real ll = r_sqrt(lx * lx + ly * ly + lz * lz);
-            const real disc = 4 * a[l] * (r - ll) * (r + ll);
-            real lo, hi;
-            roots(a[l], b, c, disc, &lo, &hi);
+            real lx, ly, lz, lo, hi;
+            const real disc =
+                rs_sphere_disc(fx, fy, fz, vx[l], vy[l], vz[l], a[l], vf[l], r, &lx, &ly, &lz);
+            rs_roots_stable(a[l], b, c, disc, &lo, &hi);
             /* rays from the observer: every root s > 0 (RS_S_EYE) */
-            const real sh = ((lo > RS_S_EYE) | (disc == 0)) ? lo : hi;
+            const real sh = rs_sphere_root(lo, hi, disc, RS_S_EYE);
             const int hit = (disc >= 0) & (sh > RS_S_EYE);
             /* accel.c's keep(): nearer, or as near with a lower index */
             const int take = hit & ((best[l] < 0) | (sh < bs[l]) | ((sh == bs[l]) & (k < best[l])));
@@ -210,7 +179,7 @@ int rs_packet_shadow_spheres(const rs_packet_frame *F, vec3 Q, const rs_packet *
     if (!wide && a2 > (real)0.25 && a2 < 5 && cb > 0) {
         const real sb = r_sqrt(a2 - cb * cb + 16 * RS_REAL_EPS * a2); /* ≥ |A|·sin β */
         const real reach = long_ ? (real)INFINITY : dmax;
-        const real R = dmax + rs_lanes_max3(Q.x, Q.y, Q.z) + F->po_scale + 1;
+        const real R = dmax + rs_max3(Q.x, Q.y, Q.z) + F->po_scale + 1;
         /* a vector's worth of spheres at a time: the frame's arrays are
          * carved in whole vectors, the spheres past the last read as zeros
          * (radius 0) and are never listed */
@@ -310,15 +279,12 @@ void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real 
         for (int l = 0; l < W; l++) {
             /* sphere.c's any_hit: plain b and c, the stable Δ and roots */
             const real b = 2 * vf[l], c = ff[l] - r2;
-            const real t = vf[l] / a[l];
-            const real lx = fx[l] - vx[l] * t, ly = fy[l] - vy[l] * t, lz = fz[l] - vz[l] * t;
-            const real ll = r_sqrt(lx * lx + ly * ly + lz * lz);
-            const real disc = 4 * a[l] * (r - ll) * (r + ll);
-            real lo, hi;
-            roots(a[l], b, c, disc, &lo, &hi);
-            const flag first = (lo > RS_S_MIN) & (lo < dist[l]);
-            const flag second = (disc != 0) & (hi > RS_S_MIN) & (hi < dist[l]);
-            hit[l] = on[l] & (a[l] != 0) & (disc >= 0) & (first | second);
+            real lx, ly, lz, lo, hi;
+            const real disc = rs_sphere_disc(fx[l], fy[l], fz[l], vx[l], vy[l], vz[l], a[l], vf[l],
+                                             r, &lx, &ly, &lz);
+            rs_roots_stable(a[l], b, c, disc, &lo, &hi);
+            const flag blocks = rs_sphere_blocks(lo, hi, disc, RS_S_MIN, dist[l]);
+            hit[l] = on[l] & (a[l] != 0) & (disc >= 0) & blocks;
             some |= hit[l];
         }
         /* rs_object_any_hit asks the box first; it can only turn a hit down,

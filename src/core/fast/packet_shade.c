@@ -5,7 +5,9 @@
  *
  * Each lane repeats, operation by operation, what the per-ray engine does
  * for its pixel: sphere.c's normal, rs_object_odd's checker, rs_surface_at,
- * rs_light_at, rs_ray_origin, rs_lambert_term in effects_path.h's order.
+ * rs_light_at, rs_ray_origin, rs_lambert_term in effects_path.h's order;
+ * the checker's parity, the point's scale and the origin's offset through
+ * the functions the scalar code calls (kernel.h).
  */
 #include "packet.h"
 
@@ -62,7 +64,6 @@ RS_LANES_INLINE void hits_at(const rs_packet_frame *F, const rs_packet *restrict
                            const int *restrict best, const real *restrict bs, int normals,
                            hits *restrict h)
 {
-    const real d = (real)1e-6;
     const int j0 = best[0] + 1;
     int one = 1;
     for (int l = 0; l < W; l++) {
@@ -83,25 +84,20 @@ RS_LANES_INLINE void hits_at(const rs_packet_frame *F, const rs_packet *restrict
         checkered |= checker[l];
         round |= sphere[l];
     }
-    /* ⌊x/S + δ⌋ + ⌊y/S + δ⌋ + ⌊z/S + δ⌋ odd, δ = 10⁻⁶ (object.c). When every
+    /* ⌊x/S + δ⌋ + ⌊y/S + δ⌋ + ⌊z/S + δ⌋ odd (rs_checker_odd). When every
      * side S is a power of two, x/S and x·(1/S) are the same number (1/S is
      * exact, and both round the same real), and a product is far cheaper. */
     if (checkered && F->checkers == RS_CHECKERS_POW2) {
         real per[W];
         fetch(F->per_square, h->j, one, per);
-        for (int l = 0; l < W; l++) {
-            const real n = r_floor(h->x[l] * per[l] + d) + r_floor(h->y[l] * per[l] + d) +
-                           r_floor(h->z[l] * per[l] + d);
-            h->odd[l] = checker[l] & (r_fabs(n - 2 * r_floor(n / 2)) == 1);
-        }
+        for (int l = 0; l < W; l++)
+            h->odd[l] = checker[l] &
+                        rs_checker_odd(h->x[l] * per[l], h->y[l] * per[l], h->z[l] * per[l]);
     } else if (checkered && F->checkers == RS_CHECKERS_ANY) {
         real S[W];
         fetch(F->square, h->j, one, S);
-        for (int l = 0; l < W; l++) {
-            const real n =
-                r_floor(h->x[l] / S[l] + d) + r_floor(h->y[l] / S[l] + d) + r_floor(h->z[l] / S[l] + d);
-            h->odd[l] = checker[l] & (r_fabs(n - 2 * r_floor(n / 2)) == 1);
-        }
+        for (int l = 0; l < W; l++)
+            h->odd[l] = checker[l] & rs_checker_odd(h->x[l] / S[l], h->y[l] / S[l], h->z[l] / S[l]);
     }
     if (!normals)
         return;
@@ -171,10 +167,10 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
         hit[l] = (best[l] >= 0) & (l < n);
         /* rs_surface_at: N turned towards the ray's side, and the scale of X */
         inside[l] = p->vx[l] * h.nx[l] + p->vy[l] * h.ny[l] + p->vz[l] * h.nz[l] > 0;
-        const real sb = rs_lanes_max3(h.x[l], h.y[l], h.z[l]);
+        const real sb = rs_max3(h.x[l], h.y[l], h.z[l]);
         const real scale = sa > sb ? sa : sb;
         /* rs_ray_origin's offset, 16 ulps of the scale */
-        off[l] = 16 * RS_REAL_EPS * (scale > (real)1 / 32 ? scale : (real)1 / 32);
+        off[l] = rs_origin_offset(scale);
         r[l] = ar[l] * ambient;
         g[l] = ag[l] * ambient;
         b[l] = ab[l] * ambient;
