@@ -116,6 +116,18 @@ RS_KERNEL int rs_sphere_blocks(real lo, real hi, real disc, real smin, real smax
     return ((lo > smin) & (lo < smax)) | ((disc != 0) & (hi > smin) & (hi < smax));
 }
 
+/* The unit vector along (x, y, z), as v3_norm forms it, x·(1/|v|) each,
+ * into *ux, *uy, *uz; returns |v|. A sphere's outward normal (sphere.c) and
+ * the direction to a light (rs_light_at). */
+RS_KERNEL real rs_unit(real x, real y, real z, real *ux, real *uy, real *uz)
+{
+    const real len = r_sqrt(x * x + y * y + z * z), inv = 1 / len;
+    *ux = x * inv;
+    *uy = y * inv;
+    *uz = z * inv;
+    return len;
+}
+
 /* The checker's square (rs_object_odd): 1 if ⌊x/S + δ⌋ + ⌊y/S + δ⌋ +
  * ⌊z/S + δ⌋ is odd, δ = 10⁻⁶, given the quotients qx = x/S, qy, qz. */
 RS_KERNEL int rs_checker_odd(real qx, real qy, real qz)

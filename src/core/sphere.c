@@ -122,7 +122,8 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula f
     }
     hit->s = sh;
     hit->point = v3_at(P, V, sh);
-    hit->normal = v3_norm(v3_sub(hit->point, C));
+    const vec3 d = v3_sub(hit->point, C);
+    rs_unit(d.x, d.y, d.z, &hit->normal.x, &hit->normal.y, &hit->normal.z);
     if (tr)
         rs_record_hit(tr, hit, why);
     return 1;
