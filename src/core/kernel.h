@@ -116,6 +116,23 @@ RS_KERNEL int rs_sphere_blocks(real lo, real hi, real disc, real smin, real smax
     return ((lo > smin) & (lo < smax)) | ((disc != 0) & (hi > smin) & (hi < smax));
 }
 
+/* One slab of the box test (rs_object_any_hit's meets_box): narrows the
+ * line's parameter interval [*t0, *t1] to where p + s·v lies between lo
+ * and hi on one axis, and returns 0 if the line runs parallel to the slab
+ * (v = 0) outside it, else 1. A NaN from 0·∞ (a line in a slab's plane)
+ * keeps the interval. The box is met if every slab returns 1 and then
+ * *t0 ≤ *t1. */
+RS_KERNEL int rs_slab(real lo, real hi, real p, real v, real *t0, real *t1)
+{
+    const real u0 = (lo - p) / v, w0 = (hi - p) / v;
+    const int swap = u0 > w0;
+    const real u = swap ? w0 : u0, w = swap ? u0 : w0;
+    const int flat = v == 0;
+    *t0 = (!flat & (u > *t0)) ? u : *t0;
+    *t1 = (!flat & (w < *t1)) ? w : *t1;
+    return !(flat & ((p < lo) | (p > hi)));
+}
+
 /* The unit vector along (x, y, z), as v3_norm forms it, x·(1/|v|) each,
  * into *ux, *uy, *uz; returns |v|. A sphere's outward normal (sphere.c) and
  * the direction to a light (rs_light_at). */

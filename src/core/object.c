@@ -69,30 +69,14 @@ rs_material rs_material_default(void)
 }
 
 /* The slab test: the line's parameter interval inside each pair of planes,
- * intersected; a NaN from 0·∞ (a ray in a slab's plane) keeps the interval. */
+ * intersected (rs_slab, which the packets' shadow rays run too). */
 static int meets_box(const rs_bounds *b, vec3 P, vec3 V, real smax)
 {
-    const real p[3] = {P.x, P.y, P.z}, v[3] = {V.x, V.y, V.z};
-    const real lo[3] = {b->min.x, b->min.y, b->min.z}, hi[3] = {b->max.x, b->max.y, b->max.z};
     real t0 = 0, t1 = smax;
-    for (int i = 0; i < 3; i++) {
-        if (v[i] == 0) {
-            if (p[i] < lo[i] || p[i] > hi[i])
-                return 0;
-            continue;
-        }
-        real a = (lo[i] - p[i]) / v[i], c = (hi[i] - p[i]) / v[i];
-        if (a > c) {
-            const real t = a;
-            a = c;
-            c = t;
-        }
-        if (a > t0)
-            t0 = a;
-        if (c < t1)
-            t1 = c;
-    }
-    return t0 <= t1;
+    const int in = rs_slab(b->min.x, b->max.x, P.x, V.x, &t0, &t1) &
+                   rs_slab(b->min.y, b->max.y, P.y, V.y, &t0, &t1) &
+                   rs_slab(b->min.z, b->max.z, P.z, V.z, &t0, &t1);
+    return in & (t0 <= t1);
 }
 
 int rs_object_any_hit(const rs_object *o, vec3 P, vec3 V, real smax, rs_formula f)

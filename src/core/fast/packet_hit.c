@@ -6,12 +6,12 @@
  * sphere's through the very functions sphere.c calls (kernel.h: rs_dot2's
  * term for b, rs_sphere_disc's Δ = 4a(r − |l|)(r + |l|), rs_roots_stable,
  * and the root taken): sphere.c's intersect for the nearest hit, its
- * any_hit behind rs_object_any_hit's widened box for a shadow ray, and
- * rs_plane_hit for planes. A sphere is skipped for the whole packet only when accel.c's
- * certain-miss filter rules it out for every lane; otherwise every lane
- * computes the exact answer, which for a lane the filter rules out is a
- * miss (docs/performance.md proves the filter's margin), so the answers are
- * the per-ray engine's.
+ * any_hit behind rs_object_any_hit's widened box (rs_slab) for a shadow
+ * ray, and rs_plane_hit for planes. A sphere is skipped for the whole
+ * packet only when accel.c's certain-miss filter rules it out for every
+ * lane; otherwise every lane computes the exact answer, which for a lane
+ * the filter rules out is a miss (docs/performance.md proves the filter's
+ * margin), so the answers are the per-ray engine's.
  */
 #include "packet.h"
 
@@ -105,9 +105,9 @@ int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const int *s
     return 1;
 }
 
-/* rs_object_any_hit's box test (object.c, meets_box) of the rays of p
- * against sphere i's widened box, for s in [0, smax]: in[l] = 1 if a
- * lane's ray enters it. */
+/* rs_object_any_hit's box test (object.c, meets_box, by rs_slab) of the
+ * rays of p against sphere i's widened box, for s in [0, smax]: in[l] = 1
+ * if a lane's ray enters it. */
 RS_LANES_INLINE void box_lanes(const rs_packet_frame *F, int i, const rs_packet *p,
                              const real *smax, flag *in)
 {
@@ -120,17 +120,8 @@ RS_LANES_INLINE void box_lanes(const rs_packet_frame *F, int i, const rs_packet 
     }
     for (int d = 0; d < 3; d++) {
         const real lo = F->lo[d][i], hi = F->hi[d][i];
-        for (int l = 0; l < W; l++) {
-            const real pd = P[d][l], vd = V[d][l];
-            const real u0 = (lo - pd) / vd, w0 = (hi - pd) / vd;
-            const flag swap = u0 > w0;
-            const real u = swap ? w0 : u0, w = swap ? u0 : w0;
-            const flag flat = vd == 0;
-            /* a ray parallel to the slab is inside it or misses the box */
-            in[l] &= !(flat & ((pd < lo) | (pd > hi)));
-            t0[l] = (!flat & (u > t0[l])) ? u : t0[l];
-            t1[l] = (!flat & (w < t1[l])) ? w : t1[l];
-        }
+        for (int l = 0; l < W; l++)
+            in[l] &= rs_slab(lo, hi, P[d][l], V[d][l], &t0[l], &t1[l]);
     }
     for (int l = 0; l < W; l++)
         in[l] &= t0[l] <= t1[l];
