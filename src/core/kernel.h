@@ -128,21 +128,23 @@ RS_KERNEL int rs_slab(real lo, real hi, real p, real v, real *t0, real *t1)
     const int swap = u0 > w0;
     const real u = swap ? w0 : u0, w = swap ? u0 : w0;
     const int flat = v == 0;
+    /* formed before the interval is narrowed: the lanes then schedule better */
+    const int in = !(flat & ((p < lo) | (p > hi)));
     *t0 = (!flat & (u > *t0)) ? u : *t0;
     *t1 = (!flat & (w < *t1)) ? w : *t1;
-    return !(flat & ((p < lo) | (p > hi)));
+    return in;
 }
 
-/* The unit vector along (x, y, z), as v3_norm forms it, x·(1/|v|) each,
- * into *ux, *uy, *uz; returns |v|. A sphere's outward normal (sphere.c) and
- * the direction to a light (rs_light_at). */
-RS_KERNEL real rs_unit(real x, real y, real z, real *ux, real *uy, real *uz)
+/* The length |v| of v = (x, y, z) into *len, and the unit vector along it,
+ * as v3_norm forms it, x·(1/|v|) each, into *ux, *uy, *uz: a sphere's
+ * outward normal (sphere.c) and the direction to a light (rs_light_at). */
+RS_KERNEL void rs_unit(real x, real y, real z, real *len, real *ux, real *uy, real *uz)
 {
-    const real len = r_sqrt(x * x + y * y + z * z), inv = 1 / len;
+    *len = r_sqrt(x * x + y * y + z * z);
+    const real inv = 1 / *len;
     *ux = x * inv;
     *uy = y * inv;
     *uz = z * inv;
-    return len;
 }
 
 /* The checker's square (rs_object_odd): 1 if ⌊x/S + δ⌋ + ⌊y/S + δ⌋ +

@@ -98,7 +98,7 @@ int rs_refract(vec3 D, vec3 N, real n1, real n2, vec3 *T)
 int rs_light_at(rs_light_geom *g, const rs_surface *sf, const rs_light *l)
 {
     const vec3 to = v3_sub(l->position, sf->X);
-    g->dist = rs_unit(to.x, to.y, to.z, &g->L.x, &g->L.y, &g->L.z);
+    rs_unit(to.x, to.y, to.z, &g->dist, &g->L.x, &g->L.y, &g->L.z);
     g->NL = v3_dot(sf->N, g->L);
     g->H = v3_norm(v3_add(g->L, sf->E));
     g->NH = v3_dot(sf->N, g->H);

@@ -123,7 +123,8 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula f
     hit->s = sh;
     hit->point = v3_at(P, V, sh);
     const vec3 d = v3_sub(hit->point, C);
-    rs_unit(d.x, d.y, d.z, &hit->normal.x, &hit->normal.y, &hit->normal.z);
+    real len;
+    rs_unit(d.x, d.y, d.z, &len, &hit->normal.x, &hit->normal.y, &hit->normal.z);
     if (tr)
         rs_record_hit(tr, hit, why);
     return 1;

@@ -116,8 +116,8 @@ RS_LANES_INLINE void hits_at(const rs_packet_frame *F, const rs_packet *restrict
         return;
     }
     for (int l = 0; l < W; l++) {
-        real ux, uy, uz;
-        rs_unit(h->x[l] - ox[l], h->y[l] - oy[l], h->z[l] - oz[l], &ux, &uy, &uz);
+        real len, ux, uy, uz;
+        rs_unit(h->x[l] - ox[l], h->y[l] - oy[l], h->z[l] - oz[l], &len, &ux, &uy, &uz);
         const int sph = sphere[l];
         h->nx[l] = sph ? ux : ox[l];
         h->ny[l] = sph ? uy : oy[l];
@@ -183,8 +183,8 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
         unsigned cast = 0;
         for (int l = 0; l < W; l++) {
             /* rs_light_at: L = (light − X)/|light − X|, N·L */
-            dist[l] = rs_unit(qx - h.x[l], qy - h.y[l], qz - h.z[l], &sh.vx[l], &sh.vy[l],
-                              &sh.vz[l]);
+            rs_unit(qx - h.x[l], qy - h.y[l], qz - h.z[l], &dist[l], &sh.vx[l], &sh.vy[l],
+                    &sh.vz[l]);
             /* N·L with N = ±n, the normal turned to the ray's side: each
              * product and sum of (−n)·L is that of n·L negated, exactly, so
              * N·L is ±(L·n), the dot product rs_ray_origin takes below */
