@@ -96,7 +96,7 @@ Test(reload, a_save_applies_at_once_and_a_bad_one_keeps_the_last_good_scene)
     cr_expect_eq(d->pixel[0].x, 5);
     cr_expect_eq(d->pixel[0].y, 3);
     cr_expect_eq(rs_app_view(a)->zoom, z);
-    cr_expect_eq(rs_app_view(a)->st, &d->st, "the view shows the new stepper");
+    cr_expect_eq(rs_app_view(a)->core, &d->st, "the view shows the new stepper");
     /* (3, 2) is on the sphere: written again in the new colour */
     cr_expect_eq(d->st.image.px[2 * 6 + 3], 0x00FF00);
 

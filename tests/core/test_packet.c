@@ -1,5 +1,5 @@
 /*
- * test_packet.c — the packets (src/core/packet.h) draw the stepper's picture
+ * test_packet.c — the packets (src/core/fast/packet.h) draw the stepper's picture
  * bit for bit: the benchmark scenes at small sizes whose widths the packet
  * width does not divide (rows of one pixel too), in every reading; scenes
  * of ties, tangents, an observer on and inside a sphere, the checker's
@@ -11,7 +11,7 @@
 #include <stdio.h>
 #include <string.h>
 
-#include "core/packet.h"
+#include "core/fast/packet.h"
 #include "core/render.h"
 #include "core/shade.h"
 #include "core/stepper.h"
@@ -497,7 +497,7 @@ Test(packet, shadow_packets_leave_out_only_spheres_their_rays_miss)
             const vec3 d = v3_sub(Q, X);
             const real len = v3_len(d);
             const vec3 L = v3_scale(d, 1 / len);
-            const rs_surface sf = {.X = X, .N = n, .Ngeo = n, .scale = rs_lanes_max3(X.x, X.y, X.z)};
+            const rs_surface sf = {.X = X, .N = n, .Ngeo = n, .scale = rs_max3(X.x, X.y, X.z)};
             put_ray(&p, l, rs_ray_origin(&sf, L), L);
             dist[l] = len;
             on[l] = v3_dot(n, L) > 0 && l % 7 != 3;

@@ -55,7 +55,7 @@ Test(layout, view_defaults_and_steps)
     rs_view v;
     rs_view_init(&v);
     cr_expect(v.theme == RS_THEME_DARK && v.lang == RS_LANG_EN && v.font_scale == 1 && v.zoom == 1);
-    cr_expect(v.st == NULL && v.dbg == NULL && !v.show_help && v.frame_ms < 0);
+    cr_expect(v.snap == NULL && v.core == NULL && v.fill == NULL && v.dbg == NULL && !v.show_help && v.frame_ms < 0);
     for (int i = 0; i < 50; i++)
         rs_view_font_step(&v, 1);
     cr_expect_eq(v.font_scale, RS_FONT_SCALE_MAX);

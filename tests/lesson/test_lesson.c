@@ -56,7 +56,7 @@ Test(lesson, going_to_a_step_forwards_and_back)
     const rs_view *v = rs_lesson_view(l);
     cr_expect_eq(v->preset, RS_PRESET_SIDE);
     cr_expect_eq(v->highlight, (1u << RS_ROLE_VV) | (1u << RS_ROLE_DXTF));
-    cr_expect_eq(v->st, &d->st, "the view shows the lesson's debugger");
+    cr_expect_eq(v->core, &d->st, "the view shows the lesson's debugger");
     cr_assert_eq(rs_lesson_goto(l, 99, &e), RS_OK, "%s", e.msg);
     cr_expect_eq(rs_lesson_step(l), 3, "past the end: the last step");
     rs_lesson_close(l);

@@ -1,5 +1,5 @@
 /*
- * packet.h — core: the full-speed render of several neighbouring pixels at
+ * packet.h — core/fast: the full-speed render of several neighbouring pixels at
  * once (docs/performance.md, "Packets").
  *
  * The engine of accel.c follows one ray at a time and vectorises across
@@ -26,9 +26,10 @@
 
 #include <stdint.h>
 
-#include "accel.h"
-#include "camera.h"
-#include "effects.h"
+#include "core/camera.h"
+#include "core/effects.h"
+#include "core/kernel.h"
+#include "fast.h"
 
 /* Pixels a packet holds. Wider than a vector register: each lane loop is
  * then a few vector operations in a row, and what a packet pays once (the
@@ -60,13 +61,6 @@
 #else
 #define RS_LANES_INLINE static inline
 #endif
-
-/* max(|x|, |y|, |z|) as shade.c's max3 chooses it: rs_surface_at's scale. */
-RS_LANES_INLINE real rs_lanes_max3(real x, real y, real z)
-{
-    const real ax = r_fabs(x), ay = r_fabs(y), az = r_fabs(z);
-    return ax > ay ? (ax > az ? ax : az) : (ay > az ? ay : az);
-}
 
 /* A lane's yes or no as wide as its real, so that a comparison's vector
  * mask is one without a change of width (an OR of narrower ints took gcc
