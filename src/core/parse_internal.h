@@ -3,12 +3,11 @@
  *
  * The scene text (docs/scene-format.md) is read a line at a time by
  * parse.c, which dispatches on a line's first word, reads the one-off
- * statements and checks the text as a whole. The others are read by
- * parse_object.c (light and the object kinds, with named attributes) and
- * parse_effects.c (effects); the numbers of a statement or an attribute by
- * parse_number.c; the warnings for what the effects leave unused by
- * parse_warn.c; a file by parse_file.c. The messages' shared pieces (where,
- * what was found, the nearest known name) are in parse_message.c.
+ * statements and the effects statement, gives the messages and warnings,
+ * checks the text as a whole and reads a file. Light and the object kinds,
+ * with their named attributes and the material attributes, are read by
+ * parse_object.c; the numbers of a statement or an attribute by
+ * parse_number.c.
  */
 #ifndef RS_CORE_PARSE_INTERNAL_H
 #define RS_CORE_PARSE_INTERNAL_H
@@ -54,7 +53,7 @@ typedef struct material_attr {
 /* The material attributes, in rs_material's order (parse_object.c). */
 extern const material_attr rs_parse_materials[RS_MAT_COUNT];
 
-/* ---- messages (parse_message.c) ------------------------------------------------------ */
+/* ---- messages (parse.c) -------------------------------------------------------------- */
 
 /* Fills the error with the file and position and returns RS_ERR_PARSE. */
 rs_status rs_parse_fail(parser *p, int line, int col, const char *fmt, ...)
@@ -72,22 +71,16 @@ const char *rs_parse_suggest(const rs_word *w, const char *const *names, int n);
 /* Writes names[0..n) as "a, b, c" for a message. */
 void rs_parse_list_names(const char *const *names, int n, char *buf, size_t size);
 
-/* ---- the statements (parse_number.c, parse_object.c, parse_effects.c) ---------------- */
+/* ---- the numbers (parse_number.c) ---------------------------------------------------- */
 
 /* Reads the numbers of one argument of type t, which follows the word
  * `after`, into dest. */
 rs_status rs_parse_arg(parser *p, const rs_word *after, arg_type t, void *dest);
 
+/* ---- the statements with named attributes (parse_object.c) --------------------------- */
+
 /* The rest of a light statement, or of an object statement of kind k. */
 rs_status rs_parse_light(parser *p, const rs_word *stmt);
 rs_status rs_parse_object(parser *p, const rs_word *stmt, int k);
-
-/* The rest of an effects statement (at most one a text). */
-rs_status rs_parse_effects(parser *p, const rs_word *stmt);
-
-/* ---- after the last line (parse_warn.c) ---------------------------------------------- */
-
-/* Warnings in p->s for what the scene says but its effects do not use. */
-void rs_parse_check_unused(parser *p);
 
 #endif
