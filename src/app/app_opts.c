@@ -128,12 +128,12 @@ int rs_app_parse_opts(app_opts *o, int argc, char **argv)
         int missing = 0;
         rs_options ro = {o->reading, o->formula, -1};
         rs_error msg;
-        rs_take took = rs_options_take(&ro, argc, argv, &i, &msg);
-        if (took == RS_TAKE_ERROR) {
+        rs_option_arg took = rs_options_read_arg(&ro, argc, argv, &i, &msg);
+        if (took == RS_OPTION_BAD) {
             rs_app_report(&msg);
             return 2;
         }
-        if (took == RS_TAKE_YES) {
+        if (took == RS_OPTION_READ) {
             o->reading = ro.reading;
             o->formula = ro.formula;
             i--; /* the loop's i++ steps past what was taken */

@@ -99,7 +99,7 @@ static int parse_errata(const char *list, unsigned *bits, rs_error *e)
     return 1;
 }
 
-rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, rs_error *e)
+rs_option_arg rs_options_read_arg(rs_options *o, int argc, char **argv, int *i, rs_error *e)
 {
     const char *arg = argv[*i];
     const char *value = NULL;
@@ -108,12 +108,12 @@ rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, rs_error *
     if (form == 1) {
         o->reading = rs_reading_as_written();
         (*i)++;
-        return RS_TAKE_YES;
+        return RS_OPTION_READ;
     }
     if (form == 2) {
         rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "--as-written: takes no value (got '%s')",
                      shown(value, w, sizeof w));
-        return RS_TAKE_ERROR;
+        return RS_OPTION_BAD;
     }
     int which = -1;
     for (int k = 0; k < 4 && which < 0; k++) {
@@ -122,12 +122,12 @@ rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, rs_error *
             which = k;
     }
     if (which < 0)
-        return RS_TAKE_NO;
+        return RS_OPTION_OTHER;
     if (form == 1) {
         if (*i + 1 >= argc) {
             rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "%s: missing value (%s)", valued[which],
                          accepted[which]);
-            return RS_TAKE_ERROR;
+            return RS_OPTION_BAD;
         }
         value = argv[*i + 1];
     }
@@ -135,7 +135,7 @@ rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, rs_error *
     case 0: {
         unsigned bits;
         if (!parse_errata(value, &bits, e))
-            return RS_TAKE_ERROR;
+            return RS_OPTION_BAD;
         o->reading.errata = bits;
         break;
     }
@@ -149,7 +149,7 @@ rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, rs_error *
         else {
             rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "--stepping: unknown stepping '%s' (%s)",
                          shown(value, w, sizeof w), accepted[1]);
-            return RS_TAKE_ERROR;
+            return RS_OPTION_BAD;
         }
         break;
     case 3:
@@ -158,7 +158,7 @@ rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, rs_error *
         if ((o->precision = rs_precision_lookup(value)) < 0) {
             rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "--precision: unknown precision '%s' (%s)",
                          shown(value, w, sizeof w), accepted[3]);
-            return RS_TAKE_ERROR;
+            return RS_OPTION_BAD;
         }
         break;
     default:
@@ -169,10 +169,10 @@ rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, rs_error *
         else {
             rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "--formula: unknown formula '%s' (%s)",
                          shown(value, w, sizeof w), accepted[2]);
-            return RS_TAKE_ERROR;
+            return RS_OPTION_BAD;
         }
         break;
     }
     *i += form == 1 ? 2 : 1;
-    return RS_TAKE_YES;
+    return RS_OPTION_READ;
 }

@@ -26,20 +26,20 @@ typedef struct rs_options {
 /* The fixed reading (no slips, direct stepping) with the stable formulas. */
 rs_options rs_options_default(void);
 
-/* Outcome of rs_options_take. */
-typedef enum rs_take {
-    RS_TAKE_NO,   /* argv[*i] is not a reading option: the caller reads it */
-    RS_TAKE_YES,  /* consumed; *i now points past the option and its value */
-    RS_TAKE_ERROR /* a reading option with a bad or missing value; see msg */
-} rs_take;
+/* What rs_options_read_arg found at argv[*i]. */
+typedef enum rs_option_arg {
+    RS_OPTION_OTHER, /* not a reading option: the caller reads it */
+    RS_OPTION_READ,  /* a reading option, read; *i now points past it and its value */
+    RS_OPTION_BAD    /* a reading option with a bad or missing value; see e */
+} rs_option_arg;
 
 /* Reads argv[*i] if it is a reading option, as `--name VALUE` or
  * `--name=VALUE`. Options apply in order, so a later one wins: --errata sets
  * exactly its list of slips, --as-written sets all four slips and incremental
- * stepping, --stepping and --formula set only themselves. On RS_TAKE_ERROR,
+ * stepping, --stepping and --formula set only themselves. On RS_OPTION_BAD,
  * e holds one line without the "raystep: " prefix, such as
  * "--errata: unknown slip 'foo' (slips: row-reset, ...)". */
-rs_take rs_options_take(rs_options *o, int argc, char **argv, int *i, rs_error *e);
+rs_option_arg rs_options_read_arg(rs_options *o, int argc, char **argv, int *i, rs_error *e);
 
 /* The reading options as they appear in --help, one per line, indented
  * (a message: translated where it is printed). */

@@ -91,12 +91,12 @@ static int parse_args(int argc, char **argv, check_args *a)
         rs_options o = rs_options_default();
         rs_error msg;
         int at = i;
-        const rs_take t = rs_options_take(&o, argc, argv, &at, &msg);
-        if (t == RS_TAKE_ERROR) {
+        const rs_option_arg t = rs_options_read_arg(&o, argc, argv, &at, &msg);
+        if (t == RS_OPTION_BAD) {
             rs_report_error(&msg);
             return 0;
         }
-        if (t == RS_TAKE_YES) {
+        if (t == RS_OPTION_READ) {
             /* --precision has chosen the build already (src/one/main.c); the
              * others would narrow what check tries on its own */
             if (strncmp(arg, "--precision", 11) != 0) {

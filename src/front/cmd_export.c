@@ -155,12 +155,12 @@ static int parse_args(export_args *a, int argc, char **argv)
     rs_error msg;
     for (int i = 0; i < argc;) {
         const char *arg = argv[i];
-        rs_take t = rs_options_take(&a->reading, argc, argv, &i, &msg);
-        if (t == RS_TAKE_ERROR) {
+        rs_option_arg t = rs_options_read_arg(&a->reading, argc, argv, &i, &msg);
+        if (t == RS_OPTION_BAD) {
             rs_report_error(&msg);
             return 0;
         }
-        if (t == RS_TAKE_YES) {
+        if (t == RS_OPTION_READ) {
             a->reading_given = 1;
             continue;
         }

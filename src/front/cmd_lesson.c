@@ -64,12 +64,12 @@ static int take_reading(int *argc, char **argv)
     int n = 0;
     for (int i = 0; i < *argc;) {
         rs_error e;
-        rs_take t = rs_options_take(&o, *argc, argv, &i, &e);
-        if (t == RS_TAKE_ERROR) {
+        rs_option_arg t = rs_options_read_arg(&o, *argc, argv, &i, &e);
+        if (t == RS_OPTION_BAD) {
             rs_report_error(&e);
             return 0;
         }
-        if (t == RS_TAKE_NO)
+        if (t == RS_OPTION_OTHER)
             argv[n++] = argv[i++];
     }
     *argc = n;

@@ -67,10 +67,10 @@ static int parse_args(int argc, char **argv, trace_args *a)
     rs_error msg;
     for (int i = 0; i < argc;) {
         const char *arg = argv[i];
-        rs_take t = rs_options_take(&a->o, argc, argv, &i, &msg);
-        if (t == RS_TAKE_YES)
+        rs_option_arg t = rs_options_read_arg(&a->o, argc, argv, &i, &msg);
+        if (t == RS_OPTION_READ)
             continue;
-        if (t == RS_TAKE_ERROR) {
+        if (t == RS_OPTION_BAD) {
             rs_report_error(&msg);
             return 0;
         }

@@ -2,10 +2,10 @@
  * fuzz_options.c — tests/fuzz: the reading options (core/options.h).
  *
  * The input is a list of arguments separated by NUL bytes, read the way every
- * command reads them: rs_options_take on each, and a word that is no reading
- * option skipped. Properties checked: a taken option moves past exactly one
- * or two words and never past the end, a refused one leaves a printable
- * message, and the slips set are only the lecture's four.
+ * command reads them: rs_options_read_arg on each, and a word that is no
+ * reading option skipped. Properties checked: an option read moves past
+ * exactly one or two words and never past the end, a refused one leaves a
+ * printable message, and the slips set are only the lecture's four.
  */
 #include "fuzz.h"
 
@@ -34,11 +34,11 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     for (int i = 0; i < argc;) {
         rs_error e;
         const int before = i;
-        rs_take t = rs_options_take(&o, argc, argv, &i, &e);
-        if (t == RS_TAKE_NO) {
+        rs_option_arg t = rs_options_read_arg(&o, argc, argv, &i, &e);
+        if (t == RS_OPTION_OTHER) {
             FUZZ_CHECK(i == before, "a word not taken moved the index");
             i++;
-        } else if (t == RS_TAKE_ERROR) {
+        } else if (t == RS_OPTION_BAD) {
             char line[2048];
             rs_error_format(&e, line, sizeof line);
             FUZZ_CHECK(fuzz_printable(line), "message not printable: %s", line);
