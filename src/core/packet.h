@@ -72,9 +72,9 @@ RS_LANES_INLINE real rs_lanes_max3(real x, real y, real z)
  * mask is one without a change of width (an OR of narrower ints took gcc
  * a pack per vector). */
 #if defined(RS_REAL_FLOAT)
-typedef int flag;
+typedef int rs_lane_bool;
 #else
-typedef long long flag;
+typedef long long rs_lane_bool;
 #endif
 
 /* A packet's rays, one array per coordinate, and their origins. */
@@ -170,7 +170,7 @@ int rs_packet_row_spheres(const rs_packet_frame *F, vec3 S, int incremental, int
  * asked, all of them or rs_packet_shadow_spheres' list. Lanes with on[l] = 0
  * get 0. */
 void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real *dist,
-                       const flag *on, const int *sph, int nsph, flag *blocked);
+                       const rs_lane_bool *on, const int *sph, int nsph, rs_lane_bool *blocked);
 
 /* The spheres (indices into F's arrays, ascending) that may block a shadow
  * ray of the lanes with on[l], when every one is cast from the surface
@@ -179,7 +179,7 @@ void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real 
  * returns their number. A sphere left out blocks none of those rays
  * (docs/performance.md). */
 int rs_packet_shadow_spheres(const rs_packet_frame *F, vec3 Q, const rs_packet *p,
-                             const real *dist, const flag *on, int *list);
+                             const real *dist, const rs_lane_bool *on, int *list);
 
 /* The flat colour as written of each lane (cor, its checker's colour, or
  * the background), packed as rs_render's flat loop packs it. */

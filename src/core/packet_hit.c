@@ -54,7 +54,7 @@ int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const int *s
 {
     const real *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
     real a[W];
-    flag lines = 1;
+    rs_lane_bool lines = 1;
     for (int l = 0; l < W; l++) {
         best[l] = -1;
         bs[l] = 0;
@@ -79,11 +79,11 @@ int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const int *s
         const real K = F->kmiss[i];
         const int outside = ffr > 0;
         real vf[W];
-        flag ask = 0;
+        rs_lane_bool ask = 0;
         for (int l = 0; l < W; l++) {
             vf[l] = vx[l] * fx + vy[l] * fy + vz[l] * fz;
             const real far = a[l] * K - vf[l] * vf[l];
-            ask |= (flag)(!(far > 0) & !((vf[l] > 0) & outside));
+            ask |= (rs_lane_bool)(!(far > 0) & !((vf[l] > 0) & outside));
         }
         if (!ask)
             continue;
@@ -117,10 +117,10 @@ int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const int *s
          * quotient's sign is exact): the rays going away from the plane,
          * such as the sky's from above a floor, skip the division */
         real an[W];
-        flag ask = 0;
+        rs_lane_bool ask = 0;
         for (int l = 0; l < W; l++) {
             an[l] = nx * vx[l] + ny * vy[l] + nz * vz[l];
-            ask |= (flag)(((bq > 0) & (an[l] < 0)) | ((bq < 0) & (an[l] > 0)));
+            ask |= (rs_lane_bool)(((bq > 0) & (an[l] < 0)) | ((bq < 0) & (an[l] > 0)));
         }
         if (!ask)
             continue;
@@ -140,7 +140,7 @@ int rs_packet_nearest(const rs_packet_frame *F, const rs_packet *p, const int *s
  * against sphere i's widened box, for s in [0, smax]: in[l] = 1 if a
  * lane's ray enters it. */
 RS_LANES_INLINE void box_lanes(const rs_packet_frame *F, int i, const rs_packet *p,
-                             const real *smax, flag *in)
+                             const real *smax, rs_lane_bool *in)
 {
     const real *P[3] = {p->px, p->py, p->pz}, *V[3] = {p->vx, p->vy, p->vz};
     real t0[W], t1[W];
@@ -154,9 +154,9 @@ RS_LANES_INLINE void box_lanes(const rs_packet_frame *F, int i, const rs_packet 
         for (int l = 0; l < W; l++) {
             const real pd = P[d][l], vd = V[d][l];
             const real u0 = (lo - pd) / vd, w0 = (hi - pd) / vd;
-            const flag swap = u0 > w0;
+            const rs_lane_bool swap = u0 > w0;
             const real u = swap ? w0 : u0, w = swap ? u0 : w0;
-            const flag flat = vd == 0;
+            const rs_lane_bool flat = vd == 0;
             /* a ray parallel to the slab is inside it or misses the box */
             in[l] &= !(flat & ((pd < lo) | (pd > hi)));
             t0[l] = (!flat & (u > t0[l])) ? u : t0[l];
@@ -189,7 +189,8 @@ RS_LANES_INLINE void box_lanes(const rs_packet_frame *F, int i, const rs_packet 
  * the cone, or the length, and keeps every sphere. */
 RS_PACKET_CLONES
 int rs_packet_shadow_spheres(const rs_packet_frame *F, vec3 Q, const rs_packet *p,
-                             const real *restrict dist, const flag *restrict on, int *restrict list)
+                             const real *restrict dist, const rs_lane_bool *restrict on,
+                             int *restrict list)
 {
     const real *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
     const int z = W - 1;
@@ -200,7 +201,7 @@ int rs_packet_shadow_spheres(const rs_packet_frame *F, vec3 Q, const rs_packet *
      * the angle β of the axis */
     const real c0 = -(vx[0] * ax + vy[0] * ay + vz[0] * az), cz = -(vx[z] * ax + vy[z] * ay + vz[z] * az);
     const real cb = (c0 < cz ? c0 : cz) - 64 * RS_REAL_EPS, dmax = dist[0] > dist[z] ? dist[0] : dist[z];
-    flag wide = 0, long_ = 0;
+    rs_lane_bool wide = 0, long_ = 0;
     for (int l = 0; l < W; l++) {
         const real cl = -(vx[l] * ax + vy[l] * ay + vz[l] * az);
         wide |= on[l] & !(cl - 32 * RS_REAL_EPS >= cb);
@@ -215,7 +216,7 @@ int rs_packet_shadow_spheres(const rs_packet_frame *F, vec3 Q, const rs_packet *
          * carved in whole vectors, the spheres past the last read as zeros
          * (radius 0) and are never listed */
         const int nv = (F->nsph + RS_VEC - 1) / RS_VEC * RS_VEC;
-        flag keep[RS_BVH_MIN + RS_VEC];
+        rs_lane_bool keep[RS_BVH_MIN + RS_VEC];
         for (int i = 0; i < nv; i++) {
             const real wx = F->cx[i] - Q.x, wy = F->cy[i] - Q.y, wz = F->cz[i] - Q.z;
             const real wl = r_sqrt(wx * wx + wy * wy + wz * wz), r = F->r[i];
@@ -243,16 +244,17 @@ int rs_packet_shadow_spheres(const rs_packet_frame *F, vec3 Q, const rs_packet *
 
 RS_PACKET_CLONES
 void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real *restrict dist,
-                       const flag *on, const int *sph, int nsph, flag *restrict blocked)
+                       const rs_lane_bool *on, const int *sph, int nsph,
+                       rs_lane_bool *restrict blocked)
 {
     const real *restrict px = p->px, *restrict py = p->py, *restrict pz = p->pz;
     const real *restrict vx = p->vx, *restrict vy = p->vy, *restrict vz = p->vz;
     real a[W];
-    flag act[W], any = 0, odd = 0;
+    rs_lane_bool act[W], any = 0, odd = 0;
     for (int l = 0; l < W; l++) {
         blocked[l] = 0;
         a[l] = vx[l] * vx[l] + vy[l] * vy[l] + vz[l] * vz[l];
-        const flag line = (a[l] != 0) & (a[l] < (real)INFINITY);
+        const rs_lane_bool line = (a[l] != 0) & (a[l] < (real)INFINITY);
         act[l] = on[l] & line;
         any |= act[l];
         odd |= on[l] & !line;
@@ -274,7 +276,7 @@ void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real 
          * opposite signs can give s > RS_S_MIN, so a packet whose rays all
          * leave the plane, the light on their side, divides nothing */
         real an[W], b[W];
-        flag ask = 0;
+        rs_lane_bool ask = 0;
         for (int l = 0; l < W; l++) {
             an[l] = nx * vx[l] + ny * vy[l] + nz * vz[l];
             b[l] = nx * (px[l] - qx) + ny * (py[l] - qy) + nz * (pz[l] - qz);
@@ -292,7 +294,7 @@ void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real 
         const real cx = F->cx[i], cy = F->cy[i], cz = F->cz[i];
         const real r = F->r[i], r2 = F->r2[i];
         real fx[W], fy[W], fz[W], vf[W], ff[W];
-        flag ask = 0;
+        rs_lane_bool ask = 0;
         for (int l = 0; l < W; l++) {
             fx[l] = px[l] - cx;
             fy[l] = py[l] - cy;
@@ -306,7 +308,7 @@ void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real 
         }
         if (!ask)
             continue;
-        flag hit[W], some = 0;
+        rs_lane_bool hit[W], some = 0;
         for (int l = 0; l < W; l++) {
             /* sphere.c's any_hit: plain b and c, the stable Δ and roots */
             const real b = 2 * vf[l], c = ff[l] - r2;
@@ -316,8 +318,8 @@ void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real 
             const real disc = 4 * a[l] * (r - ll) * (r + ll);
             real lo, hi;
             roots(a[l], b, c, disc, &lo, &hi);
-            const flag first = (lo > RS_S_MIN) & (lo < dist[l]);
-            const flag second = (disc != 0) & (hi > RS_S_MIN) & (hi < dist[l]);
+            const rs_lane_bool first = (lo > RS_S_MIN) & (lo < dist[l]);
+            const rs_lane_bool second = (disc != 0) & (hi > RS_S_MIN) & (hi < dist[l]);
             hit[l] = on[l] & (a[l] != 0) & (disc >= 0) & (first | second);
             some |= hit[l];
         }
@@ -325,7 +327,7 @@ void rs_packet_blocked(const rs_packet_frame *F, const rs_packet *p, const real 
          * so it is asked only of the lanes the sphere blocks */
         if (!some)
             continue;
-        flag in[W];
+        rs_lane_bool in[W];
         box_lanes(F, i, p, dist, in);
         for (int l = 0; l < W; l++)
             blocked[l] |= hit[l] & in[l];

@@ -173,7 +173,7 @@ void rs_packet_pack(const rs_accel *A, const real *r, const real *g, const real 
     else
 #endif
         srgb_approx(p, y);
-    int unsure = 0; /* as wide as the float lanes, as a flag is as the real ones */
+    int unsure = 0; /* as wide as the float lanes, as an rs_lane_bool is as the real ones */
     for (int i = 0; i < NY; i++) {
         const float x = xf[i];
         /* the linear part, 12.92·v, within 10⁻⁵ of channel()'s value in

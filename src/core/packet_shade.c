@@ -161,8 +161,8 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
     /* rs_surface_at's scale takes the larger of max3(P) and max3(X); P is Po */
     const real ambient = F->ambient, sa = F->po_scale;
     real ar[W], ag[W], ab[W], kd[W], off[W];
-    flag inside[W];
-    flag hit[W];
+    rs_lane_bool inside[W];
+    rs_lane_bool hit[W];
     fetch_square(F->alr, &h, ar);
     fetch_square(F->alg, &h, ag);
     fetch_square(F->alb, &h, ab);
@@ -182,7 +182,7 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
     for (int i = 0; i < F->nlights; i++) {
         const real qx = F->lpx[i], qy = F->lpy[i], qz = F->lpz[i];
         real NL[W], dist[W];
-        flag on[W], blocked[W];
+        rs_lane_bool on[W], blocked[W];
         rs_packet sh;
         unsigned cast = 0;
         for (int l = 0; l < W; l++) {

@@ -228,7 +228,7 @@ Test(packet, lanes_answer_as_the_per_ray_engine)
         rs_packet p;
         real bs[RS_PW], dist[RS_PW];
         int best[RS_PW];
-        flag on[RS_PW], bl[RS_PW];
+        rs_lane_bool on[RS_PW], bl[RS_PW];
         /* a packet of neighbouring directions, as a row's */
         const real dx = uniform(-1, 1), dy = uniform(-1, 1), step = uniform(0, (real)0.02);
         for (int l = 0; l < RS_PW; l++) {
@@ -284,7 +284,7 @@ Test(packet, lanes_answer_as_the_per_ray_engine)
             const int want = on[l] && rs_accel_blocked(scene.accel, &scene, v3(p.px[l], p.py[l], p.pz[l]),
                                                        v3(p.vx[l], p.vy[l], p.vz[l]), dist[l],
                                                        RS_FORMULA_STABLE);
-            cr_assert_eq(bl[l], (flag)want, "shadow packet %d lane %d: %d, per ray %d", t, l, (int)bl[l], want);
+            cr_assert_eq(bl[l], (rs_lane_bool)want, "shadow packet %d lane %d: %d, per ray %d", t, l, (int)bl[l], want);
             blocked += want;
         }
     }
@@ -487,7 +487,7 @@ Test(packet, shadow_packets_leave_out_only_spheres_their_rays_miss)
         const vec3 dn = v3_scale(v3(uniform(-1, 1), uniform(-1, 1), uniform(-1, 1)), (real)0.01);
         rs_packet p;
         real dist[RS_PW];
-        flag on[RS_PW];
+        rs_lane_bool on[RS_PW];
         for (int l = 0; l < RS_PW; l++) {
             vec3 X = v3_add(P0, v3_scale(u, (real)l)), n = v3(0, 1, 0);
             if (kind == 1) {
