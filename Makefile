@@ -46,7 +46,8 @@ CFLAGS   ?= -O2 -g
 FPFLAGS  := -ffp-contract=off -fno-fast-math
 # The packet lanes vectorise only without errno and traps; no value changes (src/core/packet.h).
 # Their loops are short and of one length (RS_PW): -O3 unrolls them whole (docs/performance.md),
-# but in the sanitizers' builds, which check rather than time and would compile them 3 times slower.
+# but not in the sanitizers' builds, which check rather than time: there -O3 would only lengthen
+# the compiles of their instrumented code.
 PACKET_OPT := -O3
 %/src/core/packet_hit.o %/src/core/packet_shade.o %/src/core/packet_pack.o: FPFLAGS += -fno-math-errno -fno-trapping-math $(PACKET_OPT)
 ifeq ($(strip $(SAN)),1)

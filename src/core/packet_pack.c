@@ -76,10 +76,10 @@ RS_LANES_INLINE void srgb_approx(const float *restrict x, float *restrict y)
  * v^(1/2.4) = 2^(e/2.4)·m^(1/2.4), the first a table of the 9 exponents
  * of (0.0031308, 1), the second a quadratic in t on the j-th of 32 pieces
  * of [1, 2). A vector's 16 look-ups into a table of 32 are one permutation
- * of two registers (vpermi2ps), where the polynomials took some thirty
- * operations a vector. The quadratics interpolate m^(1/2.4) at Chebyshev's
- * nodes (coefficients computed with mpmath, rounded to float): relative
- * error 1.2·10⁻⁷; y within 10⁻⁴ (tests/core/test_packet.c). */
+ * of two registers (vpermi2ps), far fewer operations than the polynomials
+ * (docs/performance.md counts both). The quadratics interpolate m^(1/2.4)
+ * at Chebyshev's nodes (coefficients computed with mpmath, rounded to
+ * float): relative error 1.2·10⁻⁷; y within 10⁻⁴ (tests/core/test_packet.c). */
 #define RS_PACK_TABLE 1
 
 typedef float f16 __attribute__((vector_size(64)));
