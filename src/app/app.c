@@ -3,8 +3,9 @@
  * frames, and the run the command line asks for (the benchmark, one
  * screenshot, or the interactive loop).
  *
- * Every input becomes an rs_action (keys.c maps keys and the mouse), applied
- * to the debugger or, for view actions, to the rs_view (app_view.c). A move
+ * Every input becomes a command (commands.c maps the keys, mouse.c the
+ * mouse), applied to the debugger or run by its row of the command table
+ * (app_view.c for what is shown). A move
  * that needs the whole frame rendered (to the end, a slip toggled, F5 on a
  * long frame) goes to a render job on its own thread (app_job.c, worker.c)
  * while the window keeps answering, and shows its progress.
@@ -25,13 +26,22 @@
 
 /* ---- actions ------------------------------------------------------------------- */
 
-int rs_app_apply(rs_app *a, const rs_action *act)
+/* The row of the table that runs command id in the window. */
+static const rs_command *row_of(rs_cmd_id id)
+{
+    for (int i = 0; i < rs_ncommands; i++)
+        if (rs_commands[i].id == id && (rs_commands[i].hosts & RS_HOST_WINDOW))
+            return &rs_commands[i];
+    return NULL;
+}
+
+int rs_app_input(rs_app *a, const rs_input *in)
 {
     a->dirty = 1;
     a->error[0] = '\0';
     const int asked = a->view.confirm_quit;
     a->view.confirm_quit = 0; /* any other key than a second Esc means stay */
-    if (asked && act->kind == RS_ACT_QUIT && act->index == 1) {
+    if (asked && in->id == RS_CMD_QUIT && in->index == 1) {
         a->quit = 1;
         return RS_OK;
     }
@@ -39,17 +49,22 @@ int rs_app_apply(rs_app *a, const rs_action *act)
         return RS_OK; /* the key answered the question; it does nothing else */
     a->told[0] = '\0';
     a->said[0] = '\0';
-    if (act->kind == RS_ACT_MARK || act->kind == RS_ACT_EXPORT_FRAME ||
-        act->kind == RS_ACT_EXPORT_RANGE)
-        return rs_app_apply_export(a, act);
-    if (act->kind == RS_ACT_PRECISION)
-        return rs_app_apply_precision(a, act);
-    if (act->kind == RS_ACT_NEXT_DIVERGENCE)
-        return rs_app_next_divergence(a);
-    if (rs_action_is_view(act->kind)) {
-        rs_app_apply_view(a, act);
-        return RS_OK;
-    }
+    if (in->id == RS_CMD_DEBUGGER)
+        return rs_app_apply_debugger(a, in);
+    const rs_command *c = row_of(in->id);
+    return c ? c->run(a, in) : RS_OK;
+}
+
+int rs_app_apply(rs_app *a, const rs_action *act)
+{
+    const rs_input in = rs_input_of(*act);
+    return rs_app_input(a, &in);
+}
+
+/* A debugger action: a move that needs the frame's render waits for it. */
+rs_status rs_app_apply_debugger(rs_app *a, const rs_input *in)
+{
+    const rs_action *act = &in->act;
     if (a->job.active)
         rs_worker_cancel(&a->job); /* the action replaces the render under way */
     if (rs_app_needs_job(a, act))
@@ -83,27 +98,27 @@ int rs_app_apply(rs_app *a, const rs_action *act)
  * render starts it on its own thread. While one runs, the mouse's view
  * actions (orbit, zoom, pan) apply and a click in the picture stops it;
  * keys stop it before they get here. */
-static void submit(rs_app *a, const rs_action *act)
+static void submit(rs_app *a, const rs_input *in)
 {
-    const int view = rs_action_is_view(act->kind) && act->kind != RS_ACT_QUIT;
+    const int view = in->id != RS_CMD_DEBUGGER && in->id != RS_CMD_QUIT;
     if (a->job.active && !view) {
         rs_app_stop_job(a);
         return;
     }
-    if (!a->view.confirm_quit && rs_app_needs_job(a, act)) {
+    if (!a->view.confirm_quit && in->id == RS_CMD_DEBUGGER && rs_app_needs_job(a, &in->act)) {
         a->dirty = 1;
         a->error[0] = a->told[0] = a->said[0] = '\0';
-        rs_app_start_job(a, act, 0);
+        rs_app_start_job(a, &in->act, 0);
         return;
     }
-    rs_app_apply(a, act);
+    rs_app_input(a, in);
 }
 
 /* Every event that means something becomes an action; the pointer's
  * position is also kept in the view, for the equations' tooltips. */
 static void handle(rs_app *a, const SDL_Event *ev)
 {
-    rs_action act;
+    rs_input in;
     int lw, lh;
     double scale;
     rs_window_size(&a->win, &lw, &lh, &scale);
@@ -120,8 +135,8 @@ static void handle(rs_app *a, const SDL_Event *ev)
             rs_app_apply(a, &pause);
             return;
         }
-        if (rs_keys_map(ev, &act))
-            submit(a, &act);
+        if (rs_commands_key(ev, RS_HOST_WINDOW, &in))
+            submit(a, &in);
         return;
     case SDL_WINDOWEVENT:
         if (ev->window.event == SDL_WINDOWEVENT_LEAVE)
@@ -131,8 +146,8 @@ static void handle(rs_app *a, const SDL_Event *ev)
         return;
     default: break;
     }
-    if (rs_pointer_map(&a->ptr, ev, &a->view, lw, lh, &act))
-        submit(a, &act);
+    if (rs_pointer_map(&a->ptr, ev, &a->view, lw, lh, &in))
+        submit(a, &in);
     if (ev->type == SDL_MOUSEMOTION) {
         a->view.hover = 1;
         a->view.mouse_x = a->ptr.x;

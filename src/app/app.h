@@ -45,8 +45,13 @@ void rs_app_close(rs_app *a);
  * the user has asked to quit. */
 int rs_app_iterate(rs_app *a, int wait_ms);
 
-/* Applies one action, to the debugger or to the view, as a key would.
- * Returns an rs_status; a failed action's message shows in the status bar. */
+/* Applies one command of the table (app/commands.h), to the debugger or to
+ * the window, as a key would. Returns an rs_status; a failed command's
+ * message shows in the status bar. */
+struct rs_input;
+int rs_app_input(rs_app *a, const struct rs_input *in);
+
+/* rs_app_input of a debugger action. */
 int rs_app_apply(rs_app *a, const struct rs_action *act);
 
 struct rs_debugger *rs_app_debugger(rs_app *a);

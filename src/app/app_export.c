@@ -22,19 +22,19 @@ static rs_save save_of(rs_app *a)
 
 /* Ctrl+M, Ctrl+S, Ctrl+Shift+S: mark, export the frame, export the range.
  * The status bar says what was written, or why not (a->told). */
-rs_status rs_app_apply_export(rs_app *a, const rs_action *act)
+rs_status rs_app_apply_export(rs_app *a, const rs_input *act)
 {
     const rs_view *v = &a->view;
     rs_save s = save_of(a);
     rs_status st = RS_OK;
-    switch (act->kind) {
-    case RS_ACT_MARK:
+    switch (act->id) {
+    case RS_CMD_MARK:
         a->mark = a->mark == a->dbg.st.pos ? -1 : a->dbg.st.pos;
         snprintf(a->told, sizeof a->told, "%s",
                  a->mark < 0 ? RS_TR(v, "mark removed")
                              : RS_TR(v, "marked: Ctrl+Shift+S exports from here to where you stop"));
         break;
-    case RS_ACT_EXPORT_FRAME:
+    case RS_CMD_EXPORT_FRAME:
         st = rs_save_frame(&s, a->told, sizeof a->told);
         break;
     default:

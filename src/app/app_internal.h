@@ -2,9 +2,9 @@
  * app_internal.h — app: private to the debugger window's loop; the rs_app
  * record and what the loop's files share.
  *
- * app.c runs the loop (events to actions, frames) and app_open.c opens and
- * closes it (the command line: app_opts.c); the actions the window applies
- * itself are in app_view.c (what is shown) and app_export.c (Ctrl+S and its
+ * app.c runs the loop (events to commands, frames) and app_open.c opens and
+ * closes it (the command line: app_opts.c); commands.c is the table of the
+ * keys and words; the commands the window applies itself are in app_view.c (what is shown) and app_export.c (Ctrl+S and its
  * kin), the full-speed renders in app_job.c, the status note in app_note.c,
  * the live reload in app_reload.c, the benchmark in app_bench.c, and the
  * hand-over to another precision's build (Shift+P) in app_prec.c.
@@ -15,7 +15,8 @@
 #include "app/accuracy_view.h"
 #include "app/app.h"
 #include "app/app_opts.h"
-#include "app/keys.h"
+#include "app/commands.h"
+#include "app/mouse.h"
 #include "app/watch.h"
 #include "app/window.h"
 #include "app/worker.h"
@@ -73,11 +74,15 @@ int rs_app_apply_list(rs_app *a, const char *list);
 /* Frees what the app holds but the window and SDL. */
 void rs_app_release(rs_app *a);
 
-/* ---- what the window applies itself (app_view.c, app_export.c, app_note.c) ------ */
+/* ---- what runs the table's commands (rs_command_fn) ----------------------------- */
 
-void rs_app_apply_view(rs_app *a, const rs_action *act);        /* an action that changes only what is shown */
-rs_status rs_app_apply_export(rs_app *a, const rs_action *act); /* Ctrl+M, Ctrl+S, Ctrl+Shift+S */
-void rs_app_update_note(rs_app *a);                             /* the status bar's text, from the state */
+rs_status rs_app_apply_debugger(rs_app *a, const rs_input *in);  /* app.c: a debugger action */
+rs_status rs_app_apply_view(rs_app *a, const rs_input *in);      /* app_view.c: what is shown */
+rs_status rs_app_apply_export(rs_app *a, const rs_input *in);    /* app_export.c: Ctrl+M, Ctrl+S, Ctrl+Shift+S */
+rs_status rs_app_apply_precision(rs_app *a, const rs_input *in); /* app_prec.c: Shift+P */
+rs_status rs_app_next_divergence(rs_app *a, const rs_input *in); /* app_student.c: D, the next pixel that differs */
+
+void rs_app_update_note(rs_app *a); /* app_note.c: the status bar's text, from the state */
 
 /* ---- full-speed renders (app_job.c) -------------------------------------------- */
 
@@ -102,13 +107,11 @@ void rs_app_reload(rs_app *a); /* the scene file again, after a save */
 
 /* ---- the benchmark (app_bench.c) and another precision (app_prec.c) ------------- */
 
-void rs_app_bench(rs_app *a);                                     /* --bench N */
-rs_status rs_app_apply_precision(rs_app *a, const rs_action *act); /* Shift+P */
+void rs_app_bench(rs_app *a); /* --bench N */
 
 /* ---- a student's divergences (app_student.c) ------------------------------ */
 
 const struct rs_student_view *rs_app_student(void); /* what rs_app_set_student handed over */
-rs_status rs_app_next_divergence(rs_app *a);        /* D: run to the next pixel that differs */
 int rs_app_pass_on(rs_app *a); /* after Shift+P: the builds in turn, until one closes the window */
 
 #endif

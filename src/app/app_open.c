@@ -49,16 +49,16 @@ int rs_app_apply_list(rs_app *a, const char *list)
             p++, len--;
         while (len && p[len - 1] == ' ')
             len--;
-        rs_action act;
+        rs_input in;
         rs_error e;
         if (len) {
-            if (rs_keys_parse_word(p, len, &act, &e) != RS_OK) {
+            if (rs_commands_parse_word(p, len, &in, &e) != RS_OK) {
                 char m[sizeof e.msg * 2];
                 rs_error_text(&e, rs_tr, m, sizeof m);
                 rs_app_say(_("raystep: --actions: %s\n"), m);
                 return 2;
             }
-            if (rs_app_apply(a, &act) != RS_OK && act.kind != RS_ACT_QUIT) {
+            if (rs_app_input(a, &in) != RS_OK && in.id != RS_CMD_QUIT) {
                 rs_app_say(_("raystep: --actions: %.*s: %s\n"), (int)len, p, a->error);
                 return 2;
             }
@@ -141,6 +141,7 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     a->view.st = &a->dbg.st;
     a->view.dbg = &a->dbg;
     a->view.student = rs_app_student(); /* raystep check --debug, else NULL */
+    a->view.help = rs_commands_help(&a->view.nhelp);
     if (a->o.theme >= 0)
         a->view.theme = (rs_theme_id)a->o.theme;
     /* --lang, else the environment (or the program's --lang, rs_lang_set) */

@@ -12,7 +12,7 @@
 /* Shift+P: the window goes on in the next precision's build, or the one
  * named (precision:quad): the loop ends here, and rs_app_main hands the
  * window over (rs_app_pass_on). */
-rs_status rs_app_apply_precision(rs_app *a, const rs_action *act)
+rs_status rs_app_apply_precision(rs_app *a, const rs_input *act)
 {
     if (!rs_prec_builds) {
         snprintf(a->error, sizeof a->error, "%s", RS_TR(&a->view, "this program holds one precision only"));

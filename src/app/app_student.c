@@ -18,8 +18,9 @@ void rs_app_set_student(const struct rs_student_view *s) { handed = s; }
 
 const struct rs_student_view *rs_app_student(void) { return handed; }
 
-rs_status rs_app_next_divergence(rs_app *a)
+rs_status rs_app_next_divergence(rs_app *a, const rs_input *in)
 {
+    (void)in;
     const rs_view *v = &a->view;
     const rs_progress p = rs_progress_of(&a->dbg.st);
     int rank = 0;

@@ -20,21 +20,21 @@ static rs_rect panel_of(rs_app *a, int panel)
 
 static double clamp(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
 
-/* Applies an action that only changes what is shown. */
-void rs_app_apply_view(rs_app *a, const rs_action *act)
+/* Applies a command that only changes what is shown. */
+rs_status rs_app_apply_view(rs_app *a, const rs_input *act)
 {
     rs_view *v = &a->view;
     const rs_stepper *st = &a->dbg.st;
     rs_rect img = panel_of(a, RS_PANEL_IMAGE);
-    switch (act->kind) {
-    case RS_ACT_IMAGE_ZOOM: {
+    switch (act->id) {
+    case RS_CMD_IMAGE_ZOOM: {
         double mx = act->mx >= 0 ? act->mx : img.x + img.w / 2;
         double my = act->my >= 0 ? act->my : img.y + img.h / 2;
         if (act->factor > 0)
             rs_view_zoom_at(v, img, mx, my, act->factor);
         break;
     }
-    case RS_ACT_IMAGE_PAN: {
+    case RS_CMD_IMAGE_PAN: {
         rs_rect pic;
         double cell;
         if (!rs_image_place(v, img, &pic, &cell) || cell <= 0)
@@ -47,33 +47,33 @@ void rs_app_apply_view(rs_app *a, const rs_action *act)
         v->pan_y = clamp(v->pan_y - act->dy / cell, 0, st->cam.d.Ty);
         break;
     }
-    case RS_ACT_IMAGE_FIT:
+    case RS_CMD_IMAGE_FIT:
         v->zoom = 1;
         v->pan_x = v->pan_y = -1;
         break;
-    case RS_ACT_ORBIT:
+    case RS_CMD_ORBIT:
         v->yaw = fmod(v->yaw + act->dx, 2 * RS_DRAW_PI);
         v->pitch = clamp(v->pitch + act->dy, -(RS_DRAW_PI / 2 - 0.01), RS_DRAW_PI / 2 - 0.01);
         break;
-    case RS_ACT_SCHEMATIC_ZOOM:
+    case RS_CMD_SCHEMATIC_ZOOM:
         if (act->factor > 0)
             v->distance = clamp(v->distance * act->factor, RS_DISTANCE_MIN, RS_DISTANCE_MAX);
         break;
-    case RS_ACT_VIEW_RESET:
+    case RS_CMD_VIEW_RESET:
         rs_view_preset(v, RS_PRESET_BEHIND);
         v->zoom = 1;
         v->pan_x = v->pan_y = -1;
         break;
-    case RS_ACT_VIEW_PRESET:
+    case RS_CMD_VIEW_PRESET:
         rs_view_preset(v, act->index >= 0 ? act->index : ((int)v->preset + 1) % RS_PRESET_COUNT);
         break;
-    case RS_ACT_FONT_LARGER: rs_view_font_step(v, +1); break;
-    case RS_ACT_FONT_SMALLER: rs_view_font_step(v, -1); break;
-    case RS_ACT_FONT_RESET: rs_view_font_step(v, 0); break;
-    case RS_ACT_FULLSCREEN: rs_window_fullscreen(&a->win, !a->win.fullscreen); break;
-    case RS_ACT_THEME: v->theme = (rs_theme_id)((v->theme + 1) % RS_THEME_COUNT); break;
-    case RS_ACT_HELP: v->show_help = !v->show_help; break;
-    case RS_ACT_MAXIMIZE: {
+    case RS_CMD_FONT_LARGER: rs_view_font_step(v, +1); break;
+    case RS_CMD_FONT_SMALLER: rs_view_font_step(v, -1); break;
+    case RS_CMD_FONT_RESET: rs_view_font_step(v, 0); break;
+    case RS_CMD_FULLSCREEN: rs_window_fullscreen(&a->win, !a->win.fullscreen); break;
+    case RS_CMD_THEME: v->theme = (rs_theme_id)((v->theme + 1) % RS_THEME_COUNT); break;
+    case RS_CMD_HELP: v->show_help = !v->show_help; break;
+    case RS_CMD_MAXIMIZE: {
         int p = act->index;
         if (p < 0 && v->maximized < 0) {
             int lw, lh;
@@ -86,18 +86,18 @@ void rs_app_apply_view(rs_app *a, const rs_action *act)
         v->maximized = p < 0 || p >= RS_PANEL_STATUS || p == v->maximized ? -1 : p;
         break;
     }
-    case RS_ACT_EQ_SCROLL:
+    case RS_CMD_EQ_SCROLL:
         v->eq_scroll = clamp(v->eq_scroll + act->dy, -RS_EQ_MAX_LINES, RS_EQ_MAX_LINES);
         break;
-    case RS_ACT_EQ_EXPAND: v->eq_expand = !v->eq_expand; break;
-    case RS_ACT_ERROR_VIEW: v->error_view = !v->error_view; break;
-    case RS_ACT_EQ_COMPARE: v->eq_compare = !v->eq_compare; break;
-    case RS_ACT_BOXES: v->show_boxes = !v->show_boxes; break;
-    case RS_ACT_LANGUAGE:
+    case RS_CMD_EQ_EXPAND: v->eq_expand = !v->eq_expand; break;
+    case RS_CMD_ERROR_VIEW: v->error_view = !v->error_view; break;
+    case RS_CMD_EQ_COMPARE: v->eq_compare = !v->eq_compare; break;
+    case RS_CMD_BOXES: v->show_boxes = !v->show_boxes; break;
+    case RS_CMD_LANGUAGE:
         v->lang = (v->lang + 1) % rs_lang_count();
         rs_lang_set(v->lang); /* messages formatted outside the panels follow */
         break;
-    case RS_ACT_QUIT:
+    case RS_CMD_QUIT:
         /* Esc backs out of the overlay, fullscreen and a maximised panel
          * before it closes, and asks first when there is a scan to lose */
         if (act->index == 1 && v->show_help)
@@ -114,4 +114,5 @@ void rs_app_apply_view(rs_app *a, const rs_action *act)
     default: break;
     }
     rs_view_clamp(v); /* an action's argument (--actions) may be anything */
+    return RS_OK;
 }

@@ -5,8 +5,8 @@
  * its current step, with the step's narration in large type across the
  * foot. Going forwards or backwards re-runs the lesson to that step
  * (rs_lesson_goto), so every step looks the same however it was reached.
- * Every input is a presenter action, so --actions drives the window exactly
- * as a remote does.
+ * Every input is a presenter command of the command table (commands.c), so
+ * --actions drives the window exactly as a remote does.
  */
 #include "app/presenter.h"
 
@@ -14,10 +14,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <strings.h>
 #include <unistd.h>
 
 #include "app/app_opts.h"
+#include "app/commands.h"
 #include "app/window.h"
 #include "base/i18n.h"
 #include "draw/layout.h"
@@ -27,34 +27,6 @@
 
 #define MAX_LESSONS 64
 #define DEFAULT_INDEX "lessons/index"
-
-typedef enum pact {
-    P_NONE, P_NEXT, P_BACK, P_FIRST, P_LAST, P_INDEX, P_UP, P_DOWN, P_ENTER, P_CHOOSE,
-    P_LANGUAGE, P_THEME, P_FULLSCREEN, P_FONT_LARGER, P_FONT_SMALLER, P_FONT_RESET, P_ESCAPE,
-    P_QUIT
-} pact;
-
-/* One key or action word and what it does; `index` for P_CHOOSE. */
-static const struct binding {
-    const char *name;
-    SDL_Keycode sym;
-    unsigned mods; /* KMOD_CTRL if it needs Ctrl */
-    pact act;
-} bindings[] = {
-    {"PgDn", SDLK_PAGEDOWN, 0, P_NEXT},    {"Space", SDLK_SPACE, 0, P_NEXT},
-    {"Right", SDLK_RIGHT, 0, P_NEXT},      {"PgUp", SDLK_PAGEUP, 0, P_BACK},
-    {"Left", SDLK_LEFT, 0, P_BACK},        {"Backspace", SDLK_BACKSPACE, 0, P_BACK},
-    {"Home", SDLK_HOME, 0, P_FIRST},       {"End", SDLK_END, 0, P_LAST},
-    {"I", SDLK_i, 0, P_INDEX},             {"Up", SDLK_UP, 0, P_UP},
-    {"Down", SDLK_DOWN, 0, P_DOWN},        {"Return", SDLK_RETURN, 0, P_ENTER},
-    {"L", SDLK_l, 0, P_LANGUAGE},          {"T", SDLK_t, 0, P_THEME},
-    {"F", SDLK_f, 0, P_FULLSCREEN},        {"Ctrl+=", SDLK_EQUALS, KMOD_CTRL, P_FONT_LARGER},
-    {"Ctrl+-", SDLK_MINUS, KMOD_CTRL, P_FONT_SMALLER}, {"Ctrl+0", SDLK_0, KMOD_CTRL, P_FONT_RESET},
-    {"Esc", SDLK_ESCAPE, 0, P_ESCAPE},     {"Ctrl+Q", SDLK_q, KMOD_CTRL, P_QUIT},
-    {"next", 0, 0, P_NEXT},     {"back", 0, 0, P_BACK},         {"first", 0, 0, P_FIRST},
-    {"last", 0, 0, P_LAST},     {"index", 0, 0, P_INDEX},       {"language", 0, 0, P_LANGUAGE},
-    {"theme", 0, 0, P_THEME},   {"quit", 0, 0, P_QUIT},
-};
 
 typedef struct presenter {
     rs_window win;
@@ -93,6 +65,7 @@ static void show(presenter *p, int i)
     snprintf(p->note, sizeof p->note, _("%s · step %d of %d"), rs_lesson_title(p->lesson),
              p->step + 1, rs_lesson_steps(p->lesson) > 0 ? rs_lesson_steps(p->lesson) : 1);
     p->view.note = p->note;
+    p->view.help = rs_commands_help(&p->view.nhelp); /* a lesson's view{help = true} */
 }
 
 /* Opens lesson path at its first step. Returns 0 if it cannot be read. */
@@ -142,28 +115,28 @@ static void load_index(presenter *p)
     }
 }
 
-static void apply(presenter *p, pact a, int index)
+static void apply(presenter *p, rs_cmd_id a, int index)
 {
     const int last = rs_lesson_steps(p->lesson) - 1;
     if (p->listing) {
         switch (a) {
-        case P_UP: p->choice = p->choice > 0 ? p->choice - 1 : 0; return;
-        case P_DOWN: p->choice = p->choice + 1 < p->nlessons ? p->choice + 1 : p->choice; return;
-        case P_CHOOSE: p->choice = index; /* fall through */
-        case P_ENTER:
+        case RS_CMD_UP: p->choice = p->choice > 0 ? p->choice - 1 : 0; return;
+        case RS_CMD_DOWN: p->choice = p->choice + 1 < p->nlessons ? p->choice + 1 : p->choice; return;
+        case RS_CMD_CHOOSE: p->choice = index; /* fall through */
+        case RS_CMD_ENTER:
             if (p->choice >= 0 && p->choice < p->nlessons && play(p, p->paths[p->choice]))
                 p->listing = 0;
             return;
-        case P_INDEX: case P_ESCAPE: p->listing = 0; return;
+        case RS_CMD_INDEX: case RS_CMD_ESCAPE: p->listing = 0; return;
         default: break;
         }
     }
     switch (a) {
-    case P_NEXT: show(p, p->step + 1); break;
-    case P_BACK: show(p, p->step - 1); break;
-    case P_FIRST: show(p, 0); break;
-    case P_LAST: show(p, last); break;
-    case P_INDEX:
+    case RS_CMD_NEXT: show(p, p->step + 1); break;
+    case RS_CMD_BACK: show(p, p->step - 1); break;
+    case RS_CMD_FIRST: show(p, 0); break;
+    case RS_CMD_LAST: show(p, last); break;
+    case RS_CMD_INDEX:
         load_index(p);
         p->listing = 1;
         p->choice = 0;
@@ -171,61 +144,32 @@ static void apply(presenter *p, pact a, int index)
             if (strcmp(p->paths[i], rs_lesson_path(p->lesson)) == 0)
                 p->choice = i;
         break;
-    case P_LANGUAGE: {
+    case RS_CMD_LANGUAGE: {
         p->lang = (p->lang + 1) % rs_lang_count();
         rs_lang_set(p->lang);
         rs_lesson_set_lang(p->lesson, p->lang);
         show(p, p->step);
         break;
     }
-    case P_THEME:
+    case RS_CMD_THEME:
         p->theme = (rs_theme_id)((p->theme + 1) % RS_THEME_COUNT);
         p->view.theme = p->theme;
         break;
-    case P_FULLSCREEN: rs_window_fullscreen(&p->win, !p->win.fullscreen); break;
-    case P_FONT_LARGER: case P_FONT_SMALLER: case P_FONT_RESET:
+    case RS_CMD_FULLSCREEN: rs_window_fullscreen(&p->win, !p->win.fullscreen); break;
+    case RS_CMD_FONT_LARGER: case RS_CMD_FONT_SMALLER: case RS_CMD_FONT_RESET:
         p->view.font_scale = p->font_scale;
-        rs_view_font_step(&p->view, a == P_FONT_LARGER ? 1 : a == P_FONT_SMALLER ? -1 : 0);
+        rs_view_font_step(&p->view, a == RS_CMD_FONT_LARGER ? 1 : a == RS_CMD_FONT_SMALLER ? -1 : 0);
         p->font_scale = p->view.font_scale;
         break;
-    case P_ESCAPE:
+    case RS_CMD_ESCAPE:
         if (p->win.fullscreen)
             rs_window_fullscreen(&p->win, 0);
         else
             p->quit = 1;
         break;
-    case P_QUIT: p->quit = 1; break;
+    case RS_CMD_QUIT: p->quit = 1; break;
     default: break;
     }
-}
-
-/* A key or action word of --actions: "PgDn", "next", "choose:2". */
-static int parse_word(const char *w, size_t len, pact *a, int *index)
-{
-    if (len > 7 && strncmp(w, "choose:", 7) == 0) {
-        *a = P_CHOOSE;
-        *index = atoi(w + 7) - 1;
-        return *index >= 0;
-    }
-    for (size_t i = 0; i < sizeof bindings / sizeof bindings[0]; i++)
-        if (strlen(bindings[i].name) == len && strncasecmp(bindings[i].name, w, len) == 0) {
-            *a = bindings[i].act;
-            return 1;
-        }
-    return 0;
-}
-
-static pact from_key(const SDL_KeyboardEvent *k, int *index)
-{
-    const unsigned ctrl = (k->keysym.mod & KMOD_CTRL) ? KMOD_CTRL : 0;
-    if (!ctrl && k->keysym.sym >= SDLK_1 && k->keysym.sym <= SDLK_9) {
-        *index = (int)(k->keysym.sym - SDLK_1);
-        return P_CHOOSE;
-    }
-    for (size_t i = 0; i < sizeof bindings / sizeof bindings[0]; i++)
-        if (bindings[i].sym && bindings[i].sym == k->keysym.sym && bindings[i].mods == ctrl)
-            return bindings[i].act;
-    return P_NONE;
 }
 
 /* The lessons' list over the window. */
@@ -342,15 +286,14 @@ static int run_actions(presenter *p, const char *list)
         size_t n = len;
         while (n && w[n - 1] == ' ')
             n--;
-        pact a;
-        int index = -1;
+        rs_input in;
         if (n) {
-            if (!parse_word(w, n, &a, &index)) {
+            if (!rs_commands_presenter_word(w, n, &in)) {
                 rs_app_say(_("raystep: --actions: '%.*s' is not a key or action of the lesson window\n"),
                         (int)n, w);
                 return 0;
             }
-            apply(p, a, index);
+            apply(p, in.id, in.index);
         }
         w += len;
         w += *w == ',';
@@ -422,16 +365,13 @@ int rs_presenter_main(int argc, char **argv)
             if (!SDL_WaitEvent(&ev))
                 break;
             do {
-                int index = -1;
-                pact a = P_NONE;
+                rs_input in;
                 if (ev.type == SDL_QUIT)
                     p->quit = 1;
-                else if (ev.type == SDL_KEYDOWN)
-                    a = from_key(&ev.key, &index);
                 else if (ev.type == SDL_WINDOWEVENT)
                     dirty = 1;
-                if (a != P_NONE) {
-                    apply(p, a, index);
+                else if (rs_commands_key(&ev, RS_HOST_PRESENTER, &in)) {
+                    apply(p, in.id, in.index);
                     dirty = 1;
                 }
             } while (SDL_PollEvent(&ev));

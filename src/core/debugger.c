@@ -436,17 +436,12 @@ rs_status rs_debugger_apply(rs_debugger *d, const rs_action *a)
     case RS_ACT_BREAK_CLEAR:
         return apply_break(d, a, e);
     default:
-        if (a->kind == RS_ACT_NONE || rs_action_is_view(a->kind))
+        if (a->kind == RS_ACT_NONE)
             return RS_OK;
         if (a->kind < 0 || a->kind >= RS_ACT_COUNT)
             return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "unknown action %d", (int)a->kind);
         return apply_motion(d, a, e);
     }
-}
-
-int rs_action_is_view(rs_action_kind k)
-{
-    return k >= RS_ACT_IMAGE_ZOOM && k < RS_ACT_COUNT;
 }
 
 /* ---- action names --------------------------------------------------------- */
@@ -482,32 +477,6 @@ static const struct {
     [RS_ACT_BREAK_NEG_ROOT] = {"break-neg-root", 0, 0},
     [RS_ACT_BREAK_NAN] = {"break-nan", 0, 0},
     [RS_ACT_BREAK_CLEAR] = {"break-clear", 0, 0},
-    [RS_ACT_IMAGE_ZOOM] = {"image-zoom", 1, 3},
-    [RS_ACT_IMAGE_PAN] = {"image-pan", 2, 2},
-    [RS_ACT_IMAGE_FIT] = {"image-fit", 0, 0},
-    [RS_ACT_ORBIT] = {"orbit", 2, 2},
-    [RS_ACT_SCHEMATIC_ZOOM] = {"schematic-zoom", 1, 1},
-    [RS_ACT_VIEW_RESET] = {"view-reset", 0, 0},
-    [RS_ACT_VIEW_PRESET] = {"view-preset", 0, 1},
-    [RS_ACT_FONT_LARGER] = {"font-larger", 0, 0},
-    [RS_ACT_FONT_SMALLER] = {"font-smaller", 0, 0},
-    [RS_ACT_FONT_RESET] = {"font-reset", 0, 0},
-    [RS_ACT_FULLSCREEN] = {"fullscreen", 0, 0},
-    [RS_ACT_THEME] = {"theme", 0, 0},
-    [RS_ACT_HELP] = {"help", 0, 0},
-    [RS_ACT_LANGUAGE] = {"language", 0, 0},
-    [RS_ACT_MAXIMIZE] = {"maximize", 0, 1},
-    [RS_ACT_EQ_SCROLL] = {"equations-scroll", 1, 1},
-    [RS_ACT_EQ_EXPAND] = {"equations-expand", 0, 0},
-    [RS_ACT_PRECISION] = {"precision", 0, 1},
-    [RS_ACT_ERROR_VIEW] = {"error-view", 0, 0},
-    [RS_ACT_EQ_COMPARE] = {"equations-compare", 0, 0},
-    [RS_ACT_BOXES] = {"show-boxes", 0, 0},
-    [RS_ACT_NEXT_DIVERGENCE] = {"next-divergence", 0, 0},
-    [RS_ACT_MARK] = {"mark", 0, 0},
-    [RS_ACT_EXPORT_FRAME] = {"export-frame", 0, 0},
-    [RS_ACT_EXPORT_RANGE] = {"export-range", 0, 0},
-    [RS_ACT_QUIT] = {"quit", 0, 0},
 };
 
 const char *rs_action_name(rs_action_kind k)
@@ -525,35 +494,17 @@ static int set_arg(rs_action *a, int i, const char *text)
                 a->index = s;
                 return 1;
             }
-    if (a->kind == RS_ACT_PRECISION) /* by name: precision:quad */
-        return (a->index = rs_precision_lookup(text)) >= 0;
     char *end;
     const double v = strtod(text, &end);
     if (end == text || *end != '\0' || !isfinite(v))
-        return 0; /* "orbit:nan:0" would turn the view into nothing */
-    switch (a->kind) {
-    case RS_ACT_RUN_TO_PIXEL:
-    case RS_ACT_BREAK_PIXEL:
-    case RS_ACT_TOGGLE_SLIP:
-    case RS_ACT_BREAK_HIT:
-    case RS_ACT_MAXIMIZE:
-    case RS_ACT_VIEW_PRESET:
-        if (v != floor(v) || fabs(v) > INT_MAX - 1)
-            return 0; /* a whole number that an int holds, or 2^32 + 3 would run to pixel 3 */
-        break;
-    default: break;
-    }
+        return 0;
+    if (v != floor(v) || fabs(v) > INT_MAX - 1)
+        return 0; /* a whole number that an int holds, or 2^32 + 3 would run to pixel 3 */
     switch (a->kind) {
     case RS_ACT_RUN_TO_PIXEL:
     case RS_ACT_BREAK_PIXEL: *(i == 0 ? &a->x : &a->y) = (int)v; break;
     case RS_ACT_TOGGLE_SLIP: a->index = (int)v - 1; break;
-    case RS_ACT_BREAK_HIT:
-    case RS_ACT_MAXIMIZE:
-    case RS_ACT_VIEW_PRESET: a->index = (int)v; break;
-    case RS_ACT_EQ_SCROLL: a->dy = v; break;
-    case RS_ACT_IMAGE_ZOOM: *(i == 0 ? &a->factor : i == 1 ? &a->mx : &a->my) = v; break;
-    case RS_ACT_SCHEMATIC_ZOOM: a->factor = v; break;
-    default: *(i == 0 ? &a->dx : &a->dy) = v; break; /* IMAGE_PAN, ORBIT */
+    default: a->index = (int)v; break; /* BREAK_HIT */
     }
     return 1;
 }
@@ -566,9 +517,8 @@ rs_status rs_action_parse(const char *word, size_t len, rs_action *a, rs_error *
     memcpy(buf, word, len);
     buf[len] = '\0';
     memset(a, 0, sizeof *a);
-    a->x = a->y = -1;     /* break-pixel with no pixel: the current one */
-    a->index = -1;        /* view-preset with no index: the next one */
-    a->mx = a->my = -1;   /* image-zoom with no point: the panel's centre */
+    a->x = a->y = -1; /* break-pixel with no pixel: the current one */
+    a->index = -1;
     char *args = strchr(buf, ':');
     if (args)
         *args++ = '\0';

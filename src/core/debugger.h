@@ -3,12 +3,12 @@
  * teacher does with it (step at four sizes both ways, run at a speed, stop at
  * breakpoints, switch the lecture's slips on and off mid-frame).
  *
- * Every input of the window becomes an rs_action and goes through
- * rs_debugger_apply, so a test or a lesson drives the debugger exactly as the
- * keyboard and the mouse do, without a window. Actions that only change what
- * is shown (zoom, orbit, theme...) are listed here too, so that one list names
- * every input, but the controller leaves them to the host, which applies them
- * to its own view state.
+ * Every input of the window that moves or stops the debugger becomes an
+ * rs_action and goes through rs_debugger_apply, so a test or a lesson drives
+ * the debugger exactly as the keyboard and the mouse do, without a window.
+ * What only changes what is shown (zoom, orbit, theme...) is the window's:
+ * its command table (src/app/commands.c) names those, and names these
+ * actions' keys.
  *
  * Times and speeds are the host's wall clock, in double whatever `real` is:
  * they pace the loop and never enter the lecture's formulas.
@@ -22,7 +22,8 @@
 #include "scene.h"
 #include "stepper.h"
 
-/* Everything a user can ask for. Keys are the window's defaults (src/app/keys.c). */
+/* Everything a user can ask of the debugger. Keys are the window's defaults
+ * (src/app/commands.c). */
 typedef enum rs_action_kind {
     RS_ACT_NONE,
     /* ---- stepping forwards ---- */
@@ -55,34 +56,6 @@ typedef enum rs_action_kind {
     RS_ACT_BREAK_NEG_ROOT, /* at a root s < 0: an object behind the observer (O) */
     RS_ACT_BREAK_NAN,      /* at a NaN (N) */
     RS_ACT_BREAK_CLEAR,    /* remove every breakpoint (Shift+B) */
-    /* ---- view actions: the host applies these to its view ---- */
-    RS_ACT_IMAGE_ZOOM,      /* image zoom by `factor` about window point (mx, my) (wheel) */
-    RS_ACT_IMAGE_PAN,       /* move the picture by (dx, dy) window units (drag, Ctrl+arrows) */
-    RS_ACT_IMAGE_FIT,       /* zoom 1, centred (Z) */
-    RS_ACT_ORBIT,           /* turn the schematic by dx (yaw) and dy (pitch) radians (drag) */
-    RS_ACT_SCHEMATIC_ZOOM,  /* schematic distance by `factor` (wheel) */
-    RS_ACT_VIEW_RESET,      /* the schematic's first preset and a fitted image (R) */
-    RS_ACT_VIEW_PRESET,     /* preset `index`, or the next one if index < 0 (V) */
-    RS_ACT_FONT_LARGER,     /* Ctrl+= */
-    RS_ACT_FONT_SMALLER,    /* Ctrl+- */
-    RS_ACT_FONT_RESET,      /* Ctrl+0 */
-    RS_ACT_FULLSCREEN,      /* F */
-    RS_ACT_THEME,           /* T */
-    RS_ACT_HELP,            /* '?', F1 */
-    RS_ACT_LANGUAGE,        /* L */
-    RS_ACT_MARK,            /* mark this position as one end of the range to export (Ctrl+M) */
-    RS_ACT_EXPORT_FRAME,    /* write the frame shown into the export folder (Ctrl+S) */
-    RS_ACT_EXPORT_RANGE,    /* write the steps from the mark to here (Ctrl+Shift+S) */
-    RS_ACT_MAXIMIZE,        /* panel `index` over the whole window, or back; <0: the one under the pointer (M) */
-    RS_ACT_EQ_SCROLL,       /* scroll the equations by dy lines, + down (wheel, Ctrl+PgDn, Ctrl+PgUp) */
-    RS_ACT_EQ_EXPAND,       /* missed objects: one line each, or their equations in full (X) */
-    RS_ACT_PRECISION,       /* the window in precision `index`, or the next one if index < 0 (Shift+P) */
-    RS_ACT_ERROR_VIEW,      /* the picture, or the heat map of its error against quad (Shift+H) */
-    RS_ACT_EQ_COMPARE,      /* the pixel's numbers in this precision and another, side by side (C) */
-    RS_ACT_BOXES,           /* the hierarchy's boxes the current ray enters, in the schematic, or not (H) */
-    RS_ACT_NEXT_DIVERGENCE, /* raystep check --debug: to the next pixel where the student's numbers differ (D) */
-    RS_ACT_QUIT,            /* Ctrl+Q; Esc (index 1) closes the help, fullscreen, a maximised
-                               panel, then asks before it quits a scan under way */
     RS_ACT_COUNT
 } rs_action_kind;
 
@@ -90,10 +63,7 @@ typedef enum rs_action_kind {
 typedef struct rs_action {
     rs_action_kind kind;
     int x, y;       /* pixel of RUN_TO_PIXEL and BREAK_PIXEL */
-    int index;      /* slip, object or preset */
-    double dx, dy;  /* IMAGE_PAN (window units) and ORBIT (radians) */
-    double factor;  /* IMAGE_ZOOM, SCHEMATIC_ZOOM: > 1 enlarges */
-    double mx, my;  /* IMAGE_ZOOM: window point kept fixed */
+    int index;      /* slip or object */
 } rs_action;
 
 /* Why the debugger last stopped, for the status bar. */
@@ -153,8 +123,7 @@ rs_status rs_debugger_init_cancel(rs_debugger *d, const rs_scene *scene, rs_read
                                   rs_formula f, const rs_cancel *cancel, rs_error *e);
 void rs_debugger_free(rs_debugger *d);
 
-/* Applies one action. View actions (RS_ACT_IMAGE_ZOOM and after) change
- * nothing here and return RS_OK. A reading change that the camera cannot
+/* Applies one action. RS_ACT_NONE changes nothing. A reading change that the camera cannot
  * build (RS_ERR_CAMERA) leaves the debugger as it was and returns the error;
  * a bad argument (slip index, pixel off the screen) returns RS_ERR_USAGE.
  * Either way d->error says why, in one line. */
@@ -207,17 +176,15 @@ long long rs_debugger_run(rs_debugger *d, long long n);
 /* 1 if a pixel breakpoint is set at (x, y). */
 int rs_debugger_breaks_at(const rs_debugger *d, int x, int y);
 
-/* 1 for actions the host applies to its view rather than to the debugger. */
-int rs_action_is_view(rs_action_kind k);
-
-/* Action names for lessons, --actions and help texts: "step-into",
- * "run-to-pixel", ... NULL for an unknown kind. */
+/* Action names for lessons, --actions and the window's command table:
+ * "step-into", "run-to-pixel", ... NULL for an unknown kind. */
 const char *rs_action_name(rs_action_kind k);
 
 /* Parses one action word: a name from rs_action_name, with its arguments
  * after colons: "run-to-pixel:3:4", "break-pixel:3:4", "toggle-slip:2"
- * (slips 1..4, as the keys), "break-hit:0", "view-preset:1". Returns
- * RS_ERR_USAGE naming the word if it is not one. */
+ * (slips 1..4, as the keys), "break-hit:0". Returns RS_ERR_USAGE naming the
+ * word if it is not one (the window's own words, src/app/commands.c, are
+ * not). */
 rs_status rs_action_parse(const char *word, size_t len, rs_action *a, rs_error *e);
 
 #endif

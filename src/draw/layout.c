@@ -339,65 +339,14 @@ void rs_draw_status(cairo_t *cr, rs_rect r, const rs_view *v)
 
 /* ---- key help ------------------------------------------------------------------ */
 
-/* Every key of the window, by topic. To add one, add a row: the keys as
- * printed on the keyboard (a message, N_(), when they hold words), then what
- * they do (a message). A row without keys starts a topic. */
-const rs_key_help rs_key_help_table[] = {
-    {NULL, N_("Stepping")},
-    {"F11  .", N_("step into: one sub-step")},
-    {"F10  →  PgDn", N_("next pixel (step over)")},
-    {"Shift+F11", N_("step out: finish the pixel")},
-    {"↓  End", N_("the same pixel a row down / to the end of the frame")},
-    {"Backspace  ,", N_("one sub-step back")},
-    {"Shift+F10  ←  PgUp", N_("one pixel back")},
-    {"↑  Home", N_("the same pixel a row up / to the start")},
-    {NULL, N_("Running")},
-    {"F5", N_("full speed to a breakpoint or the frame's end; any key stops")},
-    {N_("A  Space  P"), N_("animate: a slow run / animate or pause / pause")},
-    {"+  -", N_("animation faster / slower")},
-    {N_("click"), N_("run to the pixel clicked")},
-    {NULL, N_("The lecture's reading")},
-    {"1  2  3  4", N_("the text's slips: row reset, upside down; its readings: square screen, corner rays")},
-    {"S", N_("stepping: direct / incremental / kahan")},
-    {"Q", N_("formulas: stable / naive")},
-    {"Shift+P", N_("precision: float / double / long / quad")},
-    {"Shift+H", N_("the picture / its error against quad, as a heat map")},
-    {"C", N_("the pixel's numbers in this precision and in quad, side by side")},
-    {"D", N_("raystep check --debug: the next pixel where the student's numbers differ")},
-    {NULL, N_("Breakpoints")},
-    {N_("B  right click"), N_("at this pixel")},
-    {"Alt+0…9", N_("when object k is hit")},
-    {"E  O  N", N_("at an edge / a root s < 0 / a NaN")},
-    {"Shift+B", N_("clear all")},
-    {NULL, N_("View")},
-    {N_("[  ]  Z  wheel"), N_("zoom the picture / fit it")},
-    {N_("Ctrl+arrows  drag"), N_("pan the picture")},
-    {N_("Shift+arrows  drag"), N_("turn the 3D view")},
-    {"Shift+[  Shift+]", N_("zoom the 3D view")},
-    {"M", N_("the panel under the pointer over the whole window / back")},
-    {N_("wheel  Ctrl+PgDn  Ctrl+PgUp"), N_("scroll the equations")},
-    {"X", N_("missed objects: one line each / in full")},
-    {"H", N_("the hierarchy's boxes the ray enters (512 spheres or more)")},
-    {"V  R", N_("next preset view / reset")},
-    {"Ctrl+=  Ctrl+-  Ctrl+0", N_("text larger / smaller / normal")},
-    {"F  T  L", N_("fullscreen / theme / language")},
-    {"?  F1", N_("this help")},
-    {"Esc  Ctrl+Q", N_("close help, fullscreen, a panel; ask, then quit / quit")},
-    {NULL, N_("Export (into --export-dir)")},
-    {"Ctrl+S", N_("this frame, as a file")},
-    {"Ctrl+M", N_("mark this step")},
-    {"Ctrl+Shift+S", N_("the steps from the mark to here")},
-};
-const int rs_key_help_count = (int)(sizeof rs_key_help_table / sizeof rs_key_help_table[0]);
-
 /* Width of the widest key text and description at size px. */
 static void help_widths(cairo_t *cr, const rs_view *v, double px, double *kw, double *dw)
 {
     char m[256], esc[200];
     double w;
     *kw = *dw = 0;
-    for (int i = 0; i < rs_key_help_count; i++) {
-        const rs_key_help *k = &rs_key_help_table[i];
+    for (int i = 0; i < v->nhelp; i++) {
+        const rs_key_help *k = &v->help[i];
         if (k->keys) {
             rs_text_escape(RS_TR(v, k->keys), esc, sizeof esc);
             snprintf(m, sizeof m, "<b>%s</b>", esc);
@@ -409,17 +358,19 @@ static void help_widths(cairo_t *cr, const rs_view *v, double px, double *kw, do
     }
 }
 
-/* The overlay: the table in two columns, split at a topic near the middle. */
+/* The overlay: the view's key-help lines in two columns, split at a topic
+ * near the middle. */
 void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
 {
     const rs_theme *t = rs_theme_get(v->theme);
     rs_theme_rgba(cr, t->bg, 0.75);
     cairo_rectangle(cr, r.x, r.y, r.w, r.h);
     cairo_fill(cr);
-    int split = rs_key_help_count / 2;
-    while (split < rs_key_help_count && rs_key_help_table[split].keys)
+    const int count = v->nhelp;
+    int split = count / 2;
+    while (split < count && v->help[split].keys)
         split++;
-    const int rows = split > rs_key_help_count - split ? split : rs_key_help_count - split;
+    const int rows = split > count - split ? split : count - split;
     double px = fmax(9, fmin(r.h / (rows + 3.5) / 1.4, r.w / 80)) * (v->font_scale > 0 ? fmin(v->font_scale, 1.5) : 1);
     double kw, dw;
     help_widths(cr, v, px, &kw, &dw);
@@ -439,8 +390,8 @@ void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
     char m[256], esc[200];
     snprintf(m, sizeof m, "<b>%s</b>", RS_TR(v, "Keys"));
     rs_text(cr, RS_FONT_SANS, px * 1.15, bx + px, by + px * 0.4, 0, t->title, m);
-    for (int i = 0; i < rs_key_help_count; i++) {
-        const rs_key_help *k = &rs_key_help_table[i];
+    for (int i = 0; i < count; i++) {
+        const rs_key_help *k = &v->help[i];
         int col = i >= split, row = col ? i - split : i;
         double x = bx + px + col * (colw + px * 0.5), y = by + lh * (1.6 + row);
         rs_text_escape(RS_TR(v, k->what), esc, sizeof esc);
@@ -458,7 +409,7 @@ void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
 }
 
 /* A one-line question in a box at the middle of r, over everything. */
-void rs_draw_ask(cairo_t *cr, rs_rect r, const rs_view *v, const char *question)
+void rs_draw_question(cairo_t *cr, rs_rect r, const rs_view *v, const char *question)
 {
     const rs_theme *t = rs_theme_get(v->theme);
     char esc[512];
@@ -505,8 +456,8 @@ void rs_draw_window(cairo_t *cr, double w, double h, const rs_view *v)
     }
     rs_draw_narration(cr, w, h, v);
     if (v->confirm_quit)
-        rs_draw_ask(cr, (rs_rect){0, 0, w, h}, v,
-                    RS_TR(v, "Quit raystep? Esc again quits; any other key stays."));
+        rs_draw_question(cr, (rs_rect){0, 0, w, h}, v,
+                         RS_TR(v, "Quit raystep? Esc again quits; any other key stays."));
     if (v->show_help)
         rs_draw_help(cr, (rs_rect){0, 0, w, h}, v);
     cairo_restore(cr);

@@ -38,13 +38,11 @@ void rs_draw_tooltip(cairo_t *cr, rs_rect bounds, double x, double y, double em,
 /* Where the current pixel's work stands (rs_stepper_progress; st may be NULL). */
 rs_progress rs_progress_of(const rs_stepper *st);
 
-/* One key of the key-help overlay. */
+/* One line of the key-help overlay (rs_view.help). */
 typedef struct rs_key_help {
     const char *keys; /* as printed on the keyboard: "Shift+F11" (a message if it holds words); NULL starts a topic */
     const char *what; /* what it does (or the topic), a message */
 } rs_key_help;
-extern const rs_key_help rs_key_help_table[];
-extern const int rs_key_help_count;
 
 /* The status bar's text (plain UTF-8) into buf. */
 void rs_status_text(const rs_view *v, char *buf, size_t n);

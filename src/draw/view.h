@@ -92,6 +92,8 @@ typedef struct rs_view {
     int hover;             /* 1 if the pointer is inside the window */
     double mouse_x, mouse_y;
     int show_help;      /* 1: the key-help overlay is drawn over everything */
+    const struct rs_key_help *help; /* its lines (the window's command table, app/commands.c) */
+    int nhelp;                      /* and how many */
     int confirm_quit;   /* 1: Esc was pressed away from the start; the next Esc quits */
     int page;           /* 1: drawn for a page (export), not a window: no window-only hint ("? keys") */
     int maximized;      /* RS_PANEL_* drawn over the whole window (M), −1: the four panels */
@@ -183,7 +185,7 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v);       /* panel_code
 void rs_draw_equations(cairo_t *cr, rs_rect r, const rs_view *v);  /* panel_equations.c */
 void rs_draw_status(cairo_t *cr, rs_rect r, const rs_view *v);     /* layout.c */
 void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v);       /* layout.c: key-help overlay */
-void rs_draw_ask(cairo_t *cr, rs_rect r, const rs_view *v, const char *question); /* layout.c: a question box */
+void rs_draw_question(cairo_t *cr, rs_rect r, const rs_view *v, const char *question); /* layout.c: a question box */
 
 /* ---- picking -------------------------------------------------------------- */
 /* Maps window point (mx, my) to the pixel of the picture drawn in the image

@@ -23,6 +23,7 @@
 #include <unistd.h>
 
 #include "app/app.h"
+#include "app/commands.h"
 #include "commands.h"
 #include "core/accuracy.h"
 #include "core/options.h"
@@ -236,6 +237,7 @@ int rs_front_main(int argc, char **argv, const rs_prec_build *const *all)
 {
     rs_prec_builds = all;
     rs_lesson_use_builds(all);
+    rs_lesson_use_words(rs_commands_lesson_word);
     rs_i18n_init();
     if (!take_lang(&argc, argv))
         return RS_EXIT_INPUT;

@@ -1,13 +1,13 @@
 /*
  * api_debugger.c — lesson: the debugger's actions a lesson sends: stepping,
  * going back, running, breakpoints, the slips, and any action of the window
- * by its name (action()).
+ * by its name (action(): the words of the window's command table, which the
+ * program hands over, rs_lesson_use_words).
  *
  * Every stepping function is an rs_action sent to the debugger, exactly as
  * a key of the window sends it, so a lesson can do what a teacher can.
  */
 #include <limits.h>
-#include <math.h>
 #include <stdio.h>
 
 #include "lesson/api_internal.h"
@@ -129,25 +129,9 @@ static int l_toggle_slip(lua_State *L)
     return 0;
 }
 
-/* The view actions a lesson may send with action(). */
-static int view_action(rs_lesson *l, const rs_action *a)
-{
-    rs_view *v = &l->view;
-    switch (a->kind) {
-    case RS_ACT_VIEW_PRESET: rs_view_preset(v, a->index >= 0 ? a->index : ((int)v->preset + 1) % RS_PRESET_COUNT); break;
-    case RS_ACT_VIEW_RESET: rs_view_preset(v, RS_PRESET_BEHIND); v->zoom = 1; v->pan_x = v->pan_y = -1; break;
-    case RS_ACT_IMAGE_FIT: v->zoom = 1; v->pan_x = v->pan_y = -1; break;
-    case RS_ACT_ORBIT: v->yaw += a->dx; v->pitch = fmax(-RS_DRAW_PI / 2, fmin(RS_DRAW_PI / 2, v->pitch + a->dy)); break;
-    case RS_ACT_SCHEMATIC_ZOOM: if (a->factor > 0) v->distance *= a->factor; break; /* as the window */
-    case RS_ACT_FONT_LARGER: rs_view_font_step(v, 1); break;
-    case RS_ACT_FONT_SMALLER: rs_view_font_step(v, -1); break;
-    case RS_ACT_FONT_RESET: rs_view_font_step(v, 0); break;
-    case RS_ACT_HELP: v->show_help = !v->show_help; break;
-    default: return 0;
-    }
-    rs_view_clamp(v); /* "schematic-zoom:1e308" zooms as far as the window's keys do */
-    return 1;
-}
+static rs_lesson_words_fn words; /* rs_lesson_use_words */
+
+void rs_lesson_use_words(rs_lesson_words_fn fn) { words = fn; }
 
 /* action("step-into"), action("run-to-pixel:3:4"): any action of the
  * window by the name --actions and the key help use. */
@@ -157,17 +141,18 @@ static int l_action(lua_State *L)
     const char *w = luaL_checklstring(L, 1, &len);
     rs_lesson *l = self(L);
     rs_action a;
+    rs_lesson_word what = RS_WORD_DEBUGGER;
     rs_error e;
-    if (rs_action_parse(w, len, &a, &e) != RS_OK) {
+    const rs_status st = words ? words(w, len, &l->view, &a, &what, &e) : rs_action_parse(w, len, &a, &e);
+    if (st != RS_OK) {
         char m[1200];
         rs_api_core_text(l, &e, 0, m, sizeof m);
         return luaL_error(L, tr(L, N_("action: %s")), m);
     }
-    if (rs_action_is_view(a.kind)) {
-        if (!view_action(l, &a))
-            return luaL_error(L, tr(L, N_("action: '%s' has no meaning in a lesson")), w);
+    if (what == RS_WORD_ELSEWHERE)
+        return luaL_error(L, tr(L, N_("action: '%s' has no meaning in a lesson")), w);
+    if (what == RS_WORD_VIEW)
         return 0;
-    }
     if (a.kind == RS_ACT_PAUSE || a.kind == RS_ACT_SPEED_UP || a.kind == RS_ACT_SPEED_DOWN)
         return 0; /* a lesson runs to its stops at once: no speed, nothing to pause */
     rs_api_act(L, l, a);

@@ -22,10 +22,10 @@ static inline rs_lesson *self(lua_State *L) { return *(rs_lesson **)lua_getextra
 /* The runner's own message msgid (marked with N_) in the lesson's language. */
 static inline const char *tr(lua_State *L, const char *msgid) { return rs_tr_in(self(L)->lang, msgid); }
 
-/* An action of kind k with no pixel, index or mouse position. */
+/* An action of kind k with no pixel or index. */
 static inline rs_action action(rs_action_kind k)
 {
-    rs_action a = {.kind = k, .x = -1, .y = -1, .index = -1, .mx = -1, .my = -1};
+    rs_action a = {.kind = k, .x = -1, .y = -1, .index = -1};
     return a;
 }
 

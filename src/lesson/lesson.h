@@ -88,6 +88,25 @@ void rs_lesson_use_builds(const rs_prec_build *const *all);
  * this is called; the program's front calls it once, before any lesson runs. */
 void rs_lesson_use_options(const rs_options *o);
 
+/* What a lesson's action() makes of a word. */
+typedef enum rs_lesson_word {
+    RS_WORD_DEBUGGER,  /* a debugger action, to apply */
+    RS_WORD_VIEW,      /* a command of the lesson's view, applied */
+    RS_WORD_ELSEWHERE  /* a command of the window a lesson has no use for */
+} rs_lesson_word;
+
+/* Reads one action() word: a debugger action into *a, or a command of the
+ * window's table applied to the lesson's view v; RS_ERR_USAGE, e saying
+ * why, for a word that is neither. */
+typedef rs_status (*rs_lesson_words_fn)(const char *word, size_t len, rs_view *v, rs_action *a,
+                                        rs_lesson_word *what, rs_error *e);
+
+/* The window's command table (app/commands.c: rs_commands_lesson_word),
+ * which lesson/ may not include, as the words action() takes: the
+ * program's entry gives it once, before any lesson runs. Without it
+ * action() takes the debugger's words only (rs_action_parse). */
+void rs_lesson_use_words(rs_lesson_words_fn fn);
+
 /* The lessons listed in an index file (lessons/index): one file name per
  * line, relative to the index's directory, '#' starts a comment. Fills up
  * to max paths (each n bytes) and returns how many, or −1 with e set if the

@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include "app/app.h"
+#include "app/commands.h"
 #include "core/debugger.h"
 #include "draw/view.h"
 
@@ -76,11 +77,11 @@ Test(reload, a_save_applies_at_once_and_a_bad_one_keeps_the_last_good_scene)
     rs_action to = {.kind = RS_ACT_RUN_TO_PIXEL, .x = 3, .y = 2};
     rs_action into = {.kind = RS_ACT_STEP_INTO};
     rs_action brk = {.kind = RS_ACT_BREAK_PIXEL, .x = 5, .y = 3};
-    rs_action zoom = {.kind = RS_ACT_IMAGE_ZOOM, .factor = 2, .mx = 100, .my = 100};
+    rs_input zoom = {.id = RS_CMD_IMAGE_ZOOM, .factor = 2, .mx = 100, .my = 100};
     cr_assert_eq(rs_app_apply(a, &to), RS_OK);
     cr_assert_eq(rs_app_apply(a, &into), RS_OK);
     cr_assert_eq(rs_app_apply(a, &brk), RS_OK);
-    cr_assert_eq(rs_app_apply(a, &zoom), RS_OK);
+    cr_assert_eq(rs_app_input(a, &zoom), RS_OK);
     const long long pos = d->st.pos;
     cr_assert_eq(pos, (2 * 6 + 3 + 1) * 4 + 1);
     const double z = rs_app_view(a)->zoom;

@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "app/app.h"
+#include "app/commands.h"
 #include "core/debugger.h"
 #include "draw/layout.h"
 #include "draw/view.h"
@@ -207,11 +208,12 @@ Test(save, a_file_already_there_keeps_its_mode_or_is_refused_if_read_only)
 Test(save, the_key_help_lists_the_export_keys)
 {
     static const char *const keys[] = {"Ctrl+S", "Ctrl+M", "Ctrl+Shift+S"};
+    int n;
+    const rs_key_help *help = rs_commands_help(&n);
     for (int k = 0; k < 3; k++) {
         int found = 0;
-        for (int i = 0; i < rs_key_help_count; i++)
-            found |= rs_key_help_table[i].keys && strcmp(rs_key_help_table[i].keys, keys[k]) == 0 &&
-                     rs_key_help_table[i].what;
+        for (int i = 0; i < n; i++)
+            found |= help[i].keys && strcmp(help[i].keys, keys[k]) == 0 && help[i].what;
         cr_expect(found, "%s is in the key help", keys[k]);
     }
 }

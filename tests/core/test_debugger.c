@@ -200,14 +200,12 @@ Test(forward, run_to_pixel_lands_after_its_write)
     cr_expect_eq(dbg.st.pos, END(1, 0));
 }
 
-Test(forward, view_actions_leave_the_debugger_alone)
+Test(forward, none_leaves_the_debugger_alone)
 {
     act(RS_ACT_STEP_OVER);
-    for (int k = RS_ACT_IMAGE_ZOOM; k < RS_ACT_COUNT; k++) {
-        cr_expect(rs_action_is_view((rs_action_kind)k));
-        cr_expect_eq(act((rs_action_kind)k), RS_OK);
-    }
-    cr_expect(!rs_action_is_view(RS_ACT_BREAK_CLEAR));
+    cr_expect_eq(act(RS_ACT_NONE), RS_OK);
+    cr_expect_eq(dbg.st.pos, END(0, 0));
+    cr_expect_eq(act((rs_action_kind)RS_ACT_COUNT), RS_ERR_USAGE, "no action past the last");
     cr_expect_eq(dbg.st.pos, END(0, 0));
 }
 
@@ -723,9 +721,7 @@ Test(names, every_kind_round_trips)
         const char *name = rs_action_name((rs_action_kind)k);
         cr_assert(name, "kind %d has no name", k);
         rs_action a;
-        if (k == RS_ACT_RUN_TO_PIXEL || k == RS_ACT_TOGGLE_SLIP || k == RS_ACT_BREAK_HIT ||
-            k == RS_ACT_IMAGE_ZOOM || k == RS_ACT_IMAGE_PAN || k == RS_ACT_ORBIT ||
-            k == RS_ACT_SCHEMATIC_ZOOM || k == RS_ACT_EQ_SCROLL) {
+        if (k == RS_ACT_RUN_TO_PIXEL || k == RS_ACT_TOGGLE_SLIP || k == RS_ACT_BREAK_HIT) {
             cr_expect_eq(rs_action_parse(name, strlen(name), &a, NULL), RS_ERR_USAGE, "%s", name);
             continue;
         }
@@ -747,12 +743,12 @@ Test(names, arguments)
     cr_expect_eq(a.index, 3);
     cr_expect_eq(rs_action_parse("break-pixel", 11, &a, NULL), RS_OK);
     cr_expect(a.x < 0, "no pixel: the current one");
-    cr_expect_eq(rs_action_parse("image-zoom:2:100:50", 19, &a, NULL), RS_OK);
-    cr_expect(a.factor == 2 && a.mx == 100 && a.my == 50);
-    cr_expect_eq(rs_action_parse("orbit:0.5:-0.25", 15, &a, NULL), RS_OK);
-    cr_expect(a.dx == 0.5 && a.dy == -0.25);
-    cr_expect_eq(rs_action_parse("view-preset", 11, &a, NULL), RS_OK);
-    cr_expect_eq(a.index, -1);
+    cr_expect_eq(rs_action_parse("break-hit:2", 11, &a, NULL), RS_OK);
+    cr_expect(a.kind == RS_ACT_BREAK_HIT && a.index == 2);
+    cr_expect_eq(rs_action_parse("break-hit:2.5", 13, &a, NULL), RS_ERR_USAGE, "whole objects only");
+    /* the window's words are the window's (src/app/commands.c) */
+    cr_expect_eq(rs_action_parse("image-zoom:2", 12, &a, &e), RS_ERR_USAGE);
+    cr_expect(strstr(e.msg, "unknown action 'image-zoom'"), "%s", e.msg);
     /* only len bytes are read */
     cr_expect_eq(rs_action_parse("step-intoXYZ", 9, &a, NULL), RS_OK);
     cr_expect_eq(a.kind, RS_ACT_STEP_INTO);

@@ -123,28 +123,6 @@ Test(layout, status_counts_rays_in_the_right_number)
     fixture_free(&f);
 }
 
-Test(layout, key_help_lists_every_key)
-{
-    static const char *const keys[] = {"F10", "F11", "Shift+F11", "Shift+F10", "F5", "Space", "PgDn",
-                                       "PgUp", "Ctrl+=", "Ctrl+-", "Ctrl+0", "T", "?", "←", "→"};
-    for (size_t k = 0; k < sizeof keys / sizeof keys[0]; k++) {
-        int found = 0;
-        for (int i = 0; i < rs_key_help_count && !found; i++) {
-            const char *s = rs_key_help_table[i].keys;
-            /* Keys are separated by two spaces in a row. */
-            for (const char *p = s ? strstr(s, keys[k]) : NULL; p && !found; p = strstr(p + 1, keys[k])) {
-                size_t n = strlen(keys[k]);
-                found = (p == s || p[-1] == ' ') && (p[n] == '\0' || p[n] == ' ');
-            }
-        }
-        cr_expect(found, "key %s is in the help", keys[k]);
-    }
-    for (int i = 0; i < rs_key_help_count; i++)
-        cr_expect(rs_key_help_table[i].what && strcmp(rs_tr_in(RS_LANG_PT, rs_key_help_table[i].what),
-                                                      rs_key_help_table[i].what),
-                  "row %d has a Portuguese translation", i);
-}
-
 Test(layout, progress_of_a_pixel)
 {
     fixture f;

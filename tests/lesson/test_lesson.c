@@ -10,6 +10,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "app/commands.h"
 #include "draw/theme.h"
 #include "lesson/lesson.h"
 
@@ -250,10 +251,24 @@ Test(lesson, whole_numbers_are_checked_before_they_are_narrowed)
          "9: write pixel[X,Y] with a pixel of the 21×21 screen"},
     };
     char msg[600];
+    rs_lesson_use_words(rs_commands_lesson_word); /* the window's words, as the program gives them */
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         run_tail(cases[i][0], RS_LANG_EN, msg, sizeof msg);
         cr_expect_str_eq(msg, cases[i][1], "%s", cases[i][0]);
     }
+}
+
+/* action() takes the debugger's words from the core and the window's from
+ * the command table the program hands over: without it, the window's words
+ * are unknown, and a debugger's word still works. */
+Test(lesson, action_takes_the_words_of_the_table_it_is_given)
+{
+    char msg[600];
+    run_tail("action(\"orbit:0:0\")", RS_LANG_EN, msg, sizeof msg);
+    cr_expect_str_eq(msg, "8: action: unknown action 'orbit'");
+    rs_lesson_use_words(rs_commands_lesson_word);
+    run_tail("action(\"orbit:0:0\")\naction(\"fullscreen\")", RS_LANG_EN, msg, sizeof msg);
+    cr_expect_str_eq(msg, "9: action: 'fullscreen' has no meaning in a lesson");
 }
 
 /* A scene_text error says the lesson's place once, then the place in the
