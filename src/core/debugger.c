@@ -14,8 +14,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "precision.h"
-
 rs_status rs_debugger_init(rs_debugger *d, const rs_scene *scene, rs_reading r, rs_formula f,
                            rs_error *e)
 {

@@ -12,6 +12,7 @@
 
 #include <unistd.h>
 
+#include "app/commands.h"
 #include "base/i18n.h"
 #include "lesson/lesson.h"
 
@@ -32,6 +33,7 @@ static void setup(void)
         abort();
     snprintf(path, sizeof path, "%s/l.lua", dir);
     rs_i18n_init();
+    rs_lesson_use_words(rs_commands_lesson_word); /* action()'s words, as the program's */
 }
 
 static void on_slide(void *user, int index, const rs_debugger *d, const rs_view *v,
