@@ -38,7 +38,7 @@ static const rs_command *row_of(rs_cmd_id id)
 int rs_app_input(rs_app *a, const rs_input *in)
 {
     a->dirty = 1;
-    a->error[0] = '\0';
+    rs_app_clear_message(a);
     const int asked = a->view.confirm_quit;
     a->view.confirm_quit = 0; /* any other key than a second Esc means stay */
     if (asked && in->id == RS_CMD_QUIT && in->index == 1) {
@@ -47,8 +47,6 @@ int rs_app_input(rs_app *a, const rs_input *in)
     }
     if (asked)
         return RS_OK; /* the key answered the question; it does nothing else */
-    a->told[0] = '\0';
-    a->said[0] = '\0';
     if (in->id == RS_CMD_DEBUGGER)
         return rs_app_apply_debugger(a, in);
     const rs_command *c = row_of(in->id);
@@ -73,7 +71,7 @@ rs_status rs_app_apply_debugger(rs_app *a, const rs_input *in)
     a->view.eq_scroll = 0; /* the equations follow the loop again */
     rs_status st = rs_app_debugger_apply(a, act);
     if (st != RS_OK)
-        rs_error_text(&a->dbg.error, rs_tr, a->error, sizeof a->error);
+        rs_app_message_error(a, &a->dbg.error);
     else if (act->kind == RS_ACT_BREAK_PIXEL) {
         /* say which way the toggle went: a removed marker is easy to miss */
         const rs_view *v = &a->view;
@@ -85,9 +83,9 @@ rs_status rs_app_apply_debugger(rs_app *a, const rs_input *in)
             rs_stepper_current(&a->dbg.st, &x, &y);
         }
         if (a->dbg.npixel > had)
-            snprintf(a->said, sizeof a->said, RS_TR(v, "breakpoint set at (%d, %d)"), x, y);
+            rs_app_message(a, APP_MSG_BREAKPOINT, RS_TR(v, "breakpoint set at (%d, %d)"), x, y);
         else
-            snprintf(a->said, sizeof a->said, RS_TR(v, "breakpoint at (%d, %d) removed"), x, y);
+            rs_app_message(a, APP_MSG_BREAKPOINT, RS_TR(v, "breakpoint at (%d, %d) removed"), x, y);
     }
     return st;
 }
@@ -107,7 +105,7 @@ static void submit(rs_app *a, const rs_input *in)
     }
     if (!a->view.confirm_quit && in->id == RS_CMD_DEBUGGER && rs_app_needs_job(a, &in->act)) {
         a->dirty = 1;
-        a->error[0] = a->told[0] = a->said[0] = '\0';
+        rs_app_clear_message(a);
         rs_app_start_job(a, &in->act, 0);
         return;
     }
@@ -184,7 +182,7 @@ static void refresh_accuracy(rs_app *a)
         v->eq_compare = 0;
     }
     if (err[0])
-        snprintf(a->error, sizeof a->error, "%.*s", (int)sizeof a->error - 1, err);
+        rs_app_message(a, APP_MSG_ERROR, "%s", err);
 }
 
 /* Draws what changed in the window since the last frame and presents it;

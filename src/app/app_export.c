@@ -21,35 +21,33 @@ static rs_save save_of(rs_app *a)
 }
 
 /* Ctrl+M, Ctrl+S, Ctrl+Shift+S: mark, export the frame, export the range.
- * The status bar says what was written, or why not (a->told). */
+ * The status bar says what was written, or why not. */
 rs_status rs_app_apply_export(rs_app *a, const rs_input *act)
 {
     const rs_view *v = &a->view;
     rs_save s = save_of(a);
     rs_status st = RS_OK;
+    char outcome[sizeof a->msg.text];
     switch (act->id) {
     case RS_CMD_MARK:
         a->mark = a->mark == a->dbg.st.pos ? -1 : a->dbg.st.pos;
-        snprintf(a->told, sizeof a->told, "%s",
+        snprintf(outcome, sizeof outcome, "%s",
                  a->mark < 0 ? RS_TR(v, "mark removed")
                              : RS_TR(v, "marked: Ctrl+Shift+S exports from here to where you stop"));
         break;
     case RS_CMD_EXPORT_FRAME:
-        st = rs_save_frame(&s, a->told, sizeof a->told);
+        st = rs_save_frame(&s, outcome, sizeof outcome);
         break;
     default:
         if (a->mark < 0) {
-            snprintf(a->told, sizeof a->told, "%s",
-                     RS_TR(v, "no mark: Ctrl+M marks where the range starts"));
+            snprintf(outcome, sizeof outcome, "%s", RS_TR(v, "no mark: Ctrl+M marks where the range starts"));
             st = RS_ERR_USAGE;
         } else {
-            st = rs_save_range(&s, a->mark, a->dbg.st.pos, a->told, sizeof a->told);
+            st = rs_save_range(&s, a->mark, a->dbg.st.pos, outcome, sizeof outcome);
         }
         break;
     }
-    if (st != RS_OK) { /* shown as the failure it is, and reported by --actions */
-        snprintf(a->error, sizeof a->error, "%.*s", (int)sizeof a->error - 1, a->told);
-        a->told[0] = '\0';
-    }
+    /* a failure is shown as the failure it is, and reported by --actions */
+    rs_app_message(a, st == RS_OK ? APP_MSG_EXPORT : APP_MSG_ERROR, "%s", outcome);
     return st;
 }

@@ -24,6 +24,21 @@
 #include "core/scene.h"
 #include "draw/view.h"
 
+/* What the status bar says over the run state: the outcome of the last
+ * command, or why the scene file as saved is not shown. */
+typedef enum app_msg_kind {
+    APP_MSG_NONE,
+    APP_MSG_EXPORT,     /* what the last export or mark wrote */
+    APP_MSG_BREAKPOINT, /* what the last breakpoint toggle or divergence search did */
+    APP_MSG_ERROR,      /* why the last command failed */
+    APP_MSG_RELOAD      /* why the saved scene is not shown: stays until a save loads */
+} app_msg_kind;
+
+typedef struct app_msg {
+    app_msg_kind kind;
+    char text[640];
+} app_msg;
+
 struct rs_app {
     app_opts o;
     rs_scene scene;
@@ -37,13 +52,10 @@ struct rs_app {
     int was_running;
     Uint64 last;   /* performance counter at the last tick */
     rs_pointer ptr; /* clicks and drags in progress */
-    char note[640];  /* the status bar's run-state text */
-    char error[512]; /* why the last action failed, until the next one */
-    char said[160];  /* what the last breakpoint action did, until the next action */
-    char told[640];  /* what the last export wrote, or why not, until the next action */
+    char note[640];  /* the status bar's text, made from the state and msg (app_note.c) */
+    app_msg msg;     /* the message over the run state, until the next command (rs_app_clear_message) */
     long long mark;  /* position marked for a range export (Ctrl+M), −1 if none */
     rs_watch watch;  /* the scene file's folder: a save reloads the scene */
-    char reload_error[640]; /* why the file as saved is not shown, until a save fixes it */
     long generation;        /* scene reloads so far: what the accuracy views were made of */
     rs_accuracy_view acc;   /* the error map (Shift+H) and the side-by-side numbers (C) */
     int hand_to;            /* Shift+P: the precision the window goes on in; −1 while it stays */
@@ -82,7 +94,20 @@ rs_status rs_app_apply_export(rs_app *a, const rs_input *in);    /* app_export.c
 rs_status rs_app_apply_precision(rs_app *a, const rs_input *in); /* app_prec.c: Shift+P */
 rs_status rs_app_next_divergence(rs_app *a, const rs_input *in); /* app_student.c: D, the next pixel that differs */
 
-void rs_app_update_note(rs_app *a); /* app_note.c: the status bar's text, from the state */
+/* ---- the status bar (app_note.c) ---------------------------------------------- */
+
+void rs_app_update_note(rs_app *a); /* its text, from the state and the message */
+
+/* Sets the message (printf's format): a reload's error stays until a save
+ * loads (rs_app_reloaded), whatever else is said meanwhile. */
+void rs_app_message(rs_app *a, app_msg_kind kind, const char *fmt, ...)
+#ifdef __GNUC__
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+void rs_app_message_error(rs_app *a, const rs_error *e); /* an error's text, in the view's language */
+void rs_app_clear_message(rs_app *a); /* a command begins: the last one's message goes */
+void rs_app_reloaded(rs_app *a);      /* a save loaded: its error goes */
 
 /* ---- full-speed renders (app_job.c) -------------------------------------------- */
 

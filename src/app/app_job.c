@@ -36,7 +36,7 @@ rs_status rs_app_debugger_apply(rs_app *a, const rs_action *act)
 static void job_failed(rs_app *a, const rs_error *e)
 {
     a->dbg.error = *e;
-    rs_error_text(e, rs_tr, a->error, sizeof a->error);
+    rs_app_message_error(a, e);
 }
 
 /* Takes a finished job's frame (and a toggle's new reading), then makes the
@@ -52,7 +52,7 @@ rs_status rs_app_collect_job(rs_app *a)
     if (st != RS_OK)
         job_failed(a, &e);
     else if (!rebuild && (st = rs_app_debugger_apply(a, &act)) != RS_OK)
-        rs_error_text(&a->dbg.error, rs_tr, a->error, sizeof a->error);
+        rs_app_message_error(a, &a->dbg.error);
     return st;
 }
 

@@ -1,7 +1,8 @@
 /*
  * app_note.c — app: the status bar's note: what the debugger is doing, the
- * breakpoints armed and the mark, in the view's language; or why the last
- * action failed, what it did or wrote.
+ * breakpoints armed and the mark, in the view's language; or the message
+ * over it: why the last command failed, what it did or wrote, or why the
+ * saved scene is not shown. The message is set and cleared here only.
  */
 #include <stdarg.h>
 #include <stdio.h>
@@ -51,6 +52,43 @@ static void breaks_note(const rs_app *a, char *b, size_t n)
         item(v, b, n, &at, "NaN");
 }
 
+/* The most of a message of each kind the bar shows: what each was given
+ * room for when it had a string of its own. */
+static const size_t room[] = {
+    [APP_MSG_NONE] = 1, [APP_MSG_EXPORT] = 640, [APP_MSG_BREAKPOINT] = 160,
+    [APP_MSG_ERROR] = 512, [APP_MSG_RELOAD] = 640,
+};
+
+void rs_app_message(rs_app *a, app_msg_kind kind, const char *fmt, ...)
+{
+    if (a->msg.kind == APP_MSG_RELOAD && kind != APP_MSG_RELOAD)
+        return; /* the scene on screen is not the file's: that is said first */
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(a->msg.text, room[kind], fmt, ap);
+    va_end(ap);
+    a->msg.kind = kind;
+}
+
+void rs_app_message_error(rs_app *a, const rs_error *e)
+{
+    char m[sizeof a->msg.text];
+    rs_error_text(e, rs_tr, m, sizeof m);
+    rs_app_message(a, APP_MSG_ERROR, "%s", m);
+}
+
+void rs_app_clear_message(rs_app *a)
+{
+    if (a->msg.kind != APP_MSG_RELOAD)
+        a->msg.kind = APP_MSG_NONE;
+}
+
+void rs_app_reloaded(rs_app *a)
+{
+    if (a->msg.kind == APP_MSG_RELOAD)
+        a->msg.kind = APP_MSG_NONE;
+}
+
 /* What the debugger is doing, in the view's language, for the status bar. */
 void rs_app_update_note(rs_app *a)
 {
@@ -59,14 +97,8 @@ void rs_app_update_note(rs_app *a)
     char *b = a->note;
     const size_t n = sizeof a->note;
     int k = d->stop_object;
-    if (a->reload_error[0]) {
-        snprintf(b, n, "%s", a->reload_error);
-    } else if (a->error[0]) {
-        snprintf(b, n, "%s", a->error);
-    } else if (a->said[0]) {
-        snprintf(b, n, "%s", a->said);
-    } else if (a->told[0]) {
-        snprintf(b, n, "%s", a->told);
+    if (a->msg.kind != APP_MSG_NONE && a->msg.text[0]) {
+        snprintf(b, n, "%s", a->msg.text);
     } else if (v->confirm_quit) {
         snprintf(b, n, "%s", RS_TR(v, "quit? Esc again quits, any other key stays"));
     } else if (a->job.active) {

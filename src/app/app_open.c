@@ -59,7 +59,8 @@ int rs_app_apply_list(rs_app *a, const char *list)
                 return 2;
             }
             if (rs_app_input(a, &in) != RS_OK && in.id != RS_CMD_QUIT) {
-                rs_app_say(_("raystep: --actions: %.*s: %s\n"), (int)len, p, a->error);
+                rs_app_say(_("raystep: --actions: %.*s: %s\n"), (int)len, p,
+                           a->msg.kind == APP_MSG_ERROR ? a->msg.text : "");
                 return 2;
             }
             if (a->hand_to >= 0) { /* the rest is applied in the next precision */

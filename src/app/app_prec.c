@@ -15,7 +15,7 @@
 rs_status rs_app_apply_precision(rs_app *a, const rs_input *act)
 {
     if (!rs_prec_builds) {
-        snprintf(a->error, sizeof a->error, "%s", RS_TR(&a->view, "this program holds one precision only"));
+        rs_app_message(a, APP_MSG_ERROR, "%s", RS_TR(&a->view, "this program holds one precision only"));
         return RS_ERR_USAGE;
     }
     const int here = rs_prec_current();
@@ -128,7 +128,7 @@ int rs_app_resume(void *cv, int *to, const struct rs_prec_build *const *all)
         return 2;
     }
     if (c->bounced)
-        snprintf(a->error, sizeof a->error, "%.*s", (int)sizeof a->error - 1, c->refused);
+        rs_app_message(a, APP_MSG_ERROR, "%s", c->refused);
     c->bounced = 0;
     int status = rs_app_apply_list(a, a->o.actions);
     if (status == 0)

@@ -69,7 +69,7 @@ void rs_app_reload(rs_app *a)
             rs_scene_free(&old_s);
             if (a->mark > d->st.total)
                 a->mark = -1;
-            a->reload_error[0] = '\0';
+            rs_app_reloaded(a);
             a->generation++;
             return;
         }
@@ -79,6 +79,5 @@ void rs_app_reload(rs_app *a)
     char line[1024], shown[560];
     rs_error_format_tr(&e, rs_tr, line, sizeof line);
     rs_utf8_escape(line, strlen(line), shown, sizeof shown);
-    snprintf(a->reload_error, sizeof a->reload_error, RS_TR(&a->view, "%s (the last good scene is shown)"),
-             shown);
+    rs_app_message(a, APP_MSG_RELOAD, RS_TR(&a->view, "%s (the last good scene is shown)"), shown);
 }

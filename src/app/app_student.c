@@ -26,15 +26,15 @@ rs_status rs_app_next_divergence(rs_app *a, const rs_input *in)
     int rank = 0;
     const rs_student_div *d = rs_student_next(v->student, p.x, p.y, &rank);
     if (!d) {
-        snprintf(a->said, sizeof a->said, "%s",
-                 v->student ? RS_TR(v, "no pixel differs")
-                            : RS_TR(v, "no student's numbers (raystep check --debug)"));
+        rs_app_message(a, APP_MSG_BREAKPOINT, "%s",
+                       v->student ? RS_TR(v, "no pixel differs")
+                                 : RS_TR(v, "no student's numbers (raystep check --debug)"));
         return RS_OK;
     }
     const rs_action run = {.kind = RS_ACT_RUN_TO_PIXEL, .x = d->x, .y = d->y};
     const rs_status st = rs_app_apply(a, &run);
     if (st == RS_OK)
-        snprintf(a->said, sizeof a->said, RS_TR(v, "difference %d of %d: pixel (%d, %d)"), rank,
-                 rs_student_pixels(v->student), d->x, d->y);
+        rs_app_message(a, APP_MSG_BREAKPOINT, RS_TR(v, "difference %d of %d: pixel (%d, %d)"), rank,
+                       rs_student_pixels(v->student), d->x, d->y);
     return st;
 }

@@ -178,6 +178,11 @@ Test(reload, a_fifo_renamed_over_the_scene_neither_blocks_nor_replaces_it, .time
     rs_action into = {.kind = RS_ACT_STEP_INTO};
     cr_assert_eq(rs_app_apply(a, &into), RS_OK);
     cr_expect_eq(rs_app_debugger(a)->st.pos, pos + 1, "stepping goes on");
+    rs_action brk = {.kind = RS_ACT_BREAK_PIXEL, .x = 1, .y = 1};
+    cr_assert_eq(rs_app_apply(a, &brk), RS_OK);
+    rs_app_iterate(a, 0);
+    cr_expect(strstr(note(a), want) != NULL, "the saved scene's error is said before the breakpoint's: %s",
+              note(a));
 
     rename_save(HEAD "sphere center 0 0 0 radius 1 color 0 0 1\n");
     ITERATE_UNTIL(a, blue(a));
