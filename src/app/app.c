@@ -67,7 +67,7 @@ rs_status rs_app_apply_debugger(rs_app *a, const rs_input *in)
         rs_worker_cancel(&a->job); /* the action replaces the render under way */
     if (rs_app_needs_job(a, act))
         return rs_app_start_job(a, act, 1);
-    const int had = a->dbg.npixel;
+    const int had = a->dbg.settings.npixel;
     a->view.eq_scroll = 0; /* the equations follow the loop again */
     rs_status st = rs_app_debugger_apply(a, act);
     if (st != RS_OK)
@@ -76,13 +76,13 @@ rs_status rs_app_apply_debugger(rs_app *a, const rs_input *in)
         /* say which way the toggle went: a removed marker is easy to miss */
         const rs_view *v = &a->view;
         int x = act->x, y = act->y;
-        if (a->dbg.npixel > had) {
-            x = a->dbg.pixel[a->dbg.npixel - 1].x;
-            y = a->dbg.pixel[a->dbg.npixel - 1].y;
+        if (a->dbg.settings.npixel > had) {
+            x = a->dbg.settings.pixel[a->dbg.settings.npixel - 1].x;
+            y = a->dbg.settings.pixel[a->dbg.settings.npixel - 1].y;
         } else if (x < 0) {
             rs_stepper_current(&a->dbg.st, &x, &y);
         }
-        if (a->dbg.npixel > had)
+        if (a->dbg.settings.npixel > had)
             rs_app_message(a, APP_MSG_BREAKPOINT, RS_TR(v, "breakpoint set at (%d, %d)"), x, y);
         else
             rs_app_message(a, APP_MSG_BREAKPOINT, RS_TR(v, "breakpoint at (%d, %d) removed"), x, y);
@@ -127,7 +127,7 @@ static void handle(rs_app *a, const SDL_Event *ev)
             rs_app_stop_job(a);
             return;
         }
-        if (a->dbg.running && !a->dbg.animate) {
+        if (a->dbg.running && !a->dbg.settings.animate) {
             /* a full-speed run stops at any key, which does nothing else */
             rs_action pause = {.kind = RS_ACT_PAUSE, .x = -1, .y = -1, .index = -1};
             rs_app_apply(a, &pause);
@@ -234,7 +234,7 @@ int rs_app_iterate(rs_app *a, int wait_ms)
     else if (a->job.active)
         a->dirty = 1; /* the progress moves on */
     const Uint64 now = SDL_GetPerformanceCounter();
-    if (a->dbg.running && !a->dbg.animate) {
+    if (a->dbg.running && !a->dbg.settings.animate) {
         /* full speed: short slices until the frame's time is used, so that
          * keys are still read between frames */
         while (a->dbg.running && rs_app_ms_since(now) < FULL_SLICE_MS)

@@ -37,18 +37,18 @@ static void breaks_note(const rs_app *a, char *b, size_t n)
     const rs_debugger *d = &a->dbg;
     const rs_view *v = &a->view;
     size_t at = 0;
-    for (int i = 0; i < d->npixel && i < 4; i++)
-        item(v, b, n, &at, "(%d, %d)", d->pixel[i].x, d->pixel[i].y);
-    if (d->npixel > 4)
-        item(v, b, n, &at, "+%d", d->npixel - 4);
+    for (int i = 0; i < d->settings.npixel && i < 4; i++)
+        item(v, b, n, &at, "(%d, %d)", d->settings.pixel[i].x, d->settings.pixel[i].y);
+    if (d->settings.npixel > 4)
+        item(v, b, n, &at, "+%d", d->settings.npixel - 4);
     for (int k = 0; k < RS_DBG_HIT_BREAKS; k++)
-        if (d->hit_mask >> k & 1u)
+        if (d->settings.hit_mask >> k & 1u)
             item(v, b, n, &at, RS_TR(v, "hit %d"), k);
-    if (d->on_edge)
+    if (d->settings.on_edge)
         item(v, b, n, &at, "%s", RS_TR(v, "edge"));
-    if (d->on_neg_root)
+    if (d->settings.on_neg_root)
         item(v, b, n, &at, "s < 0");
-    if (d->on_nan)
+    if (d->settings.on_nan)
         item(v, b, n, &at, "NaN");
 }
 
@@ -104,11 +104,11 @@ void rs_app_update_note(rs_app *a)
     } else if (a->job.active) {
         snprintf(b, n, RS_TR(v, "rendering the frame at full speed: %d%% (any key stops)"),
                  (int)(100LL * rs_worker_rows_done(&a->job) / (a->job.rows > 0 ? a->job.rows : 1)));
-    } else if (d->running && !d->animate) {
+    } else if (d->running && !d->settings.animate) {
         snprintf(b, n, "%s", RS_TR(v, "running at full speed: any key stops"));
     } else if (d->running) {
         snprintf(b, n, RS_TR(v, "animating, %g sub-steps/s (+ and - change it)"),
-                 d->speed);
+                 d->settings.speed);
     } else {
         switch (d->stop) {
         case RS_STOP_PAUSED: snprintf(b, n, "%s", RS_TR(v, "paused")); break;
@@ -134,7 +134,7 @@ void rs_app_update_note(rs_app *a)
         case RS_STOP_NAN: snprintf(b, n, "%s", RS_TR(v, "breakpoint: NaN")); break;
         default:
             snprintf(b, n, RS_TR(v, "%g sub-steps/s"),
-                     d->speed);
+                     d->settings.speed);
             break;
         }
     }

@@ -57,7 +57,7 @@ static void hand_over(rs_app *a, carry *c)
     c->win = a->win;
     c->view = a->view;
     c->at = rs_app_place_of(&d->st);
-    c->dbg = rs_debugger_settings(d);
+    c->dbg = d->settings;
     c->mark = a->mark;
     c->frames = a->frames;
     c->from = rs_prec_current();
@@ -91,7 +91,7 @@ static rs_app *take_over(carry *c)
         return NULL;
     }
     rs_debugger *d = &a->dbg;
-    rs_debugger_set_settings(d, &c->dbg);
+    d->settings = c->dbg;
     rs_app_go_to_place(&d->st, c->at);
     a->win = c->win;
     a->view = c->view;

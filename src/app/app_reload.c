@@ -59,8 +59,7 @@ void rs_app_reload(rs_app *a)
             a->dbg = old;
         } else {
             rs_debugger *d = &a->dbg;
-            const rs_dbg_settings kept = rs_debugger_settings(&old);
-            rs_debugger_set_settings(d, &kept);
+            d->settings = old.settings;
             d->running = old.running;
             rs_app_go_to_place(&d->st, at);
             rs_debugger old_dbg = old;

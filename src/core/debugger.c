@@ -30,7 +30,7 @@ rs_status rs_debugger_init_cancel(rs_debugger *d, const rs_scene *scene, rs_read
     d->scene = scene;
     d->reading = r;
     d->formula = f;
-    d->speed = RS_DBG_SPEED_DEFAULT;
+    d->settings.speed = RS_DBG_SPEED_DEFAULT;
     d->stop_object = -1;
     return RS_OK;
 }
@@ -112,33 +112,8 @@ rs_status rs_debugger_reading_for(const rs_debugger *d, const rs_action *a, rs_r
 
 int rs_debugger_armed(const rs_debugger *d)
 {
-    return d->npixel || d->hit_mask || d->on_edge || d->on_neg_root || d->on_nan;
-}
-
-rs_dbg_settings rs_debugger_settings(const rs_debugger *d)
-{
-    rs_dbg_settings s = {d->animate, d->speed, d->npixel, {{0, 0}}, d->hit_mask,
-                         d->on_edge, d->on_neg_root, d->on_nan};
-    for (int i = 0; i < d->npixel && i < RS_DBG_PIXEL_BREAKS; i++) {
-        s.pixel[i].x = d->pixel[i].x;
-        s.pixel[i].y = d->pixel[i].y;
-    }
-    return s;
-}
-
-void rs_debugger_set_settings(rs_debugger *d, const rs_dbg_settings *s)
-{
-    d->animate = s->animate;
-    d->speed = s->speed;
-    d->npixel = s->npixel < 0 ? 0 : s->npixel < RS_DBG_PIXEL_BREAKS ? s->npixel : RS_DBG_PIXEL_BREAKS;
-    for (int i = 0; i < d->npixel; i++) {
-        d->pixel[i].x = s->pixel[i].x;
-        d->pixel[i].y = s->pixel[i].y;
-    }
-    d->hit_mask = s->hit_mask;
-    d->on_edge = s->on_edge;
-    d->on_neg_root = s->on_neg_root;
-    d->on_nan = s->on_nan;
+    const rs_dbg_settings *s = &d->settings;
+    return s->npixel || s->hit_mask || s->on_edge || s->on_neg_root || s->on_nan;
 }
 
 /* Winner of the pixel to the left of the one being computed at the current
@@ -169,22 +144,22 @@ static int should_stop(rs_debugger *d, unsigned ev, int *left)
     const rs_substep *last = &st->last;
     const int k = last->phase == RS_PHASE_TEST ? last->k : -1; /* object of a TEST sub-step */
     d->stop_object = -1;
-    if ((ev & RS_EV_NAN) && d->on_nan) {
+    if ((ev & RS_EV_NAN) && d->settings.on_nan) {
         d->stop = RS_STOP_NAN;
         d->stop_object = k;
         return 1;
     }
-    if ((ev & RS_EV_NEG_ROOT) && d->on_neg_root) {
+    if ((ev & RS_EV_NEG_ROOT) && d->settings.on_neg_root) {
         d->stop = RS_STOP_NEG_ROOT;
         d->stop_object = k;
         return 1;
     }
-    if ((ev & RS_EV_HIT) && k >= 0 && k < RS_DBG_HIT_BREAKS && (d->hit_mask >> k & 1u)) {
+    if ((ev & RS_EV_HIT) && k >= 0 && k < RS_DBG_HIT_BREAKS && (d->settings.hit_mask >> k & 1u)) {
         d->stop = RS_STOP_HIT;
         d->stop_object = k;
         return 1;
     }
-    if ((ev & RS_EV_PIXEL) && d->on_edge) {
+    if ((ev & RS_EV_PIXEL) && d->settings.on_edge) {
         int x, y;
         rs_stepper_current(st, &x, &y);
         const int was = *left;
@@ -195,7 +170,7 @@ static int should_stop(rs_debugger *d, unsigned ev, int *left)
             return 1;
         }
     }
-    if (last->phase == RS_PHASE_BUILD_V && last->ray == RS_RAY_PRIMARY && d->npixel &&
+    if (last->phase == RS_PHASE_BUILD_V && last->ray == RS_RAY_PRIMARY && d->settings.npixel &&
         rs_debugger_breaks_at(d, st->x, st->y)) {
         d->stop = RS_STOP_PIXEL;
         return 1;
@@ -207,7 +182,7 @@ long long rs_debugger_run(rs_debugger *d, long long n)
 {
     rs_stepper *st = &d->st;
     const long long start = st->pos;
-    int left = d->on_edge ? left_winner(d) : -2;
+    int left = d->settings.on_edge ? left_winner(d) : -2;
     d->stop = RS_STOP_NONE;
     d->stop_object = -1;
     for (long long i = 0; i < n && st->pos < st->total; i++) {
@@ -228,7 +203,7 @@ int rs_debugger_tick(rs_debugger *d, double seconds)
     rs_stepper *st = &d->st;
     const long long before = st->pos;
     const long long room = st->total - st->pos;
-    double want = (d->animate ? d->speed : RS_DBG_SPEED_FULL) * seconds + d->carry;
+    double want = (d->settings.animate ? d->settings.speed : RS_DBG_SPEED_FULL) * seconds + d->carry;
     if (want > (double)room)
         want = (double)room;
     const long long n = (long long)want;
@@ -248,8 +223,8 @@ int rs_debugger_tick(rs_debugger *d, double seconds)
 
 int rs_debugger_breaks_at(const rs_debugger *d, int x, int y)
 {
-    for (int i = 0; i < d->npixel; i++)
-        if (d->pixel[i].x == x && d->pixel[i].y == y)
+    for (int i = 0; i < d->settings.npixel; i++)
+        if (d->settings.pixel[i].x == x && d->settings.pixel[i].y == y)
             return 1;
     return 0;
 }
@@ -257,17 +232,17 @@ int rs_debugger_breaks_at(const rs_debugger *d, int x, int y)
 /* Adds or removes the pixel breakpoint at (x, y). */
 static rs_status toggle_pixel_break(rs_debugger *d, int x, int y, rs_error *e)
 {
-    for (int i = 0; i < d->npixel; i++)
-        if (d->pixel[i].x == x && d->pixel[i].y == y) {
-            d->pixel[i] = d->pixel[--d->npixel];
+    for (int i = 0; i < d->settings.npixel; i++)
+        if (d->settings.pixel[i].x == x && d->settings.pixel[i].y == y) {
+            d->settings.pixel[i] = d->settings.pixel[--d->settings.npixel];
             return RS_OK;
         }
-    if (d->npixel == RS_DBG_PIXEL_BREAKS)
+    if (d->settings.npixel == RS_DBG_PIXEL_BREAKS)
         return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0,
                             "at most %d pixel breakpoints; clear some first", RS_DBG_PIXEL_BREAKS);
-    d->pixel[d->npixel].x = x;
-    d->pixel[d->npixel].y = y;
-    d->npixel++;
+    d->settings.pixel[d->settings.npixel].x = x;
+    d->settings.pixel[d->settings.npixel].y = y;
+    d->settings.npixel++;
     return RS_OK;
 }
 
@@ -359,7 +334,7 @@ static rs_status apply_motion(rs_debugger *d, const rs_action *a, rs_error *e)
         if (st->pos >= st->total)
             move_to(d, 0);
         d->running = 1;
-        d->animate = a->kind == RS_ACT_ANIMATE;
+        d->settings.animate = a->kind == RS_ACT_ANIMATE;
         d->carry = 0;
         break;
     default: break;
@@ -388,15 +363,15 @@ static rs_status apply_break(rs_debugger *d, const rs_action *a, rs_error *e)
         if (a->index < 0 || a->index >= d->scene->nobjects || a->index >= RS_DBG_HIT_BREAKS)
             return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "no object %d (the scene has %d)",
                                 a->index, d->scene->nobjects);
-        d->hit_mask ^= 1ull << a->index;
+        d->settings.hit_mask ^= 1ull << a->index;
         return RS_OK;
-    case RS_ACT_BREAK_EDGE: d->on_edge = !d->on_edge; return RS_OK;
-    case RS_ACT_BREAK_NEG_ROOT: d->on_neg_root = !d->on_neg_root; return RS_OK;
-    case RS_ACT_BREAK_NAN: d->on_nan = !d->on_nan; return RS_OK;
+    case RS_ACT_BREAK_EDGE: d->settings.on_edge = !d->settings.on_edge; return RS_OK;
+    case RS_ACT_BREAK_NEG_ROOT: d->settings.on_neg_root = !d->settings.on_neg_root; return RS_OK;
+    case RS_ACT_BREAK_NAN: d->settings.on_nan = !d->settings.on_nan; return RS_OK;
     default: /* RS_ACT_BREAK_CLEAR */
-        d->npixel = 0;
-        d->hit_mask = 0;
-        d->on_edge = d->on_neg_root = d->on_nan = 0;
+        d->settings.npixel = 0;
+        d->settings.hit_mask = 0;
+        d->settings.on_edge = d->settings.on_neg_root = d->settings.on_nan = 0;
         return RS_OK;
     }
 }
@@ -417,8 +392,8 @@ rs_status rs_debugger_apply(rs_debugger *d, const rs_action *a)
         c.kind = d->running ? RS_ACT_PAUSE : RS_ACT_ANIMATE;
         return rs_debugger_apply(d, &c);
     }
-    case RS_ACT_SPEED_UP: d->speed = speed_step(d->speed, +1); return RS_OK;
-    case RS_ACT_SPEED_DOWN: d->speed = speed_step(d->speed, -1); return RS_OK;
+    case RS_ACT_SPEED_UP: d->settings.speed = speed_step(d->settings.speed, +1); return RS_OK;
+    case RS_ACT_SPEED_DOWN: d->settings.speed = speed_step(d->settings.speed, -1); return RS_OK;
     case RS_ACT_TOGGLE_SLIP:
     case RS_ACT_TOGGLE_STEPPING:
     case RS_ACT_TOGGLE_FORMULA: {

@@ -85,21 +85,28 @@ typedef enum rs_stop {
 #define RS_DBG_SPEED_DEFAULT 20.0
 #define RS_DBG_SPEED_FULL 1e8  /* sub-steps per second of host time a full-speed run is given */
 
+/* What the teacher has set that outlives one debugger: how it runs and where
+ * it stops. Plain numbers, laid out alike whatever `real` is, so that a
+ * reload keeps them and Shift+P carries them to another precision's build,
+ * each by copying the whole record. */
+typedef struct rs_dbg_settings {
+    int animate;           /* 1: a run goes at `speed` (A, Space); 0: at full speed (F5) */
+    double speed;          /* sub-steps per second while animating */
+    int npixel;            /* pixel breakpoints: */
+    struct { int x, y; } pixel[RS_DBG_PIXEL_BREAKS];
+    unsigned long long hit_mask; /* bit k: stop when object k is hit */
+    int on_edge, on_neg_root, on_nan;
+} rs_dbg_settings;
+
 /* The controller. Plain data: hosts read any field; only the functions change it. */
 typedef struct rs_debugger {
     const rs_scene *scene; /* not owned; must outlive the debugger */
     rs_stepper st;         /* the loop, built for `reading` and `formula` */
     rs_reading reading;
     rs_formula formula;
-    int running;           /* 1 while running: at full speed, or at `speed` if animating */
-    int animate;           /* 1: the run goes at `speed` (A, Space); 0: at full speed (F5) */
-    double speed;          /* sub-steps per second while running */
+    int running;           /* 1 while running: at full speed, or at settings.speed if animating */
     double carry;          /* fraction of a sub-step owed to the next tick */
-    /* Breakpoints. */
-    int npixel;
-    struct { int x, y; } pixel[RS_DBG_PIXEL_BREAKS];
-    unsigned long long hit_mask; /* bit k: stop when object k is hit */
-    int on_edge, on_neg_root, on_nan;
+    rs_dbg_settings settings; /* the speed and the breakpoints */
     /* Last stop. */
     rs_stop stop;
     int stop_object;  /* object of RS_STOP_HIT / RS_STOP_NEG_ROOT / RS_STOP_NAN, -1 if none */
@@ -144,22 +151,6 @@ void rs_debugger_adopt(rs_debugger *d, rs_stepper *fresh, const rs_image *frame)
 
 /* 1 if any breakpoint is armed. */
 int rs_debugger_armed(const rs_debugger *d);
-
-/* What the teacher has set that outlives one debugger: how it runs and where
- * it stops. Plain numbers, laid out alike whatever `real` is, so that a
- * reload keeps them and Shift+P carries them to another precision's build. */
-typedef struct rs_dbg_settings {
-    int animate;
-    double speed;
-    int npixel;
-    struct { int x, y; } pixel[RS_DBG_PIXEL_BREAKS];
-    unsigned long long hit_mask;
-    int on_edge, on_neg_root, on_nan;
-} rs_dbg_settings;
-
-rs_dbg_settings rs_debugger_settings(const rs_debugger *d);
-/* Sets them on d (a debugger just built, for another scene or precision). */
-void rs_debugger_set_settings(rs_debugger *d, const rs_dbg_settings *s);
 
 /* Advances a running debugger by `seconds` of wall time: speed·seconds
  * sub-steps when animating (fractions carry over), RS_DBG_SPEED_FULL·seconds

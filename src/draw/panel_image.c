@@ -231,8 +231,8 @@ static void breakpoints(cairo_t *cr, const rs_view *v, rs_rect pic, double s)
     if (!d)
         return;
     const uint32_t halo = v->theme == RS_THEME_DARK ? 0x000000 : 0xffffff;
-    for (int i = 0; i < d->npixel; i++) {
-        const int x = d->pixel[i].x, y = d->pixel[i].y;
+    for (int i = 0; i < d->settings.npixel; i++) {
+        const int x = d->settings.pixel[i].x, y = d->settings.pixel[i].y;
         double cx, cy, rad;
         if (s >= 10) {
             rad = fmin(s * 0.2, 7);

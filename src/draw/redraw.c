@@ -112,8 +112,9 @@ static uint64_t picture_key(const rs_view *v, rs_rect r)
     h = mix_d(mix_d(mix_d(h, v->zoom), v->pan_x), v->pan_y);
     h = mix(h, &v->dbg, sizeof v->dbg);
     if (v->dbg) {
-        h = mix_i(h, v->dbg->npixel);
-        h = mix(h, v->dbg->pixel, sizeof v->dbg->pixel[0] * (size_t)v->dbg->npixel);
+        const rs_dbg_settings *b = &v->dbg->settings;
+        h = mix_i(h, b->npixel);
+        h = mix(h, b->pixel, sizeof b->pixel[0] * (size_t)b->npixel);
     }
     return pointer_key(h, v, r);
 }

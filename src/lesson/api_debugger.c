@@ -33,7 +33,7 @@ void rs_api_act(lua_State *L, rs_lesson *l, rs_action a)
     /* continue (run()): headless, the run goes to its stop at once, in
      * slices of 10⁴ sub-steps between which the wall-time guard looks: to a
      * breakpoint can be a whole frame, about a second in quad */
-    const double slice = 1e4 / (d->animate ? d->speed : RS_DBG_SPEED_FULL);
+    const double slice = 1e4 / (d->settings.animate ? d->settings.speed : RS_DBG_SPEED_FULL);
     while (d->running) {
         rs_debugger_tick(d, slice);
         const int more = d->running;

@@ -276,7 +276,7 @@ Test(app, running_and_pausing)
     key(SDLK_a, 0); /* animate: the slow, visible run */
     rs_app_iterate(app, 0);
     cr_expect(dbg()->running);
-    cr_expect(dbg()->animate);
+    cr_expect(dbg()->settings.animate);
     SDL_Delay(120);
     rs_app_iterate(app, 0);
     const long long pos = dbg()->st.pos;
@@ -297,13 +297,13 @@ Test(app, breakpoint_keys)
     key(SDLK_n, 0);
     key(SDLK_1, KMOD_LALT);
     rs_app_iterate(app, 0);
-    cr_expect(dbg()->on_edge && dbg()->on_neg_root && dbg()->on_nan);
-    cr_expect_eq(dbg()->hit_mask, 2);
+    cr_expect(dbg()->settings.on_edge && dbg()->settings.on_neg_root && dbg()->settings.on_nan);
+    cr_expect_eq(dbg()->settings.hit_mask, 2);
     cr_expect(strstr(rs_app_view(app)->note, "break: hit 1, edge, s < 0, NaN"), "note: %s",
               rs_app_view(app)->note);
     key(SDLK_b, KMOD_LSHIFT);
     rs_app_iterate(app, 0);
-    cr_expect(!dbg()->on_edge && dbg()->hit_mask == 0);
+    cr_expect(!dbg()->settings.on_edge && dbg()->settings.hit_mask == 0);
 }
 
 Test(app, reading_keys)

@@ -93,9 +93,9 @@ Test(reload, a_save_applies_at_once_and_a_bad_one_keeps_the_last_good_scene)
     d = rs_app_debugger(a);
     cr_assert(green(a), "the renamed file was not reloaded");
     cr_expect_eq(d->st.pos, pos, "position %lld, was %lld", d->st.pos, pos);
-    cr_expect_eq(d->npixel, 1);
-    cr_expect_eq(d->pixel[0].x, 5);
-    cr_expect_eq(d->pixel[0].y, 3);
+    cr_expect_eq(d->settings.npixel, 1);
+    cr_expect_eq(d->settings.pixel[0].x, 5);
+    cr_expect_eq(d->settings.pixel[0].y, 3);
     cr_expect_eq(rs_app_view(a)->zoom, z);
     cr_expect_eq(rs_app_view(a)->st, &d->st, "the view shows the new stepper");
     /* (3, 2) is on the sphere: written again in the new colour */
@@ -128,7 +128,7 @@ Test(reload, a_save_applies_at_once_and_a_bad_one_keeps_the_last_good_scene)
     cr_expect(strstr(note(a), "unknown statement") == NULL && strstr(note(a), "UP") == NULL,
               "the error is cleared: %s", note(a));
     cr_expect_eq(rs_app_debugger(a)->st.pos, pos + 1);
-    cr_expect_eq(rs_app_debugger(a)->npixel, 1);
+    cr_expect_eq(rs_app_debugger(a)->settings.npixel, 1);
 
     /* a save of another file in the folder is not a reload */
     const rs_scene *before = rs_app_debugger(a)->scene;

@@ -98,7 +98,7 @@ Test(forward, starts_paused_at_zero)
     cr_expect_eq(dbg.st.pos, 0);
     cr_expect_eq(dbg.st.total, TOTAL);
     cr_expect_eq(dbg.running, 0);
-    cr_expect_eq(dbg.speed, RS_DBG_SPEED_DEFAULT);
+    cr_expect_eq(dbg.settings.speed, RS_DBG_SPEED_DEFAULT);
     expect_current(-1, -1);
 }
 
@@ -369,7 +369,7 @@ Test(running, run_pause_toggles_and_a_step_pauses)
 {
     act(RS_ACT_RUN_PAUSE);
     cr_expect_eq(dbg.running, 1);
-    cr_expect_eq(dbg.animate, 1, "Space is the slow, visible run");
+    cr_expect_eq(dbg.settings.animate, 1, "Space is the slow, visible run");
     act(RS_ACT_RUN_PAUSE);
     cr_expect_eq(dbg.running, 0);
     act(RS_ACT_CONTINUE);
@@ -383,7 +383,7 @@ Test(running, continue_runs_at_full_speed_to_a_breakpoint)
      * frame; animated, it is 20 sub-steps. */
     act_at(RS_ACT_BREAK_PIXEL, 14, 11);
     act(RS_ACT_CONTINUE);
-    cr_expect_eq(dbg.animate, 0);
+    cr_expect_eq(dbg.settings.animate, 0);
     rs_debugger_tick(&dbg, 1.0);
     cr_expect_eq(dbg.stop, RS_STOP_PIXEL);
     cr_expect_eq(dbg.running, 0);
@@ -410,17 +410,17 @@ Test(running, stops_at_the_frame_end_and_continue_restarts)
 Test(running, the_speed_ladder)
 {
     act(RS_ACT_SPEED_UP);
-    cr_expect_eq(dbg.speed, 50);
+    cr_expect_eq(dbg.settings.speed, 50);
     act(RS_ACT_SPEED_UP);
-    cr_expect_eq(dbg.speed, 100);
+    cr_expect_eq(dbg.settings.speed, 100);
     for (int i = 0; i < 6; i++)
         act(RS_ACT_SPEED_DOWN);
-    cr_expect_eq(dbg.speed, 1);
+    cr_expect_eq(dbg.settings.speed, 1);
     act(RS_ACT_SPEED_DOWN);
-    cr_expect_eq(dbg.speed, RS_DBG_SPEED_MIN);
+    cr_expect_eq(dbg.settings.speed, RS_DBG_SPEED_MIN);
     for (int i = 0; i < 40; i++)
         act(RS_ACT_SPEED_UP);
-    cr_expect_eq(dbg.speed, RS_DBG_SPEED_MAX);
+    cr_expect_eq(dbg.settings.speed, RS_DBG_SPEED_MAX);
 }
 
 /* ---- breakpoints ---------------------------------------------------------- */
@@ -443,8 +443,8 @@ Test(breaks, pixel_stops_after_its_build_v)
     cr_expect(!rs_debugger_breaks_at(&dbg, 3, 4));
 }
 
-/* The settings a reload or Shift+P carries: taken from one debugger and set
- * on a fresh one, it runs and stops as the first did. */
+/* The settings a reload or Shift+P carries: copied whole from one debugger
+ * to a fresh one, it runs and stops as the first did. */
 Test(breaks, settings_move_to_a_fresh_debugger)
 {
     act_at(RS_ACT_BREAK_PIXEL, 3, 4);
@@ -453,24 +453,29 @@ Test(breaks, settings_move_to_a_fresh_debugger)
     act(RS_ACT_BREAK_EDGE);
     act(RS_ACT_ANIMATE);
     act(RS_ACT_SPEED_UP);
-    const rs_dbg_settings s = rs_debugger_settings(&dbg);
+    const rs_dbg_settings s = dbg.settings;
     cr_expect_eq(s.npixel, 2);
     cr_expect_eq(s.hit_mask, 1ULL << 1);
     rs_debugger fresh;
     rs_error e;
     cr_assert_eq(rs_debugger_init(&fresh, &scene, rs_reading_fixed(), RS_FORMULA_STABLE, &e), RS_OK);
     cr_expect(!rs_debugger_armed(&fresh));
-    rs_debugger_set_settings(&fresh, &s);
+    fresh.settings = s;
     cr_expect(rs_debugger_breaks_at(&fresh, 3, 4) && rs_debugger_breaks_at(&fresh, 9, 2));
     cr_expect(!rs_debugger_breaks_at(&fresh, 4, 3));
-    cr_expect_eq(fresh.hit_mask, dbg.hit_mask);
-    cr_expect(fresh.on_edge && !fresh.on_neg_root && !fresh.on_nan);
-    cr_expect(fresh.animate == dbg.animate && fresh.speed == dbg.speed);
-    cr_expect(fresh.speed != RS_DBG_SPEED_DEFAULT, "the speed was raised");
-    rs_dbg_settings odd = s;
-    odd.npixel = RS_DBG_PIXEL_BREAKS + 5; /* a record from elsewhere: kept in bounds */
-    rs_debugger_set_settings(&fresh, &odd);
-    cr_expect_eq(fresh.npixel, RS_DBG_PIXEL_BREAKS);
+    cr_expect(fresh.settings.on_edge && !fresh.settings.on_neg_root && !fresh.settings.on_nan);
+    cr_expect(fresh.settings.animate, "A was the last run asked for");
+    cr_expect_eq(fresh.settings.speed, 50, "one rung of 1-2-5 above the default 20");
+    /* both from the start at full speed: the same stop, for the same reason */
+    act(RS_ACT_BACK_FRAME);
+    rs_action run = {.kind = RS_ACT_CONTINUE, .x = -1, .y = -1, .index = -1};
+    cr_assert_eq(rs_debugger_apply(&dbg, &run), RS_OK);
+    cr_assert_eq(rs_debugger_apply(&fresh, &run), RS_OK);
+    rs_debugger_tick(&dbg, 1e9);
+    rs_debugger_tick(&fresh, 1e9);
+    cr_expect(dbg.stop != RS_STOP_NONE && dbg.stop != RS_STOP_FRAME_END, "a breakpoint stopped it");
+    cr_expect_eq(fresh.stop, dbg.stop);
+    cr_expect_eq(fresh.st.pos, dbg.st.pos);
     rs_debugger_free(&fresh);
 }
 
@@ -555,9 +560,9 @@ Test(breaks, clear_removes_every_kind)
     act(RS_ACT_BREAK_NEG_ROOT);
     act(RS_ACT_BREAK_NAN);
     act(RS_ACT_BREAK_CLEAR);
-    cr_expect_eq(dbg.npixel, 0);
-    cr_expect_eq(dbg.hit_mask, 0);
-    cr_expect(!dbg.on_edge && !dbg.on_neg_root && !dbg.on_nan);
+    cr_expect_eq(dbg.settings.npixel, 0);
+    cr_expect_eq(dbg.settings.hit_mask, 0);
+    cr_expect(!dbg.settings.on_edge && !dbg.settings.on_neg_root && !dbg.settings.on_nan);
     rs_debugger_run(&dbg, TOTAL);
     cr_expect_eq(dbg.st.pos, TOTAL);
 }
@@ -710,7 +715,7 @@ Test(reading, breakpoints_survive_a_toggle)
     act(RS_ACT_BREAK_EDGE);
     act_index(RS_ACT_TOGGLE_SLIP, 0);
     cr_expect(rs_debugger_breaks_at(&dbg, 9, 9));
-    cr_expect(dbg.on_edge);
+    cr_expect(dbg.settings.on_edge);
 }
 
 /* ---- action names --------------------------------------------------------- */
