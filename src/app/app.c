@@ -1,12 +1,10 @@
 /*
- * app.c — app: the debugger window's main loop: events to actions, the
- * frames, and the run the command line asks for (the benchmark, one
- * screenshot, or the interactive loop).
+ * app.c — app: the debugger window's main loop: events and the --actions
+ * list to commands, and the frames.
  *
  * Every input becomes a command (commands.c maps the keys, mouse.c the
  * mouse), applied to the debugger or run by its row of the command table
- * (app_view.c for what is shown). A move
- * that needs the whole frame rendered (to the end, a slip toggled, F5 on a
+ * (app_view.c for what is shown). A move that needs the whole frame rendered (to the end, a slip toggled, F5 on a
  * long frame) goes to a render job on its own thread (app_job.c, worker.c)
  * while the window keeps answering, and shows its progress.
  * The loop sleeps in SDL_WaitEventTimeout while nothing runs, and redraws
@@ -39,13 +37,13 @@ int rs_app_input(rs_app *a, const rs_input *in)
 {
     a->dirty = 1;
     rs_app_clear_message(a);
-    const int asked = a->view.confirm_quit;
+    const int answers_quit = a->view.confirm_quit;
     a->view.confirm_quit = 0; /* any other key than a second Esc means stay */
-    if (asked && in->id == RS_CMD_QUIT && in->index == 1) {
+    if (answers_quit && in->id == RS_CMD_QUIT && in->index == 1) {
         a->quit = 1;
         return RS_OK;
     }
-    if (asked)
+    if (answers_quit)
         return RS_OK; /* the key answered the question; it does nothing else */
     if (in->id == RS_CMD_DEBUGGER)
         return rs_app_apply_debugger(a, in);
@@ -57,6 +55,41 @@ int rs_app_apply(rs_app *a, const rs_action *act)
 {
     const rs_input in = rs_input_of(*act);
     return rs_app_input(a, &in);
+}
+
+/* Applies the --actions list, word by word. Returns 0, or 2 after printing
+ * the word that is not an action. */
+int rs_app_apply_list(rs_app *a, const char *list)
+{
+    for (const char *p = list; p && *p;) {
+        const char *end = strchr(p, ',');
+        size_t len = end ? (size_t)(end - p) : strlen(p);
+        while (len && *p == ' ')
+            p++, len--;
+        while (len && p[len - 1] == ' ')
+            len--;
+        rs_input in;
+        rs_error e;
+        if (len) {
+            if (rs_commands_parse_word(p, len, &in, &e) != RS_OK) {
+                char m[sizeof e.msg * 2];
+                rs_error_text(&e, rs_tr, m, sizeof m);
+                rs_app_say(_("raystep: --actions: %s\n"), m);
+                return 2;
+            }
+            if (rs_app_input(a, &in) != RS_OK && in.id != RS_CMD_QUIT) {
+                rs_app_say(_("raystep: --actions: %.*s: %s\n"), (int)len, p,
+                           a->msg.kind == APP_MSG_ERROR ? a->msg.text : "");
+                return 2;
+            }
+            if (a->hand_to >= 0) { /* the rest is applied in the next precision */
+                a->actions_left = end ? end + 1 : NULL;
+                return 0;
+            }
+        }
+        p = end ? end + 1 : NULL;
+    }
+    return 0;
 }
 
 /* A debugger action: a move that needs the frame's render waits for it. */
@@ -254,45 +287,4 @@ int rs_app_iterate(rs_app *a, int wait_ms)
             rs_app_report(&e);
     }
     return !a->quit;
-}
-
-/* ---- running ------------------------------------------------------------------ */
-
-/* Runs the window as the command line asked: the benchmark, one
- * screenshot, or the interactive loop until it is closed or handed over. */
-int rs_app_run(rs_app *a)
-{
-    rs_error e;
-    int status = 0;
-    if (a->hand_to >= 0) {
-        /* --actions handed the window over: the next build goes on */
-    } else if (a->o.bench) {
-        rs_app_bench(a);
-    } else if (a->o.screenshot) {
-        /* a run the actions started goes on, as if time passed, to where it stops */
-        if (a->dbg.running)
-            rs_debugger_tick(&a->dbg, 1e9);
-        if (rs_app_draw(a, a->o.screenshot, &e) != RS_OK) {
-            rs_app_report(&e);
-            status = 1;
-        }
-    } else {
-        while (rs_app_iterate(a, -1))
-            ;
-    }
-    return status;
-}
-
-int rs_app_main(int argc, char **argv)
-{
-    rs_app *a;
-    int status = rs_app_open(&a, argc, argv);
-    if (status)
-        return status;
-    status = rs_app_run(a);
-    if (a->hand_to < 0 || status) {
-        rs_app_close(a);
-        return status;
-    }
-    return rs_app_pass_on(a); /* Shift+P: the window goes on in another build */
 }

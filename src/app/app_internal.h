@@ -2,8 +2,8 @@
  * app_internal.h — app: private to the debugger window's loop; the rs_app
  * record and what the loop's files share.
  *
- * app.c runs the loop (events to commands, frames) and app_open.c opens and
- * closes it (the command line: app_opts.c); commands.c is the table of the
+ * app.c runs the loop (events and --actions to commands, frames) and
+ * app_open.c opens, runs and closes the window (the command line: app_opts.c); commands.c is the table of the
  * keys and words; the commands the window applies itself are in app_view.c (what is shown) and app_export.c (Ctrl+S and its
  * kin), the full-speed renders in app_job.c, the status note in app_note.c,
  * the live reload in app_reload.c, the benchmark in app_bench.c, and the
@@ -75,13 +75,13 @@ static inline double rs_app_ms_since(Uint64 t0)
 /* Draws what changed and presents it; with shot, also writes it as a PNG. */
 rs_status rs_app_draw(rs_app *a, const char *shot, rs_error *e);
 
-/* The benchmark, one screenshot, or the interactive loop, as asked. */
-int rs_app_run(rs_app *a);
-
-/* ---- opening and closing (app_open.c) ------------------------------------------ */
-
 /* Applies the --actions list; 0, or 2 after printing the word at fault. */
 int rs_app_apply_list(rs_app *a, const char *list);
+
+/* ---- the window's life (app_open.c) --------------------------------------------- */
+
+/* The benchmark, one screenshot, or the interactive loop, as asked. */
+int rs_app_run(rs_app *a);
 
 /* Frees what the app holds but the window and SDL. */
 void rs_app_release(rs_app *a);

@@ -1,8 +1,10 @@
 /*
- * app_open.c — app: opening and closing the debugger window: the command
+ * app_open.c — app: the debugger window's life: opening it (the command
  * line, the scene and its warnings, the debugger, SDL and the window at a
- * size that fits the screen, the --actions list; and the loop's accessors
- * for tests and other hosts.
+ * size that fits the screen, the --actions list), running it as the command
+ * line asks (the benchmark, one screenshot, or the loop), closing it or
+ * handing it to another precision's build; and the loop's accessors for
+ * tests and other hosts.
  */
 #include <math.h>
 #include <stdio.h>
@@ -36,41 +38,6 @@ static void title_of(const char *path, char *buf, size_t n)
 {
     const char *base = strrchr(path, '/');
     snprintf(buf, n, "raystep \u2014 %s", base ? base + 1 : path);
-}
-
-/* Applies the --actions list, word by word. Returns 0, or 2 after printing
- * the word that is not an action. */
-int rs_app_apply_list(rs_app *a, const char *list)
-{
-    for (const char *p = list; p && *p;) {
-        const char *end = strchr(p, ',');
-        size_t len = end ? (size_t)(end - p) : strlen(p);
-        while (len && *p == ' ')
-            p++, len--;
-        while (len && p[len - 1] == ' ')
-            len--;
-        rs_input in;
-        rs_error e;
-        if (len) {
-            if (rs_commands_parse_word(p, len, &in, &e) != RS_OK) {
-                char m[sizeof e.msg * 2];
-                rs_error_text(&e, rs_tr, m, sizeof m);
-                rs_app_say(_("raystep: --actions: %s\n"), m);
-                return 2;
-            }
-            if (rs_app_input(a, &in) != RS_OK && in.id != RS_CMD_QUIT) {
-                rs_app_say(_("raystep: --actions: %.*s: %s\n"), (int)len, p,
-                           a->msg.kind == APP_MSG_ERROR ? a->msg.text : "");
-                return 2;
-            }
-            if (a->hand_to >= 0) { /* the rest is applied in the next precision */
-                a->actions_left = end ? end + 1 : NULL;
-                return 0;
-            }
-        }
-        p = end ? end + 1 : NULL;
-    }
-    return 0;
 }
 
 int rs_app_open(rs_app **out, int argc, char **argv)
@@ -181,6 +148,45 @@ void rs_app_close(rs_app *a)
     if (SDL_WasInit(SDL_INIT_VIDEO))
         SDL_Quit();
     rs_app_release(a);
+}
+
+/* Runs the window as the command line asked: the benchmark, one
+ * screenshot, or the interactive loop until it is closed or handed over. */
+int rs_app_run(rs_app *a)
+{
+    rs_error e;
+    int status = 0;
+    if (a->hand_to >= 0) {
+        /* --actions handed the window over: the next build goes on */
+    } else if (a->o.bench) {
+        rs_app_bench(a);
+    } else if (a->o.screenshot) {
+        /* a run the actions started goes on, as if time passed, to where it stops */
+        if (a->dbg.running)
+            rs_debugger_tick(&a->dbg, 1e9);
+        if (rs_app_draw(a, a->o.screenshot, &e) != RS_OK) {
+            rs_app_report(&e);
+            status = 1;
+        }
+    } else {
+        while (rs_app_iterate(a, -1))
+            ;
+    }
+    return status;
+}
+
+int rs_app_main(int argc, char **argv)
+{
+    rs_app *a;
+    int status = rs_app_open(&a, argc, argv);
+    if (status)
+        return status;
+    status = rs_app_run(a);
+    if (a->hand_to < 0 || status) {
+        rs_app_close(a);
+        return status;
+    }
+    return rs_app_pass_on(a); /* Shift+P: the window goes on in another build */
 }
 
 struct rs_debugger *rs_app_debugger(rs_app *a) { return &a->dbg; }
