@@ -22,13 +22,13 @@ static rs_save save_of(rs_app *a)
 
 /* Ctrl+M, Ctrl+S, Ctrl+Shift+S: mark, export the frame, export the range.
  * The status bar says what was written, or why not. */
-rs_status rs_app_apply_export(rs_app *a, const rs_input *act)
+rs_status rs_app_apply_export(rs_app *a, const rs_input *in)
 {
     const rs_view *v = &a->view;
     rs_save s = save_of(a);
     rs_status st = RS_OK;
     char outcome[sizeof a->msg.text];
-    switch (act->id) {
+    switch (in->id) {
     case RS_CMD_MARK:
         a->mark = a->mark == a->dbg.st.pos ? -1 : a->dbg.st.pos;
         snprintf(outcome, sizeof outcome, "%s",

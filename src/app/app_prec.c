@@ -12,14 +12,14 @@
 /* Shift+P: the window goes on in the next precision's build, or the one
  * named (precision:quad): the loop ends here, and rs_app_main hands the
  * window over (rs_app_pass_on). */
-rs_status rs_app_apply_precision(rs_app *a, const rs_input *act)
+rs_status rs_app_apply_precision(rs_app *a, const rs_input *in)
 {
     if (!rs_prec_builds) {
         rs_app_message(a, APP_MSG_ERROR, "%s", RS_TR(&a->view, "this program holds one precision only"));
         return RS_ERR_USAGE;
     }
     const int here = rs_prec_current();
-    const int to = act->index >= 0 && act->index < RS_PREC_COUNT ? act->index : (here + 1) % RS_PREC_COUNT;
+    const int to = in->index >= 0 && in->index < RS_PREC_COUNT ? in->index : (here + 1) % RS_PREC_COUNT;
     if (to != here) {
         a->hand_to = to;
         a->quit = 1;

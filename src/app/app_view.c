@@ -21,17 +21,17 @@ static rs_rect panel_of(rs_app *a, int panel)
 static double clamp(double v, double lo, double hi) { return v < lo ? lo : v > hi ? hi : v; }
 
 /* Applies a command that only changes what is shown. */
-rs_status rs_app_apply_view(rs_app *a, const rs_input *act)
+rs_status rs_app_apply_view(rs_app *a, const rs_input *in)
 {
     rs_view *v = &a->view;
     const rs_stepper *st = &a->dbg.st;
     rs_rect img = panel_of(a, RS_PANEL_IMAGE);
-    switch (act->id) {
+    switch (in->id) {
     case RS_CMD_IMAGE_ZOOM: {
-        double mx = act->mx >= 0 ? act->mx : img.x + img.w / 2;
-        double my = act->my >= 0 ? act->my : img.y + img.h / 2;
-        if (act->factor > 0)
-            rs_view_zoom_at(v, img, mx, my, act->factor);
+        double mx = in->mx >= 0 ? in->mx : img.x + img.w / 2;
+        double my = in->my >= 0 ? in->my : img.y + img.h / 2;
+        if (in->factor > 0)
+            rs_view_zoom_at(v, img, mx, my, in->factor);
         break;
     }
     case RS_CMD_IMAGE_PAN: {
@@ -43,8 +43,8 @@ rs_status rs_app_apply_view(rs_app *a, const rs_input *act)
             v->pan_x = st->cam.d.Tx / 2.0;
             v->pan_y = st->cam.d.Ty / 2.0;
         }
-        v->pan_x = clamp(v->pan_x - act->dx / cell, 0, st->cam.d.Tx);
-        v->pan_y = clamp(v->pan_y - act->dy / cell, 0, st->cam.d.Ty);
+        v->pan_x = clamp(v->pan_x - in->dx / cell, 0, st->cam.d.Tx);
+        v->pan_y = clamp(v->pan_y - in->dy / cell, 0, st->cam.d.Ty);
         break;
     }
     case RS_CMD_IMAGE_FIT:
@@ -52,12 +52,12 @@ rs_status rs_app_apply_view(rs_app *a, const rs_input *act)
         v->pan_x = v->pan_y = -1;
         break;
     case RS_CMD_ORBIT:
-        v->yaw = fmod(v->yaw + act->dx, 2 * RS_DRAW_PI);
-        v->pitch = clamp(v->pitch + act->dy, -(RS_DRAW_PI / 2 - 0.01), RS_DRAW_PI / 2 - 0.01);
+        v->yaw = fmod(v->yaw + in->dx, 2 * RS_DRAW_PI);
+        v->pitch = clamp(v->pitch + in->dy, -(RS_DRAW_PI / 2 - 0.01), RS_DRAW_PI / 2 - 0.01);
         break;
     case RS_CMD_SCHEMATIC_ZOOM:
-        if (act->factor > 0)
-            v->distance = clamp(v->distance * act->factor, RS_DISTANCE_MIN, RS_DISTANCE_MAX);
+        if (in->factor > 0)
+            v->distance = clamp(v->distance * in->factor, RS_DISTANCE_MIN, RS_DISTANCE_MAX);
         break;
     case RS_CMD_VIEW_RESET:
         rs_view_preset(v, RS_PRESET_BEHIND);
@@ -65,7 +65,7 @@ rs_status rs_app_apply_view(rs_app *a, const rs_input *act)
         v->pan_x = v->pan_y = -1;
         break;
     case RS_CMD_VIEW_PRESET:
-        rs_view_preset(v, act->index >= 0 ? act->index : ((int)v->preset + 1) % RS_PRESET_COUNT);
+        rs_view_preset(v, in->index >= 0 ? in->index : ((int)v->preset + 1) % RS_PRESET_COUNT);
         break;
     case RS_CMD_FONT_LARGER: rs_view_font_step(v, +1); break;
     case RS_CMD_FONT_SMALLER: rs_view_font_step(v, -1); break;
@@ -74,7 +74,7 @@ rs_status rs_app_apply_view(rs_app *a, const rs_input *act)
     case RS_CMD_THEME: v->theme = (rs_theme_id)((v->theme + 1) % RS_THEME_COUNT); break;
     case RS_CMD_HELP: v->show_help = !v->show_help; break;
     case RS_CMD_MAXIMIZE: {
-        int p = act->index;
+        int p = in->index;
         if (p < 0 && v->maximized < 0) {
             int lw, lh;
             double scale;
@@ -87,7 +87,7 @@ rs_status rs_app_apply_view(rs_app *a, const rs_input *act)
         break;
     }
     case RS_CMD_EQ_SCROLL:
-        v->eq_scroll = clamp(v->eq_scroll + act->dy, -RS_EQ_MAX_LINES, RS_EQ_MAX_LINES);
+        v->eq_scroll = clamp(v->eq_scroll + in->dy, -RS_EQ_MAX_LINES, RS_EQ_MAX_LINES);
         break;
     case RS_CMD_EQ_EXPAND: v->eq_expand = !v->eq_expand; break;
     case RS_CMD_ERROR_VIEW: v->error_view = !v->error_view; break;
@@ -100,13 +100,13 @@ rs_status rs_app_apply_view(rs_app *a, const rs_input *act)
     case RS_CMD_QUIT:
         /* Esc backs out of the overlay, fullscreen and a maximised panel
          * before it closes, and asks first when there is a scan to lose */
-        if (act->index == 1 && v->show_help)
+        if (in->index == 1 && v->show_help)
             v->show_help = 0;
-        else if (act->index == 1 && a->win.fullscreen)
+        else if (in->index == 1 && a->win.fullscreen)
             rs_window_fullscreen(&a->win, 0);
-        else if (act->index == 1 && v->maximized >= 0)
+        else if (in->index == 1 && v->maximized >= 0)
             v->maximized = -1;
-        else if (act->index == 1 && st->pos > 0 && !v->confirm_quit)
+        else if (in->index == 1 && st->pos > 0 && !v->confirm_quit)
             v->confirm_quit = 1;
         else
             a->quit = 1;
