@@ -1,11 +1,10 @@
 /*
- * app.c — app: the debugger window's main loop: events to actions, the
- * frames, and the run the command line asks for (the benchmark, one
- * screenshot, or the interactive loop).
+ * app.c — app: the debugger window's main loop: events and the --actions
+ * list to commands, and the frames.
  *
- * Every input becomes an rs_action (keys.c maps keys and the mouse), applied
- * to the debugger or, for view actions, to the rs_view (app_view.c). A move
- * that needs the whole frame rendered (to the end, a slip toggled, F5 on a
+ * Every input becomes a command (commands.c maps the keys, mouse.c the
+ * mouse), applied to the debugger or run by its row of the command table
+ * (app_view.c for what is shown). A move that needs the whole frame rendered (to the end, a slip toggled, F5 on a
  * long frame) goes to a render job on its own thread (app_job.c, worker.c)
  * while the window keeps answering, and shows its progress.
  * The loop sleeps in SDL_WaitEventTimeout while nothing runs, and redraws
@@ -25,54 +24,101 @@
 
 /* ---- actions ------------------------------------------------------------------- */
 
-int rs_app_apply(rs_app *a, const rs_action *act)
+/* The row of the table that runs command id in the window. */
+static const rs_command *row_of(rs_cmd_id id)
+{
+    for (int i = 0; i < rs_ncommands; i++)
+        if (rs_commands[i].id == id && (rs_commands[i].hosts & RS_HOST_WINDOW))
+            return &rs_commands[i];
+    return NULL;
+}
+
+int rs_app_input(rs_app *a, const rs_input *in)
 {
     a->dirty = 1;
-    a->error[0] = '\0';
-    const int asked = a->view.confirm_quit;
+    rs_app_clear_message(a);
+    const int answers_quit = a->view.confirm_quit;
     a->view.confirm_quit = 0; /* any other key than a second Esc means stay */
-    if (asked && act->kind == RS_ACT_QUIT && act->index == 1) {
+    if (answers_quit && in->id == RS_CMD_QUIT && in->index == 1) {
         a->quit = 1;
         return RS_OK;
     }
-    if (asked)
+    if (answers_quit)
         return RS_OK; /* the key answered the question; it does nothing else */
-    a->told[0] = '\0';
-    a->said[0] = '\0';
-    if (act->kind == RS_ACT_MARK || act->kind == RS_ACT_EXPORT_FRAME ||
-        act->kind == RS_ACT_EXPORT_RANGE)
-        return rs_app_apply_export(a, act);
-    if (act->kind == RS_ACT_PRECISION)
-        return rs_app_apply_precision(a, act);
-    if (act->kind == RS_ACT_NEXT_DIVERGENCE)
-        return rs_app_next_divergence(a);
-    if (rs_action_is_view(act->kind)) {
-        rs_app_apply_view(a, act);
-        return RS_OK;
+    if (in->id == RS_CMD_DEBUGGER)
+        return rs_app_apply_debugger(a, in);
+    const rs_command *c = row_of(in->id);
+    return c ? c->run(a, in) : RS_OK;
+}
+
+int rs_app_apply(rs_app *a, const rs_action *act)
+{
+    const rs_input in = rs_input_of(*act);
+    return rs_app_input(a, &in);
+}
+
+/* Applies the --actions list, word by word. Returns 0, or 2 after printing
+ * the word that is not an action. */
+int rs_app_apply_list(rs_app *a, const char *list)
+{
+    for (const char *p = list; p && *p;) {
+        const char *end = strchr(p, ',');
+        size_t len = end ? (size_t)(end - p) : strlen(p);
+        while (len && *p == ' ')
+            p++, len--;
+        while (len && p[len - 1] == ' ')
+            len--;
+        rs_input in;
+        rs_error e;
+        if (len) {
+            if (rs_commands_parse_word(p, len, &in, &e) != RS_OK) {
+                char m[sizeof e.msg * 2];
+                rs_error_text(&e, rs_tr, m, sizeof m);
+                rs_app_say(_("raystep: --actions: %s\n"), m);
+                return 2;
+            }
+            if (rs_app_input(a, &in) != RS_OK && in.id != RS_CMD_QUIT) {
+                rs_app_say(_("raystep: --actions: %.*s: %s\n"), (int)len, p,
+                           a->msg.kind == APP_MSG_ERROR ? a->msg.text : "");
+                return 2;
+            }
+            if (a->hand_to >= 0) { /* the rest is applied in the next precision */
+                a->actions_left = end ? end + 1 : NULL;
+                return 0;
+            }
+        }
+        p = end ? end + 1 : NULL;
     }
+    return 0;
+}
+
+/* A debugger action: a move that needs the frame's render waits for it. */
+rs_status rs_app_apply_debugger(rs_app *a, const rs_input *in)
+{
+    const rs_action *act = &in->act;
     if (a->job.active)
         rs_worker_cancel(&a->job); /* the action replaces the render under way */
     if (rs_app_needs_job(a, act))
         return rs_app_start_job(a, act, 1);
-    const int had = a->dbg.npixel;
+    const int had = a->dbg.settings.npixel;
     a->view.eq_scroll = 0; /* the equations follow the loop again */
     rs_status st = rs_app_debugger_apply(a, act);
     if (st != RS_OK)
-        rs_error_text(&a->dbg.error, rs_tr, a->error, sizeof a->error);
+        rs_app_message_error(a, &a->dbg.error);
     else if (act->kind == RS_ACT_BREAK_PIXEL) {
         /* say which way the toggle went: a removed marker is easy to miss */
         const rs_view *v = &a->view;
         int x = act->x, y = act->y;
-        if (a->dbg.npixel > had) {
-            x = a->dbg.pixel[a->dbg.npixel - 1].x;
-            y = a->dbg.pixel[a->dbg.npixel - 1].y;
+        if (a->dbg.settings.npixel > had) {
+            x = a->dbg.settings.pixel[a->dbg.settings.npixel - 1].x;
+            y = a->dbg.settings.pixel[a->dbg.settings.npixel - 1].y;
         } else if (x < 0) {
             rs_stepper_current(&a->dbg.st, &x, &y);
         }
-        if (a->dbg.npixel > had)
-            snprintf(a->said, sizeof a->said, RS_TR(v, "breakpoint set at (%d, %d)"), x, y);
+        if (a->dbg.settings.npixel > had)
+            rs_app_message(a, APP_MSG_BREAKPOINT, RS_TR(v, "breakpoint set at (%d, %d)"), x, y);
         else
-            snprintf(a->said, sizeof a->said, RS_TR(v, "breakpoint at (%d, %d) removed"), x, y);
+            rs_app_message(a, APP_MSG_BREAKPOINT, RS_TR(v, "breakpoint at (%d, %d) removed"), x, y);
     }
     return st;
 }
@@ -83,27 +129,27 @@ int rs_app_apply(rs_app *a, const rs_action *act)
  * render starts it on its own thread. While one runs, the mouse's view
  * actions (orbit, zoom, pan) apply and a click in the picture stops it;
  * keys stop it before they get here. */
-static void submit(rs_app *a, const rs_action *act)
+static void submit(rs_app *a, const rs_input *in)
 {
-    const int view = rs_action_is_view(act->kind) && act->kind != RS_ACT_QUIT;
+    const int view = in->id != RS_CMD_DEBUGGER && in->id != RS_CMD_QUIT;
     if (a->job.active && !view) {
         rs_app_stop_job(a);
         return;
     }
-    if (!a->view.confirm_quit && rs_app_needs_job(a, act)) {
+    if (!a->view.confirm_quit && in->id == RS_CMD_DEBUGGER && rs_app_needs_job(a, &in->act)) {
         a->dirty = 1;
-        a->error[0] = a->told[0] = a->said[0] = '\0';
-        rs_app_start_job(a, act, 0);
+        rs_app_clear_message(a);
+        rs_app_start_job(a, &in->act, 0);
         return;
     }
-    rs_app_apply(a, act);
+    rs_app_input(a, in);
 }
 
 /* Every event that means something becomes an action; the pointer's
  * position is also kept in the view, for the equations' tooltips. */
 static void handle(rs_app *a, const SDL_Event *ev)
 {
-    rs_action act;
+    rs_input in;
     int lw, lh;
     double scale;
     rs_window_size(&a->win, &lw, &lh, &scale);
@@ -114,14 +160,14 @@ static void handle(rs_app *a, const SDL_Event *ev)
             rs_app_stop_job(a);
             return;
         }
-        if (a->dbg.running && !a->dbg.animate) {
+        if (a->dbg.running && !a->dbg.settings.animate) {
             /* a full-speed run stops at any key, which does nothing else */
             rs_action pause = {.kind = RS_ACT_PAUSE, .x = -1, .y = -1, .index = -1};
             rs_app_apply(a, &pause);
             return;
         }
-        if (rs_keys_map(ev, &act))
-            submit(a, &act);
+        if (rs_commands_key(ev, RS_HOST_WINDOW, &in))
+            submit(a, &in);
         return;
     case SDL_WINDOWEVENT:
         if (ev->window.event == SDL_WINDOWEVENT_LEAVE)
@@ -131,8 +177,8 @@ static void handle(rs_app *a, const SDL_Event *ev)
         return;
     default: break;
     }
-    if (rs_pointer_map(&a->ptr, ev, &a->view, lw, lh, &act))
-        submit(a, &act);
+    if (rs_pointer_map(&a->ptr, ev, &a->view, lw, lh, &in))
+        submit(a, &in);
     if (ev->type == SDL_MOUSEMOTION) {
         a->view.hover = 1;
         a->view.mouse_x = a->ptr.x;
@@ -169,7 +215,7 @@ static void refresh_accuracy(rs_app *a)
         v->eq_compare = 0;
     }
     if (err[0])
-        snprintf(a->error, sizeof a->error, "%.*s", (int)sizeof a->error - 1, err);
+        rs_app_message(a, APP_MSG_ERROR, "%s", err);
 }
 
 /* Draws what changed in the window since the last frame and presents it;
@@ -221,7 +267,7 @@ int rs_app_iterate(rs_app *a, int wait_ms)
     else if (a->job.active)
         a->dirty = 1; /* the progress moves on */
     const Uint64 now = SDL_GetPerformanceCounter();
-    if (a->dbg.running && !a->dbg.animate) {
+    if (a->dbg.running && !a->dbg.settings.animate) {
         /* full speed: short slices until the frame's time is used, so that
          * keys are still read between frames */
         while (a->dbg.running && rs_app_ms_since(now) < FULL_SLICE_MS)
@@ -241,45 +287,4 @@ int rs_app_iterate(rs_app *a, int wait_ms)
             rs_app_report(&e);
     }
     return !a->quit;
-}
-
-/* ---- running ------------------------------------------------------------------ */
-
-/* Runs the window as the command line asked: the benchmark, one
- * screenshot, or the interactive loop until it is closed or handed over. */
-int rs_app_run(rs_app *a)
-{
-    rs_error e;
-    int status = 0;
-    if (a->hand_to >= 0) {
-        /* --actions handed the window over: the next build goes on */
-    } else if (a->o.bench) {
-        rs_app_bench(a);
-    } else if (a->o.screenshot) {
-        /* a run the actions started goes on, as if time passed, to where it stops */
-        if (a->dbg.running)
-            rs_debugger_tick(&a->dbg, 1e9);
-        if (rs_app_draw(a, a->o.screenshot, &e) != RS_OK) {
-            rs_app_report(&e);
-            status = 1;
-        }
-    } else {
-        while (rs_app_iterate(a, -1))
-            ;
-    }
-    return status;
-}
-
-int rs_app_main(int argc, char **argv)
-{
-    rs_app *a;
-    int status = rs_app_open(&a, argc, argv);
-    if (status)
-        return status;
-    status = rs_app_run(a);
-    if (a->hand_to < 0 || status) {
-        rs_app_close(a);
-        return status;
-    }
-    return rs_app_pass_on(a); /* Shift+P: the window goes on in another build */
 }

@@ -2,9 +2,9 @@
  * app_internal.h — app: private to the debugger window's loop; the rs_app
  * record and what the loop's files share.
  *
- * app.c runs the loop (events to actions, frames) and app_open.c opens and
- * closes it (the command line: app_opts.c); the actions the window applies
- * itself are in app_view.c (what is shown) and app_export.c (Ctrl+S and its
+ * app.c runs the loop (events and --actions to commands, frames) and
+ * app_open.c opens, runs and closes the window (the command line: app_opts.c); commands.c is the table of the
+ * keys and words; the commands the window applies itself are in app_view.c (what is shown) and app_export.c (Ctrl+S and its
  * kin), the full-speed renders in app_job.c, the status note in app_note.c,
  * the live reload in app_reload.c, the benchmark in app_bench.c, and the
  * hand-over to another precision's build (Shift+P) in app_prec.c.
@@ -15,13 +15,29 @@
 #include "app/accuracy_view.h"
 #include "app/app.h"
 #include "app/app_opts.h"
-#include "app/keys.h"
+#include "app/commands.h"
+#include "app/mouse.h"
 #include "app/watch.h"
 #include "app/window.h"
 #include "app/worker.h"
 #include "core/debugger.h"
 #include "core/scene.h"
 #include "draw/view.h"
+
+/* What the status bar says over the run state: the outcome of the last
+ * command, or why the scene file as saved is not shown. */
+typedef enum app_msg_kind {
+    APP_MSG_NONE,
+    APP_MSG_EXPORT,     /* what the last export or mark wrote */
+    APP_MSG_BREAKPOINT, /* what the last breakpoint toggle or divergence search did */
+    APP_MSG_ERROR,      /* why the last command failed */
+    APP_MSG_RELOAD      /* why the saved scene is not shown: stays until a save loads */
+} app_msg_kind;
+
+typedef struct app_msg {
+    app_msg_kind kind;
+    char text[640];
+} app_msg;
 
 struct rs_app {
     app_opts o;
@@ -36,13 +52,10 @@ struct rs_app {
     int was_running;
     Uint64 last;   /* performance counter at the last tick */
     rs_pointer ptr; /* clicks and drags in progress */
-    char note[640];  /* the status bar's run-state text */
-    char error[512]; /* why the last action failed, until the next one */
-    char said[160];  /* what the last breakpoint action did, until the next action */
-    char told[640];  /* what the last export wrote, or why not, until the next action */
+    char note[640];  /* the status bar's text, made from the state and msg (app_note.c) */
+    app_msg msg;     /* the message over the run state, until the next command (rs_app_clear_message) */
     long long mark;  /* position marked for a range export (Ctrl+M), −1 if none */
     rs_watch watch;  /* the scene file's folder: a save reloads the scene */
-    char reload_error[640]; /* why the file as saved is not shown, until a save fixes it */
     long generation;        /* scene reloads so far: what the accuracy views were made of */
     rs_accuracy_view acc;   /* the error map (Shift+H) and the side-by-side numbers (C) */
     int hand_to;            /* Shift+P: the precision the window goes on in; −1 while it stays */
@@ -62,22 +75,39 @@ static inline double rs_app_ms_since(Uint64 t0)
 /* Draws what changed and presents it; with shot, also writes it as a PNG. */
 rs_status rs_app_draw(rs_app *a, const char *shot, rs_error *e);
 
-/* The benchmark, one screenshot, or the interactive loop, as asked. */
-int rs_app_run(rs_app *a);
-
-/* ---- opening and closing (app_open.c) ------------------------------------------ */
-
 /* Applies the --actions list; 0, or 2 after printing the word at fault. */
 int rs_app_apply_list(rs_app *a, const char *list);
+
+/* ---- the window's life (app_open.c) --------------------------------------------- */
+
+/* The benchmark, one screenshot, or the interactive loop, as asked. */
+int rs_app_run(rs_app *a);
 
 /* Frees what the app holds but the window and SDL. */
 void rs_app_release(rs_app *a);
 
-/* ---- what the window applies itself (app_view.c, app_export.c, app_note.c) ------ */
+/* ---- what runs the table's commands (rs_command_fn) ----------------------------- */
 
-void rs_app_apply_view(rs_app *a, const rs_action *act);        /* an action that changes only what is shown */
-rs_status rs_app_apply_export(rs_app *a, const rs_action *act); /* Ctrl+M, Ctrl+S, Ctrl+Shift+S */
-void rs_app_update_note(rs_app *a);                             /* the status bar's text, from the state */
+rs_status rs_app_apply_debugger(rs_app *a, const rs_input *in);  /* app.c: a debugger action */
+rs_status rs_app_apply_view(rs_app *a, const rs_input *in);      /* app_view.c: what is shown */
+rs_status rs_app_apply_export(rs_app *a, const rs_input *in);    /* app_export.c: Ctrl+M, Ctrl+S, Ctrl+Shift+S */
+rs_status rs_app_apply_precision(rs_app *a, const rs_input *in); /* app_prec.c: Shift+P */
+rs_status rs_app_next_divergence(rs_app *a, const rs_input *in); /* app_student.c: D, the next pixel that differs */
+
+/* ---- the status bar (app_note.c) ---------------------------------------------- */
+
+void rs_app_update_note(rs_app *a); /* its text, from the state and the message */
+
+/* Sets the message (printf's format): a reload's error stays until a save
+ * loads (rs_app_reloaded), whatever else is said meanwhile. */
+void rs_app_message(rs_app *a, app_msg_kind kind, const char *fmt, ...)
+#ifdef __GNUC__
+    __attribute__((format(printf, 3, 4)))
+#endif
+    ;
+void rs_app_message_error(rs_app *a, const rs_error *e); /* an error's text, in the view's language */
+void rs_app_clear_message(rs_app *a); /* a command begins: the last one's message goes */
+void rs_app_reloaded(rs_app *a);      /* a save loaded: its error goes */
 
 /* ---- full-speed renders (app_job.c) -------------------------------------------- */
 
@@ -102,13 +132,11 @@ void rs_app_reload(rs_app *a); /* the scene file again, after a save */
 
 /* ---- the benchmark (app_bench.c) and another precision (app_prec.c) ------------- */
 
-void rs_app_bench(rs_app *a);                                     /* --bench N */
-rs_status rs_app_apply_precision(rs_app *a, const rs_action *act); /* Shift+P */
+void rs_app_bench(rs_app *a); /* --bench N */
 
 /* ---- a student's divergences (app_student.c) ------------------------------ */
 
 const struct rs_student_view *rs_app_student(void); /* what rs_app_set_student handed over */
-rs_status rs_app_next_divergence(rs_app *a);        /* D: run to the next pixel that differs */
 int rs_app_pass_on(rs_app *a); /* after Shift+P: the builds in turn, until one closes the window */
 
 #endif

@@ -1,7 +1,8 @@
 /*
  * app_note.c — app: the status bar's note: what the debugger is doing, the
- * breakpoints armed and the mark, in the view's language; or why the last
- * action failed, what it did or wrote.
+ * breakpoints armed and the mark, in the view's language; or the message
+ * over it: why the last command failed, what it did or wrote, or why the
+ * saved scene is not shown. The message is set and cleared here only.
  */
 #include <stdarg.h>
 #include <stdio.h>
@@ -36,19 +37,56 @@ static void breaks_note(const rs_app *a, char *b, size_t n)
     const rs_debugger *d = &a->dbg;
     const rs_view *v = &a->view;
     size_t at = 0;
-    for (int i = 0; i < d->npixel && i < 4; i++)
-        item(v, b, n, &at, "(%d, %d)", d->pixel[i].x, d->pixel[i].y);
-    if (d->npixel > 4)
-        item(v, b, n, &at, "+%d", d->npixel - 4);
+    for (int i = 0; i < d->settings.npixel && i < 4; i++)
+        item(v, b, n, &at, "(%d, %d)", d->settings.pixel[i].x, d->settings.pixel[i].y);
+    if (d->settings.npixel > 4)
+        item(v, b, n, &at, "+%d", d->settings.npixel - 4);
     for (int k = 0; k < RS_DBG_HIT_BREAKS; k++)
-        if (d->hit_mask >> k & 1u)
+        if (d->settings.hit_mask >> k & 1u)
             item(v, b, n, &at, RS_TR(v, "hit %d"), k);
-    if (d->on_edge)
+    if (d->settings.on_edge)
         item(v, b, n, &at, "%s", RS_TR(v, "edge"));
-    if (d->on_neg_root)
+    if (d->settings.on_neg_root)
         item(v, b, n, &at, "s < 0");
-    if (d->on_nan)
+    if (d->settings.on_nan)
         item(v, b, n, &at, "NaN");
+}
+
+/* The most of a message of each kind the bar shows: what each was given
+ * room for when it had a string of its own. */
+static const size_t room[] = {
+    [APP_MSG_NONE] = 1, [APP_MSG_EXPORT] = 640, [APP_MSG_BREAKPOINT] = 160,
+    [APP_MSG_ERROR] = 512, [APP_MSG_RELOAD] = 640,
+};
+
+void rs_app_message(rs_app *a, app_msg_kind kind, const char *fmt, ...)
+{
+    if (a->msg.kind == APP_MSG_RELOAD && kind != APP_MSG_RELOAD)
+        return; /* the scene on screen is not the file's: that is said first */
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(a->msg.text, room[kind], fmt, ap);
+    va_end(ap);
+    a->msg.kind = kind;
+}
+
+void rs_app_message_error(rs_app *a, const rs_error *e)
+{
+    char m[sizeof a->msg.text];
+    rs_error_text(e, rs_tr, m, sizeof m);
+    rs_app_message(a, APP_MSG_ERROR, "%s", m);
+}
+
+void rs_app_clear_message(rs_app *a)
+{
+    if (a->msg.kind != APP_MSG_RELOAD)
+        a->msg.kind = APP_MSG_NONE;
+}
+
+void rs_app_reloaded(rs_app *a)
+{
+    if (a->msg.kind == APP_MSG_RELOAD)
+        a->msg.kind = APP_MSG_NONE;
 }
 
 /* What the debugger is doing, in the view's language, for the status bar. */
@@ -59,24 +97,18 @@ void rs_app_update_note(rs_app *a)
     char *b = a->note;
     const size_t n = sizeof a->note;
     int k = d->stop_object;
-    if (a->reload_error[0]) {
-        snprintf(b, n, "%s", a->reload_error);
-    } else if (a->error[0]) {
-        snprintf(b, n, "%s", a->error);
-    } else if (a->said[0]) {
-        snprintf(b, n, "%s", a->said);
-    } else if (a->told[0]) {
-        snprintf(b, n, "%s", a->told);
+    if (a->msg.kind != APP_MSG_NONE && a->msg.text[0]) {
+        snprintf(b, n, "%s", a->msg.text);
     } else if (v->confirm_quit) {
         snprintf(b, n, "%s", RS_TR(v, "quit? Esc again quits, any other key stays"));
     } else if (a->job.active) {
         snprintf(b, n, RS_TR(v, "rendering the frame at full speed: %d%% (any key stops)"),
                  (int)(100LL * rs_worker_rows_done(&a->job) / (a->job.rows > 0 ? a->job.rows : 1)));
-    } else if (d->running && !d->animate) {
+    } else if (d->running && !d->settings.animate) {
         snprintf(b, n, "%s", RS_TR(v, "running at full speed: any key stops"));
     } else if (d->running) {
         snprintf(b, n, RS_TR(v, "animating, %g sub-steps/s (+ and - change it)"),
-                 d->speed);
+                 d->settings.speed);
     } else {
         switch (d->stop) {
         case RS_STOP_PAUSED: snprintf(b, n, "%s", RS_TR(v, "paused")); break;
@@ -102,7 +134,7 @@ void rs_app_update_note(rs_app *a)
         case RS_STOP_NAN: snprintf(b, n, "%s", RS_TR(v, "breakpoint: NaN")); break;
         default:
             snprintf(b, n, RS_TR(v, "%g sub-steps/s"),
-                     d->speed);
+                     d->settings.speed);
             break;
         }
     }

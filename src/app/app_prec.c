@@ -13,14 +13,14 @@
 /* Shift+P: the window goes on in the next precision's build, or the one
  * named (precision:quad): the loop ends here, and rs_app_main hands the
  * window over (rs_app_pass_on). */
-rs_status rs_app_apply_precision(rs_app *a, const rs_action *act)
+rs_status rs_app_apply_precision(rs_app *a, const rs_input *in)
 {
     if (!rs_prec_builds) {
-        snprintf(a->error, sizeof a->error, "%s", RS_TR(&a->view, "this program holds one precision only"));
+        rs_app_message(a, APP_MSG_ERROR, "%s", RS_TR(&a->view, "this program holds one precision only"));
         return RS_ERR_USAGE;
     }
     const int here = rs_prec_current();
-    const int to = act->index >= 0 && act->index < RS_PREC_COUNT ? act->index : (here + 1) % RS_PREC_COUNT;
+    const int to = in->index >= 0 && in->index < RS_PREC_COUNT ? in->index : (here + 1) % RS_PREC_COUNT;
     if (to != here) {
         a->hand_to = to;
         a->quit = 1;
@@ -58,7 +58,7 @@ static void hand_over(rs_app *a, carry *c)
     c->win = a->win;
     c->view = a->view;
     c->at = rs_app_place_of(&d->st);
-    c->dbg = rs_debugger_settings(d);
+    c->dbg = d->settings;
     c->mark = a->mark;
     c->frames = a->frames;
     c->from = rs_prec_current();
@@ -92,15 +92,15 @@ static rs_app *take_over(carry *c)
         return NULL;
     }
     rs_debugger *d = &a->dbg;
-    rs_debugger_set_settings(d, &c->dbg);
+    d->settings = c->dbg;
     rs_app_go_to_place(&d->st, c->at);
     a->win = c->win;
     a->view = c->view;
     a->view.core = &d->st;
     a->view.fill = rs_snap_fill_from;
     a->view.dbg = d;
-    a->view.break_xy = &d->pixel[0].x;
-    a->view.nbreak = &d->npixel;
+    a->view.break_xy = &d->settings.pixel[0].x;
+    a->view.nbreak = &d->settings.npixel;
     a->mark = c->mark <= d->st.total ? c->mark : -1;
     a->frames = c->frames;
     a->ptr.panel = -1;
@@ -132,7 +132,7 @@ int rs_app_resume(void *cv, int *to, const struct rs_prec_build *const *all)
         return 2;
     }
     if (c->bounced)
-        snprintf(a->error, sizeof a->error, "%.*s", (int)sizeof a->error - 1, c->refused);
+        rs_app_message(a, APP_MSG_ERROR, "%s", c->refused);
     c->bounced = 0;
     int status = rs_app_apply_list(a, a->o.actions);
     if (status == 0)

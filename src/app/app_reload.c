@@ -59,8 +59,7 @@ void rs_app_reload(rs_app *a)
             a->dbg = old;
         } else {
             rs_debugger *d = &a->dbg;
-            const rs_dbg_settings kept = rs_debugger_settings(&old);
-            rs_debugger_set_settings(d, &kept);
+            d->settings = old.settings;
             d->running = old.running;
             rs_app_go_to_place(&d->st, at);
             rs_debugger old_dbg = old;
@@ -69,7 +68,7 @@ void rs_app_reload(rs_app *a)
             rs_scene_free(&old_s);
             if (a->mark > d->st.total)
                 a->mark = -1;
-            a->reload_error[0] = '\0';
+            rs_app_reloaded(a);
             a->generation++;
             return;
         }
@@ -79,6 +78,5 @@ void rs_app_reload(rs_app *a)
     char line[1024], shown[560];
     rs_error_format_tr(&e, rs_tr, line, sizeof line);
     rs_utf8_escape(line, strlen(line), shown, sizeof shown);
-    snprintf(a->reload_error, sizeof a->reload_error, RS_TR(&a->view, "%s (the last good scene is shown)"),
-             shown);
+    rs_app_message(a, APP_MSG_RELOAD, RS_TR(&a->view, "%s (the last good scene is shown)"), shown);
 }

@@ -14,8 +14,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "precision.h"
-
 rs_status rs_debugger_init(rs_debugger *d, const rs_scene *scene, rs_reading r, rs_formula f,
                            rs_error *e)
 {
@@ -32,7 +30,7 @@ rs_status rs_debugger_init_cancel(rs_debugger *d, const rs_scene *scene, rs_read
     d->scene = scene;
     d->reading = r;
     d->formula = f;
-    d->speed = RS_DBG_SPEED_DEFAULT;
+    d->settings.speed = RS_DBG_SPEED_DEFAULT;
     d->stop_object = -1;
     return RS_OK;
 }
@@ -114,33 +112,8 @@ rs_status rs_debugger_reading_for(const rs_debugger *d, const rs_action *a, rs_r
 
 int rs_debugger_armed(const rs_debugger *d)
 {
-    return d->npixel || d->hit_mask || d->on_edge || d->on_neg_root || d->on_nan;
-}
-
-rs_dbg_settings rs_debugger_settings(const rs_debugger *d)
-{
-    rs_dbg_settings s = {d->animate, d->speed, d->npixel, {{0, 0}}, d->hit_mask,
-                         d->on_edge, d->on_neg_root, d->on_nan};
-    for (int i = 0; i < d->npixel && i < RS_DBG_PIXEL_BREAKS; i++) {
-        s.pixel[i].x = d->pixel[i].x;
-        s.pixel[i].y = d->pixel[i].y;
-    }
-    return s;
-}
-
-void rs_debugger_set_settings(rs_debugger *d, const rs_dbg_settings *s)
-{
-    d->animate = s->animate;
-    d->speed = s->speed;
-    d->npixel = s->npixel < 0 ? 0 : s->npixel < RS_DBG_PIXEL_BREAKS ? s->npixel : RS_DBG_PIXEL_BREAKS;
-    for (int i = 0; i < d->npixel; i++) {
-        d->pixel[i].x = s->pixel[i].x;
-        d->pixel[i].y = s->pixel[i].y;
-    }
-    d->hit_mask = s->hit_mask;
-    d->on_edge = s->on_edge;
-    d->on_neg_root = s->on_neg_root;
-    d->on_nan = s->on_nan;
+    const rs_dbg_settings *s = &d->settings;
+    return s->npixel || s->hit_mask || s->on_edge || s->on_neg_root || s->on_nan;
 }
 
 /* Winner of the pixel to the left of the one being computed at the current
@@ -171,22 +144,22 @@ static int should_stop(rs_debugger *d, unsigned ev, int *left)
     const rs_substep *last = &st->last;
     const int k = last->phase == RS_PHASE_TEST ? last->k : -1; /* object of a TEST sub-step */
     d->stop_object = -1;
-    if ((ev & RS_EV_NAN) && d->on_nan) {
+    if ((ev & RS_EV_NAN) && d->settings.on_nan) {
         d->stop = RS_STOP_NAN;
         d->stop_object = k;
         return 1;
     }
-    if ((ev & RS_EV_NEG_ROOT) && d->on_neg_root) {
+    if ((ev & RS_EV_NEG_ROOT) && d->settings.on_neg_root) {
         d->stop = RS_STOP_NEG_ROOT;
         d->stop_object = k;
         return 1;
     }
-    if ((ev & RS_EV_HIT) && k >= 0 && k < RS_DBG_HIT_BREAKS && (d->hit_mask >> k & 1u)) {
+    if ((ev & RS_EV_HIT) && k >= 0 && k < RS_DBG_HIT_BREAKS && (d->settings.hit_mask >> k & 1u)) {
         d->stop = RS_STOP_HIT;
         d->stop_object = k;
         return 1;
     }
-    if ((ev & RS_EV_PIXEL) && d->on_edge) {
+    if ((ev & RS_EV_PIXEL) && d->settings.on_edge) {
         int x, y;
         rs_stepper_current(st, &x, &y);
         const int was = *left;
@@ -197,7 +170,7 @@ static int should_stop(rs_debugger *d, unsigned ev, int *left)
             return 1;
         }
     }
-    if (last->phase == RS_PHASE_BUILD_V && last->ray == RS_RAY_PRIMARY && d->npixel &&
+    if (last->phase == RS_PHASE_BUILD_V && last->ray == RS_RAY_PRIMARY && d->settings.npixel &&
         rs_debugger_breaks_at(d, st->x, st->y)) {
         d->stop = RS_STOP_PIXEL;
         return 1;
@@ -209,7 +182,7 @@ long long rs_debugger_run(rs_debugger *d, long long n)
 {
     rs_stepper *st = &d->st;
     const long long start = st->pos;
-    int left = d->on_edge ? left_winner(d) : -2;
+    int left = d->settings.on_edge ? left_winner(d) : -2;
     d->stop = RS_STOP_NONE;
     d->stop_object = -1;
     for (long long i = 0; i < n && st->pos < st->total; i++) {
@@ -230,7 +203,7 @@ int rs_debugger_tick(rs_debugger *d, double seconds)
     rs_stepper *st = &d->st;
     const long long before = st->pos;
     const long long room = st->total - st->pos;
-    double want = (d->animate ? d->speed : RS_DBG_SPEED_FULL) * seconds + d->carry;
+    double want = (d->settings.animate ? d->settings.speed : RS_DBG_SPEED_FULL) * seconds + d->carry;
     if (want > (double)room)
         want = (double)room;
     const long long n = (long long)want;
@@ -250,8 +223,8 @@ int rs_debugger_tick(rs_debugger *d, double seconds)
 
 int rs_debugger_breaks_at(const rs_debugger *d, int x, int y)
 {
-    for (int i = 0; i < d->npixel; i++)
-        if (d->pixel[i].x == x && d->pixel[i].y == y)
+    for (int i = 0; i < d->settings.npixel; i++)
+        if (d->settings.pixel[i].x == x && d->settings.pixel[i].y == y)
             return 1;
     return 0;
 }
@@ -259,17 +232,17 @@ int rs_debugger_breaks_at(const rs_debugger *d, int x, int y)
 /* Adds or removes the pixel breakpoint at (x, y). */
 static rs_status toggle_pixel_break(rs_debugger *d, int x, int y, rs_error *e)
 {
-    for (int i = 0; i < d->npixel; i++)
-        if (d->pixel[i].x == x && d->pixel[i].y == y) {
-            d->pixel[i] = d->pixel[--d->npixel];
+    for (int i = 0; i < d->settings.npixel; i++)
+        if (d->settings.pixel[i].x == x && d->settings.pixel[i].y == y) {
+            d->settings.pixel[i] = d->settings.pixel[--d->settings.npixel];
             return RS_OK;
         }
-    if (d->npixel == RS_DBG_PIXEL_BREAKS)
+    if (d->settings.npixel == RS_DBG_PIXEL_BREAKS)
         return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0,
                             "at most %d pixel breakpoints; clear some first", RS_DBG_PIXEL_BREAKS);
-    d->pixel[d->npixel].x = x;
-    d->pixel[d->npixel].y = y;
-    d->npixel++;
+    d->settings.pixel[d->settings.npixel].x = x;
+    d->settings.pixel[d->settings.npixel].y = y;
+    d->settings.npixel++;
     return RS_OK;
 }
 
@@ -361,7 +334,7 @@ static rs_status apply_motion(rs_debugger *d, const rs_action *a, rs_error *e)
         if (st->pos >= st->total)
             move_to(d, 0);
         d->running = 1;
-        d->animate = a->kind == RS_ACT_ANIMATE;
+        d->settings.animate = a->kind == RS_ACT_ANIMATE;
         d->carry = 0;
         break;
     default: break;
@@ -390,15 +363,15 @@ static rs_status apply_break(rs_debugger *d, const rs_action *a, rs_error *e)
         if (a->index < 0 || a->index >= d->scene->nobjects || a->index >= RS_DBG_HIT_BREAKS)
             return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "no object %d (the scene has %d)",
                                 a->index, d->scene->nobjects);
-        d->hit_mask ^= 1ull << a->index;
+        d->settings.hit_mask ^= 1ull << a->index;
         return RS_OK;
-    case RS_ACT_BREAK_EDGE: d->on_edge = !d->on_edge; return RS_OK;
-    case RS_ACT_BREAK_NEG_ROOT: d->on_neg_root = !d->on_neg_root; return RS_OK;
-    case RS_ACT_BREAK_NAN: d->on_nan = !d->on_nan; return RS_OK;
+    case RS_ACT_BREAK_EDGE: d->settings.on_edge = !d->settings.on_edge; return RS_OK;
+    case RS_ACT_BREAK_NEG_ROOT: d->settings.on_neg_root = !d->settings.on_neg_root; return RS_OK;
+    case RS_ACT_BREAK_NAN: d->settings.on_nan = !d->settings.on_nan; return RS_OK;
     default: /* RS_ACT_BREAK_CLEAR */
-        d->npixel = 0;
-        d->hit_mask = 0;
-        d->on_edge = d->on_neg_root = d->on_nan = 0;
+        d->settings.npixel = 0;
+        d->settings.hit_mask = 0;
+        d->settings.on_edge = d->settings.on_neg_root = d->settings.on_nan = 0;
         return RS_OK;
     }
 }
@@ -419,8 +392,8 @@ rs_status rs_debugger_apply(rs_debugger *d, const rs_action *a)
         c.kind = d->running ? RS_ACT_PAUSE : RS_ACT_ANIMATE;
         return rs_debugger_apply(d, &c);
     }
-    case RS_ACT_SPEED_UP: d->speed = speed_step(d->speed, +1); return RS_OK;
-    case RS_ACT_SPEED_DOWN: d->speed = speed_step(d->speed, -1); return RS_OK;
+    case RS_ACT_SPEED_UP: d->settings.speed = speed_step(d->settings.speed, +1); return RS_OK;
+    case RS_ACT_SPEED_DOWN: d->settings.speed = speed_step(d->settings.speed, -1); return RS_OK;
     case RS_ACT_TOGGLE_SLIP:
     case RS_ACT_TOGGLE_STEPPING:
     case RS_ACT_TOGGLE_FORMULA: {
@@ -436,17 +409,12 @@ rs_status rs_debugger_apply(rs_debugger *d, const rs_action *a)
     case RS_ACT_BREAK_CLEAR:
         return apply_break(d, a, e);
     default:
-        if (a->kind == RS_ACT_NONE || rs_action_is_view(a->kind))
+        if (a->kind == RS_ACT_NONE)
             return RS_OK;
         if (a->kind < 0 || a->kind >= RS_ACT_COUNT)
             return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "unknown action %d", (int)a->kind);
         return apply_motion(d, a, e);
     }
-}
-
-int rs_action_is_view(rs_action_kind k)
-{
-    return k >= RS_ACT_IMAGE_ZOOM && k < RS_ACT_COUNT;
 }
 
 /* ---- action names --------------------------------------------------------- */
@@ -482,32 +450,6 @@ static const struct {
     [RS_ACT_BREAK_NEG_ROOT] = {"break-neg-root", 0, 0},
     [RS_ACT_BREAK_NAN] = {"break-nan", 0, 0},
     [RS_ACT_BREAK_CLEAR] = {"break-clear", 0, 0},
-    [RS_ACT_IMAGE_ZOOM] = {"image-zoom", 1, 3},
-    [RS_ACT_IMAGE_PAN] = {"image-pan", 2, 2},
-    [RS_ACT_IMAGE_FIT] = {"image-fit", 0, 0},
-    [RS_ACT_ORBIT] = {"orbit", 2, 2},
-    [RS_ACT_SCHEMATIC_ZOOM] = {"schematic-zoom", 1, 1},
-    [RS_ACT_VIEW_RESET] = {"view-reset", 0, 0},
-    [RS_ACT_VIEW_PRESET] = {"view-preset", 0, 1},
-    [RS_ACT_FONT_LARGER] = {"font-larger", 0, 0},
-    [RS_ACT_FONT_SMALLER] = {"font-smaller", 0, 0},
-    [RS_ACT_FONT_RESET] = {"font-reset", 0, 0},
-    [RS_ACT_FULLSCREEN] = {"fullscreen", 0, 0},
-    [RS_ACT_THEME] = {"theme", 0, 0},
-    [RS_ACT_HELP] = {"help", 0, 0},
-    [RS_ACT_LANGUAGE] = {"language", 0, 0},
-    [RS_ACT_MAXIMIZE] = {"maximize", 0, 1},
-    [RS_ACT_EQ_SCROLL] = {"equations-scroll", 1, 1},
-    [RS_ACT_EQ_EXPAND] = {"equations-expand", 0, 0},
-    [RS_ACT_PRECISION] = {"precision", 0, 1},
-    [RS_ACT_ERROR_VIEW] = {"error-view", 0, 0},
-    [RS_ACT_EQ_COMPARE] = {"equations-compare", 0, 0},
-    [RS_ACT_BOXES] = {"show-boxes", 0, 0},
-    [RS_ACT_NEXT_DIVERGENCE] = {"next-divergence", 0, 0},
-    [RS_ACT_MARK] = {"mark", 0, 0},
-    [RS_ACT_EXPORT_FRAME] = {"export-frame", 0, 0},
-    [RS_ACT_EXPORT_RANGE] = {"export-range", 0, 0},
-    [RS_ACT_QUIT] = {"quit", 0, 0},
 };
 
 const char *rs_action_name(rs_action_kind k)
@@ -525,35 +467,17 @@ static int set_arg(rs_action *a, int i, const char *text)
                 a->index = s;
                 return 1;
             }
-    if (a->kind == RS_ACT_PRECISION) /* by name: precision:quad */
-        return (a->index = rs_precision_lookup(text)) >= 0;
     char *end;
     const double v = strtod(text, &end);
     if (end == text || *end != '\0' || !isfinite(v))
-        return 0; /* "orbit:nan:0" would turn the view into nothing */
-    switch (a->kind) {
-    case RS_ACT_RUN_TO_PIXEL:
-    case RS_ACT_BREAK_PIXEL:
-    case RS_ACT_TOGGLE_SLIP:
-    case RS_ACT_BREAK_HIT:
-    case RS_ACT_MAXIMIZE:
-    case RS_ACT_VIEW_PRESET:
-        if (v != floor(v) || fabs(v) > INT_MAX - 1)
-            return 0; /* a whole number that an int holds, or 2^32 + 3 would run to pixel 3 */
-        break;
-    default: break;
-    }
+        return 0;
+    if (v != floor(v) || fabs(v) > INT_MAX - 1)
+        return 0; /* a whole number that an int holds, or 2^32 + 3 would run to pixel 3 */
     switch (a->kind) {
     case RS_ACT_RUN_TO_PIXEL:
     case RS_ACT_BREAK_PIXEL: *(i == 0 ? &a->x : &a->y) = (int)v; break;
     case RS_ACT_TOGGLE_SLIP: a->index = (int)v - 1; break;
-    case RS_ACT_BREAK_HIT:
-    case RS_ACT_MAXIMIZE:
-    case RS_ACT_VIEW_PRESET: a->index = (int)v; break;
-    case RS_ACT_EQ_SCROLL: a->dy = v; break;
-    case RS_ACT_IMAGE_ZOOM: *(i == 0 ? &a->factor : i == 1 ? &a->mx : &a->my) = v; break;
-    case RS_ACT_SCHEMATIC_ZOOM: a->factor = v; break;
-    default: *(i == 0 ? &a->dx : &a->dy) = v; break; /* IMAGE_PAN, ORBIT */
+    default: a->index = (int)v; break; /* BREAK_HIT */
     }
     return 1;
 }
@@ -566,9 +490,8 @@ rs_status rs_action_parse(const char *word, size_t len, rs_action *a, rs_error *
     memcpy(buf, word, len);
     buf[len] = '\0';
     memset(a, 0, sizeof *a);
-    a->x = a->y = -1;     /* break-pixel with no pixel: the current one */
-    a->index = -1;        /* view-preset with no index: the next one */
-    a->mx = a->my = -1;   /* image-zoom with no point: the panel's centre */
+    a->x = a->y = -1; /* break-pixel with no pixel: the current one */
+    a->index = -1;
     char *args = strchr(buf, ':');
     if (args)
         *args++ = '\0';

@@ -30,8 +30,8 @@ static void start(lua_State *L, rs_lesson *l)
     l->view.core = &l->dbg.st;
     l->view.fill = rs_snap_fill_from;
     l->view.dbg = &l->dbg;
-    l->view.break_xy = &l->dbg.pixel[0].x;
-    l->view.nbreak = &l->dbg.npixel;
+    l->view.break_xy = &l->dbg.settings.pixel[0].x;
+    l->view.nbreak = &l->dbg.settings.npixel;
 }
 
 static void parsed(lua_State *L, rs_lesson *l, rs_status st, rs_error *e)

@@ -21,6 +21,7 @@
 #include <unistd.h>
 
 #include "app/app.h"
+#include "app/commands.h"
 #include "core/debugger.h"
 #include "draw/view.h"
 
@@ -76,11 +77,11 @@ Test(reload, a_save_applies_at_once_and_a_bad_one_keeps_the_last_good_scene)
     rs_action to = {.kind = RS_ACT_RUN_TO_PIXEL, .x = 3, .y = 2};
     rs_action into = {.kind = RS_ACT_STEP_INTO};
     rs_action brk = {.kind = RS_ACT_BREAK_PIXEL, .x = 5, .y = 3};
-    rs_action zoom = {.kind = RS_ACT_IMAGE_ZOOM, .factor = 2, .mx = 100, .my = 100};
+    rs_input zoom = {.id = RS_CMD_IMAGE_ZOOM, .factor = 2, .mx = 100, .my = 100};
     cr_assert_eq(rs_app_apply(a, &to), RS_OK);
     cr_assert_eq(rs_app_apply(a, &into), RS_OK);
     cr_assert_eq(rs_app_apply(a, &brk), RS_OK);
-    cr_assert_eq(rs_app_apply(a, &zoom), RS_OK);
+    cr_assert_eq(rs_app_input(a, &zoom), RS_OK);
     const long long pos = d->st.pos;
     cr_assert_eq(pos, (2 * 6 + 3 + 1) * 4 + 1);
     const double z = rs_app_view(a)->zoom;
@@ -92,9 +93,9 @@ Test(reload, a_save_applies_at_once_and_a_bad_one_keeps_the_last_good_scene)
     d = rs_app_debugger(a);
     cr_assert(green(a), "the renamed file was not reloaded");
     cr_expect_eq(d->st.pos, pos, "position %lld, was %lld", d->st.pos, pos);
-    cr_expect_eq(d->npixel, 1);
-    cr_expect_eq(d->pixel[0].x, 5);
-    cr_expect_eq(d->pixel[0].y, 3);
+    cr_expect_eq(d->settings.npixel, 1);
+    cr_expect_eq(d->settings.pixel[0].x, 5);
+    cr_expect_eq(d->settings.pixel[0].y, 3);
     cr_expect_eq(rs_app_view(a)->zoom, z);
     cr_expect_eq(rs_app_view(a)->core, &d->st, "the view shows the new stepper");
     /* (3, 2) is on the sphere: written again in the new colour */
@@ -127,7 +128,7 @@ Test(reload, a_save_applies_at_once_and_a_bad_one_keeps_the_last_good_scene)
     cr_expect(strstr(note(a), "unknown statement") == NULL && strstr(note(a), "UP") == NULL,
               "the error is cleared: %s", note(a));
     cr_expect_eq(rs_app_debugger(a)->st.pos, pos + 1);
-    cr_expect_eq(rs_app_debugger(a)->npixel, 1);
+    cr_expect_eq(rs_app_debugger(a)->settings.npixel, 1);
 
     /* a save of another file in the folder is not a reload */
     const rs_scene *before = rs_app_debugger(a)->scene;
@@ -177,6 +178,11 @@ Test(reload, a_fifo_renamed_over_the_scene_neither_blocks_nor_replaces_it, .time
     rs_action into = {.kind = RS_ACT_STEP_INTO};
     cr_assert_eq(rs_app_apply(a, &into), RS_OK);
     cr_expect_eq(rs_app_debugger(a)->st.pos, pos + 1, "stepping goes on");
+    rs_action brk = {.kind = RS_ACT_BREAK_PIXEL, .x = 1, .y = 1};
+    cr_assert_eq(rs_app_apply(a, &brk), RS_OK);
+    rs_app_iterate(a, 0);
+    cr_expect(strstr(note(a), want) != NULL, "the saved scene's error is said before the breakpoint's: %s",
+              note(a));
 
     rename_save(HEAD "sphere center 0 0 0 radius 1 color 0 0 1\n");
     ITERATE_UNTIL(a, blue(a));
