@@ -161,6 +161,7 @@ $(BUILD)/src/%.o: src/%.c | deps
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -c $< -o $@
 
 $(BUILD)/libraystep-core.a: $(CORE_OBJ) $(NEUTRAL_OBJ) $(TSAN_OBJ)
+	@rm -f $@
 	$(AR) rcs $@ $^
 
 $(BUILD)/tests/tsan/threads.o: tests/tsan/threads.c | deps
@@ -169,6 +170,7 @@ $(BUILD)/tests/tsan/threads.o: tests/tsan/threads.c | deps
 
 $(BUILD)/libraystep-ui.a: $(UI_OBJ)
 	@mkdir -p $(@D)
+	@rm -f $@
 	$(AR) rcs $@ $^
 
 # Tests mirror src/: tests/core/ links the core alone, tests/draw and others the UI too.

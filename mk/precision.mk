@@ -60,6 +60,7 @@ $(BUILD)/prec/$(1)/src/core/%.o: src/core/%.c | deps
 	$$(CC) $$(BASE_CFLAGS) $$(PREC_$(1)) -c $$< -o $$@
 
 $(BUILD)/prec/$(1)/libraystep-core.a: $(CORE_SRC:%.c=$(BUILD)/prec/$(1)/%.o) $(NEUTRAL_OBJ) $(TSAN_OBJ)
+	@rm -f $$@
 	$$(AR) rcs $$@ $$^
 
 $(BUILD)/prec/$(1)/tests/core/test_%: tests/core/test_%.c $(call prec_core,$(1))

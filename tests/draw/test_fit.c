@@ -79,8 +79,8 @@ static void check_place(const place *p, int help)
     v.core = &d.st;
     v.fill = rs_snap_fill_from;
     v.dbg = &d;
-    v.break_xy = &d.pixel[0].x;
-    v.nbreak = &d.npixel;
+    v.break_xy = &d.settings.pixel[0].x;
+    v.nbreak = &d.settings.npixel;
     v.show_help = help;
     for (size_t s = 0; s < sizeof sizes / sizeof sizes[0]; s++)
         for (int lang = 0; lang < 2; lang++)

@@ -162,8 +162,8 @@ Test(image, breakpoints_are_marked)
     rs_action a = {.kind = RS_ACT_BREAK_PIXEL, .x = 9, .y = 10};
     cr_assert_eq(rs_debugger_apply(&d, &a), RS_OK);
     cr_assert(rs_debugger_breaks_at(&d, 9, 10));
-    f.view.break_xy = &d.pixel[0].x;
-    f.view.nbreak = &d.npixel;
+    f.view.break_xy = &d.settings.pixel[0].x;
+    f.view.nbreak = &d.settings.npixel;
     draw();
     rs_rect pic;
     double s;
