@@ -232,7 +232,8 @@ static void fill_shading(rs_snap_ray *o, const rs_stepper *st, const rs_ray_fram
     const rs_scene *s = st->scene;
     const rs_object *ob = &s->objects[f->best];
     const rs_material *m = &ob->mat;
-    const rs_color albedo = st->fxc.albedo ? st->fxc.albedo[f->best] : ob->color;
+    /* the colour the shading used: the object's own at X, a checker's square included */
+    const rs_color albedo = st->fxc.albedo ? rs_fx_albedo(&st->fxc, f->best, f->sf.X) : ob->color;
     o->albedo = dc(albedo);
     o->nlit = s->nlights < RS_SNAP_LIGHTS ? s->nlights : RS_SNAP_LIGHTS;
     for (int j = 0; j < o->nlit; j++) {

@@ -141,6 +141,12 @@ Test(snap, gives_a_hits_shading_as_the_effects_compute_it)
     const rs_snap_ray *f = &snap.rays[0];
     cr_assert_geq(f->best, 0, "the centre pixel hits an object");
     cr_assert_eq(f->nlit, snap.scene->nlights);
+    /* the colour shaded is the object's own cor, decoded from sRGB:
+     * ((c + 0.055)/1.055)^2.4 above 0.04045 */
+    cr_assert_eq(f->best, 1, "the centre ray meets the orange sphere at Pa");
+    NEAR(f->albedo.r, pow((0.902 + 0.055) / 1.055, 2.4), 1e-6);
+    NEAR(f->albedo.g, pow((0.624 + 0.055) / 1.055, 2.4), 1e-6);
+    NEAR(f->albedo.b, 0, 1e-12);
     for (int j = 0; j < f->nlit; j++) {
         const dvec3 L = d3_norm(d3_sub(snap.scene->lights[j].position, f->X));
         NEAR(f->lit_at[j].NL, d3_dot(f->N, L), 1e-12);
