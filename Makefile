@@ -105,7 +105,7 @@ CR_LIBS    = $(shell pkg-config --libs criterion 2>/dev/null)
 # draw from the core's snapshot. The rest of the core is compiled once per
 # precision (mk/precision.mk), and so, until they too reach the core only
 # through a door of its own, are app, lesson and front.
-NEUTRAL_SRC := src/core/step.c src/core/snap_free.c src/core/error.c src/core/utf8.c src/core/input.c
+NEUTRAL_SRC := src/core/step.c src/core/action.c src/core/options.c src/core/door_of.c src/core/snap_free.c src/core/error.c src/core/utf8.c src/core/input.c
 CORE_SRC  := $(filter-out $(NEUTRAL_SRC),$(wildcard src/core/*.c src/core/fast/*.c))
 BASE_SRC  := $(wildcard src/base/*.c)
 DRAW_SRC  := $(wildcard src/draw/*.c)
@@ -174,13 +174,16 @@ $(BUILD)/libraystep-ui.a: $(UI_OBJ)
 	$(AR) rcs $@ $^
 
 # Tests mirror src/: tests/core/ links the core alone, tests/draw and others the UI too.
+# Nothing names the core's door.c, whose constructor enrols its door (core/door.h):
+# the linker is told to take it from the archive.
+DOOR_LDFLAGS := -Wl,--undefined=rs_door_this
 $(BUILD)/tests/core/%: tests/core/%.c $(BUILD)/libraystep-core.a | deps
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(BUILD)/libraystep-core.a $(CR_LIBS) $(LIBQUAD) -lm
+	$(CC) $(ALL_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(DOOR_LDFLAGS) $(BUILD)/libraystep-core.a $(CR_LIBS) $(LIBQUAD) -lm
 
 $(BUILD)/tests/%: tests/%.c $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a | deps
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) \
+	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(DOOR_LDFLAGS) \
 	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(CR_LIBS) $(LIBQUAD) -lm
 
 # The program, every precision in one binary; the fuzz targets.

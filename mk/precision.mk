@@ -65,7 +65,7 @@ $(BUILD)/prec/$(1)/libraystep-core.a: $(CORE_SRC:%.c=$(BUILD)/prec/$(1)/%.o) $(N
 
 $(BUILD)/prec/$(1)/tests/core/test_%: tests/core/test_%.c $(call prec_core,$(1))
 	@mkdir -p $$(@D)
-	$$(CC) $$(BASE_CFLAGS) $$(PREC_$(1)) $$(CR_CFLAGS) -Itests $$< -o $$@ $$(LDFLAGS) \
+	$$(CC) $$(BASE_CFLAGS) $$(PREC_$(1)) $$(CR_CFLAGS) -Itests $$< -o $$@ $$(LDFLAGS) $$(DOOR_LDFLAGS) \
 	  $(call prec_core,$(1)) $$(CR_LIBS) $(if $(filter quad,$(1)),-lquadmath) -lm
 endef
 $(foreach P,$(PRECS),$(eval $(call PREC_RULES,$(P))))

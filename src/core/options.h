@@ -12,8 +12,8 @@
 #ifndef RS_FRONT_OPTIONS_H
 #define RS_FRONT_OPTIONS_H
 
-#include "camera.h"
-#include "object.h"
+#include "error.h"
+#include "step.h"
 #include "precision.h"
 
 /* Everything the reading options set; start from rs_options_default(). */

@@ -1,0 +1,166 @@
+/*
+ * door.c — core: this precision's door (door.h), a scene and its debugger
+ * behind an opaque handle, with the state a host reads kept current after
+ * every call.
+ */
+#include "door.h"
+
+#include <stdlib.h>
+
+#include "debugger.h"
+#include "scene.h"
+#include "snap_fill.h"
+
+struct rs_core {
+    rs_scene scene;
+    rs_debugger dbg;
+    rs_core_state state;
+};
+
+/* Copies what a host reads of the debugger and its stepper into the state. */
+static void sync(rs_core *c)
+{
+    const rs_debugger *d = &c->dbg;
+    rs_core_state *s = &c->state;
+    s->file = c->scene.file;
+    s->Tx = d->st.cam.d.Tx;
+    s->Ty = d->st.cam.d.Ty;
+    s->nobjects = c->scene.nobjects;
+    s->nlights = c->scene.nlights;
+    s->nwarnings = c->scene.nwarnings;
+    s->reading = d->reading;
+    s->formula = d->formula;
+    s->running = d->running;
+    s->stop = d->stop;
+    s->stop_object = d->stop_object;
+    s->events = d->events;
+    s->error = d->error;
+    s->has_frame = d->frame != NULL;
+    s->settings = &c->dbg.settings;
+    s->pos = d->st.pos;
+    s->total = d->st.total;
+    s->progress = rs_stepper_progress(&d->st);
+}
+
+static rs_core *open_core(const rs_core_source *src, rs_reading r, rs_formula f,
+                          const rs_cancel *cancel, rs_error *e)
+{
+    rs_core *c = calloc(1, sizeof *c);
+    if (!c) {
+        rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory for a core");
+        return NULL;
+    }
+    rs_status st = src->path ? rs_scene_load(&c->scene, src->path, e)
+                             : rs_scene_parse(&c->scene, src->text, src->len, src->file, e);
+    if (st != RS_OK) {
+        free(c);
+        return NULL;
+    }
+    if (rs_debugger_init_cancel(&c->dbg, &c->scene, r, f, cancel, e) != RS_OK) {
+        rs_scene_free(&c->scene);
+        free(c);
+        return NULL;
+    }
+    sync(c);
+    return c;
+}
+
+static void close_core(rs_core *c)
+{
+    if (!c)
+        return;
+    rs_debugger_free(&c->dbg);
+    rs_scene_free(&c->scene);
+    free(c);
+}
+
+static const rs_core_state *state(const rs_core *c) { return &c->state; }
+
+static void warning(const rs_core *c, int i, rs_error *w) { *w = c->scene.warnings[i].e; }
+
+static rs_status apply(rs_core *c, const rs_action *a)
+{
+    const rs_status st = rs_debugger_apply(&c->dbg, a);
+    sync(c);
+    return st;
+}
+
+static int tick(rs_core *c, double seconds)
+{
+    const int r = rs_debugger_tick(&c->dbg, seconds);
+    sync(c);
+    return r;
+}
+
+static long long run(rs_core *c, long long n)
+{
+    const long long r = rs_debugger_run(&c->dbg, n);
+    sync(c);
+    return r;
+}
+
+static int armed(const rs_core *c) { return rs_debugger_armed(&c->dbg); }
+
+static int breaks_at(const rs_core *c, int x, int y) { return rs_debugger_breaks_at(&c->dbg, x, y); }
+
+static rs_status reading_for(const rs_core *c, const rs_action *a, rs_reading *r, rs_formula *f,
+                             rs_error *e)
+{
+    return rs_debugger_reading_for(&c->dbg, a, r, f, e);
+}
+
+static void seek(rs_core *c, long long pos)
+{
+    rs_stepper_seek(&c->dbg.st, pos);
+    sync(c);
+}
+
+static long long pixel_begin(const rs_core *c, int x, int y)
+{
+    return rs_stepper_pixel_begin(&c->dbg.st, x, y);
+}
+
+static long long pixel_end(const rs_core *c, int x, int y)
+{
+    return rs_stepper_pixel_end(&c->dbg.st, x, y);
+}
+
+static long long pixel_steps(const rs_core *c, int x, int y)
+{
+    return rs_stepper_pixel_steps(&c->dbg.st, x, y);
+}
+
+static long long pixel_at(const rs_core *c, long long pos)
+{
+    return rs_stepper_pixel_at(&c->dbg.st, pos);
+}
+
+static rs_status fill(rs_snap *o, const void *core, rs_error *e)
+{
+    return rs_snap_fill(o, &((const rs_core *)core)->dbg.st, e);
+}
+
+const rs_door rs_door_this = {
+    .precision = (rs_precision)RS_REAL_PREC,
+    .name = RS_REAL_NAME,
+    .open = open_core,
+    .close = close_core,
+    .state = state,
+    .warning = warning,
+    .apply = apply,
+    .tick = tick,
+    .run = run,
+    .armed = armed,
+    .breaks_at = breaks_at,
+    .reading_for = reading_for,
+    .seek = seek,
+    .pixel_begin = pixel_begin,
+    .pixel_end = pixel_end,
+    .pixel_steps = pixel_steps,
+    .pixel_at = pixel_at,
+    .fill = fill,
+};
+
+/* Before main: the program finds this precision's door in rs_doors. The
+ * Makefile renames rs_door_this per precision, not this reference's slot. */
+__attribute__((constructor)) static void enrol(void) { rs_doors[RS_REAL_PREC] = &rs_door_this; }

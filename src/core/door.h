@@ -1,0 +1,119 @@
+/*
+ * door.h — core, precision-neutral: the one door through which the layers
+ * compiled once (app, lesson, front, draw) reach a precision's core.
+ *
+ * A core (rs_core) is opaque, as a lua_State or an fftw_plan is: one scene
+ * and the debugger stepping it, every number in one precision. Each
+ * precision's build of the core offers the same table of functions
+ * (rs_door); the program asks rs_door_of(precision) for the one it wants,
+ * so two cores of different precisions can live side by side, and Shift+P
+ * opens a core in another precision and closes the old one under the same
+ * window. What a host reads of a core without calling it is rs_core_state,
+ * kept current by every call of the door; what a panel draws is the
+ * snapshot (snap.h) the door's fill makes.
+ */
+#ifndef RS_DOOR_H
+#define RS_DOOR_H
+
+#include <stddef.h>
+
+#include "action.h"
+#include "cancel.h"
+#include "error.h"
+#include "precision.h"
+#include "snap.h"
+#include "step.h"
+
+typedef struct rs_core rs_core;
+
+/* Where a core's scene comes from: a file, or text (a lesson's scene_text),
+ * named `file` in messages. */
+typedef struct rs_core_source {
+    const char *path;  /* a scene file, or NULL for text */
+    const char *text;  /* the scene's text when path is NULL */
+    size_t len;        /* its length in bytes */
+    const char *file;  /* the name messages give the text */
+} rs_core_source;
+
+/* What a host reads of a core. The core keeps it current: after every call
+ * of the door that changes the core, these fields say its new state. The
+ * settings are the debugger's own, which a host may change between calls
+ * (the speed, a breakpoint removed by hand): the core reads them there. */
+typedef struct rs_core_state {
+    /* the scene */
+    const char *file;   /* its name in messages */
+    int Tx, Ty;         /* the physical screen, in pixels */
+    int nobjects, nlights;
+    int nwarnings;      /* the parser's warnings (the first RS_SCENE_WARNINGS kept) */
+    /* the debugger */
+    rs_reading reading;
+    rs_formula formula;
+    int running;        /* 1 while a run goes on (rs_dbg_settings.animate says how) */
+    rs_stop stop;       /* why the last run stopped */
+    int stop_object;    /* the object of RS_STOP_HIT, _NEG_ROOT, _NAN; −1 if none */
+    unsigned events;    /* RS_EV_* of the last sub-step an action or a tick ran */
+    rs_error error;     /* why the last action that failed failed */
+    int has_frame;      /* 1 while a full-speed frame feeds forward moves */
+    rs_dbg_settings *settings;
+    /* the stepper */
+    long long pos;      /* the position: sub-steps from the frame's start */
+    long long total;    /* sub-steps in the whole frame */
+    rs_progress progress;
+} rs_core_state;
+
+/* One precision's core, as a table of functions. Every function runs
+ * entirely in that precision. Functions that can fail return RS_OK or an
+ * error in e (or in the state's error, for actions). */
+typedef struct rs_door {
+    rs_precision precision;
+    const char *name; /* as rs_precision_name */
+
+    /* ---- a core's life ---- */
+    /* Reads the scene and builds its debugger at position 0 in reading r
+     * with formula f; cancel (may be NULL) is asked while it builds. NULL
+     * with e set on failure. */
+    rs_core *(*open)(const rs_core_source *src, rs_reading r, rs_formula f,
+                     const rs_cancel *cancel, rs_error *e);
+    void (*close)(rs_core *c);
+    const rs_core_state *(*state)(const rs_core *c);
+    /* The scene's warning i (0 ≤ i < min(nwarnings, RS_SCENE_WARNINGS)) as
+     * "msg" with its line and column in *w (file:line:col printed by the host). */
+    void (*warning)(const rs_core *c, int i, rs_error *w);
+
+    /* ---- the debugger ---- */
+    rs_status (*apply)(rs_core *c, const rs_action *a);
+    int (*tick)(rs_core *c, double seconds);    /* as rs_debugger_tick */
+    long long (*run)(rs_core *c, long long n);  /* as rs_debugger_run */
+    int (*armed)(const rs_core *c);             /* any breakpoint set */
+    int (*breaks_at)(const rs_core *c, int x, int y);
+    /* The reading and formula action a would leave (a toggle), without
+     * applying it: RS_OK, or the reason it cannot be read so. */
+    rs_status (*reading_for)(const rs_core *c, const rs_action *a, rs_reading *r, rs_formula *f,
+                             rs_error *e);
+
+    /* ---- positions ---- */
+    void (*seek)(rs_core *c, long long pos);
+    long long (*pixel_begin)(const rs_core *c, int x, int y); /* its first sub-step */
+    long long (*pixel_end)(const rs_core *c, int x, int y);   /* just after it is written */
+    long long (*pixel_steps)(const rs_core *c, int x, int y); /* its sub-steps */
+    long long (*pixel_at)(const rs_core *c, long long pos);   /* y·Tx + x of pos's pixel */
+
+    /* ---- what the panels draw ---- */
+    /* Fills o with the core's present step (snap.h; free with rs_snap_free).
+     * The signature of rs_snap_fill_fn: a view's `core` is the rs_core. */
+    rs_status (*fill)(rs_snap *o, const void *core, rs_error *e);
+} rs_door;
+
+/* The door of precision p, or NULL if the program holds no core of that
+ * precision (a test links one precision's core alone). */
+const rs_door *rs_door_of(int p);
+
+/* The doors the program holds, indexed by rs_precision. Each precision's
+ * door.c enrols its own before main runs (a constructor), so the program,
+ * which links four, and a test, which links one, need no list of them. */
+extern const rs_door *rs_doors[RS_PREC_COUNT];
+
+/* This build's own door: only the core, compiled per precision, names it. */
+extern const rs_door rs_door_this;
+
+#endif
