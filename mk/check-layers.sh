@@ -5,7 +5,7 @@
 #
 #   core    C11 and libm only: includes nothing outside core/
 #   base    core; libintl, no drawing, window or script library
-#   draw    base, core; cairo and pango
+#   draw    base, core; cairo and pango, jansson (the layout report)
 #   lesson  draw, base, core; Lua 5.4
 #   app     lesson, draw, base, core; SDL2 and cairo
 #   front   app, lesson, draw, base, core, raystep (include/raystep/, the
@@ -32,7 +32,7 @@ SRC=${1:-src}
 RULES='
 core:   core                          |
 base:   base core                     | intl
-draw:   draw base core                | cairo pango
+draw:   draw base core                | cairo pango jansson
 lesson: lesson draw base core         | lua
 app:    app lesson draw base core     | sdl cairo
 front:  front app lesson draw base core raystep | cairo jansson

@@ -15,6 +15,7 @@
 
 #include "app/app_internal.h"
 #include "draw/layout.h"
+#include "draw/layout_report.h"
 
 #define FRAME_S (1.0 / 60) /* a running debugger's frame: ticks come this often */
 #define MAX_TICK_S 0.1     /* longest time one tick may account for */
@@ -237,6 +238,8 @@ rs_status rs_app_draw(rs_app *a, const char *shot, rs_error *e)
     rs_rect changed[RS_REDRAW_RECTS];
     const int n = rs_draw_window_changes(cr, lw, lh, &a->view, &a->redraw, changed, RS_REDRAW_RECTS);
     rs_status st = rs_window_end_rects(&a->win, cr, changed, n, shot, e);
+    if (st == RS_OK && shot && a->o.layout_json)
+        st = rs_layout_report_window(a->o.layout_json, lw, lh, &a->view, e);
     a->frames++;
     a->dirty = 0;
     /* shown in the next frame; screenshots leave it out so they can be compared */

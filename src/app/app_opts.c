@@ -141,6 +141,8 @@ int rs_app_parse_opts(app_opts *o, int argc, char **argv)
         }
         if ((v = value_of("--screenshot", argc, argv, &i, &missing))) {
             o->screenshot = v;
+        } else if ((v = value_of("--layout-json", argc, argv, &i, &missing))) {
+            o->layout_json = v;
         } else if ((v = value_of("--actions", argc, argv, &i, &missing))) {
             o->actions = v;
         } else if ((v = value_of("--size", argc, argv, &i, &missing))) {
@@ -194,6 +196,10 @@ int rs_app_parse_opts(app_opts *o, int argc, char **argv)
     bad:
         rs_app_say(_("raystep: %.*s: bad value '%s'; valid: %s\n"), (int)strcspn(opt, "="),
                 opt, v, valid);
+        return 2;
+    }
+    if (o->layout_json && !o->screenshot) {
+        rs_app_say(_("raystep: --layout-json describes a screenshot: give --screenshot FILE.png too\n"));
         return 2;
     }
     if (!o->scene) {

@@ -16,6 +16,7 @@ typedef struct app_opts {
     rs_reading reading;
     rs_formula formula;
     const char *screenshot; /* --screenshot FILE.png: apply --actions, write the frame, exit */
+    const char *layout_json; /* --layout-json FILE: the screenshot's layout report, or NULL */
     const char *actions;    /* --actions "F10,F10,run-to-pixel:3:4" */
     int width, height;      /* --size WxH; 0: the default */
     int bench;              /* --bench N: N timed steps per window size, then exit */

@@ -22,6 +22,7 @@
 
 #include "draw/file.h"
 #include "draw/layout.h"
+#include "draw/layout_report.h"
 #include "draw/text.h"
 
 #define MAX_SIDE 16384.0 /* cairo's largest image surface side, in device pixels */
@@ -38,6 +39,9 @@ struct rs_export {
     int have_pdf;
     cairo_surface_t *doc; /* the PDF surface, all pages */
     int pages;
+    rs_file report;      /* the page's layout report (rs_export_report_to), once opened */
+    int have_report;     /* 1 while it is open, before the page */
+    int report_done;     /* 1 once the page's report is written, to be named with the page */
     int failed;          /* a page failed: nothing may take its name */
     char last[4096];     /* name of the last page's file */
 };
@@ -135,6 +139,7 @@ static double caption_band(cairo_t *cr, const rs_export_opts *o, const rs_view *
     cairo_stroke(cr);
     rs_theme_rgb(cr, t->fg);
     cairo_move_to(cr, pad, o->h - band + pad);
+    rs_layout_report_panel(cr, "caption", (rs_rect){0, o->h - band, o->w, band});
     rs_text_show(cr, l);
     cairo_restore(cr);
     return band;
@@ -152,8 +157,9 @@ rs_rect rs_export_panel_rect(double w, double h)
  * what belongs to a live window (pointer, key help, the quit question, the
  * frame time, the "? keys" hint) stays out. */
 static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, double device_scale,
-                      const char *caption)
+                      const char *caption, rs_layout_report *rep)
 {
+    rs_layout_report_attach(cr, rep);
     rs_view v = *v0;
     v.device_scale = device_scale;
     v.hover = 0;
@@ -167,29 +173,32 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
     cairo_paint(cr);
     const double band = caption_band(cr, o, &v, caption);
     const double h = o->h - band;
-    if (o->panel == RS_EXPORT_ALL) {
+    if (o->panel == RS_EXPORT_ALL)
         rs_draw_window(cr, o->w, h, &v);
-        return;
-    }
     const rs_rect r = rs_export_panel_rect(o->w, h);
+    if (o->panel != RS_EXPORT_ALL)
+        rs_layout_report_panel(cr, rs_layout_panel_name(o->panel), r);
     switch (o->panel) {
+    case RS_EXPORT_ALL: break;
     case RS_PANEL_IMAGE: rs_draw_image(cr, r, &v); break;
     case RS_PANEL_SCHEMATIC: rs_draw_schematic(cr, r, &v); break;
     case RS_PANEL_CODE: rs_draw_code(cr, r, &v); break;
     default: rs_draw_equations(cr, r, &v); break;
     }
+    rs_layout_report_attach(cr, NULL);
 }
 
 /* ---- formats --------------------------------------------------------------------- */
 
 /* One PNG page into f: an image surface of the page's size times the scale. */
-static cairo_status_t png_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption)
+static cairo_status_t png_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption,
+                               rs_layout_report *rep)
 {
     const int pw = (int)ceil(o->w * o->scale), ph = (int)ceil(o->h * o->scale);
     cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, pw, ph);
     cairo_t *cr = cairo_create(s);
     cairo_scale(cr, o->scale, o->scale);
-    draw_page(cr, o, v, o->scale, caption);
+    draw_page(cr, o, v, o->scale, caption, rep);
     cairo_status_t cs = cairo_status(cr);
     cairo_destroy(cr);
     if (cs == CAIRO_STATUS_SUCCESS)
@@ -199,12 +208,13 @@ static cairo_status_t png_page(rs_file *f, const rs_export_opts *o, const rs_vie
 }
 
 /* One SVG page into f, in px so that its natural size is the PNG's at scale 1. */
-static cairo_status_t svg_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption)
+static cairo_status_t svg_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption,
+                               rs_layout_report *rep)
 {
     cairo_surface_t *s = cairo_svg_surface_create_for_stream(rs_file_write, f, o->w, o->h);
     cairo_svg_surface_set_document_unit(s, CAIRO_SVG_UNIT_PX);
     cairo_t *cr = cairo_create(s);
-    draw_page(cr, o, v, 1, caption);
+    draw_page(cr, o, v, 1, caption, rep);
     cairo_status_t cs = cairo_status(cr);
     cairo_destroy(cr);
     cairo_surface_finish(s);
@@ -341,9 +351,18 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
     if (x->pages > 0 && !x->o.sequence)
         return rs_error_set(e, RS_ERR_USAGE, x->path, 0, 0, "cannot write: one page only");
     rs_status st = RS_OK;
+    rs_layout_report *rep = NULL;
+    if (x->have_report) {
+        const double sc = x->o.format == RS_FORMAT_PNG ? x->o.scale : 1;
+        if (!(rep = rs_layout_report_new(x->o.format == RS_FORMAT_PNG ? ceil(x->o.w * sc) : x->o.w,
+                                         x->o.format == RS_FORMAT_PNG ? ceil(x->o.h * sc) : x->o.h))) {
+            x->failed = 1;
+            return rs_error_set(e, RS_ERR_NOMEM, x->report.path, 0, 0, "cannot write: out of memory");
+        }
+    }
     if (x->o.format == RS_FORMAT_PDF) {
         cairo_t *cr = cairo_create(x->doc);
-        draw_page(cr, &x->o, v, 1, caption);
+        draw_page(cr, &x->o, v, 1, caption, rep);
         cairo_show_page(cr);
         cairo_status_t cs = cairo_status(cr);
         cairo_destroy(cr);
@@ -356,18 +375,36 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
     } else {
         st = next_file(x, e);
         if (st == RS_OK) {
-            cairo_status_t cs = x->o.format == RS_FORMAT_PNG ? png_page(&x->next, &x->o, v, caption)
-                                                             : svg_page(&x->next, &x->o, v, caption);
+            cairo_status_t cs = x->o.format == RS_FORMAT_PNG ? png_page(&x->next, &x->o, v, caption, rep)
+                                                             : svg_page(&x->next, &x->o, v, caption, rep);
             x->have_next = 0;
             st = rs_file_finish(&x->next, cs, e);
             if (st == RS_OK)
                 st = keep(x, e);
         }
     }
+    if (st == RS_OK && rep) {
+        st = rs_layout_report_save(rep, &x->report, e);
+        x->have_report = 0; /* finished, under its temporary name, or removed by the failure */
+        x->report_done = st == RS_OK;
+    }
+    rs_layout_report_free(rep);
     if (st != RS_OK)
         x->failed = 1;
     else
         x->pages++;
+    return st;
+}
+
+rs_status rs_export_report_to(rs_export *x, const char *path, rs_error *e)
+{
+    if (x->o.sequence)
+        return rs_error_set(e, RS_ERR_USAGE, path, 0, 0,
+                            "a layout report describes one picture, not a sequence");
+    if (x->have_report || x->report_done || x->pages > 0)
+        return rs_error_set(e, RS_ERR_USAGE, path, 0, 0, "a layout report is asked for once, before the page");
+    const rs_status st = rs_file_open(&x->report, path, x->o.force, e);
+    x->have_report = st == RS_OK;
     return st;
 }
 
@@ -393,6 +430,8 @@ void rs_export_discard(rs_export *x)
         rs_file_discard(&x->next);
     for (int i = 0; i < x->nfiles; i++)
         rs_file_discard(&x->files[i]);
+    if (x->have_report || x->report_done)
+        rs_file_discard(&x->report);
     free(x->path);
     free(x);
 }
@@ -413,10 +452,14 @@ rs_status rs_export_close(rs_export *x, rs_error *e)
         if (st == RS_OK)
             st = rs_file_commit(&x->pdf, e);
         x->have_pdf = 0; /* committed, or already discarded by the failure */
-        rs_export_discard(x);
-        return st;
+    } else {
+        st = name_batch(x, e);
     }
-    st = name_batch(x, e);
+    /* the report takes its name once its picture has */
+    if (st == RS_OK && x->report_done) {
+        x->report_done = 0;
+        st = rs_file_commit(&x->report, e);
+    }
     rs_export_discard(x);
     return st;
 }

@@ -78,6 +78,12 @@ rs_status rs_export_page(rs_export *x, const rs_view *v, const char *caption, rs
  * nothing for the other formats. */
 void rs_export_title(rs_export *x, const char *title);
 
+/* Asks for a layout report of the page (draw/layout_report.h) in file
+ * path, written with the page and named with it at rs_export_close; the
+ * file is opened here, so an unwritable path fails before any drawing.
+ * One page only: a sequence is an RS_ERR_USAGE. Errors as rs_export_open. */
+rs_status rs_export_report_to(rs_export *x, const char *path, rs_error *e);
+
 int rs_export_count(const rs_export *x);          /* pages drawn so far */
 int rs_export_named(const rs_export *x);          /* files of a sequence that have taken their names */
 const char *rs_export_path(const rs_export *x);   /* the file of the last page drawn, as it will be named */

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "draw/layout.h"
+#include "draw/layout_report.h"
 #include "draw/student.h"
 #include "draw/text.h"
 
@@ -205,7 +206,9 @@ rs_rect rs_panel_frame(cairo_t *cr, rs_rect r, const rs_view *v, const char *tit
     rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, m, 1), &tw, NULL);
     if (tw > r.w - em * 0.9 && tw > 0)
         px *= (r.w - em * 0.9) / tw;
+    const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_TITLE);
     rs_text(cr, RS_FONT_SANS, px, r.x + em * 0.6, r.y + em * 0.25 + (em * 0.95 - px) * 0.6, 0, t->title, m);
+    rs_layout_report_role(cr, was);
     cairo_restore(cr);
     rs_theme_rgb(cr, t->border);
     cairo_move_to(cr, r.x + em * 0.3, r.y + th);
@@ -332,9 +335,12 @@ void rs_draw_status(cairo_t *cr, rs_rect r, const rs_view *v)
     cairo_save(cr);
     cairo_rectangle(cr, r.x, r.y, r.w, r.h);
     cairo_clip(cr);
+    const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_STATUS);
     rs_text(cr, RS_FONT_SANS, px, r.x + px * 0.6, r.y + (r.h - px * 1.2) / 2, 0, t->fg, esc);
+    rs_layout_report_role(cr, RS_TEXT_HINT);
     if (*keys)
         rs_text(cr, RS_FONT_SANS, px, r.x + r.w - px * 0.6, r.y + (r.h - px * 1.2) / 2, 1, t->muted, keys);
+    rs_layout_report_role(cr, was);
     cairo_restore(cr);
 }
 
@@ -390,6 +396,7 @@ void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
     cairo_stroke(cr);
     char m[256], esc[200];
     snprintf(m, sizeof m, "<b>%s</b>", RS_TR(v, "Keys"));
+    const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_TITLE);
     rs_text(cr, RS_FONT_SANS, px * 1.15, bx + px, by + px * 0.4, 0, t->title, m);
     for (int i = 0; i < count; i++) {
         const rs_key_help *k = &v->help[i];
@@ -398,15 +405,18 @@ void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
         rs_text_escape(RS_TR(v, k->what), esc, sizeof esc);
         if (!k->keys) {
             snprintf(m, sizeof m, "<b>%s</b>", esc);
+            rs_layout_report_role(cr, RS_TEXT_TITLE);
             rs_text(cr, RS_FONT_SANS, px, x, y, 0, t->title, m);
             continue;
         }
         char ke[200];
         rs_text_escape(RS_TR(v, k->keys), ke, sizeof ke);
         snprintf(m, sizeof m, "<b>%s</b>", ke);
+        rs_layout_report_role(cr, RS_TEXT_BODY);
         rs_text(cr, RS_FONT_SANS, px, x + px, y, 0, t->role[RS_ROLE_CURRENT].rgb, m);
         rs_text(cr, RS_FONT_SANS, px, x + px * 2 + kw, y, 0, t->fg, esc);
     }
+    rs_layout_report_role(cr, was);
 }
 
 /* A one-line question in a box at the middle of r, over everything. */
@@ -453,14 +463,19 @@ void rs_draw_window(cairo_t *cr, double w, double h, const rs_view *view)
         if (r.w <= 0 || r.h <= 0)
             continue;
         cairo_save(cr);
+        rs_layout_report_panel(cr, rs_layout_panel_name(p), r);
         draw[p](cr, r, v);
         cairo_restore(cr);
     }
     rs_draw_narration(cr, w, h, v);
-    if (v->confirm_quit)
+    if (v->confirm_quit) {
+        rs_layout_report_panel(cr, "question", (rs_rect){0, 0, w, h});
         rs_draw_question(cr, (rs_rect){0, 0, w, h}, v,
                          RS_TR(v, "Quit raystep? Esc again quits; any other key stays."));
-    if (v->show_help)
+    }
+    if (v->show_help) {
+        rs_layout_report_panel(cr, "help", (rs_rect){0, 0, w, h});
         rs_draw_help(cr, (rs_rect){0, 0, w, h}, v);
+    }
     cairo_restore(cr);
 }

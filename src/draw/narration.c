@@ -10,6 +10,7 @@
 #include <math.h>
 
 #include "draw/layout.h"
+#include "draw/layout_report.h"
 #include "draw/text.h"
 
 /* The text size for the narration in a w × h window, and the band's height. */
@@ -54,6 +55,7 @@ void rs_draw_narration(cairo_t *cr, double w, double h, const rs_view *v)
     pango_layout_set_width(l, (int)((w - 1.6 * px) * PANGO_SCALE));
     pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
     cairo_save(cr);
+    rs_layout_report_panel(cr, "narration", (rs_rect){0, by, w, band});
     rs_theme_rgb(cr, t->panel);
     cairo_rectangle(cr, 0, by, w, band);
     cairo_fill(cr);
@@ -63,6 +65,6 @@ void rs_draw_narration(cairo_t *cr, double w, double h, const rs_view *v)
     cairo_stroke(cr);
     rs_theme_rgb(cr, t->fg);
     cairo_move_to(cr, px * 0.8, by + px * 0.5);
-    pango_cairo_show_layout(cr, l);
+    rs_text_show(cr, l);
     cairo_restore(cr);
 }

@@ -11,6 +11,7 @@
 #include <stdio.h>
 
 #include "draw/equations_internal.h"
+#include "draw/layout_report.h"
 
 /* The first line shown when lines 0..n−1 (heights box) do not all fit in
  * height room: the user's scroll, counted in lines from the place where the
@@ -59,7 +60,9 @@ static void more_note(cairo_t *cr, rs_rect in, double y, double px, const rs_vie
     pango_layout_set_ellipsize(lay, PANGO_ELLIPSIZE_NONE);
     rs_theme_rgb(cr, rs_theme_get(v->theme)->muted);
     cairo_move_to(cr, in.x + px * 0.4, y);
+    const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_HINT);
     rs_text_show(cr, lay);
+    rs_layout_report_role(cr, was);
 }
 
 /*

@@ -14,6 +14,7 @@
 #include <stdio.h>
 
 #include "draw/layout.h"
+#include "draw/layout_report.h"
 #include "draw/text.h"
 
 /* Rulers (pixel numbers along the top and left) are drawn when cells are at
@@ -212,6 +213,7 @@ static void rulers(cairo_t *cr, const rs_theme *t, rs_rect pic, double s, int Tx
     cairo_save(cr);
     cairo_rectangle(cr, in.x, in.y, in.w, in.h);
     cairo_clip(cr);
+    const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_LABEL);
     for (int x = 0; x < Tx; x += kx < 1 ? 1 : kx) {
         snprintf(num, sizeof num, "%d", x);
         rs_text(cr, RS_FONT_MONO, px, pic.x + (x + 0.5) * s, pic.y - px * 1.35, 0.5, t->muted, num);
@@ -220,6 +222,7 @@ static void rulers(cairo_t *cr, const rs_theme *t, rs_rect pic, double s, int Tx
         snprintf(num, sizeof num, "%d", y);
         rs_text(cr, RS_FONT_MONO, px, pic.x - px * 0.4, pic.y + (y + 0.5) * s - px * 0.6, 1, t->muted, num);
     }
+    rs_layout_report_role(cr, was);
     cairo_restore(cr);
 }
 
@@ -246,6 +249,10 @@ static void breakpoints(cairo_t *cr, const rs_view *v, rs_rect pic, double s)
         }
         cairo_new_sub_path(cr);
         cairo_arc(cr, cx, cy, rad, 0, 2 * RS_DRAW_PI);
+        cairo_set_line_width(cr, s >= 10 ? 1 : 4);
+        rs_layout_report_begin(cr, RS_MARK_POINT);
+        rs_layout_report_path(cr, 0);
+        rs_layout_report_end(cr);
         if (s >= 10) {
             rs_theme_rgb(cr, RS_OI_VERMILLION);
             cairo_fill_preserve(cr);
@@ -305,6 +312,9 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     rs_theme_rgb(cr, t->border);
     cairo_set_line_width(cr, hair);
     cairo_rectangle(cr, pic.x, pic.y, pic.w, pic.h);
+    rs_layout_report_begin(cr, RS_MARK_GRID); /* the picture's cells, by their outline */
+    rs_layout_report_path(cr, 0);
+    rs_layout_report_end(cr);
     cairo_stroke(cr);
 
     /* The current pixel: a halo, then the outline, never thinner than 2 units
@@ -318,6 +328,9 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
         cairo_set_line_width(cr, lw + 2.5);
         rs_theme_rgba(cr, v->theme == RS_THEME_DARK ? 0x000000 : 0xffffff, 0.85);
         cairo_rectangle(cr, bx, by, bw, bw);
+        rs_layout_report_begin(cr, RS_MARK_POINT); /* the current pixel, halo included */
+        rs_layout_report_path(cr, 0);
+        rs_layout_report_end(cr);
         cairo_stroke(cr);
         rs_theme_stroke_style(cr, t, RS_ROLE_CURRENT, 1);
         cairo_set_line_width(cr, lw);

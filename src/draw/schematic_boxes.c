@@ -5,6 +5,7 @@
  */
 #include <stdio.h>
 
+#include "draw/layout_report.h"
 #include "draw/schematic_internal.h"
 
 /* The box lo..hi as its twelve edges. */
@@ -44,6 +45,9 @@ void rs_sch_draw_boxes(cairo_t *cr, rs_figure *f, const rs_view *v)
             cairo_set_dash(cr, dash, 2, 0);
         }
         box_edges(cr, f, b->lo, b->hi);
+        rs_layout_report_begin(cr, RS_MARK_LINE);
+        rs_layout_report_path(cr, 0);
+        rs_layout_report_end(cr);
         cairo_stroke(cr);
         cairo_set_dash(cr, NULL, 0, 0);
     }

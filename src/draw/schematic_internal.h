@@ -43,12 +43,15 @@ typedef struct rs_figure {
     int ndrawn;                /* objects drawn: the scene's first MAX_DRAWN */
     dvec3 anchor[MAX_DRAWN];   /* where each one's number goes (its outline's anchor), */
     int anchored[MAX_DRAWN];   /* if it has one (a plane has not) */
+    int mark[MAX_DRAWN];       /* each one's outline in the layout report (−1: none) */
     int nball;                 /* the solid balls of the outlines, which hide what lies behind them */
     struct ball {
         dvec3 c;
         double r;
     } ball[MAX_DRAWN];
     rs_label_box caption;      /* the screen's caption, which labels keep off (w 0: none) */
+    /* the camera's marks in the layout report, for their labels (−1: none) */
+    int mark_VV, mark_VV0, mark_VV1, mark_UP;
     int nlab;      /* labels asked for so far, placed together at the end */
     struct lab {
         pt q, from;      /* the point named, and the point the label is pushed away from */
@@ -57,6 +60,7 @@ typedef struct rs_figure {
         int prio;        /* higher is placed first, and dropped last */
         double size;     /* times em */
         int tag;         /* 1: an object's number, on a plain box */
+        int mark;        /* the mark it names in the layout report, −1: none */
     } lab[RS_SCHEMATIC_MAX_LABELS];
 } rs_figure;
 
@@ -98,8 +102,12 @@ int rs_sch_disc(cairo_t *cr, const rs_figure *f, pt c, double r);               
 
 /* ---- primitives (schematic_shapes.c) ------------------------------------------------ */
 
-void rs_sch_arrow(cairo_t *cr, const rs_figure *f, pt a, pt b, double head);     /* a to b, arrowhead at b */
+/* The primitives a layout report records as marks of their own return the
+ * mark's index (−1: no report, or nothing shows); rs_sch_dot is a part of a
+ * mark its caller begins and ends (layout_report.h). */
+int rs_sch_arrow(cairo_t *cr, const rs_figure *f, pt a, pt b, double head);      /* a to b, arrowhead at b */
 void rs_sch_dot(cairo_t *cr, const rs_figure *f, pt q, double r);                /* a filled disc */
+int rs_sch_point(cairo_t *cr, const rs_figure *f, pt q, double r);               /* a dot as a point mark */
 void rs_sch_line3(cairo_t *cr, const rs_figure *f, dvec3 a, dvec3 b);            /* the path of a segment */
 void rs_sch_circle3(cairo_t *cr, const rs_figure *f, dvec3 ctr, dvec3 nrm, double rad); /* a 3D circle's path */
 void rs_sch_poly3(cairo_t *cr, const rs_figure *f, const dvec3 *q, int n);       /* a closed polygon's path */
@@ -109,6 +117,9 @@ void rs_sch_set_rgb(cairo_t *cr, dcolor c, double alpha);                       
 
 /* Asks for a label naming panel point q, on the side away from `from`. */
 void rs_sch_label(rs_figure *f, pt q, pt from, rs_role role, const char *markup);
+
+/* The label asked for last names mark (an index in the layout report, −1: none). */
+void rs_sch_names(rs_figure *f, int mark);
 
 /* Asks for a legend "text (<b>names</b>)": the lecture's words for a symbol. */
 void rs_sch_legend(rs_figure *f, pt q, pt from, rs_role role, const char *text, const char *names);
@@ -123,7 +134,7 @@ int rs_sch_place_labels(cairo_t *cr, rs_figure *f, rs_label_box *out, int max);
 void rs_sch_survey_objects(rs_figure *f);
 
 /* Draws the objects behind the virtual screen (behind = 1) or before it. */
-void rs_sch_draw_objects(cairo_t *cr, const rs_figure *f, int behind);
+void rs_sch_draw_objects(cairo_t *cr, rs_figure *f, int behind);
 
 /* Asks for each object's number, above its anchor. */
 void rs_sch_label_objects(rs_figure *f);
@@ -143,7 +154,7 @@ void rs_sch_draw_screen(cairo_t *cr, rs_figure *f, int cx, int cy, const rs_view
 /* ---- the lecture's vectors (schematic_vectors.c) ------------------------------------ */
 
 /* VV, VV1, VV0 and UP from Po. */
-void rs_sch_draw_camera(cairo_t *cr, const rs_figure *f);
+void rs_sch_draw_camera(cairo_t *cr, rs_figure *f);
 
 /* The current ray V of progress pr, its hit X and normal, DXTF and DYTF. */
 void rs_sch_draw_ray(cairo_t *cr, rs_figure *f, rs_progress pr);

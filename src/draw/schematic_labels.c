@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "draw/layout_report.h"
 #include "draw/schematic_internal.h"
 #include "draw/text.h"
 
@@ -33,11 +34,18 @@ void rs_sch_label(rs_figure *f, pt q, pt from, rs_role role, const char *markup)
     l->role = role;
     l->size = 1;
     l->tag = 0;
+    l->mark = -1;
     l->prio = 1;
     for (size_t i = 0; i < sizeof prios / sizeof prios[0]; i++)
         if (strncmp(markup, prios[i].name, strlen(prios[i].name)) == 0)
             l->prio = prios[i].prio;
     snprintf(l->markup, sizeof l->markup, "%s", markup);
+}
+
+void rs_sch_names(rs_figure *f, int mark)
+{
+    if (f->nlab > 0)
+        f->lab[f->nlab - 1].mark = mark;
 }
 
 /* A legend beside a symbol: the lecture's name for what it shows, "Vetor de
@@ -116,6 +124,7 @@ int rs_sch_place_labels(cairo_t *cr, rs_figure *f, rs_label_box *out, int max)
                 snprintf(b.text, sizeof b.text, "%s", l->markup);
                 placed[np++] = b;
                 done = 1;
+                int leader = -1;
                 if (ring > 0) { /* a leader line from the point to the box */
                     rs_theme_rgba(cr, f->t->muted, 0.9);
                     cairo_set_line_width(cr, fmax(1, f->lw * 0.6));
@@ -123,12 +132,17 @@ int rs_sch_place_labels(cairo_t *cr, rs_figure *f, rs_label_box *out, int max)
                     const double ex = fmax(b.x, fmin(l->q.x, b.x + b.w)), ey = fmax(b.y, fmin(l->q.y, b.y + b.h));
                     cairo_move_to(cr, l->q.x, l->q.y);
                     cairo_line_to(cr, ex, ey);
+                    rs_layout_report_begin(cr, RS_MARK_LINE);
+                    rs_layout_report_path(cr, 0);
+                    leader = rs_layout_report_end(cr);
                     cairo_stroke(cr);
                 }
                 const uint32_t col = l->tag ? f->t->fg
                                    : f->t->role_labels && l->role != RS_ROLE_OBJECT ? f->t->role[l->role].rgb
                                                                                       : f->t->fg;
                 rs_text_label(cr, RS_FONT_SANS, px, cx, cy, col, f->t->panel, l->tag ? 0.6 : 0.78, l->markup);
+                rs_layout_report_link(cr, l->mark, rs_layout_report_last_text(cr));
+                rs_layout_report_link(cr, leader, rs_layout_report_last_text(cr));
             }
     }
     for (int i = 0; i < np && i < max && out; i++)

@@ -11,6 +11,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "draw/layout_report.h"
 #include "draw/schematic_internal.h"
 
 static double larger(double a, double b) { return a > b ? a : b; }
@@ -36,6 +37,7 @@ static void draw_plane(cairo_t *cr, const rs_figure *f, dvec3 Q, dvec3 N, dcolor
                   d3_add(C, d3_add(d3_scale(a, -h), d3_scale(b, h)))};
     rs_sch_poly3(cr, f, q, 4);
     rs_sch_set_rgb(cr, color, 0.18);
+    rs_layout_report_path(cr, 0);
     cairo_fill_preserve(cr);
     rs_sch_set_rgb(cr, color, 0.7);
     cairo_set_line_width(cr, f->lw);
@@ -83,6 +85,7 @@ static void draw_sphere(cairo_t *cr, const rs_figure *f, dvec3 centre, double ra
         return;
     const double lit[4] = {fmin(1, color.r + 0.35), fmin(1, color.g + 0.35), fmin(1, color.b + 0.35), 0.85};
     const double dark[4] = {color.r * 0.55, color.g * 0.55, color.b * 0.55, 0.75};
+    rs_layout_report_path(cr, 1);
     if (shape == RS_SCH_DISC_WHOLE) {
         cairo_pattern_t *g = cairo_pattern_create_radial(c.x - r * 0.35, c.y - r * 0.4, r * 0.1, c.x, c.y, r);
         cairo_pattern_add_color_stop_rgba(g, 0, lit[0], lit[1], lit[2], lit[3]);
@@ -106,10 +109,11 @@ static void draw_sphere(cairo_t *cr, const rs_figure *f, dvec3 centre, double ra
  * gather into one path, stroked in the object's colour once the outline is
  * done; faces are filled lightly as they come, a ball is shaded and the
  * plane gets a patch at once. */
-static void draw_object(cairo_t *cr, const rs_figure *f, const rs_snap_object *o)
+static int draw_object(cairo_t *cr, const rs_figure *f, const rs_snap_object *o)
 {
     const rs_snap_scene *sc = f->s->scene;
     int wire = 0; /* 1 once the path holds something to stroke */
+    rs_layout_report_begin(cr, RS_MARK_DISC); /* the outline, whatever its strokes */
     for (int i = o->first; i < o->first + o->nstrokes; i++) {
         const rs_snap_stroke *k = &sc->strokes[i];
         switch (k->pen) {
@@ -126,12 +130,14 @@ static void draw_object(cairo_t *cr, const rs_figure *f, const rs_snap_object *o
         case RS_PEN_DISC:
             rs_sch_circle3(cr, f, k->a, k->b, k->r);
             rs_sch_set_rgb(cr, o->color, 0.35);
+            rs_layout_report_path(cr, 1);
             cairo_fill_preserve(cr);
             wire = 1;
             break;
         case RS_PEN_POLYGON:
             rs_sch_poly3(cr, f, &sc->corners[k->first], k->n);
             rs_sch_set_rgb(cr, o->color, 0.4);
+            rs_layout_report_path(cr, 1);
             cairo_fill_preserve(cr);
             wire = 1;
             break;
@@ -144,11 +150,13 @@ static void draw_object(cairo_t *cr, const rs_figure *f, const rs_snap_object *o
         }
     }
     if (!wire)
-        return;
+        return rs_layout_report_end(cr);
     cairo_set_line_width(cr, f->lw * 1.4);
     cairo_set_dash(cr, NULL, 0, 0);
     rs_sch_set_rgb(cr, o->color, 1);
+    rs_layout_report_path(cr, 0);
     cairo_stroke(cr);
+    return rs_layout_report_end(cr);
 }
 
 /* The survey: each object's outline read once per frame for its anchor and
@@ -161,6 +169,7 @@ void rs_sch_survey_objects(rs_figure *f)
     for (int k = 0; k < f->ndrawn; k++) {
         const rs_snap_object *o = &sc->objects[k];
         f->anchored[k] = 0;
+        f->mark[k] = -1;
         if (f->nball >= MAX_DRAWN)
             continue;
         for (int i = o->first; i < o->first + o->nstrokes; i++) {
@@ -180,7 +189,7 @@ void rs_sch_survey_objects(rs_figure *f)
 /* Draws the objects on one side of the virtual screen's depth (behind: 1
  * for those farther from the viewer than Pa, planes included), far to near,
  * so that the screen can be drawn between the two halves. */
-void rs_sch_draw_objects(cairo_t *cr, const rs_figure *f, int behind)
+void rs_sch_draw_objects(cairo_t *cr, rs_figure *f, int behind)
 {
     const rs_snap_scene *s = f->s->scene;
     int order[MAX_DRAWN], n = f->ndrawn;
@@ -202,7 +211,7 @@ void rs_sch_draw_objects(cairo_t *cr, const rs_figure *f, int behind)
         const rs_snap_object *o = &s->objects[order[i]];
         if ((depth[order[i]] >= screen) != behind)
             continue;
-        draw_object(cr, f, o);
+        f->mark[order[i]] = draw_object(cr, f, o);
     }
 }
 
@@ -219,6 +228,7 @@ void rs_sch_label_objects(rs_figure *f)
         f->lab[f->nlab - 1].tag = 1;
         f->lab[f->nlab - 1].size = 0.8;
         f->lab[f->nlab - 1].prio = 0;
+        rs_sch_names(f, f->mark[k]);
     }
 }
 
@@ -259,6 +269,7 @@ void rs_sch_seen_segment(cairo_t *cr, const rs_figure *f, dvec3 a, dvec3 b)
         const pt q = panel_point(f, d3_add(a, d3_scale(d3_sub(b, a), ((double)j / PIECES))));
         cairo_set_dash(cr, hid ? dash : NULL, hid ? 2 : 0, 0);
         rs_sch_segment(cr, f, p, q);
+        rs_layout_report_path(cr, 0);
         cairo_stroke(cr);
         i = j;
     }

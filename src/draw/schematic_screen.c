@@ -6,6 +6,7 @@
 #include <math.h>
 #include <stdio.h>
 
+#include "draw/layout_report.h"
 #include "draw/schematic_internal.h"
 #include "draw/text.h"
 
@@ -98,12 +99,22 @@ void rs_sch_draw_screen(cairo_t *cr, rs_figure *f, int cx, int cy, const rs_view
         const double px = f->em * 0.8, x = f->in.x + f->em * 0.3, y = f->in.y + f->in.h - f->em * 1.2;
         double w, h;
         rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, note, 1), &w, &h);
+        const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_LABEL);
         rs_text(cr, RS_FONT_SANS, px, x, y, 0, f->t->muted, note);
+        rs_layout_report_role(cr, was);
+        rs_layout_report_begin(cr, RS_MARK_CAPTION);
+        cairo_rectangle(cr, x, y, w, h);
+        rs_layout_report_path(cr, 1);
+        cairo_new_path(cr);
+        rs_layout_report_link(cr, rs_layout_report_end(cr), rs_layout_report_last_text(cr));
         f->caption = (rs_label_box){x, y, w, h, "", 100};
         snprintf(f->caption.text, sizeof f->caption.text, "%.*s", (int)sizeof f->caption.text - 1, note);
     }
     screen_path(cr, f, 0, 0, Tx, Ty);
     rs_theme_stroke_style(cr, f->t, RS_ROLE_OBJECT, f->lw);
+    rs_layout_report_begin(cr, RS_MARK_GRID); /* the screen's cells, by their outline */
+    rs_layout_report_path(cr, 0);
+    rs_layout_report_end(cr);
     cairo_stroke(cr);
     if (cy >= 0 && cy < Ty) {
         screen_path(cr, f, 0, cy, Tx, cy + 1);
@@ -113,6 +124,9 @@ void rs_sch_draw_screen(cairo_t *cr, rs_figure *f, int cx, int cy, const rs_view
         rs_theme_rgba(cr, f->t->role[RS_ROLE_CURRENT].rgb, 0.55);
         cairo_fill_preserve(cr);
         rs_theme_stroke_style(cr, f->t, RS_ROLE_CURRENT, f->lw);
+        rs_layout_report_begin(cr, RS_MARK_POINT); /* the current pixel's cell */
+        rs_layout_report_path(cr, 0);
+        rs_layout_report_end(cr);
         cairo_stroke(cr);
     }
 }

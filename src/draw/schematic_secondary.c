@@ -34,11 +34,12 @@ void rs_sch_draw_secondary(cairo_t *cr, rs_figure *f)
         for (int j = 0; j < sc->nlights; j++) {
             pt q = panel_point(f, sc->lights[j].position);
             rs_theme_rgb(cr, f->t->fg);
-            rs_sch_dot(cr, f, q, f->em * 0.3);
+            const int mark = rs_sch_point(cr, f, q, f->em * 0.3);
             char n[40], m[48];
             snprintf(n, sizeof n, RS_TR(f->v, "light %d"), j);
             snprintf(m, sizeof m, "<b>%s</b>", n);
             rs_sch_label(f, q, (pt){q.x, q.y + f->em}, RS_ROLE_OBJECT, m);
+            rs_sch_names(f, mark);
         }
     for (int i = 0; i < s->nsec && i < RS_SECONDARY_MAX; i++) {
         const rs_snap_secondary *r = &s->sec[i];
@@ -59,7 +60,7 @@ void rs_sch_draw_secondary(cairo_t *cr, rs_figure *f)
         rs_theme_rgb(cr, f->t->fg);
         cairo_set_line_width(cr, w);
         cairo_set_dash(cr, d, ray_style[r->kind].ndash, 0);
-        rs_sch_arrow(cr, f, a, b, f->em * 0.45);
+        const int mark = rs_sch_arrow(cr, f, a, b, f->em * 0.45);
         cairo_set_dash(cr, NULL, 0, 0);
         char m[64];
         const char *blocked = r->kind == RS_RAY_SHADOW && r->done && r->hit >= 0 ? " ✕" : "";
@@ -69,5 +70,6 @@ void rs_sch_draw_secondary(cairo_t *cr, rs_figure *f)
             snprintf(m, sizeof m, "<b>%s</b>%s", ray_style[r->kind].label, blocked);
         const pt mid = {(a.x + b.x) / 2, (a.y + b.y) / 2};
         rs_sch_label(f, mid, (pt){mid.x - (b.y - a.y), mid.y + (b.x - a.x)}, RS_ROLE_OBJECT, m);
+        rs_sch_names(f, mark);
     }
 }

@@ -6,21 +6,24 @@
  */
 #include <math.h>
 
+#include "draw/layout_report.h"
 #include "draw/schematic_internal.h"
 
 /* A line from a to b with an arrowhead at b (size in panel units); the head
  * only if b lies in the guard box, for outside it nothing shows. */
-void rs_sch_arrow(cairo_t *cr, const rs_figure *f, pt a, pt b, double head)
+int rs_sch_arrow(cairo_t *cr, const rs_figure *f, pt a, pt b, double head)
 {
+    rs_layout_report_begin(cr, RS_MARK_ARROW);
     rs_sch_segment(cr, f, a, b);
+    rs_layout_report_path(cr, 0);
     cairo_stroke(cr);
     /* a far away (or not a number) is brought in along the line, so the
      * head's direction comes from coordinates that cannot overflow */
     if (!rs_sch_in_guard(f, b) || !rs_sch_clip_segment(f, &a, &b))
-        return;
+        return rs_layout_report_end(cr);
     double dx = b.x - a.x, dy = b.y - a.y, len = hypot(dx, dy);
     if (len < 1e-9)
-        return;
+        return rs_layout_report_end(cr);
     head = fmin(head, len * 0.6);
     double ux = dx / len, uy = dy / len;
     cairo_save(cr);
@@ -29,8 +32,10 @@ void rs_sch_arrow(cairo_t *cr, const rs_figure *f, pt a, pt b, double head)
     cairo_line_to(cr, b.x - head * ux + head * 0.45 * uy, b.y - head * uy - head * 0.45 * ux);
     cairo_line_to(cr, b.x - head * ux - head * 0.45 * uy, b.y - head * uy + head * 0.45 * ux);
     cairo_close_path(cr);
+    rs_layout_report_path(cr, 1);
     cairo_fill(cr);
     cairo_restore(cr);
+    return rs_layout_report_end(cr);
 }
 
 void rs_sch_dot(cairo_t *cr, const rs_figure *f, pt q, double r)
@@ -39,7 +44,15 @@ void rs_sch_dot(cairo_t *cr, const rs_figure *f, pt q, double r)
         return;
     cairo_new_sub_path(cr);
     cairo_arc(cr, q.x, q.y, r, 0, 2 * RS_DRAW_PI);
+    rs_layout_report_path(cr, 1);
     cairo_fill(cr);
+}
+
+int rs_sch_point(cairo_t *cr, const rs_figure *f, pt q, double r)
+{
+    rs_layout_report_begin(cr, RS_MARK_POINT);
+    rs_sch_dot(cr, f, q, r);
+    return rs_layout_report_end(cr);
 }
 
 /* A circle in 3D (centre, unit normal, radius) as a polyline, from the two

@@ -8,6 +8,7 @@
  * labelled "your V"; at one whose s diverges (the root taken, the object
  * chosen), the student's point Po + s·V as a vermillion ring, "your X".
  */
+#include "draw/layout_report.h"
 #include "draw/schematic_internal.h"
 #include <stdio.h>
 
@@ -26,10 +27,11 @@ void rs_sch_draw_student(cairo_t *cr, rs_figure *f, rs_progress pr)
         rs_theme_rgb(cr, RS_OI_VERMILLION);
         cairo_set_line_width(cr, f->lw);
         cairo_set_dash(cr, dash, 2, 0);
-        rs_sch_arrow(cr, f, po, ps, f->em * 0.7);
+        const int mark = rs_sch_arrow(cr, f, po, ps, f->em * 0.7);
         cairo_set_dash(cr, NULL, 0, 0);
         snprintf(m, sizeof m, "<span foreground=\"#D55E00\"><b>%s</b></span>", RS_TR(f->v, "your V"));
         rs_sch_label(f, ps, po, RS_ROLE_MISS, m);
+        rs_sch_names(f, mark);
         return;
     }
     /* V agrees (intersec is compared on the student's own V): their point
@@ -39,7 +41,11 @@ void rs_sch_draw_student(cairo_t *cr, rs_figure *f, rs_progress pr)
     cairo_set_line_width(cr, f->lw);
     cairo_new_sub_path(cr);
     cairo_arc(cr, x.x, x.y, f->em * 0.35, 0, 2 * RS_DRAW_PI);
+    rs_layout_report_begin(cr, RS_MARK_POINT);
+    rs_layout_report_path(cr, 0);
+    const int mark = rs_layout_report_end(cr);
     cairo_stroke(cr);
     snprintf(m, sizeof m, "<span foreground=\"#D55E00\"><b>%s</b></span>", RS_TR(f->v, "your X"));
     rs_sch_label(f, x, po, RS_ROLE_MISS, m);
+    rs_sch_names(f, mark);
 }

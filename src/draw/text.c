@@ -9,6 +9,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "draw/layout_report.h"
 #include "draw/theme.h"
 
 /* Layouts kept per cairo_t: one per recent text, font and size. Shaping a
@@ -173,6 +174,7 @@ void rs_text_show(cairo_t *cr, PangoLayout *l)
     rs_text_audit *a = cairo_get_user_data(cr, &audit_key);
     if (a)
         audit(cr, l, a);
+    rs_layout_report_text(cr, l);
     pango_cairo_show_layout(cr, l);
 }
 
@@ -209,7 +211,9 @@ void rs_text_label(cairo_t *cr, rs_font f, double px, double x, double y, uint32
     cairo_fill(cr);
     rs_theme_rgb(cr, rgb);
     cairo_move_to(cr, x - w / 2, y - h / 2);
+    const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_LABEL);
     rs_text_show(cr, l);
+    rs_layout_report_role(cr, was);
 }
 
 void rs_text_escape(const char *text, char *buf, size_t n)

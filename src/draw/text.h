@@ -42,12 +42,14 @@ double rs_text(cairo_t *cr, rs_font f, double px, double x, double y, double ax,
                const char *markup);
 
 /* Like rs_text, on a rounded box of colour box (alpha box_alpha) so that the
- * label stays legible over lines; the box is centred at (x, y). */
+ * label stays legible over lines; the box is centred at (x, y). A layout
+ * report records it as a label. */
 void rs_text_label(cairo_t *cr, rs_font f, double px, double x, double y, uint32_t rgb,
                    uint32_t box, double box_alpha, const char *markup);
 
 /* Shows layout l at the current point, as pango_cairo_show_layout does; every
- * panel shows its text through here, so that an audit can see it. */
+ * panel shows its text through here, so that an audit and a layout report
+ * (layout_report.h) attached to cr can see it. */
 void rs_text_show(cairo_t *cr, PangoLayout *l);
 
 /* A check that no text is cut: attached to a cairo_t, it measures every text

@@ -31,6 +31,7 @@
 typedef struct export_args {
     rs_options reading;
     const char *scene, *out;
+    const char *layout_json;   /* --layout-json FILE: the page's layout report, or NULL */
     const char *pixel, *range; /* --pixel X,Y and --range A..B, as written */
     int substep;               /* --substep N, 0 if not given */
     int every;                 /* --every: RS_EVERY_* */
@@ -77,6 +78,8 @@ static int take_value(export_args *a, int argc, char **argv, int *i)
     char c;
     if ((v = value_of("-o", argc, argv, i, &missing)) || (v = value_of("--output", argc, argv, i, &missing))) {
         a->out = v;
+    } else if ((v = value_of("--layout-json", argc, argv, i, &missing))) {
+        a->layout_json = v;
     } else if ((v = value_of("--pixel", argc, argv, i, &missing))) {
         a->pixel = v;
     } else if ((v = value_of("--substep", argc, argv, i, &missing))) {
@@ -212,6 +215,10 @@ static int parse_args(export_args *a, int argc, char **argv)
                   a->scene);
         return 0;
     }
+    if (a->layout_json && (is_lesson(a->scene) || a->range)) {
+        rs_report("export: --layout-json describes one picture: give --pixel, not --range or a lesson");
+        return 0;
+    }
     if (a->range && (a->pixel || a->substep)) {
         rs_report("export: --range and --pixel/--substep name different steps; give one of them");
         return 0;
@@ -266,6 +273,8 @@ static int write_pages(const export_args *a, rs_stepper *st, const long long *po
     rs_error e;
     char line[1024];
     rs_status s = rs_export_open(&x, &o, a->out, &e);
+    if (s == RS_OK && a->layout_json)
+        s = rs_export_report_to(x, a->layout_json, &e);
     for (long i = 0; s == RS_OK && i < n; i++) {
         rs_stepper_seek(st, pos[i]);
         s = rs_export_page(x, v, NULL, &e);
