@@ -237,9 +237,10 @@ rs_status rs_app_draw(rs_app *a, const char *shot, rs_error *e)
     rs_app_update_note(a);
     rs_rect changed[RS_REDRAW_RECTS];
     const int n = rs_draw_window_changes(cr, lw, lh, &a->view, &a->redraw, changed, RS_REDRAW_RECTS);
-    rs_status st = rs_window_end_rects(&a->win, cr, changed, n, shot, e);
-    if (st == RS_OK && shot && a->o.layout_json)
-        st = rs_layout_report_window(a->o.layout_json, lw, lh, &a->view, e);
+    /* the layout report first: a screenshot whose report fails is not written */
+    rs_status st = shot && a->o.layout_json ? rs_layout_report_window(a->o.layout_json, lw, lh, &a->view, e) : RS_OK;
+    const rs_status end = rs_window_end_rects(&a->win, cr, changed, n, st == RS_OK ? shot : NULL, e);
+    st = st == RS_OK ? end : st;
     a->frames++;
     a->dirty = 0;
     /* shown in the next frame; screenshots leave it out so they can be compared */
