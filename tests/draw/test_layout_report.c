@@ -13,7 +13,8 @@
  *   panels' height H = 720 − 30 − 2g = 681, each half (H − g) / 2 = 338.25.
  * Text sizes (text.c, rs_text_em: min(h / 19, w / 30), within 10..44):
  *   the code panel's em = 378.6 / 30 = 12.62, its title 0.95 em = 11.989;
- *   the schematic's em = 429.08 / 30 = 14.303, its labels 0.8 em = 11.442.
+ *   the schematic's em = 429.08 / 30 = 14.303, its labels 0.8 em = 11.442;
+ *   the status bar's text half the bar's height (layout.c), 15.
  */
 #include <jansson.h>
 #include <math.h>
@@ -239,6 +240,19 @@ Test(layout_report, known_texts_in_their_panels_at_their_sizes)
         if (json_integer_value(json_object_get(m, "label")) == vv0 && json_is_integer(json_object_get(m, "label")))
             named += strcmp(json_string_value(json_object_get(m, "kind")), "arrow") == 0;
     cr_expect_eq(named, 1);
+
+    /* the status bar's one text, at half the bar's height: 30 / 2 = 15 */
+    int status = -1;
+    json_t *x;
+    json_array_foreach(texts, i, x)
+        if (strcmp(json_string_value(json_object_get(x, "panel")), "status") == 0)
+            status = status < 0 ? (int)i : -2;
+    cr_assert_geq(status, 0, "one text in the status bar (a page has no \"? keys\")");
+    t = json_array_get(texts, (size_t)status);
+    cr_expect_str_eq(json_string_value(json_object_get(t, "role")), "status");
+    cr_expect(strstr(json_string_value(json_object_get(t, "text")), "pixel (8, 6)") != NULL);
+    cr_expect(inside(json_object_get(t, "box"), panel_box(r, "status")));
+    cr_expect(fabs(json_number_value(json_object_get(t, "px")) - 15) <= 0.01);
     json_decref(r);
 }
 
