@@ -173,17 +173,17 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
     cairo_paint(cr);
     const double band = caption_band(cr, o, &v, caption);
     const double h = o->h - band;
-    if (o->panel == RS_EXPORT_ALL)
+    if (o->panel == RS_EXPORT_ALL) {
         rs_draw_window(cr, o->w, h, &v);
-    const rs_rect r = rs_export_panel_rect(o->w, h);
-    if (o->panel != RS_EXPORT_ALL)
+    } else {
+        const rs_rect r = rs_export_panel_rect(o->w, h);
         rs_layout_report_panel(cr, rs_layout_panel_name(o->panel), r);
-    switch (o->panel) {
-    case RS_EXPORT_ALL: break;
-    case RS_PANEL_IMAGE: rs_draw_image(cr, r, &v); break;
-    case RS_PANEL_SCHEMATIC: rs_draw_schematic(cr, r, &v); break;
-    case RS_PANEL_CODE: rs_draw_code(cr, r, &v); break;
-    default: rs_draw_equations(cr, r, &v); break;
+        switch (o->panel) {
+        case RS_PANEL_IMAGE: rs_draw_image(cr, r, &v); break;
+        case RS_PANEL_SCHEMATIC: rs_draw_schematic(cr, r, &v); break;
+        case RS_PANEL_CODE: rs_draw_code(cr, r, &v); break;
+        default: rs_draw_equations(cr, r, &v); break;
+        }
     }
     rs_layout_report_attach(cr, NULL);
 }
@@ -352,10 +352,10 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
         return rs_error_set(e, RS_ERR_USAGE, x->path, 0, 0, "cannot write: one page only");
     rs_status st = RS_OK;
     rs_layout_report *rep = NULL;
-    if (x->have_report) {
-        const double sc = x->o.format == RS_FORMAT_PNG ? x->o.scale : 1;
-        if (!(rep = rs_layout_report_new(x->o.format == RS_FORMAT_PNG ? ceil(x->o.w * sc) : x->o.w,
-                                         x->o.format == RS_FORMAT_PNG ? ceil(x->o.h * sc) : x->o.h))) {
+    if (x->have_report) { /* of the picture in its own pixels: a PNG's are the page's times the scale */
+        const int png = x->o.format == RS_FORMAT_PNG;
+        if (!(rep = rs_layout_report_new(png ? ceil(x->o.w * x->o.scale) : x->o.w,
+                                         png ? ceil(x->o.h * x->o.scale) : x->o.h))) {
             x->failed = 1;
             return rs_error_set(e, RS_ERR_NOMEM, x->report.path, 0, 0, "cannot write: out of memory");
         }
