@@ -30,7 +30,7 @@ $(BUILD)/tests/fuzz/main.o: src/front/main.c | deps
 
 $(BUILD)/tests/fuzz/fuzz-cli: tests/fuzz/fuzz_cli.c $(FUZZ_MAIN) $(BUILD)/tests/fuzz/main.o \
   $(filter-out %/main.o,$(FRONT_OBJ)) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a
-	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -Itests $< $(FUZZ_MAIN) -o $@ $(LDFLAGS) $(FUZZ_LINK) \
+	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -Itests $< $(FUZZ_MAIN) -o $@ $(LDFLAGS) $(FUZZ_LINK) $(DOOR_LDFLAGS) \
 	  $(BUILD)/tests/fuzz/main.o $(filter-out %/main.o,$(FRONT_OBJ)) \
 	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(LIBQUAD) -lm
 
@@ -38,7 +38,7 @@ $(BUILD)/tests/fuzz/fuzz-cli: tests/fuzz/fuzz_cli.c $(FUZZ_MAIN) $(BUILD)/tests/
 $(BUILD)/tests/fuzz/fuzz-lesson: tests/fuzz/fuzz_lesson.c $(FUZZ_MAIN) $(BUILD)/libraystep-ui.a \
   $(BUILD)/libraystep-core.a
 	@mkdir -p $(@D)
-	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -Itests $< $(FUZZ_MAIN) -o $@ $(LDFLAGS) $(FUZZ_LINK) \
+	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) -Itests $< $(FUZZ_MAIN) -o $@ $(LDFLAGS) $(FUZZ_LINK) $(DOOR_LDFLAGS) \
 	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(LIBQUAD) -lm
 
 # make fuzz FUZZ_SECONDS=N: each target for N seconds with libFuzzer, from its

@@ -8,6 +8,7 @@
 #include <stdlib.h>
 
 #include "debugger.h"
+#include "door_lesson.h"
 #include "scene.h"
 #include "snap_fill.h"
 
@@ -140,6 +141,21 @@ static rs_status fill(rs_snap *o, const void *core, rs_error *e)
     return rs_snap_fill(o, &((const rs_core *)core)->dbg.st, e);
 }
 
+/* ---- for lessons ---- */
+static rs_status lesson_effects(rs_core *c, const char *text, size_t len, const double *ambient,
+                                rs_reading r, rs_formula f, const rs_cancel *cancel, rs_error *e)
+{
+    const rs_status st = rs_door_lesson_effects(&c->scene, &c->dbg, text, len, ambient, r, f, cancel, e);
+    sync(c);
+    return st;
+}
+
+static int lesson_quantity(const rs_core *c, const char *name, rs_quantity *q, rs_tr_in_fn tr,
+                           int lang, char *why, size_t n)
+{
+    return rs_door_lesson_quantity(&c->dbg.st, name, q, tr, lang, why, n);
+}
+
 const rs_door rs_door_this = {
     .precision = (rs_precision)RS_REAL_PREC,
     .name = RS_REAL_NAME,
@@ -159,6 +175,10 @@ const rs_door rs_door_this = {
     .pixel_steps = pixel_steps,
     .pixel_at = pixel_at,
     .fill = fill,
+    /* ---- for lessons ---- */
+    .eps = (double)RS_REAL_EPS,
+    .effects = lesson_effects,
+    .quantity = lesson_quantity,
 };
 
 /* Before main: the program finds this precision's door in rs_doors. The

@@ -21,6 +21,7 @@
 #include "cancel.h"
 #include "error.h"
 #include "precision.h"
+#include "quantity.h"
 #include "snap.h"
 #include "step.h"
 
@@ -102,6 +103,25 @@ typedef struct rs_door {
     /* Fills o with the core's present step (snap.h; free with rs_snap_free).
      * The signature of rs_snap_fill_fn: a view's `core` is the rs_core. */
     rs_status (*fill)(rs_snap *o, const void *core, rs_error *e);
+
+    /* ---- for lessons ---- */
+    /* The precision's machine epsilon (real.h's RS_REAL_EPS) as a double:
+     * an expectation's tolerance is never below what the precision holds. */
+    double eps;
+    /* A lesson's effects{}: the scene's effects after the words of an
+     * `effects` statement (text, len bytes, named "effects" in messages),
+     * its ambient factor first set to *ambient unless ambient is NULL; the
+     * debugger is then built again at position 0 in reading r with formula
+     * f, cancel asked as for open. RS_ERR_PARSE if the words are not
+     * effects; another error if the debugger cannot be built again. Either
+     * way the core is left as it was, and e says why. */
+    rs_status (*effects)(rs_core *c, const char *text, size_t len, const double *ambient,
+                         rs_reading r, rs_formula f, const rs_cancel *cancel, rs_error *e);
+    /* The traced value called name now (quantity.h: "DXTF", "V.x",
+     * "object[1].Δ", "color"...) into q: 1; or 0 with why (n bytes) the
+     * core has no such value (yet), in language lang through tr. */
+    int (*quantity)(const rs_core *c, const char *name, rs_quantity *q, rs_tr_in_fn tr, int lang,
+                    char *why, size_t n);
 } rs_door;
 
 /* The door of precision p, or NULL if the program holds no core of that

@@ -24,11 +24,9 @@ typedef struct deck {
 } deck;
 
 /* One slide: the lesson's view, with the export's own look over it. */
-static void on_slide(void *user, int index, const rs_debugger *d, const rs_view *v,
-                     const char *narration)
+static void on_slide(void *user, int index, const rs_view *v, const char *narration)
 {
     deck *k = user;
-    (void)d; /* v->st and v->dbg point into it */
     if (k->st != RS_OK)
         return;
     rs_view view = *v;

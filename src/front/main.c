@@ -236,6 +236,7 @@ static int flushed(void)
 int rs_front_main(int argc, char **argv, const rs_prec_build *const *all)
 {
     rs_prec_builds = all;
+    rs_lesson_use_door(rs_door_of(RS_REAL_PREC));
     rs_lesson_use_builds(all);
     rs_lesson_use_words(rs_commands_lesson_word);
     rs_i18n_init();

@@ -7,7 +7,6 @@
 #include <stdio.h>
 #include <strings.h>
 
-#include "core/real.h"
 #include "lesson/api_internal.h"
 
 /* The tolerance as an author writes it: "1e-4" rather than "0.0001". */
@@ -85,19 +84,19 @@ int rs_api_same(rs_lang lang, const rs_quantity *got, const rs_quantity *want, d
 }
 
 /* The tolerance an expectation is checked with: the author's, but never
- * less than this precision can hold, 64ε times the largest of the expected
- * value's components. A lesson's expected values are worked out by hand or in
- * double; run in float (--precision float) the same traced value is off by
+ * less than the lesson's precision can hold, 64ε (ε = eps, its machine
+ * epsilon) times the largest of the expected value's components. A lesson's
+ * expected values are worked out by hand or in double; run in float (--precision float) the same traced value is off by
  * rounding alone: the camera's vectors are some twenty roundings from the
  * scene's numbers (a normalisation, tan(α/2), cross products), the first rows
  * of a scan a few dozen more, each relative to the vector's size. 64ε bounds
  * those, and in double, long and quad it is below every tolerance the
  * lessons write (1.4·10⁻¹⁴ of the value in double), so there the author's
  * stands. A tolerance of 0 asks for an exact value and stays exact. */
-double rs_api_held(double tol, const rs_quantity *want)
+double rs_api_held(double tol, double eps, const rs_quantity *want)
 {
     double m = 0;
     for (int i = 0; i < want->dim; i++)
         m = fmax(m, fabs(want->v[i]));
-    return tol > 0 ? fmax(tol, 64 * (double)RS_REAL_EPS * m) : tol;
+    return tol > 0 ? fmax(tol, 64 * eps * m) : tol;
 }

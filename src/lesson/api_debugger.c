@@ -12,35 +12,33 @@
 
 #include "lesson/api_internal.h"
 
-static rs_debugger *need_dbg(lua_State *L, rs_lesson *l)
+/* The state of l's core, or the Lua error that there is none yet. */
+static const rs_core_state *need_core(lua_State *L, rs_lesson *l)
 {
-    if (!l->have_dbg)
+    if (!l->core)
         luaL_error(L, "%s", tr(L, N_("no scene yet: call scene() or scene_text() first")));
     rs_sandbox_check_time(L, l);
-    return &l->dbg;
+    return l->door->state(l->core);
 }
 
 void rs_api_act(lua_State *L, rs_lesson *l, rs_action a)
 {
-    rs_debugger *d = need_dbg(L, l);
+    const rs_core_state *s = need_core(L, l);
     l->touched = 1;
-    if (rs_debugger_apply(d, &a) != RS_OK) {
+    if (l->door->apply(l->core, &a) != RS_OK) {
         rs_sandbox_check_time(L, l); /* a rebuild the time limit stopped */
         char m[1200];
-        rs_api_core_text(l, &d->error, 0, m, sizeof m);
+        rs_api_core_text(l, &s->error, 0, m, sizeof m);
         luaL_error(L, "%s", m);
     }
     /* continue (run()): headless, the run goes to its stop at once, in
      * slices of 10⁴ sub-steps between which the wall-time guard looks: to a
      * breakpoint can be a whole frame, about a second in quad */
-    const double slice = 1e4 / (d->settings.animate ? d->settings.speed : RS_DBG_SPEED_FULL);
-    while (d->running) {
-        rs_debugger_tick(d, slice);
-        const int more = d->running;
-        d->running = 0; /* stopped, should the guard end the run here */
-        if (more)
+    const double slice = 1e4 / (s->settings->animate ? s->settings->speed : RS_DBG_SPEED_FULL);
+    while (s->running) {
+        l->door->tick(l->core, slice);
+        if (s->running)
             rs_sandbox_check_time(L, l);
-        d->running = more;
     }
     rs_sandbox_check_time(L, l); /* a move the time limit cut short */
 }
@@ -83,10 +81,10 @@ static int xy_action(lua_State *L, rs_action_kind k)
     const lua_Integer x = luaL_checkinteger(L, 1), y = luaL_checkinteger(L, 2);
     rs_lesson *l = self(L);
     if (x < INT_MIN || x > INT_MAX || y < INT_MIN || y > INT_MAX) {
-        const rs_debugger *d = need_dbg(L, l);
+        const rs_core_state *s = need_core(L, l);
         char m[160];
         snprintf(m, sizeof m, tr(L, N_("pixel (%lld, %lld) is off the %d×%d screen")), (long long)x,
-                 (long long)y, d->st.cam.d.Tx, d->st.cam.d.Ty);
+                 (long long)y, s->Tx, s->Ty);
         return luaL_error(L, "%s", m);
     }
     a.x = (int)x;
@@ -104,9 +102,9 @@ static int l_break_hit(lua_State *L)
     const lua_Integer k = luaL_checkinteger(L, 1);
     rs_lesson *l = self(L);
     if (k < 0 || k > INT_MAX) {
-        const rs_debugger *d = need_dbg(L, l);
+        const rs_core_state *s = need_core(L, l);
         char m[128];
-        snprintf(m, sizeof m, tr(L, N_("no object %lld (the scene has %d)")), (long long)k, d->scene->nobjects);
+        snprintf(m, sizeof m, tr(L, N_("no object %lld (the scene has %d)")), (long long)k, s->nobjects);
         return luaL_error(L, "%s", m);
     }
     a.index = (int)k;

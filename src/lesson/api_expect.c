@@ -10,6 +10,18 @@
 
 #include "lesson/api_internal.h"
 
+/* The traced value called name now, computed by the core in the lesson's
+ * precision (door->quantity); 0 with why in the lesson's language if it has
+ * none, or no scene is loaded yet. */
+static int quantity(const rs_lesson *l, const char *name, rs_quantity *q, char *why, size_t n)
+{
+    if (!l->core) {
+        snprintf(why, n, "%s", rs_tr_in(l->lang, N_("no scene yet: call scene() first")));
+        return 0;
+    }
+    return l->door->quantity(l->core, name, q, rs_tr_in, l->lang, why, n);
+}
+
 /* What is at idx as a quantity: a name looked up, a number, a vector table
  * ({x=, y=, z=} or {1, 2, 3}), a string. `name` gets what to call it. */
 static void operand(lua_State *L, rs_lesson *l, int idx, rs_quantity *q, char *name, size_t n,
@@ -34,7 +46,7 @@ static void operand(lua_State *L, rs_lesson *l, int idx, rs_quantity *q, char *n
             snprintf(q->text, sizeof q->text, "%s", s);
             return;
         }
-        if (!rs_quantity_get(l, s, q, why, sizeof why))
+        if (!quantity(l, s, q, why, sizeof why))
             luaL_error(L, "%s", why);
         snprintf(name, n, "%s", s);
         return;
@@ -78,7 +90,7 @@ static int l_expect(lua_State *L)
     if (!(tol >= 0))
         return luaL_error(L, "%s", tr(L, N_("expect: the tolerance must be a number ≥ 0")));
     l->touched = 1;
-    if (!rs_api_same(l->lang, &got, &want, rs_api_held(tol, &want), name, m, sizeof m)) {
+    if (!rs_api_same(l->lang, &got, &want, rs_api_held(tol, l->door->eps, &want), name, m, sizeof m)) {
         snprintf(msg, sizeof msg, tr(L, N_("expected %s")), m);
         fail(L, l, msg);
     }
@@ -172,7 +184,7 @@ static int l_predict(lua_State *L)
     }
     lua_getfield(L, 1, "tolerance");
     double tol = luaL_optnumber(L, -1, 1e-9);
-    if (!rs_api_same(l->lang, &got, &want, rs_api_held(tol, &want), name, m, sizeof m)) {
+    if (!rs_api_same(l->lang, &got, &want, rs_api_held(tol, l->door->eps, &want), name, m, sizeof m)) {
         char msg[480];
         snprintf(msg, sizeof msg, tr(L, N_("the answer key says %s")), m);
         fail(L, l, msg);

@@ -54,8 +54,8 @@ int rs_api_same(rs_lang lang, const rs_quantity *got, const rs_quantity *want, d
                 const char *name, char *m, size_t n);
 
 /* The tolerance an expectation is checked with, never below what the
- * precision can hold. */
-double rs_api_held(double tol, const rs_quantity *want);
+ * precision of machine epsilon eps can hold. */
+double rs_api_held(double tol, double eps, const rs_quantity *want);
 
 /* ---- the script's functions, a list per file, ended by {NULL, NULL} ---------------- */
 

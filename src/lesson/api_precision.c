@@ -7,7 +7,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/real.h"
 #include "lesson/api_internal.h"
 
 static const rs_prec_build *const *builds; /* every precision's build, from the program's entry */
@@ -18,7 +17,7 @@ void rs_lesson_use_builds(const rs_prec_build *const *all) { builds = all; }
  * --precision names it ("double"); the command's --precision chooses it. */
 static int l_precision(lua_State *L)
 {
-    lua_pushstring(L, RS_REAL_NAME);
+    lua_pushstring(L, self(L)->door->name);
     return 1;
 }
 
@@ -59,7 +58,7 @@ static int l_accuracy(lua_State *L)
     const int p = choice(L, 1, "precision", precs, 4, RS_PREC_DOUBLE);
     const int st = choice(L, 1, "stepping", steps, 3, RS_STEPPING_DIRECT);
     const int fm = choice(L, 1, "formula", forms, 2, RS_FORMULA_STABLE);
-    if (!l->have_scene || !l->scene_path[0])
+    if (!l->core || !l->scene_path[0])
         return luaL_error(L, "%s", tr(L, N_("accuracy: measures a scene file: call scene(\"...\") first")));
     if (!builds)
         return luaL_error(L, "%s", tr(L, N_("accuracy: this program holds no other precision")));

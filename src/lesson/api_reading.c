@@ -13,20 +13,20 @@
  * do, keeping its position. */
 static void set_reading(lua_State *L, rs_lesson *l, rs_options o)
 {
-    if (!l->have_dbg) {
+    if (!l->core) {
         l->opts = o;
         return;
     }
-    rs_debugger *d = &l->dbg;
+    const rs_core_state *s = l->door->state(l->core);
     for (int i = 0; i < 4; i++)
-        if ((o.reading.errata ^ d->reading.errata) & (1u << i)) {
+        if ((o.reading.errata ^ s->reading.errata) & (1u << i)) {
             rs_action a = action(RS_ACT_TOGGLE_SLIP);
             a.index = i;
             rs_api_act(L, l, a);
         }
-    if (o.reading.stepping != d->reading.stepping)
+    if (o.reading.stepping != s->reading.stepping)
         rs_api_act(L, l, action(RS_ACT_TOGGLE_STEPPING));
-    if (o.formula != d->formula)
+    if (o.formula != s->formula)
         rs_api_act(L, l, action(RS_ACT_TOGGLE_FORMULA));
     l->opts = o;
 }

@@ -9,41 +9,31 @@
 #include <string.h>
 
 #include "draw/file.h"
-#include "core/snap_fill.h"
 #include "lesson/api_internal.h"
 
-/* (Re)builds the debugger on l->scene with l->opts at position 0. */
-static void start(lua_State *L, rs_lesson *l)
+/* The view shows l's core, whose debugger the door has just (re)built. */
+static void show(rs_lesson *l)
 {
-    if (l->have_dbg)
-        rs_debugger_free(&l->dbg);
-    l->have_dbg = 0;
+    rs_dbg_settings *set = l->door->state(l->core)->settings;
+    l->view.core = l->core;
+    l->view.fill = l->door->fill;
+    l->view.break_xy = &set->pixel[0].x;
+    l->view.nbreak = &set->npixel;
+}
+
+/* Opens the core of src with l->opts at position 0, in l's precision. */
+static void open_core(lua_State *L, rs_lesson *l, const rs_core_source *src)
+{
+    l->touched = 1;
     rs_error e;
-    if (rs_debugger_init_cancel(&l->dbg, &l->scene, l->opts.reading, l->opts.formula, &l->cancel,
-                                &e) != RS_OK) {
+    l->core = l->door->open(src, l->opts.reading, l->opts.formula, &l->cancel, &e);
+    if (!l->core) {
         rs_sandbox_check_time(L, l); /* the time limit stopped the build */
         char m[1200];
         rs_api_core_text(l, &e, 1, m, sizeof m);
         luaL_error(L, "%s", m);
     }
-    l->have_dbg = 1;
-    l->view.core = &l->dbg.st;
-    l->view.fill = rs_snap_fill_from;
-    l->view.dbg = &l->dbg;
-    l->view.break_xy = &l->dbg.settings.pixel[0].x;
-    l->view.nbreak = &l->dbg.settings.npixel;
-}
-
-static void parsed(lua_State *L, rs_lesson *l, rs_status st, rs_error *e)
-{
-    l->touched = 1;
-    if (st != RS_OK) {
-        char m[1200];
-        rs_api_core_text(l, e, 1, m, sizeof m);
-        luaL_error(L, "%s", m);
-    }
-    l->have_scene = 1;
-    start(L, l);
+    show(l);
 }
 
 /* scene("../scenes/lecture.scene"): a scene file beside the lesson (the path
@@ -61,8 +51,8 @@ static int l_scene(lua_State *L)
     snprintf(path, sizeof path, "%.*s%s", dir, l->path, name);
     rs_lesson_drop_scene(l);
     rs_file_input(path); /* a deck of this lesson may not replace it */
-    rs_error e;
-    parsed(L, l, rs_scene_load(&l->scene, path, &e), &e);
+    const rs_core_source src = {.path = path};
+    open_core(L, l, &src);
     snprintf(l->scene_path, sizeof l->scene_path, "%s", path);
     return 0;
 }
@@ -75,9 +65,9 @@ static int l_scene_text(lua_State *L)
     const char *text = luaL_checklstring(L, 1, &len);
     rs_lesson_drop_scene(l);
     l->scene_path[0] = '\0';
-    rs_error e;
     /* named "scene_text": luaL_error puts the lesson's FILE:LINE before it */
-    parsed(L, l, rs_scene_parse(&l->scene, text, len, "scene_text", &e), &e);
+    const rs_core_source src = {.text = text, .len = len, .file = "scene_text"};
+    open_core(L, l, &src);
     return 0;
 }
 
@@ -89,11 +79,12 @@ static int l_scene_text(lua_State *L)
 static int l_effects(lua_State *L)
 {
     rs_lesson *l = self(L);
-    if (!l->have_scene)
+    if (!l->core)
         return luaL_error(L, "%s", tr(L, N_("effects: no scene yet: call scene() or scene_text() first")));
     char text[400] = "effects";
     size_t at = strlen(text);
-    rs_effects fx = l->scene.effects;
+    double ambient = 0;
+    int with_ambient = 0;
     if (lua_type(L, 1) == LUA_TSTRING) {
         at += (size_t)snprintf(text + at, sizeof text - at, " %s", lua_tostring(L, 1));
     } else if (lua_istable(L, 1)) {
@@ -106,10 +97,10 @@ static int l_effects(lua_State *L)
         lua_pop(L, 1);
         lua_getfield(L, 1, "ambient");
         if (!lua_isnil(L, -1)) {
-            const double k = luaL_checknumber(L, -1);
-            if (!(k >= 0 && k <= 1))
+            ambient = luaL_checknumber(L, -1);
+            if (!(ambient >= 0 && ambient <= 1))
                 return luaL_error(L, "%s", tr(L, N_("effects: ambient is a number in 0..1")));
-            fx.ambient = (real)k;
+            with_ambient = 1;
         }
         lua_pop(L, 1);
     } else {
@@ -119,14 +110,17 @@ static int l_effects(lua_State *L)
     if (at >= sizeof text)
         return luaL_error(L, "%s", tr(L, N_("effects: too many words")));
     rs_error e;
-    if (rs_effects_parse(&fx, text, at, "effects", &e) != RS_OK) {
+    const rs_status st = l->door->effects(l->core, text, at, with_ambient ? &ambient : NULL,
+                                          l->opts.reading, l->opts.formula, &l->cancel, &e);
+    if (st != RS_OK) {
+        if (st != RS_ERR_PARSE) /* words the core took, a debugger it could not build again */
+            rs_sandbox_check_time(L, l); /* the time limit stopped the build */
         char m[1200];
-        rs_api_core_text(l, &e, 0, m, sizeof m);
+        rs_api_core_text(l, &e, st != RS_ERR_PARSE, m, sizeof m);
         return luaL_error(L, "%s", m);
     }
     l->touched = 1;
-    l->scene.effects = fx;
-    start(L, l);
+    show(l);
     return 0;
 }
 

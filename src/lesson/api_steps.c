@@ -29,8 +29,7 @@ void rs_api_end_step(lua_State *L, rs_lesson *l)
              * lesson's: the wall-time clock stands still meanwhile, so a
              * deck of many slides has the time `lesson --check` has. */
             const double t = rs_sandbox_now();
-            l->slide_fn(l->slide_user, l->slides, l->have_dbg ? &l->dbg : NULL, &l->view,
-                        l->narration);
+            l->slide_fn(l->slide_user, l->slides, &l->view, l->narration);
             l->t0 += rs_sandbox_now() - t;
         }
         l->slides++;

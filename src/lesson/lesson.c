@@ -38,6 +38,10 @@ static const char *time_limit(double *s)
     return NULL;
 }
 
+static const rs_door *door_used; /* rs_lesson_use_door */
+
+void rs_lesson_use_door(const rs_door *door) { door_used = door; }
+
 rs_status rs_lesson_open(rs_lesson **out, const char *path, rs_lang lang, rs_error *e)
 {
     *out = NULL;
@@ -55,6 +59,7 @@ rs_status rs_lesson_open(rs_lesson **out, const char *path, rs_lang lang, rs_err
         return rs_error_set(e, RS_ERR_NOMEM, path, 0, 0, "out of memory");
     snprintf(l->path, sizeof l->path, "%s", path);
     l->lang = lang;
+    l->door = door_used ? door_used : rs_door_of(RS_PREC_DOUBLE);
     l->seconds = seconds;
     rs_file_input(path); /* no output of this run may replace it */
     FILE *f;
@@ -86,13 +91,10 @@ rs_status rs_lesson_open(rs_lesson **out, const char *path, rs_lang lang, rs_err
 
 void rs_lesson_drop_scene(rs_lesson *l)
 {
-    if (l->have_dbg)
-        rs_debugger_free(&l->dbg);
-    if (l->have_scene)
-        rs_scene_free(&l->scene);
-    l->have_dbg = l->have_scene = 0;
+    if (l->core)
+        l->door->close(l->core);
+    l->core = NULL;
     l->view.core = NULL;
-    l->view.dbg = NULL;
     l->view.break_xy = l->view.nbreak = NULL;
 }
 
@@ -253,7 +255,8 @@ int rs_lesson_steps(const rs_lesson *l) { return l->nsteps; }
 int rs_lesson_step(const rs_lesson *l) { return l->reached; }
 int rs_lesson_slides(const rs_lesson *l) { return l->nslides; }
 const char *rs_lesson_path(const rs_lesson *l) { return l->path; }
-const rs_debugger *rs_lesson_debugger(const rs_lesson *l) { return l->have_dbg ? &l->dbg : NULL; }
+const rs_door *rs_lesson_door(const rs_lesson *l) { return l->door; }
+const rs_core *rs_lesson_core(const rs_lesson *l) { return l->core; }
 const rs_view *rs_lesson_view(const rs_lesson *l) { return &l->view; }
 const char *rs_lesson_narration(const rs_lesson *l) { return l->narration; }
 

@@ -25,7 +25,7 @@
 #ifndef RS_LESSON_H
 #define RS_LESSON_H
 
-#include "core/debugger.h"
+#include "core/door.h"
 #include "core/error.h"
 #include "core/options.h"
 #include "core/precision.h"
@@ -42,13 +42,13 @@
 typedef struct rs_lesson rs_lesson;
 
 /* Called at the end of each step marked as a slide, in order: index counts
- * the slides from 0; d and v are the debugger and the view as the lesson set
- * them up (v->st and v->dbg point into d; v->lang is the lesson's language);
- * narration is the step's text in that language (UTF-8, "" if none). All
- * three are valid during the call only. The call's time (drawing and
- * writing a page) is not the lesson's: its wall-time clock stands still. */
-typedef void (*rs_lesson_slide_fn)(void *user, int index, const rs_debugger *d, const rs_view *v,
-                                   const char *narration);
+ * the slides from 0; v is the view as the lesson set it up (v->core is the
+ * lesson's core, NULL before a scene, and v->fill its door's fill; v->lang
+ * is the lesson's language); narration is the step's text in that language
+ * (UTF-8, "" if none). Both are valid during the call only. The call's time
+ * (drawing and writing a page) is not the lesson's: its wall-time clock
+ * stands still. */
+typedef void (*rs_lesson_slide_fn)(void *user, int index, const rs_view *v, const char *narration);
 
 /* Reads the lesson at path (at most RS_LESSON_TEXT bytes) for language lang.
  * Nothing runs yet. Returns RS_ERR_IO (or RS_ERR_NOMEM) with e set. */
@@ -73,9 +73,16 @@ int rs_lesson_step(const rs_lesson *l);         /* the step rs_lesson_goto last 
 int rs_lesson_slides(const rs_lesson *l);       /* slides of the last complete run */
 const char *rs_lesson_title(const rs_lesson *l); /* title{} in the lesson's language, or the file name */
 const char *rs_lesson_path(const rs_lesson *l);  /* the path it was opened with */
-const rs_debugger *rs_lesson_debugger(const rs_lesson *l); /* NULL before a scene is loaded */
-const rs_view *rs_lesson_view(const rs_lesson *l);         /* the lesson's view of the debugger */
+const rs_door *rs_lesson_door(const rs_lesson *l);  /* the door of the precision it computes in */
+const rs_core *rs_lesson_core(const rs_lesson *l);  /* its scene and debugger; NULL before a scene is loaded */
+const rs_view *rs_lesson_view(const rs_lesson *l);  /* the lesson's view of the debugger */
 const char *rs_lesson_narration(const rs_lesson *l);       /* the reached step's narration */
+
+/* The precision every lesson computes in, its scenes' cores and
+ * precision() (the command's --precision): the program's entry gives its
+ * door once, before any lesson runs; a lesson opened after keeps it. Until
+ * then, double's. */
+void rs_lesson_use_door(const rs_door *door);
 
 /* The builds of every precision the program holds (core/precision.h), for a
  * lesson's accuracy{}: the program's entry gives them once, before any

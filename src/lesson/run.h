@@ -1,7 +1,7 @@
 /*
  * run.h — lesson: what one run of a lesson holds, shared by the runner's
- * files (lesson.c runs, sandbox.c guards, api*.c are the script's API,
- * quantity.c names the traced values). Not for hosts: they use lesson.h.
+ * files (lesson.c runs, sandbox.c guards, api*.c are the script's API).
+ * Not for hosts: they use lesson.h.
  */
 #ifndef RS_LESSON_RUN_H
 #define RS_LESSON_RUN_H
@@ -47,12 +47,10 @@ struct rs_lesson {
     /* What the script set up. */
     char title[256];
     rs_options opts;       /* reading and formula for the next scene() */
-    rs_scene scene;
-    int have_scene;
-    rs_debugger dbg;
-    int have_dbg;
+    const rs_door *door;   /* the precision the lesson computes in (rs_lesson_use_door) */
+    rs_core *core;         /* the scene and its debugger, NULL before scene() or scene_text() */
     rs_view view;
-    char scene_path[1100]; /* the scene() file of the debugger, "" for scene_text */
+    char scene_path[1100]; /* the scene() file of the core, "" for scene_text */
     char narration[RS_LESSON_NARRATION];
     /* ---- across runs ---- */
     int nsteps, nslides;   /* of the last complete run */
@@ -67,8 +65,7 @@ struct rs_lesson {
     int reached;           /* the step the last goto stopped in */
 };
 
-/* lesson.c: frees l's debugger and scene, if it has them, and unhooks the
- * view from them. */
+/* lesson.c: closes l's core, if it has one, and unhooks the view from it. */
 void rs_lesson_drop_scene(rs_lesson *l);
 
 /* sandbox.c: a fresh, guarded Lua state for l (l->L), or NULL if out of memory. */
@@ -93,16 +90,5 @@ void rs_api_open(lua_State *L, rs_lesson *l);
 /* api_steps.c: ends the current step: calls the slide callback if marked,
  * and stops the run (RS_ABORT_STOP) if it is rs_lesson_goto's step. */
 void rs_api_end_step(lua_State *L, rs_lesson *l);
-
-/* quantity.c: a traced value by name. */
-typedef struct rs_quantity {
-    int dim;          /* 1 a number, 3 a vector, 0 a string (text) */
-    double v[3];
-    char text[64];
-} rs_quantity;
-/* Fills q with the value `name` has now ("DXTF", "V.x", "object[1].Δ",
- * "color", "rays.primary"...). Returns 0 and a reason in why if no such
- * value exists (or not yet: no scene, no pixel). */
-int rs_quantity_get(const rs_lesson *l, const char *name, rs_quantity *q, char *why, size_t n);
 
 #endif

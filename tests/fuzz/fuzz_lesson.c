@@ -14,6 +14,7 @@
 
 #include "app/commands.h"
 #include "base/i18n.h"
+#include "core/real.h"
 #include "lesson/lesson.h"
 
 static char path[64];
@@ -34,12 +35,12 @@ static void setup(void)
     snprintf(path, sizeof path, "%s/l.lua", dir);
     rs_i18n_init();
     rs_lesson_use_words(rs_commands_lesson_word); /* action()'s words, as the program's */
+    rs_lesson_use_door(rs_door_of(RS_REAL_PREC));  /* the one core this target links */
 }
 
-static void on_slide(void *user, int index, const rs_debugger *d, const rs_view *v,
-                     const char *narration)
+static void on_slide(void *user, int index, const rs_view *v, const char *narration)
 {
-    (void)user, (void)d, (void)v;
+    (void)user, (void)v;
     FUZZ_CHECK(index >= 0, "slide %d", index);
     const size_t n = strlen(narration);
     FUZZ_CHECK(rs_utf8_check(narration, n) == n, "narration not UTF-8");

@@ -11,15 +11,21 @@
 #include <time.h>
 
 #include "app/commands.h"
+#include "core/real.h"
 #include "draw/theme.h"
 #include "lesson/lesson.h"
 
 #define STEPS "tests/lesson/fixtures/steps.lua"
 
+/* This test's precision: the only core it links (the program's entry gives
+ * the lessons the door of the command's --precision). */
+static const rs_door *door(void) { return rs_door_of(RS_REAL_PREC); }
+
 static rs_lesson *open_lesson(const char *path, rs_lang lang)
 {
     rs_lesson *l;
     rs_error e;
+    rs_lesson_use_door(door());
     cr_assert_eq(rs_lesson_open(&l, path, lang, &e), RS_OK, "%s", e.msg);
     return l;
 }
@@ -42,25 +48,67 @@ Test(lesson, going_to_a_step_forwards_and_back)
     rs_error e;
     cr_assert_eq(rs_lesson_goto(l, 1, &e), RS_OK, "%s", e.msg);
     cr_expect_eq(rs_lesson_step(l), 1);
-    const rs_debugger *d = rs_lesson_debugger(l);
-    cr_assert_not_null(d);
-    cr_expect_eq(d->st.pos, 2, "step_into(2): V built, object 0 tested");
+    const rs_door *d = rs_lesson_door(l);
+    cr_assert_eq(d, door());
+    const rs_core *c = rs_lesson_core(l);
+    cr_assert_not_null(c);
+    cr_expect_eq(d->state(c)->pos, 2, "step_into(2): V built, object 0 tested");
     cr_expect_str_eq(rs_lesson_narration(l),
                      "V is built and the ground tested.\nPredict: Is the ground hit?");
     cr_assert_eq(rs_lesson_goto(l, 3, &e), RS_OK, "%s", e.msg);
-    d = rs_lesson_debugger(l);
-    cr_expect_eq(d->st.pos, rs_stepper_pixel_end(&d->st, 8, 5));
+    c = rs_lesson_core(l);
+    cr_expect_eq(d->state(c)->pos, d->pixel_end(c, 8, 5));
     cr_assert_eq(rs_lesson_goto(l, 0, &e), RS_OK, "%s", e.msg);
-    d = rs_lesson_debugger(l);
-    cr_expect_eq(d->st.pos, 0, "back at the first step: nothing stepped");
+    c = rs_lesson_core(l);
+    cr_expect_eq(d->state(c)->pos, 0, "back at the first step: nothing stepped");
     cr_expect_str_eq(rs_lesson_narration(l), "The camera first.");
     const rs_view *v = rs_lesson_view(l);
     cr_expect_eq(v->preset, RS_PRESET_SIDE);
     cr_expect_eq(v->highlight, (1u << RS_ROLE_VV) | (1u << RS_ROLE_DXTF));
-    cr_expect_eq(v->core, &d->st, "the view shows the lesson's debugger");
+    cr_expect_eq(v->core, c, "the view shows the lesson's core");
+    cr_expect_eq(v->fill, d->fill, "through its door");
     cr_assert_eq(rs_lesson_goto(l, 99, &e), RS_OK, "%s", e.msg);
     cr_expect_eq(rs_lesson_step(l), 3, "past the end: the last step");
     rs_lesson_close(l);
+}
+
+/* A door as this test's precision's, but named otherwise and counting the
+ * cores it opens. */
+static int opened;
+
+static rs_core *counting_open(const rs_core_source *src, rs_reading r, rs_formula f,
+                              const rs_cancel *cancel, rs_error *e)
+{
+    opened++;
+    return door()->open(src, r, f, cancel, e);
+}
+
+/* A lesson computes in the precision whose door the program gives it:
+ * precision() is the door's name, and scene() opens its core through it. */
+Test(lesson, a_lesson_computes_through_the_door_it_is_given)
+{
+    rs_door other = *door();
+    other.name = "float";
+    other.open = counting_open;
+    rs_lesson *l;
+    rs_error e;
+    rs_lesson_use_door(&other);
+    cr_assert_eq(rs_lesson_open(&l, "tests/lesson/fixtures/precision.lua", RS_LANG_EN, &e), RS_OK);
+    cr_expect_eq(rs_lesson_run(l, NULL, NULL, &e), RS_OK, "precision() is the door's: %s", e.msg);
+    rs_lesson_close(l);
+    other.name = "quad";
+    cr_assert_eq(rs_lesson_open(&l, "tests/lesson/fixtures/precision.lua", RS_LANG_EN, &e), RS_OK);
+    cr_expect_eq(rs_lesson_run(l, NULL, NULL, &e), RS_ERR_PARSE);
+    /* error(..., 0) gives no place: the runner's is line 1 */
+    cr_expect_str_eq(e.msg, "tests/lesson/fixtures/precision.lua:1: runs in quad");
+    rs_lesson_close(l);
+    opened = 0;
+    cr_assert_eq(rs_lesson_open(&l, STEPS, RS_LANG_EN, &e), RS_OK);
+    cr_assert_eq(rs_lesson_run(l, NULL, NULL, &e), RS_OK, "%s", e.msg);
+    cr_expect_eq(opened, 1, "steps.lua calls scene() once");
+    cr_expect_eq(rs_lesson_door(l), &other);
+    rs_lesson_close(l);
+    rs_lesson_use_door(door());
 }
 
 Test(lesson, the_answer_is_revealed_on_the_next_step)
@@ -83,14 +131,14 @@ typedef struct seen {
     char narration[8][200];
 } seen;
 
-static void on_slide(void *user, int index, const rs_debugger *d, const rs_view *v,
-                     const char *narration)
+static void on_slide(void *user, int index, const rs_view *v, const char *narration)
 {
     seen *s = user;
     cr_assert_lt(s->n, 8);
-    cr_expect_eq(v->dbg, d);
+    cr_assert_not_null(v->core);
+    cr_expect_eq(v->fill, door()->fill);
     s->index[s->n] = index;
-    s->pos[s->n] = d->st.pos;
+    s->pos[s->n] = door()->state(v->core)->pos;
     snprintf(s->narration[s->n], sizeof s->narration[0], "%s", narration);
     s->n++;
 }
@@ -112,10 +160,9 @@ Test(lesson, each_slide_calls_the_host_once_at_its_end)
 }
 
 /* A host that takes 0.6 s to draw each page. */
-static void slow_slide(void *user, int index, const rs_debugger *d, const rs_view *v,
-                       const char *narration)
+static void slow_slide(void *user, int index, const rs_view *v, const char *narration)
 {
-    (void)index, (void)d, (void)v, (void)narration;
+    (void)index, (void)v, (void)narration;
     ++*(int *)user;
     const struct timespec pause = {0, 600000000L};
     nanosleep(&pause, NULL);
@@ -301,6 +348,10 @@ Test(lesson, the_runners_messages_in_portuguese)
          "8: o gabarito diz W = 0,5 ± 1e-3, obtido 3,640"},
     };
     char msg[600];
+    /* why a value is missing is the core's text, put in the lesson's
+     * language whatever the current one is */
+    run_tail("expect(\"light[0].N·L\", 1)", RS_LANG_PT, msg, sizeof msg);
+    cr_expect_str_eq(msg, "8: não há luz 0 (a cena tem 0)");
     rs_lang_set(RS_LANG_PT); /* as the hosts do: the core's errors are read in the current language */
     for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
         run_tail(cases[i][0], RS_LANG_PT, msg, sizeof msg);

@@ -1,6 +1,6 @@
 /*
- * quantity.c — lesson: the traced values a lesson can read and expect, by
- * the lecture's names.
+ * quantity.c — core: the traced values a lesson can read and expect, by
+ * the lecture's names, in this precision (door->quantity, door.h).
  *
  *   Po Pa UP VV DXTV DYTV DXTF DYTF VV1 VV0 S   the camera's vectors
  *   alpha Tx Ty W H RX RY                       its numbers
@@ -18,14 +18,18 @@
  *   boxes                                       hierarchy boxes the current ray enters
  * A vector's component is NAME.x, NAME.y or NAME.z; a colour's is color.r
  * (0..255).
+ *
+ * Why a name has no value is written through the host's translation (tr in
+ * language lang), as the core keeps no catalogue of its own (msg.h).
  */
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/accel.h"
-#include "base/i18n.h"
-#include "lesson/run.h"
+#include "accel.h"
+#include "door_lesson.h"
+#include "msg.h"
+#include "shade.h"
 
 static void vec(rs_quantity *q, vec3 v)
 {
@@ -75,16 +79,17 @@ static int camera(const rs_camera *c, const char *n, rs_quantity *q)
 }
 
 /* object[K].NAME: a term of object K's record for the current pixel. */
-static int object(rs_lang lang, const rs_stepper *st, const char *n, rs_quantity *q, char *why, size_t wn)
+static int object(rs_tr_in_fn tr, int lang, const rs_stepper *st, const char *n, rs_quantity *q,
+                  char *why, size_t wn)
 {
     char *end;
     long k = strtol(n + 7, &end, 10);
     if (end == n + 7 || end[0] != ']' || end[1] != '.') {
-        snprintf(why, wn, "%s", rs_tr_in(lang, N_("write object[K].NAME, e.g. object[1].Δ")));
+        snprintf(why, wn, "%s", tr(lang, N_("write object[K].NAME, e.g. object[1].Δ")));
         return 0;
     }
     if (k < 0 || k >= st->scene->nobjects) {
-        snprintf(why, wn, rs_tr_in(lang, N_("there is no object %ld (the scene has %d)")), k, st->scene->nobjects);
+        snprintf(why, wn, tr(lang, N_("there is no object %ld (the scene has %d)")), k, st->scene->nobjects);
         return 0;
     }
     const rs_trace_object *t = &st->trace[k];
@@ -104,7 +109,7 @@ static int object(rs_lang lang, const rs_stepper *st, const char *n, rs_quantity
     if (strncmp(name, "root", 4) == 0 && name[4] >= '1' && name[4] <= '4' && !name[5]) {
         int i = name[4] - '1';
         if (i >= t->nroots) {
-            snprintf(why, wn, rs_tr_in(lang, N_("object %ld has %d roots for this ray")), k, t->nroots);
+            snprintf(why, wn, tr(lang, N_("object %ld has %d roots for this ray")), k, t->nroots);
             return 0;
         }
         num(q, (double)t->roots[i]);
@@ -118,25 +123,26 @@ static int object(rs_lang lang, const rs_stepper *st, const char *n, rs_quantity
                 num(q, (double)t->terms[i].v[0]);
             return 1;
         }
-    snprintf(why, wn, rs_tr_in(lang, N_("object %ld has no '%s' for this ray (not tested yet, or no such term)")), k,
+    snprintf(why, wn, tr(lang, N_("object %ld has no '%s' for this ray (not tested yet, or no such term)")), k,
              name);
     return 0;
 }
 
 /* The primary ray of the current pixel once its hit is chosen and the
  * scene's effects have made its surface (docs/effects.md), or NULL and why. */
-static const rs_ray_frame *hit_frame(rs_lang lang, const rs_stepper *st, char *why, size_t wn)
+static const rs_ray_frame *hit_frame(rs_tr_in_fn tr, int lang, const rs_stepper *st, char *why,
+                                     size_t wn)
 {
     if (!st->fx || !st->linear) {
-        snprintf(why, wn, "%s", rs_tr_in(lang, N_("hit and light values need effects that shade (effects lambert or phong)")));
+        snprintf(why, wn, "%s", tr(lang, N_("hit and light values need effects that shade (effects lambert or phong)")));
         return NULL;
     }
     if (!st->chosen) {
-        snprintf(why, wn, "%s", rs_tr_in(lang, N_("the pixel's nearest hit is not chosen yet (step further)")));
+        snprintf(why, wn, "%s", tr(lang, N_("the pixel's nearest hit is not chosen yet (step further)")));
         return NULL;
     }
     if (st->winner < 0) {
-        snprintf(why, wn, "%s", rs_tr_in(lang, N_("the ray hit nothing: there is no hit point")));
+        snprintf(why, wn, "%s", tr(lang, N_("the ray hit nothing: there is no hit point")));
         return NULL;
     }
     return &st->rays[0];
@@ -154,19 +160,20 @@ static const rs_secondary *shadow_ray(const rs_stepper *st, int j)
 
 /* light[J].NAME: light J seen from the primary hit, by the same rs_light_at
  * the stepper shades with. */
-static int light(rs_lang lang, const rs_stepper *st, const char *n, rs_quantity *q, char *why, size_t wn)
+static int light(rs_tr_in_fn tr, int lang, const rs_stepper *st, const char *n, rs_quantity *q,
+                 char *why, size_t wn)
 {
     char *end;
     long j = strtol(n + 6, &end, 10);
     if (end == n + 6 || end[0] != ']' || end[1] != '.') {
-        snprintf(why, wn, "%s", rs_tr_in(lang, N_("write light[J].NAME, e.g. light[0].N·L")));
+        snprintf(why, wn, "%s", tr(lang, N_("write light[J].NAME, e.g. light[0].N·L")));
         return 0;
     }
     if (j < 0 || j >= st->scene->nlights) {
-        snprintf(why, wn, rs_tr_in(lang, N_("there is no light %ld (the scene has %d)")), j, st->scene->nlights);
+        snprintf(why, wn, tr(lang, N_("there is no light %ld (the scene has %d)")), j, st->scene->nlights);
         return 0;
     }
-    const rs_ray_frame *f = hit_frame(lang, st, why, wn);
+    const rs_ray_frame *f = hit_frame(tr, lang, st, why, wn);
     if (!f)
         return 0;
     const char *name = end + 2;
@@ -179,37 +186,32 @@ static int light(rs_lang lang, const rs_stepper *st, const char *n, rs_quantity 
     else if (strcmp(name, "dist") == 0) num(q, (double)g.dist);
     else if (strcmp(name, "lit") == 0) {
         if (!rs_effects_lit(&st->scene->effects) || f->light <= j) {
-            snprintf(why, wn, rs_tr_in(lang, N_("light %ld is not shaded yet at this hit (step further)")), j);
+            snprintf(why, wn, tr(lang, N_("light %ld is not shaded yet at this hit (step further)")), j);
             return 0;
         }
         num(q, j < 64 ? (double)((f->lit >> j) & 1) : 0);
     } else if (strcmp(name, "blocker") == 0) {
         const rs_secondary *r = shadow_ray(st, (int)j);
         if (!r) {
-            snprintf(why, wn, rs_tr_in(lang, N_("light %ld cast no shadow ray from this hit (shadows off, or N·L ≤ 0)")), j);
+            snprintf(why, wn, tr(lang, N_("light %ld cast no shadow ray from this hit (shadows off, or N·L ≤ 0)")), j);
             return 0;
         }
         if (!r->done) {
-            snprintf(why, wn, rs_tr_in(lang, N_("the shadow ray to light %ld is not traced yet (step further)")), j);
+            snprintf(why, wn, tr(lang, N_("the shadow ray to light %ld is not traced yet (step further)")), j);
             return 0;
         }
         num(q, r->hit);
     } else {
-        snprintf(why, wn, rs_tr_in(lang, N_("a light has L, N·L, H, N·H, dist, lit and blocker, not '%s'")), name);
+        snprintf(why, wn, tr(lang, N_("a light has L, N·L, H, N·H, dist, lit and blocker, not '%s'")), name);
         return 0;
     }
     return 1;
 }
 
 /* The whole name, without a component suffix. */
-static int whole(const rs_lesson *l, const char *n, rs_quantity *q, char *why, size_t wn)
+static int whole(const rs_stepper *st, rs_tr_in_fn tr, int lang, const char *n, rs_quantity *q,
+                 char *why, size_t wn)
 {
-    const rs_lang lang = l->lang;
-    if (!l->have_dbg) {
-        snprintf(why, wn, "%s", rs_tr_in(lang, N_("no scene yet: call scene() first")));
-        return 0;
-    }
-    const rs_stepper *st = &l->dbg.st;
     if (camera(&st->cam, n, q))
         return 1;
     int cx, cy;
@@ -226,14 +228,14 @@ static int whole(const rs_lesson *l, const char *n, rs_quantity *q, char *why, s
     else if (strcmp(n, "boxes") == 0) {
         const rs_accel *A = st->scene->accel;
         if (!A || !rs_accel_fits(A, st->scene) || A->nnodes == 0) {
-            snprintf(why, wn, rs_tr_in(lang, N_("the scene has no hierarchy (it needs %d spheres or more)")), RS_BVH_MIN);
+            snprintf(why, wn, tr(lang, N_("the scene has no hierarchy (it needs %d spheres or more)")), RS_BVH_MIN);
             return 0;
         }
         num(q, rs_accel_boxes_visited(A, st->scene, st->cam.d.Po, st->V, st->formula, NULL, 0));
     }
     else if (strcmp(n, "winner") == 0 || strcmp(n, "s") == 0 || strcmp(n, "color") == 0) {
         if (!st->chosen) {
-            snprintf(why, wn, "%s", rs_tr_in(lang, N_("the pixel's nearest hit is not chosen yet (step further)")));
+            snprintf(why, wn, "%s", tr(lang, N_("the pixel's nearest hit is not chosen yet (step further)")));
             return 0;
         }
         if (n[0] == 'w')
@@ -241,19 +243,19 @@ static int whole(const rs_lesson *l, const char *n, rs_quantity *q, char *why, s
         else if (n[0] == 'c')
             hex(q, st->color);
         else if (st->winner < 0) {
-            snprintf(why, wn, "%s", rs_tr_in(lang, N_("the ray hit nothing: there is no s")));
+            snprintf(why, wn, "%s", tr(lang, N_("the ray hit nothing: there is no s")));
             return 0;
         } else
             num(q, (double)st->trace[st->winner].s);
     } else if (strcmp(n, "hit.X") == 0 || strcmp(n, "hit.N") == 0) {
-        const rs_ray_frame *f = hit_frame(lang, st, why, wn);
+        const rs_ray_frame *f = hit_frame(tr, lang, st, why, wn);
         if (!f)
             return 0;
         vec(q, n[4] == 'X' ? f->sf.X : f->sf.N);
     } else if (strncmp(n, "light[", 6) == 0) {
-        return light(lang, st, n, q, why, wn);
+        return light(tr, lang, st, n, q, why, wn);
     } else if (strncmp(n, "object[", 7) == 0) {
-        return object(lang, st, n, q, why, wn);
+        return object(tr, lang, st, n, q, why, wn);
     } else if (strncmp(n, "pixel[", 6) == 0) {
         /* read as long, so that pixel[4294967299,1] is off the screen, not (3, 1) */
         const char *xs = n + 6, *ys = NULL;
@@ -266,28 +268,28 @@ static int whole(const rs_lesson *l, const char *n, rs_quantity *q, char *why, s
         }
         if (!ys || end == ys || end[0] != ']' || end[1] != '\0' || x < 0 || y < 0 || x >= st->cam.d.Tx ||
             y >= st->cam.d.Ty) {
-            snprintf(why, wn, rs_tr_in(lang, N_("write pixel[X,Y] with a pixel of the %d×%d screen")), st->cam.d.Tx,
+            snprintf(why, wn, tr(lang, N_("write pixel[X,Y] with a pixel of the %d×%d screen")), st->cam.d.Tx,
                      st->cam.d.Ty);
             return 0;
         }
         if (!rs_stepper_written(st, (int)x, (int)y)) {
-            snprintf(why, wn, rs_tr_in(lang, N_("pixel (%d, %d) is not written yet")), (int)x, (int)y);
+            snprintf(why, wn, tr(lang, N_("pixel (%d, %d) is not written yet")), (int)x, (int)y);
             return 0;
         }
         hex(q, st->image.px[(size_t)y * (size_t)st->image.w + (size_t)x]);
     } else {
-        snprintf(why, wn, rs_tr_in(lang, N_("no value is called '%s' (see docs/lessons.md)")), n);
+        snprintf(why, wn, tr(lang, N_("no value is called '%s' (see docs/lessons.md)")), n);
         return 0;
     }
     return 1;
 }
 
-int rs_quantity_get(const rs_lesson *l, const char *name, rs_quantity *q, char *why, size_t n)
+int rs_door_lesson_quantity(const rs_stepper *st, const char *name, rs_quantity *q, rs_tr_in_fn tr,
+                            int lang, char *why, size_t n)
 {
-    const rs_lang lang = l->lang;
     memset(q, 0, sizeof *q);
     why[0] = '\0';
-    if (whole(l, name, q, why, n))
+    if (whole(st, tr, lang, name, q, why, n))
         return 1;
     /* NAME.x, NAME.y, NAME.z of a vector; color.r, .g, .b */
     size_t len = strlen(name);
@@ -298,12 +300,12 @@ int rs_quantity_get(const rs_lesson *l, const char *name, rs_quantity *q, char *
     base[len - 2] = '\0';
     char c = name[len - 1], w2[200];
     rs_quantity b;
-    if (!whole(l, base, &b, w2, sizeof w2))
+    if (!whole(st, tr, lang, base, &b, w2, sizeof w2))
         return 0;
     const char *comp = b.dim == 3 ? "xyz" : b.dim == 0 && b.text[0] == '#' ? "rgb" : "";
     const char *at = c ? strchr(comp, c) : NULL;
     if (!at) {
-        snprintf(why, n, rs_tr_in(lang, N_("'%s' has no component '%c'")), base, c);
+        snprintf(why, n, tr(lang, N_("'%s' has no component '%c'")), base, c);
         return 0;
     }
     why[0] = '\0';
