@@ -54,12 +54,14 @@ rs_status rs_lesson_open(rs_lesson **out, const char *path, rs_lang lang, rs_err
                             "RAYSTEP_LESSON_SECONDS must be a number of seconds above 0 and at most %g, not '%s'",
                             RS_LESSON_SECONDS_MAX, shown);
     }
+    if (!door_used)
+        return rs_error_set(e, RS_ERR_USAGE, path, 0, 0, "no precision to run a lesson in (no door given)");
     rs_lesson *l = calloc(1, sizeof *l);
     if (!l)
         return rs_error_set(e, RS_ERR_NOMEM, path, 0, 0, "out of memory");
     snprintf(l->path, sizeof l->path, "%s", path);
     l->lang = lang;
-    l->door = door_used ? door_used : rs_door_of(RS_PREC_DOUBLE);
+    l->door = door_used;
     l->seconds = seconds;
     rs_file_input(path); /* no output of this run may replace it */
     FILE *f;

@@ -50,8 +50,9 @@ typedef struct rs_lesson rs_lesson;
  * stands still. */
 typedef void (*rs_lesson_slide_fn)(void *user, int index, const rs_view *v, const char *narration);
 
-/* Reads the lesson at path (at most RS_LESSON_TEXT bytes) for language lang.
- * Nothing runs yet. Returns RS_ERR_IO (or RS_ERR_NOMEM) with e set. */
+/* Reads the lesson at path (at most RS_LESSON_TEXT bytes) for language lang,
+ * to compute in the door rs_lesson_use_door gave. Nothing runs yet. Returns
+ * RS_ERR_IO (or RS_ERR_NOMEM, RS_ERR_USAGE) with e set. */
 rs_status rs_lesson_open(rs_lesson **out, const char *path, rs_lang lang, rs_error *e);
 void rs_lesson_close(rs_lesson *l);
 void rs_lesson_set_lang(rs_lesson *l, rs_lang lang); /* for the next run */
@@ -63,7 +64,7 @@ void rs_lesson_set_lang(rs_lesson *l, rs_lang lang); /* for the next run */
 rs_status rs_lesson_run(rs_lesson *l, rs_lesson_slide_fn slide, void *user, rs_error *e);
 
 /* Runs the lesson from the start to the end of step i (0-based; clamped to
- * the last step) and keeps that state for rs_lesson_debugger, _view and
+ * the last step) and keeps that state for rs_lesson_core, _view and
  * _narration. Errors as rs_lesson_run; the state shown is then the step
  * where the error happened. */
 rs_status rs_lesson_goto(rs_lesson *l, int i, rs_error *e);
@@ -81,7 +82,7 @@ const char *rs_lesson_narration(const rs_lesson *l);       /* the reached step's
 /* The precision every lesson computes in, its scenes' cores and
  * precision() (the command's --precision): the program's entry gives its
  * door once, before any lesson runs; a lesson opened after keeps it. Until
- * then, double's. */
+ * then (or after NULL) rs_lesson_open refuses, RS_ERR_USAGE. */
 void rs_lesson_use_door(const rs_door *door);
 
 /* The builds of every precision the program holds (core/precision.h), for a

@@ -108,6 +108,10 @@ Test(lesson, a_lesson_computes_through_the_door_it_is_given)
     cr_expect_eq(opened, 1, "steps.lua calls scene() once");
     cr_expect_eq(rs_lesson_door(l), &other);
     rs_lesson_close(l);
+    rs_lesson_use_door(NULL);
+    cr_expect_eq(rs_lesson_open(&l, STEPS, RS_LANG_EN, &e), RS_ERR_USAGE, "no precision given");
+    cr_expect_str_eq(e.msg, "no precision to run a lesson in (no door given)");
+    cr_expect_str_eq(e.file, STEPS);
     rs_lesson_use_door(door());
 }
 
@@ -209,6 +213,7 @@ Test(lesson, a_missing_file)
 {
     rs_lesson *l;
     rs_error e;
+    rs_lesson_use_door(door());
     cr_expect_eq(rs_lesson_open(&l, "tests/lesson/fixtures/none.lua", RS_LANG_EN, &e), RS_ERR_IO);
     cr_expect(strstr(e.msg, "cannot read"), "%s", e.msg);
 }
