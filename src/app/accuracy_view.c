@@ -14,17 +14,21 @@
 #include <string.h>
 
 #include "base/i18n.h"
+#include "core/accuracy.h"
 
 void rs_accuracy_view_init(rs_accuracy_view *av)
 {
     memset(av, 0, sizeof *av);
     av->map_key.generation = av->num_key.generation = -1;
     av->num_x = -1;
+    av->other_key.generation = -1;
 }
 
 void rs_accuracy_view_free(rs_accuracy_view *av)
 {
     free(av->map);
+    if (av->other)
+        av->other_door->close(av->other);
     rs_accuracy_view_init(av);
 }
 
@@ -34,21 +38,21 @@ static int same_key(rs_accuracy_key a, long generation, rs_reading r, rs_formula
            a.reading.stepping == r.stepping && a.formula == f;
 }
 
-/* 0 if the program holds every precision, else 1 with the reason. */
-static int have_builds(char *err, size_t errn)
+/* 0 if ok (the program holds every precision), else 1 with the reason. */
+static int have_builds(int ok, char *err, size_t errn)
 {
-    if (rs_prec_builds)
+    if (ok)
         return 0;
     snprintf(err, errn, "%s", _("this program holds one precision only"));
     return 1;
 }
 
-int rs_accuracy_view_map(rs_accuracy_view *av, const char *scene, long generation, rs_reading r,
-                         rs_formula f, char *err, size_t errn)
+int rs_accuracy_view_map(rs_accuracy_view *av, const rs_door *door, const char *scene,
+                         long generation, rs_reading r, rs_formula f, char *err, size_t errn)
 {
     if (av->map && same_key(av->map_key, generation, r, f))
         return 0;
-    if (have_builds(err, errn))
+    if (have_builds(rs_prec_builds != NULL, err, errn))
         return 1;
     const rs_prec_build *quad = rs_prec_builds[RS_PREC_QUAD];
     const size_t n = quad->pixels(scene, err, errn);
@@ -60,7 +64,8 @@ int rs_accuracy_view_map(rs_accuracy_view *av, const char *scene, long generatio
     if (bad)
         snprintf(err, errn, _("out of memory for the error map of %zu pixels"), n);
     else
-        bad = rs_accuracy_samples(scene, r.errata, (int)r.stepping, (int)f, sm, n, err, errn) ||
+        bad = rs_prec_builds[door->precision]->samples(scene, r.errata, (int)r.stepping, (int)f, sm, n,
+                                                       NULL, err, errn) ||
               quad->errors(scene, r.errata, sm, n, map, err, errn);
     free(sm);
     if (bad) {
@@ -74,23 +79,48 @@ int rs_accuracy_view_map(rs_accuracy_view *av, const char *scene, long generatio
     return 0;
 }
 
-int rs_accuracy_view_numbers(rs_accuracy_view *av, const char *scene, long generation,
-                             rs_reading r, rs_formula f, int x, int y, char *err, size_t errn)
+/* The core of the other precision, open on the scene as core c reads it:
+ * opened again only when the scene's generation or c's reading changed. */
+static int other_core(rs_accuracy_view *av, const rs_core_state *s, const char *scene,
+                      long generation, char *err, size_t errn)
 {
-    if (av->num_x == x && av->num_y == y && same_key(av->num_key, generation, r, f))
+    if (av->other && av->other_door == rs_door_of(av->num_prec[1]) &&
+        same_key(av->other_key, generation, s->reading, s->formula))
         return 0;
-    if (have_builds(err, errn))
+    if (av->other)
+        av->other_door->close(av->other);
+    av->other = NULL;
+    av->other_door = rs_door_of(av->num_prec[1]);
+    const rs_core_source src = {.path = scene};
+    rs_error e;
+    av->other = av->other_door->open(&src, s->reading, s->formula, NULL, &e);
+    if (!av->other) {
+        rs_error_format(&e, err, errn);
         return 1;
-    const int here = rs_prec_current();
+    }
+    av->other_key = (rs_accuracy_key){generation, s->reading, s->formula};
+    return 0;
+}
+
+int rs_accuracy_view_numbers(rs_accuracy_view *av, const rs_door *door, const rs_core *c,
+                             const char *scene, long generation, int x, int y, char *err,
+                             size_t errn)
+{
+    const rs_core_state *s = door->state(c);
+    if (av->num_x == x && av->num_y == y && same_key(av->num_key, generation, s->reading, s->formula))
+        return 0;
+    const int here = door->precision;
     av->num_prec[0] = here;
     av->num_prec[1] = here == RS_PREC_QUAD ? RS_PREC_DOUBLE : RS_PREC_QUAD;
+    if (have_builds(rs_door_of(av->num_prec[1]) != NULL, err, errn))
+        return 1;
     av->num_x = -1;
-    for (int i = 0; i < 2; i++)
-        if (rs_prec_builds[av->num_prec[i]]->pixel(scene, r.errata, (int)r.stepping, (int)f, x, y,
-                                                   &av->num[i], err, errn))
-            return 1;
+    if (other_core(av, s, scene, generation, err, errn) ||
+        door->pixel_numbers(c, x, y, &av->num[0], err, errn) ||
+        av->other_door->pixel_numbers(av->other, x, y, &av->num[1], err, errn))
+        return 1;
     av->num_x = x;
     av->num_y = y;
-    av->num_key = (rs_accuracy_key){generation, r, f};
+    av->num_key = (rs_accuracy_key){generation, s->reading, s->formula};
     return 0;
 }

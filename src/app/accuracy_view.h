@@ -3,19 +3,22 @@
  * of the current precision, stepping and formula against quad (Shift+H), and the
  * current pixel's numbers in this precision and another (C).
  *
- * Both are asked of the builds of the one program (rs_prec_builds): the
- * samples of this build, the reference of the quad build, the numbers of
- * each build in its own precision. Results are kept until what they depend
- * on (scene generation, reading, formula, pixel) changes.
+ * The map is asked of the builds of the one program (rs_prec_builds): the
+ * samples of the window's precision, the reference of the quad build. The
+ * numbers are asked of two cores through their doors: the window's own,
+ * and one of the other precision, opened on the scene file when they are
+ * first asked and opened again only when the scene's generation or the
+ * reading changes, so that a pixel costs no reading of the file. Results
+ * are kept until what they depend on (scene generation, reading, formula,
+ * pixel) changes.
  */
 #ifndef RS_APP_ACCURACY_VIEW_H
 #define RS_APP_ACCURACY_VIEW_H
 
 #include <stddef.h>
 
-#include "core/accuracy.h"
-#include "core/camera.h"
-#include "core/object.h"
+#include "core/door.h"
+#include "core/precision.h"
 
 /* What a result was computed for: the scene file's generation (a count of
  * reloads; −1: nothing yet), the reading and the formula. */
@@ -33,18 +36,25 @@ typedef struct rs_accuracy_view {
     int num_prec[2];
     int num_x, num_y;        /* the pixel they are of; num_x < 0: none */
     rs_accuracy_key num_key;
+    const rs_door *other_door; /* the core of num_prec[1], or NULL */
+    rs_core *other;
+    rs_accuracy_key other_key; /* what it was opened for */
 } rs_accuracy_view;
 
 void rs_accuracy_view_init(rs_accuracy_view *av);
 void rs_accuracy_view_free(rs_accuracy_view *av);
 
 /* Brings av->map up to date for the scene file (its `generation`, a count
- * of reloads), read with r and formula f. 0, or 1 with a message in err. */
-int rs_accuracy_view_map(rs_accuracy_view *av, const char *scene, long generation, rs_reading r,
-                         rs_formula f, char *err, size_t errn);
+ * of reloads), read in door's precision with r and formula f. 0, or 1 with
+ * a message in err. */
+int rs_accuracy_view_map(rs_accuracy_view *av, const rs_door *door, const char *scene,
+                         long generation, rs_reading r, rs_formula f, char *err, size_t errn);
 
-/* Brings av->num up to date for pixel (x, y). 0, or 1 with a message. */
-int rs_accuracy_view_numbers(rs_accuracy_view *av, const char *scene, long generation,
-                             rs_reading r, rs_formula f, int x, int y, char *err, size_t errn);
+/* Brings av->num up to date for pixel (x, y) of core c (its scene read
+ * from the file `scene`, `generation`): c's numbers, and those of the same
+ * pixel in the other precision. 0, or 1 with a message. */
+int rs_accuracy_view_numbers(rs_accuracy_view *av, const rs_door *door, const rs_core *c,
+                             const char *scene, long generation, int x, int y, char *err,
+                             size_t errn);
 
 #endif

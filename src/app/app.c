@@ -82,10 +82,6 @@ int rs_app_apply_list(rs_app *a, const char *list)
                            a->msg.kind == APP_MSG_ERROR ? a->msg.text : "");
                 return 2;
             }
-            if (a->hand_to >= 0) { /* the rest is applied in the next precision */
-                a->actions_left = end ? end + 1 : NULL;
-                return 0;
-            }
         }
         p = end ? end + 1 : NULL;
     }
@@ -100,22 +96,25 @@ rs_status rs_app_apply_debugger(rs_app *a, const rs_input *in)
         rs_worker_cancel(&a->job); /* the action replaces the render under way */
     if (rs_app_needs_job(a, act))
         return rs_app_start_job(a, act, 1);
-    const int had = a->dbg.settings.npixel;
+    const rs_dbg_settings *set = rs_app_state(a)->settings;
+    const int had = set->npixel;
     a->view.eq_scroll = 0; /* the equations follow the loop again */
     rs_status st = rs_app_debugger_apply(a, act);
+    set = rs_app_state(a)->settings;
     if (st != RS_OK)
-        rs_app_message_error(a, &a->dbg.error);
+        rs_app_message_error(a, &rs_app_state(a)->error);
     else if (act->kind == RS_ACT_BREAK_PIXEL) {
         /* say which way the toggle went: a removed marker is easy to miss */
         const rs_view *v = &a->view;
         int x = act->x, y = act->y;
-        if (a->dbg.settings.npixel > had) {
-            x = a->dbg.settings.pixel[a->dbg.settings.npixel - 1].x;
-            y = a->dbg.settings.pixel[a->dbg.settings.npixel - 1].y;
+        if (set->npixel > had) {
+            x = set->pixel[set->npixel - 1].x;
+            y = set->pixel[set->npixel - 1].y;
         } else if (x < 0) {
-            rs_stepper_current(&a->dbg.st, &x, &y);
+            x = rs_app_state(a)->progress.x;
+            y = rs_app_state(a)->progress.y;
         }
-        if (a->dbg.settings.npixel > had)
+        if (set->npixel > had)
             rs_app_message(a, APP_MSG_BREAKPOINT, RS_TR(v, "breakpoint set at (%d, %d)"), x, y);
         else
             rs_app_message(a, APP_MSG_BREAKPOINT, RS_TR(v, "breakpoint at (%d, %d) removed"), x, y);
@@ -160,7 +159,7 @@ static void handle(rs_app *a, const SDL_Event *ev)
             rs_app_stop_job(a);
             return;
         }
-        if (a->dbg.running && !a->dbg.settings.animate) {
+        if (rs_app_state(a)->running && !rs_app_state(a)->settings->animate) {
             /* a full-speed run stops at any key, which does nothing else */
             rs_action pause = {.kind = RS_ACT_PAUSE, .x = -1, .y = -1, .index = -1};
             rs_app_apply(a, &pause);
@@ -197,16 +196,16 @@ static void refresh_accuracy(rs_app *a)
     char err[640] = "";
     v->error_map = NULL;
     v->compare[0] = v->compare[1] = NULL;
-    if (v->error_view && rs_accuracy_view_map(&a->acc, a->o.scene, a->generation, a->dbg.reading,
-                                              a->dbg.formula, err, sizeof err) == 0)
+    const rs_core_state *s = rs_app_state(a);
+    if (v->error_view && rs_accuracy_view_map(&a->acc, a->door, a->o.scene, a->generation, s->reading,
+                                              s->formula, err, sizeof err) == 0)
         v->error_map = a->acc.map;
     else if (v->error_view)
         v->error_view = 0;
-    int x, y;
-    rs_stepper_current(&a->dbg.st, &x, &y);
+    const int x = s->progress.x, y = s->progress.y;
     if (v->eq_compare && x >= 0 &&
-        rs_accuracy_view_numbers(&a->acc, a->o.scene, a->generation, a->dbg.reading,
-                                 a->dbg.formula, x, y, err, sizeof err) == 0) {
+        rs_accuracy_view_numbers(&a->acc, a->door, a->core, a->o.scene, a->generation, x, y, err,
+                                 sizeof err) == 0) {
         for (int i = 0; i < 2; i++) {
             v->compare[i] = &a->acc.num[i];
             v->compare_name[i] = rs_precision_name(a->acc.num_prec[i]);
@@ -253,7 +252,7 @@ int rs_app_iterate(rs_app *a, int wait_ms)
     const double since = (double)(SDL_GetPerformanceCounter() - a->last) /
                          (double)SDL_GetPerformanceFrequency();
     int wait = a->dirty || wait_ms == 0      ? 0
-               : a->dbg.running || a->job.active ? (int)(1e3 * (FRAME_S - since))
+               : rs_app_state(a)->running || a->job.active ? (int)(1e3 * (FRAME_S - since))
                : wait_ms < 0            ? (a->watch.fd >= 0 ? WATCH_MS : 500)
                                         : wait_ms;
     if (wait > 0 && SDL_WaitEventTimeout(&ev, wait))
@@ -267,19 +266,20 @@ int rs_app_iterate(rs_app *a, int wait_ms)
     else if (a->job.active)
         a->dirty = 1; /* the progress moves on */
     const Uint64 now = SDL_GetPerformanceCounter();
-    if (a->dbg.running && !a->dbg.settings.animate) {
+    const rs_core_state *s = rs_app_state(a);
+    if (s->running && !s->settings->animate) {
         /* full speed: short slices until the frame's time is used, so that
          * keys are still read between frames */
-        while (a->dbg.running && rs_app_ms_since(now) < FULL_SLICE_MS)
-            rs_debugger_tick(&a->dbg, FULL_CHUNK_S);
+        while (s->running && rs_app_ms_since(now) < FULL_SLICE_MS)
+            a->door->tick(a->core, FULL_CHUNK_S);
         a->dirty = 1;
-    } else if (a->dbg.running) {
+    } else if (s->running) {
         /* the first tick of a run starts the clock, so idle time does not count */
         double dt = a->was_running ? (double)(now - a->last) / (double)SDL_GetPerformanceFrequency() : 0;
-        if (rs_debugger_tick(&a->dbg, dt > MAX_TICK_S ? MAX_TICK_S : dt) || !a->dbg.running)
+        if (a->door->tick(a->core, dt > MAX_TICK_S ? MAX_TICK_S : dt) || !s->running)
             a->dirty = 1;
     }
-    a->was_running = a->dbg.running;
+    a->was_running = s->running;
     a->last = now;
     if (a->dirty && !a->quit) {
         rs_error e;

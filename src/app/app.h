@@ -14,13 +14,6 @@
  */
 int rs_app_main(int argc, char **argv);
 
-/* Goes on with a window another precision's build of the program handed
- * over (Shift+P; core/precision.h, rs_prec_build.window): carry is that
- * window's record, all every build. Runs until the window is closed (*to =
- * −1) or handed over again (*to, the precision). Returns the exit status. */
-struct rs_prec_build;
-int rs_app_resume(void *carry, int *to, const struct rs_prec_build *const *all);
-
 /* raystep check --debug: the student's divergences (draw/student.h), shown
  * by the windows opened from now on; s must outlive them. NULL: none. */
 struct rs_student_view;
@@ -30,7 +23,8 @@ void rs_app_set_student(const struct rs_student_view *s);
 
 typedef struct rs_app rs_app;
 struct rs_action;
-struct rs_debugger;
+struct rs_core;
+struct rs_door;
 struct rs_view;
 
 /* Parses argv as rs_app_main does, loads the scene and opens the window.
@@ -54,7 +48,10 @@ int rs_app_input(rs_app *a, const struct rs_input *in);
 /* rs_app_input of a debugger action. */
 int rs_app_apply(rs_app *a, const struct rs_action *act);
 
-struct rs_debugger *rs_app_debugger(rs_app *a);
+/* The core shown and its door (core/door.h): a reload or Shift+P puts
+ * another there, so a host asks again after either. */
+const struct rs_door *rs_app_door(const rs_app *a);
+struct rs_core *rs_app_core(rs_app *a);
 struct rs_view *rs_app_view(rs_app *a);
 int rs_app_frames(const rs_app *a); /* frames drawn since the window opened */
 int rs_app_rendering(const rs_app *a); /* 1 while a full-speed render runs on its thread */

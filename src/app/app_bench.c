@@ -28,8 +28,8 @@ static double bench_size(rs_app *a, int w, int h, int whole)
 {
     static const rs_action_kind cycle[3] = {RS_ACT_STEP_INTO, RS_ACT_STEP_OVER, RS_ACT_BACK_PIXEL};
     SDL_SetWindowSize(a->win.win, w, h);
-    rs_action mid = {.kind = RS_ACT_RUN_TO_PIXEL, .x = a->dbg.st.cam.d.Tx / 2,
-                     .y = a->dbg.st.cam.d.Ty / 2};
+    rs_action mid = {.kind = RS_ACT_RUN_TO_PIXEL, .x = rs_app_state(a)->Tx / 2,
+                     .y = rs_app_state(a)->Ty / 2};
     rs_app_apply(a, &mid);
     rs_error e;
     rs_app_draw(a, NULL, &e); /* the first frame allocates the surface and loads the fonts */
@@ -83,7 +83,7 @@ void rs_app_bench(rs_app *a)
     if (SDL_GetRendererInfo(a->win.ren, &info) != 0)
         info.name = "?";
     printf("scene %s, %d×%d pixels, %d objects; video driver %s, renderer %s\n", a->o.scene,
-           a->dbg.st.cam.d.Tx, a->dbg.st.cam.d.Ty, a->scene.nobjects,
+           rs_app_state(a)->Tx, rs_app_state(a)->Ty, rs_app_state(a)->nobjects,
            SDL_GetCurrentVideoDriver(), info.name);
     if (a->o.width) {
         bench_both(a, a->o.width, a->o.height);

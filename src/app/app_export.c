@@ -15,7 +15,7 @@ static rs_save save_of(rs_app *a)
     int lw, lh;
     double scale;
     rs_window_size(&a->win, &lw, &lh, &scale);
-    rs_save s = {a->o.scene, a->o.export_dir, a->o.export_format, &a->dbg, &a->view, lw, lh,
+    rs_save s = {a->o.scene, a->o.export_dir, a->o.export_format, a->door, a->core, &a->view, lw, lh,
                  scale > 0 ? scale : 1};
     return s;
 }
@@ -30,7 +30,7 @@ rs_status rs_app_apply_export(rs_app *a, const rs_input *in)
     char outcome[sizeof a->msg.text];
     switch (in->id) {
     case RS_CMD_MARK:
-        a->mark = a->mark == a->dbg.st.pos ? -1 : a->dbg.st.pos;
+        a->mark = a->mark == rs_app_state(a)->pos ? -1 : rs_app_state(a)->pos;
         snprintf(outcome, sizeof outcome, "%s",
                  a->mark < 0 ? RS_TR(v, "mark removed")
                              : RS_TR(v, "marked: Ctrl+Shift+S exports from here to where you stop"));
@@ -43,7 +43,7 @@ rs_status rs_app_apply_export(rs_app *a, const rs_input *in)
             snprintf(outcome, sizeof outcome, "%s", RS_TR(v, "no mark: Ctrl+M marks where the range starts"));
             st = RS_ERR_USAGE;
         } else {
-            st = rs_save_range(&s, a->mark, a->dbg.st.pos, outcome, sizeof outcome);
+            st = rs_save_range(&s, a->mark, rs_app_state(a)->pos, outcome, sizeof outcome);
         }
         break;
     }

@@ -6,8 +6,12 @@
  * app_open.c opens, runs and closes the window (the command line: app_opts.c); commands.c is the table of the
  * keys and words; the commands the window applies itself are in app_view.c (what is shown) and app_export.c (Ctrl+S and its
  * kin), the full-speed renders in app_job.c, the status note in app_note.c,
- * the live reload in app_reload.c, the benchmark in app_bench.c, and the
- * hand-over to another precision's build (Shift+P) in app_prec.c.
+ * the live reload in app_reload.c, the benchmark in app_bench.c, and
+ * another precision's core under the same window (Shift+P) in app_prec.c.
+ *
+ * The window reaches the core only through its door (core/door.h): `door`
+ * and `core` go together, the state is read from door->state(core), and
+ * only the door's calls change it.
  */
 #ifndef RS_APP_INTERNAL_H
 #define RS_APP_INTERNAL_H
@@ -20,8 +24,7 @@
 #include "app/watch.h"
 #include "app/window.h"
 #include "app/worker.h"
-#include "core/debugger.h"
-#include "core/scene.h"
+#include "core/door.h"
 #include "draw/view.h"
 
 /* What the status bar says over the run state: the outcome of the last
@@ -41,8 +44,8 @@ typedef struct app_msg {
 
 struct rs_app {
     app_opts o;
-    rs_scene scene;
-    rs_debugger dbg;
+    const rs_door *door; /* the core's precision */
+    rs_core *core;       /* the scene and the debugger stepping it */
     rs_view view;
     rs_window win;
     rs_redraw redraw; /* what the last frame was drawn from: the next draws only what changed */
@@ -58,11 +61,11 @@ struct rs_app {
     rs_watch watch;  /* the scene file's folder: a save reloads the scene */
     long generation;        /* scene reloads so far: what the accuracy views were made of */
     rs_accuracy_view acc;   /* the error map (Shift+H) and the side-by-side numbers (C) */
-    int hand_to;            /* Shift+P: the precision the window goes on in; −1 while it stays */
-    const char *actions_left; /* the --actions after the one that handed the window over */
     rs_worker job;   /* the full-speed render under way, if job.active */
-    rs_image frame;  /* the last one finished: dbg.frame while its reading is shown */
 };
+
+/* What the core says of itself now. */
+static inline const rs_core_state *rs_app_state(const rs_app *a) { return a->door->state(a->core); }
 
 /* Milliseconds since performance counter t0. */
 static inline double rs_app_ms_since(Uint64 t0)
@@ -83,8 +86,8 @@ int rs_app_apply_list(rs_app *a, const char *list);
 /* The benchmark, one screenshot, or the interactive loop, as asked. */
 int rs_app_run(rs_app *a);
 
-/* Frees what the app holds but the window and SDL. */
-void rs_app_release(rs_app *a);
+/* Points the view at a->core, a new one after a reload or Shift+P. */
+void rs_app_use_core(rs_app *a);
 
 /* ---- what runs the table's commands (rs_command_fn) ----------------------------- */
 
@@ -117,26 +120,25 @@ rs_status rs_app_start_job(rs_app *a, const rs_action *act, int here); /* the re
 rs_status rs_app_collect_job(rs_app *a);                            /* a finished render, then its move */
 void rs_app_stop_job(rs_app *a);                                    /* a key stops the render */
 
-/* ---- the place shown, across a reload or a hand-over (app_reload.c) ------------- */
+/* ---- the place shown, across a reload or Shift+P (app_reload.c) ---------------- */
 
-/* The pixel and the sub-step within it of a debugger, so that a reloaded
- * scene opens where the old one was. */
+/* The pixel and the sub-step within it of a core, so that a reloaded scene,
+ * or the scene in another precision, opens where the old one was. */
 typedef struct app_place {
     int x, y;         /* pixel of the last sub-step executed; x < 0 at position 0 */
     long long within; /* sub-steps of that pixel executed */
 } app_place;
 
-app_place rs_app_place_of(const rs_stepper *st);
-void rs_app_go_to_place(rs_stepper *st, app_place p);
+app_place rs_app_place_of(const rs_door *door, const rs_core *c);
+void rs_app_go_to_place(const rs_door *door, rs_core *c, app_place p);
 void rs_app_reload(rs_app *a); /* the scene file again, after a save */
 
-/* ---- the benchmark (app_bench.c) and another precision (app_prec.c) ------------- */
+/* ---- the benchmark (app_bench.c) ------------------------------------------------ */
 
 void rs_app_bench(rs_app *a); /* --bench N */
 
 /* ---- a student's divergences (app_student.c) ------------------------------ */
 
 const struct rs_student_view *rs_app_student(void); /* what rs_app_set_student handed over */
-int rs_app_pass_on(rs_app *a); /* after Shift+P: the builds in turn, until one closes the window */
 
 #endif

@@ -11,36 +11,31 @@
  * before the end, so it is the frame's render, and the end at once. */
 static int full_run(const rs_app *a, const rs_action *act)
 {
-    return act->kind == RS_ACT_CONTINUE && !rs_debugger_armed(&a->dbg) && rs_worker_long(&a->dbg);
+    return act->kind == RS_ACT_CONTINUE && !a->door->armed(a->core) &&
+           rs_worker_long(a->door, a->core);
 }
 
 /* 1 if act must wait for a render of the whole frame. */
 int rs_app_needs_job(const rs_app *a, const rs_action *act)
 {
-    return rs_worker_wants(&a->dbg, act) || (full_run(a, act) && !a->dbg.frame);
+    return a->door->job_wanted(a->core, act) || (full_run(a, act) && !rs_app_state(a)->has_frame);
 }
 
 /* Applies a debugger action, a full run as the jump to the end it is. */
 rs_status rs_app_debugger_apply(rs_app *a, const rs_action *act)
 {
-    if (full_run(a, act) && a->dbg.frame) {
+    if (full_run(a, act) && rs_app_state(a)->has_frame) {
         const rs_action end = {.kind = RS_ACT_RUN_TO_END, .x = -1, .y = -1, .index = -1};
-        const rs_status st = rs_debugger_apply(&a->dbg, &end);
-        a->dbg.stop = RS_STOP_FRAME_END;
+        const rs_status st = a->door->apply(a->core, &end);
+        a->door->set_stop(a->core, RS_STOP_FRAME_END);
         return st;
     }
-    return rs_debugger_apply(&a->dbg, act);
-}
-
-/* Puts a failed job's error where a failed action's goes. */
-static void job_failed(rs_app *a, const rs_error *e)
-{
-    a->dbg.error = *e;
-    rs_app_message_error(a, e);
+    return a->door->apply(a->core, act);
 }
 
 /* Takes a finished job's frame (and a toggle's new reading), then makes the
- * move it was started for. */
+ * move it was started for. A failed job's error is the core's, as a failed
+ * action's is. */
 rs_status rs_app_collect_job(rs_app *a)
 {
     const rs_action act = a->job.act;
@@ -48,11 +43,11 @@ rs_status rs_app_collect_job(rs_app *a)
     rs_error e;
     a->dirty = 1;
     rs_redraw_reset(&a->redraw); /* perhaps a new stepper, where the old one was */
-    rs_status st = rs_worker_collect(&a->job, &a->dbg, &a->frame, &e);
+    rs_status st = rs_worker_collect(&a->job, a->core, &e);
     if (st != RS_OK)
-        job_failed(a, &e);
+        rs_app_message_error(a, &e);
     else if (!rebuild && (st = rs_app_debugger_apply(a, &act)) != RS_OK)
-        rs_app_message_error(a, &a->dbg.error);
+        rs_app_message_error(a, &rs_app_state(a)->error);
     return st;
 }
 
@@ -62,9 +57,9 @@ rs_status rs_app_start_job(rs_app *a, const rs_action *act, int here)
 {
     rs_error e;
     a->view.eq_scroll = 0; /* the equations follow the loop again */
-    rs_status st = rs_worker_start(&a->job, &a->dbg, act, 0, here, &e);
+    rs_status st = rs_worker_start(&a->job, a->door, a->core, act, 0, here, &e);
     if (st != RS_OK)
-        job_failed(a, &e);
+        rs_app_message_error(a, &e);
     else if (!a->job.threaded)
         st = rs_app_collect_job(a);
     return st;
@@ -75,6 +70,6 @@ rs_status rs_app_start_job(rs_app *a, const rs_action *act, int here)
 void rs_app_stop_job(rs_app *a)
 {
     rs_worker_cancel(&a->job);
-    a->dbg.stop = RS_STOP_PAUSED;
+    a->door->set_stop(a->core, RS_STOP_PAUSED);
     a->dirty = 1;
 }

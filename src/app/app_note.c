@@ -34,21 +34,21 @@ static void item(const rs_view *v, char *b, size_t n, size_t *at, const char *fm
 /* Appends the armed breakpoints to the note: " · break: (3, 9), hit 1, edge". */
 static void breaks_note(const rs_app *a, char *b, size_t n)
 {
-    const rs_debugger *d = &a->dbg;
+    const rs_dbg_settings *set = rs_app_state(a)->settings;
     const rs_view *v = &a->view;
     size_t at = 0;
-    for (int i = 0; i < d->settings.npixel && i < 4; i++)
-        item(v, b, n, &at, "(%d, %d)", d->settings.pixel[i].x, d->settings.pixel[i].y);
-    if (d->settings.npixel > 4)
-        item(v, b, n, &at, "+%d", d->settings.npixel - 4);
+    for (int i = 0; i < set->npixel && i < 4; i++)
+        item(v, b, n, &at, "(%d, %d)", set->pixel[i].x, set->pixel[i].y);
+    if (set->npixel > 4)
+        item(v, b, n, &at, "+%d", set->npixel - 4);
     for (int k = 0; k < RS_DBG_HIT_BREAKS; k++)
-        if (d->settings.hit_mask >> k & 1u)
+        if (set->hit_mask >> k & 1u)
             item(v, b, n, &at, RS_TR(v, "hit %d"), k);
-    if (d->settings.on_edge)
+    if (set->on_edge)
         item(v, b, n, &at, "%s", RS_TR(v, "edge"));
-    if (d->settings.on_neg_root)
+    if (set->on_neg_root)
         item(v, b, n, &at, "s < 0");
-    if (d->settings.on_nan)
+    if (set->on_nan)
         item(v, b, n, &at, "NaN");
 }
 
@@ -92,7 +92,7 @@ void rs_app_reloaded(rs_app *a)
 /* What the debugger is doing, in the view's language, for the status bar. */
 void rs_app_update_note(rs_app *a)
 {
-    const rs_debugger *d = &a->dbg;
+    const rs_core_state *d = rs_app_state(a);
     const rs_view *v = &a->view;
     char *b = a->note;
     const size_t n = sizeof a->note;
@@ -104,11 +104,11 @@ void rs_app_update_note(rs_app *a)
     } else if (a->job.active) {
         snprintf(b, n, RS_TR(v, "rendering the frame at full speed: %d%% (any key stops)"),
                  (int)(100LL * rs_worker_rows_done(&a->job) / (a->job.rows > 0 ? a->job.rows : 1)));
-    } else if (d->running && !d->settings.animate) {
+    } else if (d->running && !d->settings->animate) {
         snprintf(b, n, "%s", RS_TR(v, "running at full speed: any key stops"));
     } else if (d->running) {
         snprintf(b, n, RS_TR(v, "animating, %g sub-steps/s (+ and - change it)"),
-                 d->settings.speed);
+                 d->settings->speed);
     } else {
         switch (d->stop) {
         case RS_STOP_PAUSED: snprintf(b, n, "%s", RS_TR(v, "paused")); break;
@@ -117,7 +117,7 @@ void rs_app_update_note(rs_app *a)
             break;
         case RS_STOP_PIXEL:
             snprintf(b, n, RS_TR(v, "breakpoint: pixel (%d, %d)"),
-                     d->st.x, d->st.y);
+                     d->progress.x, d->progress.y);
             break;
         case RS_STOP_HIT:
             snprintf(b, n, RS_TR(v, "breakpoint: object %d hit"),
@@ -134,16 +134,15 @@ void rs_app_update_note(rs_app *a)
         case RS_STOP_NAN: snprintf(b, n, "%s", RS_TR(v, "breakpoint: NaN")); break;
         default:
             snprintf(b, n, RS_TR(v, "%g sub-steps/s"),
-                     d->settings.speed);
+                     d->settings->speed);
             break;
         }
     }
     breaks_note(a, b + strlen(b), n - strlen(b));
     if (a->mark >= 0 && strlen(b) + 40 < n) {
-        rs_stepper *st = &a->dbg.st;
-        const long long p = rs_stepper_pixel_at(st, a->mark > 0 ? a->mark - 1 : 0);
+        const long long p = a->door->pixel_at(a->core, a->mark > 0 ? a->mark - 1 : 0);
         snprintf(b + strlen(b), n - strlen(b), RS_TR(v, " · mark: (%lld, %lld)"),
-                 p % st->cam.d.Tx, p / st->cam.d.Tx);
+                 p % d->Tx, p / d->Tx);
     }
     a->view.note = a->note;
 }

@@ -2,9 +2,8 @@
  * app_open.c — app: the debugger window's life: opening it (the command
  * line, the scene and its warnings, the debugger, SDL and the window at a
  * size that fits the screen, the --actions list), running it as the command
- * line asks (the benchmark, one screenshot, or the loop), closing it or
- * handing it to another precision's build; and the loop's accessors for
- * tests and other hosts.
+ * line asks (the benchmark, one screenshot, or the loop) and closing it;
+ * and the loop's accessors for tests and other hosts.
  */
 #include <math.h>
 #include <stdio.h>
@@ -12,7 +11,6 @@
 #include <string.h>
 
 #include "app/app_internal.h"
-#include "core/snap_fill.h"
 #include "draw/file.h"
 #include "base/i18n.h"
 
@@ -50,7 +48,6 @@ int rs_app_open(rs_app **out, int argc, char **argv)
         return 1;
     }
     a->watch.fd = -1;
-    a->hand_to = -1;
     rs_accuracy_view_init(&a->acc);
     int status = rs_app_parse_opts(&a->o, argc, argv);
     if (status) {
@@ -60,24 +57,25 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     rs_error e;
     char line[1024];
     rs_file_input(a->o.scene); /* by name: what a reload puts there is protected too */
-    if (rs_scene_load(&a->scene, a->o.scene, &e) != RS_OK) {
-        rs_error_format_tr(&e, rs_tr, line, sizeof line);
-        rs_app_say("%s\n", line);
+    a->door = rs_door_of(a->o.precision);
+    if (!a->door) {
+        rs_app_say("raystep: %s\n", _("this program holds one precision only"));
         free(a);
         return 2;
     }
-    for (int i = 0; i < a->scene.nwarnings && i < RS_SCENE_WARNINGS; i++) {
-        const rs_error *w = &a->scene.warnings[i].e;
-        rs_error_text(w, rs_tr, line, sizeof line);
-        rs_app_say("%s:%d:%d: %s %s\n", a->scene.file, w->line, w->col, _("warning:"), line);
-    }
-    const rs_status dst = rs_debugger_init(&a->dbg, &a->scene, a->o.reading, a->o.formula, &e);
-    if (dst != RS_OK) {
+    const rs_core_source src = {.path = a->o.scene};
+    if (!(a->core = a->door->open(&src, a->o.reading, a->o.formula, NULL, &e))) {
         rs_error_format_tr(&e, rs_tr, line, sizeof line);
         rs_app_say("%s\n", line);
-        rs_scene_free(&a->scene);
         free(a);
-        return dst == RS_ERR_NOMEM ? 1 : 2; /* memory, as render says it; else the scene's camera */
+        return e.status == RS_ERR_NOMEM ? 1 : 2; /* memory, as render says it; else the scene or its camera */
+    }
+    const rs_core_state *s = rs_app_state(a);
+    for (int i = 0; i < s->nwarnings && i < RS_CORE_WARNINGS; i++) {
+        rs_error w;
+        a->door->warning(a->core, i, &w);
+        rs_error_text(&w, rs_tr, line, sizeof line);
+        rs_app_say("%s:%d:%d: %s %s\n", s->file, w.line, w.col, _("warning:"), line);
     }
     /* a desktop tool, not a game: keep the compositor and the screensaver */
     SDL_SetHint(SDL_HINT_VIDEO_X11_NET_WM_BYPASS_COMPOSITOR, "0");
@@ -107,11 +105,7 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     rs_view_init(&a->view);
     a->ptr.panel = -1;
     a->mark = -1;
-    a->view.core = &a->dbg.st;
-    a->view.fill = rs_snap_fill_from;
-    a->view.dbg = &a->dbg;
-    a->view.break_xy = &a->dbg.settings.pixel[0].x;
-    a->view.nbreak = &a->dbg.settings.npixel;
+    rs_app_use_core(a);
     a->view.student = rs_app_student(); /* raystep check --debug, else NULL */
     a->view.help = rs_commands_help(&a->view.nhelp);
     if (a->o.theme >= 0)
@@ -130,19 +124,16 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     return 0;
 }
 
-/* Stops a render under way and frees what the app holds but the window
- * and SDL. */
-void rs_app_release(rs_app *a)
+void rs_app_use_core(rs_app *a)
 {
-    rs_worker_cancel(&a->job);
-    rs_image_free(&a->frame);
-    rs_watch_close(&a->watch);
-    rs_accuracy_view_free(&a->acc);
-    rs_debugger_free(&a->dbg);
-    rs_scene_free(&a->scene);
-    free(a);
+    const rs_core_state *s = rs_app_state(a);
+    a->view.core = a->core;
+    a->view.fill = a->door->fill;
+    a->view.break_xy = &s->settings->pixel[0].x;
+    a->view.nbreak = &s->settings->npixel;
 }
 
+/* Stops a render under way and frees what the app holds. */
 void rs_app_close(rs_app *a)
 {
     if (!a)
@@ -151,23 +142,25 @@ void rs_app_close(rs_app *a)
         rs_window_close(&a->win);
     if (SDL_WasInit(SDL_INIT_VIDEO))
         SDL_Quit();
-    rs_app_release(a);
+    rs_worker_cancel(&a->job);
+    rs_watch_close(&a->watch);
+    rs_accuracy_view_free(&a->acc);
+    a->door->close(a->core);
+    free(a);
 }
 
 /* Runs the window as the command line asked: the benchmark, one
- * screenshot, or the interactive loop until it is closed or handed over. */
+ * screenshot, or the interactive loop until it is closed. */
 int rs_app_run(rs_app *a)
 {
     rs_error e;
     int status = 0;
-    if (a->hand_to >= 0) {
-        /* --actions handed the window over: the next build goes on */
-    } else if (a->o.bench) {
+    if (a->o.bench) {
         rs_app_bench(a);
     } else if (a->o.screenshot) {
         /* a run the actions started goes on, as if time passed, to where it stops */
-        if (a->dbg.running)
-            rs_debugger_tick(&a->dbg, 1e9);
+        if (rs_app_state(a)->running)
+            a->door->tick(a->core, 1e9);
         if (rs_app_draw(a, a->o.screenshot, &e) != RS_OK) {
             rs_app_report(&e);
             status = 1;
@@ -186,14 +179,12 @@ int rs_app_main(int argc, char **argv)
     if (status)
         return status;
     status = rs_app_run(a);
-    if (a->hand_to < 0 || status) {
-        rs_app_close(a);
-        return status;
-    }
-    return rs_app_pass_on(a); /* Shift+P: the window goes on in another build */
+    rs_app_close(a);
+    return status;
 }
 
-struct rs_debugger *rs_app_debugger(rs_app *a) { return &a->dbg; }
+const struct rs_door *rs_app_door(const rs_app *a) { return a->door; }
+struct rs_core *rs_app_core(rs_app *a) { return a->core; }
 struct rs_view *rs_app_view(rs_app *a) { return &a->view; }
 int rs_app_frames(const rs_app *a) { return a->frames; }
 int rs_app_rendering(const rs_app *a) { return a->job.active; }

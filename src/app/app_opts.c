@@ -113,20 +113,32 @@ static const char *default_scene(char *tried, size_t n)
     return NULL;
 }
 
+/* The program's default precision (one/main.c's), or in a program that
+ * holds fewer precisions (a test), the first it holds. */
+static int default_precision(void)
+{
+    if (rs_door_of(RS_DEFAULT_PRECISION))
+        return RS_DEFAULT_PRECISION;
+    for (int p = 0; p < RS_PREC_COUNT; p++)
+        if (rs_door_of(p))
+            return p;
+    return RS_DEFAULT_PRECISION;
+}
+
 int rs_app_parse_opts(app_opts *o, int argc, char **argv)
 {
     memset(o, 0, sizeof *o);
     o->scene = NULL;
     o->reading = rs_reading_fixed();
     o->formula = RS_FORMULA_STABLE;
-    o->theme = o->lang = -1;
+    o->theme = o->lang = o->precision = -1;
     o->export_dir = ".";
     o->export_format = RS_FORMAT_PNG;
     int have_scene = 0;
     for (int i = 0; i < argc; i++) {
         const char *opt = argv[i], *v = NULL, *valid = "";
         int missing = 0;
-        rs_options ro = {o->reading, o->formula, -1};
+        rs_options ro = {o->reading, o->formula, o->precision};
         rs_error msg;
         rs_option_arg took = rs_options_read_arg(&ro, argc, argv, &i, &msg);
         if (took == RS_OPTION_BAD) {
@@ -136,6 +148,7 @@ int rs_app_parse_opts(app_opts *o, int argc, char **argv)
         if (took == RS_OPTION_READ) {
             o->reading = ro.reading;
             o->formula = ro.formula;
+            o->precision = ro.precision;
             i--; /* the loop's i++ steps past what was taken */
             continue;
         }
@@ -196,6 +209,8 @@ int rs_app_parse_opts(app_opts *o, int argc, char **argv)
                 opt, v, valid);
         return 2;
     }
+    if (o->precision < 0)
+        o->precision = default_precision();
     if (!o->scene) {
         char tried[4096];
         if (!(o->scene = default_scene(tried, sizeof tried))) {

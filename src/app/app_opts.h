@@ -5,16 +5,20 @@
 #ifndef RS_APP_OPTS_H
 #define RS_APP_OPTS_H
 
-#include "core/camera.h"
+#include "core/door.h"
 #include "core/error.h"
-#include "core/object.h"
 #include "draw/export.h"
+
+#ifndef RS_DEFAULT_PRECISION
+#define RS_DEFAULT_PRECISION RS_PREC_DOUBLE /* the program's, as src/one/main.c has it */
+#endif
 
 /* What the command line asked for. */
 typedef struct app_opts {
     const char *scene;
     rs_reading reading;
     rs_formula formula;
+    int precision;          /* --precision: the core's (rs_precision), else the default */
     const char *screenshot; /* --screenshot FILE.png: apply --actions, write the frame, exit */
     const char *actions;    /* --actions "F10,F10,run-to-pixel:3:4" */
     int width, height;      /* --size WxH; 0: the default */

@@ -11,25 +11,26 @@
 #include "core/utf8.h"
 #include "draw/layout.h"
 
-/* Where stepper st is: the pixel of its last sub-step, and how many of
- * that pixel's sub-steps are done. */
-app_place rs_app_place_of(const rs_stepper *st)
+/* Where core c is: the pixel of its last sub-step, and how many of that
+ * pixel's sub-steps are done. */
+app_place rs_app_place_of(const rs_door *door, const rs_core *c)
 {
-    app_place p = {-1, -1, 0};
-    rs_stepper_current(st, &p.x, &p.y);
+    const rs_core_state *s = door->state(c);
+    app_place p = {s->progress.x, s->progress.y, 0};
     if (p.x >= 0)
-        p.within = st->pos - rs_stepper_pixel_begin(st, p.x, p.y);
+        p.within = s->pos - door->pixel_begin(c, p.x, p.y);
     return p;
 }
 
-/* The same place in another stepper: the same pixel (if the new screen has
+/* The same place in another core: the same pixel (if the new screen has
  * it) and as many of its sub-steps as it still has. */
-void rs_app_go_to_place(rs_stepper *st, app_place p)
+void rs_app_go_to_place(const rs_door *door, rs_core *c, app_place p)
 {
-    if (p.x < 0 || p.x >= st->cam.d.Tx || p.y >= st->cam.d.Ty)
+    const rs_core_state *s = door->state(c);
+    if (p.x < 0 || p.x >= s->Tx || p.y >= s->Ty)
         return;
-    long long steps = rs_stepper_pixel_steps(st, p.x, p.y);
-    rs_stepper_seek(st, rs_stepper_pixel_begin(st, p.x, p.y) + (p.within < steps ? p.within : steps));
+    long long steps = door->pixel_steps(c, p.x, p.y);
+    door->seek(c, door->pixel_begin(c, p.x, p.y) + (p.within < steps ? p.within : steps));
 }
 
 /* Reads the scene file again after a save. A scene that parses and builds a
@@ -39,39 +40,28 @@ void rs_app_go_to_place(rs_stepper *st, app_place p)
  * status bar until a later save is good. */
 void rs_app_reload(rs_app *a)
 {
-    rs_scene ns;
     rs_error e;
     a->dirty = 1;
-    rs_redraw_reset(&a->redraw); /* the same stepper, another scene in it */
+    rs_redraw_reset(&a->redraw); /* another scene where the old one was */
     if (a->job.active)
         rs_app_stop_job(a); /* it reads the scene about to be replaced */
-    rs_status st = rs_scene_load(&ns, a->o.scene, &e);
-    if (st == RS_OK) {
-        /* The old scene and debugger are kept aside until the new ones work. */
-        const rs_scene old_scene = a->scene;
-        const rs_debugger old = a->dbg;
-        const app_place at = rs_app_place_of(&old.st);
-        a->scene = ns;
-        st = rs_debugger_init(&a->dbg, &a->scene, old.reading, old.formula, &e);
-        if (st != RS_OK) {
-            rs_scene_free(&a->scene);
-            a->scene = old_scene;
-            a->dbg = old;
-        } else {
-            rs_debugger *d = &a->dbg;
-            d->settings = old.settings;
-            d->running = old.running;
-            rs_app_go_to_place(&d->st, at);
-            rs_debugger old_dbg = old;
-            rs_debugger_free(&old_dbg);
-            rs_scene old_s = old_scene;
-            rs_scene_free(&old_s);
-            if (a->mark > d->st.total)
-                a->mark = -1;
-            rs_app_reloaded(a);
-            a->generation++;
-            return;
-        }
+    /* The old core is kept until the new one works. */
+    const rs_core_state *old = rs_app_state(a);
+    const rs_core_source src = {.path = a->o.scene};
+    rs_core *c = a->door->open(&src, old->reading, old->formula, NULL, &e);
+    if (c) {
+        const rs_core_state *s = a->door->state(c);
+        *s->settings = *old->settings;
+        a->door->set_running(c, old->running);
+        rs_app_go_to_place(a->door, c, rs_app_place_of(a->door, a->core));
+        a->door->close(a->core);
+        a->core = c;
+        rs_app_use_core(a);
+        if (a->mark > s->total)
+            a->mark = -1;
+        rs_app_reloaded(a);
+        a->generation++;
+        return;
     }
     if (!e.file[0])
         snprintf(e.file, sizeof e.file, "%s", a->o.scene);

@@ -22,7 +22,7 @@ rs_status rs_app_next_divergence(rs_app *a, const rs_input *in)
 {
     (void)in;
     const rs_view *v = &a->view;
-    const rs_progress p = rs_stepper_progress(&a->dbg.st);
+    const rs_progress p = rs_app_state(a)->progress;
     int rank = 0;
     const rs_student_div *d = rs_student_next(v->student, p.x, p.y, &rank);
     if (!d) {

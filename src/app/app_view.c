@@ -24,7 +24,7 @@ static double clamp(double v, double lo, double hi) { return v < lo ? lo : v > h
 rs_status rs_app_apply_view(rs_app *a, const rs_input *in)
 {
     rs_view *v = &a->view;
-    const rs_stepper *st = &a->dbg.st;
+    const rs_core_state *st = rs_app_state(a);
     rs_rect img = panel_of(a, RS_PANEL_IMAGE);
     switch (in->id) {
     case RS_CMD_IMAGE_ZOOM: {
@@ -40,11 +40,11 @@ rs_status rs_app_apply_view(rs_app *a, const rs_input *in)
         if (!rs_image_place(v, img, &pic, &cell) || cell <= 0)
             break;
         if (v->pan_x < 0 || v->pan_y < 0) {
-            v->pan_x = st->cam.d.Tx / 2.0;
-            v->pan_y = st->cam.d.Ty / 2.0;
+            v->pan_x = st->Tx / 2.0;
+            v->pan_y = st->Ty / 2.0;
         }
-        v->pan_x = clamp(v->pan_x - in->dx / cell, 0, st->cam.d.Tx);
-        v->pan_y = clamp(v->pan_y - in->dy / cell, 0, st->cam.d.Ty);
+        v->pan_x = clamp(v->pan_x - in->dx / cell, 0, st->Tx);
+        v->pan_y = clamp(v->pan_y - in->dy / cell, 0, st->Ty);
         break;
     }
     case RS_CMD_IMAGE_FIT:

@@ -19,7 +19,7 @@
 
 #include <stddef.h>
 
-#include "core/debugger.h"
+#include "core/action.h"
 #include "core/error.h"
 #include "draw/layout.h"
 #include "lesson/lesson.h"

@@ -1,15 +1,14 @@
 /*
- * save.c — app: the window's export keys, through draw/export.c.
+ * save.c — app: the window's export keys, through draw/export.c. A range
+ * is drawn from the window's own core, moved from step to step and put
+ * back where it was.
  */
 #include "app/save.h"
-#include "core/snap_fill.h"
 
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/range.h"
-#include "core/stepper.h"
 #include "draw/layout.h"
 
 /* The scene's file name without its folder and ".scene". */
@@ -23,27 +22,34 @@ static void stem_of(const char *scene, char *buf, size_t n)
     snprintf(buf, n, "%.*s", (int)len, base);
 }
 
-/* "x5-y3" for the pixel of position pos, "-s2" after it when only 2 of its
- * sub-steps are done; "start" at position 0. */
-static void step_name(rs_stepper *st, long long pos, char *buf, size_t n)
+/* "x5-y3" for the pixel of the core's position, "-s2" after it when only 2
+ * of its sub-steps are done; "start" at position 0. */
+static void here_name(const rs_save *s, char *buf, size_t n)
 {
-    rs_stepper_seek(st, pos);
-    rs_progress p = rs_stepper_progress(st);
+    const rs_core_state *st = s->door->state(s->core);
+    const rs_progress p = st->progress;
     if (p.x < 0) {
         snprintf(buf, n, "start");
         return;
     }
-    const long long done = pos - rs_stepper_pixel_begin(st, p.x, p.y);
+    const long long done = st->pos - s->door->pixel_begin(s->core, p.x, p.y);
     if (p.written)
         snprintf(buf, n, "x%d-y%d", p.x, p.y);
     else
         snprintf(buf, n, "x%d-y%d-s%lld", p.x, p.y, done);
 }
 
+/* here_name of position pos: moves the core there. */
+static void step_name(const rs_save *s, long long pos, char *buf, size_t n)
+{
+    s->door->seek(s->core, pos);
+    here_name(s, buf, n);
+}
+
 /* Opens an export of the window's page to path, draws the positions given
- * (none: the debugger's own frame), closes it. */
-static rs_status write_pages(const rs_save *s, const char *path, rs_stepper *st,
-                             const long long *pos, long npos, rs_error *e)
+ * (none: the core where it is), closes it. */
+static rs_status write_pages(const rs_save *s, const char *path, const long long *pos, long npos,
+                             rs_error *e)
 {
     rs_export_opts o = {s->format, RS_EXPORT_ALL, s->w, s->h, s->scale, pos != NULL, s->scene,
                         0 /* no --force in the window */};
@@ -56,10 +62,8 @@ static rs_status write_pages(const rs_save *s, const char *path, rs_stepper *st,
     if (!pos) {
         r = rs_export_page(x, &v, NULL, e);
     } else {
-        v.core = st;
-        v.fill = rs_snap_fill_from;
         for (long i = 0; i < npos && r == RS_OK; i++) {
-            rs_stepper_seek(st, pos[i]);
+            s->door->seek(s->core, pos[i]);
             r = rs_export_page(x, &v, NULL, e);
         }
     }
@@ -80,18 +84,11 @@ static void say_error(const rs_error *e, char *msg, size_t n)
 rs_status rs_save_frame(const rs_save *s, char *msg, size_t n)
 {
     rs_error e;
-    rs_stepper st;
-    const rs_debugger *d = s->dbg;
-    if (rs_stepper_init(&st, d->scene, d->reading, d->formula, &e) != RS_OK) {
-        say_error(&e, msg, n);
-        return RS_ERR_NOMEM;
-    }
     char stem[256], step[64], path[4096];
     stem_of(s->scene, stem, sizeof stem);
-    step_name(&st, d->st.pos, step, sizeof step);
-    rs_stepper_free(&st);
+    here_name(s, step, sizeof step);
     snprintf(path, sizeof path, "%s/%s-%s.%s", s->dir, stem, step, rs_format_name(s->format));
-    rs_status r = write_pages(s, path, NULL, NULL, 0, &e);
+    rs_status r = write_pages(s, path, NULL, 0, &e);
     if (r == RS_OK)
         snprintf(msg, n, RS_TR(s->view, "exported %s"), path);
     else
@@ -102,28 +99,23 @@ rs_status rs_save_frame(const rs_save *s, char *msg, size_t n)
 rs_status rs_save_range(const rs_save *s, long long from, long long to, char *msg, size_t n)
 {
     rs_error e;
-    rs_stepper st;
-    const rs_debugger *d = s->dbg;
+    const rs_door *door = s->door;
+    const long long back = door->state(s->core)->pos;
     if (from > to) {
         long long t = from;
         from = to;
         to = t;
     }
-    if (rs_stepper_init(&st, d->scene, d->reading, d->formula, &e) != RS_OK) {
-        say_error(&e, msg, n);
-        return RS_ERR_NOMEM;
-    }
     /* one pixel's sub-steps, or one frame per pixel */
-    const long long pa = rs_stepper_pixel_at(&st, from > 0 ? from - 1 : 0);
-    const long long pb = rs_stepper_pixel_at(&st, to > 0 ? to - 1 : 0);
+    const long long pa = door->pixel_at(s->core, from > 0 ? from - 1 : 0);
+    const long long pb = door->pixel_at(s->core, to > 0 ? to - 1 : 0);
     long long *pos = NULL;
     long npos = 0;
-    rs_status r = rs_range_positions(&st, from, to, pa == pb ? RS_EVERY_SUB : RS_EVERY_PIXEL, &pos,
-                                     &npos, &e);
+    rs_status r = door->range(s->core, from, to, pa != pb, &pos, &npos, &e);
     char stem[256], a[64], b[64], path[4096], first[4200];
     stem_of(s->scene, stem, sizeof stem);
-    step_name(&st, from, a, sizeof a);
-    step_name(&st, to, b, sizeof b);
+    step_name(s, from, a, sizeof a);
+    step_name(s, to, b, sizeof b);
     snprintf(path, sizeof path, "%s/%s-%s-to-%s.%s", s->dir, stem, a, b, rs_format_name(s->format));
     if (r == RS_OK && npos > RS_SAVE_MAX_FRAMES) {
         snprintf(msg, n,
@@ -131,7 +123,7 @@ rs_status rs_save_range(const rs_save *s, long long from, long long to, char *ms
                  npos, RS_SAVE_MAX_FRAMES);
         r = RS_ERR_USAGE;
     } else if (r == RS_OK) {
-        r = write_pages(s, path, &st, pos, npos, &e);
+        r = write_pages(s, path, pos, npos, &e);
         if (s->format == RS_FORMAT_PDF)
             snprintf(first, sizeof first, "%s", path);
         else
@@ -148,6 +140,6 @@ rs_status rs_save_range(const rs_save *s, long long from, long long to, char *ms
         say_error(&e, msg, n);
     }
     free(pos);
-    rs_stepper_free(&st);
+    door->seek(s->core, back); /* the window shows where it was */
     return r;
 }

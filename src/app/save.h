@@ -11,7 +11,7 @@
 
 #include <stddef.h>
 
-#include "core/debugger.h"
+#include "core/door.h"
 #include "draw/export.h"
 #include "draw/view.h"
 
@@ -22,7 +22,8 @@ typedef struct rs_save {
     const char *scene;      /* the scene's path: its name starts the files' names */
     const char *dir;        /* the export folder */
     rs_format format;
-    const rs_debugger *dbg; /* the frame shown */
+    const rs_door *door;
+    rs_core *core;          /* the frame shown: a range moves it, and puts it back */
     const rs_view *view;    /* as shown */
     double w, h, scale;     /* the window's logical size and device pixels per unit */
 } rs_save;
@@ -35,7 +36,7 @@ rs_status rs_save_frame(const rs_save *s, char *msg, size_t n);
 /* Writes the steps from position `from` to `to` (either order): one frame
  * per pixel written, or per sub-step when both ends are in one pixel, as
  * numbered files DIR/SCENE-xX-yY-to-xX-yY-0001.EXT… or one PDF. The
- * debugger is not moved. */
+ * core is left where it was. */
 rs_status rs_save_range(const rs_save *s, long long from, long long to, char *msg, size_t n);
 
 #endif

@@ -10,9 +10,10 @@
 #include "app/window.h"
 
 #include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
 #include <string.h>
 
-#include "core/image.h"
 #include "draw/png.h"
 
 rs_status rs_window_open(rs_window *w, const char *title, int width, int height, rs_error *e)
@@ -111,19 +112,21 @@ cairo_t *rs_window_begin(rs_window *w)
 /* Reads the renderer's target back and writes it as a PNG file. */
 static rs_status read_back(rs_window *w, const char *path, rs_error *e)
 {
-    rs_image im;
-    if (rs_image_init(&im, w->px_w, w->px_h, e) != RS_OK)
-        return RS_ERR_NOMEM;
+    const size_t n = (size_t)w->px_w * (size_t)w->px_h;
+    uint32_t *px = calloc(n, sizeof *px);
+    if (!px)
+        return rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory for a %d×%d image", w->px_w,
+                            w->px_h);
     rs_status st = RS_OK;
-    if (SDL_RenderReadPixels(w->ren, NULL, SDL_PIXELFORMAT_ARGB8888, im.px, w->px_w * 4) != 0) {
+    if (SDL_RenderReadPixels(w->ren, NULL, SDL_PIXELFORMAT_ARGB8888, px, w->px_w * 4) != 0) {
         st = rs_error_set(e, RS_ERR_IO, path, 0, 0, "cannot read the window back: %s",
                           SDL_GetError());
     } else {
-        for (size_t i = 0; i < (size_t)im.w * (size_t)im.h; i++)
-            im.px[i] &= 0xFFFFFFu; /* the alpha byte is not part of rs_image */
-        st = rs_png_write(im.w, im.h, im.px, path, 0, e); /* the window has no --force */
+        for (size_t i = 0; i < n; i++)
+            px[i] &= 0xFFFFFFu; /* the alpha byte is not part of a PNG's pixel (0x00RRGGBB) */
+        st = rs_png_write(w->px_w, w->px_h, px, path, 0, e); /* the window has no --force */
     }
-    rs_image_free(&im);
+    free(px);
     return st;
 }
 

@@ -198,6 +198,32 @@ static void digits(real v, char out[RS_PIXEL_DIGITS])
     rs_num_format(v, RS_NUM_FULL, out, RS_PIXEL_DIGITS);
 }
 
+int rs_accuracy_pixel_of(const struct rs_scene *s, const struct rs_camera *c, int formula, int x,
+                         int y, rs_pixel_numbers *out, char *err, size_t errn)
+{
+    if (x < 0 || y < 0 || x >= c->d.Tx || y >= c->d.Ty) {
+        snprintf(err, errn, "%s: no pixel (%d, %d) on a %d×%d screen", s->file, x, y, c->d.Tx,
+                 c->d.Ty);
+        return 1;
+    }
+    rs_walk w;
+    for (rs_walk_begin(&w, c); w.y < y || (w.y == y && w.x < x); rs_walk_next(&w))
+        ;
+    rs_hit hit;
+    memset(out, 0, sizeof *out);
+    out->object = rs_scene_nearest(s, c->d.Po, w.V, RS_S_EYE, (rs_formula)formula, &hit);
+    digits(w.V.x, out->V[0]);
+    digits(w.V.y, out->V[1]);
+    digits(w.V.z, out->V[2]);
+    if (out->object >= 0) {
+        digits(hit.s, out->s);
+        digits(hit.point.x, out->X[0]);
+        digits(hit.point.y, out->X[1]);
+        digits(hit.point.z, out->X[2]);
+    }
+    return 0;
+}
+
 int rs_accuracy_pixel(const char *path, unsigned errata, int stepping, int formula, int x, int y,
                       rs_pixel_numbers *out, char *err, size_t errn)
 {
@@ -205,26 +231,7 @@ int rs_accuracy_pixel(const char *path, unsigned errata, int stepping, int formu
     rs_camera c;
     if (load(path, errata, stepping, &s, &c, err, errn))
         return 1;
-    int bad = x < 0 || y < 0 || x >= c.d.Tx || y >= c.d.Ty;
-    if (bad)
-        snprintf(err, errn, "%s: no pixel (%d, %d) on a %d×%d screen", path, x, y, c.d.Tx, c.d.Ty);
-    rs_walk w;
-    for (rs_walk_begin(&w, &c); !bad && (w.y < y || (w.y == y && w.x < x)); rs_walk_next(&w))
-        ;
-    if (!bad) {
-        rs_hit hit;
-        memset(out, 0, sizeof *out);
-        out->object = rs_scene_nearest(&s, c.d.Po, w.V, RS_S_EYE, (rs_formula)formula, &hit);
-        digits(w.V.x, out->V[0]);
-        digits(w.V.y, out->V[1]);
-        digits(w.V.z, out->V[2]);
-        if (out->object >= 0) {
-            digits(hit.s, out->s);
-            digits(hit.point.x, out->X[0]);
-            digits(hit.point.y, out->X[1]);
-            digits(hit.point.z, out->X[2]);
-        }
-    }
+    const int bad = rs_accuracy_pixel_of(&s, &c, formula, x, y, out, err, errn);
     rs_scene_free(&s);
     return bad;
 }

@@ -59,4 +59,11 @@ int rs_accuracy_errors(const char *scene, unsigned errata, const rs_sample *got,
 int rs_accuracy_pixel(const char *scene, unsigned errata, int stepping, int formula, int x, int y,
                       rs_pixel_numbers *out, char *err, size_t errn);
 
+/* The same of a scene already read, through camera c (an open core's:
+ * door_app.c). */
+struct rs_scene;
+struct rs_camera;
+int rs_accuracy_pixel_of(const struct rs_scene *s, const struct rs_camera *c, int formula, int x,
+                         int y, rs_pixel_numbers *out, char *err, size_t errn);
+
 #endif

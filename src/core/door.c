@@ -7,15 +7,9 @@
 
 #include <stdlib.h>
 
-#include "debugger.h"
-#include "scene.h"
+#include "door_app.h"
+#include "door_core.h"
 #include "snap_fill.h"
-
-struct rs_core {
-    rs_scene scene;
-    rs_debugger dbg;
-    rs_core_state state;
-};
 
 /* Copies what a host reads of the debugger and its stepper into the state. */
 static void sync(rs_core *c)
@@ -41,6 +35,8 @@ static void sync(rs_core *c)
     s->total = d->st.total;
     s->progress = rs_stepper_progress(&d->st);
 }
+
+void rs_door_core_sync(rs_core *c) { sync(c); }
 
 static rs_core *open_core(const rs_core_source *src, rs_reading r, rs_formula f,
                           const rs_cancel *cancel, rs_error *e)
@@ -70,6 +66,7 @@ static void close_core(rs_core *c)
     if (!c)
         return;
     rs_debugger_free(&c->dbg);
+    rs_image_free(&c->frame);
     rs_scene_free(&c->scene);
     free(c);
 }
@@ -159,6 +156,17 @@ const rs_door rs_door_this = {
     .pixel_steps = pixel_steps,
     .pixel_at = pixel_at,
     .fill = fill,
+    /* ---- for the window ---- */
+    .job_wanted = rs_door_app_job_wanted,
+    .frame_samples = rs_door_app_frame_samples,
+    .job_new = rs_door_app_job_new,
+    .job_run = rs_door_app_job_run,
+    .job_adopt = rs_door_app_job_adopt,
+    .job_free = rs_door_app_job_free,
+    .set_stop = rs_door_app_set_stop,
+    .set_running = rs_door_app_set_running,
+    .range = rs_door_app_range,
+    .pixel_numbers = rs_door_app_pixel_numbers,
 };
 
 /* Before main: the program finds this precision's door in rs_doors. The

@@ -15,6 +15,7 @@
 #ifndef RS_DOOR_H
 #define RS_DOOR_H
 
+#include <stdatomic.h>
 #include <stddef.h>
 
 #include "action.h"
@@ -61,6 +62,15 @@ typedef struct rs_core_state {
     rs_progress progress;
 } rs_core_state;
 
+/* ---- for the window ---- */
+/* The scene's warnings a core keeps, as scene.h's RS_SCENE_WARNINGS (which
+ * door_app.c checks): warning(c, i) answers i < min(nwarnings, this). */
+#define RS_CORE_WARNINGS 8
+
+/* A full-speed render of a core's frame, made for one move and adopted by
+ * the core when it is done (door_app.c). */
+typedef struct rs_core_job rs_core_job;
+
 /* One precision's core, as a table of functions. Every function runs
  * entirely in that precision. Functions that can fail return RS_OK or an
  * error in e (or in the state's error, for actions). */
@@ -102,6 +112,43 @@ typedef struct rs_door {
     /* Fills o with the core's present step (snap.h; free with rs_snap_free).
      * The signature of rs_snap_fill_fn: a view's `core` is the rs_core. */
     rs_status (*fill)(rs_snap *o, const void *core, rs_error *e);
+
+    /* ---- for the window ---- */
+    /* 1 if move a waits for a render of the whole frame: a reading toggle,
+     * or to the end or to a pixel ahead while no full-speed frame is in. */
+    int (*job_wanted)(const rs_core *c, const rs_action *a);
+    /* The samples a full-speed render of the frame computes: Tx·Ty·N². */
+    long long (*frame_samples)(const rs_core *c);
+    /* The render move a needs (a toggle: the new reading's debugger built
+     * first), ready to run; c is not changed. A slip that does not exist is
+     * RS_ERR_USAGE, in e and in the state's error. */
+    rs_status (*job_new)(rs_core *c, const rs_action *a, rs_core_job **j, rs_error *e);
+    /* Runs j on the calling thread, any thread, with `threads` render
+     * threads; it reads only j and c's scene, which nobody may change
+     * meanwhile. rows_done (may be NULL) counts rows up; once *cancel
+     * (may be NULL) is non-zero, rows not begun are skipped. */
+    void (*job_run)(rs_core_job *j, int threads, atomic_int *rows_done, const atomic_int *cancel);
+    /* Takes a job that ran: its frame becomes c's full-speed frame (a
+     * toggle's debugger replaces c's, at the same position). A job that
+     * failed leaves c as it was, the error in e and in the state. Frees j. */
+    rs_status (*job_adopt)(rs_core *c, rs_core_job *j, rs_error *e);
+    void (*job_free)(rs_core_job *j); /* a job not adopted; NULL is nothing */
+    /* The stop the state shows, when the host ended a move itself (a key
+     * stopped a render; a full run made as the jump to the end). */
+    void (*set_stop)(rs_core *c, rs_stop why);
+    /* Goes on with (1) or ends (0) a run, as another core of the scene was
+     * in: a reload keeps a run going. */
+    void (*set_running)(rs_core *c, int running);
+    /* The positions of the frames from `from` to `to` (from ≤ to): every
+     * sub-step, or with per_pixel every pixel once written (range.h), into
+     * a malloc'd array the caller frees. Moves c. */
+    rs_status (*range)(rs_core *c, long long from, long long to, int per_pixel, long long **pos,
+                       long *n, rs_error *e);
+    /* Pixel (x, y)'s numbers in this precision, every digit, of c's scene
+     * read in c's reading (accuracy.h, rs_accuracy_pixel): 0, or 1 with a
+     * message in err. */
+    int (*pixel_numbers)(const rs_core *c, int x, int y, rs_pixel_numbers *out, char *err,
+                         size_t errn);
 } rs_door;
 
 /* The door of precision p, or NULL if the program holds no core of that

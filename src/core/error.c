@@ -141,6 +141,7 @@ rs_status rs_error_setv(rs_error *e, rs_status st, const char *file, int line, i
     snprintf(e->file, sizeof e->file, "%s", file ? file : "");
     e->line = line;
     e->col = col;
+    e->status = st;
     va_list aq;
     va_copy(aq, ap);
     keep_args(e, fmt, aq);

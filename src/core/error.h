@@ -41,6 +41,8 @@ typedef struct rs_error {
     int nargs;                      /* arguments below */
     char arg[RS_ERROR_ARGS][160];   /* each argument of fmt, formatted alone */
     unsigned char arg_is_text[RS_ERROR_ARGS]; /* 1 for %s: a phrase (with a space) is translated too */
+    rs_status status; /* the status rs_error_set returned with it: a host whose call gave back
+                         no status (a door's open) tells running out of memory from bad input */
 } rs_error;
 
 /* Fills e (which may be NULL) and returns st, so callers can `return rs_error_set(...)`.

@@ -133,10 +133,6 @@ typedef struct rs_prec_build {
     /* Pixel (x, y)'s numbers in this precision, read as `samples` reads. */
     int (*pixel)(const char *scene, unsigned errata, int stepping, int formula, int x, int y,
                  rs_pixel_numbers *out, char *err, size_t errn);
-    /* Goes on with a debugger window another build hands over (carry, the
-     * window's own record: app.c), until it is closed, or handed over again
-     * to *to (−1: closed). Returns the exit status. */
-    int (*window)(void *carry, int *to, const struct rs_prec_build *const *all);
 } rs_prec_build;
 
 #endif

@@ -1,8 +1,8 @@
 /*
  * prec.c — front: what this precision's build offers the program and the
  * other builds (core/precision.h): the program itself, samples of a frame,
- * timed renders, the comparison with this build's reference, one pixel's
- * numbers, and the debugger window handed over from another build.
+ * timed renders, the comparison with this build's reference and one
+ * pixel's numbers.
  *
  * Compiled once per precision, like everything but src/one/main.c; the
  * Makefile gives each build's symbols its prefix.
@@ -11,7 +11,6 @@
 #include <stdlib.h>
 #include <time.h>
 
-#include "app/app.h"
 #include "commands.h"
 #include "core/accuracy.h"
 #include "core/render.h"
@@ -82,5 +81,4 @@ const rs_prec_build rs_prec_this = {
     .compare = rs_accuracy_compare_cancel,
     .errors = rs_accuracy_errors,
     .pixel = rs_accuracy_pixel,
-    .window = rs_app_resume,
 };

@@ -16,7 +16,7 @@
 #include <unistd.h>
 
 #include "app/app.h"
-#include "core/debugger.h"
+#include "core/door.h"
 #include "draw/layout.h"
 #include "draw/view.h"
 
@@ -79,7 +79,18 @@ static void click(Uint8 button, double x, double y)
     mouse(SDL_MOUSEBUTTONUP, button, x, y);
 }
 
-static const rs_debugger *dbg(void) { return rs_app_debugger(app); }
+static const rs_core_state *dbg(void) { return rs_app_door(app)->state(rs_app_core(app)); }
+
+/* The object the current pixel's ray chose, from the snapshot the panels draw. */
+static int winner(void)
+{
+    rs_snap s = {0};
+    rs_error e;
+    cr_assert_eq(rs_app_door(app)->fill(&s, rs_app_core(app), &e), RS_OK);
+    const int w = s.winner;
+    rs_snap_free(&s);
+    return w;
+}
 
 /* Window point at the centre of picture pixel (x, y), as the image panel places it. */
 static void cell_centre(int x, int y, double *wx, double *wy)
@@ -109,7 +120,7 @@ Test(app, opens_titled_with_the_scene)
     cr_expect(SDL_GetWindowFlags(win) & SDL_WINDOW_RESIZABLE);
     cr_expect(SDL_GetWindowFlags(win) & SDL_WINDOW_ALLOW_HIGHDPI);
     cr_expect_eq(rs_app_frames(app), 1);
-    cr_expect_eq(dbg()->st.pos, 0);
+    cr_expect_eq(dbg()->pos, 0);
 }
 
 Test(app, keys_step_and_nothing_redraws_when_idle)
@@ -118,33 +129,33 @@ Test(app, keys_step_and_nothing_redraws_when_idle)
     key(SDLK_F10, 0);
     key(SDLK_F11, 0);
     rs_app_iterate(app, 0);
-    cr_expect_eq(dbg()->st.pos, 2 * PP + 1);
+    cr_expect_eq(dbg()->pos, 2 * PP + 1);
     const int frames = rs_app_frames(app);
     rs_app_iterate(app, 0);
     rs_app_iterate(app, 10);
     cr_expect_eq(rs_app_frames(app), frames, "no change, no new frame");
     key(SDLK_F10, KMOD_LSHIFT); /* back to the end of pixel (1, 0) */
     rs_app_iterate(app, 0);
-    cr_expect_eq(dbg()->st.pos, END(1, 0));
+    cr_expect_eq(dbg()->pos, END(1, 0));
     cr_expect_eq(rs_app_frames(app), frames + 1);
     key(SDLK_DOWN, 0); /* the same column one row down */
     rs_app_iterate(app, 0);
-    cr_expect_eq(dbg()->st.pos, END(1, 1));
+    cr_expect_eq(dbg()->pos, END(1, 1));
     key(SDLK_UP, 0); /* and back: Down then Up returns */
     rs_app_iterate(app, 0);
-    cr_expect_eq(dbg()->st.pos, END(1, 0));
+    cr_expect_eq(dbg()->pos, END(1, 0));
     key(SDLK_DOWN, 0);
     key(SDLK_RIGHT, 0);
     key(SDLK_LEFT, 0);
     key(SDLK_LEFT, 0);
     rs_app_iterate(app, 0);
-    cr_expect_eq(dbg()->st.pos, END(0, 1));
+    cr_expect_eq(dbg()->pos, END(0, 1));
     key(SDLK_END, 0);
     rs_app_iterate(app, 0);
-    cr_expect_eq(dbg()->st.pos, dbg()->st.total);
+    cr_expect_eq(dbg()->pos, dbg()->total);
     key(SDLK_HOME, 0);
     rs_app_iterate(app, 0);
-    cr_expect_eq(dbg()->st.pos, 0);
+    cr_expect_eq(dbg()->pos, 0);
 }
 
 Test(app, the_picture_panel_shows_what_was_written)
@@ -161,7 +172,7 @@ Test(app, the_picture_panel_shows_what_was_written)
     key(SDLK_2, 0);
     rs_app_iterate(app, 0);
     cr_expect_eq(dbg()->reading.errata, RS_SLIP_UPSIDE_DOWN);
-    cr_expect_eq(dbg()->st.pos, dbg()->st.total);
+    cr_expect_eq(dbg()->pos, dbg()->total);
     cr_expect_eq(cell_colour(0, 0), 0x8C8C8C);
     cr_expect_eq(cell_colour(0, 11), sky);
     cr_expect_eq(cell_colour(7, 6), 0xE69F00); /* rows 5, 6 swap */
@@ -184,21 +195,21 @@ Test(app, a_click_runs_to_the_pixel_and_a_right_click_sets_a_breakpoint)
     cell_centre(8, 5, &x, &y);
     click(SDL_BUTTON_LEFT, x, y);
     rs_app_iterate(app, 0);
-    cr_expect_eq(dbg()->st.pos, END(8, 5));
-    cr_expect_eq(dbg()->st.winner, 1);
+    cr_expect_eq(dbg()->pos, END(8, 5));
+    cr_expect_eq(winner(), 1);
     cell_centre(3, 9, &x, &y);
     click(SDL_BUTTON_RIGHT, x, y);
     rs_app_iterate(app, 0);
-    cr_expect(rs_debugger_breaks_at(dbg(), 3, 9));
-    cr_expect_eq(dbg()->st.pos, END(8, 5), "a right click does not move");
+    cr_expect(rs_app_door(app)->breaks_at(rs_app_core(app), 3, 9));
+    cr_expect_eq(dbg()->pos, END(8, 5), "a right click does not move");
     cr_expect(strstr(rs_app_view(app)->note, "breakpoint set at (3, 9)"), "note: %s",
               rs_app_view(app)->note);
     key(SDLK_F5, 0); /* full speed: the breakpoint, whatever the speed ladder says */
     for (int i = 0; i < 400 && (i == 0 || dbg()->running); i++)
         rs_app_iterate(app, 0);
     cr_expect_eq(dbg()->stop, RS_STOP_PIXEL);
-    cr_expect_eq(dbg()->st.x, 3);
-    cr_expect_eq(dbg()->st.y, 9);
+    cr_expect_eq(dbg()->progress.x, 3);
+    cr_expect_eq(dbg()->progress.y, 9);
     /* the marker is drawn: a vermillion ring on the pixel's cell */
     rs_rect pic;
     double cell, cx, cy;
@@ -210,7 +221,7 @@ Test(app, a_click_runs_to_the_pixel_and_a_right_click_sets_a_breakpoint)
     cell_centre(3, 9, &x, &y);
     click(SDL_BUTTON_RIGHT, x, y);
     rs_app_iterate(app, 0);
-    cr_expect(!rs_debugger_breaks_at(dbg(), 3, 9));
+    cr_expect(!rs_app_door(app)->breaks_at(rs_app_core(app), 3, 9));
     cr_expect(strstr(rs_app_view(app)->note, "breakpoint at (3, 9) removed"), "note: %s",
               rs_app_view(app)->note);
     cr_expect_neq(rs_app_frame_pixel(app, cx, cy), 0xD55E00, "the marker is gone");
@@ -223,7 +234,7 @@ Test(app, a_key_stops_a_full_speed_run_and_does_nothing_else)
     rs_app_iterate(app, 0);
     cr_expect(!dbg()->running);
     cr_expect_eq(dbg()->stop, RS_STOP_PAUSED);
-    cr_expect_eq(dbg()->st.pos, 0, "stopped before the first slice");
+    cr_expect_eq(dbg()->pos, 0, "stopped before the first slice");
     cr_expect_eq(rs_app_view(app)->theme, RS_THEME_DARK);
 }
 
@@ -237,7 +248,7 @@ Test(app, esc_asks_before_quitting_a_scan_under_way)
     key(SDLK_F10, 0); /* any other key: stay, and that key does nothing else */
     cr_expect(rs_app_iterate(app, 0));
     cr_expect(!rs_app_view(app)->confirm_quit);
-    cr_expect_eq(dbg()->st.pos, END(0, 0));
+    cr_expect_eq(dbg()->pos, END(0, 0));
     key(SDLK_ESCAPE, 0);
     key(SDLK_ESCAPE, 0);
     cr_expect(!rs_app_iterate(app, 0), "the second Esc quits");
@@ -276,10 +287,10 @@ Test(app, running_and_pausing)
     key(SDLK_a, 0); /* animate: the slow, visible run */
     rs_app_iterate(app, 0);
     cr_expect(dbg()->running);
-    cr_expect(dbg()->settings.animate);
+    cr_expect(dbg()->settings->animate);
     SDL_Delay(120);
     rs_app_iterate(app, 0);
-    const long long pos = dbg()->st.pos;
+    const long long pos = dbg()->pos;
     cr_expect_gt(pos, 0, "20 sub-steps/s for 120 ms: about 2");
     cr_expect_lt(pos, 20);
     key(SDLK_SPACE, 0);
@@ -287,7 +298,7 @@ Test(app, running_and_pausing)
     cr_expect(!dbg()->running);
     SDL_Delay(60);
     rs_app_iterate(app, 0);
-    cr_expect_eq(dbg()->st.pos, pos);
+    cr_expect_eq(dbg()->pos, pos);
 }
 
 Test(app, breakpoint_keys)
@@ -297,13 +308,13 @@ Test(app, breakpoint_keys)
     key(SDLK_n, 0);
     key(SDLK_1, KMOD_LALT);
     rs_app_iterate(app, 0);
-    cr_expect(dbg()->settings.on_edge && dbg()->settings.on_neg_root && dbg()->settings.on_nan);
-    cr_expect_eq(dbg()->settings.hit_mask, 2);
+    cr_expect(dbg()->settings->on_edge && dbg()->settings->on_neg_root && dbg()->settings->on_nan);
+    cr_expect_eq(dbg()->settings->hit_mask, 2);
     cr_expect(strstr(rs_app_view(app)->note, "break: hit 1, edge, s < 0, NaN"), "note: %s",
               rs_app_view(app)->note);
     key(SDLK_b, KMOD_LSHIFT);
     rs_app_iterate(app, 0);
-    cr_expect(!dbg()->settings.on_edge && dbg()->settings.hit_mask == 0);
+    cr_expect(!dbg()->settings->on_edge && dbg()->settings->hit_mask == 0);
 }
 
 Test(app, reading_keys)
@@ -378,7 +389,7 @@ Test(app, wheel_and_drag)
     mouse(SDL_MOUSEBUTTONUP, SDL_BUTTON_LEFT, cx + 50, cy);
     rs_app_iterate(app, 0);
     cr_expect_float_eq(v->yaw, yaw + 0.5, 1e-9);
-    cr_expect_eq(dbg()->st.pos, 0);
+    cr_expect_eq(dbg()->pos, 0);
 }
 
 Test(app, actions_option_and_a_failed_action)
@@ -386,7 +397,7 @@ Test(app, actions_option_and_a_failed_action)
     close_app();
     char *argv[] = {SCENE16, "--size=800x600", "--actions", "F10, run-to-pixel:3:4, F11", NULL};
     cr_assert_eq(rs_app_open(&app, 4, argv), 0);
-    cr_expect_eq(dbg()->st.pos, END(3, 4) + 1);
+    cr_expect_eq(dbg()->pos, END(3, 4) + 1);
     rs_action bad = {.kind = RS_ACT_RUN_TO_PIXEL, .x = 99, .y = 0};
     cr_expect_eq(rs_app_apply(app, &bad), RS_ERR_USAGE);
     rs_app_iterate(app, 0);
@@ -464,7 +475,7 @@ Test(app, the_wheel_and_keys_scroll_the_equations)
     key(SDLK_PAGEUP, KMOD_LCTRL);
     rs_app_iterate(app, 0);
     cr_expect_float_eq(v->eq_scroll, -2, 1e-9);
-    cr_expect_eq(dbg()->st.pos, 0, "Ctrl+PgUp is not PgUp: no step");
+    cr_expect_eq(dbg()->pos, 0, "Ctrl+PgUp is not PgUp: no step");
     key(SDLK_x, 0);
     rs_app_iterate(app, 0);
     cr_expect(v->eq_expand);

@@ -20,9 +20,8 @@
 #include <string.h>
 
 #include "app/app.h"
-#include "core/debugger.h"
+#include "core/door.h"
 #include "draw/layout.h"
-#include "draw/snap_of.h"
 #include "draw/text.h"
 #include "draw/view.h"
 
@@ -57,7 +56,16 @@ static void key(SDL_Keycode sym)
     cr_assert_eq(SDL_PushEvent(&ev), 1);
 }
 
-static const rs_debugger *dbg(void) { return rs_app_debugger(app); }
+static const rs_core_state *dbg(void) { return rs_app_door(app)->state(rs_app_core(app)); }
+
+/* The snapshot the panels draw now, refilled at each call. */
+static const rs_snap *shown(void)
+{
+    static rs_snap s;
+    rs_error e;
+    cr_assert_eq(rs_app_door(app)->fill(&s, rs_app_core(app), &e), RS_OK);
+    return &s;
+}
 
 TestSuite(classroom, .fini = close_app, .timeout = 120);
 
@@ -101,10 +109,10 @@ Test(classroom, pixel_159_120_at_the_four_sizes)
         char status[512];
         rs_status_text(v, status, sizeof status);
         cr_expect(strstr(status, "pixel (159, 120)"), "%dx%d: status: %s", w, h, status);
-        const rs_code_vars c = rs_code_state(snap_of(&dbg()->st));
+        const rs_code_vars c = rs_code_state(shown());
         cr_expect(c.set && c.x == 159 && c.y == 120, "%dx%d: the loop panel says x = %d, y = %d", w, h, c.x,
                   c.y);
-        const rs_progress p = rs_progress_of(snap_of(&dbg()->st));
+        const rs_progress p = rs_progress_of(shown());
         cr_expect(p.x == 159 && p.y == 120, "%dx%d: the equations' pixel (%d, %d)", w, h, p.x, p.y);
         char what[96];
         for (int lang = 0; lang < 2; lang++)
@@ -123,7 +131,7 @@ Test(classroom, pixel_159_120_at_the_four_sizes)
 Test(classroom, f5_reaches_a_breakpoint_on_the_far_side_and_it_is_marked)
 {
     open_at(1280, 720, "break-pixel:310:230");
-    cr_assert(rs_debugger_breaks_at(dbg(), 310, 230));
+    cr_assert(rs_app_door(app)->breaks_at(rs_app_core(app), 310, 230));
     rs_rect pic;
     double cell;
     cr_assert(rs_image_place(rs_app_view(app), rs_layout_panel(1280, 720, RS_PANEL_IMAGE), &pic, &cell));
@@ -141,7 +149,7 @@ Test(classroom, f5_reaches_a_breakpoint_on_the_far_side_and_it_is_marked)
         frames++;
     }
     cr_expect_eq(dbg()->stop, RS_STOP_PIXEL);
-    cr_expect(dbg()->st.x == 310 && dbg()->st.y == 230, "stopped at (%d, %d)", dbg()->st.x, dbg()->st.y);
+    cr_expect(dbg()->progress.x == 310 && dbg()->progress.y == 230, "stopped at (%d, %d)", dbg()->progress.x, dbg()->progress.y);
     cr_expect_leq(frames, 60, "F5 took %d frames", frames);
     char status[512];
     rs_status_text(rs_app_view(app), status, sizeof status);
@@ -151,13 +159,13 @@ Test(classroom, f5_reaches_a_breakpoint_on_the_far_side_and_it_is_marked)
 Test(classroom, down_then_up_returns_and_esc_asks)
 {
     open_at(1024, 768, "run-to-pixel:159:120");
-    const long long at = dbg()->st.pos;
+    const long long at = dbg()->pos;
     key(SDLK_DOWN);
     rs_app_iterate(app, 0);
-    cr_expect_eq(rs_progress_of(snap_of(&dbg()->st)).y, 121);
+    cr_expect_eq(rs_progress_of(shown()).y, 121);
     key(SDLK_UP);
     rs_app_iterate(app, 0);
-    cr_expect_eq(dbg()->st.pos, at, "Down then Up returns to (159, 120)");
+    cr_expect_eq(dbg()->pos, at, "Down then Up returns to (159, 120)");
     key(SDLK_ESCAPE);
     cr_expect(rs_app_iterate(app, 0), "the first Esc asks, and does not quit");
     cr_expect(rs_app_view(app)->confirm_quit);

@@ -22,7 +22,7 @@
 
 #include "app/app.h"
 #include "app/commands.h"
-#include "core/debugger.h"
+#include "core/door.h"
 #include "draw/view.h"
 
 #define HEAD "observer 0 0 5\ntarget 0 0 0\nangle 60\nscreen 6 4\n"
@@ -56,8 +56,18 @@ static void rename_save(const char *text)
         rs_app_iterate(a, 0);                                                                      \
     } while (0)
 
-static int green(rs_app *a) { return rs_app_debugger(a)->scene->objects[0].color.g == 1; }
-static int blue(rs_app *a) { return rs_app_debugger(a)->scene->objects[0].color.b == 1; }
+static const rs_core_state *state(rs_app *a) { return rs_app_door(a)->state(rs_app_core(a)); }
+
+/* Pixel (3, 2) as the picture shows it: on the sphere, in its colour. */
+static long shown_px(rs_app *a)
+{
+    static rs_snap s;
+    rs_error e;
+    cr_assert_eq(rs_app_door(a)->fill(&s, rs_app_core(a), &e), RS_OK);
+    return s.written_pixels > 2 * 6 + 3 ? (long)s.px[2 * 6 + 3] : -1;
+}
+static int green(rs_app *a) { return shown_px(a) == 0x00FF00; }
+static int blue(rs_app *a) { return shown_px(a) == 0x0000FF; }
 static const char *note(rs_app *a) { return rs_app_view(a)->note ? rs_app_view(a)->note : ""; }
 
 Test(reload, a_save_applies_at_once_and_a_bad_one_keeps_the_last_good_scene)
@@ -72,7 +82,7 @@ Test(reload, a_save_applies_at_once_and_a_bad_one_keeps_the_last_good_scene)
     char *argv[] = {path, "--size", "640x480", NULL};
     cr_assert_eq(rs_app_open(&a, 3, argv), 0);
     rs_app_iterate(a, 0);
-    rs_debugger *d = rs_app_debugger(a);
+    const rs_core_state *d = state(a);
     /* pixel (3, 2) written and one sub-step of (4, 2); a breakpoint; a zoom */
     rs_action to = {.kind = RS_ACT_RUN_TO_PIXEL, .x = 3, .y = 2};
     rs_action into = {.kind = RS_ACT_STEP_INTO};
@@ -82,7 +92,7 @@ Test(reload, a_save_applies_at_once_and_a_bad_one_keeps_the_last_good_scene)
     cr_assert_eq(rs_app_apply(a, &into), RS_OK);
     cr_assert_eq(rs_app_apply(a, &brk), RS_OK);
     cr_assert_eq(rs_app_input(a, &zoom), RS_OK);
-    const long long pos = d->st.pos;
+    const long long pos = d->pos;
     cr_assert_eq(pos, (2 * 6 + 3 + 1) * 4 + 1);
     const double z = rs_app_view(a)->zoom;
     cr_assert_gt(z, 1);
@@ -90,16 +100,16 @@ Test(reload, a_save_applies_at_once_and_a_bad_one_keeps_the_last_good_scene)
     /* an editor's save: a new file renamed over the scene */
     rename_save(HEAD "sphere center 0 0 0 radius 1 color 0 1 0\n");
     ITERATE_UNTIL(a, green(a));
-    d = rs_app_debugger(a);
+    d = state(a);
     cr_assert(green(a), "the renamed file was not reloaded");
-    cr_expect_eq(d->st.pos, pos, "position %lld, was %lld", d->st.pos, pos);
-    cr_expect_eq(d->settings.npixel, 1);
-    cr_expect_eq(d->settings.pixel[0].x, 5);
-    cr_expect_eq(d->settings.pixel[0].y, 3);
+    cr_expect_eq(d->pos, pos, "position %lld, was %lld", d->pos, pos);
+    cr_expect_eq(d->settings->npixel, 1);
+    cr_expect_eq(d->settings->pixel[0].x, 5);
+    cr_expect_eq(d->settings->pixel[0].y, 3);
     cr_expect_eq(rs_app_view(a)->zoom, z);
-    cr_expect_eq(rs_app_view(a)->core, &d->st, "the view shows the new stepper");
+    cr_expect_eq(rs_app_view(a)->core, rs_app_core(a), "the view shows the new core");
     /* (3, 2) is on the sphere: written again in the new colour */
-    cr_expect_eq(d->st.image.px[2 * 6 + 3], 0x00FF00);
+    cr_expect_eq(shown_px(a), 0x00FF00);
 
     /* a bad save in place: the error shows, the last good scene stays */
     write_file(path, HEAD "spehre center 0 0 0 radius 1 color 0 0 1\n");
@@ -108,10 +118,10 @@ Test(reload, a_save_applies_at_once_and_a_bad_one_keeps_the_last_good_scene)
     snprintf(want, sizeof want, "%s:5:1: unknown statement 'spehre' (did you mean 'sphere'?)", path);
     cr_expect(strstr(note(a), want) != NULL, "status bar: %s", note(a));
     cr_expect(green(a), "the last good scene is kept");
-    cr_expect_eq(rs_app_debugger(a)->st.pos, pos);
+    cr_expect_eq(state(a)->pos, pos);
     /* stepping goes on in the last good scene meanwhile */
     cr_assert_eq(rs_app_apply(a, &into), RS_OK);
-    cr_expect_eq(rs_app_debugger(a)->st.pos, pos + 1);
+    cr_expect_eq(state(a)->pos, pos + 1);
 
     /* a camera error is a bad save too */
     rename_save("observer 0 0 5\ntarget 0 0 0\nangle 60\nscreen 6 4\nup 0 0 1\n"
@@ -127,18 +137,17 @@ Test(reload, a_save_applies_at_once_and_a_bad_one_keeps_the_last_good_scene)
     cr_assert(blue(a), "the fixed file was not reloaded");
     cr_expect(strstr(note(a), "unknown statement") == NULL && strstr(note(a), "UP") == NULL,
               "the error is cleared: %s", note(a));
-    cr_expect_eq(rs_app_debugger(a)->st.pos, pos + 1);
-    cr_expect_eq(rs_app_debugger(a)->settings.npixel, 1);
+    cr_expect_eq(state(a)->pos, pos + 1);
+    cr_expect_eq(state(a)->settings->npixel, 1);
 
     /* a save of another file in the folder is not a reload */
-    const rs_scene *before = rs_app_debugger(a)->scene;
-    const rs_object *objs = before->objects;
+    const rs_core *before = rs_app_core(a);
     char other[128];
     snprintf(other, sizeof other, "%s/other.scene", dir);
     write_file(other, HEAD);
     for (int i = 0; i < 10; i++)
         rs_app_iterate(a, 0);
-    cr_expect_eq(rs_app_debugger(a)->scene->objects, objs, "another file's save reloaded");
+    cr_expect_eq(rs_app_core(a), before, "another file's save reloaded");
 
     rs_app_close(a);
     unlink(other);
@@ -163,7 +172,7 @@ Test(reload, a_fifo_renamed_over_the_scene_neither_blocks_nor_replaces_it, .time
     rs_app_iterate(a, 0);
     rs_action to = {.kind = RS_ACT_RUN_TO_PIXEL, .x = 3, .y = 2};
     cr_assert_eq(rs_app_apply(a, &to), RS_OK);
-    const long long pos = rs_app_debugger(a)->st.pos;
+    const long long pos = state(a)->pos;
 
     char fifo[128];
     snprintf(fifo, sizeof fifo, "%s/f.fifo", dir);
@@ -174,10 +183,10 @@ Test(reload, a_fifo_renamed_over_the_scene_neither_blocks_nor_replaces_it, .time
     snprintf(want, sizeof want, "%s: cannot read: a named pipe (FIFO), not a regular file", path);
     cr_expect(strstr(note(a), want) != NULL, "status bar: %s", note(a));
     cr_expect(green(a), "the last good scene is kept");
-    cr_expect_eq(rs_app_debugger(a)->st.pos, pos);
+    cr_expect_eq(state(a)->pos, pos);
     rs_action into = {.kind = RS_ACT_STEP_INTO};
     cr_assert_eq(rs_app_apply(a, &into), RS_OK);
-    cr_expect_eq(rs_app_debugger(a)->st.pos, pos + 1, "stepping goes on");
+    cr_expect_eq(state(a)->pos, pos + 1, "stepping goes on");
     rs_action brk = {.kind = RS_ACT_BREAK_PIXEL, .x = 1, .y = 1};
     cr_assert_eq(rs_app_apply(a, &brk), RS_OK);
     rs_app_iterate(a, 0);

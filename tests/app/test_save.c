@@ -15,7 +15,7 @@
 
 #include "app/app.h"
 #include "app/commands.h"
-#include "core/debugger.h"
+#include "core/door.h"
 #include "draw/layout.h"
 #include "draw/view.h"
 
@@ -134,7 +134,7 @@ Test(save, a_marked_range_is_numbered_files)
         snprintf(want, sizeof want, "%s/lecture-16x12-x0-y0-to-x3-y0-%04d.png", dir, i);
         cr_expect_eq(access(want, R_OK), 0, "%s", want);
     }
-    cr_expect_eq(rs_app_debugger(app)->st.pos, 4 * 7, "exporting does not move the debugger");
+    cr_expect_eq(rs_app_door(app)->state(rs_app_core(app))->pos, 4 * 7, "exporting does not move the debugger");
 }
 
 /* Inside one pixel, the range is its sub-steps. */

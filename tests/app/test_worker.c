@@ -16,8 +16,9 @@
 #include <unistd.h>
 
 #include "app/app.h"
-#include "core/debugger.h"
+#include "core/door.h"
 #include "core/render.h"
+#include "core/scene.h"
 #include "draw/layout.h"
 #include "draw/view.h"
 
@@ -100,23 +101,40 @@ static void wait_render(void)
     cr_assert(!rs_app_rendering(app), "the render finished");
 }
 
-/* The full-speed render of the window's scene in reading r, for comparison. */
+static const rs_core_state *state(void) { return rs_app_door(app)->state(rs_app_core(app)); }
+
+/* Core c's snapshot, as the panels draw it (into *s, which the caller frees). */
+static void snap(const rs_core *c, rs_snap *s)
+{
+    rs_error e;
+    memset(s, 0, sizeof *s);
+    cr_assert_eq(rs_app_door(app)->fill(s, c, &e), RS_OK);
+}
+
+/* The full-speed render of the window's scene file in reading r, for comparison. */
 static rs_image direct(rs_reading r)
 {
-    const rs_debugger *d = rs_app_debugger(app);
+    rs_scene sc;
     rs_camera c;
     rs_image im;
-    cr_assert_eq(rs_scene_camera(d->scene, r, &c, NULL), RS_OK);
+    cr_assert_eq(rs_scene_load(&sc, path, NULL), RS_OK);
+    cr_assert_eq(rs_scene_camera(&sc, r, &c, NULL), RS_OK);
     cr_assert_eq(rs_image_init(&im, c.d.Tx, c.d.Ty, NULL), RS_OK);
-    cr_assert_eq(rs_render(d->scene, &c, d->formula, &im, NULL), RS_OK);
+    cr_assert_eq(rs_render(&sc, &c, state()->formula, &im, NULL), RS_OK);
+    rs_scene_free(&sc);
     return im;
 }
 
-static int count_diff(const rs_image *a, const rs_image *b)
+/* Pixels where im and the picture the window shows differ. */
+static int count_diff(const rs_image *a)
 {
+    rs_snap s;
+    snap(rs_app_core(app), &s);
+    cr_assert(s.w == a->w && s.h == a->h);
     int n = 0;
     for (int i = 0; i < a->w * a->h; i++)
-        n += a->px[i] != b->px[i];
+        n += a->px[i] != s.px[i];
+    rs_snap_free(&s);
     return n;
 }
 
@@ -125,11 +143,11 @@ TestSuite(worker, .fini = close_app, .timeout = 120);
 Test(worker, the_window_answers_while_a_long_frame_renders)
 {
     open_on(1920, 1080, 300);
-    const rs_debugger *d = rs_app_debugger(app);
+    const rs_core_state *d = state();
     key(SDLK_END);
     rs_app_iterate(app, 0);
     cr_assert(rs_app_rendering(app), "End on a long frame starts a render on its own thread");
-    cr_expect_eq(d->st.pos, 0, "nothing moves until the frame is in");
+    cr_expect_eq(d->pos, 0, "nothing moves until the frame is in");
     cr_expect(strstr(rs_app_view(app)->note, "rendering the frame at full speed"), "note: %s",
               rs_app_view(app)->note);
     /* the schematic orbits meanwhile, and each iteration draws a frame */
@@ -146,53 +164,60 @@ Test(worker, the_window_answers_while_a_long_frame_renders)
     rs_app_iterate(app, 0);
     cr_expect(!rs_app_rendering(app), "a key stops the render");
     cr_expect_eq(d->stop, RS_STOP_PAUSED);
-    cr_expect_eq(d->st.pos, 0);
+    cr_expect_eq(d->pos, 0);
     cr_expect_eq(rs_app_view(app)->theme, RS_THEME_DARK, "the key did nothing else");
 }
 
 Test(worker, the_frame_installed_is_the_direct_render)
 {
     open_on(400, 300, 0);
-    const rs_debugger *d = rs_app_debugger(app);
+    const rs_core_state *d = state();
     key(SDLK_RIGHT); /* pixel (0, 0) */
     rs_app_iterate(app, 0);
     key(SDLK_END);
     rs_app_iterate(app, 0);
     wait_render();
-    cr_expect_eq(d->st.pos, d->st.total);
+    cr_expect_eq(d->pos, d->total);
     rs_image im = direct(d->reading);
-    cr_expect_eq(count_diff(&im, &d->st.image), 0, "the frame shown is the render");
+    cr_expect_eq(count_diff(&im), 0, "the frame shown is the render");
     rs_image_free(&im);
     /* a slip toggled at pixel (10, 20): the new reading's frame, at the same
      * position, with the debugger's state as a toggle applied directly leaves it */
     rs_action to = {.kind = RS_ACT_RUN_TO_PIXEL, .x = 10, .y = 20};
     cr_assert_eq(rs_app_apply(app, &to), RS_OK);
-    const long long pos = d->st.pos;
+    const long long pos = d->pos;
     key(SDLK_1);
     rs_app_iterate(app, 0);
     wait_render();
     cr_expect_eq(d->reading.errata, RS_SLIP_ROW_RESET);
-    cr_expect_eq(d->st.pos, pos);
-    rs_debugger ref;
-    cr_assert_eq(rs_debugger_init(&ref, d->scene, rs_reading_fixed(), d->formula, NULL), RS_OK);
-    cr_assert_eq(rs_debugger_apply(&ref, &to), RS_OK);
+    cr_expect_eq(d->pos, pos);
+    const rs_door *door = rs_app_door(app);
+    const rs_core_source src = {.path = path};
+    rs_core *ref = door->open(&src, rs_reading_fixed(), d->formula, NULL, NULL);
+    cr_assert_not_null(ref);
+    cr_assert_eq(door->apply(ref, &to), RS_OK);
     rs_action slip = {.kind = RS_ACT_TOGGLE_SLIP, .index = 0};
-    cr_assert_eq(rs_debugger_apply(&ref, &slip), RS_OK);
-    cr_expect_eq(ref.st.pos, d->st.pos);
-    cr_expect(ref.st.V.x == d->st.V.x && ref.st.V.y == d->st.V.y && ref.st.V.z == d->st.V.z);
-    cr_expect_eq(ref.st.winner, d->st.winner);
-    cr_expect_eq(memcmp(ref.st.image.px, d->st.image.px,
-                        (size_t)rs_stepper_pixels_written(&ref.st) * sizeof *ref.st.image.px), 0,
+    cr_assert_eq(door->apply(ref, &slip), RS_OK);
+    cr_expect_eq(door->state(ref)->pos, d->pos);
+    rs_snap a, b;
+    snap(ref, &a);
+    snap(rs_app_core(app), &b);
+    cr_expect(a.V.x == b.V.x && a.V.y == b.V.y && a.V.z == b.V.z);
+    cr_expect_eq(a.winner, b.winner);
+    cr_expect_eq(a.written_pixels, b.written_pixels);
+    cr_expect_eq(memcmp(a.px, b.px, (size_t)a.written_pixels * sizeof *a.px), 0,
                  "written pixels as a stepped run leaves them");
-    rs_debugger_free(&ref);
+    rs_snap_free(&a);
+    rs_snap_free(&b);
+    door->close(ref);
     /* F5 with nothing to stop at: the end at once, from the frame */
     key(SDLK_F5);
     rs_app_iterate(app, 0);
     wait_render();
-    cr_expect_eq(d->st.pos, d->st.total);
+    cr_expect_eq(d->pos, d->total);
     cr_expect_eq(d->stop, RS_STOP_FRAME_END);
     cr_expect(!d->running);
     im = direct(d->reading);
-    cr_expect_eq(count_diff(&im, &d->st.image), 0);
+    cr_expect_eq(count_diff(&im), 0);
     rs_image_free(&im);
 }

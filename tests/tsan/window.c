@@ -19,8 +19,9 @@
 #include <unistd.h>
 
 #include "app/app.h"
-#include "core/debugger.h"
+#include "core/door.h"
 #include "core/render.h"
+#include "core/scene.h"
 #include "draw/layout.h"
 #include "draw/view.h"
 
@@ -108,18 +109,30 @@ static int wait_render(rs_app *a)
     return !rs_app_rendering(a);
 }
 
-/* 1 if the frame shown is the render of the window's scene on this thread. */
-static int is_direct_render(rs_app *a)
+static const rs_core_state *state(rs_app *a) { return rs_app_door(a)->state(rs_app_core(a)); }
+
+/* 1 if the frame shown is the render of the window's scene file on this thread. */
+static int is_direct_render(rs_app *a, const char *path)
 {
-    const rs_debugger *d = rs_app_debugger(a);
+    const rs_core_state *d = state(a);
+    rs_scene sc;
     rs_camera c;
     rs_image im;
-    if (rs_scene_camera(d->scene, d->reading, &c, NULL) != RS_OK ||
-        rs_image_init(&im, c.d.Tx, c.d.Ty, NULL) != RS_OK)
+    rs_snap s = {0};
+    rs_error e;
+    if (rs_scene_load(&sc, path, NULL) != RS_OK)
         return 0;
-    int same = rs_render(d->scene, &c, d->formula, &im, NULL) == RS_OK &&
-               memcmp(im.px, d->st.image.px, (size_t)im.w * (size_t)im.h * sizeof *im.px) == 0;
+    if (rs_scene_camera(&sc, d->reading, &c, NULL) != RS_OK ||
+        rs_image_init(&im, c.d.Tx, c.d.Ty, NULL) != RS_OK) {
+        rs_scene_free(&sc);
+        return 0;
+    }
+    int same = rs_render(&sc, &c, d->formula, &im, NULL) == RS_OK &&
+               rs_app_door(a)->fill(&s, rs_app_core(a), &e) == RS_OK && s.w == im.w && s.h == im.h &&
+               memcmp(im.px, s.px, (size_t)im.w * (size_t)im.h * sizeof *im.px) == 0;
+    rs_snap_free(&s);
     rs_image_free(&im);
+    rs_scene_free(&sc);
     return same;
 }
 
@@ -139,7 +152,7 @@ int main(void)
             rs_app_iterate(a, 5);
         key(SDLK_t);
         rs_app_iterate(a, 0);
-        ok(!rs_app_rendering(a) && rs_app_debugger(a)->st.pos == 0,
+        ok(!rs_app_rendering(a) && state(a)->pos == 0,
            "a key stops it, while the schematic orbits, and nothing moved");
         rs_app_close(a);
     }
@@ -148,21 +161,21 @@ int main(void)
     a = open_on(path, 400, 300, 0);
     ok(a != NULL, "the window opens on a 400×300 scene");
     if (a) {
-        const rs_debugger *d = rs_app_debugger(a);
+        const rs_core_state *d = state(a);
         key(SDLK_END);
         rs_app_iterate(a, 0);
-        ok(wait_render(a) && d->st.pos == d->st.total && is_direct_render(a),
+        ok(wait_render(a) && d->pos == d->total && is_direct_render(a, path),
            "End: the worker's frame is installed, the render on one thread");
         rs_action to = {.kind = RS_ACT_RUN_TO_PIXEL, .x = 10, .y = 20};
         rs_app_apply(a, &to);
-        const long long pos = d->st.pos;
+        const long long pos = d->pos;
         key(SDLK_1);
         rs_app_iterate(a, 0);
-        ok(wait_render(a) && d->reading.errata == RS_SLIP_ROW_RESET && d->st.pos == pos,
+        ok(wait_render(a) && d->reading.errata == RS_SLIP_ROW_RESET && d->pos == pos,
            "a slip toggled: the stepper built on the worker is adopted at the same step");
         key(SDLK_F5);
         rs_app_iterate(a, 0);
-        ok(wait_render(a) && d->st.pos == d->st.total && is_direct_render(a),
+        ok(wait_render(a) && d->pos == d->total && is_direct_render(a, path),
            "F5 runs to the end from the new reading's frame");
         rs_app_close(a);
     }

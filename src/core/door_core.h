@@ -1,0 +1,24 @@
+/*
+ * door_core.h — core: what a core is (door.h keeps it opaque), for the
+ * per-precision files that implement the door's functions.
+ */
+#ifndef RS_DOOR_CORE_H
+#define RS_DOOR_CORE_H
+
+#include "debugger.h"
+#include "door.h"
+#include "image.h"
+#include "scene.h"
+
+struct rs_core {
+    rs_scene scene;
+    rs_debugger dbg;
+    rs_core_state state;
+    rs_image frame; /* the last full-speed render adopted (door_app.c): dbg.frame while its reading is in force */
+};
+
+/* Copies what a host reads of the debugger and its stepper into c->state:
+ * every function of the door that changes c calls it last. */
+void rs_door_core_sync(rs_core *c);
+
+#endif
