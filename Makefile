@@ -186,6 +186,15 @@ $(BUILD)/tests/%: tests/%.c $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a 
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(DOOR_LDFLAGS) \
 	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(CR_LIBS) $(LIBQUAD) -lm
 
+# The window with every precision's core, as the program has them (Shift+P,
+# the side-by-side numbers): PREC's from the libraries, the others' whole
+# builds beside it, their symbols renamed (mk/precision.mk).
+DOORS_OBJ = $(foreach P,$(filter-out $(strip $(PREC)),$(PRECS)),$(BUILD)/prec/$(P)/raystep-$(P).o)
+$(BUILD)/tests/app/test_doors: tests/app/test_doors.c $(DOORS_OBJ) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a | deps
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(DOOR_LDFLAGS) $(DOORS_OBJ) \
+	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(CR_LIBS) -lquadmath -lm
+
 # The program, every precision in one binary; the fuzz targets.
 include mk/precision.mk
 include mk/fuzz.mk
