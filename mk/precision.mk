@@ -38,6 +38,10 @@ $(ONE_OBJ): src/one/main.c | deps
 	@mkdir -p $(@D)
 	$(CC) $(BASE_CFLAGS) -DRS_DEFAULT_PRECISION=$(PREC_DEFAULT_$(strip $(PREC))) -c $< -o $@
 
+# The window's precision when its command line names none is the program's.
+APP_OPTS_OBJ := $(BUILD)/src/app/app_opts.o $(foreach P,$(PRECS),$(BUILD)/prec/$(P)/src/app/app_opts.o)
+$(APP_OPTS_OBJ): BASE_CFLAGS += -DRS_DEFAULT_PRECISION=$(PREC_DEFAULT_$(strip $(PREC)))
+
 $(BIN): $(ONE_OBJ) $(PREC_PARTS) $(ONCE_OBJ) $(TSAN_OBJ)
 	$(CC) $(LDFLAGS) -o $@ $(ONE_OBJ) $(PREC_PARTS) $(ONCE_OBJ) $(TSAN_OBJ) $(PC_LIBS) -lquadmath -lm
 
