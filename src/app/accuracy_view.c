@@ -2,10 +2,11 @@
  * accuracy_view.c — app: the error map and the side-by-side numbers of the
  * window (see accuracy_view.h).
  *
- * The map is this build's samples (rs_accuracy_samples, the numbers its
- * picture is made of) compared pixel by pixel with the quad build's
- * reference, direct stepping and stable formulas, read with the same slips:
- * the error of the mode alone, as `raystep bench --accuracy` measures it.
+ * The map is the samples of the window's precision (its build's `samples`,
+ * the numbers its picture is made of) compared pixel by pixel with the quad
+ * build's reference, direct stepping and stable formulas, read with the
+ * same slips: the error of the mode alone, as `raystep bench --accuracy`
+ * measures it.
  */
 #include "app/accuracy_view.h"
 
