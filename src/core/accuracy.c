@@ -198,7 +198,7 @@ static void digits(real v, char out[RS_PIXEL_DIGITS])
     rs_num_format(v, RS_NUM_FULL, out, RS_PIXEL_DIGITS);
 }
 
-int rs_accuracy_pixel_of(const struct rs_scene *s, const struct rs_camera *c, int formula, int x,
+int rs_accuracy_pixel(const struct rs_scene *s, const struct rs_camera *c, int formula, int x,
                          int y, rs_pixel_numbers *out, char *err, size_t errn)
 {
     if (x < 0 || y < 0 || x >= c->d.Tx || y >= c->d.Ty) {
@@ -222,16 +222,4 @@ int rs_accuracy_pixel_of(const struct rs_scene *s, const struct rs_camera *c, in
         digits(hit.point.z, out->X[2]);
     }
     return 0;
-}
-
-int rs_accuracy_pixel(const char *path, unsigned errata, int stepping, int formula, int x, int y,
-                      rs_pixel_numbers *out, char *err, size_t errn)
-{
-    rs_scene s;
-    rs_camera c;
-    if (load(path, errata, stepping, &s, &c, err, errn))
-        return 1;
-    const int bad = rs_accuracy_pixel_of(&s, &c, formula, x, y, out, err, errn);
-    rs_scene_free(&s);
-    return bad;
 }

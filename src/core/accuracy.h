@@ -54,16 +54,12 @@ int rs_accuracy_errors(const char *scene, unsigned errata, const rs_sample *got,
                        rs_pixel_error *out, char *err, size_t errn);
 
 /* Pixel (x, y)'s ray, nearest object, s and hit point in this precision,
- * every digit (num.h), with the stepping and formula as rs_accuracy_samples
- * has them. 0, or 1 with a message in err (a pixel off the screen too). */
-int rs_accuracy_pixel(const char *scene, unsigned errata, int stepping, int formula, int x, int y,
-                      rs_pixel_numbers *out, char *err, size_t errn);
-
-/* The same of a scene already read, through camera c (an open core's:
- * door_app.c). */
+ * every digit (num.h), of scene s through camera c (an open core's:
+ * door_app.c) with formula f, as rs_accuracy_samples computes them. 0, or
+ * 1 with a message in err (a pixel off the screen). */
 struct rs_scene;
 struct rs_camera;
-int rs_accuracy_pixel_of(const struct rs_scene *s, const struct rs_camera *c, int formula, int x,
-                         int y, rs_pixel_numbers *out, char *err, size_t errn);
+int rs_accuracy_pixel(const struct rs_scene *s, const struct rs_camera *c, int formula, int x, int y,
+                      rs_pixel_numbers *out, char *err, size_t errn);
 
 #endif

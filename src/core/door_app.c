@@ -158,5 +158,5 @@ rs_status rs_door_app_range(rs_core *c, long long from, long long to, int per_pi
 int rs_door_app_pixel_numbers(const rs_core *c, int x, int y, rs_pixel_numbers *out, char *err,
                               size_t errn)
 {
-    return rs_accuracy_pixel_of(&c->scene, &c->dbg.st.cam, (int)c->dbg.formula, x, y, out, err, errn);
+    return rs_accuracy_pixel(&c->scene, &c->dbg.st.cam, (int)c->dbg.formula, x, y, out, err, errn);
 }

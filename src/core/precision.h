@@ -92,8 +92,9 @@ typedef struct rs_pixel_error {
 
 enum { RS_PIXEL_MISS, RS_PIXEL_HIT, RS_PIXEL_DIFFERS /* hit, miss or object differs */ };
 
-/* One pixel's numbers as its build prints them, every digit of its
- * precision (num.h): the equations panel sets two builds side by side. */
+/* One pixel's numbers as its core prints them, every digit of its
+ * precision (num.h; door.h's pixel_numbers): the equations panel sets two
+ * precisions side by side. */
 #define RS_PIXEL_DIGITS 64
 typedef struct rs_pixel_numbers {
     char V[3][RS_PIXEL_DIGITS]; /* the ray V as the stepping built it */
@@ -130,9 +131,6 @@ typedef struct rs_prec_build {
      * the slips `errata`, into out[0 .. n − 1]. 0 or 1 as above. */
     int (*errors)(const char *scene, unsigned errata, const rs_sample *got, size_t n,
                   rs_pixel_error *out, char *err, size_t errn);
-    /* Pixel (x, y)'s numbers in this precision, read as `samples` reads. */
-    int (*pixel)(const char *scene, unsigned errata, int stepping, int formula, int x, int y,
-                 rs_pixel_numbers *out, char *err, size_t errn);
 } rs_prec_build;
 
 #endif

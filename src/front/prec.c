@@ -1,8 +1,7 @@
 /*
  * prec.c — front: what this precision's build offers the program and the
  * other builds (core/precision.h): the program itself, samples of a frame,
- * timed renders, the comparison with this build's reference and one
- * pixel's numbers.
+ * timed renders and the comparison with this build's reference.
  *
  * Compiled once per precision, like everything but src/one/main.c; the
  * Makefile gives each build's symbols its prefix.
@@ -80,5 +79,4 @@ const rs_prec_build rs_prec_this = {
     .pixels = rs_accuracy_pixels,
     .compare = rs_accuracy_compare_cancel,
     .errors = rs_accuracy_errors,
-    .pixel = rs_accuracy_pixel,
 };

@@ -78,6 +78,20 @@ Test(accuracy, the_reading_is_the_same_on_both_sides)
     cr_expect_gt(differ, N / 4, "the picture upside down: %lld pixels differ", differ);
 }
 
+/* Pixel (x, y)'s numbers of SCENE read with `stepping` and the stable formulas. */
+static int pixel_of(rs_stepping stepping, int x, int y, rs_pixel_numbers *num)
+{
+    rs_scene sc;
+    rs_camera c;
+    rs_reading r = rs_reading_fixed();
+    r.stepping = stepping;
+    cr_assert_eq(rs_scene_load(&sc, SCENE, NULL), RS_OK);
+    cr_assert_eq(rs_scene_camera(&sc, r, &c, NULL), RS_OK);
+    const int bad = rs_accuracy_pixel(&sc, &c, RS_FORMULA_STABLE, x, y, num, err, sizeof err);
+    rs_scene_free(&sc);
+    return bad;
+}
+
 /* A pixel's numbers read back to exactly the ray and the hit point of its
  * sample: every digit is printed. */
 Test(accuracy, a_pixels_numbers_have_every_digit)
@@ -88,8 +102,7 @@ Test(accuracy, a_pixels_numbers_have_every_digit)
     for (int i = 0; i < 3; i++) {
         rs_pixel_numbers num;
         const rs_sample *g = &sm[px[i][1] * 32 + px[i][0]];
-        cr_assert_eq(rs_accuracy_pixel(SCENE, 0, RS_STEPPING_KAHAN, RS_FORMULA_STABLE, px[i][0],
-                                       px[i][1], &num, err, sizeof err), 0, "%s", err);
+        cr_assert_eq(pixel_of(RS_STEPPING_KAHAN, px[i][0], px[i][1], &num), 0, "%s", err);
         cr_expect_eq(num.object, g->object, "pixel (%d, %d)", px[i][0], px[i][1]);
         cr_expect_eq(num.object, i == 0 ? 0 : i == 1 ? 1 : -1, "plane, sphere, sky");
         for (int k = 0; k < 3; k++) {
@@ -102,6 +115,5 @@ Test(accuracy, a_pixels_numbers_have_every_digit)
     }
     cr_expect_eq(sm[0].object, -1, "pixel (0, 0) is sky");
     rs_pixel_numbers num;
-    cr_expect_eq(rs_accuracy_pixel(SCENE, 0, RS_STEPPING_DIRECT, RS_FORMULA_STABLE, 32, 0, &num, err,
-                                   sizeof err), 1, "pixel (32, 0) is off the screen");
+    cr_expect_eq(pixel_of(RS_STEPPING_DIRECT, 32, 0, &num), 1, "pixel (32, 0) is off the screen");
 }
