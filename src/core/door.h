@@ -120,8 +120,8 @@ typedef struct rs_door {
     /* The samples a full-speed render of the frame computes: Tx·Ty·N². */
     long long (*frame_samples)(const rs_core *c);
     /* The render move a needs (a toggle: the new reading's debugger built
-     * first), ready to run; c is not changed. A slip that does not exist is
-     * RS_ERR_USAGE, in e and in the state's error. */
+     * first), ready to run in *j; c does not move. A slip that does not
+     * exist is RS_ERR_USAGE, in e and in the state's error. */
     rs_status (*job_new)(rs_core *c, const rs_action *a, rs_core_job **j, rs_error *e);
     /* Runs j on the calling thread, any thread, with `threads` render
      * threads; it reads only j and c's scene, which nobody may change
