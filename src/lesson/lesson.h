@@ -25,7 +25,7 @@
 #ifndef RS_LESSON_H
 #define RS_LESSON_H
 
-#include "core/debugger.h"
+#include "core/door.h"
 #include "core/error.h"
 #include "core/options.h"
 #include "core/precision.h"
@@ -42,16 +42,17 @@
 typedef struct rs_lesson rs_lesson;
 
 /* Called at the end of each step marked as a slide, in order: index counts
- * the slides from 0; d and v are the debugger and the view as the lesson set
- * them up (v->st and v->dbg point into d; v->lang is the lesson's language);
- * narration is the step's text in that language (UTF-8, "" if none). All
- * three are valid during the call only. The call's time (drawing and
- * writing a page) is not the lesson's: its wall-time clock stands still. */
-typedef void (*rs_lesson_slide_fn)(void *user, int index, const rs_debugger *d, const rs_view *v,
-                                   const char *narration);
+ * the slides from 0; v is the view as the lesson set it up (v->core is the
+ * lesson's core, NULL before a scene, and v->fill its door's fill; v->lang
+ * is the lesson's language); narration is the step's text in that language
+ * (UTF-8, "" if none). Both are valid during the call only. The call's time
+ * (drawing and writing a page) is not the lesson's: its wall-time clock
+ * stands still. */
+typedef void (*rs_lesson_slide_fn)(void *user, int index, const rs_view *v, const char *narration);
 
-/* Reads the lesson at path (at most RS_LESSON_TEXT bytes) for language lang.
- * Nothing runs yet. Returns RS_ERR_IO (or RS_ERR_NOMEM) with e set. */
+/* Reads the lesson at path (at most RS_LESSON_TEXT bytes) for language lang,
+ * to compute in the door rs_lesson_use_door gave. Nothing runs yet. Returns
+ * RS_ERR_IO (or RS_ERR_NOMEM, RS_ERR_USAGE) with e set. */
 rs_status rs_lesson_open(rs_lesson **out, const char *path, rs_lang lang, rs_error *e);
 void rs_lesson_close(rs_lesson *l);
 void rs_lesson_set_lang(rs_lesson *l, rs_lang lang); /* for the next run */
@@ -63,7 +64,7 @@ void rs_lesson_set_lang(rs_lesson *l, rs_lang lang); /* for the next run */
 rs_status rs_lesson_run(rs_lesson *l, rs_lesson_slide_fn slide, void *user, rs_error *e);
 
 /* Runs the lesson from the start to the end of step i (0-based; clamped to
- * the last step) and keeps that state for rs_lesson_debugger, _view and
+ * the last step) and keeps that state for rs_lesson_core, _view and
  * _narration. Errors as rs_lesson_run; the state shown is then the step
  * where the error happened. */
 rs_status rs_lesson_goto(rs_lesson *l, int i, rs_error *e);
@@ -73,9 +74,16 @@ int rs_lesson_step(const rs_lesson *l);         /* the step rs_lesson_goto last 
 int rs_lesson_slides(const rs_lesson *l);       /* slides of the last complete run */
 const char *rs_lesson_title(const rs_lesson *l); /* title{} in the lesson's language, or the file name */
 const char *rs_lesson_path(const rs_lesson *l);  /* the path it was opened with */
-const rs_debugger *rs_lesson_debugger(const rs_lesson *l); /* NULL before a scene is loaded */
-const rs_view *rs_lesson_view(const rs_lesson *l);         /* the lesson's view of the debugger */
+const rs_door *rs_lesson_door(const rs_lesson *l);  /* the door of the precision it computes in */
+const rs_core *rs_lesson_core(const rs_lesson *l);  /* its scene and debugger; NULL before a scene is loaded */
+const rs_view *rs_lesson_view(const rs_lesson *l);  /* the lesson's view of the debugger */
 const char *rs_lesson_narration(const rs_lesson *l);       /* the reached step's narration */
+
+/* The precision every lesson computes in, its scenes' cores and
+ * precision() (the command's --precision): the program's entry gives its
+ * door once, before any lesson runs; a lesson opened after keeps it. Until
+ * then (or after NULL) rs_lesson_open refuses, RS_ERR_USAGE. */
+void rs_lesson_use_door(const rs_door *door);
 
 /* The builds of every precision the program holds (core/precision.h), for a
  * lesson's accuracy{}: the program's entry gives them once, before any
