@@ -105,7 +105,7 @@ CR_LIBS    = $(shell pkg-config --libs criterion 2>/dev/null)
 # draw from the core's snapshot. The rest of the core is compiled once per
 # precision (mk/precision.mk), and so, until they too reach the core only
 # through a door of its own, are app, lesson and front.
-NEUTRAL_SRC := src/core/step.c src/core/action.c src/core/options.c src/core/door_of.c src/core/snap_free.c src/core/error.c src/core/utf8.c src/core/input.c
+NEUTRAL_SRC := src/core/step.c src/core/action.c src/core/options.c src/core/door_of.c src/core/mark.c src/core/snap_free.c src/core/error.c src/core/utf8.c src/core/input.c
 CORE_SRC  := $(filter-out $(NEUTRAL_SRC),$(wildcard src/core/*.c src/core/fast/*.c))
 BASE_SRC  := $(wildcard src/base/*.c)
 DRAW_SRC  := $(wildcard src/draw/*.c)

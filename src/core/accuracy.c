@@ -15,8 +15,6 @@
 #include "render.h"
 #include "scene.h"
 
-const rs_prec_build *const *rs_prec_builds;
-
 int rs_prec_current(void) { return rs_precision_lookup(RS_REAL_NAME); }
 
 /* Loads the scene and builds its camera for the reading with the slips

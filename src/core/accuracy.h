@@ -13,11 +13,6 @@
 
 #include "precision.h"
 
-/* Every precision's build, indexed by rs_precision, as the program's main
- * passed them (one/main.c through front/main.c, or a handed-over window);
- * NULL in a program that holds this precision alone (the tests). */
-extern const rs_prec_build *const *rs_prec_builds;
-
 /* This build's precision, an rs_precision. */
 int rs_prec_current(void);
 

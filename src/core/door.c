@@ -10,6 +10,7 @@
 #include "door_app.h"
 #include "door_core.h"
 #include "door_lesson.h"
+#include "door_render.h"
 #include "snap_fill.h"
 
 /* Copies what a host reads of the debugger and its stepper into the state. */
@@ -187,6 +188,16 @@ const rs_door rs_door_this = {
     .set_running = rs_door_app_set_running,
     .range = rs_door_app_range,
     .pixel_numbers = rs_door_app_pixel_numbers,
+    /* ---- for render, bench and export ---- */
+    .shot_open = rs_door_render_shot_open,
+    .shot_close = rs_door_render_shot_close,
+    .shot_info = rs_door_render_shot_info,
+    .shot_warning = rs_door_render_shot_warning,
+    .shot_camera = rs_door_render_shot_camera,
+    .shot_frame = rs_door_render_shot_frame,
+    .shot_render = rs_door_render_shot_render,
+    .mark_pos = rs_door_render_mark_pos,
+    .range_positions = rs_door_render_range_positions,
 };
 
 /* Before main: the program finds this precision's door in rs_doors. The

@@ -17,16 +17,36 @@
 
 #include <stdatomic.h>
 #include <stddef.h>
+#include <stdint.h>
 
 #include "action.h"
 #include "cancel.h"
 #include "error.h"
+#include "mark.h"
 #include "precision.h"
 #include "quantity.h"
 #include "snap.h"
 #include "step.h"
 
 typedef struct rs_core rs_core;
+
+/* A scene read for the full-speed render alone (render, bench): no
+ * debugger, no stepper; its camera and its frame once asked for. */
+typedef struct rs_shot rs_shot;
+
+/* What a host reads of a shot, kept current by the door's shot calls. */
+typedef struct rs_shot_info {
+    const char *file;    /* the scene's name in messages */
+    int nobjects;
+    int nwarnings;       /* the parser's warnings */
+    int nkept;           /* of them, those kept: shot_warning's 0 .. nkept − 1 */
+    int bvh_nodes;       /* the layout's hierarchy, 0 for none (accel.h) */
+    int lecture_spheres; /* spheres the lecture's loop asks every primary ray
+                          * about, for a flat scene without a hierarchy; 0
+                          * where that is not what its loop asks */
+    int Tx, Ty;          /* the screen, once the camera is built (else 0) */
+    const uint32_t *px;  /* the frame, Tx·Ty pixels 0x00RRGGBB (image.h), once made */
+} rs_shot_info;
 
 /* Where a core's scene comes from: a file, or text (a lesson's scene_text),
  * named `file` in messages. */
@@ -169,6 +189,32 @@ typedef struct rs_door {
      * message in err. */
     int (*pixel_numbers)(const rs_core *c, int x, int y, rs_pixel_numbers *out, char *err,
                          size_t errn);
+
+    /* ---- for render, bench and export ---- */
+    /* Reads the scene for the full-speed render: NULL with e set (the
+     * parser's message) on failure. */
+    rs_shot *(*shot_open)(const rs_core_source *src, rs_error *e);
+    void (*shot_close)(rs_shot *s);
+    const rs_shot_info *(*shot_info)(const rs_shot *s);
+    /* The shot's warning i (0 ≤ i < nkept), as the core's warning gives it. */
+    void (*shot_warning)(const rs_shot *s, int i, rs_error *w);
+    /* Builds the camera of reading r, on a Tx × Ty screen instead of the
+     * scene's when Tx > 0 (bench --screen). RS_OK, or the camera's error. */
+    rs_status (*shot_camera)(rs_shot *s, rs_reading r, int Tx, int Ty, rs_error *e);
+    /* Makes the frame, all black, of the camera's size: RS_OK or RS_ERR_NOMEM. */
+    rs_status (*shot_frame)(rs_shot *s, rs_error *e);
+    /* Renders the frame at full speed (rs_render_with) with formula f on
+     * `threads` threads (≤ 1: the calling thread), adding the rays cast to
+     * counts (may be NULL). RS_OK, or RS_ERR_NOMEM (the effects' memory). */
+    rs_status (*shot_render)(rs_shot *s, rs_formula f, int threads, rs_ray_counts *counts);
+    /* The position of mark m, where the core is left (range.h's
+     * rs_mark_pos): RS_ERR_USAGE for a pixel off the screen or a sub-step
+     * it has not. */
+    rs_status (*mark_pos)(rs_core *c, const rs_mark *m, long long *pos, rs_error *e);
+    /* The positions of a range's frames from `from` to `to` (range.h's
+     * rs_range_positions), in a malloc'd array the caller frees. Moves the core. */
+    rs_status (*range_positions)(rs_core *c, long long from, long long to, rs_every every,
+                                 long long **out, long *n, rs_error *e);
 } rs_door;
 
 /* The door of precision p, or NULL if the program holds no core of that
@@ -179,6 +225,10 @@ const rs_door *rs_door_of(int p);
  * door.c enrols its own before main runs (a constructor), so the program,
  * which links four, and a test, which links one, need no list of them. */
 extern const rs_door *rs_doors[RS_PREC_COUNT];
+
+/* The precision a command opens when its options name none (rs_options'
+ * precision −1): the program's main sets it (RS_PREC_DOUBLE until then). */
+extern int rs_precision_default;
 
 /* This build's own door: only the core, compiled per precision, names it. */
 extern const rs_door rs_door_this;

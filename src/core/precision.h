@@ -107,9 +107,6 @@ typedef struct rs_pixel_numbers {
  * Every function runs entirely in its build's precision. */
 typedef struct rs_prec_build {
     const char *name; /* as rs_precision_name */
-    /* The whole program (commands and window) in this precision; `all` is
-     * every build, indexed by rs_precision. */
-    int (*main)(int argc, char **argv, const struct rs_prec_build *const *all);
     /* Renders SCENE read with the slips `errata` (RS_SLIP_* bits), stepping
      * and formula (rs_stepping, rs_formula as ints) into n = Tx·Ty samples;
      * cancel (may be NULL) is asked at every row. Returns 0, or 1 with a
@@ -132,5 +129,14 @@ typedef struct rs_prec_build {
     int (*errors)(const char *scene, unsigned errata, const rs_sample *got, size_t n,
                   rs_pixel_error *out, char *err, size_t errn);
 } rs_prec_build;
+
+/* Every precision's build, indexed by rs_precision, as the program's main
+ * sets them (src/one/main.c; door_of.c holds it); NULL in a program that
+ * holds one precision alone (the tests). */
+extern const rs_prec_build *const *rs_prec_builds;
+
+/* This build's own table (prec.c): only the core, compiled per precision,
+ * and the program's main, which takes each build's by its prefix, name it. */
+extern const rs_prec_build rs_prec_this;
 
 #endif

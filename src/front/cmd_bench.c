@@ -2,8 +2,9 @@
  * cmd_bench.c — front: `raystep bench SCENE [--frames N] [--threads N] [--json]
  * [--screen TxxTy] [reading options]`: what the full-speed render loop costs.
  *
- * The scene is loaded once; one frame warms the caches, then every one of
- * N frames (50 by default) is timed on its own around rs_render_with alone,
+ * The scene is loaded once, in the precision --precision names; one frame
+ * warms the caches, then every one of N frames (50 by default) is timed on
+ * its own around the render alone (the door's shot_render),
  * so parsing, the camera and writing a file are not in the figure. Reported:
  * the median and the least frame time, and millions of rays a second by ray
  * kind (the rays one frame casts over the median time). Without --threads it
@@ -23,10 +24,8 @@
 
 #include "app/app_opts.h" /* rs_app_int, rs_app_pair */
 #include "commands.h"
-#include "core/accel.h"
+#include "core/door.h"
 #include "core/options.h"
-#include "core/render.h"
-#include "core/scene.h"
 
 /* What the command line asks for. */
 typedef struct bench_args {
@@ -113,20 +112,25 @@ static int by_value(const void *a, const void *b)
     return (x > y) - (x < y);
 }
 
+/* The scene being timed, and the precision's door it is rendered through. */
+typedef struct bench_shot {
+    const rs_door *door;
+    rs_shot *shot;
+    const rs_shot_info *info;
+} bench_shot;
+
 /* Times `frames` frames on `threads` threads after one untimed frame. */
-static rs_status run(const rs_scene *s, const rs_camera *c, rs_formula f, rs_image *im, int frames,
-                     int threads, bench_run *r)
+static rs_status run(const bench_shot *b, rs_formula f, int frames, int threads, bench_run *r)
 {
     double *t = malloc((size_t)frames * sizeof *t);
     if (!t)
         return RS_ERR_NOMEM;
-    const rs_render_opts o = {threads, NULL, NULL};
     r->threads = threads;
     r->rays = (rs_ray_counts){0, 0, 0, 0};
-    rs_status st = rs_render_with(s, c, f, im, &r->rays, &o);
+    rs_status st = b->door->shot_render(b->shot, f, threads, &r->rays);
     for (int i = 0; i < frames && st == RS_OK; i++) {
         const double t0 = now_ms();
-        st = rs_render_with(s, c, f, im, NULL, &o);
+        st = b->door->shot_render(b->shot, f, threads, NULL);
         t[i] = now_ms() - t0;
     }
     if (st == RS_OK) {
@@ -152,11 +156,11 @@ static double mrays(unsigned long long n, const bench_run *r)
 /* The lecture's ray–sphere questions a second, primary rays × spheres, for
  * a flat scene without a hierarchy (where that is what its loop asks), or
  * 0 when the count would be a guess. */
-static double sphere_tests(const rs_scene *s, const bench_run *r)
+static double sphere_tests(const rs_shot_info *s, const bench_run *r)
 {
-    if (!s->accel || s->accel->nnodes > 0 || !rs_effects_flat(&s->effects) || r->median_ms <= 0)
+    if (s->lecture_spheres == 0 || r->median_ms <= 0)
         return 0;
-    return (double)r->rays.primary * (double)s->accel->nsph / (r->median_ms * 1e-3);
+    return (double)r->rays.primary * (double)s->lecture_spheres / (r->median_ms * 1e-3);
 }
 
 /* The vector width the render's filter runs at on this CPU (RS_CLONES). */
@@ -174,7 +178,7 @@ static const char *vector_isa(void)
 #endif
 }
 
-static json_t *run_json(const rs_scene *s, const bench_run *r)
+static json_t *run_json(const rs_shot_info *s, const bench_run *r)
 {
     json_t *j = json_pack("{s:i,s:f,s:f,s:f,s:{s:f,s:f,s:f,s:f},s:{s:I,s:I,s:I,s:I}}", "threads",
                           r->threads, "median_ms", r->median_ms, "min_ms", r->min_ms, "mrays_per_s",
@@ -192,19 +196,19 @@ static json_t *run_json(const rs_scene *s, const bench_run *r)
 
 /* One JSON object: the scene, the frames, the main run's figures at the top
  * level and, when both were run, the one-thread run under "one_thread". */
-static int print_json(const bench_args *a, const rs_scene *s, const rs_camera *c,
-                      const bench_run *runs, int nruns)
+static int print_json(const bench_args *a, const bench_shot *b, const bench_run *runs, int nruns)
 {
+    const rs_shot_info *s = b->info;
     json_t *j = run_json(s, &runs[0]);
     if (!j)
         return 0;
     json_object_set_new(j, "scene", json_string(a->scene));
-    json_object_set_new(j, "Tx", json_integer(c->d.Tx));
-    json_object_set_new(j, "Ty", json_integer(c->d.Ty));
+    json_object_set_new(j, "Tx", json_integer(s->Tx));
+    json_object_set_new(j, "Ty", json_integer(s->Ty));
     json_object_set_new(j, "objects", json_integer(s->nobjects));
-    json_object_set_new(j, "bvh_nodes", json_integer(s->accel ? s->accel->nnodes : 0));
+    json_object_set_new(j, "bvh_nodes", json_integer(s->bvh_nodes));
     json_object_set_new(j, "frames", json_integer(a->frames));
-    json_object_set_new(j, "real", json_string(RS_REAL_NAME));
+    json_object_set_new(j, "real", json_string(b->door->name));
     json_object_set_new(j, "vector", json_string(vector_isa()));
     if (nruns > 1)
         json_object_set_new(j, "one_thread", run_json(s, &runs[1]));
@@ -214,12 +218,11 @@ static int print_json(const bench_args *a, const rs_scene *s, const rs_camera *c
 }
 
 /* The figures as text; returns 0 if standard output could not take them. */
-static int print_text(const bench_args *a, const rs_scene *s, const rs_camera *c,
-                      const bench_run *runs, int nruns)
+static int print_text(const bench_args *a, const bench_shot *b, const bench_run *runs, int nruns)
 {
+    const rs_shot_info *s = b->info;
     printf("bench: %s, %d×%d, %d objects (%d BVH nodes), %s, %s vectors, %d frames\n", a->scene,
-           c->d.Tx, c->d.Ty, s->nobjects, s->accel ? s->accel->nnodes : 0, RS_REAL_NAME,
-           vector_isa(), a->frames);
+           s->Tx, s->Ty, s->nobjects, s->bvh_nodes, b->door->name, vector_isa(), a->frames);
     for (int i = 0; i < nruns; i++) {
         const bench_run *r = &runs[i];
         printf("  %3d thread%s  median %9.3f ms  min %9.3f ms  %8.2f Mrays/s "
@@ -245,41 +248,38 @@ int rs_cmd_bench(int argc, char **argv)
     bench_args a = {.o = rs_options_default(), .frames = 50};
     if (!parse_args(argc, argv, &a))
         return RS_EXIT_INPUT;
-    rs_scene s;
+    bench_shot b = {rs_door_for(&a.o), NULL, NULL};
+    if (!b.door)
+        return RS_EXIT_INPUT;
     rs_error e;
-    if (rs_scene_load(&s, a.scene, &e) != RS_OK) {
+    const rs_core_source src = {a.scene, NULL, 0, NULL};
+    if (!(b.shot = b.door->shot_open(&src, &e))) {
         rs_report_scene_error(&e, a.scene);
         return RS_EXIT_INPUT;
     }
-    if (a.Tx > 0) {
-        s.camera.Tx = a.Tx;
-        s.camera.Ty = a.Ty;
-    }
-    rs_camera cam;
-    if (rs_scene_camera(&s, a.o.reading, &cam, &e) != RS_OK) {
+    b.info = b.door->shot_info(b.shot);
+    if (b.door->shot_camera(b.shot, a.o.reading, a.Tx, a.Ty, &e) != RS_OK) {
         rs_report_scene_error(&e, a.scene);
-        rs_scene_free(&s);
+        b.door->shot_close(b.shot);
         return RS_EXIT_INPUT;
     }
     int status = RS_EXIT_OK;
-    rs_image im;
     bench_run runs[2];
     int nruns = 0;
-    if (rs_image_init(&im, cam.d.Tx, cam.d.Ty, &e) != RS_OK) {
+    if (b.door->shot_frame(b.shot, &e) != RS_OK) {
         rs_report_error(&e);
-        rs_scene_free(&s);
+        b.door->shot_close(b.shot);
         return RS_EXIT_IO;
     }
     const int first = a.threads > 0 ? a.threads : rs_cores();
-    if (run(&s, &cam, a.o.formula, &im, a.frames, first, &runs[nruns++]) != RS_OK ||
-        (a.threads == 0 && run(&s, &cam, a.o.formula, &im, a.frames, 1, &runs[nruns++]) != RS_OK)) {
+    if (run(&b, a.o.formula, a.frames, first, &runs[nruns++]) != RS_OK ||
+        (a.threads == 0 && run(&b, a.o.formula, a.frames, 1, &runs[nruns++]) != RS_OK)) {
         rs_report("bench: out of memory for the frames of %s", a.scene);
         status = RS_EXIT_IO;
-    } else if (!(a.json ? print_json(&a, &s, &cam, runs, nruns) : print_text(&a, &s, &cam, runs, nruns))) {
+    } else if (!(a.json ? print_json(&a, &b, runs, nruns) : print_text(&a, &b, runs, nruns))) {
         rs_report("bench: cannot write the figures to standard output");
         status = RS_EXIT_IO;
     }
-    rs_image_free(&im);
-    rs_scene_free(&s);
+    b.door->shot_close(b.shot);
     return status;
 }

@@ -24,7 +24,7 @@
 #include <unistd.h>
 
 #include "commands.h"
-#include "core/accuracy.h"
+#include "core/precision.h"
 #include "core/msg.h"
 #include "draw/chart.h"
 #include "draw/file.h"

@@ -15,11 +15,9 @@
 
 #include "app/app_opts.h" /* rs_app_int, rs_app_pair */
 #include "commands.h"
-#include "core/snap_fill.h"
+#include "core/door.h"
+#include "core/mark.h"
 #include "core/options.h"
-#include "core/range.h"
-#include "core/scene.h"
-#include "core/stepper.h"
 #include "draw/export.h"
 #include "draw/file.h"
 #include "draw/layout.h"
@@ -231,7 +229,8 @@ static int parse_args(export_args *a, int argc, char **argv)
 }
 
 /* The stepper positions to draw: one, or a range's. */
-static rs_status positions(const export_args *a, rs_stepper *st, long long **pos, long *n, rs_error *e)
+static rs_status positions(const export_args *a, const rs_door *door, rs_core *core, long long **pos,
+                           long *n, rs_error *e)
 {
     rs_mark m0, m1;
     long long p0, p1;
@@ -239,21 +238,21 @@ static rs_status positions(const export_args *a, rs_stepper *st, long long **pos
     if (a->range) {
         s = rs_range_parse(a->range, &m0, &m1, e);
         if (s == RS_OK)
-            s = rs_mark_pos(st, &m0, &p0, e);
+            s = door->mark_pos(core, &m0, &p0, e);
         if (s == RS_OK)
-            s = rs_mark_pos(st, &m1, &p1, e);
-        return s == RS_OK ? rs_range_positions(st, p0, p1, (rs_every)a->every, pos, n, e) : s;
+            s = door->mark_pos(core, &m1, &p1, e);
+        return s == RS_OK ? door->range_positions(core, p0, p1, (rs_every)a->every, pos, n, e) : s;
     }
     *pos = malloc(sizeof **pos);
     if (!*pos)
         return rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory");
     *n = 1;
-    **pos = st->total; /* no step named: the finished frame */
+    **pos = door->state(core)->total; /* no step named: the finished frame */
     if (a->pixel) {
         s = rs_mark_parse(a->pixel, strlen(a->pixel), &m0, e);
         m0.sub = s == RS_OK && m0.sub < 0 && a->substep ? a->substep : m0.sub;
         if (s == RS_OK)
-            s = rs_mark_pos(st, &m0, *pos, e);
+            s = door->mark_pos(core, &m0, *pos, e);
         if (s != RS_OK) {
             free(*pos);
             *pos = NULL;
@@ -263,7 +262,8 @@ static rs_status positions(const export_args *a, rs_stepper *st, long long **pos
 }
 
 /* Draws every position into the export and closes it. Returns the exit status. */
-static int write_pages(const export_args *a, rs_stepper *st, const long long *pos, long n, rs_view *v)
+static int write_pages(const export_args *a, const rs_door *door, rs_core *core, const long long *pos,
+                       long n, rs_view *v)
 {
     rs_export_opts o = {(rs_format)a->format, a->panel, a->w, a->h, a->scale, a->range != NULL, a->scene,
                         a->force};
@@ -276,7 +276,7 @@ static int write_pages(const export_args *a, rs_stepper *st, const long long *po
     if (s == RS_OK && a->layout_json)
         s = rs_export_report_to(x, a->layout_json, &e);
     for (long i = 0; s == RS_OK && i < n; i++) {
-        rs_stepper_seek(st, pos[i]);
+        door->seek(core, pos[i]);
         s = rs_export_page(x, v, NULL, &e);
         if (s == RS_OK)
             rs_report_progress((int)(i + 1), n, rs_export_path(x), i + 1 == n);
@@ -322,24 +322,22 @@ int rs_cmd_export(int argc, char **argv)
         return rs_export_deck(a.scene, a.out, &o, &look);
     }
 
-    rs_scene s;
+    const rs_door *door = rs_door_for(&a.reading);
+    if (!door)
+        return RS_EXIT_INPUT;
     rs_error e;
     rs_file_input(a.scene);
-    if (rs_scene_load(&s, a.scene, &e) != RS_OK) {
+    const rs_core_source src = {a.scene, NULL, 0, NULL};
+    rs_core *core = door->open(&src, a.reading.reading, a.reading.formula, NULL, &e);
+    if (!core) {
         rs_report_scene_error(&e, a.scene);
-        return RS_EXIT_INPUT;
-    }
-    rs_stepper st;
-    const rs_status init = rs_stepper_init(&st, &s, a.reading.reading, a.reading.formula, &e);
-    if (init != RS_OK) {
-        rs_report_scene_error(&e, a.scene);
-        rs_scene_free(&s);
-        return init == RS_ERR_NOMEM ? RS_EXIT_IO : RS_EXIT_INPUT;
+        /* the debugger's memory (the core's messages say "out of memory ...") */
+        return strncmp(e.msg, "out of memory", 13) == 0 ? RS_EXIT_IO : RS_EXIT_INPUT;
     }
     int status;
     long long *pos = NULL;
     long n = 0;
-    if (positions(&a, &st, &pos, &n, &e) != RS_OK) {
+    if (positions(&a, door, core, &pos, &n, &e) != RS_OK) {
         char m[sizeof e.msg * 2];
         rs_error_text(&e, rs_tr, m, sizeof m);
         rs_report("export: %s", m);
@@ -347,8 +345,8 @@ int rs_cmd_export(int argc, char **argv)
     } else {
         rs_view v;
         rs_view_init(&v);
-        v.core = &st;
-        v.fill = rs_snap_fill_from;
+        v.core = core;
+        v.fill = door->fill;
         v.theme = a.theme;
         v.lang = a.lang;
         v.font_scale = a.font_scale;
@@ -360,10 +358,9 @@ int rs_cmd_export(int argc, char **argv)
             v.distance = a.zoom;
         }
         rs_view_clamp(&v);
-        status = write_pages(&a, &st, pos, n, &v);
+        status = write_pages(&a, door, core, pos, n, &v);
     }
     free(pos);
-    rs_stepper_free(&st);
-    rs_scene_free(&s);
+    door->close(core);
     return status;
 }

@@ -55,9 +55,8 @@ static int check(int argc, char **argv)
 
 /* Takes the reading options out of the lesson's own arguments, wherever
  * they are, and makes them what every lesson starts with (a lesson's
- * reading{} still changes them); `--precision P` has already chosen the
- * build this runs in (src/one/main.c) and is only checked here. Returns 0
- * after reporting a bad one. */
+ * reading{} still changes them), in the core of the precision they name.
+ * Returns 0 after reporting a bad one. */
 static int take_reading(int *argc, char **argv)
 {
     rs_options o = rs_options_default();
@@ -73,6 +72,10 @@ static int take_reading(int *argc, char **argv)
             argv[n++] = argv[i++];
     }
     *argc = n;
+    const rs_door *door = rs_door_for(&o);
+    if (!door)
+        return 0;
+    rs_lesson_use_door(door);
     rs_lesson_use_options(&o);
     return 1;
 }

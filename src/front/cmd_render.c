@@ -1,8 +1,9 @@
 /*
  * cmd_render.c — front: `raystep render SCENE -o OUT.png [reading options]`.
  *
- * The whole frame at full speed (rs_render_with on every core unless
- * --threads says otherwise; no stepping, no trace), written
+ * The whole frame at full speed (the door's shot_render, on every core
+ * unless --threads says otherwise; no stepping, no trace), in the precision
+ * --precision names, written
  * as a PNG that is either complete or absent, never over the scene itself
  * and over a read-only file only with --force. With --stats, one JSON object
  * on standard output: the rays cast by kind and the render time.
@@ -13,12 +14,10 @@
 #include <time.h>
 
 #include "commands.h"
-#include "core/image.h"
-#include "core/render.h"
-#include "core/scene.h"
+#include "core/door.h"
+#include "core/options.h"
 #include "draw/file.h"
 #include "draw/png.h"
-#include "core/options.h"
 
 /* Reads the command line into *o, *scene, *out and the flags. Returns 1,
  * or prints the problem and returns 0. */
@@ -82,12 +81,12 @@ static int parse_args(int argc, char **argv, rs_options *o, const char **scene, 
 
 /* The --stats object: {"scene", "Tx", "Ty", "rays": {primary, shadow,
  * reflection, refraction}, "time_ms"}. Returns 0 if it could not be written. */
-static int print_stats(const char *scene, const rs_camera *c, const rs_ray_counts *r,
+static int print_stats(const char *scene, const rs_shot_info *c, const rs_ray_counts *r,
                        struct timespec t0, struct timespec t1)
 {
     const double ms = (double)(t1.tv_sec - t0.tv_sec) * 1e3 + (double)(t1.tv_nsec - t0.tv_nsec) / 1e6;
-    json_t *j = json_pack("{s:s,s:i,s:i,s:{s:I,s:I,s:I,s:I},s:f}", "scene", scene, "Tx", c->d.Tx,
-                          "Ty", c->d.Ty, "rays", "primary", (json_int_t)r->primary, "shadow",
+    json_t *j = json_pack("{s:s,s:i,s:i,s:{s:I,s:I,s:I,s:I},s:f}", "scene", scene, "Tx", c->Tx,
+                          "Ty", c->Ty, "rays", "primary", (json_int_t)r->primary, "shadow",
                           (json_int_t)r->shadow, "reflection", (json_int_t)r->reflection,
                           "refraction", (json_int_t)r->refraction, "time_ms", ms);
     if (!j)
@@ -97,6 +96,18 @@ static int print_stats(const char *scene, const rs_camera *c, const rs_ray_count
     return rc == 0 && fputc('\n', stdout) != EOF && fflush(stdout) == 0;
 }
 
+/* Prints the scene's warnings, as the parser gave them. */
+static void report_warnings(const rs_door *door, const rs_shot *shot)
+{
+    const rs_shot_info *in = door->shot_info(shot);
+    for (int i = 0; i < in->nkept; i++) {
+        rs_error w;
+        door->shot_warning(shot, i, &w);
+        rs_report_warning(in->file, &w);
+    }
+    rs_report_more_warnings(in->file, in->nwarnings - in->nkept);
+}
+
 int rs_cmd_render(int argc, char **argv)
 {
     rs_options o = rs_options_default();
@@ -104,50 +115,51 @@ int rs_cmd_render(int argc, char **argv)
     int stats = 0, force = 0, threads = rs_cores();
     if (!parse_args(argc, argv, &o, &scene, &out, &stats, &force, &threads))
         return RS_EXIT_INPUT;
+    const rs_door *door = rs_door_for(&o);
+    if (!door)
+        return RS_EXIT_INPUT;
 
-    rs_scene s;
     rs_error e;
     rs_file_input(scene);
     if (rs_file_check(out, force, &e) != RS_OK) {
         rs_report_error(&e); /* before the render, which may take long */
         return RS_EXIT_IO;
     }
-    if (rs_scene_load(&s, scene, &e) != RS_OK) {
+    const rs_core_source src = {scene, NULL, 0, NULL};
+    rs_shot *shot = door->shot_open(&src, &e);
+    if (!shot) {
         rs_report_scene_error(&e, scene);
         return RS_EXIT_INPUT;
     }
-    rs_report_scene_warnings(&s);
-    rs_camera cam;
-    if (rs_scene_camera(&s, o.reading, &cam, &e) != RS_OK) {
+    report_warnings(door, shot);
+    if (door->shot_camera(shot, o.reading, 0, 0, &e) != RS_OK) {
         rs_report_scene_error(&e, scene);
-        rs_scene_free(&s);
+        door->shot_close(shot);
         return RS_EXIT_INPUT;
     }
 
     int status = RS_EXIT_OK;
-    rs_image im;
-    if (rs_image_init(&im, cam.d.Tx, cam.d.Ty, &e) != RS_OK) {
+    if (door->shot_frame(shot, &e) != RS_OK) {
         rs_report_error(&e);
         status = RS_EXIT_IO;
     } else {
+        const rs_shot_info *in = door->shot_info(shot);
         rs_ray_counts rays = {0, 0, 0, 0};
         struct timespec t0, t1;
         clock_gettime(CLOCK_MONOTONIC, &t0);
-        const rs_render_opts ro = {threads, NULL, NULL};
-        const rs_status rs = rs_render_with(&s, &cam, o.formula, &im, &rays, &ro);
+        const rs_status rs = door->shot_render(shot, o.formula, threads, &rays);
         clock_gettime(CLOCK_MONOTONIC, &t1);
         if (rs != RS_OK) {
             rs_report("render: out of memory for the effects of %s", scene);
             status = RS_EXIT_IO;
-        } else if (rs_png_write(im.w, im.h, im.px, out, force, &e) != RS_OK) {
+        } else if (rs_png_write(in->Tx, in->Ty, in->px, out, force, &e) != RS_OK) {
             rs_report_error(&e);
             status = RS_EXIT_IO;
-        } else if (stats && !print_stats(scene, &cam, &rays, t0, t1)) {
+        } else if (stats && !print_stats(scene, in, &rays, t0, t1)) {
             rs_report("render: cannot write the statistics to standard output");
             status = RS_EXIT_IO;
         }
-        rs_image_free(&im);
     }
-    rs_scene_free(&s);
+    door->shot_close(shot);
     return status;
 }

@@ -5,7 +5,9 @@
 #ifndef RS_FRONT_COMMANDS_H
 #define RS_FRONT_COMMANDS_H
 
+#include "core/door.h"
 #include "core/error.h"
+#include "core/options.h"
 #include "core/precision.h"
 
 /* Exit statuses, as documented in raystep(1). */
@@ -24,12 +26,15 @@ int rs_cmd_bench(int argc, char **argv);  /* raystep bench SCENE [--frames N] [-
 int rs_cmd_bench_accuracy(int argc, char **argv); /* raystep bench --accuracy SCENE [--json] [--chart F] */
 int rs_cmd_check(int argc, char **argv);  /* raystep check STUDENT.c [SCENE] | --values F | --grade */
 
-/* The whole program in this build's precision (main.c); `all` holds every
- * precision's build (src/one/main.c, the program's real main). */
-int rs_front_main(int argc, char **argv, const rs_prec_build *const *all);
+/* The whole program (main.c), called by the program's real main
+ * (src/one/main.c) once it has set rs_precision_default and rs_prec_builds
+ * (core/door.h, core/precision.h). */
+int rs_front_main(int argc, char **argv);
 
-/* This build's entry points (prec.c): what the other builds call. */
-extern const rs_prec_build rs_prec_this;
+/* The door of the precision o names (−1: rs_precision_default), or NULL
+ * after saying that the program holds no core of it (a test's program,
+ * which links one precision's core alone). */
+const rs_door *rs_door_for(const rs_options *o);
 
 /* Threads of a full-speed render: the cores online (at most RS_THREADS_MAX),
  * and `--threads N` read from text (1..RS_THREADS_MAX; returns 0 otherwise). */
@@ -42,8 +47,14 @@ int rs_threads_parse(const char *text, int *n);
  * error that names no file is given `scene` as its file first. */
 void rs_report_scene_error(rs_error *e, const char *scene);
 
-/* Prints the scene's warnings to stderr, one "file:line:col: warning: ..."
- * a line, and how many more there were if not all were kept. */
+/* Prints a scene's warning w to stderr as "file:line:col: warning: ...";
+ * and, for more > 0, "file: N more warnings": those the parser counted but
+ * did not keep. */
+void rs_report_warning(const char *file, const rs_error *w);
+void rs_report_more_warnings(const char *file, int more);
+
+/* Both for a scene this build's front reads without the door
+ * (report_scene.c), until every command reads its scene through the door. */
 struct rs_scene;
 void rs_report_scene_warnings(const struct rs_scene *s);
 

@@ -24,13 +24,9 @@
 
 #include "app/app.h"
 #include "app/commands.h"
-#include "commands.h"
-#include "core/accuracy.h"
-#include "core/options.h"
-#include "core/scene.h"
-#include "core/utf8.h"
-#include "draw/file.h"
 #include "base/i18n.h"
+#include "commands.h"
+#include "core/options.h"
 #include "lesson/lesson.h"
 
 /* The help, one message a section, so that a change to one command's
@@ -207,8 +203,7 @@ static int reading_words(int argc, char **argv, int i)
 }
 
 /* Reading options before the command word (`raystep --precision float
- * lesson FILE`; src/one/main.c has already chosen the build by
- * --precision): the command word is moved in front of them, so that the
+ * lesson FILE`): the command word is moved in front of them, so that the
  * command reads them as its first arguments and a later option still wins.
  * Without a command word after them (the window) nothing moves. */
 static void command_first(int argc, char **argv)
@@ -233,11 +228,12 @@ static int flushed(void)
     return RS_EXIT_IO;
 }
 
-int rs_front_main(int argc, char **argv, const rs_prec_build *const *all)
+int rs_front_main(int argc, char **argv)
 {
-    rs_prec_builds = all;
-    rs_lesson_use_door(rs_door_of(RS_REAL_PREC));
-    rs_lesson_use_builds(all);
+    /* The lessons' core: the default's for an exported deck, which takes no
+     * reading options; `raystep lesson` gives its --precision's (cmd_lesson.c). */
+    rs_lesson_use_door(rs_door_of(rs_precision_default));
+    rs_lesson_use_builds(rs_prec_builds);
     rs_lesson_use_words(rs_commands_lesson_word);
     rs_i18n_init();
     if (!take_lang(&argc, argv))

@@ -11,10 +11,9 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "commands.h"
-#include "core/scene.h"
-#include "core/utf8.h"
 #include "base/i18n.h"
+#include "commands.h"
+#include "core/utf8.h"
 #include "draw/file.h"
 
 /* Writes one line of a message to stderr with its newline. A file name, an
@@ -76,20 +75,20 @@ void rs_report_scene_error(rs_error *e, const char *scene)
     put_message(line);
 }
 
-void rs_report_scene_warnings(const rs_scene *s)
+void rs_report_warning(const char *file, const rs_error *w)
 {
     char msg[1024], line[1536];
-    for (int i = 0; i < s->nwarnings && i < RS_SCENE_WARNINGS; i++) {
-        const rs_warning *w = &s->warnings[i];
-        rs_error_text(&w->e, rs_tr, msg, sizeof msg);
-        snprintf(line, sizeof line, "%s:%d:%d: %s %s", s->file, w->e.line, w->e.col,
-                 _("warning:"), msg);
-        put_message(line);
-    }
-    if (s->nwarnings > RS_SCENE_WARNINGS) {
-        snprintf(line, sizeof line, _("%s: %d more warnings\n"), s->file,
-                 s->nwarnings - RS_SCENE_WARNINGS);
-        line[strcspn(line, "\n")] = '\0';
-        put_message(line);
-    }
+    rs_error_text(w, rs_tr, msg, sizeof msg);
+    snprintf(line, sizeof line, "%s:%d:%d: %s %s", file, w->line, w->col, _("warning:"), msg);
+    put_message(line);
+}
+
+void rs_report_more_warnings(const char *file, int more)
+{
+    char line[1536];
+    if (more <= 0)
+        return;
+    snprintf(line, sizeof line, _("%s: %d more warnings\n"), file, more);
+    line[strcspn(line, "\n")] = '\0';
+    put_message(line);
 }

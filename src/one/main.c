@@ -1,18 +1,18 @@
 /*
- * main.c — the raystep program's entry: every precision's build in one
- * binary, and the choice between them.
+ * main.c — the raystep program's entry: every precision's core in one
+ * binary, and the program above them, which is one for all.
  *
- * This file belongs to no precision. Everything else (core, draw, app,
- * lesson, front) is compiled once per precision and each build's global
- * symbols get its prefix (float_, double_, long_, quad_; Makefile, "one
- * binary"), so the four builds sit side by side and this file hands the whole
- * command line to the one that `--precision` names, default double. Nothing
- * is dispatched per pixel: a build runs entirely in its precision.
- * docs/accuracy.md says why it is done this way.
+ * This file belongs to no precision. The core is compiled once per
+ * precision and each build's global symbols get its prefix (float_,
+ * double_, long_, quad_; Makefile, "one binary"), so the four cores sit
+ * side by side; each enrols its door (core/door.h) before main, and each
+ * command opens the core its options name (--precision), the default
+ * otherwise. Nothing is dispatched per pixel: a core runs entirely in its
+ * precision. docs/accuracy.md says why it is done this way.
  */
 #include <string.h>
 
-#include "core/precision.h"
+#include "core/door.h"
 
 #ifndef RS_DEFAULT_PRECISION
 #define RS_DEFAULT_PRECISION RS_PREC_DOUBLE /* make PREC=... changes it for its tests */
@@ -20,6 +20,15 @@
 
 extern const rs_prec_build float_rs_prec_this, double_rs_prec_this, long_rs_prec_this,
     quad_rs_prec_this;
+
+/* Until the window, the lessons and the front are compiled once (the
+ * Makefile's ONCE_SRC), each precision's build holds a copy of them, and
+ * the commands still reached without the door (trace, check, the window,
+ * lessons) run in their copy's precision: main calls the copy that
+ * --precision names, whose front then opens every core it needs through
+ * the door. Once they are compiled once, main calls rs_front_main. */
+extern int float_rs_front_main(int argc, char **argv), double_rs_front_main(int argc, char **argv),
+    long_rs_front_main(int argc, char **argv), quad_rs_front_main(int argc, char **argv);
 
 /* The precision the command line asks for: the last `--precision P` or
  * `--precision=P` naming exactly one; a list (bench) or a bad word leaves
@@ -43,5 +52,9 @@ int main(int argc, char **argv)
 {
     static const rs_prec_build *const builds[RS_PREC_COUNT] = {
         &float_rs_prec_this, &double_rs_prec_this, &long_rs_prec_this, &quad_rs_prec_this};
-    return builds[chosen(argc, argv)]->main(argc, argv, builds);
+    static int (*const front[RS_PREC_COUNT])(int, char **) = {
+        float_rs_front_main, double_rs_front_main, long_rs_front_main, quad_rs_front_main};
+    rs_precision_default = RS_DEFAULT_PRECISION;
+    rs_prec_builds = builds;
+    return front[chosen(argc, argv)](argc, argv);
 }

@@ -19,7 +19,7 @@
 
 #include "base/i18n.h"
 
-#include "front/commands.h" /* rs_front_main: the program in this precision */
+#include "front/commands.h" /* rs_front_main: the program, in the precision of the core linked */
 
 #define ARGS_MAX 24
 
@@ -40,6 +40,7 @@ static void setup(void)
     if (done)
         return;
     done = 1;
+    rs_precision_default = rs_door_this.precision; /* the one core this target links */
     char dir[] = "/tmp/raystep-fuzz-cli-XXXXXX";
     if (!mkdtemp(dir) || chdir(dir) != 0)
         abort();
@@ -92,7 +93,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
     }
     argv[argc] = NULL;
     rs_lang_set(0);
-    int status = rs_front_main(argc, argv, NULL);
+    int status = rs_front_main(argc, argv);
     FUZZ_CHECK(status >= 0 && status <= 2, "exit status %d", status);
     clean();
     free(buf);

@@ -1,19 +1,18 @@
 /*
- * prec.c — front: what this precision's build offers the program and the
- * other builds (core/precision.h): the program itself, samples of a frame,
- * timed renders and the comparison with this build's reference.
+ * prec.c — core: what this precision's build offers the program and the
+ * other builds (precision.h): samples of a frame, timed renders and the
+ * comparison with this build's reference.
  *
- * Compiled once per precision, like everything but src/one/main.c; the
- * Makefile gives each build's symbols its prefix.
+ * Compiled once per precision, like the rest of the core; the Makefile
+ * gives each build's symbols its prefix.
  */
 #include <stdio.h>
 #include <stdlib.h>
 #include <time.h>
 
-#include "commands.h"
-#include "core/accuracy.h"
-#include "core/render.h"
-#include "core/scene.h"
+#include "accuracy.h"
+#include "render.h"
+#include "scene.h"
 
 /* This thread's CPU time: the render below runs on the calling thread
  * alone, and unlike the wall clock its CPU time does not grow when other
@@ -73,7 +72,6 @@ static int time_render(const char *path, int stepping, int formula, int reps, do
 
 const rs_prec_build rs_prec_this = {
     .name = RS_REAL_NAME,
-    .main = rs_front_main,
     .samples = rs_accuracy_samples_cancel,
     .time = time_render,
     .pixels = rs_accuracy_pixels,

@@ -1,0 +1,107 @@
+/*
+ * door_render.c — core: this precision's door for the commands that render
+ * whole frames or export steps (door.h, "for render, bench and export"): a
+ * shot, a scene read for the full-speed render with its camera and its
+ * frame; the positions of an export's marks and ranges on a core.
+ */
+#include "door_render.h"
+
+#include <stdlib.h>
+
+#include "accel.h"
+#include "door_core.h"
+#include "range.h"
+#include "render.h"
+#include "scene.h"
+
+struct rs_shot {
+    rs_scene scene;
+    rs_camera cam;
+    rs_image im;   /* px NULL until shot_frame */
+    rs_shot_info info;
+};
+
+rs_shot *rs_door_render_shot_open(const rs_core_source *src, rs_error *e)
+{
+    rs_shot *s = calloc(1, sizeof *s);
+    if (!s) {
+        rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory for a core");
+        return NULL;
+    }
+    const rs_status st = src->path ? rs_scene_load(&s->scene, src->path, e)
+                                   : rs_scene_parse(&s->scene, src->text, src->len, src->file, e);
+    if (st != RS_OK) {
+        free(s);
+        return NULL;
+    }
+    const rs_scene *sc = &s->scene;
+    rs_shot_info *i = &s->info;
+    i->file = sc->file;
+    i->nobjects = sc->nobjects;
+    i->nwarnings = sc->nwarnings;
+    i->nkept = sc->nwarnings < RS_SCENE_WARNINGS ? sc->nwarnings : RS_SCENE_WARNINGS;
+    i->bvh_nodes = sc->accel ? sc->accel->nnodes : 0;
+    /* Only there does every primary ray ask every sphere (docs/performance.md). */
+    i->lecture_spheres = sc->accel && sc->accel->nnodes == 0 && rs_effects_flat(&sc->effects)
+                             ? sc->accel->nsph
+                             : 0;
+    return s;
+}
+
+void rs_door_render_shot_close(rs_shot *s)
+{
+    if (!s)
+        return;
+    rs_image_free(&s->im);
+    rs_scene_free(&s->scene);
+    free(s);
+}
+
+const rs_shot_info *rs_door_render_shot_info(const rs_shot *s) { return &s->info; }
+
+void rs_door_render_shot_warning(const rs_shot *s, int i, rs_error *w) { *w = s->scene.warnings[i].e; }
+
+rs_status rs_door_render_shot_camera(rs_shot *s, rs_reading r, int Tx, int Ty, rs_error *e)
+{
+    if (Tx > 0) {
+        s->scene.camera.Tx = Tx;
+        s->scene.camera.Ty = Ty;
+    }
+    const rs_status st = rs_scene_camera(&s->scene, r, &s->cam, e);
+    if (st == RS_OK) {
+        s->info.Tx = s->cam.d.Tx;
+        s->info.Ty = s->cam.d.Ty;
+    }
+    return st;
+}
+
+rs_status rs_door_render_shot_frame(rs_shot *s, rs_error *e)
+{
+    rs_image_free(&s->im);
+    s->info.px = NULL;
+    const rs_status st = rs_image_init(&s->im, s->cam.d.Tx, s->cam.d.Ty, e);
+    if (st == RS_OK)
+        s->info.px = s->im.px;
+    return st;
+}
+
+rs_status rs_door_render_shot_render(rs_shot *s, rs_formula f, int threads, rs_ray_counts *counts)
+{
+    const rs_render_opts o = {threads, NULL, NULL};
+    return rs_render_with(&s->scene, &s->cam, f, &s->im, counts, &o);
+}
+
+rs_status rs_door_render_mark_pos(rs_core *c, const rs_mark *m, long long *pos, rs_error *e)
+{
+    const rs_status st = rs_mark_pos(&c->dbg.st, m, pos, e);
+    rs_door_core_sync(c);
+    return st;
+}
+
+rs_status rs_door_render_range_positions(rs_core *c, long long from, long long to, rs_every every,
+                                         long long **out, long *n, rs_error *e)
+{
+    const rs_status st = rs_range_positions(&c->dbg.st, from, to, every, out, n, e);
+    rs_door_core_sync(c);
+    return st;
+}
