@@ -23,10 +23,10 @@ extern const rs_prec_build float_rs_prec_this, double_rs_prec_this, long_rs_prec
 
 /* Until the window, the lessons and the front are compiled once (the
  * Makefile's ONCE_SRC), each precision's build holds a copy of them, and
- * the commands still reached without the door (trace, check, the window,
- * lessons) run in their copy's precision: main calls the copy that
- * --precision names, whose front then opens every core it needs through
- * the door. Once they are compiled once, main calls rs_front_main. */
+ * the commands that still reach their core without the door (trace,
+ * check) run in their copy's precision: main calls the copy that
+ * --precision names, whose other commands open their core through the
+ * door. Once they are compiled once, main calls rs_front_main. */
 extern int float_rs_front_main(int argc, char **argv), double_rs_front_main(int argc, char **argv),
     long_rs_front_main(int argc, char **argv), quad_rs_front_main(int argc, char **argv);
 
