@@ -1,5 +1,7 @@
 /*
- * stepper.c — core: the scan loop as a resumable state machine.
+ * stepper.c — core: the stepper's frame and its positions. Building it,
+ * where each pixel starts, and going to any position; what one sub-step
+ * does is stepper_step.c's, one machine for flat scenes and for effects.
  *
  * Positions are counted in sub-steps. When every pixel has the same list
  * (st->uniform), the pixel of any position is arithmetic; otherwise st->start
@@ -16,7 +18,6 @@
 #include <string.h>
 
 #include "msg.h"
-#include "stepper_fx.h"
 
 static void restart_at_pixel(rs_stepper *st, long long p);
 
@@ -77,11 +78,14 @@ rs_status rs_stepper_init_cancel(rs_stepper *st, const rs_scene *scene, rs_readi
     st->uniform = scene->nobjects + 3;
     st->total = st->uniform * Tx * Ty;
     st->fx = !rs_effects_flat(&scene->effects);
+    st->samples = rs_fx_samples(&scene->effects);
+    st->linear = rs_fx_tracer(&scene->effects) != NULL;
     const size_t levels = st->fx ? RS_RAY_STACK : 1;
     st->trace = calloc(levels * (size_t)scene->nobjects + 1, sizeof *st->trace);
     st->rows = calloc((size_t)Ty, sizeof *st->rows);
+    /* a flat scene's one ray needs no decoded colours: its fxc stays empty */
     if (!st->trace || !st->rows || rs_image_init(&st->image, Tx, Ty, e) != RS_OK ||
-        (st->fx && rs_stepper_fx_init(st) != RS_OK)) {
+        (st->fx && rs_fx_prepare(&st->fxc, scene, f, &st->counts) != RS_OK)) {
         rs_stepper_free(st);
         return rs_error_set(e, RS_ERR_NOMEM, scene->file, 0, 0, "out of memory for a %d×%d screen",
                             Tx, Ty);
@@ -142,15 +146,16 @@ static void restart_at_pixel(rs_stepper *st, long long p)
     st->last = (rs_substep){RS_PHASE_BUILD_V, RS_RAY_PRIMARY, -1, 0, -1};
     st->k = 0;
     st->best = st->winner = -1;
+    memset(&st->best_hit, 0, sizeof st->best_hit);
     st->chosen = st->written = 0;
     st->color = 0;
+    st->sample = st->nrays = st->nsec = 0;
+    st->sum = (rs_color){0, 0, 0};
+    /* one primary ray a pixel and nothing else, or the counting pass's figures */
     memset(&st->counts, 0, sizeof st->counts);
     st->counts.primary = (unsigned long long)p;
-    if (st->fx) {
+    if (st->pixel_counts)
         st->counts = st->pixel_counts[p];
-        st->sample = st->nrays = st->nsec = 0;
-        st->sum = (rs_color){0, 0, 0};
-    }
     if (st->y >= st->cam.d.Ty)
         return;
     st->row_start = st->rows[st->y];
@@ -159,90 +164,6 @@ static void restart_at_pixel(rs_stepper *st, long long p)
     st->Vc = (vec3){0, 0, 0};
     for (int x = 1; x < st->x; x++)
         st->V = rs_camera_step(&st->cam, st->V, &st->Vc);
-}
-
-unsigned rs_stepper_write_pixel(rs_stepper *st)
-{
-    /* putpixel(x, y, cor), row 0 at the top */
-    unsigned ev = RS_EV_PIXEL;
-    st->image.px[(size_t)st->y * (size_t)st->cam.d.Tx + (size_t)st->x] = st->color;
-    st->written = 1;
-    if (++st->x == st->cam.d.Tx) {
-        st->x = 0;
-        ev |= RS_EV_ROW;
-        if (++st->y == st->cam.d.Ty)
-            ev |= RS_EV_FRAME;
-    }
-    st->phase = RS_PHASE_BUILD_V;
-    return ev;
-}
-
-unsigned rs_stepper_step(rs_stepper *st)
-{
-    if (st->pos >= st->total)
-        return 0;
-    if (st->fx)
-        return rs_stepper_fx_step(st);
-    const rs_scene *s = st->scene;
-    const int n = s->nobjects;
-    unsigned ev = RS_EV_STEP;
-    st->last = (rs_substep){st->phase, RS_RAY_PRIMARY, st->phase == RS_PHASE_TEST ? st->k : -1, 0, -1};
-    switch (st->phase) {
-    case RS_PHASE_BUILD_V:
-        /* V = VV0 + ... directly, or V = V + DXTF / the row's end code */
-        if (st->cam.reading.stepping == RS_STEPPING_DIRECT)
-            st->V = rs_camera_ray(&st->cam, st->x, st->y);
-        else if (st->x == 0) {
-            st->V = st->row_start = st->rows[st->y];
-            st->Vc = (vec3){0, 0, 0};
-        } else
-            st->V = rs_camera_step(&st->cam, st->V, &st->Vc);
-        st->k = 0;
-        st->best = st->winner = -1;
-        st->chosen = st->written = 0;
-        st->color = 0; /* chosen in RS_PHASE_CHOOSE */
-        st->counts.primary++;
-        if (!v3_isfinite(st->V))
-            ev |= RS_EV_NAN;
-        st->phase = n > 0 ? RS_PHASE_TEST : RS_PHASE_CHOOSE;
-        break;
-    case RS_PHASE_TEST: {
-        /* intersec(V): the line Po + s·V against object k */
-        rs_trace_object *tr = &st->trace[st->k];
-        rs_hit h;
-        if (rs_object_intersect(&s->objects[st->k], st->k, st->cam.d.Po, st->V, st->formula, &h,
-                                tr)) {
-            ev |= RS_EV_HIT;
-            if (st->best < 0 || h.s < st->best_hit.s) {
-                st->best = st->k;
-                st->best_hit = h;
-            }
-        }
-        if (tr->negative_root)
-            ev |= RS_EV_NEG_ROOT;
-        if (tr->nan)
-            ev |= RS_EV_NAN;
-        if (++st->k == n)
-            st->phase = RS_PHASE_CHOOSE;
-        break;
-    }
-    case RS_PHASE_CHOOSE:
-        /* the nearest object in front of the observer gives `cor` */
-        st->winner = st->best;
-        st->chosen = 1;
-        st->color = st->winner >= 0
-                        ? rs_color_pack(rs_object_color_at(&s->objects[st->winner], st->best_hit.point))
-                        : rs_color_pack(s->background);
-        st->phase = RS_PHASE_WRITE;
-        break;
-    case RS_PHASE_WRITE:
-        ev |= rs_stepper_write_pixel(st);
-        break;
-    default: /* the effects' phases: only in stepper_fx.c */
-        break;
-    }
-    st->pos++;
-    return ev;
 }
 
 unsigned rs_stepper_run(rs_stepper *st, long long n, unsigned stop_mask)

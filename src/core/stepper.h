@@ -86,16 +86,19 @@ typedef struct rs_stepper {
     vec3 Vc;        /* Kahan stepping: what rounding took from the row's additions so far */
     vec3 row_start; /* V at x = 0 of row y */
     vec3 *rows;     /* V at x = 0 of every row, as the reading's stepping produced it */
-    /* The current pixel's work. */
+    /* The current pixel's work. k, best and best_hit repeat the primary ray's
+     * frame (rays[0]), where the panels read them. */
     rs_trace_object *trace; /* records of the current pixel: nobjects for each ray depth */
     int best;               /* object nearest so far, -1 if none */
-    rs_hit best_hit;
+    rs_hit best_hit;        /* its hit; zero while best is -1 */
     int winner;          /* object chosen after RS_PHASE_CHOOSE, -1 for a miss */
     int chosen, written; /* 1 once the current pixel's CHOOSE / WRITE has run */
     uint32_t color;      /* colour written (or about to be) */
     rs_ray_counts counts; /* rays cast since the frame began */
     rs_image image;       /* pixels of rows before the current position are final */
-    /* Effects (stepper_fx.c); fx is 0 and the rest unused for a flat scene. */
+    /* The stack of rays (stepper_step.c), the same machine for every scene:
+     * a flat one has fx 0, one sample, one frame (the primary ray), no lights
+     * and no secondary rays, and its fxc and pixel_counts stay empty. */
     int fx;                   /* 1 if the scene asks for effects */
     int linear;               /* 1 if colours are linear and encoded to sRGB at WRITE */
     rs_fx_ctx fxc;            /* the scene's colours, decoded */

@@ -145,6 +145,13 @@ static void expect_same(const rs_stepper *a, const rs_stepper *b)
                   "current ray differs at %lld", a->pos);
     }
     cr_expect_eq(a->nsec, b->nsec);
+    /* what the panels show of the pixel: its colour is 0 until the last sample is shaded */
+    cr_expect(a->color == b->color && a->chosen == b->chosen && a->written == b->written &&
+                  a->winner == b->winner && a->best == b->best,
+              "pixel state differs at %lld: cor #%06x / #%06x", a->pos, (unsigned)a->color,
+              (unsigned)b->color);
+    if (a->best >= 0)
+        cr_expect(a->best_hit.s == b->best_hit.s, "best hit differs at %lld", a->pos);
     long long written = rs_stepper_pixels_written(a);
     cr_expect_eq(memcmp(a->image.px, b->image.px, (size_t)written * sizeof *a->image.px), 0);
 }

@@ -98,6 +98,11 @@ static void expect_same_state(const rs_stepper *a, const rs_stepper *b)
     cr_expect(a->V.x == b->V.x && a->V.y == b->V.y && a->V.z == b->V.z, "V differs at %lld",
               a->pos);
     cr_expect_eq(a->winner, b->winner);
+    cr_expect(a->color == b->color && a->chosen == b->chosen && a->written == b->written &&
+                  a->best == b->best,
+              "pixel state differs at %lld", a->pos);
+    if (a->best >= 0)
+        cr_expect(a->best_hit.s == b->best_hit.s, "best hit differs at %lld", a->pos);
     cr_expect_eq(a->counts.primary, b->counts.primary);
     for (int k = 0; k < a->k; k++) {
         cr_expect_eq(a->trace[k].hit, b->trace[k].hit, "object %d record at %lld", k, a->pos);
@@ -207,6 +212,41 @@ Test(stepper, step_sizes_and_positions)
     cr_expect(x == 5 && y == 7, "run to a clicked pixel");
     rs_stepper_seek(&st, rs_stepper_target(&st, RS_SIZE_FRAME, -1));
     cr_expect_eq(st.pos, 0);
+    rs_stepper_free(&st);
+}
+
+/* A flat pixel is the lecture's loop body and nothing else: build V, test
+ * each object in turn, choose, write, all on the primary ray, with a hit
+ * event exactly where the object's record says it was hit. */
+Test(stepper, a_flat_pixel_is_build_v_each_test_choose_write)
+{
+    make_scene(16, 12, v3(4, 3, 10));
+    rs_stepper st;
+    rs_error e;
+    cr_assert_eq(rs_stepper_init(&st, &scene, rs_reading_fixed(), RS_FORMULA_STABLE, &e), RS_OK);
+    /* (8, 6) is below the centre, where the view meets the front spheres */
+    rs_stepper_seek(&st, rs_stepper_pixel_begin(&st, 8, 6));
+    const long long begin = st.pos;
+    const rs_phase want[7] = {RS_PHASE_BUILD_V, RS_PHASE_TEST,   RS_PHASE_TEST, RS_PHASE_TEST,
+                              RS_PHASE_TEST,    RS_PHASE_CHOOSE, RS_PHASE_WRITE};
+    int hits = 0;
+    for (int i = 0; i < 7; i++) {
+        const unsigned ev = rs_stepper_step(&st);
+        const int k = want[i] == RS_PHASE_TEST ? i - 1 : -1;
+        cr_expect(st.last.phase == want[i] && st.last.k == k && st.last.ray == RS_RAY_PRIMARY &&
+                      st.last.depth == 0 && st.last.light == -1,
+                  "sub-step %d: phase %d, k %d", i, st.last.phase, st.last.k);
+        cr_expect(rs_stepper_ray(&st) == NULL, "a flat scene shows no ray stack");
+        if (k >= 0) {
+            cr_expect_eq(!!(ev & RS_EV_HIT), st.trace[k].hit, "hit event of object %d", k);
+            hits += st.trace[k].hit;
+        } else
+            cr_expect_eq(ev & RS_EV_HIT, 0u);
+        cr_expect_eq(!!(ev & RS_EV_PIXEL), want[i] == RS_PHASE_WRITE);
+    }
+    cr_expect(hits >= 2, "the pixel's ray meets the plane and a sphere (%d hits)", hits);
+    cr_expect_eq(st.pos, begin + 7);
+    cr_expect(st.winner >= 0 && st.image.px[6 * 16 + 8] == st.color);
     rs_stepper_free(&st);
 }
 

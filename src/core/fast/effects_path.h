@@ -10,7 +10,7 @@
  *   FX_REFRACT  1 to cast refracted rays into objects with transmit > 0
  *
  * With a flag 0 its code is not compiled in, so the path pays nothing for it.
- * The operations, and their order, are those of the stepper (stepper_fx.c):
+ * The operations, and their order, are those of the stepper (stepper_step.c):
  * base colour, each light in turn, the mirror ray, the refracted ray.
  */
 

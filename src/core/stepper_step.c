@@ -1,25 +1,23 @@
 /*
- * stepper_fx.c — core: the sub-steps of a pixel under effects, each one an
- * rs_stepper_step (docs/effects.md, "In the debugger").
+ * stepper_step.c — core: one sub-step of the scan loop, rs_stepper_step, by
+ * one machine for every scene (docs/effects.md, "In the debugger").
  *
- * For each antialiasing sample: build V, test every object, choose; at a hit,
- * one LIGHT sub-step per light (with its shadow ray's tests when the surface
+ * The rays of the current pixel that are being followed form a stack of
+ * frames (st->rays), the primary ray at the bottom. For each antialiasing
+ * sample: build V, test every object, choose; at a hit in a lit scene, one
+ * LIGHT sub-step per light (with its shadow ray's tests when the surface
  * faces the light and shadows are on), then the mirror ray and the refracted
  * ray with their own sub-steps, recursively, then SHADE; after the last
- * sample, WRITE. The rays being followed form a stack (st->rays). Every
- * colour is computed by the same calls in the same order as the tracers of
- * effects_path.h, so a stepped frame equals the rendered one.
+ * sample, WRITE. A flat scene is the case of one frame, one sample and no
+ * lights: its pixel is BUILD_V · TEST k for each object · CHOOSE · WRITE,
+ * and CHOOSE gives the ray the lecture's `cor`. Every colour is computed by
+ * the same calls in the same order as the full-speed render (render.c's
+ * rows, the tracers of effects_path.h), so a stepped frame equals the
+ * rendered one.
  */
-#include "stepper_fx.h"
+#include "stepper.h"
 
 #include <string.h>
-
-rs_status rs_stepper_fx_init(rs_stepper *st)
-{
-    st->linear = rs_fx_tracer(&st->scene->effects) != NULL;
-    st->samples = rs_fx_samples(&st->scene->effects);
-    return rs_fx_prepare(&st->fxc, st->scene, st->formula, &st->counts);
-}
 
 static rs_ray_frame *top(rs_stepper *st)
 {
@@ -113,11 +111,13 @@ static void finish_ray(rs_stepper *st)
         st->sec[f->sec].done = 1;
     if (st->nrays == 1) {
         st->sum = rs_rgb_add(st->sum, f->c);
-        if (++st->sample < st->samples * st->samples) {
+        const int n = st->samples * st->samples;
+        if (++st->sample < n) {
             st->phase = RS_PHASE_BUILD_V;
             return;
         }
-        const rs_color avg = rs_rgb_scale(st->sum, 1 / (real)(st->samples * st->samples));
+        /* with one sample the factor is exactly 1: the sum is the average */
+        const rs_color avg = n > 1 ? rs_rgb_scale(st->sum, 1 / (real)n) : st->sum;
         st->color = st->linear ? rs_color_pack_linear(avg) : rs_color_pack(avg);
         st->phase = RS_PHASE_WRITE;
         return;
@@ -172,7 +172,8 @@ static void choose(rs_stepper *st)
         return;
     }
     if (!st->linear) {
-        f->c = rs_object_color_at(&s->objects[f->best], f->hit.point); /* antialiased flat: cor as written */
+        /* the lecture's flat colour: cor as written */
+        f->c = rs_object_color_at(&s->objects[f->best], f->hit.point);
         finish_ray(st);
         return;
     }
@@ -184,7 +185,8 @@ static void choose(rs_stepper *st)
 }
 
 /* BUILD_V: V as the lecture's loop has it (for the first sample), then the
- * sample's direction about it. */
+ * sample's direction about it (V itself with one sample). The pixel's colour
+ * is 0 until its last sample is shaded, as a replay of the pixel has it. */
 static unsigned build_v(rs_stepper *st)
 {
     unsigned ev = 0;
@@ -199,16 +201,24 @@ static unsigned build_v(rs_stepper *st)
         st->sum = (rs_color){0, 0, 0};
         st->nsec = 0;
         st->written = 0;
+        st->color = 0;
     }
     const int N = st->samples;
     st->nrays = 1;
     rs_ray_frame *f = &st->rays[0];
-    memset(f, 0, sizeof *f);
+    memset(&f->hit, 0, sizeof f->hit);
+    f->k = 0;
+    f->light = 0;
+    f->lit = 0;
+    f->c = (rs_color){0, 0, 0};
     f->kind = RS_RAY_PRIMARY;
     f->P = st->cam.d.Po;
-    f->V = rs_fx_sample(&st->cam, st->V, st->sample % N, st->sample / N, N);
+    f->V = N > 1 ? rs_fx_sample(&st->cam, st->V, st->sample % N, st->sample / N, N) : st->V;
     f->best = -1;
     f->sec = -1;
+    st->k = 0; /* the primary ray's progress, as test() keeps it */
+    st->best = -1;
+    st->best_hit = f->hit;
     st->chosen = 0;
     st->winner = -1;
     st->counts.primary++;
@@ -225,7 +235,7 @@ static unsigned test(rs_stepper *st)
     rs_ray_frame *f = top(st);
     const rs_scene *s = st->scene;
     const int depth = st->nrays - 1, k = f->k;
-    rs_trace_object *tr = (rs_trace_object *)rs_stepper_record(st, depth, k);
+    rs_trace_object *tr = &st->trace[(size_t)depth * (size_t)s->nobjects + (size_t)k];
     rs_hit h;
     unsigned ev = 0;
     const real smin = f->kind == RS_RAY_PRIMARY ? RS_S_EYE : RS_S_MIN;
@@ -253,10 +263,16 @@ static unsigned test(rs_stepper *st)
             h.mat = &s->objects[k].mat;
             f->best = k;
             f->hit = h;
+            if (depth == 0) {
+                st->best = k;
+                st->best_hit = h;
+            }
         }
     }
     if (++f->k == s->nobjects)
         st->phase = RS_PHASE_CHOOSE;
+    if (depth == 0) /* the primary ray's progress, where the panels read it */
+        st->k = f->k;
     return ev;
 }
 
@@ -315,18 +331,39 @@ static void refract(rs_stepper *st)
     }
 }
 
-unsigned rs_stepper_fx_step(rs_stepper *st)
+/* WRITE: putpixel(x, y, cor), row 0 at the top, and the move to the next pixel. */
+static unsigned write_pixel(rs_stepper *st)
 {
+    unsigned ev = RS_EV_PIXEL;
+    st->image.px[(size_t)st->y * (size_t)st->cam.d.Tx + (size_t)st->x] = st->color;
+    st->written = 1;
+    if (++st->x == st->cam.d.Tx) {
+        st->x = 0;
+        ev |= RS_EV_ROW;
+        if (++st->y == st->cam.d.Ty)
+            ev |= RS_EV_FRAME;
+    }
+    st->sample = 0;
+    st->phase = RS_PHASE_BUILD_V;
+    return ev;
+}
+
+unsigned rs_stepper_step(rs_stepper *st)
+{
+    if (st->pos >= st->total)
+        return 0;
     unsigned ev = RS_EV_STEP;
-    const rs_ray_frame *cur = st->phase == RS_PHASE_BUILD_V || st->nrays == 0 ? NULL : top(st);
-    st->last.phase = st->phase;
-    st->last.ray = cur ? cur->kind : RS_RAY_PRIMARY;
-    st->last.k = cur && st->phase == RS_PHASE_TEST ? cur->k : -1;
-    st->last.depth = cur ? st->nrays - 1 : 0;
-    st->last.light = !cur                           ? -1
-                     : st->phase == RS_PHASE_LIGHT  ? cur->light
-                     : cur->kind == RS_RAY_SHADOW   ? cur[-1].light
-                                                    : -1;
+    /* the sub-step about to run, on the ray it works on (BUILD_V makes the primary one) */
+    if (st->phase == RS_PHASE_BUILD_V)
+        st->last = (rs_substep){RS_PHASE_BUILD_V, RS_RAY_PRIMARY, -1, 0, -1};
+    else {
+        const rs_ray_frame *cur = top(st);
+        const int light = st->phase == RS_PHASE_LIGHT    ? cur->light
+                          : cur->kind == RS_RAY_SHADOW ? cur[-1].light
+                                                       : -1;
+        st->last = (rs_substep){st->phase, cur->kind, st->phase == RS_PHASE_TEST ? cur->k : -1,
+                                st->nrays - 1, light};
+    }
     switch (st->phase) {
     case RS_PHASE_BUILD_V: ev |= build_v(st); break;
     case RS_PHASE_TEST: ev |= test(st); break;
@@ -335,15 +372,8 @@ unsigned rs_stepper_fx_step(rs_stepper *st)
     case RS_PHASE_REFLECT: reflect(st); break;
     case RS_PHASE_REFRACT: refract(st); break;
     case RS_PHASE_SHADE: finish_ray(st); break;
-    case RS_PHASE_WRITE:
-        ev |= rs_stepper_write_pixel(st);
-        st->sample = 0;
-        break;
+    case RS_PHASE_WRITE: ev |= write_pixel(st); break;
     }
-    /* the primary ray's progress, where the panels read it */
-    st->k = st->rays[0].k;
-    st->best = st->rays[0].best;
-    st->best_hit = st->rays[0].hit;
     st->pos++;
     return ev;
 }
