@@ -205,8 +205,17 @@ static unsigned build_v(rs_stepper *st)
     }
     const int N = st->samples;
     st->nrays = 1;
+    /* The primary ray's frame afresh: what a pixel writes in it is cleared,
+     * not the whole frame, which a flat scene's run would feel. Its smax,
+     * dr, dt, media, tir, n1 and n2 belong to the rays it spawns (rays[1..])
+     * and stay 0 from rs_stepper_init; its surface and light geometry are
+     * written only in a linear scene (choose, light), so only there cleared. */
     rs_ray_frame *f = &st->rays[0];
     memset(&f->hit, 0, sizeof f->hit);
+    if (st->linear) {
+        memset(&f->sf, 0, sizeof f->sf);
+        memset(&f->g, 0, sizeof f->g);
+    }
     f->k = 0;
     f->light = 0;
     f->lit = 0;

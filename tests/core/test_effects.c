@@ -145,6 +145,15 @@ static void expect_same(const rs_stepper *a, const rs_stepper *b)
                   "current ray differs at %lld", a->pos);
     }
     cr_expect_eq(a->nsec, b->nsec);
+    /* the primary ray's frame, which the panels read whatever ray is current */
+    const rs_ray_frame *pa = &a->rays[0], *pb = &b->rays[0];
+    if (a->nrays > 0)
+        cr_expect(pa->k == pb->k && pa->best == pb->best && pa->light == pb->light &&
+                      pa->lit == pb->lit && same_reals(&pa->hit.s, &pb->hit.s, sizeof pa->hit.s) &&
+                      same_reals(&pa->sf.N, &pb->sf.N, sizeof pa->sf.N) &&
+                      same_reals(&pa->g.L, &pb->g.L, sizeof pa->g.L) &&
+                      same_reals(&pa->c, &pb->c, sizeof pa->c),
+                  "primary frame differs at %lld", a->pos);
     /* what the panels show of the pixel: its colour is 0 until the last sample is shaded */
     cr_expect(a->color == b->color && a->chosen == b->chosen && a->written == b->written &&
                   a->winner == b->winner && a->best == b->best,
