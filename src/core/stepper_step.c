@@ -102,6 +102,19 @@ static rs_color light_term(const rs_stepper *st, const rs_ray_frame *f)
                : rs_lambert_term(&f->g, mat_of(f), albedo, st->fxc.light[j]);
 }
 
+/* Light f->light is over: it adds its term to f's colour when the surface
+ * faces it and nothing blocks it (adds), then the next light follows. */
+static void light_done(rs_stepper *st, rs_ray_frame *f, int adds)
+{
+    if (adds) {
+        f->c = rs_rgb_add(f->c, light_term(st, f));
+        if (f->light < 64)
+            f->lit |= 1ull << f->light;
+    }
+    f->light++;
+    next_light(st);
+}
+
 /* The current ray's colour is final: give it to the ray that cast it, or,
  * for the primary ray, to the pixel's sum of samples. */
 static void finish_ray(rs_stepper *st)
@@ -143,14 +156,7 @@ static void shadow_done(rs_stepper *st, int blocked)
         st->sec[f->sec].s = f->hit.s;
     }
     st->nrays--;
-    rs_ray_frame *parent = top(st);
-    if (!blocked) {
-        parent->c = rs_rgb_add(parent->c, light_term(st, parent));
-        if (parent->light < 64)
-            parent->lit |= 1ull << parent->light;
-    }
-    parent->light++;
-    next_light(st);
+    light_done(st, top(st), !blocked);
 }
 
 /* The nearest hit of the current (non-shadow) ray decides what follows. */
@@ -290,8 +296,7 @@ static void light(rs_stepper *st)
 {
     rs_ray_frame *f = top(st);
     if (!rs_light_at(&f->g, &f->sf, &st->scene->lights[f->light])) {
-        f->light++;
-        next_light(st);
+        light_done(st, f, 0);
         return;
     }
     if (st->scene->effects.on & RS_FX_SHADOWS) {
@@ -302,11 +307,7 @@ static void light(rs_stepper *st)
             shadow_done(st, 0);
         return;
     }
-    f->c = rs_rgb_add(f->c, light_term(st, f));
-    if (f->light < 64)
-        f->lit |= 1ull << f->light;
-    f->light++;
-    next_light(st);
+    light_done(st, f, 1);
 }
 
 static void reflect(rs_stepper *st)
