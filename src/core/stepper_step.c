@@ -123,14 +123,15 @@ static void finish_ray(rs_stepper *st)
     if (f->sec >= 0)
         st->sec[f->sec].done = 1;
     if (st->nrays == 1) {
-        st->sum = rs_rgb_add(st->sum, f->c);
+        const rs_color sum = rs_rgb_add(st->sum, f->c);
         const int n = st->samples * st->samples;
+        st->sum = sum;
         if (++st->sample < n) {
             st->phase = RS_PHASE_BUILD_V;
             return;
         }
         /* with one sample the factor is exactly 1: the sum is the average */
-        const rs_color avg = n > 1 ? rs_rgb_scale(st->sum, 1 / (real)n) : st->sum;
+        const rs_color avg = n > 1 ? rs_rgb_scale(sum, 1 / (real)n) : sum;
         st->color = st->linear ? rs_color_pack_linear(avg) : rs_color_pack(avg);
         st->phase = RS_PHASE_WRITE;
         return;
@@ -274,13 +275,18 @@ static unsigned test(rs_stepper *st)
     if (hit) {
         ev |= RS_EV_HIT;
         if (f->best < 0 || h.s < f->hit.s) {
-            h.object = k;
-            h.mat = &s->objects[k].mat;
+            /* the hit as the kind gave it, then its object and material
+             * (noted after the copy: a copy just after writing them into h
+             * would wait for those writes) */
             f->best = k;
             f->hit = h;
+            f->hit.object = k;
+            f->hit.mat = &s->objects[k].mat;
             if (depth == 0) {
                 st->best = k;
                 st->best_hit = h;
+                st->best_hit.object = k;
+                st->best_hit.mat = f->hit.mat;
             }
         }
     }
