@@ -10,17 +10,24 @@
 #include <stdio.h>
 #include <string.h>
 
+/* Every field but the terms and roots past the counts, which nothing reads:
+ * clearing the whole record (over a kilobyte, every object at every step)
+ * was about a sixth of a flat scene's stepping. */
 void rs_trace_begin(rs_trace_object *t, int index, const char *kind, const char *method,
                     const char *equation, const char *substituted)
 {
-    memset(t, 0, sizeof *t);
     t->object = index;
     t->kind = kind;
     t->method = method;
     t->equation = equation;
     t->substituted = substituted;
+    t->nterms = t->nroots = 0;
     t->chosen = -1;
     t->why = "";
+    t->hit = 0;
+    t->s = 0;
+    t->point = t->normal = (vec3){0, 0, 0};
+    t->negative_root = t->nan = 0;
 }
 
 /* Terms past RS_TRACE_TERMS are dropped: a record is a view of the maths, and

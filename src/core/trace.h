@@ -47,7 +47,8 @@ typedef struct rs_trace_object {
     int nan;                    /* 1 if a NaN appeared in the computation */
 } rs_trace_object;
 
-/* Starts a record for object `index` (clears it, chosen = -1). */
+/* Starts a record for object `index`: no terms, no roots, no hit, chosen = -1;
+ * what lies past nterms and nroots is not cleared, and no reader looks there. */
 void rs_trace_begin(rs_trace_object *t, int index, const char *kind, const char *method,
                     const char *equation, const char *substituted);
 void rs_trace_scalar(rs_trace_object *t, const char *name, real v); /* appends a term */

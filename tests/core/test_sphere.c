@@ -89,6 +89,44 @@ Test(sphere, origin_inside)
     }
 }
 
+/* A record is reused from test to test (the stepper keeps one per object):
+ * the miss of the test `miss` written over the hit of `origin_inside`
+ * (two roots, one negative, the far one chosen) reads as the miss alone,
+ * as a record begun over any leftover bytes (here 0xA5) does. */
+Test(sphere, a_record_begun_again_keeps_nothing_of_the_test_before)
+{
+    rs_object inside = sphere(v3(0, 0, 0), 2), away = sphere(v3(0, 0, 5), 1);
+    rs_trace_object t, fresh;
+    rs_hit h;
+    memset(&fresh, 0xA5, sizeof fresh);
+    for (int i = 0; i < 2; i++) {
+        cr_assert_eq(rs_object_intersect(&inside, 3, v3(0, 0, 0), v3(1, 0, 0), formulas[i], &h, &t), 1);
+        cr_assert(t.nroots == 2 && t.negative_root == 1 && t.hit == 1 && t.chosen == 1);
+        cr_assert_eq(rs_object_intersect(&away, 0, v3(0, 0, 0), v3(0, 1, 1), formulas[i], &h, &t), 0);
+        cr_assert_eq(rs_object_intersect(&away, 0, v3(0, 0, 0), v3(0, 1, 1), formulas[i], &h, &fresh), 0);
+        cr_expect_eq(t.object, 0);
+        cr_expect_eq(t.nroots, 0);
+        cr_expect_eq(t.chosen, -1);
+        cr_expect_eq(t.hit, 0);
+        cr_expect_eq(t.negative_root, 0);
+        cr_expect_eq(t.nan, 0);
+        cr_expect_eq(t.s, 0);
+        expect_vec(t.point, 0, 0, 0);
+        expect_vec(t.normal, 0, 0, 0);
+        cr_expect_str_eq(t.why, "Δ < 0: the line misses the sphere");
+        cr_expect_near(rs_trace_find(&t, "Δ")->v[0], -92, EPS);
+        cr_assert_eq(t.nterms, fresh.nterms);
+        for (int k = 0; k < t.nterms; k++)
+            cr_expect(strcmp(t.terms[k].name, fresh.terms[k].name) == 0 &&
+                          t.terms[k].dim == fresh.terms[k].dim &&
+                          memcmp(t.terms[k].v, fresh.terms[k].v, (size_t)t.terms[k].dim * sizeof(real)) == 0,
+                      "term %d (%s)", k, t.terms[k].name);
+        cr_expect(fresh.nroots == 0 && fresh.chosen == -1 && fresh.hit == 0 && fresh.negative_root == 0 &&
+                      fresh.nan == 0 && fresh.s == 0 && fresh.point.x == 0 && fresh.normal.z == 0 &&
+                      fresh.object == 0 && fresh.kind == t.kind && fresh.why == t.why);
+    }
+}
+
 /* C = (0,0,−5), r = 1, V = (0,0,1): f = (0,0,5), b = 10, c = 24, Δ = 4,
  * roots −6 and −4: the whole sphere is behind the observer. */
 Test(sphere, behind_the_observer)
