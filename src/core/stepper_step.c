@@ -244,34 +244,47 @@ static unsigned build_v(rs_stepper *st)
     return ev;
 }
 
-/* TEST: object k against the current ray; a shadow ray asks only whether
- * something lies between the hit and the light. */
-static unsigned test(rs_stepper *st)
+/* TEST on a shadow ray: only whether something lies between the hit and
+ * the light; the decision is the any-hit test's, as in the render, and the
+ * record shows the derivation. */
+static unsigned test_shadow(rs_stepper *st, rs_ray_frame *f, int depth)
 {
-    rs_ray_frame *f = top(st);
     const rs_scene *s = st->scene;
-    const int depth = st->nrays - 1, k = f->k;
+    const int k = f->k;
     rs_trace_object *tr = &st->trace[(size_t)depth * (size_t)s->nobjects + (size_t)k];
     rs_hit h;
     unsigned ev = 0;
-    const real smin = f->kind == RS_RAY_PRIMARY ? RS_S_EYE : RS_S_MIN;
+    rs_object_intersect_from(&s->objects[k], k, f->P, f->V, RS_S_MIN, st->formula, &h, tr);
+    if (tr->negative_root)
+        ev |= RS_EV_NEG_ROOT;
+    if (tr->nan)
+        ev |= RS_EV_NAN;
+    const int blocked = rs_object_any_hit(&s->objects[k], f->P, f->V, f->smax, st->formula);
+    if (blocked) {
+        ev |= RS_EV_HIT;
+        f->best = k;
+        f->hit = h;
+    }
+    if (blocked || ++f->k == s->nobjects)
+        shadow_done(st, blocked);
+    return ev;
+}
+
+/* TEST: object k against ray f, at depth `depth` of the stack, which keeps
+ * the nearer hit (and, for the primary ray, the panels' copy of it). */
+static inline unsigned test_ray(rs_stepper *st, rs_ray_frame *f, int depth)
+{
+    const rs_scene *s = st->scene;
+    const int k = f->k;
+    rs_trace_object *tr = &st->trace[(size_t)depth * (size_t)s->nobjects + (size_t)k];
+    rs_hit h;
+    unsigned ev = 0;
+    const real smin = depth == 0 ? RS_S_EYE : RS_S_MIN;
     const int hit = rs_object_intersect_from(&s->objects[k], k, f->P, f->V, smin, st->formula, &h, tr);
     if (tr->negative_root)
         ev |= RS_EV_NEG_ROOT;
     if (tr->nan)
         ev |= RS_EV_NAN;
-    if (f->kind == RS_RAY_SHADOW) {
-        /* the decision is the any-hit test's, as in the render; the record shows the derivation */
-        const int blocked = rs_object_any_hit(&s->objects[k], f->P, f->V, f->smax, st->formula);
-        if (blocked) {
-            ev |= RS_EV_HIT;
-            f->best = k;
-            f->hit = h;
-        }
-        if (blocked || ++f->k == s->nobjects)
-            shadow_done(st, blocked);
-        return ev;
-    }
     if (hit) {
         ev |= RS_EV_HIT;
         if (f->best < 0 || h.s < f->hit.s) {
@@ -295,6 +308,18 @@ static unsigned test(rs_stepper *st)
     if (depth == 0) /* the primary ray's progress, where the panels read it */
         st->k = f->k;
     return ev;
+}
+
+/* TEST on the current ray; the primary ray's with its depth a constant, so
+ * that a flat scene's tests, nearly all its sub-steps, compute no frame's
+ * place in the stack and ask nothing of its kind. */
+static unsigned test(rs_stepper *st)
+{
+    const int depth = st->nrays - 1;
+    if (depth == 0)
+        return test_ray(st, &st->rays[0], 0);
+    rs_ray_frame *f = &st->rays[depth];
+    return f->kind == RS_RAY_SHADOW ? test_shadow(st, f, depth) : test_ray(st, f, depth);
 }
 
 /* LIGHT j: N·L; a shadow ray if the surface faces the light and shadows are on. */
@@ -372,6 +397,8 @@ unsigned rs_stepper_step(rs_stepper *st)
     /* the sub-step about to run, on the ray it works on (BUILD_V makes the primary one) */
     if (st->phase == RS_PHASE_BUILD_V)
         st->last = (rs_substep){RS_PHASE_BUILD_V, RS_RAY_PRIMARY, -1, 0, -1};
+    else if (st->phase == RS_PHASE_TEST && st->nrays == 1) /* the primary ray's */
+        st->last = (rs_substep){RS_PHASE_TEST, RS_RAY_PRIMARY, st->rays[0].k, 0, -1};
     else {
         const rs_ray_frame *cur = top(st);
         const int light = st->phase == RS_PHASE_LIGHT    ? cur->light
