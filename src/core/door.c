@@ -8,9 +8,11 @@
 #include <stdlib.h>
 
 #include "door_app.h"
+#include "door_check.h"
 #include "door_core.h"
 #include "door_lesson.h"
 #include "door_render.h"
+#include "door_trace.h"
 #include "snap_fill.h"
 
 /* Copies what a host reads of the debugger and its stepper into the state. */
@@ -198,6 +200,18 @@ const rs_door rs_door_this = {
     .shot_render = rs_door_render_shot_render,
     .mark_pos = rs_door_render_mark_pos,
     .range_positions = rs_door_render_range_positions,
+    /* ---- for trace and check ---- */
+    .load = rs_door_trace_load,
+    .build = rs_door_trace_build,
+    .trace_pixel = rs_door_trace_pixel,
+    .trace_free = rs_door_trace_free,
+    .num_format = rs_door_trace_num,
+    .check_scene = rs_door_check_scene,
+    .check_new = rs_door_check_new,
+    .check_take = rs_door_check_take,
+    .check_follow = rs_door_check_follow,
+    .check_result = rs_door_check_result,
+    .check_free = rs_door_check_free,
 };
 
 /* Before main: the program finds this precision's door in rs_doors. The

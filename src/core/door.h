@@ -30,6 +30,17 @@
 
 typedef struct rs_core rs_core;
 
+/* What trace and check exchange with a core (trace_report.h, check_rec.h). */
+struct rs_trace_report;
+struct rs_tnum;
+struct rs_chk_scene;
+struct rs_chk_misfit;
+struct rs_chk_rec;
+struct rs_chk_reading;
+struct rs_chk_div;
+struct rs_chk_result;
+struct rs_chk_cmp;
+
 /* A scene read for the full-speed render alone (render, bench): no
  * debugger, no stepper; its camera and its frame once asked for. */
 typedef struct rs_shot rs_shot;
@@ -215,6 +226,43 @@ typedef struct rs_door {
      * rs_range_positions), in a malloc'd array the caller frees. Moves the core. */
     rs_status (*range_positions)(rs_core *c, long long from, long long to, rs_every every,
                                  long long **out, long *n, rs_error *e);
+
+    /* ---- for trace and check ---- */
+    /* Reads the scene alone: a core whose debugger build then builds (as
+     * open does in one call), so that a command can report the scene's
+     * warnings before an error of its camera. Until it is built, the
+     * state holds the scene's part (file, Tx, Ty, nobjects, nlights,
+     * nwarnings) and only warning, the check_* functions and close may be
+     * called. NULL with e set on failure. */
+    rs_core *(*load)(const rs_core_source *src, rs_error *e);
+    rs_status (*build)(rs_core *c, rs_reading r, rs_formula f, rs_error *e);
+    /* Runs to the end of pixel (x, y) of a built core and fills o with its
+     * derivation (trace_report.h; release with trace_free), the substituted
+     * equations' numbers with eq_digits digits (0: every digit of the
+     * precision, and at least 17). RS_OK, or RS_ERR_NOMEM with e set. */
+    rs_status (*trace_pixel)(rs_core *c, int x, int y, int eq_digits,
+                             struct rs_trace_report *o, rs_error *e);
+    void (*trace_free)(struct rs_trace_report *o);
+    /* One of a report's numbers with `digits` significant digits (0: every
+     * digit of the precision), as rs_num_format writes it, into buf. */
+    const char *(*num_format)(const struct rs_tnum *v, int digits, char *buf, size_t n);
+    /* The scene as a student's functions see it (check_rec.h): RS_CHK_SCENE_OK,
+     * or why it cannot be checked (the camera's error in e, the object in m). */
+    int (*check_scene)(const rs_core *c, struct rs_chk_scene *sc, int *kinds,
+                       struct rs_chk_misfit *m, rs_error *e);
+    /* A comparison of a student's records with this core's reference, every
+     * reading at once; `loose` (a values file) takes them in any order.
+     * NULL if memory is short. take returns 1 once every reading has
+     * diverged (it is rs_chk_run's take, cmp its ctx); follow keeps one
+     * reading going past its divergences, telling seen of each (call it
+     * before the first record). */
+    struct rs_chk_cmp *(*check_new)(const rs_core *c, int loose);
+    int (*check_take)(void *cmp, const struct rs_chk_rec *r);
+    void (*check_follow)(struct rs_chk_cmp *cmp, const struct rs_chk_reading *r,
+                         void (*seen)(void *ctx, const struct rs_chk_div *d, const double *V),
+                         void *ctx);
+    void (*check_result)(const struct rs_chk_cmp *cmp, struct rs_chk_result *out);
+    void (*check_free)(struct rs_chk_cmp *cmp);
 } rs_door;
 
 /* The door of precision p, or NULL if the program holds no core of that

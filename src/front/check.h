@@ -2,8 +2,9 @@
  * check.h — front: what the parts of `raystep check` share. A student's
  * numbers travel as records, one quantity each, from the child process that
  * runs the submission (check_child.c, check_run.c) or from a values file
- * (check_values.c) to the comparison with the lecture's reference
- * (check_compare.c), which cmd_check.c reports.
+ * (check_values.c) to the comparison with the lecture's reference (the
+ * core's, core/check_rec.h, reached through the door), which cmd_check.c
+ * reports.
  */
 #ifndef RS_FRONT_CHECK_H
 #define RS_FRONT_CHECK_H
@@ -11,45 +12,7 @@
 #include <stddef.h>
 #include <stdint.h>
 
-/* The quantities, in the lecture's order: the camera, then per pixel the
- * ray, each object's equation, roots, chosen s and point, and intersec's
- * choice. */
-typedef enum rs_chk_q {
-    RS_Q_VV, RS_Q_DXTV, RS_Q_DYTV, RS_Q_W, RS_Q_H, RS_Q_RX, RS_Q_RY, RS_Q_DXTF, RS_Q_DYTF,
-    RS_Q_VV1, RS_Q_VV0,
-    RS_Q_V,       /* the ray of pixel (x, y) */
-    RS_Q_A, RS_Q_B, RS_Q_C, RS_Q_DELTA, /* an object's equation (c and Δ: spheres only) */
-    RS_Q_ROOTS,   /* n real roots in v[0], v[1] */
-    RS_Q_S,       /* nearest_s: n = 1 and v[0], or n = 0 for none */
-    RS_Q_POINT,   /* hit_point at that s */
-    RS_Q_NEAREST, /* intersec: n the object's index or −1, v[0] its s */
-    RS_Q_END,     /* the child got to the end */
-    RS_Q_COUNT
-} rs_chk_q;
-
-/* One quantity of the student's. */
-typedef struct rs_chk_rec {
-    int32_t q;      /* rs_chk_q */
-    int32_t x, y;   /* the pixel (−1 for the camera) */
-    int32_t obj;    /* the object's index (−1 if none) */
-    int32_t n;      /* a count, a flag or an index, as q says */
-    int32_t line;   /* values file: its line, 0 otherwise */
-    double v[3];    /* a vector, or scalars from v[0] */
-    double printed; /* values file: half a unit in the last digit written, 0 otherwise */
-} rs_chk_rec;
-
-/* A scene as the student's functions see it: doubles only. */
-#define RS_CHK_OBJECTS 256
-typedef struct rs_chk_scene {
-    double Po[3], Pa[3], UP[3], alpha;
-    int Tx, Ty;
-    int nobjects;
-    struct {
-        int kind;          /* 0 sphere, 1 plane (student.h's OBJ_*) */
-        double C[3], r;    /* sphere */
-        double Q[3], N[3]; /* plane */
-    } o[RS_CHK_OBJECTS];
-} rs_chk_scene;
+#include "core/check_rec.h"
 
 /* Where the child was when it stopped, kept in memory it shares with raystep. */
 typedef struct rs_chk_where {
@@ -110,53 +73,6 @@ int rs_chk_filter(rs_chk_where *at);
 /* The name of a system call the filter forbids, or NULL. */
 const char *rs_chk_syscall_name(int nr);
 
-#endif
-
-/* ---- the comparison (check_compare.c) ------------------------------------- */
-
-/* One divergence: the quantity, where, what was expected and what came. */
-typedef struct rs_chk_div {
-    int q, x, y, obj, line; /* as in the record; line for a values file */
-    int dim;                /* 1 or 3 numbers in exp and got; 0: only the counts */
-    double exp[3], got[3];
-    int exp_n, got_n;       /* roots, found or not, object index: as q says */
-    int order;              /* 1: the scan skipped or repeated a pixel, (x, y) expected */
-    double tol;             /* the tolerance that was exceeded */
-} rs_chk_div;
-
-/* A reading of the lecture as the comparison tries it. */
-typedef struct rs_chk_reading {
-    unsigned slips; /* RS_SLIP_* bits */
-    int stepping;   /* rs_stepping: direct or incremental */
-    int formula;    /* rs_formula: stable or naive */
-} rs_chk_reading;
-
-/* What the comparison found. */
-typedef struct rs_chk_result {
-    int agrees;          /* 1: every quantity agreed on the reading below */
-    rs_chk_reading reading; /* the reading the numbers follow furthest */
-    rs_chk_div div;      /* the first divergence on that reading (agrees = 0) */
-    long compared;       /* quantities compared before it, or in all */
-    int pixels;          /* pixels whose ray was compared */
-} rs_chk_result;
-
-struct rs_scene;
-struct rs_chk_cmp;
-
-/* A comparison against the reference of scene s (which it does not own).
- * `loose` (a values file) compares what is given, in any order, instead of
- * demanding every pixel in the scan's order. NULL if memory is short. */
-struct rs_chk_cmp *rs_chk_cmp_new(const struct rs_scene *s, int loose);
-int rs_chk_cmp_take(void *cmp, const rs_chk_rec *r); /* 1 once every reading has diverged */
-void rs_chk_cmp_result(const struct rs_chk_cmp *c, rs_chk_result *out);
-void rs_chk_cmp_free(struct rs_chk_cmp *c);
-
-/* Follows reading r alone past each of its divergences (`check --debug`):
- * seen(ctx, d, V) is told of every one as it comes, with the student's V
- * of its pixel (NULL for the camera's, or before a pixel's V), and the
- * comparison goes on to the end. Call before the first record. */
-void rs_chk_cmp_follow(struct rs_chk_cmp *c, const rs_chk_reading *r,
-                       void (*seen)(void *ctx, const rs_chk_div *d, const double *V), void *ctx);
 
 /* ---- the report (check_report.c) ------------------------------------------ */
 
@@ -191,10 +107,13 @@ typedef struct rs_chk_debug rs_chk_debug;
 rs_chk_debug *rs_chk_debug_new(void); /* NULL if memory is short */
 void rs_chk_debug_free(rs_chk_debug *d);
 
-/* A comparison of scene s that follows res's reading past its divergences
- * into d (rs_chk_cmp_follow). NULL if memory is short. */
-struct rs_chk_cmp *rs_chk_debug_cmp(const struct rs_scene *s, int loose, const rs_chk_result *res,
-                                    rs_chk_debug *d);
+/* A comparison of core's scene (door's precision) that follows res's
+ * reading past its divergences into d (the door's check_follow). NULL if
+ * memory is short. */
+struct rs_door;
+struct rs_core;
+struct rs_chk_cmp *rs_chk_debug_cmp(const struct rs_door *door, const struct rs_core *core,
+                                    int loose, const rs_chk_result *res, rs_chk_debug *d);
 
 /* Opens the debugger window on scene (Tx pixels a row) at res's first
  * divergence, on its reading, with d's numbers beside the reference; win
@@ -210,3 +129,5 @@ int rs_chk_debug_open(const char *who, const char *scene, int Tx, const rs_chk_r
  * when take returns 1. Returns 0, or 2 with the problem reported
  * (file:line: ...) on stderr. */
 int rs_chk_values(const char *path, int (*take)(void *ctx, const rs_chk_rec *r), void *ctx);
+
+#endif

@@ -6,7 +6,7 @@
  * The camera is the student's own chain (each function gets what the
  * student's earlier ones computed), as the student's program would run;
  * intersec's functions get the ray V that the student's scan made, and the
- * reference is computed on that same V (check_compare.c), so a mistake in
+ * reference is computed on that same V (core/door_check.c), so a mistake in
  * the camera does not hide one in intersec's formulas.
  */
 #include <dlfcn.h>

@@ -3,7 +3,7 @@
  * opened at a student's first divergence.
  *
  * The check's run is made a second time with the comparison following the
- * reading the student's numbers matched (rs_chk_cmp_follow), so that every
+ * reading the student's numbers matched (the door's check_follow), so that every
  * pixel's first divergence, not only the first of all, is collected, with
  * the student's V: plain numbers, all computed in the contained child
  * before the window opens. The window gets them as data
@@ -19,8 +19,7 @@
 #include "app/app.h"
 #include "check.h"
 #include "commands.h"
-#include "core/camera.h"
-#include "core/object.h"
+#include "core/door.h"
 #include "draw/student.h"
 
 struct rs_chk_debug {
@@ -82,12 +81,12 @@ static void seen(void *ctx, const rs_chk_div *d, const double *V)
     s->s = d->got[0];
 }
 
-struct rs_chk_cmp *rs_chk_debug_cmp(const struct rs_scene *s, int loose, const rs_chk_result *res,
-                                    rs_chk_debug *d)
+struct rs_chk_cmp *rs_chk_debug_cmp(const rs_door *door, const rs_core *core, int loose,
+                                    const rs_chk_result *res, rs_chk_debug *d)
 {
-    struct rs_chk_cmp *c = rs_chk_cmp_new(s, loose);
+    struct rs_chk_cmp *c = door->check_new(core, loose);
     if (c)
-        rs_chk_cmp_follow(c, &res->reading, seen, d);
+        door->check_follow(c, &res->reading, seen, d);
     return c;
 }
 

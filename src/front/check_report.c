@@ -8,8 +8,7 @@
 #include <string.h>
 
 #include "check.h"
-#include "core/camera.h"
-#include "core/object.h"
+#include "core/step.h"
 #include "base/i18n.h"
 
 const char *rs_chk_step(int q, int kind)

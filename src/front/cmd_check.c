@@ -9,7 +9,8 @@
  *
  * The file is compiled with the system's C compiler (cc) into a shared
  * object in a temporary folder, run contained (check_run.c), and its
- * numbers compared with the reference (check_compare.c); SCENE defaults to
+ * numbers compared with the core's reference through its door (check_new,
+ * check_take: core/door_check.c), in --precision's; SCENE defaults to
  * the lecture's. Exit status: 0 every quantity agrees, 1 a divergence or a
  * submission stopped, 2 a file that does not compile or bad input.
  */
@@ -28,8 +29,8 @@
 
 #include "check.h"
 #include "commands.h"
+#include "core/door.h"
 #include "core/options.h"
-#include "core/scene.h"
 #include "base/i18n.h"
 #include "base/where.h"
 
@@ -45,12 +46,18 @@ typedef struct check_args {
     int nwin;
     const char **files;          /* --grade: the submissions */
     int nfiles;
+    int precision;               /* --precision's rs_precision, −1 if not given */
     rs_chk_limits lim;
 } check_args;
 
-/* One scene loaded for checking, with its kinds for the report. */
+/* One scene loaded for checking: a core of it (its debugger not built:
+ * the comparison makes its own cameras), the scene as the student's
+ * functions see it, and its kinds for the report. */
 typedef struct loaded {
-    rs_scene s;
+    const rs_door *door;
+    rs_core *core;
+    const char *file;            /* the scene's name in messages */
+    int Tx, Ty, nobjects;
     rs_chk_scene cs;
     int kinds[RS_CHK_OBJECTS];
 } loaded;
@@ -97,13 +104,14 @@ static int parse_args(int argc, char **argv, check_args *a)
             return 0;
         }
         if (t == RS_OPTION_READ) {
-            /* --precision has chosen the build already (src/one/main.c); the
-             * others would narrow what check tries on its own */
+            /* --precision chooses the core the reference is computed in;
+             * the others would narrow what check tries on its own */
             if (strncmp(arg, "--precision", 11) != 0) {
                 rs_report("check: %s: check tries every reading of the lecture itself "
                           "(docs/students.md); only --precision applies", arg);
                 return 0;
             }
+            a->precision = o.precision;
             i = at - 1;
             continue;
         }
@@ -193,53 +201,41 @@ static int parse_args(int argc, char **argv, check_args *a)
 }
 
 /* Loads a scene and checks it holds only what the student interface has. */
-static int load_scene(const char *path, loaded *l)
+static int load_scene(const char *path, int precision, loaded *l)
 {
     rs_error e;
-    if (rs_scene_load(&l->s, path, &e) != RS_OK) {
+    rs_options o = rs_options_default();
+    o.precision = precision;
+    l->door = rs_door_for(&o);
+    if (!l->door)
+        return 0;
+    const rs_core_source src = {path, NULL, 0, NULL};
+    l->core = l->door->load(&src, &e);
+    if (!l->core) {
         rs_report_scene_error(&e, path);
         return 0;
     }
-    rs_camera cam;
-    if (rs_scene_camera(&l->s, rs_reading_fixed(), &cam, &e) != RS_OK) {
+    const rs_core_state *st = l->door->state(l->core);
+    l->file = st->file;
+    l->Tx = st->Tx, l->Ty = st->Ty, l->nobjects = st->nobjects;
+    rs_chk_misfit m;
+    switch (l->door->check_scene(l->core, &l->cs, l->kinds, &m, &e)) {
+    case RS_CHK_SCENE_OK:
+        return 1;
+    case RS_CHK_SCENE_CAMERA:
         rs_report_scene_error(&e, path);
-        rs_scene_free(&l->s);
-        return 0;
-    }
-    if (l->s.nobjects > RS_CHK_OBJECTS) {
+        break;
+    case RS_CHK_SCENE_MANY:
         rs_report("%s: check: at most %d objects (this scene has %d)", path, RS_CHK_OBJECTS,
-                  l->s.nobjects);
-        rs_scene_free(&l->s);
-        return 0;
+                  l->nobjects);
+        break;
+    default:
+        rs_report("%s:%d: check: the student interface has spheres and planes only; this "
+                  "scene has a %s", path, m.line, _(m.kind));
+        break;
     }
-    rs_chk_scene *c = &l->cs;
-    memset(c, 0, sizeof *c);
-    const rs_camera_data *d = &l->s.camera;
-    const vec3 *v[3] = {&d->Po, &d->Pa, &d->UP};
-    double *to[3] = {c->Po, c->Pa, c->UP};
-    for (int i = 0; i < 3; i++)
-        to[i][0] = (double)v[i]->x, to[i][1] = (double)v[i]->y, to[i][2] = (double)v[i]->z;
-    c->alpha = (double)d->alpha;
-    c->Tx = d->Tx, c->Ty = d->Ty;
-    c->nobjects = l->s.nobjects;
-    for (int k = 0; k < l->s.nobjects; k++) {
-        const rs_object *o = &l->s.objects[k];
-        if (o->kind != RS_SPHERE && o->kind != RS_PLANE) {
-            rs_report("%s:%d: check: the student interface has spheres and planes only; this "
-                      "scene has a %s", path, o->line, _(rs_kinds[o->kind]->name));
-            rs_scene_free(&l->s);
-            return 0;
-        }
-        l->kinds[k] = o->kind == RS_PLANE;
-        c->o[k].kind = l->kinds[k];
-        const vec3 a = o->kind == RS_SPHERE ? o->u.sphere.center : o->u.plane.point;
-        const vec3 n = o->kind == RS_SPHERE ? v3(0, 0, 0) : o->u.plane.normal;
-        double *p = o->kind == RS_SPHERE ? c->o[k].C : c->o[k].Q;
-        p[0] = (double)a.x, p[1] = (double)a.y, p[2] = (double)a.z;
-        c->o[k].N[0] = (double)n.x, c->o[k].N[1] = (double)n.y, c->o[k].N[2] = (double)n.z;
-        c->o[k].r = o->kind == RS_SPHERE ? (double)o->u.sphere.radius : 0;
-    }
-    return 1;
+    l->door->close(l->core);
+    return 0;
 }
 
 static int remove_one(const char *path, const struct stat *st, int flag, struct FTW *ftw)
@@ -309,12 +305,12 @@ static int check_file(const char *file, loaded *l, const rs_chk_limits *lim, gra
     g->compiled = compile(file, dir, lim->quiet, so, sizeof so);
     snprintf(work, sizeof work, "%s/work", dir);
     if (g->compiled && mkdir(work, 0700) == 0) {
-        struct rs_chk_cmp *cmp = follow ? rs_chk_debug_cmp(&l->s, 0, follow, dbg)
-                                        : rs_chk_cmp_new(&l->s, 0);
+        struct rs_chk_cmp *cmp = follow ? rs_chk_debug_cmp(l->door, l->core, 0, follow, dbg)
+                                        : l->door->check_new(l->core, 0);
         if (cmp) {
-            rs_chk_run(so, work, &l->cs, lim, rs_chk_cmp_take, cmp, &g->run);
-            rs_chk_cmp_result(cmp, &g->res);
-            rs_chk_cmp_free(cmp);
+            rs_chk_run(so, work, &l->cs, lim, l->door->check_take, cmp, &g->run);
+            l->door->check_result(cmp, &g->res);
+            l->door->check_free(cmp);
         } else {
             g->run.end = RS_END_SETUP;
             snprintf(g->run.msg, sizeof g->run.msg, "%s", strerror(ENOMEM));
@@ -342,7 +338,7 @@ static int debug_file(const check_args *a, loaded *l, const rs_chk_result *res)
         rs_chk_debug_free(d);
         return RS_EXIT_INPUT;
     }
-    const int st = rs_chk_debug_open(a->file, l->s.file, l->s.camera.Tx, res, d, a->nwin,
+    const int st = rs_chk_debug_open(a->file, l->file, l->Tx, res, d, a->nwin,
                                      (char **)a->win);
     rs_chk_debug_free(d);
     return st ? st : 1;
@@ -370,10 +366,10 @@ static int check_one(const check_args *a, loaded *l)
     if (stopped(&g) && g.res.agrees) {
         char why[1024];
         rs_chk_stop_text(&g.run, l->kinds, &a->lim, why, sizeof why);
-        printf(_("%s: stopped on %s: %s\n"), a->file, l->s.file, why);
+        printf(_("%s: stopped on %s: %s\n"), a->file, l->file, why);
         return 1;
     }
-    rs_chk_print(a->file, l->s.file, &g.res, l->kinds);
+    rs_chk_print(a->file, l->file, &g.res, l->kinds);
     if (a->debug && !g.res.agrees)
         return debug_file(a, l, &g.res);
     return g.res.agrees ? RS_EXIT_OK : 1;
@@ -392,10 +388,10 @@ typedef struct values_gate {
 static int gate(void *ctx, const rs_chk_rec *r)
 {
     values_gate *g = ctx;
-    const rs_scene *s = &g->l->s;
-    if (r->x >= 0 && (r->x >= s->camera.Tx || r->y < 0 || r->y >= s->camera.Ty)) {
+    const loaded *s = g->l;
+    if (r->x >= 0 && (r->x >= s->Tx || r->y < 0 || r->y >= s->Ty)) {
         rs_report("%s:%d: pixel %d %d is off the screen of %s (%d × %d)", g->path, r->line, r->x,
-                  r->y, s->file, s->camera.Tx, s->camera.Ty);
+                  r->y, s->file, s->Tx, s->Ty);
         return g->bad = 1;
     }
     const int k = r->q == RS_Q_NEAREST ? r->n : r->obj;
@@ -404,23 +400,23 @@ static int gate(void *ctx, const rs_chk_rec *r)
                   s->file, s->nobjects);
         return g->bad = 1;
     }
-    return rs_chk_cmp_take(g->cmp, r);
+    return s->door->check_take(g->cmp, r);
 }
 
 /* --debug for a values file: read a second time, following the reading found. */
 static int debug_values(const check_args *a, loaded *l, const rs_chk_result *res)
 {
     rs_chk_debug *d = rs_chk_debug_new();
-    values_gate g = {d ? rs_chk_debug_cmp(&l->s, 1, res, d) : NULL, l, a->file, 0};
+    values_gate g = {d ? rs_chk_debug_cmp(l->door, l->core, 1, res, d) : NULL, l, a->file, 0};
     if (!g.cmp) {
         rs_chk_debug_free(d);
         rs_report("check: out of memory");
         return RS_EXIT_IO;
     }
     const int bad = rs_chk_values(a->file, gate, &g) || g.bad;
-    rs_chk_cmp_free(g.cmp);
+    l->door->check_free(g.cmp);
     const int st = bad ? RS_EXIT_INPUT
-                       : rs_chk_debug_open(a->file, l->s.file, l->s.camera.Tx, res, d, a->nwin,
+                       : rs_chk_debug_open(a->file, l->file, l->Tx, res, d, a->nwin,
                                            (char **)a->win);
     rs_chk_debug_free(d);
     return st ? st : 1;
@@ -428,20 +424,20 @@ static int debug_values(const check_args *a, loaded *l, const rs_chk_result *res
 
 static int check_values(const check_args *a, loaded *l)
 {
-    values_gate g = {rs_chk_cmp_new(&l->s, 1), l, a->file, 0};
+    values_gate g = {l->door->check_new(l->core, 1), l, a->file, 0};
     struct rs_chk_cmp *cmp = g.cmp;
     if (!cmp) {
         rs_report("check: out of memory");
         return RS_EXIT_IO;
     }
     if (rs_chk_values(a->file, gate, &g) || g.bad) {
-        rs_chk_cmp_free(cmp);
+        l->door->check_free(cmp);
         return RS_EXIT_INPUT;
     }
     rs_chk_result res;
-    rs_chk_cmp_result(cmp, &res);
-    rs_chk_cmp_free(cmp);
-    rs_chk_print(a->file, l->s.file, &res, l->kinds);
+    l->door->check_result(cmp, &res);
+    l->door->check_free(cmp);
+    rs_chk_print(a->file, l->file, &res, l->kinds);
     if (a->debug && !res.agrees)
         return debug_values(a, l, &res);
     return res.agrees ? RS_EXIT_OK : 1;
@@ -539,7 +535,7 @@ static int check_grade(const check_args *a, loaded *scenes, int nscenes)
             if (rows) {
                 json_t *o = json_object();
                 json_object_set_new(o, "file", json_string(a->files[f]));
-                json_object_set_new(o, "scene", json_string(scenes[k].s.file));
+                json_object_set_new(o, "scene", json_string(scenes[k].file));
                 json_object_set_new(o, "compiled", json_boolean(g.compiled));
                 json_object_set_new(o, "verdict", json_string(verdict(&g)));
                 json_object_set_new(o, "agreed", json_integer(g.res.compared));
@@ -549,7 +545,7 @@ static int check_grade(const check_args *a, loaded *scenes, int nscenes)
                 json_array_append_new(rows, o);
             } else {
                 csv_field(a->files[f], 0);
-                csv_field(scenes[k].s.file, 0);
+                csv_field(scenes[k].file, 0);
                 csv_field(g.compiled ? "yes" : "no", 0);
                 csv_field(verdict(&g), 0);
                 csv_field(agreed, 0);
@@ -576,13 +572,14 @@ int rs_cmd_check(int argc, char **argv)
     memset(&a, 0, sizeof a);
     a.lim.cpu_s = 10;
     a.lim.mem_mib = 512;
+    a.precision = -1;
     if (!parse_args(argc, argv, &a))
         return RS_EXIT_INPUT;
     static loaded scenes[MAX_SCENES];
     for (int i = 0; i < a.nscenes; i++)
-        if (!load_scene(a.scenes[i], &scenes[i])) {
+        if (!load_scene(a.scenes[i], a.precision, &scenes[i])) {
             for (int j = 0; j < i; j++)
-                rs_scene_free(&scenes[j].s);
+                scenes[j].door->close(scenes[j].core);
             return RS_EXIT_INPUT;
         }
     int status;
@@ -593,6 +590,6 @@ int rs_cmd_check(int argc, char **argv)
     else
         status = check_one(&a, &scenes[0]);
     for (int i = 0; i < a.nscenes; i++)
-        rs_scene_free(&scenes[i].s);
+        scenes[i].door->close(scenes[i].core);
     return status;
 }

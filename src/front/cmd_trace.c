@@ -5,6 +5,8 @@
  * The numbers come from the stepper run to the end of the pixel, so a trace
  * shows exactly what the debugger window and the scan loop compute: the
  * camera, the ray V, each object's derivation record and the chosen hit.
+ * The core reports them through its door (trace_pixel, trace_report.h) in
+ * its own precision, and this file asks the door for the digits it prints.
  */
 #include <errno.h>
 #include <jansson.h>
@@ -14,24 +16,27 @@
 #include <string.h>
 
 #include "commands.h"
-#include "core/num.h"
+#include "core/door.h"
 #include "core/options.h"
-#include "core/stepper.h"
-#include "core/trace.h"
+#include "core/trace_report.h"
 #include "base/i18n.h"
 
 #define TEXT_DIGITS 6  /* significant digits in the readable form */
 #define JSON_DIGITS 17 /* enough for every double to round-trip */
-/* digits of the numbers in the substituted equations: all of this precision's */
-#define EQ_DIGITS (RS_REAL_DIG > JSON_DIGITS ? RS_REAL_DIG : JSON_DIGITS)
+#define FULL_DIGITS 0  /* the door's num_format: every digit of the precision */
+#define NUM_BUF 64     /* enough for any number in any precision (core/num.h) */
 
-/* One finished pixel: the stepper just after it was written, and what it cost. */
+/* One finished pixel: the core's report of it, and the door that formats
+ * its numbers. */
 typedef struct pixel_run {
     const char *scene; /* file name as given */
     int x, y;
-    const rs_stepper *st;
-    rs_ray_counts rays; /* rays cast for this pixel alone */
+    const rs_trace_report *t;
 } pixel_run;
+
+/* The door whose numbers are being written (the JSON and text helpers
+ * below format through it; one trace at a time). */
+static const rs_door *door;
 
 /* ---- command line ---------------------------------------------------------- */
 
@@ -117,25 +122,26 @@ static int parse_args(int argc, char **argv, trace_args *a)
 
 /* ---- JSON ---------------------------------------------------------------------- */
 
-/* A number as a JSON real with every digit of this build's precision; NaN
+/* A number as a JSON real with every digit of the core's precision; NaN
  * and infinity, which JSON cannot spell, as null. jansson's reals are
- * doubles, so where `real` has more digits than a double (long double, quad)
+ * doubles, so where the core has more digits than a double (long double, quad)
  * the number goes into the tree as its digits behind NUM_MARK, a string no
  * scene can hold (the lexer refuses control characters), and write_json
- * takes the quotes and the mark off again: a JSON number of RS_REAL_DIG
- * digits. */
-#define WIDE_NUMBERS (RS_REAL_DIG > 17)
+ * takes the quotes and the mark off again: a JSON number of every digit. */
 #define NUM_MARK "\001rs-num:"
 #define NUM_MARK_JSON "\"\\u0001rs-num:" /* as jansson writes it, with the opening quote */
 
-static json_t *jnum(real v)
+static int wide_numbers; /* the core's numbers have more digits than a double's */
+
+static json_t *jnum(rs_tnum v)
 {
-    if (!isfinite(v))
+    /* hi is the number rounded to a long double: finite when it is */
+    if (!isfinite(v.hi))
         return json_null();
-    if (!WIDE_NUMBERS)
-        return json_real((double)v);
-    char b[RS_NUM_BUF + 16] = NUM_MARK;
-    rs_num_format(v, RS_NUM_FULL, b + strlen(b), sizeof b - strlen(b));
+    if (!wide_numbers)
+        return json_real((double)v.hi); /* float and double: hi is the number itself */
+    char b[NUM_BUF + 16] = NUM_MARK;
+    door->num_format(&v, FULL_DIGITS, b + strlen(b), sizeof b - strlen(b));
     /* a whole number as a real, "4.0" as jansson writes double's: a reader
      * finds the same JSON type in every precision */
     if (!strpbrk(b + strlen(NUM_MARK), ".eE") && strlen(b) + 3 <= sizeof b)
@@ -152,7 +158,7 @@ static int write_json(json_t *root)
         return 0;
     const size_t mark = strlen(NUM_MARK_JSON);
     for (char *p = text, *hit; p; p = hit) {
-        hit = WIDE_NUMBERS ? strstr(p, NUM_MARK_JSON) : NULL;
+        hit = wide_numbers ? strstr(p, NUM_MARK_JSON) : NULL;
         fwrite(p, 1, hit ? (size_t)(hit - p) : strlen(p), stdout);
         if (hit) {
             hit += mark;
@@ -165,7 +171,7 @@ static int write_json(json_t *root)
     return fputc('\n', stdout) != EOF;
 }
 
-static json_t *jvec(vec3 v)
+static json_t *jvec(rs_tvec v)
 {
     json_t *a = json_array();
     json_array_append_new(a, jnum(v.x));
@@ -179,15 +185,15 @@ static json_t *jstr(const char *s)
     return s ? json_string(s) : json_null();
 }
 
-static json_t *json_camera(const rs_camera *c)
+static json_t *json_camera(const rs_trace_report *c)
 {
     json_t *j = json_object();
-    json_object_set_new(j, "Po", jvec(c->d.Po));
-    json_object_set_new(j, "Pa", jvec(c->d.Pa));
-    json_object_set_new(j, "alpha", jnum(c->d.alpha));
-    json_object_set_new(j, "Tx", json_integer(c->d.Tx));
-    json_object_set_new(j, "Ty", json_integer(c->d.Ty));
-    json_object_set_new(j, "UP", jvec(c->d.UP));
+    json_object_set_new(j, "Po", jvec(c->Po));
+    json_object_set_new(j, "Pa", jvec(c->Pa));
+    json_object_set_new(j, "alpha", jnum(c->alpha));
+    json_object_set_new(j, "Tx", json_integer(c->Tx));
+    json_object_set_new(j, "Ty", json_integer(c->Ty));
+    json_object_set_new(j, "UP", jvec(c->UP));
     json_object_set_new(j, "VV", jvec(c->VV));
     json_object_set_new(j, "DXTV", jvec(c->DXTV));
     json_object_set_new(j, "DYTV", jvec(c->DYTV));
@@ -200,16 +206,15 @@ static json_t *json_camera(const rs_camera *c)
     return j;
 }
 
-/* One object's derivation record, with the substituted equation written out. */
-static json_t *json_record(const rs_trace_object *t)
+/* One object's derivation record, with the substituted equation written
+ * out (with every digit: trace_pixel's eq_digits 0). */
+static json_t *json_record(const rs_trace_rec *t)
 {
-    char eq[4096];
-    rs_trace_expand(t, t->substituted, EQ_DIGITS, eq, sizeof eq);
     json_t *terms = json_object();
     for (int i = 0; i < t->nterms; i++) {
-        const rs_term *m = &t->terms[i];
-        json_object_set_new(terms, m->name,
-                            m->dim == 3 ? jvec(v3(m->v[0], m->v[1], m->v[2])) : jnum(m->v[0]));
+        const rs_trace_term *m = &t->terms[i];
+        const rs_tvec v = {m->v[0], m->v[1], m->v[2]};
+        json_object_set_new(terms, m->name, m->dim == 3 ? jvec(v) : jnum(m->v[0]));
     }
     json_t *roots = json_array();
     for (int i = 0; i < t->nroots; i++)
@@ -219,7 +224,7 @@ static json_t *json_record(const rs_trace_object *t)
     json_object_set_new(j, "kind", jstr(t->kind));
     json_object_set_new(j, "method", jstr(t->method));
     json_object_set_new(j, "equation", jstr(t->equation));
-    json_object_set_new(j, "substituted", json_string(eq));
+    json_object_set_new(j, "substituted", json_string(t->substituted));
     json_object_set_new(j, "terms", terms);
     json_object_set_new(j, "roots", roots);
     json_object_set_new(j, "chosen", t->chosen >= 0 ? json_integer(t->chosen) : json_null());
@@ -234,7 +239,7 @@ static json_t *json_record(const rs_trace_object *t)
 /* One secondary ray of the pixel: kind, where it starts and goes, what it
  * met; a shadow ray's light and whether it was blocked; a refracted ray's
  * indices and whether total internal reflection made it. */
-static json_t *json_secondary(const rs_secondary *r)
+static json_t *json_secondary(const rs_trace_sec *r)
 {
     json_t *j = json_object();
     json_object_set_new(j, "kind", json_string(rs_ray_kind_name(r->kind)));
@@ -260,8 +265,7 @@ static json_t *json_secondary(const rs_secondary *r)
 
 static int emit_json(const pixel_run *p)
 {
-    const rs_stepper *st = p->st;
-    const rs_camera *c = &st->cam;
+    const rs_trace_report *st = p->t, *c = p->t;
     json_t *root = json_object();
     json_object_set_new(root, "scene", json_string(p->scene));
     json_object_set_new(root, "pixel", json_pack("[i,i]", p->x, p->y));
@@ -275,15 +279,15 @@ static int emit_json(const pixel_run *p)
                                   rs_stepping_name(c->reading.stepping)));
     json_object_set_new(root, "camera", json_camera(c));
     json_object_set_new(root, "ray",
-                        json_pack("{s:o,s:o}", "origin", jvec(c->d.Po), "V", jvec(st->V)));
+                        json_pack("{s:o,s:o}", "origin", jvec(c->Po), "V", jvec(st->V)));
 
     json_t *objects = json_array();
-    for (int k = 0; k < st->scene->nobjects; k++)
-        json_array_append_new(objects, json_record(&st->trace[k]));
+    for (int k = 0; k < st->nobjects; k++)
+        json_array_append_new(objects, json_record(&st->objects[k]));
     json_object_set_new(root, "objects", objects);
 
     if (st->winner >= 0) {
-        const rs_trace_object *w = &st->trace[st->winner];
+        const rs_trace_rec *w = &st->objects[st->winner];
         json_object_set_new(root, "hit",
                             json_pack("{s:i,s:o,s:o,s:o}", "object", st->winner, "s", jnum(w->s),
                                       "point", jvec(w->point), "normal", jvec(w->normal)));
@@ -298,10 +302,10 @@ static int emit_json(const pixel_run *p)
                         json_pack("{s:i,s:i,s:i,s:s}", "r", (int)r, "g", (int)g, "b", (int)b,
                                   "hex", hex));
     json_object_set_new(root, "rays",
-                        json_pack("{s:I,s:I,s:I,s:I}", "primary", (json_int_t)p->rays.primary,
-                                  "shadow", (json_int_t)p->rays.shadow, "reflection",
-                                  (json_int_t)p->rays.reflection, "refraction",
-                                  (json_int_t)p->rays.refraction));
+                        json_pack("{s:I,s:I,s:I,s:I}", "primary", (json_int_t)st->rays.primary,
+                                  "shadow", (json_int_t)st->rays.shadow, "reflection",
+                                  (json_int_t)st->rays.reflection, "refraction",
+                                  (json_int_t)st->rays.refraction));
     json_t *sec = json_array();
     for (int i = 0; i < st->nsec && i < RS_SECONDARY_MAX; i++)
         json_array_append_new(sec, json_secondary(&st->sec[i]));
@@ -317,11 +321,13 @@ static int emit_json(const pixel_run *p)
 /* ---- text ---------------------------------------------------------------------- */
 
 /* A number as the readable form shows it: a negative zero, which the cross
- * products produce and which means nothing to a reader, becomes 0. It stays
- * a real: long double and quad hold numbers beyond a double's range. */
-static real shown(real v)
+ * products produce and which means nothing to a reader, becomes 0 (as
+ * v + 0 would make it in the core: a zero's hi is the zero, its lo +0). */
+static rs_tnum shown(rs_tnum v)
 {
-    return v + 0;
+    if (v.hi == 0)
+        v.hi = 0;
+    return v;
 }
 
 /* Prints s left-aligned in `width` columns. printf pads by bytes, which
@@ -343,21 +349,21 @@ typedef struct numtext {
     char s[48];
 } numtext;
 
-static numtext num_g(real v, int digits)
+static numtext num_g(rs_tnum v, int digits)
 {
     numtext t;
-    rs_num_format(v, digits, t.s, sizeof t.s);
+    door->num_format(&v, digits, t.s, sizeof t.s);
     rs_lang_localize_number(rs_lang_current(), t.s, sizeof t.s);
     return t;
 }
 
-static numtext num(real v) { return num_g(shown(v), TEXT_DIGITS); }
+static numtext num(rs_tnum v) { return num_g(shown(v), TEXT_DIGITS); }
 
 typedef struct vectext {
     char s[160];
 } vectext;
 
-static vectext vec_g(vec3 v, int digits)
+static vectext vec_g(rs_tvec v, int digits)
 {
     vectext t;
     const char *sep = rs_lang_list_sep(rs_lang_current());
@@ -366,7 +372,7 @@ static vectext vec_g(vec3 v, int digits)
     return t;
 }
 
-static vectext vec(vec3 v) { return vec_g(v, TEXT_DIGITS); }
+static vectext vec(rs_tvec v) { return vec_g(v, TEXT_DIGITS); }
 
 /* The decimal points of the numbers in a text (an expanded equation) in the
  * reader's language: a point between two digits. */
@@ -400,13 +406,13 @@ static void put_name(const char *name, const char *formula)
     printf(" = ");
 }
 
-static void put_vec(const char *name, const char *formula, vec3 v)
+static void put_vec(const char *name, const char *formula, rs_tvec v)
 {
     put_name(name, formula);
     printf("%s\n", vec(v).s);
 }
 
-static void put_num(const char *name, const char *formula, real v)
+static void put_num(const char *name, const char *formula, rs_tnum v)
 {
     put_name(name, formula);
     printf("%s\n", num(v).s);
@@ -420,16 +426,16 @@ static void put_label(const char *label)
     printf(" ");
 }
 
-static void text_camera(const rs_camera *c)
+static void text_camera(const rs_trace_report *c)
 {
     const unsigned slips = c->reading.errata;
     printf("\n%s\n", _("The lecture's data"));
-    put_vec("Po", _("observer"), c->d.Po);
-    put_vec("Pa", _("target"), c->d.Pa);
-    put_num("alpha", _("viewing angle, degrees"), c->d.alpha);
+    put_vec("Po", _("observer"), c->Po);
+    put_vec("Pa", _("target"), c->Pa);
+    put_num("alpha", _("viewing angle, degrees"), c->alpha);
     put_name("Tx×Ty", _("physical screen, pixels"));
-    printf("%d × %d\n", c->d.Tx, c->d.Ty);
-    put_vec("UP", _("up"), c->d.UP);
+    printf("%d × %d\n", c->Tx, c->Ty);
+    put_vec("UP", _("up"), c->UP);
 
     printf("\n%s\n", _("The camera"));
     put_vec("VV", "Pa − Po", c->VV);
@@ -483,25 +489,27 @@ static void board_minus(const char *in, char *out, size_t n)
     out[at] = '\0';
 }
 
-static void text_record(const rs_trace_object *t)
+/* One object's record, its substituted equation written with the readable
+ * form's digits (trace_pixel's eq_digits TEXT_DIGITS). */
+static void text_record(const rs_trace_rec *t)
 {
-    char eq[4096], shown_eq[4096 + 1024];
+    char shown_eq[4096 + 1024];
     printf("\n");
     printf(_("Object %d: %s (%s)"), t->object, t->kind ? _(t->kind) : "?",
            t->method ? _(t->method) : "?");
     printf("\n");
     put_label(N_("equation"));
     printf("%s\n", t->equation ? t->equation : "");
-    rs_trace_expand(t, t->substituted, TEXT_DIGITS, eq, sizeof eq);
-    board_minus(eq, shown_eq, sizeof shown_eq);
+    board_minus(t->substituted, shown_eq, sizeof shown_eq);
     localize_text(shown_eq, sizeof shown_eq);
     put_label(N_("substituted"));
     printf("%s\n", shown_eq);
     for (int i = 0; i < t->nterms; i++) {
-        const rs_term *m = &t->terms[i];
+        const rs_trace_term *m = &t->terms[i];
         put_label(i == 0 ? N_("terms") : "");
+        const rs_tvec v = {m->v[0], m->v[1], m->v[2]};
         if (m->dim == 3)
-            printf("%s = %s\n", m->name, vec(v3(m->v[0], m->v[1], m->v[2])).s);
+            printf("%s = %s\n", m->name, vec(v).s);
         else
             printf("%s = %s\n", m->name, num(m->v[0]).s);
     }
@@ -527,8 +535,7 @@ static void text_record(const rs_trace_object *t)
 
 static int emit_text(const pixel_run *p)
 {
-    const rs_stepper *st = p->st;
-    const rs_camera *c = &st->cam;
+    const rs_trace_report *st = p->t, *c = p->t;
     char slips[128];
     rs_errata_format(c->reading.errata, slips, sizeof slips);
     printf(_("Pixel (x, y) = (%d, %d) of %s\n"), p->x, p->y, p->scene);
@@ -538,15 +545,15 @@ static int emit_text(const pixel_run *p)
     text_camera(c);
 
     printf("\n%s  P + s·V\n", _("The ray"));
-    put_vec("P", "Po", c->d.Po);
+    put_vec("P", "Po", c->Po);
     put_vec("V", ray_formula(&c->reading), st->V);
 
-    for (int k = 0; k < st->scene->nobjects; k++)
-        text_record(&st->trace[k]);
+    for (int k = 0; k < st->nobjects; k++)
+        text_record(&st->objects[k]);
 
     printf("\n%s\n", _("Result"));
     if (st->winner >= 0) {
-        const rs_trace_object *w = &st->trace[st->winner];
+        const rs_trace_rec *w = &st->objects[st->winner];
         put_label(N_("nearest"));
         printf(_("object %d (%s), s = %s\n"), st->winner, w->kind ? _(w->kind) : "?",
                num(w->s).s);
@@ -563,7 +570,7 @@ static int emit_text(const pixel_run *p)
     printf("#%06x = (%u%s%u%s%u)\n", cor, cor >> 16 & 255, rs_lang_list_sep(rs_lang_current()),
            cor >> 8 & 255, rs_lang_list_sep(rs_lang_current()), cor & 255);
     put_label(N_("rays"));
-    const rs_ray_counts *n = &p->rays;
+    const rs_ray_counts *n = &st->rays;
     printf(rs_ntr("%llu primary", "%llu primary", n->primary), n->primary);
     printf(rs_ntr(", %llu shadow", ", %llu shadow", n->shadow), n->shadow);
     printf(rs_ntr(", %llu reflection", ", %llu reflection", n->reflection), n->reflection);
@@ -571,7 +578,7 @@ static int emit_text(const pixel_run *p)
     putchar('\n');
     /* each secondary ray, indented by its depth */
     for (int i = 0; i < st->nsec && i < RS_SECONDARY_MAX; i++) {
-        const rs_secondary *r = &st->sec[i];
+        const rs_trace_sec *r = &st->sec[i];
         printf("  %*s", 2 * r->depth, "");
         put_padded(_(rs_ray_kind_name(r->kind)), 10);
         printf(_(" from object %d, direction %s"), r->from, vec_g(r->dir, 6).s);
@@ -595,12 +602,16 @@ static int emit_text(const pixel_run *p)
 
 /* ---- the command ------------------------------------------------------------- */
 
-/* Rays of b that a does not have, kind by kind. */
-static rs_ray_counts counts_since(rs_ray_counts a, rs_ray_counts b)
+/* Prints the scene's warnings, as the parser gave them. */
+static void report_warnings(const rs_core *core)
 {
-    rs_ray_counts d = {b.primary - a.primary, b.shadow - a.shadow, b.reflection - a.reflection,
-                       b.refraction - a.refraction};
-    return d;
+    const rs_core_state *s = door->state(core);
+    for (int i = 0; i < s->nwarnings && i < RS_CORE_WARNINGS; i++) {
+        rs_error w;
+        door->warning(core, i, &w);
+        rs_report_warning(s->file, &w);
+    }
+    rs_report_more_warnings(s->file, s->nwarnings - RS_CORE_WARNINGS);
 }
 
 int rs_cmd_trace(int argc, char **argv)
@@ -609,17 +620,20 @@ int rs_cmd_trace(int argc, char **argv)
     if (!parse_args(argc, argv, &a))
         return RS_EXIT_INPUT;
 
-    rs_scene s;
+    door = rs_door_for(&a.o);
+    if (!door)
+        return RS_EXIT_INPUT;
     rs_error e;
-    if (rs_scene_load(&s, a.scene, &e) != RS_OK) {
+    const rs_core_source src = {a.scene, NULL, 0, NULL};
+    rs_core *core = door->load(&src, &e);
+    if (!core) {
         rs_report_scene_error(&e, a.scene);
         return RS_EXIT_INPUT;
     }
-    rs_report_scene_warnings(&s);
-    rs_stepper st;
-    rs_status status = rs_stepper_init(&st, &s, a.o.reading, a.o.formula, &e);
+    report_warnings(core);
+    rs_status status = door->build(core, a.o.reading, a.o.formula, &e);
     if (status != RS_OK) {
-        rs_scene_free(&s);
+        door->close(core);
         if (status == RS_ERR_NOMEM) {
             rs_report_error(&e);
             return RS_EXIT_IO;
@@ -627,26 +641,25 @@ int rs_cmd_trace(int argc, char **argv)
         rs_report_scene_error(&e, a.scene);
         return RS_EXIT_INPUT;
     }
-    const int Tx = st.cam.d.Tx, Ty = st.cam.d.Ty;
+    const int Tx = door->state(core)->Tx, Ty = door->state(core)->Ty;
     if (a.x < 0 || a.x >= Tx || a.y < 0 || a.y >= Ty) {
         rs_report("--pixel %s: outside the %d×%d screen of %s (x in 0..%d, y in 0..%d)", a.pixel,
                   Tx, Ty, a.scene, Tx - 1, Ty - 1);
-        rs_stepper_free(&st);
-        rs_scene_free(&s);
+        door->close(core);
         return RS_EXIT_INPUT;
     }
 
-    /* Run to the pixel's first sub-step, then through it, so the counts of
-     * this one derivation are the difference. */
-    const long long end = rs_stepper_pixel_end(&st, a.x, a.y);
-    rs_stepper_seek(&st, rs_stepper_pixel_begin(&st, a.x, a.y));
-    const rs_ray_counts before = st.counts;
-    rs_stepper_seek(&st, end);
-    pixel_run p = {a.scene, a.x, a.y, &st, counts_since(before, st.counts)};
-
+    rs_trace_report t;
+    if (door->trace_pixel(core, a.x, a.y, a.json ? FULL_DIGITS : TEXT_DIGITS, &t, &e) != RS_OK) {
+        rs_report_error(&e);
+        door->close(core);
+        return RS_EXIT_IO;
+    }
+    wide_numbers = t.digits > JSON_DIGITS;
+    pixel_run p = {a.scene, a.x, a.y, &t};
     int ok = a.json ? emit_json(&p) : emit_text(&p);
-    rs_stepper_free(&st);
-    rs_scene_free(&s);
+    door->trace_free(&t);
+    door->close(core);
     if (!ok || fflush(stdout) != 0) {
         rs_report("trace: cannot write the trace to standard output");
         return RS_EXIT_IO;

@@ -53,11 +53,6 @@ void rs_report_scene_error(rs_error *e, const char *scene);
 void rs_report_warning(const char *file, const rs_error *w);
 void rs_report_more_warnings(const char *file, int more);
 
-/* Both for a scene this build's front reads without the door
- * (report_scene.c), until every command reads its scene through the door. */
-struct rs_scene;
-void rs_report_scene_warnings(const struct rs_scene *s);
-
 /* Shows "raystep: export: 12/240 NAME" on stderr, over the line before,
  * when stderr is a terminal and there is more than one page (total < 0: a
  * count not known ahead, shown as "12 NAME"); at most ten updates a second,

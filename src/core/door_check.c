@@ -1,6 +1,7 @@
 /*
- * check_compare.c — front: a student's numbers against the lecture's
- * reference, every reading of the lecture at once.
+ * door_check.c — core: a student's numbers (`raystep check`) against the
+ * lecture's reference in this precision, every reading of the lecture at
+ * once; and the scene as the student's functions see it.
  *
  * The reference is raystep's own core: the camera of each reading
  * (rs_camera_build), the rays of its stepping (rs_camera_ray, rs_walk), and
@@ -26,11 +27,11 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "check.h"
-#include "core/camera.h"
-#include "core/object.h"
-#include "core/scene.h"
-#include "core/trace.h"
+#include "door_check.h"
+
+#include "camera.h"
+#include "object.h"
+#include "trace.h"
 
 #define NCAM 32        /* 16 slip sets × direct, incremental */
 #define NREAD (2 * NCAM)
@@ -75,7 +76,7 @@ struct rs_chk_cmp {
     real s_got;                 /* the student's last nearest s, where hit_point is taken */
     real dV, ds;                /* values file: what the printed digits of V and of s_got may
                                    be off by, carried into the references computed from them */
-    int follow;                 /* rs_chk_cmp_follow: the reading followed past its divergences, */
+    int follow;                 /* rs_door_check_follow: the reading followed past its divergences, */
     int pending;                /* which diverged at the record being taken */
     void (*seen)(void *ctx, const rs_chk_div *d, const double *V);
     void *seen_ctx;
@@ -130,15 +131,53 @@ static void make_order(int *order)
             }
 }
 
-struct rs_chk_cmp *rs_chk_cmp_new(const rs_scene *s, int loose)
+int rs_door_check_scene(const rs_core *c, rs_chk_scene *sc, int *kinds, rs_chk_misfit *m,
+                        rs_error *e)
 {
+    const rs_scene *s = &c->scene;
+    rs_camera cam;
+    if (rs_scene_camera(s, rs_reading_fixed(), &cam, e) != RS_OK)
+        return RS_CHK_SCENE_CAMERA;
+    if (s->nobjects > RS_CHK_OBJECTS)
+        return RS_CHK_SCENE_MANY;
+    memset(sc, 0, sizeof *sc);
+    const rs_camera_data *d = &s->camera;
+    const vec3 *v[3] = {&d->Po, &d->Pa, &d->UP};
+    double *to[3] = {sc->Po, sc->Pa, sc->UP};
+    for (int i = 0; i < 3; i++)
+        to[i][0] = (double)v[i]->x, to[i][1] = (double)v[i]->y, to[i][2] = (double)v[i]->z;
+    sc->alpha = (double)d->alpha;
+    sc->Tx = d->Tx, sc->Ty = d->Ty;
+    sc->nobjects = s->nobjects;
+    for (int k = 0; k < s->nobjects; k++) {
+        const rs_object *o = &s->objects[k];
+        if (o->kind != RS_SPHERE && o->kind != RS_PLANE) {
+            m->line = o->line;
+            m->kind = rs_kinds[o->kind]->name;
+            return RS_CHK_SCENE_KIND;
+        }
+        kinds[k] = o->kind == RS_PLANE;
+        sc->o[k].kind = kinds[k];
+        const vec3 a = o->kind == RS_SPHERE ? o->u.sphere.center : o->u.plane.point;
+        const vec3 n = o->kind == RS_SPHERE ? v3(0, 0, 0) : o->u.plane.normal;
+        double *p = o->kind == RS_SPHERE ? sc->o[k].C : sc->o[k].Q;
+        p[0] = (double)a.x, p[1] = (double)a.y, p[2] = (double)a.z;
+        sc->o[k].N[0] = (double)n.x, sc->o[k].N[1] = (double)n.y, sc->o[k].N[2] = (double)n.z;
+        sc->o[k].r = o->kind == RS_SPHERE ? (double)o->u.sphere.radius : 0;
+    }
+    return RS_CHK_SCENE_OK;
+}
+
+struct rs_chk_cmp *rs_door_check_new(const rs_core *core, int loose)
+{
+    const rs_scene *s = &core->scene;
     struct rs_chk_cmp *c = calloc(1, sizeof *c);
     if (!c)
         return NULL;
     c->ref[0] = calloc((size_t)s->nobjects + 1, sizeof(obj_ref));
     c->ref[1] = calloc((size_t)s->nobjects + 1, sizeof(obj_ref));
     if (!c->ref[0] || !c->ref[1]) {
-        rs_chk_cmp_free(c);
+        rs_door_check_free(c);
         return NULL;
     }
     c->s = s;
@@ -161,7 +200,7 @@ struct rs_chk_cmp *rs_chk_cmp_new(const rs_scene *s, int loose)
     return c;
 }
 
-void rs_chk_cmp_free(struct rs_chk_cmp *c)
+void rs_door_check_free(struct rs_chk_cmp *c)
 {
     if (!c)
         return;
@@ -465,7 +504,7 @@ static void take_nearest(struct rs_chk_cmp *c, const rs_chk_rec *r)
 
 static int take_one(struct rs_chk_cmp *c, const rs_chk_rec *r);
 
-int rs_chk_cmp_take(void *cmp, const rs_chk_rec *r)
+int rs_door_check_take(void *cmp, const rs_chk_rec *r)
 {
     struct rs_chk_cmp *c = cmp;
     const int stop = take_one(c, r);
@@ -479,7 +518,7 @@ int rs_chk_cmp_take(void *cmp, const rs_chk_rec *r)
     return 0;
 }
 
-void rs_chk_cmp_follow(struct rs_chk_cmp *c, const rs_chk_reading *r,
+void rs_door_check_follow(struct rs_chk_cmp *c, const rs_chk_reading *r,
                        void (*seen)(void *ctx, const rs_chk_div *d, const double *V), void *ctx)
 {
     c->follow = (int)r->slips * 4 + (r->stepping == RS_STEPPING_INCREMENTAL) * 2 +
@@ -531,7 +570,7 @@ static int take_one(struct rs_chk_cmp *c, const rs_chk_rec *r)
     return c->alive == 0;
 }
 
-void rs_chk_cmp_result(const struct rs_chk_cmp *c, rs_chk_result *out)
+void rs_door_check_result(const struct rs_chk_cmp *c, rs_chk_result *out)
 {
     memset(out, 0, sizeof *out);
     int best = -1;
