@@ -11,6 +11,7 @@
 #include <errno.h>
 #include <jansson.h>
 #include <limits.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -26,16 +27,15 @@
 #define FULL_DIGITS 0  /* the door's num_format: every digit of the precision */
 #define NUM_BUF 64     /* enough for any number in any precision (core/num.h) */
 
-/* One finished pixel: the core's report of it, and the door that formats
- * its numbers. */
+/* One finished pixel: the core's report of it. */
 typedef struct pixel_run {
     const char *scene; /* file name as given */
     int x, y;
     const rs_trace_report *t;
 } pixel_run;
 
-/* The door whose numbers are being written (the JSON and text helpers
- * below format through it; one trace at a time). */
+/* The door of the core whose numbers are being written: the JSON and text
+ * helpers below format every number through it (one trace at a time). */
 static const rs_door *door;
 
 /* ---- command line ---------------------------------------------------------- */
