@@ -58,7 +58,7 @@ static rs_status copy_record(const rs_trace_object *t, int digits, rs_trace_rec 
     for (int i = 0; i < t->nterms; i++) {
         o->terms[i].name = t->terms[i].name;
         o->terms[i].dim = t->terms[i].dim;
-        for (int j = 0; j < 3; j++)
+        for (int j = 0; j < t->terms[i].dim; j++) /* a scalar's v[1], v[2] are not set */
             o->terms[i].v[j] = tnum(t->terms[i].v[j]);
     }
     o->nroots = t->nroots;
