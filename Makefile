@@ -101,10 +101,10 @@ CR_LIBS    = $(shell pkg-config --libs criterion 2>/dev/null)
 
 # ---- sources ----------------------------------------------------------------
 # Compiled once for every precision (ONCE_SRC, with RS_NEUTRAL: real.h
-# refuses them): the core's precision-neutral files and the layers that
-# draw from the core's snapshot. The rest of the core is compiled once per
-# precision (mk/precision.mk), and so, until they too reach the core only
-# through a door of its own, are app, lesson and front.
+# refuses them): the core's precision-neutral files and every layer above
+# the core, which reaches it only through its door (core/door.h) and draws
+# from its snapshot. The rest of the core is compiled once per precision
+# (mk/precision.mk).
 NEUTRAL_SRC := src/core/step.c src/core/action.c src/core/options.c src/core/door_of.c src/core/mark.c src/core/snap_free.c src/core/error.c src/core/utf8.c src/core/input.c
 CORE_SRC  := $(filter-out $(NEUTRAL_SRC),$(wildcard src/core/*.c src/core/fast/*.c))
 BASE_SRC  := $(wildcard src/base/*.c)
@@ -112,7 +112,7 @@ DRAW_SRC  := $(wildcard src/draw/*.c)
 APP_SRC   := $(wildcard src/app/*.c)
 LESSON_SRC := $(wildcard src/lesson/*.c)
 FRONT_SRC := $(wildcard src/front/*.c)
-ONCE_SRC  := $(NEUTRAL_SRC) $(BASE_SRC) $(DRAW_SRC)
+ONCE_SRC  := $(NEUTRAL_SRC) $(BASE_SRC) $(DRAW_SRC) $(APP_SRC) $(LESSON_SRC) $(FRONT_SRC)
 ONCE_OBJ  := $(ONCE_SRC:%.c=$(BUILD)/%.o)
 NEUTRAL_OBJ := $(NEUTRAL_SRC:%.c=$(BUILD)/%.o)
 CORE_OBJ  := $(CORE_SRC:%.c=$(BUILD)/%.o)

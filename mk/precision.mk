@@ -1,17 +1,18 @@
-# mk/precision.mk — the four precisions: every source compiled once per
-# precision and linked into one program; the core and its hard-case suite
-# in each precision.
+# mk/precision.mk — the four precisions: the core compiled once per
+# precision and linked into one program with everything above it, compiled
+# once; the core and its hard-case suite in each precision.
 #
 # Included by the Makefile, which sets every variable used here.
 
 # ---- one binary, every precision -----------------------------------------------
-# ALLP_SRC is compiled once per precision P (build/prec/P/, or the objects
-# above for P = PREC), partially linked into one object, and every global
-# symbol that object defines is renamed P_name (objcopy --redefine-syms, the
-# list from nm), so the four builds link side by side with no second copy of
-# any source; what they call of ONCE_SRC, compiled once, keeps its name.
-# src/one/main.c picks one by --precision.
-ALLP_SRC  := $(CORE_SRC) $(APP_SRC) $(LESSON_SRC) $(FRONT_SRC)
+# ALLP_SRC, the core, is compiled once per precision P (build/prec/P/, or
+# the objects above for P = PREC), partially linked into one object, and
+# every global symbol that object defines is renamed P_name (objcopy
+# --redefine-syms, the list from nm), so the four cores link side by side
+# with no second copy of any source; what they call of ONCE_SRC, compiled
+# once, keeps its name. Each core enrols its door before main
+# (core/door.h), and src/one/main.c calls the one program, ONCE_SRC's.
+ALLP_SRC  := $(CORE_SRC)
 prec_objs  = $(if $(filter $(1),$(strip $(PREC))),$(ALLP_SRC:%.c=$(BUILD)/%.o),$(ALLP_SRC:%.c=$(BUILD)/prec/$(1)/%.o))
 PREC_PARTS := $(foreach P,$(PRECS),$(BUILD)/prec/$(P)/raystep-$(P).o)
 ONE_OBJ   := $(BUILD)/src/one/main.o
@@ -38,9 +39,6 @@ $(ONE_OBJ): src/one/main.c | deps
 	@mkdir -p $(@D)
 	$(CC) $(BASE_CFLAGS) -DRS_DEFAULT_PRECISION=$(PREC_DEFAULT_$(strip $(PREC))) -c $< -o $@
 
-# The window's precision when its command line names none is the program's.
-APP_OPTS_OBJ := $(BUILD)/src/app/app_opts.o $(foreach P,$(PRECS),$(BUILD)/prec/$(P)/src/app/app_opts.o)
-$(APP_OPTS_OBJ): BASE_CFLAGS += -DRS_DEFAULT_PRECISION=$(PREC_DEFAULT_$(strip $(PREC)))
 
 $(BIN): $(ONE_OBJ) $(PREC_PARTS) $(ONCE_OBJ) $(TSAN_OBJ)
 	$(CC) $(LDFLAGS) -o $@ $(ONE_OBJ) $(PREC_PARTS) $(ONCE_OBJ) $(TSAN_OBJ) $(PC_LIBS) -lquadmath -lm

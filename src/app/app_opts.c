@@ -113,16 +113,16 @@ static const char *default_scene(char *tried, size_t n)
     return NULL;
 }
 
-/* The program's default precision (one/main.c's), or in a program that
- * holds fewer precisions (a test), the first it holds. */
+/* The program's default precision (rs_precision_default, one/main.c's),
+ * or in a program that holds fewer precisions (a test), the first it holds. */
 static int default_precision(void)
 {
-    if (rs_door_of(RS_DEFAULT_PRECISION))
-        return RS_DEFAULT_PRECISION;
+    if (rs_door_of(rs_precision_default))
+        return rs_precision_default;
     for (int p = 0; p < RS_PREC_COUNT; p++)
         if (rs_door_of(p))
             return p;
-    return RS_DEFAULT_PRECISION;
+    return rs_precision_default;
 }
 
 int rs_app_parse_opts(app_opts *o, int argc, char **argv)

@@ -9,10 +9,6 @@
 #include "core/error.h"
 #include "draw/export.h"
 
-#ifndef RS_DEFAULT_PRECISION
-#define RS_DEFAULT_PRECISION RS_PREC_DOUBLE /* the program's, as src/one/main.c has it */
-#endif
-
 /* What the command line asked for. */
 typedef struct app_opts {
     const char *scene;
