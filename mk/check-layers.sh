@@ -10,7 +10,7 @@
 #   app     lesson, draw, base, core; SDL2 and cairo
 #   front   app, lesson, draw, base, core, raystep (include/raystep/, the
 #           students' interface, plain C11); cairo and jansson
-#   one     core (core/precision.h: the one program above the four builds)
+#   one     front, core (the entry: the four cores' table, then the one program)
 #
 # A folder inside a layer's folder is part of that layer (core/fast/, the
 # full-speed engine, is core). The headers of core/fast/ are its own: a file
@@ -36,7 +36,7 @@ draw:   draw base core                | cairo pango jansson
 lesson: lesson draw base core         | lua
 app:    app lesson draw base core     | sdl cairo
 front:  front app lesson draw base core raystep | cairo jansson
-one:    one core                      |
+one:    one front core                |
 '
 # shellcheck disable=SC2046
 out=$(for f in "$SRC"/*/*.[ch] "$SRC"/*/*/*.[ch]; do [ -f "$f" ] && printf '%s\n' "$f"; done |
