@@ -42,20 +42,42 @@ static void sync(rs_core *c)
 
 void rs_door_core_sync(rs_core *c) { sync(c); }
 
-static rs_core *open_core(const rs_core_source *src, rs_reading r, rs_formula f,
-                          const rs_cancel *cancel, rs_error *e)
+rs_status rs_door_scene_read(rs_scene *s, const rs_core_source *src, rs_error *e)
+{
+    return src->path ? rs_scene_load(s, src->path, e)
+                     : rs_scene_parse(s, src->text, src->len, src->file, e);
+}
+
+rs_core *rs_door_core_load(const rs_core_source *src, rs_error *e)
 {
     rs_core *c = calloc(1, sizeof *c);
     if (!c) {
         rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory for a core");
         return NULL;
     }
-    rs_status st = src->path ? rs_scene_load(&c->scene, src->path, e)
-                             : rs_scene_parse(&c->scene, src->text, src->len, src->file, e);
-    if (st != RS_OK) {
+    if (rs_door_scene_read(&c->scene, src, e) != RS_OK) {
         free(c);
         return NULL;
     }
+    /* the scene's part of the state; the debugger's comes with build */
+    rs_core_state *s = &c->state;
+    s->file = c->scene.file;
+    s->Tx = c->scene.camera.Tx;
+    s->Ty = c->scene.camera.Ty;
+    s->nobjects = c->scene.nobjects;
+    s->nlights = c->scene.nlights;
+    s->nwarnings = c->scene.nwarnings;
+    s->stop_object = -1;
+    s->settings = &c->dbg.settings;
+    return c;
+}
+
+static rs_core *open_core(const rs_core_source *src, rs_reading r, rs_formula f,
+                          const rs_cancel *cancel, rs_error *e)
+{
+    rs_core *c = rs_door_core_load(src, e);
+    if (!c)
+        return NULL;
     if (rs_debugger_init_cancel(&c->dbg, &c->scene, r, f, cancel, e) != RS_OK) {
         rs_scene_free(&c->scene);
         free(c);
@@ -201,7 +223,7 @@ const rs_door rs_door_this = {
     .mark_pos = rs_door_render_mark_pos,
     .range_positions = rs_door_render_range_positions,
     /* ---- for trace and check ---- */
-    .load = rs_door_trace_load,
+    .load = rs_door_core_load,
     .build = rs_door_trace_build,
     .trace_pixel = rs_door_trace_pixel,
     .trace_free = rs_door_trace_free,

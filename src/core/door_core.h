@@ -21,4 +21,11 @@ struct rs_core {
  * every function of the door that changes c calls it last. */
 void rs_door_core_sync(rs_core *c);
 
+/* Reads the scene src names into s (rs_scene_load or rs_scene_parse). */
+rs_status rs_door_scene_read(rs_scene *s, const rs_core_source *src, rs_error *e);
+
+/* A core holding src's scene and no debugger yet (the door's load): the
+ * scene's part of its state set; NULL with e set on failure. */
+rs_core *rs_door_core_load(const rs_core_source *src, rs_error *e);
+
 #endif

@@ -28,9 +28,7 @@ rs_shot *rs_door_render_shot_open(const rs_core_source *src, rs_error *e)
         rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory for a core");
         return NULL;
     }
-    const rs_status st = src->path ? rs_scene_load(&s->scene, src->path, e)
-                                   : rs_scene_parse(&s->scene, src->text, src->len, src->file, e);
-    if (st != RS_OK) {
+    if (rs_door_scene_read(&s->scene, src, e) != RS_OK) {
         free(s);
         return NULL;
     }

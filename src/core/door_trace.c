@@ -91,32 +91,6 @@ static rs_ray_counts counts_since(rs_ray_counts a, rs_ray_counts b)
     return d;
 }
 
-rs_core *rs_door_trace_load(const rs_core_source *src, rs_error *e)
-{
-    rs_core *c = calloc(1, sizeof *c);
-    if (!c) {
-        rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory for a core");
-        return NULL;
-    }
-    rs_status st = src->path ? rs_scene_load(&c->scene, src->path, e)
-                             : rs_scene_parse(&c->scene, src->text, src->len, src->file, e);
-    if (st != RS_OK) {
-        free(c);
-        return NULL;
-    }
-    /* the scene's part of the state; the debugger's comes with build */
-    rs_core_state *s = &c->state;
-    s->file = c->scene.file;
-    s->Tx = c->scene.camera.Tx;
-    s->Ty = c->scene.camera.Ty;
-    s->nobjects = c->scene.nobjects;
-    s->nlights = c->scene.nlights;
-    s->nwarnings = c->scene.nwarnings;
-    s->stop_object = -1;
-    s->settings = &c->dbg.settings;
-    return c;
-}
-
 rs_status rs_door_trace_build(rs_core *c, rs_reading r, rs_formula f, rs_error *e)
 {
     const rs_status st = rs_debugger_init_cancel(&c->dbg, &c->scene, r, f, NULL, e);

@@ -12,7 +12,6 @@
 
 /* The door's load and build (door.h): a core whose scene alone is read,
  * its debugger built afterwards. */
-rs_core *rs_door_trace_load(const rs_core_source *src, rs_error *e);
 rs_status rs_door_trace_build(rs_core *c, rs_reading r, rs_formula f, rs_error *e);
 
 /* Runs c's stepper of pixel (x, y) and fills o with its derivation, the
