@@ -116,11 +116,12 @@ struct rs_chk_cmp *rs_chk_debug_cmp(const struct rs_door *door, const struct rs_
                                     int loose, const rs_chk_result *res, rs_chk_debug *d);
 
 /* Opens the debugger window on scene (Tx pixels a row) at res's first
- * divergence, on its reading, with d's numbers beside the reference; win
- * holds the window's own options (--screenshot, --actions, ...). Returns the
+ * divergence, on its reading and in the precision the check ran in (as
+ * --precision names it), with d's numbers beside the reference; win holds
+ * the window's own options (--screenshot, --actions, ...). Returns the
  * window's exit status. */
-int rs_chk_debug_open(const char *who, const char *scene, int Tx, const rs_chk_result *res,
-                      rs_chk_debug *d, int nwin, char **win);
+int rs_chk_debug_open(const char *who, const char *scene, int Tx, const char *precision,
+                      const rs_chk_result *res, rs_chk_debug *d, int nwin, char **win);
 
 /* ---- values files (check_values.c) ----------------------------------------- */
 

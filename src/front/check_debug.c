@@ -90,8 +90,8 @@ struct rs_chk_cmp *rs_chk_debug_cmp(const rs_door *door, const rs_core *core, in
     return c;
 }
 
-int rs_chk_debug_open(const char *who, const char *scene, int Tx, const rs_chk_result *res,
-                      rs_chk_debug *d, int nwin, char **win)
+int rs_chk_debug_open(const char *who, const char *scene, int Tx, const char *precision,
+                      const rs_chk_result *res, rs_chk_debug *d, int nwin, char **win)
 {
     static char slips[128], at[64], actions[4200];
     char *argv[64];
@@ -106,6 +106,8 @@ int rs_chk_debug_open(const char *who, const char *scene, int Tx, const rs_chk_r
     argv[argc++] = (char *)rs_stepping_name((rs_stepping)res->reading.stepping);
     argv[argc++] = "--formula";
     argv[argc++] = res->reading.formula == RS_FORMULA_NAIVE ? "naive" : "stable";
+    argv[argc++] = "--precision";
+    argv[argc++] = (char *)precision;
     /* the first divergence's pixel; the camera's holds at every pixel: the first */
     const rs_chk_div *f = &res->div;
     snprintf(at, sizeof at, "run-to-pixel:%d:%d", f->x >= 0 ? f->x : 0, f->x >= 0 ? f->y : 0);

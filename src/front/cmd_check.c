@@ -338,7 +338,7 @@ static int debug_file(const check_args *a, loaded *l, const rs_chk_result *res)
         rs_chk_debug_free(d);
         return RS_EXIT_INPUT;
     }
-    const int st = rs_chk_debug_open(a->file, l->file, l->Tx, res, d, a->nwin,
+    const int st = rs_chk_debug_open(a->file, l->file, l->Tx, l->door->name, res, d, a->nwin,
                                      (char **)a->win);
     rs_chk_debug_free(d);
     return st ? st : 1;
@@ -416,7 +416,7 @@ static int debug_values(const check_args *a, loaded *l, const rs_chk_result *res
     const int bad = rs_chk_values(a->file, gate, &g) || g.bad;
     l->door->check_free(g.cmp);
     const int st = bad ? RS_EXIT_INPUT
-                       : rs_chk_debug_open(a->file, l->file, l->Tx, res, d, a->nwin,
+                       : rs_chk_debug_open(a->file, l->file, l->Tx, l->door->name, res, d, a->nwin,
                                            (char **)a->win);
     rs_chk_debug_free(d);
     return st ? st : 1;

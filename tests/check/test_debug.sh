@@ -46,6 +46,11 @@ ok "the larger root: the window opens at pixel ($x1, $y1), the student's s besid
 [ -s "$T/shot.png" ] || why="$why; no screenshot"
 ok "the larger root: the screenshot is written" "$why"
 
+# the window steps in the precision the check ran in
+window 1 "" "$D/mistake-larger-root.c" --precision float
+shows "stable · float"
+ok "check --precision float --debug: the window's core is float's too" "$why"
+
 window 1 "next-divergence" "$D/mistake-larger-root.c"
 shows "pixel ($x2, $y2) of 320×240"
 shows "your value: s [$k2] = $got2"
