@@ -2,10 +2,11 @@
  * layout.c — draw: the whole window (four panels and the status bar), panel
  * frames, tooltips, the key-help overlay and the view's own state.
  *
- * Layout on a landscape window: the picture over the schematic on the left
- * (both near 4:3), the code in the middle column, the equations on the right,
- * all at full height so the text can be large; a portrait or square window
- * gets a 2×2 grid instead. The status bar runs along the bottom.
+ * Layout on a landscape window: the picture over the code on the left, the
+ * 3D schematic in the middle, the largest panel, and the equations on the
+ * right, the schematic and the equations at full height; a portrait or
+ * square window gets a 2×2 grid instead. The status bar runs along the
+ * bottom.
  */
 #include <math.h>
 #include <stdio.h>
@@ -32,12 +33,17 @@ void rs_view_init(rs_view *v)
     rs_view_preset(v, RS_PRESET_BEHIND);
 }
 
-/* Behind the observer is turned a little aside and raised, or Po, Pa and the
- * ray would all fall on one point of an orthographic view. */
+/* The default view (RS_PRESET_BEHIND) looks over the observer's shoulder
+ * from well aside and above, a three-quarter view: the line of sight VV
+ * runs across the panel, so Po, the virtual screen and the objects lie
+ * apart along it, as in the lecture's drawing, while the screen still
+ * shows its face (its width foreshortened by cos(yaw), its height by
+ * cos(pitch)). Straight from behind they would all fall on the middle of
+ * an orthographic view. */
 void rs_view_preset(rs_view *v, int preset)
 {
     static const struct { double yaw, pitch; } p[RS_PRESET_COUNT] = {
-        [RS_PRESET_BEHIND] = {0.3, 0.45},
+        [RS_PRESET_BEHIND] = {-0.9, 0.6},
         [RS_PRESET_SIDE] = {-RS_DRAW_PI / 2, 0},
         [RS_PRESET_TOP] = {0, RS_DRAW_PI / 2},
     };
@@ -104,14 +110,19 @@ rs_rect rs_layout_panel(double w, double h, int panel)
         return r;
     }
     if (w >= 1.2 * h) {
-        /* Three columns: visuals, code, equations. */
+        /* Three columns: the picture over the code, the schematic, the
+         * equations. A panel's text size follows its width (rs_text_em:
+         * about 30 em across), so the code column and the equations keep
+         * the width their lines need and the schematic takes the rest; the
+         * code needs only its lines, so the picture takes the top of its
+         * column. */
         const double W = w - 4 * g;
-        const double a = W * 0.34, b = W * 0.30, c = W - a - b;
-        const double half = (H - g) / 2;
+        const double a = W * 0.30, c = W * 0.31, b = W - a - c;
+        const double pic = fmin(a * 0.82, (H - g) * 0.40);
         switch (panel) {
-        case RS_PANEL_IMAGE: r = (rs_rect){g, top, a, half}; break;
-        case RS_PANEL_SCHEMATIC: r = (rs_rect){g, top + half + g, a, half}; break;
-        case RS_PANEL_CODE: r = (rs_rect){2 * g + a, top, b, H}; break;
+        case RS_PANEL_IMAGE: r = (rs_rect){g, top, a, pic}; break;
+        case RS_PANEL_CODE: r = (rs_rect){g, top + pic + g, a, H - pic - g}; break;
+        case RS_PANEL_SCHEMATIC: r = (rs_rect){2 * g + a, top, b, H}; break;
         case RS_PANEL_EQUATIONS: r = (rs_rect){3 * g + a + b, top, c, H}; break;
         default: break;
         }

@@ -52,7 +52,7 @@ typedef enum rs_panel {
 
 /* Preset views of the schematic's orbit camera. */
 typedef enum rs_preset {
-    RS_PRESET_BEHIND, /* from behind and a little above the observer, looking along VV */
+    RS_PRESET_BEHIND, /* over the observer's shoulder, well aside and above: a three-quarter view */
     RS_PRESET_SIDE,   /* from the side: VV runs left to right, UP points up */
     RS_PRESET_TOP,    /* from above: looking down along −UP */
     RS_PRESET_COUNT
