@@ -36,6 +36,11 @@ typedef struct rec_mark {
     int label; /* index into texts, −1: none */
 } rec_mark;
 
+typedef struct rec_part {
+    int mark;
+    box b;
+} rec_part;
+
 typedef struct rec_panel {
     char name[32];
     box b;
@@ -49,6 +54,8 @@ struct rs_layout_report {
     int ntexts, ctexts;
     rec_mark *marks;
     int nmarks, cmarks;
+    rec_part *parts; /* the marks' parts, in the order added */
+    int nparts, cparts;
     int panel;         /* the current panel, −1 before the first */
     rs_text_role role; /* the role of the texts shown next */
     int open;          /* 1 while a mark is begun */
@@ -95,6 +102,7 @@ void rs_layout_report_free(rs_layout_report *r)
         free(r->texts[i].text);
     free(r->texts);
     free(r->marks);
+    free(r->parts);
     free(r->panels);
     free(r);
 }
@@ -255,6 +263,23 @@ int rs_layout_report_end(cairo_t *cr)
     return r->nmarks++;
 }
 
+void rs_layout_report_part(cairo_t *cr, int mark, double x0, double y0, double x1, double y1)
+{
+    rs_layout_report *r = of(cr);
+    if (!r || mark < 0 || mark >= r->nmarks)
+        return;
+    const box m = r->marks[mark].b, d = device_box(cr, x0, y0, x1, y1);
+    const double lx = fmax(d.x, m.x), ly = fmax(d.y, m.y);
+    const double hx = fmin(d.x + d.w, m.x + m.w), hy = fmin(d.y + d.h, m.y + m.h);
+    if (!(hx > lx && hy > ly))
+        return;
+    if (!grow((void **)&r->parts, &r->cparts, r->nparts, sizeof *r->parts)) {
+        r->failed = 1;
+        return;
+    }
+    r->parts[r->nparts++] = (rec_part){mark, {lx, ly, hx - lx, hy - ly}};
+}
+
 void rs_layout_report_link(cairo_t *cr, int mark, int text)
 {
     rs_layout_report *r = of(cr);
@@ -299,11 +324,21 @@ static json_t *report_json(const rs_layout_report *r)
                                                "text", t->text, "box", box_json(t->b), "px", num(t->px),
                                                "role", roles[t->role]));
     }
-    for (int i = 0; i < r->nmarks; i++) {
+    for (int i = 0, p = 0; i < r->nmarks; i++) {
         const rec_mark *m = &r->marks[i];
-        json_array_append_new(marks, json_pack("{s:o, s:s, s:o, s:o}", "panel", panel_json(r, m->panel), "kind",
-                                               kinds[m->kind], "box", box_json(m->b), "label",
-                                               m->label >= 0 ? json_integer(m->label) : json_null()));
+        json_t *o = json_pack("{s:o, s:s, s:o, s:o}", "panel", panel_json(r, m->panel), "kind", kinds[m->kind],
+                              "box", box_json(m->b), "label", m->label >= 0 ? json_integer(m->label) : json_null());
+        /* parts are added mark by mark, after the mark they belong to */
+        json_t *parts = NULL;
+        for (; p < r->nparts && r->parts[p].mark <= i; p++)
+            if (r->parts[p].mark == i) {
+                if (!parts)
+                    parts = json_array();
+                json_array_append_new(parts, box_json(r->parts[p].b));
+            }
+        if (o && parts)
+            json_object_set_new(o, "parts", parts);
+        json_array_append_new(marks, o);
     }
     json_t *o = json_pack("{s:o, s:o, s:o, s:o}", "size", size, "panels", panels, "texts", texts, "marks", marks);
     return o && json_array_size(texts) == (size_t)r->ntexts && json_array_size(marks) == (size_t)r->nmarks ? o

@@ -77,6 +77,12 @@ void rs_layout_report_begin(cairo_t *cr, rs_mark_kind kind);
 void rs_layout_report_path(cairo_t *cr, int fill);
 int rs_layout_report_end(cairo_t *cr);
 
+/* Adds to mark `mark` (an index rs_layout_report_end returned) a part: the
+ * user rectangle x0..x1 × y0..y1, one of the small boxes that together
+ * hold its ink more closely than its box (a diagonal arrow as a staircase);
+ * what lies outside the mark's box is cut off. */
+void rs_layout_report_part(cairo_t *cr, int mark, double x0, double y0, double x1, double y1);
+
 /* Says that text `text` names mark `mark` (either −1: nothing); a mark
  * keeps the first text that names it. */
 void rs_layout_report_link(cairo_t *cr, int mark, int text);

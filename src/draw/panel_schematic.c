@@ -18,17 +18,24 @@
 static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int max)
 {
     static rs_figure f; /* large; drawing is single-threaded per process */
+    static rs_sch_inks ink;
     memset(&f, 0, sizeof f);
+    ink.n = ink.ngroups = 0;
+    ink.open = -1;
+    ink.kind = RS_INK_FIXED;
+    f.ink = &ink;
     f.v = v;
     f.t = rs_theme_highlight(rs_theme_get(v->theme), v->highlight, &f.emphasis);
-    f.in = rs_panel_frame(cr, r, v, RS_TR(v, "Observer, virtual screen and objects"));
-    const double side = fmax(f.in.w, f.in.h);
-    f.guard = (rs_rect){f.in.x - side, f.in.y - side, f.in.w + 2 * side, f.in.h + 2 * side};
+    const rs_rect content = rs_panel_frame(cr, r, v, RS_TR(v, "Observer, virtual screen and objects"));
     f.s = rs_view_snap(v);
     if (!rs_sch_proj(v, f.s, r, &f.p))
         return 0;
     f.em = rs_text_em(r, v) * 0.8;
+    f.in = rs_sch_area(content, f.em, &f.strip);
+    const double side = fmax(f.in.w, f.in.h);
+    f.guard = (rs_rect){f.in.x - side, f.in.y - side, f.in.w + 2 * side, f.in.h + 2 * side};
     f.lw = fmax(1, f.em / 12);
+    f.k = rs_sch_magnify(&f.s->scene->cam);
     rs_sch_measure(&f);
     rs_sch_survey_objects(&f);
 
@@ -46,7 +53,7 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     }
     /* the screen between the objects behind it and those before it */
     rs_sch_draw_objects(cr, &f, 1);
-    rs_sch_draw_screen(cr, &f, pr.x, pr.y, v);
+    rs_sch_draw_screen(cr, &f, pr.x, pr.y);
     rs_sch_draw_objects(cr, &f, 0);
     rs_sch_draw_camera(cr, &f);
     if (have_ray)
@@ -57,11 +64,15 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     if (v->show_boxes && have_ray)
         rs_sch_draw_boxes(cr, &f, v);
 
+    if (pr.x >= 0 && pr.y >= 0)
+        rs_sch_reserve_ray(cr, &f, pr.x, pr.y);
+
     /* Points and labels last, over everything. */
     rs_sch_label_objects(&f);
     rs_sch_name_camera(cr, &f);
     const int placed = rs_sch_place_labels(cr, &f, out, max);
     cairo_restore(cr);
+    rs_sch_draw_legend(cr, &f);
     return placed;
 }
 

@@ -45,9 +45,9 @@ void rs_sch_draw_boxes(cairo_t *cr, rs_figure *f, const rs_view *v)
             cairo_set_dash(cr, dash, 2, 0);
         }
         box_edges(cr, f, b->lo, b->hi);
-        rs_layout_report_begin(cr, RS_MARK_LINE);
-        rs_layout_report_path(cr, 0);
-        rs_layout_report_end(cr);
+        rs_sch_begin(cr, f, RS_MARK_LINE);
+        rs_sch_ink(cr, f, 0);
+        rs_sch_end(cr, f);
         cairo_stroke(cr);
         cairo_set_dash(cr, NULL, 0, 0);
     }

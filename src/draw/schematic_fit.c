@@ -7,6 +7,7 @@
 #include <math.h>
 
 #include "draw/schematic_internal.h"
+#include "draw/text.h"
 
 #define MAX_FIT 256 /* points gathered to fit the view (8 per object); objects past this are still drawn */
 
@@ -64,8 +65,20 @@ int rs_sch_proj(const rs_view *v, const rs_snap *s, rs_rect panel, rs_proj *p)
     dvec3 pts[MAX_FIT];
     int n = gather(s->scene, pts);
     rs_proj_orient(p, s->scene->cam.VV, s->scene->cam.UP, v->yaw, v->pitch);
-    rs_proj_fit(p, pts, n, rs_panel_content(panel, v), 0.09, v->distance > 0 ? v->distance : 1);
+    rs_rect strip;
+    const rs_rect area = rs_sch_area(rs_panel_content(panel, v), rs_text_em(panel, v) * 0.8, &strip);
+    rs_proj_fit(p, pts, n, area, 0.09, v->distance > 0 ? v->distance : 1);
     return 1;
+}
+
+/* Three lines of labels at 0.85 em: the caption and a legend of two. */
+rs_rect rs_sch_area(rs_rect content, double em, rs_rect *strip)
+{
+    const double h = fmin(content.h * 0.3, em * 0.85 * 1.25 * 3 + em * 0.3);
+    rs_rect a = content;
+    a.h = fmax(0, content.h - h);
+    *strip = (rs_rect){content.x, content.y + a.h + em * 0.3, content.w, fmax(0, h - em * 0.3)};
+    return a;
 }
 
 int rs_schematic_proj(const rs_view *v, rs_rect panel, rs_proj *p)

@@ -15,6 +15,7 @@
 #define RS_DRAW_SCHEMATIC_INTERNAL_H
 
 #include "draw/layout.h"
+#include "draw/layout_report.h"
 
 /* Objects drawn (and able to hide what is behind them): those whose outlines
  * the snapshot records; the rest are left out. */
@@ -25,6 +26,38 @@ typedef struct pt {
     double x, y;
 } pt;
 
+/* What ink is for the labels (schematic_ink.c). The labels are placed in
+ * two rounds: those of the camera and the objects first, which keep still
+ * while the scan steps, then those of the current ray. The first round
+ * does not see the ray's own ink but the room kept for it at this pixel
+ * (its line, and its magnified DXTF and DYTF),
+ * so that it finds the same places at every sub-step of a pixel. */
+enum {
+    RS_INK_FIXED,   /* seen by every label */
+    RS_INK_RAY,     /* the current ray's: seen by the second round only */
+    RS_INK_RESERVE, /* the room kept for the ray: seen by the first round only, never drawn */
+};
+
+#define RS_SCH_INK_MAX 24000 /* boxes of ink one frame records; past it, labels see no more */
+#define RS_SCH_GROUPS 256    /* marks one frame records */
+
+/* One box of ink, in panel units, of mark `group` (−1: of none). */
+typedef struct rs_sch_box {
+    double x0, y0, x1, y1;
+    int group, kind;
+} rs_sch_box;
+
+/* The ink of one frame: its boxes, its marks and the layout report's index
+ * of each (−1: none). */
+typedef struct rs_sch_inks {
+    rs_sch_box box[RS_SCH_INK_MAX];
+    int n;
+    int open;               /* the mark being drawn, −1: none */
+    int kind;               /* RS_INK_* of what is drawn now */
+    int ngroups;
+    int mark[RS_SCH_GROUPS];
+} rs_sch_inks;
+
 /* What one frame of the schematic needs, worked out once. */
 typedef struct rs_figure {
     const rs_view *v;
@@ -32,7 +65,9 @@ typedef struct rs_figure {
     const rs_theme *t;
     rs_theme emphasis; /* t with a lesson's highlighted roles made bolder (rs_theme_highlight) */
     rs_proj p;
-    rs_rect in;
+    rs_rect in;    /* the figure: the panel's content above the legend's strip */
+    rs_rect strip; /* the legend and the thinned grid's caption, below the figure */
+    rs_sch_inks *ink; /* what is drawn so far (writable through a const figure) */
     rs_rect guard; /* in widened by its larger side all round: what is drawn is cut to it (schematic_clip.c) */
     double em;     /* label size */
     double lw;     /* base line width */
@@ -49,8 +84,9 @@ typedef struct rs_figure {
         dvec3 c;
         double r;
     } ball[MAX_DRAWN];
-    rs_label_box caption;      /* the screen's caption, which labels keep off (w 0: none) */
-    /* the camera's marks in the layout report, for their labels (−1: none) */
+    int kx, ky;                /* the screen's grid drawn every kx × ky cells (schematic_screen.c) */
+    double k;                  /* the one factor DXTF and DYTF are drawn magnified by */
+    /* the camera's marks, for their labels (−1: none) */
     int mark_VV, mark_VV0, mark_VV1, mark_UP;
     int nlab;      /* labels asked for so far, placed together at the end */
     struct lab {
@@ -60,7 +96,8 @@ typedef struct rs_figure {
         int prio;        /* higher is placed first, and dropped last */
         double size;     /* times em */
         int tag;         /* 1: an object's number, on a plain box */
-        int mark;        /* the mark it names in the layout report, −1: none */
+        int late;        /* 1: placed in the second round (the current ray's) */
+        int mark;        /* the mark it names (rs_sch_end's), −1: none */
     } lab[RS_SCHEMATIC_MAX_LABELS];
 } rs_figure;
 
@@ -72,6 +109,26 @@ static inline pt panel_point(const rs_figure *f, dvec3 q)
     return r;
 }
 
+/* ---- ink (schematic_ink.c) ------------------------------------------------------- */
+
+/* A mark is drawn as the layout report records one (layout_report.h):
+ * begun, each path given before it is stroked or filled, ended; rs_sch_end
+ * returns the mark's number in this frame (−1: none), which labels name. */
+void rs_sch_begin(cairo_t *cr, const rs_figure *f, rs_mark_kind kind);
+void rs_sch_ink(cairo_t *cr, const rs_figure *f, int fill);
+int rs_sch_end(cairo_t *cr, const rs_figure *f);
+
+/* Records the current path as room kept for the ray (RS_INK_RESERVE) and
+ * clears it: nothing is drawn. */
+void rs_sch_reserve(cairo_t *cr, const rs_figure *f, int fill);
+
+/* The layout report's index of mark `group`, −1: none. */
+int rs_sch_mark_of(const rs_figure *f, int group);
+
+/* 1 if the box x0..x1 × y0..y1 meets ink of a mark other than `own`, as a
+ * label of the first round (late 0) or of the second (late 1) sees it. */
+int rs_sch_ink_hits(const rs_figure *f, double x0, double y0, double x1, double y1, int own, int late);
+
 /* ---- the fit (schematic_fit.c) ------------------------------------------------------ */
 
 /* Sets f->centre and f->extent: the centre and radius, in scene space, of
@@ -81,6 +138,16 @@ void rs_sch_measure(rs_figure *f);
 
 /* The view of v fitted to panel, from snapshot s (rs_schematic_proj). */
 int rs_sch_proj(const rs_view *v, const rs_snap *s, rs_rect panel, rs_proj *p);
+
+/* The figure's part of content, the panel's content, for labels of size
+ * em: all of it but a strip at the bottom for the legend and the caption
+ * (in *strip). */
+rs_rect rs_sch_area(rs_rect content, double em, rs_rect *strip);
+
+/* The factor DXTF and DYTF are drawn magnified by: one for both, from the
+ * scene alone (1, 2, 5, 10, 20, ...), so that they are drawn a sixth of the
+ * virtual screen's larger side long, whatever the window's size. */
+double rs_sch_magnify(const rs_snap_camera *c);
 
 /* ---- the guard box (schematic_clip.c) ---------------------------------------------- */
 
@@ -118,11 +185,14 @@ void rs_sch_set_rgb(cairo_t *cr, dcolor c, double alpha);                       
 /* Asks for a label naming panel point q, on the side away from `from`. */
 void rs_sch_label(rs_figure *f, pt q, pt from, rs_role role, const char *markup);
 
-/* The label asked for last names mark (an index in the layout report, −1: none). */
+/* The label asked for last names mark (rs_sch_end's, −1: none). */
 void rs_sch_names(rs_figure *f, int mark);
 
-/* Asks for a legend "text (<b>names</b>)": the lecture's words for a symbol. */
-void rs_sch_legend(rs_figure *f, pt q, pt from, rs_role role, const char *text, const char *names);
+/* The label asked for last is the current ray's: placed in the second round. */
+void rs_sch_late(rs_figure *f);
+
+/* The legend under the figure: the lecture's words for its symbols, once. */
+void rs_sch_draw_legend(cairo_t *cr, rs_figure *f);
 
 /* Places and draws every label asked for; their boxes go to out (up to max).
  * Returns the labels placed. */
@@ -148,8 +218,8 @@ void rs_sch_seen_segment(cairo_t *cr, const rs_figure *f, dvec3 a, dvec3 b);
 /* ---- the virtual screen (schematic_screen.c) ---------------------------------------- */
 
 /* The screen's cells, the picture so far on them, the current row and pixel
- * (cx, cy); the caption of a thinned grid, kept in f->caption. */
-void rs_sch_draw_screen(cairo_t *cr, rs_figure *f, int cx, int cy, const rs_view *v);
+ * (cx, cy); the caption of a thinned grid goes under the figure. */
+void rs_sch_draw_screen(cairo_t *cr, rs_figure *f, int cx, int cy);
 
 /* ---- the lecture's vectors (schematic_vectors.c) ------------------------------------ */
 
@@ -158,6 +228,11 @@ void rs_sch_draw_camera(cairo_t *cr, rs_figure *f);
 
 /* The current ray V of progress pr, its hit X and normal, DXTF and DYTF. */
 void rs_sch_draw_ray(cairo_t *cr, rs_figure *f, rs_progress pr);
+
+/* The room the first round of labels keeps for the ray of pixel (x, y):
+ * its line from Po through the pixel's centre on the screen (and the ray
+ * drawn, if another), and DXTF and DYTF magnified from the pixel's centre. */
+void rs_sch_reserve_ray(cairo_t *cr, rs_figure *f, int x, int y);
 
 /* A student's own V at this pixel, beside the ray, when v->student has one
  * (schematic_student.c). */

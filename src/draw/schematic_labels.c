@@ -34,6 +34,7 @@ void rs_sch_label(rs_figure *f, pt q, pt from, rs_role role, const char *markup)
     l->role = role;
     l->size = 1;
     l->tag = 0;
+    l->late = 0;
     l->mark = -1;
     l->prio = 1;
     for (size_t i = 0; i < sizeof prios / sizeof prios[0]; i++)
@@ -48,19 +49,10 @@ void rs_sch_names(rs_figure *f, int mark)
         f->lab[f->nlab - 1].mark = mark;
 }
 
-/* A legend beside a symbol: the lecture's name for what it shows, "Vetor de
- * Visão (VV)", a little smaller. It is placed after every symbol (priority 3),
- * so that in a crowded view a legend gives way and the symbols stay. */
-void rs_sch_legend(rs_figure *f, pt q, pt from, rs_role role, const char *text, const char *names)
+void rs_sch_late(rs_figure *f)
 {
-    char m[96];
-    snprintf(m, sizeof m, "%s (<b>%s</b>)", text, names);
-    const int n = f->nlab;
-    rs_sch_label(f, q, from, role, m);
-    if (f->nlab > n) {
-        f->lab[n].prio = 3;
-        f->lab[n].size = 0.85;
-    }
+    if (f->nlab > 0)
+        f->lab[f->nlab - 1].late = 1;
 }
 
 /* 1 if boxes a and b (x, y, w, h) overlap. */
@@ -69,29 +61,70 @@ static int overlap(const rs_label_box *a, const rs_label_box *b)
     return a->x < b->x + b->w && b->x < a->x + a->w && a->y < b->y + b->h && b->y < a->y + a->h;
 }
 
-/* Places the labels asked for: the most important first, each at the first
- * of 16 candidate places around its point (two rings of eight directions,
- * starting with the one away from `from`) where its box lies inside the
- * panel and meets no label placed before; a label placed on the outer ring
- * gets a leader line to its point; a label with no free place is dropped,
- * so the least important go first. Draws them, and returns the boxes in out
- * (up to max) for tests, the screen's caption first when there is one. */
+/* 1 if box b meets a label placed before (placed[0..np)). */
+static int meets_label(const rs_label_box *b, const rs_label_box *placed, int np)
+{
+    for (int j = 0; j < np; j++)
+        if (overlap(b, &placed[j]))
+            return 1;
+    return 0;
+}
+
+/* 1 if the leader from q to the nearest point e of box b would cross a label
+ * placed before: tested as the chain of small boxes it is drawn as. */
+static int leader_meets(pt q, pt e, double hw, const rs_label_box *placed, int np)
+{
+    const double len = hypot(e.x - q.x, e.y - q.y);
+    const int n = (int)fmin(256, ceil(len / 4));
+    for (int i = 0; i < n; i++) {
+        const double t0 = (double)i / n, t1 = (double)(i + 1) / n;
+        const double ax = q.x + (e.x - q.x) * t0, ay = q.y + (e.y - q.y) * t0;
+        const double bx = q.x + (e.x - q.x) * t1, by = q.y + (e.y - q.y) * t1;
+        const rs_label_box s = {fmin(ax, bx) - hw, fmin(ay, by) - hw, fabs(bx - ax) + 2 * hw, fabs(by - ay) + 2 * hw,
+                                "", 0};
+        if (meets_label(&s, placed, np))
+            return 1;
+    }
+    return 0;
+}
+
+/* Rings of candidate places a label tries, nearest first, as multiples of
+ * its first distance: far enough out, a point on the virtual screen or in
+ * an object's disc is named from outside it. From the second ring on, a
+ * leader joins the label to its point, and the rings past the fourth try
+ * sixteen directions rather than eight. */
+#define RINGS 10
+static const double ring_at[RINGS] = {1, 2.1, 3.2, 4.5, 6, 8, 10.5, 13.5, 17, 21};
+
+/* Places the labels asked for in two rounds, the camera's and the objects'
+ * first and the current ray's after (schematic_internal.h), each round the
+ * most important first: each label at the first of its candidate places
+ * (RINGS rings of directions, starting with the one away from `from`,
+ * then alternately either side of it) where its box lies inside the figure
+ * and meets no label placed before and no ink of a mark other than its own,
+ * and where its leader, if it needs one, crosses no label. A label with no
+ * such place is dropped, never drawn over anything: in a crowded view the
+ * least important go first. Since the places depend only on what is drawn,
+ * and the first round sees the same room at every sub-step of a pixel, a
+ * label keeps its place while a pixel is stepped. Draws them, and returns
+ * their boxes in out (up to max) for tests. */
 int rs_sch_place_labels(cairo_t *cr, rs_figure *f, rs_label_box *out, int max)
 {
     int order[RS_SCHEMATIC_MAX_LABELS];
     for (int i = 0; i < f->nlab; i++)
         order[i] = i;
-    for (int i = 1; i < f->nlab; i++) /* by priority, stable */
-        for (int j = i; j > 0 && f->lab[order[j]].prio > f->lab[order[j - 1]].prio; j--) {
+    for (int i = 1; i < f->nlab; i++) /* by round, then priority, stable */
+        for (int j = i; j > 0; j--) {
+            const struct lab *x = &f->lab[order[j]], *y = &f->lab[order[j - 1]];
+            if (!(x->late < y->late || (x->late == y->late && x->prio > y->prio)))
+                break;
             int tmp = order[j];
             order[j] = order[j - 1];
             order[j - 1] = tmp;
         }
-    rs_label_box placed[RS_SCHEMATIC_MAX_LABELS + 1];
+    rs_label_box placed[RS_SCHEMATIC_MAX_LABELS];
     int np = 0;
-    if (f->caption.w > 0) /* drawn already: the labels keep off it */
-        placed[np++] = f->caption;
-    const double pad = f->em * 0.2;
+    const double pad = f->em * 0.2, lead = fmax(1, f->lw * 0.6);
     for (int oi = 0; oi < f->nlab; oi++) {
         struct lab *l = &f->lab[order[oi]];
         const double px = f->em * l->size;
@@ -103,12 +136,12 @@ int rs_sch_place_labels(cairo_t *cr, rs_figure *f, rs_label_box *out, int max)
             dx = 1, dy = -1, len = sqrt(2);
         const double a0 = atan2(dy / len, dx / len);
         int done = 0;
-        for (int ring = 0; ring < 3 && !done; ring++)
-            for (int k = 0; k < 8 && !done; k++) {
+        for (int ring = 0; ring < RINGS && !done; ring++)
+            for (int k = 0, dirs = ring > 3 ? 16 : 8; k < dirs && !done; k++) {
                 /* away from `from` first, then alternately either side of it */
                 const int turn = (k + 1) / 2 * (k % 2 ? 1 : -1);
-                const double a = a0 + turn * RS_DRAW_PI / 4;
-                const double off = (l->tag ? f->em * 0.5 : f->em * 0.95) * (1 + ring * 1.1);
+                const double a = a0 + turn * 2 * RS_DRAW_PI / dirs;
+                const double off = (l->tag ? f->em * 0.5 : f->em * 0.95) * ring_at[ring];
                 /* the box's centre: far enough that its edge, not its centre, is `off` away */
                 const double cx = l->q.x + cos(a) * (off + w * 0.5 * fabs(cos(a)) * (ring > 0));
                 const double cy = l->q.y + sin(a) * (off + h * 0.5 * fabs(sin(a)) * (ring > 0));
@@ -116,10 +149,10 @@ int rs_sch_place_labels(cairo_t *cr, rs_figure *f, rs_label_box *out, int max)
                 if (b.x < f->in.x || b.y < f->in.y || b.x + b.w > f->in.x + f->in.w ||
                     b.y + b.h > f->in.y + f->in.h)
                     continue;
-                int free = 1;
-                for (int j = 0; j < np && free; j++)
-                    free = !overlap(&b, &placed[j]);
-                if (!free)
+                if (meets_label(&b, placed, np) || rs_sch_ink_hits(f, b.x, b.y, b.x + b.w, b.y + b.h, l->mark, l->late))
+                    continue;
+                const pt e = {fmax(b.x, fmin(l->q.x, b.x + b.w)), fmax(b.y, fmin(l->q.y, b.y + b.h))};
+                if (ring > 0 && leader_meets(l->q, e, lead / 2 + 1, placed, np))
                     continue;
                 snprintf(b.text, sizeof b.text, "%s", l->markup);
                 placed[np++] = b;
@@ -127,25 +160,75 @@ int rs_sch_place_labels(cairo_t *cr, rs_figure *f, rs_label_box *out, int max)
                 int leader = -1;
                 if (ring > 0) { /* a leader line from the point to the box */
                     rs_theme_rgba(cr, f->t->muted, 0.9);
-                    cairo_set_line_width(cr, fmax(1, f->lw * 0.6));
+                    cairo_set_line_width(cr, lead);
                     cairo_set_dash(cr, NULL, 0, 0);
-                    const double ex = fmax(b.x, fmin(l->q.x, b.x + b.w)), ey = fmax(b.y, fmin(l->q.y, b.y + b.h));
                     cairo_move_to(cr, l->q.x, l->q.y);
-                    cairo_line_to(cr, ex, ey);
-                    rs_layout_report_begin(cr, RS_MARK_LINE);
-                    rs_layout_report_path(cr, 0);
-                    leader = rs_layout_report_end(cr);
+                    cairo_line_to(cr, e.x, e.y);
+                    const int was = f->ink->kind;
+                    f->ink->kind = RS_INK_FIXED;
+                    rs_sch_begin(cr, f, RS_MARK_LINE);
+                    rs_sch_ink(cr, f, 0);
+                    leader = rs_sch_end(cr, f);
+                    f->ink->kind = was;
                     cairo_stroke(cr);
                 }
                 const uint32_t col = l->tag ? f->t->fg
                                    : f->t->role_labels && l->role != RS_ROLE_OBJECT ? f->t->role[l->role].rgb
                                                                                       : f->t->fg;
                 rs_text_label(cr, RS_FONT_SANS, px, cx, cy, col, f->t->panel, l->tag ? 0.6 : 0.78, l->markup);
-                rs_layout_report_link(cr, l->mark, rs_layout_report_last_text(cr));
-                rs_layout_report_link(cr, leader, rs_layout_report_last_text(cr));
+                rs_layout_report_link(cr, rs_sch_mark_of(f, l->mark), rs_layout_report_last_text(cr));
+                rs_layout_report_link(cr, rs_sch_mark_of(f, leader), rs_layout_report_last_text(cr));
             }
     }
     for (int i = 0; i < np && i < max && out; i++)
         out[i] = placed[i];
     return np;
+}
+
+/* The strip under the figure: the thinned grid's caption, then the
+ * lecture's words for the figure's symbols, once (OBS and ALVO are its
+ * words for Po and Pa), each line drawn only if it fits the strip's width
+ * (wrapped, the legend), so that it never runs into the figure. */
+void rs_sch_draw_legend(cairo_t *cr, rs_figure *f)
+{
+    const rs_rect r = f->strip;
+    if (!(r.w > 0 && r.h > 0))
+        return;
+    const double px = f->em * 0.85;
+    double y = r.y;
+    const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_LABEL);
+    if (f->kx > 1 || f->ky > 1) {
+        const rs_snap_camera *c = &f->s->scene->cam;
+        char note[160];
+        snprintf(note, sizeof note, RS_TR(f->v, "virtual screen %d × %d: grid lines every %d × %d pixels"), c->Tx,
+                 c->Ty, f->kx, f->ky);
+        double w, h;
+        rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, note, 0), &w, &h);
+        if (w <= r.w && y + h <= r.y + r.h) {
+            rs_text(cr, RS_FONT_SANS, px, r.x, y, 0, f->t->muted, note);
+            rs_sch_begin(cr, f, RS_MARK_CAPTION);
+            cairo_rectangle(cr, r.x, y, w, h);
+            rs_sch_ink(cr, f, 1);
+            cairo_new_path(cr);
+            const int g = rs_sch_end(cr, f);
+            rs_layout_report_link(cr, rs_sch_mark_of(f, g), rs_layout_report_last_text(cr));
+            y += h;
+        }
+    }
+    char legend[400];
+    snprintf(legend, sizeof legend,
+             "<b>Po</b> OBS · <b>Pa</b> ALVO · <b>VV</b> %s · <b>VV0</b> %s · <b>DXTF</b>, <b>DYTF</b> %s",
+             RS_TR(f->v, "view vector"), RS_TR(f->v, "initial vector"), RS_TR(f->v, "displacement vectors"));
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, legend, 1);
+    pango_layout_set_width(l, (int)(r.w * PANGO_SCALE));
+    pango_layout_set_wrap(l, PANGO_WRAP_WORD);
+    double w, h;
+    rs_text_extent(l, &w, &h);
+    if (y + h <= r.y + r.h + 0.5) {
+        rs_theme_rgb(cr, f->t->muted);
+        cairo_move_to(cr, r.x, y);
+        rs_text_show(cr, l);
+    }
+    pango_layout_set_width(l, -1);
+    rs_layout_report_role(cr, was);
 }

@@ -37,7 +37,7 @@ static void draw_plane(cairo_t *cr, const rs_figure *f, dvec3 Q, dvec3 N, dcolor
                   d3_add(C, d3_add(d3_scale(a, -h), d3_scale(b, h)))};
     rs_sch_poly3(cr, f, q, 4);
     rs_sch_set_rgb(cr, color, 0.18);
-    rs_layout_report_path(cr, 0);
+    rs_sch_ink(cr, f, 0);
     cairo_fill_preserve(cr);
     rs_sch_set_rgb(cr, color, 0.7);
     cairo_set_line_width(cr, f->lw);
@@ -85,7 +85,7 @@ static void draw_sphere(cairo_t *cr, const rs_figure *f, dvec3 centre, double ra
         return;
     const double lit[4] = {fmin(1, color.r + 0.35), fmin(1, color.g + 0.35), fmin(1, color.b + 0.35), 0.85};
     const double dark[4] = {color.r * 0.55, color.g * 0.55, color.b * 0.55, 0.75};
-    rs_layout_report_path(cr, 1);
+    rs_sch_ink(cr, f, 1);
     if (shape == RS_SCH_DISC_WHOLE) {
         cairo_pattern_t *g = cairo_pattern_create_radial(c.x - r * 0.35, c.y - r * 0.4, r * 0.1, c.x, c.y, r);
         cairo_pattern_add_color_stop_rgba(g, 0, lit[0], lit[1], lit[2], lit[3]);
@@ -113,7 +113,7 @@ static int draw_object(cairo_t *cr, const rs_figure *f, const rs_snap_object *o)
 {
     const rs_snap_scene *sc = f->s->scene;
     int wire = 0; /* 1 once the path holds something to stroke */
-    rs_layout_report_begin(cr, RS_MARK_DISC); /* the outline, whatever its strokes */
+    rs_sch_begin(cr, f, RS_MARK_DISC); /* the outline, whatever its strokes */
     for (int i = o->first; i < o->first + o->nstrokes; i++) {
         const rs_snap_stroke *k = &sc->strokes[i];
         switch (k->pen) {
@@ -130,14 +130,14 @@ static int draw_object(cairo_t *cr, const rs_figure *f, const rs_snap_object *o)
         case RS_PEN_DISC:
             rs_sch_circle3(cr, f, k->a, k->b, k->r);
             rs_sch_set_rgb(cr, o->color, 0.35);
-            rs_layout_report_path(cr, 1);
+            rs_sch_ink(cr, f, 1);
             cairo_fill_preserve(cr);
             wire = 1;
             break;
         case RS_PEN_POLYGON:
             rs_sch_poly3(cr, f, &sc->corners[k->first], k->n);
             rs_sch_set_rgb(cr, o->color, 0.4);
-            rs_layout_report_path(cr, 1);
+            rs_sch_ink(cr, f, 1);
             cairo_fill_preserve(cr);
             wire = 1;
             break;
@@ -150,13 +150,13 @@ static int draw_object(cairo_t *cr, const rs_figure *f, const rs_snap_object *o)
         }
     }
     if (!wire)
-        return rs_layout_report_end(cr);
+        return rs_sch_end(cr, f);
     cairo_set_line_width(cr, f->lw * 1.4);
     cairo_set_dash(cr, NULL, 0, 0);
     rs_sch_set_rgb(cr, o->color, 1);
-    rs_layout_report_path(cr, 0);
+    rs_sch_ink(cr, f, 0);
     cairo_stroke(cr);
-    return rs_layout_report_end(cr);
+    return rs_sch_end(cr, f);
 }
 
 /* The survey: each object's outline read once per frame for its anchor and
@@ -269,7 +269,7 @@ void rs_sch_seen_segment(cairo_t *cr, const rs_figure *f, dvec3 a, dvec3 b)
         const pt q = panel_point(f, d3_add(a, d3_scale(d3_sub(b, a), ((double)j / PIECES))));
         cairo_set_dash(cr, hid ? dash : NULL, hid ? 2 : 0, 0);
         rs_sch_segment(cr, f, p, q);
-        rs_layout_report_path(cr, 0);
+        rs_sch_ink(cr, f, 0);
         cairo_stroke(cr);
         i = j;
     }

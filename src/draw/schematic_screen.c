@@ -45,9 +45,10 @@ static void screen_path(cairo_t *cr, const rs_figure *f, double x0, double y0, d
 }
 
 /* Grid lines: every k-th, so at most ~24 lines each way; the current row and
- * cell are always outlined, whatever the thinning, and a caption says how
- * thin the grid is so no one counts its cells as pixels. */
-void rs_sch_draw_screen(cairo_t *cr, rs_figure *f, int cx, int cy, const rs_view *v)
+ * cell are always outlined, whatever the thinning, and the caption under
+ * the figure says how thin the grid is so no one counts its cells as
+ * pixels. */
+void rs_sch_draw_screen(cairo_t *cr, rs_figure *f, int cx, int cy)
 {
     const rs_snap *s = f->s;
     const rs_snap_camera *c = &s->scene->cam;
@@ -92,29 +93,15 @@ void rs_sch_draw_screen(cairo_t *cr, rs_figure *f, int cx, int cy, const rs_view
         rs_sch_line3(cr, f, a, d3_add(a, X));
         cairo_stroke(cr);
     }
-    if (kx > 1 || ky > 1) {
-        char note[128];
-        snprintf(note, sizeof note, RS_TR(v, "virtual screen %d × %d: grid lines every %d × %d pixels"),
-                 Tx, Ty, kx, ky);
-        const double px = f->em * 0.8, x = f->in.x + f->em * 0.3, y = f->in.y + f->in.h - f->em * 1.2;
-        double w, h;
-        rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, note, 1), &w, &h);
-        const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_LABEL);
-        rs_text(cr, RS_FONT_SANS, px, x, y, 0, f->t->muted, note);
-        rs_layout_report_role(cr, was);
-        rs_layout_report_begin(cr, RS_MARK_CAPTION);
-        cairo_rectangle(cr, x, y, w, h);
-        rs_layout_report_path(cr, 1);
-        cairo_new_path(cr);
-        rs_layout_report_link(cr, rs_layout_report_end(cr), rs_layout_report_last_text(cr));
-        f->caption = (rs_label_box){x, y, w, h, "", 100};
-        snprintf(f->caption.text, sizeof f->caption.text, "%.*s", (int)sizeof f->caption.text - 1, note);
-    }
+    f->kx = kx, f->ky = ky; /* said under the figure (rs_sch_draw_legend) */
     screen_path(cr, f, 0, 0, Tx, Ty);
     rs_theme_stroke_style(cr, f->t, RS_ROLE_OBJECT, f->lw);
-    rs_layout_report_begin(cr, RS_MARK_GRID); /* the screen's cells, by their outline */
-    rs_layout_report_path(cr, 0);
-    rs_layout_report_end(cr);
+    /* the screen's cells, the picture on them included: its whole face,
+     * which labels keep off */
+    rs_sch_begin(cr, f, RS_MARK_GRID);
+    rs_sch_ink(cr, f, 1);
+    rs_sch_ink(cr, f, 0);
+    rs_sch_end(cr, f);
     cairo_stroke(cr);
     if (cy >= 0 && cy < Ty) {
         screen_path(cr, f, 0, cy, Tx, cy + 1);
@@ -124,9 +111,9 @@ void rs_sch_draw_screen(cairo_t *cr, rs_figure *f, int cx, int cy, const rs_view
         rs_theme_rgba(cr, f->t->role[RS_ROLE_CURRENT].rgb, 0.55);
         cairo_fill_preserve(cr);
         rs_theme_stroke_style(cr, f->t, RS_ROLE_CURRENT, f->lw);
-        rs_layout_report_begin(cr, RS_MARK_POINT); /* the current pixel's cell */
-        rs_layout_report_path(cr, 0);
-        rs_layout_report_end(cr);
+        rs_sch_begin(cr, f, RS_MARK_POINT); /* the current pixel's cell */
+        rs_sch_ink(cr, f, 0);
+        rs_sch_end(cr, f);
         cairo_stroke(cr);
     }
 }

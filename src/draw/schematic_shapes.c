@@ -13,17 +13,17 @@
  * only if b lies in the guard box, for outside it nothing shows. */
 int rs_sch_arrow(cairo_t *cr, const rs_figure *f, pt a, pt b, double head)
 {
-    rs_layout_report_begin(cr, RS_MARK_ARROW);
+    rs_sch_begin(cr, f, RS_MARK_ARROW);
     rs_sch_segment(cr, f, a, b);
-    rs_layout_report_path(cr, 0);
+    rs_sch_ink(cr, f, 0);
     cairo_stroke(cr);
     /* a far away (or not a number) is brought in along the line, so the
      * head's direction comes from coordinates that cannot overflow */
     if (!rs_sch_in_guard(f, b) || !rs_sch_clip_segment(f, &a, &b))
-        return rs_layout_report_end(cr);
+        return rs_sch_end(cr, f);
     double dx = b.x - a.x, dy = b.y - a.y, len = hypot(dx, dy);
     if (len < 1e-9)
-        return rs_layout_report_end(cr);
+        return rs_sch_end(cr, f);
     head = fmin(head, len * 0.6);
     double ux = dx / len, uy = dy / len;
     cairo_save(cr);
@@ -32,10 +32,10 @@ int rs_sch_arrow(cairo_t *cr, const rs_figure *f, pt a, pt b, double head)
     cairo_line_to(cr, b.x - head * ux + head * 0.45 * uy, b.y - head * uy - head * 0.45 * ux);
     cairo_line_to(cr, b.x - head * ux - head * 0.45 * uy, b.y - head * uy + head * 0.45 * ux);
     cairo_close_path(cr);
-    rs_layout_report_path(cr, 1);
+    rs_sch_ink(cr, f, 1);
     cairo_fill(cr);
     cairo_restore(cr);
-    return rs_layout_report_end(cr);
+    return rs_sch_end(cr, f);
 }
 
 void rs_sch_dot(cairo_t *cr, const rs_figure *f, pt q, double r)
@@ -44,15 +44,15 @@ void rs_sch_dot(cairo_t *cr, const rs_figure *f, pt q, double r)
         return;
     cairo_new_sub_path(cr);
     cairo_arc(cr, q.x, q.y, r, 0, 2 * RS_DRAW_PI);
-    rs_layout_report_path(cr, 1);
+    rs_sch_ink(cr, f, 1);
     cairo_fill(cr);
 }
 
 int rs_sch_point(cairo_t *cr, const rs_figure *f, pt q, double r)
 {
-    rs_layout_report_begin(cr, RS_MARK_POINT);
+    rs_sch_begin(cr, f, RS_MARK_POINT);
     rs_sch_dot(cr, f, q, r);
-    return rs_layout_report_end(cr);
+    return rs_sch_end(cr, f);
 }
 
 /* A circle in 3D (centre, unit normal, radius) as a polyline, from the two

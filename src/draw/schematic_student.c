@@ -41,9 +41,9 @@ void rs_sch_draw_student(cairo_t *cr, rs_figure *f, rs_progress pr)
     cairo_set_line_width(cr, f->lw);
     cairo_new_sub_path(cr);
     cairo_arc(cr, x.x, x.y, f->em * 0.35, 0, 2 * RS_DRAW_PI);
-    rs_layout_report_begin(cr, RS_MARK_POINT);
-    rs_layout_report_path(cr, 0);
-    const int mark = rs_layout_report_end(cr);
+    rs_sch_begin(cr, f, RS_MARK_POINT);
+    rs_sch_ink(cr, f, 0);
+    const int mark = rs_sch_end(cr, f);
     cairo_stroke(cr);
     snprintf(m, sizeof m, "<span foreground=\"#D55E00\"><b>%s</b></span>", RS_TR(f->v, "your X"));
     rs_sch_label(f, x, po, RS_ROLE_MISS, m);

@@ -33,11 +33,11 @@ void rs_sch_draw_camera(cairo_t *cr, rs_figure *f)
     f->mark_UP = rs_sch_arrow(cr, f, po, panel_point(f, d3_add(Po, up_of(f))), f->em * 0.6);
 }
 
-/* A factor 1, 2, 5, 10, 20, ... that makes a vector of panel length len at
- * least `want` long. */
-static double magnify(double len, double want)
+double rs_sch_magnify(const rs_snap_camera *c)
 {
-    if (!(len > 0) || len >= want)
+    const double dx = d3_len(c->DXTF), dy = d3_len(c->DYTF);
+    const double want = fmax(dx * c->Tx, dy * c->Ty) / 6, len = fmin(dx, dy);
+    if (!(len > 0 && isfinite(want)) || len >= want)
         return 1;
     double k = 1;
     static const double ladder[3] = {2, 5, 10};
@@ -47,26 +47,7 @@ static double magnify(double len, double want)
     return k;
 }
 
-/* A vector d drawn from scene point from, magnified to be visible, labelled
- * with its name and the magnification. The factor is chosen from d's true
- * length, not its projection, so a vector seen end-on stays short rather than
- * being stretched a billion times. Returns its tip, in the panel. */
-static pt vector_at(cairo_t *cr, rs_figure *f, dvec3 from, dvec3 d, rs_role role, const char *nm)
-{
-    pt a = panel_point(f, from), b;
-    double k = magnify(d3_len(d) * f->p.scale, f->em * 2.6);
-    b = panel_point(f, d3_add(from, d3_scale(d, k)));
-    rs_theme_stroke_style(cr, f->t, role, f->lw);
-    const int mark = rs_sch_arrow(cr, f, a, b, f->em * 0.6);
-    char m[64];
-    if (k > 1)
-        snprintf(m, sizeof m, "<b>%s</b> ×%g", nm, k);
-    else
-        snprintf(m, sizeof m, "<b>%s</b>", nm);
-    rs_sch_label(f, b, a, role, m);
-    rs_sch_names(f, mark);
-    return b;
-}
+static int inside(pt q, rs_rect r) { return q.x >= r.x && q.y >= r.y && q.x <= r.x + r.w && q.y <= r.y + r.h; }
 
 /* Where the segment from panel point a (inside r) to b (outside) leaves r. */
 static pt exit_point(pt a, pt b, rs_rect r)
@@ -81,11 +62,54 @@ static pt exit_point(pt a, pt b, rs_rect r)
     return (pt){a.x + dx * t, a.y + dy * t};
 }
 
-static int inside(pt q, rs_rect r) { return q.x >= r.x && q.y >= r.y && q.x <= r.x + r.w && q.y <= r.y + r.h; }
+
+/* A vector d drawn from scene point from, magnified by the figure's one
+ * factor f->k and labelled with its name and the factor. One that runs past
+ * the figure stops at its edge, crossed by two short strokes that say it is
+ * cut. Returns its tip as drawn, in the panel. */
+static pt vector_at(cairo_t *cr, rs_figure *f, dvec3 from, dvec3 d, rs_role role, const char *nm)
+{
+    const pt a = panel_point(f, from);
+    pt b = panel_point(f, d3_add(from, d3_scale(d, f->k)));
+    const double in = f->em * 0.4; /* the cut end keeps this far inside */
+    const rs_rect keep = {f->in.x + in, f->in.y + in, f->in.w - 2 * in, f->in.h - 2 * in};
+    const int cut = inside(a, keep) && !inside(b, keep);
+    if (cut)
+        b = exit_point(a, b, keep);
+    rs_theme_stroke_style(cr, f->t, role, f->lw);
+    int mark;
+    if (!cut) {
+        mark = rs_sch_arrow(cr, f, a, b, f->em * 0.6);
+    } else {
+        const double len = hypot(b.x - a.x, b.y - a.y);
+        const double ux = len > 0 ? (b.x - a.x) / len : 0, uy = len > 0 ? (b.y - a.y) / len : 0;
+        const double h = f->em * 0.3, gap = f->lw * 2.5;
+        rs_sch_begin(cr, f, RS_MARK_ARROW);
+        rs_sch_segment(cr, f, a, b);
+        for (int i = 0; i < 2; i++) { /* the cut: two strokes across the end */
+            const double cx = b.x - ux * gap * i, cy = b.y - uy * gap * i;
+            cairo_move_to(cr, cx - uy * h - ux * h * 0.4, cy + ux * h - uy * h * 0.4);
+            cairo_line_to(cr, cx + uy * h + ux * h * 0.4, cy - ux * h + uy * h * 0.4);
+        }
+        rs_sch_ink(cr, f, 0);
+        cairo_stroke(cr);
+        mark = rs_sch_end(cr, f);
+    }
+    char m[64];
+    if (f->k > 1)
+        snprintf(m, sizeof m, "<b>%s</b> ×%g", nm, f->k);
+    else
+        snprintf(m, sizeof m, "<b>%s</b>", nm);
+    rs_sch_label(f, b, a, role, m);
+    rs_sch_names(f, mark);
+    rs_sch_late(f);
+    return b;
+}
 
 /* The current ray's hit X (the winner's if chosen, else the nearest so far,
  * marked "X?") and the normal N there: dashed, and X a ring rather than a
- * dot, when a ball hides it. */
+ * dot, when a ball hides it. X is the ray's ink; N, which points anywhere,
+ * is seen by every label. */
 static void draw_hit(cairo_t *cr, rs_figure *f, dvec3 X, dvec3 N, int chosen)
 {
     const int hid = rs_sch_hidden(f, X);
@@ -96,27 +120,34 @@ static void draw_hit(cairo_t *cr, rs_figure *f, dvec3 X, dvec3 N, int chosen)
         const double dash[2] = {f->lw * 2, f->lw * 2};
         cairo_set_dash(cr, dash, 2, 0);
     }
+    f->ink->kind = RS_INK_FIXED;
     const int normal = rs_sch_arrow(cr, f, px, pn, f->em * 0.55);
+    f->ink->kind = RS_INK_RAY;
     cairo_set_dash(cr, NULL, 0, 0);
     rs_theme_rgb(cr, f->t->role[RS_ROLE_CURRENT].rgb);
-    rs_layout_report_begin(cr, RS_MARK_POINT);
+    rs_sch_begin(cr, f, RS_MARK_POINT);
     if (hid && rs_sch_in_guard(f, px)) { /* hidden behind a sphere: a ring, not a dot */
         cairo_new_sub_path(cr);
         cairo_arc(cr, px.x, px.y, f->em * 0.28, 0, 2 * RS_DRAW_PI);
         cairo_set_line_width(cr, f->lw);
-        rs_layout_report_path(cr, 0);
+        rs_sch_ink(cr, f, 0);
         cairo_stroke(cr);
     } else if (!hid) {
         rs_sch_dot(cr, f, px, f->em * 0.28);
         rs_theme_rgb(cr, f->t->panel);
         rs_sch_dot(cr, f, px, f->em * 0.12);
     }
-    const int x = rs_layout_report_end(cr);
+    const int x = rs_sch_end(cr, f);
     rs_sch_label(f, pn, px, RS_ROLE_NORMAL, "<b>N" "\xE2\x83\x97" "</b>");
     rs_sch_names(f, normal);
+    rs_sch_late(f);
     rs_sch_label(f, px, pn, RS_ROLE_CURRENT, chosen ? "<b>X</b>" : "<b>X</b>?");
     rs_sch_names(f, x);
+    rs_sch_late(f);
 }
+
+/* How far the ray's line runs on a miss: past the whole figure. */
+static double miss_end(const rs_figure *f, dvec3 V) { return 1 + 3 * f->extent / fmax(1e-300, d3_len(V)); }
 
 /* The current ray: V from Po to the screen, then on along the line Po + s·V
  * to the hit (the nearest so far while the objects are being tested, the
@@ -128,23 +159,20 @@ void rs_sch_draw_ray(cairo_t *cr, rs_figure *f, rs_progress pr)
     const dvec3 Po = c->Po, V = f->s->V;
     const pt po = panel_point(f, Po);
     const int hit = f->s->hit;
-    double s_end;
-    if (hit >= 0)
-        s_end = f->s->hit_s;
-    else
-        s_end = 1 + 3 * f->extent / fmax(1e-300, d3_len(V));
+    const double s_end = hit >= 0 ? f->s->hit_s : miss_end(f, V);
     pt ps = panel_point(f, d3_add(Po, V)), pe = panel_point(f, d3_at(Po, V, s_end));
-    rs_layout_report_begin(cr, RS_MARK_LINE); /* the line Po + s·V beyond the screen */
+    f->ink->kind = RS_INK_RAY;
+    rs_sch_begin(cr, f, RS_MARK_LINE); /* the line Po + s·V beyond the screen */
     if (hit >= 0) {
         rs_theme_stroke_style(cr, f->t, RS_ROLE_CURRENT, f->lw * 0.6);
         rs_sch_seen_segment(cr, f, d3_add(Po, V), d3_at(Po, V, s_end)); /* dashed behind spheres */
     } else {
         rs_theme_stroke_style(cr, f->t, RS_ROLE_MISS, f->lw * 0.8);
         rs_sch_segment(cr, f, ps, pe);
-        rs_layout_report_path(cr, 0);
+        rs_sch_ink(cr, f, 0);
         cairo_stroke(cr);
     }
-    rs_layout_report_end(cr);
+    rs_sch_end(cr, f);
     rs_theme_stroke_style(cr, f->t, RS_ROLE_CURRENT, f->lw);
     const int ray = rs_sch_arrow(cr, f, po, ps, f->em * 0.7);
     if (hit >= 0 && !inside(pe, f->in)) {
@@ -156,20 +184,58 @@ void rs_sch_draw_ray(cairo_t *cr, rs_figure *f, rs_progress pr)
         const int off = rs_sch_arrow(cr, f, back, e, f->em * 0.8);
         rs_sch_label(f, back, e, RS_ROLE_CURRENT, RS_TR(f->v, "<b>X</b> off view"));
         rs_sch_names(f, off);
+        rs_sch_late(f);
     } else if (hit >= 0) {
         draw_hit(cr, f, d3_at(Po, V, s_end), f->s->hit_normal, pr.chosen);
     }
-    const pt tip = vector_at(cr, f, d3_add(Po, V), c->DXTF, RS_ROLE_DXTF, "DXTF");
+    vector_at(cr, f, d3_add(Po, V), c->DXTF, RS_ROLE_DXTF, "DXTF");
     vector_at(cr, f, d3_add(Po, V), c->DYTF, RS_ROLE_DYTF, "DYTF");
-    rs_sch_legend(f, tip, ps, RS_ROLE_DXTF, RS_TR(f->v, "displacement vectors"), "DXTF, DYTF");
+    f->ink->kind = RS_INK_FIXED;
     pt mid = {(po.x + ps.x) / 2, (po.y + ps.y) / 2};
     rs_sch_label(f, mid, (pt){mid.x - (ps.y - po.y), mid.y + (ps.x - po.x)}, RS_ROLE_CURRENT, "<b>V</b>");
     rs_sch_names(f, ray);
+    rs_sch_late(f);
 }
 
-/* Po and Pa as dots, and the names of the camera's points and vectors, with
- * the lecture's own names beside the symbols (OBS and ALVO are its words for
- * Po and Pa). Drawn last, over everything. */
+/* The room for the ray of pixel (x, y) at every sub-step: the line from Po
+ * through the pixel's centre Po + VV0 + (x + ½)·DXTF + (y + ½)·DYTF (and
+ * through the V the snapshot holds, when it differs, as a slip makes it)
+ * to past the figure, as wide as X's dot and V's head; and DXTF and DYTF
+ * there, magnified, with their heads. */
+void rs_sch_reserve_ray(cairo_t *cr, rs_figure *f, int x, int y)
+{
+    const rs_snap_camera *c = &f->s->scene->cam;
+    const rs_progress pr = rs_progress_of(f->s);
+    dvec3 V[2];
+    int n = 0;
+    V[n++] = d3_add(c->VV0, d3_add(d3_scale(c->DXTF, x + 0.5), d3_scale(c->DYTF, y + 0.5)));
+    if (pr.built && pr.x == x && pr.y == y && d3_isfinite(f->s->V))
+        V[n++] = f->s->V;
+    cairo_save(cr);
+    cairo_set_line_width(cr, f->em * 0.8);
+    for (int i = 0; i < n; i++) {
+        const double s_end = fmax(miss_end(f, V[i]), f->s->hit >= 0 ? f->s->hit_s : 0);
+        rs_sch_segment(cr, f, panel_point(f, c->Po), panel_point(f, d3_at(c->Po, V[i], s_end)));
+        rs_sch_reserve(cr, f, 0);
+    }
+    /* DXTF and DYTF at the pixel's centre, as vector_at draws them */
+    const dvec3 at = d3_add(c->Po, V[0]);
+    const rs_rect keep = {f->in.x + f->em * 0.4, f->in.y + f->em * 0.4, f->in.w - f->em * 0.8, f->in.h - f->em * 0.8};
+    cairo_set_line_width(cr, f->em * 0.7);
+    for (int i = 0; i < 2; i++) {
+        const pt a = panel_point(f, at);
+        pt b = panel_point(f, d3_add(at, d3_scale(i ? c->DYTF : c->DXTF, f->k)));
+        if (inside(a, keep) && !inside(b, keep))
+            b = exit_point(a, b, keep);
+        rs_sch_segment(cr, f, a, b);
+        rs_sch_reserve(cr, f, 0);
+    }
+    cairo_restore(cr);
+}
+
+/* Po and Pa as dots, and the names of the camera's points and vectors: one
+ * label each, the lecture's symbol (the legend under the figure gives the
+ * lecture's words for them). Drawn last, over everything. */
 void rs_sch_name_camera(cairo_t *cr, rs_figure *f)
 {
     const rs_snap_camera *c = &f->s->scene->cam;
@@ -193,12 +259,4 @@ void rs_sch_name_camera(cairo_t *cr, rs_figure *f)
     rs_sch_names(f, f->mark_VV0);
     rs_sch_label(f, panel_point(f, d3_add(Po, up_of(f))), po, RS_ROLE_UP, "<b>UP</b>");
     rs_sch_names(f, f->mark_UP);
-    rs_sch_legend(f, vv_mid, (pt){vv_mid.x, vv_mid.y + 1}, RS_ROLE_VV, RS_TR(f->v, "view vector"), "VV");
-    rs_sch_names(f, f->mark_VV);
-    rs_sch_legend(f, p0, po, RS_ROLE_CORNER, RS_TR(f->v, "initial vector"), "VV0");
-    rs_sch_names(f, f->mark_VV0);
-    rs_sch_legend(f, po, panel_point(f, d3_add(Po, d3_scale(c->VV, 0.3))), RS_ROLE_OBJECT, "OBS", "Po");
-    rs_sch_names(f, mpo);
-    rs_sch_legend(f, pa, (pt){pa.x + f->em, pa.y + f->em}, RS_ROLE_OBJECT, "ALVO", "Pa");
-    rs_sch_names(f, mpa);
 }

@@ -11,9 +11,12 @@ Boxes are [x, y, w, h] in device pixels; two boxes overlap when they share
 an area wider and taller than TOLERANCE (a shared edge is not an overlap).
 The body size is the median glyph height of the texts whose role is body,
 or --body-px. A mark's box bounds what it draws, so a long diagonal arrow
-covers more than its ink: the rule is as strict as the report is.
+covers more than its ink; a mark that lists its parts (small boxes that
+hold its ink, a diagonal arrow as a staircase) covers only what they do.
 
-Usage: check_layout.py [--body-px PX] REPORT.json
+--rules R1,R2 checks only those rules (the summary still names all four).
+
+Usage: check_layout.py [--body-px PX] [--rules LIST] REPORT.json
 Exit status: 0 no violation, 1 some, 2 a report that cannot be read or does
 not keep the report's keys.
 """
@@ -52,8 +55,11 @@ def valid(r):
                 not box(t["box"]) or not isinstance(t["px"], (int, float))):
             return "a text is not {panel, text, box, px, role}"
     for m in r["marks"]:
-        if not isinstance(m, dict) or set(m) != {"panel", "kind", "box", "label"} or not box(m["box"]):
-            return "a mark is not {panel, kind, box, label}"
+        if (not isinstance(m, dict) or set(m) - {"parts"} != {"panel", "kind", "box", "label"} or
+                not box(m["box"])):
+            return "a mark is not {panel, kind, box, label} (and parts)"
+        if "parts" in m and not (isinstance(m["parts"], list) and all(box(b) for b in m["parts"])):
+            return "a mark's parts are not a list of boxes"
         if m["label"] is not None and not (isinstance(m["label"], int) and 0 <= m["label"] < len(r["texts"])):
             return "a mark's label is not the index of a text"
     return None
@@ -63,8 +69,8 @@ def describe(t, i):
     return "text %d %r (%s, %s)" % (i, t["text"], t["role"], t["panel"])
 
 
-def check(r, body_px=None):
-    """Every violation of r, as (rule, message) pairs."""
+def check(r, body_px=None, rules=RULES):
+    """Every violation of r of the given rules, as (rule, message) pairs."""
     out = []
     texts, marks = r["texts"], r["marks"]
     panels = {p["name"]: p["box"] for p in r["panels"]}
@@ -75,7 +81,8 @@ def check(r, body_px=None):
                 out.append(("labels-intersect", "%s and %s" % (describe(texts[i], i), describe(texts[j], j))))
     for i in labels:
         for n, m in enumerate(marks):
-            if m["label"] != i and overlap(texts[i]["box"], m["box"]):
+            if m["label"] != i and overlap(texts[i]["box"], m["box"]) and (
+                    "parts" not in m or any(overlap(texts[i]["box"], b) for b in m["parts"])):
                 named = ("names text %d" % m["label"]) if m["label"] is not None else "named by no text"
                 out.append(("label-covers-mark", "%s covers mark %d (%s, %s, %s)" %
                             (describe(texts[i], i), n, m["kind"], m["panel"], named)))
@@ -92,19 +99,26 @@ def check(r, body_px=None):
         for i, t in enumerate(texts):
             if t["px"] < body_px - 0.01:
                 out.append(("text-too-small", "%s is %.2f px, the body %.2f px" % (describe(t, i), t["px"], body_px)))
-    return out
+    return [v for v in out if v[0] in rules]
 
 
 def main(argv):
-    args, body_px = argv[1:], None
-    if len(args) == 3 and args[0] == "--body-px":
-        try:
-            body_px = float(args[1])
-        except ValueError:
-            args = []
+    args, body_px, rules = argv[1:], None, RULES
+    while len(args) > 1 and args[0] in ("--body-px", "--rules"):
+        if args[0] == "--body-px":
+            try:
+                body_px = float(args[1])
+            except ValueError:
+                args = []
+                break
+        else:
+            rules = tuple(args[1].split(","))
+            if not rules or any(x not in RULES for x in rules):
+                args = []
+                break
         args = args[2:]
     if len(args) != 1:
-        print("usage: check_layout.py [--body-px PX] REPORT.json", file=sys.stderr)
+        print("usage: check_layout.py [--body-px PX] [--rules LIST] REPORT.json", file=sys.stderr)
         return 2
     try:
         with open(args[0], encoding="utf-8") as f:
@@ -116,7 +130,7 @@ def main(argv):
     if why:
         print("check_layout: %s: %s" % (args[0], why), file=sys.stderr)
         return 2
-    found = check(r, body_px)
+    found = check(r, body_px, rules)
     for rule, msg in found:
         print("%s: %s" % (rule, msg))
     counts = {rule: sum(1 for f in found if f[0] == rule) for rule in RULES}
