@@ -33,7 +33,8 @@ typedef struct rec_mark {
     int panel;
     rs_mark_kind kind;
     box b;
-    int label; /* index into texts, −1: none */
+    int label;  /* index into texts, −1: none */
+    int parted; /* 1: told by its parts (rs_layout_report_parted) */
 } rec_mark;
 
 typedef struct rec_part {
@@ -259,7 +260,7 @@ int rs_layout_report_end(cairo_t *cr)
         r->failed = 1;
         return -1;
     }
-    r->marks[r->nmarks] = (rec_mark){r->panel, r->kind, {r->x0, r->y0, r->x1 - r->x0, r->y1 - r->y0}, -1};
+    r->marks[r->nmarks] = (rec_mark){r->panel, r->kind, {r->x0, r->y0, r->x1 - r->x0, r->y1 - r->y0}, -1, 0};
     return r->nmarks++;
 }
 
@@ -278,6 +279,13 @@ void rs_layout_report_part(cairo_t *cr, int mark, double x0, double y0, double x
         return;
     }
     r->parts[r->nparts++] = (rec_part){mark, {lx, ly, hx - lx, hy - ly}};
+}
+
+void rs_layout_report_parted(cairo_t *cr, int mark)
+{
+    rs_layout_report *r = of(cr);
+    if (r && mark >= 0 && mark < r->nmarks)
+        r->marks[mark].parted = 1;
 }
 
 void rs_layout_report_link(cairo_t *cr, int mark, int text)
@@ -329,7 +337,7 @@ static json_t *report_json(const rs_layout_report *r)
         json_t *o = json_pack("{s:o, s:s, s:o, s:o}", "panel", panel_json(r, m->panel), "kind", kinds[m->kind],
                               "box", box_json(m->b), "label", m->label >= 0 ? json_integer(m->label) : json_null());
         /* parts are added mark by mark, after the mark they belong to */
-        json_t *parts = NULL;
+        json_t *parts = m->parted ? json_array() : NULL;
         for (; p < r->nparts && r->parts[p].mark <= i; p++)
             if (r->parts[p].mark == i) {
                 if (!parts)

@@ -83,6 +83,11 @@ int rs_layout_report_end(cairo_t *cr);
  * what lies outside the mark's box is cut off. */
 void rs_layout_report_part(cairo_t *cr, int mark, double x0, double y0, double x1, double y1);
 
+/* Says that mark `mark` is told by its parts (rs_layout_report_part), even
+ * if it has none: one whose ink the figure treats as ground (a plane's
+ * faint patch) and that lies wholly outside the clip has none. */
+void rs_layout_report_parted(cairo_t *cr, int mark);
+
 /* Says that text `text` names mark `mark` (either −1: nothing); a mark
  * keeps the first text that names it. */
 void rs_layout_report_link(cairo_t *cr, int mark, int text);

@@ -21,12 +21,15 @@
  * least this many panel units wide. */
 #define RULER_MIN_CELL 14.0
 
-/* Inside the panel's content, room for the rulers when cells are large. */
+/* Inside the panel's content, room for the rulers when cells are large,
+ * and for the current pixel's halo between them and the picture (at most
+ * HALO units: rulers()). */
+#define HALO 5.0
 static rs_rect picture_area(rs_rect in, double em, int rulers)
 {
     if (!rulers)
         return in;
-    rs_rect a = {in.x + em * 1.6, in.y + em * 1.1, in.w - em * 1.6, in.h - em * 1.1};
+    rs_rect a = {in.x + em * 1.6 + HALO, in.y + em * 1.1 + HALO, in.w - em * 1.6 - HALO, in.h - em * 1.1 - HALO};
     return a;
 }
 
@@ -209,6 +212,9 @@ static void rulers(cairo_t *cr, const rs_theme *t, rs_rect pic, double s, int Tx
                    double px)
 {
     int kx = (int)ceil(px * 1.6 / s), ky = (int)ceil(px * 1.2 / s);
+    /* the numbers keep clear of the current pixel's outline and its halo,
+     * which reach past the picture's edge (below) */
+    const double halo = fmin(HALO, (fmax(2, fmin(4, s / 6)) + 2.5) / 2 + (s >= 8 ? 0 : (8 - s) / 2) + 1);
     char num[16];
     cairo_save(cr);
     cairo_rectangle(cr, in.x, in.y, in.w, in.h);
@@ -216,11 +222,11 @@ static void rulers(cairo_t *cr, const rs_theme *t, rs_rect pic, double s, int Tx
     const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_LABEL);
     for (int x = 0; x < Tx; x += kx < 1 ? 1 : kx) {
         snprintf(num, sizeof num, "%d", x);
-        rs_text(cr, RS_FONT_MONO, px, pic.x + (x + 0.5) * s, pic.y - px * 1.35, 0.5, t->muted, num);
+        rs_text(cr, RS_FONT_MONO, px, pic.x + (x + 0.5) * s, pic.y - px * 1.35 - halo, 0.5, t->muted, num);
     }
     for (int y = 0; y < Ty; y += ky < 1 ? 1 : ky) {
         snprintf(num, sizeof num, "%d", y);
-        rs_text(cr, RS_FONT_MONO, px, pic.x - px * 0.4, pic.y + (y + 0.5) * s - px * 0.6, 1, t->muted, num);
+        rs_text(cr, RS_FONT_MONO, px, pic.x - px * 0.4 - halo, pic.y + (y + 0.5) * s - px * 0.6, 1, t->muted, num);
     }
     rs_layout_report_role(cr, was);
     cairo_restore(cr);

@@ -67,13 +67,19 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     if (pr.x >= 0 && pr.y >= 0)
         rs_sch_reserve_ray(cr, &f, pr.x, pr.y);
 
-    /* Points and labels last, over everything. */
+    /* Points and labels last, over everything, in their rounds
+     * (schematic_internal.h); the normal between the ray's and the hit's. */
     rs_sch_label_objects(&f);
     rs_sch_name_camera(cr, &f);
-    const int placed = rs_sch_place_labels(cr, &f, out, max);
+    rs_sch_place_labels(cr, &f, 0);
+    rs_sch_place_labels(cr, &f, 1);
+    rs_sch_draw_normal(cr, &f);
+    rs_sch_place_labels(cr, &f, 2);
     cairo_restore(cr);
     rs_sch_draw_legend(cr, &f);
-    return placed;
+    for (int i = 0; i < f.np && i < max && out; i++)
+        out[i] = f.placed[i];
+    return f.np;
 }
 
 void rs_draw_schematic(cairo_t *cr, rs_rect r, const rs_view *v) { draw(cr, r, v, NULL, 0); }

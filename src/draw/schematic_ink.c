@@ -141,9 +141,9 @@ void rs_sch_ink(cairo_t *cr, const rs_figure *f, int fill)
     record(cr, f, fill, f->ink->open, f->ink->kind);
 }
 
-void rs_sch_reserve(cairo_t *cr, const rs_figure *f, int fill)
+void rs_sch_reserve(cairo_t *cr, const rs_figure *f, int fill, int kind)
 {
-    record(cr, f, fill, -1, RS_INK_RESERVE);
+    record(cr, f, fill, -1, kind);
     cairo_new_path(cr);
 }
 
@@ -155,6 +155,7 @@ int rs_sch_end(cairo_t *cr, const rs_figure *f)
     if (g < 0)
         return -1;
     k->mark[g] = m;
+    rs_layout_report_parted(cr, m);
     if (m >= 0)
         for (int i = 0; i < k->n; i++)
             if (k->box[i].group == g)
@@ -167,15 +168,18 @@ int rs_sch_mark_of(const rs_figure *f, int group)
     return group >= 0 && group < f->ink->ngroups ? f->ink->mark[group] : -1;
 }
 
-int rs_sch_ink_hits(const rs_figure *f, double x0, double y0, double x1, double y1, int own, int late)
+int rs_sch_ink_hits(const rs_figure *f, double x0, double y0, double x1, double y1, int own, int round)
 {
+    /* the rounds that see each kind of ink (schematic_internal.h) */
+    static const unsigned seen_by[] = {
+        [RS_INK_FIXED] = 7, [RS_INK_RAY] = 6, [RS_INK_HIT] = 4, [RS_INK_RES_LINE] = 3, [RS_INK_RES_VEC] = 1,
+    };
     const rs_sch_inks *k = f->ink;
+    const unsigned me = 1u << round;
     for (int i = 0; i < k->n; i++) {
         const rs_sch_box *b = &k->box[i];
-        if (b->group == own && own >= 0)
+        if ((b->group == own && own >= 0) || !(seen_by[b->kind] & me))
             continue;
-        if (b->kind == (late ? RS_INK_RESERVE : RS_INK_RAY))
-            continue; /* a late label sees the ray, an early one the room kept for it */
         if (b->x0 < x1 && x0 < b->x1 && b->y0 < y1 && y0 < b->y1)
             return 1;
     }

@@ -27,19 +27,25 @@ typedef struct pt {
 } pt;
 
 /* What ink is for the labels (schematic_ink.c). The labels are placed in
- * two rounds: those of the camera and the objects first, which keep still
- * while the scan steps, then those of the current ray. The first round
- * does not see the ray's own ink but the room kept for it at this pixel
- * (its line, and its magnified DXTF and DYTF),
- * so that it finds the same places at every sub-step of a pixel. */
+ * three rounds, so that each keeps still while the scan steps through a
+ * pixel: the camera's and the objects' first (round 0), then those of the
+ * current pixel's ray, V, DXTF and DYTF (round 1), then those of its hit,
+ * X and the normal N (round 2), which change as the objects are tested.
+ * An earlier round does not see the ink of a later one but the room kept
+ * for it at this pixel, the same at every sub-step: the ray's whole line
+ * (where X, its dot and the ray beyond the screen can be) and, for round 0,
+ * DXTF and DYTF magnified. N, which can point anywhere, is drawn after
+ * round 1 and stops short of the labels placed. */
 enum {
-    RS_INK_FIXED,   /* seen by every label */
-    RS_INK_RAY,     /* the current ray's: seen by the second round only */
-    RS_INK_RESERVE, /* the room kept for the ray: seen by the first round only, never drawn */
+    RS_INK_FIXED,    /* seen by every round */
+    RS_INK_RAY,      /* V, DXTF, DYTF: seen by rounds 1 and 2 */
+    RS_INK_HIT,      /* X, N, the ray past the screen: seen by round 2 */
+    RS_INK_RES_LINE, /* room for the ray's line: seen by rounds 0 and 1, never drawn */
+    RS_INK_RES_VEC,  /* room for DXTF and DYTF: seen by round 0, never drawn */
 };
 
-#define RS_SCH_INK_MAX 24000 /* boxes of ink one frame records; past it, labels see no more */
-#define RS_SCH_GROUPS 256    /* marks one frame records */
+#define RS_SCH_INK_MAX 65536 /* boxes of ink one frame records; past it, labels see no more */
+#define RS_SCH_GROUPS 1024   /* marks one frame records */
 
 /* One box of ink, in panel units, of mark `group` (−1: of none). */
 typedef struct rs_sch_box {
@@ -96,9 +102,15 @@ typedef struct rs_figure {
         int prio;        /* higher is placed first, and dropped last */
         double size;     /* times em */
         int tag;         /* 1: an object's number, on a plain box */
-        int late;        /* 1: placed in the second round (the current ray's) */
+        int round;       /* 0, 1 or 2: the round it is placed in (RS_INK_* above) */
         int mark;        /* the mark it names (rs_sch_end's), −1: none */
     } lab[RS_SCHEMATIC_MAX_LABELS];
+    rs_label_box placed[RS_SCHEMATIC_MAX_LABELS]; /* the labels placed so far */
+    int np;
+    struct normal {                 /* N at the hit, drawn after round 1 (rs_sch_draw_normal) */
+        int have, hidden;
+        pt from, to;
+    } normal;
 } rs_figure;
 
 /* The panel point of scene point q. */
@@ -118,16 +130,16 @@ void rs_sch_begin(cairo_t *cr, const rs_figure *f, rs_mark_kind kind);
 void rs_sch_ink(cairo_t *cr, const rs_figure *f, int fill);
 int rs_sch_end(cairo_t *cr, const rs_figure *f);
 
-/* Records the current path as room kept for the ray (RS_INK_RESERVE) and
- * clears it: nothing is drawn. */
-void rs_sch_reserve(cairo_t *cr, const rs_figure *f, int fill);
+/* Records the current path as room kept for the ray (kind RS_INK_RES_*)
+ * and clears it: nothing is drawn. */
+void rs_sch_reserve(cairo_t *cr, const rs_figure *f, int fill, int kind);
 
 /* The layout report's index of mark `group`, −1: none. */
 int rs_sch_mark_of(const rs_figure *f, int group);
 
 /* 1 if the box x0..x1 × y0..y1 meets ink of a mark other than `own`, as a
- * label of the first round (late 0) or of the second (late 1) sees it. */
-int rs_sch_ink_hits(const rs_figure *f, double x0, double y0, double x1, double y1, int own, int late);
+ * label of round `round` sees it. */
+int rs_sch_ink_hits(const rs_figure *f, double x0, double y0, double x1, double y1, int own, int round);
 
 /* ---- the fit (schematic_fit.c) ------------------------------------------------------ */
 
@@ -188,15 +200,16 @@ void rs_sch_label(rs_figure *f, pt q, pt from, rs_role role, const char *markup)
 /* The label asked for last names mark (rs_sch_end's, −1: none). */
 void rs_sch_names(rs_figure *f, int mark);
 
-/* The label asked for last is the current ray's: placed in the second round. */
-void rs_sch_late(rs_figure *f);
+/* The label asked for last is placed in round `round` (1: the ray's, 2:
+ * its hit's; labels are asked for in round 0). */
+void rs_sch_round(rs_figure *f, int round);
 
 /* The legend under the figure: the lecture's words for its symbols, once. */
 void rs_sch_draw_legend(cairo_t *cr, rs_figure *f);
 
-/* Places and draws every label asked for; their boxes go to out (up to max).
- * Returns the labels placed. */
-int rs_sch_place_labels(cairo_t *cr, rs_figure *f, rs_label_box *out, int max);
+/* Places and draws the labels of round `round`, after those placed before
+ * (f->placed). */
+void rs_sch_place_labels(cairo_t *cr, rs_figure *f, int round);
 
 /* ---- objects (schematic_objects.c) -------------------------------------------------- */
 
@@ -226,8 +239,13 @@ void rs_sch_draw_screen(cairo_t *cr, rs_figure *f, int cx, int cy);
 /* VV, VV1, VV0 and UP from Po. */
 void rs_sch_draw_camera(cairo_t *cr, rs_figure *f);
 
-/* The current ray V of progress pr, its hit X and normal, DXTF and DYTF. */
+/* The current ray V of progress pr, its hit X, DXTF and DYTF; the normal at
+ * X is kept in f->normal. */
 void rs_sch_draw_ray(cairo_t *cr, rs_figure *f, rs_progress pr);
+
+/* The normal N kept by rs_sch_draw_ray, stopped short of the labels placed
+ * so far, and its label. */
+void rs_sch_draw_normal(cairo_t *cr, rs_figure *f);
 
 /* The room the first round of labels keeps for the ray of pixel (x, y):
  * its line from Po through the pixel's centre on the screen (and the ray

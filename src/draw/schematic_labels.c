@@ -18,12 +18,14 @@
 /* Asks for a label naming panel point q, preferably on the side away from
  * `from` (so it does not sit on the line it names), with the priority of
  * the symbol it names (prios; any other label gets 1); labels are placed
- * together once everything is drawn (rs_sch_place_labels). */
+ * together once everything is drawn (rs_sch_place_labels), round by round.
+ * N goes first in its round, before X: X's label changes from "X?" to "X"
+ * as the hit is chosen, and N then keeps its place. */
 void rs_sch_label(rs_figure *f, pt q, pt from, rs_role role, const char *markup)
 {
     static const struct { const char *name; int prio; } prios[] = {
         {"<b>Po</b>", 12}, {"<b>V</b>", 11}, {"<b>X</b>", 10}, {"<b>X</b>?", 10}, {"<b>Pa</b>", 9},
-        {"<b>VV</b>", 8}, {"<b>N" "\xE2\x83\x97" "</b>", 7}, {"<b>DXTF", 6}, {"<b>DYTF", 6},
+        {"<b>VV</b>", 8}, {"<b>N" "\xE2\x83\x97" "</b>", 13}, {"<b>DXTF", 6}, {"<b>DYTF", 6},
         {"<b>UP</b>", 5}, {"<b>VV0</b>", 4}, {"<b>VV1</b>", 4},
     };
     if (f->nlab >= RS_SCHEMATIC_MAX_LABELS || !isfinite(q.x) || !isfinite(q.y))
@@ -34,7 +36,7 @@ void rs_sch_label(rs_figure *f, pt q, pt from, rs_role role, const char *markup)
     l->role = role;
     l->size = 1;
     l->tag = 0;
-    l->late = 0;
+    l->round = 0;
     l->mark = -1;
     l->prio = 1;
     for (size_t i = 0; i < sizeof prios / sizeof prios[0]; i++)
@@ -49,10 +51,10 @@ void rs_sch_names(rs_figure *f, int mark)
         f->lab[f->nlab - 1].mark = mark;
 }
 
-void rs_sch_late(rs_figure *f)
+void rs_sch_round(rs_figure *f, int round)
 {
     if (f->nlab > 0)
-        f->lab[f->nlab - 1].late = 1;
+        f->lab[f->nlab - 1].round = round;
 }
 
 /* 1 if boxes a and b (x, y, w, h) overlap. */
@@ -96,36 +98,31 @@ static int leader_meets(pt q, pt e, double hw, const rs_label_box *placed, int n
 #define RINGS 10
 static const double ring_at[RINGS] = {1, 2.1, 3.2, 4.5, 6, 8, 10.5, 13.5, 17, 21};
 
-/* Places the labels asked for in two rounds, the camera's and the objects'
- * first and the current ray's after (schematic_internal.h), each round the
- * most important first: each label at the first of its candidate places
- * (RINGS rings of directions, starting with the one away from `from`,
- * then alternately either side of it) where its box lies inside the figure
- * and meets no label placed before and no ink of a mark other than its own,
- * and where its leader, if it needs one, crosses no label. A label with no
- * such place is dropped, never drawn over anything: in a crowded view the
- * least important go first. Since the places depend only on what is drawn,
- * and the first round sees the same room at every sub-step of a pixel, a
- * label keeps its place while a pixel is stepped. Draws them, and returns
- * their boxes in out (up to max) for tests. */
-int rs_sch_place_labels(cairo_t *cr, rs_figure *f, rs_label_box *out, int max)
+/* Places the labels of round `round` (schematic_internal.h), the most
+ * important first: each at the first of its candidate places (RINGS rings
+ * of directions, starting with the one away from `from`, then alternately
+ * either side of it) where its box lies inside the figure and meets no
+ * label placed before and no ink of a mark other than its own that this
+ * round sees, and where its leader, if it needs one, crosses no label. A
+ * label with no such place is dropped, never drawn over anything: in a
+ * crowded view the least important go first. Since the places depend only
+ * on what a round sees, which is the same at every sub-step of a pixel up
+ * to that round, a label keeps its place while a pixel is stepped. */
+void rs_sch_place_labels(cairo_t *cr, rs_figure *f, int round)
 {
-    int order[RS_SCHEMATIC_MAX_LABELS];
+    int order[RS_SCHEMATIC_MAX_LABELS], n = 0;
     for (int i = 0; i < f->nlab; i++)
-        order[i] = i;
-    for (int i = 1; i < f->nlab; i++) /* by round, then priority, stable */
-        for (int j = i; j > 0; j--) {
-            const struct lab *x = &f->lab[order[j]], *y = &f->lab[order[j - 1]];
-            if (!(x->late < y->late || (x->late == y->late && x->prio > y->prio)))
-                break;
+        if (f->lab[i].round == round)
+            order[n++] = i;
+    for (int i = 1; i < n; i++) /* by priority, stable */
+        for (int j = i; j > 0 && f->lab[order[j]].prio > f->lab[order[j - 1]].prio; j--) {
             int tmp = order[j];
             order[j] = order[j - 1];
             order[j - 1] = tmp;
         }
-    rs_label_box placed[RS_SCHEMATIC_MAX_LABELS];
-    int np = 0;
+    rs_label_box *placed = f->placed;
     const double pad = f->em * 0.2, lead = fmax(1, f->lw * 0.6);
-    for (int oi = 0; oi < f->nlab; oi++) {
+    for (int oi = 0; oi < n; oi++) {
         struct lab *l = &f->lab[order[oi]];
         const double px = f->em * l->size;
         double w, h;
@@ -149,13 +146,14 @@ int rs_sch_place_labels(cairo_t *cr, rs_figure *f, rs_label_box *out, int max)
                 if (b.x < f->in.x || b.y < f->in.y || b.x + b.w > f->in.x + f->in.w ||
                     b.y + b.h > f->in.y + f->in.h)
                     continue;
-                if (meets_label(&b, placed, np) || rs_sch_ink_hits(f, b.x, b.y, b.x + b.w, b.y + b.h, l->mark, l->late))
+                if (meets_label(&b, placed, f->np) ||
+                    rs_sch_ink_hits(f, b.x, b.y, b.x + b.w, b.y + b.h, l->mark, round))
                     continue;
                 const pt e = {fmax(b.x, fmin(l->q.x, b.x + b.w)), fmax(b.y, fmin(l->q.y, b.y + b.h))};
-                if (ring > 0 && leader_meets(l->q, e, lead / 2 + 1, placed, np))
+                if (ring > 0 && leader_meets(l->q, e, lead / 2 + 1, placed, f->np))
                     continue;
                 snprintf(b.text, sizeof b.text, "%s", l->markup);
-                placed[np++] = b;
+                placed[f->np++] = b;
                 done = 1;
                 int leader = -1;
                 if (ring > 0) { /* a leader line from the point to the box */
@@ -180,9 +178,6 @@ int rs_sch_place_labels(cairo_t *cr, rs_figure *f, rs_label_box *out, int max)
                 rs_layout_report_link(cr, rs_sch_mark_of(f, leader), rs_layout_report_last_text(cr));
             }
     }
-    for (int i = 0; i < np && i < max && out; i++)
-        out[i] = placed[i];
-    return np;
 }
 
 /* The strip under the figure: the thinned grid's caption, then the

@@ -71,5 +71,6 @@ void rs_sch_draw_secondary(cairo_t *cr, rs_figure *f)
         const pt mid = {(a.x + b.x) / 2, (a.y + b.y) / 2};
         rs_sch_label(f, mid, (pt){mid.x - (b.y - a.y), mid.y + (b.x - a.x)}, RS_ROLE_OBJECT, m);
         rs_sch_names(f, mark);
+        rs_sch_round(f, 2);
     }
 }

@@ -32,6 +32,7 @@ void rs_sch_draw_student(cairo_t *cr, rs_figure *f, rs_progress pr)
         snprintf(m, sizeof m, "<span foreground=\"#D55E00\"><b>%s</b></span>", RS_TR(f->v, "your V"));
         rs_sch_label(f, ps, po, RS_ROLE_MISS, m);
         rs_sch_names(f, mark);
+        rs_sch_round(f, 1);
         return;
     }
     /* V agrees (intersec is compared on the student's own V): their point
@@ -48,4 +49,5 @@ void rs_sch_draw_student(cairo_t *cr, rs_figure *f, rs_progress pr)
     snprintf(m, sizeof m, "<span foreground=\"#D55E00\"><b>%s</b></span>", RS_TR(f->v, "your X"));
     rs_sch_label(f, x, po, RS_ROLE_MISS, m);
     rs_sch_names(f, mark);
+    rs_sch_round(f, 2);
 }

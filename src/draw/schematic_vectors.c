@@ -102,28 +102,18 @@ static pt vector_at(cairo_t *cr, rs_figure *f, dvec3 from, dvec3 d, rs_role role
         snprintf(m, sizeof m, "<b>%s</b>", nm);
     rs_sch_label(f, b, a, role, m);
     rs_sch_names(f, mark);
-    rs_sch_late(f);
+    rs_sch_round(f, 1);
     return b;
 }
 
 /* The current ray's hit X (the winner's if chosen, else the nearest so far,
- * marked "X?") and the normal N there: dashed, and X a ring rather than a
- * dot, when a ball hides it. X is the ray's ink; N, which points anywhere,
- * is seen by every label. */
+ * marked "X?"): a ring rather than a dot when a ball hides it; the normal N
+ * there is kept for rs_sch_draw_normal. */
 static void draw_hit(cairo_t *cr, rs_figure *f, dvec3 X, dvec3 N, int chosen)
 {
     const int hid = rs_sch_hidden(f, X);
     pt px = panel_point(f, X);
-    rs_theme_stroke_style(cr, f->t, RS_ROLE_NORMAL, f->lw);
-    pt pn = panel_point(f, d3_add(X, d3_scale(N, f->extent * 0.18)));
-    if (hid) {
-        const double dash[2] = {f->lw * 2, f->lw * 2};
-        cairo_set_dash(cr, dash, 2, 0);
-    }
-    f->ink->kind = RS_INK_FIXED;
-    const int normal = rs_sch_arrow(cr, f, px, pn, f->em * 0.55);
-    f->ink->kind = RS_INK_RAY;
-    cairo_set_dash(cr, NULL, 0, 0);
+    f->normal = (struct normal){1, hid, px, panel_point(f, d3_add(X, d3_scale(N, f->extent * 0.18)))};
     rs_theme_rgb(cr, f->t->role[RS_ROLE_CURRENT].rgb);
     rs_sch_begin(cr, f, RS_MARK_POINT);
     if (hid && rs_sch_in_guard(f, px)) { /* hidden behind a sphere: a ring, not a dot */
@@ -138,12 +128,54 @@ static void draw_hit(cairo_t *cr, rs_figure *f, dvec3 X, dvec3 N, int chosen)
         rs_sch_dot(cr, f, px, f->em * 0.12);
     }
     const int x = rs_sch_end(cr, f);
-    rs_sch_label(f, pn, px, RS_ROLE_NORMAL, "<b>N" "\xE2\x83\x97" "</b>");
-    rs_sch_names(f, normal);
-    rs_sch_late(f);
-    rs_sch_label(f, px, pn, RS_ROLE_CURRENT, chosen ? "<b>X</b>" : "<b>X</b>?");
+    rs_sch_label(f, px, f->normal.to, RS_ROLE_CURRENT, chosen ? "<b>X</b>" : "<b>X</b>?");
     rs_sch_names(f, x);
-    rs_sch_late(f);
+    rs_sch_round(f, 2);
+}
+
+/* The first fraction of the segment a–b (drawn hw wide) that enters a
+ * label placed so far, 1 if none: where N must stop. */
+static double free_run(const rs_figure *f, pt a, pt b, double hw)
+{
+    enum { STEPS = 64 };
+    for (int i = 1; i <= STEPS; i++) {
+        const double t = (double)i / STEPS;
+        const double x = a.x + (b.x - a.x) * t, y = a.y + (b.y - a.y) * t;
+        for (int j = 0; j < f->np; j++) {
+            const rs_label_box *l = &f->placed[j];
+            if (x + hw > l->x && x - hw < l->x + l->w && y + hw > l->y && y - hw < l->y + l->h)
+                return (double)(i - 1) / STEPS;
+        }
+    }
+    return 1;
+}
+
+/* N from X, dashed when X is hidden, as long as the labels already placed
+ * let it be (it points anywhere, and they were placed without it); at
+ * least a third of it, or it is left out with its label. */
+void rs_sch_draw_normal(cairo_t *cr, rs_figure *f)
+{
+    if (!f->normal.have)
+        return;
+    const pt a = f->normal.from;
+    pt b = f->normal.to;
+    const double t = free_run(f, a, b, f->em * 0.35);
+    if (t < 1.0 / 3)
+        return;
+    b = (pt){a.x + (b.x - a.x) * t, a.y + (b.y - a.y) * t};
+    const int was = f->ink->kind;
+    f->ink->kind = RS_INK_HIT;
+    rs_theme_stroke_style(cr, f->t, RS_ROLE_NORMAL, f->lw);
+    if (f->normal.hidden) {
+        const double dash[2] = {f->lw * 2, f->lw * 2};
+        cairo_set_dash(cr, dash, 2, 0);
+    }
+    const int normal = rs_sch_arrow(cr, f, a, b, f->em * 0.55);
+    cairo_set_dash(cr, NULL, 0, 0);
+    f->ink->kind = was;
+    rs_sch_label(f, b, a, RS_ROLE_NORMAL, "<b>N" "\xE2\x83\x97" "</b>");
+    rs_sch_names(f, normal);
+    rs_sch_round(f, 2);
 }
 
 /* How far the ray's line runs on a miss: past the whole figure. */
@@ -161,7 +193,7 @@ void rs_sch_draw_ray(cairo_t *cr, rs_figure *f, rs_progress pr)
     const int hit = f->s->hit;
     const double s_end = hit >= 0 ? f->s->hit_s : miss_end(f, V);
     pt ps = panel_point(f, d3_add(Po, V)), pe = panel_point(f, d3_at(Po, V, s_end));
-    f->ink->kind = RS_INK_RAY;
+    f->ink->kind = RS_INK_HIT; /* the ray past the screen ends at the hit, which moves */
     rs_sch_begin(cr, f, RS_MARK_LINE); /* the line Po + s·V beyond the screen */
     if (hit >= 0) {
         rs_theme_stroke_style(cr, f->t, RS_ROLE_CURRENT, f->lw * 0.6);
@@ -173,8 +205,10 @@ void rs_sch_draw_ray(cairo_t *cr, rs_figure *f, rs_progress pr)
         cairo_stroke(cr);
     }
     rs_sch_end(cr, f);
+    f->ink->kind = RS_INK_RAY;
     rs_theme_stroke_style(cr, f->t, RS_ROLE_CURRENT, f->lw);
     const int ray = rs_sch_arrow(cr, f, po, ps, f->em * 0.7);
+    f->ink->kind = RS_INK_HIT;
     if (hit >= 0 && !inside(pe, f->in)) {
         /* the hit lies outside the view: an arrowhead where the ray leaves it, and a label that says so */
         const pt e = exit_point(ps, pe, f->in);
@@ -184,17 +218,18 @@ void rs_sch_draw_ray(cairo_t *cr, rs_figure *f, rs_progress pr)
         const int off = rs_sch_arrow(cr, f, back, e, f->em * 0.8);
         rs_sch_label(f, back, e, RS_ROLE_CURRENT, RS_TR(f->v, "<b>X</b> off view"));
         rs_sch_names(f, off);
-        rs_sch_late(f);
+        rs_sch_round(f, 2);
     } else if (hit >= 0) {
         draw_hit(cr, f, d3_at(Po, V, s_end), f->s->hit_normal, pr.chosen);
     }
+    f->ink->kind = RS_INK_RAY;
     vector_at(cr, f, d3_add(Po, V), c->DXTF, RS_ROLE_DXTF, "DXTF");
     vector_at(cr, f, d3_add(Po, V), c->DYTF, RS_ROLE_DYTF, "DYTF");
     f->ink->kind = RS_INK_FIXED;
     pt mid = {(po.x + ps.x) / 2, (po.y + ps.y) / 2};
     rs_sch_label(f, mid, (pt){mid.x - (ps.y - po.y), mid.y + (ps.x - po.x)}, RS_ROLE_CURRENT, "<b>V</b>");
     rs_sch_names(f, ray);
-    rs_sch_late(f);
+    rs_sch_round(f, 1);
 }
 
 /* The room for the ray of pixel (x, y) at every sub-step: the line from Po
@@ -216,7 +251,7 @@ void rs_sch_reserve_ray(cairo_t *cr, rs_figure *f, int x, int y)
     for (int i = 0; i < n; i++) {
         const double s_end = fmax(miss_end(f, V[i]), f->s->hit >= 0 ? f->s->hit_s : 0);
         rs_sch_segment(cr, f, panel_point(f, c->Po), panel_point(f, d3_at(c->Po, V[i], s_end)));
-        rs_sch_reserve(cr, f, 0);
+        rs_sch_reserve(cr, f, 0, RS_INK_RES_LINE);
     }
     /* DXTF and DYTF at the pixel's centre, as vector_at draws them */
     const dvec3 at = d3_add(c->Po, V[0]);
@@ -228,7 +263,7 @@ void rs_sch_reserve_ray(cairo_t *cr, rs_figure *f, int x, int y)
         if (inside(a, keep) && !inside(b, keep))
             b = exit_point(a, b, keep);
         rs_sch_segment(cr, f, a, b);
-        rs_sch_reserve(cr, f, 0);
+        rs_sch_reserve(cr, f, 0, RS_INK_RES_VEC);
     }
     cairo_restore(cr);
 }
