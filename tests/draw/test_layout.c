@@ -40,14 +40,30 @@ Test(layout, panels_tile_the_window)
     cr_expect_eq(rs_layout_hit(1280, 720, -5, 10), -1);
 }
 
-Test(layout, picture_and_schematic_share_a_column)
+/* At the classroom's window sizes the picture sits over the code, the
+ * schematic is the middle column at full height and the largest panel, and
+ * the code and equations columns keep the width their lines need (30 em
+ * at the smallest em, 10: 300 units at 1024 × 768). */
+Test(layout, the_schematic_is_the_largest_panel)
 {
-    rs_rect i = rs_layout_panel(1280, 720, RS_PANEL_IMAGE), s = rs_layout_panel(1280, 720, RS_PANEL_SCHEMATIC);
-    rs_rect c = rs_layout_panel(1280, 720, RS_PANEL_CODE), e = rs_layout_panel(1280, 720, RS_PANEL_EQUATIONS);
-    cr_expect_eq(i.x, s.x);
-    cr_expect_lt(i.y, s.y);
-    cr_expect(i.x < c.x && c.x < e.x, "then the code, then the equations");
-    cr_expect_gt(c.h, 2 * i.h - 20, "code and equations get the full height");
+    static const double sizes[][2] = {{1024, 768}, {1280, 720}, {1366, 768}, {1920, 1080}};
+    for (size_t k = 0; k < sizeof sizes / sizeof sizes[0]; k++) {
+        const double w = sizes[k][0], h = sizes[k][1];
+        rs_rect r[RS_PANEL_STATUS];
+        for (int p = 0; p < RS_PANEL_STATUS; p++)
+            r[p] = rs_layout_panel(w, h, p);
+        const rs_rect i = r[RS_PANEL_IMAGE], c = r[RS_PANEL_CODE], s = r[RS_PANEL_SCHEMATIC],
+                      e = r[RS_PANEL_EQUATIONS];
+        cr_expect(i.x == c.x && i.y < c.y, "%gx%g: the picture over the code", w, h);
+        cr_expect(c.x < s.x && s.x < e.x, "%gx%g: then the schematic, then the equations", w, h);
+        cr_expect(s.h == e.h && s.h > 0.85 * h, "%gx%g: the schematic at full height", w, h);
+        for (int p = 0; p < RS_PANEL_STATUS; p++)
+            if (p != RS_PANEL_SCHEMATIC)
+                cr_expect_gt(s.w * s.h, 1.15 * r[p].w * r[p].h, "%gx%g: the schematic larger than panel %d", w, h,
+                             p);
+        cr_expect_geq(c.w, 300, "%gx%g: the code's lines fit", w, h);
+        cr_expect_geq(e.w, 300, "%gx%g: the equations' lines fit", w, h);
+    }
 }
 
 Test(layout, view_defaults_and_steps)

@@ -9,11 +9,13 @@
  * The window's layout there (layout.c, rs_layout_panel), by hand:
  *   gap g = max(4, min(1280, 720) / 160) = 4.5, status bar sb = max(24,
  *   min(56, 720 / 24)) = 30; the columns share W = 1280 − 4g = 1262:
- *   a = 0.34·W = 429.08, b = 0.30·W = 378.6, c = W − a − b = 454.32; the
- *   panels' height H = 720 − 30 − 2g = 681, each half (H − g) / 2 = 338.25.
+ *   a = 0.30·W = 378.6 (the picture over the code), c = 0.31·W = 391.22
+ *   (the equations), b = W − a − c = 492.18 (the schematic); the panels'
+ *   height H = 720 − 30 − 2g = 681, the picture's min(0.82·a, 0.40·(H − g))
+ *   = 270.6 and the code's the rest, H − 270.6 − g = 405.9.
  * Text sizes (text.c, rs_text_em: min(h / 19, w / 30), within 10..44):
  *   the code panel's em = 378.6 / 30 = 12.62, its title 0.95 em = 11.989;
- *   the schematic's em = 429.08 / 30 = 14.303, its labels 0.8 em = 11.442;
+ *   the schematic's em = 492.18 / 30 = 16.406, its labels 0.8 em = 13.125;
  *   the status bar's text half the bar's height (layout.c), 15.
  */
 #include <jansson.h>
@@ -146,6 +148,7 @@ Test(layout_report, has_exactly_the_contracts_keys_and_types)
     static const char *const pk[] = {"name", "box"};
     static const char *const tk[] = {"panel", "text", "box", "px", "role"};
     static const char *const mk[] = {"panel", "kind", "box", "label"};
+    static const char *const mkp[] = {"panel", "kind", "box", "label", "parts"};
     static const char *const roles[] = {"title", "body", "label", "hint", "status"};
     static const char *const kinds[] = {"disc", "arrow", "line", "point", "grid", "caption"};
     static const char *const panels[] = {"image", "schematic", "code", "equations", "status"};
@@ -177,8 +180,27 @@ Test(layout_report, has_exactly_the_contracts_keys_and_types)
         cr_expect(s && !strstr(s, "<b>") && !strstr(s, "</") && !strstr(s, "&lt;") && !strstr(s, "&amp;"),
                   "text %zu: %s", i, s);
     }
+    size_t parted = 0;
     json_array_foreach(json_object_get(r, "marks"), i, o) {
-        cr_expect(has_keys(o, mk, 4), "mark %zu", i);
+        /* the contract's four keys, and a schematic's mark its parts: boxes
+         * that lie in the mark's box */
+        const json_t *parts = json_object_get(o, "parts");
+        cr_expect(parts ? has_keys(o, mkp, 5) : has_keys(o, mk, 4), "mark %zu", i);
+        if (parts) {
+            parted++;
+            cr_expect(json_is_array(parts), "mark %zu", i);
+            cr_expect_str_eq(json_string_value(json_object_get(o, "panel")), "schematic", "mark %zu", i);
+            const json_t *b = json_object_get(o, "box");
+            size_t k;
+            json_t *q;
+            json_array_foreach(parts, k, q) {
+                cr_expect(is_box(q), "mark %zu part %zu", i, k);
+                cr_expect(at(q, 0) >= at(b, 0) - 0.011 && at(q, 1) >= at(b, 1) - 0.011 &&
+                              at(q, 0) + at(q, 2) <= at(b, 0) + at(b, 2) + 0.021 &&
+                              at(q, 1) + at(q, 3) <= at(b, 1) + at(b, 3) + 0.021,
+                          "mark %zu part %zu lies in its box", i, k);
+            }
+        }
         cr_expect(one_of(json_object_get(o, "panel"), panels, 5), "mark %zu", i);
         cr_expect(one_of(json_object_get(o, "kind"), kinds, 6), "mark %zu", i);
         cr_expect(is_box(json_object_get(o, "box")), "mark %zu", i);
@@ -187,6 +209,7 @@ Test(layout_report, has_exactly_the_contracts_keys_and_types)
                                       (size_t)json_integer_value(l) < ntexts),
                   "mark %zu", i);
     }
+    cr_expect_gt(parted, 5, "the schematic's marks have their parts");
     json_decref(r);
 }
 
@@ -197,10 +220,12 @@ Test(layout_report, panels_tile_the_page_as_the_layout_says)
         const char *name;
         double box[4];
     } want[] = {
-        {"image", {4.5, 4.5, 429.08, 338.25}},
-        {"schematic", {4.5, 347.25, 429.08, 338.25}},  /* below it, a gap apart: 4.5 + 338.25 + 4.5 */
-        {"code", {438.08, 4.5, 378.6, 681}},           /* 2g + a */
-        {"equations", {821.18, 4.5, 454.32, 681}},     /* 3g + a + b */
+        /* W = 1280 − 4g = 1262: a = 0.30 W, c = 0.31 W, b the rest; the
+         * picture min(0.82 a, 0.40 (H − g)) = min(310.45, 270.6) high */
+        {"image", {4.5, 4.5, 378.6, 270.6}},
+        {"code", {4.5, 279.6, 378.6, 405.9}},          /* below it, a gap apart, to the foot: 681 − 270.6 − 4.5 */
+        {"schematic", {387.6, 4.5, 492.18, 681}},      /* 2g + a, the full height */
+        {"equations", {884.28, 4.5, 391.22, 681}},     /* 3g + a + b */
         {"status", {0, 690, 1280, 30}},                /* 720 − sb */
     };
     for (size_t k = 0; k < sizeof want / sizeof want[0]; k++) {
@@ -230,7 +255,7 @@ Test(layout_report, known_texts_in_their_panels_at_their_sizes)
     t = json_array_get(texts, (size_t)vv0);
     cr_expect_str_eq(json_string_value(json_object_get(t, "role")), "label");
     cr_expect(inside(json_object_get(t, "box"), panel_box(r, "schematic")));
-    cr_expect(fabs(json_number_value(json_object_get(t, "px")) - 11.442) <= 0.01, "px %g",
+    cr_expect(fabs(json_number_value(json_object_get(t, "px")) - 13.125) <= 0.01, "px %g",
               json_number_value(json_object_get(t, "px")));
     /* the label names an arrow: VV0, from Po to the screen's corner */
     size_t i;
@@ -295,14 +320,18 @@ Test(layout_report, twice_the_scale_twice_the_boxes)
         for (size_t i = 0; i < 4; i++)
             cr_expect(fabs(at(panel_box(b, names[k]), i) - 2 * at(panel_box(a, names[k]), i)) <= 0.02, "%s", names[k]);
     /* marks are paths: twice as large, but for the hairlines that stay one
-     * device pixel wide and the rounding of a stroke's end */
+     * device pixel wide and the rounding of a stroke's end; a label's
+     * leader goes where its label was placed, which an image's hinted
+     * widths may change (docs/layout-report.md) */
     const json_t *ma = json_object_get(a, "marks"), *mb = json_object_get(b, "marks");
     cr_assert_eq(json_array_size(ma), json_array_size(mb));
     for (size_t j = 0; j < json_array_size(ma); j++)
         for (size_t i = 0; i < 4; i++)
-            cr_expect(fabs(at(json_object_get(json_array_get(mb, j), "box"), i) -
-                           2 * at(json_object_get(json_array_get(ma, j), "box"), i)) <= 1.6,
-                      "mark %zu", j);
+            if (!(strcmp(json_string_value(json_object_get(json_array_get(ma, j), "kind")), "line") == 0 &&
+                  json_is_integer(json_object_get(json_array_get(ma, j), "label"))))
+                cr_expect(fabs(at(json_object_get(json_array_get(mb, j), "box"), i) -
+                               2 * at(json_object_get(json_array_get(ma, j), "box"), i)) <= 1.6,
+                          "mark %zu", j);
     /* texts: the same, at twice the glyph height; the titles (drawn at a
      * place the layout fixes, not after other text) start twice as far in */
     const json_t *ta = json_object_get(a, "texts"), *tb = json_object_get(b, "texts");

@@ -69,6 +69,28 @@ Test(schematic, behind_view_puts_po_in_front_of_the_screen)
     cr_expect_gt(oy, ay, "seen from above and behind, Po is lower on the panel than Pa");
 }
 
+/* The default view spreads the figure along the line of sight: it looks at
+ * VV from between 40° and 70° (cos 0.77 to 0.34), so VV runs across the
+ * panel at least sin 40° = 0.64 of its length and the virtual screen, at
+ * right angles to VV, still shows its face; Po, then the screen's centre
+ * Po + VV, then Pa's sphere lie apart along it, left to right. */
+Test(schematic, default_view_is_three_quarter)
+{
+    rs_proj p;
+    rs_view v;
+    rs_view_init(&v);
+    f.view.yaw = v.yaw, f.view.pitch = v.pitch;
+    cr_assert(rs_schematic_proj(&f.view, panel, &p));
+    const dvec3 VV = dv(f.st.cam.VV);
+    const double c = fabs(p.dir[0] * VV.x + p.dir[1] * VV.y + p.dir[2] * VV.z) / d3_len(VV);
+    cr_expect(c > 0.34 && c < 0.77, "cos of the angle between the view and VV: %g", c);
+    double ox, oy, ax, ay;
+    project(&p, f.st.cam.d.Po, &ox, &oy);
+    project(&p, f.st.cam.d.Pa, &ax, &ay);
+    cr_expect_gt(hypot(ax - ox, ay - oy), 0.64 * d3_len(VV) * p.scale, "VV runs across the panel");
+    cr_expect_gt(ax, ox, "Po on the left, the screen and the objects to its right");
+}
+
 Test(schematic, figure_fits_the_panel)
 {
     rs_proj p;
@@ -190,9 +212,10 @@ Test(schematic, labels_never_overlap_and_stay_inside)
     labels_fit(319, 239, b);
 }
 
-/* The labels of scene's schematic at the end of pixel (x, y), in the
- * default view, on a panel of w × h: into b; returns how many. */
-static int labels_at(const char *path, int x, int y, int w, int h, rs_label_box *b)
+/* The labels of scene's schematic at the end of pixel (x, y), in preset
+ * view `preset` zoomed by `zoom`, on a panel of w × h: into b; returns how
+ * many. */
+static int labels_at(const char *path, int x, int y, int w, int h, int preset, double zoom, rs_label_box *b)
 {
     rs_scene scene;
     rs_stepper st;
@@ -204,6 +227,8 @@ static int labels_at(const char *path, int x, int y, int w, int h, rs_label_box 
     rs_view_init(&v);
     v.core = &st;
     v.fill = rs_snap_fill_from;
+    rs_view_preset(&v, preset);
+    v.distance = zoom;
     cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, w, h);
     cairo_t *cr = cairo_create(sf);
     const int n = rs_schematic_labels(cr, (rs_rect){0, 0, w, h}, &v, b, RS_SCHEMATIC_MAX_LABELS);
@@ -215,52 +240,49 @@ static int labels_at(const char *path, int x, int y, int w, int h, rs_label_box 
 }
 
 /* The benchmark scene's 640×480 screen is drawn with a thinned grid and
- * says so in a caption at the panel's foot; pixel (320, 300), exported at
- * 800×600, crowds the labels down there, and none may lie on the caption
- * (the legend of VV0 once did). */
-Test(schematic, labels_keep_off_the_screens_caption)
+ * says so in a caption under the figure; pixel (320, 300), at 800×600,
+ * crowds the labels, and none may reach the strip of the caption and the
+ * legend: the bottom three lines of labels (0.85 em, 1.25 apart) and a
+ * gap of 0.3 em, with em = 0.8 of the panel's (rs_text_em: 600 / 19,
+ * 800 / 30 → 26.67, so 21.33), 74.4 units above the content's foot. */
+Test(schematic, labels_keep_off_the_strip_under_the_figure)
 {
     rs_label_box b[RS_SCHEMATIC_MAX_LABELS];
-    const int n = labels_at("scenes/bench-spheres.scene", 320, 300, 800, 600, b);
+    const int n = labels_at("scenes/bench-spheres.scene", 320, 300, 800, 600, RS_PRESET_BEHIND, 1, b);
     cr_assert_gt(n, 8);
-    cr_assert(strncmp(b[0].text, "virtual screen 640", 18) == 0, "the caption comes first: %s", b[0].text);
-    for (int i = 1; i < n; i++)
-        cr_expect(!(b[i].x < b[0].x + b[0].w && b[0].x < b[i].x + b[i].w && b[i].y < b[0].y + b[0].h &&
-                    b[0].y < b[i].y + b[i].h),
-                  "label %s lies on the caption", b[i].text);
+    rs_view v;
+    rs_view_init(&v);
+    const rs_rect in = rs_panel_content((rs_rect){0, 0, 800, 600}, &v);
+    const double em = 800.0 / 30 * 0.8, strip = em * 0.85 * 1.25 * 3 + em * 0.3;
+    cr_assert_float_eq(strip, 74.4, 1e-9);
+    for (int i = 0; i < n; i++)
+        cr_expect_leq(b[i].y + b[i].h, in.y + in.h - strip + 1e-9, "label %s reaches the strip", b[i].text);
 }
 
-/* A ground hit far to the left lies outside the default view: the ray is
- * marked where it leaves the panel, and the label says so. */
+/* A ground hit far to the left lies outside the side view zoomed in twice:
+ * the ray is marked where it leaves the panel, and the label says so. */
 Test(schematic, a_hit_out_of_view_is_marked)
 {
     rs_label_box b[RS_SCHEMATIC_MAX_LABELS];
-    labels_fit(5, 125, b); /* the last drawing: the whole window at 1900x1000, top view */
-    const int m = labels_at("scenes/lecture.scene", 5, 125, 426, 333, b);
+    const int m = labels_at("scenes/lecture.scene", 5, 125, 640, 480, RS_PRESET_SIDE, 2, b);
     int off = 0;
     for (int i = 0; i < m; i++)
         off |= strstr(b[i].text, "off view") != NULL;
     cr_expect(off, "the hit is marked off view");
 }
 
-/* The lecture's names beside its symbols, in the view's language, placed by
- * the same layout (labels_fit checks that no label leaves the panel or meets
- * another, legends included). Pixel (8, 6) of the 16 × 12 scene, seen from
- * the side in a large panel: room for every legend. */
-Test(schematic, legends_name_the_lectures_vectors)
+/* One label per thing, the lecture's symbol: at pixel (8, 6) of the 16 × 12
+ * scene, in both languages, Po, Pa, VV, VV0, VV1, UP, V, X and N once each
+ * and no legend among the labels (the legend under the figure gives the
+ * lecture's words once). */
+Test(schematic, one_label_per_thing)
 {
     rs_label_box b[RS_SCHEMATIC_MAX_LABELS];
-    static const char *const want[][2] = {
-        {"view vector (<b>VV</b>)", "Vetor de Visão (<b>VV</b>)"},
-        {"displacement vectors (<b>DXTF, DYTF</b>)", "vetores-deslocamento (<b>DXTF, DYTF</b>)"},
-        {"initial vector (<b>VV0</b>)", "Vetor Inicial (<b>VV0</b>)"},
-        {"OBS (<b>Po</b>)", "OBS (<b>Po</b>)"},
-        {"ALVO (<b>Pa</b>)", "ALVO (<b>Pa</b>)"},
-    };
+    static const char *const want[] = {"<b>Po</b>", "<b>Pa</b>", "<b>VV</b>", "<b>VV0</b>", "<b>VV1</b>",
+                                       "<b>UP</b>", "<b>V</b>", "<b>X</b>", "<b>N" "\xE2\x83\x97" "</b>"};
     rs_stepper_seek(&f.st, rs_stepper_pixel_end(&f.st, 8, 6));
     for (int lang = 0; lang < 2; lang++) {
         f.view.lang = lang ? RS_LANG_PT : RS_LANG_EN;
-        rs_view_preset(&f.view, RS_PRESET_SIDE);
         cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1600, 1000);
         cairo_t *cr = cairo_create(sf);
         const int n = rs_schematic_labels(cr, (rs_rect){0, 0, 1600, 1000}, &f.view, b, RS_SCHEMATIC_MAX_LABELS);
@@ -268,12 +290,41 @@ Test(schematic, legends_name_the_lectures_vectors)
         cairo_surface_destroy(sf);
         for (size_t k = 0; k < sizeof want / sizeof want[0]; k++) {
             int found = 0;
-            /* a box keeps the first sizeof text − 1 bytes of its label */
-            const size_t len = strlen(want[k][lang]), keep = sizeof b[0].text - 1;
             for (int i = 0; i < n; i++)
-                found |= strncmp(b[i].text, want[k][lang], len < keep ? len + 1 : keep) == 0;
-            cr_expect(found, "the legend %s is not in the schematic", want[k][lang]);
+                found += strcmp(b[i].text, want[k]) == 0;
+            cr_expect_eq(found, 1, "%s is labelled %d times", want[k], found);
         }
+        for (int i = 0; i < n; i++)
+            cr_expect(!strchr(b[i].text, '('), "a legend among the labels: %s", b[i].text);
+    }
+}
+
+/* DXTF and DYTF are drawn magnified by one factor, from the scene alone: a
+ * sixth of the virtual screen's larger side. In the 16 × 12 scene both are
+ * 0.7906 long (|DXTF| = |(0.734, 0, −0.2936)|, the pixels square), so the
+ * screen is 16 × 0.7906 = 12.65 wide and the factor the first of 1, 2, 5
+ * with k × 0.7906 ≥ 12.65 / 6 = 2.108: 2 gives 1.58, 5 gives 3.95. The
+ * same ×5 for both, at three panel sizes. */
+Test(schematic, one_magnification_for_dxtf_and_dytf_whatever_the_size)
+{
+    rs_label_box b[RS_SCHEMATIC_MAX_LABELS];
+    static const rs_rect panels[] = {{0, 0, 340, 360}, {0, 0, 640, 480}, {0, 0, 1900, 1000}};
+    rs_stepper_seek(&f.st, rs_stepper_pixel_end(&f.st, 8, 6));
+    for (size_t k = 0; k < sizeof panels / sizeof panels[0]; k++) {
+        const rs_rect r = panels[k];
+        cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)r.w, (int)r.h);
+        cairo_t *cr = cairo_create(sf);
+        const int n = rs_schematic_labels(cr, r, &f.view, b, RS_SCHEMATIC_MAX_LABELS);
+        cairo_destroy(cr);
+        cairo_surface_destroy(sf);
+        int dx = 0, dy = 0, other = 0;
+        for (int i = 0; i < n; i++) {
+            dx += strcmp(b[i].text, "<b>DXTF</b> ×5") == 0;
+            dy += strcmp(b[i].text, "<b>DYTF</b> ×5") == 0;
+            other += strncmp(b[i].text, "<b>D", 4) == 0 && strstr(b[i].text, "×") && !strstr(b[i].text, "×5");
+        }
+        cr_expect(dx == 1 && dy == 1 && other == 0, "%gx%g: DXTF ×5 %d, DYTF ×5 %d, another factor %d", r.w, r.h,
+                  dx, dy, other);
     }
 }
 
