@@ -1,10 +1,9 @@
 #!/usr/bin/env python3
 """layout_matrix.py — the schematic's labels over a matrix of pictures: every
 scene of scenes/ at the four window sizes of a classroom (1024x768, 1280x720,
-1366x768, 1920x1080), in English and Portuguese, at a sample of steps (the
-first sub-step of the first pixel, two sub-steps of the middle pixel and the
-middle pixel written, the last pixel written), each exported with its layout
-report (docs/layout-report.md) and checked by check_layout.py for labels that
+1366x768, 1920x1080), in English and Portuguese, at a sample of steps
+(steps() below), each exported with its layout report
+(docs/layout-report.md) and checked by check_layout.py for labels that
 intersect and labels over a mark they do not name.
 
   layout_matrix.py check [--sizes LIST] [--langs LIST] [SCENE...]
@@ -59,9 +58,14 @@ def export(scene, step, size, lang, out, extra=()):
 
 
 def steps(scene):
+    """The steps sampled: the first sub-step of the first pixel (no ray
+    yet), the middle pixel's second (its ray built, no object tested) and
+    the last pixel written; with LAYOUT_MATRIX_FULL=1 also the middle
+    pixel's first sub-step and the middle pixel written."""
     tx, ty = screen(scene)
     cx, cy = tx // 2, ty // 2
-    return ["0,0:1", "%d,%d:1" % (cx, cy), "%d,%d:2" % (cx, cy), "%d,%d" % (cx, cy), "%d,%d" % (tx - 1, ty - 1)]
+    more = ["%d,%d:1" % (cx, cy), "%d,%d" % (cx, cy)] if os.environ.get("LAYOUT_MATRIX_FULL") == "1" else []
+    return ["0,0:1", "%d,%d:2" % (cx, cy)] + more + ["%d,%d" % (tx - 1, ty - 1)]
 
 
 def run_check(args):
@@ -93,13 +97,16 @@ def run_check(args):
         found = check_layout.check(r, None, RULES)
         return job, ["%s: %s" % v for v in found]
 
-    with concurrent.futures.ThreadPoolExecutor(max_workers=2) as pool:
+    with concurrent.futures.ThreadPoolExecutor(max_workers=max(2, os.cpu_count() or 2)) as pool:
         results = list(pool.map(one, jobs))
     subprocess.run(["rm", "-rf", tmp])
     failed, n = 0, 0
-    groups = {}
+    groups, totals = {}, {}
     for (scene, step, size, lang), bad in results:
         groups.setdefault((scene, size, lang), []).extend("%s: %s" % (step, b) for b in bad)
+        t = totals.setdefault(size, dict.fromkeys(RULES + ("export failed",), 0))
+        for b in bad:
+            t[b.split(":")[0]] += 1
     for (scene, size, lang), bad in groups.items():
         n += 1
         if bad:
@@ -109,6 +116,10 @@ def run_check(args):
                 print("# " + b)
         else:
             print("ok %d - %s %s %s" % (n, scene, size, lang))
+    for size in sizes:
+        t = totals.get(size, {})
+        print("# %s, %d pictures: %s" % (size, sum(1 for j in jobs if j[2] == size),
+                                         ", ".join("%s %d" % (k, v) for k, v in t.items())))
     return 1 if failed else 0
 
 
