@@ -2,8 +2,8 @@
 # tests/layout/test_check_layout.sh — the layout checker (check_layout.py)
 # on hand-written reports: one that keeps every rule, one that breaks each
 # rule once, one without the report's keys; and on a report the program
-# writes, which it reads (the figure's violations are not asserted: its
-# labels are still being placed). Prints TAP lines.
+# writes, which it reads (the figure's violations are asserted over every
+# scene by test_layout_matrix.sh). Prints TAP lines.
 BIN=${RAYSTEP:-build/raystep}
 FIX=tests/layout/fixtures
 TAP_NAME=check-layout . tests/tap.sh
@@ -43,4 +43,22 @@ check "a text outside its panel" breaks text-outside-panel text_outside_panel.js
 check "a text smaller than the body" breaks text-too-small text_too_small.json
 check "--body-px sets the body size" body_given
 check "a report without the report's keys, or no report, is exit 2" malformed
+# a mark's parts: the label inside the disc's box but off its two parts
+# (70..74 × 20..24 and 86..90 × 36..40 against the label's 72..88 × 25..35)
+# covers nothing; a part at 80..84 × 28..32 lies under it
+parts_clear() {
+  chk "$FIX/parts_clear.json" >"$T/out"; st=$?
+  cat "$T/out"
+  [ "$st" -eq 0 ]
+}
+check "a label off a mark's parts, inside its box, covers nothing" parts_clear
+check "a label over one of a mark's parts" breaks label-covers-mark parts_covered.json
+# --rules: the text too small is not asked about
+rules_only() {
+  chk --rules labels-intersect,label-covers-mark "$FIX/text_too_small.json" >"$T/out"; st=$?
+  cat "$T/out"
+  [ "$st" -eq 0 ] && chk --rules text-too-small "$FIX/text_too_small.json" >/dev/null; [ $? -eq 1 ] &&
+    { chk --rules nonsense "$FIX/pass.json" 2>/dev/null; [ $? -eq 2 ]; }
+}
+check "--rules checks only the rules named" rules_only
 check "reads the report the program writes" program_report
