@@ -107,10 +107,10 @@ typedef struct rs_label_box {
 } rs_label_box;
 
 /* Draws the schematic as rs_draw_schematic does and reports where its
- * labels went (up to max boxes into out), after the virtual screen's
- * caption when its grid is thinned. Returns the boxes: they lie inside the
- * panel's content and no two overlap; labels with no room left are
- * dropped, the least important first. */
+ * labels went (up to max boxes into out), in the order placed. Returns the
+ * boxes: they lie inside the figure (the panel's content above the legend
+ * under it), no two overlap and none lies on a mark it does not name;
+ * labels with no room left are dropped, the least important first. */
 int rs_schematic_labels(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int max);
 
 /* ---- code panel (code_listing.c) ----------------------------------------- */

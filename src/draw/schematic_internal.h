@@ -8,8 +8,10 @@
  * the lecture's vectors and the current ray (schematic_vectors.c), the
  * secondary rays (schematic_secondary.c), the hierarchy's boxes
  * (schematic_boxes.c), with the primitives of schematic_shapes.c, which cut
- * every shape to a box around the panel (schematic_clip.c); every label
- * is asked for as it comes and placed at the end (schematic_labels.c).
+ * every shape to a box around the panel (schematic_clip.c); what is drawn
+ * is recorded as small boxes of ink (schematic_ink.c), and every label is
+ * asked for as it comes and placed at the end against them, in rounds,
+ * with the legend under the figure (schematic_labels.c).
  */
 #ifndef RS_DRAW_SCHEMATIC_INTERNAL_H
 #define RS_DRAW_SCHEMATIC_INTERNAL_H
