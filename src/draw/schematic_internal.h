@@ -99,6 +99,7 @@ typedef struct rs_figure {
     int nlab;      /* labels asked for so far, placed together at the end */
     struct lab {
         pt q, from;      /* the point named, and the point the label is pushed away from */
+        pt seek;         /* where its places are looked for: q, or a point near it (rs_sch_seek) */
         rs_role role;
         char markup[96];
         int prio;        /* higher is placed first, and dropped last */
@@ -198,6 +199,12 @@ void rs_sch_set_rgb(cairo_t *cr, dcolor c, double alpha);                       
 
 /* Asks for a label naming panel point q, on the side away from `from`. */
 void rs_sch_label(rs_figure *f, pt q, pt from, rs_role role, const char *markup);
+
+/* The label asked for last is looked for around panel point at rather than
+ * around its point, pushed away from `from`, and joined to its point by a
+ * leader: for a point on the virtual screen or in a disc, a place just
+ * outside it that moves little from pixel to pixel. */
+void rs_sch_seek(rs_figure *f, pt at, pt from);
 
 /* The label asked for last names mark (rs_sch_end's, −1: none). */
 void rs_sch_names(rs_figure *f, int mark);

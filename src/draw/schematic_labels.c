@@ -31,7 +31,7 @@ void rs_sch_label(rs_figure *f, pt q, pt from, rs_role role, const char *markup)
     if (f->nlab >= RS_SCHEMATIC_MAX_LABELS || !isfinite(q.x) || !isfinite(q.y))
         return; /* a point not a number (an overflowing scene) is named nowhere */
     struct lab *l = &f->lab[f->nlab++];
-    l->q = q;
+    l->q = l->seek = q;
     l->from = from;
     l->role = role;
     l->size = 1;
@@ -49,6 +49,14 @@ void rs_sch_names(rs_figure *f, int mark)
 {
     if (f->nlab > 0)
         f->lab[f->nlab - 1].mark = mark;
+}
+
+void rs_sch_seek(rs_figure *f, pt at, pt from)
+{
+    if (f->nlab > 0 && isfinite(at.x) && isfinite(at.y)) {
+        f->lab[f->nlab - 1].seek = at;
+        f->lab[f->nlab - 1].from = from;
+    }
 }
 
 void rs_sch_round(rs_figure *f, int round)
@@ -128,7 +136,9 @@ void rs_sch_place_labels(cairo_t *cr, rs_figure *f, int round)
         double w, h;
         rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, l->markup, 1), &w, &h);
         w += 2 * pad;
-        double dx = l->q.x - l->from.x, dy = l->q.y - l->from.y, len = hypot(dx, dy);
+        const pt c = l->seek; /* the places are looked for around it */
+        const int away = hypot(c.x - l->q.x, c.y - l->q.y) > f->em * 0.5; /* then a leader always */
+        double dx = c.x - l->from.x, dy = c.y - l->from.y, len = hypot(dx, dy);
         if (!(len >= 1e-6 && isfinite(len))) /* on its point, far away or not a number: above right */
             dx = 1, dy = -1, len = sqrt(2);
         const double a0 = atan2(dy / len, dx / len);
@@ -140,8 +150,8 @@ void rs_sch_place_labels(cairo_t *cr, rs_figure *f, int round)
                 const double a = a0 + turn * 2 * RS_DRAW_PI / dirs;
                 const double off = (l->tag ? f->em * 0.5 : f->em * 0.95) * ring_at[ring];
                 /* the box's centre: far enough that its edge, not its centre, is `off` away */
-                const double cx = l->q.x + cos(a) * (off + w * 0.5 * fabs(cos(a)) * (ring > 0));
-                const double cy = l->q.y + sin(a) * (off + h * 0.5 * fabs(sin(a)) * (ring > 0));
+                const double cx = c.x + cos(a) * (off + w * 0.5 * fabs(cos(a)) * (ring > 0 || away));
+                const double cy = c.y + sin(a) * (off + h * 0.5 * fabs(sin(a)) * (ring > 0 || away));
                 rs_label_box b = {cx - w / 2, cy - h / 2, w, h, "", l->prio};
                 if (b.x < f->in.x || b.y < f->in.y || b.x + b.w > f->in.x + f->in.w ||
                     b.y + b.h > f->in.y + f->in.h)
@@ -150,13 +160,14 @@ void rs_sch_place_labels(cairo_t *cr, rs_figure *f, int round)
                     rs_sch_ink_hits(f, b.x, b.y, b.x + b.w, b.y + b.h, l->mark, round))
                     continue;
                 const pt e = {fmax(b.x, fmin(l->q.x, b.x + b.w)), fmax(b.y, fmin(l->q.y, b.y + b.h))};
-                if (ring > 0 && leader_meets(l->q, e, lead / 2 + 1, placed, f->np))
+                const int leads = ring > 0 || away;
+                if (leads && leader_meets(l->q, e, lead / 2 + 1, placed, f->np))
                     continue;
                 snprintf(b.text, sizeof b.text, "%s", l->markup);
                 placed[f->np++] = b;
                 done = 1;
                 int leader = -1;
-                if (ring > 0) { /* a leader line from the point to the box */
+                if (leads) { /* a leader line from the point to the box */
                     rs_theme_rgba(cr, f->t->muted, 0.9);
                     cairo_set_line_width(cr, lead);
                     cairo_set_dash(cr, NULL, 0, 0);

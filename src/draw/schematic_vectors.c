@@ -64,10 +64,13 @@ static pt exit_point(pt a, pt b, rs_rect r)
 
 
 /* A vector d drawn from scene point from, magnified by the figure's one
- * factor f->k and labelled with its name and the factor. One that runs past
- * the figure stops at its edge, crossed by two short strokes that say it is
- * cut. Returns its tip as drawn, in the panel. */
-static pt vector_at(cairo_t *cr, rs_figure *f, dvec3 from, dvec3 d, rs_role role, const char *nm)
+ * factor f->k and labelled with its name and the factor, the label looked
+ * for at scene point edge (just past the virtual screen's side the vector
+ * runs to, at the pixel's row or column) if its tip falls short of it, so
+ * that it keeps its place along a row (DXTF) or a column (DYTF). One that
+ * runs past the figure stops at its edge, crossed by two short strokes that
+ * say it is cut. Returns its tip as drawn, in the panel. */
+static pt vector_at(cairo_t *cr, rs_figure *f, dvec3 from, dvec3 d, dvec3 edge, rs_role role, const char *nm)
 {
     const pt a = panel_point(f, from);
     pt b = panel_point(f, d3_add(from, d3_scale(d, f->k)));
@@ -101,6 +104,10 @@ static pt vector_at(cairo_t *cr, rs_figure *f, dvec3 from, dvec3 d, rs_role role
     else
         snprintf(m, sizeof m, "<b>%s</b>", nm);
     rs_sch_label(f, b, a, role, m);
+    /* named beyond the screen's edge it runs to, unless its tip is past it */
+    const pt e = panel_point(f, edge);
+    if (hypot(e.x - a.x, e.y - a.y) > hypot(b.x - a.x, b.y - a.y))
+        rs_sch_seek(f, e, a);
     rs_sch_names(f, mark);
     rs_sch_round(f, 1);
     return b;
@@ -129,6 +136,17 @@ static void draw_hit(cairo_t *cr, rs_figure *f, dvec3 X, dvec3 N, int chosen)
     }
     const int x = rs_sch_end(cr, f);
     rs_sch_label(f, px, f->normal.to, RS_ROLE_CURRENT, chosen ? "<b>X</b>" : "<b>X</b>?");
+    /* on a ball's disc: named just outside its rim, straight out from its
+     * centre, which moves little as X does */
+    for (int k = 0; k < f->nball; k++) {
+        const pt c = panel_point(f, f->ball[k].c);
+        const double r = f->ball[k].r * f->p.scale, d = hypot(px.x - c.x, px.y - c.y);
+        if (d < r && r < f->in.w / 3) {
+            const double ux = d > 1e-9 ? (px.x - c.x) / d : 0, uy = d > 1e-9 ? (px.y - c.y) / d : -1;
+            rs_sch_seek(f, (pt){c.x + ux * (r + f->em * 0.3), c.y + uy * (r + f->em * 0.3)}, c);
+            break;
+        }
+    }
     rs_sch_names(f, x);
     rs_sch_round(f, 2);
 }
@@ -223,8 +241,11 @@ void rs_sch_draw_ray(cairo_t *cr, rs_figure *f, rs_progress pr)
         draw_hit(cr, f, d3_at(Po, V, s_end), f->s->hit_normal, pr.chosen);
     }
     f->ink->kind = RS_INK_RAY;
-    vector_at(cr, f, d3_add(Po, V), c->DXTF, RS_ROLE_DXTF, "DXTF");
-    vector_at(cr, f, d3_add(Po, V), c->DYTF, RS_ROLE_DYTF, "DYTF");
+    const dvec3 o = d3_add(Po, c->VV0);
+    const dvec3 right = d3_add(o, d3_add(d3_scale(c->DXTF, c->Tx + 1.0), d3_scale(c->DYTF, pr.y + 0.5)));
+    const dvec3 below = d3_add(o, d3_add(d3_scale(c->DXTF, pr.x + 0.5), d3_scale(c->DYTF, c->Ty + 1.0)));
+    vector_at(cr, f, d3_add(Po, V), c->DXTF, right, RS_ROLE_DXTF, "DXTF");
+    vector_at(cr, f, d3_add(Po, V), c->DYTF, below, RS_ROLE_DYTF, "DYTF");
     f->ink->kind = RS_INK_FIXED;
     pt mid = {(po.x + ps.x) / 2, (po.y + ps.y) / 2};
     rs_sch_label(f, mid, (pt){mid.x - (ps.y - po.y), mid.y + (ps.x - po.x)}, RS_ROLE_CURRENT, "<b>V</b>");
