@@ -47,9 +47,10 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
 
     const rs_progress pr = rs_progress_of(f.s);
     const int have_ray = pr.built && pr.x >= 0;
-    if (have_ray && f.s->hit >= 0) {
-        f.have_x = 1;
-        f.xhit = d3_at(f.s->scene->cam.Po, f.s->V, f.s->hit_s);
+    if (pr.x >= 0 && pr.y >= 0) {
+        const rs_snap_camera *c = &f.s->scene->cam;
+        f.have_pixel = 1;
+        f.Vpix = d3_add(c->VV0, d3_add(d3_scale(c->DXTF, pr.x + 0.5), d3_scale(c->DYTF, pr.y + 0.5)));
     }
     /* the screen between the objects behind it and those before it */
     rs_sch_draw_objects(cr, &f, 1);
@@ -64,7 +65,7 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     if (v->show_boxes && have_ray)
         rs_sch_draw_boxes(cr, &f, v);
 
-    if (pr.x >= 0 && pr.y >= 0)
+    if (f.have_pixel)
         rs_sch_reserve_ray(cr, &f, pr.x, pr.y);
 
     /* Points and labels last, over everything, in their rounds

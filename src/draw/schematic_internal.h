@@ -81,8 +81,8 @@ typedef struct rs_figure {
     double lw;     /* base line width */
     double extent; /* radius of the fitted figure, scene units */
     dvec3 centre;  /* its centre */
-    int have_x;    /* 1 when the current ray has a hit, at xhit */
-    dvec3 xhit;
+    int have_pixel; /* 1 when a pixel is current: its ray by the lecture's formula, */
+    dvec3 Vpix;     /* VV0 + (x + ½)·DXTF + (y + ½)·DYTF, the same at every sub-step */
     int ndrawn;                /* objects drawn: the scene's first MAX_DRAWN */
     dvec3 anchor[MAX_DRAWN];   /* where each one's number goes (its outline's anchor), */
     int anchored[MAX_DRAWN];   /* if it has one (a plane has not) */

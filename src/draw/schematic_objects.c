@@ -25,9 +25,15 @@ static void draw_plane(cairo_t *cr, const rs_figure *f, dvec3 Q, dvec3 N, dcolor
     dvec3 a = d3_norm(d3_cross(N, fabs(N.x) < 0.9 ? d3(1, 0, 0) : d3(0, 0, 1)));
     dvec3 b = d3_cross(N, a);
     double h = f->extent * 0.8;
-    /* a hit far out on the plane lies on the patch, not in the air beyond it */
-    if (f->have_x && fabs(d3_dot(d3_sub(f->xhit, Q), N)) < 1e-6 * (1 + f->extent)) {
-        const dvec3 d = d3_sub(f->xhit, C);
+    /* a hit far out on the plane lies on the patch, not in the air beyond
+     * it: the patch reaches where the current pixel's ray meets the plane,
+     * at every sub-step (so that the labels placed against its outline keep
+     * their places while the objects are tested) */
+    const dvec3 Po = f->s->scene->cam.Po;
+    const double along = f->have_pixel ? d3_dot(f->Vpix, N) : 0;
+    const double t = along != 0 ? d3_dot(d3_sub(Q, Po), N) / along : -1;
+    if (t > 0 && isfinite(t)) {
+        const dvec3 d = d3_sub(d3_at(Po, f->Vpix, t), C);
         const double far = larger(fabs(d3_dot(d, a)), fabs(d3_dot(d, b))) * 1.1;
         h = smaller(larger(h, far), f->extent * 6);
     }

@@ -264,7 +264,7 @@ void rs_sch_reserve_ray(cairo_t *cr, rs_figure *f, int x, int y)
     const rs_progress pr = rs_progress_of(f->s);
     dvec3 V[2];
     int n = 0;
-    V[n++] = d3_add(c->VV0, d3_add(d3_scale(c->DXTF, x + 0.5), d3_scale(c->DYTF, y + 0.5)));
+    V[n++] = f->Vpix;
     if (pr.built && pr.x == x && pr.y == y && d3_isfinite(f->s->V))
         V[n++] = f->s->V;
     cairo_save(cr);

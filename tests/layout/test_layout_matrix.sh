@@ -3,7 +3,7 @@
 # scene of scenes/ at the four classroom sizes, in English and Portuguese,
 # at a sample of steps: no two labels intersect and no label covers a mark
 # it does not name (layout_matrix.py check, one TAP line per scene, size
-# and language); and, stepping through one pixel of three scenes, no label
+# and language); and, stepping through one pixel of four, no label
 # moves more than 3 pixels from one sub-step to the next unless the mark it
 # names moved (layout_matrix.py steady). Prints TAP lines.
 RAYSTEP=${RAYSTEP:-build/raystep}; export RAYSTEP
@@ -19,6 +19,8 @@ steady() { python3 tests/layout/layout_matrix.py steady "$@"; }
 check "lecture-16x12, pixel (8, 6): the labels keep their places from sub-step to sub-step" \
   steady scenes/lecture-16x12.scene 8 6
 check "lecture, pixel (160, 120): the labels keep their places" steady scenes/lecture.scene 160 120
+check "lecture, pixel (5, 125), a far hit on the ground: the labels keep their places" \
+  steady scenes/lecture.scene 5 125
 check "shapes, pixel (5, 5): the labels keep their places" steady scenes/shapes.scene 5 5
 # the legend gives the lecture's words once, in the view's language
 legend() {
