@@ -3,7 +3,7 @@
 # scene of scenes/ at the four classroom sizes, in English and Portuguese,
 # at a sample of steps: no two labels intersect and no label covers a mark
 # it does not name (layout_matrix.py check, one TAP line per scene, size
-# and language); and, stepping through one pixel of four, no label
+# and language); and, stepping through four pixels of three scenes, no label
 # moves more than 3 pixels from one sub-step to the next unless the mark it
 # names moved (layout_matrix.py steady). Prints TAP lines.
 RAYSTEP=${RAYSTEP:-build/raystep}; export RAYSTEP
