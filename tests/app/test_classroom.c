@@ -118,7 +118,18 @@ Test(classroom, pixel_159_120_at_the_four_sizes)
     }
 }
 
-/* The breakpoint's ring, at least 5 units across on cells of about two:
+/* 1 if frame colour c is vermillion (#D55E00) to within the anti-aliasing
+ * of a ring whose centre falls between pixels: 8 a channel. */
+static int vermillion(long c)
+{
+    const long want[3] = {0xD5, 0x5E, 0x00};
+    for (int k = 0; k < 3; k++)
+        if (c < 0 || labs(((c >> (16 - 8 * k)) & 0xFF) - want[k]) > 8)
+            return 0;
+    return 1;
+}
+
+/* The breakpoint's ring, at least 5 units across on cells of about one:
  * vermillion on the ring's right, level with the pixel's centre. */
 Test(classroom, f5_reaches_a_breakpoint_on_the_far_side_and_it_is_marked)
 {
@@ -131,7 +142,7 @@ Test(classroom, f5_reaches_a_breakpoint_on_the_far_side_and_it_is_marked)
     const double cx = pic.x + 310.5 * cell, cy = pic.y + 230.5 * cell;
     int marked = 0;
     for (double dx = rad - 1.5; dx <= rad + 1.5; dx += 0.5)
-        marked |= rs_app_frame_pixel(app, cx + dx, cy) == 0xD55E00;
+        marked |= vermillion(rs_app_frame_pixel(app, cx + dx, cy));
     cr_expect(marked, "a vermillion ring around (310, 230)");
     key(SDLK_F5);
     int frames = 0;
