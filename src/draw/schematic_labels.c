@@ -1,11 +1,13 @@
 /*
  * schematic_labels.c — draw: the schematic's labels: asked for while the
  * figure is drawn, each with a priority, then placed together where they
- * fit, the most important first.
+ * fit, round by round, the most important first; and the legend under the
+ * figure.
  *
- * A label is placed away from the line it names, never over another label
- * nor out of the panel; one that finds no room is dropped, so in a crowded
- * view the legends give way first and the lecture's symbols stay.
+ * A label is placed away from the line it names, never over another label,
+ * over the ink of a mark it does not name (schematic_ink.c) nor out of the
+ * figure; one that finds no room is dropped, so in a crowded view the
+ * objects' numbers give way first and the lecture's symbols stay.
  */
 #include <math.h>
 #include <stdio.h>
