@@ -18,17 +18,24 @@
 static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int max)
 {
     static rs_figure f; /* large; drawing is single-threaded per process */
+    static rs_sch_inks ink;
     memset(&f, 0, sizeof f);
+    ink.n = ink.ngroups = 0;
+    ink.open = -1;
+    ink.kind = RS_INK_FIXED;
+    f.ink = &ink;
     f.v = v;
     f.t = rs_theme_highlight(rs_theme_get(v->theme), v->highlight, &f.emphasis);
-    f.in = rs_panel_frame(cr, r, v, RS_TR(v, "Observer, virtual screen and objects"));
-    const double side = fmax(f.in.w, f.in.h);
-    f.guard = (rs_rect){f.in.x - side, f.in.y - side, f.in.w + 2 * side, f.in.h + 2 * side};
+    const rs_rect content = rs_panel_frame(cr, r, v, RS_TR(v, "Observer, virtual screen and objects"));
     f.s = rs_view_snap(v);
     if (!rs_sch_proj(v, f.s, r, &f.p))
         return 0;
     f.em = rs_text_em(r, v) * 0.8;
+    f.in = rs_sch_area(content, f.em, &f.strip);
+    const double side = fmax(f.in.w, f.in.h);
+    f.guard = (rs_rect){f.in.x - side, f.in.y - side, f.in.w + 2 * side, f.in.h + 2 * side};
     f.lw = fmax(1, f.em / 12);
+    f.k = rs_sch_magnify(&f.s->scene->cam);
     rs_sch_measure(&f);
     rs_sch_survey_objects(&f);
 
@@ -40,13 +47,14 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
 
     const rs_progress pr = rs_progress_of(f.s);
     const int have_ray = pr.built && pr.x >= 0;
-    if (have_ray && f.s->hit >= 0) {
-        f.have_x = 1;
-        f.xhit = d3_at(f.s->scene->cam.Po, f.s->V, f.s->hit_s);
+    if (pr.x >= 0 && pr.y >= 0) {
+        const rs_snap_camera *c = &f.s->scene->cam;
+        f.have_pixel = 1;
+        f.Vpix = d3_add(c->VV0, d3_add(d3_scale(c->DXTF, pr.x + 0.5), d3_scale(c->DYTF, pr.y + 0.5)));
     }
     /* the screen between the objects behind it and those before it */
     rs_sch_draw_objects(cr, &f, 1);
-    rs_sch_draw_screen(cr, &f, pr.x, pr.y, v);
+    rs_sch_draw_screen(cr, &f, pr.x, pr.y);
     rs_sch_draw_objects(cr, &f, 0);
     rs_sch_draw_camera(cr, &f);
     if (have_ray)
@@ -57,12 +65,22 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     if (v->show_boxes && have_ray)
         rs_sch_draw_boxes(cr, &f, v);
 
-    /* Points and labels last, over everything. */
+    if (f.have_pixel)
+        rs_sch_reserve_ray(cr, &f, pr.x, pr.y);
+
+    /* Points and labels last, over everything, in their rounds
+     * (schematic_internal.h); the normal between the ray's and the hit's. */
     rs_sch_label_objects(&f);
     rs_sch_name_camera(cr, &f);
-    const int placed = rs_sch_place_labels(cr, &f, out, max);
+    rs_sch_place_labels(cr, &f, 0);
+    rs_sch_place_labels(cr, &f, 1);
+    rs_sch_draw_normal(cr, &f);
+    rs_sch_place_labels(cr, &f, 2);
     cairo_restore(cr);
-    return placed;
+    rs_sch_draw_legend(cr, &f);
+    for (int i = 0; i < f.np && i < max && out; i++)
+        out[i] = f.placed[i];
+    return f.np;
 }
 
 void rs_draw_schematic(cairo_t *cr, rs_rect r, const rs_view *v) { draw(cr, r, v, NULL, 0); }

@@ -8,13 +8,16 @@
  * the lecture's vectors and the current ray (schematic_vectors.c), the
  * secondary rays (schematic_secondary.c), the hierarchy's boxes
  * (schematic_boxes.c), with the primitives of schematic_shapes.c, which cut
- * every shape to a box around the panel (schematic_clip.c); every label
- * is asked for as it comes and placed at the end (schematic_labels.c).
+ * every shape to a box around the panel (schematic_clip.c); what is drawn
+ * is recorded as small boxes of ink (schematic_ink.c), and every label is
+ * asked for as it comes and placed at the end against them, in rounds,
+ * with the legend under the figure (schematic_labels.c).
  */
 #ifndef RS_DRAW_SCHEMATIC_INTERNAL_H
 #define RS_DRAW_SCHEMATIC_INTERNAL_H
 
 #include "draw/layout.h"
+#include "draw/layout_report.h"
 
 /* Objects drawn (and able to hide what is behind them): those whose outlines
  * the snapshot records; the rest are left out. */
@@ -25,6 +28,44 @@ typedef struct pt {
     double x, y;
 } pt;
 
+/* What ink is for the labels (schematic_ink.c). The labels are placed in
+ * three rounds, so that each keeps still while the scan steps through a
+ * pixel: the camera's and the objects' first (round 0), then those of the
+ * current pixel's ray, V, DXTF and DYTF (round 1), then those of its hit,
+ * X and the normal N (round 2), which change as the objects are tested.
+ * An earlier round does not see the ink of a later one but the room kept
+ * for it at this pixel, the same at every sub-step: the ray's whole line
+ * (where X, its dot and the ray beyond the screen can be) and, for round 0,
+ * DXTF and DYTF magnified. N, which can point anywhere, is drawn after
+ * round 1 and stops short of the labels placed. */
+enum {
+    RS_INK_FIXED,    /* seen by every round */
+    RS_INK_RAY,      /* V, DXTF, DYTF: seen by rounds 1 and 2 */
+    RS_INK_HIT,      /* X, N, the ray past the screen: seen by round 2 */
+    RS_INK_RES_LINE, /* room for the ray's line: seen by rounds 0 and 1, never drawn */
+    RS_INK_RES_VEC,  /* room for DXTF and DYTF: seen by round 0, never drawn */
+};
+
+#define RS_SCH_INK_MAX 65536 /* boxes of ink one frame records; past it, labels see no more */
+#define RS_SCH_GROUPS 1024   /* marks one frame records */
+
+/* One box of ink, in panel units, of mark `group` (−1: of none). */
+typedef struct rs_sch_box {
+    double x0, y0, x1, y1;
+    int group, kind;
+} rs_sch_box;
+
+/* The ink of one frame: its boxes, its marks and the layout report's index
+ * of each (−1: none). */
+typedef struct rs_sch_inks {
+    rs_sch_box box[RS_SCH_INK_MAX];
+    int n;
+    int open;               /* the mark being drawn, −1: none */
+    int kind;               /* RS_INK_* of what is drawn now */
+    int ngroups;
+    int mark[RS_SCH_GROUPS];
+} rs_sch_inks;
+
 /* What one frame of the schematic needs, worked out once. */
 typedef struct rs_figure {
     const rs_view *v;
@@ -32,14 +73,16 @@ typedef struct rs_figure {
     const rs_theme *t;
     rs_theme emphasis; /* t with a lesson's highlighted roles made bolder (rs_theme_highlight) */
     rs_proj p;
-    rs_rect in;
+    rs_rect in;    /* the figure: the panel's content above the legend's strip */
+    rs_rect strip; /* the legend and the thinned grid's caption, below the figure */
+    rs_sch_inks *ink; /* what is drawn so far (writable through a const figure) */
     rs_rect guard; /* in widened by its larger side all round: what is drawn is cut to it (schematic_clip.c) */
     double em;     /* label size */
     double lw;     /* base line width */
     double extent; /* radius of the fitted figure, scene units */
     dvec3 centre;  /* its centre */
-    int have_x;    /* 1 when the current ray has a hit, at xhit */
-    dvec3 xhit;
+    int have_pixel; /* 1 when a pixel is current: its ray by the lecture's formula, */
+    dvec3 Vpix;     /* VV0 + (x + ½)·DXTF + (y + ½)·DYTF, the same at every sub-step */
     int ndrawn;                /* objects drawn: the scene's first MAX_DRAWN */
     dvec3 anchor[MAX_DRAWN];   /* where each one's number goes (its outline's anchor), */
     int anchored[MAX_DRAWN];   /* if it has one (a plane has not) */
@@ -49,19 +92,28 @@ typedef struct rs_figure {
         dvec3 c;
         double r;
     } ball[MAX_DRAWN];
-    rs_label_box caption;      /* the screen's caption, which labels keep off (w 0: none) */
-    /* the camera's marks in the layout report, for their labels (−1: none) */
+    int kx, ky;                /* the screen's grid drawn every kx × ky cells (schematic_screen.c) */
+    double k;                  /* the one factor DXTF and DYTF are drawn magnified by */
+    /* the camera's marks, for their labels (−1: none) */
     int mark_VV, mark_VV0, mark_VV1, mark_UP;
     int nlab;      /* labels asked for so far, placed together at the end */
     struct lab {
         pt q, from;      /* the point named, and the point the label is pushed away from */
+        pt seek;         /* where its places are looked for: q, or a point near it (rs_sch_seek) */
         rs_role role;
         char markup[96];
         int prio;        /* higher is placed first, and dropped last */
         double size;     /* times em */
         int tag;         /* 1: an object's number, on a plain box */
-        int mark;        /* the mark it names in the layout report, −1: none */
+        int round;       /* 0, 1 or 2: the round it is placed in (RS_INK_* above) */
+        int mark;        /* the mark it names (rs_sch_end's), −1: none */
     } lab[RS_SCHEMATIC_MAX_LABELS];
+    rs_label_box placed[RS_SCHEMATIC_MAX_LABELS]; /* the labels placed so far */
+    int np;
+    struct normal {                 /* N at the hit, drawn after round 1 (rs_sch_draw_normal) */
+        int have, hidden;
+        pt from, to;
+    } normal;
 } rs_figure;
 
 /* The panel point of scene point q. */
@@ -72,6 +124,26 @@ static inline pt panel_point(const rs_figure *f, dvec3 q)
     return r;
 }
 
+/* ---- ink (schematic_ink.c) ------------------------------------------------------- */
+
+/* A mark is drawn as the layout report records one (layout_report.h):
+ * begun, each path given before it is stroked or filled, ended; rs_sch_end
+ * returns the mark's number in this frame (−1: none), which labels name. */
+void rs_sch_begin(cairo_t *cr, const rs_figure *f, rs_mark_kind kind);
+void rs_sch_ink(cairo_t *cr, const rs_figure *f, int fill);
+int rs_sch_end(cairo_t *cr, const rs_figure *f);
+
+/* Records the current path as room kept for the ray (kind RS_INK_RES_*)
+ * and clears it: nothing is drawn. */
+void rs_sch_reserve(cairo_t *cr, const rs_figure *f, int fill, int kind);
+
+/* The layout report's index of mark `group`, −1: none. */
+int rs_sch_mark_of(const rs_figure *f, int group);
+
+/* 1 if the box x0..x1 × y0..y1 meets ink of a mark other than `own`, as a
+ * label of round `round` sees it. */
+int rs_sch_ink_hits(const rs_figure *f, double x0, double y0, double x1, double y1, int own, int round);
+
 /* ---- the fit (schematic_fit.c) ------------------------------------------------------ */
 
 /* Sets f->centre and f->extent: the centre and radius, in scene space, of
@@ -81,6 +153,16 @@ void rs_sch_measure(rs_figure *f);
 
 /* The view of v fitted to panel, from snapshot s (rs_schematic_proj). */
 int rs_sch_proj(const rs_view *v, const rs_snap *s, rs_rect panel, rs_proj *p);
+
+/* The figure's part of content, the panel's content, for labels of size
+ * em: all of it but a strip at the bottom for the legend and the caption
+ * (in *strip). */
+rs_rect rs_sch_area(rs_rect content, double em, rs_rect *strip);
+
+/* The factor DXTF and DYTF are drawn magnified by: one for both, from the
+ * scene alone (1, 2, 5, 10, 20, ...), so that they are drawn a sixth of the
+ * virtual screen's larger side long, whatever the window's size. */
+double rs_sch_magnify(const rs_snap_camera *c);
 
 /* ---- the guard box (schematic_clip.c) ---------------------------------------------- */
 
@@ -118,15 +200,25 @@ void rs_sch_set_rgb(cairo_t *cr, dcolor c, double alpha);                       
 /* Asks for a label naming panel point q, on the side away from `from`. */
 void rs_sch_label(rs_figure *f, pt q, pt from, rs_role role, const char *markup);
 
-/* The label asked for last names mark (an index in the layout report, −1: none). */
+/* The label asked for last is looked for around panel point at rather than
+ * around its point, pushed away from `from`, and joined to its point by a
+ * leader: for a point on the virtual screen or in a disc, a place just
+ * outside it that moves little from pixel to pixel. */
+void rs_sch_seek(rs_figure *f, pt at, pt from);
+
+/* The label asked for last names mark (rs_sch_end's, −1: none). */
 void rs_sch_names(rs_figure *f, int mark);
 
-/* Asks for a legend "text (<b>names</b>)": the lecture's words for a symbol. */
-void rs_sch_legend(rs_figure *f, pt q, pt from, rs_role role, const char *text, const char *names);
+/* The label asked for last is placed in round `round` (1: the ray's, 2:
+ * its hit's; labels are asked for in round 0). */
+void rs_sch_round(rs_figure *f, int round);
 
-/* Places and draws every label asked for; their boxes go to out (up to max).
- * Returns the labels placed. */
-int rs_sch_place_labels(cairo_t *cr, rs_figure *f, rs_label_box *out, int max);
+/* The legend under the figure: the lecture's words for its symbols, once. */
+void rs_sch_draw_legend(cairo_t *cr, rs_figure *f);
+
+/* Places and draws the labels of round `round`, after those placed before
+ * (f->placed). */
+void rs_sch_place_labels(cairo_t *cr, rs_figure *f, int round);
 
 /* ---- objects (schematic_objects.c) -------------------------------------------------- */
 
@@ -148,16 +240,26 @@ void rs_sch_seen_segment(cairo_t *cr, const rs_figure *f, dvec3 a, dvec3 b);
 /* ---- the virtual screen (schematic_screen.c) ---------------------------------------- */
 
 /* The screen's cells, the picture so far on them, the current row and pixel
- * (cx, cy); the caption of a thinned grid, kept in f->caption. */
-void rs_sch_draw_screen(cairo_t *cr, rs_figure *f, int cx, int cy, const rs_view *v);
+ * (cx, cy); the caption of a thinned grid goes under the figure. */
+void rs_sch_draw_screen(cairo_t *cr, rs_figure *f, int cx, int cy);
 
 /* ---- the lecture's vectors (schematic_vectors.c) ------------------------------------ */
 
 /* VV, VV1, VV0 and UP from Po. */
 void rs_sch_draw_camera(cairo_t *cr, rs_figure *f);
 
-/* The current ray V of progress pr, its hit X and normal, DXTF and DYTF. */
+/* The current ray V of progress pr, its hit X, DXTF and DYTF; the normal at
+ * X is kept in f->normal. */
 void rs_sch_draw_ray(cairo_t *cr, rs_figure *f, rs_progress pr);
+
+/* The normal N kept by rs_sch_draw_ray, stopped short of the labels placed
+ * so far, and its label. */
+void rs_sch_draw_normal(cairo_t *cr, rs_figure *f);
+
+/* The room the first round of labels keeps for the ray of pixel (x, y):
+ * its line from Po through the pixel's centre on the screen (and the ray
+ * drawn, if another), and DXTF and DYTF magnified from the pixel's centre. */
+void rs_sch_reserve_ray(cairo_t *cr, rs_figure *f, int x, int y);
 
 /* A student's own V at this pixel, beside the ray, when v->student has one
  * (schematic_student.c). */
