@@ -89,21 +89,6 @@ static int error_range(const rs_chart_point *p, int n, rs_chart_axis axis, doubl
     return step;
 }
 
-/* 10 to the power k, with superscript digits: "10⁻¹²", "1" for k = 0. */
-static void power_of_ten(int k, char *out, size_t n)
-{
-    static const char *const sup[10] = {"⁰", "¹", "²", "³", "⁴", "⁵", "⁶", "⁷", "⁸", "⁹"};
-    if (k == 0) {
-        snprintf(out, n, "1");
-        return;
-    }
-    char digits[16];
-    snprintf(digits, sizeof digits, "%d", k < 0 ? -k : k);
-    size_t len = (size_t)snprintf(out, n, "10%s", k < 0 ? "⁻" : "");
-    for (const char *d = digits; *d && len < n; d++)
-        len += (size_t)snprintf(out + len, n - len, "%s", sup[*d - '0']);
-}
-
 /* text's ink and advance in DejaVu Sans at px (plain text: a scene's path
  * may hold '<' or '&'), as cairo_text_extents gives them, the bearings
  * from the left end of the baseline; *ascent and *descent (may be NULL)
@@ -195,7 +180,7 @@ static void axes(cairo_t *cr, rs_chart_box where, const rs_chart_layout *lay, do
         if (le == lay->e0)
             snprintf(buf, sizeof buf, "0");
         else
-            power_of_ten((int)le, buf, sizeof buf);
+            rs_text_pow10((int)le, buf, sizeof buf);
         show(cr, AXIS_FONT, pl.x - 8, y + 6, 1, buf);
     }
     cairo_rectangle(cr, pl.x, pl.y, pl.w, pl.h);

@@ -4,6 +4,8 @@
  * height each takes once wrapped, and which number lies under the pointer.
  */
 #include <math.h>
+#include <stdio.h>
+#include <string.h>
 
 #include "draw/equations_internal.h"
 
@@ -43,17 +45,53 @@ static double line_indent(const rs_eq_line *l, double px)
     return body && (l->object >= 0 || l->tabs == RS_EQ_TABS_LINE) ? px * 1.3 : 0;
 }
 
-/* The layout of line l wrapped at width w (units), at text size px. */
-PangoLayout *rs_eq_line_layout(cairo_t *cr, const rs_eq_line *l, double px, double w)
+/* The layout of markup m at px, tab stops `tabs`, wrapped at width w. */
+static PangoLayout *wrapped(cairo_t *cr, const char *m, rs_eq_tabs tabs, double px, double w)
 {
-    PangoLayout *lay = rs_text_layout(cr, RS_FONT_SANS, px, l->markup, 1);
+    PangoLayout *lay = rs_text_layout(cr, RS_FONT_SANS, px, m, 1);
     if (!lay)
         return NULL;
-    set_tabs(lay, l->tabs, px);
+    set_tabs(lay, tabs, px);
     pango_layout_set_width(lay, (int)(fmax(w, px * 4) * PANGO_SCALE));
     pango_layout_set_wrap(lay, PANGO_WRAP_WORD_CHAR);
     pango_layout_set_indent(lay, -(int)(px * 1.5 * PANGO_SCALE)); /* continuations hang under the start */
     return lay;
+}
+
+/* Width of markup m on one line at px with tab stops `tabs`. */
+static double one_line_width(cairo_t *cr, const char *m, rs_eq_tabs tabs, double px)
+{
+    PangoLayout *lay = rs_text_layout(cr, RS_FONT_SANS, px, m, 1);
+    if (!lay)
+        return 0;
+    set_tabs(lay, tabs, px);
+    double lw;
+    rs_text_extent(lay, &lw, NULL);
+    return lw;
+}
+
+/*
+ * The layout of line l wrapped at width w (units), at text size px. Columns
+ * that do not fit the width (a narrow panel, a large font) are given up: the
+ * tabs become spaces, and if the line is still too wide its first tab (after
+ * "V⃗ =") starts a new line, so that a tuple wraps whole rather than
+ * between two components, and no tab stop lies past the panel's edge. Each
+ * tab is replaced by one byte, so the values' byte columns (the tooltips')
+ * still hold.
+ */
+PangoLayout *rs_eq_line_layout(cairo_t *cr, const rs_eq_line *l, double px, double w)
+{
+    if (l->tabs == RS_EQ_TABS_NONE || !strchr(l->markup, '\t') ||
+        one_line_width(cr, l->markup, l->tabs, px) <= w)
+        return wrapped(cr, l->markup, l->tabs, px, w);
+    char m[sizeof l->markup];
+    snprintf(m, sizeof m, "%s", l->markup);
+    char *first = strchr(m, '\t');
+    for (char *p = first; p; p = strchr(p + 1, '\t'))
+        *p = ' ';
+    if (one_line_width(cr, m, RS_EQ_TABS_NONE, px) > w)
+        *first = '\n';
+    return wrapped(cr, m, RS_EQ_TABS_NONE, px, w);
 }
 
 /* Lays out the lines of eq at size px in width w, into box[]; returns the

@@ -93,10 +93,19 @@ rs_progress rs_progress_of(const rs_snap *s)
 
 static double status_height(double h) { return fmax(24, fmin(56, h / 24)); }
 
-rs_rect rs_layout_panel(double w, double h, int panel)
+/* The status bar's text size in a w × h window at font scale fs: half the
+ * bar, grown with the font scale up to 1.3 times, and never under the body
+ * text's size (rs_text_body), which the bar grows to hold. */
+static double status_px(double w, double h, double fs)
+{
+    fs = fs > 0 ? fs : 1;
+    return fmax(status_height(h) * 0.5 * fmin(fs, 1.3), rs_text_em_of_window(w, h) * fs * 0.82);
+}
+
+/* The panels of a w × h window whose status bar is sb high. */
+static rs_rect panel_at(double w, double h, double sb, int panel)
 {
     const double g = fmax(4, fmin(w, h) / 160); /* gap between panels */
-    const double sb = status_height(h);
     const double top = g, bottom = h - sb - g, H = bottom - top;
     rs_rect r = {0, 0, 0, 0};
     if (panel == RS_PANEL_STATUS) {
@@ -128,6 +137,14 @@ rs_rect rs_layout_panel(double w, double h, int panel)
     return r;
 }
 
+rs_rect rs_layout_panel(double w, double h, int panel) { return panel_at(w, h, status_height(h), panel); }
+
+/* The status bar's height for view v: taller when a larger font needs it. */
+static double view_status_height(const rs_view *v, double w, double h)
+{
+    return fmax(status_height(h), status_px(w, h, v ? v->font_scale : 1) * 1.9);
+}
+
 int rs_layout_hit(double w, double h, double mx, double my)
 {
     for (int p = 0; p < RS_PANEL_COUNT; p++) {
@@ -141,12 +158,13 @@ int rs_layout_hit(double w, double h, double mx, double my)
 rs_rect rs_layout_view_panel(const rs_view *v, double w, double h, int panel)
 {
     const int m = v ? v->maximized : -1;
+    const double sb = view_status_height(v, w, h);
     if (m < 0 || m >= RS_PANEL_STATUS || panel == RS_PANEL_STATUS)
-        return rs_layout_panel(w, h, panel);
+        return panel_at(w, h, sb, panel);
     if (panel != m)
         return (rs_rect){0, 0, 0, 0};
     const double g = fmax(4, fmin(w, h) / 160);
-    return (rs_rect){g, g, w - 2 * g, h - status_height(h) - 2 * g};
+    return (rs_rect){g, g, w - 2 * g, h - sb - 2 * g};
 }
 
 int rs_layout_view_hit(const rs_view *v, double w, double h, double mx, double my)
@@ -172,10 +190,11 @@ static void rounded(cairo_t *cr, double x, double y, double w, double h, double 
     cairo_close_path(cr);
 }
 
-/* The title strip is 1.55 em high; the content keeps 0.3 em off the frame. */
+/* The title strip is 1.55 em high; the content keeps 0.3 em off the frame.
+ * The em is the window's, so that every panel's title is the same size. */
 rs_rect rs_panel_content(rs_rect r, const rs_view *v)
 {
-    double em = rs_text_em(r, v), th = em * 1.55;
+    double em = rs_text_window_em(r, v), th = em * 1.55;
     rs_rect in = {r.x + em * 0.3, r.y + th + em * 0.2, r.w - em * 0.6, r.h - th - em * 0.4};
     if (in.w < 0)
         in.w = 0;
@@ -187,7 +206,7 @@ rs_rect rs_panel_content(rs_rect r, const rs_view *v)
 rs_rect rs_panel_frame(cairo_t *cr, rs_rect r, const rs_view *v, const char *title)
 {
     const rs_theme *t = rs_theme_get(v->theme);
-    double em = rs_text_em(r, v);
+    double em = rs_text_window_em(r, v);
     double th = em * 1.55;
     rounded(cr, r.x, r.y, r.w, r.h, em * 0.3);
     rs_theme_rgb(cr, t->panel);
@@ -201,13 +220,23 @@ rs_rect rs_panel_frame(cairo_t *cr, rs_rect r, const rs_view *v, const char *tit
     cairo_clip(cr);
     char m[512];
     snprintf(m, sizeof m, "<b>%s</b>", title ? title : "");
-    /* a long title (Portuguese, large text) is set smaller, never cut */
+    /* A long title (Portuguese, large text) is set smaller, down to the
+     * body text's size, and past that ends in an ellipsis: never cut, never
+     * smaller than the text under it. */
+    const double room = r.w - em * 0.9, body = rs_text_body(r, v);
     double px = em * 0.95, tw;
     rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, m, 1), &tw, NULL);
-    if (tw > r.w - em * 0.9 && tw > 0)
-        px *= (r.w - em * 0.9) / tw;
+    if (tw > room && tw > 0)
+        px = fmax(body, px * room / tw);
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, m, 1);
     const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_TITLE);
-    rs_text(cr, RS_FONT_SANS, px, r.x + em * 0.6, r.y + em * 0.25 + (em * 0.95 - px) * 0.6, 0, t->title, m);
+    if (l) {
+        pango_layout_set_width(l, (int)(fmax(room, px * 4) * PANGO_SCALE));
+        pango_layout_set_ellipsize(l, PANGO_ELLIPSIZE_END);
+        rs_theme_rgb(cr, t->title);
+        cairo_move_to(cr, r.x + em * 0.6, r.y + em * 0.25 + (em * 0.95 - px) * 0.6);
+        rs_text_show(cr, l);
+    }
     rs_layout_report_role(cr, was);
     cairo_restore(cr);
     rs_theme_rgb(cr, t->border);
@@ -325,18 +354,26 @@ void rs_draw_status(cairo_t *cr, rs_rect r, const rs_view *v)
     rs_text_escape(text, esc, sizeof esc);
     /* The hint names a key of the window: a page has none to press. */
     const char *keys = v->page ? "" : RS_TR(v, "? keys");
-    double px = r.h * 0.5 * (v->font_scale > 0 ? fmin(v->font_scale, 1.3) : 1), w, kw;
-    /* Smaller type rather than a cut-off status: it says where the loop is. */
+    /* The bar is as tall as its text needs (view_status_height) and the text
+     * no smaller than the body's: a status still too long loses its middle
+     * (the counts), never its start (the reading) or its end (the note). */
+    const double fs = v->font_scale > 0 ? v->font_scale : 1;
+    const double px = fmin(r.h / 1.9, fmax(r.h * 0.5 * fmin(fs, 1.3), rs_text_body(r, v)));
+    double kw;
     rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, keys, 0), &kw, NULL);
-    rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, esc, 1), &w, NULL);
-    double room = r.w - kw - px * 2.5;
-    if (w > room && w > 0)
-        px *= fmax(0.6, room / w);
+    const double room = r.w - kw - px * 2.5;
     cairo_save(cr);
     cairo_rectangle(cr, r.x, r.y, r.w, r.h);
     cairo_clip(cr);
     const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_STATUS);
-    rs_text(cr, RS_FONT_SANS, px, r.x + px * 0.6, r.y + (r.h - px * 1.2) / 2, 0, t->fg, esc);
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, esc, 1);
+    if (l) {
+        pango_layout_set_width(l, (int)(fmax(room, px * 4) * PANGO_SCALE));
+        pango_layout_set_ellipsize(l, PANGO_ELLIPSIZE_MIDDLE);
+        rs_theme_rgb(cr, t->fg);
+        cairo_move_to(cr, r.x + px * 0.6, r.y + (r.h - px * 1.2) / 2);
+        rs_text_show(cr, l);
+    }
     rs_layout_report_role(cr, RS_TEXT_HINT);
     if (*keys)
         rs_text(cr, RS_FONT_SANS, px, r.x + r.w - px * 0.6, r.y + (r.h - px * 1.2) / 2, 1, t->muted, keys);
@@ -378,11 +415,13 @@ void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
     while (split < count && v->help[split].keys)
         split++;
     const int rows = split > count - split ? split : count - split;
-    double px = fmax(9, fmin(r.h / (rows + 3.5) / 1.4, r.w / 80)) * (v->font_scale > 0 ? fmin(v->font_scale, 1.5) : 1);
+    /* never under the body text's size at the default font scale */
+    const double least = rs_text_em_of_window(r.w, r.h) * 0.82;
+    double px = fmax(least, fmin(r.h / (rows + 3.5) / 1.4, r.w / 80) * (v->font_scale > 0 ? fmin(v->font_scale, 1.5) : 1));
     double kw, dw;
     help_widths(cr, v, px, &kw, &dw);
     /* Shrink until both columns fit the width. */
-    while (2 * (kw + dw + px * 3) + px * 2 > r.w * 0.97 && px > 7) {
+    while (2 * (kw + dw + px * 3) + px * 2 > r.w * 0.97 && px * 0.92 >= least) {
         px *= 0.92;
         help_widths(cr, v, px, &kw, &dw);
     }
@@ -444,7 +483,9 @@ void rs_draw_question(cairo_t *cr, rs_rect r, const rs_view *v, const char *ques
 
 void rs_draw_window(cairo_t *cr, double w, double h, const rs_view *view)
 {
-    const rs_view snapped = rs_view_snapped(view), *v = &snapped;
+    rs_view snapped = rs_view_snapped(view);
+    snapped.window_em = rs_text_em_of_window(w, h);
+    const rs_view *v = &snapped;
     const rs_theme *t = rs_theme_get(v->theme);
     cairo_save(cr);
     rs_theme_rgb(cr, t->bg);

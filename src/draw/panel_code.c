@@ -34,7 +34,10 @@ typedef struct code_fit {
     double px; /* text size */
     double x0; /* left edge of the text, past the line numbers' gutter */
     double w;  /* width the text wraps at */
+    double body; /* the least text size: the body text's */
 } code_fit;
+
+#define NBSP "\xC2\xA0" /* U+00A0 NO-BREAK SPACE */
 
 /* ---- a listing line as markup -------------------------------------------- */
 
@@ -152,11 +155,19 @@ static void watch_vectors(const dvec3 *val, int nv, rs_lang lang, char out[][160
             wide = fmax(wide, g_utf8_strlen(c[i][k], -1));
         }
     }
+    /* No-break spaces inside the parentheses: a tuple that does not fit
+     * after its name wraps whole onto the next line, never between two of
+     * its components (the separator's space is one, too). */
+    const char *sep = rs_lang_list_sep(lang);
     for (int i = 0; i < nv; i++) {
         out[i][0] = '\0';
         for (int k = 0; k < 3; k++) {
-            rs_text_cat(out[i], 160, "%s%*s%s", k ? rs_lang_list_sep(lang) : "(", (int)(wide - g_utf8_strlen(c[i][k], -1)), "",
-                        c[i][k]);
+            rs_text_cat(out[i], 160, "%s", k ? "" : "(");
+            if (k)
+                rs_text_cat(out[i], 160, "%.1s" NBSP, sep);
+            for (long pad = wide - g_utf8_strlen(c[i][k], -1); pad > 0; pad--)
+                rs_text_cat(out[i], 160, NBSP);
+            rs_text_cat(out[i], 160, "%s", c[i][k]);
         }
         rs_text_cat(out[i], 160, ")");
     }
@@ -229,24 +240,70 @@ static double widest(cairo_t *cr, const rs_code *c, const rs_theme *t, double px
     return w;
 }
 
-/* The layout of item it at text size px, wrapped at width w. */
-static PangoLayout *item_layout(cairo_t *cr, const code_item *it, double px, double w)
+/* The size of item it at text size px: its own part of px, but no smaller
+ * than the body text's size `body`. */
+static double item_px(const code_item *it, double px, double body) { return fmax(px * it->size, body); }
+
+/* markup m with the no-break space after each tuple separator made a plain
+ * one, into out (n bytes): where a tuple may break when it cannot wrap whole. */
+static void loosen(const char *m, char *out, size_t n)
 {
-    PangoLayout *l = rs_text_layout(cr, it->font, px * it->size, it->markup, 1);
+    size_t at = 0;
+    for (const char *p = m; *p && at + 1 < n; p++) {
+        if ((*p == ',' || *p == ';') && strncmp(p + 1, NBSP, 2) == 0) {
+            out[at++] = *p;
+            if (at + 1 < n)
+                out[at++] = ' ';
+            p += 2;
+            continue;
+        }
+        out[at++] = *p;
+    }
+    out[at] = '\0';
+}
+
+/* 1 if layout l, wrapped at words, is wider than w: a word longer than the line. */
+static int too_wide(PangoLayout *l, double w)
+{
+    PangoRectangle ink, logical;
+    pango_layout_get_extents(l, &ink, &logical);
+    return (double)logical.width / PANGO_SCALE > w + 0.5;
+}
+
+/* The layout of item it at text size px (no smaller than body), wrapped at
+ * width w: at spaces (a tuple's are no-break ones, so it wraps whole), then,
+ * where a tuple or a word is longer than the line, between a tuple's
+ * components, and only then inside a word. */
+static PangoLayout *item_layout(cairo_t *cr, const code_item *it, double px, double body, double w)
+{
+    const double ipx = item_px(it, px, body);
+    w = fmax(w, px * 4);
+    PangoLayout *l = rs_text_layout(cr, it->font, ipx, it->markup, 1);
     if (!l)
         return NULL;
-    pango_layout_set_width(l, (int)(fmax(w, px * 4) * PANGO_SCALE));
-    pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
-    pango_layout_set_indent(l, -(int)(px * 0.602 * 4 * PANGO_SCALE)); /* continuations: 4 characters in */
+    const int indent = -(int)(px * 0.602 * 4 * PANGO_SCALE); /* continuations: 4 characters in */
+    pango_layout_set_width(l, (int)(w * PANGO_SCALE));
+    pango_layout_set_indent(l, indent);
+    if (!too_wide(l, w))
+        return l;
+    char loose[sizeof it->markup];
+    loosen(it->markup, loose, sizeof loose);
+    l = rs_text_layout(cr, it->font, ipx, loose, 1);
+    if (!l)
+        return NULL;
+    pango_layout_set_width(l, (int)(w * PANGO_SCALE));
+    pango_layout_set_indent(l, indent);
+    if (too_wide(l, w))
+        pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
     return l;
 }
 
 /* Height of all items at px in width w, each item's height in it->h. */
-static double measure_items(cairo_t *cr, code_item *it, int n, double px, double w)
+static double measure_items(cairo_t *cr, code_item *it, int n, double px, double body, double w)
 {
     double sum = 0, lw;
     for (int i = 0; i < n; i++) {
-        rs_text_extent(item_layout(cr, &it[i], px, w), &lw, &it[i].h);
+        rs_text_extent(item_layout(cr, &it[i], px, body, w), &lw, &it[i].h);
         it[i].h = fmax(it[i].h, px * 1.3 * (it[i].size < 1 ? 1 : it[i].size));
         sum += it[i].h + it[i].gap * px * 1.3;
     }
@@ -260,19 +317,22 @@ static code_fit fit_items(cairo_t *cr, rs_rect r, rs_rect in, const rs_view *v, 
 {
     /* Size: the panel's em, shrunk so that the widest line fits unwrapped,
      * times the user's font scale; lines wrap past that, and only if the
-     * wrapped panel is still too tall does the text shrink to fit. */
-    const double gutter_ch = 2.8, ch = 0.602; /* DejaVu Sans Mono advance, in em */
+     * wrapped panel is still too tall does the text shrink to fit, down to
+     * the body text's size (the watch lines that still do not fit are not
+     * shown). The gutter holds two digits at that size. */
+    const double gutter_ch = 3.0, ch = 0.602; /* DejaVu Sans Mono advance, in em */
+    const double body = rs_text_body(r, v);
     const double ref = 20; /* text size at which the listing is measured */
     double fit = fmin(in.h / ((c->n + 7) * 1.3), ref * in.w / (widest(cr, c, t, ref) + ref * (gutter_ch + 3.0) * ch));
-    double px = fmin(rs_text_em(r, NULL) * 1.3, fit) * (v->font_scale > 0 ? v->font_scale : 1);
+    double px = fmax(body, fmin(rs_text_em(r, NULL) * 1.3, fit) * (v->font_scale > 0 ? v->font_scale : 1));
     double x0 = 0, w = 0;
-    for (int tries = 0; tries < 30; tries++, px *= 0.94) {
+    for (int tries = 0; tries < 30; tries++, px = fmax(body, px * 0.94)) {
         x0 = in.x + px * gutter_ch * ch;
         w = in.x + in.w - px * 0.3 - x0;
-        if (measure_items(cr, it, n, px, w) + px * 0.5 <= in.h)
+        if (measure_items(cr, it, n, px, body, w) + px * 0.5 <= in.h || px <= body)
             break;
     }
-    const code_fit f = {px, x0, w};
+    const code_fit f = {px, x0, w, body};
     return f;
 }
 
@@ -336,7 +396,7 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
     if (sc)
         n += watch_lines(v, s, t, it + n);
     const code_fit f = fit_items(cr, r, in, v, t, &c, it, n);
-    const double px = f.px, x0 = f.x0, w = f.w;
+    const double px = f.px, x0 = f.x0, w = f.w, body = f.body;
     const double lh = px * 1.3;
 
     rs_code_mark m = rs_code_done(s, &c);
@@ -345,6 +405,8 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
     for (int i = 0; i < n; i++) {
         const int line = it[i].line;
         y += it[i].gap * lh;
+        if (y + it[i].h > in.y + in.h + 0.5)
+            break; /* at the body's size the panel is full: what follows is not shown cut */
         if (i == c.n) { /* the rule between the listing and the watch lines */
             rs_theme_rgb(cr, t->border);
             cairo_set_line_width(cr, 1.0 / (v->device_scale > 0 ? v->device_scale : 1));
@@ -357,17 +419,18 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
             rs_theme_rgb(cr, t->hl_bg);
             cairo_rectangle(cr, in.x, y, in.w, it[i].h);
             cairo_fill(cr);
-            PangoLayout *l = item_layout(cr, &it[i], px, w);
+            PangoLayout *l = item_layout(cr, &it[i], px, body, w);
             if (l && m.nlines == 1 && m.col1 >= 0)
                 box_part(cr, l, x0, y + (lh - px * 1.17) / 2, in, px, m.col0, m.col1, t);
             if (line == m.line)
-                rs_text(cr, RS_FONT_SANS, px * 0.9, in.x + px * 0.25, y + px * 0.1, 0,
+                rs_text(cr, RS_FONT_SANS, fmax(px * 0.9, body), in.x + px * 0.25, y + px * 0.1, 0,
                         t->role[RS_ROLE_CURRENT].rgb, "▶");
         } else if (line >= 0) {
             snprintf(num, sizeof num, "%d", line + 1);
-            rs_text(cr, RS_FONT_MONO, px * 0.7, x0 - px * 0.5, y + px * 0.25, 1, t->muted, num);
+            const double np = fmax(px * 0.7, body);
+            rs_text(cr, RS_FONT_MONO, np, x0 - px * 0.5, y + (lh - np * 1.17) / 2, 1, t->muted, num);
         }
-        PangoLayout *l = item_layout(cr, &it[i], px, w);
+        PangoLayout *l = item_layout(cr, &it[i], px, body, w);
         if (l) {
             rs_theme_rgb(cr, it[i].rgb);
             cairo_move_to(cr, x0, y + (line >= 0 ? (lh - px * 1.17) / 2 : 0));

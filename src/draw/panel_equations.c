@@ -53,11 +53,13 @@ static void more_note(cairo_t *cr, rs_rect in, double y, double px, const rs_vie
                              : RS_TR(v, "▼ %d more lines (wheel, Ctrl+PgDn)"),
              count);
     rs_text_escape(b, esc, sizeof esc);
-    PangoLayout *lay = rs_text_layout(cr, RS_FONT_SANS, px * 0.85, esc, 1);
+    /* at the body's size, and on one line (the one kept for it): a longer
+     * note ends in an ellipsis rather than running over the next line */
+    PangoLayout *lay = rs_text_layout(cr, RS_FONT_SANS, px, esc, 1);
     if (!lay)
         return;
     pango_layout_set_width(lay, (int)(fmax(in.w - px * 0.8, px * 4) * PANGO_SCALE));
-    pango_layout_set_ellipsize(lay, PANGO_ELLIPSIZE_NONE);
+    pango_layout_set_ellipsize(lay, PANGO_ELLIPSIZE_END);
     rs_theme_rgb(cr, rs_theme_get(v->theme)->muted);
     cairo_move_to(cr, in.x + px * 0.4, y);
     const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_HINT);
@@ -89,7 +91,7 @@ void rs_draw_equations(cairo_t *cr, rs_rect r, const rs_view *v)
     const rs_snap *s = rs_view_snap(v);
     static rs_eq_text eq; /* large; drawing is single-threaded per process */
     eq_box box[RS_EQ_MAX_LINES];
-    const double px = rs_text_em(r, v) * 0.82, lh = px * 1.42;
+    const double px = rs_text_body(r, v), lh = px * 1.42;
     const double w = in.w - px * 0.7;
     /* the outcome is the last line, when there is one */
     int level = v->eq_expand ? 0 : 1, n, pinned;

@@ -90,7 +90,7 @@ int rs_image_place(const rs_view *v, rs_rect panel, rs_rect *pic, double *cell)
         return 0;
     const int Tx = sn->w, Ty = sn->h;
     rs_rect in = picture_content(panel, v);
-    double em = rs_text_em(panel, v) * 0.7;
+    double em = rs_text_body(panel, v); /* the rulers, at the body text's size */
     place(v, picture_area(in, em, want_rulers(in, em, Tx, Ty)), Tx, Ty, pic, cell);
     /* A panel too small for its title leaves no room: a cell of side 0 would
      * make the picture's scale, and so the whole page, fail in cairo. */
@@ -126,7 +126,7 @@ void rs_view_zoom_at(rs_view *v, rs_rect panel, double mx, double my, double k)
     double z = fmax(RS_ZOOM_MIN, fmin(RS_ZOOM_MAX, v->zoom * k));
     double s1 = s * z / v->zoom;
     rs_rect in = picture_content(panel, v);
-    double em = rs_text_em(panel, v) * 0.7;
+    double em = rs_text_body(panel, v); /* the rulers, at the body text's size */
     const rs_snap *sn = rs_view_snap(v);
     rs_rect a = picture_area(in, em, want_rulers(in, em, sn->w, sn->h));
     v->zoom = z;
@@ -291,7 +291,7 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
         return;
     const int Tx = sn->w, Ty = sn->h;
     const double ds = v->device_scale > 0 ? v->device_scale : 1, hair = 1 / ds;
-    double em = rs_text_em(r, v) * 0.7;
+    double em = rs_text_body(r, v);
     cairo_save(cr);
     cairo_rectangle(cr, in.x, in.y, in.w, in.h);
     cairo_clip(cr);

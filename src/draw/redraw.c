@@ -25,6 +25,7 @@
 #include <string.h>
 
 #include "draw/layout.h"
+#include "draw/text.h"
 
 /* FNV-1a, 64 bits: a key of bytes, good enough to tell inputs apart. */
 static uint64_t mix(uint64_t h, const void *p, size_t n)
@@ -214,7 +215,9 @@ static void redraw_in(cairo_t *cr, const rs_view *v, int p, rs_rect r, const rs_
 int rs_draw_window_changes(cairo_t *cr, double w, double h, const rs_view *view, rs_redraw *m, rs_rect *out,
                            int max)
 {
-    const rs_view snapped = rs_view_snapped(view), *v = &snapped;
+    rs_view snapped = rs_view_snapped(view);
+    snapped.window_em = rs_text_em_of_window(w, h); /* as rs_draw_window sizes the text */
+    const rs_view *v = &snapped;
     const double ds = v->device_scale > 0 ? v->device_scale : 1;
     const double ph = h - rs_narration_height(cr, w, h, v);
     const uint64_t whole = window_key(v, w, h), common = common_key(v, 1);

@@ -88,6 +88,21 @@ double rs_text_em(rs_rect r, const rs_view *v)
     return em * (v && v->font_scale > 0 ? v->font_scale : 1.0);
 }
 
+double rs_text_em_of_window(double w, double h)
+{
+    /* the em the equations panel of a three-column window had on its own */
+    return fmax(10.0, fmin(44.0, fmin(h / 48.0, w / 85.0)));
+}
+
+double rs_text_window_em(rs_rect r, const rs_view *v)
+{
+    if (v && v->window_em > 0)
+        return v->window_em * (v->font_scale > 0 ? v->font_scale : 1.0);
+    return rs_text_em(r, v);
+}
+
+double rs_text_body(rs_rect r, const rs_view *v) { return rs_text_window_em(r, v) * 0.82; }
+
 PangoLayout *rs_text_layout(cairo_t *cr, rs_font f, double px, const char *text, int markup)
 {
     text_cache *c = cache_of(cr);
@@ -264,6 +279,37 @@ double rs_text_denoise(double v, double scale)
     return v != 0 && isfinite(v) && fabs(v) <= RS_TEXT_NOISE * fabs(scale) ? 0.0 : v;
 }
 
+void rs_text_pow10(int k, char *buf, size_t n)
+{
+    if (n == 0)
+        return;
+    buf[0] = '\0';
+    if (k == 0) {
+        rs_text_cat(buf, n, "1");
+        return;
+    }
+    char d[16];
+    snprintf(d, sizeof d, "%d", k < 0 ? -k : k);
+    rs_text_cat(buf, n, "10%s", k < 0 ? "⁻" : "");
+    for (const char *p = d; *p; p++)
+        rs_text_cat(buf, n, "%s", sup[*p - '0']);
+}
+
+/* The significant digits v is shown with when `digits` are asked for: a
+ * number of up to 15 integer digits keeps them all and its first decimal
+ * (1000020 rather than 1×10⁶: a scene a million units out is about the
+ * digits past the sixth), since a double holds them; smaller ones keep
+ * `digits`. */
+static int shown_digits(double v, int digits)
+{
+    const double a = fabs(v);
+    if (a < 1e15 && a >= pow(10, digits)) {
+        const int whole = (int)floor(log10(a)) + 1;
+        return whole + 1 > digits ? whole + 1 : digits;
+    }
+    return digits;
+}
+
 void rs_text_num(double v, int digits, char *buf, size_t n)
 {
     if (n == 0)
@@ -277,7 +323,7 @@ void rs_text_num(double v, int digits, char *buf, size_t n)
         return;
     }
     char raw[64];
-    snprintf(raw, sizeof raw, "%.*g", digits, v);
+    snprintf(raw, sizeof raw, "%.*g", shown_digits(v, digits), v);
     if (strcmp(raw, "-0") == 0)
         snprintf(raw, sizeof raw, "0");
     buf[0] = '\0';

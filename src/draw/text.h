@@ -25,6 +25,17 @@ typedef enum rs_font {
  * window or projector keeps the same proportions), times v->font_scale. */
 double rs_text_em(rs_rect r, const rs_view *v);
 
+/* The window's text sizes, alike in every panel so that titles and text
+ * scale together: v->window_em (or, for a panel drawn alone, panel r's em)
+ * times v->font_scale; the body text is 0.82 of it, a title 0.95. No text of
+ * the code, equations, picture and status is set smaller than the body. */
+double rs_text_window_em(rs_rect r, const rs_view *v);
+double rs_text_body(rs_rect r, const rs_view *v);
+
+/* The em of a window of w × h units, before the font scale: what
+ * rs_draw_window sets as v->window_em. */
+double rs_text_em_of_window(double w, double h);
+
 /* A layout of markup (or plain text if markup is 0) in font f at px logical
  * units, kept by cr for the next time the same text is asked for (so it is
  * not shaped again), with width, indent, wrap, ellipsis and tabs at their
@@ -86,7 +97,13 @@ void rs_text_cat(char *buf, size_t n, const char *fmt, ...)
 double rs_text_denoise(double v, double scale);
 
 /* Formats v with `digits` significant digits for the panels: no "-0", "∞"
- * and "NaN" spelled out, a proper minus sign (U+2212). */
+ * and "NaN" spelled out, a proper minus sign (U+2212), powers of ten as
+ * "×10⁻⁶"; a number of 10^digits or more up to 10¹⁵ keeps all its integer
+ * digits and its first decimal (1000020, not 1×10⁶). */
 void rs_text_num(double v, int digits, char *buf, size_t n);
+
+/* 10 to the power k with superscript digits, "10⁻¹²" ("1" for k = 0): the
+ * one notation for powers of ten in what the panels and charts show. */
+void rs_text_pow10(int k, char *buf, size_t n);
 
 #endif

@@ -124,6 +124,8 @@ typedef struct rs_view {
     const char *compare_name[2];       /* their names: "double", "quad" */
     const struct rs_student_view *student; /* raystep check --debug: a student's divergences
                                               (draw/student.h), or NULL */
+    double window_em; /* the window's text size, before font_scale, that every panel's text
+                         is sized from (rs_draw_window sets it); 0: each panel's own */
 } rs_view;
 
 /* The snapshot the panels draw from: v->snap, or one v->fill fills from
