@@ -230,9 +230,12 @@ rs_rect rs_panel_frame(cairo_t *cr, rs_rect r, const rs_view *v, const char *tit
         px = fmax(body, px * room / tw);
     PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, m, 1);
     const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_TITLE);
-    if (l) {
+    rs_text_extent(l, &tw, NULL);
+    if (l && tw > room + 0.01) {
         pango_layout_set_width(l, (int)(fmax(room, px * 4) * PANGO_SCALE));
         pango_layout_set_ellipsize(l, PANGO_ELLIPSIZE_END);
+    }
+    if (l) {
         rs_theme_rgb(cr, t->title);
         cairo_move_to(cr, r.x + em * 0.6, r.y + em * 0.25 + (em * 0.95 - px) * 0.6);
         rs_text_show(cr, l);
@@ -354,22 +357,27 @@ void rs_draw_status(cairo_t *cr, rs_rect r, const rs_view *v)
     rs_text_escape(text, esc, sizeof esc);
     /* The hint names a key of the window: a page has none to press. */
     const char *keys = v->page ? "" : RS_TR(v, "? keys");
-    /* The bar is as tall as its text needs (view_status_height) and the text
-     * no smaller than the body's: a status still too long loses its middle
-     * (the counts), never its start (the reading) or its end (the note). */
-    const double fs = v->font_scale > 0 ? v->font_scale : 1;
-    const double px = fmin(r.h / 1.9, fmax(r.h * 0.5 * fmin(fs, 1.3), rs_text_body(r, v)));
-    double kw;
+    /* The bar is as tall as its text needs (view_status_height); a status
+     * too long for it is set smaller, down to the body text's size, and
+     * past that ends in an ellipsis: never cut, never smaller than the rest. */
+    const double fs = v->font_scale > 0 ? v->font_scale : 1, body = rs_text_body(r, v);
+    double px = fmin(r.h / 1.9, fmax(r.h * 0.5 * fmin(fs, 1.3), body)), kw, w;
     rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, keys, 0), &kw, NULL);
+    rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, esc, 1), &w, NULL);
     const double room = r.w - kw - px * 2.5;
+    if (w > room && w > 0)
+        px = fmax(body, px * room / w);
     cairo_save(cr);
     cairo_rectangle(cr, r.x, r.y, r.w, r.h);
     cairo_clip(cr);
     const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_STATUS);
     PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, esc, 1);
-    if (l) {
+    rs_text_extent(l, &w, NULL);
+    if (l && w > room + 0.01) {
         pango_layout_set_width(l, (int)(fmax(room, px * 4) * PANGO_SCALE));
-        pango_layout_set_ellipsize(l, PANGO_ELLIPSIZE_MIDDLE);
+        pango_layout_set_ellipsize(l, PANGO_ELLIPSIZE_END);
+    }
+    if (l) {
         rs_theme_rgb(cr, t->fg);
         cairo_move_to(cr, r.x + px * 0.6, r.y + (r.h - px * 1.2) / 2);
         rs_text_show(cr, l);

@@ -27,21 +27,6 @@ size_t rs_compare_common(const char *a, const char *b)
     return n;
 }
 
-/* One column's value as markup: the digits both agree on, then the rest in
- * WRONG_RGB. */
-static void value_markup(const char *mine, const char *other, char *out, size_t n)
-{
-    char head[RS_PIXEL_DIGITS], esc_head[2 * RS_PIXEL_DIGITS], esc_tail[2 * RS_PIXEL_DIGITS];
-    const size_t k = rs_compare_common(mine, other);
-    snprintf(head, sizeof head, "%.*s", (int)k, mine);
-    rs_text_escape(head, esc_head, sizeof esc_head);
-    rs_text_escape(mine + k, esc_tail, sizeof esc_tail);
-    if (mine[k])
-        snprintf(out, n, "%s<span foreground=\"#%06X\">%s</span>", esc_head, WRONG_RGB, esc_tail);
-    else
-        snprintf(out, n, "%s", esc_head);
-}
-
 /* Row i: its name and its value in numbers p. */
 static const char *row(const rs_pixel_numbers *p, int i, const char **name)
 {
@@ -50,25 +35,84 @@ static const char *row(const rs_pixel_numbers *p, int i, const char **name)
     return i < 3 ? p->V[i] : i == 3 ? p->s : p->X[i - 4];
 }
 
-/* Text size that fits the widest row in width w: at most px. */
-static double fit(cairo_t *cr, const rs_view *v, double px, double w)
+/* How the table is set in a content rectangle: the text size (the body's),
+ * the columns side by side when they fit, else each row's second value
+ * under its first; a value longer than its column is cut into lines of
+ * `cpl` characters (a monospaced font: a column is characters). */
+typedef struct table {
+    double px, lh, ch; /* text size, line height, a character's advance */
+    double x0, x1, x2; /* the name's, the first and the second value's left edges */
+    int stacked;       /* 1: the second value under the first */
+    int cpl;           /* characters a value's line holds */
+    char val[2][ROWS][2 * RS_PIXEL_DIGITS]; /* the values as the panels write numbers */
+    int lines;         /* the rows' lines, the header's included */
+} table;
+
+static int chars(const char *s) { return (int)g_utf8_strlen(s, -1); }
+
+static int lines_of(const char *s, int cpl) { return s[0] ? (chars(s) + cpl - 1) / cpl : 1; }
+
+/* The table of v's two precisions in content rectangle in of panel. */
+static void plan(rs_rect panel, rs_rect in, const rs_view *v, table *tb)
 {
-    double widest = 0, rw;
-    for (int i = 0; i < ROWS; i++) {
-        const char *nm, *a = row(v->compare[0], i, &nm), *b = row(v->compare[1], i, &nm);
-        char line[3 * RS_PIXEL_DIGITS];
-        snprintf(line, sizeof line, "%s  %s  %s", nm, a, b);
-        rs_text_extent(rs_text_layout(cr, RS_FONT_MONO, px, line, 0), &rw, NULL);
-        widest = fmax(widest, rw);
-    }
-    return widest > w ? px * w / widest : px;
+    tb->px = rs_text_body(panel, v);
+    tb->lh = tb->px * 1.3;
+    tb->ch = tb->px * 0.602; /* DejaVu Sans Mono's advance, in em */
+    int wide[2] = {0, 0};
+    for (int c = 0; c < 2; c++)
+        for (int i = 0; i < ROWS; i++) {
+            const char *nm;
+            rs_text_digits(v->lang, row(v->compare[c], i, &nm), tb->val[c][i], sizeof tb->val[c][i]);
+            wide[c] = fmax(wide[c], chars(tb->val[c][i]));
+        }
+    for (int c = 0; c < 2; c++) /* the columns' headings: the precisions' names */
+        wide[c] = fmax(wide[c], chars(v->compare_name[c]));
+    tb->x0 = in.x + tb->px * 0.4;
+    tb->x1 = tb->x0 + tb->ch * 4 + tb->px * 0.4;
+    const double room = in.x + in.w - tb->px * 0.3 - tb->x1;
+    tb->stacked = (wide[0] + wide[1]) * tb->ch + tb->px * 1.2 > room;
+    tb->x2 = tb->stacked ? tb->x1 : tb->x1 + wide[0] * tb->ch + tb->px * 1.2;
+    tb->cpl = tb->stacked ? (int)fmax(4, floor(room / tb->ch)) : wide[0] + wide[1] + 1;
+    tb->lines = tb->stacked ? 2 : 1;
+    for (int i = 0; i < ROWS; i++)
+        tb->lines += tb->stacked ? lines_of(tb->val[0][i], tb->cpl) + lines_of(tb->val[1][i], tb->cpl) : 1;
 }
 
 double rs_compare_height(rs_rect panel, const rs_view *v)
 {
     if (!v->compare[0] || !v->compare[1])
         return 0;
-    return rs_text_em(panel, v) * 0.82 * 1.3 * (ROWS + 2.6);
+    static table tb; /* large; drawing is single-threaded per process */
+    plan(panel, rs_panel_content(panel, v), v, &tb);
+    return tb.lh * (tb.lines + 2.2);
+}
+
+/* Value `mine` at (x, y) in lines of cpl characters, the digits it shares
+ * with `other` in the text colour and the rest in WRONG_RGB; returns the
+ * lines drawn. */
+static int value(cairo_t *cr, const table *tb, double x, double y, const char *mine, const char *other,
+                 uint32_t fg)
+{
+    const int agree = (int)g_utf8_strlen(mine, (gssize)rs_compare_common(mine, other));
+    const int len = chars(mine);
+    int n = 0;
+    for (int at = 0; at < len || n == 0; at += tb->cpl, n++) {
+        const char *from = g_utf8_offset_to_pointer(mine, at);
+        const int take = len - at < tb->cpl ? len - at : tb->cpl;
+        const int same = agree <= at ? 0 : agree - at < take ? agree - at : take;
+        const char *mid = g_utf8_offset_to_pointer(from, same), *to = g_utf8_offset_to_pointer(from, take);
+        char head[2 * RS_PIXEL_DIGITS], tail[2 * RS_PIXEL_DIGITS], m[8 * RS_PIXEL_DIGITS];
+        snprintf(head, sizeof head, "%.*s", (int)(mid - from), from);
+        snprintf(tail, sizeof tail, "%.*s", (int)(to - mid), mid);
+        if (tail[0])
+            snprintf(m, sizeof m, "%s<span foreground=\"#%06X\">%s</span>", head, WRONG_RGB, tail);
+        else
+            snprintf(m, sizeof m, "%s", head);
+        rs_text(cr, RS_FONT_MONO, tb->px, x, y + n * tb->lh, 0, fg, m);
+        if (len == 0)
+            return 1;
+    }
+    return n;
 }
 
 void rs_draw_compare(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view *v)
@@ -77,44 +121,45 @@ void rs_draw_compare(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view *v)
     if (h <= 0)
         return;
     const rs_theme *t = rs_theme_get(v->theme);
-    const double em = rs_text_em(panel, v) * 0.82, lh = em * 1.3;
-    const rs_pixel_numbers *a = v->compare[0], *b = v->compare[1];
+    static table tb;
+    plan(panel, in, v, &tb);
+    const double px = tb.px, lh = tb.lh;
     char m[4 * RS_PIXEL_DIGITS + 64], esc[200];
     snprintf(m, sizeof m, RS_TR(v, "This pixel in %s and in %s (C: hide)"), v->compare_name[0],
              v->compare_name[1]);
     rs_text_escape(m, esc, sizeof esc);
-    rs_text(cr, RS_FONT_SANS, em, in.x + em * 0.4, in.y + em * 0.2, 0, t->title, esc);
-    /* the columns: the name, then each precision's digits */
-    const double px = fit(cr, v, em * 0.9, in.w - em * 2.2);
-    double name_w, col_w;
-    rs_text_extent(rs_text_layout(cr, RS_FONT_MONO, px, "V.x ", 0), &name_w, NULL);
-    col_w = 0;
-    for (int i = 0; i < ROWS; i++) {
-        const char *nm, *va = row(a, i, &nm);
-        double w;
-        rs_text_extent(rs_text_layout(cr, RS_FONT_MONO, px, va, 0), &w, NULL);
-        col_w = fmax(col_w, w);
+    /* the heading on one line: a longer one ends in an ellipsis */
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, esc, 1);
+    if (l) {
+        pango_layout_set_width(l, (int)(fmax(in.w - px * 0.7, px * 4) * PANGO_SCALE));
+        pango_layout_set_ellipsize(l, PANGO_ELLIPSIZE_END);
+        rs_theme_rgb(cr, t->title);
+        cairo_move_to(cr, in.x + px * 0.4, in.y + px * 0.2);
+        rs_text_show(cr, l);
     }
-    const double x0 = in.x + em * 0.6, x1 = x0 + name_w + em * 0.6, x2 = x1 + col_w + em * 1.2;
     double y = in.y + lh * 1.2;
-    rs_text(cr, RS_FONT_SANS, px, x1, y, 0, t->muted, v->compare_name[0]);
-    rs_text(cr, RS_FONT_SANS, px, x2, y, 0, t->muted, v->compare_name[1]);
-    for (int i = 0; i < ROWS; i++) {
+    rs_text(cr, RS_FONT_SANS, px, tb.x1, y, 0, t->muted, v->compare_name[0]);
+    if (tb.stacked)
         y += lh;
-        const char *nm, *va = row(a, i, &nm), *vb = row(b, i, &nm);
-        rs_text(cr, RS_FONT_MONO, px, x0, y, 0, t->fg, nm);
+    rs_text(cr, RS_FONT_SANS, px, tb.x2, y, 0, t->muted, v->compare_name[1]);
+    y += lh;
+    for (int i = 0; i < ROWS; i++) {
+        const char *nm, *va = tb.val[0][i], *vb = tb.val[1][i];
+        row(v->compare[0], i, &nm);
+        rs_text(cr, RS_FONT_MONO, px, tb.x0, y, 0, t->fg, nm);
         if (!va[0] && !vb[0]) {
-            rs_text(cr, RS_FONT_SANS, px, x1, y, 0, t->muted, RS_TR(v, "no hit"));
+            rs_text(cr, RS_FONT_SANS, px, tb.x1, y, 0, t->muted, RS_TR(v, "no hit"));
+            y += lh * (tb.stacked ? 2 : 1);
             continue;
         }
-        value_markup(va, vb, m, sizeof m);
-        rs_text(cr, RS_FONT_MONO, px, x1, y, 0, t->fg, m);
-        value_markup(vb, va, m, sizeof m);
-        rs_text(cr, RS_FONT_MONO, px, x2, y, 0, t->fg, m);
+        const int na = value(cr, &tb, tb.x1, y, va, vb, t->fg);
+        const double yb = tb.stacked ? y + na * lh : y;
+        const int nb = value(cr, &tb, tb.x2, yb, vb, va, t->fg);
+        y = tb.stacked ? yb + nb * lh : y + lh;
     }
     rs_theme_rgb(cr, t->border);
     cairo_set_line_width(cr, 1 / (v->device_scale > 0 ? v->device_scale : 1));
-    cairo_move_to(cr, in.x, in.y + h - em * 0.3);
-    cairo_line_to(cr, in.x + in.w, in.y + h - em * 0.3);
+    cairo_move_to(cr, in.x, in.y + h - px * 0.3);
+    cairo_line_to(cr, in.x + in.w, in.y + h - px * 0.3);
     cairo_stroke(cr);
 }

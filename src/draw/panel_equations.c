@@ -159,9 +159,9 @@ void rs_draw_equations(cairo_t *cr, rs_rect r, const rs_view *v)
     }
     cairo_restore(cr);
     if (tip) {
-        char m[128], esc[200], full[40];
-        snprintf(full, sizeof full, "%.17g", tip->v);
-        rs_lang_localize_number(v->lang, full, sizeof full);
+        char m[160], esc[240], raw[40], full[80];
+        snprintf(raw, sizeof raw, "%.17g", tip->v);
+        rs_text_digits(v->lang, raw, full, sizeof full);
         snprintf(m, sizeof m, "%s = %s", tip->name ? tip->name : "", full);
         rs_text_escape(m, esc, sizeof esc);
         rs_draw_tooltip(cr, r, v->mouse_x, v->mouse_y, px, v, esc);

@@ -68,9 +68,15 @@ uint32_t rs_error_rgb(const rs_pixel_error *e, double lo, double hi, const rs_vi
     return scale_rgb(e->hit_rel > 0 ? (log10(e->hit_rel) - lo) / (hi - lo) : 0);
 }
 
+/* The legend's rows, in lines of the body text: the scale with its
+ * decades under it, what it shows with its largest value, and the two
+ * colours off the scale, each on a line of its own so that none runs past
+ * the panel's edge. */
+#define LEGEND_LINES 5.4
+
 double rs_error_legend_height(rs_rect panel, const rs_view *v)
 {
-    return v->error_map ? rs_text_em(panel, v) * 0.7 * 3.6 : 0;
+    return v->error_map ? rs_text_body(panel, v) * 1.25 * LEGEND_LINES : 0;
 }
 
 void rs_draw_error_picture(cairo_t *cr, rs_rect pic, double cell, int Tx, int Ty, const rs_view *v)
@@ -96,24 +102,36 @@ void rs_draw_error_picture(cairo_t *cr, rs_rect pic, double cell, int Tx, int Ty
     cairo_surface_destroy(img);
 }
 
-/* A swatch of colour rgb and its label at (x, y); returns the x after it. */
-static double swatch(cairo_t *cr, double x, double y, double em, uint32_t rgb, uint32_t fg,
-                     const char *label)
+/* Markup m at (x, y) in colour rgb, on one line of width w: a longer one
+ * ends in an ellipsis rather than leaving the panel. */
+static void one_line(cairo_t *cr, double px, double x, double y, double w, uint32_t rgb, const char *m)
+{
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, m, 1);
+    if (!l)
+        return;
+    pango_layout_set_width(l, (int)(fmax(w, px * 4) * PANGO_SCALE));
+    pango_layout_set_ellipsize(l, PANGO_ELLIPSIZE_END);
+    rs_theme_rgb(cr, rgb);
+    cairo_move_to(cr, x, y);
+    rs_text_show(cr, l);
+}
+
+/* A swatch of colour rgb and its label at (x, y), within right edge x1. */
+static void swatch(cairo_t *cr, double x, double y, double x1, double em, uint32_t rgb, uint32_t fg,
+                   const char *label)
 {
     rs_theme_rgb(cr, rgb);
     cairo_rectangle(cr, x, y + em * 0.15, em * 0.9, em * 0.9);
     cairo_fill(cr);
     char esc[200];
     rs_text_escape(label, esc, sizeof esc);
-    return x + em * 1.2 + rs_text(cr, RS_FONT_SANS, em, x + em * 1.2, y, 0, fg, esc) + em;
+    one_line(cr, em, x + em * 1.2, y, x1 - x - em * 1.2, fg, esc);
 }
 
 void rs_draw_error_legend(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view *v, int Tx, int Ty)
 {
     const rs_theme *t = rs_theme_get(v->theme);
-    const double em = rs_text_em(panel, v) * 0.7, h = rs_error_legend_height(panel, v);
-    const double x0 = in.x + em * 1.4, y0 = in.y + in.h - h + em * 0.3;
-    const double bar_w = fmin(in.w * 0.45, em * 22), bar_h = em * 0.8;
+    const double em = rs_text_body(panel, v), lh = em * 1.25, h = rs_error_legend_height(panel, v);
     double lo, hi;
     const size_t n = (size_t)Tx * (size_t)Ty;
     rs_error_range(v->error_map, n, &lo, &hi);
@@ -123,6 +141,20 @@ void rs_draw_error_legend(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view 
         differ += v->error_map[i].state == RS_PIXEL_DIFFERS;
         max = fmax(max, v->error_map[i].hit_rel);
     }
+    /* the decades' labels, "10⁻¹⁴": the widest sets the margins and how
+     * many are skipped so that they do not touch */
+    const int decades = (int)(hi - lo);
+    char b[200], esc[240];
+    double lw = 0, w;
+    for (int d = 0; d <= decades; d++) {
+        rs_text_pow10((int)lo + d, b, sizeof b);
+        rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, em, b, 0), &w, NULL);
+        lw = fmax(lw, w);
+    }
+    const double x0 = in.x + fmax(em * 0.6, lw / 2 + em * 0.2), y0 = in.y + in.h - h + em * 0.3;
+    const double bar_w = fmax(em, fmin(in.x + in.w - x0 - lw / 2 - em * 0.2, em * 22)), bar_h = em * 0.8;
+    const double step = bar_w / (decades > 0 ? decades : 1);
+    const int every = (int)fmax(1, ceil((lw + em * 0.6) / step));
     /* the scale, decade by decade */
     for (int i = 0; i < 64; i++) {
         rs_theme_rgb(cr, scale_rgb((i + 0.5) / 64));
@@ -133,20 +165,22 @@ void rs_draw_error_legend(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view 
     cairo_set_line_width(cr, 1 / (v->device_scale > 0 ? v->device_scale : 1));
     cairo_rectangle(cr, x0, y0, bar_w, bar_h);
     cairo_stroke(cr);
-    const int decades = (int)(hi - lo), every = decades > 8 ? (decades + 7) / 8 : 1;
-    char b[200], esc[240];
     for (int d = 0; d <= decades; d += every) {
-        snprintf(b, sizeof b, "1e%d", (int)lo + d);
-        rs_text(cr, RS_FONT_SANS, em * 0.85, x0 + bar_w * d / decades, y0 + bar_h + em * 0.1, 0.5,
-                t->muted, b);
+        rs_text_pow10((int)lo + d, b, sizeof b);
+        rs_text(cr, RS_FONT_SANS, em, x0 + step * d, y0 + bar_h + em * 0.1, 0.5, t->muted, b);
     }
     /* what it shows, its largest value, and the two other colours */
-    double x = x0 + bar_w + em * 1.5;
-    snprintf(b, sizeof b, RS_TR(v, "|X − X_quad| / |VV|: max %.3g"), max);
+    const double x = in.x + em * 0.6, x1 = in.x + in.w - em * 0.3;
+    double y = y0 + bar_h + lh * 1.2;
+    char num[64];
+    rs_text_num(max, 3, num, sizeof num);
+    rs_lang_localize_number(v->lang, num, sizeof num);
+    snprintf(b, sizeof b, RS_TR(v, "|X − X_quad| / |VV|: max %s"), num);
     rs_text_escape(b, esc, sizeof esc);
-    rs_text(cr, RS_FONT_SANS, em, x, y0 - em * 0.2, 0, t->fg, esc);
-    const double y1 = y0 + em * 1.1;
+    one_line(cr, em, x, y, x1 - x, t->fg, esc);
+    y += lh;
     snprintf(b, sizeof b, RS_TR(v, "hit, miss or object differs: %lld"), differ);
-    x = swatch(cr, x, y1, em, DIFFERS_RGB, t->fg, b);
-    swatch(cr, x, y1, em, miss_rgb(v), t->fg, RS_TR(v, "no hit"));
+    swatch(cr, x, y, x1, em, DIFFERS_RGB, t->fg, b);
+    y += lh;
+    swatch(cr, x, y, x1, em, miss_rgb(v), t->fg, RS_TR(v, "no hit"));
 }

@@ -346,12 +346,16 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     /* Tooltip: the pixel under the pointer and its colour. */
     int hx, hy;
     if (v->hover && rs_pick_pixel(v, r, v->mouse_x, v->mouse_y, &hx, &hy)) {
-        char m[160];
+        char m[240];
         const rs_pixel_error *pe = v->error_map ? &v->error_map[(size_t)hy * Tx + hx] : NULL;
-        if (pe)
-            snprintf(m, sizeof m, RS_TR(v, "(%d, %d)  ray off by %.3g px, hit point by %.3g of |VV|"),
-                     hx, hy, pe->ray_px, pe->hit_rel);
-        else if (rs_snap_written(sn, hx, hy))
+        if (pe) {
+            char ray[64], hit[64];
+            rs_text_num(pe->ray_px, 3, ray, sizeof ray);
+            rs_lang_localize_number(v->lang, ray, sizeof ray);
+            rs_text_num(pe->hit_rel, 3, hit, sizeof hit);
+            rs_lang_localize_number(v->lang, hit, sizeof hit);
+            snprintf(m, sizeof m, RS_TR(v, "(%d, %d)  ray off by %s px, hit point by %s of |VV|"), hx, hy, ray, hit);
+        } else if (rs_snap_written(sn, hx, hy))
             snprintf(m, sizeof m, "(%d, %d)  #%06X", hx, hy, (unsigned)(sn->px[(size_t)hy * Tx + hx] & 0xffffff));
         else
             snprintf(m, sizeof m, "(%d, %d)  %s", hx, hy, RS_TR(v, "not scanned yet"));

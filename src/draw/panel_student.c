@@ -19,8 +19,9 @@
 /* One number as the panel's other numbers are written in v's language. */
 static void number(const rs_view *v, double x, char *buf, size_t n)
 {
-    snprintf(buf, n, "%.6g", x);
-    rs_lang_localize_number(v->lang, buf, n);
+    char raw[40];
+    snprintf(raw, sizeof raw, "%.6g", x);
+    rs_text_digits(v->lang, raw, buf, n);
 }
 
 /* The numbers of a divergence's side, "(x, y, z)", "2.5" or a count. */

@@ -7,6 +7,7 @@
 #include <stdarg.h>
 #include <stdint.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "draw/layout_report.h"
@@ -348,3 +349,29 @@ void rs_text_num(double v, int digits, char *buf, size_t n)
     for (; *e >= '0' && *e <= '9'; e++)
         rs_text_cat(buf, n, "%s", sup[*e - '0']);
 }
+
+void rs_text_digits(rs_lang lang, const char *raw, char *buf, size_t n)
+{
+    if (n == 0)
+        return;
+    buf[0] = '\0';
+    const char *p = raw ? raw : "";
+    if (*p == '-' || *p == '+') {
+        rs_text_cat(buf, n, "%s", *p == '-' ? "−" : "");
+        p++;
+    }
+    const char *e = strpbrk(p, "eE");
+    /* the mantissa in the language's decimal separator */
+    char m[128];
+    snprintf(m, sizeof m, "%.*s", e ? (int)(e - p) : (int)strlen(p), p);
+    rs_lang_localize_number(lang, m, sizeof m);
+    rs_text_cat(buf, n, "%s", m);
+    if (!e || !((e[1] >= '0' && e[1] <= '9') || e[1] == '-' || e[1] == '+'))
+        return;
+    char *end;
+    const long k = strtol(e + 1, &end, 10);
+    char pw[64];
+    rs_text_pow10((int)k, pw, sizeof pw);
+    rs_text_cat(buf, n, "×%s", k == 0 ? "10⁰" : pw);
+}
+

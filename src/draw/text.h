@@ -106,4 +106,10 @@ void rs_text_num(double v, int digits, char *buf, size_t n);
  * one notation for powers of ten in what the panels and charts show. */
 void rs_text_pow10(int k, char *buf, size_t n);
 
+/* Digits printed by C (printf's "%.17g", the core's numbers: "-1.5e-06")
+ * as the panels write numbers in language lang: a real minus (U+2212), the
+ * language's decimal separator, a power of ten as "×10⁻⁶"; into buf (n
+ * bytes). */
+void rs_text_digits(rs_lang lang, const char *raw, char *buf, size_t n);
+
 #endif

@@ -64,7 +64,7 @@ Test(equations, the_sphere_is_missed_and_says_why)
     cr_expect(has("150.3"), "a = V·V");
     cr_expect(has("b</i> = −240"), "b = 2·V·f");
     cr_expect(has("c</i> = 119"), "c = f·f − r²");
-    cr_expect(has("−1.395×10⁴"), "Δ, typeset with a power of ten");
+    cr_expect(has("−13948.8"), "Δ with all its integer digits, as trace prints it (−13948.8), not −1.395×10⁴");
     cr_expect(has("150.3·s² − 240·s + 119 = 0"), "+ −240 is written − 240");
     cr_expect(has("|P" "\xE2\x83\x97" " + s·V" "\xE2\x83\x97"), "vectors carry an arrow");
     int why = find("Δ &lt; 0");

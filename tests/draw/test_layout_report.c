@@ -11,9 +11,10 @@
  *   min(56, 720 / 24)) = 30; the columns share W = 1280 − 4g = 1262:
  *   a = 0.34·W = 429.08, b = 0.30·W = 378.6, c = W − a − b = 454.32; the
  *   panels' height H = 720 − 30 − 2g = 681, each half (H − g) / 2 = 338.25.
- * Text sizes (text.c, rs_text_em: min(h / 19, w / 30), within 10..44):
- *   the code panel's em = 378.6 / 30 = 12.62, its title 0.95 em = 11.989;
- *   the schematic's em = 429.08 / 30 = 14.303, its labels 0.8 em = 11.442;
+ * Text sizes (text.c): every panel's title is sized from the window's em,
+ *   min(720 / 48, 1280 / 85) = min(15, 15.06) = 15 (rs_text_em_of_window),
+ *   the code panel's title 0.95 em = 14.25; each panel's own em (rs_text_em:
+ *   min(h / 19, w / 30), within 10..44) sizes the schematic: its em = 429.08 / 30 = 14.303, its labels 0.8 em = 11.442;
  *   the status bar's text half the bar's height (layout.c), 15.
  */
 #include <jansson.h>
@@ -222,7 +223,7 @@ Test(layout_report, known_texts_in_their_panels_at_their_sizes)
     const json_t *t = json_array_get(texts, (size_t)title);
     cr_expect_str_eq(json_string_value(json_object_get(t, "role")), "title");
     cr_expect(inside(json_object_get(t, "box"), panel_box(r, "code")));
-    cr_expect(fabs(json_number_value(json_object_get(t, "px")) - 11.989) <= 0.01, "px %g",
+    cr_expect(fabs(json_number_value(json_object_get(t, "px")) - 14.25) <= 0.01, "px %g",
               json_number_value(json_object_get(t, "px")));
 
     const int vv0 = find_text(r, "schematic", "VV0");

@@ -19,7 +19,8 @@ Test(text, numbers_read_as_on_the_board)
 {
     cr_expect_str_eq(fmt(0.76080338, 4), "0.7608");
     cr_expect_str_eq(fmt(-3.9432054, 4), "−3.943", "a real minus sign, U+2212");
-    cr_expect_str_eq(fmt(-13949.2, 4), "−1.395×10⁴");
+    cr_expect_str_eq(fmt(-13949.2, 4), "−13949.2", "a number past 10^digits keeps its integer digits");
+    cr_expect_str_eq(fmt(-1.39492e15, 4), "−1.395×10¹⁵", "from 10¹⁵ on, a power of ten");
     cr_expect_str_eq(fmt(2.5e-5, 4), "2.5×10⁻⁵");
     cr_expect_str_eq(fmt(1e100, 4), "1×10¹⁰⁰");
     cr_expect_str_eq(fmt(-0.0, 4), "0", "no negative zero");

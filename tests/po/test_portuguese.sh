@@ -11,10 +11,11 @@ mkdir -p "$OUT"
 # The lecture's names, the C listing's words, the precisions' names (as
 # --precision spells them, in the status bar), and words the same in both.
 # (Also Portuguese words spelt as in English: pixels, real, cone; and the
-# equations' subscripted names, s_near read back as "snear".)
+# equations' subscripted names, s_near read back as "snear", X_p as "Xp".)
 ALLOWED="Po Pa UP VV DXTV DYTV DXTF DYTF VV0 VV1 RX RY Tx Ty TX TY OBS ALVO
   for if intersec putpixel cor pixel Pixel virtual NaN
   pixels incremental real cone min max snear sfar sx sy sz sxmin sxmax symin symax szmin szmax
+  Xp Xv Yp Yv Zp Zv
   float double long quad"
 if ! command -v pdftotext >/dev/null 2>&1; then echo "ok 1 - # SKIP pdftotext is not installed"; exit 0; fi
 n=0
