@@ -72,7 +72,8 @@ static double one_line_width(cairo_t *cr, const char *m, rs_eq_tabs tabs, double
 
 /*
  * The layout of line l wrapped at width w (units), at text size px. Columns
- * that do not fit the width (a narrow panel, a large font) are given up: the
+ * that do not fit the width (a narrow panel, a large font) or their numbers
+ * (1000000.5 is wider than a column) are given up: the
  * tabs become spaces, and if the line is still too wide its first tab (after
  * "V⃗ =") starts a new line, so that a tuple wraps whole rather than
  * between two components, and no tab stop lies past the panel's edge. Each
@@ -81,15 +82,20 @@ static double one_line_width(cairo_t *cr, const char *m, rs_eq_tabs tabs, double
  */
 PangoLayout *rs_eq_line_layout(cairo_t *cr, const rs_eq_line *l, double px, double w)
 {
-    if (l->tabs == RS_EQ_TABS_NONE || !strchr(l->markup, '\t') ||
-        one_line_width(cr, l->markup, l->tabs, px) <= w)
+    if (l->tabs == RS_EQ_TABS_NONE || !strchr(l->markup, '\t'))
         return wrapped(cr, l->markup, l->tabs, px, w);
     char m[sizeof l->markup];
     snprintf(m, sizeof m, "%s", l->markup);
     char *first = strchr(m, '\t');
     for (char *p = first; p; p = strchr(p + 1, '\t'))
         *p = ' ';
-    if (one_line_width(cr, m, RS_EQ_TABS_NONE, px) > w)
+    /* the columns hold when the line fits and no column ran into the next
+     * (then the tabs took less room than the spaces would) */
+    const double spaced = one_line_width(cr, m, RS_EQ_TABS_NONE, px);
+    const double tabbed = one_line_width(cr, l->markup, l->tabs, px);
+    if (tabbed <= w && tabbed >= spaced)
+        return wrapped(cr, l->markup, l->tabs, px, w);
+    if (spaced > w)
         *first = '\n';
     return wrapped(cr, m, RS_EQ_TABS_NONE, px, w);
 }

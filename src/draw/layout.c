@@ -228,6 +228,20 @@ rs_rect rs_panel_frame(cairo_t *cr, rs_rect r, const rs_view *v, const char *tit
     rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, m, 1), &tw, NULL);
     if (tw > room && tw > 0)
         px = fmax(body, px * room / tw);
+    /* a title's detail, after three spaces or a dash ("Physical screen   Tx
+     * × Ty = 16 × 12", "Scan loop — fixed"), goes first: the status bar
+     * says it too */
+    const char *detail = title ? strstr(title, "   ") : NULL;
+    if (!detail && title)
+        detail = strstr(title, " — ");
+    rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, m, 1), &tw, NULL);
+    if (detail && tw > room + 0.01) {
+        snprintf(m, sizeof m, "<b>%.*s</b>", (int)(detail - title), title);
+        px = em * 0.95;
+        rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, m, 1), &tw, NULL);
+        if (tw > room && tw > 0)
+            px = fmax(body, px * room / tw);
+    }
     PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, m, 1);
     const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_TITLE);
     rs_text_extent(l, &tw, NULL);
@@ -391,6 +405,9 @@ void rs_draw_status(cairo_t *cr, rs_rect r, const rs_view *v)
 
 /* ---- key help ------------------------------------------------------------------ */
 
+/* The key help's lines drawn at most (the command table has some sixty). */
+#define HELP_MAX_LINES 256
+
 /* Width of the widest key text and description at size px. */
 static void help_widths(cairo_t *cr, const rs_view *v, double px, double *kw, double *dw)
 {
@@ -418,7 +435,7 @@ void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
     rs_theme_rgba(cr, t->bg, 0.75);
     cairo_rectangle(cr, r.x, r.y, r.w, r.h);
     cairo_fill(cr);
-    const int count = v->nhelp;
+    const int count = v->nhelp < HELP_MAX_LINES ? v->nhelp : HELP_MAX_LINES;
     int split = count / 2;
     while (split < count && v->help[split].keys)
         split++;
@@ -428,13 +445,28 @@ void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
     double px = fmax(least, fmin(r.h / (rows + 3.5) / 1.4, r.w / 80) * (v->font_scale > 0 ? fmin(v->font_scale, 1.5) : 1));
     double kw, dw;
     help_widths(cr, v, px, &kw, &dw);
-    /* Shrink until both columns fit the width. */
+    /* Shrink until both columns fit the width, down to the least size;
+     * past that the descriptions wrap in their column. */
     while (2 * (kw + dw + px * 3) + px * 2 > r.w * 0.97 && px * 0.92 >= least) {
         px *= 0.92;
         help_widths(cr, v, px, &kw, &dw);
     }
+    dw = fmin(dw, fmax(px * 6, (r.w * 0.97 - px * 2) / 2 - kw - px * 3));
     const double lh = px * 1.4, colw = kw + dw + px * 3;
-    double bw = 2 * colw + px * 2, bh = lh * (rows + 2.2);
+    /* each line's height, its description wrapped at dw */
+    double hgt[HELP_MAX_LINES], col_h[2] = {0, 0};
+    for (int i = 0; i < count; i++) {
+        double w, h = 0;
+        if (v->help[i].keys) {
+            PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, RS_TR(v, v->help[i].what), 0);
+            if (l)
+                pango_layout_set_width(l, (int)(dw * PANGO_SCALE));
+            rs_text_extent(l, &w, &h);
+        }
+        hgt[i] = fmax(lh, h + px * 0.23);
+        col_h[i >= split] += hgt[i];
+    }
+    double bw = 2 * colw + px * 2, bh = fmax(col_h[0], col_h[1]) + lh * 2.2;
     double bx = r.x + (r.w - bw) / 2, by = r.y + (r.h - bh) / 2;
     rounded(cr, bx, by, bw, bh, px * 0.5);
     rs_theme_rgb(cr, t->panel);
@@ -445,10 +477,12 @@ void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
     snprintf(m, sizeof m, "<b>%s</b>", RS_TR(v, "Keys"));
     const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_TITLE);
     rs_text(cr, RS_FONT_SANS, px * 1.15, bx + px, by + px * 0.4, 0, t->title, m);
+    double y_of[2] = {by + lh * 1.6, by + lh * 1.6};
     for (int i = 0; i < count; i++) {
         const rs_key_help *k = &v->help[i];
-        int col = i >= split, row = col ? i - split : i;
-        double x = bx + px + col * (colw + px * 0.5), y = by + lh * (1.6 + row);
+        const int col = i >= split;
+        const double x = bx + px + col * (colw + px * 0.5), y = y_of[col];
+        y_of[col] += hgt[i];
         rs_text_escape(RS_TR(v, k->what), esc, sizeof esc);
         if (!k->keys) {
             snprintf(m, sizeof m, "<b>%s</b>", esc);
@@ -461,7 +495,13 @@ void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
         snprintf(m, sizeof m, "<b>%s</b>", ke);
         rs_layout_report_role(cr, RS_TEXT_BODY);
         rs_text(cr, RS_FONT_SANS, px, x + px, y, 0, t->role[RS_ROLE_CURRENT].rgb, m);
-        rs_text(cr, RS_FONT_SANS, px, x + px * 2 + kw, y, 0, t->fg, esc);
+        PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, esc, 1);
+        if (l) {
+            pango_layout_set_width(l, (int)(dw * PANGO_SCALE));
+            rs_theme_rgb(cr, t->fg);
+            cairo_move_to(cr, x + px * 2 + kw, y);
+            rs_text_show(cr, l);
+        }
     }
     rs_layout_report_role(cr, was);
 }
