@@ -5,8 +5,8 @@
  * The listing is the code that is running (code_listing.c); this file turns
  * every line of it into markup coloured as the rest of the window colours
  * the lecture, adds the watch lines under it (x and y, the vectors V, VV0,
- * DXTF and DYTF, the next sub-step in words), finds the text size at which
- * all of them fit, and draws them a block at a time: framed under the
+ * DXTF and DYTF, the next sub-step in words), wraps them at the window's
+ * body size, and draws them a block at a time: framed under the
  * reading's title, the statement the last sub-step ran lit with the part it
  * is about boxed, the other lines numbered.
  */
@@ -226,20 +226,6 @@ static int watch_lines(const rs_view *v, const rs_snap *s, const rs_theme *t, co
 
 /* ---- the blocks laid out ------------------------------------------------- */
 
-/* Width of the widest line at text size px, measured: the listing mixes
- * bold and regular, and ½ or · may come from a fallback font. */
-static double widest(cairo_t *cr, const rs_code *c, const rs_theme *t, double px)
-{
-    char buf[1024];
-    double w = 0, lw;
-    for (int i = 0; i < c->n; i++) {
-        line_markup(c->line[i], t, buf, sizeof buf);
-        rs_text_extent(rs_text_layout(cr, RS_FONT_MONO, px, buf, 1), &lw, NULL);
-        w = fmax(w, lw);
-    }
-    return w;
-}
-
 /* The size of item it at text size px: its own part of px, but no smaller
  * than the body text's size `body`. */
 static double item_px(const code_item *it, double px, double body) { return fmax(px * it->size, body); }
@@ -310,29 +296,19 @@ static double measure_items(cairo_t *cr, code_item *it, int n, double px, double
     return sum;
 }
 
-/* The text size at which the n items it (the listing c first) fit content
- * rectangle in of panel r, with each item's height measured into it->h. */
-static code_fit fit_items(cairo_t *cr, rs_rect r, rs_rect in, const rs_view *v, const rs_theme *t,
-                          const rs_code *c, code_item *it, int n)
+/* Where the n items it (the listing first) go in content rectangle in of
+ * panel r, with each item's height measured into it->h. */
+static code_fit fit_items(cairo_t *cr, rs_rect r, rs_rect in, const rs_view *v, code_item *it, int n)
 {
-    /* Size: the panel's em, shrunk so that the widest line fits unwrapped,
-     * times the user's font scale; lines wrap past that, and only if the
-     * wrapped panel is still too tall does the text shrink to fit, down to
-     * the body text's size (the watch lines that still do not fit are not
-     * shown). The gutter holds two digits at that size. */
+    /* Size: the window's body text, as in the equations beside it (so no
+     * text of the window is smaller than another's body); lines wrap at the
+     * panel's width, and the watch lines that do not fit under the listing
+     * are not shown. The gutter holds two digits. */
     const double gutter_ch = 3.0, ch = 0.602; /* DejaVu Sans Mono advance, in em */
-    const double body = rs_text_body(r, v);
-    const double ref = 20; /* text size at which the listing is measured */
-    double fit = fmin(in.h / ((c->n + 7) * 1.3), ref * in.w / (widest(cr, c, t, ref) + ref * (gutter_ch + 3.0) * ch));
-    double px = fmax(body, fmin(rs_text_em(r, NULL) * 1.3, fit) * (v->font_scale > 0 ? v->font_scale : 1));
-    double x0 = 0, w = 0;
-    for (int tries = 0; tries < 30; tries++, px = fmax(body, px * 0.94)) {
-        x0 = in.x + px * gutter_ch * ch;
-        w = in.x + in.w - px * 0.3 - x0;
-        if (measure_items(cr, it, n, px, body, w) + px * 0.5 <= in.h || px <= body)
-            break;
-    }
-    const code_fit f = {px, x0, w, body};
+    const double px = rs_text_body(r, v);
+    const double x0 = in.x + px * gutter_ch * ch, w = in.x + in.w - px * 0.3 - x0;
+    measure_items(cr, it, n, px, px, w);
+    const code_fit f = {px, x0, w, px};
     return f;
 }
 
@@ -395,7 +371,7 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
     }
     if (sc)
         n += watch_lines(v, s, t, it + n);
-    const code_fit f = fit_items(cr, r, in, v, t, &c, it, n);
+    const code_fit f = fit_items(cr, r, in, v, it, n);
     const double px = f.px, x0 = f.x0, w = f.w, body = f.body;
     const double lh = px * 1.3;
 

@@ -61,3 +61,37 @@ Test(text, em_grows_with_the_panel_and_the_scale)
     cr_expect_float_eq(rs_text_em((rs_rect){0, 0, 400, 300}, &v), small * RS_FONT_SCALE_STEP, 1e-9);
     cr_expect_geq(rs_text_em((rs_rect){0, 0, 10, 10}, NULL), 10, "never unreadably small");
 }
+
+Test(text, a_far_scene_keeps_the_digits_that_tell_its_points_apart)
+{
+    /* scenes/far.scene: the observer Po and the target Pa, 20, 14 and 40
+     * units apart at a million units out; four digits would round all six to 1×10⁶ */
+    cr_expect_str_eq(fmt(1000020, 4), "1000020");
+    cr_expect_str_eq(fmt(1000015, 4), "1000015");
+    cr_expect_str_eq(fmt(1000001, 4), "1000001");
+    cr_expect_str_eq(fmt(999997.5, 4), "999997.5", "the integer digits and the first decimal");
+    cr_expect_str_eq(fmt(1000000.4523017268, 4), "1000000.5");
+    cr_expect_str_eq(fmt(9999.4, 4), "9999", "under 10^digits, the digits asked for");
+}
+
+static char dig[128];
+
+static const char *digits(rs_lang lang, const char *raw)
+{
+    rs_text_digits(lang, raw, dig, sizeof dig);
+    return dig;
+}
+
+Test(text, printed_digits_read_as_the_panels_write_numbers)
+{
+    cr_expect_str_eq(digits(RS_LANG_EN, "-18.78302"), "−18.78302", "a real minus, U+2212");
+    cr_expect_str_eq(digits(RS_LANG_PT, "-18.78302"), "−18,78302", "and the decimal comma");
+    cr_expect_str_eq(digits(RS_LANG_PT, "1.5e-06"), "1,5×10⁻⁶", "one notation for powers of ten");
+    cr_expect_str_eq(digits(RS_LANG_EN, "-2.5E+12"), "−2.5×10¹²");
+    cr_expect_str_eq(digits(RS_LANG_EN, "119"), "119");
+    char b[32];
+    rs_text_pow10(-14, b, sizeof b);
+    cr_expect_str_eq(b, "10⁻¹⁴");
+    rs_text_pow10(0, b, sizeof b);
+    cr_expect_str_eq(b, "1");
+}

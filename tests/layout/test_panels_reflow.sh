@@ -1,0 +1,96 @@
+#!/bin/sh
+# tests/layout/test_panels_reflow.sh — the text panels (code, equations,
+# status, picture) reflow at every window size, language and font scale: in
+# the layout report (docs/layout-report.md) of each, no text leaves its panel
+# and none is smaller than the body text (panel_rules.py). The matrix: four
+# scenes at a pixel, the four window sizes a class meets, font scales 1, 1.5
+# and 2, English and Portuguese, as `export` draws the window; the window
+# itself after Ctrl+= four and eight times, with the key help, and with the
+# heat map and the side-by-side table of far.scene. Then the numbers those
+# panels show: far.scene's points with the digits that tell them apart, the
+# Portuguese decimal comma and minus in the legend and the table, powers of
+# ten as ×10⁻ⁿ. Prints TAP lines.
+BIN=${RAYSTEP:-build/raystep}
+TAP_NAME=panels-reflow . tests/tap.sh
+PANELS=code,equations,status,image
+rules() { python3 tests/layout/panel_rules.py "$@"; }
+
+# page NAME ARGS...: an export of the whole window and its report
+page() { name=$1; shift; "$BIN" export "$@" -o "$T/$name.png" --layout-json "$T/$name.json" --force; }
+# shot NAME SCENE ARGS...: the window (dummy video driver) and its report
+shot() {
+  name=$1; scene=$2; shift 2
+  SDL_VIDEODRIVER=dummy "$BIN" "$scene" "$@" --screenshot "$T/$name.png" --layout-json "$T/$name.json"
+}
+matrix() { # matrix SCENE PIXEL: every size, scale and language
+  scene=$1; px=$2; stem=$(basename "$scene" .scene); set --
+  for size in 1024x768 1280x720 1366x768 1920x1080; do
+    for fs in 1 1.5 2; do
+      for lang in en pt; do
+        page "$stem-$size-$fs-$lang" "$scene" --pixel "$px" --size "$size" --font-scale "$fs" --lang "$lang" || return 1
+        set -- "$@" "$T/$stem-$size-$fs-$lang.json"
+      done
+    done
+  done
+  rules $PANELS "$@"
+}
+check "lecture-16x12.scene at (8, 6): 4 sizes × 3 font scales × 2 languages" matrix scenes/lecture-16x12.scene 8,6
+check "far.scene at (80, 60): the same matrix" matrix scenes/far.scene 80,60
+check "shapes.scene at (130, 130): the same matrix" matrix scenes/shapes.scene 130,130
+check "effects.scene at (60, 40): the same matrix" matrix scenes/effects.scene 60,40
+
+K4="Ctrl+=,Ctrl+=,Ctrl+=,Ctrl+="
+window() { # window NAME SIZE LANG ACTIONS
+  shot "$1" scenes/lecture-16x12.scene --size "$2" --lang "$3" --actions "$4" && rules $PANELS "$T/$1.json"
+}
+check "the window at 1024×768 after Ctrl+= four times" window w4 1024x768 en "run-to-pixel:8:6,$K4"
+check "the window at 1024×768 after Ctrl+= eight times, in Portuguese" window w8 1024x768 pt "run-to-pixel:8:6,$K4,$K4"
+check "the key help at 1280×720 no smaller than the body" \
+  sh -c "SDL_VIDEODRIVER=dummy '$BIN' scenes/lecture-16x12.scene --size 1280x720 --actions '?' \
+    --screenshot '$T/help.png' --layout-json '$T/help.json' && python3 tests/layout/panel_rules.py help,$PANELS '$T/help.json'"
+heat() { # heat SIZE: far.scene's heat map and table in Portuguese, font scale 1 and after Ctrl+= four times
+  for k in "" ",$K4"; do
+    shot "far-$1$k" scenes/far.scene --size "$1" --lang pt \
+      --actions "run-to-pixel:80:60,error-view,equations-compare$k" && rules $PANELS "$T/far-$1$k.json" || return 1
+  done
+}
+for size in 1024x768 1280x720 1366x768 1920x1080; do
+  check "far.scene's heat map and side-by-side table at $size, Portuguese" heat "$size"
+done
+
+# text PATTERN REPORT PANEL: a text of the panel matches the (Python) pattern
+text() {
+  python3 - "$@" <<'PY'
+import json, re, sys
+pattern, path, panel = sys.argv[1:4]
+texts = [t["text"] for t in json.load(open(path, encoding="utf-8"))["texts"] if t["panel"] == panel]
+hits = [t for t in texts if re.search(pattern, t)]
+print("\n".join(hits) if hits else "no %s text matches %r among:\n%s" % (panel, pattern, "\n".join(texts)))
+sys.exit(0 if hits else 1)
+PY
+}
+# none PATTERN REPORT PANELS: no text of the panels matches
+none() {
+  python3 - "$@" <<'PY'
+import json, re, sys
+pattern, path, panels = sys.argv[1], sys.argv[2], sys.argv[3].split(",")
+hits = [t["text"] for t in json.load(open(path, encoding="utf-8"))["texts"]
+        if t["panel"] in panels and re.search(pattern, t["text"])]
+print("\n".join(hits))
+sys.exit(1 if hits else 0)
+PY
+}
+F=$T/far-1280x720-1-en.json
+# scenes/far.scene: observer 1000020 1000015 1000040, the plane's point 1000000 1000000 1000000
+check "far.scene: Po shows 1000020, 1000015, 1000040" text '^Po =.*1000020.*1000015.*1000040' "$F" equations
+check "far.scene: the plane's Q shows 1000000, not 1×10⁶" text '^Q.*=.*1000000.*1000000.*1000000' "$F" equations
+check "far.scene: X = Xp + s·Xv starts from Po's 1000020" text '^X = .*1000020' "$F" equations
+check "no number in the text panels reads 1×10⁶ or 1e+06" none '×10⁶|\de[-+]?\d' "$F" "$PANELS"
+H=$T/far-1280x720.json
+check "the heat map's legend in Portuguese: máx. with a decimal comma and ×10⁻ⁿ" \
+  text '^\|X − X_quad\| / \|VV\|: máx\. \d,\d+×10⁻[⁰¹²³⁴⁵⁶⁷⁸⁹]+$' "$H" image
+check "the legend's decades as powers of ten (10⁻ⁿ), not 1e-n" text '^10⁻[⁰¹²³⁴⁵⁶⁷⁸⁹]+$' "$H" image
+# V.x at (80, 60) is −19.97 (trace scenes/far.scene --pixel 80,60)
+check "the side-by-side table in Portuguese: −19,97… with the real minus and comma" text '^−19,97\d+' "$H" equations
+check "no ASCII minus, decimal point or e-notation in the Portuguese table and legend" \
+  none '(^|[^A-Za-z])-\d|\d\.\d|\de[-+]?\d' "$H" equations,image
