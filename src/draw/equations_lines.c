@@ -58,16 +58,68 @@ static PangoLayout *wrapped(cairo_t *cr, const char *m, rs_eq_tabs tabs, double 
     return lay;
 }
 
-/* Width of markup m on one line at px with tab stops `tabs`. */
-static double one_line_width(cairo_t *cr, const char *m, rs_eq_tabs tabs, double px)
+/* A layout of markup m on one line at px with tab stops `tabs`, measured
+ * without hinting (a context of its own, metrics not rounded to the
+ * device's pixels): whether a line keeps its columns is decided alike on
+ * every surface and at every scale, so a PNG and its 2× copy, a PDF and
+ * the window set it the same way. The caller unrefs it; NULL if pango
+ * cannot make one. */
+static PangoLayout *measured(const char *m, rs_eq_tabs tabs, double px)
 {
-    PangoLayout *lay = rs_text_layout(cr, RS_FONT_SANS, px, m, 1);
+    static PangoContext *ctx;
+    if (!ctx) {
+        ctx = pango_font_map_create_context(pango_cairo_font_map_get_default());
+        cairo_font_options_t *o = cairo_font_options_create();
+        cairo_font_options_set_hint_metrics(o, CAIRO_HINT_METRICS_OFF);
+        cairo_font_options_set_hint_style(o, CAIRO_HINT_STYLE_NONE);
+        pango_cairo_context_set_font_options(ctx, o);
+        cairo_font_options_destroy(o);
+    }
+    PangoLayout *lay = ctx ? pango_layout_new(ctx) : NULL;
+    if (!lay)
+        return NULL;
+    PangoFontDescription *fd = pango_font_description_from_string("DejaVu Sans");
+    pango_font_description_set_absolute_size(fd, px * PANGO_SCALE);
+    pango_layout_set_font_description(lay, fd);
+    pango_font_description_free(fd);
+    pango_layout_set_markup(lay, m, -1);
+    set_tabs(lay, tabs, px);
+    return lay;
+}
+
+/* Width of markup m on one line at px with tab stops `tabs`. */
+static double one_line_width(const char *m, rs_eq_tabs tabs, double px)
+{
+    PangoLayout *lay = measured(m, tabs, px);
+    double lw = 0;
+    if (lay)
+        rs_text_extent(lay, &lw, NULL);
+    if (lay)
+        g_object_unref(lay);
+    return lw;
+}
+
+/* 1 if markup m on one line at px with tab stops `tabs` has a column that
+ * runs into the one before it: the text after a tab starts less than a
+ * tenth of an em after the text ahead of it ends (a right-aligned 1000000.5
+ * wider than its column is pushed on by pango, touching its neighbour). */
+static int columns_collide(const char *m, rs_eq_tabs tabs, double px)
+{
+    PangoLayout *lay = measured(m, tabs, px);
     if (!lay)
         return 0;
-    set_tabs(lay, tabs, px);
-    double lw;
-    rs_text_extent(lay, &lw, NULL);
-    return lw;
+    const char *text = pango_layout_get_text(lay);
+    int touch = 0;
+    for (const char *t = strchr(text, '\t'); t && !touch; t = strchr(t + 1, '\t')) {
+        if (t == text || !t[1] || t[1] == '\t')
+            continue;
+        PangoRectangle before, after;
+        pango_layout_index_to_pos(lay, (int)(g_utf8_prev_char(t) - text), &before);
+        pango_layout_index_to_pos(lay, (int)(t + 1 - text), &after);
+        touch = (double)after.x / PANGO_SCALE < (double)(before.x + before.width) / PANGO_SCALE + px * 0.1;
+    }
+    g_object_unref(lay);
+    return touch;
 }
 
 /*
@@ -89,13 +141,10 @@ PangoLayout *rs_eq_line_layout(cairo_t *cr, const rs_eq_line *l, double px, doub
     char *first = strchr(m, '\t');
     for (char *p = first; p; p = strchr(p + 1, '\t'))
         *p = ' ';
-    /* the columns hold when the line fits and no column ran into the next
-     * (then the tabs took less room than the spaces would) */
-    const double spaced = one_line_width(cr, m, RS_EQ_TABS_NONE, px);
-    const double tabbed = one_line_width(cr, l->markup, l->tabs, px);
-    if (tabbed <= w && tabbed >= spaced)
+    /* the columns hold when the line fits and no column runs into another */
+    if (one_line_width(l->markup, l->tabs, px) <= w && !columns_collide(l->markup, l->tabs, px))
         return wrapped(cr, l->markup, l->tabs, px, w);
-    if (spaced > w)
+    if (one_line_width(m, RS_EQ_TABS_NONE, px) > w)
         *first = '\n';
     return wrapped(cr, m, RS_EQ_TABS_NONE, px, w);
 }

@@ -48,7 +48,7 @@ typedef struct table {
     int lines;         /* the rows' lines, the header's included */
 } table;
 
-static int chars(const char *s) { return (int)g_utf8_strlen(s, -1); }
+static int chars(const char *s) { return s ? (int)g_utf8_strlen(s, -1) : 0; }
 
 static int lines_of(const char *s, int cpl) { return s[0] ? (chars(s) + cpl - 1) / cpl : 1; }
 
