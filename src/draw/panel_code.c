@@ -211,12 +211,18 @@ static int watch_lines(const rs_view *v, const rs_snap *s, const rs_theme *t, co
         else
             snprintf(it[n].markup, sizeof it[n].markup,
                      "<span foreground='%s' weight='bold'>%s</span> = %s", hex, watch[i].name, cols[i]);
-        /* the lecture's names for them: Vetor Inicial, vetores-deslocamento */
+        /* the lecture's names for them: Vetor Inicial, vetores-deslocamento,
+         * kept whole on one line (no-break spaces) where they wrap */
         if (i >= 1) {
-            char mu[8];
+            char mu[8], whole[160] = "";
             rs_theme_hex(t->muted, mu);
-            rs_text_cat(it[n].markup, sizeof it[n].markup, "  <span foreground='%s'>%s</span>", mu,
-                        i == 1 ? RS_TR(v, "the initial vector") : RS_TR(v, "displacement vectors"));
+            for (const char *c = i == 1 ? RS_TR(v, "the initial vector") : RS_TR(v, "displacement vectors"); *c; c++) {
+                if (*c == ' ')
+                    rs_text_cat(whole, sizeof whole, NBSP);
+                else
+                    rs_text_cat(whole, sizeof whole, "%c", *c);
+            }
+            rs_text_cat(it[n].markup, sizeof it[n].markup, "  <span foreground='%s'>%s</span>", mu, whole);
         }
     }
     next_words(s, v, it[n].markup, sizeof it[n].markup);
