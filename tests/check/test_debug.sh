@@ -28,6 +28,8 @@ window() {
   pdf=$(ls "$T"/x/*.pdf 2>/dev/null | head -n 1)
   if [ -n "$pdf" ] && pdftotext "$pdf" "$T/frame.txt"; then :; else why="$why; no frame exported"; : >"$T/frame.txt"; fi
 }
+# as_shown NUMBERS: printf's digits as the panel writes them, with the real minus (U+2212)
+as_shown() { echo "$1" | sed 's/-/−/g'; }
 # shows TEXT: a line of the frame holds this text
 shows() { grep -qF -- "$1" "$T/frame.txt" || why="$why; no '$1' in: $(tr '\n' '|' <"$T/frame.txt" | head -c 1500)"; }
 
@@ -37,8 +39,8 @@ x1=$1 y1=$2 k1=$3 got1=$4 exp1=$5 x2=$6 y2=$7 k2=$8 got2=$9 exp2=${10}
 total=$(python3 "$D/lecture.py" first-hit all | wc -l)
 window 1 "" "$D/mistake-larger-root.c"
 shows "pixel ($x1, $y1) of 320×240"
-shows "your value: s [$k1] = $got1"
-shows "(expected $exp1)"
+shows "your value: s [$k1] = $(as_shown "$got1")"
+shows "(expected $(as_shown "$exp1"))"
 shows "$total pixels differ (D: the next)"
 shows "your X"
 grep -qF "your V" "$T/frame.txt" && why="$why; the student's V drawn where it agrees"
@@ -48,8 +50,8 @@ ok "the larger root: the screenshot is written" "$why"
 
 window 1 "next-divergence" "$D/mistake-larger-root.c"
 shows "pixel ($x2, $y2) of 320×240"
-shows "your value: s [$k2] = $got2"
-shows "(expected $exp2)"
+shows "your value: s [$k2] = $(as_shown "$got2")"
+shows "(expected $(as_shown "$exp2"))"
 ok "next-divergence goes on to the next pixel that differs, ($x2, $y2)" "$why"
 
 window 1 "back-pixel" "$D/mistake-larger-root.c"
@@ -60,8 +62,8 @@ ok "a pixel back, where the numbers agree, no value is shown" "$why"
 
 # the same in Portuguese: the numbers with a decimal comma, as the panel's others
 PRE="--lang pt" window 1 "" "$D/mistake-larger-root.c"
-shows "seu valor: s [$k1] = $(echo "$got1" | tr . ,)"
-shows "(esperado $(echo "$exp1" | tr . ,))"
+shows "seu valor: s [$k1] = $(as_shown "$got1" | tr . ,)"
+shows "(esperado $(as_shown "$exp1" | tr . ,))"
 shows "$total pixels diferem (D: o próximo)"
 ok "in Portuguese: the student's value with a decimal comma" "$why"
 
@@ -80,8 +82,8 @@ m = runpy.run_path("tests/check/lecture.py")
 print("(%s)" % ",_".join("%.6g" % (-v + 0.0) for v in m["DXTV"]), "(%s)" % ",_".join("%.6g" % v for v in m["DXTV"]))')
 window 1 "" "$D/mistake-cross.c"
 shows "pixel (0, 0) of 320×240"
-shows "your value: DXTV = $(echo "$1" | tr '_' ' ')"
-shows "(expected $(echo "$2" | tr '_' ' '))"
+shows "your value: DXTV = $(as_shown "$1" | tr '_' ' ')"
+shows "(expected $(as_shown "$2" | tr '_' ' '))"
 shows "76800 pixels differ"
 shows "your V"
 ok "a camera quantity: the window opens at the first pixel with DXTV beside the lecture's" "$why"
@@ -93,8 +95,8 @@ b=$(awk 'NR == 14 { print $7 }' "$T/values.txt")
 half=$(python3 -c "print('%.6g' % ($b / 2))") full=$(python3 -c "print('%.6g' % $b)")
 window 1 "" --values "$T/planted.txt" scenes/lecture.scene
 shows "pixel (160, 120) of 320×240"
-shows "your value: b [1] = $half"
-shows "(expected $full)"
+shows "your value: b [1] = $(as_shown "$half")"
+shows "(expected $(as_shown "$full"))"
 shows "1 pixel differs (D: the next)"
 ok "a values file: the window opens at its pixel with the student's b" "$why"
 
