@@ -236,20 +236,27 @@ static int watch_lines(const rs_view *v, const rs_snap *s, const rs_theme *t, co
  * than the body text's size `body`. */
 static double item_px(const code_item *it, double px, double body) { return fmax(px * it->size, body); }
 
-/* markup m with the no-break space after each tuple separator made a plain
- * one, into out (n bytes): where a tuple may break when it cannot wrap whole. */
-static void loosen(const char *m, char *out, size_t n)
+/* markup m with a tuple's column padding taken out (no-break spaces after
+ * its "(" and all but one after each separator) into out (n bytes); with
+ * `loose`, that one space is a plain one too: where the tuple may break
+ * when it cannot wrap whole. */
+static void compact(const char *m, int loose, char *out, size_t n)
 {
     size_t at = 0;
-    for (const char *p = m; *p && at + 1 < n; p++) {
-        if ((*p == ',' || *p == ';') && strncmp(p + 1, NBSP, 2) == 0) {
-            out[at++] = *p;
-            if (at + 1 < n)
-                out[at++] = ' ';
-            p += 2;
+    for (const char *p = m; *p && at + 2 < n;) {
+        const int open = *p == '(', sep = *p == ',' || *p == ';';
+        out[at++] = *p++;
+        if (!open && !sep)
             continue;
+        int pads = 0;
+        for (; strncmp(p, NBSP, 2) == 0; p += 2)
+            pads++;
+        if (sep && pads > 0) {
+            if (loose)
+                out[at++] = ' ';
+            else if (at + 3 < n)
+                out[at++] = NBSP[0], out[at++] = NBSP[1];
         }
-        out[at++] = *p;
     }
     out[at] = '\0';
 }
@@ -263,9 +270,9 @@ static int too_wide(PangoLayout *l, double w)
 }
 
 /* The layout of item it at text size px (no smaller than body), wrapped at
- * width w: at spaces (a tuple's are no-break ones, so it wraps whole), then,
- * where a tuple or a word is longer than the line, between a tuple's
- * components, and only then inside a word. */
+ * width w: at spaces (a tuple's are no-break ones, so it wraps whole); where
+ * a tuple is longer than the line, without its columns' padding, then
+ * between its components; only then inside a word. */
 static PangoLayout *item_layout(cairo_t *cr, const code_item *it, double px, double body, double w)
 {
     const double ipx = item_px(it, px, body);
@@ -276,15 +283,15 @@ static PangoLayout *item_layout(cairo_t *cr, const code_item *it, double px, dou
     const int indent = -(int)(px * 0.602 * 4 * PANGO_SCALE); /* continuations: 4 characters in */
     pango_layout_set_width(l, (int)(w * PANGO_SCALE));
     pango_layout_set_indent(l, indent);
-    if (!too_wide(l, w))
-        return l;
-    char loose[sizeof it->markup];
-    loosen(it->markup, loose, sizeof loose);
-    l = rs_text_layout(cr, it->font, ipx, loose, 1);
-    if (!l)
-        return NULL;
-    pango_layout_set_width(l, (int)(w * PANGO_SCALE));
-    pango_layout_set_indent(l, indent);
+    for (int loose = 0; loose < 2 && too_wide(l, w); loose++) {
+        char c[sizeof it->markup];
+        compact(it->markup, loose, c, sizeof c);
+        l = rs_text_layout(cr, it->font, ipx, c, 1);
+        if (!l)
+            return NULL;
+        pango_layout_set_width(l, (int)(w * PANGO_SCALE));
+        pango_layout_set_indent(l, indent);
+    }
     if (too_wide(l, w))
         pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
     return l;
