@@ -9,6 +9,7 @@
 #include "draw/fixture.h"
 #include "draw/layout.h"
 #include "draw/snap_of.h"
+#include "draw/text.h"
 
 static int inside(rs_rect a, double w, double h) { return a.x >= 0 && a.y >= 0 && a.x + a.w <= w && a.y + a.h <= h; }
 
@@ -137,4 +138,29 @@ Test(layout, progress_of_a_pixel)
     p = rs_progress_of(snap_of(&f.st));
     cr_expect(p.x == 4 && p.tested == 4 && p.chosen && p.written);
     fixture_free(&f);
+}
+
+/* At 1024 × 768 the window's em is min(768 / 48, 1024 / 85) = min(16, 12.047)
+ * = 12.047; at font scale 2 the body text is 2 · 0.82 · 12.047 = 19.76 and
+ * the status bar's text max(32 / 2 · 1.3, 19.76) = 20.8 (its bar is
+ * max(24, min(56, 768 / 24)) = 32 at the default font), so the bar grows to
+ * 1.9 · 20.8 = 39.52 and the panels end above it. */
+Test(layout, the_status_bar_grows_with_the_font)
+{
+    rs_view v;
+    rs_view_init(&v);
+    const rs_rect s1 = rs_layout_view_panel(&v, 1024, 768, RS_PANEL_STATUS);
+    cr_expect_float_eq(s1.h, 32, 1e-9, "the default font: the bar as it was");
+    v.font_scale = 2;
+    const rs_rect s2 = rs_layout_view_panel(&v, 1024, 768, RS_PANEL_STATUS);
+    cr_expect_float_eq(s2.h, 39.52, 1e-6, "bar %g", s2.h);
+    cr_expect_float_eq(s2.y + s2.h, 768, 1e-9);
+    for (int p = 0; p < RS_PANEL_STATUS; p++) {
+        const rs_rect r = rs_layout_view_panel(&v, 1024, 768, p);
+        cr_expect_leq(r.y + r.h, s2.y + 1e-9, "panel %d ends above the bar", p);
+        cr_expect_eq(rs_layout_view_hit(&v, 1024, 768, r.x + r.w / 2, r.y + r.h / 2), p);
+    }
+    cr_expect_float_eq(rs_text_em_of_window(1024, 768), 1024.0 / 85, 1e-12);
+    cr_expect_float_eq(rs_text_body((rs_rect){0, 0, 300, 700}, &(rs_view){.window_em = 1024.0 / 85, .font_scale = 2}),
+                       2 * 0.82 * 1024 / 85, 1e-9, "the window's em, whatever the panel");
 }
