@@ -212,13 +212,15 @@ static int watch_lines(const rs_view *v, const rs_snap *s, const rs_theme *t, co
             snprintf(it[n].markup, sizeof it[n].markup,
                      "<span foreground='%s' weight='bold'>%s</span> = %s", hex, watch[i].name, cols[i]);
         /* the lecture's names for them: Vetor Inicial, vetores-deslocamento,
-         * kept whole on one line (no-break spaces) where they wrap */
+         * kept whole on one line (no-break spaces and hyphen) where they wrap */
         if (i >= 1) {
             char mu[8], whole[160] = "";
             rs_theme_hex(t->muted, mu);
             for (const char *c = i == 1 ? RS_TR(v, "the initial vector") : RS_TR(v, "displacement vectors"); *c; c++) {
                 if (*c == ' ')
                     rs_text_cat(whole, sizeof whole, NBSP);
+                else if (*c == '-')
+                    rs_text_cat(whole, sizeof whole, "\xE2\x80\x91"); /* U+2011 NON-BREAKING HYPHEN */
                 else
                     rs_text_cat(whole, sizeof whole, "%c", *c);
             }
