@@ -17,12 +17,11 @@
 #include "draw/layout.h"
 #include "draw/text.h"
 
-/* One block of the panel: a line of markup in a font at a size, wrapped at
+/* One block of the panel: a line of markup in a font, wrapped at
  * the panel's width with a hanging indent, so that no text is ever cut. */
 typedef struct code_item {
     char markup[1024];
     rs_font font;
-    double size;  /* times the panel's text size */
     uint32_t rgb;
     int line;     /* listing line, −1 for the watch lines */
     double gap;   /* space above, times the line height */
@@ -34,7 +33,6 @@ typedef struct code_fit {
     double px; /* text size */
     double x0; /* left edge of the text, past the line numbers' gutter */
     double w;  /* width the text wraps at */
-    double body; /* the least text size: the body text's */
 } code_fit;
 
 #define NBSP "\xC2\xA0" /* U+00A0 NO-BREAK SPACE */
@@ -180,7 +178,7 @@ static int watch_lines(const rs_view *v, const rs_snap *s, const rs_theme *t, co
     const rs_code_vars cv = rs_code_state(s);
     int n = 0;
     code_item *x = &it[n++];
-    x->font = RS_FONT_MONO, x->size = 1, x->rgb = t->fg, x->line = -1, x->gap = 0.5;
+    x->font = RS_FONT_MONO, x->rgb = t->fg, x->line = -1, x->gap = 0.5;
     if (cv.set)
         snprintf(x->markup, sizeof x->markup, "x    = <b>%d</b>   y = <b>%d</b>", cv.x, cv.y);
     else
@@ -188,7 +186,7 @@ static int watch_lines(const rs_view *v, const rs_snap *s, const rs_theme *t, co
     /* The lecture's names for its vectors, as legends: Vetor de Visão,
      * ALVO − OBS; Vetor Inicial; vetores-deslocamento. */
     x = &it[n++];
-    x->font = RS_FONT_SANS, x->size = 0.9, x->rgb = t->muted, x->line = -1, x->gap = 0;
+    x->font = RS_FONT_SANS, x->rgb = t->muted, x->line = -1, x->gap = 0;
     snprintf(x->markup, sizeof x->markup, "%s", RS_TR(v, "VV = ALVO − OBS = Pa − Po: the view vector"));
     const struct { const char *name; dvec3 val; rs_role role; } watch[] = {
         {"V   ", cv.V, RS_ROLE_CURRENT},
@@ -204,7 +202,7 @@ static int watch_lines(const rs_view *v, const rs_snap *s, const rs_theme *t, co
     for (int i = 0; i < 4; i++, n++) {
         char hex[8];
         rs_theme_hex(t->role[watch[i].role].rgb, hex);
-        it[n].font = RS_FONT_MONO, it[n].size = 1, it[n].rgb = t->fg, it[n].line = -1, it[n].gap = 0;
+        it[n].font = RS_FONT_MONO, it[n].rgb = t->fg, it[n].line = -1, it[n].gap = 0;
         if (i == 0 && !cv.set)
             snprintf(it[n].markup, sizeof it[n].markup, "<span foreground='%s' weight='bold'>%s</span> = —",
                      hex, watch[i].name);
@@ -228,15 +226,11 @@ static int watch_lines(const rs_view *v, const rs_snap *s, const rs_theme *t, co
         }
     }
     next_words(s, v, it[n].markup, sizeof it[n].markup);
-    it[n].font = RS_FONT_SANS, it[n].size = 0.9, it[n].rgb = t->muted, it[n].line = -1, it[n].gap = 0;
+    it[n].font = RS_FONT_SANS, it[n].rgb = t->muted, it[n].line = -1, it[n].gap = 0;
     return n + 1;
 }
 
 /* ---- the blocks laid out ------------------------------------------------- */
-
-/* The size of item it at text size px: its own part of px, but no smaller
- * than the body text's size `body`. */
-static double item_px(const code_item *it, double px, double body) { return fmax(px * it->size, body); }
 
 /* markup m with a tuple's column padding taken out (no-break spaces after
  * its "(" and all but one after each separator) into out (n bytes); with
@@ -271,15 +265,14 @@ static int too_wide(PangoLayout *l, double w)
     return (double)logical.width / PANGO_SCALE > w + 0.5;
 }
 
-/* The layout of item it at text size px (no smaller than body), wrapped at
+/* The layout of item it at text size px, wrapped at
  * width w: at spaces (a tuple's are no-break ones, so it wraps whole); where
  * a tuple is longer than the line, without its columns' padding, then
  * between its components; only then inside a word. */
-static PangoLayout *item_layout(cairo_t *cr, const code_item *it, double px, double body, double w)
+static PangoLayout *item_layout(cairo_t *cr, const code_item *it, double px, double w)
 {
-    const double ipx = item_px(it, px, body);
     w = fmax(w, px * 4);
-    PangoLayout *l = rs_text_layout(cr, it->font, ipx, it->markup, 1);
+    PangoLayout *l = rs_text_layout(cr, it->font, px, it->markup, 1);
     if (!l)
         return NULL;
     const int indent = -(int)(px * 0.602 * 4 * PANGO_SCALE); /* continuations: 4 characters in */
@@ -288,7 +281,7 @@ static PangoLayout *item_layout(cairo_t *cr, const code_item *it, double px, dou
     for (int loose = 0; loose < 2 && too_wide(l, w); loose++) {
         char c[sizeof it->markup];
         compact(it->markup, loose, c, sizeof c);
-        l = rs_text_layout(cr, it->font, ipx, c, 1);
+        l = rs_text_layout(cr, it->font, px, c, 1);
         if (!l)
             return NULL;
         pango_layout_set_width(l, (int)(w * PANGO_SCALE));
@@ -300,12 +293,12 @@ static PangoLayout *item_layout(cairo_t *cr, const code_item *it, double px, dou
 }
 
 /* Height of all items at px in width w, each item's height in it->h. */
-static double measure_items(cairo_t *cr, code_item *it, int n, double px, double body, double w)
+static double measure_items(cairo_t *cr, code_item *it, int n, double px, double w)
 {
     double sum = 0, lw;
     for (int i = 0; i < n; i++) {
-        rs_text_extent(item_layout(cr, &it[i], px, body, w), &lw, &it[i].h);
-        it[i].h = fmax(it[i].h, px * 1.3 * (it[i].size < 1 ? 1 : it[i].size));
+        rs_text_extent(item_layout(cr, &it[i], px, w), &lw, &it[i].h);
+        it[i].h = fmax(it[i].h, px * 1.3);
         sum += it[i].h + it[i].gap * px * 1.3;
     }
     return sum;
@@ -322,8 +315,8 @@ static code_fit fit_items(cairo_t *cr, rs_rect r, rs_rect in, const rs_view *v, 
     const double gutter_ch = 3.0, ch = 0.602; /* DejaVu Sans Mono advance, in em */
     const double px = rs_text_body(r, v);
     const double x0 = in.x + px * gutter_ch * ch, w = in.x + in.w - px * 0.3 - x0;
-    measure_items(cr, it, n, px, px, w);
-    const code_fit f = {px, x0, w, px};
+    measure_items(cr, it, n, px, w);
+    const code_fit f = {px, x0, w};
     return f;
 }
 
@@ -382,12 +375,12 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
     int n = 0;
     for (int i = 0; i < c.n; i++, n++) {
         line_markup(c.line[i], t, it[n].markup, sizeof it[n].markup);
-        it[n].font = RS_FONT_MONO, it[n].size = 1, it[n].rgb = t->fg, it[n].line = i, it[n].gap = 0;
+        it[n].font = RS_FONT_MONO, it[n].rgb = t->fg, it[n].line = i, it[n].gap = 0;
     }
     if (sc)
         n += watch_lines(v, s, t, it + n);
     const code_fit f = fit_items(cr, r, in, v, it, n);
-    const double px = f.px, x0 = f.x0, w = f.w, body = f.body;
+    const double px = f.px, x0 = f.x0, w = f.w;
     const double lh = px * 1.3;
 
     rs_code_mark m = rs_code_done(s, &c);
@@ -410,18 +403,17 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
             rs_theme_rgb(cr, t->hl_bg);
             cairo_rectangle(cr, in.x, y, in.w, it[i].h);
             cairo_fill(cr);
-            PangoLayout *l = item_layout(cr, &it[i], px, body, w);
+            PangoLayout *l = item_layout(cr, &it[i], px, w);
             if (l && m.nlines == 1 && m.col1 >= 0)
                 box_part(cr, l, x0, y + (lh - px * 1.17) / 2, in, px, m.col0, m.col1, t);
             if (line == m.line)
-                rs_text(cr, RS_FONT_SANS, fmax(px * 0.9, body), in.x + px * 0.25, y + px * 0.1, 0,
+                rs_text(cr, RS_FONT_SANS, px, in.x + px * 0.25, y + px * 0.1, 0,
                         t->role[RS_ROLE_CURRENT].rgb, "▶");
         } else if (line >= 0) {
             snprintf(num, sizeof num, "%d", line + 1);
-            const double np = fmax(px * 0.7, body);
-            rs_text(cr, RS_FONT_MONO, np, x0 - px * 0.5, y + (lh - np * 1.17) / 2, 1, t->muted, num);
+            rs_text(cr, RS_FONT_MONO, px, x0 - px * 0.5, y + (lh - px * 1.17) / 2, 1, t->muted, num);
         }
-        PangoLayout *l = item_layout(cr, &it[i], px, body, w);
+        PangoLayout *l = item_layout(cr, &it[i], px, w);
         if (l) {
             rs_theme_rgb(cr, it[i].rgb);
             cairo_move_to(cr, x0, y + (line >= 0 ? (lh - px * 1.17) / 2 : 0));
