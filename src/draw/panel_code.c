@@ -5,8 +5,8 @@
  * The listing is the code that is running (code_listing.c); this file turns
  * every line of it into markup coloured as the rest of the window colours
  * the lecture, adds the watch lines under it (x and y, the vectors V, VV0,
- * DXTF and DYTF, the next sub-step in words), finds the text size at which
- * all of them fit, and draws them a block at a time: framed under the
+ * DXTF and DYTF, the next sub-step in words), wraps them at the window's
+ * body size, and draws them a block at a time: framed under the
  * reading's title, the statement the last sub-step ran lit with the part it
  * is about boxed, the other lines numbered.
  */
@@ -17,12 +17,11 @@
 #include "draw/layout.h"
 #include "draw/text.h"
 
-/* One block of the panel: a line of markup in a font at a size, wrapped at
+/* One block of the panel: a line of markup in a font, wrapped at
  * the panel's width with a hanging indent, so that no text is ever cut. */
 typedef struct code_item {
     char markup[1024];
     rs_font font;
-    double size;  /* times the panel's text size */
     uint32_t rgb;
     int line;     /* listing line, −1 for the watch lines */
     double gap;   /* space above, times the line height */
@@ -35,6 +34,8 @@ typedef struct code_fit {
     double x0; /* left edge of the text, past the line numbers' gutter */
     double w;  /* width the text wraps at */
 } code_fit;
+
+#define NBSP "\xC2\xA0" /* U+00A0 NO-BREAK SPACE */
 
 /* ---- a listing line as markup -------------------------------------------- */
 
@@ -152,11 +153,19 @@ static void watch_vectors(const dvec3 *val, int nv, rs_lang lang, char out[][160
             wide = fmax(wide, g_utf8_strlen(c[i][k], -1));
         }
     }
+    /* No-break spaces inside the parentheses: a tuple that does not fit
+     * after its name wraps whole onto the next line, never between two of
+     * its components (the separator's space is one, too). */
+    const char *sep = rs_lang_list_sep(lang);
     for (int i = 0; i < nv; i++) {
         out[i][0] = '\0';
         for (int k = 0; k < 3; k++) {
-            rs_text_cat(out[i], 160, "%s%*s%s", k ? rs_lang_list_sep(lang) : "(", (int)(wide - g_utf8_strlen(c[i][k], -1)), "",
-                        c[i][k]);
+            rs_text_cat(out[i], 160, "%s", k ? "" : "(");
+            if (k)
+                rs_text_cat(out[i], 160, "%.1s" NBSP, sep);
+            for (long pad = wide - g_utf8_strlen(c[i][k], -1); pad > 0; pad--)
+                rs_text_cat(out[i], 160, NBSP);
+            rs_text_cat(out[i], 160, "%s", c[i][k]);
         }
         rs_text_cat(out[i], 160, ")");
     }
@@ -169,7 +178,7 @@ static int watch_lines(const rs_view *v, const rs_snap *s, const rs_theme *t, co
     const rs_code_vars cv = rs_code_state(s);
     int n = 0;
     code_item *x = &it[n++];
-    x->font = RS_FONT_MONO, x->size = 1, x->rgb = t->fg, x->line = -1, x->gap = 0.5;
+    x->font = RS_FONT_MONO, x->rgb = t->fg, x->line = -1, x->gap = 0.5;
     if (cv.set)
         snprintf(x->markup, sizeof x->markup, "x    = <b>%d</b>   y = <b>%d</b>", cv.x, cv.y);
     else
@@ -177,7 +186,7 @@ static int watch_lines(const rs_view *v, const rs_snap *s, const rs_theme *t, co
     /* The lecture's names for its vectors, as legends: Vetor de Visão,
      * ALVO − OBS; Vetor Inicial; vetores-deslocamento. */
     x = &it[n++];
-    x->font = RS_FONT_SANS, x->size = 0.9, x->rgb = t->muted, x->line = -1, x->gap = 0;
+    x->font = RS_FONT_SANS, x->rgb = t->muted, x->line = -1, x->gap = 0;
     snprintf(x->markup, sizeof x->markup, "%s", RS_TR(v, "VV = ALVO − OBS = Pa − Po: the view vector"));
     const struct { const char *name; dvec3 val; rs_role role; } watch[] = {
         {"V   ", cv.V, RS_ROLE_CURRENT},
@@ -193,51 +202,93 @@ static int watch_lines(const rs_view *v, const rs_snap *s, const rs_theme *t, co
     for (int i = 0; i < 4; i++, n++) {
         char hex[8];
         rs_theme_hex(t->role[watch[i].role].rgb, hex);
-        it[n].font = RS_FONT_MONO, it[n].size = 1, it[n].rgb = t->fg, it[n].line = -1, it[n].gap = 0;
+        it[n].font = RS_FONT_MONO, it[n].rgb = t->fg, it[n].line = -1, it[n].gap = 0;
         if (i == 0 && !cv.set)
             snprintf(it[n].markup, sizeof it[n].markup, "<span foreground='%s' weight='bold'>%s</span> = —",
                      hex, watch[i].name);
         else
             snprintf(it[n].markup, sizeof it[n].markup,
                      "<span foreground='%s' weight='bold'>%s</span> = %s", hex, watch[i].name, cols[i]);
-        /* the lecture's names for them: Vetor Inicial, vetores-deslocamento */
+        /* the lecture's names for them: Vetor Inicial, vetores-deslocamento,
+         * kept whole on one line (no-break spaces and hyphen) where they wrap */
         if (i >= 1) {
-            char mu[8];
+            char mu[8], whole[160] = "";
             rs_theme_hex(t->muted, mu);
-            rs_text_cat(it[n].markup, sizeof it[n].markup, "  <span foreground='%s'>%s</span>", mu,
-                        i == 1 ? RS_TR(v, "the initial vector") : RS_TR(v, "displacement vectors"));
+            for (const char *c = i == 1 ? RS_TR(v, "the initial vector") : RS_TR(v, "displacement vectors"); *c; c++) {
+                if (*c == ' ')
+                    rs_text_cat(whole, sizeof whole, NBSP);
+                else if (*c == '-')
+                    rs_text_cat(whole, sizeof whole, "\xE2\x80\x91"); /* U+2011 NON-BREAKING HYPHEN */
+                else
+                    rs_text_cat(whole, sizeof whole, "%c", *c);
+            }
+            rs_text_cat(it[n].markup, sizeof it[n].markup, "  <span foreground='%s'>%s</span>", mu, whole);
         }
     }
     next_words(s, v, it[n].markup, sizeof it[n].markup);
-    it[n].font = RS_FONT_SANS, it[n].size = 0.9, it[n].rgb = t->muted, it[n].line = -1, it[n].gap = 0;
+    it[n].font = RS_FONT_SANS, it[n].rgb = t->muted, it[n].line = -1, it[n].gap = 0;
     return n + 1;
 }
 
 /* ---- the blocks laid out ------------------------------------------------- */
 
-/* Width of the widest line at text size px, measured: the listing mixes
- * bold and regular, and ½ or · may come from a fallback font. */
-static double widest(cairo_t *cr, const rs_code *c, const rs_theme *t, double px)
+/* markup m with a tuple's column padding taken out (no-break spaces after
+ * its "(" and all but one after each separator) into out (n bytes); with
+ * `loose`, that one space is a plain one too: where the tuple may break
+ * when it cannot wrap whole. */
+static void compact(const char *m, int loose, char *out, size_t n)
 {
-    char buf[1024];
-    double w = 0, lw;
-    for (int i = 0; i < c->n; i++) {
-        line_markup(c->line[i], t, buf, sizeof buf);
-        rs_text_extent(rs_text_layout(cr, RS_FONT_MONO, px, buf, 1), &lw, NULL);
-        w = fmax(w, lw);
+    size_t at = 0;
+    for (const char *p = m; *p && at + 2 < n;) {
+        const int open = *p == '(', sep = *p == ',' || *p == ';';
+        out[at++] = *p++;
+        if (!open && !sep)
+            continue;
+        int pads = 0;
+        for (; strncmp(p, NBSP, 2) == 0; p += 2)
+            pads++;
+        if (sep && pads > 0) {
+            if (loose)
+                out[at++] = ' ';
+            else if (at + 3 < n)
+                out[at++] = NBSP[0], out[at++] = NBSP[1];
+        }
     }
-    return w;
+    out[at] = '\0';
 }
 
-/* The layout of item it at text size px, wrapped at width w. */
+/* 1 if layout l, wrapped at words, is wider than w: a word longer than the line. */
+static int too_wide(PangoLayout *l, double w)
+{
+    PangoRectangle ink, logical;
+    pango_layout_get_extents(l, &ink, &logical);
+    return (double)logical.width / PANGO_SCALE > w + 0.5;
+}
+
+/* The layout of item it at text size px, wrapped at
+ * width w: at spaces (a tuple's are no-break ones, so it wraps whole); where
+ * a tuple is longer than the line, without its columns' padding, then
+ * between its components; only then inside a word. */
 static PangoLayout *item_layout(cairo_t *cr, const code_item *it, double px, double w)
 {
-    PangoLayout *l = rs_text_layout(cr, it->font, px * it->size, it->markup, 1);
+    w = fmax(w, px * 4);
+    PangoLayout *l = rs_text_layout(cr, it->font, px, it->markup, 1);
     if (!l)
         return NULL;
-    pango_layout_set_width(l, (int)(fmax(w, px * 4) * PANGO_SCALE));
-    pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
-    pango_layout_set_indent(l, -(int)(px * 0.602 * 4 * PANGO_SCALE)); /* continuations: 4 characters in */
+    const int indent = -(int)(px * 0.602 * 4 * PANGO_SCALE); /* continuations: 4 characters in */
+    pango_layout_set_width(l, (int)(w * PANGO_SCALE));
+    pango_layout_set_indent(l, indent);
+    for (int loose = 0; loose < 2 && too_wide(l, w); loose++) {
+        char c[sizeof it->markup];
+        compact(it->markup, loose, c, sizeof c);
+        l = rs_text_layout(cr, it->font, px, c, 1);
+        if (!l)
+            return NULL;
+        pango_layout_set_width(l, (int)(w * PANGO_SCALE));
+        pango_layout_set_indent(l, indent);
+    }
+    if (too_wide(l, w))
+        pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
     return l;
 }
 
@@ -247,31 +298,24 @@ static double measure_items(cairo_t *cr, code_item *it, int n, double px, double
     double sum = 0, lw;
     for (int i = 0; i < n; i++) {
         rs_text_extent(item_layout(cr, &it[i], px, w), &lw, &it[i].h);
-        it[i].h = fmax(it[i].h, px * 1.3 * (it[i].size < 1 ? 1 : it[i].size));
+        it[i].h = fmax(it[i].h, px * 1.3);
         sum += it[i].h + it[i].gap * px * 1.3;
     }
     return sum;
 }
 
-/* The text size at which the n items it (the listing c first) fit content
- * rectangle in of panel r, with each item's height measured into it->h. */
-static code_fit fit_items(cairo_t *cr, rs_rect r, rs_rect in, const rs_view *v, const rs_theme *t,
-                          const rs_code *c, code_item *it, int n)
+/* Where the n items it (the listing first) go in content rectangle in of
+ * panel r, with each item's height measured into it->h. */
+static code_fit fit_items(cairo_t *cr, rs_rect r, rs_rect in, const rs_view *v, code_item *it, int n)
 {
-    /* Size: the panel's em, shrunk so that the widest line fits unwrapped,
-     * times the user's font scale; lines wrap past that, and only if the
-     * wrapped panel is still too tall does the text shrink to fit. */
-    const double gutter_ch = 2.8, ch = 0.602; /* DejaVu Sans Mono advance, in em */
-    const double ref = 20; /* text size at which the listing is measured */
-    double fit = fmin(in.h / ((c->n + 7) * 1.3), ref * in.w / (widest(cr, c, t, ref) + ref * (gutter_ch + 3.0) * ch));
-    double px = fmin(rs_text_em(r, NULL) * 1.3, fit) * (v->font_scale > 0 ? v->font_scale : 1);
-    double x0 = 0, w = 0;
-    for (int tries = 0; tries < 30; tries++, px *= 0.94) {
-        x0 = in.x + px * gutter_ch * ch;
-        w = in.x + in.w - px * 0.3 - x0;
-        if (measure_items(cr, it, n, px, w) + px * 0.5 <= in.h)
-            break;
-    }
+    /* Size: the window's body text, as in the equations beside it (so no
+     * text of the window is smaller than another's body); lines wrap at the
+     * panel's width, and the watch lines that do not fit under the listing
+     * are not shown. The gutter holds two digits. */
+    const double gutter_ch = 3.0, ch = 0.602; /* DejaVu Sans Mono advance, in em */
+    const double px = rs_text_body(r, v);
+    const double x0 = in.x + px * gutter_ch * ch, w = in.x + in.w - px * 0.3 - x0;
+    measure_items(cr, it, n, px, w);
     const code_fit f = {px, x0, w};
     return f;
 }
@@ -331,11 +375,11 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
     int n = 0;
     for (int i = 0; i < c.n; i++, n++) {
         line_markup(c.line[i], t, it[n].markup, sizeof it[n].markup);
-        it[n].font = RS_FONT_MONO, it[n].size = 1, it[n].rgb = t->fg, it[n].line = i, it[n].gap = 0;
+        it[n].font = RS_FONT_MONO, it[n].rgb = t->fg, it[n].line = i, it[n].gap = 0;
     }
     if (sc)
         n += watch_lines(v, s, t, it + n);
-    const code_fit f = fit_items(cr, r, in, v, t, &c, it, n);
+    const code_fit f = fit_items(cr, r, in, v, it, n);
     const double px = f.px, x0 = f.x0, w = f.w;
     const double lh = px * 1.3;
 
@@ -345,6 +389,8 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
     for (int i = 0; i < n; i++) {
         const int line = it[i].line;
         y += it[i].gap * lh;
+        if (y + it[i].h > in.y + in.h + 0.5)
+            break; /* at the body's size the panel is full: what follows is not shown cut */
         if (i == c.n) { /* the rule between the listing and the watch lines */
             rs_theme_rgb(cr, t->border);
             cairo_set_line_width(cr, 1.0 / (v->device_scale > 0 ? v->device_scale : 1));
@@ -361,11 +407,11 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
             if (l && m.nlines == 1 && m.col1 >= 0)
                 box_part(cr, l, x0, y + (lh - px * 1.17) / 2, in, px, m.col0, m.col1, t);
             if (line == m.line)
-                rs_text(cr, RS_FONT_SANS, px * 0.9, in.x + px * 0.25, y + px * 0.1, 0,
+                rs_text(cr, RS_FONT_SANS, px, in.x + px * 0.25, y + px * 0.1, 0,
                         t->role[RS_ROLE_CURRENT].rgb, "▶");
         } else if (line >= 0) {
             snprintf(num, sizeof num, "%d", line + 1);
-            rs_text(cr, RS_FONT_MONO, px * 0.7, x0 - px * 0.5, y + px * 0.25, 1, t->muted, num);
+            rs_text(cr, RS_FONT_MONO, px, x0 - px * 0.5, y + (lh - px * 1.17) / 2, 1, t->muted, num);
         }
         PangoLayout *l = item_layout(cr, &it[i], px, w);
         if (l) {

@@ -93,7 +93,7 @@ int rs_image_place(const rs_view *v, rs_rect panel, rs_rect *pic, double *cell)
         return 0;
     const int Tx = sn->w, Ty = sn->h;
     rs_rect in = picture_content(panel, v);
-    double em = rs_text_em(panel, v) * 0.7;
+    double em = rs_text_body(panel, v); /* the rulers, at the body text's size */
     place(v, picture_area(in, em, want_rulers(in, em, Tx, Ty)), Tx, Ty, pic, cell);
     /* A panel too small for its title leaves no room: a cell of side 0 would
      * make the picture's scale, and so the whole page, fail in cairo. */
@@ -129,7 +129,7 @@ void rs_view_zoom_at(rs_view *v, rs_rect panel, double mx, double my, double k)
     double z = fmax(RS_ZOOM_MIN, fmin(RS_ZOOM_MAX, v->zoom * k));
     double s1 = s * z / v->zoom;
     rs_rect in = picture_content(panel, v);
-    double em = rs_text_em(panel, v) * 0.7;
+    double em = rs_text_body(panel, v); /* the rulers, at the body text's size */
     const rs_snap *sn = rs_view_snap(v);
     rs_rect a = picture_area(in, em, want_rulers(in, em, sn->w, sn->h));
     v->zoom = z;
@@ -297,7 +297,7 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
         return;
     const int Tx = sn->w, Ty = sn->h;
     const double ds = v->device_scale > 0 ? v->device_scale : 1, hair = 1 / ds;
-    double em = rs_text_em(r, v) * 0.7;
+    double em = rs_text_body(r, v);
     cairo_save(cr);
     cairo_rectangle(cr, in.x, in.y, in.w, in.h);
     cairo_clip(cr);
@@ -352,12 +352,16 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     /* Tooltip: the pixel under the pointer and its colour. */
     int hx, hy;
     if (v->hover && rs_pick_pixel(v, r, v->mouse_x, v->mouse_y, &hx, &hy)) {
-        char m[160];
+        char m[240];
         const rs_pixel_error *pe = v->error_map ? &v->error_map[(size_t)hy * Tx + hx] : NULL;
-        if (pe)
-            snprintf(m, sizeof m, RS_TR(v, "(%d, %d)  ray off by %.3g px, hit point by %.3g of |VV|"),
-                     hx, hy, pe->ray_px, pe->hit_rel);
-        else if (rs_snap_written(sn, hx, hy))
+        if (pe) {
+            char ray[64], hit[64];
+            rs_text_num(pe->ray_px, 3, ray, sizeof ray);
+            rs_lang_localize_number(v->lang, ray, sizeof ray);
+            rs_text_num(pe->hit_rel, 3, hit, sizeof hit);
+            rs_lang_localize_number(v->lang, hit, sizeof hit);
+            snprintf(m, sizeof m, RS_TR(v, "(%d, %d)  ray off by %s px, hit point by %s of |VV|"), hx, hy, ray, hit);
+        } else if (rs_snap_written(sn, hx, hy))
             snprintf(m, sizeof m, "(%d, %d)  #%06X", hx, hy, (unsigned)(sn->px[(size_t)hy * Tx + hx] & 0xffffff));
         else
             snprintf(m, sizeof m, "(%d, %d)  %s", hx, hy, RS_TR(v, "not scanned yet"));

@@ -145,7 +145,8 @@ Test(classroom, f5_reaches_a_breakpoint_on_the_far_side_and_it_is_marked)
     cr_assert(rs_app_door(app)->breaks_at(rs_app_core(app), 310, 230));
     rs_rect pic;
     double cell;
-    cr_assert(rs_image_place(rs_app_view(app), rs_layout_panel(1280, 720, RS_PANEL_IMAGE), &pic, &cell));
+    cr_assert(rs_image_place(rs_app_view(app), rs_layout_view_panel(rs_app_view(app), 1280, 720, RS_PANEL_IMAGE), &pic,
+                           &cell));
     const double rad = fmax(5, cell * 0.9);
     const double cx = pic.x + 310.5 * cell, cy = pic.y + 230.5 * cell;
     int marked = 0;

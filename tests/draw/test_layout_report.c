@@ -13,9 +13,11 @@
  *   (the equations), b = W − a − c = 492.18 (the schematic); the panels'
  *   height H = 720 − 30 − 2g = 681, the picture's min(0.82·a, 0.40·(H − g))
  *   = 270.6 and the code's the rest, H − 270.6 − g = 405.9.
- * Text sizes (text.c, rs_text_em: min(h / 19, w / 30), within 10..44):
- *   the code panel's em = 378.6 / 30 = 12.62, its title 0.95 em = 11.989;
- *   the schematic's em = 492.18 / 30 = 16.406, its labels 0.8 em = 13.125;
+ * Text sizes (text.c): every panel's title is sized from the window's em,
+ *   min(720 / 48, 1280 / 85) = min(15, 15.06) = 15 (rs_text_em_of_window),
+ *   the code panel's title 0.95 em = 14.25; each panel's own em (rs_text_em:
+ *   min(h / 19, w / 30), within 10..44) sizes the schematic: its em =
+ *   492.18 / 30 = 16.406, its labels 0.8 em = 13.125;
  *   the status bar's text half the bar's height (layout.c), 15.
  */
 #include <jansson.h>
@@ -247,7 +249,7 @@ Test(layout_report, known_texts_in_their_panels_at_their_sizes)
     const json_t *t = json_array_get(texts, (size_t)title);
     cr_expect_str_eq(json_string_value(json_object_get(t, "role")), "title");
     cr_expect(inside(json_object_get(t, "box"), panel_box(r, "code")));
-    cr_expect(fabs(json_number_value(json_object_get(t, "px")) - 11.989) <= 0.01, "px %g",
+    cr_expect(fabs(json_number_value(json_object_get(t, "px")) - 14.25) <= 0.01, "px %g",
               json_number_value(json_object_get(t, "px")));
 
     const int vv0 = find_text(r, "schematic", "VV0");
