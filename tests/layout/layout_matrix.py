@@ -81,11 +81,16 @@ def run_check(args):
     if not scenes:
         scenes = sorted(os.path.join("scenes", s) for s in os.listdir("scenes") if s.endswith(".scene"))
     tmp = tempfile.mkdtemp(prefix="rs-layout-matrix-")
+    # Every scene at every size; the languages taken in turn from one scene
+    # and size to the next (both where LAYOUT_MATRIX_FULL=1), so that each
+    # language meets every size and every scene without make test drawing
+    # the whole product three times over (plain and two sanitizers' builds).
+    full = os.environ.get("LAYOUT_MATRIX_FULL") == "1"
     jobs = []
-    for scene in scenes:
+    for i, scene in enumerate(scenes):
         for step in steps(scene):
-            for size in sizes:
-                for lang in langs:
+            for j, size in enumerate(sizes):
+                for lang in langs if full else (langs[(i + j) % len(langs)],):
                     jobs.append((scene, step, size, lang))
 
     def one(job):
