@@ -61,10 +61,14 @@ def steps(scene):
     """The steps sampled: the first sub-step of the first pixel (no ray
     yet), the middle pixel's second (its ray built, no object tested) and
     the last pixel written; with LAYOUT_MATRIX_FULL=1 also the middle
-    pixel's first sub-step and the middle pixel written."""
+    pixel's first sub-step and the middle pixel written; with
+    LAYOUT_MATRIX_QUICK=1 (a sanitizer's build, which checks memory rather
+    than the layout) the middle pixel's second sub-step alone."""
     tx, ty = screen(scene)
     cx, cy = tx // 2, ty // 2
     more = ["%d,%d:1" % (cx, cy), "%d,%d" % (cx, cy)] if os.environ.get("LAYOUT_MATRIX_FULL") == "1" else []
+    if os.environ.get("LAYOUT_MATRIX_QUICK") == "1":
+        return ["%d,%d:2" % (cx, cy)]
     return ["0,0:1", "%d,%d:2" % (cx, cy)] + more + ["%d,%d" % (tx - 1, ty - 1)]
 
 

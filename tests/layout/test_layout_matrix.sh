@@ -7,6 +7,9 @@
 # moves more than 3 pixels from one sub-step to the next unless the mark it
 # names moved (layout_matrix.py steady). Prints TAP lines.
 RAYSTEP=${RAYSTEP:-build/raystep}; export RAYSTEP
+# A sanitizer's build draws several times slower and checks memory, not the
+# layout, which is the plain build's to check: it draws one step a scene.
+case ${BUILD:-build} in *san*) LAYOUT_MATRIX_QUICK=1; export LAYOUT_MATRIX_QUICK ;; esac
 TAP_NAME=layout-matrix . tests/tap.sh
 python3 tests/layout/layout_matrix.py check >"$T/matrix"
 st=$?
@@ -18,10 +21,12 @@ fi
 steady() { python3 tests/layout/layout_matrix.py steady "$@"; }
 check "lecture-16x12, pixel (8, 6): the labels keep their places from sub-step to sub-step" \
   steady scenes/lecture-16x12.scene 8 6
-check "lecture, pixel (160, 120): the labels keep their places" steady scenes/lecture.scene 160 120
-check "lecture, pixel (5, 125), a far hit on the ground: the labels keep their places" \
-  steady scenes/lecture.scene 5 125
-check "shapes, pixel (5, 5): the labels keep their places" steady scenes/shapes.scene 5 5
+if [ -z "$LAYOUT_MATRIX_QUICK" ]; then
+  check "lecture, pixel (160, 120): the labels keep their places" steady scenes/lecture.scene 160 120
+  check "lecture, pixel (5, 125), a far hit on the ground: the labels keep their places" \
+    steady scenes/lecture.scene 5 125
+  check "shapes, pixel (5, 5): the labels keep their places" steady scenes/shapes.scene 5 5
+fi
 # the legend gives the lecture's words once, in the view's language
 legend() {
   "$RAYSTEP" export scenes/lecture-16x12.scene --pixel 8,6 --size 1024x768 --lang "$1" -o "$T/l.png" \

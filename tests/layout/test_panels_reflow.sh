@@ -13,6 +13,10 @@
 BIN=${RAYSTEP:-build/raystep}
 TAP_NAME=panels-reflow . tests/tap.sh
 PANELS=code,equations,status,image
+# A sanitizer's build draws several times slower and checks memory rather
+# than the layout: it takes two sizes and two font scales of the matrix.
+SIZES="1024x768 1280x720 1366x768 1920x1080" SCALES="1 1.5 2"
+case ${BUILD:-build} in *san*) SIZES="1024x768 1280x720" SCALES="1 2" ;; esac
 rules() { python3 tests/layout/panel_rules.py "$@"; }
 
 # page NAME ARGS...: an export of the whole window and its report
@@ -24,8 +28,8 @@ shot() {
 }
 matrix() { # matrix SCENE PIXEL: every size, scale and language
   scene=$1; px=$2; stem=$(basename "$scene" .scene); set --
-  for size in 1024x768 1280x720 1366x768 1920x1080; do
-    for fs in 1 1.5 2; do
+  for size in $SIZES; do
+    for fs in $SCALES; do
       for lang in en pt; do
         page "$stem-$size-$fs-$lang" "$scene" --pixel "$px" --size "$size" --font-scale "$fs" --lang "$lang" || return 1
         set -- "$@" "$T/$stem-$size-$fs-$lang.json"
@@ -81,9 +85,10 @@ sys.exit(1 if hits else 0)
 PY
 }
 F=$T/far-1280x720-1-en.json
-# scenes/far.scene: observer 1000020 1000015 1000040, the plane's point 1000000 1000000 1000000
+# scenes/far.scene: observer 1000020 1000015 1000040, sphere 1's centre 1000000 1000001 1000000
 check "far.scene: Po shows 1000020, 1000015, 1000040" text '^Po =.*1000020.*1000015.*1000040' "$F" equations
-check "far.scene: the plane's Q shows 1000000, not 1×10⁶" text '^Q.*=.*1000000.*1000000.*1000000' "$F" equations
+check "far.scene: the nearest sphere's C shows 1000000, 1000001, 1000000, not 1×10⁶" \
+  text '^C.*=.*1000000.*1000001.*1000000' "$F" equations
 check "far.scene: X = Xp + s·Xv starts from Po's 1000020" text '^X = .*1000020' "$F" equations
 check "no number in the text panels reads 1×10⁶ or 1e+06" none '×10⁶|\de[-+]?\d' "$F" "$PANELS"
 H=$T/far-1280x720.json
