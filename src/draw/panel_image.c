@@ -73,8 +73,47 @@ static int want_rulers(rs_rect in, double em, int Tx, int Ty)
     return fmin(a.w / Tx, a.h / Ty) >= RULER_MIN_CELL;
 }
 
+/* Fills the cells of img as rectangles, a row's run of one colour at a time:
+ * a vector page (SVG, PDF) then shows each cell crisp and exact, where an
+ * embedded bitmap is smoothed by most viewers (cairo 1.16 writes no
+ * image-rendering for a nearest-neighbour filter). Only for pictures of at
+ * most VECTOR_CELLS pixels, the lecture's sizes: a 1920 × 1080 frame would
+ * be millions of rectangles, and its cells too small to see smoothed. */
+#define VECTOR_CELLS (320 * 240)
+static void fill_cells(cairo_t *cr, rs_rect pic, double cell, cairo_surface_t *img)
+{
+    cairo_surface_flush(img);
+    const unsigned char *data = cairo_image_surface_get_data(img);
+    const int w = cairo_image_surface_get_width(img), h = cairo_image_surface_get_height(img);
+    const int stride = cairo_image_surface_get_stride(img);
+    for (int y = 0; y < h; y++) {
+        const uint32_t *row = (const uint32_t *)(const void *)(data + (size_t)y * (size_t)stride);
+        for (int x = 0; x < w;) {
+            int end = x + 1;
+            while (end < w && (row[end] & 0xffffff) == (row[x] & 0xffffff))
+                end++;
+            const uint32_t c = row[x];
+            cairo_set_source_rgb(cr, (c >> 16 & 0xff) / 255.0, (c >> 8 & 0xff) / 255.0, (c & 0xff) / 255.0);
+            cairo_rectangle(cr, pic.x + x * cell, pic.y + y * cell, (end - x) * cell, cell);
+            cairo_fill(cr);
+            x = end;
+        }
+    }
+}
+
 void rs_image_paint_cells(cairo_t *cr, rs_rect pic, double cell, cairo_surface_t *img)
 {
+    const cairo_surface_type_t target = cairo_surface_get_type(cairo_get_target(cr));
+    if ((target == CAIRO_SURFACE_TYPE_SVG || target == CAIRO_SURFACE_TYPE_PDF) &&
+        cairo_surface_get_type(img) == CAIRO_SURFACE_TYPE_IMAGE &&
+        cairo_image_surface_get_width(img) * cairo_image_surface_get_height(img) <= VECTOR_CELLS) {
+        cairo_save(cr);
+        cairo_rectangle(cr, pic.x, pic.y, pic.w, pic.h);
+        cairo_clip(cr);
+        fill_cells(cr, pic, cell, img);
+        cairo_restore(cr);
+        return;
+    }
     cairo_save(cr);
     cairo_rectangle(cr, pic.x, pic.y, pic.w, pic.h);
     cairo_clip(cr);
