@@ -16,6 +16,7 @@
 #include "app/app_internal.h"
 #include "draw/layout.h"
 #include "draw/layout_report.h"
+#include "draw/text.h"
 
 #define FRAME_S (1.0 / 60) /* a running debugger's frame: ticks come this often */
 #define MAX_TICK_S 0.1     /* longest time one tick may account for */
@@ -232,6 +233,9 @@ rs_status rs_app_draw(rs_app *a, const char *shot, rs_error *e)
     int lw, lh;
     const Uint64 t0 = SDL_GetPerformanceCounter();
     rs_window_size(&a->win, &lw, &lh, &a->view.device_scale);
+    /* the window's text size as drawing sets it, so that a click finds the
+     * pixel where the picture was drawn (rs_pick_pixel reads the view) */
+    a->view.window_em = rs_text_em_of_window(lw, lh);
     refresh_accuracy(a);
     rs_app_update_note(a);
     rs_rect changed[RS_REDRAW_RECTS];

@@ -4,6 +4,8 @@
  * height each takes once wrapped, and which number lies under the pointer.
  */
 #include <math.h>
+#include <stdio.h>
+#include <string.h>
 
 #include "draw/equations_internal.h"
 
@@ -43,17 +45,108 @@ static double line_indent(const rs_eq_line *l, double px)
     return body && (l->object >= 0 || l->tabs == RS_EQ_TABS_LINE) ? px * 1.3 : 0;
 }
 
-/* The layout of line l wrapped at width w (units), at text size px. */
-PangoLayout *rs_eq_line_layout(cairo_t *cr, const rs_eq_line *l, double px, double w)
+/* The layout of markup m at px, tab stops `tabs`, wrapped at width w. */
+static PangoLayout *wrapped(cairo_t *cr, const char *m, rs_eq_tabs tabs, double px, double w)
 {
-    PangoLayout *lay = rs_text_layout(cr, RS_FONT_SANS, px, l->markup, 1);
+    PangoLayout *lay = rs_text_layout(cr, RS_FONT_SANS, px, m, 1);
     if (!lay)
         return NULL;
-    set_tabs(lay, l->tabs, px);
+    set_tabs(lay, tabs, px);
     pango_layout_set_width(lay, (int)(fmax(w, px * 4) * PANGO_SCALE));
     pango_layout_set_wrap(lay, PANGO_WRAP_WORD_CHAR);
     pango_layout_set_indent(lay, -(int)(px * 1.5 * PANGO_SCALE)); /* continuations hang under the start */
     return lay;
+}
+
+/* A layout of markup m on one line at px with tab stops `tabs`, measured
+ * without hinting (a context of its own, metrics not rounded to the
+ * device's pixels): whether a line keeps its columns is decided alike on
+ * every surface and at every scale, so a PNG and its 2× copy, a PDF and
+ * the window set it the same way. The caller unrefs it; NULL if pango
+ * cannot make one. */
+static PangoLayout *measured(const char *m, rs_eq_tabs tabs, double px)
+{
+    static PangoContext *ctx;
+    if (!ctx) {
+        ctx = pango_font_map_create_context(pango_cairo_font_map_get_default());
+        cairo_font_options_t *o = cairo_font_options_create();
+        cairo_font_options_set_hint_metrics(o, CAIRO_HINT_METRICS_OFF);
+        cairo_font_options_set_hint_style(o, CAIRO_HINT_STYLE_NONE);
+        pango_cairo_context_set_font_options(ctx, o);
+        cairo_font_options_destroy(o);
+    }
+    PangoLayout *lay = ctx ? pango_layout_new(ctx) : NULL;
+    if (!lay)
+        return NULL;
+    PangoFontDescription *fd = pango_font_description_from_string("DejaVu Sans");
+    pango_font_description_set_absolute_size(fd, px * PANGO_SCALE);
+    pango_layout_set_font_description(lay, fd);
+    pango_font_description_free(fd);
+    pango_layout_set_markup(lay, m, -1);
+    set_tabs(lay, tabs, px);
+    return lay;
+}
+
+/* Width of markup m on one line at px with tab stops `tabs`. */
+static double one_line_width(const char *m, rs_eq_tabs tabs, double px)
+{
+    PangoLayout *lay = measured(m, tabs, px);
+    double lw = 0;
+    if (lay)
+        rs_text_extent(lay, &lw, NULL);
+    if (lay)
+        g_object_unref(lay);
+    return lw;
+}
+
+/* 1 if markup m on one line at px with tab stops `tabs` has a column that
+ * runs into the one before it: the text after a tab starts less than a
+ * tenth of an em after the text ahead of it ends (a right-aligned 1000000.5
+ * wider than its column is pushed on by pango, touching its neighbour). */
+static int columns_collide(const char *m, rs_eq_tabs tabs, double px)
+{
+    PangoLayout *lay = measured(m, tabs, px);
+    if (!lay)
+        return 0;
+    const char *text = pango_layout_get_text(lay);
+    int touch = 0;
+    for (const char *t = strchr(text, '\t'); t && !touch; t = strchr(t + 1, '\t')) {
+        if (t == text || !t[1] || t[1] == '\t')
+            continue;
+        PangoRectangle before, after;
+        pango_layout_index_to_pos(lay, (int)(g_utf8_prev_char(t) - text), &before);
+        pango_layout_index_to_pos(lay, (int)(t + 1 - text), &after);
+        touch = (double)after.x / PANGO_SCALE < (double)(before.x + before.width) / PANGO_SCALE + px * 0.1;
+    }
+    g_object_unref(lay);
+    return touch;
+}
+
+/*
+ * The layout of line l wrapped at width w (units), at text size px. Columns
+ * that do not fit the width (a narrow panel, a large font) or their numbers
+ * (1000000.5 is wider than a column) are given up: the
+ * tabs become spaces, and if the line is still too wide its first tab (after
+ * "V⃗ =") starts a new line, so that a tuple wraps whole rather than
+ * between two components, and no tab stop lies past the panel's edge. Each
+ * tab is replaced by one byte, so the values' byte columns (the tooltips')
+ * still hold.
+ */
+PangoLayout *rs_eq_line_layout(cairo_t *cr, const rs_eq_line *l, double px, double w)
+{
+    if (l->tabs == RS_EQ_TABS_NONE || !strchr(l->markup, '\t'))
+        return wrapped(cr, l->markup, l->tabs, px, w);
+    char m[sizeof l->markup];
+    snprintf(m, sizeof m, "%s", l->markup);
+    char *first = strchr(m, '\t');
+    for (char *p = first; p; p = strchr(p + 1, '\t'))
+        *p = ' ';
+    /* the columns hold when the line fits and no column runs into another */
+    if (one_line_width(l->markup, l->tabs, px) <= w && !columns_collide(l->markup, l->tabs, px))
+        return wrapped(cr, l->markup, l->tabs, px, w);
+    if (one_line_width(m, RS_EQ_TABS_NONE, px) > w)
+        *first = '\n';
+    return wrapped(cr, m, RS_EQ_TABS_NONE, px, w);
 }
 
 /* Lays out the lines of eq at size px in width w, into box[]; returns the

@@ -2,10 +2,11 @@
  * layout.c — draw: the whole window (four panels and the status bar), panel
  * frames, tooltips, the key-help overlay and the view's own state.
  *
- * Layout on a landscape window: the picture over the schematic on the left
- * (both near 4:3), the code in the middle column, the equations on the right,
- * all at full height so the text can be large; a portrait or square window
- * gets a 2×2 grid instead. The status bar runs along the bottom.
+ * Layout on a landscape window: the picture over the code on the left, the
+ * 3D schematic in the middle, the largest panel, and the equations on the
+ * right, the schematic and the equations at full height; a portrait or
+ * square window gets a 2×2 grid instead. The status bar runs along the
+ * bottom.
  */
 #include <math.h>
 #include <stdio.h>
@@ -32,12 +33,17 @@ void rs_view_init(rs_view *v)
     rs_view_preset(v, RS_PRESET_BEHIND);
 }
 
-/* Behind the observer is turned a little aside and raised, or Po, Pa and the
- * ray would all fall on one point of an orthographic view. */
+/* The default view (RS_PRESET_BEHIND) looks over the observer's shoulder
+ * from well aside and above, a three-quarter view: the line of sight VV
+ * runs across the panel, so Po, the virtual screen and the objects lie
+ * apart along it, as in the lecture's drawing, while the screen still
+ * shows its face (its width foreshortened by cos(yaw), its height by
+ * cos(pitch)). Straight from behind they would all fall on the middle of
+ * an orthographic view. */
 void rs_view_preset(rs_view *v, int preset)
 {
     static const struct { double yaw, pitch; } p[RS_PRESET_COUNT] = {
-        [RS_PRESET_BEHIND] = {0.3, 0.45},
+        [RS_PRESET_BEHIND] = {-0.9, 0.6},
         [RS_PRESET_SIDE] = {-RS_DRAW_PI / 2, 0},
         [RS_PRESET_TOP] = {0, RS_DRAW_PI / 2},
     };
@@ -93,10 +99,19 @@ rs_progress rs_progress_of(const rs_snap *s)
 
 static double status_height(double h) { return fmax(24, fmin(56, h / 24)); }
 
-rs_rect rs_layout_panel(double w, double h, int panel)
+/* The status bar's text size in a w × h window at font scale fs: half the
+ * bar, grown with the font scale up to 1.3 times, and never under the body
+ * text's size (rs_text_body), which the bar grows to hold. */
+static double status_px(double w, double h, double fs)
+{
+    fs = fs > 0 ? fs : 1;
+    return fmax(status_height(h) * 0.5 * fmin(fs, 1.3), rs_text_em_of_window(w, h) * fs * 0.82);
+}
+
+/* The panels of a w × h window whose status bar is sb high. */
+static rs_rect panel_at(double w, double h, double sb, int panel)
 {
     const double g = fmax(4, fmin(w, h) / 160); /* gap between panels */
-    const double sb = status_height(h);
     const double top = g, bottom = h - sb - g, H = bottom - top;
     rs_rect r = {0, 0, 0, 0};
     if (panel == RS_PANEL_STATUS) {
@@ -104,14 +119,19 @@ rs_rect rs_layout_panel(double w, double h, int panel)
         return r;
     }
     if (w >= 1.2 * h) {
-        /* Three columns: visuals, code, equations. */
+        /* Three columns: the picture over the code, the schematic, the
+         * equations. A panel's text size follows its width (rs_text_em:
+         * about 30 em across), so the code column and the equations keep
+         * the width their lines need and the schematic takes the rest; the
+         * code needs only its lines, so the picture takes the top of its
+         * column. */
         const double W = w - 4 * g;
-        const double a = W * 0.34, b = W * 0.30, c = W - a - b;
-        const double half = (H - g) / 2;
+        const double a = W * 0.30, c = W * 0.31, b = W - a - c;
+        const double pic = fmin(a * 0.82, (H - g) * 0.40);
         switch (panel) {
-        case RS_PANEL_IMAGE: r = (rs_rect){g, top, a, half}; break;
-        case RS_PANEL_SCHEMATIC: r = (rs_rect){g, top + half + g, a, half}; break;
-        case RS_PANEL_CODE: r = (rs_rect){2 * g + a, top, b, H}; break;
+        case RS_PANEL_IMAGE: r = (rs_rect){g, top, a, pic}; break;
+        case RS_PANEL_CODE: r = (rs_rect){g, top + pic + g, a, H - pic - g}; break;
+        case RS_PANEL_SCHEMATIC: r = (rs_rect){2 * g + a, top, b, H}; break;
         case RS_PANEL_EQUATIONS: r = (rs_rect){3 * g + a + b, top, c, H}; break;
         default: break;
         }
@@ -128,6 +148,14 @@ rs_rect rs_layout_panel(double w, double h, int panel)
     return r;
 }
 
+rs_rect rs_layout_panel(double w, double h, int panel) { return panel_at(w, h, status_height(h), panel); }
+
+/* The status bar's height for view v: taller when a larger font needs it. */
+static double view_status_height(const rs_view *v, double w, double h)
+{
+    return fmax(status_height(h), status_px(w, h, v ? v->font_scale : 1) * 1.9);
+}
+
 int rs_layout_hit(double w, double h, double mx, double my)
 {
     for (int p = 0; p < RS_PANEL_COUNT; p++) {
@@ -141,12 +169,13 @@ int rs_layout_hit(double w, double h, double mx, double my)
 rs_rect rs_layout_view_panel(const rs_view *v, double w, double h, int panel)
 {
     const int m = v ? v->maximized : -1;
+    const double sb = view_status_height(v, w, h);
     if (m < 0 || m >= RS_PANEL_STATUS || panel == RS_PANEL_STATUS)
-        return rs_layout_panel(w, h, panel);
+        return panel_at(w, h, sb, panel);
     if (panel != m)
         return (rs_rect){0, 0, 0, 0};
     const double g = fmax(4, fmin(w, h) / 160);
-    return (rs_rect){g, g, w - 2 * g, h - status_height(h) - 2 * g};
+    return (rs_rect){g, g, w - 2 * g, h - sb - 2 * g};
 }
 
 int rs_layout_view_hit(const rs_view *v, double w, double h, double mx, double my)
@@ -172,10 +201,11 @@ static void rounded(cairo_t *cr, double x, double y, double w, double h, double 
     cairo_close_path(cr);
 }
 
-/* The title strip is 1.55 em high; the content keeps 0.3 em off the frame. */
+/* The title strip is 1.55 em high; the content keeps 0.3 em off the frame.
+ * The em is the window's, so that every panel's title is the same size. */
 rs_rect rs_panel_content(rs_rect r, const rs_view *v)
 {
-    double em = rs_text_em(r, v), th = em * 1.55;
+    double em = rs_text_window_em(r, v), th = em * 1.55;
     rs_rect in = {r.x + em * 0.3, r.y + th + em * 0.2, r.w - em * 0.6, r.h - th - em * 0.4};
     if (in.w < 0)
         in.w = 0;
@@ -187,7 +217,7 @@ rs_rect rs_panel_content(rs_rect r, const rs_view *v)
 rs_rect rs_panel_frame(cairo_t *cr, rs_rect r, const rs_view *v, const char *title)
 {
     const rs_theme *t = rs_theme_get(v->theme);
-    double em = rs_text_em(r, v);
+    double em = rs_text_window_em(r, v);
     double th = em * 1.55;
     rounded(cr, r.x, r.y, r.w, r.h, em * 0.3);
     rs_theme_rgb(cr, t->panel);
@@ -201,13 +231,40 @@ rs_rect rs_panel_frame(cairo_t *cr, rs_rect r, const rs_view *v, const char *tit
     cairo_clip(cr);
     char m[512];
     snprintf(m, sizeof m, "<b>%s</b>", title ? title : "");
-    /* a long title (Portuguese, large text) is set smaller, never cut */
+    /* A long title (Portuguese, large text) is set smaller, down to the
+     * body text's size, and past that ends in an ellipsis: never cut, never
+     * smaller than the text under it. */
+    const double room = r.w - em * 0.9, body = rs_text_body(r, v);
     double px = em * 0.95, tw;
     rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, m, 1), &tw, NULL);
-    if (tw > r.w - em * 0.9 && tw > 0)
-        px *= (r.w - em * 0.9) / tw;
+    if (tw > room && tw > 0)
+        px = fmax(body, px * room / tw);
+    /* a title's detail, after three spaces or a dash ("Physical screen   Tx
+     * × Ty = 16 × 12", "Scan loop — fixed"), goes first: the status bar
+     * says it too */
+    const char *detail = title ? strstr(title, "   ") : NULL;
+    if (!detail && title)
+        detail = strstr(title, " — ");
+    rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, m, 1), &tw, NULL);
+    if (detail && tw > room + 0.01) {
+        snprintf(m, sizeof m, "<b>%.*s</b>", (int)(detail - title), title);
+        px = em * 0.95;
+        rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, m, 1), &tw, NULL);
+        if (tw > room && tw > 0)
+            px = fmax(body, px * room / tw);
+    }
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, m, 1);
     const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_TITLE);
-    rs_text(cr, RS_FONT_SANS, px, r.x + em * 0.6, r.y + em * 0.25 + (em * 0.95 - px) * 0.6, 0, t->title, m);
+    rs_text_extent(l, &tw, NULL);
+    if (l && tw > room + 0.01) {
+        pango_layout_set_width(l, (int)(fmax(room, px * 4) * PANGO_SCALE));
+        pango_layout_set_ellipsize(l, PANGO_ELLIPSIZE_END);
+    }
+    if (l) {
+        rs_theme_rgb(cr, t->title);
+        cairo_move_to(cr, r.x + em * 0.6, r.y + em * 0.25 + (em * 0.95 - px) * 0.6);
+        rs_text_show(cr, l);
+    }
     rs_layout_report_role(cr, was);
     cairo_restore(cr);
     rs_theme_rgb(cr, t->border);
@@ -325,18 +382,31 @@ void rs_draw_status(cairo_t *cr, rs_rect r, const rs_view *v)
     rs_text_escape(text, esc, sizeof esc);
     /* The hint names a key of the window: a page has none to press. */
     const char *keys = v->page ? "" : RS_TR(v, "? keys");
-    double px = r.h * 0.5 * (v->font_scale > 0 ? fmin(v->font_scale, 1.3) : 1), w, kw;
-    /* Smaller type rather than a cut-off status: it says where the loop is. */
+    /* The bar is as tall as its text needs (view_status_height); a status
+     * too long for it is set smaller, down to the body text's size, and
+     * past that ends in an ellipsis: never cut, never smaller than the rest. */
+    const double fs = v->font_scale > 0 ? v->font_scale : 1, body = rs_text_body(r, v);
+    double px = fmin(r.h / 1.9, fmax(r.h * 0.5 * fmin(fs, 1.3), body)), kw, w;
     rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, keys, 0), &kw, NULL);
     rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, esc, 1), &w, NULL);
-    double room = r.w - kw - px * 2.5;
+    const double room = r.w - kw - px * 2.5;
     if (w > room && w > 0)
-        px *= fmax(0.6, room / w);
+        px = fmax(body, px * room / w);
     cairo_save(cr);
     cairo_rectangle(cr, r.x, r.y, r.w, r.h);
     cairo_clip(cr);
     const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_STATUS);
-    rs_text(cr, RS_FONT_SANS, px, r.x + px * 0.6, r.y + (r.h - px * 1.2) / 2, 0, t->fg, esc);
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, esc, 1);
+    rs_text_extent(l, &w, NULL);
+    if (l && w > room + 0.01) {
+        pango_layout_set_width(l, (int)(fmax(room, px * 4) * PANGO_SCALE));
+        pango_layout_set_ellipsize(l, PANGO_ELLIPSIZE_END);
+    }
+    if (l) {
+        rs_theme_rgb(cr, t->fg);
+        cairo_move_to(cr, r.x + px * 0.6, r.y + (r.h - px * 1.2) / 2);
+        rs_text_show(cr, l);
+    }
     rs_layout_report_role(cr, RS_TEXT_HINT);
     if (*keys)
         rs_text(cr, RS_FONT_SANS, px, r.x + r.w - px * 0.6, r.y + (r.h - px * 1.2) / 2, 1, t->muted, keys);
@@ -345,6 +415,9 @@ void rs_draw_status(cairo_t *cr, rs_rect r, const rs_view *v)
 }
 
 /* ---- key help ------------------------------------------------------------------ */
+
+/* The key help's lines drawn at most (the command table has some sixty). */
+#define HELP_MAX_LINES 256
 
 /* Width of the widest key text and description at size px. */
 static void help_widths(cairo_t *cr, const rs_view *v, double px, double *kw, double *dw)
@@ -373,21 +446,38 @@ void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
     rs_theme_rgba(cr, t->bg, 0.75);
     cairo_rectangle(cr, r.x, r.y, r.w, r.h);
     cairo_fill(cr);
-    const int count = v->nhelp;
+    const int count = v->nhelp < HELP_MAX_LINES ? v->nhelp : HELP_MAX_LINES;
     int split = count / 2;
     while (split < count && v->help[split].keys)
         split++;
     const int rows = split > count - split ? split : count - split;
-    double px = fmax(9, fmin(r.h / (rows + 3.5) / 1.4, r.w / 80)) * (v->font_scale > 0 ? fmin(v->font_scale, 1.5) : 1);
+    /* never under the body text's size at the default font scale */
+    const double least = rs_text_em_of_window(r.w, r.h) * 0.82;
+    double px = fmax(least, fmin(r.h / (rows + 3.5) / 1.4, r.w / 80) * (v->font_scale > 0 ? fmin(v->font_scale, 1.5) : 1));
     double kw, dw;
     help_widths(cr, v, px, &kw, &dw);
-    /* Shrink until both columns fit the width. */
-    while (2 * (kw + dw + px * 3) + px * 2 > r.w * 0.97 && px > 7) {
+    /* Shrink until both columns fit the width, down to the least size;
+     * past that the descriptions wrap in their column. */
+    while (2 * (kw + dw + px * 3) + px * 2 > r.w * 0.97 && px * 0.92 >= least) {
         px *= 0.92;
         help_widths(cr, v, px, &kw, &dw);
     }
+    dw = fmin(dw, fmax(px * 6, (r.w * 0.97 - px * 2) / 2 - kw - px * 3));
     const double lh = px * 1.4, colw = kw + dw + px * 3;
-    double bw = 2 * colw + px * 2, bh = lh * (rows + 2.2);
+    /* each line's height, its description wrapped at dw */
+    double hgt[HELP_MAX_LINES], col_h[2] = {0, 0};
+    for (int i = 0; i < count; i++) {
+        double w, h = 0;
+        if (v->help[i].keys) {
+            PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, RS_TR(v, v->help[i].what), 0);
+            if (l)
+                pango_layout_set_width(l, (int)(dw * PANGO_SCALE));
+            rs_text_extent(l, &w, &h);
+        }
+        hgt[i] = fmax(lh, h + px * 0.23);
+        col_h[i >= split] += hgt[i];
+    }
+    double bw = 2 * colw + px * 2, bh = fmax(col_h[0], col_h[1]) + lh * 2.2;
     double bx = r.x + (r.w - bw) / 2, by = r.y + (r.h - bh) / 2;
     rounded(cr, bx, by, bw, bh, px * 0.5);
     rs_theme_rgb(cr, t->panel);
@@ -398,10 +488,12 @@ void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
     snprintf(m, sizeof m, "<b>%s</b>", RS_TR(v, "Keys"));
     const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_TITLE);
     rs_text(cr, RS_FONT_SANS, px * 1.15, bx + px, by + px * 0.4, 0, t->title, m);
+    double y_of[2] = {by + lh * 1.6, by + lh * 1.6};
     for (int i = 0; i < count; i++) {
         const rs_key_help *k = &v->help[i];
-        int col = i >= split, row = col ? i - split : i;
-        double x = bx + px + col * (colw + px * 0.5), y = by + lh * (1.6 + row);
+        const int col = i >= split;
+        const double x = bx + px + col * (colw + px * 0.5), y = y_of[col];
+        y_of[col] += hgt[i];
         rs_text_escape(RS_TR(v, k->what), esc, sizeof esc);
         if (!k->keys) {
             snprintf(m, sizeof m, "<b>%s</b>", esc);
@@ -414,7 +506,13 @@ void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
         snprintf(m, sizeof m, "<b>%s</b>", ke);
         rs_layout_report_role(cr, RS_TEXT_BODY);
         rs_text(cr, RS_FONT_SANS, px, x + px, y, 0, t->role[RS_ROLE_CURRENT].rgb, m);
-        rs_text(cr, RS_FONT_SANS, px, x + px * 2 + kw, y, 0, t->fg, esc);
+        PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, esc, 1);
+        if (l) {
+            pango_layout_set_width(l, (int)(dw * PANGO_SCALE));
+            rs_theme_rgb(cr, t->fg);
+            cairo_move_to(cr, x + px * 2 + kw, y);
+            rs_text_show(cr, l);
+        }
     }
     rs_layout_report_role(cr, was);
 }
@@ -444,7 +542,9 @@ void rs_draw_question(cairo_t *cr, rs_rect r, const rs_view *v, const char *ques
 
 void rs_draw_window(cairo_t *cr, double w, double h, const rs_view *view)
 {
-    const rs_view snapped = rs_view_snapped(view), *v = &snapped;
+    rs_view snapped = rs_view_snapped(view);
+    snapped.window_em = rs_text_em_of_window(w, h);
+    const rs_view *v = &snapped;
     const rs_theme *t = rs_theme_get(v->theme);
     cairo_save(cr);
     rs_theme_rgb(cr, t->bg);

@@ -21,12 +21,15 @@
  * least this many panel units wide. */
 #define RULER_MIN_CELL 14.0
 
-/* Inside the panel's content, room for the rulers when cells are large. */
+/* Inside the panel's content, room for the rulers when cells are large,
+ * and for the current pixel's halo between them and the picture (at most
+ * HALO units: rulers()). */
+#define HALO 5.0
 static rs_rect picture_area(rs_rect in, double em, int rulers)
 {
     if (!rulers)
         return in;
-    rs_rect a = {in.x + em * 1.6, in.y + em * 1.1, in.w - em * 1.6, in.h - em * 1.1};
+    rs_rect a = {in.x + em * 1.6 + HALO, in.y + em * 1.1 + HALO, in.w - em * 1.6 - HALO, in.h - em * 1.1 - HALO};
     return a;
 }
 
@@ -70,8 +73,47 @@ static int want_rulers(rs_rect in, double em, int Tx, int Ty)
     return fmin(a.w / Tx, a.h / Ty) >= RULER_MIN_CELL;
 }
 
+/* Fills the cells of img as rectangles, a row's run of one colour at a time:
+ * a vector page (SVG, PDF) then shows each cell crisp and exact, where an
+ * embedded bitmap is smoothed by most viewers (cairo 1.16 writes no
+ * image-rendering for a nearest-neighbour filter). Only for pictures of at
+ * most VECTOR_CELLS pixels, the lecture's sizes: a 1920 × 1080 frame would
+ * be millions of rectangles, and its cells too small to see smoothed. */
+#define VECTOR_CELLS (320 * 240)
+static void fill_cells(cairo_t *cr, rs_rect pic, double cell, cairo_surface_t *img)
+{
+    cairo_surface_flush(img);
+    const unsigned char *data = cairo_image_surface_get_data(img);
+    const int w = cairo_image_surface_get_width(img), h = cairo_image_surface_get_height(img);
+    const int stride = cairo_image_surface_get_stride(img);
+    for (int y = 0; y < h; y++) {
+        const uint32_t *row = (const uint32_t *)(const void *)(data + (size_t)y * (size_t)stride);
+        for (int x = 0; x < w;) {
+            int end = x + 1;
+            while (end < w && (row[end] & 0xffffff) == (row[x] & 0xffffff))
+                end++;
+            const uint32_t c = row[x];
+            cairo_set_source_rgb(cr, (c >> 16 & 0xff) / 255.0, (c >> 8 & 0xff) / 255.0, (c & 0xff) / 255.0);
+            cairo_rectangle(cr, pic.x + x * cell, pic.y + y * cell, (end - x) * cell, cell);
+            cairo_fill(cr);
+            x = end;
+        }
+    }
+}
+
 void rs_image_paint_cells(cairo_t *cr, rs_rect pic, double cell, cairo_surface_t *img)
 {
+    const cairo_surface_type_t target = cairo_surface_get_type(cairo_get_target(cr));
+    if ((target == CAIRO_SURFACE_TYPE_SVG || target == CAIRO_SURFACE_TYPE_PDF) &&
+        cairo_surface_get_type(img) == CAIRO_SURFACE_TYPE_IMAGE &&
+        cairo_image_surface_get_width(img) * cairo_image_surface_get_height(img) <= VECTOR_CELLS) {
+        cairo_save(cr);
+        cairo_rectangle(cr, pic.x, pic.y, pic.w, pic.h);
+        cairo_clip(cr);
+        fill_cells(cr, pic, cell, img);
+        cairo_restore(cr);
+        return;
+    }
     cairo_save(cr);
     cairo_rectangle(cr, pic.x, pic.y, pic.w, pic.h);
     cairo_clip(cr);
@@ -90,7 +132,7 @@ int rs_image_place(const rs_view *v, rs_rect panel, rs_rect *pic, double *cell)
         return 0;
     const int Tx = sn->w, Ty = sn->h;
     rs_rect in = picture_content(panel, v);
-    double em = rs_text_em(panel, v) * 0.7;
+    double em = rs_text_body(panel, v); /* the rulers, at the body text's size */
     place(v, picture_area(in, em, want_rulers(in, em, Tx, Ty)), Tx, Ty, pic, cell);
     /* A panel too small for its title leaves no room: a cell of side 0 would
      * make the picture's scale, and so the whole page, fail in cairo. */
@@ -126,7 +168,7 @@ void rs_view_zoom_at(rs_view *v, rs_rect panel, double mx, double my, double k)
     double z = fmax(RS_ZOOM_MIN, fmin(RS_ZOOM_MAX, v->zoom * k));
     double s1 = s * z / v->zoom;
     rs_rect in = picture_content(panel, v);
-    double em = rs_text_em(panel, v) * 0.7;
+    double em = rs_text_body(panel, v); /* the rulers, at the body text's size */
     const rs_snap *sn = rs_view_snap(v);
     rs_rect a = picture_area(in, em, want_rulers(in, em, sn->w, sn->h));
     v->zoom = z;
@@ -209,6 +251,9 @@ static void rulers(cairo_t *cr, const rs_theme *t, rs_rect pic, double s, int Tx
                    double px)
 {
     int kx = (int)ceil(px * 1.6 / s), ky = (int)ceil(px * 1.2 / s);
+    /* the numbers keep clear of the current pixel's outline and its halo,
+     * which reach past the picture's edge (below) */
+    const double halo = fmin(HALO, (fmax(2, fmin(4, s / 6)) + 2.5) / 2 + (s >= 8 ? 0 : (8 - s) / 2) + 1);
     char num[16];
     cairo_save(cr);
     cairo_rectangle(cr, in.x, in.y, in.w, in.h);
@@ -216,11 +261,11 @@ static void rulers(cairo_t *cr, const rs_theme *t, rs_rect pic, double s, int Tx
     const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_LABEL);
     for (int x = 0; x < Tx; x += kx < 1 ? 1 : kx) {
         snprintf(num, sizeof num, "%d", x);
-        rs_text(cr, RS_FONT_MONO, px, pic.x + (x + 0.5) * s, pic.y - px * 1.35, 0.5, t->muted, num);
+        rs_text(cr, RS_FONT_MONO, px, pic.x + (x + 0.5) * s, pic.y - px * 1.35 - halo, 0.5, t->muted, num);
     }
     for (int y = 0; y < Ty; y += ky < 1 ? 1 : ky) {
         snprintf(num, sizeof num, "%d", y);
-        rs_text(cr, RS_FONT_MONO, px, pic.x - px * 0.4, pic.y + (y + 0.5) * s - px * 0.6, 1, t->muted, num);
+        rs_text(cr, RS_FONT_MONO, px, pic.x - px * 0.4 - halo, pic.y + (y + 0.5) * s - px * 0.6, 1, t->muted, num);
     }
     rs_layout_report_role(cr, was);
     cairo_restore(cr);
@@ -291,7 +336,7 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
         return;
     const int Tx = sn->w, Ty = sn->h;
     const double ds = v->device_scale > 0 ? v->device_scale : 1, hair = 1 / ds;
-    double em = rs_text_em(r, v) * 0.7;
+    double em = rs_text_body(r, v);
     cairo_save(cr);
     cairo_rectangle(cr, in.x, in.y, in.w, in.h);
     cairo_clip(cr);
@@ -346,12 +391,16 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     /* Tooltip: the pixel under the pointer and its colour. */
     int hx, hy;
     if (v->hover && rs_pick_pixel(v, r, v->mouse_x, v->mouse_y, &hx, &hy)) {
-        char m[160];
+        char m[240];
         const rs_pixel_error *pe = v->error_map ? &v->error_map[(size_t)hy * Tx + hx] : NULL;
-        if (pe)
-            snprintf(m, sizeof m, RS_TR(v, "(%d, %d)  ray off by %.3g px, hit point by %.3g of |VV|"),
-                     hx, hy, pe->ray_px, pe->hit_rel);
-        else if (rs_snap_written(sn, hx, hy))
+        if (pe) {
+            char ray[64], hit[64];
+            rs_text_num(pe->ray_px, 3, ray, sizeof ray);
+            rs_lang_localize_number(v->lang, ray, sizeof ray);
+            rs_text_num(pe->hit_rel, 3, hit, sizeof hit);
+            rs_lang_localize_number(v->lang, hit, sizeof hit);
+            snprintf(m, sizeof m, RS_TR(v, "(%d, %d)  ray off by %s px, hit point by %s of |VV|"), hx, hy, ray, hit);
+        } else if (rs_snap_written(sn, hx, hy))
             snprintf(m, sizeof m, "(%d, %d)  #%06X", hx, hy, (unsigned)(sn->px[(size_t)hy * Tx + hx] & 0xffffff));
         else
             snprintf(m, sizeof m, "(%d, %d)  %s", hx, hy, RS_TR(v, "not scanned yet"));

@@ -52,7 +52,7 @@ typedef enum rs_panel {
 
 /* Preset views of the schematic's orbit camera. */
 typedef enum rs_preset {
-    RS_PRESET_BEHIND, /* from behind and a little above the observer, looking along VV */
+    RS_PRESET_BEHIND, /* over the observer's shoulder, well aside and above: a three-quarter view */
     RS_PRESET_SIDE,   /* from the side: VV runs left to right, UP points up */
     RS_PRESET_TOP,    /* from above: looking down along −UP */
     RS_PRESET_COUNT
@@ -124,6 +124,8 @@ typedef struct rs_view {
     const char *compare_name[2];       /* their names: "double", "quad" */
     const struct rs_student_view *student; /* raystep check --debug: a student's divergences
                                               (draw/student.h), or NULL */
+    double window_em; /* the window's text size, before font_scale, that every panel's text
+                         is sized from (rs_draw_window sets it); 0: each panel's own */
 } rs_view;
 
 /* The snapshot the panels draw from: v->snap, or one v->fill fills from
