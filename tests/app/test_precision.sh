@@ -89,7 +89,9 @@ error_view() { # Shift+H: quad against itself is all the scale's bottom; float i
   shot "$OUT/hq.png" --precision quad --actions "$A,Shift+H" && shot "$OUT/hf.png" --precision float --actions "$A,Shift+H" || return 1
   q=$(colour_count "$OUT/hq.png" '#440154'); f=$(colour_count "$OUT/hf.png" '#440154')
   echo "pixels at the scale's bottom (#440154): quad $q, float $f"
-  [ "$q" -gt 30000 ] && [ "$f" -lt "$((q / 4))" ] && ! same "$OUT/hq.png" "$OUT/q2.png" >/dev/null
+  # the picture panel is the top-left 379 × 271 at 1280 × 720 (layout.c):
+  # quad fills its cells, over 17000 pixels, with the scale's bottom colour
+  [ "$q" -gt 10000 ] && [ "$f" -lt "$((q / 4))" ] && ! same "$OUT/hq.png" "$OUT/q2.png" >/dev/null
 }
 compare_view() { # C: the equations panel changes, the picture does not
   shot "$OUT/c.png" $D --actions "$A,C" || return 1
