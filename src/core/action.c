@@ -44,6 +44,7 @@ static const struct {
     [RS_ACT_BREAK_NEG_ROOT] = {"break-neg-root", 0, 0},
     [RS_ACT_BREAK_NAN] = {"break-nan", 0, 0},
     [RS_ACT_BREAK_CLEAR] = {"break-clear", 0, 0},
+    [RS_ACT_CAMERA] = {"camera", 1, 1},
 };
 
 const char *rs_action_name(rs_action_kind k)
@@ -61,6 +62,10 @@ static int set_arg(rs_action *a, int i, const char *text)
                 a->index = s;
                 return 1;
             }
+    if (a->kind == RS_ACT_CAMERA && rs_cam_step_parse(text) >= 0) {
+        a->index = rs_cam_step_parse(text);
+        return 1;
+    }
     char *end;
     const double v = strtod(text, &end);
     if (end == text || *end != '\0' || !isfinite(v))
@@ -71,7 +76,7 @@ static int set_arg(rs_action *a, int i, const char *text)
     case RS_ACT_RUN_TO_PIXEL:
     case RS_ACT_BREAK_PIXEL: *(i == 0 ? &a->x : &a->y) = (int)v; break;
     case RS_ACT_TOGGLE_SLIP: a->index = (int)v - 1; break;
-    default: a->index = (int)v; break; /* BREAK_HIT */
+    default: a->index = (int)v; break; /* BREAK_HIT, CAMERA */
     }
     return 1;
 }

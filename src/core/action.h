@@ -44,6 +44,8 @@ typedef enum rs_action_kind {
     RS_ACT_BREAK_NEG_ROOT, /* at a root s < 0: an object behind the observer (O) */
     RS_ACT_BREAK_NAN,      /* at a NaN (N) */
     RS_ACT_BREAK_CLEAR,    /* remove every breakpoint (Shift+B) */
+    /* ---- the camera's construction, before the scan (step.h's rs_cam_step) ---- */
+    RS_ACT_CAMERA, /* to camera step `index` (0: the data .. RS_CAM_VV0: the scan's start) */
     RS_ACT_COUNT
 } rs_action_kind;
 
@@ -51,7 +53,7 @@ typedef enum rs_action_kind {
 typedef struct rs_action {
     rs_action_kind kind;
     int x, y;       /* pixel of RUN_TO_PIXEL and BREAK_PIXEL */
-    int index;      /* slip or object */
+    int index;      /* slip, object or camera step */
 } rs_action;
 
 /* Why the debugger last stopped, for the status bar. */
@@ -95,7 +97,8 @@ _Static_assert(sizeof ((rs_dbg_settings *)0)->pixel == RS_DBG_PIXEL_BREAKS * 2 *
 const char *rs_action_name(rs_action_kind k);
 /* Parses one action word: a name from rs_action_name, with its arguments
  * after colons: "run-to-pixel:3:4", "break-pixel:3:4", "toggle-slip:2"
- * (slips 1..4, as the keys), "break-hit:0". Returns RS_ERR_USAGE naming the
+ * (slips 1..4, as the keys), "break-hit:0", "camera:DXTV" (a step's
+ * name, step.h's rs_cam_step_parse, or its number). Returns RS_ERR_USAGE naming the
  * word if it is not one (the window's own words, src/app/commands.c, are
  * not). */
 rs_status rs_action_parse(const char *word, size_t len, rs_action *a, rs_error *e);

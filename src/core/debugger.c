@@ -32,6 +32,7 @@ rs_status rs_debugger_init_cancel(rs_debugger *d, const rs_scene *scene, rs_read
     d->formula = f;
     d->settings.speed = RS_DBG_SPEED_DEFAULT;
     d->stop_object = -1;
+    d->camera = RS_CAM_STEPS;
     return RS_OK;
 }
 
@@ -40,21 +41,31 @@ void rs_debugger_free(rs_debugger *d)
     rs_stepper_free(&d->st);
 }
 
-/* Goes to position `to` and records the events of the sub-step that leads
- * there (none at position 0), so the status bar can say what just happened
- * whichever way the user came. */
+/* Goes to position `to`, the camera built, and records the events of the
+ * sub-step that leads there (none at position 0), so the status bar can
+ * say what just happened whichever way the user came. */
 static void move_to(rs_debugger *d, long long to)
 {
     rs_stepper *st = &d->st;
     if (to > st->total)
         to = st->total;
     d->events = 0;
+    d->camera = RS_CAM_STEPS;
     if (to <= 0) {
         rs_stepper_seek(st, 0);
         return;
     }
     rs_stepper_seek_with(st, to - 1, d->frame);
     d->events = rs_stepper_step(st);
+}
+
+/* Goes to camera step c (0 .. RS_CAM_STEPS) at position 0: a step of the
+ * camera's construction, which raises no event but that it ran. */
+static void camera_to(rs_debugger *d, int c)
+{
+    move_to(d, 0);
+    d->camera = c;
+    d->events = c > RS_CAM_DATA ? RS_EV_STEP : 0;
 }
 
 /* Rebuilds the stepper for a new reading or formula and replays it to the
@@ -74,6 +85,7 @@ static rs_status rebuild(rs_debugger *d, rs_reading r, rs_formula f, rs_error *e
 void rs_debugger_adopt(rs_debugger *d, rs_stepper *fresh, const rs_image *frame)
 {
     const long long pos = d->st.pos;
+    const int camera = d->camera;
     const rs_cancel *cancel = d->st.cancel; /* the host's, whoever built fresh */
     rs_stepper_free(&d->st);
     d->st = *fresh;
@@ -82,6 +94,8 @@ void rs_debugger_adopt(rs_debugger *d, rs_stepper *fresh, const rs_image *frame)
     d->formula = fresh->formula;
     d->frame = frame;
     move_to(d, pos);
+    if (pos == 0)
+        d->camera = camera; /* a slip toggled while the camera is built shows it built so */
 }
 
 rs_status rs_debugger_reading_for(const rs_debugger *d, const rs_action *a, rs_reading *r,
@@ -185,7 +199,12 @@ long long rs_debugger_run(rs_debugger *d, long long n)
     int left = d->settings.on_edge ? left_winner(d) : -2;
     d->stop = RS_STOP_NONE;
     d->stop_object = -1;
-    for (long long i = 0; i < n && st->pos < st->total; i++) {
+    long long built = 0; /* the camera's steps, which come first */
+    for (; built < n && d->camera < RS_CAM_STEPS; built++) {
+        d->camera++;
+        d->events = RS_EV_STEP;
+    }
+    for (long long i = built; i < n && st->pos < st->total; i++) {
         if (i % RS_CANCEL_SLICE == RS_CANCEL_SLICE - 1 && rs_cancel_asked(st->cancel))
             break;
         const unsigned ev = rs_stepper_step(st);
@@ -193,7 +212,7 @@ long long rs_debugger_run(rs_debugger *d, long long n)
         if (should_stop(d, ev, &left))
             break;
     }
-    return st->pos - start;
+    return built + st->pos - start;
 }
 
 int rs_debugger_tick(rs_debugger *d, double seconds)
@@ -202,7 +221,8 @@ int rs_debugger_tick(rs_debugger *d, double seconds)
         return 0;
     rs_stepper *st = &d->st;
     const long long before = st->pos;
-    const long long room = st->total - st->pos;
+    const int camera = d->camera;
+    const long long room = st->total - st->pos + (RS_CAM_STEPS - d->camera);
     double want = (d->settings.animate ? d->settings.speed : RS_DBG_SPEED_FULL) * seconds + d->carry;
     if (want > (double)room)
         want = (double)room;
@@ -218,7 +238,7 @@ int rs_debugger_tick(rs_debugger *d, double seconds)
         d->carry = 0;
         d->stop = RS_STOP_FRAME_END;
     }
-    return st->pos != before;
+    return st->pos != before || d->camera != camera;
 }
 
 int rs_debugger_breaks_at(const rs_debugger *d, int x, int y)
@@ -309,19 +329,40 @@ static rs_status apply_motion(rs_debugger *d, const rs_action *a, rs_error *e)
     d->stop = RS_STOP_NONE;
     d->stop_object = -1;
     switch (a->kind) {
-    case RS_ACT_STEP_INTO: move_to(d, rs_stepper_target(st, RS_SIZE_SUB, +1)); break;
+    case RS_ACT_STEP_INTO:
+        if (d->camera < RS_CAM_STEPS)
+            camera_to(d, d->camera + 1);
+        else
+            move_to(d, rs_stepper_target(st, RS_SIZE_SUB, +1));
+        break;
     case RS_ACT_STEP_OVER: move_to(d, rs_stepper_target(st, RS_SIZE_PIXEL, +1)); break;
     case RS_ACT_STEP_OUT:
-        /* at a pixel boundary the current pixel is already finished */
-        if (!rs_stepper_at_pixel_boundary(st))
+        /* out of the camera's construction: the camera built; at a pixel
+         * boundary the current pixel is already finished */
+        if (d->camera < RS_CAM_STEPS)
+            camera_to(d, RS_CAM_STEPS);
+        else if (!rs_stepper_at_pixel_boundary(st))
             move_to(d, rs_stepper_target(st, RS_SIZE_PIXEL, +1));
         break;
     case RS_ACT_NEXT_ROW: move_to(d, row_away(st, +1)); break;
     case RS_ACT_RUN_TO_END: move_to(d, st->total); break;
-    case RS_ACT_BACK_SUB: move_to(d, rs_stepper_target(st, RS_SIZE_SUB, -1)); break;
+    case RS_ACT_BACK_SUB:
+        /* back from the scan's start into the camera's construction */
+        if (st->pos == 0)
+            camera_to(d, d->camera > RS_CAM_DATA ? d->camera - 1 : RS_CAM_DATA);
+        else
+            move_to(d, rs_stepper_target(st, RS_SIZE_SUB, -1));
+        break;
     case RS_ACT_BACK_PIXEL: move_to(d, rs_stepper_target(st, RS_SIZE_PIXEL, -1)); break;
     case RS_ACT_BACK_ROW: move_to(d, row_away(st, -1)); break;
-    case RS_ACT_BACK_FRAME: move_to(d, 0); break;
+    case RS_ACT_BACK_FRAME: camera_to(d, RS_CAM_DATA); break; /* the frame starts with the data */
+    case RS_ACT_CAMERA:
+        if (a->index < RS_CAM_DATA || a->index > RS_CAM_STEPS)
+            return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0,
+                                "no camera step %d (steps are VV, DXTV, DYTV, RX, DXTF, DYTF, VV1, VV0)",
+                                a->index);
+        camera_to(d, a->index);
+        break;
     case RS_ACT_RUN_TO_PIXEL:
         if (!on_screen(st, a->x, a->y))
             return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "pixel (%d, %d) is off the %d×%d screen",

@@ -29,6 +29,8 @@
 typedef struct rs_debugger {
     const rs_scene *scene; /* not owned; must outlive the debugger */
     rs_stepper st;         /* the loop, built for `reading` and `formula` */
+    int camera;            /* camera steps shown (step.h's rs_cam_step): below RS_CAM_STEPS
+                            * only at position 0, where the camera is being built */
     rs_reading reading;
     rs_formula formula;
     int running;           /* 1 while running: at full speed, or at settings.speed if animating */
@@ -45,7 +47,10 @@ typedef struct rs_debugger {
     const rs_image *frame;
 } rs_debugger;
 
-/* Builds a debugger at position 0, paused, with no breakpoints. Errors are
+/* Builds a debugger at position 0, the camera built (RS_CAM_STEPS), paused,
+ * with no breakpoints. Its steps go back into the camera's construction
+ * from there (one sub-step back, or Home to the data) and forwards through
+ * it again: a pixel step from anywhere in it ends after pixel (0, 0). Errors are
  * those of rs_stepper_init (a camera the reading cannot build). */
 rs_status rs_debugger_init(rs_debugger *d, const rs_scene *scene, rs_reading r, rs_formula f,
                            rs_error *e);

@@ -35,6 +35,9 @@ static void sync(rs_core *c)
     s->error = d->error;
     s->has_frame = d->frame != NULL;
     s->settings = &c->dbg.settings;
+    if (d->st.pos > 0) /* a host's seek or range left the camera's steps */
+        c->dbg.camera = RS_CAM_STEPS;
+    s->camera = d->camera;
     s->pos = d->st.pos;
     s->total = d->st.total;
     s->progress = rs_stepper_progress(&d->st);
@@ -135,6 +138,7 @@ static rs_status reading_for(const rs_core *c, const rs_action *a, rs_reading *r
 static void seek(rs_core *c, long long pos)
 {
     rs_stepper_seek(&c->dbg.st, pos);
+    c->dbg.camera = RS_CAM_STEPS;
     sync(c);
 }
 
@@ -160,7 +164,10 @@ static long long pixel_at(const rs_core *c, long long pos)
 
 static rs_status fill(rs_snap *o, const void *core, rs_error *e)
 {
-    return rs_snap_fill(o, &((const rs_core *)core)->dbg.st, e);
+    const rs_core *c = core;
+    const rs_status st = rs_snap_fill(o, &c->dbg.st, e);
+    o->camera = c->dbg.camera;
+    return st;
 }
 
 /* ---- for lessons ---- */

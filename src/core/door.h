@@ -89,6 +89,8 @@ typedef struct rs_core_state {
     int has_frame;      /* 1 while a full-speed frame feeds forward moves */
     rs_dbg_settings *settings;
     /* the stepper */
+    int camera;         /* camera steps built (step.h's rs_cam_step): RS_CAM_STEPS but
+                         * at position 0 while the camera's construction is stepped */
     long long pos;      /* the position: sub-steps from the frame's start */
     long long total;    /* sub-steps in the whole frame */
     rs_progress progress;

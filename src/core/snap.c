@@ -356,6 +356,7 @@ rs_status rs_snap_fill(rs_snap *o, const rs_stepper *st, rs_error *e)
     o->precision = RS_REAL_PREC;
     o->formula = st->formula;
     o->pos = st->pos;
+    o->camera = RS_CAM_STEPS; /* a debugger building its camera says less (door.c) */
     o->total = st->total;
     o->last = st->last;
     o->phase = st->phase;

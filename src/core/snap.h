@@ -205,6 +205,8 @@ typedef struct rs_snap {
     int precision;              /* rs_precision of the core that filled it */
     rs_formula formula;
     long long pos, total;       /* sub-steps executed, and in the frame */
+    int camera;                 /* camera steps built (step.h's rs_cam_step): RS_CAM_STEPS
+                                 * but at position 0 while the camera is being built */
     rs_substep last;            /* the sub-step that led to pos */
     rs_phase phase;             /* the next sub-step */
     int x, y, k;                /* the loop's variables */

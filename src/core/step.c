@@ -86,3 +86,22 @@ const char *rs_ray_kind_name(rs_ray_kind k)
                                                          N_("reflection"), N_("refraction")};
     return k >= 0 && k < RS_RAY_KIND_COUNT ? names[k] : "?";
 }
+
+static const char *const cam_names[RS_CAM_STEPS + 1] = {"data", "VV", "DXTV", "DYTV", "RX",
+                                                       "DXTF", "DYTF", "VV1", "VV0"};
+
+const char *rs_cam_step_name(int step)
+{
+    return step >= 0 && step <= RS_CAM_STEPS ? cam_names[step] : "?";
+}
+
+int rs_cam_step_parse(const char *name)
+{
+    for (int i = 0; i <= RS_CAM_STEPS; i++)
+        if (strcmp(name, cam_names[i]) == 0)
+            return i;
+    /* the screen's size is one step: RX and RY come from W and H */
+    if (strcmp(name, "RY") == 0 || strcmp(name, "W") == 0 || strcmp(name, "H") == 0)
+        return RS_CAM_RX;
+    return -1;
+}

@@ -57,6 +57,32 @@ extern const char *const rs_slip_names[4];
 
 #define RS_SCREEN_MAX 16384
 
+/* ---- the camera's construction, the lecture's first half ------------------------- */
+
+/* The camera is built in the lecture's order before the scan begins, one
+ * step per vector: a host shows how many are built. 0 is the data alone
+ * (Po, Pa, α, Tx, Ty, UP); step RS_CAM_VV0 (= RS_CAM_STEPS) has built the
+ * whole camera, and is where the scan starts. */
+typedef enum rs_cam_step {
+    RS_CAM_DATA, /* nothing built yet */
+    RS_CAM_VV,   /* VV = Pa − Po */
+    RS_CAM_DXTV, /* DXTV = n(VV × UP) */
+    RS_CAM_DYTV, /* DYTV = n(DXTV × VV) */
+    RS_CAM_RX,   /* the virtual screen's W and H from α, and RX = W/Tx, RY = H/Ty */
+    RS_CAM_DXTF, /* DXTF = DXTV·RX */
+    RS_CAM_DYTF, /* DYTF = DYTV·RY */
+    RS_CAM_VV1,  /* VV1 = VV − Tx/2·DXTF */
+    RS_CAM_VV0,  /* VV0 = VV1 − Ty/2·DYTF */
+    RS_CAM_STEPS = RS_CAM_VV0
+} rs_cam_step;
+
+/* The step's name as the lecture writes what it builds: "VV", "DXTV",
+ * "DYTV", "RX", "DXTF", "DYTF", "VV1", "VV0" ("data" for RS_CAM_DATA). */
+const char *rs_cam_step_name(int step);
+/* The step a name gives, as --camera reads it: the names above (RY, W and
+ * H name the screen's step too, as RX does); −1 for none. */
+int rs_cam_step_parse(const char *name);
+
 /* ---- objects, formulas and effects ------------------------------------------------- */
 
 typedef enum rs_kind {

@@ -32,6 +32,7 @@ typedef struct export_args {
     const char *layout_json;   /* --layout-json FILE: the page's layout report, or NULL */
     const char *pixel, *range; /* --pixel X,Y and --range A..B, as written */
     int substep;               /* --substep N, 0 if not given */
+    int camera;                /* --camera NAME: the camera step (step.h), −1 if not given */
     int every;                 /* --every: RS_EVERY_* */
     int format;                /* --format, −1: from the extension */
     int panel;
@@ -80,6 +81,13 @@ static int take_value(export_args *a, int argc, char **argv, int *i)
         a->layout_json = v;
     } else if ((v = value_of("--pixel", argc, argv, i, &missing))) {
         a->pixel = v;
+    } else if ((v = value_of("--camera", argc, argv, i, &missing))) {
+        if ((a->camera = rs_cam_step_parse(v)) <= RS_CAM_DATA) {
+            rs_report("export: --camera: no camera step '%s' (the steps: VV, DXTV, DYTV, RX, DXTF, "
+                      "DYTF, VV1, VV0)",
+                      v);
+            return -1;
+        }
     } else if ((v = value_of("--substep", argc, argv, i, &missing))) {
         if (!rs_app_int(v, 1, INT_MAX, &a->substep))
             goto bad;
@@ -217,6 +225,11 @@ static int parse_args(export_args *a, int argc, char **argv)
         rs_report("export: --layout-json describes one picture: give --pixel, not --range or a lesson");
         return 0;
     }
+    if (a->camera >= 0 && (is_lesson(a->scene) || a->range || a->pixel || a->substep)) {
+        rs_report("export: --camera names a step of the camera's construction, before the scan: "
+                  "give it alone, without --pixel, --substep, --range or a lesson");
+        return 0;
+    }
     if (a->range && (a->pixel || a->substep)) {
         rs_report("export: --range and --pixel/--substep name different steps; give one of them");
         return 0;
@@ -247,7 +260,7 @@ static rs_status positions(const export_args *a, const rs_door *door, rs_core *c
     if (!*pos)
         return rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory");
     *n = 1;
-    **pos = door->state(core)->total; /* no step named: the finished frame */
+    **pos = a->camera >= 0 ? 0 : door->state(core)->total; /* no step named: the finished frame */
     if (a->pixel) {
         s = rs_mark_parse(a->pixel, strlen(a->pixel), &m0, e);
         m0.sub = s == RS_OK && m0.sub < 0 && a->substep ? a->substep : m0.sub;
@@ -277,6 +290,10 @@ static int write_pages(const export_args *a, const rs_door *door, rs_core *core,
         s = rs_export_report_to(x, a->layout_json, &e);
     for (long i = 0; s == RS_OK && i < n; i++) {
         door->seek(core, pos[i]);
+        if (a->camera >= 0) {
+            const rs_action step = {.kind = RS_ACT_CAMERA, .index = a->camera};
+            door->apply(core, &step);
+        }
         s = rs_export_page(x, v, NULL, &e);
         if (s == RS_OK)
             rs_report_progress((int)(i + 1), n, rs_export_path(x), i + 1 == n);
@@ -310,7 +327,7 @@ int rs_cmd_export(int argc, char **argv)
     export_args a = {.reading = rs_options_default(), .every = RS_EVERY_PIXEL, .format = -1,
                      .panel = RS_EXPORT_ALL, .scale = 1, .theme = RS_THEME_LIGHT,
                      .lang = rs_lang_current(), /* main() took --lang */
-                     .preset = -1, .font_scale = 1};
+                     .preset = -1, .font_scale = 1, .camera = -1};
     if (!parse_args(&a, argc, argv))
         return RS_EXIT_INPUT;
     if (is_lesson(a.scene)) {

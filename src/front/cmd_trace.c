@@ -64,6 +64,7 @@ typedef struct trace_args {
     const char *pixel; /* the --pixel value as given, for messages */
     int x, y;
     int json;
+    int camera; /* --camera NAME: the camera step (step.h), −1 if not given */
 } trace_args;
 
 /* Reads the command line into *a. Returns 1, or prints the problem and returns 0. */
@@ -90,6 +91,19 @@ static int parse_args(int argc, char **argv, trace_args *a)
             value = arg + 8;
         } else if (strcmp(arg, "--json") == 0) {
             a->json = 1;
+        } else if (strcmp(arg, "--camera") == 0 || strncmp(arg, "--camera=", 9) == 0) {
+            const char *name = arg[8] == '=' ? arg + 9 : i + 1 < argc ? argv[++i] : NULL;
+            if (!name) {
+                rs_report("--camera: missing value (use --camera VV, DXTV, DYTV, RX, DXTF, DYTF, "
+                          "VV1 or VV0)");
+                return 0;
+            }
+            if ((a->camera = rs_cam_step_parse(name)) <= RS_CAM_DATA) {
+                rs_report("--camera: no camera step '%s' (the steps: VV, DXTV, DYTV, RX, DXTF, "
+                          "DYTF, VV1, VV0)",
+                          name);
+                return 0;
+            }
         } else if (arg[0] == '-' && arg[1] != '\0') {
             rs_report("trace: unknown option '%s' (see raystep --help)", arg);
             return 0;
@@ -113,7 +127,11 @@ static int parse_args(int argc, char **argv, trace_args *a)
         rs_report("trace: no scene given (usage: raystep trace SCENE --pixel X,Y)");
         return 0;
     }
-    if (!a->pixel) {
+    if (a->pixel && a->camera >= 0) {
+        rs_report("trace: --pixel and --camera name different steps; give one of them");
+        return 0;
+    }
+    if (!a->pixel && a->camera < 0) {
         rs_report("trace: no pixel given (usage: raystep trace SCENE --pixel X,Y)");
         return 0;
     }
@@ -185,7 +203,9 @@ static json_t *jstr(const char *s)
     return s ? json_string(s) : json_null();
 }
 
-static json_t *json_camera(const rs_trace_report *c)
+/* The lecture's data and the vectors built from them up to camera step
+ * `upto` (step.h's rs_cam_step; RS_CAM_STEPS: all of them). */
+static json_t *json_camera(const rs_trace_report *c, int upto)
 {
     json_t *j = json_object();
     json_object_set_new(j, "Po", jvec(c->Po));
@@ -194,15 +214,26 @@ static json_t *json_camera(const rs_trace_report *c)
     json_object_set_new(j, "Tx", json_integer(c->Tx));
     json_object_set_new(j, "Ty", json_integer(c->Ty));
     json_object_set_new(j, "UP", jvec(c->UP));
-    json_object_set_new(j, "VV", jvec(c->VV));
-    json_object_set_new(j, "DXTV", jvec(c->DXTV));
-    json_object_set_new(j, "DYTV", jvec(c->DYTV));
-    json_object_set_new(j, "RX", jnum(c->RX));
-    json_object_set_new(j, "RY", jnum(c->RY));
-    json_object_set_new(j, "DXTF", jvec(c->DXTF));
-    json_object_set_new(j, "DYTF", jvec(c->DYTF));
-    json_object_set_new(j, "VV1", jvec(c->VV1));
-    json_object_set_new(j, "VV0", jvec(c->VV0));
+    if (upto >= RS_CAM_VV)
+        json_object_set_new(j, "VV", jvec(c->VV));
+    if (upto >= RS_CAM_DXTV)
+        json_object_set_new(j, "DXTV", jvec(c->DXTV));
+    if (upto >= RS_CAM_DYTV)
+        json_object_set_new(j, "DYTV", jvec(c->DYTV));
+    if (upto >= RS_CAM_RX) {
+        json_object_set_new(j, "W", jnum(c->W));
+        json_object_set_new(j, "H", jnum(c->H));
+        json_object_set_new(j, "RX", jnum(c->RX));
+        json_object_set_new(j, "RY", jnum(c->RY));
+    }
+    if (upto >= RS_CAM_DXTF)
+        json_object_set_new(j, "DXTF", jvec(c->DXTF));
+    if (upto >= RS_CAM_DYTF)
+        json_object_set_new(j, "DYTF", jvec(c->DYTF));
+    if (upto >= RS_CAM_VV1)
+        json_object_set_new(j, "VV1", jvec(c->VV1));
+    if (upto >= RS_CAM_VV0)
+        json_object_set_new(j, "VV0", jvec(c->VV0));
     return j;
 }
 
@@ -263,21 +294,38 @@ static json_t *json_secondary(const rs_trace_sec *r)
     return j;
 }
 
+/* The reading in force, as {"errata": [...], "stepping": "..."}. */
+static json_t *json_reading(const rs_trace_report *c)
+{
+    json_t *errata = json_array();
+    for (int i = 0; i < 4; i++)
+        if (c->reading.errata & (1u << i))
+            json_array_append_new(errata, json_string(rs_slip_names[i]));
+    return json_pack("{s:o,s:s}", "errata", errata, "stepping", rs_stepping_name(c->reading.stepping));
+}
+
+/* trace --camera NAME --json: the scene, the camera step and the vectors
+ * built so far. */
+static int emit_camera_json(const char *scene, int step, const rs_trace_report *c)
+{
+    json_t *root = json_object();
+    json_object_set_new(root, "scene", json_string(scene));
+    json_object_set_new(root, "camera_step", json_string(rs_cam_step_name(step)));
+    json_object_set_new(root, "reading", json_reading(c));
+    json_object_set_new(root, "camera", json_camera(c, step));
+    const int ok = write_json(root);
+    json_decref(root);
+    return ok;
+}
+
 static int emit_json(const pixel_run *p)
 {
     const rs_trace_report *st = p->t, *c = p->t;
     json_t *root = json_object();
     json_object_set_new(root, "scene", json_string(p->scene));
     json_object_set_new(root, "pixel", json_pack("[i,i]", p->x, p->y));
-
-    json_t *errata = json_array();
-    for (int i = 0; i < 4; i++)
-        if (c->reading.errata & (1u << i))
-            json_array_append_new(errata, json_string(rs_slip_names[i]));
-    json_object_set_new(root, "reading",
-                        json_pack("{s:o,s:s}", "errata", errata, "stepping",
-                                  rs_stepping_name(c->reading.stepping)));
-    json_object_set_new(root, "camera", json_camera(c));
+    json_object_set_new(root, "reading", json_reading(c));
+    json_object_set_new(root, "camera", json_camera(c, RS_CAM_STEPS));
     json_object_set_new(root, "ray",
                         json_pack("{s:o,s:o}", "origin", jvec(c->Po), "V", jvec(st->V)));
 
@@ -426,7 +474,8 @@ static void put_label(const char *label)
     printf(" ");
 }
 
-static void text_camera(const rs_trace_report *c)
+/* The lecture's data, and the camera built from them up to step `upto`. */
+static void text_camera(const rs_trace_report *c, int upto)
 {
     const unsigned slips = c->reading.errata;
     printf("\n%s\n", _("The lecture's data"));
@@ -437,20 +486,41 @@ static void text_camera(const rs_trace_report *c)
     printf("%d × %d\n", c->Tx, c->Ty);
     put_vec("UP", _("up"), c->UP);
 
+    if (upto < RS_CAM_VV)
+        return;
     printf("\n%s\n", _("The camera"));
     put_vec("VV", "Pa − Po", c->VV);
-    put_vec("DXTV", "VV × UP / |VV × UP|", c->DXTV);
-    put_vec("DYTV",
-            slips & RS_SLIP_UPSIDE_DOWN ? "DXTV × VV / |DXTV × VV|" : "VV × DXTV / |VV × DXTV|",
-            c->DYTV);
-    put_num("W", "2·|VV|·tan(alpha/2)", c->W);
-    put_num("H", slips & RS_SLIP_SQUARE_SCREEN ? _("W (width = height)") : "W·Ty/Tx", c->H);
-    put_num("RX", "W / Tx", c->RX);
-    put_num("RY", "H / Ty", c->RY);
-    put_vec("DXTF", "DXTV·RX", c->DXTF);
-    put_vec("DYTF", "DYTV·RY", c->DYTF);
-    put_vec("VV1", "VV − Tx/2·DXTF", c->VV1);
-    put_vec("VV0", "VV1 − Ty/2·DYTF", c->VV0);
+    if (upto >= RS_CAM_DXTV)
+        put_vec("DXTV", "VV × UP / |VV × UP|", c->DXTV);
+    if (upto >= RS_CAM_DYTV)
+        put_vec("DYTV",
+                slips & RS_SLIP_UPSIDE_DOWN ? "DXTV × VV / |DXTV × VV|" : "VV × DXTV / |VV × DXTV|",
+                c->DYTV);
+    if (upto >= RS_CAM_RX) {
+        put_num("W", "2·|VV|·tan(alpha/2)", c->W);
+        put_num("H", slips & RS_SLIP_SQUARE_SCREEN ? _("W (width = height)") : "W·Ty/Tx", c->H);
+        put_num("RX", "W / Tx", c->RX);
+        put_num("RY", "H / Ty", c->RY);
+    }
+    if (upto >= RS_CAM_DXTF)
+        put_vec("DXTF", "DXTV·RX", c->DXTF);
+    if (upto >= RS_CAM_DYTF)
+        put_vec("DYTF", "DYTV·RY", c->DYTF);
+    if (upto >= RS_CAM_VV1)
+        put_vec("VV1", "VV − Tx/2·DXTF", c->VV1);
+    if (upto >= RS_CAM_VV0)
+        put_vec("VV0", "VV1 − Ty/2·DYTF", c->VV0);
+}
+
+/* trace --camera NAME: the scene, its reading, and the camera built so far. */
+static int emit_camera_text(const char *scene, int step, const rs_trace_report *c)
+{
+    char slips[128];
+    rs_errata_format(c->reading.errata, slips, sizeof slips);
+    printf(_("Camera of %s, built up to %s\n"), scene, rs_cam_step_name(step));
+    printf(_("Reading: errata %s; stepping %s\n"), slips, rs_stepping_name(c->reading.stepping));
+    text_camera(c, step);
+    return fflush(stdout) == 0;
 }
 
 /* How V was built for this pixel, in the lecture's terms. */
@@ -542,7 +612,7 @@ static int emit_text(const pixel_run *p)
     printf(_("Reading: errata %s; stepping %s; formula %s\n"), slips,
            rs_stepping_name(c->reading.stepping),
            rs_formula_name(st->formula));
-    text_camera(c);
+    text_camera(c, RS_CAM_STEPS);
 
     printf("\n%s  P + s·V\n", _("The ray"));
     put_vec("P", "Po", c->Po);
@@ -616,7 +686,7 @@ static void report_warnings(const rs_core *core)
 
 int rs_cmd_trace(int argc, char **argv)
 {
-    trace_args a = {rs_options_default(), NULL, NULL, 0, 0, 0};
+    trace_args a = {rs_options_default(), NULL, NULL, 0, 0, 0, -1};
     if (!parse_args(argc, argv, &a))
         return RS_EXIT_INPUT;
 
@@ -642,7 +712,7 @@ int rs_cmd_trace(int argc, char **argv)
         return RS_EXIT_INPUT;
     }
     const int Tx = door->state(core)->Tx, Ty = door->state(core)->Ty;
-    if (a.x < 0 || a.x >= Tx || a.y < 0 || a.y >= Ty) {
+    if (a.camera < 0 && (a.x < 0 || a.x >= Tx || a.y < 0 || a.y >= Ty)) {
         rs_report("--pixel %s: outside the %d×%d screen of %s (x in 0..%d, y in 0..%d)", a.pixel,
                   Tx, Ty, a.scene, Tx - 1, Ty - 1);
         door->close(core);
@@ -657,7 +727,9 @@ int rs_cmd_trace(int argc, char **argv)
     }
     wide_numbers = t.digits > JSON_DIGITS;
     pixel_run p = {a.scene, a.x, a.y, &t};
-    int ok = a.json ? emit_json(&p) : emit_text(&p);
+    int ok = a.camera >= 0 ? (a.json ? emit_camera_json(a.scene, a.camera, &t)
+                                     : emit_camera_text(a.scene, a.camera, &t))
+                           : a.json ? emit_json(&p) : emit_text(&p);
     door->trace_free(&t);
     door->close(core);
     if (!ok || fflush(stdout) != 0) {
