@@ -127,6 +127,7 @@ void rs_app_stop_job(rs_app *a);                                    /* a key sto
 typedef struct app_place {
     int x, y;         /* pixel of the last sub-step executed; x < 0 at position 0 */
     long long within; /* sub-steps of that pixel executed */
+    int camera;       /* the camera's construction steps shown (rs_cam_step) */
 } app_place;
 
 app_place rs_app_place_of(const rs_door *door, const rs_core *c);

@@ -16,7 +16,7 @@
 app_place rs_app_place_of(const rs_door *door, const rs_core *c)
 {
     const rs_core_state *s = door->state(c);
-    app_place p = {s->progress.x, s->progress.y, 0};
+    app_place p = {s->progress.x, s->progress.y, 0, s->camera};
     if (p.x >= 0)
         p.within = s->pos - door->pixel_begin(c, p.x, p.y);
     return p;
@@ -27,6 +27,11 @@ app_place rs_app_place_of(const rs_door *door, const rs_core *c)
 void rs_app_go_to_place(const rs_door *door, rs_core *c, app_place p)
 {
     const rs_core_state *s = door->state(c);
+    if (p.camera < RS_CAM_STEPS) { /* in the camera's construction: the same step */
+        const rs_action step = {.kind = RS_ACT_CAMERA, .index = p.camera};
+        door->apply(c, &step);
+        return;
+    }
     if (p.x < 0 || p.x >= s->Tx || p.y >= s->Ty)
         return;
     long long steps = door->pixel_steps(c, p.x, p.y);

@@ -5,6 +5,7 @@
  */
 #include "door.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 
 #include "door_app.h"
@@ -13,6 +14,7 @@
 #include "door_lesson.h"
 #include "door_render.h"
 #include "door_trace.h"
+#include "msg.h"
 #include "snap_fill.h"
 
 /* Copies what a host reads of the debugger and its stepper into the state. */
@@ -182,6 +184,12 @@ static rs_status lesson_effects(rs_core *c, const char *text, size_t len, const 
 static int lesson_quantity(const rs_core *c, const char *name, rs_quantity *q, rs_tr_in_fn tr,
                            int lang, char *why, size_t n)
 {
+    const int built = rs_cam_step_parse(name); /* the camera's step that builds it, or −1 */
+    if (built > c->dbg.camera) {
+        snprintf(why, n, tr(lang, N_("%s is not built yet: the camera's construction is at %s")), name,
+                 rs_cam_step_name(c->dbg.camera));
+        return 0;
+    }
     return rs_door_lesson_quantity(&c->dbg.st, name, q, tr, lang, why, n);
 }
 

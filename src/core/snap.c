@@ -137,6 +137,17 @@ static void fill_camera(rs_snap_camera *o, const rs_camera *c)
     o->VV1 = dv(c->VV1);
     o->VV0 = dv(c->VV0);
     o->S = dv(c->S);
+    /* the camera's construction worked step by step, in this precision, as
+     * camera.c's build makes each vector */
+    const vec3 cx = v3_cross(c->VV, c->d.UP);
+    const vec3 cy = (c->reading.errata & RS_SLIP_UPSIDE_DOWN) ? v3_cross(c->DXTV, c->VV)
+                                                              : v3_cross(c->VV, c->DXTV);
+    o->cross_x = dv(cx);
+    o->cross_y = dv(cy);
+    o->len_x = (double)v3_len(cx);
+    o->len_y = (double)v3_len(cy);
+    o->len_VV = (double)v3_len(c->VV);
+    o->tan_half = (double)r_tan(c->d.alpha * RS_PI / 360);
 }
 
 static rs_status fill_scene(rs_snap *snap, const rs_stepper *st, rs_error *e)

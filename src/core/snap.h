@@ -94,6 +94,11 @@ typedef struct rs_snap_camera {
     dvec3 VV, DXTV, DYTV;
     double W, H, RX, RY;
     dvec3 DXTF, DYTF, VV1, VV0, S;
+    /* the construction's intermediate numbers, for its steps (step.h's rs_cam_step) */
+    dvec3 cross_x, cross_y; /* VV × UP, and the cross product DYTV normalises (the reading's) */
+    double len_x, len_y;    /* their lengths */
+    double len_VV;          /* |VV| */
+    double tan_half;        /* tan(α/2) */
 } rs_snap_camera;
 
 #define RS_SNAP_OUTLINED 256 /* objects whose outlines are recorded: the figure draws no more */

@@ -76,6 +76,23 @@ static const src_line direct_drift[] = {
 };
 static const src_line close_y[] = {L("}", RS_CODE_OTHER)};
 
+/* The camera's construction, one step (or two, on one line) a line, in the
+ * lecture's order; the reading picks DYTV's factors and H. */
+static const src_line camera_head[] = {
+    L("VV = Pa − Po;", RS_CODE_CAMERA),
+    L("DXTV = VV×UP / |VV×UP|;", RS_CODE_CAMERA),
+};
+static const src_line camera_dytv_fixed[] = {L("DYTV = VV×DXTV / |VV×DXTV|;", RS_CODE_CAMERA)};
+static const src_line camera_dytv_printed[] = {L("DYTV = DXTV×VV / |DXTV×VV|;", RS_CODE_CAMERA)};
+static const src_line camera_size_fixed[] = {L("W = 2·|VV|·tan(α/2);  H = W·Ty/Tx;", RS_CODE_CAMERA)};
+static const src_line camera_size_printed[] = {L("W = 2·|VV|·tan(α/2);  H = W;", RS_CODE_CAMERA)};
+static const src_line camera_tail[] = {
+    L("RX = W/Tx;  RY = H/Ty;", RS_CODE_CAMERA),
+    L("DXTF = DXTV·RX;  DYTF = DYTV·RY;", RS_CODE_CAMERA),
+    L("VV1 = VV − Tx/2·DXTF;", RS_CODE_CAMERA),
+    L("VV0 = VV1 − Ty/2·DYTF;", RS_CODE_CAMERA),
+};
+
 static void add(rs_code *c, rs_lang lang, const src_line *s, int n)
 {
     for (int i = 0; i < n && c->n < RS_CODE_MAX_LINES; i++, c->n++) {
@@ -89,6 +106,16 @@ static void add(rs_code *c, rs_lang lang, const src_line *s, int n)
 void rs_code_listing(rs_reading r, rs_lang lang, rs_code *c)
 {
     memset(c, 0, sizeof *c);
+    ADD(c, lang, camera_head);
+    if (r.errata & RS_SLIP_UPSIDE_DOWN)
+        ADD(c, lang, camera_dytv_printed);
+    else
+        ADD(c, lang, camera_dytv_fixed);
+    if (r.errata & RS_SLIP_SQUARE_SCREEN)
+        ADD(c, lang, camera_size_printed);
+    else
+        ADD(c, lang, camera_size_fixed);
+    ADD(c, lang, camera_tail);
     const int corner = (r.errata & RS_SLIP_CORNER_RAYS) != 0;
     if (r.stepping == RS_STEPPING_DIRECT) {
         /* V from its pixel's indices: no state carried from pixel to pixel. */
@@ -279,9 +306,29 @@ static rs_code_mark mark_at(const rs_snap *s, const rs_code *c, rs_phase phase, 
     return none;
 }
 
+/* Camera step `step` (1 .. RS_CAM_STEPS) as a place in the camera's lines:
+ * its line, or its half of the line it shares; the screen's size is two
+ * lines (W and H, then RX and RY). */
+static rs_code_mark camera_mark(const rs_code *c, int step)
+{
+    rs_code_mark m = find_role(c, RS_CODE_CAMERA);
+    if (m.line < 0 || step < RS_CAM_VV || step > RS_CAM_STEPS)
+        return (rs_code_mark){-1, 0, 0, -1};
+    static const int line[RS_CAM_STEPS + 1] = {0, 0, 1, 2, 3, 5, 5, 6, 7};
+    m.line += line[step];
+    m.nlines = step == RS_CAM_RX ? 2 : 1;
+    if (step == RS_CAM_DXTF)
+        return narrow(m, c, "DXTF = DXTV·RX;");
+    if (step == RS_CAM_DYTF)
+        return narrow(m, c, "DYTF = DYTV·RY;");
+    return m;
+}
+
 rs_code_mark rs_code_current(const rs_snap *s, const rs_code *c)
 {
     rs_code_mark none = {-1, 0, 0, -1};
+    if (s && s->scene && s->pos == 0 && s->camera < RS_CAM_STEPS)
+        return camera_mark(c, s->camera + 1); /* the camera's next step */
     if (!s || !s->scene || s->pos >= s->total || s->y >= s->scene->cam.Ty)
         return none;
     return mark_at(s, c, s->phase, s->x, s->y);
@@ -290,6 +337,8 @@ rs_code_mark rs_code_current(const rs_snap *s, const rs_code *c)
 rs_code_mark rs_code_done(const rs_snap *s, const rs_code *c)
 {
     rs_code_mark m = {-1, 0, 0, -1};
+    if (s && s->scene && s->pos == 0)
+        return camera_mark(c, s->camera); /* the camera's step just taken, none for the data */
     if (!s || !s->scene || s->pos <= 0)
         return m;
     if (s->pos >= s->total) {

@@ -23,6 +23,10 @@ void rs_eq_build(const rs_snap *s, rs_lang lang, int digits, int compact, rs_eq_
     const rs_view *v = &lv;
     rs_eq_line *l;
     rs_progress p = rs_progress_of(s);
+    if (s && s->scene && s->pos == 0) { /* before the scan: the camera, as it is built */
+        rs_eq_camera(out, s, digits, v);
+        return;
+    }
     if (!s || !s->scene || p.x < 0) {
         if ((l = rs_eq_add_line(out, RS_EQ_NOTE, -1)))
             rs_eq_plain(l, RS_TR(v, "Step (F11) to build the first ray V."));

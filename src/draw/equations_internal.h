@@ -16,6 +16,7 @@
 #include "draw/text.h"
 
 #define ARROW "\xE2\x83\x97" /* U+20D7 COMBINING RIGHT ARROW ABOVE */
+#define NBSP "\xC2\xA0"       /* U+00A0 NO-BREAK SPACE: where a line must not wrap */
 
 /* ---- the pieces of a line (equations_text.c) ---------------------------------------- */
 
@@ -51,6 +52,10 @@ void rs_eq_object(rs_eq_text *t, const rs_snap *s, int depth, int k, int winner,
  * 1 if they replace the primary ray's lines. */
 int rs_eq_effects(rs_eq_text *out, const rs_snap *s, int digits, int compact,
                   const rs_view *v);
+
+/* While the camera is built (position 0): the step s->camera worked out,
+ * the vectors before it, the data and the next step (equations_camera.c). */
+void rs_eq_camera(rs_eq_text *out, const rs_snap *s, int digits, const rs_view *v);
 
 /* Builds the lines of s's current pixel into out, objects shown in full
  * (compact 0), missed ones other than the one in focus as their heading

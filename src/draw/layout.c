@@ -335,9 +335,15 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
     rs_progress p = rs_progress_of(s);
     if (p.x >= 0)
         rs_text_cat(buf, n, "   %s (%d, %d)", RS_TR(v, "pixel"), p.x, p.y);
+    else if (s->camera == RS_CAM_DATA)
+        rs_text_cat(buf, n, "   %s", RS_TR(v, "the lecture's data, before the camera"));
+    else if (s->camera < RS_CAM_STEPS)
+        rs_text_cat(buf, n, RS_TR(v, "   camera step %d of %d: %s"), s->camera, RS_CAM_STEPS,
+                    rs_cam_step_name(s->camera));
     else
         rs_text_cat(buf, n, "   %s", RS_TR(v, "before the first pixel"));
-    rs_text_cat(buf, n, " %s %d×%d", RS_TR(v, "of"), s->scene->cam.Tx, s->scene->cam.Ty);
+    if (p.x >= 0 || s->camera == RS_CAM_STEPS)
+        rs_text_cat(buf, n, " %s %d×%d", RS_TR(v, "of"), s->scene->cam.Tx, s->scene->cam.Ty);
     rs_text_cat(buf, n, "   %s %lld/%lld", RS_TR(v, "step"), s->pos, s->total);
     /* rays by kind: the primary ones, then each kind the scene's effects cast */
     const unsigned fx = s->scene->effects;

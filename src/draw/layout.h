@@ -114,10 +114,11 @@ typedef struct rs_label_box {
 int rs_schematic_labels(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int max);
 
 /* ---- code panel (code_listing.c) ----------------------------------------- */
-#define RS_CODE_MAX_LINES 40
+#define RS_CODE_MAX_LINES 48
 
-/* The scan loop as shown for a reading: the lecture's code verbatim for the
- * as-written reading, a corrected loop otherwise. */
+/* The scan loop as shown for a reading, after the camera's construction
+ * (the lecture's formulas, one step a line): the lecture's code verbatim
+ * for the as-written reading, a corrected loop otherwise. */
 typedef enum rs_code_role {
     RS_CODE_OTHER,  /* braces, loop heads, comments */
     RS_CODE_START,  /* V = VV0 (or S): the first V */
@@ -131,7 +132,8 @@ typedef enum rs_code_role {
     RS_CODE_LIGHT,  /* the loop over the lights, with the shadow ray */
     RS_CODE_REFLECT, /* the mirror ray */
     RS_CODE_REFRACT, /* the refracted ray */
-    RS_CODE_SHADE    /* return c: the sum */
+    RS_CODE_SHADE,   /* return c: the sum */
+    RS_CODE_CAMERA   /* the camera's construction, before the loops: VV, DXTV, … VV0 */
 } rs_code_role;
 
 typedef struct rs_code {

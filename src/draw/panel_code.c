@@ -105,7 +105,10 @@ static void next_words(const rs_snap *s, const rs_view *v, char *buf, size_t n)
         snprintf(buf, n, "%s", RS_TR(v, "frame done"));
         return;
     }
-    switch (s->phase) {
+    if (s->pos == 0 && s->camera < RS_CAM_STEPS) {
+        snprintf(tmp, sizeof tmp, RS_TR(v, "build %s"), rs_cam_step_name(s->camera + 1));
+        what = tmp;
+    } else switch (s->phase) {
     case RS_PHASE_BUILD_V: what = RS_TR(v, "build V"); break;
     case RS_PHASE_TEST: {
         /* with effects, the ray being followed may be a secondary one */
@@ -172,7 +175,7 @@ static void watch_vectors(const dvec3 *val, int nv, rs_lang lang, char out[][160
 }
 
 /* Fills it with the watch lines of snapshot s (with a scene) in theme t;
- * returns how many (7). */
+ * returns how many (6). */
 static int watch_lines(const rs_view *v, const rs_snap *s, const rs_theme *t, code_item *it)
 {
     const rs_code_vars cv = rs_code_state(s);
@@ -183,11 +186,6 @@ static int watch_lines(const rs_view *v, const rs_snap *s, const rs_theme *t, co
         snprintf(x->markup, sizeof x->markup, "x    = <b>%d</b>   y = <b>%d</b>", cv.x, cv.y);
     else
         snprintf(x->markup, sizeof x->markup, "x    = —   y = —");
-    /* The lecture's names for its vectors, as legends: Vetor de Visão,
-     * ALVO − OBS; Vetor Inicial; vetores-deslocamento. */
-    x = &it[n++];
-    x->font = RS_FONT_SANS, x->rgb = t->muted, x->line = -1, x->gap = 0;
-    snprintf(x->markup, sizeof x->markup, "%s", RS_TR(v, "VV = ALVO − OBS = Pa − Po: the view vector"));
     const struct { const char *name; dvec3 val; rs_role role; } watch[] = {
         {"V   ", cv.V, RS_ROLE_CURRENT},
         {"VV0 ", s->scene->cam.VV0, RS_ROLE_CORNER},
@@ -203,27 +201,13 @@ static int watch_lines(const rs_view *v, const rs_snap *s, const rs_theme *t, co
         char hex[8];
         rs_theme_hex(t->role[watch[i].role].rgb, hex);
         it[n].font = RS_FONT_MONO, it[n].rgb = t->fg, it[n].line = -1, it[n].gap = 0;
-        if (i == 0 && !cv.set)
+        static const int built_at[4] = {RS_CAM_STEPS + 1, RS_CAM_VV0, RS_CAM_DXTF, RS_CAM_DYTF};
+        if ((i == 0 && !cv.set) || (i > 0 && s->camera < built_at[i])) /* not built yet */
             snprintf(it[n].markup, sizeof it[n].markup, "<span foreground='%s' weight='bold'>%s</span> = —",
                      hex, watch[i].name);
         else
             snprintf(it[n].markup, sizeof it[n].markup,
                      "<span foreground='%s' weight='bold'>%s</span> = %s", hex, watch[i].name, cols[i]);
-        /* the lecture's names for them: Vetor Inicial, vetores-deslocamento,
-         * kept whole on one line (no-break spaces and hyphen) where they wrap */
-        if (i >= 1) {
-            char mu[8], whole[160] = "";
-            rs_theme_hex(t->muted, mu);
-            for (const char *c = i == 1 ? RS_TR(v, "the initial vector") : RS_TR(v, "displacement vectors"); *c; c++) {
-                if (*c == ' ')
-                    rs_text_cat(whole, sizeof whole, NBSP);
-                else if (*c == '-')
-                    rs_text_cat(whole, sizeof whole, "\xE2\x80\x91"); /* U+2011 NON-BREAKING HYPHEN */
-                else
-                    rs_text_cat(whole, sizeof whole, "%c", *c);
-            }
-            rs_text_cat(it[n].markup, sizeof it[n].markup, "  <span foreground='%s'>%s</span>", mu, whole);
-        }
     }
     next_words(s, v, it[n].markup, sizeof it[n].markup);
     it[n].font = RS_FONT_SANS, it[n].rgb = t->muted, it[n].line = -1, it[n].gap = 0;

@@ -54,9 +54,11 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     }
     /* the screen between the objects behind it and those before it */
     rs_sch_draw_objects(cr, &f, 1);
-    rs_sch_draw_screen(cr, &f, pr.x, pr.y);
+    if (f.s->camera >= RS_CAM_RX) /* the screen has its size from that step on */
+        rs_sch_draw_screen(cr, &f, pr.x, pr.y);
     rs_sch_draw_objects(cr, &f, 0);
     rs_sch_draw_camera(cr, &f);
+    rs_sch_draw_construction(cr, &f);
     if (have_ray)
         rs_sch_draw_ray(cr, &f, pr);
     if (have_ray)

@@ -248,6 +248,10 @@ void rs_sch_draw_screen(cairo_t *cr, rs_figure *f, int cx, int cy);
 /* VV, VV1, VV0 and UP from Po. */
 void rs_sch_draw_camera(cairo_t *cr, rs_figure *f);
 
+/* While the camera is built: DXTV, DYTV, DXTF and DYTF at their places as
+ * each is made (nothing once the scan is under way). */
+void rs_sch_draw_construction(cairo_t *cr, rs_figure *f);
+
 /* The current ray V of progress pr, its hit X, DXTF and DYTF; the normal at
  * X is kept in f->normal. */
 void rs_sch_draw_ray(cairo_t *cr, rs_figure *f, rs_progress pr);

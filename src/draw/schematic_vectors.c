@@ -19,32 +19,46 @@ static dvec3 up_of(const rs_figure *f)
     return d3_scale(d3_norm(f->s->scene->cam.UP), f->extent * 0.22);
 }
 
+/* 1 if the camera's construction has built what step `step` builds (step.h):
+ * always once the scan is under way. */
+static int built(const rs_figure *f, int step) { return f->s->camera >= step; }
+
 void rs_sch_draw_camera(cairo_t *cr, rs_figure *f)
 {
     const rs_snap_camera *c = &f->s->scene->cam;
     const dvec3 Po = c->Po;
     const pt po = panel_point(f, Po);
+    f->mark_VV = f->mark_VV0 = f->mark_VV1 = -1;
     rs_theme_stroke_style(cr, f->t, RS_ROLE_CORNER, f->lw);
-    f->mark_VV1 = rs_sch_arrow(cr, f, po, panel_point(f, d3_add(Po, c->VV1)), f->em * 0.5);
-    f->mark_VV0 = rs_sch_arrow(cr, f, po, panel_point(f, d3_add(Po, c->VV0)), f->em * 0.5);
+    if (built(f, RS_CAM_VV1))
+        f->mark_VV1 = rs_sch_arrow(cr, f, po, panel_point(f, d3_add(Po, c->VV1)), f->em * 0.5);
+    if (built(f, RS_CAM_VV0))
+        f->mark_VV0 = rs_sch_arrow(cr, f, po, panel_point(f, d3_add(Po, c->VV0)), f->em * 0.5);
     rs_theme_stroke_style(cr, f->t, RS_ROLE_VV, f->lw);
-    f->mark_VV = rs_sch_arrow(cr, f, po, panel_point(f, c->Pa), f->em * 0.7);
+    if (built(f, RS_CAM_VV))
+        f->mark_VV = rs_sch_arrow(cr, f, po, panel_point(f, c->Pa), f->em * 0.7);
     rs_theme_stroke_style(cr, f->t, RS_ROLE_UP, f->lw);
     f->mark_UP = rs_sch_arrow(cr, f, po, panel_point(f, d3_add(Po, up_of(f))), f->em * 0.6);
+}
+
+/* The factor of the ladder 1, 2, 5, 10, 20, ... that draws a vector `len`
+ * long at least `want` long. */
+static double ladder(double len, double want)
+{
+    if (!(len > 0 && isfinite(want)) || len >= want)
+        return 1;
+    double k = 1;
+    static const double rungs[3] = {2, 5, 10};
+    for (double decade = 1; k * len < want && decade < 1e12; decade *= 10)
+        for (int i = 0; i < 3 && k * len < want; i++)
+            k = rungs[i] * decade;
+    return k;
 }
 
 double rs_sch_magnify(const rs_snap_camera *c)
 {
     const double dx = d3_len(c->DXTF), dy = d3_len(c->DYTF);
-    const double want = fmax(dx * c->Tx, dy * c->Ty) / 6, len = fmin(dx, dy);
-    if (!(len > 0 && isfinite(want)) || len >= want)
-        return 1;
-    double k = 1;
-    static const double ladder[3] = {2, 5, 10};
-    for (double decade = 1; k * len < want && decade < 1e12; decade *= 10)
-        for (int i = 0; i < 3 && k * len < want; i++)
-            k = ladder[i] * decade;
-    return k;
+    return ladder(fmin(dx, dy), fmax(dx * c->Tx, dy * c->Ty) / 6);
 }
 
 static int inside(pt q, rs_rect r) { return q.x >= r.x && q.y >= r.y && q.x <= r.x + r.w && q.y <= r.y + r.h; }
@@ -70,10 +84,11 @@ static pt exit_point(pt a, pt b, rs_rect r)
  * that it keeps its place along a row (DXTF) or a column (DYTF). One that
  * runs past the figure stops at its edge, crossed by two short strokes that
  * say it is cut. Returns its tip as drawn, in the panel. */
-static pt vector_at(cairo_t *cr, rs_figure *f, dvec3 from, dvec3 d, dvec3 edge, rs_role role, const char *nm)
+static pt vector_at(cairo_t *cr, rs_figure *f, dvec3 from, dvec3 d, double k, dvec3 edge, rs_role role,
+                    const char *nm)
 {
     const pt a = panel_point(f, from);
-    pt b = panel_point(f, d3_add(from, d3_scale(d, f->k)));
+    pt b = panel_point(f, d3_add(from, d3_scale(d, k)));
     const double in = f->em * 0.4; /* the cut end keeps this far inside */
     const rs_rect keep = {f->in.x + in, f->in.y + in, f->in.w - 2 * in, f->in.h - 2 * in};
     const int cut = inside(a, keep) && !inside(b, keep);
@@ -99,8 +114,8 @@ static pt vector_at(cairo_t *cr, rs_figure *f, dvec3 from, dvec3 d, dvec3 edge, 
         mark = rs_sch_end(cr, f);
     }
     char m[64];
-    if (f->k > 1)
-        snprintf(m, sizeof m, "<b>%s</b> ×%g", nm, f->k);
+    if (k > 1)
+        snprintf(m, sizeof m, "<b>%s</b> ×%g", nm, k);
     else
         snprintf(m, sizeof m, "<b>%s</b>", nm);
     rs_sch_label(f, b, a, role, m);
@@ -111,6 +126,29 @@ static pt vector_at(cairo_t *cr, rs_figure *f, dvec3 from, dvec3 d, dvec3 edge, 
     rs_sch_names(f, mark);
     rs_sch_round(f, 1);
     return b;
+}
+
+/* While the camera is built (position 0), the displacement vectors at
+ * their places as each is made: DXTV and DYTV at the centre of the virtual
+ * screen, Pa; DXTF and DYTF there too, then at VV1's tip once it is built
+ * and at VV0's, the corner the scan starts from. DXTV and DYTV, unit
+ * vectors, are magnified as DXTF and DYTF are, by their own factor. */
+void rs_sch_draw_construction(cairo_t *cr, rs_figure *f)
+{
+    const rs_snap_camera *c = &f->s->scene->cam;
+    if (f->s->pos != 0 || !built(f, RS_CAM_DXTV))
+        return;
+    const double kv = ladder(1, fmax(c->W, c->H) / 6);
+    vector_at(cr, f, c->Pa, c->DXTV, kv, c->Pa, RS_ROLE_DXTF, "DXTV");
+    if (built(f, RS_CAM_DYTV))
+        vector_at(cr, f, c->Pa, c->DYTV, kv, c->Pa, RS_ROLE_DYTF, "DYTV");
+    const dvec3 at = built(f, RS_CAM_VV0)   ? d3_add(c->Po, c->VV0)
+                     : built(f, RS_CAM_VV1) ? d3_add(c->Po, c->VV1)
+                                            : c->Pa;
+    if (built(f, RS_CAM_DXTF))
+        vector_at(cr, f, at, c->DXTF, f->k, at, RS_ROLE_DXTF, "DXTF");
+    if (built(f, RS_CAM_DYTF))
+        vector_at(cr, f, at, c->DYTF, f->k, at, RS_ROLE_DYTF, "DYTF");
 }
 
 /* The current ray's hit X (the winner's if chosen, else the nearest so far,
@@ -244,8 +282,8 @@ void rs_sch_draw_ray(cairo_t *cr, rs_figure *f, rs_progress pr)
     const dvec3 o = d3_add(Po, c->VV0);
     const dvec3 right = d3_add(o, d3_add(d3_scale(c->DXTF, c->Tx + 1.0), d3_scale(c->DYTF, pr.y + 0.5)));
     const dvec3 below = d3_add(o, d3_add(d3_scale(c->DXTF, pr.x + 0.5), d3_scale(c->DYTF, c->Ty + 1.0)));
-    vector_at(cr, f, d3_add(Po, V), c->DXTF, right, RS_ROLE_DXTF, "DXTF");
-    vector_at(cr, f, d3_add(Po, V), c->DYTF, below, RS_ROLE_DYTF, "DYTF");
+    vector_at(cr, f, d3_add(Po, V), c->DXTF, f->k, right, RS_ROLE_DXTF, "DXTF");
+    vector_at(cr, f, d3_add(Po, V), c->DYTF, f->k, below, RS_ROLE_DYTF, "DYTF");
     f->ink->kind = RS_INK_FIXED;
     pt mid = {(po.x + ps.x) / 2, (po.y + ps.y) / 2};
     rs_sch_label(f, mid, (pt){mid.x - (ps.y - po.y), mid.y + (ps.x - po.x)}, RS_ROLE_CURRENT, "<b>V</b>");
@@ -306,13 +344,19 @@ void rs_sch_name_camera(cairo_t *cr, rs_figure *f)
     rs_sch_label(f, pa, (pt){pa.x + f->em, pa.y + f->em}, RS_ROLE_OBJECT, "<b>Pa</b>");
     rs_sch_names(f, mpa);
     pt vv_mid = panel_point(f, d3_add(Po, d3_scale(c->VV, 0.62)));
-    rs_sch_label(f, vv_mid, (pt){vv_mid.x, vv_mid.y + 1}, RS_ROLE_VV, "<b>VV</b>");
-    rs_sch_names(f, f->mark_VV);
+    if (built(f, RS_CAM_VV)) {
+        rs_sch_label(f, vv_mid, (pt){vv_mid.x, vv_mid.y + 1}, RS_ROLE_VV, "<b>VV</b>");
+        rs_sch_names(f, f->mark_VV);
+    }
     pt p1 = panel_point(f, d3_add(Po, c->VV1)), p0 = panel_point(f, d3_add(Po, c->VV0));
-    rs_sch_label(f, p1, po, RS_ROLE_CORNER, "<b>VV1</b>");
-    rs_sch_names(f, f->mark_VV1);
-    rs_sch_label(f, p0, po, RS_ROLE_CORNER, "<b>VV0</b>");
-    rs_sch_names(f, f->mark_VV0);
+    if (built(f, RS_CAM_VV1)) {
+        rs_sch_label(f, p1, po, RS_ROLE_CORNER, "<b>VV1</b>");
+        rs_sch_names(f, f->mark_VV1);
+    }
+    if (built(f, RS_CAM_VV0)) {
+        rs_sch_label(f, p0, po, RS_ROLE_CORNER, "<b>VV0</b>");
+        rs_sch_names(f, f->mark_VV0);
+    }
     rs_sch_label(f, panel_point(f, d3_add(Po, up_of(f))), po, RS_ROLE_UP, "<b>UP</b>");
     rs_sch_names(f, f->mark_UP);
 }

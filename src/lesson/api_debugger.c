@@ -127,6 +127,28 @@ static int l_toggle_slip(lua_State *L)
     return 0;
 }
 
+/* camera("DXTV"): to the step of the camera's construction just after that
+ * vector is built (step.h's names, as --camera takes them); camera()
+ * returns the step shown, "VV0" once the camera is built. */
+static int l_camera(lua_State *L)
+{
+    rs_lesson *l = self(L);
+    if (lua_isnoneornil(L, 1)) {
+        lua_pushstring(L, rs_cam_step_name(need_core(L, l)->camera));
+        return 1;
+    }
+    const char *name = luaL_checkstring(L, 1);
+    const int step = rs_cam_step_parse(name);
+    if (step <= RS_CAM_DATA)
+        return luaL_error(L, tr(L, N_("camera: '%s' is not a step of the camera (VV, DXTV, DYTV, RX, "
+                                      "DXTF, DYTF, VV1, VV0)")),
+                          name);
+    rs_action a = action(RS_ACT_CAMERA);
+    a.index = step;
+    rs_api_act(L, l, a);
+    return 0;
+}
+
 static rs_lesson_words_fn words; /* rs_lesson_use_words */
 
 void rs_lesson_use_words(rs_lesson_words_fn fn) { words = fn; }
@@ -167,6 +189,6 @@ const luaL_Reg rs_api_debugger_fns[] = {
     {"break_at", l_break_at},        {"break_hit", l_break_hit},
     {"break_edge", l_break_edge},    {"break_neg_root", l_break_neg_root},
     {"break_nan", l_break_nan},      {"clear_breaks", l_clear_breaks},
-    {"toggle_slip", l_toggle_slip},
+    {"toggle_slip", l_toggle_slip},  {"camera", l_camera},
     {NULL, NULL},
 };
