@@ -388,10 +388,11 @@ Test(running, continue_runs_at_full_speed_to_a_breakpoint)
     cr_expect_eq(dbg.stop, RS_STOP_PIXEL);
     cr_expect_eq(dbg.running, 0);
     cr_expect(dbg.st.x == 14 && dbg.st.y == 11);
-    act(RS_ACT_BACK_FRAME);
+    act(RS_ACT_BACK_FRAME); /* to the lecture's data: the camera is built again first */
     act(RS_ACT_ANIMATE);
     rs_debugger_tick(&dbg, 1.0);
-    cr_expect_eq(dbg.st.pos, 20);
+    cr_expect_eq(dbg.camera, RS_CAM_STEPS, "its 8 steps");
+    cr_expect_eq(dbg.st.pos, 20 - RS_CAM_STEPS, "then the scan's");
     cr_expect_eq(dbg.running, 1);
 }
 
@@ -726,7 +727,8 @@ Test(names, every_kind_round_trips)
         const char *name = rs_action_name((rs_action_kind)k);
         cr_assert(name, "kind %d has no name", k);
         rs_action a;
-        if (k == RS_ACT_RUN_TO_PIXEL || k == RS_ACT_TOGGLE_SLIP || k == RS_ACT_BREAK_HIT) {
+        if (k == RS_ACT_RUN_TO_PIXEL || k == RS_ACT_TOGGLE_SLIP || k == RS_ACT_BREAK_HIT ||
+            k == RS_ACT_CAMERA) {
             cr_expect_eq(rs_action_parse(name, strlen(name), &a, NULL), RS_ERR_USAGE, "%s", name);
             continue;
         }
@@ -783,4 +785,64 @@ Test(full_speed, continue_reaches_the_far_side_of_a_320x240_frame)
     cr_expect_eq(dbg.stop, RS_STOP_PIXEL);
     cr_expect(dbg.st.x == 310 && dbg.st.y == 230, "stopped at (%d, %d)", dbg.st.x, dbg.st.y);
     cr_expect(rs_stepper_written(&dbg.st, 309, 230) && !rs_stepper_written(&dbg.st, 310, 230));
+}
+
+/* ---- the camera's construction, before the scan ----------------------------- */
+
+TestSuite(camera, .init = load16, .fini = unload);
+
+/* The debugger opens on the camera built, at the scan's start; back from
+ * there, F11 by F11, or Home, goes into its construction, and forwards
+ * again through VV, DXTV, DYTV, RX, DXTF, DYTF, VV1 and VV0 to the scan. */
+Test(camera, opens_built_and_steps_through_its_construction_both_ways)
+{
+    cr_expect_eq(dbg.camera, RS_CAM_STEPS);
+    act(RS_ACT_BACK_SUB);
+    cr_expect(dbg.camera == RS_CAM_VV1 && dbg.st.pos == 0, "one step back: VV0 not built yet");
+    act(RS_ACT_BACK_FRAME);
+    cr_expect(dbg.camera == RS_CAM_DATA && dbg.events == 0, "Home: the data alone");
+    act(RS_ACT_BACK_SUB);
+    cr_expect_eq(dbg.camera, RS_CAM_DATA, "nothing before the data");
+    for (int k = RS_CAM_VV; k <= RS_CAM_VV0; k++) {
+        act(RS_ACT_STEP_INTO);
+        cr_expect(dbg.camera == k && dbg.st.pos == 0 && dbg.events == RS_EV_STEP, "step %d", k);
+    }
+    act(RS_ACT_STEP_INTO);
+    cr_expect(dbg.st.pos == 1 && dbg.st.last.phase == RS_PHASE_BUILD_V, "then V of pixel (0, 0)");
+    act(RS_ACT_BACK_SUB);
+    cr_expect(dbg.st.pos == 0 && dbg.camera == RS_CAM_VV0);
+}
+
+/* F10 from anywhere in the camera goes to pixel (0, 0) written, as from the
+ * scan's start; Shift+F11 steps out of the camera, built; camera:NAME goes
+ * to a step by name, and a step that is not one is refused. */
+Test(camera, skipping_and_naming_its_steps)
+{
+    act_index(RS_ACT_CAMERA, RS_CAM_DXTV);
+    cr_expect_eq(dbg.camera, RS_CAM_DXTV);
+    act(RS_ACT_STEP_OVER);
+    cr_expect(dbg.st.pos == END(0, 0) && dbg.camera == RS_CAM_STEPS);
+    act_index(RS_ACT_CAMERA, RS_CAM_RX);
+    cr_expect(dbg.st.pos == 0 && dbg.camera == RS_CAM_RX, "back from the scan into the camera");
+    act(RS_ACT_STEP_OUT);
+    cr_expect(dbg.st.pos == 0 && dbg.camera == RS_CAM_STEPS, "out of the camera: built");
+    cr_expect_eq(act_index(RS_ACT_CAMERA, RS_CAM_STEPS + 1), RS_ERR_USAGE);
+    cr_expect_eq(dbg.camera, RS_CAM_STEPS, "a refused step moves nothing");
+    rs_action a;
+    cr_assert_eq(rs_action_parse("camera:DYTF", 11, &a, NULL), RS_OK);
+    cr_expect(a.kind == RS_ACT_CAMERA && a.index == RS_CAM_DYTF);
+    cr_expect_eq(rs_action_parse("camera:W", 8, &a, NULL), RS_OK);
+    cr_expect_eq(a.index, RS_CAM_RX, "the screen's size is one step: W, H, RX, RY");
+    cr_expect_eq(rs_action_parse("camera:DXTX", 11, &a, NULL), RS_ERR_USAGE);
+}
+
+/* A slip toggled while the camera is built keeps the step shown, in the
+ * new reading: the printed DYTV = DXTV × VV points up. */
+Test(camera, a_slip_toggled_keeps_the_step)
+{
+    act_index(RS_ACT_CAMERA, RS_CAM_DYTV);
+    cr_expect_lt(dbg.st.cam.DYTV.y, 0, "the fix's DYTV points down");
+    act_index(RS_ACT_TOGGLE_SLIP, 1);
+    cr_expect_eq(dbg.camera, RS_CAM_DYTV);
+    cr_expect_gt(dbg.st.cam.DYTV.y, 0, "the printed DYTV points up");
 }

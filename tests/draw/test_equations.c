@@ -109,11 +109,82 @@ Test(equations, a_miss_says_so)
     cr_expect(has("nenhum objeto atingido"));
 }
 
-Test(equations, before_the_first_step)
+/* ---- the camera, built step by step before the scan (header's numbers) ---- */
+
+/* The snapshot a debugger at position 0 shows once `step` of the camera's
+ * steps are built (the door sets it; the stepper's own says all of them). */
+static const rs_snap *at_camera(int step)
 {
-    rs_equations_build(snap_of(&f.st), RS_LANG_EN, 4, &eq);
-    cr_expect_eq(eq.n, 1);
-    cr_expect(has("F11"));
+    rs_stepper_seek(&f.st, 0);
+    snap_of(&f.st);
+    snap_of_one.camera = step;
+    return &snap_of_one;
+}
+
+#define NB "\xC2\xA0" /* the no-break space that keeps a component whole */
+
+Test(equations, the_data_before_the_camera)
+{
+    rs_equations_build(at_camera(RS_CAM_DATA), RS_LANG_EN, 4, &eq);
+    cr_expect(has("The camera: the lecture's data"));
+    cr_expect(has("α = 60°") && has("Tx × Ty = 16 × 12"));
+    cr_expect(has("Next (F11): VV = Pa − Po."));
+    cr_expect(!has("DXTV"), "nothing built yet");
+}
+
+Test(equations, camera_vv_is_pa_minus_po)
+{
+    rs_equations_build(at_camera(RS_CAM_VV), RS_LANG_EN, 4, &eq);
+    cr_expect(has("The camera, step 1 of 8: VV"));
+    cr_expect(has("VV = (0 − 4, 1 − 3, 0 − 10)"), "Pa − Po component by component");
+    cr_expect(has("VV = (−4, −2, −10)"));
+}
+
+/* DXTV = VV × UP / |VV × UP|: (−2)·0 − (−10)·1 = 10, (−10)·0 − (−4)·0 = 0,
+ * (−4)·1 − (−2)·0 = −4; |(10, 0, −4)| = √116 = 10.770. */
+Test(equations, camera_dxtv_is_a_cross_product_worked_out)
+{
+    rs_equations_build(at_camera(RS_CAM_DXTV), RS_LANG_EN, 4, &eq);
+    cr_expect(has("The camera, step 2 of 8: DXTV"));
+    cr_expect(has("DXTV = VV × UP / |VV × UP|"));
+    cr_expect(has("VV<sub>y</sub>·UP<sub>z</sub>" NB "−" NB "VV<sub>z</sub>·UP<sub>y</sub>"), "the formula");
+    cr_expect(has("((−2)·0" NB "−" NB "(−10)·1, (−10)·0" NB "−" NB "(−4)·0, (−4)·1" NB "−" NB "(−2)·0)"),
+              "the numbers, each component whole");
+    cr_expect(has("VV × UP = (10, 0, −4)"));
+    cr_expect(has("|VV × UP| = √(10² + 0² + (−4)²) = 10.77"));
+    cr_expect(has("DXTV = (10, 0, −4) / 10.77 = (0.9285, 0, −0.3714)"));
+    cr_expect(has("VV =") && has("Next (F11): DYTV = VV × DXTV / |VV × DXTV|."), "VV before it, DYTV next");
+}
+
+/* The fix's DYTV = VV × DXTV = (0.7428, −10.77, 1.857), |·| = √120 = 10.954. */
+Test(equations, camera_dytv_says_which_factors_the_reading_takes)
+{
+    rs_equations_build(at_camera(RS_CAM_DYTV), RS_LANG_EN, 4, &eq);
+    cr_expect(has("VV × DXTV = (0.7428, −10.77, 1.857)"));
+    cr_expect(has("= 10.95"));
+    cr_expect(has("DYTV = (0.7428, −10.77, 1.857) / 10.95 = (0.06781, −0.9832, 0.1695)"));
+    cr_expect(has("the fix swaps the factors"));
+}
+
+/* W = 2·√120·tan 30° = 12.649, H = W·12/16 = 9.4868, RX = RY = 0.79057. */
+Test(equations, camera_rx_sizes_the_screen_from_alpha)
+{
+    rs_equations_build(at_camera(RS_CAM_RX), RS_LANG_EN, 4, &eq);
+    cr_expect(has("W = 2·|VV|·tan(α/2) = 2·10.95·tan(30°) = 2·10.95·0.5774 = 12.65"));
+    cr_expect(has("H = W·Ty/Tx = 12.65·12/16 = 9.487"));
+    cr_expect(has("RX = W/Tx = 12.65/16 = 0.7906"));
+    cr_expect(has("RY = H/Ty = 9.487/12 = 0.7906"));
+}
+
+/* VV1 = VV − 8·DXTF = (−9.872, −2, −7.651); VV0 = VV1 − 6·DYTF. */
+Test(equations, camera_vv0_is_the_corner_and_the_scan_is_next)
+{
+    rs_equations_build(at_camera(RS_CAM_VV0), RS_LANG_EN, 4, &eq);
+    cr_expect(has("VV0 = VV1 − Ty/2·DYTF = (−9.872, −2, −7.651) − 6·(0.05361, −0.7773, 0.134) = "
+                  "(−10.19, 2.664, −8.455)"));
+    cr_expect(has("The camera is built. Next (F11): the scan builds the first ray V."));
+    rs_equations_build(at_camera(RS_CAM_VV0), RS_LANG_PT, 4, &eq);
+    cr_expect(has("(−9,872; −2; −7,651)"), "decimal comma, the real minus");
 }
 
 /* The pointer over a number shows it with 17 digits. */
