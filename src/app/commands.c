@@ -53,11 +53,11 @@
  * tests/app/test_commands.c holds to this one). */
 const rs_command rs_commands[] = {
     TOPIC(N_("Stepping")),
-    DBG(RS_ACT_STEP_INTO, DB, "F11  .", N_("step into: one sub-step"),
+    DBG(RS_ACT_STEP_INTO, DB, "F11  .", N_("step into: one sub-step (first the camera's, VV to VV0)"),
         K("F11", SDLK_F11, 0), K(".", SDLK_PERIOD, 0)),
     DBG(RS_ACT_STEP_OVER, DB, "F10  →  PgDn", N_("next pixel (step over)"),
         K("F10", SDLK_F10, 0), K("Right", SDLK_RIGHT, 0), K("PgDn", SDLK_PAGEDOWN, 0)),
-    DBG(RS_ACT_STEP_OUT, DB, "Shift+F11", N_("step out: finish the pixel"), K("Shift+F11", SDLK_F11, S)),
+    DBG(RS_ACT_STEP_OUT, DB, "Shift+F11", N_("step out: finish the pixel, or the camera"), K("Shift+F11", SDLK_F11, S)),
     DBG(RS_ACT_NEXT_ROW, DB, "↓  End", N_("the same pixel a row down / to the end of the frame"),
         K("Down", SDLK_DOWN, 0)),
     DBG(RS_ACT_RUN_TO_END, DB, NULL, NULL, K("End", SDLK_END, 0)),
@@ -65,7 +65,7 @@ const rs_command rs_commands[] = {
         K("Backspace", SDLK_BACKSPACE, 0), K(",", SDLK_COMMA, 0)),
     DBG(RS_ACT_BACK_PIXEL, DB, "Shift+F10  ←  PgUp", N_("one pixel back"),
         K("Shift+F10", SDLK_F10, S), K("Left", SDLK_LEFT, 0), K("PgUp", SDLK_PAGEUP, 0)),
-    DBG(RS_ACT_BACK_ROW, DB, "↑  Home", N_("the same pixel a row up / to the start"), K("Up", SDLK_UP, 0)),
+    DBG(RS_ACT_BACK_ROW, DB, "↑  Home", N_("the same pixel a row up / to the start: the data"), K("Up", SDLK_UP, 0)),
     DBG(RS_ACT_BACK_FRAME, DB, NULL, NULL, K("Home", SDLK_HOME, 0)),
     TOPIC(N_("Running")),
     DBG(RS_ACT_CONTINUE, DB, "F5", N_("full speed to a breakpoint or the frame's end; any key stops"),

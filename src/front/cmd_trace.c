@@ -204,8 +204,10 @@ static json_t *jstr(const char *s)
 }
 
 /* The lecture's data and the vectors built from them up to camera step
- * `upto` (step.h's rs_cam_step; RS_CAM_STEPS: all of them). */
-static json_t *json_camera(const rs_trace_report *c, int upto)
+ * `upto` (step.h's rs_cam_step; RS_CAM_STEPS: all of them); with `size`,
+ * the virtual screen's W and H beside RX and RY (trace --camera's keys:
+ * a pixel's trace keeps the keys it always had). */
+static json_t *json_camera(const rs_trace_report *c, int upto, int size)
 {
     json_t *j = json_object();
     json_object_set_new(j, "Po", jvec(c->Po));
@@ -221,8 +223,10 @@ static json_t *json_camera(const rs_trace_report *c, int upto)
     if (upto >= RS_CAM_DYTV)
         json_object_set_new(j, "DYTV", jvec(c->DYTV));
     if (upto >= RS_CAM_RX) {
-        json_object_set_new(j, "W", jnum(c->W));
-        json_object_set_new(j, "H", jnum(c->H));
+        if (size) {
+            json_object_set_new(j, "W", jnum(c->W));
+            json_object_set_new(j, "H", jnum(c->H));
+        }
         json_object_set_new(j, "RX", jnum(c->RX));
         json_object_set_new(j, "RY", jnum(c->RY));
     }
@@ -312,7 +316,7 @@ static int emit_camera_json(const char *scene, int step, const rs_trace_report *
     json_object_set_new(root, "scene", json_string(scene));
     json_object_set_new(root, "camera_step", json_string(rs_cam_step_name(step)));
     json_object_set_new(root, "reading", json_reading(c));
-    json_object_set_new(root, "camera", json_camera(c, step));
+    json_object_set_new(root, "camera", json_camera(c, step, 1));
     const int ok = write_json(root);
     json_decref(root);
     return ok;
@@ -325,7 +329,7 @@ static int emit_json(const pixel_run *p)
     json_object_set_new(root, "scene", json_string(p->scene));
     json_object_set_new(root, "pixel", json_pack("[i,i]", p->x, p->y));
     json_object_set_new(root, "reading", json_reading(c));
-    json_object_set_new(root, "camera", json_camera(c, RS_CAM_STEPS));
+    json_object_set_new(root, "camera", json_camera(c, RS_CAM_STEPS, 0));
     json_object_set_new(root, "ray",
                         json_pack("{s:o,s:o}", "origin", jvec(c->Po), "V", jvec(st->V)));
 

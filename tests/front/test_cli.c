@@ -542,6 +542,60 @@ Test(cli, trace_json_has_exactly_the_keys)
  * screen: the centre pixel's ray is VV = (0,0,−10) itself, so the line
  * (0,0,10) + s·(0,0,−10) meets the sphere at s = (10 − 2)/10 = 0.8 and
  * s = (10 + 2)/10 = 1.2; the nearer gives P = (0,0,2), normal (0,0,1). */
+/* trace --camera NAME: the camera as the lecture builds it, up to that
+ * step. Hand-worked: VV = (0, 0, −10), VV × UP = (10, 0, 0), DXTV = (1, 0, 0),
+ * DYTV = VV × DXTV / 10 = (0, −1, 0); W = 2·10·tan 45° = 20, H = W·20/40 = 10,
+ * RX = RY = 0.5. */
+Test(cli, trace_camera_prints_the_vectors_built_so_far)
+{
+    const char *scene = write_file("cam.scene", "observer 0 0 10\ntarget 0 0 0\nangle 90\n"
+                                                "screen 40 20\nup 0 1 0\n"
+                                                "sphere center 0 0 0 radius 2 color 0 1 0\n");
+    run_result r = run("trace", scene, "--camera", "DYTV", "--json", NULL);
+    cr_assert_eq(r.status, 0, "%s", r.err);
+    json_t *j = json_loads(r.out, 0, NULL);
+    cr_assert_not_null(j);
+    KEYS(j, "scene", "camera_step", "reading", "camera");
+    cr_expect_str_eq(json_string_value(json_object_get(j, "camera_step")), "DYTV");
+    json_t *c = json_object_get(j, "camera");
+    KEYS(c, "Po", "Pa", "alpha", "Tx", "Ty", "UP", "VV", "DXTV", "DYTV");
+    double v[3];
+    get_vec(json_object_get(c, "DXTV"), v, "DXTV");
+    cr_expect(v[0] == 1 && v[1] == 0 && v[2] == 0, "DXTV = (%g, %g, %g)", v[0], v[1], v[2]);
+    get_vec(json_object_get(c, "DYTV"), v, "DYTV");
+    cr_expect(v[0] == 0 && v[1] == -1 && v[2] == 0, "DYTV = (%g, %g, %g)", v[0], v[1], v[2]);
+    json_decref(j);
+    run_free(&r);
+
+    r = run("trace", scene, "--camera=RX", "--json", NULL);
+    j = json_loads(r.out, 0, NULL);
+    cr_assert_not_null(j, "%s", r.err);
+    c = json_object_get(j, "camera");
+    KEYS(c, "Po", "Pa", "alpha", "Tx", "Ty", "UP", "VV", "DXTV", "DYTV", "W", "H", "RX", "RY");
+    cr_expect(fabs(json_real_value(json_object_get(c, "W")) - 20) < TOL_D(64));
+    cr_expect(fabs(json_real_value(json_object_get(c, "H")) - 10) < TOL_D(64));
+    cr_expect(fabs(json_real_value(json_object_get(c, "RY")) - 0.5) < TOL_D(64));
+    json_decref(j);
+    run_free(&r);
+
+    r = run("trace", scene, "--camera", "VV0", NULL);
+    cr_expect_eq(r.status, 0);
+    cr_expect(strstr(r.out, "built up to VV0") && strstr(r.out, "VV0   = VV1 − Ty/2·DYTF"), "%s", r.out);
+    cr_expect(!strstr(r.out, "The ray"), "no pixel's ray");
+    run_free(&r);
+    r = run("trace", scene, "--camera", "DXTV", NULL);
+    cr_expect(strstr(r.out, "DXTV") && !strstr(r.out, "DYTV"), "nothing after DXTV: %s", r.out);
+    run_free(&r);
+
+    r = run("trace", scene, "--camera", "DXTX", NULL);
+    cr_expect_eq(r.status, 2);
+    cr_expect(strstr(r.err, "no camera step 'DXTX'"), "%s", r.err);
+    run_free(&r);
+    r = run("trace", scene, "--camera", "VV", "--pixel", "1,1", NULL);
+    cr_expect_eq(r.status, 2, "a camera step and a pixel are two steps");
+    run_free(&r);
+}
+
 Test(cli, trace_centre_ray_hand_worked)
 {
     const char *scene = write_file("c.scene", "observer 0 0 10\ntarget 0 0 0\nangle 90\n"

@@ -60,6 +60,18 @@ pdf_text() {
   grep -q 'Scan loop' "$T/one.txt" &&
   ex --pixel 5,3 --lang pt -o "$T/pt.pdf" && pdftotext "$T/pt.pdf" - | grep -q 'Tela física'
 }
+# --camera NAME: the camera's step just after NAME is built, worked out in
+# the equations panel, the status bar saying which step; the vectors not
+# built yet are not on the page
+camera_steps() {
+  ex --camera DXTV -o "$T/dxtv.pdf" && pdftotext "$T/dxtv.pdf" "$T/dxtv.txt" &&
+  grep -q 'The camera, step 2 of 8: DXTV' "$T/dxtv.txt" &&
+  grep -q 'camera step 2 of 8: DXTV' "$T/dxtv.txt" &&
+  grep -q 'DXTV = (10, 0, −4) / 10.77 = (0.9285, 0, −0.3714)' "$T/dxtv.txt" &&
+  ! grep -q 'VV1 =  *(' "$T/dxtv.txt" &&
+  ex --camera RY --lang pt -o "$T/ry.pdf" && pdftotext "$T/ry.pdf" - | grep -q 'A câmera, passo 4 de 8: RX' &&
+  ex --camera VV0 -o "$T/vv0.png" && [ "$(size "$T/vv0.png")" = 1280x720 ]
+}
 # the status bar is on the page, the window's "? keys" hint is not: a page has no keys
 no_key_hint() {
   for lang in en pt; do
@@ -87,7 +99,8 @@ usage_errors() {
   for args in "-o $T/x.gif" "-o $T/x.png --panel window" "-o $T/x.png --pixel 16,0" \
               "-o $T/x.png --pixel 5,3 --substep 8" "-o $T/x.png --substep 2" \
               "-o $T/x.png --range 3,0..1,0" "-o $T/x.png --size 10x10" "-o $T/x.png --view front" \
-              "-o $T/x.png --errata nope" "--pixel 1,1"; do
+              "-o $T/x.png --errata nope" "--pixel 1,1" "-o $T/x.png --camera DXTX" \
+              "-o $T/x.png --camera VV --pixel 1,1" "-o $T/x.png --camera"; do
     # shellcheck disable=SC2086
     ex $args 2>"$T/err"; st=$?
     [ "$st" -eq 2 ] || { echo "'$args': exit $st"; return 1; }
@@ -201,6 +214,7 @@ check "light theme by default, dark on request" light_default
 check "SVG is well-formed XML, named or by --format" svg_well_formed
 check "PDF dated by SOURCE_DATE_EPOCH: the same export is the same bytes" reproducible
 check "PDF text can be extracted, in English and Portuguese" pdf_text
+check "--camera NAME: a step of the camera's construction, worked out" camera_steps
 check "a page has the status bar but not the window's key hint" no_key_hint
 check "a range writes numbered files" range_files
 check "a range in PDF is one page per frame, by pixel, sub-step and row" range_pages

@@ -2,7 +2,7 @@
 """layout_matrix.py — the schematic's labels over a matrix of pictures: every
 scene of scenes/ at the four window sizes of a classroom (1024x768, 1280x720,
 1366x768, 1920x1080), in English and Portuguese, at a sample of steps
-(steps() below), each exported with its layout report
+(steps() below, the camera's construction among them), each exported with its layout report
 (docs/layout-report.md) and checked by check_layout.py for labels that
 intersect and labels over a mark they do not name.
 
@@ -49,7 +49,8 @@ def export(scene, step, size, lang, out, extra=()):
     """Exports one step of scene with its report; the report, or None with
     the program's message."""
     png, rep = out + ".png", out + ".json"
-    p = subprocess.run([BIN, "export", scene, "--pixel", step, "--size", size, "--lang", lang,
+    where = ["--camera", step[len("camera:"):]] if step.startswith("camera:") else ["--pixel", step]
+    p = subprocess.run([BIN, "export", scene] + where + ["--size", size, "--lang", lang,
                         "--layout-json", rep, "-o", png] + list(extra), capture_output=True, text=True)
     if p.returncode != 0:
         return None, p.stderr.strip()
@@ -57,19 +58,27 @@ def export(scene, step, size, lang, out, extra=()):
         return json.load(f), ""
 
 
-def steps(scene):
-    """The steps sampled: the first sub-step of the first pixel (no ray
-    yet), the middle pixel's second (its ray built, no object tested) and
-    the last pixel written; with LAYOUT_MATRIX_FULL=1 also the middle
-    pixel's first sub-step and the middle pixel written; with
+# The camera's steps, taken in turn from one scene to the next (all of
+# them with LAYOUT_MATRIX_FULL=1): "camera:NAME" exports --camera NAME.
+CAMERA = ("DYTV", "VV1", "DXTF", "VV0", "RX", "DXTV", "DYTF", "VV")
+
+
+def steps(scene, i=0):
+    """The steps sampled: one step of the camera's construction (the i-th
+    scene's in turn), the first sub-step of the first pixel (no ray yet),
+    the middle pixel's second (its ray built, no object tested) and the
+    last pixel written; with LAYOUT_MATRIX_FULL=1 also every camera step,
+    the middle pixel's first sub-step and the middle pixel written; with
     LAYOUT_MATRIX_QUICK=1 (a sanitizer's build, which checks memory rather
     than the layout) the middle pixel's second sub-step alone."""
     tx, ty = screen(scene)
     cx, cy = tx // 2, ty // 2
-    more = ["%d,%d:1" % (cx, cy), "%d,%d" % (cx, cy)] if os.environ.get("LAYOUT_MATRIX_FULL") == "1" else []
+    full = os.environ.get("LAYOUT_MATRIX_FULL") == "1"
+    more = ["%d,%d:1" % (cx, cy), "%d,%d" % (cx, cy)] if full else []
     if os.environ.get("LAYOUT_MATRIX_QUICK") == "1":
         return ["%d,%d:2" % (cx, cy)]
-    return ["0,0:1", "%d,%d:2" % (cx, cy)] + more + ["%d,%d" % (tx - 1, ty - 1)]
+    cams = ["camera:" + c for c in (CAMERA if full else (CAMERA[i % len(CAMERA)],))]
+    return cams + ["0,0:1", "%d,%d:2" % (cx, cy)] + more + ["%d,%d" % (tx - 1, ty - 1)]
 
 
 def run_check(args):
@@ -92,7 +101,7 @@ def run_check(args):
     full = os.environ.get("LAYOUT_MATRIX_FULL") == "1"
     jobs = []
     for i, scene in enumerate(scenes):
-        for step in steps(scene):
+        for step in steps(scene, i):
             for j, size in enumerate(sizes):
                 for lang in langs if full else (langs[(i + j) % len(langs)],):
                     jobs.append((scene, step, size, lang))
