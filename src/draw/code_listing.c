@@ -8,7 +8,11 @@
  * The as-written reading shows the loop exactly as the notes print it
  * (component-wise additions, "V.x = VV0.x ;", the extra closing brace); any
  * other reading shows the loop its switches amount to, so the listing is
- * always the code that is running.
+ * always the code that is running. The row-reset slip lives in the printed
+ * loop's row end, so under it the listing is the printed loop whatever the
+ * stepping: with direct stepping each V is those lines' sum computed in
+ * closed form from VV0 (camera.h), the same drift without the rounding
+ * carried from pixel to pixel.
  */
 #include <string.h>
 
@@ -46,12 +50,16 @@ static const src_line close_x[] = {L("  }", RS_CODE_OTHER)};
 static const src_line reset_printed[] = {
     L(N_("  V.x = VV0.x ; /* bring V back */"), RS_CODE_ROW),
 };
+/* With rays through pixel centres the row starts half a pixel in: the
+ * printed reset, then the half pixel S adds to VV0 (V.x = S.x in all). */
 static const src_line reset_centre[] = {
-    L(N_("  V.x = S.x ;   /* bring V back */"), RS_CODE_ROW),
+    L("  V.x = V.x + ½·DXTF.x + ½·DYTF.x;", RS_CODE_ROW),
 };
-static const src_line row_printed[] = {
+static const src_line reset_comment[] = {
     L(N_("                /* to the start of */"), RS_CODE_ROW),
     L(N_("                /* the line */"), RS_CODE_ROW),
+};
+static const src_line row_printed[] = {
     L(N_("  V.x = V.x + DYTF.x; /* move V one */"), RS_CODE_ROW),
     L(N_("  V.y = V.y + DYTF.y; /* point */"), RS_CODE_ROW),
     L(N_("  V.z = V.z + DYTF.z; /* down */"), RS_CODE_ROW),
@@ -71,8 +79,8 @@ static const src_line direct_centre[] = {
 static const src_line direct_corner[] = {
     L("    V = VV0 + x·DXTF + y·DYTF;", RS_CODE_DIRECT),
 };
-static const src_line direct_drift[] = {
-    L(N_("    /* + the printed row reset's drift */"), RS_CODE_DIRECT),
+static const src_line closed_form[] = {
+    L(N_("/* direct: each V is computed from VV0 */"), RS_CODE_OTHER),
 };
 static const src_line close_y[] = {L("}", RS_CODE_OTHER)};
 
@@ -90,7 +98,8 @@ void rs_code_listing(rs_reading r, rs_lang lang, rs_code *c)
 {
     memset(c, 0, sizeof *c);
     const int corner = (r.errata & RS_SLIP_CORNER_RAYS) != 0;
-    if (r.stepping == RS_STEPPING_DIRECT) {
+    const int printed = (r.errata & RS_SLIP_ROW_RESET) != 0;
+    if (r.stepping == RS_STEPPING_DIRECT && !printed) {
         /* V from its pixel's indices: no state carried from pixel to pixel. */
         ADD(c, lang, loop_y);
         ADD(c, lang, loop_x);
@@ -98,8 +107,6 @@ void rs_code_listing(rs_reading r, rs_lang lang, rs_code *c)
             ADD(c, lang, direct_corner);
         else
             ADD(c, lang, direct_centre);
-        if (r.errata & RS_SLIP_ROW_RESET)
-            ADD(c, lang, direct_drift);
         ADD(c, lang, test);
         ADD(c, lang, close_x);
         ADD(c, lang, close_y);
@@ -109,20 +116,22 @@ void rs_code_listing(rs_reading r, rs_lang lang, rs_code *c)
         ADD(c, lang, head_start);
     else
         ADD(c, lang, head_centre);
+    if (printed && r.stepping == RS_STEPPING_DIRECT)
+        ADD(c, lang, closed_form);
     ADD(c, lang, loop_y);
-    if (r.errata & RS_SLIP_ROW_RESET) {
-        /* The printed loop, component by component. */
+    if (printed) {
+        /* The printed loop, component by component, its row end as printed. */
         ADD(c, lang, loop_x);
         ADD(c, lang, test);
         ADD(c, lang, step_printed);
         ADD(c, lang, close_x);
-        if (corner)
-            ADD(c, lang, reset_printed);
-        else
+        ADD(c, lang, reset_printed);
+        ADD(c, lang, reset_comment);
+        if (!corner)
             ADD(c, lang, reset_centre);
         ADD(c, lang, row_printed);
         ADD(c, lang, close_y);
-        c->verbatim = r.errata == RS_SLIP_ALL;
+        c->verbatim = r.errata == RS_SLIP_ALL && r.stepping == RS_STEPPING_INCREMENTAL;
         if (c->verbatim)
             ADD(c, lang, close_y); /* the notes' extra brace, kept as printed */
         return;
@@ -209,10 +218,17 @@ void rs_code_listing_effects(unsigned on, int antialias, rs_code *c)
 
 /* ---- the stepper's place in the listing ---------------------------------- */
 
+/* No place in the listing. */
+static rs_code_mark no_mark(void)
+{
+    rs_code_mark m = {-1, 0, 0, -1, 0, -1};
+    return m;
+}
+
 /* The first run of lines with role `role`. */
 static rs_code_mark find_role(const rs_code *c, rs_code_role role)
 {
-    rs_code_mark m = {-1, 0, 0, -1};
+    rs_code_mark m = no_mark();
     for (int i = 0; i < c->n; i++)
         if (c->role[i] == role) {
             if (m.line < 0)
@@ -238,21 +254,42 @@ static rs_code_mark narrow(rs_code_mark m, const rs_code *c, const char *part)
 }
 
 /*
+ * putpixel(x,y,cor) as the lecture runs it: only when intersec(V) is true.
+ * On a hit the call is the statement; on a miss (no object chosen) it is the
+ * condition that came out false, with the call marked as skipped. With
+ * effects the loop calls putpixel with trace's colour either way.
+ */
+static rs_code_mark write_mark(const rs_snap *s, const rs_code *c)
+{
+    if (s->fx)
+        return find_role(c, RS_CODE_WRITE);
+    const rs_code_mark call = narrow(find_role(c, RS_CODE_TEST), c, "putpixel(x,y,cor);");
+    if (s->winner >= 0)
+        return call;
+    rs_code_mark m = narrow(find_role(c, RS_CODE_TEST), c, "if (intersec(V))");
+    m.skip0 = call.col0;
+    m.skip1 = call.col1;
+    return m;
+}
+
+/*
  * The stepper's next sub-step, as a place in the listing. Building V is the
- * start of the loop for pixel (0,0), the end-of-row code for the first pixel
- * of any other row and the DXTF addition otherwise (with incremental
- * stepping), or the direct formula; testing and choosing are the intersec(V)
- * call; writing is putpixel.
+ * direct formula where the listing has one, else the start of the loop for
+ * pixel (0,0), the end-of-row code for the first pixel of any other row and
+ * the DXTF addition otherwise; testing and choosing are the intersec(V)
+ * call; writing is putpixel, or the condition that skipped it.
  */
 static rs_code_mark mark_at(const rs_snap *s, const rs_code *c, rs_phase phase, int x, int y)
 {
     switch (phase) {
-    case RS_PHASE_BUILD_V:
-        if (s->scene->cam.reading.stepping == RS_STEPPING_DIRECT)
-            return find_role(c, RS_CODE_DIRECT);
+    case RS_PHASE_BUILD_V: {
+        const rs_code_mark direct = find_role(c, RS_CODE_DIRECT);
+        if (direct.line >= 0)
+            return direct;
         if (x == 0 && y == 0)
             return find_role(c, RS_CODE_START);
         return find_role(c, x == 0 ? RS_CODE_ROW : RS_CODE_STEP);
+    }
     case RS_PHASE_TEST:
     case RS_PHASE_CHOOSE:
         if (s->fx) {
@@ -266,30 +303,25 @@ static rs_code_mark mark_at(const rs_snap *s, const rs_code *c, rs_phase phase, 
             return find_role(c, RS_CODE_HIT);
         }
         return narrow(find_role(c, RS_CODE_TEST), c, "if (intersec(V))");
-    case RS_PHASE_WRITE:
-        if (s->fx)
-            return find_role(c, RS_CODE_WRITE);
-        return narrow(find_role(c, RS_CODE_TEST), c, "putpixel(x,y,cor);");
+    case RS_PHASE_WRITE: return write_mark(s, c);
     case RS_PHASE_LIGHT: return find_role(c, RS_CODE_LIGHT);
     case RS_PHASE_REFLECT: return find_role(c, RS_CODE_REFLECT);
     case RS_PHASE_REFRACT: return find_role(c, RS_CODE_REFRACT);
     case RS_PHASE_SHADE: return find_role(c, RS_CODE_SHADE);
     }
-    rs_code_mark none = {-1, 0, 0, -1};
-    return none;
+    return no_mark();
 }
 
 rs_code_mark rs_code_current(const rs_snap *s, const rs_code *c)
 {
-    rs_code_mark none = {-1, 0, 0, -1};
     if (!s || !s->scene || s->pos >= s->total || s->y >= s->scene->cam.Ty)
-        return none;
+        return no_mark();
     return mark_at(s, c, s->phase, s->x, s->y);
 }
 
 rs_code_mark rs_code_done(const rs_snap *s, const rs_code *c)
 {
-    rs_code_mark m = {-1, 0, 0, -1};
+    rs_code_mark m = no_mark();
     if (!s || !s->scene || s->pos <= 0)
         return m;
     if (s->pos >= s->total) {

@@ -150,10 +150,14 @@ void rs_code_listing_effects(unsigned on, int antialias, rs_code *c);
 
 /* The part of the listing that the next sub-step executes: lines
  * line..line+nlines−1, and on a single line the byte columns col0..col1
- * (col1 = −1: to the end). line = −1 when the frame is done. */
+ * (col1 = −1: to the end). line = −1 when the frame is done. On a line
+ * whose branch is not taken (putpixel after a miss: the lecture calls it
+ * only when intersec(V) is true), skip0..skip1 are the byte columns of
+ * what does not run, and the mark is the condition that decided it. */
 typedef struct rs_code_mark {
     int line, nlines;
     int col0, col1;
+    int skip0, skip1; /* skip1 = −1: every part of the marked lines runs */
 } rs_code_mark;
 rs_code_mark rs_code_current(const rs_snap *s, const rs_code *c);
 int rs_code_current_line(const rs_snap *s, rs_lang lang); /* mark.line for s's reading */

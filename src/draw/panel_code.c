@@ -94,6 +94,26 @@ static void line_markup(const char *line, const rs_theme *t, char *out, size_t n
     }
 }
 
+/* Like line_markup, with the byte columns skip0..skip1 of the line (a call
+ * the branch taken passes over) struck through and muted; skip1 < 0: none. */
+static void mark_markup(const char *line, int skip0, int skip1, const rs_theme *t, char *out, size_t n)
+{
+    const int len = (int)strlen(line);
+    if (skip1 < 0 || skip0 < 0 || skip1 > len || skip0 >= skip1) {
+        line_markup(line, t, out, n);
+        return;
+    }
+    char part[256], m[1024], hex[8], esc[256];
+    snprintf(part, sizeof part, "%.*s", skip0, line);
+    line_markup(part, t, out, n);
+    snprintf(part, sizeof part, "%.*s", skip1 - skip0, line + skip0);
+    rs_text_escape(part, esc, sizeof esc);
+    rs_theme_hex(t->muted, hex);
+    rs_text_cat(out, n, "<span foreground='%s' strikethrough='true'>%s</span>", hex, esc);
+    line_markup(line + skip1, t, m, sizeof m);
+    rs_text_cat(out, n, "%s", m);
+}
+
 /* ---- the watch lines ----------------------------------------------------- */
 
 /* What the next sub-step does, in words, for the line under the listing. */
@@ -122,7 +142,11 @@ static void next_words(const rs_snap *s, const rs_view *v, char *buf, size_t n)
         break;
     }
     case RS_PHASE_CHOOSE: what = RS_TR(v, "choose the nearest hit"); break;
-    case RS_PHASE_WRITE: what = "putpixel(x,y,cor)"; break;
+    case RS_PHASE_WRITE:
+        /* the lecture calls putpixel only when intersec(V) is true */
+        what = s->fx || s->winner >= 0 ? "putpixel(x,y,cor)"
+                                       : RS_TR(v, "no hit: putpixel is not called, the background stays");
+        break;
     case RS_PHASE_LIGHT:
         snprintf(tmp, sizeof tmp, RS_TR(v, "light %d: N·L and its shadow ray"),
                  s->nrays > 0 ? s->rays[s->nrays - 1].light : 0);
@@ -311,8 +335,9 @@ static code_fit fit_items(cairo_t *cr, rs_rect r, rs_rect in, const rs_view *v, 
     /* Size: the window's body text, as in the equations beside it (so no
      * text of the window is smaller than another's body); lines wrap at the
      * panel's width, and the watch lines that do not fit under the listing
-     * are not shown. The gutter holds two digits. */
-    const double gutter_ch = 3.0, ch = 0.602; /* DejaVu Sans Mono advance, in em */
+     * are not shown. The gutter holds two digits and, left of them, the
+     * bar that marks the lit lines. */
+    const double gutter_ch = 3.5, ch = 0.602; /* DejaVu Sans Mono advance, in em */
     const double px = rs_text_body(r, v);
     const double x0 = in.x + px * gutter_ch * ch, w = in.x + in.w - px * 0.3 - x0;
     measure_items(cr, it, n, px, w);
@@ -372,9 +397,13 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
      * holds them once the lit statement has run, and the camera's vectors
      * the loop adds, like a debugger's watch window. */
     static code_item it[RS_CODE_MAX_LINES + 8];
+    const rs_code_mark m = rs_code_done(s, &c);
     int n = 0;
     for (int i = 0; i < c.n; i++, n++) {
-        line_markup(c.line[i], t, it[n].markup, sizeof it[n].markup);
+        if (i == m.line)
+            mark_markup(c.line[i], m.skip0, m.skip1, t, it[n].markup, sizeof it[n].markup);
+        else
+            line_markup(c.line[i], t, it[n].markup, sizeof it[n].markup);
         it[n].font = RS_FONT_MONO, it[n].rgb = t->fg, it[n].line = i, it[n].gap = 0;
     }
     if (sc)
@@ -383,7 +412,6 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
     const double px = f.px, x0 = f.x0, w = f.w;
     const double lh = px * 1.3;
 
-    rs_code_mark m = rs_code_done(s, &c);
     double y = in.y + px * 0.3;
     char num[16];
     for (int i = 0; i < n; i++) {
@@ -400,18 +428,22 @@ void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v)
         }
         const int cur = line >= 0 && m.line >= 0 && line >= m.line && line < m.line + m.nlines;
         if (cur) {
+            /* the band, and a bar in the gutter that says so without colour */
             rs_theme_rgb(cr, t->hl_bg);
             cairo_rectangle(cr, in.x, y, in.w, it[i].h);
+            cairo_fill(cr);
+            rs_theme_rgb(cr, t->role[RS_ROLE_CURRENT].rgb);
+            cairo_rectangle(cr, in.x + px * 0.08, y, px * 0.22, it[i].h);
             cairo_fill(cr);
             PangoLayout *l = item_layout(cr, &it[i], px, w);
             if (l && m.nlines == 1 && m.col1 >= 0)
                 box_part(cr, l, x0, y + (lh - px * 1.17) / 2, in, px, m.col0, m.col1, t);
-            if (line == m.line)
-                rs_text(cr, RS_FONT_SANS, px, in.x + px * 0.25, y + px * 0.1, 0,
-                        t->role[RS_ROLE_CURRENT].rgb, "▶");
-        } else if (line >= 0) {
+        }
+        if (line >= 0) {
+            /* on the band in the text's own colour: the muted one is too faint there */
             snprintf(num, sizeof num, "%d", line + 1);
-            rs_text(cr, RS_FONT_MONO, px, x0 - px * 0.5, y + (lh - px * 1.17) / 2, 1, t->muted, num);
+            rs_text(cr, RS_FONT_MONO, px, x0 - px * 0.5, y + (lh - px * 1.17) / 2, 1, cur ? t->fg : t->muted,
+                    num);
         }
         PangoLayout *l = item_layout(cr, &it[i], px, w);
         if (l) {
