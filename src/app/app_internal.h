@@ -6,8 +6,9 @@
  * app_open.c opens, runs and closes the window (the command line: app_opts.c); commands.c is the table of the
  * keys and words; the commands the window applies itself are in app_view.c (what is shown) and app_export.c (Ctrl+S and its
  * kin), the full-speed renders in app_job.c, the status note in app_note.c,
- * the live reload in app_reload.c, the benchmark in app_bench.c, and
- * another precision's core under the same window (Shift+P) in app_prec.c.
+ * the live reload in app_reload.c, the benchmark in app_bench.c,
+ * another precision's core under the same window (Shift+P) in app_prec.c,
+ * and the lecture as printed and back (W) in app_reading.c.
  *
  * The window reaches the core only through its door (core/door.h): `door`
  * and `core` go together, the state is read from door->state(core), and
@@ -62,6 +63,8 @@ struct rs_app {
     long generation;        /* scene reloads so far: what the accuracy views were made of */
     rs_accuracy_view acc;   /* the error map (Shift+H) and the side-by-side numbers (C) */
     rs_worker job;   /* the full-speed render under way, if job.active */
+    rs_reading reading_back; /* what W (the lecture as printed) left, to come back to */
+    int reading_back_set;    /* 1 while reading_back holds one */
 };
 
 /* What the core says of itself now. */
@@ -96,6 +99,7 @@ rs_status rs_app_apply_view(rs_app *a, const rs_input *in);      /* app_view.c: 
 rs_status rs_app_apply_export(rs_app *a, const rs_input *in);    /* app_export.c: Ctrl+M, Ctrl+S, Ctrl+Shift+S */
 rs_status rs_app_apply_precision(rs_app *a, const rs_input *in); /* app_prec.c: Shift+P */
 rs_status rs_app_next_divergence(rs_app *a, const rs_input *in); /* app_student.c: D, the next pixel that differs */
+rs_status rs_app_apply_as_written(rs_app *a, const rs_input *in); /* app_reading.c: W, the lecture as printed / back */
 
 /* ---- the status bar (app_note.c) ---------------------------------------------- */
 

@@ -83,6 +83,8 @@ const rs_command rs_commands[] = {
         N_("the text's slips: row reset, upside down; its readings: square screen, corner rays"),
         KI("1", SDLK_1, 0, 0), KI("2", SDLK_2, 0, 1), KI("3", SDLK_3, 0, 2), KI("4", SDLK_4, 0, 3)),
     DBG(RS_ACT_TOGGLE_STEPPING, DB, "S", N_("stepping: direct / incremental / kahan"), K("S", SDLK_s, 0)),
+    WIN(RS_CMD_AS_WRITTEN, "as-written", 0, 0, W, rs_app_apply_as_written, "W",
+        N_("the lecture exactly as printed / back"), K("W", SDLK_w, 0)),
     DBG(RS_ACT_TOGGLE_FORMULA, DB, "Q", N_("formulas: stable / naive"), K("Q", SDLK_q, 0)),
     WIN(RS_CMD_PRECISION, "precision", 0, 1, W, rs_app_apply_precision, "Shift+P",
         N_("precision: float / double / long / quad"), K("Shift+P", SDLK_p, S)),

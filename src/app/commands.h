@@ -49,6 +49,7 @@ typedef enum rs_cmd_id {
     RS_CMD_EQ_COMPARE,     /* the pixel's numbers in this precision and another, side by side */
     RS_CMD_BOXES,          /* the hierarchy's boxes the current ray enters, or not */
     /* what the window does itself */
+    RS_CMD_AS_WRITTEN,      /* the lecture as printed (rs_reading_as_written), or back to the reading it left */
     RS_CMD_PRECISION,       /* the window in precision `index`, or the next one if index < 0 */
     RS_CMD_NEXT_DIVERGENCE, /* raystep check --debug: the next pixel where the student's numbers differ */
     RS_CMD_MARK,            /* this position as one end of the range to export */

@@ -328,6 +328,50 @@ Test(app, reading_keys)
     cr_expect_eq(dbg()->reading.errata, RS_SLIP_CORNER_RAYS);
 }
 
+/* W: from the reading in force (here slip 2 and the naive formula, at a
+ * sub-step inside pixel (3, 2)) to the lecture as printed, the four slips
+ * and incremental stepping, at the same place with the same formula; W
+ * again brings the reading back. Once the reading is changed by hand, W
+ * shows the printed one again and then returns to the changed one; from
+ * the printed reading with nothing to return to, W gives the fixed one. */
+Test(app, w_shows_the_lecture_as_written_and_back)
+{
+    key(SDLK_2, 0);
+    key(SDLK_q, 0);
+    rs_app_iterate(app, 0);
+    cr_assert_eq(rs_app_apply(app, &(rs_action){.kind = RS_ACT_RUN_TO_PIXEL, .x = 3, .y = 2, .index = -1}), RS_OK);
+    key(SDLK_F11, 0);
+    key(SDLK_F11, 0);
+    rs_app_iterate(app, 0);
+    const long long pos = dbg()->pos;
+    cr_assert_eq(pos, END(3, 2) + 2);
+    key(SDLK_w, 0);
+    rs_app_iterate(app, 0);
+    cr_expect_eq(dbg()->reading.errata, RS_SLIP_ALL);
+    cr_expect_eq(dbg()->reading.stepping, RS_STEPPING_INCREMENTAL);
+    cr_expect_eq(dbg()->formula, RS_FORMULA_NAIVE, "the notes print no formula: Q's stays");
+    cr_expect_eq(dbg()->pos, pos, "the same pixel and sub-step");
+    key(SDLK_w, 0);
+    rs_app_iterate(app, 0);
+    cr_expect_eq(dbg()->reading.errata, RS_SLIP_UPSIDE_DOWN, "back to the reading W left");
+    cr_expect_eq(dbg()->reading.stepping, RS_STEPPING_DIRECT);
+    cr_expect_eq(dbg()->pos, pos);
+    key(SDLK_w, 0);
+    key(SDLK_1, 0); /* as written, less its row reset */
+    key(SDLK_w, 0);
+    rs_app_iterate(app, 0);
+    cr_expect_eq(dbg()->reading.errata, RS_SLIP_ALL);
+    key(SDLK_w, 0);
+    rs_app_iterate(app, 0);
+    cr_expect_eq(dbg()->reading.errata, RS_SLIP_ALL & ~RS_SLIP_ROW_RESET);
+    cr_expect_eq(dbg()->reading.stepping, RS_STEPPING_INCREMENTAL);
+    key(SDLK_1, 0); /* the printed reading, reached by hand: nothing to go back to */
+    key(SDLK_w, 0);
+    rs_app_iterate(app, 0);
+    cr_expect_eq(dbg()->reading.errata, 0, "the fixed reading");
+    cr_expect_eq(dbg()->reading.stepping, RS_STEPPING_DIRECT);
+}
+
 Test(app, view_keys)
 {
     rs_view *v = rs_app_view(app);

@@ -222,6 +222,9 @@ Test(keys, presses_map_to_their_commands)
     ev = press(SDLK_3, 0);
     cr_assert(rs_commands_key(&ev, RS_HOST_WINDOW, &in));
     cr_expect(in.act.kind == RS_ACT_TOGGLE_SLIP && in.act.index == 2, "3: the third slip");
+    ev = press(SDLK_w, 0);
+    cr_assert(rs_commands_key(&ev, RS_HOST_WINDOW, &in));
+    cr_expect_eq(in.id, RS_CMD_AS_WRITTEN, "W: the lecture as written, and back");
     ev = press(SDLK_LEFT, KMOD_RCTRL);
     cr_assert(rs_commands_key(&ev, RS_HOST_WINDOW, &in));
     cr_expect(in.id == RS_CMD_IMAGE_PAN && in.dx == 48 && in.dy == 0);
@@ -279,6 +282,7 @@ Test(words, every_word_keeps_its_meaning)
         {"show-boxes", RS_CMD_BOXES, RS_ACT_NONE}, {"next-divergence", RS_CMD_NEXT_DIVERGENCE, RS_ACT_NONE},
         {"mark", RS_CMD_MARK, RS_ACT_NONE}, {"export-frame", RS_CMD_EXPORT_FRAME, RS_ACT_NONE},
         {"export-range", RS_CMD_EXPORT_RANGE, RS_ACT_NONE}, {"quit", RS_CMD_QUIT, RS_ACT_NONE},
+        {"as-written", RS_CMD_AS_WRITTEN, RS_ACT_NONE},
     };
     for (size_t i = 0; i < sizeof words / sizeof words[0]; i++) {
         rs_input in;
