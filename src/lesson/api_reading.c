@@ -24,7 +24,8 @@ static void set_reading(lua_State *L, rs_lesson *l, rs_options o)
             a.index = i;
             rs_api_act(L, l, a);
         }
-    if (o.reading.stepping != s->reading.stepping)
+    /* S cycles through the steppings: pressed until the one asked for */
+    for (int i = 0; i < 3 && l->door->state(l->core)->reading.stepping != o.reading.stepping; i++)
         rs_api_act(L, l, action(RS_ACT_TOGGLE_STEPPING));
     if (o.formula != s->formula)
         rs_api_act(L, l, action(RS_ACT_TOGGLE_FORMULA));

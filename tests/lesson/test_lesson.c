@@ -256,6 +256,31 @@ static void run_tail(const char *tail, rs_lang lang, char *msg, size_t n)
     remove(path);
 }
 
+/* reading{} reaches the stepping it names from any other: S cycles direct,
+ * incremental, kahan, so kahan to incremental is two presses, not one. */
+Test(lesson, reading_reaches_the_stepping_it_names)
+{
+    static const char *const names[3] = {"direct", "incremental", "kahan"};
+    for (int from = 0; from < 3; from++)
+        for (int to = 0; to < 3; to++) {
+            char path[] = "/tmp/raystep-lesson-XXXXXX";
+            int fd = mkstemp(path);
+            cr_assert_geq(fd, 0);
+            FILE *f = fdopen(fd, "w");
+            fprintf(f, "scene_text [[\nobserver 0 0 5\ntarget 0 0 0\nangle 40\nscreen 21 21\n"
+                       "sphere center 0 0 0 radius 1\n]]\nreading { stepping = \"%s\" }\n"
+                       "reading { stepping = \"%s\" }\n", names[from], names[to]);
+            fclose(f);
+            rs_lesson *l = open_lesson(path, RS_LANG_EN);
+            rs_error e;
+            cr_assert_eq(rs_lesson_run(l, NULL, NULL, &e), RS_OK, "%s", e.msg);
+            const rs_reading r = rs_lesson_door(l)->state(rs_lesson_core(l))->reading;
+            cr_expect_eq((int)r.stepping, to, "%s then %s: got %d", names[from], names[to], (int)r.stepping);
+            rs_lesson_close(l);
+            remove(path);
+        }
+}
+
 Test(lesson, bad_effects_are_refused_with_the_line)
 {
     static const char *const cases[][2] = {
