@@ -145,7 +145,7 @@ static void next_words(const rs_snap *s, const rs_view *v, char *buf, size_t n)
     case RS_PHASE_WRITE:
         /* the lecture calls putpixel only when intersec(V) is true */
         what = s->fx || s->winner >= 0 ? "putpixel(x,y,cor)"
-                                       : RS_TR(v, "no hit: putpixel is not called, the background stays");
+                                       : RS_TR(v, "no hit: putpixel is not called");
         break;
     case RS_PHASE_LIGHT:
         snprintf(tmp, sizeof tmp, RS_TR(v, "light %d: N·L and its shadow ray"),

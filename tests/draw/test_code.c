@@ -249,6 +249,29 @@ static double contrast(uint32_t a, uint32_t b)
     return (fmax(la, lb) + 0.05) / (fmin(la, lb) + 0.05);
 }
 
+/* The code panel drawn at 500 × 700 on a new image surface *sf, with its
+ * layout report (layout_report.h) read back as JSON. */
+static json_t *drawn(cairo_surface_t **sf)
+{
+    *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 500, 700);
+    cairo_t *cr = cairo_create(*sf);
+    rs_layout_report *rep = rs_layout_report_new(500, 700);
+    rs_layout_report_attach(cr, rep);
+    rs_draw_code(cr, (rs_rect){0, 0, 500, 700}, &f.view);
+    char path[] = "/tmp/rs-code-XXXXXX";
+    const int fd = mkstemp(path);
+    cr_assert_geq(fd, 0);
+    close(fd);
+    rs_error e;
+    cr_assert_eq(rs_layout_report_write(rep, path, 1, &e), RS_OK);
+    json_t *r = json_load_file(path, 0, NULL);
+    unlink(path);
+    cr_assert_not_null(r);
+    rs_layout_report_free(rep);
+    cairo_destroy(cr);
+    return r;
+}
+
 /* The printed row end, lines 11 to 16 of the as-written listing, lit at
  * the start of row 1 keeps its line numbers, each drawn in the band and
  * legible on it (some of its ink at WCAG's 4.5:1 against the band), in
@@ -260,20 +283,8 @@ Test(code, lit_lines_keep_their_numbers)
     for (int th = 0; th < 2; th++) {
         f.view.theme = themes[th];
         const uint32_t band = rs_theme_get(themes[th])->hl_bg;
-        cairo_surface_t *sf = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 500, 700);
-        cairo_t *cr = cairo_create(sf);
-        rs_layout_report *rep = rs_layout_report_new(500, 700);
-        rs_layout_report_attach(cr, rep);
-        rs_draw_code(cr, (rs_rect){0, 0, 500, 700}, &f.view);
-        char path[] = "/tmp/rs-code-XXXXXX";
-        const int fd = mkstemp(path);
-        cr_assert_geq(fd, 0);
-        close(fd);
-        rs_error e;
-        cr_assert_eq(rs_layout_report_write(rep, path, 1, &e), RS_OK);
-        json_t *r = json_load_file(path, 0, NULL);
-        unlink(path);
-        cr_assert_not_null(r);
+        cairo_surface_t *sf;
+        json_t *r = drawn(&sf);
         for (int line = 11; line <= 16; line++) {
             char want[4];
             snprintf(want, sizeof want, "%d", line);
@@ -297,8 +308,33 @@ Test(code, lit_lines_keep_their_numbers)
             cr_expect(found, "line %d keeps its number under the highlight (theme %d)", line, th);
         }
         json_decref(r);
-        rs_layout_report_free(rep);
-        cairo_destroy(cr);
+        cairo_surface_destroy(sf);
+    }
+}
+
+/* The watch lines say what the next sub-step does: before the WRITE of a
+ * miss, that putpixel is not called (pixel (0, 0), as above); before a
+ * hit's, putpixel. */
+Test(code, next_write_says_whether_putpixel_runs)
+{
+    static const struct { long long pos; const char *says; } cases[] = {
+        {6, "next: no hit: putpixel is not called"},
+        {104 * 7 + 6, "next: putpixel(x,y,cor)"}, /* (8, 6), the 104th pixel */
+    };
+    for (int k = 0; k < 2; k++) {
+        if (k)
+            fixture_free(&f); /* the teardown frees the last */
+        at(rs_reading_fixed(), cases[k].pos);
+        cr_assert_eq(f.st.phase, RS_PHASE_WRITE);
+        cairo_surface_t *sf;
+        json_t *r = drawn(&sf);
+        size_t i;
+        json_t *t;
+        int found = 0;
+        json_array_foreach(json_object_get(r, "texts"), i, t)
+            found |= strcmp(json_string_value(json_object_get(t, "text")), cases[k].says) == 0;
+        cr_expect(found, "the panel says \"%s\"", cases[k].says);
+        json_decref(r);
         cairo_surface_destroy(sf);
     }
 }
