@@ -130,9 +130,10 @@ static pt vector_at(cairo_t *cr, rs_figure *f, dvec3 from, dvec3 d, double k, dv
 
 /* While the camera is built (position 0), the displacement vectors at
  * their places as each is made: DXTV and DYTV at the centre of the virtual
- * screen, Pa; DXTF and DYTF there too, then at VV1's tip once it is built
- * and at VV0's, the corner the scan starts from. DXTV and DYTV, unit
- * vectors, are magnified as DXTF and DYTF are, by their own factor. */
+ * screen, Pa; DXTF at the middle of the screen's left edge, where VV1 is
+ * about to point, and DYTF at its top-left corner, VV0's, where the scan
+ * starts. DXTV and DYTV, unit vectors, are magnified as DXTF and DYTF are,
+ * by their own factor. */
 void rs_sch_draw_construction(cairo_t *cr, rs_figure *f)
 {
     const rs_snap_camera *c = &f->s->scene->cam;
@@ -142,13 +143,11 @@ void rs_sch_draw_construction(cairo_t *cr, rs_figure *f)
     vector_at(cr, f, c->Pa, c->DXTV, kv, c->Pa, RS_ROLE_DXTF, "DXTV");
     if (built(f, RS_CAM_DYTV))
         vector_at(cr, f, c->Pa, c->DYTV, kv, c->Pa, RS_ROLE_DYTF, "DYTV");
-    const dvec3 at = built(f, RS_CAM_VV0)   ? d3_add(c->Po, c->VV0)
-                     : built(f, RS_CAM_VV1) ? d3_add(c->Po, c->VV1)
-                                            : c->Pa;
+    const dvec3 p1 = d3_add(c->Po, c->VV1), p0 = d3_add(c->Po, c->VV0);
     if (built(f, RS_CAM_DXTF))
-        vector_at(cr, f, at, c->DXTF, f->k, at, RS_ROLE_DXTF, "DXTF");
+        vector_at(cr, f, p1, c->DXTF, f->k, p1, RS_ROLE_DXTF, "DXTF");
     if (built(f, RS_CAM_DYTF))
-        vector_at(cr, f, at, c->DYTF, f->k, at, RS_ROLE_DYTF, "DYTF");
+        vector_at(cr, f, p0, c->DYTF, f->k, p0, RS_ROLE_DYTF, "DYTF");
 }
 
 /* The current ray's hit X (the winner's if chosen, else the nearest so far,
