@@ -7,6 +7,7 @@
 
 #include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "door_app.h"
 #include "door_check.h"
@@ -184,9 +185,11 @@ static rs_status lesson_effects(rs_core *c, const char *text, size_t len, const 
 static int lesson_quantity(const rs_core *c, const char *name, rs_quantity *q, rs_tr_in_fn tr,
                            int lang, char *why, size_t n)
 {
-    const int built = rs_cam_step_parse(name); /* the camera's step that builds it, or −1 */
+    char base[16]; /* "DXTF" of "DXTF.x" */
+    snprintf(base, sizeof base, "%.*s", (int)strcspn(name, ".["), name);
+    const int built = rs_cam_step_parse(base); /* the camera's step that builds it, or −1 */
     if (built > c->dbg.camera) {
-        snprintf(why, n, tr(lang, N_("%s is not built yet: the camera's construction is at %s")), name,
+        snprintf(why, n, tr(lang, N_("%s is not built yet: the camera's construction is at %s")), base,
                  rs_cam_step_name(c->dbg.camera));
         return 0;
     }

@@ -94,6 +94,8 @@ static void usage(FILE *f)
         N_("trace options:\n"
            "  --pixel X,Y           the pixel, x in 0..Tx-1 from the left, y in 0..Ty-1\n"
            "                        from the top\n"
+           "  --camera NAME         the camera built up to NAME instead: VV, DXTV, DYTV,\n"
+           "                        RX, DXTF, DYTF, VV1 or VV0\n"
            "  --json                one JSON object instead of the readable layout\n"),
         N_("export options:\n"
            "  -o, --output FILE     the file; a range writes FILE's stem-0001.ext, ...\n"
@@ -104,6 +106,8 @@ static void usage(FILE *f)
            "  --pixel X,Y           after pixel (X, Y) is written (default: the whole frame)\n"
            "  --substep N           with --pixel: after its first N sub-steps (1: V built,\n"
            "                        2: object 0 tested, ...)\n"
+           "  --camera NAME         the camera's construction, just after NAME is built:\n"
+           "                        VV, DXTV, DYTV, RX, DXTF, DYTF, VV1 or VV0\n"
            "  --range FROM..TO      the steps from FROM to TO, each X,Y or X,Y:N\n"
            "  --every sub|pixel|row one frame per sub-step, pixel (default) or row\n"
            "  --panel PANEL         image, schematic, code, equations or all (default)\n"

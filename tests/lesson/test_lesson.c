@@ -196,6 +196,17 @@ Test(lesson, show_boxes_draws_the_boxes_a_ray_enters)
     rs_lesson_close(l);
 }
 
+/* camera("NAME") goes to the camera's step by the lecture's name, camera()
+ * names the step shown, and a vector not built yet cannot be expected
+ * (camera.lua's own assertions, every one of which fails the run). */
+Test(lesson, the_camera_is_stepped_by_its_names)
+{
+    rs_lesson *l = open_lesson("tests/lesson/fixtures/camera.lua", RS_LANG_EN);
+    rs_error e;
+    cr_expect_eq(rs_lesson_run(l, NULL, NULL, &e), RS_OK, "%s", e.msg);
+    rs_lesson_close(l);
+}
+
 Test(lesson, a_failed_expectation_names_file_and_line)
 {
     rs_lesson *l = open_lesson("tests/lesson/fixtures/fails.lua", RS_LANG_EN);

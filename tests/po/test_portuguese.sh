@@ -17,7 +17,8 @@ ALLOWED="Po Pa UP VV DXTV DYTV DXTF DYTF VV0 VV1 RX RY Tx Ty TX TY OBS ALVO
   for if intersec putpixel cor pixel Pixel virtual NaN
   pixels incremental real cone min max snear sfar near far sx sy sz sxmin sxmax symin symax szmin szmax
   Xp Xv Yp Yv Zp Zv
-  float double long quad"
+  float double long quad
+  Home"
 if ! command -v pdftotext >/dev/null 2>&1; then echo "ok 1 - # SKIP pdftotext is not installed"; exit 0; fi
 n=0
 page() { # page NAME LANG ARGS...: the window's text at a step
