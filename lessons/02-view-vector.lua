@@ -2,6 +2,7 @@
 title { en = "2. The view vector VV", pt = "2. O Vetor de Visão VV" }
 scene "../scenes/lecture-16x12.scene"
 view { preset = "side", highlight = { "VV" } }
+back_to_start() -- the lecture's data alone: nothing of the camera built yet
 say {
   en = "The view vector VV points from the observer (OBS, Po) to the centre of the virtual screen, the target (ALVO, Pa).",
   pt = "O Vetor de Visão (VV) aponta do observador (OBS, Po) para o centro da Tela Virtual, o alvo (ALVO, Pa).",
@@ -15,6 +16,7 @@ say {
   en = "VV = ALVO − OBS = (0, 1, 0) − (4, 3, 10).",
   pt = "VV = ALVO − OBS = (0, 1, 0) − (4, 3, 10).",
 }
+camera("VV") -- the camera's first step: VV built, worked out in the equations panel
 expect("VV", { -4, -2, -10 })
 predict {
   en = "The notes say: VV must not be a unit vector. How long is VV?",

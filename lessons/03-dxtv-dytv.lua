@@ -2,6 +2,7 @@
 title { en = "3. DXTV and DYTV by cross products", pt = "3. DXTV e DYTV por produtos vetoriais" }
 scene "../scenes/lecture-16x12.scene"
 view { preset = "behind", highlight = { "VV", "UP", "DXTF" } }
+camera("DXTV") -- DXTV just built: VV × UP worked out component by component
 say {
   en = "DXTV = (VV × UP) / |VV × UP|: perpendicular to VV and to UP, one unit along the screen's rows.",
   pt = "DXTV = (VV × UP) / |VV × UP|: perpendicular a VV e a UP, uma unidade ao longo das linhas da tela.",
@@ -13,6 +14,7 @@ slide()
 pause()
 
 reading { errata = { "upside-down" } }
+camera("DYTV")
 view { highlight = { "DYTF" } }
 say {
   en = "The notes then take DYTV = (DXTV × VV) / |DXTV × VV|.",

@@ -3,6 +3,7 @@
 title { en = "4. The physical screen: RX, RY, DXTF, DYTF", pt = "4. A tela física: RX, RY, DXTF, DYTF" }
 scene "../scenes/lecture-16x12.scene"
 view { preset = "behind", highlight = { "DXTF", "DYTF" } }
+camera("RX") -- the virtual screen's size from α, and RX, RY
 say {
   en = "RX = virtual width / physical width. The notes' figure for the width is lost; raystep reads it as W = 2·|VV|·tan(α/2), α horizontal (a reconstruction).",
   pt = "RX = largura da Tela Virtual / largura da Tela Física. A figura da largura se perdeu; o raystep a lê como W = 2·|VV|·tan(α/2), α horizontal (uma reconstrução).",
@@ -18,6 +19,7 @@ say {
   en = "The vetores-deslocamento on the physical screen: DXTF = DXTV·RX and DYTF = DYTV·RY, one pixel right and one pixel down.",
   pt = "Os vetores-deslocamento na Tela Física: DXTF = DXTV·RX e DYTF = DYTV·RY, um pixel para a direita e um para baixo.",
 }
+camera("DYTF") -- DXTF and DYTF built, drawn where VV1 and VV0 will point
 expect("DXTF", { 0.7340253, 0, -0.2936101 }, 1e-7)
 expect("DYTF", { 0.0536056, -0.7772816, 0.1340141 }, 1e-7)
 slide()

@@ -2,6 +2,7 @@
 title { en = "5. The initial vector: VV1 and VV0", pt = "5. O Vetor Inicial: VV1 e VV0" }
 scene "../scenes/lecture-16x12.scene"
 view { preset = "behind", highlight = { "VV", "VV0" } }
+camera("VV1") -- from the centre, half the screen's width to the left
 say {
   en = "VV1 = VV − (TX/2 · DXTF): from the centre, half the screen to the left.",
   pt = "VV1 = VV − (TX/2 · DXTF): do centro, meia tela para a esquerda.",
@@ -16,6 +17,7 @@ say {
   pt = "VV0 = VV1 − (TY/2 · DYTF): o Vetor Inicial, que atinge o canto superior esquerdo da tela.",
 }
 -- VV1 − 6·(0.0536056, −0.7772816, 0.1340141)
+camera("VV0") -- the camera built: the scan starts here
 expect("VV0", { -10.1938360, 2.6636895, -8.4552035 }, 1e-7)
 slide()
 pause()

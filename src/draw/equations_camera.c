@@ -323,8 +323,8 @@ void rs_eq_camera(rs_eq_text *out, const rs_snap *s, int digits, const rs_view *
                                                                    : "DYTV = VV × DXTV / |VV × DXTV|")
                         : next[step];
     if (n)
-        snprintf(b, sizeof b, RS_TR(v, "Next (F11): %s."), n);
+        snprintf(b, sizeof b, RS_TR(v, "Next: %s."), n);
     else
-        snprintf(b, sizeof b, "%s", RS_TR(v, "The camera is built. Next (F11): the scan builds the first ray V."));
+        snprintf(b, sizeof b, "%s", RS_TR(v, "The camera is built. Next: the scan builds the first ray V."));
     note(out, b);
 }

@@ -128,7 +128,7 @@ Test(equations, the_data_before_the_camera)
     rs_equations_build(at_camera(RS_CAM_DATA), RS_LANG_EN, 4, &eq);
     cr_expect(has("The camera: the lecture's data"));
     cr_expect(has("α = 60°") && has("Tx × Ty = 16 × 12"));
-    cr_expect(has("Next (F11): VV = Pa − Po."));
+    cr_expect(has("Next: VV = Pa − Po."));
     cr_expect(!has("DXTV"), "nothing built yet");
 }
 
@@ -153,7 +153,7 @@ Test(equations, camera_dxtv_is_a_cross_product_worked_out)
     cr_expect(has("VV × UP = (10, 0, −4)"));
     cr_expect(has("|VV × UP| = √(10² + 0² + (−4)²) = 10.77"));
     cr_expect(has("DXTV = (10, 0, −4) / 10.77 = (0.9285, 0, −0.3714)"));
-    cr_expect(has("VV =") && has("Next (F11): DYTV = VV × DXTV / |VV × DXTV|."), "VV before it, DYTV next");
+    cr_expect(has("VV =") && has("Next: DYTV = VV × DXTV / |VV × DXTV|."), "VV before it, DYTV next");
 }
 
 /* The fix's DYTV = VV × DXTV = (0.7428, −10.77, 1.857), |·| = √120 = 10.954. */
@@ -182,7 +182,7 @@ Test(equations, camera_vv0_is_the_corner_and_the_scan_is_next)
     rs_equations_build(at_camera(RS_CAM_VV0), RS_LANG_EN, 4, &eq);
     cr_expect(has("VV0 = VV1 − Ty/2·DYTF = (−9.872, −2, −7.651) − 6·(0.05361, −0.7773, 0.134) = "
                   "(−10.19, 2.664, −8.455)"));
-    cr_expect(has("The camera is built. Next (F11): the scan builds the first ray V."));
+    cr_expect(has("The camera is built. Next: the scan builds the first ray V."));
     rs_equations_build(at_camera(RS_CAM_VV0), RS_LANG_PT, 4, &eq);
     cr_expect(has("(−9,872; −2; −7,651)"), "decimal comma, the real minus");
 }
