@@ -9,6 +9,7 @@
  * on standard output: the rays cast by kind and the render time.
  */
 #include <jansson.h>
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 #include <time.h>
@@ -80,18 +81,22 @@ static int parse_args(int argc, char **argv, rs_options *o, const char **scene, 
 }
 
 /* The --stats object: {"scene", "Tx", "Ty", "rays": {primary, shadow,
- * reflection, refraction}, "time_ms"}. Returns 0 if it could not be written. */
+ * reflection, refraction}, "time_ms"}. time_ms is a measurement, so it is
+ * rounded to the microsecond and written with no more digits than that
+ * (7.84, not 7.8403489999999998). Returns 0 if it could not be written. */
 static int print_stats(const char *scene, const rs_shot_info *c, const rs_ray_counts *r,
                        struct timespec t0, struct timespec t1)
 {
-    const double ms = (double)(t1.tv_sec - t0.tv_sec) * 1e3 + (double)(t1.tv_nsec - t0.tv_nsec) / 1e6;
+    const double ms = round(((double)(t1.tv_sec - t0.tv_sec) * 1e3 + (double)(t1.tv_nsec - t0.tv_nsec) / 1e6) * 1e3) / 1e3;
     json_t *j = json_pack("{s:s,s:i,s:i,s:{s:I,s:I,s:I,s:I},s:f}", "scene", scene, "Tx", c->Tx,
                           "Ty", c->Ty, "rays", "primary", (json_int_t)r->primary, "shadow",
                           (json_int_t)r->shadow, "reflection", (json_int_t)r->reflection,
                           "refraction", (json_int_t)r->refraction, "time_ms", ms);
     if (!j)
         return 0;
-    int rc = json_dumpf(j, stdout, JSON_COMPACT | JSON_PRESERVE_ORDER);
+    /* 15 significant digits give back the rounded decimal exactly (a double holds
+     * 15), where jansson's default 17 show the binary value's tail. */
+    int rc = json_dumpf(j, stdout, JSON_COMPACT | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(15));
     json_decref(j);
     return rc == 0 && fputc('\n', stdout) != EOF && fflush(stdout) == 0;
 }

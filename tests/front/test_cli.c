@@ -936,6 +936,27 @@ Test(cli, render_stats_counts_rays_by_kind)
     run_free(&r);
 }
 
+/* time_ms is a measurement: written to the microsecond (at most three decimals),
+ * never as the binary double's seventeen digits. */
+Test(cli, render_stats_time_is_rounded)
+{
+    const char *scene = write_file("m.scene", mirrors);
+    char png[128];
+    snprintf(png, sizeof png, "%s/m.png", dir);
+    run_result r = run("render", scene, "-o", png, "--stats", NULL);
+    cr_assert_eq(r.status, 0, "%s", r.err);
+    const char *t = strstr(r.out, "\"time_ms\":");
+    cr_assert_not_null(t, "got: %s", r.out);
+    t += strlen("\"time_ms\":");
+    size_t whole = strspn(t, "0123456789");
+    cr_assert(whole > 0, "got: %s", r.out);
+    size_t decimals = t[whole] == '.' ? strspn(t + whole + 1, "0123456789") : 0;
+    const char *end = t + whole + (t[whole] == '.' ? 1 + decimals : 0);
+    cr_expect(*end == '}' || *end == ',', "time_ms is not a plain decimal: %s", r.out);
+    cr_expect(decimals <= 3, "time_ms has %zu decimals: %s", decimals, r.out);
+    run_free(&r);
+}
+
 Test(cli, trace_json_lists_each_secondary_ray)
 {
     const char *scene = write_file("m.scene", mirrors);
