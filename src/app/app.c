@@ -59,8 +59,11 @@ int rs_app_apply(rs_app *a, const rs_action *act)
     return rs_app_input(a, &in);
 }
 
-/* Applies the --actions list, word by word. Returns 0, or 2 after printing
- * the word that is not an action. */
+/* Applies the --actions list, word by word, as keys pressed one after the
+ * other: a full-speed run a word starts (F5) goes on to where it stops before
+ * the next word comes, as it has when the next key is pressed live, so that
+ * a second F5 continues past the breakpoint the first one reached. Returns 0,
+ * or 2 after printing the word that is not an action. */
 int rs_app_apply_list(rs_app *a, const char *list)
 {
     for (const char *p = list; p && *p;) {
@@ -84,6 +87,9 @@ int rs_app_apply_list(rs_app *a, const char *list)
                            a->msg.kind == APP_MSG_ERROR ? a->msg.text : "");
                 return 2;
             }
+            const rs_core_state *s = rs_app_state(a);
+            if (s->running && !s->settings->animate)
+                a->door->tick(a->core, 1e9);
         }
         p = end ? end + 1 : NULL;
     }

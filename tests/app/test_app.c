@@ -408,6 +408,38 @@ Test(app, actions_option_and_a_failed_action)
     cr_expect_null(app);
 }
 
+/* Object 1, the orange sphere, is hit first at (7, 5), then at (8, 5), then at
+ * (7, 6) (tests/core/test_debugger.c): each F5 with Alt+1 armed stops at the next
+ * of them, scripted as live. */
+Test(app, actions_continue_past_a_breakpoint_as_keys_do)
+{
+    key(SDLK_1, KMOD_LALT);
+    for (int n = 0; n < 2; n++) {
+        key(SDLK_F5, 0);
+        for (int i = 0; i < 400 && (i == 0 || dbg()->running); i++)
+            rs_app_iterate(app, 0);
+    }
+    cr_expect_eq(dbg()->stop, RS_STOP_HIT);
+    cr_expect_eq(dbg()->progress.x, 8, "live: the second hit");
+    cr_expect_eq(dbg()->progress.y, 5);
+    const long long live = dbg()->pos;
+    close_app();
+    const char *lists[] = {"Alt+1,F5", "Alt+1,F5,F5", "Alt+1,F5,F5,F5"};
+    const int want[3][2] = {{7, 5}, {8, 5}, {7, 6}};
+    for (int k = 0; k < 3; k++) {
+        char *argv[] = {SCENE16, "--size=800x600", "--actions", (char *)lists[k], NULL};
+        cr_assert_eq(rs_app_open(&app, 4, argv), 0);
+        if (dbg()->running)
+            rs_app_door(app)->tick(rs_app_core(app), 1e9); /* as a screenshot does */
+        cr_expect_eq(dbg()->stop, RS_STOP_HIT, "%s", lists[k]);
+        cr_expect_eq(dbg()->progress.x, want[k][0], "%s", lists[k]);
+        cr_expect_eq(dbg()->progress.y, want[k][1], "%s", lists[k]);
+        if (k == 1)
+            cr_expect_eq(dbg()->pos, live, "scripted stops where the keys stop");
+        close_app();
+    }
+}
+
 /* ---- rs_app_main's exits -------------------------------------------------- */
 
 Test(main, a_screenshot_of_the_frame)
