@@ -147,6 +147,22 @@ static void show(const rs_lesson *l, const rs_quantity *q, char *b, size_t n)
         snprintf(b + at, n - at, ")");
 }
 
+/* The reveal's line: "Answer: " and the answer. An answer written as "short
+ * answer: why" (docs/lessons.md) would read "Answer: no: the point..."; its
+ * first ": " becomes a dash, "Answer: no — the point...", so that the line
+ * has one colon. */
+static void reveal_line(const rs_lesson *l, const char *answer, char *b, size_t n)
+{
+    const char *colon = strstr(answer, ": ");
+    if (!colon) {
+        snprintf(b, n, "%s%s", rs_tr_in(l->lang, N_("Answer: ")), answer);
+        return;
+    }
+    char head[200];
+    snprintf(head, sizeof head, "%.*s", (int)(colon - answer), answer);
+    snprintf(b, n, rs_tr_in(l->lang, N_("Answer: %s — %s")), head, colon + 2);
+}
+
 /* predict{en = question, pt = ..., answer = key, actual = name or function,
  * reveal = function, tolerance = 1e-9, explain = {en = ..., pt = ...},
  * answer_text = {en = ..., pt = ...}}: the question ends a step; the next
@@ -195,7 +211,7 @@ static int l_predict(lua_State *L)
         show(l, &got, shown, sizeof shown);
     else
         snprintf(shown, sizeof shown, "%s", rs_api_pick(L, l, lua_gettop(L), "answer_text"));
-    snprintf(line, sizeof line, "%s%s", rs_tr_in(l->lang, N_("Answer: ")), shown);
+    reveal_line(l, shown, line, sizeof line);
     rs_api_narrate(l, line);
     lua_getfield(L, 1, "explain");
     if (!lua_isnil(L, -1))

@@ -120,11 +120,16 @@ Test(lesson, the_answer_is_revealed_on_the_next_step)
     rs_lesson *l = open_lesson(STEPS, RS_LANG_PT);
     rs_error e;
     cr_assert_eq(rs_lesson_goto(l, 2, &e), RS_OK, "%s", e.msg);
-    cr_expect_str_eq(rs_lesson_narration(l), "Resposta: não: s < 0");
+    /* the answer "não: s < 0" after "Resposta: ": one colon, then a dash */
+    cr_expect_str_eq(rs_lesson_narration(l), "Resposta: não — s < 0");
     cr_assert_eq(rs_lesson_goto(l, 1, &e), RS_OK, "%s", e.msg);
     cr_expect_str_eq(rs_lesson_narration(l),
                      "V montado e o chão testado.\nPreveja: O chão é atingido?");
     cr_expect_str_eq(rs_lesson_title(l), "Passos");
+    rs_lesson_close(l);
+    l = open_lesson(STEPS, RS_LANG_EN);
+    cr_assert_eq(rs_lesson_goto(l, 2, &e), RS_OK, "%s", e.msg);
+    cr_expect_str_eq(rs_lesson_narration(l), "Answer: no — s < 0");
     rs_lesson_close(l);
 }
 
