@@ -153,6 +153,17 @@ static void mark(cairo_t *cr, double x, double y, int square, int front)
     }
 }
 
+void rs_chart_time_tick(int lt, rs_lang lang, char *buf, size_t n)
+{
+    if (lt < -3 || lt > 5) {
+        rs_text_pow10(lt, buf, n);
+        return;
+    }
+    char raw[32];
+    snprintf(raw, sizeof raw, "%.*f", lt < 0 ? -lt : 0, pow(10, lt));
+    rs_text_digits(lang, raw, buf, n);
+}
+
 /* The grid, the ticks, the frame and the three titles of one panel. */
 static void axes(cairo_t *cr, rs_chart_box where, const rs_chart_layout *lay, double lt0, double lt1,
                  int step, rs_chart_axis axis)
@@ -167,7 +178,7 @@ static void axes(cairo_t *cr, rs_chart_box where, const rs_chart_layout *lay, do
         cairo_line_to(cr, x, pl.y + pl.h);
         cairo_stroke(cr);
         cairo_set_source_rgb(cr, 0, 0, 0);
-        snprintf(buf, sizeof buf, "%g", pow(10, lt));
+        rs_chart_time_tick((int)lt, rs_lang_current(), buf, sizeof buf);
         show(cr, AXIS_FONT, x, pl.y + pl.h + 26, 0.5, buf);
     }
     for (double le = lay->e0; le <= lay->e1; le += step) {

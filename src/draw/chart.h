@@ -28,6 +28,9 @@
 #define RS_DRAW_CHART_H
 
 #include <cairo.h>
+#include <stddef.h>
+
+#include "base/i18n.h"
 
 #define RS_CHART_W 1920 /* the page, in pixels (PNG) or points (SVG): a projector's 16:9 */
 #define RS_CHART_H 1080
@@ -97,6 +100,11 @@ void rs_chart_panel(cairo_t *cr, rs_chart_box where, const rs_chart_point *p, in
  * 10^e0 (0 included) on the bottom line, above 10^e1 or not finite on the
  * top one. */
 double rs_chart_height(double e, double e0, double e1, double y0, double h);
+
+/* The time axis's tick at 10^lt ms in language lang, into buf (n bytes): a
+ * plain decimal from 0.001 to 100000 ("0,001" in Portuguese), else the power
+ * of ten as the error axes write it ("10⁶", "10⁻⁴"). */
+void rs_chart_time_tick(int lt, rs_lang lang, char *buf, size_t n);
 
 /* 1 if a and b overlap (touching edges do not). */
 int rs_chart_overlap(rs_chart_box a, rs_chart_box b);

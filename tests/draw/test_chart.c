@@ -284,6 +284,23 @@ Test(chart, far_scene_axes_span_the_decades_of_their_points)
         cr_expect(lay[a].y1 >= lay[a].plot.y + 16 && lay[a].y0 <= lay[a].plot.y + lay[a].plot.h - 16);
 }
 
+/* The time axis in one notation with the error axes: 0.001 to 100000 ms as
+ * plain decimals (with the decimal comma in Portuguese), beyond them the power
+ * of ten "10⁶", never printf's "1e+06" or "1e-04". */
+Test(chart, time_ticks_write_powers_of_ten_as_the_error_axes_do)
+{
+    char b[64];
+    const struct { int lt; rs_lang lang; const char *want; } t[] = {
+        {-3, RS_LANG_EN, "0.001"}, {-3, RS_LANG_PT, "0,001"}, {-1, RS_LANG_PT, "0,1"},
+        {0, RS_LANG_PT, "1"},      {5, RS_LANG_EN, "100000"}, {6, RS_LANG_EN, "10⁶"},
+        {6, RS_LANG_PT, "10⁶"},    {-4, RS_LANG_PT, "10⁻⁴"},
+    };
+    for (size_t i = 0; i < sizeof t / sizeof t[0]; i++) {
+        rs_chart_time_tick(t[i].lt, t[i].lang, b, sizeof b);
+        cr_expect_str_eq(b, t[i].want, "10^%d ms", t[i].lt);
+    }
+}
+
 /* An error above 1 is drawn where it is, not cut at the frame: a hit
  * error of 30 scene sizes (the top line is then 10², the decade above it)
  * and a ray error of 1500 px (float's incremental stepping at a telephoto
