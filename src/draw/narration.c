@@ -6,19 +6,21 @@
  * 720-unit window), wrapped to its width, and shrinks only if the narration
  * would otherwise take more than a third of the window. rs_draw_window
  * gives the panels the height that is left, so the band hides nothing.
+ * The lecture's names of more than one word are kept whole on a line.
  */
 #include <math.h>
+#include <stdlib.h>
 
 #include "draw/layout.h"
 #include "draw/layout_report.h"
 #include "draw/text.h"
 
-/* The text size for the narration in a w × h window, and the band's height. */
-static double fit(cairo_t *cr, double w, double h, const rs_view *v, double *band)
+/* The text size for the narration text in a w × h window, and the band's height. */
+static double fit(cairo_t *cr, double w, double h, const rs_view *v, const char *text, double *band)
 {
     double px = fmax(14, h / 22) * (v->font_scale > 0 ? fmin(v->font_scale, 1.5) : 1);
     for (int i = 0; i < 8; i++) {
-        PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, v->narration, 0);
+        PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, text, 0);
         if (!l)
             break;
         pango_layout_set_width(l, (int)((w - 1.6 * px) * PANGO_SCALE));
@@ -36,8 +38,11 @@ static double fit(cairo_t *cr, double w, double h, const rs_view *v, double *ban
 double rs_narration_height(cairo_t *cr, double w, double h, const rs_view *v)
 {
     double band = 0;
-    if (v->narration && v->narration[0])
-        fit(cr, w, h, v, &band);
+    if (v->narration && v->narration[0]) {
+        char *text = rs_text_keep_terms(v->lang, v->narration);
+        fit(cr, w, h, v, text ? text : v->narration, &band);
+        free(text);
+    }
     return band;
 }
 
@@ -46,10 +51,13 @@ void rs_draw_narration(cairo_t *cr, double w, double h, const rs_view *v)
     if (!v->narration || !v->narration[0])
         return;
     double band = 0;
-    const double px = fit(cr, w, h, v, &band);
+    char *text = rs_text_keep_terms(v->lang, v->narration);
+    const char *shown = text ? text : v->narration;
+    const double px = fit(cr, w, h, v, shown, &band);
     const rs_theme *t = rs_theme_get(v->theme);
     const double by = h - band;
-    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, v->narration, 0);
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, shown, 0);
+    free(text); /* the layout keeps its own copy */
     if (!l)
         return;
     pango_layout_set_width(l, (int)((w - 1.6 * px) * PANGO_SCALE));

@@ -11,6 +11,7 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "draw/layout_report.h"
@@ -223,11 +224,16 @@ void rs_sch_draw_legend(cairo_t *cr, rs_figure *f)
             y += h;
         }
     }
+    /* it wraps only between its entries: each name stays with its symbol
+     * (no-break spaces) and whole ("Vetor Inicial", "vetores-deslocamento") */
     char legend[400];
     snprintf(legend, sizeof legend,
-             "<b>Po</b> OBS · <b>Pa</b> ALVO · <b>VV</b> %s · <b>VV0</b> %s · <b>DXTF</b>, <b>DYTF</b> %s",
+             "<b>Po</b>\u00A0OBS · <b>Pa</b>\u00A0ALVO · <b>VV</b>\u00A0%s · <b>VV0</b>\u00A0%s · "
+             "<b>DXTF</b>,\u00A0<b>DYTF</b>\u00A0%s",
              RS_TR(f->v, "view vector"), RS_TR(f->v, "initial vector"), RS_TR(f->v, "displacement vectors"));
-    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, legend, 1);
+    char *whole = rs_text_keep_terms(f->v->lang, legend);
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, whole ? whole : legend, 1);
+    free(whole);
     pango_layout_set_width(l, (int)(r.w * PANGO_SCALE));
     pango_layout_set_wrap(l, PANGO_WRAP_WORD);
     double w, h;

@@ -81,6 +81,13 @@ void rs_text_audit_attach(cairo_t *cr, rs_text_audit *a);
  * always NUL-terminated; truncated text is cut at a character boundary). */
 void rs_text_escape(const char *text, char *buf, size_t n);
 
+/* A copy of text (plain or markup) with the lecture's names of more than one
+ * word in English and in lang ("the initial vector", "Vetor Inicial",
+ * "vetores-deslocamento", "tela virtual") joined by no-break spaces and
+ * hyphens, so that a wrapped line never ends inside one (text_terms.c).
+ * The caller frees it; NULL if text is NULL or memory ran out. */
+char *rs_text_keep_terms(rs_lang lang, const char *text);
+
 /* Appends printf-formatted text to buf (n bytes) at its current end. */
 void rs_text_cat(char *buf, size_t n, const char *fmt, ...)
 #if defined(__GNUC__)

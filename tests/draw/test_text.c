@@ -2,6 +2,9 @@
  * test_text.c — tests/draw: number formatting and markup escaping (text.c).
  */
 #include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
 
 #include <criterion/criterion.h>
 
@@ -94,4 +97,49 @@ Test(text, printed_digits_read_as_the_panels_write_numbers)
     cr_expect_str_eq(b, "10⁻¹⁴");
     rs_text_pow10(0, b, sizeof b);
     cr_expect_str_eq(b, "1");
+}
+
+/* The number of lines of text at 12 px wrapped at w pixels, its first line
+ * into first (n bytes). */
+static int lines_at(const char *text, int w, char *first, size_t n)
+{
+    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_ARGB32, 10, 10);
+    cairo_t *cr = cairo_create(s);
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, 12, text, 0);
+    pango_layout_set_width(l, w * PANGO_SCALE);
+    pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
+    const int count = pango_layout_get_line_count(l);
+    PangoLayoutLine *line = pango_layout_get_line_readonly(l, 0);
+    snprintf(first, n, "%.*s", line->length, pango_layout_get_text(l));
+    cairo_destroy(cr);
+    cairo_surface_destroy(s);
+    return count;
+}
+
+/* The lecture's names of more than one word are joined by no-break spaces
+ * (U+00A0) and hyphens (U+2011), in English and in Portuguese, whatever their
+ * case; words that only end like one ("do vetor") are left as they are. */
+Test(text, the_lectures_names_are_kept_whole)
+{
+    char *k = rs_text_keep_terms(RS_LANG_EN, "VV0, the initial vector, and the displacement vectors.");
+    cr_expect_str_eq(k, "VV0, the\u00A0initial\u00A0vector, and the displacement\u00A0vectors.");
+    free(k);
+    k = rs_text_keep_terms(RS_LANG_PT, "O VV0 é o Vetor Inicial; DXTF e DYTF, os vetores-deslocamento da TELA VIRTUAL.");
+    cr_expect_str_eq(k, "O VV0 é o\u00A0Vetor\u00A0Inicial; DXTF e DYTF, os vetores\u2011deslocamento da TELA\u00A0VIRTUAL.");
+    free(k);
+    k = rs_text_keep_terms(RS_LANG_PT, "nada a juntar: vetor, inicial, virtualmente");
+    cr_expect_str_eq(k, "nada a juntar: vetor, inicial, virtualmente");
+    free(k);
+    /* wrapped where the plain text would end a line inside the name, the
+     * kept one moves the whole name to the next line */
+    const char *plain = "DXTF e DYTF, os vetores-deslocamento";
+    char first[128];
+    int w = 1;
+    while (lines_at(plain, w, first, sizeof first) > 1 && !strstr(first, "vetores-"))
+        w++; /* the narrowest width at which the first line ends "vetores-" */
+    cr_assert(strstr(first, "vetores-") && !strstr(first, "deslocamento"), "first line: %s", first);
+    k = rs_text_keep_terms(RS_LANG_PT, plain);
+    lines_at(k, w, first, sizeof first);
+    cr_expect(!strstr(first, "vetores"), "the name starts the next line: %s", first);
+    free(k);
 }

@@ -27,17 +27,20 @@ if [ -z "$LAYOUT_MATRIX_QUICK" ]; then
     steady scenes/lecture.scene 5 125
   check "shapes, pixel (5, 5): the labels keep their places" steady scenes/shapes.scene 5 5
 fi
-# the legend gives the lecture's words once, in the view's language
+# the legend gives the lecture's words once, in the view's language, each
+# name with its symbol and whole (no-break spaces: it wraps between entries)
 legend() {
   "$RAYSTEP" export scenes/lecture-16x12.scene --pixel 8,6 --size 1024x768 --lang "$1" -o "$T/l.png" \
     --layout-json "$T/l.json" &&
     python3 -c 'import json, sys
 r = json.load(open(sys.argv[1]))
 s = [t["text"] for t in r["texts"] if t["panel"] == "schematic" and t["role"] == "label"]
-legend = [t for t in s if t.startswith("Po OBS")]
+legend = [t for t in s if t.startswith("Po\u00a0OBS")]
 print(legend)
-sys.exit(0 if len(legend) == 1 and sys.argv[2] in legend[0] and not any("(" in t for t in s) else 1)' \
+whole = sys.argv[2].replace(" ", "\u00a0")
+sys.exit(0 if len(legend) == 1 and whole in legend[0] and not any("(" in t for t in s) else 1)' \
       "$T/l.json" "$2"
 }
 check "the legend under the figure, in English" legend en "VV view vector"
 check "the legend under the figure, in Portuguese" legend pt "VV Vetor de Visão"
+check "the legend keeps the lecture's names whole, in Portuguese" legend pt "DYTF vetores‑deslocamento"
