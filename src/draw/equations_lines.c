@@ -9,14 +9,16 @@
 
 #include "draw/equations_internal.h"
 
-/* Tab stops of a line kind, in units of the text size. */
+/* Tab stops of a line kind, in units of the text size. A parametric line's
+ * "4⇥+ s·..." keeps a space's width (0.35 em) between its two columns, as
+ * columns_collide asks of every column. */
 static void set_tabs(PangoLayout *lay, rs_eq_tabs kind, double px)
 {
     static const struct { int n; PangoTabAlign a[4]; double at[4]; } tabs[] = {
         [RS_EQ_TABS_NONE] = {0, {PANGO_TAB_LEFT}, {0}},
         [RS_EQ_TABS_VECTOR] = {4, {PANGO_TAB_LEFT, PANGO_TAB_RIGHT, PANGO_TAB_RIGHT, PANGO_TAB_RIGHT}, {3.0, 8.6, 14.2, 19.8}},
         [RS_EQ_TABS_SCALAR] = {2, {PANGO_TAB_LEFT, PANGO_TAB_LEFT}, {8.0, 16.0}},
-        [RS_EQ_TABS_LINE] = {2, {PANGO_TAB_RIGHT, PANGO_TAB_LEFT}, {9.6, 9.8}},
+        [RS_EQ_TABS_LINE] = {2, {PANGO_TAB_RIGHT, PANGO_TAB_LEFT}, {9.6, 9.95}},
     };
     if (kind == RS_EQ_TABS_NONE) {
         pango_layout_set_tabs(lay, NULL);
@@ -101,8 +103,10 @@ static double one_line_width(const char *m, rs_eq_tabs tabs, double px)
 
 /* 1 if markup m on one line at px with tab stops `tabs` has a column that
  * runs into the one before it: the text after a tab starts less than a
- * tenth of an em after the text ahead of it ends (a right-aligned 1000000.5
- * wider than its column is pushed on by pango, touching its neighbour). */
+ * space's width (DejaVu Sans's is 0.32 em; 0.3 leaves hinting its rounding)
+ * after the text ahead of it ends: a right-aligned 1000000.5 wider than its
+ * column is pushed on by pango, touching its neighbour, and a −0.05362 that
+ * fills its column leaves the comma before it close against its minus. */
 static int columns_collide(const char *m, rs_eq_tabs tabs, double px)
 {
     PangoLayout *lay = measured(m, tabs, px);
@@ -116,7 +120,7 @@ static int columns_collide(const char *m, rs_eq_tabs tabs, double px)
         PangoRectangle before, after;
         pango_layout_index_to_pos(lay, (int)(g_utf8_prev_char(t) - text), &before);
         pango_layout_index_to_pos(lay, (int)(t + 1 - text), &after);
-        touch = (double)after.x / PANGO_SCALE < (double)(before.x + before.width) / PANGO_SCALE + px * 0.1;
+        touch = (double)after.x / PANGO_SCALE < (double)(before.x + before.width) / PANGO_SCALE + px * 0.3;
     }
     g_object_unref(lay);
     return touch;
