@@ -31,7 +31,8 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     if (!rs_sch_proj(v, f.s, r, &f.p))
         return 0;
     f.em = rs_text_em(r, v) * 0.8;
-    f.in = rs_sch_area(content, f.em, &f.strip);
+    f.body = rs_text_body(r, v);
+    f.in = rs_sch_area(content, f.em, f.body, &f.strip);
     const double side = fmax(f.in.w, f.in.h);
     f.guard = (rs_rect){f.in.x - side, f.in.y - side, f.in.w + 2 * side, f.in.h + 2 * side};
     f.lw = fmax(1, f.em / 12);

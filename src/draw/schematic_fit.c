@@ -66,15 +66,16 @@ int rs_sch_proj(const rs_view *v, const rs_snap *s, rs_rect panel, rs_proj *p)
     int n = gather(s->scene, pts);
     rs_proj_orient(p, s->scene->cam.VV, s->scene->cam.UP, v->yaw, v->pitch);
     rs_rect strip;
-    const rs_rect area = rs_sch_area(rs_panel_content(panel, v), rs_text_em(panel, v) * 0.8, &strip);
+    const rs_rect area =
+        rs_sch_area(rs_panel_content(panel, v), rs_text_em(panel, v) * 0.8, rs_text_body(panel, v), &strip);
     rs_proj_fit(p, pts, n, area, 0.09, v->distance > 0 ? v->distance : 1);
     return 1;
 }
 
-/* Three lines of labels at 0.85 em: the caption and a legend of two. */
-rs_rect rs_sch_area(rs_rect content, double em, rs_rect *strip)
+/* Three lines of the legend's size: the caption and a legend of two. */
+rs_rect rs_sch_area(rs_rect content, double em, double body, rs_rect *strip)
 {
-    const double h = fmin(content.h * 0.3, em * 0.85 * 1.25 * 3 + em * 0.3);
+    const double h = fmin(content.h * 0.3, rs_sch_legend_px(em, body) * 1.25 * 3 + em * 0.3);
     rs_rect a = content;
     a.h = fmax(0, content.h - h);
     *strip = (rs_rect){content.x, content.y + a.h + em * 0.3, content.w, fmax(0, h - em * 0.3)};

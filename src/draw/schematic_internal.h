@@ -78,6 +78,7 @@ typedef struct rs_figure {
     rs_sch_inks *ink; /* what is drawn so far (writable through a const figure) */
     rs_rect guard; /* in widened by its larger side all round: what is drawn is cut to it (schematic_clip.c) */
     double em;     /* label size */
+    double body;   /* the body text's size (rs_text_body): no label or legend is set smaller */
     double lw;     /* base line width */
     double extent; /* radius of the fitted figure, scene units */
     dvec3 centre;  /* its centre */
@@ -154,10 +155,14 @@ void rs_sch_measure(rs_figure *f);
 /* The view of v fitted to panel, from snapshot s (rs_schematic_proj). */
 int rs_sch_proj(const rs_view *v, const rs_snap *s, rs_rect panel, rs_proj *p);
 
+/* The text size of the legend and the caption under the figure, for labels
+ * of size em and body text of size body: 0.85 em, never under the body. */
+static inline double rs_sch_legend_px(double em, double body) { return em * 0.85 > body ? em * 0.85 : body; }
+
 /* The figure's part of content, the panel's content, for labels of size
- * em: all of it but a strip at the bottom for the legend and the caption
- * (in *strip). */
-rs_rect rs_sch_area(rs_rect content, double em, rs_rect *strip);
+ * em and body text of size body: all of it but a strip at the bottom for the
+ * legend and the caption (in *strip). */
+rs_rect rs_sch_area(rs_rect content, double em, double body, rs_rect *strip);
 
 /* The factor DXTF and DYTF are drawn magnified by: one for both, from the
  * scene alone (1, 2, 5, 10, 20, ...), so that they are drawn a sixth of the

@@ -74,11 +74,14 @@ static int overlap(const rs_label_box *a, const rs_label_box *b)
     return a->x < b->x + b->w && b->x < a->x + a->w && a->y < b->y + b->h && b->y < a->y + a->h;
 }
 
-/* 1 if box b meets a label placed before (placed[0..np)). */
-static int meets_label(const rs_label_box *b, const rs_label_box *placed, int np)
+/* 1 if box b, widened by gap on every side, meets a label placed before
+ * (placed[0..np)): two labels keep at least gap between their boxes, so
+ * that "VV" above "DYTF ×50" never touches it. */
+static int meets_label(const rs_label_box *b, double gap, const rs_label_box *placed, int np)
 {
+    const rs_label_box wide = {b->x - gap, b->y - gap, b->w + 2 * gap, b->h + 2 * gap, "", 0};
     for (int j = 0; j < np; j++)
-        if (overlap(b, &placed[j]))
+        if (overlap(&wide, &placed[j]))
             return 1;
     return 0;
 }
@@ -95,7 +98,7 @@ static int leader_meets(pt q, pt e, double hw, const rs_label_box *placed, int n
         const double bx = q.x + (e.x - q.x) * t1, by = q.y + (e.y - q.y) * t1;
         const rs_label_box s = {fmin(ax, bx) - hw, fmin(ay, by) - hw, fabs(bx - ax) + 2 * hw, fabs(by - ay) + 2 * hw,
                                 "", 0};
-        if (meets_label(&s, placed, np))
+        if (meets_label(&s, 0, placed, np))
             return 1;
     }
     return 0;
@@ -132,10 +135,10 @@ void rs_sch_place_labels(cairo_t *cr, rs_figure *f, int round)
             order[j - 1] = tmp;
         }
     rs_label_box *placed = f->placed;
-    const double pad = f->em * 0.2, lead = fmax(1, f->lw * 0.6);
+    const double pad = f->em * 0.2, lead = fmax(1, f->lw * 0.6), gap = f->em * 0.15;
     for (int oi = 0; oi < n; oi++) {
         struct lab *l = &f->lab[order[oi]];
-        const double px = f->em * l->size;
+        const double px = fmax(f->em * l->size, f->body);
         double w, h;
         rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, l->markup, 1), &w, &h);
         w += 2 * pad;
@@ -159,7 +162,7 @@ void rs_sch_place_labels(cairo_t *cr, rs_figure *f, int round)
                 if (b.x < f->in.x || b.y < f->in.y || b.x + b.w > f->in.x + f->in.w ||
                     b.y + b.h > f->in.y + f->in.h)
                     continue;
-                if (meets_label(&b, placed, f->np) ||
+                if (meets_label(&b, gap, placed, f->np) ||
                     rs_sch_ink_hits(f, b.x, b.y, b.x + b.w, b.y + b.h, l->mark, round))
                     continue;
                 const pt e = {fmax(b.x, fmin(l->q.x, b.x + b.w)), fmax(b.y, fmin(l->q.y, b.y + b.h))};
@@ -203,7 +206,7 @@ void rs_sch_draw_legend(cairo_t *cr, rs_figure *f)
     const rs_rect r = f->strip;
     if (!(r.w > 0 && r.h > 0))
         return;
-    const double px = f->em * 0.85;
+    const double px = rs_sch_legend_px(f->em, f->body);
     double y = r.y;
     const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_LABEL);
     if (f->kx > 1 || f->ky > 1) {

@@ -4,7 +4,8 @@ scene of scenes/ at the four window sizes of a classroom (1024x768, 1280x720,
 1366x768, 1920x1080), in English and Portuguese, at a sample of steps
 (steps() below), each exported with its layout report
 (docs/layout-report.md) and checked by check_layout.py for labels that
-intersect and labels over a mark they do not name.
+intersect, labels over a mark they do not name and text smaller than the
+body text (the schematic's labels, object numbers and legend included).
 
   layout_matrix.py check [--sizes LIST] [--langs LIST] [SCENE...]
       prints one TAP line per scene, size and language ("not ok" with the
@@ -34,7 +35,7 @@ import check_layout  # noqa: E402
 BIN = os.environ.get("RAYSTEP", "build/raystep")
 SIZES = ("1024x768", "1280x720", "1366x768", "1920x1080")
 LANGS = ("en", "pt")
-RULES = ("labels-intersect", "label-covers-mark")
+RULES = ("labels-intersect", "label-covers-mark", "text-too-small")
 
 
 def screen(scene):
