@@ -43,6 +43,23 @@ check "far.scene at (80, 60): the same matrix" matrix scenes/far.scene 80,60
 check "shapes.scene at (130, 130): the same matrix" matrix scenes/shapes.scene 130,130
 check "effects.scene at (60, 40): the same matrix" matrix scenes/effects.scene 60,40
 
+# every panel's title on one line in all the matrix's reports: a title that
+# does not fit is set smaller, then ends in an ellipsis, never wrapped (its
+# box no taller than 1.6 times its glyph height, one line's)
+one_line_titles() {
+  python3 - "$T"/*-*-*-*.json <<'PY'
+import json, sys
+bad = []
+for path in sys.argv[1:]:
+    for t in json.load(open(path, encoding="utf-8"))["texts"]:
+        if t["role"] == "title" and t["box"][3] > 1.6 * t["px"]:
+            bad.append("%s: %r in %s is %.1f px tall at %.2f px" % (path, t["text"], t["panel"], t["box"][3], t["px"]))
+print("\n".join(bad) if bad else "%d reports, every title on one line" % (len(sys.argv) - 1))
+sys.exit(1 if bad or len(sys.argv) < 2 else 0)
+PY
+}
+check "the panels' titles never wrap, at every size, font scale and language" one_line_titles
+
 K4="Ctrl+=,Ctrl+=,Ctrl+=,Ctrl+="
 window() { # window NAME SIZE LANG ACTIONS
   shot "$1" scenes/lecture-16x12.scene --size "$2" --lang "$3" --actions "$4" && rules $PANELS "$T/$1.json"
@@ -52,6 +69,39 @@ check "the window at 1024×768 after Ctrl+= eight times, in Portuguese" window w
 check "the key help at 1280×720 no smaller than the body" \
   sh -c "SDL_VIDEODRIVER=dummy '$BIN' scenes/lecture-16x12.scene --size 1280x720 --actions '?' \
     --screenshot '$T/help.png' --layout-json '$T/help.json' && python3 tests/layout/panel_rules.py help,$PANELS '$T/help.json'"
+# help SIZE LANG: the key help after Ctrl+= eight times (font scale 2.1) fits
+# the window, its lines apart, none smaller than the body text at the
+# default font (the window's report at font scale 1)
+help() {
+  shot "help-$1-$2-1" scenes/lecture-16x12.scene --size "$1" --lang "$2" &&
+    shot "help-$1-$2" scenes/lecture-16x12.scene --size "$1" --lang "$2" --actions "$K4,$K4,?" &&
+    python3 - "$T/help-$1-$2-1.json" "$T/help-$1-$2.json" <<'PY'
+import json, statistics, sys
+plain, helped = (json.load(open(p, encoding="utf-8")) for p in sys.argv[1:3])
+body = statistics.median(t["px"] for t in plain["texts"] if t["role"] == "body")
+W, H = helped["size"]
+lines = [t for t in helped["texts"] if t["panel"] == "help"]
+bad = ["%r at %s leaves the %gx%g window" % (t["text"], t["box"], W, H) for t in lines
+       if t["box"][0] < -0.5 or t["box"][1] < -0.5 or t["box"][0] + t["box"][2] > W + 0.5
+       or t["box"][1] + t["box"][3] > H + 0.5]
+bad += ["%r is %.2f px, under the default body's %.2f" % (t["text"], t["px"], body) for t in lines
+        if t["px"] < body - 0.01]
+def meet(a, b):
+    return (min(a[0] + a[2], b[0] + b[2]) - max(a[0], b[0]) > 0.5 and
+            min(a[1] + a[3], b[1] + b[3]) - max(a[1], b[1]) > 0.5)
+bad += ["%r and %r overlap" % (a["text"], b["text"]) for i, a in enumerate(lines) for b in lines[i + 1:]
+        if meet(a["box"], b["box"])]
+print("\n".join(bad) if bad else "%d lines, the smallest %.2f px (body %.2f)" % (
+    len(lines), min(t["px"] for t in lines), body))
+sys.exit(1 if bad or not lines else 0)
+PY
+}
+for size in 1024x768 1280x720 1366x768 1920x1080; do
+  for lang in en pt; do
+    check "the key help after Ctrl+= eight times at $size ($lang) fits the window, no smaller than the default body" \
+      help "$size" "$lang"
+  done
+done
 heat() { # heat SIZE: far.scene's heat map and table in Portuguese, font scale 1 and after Ctrl+= four times
   for k in "" ",$K4"; do
     shot "far-$1$k" scenes/far.scene --size "$1" --lang pt \
