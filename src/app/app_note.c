@@ -10,6 +10,7 @@
 
 #include "app/app_internal.h"
 #include "draw/layout.h"
+#include "draw/text.h"
 
 /* Appends one item to the list in b (n bytes, *at used): the heading before
  * the first item, a comma before the others. Output that does not fit is cut. */
@@ -97,6 +98,10 @@ void rs_app_update_note(rs_app *a)
     char *b = a->note;
     const size_t n = sizeof a->note;
     int k = d->stop_object;
+    /* the speed as the panels write numbers: 5×10⁶, not printf's 5e+06 */
+    char raw[32], speed[64];
+    snprintf(raw, sizeof raw, "%g", d->settings->speed);
+    rs_text_digits(v->lang, raw, speed, sizeof speed);
     if (a->msg.kind != APP_MSG_NONE && a->msg.text[0]) {
         snprintf(b, n, "%s", a->msg.text);
     } else if (v->confirm_quit) {
@@ -107,8 +112,7 @@ void rs_app_update_note(rs_app *a)
     } else if (d->running && !d->settings->animate) {
         snprintf(b, n, "%s", RS_TR(v, "running at full speed: any key stops"));
     } else if (d->running) {
-        snprintf(b, n, RS_TR(v, "animating, %g sub-steps/s (+ and - change it)"),
-                 d->settings->speed);
+        snprintf(b, n, RS_TR(v, "animating, %s sub-steps/s (+ and - change it)"), speed);
     } else {
         switch (d->stop) {
         case RS_STOP_PAUSED: snprintf(b, n, "%s", RS_TR(v, "paused")); break;
@@ -133,8 +137,7 @@ void rs_app_update_note(rs_app *a)
             break;
         case RS_STOP_NAN: snprintf(b, n, "%s", RS_TR(v, "breakpoint: NaN")); break;
         default:
-            snprintf(b, n, RS_TR(v, "%g sub-steps/s"),
-                     d->settings->speed);
+            snprintf(b, n, RS_TR(v, "%s sub-steps/s"), speed);
             break;
         }
     }

@@ -440,6 +440,19 @@ Test(app, actions_continue_past_a_breakpoint_as_keys_do)
     }
 }
 
+/* The speed ladder 1, 2, 5, 10, ... tops out at 5×10⁶ sub-steps/s
+ * (RS_DBG_SPEED_MAX): the status bar writes it as the panels write a power of
+ * ten, never as printf's 5e+06. */
+Test(app, the_top_speed_reads_as_a_power_of_ten)
+{
+    key(SDLK_F10, 0);
+    for (int i = 0; i < 24; i++)
+        key(SDLK_KP_PLUS, 0);
+    rs_app_iterate(app, 0);
+    cr_expect_eq(dbg()->settings->speed, 5e6);
+    cr_expect(strstr(rs_app_view(app)->note, "5×10⁶ sub-steps/s"), "note: %s", rs_app_view(app)->note);
+}
+
 /* ---- rs_app_main's exits -------------------------------------------------- */
 
 Test(main, a_screenshot_of_the_frame)
