@@ -114,8 +114,8 @@ static pt vector_at(cairo_t *cr, rs_figure *f, dvec3 from, dvec3 d, double k, dv
         mark = rs_sch_end(cr, f);
     }
     char m[64];
-    if (k > 1)
-        snprintf(m, sizeof m, "<b>%s</b> ×%g", nm, k);
+    if (k > 1) /* a rung of the ladder, below 10⁴ on any screen (RS_SCREEN_MAX / 6) */
+        snprintf(m, sizeof m, "<b>%s</b> ×%.0f", nm, k);
     else
         snprintf(m, sizeof m, "<b>%s</b>", nm);
     rs_sch_label(f, b, a, role, m);
