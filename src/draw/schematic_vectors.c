@@ -12,6 +12,7 @@
 
 #include "draw/layout_report.h"
 #include "draw/schematic_internal.h"
+#include "draw/text.h"
 
 /* UP as drawn at Po: one tenth of the figure long. */
 static dvec3 up_of(const rs_figure *f)
@@ -114,10 +115,20 @@ static pt vector_at(cairo_t *cr, rs_figure *f, dvec3 from, dvec3 d, double k, dv
         mark = rs_sch_end(cr, f);
     }
     char m[64];
-    if (k > 1) /* a rung of the ladder, below 10⁴ on any screen (RS_SCREEN_MAX / 6) */
+    if (k >= 1e4) { /* DXTV on a screen thousands of units wide: ×5×10⁴, as the axes write it */
+        const int e = (int)floor(log10(k) + 1e-9);
+        char p[32];
+        rs_text_pow10(e, p, sizeof p);
+        const double lead = k / pow(10, e);
+        if (lead > 1.5)
+            snprintf(m, sizeof m, "<b>%s</b> ×%.0f×%s", nm, lead, p);
+        else
+            snprintf(m, sizeof m, "<b>%s</b> ×%s", nm, p);
+    } else if (k > 1) {
         snprintf(m, sizeof m, "<b>%s</b> ×%.0f", nm, k);
-    else
+    } else {
         snprintf(m, sizeof m, "<b>%s</b>", nm);
+    }
     rs_sch_label(f, b, a, role, m);
     /* named beyond the screen's edge it runs to, unless its tip is past it */
     const pt e = panel_point(f, edge);

@@ -70,7 +70,11 @@ camera_steps() {
   grep -q 'DXTV = (10, 0, −4) / 10.77 = (0.9285, 0, −0.3714)' "$T/dxtv.txt" &&
   ! grep -q 'VV1 =  *(' "$T/dxtv.txt" &&
   ex --camera RY --lang pt -o "$T/ry.pdf" && pdftotext "$T/ry.pdf" - | grep -q 'A câmera, passo 4 de 8: RX' &&
-  ex --camera VV0 -o "$T/vv0.png" && [ "$(size "$T/vv0.png")" = 1280x720 ]
+  ex --camera VV0 -o "$T/vv0.png" && [ "$(size "$T/vv0.png")" = 1280x720 ] &&
+  # DXTV, a unit vector on a screen 115470 wide (|VV| = 10⁵), drawn 2×10⁴ times as long
+  printf 'observer 0 0 100000\ntarget 0 0 0\nangle 60\nscreen 16 12\nup 0 1 0\n' > "$T/big.scene" &&
+  "$BIN" export "$T/big.scene" --camera DYTV --panel schematic -o "$T/big.png" --layout-json "$T/big.json" &&
+  grep -q '"DXTV ×2×10⁴"' "$T/big.json" && grep -q '"DYTV ×2×10⁴"' "$T/big.json"
 }
 # the status bar is on the page, the window's "? keys" hint is not: a page has no keys
 no_key_hint() {
