@@ -48,15 +48,30 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
 
     const rs_progress pr = rs_progress_of(f.s);
     const int have_ray = pr.built && pr.x >= 0;
-    if (pr.x >= 0 && pr.y >= 0) {
+    /* the pixel whose ray the labels keep room for: the current one, or at
+     * the scan's start (and while the camera is built) pixel (0, 0), the
+     * first the scan takes, so that the labels stay put into the scan */
+    const int px = pr.x >= 0 && pr.y >= 0 ? pr.x : 0, py = pr.x >= 0 && pr.y >= 0 ? pr.y : 0;
+    if ((pr.x >= 0 && pr.y >= 0) || f.s->pos == 0) {
         const rs_snap_camera *c = &f.s->scene->cam;
         f.have_pixel = 1;
-        f.Vpix = d3_add(c->VV0, d3_add(d3_scale(c->DXTF, pr.x + 0.5), d3_scale(c->DYTF, pr.y + 0.5)));
+        f.Vpix = d3_add(c->VV0, d3_add(d3_scale(c->DXTF, px + 0.5), d3_scale(c->DYTF, py + 0.5)));
     }
     /* the screen between the objects behind it and those before it */
     rs_sch_draw_objects(cr, &f, 1);
-    if (f.s->camera >= RS_CAM_RX) /* the screen has its size from that step on */
-        rs_sch_draw_screen(cr, &f, pr.x, pr.y);
+    /* while the camera is built, what it has not built yet is a ghost */
+    cairo_surface_t *nowhere = NULL;
+    if (f.s->pos == 0 && f.s->camera < RS_CAM_STEPS) {
+        nowhere = cairo_image_surface_create(CAIRO_FORMAT_A8, 1, 1);
+        f.ghost = cairo_create(nowhere);
+        cairo_matrix_t m;
+        cairo_get_matrix(cr, &m);
+        cairo_set_matrix(f.ghost, &m);
+        cairo_set_line_cap(f.ghost, CAIRO_LINE_CAP_ROUND);
+        cairo_set_line_join(f.ghost, CAIRO_LINE_JOIN_ROUND);
+    }
+    rs_sch_draw_screen(rs_sch_pen(cr, &f, RS_CAM_RX), &f, pr.x, pr.y); /* its size from that step on */
+    f.ghosting = 0;
     rs_sch_draw_objects(cr, &f, 0);
     rs_sch_draw_camera(cr, &f);
     rs_sch_draw_construction(cr, &f);
@@ -69,7 +84,7 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
         rs_sch_draw_boxes(cr, &f, v);
 
     if (f.have_pixel)
-        rs_sch_reserve_ray(cr, &f, pr.x, pr.y);
+        rs_sch_reserve_ray(cr, &f, px, py);
 
     /* Points and labels last, over everything, in their rounds
      * (schematic_internal.h); the normal between the ray's and the hit's. */
@@ -81,9 +96,17 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     rs_sch_place_labels(cr, &f, 2);
     cairo_restore(cr);
     rs_sch_draw_legend(cr, &f);
-    for (int i = 0; i < f.np && i < max && out; i++)
-        out[i] = f.placed[i];
-    return f.np;
+    if (f.ghost) {
+        cairo_destroy(f.ghost);
+        cairo_surface_destroy(nowhere);
+    }
+    int n = 0; /* the labels drawn: a ghost's are not */
+    for (int i = 0; i < f.np; i++)
+        if (!f.placed_ghost[i] && out && n < max)
+            out[n++] = f.placed[i];
+        else if (!f.placed_ghost[i])
+            n++;
+    return n;
 }
 
 void rs_draw_schematic(cairo_t *cr, rs_rect r, const rs_view *v) { draw(cr, r, v, NULL, 0); }

@@ -97,6 +97,13 @@ typedef struct rs_figure {
     double k;                  /* the one factor DXTF and DYTF are drawn magnified by */
     /* the camera's marks, for their labels (−1: none) */
     int mark_VV, mark_VV0, mark_VV1, mark_UP;
+    /* While the camera is built, what it has not built yet is drawn as a
+     * ghost: onto `ghost`, a context whose paint is thrown away and which
+     * has no layout report, so that its ink and its labels' places are
+     * kept and nothing shows; every label of the camera then keeps its
+     * place from one step of the construction to the next. */
+    cairo_t *ghost;
+    int ghosting;  /* 1 while a ghost is drawn: its labels are placed, not drawn */
     int nlab;      /* labels asked for so far, placed together at the end */
     struct lab {
         pt q, from;      /* the point named, and the point the label is pushed away from */
@@ -108,8 +115,10 @@ typedef struct rs_figure {
         int tag;         /* 1: an object's number, on a plain box */
         int round;       /* 0, 1 or 2: the round it is placed in (RS_INK_* above) */
         int mark;        /* the mark it names (rs_sch_end's), −1: none */
+        int ghost;       /* 1: a ghost's, placed but not drawn */
     } lab[RS_SCHEMATIC_MAX_LABELS];
     rs_label_box placed[RS_SCHEMATIC_MAX_LABELS]; /* the labels placed so far */
+    int placed_ghost[RS_SCHEMATIC_MAX_LABELS];    /* 1 where placed[i] is a ghost's */
     int np;
     struct normal {                 /* N at the hit, drawn after round 1 (rs_sch_draw_normal) */
         int have, hidden;
@@ -249,6 +258,10 @@ void rs_sch_seen_segment(cairo_t *cr, const rs_figure *f, dvec3 a, dvec3 b);
 void rs_sch_draw_screen(cairo_t *cr, rs_figure *f, int cx, int cy);
 
 /* ---- the lecture's vectors (schematic_vectors.c) ------------------------------------ */
+
+/* What draws the camera's part built at step `step` (step.h): cr once the
+ * camera has built it, else the ghost context (f->ghosting set to say so). */
+cairo_t *rs_sch_pen(cairo_t *cr, rs_figure *f, int step);
 
 /* VV, VV1, VV0 and UP from Po. */
 void rs_sch_draw_camera(cairo_t *cr, rs_figure *f);

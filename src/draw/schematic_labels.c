@@ -29,7 +29,7 @@ void rs_sch_label(rs_figure *f, pt q, pt from, rs_role role, const char *markup)
     static const struct { const char *name; int prio; } prios[] = {
         {"<b>Po</b>", 12}, {"<b>V</b>", 11}, {"<b>X</b>", 10}, {"<b>X</b>?", 10}, {"<b>Pa</b>", 9},
         {"<b>VV</b>", 8}, {"<b>N" "\xE2\x83\x97" "</b>", 13}, {"<b>DXTF", 6}, {"<b>DYTF", 6},
-        {"<b>UP</b>", 5}, {"<b>VV0</b>", 4}, {"<b>VV1</b>", 4},
+        {"<b>UP</b>", 5}, {"<b>VV0</b>", 4}, {"<b>VV1</b>", 4}, {"<b>DXTV", 6}, {"<b>DYTV", 6},
     };
     if (f->nlab >= RS_SCHEMATIC_MAX_LABELS || !isfinite(q.x) || !isfinite(q.y))
         return; /* a point not a number (an overflowing scene) is named nowhere */
@@ -42,6 +42,7 @@ void rs_sch_label(rs_figure *f, pt q, pt from, rs_role role, const char *markup)
     l->round = 0;
     l->mark = -1;
     l->prio = 1;
+    l->ghost = f->ghosting;
     for (size_t i = 0; i < sizeof prios / sizeof prios[0]; i++)
         if (strncmp(markup, prios[i].name, strlen(prios[i].name)) == 0)
             l->prio = prios[i].prio;
@@ -170,8 +171,18 @@ void rs_sch_place_labels(cairo_t *cr, rs_figure *f, int round)
                 if (leads && leader_meets(l->q, e, lead / 2 + 1, placed, f->np))
                     continue;
                 snprintf(b.text, sizeof b.text, "%s", l->markup);
+                f->placed_ghost[f->np] = l->ghost;
                 placed[f->np++] = b;
                 done = 1;
+                if (l->ghost) { /* its place and its leader's kept, nothing drawn */
+                    if (leads) {
+                        cairo_move_to(cr, l->q.x, l->q.y);
+                        cairo_line_to(cr, e.x, e.y);
+                        cairo_set_line_width(cr, lead);
+                        rs_sch_reserve(cr, f, 0, RS_INK_FIXED);
+                    }
+                    continue;
+                }
                 int leader = -1;
                 if (leads) { /* a leader line from the point to the box */
                     rs_theme_rgba(cr, f->t->muted, 0.9);

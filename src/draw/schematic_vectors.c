@@ -24,20 +24,27 @@ static dvec3 up_of(const rs_figure *f)
  * always once the scan is under way. */
 static int built(const rs_figure *f, int step) { return f->s->camera >= step; }
 
+cairo_t *rs_sch_pen(cairo_t *cr, rs_figure *f, int step)
+{
+    f->ghosting = !built(f, step) && f->ghost;
+    return f->ghosting ? f->ghost : cr;
+}
+
 void rs_sch_draw_camera(cairo_t *cr, rs_figure *f)
 {
     const rs_snap_camera *c = &f->s->scene->cam;
     const dvec3 Po = c->Po;
     const pt po = panel_point(f, Po);
-    f->mark_VV = f->mark_VV0 = f->mark_VV1 = -1;
-    rs_theme_stroke_style(cr, f->t, RS_ROLE_CORNER, f->lw);
-    if (built(f, RS_CAM_VV1))
-        f->mark_VV1 = rs_sch_arrow(cr, f, po, panel_point(f, d3_add(Po, c->VV1)), f->em * 0.5);
-    if (built(f, RS_CAM_VV0))
-        f->mark_VV0 = rs_sch_arrow(cr, f, po, panel_point(f, d3_add(Po, c->VV0)), f->em * 0.5);
-    rs_theme_stroke_style(cr, f->t, RS_ROLE_VV, f->lw);
-    if (built(f, RS_CAM_VV))
-        f->mark_VV = rs_sch_arrow(cr, f, po, panel_point(f, c->Pa), f->em * 0.7);
+    cairo_t *p = rs_sch_pen(cr, f, RS_CAM_VV1);
+    rs_theme_stroke_style(p, f->t, RS_ROLE_CORNER, f->lw);
+    f->mark_VV1 = rs_sch_arrow(p, f, po, panel_point(f, d3_add(Po, c->VV1)), f->em * 0.5);
+    p = rs_sch_pen(cr, f, RS_CAM_VV0);
+    rs_theme_stroke_style(p, f->t, RS_ROLE_CORNER, f->lw);
+    f->mark_VV0 = rs_sch_arrow(p, f, po, panel_point(f, d3_add(Po, c->VV0)), f->em * 0.5);
+    p = rs_sch_pen(cr, f, RS_CAM_VV);
+    rs_theme_stroke_style(p, f->t, RS_ROLE_VV, f->lw);
+    f->mark_VV = rs_sch_arrow(p, f, po, panel_point(f, c->Pa), f->em * 0.7);
+    f->ghosting = 0;
     rs_theme_stroke_style(cr, f->t, RS_ROLE_UP, f->lw);
     f->mark_UP = rs_sch_arrow(cr, f, po, panel_point(f, d3_add(Po, up_of(f))), f->em * 0.6);
 }
@@ -148,17 +155,19 @@ static pt vector_at(cairo_t *cr, rs_figure *f, dvec3 from, dvec3 d, double k, dv
 void rs_sch_draw_construction(cairo_t *cr, rs_figure *f)
 {
     const rs_snap_camera *c = &f->s->scene->cam;
-    if (f->s->pos != 0 || !built(f, RS_CAM_DXTV))
+    if (f->s->pos != 0)
         return;
     const double kv = ladder(1, fmax(c->W, c->H) / 6);
-    vector_at(cr, f, c->Pa, c->DXTV, kv, c->Pa, RS_ROLE_DXTF, "DXTV");
-    if (built(f, RS_CAM_DYTV))
-        vector_at(cr, f, c->Pa, c->DYTV, kv, c->Pa, RS_ROLE_DYTF, "DYTV");
     const dvec3 p1 = d3_add(c->Po, c->VV1), p0 = d3_add(c->Po, c->VV0);
-    if (built(f, RS_CAM_DXTF))
-        vector_at(cr, f, p1, c->DXTF, f->k, p1, RS_ROLE_DXTF, "DXTF");
-    if (built(f, RS_CAM_DYTF))
-        vector_at(cr, f, p0, c->DYTF, f->k, p0, RS_ROLE_DYTF, "DYTF");
+    vector_at(rs_sch_pen(cr, f, RS_CAM_DXTV), f, c->Pa, c->DXTV, kv, c->Pa, RS_ROLE_DXTF, "DXTV");
+    vector_at(rs_sch_pen(cr, f, RS_CAM_DYTV), f, c->Pa, c->DYTV, kv, c->Pa, RS_ROLE_DYTF, "DYTV");
+    /* named beyond the screen's edge they run to, as the scan names them:
+     * DXTF at its middle row, DYTF at column 0, pixel (0, 0)'s */
+    const dvec3 right = d3_add(p0, d3_add(d3_scale(c->DXTF, c->Tx + 1.0), d3_scale(c->DYTF, c->Ty / 2.0)));
+    const dvec3 below = d3_add(p0, d3_add(d3_scale(c->DXTF, 0.5), d3_scale(c->DYTF, c->Ty + 1.0)));
+    vector_at(rs_sch_pen(cr, f, RS_CAM_DXTF), f, p1, c->DXTF, f->k, right, RS_ROLE_DXTF, "DXTF");
+    vector_at(rs_sch_pen(cr, f, RS_CAM_DYTF), f, p0, c->DYTF, f->k, below, RS_ROLE_DYTF, "DYTF");
+    f->ghosting = 0;
 }
 
 /* The current ray's hit X (the winner's if chosen, else the nearest so far,
@@ -354,19 +363,17 @@ void rs_sch_name_camera(cairo_t *cr, rs_figure *f)
     rs_sch_label(f, pa, (pt){pa.x + f->em, pa.y + f->em}, RS_ROLE_OBJECT, "<b>Pa</b>");
     rs_sch_names(f, mpa);
     pt vv_mid = panel_point(f, d3_add(Po, d3_scale(c->VV, 0.62)));
-    if (built(f, RS_CAM_VV)) {
-        rs_sch_label(f, vv_mid, (pt){vv_mid.x, vv_mid.y + 1}, RS_ROLE_VV, "<b>VV</b>");
-        rs_sch_names(f, f->mark_VV);
-    }
+    rs_sch_pen(cr, f, RS_CAM_VV);
+    rs_sch_label(f, vv_mid, (pt){vv_mid.x, vv_mid.y + 1}, RS_ROLE_VV, "<b>VV</b>");
+    rs_sch_names(f, f->mark_VV);
     pt p1 = panel_point(f, d3_add(Po, c->VV1)), p0 = panel_point(f, d3_add(Po, c->VV0));
-    if (built(f, RS_CAM_VV1)) {
-        rs_sch_label(f, p1, po, RS_ROLE_CORNER, "<b>VV1</b>");
-        rs_sch_names(f, f->mark_VV1);
-    }
-    if (built(f, RS_CAM_VV0)) {
-        rs_sch_label(f, p0, po, RS_ROLE_CORNER, "<b>VV0</b>");
-        rs_sch_names(f, f->mark_VV0);
-    }
+    rs_sch_pen(cr, f, RS_CAM_VV1);
+    rs_sch_label(f, p1, po, RS_ROLE_CORNER, "<b>VV1</b>");
+    rs_sch_names(f, f->mark_VV1);
+    rs_sch_pen(cr, f, RS_CAM_VV0);
+    rs_sch_label(f, p0, po, RS_ROLE_CORNER, "<b>VV0</b>");
+    rs_sch_names(f, f->mark_VV0);
+    f->ghosting = 0;
     rs_sch_label(f, panel_point(f, d3_add(Po, up_of(f))), po, RS_ROLE_UP, "<b>UP</b>");
     rs_sch_names(f, f->mark_UP);
 }

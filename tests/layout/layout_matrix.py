@@ -15,7 +15,9 @@ body text (the schematic's labels, object numbers and legend included).
       each label drawn at two neighbouring sub-steps, how far it moved;
       exits 1 if one moved more than LIMIT pixels (3 by default) while the
       mark it names stayed within LIMIT (X? follows the nearest hit so far
-      from one object to the next).
+      from one object to the next);
+  layout_matrix.py steady-camera SCENE [LIMIT]
+      the same through the camera's construction, VV to VV0.
 
 RAYSTEP names the program (build/raystep by default); the pictures and
 reports go to a temporary folder, removed at the end.
@@ -177,6 +179,29 @@ def run_steady(args):
         reports.append(r)
         k += 1
     subprocess.run(["rm", "-rf", tmp])
+    return moves(scene, reports, limit)
+
+
+def run_steady_camera(args):
+    """The camera's steps, VV to VV0 (entering the scan, DXTF and DYTF
+    move to pixel (0, 0) and V's label comes: not compared)."""
+    scene = args[0]
+    limit = float(args[1]) if len(args) > 1 else 3.0
+    tmp = tempfile.mkdtemp(prefix="rs-layout-camera-")
+    reports = []
+    for k, step in enumerate("camera:" + c for c in ("VV", "DXTV", "DYTV", "RX", "DXTF", "DYTF", "VV1", "VV0")):
+        r, err = export(scene, step, "1024x768", "en", os.path.join(tmp, "c%d" % k))
+        if r is None:
+            print("export failed: " + err)
+            return 2
+        reports.append(r)
+    subprocess.run(["rm", "-rf", tmp])
+    return moves(scene, reports, limit)
+
+
+def moves(scene, reports, limit):
+    """Prints how far each label moved between neighbouring reports; 1 if
+    one moved more than limit while the mark it names stayed."""
     worst = 0.0
     for k in range(1, len(reports)):
         a, b = labels(reports[k - 1]), labels(reports[k])
@@ -201,5 +226,7 @@ if __name__ == "__main__":
         sys.exit(run_check(sys.argv[2:]))
     if len(sys.argv) > 4 and sys.argv[1] == "steady":
         sys.exit(run_steady(sys.argv[2:]))
+    if len(sys.argv) > 2 and sys.argv[1] == "steady-camera":
+        sys.exit(run_steady_camera(sys.argv[2:]))
     print(__doc__, file=sys.stderr)
     sys.exit(2)

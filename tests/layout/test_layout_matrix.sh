@@ -5,7 +5,8 @@
 # it does not name (layout_matrix.py check, one TAP line per scene, size
 # and language); and, stepping through four pixels of three scenes, no label
 # moves more than 3 pixels from one sub-step to the next unless the mark it
-# names moved (layout_matrix.py steady). Prints TAP lines.
+# names moved (layout_matrix.py steady), nor from one step of the camera's
+# construction to the next (steady-camera). Prints TAP lines.
 RAYSTEP=${RAYSTEP:-build/raystep}; export RAYSTEP
 # A sanitizer's build draws several times slower and checks memory, not the
 # layout, which is the plain build's to check: it draws one step a scene.
@@ -21,11 +22,15 @@ fi
 steady() { python3 tests/layout/layout_matrix.py steady "$@"; }
 check "lecture-16x12, pixel (8, 6): the labels keep their places from sub-step to sub-step" \
   steady scenes/lecture-16x12.scene 8 6
+check "lecture-16x12: the labels keep their places through the camera's construction" \
+  python3 tests/layout/layout_matrix.py steady-camera scenes/lecture-16x12.scene
 if [ -z "$LAYOUT_MATRIX_QUICK" ]; then
   check "lecture, pixel (160, 120): the labels keep their places" steady scenes/lecture.scene 160 120
   check "lecture, pixel (5, 125), a far hit on the ground: the labels keep their places" \
     steady scenes/lecture.scene 5 125
   check "shapes, pixel (5, 5): the labels keep their places" steady scenes/shapes.scene 5 5
+  check "shadows: the labels keep their places through the camera's construction" \
+    python3 tests/layout/layout_matrix.py steady-camera scenes/shadows.scene
 fi
 # the legend gives the lecture's words once, in the view's language, each
 # name with its symbol and whole (no-break spaces: it wraps between entries)
