@@ -39,6 +39,22 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
 static const char *const slab_names[3][2] = {
     {"sx_min", "sx_max"}, {"sy_min", "sy_max"}, {"sz_min", "sz_max"}};
 
+/* How each slab's crossings and the overlap come from the inputs (step.h's
+ * rs_derive_line); an axis the stable family does not divide by records no
+ * crossings, and its lines are left out. */
+#define SLABS {"sx_min = (min.x − P.x)/V.x = ({min.x} − {P.x})/{V.x} = {sx_min}", NULL}, \
+    {"sx_max = (max.x − P.x)/V.x = ({max.x} − {P.x})/{V.x} = {sx_max}", NULL}, \
+    {"sy_min = (min.y − P.y)/V.y = ({min.y} − {P.y})/{V.y} = {sy_min}", NULL}, \
+    {"sy_max = (max.y − P.y)/V.y = ({max.y} − {P.y})/{V.y} = {sy_max}", NULL}, \
+    {"sz_min = (min.z − P.z)/V.z = ({min.z} − {P.z})/{V.z} = {sz_min}", NULL}, \
+    {"sz_max = (max.z − P.z)/V.z = ({max.z} − {P.z})/{V.z} = {sz_max}", NULL}
+#define OVERLAP {"s_near = {s_near}", N_("s_near: the last of the three entries, the nearer crossing of each slab")}, \
+    {"s_far = {s_far}", N_("s_far: the first of the three exits, the farther crossing of each slab")}
+static const rs_derive_line derive_naive[] = {SLABS, OVERLAP, {NULL, NULL}};
+static const rs_derive_line derive_stable[] = {
+    {"s = (min − Xp)/Xv, (max − Xp)/Xv", N_("the textbook's slabs, except that an axis with Xv = 0 is tested without dividing: P between its faces or not")},
+    SLABS, OVERLAP, {NULL, NULL}};
+
 /*
  * Naive: s = (min − Xp)/Xv straight, trusting IEEE infinities when Xv = 0.
  * That fails when P lies on a face plane: 0/0 is NaN, and with Xv = −0 the
@@ -55,6 +71,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula f
                          ? N_("naive slabs: s = (min − Xp)/Xv, (max − Xp)/Xv per axis")
                          : N_("stable slabs: per axis, Xv = 0 tested without dividing");
         tr->substituted = "{s_near} ≤ s ≤ {s_far}";
+        tr->derive = fm == RS_FORMULA_NAIVE ? derive_naive : derive_stable;
         rs_trace_vector(tr, "P", P);
         rs_trace_vector(tr, "V", V);
         rs_trace_vector(tr, "min", lo);

@@ -103,6 +103,29 @@ static void coefficients(vec3 f, vec3 V, vec3 A, real m, rs_formula fm, real q[3
     q[2] = rs_dot2(fx, fy, 4);
 }
 
+/* How m, the side's a, b, c and Δ and the cap's root come from the inputs
+ * (step.h's rs_derive_line). */
+#define CONE_M {"m = 1 + r²/h² = 1 + {r}²/{h}² = {m}", N_("m: the cone's slope, from |Y|² = m·(Y·A)², Y = f + s·V")}
+#define CONE_ABC {"a = V·V − m·(V·A)² = {V}·{V} − {m}·({V}·{A})² = {a}", NULL}, \
+    {"b = 2·(V·f − m·(V·A)·(f·A)) = 2·({V}·{f} − {m}·({V}·{A})·({f}·{A})) = {b}", NULL}, \
+    {"c = f·f − m·(f·A)² = {f}·{f} − {m}·({f}·{A})² = {c}", NULL}
+static const rs_derive_line derive_naive[] = {
+    CONE_M,
+    {"f = P − C = {P} − {C} = {f}", N_("f: the vector from the apex C to the ray's origin P")},
+    CONE_ABC,
+    {"Δ = b² − 4ac = {b}² − 4·{a}·{c} = {Δ}", NULL},
+    {"s_base = (h − f·A)/(V·A) = ({h} − {f}·{A})/({V}·{A}) = {s_base}", NULL},
+    {NULL, NULL}};
+static const rs_derive_line derive_stable[] = {
+    CONE_M,
+    {"f = P + s0·V − C = {P} + {s0}·{V} − {C} = {f}",
+     N_("f: from the apex C to the line's origin, moved by s0 to the point nearest C when P is far, so that a, b, c are of the cone's size (s = t + s0)")},
+    CONE_ABC,
+    {"Δ = b² − 4ac = {b}² − 4·{a}·{c} = {Δ}",
+     N_("the textbook's Δ, each product compensated (Kahan); a Δ just below 0 is the apex's double root")},
+    {"s_base = s0 + (h − f·A)/(V·A) = {s0} + ({h} − {f}·{A})/({V}·{A}) = {s_base}", NULL},
+    {NULL, NULL}};
+
 static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula fm, rs_hit *hit,
                      rs_trace_object *tr)
 {
@@ -141,6 +164,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula f
                            "cap as a plane");
         tr->substituted = fm == RS_FORMULA_NAIVE ? "{a}·s² + {b}·s + {c} = 0"
                                                  : "{a}·t² + {b}·t + {c} = 0,  s = t + {s0}";
+        tr->derive = fm == RS_FORMULA_NAIVE ? derive_naive : derive_stable;
         rs_trace_vector(tr, "P", P);
         rs_trace_vector(tr, "V", V);
         rs_trace_vector(tr, "C", C);
@@ -150,6 +174,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula f
         rs_trace_scalar(tr, "m", m);
         if (fm != RS_FORMULA_NAIVE)
             rs_trace_scalar(tr, "s0", s0);
+        rs_trace_vector(tr, "f", f);
         rs_trace_scalar(tr, "a", a);
         rs_trace_scalar(tr, "b", b);
         rs_trace_scalar(tr, "c", c);

@@ -48,13 +48,40 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
  * but across the axis: l = f⊥ − (V⊥·f⊥ / a)·V⊥ is the offset from the axis
  * of the line's point nearest to it, Δ = 4a·(r − |l|)·(r + |l|).
  */
-static real side_discriminant(vec3 fp, vec3 Vp, real a, real b, real c, real r, rs_formula fm)
+static real side_discriminant(vec3 fp, vec3 Vp, real a, real b, real c, real r, rs_formula fm,
+                              rs_trace_object *tr)
 {
     if (fm == RS_FORMULA_NAIVE)
         return b * b - 4 * a * c;
-    real l = v3_len(v3_sub(fp, v3_scale(Vp, v3_dot(Vp, fp) / a)));
+    const vec3 lv = v3_sub(fp, v3_scale(Vp, v3_dot(Vp, fp) / a));
+    if (tr)
+        rs_trace_vector(tr, "l", lv);
+    real l = v3_len(lv);
     return 4 * a * (r - l) * (r + l);
 }
+
+/* How the side's a, b, c and Δ and the caps' roots come from the inputs
+ * (step.h's rs_derive_line). */
+#define PERP {"f = P − C = {P} − {C} = {f}", N_("f: the vector from the base's centre C to the ray's origin P")}, \
+             {"f⊥ = f − (f·A)·A = {f⊥}", N_("f⊥, V⊥: the parts of f and V across the axis A")}, \
+             {"V⊥ = V − (V·A)·A = {V⊥}", NULL}, \
+             {"|f⊥ + s·V⊥|² = r²  ⇒  (V⊥·V⊥)·s² + 2·(V⊥·f⊥)·s + f⊥·f⊥ − r² = 0", NULL}, \
+             {"a = V⊥·V⊥ = {V⊥}·{V⊥} = {a}", NULL}, {"b = 2·V⊥·f⊥ = 2·{V⊥}·{f⊥} = {b}", NULL}, \
+             {"c = f⊥·f⊥ − r² = {f⊥}·{f⊥} − {r}² = {c}", NULL}
+#define CAPS {"s_base = −(f·A)/(V·A) = −({f}·{A})/({V}·{A}) = {s_base}", NULL}, \
+             {"s_top = (h − f·A)/(V·A) = ({h} − {f}·{A})/({V}·{A}) = {s_top}", NULL}
+static const rs_derive_line derive_naive[] = {
+    PERP,
+    {"Δ = b² − 4ac = {b}² − 4·{a}·{c} = {Δ}", NULL},
+    CAPS,
+    {NULL, NULL}};
+static const rs_derive_line derive_stable[] = {
+    PERP,
+    {"l = f⊥ − (b/2a)·V⊥ = {l}", N_("l: from the axis to the line's point nearest it")},
+    {"Δ = b² − 4ac = 4a·(r − |l|)·(r + |l|) = 4·{a}·({r} − |{l}|)·({r} + |{l}|) = {Δ}",
+     N_("the same Δ, rearranged: b² and 4ac nearly cancel on a thin or far cylinder, r − |l| does not")},
+    CAPS,
+    {NULL, NULL}};
 
 static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula fm, rs_hit *hit,
                      rs_trace_object *tr)
@@ -78,14 +105,18 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula f
         tr->method = fm == RS_FORMULA_NAIVE
                          ? N_("naive quadratic for the side, (−b ± √Δ)/2a; caps as planes")
                          : N_("stable quadratic for the side, compensated b and c, "
-                           "Δ = 4a·(r² − |l|²), s = q/a and c/q; caps as planes");
+                           "Δ = b² − 4ac as 4a·(r − |l|)·(r + |l|), s = q/a and c/q; caps as planes");
         tr->substituted = "{a}·s² + {b}·s + {c} = 0";
+        tr->derive = fm == RS_FORMULA_NAIVE ? derive_naive : derive_stable;
         rs_trace_vector(tr, "P", P);
         rs_trace_vector(tr, "V", V);
         rs_trace_vector(tr, "C", C);
         rs_trace_vector(tr, "A", A);
         rs_trace_scalar(tr, "r", r);
         rs_trace_scalar(tr, "h", h);
+        rs_trace_vector(tr, "f", f);
+        rs_trace_vector(tr, "f⊥", fp);
+        rs_trace_vector(tr, "V⊥", Vp);
         rs_trace_scalar(tr, "a", a);
         rs_trace_scalar(tr, "b", b);
         rs_trace_scalar(tr, "c", c);
@@ -99,7 +130,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula f
     int n = 0;
     /* The side, unless V ∥ A (a = 0): then the line never crosses it. */
     if (a > 0) {
-        real disc = side_discriminant(fp, Vp, a, b, c, r, fm);
+        real disc = side_discriminant(fp, Vp, a, b, c, r, fm, tr);
         if (tr)
             rs_trace_scalar(tr, "Δ", disc);
         if (disc >= 0) {

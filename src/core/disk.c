@@ -36,6 +36,22 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
     return RS_OK;
 }
 
+/* How a, b and the plane's root come from the inputs (step.h's rs_derive_line). */
+static const rs_derive_line derive_naive[] = {
+    {"d = −N·C = −{N}·{C} = {d}", N_("d: the textbook plane N·X + d = 0 through C")},
+    {"a = N·V = {N}·{V} = {a}", NULL},
+    {"b = N·P + d = {N}·{P} + {d} = {b}", NULL},
+    {"s_plane = −b/a = −{b}/{a} = {s_plane}", N_("the plane's root: kept if its point X lies within r of C")},
+    {"|X − C|² = |P + s·V − C|² = {|X − C|²},  r² = {r}²", NULL},
+    {NULL, NULL}};
+static const rs_derive_line derive_stable[] = {
+    {"a = N·V = {N}·{V} = {a}", NULL},
+    {"b = N·P + d = N·(P − C) = {N}·({P} − {C}) = {b}",
+     N_("the textbook's N·P + d (d = −N·C), rearranged: N·P and N·C nearly cancel when P and C are far from the origin, P − C does not")},
+    {"s_plane = −b/a = −{b}/{a} = {s_plane}", N_("the plane's root: kept if its point X lies within r of C")},
+    {"|X − C|² = |P + s·V − C|² = {|X − C|²},  r² = {r}²", NULL},
+    {NULL, NULL}};
+
 /* As the plane (plane.c): the naive b = N·P + d, d = −N·C, cancels far from
  * the origin; the stable b = N·(P − C) does not. The plane's root is a term
  * "s_plane"; it becomes a root of the record only if it falls on the disk,
@@ -51,6 +67,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula f
                          ? N_("naive linear: N·X + d = 0, s = −(N·P + d)/(N·V), then |X − C|² ≤ r²")
                          : N_("stable linear: s = −N·(P − C)/(N·V), then |X − C|² ≤ r²");
         tr->substituted = "{a}·s + {b} = 0";
+        tr->derive = fm == RS_FORMULA_NAIVE ? derive_naive : derive_stable;
         rs_trace_vector(tr, "P", P);
         rs_trace_vector(tr, "V", V);
         rs_trace_vector(tr, "C", C);

@@ -44,7 +44,17 @@ const char *rs_door_trace_num(const rs_tnum *v, int digits, char *buf, size_t n)
     return rs_num_format(r, digits, buf, n);
 }
 
-/* Copies record t, its equation expanded with `digits` digits. */
+static void free_record(rs_trace_rec *o)
+{
+    free(o->substituted);
+    for (int i = 0; i < o->nderive; i++)
+        free(o->derive[i]);
+    o->substituted = NULL;
+    o->nderive = 0;
+}
+
+/* Copies record t, its equation and the lines of its derivation whose terms
+ * it has, expanded with `digits` digits. */
 static rs_status copy_record(const rs_trace_object *t, int digits, rs_trace_rec *o, rs_error *e)
 {
     memset(o, 0, sizeof *o);
@@ -52,6 +62,19 @@ static rs_status copy_record(const rs_trace_object *t, int digits, rs_trace_rec 
     if (!o->substituted)
         return rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory");
     rs_trace_expand(t, t->substituted, digits, o->substituted, EQ_BUF);
+    for (const rs_derive_line *d = t->derive; d && d->form && o->nderive < RS_DERIVE_LINES; d++) {
+        char *line = malloc(EQ_BUF);
+        if (!line) {
+            free_record(o);
+            return rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory");
+        }
+        if (rs_trace_expand(t, d->form, digits, line, EQ_BUF) > 0) {
+            free(line); /* a term this ray did not reach */
+            continue;
+        }
+        o->derive_note[o->nderive] = d->note;
+        o->derive[o->nderive++] = line;
+    }
     o->object = t->object;
     o->kind = t->kind, o->method = t->method, o->equation = t->equation, o->why = t->why;
     o->nterms = t->nterms;
@@ -143,7 +166,7 @@ rs_status rs_door_trace_pixel(rs_core *c, int x, int y, int eq_digits, rs_trace_
 void rs_door_trace_free(rs_trace_report *o)
 {
     for (int k = 0; k < o->nobjects; k++)
-        free(o->objects[k].substituted);
+        free_record(&o->objects[k]);
     free(o->objects);
     o->objects = NULL;
     o->nobjects = 0;

@@ -27,6 +27,22 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
     return RS_OK;
 }
 
+/* How a and b come from the inputs (step.h's rs_derive_line). */
+static const rs_derive_line derive_naive[] = {
+    {"(P + s·V − Q)·N = 0  ⇒  (N·V)·s + N·P + d = 0,  d = −N·Q", NULL},
+    {"d = −N·Q = −{N}·{Q} = {d}", N_("d: the textbook plane N·X + d = 0 through Q")},
+    {"a = N·V = {N}·{V} = {a}", NULL},
+    {"b = N·P + d = {N}·{P} + {d} = {b}", NULL},
+    {"s = −b/a = −{b}/{a}", NULL},
+    {NULL, NULL}};
+static const rs_derive_line derive_stable[] = {
+    {"(P + s·V − Q)·N = 0  ⇒  (N·V)·s + N·(P − Q) = 0", NULL},
+    {"a = N·V = {N}·{V} = {a}", NULL},
+    {"b = N·P + d = N·(P − Q) = {N}·({P} − {Q}) = {b}",
+     N_("the textbook's N·P + d (d = −N·Q), rearranged: N·P and N·Q nearly cancel when P and Q are far from the origin, P − Q does not")},
+    {"s = −b/a = −{b}/{a}", NULL},
+    {NULL, NULL}};
+
 /*
  * b = N·(P − Q). Naive: the textbook plane N·X + d = 0 with d = −N·Q, so
  * b = N·P + d, a difference of two large numbers when P and Q are far from
@@ -44,6 +60,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula f
         tr->method = fm == RS_FORMULA_NAIVE ? N_("naive linear: N·X + d = 0, s = −(N·P + d)/(N·V)")
                                             : N_("stable linear: s = −N·(P − Q)/(N·V)");
         tr->substituted = "{a}·s + {b} = 0";
+        tr->derive = fm == RS_FORMULA_NAIVE ? derive_naive : derive_stable;
         rs_trace_vector(tr, "P", P);
         rs_trace_vector(tr, "V", V);
         rs_trace_vector(tr, "Q", Q);

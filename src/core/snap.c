@@ -206,6 +206,7 @@ static void fill_record(rs_snap_record *o, const rs_trace_object *t)
     o->method = t->method;
     o->equation = t->equation;
     o->substituted = t->substituted;
+    o->derive = t->derive;
     o->why = t->why;
     o->nterms = t->nterms < RS_TRACE_TERMS ? t->nterms : RS_TRACE_TERMS;
     for (int i = 0; i < o->nterms; i++) {

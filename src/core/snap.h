@@ -130,6 +130,7 @@ typedef struct rs_snap_term {
 typedef struct rs_snap_record {
     int object;
     const char *kind, *method, *equation, *substituted, *why; /* the core's static text */
+    const rs_derive_line *derive; /* how the coefficients are formed (step.h), or NULL */
     int nterms;
     rs_snap_term terms[RS_TRACE_TERMS];
     int nroots;

@@ -30,6 +30,28 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
     return RS_OK;
 }
 
+/* How a, b, c and Δ come from the inputs (step.h's rs_derive_line): the
+ * textbook's in the naive family; the stable one shows the textbook's Δ
+ * beside the form it computes, and why. */
+#define F_LINE {"f = P − C = {P} − {C} = {f}", N_("f: the vector from the centre C to the ray's origin P")}
+#define EXPAND {"|f + s·V|² = r²  ⇒  (V·V)·s² + 2·(V·f)·s + f·f − r² = 0", NULL}
+#define ABC {"a = V·V = {V}·{V} = {a}", NULL}, {"b = 2·V·f = 2·{V}·{f} = {b}", NULL}, \
+            {"c = f·f − r² = {f}·{f} − {r}² = {c}", NULL}
+static const rs_derive_line derive_naive[] = {
+    F_LINE, EXPAND, ABC,
+    {"Δ = b² − 4ac = {b}² − 4·{a}·{c} = {Δ}", NULL},
+    {"s = (−b ± √Δ)/2a = (−{b} ± √{Δ})/(2·{a})", NULL},
+    {NULL, NULL}};
+static const rs_derive_line derive_stable[] = {
+    F_LINE, EXPAND, ABC,
+    {"l = f − (b/2a)·V = {f} − ({b}/(2·{a}))·{V} = {l}",
+     N_("l: the part of f perpendicular to V, from C to the line's point nearest C")},
+    {"Δ = b² − 4ac = 4a·(r² − |l|²) = 4·{a}·({r}² − |{l}|²) = {Δ}",
+     N_("the same Δ, rearranged: b² and 4ac nearly cancel on a small or far sphere, r² − |l|² does not")},
+    {"s = (−b ± √Δ)/2a = q/a, c/q,  q = −(b + sign(b)·√Δ)/2",
+     N_("rearranged so that −b and √Δ, nearly equal, are never subtracted")},
+    {NULL, NULL}};
+
 /*
  * The discriminant Δ = b² − 4ac. Naive: as written, which cancels
  * catastrophically when the sphere is small and far (b² ≈ 4ac, and c itself
@@ -72,8 +94,9 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula f
         tr->method = fm == RS_FORMULA_NAIVE
                          ? N_("naive quadratic: s = (−b ± √Δ)/2a, Δ = b² − 4ac")
                          : N_("stable quadratic: b, c by compensated dot products, "
-                           "Δ = 4a·(r² − |l|²), q = −(b + sign(b)·√Δ)/2, s = q/a and c/q");
+                           "Δ = b² − 4ac as 4a·(r² − |l|²), q = −(b + sign(b)·√Δ)/2, s = q/a and c/q");
         tr->substituted = "{a}·s² + {b}·s + {c} = 0";
+        tr->derive = fm == RS_FORMULA_NAIVE ? derive_naive : derive_stable;
         rs_trace_vector(tr, "P", P);
         rs_trace_vector(tr, "V", V);
         rs_trace_vector(tr, "C", C);

@@ -99,6 +99,20 @@ enum {
 #define RS_TRACE_TERMS 24 /* the torus needs the most: origin shift, 5 coefficients, steps */
 #define RS_TRACE_ROOTS 4  /* a quartic has at most four real roots */
 
+/* One line of an object's derivation: how a coefficient comes from the
+ * inputs, "a = V·V = {V}·{V} = {a}", the symbolic form, then the same with
+ * the record's terms as {fields} written in, then its value; a field may
+ * name a vector's component, {P.x}. A line is shown only when every field
+ * it names is in the record. note: what a new name means, or why a stable
+ * formula is rearranged from the textbook's (a message, N_), or NULL.
+ * Static arrays, ended by a line whose form is NULL. */
+typedef struct rs_derive_line {
+    const char *form;
+    const char *note;
+} rs_derive_line;
+
+#define RS_DERIVE_LINES 24 /* lines of a derivation: the triangle's Möller–Trumbore has most */
+
 /* Rays cast, by kind, under the rules of docs/effects.md. */
 typedef struct rs_ray_counts {
     unsigned long long primary;    /* Tx·Ty·N² (N of `antialias`, 1 without) */

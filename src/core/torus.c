@@ -284,9 +284,10 @@ static void record_tube(rs_trace_object *tr, const real *crit, int nc, const rea
 }
 
 /* The quartic's coefficients a..e (c[4]..c[0]) in the record, as both
- * formulas show them. */
-static void trace_quartic(rs_trace_object *tr, const real c[5])
+ * formulas show them, after the f they are formed from. */
+static void trace_quartic(rs_trace_object *tr, vec3 f, const real c[5])
 {
+    rs_trace_vector(tr, "f", f);
     rs_trace_scalar(tr, "a", c[4]);
     rs_trace_scalar(tr, "b", c[3]);
     rs_trace_scalar(tr, "c", c[2]);
@@ -311,7 +312,7 @@ static int stable_roots(vec3 P, vec3 f, vec3 V, vec3 A, real R, real r, real s[4
         quartic(f0, V, A, R, r, c);
         rs_trace_scalar(tr, "s0", s0);
         rs_trace_vector(tr, "P'", v3_add(P, v3_scale(V, s0)));
-        trace_quartic(tr, c);
+        trace_quartic(tr, f0, c);
     }
     tube_line L;
     L.z0 = v3_dot(f0, A);
@@ -340,7 +341,7 @@ static int naive_roots(vec3 f, vec3 V, vec3 A, real R, real r, real s[4], rs_tra
     real c[5];
     quartic(f, V, A, R, r, c);
     if (tr) {
-        trace_quartic(tr, c);
+        trace_quartic(tr, f, c);
     }
     rs_quartic_steps st;
     const int n = rs_quartic_roots(c, s, tr ? &st : NULL);
@@ -348,6 +349,28 @@ static int naive_roots(vec3 f, vec3 V, vec3 A, real R, real r, real s[4], rs_tra
         record_ferrari(tr, &st);
     return n;
 }
+
+/* How the quartic's coefficients come from the inputs (quartic() above;
+ * step.h's rs_derive_line). */
+#define TORUS_COEFFS {"a = (V·V)² = ({V}·{V})² = {a}", NULL}, \
+    {"b = 4·(V·V)·(V·f) = 4·({V}·{V})·({V}·{f}) = {b}", NULL}, \
+    {"c = 2·(V·V)·(f·f + R² − r²) + 4·(V·f)² − 4R²·(V·V − (V·A)²) = " \
+     "2·({V}·{V})·({f}·{f} + {R}² − {r}²) + 4·({V}·{f})² − 4·{R}²·({V}·{V} − ({V}·{A})²) = {c}", NULL}, \
+    {"d = 4·(V·f)·(f·f + R² − r²) − 8R²·(V·f − (V·A)·(f·A)) = " \
+     "4·({V}·{f})·({f}·{f} + {R}² − {r}²) − 8·{R}²·({V}·{f} − ({V}·{A})·({f}·{A})) = {d}", NULL}, \
+    {"e = (f·f + R² − r²)² − 4R²·(f·f − (f·A)²) = " \
+     "({f}·{f} + {R}² − {r}²)² − 4·{R}²·({f}·{f} − ({f}·{A})²) = {e}", NULL}
+static const rs_derive_line derive_naive[] = {
+    {"f = P − C = {P} − {C} = {f}", N_("f: the vector from the centre C to the ray's origin P; Y = f + s·V")},
+    TORUS_COEFFS,
+    {NULL, NULL}};
+static const rs_derive_line derive_stable[] = {
+    {"f = P' − C = {P'} − {C} = {f}",
+     N_("f: from the centre C to P' = P + s0·V, the line's point nearest C, so that the numbers are of the torus's size (s = t + s0)")},
+    TORUS_COEFFS,
+    {"(ρ − R)² + (Y·A)² = r²,  ρ = |Y − (Y·A)·A|",
+     N_("the quartic, rearranged: its roots are found on this distance form, whose terms a thin tube does not cancel as the quartic's R⁴-sized ones")},
+    {NULL, NULL}};
 
 static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula fm, rs_hit *hit,
                      rs_trace_object *tr)
@@ -363,6 +386,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula f
         tr->substituted = fm == RS_FORMULA_NAIVE
                               ? "{a}·s⁴ + {b}·s³ + {c}·s² + {d}·s + {e} = 0"
                               : "{a}·t⁴ + {b}·t³ + {c}·t² + {d}·t + {e} = 0,  s = t + {s0}";
+        tr->derive = fm == RS_FORMULA_NAIVE ? derive_naive : derive_stable;
         rs_trace_vector(tr, "P", P);
         rs_trace_vector(tr, "V", V);
         rs_trace_vector(tr, "C", C);

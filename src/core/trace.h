@@ -33,6 +33,7 @@ typedef struct rs_trace_object {
     const char *method;      /* how it was solved: "stable quadratic", "naive quadratic", ... */
     const char *equation;    /* the implicit equation, e.g. "|P + s·V − C|² = r²" */
     const char *substituted; /* template with {term} fields: "{a}·s² + {b}·s + {c} = 0" */
+    const rs_derive_line *derive; /* how each coefficient is formed, or NULL (step.h) */
     int nterms;
     rs_term terms[RS_TRACE_TERMS]; /* inputs, coefficients, discriminant, steps, in order */
     int nroots;
@@ -57,9 +58,12 @@ void rs_trace_root(rs_trace_object *t, real s);                       /* inserts
 const rs_term *rs_trace_find(const rs_trace_object *t, const char *name); /* NULL if absent */
 
 /* Expands tmpl (usually t->substituted), writing each {name} field as the
- * term's value with `digits` significant digits ("(x, y, z)" for vectors).
- * Writes at most n bytes, always NUL-terminated. */
-void rs_trace_expand(const rs_trace_object *t, const char *tmpl, int digits, char *buf, size_t n);
+ * term's value with `digits` significant digits ("(x, y, z)" for vectors),
+ * {name.x} as one component; a negative number after "·", "−" or "√", or
+ * before a power, is put in parentheses, as on the board: "4·1·(-24)".
+ * Writes at most n bytes, always NUL-terminated. Returns the number of
+ * fields that name no term (written "?"). */
+int rs_trace_expand(const rs_trace_object *t, const char *tmpl, int digits, char *buf, size_t n);
 
 
 #endif

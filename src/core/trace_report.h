@@ -37,6 +37,9 @@ typedef struct rs_trace_rec {
     int object;
     const char *kind, *method, *equation, *why; /* the core's static text; may be NULL */
     char *substituted; /* the equation with its terms' values written in (trace_pixel's digits) */
+    int nderive;       /* lines of the derivation whose terms the record has (step.h) */
+    char *derive[RS_DERIVE_LINES];           /* each written in, as substituted */
+    const char *derive_note[RS_DERIVE_LINES]; /* its note (a message), or NULL */
     int nterms;
     rs_trace_term terms[RS_TRACE_TERMS];
     int nroots;

@@ -56,6 +56,8 @@ static real diff_of_products(real a, real b, real c, real d)
 typedef struct bary {
     real u, v, w, det, s;
     const char *miss; /* NULL if inside */
+    vec3 E1, E2, T, p, q; /* Möller–Trumbore's edges and cross products, for the record */
+    real eA, eB, eC;      /* Woop's edge functions U, V, W: det times w, u, v */
 } bary;
 
 /*
@@ -89,6 +91,7 @@ static bary woop(vec3 A, vec3 B, vec3 C, vec3 P, vec3 V)
         W = diff_of_products(Bx, Ay, By, Ax);
     }
     r.det = U + Vw + W;
+    r.eA = U, r.eB = Vw, r.eC = W;
     if (r.det != 0) {
         r.w = U / r.det;
         r.u = Vw / r.det;
@@ -114,11 +117,13 @@ static bary moller(vec3 A, vec3 B, vec3 C, vec3 P, vec3 V)
     vec3 E1 = v3_sub(B, A), E2 = v3_sub(C, A);
     vec3 p = v3_cross(V, E2);
     r.det = v3_dot(E1, p);
+    r.E1 = E1, r.E2 = E2, r.p = p;
     if (r.det == 0) {
         r.miss = N_("V ∥ triangle (det = 0): no intersection");
         return r;
     }
     vec3 T = v3_sub(P, A), q = v3_cross(T, E1);
+    r.E1 = E1, r.E2 = E2, r.T = T, r.p = p, r.q = q;
     r.u = v3_dot(T, p) / r.det;
     r.v = v3_dot(V, q) / r.det;
     r.w = 1 - r.u - r.v;
@@ -132,6 +137,28 @@ static bary moller(vec3 A, vec3 B, vec3 C, vec3 P, vec3 V)
     return r;
 }
 
+/* How the weights and s come from the inputs (step.h's rs_derive_line). */
+static const rs_derive_line derive_naive[] = {
+    {"E1 = B − A = {B} − {A} = {E1}", N_("E1, E2: the edges from A; Cramer's rule solves A + u·E1 + v·E2 = P + s·V")},
+    {"E2 = C − A = {C} − {A} = {E2}", NULL},
+    {"T = P − A = {P} − {A} = {T}", NULL},
+    {"p = V × E2 = {V} × {E2} = {p}", NULL},
+    {"q = T × E1 = {T} × {E1} = {q}", NULL},
+    {"det = E1·p = {E1}·{p} = {det}", NULL},
+    {"u = T·p/det = {T}·{p}/{det} = {u}", NULL},
+    {"v = V·q/det = {V}·{q}/{det} = {v}", NULL},
+    {"w = 1 − u − v = 1 − {u} − {v} = {w}", NULL},
+    {"s = E2·q/det = {E2}·{q}/{det} = {s}", NULL},
+    {NULL, NULL}};
+static const rs_derive_line derive_stable[] = {
+    {"det = e_A + e_B + e_C = {e_A} + {e_B} + {e_C} = {det}",
+     N_("e_A, e_B, e_C: edge functions, 2-D cross products of the vertices once V is sheared onto an axis; triangles sharing an edge compute it from the same numbers, so no line slips between them")},
+    {"u = T·(V × E2)/det = e_B/det = {e_B}/{det} = {u}", NULL},
+    {"v = V·(T × E1)/det = e_C/det = {e_C}/{det} = {v}", NULL},
+    {"w = 1 − u − v = e_A/det = {e_A}/{det} = {w}", NULL},
+    {"s = E2·(T × E1)/det = {s}", NULL},
+    {NULL, NULL}};
+
 static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula fm, rs_hit *hit,
                      rs_trace_object *tr)
 {
@@ -141,6 +168,7 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula f
                          ? N_("naive: Möller–Trumbore (Cramer's rule)")
                          : N_("stable: watertight shear-and-scale test (Woop, Benthin, Wald 2013)");
         tr->substituted = "P + {s}·V = {w}·A + {u}·B + {v}·C";
+        tr->derive = fm == RS_FORMULA_NAIVE ? derive_naive : derive_stable;
         rs_trace_vector(tr, "P", P);
         rs_trace_vector(tr, "V", V);
         rs_trace_vector(tr, "A", A);
@@ -153,6 +181,19 @@ static int intersect(const rs_object *o, vec3 P, vec3 V, real smin, rs_formula f
         return 0;
     }
     bary r = fm == RS_FORMULA_NAIVE ? moller(A, B, C, P, V) : woop(A, B, C, P, V);
+    if (tr && fm == RS_FORMULA_NAIVE) {
+        rs_trace_vector(tr, "E1", r.E1);
+        rs_trace_vector(tr, "E2", r.E2);
+        if (r.det != 0) {
+            rs_trace_vector(tr, "T", r.T);
+            rs_trace_vector(tr, "q", r.q);
+        }
+        rs_trace_vector(tr, "p", r.p);
+    } else if (tr) {
+        rs_trace_scalar(tr, "e_A", r.eA);
+        rs_trace_scalar(tr, "e_B", r.eB);
+        rs_trace_scalar(tr, "e_C", r.eC);
+    }
     if (tr) {
         rs_trace_scalar(tr, "det", r.det);
         rs_trace_scalar(tr, "u", r.u);

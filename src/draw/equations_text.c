@@ -97,7 +97,7 @@ void rs_eq_vec_cols(rs_eq_text *t, rs_eq_line *l, dvec3 v, int digits, const cha
 
 /* A term's name typeset: vectors of one letter get an arrow, a suffix after
  * '_' or trailing digits become a subscript ("s_near" → s with "near" below,
- * "s1" → s₁). */
+ * "s1" → s₁); "f⊥" gets its arrow over the f. */
 void rs_eq_name(rs_eq_line *l, const char *nm, int dim)
 {
     const char *us = strchr(nm, '_');
@@ -107,10 +107,18 @@ void rs_eq_name(rs_eq_line *l, const char *nm, int dim)
             base--;
     char b[64];
     snprintf(b, sizeof b, "%.*s", (int)base, nm);
+    /* "f⊥", the part of f across an axis: the arrow over f, before the ⊥ */
+    const size_t perp = base > 3 && strcmp(b + base - 3, "\xE2\x8A\xA5") == 0 ? base - 3 : base;
     rs_eq_tag(l, "<i>");
-    rs_eq_plain(l, b);
-    if (dim == 3 && g_utf8_strlen(b, -1) == 1)
+    if (dim == 3 && g_utf8_strlen(b, (gssize)perp) == 1) {
+        char one[8];
+        snprintf(one, sizeof one, "%.*s", (int)perp, b);
+        rs_eq_plain(l, one);
         rs_eq_plain(l, ARROW);
+        rs_eq_plain(l, b + perp);
+    } else {
+        rs_eq_plain(l, b);
+    }
     rs_eq_tag(l, "</i>");
     const char *sub = us ? us + 1 : nm + base;
     if (*sub) {

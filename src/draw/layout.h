@@ -172,8 +172,8 @@ typedef struct rs_code_vars {
 rs_code_vars rs_code_state(const rs_snap *s);
 
 /* ---- equations panel (panel_equations.c, equations_*.c) ------------------- */
-#define RS_EQ_MAX_LINES 64
-#define RS_EQ_MAX_VALUES 160
+#define RS_EQ_MAX_LINES 128  /* every object of a pixel in full, each with its derivation */
+#define RS_EQ_MAX_VALUES 480 /* a torus's coefficients name V, f and A a dozen times each */
 
 /* How a line of the equations panel is set. */
 typedef enum rs_eq_kind {
@@ -206,7 +206,7 @@ typedef struct rs_eq_line {
     int object; /* object index it is about, −1 for the pixel's own lines */
     int winner; /* 1 if it is about the winning object */
     int missed; /* 1 if it says why an object was missed */
-    char markup[640];
+    char markup[1024];
     int plain; /* bytes of plain text so far (markup with the tags left out) */
 } rs_eq_line;
 

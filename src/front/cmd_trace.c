@@ -225,6 +225,10 @@ static json_t *json_record(const rs_trace_rec *t)
     json_object_set_new(j, "method", jstr(t->method));
     json_object_set_new(j, "equation", jstr(t->equation));
     json_object_set_new(j, "substituted", json_string(t->substituted));
+    json_t *derive = json_array();
+    for (int i = 0; i < t->nderive; i++)
+        json_array_append_new(derive, json_string(t->derive[i]));
+    json_object_set_new(j, "derivation", derive);
     json_object_set_new(j, "terms", terms);
     json_object_set_new(j, "roots", roots);
     json_object_set_new(j, "chosen", t->chosen >= 0 ? json_integer(t->chosen) : json_null());
@@ -500,6 +504,16 @@ static void text_record(const rs_trace_rec *t)
     printf("\n");
     put_label(N_("equation"));
     printf("%s\n", t->equation ? t->equation : "");
+    for (int i = 0; i < t->nderive; i++) { /* symbolic form = substitution = value */
+        board_minus(t->derive[i], shown_eq, sizeof shown_eq);
+        localize_text(shown_eq, sizeof shown_eq);
+        put_label(i == 0 ? N_("derivation") : "");
+        printf("%s\n", shown_eq);
+        if (t->derive_note[i]) {
+            put_label("");
+            printf("  %s\n", _(t->derive_note[i]));
+        }
+    }
     board_minus(t->substituted, shown_eq, sizeof shown_eq);
     localize_text(shown_eq, sizeof shown_eq);
     put_label(N_("substituted"));
