@@ -108,22 +108,42 @@ static size_t token(const char *p)
     }
 }
 
-/* 1 if p is inside a name (the byte before it continues one). */
+/* 1 if p is inside a name (the byte before it is a letter or '_'; a digit
+ * before it is a factor, as in "4a"). */
 static int in_name(const char *start, const char *p)
 {
     if (p == start)
         return 0;
     const char c = p[-1];
-    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || (c >= '0' && c <= '9') || c == '_';
+    return (c >= 'A' && c <= 'Z') || (c >= 'a' && c <= 'z') || c == '_';
+}
+
+/* A name of a formula, upright as the implicit equation's: a vector's
+ * with its arrow (over the letter of "f⊥"), a capital letter that names no
+ * scalar as a vector, and a name with a subscript ("s_near", "E1") as the
+ * terms are typeset. m: the term of that name, or NULL. */
+static void name(rs_eq_line *l, const char *nm, const rs_snap_term *m)
+{
+    const size_t n = strlen(nm);
+    const int one = n == 1 || (n == 4 && strcmp(nm + 1, "⊥") == 0);
+    if (m && !one && (strchr(nm, '_') || (nm[n - 1] >= '0' && nm[n - 1] <= '9'))) {
+        rs_eq_name(l, nm, m->dim);
+        return;
+    }
+    char first[2] = {nm[0], 0};
+    rs_eq_plain(l, one ? first : nm);
+    if (one && ((m && m->dim == 3) || (!m && *nm >= 'A' && *nm <= 'Z')))
+        rs_eq_plain(l, ARROW);
+    if (one)
+        rs_eq_plain(l, nm + 1);
 }
 
 /*
  * A template with each {term} as a rounded, remembered number; "+ {b}" with
  * b < 0 is written "− |b|", as one would on the board, and a negative number
  * that an operator binds gets parentheses. names: the text between fields
- * is a formula whose names are typeset, each term's name as its own (a
- * vector with its arrow, a scalar in italics) and a capital letter that
- * names no scalar as a vector; else it is written as it stands.
+ * is a formula whose names are typeset (name()); else it is written as it
+ * stands.
  */
 static void fill(rs_eq_text *t, rs_eq_line *l, const rs_snap_record *tr, const char *tmpl,
                  int digits, int names)
@@ -149,13 +169,7 @@ static void fill(rs_eq_text *t, rs_eq_line *l, const rs_snap_record *tr, const c
             if (n > 0) {
                 char nm[32];
                 snprintf(nm, sizeof nm, "%.*s", (int)n, p);
-                const rs_snap_term *m = rs_snap_term_find(tr, nm);
-                if (m)
-                    rs_eq_name(l, nm, m->dim);
-                else
-                    rs_eq_plain(l, nm);
-                if (!m && n == 1 && *p >= 'A' && *p <= 'Z')
-                    rs_eq_plain(l, ARROW);
+                name(l, nm, rs_snap_term_find(tr, nm));
                 p += n;
                 continue;
             }

@@ -61,10 +61,10 @@ Test(equations, the_sphere_is_missed_and_says_why)
 {
     rs_stepper_seek(&f.st, rs_stepper_pixel_end(&f.st, 14, 8));
     rs_equations_build(snap_of(&f.st), RS_LANG_EN, 4, &eq);
-    cr_expect(has("150.3"), "a = V·V");
-    cr_expect(has("b</i> = −240"), "b = 2·V·f");
-    cr_expect(has("c</i> = 119"), "c = f·f − r²");
-    cr_expect(has("−13948.8"), "Δ with all its integer digits, as trace prints it (−13948.8), not −1.395×10⁴");
+    cr_expect(has("= 150.3"), "a = V·V");
+    cr_expect(has("= −240"), "b = 2·V·f");
+    cr_expect(has("= 119"), "c = f·f − r²");
+    cr_expect(has("= −13948.8"), "Δ with all its integer digits, as trace prints it (−13948.8), not −1.395×10⁴");
     cr_expect(has("150.3·s² − 240·s + 119 = 0"), "+ −240 is written − 240");
     cr_expect(has("|P" "\xE2\x83\x97" " + s·V" "\xE2\x83\x97"), "vectors carry an arrow");
     int why = find("Δ &lt; 0");
@@ -138,4 +138,141 @@ Test(equations, tooltip_shows_all_digits)
     cr_expect(shown, "a tooltip box appears over some number of the V line");
     cairo_destroy(cr);
     cairo_surface_destroy(sf);
+}
+
+/* ---- the derivation of the coefficients ----------------------------------------- */
+
+/*
+ * tests/draw/derive.scene, its one pixel: P = Po = 0 and V = VV = (0, 0, 1)
+ * (a 1 × 1 screen: VV0 + ½·DXTF + ½·DYTF = VV).
+ * Sphere C = (0, 0, 5), r = 1: f = P − C = (0, 0, −5), a = V·V = 1,
+ * b = 2·V·f = −10, c = f·f − r² = 25 − 1 = 24, Δ = b² − 4ac = 100 − 96 = 4;
+ * stable: l = f − (b/2a)·V = (0, 0, −5) + 5·(0, 0, 1) = 0, so
+ * Δ = 4a·(r² − |l|²) = 4·1·(1 − 0) = 4 as well.
+ * Plane Q = (0, 0, 10), N = (0, 0, 1): a = N·V = 1; naive d = −N·Q = −10,
+ * b = N·P + d = −10; stable b = N·(P − Q) = −10; s = 10.
+ * Triangle A = (−1, −1, 3), B = (2, −1, 3), C = (−1, 2, 3), Möller–Trumbore:
+ * E1 = B − A = (3, 0, 0), E2 = C − A = (0, 3, 0), T = P − A = (1, 1, −3),
+ * p = V × E2 = (0·0 − 1·3, 1·0 − 0·0, 0·3 − 0·0) = (−3, 0, 0),
+ * q = T × E1 = (1·0 − (−3)·0, (−3)·3 − 1·0, 1·0 − 1·3) = (0, −9, −3),
+ * det = E1·p = −9, u = T·p/det = −3/−9 = 1/3, v = V·q/det = 1/3,
+ * s = E2·q/det = −27/−9 = 3. Woop (V along z, no shear): with
+ * a, b, c = A, B, C − P, e_A = c.x·b.y − c.y·b.x = 1 − 4 = −3,
+ * e_B = a.x·c.y − a.y·c.x = −2 − 1 = −3, e_C = b.x·a.y − b.y·a.x = −3,
+ * det = −9, u = e_B/det = 1/3.
+ */
+static fixture g;
+
+static void load_derive(rs_formula fm)
+{
+    rs_error e;
+    cr_assert_eq(rs_scene_load(&g.scene, "tests/draw/derive.scene", &e), RS_OK, "%s", e.msg);
+    cr_assert_eq(rs_stepper_init(&g.st, &g.scene, rs_reading_fixed(), fm, &e), RS_OK, "%s", e.msg);
+    rs_stepper_seek(&g.st, rs_stepper_pixel_end(&g.st, 0, 0));
+    rs_equations_build(snap_of(&g.st), RS_LANG_EN, 4, &eq);
+}
+
+static void free_derive(void) { fixture_free(&g); }
+
+TestSuite(derive, .fini = free_derive);
+
+/* Line i's text as read: the markup's tags left out, its entities read. */
+static const char *text_of(int i)
+{
+    static char out[1024];
+    size_t n = 0;
+    for (const char *p = eq.lines[i].markup; *p && n + 1 < sizeof out; p++) {
+        if (*p == '<') {
+            p = strchr(p, '>');
+            if (!p)
+                break;
+        } else if (*p == '&') {
+            const char *semi = strchr(p, ';');
+            out[n++] = !strncmp(p, "&lt;", 4) ? '<' : !strncmp(p, "&gt;", 4) ? '>' : '&';
+            p = semi ? semi : p;
+        } else {
+            out[n++] = *p;
+        }
+    }
+    out[n] = '\0';
+    return out;
+}
+
+/* The index of the line of object k whose text is exactly s, or −1. */
+static int line_is(int k, const char *s)
+{
+    for (int i = 0; i < eq.n; i++)
+        if (eq.lines[i].object == k && strcmp(text_of(i), s) == 0)
+            return i;
+    return -1;
+}
+
+#define A_ "\xE2\x83\x97" /* the vector arrow */
+
+static void expect_line(int k, const char *s)
+{
+    if (line_is(k, s) >= 0)
+        return;
+    cr_log_info("object %d's lines:", k);
+    for (int i = 0; i < eq.n; i++)
+        if (eq.lines[i].object == k)
+            cr_log_info("  %s", text_of(i));
+    cr_expect_fail("no line reads: %s", s);
+}
+
+Test(derive, sphere_shows_each_coefficient_formed)
+{
+    load_derive(RS_FORMULA_NAIVE);
+    expect_line(0, "f" A_ " = P" A_ " − C" A_ " = (0, 0, 0) − (0, 0, 5) = (0, 0, −5)");
+    expect_line(0, "f: the vector from the centre C to the ray's origin P");
+    expect_line(0, "a = V" A_ "·V" A_ " = (0, 0, 1)·(0, 0, 1) = 1");
+    expect_line(0, "b = 2·V" A_ "·f" A_ " = 2·(0, 0, 1)·(0, 0, −5) = −10");
+    expect_line(0, "c = f" A_ "·f" A_ " − r² = (0, 0, −5)·(0, 0, −5) − 1² = 24");
+    expect_line(0, "Δ = b² − 4ac = (−10)² − 4·1·24 = 4");
+    expect_line(0, "1·s² − 10·s + 24 = 0");
+    /* the numbers derived are not listed again among the terms */
+    cr_expect_eq(line_is(0, "a = 1"), -1);
+}
+
+Test(derive, stable_sphere_shows_the_textbook_form_beside_its_own)
+{
+    load_derive(RS_FORMULA_STABLE);
+    expect_line(0, "b = 2·V" A_ "·f" A_ " = 2·(0, 0, 1)·(0, 0, −5) = −10");
+    expect_line(0, "l" A_ " = f" A_ " − (b/2a)·V" A_ " = (0, 0, −5) − (−10/(2·1))·(0, 0, 1) = (0, 0, 0)");
+    expect_line(0, "l: the part of f perpendicular to V, from C to the line's point nearest C");
+    const int d = line_is(0, "Δ = b² − 4ac = 4a·(r² − |l" A_ "|²) = 4·1·(1² − |(0, 0, 0)|²) = 4");
+    cr_assert_geq(d, 0, "the textbook Δ beside the stable one");
+    cr_expect_eq(eq.lines[d + 1].kind, RS_EQ_NOTE, "and why it is rearranged, under it");
+    cr_expect(strstr(text_of(d + 1), "rearranged"));
+}
+
+Test(derive, plane_and_triangle_naive)
+{
+    load_derive(RS_FORMULA_NAIVE);
+    expect_line(1, "d = −N" A_ "·Q" A_ " = −(0, 0, 1)·(0, 0, 10) = −10");
+    expect_line(1, "a = N" A_ "·V" A_ " = (0, 0, 1)·(0, 0, 1) = 1");
+    expect_line(1, "b = N" A_ "·P" A_ " + d = (0, 0, 1)·(0, 0, 0) − 10 = −10");
+    expect_line(1, "s = −b/a = −(−10)/1");
+    expect_line(2, "E" A_ "1 = B" A_ " − A" A_ " = (2, −1, 3) − (−1, −1, 3) = (3, 0, 0)");
+    expect_line(2, "p" A_ " = V" A_ " × E" A_ "2 = (0, 0, 1) × (0, 3, 0) = (−3, 0, 0)");
+    expect_line(2, "q" A_ " = T" A_ " × E" A_ "1 = (1, 1, −3) × (3, 0, 0) = (0, −9, −3)");
+    expect_line(2, "det = E" A_ "1·p" A_ " = (3, 0, 0)·(−3, 0, 0) = −9");
+    expect_line(2, "u = T" A_ "·p" A_ "/det = (1, 1, −3)·(−3, 0, 0)/(−9) = 0.3333");
+    expect_line(2, "s = E" A_ "2·q" A_ "/det = (0, 3, 0)·(0, −9, −3)/(−9) = 3");
+}
+
+Test(derive, plane_and_triangle_stable)
+{
+    load_derive(RS_FORMULA_STABLE);
+    expect_line(1, "b = N" A_ "·P" A_ " + d = N" A_ "·(P" A_ " − Q" A_ ") = (0, 0, 1)·((0, 0, 0) − (0, 0, 10)) = −10");
+    expect_line(2, "det = eA + eB + eC = −3 − 3 − 3 = −9"); /* e_A: e, A below */
+    expect_line(2, "u = T" A_ "·(V" A_ " × E2)/det = eB/det = −3/(−9) = 0.3333");
+}
+
+Test(derive, portuguese_numbers_and_notes)
+{
+    load_derive(RS_FORMULA_STABLE);
+    rs_equations_build(snap_of(&g.st), RS_LANG_PT, 4, &eq);
+    expect_line(0, "b = 2·V" A_ "·f" A_ " = 2·(0; 0; 1)·(0; 0; −5) = −10");
+    expect_line(0, "f: o vetor do centro C à origem P do raio");
 }
