@@ -48,7 +48,7 @@ static const rs_derive_line derive_stable[] = {
      N_("l: the part of f perpendicular to V, from C to the line's point nearest C")},
     {"Δ = b² − 4ac = 4a·(r² − |l|²) = 4·{a}·({r}² − |{l}|²) = {Δ}",
      N_("the same Δ, rearranged: b² and 4ac nearly cancel on a small or far sphere, r² − |l|² does not")},
-    {"s = (−b ± √Δ)/2a = q/a, c/q,  q = −(b + sign(b)·√Δ)/2",
+    {"s = (−b ± √Δ)/2a = q/a, c/q,  q = −(b + sgn(b)·√Δ)/2",
      N_("rearranged so that −b and √Δ, nearly equal, are never subtracted")},
     {NULL, NULL}};
 

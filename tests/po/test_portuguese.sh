@@ -12,11 +12,12 @@ mkdir -p "$OUT"
 # --precision spells them, in the status bar), and words the same in both.
 # (Also Portuguese words spelt as in English: pixels, real, cone; and the
 # equations' subscripted names, s_near read back as "snear" or "s near" and
-# X_p as "Xp", as the column's width spaces them.)
+# X_p as "Xp", as the column's width spaces them; the derivations' formulas,
+# "4ac" and "sgn(b)"; the keys of the scroll hint; words spelt alike.)
 ALLOWED="Po Pa UP VV DXTV DYTV DXTF DYTF VV0 VV1 RX RY Tx Ty TX TY OBS ALVO
   for if intersec putpixel cor pixel Pixel virtual NaN
   pixels incremental real cone min max snear sfar near far sx sy sz sxmin sxmax symin symax szmin szmax
-  Xp Xv Yp Yv Zp Zv
+  Xp Xv Yp Yv Zp Zv ac sgn Ctrl PgDn PgUp perpendicular faces
   float double long quad"
 if ! command -v pdftotext >/dev/null 2>&1; then echo "ok 1 - # SKIP pdftotext is not installed"; exit 0; fi
 n=0
