@@ -9,6 +9,7 @@
 #define RS_OBJECTS_FIXTURE_H
 
 #include <criterion/criterion.h>
+#include <string.h>
 
 #include "core/object.h"
 #include "prec.h"
@@ -40,6 +41,20 @@ static inline rs_object validated(rs_object o)
     rs_error e;
     cr_assert_eq(rs_kinds[o.kind]->validate(&o, &bad, &e), RS_OK);
     return o;
+}
+
+/* The line of t's derivation that sets `lhs` ("a" for "a = V·V = ..."),
+ * expanded with 6 digits into buf; NULL if t's derivation has none, and
+ * "?" where it names a term that t did not record. */
+static inline const char *derived(const rs_trace_object *t, const char *lhs, char *buf, size_t n)
+{
+    const size_t k = strlen(lhs);
+    for (const rs_derive_line *d = t->derive; d && d->form; d++)
+        if (strncmp(d->form, lhs, k) == 0 && strncmp(d->form + k, " = ", 3) == 0) {
+            rs_trace_expand(t, d->form, 6, buf, n);
+            return buf;
+        }
+    return NULL;
 }
 
 #endif

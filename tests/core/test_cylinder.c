@@ -181,3 +181,27 @@ Test(cylinder, validate)
     cr_expect_eq(k->validate(&o, &bad, &e), RS_OK);
     expect_vec(o.u.cylinder.axis, 0, 1, 0);
 }
+
+/* side_hit's line, P = (−3,0,1), V = (2,0,0): f = (−3,0,1), f⊥ = (−3,0,0),
+ * V⊥ = (2,0,0), a = 4, b = 2·(2·(−3)) = −12, c = 9 − 1 = 8,
+ * Δ = 144 − 128 = 16; stable: l = f⊥ − (b/2a)·V⊥ = (−3,0,0) + 1.5·(2,0,0) = 0,
+ * Δ = 4a·(r − |l|)·(r + |l|) = 16. V ⊥ A: no cap root, so no cap line. */
+Test(cylinder, derivation_shows_each_coefficient)
+{
+    rs_object o = standard();
+    rs_trace_object t;
+    rs_hit h;
+    char buf[512];
+    for (int i = 0; i < 2; i++) {
+        cr_assert_eq(rs_object_intersect(&o, 0, v3(-3, 0, 1), v3(2, 0, 0), formulas[i], &h, &t), 1);
+        cr_expect_str_eq(derived(&t, "f⊥", buf, sizeof buf), "f⊥ = f − (f·A)·A = (-3, 0, 0)");
+        cr_expect_str_eq(derived(&t, "a", buf, sizeof buf), "a = V⊥·V⊥ = (2, 0, 0)·(2, 0, 0) = 4");
+        cr_expect_str_eq(derived(&t, "b", buf, sizeof buf), "b = 2·V⊥·f⊥ = 2·(2, 0, 0)·(-3, 0, 0) = -12");
+        cr_expect_str_eq(derived(&t, "c", buf, sizeof buf), "c = f⊥·f⊥ − r² = (-3, 0, 0)·(-3, 0, 0) − 1² = 8");
+        cr_expect(strchr(derived(&t, "s_base", buf, sizeof buf), '?'), "s_base was not recorded");
+    }
+    cr_expect_str_eq(derived(&t, "Δ", buf, sizeof buf), "Δ = b² − 4ac = (-12)² − 4·4·8 = 16");
+    cr_assert_eq(rs_object_intersect(&o, 0, v3(-3, 0, 1), v3(2, 0, 0), RS_FORMULA_STABLE, &h, &t), 1);
+    cr_expect_str_eq(derived(&t, "Δ", buf, sizeof buf),
+                     "Δ = b² − 4ac = 4a·(r − |l|)·(r + |l|) = 4·4·(1 − |(0, 0, 0)|)·(1 + |(0, 0, 0)|) = 16");
+}

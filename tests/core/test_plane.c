@@ -137,3 +137,22 @@ Test(plane, validate_normalises)
     expect_vec(o.u.plane.normal, 0.6, 0, 0.8);
     cr_expect_str_eq(rs_kinds[RS_PLANE]->equation, "(P + s·V − Q)·N = 0");
 }
+
+/* Q = (0,0,5), N = (0,0,1), P = 0, V = (1,0,2): a = N·V = 2; naive
+ * d = −N·Q = −5, b = N·P + d = 0 − 5 = −5; stable b = N·(P − Q) = −5. */
+Test(plane, derivation_shows_each_coefficient)
+{
+    rs_object o = plane(v3(0, 0, 5), v3(0, 0, 1));
+    rs_trace_object t;
+    rs_hit h;
+    char buf[256];
+    cr_assert_eq(rs_object_intersect(&o, 0, v3(0, 0, 0), v3(1, 0, 2), RS_FORMULA_NAIVE, &h, &t), 1);
+    cr_expect_str_eq(derived(&t, "d", buf, sizeof buf), "d = −N·Q = −(0, 0, 1)·(0, 0, 5) = -5");
+    cr_expect_str_eq(derived(&t, "a", buf, sizeof buf), "a = N·V = (0, 0, 1)·(1, 0, 2) = 2");
+    cr_expect_str_eq(derived(&t, "b", buf, sizeof buf), "b = N·P + d = (0, 0, 1)·(0, 0, 0) + -5 = -5");
+    cr_expect_str_eq(derived(&t, "s", buf, sizeof buf), "s = −b/a = −(-5)/2");
+    cr_assert_eq(rs_object_intersect(&o, 0, v3(0, 0, 0), v3(1, 0, 2), RS_FORMULA_STABLE, &h, &t), 1);
+    cr_expect_null(derived(&t, "d", buf, sizeof buf), "the stable family forms no d");
+    cr_expect_str_eq(derived(&t, "b", buf, sizeof buf),
+                     "b = N·P + d = N·(P − Q) = (0, 0, 1)·((0, 0, 0) − (0, 0, 5)) = -5");
+}

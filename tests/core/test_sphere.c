@@ -280,3 +280,29 @@ Test(object, table_and_lookup)
     cr_expect_str_eq(rs_formula_name(RS_FORMULA_STABLE), "stable");
     cr_expect_str_eq(rs_formula_name(RS_FORMULA_NAIVE), "naive");
 }
+
+/* C = (0,0,5), r = 1, P = 0, V = (0,0,1): f = P − C = (0,0,−5), a = V·V = 1,
+ * b = 2·V·f = −10, c = f·f − r² = 25 − 1 = 24, Δ = b² − 4ac = 100 − 96 = 4;
+ * stable: l = f − (b/2a)·V = (0,0,−5) + 5·(0,0,1) = 0 and
+ * Δ = 4a·(r² − |l|²) = 4. Each line: symbolic form = numbers = value. */
+Test(sphere, derivation_shows_each_coefficient)
+{
+    rs_object o = sphere(v3(0, 0, 5), 1);
+    rs_trace_object t;
+    rs_hit h;
+    char buf[256];
+    for (int i = 0; i < 2; i++) {
+        cr_assert_eq(rs_object_intersect(&o, 0, v3(0, 0, 0), v3(0, 0, 1), formulas[i], &h, &t), 1);
+        cr_expect_str_eq(derived(&t, "f", buf, sizeof buf), "f = P − C = (0, 0, 0) − (0, 0, 5) = (0, 0, -5)");
+        cr_expect_str_eq(derived(&t, "a", buf, sizeof buf), "a = V·V = (0, 0, 1)·(0, 0, 1) = 1");
+        cr_expect_str_eq(derived(&t, "b", buf, sizeof buf), "b = 2·V·f = 2·(0, 0, 1)·(0, 0, -5) = -10");
+        cr_expect_str_eq(derived(&t, "c", buf, sizeof buf), "c = f·f − r² = (0, 0, -5)·(0, 0, -5) − 1² = 24");
+    }
+    cr_expect_str_eq(derived(&t, "Δ", buf, sizeof buf), "Δ = b² − 4ac = (-10)² − 4·1·24 = 4");
+    cr_expect_null(derived(&t, "l", buf, sizeof buf), "the naive family has no l");
+    cr_assert_eq(rs_object_intersect(&o, 0, v3(0, 0, 0), v3(0, 0, 1), RS_FORMULA_STABLE, &h, &t), 1);
+    cr_expect_str_eq(derived(&t, "l", buf, sizeof buf),
+                     "l = f − (b/2a)·V = (0, 0, -5) − (-10/(2·1))·(0, 0, 1) = (0, 0, 0)");
+    cr_expect_str_eq(derived(&t, "Δ", buf, sizeof buf),
+                     "Δ = b² − 4ac = 4a·(r² − |l|²) = 4·1·(1² − |(0, 0, 0)|²) = 4");
+}
