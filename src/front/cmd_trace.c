@@ -399,6 +399,28 @@ static void localize_text(char *s, size_t n)
         }
 }
 
+/* The separators of the vectors in a text (a derivation line, whose vectors
+ * the core writes "(x, y, z)") in the reader's language: a ", " between a
+ * digit and a number (board_minus has given it its minus sign). Done before
+ * localize_text gives the decimal commas. */
+static void localize_tuples(char *s, size_t n)
+{
+    const char *sep = rs_lang_list_sep(rs_lang_current());
+    const size_t sl = strlen(sep);
+    if (strcmp(sep, ", ") == 0)
+        return;
+    for (char *p = s; *p; p++)
+        if (p > s && p[-1] >= '0' && p[-1] <= '9' && p[0] == ',' && p[1] == ' ' &&
+            ((p[2] >= '0' && p[2] <= '9') || strncmp(p + 2, "\xE2\x88\x92", 3) == 0)) {
+            const size_t tail = strlen(p + 2);
+            if ((size_t)(p - s) + sl + tail + 1 > n)
+                return;
+            memmove(p + sl, p + 2, tail + 1);
+            memcpy(p, sep, sl);
+            p += sl - 1;
+        }
+}
+
 /* One line of a table: "  NAME  = FORMULA  = value". The formula is the
  * lecture's (not translated) or a description (translated by the caller). */
 static void put_name(const char *name, const char *formula)
@@ -506,6 +528,7 @@ static void text_record(const rs_trace_rec *t)
     printf("%s\n", t->equation ? t->equation : "");
     for (int i = 0; i < t->nderive; i++) { /* symbolic form = substitution = value */
         board_minus(t->derive[i], shown_eq, sizeof shown_eq);
+        localize_tuples(shown_eq, sizeof shown_eq);
         localize_text(shown_eq, sizeof shown_eq);
         put_label(i == 0 ? N_("derivation") : "");
         printf("%s\n", shown_eq);

@@ -500,8 +500,8 @@ Test(cli, trace_json_has_exactly_the_keys)
     json_t *objs = json_object_get(j, "objects");
     cr_assert(json_is_array(objs) && json_array_size(objs) == 1, "one object expected");
     json_t *o = json_array_get(objs, 0);
-    KEYS(o, "index", "kind", "method", "equation", "substituted", "terms", "roots", "chosen",
-         "why", "hit", "s", "point", "normal");
+    KEYS(o, "index", "kind", "method", "equation", "substituted", "derivation", "terms", "roots",
+         "chosen", "why", "hit", "s", "point", "normal");
     cr_expect_str_eq(json_string_value(json_object_get(o, "kind")), "sphere");
     cr_expect(json_is_true(json_object_get(o, "hit")));
     cr_expect(json_is_object(json_object_get(o, "terms")));
@@ -526,8 +526,8 @@ Test(cli, trace_json_has_exactly_the_keys)
     j = trace_json(scene, "0,0", NULL);
     cr_expect(json_is_null(json_object_get(j, "hit")));
     o = json_array_get(json_object_get(j, "objects"), 0);
-    KEYS(o, "index", "kind", "method", "equation", "substituted", "terms", "roots", "chosen",
-         "why", "hit", "s", "point", "normal");
+    KEYS(o, "index", "kind", "method", "equation", "substituted", "derivation", "terms", "roots",
+         "chosen", "why", "hit", "s", "point", "normal");
     cr_expect(json_is_false(json_object_get(o, "hit")));
     cr_expect(json_is_null(json_object_get(o, "chosen")));
     cr_expect(json_is_null(json_object_get(o, "s")));
@@ -535,6 +535,50 @@ Test(cli, trace_json_has_exactly_the_keys)
     cr_expect(json_is_null(json_object_get(o, "normal")));
     cr_expect_str_eq(json_string_value(json_object_get(json_object_get(j, "color"), "hex")),
                      "#0000ff");
+    json_decref(j);
+}
+
+/* The readable trace works a sphere's coefficients out as the lecture's
+ * student does. One ray from P = 0 along V = VV = (0,0,1) (a 1 × 1 screen),
+ * the sphere C = (0,0,5), r = 1: f = P − C = (0,0,−5), a = V·V = 1,
+ * b = 2·V·f = −10, c = f·f − r² = 24, Δ = b² − 4ac = 100 − 96 = 4; the
+ * stable family forms the same Δ as 4a·(r² − |l|²) with
+ * l = f − (b/2a)·V = 0, and says so beside b² − 4ac. */
+Test(cli, trace_text_derives_the_coefficients)
+{
+    const char *scene = write_file("d.scene", "observer 0 0 0\ntarget 0 0 1\nangle 60\n"
+                                              "screen 1 1\nup 0 1 0\n"
+                                              "sphere center 0 0 5 radius 1 color 1 0 0\n");
+    run_result r = run("trace", scene, "--pixel", "0,0", "--formula", "naive", NULL);
+    cr_assert_eq(r.status, 0, "%s", r.err);
+    cr_expect(strstr(r.out, "  derivation   f = P − C = (0, 0, 0) − (0, 0, 5) = (0, 0, −5)\n"), "%s", r.out);
+    cr_expect(strstr(r.out, "\n               a = V·V = (0, 0, 1)·(0, 0, 1) = 1\n"));
+    cr_expect(strstr(r.out, "\n               b = 2·V·f = 2·(0, 0, 1)·(0, 0, −5) = −10\n"));
+    cr_expect(strstr(r.out, "\n               c = f·f − r² = (0, 0, −5)·(0, 0, −5) − 1² = 24\n"));
+    cr_expect(strstr(r.out, "\n               Δ = b² − 4ac = (−10)² − 4·1·24 = 4\n"));
+    run_free(&r);
+
+    r = run("trace", scene, "--pixel", "0,0", NULL);
+    cr_assert_eq(r.status, 0, "%s", r.err);
+    cr_expect(strstr(r.out, "\n               Δ = b² − 4ac = 4a·(r² − |l|²) = 4·1·(1² − |(0, 0, 0)|²) = 4\n"
+                            "                 the same Δ, rearranged: "), "%s", r.out);
+    cr_expect(strstr(r.out, "l: the part of f perpendicular to V, from C to the line's point nearest C"));
+    cr_expect(strstr(r.out, "b² − 4ac as 4a·(r² − |l|²)"), "the method names the textbook's Δ");
+    run_free(&r);
+
+    r = run("trace", scene, "--pixel", "0,0", "--lang", "pt", NULL);
+    cr_assert_eq(r.status, 0, "%s", r.err);
+    cr_expect(strstr(r.out, "b = 2·V·f = 2·(0; 0; 1)·(0; 0; −5) = −10\n"), "%s", r.out);
+    cr_expect(strstr(r.out, "  derivação    f = P − C"), "%s", r.out);
+    run_free(&r);
+
+    json_t *j = trace_json(scene, "0,0", "--formula=naive");
+    json_t *d = json_object_get(json_array_get(json_object_get(j, "objects"), 0), "derivation");
+    cr_assert(json_is_array(d));
+    int found = 0;
+    for (size_t i = 0; i < json_array_size(d); i++)
+        found |= !strcmp(json_string_value(json_array_get(d, i)), "Δ = b² − 4ac = (-10)² − 4·1·24 = 4");
+    cr_expect(found, "the JSON's derivation lines, numbers in ASCII as its other numbers");
     json_decref(j);
 }
 
