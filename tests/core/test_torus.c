@@ -104,6 +104,31 @@ Test(torus, record_holds_the_hand_worked_coefficients)
     cr_expect_eq(t.nan, 0);
 }
 
+/* The derivation writes the coefficients of the test above as formed from
+ * f = P − C = (−5,0,0), V = (1,0,0), A = (0,0,1), R = 2, r = 0.5:
+ * f·f + R² − r² = 28.75, so d = 4·(−5)·28.75 − 8·4·(−5 − 0) = −575 + 160 = −415
+ * and e = 28.75² − 4·4·(25 − 0) = 826.5625 − 400 = 426.5625. */
+Test(torus, derivation_shows_the_coefficients_formed)
+{
+    rs_object o = torus();
+    rs_trace_object t;
+    rs_hit h;
+    char buf[1024];
+    cr_assert_eq(rs_object_intersect(&o, 0, v3(-5, 0, 0), v3(1, 0, 0), RS_FORMULA_NAIVE, &h, &t), 1);
+    cr_expect_str_eq(derived(&t, "f", buf, sizeof buf), "f = P − C = (-5, 0, 0) − (0, 0, 0) = (-5, 0, 0)");
+    cr_expect_str_eq(derived(&t, "d", buf, sizeof buf),
+                     "d = 4·(V·f)·(f·f + R² − r²) − 8R²·(V·f − (V·A)·(f·A)) = "
+                     "4·((1, 0, 0)·(-5, 0, 0))·((-5, 0, 0)·(-5, 0, 0) + 2² − 0.5²) − "
+                     "8·2²·((1, 0, 0)·(-5, 0, 0) − ((1, 0, 0)·(0, 0, 1))·((-5, 0, 0)·(0, 0, 1))) = -415");
+    cr_expect_str_eq(derived(&t, "e", buf, sizeof buf),
+                     "e = (f·f + R² − r²)² − 4R²·(f·f − (f·A)²) = "
+                     "((-5, 0, 0)·(-5, 0, 0) + 2² − 0.5²)² − 4·2²·((-5, 0, 0)·(-5, 0, 0) − "
+                     "((-5, 0, 0)·(0, 0, 1))²) = 426.562");
+    /* stable: the same forms at P' = P + 5·V = 0, f = 0 */
+    cr_assert_eq(rs_object_intersect(&o, 0, v3(-5, 0, 0), v3(1, 0, 0), RS_FORMULA_STABLE, &h, &t), 1);
+    cr_expect_str_eq(derived(&t, "f", buf, sizeof buf), "f = P' − C = (0, 0, 0) − (0, 0, 0) = (0, 0, 0)");
+}
+
 /* V is not unit: V = (2,0,0) halves every s: 1.25, 1.75, 3.25, 3.75. */
 Test(torus, non_unit_V)
 {
