@@ -86,10 +86,14 @@ PY
 }
 F=$T/far-1280x720-1-en.json
 # scenes/far.scene: observer 1000020 1000015 1000040, sphere 1's centre 1000000 1000001 1000000
-check "far.scene: Po shows 1000020, 1000015, 1000040" text '^Po =.*1000020.*1000015.*1000040' "$F" equations
+# The nearest sphere's derivation fills the panel, which follows it: the
+# pixel's own lines (Po, X = Xp + s·Xv) are read scrolled back to the top.
+shot far-top scenes/far.scene --size 1280x720 --actions "run-to-pixel:80:60,equations-scroll:-20"
+FT=$T/far-top.json
+check "far.scene: Po shows 1000020, 1000015, 1000040" text '^Po =.*1000020.*1000015.*1000040' "$FT" equations
 check "far.scene: the nearest sphere's C shows 1000000, 1000001, 1000000, not 1×10⁶" \
   text '^C.*=.*1000000.*1000001.*1000000' "$F" equations
-check "far.scene: X = Xp + s·Xv starts from Po's 1000020" text '^X = .*1000020' "$F" equations
+check "far.scene: X = Xp + s·Xv starts from Po's 1000020" text '^X = .*1000020' "$FT" equations
 check "no number in the text panels reads 1×10⁶ or 1e+06" none '×10⁶|\de[-+]?\d' "$F" "$PANELS"
 H=$T/far-1280x720.json
 check "the heat map's legend in Portuguese: máx. with a decimal comma and ×10⁻ⁿ" \
