@@ -66,15 +66,24 @@ void rs_eq_num(rs_eq_text *t, rs_eq_line *l, double v, int digits, const char *n
 
 static double vmax(dvec3 v) { return fmax(fabs(v.x), fmax(fabs(v.y), fabs(v.z))); }
 
-/* A vector inline: "(x, y, z)". */
+/* A vector inline: "(x, y, z)", its separators' spaces no-break spaces so
+ * that a line wraps between tuples, never inside one. */
 void rs_eq_vec(rs_eq_text *t, rs_eq_line *l, dvec3 v, int digits, const char *name)
 {
     const double m = vmax(v);
+    char sep[16];
+    snprintf(sep, sizeof sep, "%s", rs_lang_list_sep(t->lang));
+    char *sp = strchr(sep, ' ');
+    if (sp && strlen(sep) + 2 < sizeof sep) { /* U+00A0 for the space */
+        memmove(sp + 2, sp + 1, strlen(sp + 1) + 1);
+        sp[0] = '\xC2';
+        sp[1] = '\xA0';
+    }
     rs_eq_plain(l, "(");
     rs_eq_num_in(t, l, v.x, m, digits, name);
-    rs_eq_plain(l, rs_lang_list_sep(t->lang));
+    rs_eq_plain(l, sep);
     rs_eq_num_in(t, l, v.y, m, digits, name);
-    rs_eq_plain(l, rs_lang_list_sep(t->lang));
+    rs_eq_plain(l, sep);
     rs_eq_num_in(t, l, v.z, m, digits, name);
     rs_eq_plain(l, ")");
 }

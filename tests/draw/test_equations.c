@@ -176,7 +176,8 @@ static void free_derive(void) { fixture_free(&g); }
 
 TestSuite(derive, .fini = free_derive);
 
-/* Line i's text as read: the markup's tags left out, its entities read. */
+/* Line i's text as read: the markup's tags left out, its entities read, a
+ * tuple's no-break spaces as spaces. */
 static const char *text_of(int i)
 {
     static char out[1024];
@@ -186,6 +187,9 @@ static const char *text_of(int i)
             p = strchr(p, '>');
             if (!p)
                 break;
+        } else if (p[0] == '\xC2' && p[1] == '\xA0') {
+            out[n++] = ' ';
+            p++;
         } else if (*p == '&') {
             const char *semi = strchr(p, ';');
             out[n++] = !strncmp(p, "&lt;", 4) ? '<' : !strncmp(p, "&gt;", 4) ? '>' : '&';
@@ -230,6 +234,8 @@ Test(derive, sphere_shows_each_coefficient_formed)
     expect_line(0, "c = f" A_ "·f" A_ " − r² = (0, 0, −5)·(0, 0, −5) − 1² = 24");
     expect_line(0, "Δ = b² − 4ac = (−10)² − 4·1·24 = 4");
     expect_line(0, "1·s² − 10·s + 24 = 0");
+    /* a tuple never breaks: its separators' spaces are no-break spaces */
+    cr_expect(has("(0,\xC2\xA0" "0,\xC2\xA0" "−5)"));
     /* the numbers derived are not listed again among the terms */
     cr_expect_eq(line_is(0, "a = 1"), -1);
 }
