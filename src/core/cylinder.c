@@ -79,7 +79,7 @@ static const rs_derive_line derive_stable[] = {
     PERP,
     {"l = f⊥ − (b/2a)·V⊥ = {l}", N_("l: from the axis to the line's point nearest it")},
     {"Δ = b² − 4ac = 4a·(r − |l|)·(r + |l|) = 4·{a}·({r} − |{l}|)·({r} + |{l}|) = {Δ}",
-     N_("the same Δ, rearranged: b² and 4ac nearly cancel on a thin or far cylinder, r − |l| does not")},
+     N_("rearranged: b² and 4ac nearly cancel, r − |l| does not")},
     CAPS,
     {NULL, NULL}};
 

@@ -32,7 +32,8 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
 
 /* How a, b, c and Δ come from the inputs (step.h's rs_derive_line): the
  * textbook's in the naive family; the stable one shows the textbook's Δ
- * beside the form it computes, and why. */
+ * beside the form it computes, and why. The roots' formulas are the
+ * method's (the q-form, solve.c). */
 #define F_LINE {"f = P − C = {P} − {C} = {f}", N_("f: the vector from the centre C to the ray's origin P")}
 #define EXPAND {"|f + s·V|² = r²  ⇒  (V·V)·s² + 2·(V·f)·s + f·f − r² = 0", NULL}
 #define ABC {"a = V·V = {V}·{V} = {a}", NULL}, {"b = 2·V·f = 2·{V}·{f} = {b}", NULL}, \
@@ -40,16 +41,13 @@ static rs_status validate(rs_object *o, int *bad_attr, rs_error *e)
 static const rs_derive_line derive_naive[] = {
     F_LINE, EXPAND, ABC,
     {"Δ = b² − 4ac = {b}² − 4·{a}·{c} = {Δ}", NULL},
-    {"s = (−b ± √Δ)/2a = (−{b} ± √{Δ})/(2·{a})", NULL},
     {NULL, NULL}};
 static const rs_derive_line derive_stable[] = {
     F_LINE, EXPAND, ABC,
-    {"l = f − (b/2a)·V = {f} − ({b}/(2·{a}))·{V} = {l}",
-     N_("l: the part of f perpendicular to V, from C to the line's point nearest C")},
+    {"l = f − (b/2a)·V = {l}",
+     N_("l: the part of f perpendicular to V, from C to the line")},
     {"Δ = b² − 4ac = 4a·(r² − |l|²) = 4·{a}·({r}² − |{l}|²) = {Δ}",
-     N_("the same Δ, rearranged: b² and 4ac nearly cancel on a small or far sphere, r² − |l|² does not")},
-    {"s = (−b ± √Δ)/2a = q/a, c/q,  q = −(b + sgn(b)·√Δ)/2",
-     N_("rearranged so that −b and √Δ, nearly equal, are never subtracted")},
+     N_("rearranged: b² and 4ac nearly cancel, r² − |l|² does not")},
     {NULL, NULL}};
 
 /*

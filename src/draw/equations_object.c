@@ -230,17 +230,31 @@ static void derivation(rs_eq_text *t, const rs_snap_record *tr, int k, int digit
 static int is_input(const char *nm) { return !strcmp(nm, "P") || !strcmp(nm, "V"); }
 
 /* The record's terms other than P and V (shown once for the pixel) and
- * those its derivation sets: vectors
- * one to a line in columns, scalars three to a line. */
-static void terms(rs_eq_text *t, const rs_snap_record *tr, int k, int digits)
+ * those its derivation sets: vectors one to a line in columns, scalars
+ * three to a line; with a derivation, which follows and is long, the few
+ * left (the object's data) after the equation on its line `eq`. */
+static void terms(rs_eq_text *t, const rs_snap_record *tr, int k, int digits, rs_eq_line *eq)
 {
-    rs_eq_line *row = NULL;
+    rs_eq_line *row = tr->derive ? eq : NULL;
     int on_row = 0;
     const double scale = scalar_scale(tr);
     for (int i = 0; i < tr->nterms; i++) {
         const rs_snap_term *m = &tr->terms[i];
         if (is_input(m->name) || derived(tr, m->name))
             continue;
+        if (tr->derive) {
+            if (row)
+                rs_eq_plain(row, ",   ");
+            else if (!(row = rs_eq_add_line(t, RS_EQ_BODY, k)))
+                return;
+            rs_eq_name(row, m->name, m->dim);
+            rs_eq_plain(row, " = ");
+            if (m->dim == 3)
+                rs_eq_vec(t, row, d3(m->v[0], m->v[1], m->v[2]), digits, m->name);
+            else
+                rs_eq_num_in(t, row, m->v[0], scale, digits, m->name);
+            continue;
+        }
         if (m->dim == 3) {
             rs_eq_line *l = rs_eq_add_line(t, RS_EQ_BODY, k);
             if (!l)
@@ -296,7 +310,7 @@ void rs_eq_object(rs_eq_text *t, const rs_snap *s, int depth, int k, int winner,
     if (!compact) {
         if ((l = rs_eq_add_line(t, RS_EQ_BODY, k)))
             equation(l, rs_tr_in(lang, tr->equation), tr);
-        terms(t, tr, k, digits);
+        terms(t, tr, k, digits, l);
         derivation(t, tr, k, digits, lang);
         if (tr->substituted && (l = rs_eq_add_line(t, RS_EQ_BODY, k)))
             fill(t, l, tr, tr->substituted, digits, 0);

@@ -301,8 +301,7 @@ Test(sphere, derivation_shows_each_coefficient)
     cr_expect_str_eq(derived(&t, "Δ", buf, sizeof buf), "Δ = b² − 4ac = (-10)² − 4·1·24 = 4");
     cr_expect_null(derived(&t, "l", buf, sizeof buf), "the naive family has no l");
     cr_assert_eq(rs_object_intersect(&o, 0, v3(0, 0, 0), v3(0, 0, 1), RS_FORMULA_STABLE, &h, &t), 1);
-    cr_expect_str_eq(derived(&t, "l", buf, sizeof buf),
-                     "l = f − (b/2a)·V = (0, 0, -5) − (-10/(2·1))·(0, 0, 1) = (0, 0, 0)");
+    cr_expect_str_eq(derived(&t, "l", buf, sizeof buf), "l = f − (b/2a)·V = (0, 0, 0)");
     cr_expect_str_eq(derived(&t, "Δ", buf, sizeof buf),
                      "Δ = b² − 4ac = 4a·(r² − |l|²) = 4·1·(1² − |(0, 0, 0)|²) = 4");
 }

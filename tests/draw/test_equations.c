@@ -244,8 +244,8 @@ Test(derive, stable_sphere_shows_the_textbook_form_beside_its_own)
 {
     load_derive(RS_FORMULA_STABLE);
     expect_line(0, "b = 2·V" A_ "·f" A_ " = 2·(0, 0, 1)·(0, 0, −5) = −10");
-    expect_line(0, "l" A_ " = f" A_ " − (b/2a)·V" A_ " = (0, 0, −5) − (−10/(2·1))·(0, 0, 1) = (0, 0, 0)");
-    expect_line(0, "l: the part of f perpendicular to V, from C to the line's point nearest C");
+    expect_line(0, "l" A_ " = f" A_ " − (b/2a)·V" A_ " = (0, 0, 0)");
+    expect_line(0, "l: the part of f perpendicular to V, from C to the line");
     const int d = line_is(0, "Δ = b² − 4ac = 4a·(r² − |l" A_ "|²) = 4·1·(1² − |(0, 0, 0)|²) = 4");
     cr_assert_geq(d, 0, "the textbook Δ beside the stable one");
     cr_expect_eq(eq.lines[d + 1].kind, RS_EQ_NOTE, "and why it is rearranged, under it");

@@ -371,8 +371,14 @@ Test(layout_report, png_svg_and_pdf_report_the_same_page)
         static const char *const same[] = {"panel", "text", "px", "role"};
         for (size_t k = 0; k < 4; k++)
             cr_expect(json_equal(json_object_get(x, same[k]), json_object_get(y, same[k])), "text %zu: %s", j, same[k]);
-        for (size_t i = 2; i < 4; i++) /* the ink's size: within the hinting of a glyph or two */
-            cr_expect(fabs(at(json_object_get(x, "box"), i) - at(json_object_get(y, "box"), i)) <= 2.5, "text %zu", j);
+        /* the ink's size: within the hinting of a glyph or two, in height
+         * for each row of a text that wraps (as a derivation's long lines) */
+        const double px = json_number_value(json_object_get(y, "px"));
+        const double rows = fmax(1, at(json_object_get(y, "box"), 3) / (1.42 * px));
+        for (size_t i = 2; i < 4; i++)
+            cr_expect(fabs(at(json_object_get(x, "box"), i) - at(json_object_get(y, "box"), i)) <=
+                          2.5 * (i == 3 ? rows : 1),
+                      "text %zu", j);
     }
     const json_t *ma = json_object_get(png, "marks"), *mb = json_object_get(svg, "marks");
     cr_assert_eq(json_array_size(ma), json_array_size(mb));

@@ -561,8 +561,8 @@ Test(cli, trace_text_derives_the_coefficients)
     r = run("trace", scene, "--pixel", "0,0", NULL);
     cr_assert_eq(r.status, 0, "%s", r.err);
     cr_expect(strstr(r.out, "\n               Δ = b² − 4ac = 4a·(r² − |l|²) = 4·1·(1² − |(0, 0, 0)|²) = 4\n"
-                            "                 the same Δ, rearranged: "), "%s", r.out);
-    cr_expect(strstr(r.out, "l: the part of f perpendicular to V, from C to the line's point nearest C"));
+                            "                 rearranged: b² and 4ac nearly cancel"), "%s", r.out);
+    cr_expect(strstr(r.out, "l: the part of f perpendicular to V, from C to the line"));
     cr_expect(strstr(r.out, "b² − 4ac as 4a·(r² − |l|²)"), "the method names the textbook's Δ");
     run_free(&r);
 
