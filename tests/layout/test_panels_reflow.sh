@@ -92,7 +92,7 @@ shot far-top scenes/far.scene --size 1280x720 --actions "run-to-pixel:80:60,equa
 FT=$T/far-top.json
 check "far.scene: Po shows 1000020, 1000015, 1000040" text '^Po =.*1000020.*1000015.*1000040' "$FT" equations
 check "far.scene: the nearest sphere's C shows 1000000, 1000001, 1000000, not 1×10⁶" \
-  text '^C.*=.*1000000.*1000001.*1000000' "$F" equations
+  text '(^|,\s+)C\S* = \(?\s*1000000\D+1000001\D+1000000\)' "$F" equations # after the equation, on its line
 check "far.scene: X = Xp + s·Xv starts from Po's 1000020" text '^X = .*1000020' "$FT" equations
 check "no number in the text panels reads 1×10⁶ or 1e+06" none '×10⁶|\de[-+]?\d' "$F" "$PANELS"
 H=$T/far-1280x720.json
