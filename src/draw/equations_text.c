@@ -66,15 +66,24 @@ void rs_eq_num(rs_eq_text *t, rs_eq_line *l, double v, int digits, const char *n
 
 static double vmax(dvec3 v) { return fmax(fabs(v.x), fmax(fabs(v.y), fabs(v.z))); }
 
-/* A vector inline: "(x, y, z)". */
+/* A vector inline: "(x, y, z)", its separators' spaces no-break spaces so
+ * that a line wraps between tuples, never inside one. */
 void rs_eq_vec(rs_eq_text *t, rs_eq_line *l, dvec3 v, int digits, const char *name)
 {
     const double m = vmax(v);
+    char sep[16];
+    snprintf(sep, sizeof sep, "%s", rs_lang_list_sep(t->lang));
+    char *sp = strchr(sep, ' ');
+    if (sp && strlen(sep) + 2 < sizeof sep) { /* U+00A0 for the space */
+        memmove(sp + 2, sp + 1, strlen(sp + 1) + 1);
+        sp[0] = '\xC2';
+        sp[1] = '\xA0';
+    }
     rs_eq_plain(l, "(");
     rs_eq_num_in(t, l, v.x, m, digits, name);
-    rs_eq_plain(l, rs_lang_list_sep(t->lang));
+    rs_eq_plain(l, sep);
     rs_eq_num_in(t, l, v.y, m, digits, name);
-    rs_eq_plain(l, rs_lang_list_sep(t->lang));
+    rs_eq_plain(l, sep);
     rs_eq_num_in(t, l, v.z, m, digits, name);
     rs_eq_plain(l, ")");
 }
@@ -97,7 +106,7 @@ void rs_eq_vec_cols(rs_eq_text *t, rs_eq_line *l, dvec3 v, int digits, const cha
 
 /* A term's name typeset: vectors of one letter get an arrow, a suffix after
  * '_' or trailing digits become a subscript ("s_near" → s with "near" below,
- * "s1" → s₁). */
+ * "s1" → s₁); "f⊥" gets its arrow over the f. */
 void rs_eq_name(rs_eq_line *l, const char *nm, int dim)
 {
     const char *us = strchr(nm, '_');
@@ -107,10 +116,18 @@ void rs_eq_name(rs_eq_line *l, const char *nm, int dim)
             base--;
     char b[64];
     snprintf(b, sizeof b, "%.*s", (int)base, nm);
+    /* "f⊥", the part of f across an axis: the arrow over f, before the ⊥ */
+    const size_t perp = base > 3 && strcmp(b + base - 3, "\xE2\x8A\xA5") == 0 ? base - 3 : base;
     rs_eq_tag(l, "<i>");
-    rs_eq_plain(l, b);
-    if (dim == 3 && g_utf8_strlen(b, -1) == 1)
+    if (dim == 3 && g_utf8_strlen(b, (gssize)perp) == 1) {
+        char one[8];
+        snprintf(one, sizeof one, "%.*s", (int)perp, b);
+        rs_eq_plain(l, one);
         rs_eq_plain(l, ARROW);
+        rs_eq_plain(l, b + perp);
+    } else {
+        rs_eq_plain(l, b);
+    }
     rs_eq_tag(l, "</i>");
     const char *sub = us ? us + 1 : nm + base;
     if (*sub) {
