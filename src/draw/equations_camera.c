@@ -160,6 +160,20 @@ static void corner(rs_eq_text *t, const char *name, const char *formula, dvec3 a
     rs_eq_vec(t, l, out, digits, name);
 }
 
+/* "RX = W/Tx = 12.65/16 = 0.7906": a virtual length over a count of pixels. */
+static void ratio(rs_eq_text *t, const char *head, double len, const char *ln, int pixels, double out,
+                  const char *on, int digits)
+{
+    rs_eq_line *l = body(t, head);
+    if (!l)
+        return;
+    char b[32];
+    rs_eq_num(t, l, len, digits, ln);
+    snprintf(b, sizeof b, "/%d = ", pixels);
+    rs_eq_plain(l, b);
+    rs_eq_num(t, l, out, digits, on);
+}
+
 /* The step just taken, worked out. */
 static void worked(rs_eq_text *t, const rs_snap_camera *c, int step, int digits, const rs_view *v)
 {
@@ -215,20 +229,8 @@ static void worked(rs_eq_text *t, const rs_snap_camera *c, int step, int digits,
             }
             rs_eq_num(t, l, c->H, digits, "H");
         }
-        if ((l = body(t, "RX = W/Tx = "))) {
-            rs_eq_num(t, l, c->W, digits, "W");
-            char b[32];
-            snprintf(b, sizeof b, "/%d = ", c->Tx);
-            rs_eq_plain(l, b);
-            rs_eq_num(t, l, c->RX, digits, "RX");
-        }
-        if ((l = body(t, "RY = H/Ty = "))) {
-            rs_eq_num(t, l, c->H, digits, "H");
-            char b[32];
-            snprintf(b, sizeof b, "/%d = ", c->Ty);
-            rs_eq_plain(l, b);
-            rs_eq_num(t, l, c->RY, digits, "RY");
-        }
+        ratio(t, "RX = W/Tx = ", c->W, "W", c->Tx, c->RX, "RX", digits);
+        ratio(t, "RY = H/Ty = ", c->H, "H", c->Ty, c->RY, "RY", digits);
         note(t, square ? RS_TR(v, "As printed the virtual screen is square, \"width (= height)\": with Tx ≠ Ty a pixel is taller than it is wide (key 3 fixes it).")
                        : RS_TR(v, "The angle α spans the virtual screen's width; its height keeps the physical screen's proportions. RX and RY are one pixel's width and height on it."));
         break;

@@ -40,6 +40,27 @@ static int find(const char *s)
 
 static int has(const char *s) { return find(s) >= 0; }
 
+/* 1 if a line, its no-break spaces read as spaces, contains s: a tuple's
+ * separators are no-break spaces, so that it wraps whole. */
+static int has_sp(const char *s)
+{
+    for (int i = 0; i < eq.n; i++) {
+        char plain[sizeof eq.lines[i].markup];
+        size_t n = 0;
+        for (const char *p = eq.lines[i].markup; *p && n + 1 < sizeof plain; p++)
+            if (p[0] == '\xC2' && p[1] == '\xA0') {
+                plain[n++] = ' ';
+                p++;
+            } else {
+                plain[n++] = *p;
+            }
+        plain[n] = '\0';
+        if (strstr(plain, s))
+            return 1;
+    }
+    return 0;
+}
+
 Test(equations, pixel_14_8_hits_the_ground)
 {
     rs_stepper_seek(&f.st, rs_stepper_pixel_end(&f.st, 14, 8));
@@ -136,8 +157,8 @@ Test(equations, camera_vv_is_pa_minus_po)
 {
     rs_equations_build(at_camera(RS_CAM_VV), RS_LANG_EN, 4, &eq);
     cr_expect(has("The camera, step 1 of 8: VV"));
-    cr_expect(has("VV = (0 − 4, 1 − 3, 0 − 10)"), "Pa − Po component by component");
-    cr_expect(has("VV = (−4, −2, −10)"));
+    cr_expect(has_sp("VV = (0 − 4, 1 − 3, 0 − 10)"), "Pa − Po component by component");
+    cr_expect(has_sp("VV = (−4, −2, −10)"));
 }
 
 /* DXTV = VV × UP / |VV × UP|: (−2)·0 − (−10)·1 = 10, (−10)·0 − (−4)·0 = 0,
@@ -150,9 +171,9 @@ Test(equations, camera_dxtv_is_a_cross_product_worked_out)
     cr_expect(has("VV<sub>y</sub>·UP<sub>z</sub>" NB "−" NB "VV<sub>z</sub>·UP<sub>y</sub>"), "the formula");
     cr_expect(has("((−2)·0" NB "−" NB "(−10)·1, (−10)·0" NB "−" NB "(−4)·0, (−4)·1" NB "−" NB "(−2)·0)"),
               "the numbers, each component whole");
-    cr_expect(has("VV × UP = (10, 0, −4)"));
+    cr_expect(has_sp("VV × UP = (10, 0, −4)"));
     cr_expect(has("|VV × UP| = √(10² + 0² + (−4)²) = 10.77"));
-    cr_expect(has("DXTV = (10, 0, −4) / 10.77 = (0.9285, 0, −0.3714)"));
+    cr_expect(has_sp("DXTV = (10, 0, −4) / 10.77 = (0.9285, 0, −0.3714)"));
     cr_expect(has("VV =") && has("Next: DYTV = VV × DXTV / |VV × DXTV|."), "VV before it, DYTV next");
 }
 
@@ -160,9 +181,9 @@ Test(equations, camera_dxtv_is_a_cross_product_worked_out)
 Test(equations, camera_dytv_says_which_factors_the_reading_takes)
 {
     rs_equations_build(at_camera(RS_CAM_DYTV), RS_LANG_EN, 4, &eq);
-    cr_expect(has("VV × DXTV = (0.7428, −10.77, 1.857)"));
+    cr_expect(has_sp("VV × DXTV = (0.7428, −10.77, 1.857)"));
     cr_expect(has("= 10.95"));
-    cr_expect(has("DYTV = (0.7428, −10.77, 1.857) / 10.95 = (0.06781, −0.9832, 0.1695)"));
+    cr_expect(has_sp("DYTV = (0.7428, −10.77, 1.857) / 10.95 = (0.06781, −0.9832, 0.1695)"));
     cr_expect(has("the fix swaps the factors"));
 }
 
@@ -180,11 +201,11 @@ Test(equations, camera_rx_sizes_the_screen_from_alpha)
 Test(equations, camera_vv0_is_the_corner_and_the_scan_is_next)
 {
     rs_equations_build(at_camera(RS_CAM_VV0), RS_LANG_EN, 4, &eq);
-    cr_expect(has("VV0 = VV1 − Ty/2·DYTF = (−9.872, −2, −7.651) − 6·(0.05361, −0.7773, 0.134) = "
+    cr_expect(has_sp("VV0 = VV1 − Ty/2·DYTF = (−9.872, −2, −7.651) − 6·(0.05361, −0.7773, 0.134) = "
                   "(−10.19, 2.664, −8.455)"));
     cr_expect(has("The camera is built. Next: the scan builds the first ray V."));
     rs_equations_build(at_camera(RS_CAM_VV0), RS_LANG_PT, 4, &eq);
-    cr_expect(has("(−9,872; −2; −7,651)"), "decimal comma, the real minus");
+    cr_expect(has_sp("(−9,872; −2; −7,651)"), "decimal comma, the real minus");
 }
 
 /* The pointer over a number shows it with 17 digits. */
