@@ -90,6 +90,12 @@ void rs_eq_build(const rs_snap *s, rs_lang lang, int digits, int compact, rs_eq_
                      p.tested, n - 1);
         rs_eq_plain(l, b);
     }
+    if (!p.chosen && s->best >= 0 && (l = rs_eq_add_line(out, RS_EQ_NOTE, -1))) {
+        /* the figure marks it X? until the tests are over */
+        snprintf(b, sizeof b, RS_TR(v, "X? in the figure: the nearest hit so far, object %d; X once the nearest is chosen"),
+                 s->best);
+        rs_eq_plain(l, b);
+    }
     if (!p.chosen)
         return;
     if (s->winner >= 0) {

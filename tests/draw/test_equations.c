@@ -130,6 +130,19 @@ Test(equations, a_miss_says_so)
     cr_expect(has("nenhum objeto atingido"));
 }
 
+/* While the objects are tested, the figure's X? is said to be the nearest
+ * hit so far; once the nearest is chosen it is X, and the note goes. At
+ * pixel (14, 8) the ground, object 0, is hit first (s = 0.7608). */
+Test(equations, x_query_is_the_nearest_hit_so_far)
+{
+    rs_stepper_seek(&f.st, rs_stepper_pixel_begin(&f.st, 14, 8) + 2); /* V built, object 0 tested */
+    rs_equations_build(snap_of(&f.st), RS_LANG_EN, 4, &eq);
+    cr_expect(has("X? in the figure: the nearest hit so far, object 0"));
+    rs_stepper_seek(&f.st, rs_stepper_pixel_end(&f.st, 14, 8));
+    rs_equations_build(snap_of(&f.st), RS_LANG_EN, 4, &eq);
+    cr_expect(!has("X? in the figure"), "chosen: X");
+}
+
 /* ---- the camera, built step by step before the scan (header's numbers) ---- */
 
 /* The snapshot a debugger at position 0 shows once `step` of the camera's
