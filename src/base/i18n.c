@@ -211,7 +211,10 @@ const char *rs_tr_in(rs_lang lang, const char *msgid)
     if (!msgid || !*msgid || lang <= 0 || lang >= L.n) /* "" would give the catalogue header */
         return msgid;
     use_lang(lang);
-    return dgettext(DOMAIN, msgid);
+    const char *t = dgettext(DOMAIN, msgid);
+    /* The system's reasons that messages carry (strerror's "No such file or
+     * directory") are the C library's messages: its catalogue has them. */
+    return t != msgid ? t : dgettext("libc", msgid);
 }
 
 const char *rs_ntr_in(rs_lang lang, const char *msgid, const char *plural, unsigned long long n)

@@ -14,9 +14,10 @@
 #include <string.h>
 
 const char rs_options_help[] = N_(
-    "  --as-written          the lecture as printed: all four slips, incremental stepping\n"
-    "  --errata LIST         exactly these slips, comma-separated (or all, none):\n"
-    "                        row-reset, upside-down, square-screen, corner-rays\n"
+    "  --as-written          the lecture as printed: its slips and readings, incremental\n"
+    "                        stepping\n"
+    "  --errata LIST         exactly these, comma-separated (or all, none): the slips\n"
+    "                        row-reset, upside-down; the readings square-screen, corner-rays\n"
     "  --stepping MODE       direct (V = VV0 + x·DXTF + y·DYTF), incremental (V = V + DXTF)\n"
     "                        or kahan (the same additions, Kahan-compensated)\n"
     "  --formula FAMILY      stable (default) or naive intersection formulas\n"

@@ -89,6 +89,7 @@ static void add(rs_code *c, rs_lang lang, const src_line *s, int n)
 void rs_code_listing(rs_reading r, rs_lang lang, rs_code *c)
 {
     memset(c, 0, sizeof *c);
+    c->lang = lang;
     const int corner = (r.errata & RS_SLIP_CORNER_RAYS) != 0;
     if (r.stepping == RS_STEPPING_DIRECT) {
         /* V from its pixel's indices: no state carried from pixel to pixel. */
@@ -136,32 +137,34 @@ void rs_code_listing(rs_reading r, rs_lang lang, rs_code *c)
     ADD(c, lang, close_y);
 }
 
-/* The loop that replaces putpixel(x,y,cor) when the scene asks for effects. */
+/* The loop that replaces putpixel(x,y,cor) when the scene asks for effects.
+ * Its lines are messages, as the loop's comments are: in Portuguese the
+ * trace function and its words read in Portuguese, cor and all. */
 static const src_line fx_call[] = {
-    L("    cor = trace(Po, V, 0);", RS_CODE_TEST),
+    L(N_("    cor = trace(Po, V, 0);"), RS_CODE_TEST),
     L("    putpixel(x,y,cor);", RS_CODE_WRITE),
 };
 static const src_line fx_head[] = {
-    L("trace(P, V, d):", RS_CODE_OTHER),
-    L("  X = nearest hit of P + s·V;", RS_CODE_HIT),
+    L(N_("trace(P, V, d):"), RS_CODE_OTHER),
+    L(N_("  X = nearest hit of P + s·V;"), RS_CODE_HIT),
 };
 static const src_line fx_flat[] = {L("  c = cor;", RS_CODE_HIT)};
-static const src_line fx_lit[] = {L("  c = ambient·cor;", RS_CODE_HIT)};
-static const src_line fx_lights[] = {L("  for (j = 0; j < lights; j++)", RS_CODE_LIGHT)};
-static const src_line fx_shadow_test[] = {L("    if (N·L > 0 && !blocked(X, L))", RS_CODE_LIGHT)};
+static const src_line fx_lit[] = {L(N_("  c = ambient·cor;"), RS_CODE_HIT)};
+static const src_line fx_lights[] = {L(N_("  for (j = 0; j < lights; j++)"), RS_CODE_LIGHT)};
+static const src_line fx_shadow_test[] = {L(N_("    if (N·L > 0 && !blocked(X, L))"), RS_CODE_LIGHT)};
 static const src_line fx_facing[] = {L("    if (N·L > 0)", RS_CODE_LIGHT)};
-static const src_line fx_lambert[] = {L("      c += diffuse·(N·L)·cor·light;", RS_CODE_LIGHT)};
+static const src_line fx_lambert[] = {L(N_("      c += diffuse·(N·L)·cor·light;"), RS_CODE_LIGHT)};
 static const src_line fx_phong[] = {
-    L("      c += diffuse·(N·L)·cor·light", RS_CODE_LIGHT),
-    L("         + specular·(N·H)^n·light;", RS_CODE_LIGHT),
+    L(N_("      c += diffuse·(N·L)·cor·light"), RS_CODE_LIGHT),
+    L(N_("         + specular·(N·H)^n·light;"), RS_CODE_LIGHT),
 };
 static const src_line fx_reflect[] = {
-    L("  if (reflect > 0 && d < DEPTH)", RS_CODE_REFLECT),
-    L("    c += reflect·trace(X, V − 2(V·N)N, d+1);", RS_CODE_REFLECT),
+    L(N_("  if (reflect > 0 && d < DEPTH)"), RS_CODE_REFLECT),
+    L(N_("    c += reflect·trace(X, V − 2(V·N)N, d+1);"), RS_CODE_REFLECT),
 };
 static const src_line fx_refract[] = {
-    L("  if (transmit > 0 && d < DEPTH)", RS_CODE_REFRACT),
-    L("    c += transmit·trace(X, T(Snell), d+1);", RS_CODE_REFRACT),
+    L(N_("  if (transmit > 0 && d < DEPTH)"), RS_CODE_REFRACT),
+    L(N_("    c += transmit·trace(X, T(Snell), d+1);"), RS_CODE_REFRACT),
 };
 static const src_line fx_return[] = {L("  return c;", RS_CODE_SHADE)};
 
@@ -181,30 +184,30 @@ void rs_code_listing_effects(unsigned on, int antialias, rs_code *c)
     }
     c->n++;
     for (int i = 0; i < 2; i++) {
-        c->line[at + i] = fx_call[i].text;
+        c->line[at + i] = rs_tr_in(c->lang, fx_call[i].text);
         c->role[at + i] = fx_call[i].role;
     }
     /* the trace function, after the loops */
-    ADD(c, RS_LANG_EN, fx_head);
+    ADD(c, c->lang, fx_head);
     if (on & (RS_FX_LAMBERT | RS_FX_PHONG)) {
-        ADD(c, RS_LANG_EN, fx_lit);
-        ADD(c, RS_LANG_EN, fx_lights);
+        ADD(c, c->lang, fx_lit);
+        ADD(c, c->lang, fx_lights);
         if (on & RS_FX_SHADOWS)
-            ADD(c, RS_LANG_EN, fx_shadow_test);
+            ADD(c, c->lang, fx_shadow_test);
         else
-            ADD(c, RS_LANG_EN, fx_facing);
+            ADD(c, c->lang, fx_facing);
         if (on & RS_FX_PHONG)
-            ADD(c, RS_LANG_EN, fx_phong);
+            ADD(c, c->lang, fx_phong);
         else
-            ADD(c, RS_LANG_EN, fx_lambert);
+            ADD(c, c->lang, fx_lambert);
     } else {
-        ADD(c, RS_LANG_EN, fx_flat);
+        ADD(c, c->lang, fx_flat);
     }
     if (on & RS_FX_REFLECTION)
-        ADD(c, RS_LANG_EN, fx_reflect);
+        ADD(c, c->lang, fx_reflect);
     if (on & RS_FX_REFRACTION)
-        ADD(c, RS_LANG_EN, fx_refract);
-    ADD(c, RS_LANG_EN, fx_return);
+        ADD(c, c->lang, fx_refract);
+    ADD(c, c->lang, fx_return);
 }
 
 /* ---- the stepper's place in the listing ---------------------------------- */
@@ -260,9 +263,9 @@ static rs_code_mark mark_at(const rs_snap *s, const rs_code *c, rs_phase phase, 
              * and a shadow ray's, the blocked() test */
             const rs_snap_ray *f = rs_snap_ray_now(s);
             if (!f || f->kind == RS_RAY_PRIMARY)
-                return narrow(find_role(c, RS_CODE_TEST), c, "trace(Po, V, 0)");
+                return narrow(find_role(c, RS_CODE_TEST), c, rs_tr_in(c->lang, N_("trace(Po, V, 0)")));
             if (f->kind == RS_RAY_SHADOW)
-                return narrow(find_role(c, RS_CODE_LIGHT), c, "blocked(X, L)");
+                return narrow(find_role(c, RS_CODE_LIGHT), c, rs_tr_in(c->lang, N_("blocked(X, L)")));
             return find_role(c, RS_CODE_HIT);
         }
         return narrow(find_role(c, RS_CODE_TEST), c, "if (intersec(V))");

@@ -315,16 +315,28 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
         /* TRANSLATORS: the four switches of the lecture's reading, as the status bar names them */
         N_("row-reset"), N_("upside-down"), N_("square-screen"), N_("corner-rays"),
     };
-    char slips[200] = "";
+    /* The first two are slips of the text, the other two readings of it
+     * (docs/lecture.md): each group under its own word. */
+    char all[200] = "", slips[200] = "", group[2][100] = {"", ""};
+    int count[2] = {0, 0};
     for (int i = 0; i < 4; i++)
-        if (r.errata & (1u << i))
-            rs_text_cat(slips, sizeof slips, "%s%s", slips[0] ? ", " : "", RS_TR(v, shown[i]));
+        if (r.errata & (1u << i)) {
+            const int g = i >= 2;
+            rs_text_cat(group[g], sizeof group[g], "%s%s", count[g] ? ", " : "", RS_TR(v, shown[i]));
+            rs_text_cat(all, sizeof all, "%s%s", all[0] ? ", " : "", RS_TR(v, shown[i]));
+            count[g]++;
+        }
+    if (count[0])
+        rs_text_cat(slips, sizeof slips, "%s: %s", RS_NTR(v, "slip", "slips", count[0]), group[0]);
+    if (count[1])
+        rs_text_cat(slips, sizeof slips, "%s%s: %s", count[0] ? "; " : "",
+                    RS_NTR(v, "reading", "readings", count[1]), group[1]);
     if (r.errata == RS_SLIP_ALL && r.stepping == RS_STEPPING_INCREMENTAL)
-        rs_text_cat(buf, n, "%s (%s)", RS_TR(v, "as written"), slips);
+        rs_text_cat(buf, n, "%s (%s)", RS_TR(v, "as written"), all);
     else if (r.errata == 0)
         rs_text_cat(buf, n, "%s", RS_TR(v, "fixed"));
     else
-        rs_text_cat(buf, n, "%s: %s", RS_TR(v, "errata"), slips);
+        rs_text_cat(buf, n, "%s", slips);
     rs_text_cat(buf, n, " · %s · %s",
                 r.stepping == RS_STEPPING_DIRECT        ? RS_TR(v, "direct")
                 : r.stepping == RS_STEPPING_INCREMENTAL ? RS_TR(v, "incremental")

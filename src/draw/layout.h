@@ -139,6 +139,7 @@ typedef struct rs_code {
     const char *line[RS_CODE_MAX_LINES]; /* plain text, UTF-8 */
     rs_code_role role[RS_CODE_MAX_LINES];
     int verbatim; /* 1 if this is the printed text, extra brace and all */
+    rs_lang lang; /* the language its comments (and the trace function) are in */
 } rs_code;
 void rs_code_listing(rs_reading r, rs_lang lang, rs_code *c);
 

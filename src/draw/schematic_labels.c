@@ -208,7 +208,7 @@ void rs_sch_draw_legend(cairo_t *cr, rs_figure *f)
     if (f->kx > 1 || f->ky > 1) {
         const rs_snap_camera *c = &f->s->scene->cam;
         char note[160];
-        snprintf(note, sizeof note, RS_TR(f->v, "virtual screen %d × %d: grid lines every %d × %d pixels"), c->Tx,
+        snprintf(note, sizeof note, RS_TR(f->v, "physical screen %d × %d: a grid line every %d × %d pixels"), c->Tx,
                  c->Ty, f->kx, f->ky);
         double w, h;
         rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, note, 0), &w, &h);

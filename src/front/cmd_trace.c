@@ -533,15 +533,49 @@ static void text_record(const rs_trace_rec *t)
         printf("%s\n", _("no"));
 }
 
+/* The message ctx_id (an RS_C_ context and msgid), id where it has no
+ * translation. */
+static const char *tr_ctx(const char *ctx_id, const char *id)
+{
+    const char *t = _(ctx_id);
+    return strcmp(t, ctx_id) == 0 ? id : t;
+}
+
+/* The switches of the reading that are on, for the "Reading:" line: in
+ * English the words --errata takes ("none", "row-reset,square-screen");
+ * translated, the status bar's words, the text's two slips apart from its
+ * two readings (docs/lecture.md). */
+static void reading_words(unsigned bits, char *buf, size_t n)
+{
+    static const char *const word[4] = {N_("row-reset"), N_("upside-down"), N_("square-screen"),
+                                        N_("corner-rays")};
+    /* TRANSLATORS: between the switches of the trace's "Reading:" line */
+    const char *sep = tr_ctx(RS_C_("reading switches", ","), ",");
+    char group[2][100] = {"", ""};
+    for (int i = 0; i < 4; i++)
+        if (bits & (1u << i)) {
+            char *g = group[i >= 2];
+            size_t at = strlen(g);
+            snprintf(g + at, sizeof group[0] - at, "%s%s", at ? sep : "", _(word[i]));
+        }
+    if (!group[0][0] && !group[1][0])
+        snprintf(buf, n, "%s", tr_ctx(RS_C_("reading switches", "errata none"), "errata none"));
+    else if (!group[1][0])
+        snprintf(buf, n, tr_ctx(RS_C_("the text's slips", "errata %s"), "errata %s"), group[0]);
+    else if (!group[0][0])
+        snprintf(buf, n, tr_ctx(RS_C_("the text's readings", "errata %s"), "errata %s"), group[1]);
+    else
+        snprintf(buf, n, _("errata %s,%s"), group[0], group[1]);
+}
+
 static int emit_text(const pixel_run *p)
 {
     const rs_trace_report *st = p->t, *c = p->t;
-    char slips[128];
-    rs_errata_format(c->reading.errata, slips, sizeof slips);
+    char slips[256];
+    reading_words(c->reading.errata, slips, sizeof slips);
     printf(_("Pixel (x, y) = (%d, %d) of %s\n"), p->x, p->y, p->scene);
-    printf(_("Reading: errata %s; stepping %s; formula %s\n"), slips,
-           rs_stepping_name(c->reading.stepping),
-           rs_formula_name(st->formula));
+    printf(_("Reading: %s; stepping %s; formula %s\n"), slips,
+           _(rs_stepping_name(c->reading.stepping)), _(rs_formula_name(st->formula)));
     text_camera(c);
 
     printf("\n%s  P + s·V\n", _("The ray"));

@@ -114,11 +114,22 @@ Test(layout, status_names_the_reading_and_the_pixel)
     cr_expect(strstr(b, "fixed · direct"), "%s", b);
     cr_expect(strstr(b, "before the first pixel"));
     fixture_free(&f);
+    /* row-reset and upside-down are slips of the text, square-screen a
+     * reading of it (docs/lecture.md): each under its own word */
+    rs_reading r = rs_reading_fixed();
+    r.errata = RS_SLIP_ROW_RESET | RS_SLIP_UPSIDE_DOWN | RS_SLIP_SQUARE_SCREEN;
+    cr_assert(fixture_load(&f, r));
+    rs_status_text(&f.view, b, sizeof b);
+    cr_expect(strstr(b, "slips: row-reset, upside-down; reading: square-screen · direct"), "%s", b);
+    f.view.lang = RS_LANG_PT;
+    rs_status_text(&f.view, b, sizeof b);
+    cr_expect(strstr(b, "erros: retorno da linha, de cabeça para baixo; leitura: tela quadrada · direto"), "%s", b);
+    fixture_free(&f);
 }
 
 /* The counts of rays by kind take the singular or plural form the language
- * asks for: Portuguese says "1 primário" but "2 primários" (n > 1 is
- * plural there), and "de sombra" after any count. */
+ * asks for: Portuguese says "1 primário" but "0 primários" and "2 primários"
+ * (only n = 1 is singular), and "de sombra" after any count. */
 Test(layout, status_counts_rays_in_the_right_number)
 {
     fixture f;
@@ -131,6 +142,9 @@ Test(layout, status_counts_rays_in_the_right_number)
     f.view.lang = RS_LANG_PT;
     rs_status_text(&f.view, b, sizeof b);
     cr_expect(strstr(b, "raios 1 primário · 1 de sombra · 0 de reflexão"), "%s", b);
+    f.st.counts.primary = 0;
+    rs_status_text(&f.view, b, sizeof b);
+    cr_expect(strstr(b, "raios 0 primários · 1 de sombra"), "%s", b);
     f.st.counts.primary = 2, f.st.counts.shadow = 12;
     rs_status_text(&f.view, b, sizeof b);
     cr_expect(strstr(b, "raios 2 primários · 12 de sombra"), "%s", b);
