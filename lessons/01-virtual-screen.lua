@@ -16,8 +16,8 @@ pause()
 step_into() -- build V for pixel (0, 0)
 view { highlight = { "V", "grid" } }
 say {
-  en = "A ray leaves the observer Po and passes through a point of the grid: V, the ray of pixel (0, 0).",
-  pt = "Cria-se um raio que sai do observador Po e passa por um ponto da malha: V, o raio do pixel (0, 0).",
+  en = "A ray leaves the observer Po and passes through the centre of a cell of the grid: V, the ray of pixel (0, 0).",
+  pt = "Cria-se um raio que sai do observador Po e passa pelo centro de uma célula da malha: V, o raio do pixel (0, 0).",
 }
 -- V = VV0 + ½·DXTF + ½·DYTF (lesson 5 builds it)
 expect("V", { -9.800020505, 2.275048733, -8.535001545 }, 1e-6)

@@ -13,12 +13,12 @@ pause()
 
 say {
   en = "VV = ALVO − OBS = (0, 1, 0) − (4, 3, 10).",
-  pt = "VV = ALVO − OBS = (0, 1, 0) − (4, 3, 10).",
+  pt = "VV = ALVO − OBS = (0; 1; 0) − (4; 3; 10).",
 }
 expect("VV", { -4, -2, -10 })
 predict {
   en = "The notes say: VV must not be a unit vector. How long is VV?",
-  pt = "A aula diz: VV não deve ser unitário. Qual é o comprimento de VV?",
+  pt = "O texto da aula diz: VV não deve ser unitário. Qual é o comprimento de VV?",
   answer = 10.9545, tolerance = 1e-4,
   actual = function()
     local v = value("VV")
@@ -26,7 +26,7 @@ predict {
   end,
   explain = {
     en = "|VV| = √120: its length sets the virtual screen's distance, and with α its width.",
-    pt = "|VV| = √120: seu comprimento dá a distância da Tela Virtual e, com α, a sua largura.",
+    pt = "|VV| = √120: seu comprimento dá a distância até a Tela Virtual e, com α, a sua largura.",
   },
 }
 slide()

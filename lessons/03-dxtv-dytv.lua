@@ -4,7 +4,7 @@ scene "../scenes/lecture-16x12.scene"
 view { preset = "behind", highlight = { "VV", "UP", "DXTF" } }
 say {
   en = "DXTV = (VV × UP) / |VV × UP|: perpendicular to VV and to UP, one unit along the screen's rows.",
-  pt = "DXTV = (VV × UP) / |VV × UP|: perpendicular a VV e a UP, uma unidade ao longo das linhas da tela.",
+  pt = "DXTV = (VV × UP) / |VV × UP|: perpendicular a VV e a UP, um vetor unitário na direção das linhas da tela.",
 }
 -- VV × UP = (−4, −2, −10) × (0, 1, 0) = (10, 0, −4), |VV × UP| = √116
 expect("DXTV", { 10 / math.sqrt(116), 0, -4 / math.sqrt(116) }, 1e-12)
@@ -16,11 +16,11 @@ reading { errata = { "upside-down" } }
 view { highlight = { "DYTF" } }
 say {
   en = "The notes then take DYTV = (DXTV × VV) / |DXTV × VV|.",
-  pt = "A aula toma então DYTV = (DXTV × VV) / |DXTV × VV|.",
+  pt = "A aula define então DYTV = (DXTV × VV) / |DXTV × VV|.",
 }
 predict {
   en = "With UP = (0, 1, 0), does this DYTV point up or down?",
-  pt = "Com UP = (0, 1, 0), este DYTV aponta para cima ou para baixo?",
+  pt = "Com UP = (0; 1; 0), este DYTV aponta para cima ou para baixo?",
   answer = 1, actual = function() return sign(value("DYTV.y")) end,
   answer_text = { en = "up: DYTV.y > 0.", pt = "para cima: DYTV.y > 0." },
   explain = {
@@ -35,7 +35,7 @@ pause()
 reading { errata = "none" }
 say {
   en = "The other order, VV × DXTV, points down the screen: the reading raystep uses when the slip is off.",
-  pt = "A outra ordem, VV × DXTV, aponta para baixo na tela: a leitura que o raystep usa com a errata desligada.",
+  pt = "A outra ordem, VV × DXTV, aponta para baixo na tela: a leitura que o raystep usa com esse erro desligado.",
 }
 expect("DYTV", { 0.0678064, -0.9831921, 0.1695159 }, 1e-7)
 slide()

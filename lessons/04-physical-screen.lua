@@ -25,13 +25,13 @@ pause()
 
 reading { errata = { "square-screen" } }
 predict {
-  en = "The text says \"Largura(=Altura)\". Read literally, with H = W, is RY larger or smaller than RX?",
-  pt = "O texto diz \"Largura(=Altura)\". Lido ao pé da letra, com H = W, RY é maior ou menor que RX?",
+  en = "The text says “Largura(=Altura)”. Read literally, with H = W, is RY larger or smaller than RX?",
+  pt = "O texto da aula diz “Largura(=Altura)”. Lido ao pé da letra, com H = W, RY é maior ou menor que RX?",
   answer = 1, actual = function() return sign(value("RY") - value("RX")) end,
   answer_text = { en = "larger: RY = W/12 = 1.054.", pt = "maior: RY = W/12 = 1,054." },
   explain = {
-    en = "Pixels a third taller than wide: on the 320 × 240 screen the orange sphere covers 50 × 38 pixels instead of 50 × 50, the picture flattened.",
-    pt = "Pixels um terço mais altos que largos: na tela 320 × 240 a esfera laranja ocupa 50 × 38 pixels em vez de 50 × 50, a figura achatada.",
+    en = "Pixels a third taller than wide: on the 320 × 240 screen the orange sphere covers 50 × 38 pixels instead of 50 × 50, and the picture is flattened.",
+    pt = "Pixels um terço mais altos que largos: na tela 320 × 240 a esfera laranja ocupa 50 × 38 pixels em vez de 50 × 50, e a figura fica achatada.",
   },
 }
 expect("RY", 1.0540926, 1e-7)

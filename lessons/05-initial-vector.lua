@@ -33,8 +33,8 @@ pause()
 
 reading { errata = "none" }
 say {
-  en = "raystep adds a choice of its own: rays through pixel centres, S = VV0 + ½·DXTF + ½·DYTF, the picture shifted by half a pixel.",
-  pt = "O raystep acrescenta uma escolha sua: raios pelos centros dos pixels, S = VV0 + ½·DXTF + ½·DYTF, a figura deslocada meio pixel.",
+  en = "raystep adds a choice of its own: rays through pixel centres, S = VV0 + ½·DXTF + ½·DYTF, which shifts the picture by half a pixel.",
+  pt = "O raystep acrescenta uma escolha sua: raios pelos centros dos pixels, S = VV0 + ½·DXTF + ½·DYTF, o que desloca a figura em meio pixel.",
 }
 expect("V", { -9.8000205, 2.2750487, -8.5350015 }, 1e-7)
 expect("S", { -9.8000205, 2.2750487, -8.5350015 }, 1e-7)

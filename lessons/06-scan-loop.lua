@@ -1,5 +1,5 @@
 -- 06-scan-loop.lua — the scan loop, and the printed code's slips one at a time.
-title { en = "6. The scan loop and its errata", pt = "6. O Algoritmo de varredura da tela e suas erratas" }
+title { en = "6. The scan loop and its slips", pt = "6. O Algoritmo de Varredura da Tela e seus erros" }
 scene "../scenes/lecture-16x12.scene"
 reading { stepping = "incremental" }
 view { preset = "behind", highlight = { "V", "DXTF" } }
@@ -26,8 +26,8 @@ pause()
 
 toggle_slip("row-reset")
 say {
-  en = "Errata 1: the printed V.x = VV0.x resets only x. y and z keep the whole row's DXTF, and the x part of y·DYTF is thrown away.",
-  pt = "Errata 1: o V.x = VV0.x impresso volta só o x. y e z guardam o DXTF da linha inteira, e a parte x de y·DYTF se perde.",
+  en = "Slip 1: the printed V.x = VV0.x restores only the x component; y and z keep the row's Tx steps of DXTF, and the x part of y·DYTF is thrown away.",
+  pt = "Erro 1: o V.x = VV0.x impresso restaura só a componente x; as componentes y e z conservam os Tx passos de DXTF da linha, e a parte x de y·DYTF se perde.",
 }
 predict {
   en = "How far has V.z drifted at the start of row 1?",
@@ -52,8 +52,8 @@ toggle_slip("upside-down")
 run_to_end()
 view { highlight = {} }
 say {
-  en = "Errata 2: with DYTV = DXTV × VV the rows run upwards: the ground lands on top.",
-  pt = "Errata 2: com DYTV = DXTV × VV as linhas sobem: o chão vai para cima.",
+  en = "Slip 2: with DYTV = DXTV × VV the rows run upwards: the ground lands on top.",
+  pt = "Erro 2: com DYTV = DXTV × VV as linhas sobem: o chão vai para cima.",
 }
 expect("pixel[8,0]", "#8C8C8C")   -- the ground, in the top row
 expect("pixel[8,11]", "#1A1A24")  -- the background, in the bottom row
@@ -62,8 +62,8 @@ pause()
 
 toggle_slip("upside-down")
 say {
-  en = "Errata 3 is typography: the printed code has one closing brace too many. Square screen and corner rays are readings of the text, not errors (lessons 4 and 5).",
-  pt = "A errata 3 é tipográfica: o código impresso tem uma chave de fechamento a mais. Tela quadrada e raios nos cantos são leituras do texto, não erros (lições 4 e 5).",
+  en = "Slip 3 is typography: the printed code has one closing brace too many. Square screen and corner rays are readings of the text, not errors (lessons 4 and 5).",
+  pt = "O erro 3 é tipográfico: o código impresso tem uma chave de fechamento a mais. Tela quadrada e raios nos cantos são leituras do texto, não erros (lições 4 e 5).",
 }
 expect("pixel[8,11]", "#8C8C8C")
 slide()

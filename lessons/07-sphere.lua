@@ -12,8 +12,8 @@ expect("x", 8)
 expect("V", { -3.6061845, -2.3886408, -10.0797980 }, 1e-6)
 slide()
 predict {
-  en = "Substituted into |X − C|² = r² it gives a·s² + b·s + c = 0. Will the discriminant Δ of the orange sphere be positive, zero or negative?",
-  pt = "Substituída em |X − C|² = r² ela dá a·s² + b·s + c = 0. O discriminante Δ da esfera laranja será positivo, zero ou negativo?",
+  en = "Substituting it into |X − C|² = r² gives a·s² + b·s + c = 0. Will the discriminant Δ of the orange sphere be positive, zero or negative?",
+  pt = "Substituindo-a em |X − C|² = r², obtém-se a·s² + b·s + c = 0. O discriminante Δ da esfera laranja será positivo, zero ou negativo?",
   reveal = function() step_into() end,
   answer = 1, actual = function() return sign(value("object[1].Δ")) end,
   answer_text = { en = "positive: two roots, the line crosses the sphere.", pt = "positivo: duas raízes, a reta atravessa a esfera." },

@@ -4,8 +4,8 @@ scene "../scenes/lecture-16x12.scene"
 view { preset = "side", highlight = { "V", "normal" } }
 run_to_pixel(8, 11)
 say {
-  en = "A plane through Q with normal N: (P + s·V − Q)·N = 0 is linear in s, one root s = −N·(P − Q) / (N·V).",
-  pt = "Um plano por Q com normal N: (P + s·V − Q)·N = 0 é linear em s, uma raiz s = −N·(P − Q) / (N·V).",
+  en = "A plane through Q with normal N: (P + s·V − Q)·N = 0 is linear in s and has a single root, s = −N·(P − Q) / (N·V).",
+  pt = "Um plano que passa por Q com normal N: (P + s·V − Q)·N = 0 é linear em s e tem uma única raiz, s = −N·(P − Q) / (N·V).",
 }
 -- N = (0, 1, 0), Q = 0: s = −3 / V.y = −3 / (−6.2750487)
 expect("object[0].s", 0.4780839, 1e-6)

@@ -29,15 +29,15 @@ pause()
 effects { "lambert", ambient = 0 }
 run_to_pixel(10, 10)
 say {
-  en = "Lambert: a surface gets diffuse·(N·L)·cor·light from each light it faces (N·L > 0).",
-  pt = "Lambert: uma superfície recebe diffuse·(N·L)·cor·luz de cada luz para a qual está voltada (N·L > 0).",
+  en = "Lambert: a surface gets diffuse·(N·L)·cor·light from each light it faces (N·L > 0); diffuse is the scene's keyword for the diffuse coefficient k_d.",
+  pt = "Lambert: uma superfície recebe difusa·(N·L)·cor·luz de cada luz para a qual está voltada (N·L > 0); difusa é o coeficiente difuso k_d, a palavra diffuse da cena.",
 }
 expect("hit.X", { 0, 0, 1 }, 1e-12)
 expect("hit.N", { 0, 0, 1 }, 1e-12)
 expect("light[0].L", { 0, 0.8, 0.6 }, 1e-12)
 predict {
   en = "N = (0, 0, 1) and L = (0, 0.8, 0.6): what is N·L?",
-  pt = "N = (0, 0, 1) e L = (0, 0,8; 0,6): quanto vale N·L?",
+  pt = "N = (0; 0; 1) e L = (0; 0,8; 0,6): quanto vale N·L?",
   answer = 0.6, actual = "light[0].N·L", tolerance = 1e-12,
 }
 -- 0.6 of white, in linear light; sRGB shows it as 1.055·0.6^(1/2.4) − 0.055 = 0.7978 → 203 = 0xCB
@@ -52,8 +52,8 @@ pause()
 effects { "phong", ambient = 0 }
 run_to_pixel(10, 10)
 say {
-  en = "Blinn–Phong adds specular·(N·H)^shininess·light, with the half vector H = (L + E)/|L + E| between the light and the eye.",
-  pt = "Blinn–Phong soma specular·(N·H)^shininess·luz, com o vetor médio H = (L + E)/|L + E| entre a luz e o olho.",
+  en = "Blinn–Phong adds specular·(N·H)^n·light (specular and n are the scene's specular and shininess), with the halfway vector H = (L + E)/|L + E| between the light and the eye.",
+  pt = "Blinn–Phong soma especular·(N·H)^n·luz (especular e n são o specular e o shininess da cena), com o vetor intermediário (halfway) H = (L + E)/|L + E| entre a luz e o olho.",
 }
 -- E = (0, 0, 1): L + E = (0, 0.8, 1.6), H = (0, 1, 2)/√5, N·H = 2/√5
 expect("light[0].H", { 0, 0.4472136, 0.8944272 }, 1e-7)
@@ -67,8 +67,8 @@ effects { "lambert", "shadows", ambient = 0.1 }
 run_to_pixel(9, 10)
 local before = value("rays.shadow")
 predict {
-  en = "Now X casts a shadow ray towards the light before it adds its term. Does something block the one of pixel (10, 10)?",
-  pt = "Agora X lança um raio de sombra para a luz antes de somar o seu termo. Algo bloqueia o do pixel (10, 10)?",
+  en = "Now X casts a shadow ray towards the light before it adds its term. Does any object block the shadow ray of pixel (10, 10)?",
+  pt = "Agora X lança um raio de sombra para a luz antes de somar o seu termo. Algum objeto bloqueia o raio de sombra do pixel (10, 10)?",
   reveal = function() step_over() end,
   answer = 1, actual = "light[0].blocker",
   answer_text = { en = "yes: object 1, the small sphere, half-way to the light.", pt = "sim: o objeto 1, a esfera pequena, no meio do caminho até a luz." },
@@ -96,7 +96,7 @@ expect("light[1].N·L", -1, 1e-12)
 run_to_end()
 say {
   en = "Rays for the frame: one primary ray a pixel, and one shadow ray per light that each shaded hit faces.",
-  pt = "Raios do quadro: um raio primário por pixel, e um raio de sombra por luz para a qual cada ponto sombreado está voltado.",
+  pt = "Raios do quadro: um raio primário por pixel, e um raio de sombra por luz para a qual cada ponto cuja iluminação é calculada está voltado.",
 }
 expect("rays.primary", 21 * 21)
 -- 89 shaded hits face a light, each of them one: `raystep render --stats` on this scene counts the same

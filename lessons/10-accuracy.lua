@@ -1,12 +1,12 @@
 -- 10-accuracy.lua — what accuracy costs: float against double, incremental
 -- stepping against direct, the naive formulas against the stable ones (docs/accuracy.md).
-title { en = "10. What accuracy costs", pt = "10. O que custa a exatidão" }
+title { en = "10. Accuracy: precision, stepping and formulas", pt = "10. Exatidão: precisão, passo e fórmulas" }
 scene "../scenes/telephoto.scene"
 view { preset = "behind", highlight = { "V", "DXTF" } }
 run_to_pixel(31, 0)
 say {
-  en = "A 1° lens: W = 2·|VV|·tan(0.5°) is a 57th of |VV|, so a step DXTF is an 1800th of the ray V it is added to.",
-  pt = "Uma lente de 1°: W = 2·|VV|·tan(0,5°) é 1/57 de |VV|, e um passo DXTF é 1/1800 do raio V ao qual se soma.",
+  en = "A viewing angle α of 1°: W = 2·|VV|·tan(0.5°) is a 57th of |VV|, so a step DXTF is an 1800th of the ray V it is added to.",
+  pt = "Um ângulo de visão α de 1°: W = 2·|VV|·tan(0,5°) é 1/57 de |VV|, e um passo DXTF é 1/1800 do raio V ao qual se soma.",
 }
 -- VV = (0, 100, 0) − (400, 300, 1000): |VV| = √1 200 000 = 1095.4451
 -- W = 2·1095.4451·tan(0.5°) = 19.119609, RX = W / 32 = 0.5974878
@@ -68,7 +68,7 @@ predict {
 expect(stable.hit_max_rel, 2.3e-7, 0.5e-7)
 expect(naive.hit_max_rel, 1.5e-4, 0.3e-4)
 say {
-  en = "This window computes in " .. precision() .. " (--precision chooses). What each choice costs in time is measured, not taught: raystep bench --accuracy scenes/telephoto.scene.",
-  pt = "Esta janela calcula em " .. precision() .. " (--precision escolhe). O que cada escolha custa em tempo se mede, não se ensina: raystep bench --accuracy scenes/telephoto.scene.",
+  en = "These numbers are computed in " .. precision() .. " (--precision chooses). What each choice costs in time is not covered here: measure it with raystep bench --accuracy scenes/telephoto.scene.",
+  pt = "Estes números são calculados em " .. precision() .. " (--precision escolhe). O custo em tempo de cada escolha não é tratado aqui: meça-o com raystep bench --accuracy scenes/telephoto.scene.",
 }
 slide()
