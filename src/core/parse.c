@@ -65,6 +65,35 @@ const char *rs_parse_suggest(const rs_word *w, const char *const *names, int n)
     return best;
 }
 
+/* Scene words written in Portuguese, as a student of the lecture may write
+ * them ("esfera", "cor"), with the scene's word for each. */
+static const struct {
+    const char *pt, *scene;
+} portuguese[] = {
+    {"observador", "observer"}, {"alvo", "target"},        {"ângulo", "angle"},
+    {"angulo", "angle"},        {"tela", "screen"},        {"fundo", "background"},
+    {"ambiente", "ambient"},    {"luz", "light"},          {"efeitos", "effects"},
+    {"esfera", "sphere"},       {"plano", "plane"},        {"disco", "disk"},
+    {"triângulo", "triangle"},  {"triangulo", "triangle"}, {"caixa", "box"},
+    {"cilindro", "cylinder"},   {"toro", "torus"},         {"cor", "color"},
+    {"centro", "center"},       {"raio", "radius"},        {"ponto", "point"},
+    {"eixo", "axis"},           {"altura", "height"},      {"vértice", "apex"},
+    {"vertice", "apex"},        {"posição", "position"},   {"posicao", "position"},
+    {"difusa", "diffuse"},      {"especular", "specular"}, {"brilho", "shininess"},
+    {"reflexão", "reflect"},    {"reflexao", "reflect"},   {"transmissão", "transmit"},
+    {"transmissao", "transmit"},
+};
+
+const char *rs_parse_english(const rs_word *w)
+{
+    if (!w->p)
+        return NULL;
+    for (size_t i = 0; i < sizeof portuguese / sizeof portuguese[0]; i++)
+        if (strlen(portuguese[i].pt) == w->len && memcmp(w->p, portuguese[i].pt, w->len) == 0)
+            return portuguese[i].scene;
+    return NULL;
+}
+
 void rs_parse_list_names(const char *const *names, int n, char *buf, size_t size)
 {
     size_t o = 0;
@@ -240,6 +269,11 @@ static rs_status unknown_statement(parser *p, const rs_word *w)
         return rs_parse_fail(p, w->line, w->col,
                              "expected a statement name, found the number %s (a statement fits "
                              "on one line)", what);
+    const char *english = rs_parse_english(w);
+    if (english)
+        return rs_parse_fail(p, w->line, w->col,
+                             "unknown statement %s (the scene's words are English: %.*s → %s)", what,
+                             (int)w->len, w->p, english);
     const char *near = rs_parse_suggest(w, names, n);
     if (near)
         return rs_parse_fail(p, w->line, w->col, "unknown statement %s (did you mean '%s'?)",

@@ -68,6 +68,9 @@ void rs_parse_found(const rs_word *w, char *buf, size_t n);
 /* The closest of names[0..n) to w, or NULL if none is close enough to be a typo of it. */
 const char *rs_parse_suggest(const rs_word *w, const char *const *names, int n);
 
+/* The scene's word for w if w is one written in Portuguese ("cor": "color"), else NULL. */
+const char *rs_parse_english(const rs_word *w);
+
 /* Writes names[0..n) as "a, b, c" for a message. */
 void rs_parse_list_names(const char *const *names, int n, char *buf, size_t size);
 

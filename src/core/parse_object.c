@@ -49,6 +49,11 @@ static rs_status unknown_attr(parser *p, const char *stmt, const rs_word *w, con
     for (int i = 0; i < n; i++)
         names[i] = slots[i].name;
     rs_parse_found(w, what, sizeof what);
+    const char *english = rs_parse_english(w);
+    if (english)
+        return rs_parse_fail(p, w->line, w->col,
+                             "%s: unknown attribute %s (the scene's words are English: %.*s → %s)",
+                             stmt, what, (int)w->len, w->p, english);
     const char *near = rs_parse_suggest(w, names, n);
     if (near)
         return rs_parse_fail(p, w->line, w->col, "%s: unknown attribute %s (did you mean '%s'?)",

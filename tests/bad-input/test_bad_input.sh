@@ -127,6 +127,17 @@ render "unknown statement, did you mean" 2 \
   "$D/unknown-statement.scene:5:1: unknown statement 'spehre' (did you mean 'sphere'?)" "$D/unknown-statement.scene"
 render "unknown kind, did you mean" 2 \
   "$D/unknown-kind.scene:5:1: unknown statement 'cilinder' (did you mean 'cylinder'?)" "$D/unknown-kind.scene"
+# A scene word written in Portuguese, as a student of the lecture may: the
+# message names the word to write ('cor' is one edit from 'ior', not a typo of it).
+render "a statement in Portuguese names the scene's word" 2 \
+  "$D/portuguese-statement.scene:5:1: unknown statement 'esfera' (the scene's words are English: esfera → sphere)" \
+  "$D/portuguese-statement.scene"
+render "an attribute in Portuguese names the scene's word" 2 \
+  "$D/portuguese-attribute.scene:5:30: sphere: unknown attribute 'cor' (the scene's words are English: cor → color)" \
+  "$D/portuguese-attribute.scene"
+case_ "the same, in Portuguese" 2 \
+  "$D/portuguese-attribute.scene:5:30: sphere: atributo desconhecido 'cor' (as palavras da cena são em inglês: cor → color)" \
+  "$R" --lang pt render "$D/portuguese-attribute.scene" -o "$T/out.png"
 render "NaN" 2 "$D/nan.scene:1:14: non-finite number 'NaN'" "$D/nan.scene"
 render "infinity" 2 "$D/infinity.scene:5:18: non-finite number '-inf'" "$D/infinity.scene"
 render "VV parallel to UP" 2 \
