@@ -234,8 +234,7 @@ typedef struct opts {
 
 static int parse(opts *o, int argc, char **argv)
 {
-    memset(o, 0, sizeof *o);
-    o->index = DEFAULT_INDEX;
+    memset(o, 0, sizeof *o); /* index NULL: find_index's */
     o->width = 1280;
     o->height = 720;
     o->theme = RS_THEME_DARK;
@@ -301,6 +300,23 @@ static int run_actions(presenter *p, const char *list)
     return 1;
 }
 
+/* The list of lessons when --index does not name one: the index beside
+ * the lesson played (a course's own folder, the installed lessons), else
+ * lessons/index in the working directory (a clone), else the installed one. */
+static void find_index(const char *lesson, char *buf, size_t n)
+{
+    if (lesson) {
+        const char *slash = strrchr(lesson, '/');
+        const int dir = slash ? (int)(slash - lesson + 1) : 0;
+        if (snprintf(buf, n, "%.*sindex", dir, lesson) < (int)n && access(buf, R_OK) == 0)
+            return;
+    }
+    if (access(DEFAULT_INDEX, R_OK) == 0)
+        snprintf(buf, n, "%s", DEFAULT_INDEX);
+    else
+        rs_share_path(DEFAULT_INDEX, buf, n);
+}
+
 int rs_presenter_main(int argc, char **argv)
 {
     opts o;
@@ -314,11 +330,10 @@ int rs_presenter_main(int argc, char **argv)
     p->lang = rs_lang_current();
     p->theme = (rs_theme_id)o.theme;
     p->font_scale = 1;
-    /* lessons/index from the working directory (a clone), else the installed one */
-    char installed[1100];
-    if (strcmp(o.index, DEFAULT_INDEX) == 0 && access(DEFAULT_INDEX, R_OK) != 0)
-        o.index = rs_share_path(DEFAULT_INDEX, installed, sizeof installed);
-    snprintf(p->index, sizeof p->index, "%s", o.index);
+    if (o.index)
+        snprintf(p->index, sizeof p->index, "%s", o.index);
+    else
+        find_index(o.lesson, p->index, sizeof p->index);
     int status = 0;
     if (!o.lesson) { /* the index's first lesson */
         rs_error e;

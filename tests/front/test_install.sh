@@ -52,6 +52,24 @@ checks_a_student() { # the installed check compiles the installed starter with t
   out=$(cd /tmp && "$1/bin/raystep" check "$1/share/raystep/students/starter.c" 2>&1); st=$?; echo "$out"
   [ $st -eq 1 ] && echo "$out" | grep -qx '  quantity:  VV'
 }
+# The lesson list (I) shows the index beside the lesson played, then the
+# installed one: the same picture as with that --index given.
+list_shot() { (cd /tmp && SDL_VIDEODRIVER=dummy "$@" --size 320x240 --actions index --screenshot "$shot") && [ -s "$shot" ]; }
+lists_beside_the_lesson() { # a course folder of its own, one lesson in its index
+  c=$OUT/course; rm -rf "$c"; mkdir -p "$c/lessons" "$c/scenes"
+  cp lessons/02-view-vector.lua lessons/03-dxtv-dytv.lua "$c/lessons/" && cp scenes/lecture-16x12.scene "$c/scenes/"
+  echo 03-dxtv-dytv.lua >"$c/lessons/index"
+  shot=$OUT/list-found.png list_shot "$1/bin/raystep" lesson "$c/lessons/02-view-vector.lua" &&
+    shot=$OUT/list-given.png list_shot "$1/bin/raystep" lesson "$c/lessons/02-view-vector.lua" --index "$c/lessons/index" &&
+    cmp "$OUT/list-found.png" "$OUT/list-given.png" &&
+    shot=$OUT/list-other.png list_shot "$1/bin/raystep" lesson "$c/lessons/02-view-vector.lua" \
+      --index "$1/share/raystep/lessons/index" && ! cmp -s "$OUT/list-found.png" "$OUT/list-other.png"
+}
+lists_the_installed_lessons() { # plain `raystep lesson` from /tmp: the installed index's first lesson and list
+  shot=$OUT/plain-found.png list_shot "$1/bin/raystep" lesson &&
+    shot=$OUT/plain-given.png list_shot "$1/bin/raystep" lesson --index "$1/share/raystep/lessons/index" &&
+    cmp "$OUT/plain-found.png" "$OUT/plain-given.png"
+}
 build_deb() { make -s --no-print-directory deb BUILD="${BUILD:-build}" && ls "${BUILD:-build}"/raystep_*.deb; }
 deb_depends() { # Depends names the libraries the window links and the font it is set in
   dep=$(dpkg-deb -f "${BUILD:-build}"/raystep_*.deb Depends); echo "Depends: $dep"
@@ -71,6 +89,8 @@ check "the AppStream metadata is valid for appstreamcli --pedantic and declares 
 check "the icon is a well-formed SVG that renders" icon_ok "$DEST/usr/local/share/icons/hicolor/scalable/apps/$ID.svg"
 check "the installed program finds its default scene from another folder" runs_from_elsewhere "$DEST/usr/local"
 check "the installed raystep check compiles the starter file against the installed header" checks_a_student "$DEST/usr/local"
+check "the installed lesson window lists the index beside the lesson it plays" lists_beside_the_lesson "$DEST/usr/local"
+check "plain raystep lesson, from another folder, plays and lists the installed lessons" lists_the_installed_lessons "$DEST/usr/local"
 check "make deb builds a Debian package" build_deb
 check "the package declares its dependencies" deb_depends
 check "the package holds every file, and runs from where it unpacks" deb_files
