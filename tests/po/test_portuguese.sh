@@ -4,7 +4,9 @@
 # code) in English and in Portuguese at the same step, its text read back
 # with pdftotext, and every word of the Portuguese page that the English
 # page also has must be one of the lecture's names, a word of the C
-# listing, or a word both languages spell alike. TAP output.
+# listing, or a word both languages spell alike; the same for every
+# lesson's slides, and the lessons' Portuguese vectors are written with ';'
+# between their components. TAP output.
 BIN=${RAYSTEP:-build/raystep}
 OUT=${BUILD:-build}/test-logs/portuguese
 mkdir -p "$OUT"
@@ -40,6 +42,43 @@ check stepping scenes/lecture-16x12.scene --pixel 8,6 --substep 3
 check as-written scenes/lecture-16x12.scene --as-written --pixel 3,2
 check objects scenes/shapes.scene --pixel 130,130
 check frame-end scenes/lecture.scene
+
+# Every lesson's slides in Portuguese (the window's panels, the status bar
+# and the narration of each slide, as export draws them): no English word
+# that the English deck also has, the options and paths of a command line
+# (--precision, scenes/telephoto.scene) set aside. Beside the words above:
+# names (Lambert, Blinn, Phong, Kahan, sRGB), the lecture's Portuguese terms
+# the English narration quotes (Vetor Inicial, vetores-deslocamento), the
+# commands' names, words Portuguese spells alike, the C listing's return and
+# a hex colour's letters; and the scene's keywords and the English term
+# that lesson 9 names as such ("o specular e o shininess da cena",
+# "intermediário (halfway)").
+DECK="Lambert Blinn Phong Kahan sRGB Vetor Inicial vetores deslocamento raystep bench
+  perpendicular horizontal linear normal Pixels zero bits face do no return specular shininess halfway"
+prose() { perl -CSD -pe 's{\S*[/|=.]\S*[[:alpha:]]\S*|--\S+}{ }g' "$1" | grep -oE '[[:alpha:]]{2,}' |
+  grep -Evx '[0-9A-F]*[A-F][0-9A-F]*' | sort -u; }
+for lesson in lessons/*.lua; do
+  n=$((n + 1)); d=deck-$(basename "$lesson" .lua)
+  if ! page "$d" en "$lesson" || ! page "$d" pt "$lesson"; then
+    echo "not ok $n - $lesson: export failed"; continue
+  fi
+  prose "$OUT/$d-en.txt" >"$OUT/$d-en.words"
+  english=$(prose "$OUT/$d-pt.txt" | grep -Fx -f "$OUT/$d-en.words" |
+    grep -Fxv "$(echo $ALLOWED $DECK | tr ' ' '\n')")
+  total=$(prose "$OUT/$d-pt.txt" | wc -l)
+  if [ -z "$english" ] && [ "$total" -gt 50 ]; then echo "ok $n - $lesson in Portuguese: $total words on its slides, none English"
+  else echo "not ok $n - $lesson: English on its Portuguese slides: $(echo $english) ($total words)"; fi
+done
+# A vector in a lesson's Portuguese text separates its components with
+# "; ", as the panels and the trace do, the comma being the decimal
+# separator: "(0; 0,8; 0,6)", and integer vectors too, "(0; 1; 0)". A
+# number, a comma and a space, then a number and another comma or a
+# semicolon, inside parentheses, is a vector written the English way.
+n=$((n + 1))
+num='[−-]?[0-9]+(,[0-9]+)?'
+commas=$(grep -noE 'pt = "[^"]*"' lessons/*.lua | grep -E "\\(\s*$num, $num(, $num|;)" )
+if [ -z "$commas" ]; then echo "ok $n - the lessons' Portuguese vectors separate their components with ';'"
+else echo "not ok $n - a Portuguese vector with ',' between its components: $commas"; fi
 # Where no Portuguese catalogue is found (the program alone in a folder,
 # the one named by RAYSTEP_LOCALEDIR empty, nothing installed), --lang pt
 # says which catalogue it missed, and the command still does its work, in
