@@ -79,6 +79,17 @@ num='[−-]?[0-9]+(,[0-9]+)?'
 commas=$(grep -noE 'pt = "[^"]*"' lessons/*.lua | grep -E "\\(\s*$num, $num(, $num|;)" )
 if [ -z "$commas" ]; then echo "ok $n - the lessons' Portuguese vectors separate their components with ';'"
 else echo "not ok $n - a Portuguese vector with ',' between its components: $commas"; fi
+# The system's reason that a message carries (strerror's) reads in
+# Portuguese too, from the C library's own catalogue where one is installed.
+n=$((n + 1))
+if [ ! -f /usr/share/locale/pt_BR/LC_MESSAGES/libc.mo ]; then
+  echo "ok $n - # SKIP the C library has no Portuguese catalogue here"
+else
+  msg=$(LANG=pt_BR.UTF-8 LANGUAGE= LC_ALL= "$BIN" render /no-such-folder/none.scene -o "$OUT/none.png" 2>&1)
+  if [ "$msg" = "/no-such-folder/none.scene: não foi possível ler: Arquivo ou diretório inexistente" ]; then
+    echo "ok $n - LANG=pt_BR.UTF-8: the system's reason in Portuguese"
+  else echo "not ok $n - LANG=pt_BR.UTF-8: $msg"; fi
+fi
 # Where no Portuguese catalogue is found (the program alone in a folder,
 # the one named by RAYSTEP_LOCALEDIR empty, nothing installed), --lang pt
 # says which catalogue it missed, and the command still does its work, in
