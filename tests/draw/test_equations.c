@@ -109,11 +109,17 @@ Test(equations, a_miss_says_so)
     cr_expect(has("nenhum objeto atingido"));
 }
 
+/* Before the first step the panel says what the first step does, and names
+ * no key: the same note is drawn in a lesson, where F11 is not the lesson
+ * window's, and on a slide's page, where no key works. */
 Test(equations, before_the_first_step)
 {
     rs_equations_build(snap_of(&f.st), RS_LANG_EN, 4, &eq);
     cr_expect_eq(eq.n, 1);
-    cr_expect(has("F11"));
+    cr_expect(has("the first step builds V, the ray of pixel (0, 0)"));
+    cr_expect(!has("F11"));
+    rs_equations_build(snap_of(&f.st), RS_LANG_PT, 4, &eq);
+    cr_expect(has("o primeiro passo monta V, o raio do pixel (0, 0)"));
 }
 
 /* The pointer over a number shows it with 17 digits. */
