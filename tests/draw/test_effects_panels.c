@@ -83,6 +83,25 @@ Test(effects_panels, listing_follows_the_effects)
                   (int)want[i].phase);
 }
 
+/* In Portuguese the trace function reads in Portuguese, as the loop's
+ * comments do. */
+Test(effects_panels, portuguese_listing_of_the_trace_function)
+{
+    load(SCENE "effects phong shadows reflection 2\n");
+    rs_code c;
+    rs_code_listing(st.cam.reading, RS_LANG_PT, &c);
+    rs_code_listing_effects(scene.effects.on, scene.effects.antialias, &c);
+    cr_expect(has_line(&c, "    cor = tracar(Po, V, 0);"));
+    cr_expect(has_line(&c, "  X = interseção mais próxima de P + s·V;"));
+    cr_expect(has_line(&c, "  c = ambiente·cor;"));
+    cr_expect(has_line(&c, "    if (N·L > 0 && !bloqueado(X, L))"));
+    cr_expect(has_line(&c, "      c += difusa·(N·L)·cor·luz"));
+    cr_expect(has_line(&c, "         + especular·(N·H)^n·luz;"));
+    for (int i = 0; i < c.n; i++)
+        cr_expect(!strstr(c.line[i], "nearest") && !strstr(c.line[i], "light") && !strstr(c.line[i], "trace("),
+                  "English in the Portuguese listing: %s", c.line[i]);
+}
+
 Test(effects_panels, flat_listing_is_unchanged)
 {
     load(SCENE);
