@@ -14,8 +14,8 @@
 
 #include "draw/layout.h"
 
-/* One line of a listing and what it does. A line with a comment is a
- * message: in Portuguese it reads as the lecture printed it. */
+/* One line of a listing and what it does. A line with a comment or a word
+ * is a message: in Portuguese it reads as the lecture printed it. */
 typedef struct src_line {
     const char *text;
     rs_code_role role;
