@@ -5,8 +5,8 @@ title { en = "1. The virtual screen and the rays", pt = "1. A tela virtual e os 
 scene "../scenes/lecture-16x12.scene"
 view { preset = "behind", highlight = { "grid" } }
 say {
-  en = "The screen is imagined as a grid laid on a plane in space: the virtual screen. Here it has Tx × Ty = 16 × 12 points.",
-  pt = "Imagina-se a tela como uma malha disposta sobre um plano no espaço (TELA VIRTUAL). Aqui ela tem Tx × Ty = 16 × 12 pontos.",
+  en = "The screen is imagined as a grid laid on a plane in space: the virtual screen. Here it has Tx × Ty = 16 × 12 points.",
+  pt = "Imagina-se a tela como uma malha disposta sobre um plano no espaço (TELA VIRTUAL). Aqui ela tem Tx × Ty = 16 × 12 pontos.",
 }
 expect("Tx", 16)
 expect("Ty", 12)
@@ -35,8 +35,8 @@ pause()
 run_to_end()
 view { highlight = {} }
 say {
-  en = "If the ray meets an object, that object gives the point its colour. One ray per point: 16 × 12 = 192 rays.",
-  pt = "Se o raio interceptar algum objeto, este objeto determina a cor do ponto. Um raio por ponto: 16 × 12 = 192 raios.",
+  en = "If the ray meets an object, that object gives the point its colour. One ray per point: 16 × 12 = 192 rays.",
+  pt = "Se o raio interceptar algum objeto, este objeto determina a cor do ponto. Um raio por ponto: 16 × 12 = 192 raios.",
 }
 expect("rays.primary", 192)
 expect("pixel[8,6]", "#E69F00") -- the orange sphere, at the centre of the screen
