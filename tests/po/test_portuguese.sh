@@ -79,6 +79,12 @@ num='[−-]?[0-9]+(,[0-9]+)?'
 commas=$(grep -noE 'pt = "[^"]*"' lessons/*.lua | grep -E "\\(\s*$num, $num(, $num|;)" )
 if [ -z "$commas" ]; then echo "ok $n - the lessons' Portuguese vectors separate their components with ';'"
 else echo "not ok $n - a Portuguese vector with ',' between its components: $commas"; fi
+# A size in a lesson's text, "320 × 240", is never broken across lines: the
+# spaces around its × are non-breaking ones.
+n=$((n + 1))
+sizes=$(grep -noE '(pt|en) = "[^"]*"' lessons/*.lua | grep -E '[0-9] × ?[0-9]|[0-9] ?× [0-9]')
+if [ -z "$sizes" ]; then echo "ok $n - the lessons' sizes keep their numbers together"
+else echo "not ok $n - a size with breaking spaces around its ×: $sizes"; fi
 # The system's reason that a message carries (strerror's) reads in
 # Portuguese too, from the C library's own catalogue where one is installed.
 n=$((n + 1))
