@@ -62,8 +62,8 @@ pause()
 
 toggle_slip("upside-down")
 say {
-  en = "Slip 3 is typography: the printed code has one closing brace too many. Square screen and corner rays are readings of the text, not errors (lessons 4 and 5).",
-  pt = "O erro 3 é tipográfico: o código impresso tem uma chave de fechamento a mais. Tela quadrada e raios nos cantos são leituras do texto, não erros (lições 4 e 5).",
+  en = "The third slip is typography: the printed code has one closing brace too many. Square screen and corner rays are readings of the text, not errors (lessons 4 and 5).",
+  pt = "O terceiro erro é tipográfico: o código impresso tem uma chave de fechamento a mais. Tela quadrada e raios nos cantos são leituras do texto, não erros (lições 4 e 5).",
 }
 expect("pixel[8,11]", "#8C8C8C")
 slide()
