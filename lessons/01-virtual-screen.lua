@@ -5,8 +5,8 @@ title { en = "1. The virtual screen and the rays", pt = "1. A tela virtual e os 
 scene "../scenes/lecture-16x12.scene"
 view { preset = "behind", highlight = { "grid" } }
 say {
-  en = "The screen is imagined as a grid laid on a plane in space: the virtual screen. Here it has Tx × Ty = 16 × 12 points.",
-  pt = "Imagina-se a tela como uma malha disposta sobre um plano no espaço (TELA VIRTUAL). Aqui ela tem Tx × Ty = 16 × 12 pontos.",
+  en = "The screen is imagined as a grid laid on a plane in space: the virtual screen. Here it has Tx × Ty = 16 × 12 points.",
+  pt = "Imagina-se a tela como uma malha disposta sobre um plano no espaço (TELA VIRTUAL). Aqui ela tem Tx × Ty = 16 × 12 pontos.",
 }
 expect("Tx", 16)
 expect("Ty", 12)
@@ -16,8 +16,8 @@ pause()
 step_into() -- build V for pixel (0, 0)
 view { highlight = { "V", "grid" } }
 say {
-  en = "A ray leaves the observer Po and passes through a point of the grid: V, the ray of pixel (0, 0).",
-  pt = "Cria-se um raio que sai do observador Po e passa por um ponto da malha: V, o raio do pixel (0, 0).",
+  en = "A ray leaves the observer Po and passes through the centre of a cell of the grid: V, the ray of pixel (0, 0).",
+  pt = "Cria-se um raio que sai do observador Po e passa pelo centro de uma célula da malha: V, o raio do pixel (0, 0).",
 }
 -- V = VV0 + ½·DXTF + ½·DYTF (lesson 5 builds it)
 expect("V", { -9.800020505, 2.275048733, -8.535001545 }, 1e-6)
@@ -35,8 +35,8 @@ pause()
 run_to_end()
 view { highlight = {} }
 say {
-  en = "If the ray meets an object, that object gives the point its colour. One ray per point: 16 × 12 = 192 rays.",
-  pt = "Se o raio interceptar algum objeto, este objeto determina a cor do ponto. Um raio por ponto: 16 × 12 = 192 raios.",
+  en = "If the ray meets an object, that object gives the point its colour. One ray per point: 16 × 12 = 192 rays.",
+  pt = "Se o raio interceptar algum objeto, este objeto determina a cor do ponto. Um raio por ponto: 16 × 12 = 192 raios.",
 }
 expect("rays.primary", 192)
 expect("pixel[8,6]", "#E69F00") -- the orange sphere, at the centre of the screen

@@ -157,6 +157,17 @@ static const rs_snap *at_camera(int step)
 
 #define NB "\xC2\xA0" /* the no-break space that keeps a component whole */
 
+/* The camera's notes name no key: they are drawn in a lesson, where F11 is
+ * not the lesson window's, and on a slide's page, where no key works. */
+Test(equations, the_camera_names_no_key)
+{
+    for (int step = RS_CAM_DATA; step <= RS_CAM_STEPS; step++)
+        for (int pt = 0; pt < 2; pt++) {
+            rs_equations_build(at_camera(step), pt ? RS_LANG_PT : RS_LANG_EN, 4, &eq);
+            cr_expect(!has("F11") && !has("F10"), "step %d", step);
+        }
+}
+
 Test(equations, the_data_before_the_camera)
 {
     rs_equations_build(at_camera(RS_CAM_DATA), RS_LANG_EN, 4, &eq);
