@@ -15,10 +15,12 @@
 
 /* The pixel's lines, objects shown as `compact` says (equations_internal.h);
  * once the stepper follows a secondary ray, its lines stand instead. */
-void rs_eq_build(const rs_snap *s, rs_lang lang, int digits, int compact, rs_eq_text *out)
+void rs_eq_build(const rs_snap *s, rs_lang lang, int digits, int compact, const rs_conceal *conceal,
+                 rs_eq_text *out)
 {
     memset(out, 0, sizeof *out);
     out->lang = lang;
+    out->conceal = conceal;
     const rs_view lv = {.lang = lang};
     const rs_view *v = &lv;
     rs_eq_line *l;
@@ -110,5 +112,5 @@ void rs_eq_build(const rs_snap *s, rs_lang lang, int digits, int compact, rs_eq_
 
 void rs_equations_build(const rs_snap *s, rs_lang lang, int digits, rs_eq_text *out)
 {
-    rs_eq_build(s, lang, digits, 0, out);
+    rs_eq_build(s, lang, digits, 0, NULL, out);
 }

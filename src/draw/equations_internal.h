@@ -54,8 +54,10 @@ int rs_eq_effects(rs_eq_text *out, const rs_snap *s, int digits, int compact,
 
 /* Builds the lines of s's current pixel into out, objects shown in full
  * (compact 0), missed ones other than the one in focus as their heading
- * (1), or every one but that one as its heading (2). */
-void rs_eq_build(const rs_snap *s, rs_lang lang, int digits, int compact, rs_eq_text *out);
+ * (1), or every one but that one as its heading (2); the values conceal
+ * names (may be NULL) read "?". */
+void rs_eq_build(const rs_snap *s, rs_lang lang, int digits, int compact, const rs_conceal *conceal,
+                 rs_eq_text *out);
 
 /* ---- laying out and drawing the lines (equations_lines.c) --------------------------- */
 

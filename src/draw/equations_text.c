@@ -44,12 +44,15 @@ rs_eq_line *rs_eq_add_line(rs_eq_text *t, rs_eq_kind kind, int object)
 void rs_eq_num_in(rs_eq_text *t, rs_eq_line *l, double v, double scale, int digits,
                   const char *name)
 {
-    char s[64];
-    rs_text_num(rs_text_denoise(v, scale), digits, s, sizeof s);
-    rs_lang_localize_number(t->lang, s, sizeof s);
+    char s[64] = "?";
+    const int hidden = rs_conceals(t->conceal, name);
+    if (!hidden) {
+        rs_text_num(rs_text_denoise(v, scale), digits, s, sizeof s);
+        rs_lang_localize_number(t->lang, s, sizeof s);
+    }
     int start = l->plain;
     rs_eq_plain(l, s);
-    if (t->nvalues < RS_EQ_MAX_VALUES) {
+    if (!hidden && t->nvalues < RS_EQ_MAX_VALUES) { /* no tooltip gives a hidden value away */
         rs_eq_value *val = &t->values[t->nvalues++];
         val->line = (int)(l - t->lines);
         val->start = start;

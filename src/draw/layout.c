@@ -315,25 +315,32 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
         /* TRANSLATORS: the four switches of the lecture's reading, as the status bar names them */
         N_("row-reset"), N_("upside-down"), N_("square-screen"), N_("corner-rays"),
     };
+    const unsigned hide = v->conceal.status; /* a prediction's answer reads "?" */
     char slips[200] = "";
     for (int i = 0; i < 4; i++)
         if (r.errata & (1u << i))
             rs_text_cat(slips, sizeof slips, "%s%s", slips[0] ? ", " : "", RS_TR(v, shown[i]));
-    if (r.errata == RS_SLIP_ALL && r.stepping == RS_STEPPING_INCREMENTAL)
-        rs_text_cat(buf, n, "%s (%s)", RS_TR(v, "as written"), slips);
-    else if (r.errata == 0)
-        rs_text_cat(buf, n, "%s", RS_TR(v, "fixed"));
-    else
-        rs_text_cat(buf, n, "%s: %s", RS_TR(v, "errata"), slips);
-    rs_text_cat(buf, n, " · %s · %s",
-                r.stepping == RS_STEPPING_DIRECT        ? RS_TR(v, "direct")
-                : r.stepping == RS_STEPPING_INCREMENTAL ? RS_TR(v, "incremental")
-                                                        : RS_TR(v, "kahan"),
-                s->formula == RS_FORMULA_STABLE ? RS_TR(v, "stable") : RS_TR(v, "naive"));
+    if (hide & (1u << RS_STATUS_READING)) {
+        rs_text_cat(buf, n, "%s: ?", RS_TR(v, "reading"));
+    } else {
+        if (r.errata == RS_SLIP_ALL && r.stepping == RS_STEPPING_INCREMENTAL)
+            rs_text_cat(buf, n, "%s (%s)", RS_TR(v, "as written"), slips);
+        else if (r.errata == 0)
+            rs_text_cat(buf, n, "%s", RS_TR(v, "fixed"));
+        else
+            rs_text_cat(buf, n, "%s: %s", RS_TR(v, "errata"), slips);
+        rs_text_cat(buf, n, " · %s · %s",
+                    r.stepping == RS_STEPPING_DIRECT        ? RS_TR(v, "direct")
+                    : r.stepping == RS_STEPPING_INCREMENTAL ? RS_TR(v, "incremental")
+                                                            : RS_TR(v, "kahan"),
+                    s->formula == RS_FORMULA_STABLE ? RS_TR(v, "stable") : RS_TR(v, "naive"));
+    }
     /* the arithmetic: float, double, long or quad (--precision, Shift+P) */
     rs_text_cat(buf, n, " · %s", rs_precision_name(s->precision));
     rs_progress p = rs_progress_of(s);
-    if (p.x >= 0)
+    if (hide & (1u << RS_STATUS_PIXEL))
+        rs_text_cat(buf, n, "   %s ?", RS_TR(v, "pixel"));
+    else if (p.x >= 0)
         rs_text_cat(buf, n, "   %s (%d, %d)", RS_TR(v, "pixel"), p.x, p.y);
     else
         rs_text_cat(buf, n, "   %s", RS_TR(v, "before the first pixel"));
@@ -343,16 +350,18 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
     const unsigned fx = s->scene->effects;
     const rs_ray_counts *c = &s->counts;
     rs_text_cat(buf, n, "   %s ", RS_TR(v, "rays"));
-    if (!fx)
+    if (hide & (1u << RS_STATUS_RAYS))
+        rs_text_cat(buf, n, "?");
+    else if (!fx)
         rs_text_cat(buf, n, "%llu", c->primary);
     else
         rs_text_cat(buf, n, RS_NTR(v, "%llu primary", "%llu primary", c->primary), c->primary);
-    if (fx & RS_FX_SHADOWS)
+    if (fx & RS_FX_SHADOWS && !(hide & (1u << RS_STATUS_RAYS)))
         rs_text_cat(buf, n, RS_NTR(v, " · %llu shadow", " · %llu shadow", c->shadow), c->shadow);
-    if (fx & RS_FX_REFLECTION)
+    if (fx & RS_FX_REFLECTION && !(hide & (1u << RS_STATUS_RAYS)))
         rs_text_cat(buf, n, RS_NTR(v, " · %llu reflection", " · %llu reflection", c->reflection),
                     c->reflection);
-    if (fx & RS_FX_REFRACTION)
+    if (fx & RS_FX_REFRACTION && !(hide & (1u << RS_STATUS_RAYS)))
         rs_text_cat(buf, n, RS_NTR(v, " · %llu refraction", " · %llu refraction", c->refraction),
                     c->refraction);
     if (v->frame_ms >= 0)
@@ -564,7 +573,10 @@ void rs_draw_window(cairo_t *cr, double w, double h, const rs_view *view)
             continue;
         cairo_save(cr);
         rs_layout_report_panel(cr, rs_layout_panel_name(p), r);
-        draw[p](cr, r, v);
+        if (v->conceal.panels & (1u << p))
+            rs_draw_concealed(cr, r, v);
+        else
+            draw[p](cr, r, v);
         cairo_restore(cr);
     }
     rs_draw_narration(cr, w, h, v);

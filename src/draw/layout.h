@@ -212,6 +212,7 @@ typedef struct rs_eq_line {
 
 typedef struct rs_eq_text {
     rs_lang lang; /* numbers with its decimal separator, vectors with its list separator */
+    const rs_conceal *conceal; /* named values shown as "?" (a prediction's answer), or NULL */
     int n;
     rs_eq_line lines[RS_EQ_MAX_LINES];
     int nvalues;

@@ -203,7 +203,10 @@ static int watch_lines(const rs_view *v, const rs_snap *s, const rs_theme *t, co
         char hex[8];
         rs_theme_hex(t->role[watch[i].role].rgb, hex);
         it[n].font = RS_FONT_MONO, it[n].rgb = t->fg, it[n].line = -1, it[n].gap = 0;
-        if (i == 0 && !cv.set)
+        if (rs_conceals(&v->conceal, watch[i].name))
+            snprintf(it[n].markup, sizeof it[n].markup, "<span foreground='%s' weight='bold'>%s</span> = ?",
+                     hex, watch[i].name);
+        else if (i == 0 && !cv.set)
             snprintf(it[n].markup, sizeof it[n].markup, "<span foreground='%s' weight='bold'>%s</span> = —",
                      hex, watch[i].name);
         else

@@ -97,7 +97,7 @@ void rs_draw_equations(cairo_t *cr, rs_rect r, const rs_view *v)
     int level = v->eq_expand ? 0 : 1, n, pinned;
     double need, pin_h = 0;
     for (;; level++) {
-        rs_eq_build(s, v->lang, 4, level, &eq);
+        rs_eq_build(s, v->lang, 4, level, &v->conceal, &eq);
         pinned = eq.n > 0 && (eq.lines[eq.n - 1].kind == RS_EQ_WINNER || eq.lines[eq.n - 1].kind == RS_EQ_MISS);
         n = eq.n - pinned;
         need = rs_eq_measure(cr, &eq, n, px, w, box);

@@ -71,6 +71,29 @@ typedef enum rs_preset {
 #define RS_DISTANCE_MIN 0.25
 #define RS_DISTANCE_MAX 16.0
 
+/* What a lesson's prediction hides until its reveal (lesson/api_expect.c,
+ * docs/lessons.md "Predictions"): whole panels, fields of the status bar and
+ * named values, which every panel that shows them draws as "?". */
+#define RS_CONCEAL_NAMES 8 /* named values one prediction may hide */
+typedef enum rs_status_field {
+    RS_STATUS_READING, /* the reading: "errata: upside-down · direct · stable" */
+    RS_STATUS_PIXEL,   /* the current pixel */
+    RS_STATUS_RAYS,    /* the rays cast so far */
+    RS_STATUS_FIELDS
+} rs_status_field;
+typedef struct rs_conceal {
+    unsigned panels; /* bit 1 << RS_PANEL_*: drawn as a card saying the answer is hidden */
+    unsigned status; /* bit 1 << RS_STATUS_*: that field of the status bar reads "?" */
+    int n;           /* names in use */
+    char names[RS_CONCEAL_NAMES][32]; /* values as the panels name them ("DYTF", "N·L", "V") */
+} rs_conceal;
+
+/* 1 if c hides the value the panels call name: one of c->names, or
+ * a longer name of the lesson's that ends in ".name" ("light[0].N·L" hides
+ * "N·L"). Trailing spaces of name (the code panel's aligned "V   ") are not
+ * part of it. */
+int rs_conceals(const rs_conceal *c, const char *name);
+
 /* What the panels draw from. Plain data: the host may change any field. */
 typedef struct rs_view {
     /* The loop being shown: a snapshot the host filled, or the host's core
@@ -126,6 +149,7 @@ typedef struct rs_view {
                                               (draw/student.h), or NULL */
     double window_em; /* the window's text size, before font_scale, that every panel's text
                          is sized from (rs_draw_window sets it); 0: each panel's own */
+    rs_conceal conceal; /* a lesson's prediction: what stays hidden until its reveal; zero: nothing */
 } rs_view;
 
 /* The snapshot the panels draw from: v->snap, or one v->fill fills from
@@ -200,6 +224,8 @@ int rs_draw_window_changes(cairo_t *cr, double w, double h, const rs_view *v, rs
                            int max);
 
 /* ---- panels --------------------------------------------------------------- */
+/* The card a panel hidden by v->conceal shows instead (conceal.c). */
+void rs_draw_concealed(cairo_t *cr, rs_rect r, const rs_view *v);
 void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v);      /* panel_image.c */
 void rs_draw_schematic(cairo_t *cr, rs_rect r, const rs_view *v);  /* panel_schematic.c */
 void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v);       /* panel_code.c */
