@@ -315,6 +315,19 @@ static json_t *panel_json(const rs_layout_report *r, int p)
     return p >= 0 && p < r->npanels ? json_string(r->panels[p].name) : json_null();
 }
 
+int rs_layout_report_texts(const rs_layout_report *r) { return r ? r->ntexts : 0; }
+
+const char *rs_layout_report_text_at(const rs_layout_report *r, int i)
+{
+    return r && i >= 0 && i < r->ntexts ? r->texts[i].text : "";
+}
+
+const char *rs_layout_report_text_panel(const rs_layout_report *r, int i)
+{
+    const int p = r && i >= 0 && i < r->ntexts ? r->texts[i].panel : -1;
+    return p >= 0 && p < r->npanels ? r->panels[p].name : "";
+}
+
 /* The report as one JSON object, or NULL out of memory. */
 static json_t *report_json(const rs_layout_report *r)
 {

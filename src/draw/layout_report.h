@@ -92,6 +92,13 @@ void rs_layout_report_parted(cairo_t *cr, int mark);
  * keeps the first text that names it. */
 void rs_layout_report_link(cairo_t *cr, int mark, int text);
 
+/* The texts recorded so far, for a reader in the program (lesson --check
+ * looks for a prediction's answer in them): how many, and text i's string
+ * as the report writes it and the name of its panel ("" outside every one). */
+int rs_layout_report_texts(const rs_layout_report *r);
+const char *rs_layout_report_text_at(const rs_layout_report *r, int i);
+const char *rs_layout_report_text_panel(const rs_layout_report *r, int i);
+
 /* Writes r as JSON into f, opened with rs_file_open, and finishes it
  * (rs_file_finish): it takes its name at rs_file_commit, so that a report
  * can take its name together with its picture. */

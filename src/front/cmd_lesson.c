@@ -5,7 +5,9 @@
  *     raystep lesson [FILE]              the presenter window (FILE: the
  *                                        first lesson of lessons/index)
  *     raystep lesson --check FILE...     every step run headless; a failed
- *                                        expectation or answer key is
+ *                                        expectation or answer key, or a
+ *                                        prediction whose answer the window
+ *                                        shows before its reveal, is
  *                                        "FILE:LINE: message", exit status 2
  *
  * Both take the reading options (core/options.h) anywhere: the lesson starts
@@ -37,6 +39,7 @@ static int check(int argc, char **argv)
             bad = 1;
             continue;
         }
+        rs_lesson_check_screen(l, 1);
         if (rs_lesson_run(l, NULL, NULL, &e) != RS_OK) {
             fprintf(stderr, "%s\n", e.msg);
             bad = 1;

@@ -149,8 +149,10 @@ static void show(const rs_lesson *l, const rs_quantity *q, char *b, size_t n)
 
 /* predict{en = question, pt = ..., answer = key, actual = name or function,
  * reveal = function, tolerance = 1e-9, explain = {en = ..., pt = ...},
- * answer_text = {en = ..., pt = ...}}: the question ends a step; the next
- * step runs reveal(), checks the answer key against actual and shows it. */
+ * answer_text = {en = ..., pt = ...}, conceal = {...}, choices = {...}}:
+ * the question ends a step, with what conceal names hidden and choices
+ * offered (predict.c); the next step runs reveal(), checks the answer key
+ * against actual and shows it. */
 static int l_predict(lua_State *L)
 {
     rs_lesson *l = self(L);
@@ -162,7 +164,11 @@ static int l_predict(lua_State *L)
     if (lua_isnil(L, -1))
         return luaL_error(L, "%s", tr(L, N_("predict: give the answer key (answer = ...)")));
     lua_pop(L, 1);
+    rs_predict_setup(L, l, 1);   /* what the question's step hides and offers */
+    rs_predict_screen(L, l, 1);  /* and, for --check, what its window shows */
     rs_api_end_step(L, l);
+    l->ask.open = 0;
+    memset(&l->view.conceal, 0, sizeof l->view.conceal); /* the reveal shows it all */
     lua_getfield(L, 1, "reveal");
     if (lua_isfunction(L, -1))
         lua_call(L, 0, 0);
@@ -189,6 +195,7 @@ static int l_predict(lua_State *L)
         snprintf(msg, sizeof msg, tr(L, N_("the answer key says %s")), m);
         fail(L, l, msg);
     }
+    rs_predict_look_for(L, l, &got);
     char shown[200];
     lua_getfield(L, 1, "answer_text");
     if (lua_isnil(L, -1))

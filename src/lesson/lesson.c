@@ -106,6 +106,7 @@ void rs_lesson_close(rs_lesson *l)
         return;
     rs_sandbox_close(l);
     rs_lesson_drop_scene(l);
+    free(l->screen);
     free(l->text);
     free(l);
 }
@@ -188,6 +189,9 @@ static rs_status run(rs_lesson *l, int target, rs_lesson_slide_fn fn, void *user
     l->target = target;
     l->step = l->slides = l->slide_marked = l->touched = 0;
     l->reached = 0;
+    memset(&l->ask, 0, sizeof l->ask);
+    free(l->screen);
+    l->screen = NULL;
     l->slide_fn = fn;
     l->slide_user = user;
     lua_State *L = rs_sandbox_open(l);
@@ -261,6 +265,8 @@ const rs_door *rs_lesson_door(const rs_lesson *l) { return l->door; }
 const rs_core *rs_lesson_core(const rs_lesson *l) { return l->core; }
 const rs_view *rs_lesson_view(const rs_lesson *l) { return &l->view; }
 const char *rs_lesson_narration(const rs_lesson *l) { return l->narration; }
+const rs_lesson_ask *rs_lesson_question(const rs_lesson *l) { return &l->ask; }
+void rs_lesson_check_screen(rs_lesson *l, int on) { l->check_screen = on; }
 
 const char *rs_lesson_title(const rs_lesson *l)
 {

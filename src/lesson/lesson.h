@@ -79,6 +79,32 @@ const rs_core *rs_lesson_core(const rs_lesson *l);  /* its scene and debugger; N
 const rs_view *rs_lesson_view(const rs_lesson *l);  /* the lesson's view of the debugger */
 const char *rs_lesson_narration(const rs_lesson *l);       /* the reached step's narration */
 
+/* What the reached step asks, when it ends with a prediction's question:
+ * the window's student mode offers it (app/presenter.c). */
+#define RS_LESSON_CHOICES 9 /* choices a prediction may offer: keys 1–9 */
+typedef struct rs_lesson_ask {
+    int open;            /* 1: the reached step is a prediction's question */
+    int nchoices;        /* choices{} offered; 0: a number to type (typed 1) or nothing to answer */
+    char choice[RS_LESSON_CHOICES][160]; /* each in the lesson's language */
+    int right;           /* the index of the choice the answer key names, −1 if none */
+    int typed;           /* 1: no choices, and the answer key is a number the student types */
+    double answer;       /* that number */
+    double tolerance;    /* and the prediction's tolerance */
+} rs_lesson_ask;
+const rs_lesson_ask *rs_lesson_question(const rs_lesson *l); /* the reached step's; never NULL */
+
+/* 1 if the number typed (text, in either decimal separator) answers ask: it
+ * is within ask's tolerance, or within half a unit of its own last digit
+ * (a student typing 0.797 for 0.796533 has it to the digits typed); −1 if
+ * text is not a number. */
+int rs_lesson_typed_right(const rs_lesson_ask *ask, const char *text);
+
+/* With on, every prediction of a run is also checked against the screen
+ * (`lesson --check`): the window at its question step, drawn at 1280 × 720
+ * in the lesson's language with its narration, must show its answer in no
+ * text (predict.c, docs/lessons.md "Predictions"). */
+void rs_lesson_check_screen(rs_lesson *l, int on);
+
 /* The precision every lesson computes in, its scenes' cores and
  * precision() (the command's --precision): the program's entry gives its
  * door once, before any lesson runs; a lesson opened after keeps it. Until

@@ -63,6 +63,10 @@ struct rs_lesson {
     } acc[RS_LESSON_ACCURACY];
     int nacc;
     int reached;           /* the step the last goto stopped in */
+    int check_screen;      /* rs_lesson_check_screen: predictions are looked for on the screen */
+    rs_lesson_ask ask;     /* the question of the step being run, if it is one */
+    char *screen;          /* the texts drawn at the last question (rs_predict_screen), NULL: none */
+    int screen_line;       /* the line of the predict they were drawn for */
 };
 
 /* lesson.c: closes l's core, if it has one, and unhooks the view from it. */
@@ -84,6 +88,17 @@ void rs_sandbox_check_time(lua_State *L, rs_lesson *l);
  * lesson's clock as they work. */
 void rs_strings_open(lua_State *L);
 void rs_tables_open(lua_State *L);
+
+/* predict.c: a prediction's conceal{} and choices{} (at stack index idx,
+ * the predict table), set into l->view.conceal and l->ask for its question
+ * step; a bad entry is a Lua error. */
+void rs_predict_setup(lua_State *L, rs_lesson *l, int idx);
+/* predict.c: the texts the window draws now, for the check of answer: kept
+ * in l until rs_predict_look_for; nothing unless l->check_screen. */
+void rs_predict_screen(lua_State *L, rs_lesson *l, int idx);
+/* predict.c: fails the run (at the predict) if the answer got, formatted
+ * as the panels format it, was among the texts rs_predict_screen kept. */
+void rs_predict_look_for(lua_State *L, rs_lesson *l, const rs_quantity *got);
 
 /* api.c: registers the lesson API's globals in L. */
 void rs_api_open(lua_State *L, rs_lesson *l);
