@@ -27,6 +27,8 @@ predict {
   pt = "Este raio passa acima do horizonte. Ele intercepta algum objeto?",
   reveal = function() step_out() end,
   answer = -1, actual = "winner",
+  conceal = {}, -- no object is tested yet: nothing on the screen says
+  choices = { { false, en = "yes", pt = "sim" }, { -1, en = "no", pt = "não" } },
   answer_text = { en = "no: the point takes the background colour.", pt = "não: o ponto recebe a cor de fundo." },
 }
 expect("color", "#1A1A24") -- background 0.10 0.10 0.14

@@ -22,6 +22,9 @@ predict {
   en = "With UP = (0, 1, 0), does this DYTV point up or down?",
   pt = "Com UP = (0, 1, 0), este DYTV aponta para cima ou para baixo?",
   answer = 1, actual = function() return sign(value("DYTV.y")) end,
+  -- DYTF's and VV0's y, the figure and the status bar's "upside-down" all say it
+  conceal = { "DYTF", "VV0", "panel:schematic", "status.reading" },
+  choices = { { 1, en = "up", pt = "para cima" }, { -1, en = "down", pt = "para baixo" } },
   answer_text = { en = "up: DYTV.y > 0.", pt = "para cima: DYTV.y > 0." },
   explain = {
     en = "So VV0 = VV1 − TY/2·DYTF is the bottom-left corner, and on a raster whose row 0 is the top the picture comes out upside down.",

@@ -28,6 +28,9 @@ predict {
   en = "The text says \"Largura(=Altura)\". Read literally, with H = W, is RY larger or smaller than RX?",
   pt = "O texto diz \"Largura(=Altura)\". Lido ao pé da letra, com H = W, RY é maior ou menor que RX?",
   answer = 1, actual = function() return sign(value("RY") - value("RX")) end,
+  -- |DXTF| = RX and |DYTF| = RY, and the figure draws the cells
+  conceal = { "DXTF", "DYTF", "panel:schematic" },
+  choices = { { 1, en = "larger", pt = "maior" }, { -1, en = "smaller", pt = "menor" } },
   answer_text = { en = "larger: RY = W/12 = 1.054.", pt = "maior: RY = W/12 = 1,054." },
   explain = {
     en = "Pixels a third taller than wide: on the 320 × 240 screen the orange sphere covers 50 × 38 pixels instead of 50 × 50, the picture flattened.",

@@ -16,6 +16,9 @@ predict {
   pt = "Substituída em |X − C|² = r² ela dá a·s² + b·s + c = 0. O discriminante Δ da esfera laranja será positivo, zero ou negativo?",
   reveal = function() step_into() end,
   answer = 1, actual = function() return sign(value("object[1].Δ")) end,
+  conceal = {}, -- the sphere is not tested yet
+  choices = { { 1, en = "positive", pt = "positivo" }, { 0, en = "zero", pt = "zero" },
+              { -1, en = "negative", pt = "negativo" } },
   answer_text = { en = "positive: two roots, the line crosses the sphere.", pt = "positivo: duas raízes, a reta atravessa a esfera." },
 }
 -- f = P − C = (4, 2, 10): a = |V|² , b = 2·V·f, c = |f|² − r² = 119

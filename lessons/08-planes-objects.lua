@@ -16,7 +16,6 @@ pause()
 
 scene "../scenes/shapes.scene"
 view { preset = "behind", highlight = { "objects" } }
-run_to_pixel(130, 130)
 say {
   en = "Every kind has its own equation, and the same rule: the nearest root with s > 0 wins.",
   pt = "Cada tipo tem sua equação, e a mesma regra: vence a raiz mais próxima com s > 0.",
@@ -24,7 +23,12 @@ say {
 predict {
   en = "Pixel (130, 130) of this scene: which object does its ray meet?",
   pt = "Pixel (130, 130) desta cena: qual objeto o seu raio atinge?",
-  answer = 2, actual = "winner",
+  -- asked before the pixel is run: its equations would name the winner
+  reveal = function() run_to_pixel(130, 130) end,
+  answer = 2, actual = "winner", conceal = {},
+  choices = { { 0, en = "0, the plane", pt = "0, o plano" }, { 1, en = "1, the sphere", pt = "1, a esfera" },
+              { 2, en = "2, the box", pt = "2, a caixa" }, { 3, en = "3, the cylinder", pt = "3, o cilindro" },
+              { -1, en = "none", pt = "nenhum" } },
   answer_text = { en = "object 2, the box: s = 0.7965 on its top face.", pt = "o objeto 2, a caixa: s = 0,7965 na face de cima." },
 }
 expect("s", 0.796533, 1e-6) -- (1.5 − 5) / V.y, V.y = −4.39404

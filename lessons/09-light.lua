@@ -36,9 +36,11 @@ expect("hit.X", { 0, 0, 1 }, 1e-12)
 expect("hit.N", { 0, 0, 1 }, 1e-12)
 expect("light[0].L", { 0, 0.8, 0.6 }, 1e-12)
 predict {
-  en = "N = (0, 0, 1) and L = (0, 0.8, 0.6): what is N·L?",
-  pt = "N = (0, 0, 1) e L = (0, 0,8; 0,6): quanto vale N·L?",
+  en = "X = (0, 0, 1), N = (0, 0, 1), and the light is at (0, 4, 4): L is X → light made unit. What is N·L?",
+  pt = "X = (0; 0; 1), N = (0; 0; 1) e a luz está em (0; 4; 4): L é X → luz tornado unitário. Quanto vale N·L?",
   answer = 0.6, actual = "light[0].N·L", tolerance = 1e-12,
+  -- the shading lines print N·L, L and the term it gives
+  conceal = { "N·L", "L", "panel:equations" },
 }
 -- 0.6 of white, in linear light; sRGB shows it as 1.055·0.6^(1/2.4) − 0.055 = 0.7978 → 203 = 0xCB
 expect("color", "#CBCBCB")
@@ -70,7 +72,8 @@ predict {
   en = "Now X casts a shadow ray towards the light before it adds its term. Does something block the one of pixel (10, 10)?",
   pt = "Agora X lança um raio de sombra para a luz antes de somar o seu termo. Algo bloqueia o do pixel (10, 10)?",
   reveal = function() step_over() end,
-  answer = 1, actual = "light[0].blocker",
+  answer = 1, actual = "light[0].blocker", conceal = {},
+  choices = { { 1, en = "yes", pt = "sim" }, { -1, en = "no", pt = "não" } },
   answer_text = { en = "yes: object 1, the small sphere, half-way to the light.", pt = "sim: o objeto 1, a esfera pequena, no meio do caminho até a luz." },
 }
 expect("rays.shadow", before + 1)
@@ -89,6 +92,7 @@ predict {
   pt = "Uma segunda luz, atrás da bola. Quantos raios de sombra o pixel (10, 10) lança agora?",
   reveal = function() step_over() end,
   answer = 1, actual = function() return value("rays.shadow") - before end,
+  conceal = {}, -- pixel (10, 10) is not shaded yet: a number to type
   answer_text = { en = "still one: the surface turns away from the second light, N·L = −1, so no ray is cast to it.",
                   pt = "ainda um: a superfície está de costas para a segunda luz, N·L = −1, e nenhum raio é lançado para ela." },
 }

@@ -19,6 +19,8 @@ predict {
   en = "float keeps 24 bits: a coordinate near 1000 is a multiple of 2⁻¹⁴ ≈ 0.00006. Which way of building V drifts the most in float: direct, incremental or Kahan?",
   pt = "float guarda 24 bits: uma coordenada perto de 1000 é um múltiplo de 2⁻¹⁴ ≈ 0,00006. Que modo de construir V mais se desvia em float: direto, incremental ou Kahan?",
   answer = "incremental",
+  choices = { { "direct", en = "direct", pt = "direto" }, { "incremental", en = "incremental", pt = "incremental" },
+              { "kahan", en = "Kahan", pt = "Kahan" } },
   actual = function()
     local worst, e = "direct", 0
     for _, s in ipairs { "direct", "incremental", "kahan" } do
@@ -60,7 +62,9 @@ local naive = accuracy { precision = "float", formula = "naive" }
 predict {
   en = "The naive quadratic takes −b ± √Δ with b² ≫ 4ac, far from the sphere: how many times larger is its hit-point error in float, about 10, 100 or 1000?",
   pt = "A quadrática ingênua calcula −b ± √Δ com b² ≫ 4ac, longe da esfera: quantas vezes maior é o erro do seu ponto atingido em float, cerca de 10, 100 ou 1000?",
-  answer = 1000,
+  answer = 1000, conceal = {}, -- measured by actual, nowhere on the screen
+  choices = { { 10, en = "about 10", pt = "cerca de 10" }, { 100, en = "about 100", pt = "cerca de 100" },
+              { 1000, en = "about 1000", pt = "cerca de 1000" } },
   actual = function() return 10 ^ math.floor(math.log(naive.hit_max_rel / stable.hit_max_rel, 10) + 0.5) end,
   answer_text = { en = "about a thousand: the stable form loses nothing to the cancellation.",
                   pt = "cerca de mil: a forma estável não perde nada com o cancelamento." },

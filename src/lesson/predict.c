@@ -98,7 +98,8 @@ static rs_quantity key_of(lua_State *L, int idx)
 }
 
 /* choices = {{value, en = ..., pt = ...}, ...}: what the student picks
- * from, and which of them the answer key names. */
+ * from, and which of them the answer key names; a value true or false says
+ * it outright (a vector's answer, a "yes" that stands for any object). */
 static void choices(lua_State *L, rs_lesson *l, int t, const rs_quantity *key, double tol)
 {
     rs_lesson_ask *a = &l->ask;
@@ -113,7 +114,9 @@ static void choices(lua_State *L, rs_lesson *l, int t, const rs_quantity *key, d
         snprintf(a->choice[i], sizeof a->choice[i], "%s", rs_api_pick(L, l, c, "predict: choices"));
         lua_rawgeti(L, c, 1);
         const int v = lua_gettop(L);
-        const int same = key->dim == 0 ? lua_type(L, v) == LUA_TSTRING && strcmp(lua_tostring(L, v), key->text) == 0
+        /* true and false say outright whether the choice is right */
+        const int same = lua_isboolean(L, v) ? lua_toboolean(L, v)
+                       : key->dim == 0 ? lua_type(L, v) == LUA_TSTRING && strcmp(lua_tostring(L, v), key->text) == 0
                        : key->dim == 1 ? lua_isnumber(L, v) && fabs(lua_tonumber(L, v) - key->v[0]) <= tol
                                        : 0;
         if (lua_isnil(L, v))
