@@ -65,7 +65,9 @@ typedef enum rs_cmd_id {
     RS_CMD_UP,     /* in the list */
     RS_CMD_DOWN,
     RS_CMD_ENTER,
-    RS_CMD_CHOOSE, /* lesson `index` of the list */
+    RS_CMD_CHOOSE, /* lesson `index` of the list (0 is the tenth); at a question in student
+                      mode, choice `index` */
+    RS_CMD_STUDENT, /* student mode on or off: a prediction takes the student's answer */
     RS_CMD_ESCAPE, /* close the list, leave fullscreen, then quit */
     RS_CMD_COUNT
 } rs_cmd_id;

@@ -6,7 +6,9 @@
  * foot. Going forwards or backwards re-runs the lesson to that step
  * (rs_lesson_goto), so every step looks the same however it was reached.
  * Every input is a presenter command of the command table (commands.c), so
- * --actions drives the window exactly as a remote does.
+ * --actions drives the window exactly as a remote does. In student mode
+ * (--student, S) a prediction's question takes the student's answer
+ * (answer.c) and says whether it is right before the reveal.
  */
 #include "app/presenter.h"
 
@@ -16,11 +18,13 @@
 #include <string.h>
 #include <unistd.h>
 
+#include "app/answer.h"
 #include "app/app_opts.h"
 #include "app/commands.h"
 #include "app/window.h"
 #include "base/i18n.h"
 #include "draw/layout.h"
+#include "draw/layout_report.h"
 #include "base/where.h"
 #include "draw/text.h"
 #include "lesson/lesson.h"
@@ -44,6 +48,7 @@ typedef struct presenter {
     char titles[MAX_LESSONS][200];
     int nlessons, listing, choice;
     int quit;
+    rs_answer answer;    /* student mode and the answer given at this step */
 } presenter;
 
 /* Shows step i of the lesson (clamped), or the lesson's error. */
@@ -64,6 +69,9 @@ static void show(presenter *p, int i)
     p->view.narration = p->error[0] ? p->error : rs_lesson_narration(p->lesson);
     snprintf(p->note, sizeof p->note, _("%s · step %d of %d"), rs_lesson_title(p->lesson),
              p->step + 1, rs_lesson_steps(p->lesson) > 0 ? rs_lesson_steps(p->lesson) : 1);
+    if (p->answer.on)
+        rs_text_cat(p->note, sizeof p->note, " · %s", _("student mode"));
+    rs_answer_reset(&p->answer);
     p->view.note = p->note;
     p->view.help = rs_commands_help(&p->view.nhelp); /* a lesson's view{help = true} */
 }
@@ -131,7 +139,14 @@ static void apply(presenter *p, rs_cmd_id a, int index)
         default: break;
         }
     }
+    const rs_lesson_ask *q = rs_lesson_question(p->lesson);
     switch (a) {
+    case RS_CMD_CHOOSE: rs_answer_pick(&p->answer, q, index); break;
+    case RS_CMD_ENTER: rs_answer_submit(&p->answer, q); break;
+    case RS_CMD_STUDENT:
+        p->answer.on = !p->answer.on;
+        show(p, p->step);
+        break;
     case RS_CMD_NEXT: show(p, p->step + 1); break;
     case RS_CMD_BACK: show(p, p->step - 1); break;
     case RS_CMD_FIRST: show(p, 0); break;
@@ -189,7 +204,15 @@ static void draw_index(cairo_t *cr, double w, double h, const presenter *p)
     rs_theme_stroke_style(cr, t, RS_ROLE_VV, 1.5);
     cairo_stroke(cr);
     char m[600], esc[450];
-    snprintf(m, sizeof m, "<b>%s</b>", _("Lessons (Up, Down, Enter or 1–9; I closes)"));
+    /* the keys say what they reach: 1 to 9, and 0 for a tenth lesson */
+    char keys[40];
+    if (p->nlessons >= 10)
+        snprintf(keys, sizeof keys, "1–9, 0");
+    else
+        snprintf(keys, sizeof keys, "1–%d", p->nlessons > 1 ? p->nlessons : 1);
+    char head[300];
+    snprintf(head, sizeof head, _("Lessons (Up, Down, Enter or %s; I closes)"), keys);
+    snprintf(m, sizeof m, "<b>%s</b>", head);
     rs_text(cr, RS_FONT_SANS, px, bx + px, by + px * 0.5, 0, t->title, m);
     if (p->nlessons == 0) {
         rs_text_escape(p->index, esc, sizeof esc);
@@ -214,22 +237,56 @@ static void draw_index(cairo_t *cr, double w, double h, const presenter *p)
     }
 }
 
-static rs_status draw(presenter *p, const char *shot, rs_error *e)
+/* One frame of the window, w × h logical units. */
+static void frame(cairo_t *cr, double w, double h, presenter *p)
+{
+    rs_draw_window(cr, w, h, &p->view);
+    rs_answer_draw(cr, w, h, &p->view, &p->answer, rs_lesson_question(p->lesson));
+    if (p->listing)
+        draw_index(cr, w, h, p);
+}
+
+/* The layout report of the frame (docs/layout-report.md), drawn again onto
+ * an image like the window's. */
+static rs_status report(presenter *p, const char *path, double w, double h, rs_error *e)
+{
+    const double ds = p->view.device_scale > 0 ? p->view.device_scale : 1;
+    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil(w * ds), (int)ceil(h * ds));
+    cairo_t *cr = cairo_create(s);
+    rs_layout_report *r = rs_layout_report_new(ceil(w * ds), ceil(h * ds));
+    rs_status st;
+    if (!r || cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
+        st = rs_error_set(e, RS_ERR_NOMEM, path, 0, 0, "cannot write: out of memory");
+    } else {
+        cairo_scale(cr, ds, ds);
+        rs_layout_report_attach(cr, r);
+        frame(cr, w, h, p);
+        rs_layout_report_attach(cr, NULL);
+        st = rs_layout_report_write(r, path, 0, e);
+    }
+    rs_layout_report_free(r);
+    cairo_destroy(cr);
+    cairo_surface_destroy(s);
+    return st;
+}
+
+static rs_status draw(presenter *p, const char *shot, const char *layout, rs_error *e)
 {
     cairo_t *cr = rs_window_begin(&p->win);
     if (!cr)
         return rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory for the window");
     int lw, lh;
     rs_window_size(&p->win, &lw, &lh, &p->view.device_scale);
-    rs_draw_window(cr, lw, lh, &p->view);
-    if (p->listing)
-        draw_index(cr, lw, lh, p);
-    return rs_window_end(&p->win, cr, shot, e);
+    frame(cr, lw, lh, p);
+    rs_status st = rs_window_end(&p->win, cr, shot, e);
+    if (st == RS_OK && layout)
+        st = report(p, layout, lw, lh, e);
+    return st;
 }
 
 typedef struct opts {
-    const char *lesson, *index, *actions, *shot;
-    int width, height, theme;
+    const char *lesson, *index, *actions, *shot, *layout;
+    int width, height, theme, student;
 } opts;
 
 static int parse(opts *o, int argc, char **argv)
@@ -244,7 +301,12 @@ static int parse(opts *o, int argc, char **argv)
         const char **slot = strcmp(a, "--index") == 0     ? &o->index
                           : strcmp(a, "--actions") == 0   ? &o->actions
                           : strcmp(a, "--screenshot") == 0 ? &o->shot
+                          : strcmp(a, "--layout-json") == 0 ? &o->layout
                           : NULL;
+        if (strcmp(a, "--student") == 0) {
+            o->student = 1;
+            continue;
+        }
         const char *v = i + 1 < argc ? argv[i + 1] : NULL;
         if (slot || strcmp(a, "--size") == 0 || strcmp(a, "--theme") == 0) {
             if (!v) {
@@ -276,6 +338,34 @@ static int parse(opts *o, int argc, char **argv)
     return 1;
 }
 
+/* A student's typing and clicking at a question (student mode): the number
+ * field takes the characters typed and Backspace, a click picks a choice.
+ * Returns 1 if ev was one of these. */
+static int typing(presenter *p, const SDL_Event *ev)
+{
+    const rs_lesson_ask *q = rs_lesson_question(p->lesson);
+    if (!p->answer.on || !q->open || p->listing)
+        return 0;
+    if (ev->type == SDL_MOUSEBUTTONDOWN && ev->button.button == SDL_BUTTON_LEFT) {
+        const int i = rs_answer_hit(&p->answer, ev->button.x, ev->button.y);
+        rs_answer_pick(&p->answer, q, i);
+        return i >= 0;
+    }
+    if (!q->typed)
+        return 0;
+    if (ev->type == SDL_TEXTINPUT) {
+        rs_answer_type(&p->answer, ev->text.text);
+        return 1;
+    }
+    if (ev->type == SDL_KEYDOWN && ev->key.keysym.sym == SDLK_BACKSPACE && p->answer.typed[0]) {
+        rs_answer_erase(&p->answer);
+        return 1;
+    }
+    /* the digits' own keys are the choices' (1–9): the field takes them as text */
+    return ev->type == SDL_KEYDOWN && ev->key.keysym.sym >= SDLK_0 && ev->key.keysym.sym <= SDLK_9 &&
+           !(ev->key.keysym.mod & KMOD_CTRL);
+}
+
 /* Applies --actions, word by word. Returns 0 on an unknown word. */
 static int run_actions(presenter *p, const char *list)
 {
@@ -287,7 +377,13 @@ static int run_actions(presenter *p, const char *list)
         while (n && w[n - 1] == ' ')
             n--;
         rs_input in;
-        if (n) {
+        if (n > 7 && strncmp(w, "answer:", 7) == 0) { /* a number typed, then Enter */
+            char typed[40];
+            snprintf(typed, sizeof typed, "%.*s", (int)(n - 7), w + 7);
+            rs_answer_reset(&p->answer);
+            rs_answer_type(&p->answer, typed);
+            rs_answer_submit(&p->answer, rs_lesson_question(p->lesson));
+        } else if (n) {
             if (!rs_commands_presenter_word(w, n, &in)) {
                 rs_app_say(_("raystep: --actions: '%.*s' is not a key or action of the lesson window\n"),
                         (int)n, w);
@@ -330,6 +426,12 @@ int rs_presenter_main(int argc, char **argv)
         }
         o.lesson = p->paths[0];
     }
+    p->answer.on = o.student;
+    if (o.layout && !o.shot) {
+        rs_app_say("%s", _("raystep: lesson: --layout-json goes with --screenshot\n"));
+        free(p);
+        return 2;
+    }
     if (!play(p, o.lesson)) {
         free(p);
         return 2;
@@ -349,7 +451,7 @@ int rs_presenter_main(int argc, char **argv)
     } else if (!run_actions(p, o.actions)) {
         status = 2;
     } else if (o.shot) {
-        if (draw(p, o.shot, &e) != RS_OK) {
+        if (draw(p, o.shot, o.layout, &e) != RS_OK) {
             char m[1200];
             rs_error_format_tr(&e, rs_tr, m, sizeof m);
             rs_app_say("raystep: %s\n", m);
@@ -358,7 +460,7 @@ int rs_presenter_main(int argc, char **argv)
     } else {
         int dirty = 1;
         while (!p->quit) {
-            if (dirty && draw(p, NULL, &e) != RS_OK)
+            if (dirty && draw(p, NULL, NULL, &e) != RS_OK)
                 break;
             dirty = 0;
             SDL_Event ev;
@@ -368,6 +470,8 @@ int rs_presenter_main(int argc, char **argv)
                 rs_input in;
                 if (ev.type == SDL_QUIT)
                     p->quit = 1;
+                else if (typing(p, &ev))
+                    dirty = 1;
                 else if (ev.type == SDL_WINDOWEVENT)
                     dirty = 1;
                 else if (rs_commands_key(&ev, RS_HOST_PRESENTER, &in)) {
