@@ -63,3 +63,42 @@ out=$(RAYSTEP_LESSON_SECONDS=0.2 "$BIN" lesson --check "$L" 2>&1)
 case "$out" in "$L:2: "*) ok "the time limit names the whole path: $out" ;;
   *) no "the time limit names its file: $out" ;; esac
 rm -rf "$D"
+# A prediction whose answer the window shows before its reveal fails at the
+# predict's line, the answer written as the panels write it in each language
+# (docs/lessons.md "Predictions"): the corner ray of pixel (0, 0) is VV0,
+# (−10.19, 2.664, −8.455), which the code panel prints.
+F=tests/lesson/fixtures/shows-answer.lua
+out=$("$BIN" --lang en lesson --check $F 2>&1); st=$?
+case "$st:$out" in "2:$F:6: predict: its answer −10.19 is on the screen before the reveal, in code: “VV0"*"−10.19,"*)
+  ok "a prediction whose answer is on the screen fails at its line: $out" ;;
+  *) no "a prediction whose answer is on the screen (status $st): $out" ;; esac
+out=$("$BIN" --lang pt lesson --check $F 2>&1); st=$?
+case "$st:$out" in "2:$F:6: "*"−10,19"*"“VV0"*"−10,19;"*"2,664;"*"−8,455)"*) ok "in Portuguese, with its decimal comma: $out" ;;
+  *) no "in Portuguese (status $st): $out" ;; esac
+W=tests/lesson/fixtures/whole-answer.lua
+out=$("$BIN" lesson --check $W 2>&1); st=$?
+case "$st:$out" in "2:$W:4: "*"conceal"*) ok "a sign to predict must say what it conceals: $out" ;;
+  *) no "a sign with no conceal (status $st): $out" ;; esac
+# The same prediction hiding its answer passes, and fails with its conceal taken out.
+C=tests/lesson/fixtures/conceal.lua
+if out=$("$BIN" lesson --check $C 2>&1); then ok "a prediction that conceals its answer passes: $out"
+else no "a prediction that conceals its answer: $out"; fi
+D=$(mktemp -d)
+mkdir "$D/lessons" && ln -s "$PWD/scenes" "$D/scenes"
+sed '/^  conceal = /d' $C >"$D/lessons/c.lua"
+out=$("$BIN" lesson --check "$D/lessons/c.lua" 2>&1); st=$?
+case "$st:$out" in "2:$D/lessons/c.lua:15: predict: its answer 0.6 is on the screen"*) ok "without its conceal it fails: $out" ;;
+  *) no "without its conceal (status $st): $out" ;; esac
+# Each lesson's predictions pass only with what they conceal: taken out,
+# the first one fails at its line (a sign or an object's number for the
+# want of a conceal, a value for being on the screen).
+for f in 03-dxtv-dytv 04-physical-screen 05-initial-vector 09-light; do
+  sed '/^  conceal = /d' lessons/$f.lua >"$D/lessons/$f.lua"
+  line=$(grep -n '^predict' "$D/lessons/$f.lua" | head -n 1 | cut -d: -f1)
+  for lang in en pt; do
+    out=$("$BIN" --lang $lang lesson --check "$D/lessons/$f.lua" 2>&1); st=$?
+    case "$st:$out" in "2:$D/lessons/$f.lua:$line: predict: "*) ok "$f ($lang) without its conceal fails at line $line: $out" ;;
+      *) no "$f ($lang) without its conceal (status $st): $out" ;; esac
+  done
+done
+rm -rf "$D"
