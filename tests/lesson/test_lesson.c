@@ -364,3 +364,67 @@ Test(lesson, the_runners_messages_in_portuguese)
     }
     rs_lang_set(RS_LANG_EN);
 }
+
+/* conceal.lua's question (step 0) hides N·L and offers three choices, the
+ * second (0.6 = L.z for L = (0, 4, 3)/5) the answer key's; its reveal
+ * (step 1) hides nothing and asks nothing. */
+Test(lesson, a_question_hides_what_it_conceals_and_offers_its_choices)
+{
+    rs_lesson *l = open_lesson("tests/lesson/fixtures/conceal.lua", RS_LANG_PT);
+    rs_error e;
+    cr_assert_eq(rs_lesson_goto(l, 0, &e), RS_OK, "%s", e.msg);
+    const rs_lesson_ask *q = rs_lesson_question(l);
+    cr_assert(q->open);
+    cr_expect_eq(q->nchoices, 3);
+    cr_expect_str_eq(q->choice[1], "0,6");
+    cr_expect_eq(q->right, 1);
+    const rs_view *v = rs_lesson_view(l);
+    cr_expect(rs_conceals(&v->conceal, "N·L"));
+    cr_expect(rs_conceals(&v->conceal, "term"));
+    cr_expect(!rs_conceals(&v->conceal, "N"), "N is the question's own data");
+    cr_assert_eq(rs_lesson_goto(l, 1, &e), RS_OK, "%s", e.msg);
+    cr_expect(!rs_lesson_question(l)->open);
+    cr_expect(!rs_conceals(&rs_lesson_view(l)->conceal, "N·L"));
+    rs_lesson_close(l);
+}
+
+/* A number typed is right within the prediction's tolerance or half a unit
+ * of its own last digit, in either decimal separator. */
+Test(lesson, a_typed_number_is_right_to_the_digits_typed)
+{
+    const rs_lesson_ask q = {.open = 1, .typed = 1, .answer = 10.954451, .tolerance = 1e-4};
+    cr_expect_eq(rs_lesson_typed_right(&q, "10.95"), 1);
+    cr_expect_eq(rs_lesson_typed_right(&q, "10,95"), 1);
+    cr_expect_eq(rs_lesson_typed_right(&q, "11"), 1, "11 is 10.954 to no decimal");
+    cr_expect_eq(rs_lesson_typed_right(&q, "10.9"), 0, "10.954 is 11.0 to one decimal");
+    cr_expect_eq(rs_lesson_typed_right(&q, "10.9545"), 1);
+    cr_expect_eq(rs_lesson_typed_right(&q, "10.9540"), 0, "off by 4.5e-4, over 1e-4 and half of 1e-4");
+    cr_expect_eq(rs_lesson_typed_right(&q, "-"), -1);
+    cr_expect_eq(rs_lesson_typed_right(&q, ""), -1);
+}
+
+/* A prediction names what it conceals with the names it knows: a panel or
+ * a status field it has not is refused, at the predict's line. */
+Test(lesson, a_conceal_names_a_panel_or_a_field_it_has)
+{
+    static const char *const cases[][2] = {
+        {"panel:picture", "no panel 'picture'"},
+        {"status.errata", "no status field 'errata'"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char path[] = "/tmp/rs-conceal-XXXXXX";
+        int fd = mkstemp(path);
+        cr_assert(fd >= 0);
+        FILE *f = fdopen(fd, "w");
+        fprintf(f, "scene_text \"observer 0 0 5\\ntarget 0 0 0\\nangle 40\\nscreen 4 4\\n\"\n"
+                   "predict { en = \"?\", answer = 1, actual = \"Tx\", conceal = { \"%s\" } }\n",
+                cases[i][0]);
+        fclose(f);
+        rs_lesson *l = open_lesson(path, RS_LANG_EN);
+        rs_error e;
+        cr_expect_eq(rs_lesson_run(l, NULL, NULL, &e), RS_ERR_PARSE);
+        cr_expect(strstr(e.msg, ":2: predict: conceal: ") && strstr(e.msg, cases[i][1]), "%s", e.msg);
+        rs_lesson_close(l);
+        remove(path);
+    }
+}
