@@ -428,7 +428,7 @@ int rs_presenter_main(int argc, char **argv)
     }
     p->answer.on = o.student;
     if (o.layout && !o.shot) {
-        rs_app_say("%s", _("raystep: lesson: --layout-json goes with --screenshot\n"));
+        rs_app_say("%s", _("raystep: --layout-json describes a screenshot: give --screenshot FILE.png too\n"));
         free(p);
         return 2;
     }
