@@ -27,7 +27,7 @@ predict {
   reveal = function() step_into() end,
   answer = { -10.1938360, 2.6636895, -8.4552035 }, tolerance = 1e-7, actual = "V",
   -- the code panel prints the loop's V = VV0 + ... and VV0's value
-  conceal = { "panel:code", "VV0" },
+  conceal = { "panel:code" },
   choices = { { true, en = "VV0", pt = "VV0" }, { false, en = "VV1", pt = "VV1" },
               { false, en = "VV0 + ½·DXTF + ½·DYTF", pt = "VV0 + ½·DXTF + ½·DYTF" } },
   answer_text = { en = "VV0 itself.", pt = "o próprio VV0." },

@@ -39,8 +39,8 @@ predict {
   en = "X = (0, 0, 1), N = (0, 0, 1), and the light is at (0, 4, 4): L is X → light made unit. What is N·L?",
   pt = "X = (0; 0; 1), N = (0; 0; 1) e a luz está em (0; 4; 4): L é X → luz tornado unitário. Quanto vale N·L?",
   answer = 0.6, actual = "light[0].N·L", tolerance = 1e-12,
-  -- the shading lines print N·L, L and the term it gives
-  conceal = { "N·L", "L", "panel:equations" },
+  -- the shading lines print N·L, the term it gives and the colour
+  conceal = { "N·L", "term", "colour" },
 }
 -- 0.6 of white, in linear light; sRGB shows it as 1.055·0.6^(1/2.4) − 0.055 = 0.7978 → 203 = 0xCB
 expect("color", "#CBCBCB")

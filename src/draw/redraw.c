@@ -157,6 +157,10 @@ static uint64_t window_key(const rs_view *v, double w, double h)
     k = mix_i(k, v->maximized);
     k = mix_i(k, v->show_help);
     k = mix_i(k, v->confirm_quit);
+    /* a prediction's conceal set changes what several panels show */
+    k = mix_i(mix_i(k, (int)v->conceal.panels), (int)v->conceal.status);
+    for (int i = 0; i < v->conceal.n && i < RS_CONCEAL_NAMES; i++)
+        k = mix_s(k, v->conceal.names[i]);
     return mix_s(k, v->narration);
 }
 
@@ -207,7 +211,10 @@ static void redraw_in(cairo_t *cr, const rs_view *v, int p, rs_rect r, const rs_
     rs_theme_rgb(cr, rs_theme_get(v->theme)->bg);
     cairo_paint(cr);
     cairo_save(cr);
-    draw_panel[p](cr, r, v);
+    if (v->conceal.panels & (1u << p))
+        rs_draw_concealed(cr, r, v);
+    else
+        draw_panel[p](cr, r, v);
     cairo_restore(cr);
     cairo_restore(cr);
 }

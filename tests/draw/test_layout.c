@@ -180,3 +180,35 @@ Test(layout, the_status_bar_grows_with_the_font)
     cr_expect_float_eq(rs_text_body((rs_rect){0, 0, 300, 700}, &(rs_view){.window_em = 1024.0 / 85, .font_scale = 2}),
                        2 * 0.82 * 1024 / 85, 1e-9, "the window's em, whatever the panel");
 }
+
+/* A prediction's conceal set: the status bar's hidden fields read "?",
+ * the others as before, and a hidden panel draws its card, not its text. */
+Test(layout, a_concealed_field_reads_a_question_mark)
+{
+    fixture f;
+    char b[512];
+    cr_assert(fixture_load(&f, rs_reading_as_written()));
+    rs_stepper_seek(&f.st, rs_stepper_pixel_end(&f.st, 14, 8));
+    f.view.conceal.status = 1u << RS_STATUS_READING | 1u << RS_STATUS_RAYS;
+    rs_status_text(&f.view, b, sizeof b);
+    cr_expect(strstr(b, "reading: ?"), "%s", b);
+    cr_expect(!strstr(b, "upside-down") && !strstr(b, "incremental"), "the reading is hidden: %s", b);
+    cr_expect(strstr(b, "rays ?") && !strstr(b, "143"), "%s", b);
+    cr_expect(strstr(b, "pixel (14, 8) of 16×12"), "the pixel is not hidden: %s", b);
+    f.view.conceal.status = 1u << RS_STATUS_PIXEL;
+    rs_status_text(&f.view, b, sizeof b);
+    cr_expect(strstr(b, "pixel ? of 16×12") && strstr(b, "as written"), "%s", b);
+    fixture_free(&f);
+}
+
+Test(layout, a_name_is_concealed_whole_or_as_the_end_of_a_longer_one)
+{
+    rs_conceal c = {.n = 2, .names = {"DYTF", "light[0].N·L"}};
+    cr_expect(rs_conceals(&c, "DYTF"));
+    cr_expect(rs_conceals(&c, "DYTF "), "the code panel's aligned names");
+    cr_expect(rs_conceals(&c, "N·L"));
+    cr_expect(!rs_conceals(&c, "DXTF"));
+    cr_expect(!rs_conceals(&c, "L"), "L is not the end of N·L after a dot");
+    cr_expect(!rs_conceals(&c, "TF"));
+    cr_expect(!rs_conceals(NULL, "DYTF"));
+}
