@@ -19,6 +19,7 @@ predict {
   en = "float keeps 24 bits: a coordinate near 1000 is a multiple of 2⁻¹⁴ ≈ 0.00006. Which way of building V drifts the most in float: direct, incremental or Kahan?",
   pt = "float guarda 24 bits: uma coordenada perto de 1000 é um múltiplo de 2⁻¹⁴ ≈ 0,00006. Que modo de construir V mais se desvia em float: direto, incremental ou Kahan?",
   answer = "incremental",
+  conceal = { "status.reading" }, -- the stepping it runs in is one of the three words
   choices = { { "direct", en = "direct", pt = "direto" }, { "incremental", en = "incremental", pt = "incremental" },
               { "kahan", en = "Kahan", pt = "Kahan" } },
   actual = function()
