@@ -165,7 +165,7 @@ static int l_predict(lua_State *L)
         return luaL_error(L, "%s", tr(L, N_("predict: give the answer key (answer = ...)")));
     lua_pop(L, 1);
     rs_predict_setup(L, l, 1);   /* what the question's step hides and offers */
-    rs_predict_screen(L, l, 1);  /* and, for --check, what its window shows */
+    rs_predict_screen(L, l);     /* and, for --check, what its window shows */
     rs_api_end_step(L, l);
     l->ask.open = 0;
     memset(&l->view.conceal, 0, sizeof l->view.conceal); /* the reveal shows it all */

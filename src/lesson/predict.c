@@ -87,9 +87,14 @@ static rs_quantity key_of(lua_State *L, int idx)
     } else if (lua_type(L, idx) == LUA_TSTRING) {
         snprintf(q.text, sizeof q.text, "%s", lua_tostring(L, idx));
     } else if (lua_istable(L, idx)) {
+        static const char *const xyz[] = {"x", "y", "z"};
         q.dim = 3;
-        for (int i = 0; i < 3; i++) {
-            lua_rawgeti(L, idx, i + 1);
+        for (int i = 0; i < 3; i++) { /* {x, y, z} or {x = ..., y = ..., z = ...}, as expect() reads it */
+            lua_getfield(L, idx, xyz[i]);
+            if (lua_isnil(L, -1)) {
+                lua_pop(L, 1);
+                lua_rawgeti(L, idx, i + 1);
+            }
             q.v[i] = lua_tonumber(L, -1);
             lua_pop(L, 1);
         }
@@ -191,9 +196,8 @@ static char *texts_of(const rs_layout_report *r)
     return s;
 }
 
-void rs_predict_screen(lua_State *L, rs_lesson *l, int idx)
+void rs_predict_screen(lua_State *L, rs_lesson *l)
 {
-    (void)idx;
     free(l->screen);
     l->screen = NULL;
     if (!l->check_screen)

@@ -66,7 +66,6 @@ struct rs_lesson {
     int check_screen;      /* rs_lesson_check_screen: predictions are looked for on the screen */
     rs_lesson_ask ask;     /* the question of the step being run, if it is one */
     char *screen;          /* the texts drawn at the last question (rs_predict_screen), NULL: none */
-    int screen_line;       /* the line of the predict they were drawn for */
 };
 
 /* lesson.c: closes l's core, if it has one, and unhooks the view from it. */
@@ -95,7 +94,7 @@ void rs_tables_open(lua_State *L);
 void rs_predict_setup(lua_State *L, rs_lesson *l, int idx);
 /* predict.c: the texts the window draws now, for the check of answer: kept
  * in l until rs_predict_look_for; nothing unless l->check_screen. */
-void rs_predict_screen(lua_State *L, rs_lesson *l, int idx);
+void rs_predict_screen(lua_State *L, rs_lesson *l);
 /* predict.c: fails the run (at the predict) if the answer got, formatted
  * as the panels format it, was among the texts rs_predict_screen kept. */
 void rs_predict_look_for(lua_State *L, rs_lesson *l, const rs_quantity *got);
