@@ -36,8 +36,8 @@ expect("hit.X", { 0, 0, 1 }, 1e-12)
 expect("hit.N", { 0, 0, 1 }, 1e-12)
 expect("light[0].L", { 0, 0.8, 0.6 }, 1e-12)
 predict {
-  en = "X = (0, 0, 1), N = (0, 0, 1), and the light is at (0, 4, 4): L is X → light made unit. What is N·L?",
-  pt = "X = (0; 0; 1), N = (0; 0; 1) e a luz está em (0; 4; 4): L é X → luz tornado unitário. Quanto vale N·L?",
+  en = "X = (0, 0, 1), N = (0, 0, 1), and the light is at (0, 4, 4): L is the unit vector from X to the light. What is N·L?",
+  pt = "X = (0; 0; 1), N = (0; 0; 1) e a luz está em (0; 4; 4): L é o vetor unitário de X até a luz. Quanto vale N·L?",
   answer = 0.6, actual = "light[0].N·L", tolerance = 1e-12,
   -- the shading lines print N·L, the term it gives and the colour
   conceal = { "N·L", "term", "colour" },
