@@ -229,6 +229,18 @@ void rs_predict_screen(lua_State *L, rs_lesson *l)
 }
 
 static int is_digit(char c) { return c >= '0' && c <= '9'; }
+static int is_word(char c) { return is_digit(c) || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
+
+/* Where the text answer word stands in hay as a word of its own ("kahan"
+ * in "Kahan" or "kahan," but not "x" in "fixed"), or NULL. */
+static const char *word_in(const char *hay, const char *word)
+{
+    const size_t n = strlen(word);
+    for (const char *p = strstr(hay, word); p; p = strstr(p + 1, word))
+        if ((p == hay || !is_word(p[-1])) && !is_word(p[n]))
+            return p;
+    return NULL;
+}
 
 /* Where number `form` stands in hay as a number of its own (not a part of
  * 10,6 or −0,6 or 0,65), or NULL. */
@@ -294,7 +306,7 @@ void rs_predict_look_for(lua_State *L, rs_lesson *l, const rs_quantity *got)
         const char *q = rs_api_pick(L, l, 1, "predict"), *in = q && *q ? strstr(l->screen, q) : NULL;
         if (in)
             memset(l->screen + (in - l->screen), ' ', strlen(q));
-        if (got->text[0] && (at = strstr(hay, got->text)))
+        if (got->text[0] && (at = word_in(hay, got->text)))
             snprintf(form, sizeof form, "%s", got->text);
     } else if (!all_whole(got)) {
         /* a vector is on the screen when each of its numbers is */

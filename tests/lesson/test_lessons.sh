@@ -102,3 +102,16 @@ for f in 03-dxtv-dytv 04-physical-screen 05-initial-vector 09-light; do
   done
 done
 rm -rf "$D"
+# A text answer is looked for as a word: "creen" is not in the picture's
+# title "Physical screen", "screen" is.
+D=$(mktemp -d)
+for w in creen screen; do
+  printf 'scene_text "observer 0 0 5\\ntarget 0 0 0\\nangle 40\\nscreen 4 4\\n"\npredict { en = "Which word?", answer = "%s", actual = function() return "%s" end }\n' \
+    $w $w >"$D/$w.lua"
+done
+if out=$("$BIN" lesson --check "$D/creen.lua" 2>&1); then ok "a text answer inside a longer word is not found: $out"
+else no "\"creen\" inside \"screen\": $out"; fi
+out=$("$BIN" lesson --check "$D/screen.lua" 2>&1); st=$?
+case "$st:$out" in "2:$D/screen.lua:2: predict: its answer screen is on the screen before the reveal, in image: “Physical screen"*) ok "a text answer the picture's title shows is found: $out" ;;
+  *) no "\"screen\" in the picture's title (status $st): $out" ;; esac
+rm -rf "$D"
