@@ -231,8 +231,9 @@ void rs_predict_screen(lua_State *L, rs_lesson *l)
 static int is_digit(char c) { return c >= '0' && c <= '9'; }
 static int is_word(char c) { return is_digit(c) || (c >= 'a' && c <= 'z') || (c >= 'A' && c <= 'Z') || c == '_'; }
 
-/* Where the text answer word stands in hay as a word of its own ("kahan"
- * in "Kahan" or "kahan," but not "x" in "fixed"), or NULL. */
+/* Where the text answer word stands in hay as a word of its own, letter
+ * for letter ("direct" in "fixed · direct", but not "ray" in "rays"), or
+ * NULL. */
 static const char *word_in(const char *hay, const char *word)
 {
     const size_t n = strlen(word);
