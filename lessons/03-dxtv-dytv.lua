@@ -14,7 +14,6 @@ slide()
 pause()
 
 reading { errata = { "upside-down" } }
-camera("DYTV")
 view { highlight = { "DYTF" } }
 say {
   en = "The notes then take DYTV = (DXTV × VV) / |DXTV × VV|.",
@@ -23,7 +22,13 @@ say {
 predict {
   en = "With UP = (0, 1, 0), does this DYTV point up or down?",
   pt = "Com UP = (0; 1; 0), este DYTV aponta para cima ou para baixo?",
+  -- asked while the camera stands at DXTV: DYTV, DYTF and VV0 are not
+  -- built yet; the reveal builds DYTV (its cross product worked out)
+  reveal = function() camera("DYTV") end,
   answer = 1, actual = function() return sign(value("DYTV.y")) end,
+  -- the status bar's "upside-down" would say it
+  conceal = { "DYTF", "VV0", "status.reading" },
+  choices = { { 1, en = "up", pt = "para cima" }, { -1, en = "down", pt = "para baixo" } },
   answer_text = { en = "up: DYTV.y > 0.", pt = "para cima: DYTV.y > 0." },
   explain = {
     en = "So VV0 = VV1 − TY/2·DYTF is the bottom-left corner, and on a raster whose row 0 is the top the picture comes out upside down.",

@@ -316,7 +316,9 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
         N_("row-reset"), N_("upside-down"), N_("square-screen"), N_("corner-rays"),
     };
     /* The first two are slips of the text, the other two readings of it
-     * (docs/lecture.md): each group under its own word. */
+     * (docs/lecture.md): each group under its own word. A prediction's
+     * answer reads "?". */
+    const unsigned hide = v->conceal.status;
     char all[200] = "", slips[200] = "", group[2][100] = {"", ""};
     int count[2] = {0, 0};
     for (int i = 0; i < 4; i++)
@@ -331,21 +333,27 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
     if (count[1])
         rs_text_cat(slips, sizeof slips, "%s%s: %s", count[0] ? "; " : "",
                     RS_NTR(v, "reading", "readings", count[1]), group[1]);
-    if (r.errata == RS_SLIP_ALL && r.stepping == RS_STEPPING_INCREMENTAL)
-        rs_text_cat(buf, n, "%s (%s)", RS_TR(v, "as written"), all);
-    else if (r.errata == 0)
-        rs_text_cat(buf, n, "%s", RS_TR(v, "fixed"));
-    else
-        rs_text_cat(buf, n, "%s", slips);
-    rs_text_cat(buf, n, " · %s · %s",
-                r.stepping == RS_STEPPING_DIRECT        ? RS_TR(v, "direct")
-                : r.stepping == RS_STEPPING_INCREMENTAL ? RS_TR(v, "incremental")
-                                                        : RS_TR(v, "kahan"),
-                s->formula == RS_FORMULA_STABLE ? RS_TR(v, "stable") : RS_TR(v, "naive"));
+    if (hide & (1u << RS_STATUS_READING)) {
+        rs_text_cat(buf, n, "%s: ?", RS_NTR(v, "reading", "readings", 1));
+    } else {
+        if (r.errata == RS_SLIP_ALL && r.stepping == RS_STEPPING_INCREMENTAL)
+            rs_text_cat(buf, n, "%s (%s)", RS_TR(v, "as written"), all);
+        else if (r.errata == 0)
+            rs_text_cat(buf, n, "%s", RS_TR(v, "fixed"));
+        else
+            rs_text_cat(buf, n, "%s", slips);
+        rs_text_cat(buf, n, " · %s · %s",
+                    r.stepping == RS_STEPPING_DIRECT        ? RS_TR(v, "direct")
+                    : r.stepping == RS_STEPPING_INCREMENTAL ? RS_TR(v, "incremental")
+                                                            : RS_TR(v, "kahan"),
+                    s->formula == RS_FORMULA_STABLE ? RS_TR(v, "stable") : RS_TR(v, "naive"));
+    }
     /* the arithmetic: float, double, long or quad (--precision, Shift+P) */
     rs_text_cat(buf, n, " · %s", rs_precision_name(s->precision));
     rs_progress p = rs_progress_of(s);
-    if (p.x >= 0)
+    if (hide & (1u << RS_STATUS_PIXEL))
+        rs_text_cat(buf, n, "   %s ?", RS_TR(v, "pixel"));
+    else if (p.x >= 0)
         rs_text_cat(buf, n, "   %s (%d, %d)", RS_TR(v, "pixel"), p.x, p.y);
     else if (s->camera == RS_CAM_DATA)
         rs_text_cat(buf, n, "   %s", RS_TR(v, "the lecture's data, before the camera"));
@@ -361,16 +369,18 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
     const unsigned fx = s->scene->effects;
     const rs_ray_counts *c = &s->counts;
     rs_text_cat(buf, n, "   %s ", RS_TR(v, "rays"));
-    if (!fx)
+    if (hide & (1u << RS_STATUS_RAYS))
+        rs_text_cat(buf, n, "?");
+    else if (!fx)
         rs_text_cat(buf, n, "%llu", c->primary);
     else
         rs_text_cat(buf, n, RS_NTR(v, "%llu primary", "%llu primary", c->primary), c->primary);
-    if (fx & RS_FX_SHADOWS)
+    if (fx & RS_FX_SHADOWS && !(hide & (1u << RS_STATUS_RAYS)))
         rs_text_cat(buf, n, RS_NTR(v, " · %llu shadow", " · %llu shadow", c->shadow), c->shadow);
-    if (fx & RS_FX_REFLECTION)
+    if (fx & RS_FX_REFLECTION && !(hide & (1u << RS_STATUS_RAYS)))
         rs_text_cat(buf, n, RS_NTR(v, " · %llu reflection", " · %llu reflection", c->reflection),
                     c->reflection);
-    if (fx & RS_FX_REFRACTION)
+    if (fx & RS_FX_REFRACTION && !(hide & (1u << RS_STATUS_RAYS)))
         rs_text_cat(buf, n, RS_NTR(v, " · %llu refraction", " · %llu refraction", c->refraction),
                     c->refraction);
     if (v->frame_ms >= 0)
@@ -582,7 +592,10 @@ void rs_draw_window(cairo_t *cr, double w, double h, const rs_view *view)
             continue;
         cairo_save(cr);
         rs_layout_report_panel(cr, rs_layout_panel_name(p), r);
-        draw[p](cr, r, v);
+        if (v->conceal.panels & (1u << p))
+            rs_draw_concealed(cr, r, v);
+        else
+            draw[p](cr, r, v);
         cairo_restore(cr);
     }
     rs_draw_narration(cr, w, h, v);

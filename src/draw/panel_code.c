@@ -226,7 +226,10 @@ static int watch_lines(const rs_view *v, const rs_snap *s, const rs_theme *t, co
         rs_theme_hex(t->role[watch[i].role].rgb, hex);
         it[n].font = RS_FONT_MONO, it[n].rgb = t->fg, it[n].line = -1, it[n].gap = 0;
         static const int built_at[4] = {RS_CAM_STEPS + 1, RS_CAM_VV0, RS_CAM_DXTF, RS_CAM_DYTF};
-        if ((i == 0 && !cv.set) || (i > 0 && s->camera < built_at[i])) /* not built yet */
+        if (rs_conceals(&v->conceal, watch[i].name))
+            snprintf(it[n].markup, sizeof it[n].markup, "<span foreground='%s' weight='bold'>%s</span> = ?",
+                     hex, watch[i].name);
+        else if ((i == 0 && !cv.set) || (i > 0 && s->camera < built_at[i])) /* not built yet */
             snprintf(it[n].markup, sizeof it[n].markup, "<span foreground='%s' weight='bold'>%s</span> = —",
                      hex, watch[i].name);
         else
