@@ -153,10 +153,13 @@ static void show(const rs_lesson *l, const rs_quantity *q, char *b, size_t n)
  * step runs reveal(), checks the answer key against actual and shows it. */
 static int l_predict(lua_State *L)
 {
+    static const char *const keys[] = {"answer", "actual", "reveal", "tolerance", "explain",
+                                       "answer_text", NULL};
     rs_lesson *l = self(L);
     luaL_checktype(L, 1, LUA_TTABLE);
     char line[1200];
-    snprintf(line, sizeof line, "%s%s", rs_tr_in(l->lang, N_("Predict: ")), rs_api_pick(L, l, 1, "predict"));
+    snprintf(line, sizeof line, "%s%s", rs_tr_in(l->lang, N_("Predict: ")),
+             rs_api_pick(L, l, 1, "predict", keys));
     rs_api_narrate(l, line);
     lua_getfield(L, 1, "answer");
     if (lua_isnil(L, -1))
@@ -194,12 +197,12 @@ static int l_predict(lua_State *L)
     if (lua_isnil(L, -1))
         show(l, &got, shown, sizeof shown);
     else
-        snprintf(shown, sizeof shown, "%s", rs_api_pick(L, l, lua_gettop(L), "answer_text"));
+        snprintf(shown, sizeof shown, "%s", rs_api_pick(L, l, lua_gettop(L), "predict: answer_text", NULL));
     snprintf(line, sizeof line, "%s%s", rs_tr_in(l->lang, N_("Answer: ")), shown);
     rs_api_narrate(l, line);
     lua_getfield(L, 1, "explain");
     if (!lua_isnil(L, -1))
-        rs_api_narrate(l, rs_api_pick(L, l, lua_gettop(L), "predict: explain"));
+        rs_api_narrate(l, rs_api_pick(L, l, lua_gettop(L), "predict: explain", NULL));
     return 0;
 }
 

@@ -35,11 +35,35 @@ static inline rs_action action(rs_action_kind k)
 void rs_api_core_text(const rs_lesson *l, const rs_error *e, int where, char *b, size_t n);
 
 /* The text at idx (a string, or a table of strings by language) in the
- * lesson's language; what names the caller in the error if there is none. */
-const char *rs_api_pick(lua_State *L, rs_lesson *l, int idx, const char *what);
+ * lesson's language; what names the caller in the error if there is none.
+ * A table must give every language the lesson speaks (whatever language it
+ * runs in) and may hold, besides its languages, the keys listed in keys
+ * (NULL-ended; NULL: none). */
+const char *rs_api_pick(lua_State *L, rs_lesson *l, int idx, const char *what, const char *const *keys);
 
 /* Appends s to the current step's narration, a line of its own. */
 void rs_api_narrate(rs_lesson *l, const char *s);
+
+/* ---- keys and names (keys.c) ---------------------------------------------------- */
+
+#define RS_KEYS_TEXTS 1u /* the table may hold texts by language (en = ..., pt = ...) */
+#define RS_KEYS_LIST 2u  /* and a list (entries 1, 2, ...) */
+
+/* Raises "WHAT: unknown key 'K' (did you mean 'KEY'?)" (or the keys there
+ * are) for a key of the table at idx that is not in keys (NULL-ended, may
+ * be NULL) nor allowed by flags. */
+void rs_api_keys(lua_State *L, int idx, const char *what, const char *const *keys, unsigned flags);
+
+/* "a, b, c" of names (NULL-ended) into b (n bytes). */
+void rs_api_list(const char *const *names, char *b, size_t n);
+
+/* The languages the lesson speaks, from the table at idx: a list
+ * {"en", "pt"} (languages{}) or the keys of a text (the first title{}). */
+void rs_api_languages_of(lua_State *L, rs_lesson *l, int idx);
+
+/* Raises "WHAT: no text in 'pt' ..." if the table of texts at idx lacks
+ * one of the lesson's languages. */
+void rs_api_check_languages(lua_State *L, rs_lesson *l, int idx, const char *what);
 
 /* ---- the debugger (api_debugger.c) ------------------------------------------------ */
 

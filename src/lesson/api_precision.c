@@ -51,7 +51,9 @@ static int choice(lua_State *L, int t, const char *field, const char *const *nam
 static int l_accuracy(lua_State *L)
 {
     rs_lesson *l = self(L);
+    static const char *const keys[] = {"precision", "stepping", "formula", NULL};
     luaL_checktype(L, 1, LUA_TTABLE);
+    rs_api_keys(L, 1, "accuracy", keys, 0);
     static const char *const precs[] = {"float", "double", "long", "quad"};
     static const char *const steps[] = {"direct", "incremental", "kahan"};
     static const char *const forms[] = {"stable", "naive"};

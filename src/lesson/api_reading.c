@@ -34,7 +34,9 @@ static void set_reading(lua_State *L, rs_lesson *l, rs_options o)
 static int l_reading(lua_State *L)
 {
     rs_lesson *l = self(L);
+    static const char *const keys[] = {"errata", "stepping", "formula", NULL};
     luaL_checktype(L, 1, LUA_TTABLE);
+    rs_api_keys(L, 1, "reading", keys, 0);
     rs_options o = l->opts;
     lua_getfield(L, 1, "errata");
     if (lua_type(L, -1) == LUA_TSTRING) {

@@ -88,6 +88,8 @@ static int l_effects(lua_State *L)
     if (lua_type(L, 1) == LUA_TSTRING) {
         at += (size_t)snprintf(text + at, sizeof text - at, " %s", lua_tostring(L, 1));
     } else if (lua_istable(L, 1)) {
+        static const char *const keys[] = {"ambient", NULL};
+        rs_api_keys(L, 1, "effects", keys, RS_KEYS_LIST);
         for (lua_Integer i = 1; lua_geti(L, 1, i) != LUA_TNIL && at < sizeof text; i++) {
             if (!lua_isstring(L, -1))
                 return luaL_error(L, "%s", tr(L, N_("effects: the effects are words, {\"phong\", \"shadows\"}")));

@@ -7,17 +7,35 @@
 
 #include "lesson/api_internal.h"
 
+/* title{en = ..., pt = ...}: the lesson's title; the first one says which
+ * languages every text of the lesson gives, unless languages{} has. */
 static int l_title(lua_State *L)
 {
     rs_lesson *l = self(L);
-    snprintf(l->title, sizeof l->title, "%s", rs_api_pick(L, l, 1, "title"));
+    if (!l->langs_given && lua_istable(L, 1)) {
+        rs_api_keys(L, 1, "title", NULL, RS_KEYS_TEXTS);
+        rs_api_languages_of(L, l, 1);
+    }
+    l->langs_given = 1;
+    snprintf(l->title, sizeof l->title, "%s", rs_api_pick(L, l, 1, "title", NULL));
+    return 0;
+}
+
+/* languages{"en", "pt"}: the languages every text of the lesson gives. */
+static int l_languages(lua_State *L)
+{
+    rs_lesson *l = self(L);
+    luaL_checktype(L, 1, LUA_TTABLE);
+    rs_api_keys(L, 1, "languages", NULL, RS_KEYS_LIST);
+    rs_api_languages_of(L, l, 1);
+    l->langs_given = 1;
     return 0;
 }
 
 static int l_say(lua_State *L)
 {
     rs_lesson *l = self(L);
-    rs_api_narrate(l, rs_api_pick(L, l, 1, "say"));
+    rs_api_narrate(l, rs_api_pick(L, l, 1, "say", NULL));
     return 0;
 }
 
@@ -57,7 +75,8 @@ static int l_slide(lua_State *L)
 }
 
 const luaL_Reg rs_api_steps_fns[] = {
-    {"title", l_title},  {"say", l_say},
+    {"title", l_title},  {"languages", l_languages},
+    {"say", l_say},
     {"pause", l_pause},  {"slide", l_slide},
     {NULL, NULL},
 };

@@ -42,7 +42,7 @@ static void check_utf8(lua_State *L, int idx, const char *what, const char *lang
 
 /* The string of table t (at index idx) for the lesson's language: its code
  * ("pt_BR"), its language ("pt"), then English. A plain string is itself. */
-const char *rs_api_pick(lua_State *L, rs_lesson *l, int idx, const char *what)
+const char *rs_api_pick(lua_State *L, rs_lesson *l, int idx, const char *what, const char *const *keys)
 {
     idx = lua_absindex(L, idx);
     if (lua_type(L, idx) == LUA_TSTRING) {
@@ -58,11 +58,13 @@ const char *rs_api_pick(lua_State *L, rs_lesson *l, int idx, const char *what)
         luaL_error(L, tr(L, N_("%s: give a text, or a table of texts by language {en = ..., pt = ...}")), what);
         return NULL;
     }
+    rs_api_keys(L, idx, what, keys, RS_KEYS_TEXTS);
+    rs_api_check_languages(L, l, idx, what);
     const char *code = rs_lang_code(l->lang);
     char lang2[4] = {code[0], code[1], 0, 0};
-    const char *keys[] = {code, lang2, "en"};
+    const char *tried[] = {code, lang2, "en"};
     for (int i = 0; i < 3; i++) {
-        lua_getfield(L, idx, keys[i]);
+        lua_getfield(L, idx, tried[i]);
         if (lua_type(L, -1) == LUA_TSTRING) {
             const char *s = lua_tostring(L, -1);
             lua_pop(L, 1); /* the table keeps the string alive */

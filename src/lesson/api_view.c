@@ -15,12 +15,25 @@ static int l_view(lua_State *L)
 {
     rs_lesson *l = self(L);
     rs_view *v = &l->view;
+    static const char *const keys[] = {"preset", "highlight", "zoom", "yaw", "pitch", "distance", "help", NULL};
     luaL_checktype(L, 1, LUA_TTABLE);
+    rs_api_keys(L, 1, "view", keys, 0);
     l->touched = 1;
     lua_getfield(L, 1, "preset");
     if (!lua_isnil(L, -1)) {
         static const char *const names[] = {"behind", "side", "top", NULL};
-        v->preset = (rs_preset)luaL_checkoption(L, -1, NULL, names);
+        const char *w = lua_tostring(L, -1);
+        int k = 0;
+        while (names[k] && !(w && strcmp(w, names[k]) == 0))
+            k++;
+        if (!names[k]) {
+            const char *near = w ? rs_api_nearest(w, names) : NULL;
+            if (near)
+                return luaL_error(L, tr(L, N_("view: unknown preset '%s' (did you mean '%s'?)")), w, near);
+            return luaL_error(L, tr(L, N_("view: unknown preset '%s' (the presets are behind, side, top)")),
+                              w ? w : luaL_typename(L, -1));
+        }
+        v->preset = (rs_preset)k;
         rs_view_preset(v, (int)v->preset);
     }
     lua_pop(L, 1);

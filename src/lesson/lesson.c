@@ -185,6 +185,7 @@ static rs_status run(rs_lesson *l, int target, rs_lesson_slide_fn fn, void *user
     l->view.lang = l->lang;
     l->opts = start_given ? start : rs_options_default();
     l->title[0] = l->narration[0] = '\0';
+    l->nlangs = l->langs_given = 0;
     l->target = target;
     l->step = l->slides = l->slide_marked = l->touched = 0;
     l->reached = 0;

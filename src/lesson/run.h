@@ -12,6 +12,7 @@
 #include "lesson/lesson.h"
 
 #define RS_LESSON_ACCURACY 24 /* accuracy{} combinations a lesson may measure */
+#define RS_LESSON_LANGS 8     /* languages a lesson may speak */
 
 /* Why a run is being unwound: once set, the hook raises it at every
  * instruction until the run is back in rs_lesson_run. */
@@ -46,6 +47,9 @@ struct rs_lesson {
     void *slide_user;
     /* What the script set up. */
     char title[256];
+    char langs[RS_LESSON_LANGS][8]; /* the languages every text gives: languages{}, or the first title{}'s */
+    int nlangs;
+    int langs_given;       /* languages{} or a title{} has said them (a plain title: none to check) */
     rs_options opts;       /* reading and formula for the next scene() */
     const rs_door *door;   /* the precision the lesson computes in (rs_lesson_use_door) */
     rs_core *core;         /* the scene and its debugger, NULL before scene() or scene_text() */
@@ -84,6 +88,9 @@ void rs_sandbox_check_time(lua_State *L, rs_lesson *l);
  * lesson's clock as they work. */
 void rs_strings_open(lua_State *L);
 void rs_tables_open(lua_State *L);
+
+/* keys.c: the word of names (NULL-ended) that w is most likely a slip of, or NULL. */
+const char *rs_api_nearest(const char *w, const char *const *names);
 
 /* api.c: registers the lesson API's globals in L. */
 void rs_api_open(lua_State *L, rs_lesson *l);

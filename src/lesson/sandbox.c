@@ -167,11 +167,31 @@ static int over_time(void *user)
     return rs_sandbox_now() - l->t0 > l->seconds;
 }
 
+/* The name a script's slip most likely meant, among the globals of the
+ * table at 1 (its API, Lua's libraries, its own); the table keeps the
+ * strings alive. */
+static const char *meant(lua_State *L, const char *name)
+{
+    enum { MOST = 256 };
+    const char *names[MOST + 1];
+    int n = 0;
+    for (lua_pushnil(L); n < MOST && lua_next(L, 1); lua_pop(L, 1))
+        if (lua_type(L, -2) == LUA_TSTRING)
+            names[n++] = lua_tostring(L, -2);
+    if (n == MOST)
+        lua_pop(L, 1); /* the key lua_next was to go on from */
+    names[n] = NULL;
+    return rs_api_nearest(name, names);
+}
+
 /* __index of the globals: a name the script never defined. */
 static int unknown_global(lua_State *L)
 {
     const char *name = lua_tostring(L, 2);
     const rs_lesson *l = *(rs_lesson **)lua_getextraspace(L);
+    const char *near = name ? meant(L, name) : NULL;
+    if (near)
+        return luaL_error(L, rs_tr_in(l->lang, N_("unknown name '%s' (did you mean '%s'?)")), name, near);
     return luaL_error(L, rs_tr_in(l->lang, N_("unknown name '%s' (the lesson API is listed in docs/lessons.md)")),
                       name ? name : "?");
 }

@@ -1,0 +1,3 @@
+-- accuracy-key.lua — accuracy{} with a misspelt precision.
+title { en = "Accuracy", pt = "Exatidão" }
+accuracy { precison = "float" }

@@ -1,0 +1,3 @@
+-- missing-language.lua — a say{} without the Portuguese the title promises.
+title { en = "Missing", pt = "Falta" }
+say { en = "Only English here." }
