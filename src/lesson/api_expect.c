@@ -71,9 +71,25 @@ static void operand(lua_State *L, rs_lesson *l, int idx, rs_quantity *q, char *n
     }
 }
 
-static void fail(lua_State *L, rs_lesson *l, const char *msg)
+/* The verdict of one expectation or prediction, at the script's line: to
+ * the host's check callback if it has one (and a failure lets the run go
+ * on), else a failure (msg) ends the run through the sandbox's abort. */
+static void verdict(lua_State *L, rs_lesson *l, int ok, const char *msg)
 {
-    rs_sandbox_abort(L, l, RS_ABORT_FAIL, msg);
+    if (!l->check_fn) {
+        if (!ok)
+            rs_sandbox_abort(L, l, RS_ABORT_FAIL, msg);
+        return;
+    }
+    lua_Debug d;
+    const char *file = l->path;
+    int line = 0;
+    for (int level = 1; !line && lua_getstack(L, level, &d); level++) /* past a pcall's C frame */
+        if (lua_getinfo(L, "Sl", &d) && d.currentline > 0) {
+            file = d.source && d.source[0] == '@' ? d.source + 1 : d.short_src;
+            line = d.currentline;
+        }
+    l->check_fn(l->check_user, file, line, ok, msg);
 }
 
 /* expect(q, expected, tolerance): q is a value's name ("DXTF", "V.x",
@@ -90,10 +106,12 @@ static int l_expect(lua_State *L)
     if (!(tol >= 0))
         return luaL_error(L, "%s", tr(L, N_("expect: the tolerance must be a number ≥ 0")));
     l->touched = 1;
-    if (!rs_api_same(l->lang, &got, &want, rs_api_held(tol, l->door->eps, &want), name, m, sizeof m)) {
+    const int ok = rs_api_same(l->lang, &got, &want, rs_api_held(tol, l->door->eps, &want), name, m, sizeof m);
+    if (ok) /* what a report of every expectation calls it: the C locale's words, as TAP's */
+        snprintf(msg, sizeof msg, "expect %s", name);
+    else
         snprintf(msg, sizeof msg, tr(L, N_("expected %s")), m);
-        fail(L, l, msg);
-    }
+    verdict(L, l, ok, msg);
     return 0;
 }
 
@@ -187,11 +205,13 @@ static int l_predict(lua_State *L)
     }
     lua_getfield(L, 1, "tolerance");
     double tol = luaL_optnumber(L, -1, 1e-9);
-    if (!rs_api_same(l->lang, &got, &want, rs_api_held(tol, l->door->eps, &want), name, m, sizeof m)) {
-        char msg[480];
+    const int ok = rs_api_same(l->lang, &got, &want, rs_api_held(tol, l->door->eps, &want), name, m, sizeof m);
+    char msg[480];
+    if (ok)
+        snprintf(msg, sizeof msg, "predict %s", name);
+    else
         snprintf(msg, sizeof msg, tr(L, N_("the answer key says %s")), m);
-        fail(L, l, msg);
-    }
+    verdict(L, l, ok, msg);
     char shown[200];
     lua_getfield(L, 1, "answer_text");
     if (lua_isnil(L, -1))

@@ -254,6 +254,12 @@ rs_status rs_lesson_goto(rs_lesson *l, int i, rs_error *e)
 
 void rs_lesson_set_lang(rs_lesson *l, rs_lang lang) { l->lang = lang; }
 
+void rs_lesson_on_check(rs_lesson *l, rs_lesson_check_fn fn, void *user)
+{
+    l->check_fn = fn;
+    l->check_user = user;
+}
+
 int rs_lesson_steps(const rs_lesson *l) { return l->nsteps; }
 int rs_lesson_step(const rs_lesson *l) { return l->reached; }
 int rs_lesson_slides(const rs_lesson *l) { return l->nslides; }

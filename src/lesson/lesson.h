@@ -50,12 +50,26 @@ typedef struct rs_lesson rs_lesson;
  * stands still. */
 typedef void (*rs_lesson_slide_fn)(void *user, int index, const rs_view *v, const char *narration);
 
+/* Called for each expectation (expect()) and prediction (predict{}'s answer
+ * key) a run checks, in order: file and line are where the script checked
+ * it; ok is 1 if it holds; what says what was checked ("expect DXTF") or,
+ * for a failure, why ("expected DXTF = ... ± ..., got ..."), in the
+ * lesson's language. Valid during the call only. */
+typedef void (*rs_lesson_check_fn)(void *user, const char *file, int line, int ok, const char *what);
+
 /* Reads the lesson at path (at most RS_LESSON_TEXT bytes) for language lang,
  * to compute in the door rs_lesson_use_door gave. Nothing runs yet. Returns
  * RS_ERR_IO (or RS_ERR_NOMEM, RS_ERR_USAGE) with e set. */
 rs_status rs_lesson_open(rs_lesson **out, const char *path, rs_lang lang, rs_error *e);
 void rs_lesson_close(rs_lesson *l);
 void rs_lesson_set_lang(rs_lesson *l, rs_lang lang); /* for the next run */
+
+/* Reports every expectation and prediction of l's next runs to fn (NULL:
+ * none). With fn, a failed one no longer ends the run: the run goes on to
+ * the lesson's end, so that every failure of a file is seen, and
+ * rs_lesson_run returns RS_OK unless something else goes wrong (a Lua
+ * error, a limit, a missing language). */
+void rs_lesson_on_check(rs_lesson *l, rs_lesson_check_fn fn, void *user);
 
 /* Runs the whole lesson, calling slide (may be NULL) at each slide. Returns
  * RS_OK, or RS_ERR_PARSE with e holding "FILE:LINE: message" (in e->msg,

@@ -45,6 +45,8 @@ struct rs_lesson {
     int slides;            /* slides ended so far in this run */
     rs_lesson_slide_fn slide_fn;
     void *slide_user;
+    rs_lesson_check_fn check_fn; /* rs_lesson_on_check: every verdict, and a failure goes on */
+    void *check_user;
     /* What the script set up. */
     char title[256];
     char langs[RS_LESSON_LANGS][8]; /* the languages every text gives: languages{}, or the first title{}'s */

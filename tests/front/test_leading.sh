@@ -21,7 +21,7 @@ refused() { # refused WANT ARGS...: exit status 2, WANT in the message, nothing 
 
 # lesson: the fixture fails unless it runs in float
 lesson_float() { "$BIN" --precision float lesson --check "$P" && "$BIN" --precision=float lesson --check "$P"; }
-lesson_double() { out=$("$BIN" --precision double lesson --check "$P" 2>&1); echo "$out"; [ "$out" = "$P:1: runs in double" ]; }
+lesson_double() { out=$("$BIN" --precision double lesson --check "$P" 2>&1 >/dev/null); echo "$out"; [ "$out" = "$P:1: runs in double" ]; }
 lesson_reading() { # a lesson starts in the command line's reading; its own reading{} goes on from there
   "$BIN" --stepping kahan --formula stable lesson --check lessons/06-scan-loop.lua lessons/07-sphere.lua
 }
@@ -29,7 +29,7 @@ lesson_reading() { # a lesson starts in the command line's reading; its own read
 lesson_naive() {
   F=tests/lesson/fixtures/formula.lua
   "$BIN" --formula naive lesson --check $F || return 1
-  out=$("$BIN" lesson --check $F 2>&1); st=$?
+  out=$("$BIN" lesson --check $F 2>&1 >/dev/null); st=$?
   echo "status $st: $out"
   [ $st -eq 2 ] && [ "$out" = "$F:14: object 0 has no 'd' for this ray (not tested yet, or no such term)" ]
 }

@@ -29,13 +29,13 @@ done
 P=tests/lesson/fixtures/precision.lua
 if out=$("$BIN" lesson --check $P --precision float 2>&1); then ok "lesson --check ... --precision float runs in float: $out"
 else no "lesson --check ... --precision float: $out"; fi
-out=$("$BIN" lesson --check $P --precision double 2>&1)
+out=$("$BIN" lesson --check $P --precision double 2>&1 | head -n 1) # the line above "0 passed, 1 failed"
 case "$out" in "$P:1: runs in double") ok "with --precision double it runs in double: $out" ;;
   *) no "with --precision double: $out" ;; esac
 # Without it, in the program's default: double, or what `make test PREC=...` built.
 DEFAULT=${PREC:-double}
-out=$("$BIN" lesson --check $P 2>&1)
-case "$DEFAULT:$out" in "float:$P: 1 steps, 0 slides: every expectation holds" | "$DEFAULT:$P:1: runs in $DEFAULT")
+out=$("$BIN" lesson --check $P 2>&1 | head -n 1)
+case "$DEFAULT:$out" in "float:$P: 1 step, 0 slides: every expectation holds" | "$DEFAULT:$P:1: runs in $DEFAULT")
   ok "without --precision it runs in $DEFAULT: $out" ;;
   *) no "without --precision (the default is $DEFAULT): $out" ;; esac
 if "$BIN" lesson --check $P --precision half >/dev/null 2>&1; then no "--precision half is accepted"
