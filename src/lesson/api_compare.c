@@ -5,6 +5,7 @@
  */
 #include <math.h>
 #include <stdio.h>
+#include <string.h>
 #include <strings.h>
 
 #include "lesson/api_internal.h"
@@ -36,9 +37,12 @@ static void number(rs_lang lang, char *b, size_t n, const char *fmt, int prec, d
 
 /* Compares got with want to tolerance tol; on a difference writes
  * "NAME = WANT ± TOL, got GOT" (the component's name for a vector) into m,
- * in language lang, its numbers with that language's decimal separator. */
+ * in language lang, its numbers with that language's decimal separator,
+ * with " in float" after the tolerance when the lesson computes in a
+ * precision (prec, as --precision names it) other than double, the one its
+ * values are usually worked out in. */
 int rs_api_same(rs_lang lang, const rs_quantity *got, const rs_quantity *want, double tol,
-                const char *name, char *m, size_t n)
+                const char *prec, const char *name, char *m, size_t n)
 {
     static const char xyz[] = "xyz";
     static const char *const kinds[] = {N_("a text"), N_("a number"), N_("a vector")};
@@ -62,20 +66,23 @@ int rs_api_same(rs_lang lang, const rs_quantity *got, const rs_quantity *want, d
                 snprintf(comp, sizeof comp, "%s.%c", name, xyz[i]);
             else
                 snprintf(comp, sizeof comp, "%s", name);
-            /* got to the tolerance's decimals: as many as the author asked for */
+            /* got to the tolerance's decimals: as many as the author asked
+             * for; every digit for a tolerance of 0 */
             const int dec = tol > 0 ? (int)fmin(12, fmax(0, ceil(-log10(tol)))) : 17;
             char t[32];
             tol_text(tol, t, sizeof t);
             rs_lang_localize_number(lang, t, sizeof t);
-            const int exact = (want->v[i] == floor(want->v[i]) && got->v[i] == floor(got->v[i]) &&
-                               tol < 0.5) || !(tol > 0); /* counts, signs, exact values */
-            number(lang, w, sizeof w, "%.*g", exact ? 17 : 10, want->v[i]);
-            if (exact)
+            const int count = want->v[i] == floor(want->v[i]) && got->v[i] == floor(got->v[i]) &&
+                              tol < 0.5; /* counts, signs: whole numbers, said whole */
+            number(lang, w, sizeof w, "%.*g", count || !(tol > 0) ? 17 : 10, want->v[i]);
+            if (count || !(tol > 0))
                 number(lang, g, sizeof g, "%.*g", 17, got->v[i]);
             else
                 number(lang, g, sizeof g, "%.*f", dec, got->v[i]);
-            if (exact)
+            if (count)
                 snprintf(m, n, rs_tr_in(lang, N_("%s = %s, got %s")), comp, w, g);
+            else if (prec && strcmp(prec, "double") != 0)
+                snprintf(m, n, rs_tr_in(lang, N_("%s = %s ± %s in %s, got %s")), comp, w, t, prec, g);
             else
                 snprintf(m, n, rs_tr_in(lang, N_("%s = %s ± %s, got %s")), comp, w, t, g);
             return 0;

@@ -106,7 +106,7 @@ static int l_expect(lua_State *L)
     if (!(tol >= 0))
         return luaL_error(L, "%s", tr(L, N_("expect: the tolerance must be a number ≥ 0")));
     l->touched = 1;
-    const int ok = rs_api_same(l->lang, &got, &want, rs_api_held(tol, l->door->eps, &want), name, m, sizeof m);
+    const int ok = rs_api_same(l->lang, &got, &want, rs_api_held(tol, l->door->eps, &want), l->door->name, name, m, sizeof m);
     if (ok) /* what a report of every expectation calls it: the C locale's words, as TAP's */
         snprintf(msg, sizeof msg, "expect %s", name);
     else
@@ -205,7 +205,7 @@ static int l_predict(lua_State *L)
     }
     lua_getfield(L, 1, "tolerance");
     double tol = luaL_optnumber(L, -1, 1e-9);
-    const int ok = rs_api_same(l->lang, &got, &want, rs_api_held(tol, l->door->eps, &want), name, m, sizeof m);
+    const int ok = rs_api_same(l->lang, &got, &want, rs_api_held(tol, l->door->eps, &want), l->door->name, name, m, sizeof m);
     char msg[480];
     if (ok)
         snprintf(msg, sizeof msg, "predict %s", name);

@@ -73,9 +73,10 @@ void rs_api_act(lua_State *L, rs_lesson *l, rs_action a);
 
 /* ---- comparing values (api_compare.c) --------------------------------------------- */
 
-/* 1 if got is want to tolerance tol; else 0 and the difference in m. */
+/* 1 if got is want to tolerance tol; else 0 and the difference in m,
+ * saying the precision prec unless it is double. */
 int rs_api_same(rs_lang lang, const rs_quantity *got, const rs_quantity *want, double tol,
-                const char *name, char *m, size_t n);
+                const char *prec, const char *name, char *m, size_t n);
 
 /* The tolerance an expectation is checked with, never below what the
  * precision of machine epsilon eps can hold. */

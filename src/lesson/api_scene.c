@@ -5,8 +5,10 @@
  * A new scene, or new effects, rebuild the debugger at position 0 with the
  * reading set so far (api_reading.c).
  */
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "draw/file.h"
 #include "lesson/api_internal.h"
@@ -49,6 +51,13 @@ static int l_scene(lua_State *L)
     const char *slash = strrchr(l->path, '/');
     int dir = slash ? (int)(slash - l->path + 1) : 0;
     snprintf(path, sizeof path, "%.*s%s", dir, l->path, name);
+    if (access(path, F_OK) != 0 && errno == ENOENT) { /* the folder it was looked for in, said */
+        char folder[600] = ".";
+        if (dir)
+            snprintf(folder, sizeof folder, "%.*s", dir > 1 ? dir - 1 : dir, l->path);
+        return luaL_error(L, tr(L, N_("scene: there is no '%s' in %s, the lesson's folder, which a "
+                                      "scene's path is relative to")), name, folder);
+    }
     rs_lesson_drop_scene(l);
     rs_file_input(path); /* a deck of this lesson may not replace it */
     const rs_core_source src = {.path = path};

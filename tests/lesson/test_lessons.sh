@@ -48,6 +48,15 @@ for p in float double long quad; do
   case "$st:$out" in "2:$T:13: expected DXTV.x = 0.92848669"*) ok "in $p the first expectation holds, the second fails: $out" ;;
     *) no "in $p (status $st): $out" ;; esac
 done
+# A tolerance of 0 asks for every digit, and says so, and in which
+# precision: float's nearest to 10/√116 = 0.92847669088525941 (double's, as
+# python3 prints '%.17g' % (10 / math.sqrt(116))) is 0.92847669124603271
+# (struct.unpack('f', struct.pack('f', x))), which float's DXTV.x is.
+X=tests/lesson/fixtures/exact.lua
+out=$("$BIN" lesson --check $X --precision float 2>&1 >/dev/null); st=$?
+case "$st:$out" in "2:$X:11: expected DXTV.x = 0.92847669088525941 ± 0 in float, got 0.92847669124603271")
+  ok "a tolerance of 0 failing in float says ± 0 and in float: $out" ;;
+  *) no "a tolerance of 0 in float (status $st): $out" ;; esac
 # A lesson deep in a folder is named whole in its messages: Lua cuts a
 # chunk's name to its last few dozen bytes behind "...", in its own errors
 # and in the runner's (the time limit's "FILE:LINE:").

@@ -3,7 +3,8 @@
 # `raystep lesson --check` at the line of the slip, saying what was meant:
 # a text without one of the lesson's languages (in every --lang), a misspelt
 # key in each of the API's tables, a misspelt function's name, a preset the
-# schematic does not have. The fixtures are tests/lesson/mistakes/*.lua.
+# schematic does not have, a scene's path relative to the wrong folder.
+# The fixtures are tests/lesson/mistakes/*.lua.
 # TAP output.
 BIN=${RAYSTEP:-build/raystep}
 M=tests/lesson/mistakes
@@ -12,7 +13,7 @@ ok() { n=$((n + 1)); echo "ok $n - $1"; }
 no() { n=$((n + 1)); echo "not ok $n - $1"; }
 # expect FILE LINE MESSAGE [LANG]: the check fails, status 2, with FILE:LINE: MESSAGE
 expect() {
-  out=$("$BIN" --lang "${4:-en}" lesson --check "$M/$1" 2>&1); st=$?
+  out=$("$BIN" --lang "${4:-en}" lesson --check "$M/$1" 2>&1 >/dev/null); st=$?
   if [ "$st" = 2 ] && [ "$out" = "$M/$1:$2: $3" ]; then ok "$1 (${4:-en}): $out"
   else no "$1 (${4:-en}, status $st): $out (expected $M/$1:$2: $3)"; fi
 }
@@ -39,4 +40,6 @@ expect unknown-name.lua 11 "unknown name 'step_intto' (did you mean 'step_into'?
 expect unlike-name.lua 2 "unknown name 'teleport_camera' (the lesson API is listed in docs/lessons.md)"
 expect bad-preset.lua 3 "view: unknown preset 'sideways' (the presets are behind, side, top)"
 expect near-preset.lua 3 "view: unknown preset 'sied' (did you mean 'side'?)"
+# a scene's path written from the course's top folder, not the lesson's
+expect week-2/wrong-scene.lua 3 "scene: there is no 'scenes/lecture-16x12.scene' in $M/week-2, the lesson's folder, which a scene's path is relative to"
 echo "1..$n"
