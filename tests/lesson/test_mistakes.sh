@@ -19,10 +19,10 @@ expect() {
 }
 # The title says en and pt: a say{} without pt, or with pt misspelt, fails
 # whichever language the check runs in.
-for lang in en pt; do
-  expect missing-language.lua 3 "say: no text in 'pt' (the lesson's languages are en, pt)" $lang
-  expect misspelt-language.lua 3 "say: unknown key 'tp' (did you mean 'pt'?)" $lang
-done
+expect missing-language.lua 3 "say: no text in 'pt' (the lesson's languages are en, pt)" en
+expect misspelt-language.lua 3 "say: unknown key 'tp' (did you mean 'pt'?)" en
+expect missing-language.lua 3 "say: nenhum texto em 'pt' (os idiomas da lição são en, pt)" pt
+expect misspelt-language.lua 3 "say: chave desconhecida 'tp' (você quis dizer 'pt'?)" pt
 # languages{} declares them when the title is one plain text; the explain
 # of a predict{} is a text like the others.
 expect declared-languages.lua 5 "predict: no text in 'pt' (the lesson's languages are en, pt)"
