@@ -62,8 +62,7 @@ static void show(presenter *p, int i)
     p->view.frame_ms = -1;
     rs_view_clamp(&p->view);
     p->view.narration = p->error[0] ? p->error : rs_lesson_narration(p->lesson);
-    snprintf(p->note, sizeof p->note, _("%s · step %d of %d"), rs_lesson_title(p->lesson),
-             p->step + 1, rs_lesson_steps(p->lesson) > 0 ? rs_lesson_steps(p->lesson) : 1);
+    rs_lesson_status(p->lesson, p->note, sizeof p->note);
     p->view.note = p->note;
     p->view.help = rs_commands_help(&p->view.nhelp); /* a lesson's view{help = true} */
 }

@@ -277,6 +277,16 @@ const char *rs_lesson_title(const rs_lesson *l)
     return slash ? slash + 1 : l->path;
 }
 
+void rs_lesson_status(const rs_lesson *l, char *b, size_t n)
+{
+    if (l->nsteps > 0)
+        snprintf(b, n, rs_tr_in(l->lang, N_("%s · step %d of %d")), rs_lesson_title(l), l->reached + 1,
+                 l->nsteps);
+    else
+        snprintf(b, n, rs_tr_in(l->lang, N_("%s · step %d, where the lesson stops")), rs_lesson_title(l),
+                 l->reached + 1);
+}
+
 int rs_lesson_index(const char *index, char (*paths)[512], int max, rs_error *e)
 {
     FILE *f;

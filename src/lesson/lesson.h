@@ -93,6 +93,12 @@ const rs_core *rs_lesson_core(const rs_lesson *l);  /* its scene and debugger; N
 const rs_view *rs_lesson_view(const rs_lesson *l);  /* the lesson's view of the debugger */
 const char *rs_lesson_narration(const rs_lesson *l);       /* the reached step's narration */
 
+/* The window's status for the step reached, in the lesson's language, into
+ * b (n bytes): "TITLE · step 2 of 4", or, for a lesson that has never run
+ * to its end (an error stops it), "TITLE · step 2, where the lesson stops"
+ * rather than a count of steps it does not have. */
+void rs_lesson_status(const rs_lesson *l, char *b, size_t n);
+
 /* The precision every lesson computes in, its scenes' cores and
  * precision() (the command's --precision): the program's entry gives its
  * door once, before any lesson runs; a lesson opened after keeps it. Until

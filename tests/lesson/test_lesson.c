@@ -364,3 +364,23 @@ Test(lesson, the_runners_messages_in_portuguese)
     }
     rs_lang_set(RS_LANG_EN);
 }
+
+/* The window's status counts the steps of a lesson that runs to its end;
+ * one that an error stops in its second step has no count to give, and
+ * says where it stops instead of "step 2 of 1". */
+Test(lesson, the_status_never_counts_past_the_steps_there_are)
+{
+    char b[200];
+    rs_error e;
+    rs_lesson *l = open_lesson(STEPS, RS_LANG_EN);
+    cr_assert_eq(rs_lesson_goto(l, 1, &e), RS_OK, "%s", e.msg);
+    rs_lesson_status(l, b, sizeof b);
+    cr_expect_str_eq(b, "Steps · step 2 of 4");
+    rs_lesson_close(l);
+    l = open_lesson("tests/lesson/fixtures/stops.lua", RS_LANG_EN);
+    cr_expect_eq(rs_lesson_goto(l, 1, &e), RS_ERR_PARSE);
+    cr_expect_str_eq(e.msg, "tests/lesson/fixtures/stops.lua:6: here");
+    rs_lesson_status(l, b, sizeof b);
+    cr_expect_str_eq(b, "Stops · step 2, where the lesson stops");
+    rs_lesson_close(l);
+}
