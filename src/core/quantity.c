@@ -7,7 +7,9 @@
  *   V x y pos total                             the loop: the current ray, pixel, position
  *   winner s color                              the pixel's nearest object, its s, "#RRGGBB"
  *   object[K].NAME                              object K's record: a term ("a", "Δ", "C"...),
- *                                               hit (0/1), s, roots, root1..root4
+ *                                               hit (0/1), s, roots, root1..root4, kind
+ *                                               ("sphere"), and at a hit X (or point)
+ *                                               and N (or normal)
  *   pixel[X,Y]                                  a written pixel's colour, "#RRGGBB"
  *   rays.primary .shadow .reflection .refraction  rays cast since the frame began
  *   hit.X hit.N                                 under effects: the pixel's primary hit and
@@ -78,6 +80,15 @@ static int camera(const rs_camera *c, const char *n, rs_quantity *q)
     return 1;
 }
 
+/* 1 if object record t has a term called name. */
+static int has_term(const rs_trace_object *t, const char *name)
+{
+    for (int i = 0; i < t->nterms; i++)
+        if (t->terms[i].name && strcmp(t->terms[i].name, name) == 0)
+            return 1;
+    return 0;
+}
+
 /* object[K].NAME: a term of object K's record for the current pixel. */
 static int object(rs_tr_in_fn tr, int lang, const rs_stepper *st, const char *n, rs_quantity *q,
                   char *why, size_t wn)
@@ -123,8 +134,34 @@ static int object(rs_tr_in_fn tr, int lang, const rs_stepper *st, const char *n,
                 num(q, (double)t->terms[i].v[0]);
             return 1;
         }
-    snprintf(why, wn, tr(lang, N_("object %ld has no '%s' for this ray (not tested yet, or no such term)")), k,
-             name);
+    /* what the object panel shows beside the terms: its kind, and where a
+     * hit lies (a term of the same name, a plane's N, is the term) */
+    if (strcmp(name, "kind") == 0 && t->kind) {
+        q->dim = 0;
+        snprintf(q->text, sizeof q->text, "%s", t->kind);
+        return 1;
+    }
+    const int point = strcmp(name, "X") == 0 || strcmp(name, "point") == 0;
+    if ((point || strcmp(name, "N") == 0 || strcmp(name, "normal") == 0) && t->hit) {
+        vec(q, point ? t->point : t->normal);
+        return 1;
+    }
+    if (t->nterms == 0) {
+        snprintf(why, wn, tr(lang, N_("object %ld has no '%s' for this ray (not tested yet, or no such term)")), k,
+                 name);
+        return 0;
+    }
+    char list[400] = "";
+    size_t at = 0;
+    for (int i = 0; i < t->nterms && at < sizeof list; i++)
+        if (t->terms[i].name)
+            at += (size_t)snprintf(list + at, sizeof list - at, "%s, ", t->terms[i].name);
+    const char *more[] = {"hit", t->hit ? "s" : NULL, t->hit && !has_term(t, "X") ? "X" : NULL,
+                          t->hit && !has_term(t, "N") ? "N" : NULL, "roots", "kind"};
+    for (size_t i = 0; i < sizeof more / sizeof more[0] && at < sizeof list; i++)
+        if (more[i])
+            at += (size_t)snprintf(list + at, sizeof list - at, "%s%s", more[i], i + 1 < sizeof more / sizeof more[0] ? ", " : "");
+    snprintf(why, wn, tr(lang, N_("object %ld has no '%s' for this ray; it has %s")), k, name, list);
     return 0;
 }
 

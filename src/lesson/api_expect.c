@@ -5,6 +5,7 @@
  * A failed expectation or answer key is raised through the sandbox's abort,
  * so that a pcall in the script cannot hide it.
  */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -20,6 +21,28 @@ static int quantity(const rs_lesson *l, const char *name, rs_quantity *q, char *
         return 0;
     }
     return l->door->quantity(l->core, name, q, rs_tr_in, l->lang, why, n);
+}
+
+/* name with the lecture's symbols for their ASCII spellings, a part
+ * between dots at a time: "object[1].delta" is "object[1].Δ",
+ * "light[0].NdotL" "light[0].N·L", for an editor or keyboard without them. */
+static void lecture_spelling(const char *name, char *b, size_t n)
+{
+    static const char *const ascii[][2] = {{"delta", "Δ"}, {"NdotL", "N·L"}, {"NdotH", "N·H"}};
+    size_t at = 0;
+    b[0] = '\0';
+    for (const char *p = name; at < n;) {
+        const size_t len = strcspn(p, ".");
+        const char *part = NULL;
+        for (size_t i = 0; i < sizeof ascii / sizeof ascii[0] && !part; i++)
+            if (strlen(ascii[i][0]) == len && strncmp(p, ascii[i][0], len) == 0)
+                part = ascii[i][1];
+        at += (size_t)snprintf(b + at, n - at, "%s%.*s", p == name ? "" : ".", part ? (int)strlen(part) : (int)len,
+                               part ? part : p);
+        if (!p[len])
+            break;
+        p += len + 1;
+    }
 }
 
 /* What is at idx as a quantity: a name looked up, a number, a vector table
@@ -40,13 +63,14 @@ static void operand(lua_State *L, rs_lesson *l, int idx, rs_quantity *q, char *n
         return;
     case LUA_TSTRING: {
         const char *s = lua_tostring(L, idx);
-        char why[200];
+        char why[600], spelt[200];
         if (!lookup) {
             q->dim = 0;
             snprintf(q->text, sizeof q->text, "%s", s);
             return;
         }
-        if (!quantity(l, s, q, why, sizeof why))
+        lecture_spelling(s, spelt, sizeof spelt);
+        if (!quantity(l, spelt, q, why, sizeof why))
             luaL_error(L, "%s", why);
         snprintf(name, n, "%s", s);
         return;
@@ -115,7 +139,8 @@ static int l_expect(lua_State *L)
     return 0;
 }
 
-/* value(q): the value now, a number, a table {x, y, z} or a text. */
+/* value(q): the value now, a number (an integer when it is whole), a
+ * table {x, y, z} or a text. */
 static int l_value(lua_State *L)
 {
     rs_lesson *l = self(L);
@@ -125,6 +150,8 @@ static int l_value(lua_State *L)
     operand(L, l, 1, &q, name, sizeof name, 1);
     if (q.dim == 0) {
         lua_pushstring(L, q.text);
+    } else if (q.dim == 1 && q.v[0] == floor(q.v[0]) && fabs(q.v[0]) < 0x1p53) {
+        lua_pushinteger(L, (lua_Integer)q.v[0]); /* a count, an index: "421", not "421.0", in narration */
     } else if (q.dim == 1) {
         lua_pushnumber(L, q.v[0]);
     } else {

@@ -31,7 +31,7 @@ lesson_naive() {
   "$BIN" --formula naive lesson --check $F || return 1
   out=$("$BIN" lesson --check $F 2>&1 >/dev/null); st=$?
   echo "status $st: $out"
-  [ $st -eq 2 ] && [ "$out" = "$F:14: object 0 has no 'd' for this ray (not tested yet, or no such term)" ]
+  [ $st -eq 2 ] && [ "$out" = "$F:14: object 0 has no 'd' for this ray; it has P, V, Q, N, a, b, hit, s, X, roots, kind" ]
 }
 check "--precision float before lesson runs the lesson in float" lesson_float
 check "--precision double before lesson runs it in double" lesson_double

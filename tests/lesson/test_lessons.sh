@@ -48,6 +48,13 @@ for p in float double long quad; do
   case "$st:$out" in "2:$T:13: expected DXTV.x = 0.92848669"*) ok "in $p the first expectation holds, the second fails: $out" ;;
     *) no "in $p (status $st): $out" ;; esac
 done
+# What the panels show, by name, in every precision: an object's X, N and
+# kind in a flat scene, delta and NdotL for Δ and N·L, whole numbers as Lua
+# integers (tests/lesson/fixtures/names.lua works the values out).
+for p in float double long quad; do
+  out=$("$BIN" lesson --check tests/lesson/fixtures/names.lua --precision $p 2>&1); st=$?
+  if [ "$st" = 0 ]; then ok "names.lua holds in $p: $(echo $out)"; else no "names.lua in $p (status $st): $(echo $out)"; fi
+done
 # A tolerance of 0 asks for every digit, and says so, and in which
 # precision: float's nearest to 10/√116 = 0.92847669088525941 (double's, as
 # python3 prints '%.17g' % (10 / math.sqrt(116))) is 0.92847669124603271

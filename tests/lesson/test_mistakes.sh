@@ -40,6 +40,10 @@ expect unknown-name.lua 11 "unknown name 'step_intto' (did you mean 'step_into'?
 expect unlike-name.lua 2 "unknown name 'teleport_camera' (the lesson API is listed in docs/lessons.md)"
 expect bad-preset.lua 3 "view: unknown preset 'sideways' (the presets are behind, side, top)"
 expect near-preset.lua 3 "view: unknown preset 'sied' (did you mean 'side'?)"
+# a term the record does not have: the ones it has (the stable quadratic's
+# inputs P, V, C, r, its f and l, the coefficients, Δ), then what every
+# record has (and at a hit its s, X and N)
+expect unknown-term.lua 11 "object 0 has no 'discriminant' for this ray; it has P, V, C, r, f, l, a, b, c, Δ, hit, s, X, N, roots, kind"
 # a scene's path written from the course's top folder, not the lesson's
 expect week-2/wrong-scene.lua 3 "scene: there is no 'scenes/lecture-16x12.scene' in $M/week-2, the lesson's folder, which a scene's path is relative to"
 echo "1..$n"
