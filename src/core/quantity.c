@@ -12,11 +12,12 @@
  *                                               and N (or normal)
  *   pixel[X,Y]                                  a written pixel's colour, "#RRGGBB"
  *   rays.primary .shadow .reflection .refraction  rays cast since the frame began
- *   hit.X hit.N                                 under effects: the pixel's primary hit and
- *                                               its normal, turned towards the ray
+ *   hit.X hit.N                                 the pixel's primary hit and its normal,
+ *                                               turned towards the ray
  *   light[J].NAME                               light J seen from that hit: L, N·L, H, N·H,
  *                                               dist, lit (0/1: its term was added),
- *                                               blocker (the object on its shadow ray, −1)
+ *                                               blocker (the object on its shadow ray, −1),
+ *                                               shadow.s .dir .origin .smax (that ray)
  *   boxes                                       hierarchy boxes the current ray enters
  * A vector's component is NAME.x, NAME.y or NAME.z; a colour's is color.r
  * (0..255).
@@ -227,7 +228,7 @@ static int light(rs_tr_in_fn tr, int lang, const rs_stepper *st, const char *n, 
             return 0;
         }
         num(q, j < 64 ? (double)((f->lit >> j) & 1) : 0);
-    } else if (strcmp(name, "blocker") == 0) {
+    } else if (strcmp(name, "blocker") == 0 || strncmp(name, "shadow.", 7) == 0) {
         const rs_secondary *r = shadow_ray(st, (int)j);
         if (!r) {
             snprintf(why, wn, tr(lang, N_("light %ld cast no shadow ray from this hit (shadows off, or N·L ≤ 0)")), j);
@@ -237,9 +238,24 @@ static int light(rs_tr_in_fn tr, int lang, const rs_stepper *st, const char *n, 
             snprintf(why, wn, tr(lang, N_("the shadow ray to light %ld is not traced yet (step further)")), j);
             return 0;
         }
-        num(q, r->hit);
+        /* the shadow ray as trace --json gives it: from the hit towards
+         * the light, up to smax, and the s of the blocker it met */
+        const char *field = name + 7;
+        if (name[0] == 'b') num(q, r->hit);
+        else if (strcmp(field, "dir") == 0) vec(q, r->dir);
+        else if (strcmp(field, "origin") == 0) vec(q, r->origin);
+        else if (strcmp(field, "smax") == 0) num(q, (double)r->smax);
+        else if (strcmp(field, "s") == 0 && r->hit >= 0) num(q, (double)r->s);
+        else if (strcmp(field, "s") == 0) {
+            snprintf(why, wn, tr(lang, N_("the shadow ray to light %ld met nothing: it has no s")), j);
+            return 0;
+        } else {
+            snprintf(why, wn, tr(lang, N_("a shadow ray has s, dir, origin and smax, not '%s'")), field);
+            return 0;
+        }
     } else {
-        snprintf(why, wn, tr(lang, N_("a light has L, N·L, H, N·H, dist, lit and blocker, not '%s'")), name);
+        snprintf(why, wn, tr(lang, N_("a light has L, N·L, H, N·H, dist, lit, blocker and shadow.s, .dir, "
+                                      ".origin, .smax, not '%s'")), name);
         return 0;
     }
     return 1;
@@ -284,6 +300,11 @@ static int whole(const rs_stepper *st, rs_tr_in_fn tr, int lang, const char *n, 
             return 0;
         } else
             num(q, (double)st->trace[st->winner].s);
+    } else if ((strcmp(n, "hit.X") == 0 || strcmp(n, "hit.N") == 0) && !st->fx && st->chosen && st->winner >= 0) {
+        /* a flat scene: the nearest object's hit, its normal turned towards the ray */
+        const rs_trace_object *t = &st->trace[st->winner];
+        const vec3 N = v3_dot(t->normal, st->V) > 0 ? v3_neg(t->normal) : t->normal;
+        vec(q, n[4] == 'X' ? t->point : N);
     } else if (strcmp(n, "hit.X") == 0 || strcmp(n, "hit.N") == 0) {
         const rs_ray_frame *f = hit_frame(tr, lang, st, why, wn);
         if (!f)
