@@ -120,7 +120,7 @@ static void hook(lua_State *L, lua_Debug *ar)
 {
     rs_lesson *l = *(rs_lesson **)lua_getextraspace(L);
     if (l->abort == RS_ABORT_NONE) {
-        char m[120];
+        char m[200];
         lua_Debug deep;
         l->instructions += HOOK_EVERY;
         if (lua_getstack(L, MAX_DEPTH, &deep))
@@ -130,7 +130,7 @@ static void hook(lua_State *L, lua_Debug *ar)
             snprintf(m, sizeof m, rs_tr_in(l->lang, N_("the lesson ran too long (more than %lld instructions)")),
                      RS_LESSON_INSTRUCTIONS);
         else if (rs_sandbox_now() - l->t0 > l->seconds)
-            snprintf(m, sizeof m, rs_tr_in(l->lang, N_("the lesson ran too long (more than %g s)")),
+            snprintf(m, sizeof m, rs_tr_in(l->lang, N_("the lesson ran too long (more than %g s; set RAYSTEP_LESSON_SECONDS for more)")),
                      l->seconds);
         else
             return;
@@ -152,8 +152,8 @@ int rs_sandbox_abort(lua_State *L, rs_lesson *l, rs_abort why, const char *msg)
 void rs_sandbox_check_time(lua_State *L, rs_lesson *l)
 {
     if (rs_sandbox_now() - l->t0 > l->seconds) {
-        char m[120];
-        snprintf(m, sizeof m, rs_tr_in(l->lang, N_("the lesson ran too long (more than %g s)")),
+        char m[200];
+        snprintf(m, sizeof m, rs_tr_in(l->lang, N_("the lesson ran too long (more than %g s; set RAYSTEP_LESSON_SECONDS for more)")),
                  l->seconds);
         rs_sandbox_abort(L, l, RS_ABORT_LIMIT, m);
     }

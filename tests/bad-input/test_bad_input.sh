@@ -221,7 +221,7 @@ case_ "a lesson that names itself as its scene" 2 \
 # (make test-valgrind raises it): a microsecond stops a lesson that passes
 # in the default second, and a value that is not a time is refused.
 case_ "the same lesson in the default time" 0 "" "$R" lesson --check "$D/time-limit.lua"
-case_ "a lesson past RAYSTEP_LESSON_SECONDS" 2 "$D/time-limit.lua:3: the lesson ran too long (more than 1e-06 s)" \
+case_ "a lesson past RAYSTEP_LESSON_SECONDS" 2 "$D/time-limit.lua:3: the lesson ran too long (more than 1e-06 s; set RAYSTEP_LESSON_SECONDS for more)" \
   env RAYSTEP_LESSON_SECONDS=0.000001 "$R" lesson --check "$D/time-limit.lua"
 case_ "RAYSTEP_LESSON_SECONDS that is not a time" 2 \
   "raystep: $D/time-limit.lua: RAYSTEP_LESSON_SECONDS must be a number of seconds above 0 and at most 3600, not '\\xFFs'" \

@@ -145,7 +145,7 @@ Test(door_lesson, bad_effects_change_nothing)
     cr_expect_str_eq(e.file, "effects");
     cr_expect_eq(s->pos, pos);
     cr_expect_eq(s->total, total);
-    refused(c, "hit.N", "hit and light values need effects that shade (effects lambert or phong)");
+    refused(c, "light[0].N·L", "hit and light values need effects that shade (effects lambert or phong)");
     door()->close(c);
 }
 

@@ -51,12 +51,12 @@ refused bytecode "the file is compiled Lua (bytecode): a lesson is read as text 
 # hook never sees: the functions look at the clock as they go.
 for f in pattern-find pattern-match pattern-gmatch pattern-gsub pattern-pcall plain-find \
          gsub-replacement table-move table-insert table-sort; do
-  refused $f "the lesson ran too long (more than 1 s)"
+  refused $f "the lesson ran too long (more than 1 s; set RAYSTEP_LESSON_SECONDS for more)"
 done
 # One action or one accuracy{} of a heavy frame: the core asks the lesson's
 # clock between slices of its work (core/cancel.h).
 for f in heavy-run heavy-accuracy huge-frame effects-frame; do
-  refused $f "the lesson ran too long (more than 1 s)"
+  refused $f "the lesson ran too long (more than 1 s; set RAYSTEP_LESSON_SECONDS for more)"
 done
 # The runner's own messages in the lesson's language (Lua's parser keeps its English).
 refused unknown-call "nome desconhecido 'explode_the_scene'" pt

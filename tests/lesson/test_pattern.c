@@ -197,7 +197,7 @@ Test(pattern, the_costly_calls_stop_at_the_time_limit)
         const double t0 = rs_sandbox_now();
         cr_expect_neq(luaL_dostring(L, calls[i]), LUA_OK, "%s ran to its end", calls[i]);
         const double took = rs_sandbox_now() - t0;
-        cr_expect(strstr(lua_tostring(L, -1), "the lesson ran too long (more than 0.2 s)"), "%s: %s",
+        cr_expect(strstr(lua_tostring(L, -1), "the lesson ran too long (more than 0.2 s; set RAYSTEP_LESSON_SECONDS for more)"), "%s: %s",
                   calls[i], lua_tostring(L, -1));
         cr_expect_lt(took, 2.0, "%s stopped after %.2f s, not near 0.2 s", calls[i], took);
         lua_close(L);
