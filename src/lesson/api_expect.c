@@ -195,7 +195,8 @@ static void show(const rs_lesson *l, const rs_quantity *q, char *b, size_t n)
 /* predict{en = question, pt = ..., answer = key, actual = name or function,
  * reveal = function, tolerance = 1e-9, explain = {en = ..., pt = ...},
  * answer_text = {en = ..., pt = ...}}: the question ends a step; the next
- * step runs reveal(), checks the answer key against actual and shows it. */
+ * step shows the question again, runs reveal(), checks the answer key
+ * against actual and shows the answer below it. */
 static int l_predict(lua_State *L)
 {
     static const char *const keys[] = {"answer", "actual", "reveal", "tolerance", "explain",
@@ -211,6 +212,7 @@ static int l_predict(lua_State *L)
         return luaL_error(L, "%s", tr(L, N_("predict: give the answer key (answer = ...)")));
     lua_pop(L, 1);
     rs_api_end_step(L, l);
+    rs_api_narrate(l, line); /* the answer's step, and its slide, keep the question above the answer */
     lua_getfield(L, 1, "reveal");
     if (lua_isfunction(L, -1))
         lua_call(L, 0, 0);

@@ -120,7 +120,8 @@ Test(lesson, the_answer_is_revealed_on_the_next_step)
     rs_lesson *l = open_lesson(STEPS, RS_LANG_PT);
     rs_error e;
     cr_assert_eq(rs_lesson_goto(l, 2, &e), RS_OK, "%s", e.msg);
-    cr_expect_str_eq(rs_lesson_narration(l), "Resposta: não: s < 0");
+    /* the answer's step keeps its question above the answer */
+    cr_expect_str_eq(rs_lesson_narration(l), "Preveja: O chão é atingido?\nResposta: não: s < 0");
     cr_assert_eq(rs_lesson_goto(l, 1, &e), RS_OK, "%s", e.msg);
     cr_expect_str_eq(rs_lesson_narration(l),
                      "V montado e o chão testado.\nPreveja: O chão é atingido?");
@@ -266,8 +267,8 @@ Test(lesson, bad_effects_are_refused_with_the_line)
         {"effects \"reflection\"", "8: effects: expected DEPTH after 'reflection', found the end of the line"},
         {"effects \"lambert\"\nrun_to_pixel(10, 10)\nexpect(\"light[0].N·L\", 1)",
          "10: there is no light 0 (the scene has 0)"},
-        {"run_to_pixel(10, 10)\nexpect(\"hit.N\", {0, 0, 1})",
-         "9: hit and light values need effects that shade (effects lambert or phong)"},
+        /* a flat scene has its hit too: the unit ball's (0, 0, 1), seen from (0, 0, 5) */
+        {"run_to_pixel(10, 10)\nexpect(\"hit.N\", {0, 0, 1})", ""},
         {"accuracy { precision = \"float\" }",
          "8: accuracy: measures a scene file: call scene(\"...\") first"},
         {"accuracy { precision = \"half\" }", "8: accuracy: precision is one of float, double, long, quad"},
