@@ -120,7 +120,8 @@ static int check(int argc, char **argv)
             rs_lesson_report_end(r, 0, 0, &e);
         }
         for (int j = 0; j < k; j++)
-            check_lesson(r, listed[j], lang);
+            if (!not_a_lesson(r, listed[j]))
+                check_lesson(r, listed[j], lang);
     }
     return rs_lesson_report_finish(r);
 }

@@ -164,8 +164,8 @@ void rs_lesson_report_end(rs_lesson_report *r, int steps, int slides, const rs_e
         const char *bare = after_place(e);
         if (bare)
             snprintf(m, sizeof m, "%s", bare);
-        else
-            rs_error_text(e, rs_tr, m, sizeof m);
+        else /* a machine's report in the messages' own words */
+            rs_error_text(e, r->tap || r->junit ? NULL : rs_tr, m, sizeof m);
         const char *file = e->file[0] ? e->file : path;
         keep(r, file, e->line, 0, 1, m);
         if (r->tap)
@@ -176,12 +176,14 @@ void rs_lesson_report_end(rs_lesson_report *r, int steps, int slides, const rs_e
             rs_report_error(e);
         return;
     }
+    if (r->tap) { /* a comment of the C locale's, in no language's plural */
+        printf("# %s: steps %d, slides %d\n", path, steps, slides);
+        return;
+    }
     char st[64], sl[64];
     snprintf(st, sizeof st, rs_ntr("%d step", "%d steps", (unsigned long long)steps), steps);
     snprintf(sl, sizeof sl, rs_ntr("%d slide", "%d slides", (unsigned long long)slides), slides);
-    if (r->tap)
-        printf("# %s: %s, %s\n", path, st, sl);
-    else if (r->failed == r->failed_before)
+    if (r->failed == r->failed_before)
         printf(_("%s: %s, %s: every expectation holds\n"), path, st, sl);
 }
 
