@@ -293,7 +293,11 @@ static int whole(const rs_stepper *st, rs_tr_in_fn tr, int lang, const char *n, 
         }
         if (n[0] == 'w')
             num(q, st->winner);
-        else if (n[0] == 'c')
+        else if (n[0] == 'c' && st->fx && !st->written && st->phase != RS_PHASE_WRITE) {
+            /* shading is under way: st->color is not this pixel's yet */
+            snprintf(why, wn, "%s", tr(lang, N_("the pixel's colour is not shaded yet (step further)")));
+            return 0;
+        } else if (n[0] == 'c')
             hex(q, st->color);
         else if (st->winner < 0) {
             snprintf(why, wn, "%s", tr(lang, N_("the ray hit nothing: there is no s")));

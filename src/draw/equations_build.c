@@ -96,8 +96,12 @@ void rs_eq_build(const rs_snap *s, rs_lang lang, int digits, int compact, rs_eq_
                      s->winner, RS_TR(v, s->scene->objects[s->winner].name));
             rs_eq_plain(l, b);
             rs_eq_num(out, l, w->s, digits, "s");
-            snprintf(b, sizeof b, ":  cor = #%06X", (unsigned)(s->color & 0xffffff));
-            rs_eq_plain(l, b);
+            /* under effects cor is known once the shading is over: before,
+             * the snapshot's colour is not this pixel's */
+            if (!s->fx || s->written || s->phase == RS_PHASE_WRITE) {
+                snprintf(b, sizeof b, ":  cor = #%06X", (unsigned)(s->color & 0xffffff));
+                rs_eq_plain(l, b);
+            }
         }
     } else if ((l = rs_eq_add_line(out, RS_EQ_MISS, -1))) {
         snprintf(b, sizeof b, RS_TR(v, "✘ no object hit: background, cor = #%06X"),
