@@ -54,7 +54,9 @@ void rs_sch_draw_secondary(cairo_t *cr, rs_figure *f)
             len = 2 * f->extent;
         const pt a = panel_point(f, r->origin), b = panel_point(f, d3_at(r->origin, r->dir, len));
         double d[4];
-        const double w = f->lw * 0.8;
+        /* a lesson's highlight = {"shadow"}: as bold as a highlighted role (draw/theme.c) */
+        const int bold = r->kind == RS_RAY_SHADOW && (f->v->highlight & RS_HIGHLIGHT_SHADOW);
+        const double w = f->lw * 0.8 * (bold ? 3.0 : 1.0);
         for (int k = 0; k < ray_style[r->kind].ndash; k++)
             d[k] = ray_style[r->kind].dash[k] * w;
         rs_theme_rgb(cr, f->t->fg);

@@ -72,6 +72,10 @@ typedef enum rs_preset {
 #define RS_DISTANCE_MAX 16.0
 
 /* What the panels draw from. Plain data: the host may change any field. */
+/* In rs_view.highlight: the shadow rays, drawn bolder; a bit above every
+ * role's, as they have no role of their own (their dashes tell them apart). */
+#define RS_HIGHLIGHT_SHADOW (1u << 31)
+
 typedef struct rs_view {
     /* The loop being shown: a snapshot the host filled, or the host's core
      * and how it fills one (core/snap.h), which the panels call once a frame
@@ -113,7 +117,7 @@ typedef struct rs_view {
     int show_boxes;     /* 1: the schematic draws the hierarchy's boxes the current ray enters (H) */
     double frame_ms;    /* time the last frame took to draw, for the status bar; <0 hides it */
     const char *note;   /* short run-state text for the status bar ("running", "breakpoint"), or NULL */
-    unsigned highlight; /* bit 1 << RS_ROLE_*: schematic elements a lesson points at, drawn bolder */
+    unsigned highlight; /* bit 1 << RS_ROLE_*: schematic elements a lesson points at, drawn bolder; RS_HIGHLIGHT_SHADOW */
     const char *narration; /* a lesson's narration, drawn large over the panels' foot, or NULL */
     /* Accuracy against quad (core/precision.h, which holds no `real`, so the
      * view stays alike in every precision's build and can be handed over). */

@@ -39,11 +39,12 @@ static int l_view(lua_State *L)
     lua_pop(L, 1);
     lua_getfield(L, 1, "highlight");
     if (lua_istable(L, -1)) {
-        static const struct { const char *name; rs_role role; } hl[] = {
-            {"VV", RS_ROLE_VV},         {"DXTF", RS_ROLE_DXTF},  {"DXTV", RS_ROLE_DXTF},
-            {"DYTF", RS_ROLE_DYTF},     {"DYTV", RS_ROLE_DYTF},  {"UP", RS_ROLE_UP},
-            {"VV0", RS_ROLE_CORNER},    {"VV1", RS_ROLE_CORNER}, {"V", RS_ROLE_CURRENT},
-            {"normal", RS_ROLE_NORMAL}, {"objects", RS_ROLE_OBJECT}, {"grid", RS_ROLE_GRID},
+        static const struct { const char *name; unsigned bit; } hl[] = {
+            {"VV", 1u << RS_ROLE_VV},         {"DXTF", 1u << RS_ROLE_DXTF},  {"DXTV", 1u << RS_ROLE_DXTF},
+            {"DYTF", 1u << RS_ROLE_DYTF},     {"DYTV", 1u << RS_ROLE_DYTF},  {"UP", 1u << RS_ROLE_UP},
+            {"VV0", 1u << RS_ROLE_CORNER},    {"VV1", 1u << RS_ROLE_CORNER}, {"V", 1u << RS_ROLE_CURRENT},
+            {"normal", 1u << RS_ROLE_NORMAL}, {"objects", 1u << RS_ROLE_OBJECT}, {"grid", 1u << RS_ROLE_GRID},
+            {"shadow", RS_HIGHLIGHT_SHADOW},
         };
         v->highlight = 0;
         for (lua_Integer i = 1; lua_rawgeti(L, -1, i) == LUA_TSTRING; i++) {
@@ -53,8 +54,8 @@ static int l_view(lua_State *L)
                 k++;
             if (k == sizeof hl / sizeof hl[0])
                 return luaL_error(L, tr(L, N_("view: cannot highlight '%s' (VV, DXTF, DYTF, UP, VV0, VV1, "
-                                     "V, normal, objects, grid)")), s);
-            v->highlight |= 1u << hl[k].role;
+                                     "V, normal, objects, grid, shadow)")), s);
+            v->highlight |= hl[k].bit;
             lua_pop(L, 1);
         }
         lua_pop(L, 1);
