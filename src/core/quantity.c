@@ -7,14 +7,17 @@
  *   V x y pos total                             the loop: the current ray, pixel, position
  *   winner s color                              the pixel's nearest object, its s, "#RRGGBB"
  *   object[K].NAME                              object K's record: a term ("a", "Δ", "C"...),
- *                                               hit (0/1), s, roots, root1..root4
+ *                                               hit (0/1), s, roots, root1..root4, kind
+ *                                               ("sphere"), and at a hit X (or point)
+ *                                               and N (or normal)
  *   pixel[X,Y]                                  a written pixel's colour, "#RRGGBB"
  *   rays.primary .shadow .reflection .refraction  rays cast since the frame began
- *   hit.X hit.N                                 under effects: the pixel's primary hit and
- *                                               its normal, turned towards the ray
+ *   hit.X hit.N                                 the pixel's primary hit and its normal,
+ *                                               turned towards the ray
  *   light[J].NAME                               light J seen from that hit: L, N·L, H, N·H,
  *                                               dist, lit (0/1: its term was added),
- *                                               blocker (the object on its shadow ray, −1)
+ *                                               blocker (the object on its shadow ray, −1),
+ *                                               shadow.s .dir .origin .smax (that ray)
  *   boxes                                       hierarchy boxes the current ray enters
  * A vector's component is NAME.x, NAME.y or NAME.z; a colour's is color.r
  * (0..255).
@@ -78,6 +81,15 @@ static int camera(const rs_camera *c, const char *n, rs_quantity *q)
     return 1;
 }
 
+/* 1 if object record t has a term called name. */
+static int has_term(const rs_trace_object *t, const char *name)
+{
+    for (int i = 0; i < t->nterms; i++)
+        if (t->terms[i].name && strcmp(t->terms[i].name, name) == 0)
+            return 1;
+    return 0;
+}
+
 /* object[K].NAME: a term of object K's record for the current pixel. */
 static int object(rs_tr_in_fn tr, int lang, const rs_stepper *st, const char *n, rs_quantity *q,
                   char *why, size_t wn)
@@ -123,8 +135,34 @@ static int object(rs_tr_in_fn tr, int lang, const rs_stepper *st, const char *n,
                 num(q, (double)t->terms[i].v[0]);
             return 1;
         }
-    snprintf(why, wn, tr(lang, N_("object %ld has no '%s' for this ray (not tested yet, or no such term)")), k,
-             name);
+    /* what the object panel shows beside the terms: its kind, and where a
+     * hit lies (a term of the same name, a plane's N, is the term) */
+    if (strcmp(name, "kind") == 0 && t->kind) {
+        q->dim = 0;
+        snprintf(q->text, sizeof q->text, "%s", t->kind);
+        return 1;
+    }
+    const int point = strcmp(name, "X") == 0 || strcmp(name, "point") == 0;
+    if ((point || strcmp(name, "N") == 0 || strcmp(name, "normal") == 0) && t->hit) {
+        vec(q, point ? t->point : t->normal);
+        return 1;
+    }
+    if (t->nterms == 0) {
+        snprintf(why, wn, tr(lang, N_("object %ld has no '%s' for this ray (not tested yet, or no such term)")), k,
+                 name);
+        return 0;
+    }
+    char list[400] = "";
+    size_t at = 0;
+    for (int i = 0; i < t->nterms && at < sizeof list; i++)
+        if (t->terms[i].name)
+            at += (size_t)snprintf(list + at, sizeof list - at, "%s, ", t->terms[i].name);
+    const char *more[] = {"hit", t->hit ? "s" : NULL, t->hit && !has_term(t, "X") ? "X" : NULL,
+                          t->hit && !has_term(t, "N") ? "N" : NULL, "roots", "kind"};
+    for (size_t i = 0; i < sizeof more / sizeof more[0] && at < sizeof list; i++)
+        if (more[i])
+            at += (size_t)snprintf(list + at, sizeof list - at, "%s%s", more[i], i + 1 < sizeof more / sizeof more[0] ? ", " : "");
+    snprintf(why, wn, tr(lang, N_("object %ld has no '%s' for this ray; it has %s")), k, name, list);
     return 0;
 }
 
@@ -190,7 +228,7 @@ static int light(rs_tr_in_fn tr, int lang, const rs_stepper *st, const char *n, 
             return 0;
         }
         num(q, j < 64 ? (double)((f->lit >> j) & 1) : 0);
-    } else if (strcmp(name, "blocker") == 0) {
+    } else if (strcmp(name, "blocker") == 0 || strncmp(name, "shadow.", 7) == 0) {
         const rs_secondary *r = shadow_ray(st, (int)j);
         if (!r) {
             snprintf(why, wn, tr(lang, N_("light %ld cast no shadow ray from this hit (shadows off, or N·L ≤ 0)")), j);
@@ -200,9 +238,24 @@ static int light(rs_tr_in_fn tr, int lang, const rs_stepper *st, const char *n, 
             snprintf(why, wn, tr(lang, N_("the shadow ray to light %ld is not traced yet (step further)")), j);
             return 0;
         }
-        num(q, r->hit);
+        /* the shadow ray as trace --json gives it: from the hit towards
+         * the light, up to smax, and the s of the blocker it met */
+        const char *field = name + 7;
+        if (name[0] == 'b') num(q, r->hit);
+        else if (strcmp(field, "dir") == 0) vec(q, r->dir);
+        else if (strcmp(field, "origin") == 0) vec(q, r->origin);
+        else if (strcmp(field, "smax") == 0) num(q, (double)r->smax);
+        else if (strcmp(field, "s") == 0 && r->hit >= 0) num(q, (double)r->s);
+        else if (strcmp(field, "s") == 0) {
+            snprintf(why, wn, tr(lang, N_("the shadow ray to light %ld met nothing: it has no s")), j);
+            return 0;
+        } else {
+            snprintf(why, wn, tr(lang, N_("a shadow ray has s, dir, origin and smax, not '%s'")), field);
+            return 0;
+        }
     } else {
-        snprintf(why, wn, tr(lang, N_("a light has L, N·L, H, N·H, dist, lit and blocker, not '%s'")), name);
+        snprintf(why, wn, tr(lang, N_("a light has L, N·L, H, N·H, dist, lit, blocker and shadow.s, .dir, "
+                                      ".origin, .smax, not '%s'")), name);
         return 0;
     }
     return 1;
@@ -240,13 +293,22 @@ static int whole(const rs_stepper *st, rs_tr_in_fn tr, int lang, const char *n, 
         }
         if (n[0] == 'w')
             num(q, st->winner);
-        else if (n[0] == 'c')
+        else if (n[0] == 'c' && st->fx && !st->written && st->phase != RS_PHASE_WRITE) {
+            /* shading is under way: st->color is not this pixel's yet */
+            snprintf(why, wn, "%s", tr(lang, N_("the pixel's colour is not shaded yet (step further)")));
+            return 0;
+        } else if (n[0] == 'c')
             hex(q, st->color);
         else if (st->winner < 0) {
             snprintf(why, wn, "%s", tr(lang, N_("the ray hit nothing: there is no s")));
             return 0;
         } else
             num(q, (double)st->trace[st->winner].s);
+    } else if ((strcmp(n, "hit.X") == 0 || strcmp(n, "hit.N") == 0) && !st->fx && st->chosen && st->winner >= 0) {
+        /* a flat scene: the nearest object's hit, its normal turned towards the ray */
+        const rs_trace_object *t = &st->trace[st->winner];
+        const vec3 N = v3_dot(t->normal, st->V) > 0 ? v3_neg(t->normal) : t->normal;
+        vec(q, n[4] == 'X' ? t->point : N);
     } else if (strcmp(n, "hit.X") == 0 || strcmp(n, "hit.N") == 0) {
         const rs_ray_frame *f = hit_frame(tr, lang, st, why, wn);
         if (!f)

@@ -5,6 +5,7 @@
  * A failed expectation or answer key is raised through the sandbox's abort,
  * so that a pcall in the script cannot hide it.
  */
+#include <math.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -20,6 +21,28 @@ static int quantity(const rs_lesson *l, const char *name, rs_quantity *q, char *
         return 0;
     }
     return l->door->quantity(l->core, name, q, rs_tr_in, l->lang, why, n);
+}
+
+/* name with the lecture's symbols for their ASCII spellings, a part
+ * between dots at a time: "object[1].delta" is "object[1].Δ",
+ * "light[0].NdotL" "light[0].N·L", for an editor or keyboard without them. */
+static void lecture_spelling(const char *name, char *b, size_t n)
+{
+    static const char *const ascii[][2] = {{"delta", "Δ"}, {"NdotL", "N·L"}, {"NdotH", "N·H"}};
+    size_t at = 0;
+    b[0] = '\0';
+    for (const char *p = name; at < n;) {
+        const size_t len = strcspn(p, ".");
+        const char *part = NULL;
+        for (size_t i = 0; i < sizeof ascii / sizeof ascii[0] && !part; i++)
+            if (strlen(ascii[i][0]) == len && strncmp(p, ascii[i][0], len) == 0)
+                part = ascii[i][1];
+        at += (size_t)snprintf(b + at, n - at, "%s%.*s", p == name ? "" : ".", part ? (int)strlen(part) : (int)len,
+                               part ? part : p);
+        if (!p[len])
+            break;
+        p += len + 1;
+    }
 }
 
 /* What is at idx as a quantity: a name looked up, a number, a vector table
@@ -40,13 +63,14 @@ static void operand(lua_State *L, rs_lesson *l, int idx, rs_quantity *q, char *n
         return;
     case LUA_TSTRING: {
         const char *s = lua_tostring(L, idx);
-        char why[200];
+        char why[600], spelt[200];
         if (!lookup) {
             q->dim = 0;
             snprintf(q->text, sizeof q->text, "%s", s);
             return;
         }
-        if (!quantity(l, s, q, why, sizeof why))
+        lecture_spelling(s, spelt, sizeof spelt);
+        if (!quantity(l, spelt, q, why, sizeof why))
             luaL_error(L, "%s", why);
         snprintf(name, n, "%s", s);
         return;
@@ -71,9 +95,25 @@ static void operand(lua_State *L, rs_lesson *l, int idx, rs_quantity *q, char *n
     }
 }
 
-static void fail(lua_State *L, rs_lesson *l, const char *msg)
+/* The verdict of one expectation or prediction, at the script's line: to
+ * the host's check callback if it has one (and a failure lets the run go
+ * on), else a failure (msg) ends the run through the sandbox's abort. */
+static void verdict(lua_State *L, rs_lesson *l, int ok, const char *msg)
 {
-    rs_sandbox_abort(L, l, RS_ABORT_FAIL, msg);
+    if (!l->check_fn) {
+        if (!ok)
+            rs_sandbox_abort(L, l, RS_ABORT_FAIL, msg);
+        return;
+    }
+    lua_Debug d;
+    const char *file = l->path;
+    int line = 0;
+    for (int level = 1; !line && lua_getstack(L, level, &d); level++) /* past a pcall's C frame */
+        if (lua_getinfo(L, "Sl", &d) && d.currentline > 0) {
+            file = d.source && d.source[0] == '@' ? d.source + 1 : d.short_src;
+            line = d.currentline;
+        }
+    l->check_fn(l->check_user, file, line, ok, msg);
 }
 
 /* expect(q, expected, tolerance): q is a value's name ("DXTF", "V.x",
@@ -90,14 +130,17 @@ static int l_expect(lua_State *L)
     if (!(tol >= 0))
         return luaL_error(L, "%s", tr(L, N_("expect: the tolerance must be a number ≥ 0")));
     l->touched = 1;
-    if (!rs_api_same(l->lang, &got, &want, rs_api_held(tol, l->door->eps, &want), name, m, sizeof m)) {
+    const int ok = rs_api_same(l->lang, &got, &want, rs_api_held(tol, l->door->eps, &want), l->door->name, name, m, sizeof m);
+    if (ok) /* what a report of every expectation calls it: the C locale's words, as TAP's */
+        snprintf(msg, sizeof msg, "expect %s", name);
+    else
         snprintf(msg, sizeof msg, tr(L, N_("expected %s")), m);
-        fail(L, l, msg);
-    }
+    verdict(L, l, ok, msg);
     return 0;
 }
 
-/* value(q): the value now, a number, a table {x, y, z} or a text. */
+/* value(q): the value now, a number (an integer when it is whole), a
+ * table {x, y, z} or a text. */
 static int l_value(lua_State *L)
 {
     rs_lesson *l = self(L);
@@ -107,6 +150,8 @@ static int l_value(lua_State *L)
     operand(L, l, 1, &q, name, sizeof name, 1);
     if (q.dim == 0) {
         lua_pushstring(L, q.text);
+    } else if (q.dim == 1 && q.v[0] == floor(q.v[0]) && fabs(q.v[0]) < 0x1p53) {
+        lua_pushinteger(L, (lua_Integer)q.v[0]); /* a count, an index: "421", not "421.0", in narration */
     } else if (q.dim == 1) {
         lua_pushnumber(L, q.v[0]);
     } else {
@@ -167,14 +212,20 @@ static void reveal_line(const rs_lesson *l, const char *answer, char *b, size_t 
  * reveal = function, tolerance = 1e-9, explain = {en = ..., pt = ...},
  * answer_text = {en = ..., pt = ...}, conceal = {...}, choices = {...}}:
  * the question ends a step, with what conceal names hidden and choices
- * offered (predict.c); the next step runs reveal(), checks the answer key
- * against actual and shows it. */
+ * offered (predict.c); the next step shows the question again, runs
+ * reveal(), checks the answer key against actual and shows the answer
+ * below it. */
+const char *const rs_predict_keys[] = {"answer", "actual", "reveal", "tolerance", "explain",
+                                       "answer_text", "conceal", "choices", NULL};
+
 static int l_predict(lua_State *L)
 {
+    const char *const *keys = rs_predict_keys;
     rs_lesson *l = self(L);
     luaL_checktype(L, 1, LUA_TTABLE);
     char line[1200];
-    snprintf(line, sizeof line, "%s%s", rs_tr_in(l->lang, N_("Predict: ")), rs_api_pick(L, l, 1, "predict"));
+    snprintf(line, sizeof line, "%s%s", rs_tr_in(l->lang, N_("Predict: ")),
+             rs_api_pick(L, l, 1, "predict", keys));
     rs_api_narrate(l, line);
     lua_getfield(L, 1, "answer");
     if (lua_isnil(L, -1))
@@ -185,6 +236,7 @@ static int l_predict(lua_State *L)
     rs_api_end_step(L, l);
     l->ask.open = 0;
     memset(&l->view.conceal, 0, sizeof l->view.conceal); /* the reveal shows it all */
+    rs_api_narrate(l, line); /* the answer's step, and its slide, keep the question above the answer */
     lua_getfield(L, 1, "reveal");
     if (lua_isfunction(L, -1))
         lua_call(L, 0, 0);
@@ -206,23 +258,25 @@ static int l_predict(lua_State *L)
     }
     lua_getfield(L, 1, "tolerance");
     double tol = luaL_optnumber(L, -1, 1e-9);
-    if (!rs_api_same(l->lang, &got, &want, rs_api_held(tol, l->door->eps, &want), name, m, sizeof m)) {
-        char msg[480];
+    const int ok = rs_api_same(l->lang, &got, &want, rs_api_held(tol, l->door->eps, &want), l->door->name, name, m, sizeof m);
+    char msg[480];
+    if (ok)
+        snprintf(msg, sizeof msg, "predict %s", name);
+    else
         snprintf(msg, sizeof msg, tr(L, N_("the answer key says %s")), m);
-        fail(L, l, msg);
-    }
+    verdict(L, l, ok, msg);
     rs_predict_look_for(L, l, &got);
     char shown[200];
     lua_getfield(L, 1, "answer_text");
     if (lua_isnil(L, -1))
         show(l, &got, shown, sizeof shown);
     else
-        snprintf(shown, sizeof shown, "%s", rs_api_pick(L, l, lua_gettop(L), "answer_text"));
+        snprintf(shown, sizeof shown, "%s", rs_api_pick(L, l, lua_gettop(L), "predict: answer_text", NULL));
     reveal_line(l, shown, line, sizeof line);
     rs_api_narrate(l, line);
     lua_getfield(L, 1, "explain");
     if (!lua_isnil(L, -1))
-        rs_api_narrate(l, rs_api_pick(L, l, lua_gettop(L), "predict: explain"));
+        rs_api_narrate(l, rs_api_pick(L, l, lua_gettop(L), "predict: explain", NULL));
     return 0;
 }
 

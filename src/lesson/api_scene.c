@@ -5,8 +5,10 @@
  * A new scene, or new effects, rebuild the debugger at position 0 with the
  * reading set so far (api_reading.c).
  */
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "draw/file.h"
 #include "lesson/api_internal.h"
@@ -49,6 +51,13 @@ static int l_scene(lua_State *L)
     const char *slash = strrchr(l->path, '/');
     int dir = slash ? (int)(slash - l->path + 1) : 0;
     snprintf(path, sizeof path, "%.*s%s", dir, l->path, name);
+    if (access(path, F_OK) != 0 && errno == ENOENT) { /* the folder it was looked for in, said */
+        char folder[600] = ".";
+        if (dir)
+            snprintf(folder, sizeof folder, "%.*s", dir > 1 ? dir - 1 : dir, l->path);
+        return luaL_error(L, tr(L, N_("scene: there is no '%s' in %s, the lesson's folder, which a "
+                                      "scene's path is relative to")), name, folder);
+    }
     rs_lesson_drop_scene(l);
     rs_file_input(path); /* a deck of this lesson may not replace it */
     const rs_core_source src = {.path = path};
@@ -88,6 +97,8 @@ static int l_effects(lua_State *L)
     if (lua_type(L, 1) == LUA_TSTRING) {
         at += (size_t)snprintf(text + at, sizeof text - at, " %s", lua_tostring(L, 1));
     } else if (lua_istable(L, 1)) {
+        static const char *const keys[] = {"ambient", NULL};
+        rs_api_keys(L, 1, "effects", keys, RS_KEYS_LIST);
         for (lua_Integer i = 1; lua_geti(L, 1, i) != LUA_TNIL && at < sizeof text; i++) {
             if (!lua_isstring(L, -1))
                 return luaL_error(L, "%s", tr(L, N_("effects: the effects are words, {\"phong\", \"shadows\"}")));

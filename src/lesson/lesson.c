@@ -186,6 +186,7 @@ static rs_status run(rs_lesson *l, int target, rs_lesson_slide_fn fn, void *user
     l->view.lang = l->lang;
     l->opts = start_given ? start : rs_options_default();
     l->title[0] = l->narration[0] = '\0';
+    l->nlangs = l->langs_given = 0;
     l->target = target;
     l->step = l->slides = l->slide_marked = l->touched = 0;
     l->reached = 0;
@@ -257,6 +258,12 @@ rs_status rs_lesson_goto(rs_lesson *l, int i, rs_error *e)
 
 void rs_lesson_set_lang(rs_lesson *l, rs_lang lang) { l->lang = lang; }
 
+void rs_lesson_on_check(rs_lesson *l, rs_lesson_check_fn fn, void *user)
+{
+    l->check_fn = fn;
+    l->check_user = user;
+}
+
 int rs_lesson_steps(const rs_lesson *l) { return l->nsteps; }
 int rs_lesson_step(const rs_lesson *l) { return l->reached; }
 int rs_lesson_slides(const rs_lesson *l) { return l->nslides; }
@@ -274,6 +281,16 @@ const char *rs_lesson_title(const rs_lesson *l)
         return l->title;
     const char *slash = strrchr(l->path, '/');
     return slash ? slash + 1 : l->path;
+}
+
+void rs_lesson_status(const rs_lesson *l, char *b, size_t n)
+{
+    if (l->nsteps > 0)
+        snprintf(b, n, rs_tr_in(l->lang, N_("%s · step %d of %d")), rs_lesson_title(l), l->reached + 1,
+                 l->nsteps);
+    else
+        snprintf(b, n, rs_tr_in(l->lang, N_("%s · step %d, where the lesson stops")), rs_lesson_title(l),
+                 l->reached + 1);
 }
 
 int rs_lesson_index(const char *index, char (*paths)[512], int max, rs_error *e)

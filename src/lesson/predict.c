@@ -116,7 +116,7 @@ static void choices(lua_State *L, rs_lesson *l, int t, const rs_quantity *key, d
         const int c = lua_gettop(L);
         if (!lua_istable(L, c))
             luaL_error(L, "%s", tr(L, N_("predict: choices: each is {value, en = ..., pt = ...}")));
-        snprintf(a->choice[i], sizeof a->choice[i], "%s", rs_api_pick(L, l, c, "predict: choices"));
+        snprintf(a->choice[i], sizeof a->choice[i], "%s", rs_api_pick_in(L, l, c, "predict: choices", NULL, RS_KEYS_LIST));
         lua_rawgeti(L, c, 1);
         const int v = lua_gettop(L);
         /* true and false say outright whether the choice is right */
@@ -304,7 +304,7 @@ void rs_predict_look_for(lua_State *L, rs_lesson *l, const rs_quantity *got)
     if (got->dim == 0) {
         /* a question names the verdicts it asks between: its own words are
          * not looked in for a text, everything else on the screen is */
-        const char *q = rs_api_pick(L, l, 1, "predict"), *in = q && *q ? strstr(l->screen, q) : NULL;
+        const char *q = rs_api_pick(L, l, 1, "predict", rs_predict_keys), *in = q && *q ? strstr(l->screen, q) : NULL;
         if (in)
             memset(l->screen + (in - l->screen), ' ', strlen(q));
         if (got->text[0] && (at = word_in(hay, got->text)))

@@ -120,7 +120,7 @@ static void hook(lua_State *L, lua_Debug *ar)
 {
     rs_lesson *l = *(rs_lesson **)lua_getextraspace(L);
     if (l->abort == RS_ABORT_NONE) {
-        char m[120];
+        char m[200];
         lua_Debug deep;
         l->instructions += HOOK_EVERY;
         if (lua_getstack(L, MAX_DEPTH, &deep))
@@ -130,7 +130,7 @@ static void hook(lua_State *L, lua_Debug *ar)
             snprintf(m, sizeof m, rs_tr_in(l->lang, N_("the lesson ran too long (more than %lld instructions)")),
                      RS_LESSON_INSTRUCTIONS);
         else if (rs_sandbox_now() - l->t0 > l->seconds)
-            snprintf(m, sizeof m, rs_tr_in(l->lang, N_("the lesson ran too long (more than %g s)")),
+            snprintf(m, sizeof m, rs_tr_in(l->lang, N_("the lesson ran too long (more than %g s; set RAYSTEP_LESSON_SECONDS for more)")),
                      l->seconds);
         else
             return;
@@ -152,8 +152,8 @@ int rs_sandbox_abort(lua_State *L, rs_lesson *l, rs_abort why, const char *msg)
 void rs_sandbox_check_time(lua_State *L, rs_lesson *l)
 {
     if (rs_sandbox_now() - l->t0 > l->seconds) {
-        char m[120];
-        snprintf(m, sizeof m, rs_tr_in(l->lang, N_("the lesson ran too long (more than %g s)")),
+        char m[200];
+        snprintf(m, sizeof m, rs_tr_in(l->lang, N_("the lesson ran too long (more than %g s; set RAYSTEP_LESSON_SECONDS for more)")),
                  l->seconds);
         rs_sandbox_abort(L, l, RS_ABORT_LIMIT, m);
     }
@@ -167,11 +167,31 @@ static int over_time(void *user)
     return rs_sandbox_now() - l->t0 > l->seconds;
 }
 
+/* The name a script's slip most likely meant, among the globals of the
+ * table at 1 (its API, Lua's libraries, its own); the table keeps the
+ * strings alive. */
+static const char *meant(lua_State *L, const char *name)
+{
+    enum { MOST = 256 };
+    const char *names[MOST + 1];
+    int n = 0;
+    for (lua_pushnil(L); n < MOST && lua_next(L, 1); lua_pop(L, 1))
+        if (lua_type(L, -2) == LUA_TSTRING)
+            names[n++] = lua_tostring(L, -2);
+    if (n == MOST)
+        lua_pop(L, 1); /* the key lua_next was to go on from */
+    names[n] = NULL;
+    return rs_api_nearest(name, names);
+}
+
 /* __index of the globals: a name the script never defined. */
 static int unknown_global(lua_State *L)
 {
     const char *name = lua_tostring(L, 2);
     const rs_lesson *l = *(rs_lesson **)lua_getextraspace(L);
+    const char *near = name ? meant(L, name) : NULL;
+    if (near)
+        return luaL_error(L, rs_tr_in(l->lang, N_("unknown name '%s' (did you mean '%s'?)")), name, near);
     return luaL_error(L, rs_tr_in(l->lang, N_("unknown name '%s' (the lesson API is listed in docs/lessons.md)")),
                       name ? name : "?");
 }

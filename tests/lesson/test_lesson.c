@@ -120,8 +120,9 @@ Test(lesson, the_answer_is_revealed_on_the_next_step)
     rs_lesson *l = open_lesson(STEPS, RS_LANG_PT);
     rs_error e;
     cr_assert_eq(rs_lesson_goto(l, 2, &e), RS_OK, "%s", e.msg);
-    /* the answer "não: s < 0" after "Resposta: ": one colon, then a dash */
-    cr_expect_str_eq(rs_lesson_narration(l), "Resposta: não — s < 0");
+    /* the answer's step keeps its question above the answer, "não: s < 0"
+     * after "Resposta: " with one colon, then a dash */
+    cr_expect_str_eq(rs_lesson_narration(l), "Preveja: O chão é atingido?\nResposta: não — s < 0");
     cr_assert_eq(rs_lesson_goto(l, 1, &e), RS_OK, "%s", e.msg);
     cr_expect_str_eq(rs_lesson_narration(l),
                      "V montado e o chão testado.\nPreveja: O chão é atingido?");
@@ -129,7 +130,7 @@ Test(lesson, the_answer_is_revealed_on_the_next_step)
     rs_lesson_close(l);
     l = open_lesson(STEPS, RS_LANG_EN);
     cr_assert_eq(rs_lesson_goto(l, 2, &e), RS_OK, "%s", e.msg);
-    cr_expect_str_eq(rs_lesson_narration(l), "Answer: no — s < 0");
+    cr_expect_str_eq(rs_lesson_narration(l), "Predict: Is the ground hit?\nAnswer: no — s < 0");
     rs_lesson_close(l);
 }
 
@@ -307,8 +308,8 @@ Test(lesson, bad_effects_are_refused_with_the_line)
         {"effects \"reflection\"", "8: effects: expected DEPTH after 'reflection', found the end of the line"},
         {"effects \"lambert\"\nrun_to_pixel(10, 10)\nexpect(\"light[0].N·L\", 1)",
          "10: there is no light 0 (the scene has 0)"},
-        {"run_to_pixel(10, 10)\nexpect(\"hit.N\", {0, 0, 1})",
-         "9: hit and light values need effects that shade (effects lambert or phong)"},
+        /* a flat scene has its hit too: the unit ball's (0, 0, 1), seen from (0, 0, 5) */
+        {"run_to_pixel(10, 10)\nexpect(\"hit.N\", {0, 0, 1})", ""},
         {"accuracy { precision = \"float\" }",
          "8: accuracy: measures a scene file: call scene(\"...\") first"},
         {"accuracy { precision = \"half\" }", "8: accuracy: precision is one of float, double, long, quad"},
@@ -468,4 +469,23 @@ Test(lesson, a_conceal_names_a_panel_or_a_field_it_has)
         rs_lesson_close(l);
         remove(path);
     }
+}
+/* The window's status counts the steps of a lesson that runs to its end;
+ * one that an error stops in its second step has no count to give, and
+ * says where it stops instead of "step 2 of 1". */
+Test(lesson, the_status_never_counts_past_the_steps_there_are)
+{
+    char b[200];
+    rs_error e;
+    rs_lesson *l = open_lesson(STEPS, RS_LANG_EN);
+    cr_assert_eq(rs_lesson_goto(l, 1, &e), RS_OK, "%s", e.msg);
+    rs_lesson_status(l, b, sizeof b);
+    cr_expect_str_eq(b, "Steps · step 2 of 4");
+    rs_lesson_close(l);
+    l = open_lesson("tests/lesson/fixtures/stops.lua", RS_LANG_EN);
+    cr_expect_eq(rs_lesson_goto(l, 1, &e), RS_ERR_PARSE);
+    cr_expect_str_eq(e.msg, "tests/lesson/fixtures/stops.lua:6: here");
+    rs_lesson_status(l, b, sizeof b);
+    cr_expect_str_eq(b, "Stops · step 2, where the lesson stops");
+    rs_lesson_close(l);
 }

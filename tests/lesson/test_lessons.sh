@@ -29,13 +29,13 @@ done
 P=tests/lesson/fixtures/precision.lua
 if out=$("$BIN" lesson --check $P --precision float 2>&1); then ok "lesson --check ... --precision float runs in float: $out"
 else no "lesson --check ... --precision float: $out"; fi
-out=$("$BIN" lesson --check $P --precision double 2>&1)
+out=$("$BIN" lesson --check $P --precision double 2>&1 | head -n 1) # the line above "0 passed, 1 failed"
 case "$out" in "$P:1: runs in double") ok "with --precision double it runs in double: $out" ;;
   *) no "with --precision double: $out" ;; esac
 # Without it, in the program's default: double, or what `make test PREC=...` built.
 DEFAULT=${PREC:-double}
-out=$("$BIN" lesson --check $P 2>&1)
-case "$DEFAULT:$out" in "float:$P: 1 steps, 0 slides: every expectation holds" | "$DEFAULT:$P:1: runs in $DEFAULT")
+out=$("$BIN" lesson --check $P 2>&1 | head -n 1)
+case "$DEFAULT:$out" in "float:$P: 1 step, 0 slides: every expectation holds" | "$DEFAULT:$P:1: runs in $DEFAULT")
   ok "without --precision it runs in $DEFAULT: $out" ;;
   *) no "without --precision (the default is $DEFAULT): $out" ;; esac
 if "$BIN" lesson --check $P --precision half >/dev/null 2>&1; then no "--precision half is accepted"
@@ -48,6 +48,22 @@ for p in float double long quad; do
   case "$st:$out" in "2:$T:13: expected DXTV.x = 0.92848669"*) ok "in $p the first expectation holds, the second fails: $out" ;;
     *) no "in $p (status $st): $out" ;; esac
 done
+# What the panels show, by name, in every precision: an object's X, N and
+# kind in a flat scene, delta and NdotL for Δ and N·L, whole numbers as Lua
+# integers (tests/lesson/fixtures/names.lua works the values out).
+for p in float double long quad; do
+  out=$("$BIN" lesson --check tests/lesson/fixtures/names.lua --precision $p 2>&1); st=$?
+  if [ "$st" = 0 ]; then ok "names.lua holds in $p: $(echo $out)"; else no "names.lua in $p (status $st): $(echo $out)"; fi
+done
+# A tolerance of 0 asks for every digit, and says so, and in which
+# precision: float's nearest to 10/√116 = 0.92847669088525941 (double's, as
+# python3 prints '%.17g' % (10 / math.sqrt(116))) is 0.92847669124603271
+# (struct.unpack('f', struct.pack('f', x))), which float's DXTV.x is.
+X=tests/lesson/fixtures/exact.lua
+out=$("$BIN" lesson --check $X --precision float 2>&1 >/dev/null); st=$?
+case "$st:$out" in "2:$X:11: expected DXTV.x = 0.92847669088525941 ± 0 in float, got 0.92847669124603271")
+  ok "a tolerance of 0 failing in float says ± 0 and in float: $out" ;;
+  *) no "a tolerance of 0 in float (status $st): $out" ;; esac
 # A lesson deep in a folder is named whole in its messages: Lua cuts a
 # chunk's name to its last few dozen bytes behind "...", in its own errors
 # and in the runner's (the time limit's "FILE:LINE:").
