@@ -11,12 +11,15 @@
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
+#include <dirent.h>
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
@@ -97,6 +100,60 @@ void rs_export_numbered(const char *path, int index, char *buf, size_t n)
     const char *ext = extension(path);
     const int stem = ext ? (int)(ext - 1 - path) : (int)strlen(path);
     snprintf(buf, n, "%.*s-%04d%s%s", stem, path, index + 1, ext ? "." : "", ext ? ext : "");
+}
+
+/* The number of a numbered name "STEM-NNNN.EXT" of base (its last path
+ * component, stem_n bytes of stem then ext), as rs_export_numbered writes
+ * it: four digits or more, no leading zero beyond four; −1 if name is not
+ * one. */
+static long numbered_index(const char *name, const char *base, size_t stem_n, const char *ext)
+{
+    if (strncmp(name, base, stem_n) != 0 || name[stem_n] != '-')
+        return -1;
+    const char *d = name + stem_n + 1, *p = d;
+    long v = 0;
+    while (*p >= '0' && *p <= '9' && v <= INT_MAX)
+        v = v * 10 + (*p++ - '0');
+    const size_t digits = (size_t)(p - d);
+    if (digits < 4 || (digits > 4 && *d == '0') || v > INT_MAX)
+        return -1;
+    if (ext ? (*p != '.' || strcmp(p + 1, ext) != 0) : *p != '\0')
+        return -1;
+    return v;
+}
+
+int rs_export_remove_stale(const char *path, int count, int force, char *left, size_t n)
+{
+    const char *slash = strrchr(path, '/'), *ext = extension(path);
+    const char *base = slash ? slash + 1 : path;
+    const size_t stem_n = ext ? (size_t)(ext - 1 - base) : strlen(base);
+    char dir[4096], name[sizeof dir + 256];
+    snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - path + 1) : 1, slash ? path : ".");
+    if (n)
+        left[0] = '\0';
+    DIR *d = opendir(dir);
+    if (!d)
+        return 0;
+    int removed = 0;
+    long first_left = LONG_MAX;
+    const struct dirent *de;
+    while ((de = readdir(d)) != NULL) {
+        const long k = numbered_index(de->d_name, base, stem_n, ext);
+        if (k <= count)
+            continue;
+        snprintf(name, sizeof name, "%s%s", slash ? dir : "", de->d_name);
+        struct stat sb;
+        rs_error e;
+        if (lstat(name, &sb) == 0 && S_ISREG(sb.st_mode) && rs_file_check(name, force, &e) == RS_OK &&
+            unlink(name) == 0) {
+            removed++;
+        } else if (k < first_left) {
+            first_left = k;
+            snprintf(left, n, "%s", name);
+        }
+    }
+    closedir(d);
+    return removed;
 }
 
 /* ---- drawing a page ------------------------------------------------------------ */

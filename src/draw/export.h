@@ -58,6 +58,16 @@ rs_rect rs_export_panel_rect(double w, double h);
  * "out/frame.png" → "out/frame-0001.png". */
 void rs_export_numbered(const char *path, int index, char *buf, size_t n);
 
+/* What an earlier, longer sequence to the same path left beyond `count`
+ * files: removes every file of path's folder named as rs_export_numbered
+ * names page count or later (STEM-NNNN.EXT, the same stem and extension,
+ * no other name) that is a regular file and may be replaced (rs_file_check:
+ * never an input, a read-only one only with force), so that the files of
+ * this pattern are the sequence just written and nothing older. Returns how
+ * many were removed; the lowest-numbered one it did not remove is named in
+ * left (else left is ""). */
+int rs_export_remove_stale(const char *path, int count, int force, char *left, size_t n);
+
 typedef struct rs_export rs_export;
 
 /* Starts an export to path. Returns RS_OK and *out, or the error

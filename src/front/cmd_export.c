@@ -261,6 +261,21 @@ static rs_status positions(const export_args *a, const rs_door *door, rs_core *c
     return s;
 }
 
+/* After a range written as numbered files: the frames beyond its last that
+ * an earlier, longer range to the same name left are removed, so that
+ * STEM-*.EXT is this range and no more; one that may not be removed is said. */
+static void stale_frames(const export_args *a, long n)
+{
+    char left[4096];
+    if (!a->range || a->format == RS_FORMAT_PDF)
+        return;
+    rs_export_remove_stale(a->out, (int)n, a->force, left, sizeof left);
+    if (left[0])
+        rs_report("export: %s: left from an earlier, longer range, not removed (a read-only file "
+                  "needs --force; an input or a folder is never removed)",
+                  left);
+}
+
 /* Draws every position into the export and closes it. Returns the exit status. */
 static int write_pages(const export_args *a, const rs_door *door, rs_core *core, const long long *pos,
                        long n, rs_view *v)
@@ -289,8 +304,10 @@ static int write_pages(const export_args *a, const rs_door *door, rs_core *core,
     } else if (x) {
         s = rs_export_close(x, &e);
     }
-    if (s == RS_OK)
+    if (s == RS_OK) {
+        stale_frames(a, n);
         return RS_EXIT_OK;
+    }
     rs_error_format_tr(&e, rs_tr, line, sizeof line);
     if (n > 1) {
         if (named > 0)

@@ -83,6 +83,22 @@ range_all_or_nothing() {
   mkdir -p "$T/aon/frame-0003.png" &&
   fails_cleanly "frame-0003.png: cannot write: Is a directory" "$T/aon" --range 0,0..5,0 -o "$T/aon/frame.png"
 }
+# a shorter range to the same name removes the longer one's later frames
+# (f-0006 to f-0016, and f-0018 past a gap), and nothing else: another
+# extension, another stem; a read-only stale frame stays without --force and is said
+stale_frames() {
+  mkdir "$T/st" && ex --range 0,6..15,6 --panel image --size 160x120 -o "$T/st/f.png" &&
+  [ "$(count "$T/st")" -eq 16 ] && touch "$T/st/f-0018.png" "$T/st/f-0017.svg" "$T/st/g-0009.png" &&
+  ex --range 0,6..4,6 --panel image --size 160x120 -o "$T/st/f.png" || return 1
+  echo "left: $(ls "$T/st" | tr '\n' ' ')"
+  [ "$(ls "$T/st" | tr '\n' ' ')" = "f-0001.png f-0002.png f-0003.png f-0004.png f-0005.png f-0017.svg g-0009.png " ] &&
+  ex --range 0,6..9,6 --panel image --size 160x120 -o "$T/st/f.png" && chmod a-w "$T/st/f-0008.png" &&
+  ex --range 0,6..4,6 --panel image --size 160x120 -o "$T/st/f.png" 2>"$T/err" || return 1
+  cat "$T/err"
+  grep -qF "f-0008.png: left from an earlier, longer range, not removed" "$T/err" && [ -e "$T/st/f-0008.png" ] &&
+  [ ! -e "$T/st/f-0006.png" ] && [ ! -e "$T/st/f-0009.png" ] &&
+  ex --range 0,6..4,6 --panel image --size 160x120 -o "$T/st/f.png" --force && [ ! -e "$T/st/f-0008.png" ] && [ "$(count "$T/st")" -eq 7 ]
+}
 usage_errors() {
   for args in "-o $T/x.gif" "-o $T/x.png --panel window" "-o $T/x.png --pixel 16,0" \
               "-o $T/x.png --pixel 5,3 --substep 8" "-o $T/x.png --substep 2" \
@@ -205,6 +221,7 @@ check "a page has the status bar but not the window's key hint" no_key_hint
 check "a range writes numbered files" range_files
 check "a range in PDF is one page per frame, by pixel, sub-step and row" range_pages
 check "a range that fails at a later file writes none of it" range_all_or_nothing
+check "a shorter range to the same name leaves none of a longer one's frames" stale_frames
 check "bad command lines exit 2 and write nothing" usage_errors
 check "a path under a regular file fails cleanly" under_a_file
 check "a path in /proc fails cleanly" in_proc

@@ -140,8 +140,18 @@ range_killed() { # range_killed SIG WAIT_PATTERN: whole files only, a multiple o
   [ "$st" -eq $((128 + $(signum "$1"))) ] && [ "$(temps "$dir_")" -eq 0 ] && [ $((files % 64)) -eq 0 ] || return 1
   for f in "$dir_"/*; do [ -e "$f" ] || continue; whole_png "$f" || { echo "$f is not whole"; return 1; }; done
 }
+pdf_killed() { # pdf_killed SIG: a range's PDF is one temporary from the first page to the last
+  dir_="$T/p-$1"; mkdir "$dir_"
+  env --default-signal=INT "$BIN" export "$T/my.scene" --range 0,0..15,11 --every sub --size 640x360 \
+    -o "$dir_/h.pdf" 2>/dev/null & pid=$!
+  wait_for "$dir_" '^\.h\.pdf\.' $pid || { wait $pid; echo "no temporary was seen"; return 1; }
+  kill -"$1" $pid; wait $pid; st=$?
+  echo "exit status $st; left: $(ls -A "$dir_" | tr '\n' ' ')"
+  [ "$st" -eq $((128 + $(signum "$1"))) ] && [ -z "$(ls -A "$dir_")" ]
+}
 for sig in TERM INT HUP; do
   check "SIG$sig during a large render's write leaves no temporary" render_killed $sig
   check "SIG$sig during a range's first batch leaves no temporary and no file" range_killed $sig '^\.f-0001'
+  check "SIG$sig during a range's PDF leaves no temporary and no file" pdf_killed $sig
 done
 check "SIGTERM after a range's first batch leaves whole files only" range_killed TERM '^f-0001.png$'
