@@ -230,6 +230,19 @@ static rs_status fail(rs_file *f, rs_error *e, rs_status st, const char *why)
     return st;
 }
 
+/* The failure of a name whose folder is missing ("out/new/a.png" before
+ * mkdir out/new): says which folder, the part of the name before its last
+ * '/', rather than the bare "No such file or directory". */
+static rs_status no_folder(rs_file *f, rs_error *e)
+{
+    const char *slash = strrchr(f->dest, '/');
+    char folder[PATH_MAX];
+    snprintf(folder, sizeof folder, "%.*s", slash ? (int)(slash - f->dest) : 1, slash ? f->dest : ".");
+    rs_error_set(e, RS_ERR_IO, f->path, 0, 0, "cannot write: the folder %s does not exist", folder);
+    rs_file_discard(f);
+    return RS_ERR_IO;
+}
+
 /* The name the file is renamed to: path itself, or, when path is a symbolic
  * link to an existing file, that file, so that the link stays a link (and
  * /dev/stdout redirected to a file is never replaced by one). malloc'd. */
@@ -285,7 +298,7 @@ rs_status rs_file_open(rs_file *f, const char *path, int force, rs_error *e)
         const int err = errno;
         free(f->tmp); /* nothing was created: nothing to unlink */
         f->tmp = NULL;
-        return fail(f, e, RS_ERR_IO, strerror(err));
+        return err == ENOENT && !special ? no_folder(f, e) : fail(f, e, RS_ERR_IO, strerror(err));
     }
     return RS_OK;
 }

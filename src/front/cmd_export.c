@@ -45,6 +45,7 @@ typedef struct export_args {
     int force;                 /* --force: a read-only file may be replaced */
     int reading_given;         /* 1 once a reading option was read */
     int every_given;
+    int format_given, scale_given; /* --format and --scale were on the command line */
 } export_args;
 
 /* The value of option `name` at argv[*i] ("--name VALUE" or "--name=VALUE"),
@@ -65,6 +66,55 @@ static const char *value_of(const char *name, int argc, char **argv, int *i, int
     }
     *i += 2;
     return argv[*i - 1];
+}
+
+/* ---- what may be asked together ------------------------------------------------- */
+
+/* The words an option of a fixed set of values takes, for its message, or
+ * NULL for one that takes a number or a step. */
+static const char *allowed_values(const char *opt)
+{
+    static const char *const sets[][2] = {
+        {"--panel", "image, schematic, code, equations, all"},
+        {"--format", "png, svg, pdf"},
+        {"--every", "sub, pixel, row"},
+        {"--theme", "light, dark"},
+        {"--view", "behind, side, top"},
+    };
+    const size_t n = strcspn(opt, "=");
+    for (size_t i = 0; i < sizeof sets / sizeof sets[0]; i++)
+        if (strlen(sets[i][0]) == n && strncmp(opt, sets[i][0], n) == 0)
+            return sets[i][1];
+    return NULL;
+}
+
+/* Options that cannot hold together are refused before anything is drawn:
+ * a --format other than the one the name's extension says (a PDF named
+ * a.svg would open as neither), and --scale, which only a PNG has (an SVG
+ * or PDF is drawn in units, at every scale at once). Returns 1 if none. */
+static int agrees(const export_args *a)
+{
+    const int named = rs_format_of_path(a->out);
+    if (a->format_given && named >= 0 && named != a->format) {
+        rs_report("export: %s: the name says %s but --format says %s (give one, or make them agree)",
+                  a->out, rs_format_name((rs_format)named), rs_format_name((rs_format)a->format));
+        return 0;
+    }
+    if (a->scale_given && a->format != RS_FORMAT_PNG && a->scale != 1) {
+        rs_report("export: --scale is for PNG only (an SVG or a PDF is vector, sharp at any size; "
+                  "--size gives a larger page)");
+        return 0;
+    }
+    return 1;
+}
+
+/* The PDF's title: the scene file's name without its folders, so that it
+ * says nothing of where the file was, and two exports from different
+ * folders are the same file. */
+static const char *title_of(const char *scene)
+{
+    const char *slash = strrchr(scene, '/');
+    return slash && slash[1] ? slash + 1 : scene;
 }
 
 /* Reads one option that takes a value. Returns 1 if argv[*i] was one (and
@@ -92,6 +142,7 @@ static int take_value(export_args *a, int argc, char **argv, int *i)
     } else if ((v = value_of("--format", argc, argv, i, &missing))) {
         if ((a->format = rs_format_parse(v)) < 0)
             goto bad;
+        a->format_given = 1;
     } else if ((v = value_of("--panel", argc, argv, i, &missing))) {
         if ((a->panel = rs_export_panel_parse(v)) == -2)
             goto bad;
@@ -104,6 +155,7 @@ static int take_value(export_args *a, int argc, char **argv, int *i)
     } else if ((v = value_of("--scale", argc, argv, i, &missing))) {
         if (sscanf(v, "%lf%c", &a->scale, &c) != 1 || !(a->scale >= 0.25 && a->scale <= 8))
             goto bad;
+        a->scale_given = 1;
     } else if ((v = value_of("--font-scale", argc, argv, i, &missing))) {
         if (sscanf(v, "%lf%c", &a->font_scale, &c) != 1 ||
             !(a->font_scale >= RS_FONT_SCALE_MIN && a->font_scale <= RS_FONT_SCALE_MAX))
@@ -140,7 +192,12 @@ static int take_value(export_args *a, int argc, char **argv, int *i)
     }
     return 1;
 bad:
-    rs_report("export: %.*s: bad value '%s' (see raystep --help)", (int)strcspn(opt, "="), opt, v);
+    if (allowed_values(opt))
+        rs_report("export: %.*s: bad value '%s'; valid: %s", (int)strcspn(opt, "="), opt, v,
+                  allowed_values(opt));
+    else
+        rs_report("export: %.*s: bad value '%s' (see raystep export --help)", (int)strcspn(opt, "="),
+                  opt, v);
     return -1;
 }
 
@@ -201,6 +258,8 @@ static int parse_args(export_args *a, int argc, char **argv)
                   a->out);
         return 0;
     }
+    if (!agrees(a))
+        return 0;
     if (is_lesson(a->scene) && (a->pixel || a->substep || a->range || a->every_given)) {
         rs_report("export: %s: a lesson's slides are its own steps (--pixel, --substep, --range "
                   "and --every are for scenes)",
@@ -280,8 +339,8 @@ static void stale_frames(const export_args *a, long n)
 static int write_pages(const export_args *a, const rs_door *door, rs_core *core, const long long *pos,
                        long n, rs_view *v)
 {
-    rs_export_opts o = {(rs_format)a->format, a->panel, a->w, a->h, a->scale, a->range != NULL, a->scene,
-                        a->force};
+    rs_export_opts o = {(rs_format)a->format, a->panel, a->w, a->h, a->scale, a->range != NULL,
+                        title_of(a->scene), a->force};
     if (o.w <= 0)
         rs_export_default_size(a->panel, &o.w, &o.h);
     rs_export *x;

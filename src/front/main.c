@@ -31,110 +31,189 @@
 
 /* The help, one message a section, so that a change to one command's
  * options leaves the other sections' translations standing. */
+/* TRANSLATORS: in every section keep the command and option names. */
+static const char *const sections[] = {
+    N_("usage: raystep [SCENE] [reading options]\n"
+       "       raystep debug [SCENE] [reading options]\n"
+       "       raystep render SCENE -o OUT.png [--stats] [reading options]\n"
+       "       raystep trace SCENE --pixel X,Y [--json] [reading options]\n"
+       "       raystep export SCENE|LESSON.lua -o FILE [export options] [reading options]\n"
+       "       raystep bench SCENE [--frames N] [--threads N] [--json] [reading options]\n"
+       "       raystep bench --accuracy SCENE [--json] [--chart FILE.png|FILE.svg]\n"
+       "       raystep lesson [FILE] | raystep lesson --check FILE...\n"
+       "       raystep check STUDENT.c [SCENE] | --values FILE [SCENE]\n"
+       "       raystep check --grade FILE.c... [--scenes LIST] --json|--csv\n"
+       "       raystep help | --help | -h | --version\n"),
+    N_("The ray-casting lecture, one ray at a time.\n"),
+    N_("commands:\n"
+       "  debug      open the step-by-step debugger window (the default);\n"
+       "             SCENE defaults to scenes/lecture.scene\n"
+       "  render     render the whole frame and write it as a PNG file\n"
+       "  trace      print the derivation of one pixel: the camera (VV, DXTV, DYTV,\n"
+       "             RX, RY, DXTF, DYTF, VV1, VV0), the ray V, every object's\n"
+       "             equation and roots, the nearest hit and the colour\n"
+       "  export     draw a step of the scan (the whole window or one panel) as a\n"
+       "             PNG, SVG or PDF file, or a range of steps as numbered files\n"
+       "             or the pages of one PDF; a lesson (LESSON.lua) as a slide deck,\n"
+       "             a page per slide with its narration (docs/export.md)\n"
+       "  bench      time the full-speed render loop: median and least frame time,\n"
+       "             Mrays/s by ray kind, on every core and on one thread; with\n"
+       "             --accuracy, what each precision, stepping and formula costs\n"
+       "             in time and gains in accuracy against quad (docs/accuracy.md)\n"
+       "  lesson     play a lesson in the window (PgDn/Space/Right next, PgUp/Left/\n"
+       "             Backspace back, I the list of lessons/index), or --check it:\n"
+       "             run it headless, exit status 2 at a failed expectation\n"
+       "             (docs/lessons.md)\n"
+       "  check      compile a student's ray caster (raystep/student.h) and compare\n"
+       "             every number with the lecture's: the first divergence, its step,\n"
+       "             pixel and formula; exit 0 all agree, 1 a divergence or a\n"
+       "             submission stopped, 2 does not compile (docs/students.md)\n"
+       "  help       print this text\n"),
+    N_("render options:\n"
+       "  -o, --output OUT.png  the file to write (replaced only once complete)\n"
+       "  --stats               print the rays cast by kind and the render time as JSON\n"
+       "  --threads N           threads sharing the rows (default: every core)\n"
+       "  --force               replace OUT.png even if read-only (its mode is kept)\n"),
+    N_("bench options:\n"
+       "  --frames N            timed frames (default 50); one more warms up first\n"
+       "  --threads N           only this many threads (default: every core, then one)\n"
+       "  --screen TxxTy        this screen instead of the scene's (e.g. 1920x1080)\n"
+       "  --json                one JSON object: median_ms, min_ms, threads, frames,\n"
+       "                        mrays_per_s, mrays_per_s_by_kind, ...\n"),
+    N_("bench --accuracy options:\n"
+       "  --accuracy            every combination of --precision, --stepping and\n"
+       "                        --formula: median CPU time per frame, Mrays/s, and the\n"
+       "                        error against quad (direct, stable); each of the three\n"
+       "                        takes a comma list to choose a subset\n"
+       "  --json                the table as {\"rows\": [...]}\n"
+       "  --chart FILE          error against time, PNG or SVG by FILE's extension\n"
+       "  --reps N              frames timed per combination (default 5)\n"
+       "  --force               replace the chart even if it is read-only\n"),
+    N_("trace options:\n"
+       "  --pixel X,Y           the pixel, x in 0..Tx-1 from the left, y in 0..Ty-1\n"
+       "                        from the top\n"
+       "  --json                one JSON object instead of the readable layout\n"),
+    N_("export options:\n"
+       "  -o, --output FILE     the file; a range writes FILE's stem-0001.ext, ...\n"
+       "                        (named 64 at a time, each batch all or none), or the\n"
+       "                        pages of one PDF; never the scene or lesson itself\n"
+       "  --force               replace read-only files too (their mode is kept)\n"
+       "  --format FORMAT       png, svg or pdf (default: from FILE's extension)\n"
+       "  --pixel X,Y           after pixel (X, Y) is written (default: the whole frame)\n"
+       "  --substep N           with --pixel: after its first N sub-steps (1: V built,\n"
+       "                        2: object 0 tested, ...)\n"
+       "  --range FROM..TO      the steps from FROM to TO, each X,Y or X,Y:N\n"
+       "  --every sub|pixel|row one frame per sub-step, pixel (default) or row\n"
+       "  --panel PANEL         image, schematic, code, equations or all (default)\n"
+       "  --size WxH            page size (default 1280x720 for all, 800x600 a panel);\n"
+       "                        pixels for PNG and SVG, points for PDF\n"
+       "  --scale K             PNG only: K device pixels per unit (default 1)\n"
+       "  --theme light|dark    default light, for slides and paper\n"
+       "  --view behind|side|top, --orbit YAW,PITCH[,ZOOM]\n"
+       "                        the schematic's view: a preset, or orbit angles in degrees\n"
+       "  --font-scale K        text size, 0.5 to 3 (default 1)\n"),
+    N_("check options:\n"
+       "  --values FILE         a text file of the student's numbers instead of C\n"
+       "  --grade FILE.c...     every submission, one row each, with --json or --csv\n"
+       "  --scenes LIST         --grade: a comma list of scenes (default the lecture's)\n"
+       "  --time S              CPU seconds a submission may take (default 10)\n"
+       "  --memory MIB          memory it may add (default 512)\n"
+       "  --debug               the window at the first divergence, the student's numbers\n"
+       "                        beside the lecture's (and the window's --screenshot, --actions,\n"
+       "                        --size, --theme, --export-dir, --export-format)\n"),
+    N_("exit status: 0 success, 1 a file could not be written, 2 bad command line,\n"
+       "scene or camera data.  See raystep(1).\n"),
+};
+enum { SEC_USAGE, SEC_TAGLINE, SEC_COMMANDS, SEC_RENDER, SEC_BENCH, SEC_ACCURACY, SEC_TRACE,
+       SEC_EXPORT, SEC_CHECK, SEC_EXIT, SEC_COUNT };
+
+/* The options every command reads, printed before the exit status. */
+static void reading_help(FILE *f)
+{
+    fprintf(f, "\n%s%s%s", _("reading options (all commands; a later option wins):\n"), _(rs_options_help),
+            _("  --lang en|pt          the language of every message (else LANGUAGE, LC_ALL,\n"
+              "                        LC_MESSAGES or LANG)\n"));
+}
+
 static void usage(FILE *f)
 {
-    /* TRANSLATORS: in every section keep the command and option names. */
-    static const char *const sections[] = {
-        N_("usage: raystep [SCENE] [reading options]\n"
-           "       raystep debug [SCENE] [reading options]\n"
-           "       raystep render SCENE -o OUT.png [--stats] [reading options]\n"
-           "       raystep trace SCENE --pixel X,Y [--json] [reading options]\n"
-           "       raystep export SCENE|LESSON.lua -o FILE [export options] [reading options]\n"
-           "       raystep bench SCENE [--frames N] [--threads N] [--json] [reading options]\n"
-           "       raystep bench --accuracy SCENE [--json] [--chart FILE.png|FILE.svg]\n"
-           "       raystep lesson [FILE] | raystep lesson --check FILE...\n"
-           "       raystep check STUDENT.c [SCENE] | --values FILE [SCENE]\n"
-           "       raystep check --grade FILE.c... [--scenes LIST] --json|--csv\n"
-           "       raystep help | --help | -h | --version\n"),
-        N_("The ray-casting lecture, one ray at a time.\n"),
-        N_("commands:\n"
-           "  debug      open the step-by-step debugger window (the default);\n"
-           "             SCENE defaults to scenes/lecture.scene\n"
-           "  render     render the whole frame and write it as a PNG file\n"
-           "  trace      print the derivation of one pixel: the camera (VV, DXTV, DYTV,\n"
-           "             RX, RY, DXTF, DYTF, VV1, VV0), the ray V, every object's\n"
-           "             equation and roots, the nearest hit and the colour\n"
-           "  export     draw a step of the scan (the whole window or one panel) as a\n"
-           "             PNG, SVG or PDF file, or a range of steps as numbered files\n"
-           "             or the pages of one PDF; a lesson (LESSON.lua) as a slide deck,\n"
-           "             a page per slide with its narration (docs/export.md)\n"
-           "  bench      time the full-speed render loop: median and least frame time,\n"
-           "             Mrays/s by ray kind, on every core and on one thread; with\n"
-           "             --accuracy, what each precision, stepping and formula costs\n"
-           "             in time and gains in accuracy against quad (docs/accuracy.md)\n"
-           "  lesson     play a lesson in the window (PgDn/Space/Right next, PgUp/Left/\n"
-           "             Backspace back, I the list of lessons/index), or --check it:\n"
-           "             run it headless, exit status 2 at a failed expectation\n"
-           "             (docs/lessons.md)\n"
-           "  check      compile a student's ray caster (raystep/student.h) and compare\n"
-           "             every number with the lecture's: the first divergence, its step,\n"
-           "             pixel and formula; exit 0 all agree, 1 a divergence or a\n"
-           "             submission stopped, 2 does not compile (docs/students.md)\n"
-           "  help       print this text\n"),
-        N_("render options:\n"
-           "  -o, --output OUT.png  the file to write (replaced only once complete)\n"
-           "  --stats               print the rays cast by kind and the render time as JSON\n"
-           "  --threads N           threads sharing the rows (default: every core)\n"
-           "  --force               replace OUT.png even if read-only (its mode is kept)\n"),
-        N_("bench options:\n"
-           "  --frames N            timed frames (default 50); one more warms up first\n"
-           "  --threads N           only this many threads (default: every core, then one)\n"
-           "  --screen TxxTy        this screen instead of the scene's (e.g. 1920x1080)\n"
-           "  --json                one JSON object: median_ms, min_ms, threads, frames,\n"
-           "                        mrays_per_s, mrays_per_s_by_kind, ...\n"),
-        N_("bench --accuracy options:\n"
-           "  --accuracy            every combination of --precision, --stepping and\n"
-           "                        --formula: median CPU time per frame, Mrays/s, and the\n"
-           "                        error against quad (direct, stable); each of the three\n"
-           "                        takes a comma list to choose a subset\n"
-           "  --json                the table as {\"rows\": [...]}\n"
-           "  --chart FILE          error against time, PNG or SVG by FILE's extension\n"
-           "  --reps N              frames timed per combination (default 5)\n"
-           "  --force               replace the chart even if it is read-only\n"),
-        N_("trace options:\n"
-           "  --pixel X,Y           the pixel, x in 0..Tx-1 from the left, y in 0..Ty-1\n"
-           "                        from the top\n"
-           "  --json                one JSON object instead of the readable layout\n"),
-        N_("export options:\n"
-           "  -o, --output FILE     the file; a range writes FILE's stem-0001.ext, ...\n"
-           "                        (named 64 at a time, each batch all or none), or the\n"
-           "                        pages of one PDF; never the scene or lesson itself\n"
-           "  --force               replace read-only files too (their mode is kept)\n"
-           "  --format FORMAT       png, svg or pdf (default: from FILE's extension)\n"
-           "  --pixel X,Y           after pixel (X, Y) is written (default: the whole frame)\n"
-           "  --substep N           with --pixel: after its first N sub-steps (1: V built,\n"
-           "                        2: object 0 tested, ...)\n"
-           "  --range FROM..TO      the steps from FROM to TO, each X,Y or X,Y:N\n"
-           "  --every sub|pixel|row one frame per sub-step, pixel (default) or row\n"
-           "  --panel PANEL         image, schematic, code, equations or all (default)\n"
-           "  --size WxH            page size (default 1280x720 for all, 800x600 a panel);\n"
-           "                        pixels for PNG and SVG, points for PDF\n"
-           "  --scale K             PNG only: K device pixels per unit (default 1)\n"
-           "  --theme light|dark    default light, for slides and paper\n"
-           "  --view behind|side|top, --orbit YAW,PITCH[,ZOOM]\n"
-           "                        the schematic's view: a preset, or orbit angles in degrees\n"
-           "  --font-scale K        text size, 0.5 to 3 (default 1)\n"),
-        N_("check options:\n"
-           "  --values FILE         a text file of the student's numbers instead of C\n"
-           "  --grade FILE.c...     every submission, one row each, with --json or --csv\n"
-           "  --scenes LIST         --grade: a comma list of scenes (default the lecture's)\n"
-           "  --time S              CPU seconds a submission may take (default 10)\n"
-           "  --memory MIB          memory it may add (default 512)\n"
-           "  --debug               the window at the first divergence, the student's numbers\n"
-           "                        beside the lecture's (and the window's --screenshot, --actions,\n"
-           "                        --size, --theme, --export-dir, --export-format)\n"),
-        N_("exit status: 0 success, 1 a file could not be written, 2 bad command line,\n"
-           "scene or camera data.  See raystep(1).\n"),
-    };
-    const size_t n = sizeof sections / sizeof sections[0];
-    for (size_t i = 0; i < n; i++) {
-        if (i == n - 1) /* the options every command reads, before the exit status */
-            fprintf(f, "\n%s%s%s", _("reading options (all commands; a later option wins):\n"),
-                    _(rs_options_help),
-                    _("  --lang en|pt          the language of every message (else LANGUAGE, LC_ALL,\n"
-                      "                        LC_MESSAGES or LANG)\n"));
+    for (int i = 0; i < SEC_COUNT; i++) {
+        if (i == SEC_EXIT)
+            reading_help(f);
         fprintf(f, "%s%s", i ? "\n" : "", _(sections[i]));
     }
+}
+
+/* 1 if line (up to its newline) names `raystep CMD` or begins "  CMD ". */
+static int line_names(const char *line, size_t len, const char *cmd, int listed)
+{
+    const size_t n = strlen(cmd);
+    if (listed)
+        return len > n + 2 && strncmp(line, "  ", 2) == 0 && strncmp(line + 2, cmd, n) == 0 &&
+               line[n + 2] == ' ';
+    for (const char *p = line; p + 8 + n <= line + len; p++)
+        if (strncmp(p, "raystep ", 8) == 0 && strncmp(p + 8, cmd, n) == 0 &&
+            (p + 8 + n == line + len || p[8 + n] == ' '))
+            return 1;
+    return 0;
+}
+
+/* Prints the lines of text that concern cmd: the usage lines naming it
+ * (listed 0), or its entry in the list of commands with the lines that
+ * continue it (listed 1). Works on the translation, whose command names
+ * are kept. */
+static void lines_of(FILE *f, const char *text, const char *cmd, int listed)
+{
+    int in = 0;
+    for (const char *p = text; *p;) {
+        const size_t len = strcspn(p, "\n");
+        if (listed && in)
+            in = len > 3 && strncmp(p, "   ", 3) == 0; /* an entry's continuation is indented deeper */
+        if (!in)
+            in = line_names(p, len, cmd, listed);
+        const size_t lead = listed ? 0 : strspn(p, " "); /* a usage line, unindented on its own */
+        if (in)
+            fprintf(f, "%.*s\n", (int)(len - lead), p + lead);
+        if (!listed)
+            in = 0;
+        p += len + (p[len] == '\n');
+    }
+}
+
+/* `raystep CMD --help`: the usage lines of that command, what it does,
+ * its options, the reading options and the exit status. Returns 0 if cmd
+ * is no command. */
+static int command_usage(FILE *f, const char *cmd)
+{
+    static const struct {
+        const char *name;
+        int options[2]; /* its options' sections, 0 for none */
+    } cmds[] = {{"debug", {0, 0}},           {"render", {SEC_RENDER, 0}}, {"trace", {SEC_TRACE, 0}},
+                {"export", {SEC_EXPORT, 0}}, {"bench", {SEC_BENCH, SEC_ACCURACY}},
+                {"lesson", {0, 0}},          {"check", {SEC_CHECK, 0}}};
+    for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
+        if (strcmp(cmd, cmds[i].name) != 0)
+            continue;
+        lines_of(f, _(sections[SEC_USAGE]), cmd, 0);
+        fputc('\n', f);
+        lines_of(f, _(sections[SEC_COMMANDS]), cmd, 1);
+        for (int k = 0; k < 2; k++)
+            if (cmds[i].options[k])
+                fprintf(f, "\n%s", _(sections[cmds[i].options[k]]));
+        reading_help(f);
+        fprintf(f, "\n%s", _(sections[SEC_EXIT]));
+        return 1;
+    }
+    return 0;
+}
+
+/* 1 if a command's words ask for its help. */
+static int asks_help(int argc, char **argv)
+{
+    for (int i = 0; i < argc; i++)
+        if (strcmp(argv[i], "--help") == 0 || strcmp(argv[i], "-h") == 0)
+            return 1;
+    return 0;
 }
 
 /* 1 if the word could name a scene file, so `raystep WORD` opens it rather
@@ -250,6 +329,8 @@ int rs_front_main(int argc, char **argv)
         printf("raystep %s\n", RS_VERSION);
         return flushed();
     }
+    if (asks_help(argc - 2, argv + 2) && command_usage(stdout, cmd))
+        return flushed();
     if (strcmp(cmd, "render") == 0)
         return rs_cmd_render(argc - 2, argv + 2);
     if (strcmp(cmd, "bench") == 0)

@@ -159,7 +159,7 @@ case "${BUILD:-build}" in
 esac
 
 # ---- unwritable outputs and a full disk ----------------------------------------
-case_ "render into a folder that does not exist" 1 "raystep: $T/none/out.png: cannot write: No such file or directory" \
+case_ "render into a folder that does not exist" 1 "raystep: $T/none/out.png: cannot write: the folder $T/none does not exist" \
   "$R" render "$D/good.scene" -o "$T/none/out.png"
 case_ "render into a path under a file" 1 "raystep: $D/good.scene/out.png: cannot write: Not a directory" \
   "$R" render "$D/good.scene" -o "$D/good.scene/out.png"
@@ -183,7 +183,7 @@ OUT=/dev/full case_ "lesson --check onto a full standard output" 1 \
 case_ "the window's screenshot onto a full disk" 1 "raystep: /dev/full: cannot write: No space left on device" \
   env SDL_VIDEODRIVER=dummy "$R" "$D/good.scene" --screenshot /dev/full
 case_ "the window's screenshot into a folder that does not exist" 1 \
-  "raystep: $T/none/out.png: cannot write: No such file or directory" \
+  "raystep: $T/none/out.png: cannot write: the folder $T/none does not exist" \
   env SDL_VIDEODRIVER=dummy "$R" "$D/good.scene" --screenshot "$T/none/out.png"
 # A disk that fills part of the way through a file: a file-size limit of
 # 20 KiB (the signal it raises ignored, so write() fails with EFBIG) under a

@@ -112,6 +112,48 @@ usage_errors() {
   [ ! -e "$T/x.png" ] && [ ! -e "$T/x.gif" ]
   ex -o "$T/x.png" --pixel 5,3 --substep 8 2>&1 | grep -q 'pixel (5, 3) has 7 sub-steps, not 8'
 }
+# options that cannot hold together: exit 2, the reason, nothing written
+conflicts() {
+  mkdir "$T/cf" || return 1
+  for args in "-o $T/cf/a.svg --format pdf" "-o $T/cf/a.png --format svg" "-o $T/cf/s.pdf --scale 2" \
+              "-o $T/cf/s.svg --scale 0.5" "-o $T/cf/s.dat --format pdf --scale 2"; do
+    # shellcheck disable=SC2086
+    ex $args 2>"$T/err"; st=$?
+    echo "'$args': exit $st: $(cat "$T/err")"
+    [ "$st" -eq 2 ] || return 1
+  done
+  [ "$(count "$T/cf")" -eq 0 ] &&
+  ex -o "$T/cf/a.svg" --format pdf 2>&1 | grep -qF "a.svg: the name says svg but --format says pdf" &&
+  ex -o "$T/cf/s.pdf" --scale 2 2>&1 | grep -qF -- "--scale is for PNG only" &&
+  ex -o "$T/cf/a.svg" --format svg && ex -o "$T/cf/s.pdf" --scale 1 && ex -o "$T/cf/b.dat" --format pdf &&
+  [ "$(count "$T/cf")" -eq 3 ]
+}
+# a bad value of a fixed set lists the set; a missing folder is named
+messages() {
+  ex -o "$T/x.png" --panel schematics 2>&1 |
+    grep -qF "export: --panel: bad value 'schematics'; valid: image, schematic, code, equations, all" &&
+  ex -o "$T/x.png" --every=col 2>&1 | grep -qF "; valid: sub, pixel, row" &&
+  ex -o "$T/x.png" --theme grey 2>&1 | grep -qF "; valid: light, dark" &&
+  ex -o "$T/missing/dir/a.png" 2>&1 | grep -qF "missing/dir/a.png: cannot write: the folder $T/missing/dir does not exist" &&
+  [ ! -e "$T/missing" ] && [ ! -e "$T/x.png" ]
+}
+# every command answers --help (and -h) on standard output with its own usage and options
+command_help() {
+  for c in debug render trace export bench lesson check; do
+    "$BIN" $c --help >"$T/h" 2>"$T/herr"; st=$?
+    [ "$st" -eq 0 ] && [ ! -s "$T/herr" ] && grep -q "^raystep $c" "$T/h" && grep -q -- '--precision' "$T/h" ||
+      { echo "$c: exit $st: $(cat "$T/h" "$T/herr")"; return 1; }
+  done
+  "$BIN" export --help | grep -q -- '--panel PANEL' && "$BIN" export "$SCENE" -h | grep -q -- '--range FROM..TO' &&
+  "$BIN" render -h | grep -q -- '--stats' && ! "$BIN" render -h | grep -q -- '--panel' &&
+  "$BIN" bench --help | grep -q -- '--accuracy' && "$BIN" --lang pt export --help | grep -q 'opções de export'
+}
+# the PDF's title is the scene file's name, not the folders it was given with
+pdf_title() {
+  ex -o "$T/t1.pdf" && "$BIN" export "$(pwd)/$SCENE" -o "$T/t2.pdf" &&
+  pdfinfo "$T/t1.pdf" | grep -q '^Title: *lecture-16x12.scene$' &&
+  pdfinfo "$T/t2.pdf" | grep -q '^Title: *lecture-16x12.scene$'
+}
 # a symbolic link stays a link to the new file; /dev/stdout, a pipe or a redirected
 # file, is written through and stays what it was
 links_and_stdout() {
@@ -223,6 +265,10 @@ check "a range in PDF is one page per frame, by pixel, sub-step and row" range_p
 check "a range that fails at a later file writes none of it" range_all_or_nothing
 check "a shorter range to the same name leaves none of a longer one's frames" stale_frames
 check "bad command lines exit 2 and write nothing" usage_errors
+check "conflicting options (--format against the name, --scale for SVG or PDF) exit 2, nothing written" conflicts
+check "a bad value lists the allowed ones, a missing folder is named" messages
+check "every command answers --help" command_help
+check "the PDF's title is the scene's file name, without its folders" pdf_title
 check "a path under a regular file fails cleanly" under_a_file
 check "a path in /proc fails cleanly" in_proc
 check "a full disk (/dev/full) fails cleanly in every format" full_disk
