@@ -46,6 +46,7 @@ struct rs_export {
     int have_report;     /* 1 while it is open, before the page */
     int report_done;     /* 1 once the page's report is written, to be named with the page */
     int failed;          /* a page failed: nothing may take its name */
+    int object;          /* the equations panel's one object (rs_export_object), −1: all */
     char last[4096];     /* name of the last page's file */
 };
 
@@ -214,7 +215,7 @@ rs_rect rs_export_panel_rect(double w, double h)
  * what belongs to a live window (pointer, key help, the quit question, the
  * frame time, the "? keys" hint) stays out. */
 static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, double device_scale,
-                      const char *caption, rs_layout_report *rep)
+                      const char *caption, rs_layout_report *rep, int object)
 {
     rs_layout_report_attach(cr, rep);
     rs_view v = *v0;
@@ -239,7 +240,7 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
         case RS_PANEL_IMAGE: rs_draw_image(cr, r, &v); break;
         case RS_PANEL_SCHEMATIC: rs_draw_schematic(cr, r, &v); break;
         case RS_PANEL_CODE: rs_draw_code(cr, r, &v); break;
-        default: rs_draw_equations(cr, r, &v); break;
+        default: rs_draw_equations_page(cr, r, &v, object); break;
         }
     }
     rs_layout_report_attach(cr, NULL);
@@ -249,13 +250,13 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
 
 /* One PNG page into f: an image surface of the page's size times the scale. */
 static cairo_status_t png_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption,
-                               rs_layout_report *rep)
+                               rs_layout_report *rep, int object)
 {
     const int pw = (int)ceil(o->w * o->scale), ph = (int)ceil(o->h * o->scale);
     cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, pw, ph);
     cairo_t *cr = cairo_create(s);
     cairo_scale(cr, o->scale, o->scale);
-    draw_page(cr, o, v, o->scale, caption, rep);
+    draw_page(cr, o, v, o->scale, caption, rep, object);
     cairo_status_t cs = cairo_status(cr);
     cairo_destroy(cr);
     if (cs == CAIRO_STATUS_SUCCESS)
@@ -266,12 +267,12 @@ static cairo_status_t png_page(rs_file *f, const rs_export_opts *o, const rs_vie
 
 /* One SVG page into f, in px so that its natural size is the PNG's at scale 1. */
 static cairo_status_t svg_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption,
-                               rs_layout_report *rep)
+                               rs_layout_report *rep, int object)
 {
     cairo_surface_t *s = cairo_svg_surface_create_for_stream(rs_file_write, f, o->w, o->h);
     cairo_svg_surface_set_document_unit(s, CAIRO_SVG_UNIT_PX);
     cairo_t *cr = cairo_create(s);
-    draw_page(cr, o, v, 1, caption, rep);
+    draw_page(cr, o, v, 1, caption, rep, object);
     cairo_status_t cs = cairo_status(cr);
     cairo_destroy(cr);
     cairo_surface_finish(s);
@@ -340,6 +341,7 @@ rs_status rs_export_open(rs_export **out, const rs_export_opts *o, const char *p
     strcpy(x->path, path);
     x->o = *o;
     x->o.title = NULL;
+    x->object = -1;
     rs_status st;
     if (o->format == RS_FORMAT_PDF) {
         snprintf(x->last, sizeof x->last, "%s", path);
@@ -419,7 +421,7 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
     }
     if (x->o.format == RS_FORMAT_PDF) {
         cairo_t *cr = cairo_create(x->doc);
-        draw_page(cr, &x->o, v, 1, caption, rep);
+        draw_page(cr, &x->o, v, 1, caption, rep, x->object);
         cairo_show_page(cr);
         cairo_status_t cs = cairo_status(cr);
         cairo_destroy(cr);
@@ -432,8 +434,8 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
     } else {
         st = next_file(x, e);
         if (st == RS_OK) {
-            cairo_status_t cs = x->o.format == RS_FORMAT_PNG ? png_page(&x->next, &x->o, v, caption, rep)
-                                                             : svg_page(&x->next, &x->o, v, caption, rep);
+            cairo_status_t cs = x->o.format == RS_FORMAT_PNG ? png_page(&x->next, &x->o, v, caption, rep, x->object)
+                                                             : svg_page(&x->next, &x->o, v, caption, rep, x->object);
             x->have_next = 0;
             st = rs_file_finish(&x->next, cs, e);
             if (st == RS_OK)
@@ -464,6 +466,8 @@ rs_status rs_export_report_to(rs_export *x, const char *path, rs_error *e)
     x->have_report = st == RS_OK;
     return st;
 }
+
+void rs_export_object(rs_export *x, int k) { x->object = k >= 0 ? k : -1; }
 
 void rs_export_title(rs_export *x, const char *title)
 {

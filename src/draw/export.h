@@ -84,6 +84,11 @@ rs_status rs_export_open(rs_export **out, const rs_export_opts *o, const char *p
  * left behind) and the caller still calls rs_export_close or _discard. */
 rs_status rs_export_page(rs_export *x, const rs_view *v, const char *caption, rs_error *e);
 
+/* Makes the equations panel of every page show object k's lines alone
+ * (with the pixel's own and the outcome); k is 0-based as the panels
+ * number the objects, −1 (the default) every object. */
+void rs_export_object(rs_export *x, int k);
+
 /* Sets the PDF's title (document information) before rs_export_close;
  * nothing for the other formats. */
 void rs_export_title(rs_export *x, const char *title);

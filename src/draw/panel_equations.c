@@ -49,9 +49,14 @@ static int first_shown(const eq_box *box, int n, int focus, double room, double 
 static void more_note(cairo_t *cr, rs_rect in, double y, double px, const rs_view *v, int up, int count)
 {
     char b[160], esc[200];
-    snprintf(b, sizeof b, up ? RS_TR(v, "▲ %d more lines (wheel, Ctrl+PgUp)")
-                             : RS_TR(v, "▼ %d more lines (wheel, Ctrl+PgDn)"),
-             count);
+    if (v->page) /* a file has no wheel and no keys: it says how to have every line */
+        snprintf(b, sizeof b, up ? RS_TR(v, "▲ %d more lines (export --panel equations shows them)")
+                                 : RS_TR(v, "▼ %d more lines (export --panel equations shows them)"),
+                 count);
+    else
+        snprintf(b, sizeof b, up ? RS_TR(v, "▲ %d more lines (wheel, Ctrl+PgUp)")
+                                 : RS_TR(v, "▼ %d more lines (wheel, Ctrl+PgDn)"),
+                 count);
     rs_text_escape(b, esc, sizeof esc);
     /* at the body's size, and on one line (the one kept for it): a longer
      * note ends in an ellipsis rather than running over the next line */

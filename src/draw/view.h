@@ -204,6 +204,8 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v);      /* panel_imag
 void rs_draw_schematic(cairo_t *cr, rs_rect r, const rs_view *v);  /* panel_schematic.c */
 void rs_draw_code(cairo_t *cr, rs_rect r, const rs_view *v);       /* panel_code.c */
 void rs_draw_equations(cairo_t *cr, rs_rect r, const rs_view *v);  /* panel_equations.c */
+/* The equations panel for a file: every line, in columns, no scroll note; object ≥ 0: that object's lines alone */
+void rs_draw_equations_page(cairo_t *cr, rs_rect r, const rs_view *v, int object); /* equations_page.c */
 void rs_draw_status(cairo_t *cr, rs_rect r, const rs_view *v);     /* layout.c */
 void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v);       /* layout.c: key-help overlay */
 void rs_draw_question(cairo_t *cr, rs_rect r, const rs_view *v, const char *question); /* layout.c: a question box */

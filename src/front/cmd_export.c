@@ -46,6 +46,7 @@ typedef struct export_args {
     int reading_given;         /* 1 once a reading option was read */
     int every_given;
     int format_given, scale_given; /* --format and --scale were on the command line */
+    int object;                    /* --object K: the equations panel's one object, −1: all */
 } export_args;
 
 /* The value of option `name` at argv[*i] ("--name VALUE" or "--name=VALUE"),
@@ -98,6 +99,10 @@ static int agrees(const export_args *a)
     if (a->format_given && named >= 0 && named != a->format) {
         rs_report("export: %s: the name says %s but --format says %s (give one, or make them agree)",
                   a->out, rs_format_name((rs_format)named), rs_format_name((rs_format)a->format));
+        return 0;
+    }
+    if (a->object >= 0 && a->panel != RS_PANEL_EQUATIONS) {
+        rs_report("export: --object K is for --panel equations (one object's equations)");
         return 0;
     }
     if (a->scale_given && a->format != RS_FORMAT_PNG && a->scale != 1) {
@@ -184,6 +189,9 @@ static int take_value(export_args *a, int argc, char **argv, int *i)
             !(a->zoom >= RS_DISTANCE_MIN && a->zoom <= RS_DISTANCE_MAX))
             goto bad;
         a->orbit = 1;
+    } else if ((v = value_of("--object", argc, argv, i, &missing))) {
+        if (!rs_app_int(v, 0, INT_MAX, &a->object))
+            goto bad;
     } else if (missing) {
         rs_report("export: %s: missing value (see raystep --help)", opt);
         return -1;
@@ -347,6 +355,8 @@ static int write_pages(const export_args *a, const rs_door *door, rs_core *core,
     rs_error e;
     char line[1024];
     rs_status s = rs_export_open(&x, &o, a->out, &e);
+    if (s == RS_OK && a->object >= 0)
+        rs_export_object(x, a->object);
     if (s == RS_OK && a->layout_json)
         s = rs_export_report_to(x, a->layout_json, &e);
     for (long i = 0; s == RS_OK && i < n; i++) {
@@ -386,7 +396,7 @@ int rs_cmd_export(int argc, char **argv)
     export_args a = {.reading = rs_options_default(), .every = RS_EVERY_PIXEL, .format = -1,
                      .panel = RS_EXPORT_ALL, .scale = 1, .theme = RS_THEME_LIGHT,
                      .lang = rs_lang_current(), /* main() took --lang */
-                     .preset = -1, .font_scale = 1};
+                     .preset = -1, .font_scale = 1, .object = -1};
     if (!parse_args(&a, argc, argv))
         return RS_EXIT_INPUT;
     if (is_lesson(a.scene)) {
@@ -413,7 +423,12 @@ int rs_cmd_export(int argc, char **argv)
     int status;
     long long *pos = NULL;
     long n = 0;
-    if (positions(&a, door, core, &pos, &n, &e) != RS_OK) {
+    const int nobjects = door->state(core)->nobjects;
+    if (a.object >= nobjects) {
+        rs_report("export: --object %d: %s has %d objects (0 to %d)", a.object, a.scene, nobjects,
+                  nobjects - 1);
+        status = RS_EXIT_INPUT;
+    } else if (positions(&a, door, core, &pos, &n, &e) != RS_OK) {
         char m[sizeof e.msg * 2];
         rs_error_text(&e, rs_tr, m, sizeof m);
         rs_report("export: %s", m);

@@ -105,6 +105,8 @@ static const char *const sections[] = {
        "  --range FROM..TO      the steps from FROM to TO, each X,Y or X,Y:N\n"
        "  --every sub|pixel|row one frame per sub-step, pixel (default) or row\n"
        "  --panel PANEL         image, schematic, code, equations or all (default)\n"
+       "  --object K            with --panel equations: object K's lines alone (default:\n"
+       "                        every line of every object, in columns)\n"
        "  --size WxH            page size (default 1280x720 for all, 800x600 a panel);\n"
        "                        pixels for PNG and SVG, points for PDF\n"
        "  --scale K             PNG only: K device pixels per unit (default 1)\n"

@@ -154,6 +154,38 @@ pdf_title() {
   pdfinfo "$T/t1.pdf" | grep -q '^Title: *lecture-16x12.scene$' &&
   pdfinfo "$T/t2.pdf" | grep -q '^Title: *lecture-16x12.scene$'
 }
+# the equations panel in a file holds the whole derivation: every object's
+# discriminant and roots as the trace gives them (rounded to the panel's four
+# significant digits, minus as U+2212), the pixel and V, and no scroll note or
+# key; --object K keeps that object's lines (and the outcome) alone
+sig4() { printf '%.4g' "$1" | sed 's/^-/−/'; }
+trace_values() { # trace_values SCENE X,Y: Δ and the roots of every object, one a line
+  "$BIN" trace "$1" --pixel "$2" | sed -n 's/^ *Δ = \(.*\)/\1/p; s/^ *roots *\(s = .*\)/\1/p' |
+    sed 's/s = //g; s/, /\n/g' | grep -v '^none$'
+}
+equations_whole() {
+  trace_values scenes/lecture.scene 160,120 >"$T/want" && [ "$(wc -l <"$T/want")" -ge 6 ] || return 1
+  for args in "" "--size 1280x720" "--size 1280x720 --font-scale 1.6" "--size 640x480"; do
+    # shellcheck disable=SC2086
+    "$BIN" export scenes/lecture.scene --pixel 160,120 --panel equations $args -o "$T/eqw.pdf" &&
+      pdftotext "$T/eqw.pdf" "$T/eqw.txt" || return 1
+    while read -r x; do
+      grep -qF -- "$(sig4 "$x")" "$T/eqw.txt" || { echo "'$args': no $(sig4 "$x")"; return 1; }
+    done <"$T/want"
+    for w in 'Pixel (x, y) = (160, 120)' '−3.98' 'object 0' 'object 1' 'object 2' 'object 3' 'is nearest'; do
+      grep -qF -- "$w" "$T/eqw.txt" || { echo "'$args': no '$w'"; return 1; }
+    done
+    if grep -E 'more lines|▲|▼|Ctrl|wheel' "$T/eqw.txt"; then echo "'$args': a scroll note"; return 1; fi
+  done
+  "$BIN" export scenes/lecture.scene --pixel 160,120 --panel equations --object 2 -o "$T/eq2.pdf" &&
+    pdftotext "$T/eq2.pdf" "$T/eq2.txt" && grep -qF '−1284' "$T/eq2.txt" && grep -qF 'object 2' "$T/eq2.txt" &&
+    ! grep -qF '479.6' "$T/eq2.txt" && ! grep -qF 'object 3' "$T/eq2.txt" && grep -qF 'is nearest' "$T/eq2.txt" &&
+    ! ex --object 1 -o "$T/eq3.pdf" 2>/dev/null && ! ex --panel equations --object 4 -o "$T/eq3.pdf" 2>/dev/null &&
+    [ ! -e "$T/eq3.pdf" ] &&
+  # a page too small for every line at the smallest type says what it leaves out
+  "$BIN" export scenes/lecture.scene --pixel 160,120 --panel equations --size 400x300 -o "$T/eq4.pdf" &&
+    pdftotext "$T/eq4.pdf" - | tr '\n' ' ' | grep -qF 'more lines: a larger page (--size) shows them'
+}
 # a symbolic link stays a link to the new file; /dev/stdout, a pipe or a redirected
 # file, is written through and stays what it was
 links_and_stdout() {
@@ -268,6 +300,7 @@ check "bad command lines exit 2 and write nothing" usage_errors
 check "conflicting options (--format against the name, --scale for SVG or PDF) exit 2, nothing written" conflicts
 check "a bad value lists the allowed ones, a missing folder is named" messages
 check "every command answers --help" command_help
+check "an equations export holds every line of the derivation, or one object's" equations_whole
 check "the PDF's title is the scene's file name, without its folders" pdf_title
 check "a path under a regular file fails cleanly" under_a_file
 check "a path in /proc fails cleanly" in_proc
