@@ -58,6 +58,20 @@ int rs_image_place(const rs_view *v, rs_rect panel, rs_rect *pic, double *cell);
  * each pixel a sharp square (nearest filter), clipped to pic. */
 void rs_image_paint_cells(cairo_t *cr, rs_rect pic, double cell, cairo_surface_t *img);
 
+/* For a vector page (SVG, PDF), whose viewers smooth an embedded bitmap
+ * whatever filter it asks for (librsvg 2.54 ignores image-rendering): img
+ * made k times larger, each pixel a k × k block of its colour, times alpha
+ * (an ARGB32 surface with the alpha in it when alpha < 1, so no mask is
+ * needed to paint it translucent). k is chosen from `cell`, the side a
+ * pixel is shown at in page units, so that a block is about one device
+ * pixel of the page at its natural size and only a block's rim can be
+ * smoothed, never a cell's middle; within 8192 a side and 2²⁴ pixels.
+ * Sets *k; NULL when out of memory. The caller destroys it. */
+cairo_surface_t *rs_image_blocks(cairo_surface_t *img, double cell, double alpha, int *k);
+
+/* 1 if cr draws onto an SVG or PDF surface (a vector page). */
+int rs_image_vector_target(cairo_t *cr);
+
 /* The error view (panel_error.c): the decades [lo, hi] the colours span for
  * the n errors of m, a pixel's colour, the room the legend takes at the
  * foot of the picture panel (0 when the view is off), the map painted into

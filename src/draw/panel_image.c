@@ -78,7 +78,8 @@ static int want_rulers(rs_rect in, double em, int Tx, int Ty)
  * embedded bitmap is smoothed by most viewers (cairo 1.16 writes no
  * image-rendering for a nearest-neighbour filter). Only for pictures of at
  * most VECTOR_CELLS pixels, the lecture's sizes: a 1920 × 1080 frame would
- * be millions of rectangles, and its cells too small to see smoothed. */
+ * be millions of rectangles; a larger one is embedded as blocks
+ * (rs_image_blocks). */
 #define VECTOR_CELLS (320 * 240)
 static void fill_cells(cairo_t *cr, rs_rect pic, double cell, cairo_surface_t *img)
 {
@@ -101,28 +102,64 @@ static void fill_cells(cairo_t *cr, rs_rect pic, double cell, cairo_surface_t *i
     }
 }
 
-void rs_image_paint_cells(cairo_t *cr, rs_rect pic, double cell, cairo_surface_t *img)
+int rs_image_vector_target(cairo_t *cr)
 {
     const cairo_surface_type_t target = cairo_surface_get_type(cairo_get_target(cr));
-    if ((target == CAIRO_SURFACE_TYPE_SVG || target == CAIRO_SURFACE_TYPE_PDF) &&
-        cairo_surface_get_type(img) == CAIRO_SURFACE_TYPE_IMAGE &&
-        cairo_image_surface_get_width(img) * cairo_image_surface_get_height(img) <= VECTOR_CELLS) {
-        cairo_save(cr);
-        cairo_rectangle(cr, pic.x, pic.y, pic.w, pic.h);
-        cairo_clip(cr);
+    return target == CAIRO_SURFACE_TYPE_SVG || target == CAIRO_SURFACE_TYPE_PDF;
+}
+
+#define BLOCK_SIDE 8192                /* a block image's largest side */
+#define BLOCK_PIXELS (1 << 24)         /* and its most pixels (64 MB) */
+cairo_surface_t *rs_image_blocks(cairo_surface_t *img, double cell, double alpha, int *k)
+{
+    const int w = cairo_image_surface_get_width(img), h = cairo_image_surface_get_height(img);
+    int f = (int)ceil(fmin(fmax(cell, 1), 64));
+    while (f > 1 && (w * f > BLOCK_SIDE || h * f > BLOCK_SIDE || (double)w * h * f * f > BLOCK_PIXELS))
+        f--;
+    *k = f;
+    cairo_surface_t *out = cairo_image_surface_create(alpha < 1 ? CAIRO_FORMAT_ARGB32 : CAIRO_FORMAT_RGB24,
+                                                      w * f, h * f);
+    if (cairo_surface_status(out) != CAIRO_STATUS_SUCCESS) {
+        cairo_surface_destroy(out);
+        return NULL;
+    }
+    /* a whole-number scale with the nearest filter: every block exactly its pixel */
+    cairo_t *c = cairo_create(out);
+    cairo_scale(c, f, f);
+    cairo_set_source_surface(c, img, 0, 0);
+    cairo_pattern_set_filter(cairo_get_source(c), CAIRO_FILTER_NEAREST);
+    cairo_set_operator(c, CAIRO_OPERATOR_SOURCE);
+    if (alpha < 1)
+        cairo_paint_with_alpha(c, alpha);
+    else
+        cairo_paint(c);
+    cairo_destroy(c);
+    return out;
+}
+
+void rs_image_paint_cells(cairo_t *cr, rs_rect pic, double cell, cairo_surface_t *img)
+{
+    const int vector = rs_image_vector_target(cr) && cairo_surface_get_type(img) == CAIRO_SURFACE_TYPE_IMAGE;
+    cairo_save(cr);
+    cairo_rectangle(cr, pic.x, pic.y, pic.w, pic.h);
+    cairo_clip(cr);
+    if (vector && cairo_image_surface_get_width(img) * cairo_image_surface_get_height(img) <= VECTOR_CELLS) {
         fill_cells(cr, pic, cell, img);
         cairo_restore(cr);
         return;
     }
-    cairo_save(cr);
-    cairo_rectangle(cr, pic.x, pic.y, pic.w, pic.h);
-    cairo_clip(cr);
+    /* a larger picture on a vector page: its blocks, so that a viewer's
+     * smoothing reaches no cell's middle */
+    int k = 1;
+    cairo_surface_t *blocks = vector ? rs_image_blocks(img, cell, 1, &k) : NULL;
     cairo_translate(cr, pic.x, pic.y);
-    cairo_scale(cr, cell, cell);
-    cairo_set_source_surface(cr, img, 0, 0);
+    cairo_scale(cr, cell / k, cell / k);
+    cairo_set_source_surface(cr, blocks ? blocks : img, 0, 0);
     cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
     cairo_paint(cr);
     cairo_restore(cr);
+    if (blocks)
+        cairo_surface_destroy(blocks);
 }
 
 int rs_image_place(const rs_view *v, rs_rect panel, rs_rect *pic, double *cell)

@@ -70,10 +70,24 @@ void rs_sch_draw_screen(cairo_t *cr, rs_figure *f, int cx, int cy)
             screen_path(cr, f, 0, fy, fx, fy + 1);
         cairo_clip(cr);
         cairo_transform(cr, &m);
-        cairo_set_source_surface(cr, src, 0, 0);
+        /* On a vector page the cells go as blocks with the 0.8 in their
+         * alpha: painted with no mask or filter, which importers (Inkscape,
+         * office suites) mishandle, and crisp where a viewer smooths. */
+        int k = 1;
+        cairo_surface_t *blocks =
+            rs_image_vector_target(cr)
+                ? rs_image_blocks(src, fmax(hypot(m.xx, m.yx), hypot(m.xy, m.yy)), 0.8, &k)
+                : NULL;
+        cairo_scale(cr, 1.0 / k, 1.0 / k);
+        cairo_set_source_surface(cr, blocks ? blocks : src, 0, 0);
         cairo_pattern_set_filter(cairo_get_source(cr), CAIRO_FILTER_NEAREST);
-        cairo_paint_with_alpha(cr, 0.8);
+        if (blocks)
+            cairo_paint(cr);
+        else
+            cairo_paint_with_alpha(cr, 0.8);
         cairo_restore(cr);
+        if (blocks)
+            cairo_surface_destroy(blocks);
         cairo_surface_destroy(src);
     }
 

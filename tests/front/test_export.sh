@@ -186,6 +186,22 @@ equations_whole() {
   "$BIN" export scenes/lecture.scene --pixel 160,120 --panel equations --size 400x300 -o "$T/eq4.pdf" &&
     pdftotext "$T/eq4.pdf" - | tr '\n' ' ' | grep -qF 'more lines: a larger page (--size) shows them'
 }
+# SVG keeps pixels sharp: a 400 × 300 picture (past the size drawn cell by
+# cell) on a 2400 × 1800 page, rendered by rsvg-convert, shows in the middle
+# of every cell exactly the PNG's colour (tests/front/svg_cells.py reads the
+# picture's place from the layout report); the schematic's virtual screen
+# is drawn with no mask or filter
+svg_sharp() {
+  command -v rsvg-convert >/dev/null && command -v python3 >/dev/null || return 0
+  sed 's/^screen .*/screen 400 300/' scenes/lecture.scene >"$T/big.scene" &&
+  "$BIN" export "$T/big.scene" --panel image --size 2400x1800 -o "$T/big.png" --layout-json "$T/big.json" &&
+  "$BIN" export "$T/big.scene" --panel image --size 2400x1800 -o "$T/big.svg" &&
+  rsvg-convert "$T/big.svg" -o "$T/big-svg.png" &&
+  convert "$T/big.png" -depth 8 "rgb:$T/a.rgb" && convert "$T/big-svg.png" -depth 8 "rgb:$T/b.rgb" &&
+  python3 tests/front/svg_cells.py "$T/big.json" 400 300 2400 1800 "$T/a.rgb" "$T/b.rgb" || return 1
+  ex --pixel 5,3 --panel schematic -o "$T/sch.svg" || return 1
+  if grep -E '<mask|<filter|mask="|filter="' "$T/sch.svg"; then echo "the schematic has a mask or a filter"; return 1; fi
+}
 # a symbolic link stays a link to the new file; /dev/stdout, a pipe or a redirected
 # file, is written through and stays what it was
 links_and_stdout() {
@@ -301,6 +317,7 @@ check "conflicting options (--format against the name, --scale for SVG or PDF) e
 check "a bad value lists the allowed ones, a missing folder is named" messages
 check "every command answers --help" command_help
 check "an equations export holds every line of the derivation, or one object's" equations_whole
+check "an SVG's cells rendered by rsvg-convert have the PNG's exact colours; no mask in the schematic" svg_sharp
 check "the PDF's title is the scene's file name, without its folders" pdf_title
 check "a path under a regular file fails cleanly" under_a_file
 check "a path in /proc fails cleanly" in_proc
