@@ -30,12 +30,12 @@ SCENE    ?= scenes/lecture.scene
 
 # Debian packages: libraries to build with, then tools the tests use.
 DEB_BUILD := pkg-config libsdl2-dev libcairo2-dev libpango1.0-dev liblua5.4-dev \
-             libjansson-dev libcriterion-dev fonts-dejavu-core gettext
+             libjansson-dev libcriterion-dev libgif-dev fonts-dejavu-core gettext
 DEB_TEST  := valgrind xvfb xauth poppler-utils librsvg2-bin imagemagick libxml2-utils \
              desktop-file-utils appstream dpkg-dev povray python3 time groff-base
 # For `make fuzz` and CC=clang-14: clang, and libFuzzer and the sanitizers' runtimes.
 DEB_FUZZ  := clang-14 libclang-rt-14-dev
-PKGS      := sdl2 cairo pangocairo lua5.4 jansson
+PKGS      := sdl2 cairo pangocairo lua5.4 jansson libgif
 
 WARN     := -Wall -Wextra -Wpedantic -Wshadow -Wstrict-prototypes
 CFLAGS   ?= -O2 -g

@@ -20,7 +20,7 @@
 # An include of another folder's header ("draw/view.h") must name a layer
 # the file's own layer may use; an include without a folder ("view.h") is of
 # the file's own folder. Of the libraries' headers (<SDL.h>, <cairo.h>,
-# <pango/...>, <lua.h>, <lauxlib.h>, <lualib.h>, <jansson.h>,
+# <pango/...>, <lua.h>, <lauxlib.h>, <lualib.h>, <jansson.h>, <gif_lib.h>,
 # <libintl.h>) only those listed for the layer may be included; the C and
 # POSIX headers may be included anywhere. Every include that breaks the
 # rule is printed as FILE:LINE with the rule, and the exit status is 1.
@@ -32,7 +32,7 @@ SRC=${1:-src}
 RULES='
 core:   core                          |
 base:   base core                     | intl
-draw:   draw base core                | cairo pango jansson
+draw:   draw base core                | cairo pango jansson gif
 lesson: lesson draw base core         | lua
 app:    app lesson draw base core     | sdl cairo
 front:  front app lesson draw base core raystep | cairo jansson
@@ -58,6 +58,7 @@ out=$(for f in "$SRC"/*/*.[ch] "$SRC"/*/*/*.[ch]; do [ -f "$f" ] && printf '%s\n
     if (h ~ /^pango\//) return "pango"
     if (h ~ /^(lua|lauxlib|lualib|luaconf)\.h$/) return "lua"
     if (h ~ /^jansson/) return "jansson"
+    if (h == "gif_lib.h") return "gif"
     if (h == "libintl.h") return "intl"
     return ""
   }

@@ -187,7 +187,7 @@ int rs_app_parse_opts(app_opts *o, int argc, char **argv)
             o->export_dir = v;
         } else if ((v = value_of("--export-format", argc, argv, &i, &missing))) {
             int f = rs_format_parse(v);
-            if (f < 0) {
+            if (f < 0 || f == RS_FORMAT_GIF) { /* an animation is for export --range */
                 valid = "png, svg, pdf";
                 goto bad;
             }

@@ -24,6 +24,7 @@
 #include <unistd.h>
 
 #include "draw/file.h"
+#include "draw/gif.h"
 #include "draw/layout.h"
 #include "draw/layout_report.h"
 #include "draw/text.h"
@@ -47,10 +48,14 @@ struct rs_export {
     int report_done;     /* 1 once the page's report is written, to be named with the page */
     int failed;          /* a page failed: nothing may take its name */
     int object;          /* the equations panel's one object (rs_export_object), −1: all */
+    rs_file giff;        /* a GIF's file, open for the whole export */
+    int have_gif;
+    rs_gif *gif;         /* its encoder, once the file is open */
+    int delay_cs;        /* a GIF frame's time, in hundredths of a second (rs_export_fps) */
     char last[4096];     /* name of the last page's file */
 };
 
-static const char *const format_names[RS_FORMAT_COUNT] = {"png", "svg", "pdf"};
+static const char *const format_names[RS_FORMAT_COUNT] = {"png", "svg", "pdf", "gif"};
 
 int rs_format_parse(const char *name)
 {
@@ -248,21 +253,48 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
 
 /* ---- formats --------------------------------------------------------------------- */
 
-/* One PNG page into f: an image surface of the page's size times the scale. */
-static cairo_status_t png_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption,
-                               rs_layout_report *rep, int object)
+/* One page drawn on an image surface of the page's size times the scale
+ * (a PNG, a GIF's frame); *cs gets the drawing's status. */
+static cairo_surface_t *image_page(const rs_export_opts *o, const rs_view *v, const char *caption,
+                                   rs_layout_report *rep, int object, cairo_status_t *cs)
 {
     const int pw = (int)ceil(o->w * o->scale), ph = (int)ceil(o->h * o->scale);
     cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, pw, ph);
     cairo_t *cr = cairo_create(s);
     cairo_scale(cr, o->scale, o->scale);
     draw_page(cr, o, v, o->scale, caption, rep, object);
-    cairo_status_t cs = cairo_status(cr);
+    *cs = cairo_status(cr);
     cairo_destroy(cr);
+    return s;
+}
+
+/* One PNG page into f. */
+static cairo_status_t png_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption,
+                               rs_layout_report *rep, int object)
+{
+    cairo_status_t cs;
+    cairo_surface_t *s = image_page(o, v, caption, rep, object, &cs);
     if (cs == CAIRO_STATUS_SUCCESS)
         cs = cairo_surface_write_to_png_stream(s, rs_file_write, f);
     cairo_surface_destroy(s);
     return cs;
+}
+
+/* One GIF frame: the page on an image surface, appended to the animation. */
+static rs_status gif_page(rs_export *x, const rs_view *v, const char *caption, rs_layout_report *rep,
+                          rs_error *e)
+{
+    if (!x->gif)
+        return rs_error_set(e, RS_ERR_NOMEM, x->path, 0, 0, "cannot write: out of memory");
+    cairo_status_t cs;
+    cairo_surface_t *s = image_page(&x->o, v, caption, rep, x->object, &cs);
+    if (cs == CAIRO_STATUS_SUCCESS)
+        cs = rs_gif_frame(x->gif, s);
+    cairo_surface_destroy(s);
+    if (cs == CAIRO_STATUS_SUCCESS && !x->giff.failed)
+        return RS_OK;
+    return rs_error_set(e, cs == CAIRO_STATUS_NO_MEMORY ? RS_ERR_NOMEM : RS_ERR_IO, x->path, 0, 0,
+                        "cannot write: %s", x->giff.err ? strerror(x->giff.err) : cairo_status_to_string(cs));
 }
 
 /* One SVG page into f, in px so that its natural size is the PNG's at scale 1. */
@@ -317,11 +349,29 @@ static int source_date(char *out, size_t n)
                : -1;
 }
 
+/* A GIF's one file and its encoder, for the whole export, as a PDF's. */
+static rs_status gif_open(rs_export *x, rs_error *e)
+{
+    snprintf(x->last, sizeof x->last, "%s", x->path);
+    rs_status st = rs_file_open(&x->giff, x->path, x->o.force, e);
+    if (st != RS_OK)
+        return st;
+    x->have_gif = 1;
+    x->gif = rs_gif_open((int)ceil(x->o.w * x->o.scale), (int)ceil(x->o.h * x->o.scale), x->delay_cs,
+                         rs_file_write, &x->giff);
+    if (x->gif)
+        return RS_OK;
+    rs_file_discard(&x->giff);
+    x->have_gif = 0;
+    return rs_error_set(e, RS_ERR_NOMEM, x->path, 0, 0, "cannot write: out of memory");
+}
+
 rs_status rs_export_open(rs_export **out, const rs_export_opts *o, const char *path, rs_error *e)
 {
     *out = NULL;
     if (!(o->w >= 1 && o->h >= 1 && o->scale > 0) ||
-        (o->format == RS_FORMAT_PNG && (o->w * o->scale > MAX_SIDE || o->h * o->scale > MAX_SIDE)))
+        ((o->format == RS_FORMAT_PNG || o->format == RS_FORMAT_GIF) &&
+         (o->w * o->scale > MAX_SIDE || o->h * o->scale > MAX_SIDE)))
         return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0,
                             "a page of %g × %g at scale %g cannot be made (at most %g pixels a side)",
                             o->w, o->h, o->scale, MAX_SIDE);
@@ -342,6 +392,7 @@ rs_status rs_export_open(rs_export **out, const rs_export_opts *o, const char *p
     x->o = *o;
     x->o.title = NULL;
     x->object = -1;
+    x->delay_cs = 50;
     rs_status st;
     if (o->format == RS_FORMAT_PDF) {
         snprintf(x->last, sizeof x->last, "%s", path);
@@ -357,6 +408,8 @@ rs_status rs_export_open(rs_export **out, const rs_export_opts *o, const char *p
                 cairo_pdf_surface_set_metadata(x->doc, CAIRO_PDF_METADATA_MOD_DATE, made);
             }
         }
+    } else if (o->format == RS_FORMAT_GIF) {
+        st = gif_open(x, e);
     } else {
         st = next_file(x, e);
     }
@@ -412,7 +465,7 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
     rs_status st = RS_OK;
     rs_layout_report *rep = NULL;
     if (x->have_report) { /* of the picture in its own pixels: a PNG's are the page's times the scale */
-        const int png = x->o.format == RS_FORMAT_PNG;
+        const int png = x->o.format == RS_FORMAT_PNG || x->o.format == RS_FORMAT_GIF;
         if (!(rep = rs_layout_report_new(png ? ceil(x->o.w * x->o.scale) : x->o.w,
                                          png ? ceil(x->o.h * x->o.scale) : x->o.h))) {
             x->failed = 1;
@@ -431,6 +484,8 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
             st = rs_error_set(e, cs == CAIRO_STATUS_NO_MEMORY ? RS_ERR_NOMEM : RS_ERR_IO, x->path, 0,
                               0, "cannot write: %s",
                               x->pdf.err ? strerror(x->pdf.err) : cairo_status_to_string(cs));
+    } else if (x->o.format == RS_FORMAT_GIF) {
+        st = gif_page(x, v, caption, rep, e);
     } else {
         st = next_file(x, e);
         if (st == RS_OK) {
@@ -469,6 +524,18 @@ rs_status rs_export_report_to(rs_export *x, const char *path, rs_error *e)
 
 void rs_export_object(rs_export *x, int k) { x->object = k >= 0 ? k : -1; }
 
+void rs_export_fps(rs_export *x, double fps)
+{
+    if (fps >= 0.5 && fps <= 50) {
+        x->delay_cs = (int)lround(100 / fps);
+        if (x->gif && x->pages == 0) { /* the encoder took the delay it was opened with */
+            rs_gif_discard(x->gif);
+            x->gif = rs_gif_open((int)ceil(x->o.w * x->o.scale), (int)ceil(x->o.h * x->o.scale),
+                                 x->delay_cs, rs_file_write, &x->giff);
+        }
+    }
+}
+
 void rs_export_title(rs_export *x, const char *title)
 {
     if (x->doc && title && *title)
@@ -487,6 +554,9 @@ void rs_export_discard(rs_export *x)
         cairo_surface_destroy(x->doc); /* finishes into the temporary, which goes next */
     if (x->have_pdf)
         rs_file_discard(&x->pdf);
+    rs_gif_discard(x->gif);
+    if (x->have_gif)
+        rs_file_discard(&x->giff);
     if (x->have_next)
         rs_file_discard(&x->next);
     for (int i = 0; i < x->nfiles; i++)
@@ -513,6 +583,13 @@ rs_status rs_export_close(rs_export *x, rs_error *e)
         if (st == RS_OK)
             st = rs_file_commit(&x->pdf, e);
         x->have_pdf = 0; /* committed, or already discarded by the failure */
+    } else if (x->have_gif) {
+        const cairo_status_t cs = rs_gif_close(x->gif);
+        x->gif = NULL;
+        st = rs_file_finish(&x->giff, cs, e);
+        if (st == RS_OK)
+            st = rs_file_commit(&x->giff, e);
+        x->have_gif = 0; /* committed, or already discarded by the failure */
     } else {
         st = name_batch(x, e);
     }

@@ -23,15 +23,16 @@ typedef enum rs_format {
     RS_FORMAT_PNG,
     RS_FORMAT_SVG,
     RS_FORMAT_PDF,
+    RS_FORMAT_GIF, /* a range as one animated GIF (gif.h); not for the window's Ctrl+S */
     RS_FORMAT_COUNT
 } rs_format;
 
 #define RS_EXPORT_ALL (-1) /* panel: the whole window, four panels and the status bar */
 #define RS_EXPORT_STAGED 64 /* files of a sequence held under temporary names at most */
 
-int rs_format_parse(const char *name);   /* "png", "svg", "pdf" (any case): RS_FORMAT_*, −1 if unknown */
+int rs_format_parse(const char *name);   /* "png", "svg", "pdf", "gif" (any case): RS_FORMAT_*, −1 if unknown */
 int rs_format_of_path(const char *path); /* from the name's extension, −1 if none is known */
-const char *rs_format_name(rs_format f); /* "png", "svg", "pdf" */
+const char *rs_format_name(rs_format f); /* "png", "svg", "pdf", "gif" */
 int rs_export_panel_parse(const char *name); /* image|schematic|code|equations: RS_PANEL_*, all: RS_EXPORT_ALL; −2 if unknown */
 
 /* What to write and how large. */
@@ -39,9 +40,10 @@ typedef struct rs_export_opts {
     rs_format format;
     int panel;         /* RS_PANEL_IMAGE … RS_PANEL_EQUATIONS, or RS_EXPORT_ALL */
     double w, h;       /* page size in logical units: pixels at scale 1 (PNG), px (SVG), pt (PDF) */
-    double scale;      /* PNG only: device pixels per logical unit (2: twice as sharp); > 0 */
+    double scale;      /* PNG and GIF only: device pixels per logical unit (2: twice as sharp); > 0 */
     int sequence;      /* 0: one page, written to the path as given; 1: numbered files
-                        * (STEM-0001.EXT, STEM-0002.EXT…) or, for PDF, pages of one file */
+                        * (STEM-0001.EXT, STEM-0002.EXT…) or, for PDF and GIF, pages
+                        * (frames) of one file */
     const char *title; /* the PDF's title (document information), or NULL */
     int force;         /* 1: a read-only file may be replaced (file.h); an input never is */
 } rs_export_opts;
@@ -88,6 +90,11 @@ rs_status rs_export_page(rs_export *x, const rs_view *v, const char *caption, rs
  * (with the pixel's own and the outcome); k is 0-based as the panels
  * number the objects, −1 (the default) every object. */
 void rs_export_object(rs_export *x, int k);
+
+/* A GIF's frame rate, frames a second (0.5 to 50; the default 2), kept to
+ * the hundredths of a second a GIF's delays are counted in. Before the
+ * first page; nothing for the other formats. */
+void rs_export_fps(rs_export *x, double fps);
 
 /* Sets the PDF's title (document information) before rs_export_close;
  * nothing for the other formats. */

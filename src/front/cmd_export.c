@@ -47,6 +47,7 @@ typedef struct export_args {
     int every_given;
     int format_given, scale_given; /* --format and --scale were on the command line */
     int object;                    /* --object K: the equations panel's one object, −1: all */
+    double fps;                    /* --fps N: a GIF's frames a second, 0 if not given */
 } export_args;
 
 /* The value of option `name` at argv[*i] ("--name VALUE" or "--name=VALUE"),
@@ -77,7 +78,7 @@ static const char *allowed_values(const char *opt)
 {
     static const char *const sets[][2] = {
         {"--panel", "image, schematic, code, equations, all"},
-        {"--format", "png, svg, pdf"},
+        {"--format", "png, svg, pdf, gif"},
         {"--every", "sub, pixel, row"},
         {"--theme", "light, dark"},
         {"--view", "behind, side, top"},
@@ -105,9 +106,13 @@ static int agrees(const export_args *a)
         rs_report("export: --object K is for --panel equations (one object's equations)");
         return 0;
     }
-    if (a->scale_given && a->format != RS_FORMAT_PNG && a->scale != 1) {
-        rs_report("export: --scale is for PNG only (an SVG or a PDF is vector, sharp at any size; "
-                  "--size gives a larger page)");
+    if (a->fps > 0 && a->format != RS_FORMAT_GIF) {
+        rs_report("export: --fps N is for an animated GIF (-o FILE.gif)");
+        return 0;
+    }
+    if (a->scale_given && a->format != RS_FORMAT_PNG && a->format != RS_FORMAT_GIF && a->scale != 1) {
+        rs_report("export: --scale is for PNG and GIF only (an SVG or a PDF is vector, sharp at any "
+                  "size; --size gives a larger page)");
         return 0;
     }
     return 1;
@@ -189,6 +194,9 @@ static int take_value(export_args *a, int argc, char **argv, int *i)
             !(a->zoom >= RS_DISTANCE_MIN && a->zoom <= RS_DISTANCE_MAX))
             goto bad;
         a->orbit = 1;
+    } else if ((v = value_of("--fps", argc, argv, i, &missing))) {
+        if (sscanf(v, "%lf%c", &a->fps, &c) != 1 || !(a->fps >= 0.5 && a->fps <= 50))
+            goto bad;
     } else if ((v = value_of("--object", argc, argv, i, &missing))) {
         if (!rs_app_int(v, 0, INT_MAX, &a->object))
             goto bad;
@@ -261,8 +269,8 @@ static int parse_args(export_args *a, int argc, char **argv)
         return 0;
     }
     if (a->format < 0 && (a->format = rs_format_of_path(a->out)) < 0) {
-        rs_report("export: %s: cannot tell the format from the name (end it in .png, .svg or "
-                  ".pdf, or give --format png|svg|pdf)",
+        rs_report("export: %s: cannot tell the format from the name (end it in .png, .svg, .pdf "
+                  "or .gif, or give --format png|svg|pdf|gif)",
                   a->out);
         return 0;
     }
@@ -271,6 +279,12 @@ static int parse_args(export_args *a, int argc, char **argv)
     if (is_lesson(a->scene) && (a->pixel || a->substep || a->range || a->every_given)) {
         rs_report("export: %s: a lesson's slides are its own steps (--pixel, --substep, --range "
                   "and --every are for scenes)",
+                  a->scene);
+        return 0;
+    }
+    if (is_lesson(a->scene) && a->format == RS_FORMAT_GIF) {
+        rs_report("export: %s: a lesson's deck is a PDF or numbered PNG or SVG files (a GIF is for "
+                  "--range)",
                   a->scene);
         return 0;
     }
@@ -334,8 +348,8 @@ static rs_status positions(const export_args *a, const rs_door *door, rs_core *c
 static void stale_frames(const export_args *a, long n)
 {
     char left[4096];
-    if (!a->range || a->format == RS_FORMAT_PDF)
-        return;
+    if (!a->range || (a->format != RS_FORMAT_PNG && a->format != RS_FORMAT_SVG))
+        return; /* a PDF's or a GIF's range is one file */
     rs_export_remove_stale(a->out, (int)n, a->force, left, sizeof left);
     if (left[0])
         rs_report("export: %s: left from an earlier, longer range, not removed (a read-only file "
@@ -357,6 +371,8 @@ static int write_pages(const export_args *a, const rs_door *door, rs_core *core,
     rs_status s = rs_export_open(&x, &o, a->out, &e);
     if (s == RS_OK && a->object >= 0)
         rs_export_object(x, a->object);
+    if (s == RS_OK && a->fps > 0)
+        rs_export_fps(x, a->fps);
     if (s == RS_OK && a->layout_json)
         s = rs_export_report_to(x, a->layout_json, &e);
     for (long i = 0; s == RS_OK && i < n; i++) {

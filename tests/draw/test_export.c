@@ -23,6 +23,7 @@
 #include <unistd.h>
 
 #include <criterion/criterion.h>
+#include <gif_lib.h>
 
 #include "draw/compare.h"
 #include "draw/export.h"
@@ -225,6 +226,51 @@ Test(export, sequence_is_all_or_nothing)
     cr_expect_str_eq(e.file, p);
     cr_expect_str_eq(e.msg, "cannot write: Is a directory");
     cr_expect_eq(entries(), 1, "only the directory that was in the way may remain");
+}
+
+/* A GIF of four pages: one file, four frames of the page's size, each
+ * shown 100/fps hundredths of a second, and the scan's colours at the
+ * cells' centres (giflib's 256 colours a frame keep the picture's few flat
+ * colours, within the rasterisers' allowance). */
+Test(export, a_gif_is_one_file_of_frames)
+{
+    rs_export_opts o = {RS_FORMAT_GIF, RS_PANEL_IMAGE, W, H, 1, 1, NULL, 0};
+    char path[128];
+    snprintf(path, sizeof path, "%s/a.gif", dir);
+    rs_export *x;
+    rs_error e;
+    cr_assert_eq(rs_export_open(&x, &o, path, &e), RS_OK, "%s", e.msg);
+    rs_export_fps(x, 5);
+    for (int i = 0; i < 4; i++)
+        cr_assert_eq(rs_export_page(x, &f.view, NULL, &e), RS_OK, "%s", e.msg);
+    cr_assert_eq(rs_export_close(x, &e), RS_OK, "%s", e.msg);
+    cr_expect_eq(entries(), 1, "one file, no temporary");
+    int err = 0;
+    GifFileType *g = DGifOpenFileName(path, &err);
+    cr_assert_not_null(g);
+    cr_assert_eq(DGifSlurp(g), GIF_OK);
+    cr_expect_eq(g->ImageCount, 4);
+    cr_expect_eq(g->SWidth, W);
+    cr_expect_eq(g->SHeight, H);
+    GraphicsControlBlock gcb;
+    cr_assert_eq(DGifSavedExtensionToGCB(g, 3, &gcb), GIF_OK);
+    cr_expect_eq(gcb.DelayTime, 20, "5 frames a second: 20 hundredths each, not %d", gcb.DelayTime);
+    /* the first frame as an image surface, for cells_match */
+    const SavedImage *im = &g->SavedImages[0];
+    const ColorMapObject *map = im->ImageDesc.ColorMap ? im->ImageDesc.ColorMap : g->SColorMap;
+    cr_assert_not_null(map);
+    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H);
+    unsigned char *d = cairo_image_surface_get_data(s);
+    const int stride = cairo_image_surface_get_stride(s);
+    for (int y = 0; y < H; y++)
+        for (int xx = 0; xx < W; xx++) {
+            const GifColorType c = map->Colors[im->RasterBits[y * W + xx]];
+            ((uint32_t *)(void *)(d + y * stride))[xx] = (uint32_t)c.Red << 16 | (uint32_t)c.Green << 8 | c.Blue;
+        }
+    cairo_surface_mark_dirty(s);
+    cells_match(s, 1, "GIF");
+    cairo_surface_destroy(s);
+    DGifCloseFile(g, &err);
 }
 
 Test(export, full_disk_leaves_nothing)

@@ -100,7 +100,7 @@ stale_frames() {
   ex --range 0,6..4,6 --panel image --size 160x120 -o "$T/st/f.png" --force && [ ! -e "$T/st/f-0008.png" ] && [ "$(count "$T/st")" -eq 7 ]
 }
 usage_errors() {
-  for args in "-o $T/x.gif" "-o $T/x.png --panel window" "-o $T/x.png --pixel 16,0" \
+  for args in "-o $T/x.webp" "-o $T/x.png --panel window" "-o $T/x.png --pixel 16,0" \
               "-o $T/x.png --pixel 5,3 --substep 8" "-o $T/x.png --substep 2" \
               "-o $T/x.png --range 3,0..1,0" "-o $T/x.png --size 10x10" "-o $T/x.png --view front" \
               "-o $T/x.png --errata nope" "--pixel 1,1"; do
@@ -109,7 +109,7 @@ usage_errors() {
     [ "$st" -eq 2 ] || { echo "'$args': exit $st"; return 1; }
     grep -q '^raystep: ' "$T/err" || { echo "'$args': $(cat "$T/err")"; return 1; }
   done
-  [ ! -e "$T/x.png" ] && [ ! -e "$T/x.gif" ]
+  [ ! -e "$T/x.png" ] && [ ! -e "$T/x.webp" ]
   ex -o "$T/x.png" --pixel 5,3 --substep 8 2>&1 | grep -q 'pixel (5, 3) has 7 sub-steps, not 8'
 }
 # options that cannot hold together: exit 2, the reason, nothing written
@@ -124,7 +124,7 @@ conflicts() {
   done
   [ "$(count "$T/cf")" -eq 0 ] &&
   ex -o "$T/cf/a.svg" --format pdf 2>&1 | grep -qF "a.svg: the name says svg but --format says pdf" &&
-  ex -o "$T/cf/s.pdf" --scale 2 2>&1 | grep -qF -- "--scale is for PNG only" &&
+  ex -o "$T/cf/s.pdf" --scale 2 2>&1 | grep -qF -- "--scale is for PNG and GIF only" &&
   ex -o "$T/cf/a.svg" --format svg && ex -o "$T/cf/s.pdf" --scale 1 && ex -o "$T/cf/b.dat" --format pdf &&
   [ "$(count "$T/cf")" -eq 3 ]
 }
@@ -201,6 +201,25 @@ svg_sharp() {
   python3 tests/front/svg_cells.py "$T/big.json" 400 300 2400 1800 "$T/a.rgb" "$T/b.rgb" || return 1
   ex --pixel 5,3 --panel schematic -o "$T/sch.svg" || return 1
   if grep -E '<mask|<filter|mask="|filter="' "$T/sch.svg"; then echo "the schematic has a mask or a filter"; return 1; fi
+}
+# a range as one animated GIF: a frame per step of the range (row 3's 16
+# pixels; the 12 rows and the first pixel with --every row), each shown
+# 100/fps hundredths of a second, looping; --fps for another format and a
+# lesson's deck as a GIF are refused with nothing written
+gif_animation() {
+  mkdir "$T/gif" &&
+  ex --range 0,3..15,3 --panel image --size 400x300 --fps 4 -o "$T/gif/scan.gif" &&
+  [ "$(identify "$T/gif/scan.gif" | wc -l)" -eq 16 ] &&
+  [ "$(identify -format '%T %wx%h\n' "$T/gif/scan.gif" | sort -u)" = "25 400x300" ] &&
+  identify -verbose "$T/gif/scan.gif" | grep -q 'Iterations: 0' &&
+  ex --range 0,0..15,11 --every row -o "$T/gif/rows.gif" &&
+  [ "$(identify "$T/gif/rows.gif" | wc -l)" -eq 13 ] &&
+  [ "$(identify -format '%T\n' "$T/gif/rows.gif" | sort -u)" = 50 ] &&
+  [ "$(count "$T/gif")" -eq 2 ] || return 1
+  ex --range 0,3..15,3 --fps 4 -o "$T/gif/x.png" 2>/dev/null; [ $? -eq 2 ] || return 1
+  ex --range 0,3..15,3 --fps 100 -o "$T/gif/x.gif" 2>/dev/null; [ $? -eq 2 ] || return 1
+  "$BIN" export "$T/deck.lua" -o "$T/gif/deck.gif" 2>/dev/null; [ $? -eq 2 ] || return 1
+  [ "$(count "$T/gif")" -eq 2 ]
 }
 # a symbolic link stays a link to the new file; /dev/stdout, a pipe or a redirected
 # file, is written through and stays what it was
@@ -326,6 +345,7 @@ check "an existing file is replaced whole" replaces_whole
 check "a page of 200 × 71, too small for the picture, is drawn in every format" small_pages
 check "a symbolic link is followed, /dev/stdout written through" links_and_stdout
 check "a lesson deck: a page per slide, its narration as text" deck_pages
+check "a range as an animated GIF: its frames, its rate, looping" gif_animation
 check "a lesson deck in Portuguese" deck_portuguese
 check "a lesson deck as numbered PNG files" deck_files
 check "a deck of one of the course's lessons" deck_of_the_course

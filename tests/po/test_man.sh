@@ -11,7 +11,7 @@ PT=docs/raystep.pt_BR.1
 OUT=${BUILD:-build}/test-logs/man
 mkdir -p "$OUT"
 # Words spelt alike in both languages, and names that stay as they are.
-SHARED="RAYSTEP raystep valgrind as no decimal incremental vertical virtual slide slides pixel pixels PNG SVG PDF JSON Ctrl Shift PgDn PgUp Backspace I NaN
+SHARED="RAYSTEP raystep valgrind as no decimal incremental vertical virtual slide slides pixel pixels PNG SVG PDF GIF giflib JSON Ctrl Shift PgDn PgUp Backspace I NaN
   Po Pa UP VV DXTV DYTV DXTF DYTF VV0 VV1 RX RY Tx Ty alpha tan png svg pdf zoom null
   float double long quad
   x y z s V P H W CPU CSV interface stderr terminal"
