@@ -17,6 +17,7 @@ struct rs_gif {
     cairo_write_func_t write; /* where the bytes go */
     void *closure;
     cairo_status_t status;    /* the first error */
+    uint32_t *last;           /* the previous frame's pixels (0xRRGGBB), w × h, or NULL before the first */
 };
 
 /* giflib's output function: hands the bytes to the cairo writer. */
@@ -34,7 +35,7 @@ rs_gif *rs_gif_open(int w, int h, int delay_cs, cairo_write_func_t write, void *
     rs_gif *g = calloc(1, sizeof *g);
     if (!g)
         return NULL;
-    *g = (rs_gif){NULL, w, h, delay_cs, 0, write, closure, CAIRO_STATUS_SUCCESS};
+    *g = (rs_gif){NULL, w, h, delay_cs, 0, write, closure, CAIRO_STATUS_SUCCESS, NULL};
     int err = 0;
     g->file = EGifOpen(g, put, &err);
     if (!g->file) {
@@ -175,6 +176,34 @@ static int colours_of(const unsigned char *px, int stride, int w, int h, GifColo
     return ok;
 }
 
+/* The rectangle of img's pixels (0xRRGGBB) that differ from the previous
+ * frame's, kept in g->last, which then takes img's: a frame drawn over the
+ * last (DISPOSE_DO_NOT) needs only that part, as ImageMagick's
+ * -layers Optimize writes it. The whole frame the first time; one pixel
+ * when nothing changed. Returns 0 when out of memory. */
+static int changed(rs_gif *g, const unsigned char *data, int stride, int *x0, int *y0, int *x1, int *y1)
+{
+    const int first = g->last == NULL;
+    if (first && !(g->last = malloc((size_t)g->w * (size_t)g->h * sizeof *g->last)))
+        return 0;
+    *x0 = g->w, *y0 = g->h, *x1 = -1, *y1 = -1;
+    for (int y = 0; y < g->h; y++) {
+        const uint32_t *row = (const uint32_t *)(const void *)(data + (size_t)y * (size_t)stride);
+        uint32_t *old = g->last + (size_t)y * (size_t)g->w;
+        for (int x = 0; x < g->w; x++) {
+            const uint32_t c = row[x] & 0xffffff;
+            if (first || old[x] != c) {
+                *x0 = x < *x0 ? x : *x0, *x1 = x > *x1 ? x : *x1;
+                *y0 = y < *y0 ? y : *y0, *y1 = y > *y1 ? y : *y1;
+                old[x] = c;
+            }
+        }
+    }
+    if (*x1 < 0)
+        *x0 = *y0 = *x1 = *y1 = 0;
+    return 1;
+}
+
 cairo_status_t rs_gif_frame(rs_gif *g, cairo_surface_t *img)
 {
     if (g->status != CAIRO_STATUS_SUCCESS)
@@ -182,22 +211,27 @@ cairo_status_t rs_gif_frame(rs_gif *g, cairo_surface_t *img)
     if (!g->started && !(g->started = start(g)))
         return failed(g);
     cairo_surface_flush(img);
-    GifByteType *idx = malloc((size_t)g->w * (size_t)g->h);
+    const unsigned char *data = cairo_image_surface_get_data(img);
+    const int stride = cairo_image_surface_get_stride(img);
+    int x0, y0, x1, y1;
+    if (!changed(g, data, stride, &x0, &y0, &x1, &y1))
+        return failed(g);
+    const int w = x1 - x0 + 1, h = y1 - y0 + 1;
+    GifByteType *idx = malloc((size_t)w * (size_t)h);
     ColorMapObject *map = GifMakeMapObject(256, NULL);
     int used = 0;
     int ok = idx && map &&
-             colours_of(cairo_image_surface_get_data(img), cairo_image_surface_get_stride(img), g->w, g->h,
-                        map->Colors, &used, idx);
+             colours_of(data + (size_t)y0 * (size_t)stride + (size_t)x0 * 4, stride, w, h, map->Colors, &used, idx);
     for (int i = used; ok && i < 256; i++)
         map->Colors[i] = (GifColorType){0, 0, 0}; /* unused entries, written as black */
-    /* the delay, and each frame drawn whole over the last */
+    /* the delay, and the changed part drawn over the last frame */
     GraphicsControlBlock gcb = {DISPOSE_DO_NOT, false, g->delay_cs, NO_TRANSPARENT_COLOR};
     GifByteType ext[4];
     const size_t len = EGifGCBToExtension(&gcb, ext);
     ok = ok && EGifPutExtension(g->file, GRAPHICS_EXT_FUNC_CODE, (int)len, ext) == GIF_OK &&
-         EGifPutImageDesc(g->file, 0, 0, g->w, g->h, false, map) == GIF_OK;
-    for (int y = 0; ok && y < g->h; y++)
-        ok = EGifPutLine(g->file, idx + (size_t)y * (size_t)g->w, g->w) == GIF_OK;
+         EGifPutImageDesc(g->file, x0, y0, w, h, false, map) == GIF_OK;
+    for (int y = 0; ok && y < h; y++)
+        ok = EGifPutLine(g->file, idx + (size_t)y * (size_t)w, w) == GIF_OK;
     GifFreeMapObject(map);
     free(idx);
     return ok ? CAIRO_STATUS_SUCCESS : failed(g);
@@ -213,6 +247,7 @@ cairo_status_t rs_gif_close(rs_gif *g)
                         : !ok                             ? CAIRO_STATUS_WRITE_ERROR
                         : closed                          ? CAIRO_STATUS_SUCCESS
                                                           : failed(g);
+    free(g->last);
     free(g);
     return st;
 }
@@ -224,5 +259,6 @@ void rs_gif_discard(rs_gif *g)
     int err = 0;
     g->status = CAIRO_STATUS_WRITE_ERROR; /* the trailer is not written: put() refuses it */
     EGifCloseFile(g->file, &err);
+    free(g->last);
     free(g);
 }

@@ -2,9 +2,10 @@
  * gif.h — draw: an animated GIF written a frame at a time through giflib,
  * for slide tools that take no PDF sequence.
  *
- * Each frame is a page drawn on a cairo image surface, reduced to its own
- * 256 colours (giflib's median cut, GifQuantizeBuffer) and shown for a
- * fixed delay; the animation loops for ever. The bytes go through a
+ * Each frame is a page drawn on a cairo image surface; only the rectangle
+ * that changed since the last frame is written, drawn over it, reduced to
+ * its own 256 colours (gif.c) and shown for a fixed delay; the animation
+ * loops for ever. The bytes go through a
  * cairo_write_func_t, so that the file is written atomically (file.h) like
  * every other output.
  */

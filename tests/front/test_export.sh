@@ -210,8 +210,19 @@ gif_animation() {
   mkdir "$T/gif" &&
   ex --range 0,3..15,3 --panel image --size 400x300 --fps 4 -o "$T/gif/scan.gif" &&
   [ "$(identify "$T/gif/scan.gif" | wc -l)" -eq 16 ] &&
-  [ "$(identify -format '%T %wx%h\n' "$T/gif/scan.gif" | sort -u)" = "25 400x300" ] &&
-  identify -verbose "$T/gif/scan.gif" | grep -q 'Iterations: 0' &&
+  [ "$(identify -format '%T %Wx%H\n' "$T/gif/scan.gif" | sort -u)" = "25 400x300" ] &&
+  identify -verbose "$T/gif/scan.gif" | grep -q 'Iterations: 0' || return 1
+  # each frame writes only what changed: frames 8 and 16, composed, are the
+  # PNGs of pixels (7, 3) and (15, 3) but for the few text pixels that 256
+  # colours a frame round (2 % of a channel; counted: 4 of 120000)
+  convert "$T/gif/scan.gif" -coalesce "$T/gif/c-%02d.ppm" &&
+  for k in 7 15; do
+    ex --pixel $k,3 --panel image --size 400x300 -o "$T/p$k.png" || return 1
+    d=$(compare -metric AE -fuzz 2% "$T/gif/c-$(printf %02d $k).ppm" "$T/p$k.png" null: 2>&1)
+    echo "frame of pixel ($k, 3): $d pixels differ"
+    [ "$d" -le 100 ] || return 1
+  done
+  rm "$T"/gif/c-*.ppm &&
   ex --range 0,0..15,11 --every row -o "$T/gif/rows.gif" &&
   [ "$(identify "$T/gif/rows.gif" | wc -l)" -eq 13 ] &&
   [ "$(identify -format '%T\n' "$T/gif/rows.gif" | sort -u)" = 50 ] &&

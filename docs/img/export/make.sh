@@ -1,7 +1,7 @@
 #!/bin/sh
 # Makes the example exports of docs/export.md, from the top of the tree:
 #     sh docs/img/export/make.sh
-# Needs build/raystep and, for the GIF, ImageMagick's convert.
+# Needs build/raystep.
 set -e
 B=build/raystep
 S=scenes/lecture-16x12.scene
@@ -15,8 +15,5 @@ $B export $S --pixel 5,3 --panel schematic --view side -o $D/schematic-side.svg
 $B export $S --range 5,3:1..5,3:7 --every sub --panel equations --lang pt -o $D/pixel-5-3-pt.pdf
 # a lesson as a slide deck, in Portuguese
 $B export lessons/02-view-vector.lua --lang pt -o $D/lesson-02-pt.pdf
-# the picture being built along row 3, one frame per pixel, made into a GIF
-t=$(mktemp -d)
-$B export $S --range 0,3..15,3 --panel image --size 400x300 -o "$t/frame.png"
-convert -delay 40 -loop 0 "$t"/frame-*.png -layers Optimize $D/row-3.gif
-rm -rf "$t"
+# the picture being built along row 3, one frame per pixel, as a GIF (0.4 s a frame)
+$B export $S --range 0,3..15,3 --panel image --size 400x300 --fps 2.5 -o $D/row-3.gif
