@@ -45,7 +45,8 @@ check "render -o a hard link to the scene is refused" \
 check "export -o the scene itself is refused" \
   refused "raystep: $T/my.scene: $input_msg" "$BIN" export "$T/my.scene" -o "$T/my.scene" --format png
 check "export -o a hard link to the scene is refused (PDF)" \
-  refused "raystep: $T/hard.png: $input_msg" "$BIN" export "$T/my.scene" -o "$T/hard.png" --format pdf
+  refused "raystep: $T/hard.pdf: $input_msg" \
+  sh -c 'ln -f "$1/my.scene" "$1/hard.pdf" && exec "$2" export "$1/my.scene" -o "$1/hard.pdf"' sh "$T" "$BIN"
 check "the window's --screenshot onto its scene is refused" \
   refused "raystep: $T/link.png: $input_msg" env SDL_VIDEODRIVER=dummy "$BIN" "$T/my.scene" --screenshot "$T/link.png"
 check "bench --accuracy --chart onto a link to the scene is refused at once" \
