@@ -284,7 +284,8 @@ static cairo_status_t png_page(rs_file *f, const rs_export_opts *o, const rs_vie
 static rs_status gif_page(rs_export *x, const rs_view *v, const char *caption, rs_layout_report *rep,
                           rs_error *e)
 {
-    if (!x->gif)
+    if (!x->gif && !(x->gif = rs_gif_open((int)ceil(x->o.w * x->o.scale), (int)ceil(x->o.h * x->o.scale),
+                                          x->delay_cs, rs_file_write, &x->giff)))
         return rs_error_set(e, RS_ERR_NOMEM, x->path, 0, 0, "cannot write: out of memory");
     cairo_status_t cs;
     cairo_surface_t *s = image_page(&x->o, v, caption, rep, x->object, &cs);
@@ -349,21 +350,14 @@ static int source_date(char *out, size_t n)
                : -1;
 }
 
-/* A GIF's one file and its encoder, for the whole export, as a PDF's. */
+/* A GIF's one file, for the whole export, as a PDF's (its encoder starts
+ * with the first frame, once the frame rate is known). */
 static rs_status gif_open(rs_export *x, rs_error *e)
 {
     snprintf(x->last, sizeof x->last, "%s", x->path);
     rs_status st = rs_file_open(&x->giff, x->path, x->o.force, e);
-    if (st != RS_OK)
-        return st;
-    x->have_gif = 1;
-    x->gif = rs_gif_open((int)ceil(x->o.w * x->o.scale), (int)ceil(x->o.h * x->o.scale), x->delay_cs,
-                         rs_file_write, &x->giff);
-    if (x->gif)
-        return RS_OK;
-    rs_file_discard(&x->giff);
-    x->have_gif = 0;
-    return rs_error_set(e, RS_ERR_NOMEM, x->path, 0, 0, "cannot write: out of memory");
+    x->have_gif = st == RS_OK;
+    return st;
 }
 
 rs_status rs_export_open(rs_export **out, const rs_export_opts *o, const char *path, rs_error *e)
@@ -526,14 +520,8 @@ void rs_export_object(rs_export *x, int k) { x->object = k >= 0 ? k : -1; }
 
 void rs_export_fps(rs_export *x, double fps)
 {
-    if (fps >= 0.5 && fps <= 50) {
+    if (fps >= 0.5 && fps <= 50 && !x->gif)
         x->delay_cs = (int)lround(100 / fps);
-        if (x->gif && x->pages == 0) { /* the encoder took the delay it was opened with */
-            rs_gif_discard(x->gif);
-            x->gif = rs_gif_open((int)ceil(x->o.w * x->o.scale), (int)ceil(x->o.h * x->o.scale),
-                                 x->delay_cs, rs_file_write, &x->giff);
-        }
-    }
 }
 
 void rs_export_title(rs_export *x, const char *title)
@@ -584,7 +572,7 @@ rs_status rs_export_close(rs_export *x, rs_error *e)
             st = rs_file_commit(&x->pdf, e);
         x->have_pdf = 0; /* committed, or already discarded by the failure */
     } else if (x->have_gif) {
-        const cairo_status_t cs = rs_gif_close(x->gif);
+        const cairo_status_t cs = x->gif ? rs_gif_close(x->gif) : CAIRO_STATUS_WRITE_ERROR; /* no frame */
         x->gif = NULL;
         st = rs_file_finish(&x->giff, cs, e);
         if (st == RS_OK)
