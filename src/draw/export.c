@@ -11,16 +11,20 @@
 
 #include <cairo-pdf.h>
 #include <cairo-svg.h>
+#include <dirent.h>
 #include <errno.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <strings.h>
+#include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
 
 #include "draw/file.h"
+#include "draw/gif.h"
 #include "draw/layout.h"
 #include "draw/layout_report.h"
 #include "draw/text.h"
@@ -43,10 +47,15 @@ struct rs_export {
     int have_report;     /* 1 while it is open, before the page */
     int report_done;     /* 1 once the page's report is written, to be named with the page */
     int failed;          /* a page failed: nothing may take its name */
+    int object;          /* the equations panel's one object (rs_export_object), −1: all */
+    rs_file giff;        /* a GIF's file, open for the whole export */
+    int have_gif;
+    rs_gif *gif;         /* its encoder, once the file is open */
+    int delay_cs;        /* a GIF frame's time, in hundredths of a second (rs_export_fps) */
     char last[4096];     /* name of the last page's file */
 };
 
-static const char *const format_names[RS_FORMAT_COUNT] = {"png", "svg", "pdf"};
+static const char *const format_names[RS_FORMAT_COUNT] = {"png", "svg", "pdf", "gif"};
 
 int rs_format_parse(const char *name)
 {
@@ -97,6 +106,60 @@ void rs_export_numbered(const char *path, int index, char *buf, size_t n)
     const char *ext = extension(path);
     const int stem = ext ? (int)(ext - 1 - path) : (int)strlen(path);
     snprintf(buf, n, "%.*s-%04d%s%s", stem, path, index + 1, ext ? "." : "", ext ? ext : "");
+}
+
+/* The number of a numbered name "STEM-NNNN.EXT" of base (its last path
+ * component, stem_n bytes of stem then ext), as rs_export_numbered writes
+ * it: four digits or more, no leading zero beyond four; −1 if name is not
+ * one. */
+static long numbered_index(const char *name, const char *base, size_t stem_n, const char *ext)
+{
+    if (strncmp(name, base, stem_n) != 0 || name[stem_n] != '-')
+        return -1;
+    const char *d = name + stem_n + 1, *p = d;
+    long v = 0;
+    while (*p >= '0' && *p <= '9' && v <= INT_MAX)
+        v = v * 10 + (*p++ - '0');
+    const size_t digits = (size_t)(p - d);
+    if (digits < 4 || (digits > 4 && *d == '0') || v > INT_MAX)
+        return -1;
+    if (ext ? (*p != '.' || strcmp(p + 1, ext) != 0) : *p != '\0')
+        return -1;
+    return v;
+}
+
+int rs_export_remove_stale(const char *path, int count, int force, char *left, size_t n)
+{
+    const char *slash = strrchr(path, '/'), *ext = extension(path);
+    const char *base = slash ? slash + 1 : path;
+    const size_t stem_n = ext ? (size_t)(ext - 1 - base) : strlen(base);
+    char dir[4096], name[sizeof dir + 256];
+    snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - path + 1) : 1, slash ? path : ".");
+    if (n)
+        left[0] = '\0';
+    DIR *d = opendir(dir);
+    if (!d)
+        return 0;
+    int removed = 0;
+    long first_left = LONG_MAX;
+    const struct dirent *de;
+    while ((de = readdir(d)) != NULL) {
+        const long k = numbered_index(de->d_name, base, stem_n, ext);
+        if (k <= count)
+            continue;
+        snprintf(name, sizeof name, "%s%s", slash ? dir : "", de->d_name);
+        struct stat sb;
+        rs_error e;
+        if (lstat(name, &sb) == 0 && S_ISREG(sb.st_mode) && rs_file_check(name, force, &e) == RS_OK &&
+            unlink(name) == 0) {
+            removed++;
+        } else if (k < first_left) {
+            first_left = k;
+            snprintf(left, n, "%s", name);
+        }
+    }
+    closedir(d);
+    return removed;
 }
 
 /* ---- drawing a page ------------------------------------------------------------ */
@@ -157,7 +220,7 @@ rs_rect rs_export_panel_rect(double w, double h)
  * what belongs to a live window (pointer, key help, the quit question, the
  * frame time, the "? keys" hint) stays out. */
 static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, double device_scale,
-                      const char *caption, rs_layout_report *rep)
+                      const char *caption, rs_layout_report *rep, int object)
 {
     rs_layout_report_attach(cr, rep);
     rs_view v = *v0;
@@ -182,7 +245,7 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
         case RS_PANEL_IMAGE: rs_draw_image(cr, r, &v); break;
         case RS_PANEL_SCHEMATIC: rs_draw_schematic(cr, r, &v); break;
         case RS_PANEL_CODE: rs_draw_code(cr, r, &v); break;
-        default: rs_draw_equations(cr, r, &v); break;
+        default: rs_draw_equations_page(cr, r, &v, object); break;
         }
     }
     rs_layout_report_attach(cr, NULL);
@@ -190,31 +253,59 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
 
 /* ---- formats --------------------------------------------------------------------- */
 
-/* One PNG page into f: an image surface of the page's size times the scale. */
-static cairo_status_t png_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption,
-                               rs_layout_report *rep)
+/* One page drawn on an image surface of the page's size times the scale
+ * (a PNG, a GIF's frame); *cs gets the drawing's status. */
+static cairo_surface_t *image_page(const rs_export_opts *o, const rs_view *v, const char *caption,
+                                   rs_layout_report *rep, int object, cairo_status_t *cs)
 {
     const int pw = (int)ceil(o->w * o->scale), ph = (int)ceil(o->h * o->scale);
     cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, pw, ph);
     cairo_t *cr = cairo_create(s);
     cairo_scale(cr, o->scale, o->scale);
-    draw_page(cr, o, v, o->scale, caption, rep);
-    cairo_status_t cs = cairo_status(cr);
+    draw_page(cr, o, v, o->scale, caption, rep, object);
+    *cs = cairo_status(cr);
     cairo_destroy(cr);
+    return s;
+}
+
+/* One PNG page into f. */
+static cairo_status_t png_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption,
+                               rs_layout_report *rep, int object)
+{
+    cairo_status_t cs;
+    cairo_surface_t *s = image_page(o, v, caption, rep, object, &cs);
     if (cs == CAIRO_STATUS_SUCCESS)
         cs = cairo_surface_write_to_png_stream(s, rs_file_write, f);
     cairo_surface_destroy(s);
     return cs;
 }
 
+/* One GIF frame: the page on an image surface, appended to the animation. */
+static rs_status gif_page(rs_export *x, const rs_view *v, const char *caption, rs_layout_report *rep,
+                          rs_error *e)
+{
+    if (!x->gif && !(x->gif = rs_gif_open((int)ceil(x->o.w * x->o.scale), (int)ceil(x->o.h * x->o.scale),
+                                          x->delay_cs, rs_file_write, &x->giff)))
+        return rs_error_set(e, RS_ERR_NOMEM, x->path, 0, 0, "cannot write: out of memory");
+    cairo_status_t cs;
+    cairo_surface_t *s = image_page(&x->o, v, caption, rep, x->object, &cs);
+    if (cs == CAIRO_STATUS_SUCCESS)
+        cs = rs_gif_frame(x->gif, s);
+    cairo_surface_destroy(s);
+    if (cs == CAIRO_STATUS_SUCCESS && !x->giff.failed)
+        return RS_OK;
+    return rs_error_set(e, cs == CAIRO_STATUS_NO_MEMORY ? RS_ERR_NOMEM : RS_ERR_IO, x->path, 0, 0,
+                        "cannot write: %s", x->giff.err ? strerror(x->giff.err) : cairo_status_to_string(cs));
+}
+
 /* One SVG page into f, in px so that its natural size is the PNG's at scale 1. */
 static cairo_status_t svg_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption,
-                               rs_layout_report *rep)
+                               rs_layout_report *rep, int object)
 {
     cairo_surface_t *s = cairo_svg_surface_create_for_stream(rs_file_write, f, o->w, o->h);
     cairo_svg_surface_set_document_unit(s, CAIRO_SVG_UNIT_PX);
     cairo_t *cr = cairo_create(s);
-    draw_page(cr, o, v, 1, caption, rep);
+    draw_page(cr, o, v, 1, caption, rep, object);
     cairo_status_t cs = cairo_status(cr);
     cairo_destroy(cr);
     cairo_surface_finish(s);
@@ -259,11 +350,22 @@ static int source_date(char *out, size_t n)
                : -1;
 }
 
+/* A GIF's one file, for the whole export, as a PDF's (its encoder starts
+ * with the first frame, once the frame rate is known). */
+static rs_status gif_open(rs_export *x, rs_error *e)
+{
+    snprintf(x->last, sizeof x->last, "%s", x->path);
+    rs_status st = rs_file_open(&x->giff, x->path, x->o.force, e);
+    x->have_gif = st == RS_OK;
+    return st;
+}
+
 rs_status rs_export_open(rs_export **out, const rs_export_opts *o, const char *path, rs_error *e)
 {
     *out = NULL;
     if (!(o->w >= 1 && o->h >= 1 && o->scale > 0) ||
-        (o->format == RS_FORMAT_PNG && (o->w * o->scale > MAX_SIDE || o->h * o->scale > MAX_SIDE)))
+        ((o->format == RS_FORMAT_PNG || o->format == RS_FORMAT_GIF) &&
+         (o->w * o->scale > MAX_SIDE || o->h * o->scale > MAX_SIDE)))
         return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0,
                             "a page of %g × %g at scale %g cannot be made (at most %g pixels a side)",
                             o->w, o->h, o->scale, MAX_SIDE);
@@ -283,6 +385,8 @@ rs_status rs_export_open(rs_export **out, const rs_export_opts *o, const char *p
     strcpy(x->path, path);
     x->o = *o;
     x->o.title = NULL;
+    x->object = -1;
+    x->delay_cs = 50;
     rs_status st;
     if (o->format == RS_FORMAT_PDF) {
         snprintf(x->last, sizeof x->last, "%s", path);
@@ -298,6 +402,8 @@ rs_status rs_export_open(rs_export **out, const rs_export_opts *o, const char *p
                 cairo_pdf_surface_set_metadata(x->doc, CAIRO_PDF_METADATA_MOD_DATE, made);
             }
         }
+    } else if (o->format == RS_FORMAT_GIF) {
+        st = gif_open(x, e);
     } else {
         st = next_file(x, e);
     }
@@ -353,7 +459,7 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
     rs_status st = RS_OK;
     rs_layout_report *rep = NULL;
     if (x->have_report) { /* of the picture in its own pixels: a PNG's are the page's times the scale */
-        const int png = x->o.format == RS_FORMAT_PNG;
+        const int png = x->o.format == RS_FORMAT_PNG || x->o.format == RS_FORMAT_GIF;
         if (!(rep = rs_layout_report_new(png ? ceil(x->o.w * x->o.scale) : x->o.w,
                                          png ? ceil(x->o.h * x->o.scale) : x->o.h))) {
             x->failed = 1;
@@ -362,7 +468,7 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
     }
     if (x->o.format == RS_FORMAT_PDF) {
         cairo_t *cr = cairo_create(x->doc);
-        draw_page(cr, &x->o, v, 1, caption, rep);
+        draw_page(cr, &x->o, v, 1, caption, rep, x->object);
         cairo_show_page(cr);
         cairo_status_t cs = cairo_status(cr);
         cairo_destroy(cr);
@@ -372,11 +478,13 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
             st = rs_error_set(e, cs == CAIRO_STATUS_NO_MEMORY ? RS_ERR_NOMEM : RS_ERR_IO, x->path, 0,
                               0, "cannot write: %s",
                               x->pdf.err ? strerror(x->pdf.err) : cairo_status_to_string(cs));
+    } else if (x->o.format == RS_FORMAT_GIF) {
+        st = gif_page(x, v, caption, rep, e);
     } else {
         st = next_file(x, e);
         if (st == RS_OK) {
-            cairo_status_t cs = x->o.format == RS_FORMAT_PNG ? png_page(&x->next, &x->o, v, caption, rep)
-                                                             : svg_page(&x->next, &x->o, v, caption, rep);
+            cairo_status_t cs = x->o.format == RS_FORMAT_PNG ? png_page(&x->next, &x->o, v, caption, rep, x->object)
+                                                             : svg_page(&x->next, &x->o, v, caption, rep, x->object);
             x->have_next = 0;
             st = rs_file_finish(&x->next, cs, e);
             if (st == RS_OK)
@@ -408,6 +516,14 @@ rs_status rs_export_report_to(rs_export *x, const char *path, rs_error *e)
     return st;
 }
 
+void rs_export_object(rs_export *x, int k) { x->object = k >= 0 ? k : -1; }
+
+void rs_export_fps(rs_export *x, double fps)
+{
+    if (fps >= 0.5 && fps <= 50 && !x->gif)
+        x->delay_cs = (int)lround(100 / fps);
+}
+
 void rs_export_title(rs_export *x, const char *title)
 {
     if (x->doc && title && *title)
@@ -426,6 +542,9 @@ void rs_export_discard(rs_export *x)
         cairo_surface_destroy(x->doc); /* finishes into the temporary, which goes next */
     if (x->have_pdf)
         rs_file_discard(&x->pdf);
+    rs_gif_discard(x->gif);
+    if (x->have_gif)
+        rs_file_discard(&x->giff);
     if (x->have_next)
         rs_file_discard(&x->next);
     for (int i = 0; i < x->nfiles; i++)
@@ -452,6 +571,13 @@ rs_status rs_export_close(rs_export *x, rs_error *e)
         if (st == RS_OK)
             st = rs_file_commit(&x->pdf, e);
         x->have_pdf = 0; /* committed, or already discarded by the failure */
+    } else if (x->have_gif) {
+        const cairo_status_t cs = x->gif ? rs_gif_close(x->gif) : CAIRO_STATUS_WRITE_ERROR; /* no frame */
+        x->gif = NULL;
+        st = rs_file_finish(&x->giff, cs, e);
+        if (st == RS_OK)
+            st = rs_file_commit(&x->giff, e);
+        x->have_gif = 0; /* committed, or already discarded by the failure */
     } else {
         st = name_batch(x, e);
     }

@@ -46,6 +46,9 @@ typedef struct export_args {
     int force;                 /* --force: a read-only file may be replaced */
     int reading_given;         /* 1 once a reading option was read */
     int every_given;
+    int format_given, scale_given; /* --format and --scale were on the command line */
+    int object;                    /* --object K: the equations panel's one object, −1: all */
+    double fps;                    /* --fps N: a GIF's frames a second, 0 if not given */
 } export_args;
 
 /* The value of option `name` at argv[*i] ("--name VALUE" or "--name=VALUE"),
@@ -66,6 +69,63 @@ static const char *value_of(const char *name, int argc, char **argv, int *i, int
     }
     *i += 2;
     return argv[*i - 1];
+}
+
+/* ---- what may be asked together ------------------------------------------------- */
+
+/* The words an option of a fixed set of values takes, for its message, or
+ * NULL for one that takes a number or a step. */
+static const char *allowed_values(const char *opt)
+{
+    static const char *const sets[][2] = {
+        {"--panel", "image, schematic, code, equations, all"},
+        {"--format", "png, svg, pdf, gif"},
+        {"--every", "sub, pixel, row"},
+        {"--theme", "light, dark"},
+        {"--view", "behind, side, top"},
+    };
+    const size_t n = strcspn(opt, "=");
+    for (size_t i = 0; i < sizeof sets / sizeof sets[0]; i++)
+        if (strlen(sets[i][0]) == n && strncmp(opt, sets[i][0], n) == 0)
+            return sets[i][1];
+    return NULL;
+}
+
+/* Options that cannot hold together are refused before anything is drawn:
+ * a --format other than the one the name's extension says (a PDF named
+ * a.svg would open as neither), and --scale, which only a PNG has (an SVG
+ * or PDF is drawn in units, at every scale at once). Returns 1 if none. */
+static int agrees(const export_args *a)
+{
+    const int named = rs_format_of_path(a->out);
+    if (a->format_given && named >= 0 && named != a->format) {
+        rs_report("export: %s: the name says %s but --format says %s (give one, or make them agree)",
+                  a->out, rs_format_name((rs_format)named), rs_format_name((rs_format)a->format));
+        return 0;
+    }
+    if (a->object >= 0 && a->panel != RS_PANEL_EQUATIONS) {
+        rs_report("export: --object K is for --panel equations (one object's equations)");
+        return 0;
+    }
+    if (a->fps > 0 && a->format != RS_FORMAT_GIF) {
+        rs_report("export: --fps N is for an animated GIF (-o FILE.gif)");
+        return 0;
+    }
+    if (a->scale_given && a->format != RS_FORMAT_PNG && a->format != RS_FORMAT_GIF && a->scale != 1) {
+        rs_report("export: --scale is for PNG and GIF only (an SVG or a PDF is vector, sharp at any "
+                  "size; --size gives a larger page)");
+        return 0;
+    }
+    return 1;
+}
+
+/* The PDF's title: the scene file's name without its folders, so that it
+ * says nothing of where the file was, and two exports from different
+ * folders are the same file. */
+static const char *title_of(const char *scene)
+{
+    const char *slash = strrchr(scene, '/');
+    return slash && slash[1] ? slash + 1 : scene;
 }
 
 /* Reads one option that takes a value. Returns 1 if argv[*i] was one (and
@@ -100,6 +160,7 @@ static int take_value(export_args *a, int argc, char **argv, int *i)
     } else if ((v = value_of("--format", argc, argv, i, &missing))) {
         if ((a->format = rs_format_parse(v)) < 0)
             goto bad;
+        a->format_given = 1;
     } else if ((v = value_of("--panel", argc, argv, i, &missing))) {
         if ((a->panel = rs_export_panel_parse(v)) == -2)
             goto bad;
@@ -112,6 +173,7 @@ static int take_value(export_args *a, int argc, char **argv, int *i)
     } else if ((v = value_of("--scale", argc, argv, i, &missing))) {
         if (sscanf(v, "%lf%c", &a->scale, &c) != 1 || !(a->scale >= 0.25 && a->scale <= 8))
             goto bad;
+        a->scale_given = 1;
     } else if ((v = value_of("--font-scale", argc, argv, i, &missing))) {
         if (sscanf(v, "%lf%c", &a->font_scale, &c) != 1 ||
             !(a->font_scale >= RS_FONT_SCALE_MIN && a->font_scale <= RS_FONT_SCALE_MAX))
@@ -140,6 +202,12 @@ static int take_value(export_args *a, int argc, char **argv, int *i)
             !(a->zoom >= RS_DISTANCE_MIN && a->zoom <= RS_DISTANCE_MAX))
             goto bad;
         a->orbit = 1;
+    } else if ((v = value_of("--fps", argc, argv, i, &missing))) {
+        if (sscanf(v, "%lf%c", &a->fps, &c) != 1 || !(a->fps >= 0.5 && a->fps <= 50))
+            goto bad;
+    } else if ((v = value_of("--object", argc, argv, i, &missing))) {
+        if (!rs_app_int(v, 0, INT_MAX, &a->object))
+            goto bad;
     } else if (missing) {
         rs_report("export: %s: missing value (see raystep --help)", opt);
         return -1;
@@ -148,7 +216,12 @@ static int take_value(export_args *a, int argc, char **argv, int *i)
     }
     return 1;
 bad:
-    rs_report("export: %.*s: bad value '%s' (see raystep --help)", (int)strcspn(opt, "="), opt, v);
+    if (allowed_values(opt))
+        rs_report("export: %.*s: bad value '%s'; valid: %s", (int)strcspn(opt, "="), opt, v,
+                  allowed_values(opt));
+    else
+        rs_report("export: %.*s: bad value '%s' (see raystep export --help)", (int)strcspn(opt, "="),
+                  opt, v);
     return -1;
 }
 
@@ -204,14 +277,22 @@ static int parse_args(export_args *a, int argc, char **argv)
         return 0;
     }
     if (a->format < 0 && (a->format = rs_format_of_path(a->out)) < 0) {
-        rs_report("export: %s: cannot tell the format from the name (end it in .png, .svg or "
-                  ".pdf, or give --format png|svg|pdf)",
+        rs_report("export: %s: cannot tell the format from the name (end it in .png, .svg, .pdf "
+                  "or .gif, or give --format png|svg|pdf|gif)",
                   a->out);
         return 0;
     }
+    if (!agrees(a))
+        return 0;
     if (is_lesson(a->scene) && (a->pixel || a->substep || a->range || a->every_given)) {
         rs_report("export: %s: a lesson's slides are its own steps (--pixel, --substep, --range "
                   "and --every are for scenes)",
+                  a->scene);
+        return 0;
+    }
+    if (is_lesson(a->scene) && a->format == RS_FORMAT_GIF) {
+        rs_report("export: %s: a lesson's deck is a PDF or numbered PNG or SVG files (a GIF is for "
+                  "--range)",
                   a->scene);
         return 0;
     }
@@ -274,18 +355,37 @@ static rs_status positions(const export_args *a, const rs_door *door, rs_core *c
     return s;
 }
 
+/* After a range written as numbered files: the frames beyond its last that
+ * an earlier, longer range to the same name left are removed, so that
+ * STEM-*.EXT is this range and no more; one that may not be removed is said. */
+static void stale_frames(const export_args *a, long n)
+{
+    char left[4096];
+    if (!a->range || (a->format != RS_FORMAT_PNG && a->format != RS_FORMAT_SVG))
+        return; /* a PDF's or a GIF's range is one file */
+    rs_export_remove_stale(a->out, (int)n, a->force, left, sizeof left);
+    if (left[0])
+        rs_report("export: %s: left from an earlier, longer range, not removed (a read-only file "
+                  "needs --force; an input or a folder is never removed)",
+                  left);
+}
+
 /* Draws every position into the export and closes it. Returns the exit status. */
 static int write_pages(const export_args *a, const rs_door *door, rs_core *core, const long long *pos,
                        long n, rs_view *v)
 {
-    rs_export_opts o = {(rs_format)a->format, a->panel, a->w, a->h, a->scale, a->range != NULL, a->scene,
-                        a->force};
+    rs_export_opts o = {(rs_format)a->format, a->panel, a->w, a->h, a->scale, a->range != NULL,
+                        title_of(a->scene), a->force};
     if (o.w <= 0)
         rs_export_default_size(a->panel, &o.w, &o.h);
     rs_export *x;
     rs_error e;
     char line[1024];
     rs_status s = rs_export_open(&x, &o, a->out, &e);
+    if (s == RS_OK && a->object >= 0)
+        rs_export_object(x, a->object);
+    if (s == RS_OK && a->fps > 0)
+        rs_export_fps(x, a->fps);
     if (s == RS_OK && a->layout_json)
         s = rs_export_report_to(x, a->layout_json, &e);
     for (long i = 0; s == RS_OK && i < n; i++) {
@@ -306,8 +406,10 @@ static int write_pages(const export_args *a, const rs_door *door, rs_core *core,
     } else if (x) {
         s = rs_export_close(x, &e);
     }
-    if (s == RS_OK)
+    if (s == RS_OK) {
+        stale_frames(a, n);
         return RS_EXIT_OK;
+    }
     rs_error_format_tr(&e, rs_tr, line, sizeof line);
     if (n > 1) {
         if (named > 0)
@@ -327,7 +429,7 @@ int rs_cmd_export(int argc, char **argv)
     export_args a = {.reading = rs_options_default(), .every = RS_EVERY_PIXEL, .format = -1,
                      .panel = RS_EXPORT_ALL, .scale = 1, .theme = RS_THEME_LIGHT,
                      .lang = rs_lang_current(), /* main() took --lang */
-                     .preset = -1, .font_scale = 1, .camera = -1};
+                     .preset = -1, .font_scale = 1, .camera = -1, .object = -1};
     if (!parse_args(&a, argc, argv))
         return RS_EXIT_INPUT;
     if (is_lesson(a.scene)) {
@@ -354,7 +456,12 @@ int rs_cmd_export(int argc, char **argv)
     int status;
     long long *pos = NULL;
     long n = 0;
-    if (positions(&a, door, core, &pos, &n, &e) != RS_OK) {
+    const int nobjects = door->state(core)->nobjects;
+    if (a.object >= nobjects) {
+        rs_report("export: --object %d: %s has %d objects (0 to %d)", a.object, a.scene, nobjects,
+                  nobjects - 1);
+        status = RS_EXIT_INPUT;
+    } else if (positions(&a, door, core, &pos, &n, &e) != RS_OK) {
         char m[sizeof e.msg * 2];
         rs_error_text(&e, rs_tr, m, sizeof m);
         rs_report("export: %s", m);

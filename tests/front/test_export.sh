@@ -99,8 +99,24 @@ range_all_or_nothing() {
   mkdir -p "$T/aon/frame-0003.png" &&
   fails_cleanly "frame-0003.png: cannot write: Is a directory" "$T/aon" --range 0,0..5,0 -o "$T/aon/frame.png"
 }
+# a shorter range to the same name removes the longer one's later frames
+# (f-0006 to f-0016, and f-0018 past a gap), and nothing else: another
+# extension, another stem; a read-only stale frame stays without --force and is said
+stale_frames() {
+  mkdir "$T/st" && ex --range 0,6..15,6 --panel image --size 160x120 -o "$T/st/f.png" &&
+  [ "$(count "$T/st")" -eq 16 ] && touch "$T/st/f-0018.png" "$T/st/f-0017.svg" "$T/st/g-0009.png" &&
+  ex --range 0,6..4,6 --panel image --size 160x120 -o "$T/st/f.png" || return 1
+  echo "left: $(ls "$T/st" | tr '\n' ' ')"
+  [ "$(ls "$T/st" | tr '\n' ' ')" = "f-0001.png f-0002.png f-0003.png f-0004.png f-0005.png f-0017.svg g-0009.png " ] &&
+  ex --range 0,6..9,6 --panel image --size 160x120 -o "$T/st/f.png" && chmod a-w "$T/st/f-0008.png" &&
+  ex --range 0,6..4,6 --panel image --size 160x120 -o "$T/st/f.png" 2>"$T/err" || return 1
+  cat "$T/err"
+  grep -qF "f-0008.png: left from an earlier, longer range, not removed" "$T/err" && [ -e "$T/st/f-0008.png" ] &&
+  [ ! -e "$T/st/f-0006.png" ] && [ ! -e "$T/st/f-0009.png" ] &&
+  ex --range 0,6..4,6 --panel image --size 160x120 -o "$T/st/f.png" --force && [ ! -e "$T/st/f-0008.png" ] && [ "$(count "$T/st")" -eq 7 ]
+}
 usage_errors() {
-  for args in "-o $T/x.gif" "-o $T/x.png --panel window" "-o $T/x.png --pixel 16,0" \
+  for args in "-o $T/x.webp" "-o $T/x.png --panel window" "-o $T/x.png --pixel 16,0" \
               "-o $T/x.png --pixel 5,3 --substep 8" "-o $T/x.png --substep 2" \
               "-o $T/x.png --range 3,0..1,0" "-o $T/x.png --size 10x10" "-o $T/x.png --view front" \
               "-o $T/x.png --errata nope" "--pixel 1,1" "-o $T/x.png --camera DXTX" \
@@ -110,8 +126,128 @@ usage_errors() {
     [ "$st" -eq 2 ] || { echo "'$args': exit $st"; return 1; }
     grep -q '^raystep: ' "$T/err" || { echo "'$args': $(cat "$T/err")"; return 1; }
   done
-  [ ! -e "$T/x.png" ] && [ ! -e "$T/x.gif" ]
+  [ ! -e "$T/x.png" ] && [ ! -e "$T/x.webp" ]
   ex -o "$T/x.png" --pixel 5,3 --substep 8 2>&1 | grep -q 'pixel (5, 3) has 7 sub-steps, not 8'
+}
+# options that cannot hold together: exit 2, the reason, nothing written
+conflicts() {
+  mkdir "$T/cf" || return 1
+  for args in "-o $T/cf/a.svg --format pdf" "-o $T/cf/a.png --format svg" "-o $T/cf/s.pdf --scale 2" \
+              "-o $T/cf/s.svg --scale 0.5" "-o $T/cf/s.dat --format pdf --scale 2"; do
+    # shellcheck disable=SC2086
+    ex $args 2>"$T/err"; st=$?
+    echo "'$args': exit $st: $(cat "$T/err")"
+    [ "$st" -eq 2 ] || return 1
+  done
+  [ "$(count "$T/cf")" -eq 0 ] &&
+  ex -o "$T/cf/a.svg" --format pdf 2>&1 | grep -qF "a.svg: the name says svg but --format says pdf" &&
+  ex -o "$T/cf/s.pdf" --scale 2 2>&1 | grep -qF -- "--scale is for PNG and GIF only" &&
+  ex -o "$T/cf/a.svg" --format svg && ex -o "$T/cf/s.pdf" --scale 1 && ex -o "$T/cf/b.dat" --format pdf &&
+  [ "$(count "$T/cf")" -eq 3 ]
+}
+# a bad value of a fixed set lists the set; a missing folder is named
+messages() {
+  ex -o "$T/x.png" --panel schematics 2>&1 |
+    grep -qF "export: --panel: bad value 'schematics'; valid: image, schematic, code, equations, all" &&
+  ex -o "$T/x.png" --every=col 2>&1 | grep -qF "; valid: sub, pixel, row" &&
+  ex -o "$T/x.png" --theme grey 2>&1 | grep -qF "; valid: light, dark" &&
+  ex -o "$T/missing/dir/a.png" 2>&1 | grep -qF "missing/dir/a.png: cannot write: the folder $T/missing/dir does not exist" &&
+  [ ! -e "$T/missing" ] && [ ! -e "$T/x.png" ]
+}
+# every command answers --help (and -h) on standard output with its own usage and options
+command_help() {
+  for c in debug render trace export bench lesson check; do
+    "$BIN" $c --help >"$T/h" 2>"$T/herr"; st=$?
+    [ "$st" -eq 0 ] && [ ! -s "$T/herr" ] && grep -q "^raystep $c" "$T/h" && grep -q -- '--precision' "$T/h" ||
+      { echo "$c: exit $st: $(cat "$T/h" "$T/herr")"; return 1; }
+  done
+  "$BIN" export --help | grep -q -- '--panel PANEL' && "$BIN" export "$SCENE" -h | grep -q -- '--range FROM..TO' &&
+  "$BIN" render -h | grep -q -- '--stats' && ! "$BIN" render -h | grep -q -- '--panel' &&
+  "$BIN" bench --help | grep -q -- '--accuracy' && "$BIN" --lang pt export --help | grep -q 'opções de export'
+}
+# the PDF's title is the scene file's name, not the folders it was given with
+pdf_title() {
+  ex -o "$T/t1.pdf" && "$BIN" export "$(pwd)/$SCENE" -o "$T/t2.pdf" &&
+  pdfinfo "$T/t1.pdf" | grep -q '^Title: *lecture-16x12.scene$' &&
+  pdfinfo "$T/t2.pdf" | grep -q '^Title: *lecture-16x12.scene$'
+}
+# the equations panel in a file holds the whole derivation: every object's
+# discriminant and roots as the trace gives them (rounded to the panel's four
+# significant digits, minus as U+2212), the pixel and V, and no scroll note or
+# key; --object K keeps that object's lines (and the outcome) alone
+sig4() { printf '%.4g' "$1" | sed 's/^-/−/'; }
+trace_values() { # trace_values SCENE X,Y: Δ and the roots of every object, one a line
+  "$BIN" trace "$1" --pixel "$2" | sed -n 's/^ *Δ = \(.*\)/\1/p; s/^ *roots *\(s = .*\)/\1/p' |
+    sed 's/s = //g; s/, /\n/g' | grep -v '^none$'
+}
+equations_whole() {
+  trace_values scenes/lecture.scene 160,120 >"$T/want" && [ "$(wc -l <"$T/want")" -ge 6 ] || return 1
+  for args in "" "--size 1280x720" "--size 1280x720 --font-scale 1.6" "--size 640x480"; do
+    # shellcheck disable=SC2086
+    "$BIN" export scenes/lecture.scene --pixel 160,120 --panel equations $args -o "$T/eqw.pdf" &&
+      pdftotext "$T/eqw.pdf" "$T/eqw.txt" || return 1
+    while read -r x; do
+      grep -qF -- "$(sig4 "$x")" "$T/eqw.txt" || { echo "'$args': no $(sig4 "$x")"; return 1; }
+    done <"$T/want"
+    for w in 'Pixel (x, y) = (160, 120)' '−3.98' 'object 0' 'object 1' 'object 2' 'object 3' 'is nearest'; do
+      grep -qF -- "$w" "$T/eqw.txt" || { echo "'$args': no '$w'"; return 1; }
+    done
+    if grep -E 'more lines|▲|▼|Ctrl|wheel' "$T/eqw.txt"; then echo "'$args': a scroll note"; return 1; fi
+  done
+  "$BIN" export scenes/lecture.scene --pixel 160,120 --panel equations --object 2 -o "$T/eq2.pdf" &&
+    pdftotext "$T/eq2.pdf" "$T/eq2.txt" && grep -qF '−1284' "$T/eq2.txt" && grep -qF 'object 2' "$T/eq2.txt" &&
+    ! grep -qF '479.6' "$T/eq2.txt" && ! grep -qF 'object 3' "$T/eq2.txt" && grep -qF 'is nearest' "$T/eq2.txt" &&
+    ! ex --object 1 -o "$T/eq3.pdf" 2>/dev/null && ! ex --panel equations --object 4 -o "$T/eq3.pdf" 2>/dev/null &&
+    [ ! -e "$T/eq3.pdf" ] &&
+  # a page too small for every line at the smallest type says what it leaves out
+  "$BIN" export scenes/lecture.scene --pixel 160,120 --panel equations --size 400x300 -o "$T/eq4.pdf" &&
+    pdftotext "$T/eq4.pdf" - | tr '\n' ' ' | grep -qF 'more lines: a larger page (--size) shows them'
+}
+# SVG keeps pixels sharp: a 400 × 300 picture (past the size drawn cell by
+# cell) on a 2400 × 1800 page, rendered by rsvg-convert, shows in the middle
+# of every cell exactly the PNG's colour (tests/front/svg_cells.py reads the
+# picture's place from the layout report); the schematic's virtual screen
+# is drawn with no mask or filter
+svg_sharp() {
+  command -v rsvg-convert >/dev/null && command -v python3 >/dev/null || return 0
+  sed 's/^screen .*/screen 400 300/' scenes/lecture.scene >"$T/big.scene" &&
+  "$BIN" export "$T/big.scene" --panel image --size 2400x1800 -o "$T/big.png" --layout-json "$T/big.json" &&
+  "$BIN" export "$T/big.scene" --panel image --size 2400x1800 -o "$T/big.svg" &&
+  rsvg-convert "$T/big.svg" -o "$T/big-svg.png" &&
+  convert "$T/big.png" -depth 8 "rgb:$T/a.rgb" && convert "$T/big-svg.png" -depth 8 "rgb:$T/b.rgb" &&
+  python3 tests/front/svg_cells.py "$T/big.json" 400 300 2400 1800 "$T/a.rgb" "$T/b.rgb" || return 1
+  ex --pixel 5,3 --panel schematic -o "$T/sch.svg" || return 1
+  if grep -E '<mask|<filter|mask="|filter="' "$T/sch.svg"; then echo "the schematic has a mask or a filter"; return 1; fi
+}
+# a range as one animated GIF: a frame per step of the range (row 3's 16
+# pixels; the 12 rows and the first pixel with --every row), each shown
+# 100/fps hundredths of a second, looping; --fps for another format and a
+# lesson's deck as a GIF are refused with nothing written
+gif_animation() {
+  mkdir "$T/gif" &&
+  ex --range 0,3..15,3 --panel image --size 400x300 --fps 4 -o "$T/gif/scan.gif" &&
+  [ "$(identify "$T/gif/scan.gif" | wc -l)" -eq 16 ] &&
+  [ "$(identify -format '%T %Wx%H\n' "$T/gif/scan.gif" | sort -u)" = "25 400x300" ] &&
+  identify -verbose "$T/gif/scan.gif" | grep -q 'Iterations: 0' || return 1
+  # each frame writes only what changed: frames 8 and 16, composed, are the
+  # PNGs of pixels (7, 3) and (15, 3) but for the few text pixels that 256
+  # colours a frame round (2 % of a channel; counted: 4 of 120000)
+  convert "$T/gif/scan.gif" -coalesce "$T/gif/c-%02d.ppm" &&
+  for k in 7 15; do
+    ex --pixel $k,3 --panel image --size 400x300 -o "$T/p$k.png" || return 1
+    d=$(compare -metric AE -fuzz 2% "$T/gif/c-$(printf %02d $k).ppm" "$T/p$k.png" null: 2>&1)
+    echo "frame of pixel ($k, 3): $d pixels differ"
+    [ "$d" -le 100 ] || return 1
+  done
+  rm "$T"/gif/c-*.ppm &&
+  ex --range 0,0..15,11 --every row -o "$T/gif/rows.gif" &&
+  [ "$(identify "$T/gif/rows.gif" | wc -l)" -eq 13 ] &&
+  [ "$(identify -format '%T\n' "$T/gif/rows.gif" | sort -u)" = 50 ] &&
+  [ "$(count "$T/gif")" -eq 2 ] || return 1
+  ex --range 0,3..15,3 --fps 4 -o "$T/gif/x.png" 2>/dev/null; [ $? -eq 2 ] || return 1
+  ex --range 0,3..15,3 --fps 100 -o "$T/gif/x.gif" 2>/dev/null; [ $? -eq 2 ] || return 1
+  "$BIN" export "$T/deck.lua" -o "$T/gif/deck.gif" 2>/dev/null; [ $? -eq 2 ] || return 1
+  [ "$(count "$T/gif")" -eq 2 ]
 }
 # a symbolic link stays a link to the new file; /dev/stdout, a pipe or a redirected
 # file, is written through and stays what it was
@@ -223,7 +359,14 @@ check "a page has the status bar but not the window's key hint" no_key_hint
 check "a range writes numbered files" range_files
 check "a range in PDF is one page per frame, by pixel, sub-step and row" range_pages
 check "a range that fails at a later file writes none of it" range_all_or_nothing
+check "a shorter range to the same name leaves none of a longer one's frames" stale_frames
 check "bad command lines exit 2 and write nothing" usage_errors
+check "conflicting options (--format against the name, --scale for SVG or PDF) exit 2, nothing written" conflicts
+check "a bad value lists the allowed ones, a missing folder is named" messages
+check "every command answers --help" command_help
+check "an equations export holds every line of the derivation, or one object's" equations_whole
+check "an SVG's cells rendered by rsvg-convert have the PNG's exact colours; no mask in the schematic" svg_sharp
+check "the PDF's title is the scene's file name, without its folders" pdf_title
 check "a path under a regular file fails cleanly" under_a_file
 check "a path in /proc fails cleanly" in_proc
 check "a full disk (/dev/full) fails cleanly in every format" full_disk
@@ -231,6 +374,7 @@ check "an existing file is replaced whole" replaces_whole
 check "a page of 200 × 71, too small for the picture, is drawn in every format" small_pages
 check "a symbolic link is followed, /dev/stdout written through" links_and_stdout
 check "a lesson deck: a page per slide, its narration as text" deck_pages
+check "a range as an animated GIF: its frames, its rate, looping" gif_animation
 check "a lesson deck in Portuguese" deck_portuguese
 check "a lesson deck as numbered PNG files" deck_files
 check "a deck of one of the course's lessons" deck_of_the_course
