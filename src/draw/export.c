@@ -20,6 +20,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "draw/export_figure.h"
 #include "draw/file.h"
 #include "draw/layout.h"
 #include "draw/layout_report.h"
@@ -39,6 +40,8 @@ struct rs_export {
     int have_pdf;
     cairo_surface_t *doc; /* the PDF surface, all pages */
     int pages;
+    int figure;          /* 1: every page is a figure of its panel (rs_export_figure) */
+    rs_figure_opts fig;
     rs_file report;      /* the page's layout report (rs_export_report_to), once opened */
     int have_report;     /* 1 while it is open, before the page */
     int report_done;     /* 1 once the page's report is written, to be named with the page */
@@ -152,14 +155,33 @@ rs_rect rs_export_panel_rect(double w, double h)
     return r;
 }
 
+/* Draws a figure's page (o->w × o->h is fit's size): the background, or
+ * none, and the panel without its card, moved so that the part of it the
+ * fit crops to lies on the page. The layout report names the page the
+ * panel's box, since the page is all the figure shows of it. */
+static void draw_figure(cairo_t *cr, const rs_export_opts *o, rs_view *v, const rs_figure_fit *fit)
+{
+    if (!fit->transparent) {
+        rs_theme_rgb(cr, rs_theme_get(v->theme)->panel);
+        cairo_paint(cr);
+    }
+    rs_export_figure_view(v, fit->g, fit->em);
+    cairo_save(cr);
+    cairo_translate(cr, -fit->x, -fit->y);
+    rs_layout_report_panel(cr, rs_layout_panel_name(o->panel), (rs_rect){fit->x, fit->y, fit->w, fit->h});
+    rs_export_figure_draw(cr, o->panel, fit->panel, v);
+    cairo_restore(cr);
+}
+
 /* Draws one page at the origin, o->w × o->h logical units: the background,
  * the panel (or the window) and the caption. The view is copied so that
  * what belongs to a live window (pointer, key help, the quit question, the
  * frame time, the "? keys" hint) stays out. */
 static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, double device_scale,
-                      const char *caption, rs_layout_report *rep)
+                      const char *caption, rs_layout_report *rep, const rs_figure_fit *fit)
 {
     rs_layout_report_attach(cr, rep);
+    rs_text_unhinted(cr); /* one layout in every format and at every scale */
     rs_view v = *v0;
     v.device_scale = device_scale;
     v.hover = 0;
@@ -169,6 +191,11 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
     v.frame_ms = -1;
     rs_view_clamp(&v); /* a view from a lesson or the options is drawn within its ranges */
     const rs_theme *t = rs_theme_get(v.theme);
+    if (fit) {
+        draw_figure(cr, o, &v, fit);
+        rs_layout_report_attach(cr, NULL);
+        return;
+    }
     rs_theme_rgb(cr, t->bg);
     cairo_paint(cr);
     const double band = caption_band(cr, o, &v, caption);
@@ -192,13 +219,16 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
 
 /* One PNG page into f: an image surface of the page's size times the scale. */
 static cairo_status_t png_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption,
-                               rs_layout_report *rep)
+                               rs_layout_report *rep, const rs_figure_fit *fit)
 {
     const int pw = (int)ceil(o->w * o->scale), ph = (int)ceil(o->h * o->scale);
-    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, pw, ph);
+    if (pw > MAX_SIDE || ph > MAX_SIDE) /* a figure's size is known only now */
+        return CAIRO_STATUS_INVALID_SIZE;
+    cairo_surface_t *s =
+        cairo_image_surface_create(fit && fit->transparent ? CAIRO_FORMAT_ARGB32 : CAIRO_FORMAT_RGB24, pw, ph);
     cairo_t *cr = cairo_create(s);
     cairo_scale(cr, o->scale, o->scale);
-    draw_page(cr, o, v, o->scale, caption, rep);
+    draw_page(cr, o, v, o->scale, caption, rep, fit);
     cairo_status_t cs = cairo_status(cr);
     cairo_destroy(cr);
     if (cs == CAIRO_STATUS_SUCCESS)
@@ -207,14 +237,16 @@ static cairo_status_t png_page(rs_file *f, const rs_export_opts *o, const rs_vie
     return cs;
 }
 
-/* One SVG page into f, in px so that its natural size is the PNG's at scale 1. */
+/* One SVG page into f, in px so that its natural size is the PNG's at scale 1
+ * (a figure's in pt). */
 static cairo_status_t svg_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption,
-                               rs_layout_report *rep)
+                               rs_layout_report *rep, const rs_figure_fit *fit)
 {
     cairo_surface_t *s = cairo_svg_surface_create_for_stream(rs_file_write, f, o->w, o->h);
-    cairo_svg_surface_set_document_unit(s, CAIRO_SVG_UNIT_PX);
+    /* a figure is sized in points, so that it says the size it is shown at */
+    cairo_svg_surface_set_document_unit(s, fit ? CAIRO_SVG_UNIT_PT : CAIRO_SVG_UNIT_PX);
     cairo_t *cr = cairo_create(s);
-    draw_page(cr, o, v, 1, caption, rep);
+    draw_page(cr, o, v, 1, caption, rep, fit);
     cairo_status_t cs = cairo_status(cr);
     cairo_destroy(cr);
     cairo_surface_finish(s);
@@ -346,6 +378,15 @@ static rs_status keep(rs_export *x, rs_error *e)
 rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption, rs_error *e)
 {
     const rs_view snapped = rs_view_snapped(view), *v = &snapped;
+    rs_figure_fit fit_, *fit = NULL;
+    rs_export_opts po = x->o; /* the page's: a figure's size is its own */
+    if (x->figure) {
+        fit = &fit_;
+        rs_export_figure_fit(&x->o, &x->fig, v, fit);
+        po.w = fit->w;
+        po.h = fit->h;
+        caption = NULL;
+    }
     if (x->failed)
         return rs_error_set(e, RS_ERR_IO, x->last, 0, 0, "cannot write: an earlier page failed");
     if (x->pages > 0 && !x->o.sequence)
@@ -354,15 +395,17 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
     rs_layout_report *rep = NULL;
     if (x->have_report) { /* of the picture in its own pixels: a PNG's are the page's times the scale */
         const int png = x->o.format == RS_FORMAT_PNG;
-        if (!(rep = rs_layout_report_new(png ? ceil(x->o.w * x->o.scale) : x->o.w,
-                                         png ? ceil(x->o.h * x->o.scale) : x->o.h))) {
+        if (!(rep = rs_layout_report_new(png ? ceil(po.w * po.scale) : po.w,
+                                         png ? ceil(po.h * po.scale) : po.h))) {
             x->failed = 1;
             return rs_error_set(e, RS_ERR_NOMEM, x->report.path, 0, 0, "cannot write: out of memory");
         }
     }
     if (x->o.format == RS_FORMAT_PDF) {
+        if (fit)
+            cairo_pdf_surface_set_size(x->doc, po.w, po.h);
         cairo_t *cr = cairo_create(x->doc);
-        draw_page(cr, &x->o, v, 1, caption, rep);
+        draw_page(cr, &po, v, 1, caption, rep, fit);
         cairo_show_page(cr);
         cairo_status_t cs = cairo_status(cr);
         cairo_destroy(cr);
@@ -375,8 +418,8 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
     } else {
         st = next_file(x, e);
         if (st == RS_OK) {
-            cairo_status_t cs = x->o.format == RS_FORMAT_PNG ? png_page(&x->next, &x->o, v, caption, rep)
-                                                             : svg_page(&x->next, &x->o, v, caption, rep);
+            cairo_status_t cs = x->o.format == RS_FORMAT_PNG ? png_page(&x->next, &po, v, caption, rep, fit)
+                                                             : svg_page(&x->next, &po, v, caption, rep, fit);
             x->have_next = 0;
             st = rs_file_finish(&x->next, cs, e);
             if (st == RS_OK)
@@ -406,6 +449,15 @@ rs_status rs_export_report_to(rs_export *x, const char *path, rs_error *e)
     const rs_status st = rs_file_open(&x->report, path, x->o.force, e);
     x->have_report = st == RS_OK;
     return st;
+}
+
+rs_status rs_export_figure(rs_export *x, const rs_figure_opts *f, rs_error *e)
+{
+    if (x->o.panel == RS_EXPORT_ALL)
+        return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "a figure is one panel, not the whole window");
+    x->figure = 1;
+    x->fig = *f;
+    return RS_OK;
 }
 
 void rs_export_title(rs_export *x, const char *title)

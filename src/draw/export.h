@@ -46,6 +46,32 @@ typedef struct rs_export_opts {
     int force;         /* 1: a read-only file may be replaced (file.h); an input never is */
 } rs_export_opts;
 
+/* A figure for a slide (rs_export_figure): the one panel without its card,
+ * frame or title, cropped to what it draws, in points at the size it is
+ * shown at; the page's w × h gives only its shape. */
+typedef struct rs_figure_opts {
+    double width;       /* the width the figure is shown at, points (> 0) */
+    double text;        /* its smallest text, points (RS_FIGURE_TEXT_PT if 0) */
+    int transparent;    /* 1: no background; 0: the theme's panel colour (white in the light theme) */
+    unsigned hide;      /* RS_HIDE_* bits (view.h) the figure leaves out, besides the view's own */
+    unsigned show;      /* RS_HIDE_* bits it draws even where the view (a lesson's) hides them */
+    double line_width;  /* its line widths times this (0: 1) */
+} rs_figure_opts;
+
+#define RS_FIGURE_TEXT_PT 10.0 /* a figure's smallest text, points: a slide's body text */
+#define RS_FIGURE_DPI 300.0    /* a figure's PNG: pixels per inch unless a scale is given */
+#define RS_FIGURE_WIDTH_PT (9 / 2.54 * 72) /* a figure's width unless one is given: 9 cm */
+
+/* A length for --width: a number and its unit, "9cm", "90mm", "3.5in",
+ * "400pt" (a bare number is points). Returns 1 and *pt, the length in
+ * points (72 a inch), if it is one from 1 cm to 1 m; 0 otherwise. */
+int rs_export_length_parse(const char *s, double *pt);
+
+/* A list for --hide and --show: names from captions, numbers, grid, ground,
+ * names, separated by commas. Returns 1 and the RS_HIDE_* bits in *bits,
+ * or 0 (and the first unknown name in bad, up to n bytes). */
+int rs_export_hide_parse(const char *s, unsigned *bits, char *bad, size_t n);
+
 /* The default page size for a panel: 1280 × 720 for the whole window, 800 × 600 for one panel. */
 void rs_export_default_size(int panel, double *w, double *h);
 
@@ -66,6 +92,10 @@ typedef struct rs_export rs_export;
  * file of a single page) is opened here, so an unwritable path fails before
  * any drawing. */
 rs_status rs_export_open(rs_export **out, const rs_export_opts *o, const char *path, rs_error *e);
+
+/* Makes every page of x a figure (rs_figure_opts) of its one panel, from
+ * the next page on; RS_ERR_USAGE for the whole window. */
+rs_status rs_export_figure(rs_export *x, const rs_figure_opts *f, rs_error *e);
 
 /* Draws v as the next page: the panel, or the whole window, and, when
  * caption is not NULL, that text (pango markup) in a band along the bottom

@@ -205,6 +205,8 @@ static void rounded(cairo_t *cr, double x, double y, double w, double h, double 
  * The em is the window's, so that every panel's title is the same size. */
 rs_rect rs_panel_content(rs_rect r, const rs_view *v)
 {
+    if (v->figure)
+        return r;
     double em = rs_text_window_em(r, v), th = em * 1.55;
     rs_rect in = {r.x + em * 0.3, r.y + th + em * 0.2, r.w - em * 0.6, r.h - th - em * 0.4};
     if (in.w < 0)
@@ -216,6 +218,8 @@ rs_rect rs_panel_content(rs_rect r, const rs_view *v)
 
 rs_rect rs_panel_frame(cairo_t *cr, rs_rect r, const rs_view *v, const char *title)
 {
+    if (v->figure) /* a figure for a slide: the slide is its card */
+        return rs_panel_content(r, v);
     const rs_theme *t = rs_theme_get(v->theme);
     double em = rs_text_window_em(r, v);
     double th = em * 1.55;

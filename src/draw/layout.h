@@ -24,7 +24,8 @@
 
 /* ---- frames (layout.c) ---------------------------------------------------- */
 /* Fills panel r with the theme's panel colour, draws its frame and title
- * (markup) and returns the rectangle left for the content. */
+ * (markup) and returns the rectangle left for the content. A figure's
+ * panel (v->figure) draws none of it: its content is r. */
 rs_rect rs_panel_frame(cairo_t *cr, rs_rect r, const rs_view *v, const char *title);
 
 /* The content rectangle rs_panel_frame returns for panel r, without drawing:

@@ -207,6 +207,15 @@ void rs_layout_report_text(cairo_t *cr, PangoLayout *l)
     r->ntexts++;
 }
 
+double rs_layout_report_smallest(const rs_layout_report *r)
+{
+    double px = 0;
+    for (int i = 0; i < r->ntexts; i++)
+        if (r->texts[i].px > 0 && (px == 0 || r->texts[i].px < px))
+            px = r->texts[i].px;
+    return px;
+}
+
 int rs_layout_report_last_text(cairo_t *cr)
 {
     rs_layout_report *r = of(cr);

@@ -66,6 +66,9 @@ rs_text_role rs_layout_report_role(cairo_t *cr, rs_text_role role);
  * and is not recorded. */
 void rs_layout_report_text(cairo_t *cr, PangoLayout *l);
 
+/* The glyph height (px) of the smallest text recorded in r, 0 if none. */
+double rs_layout_report_smallest(const rs_layout_report *r);
+
 /* The index of the last text recorded on cr, −1 if none (or no report). */
 int rs_layout_report_last_text(cairo_t *cr);
 

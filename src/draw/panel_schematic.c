@@ -31,10 +31,13 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     if (!rs_sch_proj(v, f.s, r, &f.p))
         return 0;
     f.em = rs_text_em(r, v) * 0.8;
-    f.in = rs_sch_area(content, f.em, &f.strip);
+    if (v->hide & RS_HIDE_CAPTIONS) /* no legend: the figure takes the strip kept for it */
+        f.in = content, f.strip = (rs_rect){content.x, content.y + content.h, content.w, 0};
+    else
+        f.in = rs_sch_area(content, f.em, &f.strip);
     const double side = fmax(f.in.w, f.in.h);
     f.guard = (rs_rect){f.in.x - side, f.in.y - side, f.in.w + 2 * side, f.in.h + 2 * side};
-    f.lw = fmax(1, f.em / 12);
+    f.lw = fmax(1, f.em / 12) * (v->line_scale > 0 ? v->line_scale : 1);
     f.k = rs_sch_magnify(&f.s->scene->cam);
     rs_sch_measure(&f);
     rs_sch_survey_objects(&f);

@@ -157,6 +157,7 @@ static uint64_t window_key(const rs_view *v, double w, double h)
     k = mix_i(k, v->maximized);
     k = mix_i(k, v->show_help);
     k = mix_i(k, v->confirm_quit);
+    k = mix_i(k, (int)v->hide); /* a lesson's view{hide = ...} */
     return mix_s(k, v->narration);
 }
 

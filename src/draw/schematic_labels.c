@@ -121,8 +121,8 @@ static const double ring_at[RINGS] = {1, 2.1, 3.2, 4.5, 6, 8, 10.5, 13.5, 17, 21
 void rs_sch_place_labels(cairo_t *cr, rs_figure *f, int round)
 {
     int order[RS_SCHEMATIC_MAX_LABELS], n = 0;
-    for (int i = 0; i < f->nlab; i++)
-        if (f->lab[i].round == round)
+    for (int i = 0; i < f->nlab; i++) /* a figure may leave the lecture's names out */
+        if (f->lab[i].round == round && (f->lab[i].tag || !(f->v->hide & RS_HIDE_NAMES)))
             order[n++] = i;
     for (int i = 1; i < n; i++) /* by priority, stable */
         for (int j = i; j > 0 && f->lab[order[j]].prio > f->lab[order[j - 1]].prio; j--) {
@@ -200,9 +200,9 @@ void rs_sch_place_labels(cairo_t *cr, rs_figure *f, int round)
 void rs_sch_draw_legend(cairo_t *cr, rs_figure *f)
 {
     const rs_rect r = f->strip;
-    if (!(r.w > 0 && r.h > 0))
+    if (!(r.w > 0 && r.h > 0) || (f->v->hide & RS_HIDE_CAPTIONS))
         return;
-    const double px = f->em * 0.85;
+    const double px = f->em * (f->v->figure ? 1 : 0.85); /* a figure's text is all one size */
     double y = r.y;
     const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_LABEL);
     if (f->kx > 1 || f->ky > 1) {

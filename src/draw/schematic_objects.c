@@ -51,7 +51,7 @@ static void draw_plane(cairo_t *cr, const rs_figure *f, dvec3 Q, dvec3 N, dcolor
     cairo_stroke(cr);
     rs_sch_set_rgb(cr, color, 0.3);
     cairo_set_line_width(cr, f->lw * 0.7);
-    for (int i = 1; i < 8; i++) {
+    for (int i = 1; i < 8 && !(f->v->hide & RS_HIDE_GRID); i++) {
         double s = -h + 2 * h * (double)i / 8;
         rs_sch_line3(cr, f, d3_add(C, d3_add(d3_scale(a, s), d3_scale(b, -h))),
                      d3_add(C, d3_add(d3_scale(a, s), d3_scale(b, h))));
@@ -151,7 +151,8 @@ static int draw_object(cairo_t *cr, const rs_figure *f, const rs_snap_object *o)
             draw_sphere(cr, f, k->a, k->r, o->color);
             break;
         case RS_PEN_PLANE:
-            draw_plane(cr, f, k->a, k->b, o->color);
+            if (!(f->v->hide & RS_HIDE_GROUND))
+                draw_plane(cr, f, k->a, k->b, o->color);
             break;
         }
     }
@@ -226,13 +227,13 @@ void rs_sch_label_objects(rs_figure *f)
 {
     char m[64];
     for (int k = 0; k < f->ndrawn && f->nlab < RS_SCHEMATIC_MAX_LABELS; k++) {
-        if (!f->anchored[k])
+        if (!f->anchored[k] || (f->v->hide & RS_HIDE_NUMBERS))
             continue;
         pt q = panel_point(f, f->anchor[k]);
         snprintf(m, sizeof m, "%d", k);
         rs_sch_label(f, q, (pt){q.x, q.y + 1}, RS_ROLE_OBJECT, m);
         f->lab[f->nlab - 1].tag = 1;
-        f->lab[f->nlab - 1].size = 0.8;
+        f->lab[f->nlab - 1].size = f->v->figure ? 1 : 0.8; /* a figure's text is all one size */
         f->lab[f->nlab - 1].prio = 0;
         rs_sch_names(f, f->mark[k]);
     }

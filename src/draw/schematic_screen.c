@@ -83,12 +83,12 @@ void rs_sch_draw_screen(cairo_t *cr, rs_figure *f, int cx, int cy)
     /* One stroke per line: cairo rasterises many short strokes faster than
      * one path of crossing lines. */
     rs_theme_stroke_style(cr, f->t, RS_ROLE_GRID, f->lw);
-    for (int i = 0; i <= Tx; i += kx) {
+    for (int i = 0; i <= Tx && !(f->v->hide & RS_HIDE_GRID); i += kx) {
         dvec3 a = d3_add(o, d3_scale(c->DXTF, (double)i));
         rs_sch_line3(cr, f, a, d3_add(a, Y));
         cairo_stroke(cr);
     }
-    for (int j = 0; j <= Ty; j += ky) {
+    for (int j = 0; j <= Ty && !(f->v->hide & RS_HIDE_GRID); j += ky) {
         dvec3 a = d3_add(o, d3_scale(c->DYTF, (double)j));
         rs_sch_line3(cr, f, a, d3_add(a, X));
         cairo_stroke(cr);

@@ -84,6 +84,8 @@ static unsigned slot_of(rs_font f, double px, const char *text, int markup)
 
 double rs_text_em(rs_rect r, const rs_view *v)
 {
+    if (v && v->figure_em > 0) /* a figure's text is as large as the slide it goes on asks */
+        return v->figure_em * (v->font_scale > 0 ? v->font_scale : 1.0);
     double em = fmin(r.h / 19.0, r.w / 30.0);
     em = fmax(10.0, fmin(44.0, em));
     return em * (v && v->font_scale > 0 ? v->font_scale : 1.0);
@@ -97,12 +99,21 @@ double rs_text_em_of_window(double w, double h)
 
 double rs_text_window_em(rs_rect r, const rs_view *v)
 {
-    if (v && v->window_em > 0)
+    if (v && v->window_em > 0 && !(v->figure_em > 0))
         return v->window_em * (v->font_scale > 0 ? v->font_scale : 1.0);
     return rs_text_em(r, v);
 }
 
 double rs_text_body(rs_rect r, const rs_view *v) { return rs_text_window_em(r, v) * 0.82; }
+
+void rs_text_unhinted(cairo_t *cr)
+{
+    cairo_font_options_t *o = cairo_font_options_create();
+    cairo_font_options_set_hint_metrics(o, CAIRO_HINT_METRICS_OFF);
+    cairo_font_options_set_hint_style(o, CAIRO_HINT_STYLE_NONE);
+    cairo_set_font_options(cr, o); /* pango merges these over the surface's own */
+    cairo_font_options_destroy(o);
+}
 
 PangoLayout *rs_text_layout(cairo_t *cr, rs_font f, double px, const char *text, int markup)
 {

@@ -36,6 +36,14 @@ double rs_text_body(rs_rect r, const rs_view *v);
  * rs_draw_window sets as v->window_em. */
 double rs_text_em_of_window(double w, double h);
 
+/* Lays the text drawn on cr out from unhinted metrics and outlines, as a
+ * PDF or SVG does: an image surface would otherwise round each glyph's
+ * advance to its pixels, so that a label's width, and from it where it
+ * goes and where a line breaks, would differ between the PNG, the SVG and
+ * the PDF of the same step, and between a PNG's scales. Every page of an
+ * export is drawn so (the window keeps the hinting that suits a screen). */
+void rs_text_unhinted(cairo_t *cr);
+
 /* A layout of markup (or plain text if markup is 0) in font f at px logical
  * units, kept by cr for the next time the same text is asked for (so it is
  * not shaped again), with width, indent, wrap, ellipsis and tabs at their

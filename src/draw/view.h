@@ -58,6 +58,15 @@ typedef enum rs_preset {
     RS_PRESET_COUNT
 } rs_preset;
 
+/* What a figure or a lesson's view may leave out (rs_view.hide, one bit each). */
+enum {
+    RS_HIDE_CAPTIONS = 1u << 0, /* the words under a figure: the schematic's legend, its thinned grid's caption */
+    RS_HIDE_NUMBERS = 1u << 1,  /* the objects' numbers */
+    RS_HIDE_GRID = 1u << 2,     /* grid lines: the virtual screen's cells, a plane's patch */
+    RS_HIDE_GROUND = 1u << 3,   /* the planes' patches */
+    RS_HIDE_NAMES = 1u << 4,    /* the lecture's names on the figure: VV, UP, Po, DXTF, ... */
+};
+
 /* Font scale limits and step (Ctrl+= and Ctrl+- multiply or divide by the step). */
 #define RS_FONT_SCALE_MIN 0.5
 #define RS_FONT_SCALE_MAX 3.0
@@ -124,6 +133,12 @@ typedef struct rs_view {
     const char *compare_name[2];       /* their names: "double", "quad" */
     const struct rs_student_view *student; /* raystep check --debug: a student's divergences
                                               (draw/student.h), or NULL */
+    /* A figure for a slide (export --figure): panels drawn bare, text in absolute size. */
+    int figure;         /* 1: no card, frame or title around a panel; its content fills its rectangle */
+    unsigned hide;      /* RS_HIDE_* bits: what the panels leave out */
+    double figure_em;   /* > 0: the em every panel's text is sized from, in logical units
+                           (points on a figure's page), before font_scale */
+    double line_scale;  /* the schematic's line widths times this; 0 or 1: as the window draws them */
     double window_em; /* the window's text size, before font_scale, that every panel's text
                          is sized from (rs_draw_window sets it); 0: each panel's own */
 } rs_view;

@@ -45,6 +45,13 @@ typedef struct export_args {
     int force;                 /* --force: a read-only file may be replaced */
     int reading_given;         /* 1 once a reading option was read */
     int every_given;
+    int scale_given;           /* 1 once --scale was read */
+    /* A figure for a slide: --figure and the options only it takes. */
+    int figure;                /* --figure */
+    double fig_width;          /* --width LENGTH, points; 0: not given */
+    int transparent;           /* --background transparent */
+    unsigned hide, show;       /* --hide LIST, --show LIST: RS_HIDE_* bits */
+    double line_width;         /* --line-width F; 0: not given */
 } export_args;
 
 /* The value of option `name` at argv[*i] ("--name VALUE" or "--name=VALUE"),
@@ -104,6 +111,7 @@ static int take_value(export_args *a, int argc, char **argv, int *i)
     } else if ((v = value_of("--scale", argc, argv, i, &missing))) {
         if (sscanf(v, "%lf%c", &a->scale, &c) != 1 || !(a->scale >= 0.25 && a->scale <= 8))
             goto bad;
+        a->scale_given = 1;
     } else if ((v = value_of("--font-scale", argc, argv, i, &missing))) {
         if (sscanf(v, "%lf%c", &a->font_scale, &c) != 1 ||
             !(a->font_scale >= RS_FONT_SCALE_MIN && a->font_scale <= RS_FONT_SCALE_MAX))
@@ -144,11 +152,88 @@ bad:
     return -1;
 }
 
+/* Reads one of a figure's options: --figure, --width LENGTH, --background
+ * white|transparent, --hide LIST, --show LIST, --line-width F. Returns as
+ * take_value does. */
+static int take_figure(export_args *a, int argc, char **argv, int *i)
+{
+    int missing = 0;
+    const char *opt = argv[*i], *v;
+    char c, bad[64];
+    if (strcmp(opt, "--figure") == 0) {
+        a->figure = 1;
+        (*i)++;
+    } else if ((v = value_of("--width", argc, argv, i, &missing))) {
+        if (!rs_export_length_parse(v, &a->fig_width)) {
+            rs_report("export: --width: bad length '%s' (a number and cm, mm, in or pt, from 1 cm "
+                      "to 1 m: 9cm, 3in, 400pt)",
+                      v);
+            return -1;
+        }
+    } else if ((v = value_of("--background", argc, argv, i, &missing))) {
+        if (strcmp(v, "white") != 0 && strcmp(v, "transparent") != 0)
+            goto bad;
+        a->transparent = strcmp(v, "transparent") == 0;
+    } else if ((v = value_of("--hide", argc, argv, i, &missing)) ||
+               (v = value_of("--show", argc, argv, i, &missing))) {
+        unsigned bits;
+        if (!rs_export_hide_parse(v, &bits, bad, sizeof bad)) {
+            rs_report("export: %.*s: cannot tell '%s' (captions, numbers, grid, ground, names)",
+                      (int)strcspn(opt, "="), opt, bad);
+            return -1;
+        }
+        if (opt[2] == 'h') {
+            a->hide |= bits;
+            a->show &= ~bits;
+        } else {
+            a->show |= bits;
+            a->hide &= ~bits;
+        }
+    } else if ((v = value_of("--line-width", argc, argv, i, &missing))) {
+        if (sscanf(v, "%lf%c", &a->line_width, &c) != 1 || !(a->line_width >= 0.25 && a->line_width <= 8))
+            goto bad;
+    } else if (missing) {
+        rs_report("export: %s: missing value (see raystep --help)", opt);
+        return -1;
+    } else {
+        return 0;
+    }
+    if (!a->figure && strcmp(opt, "--figure") != 0)
+        a->figure = -1; /* a figure's option without --figure, said once the line is read */
+    return 1;
+bad:
+    rs_report("export: %.*s: bad value '%s' (see raystep --help)", (int)strcspn(opt, "="), opt, v);
+    return -1;
+}
+
 /* 1 if the file names a lesson (a Lua script) rather than a scene. */
 static int is_lesson(const char *path)
 {
     const size_t n = strlen(path);
     return n > 4 && strcmp(path + n - 4, ".lua") == 0;
+}
+
+/* Checks a figure's options once the line is read: 1, or reports the
+ * problem and returns 0. */
+static int figure_args(export_args *a)
+{
+    if (a->figure < 0) {
+        rs_report("export: --width, --background, --hide, --show and --line-width are a figure's "
+                  "(give --figure)");
+        return 0;
+    }
+    if (a->figure && is_lesson(a->scene)) {
+        rs_report("export: %s: a lesson's slides are whole pages (--figure is for a scene's step)",
+                  a->scene);
+        return 0;
+    }
+    if (a->figure && a->panel == RS_EXPORT_ALL) {
+        rs_report("export: --figure draws one panel (give --panel image|schematic|code|equations)");
+        return 0;
+    }
+    if (a->figure && !a->scale_given) /* points: RS_FIGURE_DPI pixels an inch */
+        a->scale = RS_FIGURE_DPI / 72;
+    return 1;
 }
 
 /* Reads the command line. Returns 1, or reports the problem and returns 0. */
@@ -172,6 +257,8 @@ static int parse_args(export_args *a, int argc, char **argv)
             continue;
         }
         int took = take_value(a, argc, argv, &i);
+        if (took == 0)
+            took = take_figure(a, argc, argv, &i);
         if (took < 0)
             return 0;
         if (took)
@@ -225,7 +312,7 @@ static int parse_args(export_args *a, int argc, char **argv)
         rs_report("export: --substep N needs --pixel X,Y");
         return 0;
     }
-    return 1;
+    return figure_args(a);
 }
 
 /* The stepper positions to draw: one, or a range's. */
@@ -261,6 +348,14 @@ static rs_status positions(const export_args *a, const rs_door *door, rs_core *c
     return s;
 }
 
+/* Makes x's pages figures if --figure was given. */
+static rs_status figure_of(const export_args *a, rs_export *x, rs_error *e)
+{
+    const rs_figure_opts g = {a->fig_width > 0 ? a->fig_width : RS_FIGURE_WIDTH_PT, RS_FIGURE_TEXT_PT,
+                              a->transparent, a->hide, a->show, a->line_width};
+    return a->figure > 0 ? rs_export_figure(x, &g, e) : RS_OK;
+}
+
 /* Draws every position into the export and closes it. Returns the exit status. */
 static int write_pages(const export_args *a, const rs_door *door, rs_core *core, const long long *pos,
                        long n, rs_view *v)
@@ -273,6 +368,8 @@ static int write_pages(const export_args *a, const rs_door *door, rs_core *core,
     rs_error e;
     char line[1024];
     rs_status s = rs_export_open(&x, &o, a->out, &e);
+    if (s == RS_OK)
+        s = figure_of(a, x, &e);
     if (s == RS_OK && a->layout_json)
         s = rs_export_report_to(x, a->layout_json, &e);
     for (long i = 0; s == RS_OK && i < n; i++) {
