@@ -155,6 +155,134 @@ rs_rect rs_export_panel_rect(double w, double h)
     return r;
 }
 
+/* ---- a lesson's slides ----------------------------------------------------------- */
+
+/* What a slide draws besides the window: the lesson's title along the top
+ * and its narration from byte `from` in a band along the bottom, both of a
+ * height fixed by the page's size alone, so that the panels keep one place
+ * on every page; `to` is where the narration drawn ends (a longer one goes
+ * on from there on the next page), `top` the title strip's height. */
+typedef struct page_slide {
+    const char *title;
+    const char *text;  /* plain UTF-8 */
+    size_t from, to;
+    double top;
+    int number;        /* the page's, from 1 */
+} page_slide;
+
+/* How a page is drawn, when it is not a plain one. */
+typedef struct page_how {
+    const rs_figure_fit *fit; /* a figure's, or NULL */
+    page_slide *slide;        /* a slide's, or NULL */
+} page_how;
+
+#define SLIDE_BAND 0.2     /* the narration's band: a fifth of the page's height */
+#define SLIDE_MIN_TYPE 0.6 /* its type gets smaller to fit, down to this much of its size */
+
+/* The size of a slide's type: the caption's. */
+static double slide_em(const rs_export_opts *o, const rs_view *v)
+{
+    return fmax(12, fmin(o->w / 48, o->h / 24)) * (v->font_scale > 0 ? v->font_scale : 1);
+}
+
+/* The narration of s from s->from in a layout of width w at px, or NULL. */
+static PangoLayout *narration_layout(cairo_t *cr, const page_slide *s, double px, double w)
+{
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, s->text + s->from, 0);
+    if (l) {
+        pango_layout_set_width(l, (int)(w * PANGO_SCALE));
+        pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
+    }
+    return l;
+}
+
+/* Draws a slide's title strip and narration band (page_slide) and returns
+ * the band's height; sets s->top and s->to. The narration's type gets
+ * smaller until it fits the band, down to SLIDE_MIN_TYPE of its size;
+ * what still does not fit is left, whole lines of it, for the next page. */
+static double slide_frame(cairo_t *cr, const rs_export_opts *o, const rs_view *v, page_slide *s)
+{
+    const rs_theme *t = rs_theme_get(v->theme);
+    const double em = slide_em(o, v), pad = em * 0.6;
+    const double band = round(o->h * SLIDE_BAND);
+    s->top = round(em * 1.25 + pad * 2);
+    /* the title: the lesson's, and the page's number on the right */
+    cairo_save(cr);
+    cairo_rectangle(cr, 0, 0, o->w, s->top);
+    cairo_clip(cr);
+    rs_layout_report_panel(cr, "title", (rs_rect){0, 0, o->w, s->top});
+    const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_TITLE);
+    char num[16], m[600];
+    snprintf(num, sizeof num, "%d", s->number);
+    double nw;
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, em, num, 0);
+    rs_text_extent(l, &nw, NULL);
+    rs_theme_rgb(cr, t->muted);
+    cairo_move_to(cr, o->w - pad - nw, pad);
+    rs_text_show(cr, l);
+    rs_text_escape(s->title ? s->title : "", m + 3, sizeof m - 8);
+    memcpy(m, "<b>", 3);
+    strcat(m, "</b>");
+    if ((l = rs_text_layout(cr, RS_FONT_SANS, em, m, 1))) {
+        pango_layout_set_width(l, (int)(fmax(em, o->w - 3 * pad - nw) * PANGO_SCALE));
+        pango_layout_set_ellipsize(l, PANGO_ELLIPSIZE_END);
+        rs_theme_rgb(cr, t->title);
+        cairo_move_to(cr, pad, pad);
+        rs_text_show(cr, l);
+    }
+    rs_layout_report_role(cr, was);
+    cairo_restore(cr);
+    /* the narration */
+    s->to = s->from;
+    cairo_save(cr);
+    cairo_rectangle(cr, 0, o->h - band, o->w, band);
+    cairo_clip(cr);
+    rs_layout_report_panel(cr, "caption", (rs_rect){0, o->h - band, o->w, band});
+    rs_theme_rgb(cr, t->border);
+    cairo_set_line_width(cr, 1);
+    cairo_move_to(cr, pad, o->h - band + 0.5);
+    cairo_line_to(cr, o->w - pad, o->h - band + 0.5);
+    cairo_stroke(cr);
+    const double room = band - 2 * pad, w = o->w - 2 * pad;
+    double px = em, th = 0;
+    for (;;) {
+        l = narration_layout(cr, s, px, w);
+        rs_text_extent(l, NULL, &th);
+        if (!l || th <= room || px <= em * SLIDE_MIN_TYPE)
+            break;
+        px = fmax(em * SLIDE_MIN_TYPE, px * 0.92);
+    }
+    s->to = strlen(s->text);
+    if (l && th > room) { /* the lines that fit (one at least); the rest on the next page */
+        PangoLayoutIter *it = pango_layout_get_iter(l);
+        int n = 0;
+        do {
+            PangoRectangle r;
+            pango_layout_iter_get_line_extents(it, NULL, &r);
+            if (n > 0 && (double)(r.y + r.height) / PANGO_SCALE > room) {
+                s->to = s->from + (size_t)pango_layout_iter_get_index(it);
+                break;
+            }
+            n++;
+        } while (pango_layout_iter_next_line(it));
+        pango_layout_iter_free(it);
+        char part[RS_EXPORT_SLIDE_TEXT];
+        snprintf(part, sizeof part, "%.*s", (int)(s->to - s->from), s->text + s->from);
+        l = rs_text_layout(cr, RS_FONT_SANS, px, part, 0);
+        if (l) {
+            pango_layout_set_width(l, (int)(w * PANGO_SCALE));
+            pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
+        }
+    }
+    if (l) {
+        rs_theme_rgb(cr, t->fg);
+        cairo_move_to(cr, pad, o->h - band + pad);
+        rs_text_show(cr, l);
+    }
+    cairo_restore(cr);
+    return band;
+}
+
 /* Draws a figure's page (o->w × o->h is fit's size): the background, or
  * none, and the panel without its card, moved so that the part of it the
  * fit crops to lies on the page. The layout report names the page the
@@ -178,8 +306,9 @@ static void draw_figure(cairo_t *cr, const rs_export_opts *o, rs_view *v, const 
  * what belongs to a live window (pointer, key help, the quit question, the
  * frame time, the "? keys" hint) stays out. */
 static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, double device_scale,
-                      const char *caption, rs_layout_report *rep, const rs_figure_fit *fit)
+                      const char *caption, rs_layout_report *rep, const page_how *how)
 {
+    const rs_figure_fit *fit = how ? how->fit : NULL;
     rs_layout_report_attach(cr, rep);
     rs_text_unhinted(cr); /* one layout in every format and at every scale */
     rs_view v = *v0;
@@ -198,8 +327,10 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
     }
     rs_theme_rgb(cr, t->bg);
     cairo_paint(cr);
-    const double band = caption_band(cr, o, &v, caption);
-    const double h = o->h - band;
+    const double band = how && how->slide ? slide_frame(cr, o, &v, how->slide) : caption_band(cr, o, &v, caption);
+    const double top = how && how->slide ? how->slide->top : 0;
+    const double h = o->h - band - top;
+    cairo_translate(cr, 0, top);
     if (o->panel == RS_EXPORT_ALL) {
         rs_draw_window(cr, o->w, h, &v);
     } else {
@@ -219,8 +350,9 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
 
 /* One PNG page into f: an image surface of the page's size times the scale. */
 static cairo_status_t png_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption,
-                               rs_layout_report *rep, const rs_figure_fit *fit)
+                               rs_layout_report *rep, const page_how *how)
 {
+    const rs_figure_fit *fit = how ? how->fit : NULL;
     const int pw = (int)ceil(o->w * o->scale), ph = (int)ceil(o->h * o->scale);
     if (pw > MAX_SIDE || ph > MAX_SIDE) /* a figure's size is known only now */
         return CAIRO_STATUS_INVALID_SIZE;
@@ -228,7 +360,7 @@ static cairo_status_t png_page(rs_file *f, const rs_export_opts *o, const rs_vie
         cairo_image_surface_create(fit && fit->transparent ? CAIRO_FORMAT_ARGB32 : CAIRO_FORMAT_RGB24, pw, ph);
     cairo_t *cr = cairo_create(s);
     cairo_scale(cr, o->scale, o->scale);
-    draw_page(cr, o, v, o->scale, caption, rep, fit);
+    draw_page(cr, o, v, o->scale, caption, rep, how);
     cairo_status_t cs = cairo_status(cr);
     cairo_destroy(cr);
     if (cs == CAIRO_STATUS_SUCCESS)
@@ -240,13 +372,14 @@ static cairo_status_t png_page(rs_file *f, const rs_export_opts *o, const rs_vie
 /* One SVG page into f, in px so that its natural size is the PNG's at scale 1
  * (a figure's in pt). */
 static cairo_status_t svg_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption,
-                               rs_layout_report *rep, const rs_figure_fit *fit)
+                               rs_layout_report *rep, const page_how *how)
 {
+    const rs_figure_fit *fit = how ? how->fit : NULL;
     cairo_surface_t *s = cairo_svg_surface_create_for_stream(rs_file_write, f, o->w, o->h);
     /* a figure is sized in points, so that it says the size it is shown at */
     cairo_svg_surface_set_document_unit(s, fit ? CAIRO_SVG_UNIT_PT : CAIRO_SVG_UNIT_PX);
     cairo_t *cr = cairo_create(s);
-    draw_page(cr, o, v, 1, caption, rep, fit);
+    draw_page(cr, o, v, 1, caption, rep, how);
     cairo_status_t cs = cairo_status(cr);
     cairo_destroy(cr);
     cairo_surface_finish(s);
@@ -375,7 +508,8 @@ static rs_status keep(rs_export *x, rs_error *e)
     return x->nfiles == RS_EXPORT_STAGED ? name_batch(x, e) : RS_OK;
 }
 
-rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption, rs_error *e)
+/* Draws the next page, as rs_export_page says; how: a slide's (or NULL). */
+static rs_status page(rs_export *x, const rs_view *view, const char *caption, page_slide *slide, rs_error *e)
 {
     const rs_view snapped = rs_view_snapped(view), *v = &snapped;
     rs_figure_fit fit_, *fit = NULL;
@@ -387,6 +521,7 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
         po.h = fit->h;
         caption = NULL;
     }
+    const page_how how_ = {fit, slide}, *how = fit || slide ? &how_ : NULL;
     if (x->failed)
         return rs_error_set(e, RS_ERR_IO, x->last, 0, 0, "cannot write: an earlier page failed");
     if (x->pages > 0 && !x->o.sequence)
@@ -405,7 +540,7 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
         if (fit)
             cairo_pdf_surface_set_size(x->doc, po.w, po.h);
         cairo_t *cr = cairo_create(x->doc);
-        draw_page(cr, &po, v, 1, caption, rep, fit);
+        draw_page(cr, &po, v, 1, caption, rep, how);
         cairo_show_page(cr);
         cairo_status_t cs = cairo_status(cr);
         cairo_destroy(cr);
@@ -418,8 +553,8 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
     } else {
         st = next_file(x, e);
         if (st == RS_OK) {
-            cairo_status_t cs = x->o.format == RS_FORMAT_PNG ? png_page(&x->next, &po, v, caption, rep, fit)
-                                                             : svg_page(&x->next, &po, v, caption, rep, fit);
+            cairo_status_t cs = x->o.format == RS_FORMAT_PNG ? png_page(&x->next, &po, v, caption, rep, how)
+                                                             : svg_page(&x->next, &po, v, caption, rep, how);
             x->have_next = 0;
             st = rs_file_finish(&x->next, cs, e);
             if (st == RS_OK)
@@ -436,6 +571,20 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
         x->failed = 1;
     else
         x->pages++;
+    return st;
+}
+
+rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption, rs_error *e)
+{
+    return page(x, view, caption, NULL, e);
+}
+
+rs_status rs_export_slide(rs_export *x, const rs_view *v, const char *title, const char *text,
+                          size_t *from, rs_error *e)
+{
+    page_slide sl = {title, text ? text : "", *from, 0, 0, x->pages + 1};
+    const rs_status st = page(x, v, NULL, &sl, e);
+    *from = st == RS_OK && sl.to > sl.from ? sl.to : strlen(sl.text);
     return st;
 }
 

@@ -104,6 +104,19 @@ rs_status rs_export_figure(rs_export *x, const rs_figure_opts *f, rs_error *e);
  * left behind) and the caller still calls rs_export_close or _discard. */
 rs_status rs_export_page(rs_export *x, const rs_view *v, const char *caption, rs_error *e);
 
+/* Draws v as the next page of a slide deck: the title along the top, the
+ * window under it and, in a band along the bottom, `text` (plain UTF-8,
+ * up to RS_EXPORT_SLIDE_TEXT bytes) from byte *from on. The title strip
+ * and the band have heights fixed by the page's size alone, so that the
+ * panels are in one place on every page; the text's type gets smaller to
+ * fit the band (down to 0.6 of its size), and what still does not fit is
+ * left, in whole lines, for the next page: *from is set past what was
+ * drawn (to the text's end when all of it was), and the caller draws the
+ * same step again while *from is short of it. Errors as rs_export_page. */
+#define RS_EXPORT_SLIDE_TEXT 8192
+rs_status rs_export_slide(rs_export *x, const rs_view *v, const char *title, const char *text,
+                          size_t *from, rs_error *e);
+
 /* Sets the PDF's title (document information) before rs_export_close;
  * nothing for the other formats. */
 void rs_export_title(rs_export *x, const char *title);

@@ -4,20 +4,22 @@
  *
  * The lesson runs headless to its end (rs_lesson_run); at each slide the
  * callback draws a page from the debugger and the view the lesson set up,
- * with the step's narration in the lesson's language as the caption.
+ * under the lesson's title, with the step's narration in the lesson's
+ * language in the band below (rs_export_slide): a narration too long for
+ * its band goes on over further pages of the same step.
  */
 #include "front/deck.h"
 
 #include <stdio.h>
 #include <string.h>
 
-#include "draw/text.h"
 #include "front/commands.h"
 #include "lesson/lesson.h"
 
 /* What the callback carries from slide to slide. */
 typedef struct deck {
     const rs_deck_look *look;
+    const rs_lesson *l; /* for its title, on every page (title{} may come at any step) */
     rs_export *x;
     rs_status st; /* of the first page that failed; the rest are skipped */
     rs_error e;
@@ -40,9 +42,12 @@ static void on_slide(void *user, int index, const rs_view *v, const char *narrat
         view.distance = k->look->zoom;
     }
     rs_view_clamp(&view);
-    char caption[RS_LESSON_NARRATION * 2]; /* room for the escapes */
-    rs_text_escape(narration ? narration : "", caption, sizeof caption);
-    k->st = rs_export_page(k->x, &view, caption[0] ? caption : NULL, &k->e);
+    /* a narration longer than its band goes on over more pages of the same step */
+    const char *text = narration ? narration : "";
+    size_t from = 0;
+    do
+        k->st = rs_export_slide(k->x, &view, rs_lesson_title(k->l), text, &from, &k->e);
+    while (k->st == RS_OK && from < strlen(text));
     if (k->st == RS_OK)
         rs_report_progress(index + 1, -1, rs_export_path(k->x), 0);
 }
@@ -61,6 +66,7 @@ int rs_export_deck(const char *path, const char *out, const rs_export_opts *o,
     deck k;
     memset(&k, 0, sizeof k);
     k.look = look;
+    k.l = l;
     if (rs_export_open(&k.x, &seq, out, &e) != RS_OK) {
         rs_report_error(&e);
         rs_lesson_close(l);

@@ -9,8 +9,40 @@
 #include "draw/theme.h"
 #include "lesson/api_internal.h"
 
+/* The RS_HIDE_* bits of the list at field `key` of the table at index 1
+ * ({"grid", "numbers"}) or'ed into *bits; 0 if the field is absent.
+ * Raises a Lua error for a name it does not know or a field that is not
+ * a list. */
+static void hide_list(lua_State *L, const char *key, unsigned *bits)
+{
+    static const struct { const char *name; unsigned bit; } names[] = {
+        {"captions", RS_HIDE_CAPTIONS}, {"numbers", RS_HIDE_NUMBERS}, {"grid", RS_HIDE_GRID},
+        {"ground", RS_HIDE_GROUND},     {"names", RS_HIDE_NAMES},
+    };
+    *bits = 0;
+    lua_getfield(L, 1, key);
+    if (lua_istable(L, -1)) {
+        for (lua_Integer i = 1; lua_rawgeti(L, -1, i) == LUA_TSTRING; i++) {
+            const char *s = lua_tostring(L, -1);
+            size_t k = 0;
+            while (k < sizeof names / sizeof names[0] && strcmp(names[k].name, s) != 0)
+                k++;
+            if (k == sizeof names / sizeof names[0])
+                luaL_error(L, tr(L, N_("view: %s: cannot tell '%s' (captions, numbers, grid, ground, names)")),
+                           key, s);
+            *bits |= names[k].bit;
+            lua_pop(L, 1);
+        }
+        lua_pop(L, 1);
+    } else if (!lua_isnil(L, -1)) {
+        luaL_error(L, tr(L, N_("view: %s is a list of names, {\"grid\", \"numbers\"}")), key);
+    }
+    lua_pop(L, 1);
+}
+
 /* view{preset = "side", highlight = {"VV", "DXTF"}, zoom = 2, yaw = 30, pitch = 20,
- * distance = 1.5, help = false}: angles in degrees. */
+ * distance = 1.5, help = false, hide = {"grid"}, show = {"numbers"}}: angles
+ * in degrees. */
 static int l_view(lua_State *L)
 {
     rs_lesson *l = self(L);
@@ -64,9 +96,15 @@ static int l_view(lua_State *L)
         lua_pop(L, 1);
     }
     lua_getfield(L, 1, "help");
-    if (!lua_isnil(L, -1))
+    if (!lua_isnil(L, -1)) { /* help = false: the figure's words go too (its legend) */
         v->show_help = lua_toboolean(L, -1);
+        v->hide = v->show_help ? v->hide & ~(unsigned)RS_HIDE_CAPTIONS : v->hide | RS_HIDE_CAPTIONS;
+    }
     lua_pop(L, 1);
+    unsigned hide, show;
+    hide_list(L, "hide", &hide);
+    hide_list(L, "show", &show);
+    v->hide = (v->hide | hide) & ~show;
     rs_view_clamp(v); /* yaw = 1e300 turns as yaw = fmod(1e300, 360) does */
     return 0;
 }
