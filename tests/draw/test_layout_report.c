@@ -353,10 +353,10 @@ Test(layout_report, twice_the_scale_twice_the_boxes)
     json_decref(b);
 }
 
-/* The vector formats lay text out with the same unhinted metrics: their
- * reports are one. An image hints its glyphs to whole pixels, so the PNG's
- * report has the same texts, sizes, panels and marks, with boxes that
- * differ by the hinting (and the labels placed from those widths). */
+/* Every format lays an export's text out with the same unhinted metrics
+ * (rs_text_unhinted): the three reports are one, the PNG's boxes those of
+ * the SVG and the PDF (a hinted image's differed by up to 5 px here, and
+ * at 800 × 600 a label went elsewhere). */
 Test(layout_report, png_svg_and_pdf_report_the_same_page)
 {
     json_t *png = window_report(RS_FORMAT_PNG, 1, "p"), *svg = window_report(RS_FORMAT_SVG, 1, "s"),
@@ -371,8 +371,7 @@ Test(layout_report, png_svg_and_pdf_report_the_same_page)
         static const char *const same[] = {"panel", "text", "px", "role"};
         for (size_t k = 0; k < 4; k++)
             cr_expect(json_equal(json_object_get(x, same[k]), json_object_get(y, same[k])), "text %zu: %s", j, same[k]);
-        for (size_t i = 2; i < 4; i++) /* the ink's size: within the hinting of a glyph or two */
-            cr_expect(fabs(at(json_object_get(x, "box"), i) - at(json_object_get(y, "box"), i)) <= 2.5, "text %zu", j);
+        cr_expect(json_equal(json_object_get(x, "box"), json_object_get(y, "box")), "text %zu", j);
     }
     const json_t *ma = json_object_get(png, "marks"), *mb = json_object_get(svg, "marks");
     cr_assert_eq(json_array_size(ma), json_array_size(mb));
@@ -380,6 +379,7 @@ Test(layout_report, png_svg_and_pdf_report_the_same_page)
         const json_t *x = json_array_get(ma, j), *y = json_array_get(mb, j);
         cr_expect(json_equal(json_object_get(x, "kind"), json_object_get(y, "kind")), "mark %zu", j);
         cr_expect(json_equal(json_object_get(x, "label"), json_object_get(y, "label")), "mark %zu", j);
+        cr_expect(json_equal(json_object_get(x, "box"), json_object_get(y, "box")), "mark %zu", j);
     }
     json_decref(png);
     json_decref(svg);
