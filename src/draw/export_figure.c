@@ -132,12 +132,13 @@ void rs_export_figure_fit(const rs_export_opts *o, const rs_figure_opts *g, cons
      * grows until the ink fills the width asked for, so that the figure is
      * as large as the slide allows and its text no larger than asked. */
     int have = measure(o, g, v, r, em, &ink, NULL);
+    const double room = floor(W) - 2; /* the page's width is the ink's rounded out to whole points */
     for (int i = 0; i < 3 && have; i++) {
         const double wide = ink.w + 2 * margin;
-        if (wide <= W && wide >= W * 0.97)
+        if (wide <= room && wide >= room * 0.97)
             break;
         /* a little short of the width, since the labels move as it grows */
-        const double k = fmin(MAX_GROW * W / r.w, (W - 2 * margin) * (i ? 0.985 : 1) / ink.w);
+        const double k = fmin(MAX_GROW * W / r.w, (room - 2 * margin) * (i ? 0.985 : 1) / ink.w);
         r.w *= k;
         r.h *= k;
         have = measure(o, g, v, r, em, &ink, NULL);

@@ -145,7 +145,7 @@ Test(figure, is_as_wide_as_asked_at_most)
     for (double W = NINE_CM; W < 500; W += 120) {
         json_t *r = export(RS_FORMAT_PDF, W, 1, 0, "fig");
         const double w = at(json_object_get(r, "size"), 0);
-        cr_expect_leq(w, ceil(W) + 1, "%g pt for %g", w, W);
+        cr_expect_leq(w, W, "%g pt for %g", w, W);
         cr_expect_geq(w, W * 0.9, "%g pt for %g", w, W);
         json_decref(r);
     }

@@ -158,6 +158,50 @@ deck_of_the_course() {
   want=$(grep -c '^slide()' lessons/02-view-vector.lua) &&
   "$BIN" export lessons/02-view-vector.lua -o "$T/course.pdf" && [ "$(pages "$T/course.pdf")" = "$want" ]
 }
+# a deck's pages are slides: the lesson's title on each, the panels in one
+# place whatever the narration's length (the words of their titles and the
+# status bar at the same boxes on every page), no window key
+deck_fixed_geometry() {
+  "$BIN" export lessons/07-sphere.lua -o "$T/l07.pdf" && np=$(pages "$T/l07.pdf") && [ "$np" -ge 3 ] || return 1
+  for i in $(seq 1 "$np"); do
+    [ "$(pdftotext -f "$i" -l "$i" "$T/l07.pdf" - | head -n 1)" = "7. The line–sphere intersection" ] ||
+      { echo "page $i: no title"; return 1; }
+    pdftotext -f "$i" -l "$i" -bbox "$T/l07.pdf" - | grep -E '>(Physical|Scan|Observer|fixed)<' >"$T/boxes-$i"
+    [ "$(wc -l <"$T/boxes-$i")" -ge 4 ] || { echo "page $i: panels not found"; return 1; }
+    cmp "$T/boxes-1" "$T/boxes-$i" || { echo "page $i: panels moved"; diff "$T/boxes-1" "$T/boxes-$i"; return 1; }
+  done
+  ! pdftotext "$T/l07.pdf" - | grep -E 'F11|Ctrl\+'
+}
+# a figure for a slide: one panel, 9 cm wide in points, its text 10 pt at
+# least (the layout report's glyph heights, at 300 dpi in the PNG)
+figure() {
+  ex --pixel 8,6 --panel schematic --figure --width 9cm -o "$T/fig.svg" --layout-json "$T/fig.json" &&
+  xmllint --noout "$T/fig.svg" && grep -qE 'width="2[3-5][0-9]pt"' "$T/fig.svg" &&
+  python3 tests/layout/check_layout.py --rules text-too-small --body-px 10 "$T/fig.json" >/dev/null &&
+  ex --pixel 8,6 --panel schematic --figure --width 3.5in --hide grid,names --line-width 1.5 -o "$T/fig.pdf" &&
+  pdfinfo "$T/fig.pdf" | grep -qE 'Page size: *2[2-5][0-9](\.[0-9]+)? x' &&
+  ! pdftotext "$T/fig.pdf" - | grep -qx 'VV' &&
+  ex --pixel 8,6 --panel image --figure --background transparent -o "$T/fig.png" &&
+  [ "$(convert "$T/fig.png" -format '%[channels]' info:)" = srgba ] &&
+  [ "$(convert "$T/fig.png" -format '%[fx:p{0,0}.a]' info:)" = 0 ]
+}
+# a figure's options are refused where they mean nothing: exit 2, nothing written
+figure_errors() {
+  mkdir "$T/fe" || return 1
+  for args in "--figure" "--figure --panel all" "--panel schematic --width 9cm" \
+              "--panel schematic --figure --width 9furlongs" "--panel schematic --figure --width 0.5cm" \
+              "--panel schematic --figure --hide grid,sky" "--panel schematic --figure --background grey" \
+              "--panel schematic --figure --line-width 0"; do
+    # shellcheck disable=SC2086
+    ex --pixel 8,6 $args -o "$T/fe/f.png" 2>"$T/err"; st=$?
+    [ "$st" -eq 2 ] || { echo "$args: exit $st"; return 1; }
+    [ "$(count "$T/fe")" -eq 0 ] || { echo "$args: wrote"; return 1; }
+  done
+  ex --pixel 8,6 --panel schematic --figure --hide grid,sky -o "$T/fe/f.png" 2>&1 |
+    grep -qF "cannot tell 'sky' (captions, numbers, grid, ground, names)" &&
+  "$BIN" export lessons/07-sphere.lua --panel schematic --figure -o "$T/fe/l.pdf" 2>/dev/null; [ $? -eq 2 ] &&
+  [ "$(count "$T/fe")" -eq 0 ]
+}
 deck_failures() {
   mkdir "$T/bad" &&
   "$BIN" export "$T/wrong.lua" -o "$T/bad/x.pdf" 2>"$T/err"; st=$?
@@ -217,4 +261,7 @@ check "a lesson deck in Portuguese" deck_portuguese
 check "a lesson deck as numbered PNG files" deck_files
 check "a deck of one of the course's lessons" deck_of_the_course
 check "a failing lesson, a lesson without slides, bad options, a full disk: no deck" deck_failures
+check "a deck's pages have a title each and their panels in one place" deck_fixed_geometry
+check "a figure for a slide: one panel, in points, its text 10 pt at least" figure
+check "a figure's options that mean nothing are refused, nothing written" figure_errors
 check "a range reports its progress on a terminal, and only there" progress
