@@ -58,14 +58,14 @@ void rs_eq_build(const rs_snap *s, rs_lang lang, int digits, int compact, rs_eq_
         l->tabs = RS_EQ_TABS_LINE;
         snprintf(b, sizeof b, "%s = %s", axis[i], axis[i]);
         rs_eq_plain(l, b);
-        rs_eq_tag(l, "<sub>");
+        rs_eq_tag(l, RS_SUB);
         rs_eq_plain(l, "p");
-        rs_eq_tag(l, "</sub>");
+        rs_eq_tag(l, RS_SUB_END);
         rs_eq_plain(l, " + s·");
         rs_eq_plain(l, axis[i]);
-        rs_eq_tag(l, "<sub>");
+        rs_eq_tag(l, RS_SUB);
         rs_eq_plain(l, "v");
-        rs_eq_tag(l, "</sub>");
+        rs_eq_tag(l, RS_SUB_END);
         rs_eq_plain(l, " =\t");
         rs_eq_num(out, l, pv[i], digits, axis[i]);
         rs_eq_plain(l, vv[i] < 0 ? "\t+ s·(" : "\t+ s·");

@@ -114,8 +114,8 @@ void rs_eq_name(rs_eq_line *l, const char *nm, int dim)
     rs_eq_tag(l, "</i>");
     const char *sub = us ? us + 1 : nm + base;
     if (*sub) {
-        rs_eq_tag(l, "<sub>");
+        rs_eq_tag(l, RS_SUB);
         rs_eq_plain(l, sub);
-        rs_eq_tag(l, "</sub>");
+        rs_eq_tag(l, RS_SUB_END);
     }
 }

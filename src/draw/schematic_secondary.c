@@ -6,6 +6,7 @@
 #include <stdio.h>
 
 #include "draw/schematic_internal.h"
+#include "draw/text.h"
 
 /* How a secondary ray is drawn: by dashes and a label, never by colour
  * alone (dashes in units of the line width; the body text's colour). */
@@ -62,10 +63,10 @@ void rs_sch_draw_secondary(cairo_t *cr, rs_figure *f)
         cairo_set_dash(cr, d, ray_style[r->kind].ndash, 0);
         const int mark = rs_sch_arrow(cr, f, a, b, f->em * 0.45);
         cairo_set_dash(cr, NULL, 0, 0);
-        char m[64];
+        char m[96]; /* a label's markup, as f->lab[].markup holds it */
         const char *blocked = r->kind == RS_RAY_SHADOW && r->done && r->hit >= 0 ? " ✕" : "";
         if (r->depth > 1)
-            snprintf(m, sizeof m, "<b>%s</b><sub>%d</sub>%s", ray_style[r->kind].label, r->depth, blocked);
+            snprintf(m, sizeof m, "<b>%s</b>" RS_SUB "%d" RS_SUB_END "%s", ray_style[r->kind].label, r->depth, blocked);
         else
             snprintf(m, sizeof m, "<b>%s</b>%s", ray_style[r->kind].label, blocked);
         const pt mid = {(a.x + b.x) / 2, (a.y + b.y) / 2};

@@ -36,6 +36,14 @@ double rs_text_body(rs_rect r, const rs_view *v);
  * rs_draw_window sets as v->window_em. */
 double rs_text_em_of_window(double w, double h);
 
+/* A subscript in markup. Pango's <sub> sizes its text by a font scale
+ * that pango 1.50 takes in device units, so that under cairo_scale (a PNG
+ * at --scale 4, a figure at 300 dpi) a subscript digit came out four times
+ * too large; a relative size and a baseline shift are the same at every
+ * scale and on every surface. */
+#define RS_SUB "<span size=\"smaller\" baseline_shift=\"subscript\">"
+#define RS_SUB_END "</span>"
+
 /* Lays the text drawn on cr out from unhinted metrics and outlines, as a
  * PDF or SVG does: an image surface would otherwise round each glyph's
  * advance to its pixels, so that a label's width, and from it where it

@@ -20,6 +20,7 @@
 #include "draw/fixture.h"
 #include "draw/layout.h"
 #include "draw/snap_of.h"
+#include "draw/text.h"
 
 static fixture f;
 static rs_eq_text eq;
@@ -46,7 +47,7 @@ Test(equations, pixel_14_8_hits_the_ground)
     rs_equations_build(snap_of(&f.st), RS_LANG_EN, 4, &eq);
     cr_expect(has("Pixel (x, y) = (14, 8)"));
     cr_expect(has("0.9052") && has("−3.943") && has("−11.57"), "V, with proper minus signs");
-    cr_expect(has("Y<sub>v</sub> =\t3\t+ s·(−3.943)"), "the parametric Y line, with numbers");
+    cr_expect(has("Y" RS_SUB "v" RS_SUB_END " =\t3\t+ s·(−3.943)"), "the parametric Y line, with numbers");
     cr_expect(has("−3.943·s + 3 = 0"), "the plane's substituted equation");
     cr_expect(has("0.7608"), "the root s");
     cr_expect(has("4.689") && has("1.195"), "the hit point");

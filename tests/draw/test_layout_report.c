@@ -386,6 +386,24 @@ Test(layout_report, png_svg_and_pdf_report_the_same_page)
     json_decref(pdf);
 }
 
+/* A PNG at scale 2 is the scale-1 page twice as large, laid out alike: its
+ * texts' boxes twice theirs (to the report's hundredths). A subscript was
+ * the exception, sized by pango in device pixels: the equations' s₁ twice
+ * too tall at scale 2, and the lines under it moved down. */
+Test(layout_report, a_png_at_scale_2_is_the_same_layout)
+{
+    json_t *one = window_report(RS_FORMAT_PNG, 1, "one"), *two = window_report(RS_FORMAT_PNG, 2, "two");
+    const json_t *ta = json_object_get(one, "texts"), *tb = json_object_get(two, "texts");
+    cr_assert_eq(json_array_size(ta), json_array_size(tb));
+    for (size_t j = 0; j < json_array_size(ta); j++)
+        for (size_t i = 0; i < 4; i++)
+            cr_expect_float_eq(at(json_object_get(json_array_get(ta, j), "box"), i) * 2,
+                               at(json_object_get(json_array_get(tb, j), "box"), i), 0.021, "text %zu: %s", j,
+                               json_string_value(json_object_get(json_array_get(ta, j), "text")));
+    json_decref(one);
+    json_decref(two);
+}
+
 /* One panel on an 800 × 600 page: inset by the window's gap, max(4, 600 /
  * 160) = 4, so the panel is 792 × 592 and its em min(592 / 19, 792 / 30) =
  * 26.4: the title 0.95 em = 25.08. */
