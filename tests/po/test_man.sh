@@ -14,7 +14,8 @@ mkdir -p "$OUT"
 SHARED="RAYSTEP raystep valgrind as no decimal incremental vertical virtual slide slides pixel pixels PNG SVG PDF JSON Ctrl Shift PgDn PgUp Backspace I NaN
   Po Pa UP VV DXTV DYTV DXTF DYTF VV0 VV1 RX RY Tx Ty alpha tan png svg pdf zoom null
   float double long quad
-  x y z s V P H W CPU CSV interface stderr terminal"
+  x y z s V P H W CPU CSV interface stderr terminal
+  cm mm pt dpi"
 n=0
 ok() { n=$((n + 1)); echo "ok $n - $1"; }
 no() { n=$((n + 1)); echo "not ok $n - $1"; }
