@@ -72,6 +72,27 @@ Test(lesson, going_to_a_step_forwards_and_back)
     rs_lesson_close(l);
 }
 
+/* view{hide = ..., show = ..., help = ...} sets what the figure leaves
+ * out, step by step: hide adds to it, show takes from it, help = false
+ * adds the captions and help = true takes them back. */
+Test(lesson, view_hides_and_shows_the_figures_parts)
+{
+    rs_lesson *l = open_lesson("tests/lesson/fixtures/hide.lua", RS_LANG_EN);
+    rs_error e;
+    cr_assert_eq(rs_lesson_goto(l, 0, &e), RS_OK, "%s", e.msg);
+    cr_expect_eq(rs_lesson_view(l)->hide, RS_HIDE_GRID | RS_HIDE_NUMBERS);
+    cr_assert_eq(rs_lesson_goto(l, 1, &e), RS_OK, "%s", e.msg);
+    cr_expect_eq(rs_lesson_view(l)->hide, RS_HIDE_GRID | RS_HIDE_CAPTIONS);
+    cr_assert_eq(rs_lesson_goto(l, 2, &e), RS_OK, "%s", e.msg);
+    cr_expect_eq(rs_lesson_view(l)->hide, RS_HIDE_GRID | RS_HIDE_NAMES | RS_HIDE_GROUND);
+    rs_lesson_close(l);
+    l = open_lesson("tests/lesson/fixtures/hide-bad.lua", RS_LANG_EN);
+    cr_expect_neq(rs_lesson_run(l, NULL, NULL, &e), RS_OK);
+    cr_expect_str_eq(e.msg, "tests/lesson/fixtures/hide-bad.lua:4: view: hide: cannot tell 'sky' (captions, "
+                            "numbers, grid, ground, names)");
+    rs_lesson_close(l);
+}
+
 /* A door as this test's precision's, but named otherwise and counting the
  * cores it opens. */
 static int opened;
