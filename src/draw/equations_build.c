@@ -25,7 +25,7 @@ void rs_eq_build(const rs_snap *s, rs_lang lang, int digits, int compact, rs_eq_
     rs_progress p = rs_progress_of(s);
     if (!s || !s->scene || p.x < 0) {
         if ((l = rs_eq_add_line(out, RS_EQ_NOTE, -1)))
-            rs_eq_plain(l, RS_TR(v, "Step (F11) to build the first ray V."));
+            rs_eq_plain(l, RS_TR(v, "No ray yet: the first step builds V."));
         return;
     }
     char b[160];
