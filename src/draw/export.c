@@ -42,6 +42,7 @@ struct rs_export {
     int pages;
     int figure;          /* 1: every page is a figure of its panel (rs_export_figure) */
     rs_figure_opts fig;
+    rs_figure_fit fit;   /* the last page's, which a sequence's later pages keep */
     rs_file report;      /* the page's layout report (rs_export_report_to), once opened */
     int have_report;     /* 1 while it is open, before the page */
     int report_done;     /* 1 once the page's report is written, to be named with the page */
@@ -516,7 +517,9 @@ static rs_status page(rs_export *x, const rs_view *view, const char *caption, pa
     rs_export_opts po = x->o; /* the page's: a figure's size is its own */
     if (x->figure) {
         fit = &fit_;
-        rs_export_figure_fit(&x->o, &x->fig, v, fit);
+        if (!(x->o.sequence && x->pages > 0)) /* a sequence keeps its first page's */
+            rs_export_figure_fit(&x->o, &x->fig, v, &x->fit);
+        *fit = x->fit;
         po.w = fit->w;
         po.h = fit->h;
         caption = NULL;

@@ -128,6 +128,17 @@ void rs_export_figure_fit(const rs_export_opts *o, const rs_figure_opts *g, cons
     const double fs = v->font_scale > 0 ? v->font_scale : 1;
     if (small > 0)
         em = text * (em * fs / small) / fs;
+    fit->g = g;
+    fit->transparent = g->transparent;
+    fit->em = em;
+    if (o->sequence) { /* every frame the same page: the panel, W wide, uncropped */
+        r.h = ceil(r.h);
+        fit->panel = r;
+        fit->x = fit->y = 0;
+        fit->w = floor(W);
+        fit->h = r.h;
+        return;
+    }
     /* The figure's drawing (not its text) scales with the panel: the panel
      * grows until the ink fills the width asked for, so that the figure is
      * as large as the slide allows and its text no larger than asked. */
@@ -146,9 +157,6 @@ void rs_export_figure_fit(const rs_export_opts *o, const rs_figure_opts *g, cons
     if (!have) /* nothing drawn: an empty page of the width asked for */
         ink = (rs_rect){r.x + margin, r.y + margin, W - 2 * margin, r.h - 2 * margin};
     fit->panel = r;
-    fit->em = em;
-    fit->g = g;
-    fit->transparent = g->transparent;
     fit->x = floor(ink.x - margin);
     fit->y = floor(ink.y - margin);
     fit->w = ceil(ink.x + ink.w + margin) - fit->x;

@@ -20,7 +20,10 @@ typedef struct rs_figure_fit {
 
 /* Measures the figure g of panel o->panel that v shows and fills *fit:
  * its smallest text g->text points, its drawing as wide as g->width
- * allows, the page cropped to its ink with a margin. */
+ * allows, the page cropped to its ink with a margin. For a sequence
+ * (o->sequence) the page is the whole panel, g->width wide, uncropped, so
+ * that the frames, drawn with the first one's fit, have one size and can
+ * be flipped through. */
 void rs_export_figure_fit(const rs_export_opts *o, const rs_figure_opts *g, const rs_view *v,
                           rs_figure_fit *fit);
 
