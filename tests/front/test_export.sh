@@ -184,7 +184,7 @@ figure() {
   ! pdftotext "$T/fig.pdf" - | grep -qx 'VV' &&
   ex --range 8,6:1..8,6:6 --every sub --panel schematic --figure -o "$T/figs.pdf" &&
   [ "$(pdfinfo -f 1 -l 6 "$T/figs.pdf" | grep -c 'size: *255 x ')" -eq 6 ] &&
-  [ "$(pdfinfo -f 1 -l 6 "$T/figs.pdf" | sed -n 's/.*size: *//p' | sort -u | wc -l)" -eq 1 ] &&
+  [ "$(pdfinfo -f 1 -l 6 "$T/figs.pdf" | sed -n 's/^Page .*size: *//p' | sort -u | wc -l)" -eq 1 ] &&
   ex --pixel 8,6 --panel image --figure --background transparent -o "$T/fig.png" &&
   [ "$(convert "$T/fig.png" -format '%[channels]' info:)" = srgba ] &&
   [ "$(convert "$T/fig.png" -format '%[fx:p{0,0}.a]' info:)" = 0 ]
