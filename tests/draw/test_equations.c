@@ -110,11 +110,13 @@ Test(equations, a_miss_says_so)
     cr_expect(has("nenhum objeto atingido"));
 }
 
+/* Before the first step a note, which names no key: it is on pages too. */
 Test(equations, before_the_first_step)
 {
     rs_equations_build(snap_of(&f.st), RS_LANG_EN, 4, &eq);
     cr_expect_eq(eq.n, 1);
-    cr_expect(has("F11"));
+    cr_expect(has("No ray yet: the first step builds V."));
+    cr_expect(!has("F11"));
 }
 
 /* The pointer over a number shows it with 17 digits. */
