@@ -168,7 +168,6 @@ typedef struct page_slide {
     const char *text;  /* plain UTF-8 */
     size_t from, to;
     double top;
-    int number;        /* the page's, from 1 */
 } page_slide;
 
 /* How a page is drawn, when it is not a plain one. */
@@ -207,25 +206,19 @@ static double slide_frame(cairo_t *cr, const rs_export_opts *o, const rs_view *v
     const double em = slide_em(o, v), pad = em * 0.6;
     const double band = round(o->h * SLIDE_BAND);
     s->top = round(em * 1.25 + pad * 2);
-    /* the title: the lesson's, and the page's number on the right */
+    /* the title: the lesson's (a slide tool numbers the pages itself) */
     cairo_save(cr);
     cairo_rectangle(cr, 0, 0, o->w, s->top);
     cairo_clip(cr);
     rs_layout_report_panel(cr, "title", (rs_rect){0, 0, o->w, s->top});
     const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_TITLE);
-    char num[16], m[600];
-    snprintf(num, sizeof num, "%d", s->number);
-    double nw;
-    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, em, num, 0);
-    rs_text_extent(l, &nw, NULL);
-    rs_theme_rgb(cr, t->muted);
-    cairo_move_to(cr, o->w - pad - nw, pad);
-    rs_text_show(cr, l);
+    char m[600];
     rs_text_escape(s->title ? s->title : "", m + 3, sizeof m - 8);
     memcpy(m, "<b>", 3);
     strcat(m, "</b>");
-    if ((l = rs_text_layout(cr, RS_FONT_SANS, em, m, 1))) {
-        pango_layout_set_width(l, (int)(fmax(em, o->w - 3 * pad - nw) * PANGO_SCALE));
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, em, m, 1);
+    if (l) {
+        pango_layout_set_width(l, (int)(fmax(em, o->w - 2 * pad) * PANGO_SCALE));
         pango_layout_set_ellipsize(l, PANGO_ELLIPSIZE_END);
         rs_theme_rgb(cr, t->title);
         cairo_move_to(cr, pad, pad);
@@ -585,7 +578,7 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
 rs_status rs_export_slide(rs_export *x, const rs_view *v, const char *title, const char *text,
                           size_t *from, rs_error *e)
 {
-    page_slide sl = {title, text ? text : "", *from, 0, 0, x->pages + 1};
+    page_slide sl = {title, text ? text : "", *from, 0, 0};
     const rs_status st = page(x, v, NULL, &sl, e);
     *from = st == RS_OK && sl.to > sl.from ? sl.to : strlen(sl.text);
     return st;
