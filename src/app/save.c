@@ -57,6 +57,7 @@ static rs_status write_pages(const rs_save *s, const char *path, const long long
     rs_status r = rs_export_open(&x, &o, path, e);
     if (r != RS_OK)
         return r;
+    rs_export_as_window(x); /* the file is the frame shown, pixel for pixel */
     rs_view v = *s->view;
     v.note = NULL; /* the export's own message is not part of the picture */
     if (!pos) {

@@ -43,6 +43,7 @@ struct rs_export {
     int figure;          /* 1: every page is a figure of its panel (rs_export_figure) */
     rs_figure_opts fig;
     rs_figure_fit fit;   /* the last page's, which a sequence's later pages keep */
+    int hinted;          /* 1: text hinted as the window's (rs_export_as_window) */
     rs_file report;      /* the page's layout report (rs_export_report_to), once opened */
     int have_report;     /* 1 while it is open, before the page */
     int report_done;     /* 1 once the page's report is written, to be named with the page */
@@ -174,6 +175,7 @@ typedef struct page_slide {
 typedef struct page_how {
     const rs_figure_fit *fit; /* a figure's, or NULL */
     page_slide *slide;        /* a slide's, or NULL */
+    int hinted;               /* 1: text hinted as the window's (rs_export_as_window) */
 } page_how;
 
 #define SLIDE_BAND 0.2     /* the narration's band: a fifth of the page's height */
@@ -304,7 +306,8 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
 {
     const rs_figure_fit *fit = how ? how->fit : NULL;
     rs_layout_report_attach(cr, rep);
-    rs_text_unhinted(cr); /* one layout in every format and at every scale */
+    if (!(how && how->hinted))
+        rs_text_unhinted(cr); /* one layout in every format and at every scale */
     rs_view v = *v0;
     v.device_scale = device_scale;
     v.hover = 0;
@@ -517,7 +520,7 @@ static rs_status page(rs_export *x, const rs_view *view, const char *caption, pa
         po.h = fit->h;
         caption = NULL;
     }
-    const page_how how_ = {fit, slide}, *how = fit || slide ? &how_ : NULL;
+    const page_how how_ = {fit, slide, x->hinted}, *how = fit || slide || x->hinted ? &how_ : NULL;
     if (x->failed)
         return rs_error_set(e, RS_ERR_IO, x->last, 0, 0, "cannot write: an earlier page failed");
     if (x->pages > 0 && !x->o.sequence)
@@ -604,6 +607,8 @@ rs_status rs_export_figure(rs_export *x, const rs_figure_opts *f, rs_error *e)
     x->fig = *f;
     return RS_OK;
 }
+
+void rs_export_as_window(rs_export *x) { x->hinted = 1; }
 
 void rs_export_title(rs_export *x, const char *title)
 {

@@ -117,6 +117,12 @@ rs_status rs_export_page(rs_export *x, const rs_view *v, const char *caption, rs
 rs_status rs_export_slide(rs_export *x, const rs_view *v, const char *title, const char *text,
                           size_t *from, rs_error *e);
 
+/* Lays the pages' text out as the window does, hinted to the pixels, so
+ * that a PNG of the window's size is the window's picture (Ctrl+S); every
+ * other export is laid out unhinted, alike in every format and at every
+ * scale (text.h, rs_text_unhinted). */
+void rs_export_as_window(rs_export *x);
+
 /* Sets the PDF's title (document information) before rs_export_close;
  * nothing for the other formats. */
 void rs_export_title(rs_export *x, const char *title);
