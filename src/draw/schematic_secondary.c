@@ -66,7 +66,8 @@ void rs_sch_draw_secondary(cairo_t *cr, rs_figure *f)
         char m[96]; /* a label's markup, as f->lab[].markup holds it */
         const char *blocked = r->kind == RS_RAY_SHADOW && r->done && r->hit >= 0 ? " ✕" : "";
         if (r->depth > 1)
-            snprintf(m, sizeof m, "<b>%s</b>" RS_SUB "%d" RS_SUB_END "%s", ray_style[r->kind].label, r->depth, blocked);
+            snprintf(m, sizeof m, "<b>%s</b>%s%d%s%s", ray_style[r->kind].label, RS_SUB, r->depth, RS_SUB_END,
+                     blocked);
         else
             snprintf(m, sizeof m, "<b>%s</b>%s", ray_style[r->kind].label, blocked);
         const pt mid = {(a.x + b.x) / 2, (a.y + b.y) / 2};

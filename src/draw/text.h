@@ -40,8 +40,9 @@ double rs_text_em_of_window(double w, double h);
  * that pango 1.50 takes in device units, so that under cairo_scale (a PNG
  * at --scale 4, a figure at 300 dpi) a subscript digit came out four times
  * too large; a relative size and a baseline shift are the same at every
- * scale and on every surface. */
-#define RS_SUB "<span size=\"smaller\" baseline_shift=\"subscript\">"
+ * scale and on every surface. 70 % is the size <sub> gives DejaVu Sans at
+ * scale 1 (the same ink and line), so the window looks as before. */
+#define RS_SUB "<span size=\"70%\" baseline_shift=\"subscript\">"
 #define RS_SUB_END "</span>"
 
 /* Lays the text drawn on cr out from unhinted metrics and outlines, as a
