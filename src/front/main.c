@@ -114,6 +114,15 @@ static void usage(FILE *f)
            "  --view behind|side|top, --orbit YAW,PITCH[,ZOOM]\n"
            "                        the schematic's view: a preset, or orbit angles in degrees\n"
            "  --font-scale K        text size, 0.5 to 3 (default 1)\n"),
+        N_("export --figure options (one panel as a figure for a slide, in points):\n"
+           "  --figure              no card, frame or title, cropped to what it draws; its\n"
+           "                        smallest text 10 pt; a PNG at 300 dpi unless --scale\n"
+           "  --width LENGTH        the width it is shown at: 9cm (default), 3.5in, 400pt\n"
+           "  --background white|transparent\n"
+           "                        white (default) or none\n"
+           "  --hide LIST, --show LIST\n"
+           "                        leave out, or draw, captions, numbers, grid, ground, names\n"
+           "  --line-width F        the schematic's line widths times F, 0.25 to 8\n"),
         N_("check options:\n"
            "  --values FILE         a text file of the student's numbers instead of C\n"
            "  --grade FILE.c...     every submission, one row each, with --json or --csv\n"
