@@ -17,8 +17,10 @@ typedef struct rs_deck_look {
 } rs_deck_look;
 
 /* Runs the lesson at path headless, in the current language, and writes a
- * page for every step it marks as a slide: the panels as the lesson set
- * them up and the step's narration below them; one PDF of that many pages,
+ * page for every step it marks as a slide: under the lesson's title the
+ * panels as the lesson set them up and the step's narration in a band of
+ * fixed height below them (rs_export_slide: a narration too long for it
+ * goes on over more pages of the step); one PDF of that many pages,
  * or numbered PNG or SVG files (o->sequence is implied). All or nothing: a
  * lesson that fails, has no slide, or a page that cannot be written leaves
  * no file. Reports on stderr and returns the exit status. */
