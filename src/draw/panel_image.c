@@ -352,7 +352,8 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
         rs_draw_error_picture(cr, pic, s, Tx, Ty, v);
     else
         cover_unscanned(cr, t, pic, s, Tx, Ty, written, hair * 1.2);
-    grid(cr, t, pic, s, Tx, Ty, in, hair);
+    if (!(v->hide & RS_HIDE_GRID)) /* a figure's or a lesson's choice */
+        grid(cr, t, pic, s, Tx, Ty, in, hair);
     breakpoints(cr, v, pic, s);
     rs_theme_rgb(cr, t->border);
     cairo_set_line_width(cr, hair);

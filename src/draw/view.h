@@ -62,7 +62,7 @@ typedef enum rs_preset {
 enum {
     RS_HIDE_CAPTIONS = 1u << 0, /* the words under a figure: the schematic's legend, its thinned grid's caption */
     RS_HIDE_NUMBERS = 1u << 1,  /* the objects' numbers */
-    RS_HIDE_GRID = 1u << 2,     /* grid lines: the virtual screen's cells, a plane's patch */
+    RS_HIDE_GRID = 1u << 2,     /* grid lines: the virtual screen's cells, a plane's patch, the picture's pixels */
     RS_HIDE_GROUND = 1u << 3,   /* the planes' patches */
     RS_HIDE_NAMES = 1u << 4,    /* the lecture's names on the figure: VV, UP, Po, DXTF, ... */
 };
