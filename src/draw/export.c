@@ -5,7 +5,10 @@
  * for; the formats differ only in how a page's surface is made and
  * finished. Files of a sequence are kept under their temporary names in
  * x->files until rs_export_close renames them all, or until
- * RS_EXPORT_STAGED of them are, when that batch takes its names.
+ * RS_EXPORT_STAGED of them are, when that batch takes its names. A page
+ * may also be a figure (its size and text worked out by export_figure.c)
+ * or a lesson's slide (a title strip and a narration band of fixed
+ * heights, slide_frame()).
  */
 #include "draw/export.h"
 
