@@ -5,7 +5,10 @@
  * for; the formats differ only in how a page's surface is made and
  * finished. Files of a sequence are kept under their temporary names in
  * x->files until rs_export_close renames them all, or until
- * RS_EXPORT_STAGED of them are, when that batch takes its names.
+ * RS_EXPORT_STAGED of them are, when that batch takes its names. A page
+ * may also be a figure (its size and text worked out by export_figure.c)
+ * or a lesson's slide (a title strip and a narration band of fixed
+ * heights, slide_frame()).
  */
 #include "draw/export.h"
 
@@ -23,6 +26,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "draw/export_figure.h"
 #include "draw/file.h"
 #include "draw/gif.h"
 #include "draw/layout.h"
@@ -43,6 +47,10 @@ struct rs_export {
     int have_pdf;
     cairo_surface_t *doc; /* the PDF surface, all pages */
     int pages;
+    int figure;          /* 1: every page is a figure of its panel (rs_export_figure) */
+    rs_figure_opts fig;
+    rs_figure_fit fit;   /* the last page's, which a sequence's later pages keep */
+    int hinted;          /* 1: text hinted as the window's (rs_export_as_window) */
     rs_file report;      /* the page's layout report (rs_export_report_to), once opened */
     int have_report;     /* 1 while it is open, before the page */
     int report_done;     /* 1 once the page's report is written, to be named with the page */
@@ -215,14 +223,158 @@ rs_rect rs_export_panel_rect(double w, double h)
     return r;
 }
 
+/* ---- a lesson's slides ----------------------------------------------------------- */
+
+/* What a slide draws besides the window: the lesson's title along the top
+ * and its narration from byte `from` in a band along the bottom, both of a
+ * height fixed by the page's size alone, so that the panels keep one place
+ * on every page; `to` is where the narration drawn ends (a longer one goes
+ * on from there on the next page), `top` the title strip's height. */
+typedef struct page_slide {
+    const char *title;
+    const char *text;  /* plain UTF-8 */
+    size_t from, to;
+    double top;
+} page_slide;
+
+/* How a page is drawn, when it is not a plain one. */
+typedef struct page_how {
+    const rs_figure_fit *fit; /* a figure's, or NULL */
+    page_slide *slide;        /* a slide's, or NULL */
+    int hinted;               /* 1: text hinted as the window's (rs_export_as_window) */
+    int object;               /* the equations panel's one object (rs_export_object), −1: all */
+} page_how;
+
+#define SLIDE_BAND 0.2     /* the narration's band: a fifth of the page's height */
+#define SLIDE_MIN_TYPE 0.6 /* its type gets smaller to fit, down to this much of its size */
+
+/* The size of a slide's type: the caption's. */
+static double slide_em(const rs_export_opts *o, const rs_view *v)
+{
+    return fmax(12, fmin(o->w / 48, o->h / 24)) * (v->font_scale > 0 ? v->font_scale : 1);
+}
+
+/* The narration of s from s->from in a layout of width w at px, or NULL. */
+static PangoLayout *narration_layout(cairo_t *cr, const page_slide *s, double px, double w)
+{
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, s->text + s->from, 0);
+    if (l) {
+        pango_layout_set_width(l, (int)(w * PANGO_SCALE));
+        pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
+    }
+    return l;
+}
+
+/* Draws a slide's title strip and narration band (page_slide) and returns
+ * the band's height; sets s->top and s->to. The narration's type gets
+ * smaller until it fits the band, down to SLIDE_MIN_TYPE of its size;
+ * what still does not fit is left, whole lines of it, for the next page. */
+static double slide_frame(cairo_t *cr, const rs_export_opts *o, const rs_view *v, page_slide *s)
+{
+    const rs_theme *t = rs_theme_get(v->theme);
+    const double em = slide_em(o, v), pad = em * 0.6;
+    const double band = round(o->h * SLIDE_BAND);
+    s->top = round(em * 1.25 + pad * 2);
+    /* the title: the lesson's (a slide tool numbers the pages itself) */
+    cairo_save(cr);
+    cairo_rectangle(cr, 0, 0, o->w, s->top);
+    cairo_clip(cr);
+    rs_layout_report_panel(cr, "title", (rs_rect){0, 0, o->w, s->top});
+    const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_TITLE);
+    char m[600];
+    rs_text_escape(s->title ? s->title : "", m + 3, sizeof m - 8);
+    memcpy(m, "<b>", 3);
+    strcat(m, "</b>");
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, em, m, 1);
+    if (l) {
+        pango_layout_set_width(l, (int)(fmax(em, o->w - 2 * pad) * PANGO_SCALE));
+        pango_layout_set_ellipsize(l, PANGO_ELLIPSIZE_END);
+        rs_theme_rgb(cr, t->title);
+        cairo_move_to(cr, pad, pad);
+        rs_text_show(cr, l);
+    }
+    rs_layout_report_role(cr, was);
+    cairo_restore(cr);
+    /* the narration */
+    s->to = s->from;
+    cairo_save(cr);
+    cairo_rectangle(cr, 0, o->h - band, o->w, band);
+    cairo_clip(cr);
+    rs_layout_report_panel(cr, "caption", (rs_rect){0, o->h - band, o->w, band});
+    rs_theme_rgb(cr, t->border);
+    cairo_set_line_width(cr, 1);
+    cairo_move_to(cr, pad, o->h - band + 0.5);
+    cairo_line_to(cr, o->w - pad, o->h - band + 0.5);
+    cairo_stroke(cr);
+    const double room = band - 2 * pad, w = o->w - 2 * pad;
+    double px = em, th = 0;
+    for (;;) {
+        l = narration_layout(cr, s, px, w);
+        rs_text_extent(l, NULL, &th);
+        if (!l || th <= room || px <= em * SLIDE_MIN_TYPE)
+            break;
+        px = fmax(em * SLIDE_MIN_TYPE, px * 0.92);
+    }
+    s->to = strlen(s->text);
+    if (l && th > room) { /* the lines that fit (one at least); the rest on the next page */
+        PangoLayoutIter *it = pango_layout_get_iter(l);
+        int n = 0;
+        do {
+            PangoRectangle r;
+            pango_layout_iter_get_line_extents(it, NULL, &r);
+            if (n > 0 && (double)(r.y + r.height) / PANGO_SCALE > room) {
+                s->to = s->from + (size_t)pango_layout_iter_get_index(it);
+                break;
+            }
+            n++;
+        } while (pango_layout_iter_next_line(it));
+        pango_layout_iter_free(it);
+        char part[RS_EXPORT_SLIDE_TEXT];
+        snprintf(part, sizeof part, "%.*s", (int)(s->to - s->from), s->text + s->from);
+        l = rs_text_layout(cr, RS_FONT_SANS, px, part, 0);
+        if (l) {
+            pango_layout_set_width(l, (int)(w * PANGO_SCALE));
+            pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
+        }
+    }
+    if (l) {
+        rs_theme_rgb(cr, t->fg);
+        cairo_move_to(cr, pad, o->h - band + pad);
+        rs_text_show(cr, l);
+    }
+    cairo_restore(cr);
+    return band;
+}
+
+/* Draws a figure's page (o->w × o->h is fit's size): the background, or
+ * none, and the panel without its card, moved so that the part of it the
+ * fit crops to lies on the page. The layout report names the page the
+ * panel's box, since the page is all the figure shows of it. */
+static void draw_figure(cairo_t *cr, const rs_export_opts *o, rs_view *v, const rs_figure_fit *fit)
+{
+    if (!fit->transparent) {
+        rs_theme_rgb(cr, rs_theme_get(v->theme)->panel);
+        cairo_paint(cr);
+    }
+    rs_export_figure_view(v, fit->g, fit->em);
+    cairo_save(cr);
+    cairo_translate(cr, -fit->x, -fit->y);
+    rs_layout_report_panel(cr, rs_layout_panel_name(o->panel), (rs_rect){fit->x, fit->y, fit->w, fit->h});
+    rs_export_figure_draw(cr, o->panel, fit->panel, v);
+    cairo_restore(cr);
+}
+
 /* Draws one page at the origin, o->w × o->h logical units: the background,
  * the panel (or the window) and the caption. The view is copied so that
  * what belongs to a live window (pointer, key help, the quit question, the
  * frame time, the "? keys" hint) stays out. */
 static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, double device_scale,
-                      const char *caption, rs_layout_report *rep, int object)
+                      const char *caption, rs_layout_report *rep, const page_how *how)
 {
+    const rs_figure_fit *fit = how ? how->fit : NULL;
     rs_layout_report_attach(cr, rep);
+    if (!(how && how->hinted))
+        rs_text_unhinted(cr); /* one layout in every format and at every scale */
     rs_view v = *v0;
     v.device_scale = device_scale;
     v.hover = 0;
@@ -232,10 +384,17 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
     v.frame_ms = -1;
     rs_view_clamp(&v); /* a view from a lesson or the options is drawn within its ranges */
     const rs_theme *t = rs_theme_get(v.theme);
+    if (fit) {
+        draw_figure(cr, o, &v, fit);
+        rs_layout_report_attach(cr, NULL);
+        return;
+    }
     rs_theme_rgb(cr, t->bg);
     cairo_paint(cr);
-    const double band = caption_band(cr, o, &v, caption);
-    const double h = o->h - band;
+    const double band = how && how->slide ? slide_frame(cr, o, &v, how->slide) : caption_band(cr, o, &v, caption);
+    const double top = how && how->slide ? how->slide->top : 0;
+    const double h = o->h - band - top;
+    cairo_translate(cr, 0, top);
     if (o->panel == RS_EXPORT_ALL) {
         rs_draw_window(cr, o->w, h, &v);
     } else {
@@ -245,7 +404,7 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
         case RS_PANEL_IMAGE: rs_draw_image(cr, r, &v); break;
         case RS_PANEL_SCHEMATIC: rs_draw_schematic(cr, r, &v); break;
         case RS_PANEL_CODE: rs_draw_code(cr, r, &v); break;
-        default: rs_draw_equations_page(cr, r, &v, object); break;
+        default: rs_draw_equations_page(cr, r, &v, how->object); break;
         }
     }
     rs_layout_report_attach(cr, NULL);
@@ -254,15 +413,21 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
 /* ---- formats --------------------------------------------------------------------- */
 
 /* One page drawn on an image surface of the page's size times the scale
- * (a PNG, a GIF's frame); *cs gets the drawing's status. */
+ * (a PNG, a GIF's frame); *cs gets the drawing's status (NULL: too large). */
 static cairo_surface_t *image_page(const rs_export_opts *o, const rs_view *v, const char *caption,
-                                   rs_layout_report *rep, int object, cairo_status_t *cs)
+                                   rs_layout_report *rep, const page_how *how, cairo_status_t *cs)
 {
+    const rs_figure_fit *fit = how ? how->fit : NULL;
     const int pw = (int)ceil(o->w * o->scale), ph = (int)ceil(o->h * o->scale);
-    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, pw, ph);
+    if (pw > MAX_SIDE || ph > MAX_SIDE) { /* a figure's size is known only now */
+        *cs = CAIRO_STATUS_INVALID_SIZE;
+        return NULL;
+    }
+    cairo_surface_t *s =
+        cairo_image_surface_create(fit && fit->transparent ? CAIRO_FORMAT_ARGB32 : CAIRO_FORMAT_RGB24, pw, ph);
     cairo_t *cr = cairo_create(s);
     cairo_scale(cr, o->scale, o->scale);
-    draw_page(cr, o, v, o->scale, caption, rep, object);
+    draw_page(cr, o, v, o->scale, caption, rep, how);
     *cs = cairo_status(cr);
     cairo_destroy(cr);
     return s;
@@ -270,42 +435,47 @@ static cairo_surface_t *image_page(const rs_export_opts *o, const rs_view *v, co
 
 /* One PNG page into f. */
 static cairo_status_t png_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption,
-                               rs_layout_report *rep, int object)
+                               rs_layout_report *rep, const page_how *how)
 {
     cairo_status_t cs;
-    cairo_surface_t *s = image_page(o, v, caption, rep, object, &cs);
+    cairo_surface_t *s = image_page(o, v, caption, rep, how, &cs);
     if (cs == CAIRO_STATUS_SUCCESS)
         cs = cairo_surface_write_to_png_stream(s, rs_file_write, f);
-    cairo_surface_destroy(s);
+    if (s)
+        cairo_surface_destroy(s);
     return cs;
 }
 
 /* One GIF frame: the page on an image surface, appended to the animation. */
 static rs_status gif_page(rs_export *x, const rs_view *v, const char *caption, rs_layout_report *rep,
-                          rs_error *e)
+                          const page_how *how, rs_error *e)
 {
     if (!x->gif && !(x->gif = rs_gif_open((int)ceil(x->o.w * x->o.scale), (int)ceil(x->o.h * x->o.scale),
                                           x->delay_cs, rs_file_write, &x->giff)))
         return rs_error_set(e, RS_ERR_NOMEM, x->path, 0, 0, "cannot write: out of memory");
     cairo_status_t cs;
-    cairo_surface_t *s = image_page(&x->o, v, caption, rep, x->object, &cs);
+    cairo_surface_t *s = image_page(&x->o, v, caption, rep, how, &cs);
     if (cs == CAIRO_STATUS_SUCCESS)
         cs = rs_gif_frame(x->gif, s);
-    cairo_surface_destroy(s);
+    if (s)
+        cairo_surface_destroy(s);
     if (cs == CAIRO_STATUS_SUCCESS && !x->giff.failed)
         return RS_OK;
     return rs_error_set(e, cs == CAIRO_STATUS_NO_MEMORY ? RS_ERR_NOMEM : RS_ERR_IO, x->path, 0, 0,
                         "cannot write: %s", x->giff.err ? strerror(x->giff.err) : cairo_status_to_string(cs));
 }
 
-/* One SVG page into f, in px so that its natural size is the PNG's at scale 1. */
+/* One SVG page into f, in px so that its natural size is the PNG's at scale 1
+ * (a figure's in pt). */
 static cairo_status_t svg_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption,
-                               rs_layout_report *rep, int object)
+                               rs_layout_report *rep, const page_how *how)
 {
+    const rs_figure_fit *fit = how ? how->fit : NULL;
     cairo_surface_t *s = cairo_svg_surface_create_for_stream(rs_file_write, f, o->w, o->h);
-    cairo_svg_surface_set_document_unit(s, CAIRO_SVG_UNIT_PX);
+    /* a figure is sized in points, so that it says the size it is shown at */
+    cairo_svg_surface_set_document_unit(s, fit ? CAIRO_SVG_UNIT_PT : CAIRO_SVG_UNIT_PX);
     cairo_t *cr = cairo_create(s);
-    draw_page(cr, o, v, 1, caption, rep, object);
+    draw_page(cr, o, v, 1, caption, rep, how);
     cairo_status_t cs = cairo_status(cr);
     cairo_destroy(cr);
     cairo_surface_finish(s);
@@ -449,9 +619,22 @@ static rs_status keep(rs_export *x, rs_error *e)
     return x->nfiles == RS_EXPORT_STAGED ? name_batch(x, e) : RS_OK;
 }
 
-rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption, rs_error *e)
+/* Draws the next page, as rs_export_page says; how: a slide's (or NULL). */
+static rs_status page(rs_export *x, const rs_view *view, const char *caption, page_slide *slide, rs_error *e)
 {
     const rs_view snapped = rs_view_snapped(view), *v = &snapped;
+    rs_figure_fit fit_, *fit = NULL;
+    rs_export_opts po = x->o; /* the page's: a figure's size is its own */
+    if (x->figure) {
+        fit = &fit_;
+        if (!(x->o.sequence && x->pages > 0)) /* a sequence keeps its first page's */
+            rs_export_figure_fit(&x->o, &x->fig, v, &x->fit);
+        *fit = x->fit;
+        po.w = fit->w;
+        po.h = fit->h;
+        caption = NULL;
+    }
+    const page_how how_ = {fit, slide, x->hinted, x->object}, *how = &how_;
     if (x->failed)
         return rs_error_set(e, RS_ERR_IO, x->last, 0, 0, "cannot write: an earlier page failed");
     if (x->pages > 0 && !x->o.sequence)
@@ -460,15 +643,17 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
     rs_layout_report *rep = NULL;
     if (x->have_report) { /* of the picture in its own pixels: a PNG's are the page's times the scale */
         const int png = x->o.format == RS_FORMAT_PNG || x->o.format == RS_FORMAT_GIF;
-        if (!(rep = rs_layout_report_new(png ? ceil(x->o.w * x->o.scale) : x->o.w,
-                                         png ? ceil(x->o.h * x->o.scale) : x->o.h))) {
+        if (!(rep = rs_layout_report_new(png ? ceil(po.w * po.scale) : po.w,
+                                         png ? ceil(po.h * po.scale) : po.h))) {
             x->failed = 1;
             return rs_error_set(e, RS_ERR_NOMEM, x->report.path, 0, 0, "cannot write: out of memory");
         }
     }
     if (x->o.format == RS_FORMAT_PDF) {
+        if (fit)
+            cairo_pdf_surface_set_size(x->doc, po.w, po.h);
         cairo_t *cr = cairo_create(x->doc);
-        draw_page(cr, &x->o, v, 1, caption, rep, x->object);
+        draw_page(cr, &po, v, 1, caption, rep, how);
         cairo_show_page(cr);
         cairo_status_t cs = cairo_status(cr);
         cairo_destroy(cr);
@@ -479,12 +664,12 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
                               0, "cannot write: %s",
                               x->pdf.err ? strerror(x->pdf.err) : cairo_status_to_string(cs));
     } else if (x->o.format == RS_FORMAT_GIF) {
-        st = gif_page(x, v, caption, rep, e);
+        st = gif_page(x, v, caption, rep, how, e);
     } else {
         st = next_file(x, e);
         if (st == RS_OK) {
-            cairo_status_t cs = x->o.format == RS_FORMAT_PNG ? png_page(&x->next, &x->o, v, caption, rep, x->object)
-                                                             : svg_page(&x->next, &x->o, v, caption, rep, x->object);
+            cairo_status_t cs = x->o.format == RS_FORMAT_PNG ? png_page(&x->next, &po, v, caption, rep, how)
+                                                             : svg_page(&x->next, &po, v, caption, rep, how);
             x->have_next = 0;
             st = rs_file_finish(&x->next, cs, e);
             if (st == RS_OK)
@@ -501,6 +686,20 @@ rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption,
         x->failed = 1;
     else
         x->pages++;
+    return st;
+}
+
+rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption, rs_error *e)
+{
+    return page(x, view, caption, NULL, e);
+}
+
+rs_status rs_export_slide(rs_export *x, const rs_view *v, const char *title, const char *text,
+                          size_t *from, rs_error *e)
+{
+    page_slide sl = {title, text ? text : "", *from, 0, 0};
+    const rs_status st = page(x, v, NULL, &sl, e);
+    *from = st == RS_OK && sl.to > sl.from ? sl.to : strlen(sl.text);
     return st;
 }
 
@@ -523,6 +722,17 @@ void rs_export_fps(rs_export *x, double fps)
     if (fps >= 0.5 && fps <= 50 && !x->gif)
         x->delay_cs = (int)lround(100 / fps);
 }
+
+rs_status rs_export_figure(rs_export *x, const rs_figure_opts *f, rs_error *e)
+{
+    if (x->o.panel == RS_EXPORT_ALL)
+        return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "a figure is one panel, not the whole window");
+    x->figure = 1;
+    x->fig = *f;
+    return RS_OK;
+}
+
+void rs_export_as_window(rs_export *x) { x->hinted = 1; }
 
 void rs_export_title(rs_export *x, const char *title)
 {

@@ -161,6 +161,7 @@ static uint64_t window_key(const rs_view *v, double w, double h)
     k = mix_i(mix_i(k, (int)v->conceal.panels), (int)v->conceal.status);
     for (int i = 0; i < v->conceal.n && i < RS_CONCEAL_NAMES; i++)
         k = mix_s(k, v->conceal.names[i]);
+    k = mix_i(k, (int)v->hide); /* a lesson's view{hide = ...} */
     return mix_s(k, v->narration);
 }
 

@@ -123,6 +123,15 @@ static const char *const sections[] = {
        "  --view behind|side|top, --orbit YAW,PITCH[,ZOOM]\n"
        "                        the schematic's view: a preset, or orbit angles in degrees\n"
        "  --font-scale K        text size, 0.5 to 3 (default 1)\n"),
+    N_("export --figure options (one panel as a figure for a slide, in points):\n"
+       "  --figure              no card, frame or title, cropped to what it draws; its\n"
+       "                        smallest text 10 pt; a PNG at 300 dpi unless --scale\n"
+       "  --width LENGTH        the width it is shown at: 9cm (default), 3.5in, 400pt\n"
+       "  --background white|transparent\n"
+       "                        white (default) or none\n"
+       "  --hide LIST, --show LIST\n"
+       "                        leave out, or draw, captions, numbers, grid, ground, names\n"
+       "  --line-width F        the schematic's line widths times F, 0.25 to 8\n"),
     N_("check options:\n"
        "  --values FILE         a text file of the student's numbers instead of C\n"
        "  --grade FILE.c...     every submission, one row each, with --json or --csv\n"
@@ -136,7 +145,7 @@ static const char *const sections[] = {
        "scene or camera data.  See raystep(1).\n"),
 };
 enum { SEC_USAGE, SEC_TAGLINE, SEC_COMMANDS, SEC_RENDER, SEC_BENCH, SEC_ACCURACY, SEC_TRACE,
-       SEC_EXPORT, SEC_CHECK, SEC_EXIT, SEC_COUNT };
+       SEC_EXPORT, SEC_FIGURE, SEC_CHECK, SEC_EXIT, SEC_COUNT };
 
 /* The options every command reads, printed before the exit status. */
 static void reading_help(FILE *f)
@@ -200,7 +209,7 @@ static int command_usage(FILE *f, const char *cmd)
         const char *name;
         int options[2]; /* its options' sections, 0 for none */
     } cmds[] = {{"debug", {0, 0}},           {"render", {SEC_RENDER, 0}}, {"trace", {SEC_TRACE, 0}},
-                {"export", {SEC_EXPORT, 0}}, {"bench", {SEC_BENCH, SEC_ACCURACY}},
+                {"export", {SEC_EXPORT, SEC_FIGURE}}, {"bench", {SEC_BENCH, SEC_ACCURACY}},
                 {"lesson", {0, 0}},          {"check", {SEC_CHECK, 0}}};
     for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
         if (strcmp(cmd, cmds[i].name) != 0)
