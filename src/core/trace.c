@@ -113,8 +113,9 @@ static int binds(const char *start, const char *end)
 /* 1 if s opens with a superscript power: ², ³ or ⁴. */
 static int power(const char *s)
 {
-    return memcmp(s, "\xC2\xB2", 2) == 0 || memcmp(s, "\xC2\xB3", 2) == 0 ||
-           memcmp(s, "\xE2\x81\xB4", 3) == 0;
+    /* strncmp, not memcmp: s may be the text's last byte */
+    return strncmp(s, "\xC2\xB2", 2) == 0 || strncmp(s, "\xC2\xB3", 2) == 0 ||
+           strncmp(s, "\xE2\x81\xB4", 3) == 0;
 }
 
 /* The term a field's name ("f" or "P.x") names, and in *comp the component
