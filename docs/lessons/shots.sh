@@ -20,4 +20,5 @@ shot 09-light next,next,next,next,next
 shot 10-accuracy next,next
 shot 11-nearest-hit next
 shot 12-behind-and-screen next,next,next,next
+shot 13-loop-cost next,next,next
 shot 07-sphere next pt
