@@ -1,5 +1,5 @@
 -- 09-light.lua — light: Lambert's N·L, the Blinn–Phong highlight, shadow rays (docs/effects.md).
-title { en = "9. Light: shading and shadows", pt = "9. Luz: sombreamento e sombras" }
+title { en = "9. Light: shading and shadows (beyond the lecture, optional)", pt = "9. Luz: sombreamento e sombras (além da aula, opcional)" }
 
 -- A white ball seen head-on; the light is above and in front of it. The
 -- centre pixel (10, 10) meets the ball at X = (0, 0, 1), where N = (0, 0, 1);
@@ -19,8 +19,8 @@ scene_text(ball)
 view { preset = "side", highlight = { "V", "normal" } }
 run_to_pixel(10, 10)
 say {
-  en = "The lecture paints a hit with the object's colour cor, whatever the light: flat.",
-  pt = "A aula pinta um ponto atingido com a cor do objeto, cor, seja qual for a luz: cor chapada.",
+  en = "Beyond the lecture (optional): the lecture paints a hit with the object's colour cor, whatever the light: flat.",
+  pt = "Além da aula (opcional): a aula pinta um ponto atingido com a cor do objeto, cor, seja qual for a luz: cor chapada.",
 }
 expect("winner", 0)
 expect("color", "#FFFFFF")

@@ -1,12 +1,12 @@
 -- 10-accuracy.lua — what accuracy costs: float against double, incremental
 -- stepping against direct, the naive formulas against the stable ones (docs/accuracy.md).
-title { en = "10. Accuracy: precision, stepping and formulas", pt = "10. Exatidão: precisão, passo e fórmulas" }
+title { en = "10. Accuracy: precision, stepping and formulas (beyond the lecture, optional)", pt = "10. Exatidão: precisão, passo e fórmulas (além da aula, opcional)" }
 scene "../scenes/telephoto.scene"
 view { preset = "behind", highlight = { "V", "DXTF" } }
 run_to_pixel(31, 0)
 say {
-  en = "A viewing angle α of 1°: W = 2·|VV|·tan(0.5°) is a 57th of |VV|, so a step DXTF is an 1800th of the ray V it is added to.",
-  pt = "Um ângulo de visão α de 1°: W = 2·|VV|·tan(0,5°) é 1/57 de |VV|, e um passo DXTF é 1/1800 do raio V ao qual se soma.",
+  en = "Beyond the lecture (optional): how exact the computed rays are. A viewing angle α of 1°: W = 2·|VV|·tan(0.5°) is a 57th of |VV|, so a step DXTF is an 1800th of the ray V it is added to.",
+  pt = "Além da aula (opcional): quão exatos são os raios calculados. Um ângulo de visão α de 1°: W = 2·|VV|·tan(0,5°) é 1/57 de |VV|, e um passo DXTF é 1/1800 do raio V ao qual se soma.",
 }
 -- VV = (0, 100, 0) − (400, 300, 1000): |VV| = √1 200 000 = 1095.4451
 -- W = 2·1095.4451·tan(0.5°) = 19.119609, RX = W / 32 = 0.5974878
