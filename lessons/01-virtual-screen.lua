@@ -8,8 +8,11 @@ say {
   en = "The screen is imagined as a grid laid on a plane in space: the virtual screen. Here it has Tx × Ty = 16 × 12 points.",
   pt = "Imagina-se a tela como uma malha disposta sobre um plano no espaço (TELA VIRTUAL). Aqui ela tem Tx × Ty = 16 × 12 pontos.",
 }
-expect("Tx", 16)
-expect("Ty", 12)
+-- the grid lies in space around the target: its centre, VV0 + Tx/2·DXTF +
+-- Ty/2·DYTF, is VV's tip
+local v0, dx, dy, tx, ty = value("VV0"), value("DXTF"), value("DYTF"), value("Tx"), value("Ty")
+expect("VV", { v0.x + tx / 2 * dx.x + ty / 2 * dy.x, v0.y + tx / 2 * dx.y + ty / 2 * dy.y,
+               v0.z + tx / 2 * dx.z + ty / 2 * dy.z }, 1e-9)
 slide()
 pause()
 

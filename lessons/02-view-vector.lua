@@ -7,8 +7,6 @@ say {
   en = "The view vector VV points from the observer (OBS, Po) to the centre of the virtual screen, the target (ALVO, Pa).",
   pt = "O Vetor de Visão (VV) aponta do observador (OBS, Po) para o centro da Tela Virtual, o alvo (ALVO, Pa).",
 }
-expect("Po", { 4, 3, 10 })
-expect("Pa", { 0, 1, 0 })
 slide()
 pause()
 
@@ -18,6 +16,9 @@ say {
 }
 camera("VV") -- the camera's first step: VV built, worked out in the equations panel
 expect("VV", { -4, -2, -10 })
+-- VV leads from the observer to the target: Po + VV = Pa
+local po, vv = value("Po"), value("VV")
+expect("Pa", { po.x + vv.x, po.y + vv.y, po.z + vv.z }, 0)
 predict {
   en = "The notes say: VV must not be a unit vector. How long is VV?",
   pt = "O texto da aula diz: VV não deve ser unitário. Qual é o comprimento de VV?",

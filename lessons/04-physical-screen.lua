@@ -35,9 +35,10 @@ predict {
   choices = { { 1, en = "larger", pt = "maior" }, { -1, en = "smaller", pt = "menor" } },
   answer_text = { en = "larger: RY = W/12 = 1.054.", pt = "maior: RY = W/12 = 1,054." },
   explain = {
-    en = "Pixels a third taller than wide: on the 320 × 240 screen the orange sphere covers 50 × 38 pixels instead of 50 × 50, and the picture is flattened.",
-    pt = "Pixels um terço mais altos que largos: na tela 320 × 240 a esfera laranja ocupa 50 × 38 pixels em vez de 50 × 50, e a figura fica achatada.",
+    en = "Pixels a third taller than wide: RY / RX = Tx / Ty = 4/3, and the picture is flattened to three quarters of its height.",
+    pt = "Pixels um terço mais altos que largos: RY / RX = Tx / Ty = 4/3, e a figura fica achatada a três quartos da sua altura.",
   },
 }
 expect("RY", 1.0540926, 1e-7)
+expect("RY", value("RX") * value("Tx") / value("Ty"), 1e-9) -- H = W: RY / RX = Tx / Ty
 slide()

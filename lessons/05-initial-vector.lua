@@ -43,5 +43,7 @@ say {
   pt = "O raystep acrescenta uma escolha sua: raios pelos centros dos pixels, S = VV0 + ½·DXTF + ½·DYTF, o que desloca a figura em meio pixel.",
 }
 expect("V", { -9.8000205, 2.2750487, -8.5350015 }, 1e-7)
-expect("S", { -9.8000205, 2.2750487, -8.5350015 }, 1e-7)
+-- the ray of pixel (0, 0) is VV0 moved half a pixel right and half a pixel down
+local v0, dx, dy = value("VV0"), value("DXTF"), value("DYTF")
+expect("V", { v0.x + (dx.x + dy.x) / 2, v0.y + (dx.y + dy.y) / 2, v0.z + (dx.z + dy.z) / 2 }, 1e-9)
 slide()

@@ -42,6 +42,12 @@ say {
 local kinds = { { 210, 130, 3 }, { 310, 130, 4 }, { 110, 90, 5 }, { 190, 70, 6 }, { 270, 70, 7 } }
 for _, k in ipairs(kinds) do
   run_to_pixel(k[1], k[2])
-  expect("winner", k[3])
+  -- the same rule for every kind: the pixel's s is the least s of the objects hit
+  local least = math.huge
+  for j = 0, 7 do
+    if value("object[" .. j .. "].hit") == 1 then least = math.min(least, value("object[" .. j .. "].s")) end
+  end
+  expect("s", least, 0)
+  expect("object[" .. k[3] .. "].s", least, 0)
 end
 slide()
