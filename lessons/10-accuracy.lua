@@ -1,6 +1,6 @@
 -- 10-accuracy.lua — what accuracy costs: float against double, incremental
 -- stepping against direct, the naive formulas against the stable ones (docs/accuracy.md).
-title { en = "10. Accuracy: precision, stepping and formulas (beyond the lecture, optional)", pt = "10. Exatidão: precisão, passo e fórmulas (além da aula, opcional)" }
+title { en = "10. Accuracy of the computed rays (beyond the lecture, optional)", pt = "10. Exatidão dos raios calculados (além da aula, opcional)" }
 scene "../scenes/telephoto.scene"
 view { preset = "behind", highlight = { "V", "DXTF" } }
 run_to_pixel(31, 0)
