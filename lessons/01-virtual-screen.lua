@@ -3,6 +3,7 @@
 -- through each of its points, the colour of the object the ray meets.
 title { en = "1. The virtual screen and the rays", pt = "1. A tela virtual e os raios" }
 scene "../scenes/lecture-16x12.scene"
+reading { stepping = "incremental" } -- the lecture's loop: V = V + DXTF, pixel after pixel
 view { preset = "behind", highlight = { "grid" } }
 say {
   en = "The screen is imagined as a grid laid on a plane in space: the virtual screen. Here it has Tx × Ty = 16 × 12 points.",

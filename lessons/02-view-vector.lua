@@ -1,6 +1,7 @@
 -- 02-view-vector.lua — the view vector VV = ALVO − OBS.
 title { en = "2. The view vector VV", pt = "2. O Vetor de Visão VV" }
 scene "../scenes/lecture-16x12.scene"
+reading { stepping = "incremental" } -- the lecture's loop: V = V + DXTF, pixel after pixel
 view { preset = "side", highlight = { "VV" } }
 back_to_start() -- the lecture's data alone: nothing of the camera built yet
 say {

@@ -1,6 +1,7 @@
 -- 03-dxtv-dytv.lua — the displacement vectors DXTV and DYTV, by cross products.
 title { en = "3. DXTV and DYTV by cross products", pt = "3. DXTV e DYTV por produtos vetoriais" }
 scene "../scenes/lecture-16x12.scene"
+reading { stepping = "incremental" } -- the lecture's loop: V = V + DXTF, pixel after pixel
 view { preset = "behind", highlight = { "VV", "UP", "DXTF" } }
 camera("DXTV") -- DXTV just built: VV × UP worked out component by component
 say {

@@ -2,6 +2,7 @@
 -- RX, RY, DXTF and DYTF.
 title { en = "4. The physical screen: RX, RY, DXTF, DYTF", pt = "4. A tela física: RX, RY, DXTF, DYTF" }
 scene "../scenes/lecture-16x12.scene"
+reading { stepping = "incremental" } -- the lecture's loop: V = V + DXTF, pixel after pixel
 view { preset = "behind", highlight = { "DXTF", "DYTF" } }
 camera("RX") -- the virtual screen's size from α, and RX, RY
 say {

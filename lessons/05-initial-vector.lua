@@ -1,6 +1,7 @@
 -- 05-initial-vector.lua — the initial vector: VV1 and VV0.
 title { en = "5. The initial vector: VV1 and VV0", pt = "5. O Vetor Inicial: VV1 e VV0" }
 scene "../scenes/lecture-16x12.scene"
+reading { stepping = "incremental" } -- the lecture's loop: V = V + DXTF, pixel after pixel
 view { preset = "behind", highlight = { "VV", "VV0" } }
 camera("VV1") -- from the centre, half the screen's width to the left
 say {
