@@ -20,8 +20,8 @@ pause()
 step_into() -- build V for pixel (0, 0)
 view { highlight = { "V", "grid" } }
 say {
-  en = "A ray leaves the observer Po and passes through the centre of a cell of the grid: V, the ray of pixel (0, 0).",
-  pt = "Cria-se um raio que sai do observador Po e passa pelo centro de uma célula da malha: V, o raio do pixel (0, 0).",
+  en = "A ray leaves the observer Po and passes through the centre of a cell of the grid: V, the ray of pixel (0, 0). The code panel lists the lecture's loop, which steps V = V + DXTF from pixel to pixel (lesson 6 shows its printed lines).",
+  pt = "Cria-se um raio que sai do observador Po e passa pelo centro de uma célula da malha: V, o raio do pixel (0, 0). O painel de código lista o laço da aula, que avança V = V + DXTF de pixel em pixel (a lição 6 mostra as suas linhas impressas).",
 }
 -- V = VV0 + ½·DXTF + ½·DYTF (lesson 5 builds it)
 expect("V", { -9.800020505, 2.275048733, -8.535001545 }, 1e-6)
