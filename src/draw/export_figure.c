@@ -154,6 +154,14 @@ void rs_export_figure_fit(const rs_export_opts *o, const rs_figure_opts *g, cons
         r.h *= k;
         have = measure(o, g, v, r, em, &ink, NULL);
     }
+    /* never wider than asked: labels that move as the panel grows can push
+     * the ink past the width, so it shrinks again, a little at a time,
+     * until they do not */
+    for (int i = 0; i < 24 && have && ink.w + 2 * margin > room; i++) {
+        r.w *= 0.985;
+        r.h *= 0.985;
+        have = measure(o, g, v, r, em, &ink, NULL);
+    }
     if (!have) /* nothing drawn: an empty page of the width asked for */
         ink = (rs_rect){r.x + margin, r.y + margin, W - 2 * margin, r.h - 2 * margin};
     fit->panel = r;

@@ -31,7 +31,7 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     if (!rs_sch_proj(v, f.s, r, &f.p))
         return 0;
     f.em = rs_text_em(r, v) * 0.8;
-    f.body = rs_text_body(r, v);
+    f.body = v->figure ? f.em : rs_text_body(r, v); /* a figure's text is all one size, its own */
     if (v->hide & RS_HIDE_CAPTIONS) /* no legend: the figure takes the strip kept for it */
         f.in = content, f.strip = (rs_rect){content.x, content.y + content.h, content.w, 0};
     else

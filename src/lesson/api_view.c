@@ -47,7 +47,7 @@ static int l_view(lua_State *L)
 {
     rs_lesson *l = self(L);
     rs_view *v = &l->view;
-    static const char *const keys[] = {"preset", "highlight", "zoom", "yaw", "pitch", "distance", "help", NULL};
+    static const char *const keys[] = {"preset", "highlight", "zoom", "yaw", "pitch", "distance", "help", "hide", "show", NULL};
     luaL_checktype(L, 1, LUA_TTABLE);
     rs_api_keys(L, 1, "view", keys, 0);
     l->touched = 1;

@@ -295,7 +295,7 @@ deck_pages() {
   grep -q 'First slide: before the first pixel.' "$T/deck.txt" &&
   grep -q 'Second slide: pixel (0, 0) written.' "$T/deck.txt" &&
   grep -q 'Third slide: pixel (5, 3).' "$T/deck.txt" && ! grep -q 'Not a slide' "$T/deck.txt" &&
-  ! grep -E 'F11|Ctrl\+' "$T/deck.txt" && grep -q 'No ray yet' "$T/deck.txt" &&
+  ! grep -E 'F11|Ctrl\+' "$T/deck.txt" && grep -q 'The camera is built' "$T/deck.txt" &&
   pdftotext -f 3 -l 3 "$T/deck.pdf" - | grep -q 'Pixel (x, y) = (5, 3)'
 }
 deck_portuguese() {
