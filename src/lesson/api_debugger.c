@@ -17,30 +17,44 @@ static const rs_core_state *need_core(lua_State *L, rs_lesson *l)
 {
     if (!l->core)
         luaL_error(L, "%s", tr(L, N_("no scene yet: call scene() or scene_text() first")));
-    rs_sandbox_check_time(L, l);
+    rs_sandbox_spend(L, l, 0);
     return l->door->state(l->core);
+}
+
+/* The work of an action the budget has not counted yet: its sub-steps
+ * moved, forwards or back (going back replays up to them), beyond what the
+ * core's questions to l->cancel have spent since the action began (work:
+ * l->work then; a rebuild's counting pass moves nothing, and is counted by
+ * its questions), and one for the action itself, which may move nothing
+ * (the camera's steps). */
+static long long unspent(const rs_lesson *l, long long from, long long to, long long work)
+{
+    const long long moved = to > from ? to - from : from - to;
+    const long long spent = l->work - work;
+    return 1 + (moved > spent ? moved - spent : 0);
 }
 
 void rs_api_act(lua_State *L, rs_lesson *l, rs_action a)
 {
     const rs_core_state *s = need_core(L, l);
+    const long long from = s->pos, work = l->work;
     l->touched = 1;
     if (l->door->apply(l->core, &a) != RS_OK) {
-        rs_sandbox_check_time(L, l); /* a rebuild the time limit stopped */
+        rs_sandbox_spend(L, l, unspent(l, from, s->pos, work)); /* a rebuild the budget stopped */
         char m[1200];
         rs_api_core_text(l, &s->error, 0, m, sizeof m);
         luaL_error(L, "%s", m);
     }
     /* continue (run()): headless, the run goes to its stop at once, in
-     * slices of 10⁴ sub-steps between which the wall-time guard looks: to a
+     * slices of 10⁴ sub-steps between which the budget is looked at: to a
      * breakpoint can be a whole frame, about a second in quad */
     const double slice = 1e4 / (s->settings->animate ? s->settings->speed : RS_DBG_SPEED_FULL);
     while (s->running) {
         l->door->tick(l->core, slice);
         if (s->running)
-            rs_sandbox_check_time(L, l);
+            rs_sandbox_spend(L, l, 0);
     }
-    rs_sandbox_check_time(L, l); /* a move the time limit cut short */
+    rs_sandbox_spend(L, l, unspent(l, from, s->pos, work)); /* and a move the budget cut short */
 }
 
 /* Repeats action k n times (the optional first argument, default 1). */

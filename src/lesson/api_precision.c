@@ -42,6 +42,12 @@ static int choice(lua_State *L, int t, const char *field, const char *const *nam
     return k;
 }
 
+/* The units of the lesson's budget one pixel of accuracy{}'s render in
+ * precision p spends: about a flat pixel's sub-steps, and 64 times as many
+ * in quad, whose software arithmetic makes a pixel that much slower (a
+ * 2048 × 1536 frame: 0.2 s in float, 6 s in quad). */
+static long long pixel_weight(int p) { return p == RS_PREC_QUAD ? 1024 : 16; }
+
 /* accuracy{precision = "float", stepping = "incremental", formula = "stable"}:
  * the whole frame of the scene() file rendered so, in that precision's own
  * build, against the reference, quad with direct stepping and the stable
@@ -68,31 +74,41 @@ static int l_accuracy(lua_State *L)
     const rs_sample_error *err = NULL;
     for (int i = 0; i < l->nacc && !err; i++)
         if (l->acc[i].prec == p && l->acc[i].stepping == st && l->acc[i].formula == fm &&
-            strcmp(l->acc[i].scene, l->scene_path) == 0)
+            strcmp(l->acc[i].scene, l->scene_path) == 0) {
+            /* kept from an earlier run, and spent again: every run of the
+             * lesson spends the same */
+            rs_sandbox_spend(L, l, l->acc[i].work);
             err = &l->acc[i].err;
+        }
     if (!err) {
         if (l->nacc == RS_LESSON_ACCURACY)
             return luaL_error(L, tr(L, N_("accuracy: a lesson measures at most %d combinations")),
                               RS_LESSON_ACCURACY);
-        rs_sandbox_check_time(L, l);
+        rs_sandbox_spend(L, l, 0);
+        const long long work = l->work, Tx = l->door->state(l->core)->Tx;
         struct rs_lesson_accuracy *a = &l->acc[l->nacc];
         char m[400] = "";
         const size_t n = builds[p]->pixels(l->scene_path, m, sizeof m);
         rs_sample *sm = n ? malloc(n * sizeof *sm) : NULL;
-        const int bad =
-            !n || !sm || builds[p]->samples(l->scene_path, 0, st, fm, sm, n, &l->cancel, m, sizeof m) ||
-            builds[RS_PREC_QUAD]->compare(l->scene_path, sm, n, &a->err, &l->cancel, m, sizeof m);
+        /* the renders ask l->cancel at each row: a row spends its pixels at
+         * their weight, quad's software arithmetic being the slowest */
+        l->per_ask = Tx * pixel_weight(p);
+        int bad = !n || !sm || builds[p]->samples(l->scene_path, 0, st, fm, sm, n, &l->cancel, m, sizeof m);
+        l->per_ask = Tx * pixel_weight(RS_PREC_QUAD);
+        bad = bad || builds[RS_PREC_QUAD]->compare(l->scene_path, sm, n, &a->err, &l->cancel, m, sizeof m);
+        l->per_ask = RS_CANCEL_SLICE;
         free(sm);
         if (bad)
-            rs_sandbox_check_time(L, l); /* the time limit stopped a render */
+            rs_sandbox_spend(L, l, 0); /* the budget or the time limit stopped a render */
         if (bad)
             return luaL_error(L, "accuracy: %s", m[0] ? m : tr(L, N_("out of memory")));
         snprintf(a->scene, sizeof a->scene, "%s", l->scene_path);
         a->prec = p;
         a->stepping = st;
         a->formula = fm;
+        a->work = l->work - work;
         err = &l->acc[l->nacc++].err;
-        rs_sandbox_check_time(L, l);
+        rs_sandbox_spend(L, l, 0);
     }
     lua_createtable(L, 0, 4);
     lua_pushnumber(L, err->ray_max_px);

@@ -30,7 +30,7 @@ static void open_core(lua_State *L, rs_lesson *l, const rs_core_source *src)
     rs_error e;
     l->core = l->door->open(src, l->opts.reading, l->opts.formula, &l->cancel, &e);
     if (!l->core) {
-        rs_sandbox_check_time(L, l); /* the time limit stopped the build */
+        rs_sandbox_spend(L, l, 0); /* the budget or the time limit stopped the build */
         char m[1200];
         rs_api_core_text(l, &e, 1, m, sizeof m);
         luaL_error(L, "%s", m);
@@ -125,7 +125,7 @@ static int l_effects(lua_State *L)
                                           l->opts.reading, l->opts.formula, &l->cancel, &e);
     if (st != RS_OK) {
         if (st != RS_ERR_PARSE) /* words the core took, a debugger it could not build again */
-            rs_sandbox_check_time(L, l); /* the time limit stopped the build */
+            rs_sandbox_spend(L, l, 0); /* the budget or the time limit stopped the build */
         char m[1200];
         rs_api_core_text(l, &e, st != RS_ERR_PARSE, m, sizeof m);
         return luaL_error(L, "%s", m);

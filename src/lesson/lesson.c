@@ -19,10 +19,10 @@
 #include "base/i18n.h"
 #include "lesson/run.h"
 
-/* The wall time a run may take: RS_LESSON_SECONDS, or the environment's
- * RAYSTEP_LESSON_SECONDS for a machine on which the debugger's work is much
- * slower (under valgrind, `lesson --check` takes about 20 times as long).
- * The lesson cannot change it. Returns NULL, or the variable's text if it
+/* The wall time a run may take, a safety net behind the budget:
+ * RS_LESSON_SECONDS, or the environment's RAYSTEP_LESSON_SECONDS for a
+ * machine on which the debugger's work is much slower (under valgrind,
+ * `lesson --check` takes about 20 times as long). The lesson cannot change it. Returns NULL, or the variable's text if it
  * is anything but a number of seconds above 0 and at most
  * RS_LESSON_SECONDS_MAX (and then *s is left alone). */
 static const char *time_limit(double *s)
@@ -35,6 +35,26 @@ static const char *time_limit(double *s)
     if (end == v || *end != '\0' || !(t > 0 && t <= RS_LESSON_SECONDS_MAX))
         return v;
     *s = t;
+    return NULL;
+}
+
+/* The units of work a run may spend: RS_LESSON_BUDGET, or the
+ * environment's RAYSTEP_LESSON_BUDGET for a lesson that does more (a large
+ * frame run to its end). The lesson cannot change it. Returns NULL, or the
+ * variable's text if it is anything but a whole number from 1 to
+ * RS_LESSON_BUDGET_MAX (and then *units is left alone). */
+static const char *budget(long long *units)
+{
+    const char *v = getenv("RAYSTEP_LESSON_BUDGET");
+    if (!v)
+        return NULL;
+    long long n = 0;
+    const char *c = v;
+    for (; *c >= '0' && *c <= '9' && n <= RS_LESSON_BUDGET_MAX; c++)
+        n = n * 10 + (*c - '0');
+    if (c == v || *c != '\0' || n < 1 || n > RS_LESSON_BUDGET_MAX)
+        return v;
+    *units = n;
     return NULL;
 }
 
@@ -54,6 +74,15 @@ rs_status rs_lesson_open(rs_lesson **out, const char *path, rs_lang lang, rs_err
                             "RAYSTEP_LESSON_SECONDS must be a number of seconds above 0 and at most %g, not '%s'",
                             RS_LESSON_SECONDS_MAX, shown);
     }
+    long long units = RS_LESSON_BUDGET;
+    const char *bad_budget = budget(&units);
+    if (bad_budget) {
+        char shown[64];
+        rs_utf8_escape(bad_budget, strlen(bad_budget), shown, sizeof shown);
+        return rs_error_set(e, RS_ERR_USAGE, path, 0, 0,
+                            "RAYSTEP_LESSON_BUDGET must be a whole number of units of work from 1 to %lld, not '%s'",
+                            RS_LESSON_BUDGET_MAX, shown);
+    }
     if (!door_used)
         return rs_error_set(e, RS_ERR_USAGE, path, 0, 0, "no precision to run a lesson in (no door given)");
     rs_lesson *l = calloc(1, sizeof *l);
@@ -63,6 +92,7 @@ rs_status rs_lesson_open(rs_lesson **out, const char *path, rs_lang lang, rs_err
     l->lang = lang;
     l->door = door_used;
     l->seconds = seconds;
+    l->budget = units;
     rs_file_input(path); /* no output of this run may replace it */
     FILE *f;
     const rs_status opened = rs_input_open(&f, path, e);

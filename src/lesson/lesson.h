@@ -17,7 +17,9 @@
  * Every run is a fresh sandbox: only base (without load, loadfile, dofile,
  * require, collectgarbage, metatables, raw access, print), string (without
  * dump), math, table and utf8; text chunks only; memory capped by the
- * allocator; instructions and wall time capped by a hook that, once it
+ * allocator; its work (Lua instructions, the debugger's sub-steps, the
+ * pixels of its renders) counted against a budget, the same on every
+ * machine, and its wall time capped behind it, by a hook that, once it
  * fires, fires again at every instruction, so neither pcall nor a message
  * handler can keep the lesson going. A lesson reads no file but the scenes
  * it names (*.scene, relative to the lesson's own directory) and writes none.
@@ -33,8 +35,9 @@
 
 /* Limits of one run. */
 #define RS_LESSON_MEMORY (16u << 20)       /* bytes the Lua state may hold: a lesson needs well under 1 MB */
-#define RS_LESSON_INSTRUCTIONS 20000000LL  /* Lua instructions per run */
-#define RS_LESSON_SECONDS 1.0              /* wall time per run, the debugger's work included, a slide callback's not; lessons take milliseconds */
+#define RS_LESSON_BUDGET 100000000LL      /* units of work per run (sandbox.c): the same on every machine */
+#define RS_LESSON_BUDGET_MAX 1000000000000000LL /* the most RAYSTEP_LESSON_BUDGET may give a run */
+#define RS_LESSON_SECONDS 10.0             /* wall time per run, only a safety net behind the budget; a slide callback's is not counted */
 #define RS_LESSON_SECONDS_MAX 3600.0       /* the most RAYSTEP_LESSON_SECONDS may give a run */
 #define RS_LESSON_TEXT (1u << 20)          /* bytes of lesson text */
 #define RS_LESSON_NARRATION 4096           /* bytes of one step's narration */

@@ -10,9 +10,9 @@
  * %f[set]; '$' at the end anchors. A match is searched depth first, the
  * longest repetition first for '*' '+' and the shortest first for '-' and
  * '?' taken before left out, which is the order Lua's matcher uses, so both
- * give the same first match. What the search costs is bounded by the time
- * guard, not by the shape of the pattern: each unit of work is a few
- * nanoseconds, and the clock is looked at every RS_PATTERN_SLICE units.
+ * give the same first match. What the search costs is bounded by the lesson's
+ * budget, not by the shape of the pattern: each unit of work is a few
+ * nanoseconds, and every RS_PATTERN_SLICE units are spent from the budget.
  */
 #include "lesson/pattern.h"
 
@@ -47,7 +47,7 @@ void rs_pattern_work(rs_pattern *m, size_t units)
     m->work += units;
     if (m->work >= RS_PATTERN_SLICE) {
         m->work = 0;
-        rs_sandbox_check_time(m->L, m->lesson);
+        rs_sandbox_spend(m->L, m->lesson, RS_PATTERN_SLICE);
     }
 }
 

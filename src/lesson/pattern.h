@@ -1,6 +1,6 @@
 /*
  * pattern.h — lesson: Lua's patterns (the reference manual, §6.4.1), matched
- * with the work counted against the lesson's wall time, for the sandbox's
+ * with the work counted against the lesson's budget, for the sandbox's
  * string.find, match, gmatch and gsub (strings.c).
  *
  * Lua's own matcher backtracks without bound inside one C call, where the
@@ -9,9 +9,9 @@
  * the same rules in the same order, so it finds the same matches, and it
  * counts its work as it goes (a subject byte looked at, a byte of a set
  * scanned, a byte a back-reference compares, an item of the pattern
- * entered); every RS_PATTERN_SLICE units it asks the sandbox whether the
- * lesson has used its time, and if so the lesson stops there with the
- * time-limit message. Errors in a pattern are Lua errors, worded as Lua
+ * entered); every RS_PATTERN_SLICE units it spends them from the lesson's
+ * budget (rs_sandbox_spend), and once that is spent the lesson stops there
+ * with the budget's message. Errors in a pattern are Lua errors, worded as Lua
  * words them, in the lesson's language.
  */
 #ifndef RS_LESSON_PATTERN_H
@@ -24,7 +24,7 @@
 
 #define RS_PATTERN_CAPTURES 32    /* captures in one pattern, as Lua allows */
 #define RS_PATTERN_DEPTH 200      /* nested items (a capture, a quantifier) before "pattern too complex", as Lua */
-#define RS_PATTERN_SLICE (1 << 16) /* units of work between two looks at the clock: well under a millisecond */
+#define RS_PATTERN_SLICE (1 << 16) /* units of work spent from the budget at once: well under a millisecond */
 
 /* A capture's length while it is open, and the length of a position
  * capture "()". */
@@ -44,14 +44,14 @@ typedef struct rs_pattern {
         const char *at;     /* where the capture starts in the subject */
         ptrdiff_t len;      /* its length, or RS_CAP_OPEN, RS_CAP_POSITION */
     } cap[RS_PATTERN_CAPTURES];
-    unsigned long work;     /* units since the clock was last looked at */
+    unsigned long work;     /* units not yet spent from the budget */
 } rs_pattern;
 
 /* A search of subject s (ls bytes) with the pattern whose end is p_end. */
 void rs_pattern_begin(rs_pattern *m, lua_State *L, const char *s, size_t ls, const char *p_end);
 
-/* Counts units of work; looks at the clock once they make a slice (the
- * time-limit abort does not return). */
+/* Counts units of work; spends them from the lesson's budget once they
+ * make a slice (the budget's abort does not return). */
 void rs_pattern_work(rs_pattern *m, size_t units);
 
 /* The end of the match of pattern p (up to m->p_end) starting exactly at s,

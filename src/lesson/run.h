@@ -19,7 +19,7 @@
 typedef enum rs_abort {
     RS_ABORT_NONE,
     RS_ABORT_STOP,  /* rs_lesson_goto's step was reached: not an error */
-    RS_ABORT_LIMIT, /* too many instructions, too long, too much memory */
+    RS_ABORT_LIMIT, /* the budget spent, too long, too much memory */
     RS_ABORT_FAIL   /* a failed expectation or answer key: raised as an error, kept uncatchable */
 } rs_abort;
 
@@ -31,10 +31,12 @@ struct rs_lesson {
     /* ---- one run ---- */
     lua_State *L;
     size_t mem_used;
-    long long instructions;
+    long long work;        /* units of work spent so far in this run (sandbox.c) */
+    long long budget;      /* units a run may spend: RS_LESSON_BUDGET or RAYSTEP_LESSON_BUDGET */
+    long long per_ask;     /* units each question of the core to l->cancel spends: RS_CANCEL_SLICE, or a row's pixels */
     double t0;             /* start of the run, seconds (monotonic clock), moved on by the time slides took to draw */
     double seconds;        /* wall time a run may take: RS_LESSON_SECONDS or RAYSTEP_LESSON_SECONDS */
-    rs_cancel cancel;      /* asks the core's long work to stop once the run is over its time */
+    rs_cancel cancel;      /* counts the core's long work and asks it to stop once the run is over its budget or time */
     rs_abort abort;
     char abort_msg[600];   /* "FILE:LINE: message" of the first abort */
     int abort_placed;      /* abort_msg has its "FILE:LINE: " */
@@ -66,6 +68,7 @@ struct rs_lesson {
         char scene[1100];
         int prec, stepping, formula;
         rs_sample_error err;
+        long long work;    /* the units its measure spent, spent again when it is read from here */
     } acc[RS_LESSON_ACCURACY];
     int nacc;
     int reached;           /* the step the last goto stopped in */
@@ -84,13 +87,15 @@ double rs_sandbox_now(void);   /* monotonic seconds */
 /* Starts unwinding the run for `why` with message msg at the current line
  * (the first abort's message is kept); does not return. */
 int rs_sandbox_abort(lua_State *L, rs_lesson *l, rs_abort why, const char *msg);
-/* Raises the time limit as an abort if the run has used its wall time: the
- * API's functions call it before work the hook cannot see. */
-void rs_sandbox_check_time(lua_State *L, rs_lesson *l);
+/* Adds units to the run's work and raises the budget (or the wall-time
+ * safety net) as an abort if the run has spent it: the API's functions and
+ * the string and table functions call it for work the hook cannot see
+ * (units 0: only look). */
+void rs_sandbox_spend(lua_State *L, rs_lesson *l, long long units);
 
 /* strings.c, tables.c: the string and table functions whose C loops the
- * hook cannot see, replaced in L's libraries by versions that look at the
- * lesson's clock as they work. */
+ * hook cannot see, replaced in L's libraries by versions that count their
+ * work against the lesson's budget as they go. */
 void rs_strings_open(lua_State *L);
 void rs_tables_open(lua_State *L);
 

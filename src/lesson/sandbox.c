@@ -9,11 +9,16 @@
  * call says so instead of "attempt to call a nil value".
  *
  * Guards: the allocator refuses to hold more than RS_LESSON_MEMORY bytes;
- * a count hook every HOOK_EVERY instructions checks the instruction and time
- * limits; the core's long work asks l->cancel between slices, and the
- * string and table functions with loops of their own look at the clock as
- * they go (strings.c, tables.c), since the hook only runs between
- * instructions. Once a limit is hit (or the run must stop at a step) the hook is
+ * the run's work is counted against a budget (l->budget units), the same on
+ * every machine, so that whether a lesson passes never depends on the
+ * machine's speed or load. A unit is one Lua instruction (a count hook
+ * every HOOK_EVERY instructions spends HOOK_EVERY), one sub-step the
+ * debugger moves (rs_api_act), one move or comparison of the table
+ * functions, one unit of the pattern matcher's work (pattern.h); each
+ * question of the core's long work to l->cancel spends l->per_ask, the
+ * RS_CANCEL_SLICE sub-steps it comes after (a stepper built, a run), or a
+ * row of accuracy{}'s pixels at their weight (api_precision.c). The wall clock (l->seconds) is only a safety
+ * net behind the budget, for work that is slow per unit (under valgrind). Once a limit is hit (or the run must stop at a step) the hook is
  * re-armed with count 1, so every further instruction raises the abort
  * again: a pcall or a message handler that catches it only meets it at its
  * next instruction, and the run unwinds to rs_lesson_run. Threads created
@@ -116,23 +121,35 @@ static void arm(lua_State *L, rs_lesson *l, lua_Debug *ar, rs_abort why, const c
     lua_sethook(L, lua_gethook(L), LUA_MASKCOUNT, 1);
 }
 
+/* The message of a run over its budget or its wall time into m (n bytes);
+ * 0 if it is within both. The budget is looked at first, so that a run
+ * over both says the same on every machine. */
+static int over(const rs_lesson *l, char *m, size_t n)
+{
+    if (l->work > l->budget)
+        snprintf(m, n, rs_tr_in(l->lang, N_("the lesson's budget of %lld units of work is spent (Lua "
+                                            "instructions, the debugger's sub-steps, pixels rendered; "
+                                            "set RAYSTEP_LESSON_BUDGET for more)")),
+                 l->budget);
+    else if (rs_sandbox_now() - l->t0 > l->seconds)
+        snprintf(m, n, rs_tr_in(l->lang, N_("the lesson ran too long (more than %g s; set RAYSTEP_LESSON_SECONDS for more)")),
+                 l->seconds);
+    else
+        return 0;
+    return 1;
+}
+
 static void hook(lua_State *L, lua_Debug *ar)
 {
     rs_lesson *l = *(rs_lesson **)lua_getextraspace(L);
     if (l->abort == RS_ABORT_NONE) {
-        char m[200];
+        char m[300];
         lua_Debug deep;
-        l->instructions += HOOK_EVERY;
+        l->work += HOOK_EVERY;
         if (lua_getstack(L, MAX_DEPTH, &deep))
             snprintf(m, sizeof m, rs_tr_in(l->lang, N_("runaway recursion (more than %d nested calls)")),
                      MAX_DEPTH);
-        else if (l->instructions > RS_LESSON_INSTRUCTIONS)
-            snprintf(m, sizeof m, rs_tr_in(l->lang, N_("the lesson ran too long (more than %lld instructions)")),
-                     RS_LESSON_INSTRUCTIONS);
-        else if (rs_sandbox_now() - l->t0 > l->seconds)
-            snprintf(m, sizeof m, rs_tr_in(l->lang, N_("the lesson ran too long (more than %g s; set RAYSTEP_LESSON_SECONDS for more)")),
-                     l->seconds);
-        else
+        else if (!over(l, m, sizeof m))
             return;
         arm(L, l, ar, RS_ABORT_LIMIT, m);
     } else {
@@ -149,22 +166,23 @@ int rs_sandbox_abort(lua_State *L, rs_lesson *l, rs_abort why, const char *msg)
     return lua_error(L);
 }
 
-void rs_sandbox_check_time(lua_State *L, rs_lesson *l)
+void rs_sandbox_spend(lua_State *L, rs_lesson *l, long long units)
 {
-    if (rs_sandbox_now() - l->t0 > l->seconds) {
-        char m[200];
-        snprintf(m, sizeof m, rs_tr_in(l->lang, N_("the lesson ran too long (more than %g s; set RAYSTEP_LESSON_SECONDS for more)")),
-                 l->seconds);
+    char m[300];
+    l->work += units;
+    if (over(l, m, sizeof m))
         rs_sandbox_abort(L, l, RS_ABORT_LIMIT, m);
-    }
 }
 
 /* rs_cancel's question for the core's long work (a run of a frame, a
- * stepper built, accuracy{}'s renders): has the run used its time? */
-static int over_time(void *user)
+ * stepper built, accuracy{}'s renders), asked after each slice of it:
+ * spends the slice, then says whether the run is over its budget or time. */
+static int over_limits(void *user)
 {
-    const rs_lesson *l = user;
-    return rs_sandbox_now() - l->t0 > l->seconds;
+    rs_lesson *l = user;
+    char m[300];
+    l->work += l->per_ask;
+    return over(l, m, sizeof m);
 }
 
 /* The name a script's slip most likely meant, among the globals of the
@@ -199,13 +217,14 @@ static int unknown_global(lua_State *L)
 lua_State *rs_sandbox_open(rs_lesson *l)
 {
     l->mem_used = 0;
-    l->instructions = 0;
+    l->work = 0;
+    l->per_ask = RS_CANCEL_SLICE;
     l->abort = RS_ABORT_NONE;
     l->abort_msg[0] = '\0';
     l->abort_placed = 0;
     l->L = NULL;
     l->t0 = rs_sandbox_now();
-    l->cancel = (rs_cancel){over_time, l};
+    l->cancel = (rs_cancel){over_limits, l};
     lua_State *L = lua_newstate(capped_alloc, l);
     l->L = L;
     if (!L)

@@ -9,7 +9,7 @@
  * ("a"):rep(30000):find(("a-"):rep(3) .. "b"), or string.rep("", 2^62)
  * looping over empty copies, never give the hook its turn. The functions
  * here keep Lua's arguments, results and errors, and either count their work
- * against the lesson's wall time or do none that is not bounded by the
+ * against the lesson's budget or do none that is not bounded by the
  * memory cap. The other string functions (byte, char, format, len, lower,
  * pack, packsize, reverse, sub, unpack, upper) do work proportional to a
  * string the allocator has let exist, or to the Lua stack: bounded already.

@@ -1,15 +1,15 @@
 /*
  * tables.c — lesson: the table functions of the sandbox whose loops the
- * instruction hook cannot see, in versions that look at the lesson's clock
- * as they go: insert, remove, move, and sort's comparisons.
+ * instruction hook cannot see, in versions that count their work against the
+ * lesson's budget as they go: insert, remove, move, and sort's comparisons.
  *
  * The length of a table is any border of it, and a table of a few dozen
  * keys (1, 2, 4, ... 2^40) has one near 2^40: table.insert(t, 1, x) then
  * shifts 2^40 entries, and table.move({}, 1, math.maxinteger - 1, 2) walks
  * 2^63 of them, inside one C call, allocating nothing. The versions here do
  * what Lua's do, with the same arguments, results and order of the moves,
- * and every TABLE_SLICE moves or comparisons ask the sandbox whether the
- * lesson has used its time. concat and unpack are bounded already: the
+ * and every TABLE_SLICE moves or comparisons are spent from the
+ * lesson's budget (a unit each). concat and unpack are bounded already: the
  * first missing entry is an error, and a table holds what the allocator
  * lets it.
  */
@@ -19,21 +19,21 @@
 #include "base/i18n.h"
 #include "lesson/run.h"
 
-#define TABLE_SLICE 4096 /* moves or comparisons between two looks at the clock */
+#define TABLE_SLICE 4096 /* moves or comparisons spent from the budget at once */
 
 static rs_lesson *owner(lua_State *L) { return *(rs_lesson **)lua_getextraspace(L); }
 
 static const char *say(lua_State *L, const char *msgid) { return rs_tr_in(owner(L)->lang, msgid); }
 
-/* dst[to] = src[from], counted: every TABLE_SLICE moves the clock is
- * looked at (the time-limit abort does not return). */
+/* dst[to] = src[from], counted: every TABLE_SLICE moves are spent from
+ * the budget (its abort does not return). */
 static void move_one(lua_State *L, int src, lua_Integer from, int dst, lua_Integer to,
                      lua_Unsigned *count)
 {
     lua_geti(L, src, from);
     lua_seti(L, dst, to);
     if (++*count % TABLE_SLICE == 0)
-        rs_sandbox_check_time(L, owner(L));
+        rs_sandbox_spend(L, owner(L), TABLE_SLICE);
 }
 
 static int l_insert(lua_State *L)
@@ -106,7 +106,7 @@ static int compare(lua_State *L)
     lua_pushinteger(L, count);
     lua_replace(L, lua_upvalueindex(2));
     if (count % TABLE_SLICE == 0)
-        rs_sandbox_check_time(L, owner(L));
+        rs_sandbox_spend(L, owner(L), TABLE_SLICE);
     if (lua_isnil(L, lua_upvalueindex(1))) {
         lua_pushboolean(L, lua_compare(L, 1, 2, LUA_OPLT));
         return 1;
