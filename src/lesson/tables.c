@@ -9,7 +9,8 @@
  * 2^63 of them, inside one C call, allocating nothing. The versions here do
  * what Lua's do, with the same arguments, results and order of the moves,
  * and every TABLE_SLICE moves or comparisons are spent from the
- * lesson's budget (a unit each). concat and unpack are bounded already: the
+ * lesson's budget, at their weight: a move costs about as much as a few
+ * Lua instructions, a comparison by a function a call. concat and unpack are bounded already: the
  * first missing entry is an error, and a table holds what the allocator
  * lets it.
  */
@@ -20,6 +21,8 @@
 #include "lesson/run.h"
 
 #define TABLE_SLICE 4096 /* moves or comparisons spent from the budget at once */
+#define MOVE_UNITS 4     /* units of the budget a move spends */
+#define COMPARE_UNITS 16 /* and a comparison: a call, of a C function or the script's */
 
 static rs_lesson *owner(lua_State *L) { return *(rs_lesson **)lua_getextraspace(L); }
 
@@ -33,7 +36,7 @@ static void move_one(lua_State *L, int src, lua_Integer from, int dst, lua_Integ
     lua_geti(L, src, from);
     lua_seti(L, dst, to);
     if (++*count % TABLE_SLICE == 0)
-        rs_sandbox_spend(L, owner(L), TABLE_SLICE);
+        rs_sandbox_spend(L, owner(L), TABLE_SLICE * MOVE_UNITS);
 }
 
 static int l_insert(lua_State *L)
@@ -106,7 +109,7 @@ static int compare(lua_State *L)
     lua_pushinteger(L, count);
     lua_replace(L, lua_upvalueindex(2));
     if (count % TABLE_SLICE == 0)
-        rs_sandbox_spend(L, owner(L), TABLE_SLICE);
+        rs_sandbox_spend(L, owner(L), TABLE_SLICE * COMPARE_UNITS);
     if (lua_isnil(L, lua_upvalueindex(1))) {
         lua_pushboolean(L, lua_compare(L, 1, 2, LUA_OPLT));
         return 1;
