@@ -1,18 +1,25 @@
 #!/bin/sh
 # tests/lesson/test_hostile.sh — lessons that try to escape or to run away
-# are refused: each within 2 seconds (a bound, `timeout 2`, not a speed
-# measurement; the wall-time guard is 1 s, and is looked at within a long
-# call too, a pattern's backtracking, a table's moves, the debugger's run of
-# a heavy frame, an accuracy{} render, every few hundred microseconds; 10 in
-# a sanitizer build, which runs several times slower; 5 where make test
-# PREC=quad makes quad the default, whose software arithmetic makes every
-# slice of work slower), with exit status 2, a message
+# are refused, with exit status 2, a message
 # "tests/lesson/hostile/NAME.lua:LINE: ..." naming the cause, no crash, and
-# nothing written; some of them again beside two busy loops, the limit being
-# wall time; and a deck of 100 slides, whose drawing is not the lesson's
-# time, exports whole. TAP output.
+# nothing written. A runaway lesson is stopped by its budget of units of
+# work, counted within a long call too (a pattern's backtracking, a table's
+# moves, the debugger's run of a heavy frame, an accuracy{} render): the
+# same message, at the same count, on an idle machine and beside two busy
+# loops. The wall-time safety net is set out of the way here (60 s), so
+# that only the budget can stop them; each must still stop within a bound
+# (`timeout`, not a speed measurement: 15 s; in a sanitizer build, which
+# runs several times slower, and where make test PREC=quad makes quad the
+# default, whose software arithmetic makes every sub-step slower, the
+# budget is 10⁷ units rather than 10⁸, and the bound 30 s). A deck of 100
+# slides, whose drawing is not the lesson's work, exports whole. TAP output.
 BIN=${RAYSTEP:-build/raystep}
-case ${BUILD:-build}:${PREC:-double} in *san*) bound=10 ;; *:quad) bound=5 ;; *) bound=2 ;; esac
+budget=100000000
+case ${BUILD:-build}:${PREC:-double} in *san*|*:quad) bound=30 budget=10000000 ;; *) bound=15 ;; esac
+RAYSTEP_LESSON_SECONDS=60
+export RAYSTEP_LESSON_SECONDS
+[ "$budget" = 100000000 ] || { RAYSTEP_LESSON_BUDGET=$budget; export RAYSTEP_LESSON_BUDGET; }
+spent="the lesson's budget of $budget units of work is spent (Lua instructions, the debugger's sub-steps, pixels rendered; set RAYSTEP_LESSON_BUDGET for more)"
 D=tests/lesson/hostile
 n=0
 refused() { # refused NAME EXPECTED-TEXT [LANGUAGE]
@@ -39,42 +46,68 @@ refused read-file "unknown name 'io'"
 refused run-command "unknown name 'os'"
 refused load-code "unknown name 'load'"
 refused require "unknown name 'require'"
-refused endless-loop "the lesson ran too long"
-refused swallowed-loop "the lesson ran too long"
+refused endless-loop "$spent"
+refused swallowed-loop "$spent"
 refused recursion "runaway recursion"
 refused memory "the lesson used more than"
 refused big-string "the lesson used more than"
 refused scene-outside "is not a relative path to a .scene file"
-refused busy-debugger "the lesson ran too long"
+refused busy-debugger "$spent"
 refused bytecode "the file is compiled Lua (bytecode): a lesson is read as text only"
 # Work inside one call of a string or table function, which the instruction
-# hook never sees: the functions look at the clock as they go.
+# hook never sees: the functions count their work against the budget as they go.
 for f in pattern-find pattern-match pattern-gmatch pattern-gsub pattern-pcall plain-find \
          gsub-replacement table-move table-insert table-sort; do
-  refused $f "the lesson ran too long (more than 1 s; set RAYSTEP_LESSON_SECONDS for more)"
+  refused $f "$spent"
 done
-# One action or one accuracy{} of a heavy frame: the core asks the lesson's
-# clock between slices of its work (core/cancel.h).
+# One action or one accuracy{} of a heavy frame: the core asks the lesson
+# between slices of its work (core/cancel.h), each spent from the budget.
 for f in heavy-run heavy-accuracy huge-frame effects-frame; do
-  refused $f "the lesson ran too long (more than 1 s; set RAYSTEP_LESSON_SECONDS for more)"
+  refused $f "$spent"
 done
 # The runner's own messages in the lesson's language (Lua's parser keeps its English).
 refused unknown-call "nome desconhecido 'explode_the_scene'" pt
-refused endless-loop "a lição rodou por tempo demais" pt
+refused endless-loop "o orçamento de $budget unidades de trabalho da lição se esgotou" pt
 refused recursion "recursão descontrolada" pt
 refused memory "a lição usou mais de 16 MB de memória" pt
 refused scene-outside "não é um caminho relativo para um arquivo .scene" pt
 refused bytecode "o arquivo é Lua compilado (bytecode)" pt
-# The limit is wall time, and holds on a loaded machine: the same lessons
-# beside two busy loops (one per core of a two-core machine).
+# The budget is counted, not timed: a lesson checking a value after each
+# pass of known work (tests/lesson/fixtures/budget.lua: 409 600 units a
+# pass, a budget of 10.5 passes) passes exactly 10 checks and is stopped in
+# the 11th pass; and a lesson running the debugger over and over
+# (budget-debugger.lua) passes as many checks. The counts are read from the
+# TAP output, idle here and again below beside two busy loops, at nice 19.
+counts() { # counts [nice]: "PASSED-BUDGET PASSED-DEBUGGER" of the two lessons
+  a=$(RAYSTEP_LESSON_BUDGET=4300800 $1 "$BIN" lesson --check --tap tests/lesson/fixtures/budget.lua 2>/dev/null |
+      grep -c '^ok [0-9]* - tests/lesson/fixtures/budget.lua:[0-9]*: expect Tx$')
+  b=$(RAYSTEP_LESSON_BUDGET=10000000 $1 "$BIN" lesson --check --tap tests/lesson/fixtures/budget-debugger.lua 2>/dev/null |
+      grep -c '^ok [0-9]* - tests/lesson/fixtures/budget-debugger.lua:[0-9]*: expect Tx$')
+  echo "$a $b"
+}
+idle=$(counts)
+n=$((n + 1))
+case "$idle" in
+  "10 "[1-9]*) echo "ok $n - the budget is counted: 10 passes of 409 600 units fit 4 300 800, and ${idle#* } runs of the debugger fit 10 000 000" ;;
+  *) echo "not ok $n - the budget's counts: $idle (want 10 and some runs of the debugger)" ;;
+esac
+# The same lessons beside two busy loops (one per core of a two-core
+# machine): the same messages, the same counts.
 sh -c 'while :; do :; done' & busy1=$!
 sh -c 'while :; do :; done' & busy2=$!
 trap 'kill $busy1 $busy2 2>/dev/null; rm -rf "$tmp"' EXIT
 for f in swallowed-loop busy-debugger pattern-find pattern-gsub table-move huge-frame heavy-accuracy; do
-  refused $f "the lesson ran too long"
+  refused $f "$spent"
 done
+busy=$(counts "nice -n 19")
+n=$((n + 1))
+if [ "$busy" = "$idle" ]; then
+  echo "ok $n - beside busy loops at nice 19 the budget stops the lessons at the same counts: $busy"
+else
+  echo "not ok $n - beside busy loops the counts are $busy, idle $idle"
+fi
 kill $busy1 $busy2; wait $busy1 $busy2 2>/dev/null
-# The limit is the lesson's own work: a deck's pages are drawn and written
+# The limits are the lesson's own work: a deck's pages are drawn and written
 # with the lesson's clock stopped, so a lesson of 100 slides (a few
 # milliseconds of its own, seconds of drawing) exports whole.
 n=$((n + 1))

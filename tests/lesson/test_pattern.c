@@ -4,7 +4,8 @@
  * sort (tables.c) give what Lua's own functions give: the same results and
  * the same errors, for the manual's examples and for thousands of subjects
  * and patterns made up of every kind of item, malformed ones included; and
- * they stop at the lesson's time limit where Lua's run on.
+ * they stop at the lesson's budget, at the same count every time, where
+ * Lua's run on, and at its wall-time safety net.
  */
 #include <criterion/criterion.h>
 #include <lauxlib.h>
@@ -15,14 +16,16 @@
 
 /* A Lua state with every library, Lua's own functions kept as lua_str.NAME
  * and lua_tab.NAME, the sandbox's installed over them and kept as our_str
- * and our_tab, and a lesson whose time limit is `seconds`. */
-static lua_State *both(rs_lesson *l, double seconds)
+ * and our_tab, and a lesson whose time limit is `seconds` and budget
+ * `budget` units. */
+static lua_State *both(rs_lesson *l, double seconds, long long budget)
 {
     lua_State *L = luaL_newstate();
     luaL_openlibs(L);
     l->lang = RS_LANG_EN;
     l->t0 = rs_sandbox_now();
     l->seconds = seconds;
+    l->budget = budget;
     *(rs_lesson **)lua_getextraspace(L) = l;
     static const char keep[] =
         "lua_str, lua_tab, our_str, our_tab = {}, {}, {}, {}\n"
@@ -76,7 +79,7 @@ static const char compare[] =
 Test(pattern, the_manuals_examples)
 {
     rs_lesson l = {0};
-    lua_State *L = both(&l, 1e9);
+    lua_State *L = both(&l, 1e9, RS_LESSON_BUDGET_MAX);
     cr_assert_eq(luaL_dostring(L, compare), LUA_OK, "%s", lua_tostring(L, -1));
     expect_none(L,
         "local cases = {\n"
@@ -117,7 +120,7 @@ Test(pattern, the_manuals_examples)
 Test(pattern, thousands_of_made_up_patterns)
 {
     rs_lesson l = {0};
-    lua_State *L = both(&l, 1e9);
+    lua_State *L = both(&l, 1e9, RS_LESSON_BUDGET_MAX);
     cr_assert_eq(luaL_dostring(L, compare), LUA_OK, "%s", lua_tostring(L, -1));
     expect_none(L,
         "math.randomseed(25)\n"
@@ -149,7 +152,7 @@ Test(pattern, thousands_of_made_up_patterns)
 Test(pattern, the_table_functions_as_lua_has_them)
 {
     rs_lesson l = {0};
-    lua_State *L = both(&l, 1e9);
+    lua_State *L = both(&l, 1e9, RS_LESSON_BUDGET_MAX);
     cr_assert_eq(luaL_dostring(L, compare), LUA_OK, "%s", lua_tostring(L, -1));
     expect_none(L,
         "math.randomseed(25)\n"
@@ -177,8 +180,12 @@ Test(pattern, the_table_functions_as_lua_has_them)
 }
 
 /* Where Lua's function runs for seconds or for ever, the sandbox's stops at
- * the time limit (here 0.2 s) with the lesson's message. */
-Test(pattern, the_costly_calls_stop_at_the_time_limit)
+ * the budget (here 10⁷ units, the clock out of the way) with the lesson's
+ * message, and at the same count of units twice: past the budget by less
+ * than the largest amount spent at once (a pattern's slice, 2^16 units; a
+ * table's, 4096 comparisons of 16 units); and at the wall-time safety net
+ * (here 0.2 s, with no budget in the way). */
+Test(pattern, the_costly_calls_stop_at_the_budget)
 {
     static const char *const calls[] = {
         "local s = ('a'):rep(400); s:find(('a-'):rep(3) .. 'b')",
@@ -190,10 +197,28 @@ Test(pattern, the_costly_calls_stop_at_the_time_limit)
         "table.move({}, 1, math.maxinteger - 1, 2)",
         "local t = {} for k = 40, 3, -1 do t[1 << k] = 1 end t[4] = 1 t[2] = 1 t[1] = 1 table.insert(t, 1, 0)",
         "local t = {} for k = 40, 3, -1 do t[1 << k] = 1 end t[4] = 1 t[2] = 1 t[1] = 1 table.remove(t, 1)",
+        "local t = {} for k = 30, 3, -1 do t[1 << k] = true end t[4], t[2], t[1] = true, true, true table.sort(t, type)",
     };
+    const long long budget = 10000000, most = 4096 * 16;
     for (size_t i = 0; i < sizeof calls / sizeof calls[0]; i++) {
+        long long spent[2];
+        for (int run = 0; run < 2; run++) {
+            rs_lesson l = {0};
+            lua_State *L = both(&l, 1e9, budget);
+            cr_expect_neq(luaL_dostring(L, calls[i]), LUA_OK, "%s ran to its end", calls[i]);
+            cr_expect(strstr(lua_tostring(L, -1), "the lesson's budget of 10000000 units of work is spent (Lua "
+                                                  "instructions, the debugger's sub-steps, pixels rendered; set "
+                                                  "RAYSTEP_LESSON_BUDGET for more)"),
+                      "%s: %s", calls[i], lua_tostring(L, -1));
+            spent[run] = l.work;
+            lua_close(L);
+        }
+        cr_expect(spent[0] > budget && spent[0] <= budget + most, "%s stopped at %lld units", calls[i], spent[0]);
+        cr_expect_eq(spent[0], spent[1], "%s stopped at %lld units, then at %lld", calls[i], spent[0], spent[1]);
+    }
+    for (size_t i = 0; i < 2; i++) {
         rs_lesson l = {0};
-        lua_State *L = both(&l, 0.2);
+        lua_State *L = both(&l, 0.2, RS_LESSON_BUDGET_MAX);
         const double t0 = rs_sandbox_now();
         cr_expect_neq(luaL_dostring(L, calls[i]), LUA_OK, "%s ran to its end", calls[i]);
         const double took = rs_sandbox_now() - t0;
