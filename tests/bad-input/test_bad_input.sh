@@ -228,9 +228,9 @@ case_ "a lesson's own error, shown escaped" 2 "$D/lesson-error-bytes.lua:2: \\xF
 case_ "a lesson that names itself as its scene" 2 \
   "$D/lesson-self.lua:2: scene: 'lesson-self.lua' is not a relative path to a .scene file" \
   "$R" lesson --check "$D/lesson-self.lua"
-# The wall-time limit is the environment's RAYSTEP_LESSON_SECONDS when set
-# (make test-valgrind raises it): a microsecond stops a lesson that passes
-# in the default second, and a value that is not a time is refused.
+# The wall-time safety net is the environment's RAYSTEP_LESSON_SECONDS when
+# set (make test-valgrind raises it): a microsecond stops a lesson that
+# passes in the default 10 s, and a value that is not a time is refused.
 case_ "the same lesson in the default time" 0 "" "$R" lesson --check "$D/time-limit.lua"
 case_ "a lesson past RAYSTEP_LESSON_SECONDS" 2 "$D/time-limit.lua:3: the lesson ran too long (more than 1e-06 s; set RAYSTEP_LESSON_SECONDS for more)" \
   env RAYSTEP_LESSON_SECONDS=0.000001 "$R" lesson --check "$D/time-limit.lua"
@@ -240,6 +240,16 @@ case_ "RAYSTEP_LESSON_SECONDS that is not a time" 2 \
 case_ "RAYSTEP_LESSON_SECONDS of 0" 2 \
   "raystep: $D/time-limit.lua: RAYSTEP_LESSON_SECONDS must be a number of seconds above 0 and at most 3600, not '0'" \
   env RAYSTEP_LESSON_SECONDS=0 "$R" lesson --check "$D/time-limit.lua"
+# The budget of units of work is the environment's RAYSTEP_LESSON_BUDGET
+# when set: one unit stops the lesson at its first action, and a value that
+# is not a whole number of units from 1 to 10^15 is refused.
+case_ "a lesson past RAYSTEP_LESSON_BUDGET" 2 "$D/time-limit.lua:3: the lesson's budget of 1 units of work is spent (Lua instructions, the debugger's sub-steps, pixels rendered; set RAYSTEP_LESSON_BUDGET for more)" \
+  env RAYSTEP_LESSON_BUDGET=1 "$R" lesson --check "$D/time-limit.lua"
+for v in 0 1e9 12x 1000000000000001 ''; do
+  case_ "RAYSTEP_LESSON_BUDGET of '$v'" 2 \
+    "raystep: $D/time-limit.lua: RAYSTEP_LESSON_BUDGET must be a whole number of units of work from 1 to 1000000000000000, not '$v'" \
+    env RAYSTEP_LESSON_BUDGET="$v" "$R" lesson --check "$D/time-limit.lua"
+done
 
 # ---- a byte order mark (U+FEFF, EF BB BF) at the start -------------------------
 # It is skipped: the scene draws the same picture as without it, an error on

@@ -1,3 +1,3 @@
--- a lesson well within the default wall time, past a limit of a microsecond
+-- a lesson within the default time and budget, past a microsecond or one unit of work
 scene "good.scene"
 step_into()
