@@ -7,8 +7,9 @@
 R=${1:-build/raystep}
 T=$(mktemp -d); trap 'rm -rf "$T"' EXIT
 S=scenes/lecture-16x12.scene
-# memcheck runs the debugger about 20 times slower than the lesson's one
-# second of wall time allows (docs/lessons.md): give each run a minute.
+# memcheck runs the debugger about 20 times slower: a lesson's budget of
+# work is the same, but its wall-time safety net (10 s, docs/lessons.md)
+# could come first: give each run a minute.
 export RAYSTEP_LESSON_SECONDS=60
 passed=0; failed=0; n=0
 # vg NAME STATUS COMMAND...: COMMAND under memcheck must exit with STATUS
