@@ -11,11 +11,11 @@
 # (`timeout`, not a speed measurement: 15 s; in a sanitizer build, which
 # runs several times slower, and where make test PREC=quad makes quad the
 # default, whose software arithmetic makes every sub-step slower, the
-# budget is 10⁷ units rather than 10⁸, and the bound 30 s). A deck of 100
+# budget is 2·10⁶ units rather than 10⁸, and the bound 30 s). A deck of 100
 # slides, whose drawing is not the lesson's work, exports whole. TAP output.
 BIN=${RAYSTEP:-build/raystep}
 budget=100000000
-case ${BUILD:-build}:${PREC:-double} in *san*|*:quad) bound=30 budget=10000000 ;; *) bound=15 ;; esac
+case ${BUILD:-build}:${PREC:-double} in *san*|*:quad) bound=30 budget=2000000 ;; *) bound=15 ;; esac
 RAYSTEP_LESSON_SECONDS=60
 export RAYSTEP_LESSON_SECONDS
 [ "$budget" = 100000000 ] || { RAYSTEP_LESSON_BUDGET=$budget; export RAYSTEP_LESSON_BUDGET; }
@@ -81,14 +81,14 @@ refused bytecode "o arquivo é Lua compilado (bytecode)" pt
 counts() { # counts [nice]: "PASSED-BUDGET PASSED-DEBUGGER" of the two lessons
   a=$(RAYSTEP_LESSON_BUDGET=4300800 $1 "$BIN" lesson --check --tap tests/lesson/fixtures/budget.lua 2>/dev/null |
       grep -c '^ok [0-9]* - tests/lesson/fixtures/budget.lua:[0-9]*: expect Tx$')
-  b=$(RAYSTEP_LESSON_BUDGET=10000000 $1 "$BIN" lesson --check --tap tests/lesson/fixtures/budget-debugger.lua 2>/dev/null |
+  b=$(RAYSTEP_LESSON_BUDGET=5000000 $1 "$BIN" lesson --check --tap tests/lesson/fixtures/budget-debugger.lua 2>/dev/null |
       grep -c '^ok [0-9]* - tests/lesson/fixtures/budget-debugger.lua:[0-9]*: expect Tx$')
   echo "$a $b"
 }
 idle=$(counts)
 n=$((n + 1))
 case "$idle" in
-  "10 "[1-9]*) echo "ok $n - the budget is counted: 10 passes of 409 600 units fit 4 300 800, and ${idle#* } runs of the debugger fit 10 000 000" ;;
+  "10 "[1-9]*) echo "ok $n - the budget is counted: 10 passes of 409 600 units fit 4 300 800, and ${idle#* } runs of the debugger fit 5 000 000" ;;
   *) echo "not ok $n - the budget's counts: $idle (want 10 and some runs of the debugger)" ;;
 esac
 # The same lessons beside two busy loops (one per core of a two-core
