@@ -37,8 +37,8 @@ predict {
               { 768, en = "Tx·Ty·N: every object for every pixel", pt = "Tx·Ty·N: todos os objetos em cada pixel" },
               { false, en = "N: one per object", pt = "N: um por objeto" } },
   answer_text = {
-    en = "Tx·Ty·N = 16 × 12 × 4 = 768: the frame without its objects takes 768 sub-steps fewer. Every ray is tested against every object, hit or miss.",
-    pt = "Tx·Ty·N = 16 × 12 × 4 = 768: a imagem sem os objetos leva 768 subpassos a menos. Cada raio é testado contra cada objeto, atingindo-o ou não.",
+    en = "Tx·Ty·N = 16 × 12 × 4 = 768: the frame without its objects takes 768 sub-steps fewer. Every ray is tested against every object, hit or miss.",
+    pt = "Tx·Ty·N = 16 × 12 × 4 = 768: a imagem sem os objetos leva 768 subpassos a menos. Cada raio é testado contra cada objeto, atingindo-o ou não.",
   },
 }
 slide()

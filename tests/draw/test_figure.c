@@ -117,7 +117,8 @@ Test(figure, has_no_card_at_its_border)
 {
     int w, h;
     json_decref(export(RS_FORMAT_PNG, 0, 1, 0, "page"));
-    cr_expect_gt(border_not_white("page", &w, &h), 2 * (w + h) / 2, "a page's border is the window's grey");
+    const int grey = border_not_white("page", &w, &h); /* w and h are set by it: read them after */
+    cr_expect_gt(grey, 2 * (w + h) / 2, "a page's border is the window's grey");
     json_t *r = export(RS_FORMAT_PNG, NINE_CM, 300 / 72.0, 0, "fig");
     cr_expect_eq(border_not_white("fig", &w, &h), 0);
     cr_expect_eq(w, (int)ceil(at(json_object_get(r, "size"), 0)));

@@ -30,7 +30,7 @@ expect declared-languages.lua 5 "predict: no text in 'pt' (the lesson's language
 expect predict-key.lua 11 "predict: unknown key 'revael' (did you mean 'reveal'?)"
 expect answer-text-key.lua 3 "predict: unknown key 'answer_txt' (did you mean 'answer_text'?)"
 expect view-key.lua 11 "view: unknown key 'highlite' (did you mean 'highlight'?)"
-expect view-colour.lua 3 "view: unknown key 'colour' (the keys are preset, highlight, zoom, yaw, pitch, distance, help)"
+expect view-colour.lua 3 "view: unknown key 'colour' (the keys are preset, highlight, zoom, yaw, pitch, distance, help, hide, show)"
 expect effects-key.lua 11 "effects: unknown key 'ambeint' (did you mean 'ambient'?)"
 expect reading-key.lua 3 "reading: unknown key 'steping' (did you mean 'stepping'?)"
 expect accuracy-key.lua 3 "accuracy: unknown key 'precison' (did you mean 'precision'?)"

@@ -16,14 +16,16 @@ mkdir -p "$OUT"
 # equations' subscripted names, s_near read back as "snear" or "s near" and
 # X_p as "Xp", as the column's width spaces them; the derivations' formulas,
 # "4ac" and "sgn(b)"; the keys of the scroll hint; words spelt alike, "as"
-# among them; the camera's cross products' components, VV_y read as "VVy".)
+# among them; the camera's cross products' components, VV_y read as "VVy";
+# the words of "export --panel equations", a command line a note names.)
 ALLOWED="Po Pa UP VV DXTV DYTV DXTF DYTF VV0 VV1 RX RY Tx Ty TX TY OBS ALVO
   for if intersec putpixel cor pixel Pixel virtual NaN
   pixels incremental real cone min max snear sfar near far sx sy sz sxmin sxmax symin symax szmin szmax
   Xp Xv Yp Yv Zp Zv ac sgn Ctrl PgDn PgUp perpendicular faces
   float double long quad
   Home as
-  VVx VVy VVz UPx UPy UPz DXTVx DXTVy DXTVz"
+  VVx VVy VVz UPx UPy UPz DXTVx DXTVy DXTVz
+  export panel equations"
 if ! command -v pdftotext >/dev/null 2>&1; then echo "ok 1 - # SKIP pdftotext is not installed"; exit 0; fi
 n=0
 page() { # page NAME LANG ARGS...: the window's text at a step
