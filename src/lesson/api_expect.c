@@ -192,6 +192,18 @@ static void show(const rs_lesson *l, const rs_quantity *q, char *b, size_t n)
         snprintf(b + at, n - at, ")");
 }
 
+/* b (n bytes) with each minus sign before a digit written as the real
+ * minus U+2212, as the panels write numbers. */
+static void real_minus(char *b, size_t n)
+{
+    for (char *p = b; *p; p++)
+        if (*p == '-' && p[1] >= '0' && p[1] <= '9' && strlen(b) + 3 < n) {
+            memmove(p + 3, p + 1, strlen(p + 1) + 1);
+            memcpy(p, "\xE2\x88\x92", 3);
+            p += 2;
+        }
+}
+
 /* The reveal's line: "Answer: " and the answer. An answer written as "short
  * answer: why" (docs/lessons.md) would read "Answer: no: the point..."; its
  * first ": " becomes a dash, "Answer: no — the point...", so that the line
@@ -247,7 +259,8 @@ static int l_predict(lua_State *L)
     lua_getfield(L, 1, "answer");
     operand(L, l, lua_gettop(L), &want, name, sizeof name, 0);
     lua_getfield(L, 1, "actual");
-    if (lua_isfunction(L, -1)) {
+    const int computed = lua_isfunction(L, -1); /* then the answer has no name of its own */
+    if (computed) {
         lua_call(L, 0, 1);
         operand(L, l, lua_gettop(L), &got, name, sizeof name, 0);
         snprintf(name, sizeof name, "%s", tr(L, N_("the answer")));
@@ -260,10 +273,18 @@ static int l_predict(lua_State *L)
     double tol = luaL_optnumber(L, -1, 1e-9);
     const int ok = rs_api_same(l->lang, &got, &want, rs_api_held(tol, l->door->eps, &want), l->door->name, name, m, sizeof m);
     char msg[480];
-    if (ok)
+    if (ok) {
         snprintf(msg, sizeof msg, "predict %s", name);
-    else
+    } else if (computed) { /* "the answer key says −1; got 1": no name to repeat */
+        char w[200], g[200];
+        show(l, &want, w, sizeof w);
+        show(l, &got, g, sizeof g);
+        real_minus(w, sizeof w);
+        real_minus(g, sizeof g);
+        snprintf(msg, sizeof msg, tr(L, N_("the answer key says %s; got %s")), w, g);
+    } else {
         snprintf(msg, sizeof msg, tr(L, N_("the answer key says %s")), m);
+    }
     verdict(L, l, ok, msg);
     rs_predict_look_for(L, l, &got);
     char shown[200];

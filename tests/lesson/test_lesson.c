@@ -414,6 +414,9 @@ Test(lesson, the_runners_messages_in_portuguese)
         {"expect(\"light[0].N·L\", 1)", "8: não há luz 0 (a cena tem 0)"},
         {"predict { en = \"?\", answer = 0.5, actual = \"W\", tolerance = 1e-3 }",
          "8: o gabarito diz W = 0,5 ± 1e-3, obtido 3,640"},
+        /* an answer computed has no name to repeat: the key, then what came */
+        {"predict { en = \"?\", answer = -1, actual = function() return 1 end, conceal = {} }",
+         "8: o gabarito diz −1; obtido 1"},
     };
     char msg[600];
     /* why a value is missing is the core's text, put in the lesson's
