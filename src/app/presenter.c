@@ -247,26 +247,11 @@ static void frame(cairo_t *cr, double w, double h, presenter *p)
 
 /* The layout report of the frame (docs/layout-report.md), drawn again onto
  * an image like the window's. */
+static void draw_frame(cairo_t *cr, double w, double h, void *p) { frame(cr, w, h, p); }
+
 static rs_status report(presenter *p, const char *path, double w, double h, rs_error *e)
 {
-    const double ds = p->view.device_scale > 0 ? p->view.device_scale : 1;
-    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil(w * ds), (int)ceil(h * ds));
-    cairo_t *cr = cairo_create(s);
-    rs_layout_report *r = rs_layout_report_new(ceil(w * ds), ceil(h * ds));
-    rs_status st;
-    if (!r || cairo_status(cr) != CAIRO_STATUS_SUCCESS) {
-        st = rs_error_set(e, RS_ERR_NOMEM, path, 0, 0, "cannot write: out of memory");
-    } else {
-        cairo_scale(cr, ds, ds);
-        rs_layout_report_attach(cr, r);
-        frame(cr, w, h, p);
-        rs_layout_report_attach(cr, NULL);
-        st = rs_layout_report_write(r, path, 0, e);
-    }
-    rs_layout_report_free(r);
-    cairo_destroy(cr);
-    cairo_surface_destroy(s);
-    return st;
+    return rs_layout_report_drawn(path, w, h, p->view.device_scale, draw_frame, p, e);
 }
 
 static rs_status draw(presenter *p, const char *shot, const char *layout, rs_error *e)

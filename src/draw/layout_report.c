@@ -399,9 +399,11 @@ rs_status rs_layout_report_write(const rs_layout_report *r, const char *path, in
     return st;
 }
 
-rs_status rs_layout_report_window(const char *path, double w, double h, const rs_view *v, rs_error *e)
+rs_status rs_layout_report_drawn(const char *path, double w, double h, double device_scale,
+                                 void (*draw)(cairo_t *cr, double w, double h, void *ctx), void *ctx,
+                                 rs_error *e)
 {
-    const double ds = v->device_scale > 0 ? v->device_scale : 1;
+    const double ds = device_scale > 0 ? device_scale : 1;
     const int pw = (int)ceil(w * ds), ph = (int)ceil(h * ds);
     /* an image surface as the window's, so that text is hinted and laid out as there */
     cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, pw, ph);
@@ -413,7 +415,7 @@ rs_status rs_layout_report_window(const char *path, double w, double h, const rs
     } else {
         cairo_scale(cr, ds, ds);
         rs_layout_report_attach(cr, r);
-        rs_draw_window(cr, w, h, v);
+        draw(cr, w, h, ctx);
         rs_layout_report_attach(cr, NULL);
         st = rs_layout_report_write(r, path, 0, e);
     }
@@ -421,4 +423,11 @@ rs_status rs_layout_report_window(const char *path, double w, double h, const rs
     cairo_destroy(cr);
     cairo_surface_destroy(s);
     return st;
+}
+
+static void draw_window(cairo_t *cr, double w, double h, void *v) { rs_draw_window(cr, w, h, v); }
+
+rs_status rs_layout_report_window(const char *path, double w, double h, const rs_view *v, rs_error *e)
+{
+    return rs_layout_report_drawn(path, w, h, v->device_scale, draw_window, (void *)v, e);
 }

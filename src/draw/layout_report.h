@@ -115,5 +115,11 @@ rs_status rs_layout_report_write(const rs_layout_report *r, const char *path, in
  * units and v->device_scale, drawn again onto an image like the window's
  * and written to path as rs_layout_report_write does. */
 rs_status rs_layout_report_window(const char *path, double w, double h, const rs_view *v, rs_error *e);
+/* The same for any drawing of a window w × h: draw(cr, w, h, ctx) drawn on
+ * an image surface at device_scale (the presenter's, its narration and
+ * answer band included). */
+rs_status rs_layout_report_drawn(const char *path, double w, double h, double device_scale,
+                                 void (*draw)(cairo_t *cr, double w, double h, void *ctx), void *ctx,
+                                 rs_error *e);
 
 #endif

@@ -8,17 +8,20 @@
 # same message, at the same count, on an idle machine and beside two busy
 # loops. The wall-time safety net is set out of the way here (60 s), so
 # that only the budget can stop them; each must still stop within a bound
-# (`timeout`, not a speed measurement: 15 s; in a sanitizer build, which
-# runs several times slower, and where make test PREC=quad makes quad the
-# default, whose software arithmetic makes every sub-step slower, the
-# budget is 2·10⁶ units rather than 10⁸, and the bound 30 s). A deck of 100
-# slides, whose drawing is not the lesson's work, exports whole. TAP output.
+# (`timeout`, not a speed measurement: 30 s, on a loaded machine too). A
+# runaway lesson spends any budget, so they run under 2·10⁷ units (a fifth
+# of the default 10⁸, which the lessons of lessons/ are checked under); in
+# a sanitizer build, which runs several times slower, and where make test
+# PREC=quad makes quad the default, whose software arithmetic makes every
+# sub-step slower, under 2·10⁶. A deck of 100 slides, whose drawing is not
+# the lesson's work, exports whole. TAP output.
 BIN=${RAYSTEP:-build/raystep}
-budget=100000000
-case ${BUILD:-build}:${PREC:-double} in *san*|*:quad) bound=30 budget=2000000 ;; *) bound=15 ;; esac
+bound=30 budget=20000000
+case ${BUILD:-build}:${PREC:-double} in *san*|*:quad) budget=2000000 ;; esac
 RAYSTEP_LESSON_SECONDS=60
 export RAYSTEP_LESSON_SECONDS
-[ "$budget" = 100000000 ] || { RAYSTEP_LESSON_BUDGET=$budget; export RAYSTEP_LESSON_BUDGET; }
+RAYSTEP_LESSON_BUDGET=$budget
+export RAYSTEP_LESSON_BUDGET
 spent="the lesson's budget of $budget units of work is spent (Lua instructions, the debugger's sub-steps, pixels rendered; set RAYSTEP_LESSON_BUDGET for more)"
 D=tests/lesson/hostile
 n=0
