@@ -221,7 +221,7 @@ void rs_sch_draw_legend(cairo_t *cr, rs_figure *f)
     const double px = f->v->figure ? f->em : rs_sch_legend_px(f->em, f->body);
     double y = r.y;
     const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_LABEL);
-    if (f->kx > 1 || f->ky > 1) {
+    if ((f->kx > 1 || f->ky > 1) && f->s->camera >= RS_CAM_RX) { /* the grid drawn, not a ghost */
         const rs_snap_camera *c = &f->s->scene->cam;
         char note[160];
         snprintf(note, sizeof note, RS_TR(f->v, "physical screen %d × %d: a grid line every %d × %d pixels"), c->Tx,

@@ -74,7 +74,12 @@ camera_steps() {
   # DXTV, a unit vector on a screen 115470 wide (|VV| = 10⁵), drawn 2×10⁴ times as long
   printf 'observer 0 0 100000\ntarget 0 0 0\nangle 60\nscreen 16 12\nup 0 1 0\n' > "$T/big.scene" &&
   "$BIN" export "$T/big.scene" --camera DYTV --panel schematic -o "$T/big.png" --layout-json "$T/big.json" &&
-  grep -q '"DXTV ×2×10⁴"' "$T/big.json" && grep -q '"DYTV ×2×10⁴"' "$T/big.json"
+  grep -q '"DXTV ×2×10⁴"' "$T/big.json" && grep -q '"DYTV ×2×10⁴"' "$T/big.json" &&
+  # the thinned grid's caption once the screen has its size (RX), not before
+  "$BIN" export scenes/shapes.scene --camera DYTV --panel schematic -o "$T/s3.png" --layout-json "$T/s3.json" &&
+  ! grep -q 'a grid line every' "$T/s3.json" &&
+  "$BIN" export scenes/shapes.scene --camera RX --panel schematic -o "$T/s4.png" --layout-json "$T/s4.json" &&
+  grep -q 'a grid line every' "$T/s4.json"
 }
 # the status bar is on the page, the window's "? keys" hint is not: a page has no keys
 no_key_hint() {
