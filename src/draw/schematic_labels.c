@@ -221,14 +221,18 @@ void rs_sch_draw_legend(cairo_t *cr, rs_figure *f)
     const double px = f->v->figure ? f->em : rs_sch_legend_px(f->em, f->body);
     double y = r.y;
     const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_LABEL);
-    if ((f->kx > 1 || f->ky > 1) && f->s->camera >= RS_CAM_RX) { /* the grid drawn, not a ghost */
+    if (f->kx > 1 || f->ky > 1) {
         const rs_snap_camera *c = &f->s->scene->cam;
         char note[160];
         snprintf(note, sizeof note, RS_TR(f->v, "physical screen %d × %d: a grid line every %d × %d pixels"), c->Tx,
                  c->Ty, f->kx, f->ky);
         double w, h;
         rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, note, 0), &w, &h);
-        if (w <= r.w && y + h <= r.y + r.h) {
+        /* under the ghost of a screen not built yet its room is kept, so
+         * that the legend keeps its place through the camera's steps */
+        if (w <= r.w && y + h <= r.y + r.h && f->s->camera < RS_CAM_RX) {
+            y += h;
+        } else if (w <= r.w && y + h <= r.y + r.h) {
             rs_text(cr, RS_FONT_SANS, px, r.x, y, 0, f->t->muted, note);
             rs_sch_begin(cr, f, RS_MARK_CAPTION);
             cairo_rectangle(cr, r.x, y, w, h);
