@@ -252,6 +252,9 @@ const rs_door rs_door_this = {
     .check_follow = rs_door_check_follow,
     .check_result = rs_door_check_result,
     .check_free = rs_door_check_free,
+    /* ---- what a frame cost ---- */
+    .shot_cost = rs_door_render_shot_cost,
+    .cost = rs_door_render_core_cost,
 };
 
 /* Before main: the program finds this precision's door in rs_doors. The

@@ -21,6 +21,7 @@
 
 #include "action.h"
 #include "cancel.h"
+#include "cost_map.h"
 #include "error.h"
 #include "mark.h"
 #include "precision.h"
@@ -265,6 +266,15 @@ typedef struct rs_door {
                          void *ctx);
     void (*check_result)(const struct rs_chk_cmp *cmp, struct rs_chk_result *out);
     void (*check_free)(struct rs_chk_cmp *cmp);
+
+    /* ---- what a frame cost (cost_map.h) ---- */
+    /* The frame's work counted pixel by pixel in a pass of its own (the
+     * render itself counts nothing more): of a shot whose camera is built,
+     * with formula f, for render --cost-map and --stats; of a core, in its
+     * reading and formula, for the window's cost view and the lessons.
+     * RS_OK, or RS_ERR_NOMEM with e set and *m holding nothing. */
+    rs_status (*shot_cost)(const rs_shot *s, rs_formula f, rs_cost_map *m, rs_error *e);
+    rs_status (*cost)(const rs_core *c, rs_cost_map *m, rs_error *e);
 } rs_door;
 
 /* The door of precision p, or NULL if the program holds no core of that

@@ -2,13 +2,15 @@
  * door_render.c — core: this precision's door for the commands that render
  * whole frames or export steps (door.h, "for render, bench and export"): a
  * shot, a scene read for the full-speed render with its camera and its
- * frame; the positions of an export's marks and ranges on a core.
+ * frame; the positions of an export's marks and ranges on a core; what a
+ * frame cost (cost.h), of a shot and of a core.
  */
 #include "door_render.h"
 
 #include <stdlib.h>
 
 #include "accel.h"
+#include "cost.h"
 #include "door_core.h"
 #include "range.h"
 #include "render.h"
@@ -102,4 +104,18 @@ rs_status rs_door_render_range_positions(rs_core *c, long long from, long long t
     const rs_status st = rs_range_positions(&c->dbg.st, from, to, every, out, n, e);
     rs_door_core_sync(c);
     return st;
+}
+
+rs_status rs_door_render_shot_cost(const rs_shot *s, rs_formula f, rs_cost_map *m, rs_error *e)
+{
+    if (rs_cost_frame(&s->scene, &s->cam, f, m) != RS_OK)
+        return rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory for the cost map");
+    return RS_OK;
+}
+
+rs_status rs_door_render_core_cost(const rs_core *c, rs_cost_map *m, rs_error *e)
+{
+    if (rs_cost_frame(c->dbg.st.scene, &c->dbg.st.cam, c->dbg.st.formula, m) != RS_OK)
+        return rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory for the cost map");
+    return RS_OK;
 }

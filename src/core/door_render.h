@@ -17,5 +17,7 @@ rs_status rs_door_render_shot_render(rs_shot *s, rs_formula f, int threads, rs_r
 rs_status rs_door_render_mark_pos(rs_core *c, const rs_mark *m, long long *pos, rs_error *e);
 rs_status rs_door_render_range_positions(rs_core *c, long long from, long long to, rs_every every,
                                          long long **out, long *n, rs_error *e);
+rs_status rs_door_render_shot_cost(const rs_shot *s, rs_formula f, rs_cost_map *m, rs_error *e);
+rs_status rs_door_render_core_cost(const rs_core *c, rs_cost_map *m, rs_error *e);
 
 #endif

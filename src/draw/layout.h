@@ -82,6 +82,23 @@ uint32_t rs_error_rgb(const rs_pixel_error *e, double lo, double hi, const rs_vi
 double rs_error_legend_height(rs_rect panel, const rs_view *v);
 void rs_draw_error_picture(cairo_t *cr, rs_rect pic, double cell, int Tx, int Ty, const rs_view *v);
 void rs_draw_error_legend(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view *v, int Tx, int Ty);
+/* The colour of t in 0..1 along the heat maps' one scale (viridis). */
+uint32_t rs_heat_rgb(double t);
+
+/* The cost view (panel_cost.c), as the error view: the decades [lo, hi] of
+ * m's tests per pixel, a pixel's colour, the legend's room (0 when the
+ * view is off), the map painted into the picture's rectangle, the legend
+ * in that room of content area in. */
+void rs_cost_range(const rs_cost_map *m, double *lo, double *hi);
+uint32_t rs_cost_rgb(uint32_t tests, double lo, double hi, const rs_view *v);
+double rs_cost_legend_height(rs_rect panel, const rs_view *v);
+void rs_draw_cost_picture(cairo_t *cr, rs_rect pic, double cell, const rs_view *v);
+void rs_draw_cost_legend(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view *v);
+/* The cost map of m as a PNG file at path (render --cost-map): the map,
+ * each pixel a block at least 640 pixels wide in all, the legend under it
+ * in language lang, written as rs_png_write writes (png.h): the whole file
+ * or none. RS_OK, or the error in e. */
+rs_status rs_cost_map_write(const rs_cost_map *m, rs_lang lang, const char *path, int force, rs_error *e);
 
 /* The two precisions side by side (panel_compare.c): how many leading
  * characters two printed numbers share, the room the table takes at the top

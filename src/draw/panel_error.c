@@ -27,8 +27,7 @@ static const uint32_t viridis[9] = {0x440154, 0x482878, 0x3E4A89, 0x31688E, 0x26
 
 static uint32_t miss_rgb(const rs_view *v) { return v->theme == RS_THEME_DARK ? 0x3A3A3A : 0xC8C8C8; }
 
-/* The colour of t in 0..1 along the scale. */
-static uint32_t scale_rgb(double t)
+uint32_t rs_heat_rgb(double t)
 {
     t = t < 0 ? 0 : t > 1 ? 1 : t;
     const double f = t * 8;
@@ -65,7 +64,7 @@ uint32_t rs_error_rgb(const rs_pixel_error *e, double lo, double hi, const rs_vi
         return DIFFERS_RGB;
     if (e->state == RS_PIXEL_MISS)
         return miss_rgb(v);
-    return scale_rgb(e->hit_rel > 0 ? (log10(e->hit_rel) - lo) / (hi - lo) : 0);
+    return rs_heat_rgb(e->hit_rel > 0 ? (log10(e->hit_rel) - lo) / (hi - lo) : 0);
 }
 
 /* The legend's rows, in lines of the body text: the scale with its
@@ -157,7 +156,7 @@ void rs_draw_error_legend(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view 
     const int every = (int)fmax(1, ceil((lw + em * 0.6) / step));
     /* the scale, decade by decade */
     for (int i = 0; i < 64; i++) {
-        rs_theme_rgb(cr, scale_rgb((i + 0.5) / 64));
+        rs_theme_rgb(cr, rs_heat_rgb((i + 0.5) / 64));
         cairo_rectangle(cr, x0 + bar_w * i / 64, y0, bar_w / 64 + 0.5, bar_h);
         cairo_fill(cr);
     }

@@ -58,11 +58,11 @@ static void place(const rs_view *v, rs_rect a, int Tx, int Ty, rs_rect *pic, dou
     *cell = s;
 }
 
-/* The panel's content less the error view's legend at its foot. */
+/* The panel's content less the error or cost view's legend at its foot. */
 static rs_rect picture_content(rs_rect panel, const rs_view *v)
 {
     rs_rect in = rs_panel_content(panel, v);
-    in.h -= rs_error_legend_height(panel, v);
+    in.h -= v->cost_map ? rs_cost_legend_height(panel, v) : rs_error_legend_height(panel, v);
     return in;
 }
 
@@ -357,7 +357,10 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     const rs_theme *t = rs_theme_get(v->theme);
     const rs_snap *sn = rs_view_snap(v);
     char title[160];
-    if (sn->scene && v->error_map)
+    if (sn->scene && v->cost_map)
+        snprintf(title, sizeof title, "%s   Tx × Ty = %d × %d",
+                 RS_TR(v, "Ray–object tests a pixel (Shift+K: the picture)"), sn->w, sn->h);
+    else if (sn->scene && v->error_map)
         snprintf(title, sizeof title, "%s   Tx × Ty = %d × %d",
                  RS_TR(v, "Error against quad (Shift+H: the picture)"), sn->w, sn->h);
     else if (sn->scene)
@@ -366,7 +369,7 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     else
         snprintf(title, sizeof title, "%s", RS_TR(v, "Physical screen"));
     rs_rect in = rs_panel_frame(cr, r, v, title), whole = in;
-    in.h -= rs_error_legend_height(r, v);
+    in.h -= v->cost_map ? rs_cost_legend_height(r, v) : rs_error_legend_height(r, v);
     rs_rect pic;
     double s;
     if (!rs_image_place(v, r, &pic, &s))
@@ -385,7 +388,9 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     cairo_surface_destroy(src);
 
     long long written = sn->written_pixels;
-    if (v->error_map) /* the whole frame's error, wherever the loop is */
+    if (v->cost_map && v->cost_map->Tx == Tx && v->cost_map->Ty == Ty) /* the whole frame's cost */
+        rs_draw_cost_picture(cr, pic, s, v);
+    else if (v->error_map) /* the whole frame's error, wherever the loop is */
         rs_draw_error_picture(cr, pic, s, Tx, Ty, v);
     else
         cover_unscanned(cr, t, pic, s, Tx, Ty, written, hair * 1.2);
@@ -423,7 +428,9 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     cairo_restore(cr);
     if (s >= RULER_MIN_CELL && v->zoom <= RS_ZOOM_MIN)
         rulers(cr, t, pic, s, Tx, Ty, in, em);
-    if (v->error_map)
+    if (v->cost_map)
+        rs_draw_cost_legend(cr, r, whole, v);
+    else if (v->error_map)
         rs_draw_error_legend(cr, r, whole, v, Tx, Ty);
 
     /* Tooltip: the pixel under the pointer and its colour. */
@@ -431,7 +438,12 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     if (v->hover && rs_pick_pixel(v, r, v->mouse_x, v->mouse_y, &hx, &hy)) {
         char m[240];
         const rs_pixel_error *pe = v->error_map ? &v->error_map[(size_t)hy * Tx + hx] : NULL;
-        if (pe) {
+        const rs_cost_map *cm = v->cost_map && v->cost_map->Tx == Tx && v->cost_map->Ty == Ty ? v->cost_map : NULL;
+        if (cm) {
+            const size_t at = (size_t)hy * (size_t)Tx + (size_t)hx;
+            snprintf(m, sizeof m, RS_TR(v, "(%d, %d)  %u tests, %u boxes, %u rays"), hx, hy,
+                     (unsigned)cm->tests[at], (unsigned)cm->boxes[at], (unsigned)cm->rays[at]);
+        } else if (pe) {
             char ray[64], hit[64];
             rs_text_num(pe->ray_px, 3, ray, sizeof ray);
             rs_lang_localize_number(v->lang, ray, sizeof ray);

@@ -21,6 +21,7 @@
 
 #include "core/snap.h"
 #include "core/precision.h" /* rs_pixel_error, rs_pixel_numbers */
+#include "core/cost_map.h"  /* rs_cost_map: integers only, alike in every precision */
 #include "base/i18n.h" /* rs_lang: labels translate; the lecture's names never do */
 
 struct rs_debugger; /* src/core/debugger.h; read only through its functions */
@@ -169,6 +170,9 @@ typedef struct rs_view {
     double window_em; /* the window's text size, before font_scale, that every panel's text
                          is sized from (rs_draw_window sets it); 0: each panel's own */
     rs_conceal conceal; /* a lesson's prediction: what stays hidden until its reveal; zero: nothing */
+    /* What the frame cost (core/cost_map.h). */
+    int cost_view;                 /* Shift+K: the picture panel shows the cost map */
+    const rs_cost_map *cost_map;   /* the frame's counts to show, or NULL (not counted) */
 } rs_view;
 
 /* The snapshot the panels draw from: v->snap, or one v->fill fills from
