@@ -196,8 +196,9 @@ static void handle(rs_app *a, const SDL_Event *ev)
 
 /* ---- frames ------------------------------------------------------------------- */
 
-/* The error map and the side-by-side numbers, when shown, brought up to
- * date; a failure shows in the status bar and turns the view off. */
+/* The error map, the side-by-side numbers and the cost map, when shown,
+ * brought up to date; a failure shows in the status bar and turns the view
+ * off. */
 static void refresh_accuracy(rs_app *a)
 {
     rs_view *v = &a->view;
@@ -221,6 +222,11 @@ static void refresh_accuracy(rs_app *a)
     } else if (v->eq_compare && x >= 0) {
         v->eq_compare = 0;
     }
+    v->cost_map = NULL;
+    if (v->cost_view && rs_cost_view_map(&a->cost, a->door, a->core, a->generation, err, sizeof err) == 0)
+        v->cost_map = &a->cost.map;
+    else if (v->cost_view)
+        v->cost_view = 0;
     if (err[0])
         rs_app_message(a, APP_MSG_ERROR, "%s", err);
 }

@@ -20,6 +20,7 @@
 #include "app/accuracy_view.h"
 #include "app/app.h"
 #include "app/app_opts.h"
+#include "app/cost_view.h"
 #include "app/commands.h"
 #include "app/mouse.h"
 #include "app/watch.h"
@@ -62,6 +63,7 @@ struct rs_app {
     rs_watch watch;  /* the scene file's folder: a save reloads the scene */
     long generation;        /* scene reloads so far: what the accuracy views were made of */
     rs_accuracy_view acc;   /* the error map (Shift+H) and the side-by-side numbers (C) */
+    rs_cost_view cost;      /* the cost map (Shift+K) */
     rs_worker job;   /* the full-speed render under way, if job.active */
     rs_reading reading_back; /* what W (the lecture as printed) left, to come back to */
     int reading_back_set;    /* 1 while reading_back holds one */

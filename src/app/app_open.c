@@ -49,6 +49,7 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     }
     a->watch.fd = -1;
     rs_accuracy_view_init(&a->acc);
+    rs_cost_view_init(&a->cost);
     int status = rs_app_parse_opts(&a->o, argc, argv);
     if (status) {
         free(a);
@@ -145,6 +146,7 @@ void rs_app_close(rs_app *a)
     rs_worker_cancel(&a->job);
     rs_watch_close(&a->watch);
     rs_accuracy_view_free(&a->acc);
+    rs_cost_view_free(&a->cost);
     a->door->close(a->core);
     free(a);
 }

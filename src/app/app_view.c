@@ -90,9 +90,16 @@ rs_status rs_app_apply_view(rs_app *a, const rs_input *in)
         v->eq_scroll = clamp(v->eq_scroll + in->dy, -RS_EQ_MAX_LINES, RS_EQ_MAX_LINES);
         break;
     case RS_CMD_EQ_EXPAND: v->eq_expand = !v->eq_expand; break;
-    case RS_CMD_ERROR_VIEW: v->error_view = !v->error_view; break;
+    case RS_CMD_ERROR_VIEW:
+        v->error_view = !v->error_view;
+        v->cost_view = v->error_view ? 0 : v->cost_view;
+        break;
     case RS_CMD_EQ_COMPARE: v->eq_compare = !v->eq_compare; break;
     case RS_CMD_BOXES: v->show_boxes = !v->show_boxes; break;
+    case RS_CMD_COST_VIEW: /* one heat map at a time: the cost's replaces the error's */
+        v->cost_view = !v->cost_view;
+        v->error_view = v->cost_view ? 0 : v->error_view;
+        break;
     case RS_CMD_LANGUAGE:
         v->lang = (v->lang + 1) % rs_lang_count();
         rs_lang_set(v->lang); /* messages formatted outside the panels follow */

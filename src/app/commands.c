@@ -90,6 +90,8 @@ const rs_command rs_commands[] = {
         N_("precision: float / double / long / quad"), K("Shift+P", SDLK_p, S)),
     WIN(RS_CMD_ERROR_VIEW, "error-view", 0, 0, W, VW, "Shift+H",
         N_("the picture / its error against quad, as a heat map"), K("Shift+H", SDLK_h, S)),
+    WIN(RS_CMD_COST_VIEW, "cost-view", 0, 0, W, VW, "Shift+K",
+        N_("the picture / its cost: ray–object tests per pixel, as a heat map"), K("Shift+K", SDLK_k, S)),
     WIN(RS_CMD_EQ_COMPARE, "equations-compare", 0, 0, W, VW, "C",
         N_("the pixel's numbers in this precision and in quad, side by side"), K("C", SDLK_c, 0)),
     WIN(RS_CMD_NEXT_DIVERGENCE, "next-divergence", 0, 0, W, rs_app_next_divergence, "D",

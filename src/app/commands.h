@@ -48,6 +48,7 @@ typedef enum rs_cmd_id {
     RS_CMD_ERROR_VIEW,     /* the picture, or the heat map of its error against quad */
     RS_CMD_EQ_COMPARE,     /* the pixel's numbers in this precision and another, side by side */
     RS_CMD_BOXES,          /* the hierarchy's boxes the current ray enters, or not */
+    RS_CMD_COST_VIEW,      /* the picture, or the heat map of the tests each pixel made */
     /* what the window does itself */
     RS_CMD_AS_WRITTEN,      /* the lecture as printed (rs_reading_as_written), or back to the reading it left */
     RS_CMD_PRECISION,       /* the window in precision `index`, or the next one if index < 0 */

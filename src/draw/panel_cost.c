@@ -145,7 +145,7 @@ void rs_draw_cost_legend(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view *
                 pc, sizeof pc);
     rs_lang_localize_number(v->lang, pc, sizeof pc);
     if (m->bvh)
-        snprintf(b, sizeof b, RS_TR(v, "the frame: %llu tests (%s %% of the lecture's), %llu boxes opened"),
+        snprintf(b, sizeof b, RS_TR(v, "the frame: %llu tests (%s %% of the lecture's), %llu boxes"),
                  m->tests_total, pc, m->boxes_total);
     else
         snprintf(b, sizeof b, RS_TR(v, "the frame: %llu tests (%s %% of the lecture's)"), m->tests_total, pc);

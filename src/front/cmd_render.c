@@ -138,6 +138,18 @@ static int print_stats(const char *scene, const rs_shot_info *c, const rs_ray_co
     return rc == 0 && fputc('\n', stdout) != EOF && fflush(stdout) == 0;
 }
 
+/* 1 if path can be written: its temporary is made in its folder and
+ * removed again. With two outputs, a folder that is missing or read-only
+ * is then found before either file is written, not after the first. */
+static int can_write(const char *path, int force, rs_error *e)
+{
+    rs_file f;
+    if (rs_file_open(&f, path, force, e) != RS_OK)
+        return 0;
+    rs_file_discard(&f);
+    return 1;
+}
+
 /* Prints the scene's warnings, as the parser gave them. */
 static void report_warnings(const rs_door *door, const rs_shot *shot)
 {
@@ -167,8 +179,8 @@ int rs_cmd_render(int argc, char **argv)
         rs_report_error(&e); /* before the render, which may take long */
         return RS_EXIT_IO;
     }
-    if (cost && rs_file_check(cost, force, &e) != RS_OK) {
-        rs_report_error(&e);
+    if (cost && (!can_write(out, force, &e) || !can_write(cost, force, &e))) {
+        rs_report_error(&e); /* neither file written: not one without the other */
         return RS_EXIT_IO;
     }
     const rs_core_source src = {scene, NULL, 0, NULL};

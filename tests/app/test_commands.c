@@ -283,6 +283,7 @@ Test(words, every_word_keeps_its_meaning)
         {"mark", RS_CMD_MARK, RS_ACT_NONE}, {"export-frame", RS_CMD_EXPORT_FRAME, RS_ACT_NONE},
         {"export-range", RS_CMD_EXPORT_RANGE, RS_ACT_NONE}, {"quit", RS_CMD_QUIT, RS_ACT_NONE},
         {"as-written", RS_CMD_AS_WRITTEN, RS_ACT_NONE},
+        {"cost-view", RS_CMD_COST_VIEW, RS_ACT_NONE},
     };
     for (size_t i = 0; i < sizeof words / sizeof words[0]; i++) {
         rs_input in;
