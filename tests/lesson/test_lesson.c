@@ -234,6 +234,16 @@ Test(lesson, the_camera_is_stepped_by_its_names)
     rs_lesson_close(l);
 }
 
+/* cost() counts the frame's tests and the lecture's (cost.lua's own
+ * assertions, every one of which fails the run). */
+Test(lesson, cost_counts_the_frames_tests_beside_the_lectures)
+{
+    rs_lesson *l = open_lesson("tests/lesson/fixtures/cost.lua", RS_LANG_EN);
+    rs_error e;
+    cr_expect_eq(rs_lesson_run(l, NULL, NULL, &e), RS_OK, "%s", e.msg);
+    rs_lesson_close(l);
+}
+
 Test(lesson, a_failed_expectation_names_file_and_line)
 {
     rs_lesson *l = open_lesson("tests/lesson/fixtures/fails.lua", RS_LANG_EN);
