@@ -74,7 +74,9 @@ static const char *const sections[] = {
        "  help       print this text\n"),
     N_("render options:\n"
        "  -o, --output OUT.png  the file to write (replaced only once complete)\n"
-       "  --stats               print the rays cast by kind and the render time as JSON\n"
+       "  --stats               print the rays cast by kind and the render time as JSON,\n"
+       "                        then the ray–object tests beside the lecture's count\n"
+       "  --cost-map MAP.png    also draw each pixel's ray–object tests as a heat map\n"
        "  --threads N           threads sharing the rows (default: every core)\n"
        "  --force               replace OUT.png even if read-only (its mode is kept)\n"),
     N_("bench options:\n"

@@ -1021,7 +1021,7 @@ Test(cli, render_stats_counts_rays_by_kind)
     json_error_t je;
     json_t *j = json_loads(r.out, 0, &je);
     cr_assert_not_null(j, "--stats is not JSON: %s", je.text);
-    KEYS(j, "scene", "Tx", "Ty", "rays", "time_ms");
+    KEYS(j, "scene", "Tx", "Ty", "rays", "time_ms", "tests", "lecture");
     json_t *rays = json_object_get(j, "rays");
     KEYS(rays, "primary", "shadow", "reflection", "refraction");
     cr_expect_eq(json_integer_value(json_object_get(rays, "primary")), 192);
@@ -1029,6 +1029,15 @@ Test(cli, render_stats_counts_rays_by_kind)
     /* the light sits between the mirrors: every hit, primary or mirrored, faces it */
     cr_expect_eq(json_integer_value(json_object_get(rays, "shadow")), 4 * 192);
     cr_expect_eq(json_integer_value(json_object_get(rays, "refraction")), 0);
+    /* N = 2 planes, no hierarchy: the lecture's loop tests each of the
+     * 192 + 576 + 768 rays twice, and so does the engine, as no shadow ray
+     * is blocked (the other mirror lies beyond the light) */
+    json_t *lec = json_object_get(j, "lecture");
+    KEYS(lec, "N", "primary", "tests");
+    cr_expect_eq(json_integer_value(json_object_get(lec, "N")), 2);
+    cr_expect_eq(json_integer_value(json_object_get(lec, "primary")), 192);
+    cr_expect_eq(json_integer_value(json_object_get(lec, "tests")), 2 * (192 + 576 + 768));
+    cr_expect_eq(json_integer_value(json_object_get(j, "tests")), 2 * (192 + 576 + 768));
     cr_expect(json_real_value(json_object_get(j, "time_ms")) >= 0);
     json_decref(j);
     run_free(&r);
