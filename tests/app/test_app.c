@@ -572,3 +572,29 @@ Test(app, the_wheel_and_keys_scroll_the_equations)
     rs_app_iterate(app, 0);
     cr_expect_float_eq(v->eq_scroll, 0, 1e-9, "a step: the equations follow the loop again");
 }
+
+/* Shift+K shows the cost map: the lecture's 16 × 12 scene has N = 4 objects
+ * and no hierarchy, so Tx·Ty·N = 768 tests, 4 at every pixel; Shift+H's
+ * error map and it take turns, and Shift+K again gives the picture back. */
+Test(app, shift_k_shows_the_cost_map)
+{
+    rs_view *v = rs_app_view(app);
+    key(SDLK_k, KMOD_LSHIFT);
+    rs_app_iterate(app, 0);
+    cr_assert(v->cost_view);
+    cr_assert_not_null(v->cost_map);
+    cr_expect_eq(v->cost_map->tests_total, 768ULL);
+    cr_expect_eq(v->cost_map->lecture_tests, 768ULL);
+    cr_expect_eq(v->cost_map->tests[5 * 16 + 7], 4u, "a pixel of the orange sphere");
+    key(SDLK_h, KMOD_LSHIFT);
+    rs_app_iterate(app, 0);
+    cr_expect(!v->cost_view, "the error map replaces it");
+    cr_expect_null(v->cost_map);
+    key(SDLK_k, KMOD_LSHIFT);
+    rs_app_iterate(app, 0);
+    cr_expect(v->cost_view && !v->error_view, "and it the error map");
+    key(SDLK_k, KMOD_LSHIFT);
+    rs_app_iterate(app, 0);
+    cr_expect(!v->cost_view);
+    cr_expect_null(v->cost_map);
+}
