@@ -441,8 +441,10 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
         const rs_cost_map *cm = v->cost_map && v->cost_map->Tx == Tx && v->cost_map->Ty == Ty ? v->cost_map : NULL;
         if (cm) {
             const size_t at = (size_t)hy * (size_t)Tx + (size_t)hx;
-            snprintf(m, sizeof m, RS_TR(v, "(%d, %d)  %u tests, %u boxes, %u rays"), hx, hy,
-                     (unsigned)cm->tests[at], (unsigned)cm->boxes[at], (unsigned)cm->rays[at]);
+            /* beside the lecture's count for the pixel: each of its rays asks all N */
+            snprintf(m, sizeof m, RS_TR(v, "(%d, %d)  %u tests (the lecture's loop: %llu), %u boxes, %u rays"),
+                     hx, hy, (unsigned)cm->tests[at], (unsigned long long)cm->rays[at] * (unsigned long long)cm->N,
+                     (unsigned)cm->boxes[at], (unsigned)cm->rays[at]);
         } else if (pe) {
             char ray[64], hit[64];
             rs_text_num(pe->ray_px, 3, ray, sizeof ray);
