@@ -92,7 +92,7 @@ void rs_door_app_job_run(rs_core_job *j, int threads, atomic_int *rows_done, con
     if (j->status == RS_OK && !(cancel && atomic_load(cancel))) {
         j->status = rs_image_init(&j->image, cam->d.Tx, cam->d.Ty, &j->error);
         if (j->status == RS_OK) {
-            const rs_render_opts o = {threads, rows_done, cancel};
+            const rs_render_opts o = {threads, rows_done, cancel, 0};
             j->status = rs_render_with(j->scene, cam, j->formula, &j->image, NULL, &o);
             if (j->status != RS_OK)
                 rs_error_set(&j->error, j->status, NULL, 0, 0, "out of memory for the render");

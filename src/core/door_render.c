@@ -85,7 +85,7 @@ rs_status rs_door_render_shot_frame(rs_shot *s, rs_error *e)
 
 rs_status rs_door_render_shot_render(rs_shot *s, rs_formula f, int threads, rs_ray_counts *counts)
 {
-    const rs_render_opts o = {threads, NULL, NULL};
+    const rs_render_opts o = {threads, NULL, NULL, 0};
     return rs_render_with(&s->scene, &s->cam, f, &s->im, counts, &o);
 }
 

@@ -35,7 +35,20 @@ typedef struct rs_render_opts {
     int threads;              /* threads sharing the rows; ≤ 1: the calling thread alone */
     atomic_int *rows_done;    /* if not NULL: rows finished, counted up as they finish */
     const atomic_int *cancel; /* if not NULL: once non-zero, rows not yet begun are skipped */
+    int per_thread;           /* the fewest samples a thread is given; 0: RS_SAMPLES_PER_THREAD */
 } rs_render_opts;
+
+/* The fewest samples (pixels × antialiasing samples) rs_render_with gives a
+ * thread unless told otherwise: waking a kept thread and waiting for its
+ * last rows costs some 10 to 20 µs, the time a flat frame takes for about
+ * 10 000 pixels, so a small frame runs on fewer threads than asked, and is
+ * never slower for being asked more (docs/performance.md). */
+#define RS_SAMPLES_PER_THREAD 32768
+
+/* The threads rs_render_with runs a frame of c's Tx × Ty pixels, of N × N
+ * samples each, on when asked for `asked`: at most one a row, and at least
+ * per_thread samples each (0: RS_SAMPLES_PER_THREAD); 1 at least. */
+int rs_render_threads(int asked, const rs_camera *c, int N, int per_thread);
 
 /* Renders s through camera c into im (which must be c->d.Tx × c->d.Ty), and
  * adds the rays cast to counts (which may be NULL). A scene without effects

@@ -33,7 +33,7 @@ static rs_image render(rs_reading r, rs_ray_counts *n)
     cr_assert_eq(rs_scene_camera(&scene, r, &c, &e), RS_OK, "%s", e.msg);
     cr_assert_eq(rs_image_init(&im, c.d.Tx, c.d.Ty, &e), RS_OK);
     memset(n, 0, sizeof *n);
-    const rs_render_opts o = {3, NULL, NULL};
+    const rs_render_opts o = {3, NULL, NULL, 1}; /* every thread, however small the frame */
     cr_assert_eq(rs_render_with(&scene, &c, RS_FORMULA_STABLE, &im, n, &o), RS_OK);
     return im;
 }

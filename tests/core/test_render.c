@@ -194,7 +194,7 @@ static rs_image frame(const rs_scene *s, rs_reading r, int threads, atomic_int *
     rs_error e;
     cr_assert_eq(rs_scene_camera(s, r, &c, &e), RS_OK, "%s", e.msg);
     cr_assert_eq(rs_image_init(&im, c.d.Tx, c.d.Ty, &e), RS_OK);
-    const rs_render_opts o = {threads, done, NULL};
+    const rs_render_opts o = {threads, done, NULL, 1};
     cr_assert_eq(rs_render_with(s, &c, RS_FORMULA_STABLE, &im, NULL, &o), RS_OK);
     return im;
 }
@@ -234,9 +234,43 @@ Test(render, a_cancelled_frame_stops_before_its_rows)
     atomic_int cancel, done;
     atomic_init(&cancel, 1);
     atomic_init(&done, 0);
-    const rs_render_opts o = {2, &done, &cancel};
+    const rs_render_opts o = {2, &done, &cancel, 1};
     cr_assert_eq(rs_render_with(&s, &c, RS_FORMULA_STABLE, &im, NULL, &o), RS_OK);
     cr_expect_eq(atomic_load(&done), 0, "no row is drawn once cancelled");
     rs_image_free(&im);
     rs_scene_free(&s);
+}
+
+/* A camera of Tx × Ty pixels, for the count of threads alone. */
+static rs_camera screen_of(int Tx, int Ty)
+{
+    rs_camera c;
+    memset(&c, 0, sizeof c);
+    c.d.Tx = Tx;
+    c.d.Ty = Ty;
+    return c;
+}
+
+Test(render, a_small_frame_runs_on_fewer_threads)
+{
+    /* 320 × 240 = 76 800 samples hold two threads of 32 768 and not three */
+    rs_camera c = screen_of(320, 240);
+    cr_expect_eq(rs_render_threads(2, &c, 1, 0), 2);
+    cr_expect_eq(rs_render_threads(8, &c, 1, 0), 2);
+    /* 64 × 4 = 256 samples: one thread, however many are asked */
+    c = screen_of(64, 4);
+    cr_expect_eq(rs_render_threads(2, &c, 1, 0), 1);
+    cr_expect_eq(rs_render_threads(1, &c, 1, 0), 1);
+    /* antialiasing 2: 160 × 120 × 4 = 76 800 samples, two threads */
+    c = screen_of(160, 120);
+    cr_expect_eq(rs_render_threads(4, &c, 2, 0), 2);
+    cr_expect_eq(rs_render_threads(4, &c, 1, 0), 1);
+    /* 1920 × 1080: every thread asked, up to 63 (2 073 600 / 32 768 = 63.3) */
+    c = screen_of(1920, 1080);
+    cr_expect_eq(rs_render_threads(3, &c, 1, 0), 3);
+    cr_expect_eq(rs_render_threads(100, &c, 1, 0), 63);
+    /* a minimum of 1 sample: one thread a row at most, as before */
+    c = screen_of(64, 4);
+    cr_expect_eq(rs_render_threads(7, &c, 1, 1), 4);
+    cr_expect_eq(rs_render_threads(0, &c, 1, 1), 1);
 }

@@ -42,7 +42,7 @@ static rs_image render(rs_reading r)
     rs_error e;
     cr_assert_eq(rs_scene_camera(&scene, r, &c, &e), RS_OK, "%s", e.msg);
     cr_assert_eq(rs_image_init(&im, c.d.Tx, c.d.Ty, &e), RS_OK);
-    const rs_render_opts o = {3, NULL, NULL}; /* rows finish out of order */
+    const rs_render_opts o = {3, NULL, NULL, 1}; /* every thread: rows finish out of order */
     cr_assert_eq(rs_render_with(&scene, &c, RS_FORMULA_STABLE, &im, NULL, &o), RS_OK);
     return im;
 }

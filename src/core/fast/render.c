@@ -179,6 +179,18 @@ static vec3 *row_starts(const rs_camera *c)
 
 #define THREADS_MAX 256
 
+int rs_render_threads(int asked, const rs_camera *c, int N, int per_thread)
+{
+    const double samples = (double)c->d.Tx * (double)c->d.Ty * (double)N * (double)N;
+    const double most = samples / (per_thread > 0 ? per_thread : RS_SAMPLES_PER_THREAD);
+    int n = asked > THREADS_MAX ? THREADS_MAX : asked;
+    if (n > c->d.Ty)
+        n = c->d.Ty;
+    if (n > most)
+        n = most >= 1 ? (int)most : 1;
+    return n > 1 ? n : 1;
+}
+
 static rs_status run(frame *fr, rs_ray_counts *counts, int threads)
 {
     worker ws[THREADS_MAX];
@@ -198,13 +210,14 @@ static rs_status run(frame *fr, rs_ray_counts *counts, int threads)
         }
         arg[i] = &ws[i];
     }
-    /* thread 0 is the caller; a thread that cannot start leaves its rows to the others */
-    const int started = rs_pool_run(work, arg, threads);
+    /* thread 0 is the caller; a thread that cannot start, or comes too late
+     * to find a row left, leaves its rows to the others and its counts at 0 */
+    (void)rs_pool_run(work, arg, threads);
     if (counts) {
         const int N = fr->effects ? rs_fx_samples(&fr->s->effects) : 1;
         counts->primary += (unsigned long long)N * (unsigned long long)N *
                            (unsigned long long)fr->c->d.Tx * (unsigned long long)fr->c->d.Ty;
-        for (int i = 0; i < started; i++) {
+        for (int i = 0; i < threads; i++) {
             counts->shadow += ws[i].counts.shadow;
             counts->reflection += ws[i].counts.reflection;
             counts->refraction += ws[i].counts.refraction;
@@ -230,11 +243,8 @@ rs_status rs_render_with(const rs_scene *s, const rs_camera *c, rs_formula f, rs
     atomic_init(&fr.next, 0);
     fr.rows_done = o ? o->rows_done : NULL;
     fr.cancel = o ? o->cancel : NULL;
-    int threads = o && o->threads > 1 ? o->threads : 1;
-    if (threads > THREADS_MAX)
-        threads = THREADS_MAX;
-    if (threads > c->d.Ty)
-        threads = c->d.Ty;
+    const int threads = rs_render_threads(o && o->threads > 1 ? o->threads : 1, c,
+                                          rs_fx_samples(&s->effects), o ? o->per_thread : 0);
 
     rs_status st = RS_ERR_NOMEM;
     vec3 *starts = NULL;
