@@ -13,7 +13,8 @@
 #
 # Then the full-speed engine: `raystep bench` on the lecture scene, 1920×1080
 # with shading and shadows, 256 spheres, the benchmark scene of
-# tests/ref/pov/bench-spheres.pov and 10 000 spheres; POV-Ray 3.7 on the
+# tests/ref/pov/bench-spheres.pov and 10 000 spheres; small frames (64×48,
+# 160×120) on every core and on one; POV-Ray 3.7 on the
 # benchmark scene in the same run with the ratio of the two; the peak memory
 # of a CLI render; time against pixel count at four sizes. FRAMES (50) frames
 # each. docs/performance.md reads these figures.
@@ -51,6 +52,15 @@ for s in scenes/lecture.scene scenes/bench-1080.scene scenes/bench-256.scene sce
   "$BIN" bench "$s" --frames "$FRAMES" || exit 1
 done
 
+# Small frames, on every core and on one in the same run: a frame with too
+# few pixels to share runs on fewer threads (render.c, RS_SAMPLES_PER_THREAD),
+# so that more threads are never slower than one.
+for size in 64x48 160x120; do
+  for s in scenes/lecture.scene scenes/bench-spheres.scene; do
+    "$BIN" bench "$s" --screen "$size" --frames "$FRAMES" || exit 1
+  done
+done
+
 # POV-Ray 3.7 on the benchmark scene in the same run: its own "Trace Time"
 # (parsing excluded) against raystep's median on every core.
 POV=tests/ref/pov/bench-spheres.pov
@@ -65,7 +75,7 @@ j = json.load(open(sys.argv[2]))
 print("POV-Ray 3.7 against raystep, bench-spheres 640×480, same run:")
 print("  POV-Ray trace time %.1f ms; raystep median %.3f ms on %d threads (%.3f ms on 1)" %
       (pov, j["median_ms"], j["threads"], j["one_thread"]["median_ms"]))
-print("  ratio POV-Ray / raystep: %.1f (target: 30 or more; loop target: 1.5 ms)" % (pov / j["median_ms"]))
+print("  ratio POV-Ray / raystep: %.1f (target: 80 or more; loop target: 0.8 ms)" % (pov / j["median_ms"]))
 PY
 else
   echo "POV-Ray: not installed (make deps installs povray)"
