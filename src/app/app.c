@@ -49,8 +49,12 @@ int rs_app_input(rs_app *a, const rs_input *in)
         return RS_OK; /* the key answered the question; it does nothing else */
     if (in->id == RS_CMD_DEBUGGER)
         return rs_app_apply_debugger(a, in);
+    if (rs_app_compare_refuses(a, in->id))
+        return RS_ERR_USAGE;
     const rs_command *c = row_of(in->id);
-    return c ? c->run(a, in) : RS_OK;
+    const rs_status st = c ? c->run(a, in) : RS_OK;
+    rs_app_compare_follow(a); /* the view's commands apply to both columns */
+    return st;
 }
 
 int rs_app_apply(rs_app *a, const rs_action *act)
@@ -88,8 +92,10 @@ int rs_app_apply_list(rs_app *a, const char *list)
                 return 2;
             }
             const rs_core_state *s = rs_app_state(a);
-            if (s->running && !s->settings->animate)
+            if (s->running && !s->settings->animate) {
                 a->door->tick(a->core, 1e9);
+                rs_app_compare_follow(a);
+            }
         }
         p = end ? end + 1 : NULL;
     }
@@ -184,6 +190,10 @@ static void handle(rs_app *a, const SDL_Event *ev)
         return;
     default: break;
     }
+    SDL_Event local = *ev;
+    if (a->cmp) /* the pointer in the column it is over, laid out as a window of its own */
+        rs_app_compare_event(a, &local, &lw, &lh);
+    ev = &local;
     if (rs_pointer_map(&a->ptr, ev, &a->view, lw, lh, &in))
         submit(a, &in);
     if (ev->type == SDL_MOUSEMOTION) {
@@ -242,6 +252,13 @@ rs_status rs_app_draw(rs_app *a, const char *shot, rs_error *e)
     /* the window's text size as drawing sets it, so that a click finds the
      * pixel where the picture was drawn (rs_pick_pixel reads the view) */
     a->view.window_em = rs_text_em_of_window(lw, lh);
+    if (a->cmp) { /* raystep compare: both columns, drawn whole */
+        rs_app_update_note(a);
+        const rs_status st = rs_app_compare_draw(a, cr, lw, lh, shot, e);
+        a->frames++;
+        a->dirty = 0;
+        return st;
+    }
     refresh_accuracy(a);
     rs_app_update_note(a);
     rs_rect changed[RS_REDRAW_RECTS];

@@ -6,6 +6,8 @@
 #ifndef RS_APP_H
 #define RS_APP_H
 
+#include "core/step.h" /* rs_reading, rs_formula */
+
 /*
  * Run the debugger window. argv holds the arguments after the command word:
  * [SCENE] [reading options] (default scene scenes/lecture.scene).
@@ -19,9 +21,30 @@ int rs_app_main(int argc, char **argv);
 struct rs_student_view;
 void rs_app_set_student(const struct rs_student_view *s);
 
+/* raystep compare's window: one column's settings, as --left or --right
+ * gave them. */
+typedef struct rs_app_side {
+    rs_reading reading;
+    rs_formula formula;
+    int precision;       /* rs_precision; −1: the program's default */
+} rs_app_side;
+
+/* Opens the compare window on sides[0] (left) and sides[1] (right), both
+ * driven by one cursor; argv holds the scene and the window's options as
+ * rs_app_main takes them, but no reading option (each side has its own).
+ * Returns as rs_app_main does. */
+int rs_app_compare_main(int argc, char **argv, const rs_app_side sides[2]);
+/* The same, one iteration at a time: rs_app_open's compare twin. */
+typedef struct rs_app rs_app;
+int rs_app_open_compare(rs_app **out, int argc, char **argv, const rs_app_side sides[2]);
+/* Column side's core (0 the left, as rs_app_core; 1 the right) and its door;
+ * NULL for side 1 in a window that compares nothing. */
+struct rs_core;
+struct rs_door;
+struct rs_core *rs_app_side_core(rs_app *a, int side, const struct rs_door **door);
+
 /* ---- the loop, one iteration at a time (for tests and other hosts) ------- */
 
-typedef struct rs_app rs_app;
 struct rs_action;
 struct rs_core;
 struct rs_door;

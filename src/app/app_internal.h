@@ -65,6 +65,7 @@ struct rs_app {
     rs_worker job;   /* the full-speed render under way, if job.active */
     rs_reading reading_back; /* what W (the lecture as printed) left, to come back to */
     int reading_back_set;    /* 1 while reading_back holds one */
+    struct app_compare *cmp; /* raystep compare: the right column (app_compare.c); NULL: one column */
 };
 
 /* What the core says of itself now. */
@@ -141,6 +142,30 @@ void rs_app_reload(rs_app *a); /* the scene file again, after a save */
 /* ---- the benchmark (app_bench.c) ------------------------------------------------ */
 
 void rs_app_bench(rs_app *a); /* --bench N */
+
+/* ---- two columns stepped together (app_compare.c) ------------------------ */
+
+/* Opens the right column's core of o->sides[1] on the scene, beside the
+ * left one a->core (o->sides[0]); 0, or the exit status after saying why. */
+int rs_app_compare_open(rs_app *a);
+void rs_app_compare_close(rs_app *a);
+/* A debugger action the left core made (act), made by the right one too
+ * where it must be (a reading toggle, a breakpoint, a jump), then the right
+ * brought to the left's place: the lock-step (docs/compare.md). */
+void rs_app_compare_did(rs_app *a, const rs_action *act);
+/* The right column to the left's place and view, after anything else moved
+ * the left (a run's ticks, a view command). Nothing without a compare. */
+void rs_app_compare_follow(rs_app *a);
+/* Draws both columns and presents them (rs_app_draw's compare window). */
+rs_status rs_app_compare_draw(rs_app *a, cairo_t *cr, int lw, int lh, const char *shot, rs_error *e);
+/* A mouse event's window point made the column's it falls in (a wheel's,
+ * the column's the pointer last moved over), *lw × *lh the column's size:
+ * the pointer's commands read it as a window of that size. */
+void rs_app_compare_event(rs_app *a, SDL_Event *ev, int *lw, int *lh);
+/* G: the next pixel in scan order where the two columns differ. */
+rs_status rs_app_next_difference(rs_app *a, const rs_input *in);
+/* 1 (with the message said) if command id is not for a compare window. */
+int rs_app_compare_refuses(rs_app *a, rs_cmd_id id);
 
 /* ---- a student's divergences (app_student.c) ------------------------------ */
 

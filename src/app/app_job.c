@@ -24,13 +24,17 @@ int rs_app_needs_job(const rs_app *a, const rs_action *act)
 /* Applies a debugger action, a full run as the jump to the end it is. */
 rs_status rs_app_debugger_apply(rs_app *a, const rs_action *act)
 {
+    rs_status st;
     if (full_run(a, act) && rs_app_state(a)->has_frame) {
         const rs_action end = {.kind = RS_ACT_RUN_TO_END, .x = -1, .y = -1, .index = -1};
-        const rs_status st = a->door->apply(a->core, &end);
+        st = a->door->apply(a->core, &end);
         a->door->set_stop(a->core, RS_STOP_FRAME_END);
-        return st;
+    } else {
+        st = a->door->apply(a->core, act);
     }
-    return a->door->apply(a->core, act);
+    if (st == RS_OK)
+        rs_app_compare_did(a, act); /* raystep compare: the right column too */
+    return st;
 }
 
 /* Takes a finished job's frame (and a toggle's new reading), then makes the
@@ -46,7 +50,9 @@ rs_status rs_app_collect_job(rs_app *a)
     rs_status st = rs_worker_collect(&a->job, a->core, &e);
     if (st != RS_OK)
         rs_app_message_error(a, &e);
-    else if (!rebuild && (st = rs_app_debugger_apply(a, &act)) != RS_OK)
+    else if (rebuild)
+        rs_app_compare_did(a, &act); /* the toggle, made on the right column too */
+    else if ((st = rs_app_debugger_apply(a, &act)) != RS_OK)
         rs_app_message_error(a, &rs_app_state(a)->error);
     return st;
 }

@@ -39,7 +39,8 @@ static void title_of(const char *path, char *buf, size_t n)
     snprintf(buf, n, "raystep \u2014 %s", base ? base + 1 : path);
 }
 
-int rs_app_open(rs_app **out, int argc, char **argv)
+/* rs_app_open, or with sides the compare window's (rs_app_open_compare). */
+static int open_window(rs_app **out, int argc, char **argv, const rs_app_side *sides)
 {
     *out = NULL;
     rs_app *a = calloc(1, sizeof *a);
@@ -53,6 +54,13 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     if (status) {
         free(a);
         return status;
+    }
+    if (sides) { /* the left column is the window's own core */
+        a->o.sides = sides;
+        a->o.reading = sides[0].reading;
+        a->o.formula = sides[0].formula;
+        if (sides[0].precision >= 0)
+            a->o.precision = sides[0].precision;
     }
     rs_error e;
     char line[1024];
@@ -114,14 +122,23 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     a->view.lang = a->o.lang >= 0 ? a->o.lang : rs_lang_current();
     rs_lang_set(a->view.lang);
     a->dirty = 1;
-    if (!a->o.screenshot && !a->o.bench)
+    /* a compare window has two cores of the scene: no live reload */
+    if (!a->o.screenshot && !a->o.bench && !sides)
         rs_watch_open(&a->watch, a->o.scene); /* without it, no live reload, but a window */
-    if ((status = rs_app_apply_list(a, a->o.actions)) != 0) {
+    if ((sides && (status = rs_app_compare_open(a)) != 0) ||
+        (status = rs_app_apply_list(a, a->o.actions)) != 0) {
         rs_app_close(a);
         return status;
     }
     *out = a;
     return 0;
+}
+
+int rs_app_open(rs_app **out, int argc, char **argv) { return open_window(out, argc, argv, NULL); }
+
+int rs_app_open_compare(rs_app **out, int argc, char **argv, const rs_app_side sides[2])
+{
+    return open_window(out, argc, argv, sides);
 }
 
 void rs_app_use_core(rs_app *a)
@@ -145,6 +162,7 @@ void rs_app_close(rs_app *a)
     rs_worker_cancel(&a->job);
     rs_watch_close(&a->watch);
     rs_accuracy_view_free(&a->acc);
+    rs_app_compare_close(a);
     a->door->close(a->core);
     free(a);
 }
@@ -176,6 +194,17 @@ int rs_app_main(int argc, char **argv)
 {
     rs_app *a;
     int status = rs_app_open(&a, argc, argv);
+    if (status)
+        return status;
+    status = rs_app_run(a);
+    rs_app_close(a);
+    return status;
+}
+
+int rs_app_compare_main(int argc, char **argv, const rs_app_side sides[2])
+{
+    rs_app *a;
+    int status = rs_app_open_compare(&a, argc, argv, sides);
     if (status)
         return status;
     status = rs_app_run(a);

@@ -95,6 +95,8 @@ const rs_command rs_commands[] = {
     WIN(RS_CMD_NEXT_DIVERGENCE, "next-divergence", 0, 0, W, rs_app_next_divergence, "D",
         N_("raystep check --debug: the next pixel where the student's numbers differ"),
         K("D", SDLK_d, 0)),
+    WIN(RS_CMD_NEXT_DIFFERENCE, "next-difference", 0, 0, W, rs_app_next_difference, "G",
+        N_("raystep compare: the next pixel where the two columns differ"), K("G", SDLK_g, 0)),
     TOPIC(N_("Breakpoints")),
     DBG(RS_ACT_BREAK_PIXEL, DB, N_("B  right click"), N_("at this pixel"), K("B", SDLK_b, 0)),
     DBG(RS_ACT_BREAK_HIT, DB, "Alt+0…9", N_("when object k is hit"),

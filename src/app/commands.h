@@ -52,6 +52,7 @@ typedef enum rs_cmd_id {
     RS_CMD_AS_WRITTEN,      /* the lecture as printed (rs_reading_as_written), or back to the reading it left */
     RS_CMD_PRECISION,       /* the window in precision `index`, or the next one if index < 0 */
     RS_CMD_NEXT_DIVERGENCE, /* raystep check --debug: the next pixel where the student's numbers differ */
+    RS_CMD_NEXT_DIFFERENCE, /* raystep compare: the next pixel where the two columns differ */
     RS_CMD_MARK,            /* this position as one end of the range to export */
     RS_CMD_EXPORT_FRAME,    /* the frame shown, into the export folder */
     RS_CMD_EXPORT_RANGE,    /* the steps from the mark to here */

@@ -64,6 +64,13 @@ void rs_eq_camera(rs_eq_text *out, const rs_snap *s, int digits, const rs_view *
 void rs_eq_build(const rs_snap *s, rs_lang lang, int digits, int compact, const rs_conceal *conceal,
                  rs_eq_text *out);
 
+/* ---- the other column's numbers (equations_versus.c) ------------------------------- */
+
+/* raystep compare: marks every value of mine whose counterpart in other (the
+ * same name, of the same object, the same time over) holds another number:
+ * its `differs` and `agree` (rs_compare_common of the two texts). */
+void rs_eq_versus(rs_eq_text *mine, const rs_eq_text *other);
+
 /* ---- laying out and drawing the lines (equations_lines.c) --------------------------- */
 
 /* The space line i takes: its wrapped height and the gap above it. */

@@ -169,6 +169,38 @@ double rs_eq_measure(cairo_t *cr, const rs_eq_text *eq, int n, double px, double
     return sum;
 }
 
+/* raystep compare: the numbers of line i that differ from the other
+ * column's (rs_eq_versus) underlined in vermillion, and their characters
+ * after the first the two disagree on in vermillion, as panel_compare.c
+ * sets two precisions apart. A number printed alike in both, whose
+ * difference lies past the digits shown, is underlined alone. */
+static void mark_differences(PangoLayout *lay, const rs_eq_text *eq, int i)
+{
+    PangoAttrList *was = pango_layout_get_attributes(lay);
+    PangoAttrList *al = was ? pango_attr_list_copy(was) : pango_attr_list_new();
+    const guint16 r = (RS_OI_VERMILLION >> 16 & 0xff) * 257, g = (RS_OI_VERMILLION >> 8 & 0xff) * 257,
+                  b = (RS_OI_VERMILLION & 0xff) * 257;
+    int any = 0;
+    for (int j = 0; j < eq->nvalues; j++) {
+        const rs_eq_value *x = &eq->values[j];
+        if (x->line != i || !x->differs)
+            continue;
+        PangoAttribute *u = pango_attr_underline_new(PANGO_UNDERLINE_SINGLE);
+        PangoAttribute *uc = pango_attr_underline_color_new(r, g, b);
+        PangoAttribute *fg = pango_attr_foreground_new(r, g, b);
+        u->start_index = uc->start_index = (guint)x->start;
+        u->end_index = uc->end_index = fg->end_index = (guint)x->end;
+        fg->start_index = (guint)(x->start + x->agree);
+        pango_attr_list_insert(al, u);
+        pango_attr_list_insert(al, uc);
+        pango_attr_list_insert(al, fg);
+        any = 1;
+    }
+    if (any)
+        pango_layout_set_attributes(lay, al);
+    pango_attr_list_unref(al);
+}
+
 /* One line of the panel at (x, y), wrapped in width w: its band if it is
  * the winner's heading, its text, and the value under the pointer. */
 void rs_eq_show_line(cairo_t *cr, const rs_eq_text *eq, int i, rs_rect in, double y, double h,
@@ -190,6 +222,8 @@ void rs_eq_show_line(cairo_t *cr, const rs_eq_text *eq, int i, rs_rect in, doubl
         return;
     rs_theme_rgb(cr, line_colour(l, t));
     cairo_move_to(cr, lx, y);
+    if (v->versus)
+        mark_differences(lay, eq, i);
     rs_text_show(cr, lay);
     if (v->hover && !*tip && v->mouse_y >= y && v->mouse_y < y + h && v->mouse_x >= lx) {
         int index, trailing;

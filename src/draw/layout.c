@@ -304,14 +304,11 @@ void rs_draw_tooltip(cairo_t *cr, rs_rect bounds, double x, double y, double em,
 
 /* ---- status bar --------------------------------------------------------------- */
 
-void rs_status_text(const rs_view *v, char *buf, size_t n)
+void rs_status_reading(const rs_view *v, const rs_snap *s, char *buf, size_t n)
 {
     buf[0] = '\0';
-    const rs_snap *s = rs_view_snap(v);
-    if (!s->scene) {
-        snprintf(buf, n, "%s", RS_TR(v, "no scene"));
+    if (!s->scene)
         return;
-    }
     rs_reading r = s->scene->cam.reading;
     /* The switches by the names the UI's language gives them (the options
      * keep theirs: --errata row-reset). */
@@ -354,6 +351,18 @@ void rs_status_text(const rs_view *v, char *buf, size_t n)
     }
     /* the arithmetic: float, double, long or quad (--precision, Shift+P) */
     rs_text_cat(buf, n, " · %s", rs_precision_name(s->precision));
+}
+
+void rs_status_text(const rs_view *v, char *buf, size_t n)
+{
+    buf[0] = '\0';
+    const rs_snap *s = rs_view_snap(v);
+    if (!s->scene) {
+        snprintf(buf, n, "%s", RS_TR(v, "no scene"));
+        return;
+    }
+    rs_status_reading(v, s, buf, n);
+    const unsigned hide = v->conceal.status;
     rs_progress p = rs_progress_of(s);
     if (hide & (1u << RS_STATUS_PIXEL))
         rs_text_cat(buf, n, "   %s ?", RS_TR(v, "pixel"));

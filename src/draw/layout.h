@@ -48,6 +48,9 @@ typedef struct rs_key_help {
 
 /* The status bar's text (plain UTF-8) into buf. */
 void rs_status_text(const rs_view *v, char *buf, size_t n);
+/* Its first part, s's reading, formula and precision ("as written (…) ·
+ * incremental · stable · double"), into buf; "" without a scene. */
+void rs_status_reading(const rs_view *v, const rs_snap *s, char *buf, size_t n);
 
 /* ---- image panel (panel_image.c) ------------------------------------------ */
 /* Where the picture goes inside panel r: its rectangle (possibly larger than
@@ -212,6 +215,8 @@ typedef struct rs_eq_value {
     int start, end; /* byte range in the line's plain text */
     double v;
     const char *name; /* what it is: "s", "Δ", "V.x" */
+    int differs;      /* raystep compare: 1 if the other column's same number is another */
+    int agree;        /* then the bytes of its text both columns print alike */
 } rs_eq_value;
 
 /* Tab stops a line is set with, so numbers line up from line to line. */

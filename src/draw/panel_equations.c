@@ -114,6 +114,11 @@ void rs_draw_equations(cairo_t *cr, rs_rect r, const rs_view *v)
         if (need + pin_h + px * 0.6 <= in.h || level >= 2 || v->eq_expand)
             break;
     }
+    if (v->versus) { /* raystep compare: what the other column has at this pixel */
+        static rs_eq_text other;
+        rs_eq_build(v->versus, v->lang, 4, level, &v->conceal, &other);
+        rs_eq_versus(&eq, &other);
+    }
     const double room = in.h - px * 0.2 - (pinned ? pin_h + px * 0.4 : 0);
     /* the object being worked on: the winner once chosen, else the last tested */
     const rs_progress pr = rs_progress_of(s);

@@ -352,6 +352,39 @@ static void breakpoints(cairo_t *cr, const rs_view *v, rs_rect pic, double s)
     }
 }
 
+/* raystep compare: a mark on every pixel where the two columns differ (the
+ * view's map): a triangle in the cell's bottom-left corner, reddish purple
+ * over a halo, where cells are large (the breakpoint's dot takes the
+ * top-right one); a cell washed in that colour where they are small. */
+static void differences(cairo_t *cr, const rs_view *v, rs_rect pic, double s, int Tx, int Ty)
+{
+    if (!v->differ)
+        return;
+    const uint32_t halo = v->theme == RS_THEME_DARK ? 0x000000 : 0xffffff;
+    const double d = fmin(s * 0.45, 14);
+    for (int y = 0; y < Ty; y++)
+        for (int x = 0; x < Tx; x++) {
+            if (!v->differ[(size_t)y * Tx + x])
+                continue;
+            const double x0 = pic.x + x * s, y1 = pic.y + (y + 1) * s;
+            if (s < 6) {
+                rs_theme_rgba(cr, RS_OI_PURPLE, 0.7);
+                cairo_rectangle(cr, x0, y1 - s, s, s);
+                cairo_fill(cr);
+                continue;
+            }
+            cairo_move_to(cr, x0, y1);
+            cairo_line_to(cr, x0 + d, y1);
+            cairo_line_to(cr, x0, y1 - d);
+            cairo_close_path(cr);
+            rs_theme_rgb(cr, RS_OI_PURPLE);
+            cairo_fill_preserve(cr);
+            rs_theme_rgb(cr, halo);
+            cairo_set_line_width(cr, 1);
+            cairo_stroke(cr);
+        }
+}
+
 void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
 {
     const rs_theme *t = rs_theme_get(v->theme);
@@ -391,6 +424,7 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
         cover_unscanned(cr, t, pic, s, Tx, Ty, written, hair * 1.2);
     if (!(v->hide & RS_HIDE_GRID)) /* a figure's or a lesson's choice */
         grid(cr, t, pic, s, Tx, Ty, in, hair);
+    differences(cr, v, pic, s, Tx, Ty);
     breakpoints(cr, v, pic, s);
     rs_theme_rgb(cr, t->border);
     cairo_set_line_width(cr, hair);

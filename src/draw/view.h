@@ -169,6 +169,12 @@ typedef struct rs_view {
     double window_em; /* the window's text size, before font_scale, that every panel's text
                          is sized from (rs_draw_window sets it); 0: each panel's own */
     rs_conceal conceal; /* a lesson's prediction: what stays hidden until its reveal; zero: nothing */
+    /* raystep compare: this view is one of two columns stepped together (layout_compare.c). */
+    const char *column;          /* the column's heading (its settings), or NULL: not a column */
+    const unsigned char *differ; /* Tx·Ty, non-zero where the two columns' pixels differ, or NULL */
+    long ndiffer;                /* how many do */
+    const rs_snap *versus;       /* the other column at the same place: the equations mark every
+                                    number that differs from its own there; NULL: none */
 } rs_view;
 
 /* The snapshot the panels draw from: v->snap, or one v->fill fills from
@@ -213,6 +219,19 @@ int rs_layout_hit(double w, double h, double mx, double my);
  * takes the whole window above the status bar and the others are empty. */
 rs_rect rs_layout_view_panel(const rs_view *v, double w, double h, int panel);
 int rs_layout_view_hit(const rs_view *v, double w, double h, double mx, double my);
+
+/* ---- two columns stepped together (layout_compare.c) ---------------------- */
+/* The rectangle of column `side`'s panels (0 left, 1 right) in a w × h
+ * compare window, under the column's heading: its panels and status bar are
+ * laid out in it as in a window of that size (rs_layout_view_panel). */
+rs_rect rs_compare_column(const rs_view *v, double w, double h, int side);
+/* The window text size the columns' panels are drawn at (rs_view.window_em). */
+double rs_compare_em(double w, double h);
+/* The column whose panels hold window point (mx, my): 0 or 1, or −1. */
+int rs_compare_hit(const rs_view *v, double w, double h, double mx, double my);
+/* Draws both columns, each from its own view, under their headings (the
+ * views' `column`), and the left view's key help or question over them. */
+void rs_draw_compare_window(cairo_t *cr, double w, double h, const rs_view *left, const rs_view *right);
 
 /* ---- redrawing what changed (redraw.c) ------------------------------------ */
 /* What the last frame was drawn from, so that the next draws again only the
