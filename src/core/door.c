@@ -11,6 +11,7 @@
 
 #include "door_app.h"
 #include "door_check.h"
+#include "door_compare.h"
 #include "door_core.h"
 #include "door_lesson.h"
 #include "door_render.h"
@@ -252,6 +253,8 @@ const rs_door rs_door_this = {
     .check_follow = rs_door_check_follow,
     .check_result = rs_door_check_result,
     .check_free = rs_door_check_free,
+    /* ---- for compare ---- */
+    .frame_pixels = rs_door_compare_frame,
 };
 
 /* Before main: the program finds this precision's door in rs_doors. The

@@ -265,6 +265,16 @@ typedef struct rs_door {
                          void *ctx);
     void (*check_result)(const struct rs_chk_cmp *cmp, struct rs_chk_result *out);
     void (*check_free)(struct rs_chk_cmp *cmp);
+
+    /* ---- for compare ---- */
+    /* c's whole frame at full speed in c's reading and formula, row by row:
+     * each pixel's colour (0x00RRGGBB, as render writes it) into px and the
+     * ray the scan builds for it, its nearest object and hit point
+     * (precision.h's rs_sample) into smp, Tx·Ty of each; the colours on
+     * `threads` threads (≤ 1: the calling thread). c does not move. RS_OK,
+     * or RS_ERR_NOMEM with e set. */
+    rs_status (*frame_pixels)(const rs_core *c, int threads, uint32_t *px, rs_sample *smp,
+                              rs_error *e);
 } rs_door;
 
 /* The door of precision p, or NULL if the program holds no core of that

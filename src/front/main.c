@@ -363,6 +363,8 @@ int rs_front_main(int argc, char **argv)
         return rs_cmd_export(argc - 2, argv + 2);
     if (strcmp(cmd, "check") == 0)
         return rs_cmd_check(argc - 2, argv + 2);
+    if (strcmp(cmd, "compare") == 0)
+        return rs_cmd_compare(argc - 2, argv + 2);
     if (strcmp(cmd, "debug") == 0)
         return rs_app_main(argc - 2, argv + 2);
     if (cmd[0] == '-' || looks_like_scene(cmd))

@@ -1,0 +1,44 @@
+/*
+ * compare_sides.h — front: the two settings of `raystep compare` and of
+ * `raystep export --left … --right …`, read from the command line.
+ *
+ *   --left "WORDS", --right "WORDS"  each side's reading options, the words
+ *                                    split as a shell splits them
+ *   reading options on the line      both sides', before each side's own,
+ *                                    but --as-written, which is the left's
+ *                                    alone (as written against fixed)
+ * With neither --left nor --right the left is read as written: the
+ * comparison is then the lecture as printed against the fixed program.
+ */
+#ifndef RS_FRONT_COMPARE_SIDES_H
+#define RS_FRONT_COMPARE_SIDES_H
+
+#include "core/options.h"
+
+#define RS_SIDES_WORDS 64 /* reading words the line itself may hold */
+
+typedef struct rs_sides {
+    const char *left, *right;          /* the --left and --right strings, NULL if not given */
+    int as_written;                    /* --as-written on the line */
+    int nwords;                        /* the other reading words on the line, in order */
+    char *words[RS_SIDES_WORDS];
+} rs_sides;
+
+/* Reads argv[*i] if it is --left, --right or a reading option, into s
+ * (`cmd` names the command in messages): 1 with *i past it; 0 if it is
+ * none of these; −1 after saying what is wrong. */
+int rs_sides_arg(rs_sides *s, int argc, char **argv, int *i, const char *cmd);
+
+/* The two sides' options once the line is read: 1, or 0 after saying
+ * what is wrong with a side's words (`cmd: --left: ...`). */
+int rs_sides_resolve(const rs_sides *s, rs_options *left, rs_options *right, const char *cmd);
+
+/* Splits text into words as a POSIX shell does with quotes and
+ * backslashes (no expansions): blanks separate words, '…' keeps all it
+ * holds, "…" keeps all but \" \\ \$ \` (and \newline), a backslash outside
+ * quotes keeps the next character. Writes at most max words, each a
+ * pointer into buf (n bytes, at least strlen(text) + 1 + max), into
+ * words: the count, or −1 for an unclosed quote, −2 for too many words. */
+int rs_split_words(const char *text, char *buf, size_t n, char **words, int max);
+
+#endif
