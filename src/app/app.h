@@ -6,8 +6,6 @@
 #ifndef RS_APP_H
 #define RS_APP_H
 
-#include "core/step.h" /* rs_reading, rs_formula */
-
 /*
  * Run the debugger window. argv holds the arguments after the command word:
  * [SCENE] [reading options] (default scene scenes/lecture.scene).
@@ -21,22 +19,14 @@ int rs_app_main(int argc, char **argv);
 struct rs_student_view;
 void rs_app_set_student(const struct rs_student_view *s);
 
-/* raystep compare's window: one column's settings, as --left or --right
- * gave them. */
-typedef struct rs_app_side {
-    rs_reading reading;
-    rs_formula formula;
-    int precision;       /* rs_precision; −1: the program's default */
-} rs_app_side;
-
-/* Opens the compare window on sides[0] (left) and sides[1] (right), both
- * driven by one cursor; argv holds the scene and the window's options as
- * rs_app_main takes them, but no reading option (each side has its own).
- * Returns as rs_app_main does. */
-int rs_app_compare_main(int argc, char **argv, const rs_app_side sides[2]);
-/* The same, one iteration at a time: rs_app_open's compare twin. */
+/* raystep compare's window (compare_window.h is its entry): rs_app_open
+ * for two columns, sides[0] the left, sides[1] the right (core/options.h;
+ * precision −1: the program's default), both driven by one cursor; argv
+ * holds the scene and the window's options as rs_app_main takes them, and
+ * any reading option in it is the left's before sides[0]. */
 typedef struct rs_app rs_app;
-int rs_app_open_compare(rs_app **out, int argc, char **argv, const rs_app_side sides[2]);
+struct rs_options;
+int rs_app_open_compare(rs_app **out, int argc, char **argv, const struct rs_options *sides);
 /* Column side's core (0 the left, as rs_app_core; 1 the right) and its door;
  * NULL for side 1 in a window that compares nothing. */
 struct rs_core;

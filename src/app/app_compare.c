@@ -28,6 +28,7 @@
 
 #include "app/app_internal.h"
 #include "base/compare_diff.h"
+#include "core/options.h"
 #include "draw/layout.h"
 
 typedef struct app_compare {
@@ -152,7 +153,7 @@ int rs_app_compare_refuses(rs_app *a, rs_cmd_id id)
 
 int rs_app_compare_open(rs_app *a)
 {
-    const rs_app_side *right = &a->o.sides[1];
+    const rs_options *right = &a->o.sides[1];
     const int prec = right->precision >= 0 ? right->precision : a->o.precision;
     app_compare *c = calloc(1, sizeof *c);
     if (!c) {

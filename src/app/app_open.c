@@ -11,6 +11,7 @@
 #include <string.h>
 
 #include "app/app_internal.h"
+#include "core/options.h"
 #include "draw/file.h"
 #include "base/i18n.h"
 
@@ -40,7 +41,7 @@ static void title_of(const char *path, char *buf, size_t n)
 }
 
 /* rs_app_open, or with sides the compare window's (rs_app_open_compare). */
-static int open_window(rs_app **out, int argc, char **argv, const rs_app_side *sides)
+static int open_window(rs_app **out, int argc, char **argv, const rs_options *sides)
 {
     *out = NULL;
     rs_app *a = calloc(1, sizeof *a);
@@ -136,7 +137,7 @@ static int open_window(rs_app **out, int argc, char **argv, const rs_app_side *s
 
 int rs_app_open(rs_app **out, int argc, char **argv) { return open_window(out, argc, argv, NULL); }
 
-int rs_app_open_compare(rs_app **out, int argc, char **argv, const rs_app_side sides[2])
+int rs_app_open_compare(rs_app **out, int argc, char **argv, const rs_options *sides)
 {
     return open_window(out, argc, argv, sides);
 }
@@ -194,17 +195,6 @@ int rs_app_main(int argc, char **argv)
 {
     rs_app *a;
     int status = rs_app_open(&a, argc, argv);
-    if (status)
-        return status;
-    status = rs_app_run(a);
-    rs_app_close(a);
-    return status;
-}
-
-int rs_app_compare_main(int argc, char **argv, const rs_app_side sides[2])
-{
-    rs_app *a;
-    int status = rs_app_open_compare(&a, argc, argv, sides);
     if (status)
         return status;
     status = rs_app_run(a);

@@ -23,7 +23,7 @@ typedef struct app_opts {
     int theme, lang;        /* --theme dark|light, --lang en|pt; −1: the default */
     const char *export_dir; /* --export-dir DIR: where Ctrl+S and Ctrl+Shift+S write; "." */
     rs_format export_format; /* --export-format png|svg|pdf; png */
-    const struct rs_app_side *sides; /* raystep compare: the two columns' settings; NULL: one window */
+    const struct rs_options *sides; /* raystep compare: the two columns' settings; NULL: one window */
 } app_opts;
 
 /* Parses the words after the command word into o. Returns 0, or 2 after

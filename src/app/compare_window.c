@@ -1,20 +1,34 @@
 /*
- * compare_window.c — app: the comparison window's entry (compare_window.h),
- * in a build that has no comparison window yet: it says so, and points to
- * the headless forms.
+ * compare_window.c — app: the comparison window's entry (compare_window.h):
+ * the window of app_compare.c opened on the scene with the two sides'
+ * settings, run until it is closed (or its screenshot written).
  */
 #include "app/compare_window.h"
 
-#include <stdio.h>
+#include <stdlib.h>
 
+#include "app/app_internal.h"
 #include "base/i18n.h"
 
 int rs_compare_window(const char *scene, const rs_options *left, const rs_options *right,
                       int argc, char **argv)
 {
-    (void)scene, (void)left, (void)right, (void)argc, (void)argv;
-    fprintf(stderr, "raystep: %s\n",
-            _("compare: the comparison window is not available in this build; "
-              "use --json or -o FILE.png"));
-    return 1;
+    /* the window reads its options as the one-column window does, the scene first */
+    char **words = malloc(((size_t)argc + 1) * sizeof *words);
+    if (!words) {
+        rs_app_say("%s", _("raystep: out of memory\n"));
+        return 1;
+    }
+    words[0] = (char *)scene;
+    for (int i = 0; i < argc; i++)
+        words[i + 1] = argv[i];
+    const rs_options sides[2] = {*left, *right};
+    rs_app *a;
+    int status = rs_app_open_compare(&a, argc + 1, words, sides);
+    if (!status) {
+        status = rs_app_run(a);
+        rs_app_close(a);
+    }
+    free(words);
+    return status;
 }
