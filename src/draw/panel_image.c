@@ -368,7 +368,7 @@ static void differences(cairo_t *cr, const rs_view *v, rs_rect pic, double s, in
                 continue;
             const double x0 = pic.x + x * s, y1 = pic.y + (y + 1) * s;
             if (s < 6) {
-                rs_theme_rgba(cr, RS_OI_PURPLE, 0.7);
+                rs_theme_rgba(cr, RS_OI_PURPLE, 0.45); /* the picture still reads under it */
                 cairo_rectangle(cr, x0, y1 - s, s, s);
                 cairo_fill(cr);
                 continue;
