@@ -29,6 +29,7 @@ typedef struct compare_args {
     const char *scene, *out;
     int json, force, threads;
     long first;
+    unsigned only; /* the kinds "first" and "pixels" look for (RS_CMP_*) */
     int nrest;   /* words for the window, which reads them itself */
     char **rest;
 } compare_args;
@@ -42,6 +43,31 @@ static int whole(const char *text, long lo, long hi, long *v)
         return 0;
     *v = n;
     return 1;
+}
+
+/* --only LIST: kinds from colour, object, hit (hit or miss, or the hit
+ * point), point (the hit point alone), any; 1 and the bits, or 0. */
+static int kinds_parse(const char *list, unsigned *bits)
+{
+    static const struct {
+        const char *name;
+        unsigned bits;
+    } names[] = {{"colour", RS_CMP_COLOUR}, {"color", RS_CMP_COLOUR}, {"object", RS_CMP_OBJECT},
+                 {"hit", RS_CMP_HIT | RS_CMP_POINT}, {"point", RS_CMP_POINT}, {"any", RS_CMP_ANY}};
+    *bits = 0;
+    for (const char *p = list;;) {
+        const size_t len = strcspn(p, ",");
+        size_t k = 0;
+        while (k < sizeof names / sizeof names[0] &&
+               (strlen(names[k].name) != len || strncmp(p, names[k].name, len) != 0))
+            k++;
+        if (k == sizeof names / sizeof names[0])
+            return 0;
+        *bits |= names[k].bits;
+        if (!p[len])
+            return 1;
+        p += len + 1;
+    }
 }
 
 /* Reads the command line into *a: 1, or 0 after saying what is wrong. The
@@ -72,6 +98,14 @@ static int parse_args(int argc, char **argv, compare_args *a)
         if (strcmp(arg, "--first") == 0) {
             if (i + 1 >= argc || !whole(argv[i + 1], 0, FIRST_MAX, &a->first)) {
                 rs_report("compare: --first needs a whole number of pixels, 0..%d", FIRST_MAX);
+                return 0;
+            }
+            i += 2;
+            continue;
+        }
+        if (strcmp(arg, "--only") == 0) {
+            if (i + 1 >= argc || !kinds_parse(argv[i + 1], &a->only)) {
+                rs_report("compare: --only needs a comma list of colour, object, hit, point or any");
                 return 0;
             }
             i += 2;
@@ -154,23 +188,27 @@ static int open_side(const char *scene, const rs_options *o, int warn, rs_cmp_si
 }
 
 /* The --json object: "differ" (colour, object, hit), "first" and "pixels",
- * the first quantity that differs at each of the first `first` differing
- * pixels. Returns RS_EXIT_OK or the exit status after saying why not. */
-static int print_json(const rs_cmp *d, rs_cmp_side l, rs_cmp_side r, long first)
+ * the first quantity that differs at each of the first `first` pixels that
+ * differ in a kind of `only`. Returns RS_EXIT_OK or the exit status after
+ * saying why not. */
+static int print_json(const rs_cmp *d, rs_cmp_side l, rs_cmp_side r, long first, unsigned only)
 {
+    int fx = -1, fy = -1;
+    if (!rs_cmp_next(d, -1, 0, only, 0, &fx, &fy))
+        fx = fy = -1;
     json_t *pixels = json_array();
     json_t *j = json_pack("{s:{s:I,s:I,s:I},s:o,s:o}", "differ", "colour",
                           (json_int_t)rs_cmp_count(d, RS_CMP_COLOUR), "object",
                           (json_int_t)rs_cmp_count(d, RS_CMP_OBJECT), "hit",
                           (json_int_t)rs_cmp_count(d, RS_CMP_HIT | RS_CMP_POINT), "first",
-                          d->first_x >= 0 ? json_pack("[i,i]", d->first_x, d->first_y) : json_null(),
+                          fx >= 0 ? json_pack("[i,i]", fx, fy) : json_null(),
                           "pixels", pixels);
     if (!j) {
         rs_report("compare: out of memory");
         return RS_EXIT_IO;
     }
     int x = -1, y = 0;
-    for (long n = 0; n < first && rs_cmp_next(d, x, y, RS_CMP_ANY, 0, &x, &y); n++) {
+    for (long n = 0; n < first && rs_cmp_next(d, x, y, only, 0, &x, &y); n++) {
         rs_cmp_quantity q;
         rs_error e;
         if (rs_cmp_first_quantity(l, r, x, y, &q, &e) != RS_OK) {
@@ -261,7 +299,7 @@ static int compare(const compare_args *a, const rs_options *lo, const rs_options
         if (a->out)
             status = write_map(a, &d, l, lo, ro);
         if (status == RS_EXIT_OK && a->json)
-            status = print_json(&d, l, r, a->first);
+            status = print_json(&d, l, r, a->first, a->only);
         rs_cmp_free(&d);
     }
     l.door->close(l.core);
@@ -275,6 +313,7 @@ int rs_cmd_compare(int argc, char **argv)
     memset(&a, 0, sizeof a);
     a.threads = rs_cores();
     a.first = FIRST_DEFAULT;
+    a.only = RS_CMP_ANY;
     rs_options lo, ro;
     int status = RS_EXIT_INPUT;
     if (parse_args(argc, argv, &a) && rs_sides_resolve(&a.sides, &lo, &ro, "compare")) {

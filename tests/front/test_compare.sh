@@ -1,0 +1,143 @@
+#!/bin/sh
+# tests/front/test_compare.sh — `raystep compare`: the pixels it reports as
+# differing are those of two independent `raystep render`s (or `trace`s)
+# compared pixel by pixel here, with ImageMagick turning each PNG into raw
+# RGB bytes and cmp -l listing the bytes that differ; the JSON's keys are
+# exactly the documented ones; bad input is refused with a clear message, a
+# non-zero status and no file. Prints TAP lines.
+BIN=${RAYSTEP:-build/raystep}
+TAP_NAME=compare . tests/tap.sh # $T, n and check
+LECTURE=scenes/lecture.scene
+FAR=scenes/far.scene
+
+if ! command -v convert >/dev/null 2>&1 || ! command -v python3 >/dev/null 2>&1; then
+  echo "ok 1 - # SKIP ImageMagick's convert or python3 is not installed"
+  exit 0
+fi
+
+# differing A.png B.png: the indices y·Tx + x of the pixels whose colours
+# differ, one a line in scan order.
+differing() {
+  convert "$1" -depth 8 "rgb:$T/a.rgb" && convert "$2" -depth 8 "rgb:$T/b.rgb" || return 1
+  cmp -l "$T/a.rgb" "$T/b.rgb" | awk '{ print int(($1 - 1) / 3) }' | uniq
+}
+
+# field JSON EXPR: a Python expression over the object d, printed.
+field() { python3 -c 'import json, sys; d = json.load(open(sys.argv[1])); print(eval(sys.argv[2]))' "$1" "$2"; }
+
+# ---- the lecture as written against the fixed program -------------------------
+"$BIN" render "$LECTURE" --as-written -o "$T/written.png" &&
+  "$BIN" render "$LECTURE" -o "$T/fixed.png" &&
+  differing "$T/written.png" "$T/fixed.png" >"$T/colour.list"
+"$BIN" compare "$LECTURE" --json --only colour --first 3 >"$T/default.json"
+
+colour_count() {
+  want=$(wc -l <"$T/colour.list") && [ "$want" -gt 0 ] &&
+    [ "$(field "$T/default.json" 'd["differ"]["colour"]')" -eq "$want" ]
+}
+check "as written against fixed: the colours of as many pixels differ as between two renders" colour_count
+
+first_colour() {
+  i=$(head -n 1 "$T/colour.list") &&
+    [ "$(field "$T/default.json" 'd["first"]')" = "[$((i % 320)), $((i / 320))]" ]
+}
+check "--only colour: the first pixel in scan order is the renders' first difference" first_colour
+
+# The upside-down slip turns DYTV over (DYTV = VV × DXTV against DXTV × VV),
+# and in the lecture's order the camera's data, VV and DXTV come first, the
+# same in both readings: DYTV's first component is the first to differ.
+first_quantity() {
+  [ "$(field "$T/default.json" 'd["pixels"][0]["quantity"]')" = DYTV.x ] &&
+    [ "$(field "$T/default.json" 'float(d["pixels"][0]["left"]) == -float(d["pixels"][0]["right"]) != 0')" = True ]
+}
+check "the first quantity that differs is DYTV.x, turned over" first_quantity
+
+same_defaults() { # the left's --as-written alone, and the two sides spelt out, are the default
+  "$BIN" compare "$LECTURE" --as-written --json --only colour --first 3 >"$T/aw.json" &&
+    "$BIN" compare "$LECTURE" --left "--as-written" --right "--errata none --stepping direct" \
+      --json --only colour --first 3 >"$T/spelt.json" &&
+    cmp "$T/default.json" "$T/aw.json" && cmp "$T/default.json" "$T/spelt.json"
+}
+check "--as-written, and --left/--right spelt out, give the default comparison" same_defaults
+
+no_difference() { # one reading against itself, in words quoted as a shell quotes them
+  "$BIN" compare "$LECTURE" --left "--errata 'row-reset'" --right '--errata "row-reset"' --json >"$T/none.json" &&
+    [ "$(field "$T/none.json" 'd')" = "{'differ': {'colour': 0, 'object': 0, 'hit': 0}, 'first': None, 'pixels': []}" ]
+}
+check "a reading against itself: nothing differs, first is null" no_difference
+
+keys_exact() {
+  "$BIN" compare "$LECTURE" --json --first 2 >"$T/keys.json" &&
+    [ "$(field "$T/keys.json" 'list(d)')" = "['differ', 'first', 'pixels']" ] &&
+    [ "$(field "$T/keys.json" 'list(d["differ"])')" = "['colour', 'object', 'hit']" ] &&
+    [ "$(field "$T/keys.json" '[list(p) for p in d["pixels"]]')" = \
+      "[['pixel', 'quantity', 'left', 'right'], ['pixel', 'quantity', 'left', 'right']]" ] &&
+    [ "$(wc -l <"$T/keys.json")" -eq 1 ]
+}
+check "--json: one object, its keys exactly differ, first, pixels" keys_exact
+
+# ---- float against quad on the far scene ------------------------------------------
+# far.scene's objects and background have colours of their own and it has
+# no effects: a pixel's colour differs exactly where its nearest object does.
+"$BIN" render "$FAR" --precision float -o "$T/float.png" &&
+  "$BIN" render "$FAR" --precision quad -o "$T/quad.png" &&
+  differing "$T/float.png" "$T/quad.png" >"$T/object.list"
+"$BIN" compare "$FAR" --left "--precision float" --right "--precision quad" --json --only object \
+  --first 100000 >"$T/far.json"
+
+object_pixels() {
+  [ -s "$T/object.list" ] &&
+    field "$T/far.json" '"\n".join(str(p["pixel"][1] * 160 + p["pixel"][0]) for p in d["pixels"])' >"$T/got.list" &&
+    cmp "$T/object.list" "$T/got.list" &&
+    [ "$(field "$T/far.json" 'd["differ"]["object"]')" -eq "$(wc -l <"$T/object.list")" ]
+}
+check "float against quad on far.scene: the pixels whose object differs are the renders'" object_pixels
+
+traced_winners() { # the first of them, traced in each precision, hits two objects
+  i=$(head -n 1 "$T/object.list") && x=$((i % 160)) && y=$((i / 160)) &&
+    "$BIN" trace "$FAR" --pixel "$x,$y" --json --precision float >"$T/tf.json" &&
+    "$BIN" trace "$FAR" --pixel "$x,$y" --json --precision quad >"$T/tq.json" &&
+    [ "$(field "$T/tf.json" 'd["hit"]["object"] if d["hit"] else -1')" != \
+      "$(field "$T/tq.json" 'd["hit"]["object"] if d["hit"] else -1')" ] &&
+    [ "$(field "$T/far.json" 'd["first"]')" = "[$x, $y]" ]
+}
+check "the first of them: trace --precision float and quad name two objects" traced_winners
+
+# ---- the difference map ------------------------------------------------------------
+map_written() {
+  "$BIN" compare "$LECTURE" -o "$T/map.png" && [ "$(identify -format %m "$T/map.png")" = PNG ]
+}
+check "-o MAP.png writes a PNG" map_written
+
+# ---- bad input ----------------------------------------------------------------------
+refused() { # refused STATUS PATTERN ARGS...: that status, a message matching, no output
+  want=$1 pat=$2; shift 2
+  "$BIN" compare "$@" >"$T/out" 2>"$T/err"
+  got=$?
+  cat "$T/err"
+  [ "$got" -eq "$want" ] && grep -q -- "$pat" "$T/err" && [ ! -s "$T/out" ] && [ ! -e "$T/bad.png" ]
+}
+check "an unknown word in --left" refused 2 "compare: --left: '--precisio' is not a reading option" \
+  "$LECTURE" --left "--precisio float" --json -o "$T/bad.png"
+check "a bad value in --right" refused 2 "compare: --right: .*unknown precision 'half'" \
+  "$LECTURE" --right "--precision half" --json
+check "an unclosed quote" refused 2 "a quote is not closed" "$LECTURE" --left "--errata 'row-reset" --json
+check "--left with nothing after it" refused 2 "--left needs" "$LECTURE" --json --left
+check "an unknown option beside --json" refused 2 "unknown option '--frobnicate'" "$LECTURE" --json --frobnicate
+check "a scene that fails" refused 2 "malformed-number.scene:[0-9]*:[0-9]*:" \
+  tests/bad-input/malformed-number.scene --json -o "$T/bad.png"
+check "a map that cannot be written" refused 1 "cannot write" "$LECTURE" -o "$T/no/such/dir/map.png"
+check "a map over the scene" refused 1 "would replace the input" "$LECTURE" -o "$LECTURE"
+
+read_only_kept() {
+  printf 'kept\n' >"$T/ro.png" && chmod 444 "$T/ro.png" &&
+    ! "$BIN" compare "$LECTURE" -o "$T/ro.png" 2>"$T/err" && grep -q "read-only" "$T/err" &&
+    [ "$(cat "$T/ro.png")" = kept ]
+}
+check "a read-only map is refused and kept" read_only_kept
+
+portuguese() {
+  "$BIN" compare "$LECTURE" --lang pt --left "--precisio float" --json 2>"$T/err"
+  [ $? -eq 2 ] && grep -q "não é uma opção de leitura" "$T/err"
+}
+check "the messages in Portuguese" portuguese
