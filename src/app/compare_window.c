@@ -6,6 +6,7 @@
 #include "app/compare_window.h"
 
 #include <stdlib.h>
+#include <string.h>
 
 #include "app/app_internal.h"
 #include "base/i18n.h"
@@ -31,4 +32,15 @@ int rs_compare_window(const char *scene, const rs_options *left, const rs_option
     }
     free(words);
     return status;
+}
+
+int rs_compare_window_takes_value(const char *arg)
+{
+    static const char *const valued[] = {"--screenshot", "--layout-json", "--actions", "--size",
+                                         "--bench", "--theme", "--lang", "--export-dir",
+                                         "--export-format"}; /* as app_opts.c reads them */
+    for (size_t i = 0; i < sizeof valued / sizeof valued[0]; i++)
+        if (strcmp(arg, valued[i]) == 0)
+            return 1;
+    return 0;
 }

@@ -17,4 +17,9 @@
 int rs_compare_window(const char *scene, const rs_options *left, const rs_options *right,
                       int argc, char **argv);
 
+/* 1 if arg is one of the window's options that takes its value in the next
+ * word ("--size 1280x720"; "--size=1280x720" is one word), so that a
+ * command handing the window its words keeps the value with it. */
+int rs_compare_window_takes_value(const char *arg);
+
 #endif

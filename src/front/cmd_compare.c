@@ -125,8 +125,11 @@ static int parse_args(int argc, char **argv, compare_args *a)
             a->force = 1;
         else if (strncmp(arg, "--output=", 9) == 0 && arg[9])
             a->out = arg + 9;
-        else if (arg[0] == '-' && arg[1] != '\0')
+        else if (arg[0] == '-' && arg[1] != '\0') {
             a->rest[a->nrest++] = argv[i]; /* the window's, or refused below */
+            if (rs_compare_window_takes_value(arg) && i + 1 < argc)
+                a->rest[a->nrest++] = argv[++i]; /* its value with it: --size 1280x720 */
+        }
         else if (a->scene) {
             rs_report("compare: one scene at a time ('%s' and '%s')", a->scene, arg);
             return 0;

@@ -49,6 +49,11 @@ refuses() { # refuses WORD: a one-column key in --actions: status 2, its reason,
   echo "$msg (status $st)"
   [ $st -eq 2 ] && echo "$msg" | grep -q 'not in the compare window' && [ ! -e "$OUT/refused.png" ]
 }
+spaced() { # the window's options with their values in the next word, as the one-column window takes them
+  rm -f "$OUT/spaced.png"
+  SDL_VIDEODRIVER=dummy "$BIN" compare "$SCENE" --left "--as-written" --right "--precision float" \
+    --size 640x360 --actions "F10,G" --screenshot "$OUT/spaced.png" && size_is "$OUT/spaced.png" 640x360
+}
 no_display() { # without a display: status 1 and how to run it
   msg=$(env -u DISPLAY -u WAYLAND_DISPLAY -u SDL_VIDEODRIVER "$BIN" compare "$SCENE" 2>&1)
   st=$?
@@ -62,4 +67,5 @@ check "it matches $REF (fuzz 2%, at most $MAX_AE pixels)" same "$REF" "$OUT/comp
 check "at 1920x1080 too" shot "$OUT/compare-1080.png" 1920x1080
 check "W (the lecture as printed) is refused: the columns would read alike" refuses W
 check "Shift+P is refused" refuses Shift+P
+check "--size 640x360 --actions \"F10,G\" --screenshot FILE: values as separate words" spaced
 check "without a display: status 1 and how to run it" no_display
