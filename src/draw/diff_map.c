@@ -40,13 +40,13 @@ uint32_t rs_diff_map_rgb(unsigned k)
     return 0xFFFFFFFFu;
 }
 
-void rs_diff_map_marks(cairo_t *cr, const rs_cmp *d, double x, double y, double cell)
+void rs_diff_map_marks(cairo_t *cr, const rs_cmp *d, unsigned mask, double x, double y, double cell)
 {
     for (int i = 0; i < NKINDS; i++) { /* one fill per colour */
         int any = 0;
         for (int py = 0; py < d->Ty; py++)
             for (int px = 0; px < d->Tx; px++)
-                if (rs_diff_map_rgb(rs_cmp_at(d, px, py)) == kinds[i].rgb) {
+                if (rs_diff_map_rgb(rs_cmp_at(d, px, py) & mask) == kinds[i].rgb) {
                     cairo_rectangle(cr, x + px * cell, y + py * cell, cell, cell);
                     any = 1;
                 }
@@ -115,7 +115,7 @@ static void draw(cairo_t *cr, const rs_diff_map *m, double W, double cell, doubl
     }
     const double top = pad + 3.2 * em, left = (W - d->Tx * cell) / 2;
     faded(cr, m->px, d->Tx, d->Ty, left, top, cell);
-    rs_diff_map_marks(cr, d, left, top, cell);
+    rs_diff_map_marks(cr, d, RS_CMP_ANY, left, top, cell);
     const double below = top + d->Ty * cell + pad;
     snprintf(line, sizeof line, rs_ntr("%lld of %lld pixels differ", "%lld of %lld pixels differ",
                                        (unsigned long long)d->differ),

@@ -30,9 +30,10 @@ typedef struct rs_diff_map {
 /* The colour a pixel of kind bits k is marked with, or 0xFFFFFFFF for none. */
 uint32_t rs_diff_map_rgb(unsigned k);
 
-/* Marks the pixels of d that differ over a picture of d's screen drawn at
- * (x, y), `cell` units a pixel: a square of its kind's colour each. */
-void rs_diff_map_marks(cairo_t *cr, const rs_cmp *d, double x, double y, double cell);
+/* Marks the pixels of d that differ in a kind of mask (RS_CMP_* bits)
+ * over a picture of d's screen drawn at (x, y), `cell` units a pixel: a
+ * square of its kind's colour each. */
+void rs_diff_map_marks(cairo_t *cr, const rs_cmp *d, unsigned mask, double x, double y, double cell);
 
 /* The legend's size at text size em, and the legend itself at (x, y):
  * each kind's swatch, its name and its count. */

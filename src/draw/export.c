@@ -26,6 +26,7 @@
 #include <time.h>
 #include <unistd.h>
 
+#include "draw/diff_map.h"
 #include "draw/export_figure.h"
 #include "draw/file.h"
 #include "draw/gif.h"
@@ -61,6 +62,9 @@ struct rs_export {
     rs_gif *gif;         /* its encoder, once the file is open */
     int delay_cs;        /* a GIF frame's time, in hundredths of a second (rs_export_fps) */
     char last[4096];     /* name of the last page's file */
+    const rs_view *pair; /* the next page's right half (rs_export_pair), or NULL */
+    const rs_cmp *pair_diff;
+    char pair_title[2][256];
 };
 
 static const char *const format_names[RS_FORMAT_COUNT] = {"png", "svg", "pdf", "gif"};
@@ -243,6 +247,9 @@ typedef struct page_how {
     page_slide *slide;        /* a slide's, or NULL */
     int hinted;               /* 1: text hinted as the window's (rs_export_as_window) */
     int object;               /* the equations panel's one object (rs_export_object), −1: all */
+    const rs_view *pair;      /* a comparison's right half (rs_export_pair, snapped), or NULL */
+    const rs_cmp *diff;       /* its differences */
+    const char *titles[2];
 } page_how;
 
 #define SLIDE_BAND 0.2     /* the narration's band: a fifth of the page's height */
@@ -368,13 +375,8 @@ static void draw_figure(cairo_t *cr, const rs_export_opts *o, rs_view *v, const 
  * the panel (or the window) and the caption. The view is copied so that
  * what belongs to a live window (pointer, key help, the quit question, the
  * frame time, the "? keys" hint) stays out. */
-static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, double device_scale,
-                      const char *caption, rs_layout_report *rep, const page_how *how)
+static rs_view page_view(const rs_view *v0, double device_scale)
 {
-    const rs_figure_fit *fit = how ? how->fit : NULL;
-    rs_layout_report_attach(cr, rep);
-    if (!(how && how->hinted))
-        rs_text_unhinted(cr); /* one layout in every format and at every scale */
     rs_view v = *v0;
     v.device_scale = device_scale;
     v.hover = 0;
@@ -383,6 +385,74 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
     v.page = 1;
     v.frame_ms = -1;
     rs_view_clamp(&v); /* a view from a lesson or the options is drawn within its ranges */
+    return v;
+}
+
+/* The window, or the one panel, on w × h units at the origin. */
+static void draw_body(cairo_t *cr, const rs_export_opts *o, double w, double h, const rs_view *v,
+                      const page_how *how)
+{
+    if (o->panel == RS_EXPORT_ALL) {
+        rs_draw_window(cr, w, h, v);
+        return;
+    }
+    const rs_rect r = rs_export_panel_rect(w, h);
+    rs_layout_report_panel(cr, rs_layout_panel_name(o->panel), r);
+    switch (o->panel) {
+    case RS_PANEL_IMAGE: rs_draw_image(cr, r, v); break;
+    case RS_PANEL_SCHEMATIC: rs_draw_schematic(cr, r, v); break;
+    case RS_PANEL_CODE: rs_draw_code(cr, r, v); break;
+    default: rs_draw_equations_page(cr, r, v, how->object); break;
+    }
+}
+
+/* A comparison's page (rs_export_pair): each half a window or panel under
+ * its side's title, the differing pixels marked on both pictures. Only
+ * what the eye can see differ is marked (colour, object, hit or miss): a
+ * hit point that moves alone is in the map of `raystep compare -o`. */
+static void draw_pair(cairo_t *cr, const rs_export_opts *o, const rs_view *left, double h,
+                      const page_how *how)
+{
+    const double half = o->w / 2, em = rs_text_em_of_window(half, h) * left->font_scale;
+    const double band = 2.2 * em;
+    const unsigned marked = RS_CMP_COLOUR | RS_CMP_OBJECT | RS_CMP_HIT;
+    for (int i = 0; i < 2; i++) {
+        const rs_view v = page_view(i ? how->pair : left, left->device_scale);
+        const rs_theme *t = rs_theme_get(v.theme);
+        char title[600], esc[512];
+        rs_text_escape(how->titles[i], esc, sizeof esc);
+        snprintf(title, sizeof title, "<b>%s</b>", esc);
+        cairo_save(cr);
+        cairo_translate(cr, i * half, 0);
+        rs_text(cr, RS_FONT_SANS, em, 0.8 * em, 0.6 * em, 0, t->fg, title);
+        cairo_translate(cr, 0, band);
+        draw_body(cr, o, half, h - band, &v, how);
+        rs_rect r = {0, 0, 0, 0}, pic;
+        double cell;
+        if (o->panel == RS_EXPORT_ALL)
+            r = rs_layout_view_panel(&v, half, h - band, RS_PANEL_IMAGE);
+        else if (o->panel == RS_PANEL_IMAGE)
+            r = rs_export_panel_rect(half, h - band);
+        if (r.w > 0 && rs_image_place(&v, r, &pic, &cell)) {
+            cairo_rectangle(cr, pic.x, pic.y, pic.w, pic.h);
+            cairo_clip(cr);
+            cairo_push_group(cr);
+            rs_diff_map_marks(cr, how->diff, marked, pic.x, pic.y, cell);
+            cairo_pop_group_to_source(cr);
+            cairo_paint_with_alpha(cr, 0.6);
+        }
+        cairo_restore(cr);
+    }
+}
+
+static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, double device_scale,
+                      const char *caption, rs_layout_report *rep, const page_how *how)
+{
+    const rs_figure_fit *fit = how ? how->fit : NULL;
+    rs_layout_report_attach(cr, rep);
+    if (!(how && how->hinted))
+        rs_text_unhinted(cr); /* one layout in every format and at every scale */
+    rs_view v = page_view(v0, device_scale);
     const rs_theme *t = rs_theme_get(v.theme);
     if (fit) {
         draw_figure(cr, o, &v, fit);
@@ -395,18 +465,10 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
     const double top = how && how->slide ? how->slide->top : 0;
     const double h = o->h - band - top;
     cairo_translate(cr, 0, top);
-    if (o->panel == RS_EXPORT_ALL) {
-        rs_draw_window(cr, o->w, h, &v);
-    } else {
-        const rs_rect r = rs_export_panel_rect(o->w, h);
-        rs_layout_report_panel(cr, rs_layout_panel_name(o->panel), r);
-        switch (o->panel) {
-        case RS_PANEL_IMAGE: rs_draw_image(cr, r, &v); break;
-        case RS_PANEL_SCHEMATIC: rs_draw_schematic(cr, r, &v); break;
-        case RS_PANEL_CODE: rs_draw_code(cr, r, &v); break;
-        default: rs_draw_equations_page(cr, r, &v, how->object); break;
-        }
-    }
+    if (how && how->pair)
+        draw_pair(cr, o, &v, h, how);
+    else
+        draw_body(cr, o, o->w, h, &v, how);
     rs_layout_report_attach(cr, NULL);
 }
 
@@ -634,7 +696,17 @@ static rs_status page(rs_export *x, const rs_view *view, const char *caption, pa
         po.h = fit->h;
         caption = NULL;
     }
-    const page_how how_ = {fit, slide, x->hinted, x->object}, *how = &how_;
+    rs_view right;
+    if (x->pair)
+        right = rs_view_snapped(x->pair);
+    const page_how how_ = {fit,
+                           slide,
+                           x->hinted,
+                           x->object,
+                           x->pair ? &right : NULL,
+                           x->pair_diff,
+                           {x->pair_title[0], x->pair_title[1]}},
+                   *how = &how_;
     if (x->failed)
         return rs_error_set(e, RS_ERR_IO, x->last, 0, 0, "cannot write: an earlier page failed");
     if (x->pages > 0 && !x->o.sequence)
@@ -687,6 +759,19 @@ static rs_status page(rs_export *x, const rs_view *view, const char *caption, pa
     else
         x->pages++;
     return st;
+}
+
+rs_status rs_export_pair(rs_export *x, const rs_view *right, const char *left_title,
+                         const char *right_title, const rs_cmp *diff, rs_error *e)
+{
+    if (x->figure || x->o.sequence)
+        return rs_error_set(e, RS_ERR_USAGE, x->path, 0, 0,
+                            "cannot write: a comparison is one page of whole panels");
+    x->pair = right;
+    x->pair_diff = diff;
+    snprintf(x->pair_title[0], sizeof x->pair_title[0], "%s", left_title);
+    snprintf(x->pair_title[1], sizeof x->pair_title[1], "%s", right_title);
+    return RS_OK;
 }
 
 rs_status rs_export_page(rs_export *x, const rs_view *view, const char *caption, rs_error *e)

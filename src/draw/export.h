@@ -116,6 +116,17 @@ rs_status rs_export_figure(rs_export *x, const rs_figure_opts *f, rs_error *e);
  * left behind) and the caller still calls rs_export_close or _discard. */
 rs_status rs_export_page(rs_export *x, const rs_view *v, const char *caption, rs_error *e);
 
+/* Makes the pages a comparison (raystep export --left … --right …): the
+ * view given to rs_export_page on the left half of the page, `right` on
+ * the right half (each with a snapshot of its own in ->snap: a view's
+ * filled from its core is one a thread, rs_view_snap), each under
+ * its title (plain text), with diff's pixels whose colour, object or hit
+ * differs marked on both pictures. right and diff are read when the page
+ * is drawn. RS_ERR_USAGE for a figure or a sequence. */
+struct rs_cmp;
+rs_status rs_export_pair(rs_export *x, const rs_view *right, const char *left_title,
+                         const char *right_title, const struct rs_cmp *diff, rs_error *e);
+
 /* Makes the equations panel of every page show object k's lines alone
  * (with the pixel's own and the outcome); k is 0-based as the panels
  * number the objects, −1 (the default) every object. */

@@ -234,16 +234,6 @@ static int print_json(const rs_cmp *d, rs_cmp_side l, rs_cmp_side r, long first,
     return RS_EXIT_OK;
 }
 
-/* A side's settings as its title says them: "float, as written" ... */
-static void title_of(const rs_options *o, char *buf, size_t n)
-{
-    char slips[128];
-    rs_errata_format(o->reading.errata, slips, sizeof slips);
-    const int p = o->precision >= 0 ? o->precision : rs_precision_default;
-    snprintf(buf, n, "%s, %s, %s, %s", rs_precision_name(p), slips,
-             rs_stepping_name(o->reading.stepping), rs_formula_name(o->formula));
-}
-
 /* Writes the difference map to a->out: RS_EXIT_OK or the exit status
  * after saying why not. */
 static int write_map(const compare_args *a, const rs_cmp *d, rs_cmp_side l, const rs_options *lo,
@@ -262,8 +252,8 @@ static int write_map(const compare_args *a, const rs_cmp *d, rs_cmp_side l, cons
         return RS_EXIT_IO;
     }
     rs_diff_map m = {d, px, {"", ""}};
-    title_of(lo, m.title[0], sizeof m.title[0]);
-    title_of(ro, m.title[1], sizeof m.title[1]);
+    rs_sides_title(lo, m.title[0], sizeof m.title[0]);
+    rs_sides_title(ro, m.title[1], sizeof m.title[1]);
     const rs_status st = rs_diff_map_write(&m, a->out, a->force, &e);
     free(px);
     if (st != RS_OK) {

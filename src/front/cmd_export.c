@@ -14,7 +14,9 @@
 #include <unistd.h>
 
 #include "app/app_opts.h" /* rs_app_int, rs_app_pair */
+#include "base/compare_diff.h"
 #include "commands.h"
+#include "compare_sides.h"
 #include "core/door.h"
 #include "core/mark.h"
 #include "core/options.h"
@@ -55,6 +57,8 @@ typedef struct export_args {
     int transparent;           /* --background transparent */
     unsigned hide, show;       /* --hide LIST, --show LIST: RS_HIDE_* bits */
     double line_width;         /* --line-width F; 0: not given */
+    /* A comparison: --left WORDS, --right WORDS, and the line's reading words for both. */
+    rs_sides sides;
 } export_args;
 
 /* The value of option `name` at argv[*i] ("--name VALUE" or "--name=VALUE"),
@@ -321,6 +325,12 @@ static int parse_args(export_args *a, int argc, char **argv)
     rs_error msg;
     for (int i = 0; i < argc;) {
         const char *arg = argv[i];
+        const int side = rs_sides_take(&a->sides, argc, argv, &i, "export");
+        if (side < 0)
+            return 0;
+        if (side > 0)
+            continue;
+        const int from = i;
         rs_option_arg t = rs_options_read_arg(&a->reading, argc, argv, &i, &msg);
         if (t == RS_OPTION_BAD) {
             rs_report_error(&msg);
@@ -328,6 +338,8 @@ static int parse_args(export_args *a, int argc, char **argv)
         }
         if (t == RS_OPTION_READ) {
             a->reading_given = 1;
+            if (!rs_sides_keep(&a->sides, argv, from, i, "export"))
+                return 0;
             continue;
         }
         if (strcmp(arg, "--force") == 0) {
@@ -402,6 +414,11 @@ static int parse_args(export_args *a, int argc, char **argv)
     }
     if (a->substep && !a->pixel) {
         rs_report("export: --substep N needs --pixel X,Y");
+        return 0;
+    }
+    if ((a->sides.left || a->sides.right) && (is_lesson(a->scene) || a->range || a->figure)) {
+        rs_report("export: --left and --right draw one step of a scene side by side: give --pixel "
+                  "or --camera, not --range, --figure or a lesson");
         return 0;
     }
     return figure_args(a);
@@ -519,6 +536,125 @@ static int write_pages(const export_args *a, const rs_door *door, rs_core *core,
     return s == RS_ERR_USAGE ? RS_EXIT_INPUT : RS_EXIT_IO;
 }
 
+/* The view of a page of core, as the command line asks for it. */
+static void view_of(const export_args *a, const rs_door *door, rs_core *core, rs_view *v)
+{
+    rs_view_init(v);
+    v->core = core;
+    v->fill = door->fill;
+    v->theme = a->theme;
+    v->lang = a->lang;
+    v->font_scale = a->font_scale;
+    if (a->preset >= 0)
+        rs_view_preset(v, a->preset);
+    if (a->orbit) {
+        v->yaw = a->yaw * PI / 180;
+        v->pitch = a->pitch * PI / 180;
+        v->distance = a->zoom;
+    }
+    rs_view_clamp(v);
+}
+
+/* One side of a comparison: its core opened and moved to the step the
+ * command line names, its snapshot filled. RS_EXIT_OK, or the exit status
+ * after saying why not. */
+static int pair_side(const export_args *a, const rs_options *o, rs_cmp_side *s, rs_snap *sn)
+{
+    s->core = NULL;
+    if (!(s->door = rs_door_for(o)))
+        return RS_EXIT_INPUT;
+    rs_error e;
+    const rs_core_source src = {a->scene, NULL, 0, NULL};
+    if (!(s->core = s->door->open(&src, o->reading, o->formula, NULL, &e))) {
+        rs_report_scene_error(&e, a->scene);
+        return e.status == RS_ERR_NOMEM ? RS_EXIT_IO : RS_EXIT_INPUT;
+    }
+    long long *pos = NULL;
+    long n = 0;
+    if (positions(a, s->door, s->core, &pos, &n, &e) != RS_OK) {
+        char m[sizeof e.msg * 2];
+        rs_error_text(&e, rs_tr, m, sizeof m);
+        rs_report("export: %s", m);
+        return e.status == RS_ERR_NOMEM ? RS_EXIT_IO : RS_EXIT_INPUT;
+    }
+    s->door->seek(s->core, pos[0]);
+    free(pos);
+    if (a->camera >= 0) {
+        const rs_action step = {.kind = RS_ACT_CAMERA, .index = a->camera};
+        s->door->apply(s->core, &step);
+    }
+    if (s->door->fill(sn, s->core, &e) != RS_OK) {
+        rs_report_error(&e);
+        return RS_EXIT_IO;
+    }
+    return RS_EXIT_OK;
+}
+
+/* `export --left … --right …`: the two readings side by side on one page,
+ * each the size of a page of its own, the pixels that differ marked. */
+static int export_pair(const export_args *a)
+{
+    rs_options lo, ro;
+    if (!rs_sides_resolve(&a->sides, &lo, &ro, "export"))
+        return RS_EXIT_INPUT;
+    rs_file_input(a->scene);
+    rs_cmp_side side[2] = {{NULL, NULL}, {NULL, NULL}};
+    rs_snap sn[2];
+    memset(sn, 0, sizeof sn);
+    rs_cmp d;
+    memset(&d, 0, sizeof d);
+    rs_error e;
+    int status = pair_side(a, &lo, &side[0], &sn[0]);
+    if (status == RS_EXIT_OK)
+        status = pair_side(a, &ro, &side[1], &sn[1]);
+    if (status == RS_EXIT_OK && rs_cmp_make(&d, side[0], side[1], rs_cores(), &e) != RS_OK) {
+        rs_report_error(&e);
+        status = e.status == RS_ERR_NOMEM ? RS_EXIT_IO : RS_EXIT_INPUT;
+    }
+    if (status == RS_EXIT_OK) {
+        rs_view v[2];
+        char title[2][256], words[256];
+        const char *side_of[2] = {N_("left: %s"), N_("right: %s")};
+        for (int i = 0; i < 2; i++) {
+            view_of(a, side[i].door, side[i].core, &v[i]);
+            v[i].snap = &sn[i];
+            rs_sides_title(i ? &ro : &lo, words, sizeof words);
+            snprintf(title[i], sizeof title[i], rs_tr_in(a->lang, side_of[i]), words);
+        }
+        rs_export_opts o = {(rs_format)a->format, a->panel, a->w, a->h, a->scale, 0,
+                            title_of(a->scene), a->force};
+        if (o.w <= 0) {
+            rs_export_default_size(a->panel, &o.w, &o.h);
+            o.w *= 2;
+        }
+        rs_export *x;
+        rs_status st = rs_export_open(&x, &o, a->out, &e);
+        if (st == RS_OK && a->object >= 0)
+            rs_export_object(x, a->object);
+        if (st == RS_OK)
+            st = rs_export_pair(x, &v[1], title[0], title[1], &d, &e);
+        if (st == RS_OK && a->layout_json)
+            st = rs_export_report_to(x, a->layout_json, &e);
+        if (st == RS_OK)
+            st = rs_export_page(x, &v[0], NULL, &e);
+        if (x && st != RS_OK)
+            rs_export_discard(x);
+        else if (x)
+            st = rs_export_close(x, &e);
+        if (st != RS_OK) {
+            rs_report_error(&e);
+            status = st == RS_ERR_USAGE ? RS_EXIT_INPUT : RS_EXIT_IO;
+        }
+    }
+    rs_cmp_free(&d);
+    for (int i = 0; i < 2; i++) {
+        rs_snap_free(&sn[i]);
+        if (side[i].core)
+            side[i].door->close(side[i].core);
+    }
+    return status;
+}
+
 int rs_cmd_export(int argc, char **argv)
 {
     export_args a = {.reading = rs_options_default(), .every = RS_EVERY_PIXEL, .format = -1,
@@ -536,6 +672,8 @@ int rs_cmd_export(int argc, char **argv)
         return rs_export_deck(a.scene, a.out, &o, &look);
     }
 
+    if (a.sides.left || a.sides.right)
+        return export_pair(&a);
     const rs_door *door = rs_door_for(&a.reading);
     if (!door)
         return RS_EXIT_INPUT;
@@ -563,20 +701,7 @@ int rs_cmd_export(int argc, char **argv)
         status = e.msg[0] && strstr(e.msg, "memory") ? RS_EXIT_IO : RS_EXIT_INPUT;
     } else {
         rs_view v;
-        rs_view_init(&v);
-        v.core = core;
-        v.fill = door->fill;
-        v.theme = a.theme;
-        v.lang = a.lang;
-        v.font_scale = a.font_scale;
-        if (a.preset >= 0)
-            rs_view_preset(&v, a.preset);
-        if (a.orbit) {
-            v.yaw = a.yaw * PI / 180;
-            v.pitch = a.pitch * PI / 180;
-            v.distance = a.zoom;
-        }
-        rs_view_clamp(&v);
+        view_of(&a, door, core, &v);
         status = write_pages(&a, door, core, pos, n, &v);
     }
     free(pos);

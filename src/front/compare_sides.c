@@ -4,11 +4,13 @@
  */
 #include "compare_sides.h"
 
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "base/i18n.h"
 #include "commands.h"
+#include "core/door.h"
 
 int rs_split_words(const char *text, char *buf, size_t n, char **words, int max)
 {
@@ -57,31 +59,50 @@ int rs_split_words(const char *text, char *buf, size_t n, char **words, int max)
     }
 }
 
-int rs_sides_arg(rs_sides *s, int argc, char **argv, int *i, const char *cmd)
+int rs_sides_take(rs_sides *s, int argc, char **argv, int *i, const char *cmd)
 {
     const char *arg = argv[*i];
     const int left = strcmp(arg, "--left") == 0, right = strcmp(arg, "--right") == 0;
-    if (left || right || strncmp(arg, "--left=", 7) == 0 || strncmp(arg, "--right=", 8) == 0) {
-        const char *v;
-        if (left || right) {
-            if (*i + 1 >= argc) {
-                rs_report("%s: %s needs the side's reading options in one word, e.g. %s \"--precision float\"",
-                          cmd, arg, arg);
-                return -1;
-            }
-            v = argv[*i + 1];
-            *i += 2;
-        } else {
-            v = strchr(arg, '=') + 1;
-            *i += 1;
+    if (!left && !right && strncmp(arg, "--left=", 7) != 0 && strncmp(arg, "--right=", 8) != 0)
+        return 0;
+    const char *v;
+    if (left || right) {
+        if (*i + 1 >= argc) {
+            rs_report("%s: %s needs the side's reading options in one word, e.g. %s \"--precision float\"",
+                      cmd, arg, arg);
+            return -1;
         }
-        if (arg[2] == 'l')
-            s->left = v;
-        else
-            s->right = v;
-        return 1;
+        v = argv[*i + 1];
+        *i += 2;
+    } else {
+        v = strchr(arg, '=') + 1;
+        *i += 1;
     }
-    s->as_written |= strcmp(arg, "--as-written") == 0;
+    if (arg[2] == 'l')
+        s->left = v;
+    else
+        s->right = v;
+    return 1;
+}
+
+int rs_sides_keep(rs_sides *s, char **argv, int from, int to, const char *cmd)
+{
+    for (int k = from; k < to; k++) {
+        if (s->nwords == RS_SIDES_WORDS) {
+            rs_report("%s: too many reading options", cmd);
+            return 0;
+        }
+        s->as_written |= strcmp(argv[k], "--as-written") == 0;
+        s->words[s->nwords++] = argv[k];
+    }
+    return 1;
+}
+
+int rs_sides_arg(rs_sides *s, int argc, char **argv, int *i, const char *cmd)
+{
+    const int took = rs_sides_take(s, argc, argv, i, cmd);
+    if (took)
+        return took;
     rs_options scratch = rs_options_default();
     rs_error e;
     const int from = *i;
@@ -92,14 +113,16 @@ int rs_sides_arg(rs_sides *s, int argc, char **argv, int *i, const char *cmd)
         rs_report_error(&e);
         return -1;
     }
-    for (int k = from; k < *i; k++) {
-        if (s->nwords == RS_SIDES_WORDS) {
-            rs_report("%s: too many reading options", cmd);
-            return -1;
-        }
-        s->words[s->nwords++] = argv[k];
-    }
-    return 1;
+    return rs_sides_keep(s, argv, from, *i, cmd) ? 1 : -1;
+}
+
+void rs_sides_title(const rs_options *o, char *buf, size_t n)
+{
+    char slips[128];
+    rs_errata_format(o->reading.errata, slips, sizeof slips);
+    const int p = o->precision >= 0 ? o->precision : rs_precision_default;
+    snprintf(buf, n, "%s, %s, %s, %s", rs_precision_name(p), slips,
+             rs_stepping_name(o->reading.stepping), rs_formula_name(o->formula));
 }
 
 /* Reads words[0 .. n) into *o as reading options, but --as-written where

@@ -13,6 +13,8 @@
 #ifndef RS_FRONT_COMPARE_SIDES_H
 #define RS_FRONT_COMPARE_SIDES_H
 
+#include <stddef.h>
+
 #include "core/options.h"
 
 #define RS_SIDES_WORDS 64 /* reading words the line itself may hold */
@@ -24,6 +26,14 @@ typedef struct rs_sides {
     char *words[RS_SIDES_WORDS];
 } rs_sides;
 
+/* Reads argv[*i] if it is --left or --right (with its value), into s:
+ * 1 with *i past it; 0 if it is neither; −1 after saying what is wrong. */
+int rs_sides_take(rs_sides *s, int argc, char **argv, int *i, const char *cmd);
+
+/* Keeps argv[from .. to), a reading option the line itself holds, for
+ * both sides: 1, or 0 after saying there are too many. */
+int rs_sides_keep(rs_sides *s, char **argv, int from, int to, const char *cmd);
+
 /* Reads argv[*i] if it is --left, --right or a reading option, into s
  * (`cmd` names the command in messages): 1 with *i past it; 0 if it is
  * none of these; −1 after saying what is wrong. */
@@ -32,6 +42,11 @@ int rs_sides_arg(rs_sides *s, int argc, char **argv, int *i, const char *cmd);
 /* The two sides' options once the line is read: 1, or 0 after saying
  * what is wrong with a side's words (`cmd: --left: ...`). */
 int rs_sides_resolve(const rs_sides *s, rs_options *left, rs_options *right, const char *cmd);
+
+/* A side's settings in words, as a title says them: "float, row-reset,
+ * incremental, stable" (the precision, the slips or "none", the stepping,
+ * the formula). */
+void rs_sides_title(const rs_options *o, char *buf, size_t n);
 
 /* Splits text into words as a POSIX shell does with quotes and
  * backslashes (no expansions): blanks separate words, '…' keeps all it
