@@ -7,6 +7,8 @@
  *     raystep trace SCENE --pixel X,Y [...]    one pixel's derivation
  *     raystep export SCENE -o FILE [...]       any step, any panel as PNG, SVG or PDF
  *     raystep lesson [--check] FILE...         a lesson in the window, or checked headless
+ *     raystep compare SCENE [--left W] [--right W] [--json] [-o MAP.png]
+ *                                              two readings compared pixel by pixel
  *     raystep help | --help | -h | --version
  *
  * --lang en|pt, anywhere on the line, chooses the language of every message
@@ -43,6 +45,7 @@ static const char *const sections[] = {
        "       raystep lesson [--student] [FILE] | raystep lesson --check [--tap] [--junit FILE] FILE|INDEX...\n"
        "       raystep check STUDENT.c [SCENE] | --values FILE [SCENE]\n"
        "       raystep check --grade FILE.c... [--scenes LIST] --json|--csv\n"
+       "       raystep compare SCENE [--left \"OPTIONS\"] [--right \"OPTIONS\"] [--json] [-o MAP.png]\n"
        "       raystep help | --help | -h | --version\n"),
     N_("The ray-casting lecture, one ray at a time.\n"),
     N_("commands:\n"
@@ -71,6 +74,11 @@ static const char *const sections[] = {
        "             every number with the lecture's: the first divergence, its step,\n"
        "             pixel and formula; exit 0 all agree, 1 a divergence or a\n"
        "             submission stopped, 2 does not compile (docs/students.md)\n"
+       "  compare    two readings of one scene (slips, stepping, formula, precision)\n"
+       "             pixel by pixel: the pixels whose colour, object or hit differs,\n"
+       "             the first of them and the first quantity that differs there,\n"
+       "             as JSON or a difference map; export draws them side by side\n"
+       "             (docs/compare.md)\n"
        "  help       print this text\n"),
     N_("render options:\n"
        "  -o, --output OUT.png  the file to write (replaced only once complete)\n"
@@ -141,11 +149,27 @@ static const char *const sections[] = {
        "  --debug               the window at the first divergence, the student's numbers\n"
        "                        beside the lecture's (and the window's --screenshot, --actions,\n"
        "                        --size, --theme, --export-dir, --export-format)\n"),
+    N_("compare options (and export's --left, --right):\n"
+       "  --left \"OPTIONS\"      the left side's reading options, the words split as a\n"
+       "  --right \"OPTIONS\"     shell splits them (--right \"--precision float\"); the\n"
+       "                        line's own reading options are both sides', but\n"
+       "                        --as-written, the left's alone; with neither --left nor\n"
+       "                        --right: the lecture as written against the fixed program\n"
+       "  --json                one JSON object: \"differ\" {colour, object, hit}, \"first\"\n"
+       "                        [x, y] or null, \"pixels\": the first quantity that differs\n"
+       "                        at each of the first K differing pixels\n"
+       "  --first K             that K (default 10)\n"
+       "  --only LIST           \"first\" and \"pixels\" for these kinds alone: colour,\n"
+       "                        object, hit, point, any (default any)\n"
+       "  -o, --output MAP.png  the difference map: the pixels that differ marked by kind\n"
+       "  --threads N           threads of each side's render (default: every core)\n"
+       "  --force               replace MAP.png even if read-only\n"
+       "  (neither --json nor -o: the two readings side by side in the window)\n"),
     N_("exit status: 0 success, 1 a file could not be written, 2 bad command line,\n"
        "scene or camera data.  See raystep(1).\n"),
 };
 enum { SEC_USAGE, SEC_TAGLINE, SEC_COMMANDS, SEC_RENDER, SEC_BENCH, SEC_ACCURACY, SEC_TRACE,
-       SEC_EXPORT, SEC_FIGURE, SEC_CHECK, SEC_EXIT, SEC_COUNT };
+       SEC_EXPORT, SEC_FIGURE, SEC_CHECK, SEC_COMPARE, SEC_EXIT, SEC_COUNT };
 
 /* The options every command reads, printed before the exit status. */
 static void reading_help(FILE *f)
@@ -207,17 +231,18 @@ static int command_usage(FILE *f, const char *cmd)
 {
     static const struct {
         const char *name;
-        int options[2]; /* its options' sections, 0 for none */
-    } cmds[] = {{"debug", {0, 0}},           {"render", {SEC_RENDER, 0}}, {"trace", {SEC_TRACE, 0}},
-                {"export", {SEC_EXPORT, SEC_FIGURE}}, {"bench", {SEC_BENCH, SEC_ACCURACY}},
-                {"lesson", {0, 0}},          {"check", {SEC_CHECK, 0}}};
+        int options[3]; /* its options' sections, 0 for none */
+    } cmds[] = {{"debug", {0, 0, 0}},           {"render", {SEC_RENDER, 0, 0}}, {"trace", {SEC_TRACE, 0, 0}},
+                {"export", {SEC_EXPORT, SEC_FIGURE, SEC_COMPARE}}, {"bench", {SEC_BENCH, SEC_ACCURACY, 0}},
+                {"lesson", {0, 0, 0}},          {"check", {SEC_CHECK, 0, 0}},
+                {"compare", {SEC_COMPARE, 0, 0}}};
     for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
         if (strcmp(cmd, cmds[i].name) != 0)
             continue;
         lines_of(f, _(sections[SEC_USAGE]), cmd, 0);
         fputc('\n', f);
         lines_of(f, _(sections[SEC_COMMANDS]), cmd, 1);
-        for (int k = 0; k < 2; k++)
+        for (int k = 0; k < 3; k++)
             if (cmds[i].options[k])
                 fprintf(f, "\n%s", _(sections[cmds[i].options[k]]));
         reading_help(f);
@@ -370,7 +395,7 @@ int rs_front_main(int argc, char **argv)
     if (cmd[0] == '-' || looks_like_scene(cmd))
         return rs_app_main(argc - 1, argv + 1);
     rs_report("'%s' is neither a command nor a scene file "
-              "(commands: debug, render, trace, export, bench, lesson, check, help; see raystep --help)",
+              "(commands: debug, render, trace, export, bench, lesson, check, compare, help; see raystep --help)",
               cmd);
     return RS_EXIT_INPUT;
 }
