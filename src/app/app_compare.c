@@ -28,6 +28,7 @@
 
 #include "app/app_internal.h"
 #include "base/compare_diff.h"
+#include "base/i18n.h"
 #include "core/options.h"
 #include "draw/layout.h"
 

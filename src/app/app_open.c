@@ -56,6 +56,11 @@ static int open_window(rs_app **out, int argc, char **argv, const rs_options *si
         free(a);
         return status;
     }
+    if (sides && a->o.layout_json) {
+        rs_app_say("%s", _("raystep: compare: --layout-json describes the one-column window\n"));
+        free(a);
+        return 2;
+    }
     if (sides) { /* the left column is the window's own core */
         a->o.sides = sides;
         a->o.reading = sides[0].reading;
