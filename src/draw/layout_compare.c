@@ -48,39 +48,42 @@ int rs_compare_hit(const rs_view *v, double w, double h, double mx, double my)
     return -1;
 }
 
-/* Column `side`'s heading: its letter, its settings and the count of the
- * pixels that differ, on one line over the column (the count ellipsised
- * last, as a panel's title is). */
+/* Column `side`'s heading: its letter and settings on the left, the count
+ * of the pixels that differ on the right; the settings, which the column's
+ * status bar says again, are ellipsised first when the two do not fit. */
 static void heading(cairo_t *cr, rs_rect col, double g, double hh, const rs_view *v, int side)
 {
     const rs_theme *t = rs_theme_get(v->theme);
-    const double em = v->window_em * (v->font_scale > 0 ? v->font_scale : 1);
+    const double em = v->window_em * (v->font_scale > 0 ? v->font_scale : 1), px = em * 0.95;
     const rs_rect band = {col.x, g, col.w, hh};
     rs_theme_rgb(cr, t->panel);
     cairo_rectangle(cr, band.x, band.y, band.w, band.h);
     cairo_fill(cr);
-    char count[160] = "", esc[640], m[900];
+    char count[160] = "", esc[640], m[700];
     if (v->differ)
         snprintf(count, sizeof count,
                  RS_NTR(v, "%ld pixel differs (G: the next)", "%ld pixels differ (G: the next)", v->ndiffer),
                  v->ndiffer);
-    char text[600];
-    snprintf(text, sizeof text, "%s%s%s", v->column ? v->column : "", count[0] ? "   \u00b7   " : "", count);
-    rs_text_escape(text, esc, sizeof esc);
-    snprintf(m, sizeof m, "<b>%s</b>   %s", side ? "B" : "A", esc);
     const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_TITLE);
-    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, em * 0.95, m, 1);
+    double cw = 0, th = px * 1.2;
+    if (count[0]) {
+        rs_text_escape(count, esc, sizeof esc);
+        rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, px, esc, 1), &cw, &th);
+        rs_text(cr, RS_FONT_SANS, px, band.x + band.w - em * 0.5, band.y + (band.h - th) / 2, 1, t->fg, esc);
+        cw += em;
+    }
+    rs_text_escape(v->column ? v->column : "", esc, sizeof esc);
+    snprintf(m, sizeof m, "<b>%s</b>   %s", side ? "B" : "A", esc);
+    PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, m, 1);
     if (l) {
-        pango_layout_set_width(l, (int)(fmax(band.w - em, em * 4) * PANGO_SCALE));
+        pango_layout_set_width(l, (int)(fmax(band.w - em - cw, em * 4) * PANGO_SCALE));
         pango_layout_set_ellipsize(l, PANGO_ELLIPSIZE_END);
-        double tw, th;
-        rs_text_extent(l, &tw, &th);
         rs_theme_rgb(cr, t->title);
         cairo_move_to(cr, band.x + em * 0.5, band.y + (band.h - th) / 2);
         rs_text_show(cr, l);
     }
     rs_layout_report_role(cr, was);
-    /* the column's colour under its heading, as the two pictures' marks are told apart */
+    /* the column's colour under its heading, as the two are told apart */
     rs_theme_rgb(cr, side ? RS_OI_BLUE : RS_OI_ORANGE);
     cairo_rectangle(cr, band.x, band.y + band.h - em * 0.12, band.w, em * 0.12);
     cairo_fill(cr);
