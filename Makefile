@@ -190,7 +190,9 @@ $(BUILD)/tests/%: tests/%.c $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a 
 # the side-by-side numbers): PREC's from the libraries, the others' whole
 # builds beside it, their symbols renamed (mk/precision.mk).
 DOORS_OBJ = $(foreach P,$(filter-out $(strip $(PREC)),$(PRECS)),$(BUILD)/prec/$(P)/raystep-$(P).o)
-$(BUILD)/tests/app/test_doors: tests/app/test_doors.c $(DOORS_OBJ) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a | deps
+# The compare window's test too: its two columns may be of two precisions.
+DOORS_TESTS := $(BUILD)/tests/app/test_doors $(BUILD)/tests/app/test_compare_window
+$(DOORS_TESTS): $(BUILD)/tests/app/%: tests/app/%.c $(DOORS_OBJ) $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a | deps
 	@mkdir -p $(@D)
 	$(CC) $(ALL_CFLAGS) $(PC_CFLAGS) $(CR_CFLAGS) -Itests $< -o $@ $(LDFLAGS) $(DOOR_LDFLAGS) $(DOORS_OBJ) \
 	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(CR_LIBS) -lquadmath -lm

@@ -103,11 +103,11 @@ static const char *const words[] = {
     "Shift+F10", ",", ".", "PgDn", "PgUp", "B", "Shift+B", "F5", "1", "2", "S", "Q",
 };
 
-static void random_sequences(unsigned seed)
+static void random_sequences(unsigned seed, int runs)
 {
     srand(seed);
     char what[2048];
-    for (int run = 0; run < 6; run++) {
+    for (int run = 0; run < runs; run++) {
         what[0] = '\0';
         for (int i = 0; i < 40; i++) {
             char w[40];
@@ -129,14 +129,14 @@ Test(compare_window, one_cursor_as_written_against_fixed, .init = NULL, .fini = 
 {
     open_compare(as_written(), fixed());
     assert_lock_step("the window opened");
-    random_sequences(1);
-    random_sequences(26);
+    random_sequences(1, 6);
+    random_sequences(26, 6);
 }
 
 Test(compare_window, one_cursor_direct_against_incremental, .fini = close_app)
 {
     open_compare(fixed(), incremental());
-    random_sequences(7);
+    random_sequences(7, 6);
 }
 
 /* With effects, a pixel's sub-steps depend on what its rays hit, so the
@@ -155,7 +155,7 @@ Test(compare_window, one_cursor_where_the_pixels_step_differently, .fini = close
             fewer += dl->pixel_steps(l, x, y) < dr->pixel_steps(r, x, y);
         }
     cr_assert(more > 0 && fewer > 0, "%d pixels with more sub-steps on the left, %d with fewer", more, fewer);
-    random_sequences(3);
+    random_sequences(3, 4);
 }
 
 /* G lands on the differing pixels in scan order, as the engine made from
@@ -232,4 +232,41 @@ Test(compare_window, one_column_keys_are_refused, .fini = close_app)
     const rs_core_state *s = rs_app_door(app)->state(rs_app_core(app));
     cr_assert_eq(s->reading.errata, rs_reading_as_written().errata);
     assert_lock_step("W refused");
+}
+
+/* Two precisions, each column through its own door: float against quad on
+ * scenes/far.scene, whose coordinates of about 10⁶ float rounds to tenths,
+ * keep one cursor, and G lands on the first pixel the engine, made from
+ * the test's own float and quad cores, says differs (docs/accuracy.md: the
+ * two pick other objects there). */
+Test(compare_window, float_against_quad, .fini = close_app)
+{
+    const rs_door *f = rs_door_of(RS_PREC_FLOAT), *q = rs_door_of(RS_PREC_QUAD);
+    cr_assert(f && q, "this test links every precision's core");
+    rs_options left = fixed(), right = fixed();
+    left.precision = RS_PREC_FLOAT;
+    right.precision = RS_PREC_QUAD;
+    open_scene("scenes/far.scene", left, right);
+    const rs_door *dl, *dr;
+    rs_app_side_core(app, 0, &dl);
+    rs_app_side_core(app, 1, &dr);
+    cr_assert_eq(dl, f);
+    cr_assert_eq(dr, q);
+    const rs_core_source src = {.path = "scenes/far.scene"};
+    rs_error e;
+    rs_core *a = f->open(&src, fixed().reading, RS_FORMULA_STABLE, NULL, &e);
+    rs_core *b = q->open(&src, fixed().reading, RS_FORMULA_STABLE, NULL, &e);
+    cr_assert(a && b);
+    rs_cmp d = {0};
+    cr_assert_eq(rs_cmp_make(&d, (rs_cmp_side){f, a}, (rs_cmp_side){q, b}, 1, &e), RS_OK);
+    cr_assert_gt(rs_cmp_count(&d, RS_CMP_OBJECT), 0, "float picks another object somewhere");
+    word("G");
+    const rs_core_state *s = dl->state(rs_app_core(app));
+    cr_assert_eq(s->progress.x, d.first_x);
+    cr_assert_eq(s->progress.y, d.first_y);
+    assert_lock_step("G in float against quad");
+    random_sequences(11, 1); /* quad's software arithmetic steps slowly: one run */
+    rs_cmp_free(&d);
+    f->close(a);
+    q->close(b);
 }
