@@ -7,6 +7,7 @@
  */
 #include "draw/diff_map.h"
 
+#include <math.h>
 #include <stdio.h>
 
 #include "base/i18n.h"
@@ -99,6 +100,15 @@ static void faded(cairo_t *cr, const uint32_t *px, int Tx, int Ty, double x, dou
         }
 }
 
+/* Side i's title as markup: "left: double, none, direct, stable". */
+static void title_line(const rs_diff_map *m, int i, char *buf, size_t n)
+{
+    static const char *const side[2] = {N_("left: %s"), N_("right: %s")};
+    char t[400];
+    rs_text_escape(m->title[i], t, sizeof t);
+    snprintf(buf, n, _(side[i]), t);
+}
+
 /* The page: the two titles, the picture with its marks, the legend. */
 static void draw(cairo_t *cr, const rs_diff_map *m, double W, double cell, double em)
 {
@@ -106,14 +116,12 @@ static void draw(cairo_t *cr, const rs_diff_map *m, double W, double cell, doubl
     const double pad = em;
     rs_theme_rgb(cr, PAGE_RGB);
     cairo_paint(cr);
-    char line[512], t[400];
-    const char *side[2] = {N_("left: %s"), N_("right: %s")};
+    char line[600];
     for (int i = 0; i < 2; i++) {
-        rs_text_escape(m->title[i], t, sizeof t);
-        snprintf(line, sizeof line, _(side[i]), t);
+        title_line(m, i, line, sizeof line);
         rs_text(cr, RS_FONT_SANS, em, pad, pad + i * 1.4 * em, 0, INK_RGB, line);
     }
-    const double top = pad + 3.2 * em, left = (W - d->Tx * cell) / 2;
+    const double top = round(pad + 3.2 * em), left = round((W - d->Tx * cell) / 2);
     faded(cr, m->px, d->Tx, d->Ty, left, top, cell);
     rs_diff_map_marks(cr, d, RS_CMP_ANY, left, top, cell);
     const double below = top + d->Ty * cell + pad;
@@ -124,22 +132,41 @@ static void draw(cairo_t *cr, const rs_diff_map *m, double W, double cell, doubl
     rs_diff_map_legend(cr, d, pad, below + 1.6 * em, em);
 }
 
-rs_status rs_diff_map_write(const rs_diff_map *m, const char *path, int force, rs_error *e)
+rs_status rs_diff_map_write(const rs_diff_map *map, const char *path, int force, rs_error *e)
 {
-    const rs_cmp *d = m->diff;
+    const rs_cmp *d = map->diff;
     int cell = (int)(PICTURE_W / (d->Tx > 0 ? d->Tx : 1));
     cell = cell < 1 ? 1 : cell > CELL_MAX ? CELL_MAX : cell;
     const double em = 16;
-    const int W = d->Tx * cell > 34 * em ? d->Tx * cell + 2 * (int)em : (int)(36 * em);
-    const int H = (int)(em + 3.2 * em + d->Ty * cell + em + 1.6 * em + rs_diff_map_legend_height(em) + em);
+    double W = fmax(d->Tx * cell + 2 * em, 36 * em);
+    {   /* as wide as the longer title too, measured on a scratch surface */
+        cairo_surface_t *scratch = cairo_image_surface_create(CAIRO_FORMAT_RGB24, 1, 1);
+        cairo_t *m = cairo_create(scratch);
+        rs_text_unhinted(m);
+        for (int i = 0; i < 2; i++) {
+            char line[600];
+            double tw, th;
+            title_line(map, i, line, sizeof line);
+            PangoLayout *l = rs_text_layout(m, RS_FONT_SANS, em, line, 1);
+            if (l) {
+                rs_text_extent(l, &tw, &th);
+                W = fmax(W, tw + 2 * em);
+            }
+        }
+        cairo_destroy(m);
+        cairo_surface_destroy(scratch);
+    }
+    /* as draw() lays it out: the titles, the picture, the count, the legend */
+    const int H = (int)ceil(round(em + 3.2 * em) + d->Ty * cell + em + 1.6 * em +
+                            rs_diff_map_legend_height(em) + em);
     rs_file f;
     rs_status st = rs_file_open(&f, path, force, e);
     if (st != RS_OK)
         return st;
-    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, W, H);
+    cairo_surface_t *s = cairo_image_surface_create(CAIRO_FORMAT_RGB24, (int)ceil(W), H);
     cairo_t *cr = cairo_create(s);
     rs_text_unhinted(cr);
-    draw(cr, m, W, cell, em);
+    draw(cr, map, W, cell, em);
     cairo_status_t cs = cairo_status(cr);
     cairo_destroy(cr);
     if (cs == CAIRO_STATUS_SUCCESS)
