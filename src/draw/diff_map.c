@@ -58,6 +58,19 @@ void rs_diff_map_marks(cairo_t *cr, const rs_cmp *d, unsigned mask, double x, do
     }
 }
 
+void rs_diff_map_outline(cairo_t *cr, const rs_cmp *d, unsigned mask, double x, double y,
+                         double cell, uint32_t rgb, double lw)
+{
+    for (int py = 0; py < d->Ty; py++)
+        for (int px = 0; px < d->Tx; px++)
+            if (rs_cmp_at(d, px, py) & mask)
+                cairo_rectangle(cr, x + px * cell + lw / 2, y + py * cell + lw / 2, cell - lw,
+                                cell - lw);
+    rs_theme_rgb(cr, rgb);
+    cairo_set_line_width(cr, lw);
+    cairo_stroke(cr);
+}
+
 double rs_diff_map_legend_height(double em) { return NKINDS * 1.5 * em; }
 
 /* The count of pixels of each kind as the legend says it: those that show

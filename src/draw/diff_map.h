@@ -35,6 +35,10 @@ uint32_t rs_diff_map_rgb(unsigned k);
  * square of its kind's colour each. */
 void rs_diff_map_marks(cairo_t *cr, const rs_cmp *d, unsigned mask, double x, double y, double cell);
 
+/* The outlines of the same squares, in colour rgb, lines lw units wide. */
+void rs_diff_map_outline(cairo_t *cr, const rs_cmp *d, unsigned mask, double x, double y,
+                         double cell, uint32_t rgb, double lw);
+
 /* The legend's size at text size em, and the legend itself at (x, y):
  * each kind's swatch, its name and its count. */
 double rs_diff_map_legend_height(double em);

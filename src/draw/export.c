@@ -413,7 +413,7 @@ static void draw_body(cairo_t *cr, const rs_export_opts *o, double w, double h, 
 static void draw_pair(cairo_t *cr, const rs_export_opts *o, const rs_view *left, double h,
                       const page_how *how)
 {
-    const double half = o->w / 2, em = rs_text_em_of_window(half, h) * left->font_scale;
+    const double half = o->w / 2, em = 0.8 * rs_text_em((rs_rect){0, 0, half, h}, left);
     const double band = 2.2 * em;
     const unsigned marked = RS_CMP_COLOUR | RS_CMP_OBJECT | RS_CMP_HIT;
     for (int i = 0; i < 2; i++) {
@@ -440,6 +440,9 @@ static void draw_pair(cairo_t *cr, const rs_export_opts *o, const rs_view *left,
             rs_diff_map_marks(cr, how->diff, marked, pic.x, pic.y, cell);
             cairo_pop_group_to_source(cr);
             cairo_paint_with_alpha(cr, 0.6);
+            /* outlined too, so that a mark shows on a pixel of its own colour */
+            rs_diff_map_outline(cr, how->diff, marked, pic.x, pic.y, cell, t->fg,
+                                fmax(cell * 0.12, 0.5 / (v.device_scale > 0 ? v.device_scale : 1)));
         }
         cairo_restore(cr);
     }

@@ -141,3 +141,26 @@ portuguese() {
   [ $? -eq 2 ] && grep -q "não é uma opção de leitura" "$T/err"
 }
 check "the messages in Portuguese" portuguese
+
+# ---- export --left … --right … ---------------------------------------------------------
+side_by_side() { # one page twice a window's width, in every format
+  "$BIN" export scenes/lecture-16x12.scene --left "--as-written" --right "" --pixel 8,6 -o "$T/side.png" &&
+    [ "$(identify -format %wx%h "$T/side.png")" = 2560x720 ] &&
+    "$BIN" export scenes/lecture-16x12.scene --left "--as-written" --right "" --camera DXTV -o "$T/side.pdf" &&
+    [ "$(pdfinfo "$T/side.pdf" 2>/dev/null | sed -n 's/^Pages: *//p')" = 1 ] &&
+    "$BIN" export "$FAR" --left "--precision float" --right "--precision quad" --panel image -o "$T/side.svg" &&
+    grep -q '<svg' "$T/side.svg" && grep -q 'width="1600' "$T/side.svg"
+}
+check "export --left --right: the two readings on one page" side_by_side
+
+export_refused() { # refused STATUS PATTERN ARGS...: for export
+  want=$1 pat=$2; shift 2
+  "$BIN" export "$@" >"$T/out" 2>"$T/err"
+  got=$?
+  cat "$T/err"
+  [ "$got" -eq "$want" ] && grep -q -- "$pat" "$T/err" && [ ! -e "$T/bad.png" ]
+}
+check "export: an unknown word in --right" export_refused 2 "export: --right: '--frob' is not a reading option" \
+  "$LECTURE" --left "" --right "--frob" -o "$T/bad.png"
+check "export: --left with --range" export_refused 2 "side by side" \
+  scenes/lecture-16x12.scene --left "--as-written" --range 0,0..3,0 -o "$T/bad.png"
