@@ -194,9 +194,9 @@ void rs_app_compare_close(rs_app *a)
     a->cmp = NULL;
 }
 
-/* The difference map of the two readings shown, made again when a toggle
- * changed either; 0, or 1 with the reason in the status bar. */
-static int made(rs_app *a)
+/* Makes the difference map of the two readings shown, again when a toggle
+ * changed either: 0, or 1 with the reason in the status bar. */
+static int make_map(rs_app *a)
 {
     app_compare *c = a->cmp;
     const rs_core_state *s[2] = {rs_app_state(a), c->door->state(c->core)};
@@ -232,7 +232,7 @@ rs_status rs_app_next_difference(rs_app *a, const rs_input *in)
                        RS_TR(v, "no second column (raystep compare SCENE --left … --right …)"));
         return RS_OK;
     }
-    if (made(a))
+    if (make_map(a))
         return RS_OK;
     const rs_progress p = rs_app_state(a)->progress;
     int x, y;
@@ -293,7 +293,7 @@ rs_status rs_app_compare_draw(rs_app *a, cairo_t *cr, int lw, int lh, const char
 {
     app_compare *c = a->cmp;
     rs_app_compare_follow(a);
-    made(a);
+    make_map(a);
     const double em = rs_compare_em(lw, lh);
     a->view.window_em = c->view.window_em = em; /* as a click finds its pixel (rs_pick_pixel) */
     if (a->door->fill(&c->snap[0], a->core, NULL) != RS_OK)
