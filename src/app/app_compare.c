@@ -24,7 +24,6 @@
  * both sides' whole frames when the window opens and again after a toggle.
  */
 #include <stdlib.h>
-#include <string.h>
 
 #include "app/app_internal.h"
 #include "base/compare_diff.h"
