@@ -280,39 +280,44 @@ static void found(rs_cmp_quantity *q, rs_cmp_side a, rs_cmp_side b, const item *
     value(b.door, ib, q->right, sizeof q->right);
 }
 
-/* The first difference of two lists in the lecture's order. Where the
- * lists name different values (two formulas' terms), the first value that
- * one side has and the other lacks is the difference, the left's first. */
-static void first_difference(const items *la, const items *lb, int p, rs_cmp_quantity *q,
-                             rs_cmp_side a, rs_cmp_side b)
+/* The differences of two lists in the lecture's order, each handed to fn
+ * until it returns 0. Where the lists name different values (two
+ * formulas' terms), a value one side has and the other lacks is a
+ * difference, the left's first; the walk then goes on past it. */
+static void differences(const items *la, const items *lb, int p, rs_cmp_side a, rs_cmp_side b,
+                        int (*fn)(void *ctx, const rs_cmp_quantity *q), void *ctx)
 {
     int i = 0, j = 0;
+    rs_cmp_quantity q;
     while (i < la->n || j < lb->n) {
         const item *ia = i < la->n ? &la->at[i] : NULL, *ib = j < lb->n ? &lb->at[j] : NULL;
         if (ia && ib && strcmp(ia->name, ib->name) == 0) {
-            if (!same_item(ia, ib, p)) {
-                found(q, a, b, ia, ib);
-                return;
-            }
             i++, j++;
-            continue;
+            if (same_item(ia, ib, p))
+                continue;
+            found(&q, a, b, ia, ib);
+        } else if (ia && !find(lb, j, ia->name)) {
+            found(&q, a, b, ia, NULL); /* the left's alone */
+            i++;
+        } else if (ib && !find(la, i, ib->name)) {
+            found(&q, a, b, NULL, ib); /* the right's alone */
+            j++;
+        } else { /* both hold both, in other orders: the left's next, then on */
+            const item *in_b = find(lb, j, ia->name);
+            found(&q, a, b, ia, in_b);
+            i++;
+            j = (int)(in_b - lb->at) + 1;
         }
-        const item *ia_in_b = ia ? find(lb, j, ia->name) : NULL;
-        if (ia && !ia_in_b)
-            found(q, a, b, ia, NULL);
-        else if (ib && !find(la, i, ib->name))
-            found(q, a, b, NULL, ib);
-        else
-            found(q, a, b, ia, ia_in_b);
-        return;
+        if (!fn(ctx, &q))
+            return;
     }
-    memset(q, 0, sizeof *q);
 }
 
-rs_status rs_cmp_first_quantity(rs_cmp_side a, rs_cmp_side b, int x, int y, rs_cmp_quantity *q,
-                                rs_error *e)
+/* Both cores' traces of (x, y), as lists in the lecture's order, handed to
+ * differences(). */
+static rs_status walk(rs_cmp_side a, rs_cmp_side b, int x, int y,
+                      int (*fn)(void *ctx, const rs_cmp_quantity *q), void *ctx, rs_error *e)
 {
-    memset(q, 0, sizeof *q);
     const rs_core_state *sa = a.door->state(a.core), *sb = b.door->state(b.core);
     if (x < 0 || y < 0 || x >= sa->Tx || y >= sa->Ty || x >= sb->Tx || y >= sb->Ty)
         return rs_error_set(e, RS_ERR_USAGE, NULL, 0, 0, "pixel (%d, %d) is off the %d×%d screen", x,
@@ -328,7 +333,7 @@ rs_status rs_cmp_first_quantity(rs_cmp_side a, rs_cmp_side b, int x, int y, rs_c
     }
     items la = {NULL, 0, 0}, lb = {NULL, 0, 0};
     if (lecture_order(&la, &ta) && lecture_order(&lb, &tb))
-        first_difference(&la, &lb, narrower(a, b), q, a, b);
+        differences(&la, &lb, narrower(a, b), a, b, fn, ctx);
     else
         st = rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory");
     free(la.at);
@@ -337,3 +342,25 @@ rs_status rs_cmp_first_quantity(rs_cmp_side a, rs_cmp_side b, int x, int y, rs_c
     b.door->trace_free(&tb);
     return st;
 }
+
+/* fn for the first difference alone: keeps it and stops. */
+static int keep_first(void *ctx, const rs_cmp_quantity *q)
+{
+    *(rs_cmp_quantity *)ctx = *q;
+    return 0;
+}
+
+rs_status rs_cmp_first_quantity(rs_cmp_side a, rs_cmp_side b, int x, int y, rs_cmp_quantity *q,
+                                rs_error *e)
+{
+    memset(q, 0, sizeof *q);
+    return walk(a, b, x, y, keep_first, q, e);
+}
+
+rs_status rs_cmp_each_quantity(rs_cmp_side a, rs_cmp_side b, int x, int y,
+                               int (*fn)(void *ctx, const rs_cmp_quantity *q), void *ctx,
+                               rs_error *e)
+{
+    return walk(a, b, x, y, fn, ctx, e);
+}
+

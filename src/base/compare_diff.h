@@ -95,4 +95,12 @@ typedef struct rs_cmp_quantity {
 rs_status rs_cmp_first_quantity(rs_cmp_side a, rs_cmp_side b, int x, int y, rs_cmp_quantity *q,
                                 rs_error *e);
 
+/* Every quantity that differs at pixel (x, y), in the same order and by
+ * the same rule as rs_cmp_first_quantity, each handed to fn(ctx, q) (what
+ * the equations panels mark on both sides); fn returns 0 to stop. RS_OK,
+ * or an error as rs_cmp_first_quantity's. */
+rs_status rs_cmp_each_quantity(rs_cmp_side a, rs_cmp_side b, int x, int y,
+                               int (*fn)(void *ctx, const rs_cmp_quantity *q), void *ctx,
+                               rs_error *e);
+
 #endif

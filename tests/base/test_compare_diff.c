@@ -190,3 +190,46 @@ Test(compare_diff, a_term_one_formula_lacks)
     b.door->close(b.core);
     c.door->close(c.core);
 }
+
+/* Every difference at a pixel, in the lecture's order: under the
+ * upside-down slip DYTV's components first (DYTV.x, then .y and .z where
+ * they are not 0), the names each once, the first the one
+ * rs_cmp_first_quantity gives. */
+typedef struct seen {
+    int n;
+    char names[256][RS_CMP_NAME];
+} seen;
+
+static int collect(void *ctx, const rs_cmp_quantity *q)
+{
+    seen *s = ctx;
+    if (s->n < 256)
+        strcpy(s->names[s->n++], q->name);
+    return 1;
+}
+
+Test(compare_diff, each_quantity_in_the_lectures_order)
+{
+    rs_reading r = rs_reading_fixed();
+    r.errata = RS_SLIP_UPSIDE_DOWN;
+    rs_cmp_side a = side(r, RS_FORMULA_STABLE);
+    rs_cmp_side b = side(rs_reading_fixed(), RS_FORMULA_STABLE);
+    static seen s;
+    rs_error e;
+    cr_assert_eq(rs_cmp_each_quantity(a, b, 7, 5, collect, &s, &e), RS_OK, "%s", e.msg);
+    cr_assert_gt(s.n, 3, "the camera, the ray and the objects' numbers differ: %d", s.n);
+    cr_expect_str_eq(s.names[0], "DYTV.x");
+    for (int i = 0; i < s.n; i++)
+        for (int j = i + 1; j < s.n; j++)
+            cr_expect_str_neq(s.names[i], s.names[j], "%s twice", s.names[i]);
+    int v = -1, dytf = -1;
+    for (int i = 0; i < s.n; i++) {
+        if (v < 0 && strncmp(s.names[i], "V.", 2) == 0)
+            v = i;
+        if (dytf < 0 && strncmp(s.names[i], "DYTF.", 5) == 0)
+            dytf = i;
+    }
+    cr_expect(dytf > 0 && v > dytf, "DYTF (%d) before the ray V (%d)", dytf, v);
+    a.door->close(a.core);
+    b.door->close(b.core);
+}
