@@ -90,8 +90,15 @@ rs_status rs_cmp_make(rs_cmp *d, rs_cmp_side a, rs_cmp_side b, int threads, rs_e
             }
         }
     }
-    free(px);
     free(smp);
+    /* the left's colours stay, the right's go */
+    uint32_t *left = st == RS_OK && n ? realloc(px, n * sizeof *px) : NULL;
+    if (left)
+        d->px = left;
+    else
+        free(px);
+    if (st == RS_OK && n && !left)
+        st = rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory for a comparison of %zu pixels", n);
     if (st != RS_OK)
         rs_cmp_free(d);
     return st;
@@ -100,6 +107,7 @@ rs_status rs_cmp_make(rs_cmp *d, rs_cmp_side a, rs_cmp_side b, int threads, rs_e
 void rs_cmp_free(rs_cmp *d)
 {
     free(d->kind);
+    free(d->px);
     memset(d, 0, sizeof *d);
     d->first_x = d->first_y = -1;
 }

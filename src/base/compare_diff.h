@@ -23,6 +23,7 @@
 #define RS_BASE_COMPARE_DIFF_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #include "core/door.h"
 
@@ -49,6 +50,7 @@ typedef struct rs_cmp {
     long long count[RS_CMP_KINDS]; /* pixels with bit 1 << i */
     long long differ;            /* pixels with any bit */
     int first_x, first_y;        /* the first of them in scan order; −1, −1 if none */
+    uint32_t *px;                /* the left's picture, Tx·Ty pixels 0x00RRGGBB (the map's) */
 } rs_cmp;
 
 /* Renders both sides' whole frames (the door's frame_pixels, `threads`

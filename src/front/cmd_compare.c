@@ -236,27 +236,14 @@ static int print_json(const rs_cmp *d, rs_cmp_side l, rs_cmp_side r, long first,
 
 /* Writes the difference map to a->out: RS_EXIT_OK or the exit status
  * after saying why not. */
-static int write_map(const compare_args *a, const rs_cmp *d, rs_cmp_side l, const rs_options *lo,
+static int write_map(const compare_args *a, const rs_cmp *d, const rs_options *lo,
                      const rs_options *ro)
 {
-    const size_t n = (size_t)d->Tx * (size_t)d->Ty;
-    uint32_t *px = malloc(n * sizeof *px);
-    rs_error e;
-    if (!px) {
-        rs_report("compare: out of memory");
-        return RS_EXIT_IO;
-    }
-    if (l.door->frame_pixels(l.core, a->threads, px, NULL, &e) != RS_OK) {
-        rs_report_error(&e);
-        free(px);
-        return RS_EXIT_IO;
-    }
-    rs_diff_map m = {d, px, {"", ""}};
+    rs_diff_map m = {d, d->px, {"", ""}};
     rs_sides_title(lo, m.title[0], sizeof m.title[0]);
     rs_sides_title(ro, m.title[1], sizeof m.title[1]);
-    const rs_status st = rs_diff_map_write(&m, a->out, a->force, &e);
-    free(px);
-    if (st != RS_OK) {
+    rs_error e;
+    if (rs_diff_map_write(&m, a->out, a->force, &e) != RS_OK) {
         rs_report_error(&e);
         return RS_EXIT_IO;
     }
@@ -287,7 +274,7 @@ static int compare(const compare_args *a, const rs_options *lo, const rs_options
         status = e.status == RS_ERR_NOMEM ? RS_EXIT_IO : RS_EXIT_INPUT;
     } else {
         if (a->out)
-            status = write_map(a, &d, l, lo, ro);
+            status = write_map(a, &d, lo, ro);
         if (status == RS_EXIT_OK && a->json)
             status = print_json(&d, l, r, a->first, a->only);
         rs_cmp_free(&d);

@@ -100,7 +100,7 @@ static rs_cmp small(unsigned char kind[12])
     kind[1] = RS_CMP_COLOUR;
     kind[1 * 4 + 3] = RS_CMP_OBJECT | RS_CMP_COLOUR;
     kind[2 * 4 + 0] = RS_CMP_HIT | RS_CMP_OBJECT;
-    rs_cmp d = {4, 3, kind, {0}, 3, 1, 0};
+    rs_cmp d = {4, 3, kind, {0}, 3, 1, 0, NULL};
     return d;
 }
 
