@@ -416,9 +416,10 @@ static int parse_args(export_args *a, int argc, char **argv)
         rs_report("export: --substep N needs --pixel X,Y");
         return 0;
     }
-    if ((a->sides.left || a->sides.right) && (is_lesson(a->scene) || a->range || a->figure)) {
+    if ((a->sides.left || a->sides.right) &&
+        (is_lesson(a->scene) || a->range || a->figure || a->layout_json)) {
         rs_report("export: --left and --right draw one step of a scene side by side: give --pixel "
-                  "or --camera, not --range, --figure or a lesson");
+                  "or --camera, not --range, --figure, --layout-json or a lesson");
         return 0;
     }
     return figure_args(a);
@@ -633,8 +634,6 @@ static int export_pair(const export_args *a)
             rs_export_object(x, a->object);
         if (st == RS_OK)
             st = rs_export_pair(x, &v[1], title[0], title[1], &d, &e);
-        if (st == RS_OK && a->layout_json)
-            st = rs_export_report_to(x, a->layout_json, &e);
         if (st == RS_OK)
             st = rs_export_page(x, &v[0], NULL, &e);
         if (x && st != RS_OK)
