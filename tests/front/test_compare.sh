@@ -93,6 +93,14 @@ object_pixels() {
 }
 check "float against quad on far.scene: the pixels whose object differs are the renders'" object_pixels
 
+line_words_for_both() { # the line's --precision is both sides', before the right's own
+  "$BIN" compare "$FAR" --precision float --right "--precision quad" --json --only object \
+    --first 100000 >"$T/line.json" && cmp "$T/far.json" "$T/line.json" &&
+    "$BIN" --precision float compare "$FAR" --right "--precision quad" --json --only object \
+      --first 100000 >"$T/before.json" && cmp "$T/far.json" "$T/before.json"
+}
+check "reading options on the line itself are both sides', after the command word or before it" line_words_for_both
+
 traced_winners() { # the first of them, traced in each precision, hits two objects
   i=$(head -n 1 "$T/object.list") && x=$((i % 160)) && y=$((i / 160)) &&
     "$BIN" trace "$FAR" --pixel "$x,$y" --json --precision float >"$T/tf.json" &&
