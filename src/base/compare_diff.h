@@ -55,7 +55,8 @@ typedef struct rs_cmp {
 
 /* Renders both sides' whole frames (the door's frame_pixels, `threads`
  * threads each) and compares them into *d (free with rs_cmp_free). The
- * cores do not move. RS_OK; RS_ERR_USAGE if the screens differ in size;
+ * cores do not move, and may step meanwhile on another thread, but keep
+ * their readings. RS_OK; RS_ERR_USAGE if the screens differ in size;
  * RS_ERR_NOMEM. On failure *d is empty and e says why. */
 rs_status rs_cmp_make(rs_cmp *d, rs_cmp_side a, rs_cmp_side b, int threads, rs_error *e);
 

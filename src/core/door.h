@@ -271,8 +271,10 @@ typedef struct rs_door {
      * each pixel's colour (0x00RRGGBB, as render writes it) into px and the
      * ray the scan builds for it, its nearest object and hit point
      * (precision.h's rs_sample) into smp, Tx·Ty of each; the colours on
-     * `threads` threads (≤ 1: the calling thread). c does not move. RS_OK,
-     * or RS_ERR_NOMEM with e set. */
+     * `threads` threads (≤ 1: the calling thread). c does not move; it
+     * reads only c's scene, camera and formula, so it may run on another
+     * thread while c steps, but not across a change of reading. RS_OK, or
+     * RS_ERR_NOMEM with e set. */
     rs_status (*frame_pixels)(const rs_core *c, int threads, uint32_t *px, rs_sample *smp,
                               rs_error *e);
 } rs_door;
