@@ -23,6 +23,7 @@
 #define RS_BASE_COMPARE_DIFF_H
 
 #include <stddef.h>
+#include <stdint.h>
 
 #include "core/door.h"
 
@@ -49,11 +50,13 @@ typedef struct rs_cmp {
     long long count[RS_CMP_KINDS]; /* pixels with bit 1 << i */
     long long differ;            /* pixels with any bit */
     int first_x, first_y;        /* the first of them in scan order; −1, −1 if none */
+    uint32_t *px;                /* the left's picture, Tx·Ty pixels 0x00RRGGBB (the map's) */
 } rs_cmp;
 
 /* Renders both sides' whole frames (the door's frame_pixels, `threads`
  * threads each) and compares them into *d (free with rs_cmp_free). The
- * cores do not move. RS_OK; RS_ERR_USAGE if the screens differ in size;
+ * cores do not move, and may step meanwhile on another thread, but keep
+ * their readings. RS_OK; RS_ERR_USAGE if the screens differ in size;
  * RS_ERR_NOMEM. On failure *d is empty and e says why. */
 rs_status rs_cmp_make(rs_cmp *d, rs_cmp_side a, rs_cmp_side b, int threads, rs_error *e);
 
@@ -94,5 +97,13 @@ typedef struct rs_cmp_quantity {
  * if none differs; RS_ERR_USAGE for a pixel off the screen; RS_ERR_NOMEM. */
 rs_status rs_cmp_first_quantity(rs_cmp_side a, rs_cmp_side b, int x, int y, rs_cmp_quantity *q,
                                 rs_error *e);
+
+/* Every quantity that differs at pixel (x, y), in the same order and by
+ * the same rule as rs_cmp_first_quantity, each handed to fn(ctx, q) (what
+ * the equations panels mark on both sides); fn returns 0 to stop. RS_OK,
+ * or an error as rs_cmp_first_quantity's. */
+rs_status rs_cmp_each_quantity(rs_cmp_side a, rs_cmp_side b, int x, int y,
+                               int (*fn)(void *ctx, const rs_cmp_quantity *q), void *ctx,
+                               rs_error *e);
 
 #endif
