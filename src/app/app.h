@@ -19,9 +19,22 @@ int rs_app_main(int argc, char **argv);
 struct rs_student_view;
 void rs_app_set_student(const struct rs_student_view *s);
 
+/* raystep compare's window (compare_window.h is its entry): rs_app_open
+ * for two columns, sides[0] the left, sides[1] the right (core/options.h;
+ * precision −1: the program's default), both driven by one cursor; argv
+ * holds the scene and the window's options as rs_app_main takes them, and
+ * any reading option in it is the left's before sides[0]. */
+typedef struct rs_app rs_app;
+struct rs_options;
+int rs_app_open_compare(rs_app **out, int argc, char **argv, const struct rs_options *sides);
+/* Column side's core (0 the left, as rs_app_core; 1 the right) and its door;
+ * NULL for side 1 in a window that compares nothing. */
+struct rs_core;
+struct rs_door;
+struct rs_core *rs_app_side_core(rs_app *a, int side, const struct rs_door **door);
+
 /* ---- the loop, one iteration at a time (for tests and other hosts) ------- */
 
-typedef struct rs_app rs_app;
 struct rs_action;
 struct rs_core;
 struct rs_door;

@@ -11,6 +11,7 @@
 
 #include "door_app.h"
 #include "door_check.h"
+#include "door_compare.h"
 #include "door_core.h"
 #include "door_lesson.h"
 #include "door_render.h"
@@ -255,6 +256,8 @@ const rs_door rs_door_this = {
     /* ---- what a frame cost ---- */
     .shot_cost = rs_door_render_shot_cost,
     .cost = rs_door_render_core_cost,
+    /* ---- for compare ---- */
+    .frame_pixels = rs_door_compare_frame,
 };
 
 /* Before main: the program finds this precision's door in rs_doors. The

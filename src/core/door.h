@@ -275,6 +275,17 @@ typedef struct rs_door {
      * RS_OK, or RS_ERR_NOMEM with e set and *m holding nothing. */
     rs_status (*shot_cost)(const rs_shot *s, rs_formula f, rs_cost_map *m, rs_error *e);
     rs_status (*cost)(const rs_core *c, rs_cost_map *m, rs_error *e);
+    /* ---- for compare ---- */
+    /* c's whole frame at full speed in c's reading and formula, row by row:
+     * each pixel's colour (0x00RRGGBB, as render writes it) into px and the
+     * ray the scan builds for it, its nearest object and hit point
+     * (precision.h's rs_sample) into smp, Tx·Ty of each; the colours on
+     * `threads` threads (≤ 1: the calling thread). c does not move; it
+     * reads only c's scene, camera and formula, so it may run on another
+     * thread while c steps, but not across a change of reading. RS_OK, or
+     * RS_ERR_NOMEM with e set. */
+    rs_status (*frame_pixels)(const rs_core *c, int threads, uint32_t *px, rs_sample *smp,
+                              rs_error *e);
 } rs_door;
 
 /* The door of precision p, or NULL if the program holds no core of that
