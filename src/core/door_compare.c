@@ -47,7 +47,7 @@ rs_status rs_door_compare_frame(const rs_core *c, int threads, uint32_t *px, rs_
         rs_image im;
         if (rs_image_init(&im, cam->d.Tx, cam->d.Ty, e) != RS_OK)
             return RS_ERR_NOMEM;
-        const rs_render_opts o = {threads, NULL, NULL};
+        const rs_render_opts o = {threads, NULL, NULL, 0};
         const rs_status st = rs_render_with(&c->scene, cam, c->dbg.formula, &im, NULL, &o);
         if (st != RS_OK) {
             rs_image_free(&im);
