@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "num.h"
+#include "tree_build.h"
 
 /* Digits of the substituted equations' numbers in a JSON trace: every
  * digit of this precision, and at least as many as round-trip a double. */
@@ -150,10 +151,16 @@ rs_status rs_door_trace_pixel(rs_core *c, int x, int y, int eq_digits, rs_trace_
     o->nsec = st->nsec;
     for (int i = 0; i < st->nsec && i < RS_SECONDARY_MAX; i++)
         copy_secondary(&st->sec[i], &o->sec[i]);
+    o->tree = malloc(sizeof *o->tree);
+    if (!o->tree)
+        return rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory");
+    rs_tree_current(st, o->tree);
     const int n = st->scene->nobjects;
     o->objects = calloc((size_t)n + 1, sizeof *o->objects);
-    if (!o->objects)
+    if (!o->objects) {
+        rs_door_trace_free(o);
         return rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory");
+    }
     const int digits = eq_digits > 0 ? eq_digits : EQ_DIGITS;
     for (int k = 0; k < n; k++, o->nobjects++)
         if (copy_record(&st->trace[k], digits, &o->objects[k], e) != RS_OK) {
@@ -169,5 +176,7 @@ void rs_door_trace_free(rs_trace_report *o)
         free_record(&o->objects[k]);
     free(o->objects);
     o->objects = NULL;
+    free(o->tree);
+    o->tree = NULL;
     o->nobjects = 0;
 }

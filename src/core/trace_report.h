@@ -15,6 +15,7 @@
 #include <stdint.h>
 
 #include "step.h"
+#include "tree.h"
 
 /* A number of the core's precision, exactly: hi + lo. */
 typedef struct rs_tnum {
@@ -81,6 +82,7 @@ typedef struct rs_trace_report {
     rs_ray_counts rays;  /* rays cast for this pixel alone */
     int nsec;            /* secondary rays cast (the first RS_SECONDARY_MAX in sec) */
     rs_trace_sec sec[RS_SECONDARY_MAX];
+    rs_tree *tree;       /* why this colour: the pixel's ray tree and its terms (tree.h) */
 } rs_trace_report;
 
 #endif

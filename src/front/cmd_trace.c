@@ -21,6 +21,7 @@
 #include "core/options.h"
 #include "core/trace_report.h"
 #include "base/i18n.h"
+#include "front/trace_tree.h"
 
 #define TEXT_DIGITS 6  /* significant digits in the readable form */
 #define JSON_DIGITS 17 /* enough for every double to round-trip */
@@ -368,6 +369,8 @@ static int emit_json(const pixel_run *p)
     json_object_set_new(root, "secondary", sec);
     if (st->nsec > RS_SECONDARY_MAX)
         json_object_set_new(root, "secondary_not_listed", json_integer(st->nsec - RS_SECONDARY_MAX));
+    json_object_set_new(root, "tree", rs_trace_tree_json(st->tree));
+    json_object_set_new(root, "colour_sum", rs_trace_tree_sum_json(st->tree));
 
     const int ok = write_json(root);
     json_decref(root);
@@ -743,6 +746,7 @@ static int emit_text(const pixel_run *p)
         }
         putchar('\n');
     }
+    rs_trace_tree_text(st->tree);
     return fflush(stdout) == 0;
 }
 
