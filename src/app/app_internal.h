@@ -100,6 +100,7 @@ rs_status rs_app_apply_export(rs_app *a, const rs_input *in);    /* app_export.c
 rs_status rs_app_apply_precision(rs_app *a, const rs_input *in); /* app_prec.c: Shift+P */
 rs_status rs_app_next_divergence(rs_app *a, const rs_input *in); /* app_student.c: D, the next pixel that differs */
 rs_status rs_app_apply_as_written(rs_app *a, const rs_input *in); /* app_reading.c: W, the lecture as printed / back */
+rs_status rs_app_tree_node(rs_app *a, const rs_input *in); /* app_tree.c: a click on a ray of the tree */
 
 /* ---- the status bar (app_note.c) ---------------------------------------------- */
 

@@ -93,6 +93,7 @@ rs_status rs_app_apply_view(rs_app *a, const rs_input *in)
     case RS_CMD_ERROR_VIEW: v->error_view = !v->error_view; break;
     case RS_CMD_EQ_COMPARE: v->eq_compare = !v->eq_compare; break;
     case RS_CMD_BOXES: v->show_boxes = !v->show_boxes; break;
+    case RS_CMD_TREE: v->show_tree = !v->show_tree; break;
     case RS_CMD_LANGUAGE:
         v->lang = (v->lang + 1) % rs_lang_count();
         rs_lang_set(v->lang); /* messages formatted outside the panels follow */

@@ -127,6 +127,10 @@ const rs_command rs_commands[] = {
         K("X", SDLK_x, 0)),
     WIN(RS_CMD_BOXES, "show-boxes", 0, 0, W, VW, "H",
         N_("the hierarchy's boxes the ray enters (512 spheres or more)"), K("H", SDLK_h, 0)),
+    WIN(RS_CMD_TREE, "ray-tree", 0, 0, W, VW, "Y",
+        N_("why this colour: the pixel's ray tree and each term's share"), K("Y", SDLK_y, 0)),
+    WIN(RS_CMD_TREE_NODE, "tree-node", 1, 1, W, rs_app_tree_node, N_("click a ray"),
+        N_("in the ray tree: step to the sub-step that casts it"), {0}),
     WIN(RS_CMD_VIEW_PRESET, "view-preset", 0, 1, WL, VW, "V  R", N_("next preset view / reset"),
         K("V", SDLK_v, 0)),
     WIN(RS_CMD_VIEW_RESET, "view-reset", 0, 0, WL, VW, NULL, NULL, K("R", SDLK_r, 0)),
@@ -246,6 +250,7 @@ static int set_arg(const rs_command *c, rs_input *in, int i, const char *text)
     switch (c->id) {
     case RS_CMD_MAXIMIZE:
     case RS_CMD_VIEW_PRESET:
+    case RS_CMD_TREE_NODE:
         if (v != floor(v) || fabs(v) > INT_MAX - 1)
             return 0; /* a whole number that an int holds */
         in->index = (int)v;

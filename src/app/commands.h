@@ -57,6 +57,8 @@ typedef enum rs_cmd_id {
     RS_CMD_EXPORT_RANGE,    /* the steps from the mark to here */
     RS_CMD_QUIT,            /* index 1 (Esc): close the help, fullscreen, a maximised panel,
                                then ask before quitting a scan under way */
+    RS_CMD_TREE,            /* why this colour: the pixel's ray tree in the equations' place, or not */
+    RS_CMD_TREE_NODE,       /* to the sub-step that casts ray `index` of the tree (a click on its row) */
     /* the presenter's */
     RS_CMD_NEXT,   /* the lesson's next step */
     RS_CMD_BACK,   /* the step before */

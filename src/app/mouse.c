@@ -10,11 +10,22 @@
 #define ORBIT_PER_UNIT 0.01 /* radians of orbit per window unit dragged */
 
 /* A press and release in the same place of the picture: the left button runs
- * to the pixel under it, the right one toggles its breakpoint. */
+ * to the pixel under it, the right one toggles its breakpoint; in the ray
+ * tree (Y), the left button steps to the sub-step of the ray under it. */
 static int click(const rs_pointer *p, int button, const rs_view *v, double w, double h,
                  rs_input *in)
 {
     int x, y;
+    if (!p->dragged && button == SDL_BUTTON_LEFT && v->show_tree && p->panel == RS_PANEL_EQUATIONS) {
+        /* a ray of the tree: to the sub-step that casts it */
+        const int node = rs_tree_pick(rs_layout_view_panel(v, w, h, RS_PANEL_EQUATIONS), v, p->x, p->y);
+        if (node < 0)
+            return 0;
+        *in = rs_input_of((rs_action){.kind = RS_ACT_NONE, .x = -1, .y = -1, .index = -1});
+        in->id = RS_CMD_TREE_NODE;
+        in->index = node;
+        return 1;
+    }
     if (p->dragged || p->panel != RS_PANEL_IMAGE ||
         (button != SDL_BUTTON_LEFT && button != SDL_BUTTON_RIGHT) ||
         !rs_pick_pixel(v, rs_layout_view_panel(v, w, h, RS_PANEL_IMAGE), p->x, p->y, &x, &y))

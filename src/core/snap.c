@@ -13,6 +13,7 @@
 #include <string.h>
 
 #include "accel.h"
+#include "tree_build.h"
 
 static dvec3 dv(vec3 v) { return d3((double)v.x, (double)v.y, (double)v.z); }
 static dcolor dc(rs_color c) { return (dcolor){(double)c.r, (double)c.g, (double)c.b}; }
@@ -410,7 +411,11 @@ rs_status rs_snap_fill(rs_snap *o, const rs_stepper *st, rs_error *e)
         fill_secondary(&o->sec[i], &st->sec[i]);
     fill_boxes(o, st);
     fill_hit(o, st);
-    return RS_OK;
+    if (!o->tree && !(o->tree = malloc(sizeof *o->tree))) {
+        o->scene = NULL;
+        return rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory");
+    }
+    return rs_tree_current(st, o->tree);
 }
 
 rs_status rs_snap_fill_from(rs_snap *o, const void *stepper, rs_error *e)

@@ -21,6 +21,7 @@
 #include <stdint.h>
 
 #include "step.h"
+#include "tree.h"
 
 /* A point or direction in scene space, as the panels draw it. */
 typedef struct dvec3 {
@@ -246,6 +247,8 @@ typedef struct rs_snap {
     int hit;                    /* its object, −1 for none */
     double hit_s;
     dvec3 hit_normal;
+    rs_tree *tree;              /* why this colour: the current pixel's ray tree and its
+                                 * terms (tree.h), its x −1 before the first pixel */
 } rs_snap;
 
 /* How a host's core fills a snapshot of its position: a door the layers

@@ -15,6 +15,7 @@ void rs_snap_free(rs_snap *s)
     free(s->scene_part.strokes);
     free(s->scene_part.corners);
     free(s->records);
+    free(s->tree);
     memset(s, 0, sizeof *s);
 }
 

@@ -339,5 +339,8 @@ rs_status rs_tree_current(const rs_stepper *st, rs_tree *t)
     int x = -1, y = -1;
     if (st && st->scene)
         rs_stepper_current(st, &x, &y);
-    return rs_tree_build(st, x, y, st ? st->V : (vec3){0, 0, 0}, t);
+    const rs_status r = rs_tree_build(st, x, y, st ? st->V : (vec3){0, 0, 0}, t);
+    if (t->x >= 0)
+        t->begin = rs_stepper_pixel_begin(st, x, y);
+    return r;
 }

@@ -95,6 +95,7 @@ typedef struct rs_tree {
     double Y_encoded;  /* the encoding of Y: how bright that light looks */
     uint32_t color;    /* the pixel written, 0xRRGGBB */
     long long steps;   /* the pixel's sub-steps, as the tree counts them */
+    long long begin;   /* the position of its first sub-step (rs_tree_current; else 0) */
     rs_tree_node nodes[RS_TREE_NODES];
     rs_tree_term terms[RS_TREE_TERMS];
 } rs_tree;

@@ -64,6 +64,10 @@ static int place(const eq_box *box, int n, double room, int cols, int *col, doub
 
 void rs_draw_equations_page(cairo_t *cr, rs_rect r, const rs_view *v, int object)
 {
+    if (v->show_tree) { /* export --panel tree: why this colour, in the equations' place */
+        rs_draw_tree(cr, r, v);
+        return;
+    }
     const rs_theme *t = rs_theme_get(v->theme);
     rs_rect in = rs_panel_frame(cr, r, v, RS_TR(v, "The ray and the objects"));
     const double cmp_h = rs_compare_height(r, v);

@@ -83,6 +83,10 @@ static void more_note(cairo_t *cr, rs_rect in, double y, double px, const rs_vie
  */
 void rs_draw_equations(cairo_t *cr, rs_rect r, const rs_view *v)
 {
+    if (v->show_tree) { /* Y: why this colour, in the equations' place */
+        rs_draw_tree(cr, r, v);
+        return;
+    }
     const rs_theme *t = rs_theme_get(v->theme);
     rs_rect in = rs_panel_frame(cr, r, v, RS_TR(v, "The ray and the objects"));
     const double cmp_h = rs_compare_height(r, v); /* C: two precisions side by side, on top */

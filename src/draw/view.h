@@ -169,6 +169,8 @@ typedef struct rs_view {
     double window_em; /* the window's text size, before font_scale, that every panel's text
                          is sized from (rs_draw_window sets it); 0: each panel's own */
     rs_conceal conceal; /* a lesson's prediction: what stays hidden until its reveal; zero: nothing */
+    int show_tree;      /* Y: the equations' place shows why this colour, the pixel's ray tree,
+                           and the schematic draws the tree's rays over the rest, dimmed */
 } rs_view;
 
 /* The snapshot the panels draw from: v->snap, or one v->fill fills from
@@ -264,5 +266,27 @@ int rs_pick_pixel(const rs_view *v, rs_rect panel, double mx, double my, int *x,
 /* Changes v->zoom by factor k keeping the picture point under (mx, my) fixed:
  * mouse-wheel zoom in the image panel. */
 void rs_view_zoom_at(rs_view *v, rs_rect panel, double mx, double my, double k);
+
+/* ---- why this colour (panel_tree.c) ----------------------------------------- */
+/* The current pixel's ray tree (the snapshot's tree, core/tree.h): each ray
+ * with the terms it adds and their shares of the pixel, the sum in linear
+ * light and the sRGB encoding last. v->show_tree draws it in the equations'
+ * place; export --panel tree alone. */
+void rs_draw_tree(cairo_t *cr, rs_rect r, const rs_view *v);
+
+/* One row of the tree panel: ray `node`, or its term `term` (−1: the ray's own row). */
+typedef struct rs_tree_row {
+    int node, term;
+} rs_tree_row;
+
+/* The rows the tree panel drawn in r shows, at most max, in order; *more
+ * says how many did not fit. */
+int rs_tree_rows(rs_rect r, const rs_view *v, rs_tree_row *rows, int max, int *more);
+
+/* The ray of the tree panel drawn in r whose row is under (x, y), −1 for none. */
+int rs_tree_pick(rs_rect r, const rs_view *v, double x, double y);
+
+/* The colour a ray kind is drawn in, in the tree panel and the figure. */
+uint32_t rs_tree_kind_rgb(const rs_view *v, int kind);
 
 #endif

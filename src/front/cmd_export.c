@@ -48,6 +48,7 @@ typedef struct export_args {
     int every_given;
     int format_given, scale_given; /* --format and --scale were on the command line */
     int object;                    /* --object K: the equations panel's one object, −1: all */
+    int tree;                      /* --panel tree: why this colour, the pixel's ray tree */
     double fps;                    /* --fps N: a GIF's frames a second, 0 if not given */
     /* A figure for a slide: --figure and the options only it takes. */
     int figure;                /* --figure */
@@ -84,7 +85,7 @@ static const char *value_of(const char *name, int argc, char **argv, int *i, int
 static const char *allowed_values(const char *opt)
 {
     static const char *const sets[][2] = {
-        {"--panel", "image, schematic, code, equations, all"},
+        {"--panel", "image, schematic, code, equations, tree, all"},
         {"--format", "png, svg, pdf, gif"},
         {"--every", "sub, pixel, row"},
         {"--theme", "light, dark"},
@@ -168,7 +169,9 @@ static int take_value(export_args *a, int argc, char **argv, int *i)
             goto bad;
         a->format_given = 1;
     } else if ((v = value_of("--panel", argc, argv, i, &missing))) {
-        if ((a->panel = rs_export_panel_parse(v)) == -2)
+        /* the ray tree is drawn in the equations' place, as the window shows it (Y) */
+        a->tree = strcmp(v, "tree") == 0;
+        if ((a->panel = a->tree ? RS_PANEL_EQUATIONS : rs_export_panel_parse(v)) == -2)
             goto bad;
     } else if ((v = value_of("--size", argc, argv, i, &missing))) {
         int w, h;
@@ -469,6 +472,7 @@ static int write_pages(const export_args *a, const rs_door *door, rs_core *core,
 {
     rs_export_opts o = {(rs_format)a->format, a->panel, a->w, a->h, a->scale, a->range != NULL,
                         title_of(a->scene), a->force};
+    v->show_tree = a->tree;
     if (o.w <= 0)
         rs_export_default_size(a->panel, &o.w, &o.h);
     rs_export *x;
