@@ -83,6 +83,7 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     if (have_ray)
         rs_sch_draw_student(cr, &f, pr);
     rs_sch_draw_secondary(cr, &f);
+    rs_sch_draw_tree(cr, &f); /* Y: the pixel's ray tree, the rest dimmed */
     if (v->show_boxes && have_ray)
         rs_sch_draw_boxes(cr, &f, v);
 

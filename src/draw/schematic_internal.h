@@ -298,4 +298,8 @@ void rs_sch_draw_secondary(cairo_t *cr, rs_figure *f);
 /* The hierarchy's boxes that the current ray enters. */
 void rs_sch_draw_boxes(cairo_t *cr, rs_figure *f, const rs_view *v);
 
+/* Why this colour (v->show_tree): the pixel's whole ray tree in its kinds'
+ * colours over the rest, dimmed (schematic_tree.c). */
+void rs_sch_draw_tree(cairo_t *cr, rs_figure *f);
+
 #endif

@@ -42,7 +42,8 @@ void rs_sch_draw_secondary(cairo_t *cr, rs_figure *f)
             rs_sch_label(f, q, (pt){q.x, q.y + f->em}, RS_ROLE_OBJECT, m);
             rs_sch_names(f, mark);
         }
-    for (int i = 0; i < s->nsec && i < RS_SECONDARY_MAX; i++) {
+    /* with the ray tree shown (Y) its rays are drawn instead (schematic_tree.c) */
+    for (int i = 0; i < s->nsec && i < RS_SECONDARY_MAX && !f->v->show_tree; i++) {
         const rs_snap_secondary *r = &s->sec[i];
         if (r->sample != s->sample && s->phase != RS_PHASE_WRITE)
             continue;
