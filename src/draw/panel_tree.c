@@ -284,7 +284,7 @@ void rs_draw_tree(cairo_t *cr, rs_rect r, const rs_view *v)
     rs_tree_rgb_text(t->sum, 4, v->lang, val, sizeof val);
     snprintf(buf, sizeof buf, "%s = %s", val, sh);
     row(cr, &f, lx, y, px, th->fg,
-        t->linear ? RS_TR(v, "the sum of the terms, linear") : RS_TR(v, "the sum of the terms, as written"),
+        t->linear ? RS_TR(v, "Σ terms, linear") : RS_TR(v, "Σ terms, as written"),
         buf, NULL, 0, 0);
     y += lh;
     rs_tree_num_text(t->Y, 4, v->lang, num, sizeof num);
@@ -305,12 +305,12 @@ void rs_draw_tree(cairo_t *cr, rs_rect r, const rs_view *v)
         y += lh;
         rs_tree_rgb_text(t->encoded, 4, v->lang, val, sizeof val);
         snprintf(buf, sizeof buf, "%s = #%06x", val, (unsigned)t->color);
-        row(cr, &f, lx, y, px, th->fg, RS_TR(v, "sRGB-encoded, the last step"), buf, NULL, 0, 0);
+        row(cr, &f, lx, y, px, th->fg, RS_TR(v, "encoded to sRGB"), buf, NULL, 0, 0);
         y += lh;
         char enc[48];
         rs_tree_num_text(t->Y_encoded, 4, v->lang, enc, sizeof enc);
         snprintf(buf, sizeof buf, "%s → %s", num, enc);
-        row(cr, &f, lx, y, px, th->fg, RS_TR(v, "Y sRGB-encoded: how bright it looks"), buf, NULL, 0, 0);
+        row(cr, &f, lx, y, px, th->fg, RS_TR(v, "Y encoded: how bright"), buf, NULL, 0, 0);
     }
     cairo_restore(cr);
 }

@@ -129,7 +129,7 @@ void rs_trace_tree_text(const rs_tree *t)
         line(0, _("antialiasing: each sample's terms averaged"), n, "");
     }
     rs_tree_rgb_text(t->sum, 4, L, a, sizeof a);
-    line(0, t->linear ? _("the sum of the terms, linear") : _("the sum of the terms, as written"), a,
+    line(0, t->linear ? _("Σ terms, linear") : _("Σ terms, as written"), a,
          "100.0 %");
     rs_tree_rgb_text(t->value, 4, L, a, sizeof a);
     rs_tree_num_text(t->Y, 4, L, b, sizeof b);
@@ -143,6 +143,6 @@ void rs_trace_tree_text(const rs_tree *t)
     rs_tree_rgb_text(t->encoded, 4, L, a, sizeof a);
     rs_tree_num_text(t->Y_encoded, 4, L, c, sizeof c);
     snprintf(y, sizeof y, "%s → %s", b, c);
-    line(0, _("sRGB-encoded, the last step"), a, "");
-    line(0, _("Y sRGB-encoded: how bright it looks"), y, "");
+    line(0, _("encoded to sRGB"), a, "");
+    line(0, _("Y encoded: how bright"), y, "");
 }
