@@ -129,8 +129,8 @@ void rs_trace_tree_text(const rs_tree *t)
         line(0, _("antialiasing: each sample's terms averaged"), n, "");
     }
     rs_tree_rgb_text(t->sum, 4, L, a, sizeof a);
-    line(0, t->linear ? _("Σ terms, linear") : _("Σ terms, as written"), a,
-         "100.0 %");
+    rs_tree_share_text(t->Y > 0 ? 1000 : -1, L, c, sizeof c);
+    line(0, t->linear ? _("Σ terms, linear") : _("Σ terms, as written"), a, c);
     rs_tree_rgb_text(t->value, 4, L, a, sizeof a);
     rs_tree_num_text(t->Y, 4, L, b, sizeof b);
     char y[96];
