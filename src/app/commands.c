@@ -129,7 +129,7 @@ const rs_command rs_commands[] = {
         N_("the hierarchy's boxes the ray enters (512 spheres or more)"), K("H", SDLK_h, 0)),
     WIN(RS_CMD_TREE, "ray-tree", 0, 0, W, VW, "Y",
         N_("why this colour: the pixel's ray tree and each term's share"), K("Y", SDLK_y, 0)),
-    WIN(RS_CMD_TREE_NODE, "tree-node", 1, 1, W, rs_app_tree_node, N_("click a ray"),
+    WIN(RS_CMD_TREE_NODE, "tree-node", 1, 1, W, rs_app_tree_node, N_("click"),
         N_("in the ray tree: step to the sub-step that casts it"), {0}),
     WIN(RS_CMD_VIEW_PRESET, "view-preset", 0, 1, WL, VW, "V  R", N_("next preset view / reset"),
         K("V", SDLK_v, 0)),

@@ -15,7 +15,7 @@ SHARED="RAYSTEP raystep valgrind as no decimal incremental vertical virtual slid
   Po Pa UP VV DXTV DYTV DXTF DYTF VV0 VV1 RX RY Tx Ty alpha tan png svg pdf zoom null
   float double long quad
   x y z s V P H W CPU CSV interface stderr terminal
-  cm mm pt dpi"
+  cm mm pt dpi linear sRGB"
 n=0
 ok() { n=$((n + 1)); echo "ok $n - $1"; }
 no() { n=$((n + 1)); echo "not ok $n - $1"; }
