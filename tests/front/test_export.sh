@@ -153,7 +153,7 @@ conflicts() {
 # a bad value of a fixed set lists the set; a missing folder is named
 messages() {
   ex -o "$T/x.png" --panel schematics 2>&1 |
-    grep -qF "export: --panel: bad value 'schematics'; valid: image, schematic, code, equations, all" &&
+    grep -qF "export: --panel: bad value 'schematics'; valid: image, schematic, code, equations, tree, all" &&
   ex -o "$T/x.png" --every=col 2>&1 | grep -qF "; valid: sub, pixel, row" &&
   ex -o "$T/x.png" --theme grey 2>&1 | grep -qF "; valid: light, dark" &&
   ex -o "$T/missing/dir/a.png" 2>&1 | grep -qF "missing/dir/a.png: cannot write: the folder $T/missing/dir does not exist" &&
