@@ -1,7 +1,7 @@
 /*
  * api_view.c — lesson: how the lesson's view shows the debugger: the
  * schematic's preset, angles, zoom and highlighted vectors, the help
- * (view{}), and the hierarchy's boxes (show_boxes()).
+ * (view{}), the hierarchy's boxes (show_boxes()) and the ray tree (show_tree()).
  */
 #include <math.h>
 #include <string.h>
@@ -133,7 +133,19 @@ static int l_show_boxes(lua_State *L)
     return 0;
 }
 
+/* show_tree(true | false): why this colour, the current pixel's ray tree
+ * with each term's share, in the equations' place, as key Y does;
+ * show_tree() is show_tree(true). */
+static int l_show_tree(lua_State *L)
+{
+    rs_lesson *l = self(L);
+    l->view.show_tree = lua_isnoneornil(L, 1) ? 1 : lua_toboolean(L, 1);
+    l->touched = 1;
+    return 0;
+}
+
 const luaL_Reg rs_api_view_fns[] = {
     {"view", l_view},  {"show_boxes", l_show_boxes},
+    {"show_tree", l_show_tree},
     {NULL, NULL},
 };

@@ -223,6 +223,20 @@ Test(lesson, show_boxes_draws_the_boxes_a_ray_enters)
     rs_lesson_close(l);
 }
 
+/* show_tree() shows why this colour on its slide, and show_tree(false)
+ * the equations again on the next. */
+Test(lesson, show_tree_shows_why_this_colour)
+{
+    rs_lesson *l = open_lesson("tests/lesson/fixtures/tree.lua", RS_LANG_EN);
+    rs_error e;
+    cr_assert_eq(rs_lesson_run(l, NULL, NULL, &e), RS_OK, "%s", e.msg);
+    cr_assert_eq(rs_lesson_goto(l, 0, &e), RS_OK, "%s", e.msg);
+    cr_expect(rs_lesson_view(l)->show_tree, "show_tree() shows the tree");
+    cr_assert_eq(rs_lesson_goto(l, 1, &e), RS_OK, "%s", e.msg);
+    cr_expect(!rs_lesson_view(l)->show_tree, "show_tree(false) hides it");
+    rs_lesson_close(l);
+}
+
 /* camera("NAME") goes to the camera's step by the lecture's name, camera()
  * names the step shown, and a vector not built yet cannot be expected
  * (camera.lua's own assertions, every one of which fails the run). */
