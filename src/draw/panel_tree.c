@@ -264,6 +264,9 @@ void rs_draw_tree(cairo_t *cr, rs_rect r, const rs_view *v)
     if (more > 0) {
         snprintf(buf, sizeof buf, RS_NTR(v, "… %d more row", "… %d more rows", more), more);
         row(cr, &c, in.x + px * 0.4, y, px, th->muted, buf, NULL, NULL, 0, 0);
+    } else if (t->truncated) { /* the core kept RS_TREE_NODES rays: the sum is short of the value */
+        row(cr, &c, in.x + px * 0.4, y, px, th->muted,
+            RS_TR(v, "(more rays than the tree keeps: the rest are left out)"), NULL, NULL, 0, 0);
     }
     /* the sum, at the foot: always shown, the values right-aligned */
     y = fmax(y + lh, in.y + in.h - px * 0.3 - foot_lines(t) * lh);

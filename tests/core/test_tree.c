@@ -263,3 +263,18 @@ Test(tree, black_pixel_has_no_share)
     cr_assert_eq(tree.terms[0].tenths, -1);
     done();
 }
+
+/* More rays than the tree keeps (100 samples of a primary ray and its 5
+ * shadow rays: 600 > RS_TREE_NODES): the rest are left out and said to
+ * be, and the colour is still the pixel's. */
+Test(tree, too_many_rays_are_left_out_and_said)
+{
+    build("observer 0 0 5\ntarget 0 0 0\nangle 40\nscreen 1 1\nbackground 0 0 0\n"
+          "effects lambert shadows antialias 10\nambient 0.1\n"
+          "light position 0 0 10\nlight position 1 0 10\nlight position 2 0 10\n"
+          "light position 3 0 10\nlight position 4 0 10\n"
+          "plane point 0 0 0 normal 0 0 1 color 0.5 0.5 0.5\n");
+    cr_assert_eq(tree.nnodes, RS_TREE_NODES);
+    cr_assert_eq(tree.truncated, 1);
+    done();
+}
