@@ -186,7 +186,7 @@ static void row(cairo_t *cr, const columns *c, double x, double y, double px, ui
         rs_text_escape(value, e, sizeof e);
         snprintf(m, sizeof m, strike ? "<s>%s</s>" : "%s", e);
         const double ve = fmin(end, c->value_end);
-        end = ve - put(cr, ve, y, px * 0.92, RS_FONT_MONO, rgb, m, 1, 0) - c->gap;
+        end = ve - put(cr, ve, y, px, RS_FONT_MONO, rgb, m, 1, 0) - c->gap;
     }
     rs_text_escape(label, e, sizeof e);
     put(cr, x, y, px, RS_FONT_SANS, rgb, e, 0, fmax(end - x, px * 2));
@@ -222,7 +222,7 @@ void rs_draw_tree(cairo_t *cr, rs_rect r, const rs_view *v)
     /* the values' column where the panel has room for it beside the labels */
     columns c = {0, in.x + in.w - px * 0.4, px * 0.8};
     const double share_w = width_of(cr, RS_FONT_MONO, px, "<b>100.0 %</b>");
-    const double value_w = width_of(cr, RS_FONT_MONO, px * 0.92, "(0.0000, 0.0000, 0.0000)");
+    const double value_w = width_of(cr, RS_FONT_MONO, px, "(0.0000, 0.0000, 0.0000)");
     if (in.w - share_w - value_w - 2 * c.gap > in.w * 0.4)
         c.value_end = c.right - share_w - c.gap;
     char buf[192], val[96], sh[48];

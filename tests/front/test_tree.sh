@@ -41,3 +41,9 @@ picture() { # export --panel tree ARGS... -o OUT: a file, whole
 check "export --panel tree: a PNG" picture tree.png
 check "export --panel tree --figure: a PDF figure" picture tree.pdf --figure --width 9cm
 check "export --panel trees: refused" sh -c "! $BIN export tests/front/tree/why.scene --panel trees -o $T/x.png 2>/dev/null && ! test -e $T/x.png"
+layout() { # the panel's texts: none over another, outside the panel or below the body size
+  "$BIN" export tests/front/tree/why.scene --pixel 14,16 --panel tree "$@" -o "$T/l.png" --layout-json "$T/l.json" &&
+  python3 tests/layout/check_layout.py "$T/l.json"
+}
+check "export --panel tree: its layout holds (800 × 600)" layout
+check "export --panel tree: its layout holds (900 × 820, Portuguese)" layout --size 900x820 --lang pt
