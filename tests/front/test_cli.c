@@ -489,7 +489,7 @@ Test(cli, trace_json_has_exactly_the_keys)
     const char *scene = write_file("a.scene", scene_text);
     json_t *j = trace_json(scene, "20,8", NULL);
     KEYS(j, "camera", "ray", "objects", "hit", "color", "rays", "secondary", "reading", "pixel",
-         "scene");
+         "scene", "tree", "colour_sum");
     KEYS(json_object_get(j, "camera"), "Po", "Pa", "alpha", "Tx", "Ty", "UP", "VV", "DXTV",
          "DYTV", "RX", "RY", "DXTF", "DYTF", "VV1", "VV0");
     KEYS(json_object_get(j, "ray"), "origin", "V");
