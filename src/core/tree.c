@@ -238,22 +238,27 @@ static void shares(builder *b, real Y)
     real frac[RS_TREE_TERMS];
     for (int i = 0; i < t->nterms; i++) {
         rs_tree_term *o = &t->terms[i];
-        if (!(Y > 0)) {
+        const real p = Y > 0 ? 100 * b->Y[i] / Y : 0;
+        /* no share of a black pixel, nor of one whose light is not a number;
+         * a removed term's past a billion tenths is shown as that */
+        if (!(Y > 0 && isfinite(Y)) || !(p >= 0)) {
             o->share = NAN;
             o->tenths = -1;
+            frac[i] = -1;
             continue;
         }
-        const real p = 100 * b->Y[i] / Y;
         o->share = (double)p;
-        o->tenths = o->removed ? (int)(p * 10 + (real)0.5) : (int)(p * 10);
+        const real q = o->removed ? p * 10 + (real)0.5 : p * 10;
+        o->tenths = q < (real)1e9 ? (int)q : 1000000000;
         frac[i] = p * 10 - (real)o->tenths;
         if (!o->removed)
             floors += o->tenths;
     }
-    for (long long left = Y > 0 ? 1000 - floors : 0; left > 0; left--) {
+    const int shown = Y > 0 && isfinite(Y);
+    for (long long left = shown ? 1000 - floors : 0; left > 0; left--) {
         int best = -1;
         for (int i = 0; i < t->nterms; i++)
-            if (!t->terms[i].removed && (best < 0 || frac[i] > frac[best]))
+            if (!t->terms[i].removed && t->terms[i].tenths >= 0 && (best < 0 || frac[i] > frac[best]))
                 best = i;
         if (best < 0)
             break;
@@ -261,12 +266,12 @@ static void shares(builder *b, real Y)
         frac[best] = -1; /* once each */
     }
     for (int i = 0; i < t->nnodes; i++) {
-        t->nodes[i].share = Y > 0 ? 0 : NAN;
-        t->nodes[i].tenths = Y > 0 ? 0 : -1;
+        t->nodes[i].share = shown ? 0 : NAN;
+        t->nodes[i].tenths = shown ? 0 : -1;
     }
-    for (int i = 0; Y > 0 && i < t->nterms; i++) {
+    for (int i = 0; shown && i < t->nterms; i++) {
         const rs_tree_term *o = &t->terms[i];
-        if (o->removed)
+        if (o->removed || o->tenths < 0)
             continue;
         for (int n = o->node; n >= 0; n = t->nodes[n].parent) {
             t->nodes[n].share += o->share;
