@@ -5,7 +5,8 @@
 # refractions, antialiasing's samples and a flat pixel, checked by
 # tests/front/tree/check_tree.py against the definition in docs/effects.md;
 # the readable form names a blocked light's removed term, in both languages;
-# export --panel tree writes a picture, figure mode and PDF included.
+# export --panel tree writes a picture, figure mode and PDF included, and
+# its layout, and the window's with Y, hold the layout rules (check_layout.py).
 # Prints TAP lines.
 BIN=${RAYSTEP:-build/raystep}
 TAP_NAME=tree . tests/tap.sh # $T, n and check
@@ -47,3 +48,10 @@ layout() { # the panel's texts: none over another, outside the panel or below th
 }
 check "export --panel tree: its layout holds (800 × 600)" layout
 check "export --panel tree: its layout holds (900 × 820, Portuguese)" layout --size 900x820 --lang pt
+window() { # the window with Y: the tree's panel and the figure's tree rays keep the layout rules
+  SDL_VIDEODRIVER=dummy "$BIN" tests/front/tree/why.scene --actions "run-to-pixel:14:16,ray-tree" \
+    --theme "$1" --size 1280x720 --screenshot "$T/w.png" --layout-json "$T/w.json" &&
+  python3 tests/layout/check_layout.py "$T/w.json"
+}
+check "the window with Y: its layout holds (dark)" window dark
+check "the window with Y: its layout holds (light)" window light
