@@ -10,7 +10,10 @@
 # change no byte, so the test compares with cmp, and a fixture stands in
 # for values worked out independently here only because what it guards is
 # that sameness (tests/app/test_precision.sh checks the digits' count and
-# their agreement with double's). Each line of tests/front/trace/cases is
+# their agreement with double's). The trace now ends with the pixel's ray
+# tree (docs/effects.md, "Why this colour"; a JSON's "tree" and
+# "colour_sum"): the fixtures end with it too, and what comes before it is
+# what they held before. Each line of tests/front/trace/cases is
 # FIXTURE ARGS...; to regenerate after a change meant to change the trace:
 #   while read -r f a; do build/raystep trace $a >tests/front/trace/$f; done <tests/front/trace/cases
 BIN=${RAYSTEP:-build/raystep}
