@@ -41,7 +41,8 @@ static void put_v(double *o, vec3 v)
     o[0] = (double)v.x, o[1] = (double)v.y, o[2] = (double)v.z;
 }
 
-/* A new ray cast by the sub-step `at`; −1 when the tree is full. */
+/* A new ray cast by the sub-step `at`; −1 when the tree is full or its
+ * parent was left out (the colour is still traced, the ray not kept). */
 static int add_node(builder *b, rs_ray_kind kind, int parent, int depth, int sample, vec3 P,
                     vec3 V, real w, long long at)
 {
