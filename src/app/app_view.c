@@ -100,6 +100,7 @@ rs_status rs_app_apply_view(rs_app *a, const rs_input *in)
         v->cost_view = !v->cost_view;
         v->error_view = v->cost_view ? 0 : v->error_view;
         break;
+    case RS_CMD_TREE: v->show_tree = !v->show_tree; break;
     case RS_CMD_LANGUAGE:
         v->lang = (v->lang + 1) % rs_lang_count();
         rs_lang_set(v->lang); /* messages formatted outside the panels follow */
