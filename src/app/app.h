@@ -19,6 +19,11 @@ int rs_app_main(int argc, char **argv);
 struct rs_student_view;
 void rs_app_set_student(const struct rs_student_view *s);
 
+/* raystep open: the state (base/state.h) the next window opens to, its
+ * view, breakpoints and step; s must outlive the opening. NULL: none. */
+struct rs_state;
+void rs_app_set_state(const struct rs_state *s);
+
 /* ---- the loop, one iteration at a time (for tests and other hosts) ------- */
 
 typedef struct rs_app rs_app;

@@ -108,10 +108,12 @@ int rs_app_open(rs_app **out, int argc, char **argv)
     rs_app_use_core(a);
     a->view.student = rs_app_student(); /* raystep check --debug, else NULL */
     a->view.help = rs_commands_help(&a->view.nhelp);
+    const int from_state = rs_app_open_state(a); /* raystep open: its view and step */
     if (a->o.theme >= 0)
         a->view.theme = (rs_theme_id)a->o.theme;
     /* --lang, else the environment (or the program's --lang, rs_lang_set) */
-    a->view.lang = a->o.lang >= 0 ? a->o.lang : rs_lang_current();
+    if (a->o.lang >= 0 || !from_state)
+        a->view.lang = a->o.lang >= 0 ? a->o.lang : rs_lang_current();
     rs_lang_set(a->view.lang);
     a->dirty = 1;
     if (!a->o.screenshot && !a->o.bench)
@@ -155,12 +157,14 @@ int rs_app_run(rs_app *a)
 {
     rs_error e;
     int status = 0;
+    /* a run the actions started goes on, as if time passed, to where it stops */
+    if (a->o.screenshot && rs_app_state(a)->running)
+        a->door->tick(a->core, 1e9);
+    if (a->o.save_state && rs_app_save_state(a, a->o.save_state) != 0)
+        return 1;
     if (a->o.bench) {
         rs_app_bench(a);
     } else if (a->o.screenshot) {
-        /* a run the actions started goes on, as if time passed, to where it stops */
-        if (rs_app_state(a)->running)
-            a->door->tick(a->core, 1e9);
         if (rs_app_draw(a, a->o.screenshot, &e) != RS_OK) {
             rs_app_report(&e);
             status = 1;

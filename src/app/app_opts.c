@@ -192,6 +192,8 @@ int rs_app_parse_opts(app_opts *o, int argc, char **argv)
                 goto bad;
             }
             o->export_format = (rs_format)f;
+        } else if ((v = value_of("--save-state", argc, argv, &i, &missing))) {
+            o->save_state = v;
         } else if (missing) {
             rs_app_say(_("raystep: %s needs a value\n"), opt);
             return 2;

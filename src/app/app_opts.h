@@ -23,6 +23,7 @@ typedef struct app_opts {
     int theme, lang;        /* --theme dark|light, --lang en|pt; −1: the default */
     const char *export_dir; /* --export-dir DIR: where Ctrl+S and Ctrl+Shift+S write; "." */
     rs_format export_format; /* --export-format png|svg|pdf; png */
+    const char *save_state; /* --save-state FILE: the state once the actions are done, or NULL */
 } app_opts;
 
 /* Parses the words after the command word into o. Returns 0, or 2 after

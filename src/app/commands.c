@@ -151,6 +151,8 @@ const rs_command rs_commands[] = {
     WIN(RS_CMD_MARK, "mark", 0, 0, W, EX, "Ctrl+M", N_("mark this step"), K("Ctrl+M", SDLK_m, C)),
     WIN(RS_CMD_EXPORT_RANGE, "export-range", 0, 0, W, EX, "Ctrl+Shift+S",
         N_("the steps from the mark to here"), K("Ctrl+Shift+S", SDLK_s, C | S)),
+    WIN(RS_CMD_COPY_STATE, "copy-state", 0, 0, W, rs_app_copy_state, "Ctrl+Shift+C",
+        N_("this step as a line of text, to the clipboard (raystep open)"), K("Ctrl+Shift+C", SDLK_c, C | S)),
     /* the lesson presenter (presenter.c runs these; docs/lessons.md lists them) */
     PRE(RS_CMD_NEXT, "next", K("PgDn", SDLK_PAGEDOWN, 0), K("Space", SDLK_SPACE, 0),
         K("Right", SDLK_RIGHT, 0)),

@@ -55,6 +55,7 @@ typedef enum rs_cmd_id {
     RS_CMD_MARK,            /* this position as one end of the range to export */
     RS_CMD_EXPORT_FRAME,    /* the frame shown, into the export folder */
     RS_CMD_EXPORT_RANGE,    /* the steps from the mark to here */
+    RS_CMD_COPY_STATE,      /* this step as a state's line, to the clipboard (app_state.c) */
     RS_CMD_QUIT,            /* index 1 (Esc): close the help, fullscreen, a maximised panel,
                                then ask before quitting a scan under way */
     /* the presenter's */

@@ -25,6 +25,7 @@ int rs_cmd_export(int argc, char **argv); /* raystep export SCENE -o FILE [optio
 int rs_cmd_bench(int argc, char **argv);  /* raystep bench SCENE [--frames N] [--threads N] [--json] */
 int rs_cmd_bench_accuracy(int argc, char **argv); /* raystep bench --accuracy SCENE [--json] [--chart F] */
 int rs_cmd_check(int argc, char **argv);  /* raystep check STUDENT.c [SCENE] | --values F | --grade */
+int rs_cmd_open(int argc, char **argv);   /* raystep open STATE [window options] (cmd_open.c) */
 
 /* The whole program (main.c), called by the program's real main
  * (src/one/main.c) once it has set rs_precision_default and rs_prec_builds

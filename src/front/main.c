@@ -365,6 +365,8 @@ int rs_front_main(int argc, char **argv)
         return rs_cmd_check(argc - 2, argv + 2);
     if (strcmp(cmd, "debug") == 0)
         return rs_app_main(argc - 2, argv + 2);
+    if (strcmp(cmd, "open") == 0)
+        return rs_cmd_open(argc - 2, argv + 2);
     if (cmd[0] == '-' || looks_like_scene(cmd))
         return rs_app_main(argc - 1, argv + 1);
     rs_report("'%s' is neither a command nor a scene file "
