@@ -5,6 +5,8 @@
  */
 #include "app/save.h"
 
+#include "draw/state_view.h"
+
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -46,6 +48,17 @@ static void step_name(const rs_save *s, long long pos, char *buf, size_t n)
     here_name(s, buf, n);
 }
 
+/* The state of the page about to be drawn, which the file carries
+ * (docs/share.md); a scene that cannot be read now leaves it without. */
+static void carry_state(rs_export *x, const rs_save *s, const rs_view *v, const char *path)
+{
+    static char line[RS_STATE_MAX];
+    rs_error e;
+    if (rs_state_line_for(line, sizeof line, s->door, s->core, v, (int)s->w, (int)s->h, s->scene, path, &e) ==
+        RS_OK)
+        rs_export_state(x, line);
+}
+
 /* Opens an export of the window's page to path, draws the positions given
  * (none: the core where it is), closes it. */
 static rs_status write_pages(const rs_save *s, const char *path, const long long *pos, long npos,
@@ -61,10 +74,12 @@ static rs_status write_pages(const rs_save *s, const char *path, const long long
     rs_view v = *s->view;
     v.note = NULL; /* the export's own message is not part of the picture */
     if (!pos) {
+        carry_state(x, s, &v, path);
         r = rs_export_page(x, &v, NULL, e);
     } else {
         for (long i = 0; i < npos && r == RS_OK; i++) {
             s->door->seek(s->core, pos[i]);
+            carry_state(x, s, &v, path);
             r = rs_export_page(x, &v, NULL, e);
         }
     }

@@ -27,6 +27,7 @@
 #include <unistd.h>
 
 #include "draw/export_figure.h"
+#include "draw/export_state.h"
 #include "draw/file.h"
 #include "draw/gif.h"
 #include "draw/layout.h"
@@ -61,6 +62,8 @@ struct rs_export {
     rs_gif *gif;         /* its encoder, once the file is open */
     int delay_cs;        /* a GIF frame's time, in hundredths of a second (rs_export_fps) */
     char last[4096];     /* name of the last page's file */
+    char *state;         /* the state the next pages carry (rs_export_state), or NULL */
+    int pdf_state;       /* 1 once the PDF's keywords hold a state */
 };
 
 static const char *const format_names[RS_FORMAT_COUNT] = {"png", "svg", "pdf", "gif"};
@@ -435,12 +438,14 @@ static cairo_surface_t *image_page(const rs_export_opts *o, const rs_view *v, co
 
 /* One PNG page into f. */
 static cairo_status_t png_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption,
-                               rs_layout_report *rep, const page_how *how)
+                               rs_layout_report *rep, const page_how *how, const char *state)
 {
     cairo_status_t cs;
     cairo_surface_t *s = image_page(o, v, caption, rep, how, &cs);
+    rs_state_sink k;
+    rs_state_sink_init(&k, f, state);
     if (cs == CAIRO_STATUS_SUCCESS)
-        cs = cairo_surface_write_to_png_stream(s, rs_file_write, f);
+        cs = rs_state_sink_end(&k, cairo_surface_write_to_png_stream(s, rs_state_sink_write, &k), 0);
     if (s)
         cairo_surface_destroy(s);
     return cs;
@@ -468,10 +473,12 @@ static rs_status gif_page(rs_export *x, const rs_view *v, const char *caption, r
 /* One SVG page into f, in px so that its natural size is the PNG's at scale 1
  * (a figure's in pt). */
 static cairo_status_t svg_page(rs_file *f, const rs_export_opts *o, const rs_view *v, const char *caption,
-                               rs_layout_report *rep, const page_how *how)
+                               rs_layout_report *rep, const page_how *how, const char *state)
 {
     const rs_figure_fit *fit = how ? how->fit : NULL;
-    cairo_surface_t *s = cairo_svg_surface_create_for_stream(rs_file_write, f, o->w, o->h);
+    rs_state_sink k;
+    rs_state_sink_init(&k, f, state);
+    cairo_surface_t *s = cairo_svg_surface_create_for_stream(rs_state_sink_write, &k, o->w, o->h);
     /* a figure is sized in points, so that it says the size it is shown at */
     cairo_svg_surface_set_document_unit(s, fit ? CAIRO_SVG_UNIT_PT : CAIRO_SVG_UNIT_PX);
     cairo_t *cr = cairo_create(s);
@@ -482,7 +489,7 @@ static cairo_status_t svg_page(rs_file *f, const rs_export_opts *o, const rs_vie
     if (cs == CAIRO_STATUS_SUCCESS)
         cs = cairo_surface_status(s);
     cairo_surface_destroy(s);
-    return cs;
+    return rs_state_sink_end(&k, cs, 1);
 }
 
 /* The file of the next PNG or SVG page, opened if it is not yet. */
@@ -668,8 +675,8 @@ static rs_status page(rs_export *x, const rs_view *view, const char *caption, pa
     } else {
         st = next_file(x, e);
         if (st == RS_OK) {
-            cairo_status_t cs = x->o.format == RS_FORMAT_PNG ? png_page(&x->next, &po, v, caption, rep, how)
-                                                             : svg_page(&x->next, &po, v, caption, rep, how);
+            cairo_status_t cs = x->o.format == RS_FORMAT_PNG ? png_page(&x->next, &po, v, caption, rep, how, x->state)
+                                                             : svg_page(&x->next, &po, v, caption, rep, how, x->state);
             x->have_next = 0;
             st = rs_file_finish(&x->next, cs, e);
             if (st == RS_OK)
@@ -740,6 +747,17 @@ void rs_export_title(rs_export *x, const char *title)
         cairo_pdf_surface_set_metadata(x->doc, CAIRO_PDF_METADATA_TITLE, title);
 }
 
+void rs_export_state(rs_export *x, const char *state)
+{
+    free(x->state);
+    x->state = state && *state ? strdup(state) : NULL;
+    /* a PDF's one document information: the first page's state */
+    if (x->doc && x->state && !x->pdf_state) {
+        cairo_pdf_surface_set_metadata(x->doc, CAIRO_PDF_METADATA_KEYWORDS, x->state);
+        x->pdf_state = 1;
+    }
+}
+
 int rs_export_count(const rs_export *x) { return x->pages; }
 int rs_export_named(const rs_export *x) { return x->named; }
 const char *rs_export_path(const rs_export *x) { return x->last; }
@@ -761,6 +779,7 @@ void rs_export_discard(rs_export *x)
         rs_file_discard(&x->files[i]);
     if (x->have_report || x->report_done)
         rs_file_discard(&x->report);
+    free(x->state);
     free(x->path);
     free(x);
 }

@@ -155,6 +155,11 @@ void rs_export_title(rs_export *x, const char *title);
  * One page only: a sequence is an RS_ERR_USAGE. Errors as rs_export_open. */
 rs_status rs_export_report_to(rs_export *x, const char *path, rs_error *e);
 
+/* The state (base/state.h's line form) the pages drawn from now on carry:
+ * a PNG in a text chunk, an SVG in a metadata element, a PDF (the first
+ * state given) in its keywords (base/state_embed.h). NULL: none. */
+void rs_export_state(rs_export *x, const char *state);
+
 int rs_export_count(const rs_export *x);          /* pages drawn so far */
 int rs_export_named(const rs_export *x);          /* files of a sequence that have taken their names */
 const char *rs_export_path(const rs_export *x);   /* the file of the last page drawn, as it will be named */

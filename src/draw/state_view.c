@@ -142,3 +142,17 @@ void rs_state_to_core(const rs_state *s, const rs_door *door, rs_core *c, int *c
     }
     door->set_stop(c, (rs_stop)s->stop);
 }
+
+rs_status rs_state_line_for(char *buf, size_t n, const rs_door *door, const rs_core *c, const rs_view *v, int w,
+                            int h, const char *scene, const char *out_path, rs_error *e)
+{
+    static _Thread_local rs_state s; /* 5 kB, off the stack */
+    char dir[4096];
+    rs_state_dir_of(out_path, dir, sizeof dir);
+    rs_state_init(&s);
+    rs_state_capture(&s, door, c, v, w, h, -1);
+    const rs_status st = rs_state_scene(&s, scene, dir, 1, e);
+    if (st == RS_OK)
+        rs_state_write(&s, RS_STATE_META, buf, n);
+    return st;
+}

@@ -23,6 +23,13 @@ void rs_state_capture(rs_state *s, const rs_door *door, const rs_core *c, const 
  * RS_STATE_TEXT_MAX bytes. RS_OK, or RS_ERR_IO if the file cannot be read. */
 rs_status rs_state_scene(rs_state *s, const char *path, const char *dir, int with_text, rs_error *e);
 
+/* The state of a page exported to out_path from core c and view v at
+ * w × h: its line form with the scene's text when short (RS_STATE_META),
+ * the scene file at scene named from out_path's folder, into buf. RS_OK,
+ * or the error reading the scene. */
+rs_status rs_state_line_for(char *buf, size_t n, const rs_door *door, const rs_core *c, const rs_view *v, int w,
+                            int h, const char *scene, const char *out_path, rs_error *e);
+
 /* The view fields of s into v (then brought into range, rs_view_clamp). */
 void rs_state_to_view(const rs_state *s, rs_view *v);
 

@@ -16,6 +16,7 @@
 #include "app/app_opts.h" /* rs_app_int, rs_app_pair */
 #include "commands.h"
 #include "core/door.h"
+#include "draw/state_view.h"
 #include "core/mark.h"
 #include "core/options.h"
 #include "draw/export.h"
@@ -463,6 +464,17 @@ static rs_status figure_of(const export_args *a, rs_export *x, rs_error *e)
     return a->figure > 0 ? rs_export_figure(x, &g, e) : RS_OK;
 }
 
+/* The state of the page about to be drawn, which the file carries
+ * (docs/share.md): the window at the page's size, if one could be that size. */
+static void carry_state(const export_args *a, const rs_door *door, const rs_core *core, const rs_view *v,
+                        rs_export *x, double w, double h)
+{
+    static char line[RS_STATE_MAX];
+    rs_error e;
+    if (rs_state_line_for(line, sizeof line, door, core, v, (int)w, (int)h, a->scene, a->out, &e) == RS_OK)
+        rs_export_state(x, line);
+}
+
 /* Draws every position into the export and closes it. Returns the exit status. */
 static int write_pages(const export_args *a, const rs_door *door, rs_core *core, const long long *pos,
                        long n, rs_view *v)
@@ -489,6 +501,7 @@ static int write_pages(const export_args *a, const rs_door *door, rs_core *core,
             const rs_action step = {.kind = RS_ACT_CAMERA, .index = a->camera};
             door->apply(core, &step);
         }
+        carry_state(a, door, core, v, x, o.w, o.h);
         s = rs_export_page(x, v, NULL, &e);
         if (s == RS_OK)
             rs_report_progress((int)(i + 1), n, rs_export_path(x), i + 1 == n);
