@@ -5,7 +5,7 @@
 
 # Fuzz targets (tests/fuzz/fuzz_NAME.c): gcc-built replays of their saved
 # inputs run in `make test`; `make fuzz` builds them with libFuzzer (FUZZER=1).
-FUZZ_TARGETS := scene options cli lesson
+FUZZ_TARGETS := scene options cli lesson state
 FUZZ_BIN  := $(FUZZ_TARGETS:%=$(BUILD)/tests/fuzz/fuzz-%)
 FUZZ_SECONDS ?= 60
 FUZZ_CC   ?= clang-14
@@ -66,3 +66,10 @@ fuzz-save:
 	@for t in $(FUZZ_TARGETS); do \
 	  build-fuzz/tests/fuzz/fuzz-$$t -merge=1 -close_fd_mask=3 $(CURDIR)/tests/fuzz/$$t \
 	    $(CURDIR)/build-fuzz/corpus/$$t || exit 1; done
+
+# The state target reads states and figures (base/, in the UI library).
+$(BUILD)/tests/fuzz/fuzz-state: tests/fuzz/fuzz_state.c $(FUZZ_MAIN) $(BUILD)/libraystep-ui.a \
+  $(BUILD)/libraystep-core.a
+	@mkdir -p $(@D)
+	$(CC) $(ALL_CFLAGS) -Itests $< $(FUZZ_MAIN) -o $@ $(LDFLAGS) $(FUZZ_LINK) \
+	  $(BUILD)/libraystep-ui.a $(BUILD)/libraystep-core.a $(PC_LIBS) $(LIBQUAD) -lm

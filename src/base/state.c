@@ -388,6 +388,7 @@ static rs_status read_value(rs_state *s, field_at *f, int k, rs_error *e)
             if ((unsigned char)f->v[i] < 0x20 || f->v[i] == 0x7F)
                 return bad(e, f, "the path holds a control character at byte %zu", i + 1);
         memcpy(s->scene, f->v, f->len + 1);
+        s->scene_line = f->line, s->scene_col = f->col;
         return RS_OK;
     case F_HASH: {
         char *end;
@@ -579,24 +580,26 @@ rs_status rs_state_parse(rs_state *s, const char *text, size_t len, const char *
 
 /* ---- the scene's path -------------------------------------------------------------- */
 
-rs_status rs_state_scene_path(const rs_state *s, const char *dir, char *out, size_t n, rs_error *e)
+rs_status rs_state_scene_path(const rs_state *s, const char *name, const char *dir, char *out, size_t n,
+                              rs_error *e)
 {
-    const char *p = s->scene;
+    const char *p = s->scene, *at = name ? name : "state";
+    const int line = s->scene_line, col = s->scene_col;
     const size_t len = strlen(p);
     if (len < 7 || strcmp(p + len - 6, ".scene") != 0)
-        return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0, "field 'scene': '%.200s' does not end in .scene", p);
+        return rs_error_set(e, RS_ERR_PARSE, at, line, col, "field 'scene': '%.200s' does not end in .scene", p);
     if (p[0] != '/') {
         for (const char *q = p; *q;) {
             const size_t part = strcspn(q, "/");
             if (part == 2 && q[0] == '.' && q[1] == '.')
-                return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0,
+                return rs_error_set(e, RS_ERR_PARSE, at, line, col,
                                     "field 'scene': '%.200s' climbs out of the state's folder ('..')", p);
             q += part + (q[part] == '/');
         }
     }
     const int w = snprintf(out, n, "%s%s", p[0] == '/' || !dir ? "" : dir, p);
     if (w < 0 || (size_t)w >= n)
-        return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0, "field 'scene': the path is too long");
+        return rs_error_set(e, RS_ERR_PARSE, at, line, col, "field 'scene': the path is too long");
     return RS_OK;
 }
 

@@ -36,6 +36,7 @@
  * in every build; −1 in an int means "not said" where a default exists. */
 typedef struct rs_state {
     char scene[RS_STATE_PATH_MAX]; /* the path as written in the state */
+    int scene_line, scene_col;     /* where its value began in the text read, for messages */
     uint64_t hash;                 /* FNV-1a 64 of the scene's text */
     char text[RS_STATE_TEXT_MAX + 1]; /* the scene's text, if has_text */
     size_t text_len;
@@ -83,12 +84,14 @@ size_t rs_state_write(const rs_state *s, rs_state_form f, char *buf, size_t n);
  * number". Nothing outside text is read. */
 rs_status rs_state_parse(rs_state *s, const char *text, size_t len, const char *name, rs_error *e);
 
-/* The scene file s names, under the rule of docs/share.md: an absolute
+/* The scene file s names, under the rule of docs/share.md (a refusal
+ * names the state `name`, NULL for a line, and the scene field's place): an absolute
  * path as it is; a relative one from folder dir ("" or NULL: the current
  * folder), refused if one of its parts is "..", or if it is empty; and
  * either must end in ".scene". Writes the path to open into out; RS_OK or
  * RS_ERR_PARSE naming the field. */
-rs_status rs_state_scene_path(const rs_state *s, const char *dir, char *out, size_t n, rs_error *e);
+rs_status rs_state_scene_path(const rs_state *s, const char *name, const char *dir, char *out, size_t n,
+                              rs_error *e);
 
 /* What a state written into folder dir (NULL: the current folder) calls
  * the scene at path: its path relative to dir when the scene lies inside

@@ -116,7 +116,7 @@ int rs_cmd_open(int argc, char **argv)
         rs_state_dir_of(argv[0], dir, sizeof dir);
     else
         dir[0] = '\0';
-    if (rs_state_scene_path(&s, dir, scene, sizeof scene, &e) != RS_OK) {
+    if (rs_state_scene_path(&s, is_file ? argv[0] : NULL, dir, scene, sizeof scene, &e) != RS_OK) {
         rs_report_error(&e);
         return RS_EXIT_INPUT;
     }

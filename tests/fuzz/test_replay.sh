@@ -8,7 +8,7 @@ B=${BUILD:-build}/tests/fuzz
 LSAN_OPTIONS=${LSAN_OPTIONS:-suppressions=$(pwd)/tests/lsan.supp:print_suppressions=0}
 export LSAN_OPTIONS
 n=0
-for t in scene options cli lesson; do
+for t in scene options cli lesson state; do
   for set in "tests/fuzz/$t" "tests/fuzz/crashes/$t"; do
     files=$(find "$set" -type f 2>/dev/null | sort)
     [ -z "$files" ] && continue
