@@ -455,9 +455,10 @@ static rs_status read_value(rs_state *s, field_at *f, int k, rs_error *e)
             s->pan_x = d[0], s->pan_y = d[1];
         return st;
     case F_ORBIT:
-        if ((st = read_reals(f, 3, -2 * PI, 2 * PI, d, e)) == RS_OK &&
-            (fabs(d[1]) > PI / 2 || d[2] < 0.25 || d[2] > 16))
-            st = bad(e, f, "pitch from %g to %g and a distance from 0.25 to 16", -PI / 2, PI / 2);
+        if ((st = read_reals(f, 3, -16, 16, d, e)) == RS_OK &&
+            (fabs(d[0]) > 2 * PI || fabs(d[1]) > PI / 2 || d[2] < 0.25))
+            st = bad(e, f, "a yaw from %g to %g, a pitch from %g to %g and a distance from 0.25 to 16", -2 * PI,
+                     2 * PI, -PI / 2, PI / 2);
         if (st == RS_OK)
             s->yaw = d[0], s->pitch = d[1], s->distance = d[2];
         return st;
