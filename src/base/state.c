@@ -237,7 +237,7 @@ static rs_status bad(rs_error *e, const field_at *f, const char *fmt, ...)
     char why[400];
     va_list ap;
     va_start(ap, fmt);
-    vsnprintf(why, sizeof why, fmt, ap);
+    vsnprintf(why, sizeof why, _(fmt), ap); /* in the current language: the message's fmt is a phrase already said */
     va_end(ap);
     return rs_error_set(e, RS_ERR_PARSE, f->name, f->line, f->col, "field '%s': %s", f->key, why);
 }
@@ -271,7 +271,7 @@ static rs_status read_int(const field_at *f, long long lo, long long hi, int *v,
     long long x;
     char q[200];
     if (!whole(f, lo, hi, &x))
-        return bad(e, f, "'%s' is not a whole number from %lld to %lld", quoted(f, q, sizeof q), lo, hi);
+        return bad(e, f, N_("'%s' is not a whole number from %lld to %lld"), quoted(f, q, sizeof q), lo, hi);
     *v = (int)x;
     return RS_OK;
 }
@@ -287,8 +287,8 @@ static rs_status read_reals(const field_at *f, int n, double lo, double hi, doub
         const int last = i == n - 1;
         if (end == p || *p == ' ' || !isfinite(x) || x < lo || x > hi ||
             (last ? end != f->v + f->len : *end != ','))
-            return n == 1 ? bad(e, f, "'%s' is not a number from %g to %g", quoted(f, q, sizeof q), lo, hi)
-                          : bad(e, f, "'%s' is not %d numbers from %g to %g, separated by commas",
+            return n == 1 ? bad(e, f, N_("'%s' is not a number from %g to %g"), quoted(f, q, sizeof q), lo, hi)
+                          : bad(e, f, N_("'%s' is not %d numbers from %g to %g, separated by commas"),
                                 quoted(f, q, sizeof q), n, lo, hi);
         v[i] = x;
         p = end + 1;
@@ -307,7 +307,7 @@ static rs_status read_name(const field_at *f, const char *const *names, int *v, 
         }
         snprintf(list + strlen(list), sizeof list - strlen(list), "%s%s", i ? ", " : "", names[i]);
     }
-    return bad(e, f, "'%s' is none of %s", quoted(f, q, sizeof q), list);
+    return bad(e, f, N_("'%s' is none of %s"), quoted(f, q, sizeof q), list);
 }
 
 /* Splits a comma list in place: calls each on every item, stops at an error. */
@@ -335,9 +335,9 @@ static rs_status one_break(field_at *f, const char *item, void *ctx, rs_error *e
     int x, y, used = -1;
     if (sscanf(item, "%d:%d%n", &x, &y, &used) != 2 || used != (int)strlen(item) || x < 0 || y < 0 ||
         x > 100000 || y > 100000)
-        return bad(e, f, "'%.40s' is not a pixel X:Y", item);
+        return bad(e, f, N_("'%.40s' is not a pixel X:Y"), item);
     if (b->npixel >= RS_DBG_PIXEL_BREAKS)
-        return bad(e, f, "more than %d pixel breakpoints", RS_DBG_PIXEL_BREAKS);
+        return bad(e, f, N_("more than %d pixel breakpoints"), RS_DBG_PIXEL_BREAKS);
     b->pixel[b->npixel].x = x;
     b->pixel[b->npixel++].y = y;
     return RS_OK;
@@ -349,7 +349,7 @@ static rs_status one_hit(field_at *f, const char *item, void *ctx, rs_error *e)
     int k, used = -1;
     if (sscanf(item, "%d%n", &k, &used) != 1 || used != (int)strlen(item) || k < 0 || k >= RS_DBG_HIT_BREAKS ||
         item[0] == ' ' || item[0] == '+')
-        return bad(e, f, "'%.40s' is not an object from 0 to %d", item, RS_DBG_HIT_BREAKS - 1);
+        return bad(e, f, N_("'%.40s' is not an object from 0 to %d"), item, RS_DBG_HIT_BREAKS - 1);
     b->hit_mask |= 1ull << k;
     return RS_OK;
 }
@@ -363,7 +363,7 @@ static rs_status one_on(field_at *f, const char *item, void *ctx, rs_error *e)
             *on[k] = 1;
             return RS_OK;
         }
-    return bad(e, f, "'%.40s' is none of edge, neg-root, nan", item);
+    return bad(e, f, N_("'%.40s' is none of edge, neg-root, nan"), item);
 }
 
 static rs_status read_value(rs_state *s, field_at *f, int k, rs_error *e)
@@ -376,17 +376,17 @@ static rs_status read_value(rs_state *s, field_at *f, int k, rs_error *e)
     switch (k) {
     case F_VERSION:
         if (!whole(f, 1, INT_MAX, &x))
-            return bad(e, f, "'%s' is not a version number", quoted(f, q, sizeof q));
+            return bad(e, f, N_("'%s' is not a version number"), quoted(f, q, sizeof q));
         if (x != RS_STATE_VERSION)
-            return bad(e, f, "version %lld is not one this raystep reads (it reads version %d)", x,
+            return bad(e, f, N_("version %lld is not one this raystep reads (it reads version %d)"), x,
                        RS_STATE_VERSION);
         return RS_OK;
     case F_SCENE:
         if (!f->len || f->len >= sizeof s->scene || strlen(f->v) != f->len)
-            return bad(e, f, "a path of 1 to %d bytes, with no NUL", RS_STATE_PATH_MAX - 1);
+            return bad(e, f, N_("a path of 1 to %d bytes, with no NUL"), RS_STATE_PATH_MAX - 1);
         for (size_t i = 0; i < f->len; i++)
             if ((unsigned char)f->v[i] < 0x20 || f->v[i] == 0x7F)
-                return bad(e, f, "the path holds a control character at byte %zu", i + 1);
+                return bad(e, f, N_("the path holds a control character at byte %zu"), i + 1);
         memcpy(s->scene, f->v, f->len + 1);
         s->scene_line = f->line, s->scene_col = f->col;
         return RS_OK;
@@ -395,13 +395,13 @@ static rs_status read_value(rs_state *s, field_at *f, int k, rs_error *e)
         errno = 0;
         const unsigned long long h = strtoull(f->v, &end, 16);
         if (f->len != 16 || end != f->v + 16 || errno)
-            return bad(e, f, "'%s' is not 16 hexadecimal digits", quoted(f, q, sizeof q));
+            return bad(e, f, N_("'%s' is not 16 hexadecimal digits"), quoted(f, q, sizeof q));
         s->hash = h;
         return RS_OK;
     }
     case F_TEXT:
         if (f->len > RS_STATE_TEXT_MAX)
-            return bad(e, f, "a scene's text of more than %d bytes", RS_STATE_TEXT_MAX);
+            return bad(e, f, N_("a scene's text of more than %d bytes"), RS_STATE_TEXT_MAX);
         memcpy(s->text, f->v, f->len);
         s->text[f->len] = '\0';
         s->text_len = f->len;
@@ -411,7 +411,7 @@ static rs_status read_value(rs_state *s, field_at *f, int k, rs_error *e)
         rs_error why;
         unsigned bits = 0;
         if (strcmp(f->v, "none") != 0 && rs_errata_parse(f->v, &bits, &why) != RS_OK)
-            return bad(e, f, "'%s' is not a list of slips (row-reset, upside-down, square-screen, corner-rays)",
+            return bad(e, f, N_("'%s' is not a list of slips (row-reset, upside-down, square-screen, corner-rays)"),
                        quoted(f, q, sizeof q));
         s->errata = bits;
         return RS_OK;
@@ -421,14 +421,14 @@ static rs_status read_value(rs_state *s, field_at *f, int k, rs_error *e)
     case F_PRECISION: return read_name(f, precisions, &s->precision, e);
     case F_STEP:
         if (!whole(f, 0, LLONG_MAX / 2, &s->step))
-            return bad(e, f, "'%s' is not a position (a whole number of sub-steps, 0 or more)",
+            return bad(e, f, N_("'%s' is not a position (a whole number of sub-steps, 0 or more)"),
                        quoted(f, q, sizeof q));
         return RS_OK;
     case F_CAMERA: return read_int(f, 0, RS_CAM_STEPS, &s->camera, e);
     case F_STOP: return read_name(f, stops, &s->stop, e);
     case F_MARK:
         if (!whole(f, -1, LLONG_MAX / 2, &s->mark))
-            return bad(e, f, "'%s' is not a position or -1", quoted(f, q, sizeof q));
+            return bad(e, f, N_("'%s' is not a position or -1"), quoted(f, q, sizeof q));
         return RS_OK;
     case F_BREAKS: b->npixel = 0; return each_item(f, one_break, b, e);
     case F_HITS: b->hit_mask = 0; return each_item(f, one_hit, b, e);
@@ -441,7 +441,7 @@ static rs_status read_value(rs_state *s, field_at *f, int k, rs_error *e)
         int w, h, used = -1;
         if (sscanf(f->v, "%5dx%5d%n", &w, &h, &used) != 2 || used != (int)f->len || w < 64 || h < 64 ||
             w > 8192 || h > 8192)
-            return bad(e, f, "'%s' is not WIDTHxHEIGHT, each 64 to 8192", quoted(f, q, sizeof q));
+            return bad(e, f, N_("'%s' is not WIDTHxHEIGHT, each 64 to 8192"), quoted(f, q, sizeof q));
         s->width = w;
         s->height = h;
         return RS_OK;
@@ -457,7 +457,7 @@ static rs_status read_value(rs_state *s, field_at *f, int k, rs_error *e)
     case F_ORBIT:
         if ((st = read_reals(f, 3, -16, 16, d, e)) == RS_OK &&
             (fabs(d[0]) > 2 * PI || fabs(d[1]) > PI / 2 || d[2] < 0.25))
-            st = bad(e, f, "a yaw from %g to %g, a pitch from %g to %g and a distance from 0.25 to 16", -2 * PI,
+            st = bad(e, f, N_("a yaw from %g to %g, a pitch from %g to %g and a distance from 0.25 to 16"), -2 * PI,
                      2 * PI, -PI / 2, PI / 2);
         if (st == RS_OK)
             s->yaw = d[0], s->pitch = d[1], s->distance = d[2];
@@ -489,7 +489,7 @@ rs_status rs_state_parse(rs_state *s, const char *text, size_t len, const char *
     rs_state_init(s);
     int seen[F_COUNT] = {0};
     f.name = name ? name : "state";
-    int line = 1, nfields = 0;
+    int line = 1, nfields = 0, cam_line = 0, cam_col = 0;
     size_t at = 0, line_start = 0;
     if (len > RS_STATE_MAX)
         return rs_error_set(e, RS_ERR_PARSE, f.name, 0, 0, "a state of %zu bytes (at most %d)", len, RS_STATE_MAX);
@@ -547,19 +547,19 @@ rs_status rs_state_parse(rs_state *s, const char *text, size_t len, const char *
                 const int hi = at + 2 < len ? hex(text[at + 1]) : -1, lo = hi >= 0 ? hex(text[at + 2]) : -1;
                 if (lo < 0) {
                     f.col = vcol;
-                    return bad(e, &f, "'%%' is not followed by two hexadecimal digits");
+                    return bad(e, &f, N_("'%%' is not followed by two hexadecimal digits"));
                 }
                 b = (unsigned char)(hi * 16 + lo);
                 at += 3;
             } else if (!plain(b)) {
                 f.col = vcol;
-                return bad(e, &f, "byte 0x%02X must be written %%%02X", b, b);
+                return bad(e, &f, N_("byte 0x%02X must be written %%%02X"), b, b);
             } else {
                 at++;
             }
             if (f.len + 1 >= sizeof f.v) {
                 f.col = vcol;
-                return bad(e, &f, "a value longer than %zu bytes", sizeof f.v - 1);
+                return bad(e, &f, N_("a value longer than %zu bytes"), sizeof f.v - 1);
             }
             f.v[f.len++] = (char)b;
         }
@@ -567,13 +567,15 @@ rs_status rs_state_parse(rs_state *s, const char *text, size_t len, const char *
         const rs_status st = read_value(s, &f, k, e);
         if (st != RS_OK)
             return st;
+        if (k == F_CAMERA)
+            cam_line = f.line, cam_col = f.col;
     }
     static const int needed[] = {F_VERSION, F_SCENE, F_HASH, F_STEP};
     for (size_t i = 0; i < sizeof needed / sizeof needed[0]; i++)
         if (!seen[needed[i]])
             return rs_error_set(e, RS_ERR_PARSE, f.name, line, 0, "field '%s' is missing", keys[needed[i]]);
     if (s->camera < RS_CAM_STEPS && s->step != 0)
-        return rs_error_set(e, RS_ERR_PARSE, f.name, 0, 0,
+        return rs_error_set(e, RS_ERR_PARSE, f.name, cam_line, cam_col,
                             "field 'camera': the camera's construction (camera=%d) is stepped only at step=0",
                             s->camera);
     return RS_OK;

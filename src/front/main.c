@@ -7,6 +7,7 @@
  *     raystep trace SCENE --pixel X,Y [...]    one pixel's derivation
  *     raystep export SCENE -o FILE [...]       any step, any panel as PNG, SVG or PDF
  *     raystep lesson [--check] FILE...         a lesson in the window, or checked headless
+ *     raystep open STATE [window options]      the window at the step a state names
  *     raystep help | --help | -h | --version
  *
  * --lang en|pt, anywhere on the line, chooses the language of every message
@@ -43,6 +44,7 @@ static const char *const sections[] = {
        "       raystep lesson [--student] [FILE] | raystep lesson --check [--tap] [--junit FILE] FILE|INDEX...\n"
        "       raystep check STUDENT.c [SCENE] | --values FILE [SCENE]\n"
        "       raystep check --grade FILE.c... [--scenes LIST] --json|--csv\n"
+       "       raystep open STATE [window options]\n"
        "       raystep help | --help | -h | --version\n"),
     N_("The ray-casting lecture, one ray at a time.\n"),
     N_("commands:\n"
@@ -71,6 +73,9 @@ static const char *const sections[] = {
        "             every number with the lecture's: the first divergence, its step,\n"
        "             pixel and formula; exit 0 all agree, 1 a divergence or a\n"
        "             submission stopped, 2 does not compile (docs/students.md)\n"
+       "  open       the window at the step a state names: a .raystep file, a state's\n"
+       "             line (Ctrl+Shift+C copies one), or a PNG, SVG or PDF that raystep\n"
+       "             exported, which carries its state (docs/share.md)\n"
        "  help       print this text\n"),
     N_("render options:\n"
        "  -o, --output OUT.png  the file to write (replaced only once complete)\n"
@@ -210,7 +215,7 @@ static int command_usage(FILE *f, const char *cmd)
         int options[2]; /* its options' sections, 0 for none */
     } cmds[] = {{"debug", {0, 0}},           {"render", {SEC_RENDER, 0}}, {"trace", {SEC_TRACE, 0}},
                 {"export", {SEC_EXPORT, SEC_FIGURE}}, {"bench", {SEC_BENCH, SEC_ACCURACY}},
-                {"lesson", {0, 0}},          {"check", {SEC_CHECK, 0}}};
+                {"lesson", {0, 0}},          {"check", {SEC_CHECK, 0}},   {"open", {0, 0}}};
     for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
         if (strcmp(cmd, cmds[i].name) != 0)
             continue;
@@ -370,7 +375,7 @@ int rs_front_main(int argc, char **argv)
     if (cmd[0] == '-' || looks_like_scene(cmd))
         return rs_app_main(argc - 1, argv + 1);
     rs_report("'%s' is neither a command nor a scene file "
-              "(commands: debug, render, trace, export, bench, lesson, check, help; see raystep --help)",
+              "(commands: debug, render, trace, export, bench, lesson, check, open, help; see raystep --help)",
               cmd);
     return RS_EXIT_INPUT;
 }
