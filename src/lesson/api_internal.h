@@ -6,7 +6,8 @@
  * debugger's actions (api_debugger.c), the scene (api_scene.c) and its
  * reading (api_reading.c), precision() and accuracy{} (api_precision.c), the
  * view (api_view.c), narration and steps (api_steps.c), values and
- * expectations (api_expect.c, compared by api_compare.c); the texts in the
+ * expectations (api_expect.c, compared by api_compare.c), a state to start
+ * from (api_state.c); the texts in the
  * lesson's language are picked in api_text.c.
  */
 #ifndef RS_LESSON_API_INTERNAL_H
@@ -88,6 +89,12 @@ int rs_api_same(rs_lang lang, const rs_quantity *got, const rs_quantity *want, d
  * precision of machine epsilon eps can hold. */
 double rs_api_held(double tol, double eps, const rs_quantity *want);
 
+/* ---- the scene (api_scene.c) ------------------------------------------------------ */
+
+/* Opens the core of src with l->opts at position 0, in l's precision, and
+ * shows it; a Lua error with the core's message if it cannot be built. */
+void rs_api_open_core(lua_State *L, rs_lesson *l, const rs_core_source *src);
+
 /* ---- the script's functions, a list per file, ended by {NULL, NULL} ---------------- */
 
 extern const luaL_Reg rs_api_debugger_fns[];
@@ -97,5 +104,6 @@ extern const luaL_Reg rs_api_precision_fns[];
 extern const luaL_Reg rs_api_view_fns[];
 extern const luaL_Reg rs_api_steps_fns[];
 extern const luaL_Reg rs_api_expect_fns[];
+extern const luaL_Reg rs_api_state_fns[];
 
 #endif

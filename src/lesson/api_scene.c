@@ -23,8 +23,7 @@ static void show(rs_lesson *l)
     l->view.nbreak = &set->npixel;
 }
 
-/* Opens the core of src with l->opts at position 0, in l's precision. */
-static void open_core(lua_State *L, rs_lesson *l, const rs_core_source *src)
+void rs_api_open_core(lua_State *L, rs_lesson *l, const rs_core_source *src)
 {
     l->touched = 1;
     rs_error e;
@@ -61,7 +60,7 @@ static int l_scene(lua_State *L)
     rs_lesson_drop_scene(l);
     rs_file_input(path); /* a deck of this lesson may not replace it */
     const rs_core_source src = {.path = path};
-    open_core(L, l, &src);
+    rs_api_open_core(L, l, &src);
     snprintf(l->scene_path, sizeof l->scene_path, "%s", path);
     return 0;
 }
@@ -76,7 +75,7 @@ static int l_scene_text(lua_State *L)
     l->scene_path[0] = '\0';
     /* named "scene_text": luaL_error puts the lesson's FILE:LINE before it */
     const rs_core_source src = {.text = text, .len = len, .file = "scene_text"};
-    open_core(L, l, &src);
+    rs_api_open_core(L, l, &src);
     return 0;
 }
 

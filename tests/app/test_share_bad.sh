@@ -64,3 +64,26 @@ for b in open(sys.argv[1], \"rb\").read():
 print(\"%016x\" % h)" "$2/d/ok.scene")
   "$1" open "raystep=1;scene=$2/d/ok.scene;scene-hash=$h;step=999999" --screenshot "$2/end.png" 2>"$2/w" &&
   grep -q "step 999999 is past the end" "$2/w" && ! grep -q "has changed" "$2/w"' _ "$BIN" "$T"
+
+# A lesson starts from a state: state "FILE.raystep" puts its debugger at
+# the state's step, where V is the one `trace` computes for that pixel; a
+# state that does not load makes `lesson --check` refuse the lesson with its
+# FILE:LINE and the state's field and position.
+mkdir -p "$T/les"
+cp scenes/lecture-16x12.scene "$T/les/"
+"$BIN" "$T/les/lecture-16x12.scene" --size 320x180 --actions "run-to-pixel:4:2,F11" \
+  --save-state "$T/les/step.raystep" --screenshot "$T/les/s.png" >/dev/null 2>&1
+V=$("$BIN" trace "$T/les/lecture-16x12.scene" --pixel 5,2 --json |
+  python3 -c 'import json, sys; print(",".join(repr(c) for c in json.load(sys.stdin)["ray"]["V"]))')
+printf 'title{en = "s", pt = "s"}\nstate "step.raystep"\nexpect("V", {%s}, 1e-12)\n' "$V" >"$T/les/good.lua"
+check "a lesson's state() starts at the state's step: V is trace's V of pixel (5, 2)" "$BIN" lesson --check "$T/les/good.lua"
+printf 'title{en = "s", pt = "s"}\nstate "raystep=1;scene=lecture-16x12.scene;scene-hash=%s;step=x"\n' $H >"$T/les/bad.lua"
+check "lesson --check refuses a state that does not load, with file:line and the field's column" sh -c '
+  "$1" lesson --check "$2" >"$3" 2>&1; [ $? -eq 2 ] && grep -q "bad.lua:2: state: state:1:" "$3" && grep -q "field .step.: .x. is not a position" "$3"' \
+  _ "$BIN" "$T/les/bad.lua" "$T/les/bad.out"
+printf 'title{en = "s", pt = "s"}\nstate "../step.raystep"\n' >"$T/les/up.lua"
+check "a lesson's state file may not climb out of its folder" sh -c '
+  "$1" lesson --check "$2" >"$3" 2>&1; [ $? -eq 2 ] && grep -q "up.lua:2: state:" "$3"' _ "$BIN" "$T/les/up.lua" "$T/les/up.out"
+echo "# an edit" >>"$T/les/lecture-16x12.scene"
+check "a lesson refuses a state whose scene has changed" sh -c '
+  "$1" lesson --check "$2" >"$3" 2>&1; [ $? -eq 2 ] && grep -q "has changed since the state was made" "$3"' _ "$BIN" "$T/les/good.lua" "$T/les/ch.out"
