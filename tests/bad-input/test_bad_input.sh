@@ -114,7 +114,7 @@ case_ "a --precision value with control bytes, shown escaped" 2 \
   "raystep: --precision: unknown precision '\\x09=2\\x1B' (precisions: float, double, long, quad)" \
   "$R" render "$D/good.scene" -o "$T/out.png" --precision "$(printf '\t=2\033')"
 case_ "a command word that is not UTF-8, shown escaped" 2 \
-  "raystep: '\\xE9\\x1B[31m' is neither a command nor a scene file (commands: debug, render, trace, export, bench, lesson, check, help; see raystep --help)" \
+  "raystep: '\\xE9\\x1B[31m' is neither a command nor a scene file (commands: debug, render, trace, export, bench, lesson, check, open, help; see raystep --help)" \
   "$R" "$(printf '\351\033[31m')"
 
 # ---- missing attributes, unknown statements, NaN and infinity ----------------
