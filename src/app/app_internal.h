@@ -144,9 +144,6 @@ void rs_app_bench(rs_app *a); /* --bench N */
 
 /* ---- the window's step as a state (app_state.c) ---------------------------- */
 
-/* The state's line with the scene's text when short (RS_STATE_META), its
- * scene named from folder dir: what an export from the window carries. */
-rs_status rs_app_state_line(rs_app *a, const char *dir, char *buf, size_t n, rs_error *e);
 rs_status rs_app_copy_state(rs_app *a, const rs_input *in); /* Ctrl+Shift+C */
 int rs_app_save_state(rs_app *a, const char *path);          /* --save-state FILE: 0, or 1 said */
 /* Gives a window just opened the state rs_app_set_state handed over (its

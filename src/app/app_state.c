@@ -30,15 +30,6 @@ static rs_status state_of(rs_app *a, const char *dir, int with_text, rs_state *s
     return rs_state_scene(s, a->o.scene, dir, with_text, e);
 }
 
-rs_status rs_app_state_line(rs_app *a, const char *dir, char *buf, size_t n, rs_error *e)
-{
-    static rs_state s; /* 5 kB: the window's one thread */
-    const rs_status st = state_of(a, dir, 1, &s, e);
-    if (st == RS_OK && rs_state_write(&s, RS_STATE_META, buf, n) >= n)
-        return rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "the state does not fit in %zu bytes", n);
-    return st;
-}
-
 /* Ctrl+Shift+C: the line to the clipboard, its scene named from the
  * current folder; the status bar says so, or why not. */
 rs_status rs_app_copy_state(rs_app *a, const rs_input *in)
