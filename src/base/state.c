@@ -254,6 +254,18 @@ static const char *quoted(const field_at *f, char *b, size_t n)
     return b;
 }
 
+/* An item of a list as a message quotes it: encoded as quoted() does. */
+static const char *quoted_item(const char *item, char *b, size_t n)
+{
+    const size_t len = strlen(item);
+    sbuf o = {b, n, 0};
+    put_encoded(&o, item, len > 40 ? 40 : len);
+    if (len > 40)
+        put(&o, "...", 3);
+    b[o.at < n ? o.at : n - 1] = '\0';
+    return b;
+}
+
 static int whole(const field_at *f, long long lo, long long hi, long long *v)
 {
     char *end;
@@ -332,10 +344,11 @@ static rs_status each_item(field_at *f, rs_status (*each)(field_at *f, const cha
 static rs_status one_break(field_at *f, const char *item, void *ctx, rs_error *e)
 {
     rs_dbg_settings *b = ctx;
+    char q[200];
     int x, y, used = -1;
     if (sscanf(item, "%d:%d%n", &x, &y, &used) != 2 || used != (int)strlen(item) || x < 0 || y < 0 ||
         x > 100000 || y > 100000)
-        return bad(e, f, N_("'%.40s' is not a pixel X:Y"), item);
+        return bad(e, f, N_("'%s' is not a pixel X:Y"), quoted_item(item, q, sizeof q));
     if (b->npixel >= RS_DBG_PIXEL_BREAKS)
         return bad(e, f, N_("more than %d pixel breakpoints"), RS_DBG_PIXEL_BREAKS);
     b->pixel[b->npixel].x = x;
@@ -346,10 +359,12 @@ static rs_status one_break(field_at *f, const char *item, void *ctx, rs_error *e
 static rs_status one_hit(field_at *f, const char *item, void *ctx, rs_error *e)
 {
     rs_dbg_settings *b = ctx;
+    char q[200];
     int k, used = -1;
     if (sscanf(item, "%d%n", &k, &used) != 1 || used != (int)strlen(item) || k < 0 || k >= RS_DBG_HIT_BREAKS ||
         item[0] == ' ' || item[0] == '+')
-        return bad(e, f, N_("'%.40s' is not an object from 0 to %d"), item, RS_DBG_HIT_BREAKS - 1);
+        return bad(e, f, N_("'%s' is not an object from 0 to %d"), quoted_item(item, q, sizeof q),
+                   RS_DBG_HIT_BREAKS - 1);
     b->hit_mask |= 1ull << k;
     return RS_OK;
 }
@@ -357,13 +372,14 @@ static rs_status one_hit(field_at *f, const char *item, void *ctx, rs_error *e)
 static rs_status one_on(field_at *f, const char *item, void *ctx, rs_error *e)
 {
     rs_dbg_settings *b = ctx;
+    char q[200];
     int *on[3] = {&b->on_edge, &b->on_neg_root, &b->on_nan};
     for (int k = 0; k < 3; k++)
         if (strcmp(item, break_ons[k]) == 0) {
             *on[k] = 1;
             return RS_OK;
         }
-    return bad(e, f, N_("'%.40s' is none of edge, neg-root, nan"), item);
+    return bad(e, f, N_("'%s' is none of edge, neg-root, nan"), quoted_item(item, q, sizeof q));
 }
 
 static rs_status read_value(rs_state *s, field_at *f, int k, rs_error *e)
