@@ -161,7 +161,7 @@ messages() {
 }
 # every command answers --help (and -h) on standard output with its own usage and options
 command_help() {
-  for c in debug render trace export bench lesson check; do
+  for c in debug render trace export bench lesson check open; do
     "$BIN" $c --help >"$T/h" 2>"$T/herr"; st=$?
     [ "$st" -eq 0 ] && [ ! -s "$T/herr" ] && grep -q "^raystep $c" "$T/h" && grep -q -- '--precision' "$T/h" ||
       { echo "$c: exit $st: $(cat "$T/h" "$T/herr")"; return 1; }
