@@ -131,8 +131,6 @@ int rs_cmd_open(int argc, char **argv)
         if (!scene_from_text(&s, tmp, sizeof tmp))
             return RS_EXIT_IO;
         snprintf(scene, sizeof scene, "%s", tmp);
-        len = s.text_len;
-        now = NULL;
     }
     const uint64_t h = now ? rs_state_hash(now, len) : rs_state_hash(s.text, s.text_len);
     free(now);
