@@ -169,6 +169,13 @@ void rs_app_compare_event(rs_app *a, SDL_Event *ev, int *lw, int *lh);
 rs_status rs_app_next_difference(rs_app *a, const rs_input *in);
 /* 1 (with the message said) if command id is not for a compare window. */
 int rs_app_compare_refuses(rs_app *a, rs_cmd_id id);
+/* ---- the window's step as a state (app_state.c) ---------------------------- */
+
+rs_status rs_app_copy_state(rs_app *a, const rs_input *in); /* Ctrl+Shift+C */
+int rs_app_save_state(rs_app *a, const char *path);          /* --save-state FILE: 0, or 1 said */
+/* Gives a window just opened the state rs_app_set_state handed over (its
+ * view, settings, position, stop, mark): 1, or 0 if none was. */
+int rs_app_open_state(rs_app *a);
 
 /* ---- a student's divergences (app_student.c) ------------------------------ */
 
