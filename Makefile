@@ -49,7 +49,7 @@ FPFLAGS  := -ffp-contract=off -fno-fast-math
 # but not in the sanitizers' builds, which check rather than time: there -O3 would only lengthen
 # the compiles of their instrumented code.
 PACKET_OPT := -O3
-%/src/core/fast/packet_hit.o %/src/core/fast/packet_shade.o %/src/core/fast/packet_pack.o: FPFLAGS += -fno-math-errno -fno-trapping-math $(PACKET_OPT)
+%/src/core/fast/packet_hit.o %/src/core/fast/packet_shade.o %/src/core/fast/packet_pack.o %/src/core/fast/packet_fx_hit.o: FPFLAGS += -fno-math-errno -fno-trapping-math $(PACKET_OPT)
 ifeq ($(strip $(SAN)),1)
 PACKET_OPT :=
 BUILD    := build-san

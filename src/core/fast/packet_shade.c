@@ -9,7 +9,11 @@
  * the checker's parity, the point's scale and the origin's offset through
  * the functions the scalar code calls (kernel.h).
  */
-#include "packet.h"
+#include "packet_fx.h"
+
+#include <math.h>
+
+#include "core/shade.h"
 
 #define W RS_PW
 
@@ -221,4 +225,200 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
         g[l] = best[l] < 0 ? bgg : g[l];
         b[l] = best[l] < 0 ? bgb : b[l];
     }
+}
+
+/* ---- the effects' shading (packet_fx.h) ----------------------------------- */
+
+/* rs_phong_term's specular factor for each lane lit: specular·(N·H)^shininess
+ * where N·H > 0, by pow itself, which no vector unit has, one lane at a
+ * time. A surface of specular 0 takes 0·pow(N·H, n) = ±0, the sign of its
+ * specular, with no call: for N·H in (0, 1] and n ≥ 0 pow lies in [0, 1]. */
+static void phong_spec(const rs_scene *s, const rs_fx_lanes *q, const real *NH,
+                       const rs_lane_bool *on, real *spec)
+{
+    for (int l = 0; l < W; l++) {
+        spec[l] = 0;
+        if (!on[l])
+            continue;
+        const rs_material *m = &s->objects[q->best[l]].mat;
+        if (!(NH[l] > 0))
+            continue;
+        spec[l] = m->specular == 0 && NH[l] <= 1 && m->shininess >= 0
+                      ? m->specular
+                      : m->specular * (real)pow((double)NH[l], (double)m->shininess);
+    }
+}
+
+/* The hit points and normals of q's lanes (hits_at, or the kind's record
+ * where q->rec says), and the surface rs_surface_at forms from them. */
+RS_LANES_INLINE void fx_surface(const rs_packet_frame *F, rs_fx_lanes *restrict q, hits *restrict h)
+{
+    hits_at(F, &q->p, q->best, q->bs, 1, h);
+    if (q->recs)
+        for (int l = 0; l < W; l++) {
+            if (!q->rec[l])
+                continue;
+            h->x[l] = q->x[l];
+            h->y[l] = q->y[l];
+            h->z[l] = q->z[l];
+            h->nx[l] = q->nx[l];
+            h->ny[l] = q->ny[l];
+            h->nz[l] = q->nz[l];
+            h->odd[l] = rs_object_odd(&F->s->objects[q->best[l]], v3(q->x[l], q->y[l], q->z[l]));
+        }
+    for (int l = 0; l < W; l++) {
+        const rs_lane_bool rec = q->rec[l];
+        q->j[l] = h->j[l];
+        q->odd[l] = h->odd[l];
+        q->x[l] = h->x[l];
+        q->y[l] = h->y[l];
+        q->z[l] = h->z[l];
+        q->nx[l] = h->nx[l];
+        q->ny[l] = h->ny[l];
+        q->nz[l] = h->nz[l];
+        q->err[l] = rec ? q->err[l] : 0;
+        /* D = V/|V| (v3_norm), the side the ray arrives from, the scale */
+        const real vx = q->p.vx[l], vy = q->p.vy[l], vz = q->p.vz[l];
+        const real inv = 1 / r_sqrt(vx * vx + vy * vy + vz * vz);
+        q->dx[l] = vx * inv;
+        q->dy[l] = vy * inv;
+        q->dz[l] = vz * inv;
+        q->inside[l] = vx * h->nx[l] + vy * h->ny[l] + vz * h->nz[l] > 0;
+        const real sa = rs_max3(q->p.px[l], q->p.py[l], q->p.pz[l]);
+        const real sb = rs_max3(h->x[l], h->y[l], h->z[l]);
+        q->scale[l] = sa > sb ? sa : sb;
+    }
+}
+
+/* One light model's shading (effects_path.h with FX_LIGHT model and
+ * FX_SHADOWS shadows), model and shadows constants in each caller. */
+RS_LANES_INLINE void fx_shade(const rs_packet_fx *X, rs_fx_lanes *restrict q, int primary,
+                              unsigned long long *shadow_rays, const int model, const int shadows)
+{
+    const rs_packet_frame *F = X->F;
+    hits h;
+    fx_surface(F, q, &h);
+    real ar[W], ag[W], ab[W];
+    fetch_square(F->alr, &h, ar);
+    fetch_square(F->alg, &h, ag);
+    fetch_square(F->alb, &h, ab);
+    real *restrict r = q->r, *restrict g = q->g, *restrict b = q->b;
+    if (model == 0) {
+        for (int l = 0; l < W; l++) {
+            r[l] = ar[l];
+            g[l] = ag[l];
+            b[l] = ab[l];
+        }
+    } else {
+        const real ambient = F->ambient;
+        real kd[W], off[W];
+        rs_lane_bool hit[W];
+        int far = 0; /* some lane's kind bounds its own X beyond the offset */
+        fetch(F->diffuse, h.j, h.one, kd);
+        for (int l = 0; l < W; l++) {
+            hit[l] = (q->best[l] >= 0) & (l < q->n);
+            /* rs_ray_origin's offset: 16 ulps of the scale, or twice err */
+            const real d0 = rs_origin_offset(q->scale[l]), e2 = 2 * q->err[l];
+            off[l] = e2 > d0 ? e2 : d0;
+            far |= e2 > d0;
+            /* ambient K · cor */
+            r[l] = ar[l] * ambient;
+            g[l] = ag[l] * ambient;
+            b[l] = ab[l] * ambient;
+        }
+        for (int i = 0; i < F->nlights; i++) {
+            const real qx = F->lpx[i], qy = F->lpy[i], qz = F->lpz[i];
+            real NL[W], NH[W], dist[W];
+            rs_lane_bool on[W];
+            rs_packet sh;
+            unsigned cast = 0;
+            for (int l = 0; l < W; l++) {
+                /* rs_light_at: L = (light − X)/|light − X|, N·L, H = (L + E)/|L + E|, N·H,
+                 * with N = ±n: each product and sum of (−n)·L is that of n·L negated */
+                rs_unit(qx - h.x[l], qy - h.y[l], qz - h.z[l], &dist[l], &sh.vx[l], &sh.vy[l],
+                        &sh.vz[l]);
+                const real ld = sh.vx[l] * h.nx[l] + sh.vy[l] * h.ny[l] + sh.vz[l] * h.nz[l];
+                NL[l] = q->inside[l] ? -ld : ld;
+                on[l] = hit[l] & (NL[l] > 0) & (NL[l] < (real)INFINITY);
+                cast += (unsigned)on[l];
+                if (model == 2) {
+                    real len, ux, uy, uz;
+                    rs_unit(sh.vx[l] + -q->dx[l], sh.vy[l] + -q->dy[l], sh.vz[l] + -q->dz[l], &len,
+                            &ux, &uy, &uz);
+                    const real hn = h.nx[l] * ux + h.ny[l] * uy + h.nz[l] * uz;
+                    NH[l] = q->inside[l] ? -hn : hn;
+                }
+                if (shadows) {
+                    /* rs_ray_origin: X moved off the surface to the side L goes */
+                    const real o = ld > 0 ? off[l] : -off[l];
+                    sh.px[l] = h.x[l] + h.nx[l] * o;
+                    sh.py[l] = h.y[l] + h.ny[l] * o;
+                    sh.pz[l] = h.z[l] + h.nz[l] * o;
+                }
+            }
+            if (shadows && cast) {
+                *shadow_rays += cast;
+                int sph[RS_BVH_MIN];
+                /* the cone holds for rays from the observer's hits, offset by the scale */
+                const int nsph = primary && !far
+                                     ? rs_packet_shadow_spheres(F, v3(qx, qy, qz), &sh, dist, on, sph)
+                                     : F->nsph;
+                rs_lane_bool blocked[W];
+                rs_packet_blocked(F, &sh, dist, on, nsph == F->nsph ? X->all : sph, nsph, blocked);
+                for (int l = 0; l < W; l++)
+                    on[l] &= !blocked[l];
+                /* the other kinds, ray by ray */
+                const rs_accel *A = F->A;
+                if (A->nrest)
+                    for (int l = 0; l < W; l++)
+                        for (int k = 0; on[l] && k < A->nrest; k++)
+                            on[l] = !rs_object_any_hit(&F->s->objects[A->rk[k]],
+                                                      v3(sh.px[l], sh.py[l], sh.pz[l]),
+                                                      v3(sh.vx[l], sh.vy[l], sh.vz[l]), dist[l],
+                                                      RS_FORMULA_STABLE);
+            }
+            real spec[W];
+            if (model == 2)
+                phong_spec(F->s, q, NH, on, spec);
+            const real cr = F->lr[i], cg = F->lg[i], cb = F->lb[i];
+            for (int l = 0; l < W; l++) {
+                /* rs_lambert_term: (albedo·light)·(diffuse·N·L); rs_phong_term adds light·spec */
+                const real k = kd[l] * NL[l];
+                real tr = ar[l] * cr * k, tg = ag[l] * cg * k, tb = ab[l] * cb * k;
+                if (model == 2) {
+                    tr = tr + cr * spec[l];
+                    tg = tg + cg * spec[l];
+                    tb = tb + cb * spec[l];
+                }
+                r[l] = on[l] ? r[l] + tr : r[l];
+                g[l] = on[l] ? g[l] + tg : g[l];
+                b[l] = on[l] ? b[l] + tb : b[l];
+            }
+        }
+    }
+    const real bgr = F->bgr, bgg = F->bgg, bgb = F->bgb;
+    for (int l = 0; l < W; l++) {
+        r[l] = q->best[l] < 0 ? bgr : r[l];
+        g[l] = q->best[l] < 0 ? bgg : g[l];
+        b[l] = q->best[l] < 0 ? bgb : b[l];
+    }
+}
+
+#define FX_SHADER(name, model, shadows)                                                       \
+    RS_PACKET_CLONES static void name(const rs_packet_fx *X, rs_fx_lanes *q, int primary,     \
+                                      unsigned long long *shadow_rays)                        \
+    {                                                                                         \
+        fx_shade(X, q, primary, shadow_rays, model, shadows);                                 \
+    }
+FX_SHADER(fx_unlit, 0, 0)
+FX_SHADER(fx_lambert, 1, 0)
+FX_SHADER(fx_lambert_shadows, 1, 1)
+FX_SHADER(fx_phong, 2, 0)
+FX_SHADER(fx_phong_shadows, 2, 1)
+
+rs_fx_shade_fn rs_packet_fx_shader(int model, int shadows)
+{
+    static const rs_fx_shade_fn by[3][2] = {
+        {fx_unlit, fx_unlit}, {fx_lambert, fx_lambert_shadows}, {fx_phong, fx_phong_shadows}};
+    return by[model][shadows != 0];
 }

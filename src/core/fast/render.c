@@ -17,6 +17,7 @@
 #include "core/pool.h"
 #include "fast.h"
 #include "packet.h"
+#include "packet_fx.h"
 
 int rs_scene_nearest(const rs_scene *s, vec3 P, vec3 V, real smin, rs_formula f, rs_hit *hit)
 {
@@ -48,6 +49,7 @@ typedef struct frame {
     rs_image *im;
     const vec3 *row_start;    /* incremental stepping: V at the start of each row */
     const rs_packet_frame *packet; /* if not NULL: rows are drawn in packets (packet.h) */
+    const rs_packet_fx *fx;   /* if not NULL too: with their effects (packet_fx.h) */
     const uint32_t *packed;   /* flat: object k's cor [2k] and checker colour [2k + 1], packed once */
     uint32_t background;      /* flat: the background, packed */
     int effects;              /* 0: the lecture's flat loop; 1: the effects path */
@@ -63,6 +65,7 @@ typedef struct frame {
 typedef struct worker {
     frame *fr;
     rs_fx_ctx t;
+    rs_fx_scratch fx;                  /* the effects packets' room for a row's rays */
     _Alignas(64) rs_ray_counts counts; /* a cache line of its own: the threads add to theirs */
 } worker;
 
@@ -144,7 +147,13 @@ static int work(void *arg)
             break;
         const int y1 = y0 + ROWS < Ty ? y0 + ROWS : Ty;
         for (int y = y0; y < y1; y++) {
-            if (fr->packet)
+            if (fr->fx) {
+                /* a row without memory for its rays takes the tracers' way */
+                if (rs_packet_fx_row(fr->fx, &w->fx, y, fr->row_start ? fr->row_start[y] : fr->c->S,
+                                     fr->im->px + (size_t)y * (size_t)fr->c->d.Tx,
+                                     &w->counts) != RS_OK)
+                    effects_row(fr, &w->t, y);
+            } else if (fr->packet)
                 rs_packet_row(fr->packet, y, fr->row_start ? fr->row_start[y] : fr->c->S,
                               fr->im->px + (size_t)y * (size_t)fr->c->d.Tx, &w->counts.shadow);
             else if (fr->effects)
@@ -192,6 +201,7 @@ static rs_status run(frame *fr, rs_ray_counts *counts, int threads)
     for (int i = 0; i < threads; i++) {
         ws[i].fr = fr;
         ws[i].counts = (rs_ray_counts){0, 0, 0, 0};
+        ws[i].fx = (rs_fx_scratch){NULL, NULL};
         if (fr->effects) {
             ws[i].t = base;
             ws[i].t.counts = &ws[i].counts;
@@ -200,8 +210,10 @@ static rs_status run(frame *fr, rs_ray_counts *counts, int threads)
     }
     /* thread 0 is the caller; a thread that cannot start leaves its rows to the others */
     const int started = rs_pool_run(work, arg, threads);
+    for (int i = 0; i < threads; i++)
+        rs_fx_scratch_free(&ws[i].fx);
     if (counts) {
-        const int N = fr->effects ? rs_fx_samples(&fr->s->effects) : 1;
+        const int N = fr->effects || fr->fx ? rs_fx_samples(&fr->s->effects) : 1;
         counts->primary += (unsigned long long)N * (unsigned long long)N *
                            (unsigned long long)fr->c->d.Tx * (unsigned long long)fr->c->d.Ty;
         for (int i = 0; i < started; i++) {
@@ -243,10 +255,24 @@ rs_status rs_render_with(const rs_scene *s, const rs_camera *c, rs_formula f, rs
         goto out;
     fr.row_start = starts;
     rs_packet_frame pf;
+    rs_packet_fx pfx;
     if (rs_packet_serves(s, A, c, f)) {
         if (rs_packet_prepare(&pf, s, A, c) != RS_OK)
             goto out;
         fr.packet = &pf;
+    } else if (rs_packet_fx_serves(s, A, c, f)) {
+        if (rs_packet_prepare(&pf, s, A, c) != RS_OK)
+            goto out;
+        fr.packet = &pf;
+        if (rs_packet_fx_prepare(&pfx, &pf) != RS_OK) {
+            rs_packet_release(&pf);
+            goto out;
+        }
+        fr.fx = &pfx;
+        /* the tracer too, for a row that finds no memory for its ray tree */
+        fr.effects = 1;
+        fr.trace = rs_fx_tracer(&s->effects);
+        fr.lit = 1;
     } else if (rs_effects_flat(&s->effects)) {
         packed = malloc((2 * (size_t)s->nobjects + 1) * sizeof *packed);
         if (!packed)
@@ -265,6 +291,8 @@ rs_status rs_render_with(const rs_scene *s, const rs_camera *c, rs_formula f, rs
         fr.lit = lit != NULL;
     }
     st = run(&fr, counts, threads);
+    if (fr.fx)
+        rs_packet_fx_release(&pfx);
     if (fr.packet)
         rs_packet_release(&pf);
 out:
