@@ -125,7 +125,7 @@ TEST_BIN  := $(TEST_SRC:%.c=$(BUILD)/%)
 # float, double, long double and quad.
 PRECS     := float double long quad
 HARD_BIN  := $(foreach P,$(PRECS),$(BUILD)/prec/$(P)/tests/core/test_hard) \
-             $(BUILD)/prec/float/tests/core/test_packet
+             $(BUILD)/prec/float/tests/core/test_packet $(BUILD)/prec/float/tests/core/test_packet_fx
 BENCH_SRC := $(wildcard tests/*/bench_*.c)
 BENCH_BIN := $(BENCH_SRC:%.c=$(BUILD)/%)
 BIN       := $(BUILD)/raystep

@@ -87,7 +87,8 @@ void rs_fx_scratch_free(rs_fx_scratch *sc)
             tree_free(p[i]);
             free(p[i]);
         }
-    sc->t = sc->st = NULL;
+    free(sc->lin);
+    memset(sc, 0, sizeof *sc);
 }
 
 
@@ -315,8 +316,8 @@ static int primaries(const rs_packet_fx *X, tree *t, int y, vec3 V0)
     return 1;
 }
 
-rs_status rs_packet_fx_row(const rs_packet_fx *X, rs_fx_scratch *sc, int y, vec3 V0,
-                           uint32_t *px, rs_ray_counts *total)
+rs_status rs_packet_fx_row_linear(const rs_packet_fx *X, rs_fx_scratch *sc, int y, vec3 V0,
+                                  real *r, real *g, real *b, rs_ray_counts *total)
 {
     /* counted here, and added only for a row drawn whole */
     rs_ray_counts n = {0, 0, 0, 0}, *counts = &n;
@@ -334,9 +335,9 @@ rs_status rs_packet_fx_row(const rs_packet_fx *X, rs_fx_scratch *sc, int y, vec3
     /* a generation at a time: its packets, then the refracted rays it cast
      * after its mirror rays, so that each packet holds rays of one kind */
     rs_fx_lanes q;
-    for (int a = 0, b = t->n, primary = 1; a < b; a = b, b = t->n, primary = 0) {
-        for (int i0 = a; i0 < b; i0 += W) {
-            q.n = b - i0 < W ? b - i0 : W;
+    for (int g0 = 0, g1 = t->n, primary = 1; g0 < g1; g0 = g1, g1 = t->n, primary = 0) {
+        for (int i0 = g0; i0 < g1; i0 += W) {
+            q.n = g1 - i0 < W ? g1 - i0 : W;
             if (!shade_packet(X, t, st, i0, &q, primary, counts))
                 return RS_ERR_NOMEM;
         }
@@ -366,31 +367,55 @@ rs_status rs_packet_fx_row(const rs_packet_fx *X, rs_fx_scratch *sc, int y, vec3
     /* each pixel: its one sample as it is, or the mean of its N × N */
     const int NN = N * N;
     const real inv = 1 / (real)NN;
-    for (int x0 = 0; x0 < Tx; x0 += W) {
-        const int m = Tx - x0 < W ? Tx - x0 : W;
-        real r[W], g[W], b[W];
-        for (int l = 0; l < W; l++) {
-            const int x = x0 + (l < m ? l : m - 1);
-            if (NN == 1) {
-                r[l] = t->cr[x];
-                g[l] = t->cg[x];
-                b[l] = t->cb[x];
-                continue;
-            }
-            rs_color sum = {0, 0, 0};
-            for (int k = 0; k < NN; k++)
-                sum = rs_rgb_add(sum, (rs_color){t->cr[x * NN + k], t->cg[x * NN + k], t->cb[x * NN + k]});
-            sum = rs_rgb_scale(sum, inv);
-            r[l] = sum.r;
-            g[l] = sum.g;
-            b[l] = sum.b;
+    for (int x = 0; x < Tx; x++) {
+        if (NN == 1) {
+            r[x] = t->cr[x];
+            g[x] = t->cg[x];
+            b[x] = t->cb[x];
+            continue;
         }
-        uint32_t out[W];
-        rs_packet_pack(F->A, r, g, b, out);
-        memcpy(px + x0, out, (size_t)m * sizeof *out);
+        rs_color sum = {0, 0, 0};
+        for (int k = 0; k < NN; k++)
+            sum = rs_rgb_add(sum, (rs_color){t->cr[x * NN + k], t->cg[x * NN + k], t->cb[x * NN + k]});
+        sum = rs_rgb_scale(sum, inv);
+        r[x] = sum.r;
+        g[x] = sum.g;
+        b[x] = sum.b;
     }
     total->shadow += n.shadow;
     total->reflection += n.reflection;
     total->refraction += n.refraction;
+    return RS_OK;
+}
+
+rs_status rs_packet_fx_row(const rs_packet_fx *X, rs_fx_scratch *sc, int y, vec3 V0,
+                           uint32_t *px, rs_ray_counts *counts)
+{
+    const int Tx = X->F->c->d.Tx;
+    if (sc->nlin < Tx) {
+        real *p = realloc(sc->lin, 3 * (size_t)Tx * sizeof *p);
+        if (!p)
+            return RS_ERR_NOMEM;
+        sc->lin = p;
+        sc->nlin = Tx;
+    }
+    real *r = sc->lin, *g = r + Tx, *b = g + Tx;
+    const rs_status st = rs_packet_fx_row_linear(X, sc, y, V0, r, g, b, counts);
+    if (st != RS_OK)
+        return st;
+    /* packed a packet at a time, the last one's lanes past the row repeating its end */
+    for (int x0 = 0; x0 < Tx; x0 += W) {
+        const int m = Tx - x0 < W ? Tx - x0 : W;
+        real pr[W], pg[W], pb[W];
+        for (int l = 0; l < W; l++) {
+            const int x = x0 + (l < m ? l : m - 1);
+            pr[l] = r[x];
+            pg[l] = g[x];
+            pb[l] = b[x];
+        }
+        uint32_t out[W];
+        rs_packet_pack(X->F->A, pr, pg, pb, out);
+        memcpy(px + x0, out, (size_t)m * sizeof *out);
+    }
     return RS_OK;
 }

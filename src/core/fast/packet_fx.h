@@ -79,6 +79,8 @@ void rs_packet_fx_release(rs_packet_fx *X);
  * start; rs_fx_scratch_free gives it back. */
 typedef struct rs_fx_scratch {
     struct rs_fx_tree *t, *st;
+    real *lin; /* the row's linear colours, 3 × nlin */
+    int nlin;
 } rs_fx_scratch;
 void rs_fx_scratch_free(rs_fx_scratch *sc);
 
@@ -89,6 +91,11 @@ void rs_fx_scratch_free(rs_fx_scratch *sc);
  * or counted then). */
 rs_status rs_packet_fx_row(const rs_packet_fx *X, rs_fx_scratch *sc, int y, vec3 V0,
                            uint32_t *px, rs_ray_counts *counts);
+
+/* The same row's linear colours, each pixel's as the tracer's loop sums
+ * it before packing (render.c, effects_row), into r, g, b (Tx each). */
+rs_status rs_packet_fx_row_linear(const rs_packet_fx *X, rs_fx_scratch *sc, int y, vec3 V0,
+                                  real *r, real *g, real *b, rs_ray_counts *counts);
 
 /* ---- the lane loops, for the row and the tests ----------------------------- */
 

@@ -201,7 +201,7 @@ static rs_status run(frame *fr, rs_ray_counts *counts, int threads)
     for (int i = 0; i < threads; i++) {
         ws[i].fr = fr;
         ws[i].counts = (rs_ray_counts){0, 0, 0, 0};
-        ws[i].fx = (rs_fx_scratch){NULL, NULL};
+        ws[i].fx = (rs_fx_scratch){NULL, NULL, NULL, 0};
         if (fr->effects) {
             ws[i].t = base;
             ws[i].t.counts = &ws[i].counts;
