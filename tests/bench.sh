@@ -13,8 +13,10 @@
 #
 # Then the full-speed engine: `raystep bench` on the lecture scene, 1920×1080
 # with shading and shadows, 256 spheres, the benchmark scene of
-# tests/ref/pov/bench-spheres.pov and 10 000 spheres; POV-Ray 3.7 on the
-# benchmark scene in the same run with the ratio of the two; the peak memory
+# tests/ref/pov/bench-spheres.pov, the effects scene of
+# tests/ref/pov/effects.pov and 10 000 spheres; POV-Ray 3.7 on the two
+# benchmark scenes in the same run with the ratio of each pair, and the
+# effects' rays a second against the Lambert packets'; the peak memory
 # of a CLI render; time against pixel count at four sizes. FRAMES (50) frames
 # each. docs/performance.md reads these figures.
 #
@@ -47,25 +49,52 @@ awk 'BEGIN {
   for (j = 0; j < 100; j++) for (i = 0; i < 100; i++)
     printf "sphere center %g %g %g radius 0.3 color %.3f %.3f %.3f\n", i - 49.5, 0.3 + (i * j % 7) * 0.1, j - 49.5, (i % 10) / 10, (j % 10) / 10, 0.5
 }' >"$T/bench-10k.scene"
-for s in scenes/lecture.scene scenes/bench-1080.scene scenes/bench-256.scene scenes/bench-spheres.scene "$T/bench-10k.scene"; do
+for s in scenes/lecture.scene scenes/bench-1080.scene scenes/bench-256.scene scenes/bench-spheres.scene scenes/effects.scene "$T/bench-10k.scene"; do
   "$BIN" bench "$s" --frames "$FRAMES" || exit 1
 done
 
-# POV-Ray 3.7 on the benchmark scene in the same run: its own "Trace Time"
-# (parsing excluded) against raystep's median on every core.
-POV=tests/ref/pov/bench-spheres.pov
+# POV-Ray 3.7 on the two benchmark scenes in the same run: its own "Trace
+# Time" (parsing excluded) against raystep's median on every core. The
+# effects scene is 160×120 with 2×2 antialiasing in raystep, so POV-Ray
+# draws its twin at 320×240 without: the same primary rays.
+# POV-Ray runs POVRUNS (5) times, raystep FRAMES frames; least and median
+# of each, and the ratios of the medians and of the least.
+# pov_pair NAME POV-FILE SCENE WxH TARGET
+POVRUNS=${POVRUNS:-5}
+pov_pair() {
+  : >"$T/pov.times"
+  i=0
+  while [ "$i" -lt "$POVRUNS" ]; do
+    povray +I"$2" +O"$T/pov.png" +W"${4%x*}" +H"${4#*x}" -A +FN8 Display=off File_Gamma=sRGB >"$T/pov.log" 2>&1
+    tr '\r' '\n' <"$T/pov.log" | sed -n 's/.*Trace Time:.*(\([0-9.]*\) seconds).*/\1/p' | head -n 1 >>"$T/pov.times"
+    i=$((i + 1))
+  done
+  "$BIN" bench "$3" --frames "$FRAMES" --json >"$T/rs.json"
+  python3 - "$1" "$T/pov.times" "$T/rs.json" "$4" "$5" <<'PY'
+import json, statistics, sys
+name, times, path, size, target = sys.argv[1:6]
+pov = sorted(float(t) * 1e3 for t in open(times).read().split())
+j = json.load(open(path))
+pm, pl = statistics.median(pov), pov[0]
+print("POV-Ray 3.7 against raystep, %s (POV-Ray at %s), same run:" % (name, size))
+print("  POV-Ray trace time median %.1f ms, least %.1f ms (%d runs); raystep median %.3f ms, least %.3f ms"
+      " on %d threads (%.3f ms on 1)" % (pm, pl, len(pov), j["median_ms"], j["min_ms"], j["threads"],
+                                         j["one_thread"]["median_ms"]))
+print("  ratio POV-Ray / raystep: %.1f of the medians, %.1f of the least (target: %s or more)" %
+      (pm / j["median_ms"], pl / j["min_ms"], target))
+PY
+}
 if command -v povray >/dev/null 2>&1; then
-  povray +I"$POV" +O"$T/pov.png" +W640 +H480 -A +FN8 Display=off File_Gamma=sRGB >"$T/pov.log" 2>&1
-  pov=$(sed -n 's/.*Trace Time:.*(\([0-9.]*\) seconds).*/\1/p' "$T/pov.log" | head -n 1)
-  "$BIN" bench scenes/bench-spheres.scene --frames "$FRAMES" --json >"$T/rs.json"
-  python3 - "$pov" "$T/rs.json" <<'PY'
+  pov_pair "bench-spheres 640×480" tests/ref/pov/bench-spheres.pov scenes/bench-spheres.scene 640x480 30
+  echo "  (loop target for bench-spheres: 1.5 ms)"
+  cp "$T/rs.json" "$T/lambert.json"
+  pov_pair "effects 160×120, 2×2 samples" tests/ref/pov/effects.pov scenes/effects.scene 320x240 30
+  # the full-effects path's rays a second against the Lambert packets' (target: within 3×)
+  python3 - "$T/lambert.json" "$T/rs.json" <<'PY'
 import json, sys
-pov = float(sys.argv[1]) * 1e3
-j = json.load(open(sys.argv[2]))
-print("POV-Ray 3.7 against raystep, bench-spheres 640×480, same run:")
-print("  POV-Ray trace time %.1f ms; raystep median %.3f ms on %d threads (%.3f ms on 1)" %
-      (pov, j["median_ms"], j["threads"], j["one_thread"]["median_ms"]))
-print("  ratio POV-Ray / raystep: %.1f (target: 30 or more; loop target: 1.5 ms)" % (pov / j["median_ms"]))
+l, e = (json.load(open(p)) for p in sys.argv[1:3])
+print("effects against Lambert packets, Mrays/s on %d threads: %.1f against %.1f, ratio %.2f (target: 3 or less)" %
+      (e["threads"], e["mrays_per_s"], l["mrays_per_s"], l["mrays_per_s"] / e["mrays_per_s"]))
 PY
 else
   echo "POV-Ray: not installed (make deps installs povray)"
