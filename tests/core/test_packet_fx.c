@@ -51,17 +51,21 @@ static void load_text(const char *text)
 
 /* A checkered mirror floor, a mirror ball with a highlight, a glass ball
  * (rays inside it, total internal reflection at its rim), a glass ball
- * inside the first glass (media nested two deep), a box and a cone (kinds
- * the lanes leave to their own routines; the cone bounds its own X, so
- * its secondary rays start 2·err off it), seen from above. */
+ * inside the first glass (media nested two deep), a mirror box and a glass
+ * box (boxes in lanes of their own: rays inside one leave by its far
+ * face), a cone (a kind asked ray by ray, which bounds its own X, so its
+ * secondary rays start 2·err off it), and a third light beside the mirror
+ * box, whose shadow rays run towards the box and stop short of it. */
 #define HEAD "observer 1.5 2.5 7\ntarget 0 0.6 0\nangle 55\n"
-#define LIGHTS "light position 4 6 5 color 1 1 1\nlight position -5 3 2 color 0.4 0.5 0.6\n"
+#define LIGHTS "light position 4 6 5 color 1 1 1\nlight position -5 3 2 color 0.4 0.5 0.6\n" \
+    "light position -1.3 0.5 -0.4 color 0.3 0.3 0.2\n"
 #define OBJECTS                                                                                  \
     "plane point 0 0 0 normal 0 1 0 color 0.8 0.8 0.7 checker 0.3 0.3 0.5 square 0.5 reflect 0.3\n" \
     "sphere center 0 1 0 radius 1 color 0.9 0.3 0.2 reflect 0.4 specular 0.8 shininess 40\n"     \
     "sphere center 1.7 0.6 0.8 radius 0.6 color 0.7 0.9 1 transmit 0.8 ior 1.5 diffuse 0.2\n"    \
     "sphere center 1.7 0.6 0.8 radius 0.25 color 1 1 1 transmit 0.5 ior 1.9 specular 0\n"       \
     "box min -2.5 0 -1 max -1.5 1.2 0 color 0.2 0.6 0.3 reflect 0.5\n"                          \
+    "box min 0.3 0 1.6 max 1.1 0.7 2.4 color 0.6 0.6 0.9 transmit 0.7 ior 1.3\n"                  \
     "cone apex -0.6 1.1 2 axis 0 -1 0 radius 0.4 height 1 color 0.9 0.8 0.1 transmit 0.3 ior 1.3\n"
 
 /* Every set of effects that has a tracer (effects_render.c). */

@@ -155,19 +155,24 @@ static int push_media(tree *t, const rs_media *m)
 }
 
 /* The nearest hits of a packet's lanes among the kinds that are neither
- * spheres nor planes, by their own routines, kept by accel.c's rule; a
- * lane's hit on one records its point and normal. */
+ * spheres nor planes, kept by accel.c's rule: boxes in lanes, the others
+ * by their own routines, a ray at a time; a lane's hit on one records its
+ * point and normal. */
 static void rest_hits(const rs_packet_frame *F, rs_fx_lanes *q, real smin)
 {
     const rs_accel *A = F->A;
-    for (int l = 0; l < q->n; l++) {
-        const vec3 P = v3(q->p.px[l], q->p.py[l], q->p.pz[l]);
-        const vec3 V = v3(q->p.vx[l], q->p.vy[l], q->p.vz[l]);
-        for (int i = 0; i < A->nrest; i++) {
-            const int k = A->rk[i];
+    for (int i = 0; i < A->nrest; i++) {
+        const int k = A->rk[i];
+        const rs_object *o = &F->s->objects[k];
+        if (o->kind == RS_BOX) {
+            rs_packet_fx_box(o, k, smin, q);
+            continue;
+        }
+        for (int l = 0; l < q->n; l++) {
             rs_hit h;
-            if (!rs_object_intersect_from(&F->s->objects[k], k, P, V, smin, RS_FORMULA_STABLE, &h,
-                                          NULL))
+            if (!rs_object_intersect_from(o, k, v3(q->p.px[l], q->p.py[l], q->p.pz[l]),
+                                          v3(q->p.vx[l], q->p.vy[l], q->p.vz[l]), smin,
+                                          RS_FORMULA_STABLE, &h, NULL))
                 continue;
             if (q->best[l] < 0 || h.s < q->bs[l] || (h.s == q->bs[l] && k < q->best[l])) {
                 q->best[l] = k;

@@ -105,6 +105,16 @@ rs_status rs_packet_fx_row_linear(const rs_packet_fx *X, rs_fx_scratch *sc, int 
  * 0 or not finite (packet_fx_hit.c). */
 int rs_packet_fx_nearest(const rs_packet_frame *F, rs_fx_lanes *q);
 
+/* The nearest hits of q's lanes, s > smin, updated with the box o
+ * (object k) as box.c's stable intersect finds them, kept by accel.c's
+ * rule; a lane whose hit it becomes records its point and normal. */
+void rs_packet_fx_box(const rs_object *o, int k, real smin, rs_fx_lanes *q);
+
+/* on[l] = 0 for the lanes whose shadow ray P + s·L, s in (RS_S_MIN,
+ * dist[l]), the box o blocks, as rs_object_any_hit answers (p holds P and L). */
+void rs_packet_fx_box_blocks(const rs_object *o, const rs_packet *p, const real *dist,
+                             rs_lane_bool *on);
+
 /* The shading for a light model (0 unlit, 1 Lambert, 2 Blinn–Phong), with
  * shadows or without (packet_shade.c). Each fills, for every lane of q
  * whose nearest hit is known (q->rec's lanes with the kind's X and normal

@@ -102,3 +102,115 @@ int rs_packet_fx_nearest(const rs_packet_frame *F, rs_fx_lanes *q)
     }
     return 1;
 }
+
+/* box.c's stable intersect, lane by lane, for the box lo–hi: each slab's
+ * crossings (an axis along which V is 0 tested without dividing: P between
+ * its faces or not), the last entry and the first exit with the axis and
+ * side each came through, and the first of the two beyond smin
+ * (rs_first_ahead). hit[l], s[l] and the unit normal into n. */
+RS_LANES_INLINE void box_lanes(vec3 lo, vec3 hi, const rs_packet *restrict p, real smin,
+                               rs_lane_bool *restrict hit, real *restrict s, real *restrict n[3])
+{
+    const real L[3] = {lo.x, lo.y, lo.z}, H[3] = {hi.x, hi.y, hi.z};
+    const real *P[3] = {p->px, p->py, p->pz}, *V[3] = {p->vx, p->vy, p->vz};
+    real sn[W], sf[W], isg[W], osg[W];
+    int ia[W], oa[W];
+    rs_lane_bool out[W];
+    for (int l = 0; l < W; l++) {
+        sn[l] = -(real)INFINITY;
+        sf[l] = (real)INFINITY;
+        isg[l] = osg[l] = 0;
+        ia[l] = oa[l] = -1;
+        out[l] = 0;
+    }
+    for (int d = 0; d < 3; d++) {
+        const real a = L[d], b = H[d];
+        for (int l = 0; l < W; l++) {
+            const real pd = P[d][l], vd = V[d][l];
+            const rs_lane_bool flat = vd == 0;
+            out[l] |= flat & ((pd < a) | (pd > b));
+            const real s0 = (a - pd) / vd, s1 = (b - pd) / vd;
+            const rs_lane_bool swap = s0 > s1;
+            const real u = swap ? s1 : s0, w = swap ? s0 : s1;
+            /* entering through the min face: normal −e_d; swapped, the max face */
+            const real sign = swap ? 1 : -1;
+            const rs_lane_bool in = !flat & (u > sn[l]), ex = !flat & (w < sf[l]);
+            sn[l] = in ? u : sn[l];
+            ia[l] = in ? d : ia[l];
+            isg[l] = in ? sign : isg[l];
+            sf[l] = ex ? w : sf[l];
+            oa[l] = ex ? d : oa[l];
+            osg[l] = ex ? -sign : osg[l];
+        }
+    }
+    for (int l = 0; l < W; l++) {
+        const rs_lane_bool ok = !out[l] & (sn[l] <= sf[l]) & (ia[l] >= 0) & (oa[l] >= 0);
+        const rs_lane_bool first = sn[l] > smin;
+        const rs_lane_bool second = !first & (sn[l] != sf[l]) & (sf[l] > smin);
+        hit[l] = ok & (first | second);
+        s[l] = first ? sn[l] : sf[l];
+        const int axis = first ? ia[l] : oa[l];
+        const real sign = first ? isg[l] : osg[l];
+        n[0][l] = axis == 0 ? sign : 0;
+        n[1][l] = axis == 1 ? sign : 0;
+        n[2][l] = axis == 2 ? sign : 0;
+    }
+}
+
+RS_PACKET_CLONES
+void rs_packet_fx_box(const rs_object *o, int k, real smin, rs_fx_lanes *q)
+{
+    rs_lane_bool hit[W];
+    real s[W], nx[W], ny[W], nz[W];
+    real *n[3] = {nx, ny, nz};
+    box_lanes(o->u.box.min, o->u.box.max, &q->p, smin, hit, s, n);
+    rs_lane_bool some = 0;
+    for (int l = 0; l < W; l++) {
+        const int b = q->best[l];
+        /* accel.c's keep(): nearer, or as near with a lower index */
+        const rs_lane_bool take = hit[l] & ((b < 0) | (s[l] < q->bs[l]) | ((s[l] == q->bs[l]) & (k < b)));
+        q->best[l] = take ? k : b;
+        q->bs[l] = take ? s[l] : q->bs[l];
+        q->rec[l] = take ? 1 : q->rec[l];
+        /* v3_at(P, V, s), the face's normal */
+        q->x[l] = take ? q->p.px[l] + s[l] * q->p.vx[l] : q->x[l];
+        q->y[l] = take ? q->p.py[l] + s[l] * q->p.vy[l] : q->y[l];
+        q->z[l] = take ? q->p.pz[l] + s[l] * q->p.vz[l] : q->z[l];
+        q->nx[l] = take ? nx[l] : q->nx[l];
+        q->ny[l] = take ? ny[l] : q->ny[l];
+        q->nz[l] = take ? nz[l] : q->nz[l];
+        q->err[l] = take ? 0 : q->err[l];
+        some |= take;
+    }
+    q->recs |= some != 0;
+}
+
+RS_PACKET_CLONES
+void rs_packet_fx_box_blocks(const rs_object *o, const rs_packet *p, const real *restrict dist,
+                             rs_lane_bool *restrict on)
+{
+    /* rs_object_any_hit: the bounds widened by 64ε of their magnitude, met
+     * within dist (rs_slab), then the intersect from RS_S_MIN nearer than dist */
+    const vec3 lo = o->u.box.min, hi = o->u.box.max;
+    const real pad = 64 * RS_REAL_EPS *
+                     (r_fabs(lo.x) + r_fabs(lo.y) + r_fabs(lo.z) + r_fabs(hi.x) + r_fabs(hi.y) +
+                      r_fabs(hi.z) + 1);
+    const real bl[3] = {lo.x - pad, lo.y - pad, lo.z - pad}, bh[3] = {hi.x + pad, hi.y + pad, hi.z + pad};
+    const real *P[3] = {p->px, p->py, p->pz}, *V[3] = {p->vx, p->vy, p->vz};
+    real t0[W], t1[W];
+    rs_lane_bool in[W];
+    for (int l = 0; l < W; l++) {
+        t0[l] = 0;
+        t1[l] = dist[l];
+        in[l] = 1;
+    }
+    for (int d = 0; d < 3; d++)
+        for (int l = 0; l < W; l++)
+            in[l] &= rs_slab(bl[d], bh[d], P[d][l], V[d][l], &t0[l], &t1[l]);
+    rs_lane_bool hit[W];
+    real s[W], nx[W], ny[W], nz[W];
+    real *n[3] = {nx, ny, nz};
+    box_lanes(lo, hi, p, RS_S_MIN, hit, s, n);
+    for (int l = 0; l < W; l++)
+        on[l] &= !(in[l] & (t0[l] <= t1[l]) & hit[l] & (s[l] < dist[l]));
+}

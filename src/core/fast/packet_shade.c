@@ -367,15 +367,19 @@ RS_LANES_INLINE void fx_shade(const rs_packet_fx *X, rs_fx_lanes *restrict q, in
                 rs_packet_blocked(F, &sh, dist, on, nsph == F->nsph ? X->all : sph, nsph, blocked);
                 for (int l = 0; l < W; l++)
                     on[l] &= !blocked[l];
-                /* the other kinds, ray by ray */
+                /* the other kinds: boxes in lanes, the rest ray by ray */
                 const rs_accel *A = F->A;
-                if (A->nrest)
+                for (int k = 0; k < A->nrest; k++) {
+                    const rs_object *o = &F->s->objects[A->rk[k]];
+                    if (o->kind == RS_BOX) {
+                        rs_packet_fx_box_blocks(o, &sh, dist, on);
+                        continue;
+                    }
                     for (int l = 0; l < W; l++)
-                        for (int k = 0; on[l] && k < A->nrest; k++)
-                            on[l] = !rs_object_any_hit(&F->s->objects[A->rk[k]],
-                                                      v3(sh.px[l], sh.py[l], sh.pz[l]),
-                                                      v3(sh.vx[l], sh.vy[l], sh.vz[l]), dist[l],
-                                                      RS_FORMULA_STABLE);
+                        on[l] = on[l] && !rs_object_any_hit(o, v3(sh.px[l], sh.py[l], sh.pz[l]),
+                                                            v3(sh.vx[l], sh.vy[l], sh.vz[l]),
+                                                            dist[l], RS_FORMULA_STABLE);
+                }
             }
             real spec[W];
             if (model == 2)
