@@ -272,19 +272,18 @@ static int shade_packet(const rs_packet_fx *X, tree *t, tree *st, int i0, rs_fx_
         const int mirror = mat->reflect > 0 && dr < X->rdepth;
         /* Snell's law, or the mirror ray on total internal reflection */
         const int glass = mat->transmit > 0 && dt < X->tdepth;
-        if (!mirror && !glass)
-            continue;
-        const rs_surface sf = surface_of(q, l);
         if (mirror) {
+            /* its direction and origin formed in the lanes (rs_reflect, rs_ray_origin) */
             counts->reflection++;
-            const vec3 R = rs_reflect(sf.D, sf.N);
-            const int c = push(t, rs_ray_origin(&sf, R), R, dr + 1, dt, t->m[i], i);
+            const int c = push(t, v3(q->ox[l], q->oy[l], q->oz[l]), v3(q->rx[l], q->ry[l], q->rz[l]),
+                               dr + 1, dt, t->m[i], i);
             if (c < 0)
                 return 0;
             t->kr[i] = c;
             t->wr[i] = mat->reflect;
         }
         if (glass) {
+            const rs_surface sf = surface_of(q, l);
             counts->refraction++;
             vec3 T;
             rs_media mi;

@@ -59,6 +59,9 @@ typedef struct rs_fx_lanes {
     real dx[RS_PW], dy[RS_PW], dz[RS_PW]; /* D = V/|V| */
     rs_lane_bool inside[RS_PW];
     real scale[RS_PW];
+    /* the mirror ray, where the effect is on: R = D − 2(D·N)N from rs_ray_origin's point */
+    real rx[RS_PW], ry[RS_PW], rz[RS_PW];
+    real ox[RS_PW], oy[RS_PW], oz[RS_PW];
     /* the colour, linear */
     real r[RS_PW], g[RS_PW], b[RS_PW];
 } rs_fx_lanes;

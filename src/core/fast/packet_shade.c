@@ -406,6 +406,26 @@ RS_LANES_INLINE void fx_shade(const rs_packet_fx *X, rs_fx_lanes *restrict q, in
         g[l] = q->best[l] < 0 ? bgg : g[l];
         b[l] = q->best[l] < 0 ? bgb : b[l];
     }
+    if (X->rdepth > 0)
+        for (int l = 0; l < W; l++) {
+            /* rs_reflect(D, N), N turned to the ray's side */
+            const rs_lane_bool in = q->inside[l];
+            const real Nx = in ? -h.nx[l] : h.nx[l], Ny = in ? -h.ny[l] : h.ny[l],
+                       Nz = in ? -h.nz[l] : h.nz[l];
+            const real dx = q->dx[l], dy = q->dy[l], dz = q->dz[l];
+            const real k = 2 * (dx * Nx + dy * Ny + dz * Nz);
+            const real rx = dx - Nx * k, ry = dy - Ny * k, rz = dz - Nz * k;
+            q->rx[l] = rx;
+            q->ry[l] = ry;
+            q->rz[l] = rz;
+            /* rs_ray_origin(R): 16 ulps of the scale, or twice err, to R's side */
+            const real d0 = rs_origin_offset(q->scale[l]), e2 = 2 * q->err[l];
+            const real d = e2 > d0 ? e2 : d0;
+            const real o = rx * h.nx[l] + ry * h.ny[l] + rz * h.nz[l] > 0 ? d : -d;
+            q->ox[l] = h.x[l] + h.nx[l] * o;
+            q->oy[l] = h.y[l] + h.ny[l] * o;
+            q->oz[l] = h.z[l] + h.nz[l] * o;
+        }
 }
 
 #define FX_SHADER(name, model, shadows)                                                       \
