@@ -207,10 +207,18 @@ void rs_packet_fx_box_blocks(const rs_object *o, const rs_packet *p, const real 
     for (int d = 0; d < 3; d++)
         for (int l = 0; l < W; l++)
             in[l] &= rs_slab(bl[d], bh[d], P[d][l], V[d][l], &t0[l], &t1[l]);
+    /* the intersect only for a packet some of whose rays meet the bounds */
+    rs_lane_bool some = 0;
+    for (int l = 0; l < W; l++) {
+        in[l] &= t0[l] <= t1[l];
+        some |= on[l] & in[l];
+    }
+    if (!some)
+        return;
     rs_lane_bool hit[W];
     real s[W], nx[W], ny[W], nz[W];
     real *n[3] = {nx, ny, nz};
     box_lanes(lo, hi, p, RS_S_MIN, hit, s, n);
     for (int l = 0; l < W; l++)
-        on[l] &= !(in[l] & (t0[l] <= t1[l]) & hit[l] & (s[l] < dist[l]));
+        on[l] &= !(in[l] & hit[l] & (s[l] < dist[l]));
 }
