@@ -4,10 +4,11 @@
  * rays side by side, then summed from its leaves to the pixels.
  *
  * What each ray does at its hit is the tracer's (effects_path.h) in lanes
- * (packet_shade.c); which rays it casts, the mirror ray and the refracted
- * one, is decided here ray by ray with the very functions the tracer calls
- * (rs_reflect, rs_transmit, rs_ray_origin), as are the hits on kinds other
- * than spheres and planes (rs_object_intersect_from).
+ * (packet_shade.c, packet_fx_hit.c): its colour, and the directions and
+ * origins of the mirror and refracted rays it may cast. Which it casts,
+ * and the media a refracted ray travels in (rs_transmit's stack of
+ * indices), is decided here ray by ray, as are the hits on kinds other
+ * than spheres, planes and boxes (rs_object_intersect_from).
  */
 #include "packet_fx.h"
 
@@ -214,21 +215,6 @@ static void scalar_hits(const rs_packet_frame *F, rs_fx_lanes *q, real smin)
     }
 }
 
-/* Lane l's surface as rs_surface_at fills it, for the scalar functions. */
-static rs_surface surface_of(const rs_fx_lanes *q, int l)
-{
-    rs_surface sf;
-    sf.X = v3(q->x[l], q->y[l], q->z[l]);
-    sf.Ngeo = v3(q->nx[l], q->ny[l], q->nz[l]);
-    sf.D = v3(q->dx[l], q->dy[l], q->dz[l]);
-    sf.E = v3_neg(sf.D);
-    sf.inside = q->inside[l] != 0;
-    sf.N = sf.inside ? v3_neg(sf.Ngeo) : sf.Ngeo;
-    sf.scale = q->scale[l];
-    sf.err = q->err[l];
-    return sf;
-}
-
 /* Rays [i0, i0 + q->n) of t, shaded: their colours, and the rays they
  * cast (mirror rays appended to t, refracted ones to st). 0 if memory
  * runs out. */
@@ -258,6 +244,31 @@ static int shade_packet(const rs_packet_fx *X, tree *t, tree *st, int i0, rs_fx_
     else if (F->A->nrest)
         rest_hits(F, q, smin);
     X->shade(X, q, primary, &counts->shadow);
+    /* the refracted rays' indices on either side (rs_transmit): entering,
+     * from the medium here into the object's; leaving, back to the one
+     * around it; then their directions and origins in the lanes */
+    real n1[W], n2[W], tx[W], ty[W], tz[W], ox[W], oy[W], oz[W];
+    rs_lane_bool tir[W];
+    int glass[W], some = 0;
+    for (int l = 0; l < W; l++) {
+        const int k = q->best[l], i = i0 + l;
+        const rs_material *mat = k >= 0 ? &s->objects[k].mat : NULL;
+        glass[l] = l < n && mat && mat->transmit > 0 && t->dt[i] < X->tdepth;
+        n1[l] = n2[l] = 1;
+        if (!glass[l])
+            continue;
+        some = 1;
+        const rs_media *in = &t->media[t->m[i]];
+        if (!q->inside[l]) {
+            n1[l] = rs_media_here(in);
+            n2[l] = mat->ior;
+        } else {
+            n1[l] = mat->ior;
+            n2[l] = in->n > 1 ? in->ior[in->n - 2] : 1;
+        }
+    }
+    if (some)
+        rs_packet_fx_refract(q, n1, n2, tx, ty, tz, ox, oy, oz, tir);
     for (int l = 0; l < n; l++) {
         const int i = i0 + l;
         t->cr[i] = q->r[l];
@@ -268,12 +279,9 @@ static int shade_packet(const rs_packet_fx *X, tree *t, tree *st, int i0, rs_fx_
             continue;
         const rs_material *mat = &s->objects[k].mat;
         const int dr = t->dr[i], dt = t->dt[i];
-        /* R = V − 2(V·N)N, from objects that reflect, while the path has room */
-        const int mirror = mat->reflect > 0 && dr < X->rdepth;
-        /* Snell's law, or the mirror ray on total internal reflection */
-        const int glass = mat->transmit > 0 && dt < X->tdepth;
-        if (mirror) {
-            /* its direction and origin formed in the lanes (rs_reflect, rs_ray_origin) */
+        /* R = V − 2(V·N)N, from objects that reflect, while the path has room:
+         * its direction and origin formed in the lanes (rs_reflect, rs_ray_origin) */
+        if (mat->reflect > 0 && dr < X->rdepth) {
             counts->reflection++;
             const int c = push(t, v3(q->ox[l], q->oy[l], q->oz[l]), v3(q->rx[l], q->ry[l], q->rz[l]),
                                dr + 1, dt, t->m[i], i);
@@ -282,16 +290,20 @@ static int shade_packet(const rs_packet_fx *X, tree *t, tree *st, int i0, rs_fx_
             t->kr[i] = c;
             t->wr[i] = mat->reflect;
         }
-        if (glass) {
-            const rs_surface sf = surface_of(q, l);
+        /* Snell's law, or the mirror ray on total internal reflection, which
+         * stays in the media it met */
+        if (glass[l]) {
             counts->refraction++;
-            vec3 T;
-            rs_media mi;
-            real n1, n2;
-            int tir;
-            rs_transmit(&sf, mat->ior, &t->media[t->m[i]], &T, &mi, &n1, &n2, &tir);
-            const int m = push_media(t, &mi);
-            if (m < 0 || push(st, rs_ray_origin(&sf, T), T, dr, dt + 1, m, i) < 0)
+            int m = t->m[i];
+            if (!tir[l]) {
+                rs_media mi = t->media[m];
+                if (!q->inside[l] && mi.n < RS_MEDIA_MAX)
+                    mi.ior[mi.n++] = mat->ior;
+                else if (q->inside[l] && mi.n > 0)
+                    mi.n--;
+                m = push_media(t, &mi);
+            }
+            if (m < 0 || push(st, v3(ox[l], oy[l], oz[l]), v3(tx[l], ty[l], tz[l]), dr, dt + 1, m, i) < 0)
                 return 0;
             t->wt[i] = mat->transmit;
         }

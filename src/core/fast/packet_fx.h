@@ -118,6 +118,13 @@ void rs_packet_fx_box(const rs_object *o, int k, real smin, rs_fx_lanes *q);
 void rs_packet_fx_box_blocks(const rs_object *o, const rs_packet *p, const real *dist,
                              rs_lane_bool *on);
 
+/* The refracted ray of each lane of q, shaded (rs_packet_fx_shade's
+ * surface), from index n1[l] into n2[l], as rs_transmit forms it: the
+ * direction by rs_refract into t, or the mirror direction on total
+ * internal reflection (tir[l] = 1), and rs_ray_origin's point for it into o. */
+void rs_packet_fx_refract(const rs_fx_lanes *q, const real *n1, const real *n2, real *tx,
+                          real *ty, real *tz, real *ox, real *oy, real *oz, rs_lane_bool *tir);
+
 /* The shading for a light model (0 unlit, 1 Lambert, 2 Blinn–Phong), with
  * shadows or without (packet_shade.c). Each fills, for every lane of q
  * whose nearest hit is known (q->rec's lanes with the kind's X and normal

@@ -222,3 +222,40 @@ void rs_packet_fx_box_blocks(const rs_object *o, const rs_packet *p, const real 
     for (int l = 0; l < W; l++)
         on[l] &= !(in[l] & hit[l] & (s[l] < dist[l]));
 }
+
+RS_PACKET_CLONES
+void rs_packet_fx_refract(const rs_fx_lanes *q, const real *restrict n1, const real *restrict n2,
+                          real *restrict tx, real *restrict ty, real *restrict tz,
+                          real *restrict ox, real *restrict oy, real *restrict oz,
+                          rs_lane_bool *restrict tir)
+{
+    for (int l = 0; l < W; l++) {
+        const rs_lane_bool in = q->inside[l];
+        const real nx = q->nx[l], ny = q->ny[l], nz = q->nz[l];
+        const real Nx = in ? -nx : nx, Ny = in ? -ny : ny, Nz = in ? -nz : nz;
+        const real dx = q->dx[l], dy = q->dy[l], dz = q->dz[l];
+        /* rs_refract: η = n1/n2, cos θ1 = −D·N, sin² θ2 = η²(1 − cos² θ1) */
+        const real eta = n1[l] / n2[l], dn = dx * Nx + dy * Ny + dz * Nz, cos1 = -dn;
+        const real sin2sq = eta * eta * (1 - cos1 * cos1);
+        const rs_lane_bool total = sin2sq > 1;
+        const real cos2 = r_sqrt(1 - sin2sq);
+        const real m = eta * cos1 - cos2;
+        real len, ux, uy, uz;
+        rs_unit(dx * eta + Nx * m, dy * eta + Ny * m, dz * eta + Nz * m, &len, &ux, &uy, &uz);
+        /* rs_reflect on total internal reflection */
+        const real k = 2 * dn;
+        const real x = total ? dx - Nx * k : ux, y = total ? dy - Ny * k : uy,
+                   z = total ? dz - Nz * k : uz;
+        tir[l] = total;
+        tx[l] = x;
+        ty[l] = y;
+        tz[l] = z;
+        /* rs_ray_origin: 16 ulps of the scale, or twice err, to the new ray's side */
+        const real d0 = rs_origin_offset(q->scale[l]), e2 = 2 * q->err[l];
+        const real d = e2 > d0 ? e2 : d0;
+        const real o = x * nx + y * ny + z * nz > 0 ? d : -d;
+        ox[l] = q->x[l] + nx * o;
+        oy[l] = q->y[l] + ny * o;
+        oz[l] = q->z[l] + nz * o;
+    }
+}
