@@ -93,11 +93,9 @@ void rs_fx_scratch_free(rs_fx_scratch *sc)
 }
 
 
-/* Room for n more rays; 0 if memory runs out. */
-static int room(tree *t, int n)
+/* Room for n more rays past the cap: the arrays grown; 0 if memory runs out. */
+static int grow(tree *t, int n)
 {
-    if (t->n + n <= t->cap)
-        return 1;
     int cap = t->cap ? t->cap : 256;
     while (cap < t->n + n)
         cap *= 2;
@@ -120,8 +118,14 @@ static int room(tree *t, int n)
     return 1;
 }
 
+/* Room for n more rays; 0 if memory runs out. */
+static inline int room(tree *t, int n)
+{
+    return t->n + n <= t->cap || grow(t, n);
+}
+
 /* Appends the ray P + s·V; its index, or −1 if memory runs out. */
-static int push(tree *t, vec3 P, vec3 V, int dr, int dt, int m, int up)
+static inline int push(tree *t, vec3 P, vec3 V, int dr, int dt, int m, int up)
 {
     if (!room(t, 1))
         return -1;
