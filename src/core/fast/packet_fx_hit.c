@@ -157,9 +157,42 @@ RS_LANES_INLINE void box_lanes(vec3 lo, vec3 hi, const rs_packet *restrict p, re
     }
 }
 
+/* 1 if no ray of p (of those with on[l], or all for on NULL) can meet the
+ * box lo–hi as box.c computes it: each misses, by accel.c's certain-miss
+ * filter, a ball round the box wide enough for every rounding. A hit that
+ * box.c computes at s puts the true point P + s·V within 3ε(|P|∞ + |box|∞)
+ * of the box on each axis (each slab's crossing is one subtraction and one
+ * division off the true one), so within R + 6ε(…) of its centre, R its
+ * half-diagonal; the computed centre and R are a few ε off theirs. The
+ * ball of radius R·(1 + 64ε) + 64ε(|lo|∞ + |hi|∞ + |P|∞ + 1) holds that
+ * point, and a line the filter drops misses its ball (docs/performance.md,
+ * point 3). */
+RS_LANES_INLINE int box_missed(vec3 lo, vec3 hi, const rs_packet *restrict p,
+                               const rs_lane_bool *restrict on)
+{
+    const real cx = (lo.x + hi.x) / 2, cy = (lo.y + hi.y) / 2, cz = (lo.z + hi.z) / 2;
+    const real ex = (hi.x - lo.x) / 2, ey = (hi.y - lo.y) / 2, ez = (hi.z - lo.z) / 2;
+    const real R = r_sqrt(ex * ex + ey * ey + ez * ez) * (1 + 64 * RS_REAL_EPS);
+    const real e = 64 * RS_REAL_EPS, bs = rs_max3(lo.x, lo.y, lo.z) + rs_max3(hi.x, hi.y, hi.z) + 1;
+    rs_lane_bool ask = 0;
+    for (int l = 0; l < W; l++) {
+        const real r = R + e * (bs + rs_max3(p->px[l], p->py[l], p->pz[l])), r2 = r * r;
+        const real fx = p->px[l] - cx, fy = p->py[l] - cy, fz = p->pz[l] - cz;
+        const real vx = p->vx[l], vy = p->vy[l], vz = p->vz[l];
+        const real a = vx * vx + vy * vy + vz * vz;
+        const real vf = vx * fx + vy * fy + vz * fz, ff = fx * fx + fy * fy + fz * fz;
+        const real aff = a * ff, ar2 = a * r2;
+        const real far = aff - vf * vf - ar2 - MARGIN * (aff + ar2);
+        ask |= (on ? on[l] : 1) & !(far > 0);
+    }
+    return !ask;
+}
+
 RS_PACKET_CLONES
 void rs_packet_fx_box(const rs_object *o, int k, real smin, rs_fx_lanes *q)
 {
+    if (box_missed(o->u.box.min, o->u.box.max, &q->p, NULL))
+        return;
     rs_lane_bool hit[W];
     real s[W], nx[W], ny[W], nz[W];
     real *n[3] = {nx, ny, nz};
@@ -192,6 +225,8 @@ void rs_packet_fx_box_blocks(const rs_object *o, const rs_packet *p, const real 
     /* rs_object_any_hit: the bounds widened by 64ε of their magnitude, met
      * within dist (rs_slab), then the intersect from RS_S_MIN nearer than dist */
     const vec3 lo = o->u.box.min, hi = o->u.box.max;
+    if (box_missed(lo, hi, p, on))
+        return;
     const real pad = 64 * RS_REAL_EPS *
                      (r_fabs(lo.x) + r_fabs(lo.y) + r_fabs(lo.z) + r_fabs(hi.x) + r_fabs(hi.y) +
                       r_fabs(hi.z) + 1);
