@@ -91,6 +91,7 @@ static void load_set(int i, int Tx, int Ty)
     load_text(text);
 }
 
+#if !defined(RS_REAL_LONG) && !defined(RS_REAL_QUAD)
 /* V at the start of each row, as the reading's loop reaches it. */
 static vec3 row_start(const rs_camera *c, int y, vec3 *start, vec3 *comp_row)
 {
@@ -106,6 +107,7 @@ static vec3 row_start(const rs_camera *c, int y, vec3 *start, vec3 *comp_row)
 }
 
 static int same(real a, real b) { return memcmp(&a, &b, sizeof a) == 0; }
+#endif
 
 /* Every pixel's linear colour from the packets against the tracer's sum
  * of its samples (render.c's loop for effects), and the rays cast. Returns
@@ -117,7 +119,7 @@ static int check_linear(rs_reading r, const char *what)
     cr_assert_eq(rs_scene_camera(&scene, r, &c, &e), RS_OK, "%s", e.msg);
     const rs_accel *A = scene.accel;
 #if defined(RS_REAL_LONG) || defined(RS_REAL_QUAD)
-    cr_assert(!rs_packet_fx_serves(&scene, A, &c, RS_FORMULA_STABLE));
+    cr_assert(!rs_packet_fx_serves(&scene, A, &c, RS_FORMULA_STABLE), "%s: no packets here", what);
     return 0;
 #else
     cr_assert(rs_packet_fx_serves(&scene, A, &c, RS_FORMULA_STABLE), "%s is drawn in packets", what);
