@@ -228,16 +228,19 @@ static int shade_packet(const rs_packet_fx *X, tree *t, tree *st, int i0, rs_fx_
     const rs_packet_frame *F = X->F;
     const rs_scene *s = F->s;
     const int n = q->n;
-    for (int l = 0; l < W; l++) {
-        const int i = i0 + (l < n ? l : n - 1);
-        q->p.px[l] = t->px[i];
-        q->p.py[l] = t->py[i];
-        q->p.pz[l] = t->pz[i];
-        q->p.vx[l] = t->vx[i];
-        q->p.vy[l] = t->vy[i];
-        q->p.vz[l] = t->vz[i];
-        q->rec[l] = 0;
+    /* a whole packet by copies of known size; a short one's lanes past its
+     * end repeat its last ray */
+    real *const to[6] = {q->p.px, q->p.py, q->p.pz, q->p.vx, q->p.vy, q->p.vz};
+    const real *const from[6] = {t->px, t->py, t->pz, t->vx, t->vy, t->vz};
+    for (int c = 0; c < 6; c++) {
+        if (n == W) {
+            memcpy(to[c], from[c] + i0, sizeof q->p.px);
+            continue;
+        }
+        for (int l = 0; l < W; l++)
+            to[c][l] = from[c][i0 + (l < n ? l : n - 1)];
     }
+    memset(q->rec, 0, sizeof q->rec);
     q->recs = 0;
     /* a ray from the observer (no bounce yet) leaves no surface */
     const real smin = primary ? RS_S_EYE : RS_S_MIN;
