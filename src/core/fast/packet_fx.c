@@ -159,6 +159,22 @@ static int push_media(tree *t, const rs_media *m)
     return t->nm++;
 }
 
+/* Lane l's nearest hit becomes object k's, h, with its record. */
+static void take(rs_fx_lanes *q, int l, int k, const rs_hit *h)
+{
+    q->best[l] = k;
+    q->bs[l] = h->s;
+    q->rec[l] = 1;
+    q->x[l] = h->point.x;
+    q->y[l] = h->point.y;
+    q->z[l] = h->point.z;
+    q->nx[l] = h->normal.x;
+    q->ny[l] = h->normal.y;
+    q->nz[l] = h->normal.z;
+    q->err[l] = h->err;
+    q->recs = 1;
+}
+
 /* The nearest hits of a packet's lanes among the kinds that are neither
  * spheres nor planes, kept by accel.c's rule: boxes in lanes, the others
  * by their own routines, a ray at a time; a lane's hit on one records its
@@ -179,19 +195,8 @@ static void rest_hits(const rs_packet_frame *F, rs_fx_lanes *q, real smin)
                                           v3(q->p.vx[l], q->p.vy[l], q->p.vz[l]), smin,
                                           RS_FORMULA_STABLE, &h, NULL))
                 continue;
-            if (q->best[l] < 0 || h.s < q->bs[l] || (h.s == q->bs[l] && k < q->best[l])) {
-                q->best[l] = k;
-                q->bs[l] = h.s;
-                q->rec[l] = 1;
-                q->x[l] = h.point.x;
-                q->y[l] = h.point.y;
-                q->z[l] = h.point.z;
-                q->nx[l] = h.normal.x;
-                q->ny[l] = h.normal.y;
-                q->nz[l] = h.normal.z;
-                q->err[l] = h.err;
-                q->recs = 1;
-            }
+            if (q->best[l] < 0 || h.s < q->bs[l] || (h.s == q->bs[l] && k < q->best[l]))
+                take(q, l, k, &h);
         }
     }
 }
@@ -204,18 +209,9 @@ static void scalar_hits(const rs_packet_frame *F, rs_fx_lanes *q, real smin)
         q->best[l] = rs_accel_nearest(F->A, F->s, v3(q->p.px[l], q->p.py[l], q->p.pz[l]),
                                       v3(q->p.vx[l], q->p.vy[l], q->p.vz[l]), smin,
                                       RS_FORMULA_STABLE, &h);
-        q->bs[l] = q->best[l] >= 0 ? h.s : 0;
-        q->rec[l] = q->best[l] >= 0;
-        if (q->rec[l]) {
-            q->x[l] = h.point.x;
-            q->y[l] = h.point.y;
-            q->z[l] = h.point.z;
-            q->nx[l] = h.normal.x;
-            q->ny[l] = h.normal.y;
-            q->nz[l] = h.normal.z;
-            q->err[l] = h.err;
-            q->recs = 1;
-        }
+        q->bs[l] = 0;
+        if (q->best[l] >= 0)
+            take(q, l, q->best[l], &h);
     }
 }
 
