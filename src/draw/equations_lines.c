@@ -9,10 +9,11 @@
 
 #include "draw/equations_internal.h"
 
-/* Tab stops of a line kind, in units of the text size. A parametric line's
- * "4⇥+ s·..." keeps a space's width (0.35 em) between its two columns, as
- * columns_collide asks of every column. */
-static void set_tabs(PangoLayout *lay, rs_eq_tabs kind, double px)
+/* How a line of kind `kind` is set at px: its tab stops, in units of the
+ * text size, on one line. A parametric line's "4⇥+ s·..." keeps a space's
+ * width (0.35 em) between its two columns, as columns_collide asks of
+ * every column. */
+static rs_text_set tab_set(rs_eq_tabs kind, double px)
 {
     static const struct { int n; PangoTabAlign a[4]; double at[4]; } tabs[] = {
         [RS_EQ_TABS_NONE] = {0, {PANGO_TAB_LEFT}, {0}},
@@ -20,15 +21,13 @@ static void set_tabs(PangoLayout *lay, rs_eq_tabs kind, double px)
         [RS_EQ_TABS_SCALAR] = {2, {PANGO_TAB_LEFT, PANGO_TAB_LEFT}, {8.0, 16.0}},
         [RS_EQ_TABS_LINE] = {2, {PANGO_TAB_RIGHT, PANGO_TAB_LEFT}, {9.6, 9.95}},
     };
-    if (kind == RS_EQ_TABS_NONE) {
-        pango_layout_set_tabs(lay, NULL);
-        return;
+    rs_text_set how = rs_text_defaults;
+    how.ntabs = tabs[kind].n;
+    for (int i = 0; i < tabs[kind].n; i++) {
+        how.tab_align[i] = tabs[kind].a[i];
+        how.tab_at[i] = (int)(tabs[kind].at[i] * px * PANGO_SCALE);
     }
-    PangoTabArray *arr = pango_tab_array_new(tabs[kind].n, FALSE);
-    for (int i = 0; i < tabs[kind].n; i++)
-        pango_tab_array_set_tab(arr, i, tabs[kind].a[i], (int)(tabs[kind].at[i] * px * PANGO_SCALE));
-    pango_layout_set_tabs(lay, arr);
-    pango_tab_array_free(arr);
+    return how;
 }
 
 /* How a line is set: its colour and its indent under its heading. */
@@ -50,54 +49,29 @@ static double line_indent(const rs_eq_line *l, double px)
 /* The layout of markup m at px, tab stops `tabs`, wrapped at width w. */
 static PangoLayout *wrapped(cairo_t *cr, const char *m, rs_eq_tabs tabs, double px, double w)
 {
-    PangoLayout *lay = rs_text_layout(cr, RS_FONT_SANS, px, m, 1);
-    if (!lay)
-        return NULL;
-    set_tabs(lay, tabs, px);
-    pango_layout_set_width(lay, (int)(fmax(w, px * 4) * PANGO_SCALE));
-    pango_layout_set_wrap(lay, PANGO_WRAP_WORD_CHAR);
-    pango_layout_set_indent(lay, -(int)(px * 1.5 * PANGO_SCALE)); /* continuations hang under the start */
-    return lay;
+    rs_text_set how = tab_set(tabs, px);
+    how.width = (int)(fmax(w, px * 4) * PANGO_SCALE);
+    how.wrap = PANGO_WRAP_WORD_CHAR;
+    how.indent = -(int)(px * 1.5 * PANGO_SCALE); /* continuations hang under the start */
+    return rs_text_layout_set(cr, RS_FONT_SANS, px, m, 1, &how);
 }
 
 /* A layout of markup m on one line at px with tab stops `tabs`, measured
- * without hinting (a context of its own, metrics not rounded to the
+ * without hinting (rs_text_layout_unhinted: metrics not rounded to the
  * device's pixels): whether a line keeps its columns is decided alike on
  * every surface and at every scale, so a PNG and its 2× copy, a PDF and
- * the window set it the same way. The caller unrefs it; NULL if pango
- * cannot make one. */
+ * the window set it the same way. NULL if pango cannot make one. */
 static PangoLayout *measured(const char *m, rs_eq_tabs tabs, double px)
 {
-    static PangoContext *ctx;
-    if (!ctx) {
-        ctx = pango_font_map_create_context(pango_cairo_font_map_get_default());
-        cairo_font_options_t *o = cairo_font_options_create();
-        cairo_font_options_set_hint_metrics(o, CAIRO_HINT_METRICS_OFF);
-        cairo_font_options_set_hint_style(o, CAIRO_HINT_STYLE_NONE);
-        pango_cairo_context_set_font_options(ctx, o);
-        cairo_font_options_destroy(o);
-    }
-    PangoLayout *lay = ctx ? pango_layout_new(ctx) : NULL;
-    if (!lay)
-        return NULL;
-    PangoFontDescription *fd = pango_font_description_from_string("DejaVu Sans");
-    pango_font_description_set_absolute_size(fd, px * PANGO_SCALE);
-    pango_layout_set_font_description(lay, fd);
-    pango_font_description_free(fd);
-    pango_layout_set_markup(lay, m, -1);
-    set_tabs(lay, tabs, px);
-    return lay;
+    const rs_text_set how = tab_set(tabs, px);
+    return rs_text_layout_unhinted(RS_FONT_SANS, px, m, 1, &how);
 }
 
 /* Width of markup m on one line at px with tab stops `tabs`. */
 static double one_line_width(const char *m, rs_eq_tabs tabs, double px)
 {
-    PangoLayout *lay = measured(m, tabs, px);
     double lw = 0;
-    if (lay)
-        rs_text_extent(lay, &lw, NULL);
-    if (lay)
-        g_object_unref(lay);
+    rs_text_extent(measured(m, tabs, px), &lw, NULL);
     return lw;
 }
 
@@ -122,7 +96,6 @@ static int columns_collide(const char *m, rs_eq_tabs tabs, double px)
         pango_layout_index_to_pos(lay, (int)(t + 1 - text), &after);
         touch = (double)after.x / PANGO_SCALE < (double)(before.x + before.width) / PANGO_SCALE + px * 0.3;
     }
-    g_object_unref(lay);
     return touch;
 }
 

@@ -283,23 +283,20 @@ static int too_wide(PangoLayout *l, double w)
 static PangoLayout *item_layout(cairo_t *cr, const code_item *it, double px, double w)
 {
     w = fmax(w, px * 4);
-    PangoLayout *l = rs_text_layout(cr, it->font, px, it->markup, 1);
-    if (!l)
-        return NULL;
-    const int indent = -(int)(px * 0.602 * 4 * PANGO_SCALE); /* continuations: 4 characters in */
-    pango_layout_set_width(l, (int)(w * PANGO_SCALE));
-    pango_layout_set_indent(l, indent);
-    for (int loose = 0; loose < 2 && too_wide(l, w); loose++) {
-        char c[sizeof it->markup];
+    rs_text_set how = rs_text_defaults;
+    how.width = (int)(w * PANGO_SCALE);
+    how.indent = -(int)(px * 0.602 * 4 * PANGO_SCALE); /* continuations: 4 characters in */
+    const char *m = it->markup;
+    PangoLayout *l = rs_text_layout_set(cr, it->font, px, m, 1, &how);
+    char c[sizeof it->markup];
+    for (int loose = 0; loose < 2 && l && too_wide(l, w); loose++) {
         compact(it->markup, loose, c, sizeof c);
-        l = rs_text_layout(cr, it->font, px, c, 1);
-        if (!l)
-            return NULL;
-        pango_layout_set_width(l, (int)(w * PANGO_SCALE));
-        pango_layout_set_indent(l, indent);
+        l = rs_text_layout_set(cr, it->font, px, m = c, 1, &how);
     }
-    if (too_wide(l, w))
-        pango_layout_set_wrap(l, PANGO_WRAP_WORD_CHAR);
+    if (l && too_wide(l, w)) {
+        how.wrap = PANGO_WRAP_WORD_CHAR;
+        l = rs_text_layout_set(cr, it->font, px, m, 1, &how);
+    }
     return l;
 }
 

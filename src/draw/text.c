@@ -13,23 +13,31 @@
 #include "draw/layout_report.h"
 #include "draw/theme.h"
 
-/* Layouts kept per cairo_t: one per recent text, font and size. Shaping a
- * text (harfbuzz, pango) was a quarter of a redraw, and most texts of a
- * frame (the code, the titles, the labels, a text measured and then drawn)
- * are the ones the frame before showed; a kept layout is not shaped again. */
+/* Layouts kept per cairo_t: one per recent text, font, size and setting.
+ * Shaping a text (harfbuzz, pango) was a quarter of a redraw, and most texts
+ * of a frame (the code, the titles, the labels, a text measured and then
+ * drawn) are the ones the frame before showed; a kept layout is not shaped
+ * again. The setting (width, indent, wrap, tabs) is part of what is kept:
+ * a layout set to the defaults and then wrapped again, as each frame did,
+ * was laid out twice a frame. */
 #define LAYOUTS 512
 
 typedef struct slot {
-    PangoLayout *layout; /* NULL: empty */
-    char *text;          /* what it holds, in this font and size */
+    PangoLayout *layout;     /* NULL: empty */
+    char *text;              /* what it holds, in this font and size */
     int font, markup;
     double px;
+    rs_text_set how;         /* and set so */
+    double matrix[4];        /* the cairo_t's matrix, but its offset, when laid out */
+    cairo_font_options_t *o; /* and its font options, the surface's merged with its own */
 } slot;
 
-/* What is kept per cairo_t: the layouts and one font description per face. */
+/* What is kept per cairo_t: the layouts, one font description per face, and
+ * two font options to read a cairo_t's into. */
 typedef struct text_cache {
     slot s[LAYOUTS];
     PangoFontDescription *fd[2];
+    cairo_font_options_t *seen, *own;
 } text_cache;
 
 static const cairo_user_data_key_t cache_key;
@@ -38,6 +46,8 @@ static void slot_free(slot *s)
 {
     if (s->layout)
         g_object_unref(s->layout);
+    if (s->o)
+        cairo_font_options_destroy(s->o);
     g_free(s->text);
     memset(s, 0, sizeof *s);
 }
@@ -50,7 +60,20 @@ static void cache_free(void *p)
     for (int i = 0; i < 2; i++)
         if (c->fd[i])
             pango_font_description_free(c->fd[i]);
+    cairo_font_options_destroy(c->seen);
+    cairo_font_options_destroy(c->own);
     g_free(c);
+}
+
+/* A cache with its font descriptions, or NULL if memory ran out. */
+static text_cache *cache_new(void)
+{
+    text_cache *c = g_new0(text_cache, 1);
+    c->fd[RS_FONT_SANS] = pango_font_description_from_string("DejaVu Sans");
+    c->fd[RS_FONT_MONO] = pango_font_description_from_string("DejaVu Sans Mono");
+    c->seen = cairo_font_options_create();
+    c->own = cairo_font_options_create();
+    return c;
 }
 
 /* The cache of cr, made on first use. */
@@ -58,9 +81,7 @@ static text_cache *cache_of(cairo_t *cr)
 {
     text_cache *c = cairo_get_user_data(cr, &cache_key);
     if (!c) {
-        c = g_new0(text_cache, 1);
-        c->fd[RS_FONT_SANS] = pango_font_description_from_string("DejaVu Sans");
-        c->fd[RS_FONT_MONO] = pango_font_description_from_string("DejaVu Sans Mono");
+        c = cache_new();
         if (cairo_set_user_data(cr, &cache_key, c, cache_free) != CAIRO_STATUS_SUCCESS) {
             cache_free(c);
             return NULL;
@@ -69,17 +90,140 @@ static text_cache *cache_of(cairo_t *cr)
     return c;
 }
 
-/* FNV-1a of the text, the face, the size and whether it is markup. */
-static unsigned slot_of(rs_font f, double px, const char *text, int markup)
+static uint64_t fnv(uint64_t h, const void *p, size_t n)
 {
-    uint64_t h = 0xcbf29ce484222325ull;
-    for (const unsigned char *p = (const unsigned char *)text; *p; p++)
-        h = (h ^ *p) * 0x100000001b3ull;
-    const unsigned char *b = (const unsigned char *)&px;
-    for (size_t i = 0; i < sizeof px; i++)
+    const unsigned char *b = p;
+    for (size_t i = 0; i < n; i++)
         h = (h ^ b[i]) * 0x100000001b3ull;
+    return h;
+}
+
+/* FNV-1a of the text, the face, the size, whether it is markup and how it
+ * is set. */
+static unsigned slot_of(rs_font f, double px, const char *text, int markup, const rs_text_set *how)
+{
+    uint64_t h = fnv(0xcbf29ce484222325ull, text, strlen(text));
+    h = fnv(h, &px, sizeof px);
     h = (h ^ (unsigned)(f * 2 + !!markup)) * 0x100000001b3ull;
+    const int k[5] = {how->width, how->indent, (int)how->wrap, (int)how->ellipsize, how->ntabs};
+    h = fnv(h, k, sizeof k);
+    h = fnv(h, how->tab_at, sizeof how->tab_at[0] * (size_t)how->ntabs);
     return (unsigned)(h % LAYOUTS);
+}
+
+static int same_set(const rs_text_set *a, const rs_text_set *b)
+{
+    if (a->width != b->width || a->indent != b->indent || a->wrap != b->wrap || a->ellipsize != b->ellipsize ||
+        a->ntabs != b->ntabs)
+        return 0;
+    for (int i = 0; i < a->ntabs; i++)
+        if (a->tab_at[i] != b->tab_at[i] || a->tab_align[i] != b->tab_align[i])
+            return 0;
+    return 1;
+}
+
+/* The tab stops of how as pango's, NULL for none; the caller frees them. */
+static PangoTabArray *tabs_of(const rs_text_set *how)
+{
+    if (how->ntabs <= 0)
+        return NULL;
+    PangoTabArray *arr = pango_tab_array_new(how->ntabs, FALSE);
+    for (int i = 0; i < how->ntabs; i++)
+        pango_tab_array_set_tab(arr, i, how->tab_align[i], how->tab_at[i]);
+    return arr;
+}
+
+/* 1 if l's tab stops are those of how. */
+static int tabs_are(PangoLayout *l, const rs_text_set *how)
+{
+    PangoTabArray *has = pango_layout_get_tabs(l);
+    int same = has ? pango_tab_array_get_size(has) == how->ntabs : how->ntabs == 0;
+    for (int i = 0; has && same && i < how->ntabs; i++) {
+        PangoTabAlign a;
+        int at;
+        pango_tab_array_get_tab(has, i, &a, &at);
+        same = a == how->tab_align[i] && at == how->tab_at[i];
+    }
+    if (has)
+        pango_tab_array_free(has);
+    return same;
+}
+
+/* Sets l as how says. Each setter is a no-op when its value is unchanged,
+ * and the tabs are compared first, so a kept layout stays laid out; a
+ * caller that changed it since (pango's own setters) has it put back. */
+static void set_layout(PangoLayout *l, const rs_text_set *how)
+{
+    pango_layout_set_width(l, how->width);
+    pango_layout_set_indent(l, how->indent);
+    pango_layout_set_wrap(l, how->wrap);
+    pango_layout_set_ellipsize(l, how->ellipsize);
+    if (!tabs_are(l, how)) {
+        PangoTabArray *arr = tabs_of(how);
+        pango_layout_set_tabs(l, arr);
+        if (arr)
+            pango_tab_array_free(arr);
+    }
+}
+
+/* Reads into c->seen and m what a layout made for cr depends on, as
+ * pango_cairo_update_context reads it: the font options of cr's surface
+ * merged with cr's own, and the linear part of cr's matrix. */
+static void seen_by(text_cache *c, cairo_t *cr, double m[4])
+{
+    cairo_surface_get_font_options(cairo_get_target(cr), c->seen);
+    cairo_get_font_options(cr, c->own);
+    cairo_font_options_merge(c->seen, c->own);
+    cairo_matrix_t cm;
+    cairo_get_matrix(cr, &cm);
+    m[0] = cm.xx, m[1] = cm.yx, m[2] = cm.xy, m[3] = cm.yy;
+}
+
+/* The layout of text in its slot of cache c, made on ctx (or for cr, when
+ * it is not NULL) if the slot holds another.
+ *
+ * pango_cairo_update_layout lays a layout out again whenever it is called
+ * (it sets the context's matrix, and setting one marks the context
+ * changed, even to the same matrix), so a kept layout was shaped again
+ * at every use. It is called here only when what the layout depends on
+ * has changed: cr's font options or the linear part of its matrix (panels
+ * translate between calls; an export scales). */
+static PangoLayout *kept(text_cache *c, cairo_t *cr, PangoContext *ctx, rs_font f, double px, const char *text,
+                         int markup, const rs_text_set *how)
+{
+    slot *s = &c->s[slot_of(f, px, text, markup, how)];
+    const int same = s->layout && s->font == (int)f && s->markup == !!markup && s->px == px &&
+                     same_set(&s->how, how) && strcmp(s->text, text) == 0;
+    double m[4] = {0, 0, 0, 0};
+    if (cr)
+        seen_by(c, cr, m);
+    if (!same) {
+        slot_free(s);
+        s->layout = cr ? pango_cairo_create_layout(cr) : pango_layout_new(ctx);
+        if (!s->layout)
+            return NULL;
+        s->text = g_strdup(text);
+        s->font = (int)f;
+        s->markup = !!markup;
+        s->px = px;
+        s->how = *how;
+        s->o = cairo_font_options_copy(c->seen);
+        memcpy(s->matrix, m, sizeof m);
+        PangoFontDescription *fd = c->fd[f == RS_FONT_MONO];
+        pango_font_description_set_absolute_size(fd, px * PANGO_SCALE);
+        pango_layout_set_font_description(s->layout, fd);
+        if (markup)
+            pango_layout_set_markup(s->layout, text, -1);
+        else
+            pango_layout_set_text(s->layout, text, -1);
+    } else if (cr && (memcmp(s->matrix, m, sizeof m) != 0 || !cairo_font_options_equal(s->o, c->seen))) {
+        pango_cairo_update_layout(cr, s->layout);
+        cairo_font_options_destroy(s->o);
+        s->o = cairo_font_options_copy(c->seen);
+        memcpy(s->matrix, m, sizeof m);
+    }
+    set_layout(s->layout, how);
+    return s->layout;
 }
 
 double rs_text_em(rs_rect r, const rs_view *v)
@@ -115,43 +259,40 @@ void rs_text_unhinted(cairo_t *cr)
     cairo_font_options_destroy(o);
 }
 
-PangoLayout *rs_text_layout(cairo_t *cr, rs_font f, double px, const char *text, int markup)
+const rs_text_set rs_text_defaults = {.width = -1, .wrap = PANGO_WRAP_WORD, .ellipsize = PANGO_ELLIPSIZE_NONE};
+
+PangoLayout *rs_text_layout_set(cairo_t *cr, rs_font f, double px, const char *text, int markup,
+                                const rs_text_set *how)
 {
     text_cache *c = cache_of(cr);
-    if (!c)
-        return NULL;
-    slot *s = &c->s[slot_of(f, px, text, markup)];
-    const int same = s->layout && s->font == (int)f && s->markup == !!markup && s->px == px &&
-                     strcmp(s->text, text) == 0;
-    if (!same) {
-        slot_free(s);
-        s->layout = pango_cairo_create_layout(cr);
-        if (!s->layout)
-            return NULL;
-        s->text = g_strdup(text);
-        s->font = (int)f;
-        s->markup = !!markup;
-        s->px = px;
-        PangoFontDescription *fd = c->fd[f == RS_FONT_MONO];
-        pango_font_description_set_absolute_size(fd, px * PANGO_SCALE);
-        pango_layout_set_font_description(s->layout, fd);
-        if (markup)
-            pango_layout_set_markup(s->layout, text, -1);
-        else
-            pango_layout_set_text(s->layout, text, -1);
-    } else {
-        /* panels translate and scale between calls; pango lays out again
-         * only if that changed what it sees (the scale, the font options) */
-        pango_cairo_update_layout(cr, s->layout);
+    return c ? kept(c, cr, NULL, f, px, text, markup, how ? how : &rs_text_defaults) : NULL;
+}
+
+PangoLayout *rs_text_layout(cairo_t *cr, rs_font f, double px, const char *text, int markup)
+{
+    return rs_text_layout_set(cr, f, px, text, markup, &rs_text_defaults);
+}
+
+/* The unhinted layouts: a context of their own, metrics not rounded to any
+ * device's pixels, and their cache, kept for the process (drawing is
+ * single-threaded). */
+static PangoContext *unhinted_ctx;
+static text_cache *unhinted_cache;
+
+PangoLayout *rs_text_layout_unhinted(rs_font f, double px, const char *text, int markup, const rs_text_set *how)
+{
+    if (!unhinted_ctx) {
+        unhinted_ctx = pango_font_map_create_context(pango_cairo_font_map_get_default());
+        cairo_font_options_t *o = cairo_font_options_create();
+        cairo_font_options_set_hint_metrics(o, CAIRO_HINT_METRICS_OFF);
+        cairo_font_options_set_hint_style(o, CAIRO_HINT_STYLE_NONE);
+        pango_cairo_context_set_font_options(unhinted_ctx, o);
+        cairo_font_options_destroy(o);
+        unhinted_cache = cache_new();
     }
-    /* What a caller may have set on it last time, back to the defaults
-     * (each a no-op when unchanged, so a kept layout stays laid out). */
-    pango_layout_set_width(s->layout, -1);
-    pango_layout_set_indent(s->layout, 0);
-    pango_layout_set_wrap(s->layout, PANGO_WRAP_WORD);
-    pango_layout_set_ellipsize(s->layout, PANGO_ELLIPSIZE_NONE);
-    pango_layout_set_tabs(s->layout, NULL);
-    return s->layout;
+    if (!unhinted_ctx)
+        return NULL;
+    return kept(unhinted_cache, NULL, unhinted_ctx, f, px, text, markup, how ? how : &rs_text_defaults);
 }
 
 void rs_text_extent(PangoLayout *l, double *w, double *h)

@@ -53,12 +53,39 @@ double rs_text_em_of_window(double w, double h);
  * export is drawn so (the window keeps the hinting that suits a screen). */
 void rs_text_unhinted(cairo_t *cr);
 
+/* How a layout is set beyond its text, face and size, in pango's units
+ * (PANGO_SCALE to a logical unit), as pango_layout_set_width, _indent,
+ * _wrap, _ellipsize and _tabs take them. */
+#define RS_TEXT_TABS 4
+typedef struct rs_text_set {
+    int width;                             /* -1: one line, not wrapped */
+    int indent;                            /* of the first line; negative: the others hang */
+    PangoWrapMode wrap;
+    PangoEllipsizeMode ellipsize;
+    int ntabs;                             /* tab stops, up to RS_TEXT_TABS; 0: pango's default */
+    PangoTabAlign tab_align[RS_TEXT_TABS];
+    int tab_at[RS_TEXT_TABS];
+} rs_text_set;
+
+/* Pango's defaults: one line, word wrap, no ellipsis, no indent or tabs. */
+extern const rs_text_set rs_text_defaults;
+
 /* A layout of markup (or plain text if markup is 0) in font f at px logical
- * units, kept by cr for the next time the same text is asked for (so it is
- * not shaped again), with width, indent, wrap, ellipsis and tabs at their
- * defaults; owned by cr, valid until the next call on the same cr. Returns
- * NULL only if pango cannot make a layout. */
+ * units, set as `how` says (NULL: rs_text_defaults), kept by cr for the next
+ * time the same text is asked for set the same way, so that it is neither
+ * shaped nor laid out again; owned by cr, valid until the next call on the
+ * same cr. Returns NULL only if pango cannot make a layout. */
+PangoLayout *rs_text_layout_set(cairo_t *cr, rs_font f, double px, const char *text, int markup,
+                                const rs_text_set *how);
+
+/* rs_text_layout_set with the defaults, which a caller may then change with
+ * pango's setters (it is laid out again then, each frame). */
 PangoLayout *rs_text_layout(cairo_t *cr, rs_font f, double px, const char *text, int markup);
+
+/* The same, laid out from unhinted metrics in a context of its own (no
+ * cr): a measure that is the same on every surface and at every scale.
+ * Kept for the life of the process; valid until the next call. */
+PangoLayout *rs_text_layout_unhinted(rs_font f, double px, const char *text, int markup, const rs_text_set *how);
 
 /* Logical size of a layout in cairo units. */
 void rs_text_extent(PangoLayout *l, double *w, double *h);
