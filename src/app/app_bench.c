@@ -80,7 +80,9 @@ static void bench_both(rs_app *a, int w, int h)
 void rs_app_bench(rs_app *a)
 {
     SDL_RendererInfo info;
-    if (SDL_GetRendererInfo(a->win.ren, &info) != 0)
+    if (!a->win.ren)
+        info.name = "none (the window's own surface)";
+    else if (SDL_GetRendererInfo(a->win.ren, &info) != 0)
         info.name = "?";
     printf("scene %s, %d×%d pixels, %d objects; video driver %s, renderer %s\n", a->o.scene,
            rs_app_state(a)->Tx, rs_app_state(a)->Ty, rs_app_state(a)->nobjects,
