@@ -27,9 +27,17 @@
 #include "draw/png.h"
 
 /* 1 if the window has as many pixels as units and a surface of its own:
- * frames go there, with no renderer (which the surface excludes). */
+ * frames go there, with no renderer (which the surface excludes). SDL
+ * would back the surface of an X11 window with an OpenGL texture of its
+ * own, copied whole and presented at each update as a renderer's is;
+ * SDL_FRAMEBUFFER_ACCELERATION 0 keeps the X11 surface itself (a
+ * shared-memory image), whose updates send only the rectangles given. A
+ * driver with no surface of its own (Wayland) then has none, and the
+ * window keeps its renderer. The environment's SDL_FRAMEBUFFER_ACCELERATION
+ * still wins. */
 static int own_surface(const rs_window *w)
 {
+    SDL_SetHint(SDL_HINT_FRAMEBUFFER_ACCELERATION, "0");
     int ww, wh, pw, ph;
     SDL_GetWindowSize(w->win, &ww, &wh);
     SDL_GetWindowSizeInPixels(w->win, &pw, &ph);
