@@ -5,7 +5,10 @@
 # the window drawn whole each step, and as the window draws, only what
 # changed (the panels whose inputs changed, a few cells of the picture); then
 # the ratio of their CPU times. Prints the mean and the largest time per
-# step; the budget is one 60 Hz frame, 16 ms. Nothing is asserted.
+# step; the budget is one 60 Hz frame, 16 ms. Nothing is asserted. Then,
+# where xvfb-run is installed, the same at 1920×1080 in a real X11 window
+# (Xvfb: no GPU, as on a projector's laptop), whose upload and present go
+# through the X server (the target there: 8 ms a step).
 #
 # Then the core's own figures (render against stepper, direct against
 # incremental, stable against naive), the draw layer's per-panel times, and
@@ -25,6 +28,11 @@ BIN=${1:-build/raystep}
 STEPS=${2:-300}
 SDL_VIDEODRIVER=${SDL_VIDEODRIVER:-dummy} "$BIN" scenes/lecture.scene --bench "$STEPS" || exit 1
 echo "budget: 16 ms per step (one frame at 60 Hz)"
+if command -v xvfb-run >/dev/null 2>&1; then
+  xvfb-run -a -s "-screen 0 1920x1080x24" env SDL_VIDEODRIVER=x11 \
+    "$BIN" scenes/lecture.scene --bench "$STEPS" --size 1920x1080 || exit 1
+  echo "target under Xvfb: 8 ms per step at 1920x1080"
+fi
 B=${BUILD:-build}/tests
 "$B/core/bench_core" scenes/lecture.scene
 "$B/core/bench_core" scenes/shapes.scene

@@ -20,7 +20,7 @@ static int draw(cairo_t *cr, rs_rect r, const rs_view *v, rs_label_box *out, int
     static rs_figure f; /* large; drawing is single-threaded per process */
     static rs_sch_inks ink;
     memset(&f, 0, sizeof f);
-    ink.n = ink.ngroups = 0;
+    ink.n = ink.ngroups = ink.indexed = 0;
     ink.open = -1;
     ink.kind = RS_INK_FIXED;
     f.ink = &ink;

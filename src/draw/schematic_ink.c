@@ -168,20 +168,75 @@ int rs_sch_mark_of(const rs_figure *f, int group)
     return group >= 0 && group < f->ink->ngroups ? f->ink->mark[group] : -1;
 }
 
-int rs_sch_ink_hits(const rs_figure *f, double x0, double y0, double x1, double y1, int own, int round)
+/* The cells from a to b along an axis of cells of size d from o, clamped
+ * to the grid: monotone, so two boxes that overlap share a cell. */
+static void cells(double a, double b, double o, double d, int *c0, int *c1)
 {
-    /* the rounds that see each kind of ink (schematic_internal.h) */
+    const double lo = floor((a - o) / d), hi = floor((b - o) / d);
+    *c0 = lo < 0 ? 0 : lo > RS_SCH_CELLS - 1 ? RS_SCH_CELLS - 1 : (int)lo;
+    *c1 = hi < 0 ? 0 : hi > RS_SCH_CELLS - 1 ? RS_SCH_CELLS - 1 : (int)hi;
+}
+
+/* Puts the boxes recorded since the last call into the cells they reach. */
+static void index_boxes(const rs_figure *f)
+{
+    rs_sch_inks *k = f->ink;
+    if (k->indexed == 0) {
+        k->gx = f->in.x, k->gy = f->in.y;
+        k->gw = fmax(f->in.w, 1) / RS_SCH_CELLS, k->gh = fmax(f->in.h, 1) / RS_SCH_CELLS;
+        for (int i = 0; i < RS_SCH_CELLS * RS_SCH_CELLS; i++)
+            k->head[i] = -1;
+        k->nentries = 0;
+        k->overflow = 0;
+    }
+    for (; k->indexed < k->n && !k->overflow; k->indexed++) {
+        const rs_sch_box *b = &k->box[k->indexed];
+        int x0, x1, y0, y1;
+        cells(b->x0, b->x1, k->gx, k->gw, &x0, &x1);
+        cells(b->y0, b->y1, k->gy, k->gh, &y0, &y1);
+        if (k->nentries + (x1 - x0 + 1) * (y1 - y0 + 1) > RS_SCH_ENTRIES) {
+            k->overflow = 1;
+            break;
+        }
+        for (int cy = y0; cy <= y1; cy++)
+            for (int cx = x0; cx <= x1; cx++) {
+                const int c = cy * RS_SCH_CELLS + cx, e = k->nentries++;
+                k->of[e] = k->indexed;
+                k->next[e] = k->head[c];
+                k->head[c] = e;
+            }
+    }
+}
+
+/* 1 if box b is ink that round `round` sees (schematic_internal.h), of a
+ * mark other than own, and meets x0..x1 × y0..y1. */
+static int hit(const rs_sch_box *b, double x0, double y0, double x1, double y1, int own, int round)
+{
     static const unsigned seen_by[] = {
         [RS_INK_FIXED] = 7, [RS_INK_RAY] = 6, [RS_INK_HIT] = 4, [RS_INK_RES_LINE] = 3, [RS_INK_RES_VEC] = 1,
     };
+    if ((b->group == own && own >= 0) || !(seen_by[b->kind] & (1u << round)))
+        return 0;
+    return b->x0 < x1 && x0 < b->x1 && b->y0 < y1 && y0 < b->y1;
+}
+
+int rs_sch_ink_hits(const rs_figure *f, double x0, double y0, double x1, double y1, int own, int round)
+{
     const rs_sch_inks *k = f->ink;
-    const unsigned me = 1u << round;
-    for (int i = 0; i < k->n; i++) {
-        const rs_sch_box *b = &k->box[i];
-        if ((b->group == own && own >= 0) || !(seen_by[b->kind] & me))
-            continue;
-        if (b->x0 < x1 && x0 < b->x1 && b->y0 < y1 && y0 < b->y1)
-            return 1;
+    index_boxes(f);
+    if (k->overflow || !(isfinite(x0) && isfinite(x1) && isfinite(y0) && isfinite(y1))) {
+        for (int i = 0; i < k->n; i++)
+            if (hit(&k->box[i], x0, y0, x1, y1, own, round))
+                return 1;
+        return 0;
     }
+    int cx0, cx1, cy0, cy1;
+    cells(x0, x1, k->gx, k->gw, &cx0, &cx1);
+    cells(y0, y1, k->gy, k->gh, &cy0, &cy1);
+    for (int cy = cy0; cy <= cy1; cy++)
+        for (int cx = cx0; cx <= cx1; cx++)
+            for (int e = k->head[cy * RS_SCH_CELLS + cx]; e >= 0; e = k->next[e])
+                if (hit(&k->box[k->of[e]], x0, y0, x1, y1, own, round))
+                    return 1;
     return 0;
 }

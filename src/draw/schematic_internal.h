@@ -55,8 +55,13 @@ typedef struct rs_sch_box {
     int group, kind;
 } rs_sch_box;
 
+#define RS_SCH_CELLS 32                    /* the ink's index: cells across and down the figure */
+#define RS_SCH_ENTRIES (4 * RS_SCH_INK_MAX) /* its entries, a box in a cell each */
+
 /* The ink of one frame: its boxes, its marks and the layout report's index
- * of each (−1: none). */
+ * of each (−1: none); and the boxes by where they lie, so that a label's
+ * place is tested against the boxes near it, not all of them (a frame has
+ * thousands, and each label tries dozens of places). */
 typedef struct rs_sch_inks {
     rs_sch_box box[RS_SCH_INK_MAX];
     int n;
@@ -64,6 +69,12 @@ typedef struct rs_sch_inks {
     int kind;               /* RS_INK_* of what is drawn now */
     int ngroups;
     int mark[RS_SCH_GROUPS];
+    int indexed;            /* boxes [0, indexed) are in the cells; the frame sets 0 */
+    int overflow;           /* 1: the entries ran out, every box is looked at */
+    double gx, gy, gw, gh;  /* the cells' origin and size, panel units */
+    int head[RS_SCH_CELLS * RS_SCH_CELLS]; /* each cell's first entry, −1: none */
+    int next[RS_SCH_ENTRIES], of[RS_SCH_ENTRIES]; /* an entry's next in its cell, and its box */
+    int nentries;
 } rs_sch_inks;
 
 /* What one frame of the schematic needs, worked out once. */
