@@ -237,16 +237,25 @@ static int record(items *l, int k, const rs_trace_rec *r)
     return ok;
 }
 
-/* The pixel's values in the lecture's order: the data, the camera built
- * from them, the ray, each object's record, the winner and the colour. */
-static int lecture_order(items *l, const rs_trace_report *t)
+/* The parts of a pixel's derivation a walk lists (walk()). */
+enum { PART_CAMERA = 1, PART_PIXEL = 2 };
+
+/* The pixel's values in the lecture's order: with PART_CAMERA the data and
+ * the camera built from them, with PART_PIXEL the pixel's own work (the
+ * ray, each object's record, the winner and the colour). */
+static int lecture_order(items *l, const rs_trace_report *t, unsigned parts)
 {
-    int ok = vec(l, "Po", t->Po) && vec(l, "Pa", t->Pa) && num(l, "alpha", t->alpha) &&
+    int ok = 1;
+    if (parts & PART_CAMERA)
+        ok = vec(l, "Po", t->Po) && vec(l, "Pa", t->Pa) && num(l, "alpha", t->alpha) &&
              whole(l, "Tx", t->Tx) && whole(l, "Ty", t->Ty) && vec(l, "UP", t->UP) &&
              vec(l, "VV", t->VV) && vec(l, "DXTV", t->DXTV) && vec(l, "DYTV", t->DYTV) &&
              num(l, "W", t->W) && num(l, "H", t->H) && num(l, "RX", t->RX) &&
              num(l, "RY", t->RY) && vec(l, "DXTF", t->DXTF) && vec(l, "DYTF", t->DYTF) &&
-             vec(l, "VV1", t->VV1) && vec(l, "VV0", t->VV0) && vec(l, "V", t->V);
+             vec(l, "VV1", t->VV1) && vec(l, "VV0", t->VV0);
+    if (!(parts & PART_PIXEL))
+        return ok;
+    ok = ok && vec(l, "V", t->V);
     for (int k = 0; ok && k < t->nobjects; k++)
         ok = record(l, k, &t->objects[k]);
     return ok && whole(l, "winner", t->winner) && whole(l, "color", (long)(t->color & 0xffffffu));
@@ -323,7 +332,7 @@ static void differences(const items *la, const items *lb, int p, rs_cmp_side a, 
 
 /* Both cores' traces of (x, y), as lists in the lecture's order, handed to
  * differences(). */
-static rs_status walk(rs_cmp_side a, rs_cmp_side b, int x, int y,
+static rs_status walk(rs_cmp_side a, rs_cmp_side b, int x, int y, unsigned parts,
                       int (*fn)(void *ctx, const rs_cmp_quantity *q), void *ctx, rs_error *e)
 {
     const rs_core_state *sa = a.door->state(a.core), *sb = b.door->state(b.core);
@@ -340,7 +349,7 @@ static rs_status walk(rs_cmp_side a, rs_cmp_side b, int x, int y,
         return st;
     }
     items la = {NULL, 0, 0}, lb = {NULL, 0, 0};
-    if (lecture_order(&la, &ta) && lecture_order(&lb, &tb))
+    if (lecture_order(&la, &ta, parts) && lecture_order(&lb, &tb, parts))
         differences(&la, &lb, narrower(a, b), a, b, fn, ctx);
     else
         st = rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory");
@@ -362,13 +371,29 @@ rs_status rs_cmp_first_quantity(rs_cmp_side a, rs_cmp_side b, int x, int y, rs_c
                                 rs_error *e)
 {
     memset(q, 0, sizeof *q);
-    return walk(a, b, x, y, keep_first, q, e);
+    return walk(a, b, x, y, PART_PIXEL, keep_first, q, e);
+}
+
+rs_status rs_cmp_camera_quantity(rs_cmp_side a, rs_cmp_side b, rs_cmp_quantity *q, rs_error *e)
+{
+    memset(q, 0, sizeof *q); /* the camera is the frame's: any pixel's trace holds it */
+    return walk(a, b, 0, 0, PART_CAMERA, keep_first, q, e);
 }
 
 rs_status rs_cmp_each_quantity(rs_cmp_side a, rs_cmp_side b, int x, int y,
                                int (*fn)(void *ctx, const rs_cmp_quantity *q), void *ctx,
                                rs_error *e)
 {
-    return walk(a, b, x, y, fn, ctx, e);
+    return walk(a, b, x, y, PART_CAMERA | PART_PIXEL, fn, ctx, e);
 }
 
+
+rs_status rs_cmp_effects(rs_cmp_side s, const char *words, rs_reading r, rs_formula f, rs_error *e)
+{
+    char text[RS_CMP_EFFECTS + 16];
+    const int n = snprintf(text, sizeof text, "effects %s", strcmp(words, "none") == 0 ? "flat" : words);
+    if (n < 0 || (size_t)n >= sizeof text)
+        return rs_error_set(e, RS_ERR_PARSE, NULL, 0, 0, "the effects' words are longer than %d bytes",
+                            RS_CMP_EFFECTS - 1);
+    return s.door->effects(s.core, text, (size_t)n, NULL, r, f, NULL, e);
+}

@@ -65,8 +65,8 @@ void rs_cmp_free(rs_cmp *d); /* an empty or zeroed rs_cmp is nothing to free */
 /* The RS_CMP_* bits of pixel (x, y); 0 off the screen. */
 unsigned rs_cmp_at(const rs_cmp *d, int x, int y);
 
-/* The counts as the JSON and the status bar give them: pixels whose hit
- * differs counts both RS_CMP_HIT and RS_CMP_POINT. */
+/* The pixels with any bit of mask: RS_CMP_HIT alone is the JSON's "hit"
+ * (hit against miss), RS_CMP_POINT its "point". */
 long long rs_cmp_count(const rs_cmp *d, unsigned mask); /* pixels with any bit of mask */
 
 /* The next pixel after (x, y) in scan order (row by row, x first) with any
@@ -87,23 +87,41 @@ typedef struct rs_cmp_quantity {
 } rs_cmp_quantity;
 
 /* Runs both cores to the end of pixel (x, y) (their trace_pixel) and finds
- * the first of its quantities, in the order the lecture computes them,
- * whose values differ: the camera (VV, DXTV, DYTV, W, H, RX, RY, DXTF,
- * DYTF, VV1, VV0, each vector by component), the ray V, then object by
- * object its hit, its terms in the order of its derivation, its roots and
- * s, then the winner and the colour. Two numbers differ when, the wider
- * rounded to the narrower precision, they are not equal (NaN equals NaN);
- * a value one side has and the other lacks differs. RS_OK with q->name ""
- * if none differs; RS_ERR_USAGE for a pixel off the screen; RS_ERR_NOMEM. */
+ * the first quantity of the pixel's own work, in the order the lecture
+ * computes them, whose values differ: the ray V (by component), then
+ * object by object its terms in the order of its derivation, its roots,
+ * its hit and, at a hit, s, X and N, then the winner and the colour. The
+ * camera, the same for every pixel, is rs_cmp_camera_quantity's. Two
+ * numbers differ when, the wider rounded to the narrower precision, they
+ * are not equal (NaN equals NaN); a value one side has and the other lacks
+ * differs. RS_OK with q->name "" if none differs; RS_ERR_USAGE for a pixel
+ * off the screen; RS_ERR_NOMEM. */
 rs_status rs_cmp_first_quantity(rs_cmp_side a, rs_cmp_side b, int x, int y, rs_cmp_quantity *q,
                                 rs_error *e);
 
-/* Every quantity that differs at pixel (x, y), in the same order and by
- * the same rule as rs_cmp_first_quantity, each handed to fn(ctx, q) (what
+/* The first quantity of the data and the camera (Po, Pa, alpha, Tx, Ty,
+ * UP, VV, DXTV, DYTV, W, H, RX, RY, DXTF, DYTF, VV1, VV0, each vector by
+ * component) that differs between the two cores, by the same rule: RS_OK
+ * with q->name "" if the two build the same camera; an error as
+ * rs_cmp_first_quantity's. */
+rs_status rs_cmp_camera_quantity(rs_cmp_side a, rs_cmp_side b, rs_cmp_quantity *q, rs_error *e);
+
+/* Every quantity that differs at pixel (x, y), the camera's and then the
+ * pixel's, in the same order and by the same rule as
+ * rs_cmp_camera_quantity and rs_cmp_first_quantity, each handed to fn(ctx, q) (what
  * the equations panels mark on both sides); fn returns 0 to stop. RS_OK,
  * or an error as rs_cmp_first_quantity's. */
 rs_status rs_cmp_each_quantity(rs_cmp_side a, rs_cmp_side b, int x, int y,
                                int (*fn)(void *ctx, const rs_cmp_quantity *q), void *ctx,
                                rs_error *e);
+
+/* Replaces side s's effects by those of an `effects` statement of these
+ * words ("lambert shadows"; "none" is the lecture's flat colour), through
+ * the door's effects (the debugger built again at position 0 in reading r
+ * with formula f), so that its stepping and its full-speed frame both
+ * have them. RS_ERR_PARSE if the words are not effects, with the parser's
+ * message in e (line 1 of "effects"); the core is then as it was. */
+#define RS_CMP_EFFECTS 256 /* the longest words taken, with their NUL */
+rs_status rs_cmp_effects(rs_cmp_side s, const char *words, rs_reading r, rs_formula f, rs_error *e);
 
 #endif

@@ -45,15 +45,15 @@ static int whole(const char *text, long lo, long hi, long *v)
     return 1;
 }
 
-/* --only LIST: kinds from colour, object, hit (hit or miss, or the hit
- * point), point (the hit point alone), any; 1 and the bits, or 0. */
+/* --only LIST: kinds from colour, object, hit (hit against miss), point
+ * (both hit, at points that differ), any; 1 and the bits, or 0. */
 static int kinds_parse(const char *list, unsigned *bits)
 {
     static const struct {
         const char *name;
         unsigned bits;
     } names[] = {{"colour", RS_CMP_COLOUR}, {"color", RS_CMP_COLOUR}, {"object", RS_CMP_OBJECT},
-                 {"hit", RS_CMP_HIT | RS_CMP_POINT}, {"point", RS_CMP_POINT}, {"any", RS_CMP_ANY}};
+                 {"hit", RS_CMP_HIT}, {"point", RS_CMP_POINT}, {"any", RS_CMP_ANY}};
     *bits = 0;
     for (const char *p = list;;) {
         const size_t len = strcspn(p, ",");
@@ -190,20 +190,31 @@ static int open_side(const char *scene, const rs_options *o, int warn, rs_cmp_si
     return RS_EXIT_INPUT;
 }
 
-/* The --json object: "differ" (colour, object, hit), "first" and "pixels",
- * the first quantity that differs at each of the first `first` pixels that
- * differ in a kind of `only`. Returns RS_EXIT_OK or the exit status after
- * saying why not. */
+/* The --json object: "differ" (colour, object, hit), "point", "camera"
+ * (the first quantity of the camera that differs, or null), "first" and
+ * "pixels", the first quantity of its own work that differs at each of
+ * the first `first` pixels that differ in a kind of `only`. Returns
+ * RS_EXIT_OK or the exit status after saying why not. */
 static int print_json(const rs_cmp *d, rs_cmp_side l, rs_cmp_side r, long first, unsigned only)
 {
     int fx = -1, fy = -1;
     if (!rs_cmp_next(d, -1, 0, only, 0, &fx, &fy))
         fx = fy = -1;
+    rs_cmp_quantity q;
+    rs_error e;
+    if (rs_cmp_camera_quantity(l, r, &q, &e) != RS_OK) {
+        rs_report_error(&e);
+        return RS_EXIT_IO;
+    }
     json_t *pixels = json_array();
-    json_t *j = json_pack("{s:{s:I,s:I,s:I},s:o,s:o}", "differ", "colour",
+    json_t *j = json_pack("{s:{s:I,s:I,s:I},s:I,s:o,s:o,s:o}", "differ", "colour",
                           (json_int_t)rs_cmp_count(d, RS_CMP_COLOUR), "object",
                           (json_int_t)rs_cmp_count(d, RS_CMP_OBJECT), "hit",
-                          (json_int_t)rs_cmp_count(d, RS_CMP_HIT | RS_CMP_POINT), "first",
+                          (json_int_t)rs_cmp_count(d, RS_CMP_HIT), "point",
+                          (json_int_t)rs_cmp_count(d, RS_CMP_POINT), "camera",
+                          q.name[0] ? json_pack("{s:s,s:s,s:s}", "quantity", q.name, "left", q.left,
+                                                "right", q.right)
+                                    : json_null(), "first",
                           fx >= 0 ? json_pack("[i,i]", fx, fy) : json_null(),
                           "pixels", pixels);
     if (!j) {
@@ -212,8 +223,6 @@ static int print_json(const rs_cmp *d, rs_cmp_side l, rs_cmp_side r, long first,
     }
     int x = -1, y = 0;
     for (long n = 0; n < first && rs_cmp_next(d, x, y, only, 0, &x, &y); n++) {
-        rs_cmp_quantity q;
-        rs_error e;
         if (rs_cmp_first_quantity(l, r, x, y, &q, &e) != RS_OK) {
             rs_report_error(&e);
             json_decref(j);

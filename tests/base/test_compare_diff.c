@@ -155,8 +155,10 @@ Test(compare_diff, first_quantity_of_the_row_reset)
 
 /* The upside-down slip builds DYTV = VV × DXTV where the fix builds
  * DXTV × VV: the data, VV and DXTV agree, and DYTV.x is the first of the
- * lecture's quantities to differ, its sign turned. */
-Test(compare_diff, first_quantity_is_the_cameras)
+ * camera's quantities to differ, its sign turned. A pixel's own first
+ * difference is then its ray, V = VV0 + x·DXTF + y·DYTF, which both
+ * readings' traces give: not the camera again. */
+Test(compare_diff, the_cameras_first_quantity_and_the_pixels)
 {
     rs_reading r = rs_reading_fixed();
     r.errata = RS_SLIP_UPSIDE_DOWN;
@@ -164,12 +166,24 @@ Test(compare_diff, first_quantity_is_the_cameras)
     rs_cmp_side b = side(rs_reading_fixed(), RS_FORMULA_STABLE);
     rs_cmp_quantity q;
     rs_error e;
-    cr_assert_eq(rs_cmp_first_quantity(a, b, 7, 5, &q, &e), RS_OK, "%s", e.msg);
+    cr_assert_eq(rs_cmp_camera_quantity(a, b, &q, &e), RS_OK, "%s", e.msg);
     cr_expect_str_eq(q.name, "DYTV.x");
     cr_expect(q.left[0] == '-' ? strcmp(q.left + 1, q.right) == 0 : strcmp(q.left, q.right + 1) == 0,
               "%s against %s", q.left, q.right);
+    cr_assert_eq(rs_cmp_first_quantity(a, b, 7, 5, &q, &e), RS_OK, "%s", e.msg);
+    rs_trace_report ta, tb;
+    cr_assert_eq(a.door->trace_pixel(a.core, 7, 5, 6, &ta, &e), RS_OK);
+    cr_assert_eq(b.door->trace_pixel(b.core, 7, 5, 6, &tb, &e), RS_OK);
+    const char *want = ta.V.x.hi != tb.V.x.hi ? "V.x" : ta.V.y.hi != tb.V.y.hi ? "V.y" : "V.z";
+    cr_expect_str_eq(q.name, want);
+    a.door->trace_free(&ta);
+    b.door->trace_free(&tb);
+    rs_cmp_side c = side(rs_reading_fixed(), RS_FORMULA_NAIVE);
+    cr_assert_eq(rs_cmp_camera_quantity(b, c, &q, &e), RS_OK, "%s", e.msg);
+    cr_expect_str_empty(q.name, "one camera for both formulas: %s", q.name);
     a.door->close(a.core);
     b.door->close(b.core);
+    c.door->close(c.core);
 }
 
 /* A value one formula has and the other lacks is a difference, said with

@@ -45,12 +45,55 @@ check "--only colour: the first pixel in scan order is the renders' first differ
 
 # The upside-down slip turns DYTV over (DYTV = VV × DXTV against DXTV × VV),
 # and in the lecture's order the camera's data, VV and DXTV come first, the
-# same in both readings: DYTV's first component is the first to differ.
-first_quantity() {
-  [ "$(field "$T/default.json" 'd["pixels"][0]["quantity"]')" = DYTV.x ] &&
-    [ "$(field "$T/default.json" 'float(d["pixels"][0]["left"]) == -float(d["pixels"][0]["right"]) != 0')" = True ]
+# same in both readings: DYTV's first component is the camera's first to
+# differ, said once.
+camera_quantity() {
+  [ "$(field "$T/default.json" 'd["camera"]["quantity"]')" = DYTV.x ] &&
+    [ "$(field "$T/default.json" 'float(d["camera"]["left"]) == -float(d["camera"]["right"]) != 0')" = True ]
 }
-check "the first quantity that differs is DYTV.x, turned over" first_quantity
+check "the camera's first quantity that differs is DYTV.x, turned over, once" camera_quantity
+
+# A pixel's own first difference is its ray: V at (0, 0) is VV0 in both
+# readings, and the two traces' V.x are the values the JSON gives.
+pixel_quantity() {
+  "$BIN" trace "$LECTURE" --pixel 0,0 --json --as-written >"$T/t0w.json" &&
+    "$BIN" trace "$LECTURE" --pixel 0,0 --json >"$T/t0f.json" &&
+    [ "$(field "$T/default.json" 'd["pixels"][0]["quantity"]')" = V.x ] &&
+    [ "$(field "$T/default.json" 'float(d["pixels"][0]["left"])')" = "$(field "$T/t0w.json" 'd["ray"]["V"][0]')" ] &&
+    [ "$(field "$T/default.json" 'float(d["pixels"][0]["right"])')" = "$(field "$T/t0f.json" 'd["ray"]["V"][0]')" ]
+}
+check "a pixel's first quantity that differs is its own (V.x at (0, 0)), as the traces give it" pixel_quantity
+
+# "hit" is hit against miss. Every object white and the background black,
+# a render's pixel is white exactly where its ray hits (the scene is flat):
+# the pixels whose colours differ between the two renders are those where
+# one hits and the other misses; those white in both are both hits.
+sed -e 's/color [0-9.]* [0-9.]* [0-9.]*/color 1 1 1/' -e 's/^background .*/background 0 0 0/' \
+  "$LECTURE" >"$T/white.scene"
+"$BIN" render "$T/white.scene" --as-written -o "$T/ww.png" &&
+  "$BIN" render "$T/white.scene" -o "$T/wf.png" &&
+  differing "$T/ww.png" "$T/wf.png" >"$T/hit.list"
+"$BIN" compare "$T/white.scene" --json --only hit --first 0 >"$T/hit.json"
+
+hit_is_hit_or_miss() {
+  want=$(wc -l <"$T/hit.list") && [ "$want" -gt 0 ] && [ "$want" -lt 76800 ] &&
+    [ "$(field "$T/hit.json" 'd["differ"]["hit"]')" -eq "$want" ] &&
+    i=$(head -n 1 "$T/hit.list") &&
+    [ "$(field "$T/hit.json" 'd["first"]')" = "[$((i % 320)), $((i / 320))]" ] &&
+    "$BIN" compare "$LECTURE" --json --first 0 >"$T/lh.json" &&
+    [ "$(field "$T/lh.json" 'd["differ"]["hit"]')" -eq "$want" ]
+}
+check "\"hit\": the pixels where one render hits and the other misses" hit_is_hit_or_miss
+
+# Under upside-down no ray is the same (DYTV and VV0 both differ), so every
+# pixel both readings hit has its point moved: "point" counts those, the
+# pixels white in both renders.
+point_is_both_hits_moved() {
+  convert "$T/ww.png" -depth 8 "gray:$T/ww.g" && convert "$T/wf.png" -depth 8 "gray:$T/wf.g" &&
+    both=$(python3 -c 'import sys; a = open(sys.argv[1], "rb").read(); b = open(sys.argv[2], "rb").read(); print(sum(1 for x, y in zip(a, b) if x and y))' "$T/ww.g" "$T/wf.g") &&
+    [ "$both" -gt 0 ] && [ "$(field "$T/hit.json" 'd["point"]')" -eq "$both" ]
+}
+check "\"point\": the pixels both hit, at points that differ" point_is_both_hits_moved
 
 same_defaults() { # the left's --as-written alone, and the two sides spelt out, are the default
   "$BIN" compare "$LECTURE" --as-written --json --only colour --first 3 >"$T/aw.json" &&
@@ -62,19 +105,20 @@ check "--as-written, and --left/--right spelt out, give the default comparison" 
 
 no_difference() { # one reading against itself, in words quoted as a shell quotes them
   "$BIN" compare "$LECTURE" --left "--errata 'row-reset'" --right '--errata "row-reset"' --json >"$T/none.json" &&
-    [ "$(field "$T/none.json" 'd')" = "{'differ': {'colour': 0, 'object': 0, 'hit': 0}, 'first': None, 'pixels': []}" ]
+    [ "$(field "$T/none.json" 'd')" = "{'differ': {'colour': 0, 'object': 0, 'hit': 0}, 'point': 0, 'camera': None, 'first': None, 'pixels': []}" ]
 }
 check "a reading against itself: nothing differs, first is null" no_difference
 
 keys_exact() {
   "$BIN" compare "$LECTURE" --json --first 2 >"$T/keys.json" &&
-    [ "$(field "$T/keys.json" 'list(d)')" = "['differ', 'first', 'pixels']" ] &&
+    [ "$(field "$T/keys.json" 'list(d)')" = "['differ', 'point', 'camera', 'first', 'pixels']" ] &&
+    [ "$(field "$T/keys.json" 'list(d["camera"])')" = "['quantity', 'left', 'right']" ] &&
     [ "$(field "$T/keys.json" 'list(d["differ"])')" = "['colour', 'object', 'hit']" ] &&
     [ "$(field "$T/keys.json" '[list(p) for p in d["pixels"]]')" = \
       "[['pixel', 'quantity', 'left', 'right'], ['pixel', 'quantity', 'left', 'right']]" ] &&
     [ "$(wc -l <"$T/keys.json")" -eq 1 ]
 }
-check "--json: one object, its keys exactly differ, first, pixels" keys_exact
+check "--json: one object, its keys exactly differ, point, camera, first, pixels" keys_exact
 
 # ---- float against quad on the far scene ------------------------------------------
 # far.scene's objects and background have colours of their own and it has
