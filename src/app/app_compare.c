@@ -23,7 +23,9 @@
  * The difference map is the diff engine's (base/compare_diff.h), made from
  * both sides' whole frames when the window opens and again after a toggle.
  */
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "app/app_internal.h"
 #include "base/compare_diff.h"
@@ -151,6 +153,22 @@ int rs_app_compare_refuses(rs_app *a, rs_cmd_id id)
     }
 }
 
+int rs_app_compare_effects(const rs_door *d, rs_core *c, const rs_options *o, const char *side)
+{
+    if (!o->effects[0])
+        return 0;
+    rs_error e;
+    const rs_cmp_side s = {d, c};
+    const rs_status st = rs_cmp_effects(s, o->effects, o->reading, o->formula, &e);
+    if (st == RS_OK)
+        return 0;
+    char msg[1024];
+    rs_error_text(&e, rs_tr, msg, sizeof msg);
+    const char *m = strncmp(msg, "effects: ", 9) == 0 ? msg + 9 : msg; /* said once */
+    rs_app_say(_("raystep: compare: %s: --effects \"%s\": %s\n"), side, o->effects, m);
+    return st == RS_ERR_NOMEM ? 1 : 2;
+}
+
 int rs_app_compare_open(rs_app *a)
 {
     const rs_options *right = &a->o.sides[1];
@@ -174,6 +192,12 @@ int rs_app_compare_open(rs_app *a)
         rs_app_say("%s\n", line);
         free(c);
         return e.status == RS_ERR_NOMEM ? 1 : 2;
+    }
+    const int status = rs_app_compare_effects(c->door, c->core, right, "--right");
+    if (status) {
+        c->door->close(c->core);
+        free(c);
+        return status;
     }
     a->cmp = c;
     rs_app_compare_follow(a);
@@ -279,6 +303,11 @@ static rs_view column_view(rs_app *a, int side, double em)
     rs_view v = side ? c->view : a->view;
     v.snap = &c->snap[side];
     rs_status_reading(&v, v.snap, c->heading[side], sizeof c->heading[side]);
+    const char *fx = a->o.sides[side].effects; /* its --effects, which no reading names */
+    if (fx[0]) {
+        const size_t n = strlen(c->heading[side]);
+        snprintf(c->heading[side] + n, sizeof c->heading[side] - n, " \u00b7 effects %s", fx);
+    }
     v.column = c->heading[side];
     v.differ = c->made ? c->diff.kind : NULL;
     v.ndiffer = c->made ? (long)c->diff.differ : 0;

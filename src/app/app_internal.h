@@ -151,6 +151,10 @@ void rs_app_bench(rs_app *a); /* --bench N */
 /* Opens the right column's core of o->sides[1] on the scene, beside the
  * left one a->core (o->sides[0]); 0, or the exit status after saying why. */
 int rs_app_compare_open(rs_app *a);
+/* Gives core c (of door d) the effects a compare side's --effects names
+ * (o->effects, nothing when ""): 0, or the exit status after saying which
+ * side's words are wrong and why. */
+int rs_app_compare_effects(const rs_door *d, rs_core *c, const rs_options *o, const char *side);
 void rs_app_compare_close(rs_app *a);
 /* A debugger action the left core made (act), made by the right one too
  * where it must be (a reading toggle, a breakpoint, a jump), then the right

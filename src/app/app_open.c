@@ -92,6 +92,11 @@ static int open_window(rs_app **out, int argc, char **argv, const rs_options *si
         rs_error_text(&w, rs_tr, line, sizeof line);
         rs_app_say("%s:%d:%d: %s %s\n", s->file, w.line, w.col, _("warning:"), line);
     }
+    if (sides && (status = rs_app_compare_effects(a->door, a->core, &sides[0], "--left")) != 0) {
+        a->door->close(a->core);
+        free(a);
+        return status;
+    }
     /* a desktop tool, not a game: keep the compositor and the screensaver */
     SDL_SetHint(SDL_HINT_VIDEO_X11_NET_WM_BYPASS_COMPOSITOR, "0");
     SDL_SetHint(SDL_HINT_VIDEO_ALLOW_SCREENSAVER, "1");

@@ -138,7 +138,7 @@ int rs_app_parse_opts(app_opts *o, int argc, char **argv)
     for (int i = 0; i < argc; i++) {
         const char *opt = argv[i], *v = NULL, *valid = "";
         int missing = 0;
-        rs_options ro = {o->reading, o->formula, o->precision};
+        rs_options ro = {o->reading, o->formula, o->precision, ""};
         rs_error msg;
         rs_option_arg took = rs_options_read_arg(&ro, argc, argv, &i, &msg);
         if (took == RS_OPTION_BAD) {

@@ -30,6 +30,7 @@ rs_options rs_options_default(void)
     o.reading = rs_reading_fixed();
     o.formula = RS_FORMULA_STABLE;
     o.precision = -1;
+    o.effects[0] = '\0';
     return o;
 }
 

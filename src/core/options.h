@@ -21,6 +21,8 @@ typedef struct rs_options {
     rs_reading reading; /* slips and stepping */
     rs_formula formula; /* intersection formulas */
     int precision;      /* rs_precision named by --precision, -1 if none */
+    char effects[256];  /* a compare side's --effects: the words of an `effects` statement
+                         * replacing the scene's ("none": flat), "" for the scene's own */
 } rs_options;
 
 /* The fixed reading (no slips, direct stepping) with the stable formulas. */

@@ -160,9 +160,11 @@ static void report_warnings(rs_cmp_side s)
     rs_report_more_warnings(st->file, st->nwarnings - RS_CORE_WARNINGS);
 }
 
-/* Opens one side's core: RS_EXIT_OK, or the exit status after saying why
- * not. Its warnings are said when `warn`. */
-static int open_side(const char *scene, const rs_options *o, int warn, rs_cmp_side *s)
+/* Opens one side's core (`name` "--left" or "--right"), with its
+ * --effects: RS_EXIT_OK, or the exit status after saying why not. Its
+ * warnings are said when `warn`. */
+static int open_side(const char *scene, const rs_options *o, int warn, const char *name,
+                     rs_cmp_side *s)
 {
     s->door = rs_door_for(o);
     s->core = NULL;
@@ -178,8 +180,14 @@ static int open_side(const char *scene, const rs_options *o, int warn, rs_cmp_si
     if (warn)
         report_warnings(*s);
     const rs_status st = s->door->build(s->core, o->reading, o->formula, &e);
-    if (st == RS_OK)
-        return RS_EXIT_OK;
+    if (st == RS_OK) {
+        const int status = rs_sides_effects(*s, o, "compare", name);
+        if (status != RS_EXIT_OK) {
+            s->door->close(s->core);
+            s->core = NULL;
+        }
+        return status;
+    }
     s->door->close(s->core);
     s->core = NULL;
     if (st == RS_ERR_NOMEM) {
@@ -272,10 +280,10 @@ static int compare(const compare_args *a, const rs_options *lo, const rs_options
         return RS_EXIT_IO;
     }
     rs_cmp_side l, r;
-    int status = open_side(a->scene, lo, 1, &l);
+    int status = open_side(a->scene, lo, 1, "--left", &l);
     if (status != RS_EXIT_OK)
         return status;
-    status = open_side(a->scene, ro, rs_door_for(ro) != l.door, &r);
+    status = open_side(a->scene, ro, rs_door_for(ro) != l.door, "--right", &r);
     if (status != RS_EXIT_OK) {
         l.door->close(l.core);
         return status;

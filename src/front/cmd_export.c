@@ -563,7 +563,8 @@ static void view_of(const export_args *a, const rs_door *door, rs_core *core, rs
 /* One side of a comparison: its core opened and moved to the step the
  * command line names, its snapshot filled. RS_EXIT_OK, or the exit status
  * after saying why not. */
-static int pair_side(const export_args *a, const rs_options *o, rs_cmp_side *s, rs_snap *sn)
+static int pair_side(const export_args *a, const rs_options *o, const char *name, rs_cmp_side *s,
+                     rs_snap *sn)
 {
     s->core = NULL;
     if (!(s->door = rs_door_for(o)))
@@ -574,6 +575,9 @@ static int pair_side(const export_args *a, const rs_options *o, rs_cmp_side *s, 
         rs_report_scene_error(&e, a->scene);
         return e.status == RS_ERR_NOMEM ? RS_EXIT_IO : RS_EXIT_INPUT;
     }
+    const int status = rs_sides_effects(*s, o, "export", name); /* before the steps are counted */
+    if (status != RS_EXIT_OK)
+        return status;
     long long *pos = NULL;
     long n = 0;
     if (positions(a, s->door, s->core, &pos, &n, &e) != RS_OK) {
@@ -609,9 +613,9 @@ static int export_pair(const export_args *a)
     rs_cmp d;
     memset(&d, 0, sizeof d);
     rs_error e;
-    int status = pair_side(a, &lo, &side[0], &sn[0]);
+    int status = pair_side(a, &lo, "--left", &side[0], &sn[0]);
     if (status == RS_EXIT_OK)
-        status = pair_side(a, &ro, &side[1], &sn[1]);
+        status = pair_side(a, &ro, "--right", &side[1], &sn[1]);
     if (status == RS_EXIT_OK && rs_cmp_make(&d, side[0], side[1], rs_cores(), &e) != RS_OK) {
         rs_report_error(&e);
         status = e.status == RS_ERR_NOMEM ? RS_EXIT_IO : RS_EXIT_INPUT;

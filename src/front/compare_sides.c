@@ -98,11 +98,23 @@ int rs_sides_keep(rs_sides *s, char **argv, int from, int to, const char *cmd)
     return 1;
 }
 
+/* 1 if arg is --effects or --effects=WORDS (a side's option, not a
+ * reading option every command reads). */
+static int is_effects(const char *arg)
+{
+    return strcmp(arg, "--effects") == 0 || strncmp(arg, "--effects=", 10) == 0;
+}
+
 int rs_sides_arg(rs_sides *s, int argc, char **argv, int *i, const char *cmd)
 {
     const int took = rs_sides_take(s, argc, argv, i, cmd);
     if (took)
         return took;
+    if (is_effects(argv[*i])) { /* for both sides: read with each side's words */
+        const int from = *i;
+        *i += strchr(argv[*i], '=') || *i + 1 >= argc ? 1 : 2;
+        return rs_sides_keep(s, argv, from, *i, cmd) ? 1 : -1;
+    }
     rs_options scratch = rs_options_default();
     rs_error e;
     const int from = *i;
@@ -121,8 +133,32 @@ void rs_sides_title(const rs_options *o, char *buf, size_t n)
     char slips[128];
     rs_errata_format(o->reading.errata, slips, sizeof slips);
     const int p = o->precision >= 0 ? o->precision : rs_precision_default;
-    snprintf(buf, n, "%s, %s, %s, %s", rs_precision_name(p), slips,
-             rs_stepping_name(o->reading.stepping), rs_formula_name(o->formula));
+    snprintf(buf, n, "%s, %s, %s, %s%s%s", rs_precision_name(p), slips,
+             rs_stepping_name(o->reading.stepping), rs_formula_name(o->formula),
+             o->effects[0] ? ", effects " : "", o->effects);
+}
+
+/* Reads --effects WORDS (or --effects=WORDS) at words[*i] into o: 1 with
+ * *i past it, or 0 after saying what is wrong. The words are checked
+ * against the scene when the side's core is opened (rs_sides_effects). */
+static int read_effects(rs_options *o, int n, char **words, int *i, const char *cmd, const char *side)
+{
+    const char *eq = strchr(words[*i], '=');
+    const char *v = eq ? eq + 1 : *i + 1 < n ? words[*i + 1] : NULL;
+    if (!v || !v[0]) {
+        rs_report("%s: %s: --effects needs the words of an effects statement, e.g. "
+                  "--effects \"lambert shadows\" (or none)",
+                  cmd, side);
+        return 0;
+    }
+    if (strlen(v) >= sizeof o->effects) {
+        rs_report("%s: %s: --effects: the words are longer than %d bytes", cmd, side,
+                  (int)sizeof o->effects - 1);
+        return 0;
+    }
+    snprintf(o->effects, sizeof o->effects, "%s", v);
+    *i += eq ? 1 : 2;
+    return 1;
 }
 
 /* Reads words[0 .. n) into *o as reading options, but --as-written where
@@ -138,6 +174,11 @@ static int read_words(rs_options *o, int n, char **words, int skip_as_written, c
             i++;
             continue;
         }
+        if (is_effects(w)) {
+            if (!read_effects(o, n, words, &i, cmd, side))
+                return 0;
+            continue;
+        }
         const rs_option_arg t = rs_options_read_arg(o, n, words, &i, &e);
         if (t == RS_OPTION_BAD) {
             char msg[1024];
@@ -147,7 +188,7 @@ static int read_words(rs_options *o, int n, char **words, int skip_as_written, c
         }
         if (t == RS_OPTION_OTHER) {
             rs_report("%s: %s: '%s' is not a reading option (--as-written, --errata, --stepping, "
-                      "--formula, --precision)",
+                      "--formula, --precision, --effects)",
                       cmd, side, w);
             return 0;
         }
@@ -190,4 +231,19 @@ int rs_sides_resolve(const rs_sides *s, rs_options *left, rs_options *right, con
     const int implied = !s->left && !s->right && !s->as_written;
     return side(left, s, implied, 1, s->left, cmd, "--left") &&
            side(right, s, 0, 0, s->right, cmd, "--right");
+}
+
+int rs_sides_effects(rs_cmp_side s, const rs_options *o, const char *cmd, const char *side)
+{
+    if (!o->effects[0])
+        return RS_EXIT_OK;
+    rs_error e;
+    const rs_status st = rs_cmp_effects(s, o->effects, o->reading, o->formula, &e);
+    if (st == RS_OK)
+        return RS_EXIT_OK;
+    char msg[1024];
+    rs_error_text(&e, rs_tr, msg, sizeof msg);
+    const char *m = strncmp(msg, "effects: ", 9) == 0 ? msg + 9 : msg; /* said once */
+    rs_report("%s: %s: --effects \"%s\": %s", cmd, side, o->effects, m);
+    return st == RS_ERR_NOMEM ? RS_EXIT_IO : RS_EXIT_INPUT;
 }

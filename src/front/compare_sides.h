@@ -4,6 +4,9 @@
  *
  *   --left "WORDS", --right "WORDS"  each side's reading options, the words
  *                                    split as a shell splits them
+ *   --effects "WORDS" (in a side's words, or on the line for both)
+ *                                    the words of an `effects` statement
+ *                                    that replace the scene's, "none" flat
  *   reading options on the line      both sides', before each side's own,
  *                                    but --as-written, which is the left's
  *                                    alone (as written against fixed)
@@ -15,6 +18,7 @@
 
 #include <stddef.h>
 
+#include "base/compare_diff.h"
 #include "core/options.h"
 
 #define RS_SIDES_WORDS 64 /* reading words the line itself may hold */
@@ -47,6 +51,11 @@ int rs_sides_resolve(const rs_sides *s, rs_options *left, rs_options *right, con
  * incremental, stable" (the precision, the slips or "none", the stepping,
  * the formula). */
 void rs_sides_title(const rs_options *o, char *buf, size_t n);
+
+/* Gives side s's core the effects o names (o->effects; nothing when ""),
+ * `side` ("--left", "--right") naming it in messages: RS_EXIT_OK, or the
+ * exit status after saying which words are wrong and why. */
+int rs_sides_effects(rs_cmp_side s, const rs_options *o, const char *cmd, const char *side);
 
 /* Splits text into words as a POSIX shell does with quotes and
  * backslashes (no expansions): blanks separate words, '…' keeps all it

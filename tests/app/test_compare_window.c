@@ -45,9 +45,9 @@ static void open_scene(const char *scene, rs_options left, rs_options right)
 
 static void open_compare(rs_options left, rs_options right) { open_scene(SCENE16, left, right); }
 
-static rs_options fixed(void) { return (rs_options){rs_reading_fixed(), RS_FORMULA_STABLE, -1}; }
+static rs_options fixed(void) { return (rs_options){rs_reading_fixed(), RS_FORMULA_STABLE, -1, ""}; }
 
-static rs_options as_written(void) { return (rs_options){rs_reading_as_written(), RS_FORMULA_STABLE, -1}; }
+static rs_options as_written(void) { return (rs_options){rs_reading_as_written(), RS_FORMULA_STABLE, -1, ""}; }
 
 static rs_options incremental(void)
 {

@@ -155,6 +155,45 @@ traced_winners() { # the first of them, traced in each precision, hits two objec
 }
 check "the first of them: trace --precision float and quad name two objects" traced_winners
 
+# ---- --effects: a side's effects in place of the scene's ---------------------------------
+# The lecture scene has no effects statement: with "effects lambert shadows"
+# appended, a render of it is the right side's picture. The rays and
+# objects are the same, so only colours differ.
+{ cat "$LECTURE"; echo "effects lambert shadows"; } >"$T/lit.scene"
+"$BIN" render "$T/lit.scene" -o "$T/lit.png" && differing "$T/fixed.png" "$T/lit.png" >"$T/lit.list"
+
+effects_right() {
+  "$BIN" compare "$LECTURE" --left "" --right "--effects 'lambert shadows'" --json --first 1 >"$T/lit.json" &&
+    want=$(wc -l <"$T/lit.list") && [ "$want" -gt 0 ] &&
+    [ "$(field "$T/lit.json" 'd["differ"]["colour"]')" -eq "$want" ] &&
+    [ "$(field "$T/lit.json" '(d["differ"]["object"], d["differ"]["hit"], d["point"], d["camera"])')" = "(0, 0, 0, None)" ] &&
+    i=$(head -n 1 "$T/lit.list") && [ "$(field "$T/lit.json" 'd["first"]')" = "[$((i % 320)), $((i / 320))]" ] &&
+    [ "$(field "$T/lit.json" 'd["pixels"][0]["quantity"]')" = color ]
+}
+check "--right \"--effects 'lambert shadows'\": the colours of the pixels a render of the lit scene changes" effects_right
+
+# --effects none is the lecture's flat colour: shadows.scene without its
+# effects statement.
+SHADOWS=scenes/shadows.scene
+grep -v '^effects' "$SHADOWS" >"$T/flat.scene"
+"$BIN" render "$SHADOWS" -o "$T/sh.png" && "$BIN" render "$T/flat.scene" -o "$T/flat.png" 2>/dev/null &&
+  differing "$T/flat.png" "$T/sh.png" >"$T/flat.list"
+
+effects_none() {
+  "$BIN" compare "$SHADOWS" --left "--effects none" --right "" --json --first 0 >"$T/flat.json" &&
+    want=$(wc -l <"$T/flat.list") && [ "$want" -gt 0 ] &&
+    [ "$(field "$T/flat.json" 'd["differ"]["colour"]')" -eq "$want" ] &&
+    "$BIN" compare "$SHADOWS" --effects=none --right "" --json --first 0 >"$T/flat2.json" &&
+    [ "$(field "$T/flat2.json" 'd["differ"]["colour"]')" -eq 0 ]
+}
+check "--effects none: the flat colours of the scene without its effects; on the line, both sides'" effects_none
+
+effects_export() { # the pair's right picture lit, the left not: their pages differ
+  "$BIN" export scenes/lecture-16x12.scene --left "" --right "--effects lambert" --panel image -o "$T/fx.png" &&
+    [ "$(identify -format %m "$T/fx.png")" = PNG ]
+}
+check "export --right \"--effects lambert\" draws the pair" effects_export
+
 # ---- the difference map ------------------------------------------------------------
 map_written() {
   "$BIN" compare "$LECTURE" -o "$T/map.png" && [ "$(identify -format %m "$T/map.png")" = PNG ]
@@ -180,6 +219,20 @@ check "a scene that fails" refused 2 "malformed-number.scene:[0-9]*:[0-9]*:" \
   tests/bad-input/malformed-number.scene --json -o "$T/bad.png"
 check "a map that cannot be written" refused 1 "cannot write" "$LECTURE" -o "$T/no/such/dir/map.png"
 check "a map over the scene" refused 1 "would replace the input" "$LECTURE" -o "$LECTURE"
+
+check "bad effects words in --right" refused 2 "compare: --right: --effects \"glow\": unknown effect 'glow'" \
+  "$LECTURE" --right "--effects glow" --json -o "$T/bad.png"
+check "effects words that do not go together, on the line" refused 2 "compare: --left: --effects \"flat lambert\": 'lambert' shades" \
+  "$LECTURE" --effects "flat lambert" --json
+check "--effects with no words" refused 2 "compare: --right: --effects needs the words" "$LECTURE" --right "--effects" --json
+
+window_effects_refused() { # before the window opens: no display needed
+  SDL_VIDEODRIVER=dummy "$BIN" compare scenes/lecture-16x12.scene --left "--effects 'lambert shdows'" \
+    --screenshot "$T/bad.png" 2>"$T/err"
+  [ $? -eq 2 ] && grep -q -- "compare: --left: --effects \"lambert shdows\": unknown effect 'shdows'" "$T/err" &&
+    [ ! -e "$T/bad.png" ]
+}
+check "the window refuses bad effects words, naming the side" window_effects_refused
 
 read_only_kept() {
   printf 'kept\n' >"$T/ro.png" && chmod 444 "$T/ro.png" &&
@@ -214,5 +267,7 @@ export_refused() { # refused STATUS PATTERN ARGS...: for export
 }
 check "export: an unknown word in --right" export_refused 2 "export: --right: '--frob' is not a reading option" \
   "$LECTURE" --left "" --right "--frob" -o "$T/bad.png"
+check "export: bad effects words in --left" export_refused 2 "export: --left: --effects \"phong glow\": unknown effect 'glow'" \
+  scenes/lecture-16x12.scene --left "--effects 'phong glow'" --right "" -o "$T/bad.png"
 check "export: --left with --range" export_refused 2 "side by side" \
   scenes/lecture-16x12.scene --left "--as-written" --range 0,0..3,0 -o "$T/bad.png"
