@@ -44,6 +44,7 @@ typedef struct app_compare {
     rs_formula formula[2];
     char heading[2][400];      /* the columns' settings, as their headings say them */
     int side;                  /* the column under the pointer, −1 */
+    rs_cost_view cost;         /* Shift+K: the right column's cost map (the left's is a->cost) */
 } app_compare;
 
 /* A move of the right core: a render job first when the move wants one
@@ -179,6 +180,7 @@ int rs_app_compare_open(rs_app *a)
         return 1;
     }
     c->side = -1;
+    rs_cost_view_init(&c->cost);
     if (!(c->door = rs_door_of(prec))) {
         rs_app_say("raystep: %s\n", _("this program holds one precision only"));
         free(c);
@@ -210,6 +212,7 @@ void rs_app_compare_close(rs_app *a)
     if (!c)
         return;
     rs_cmp_free(&c->diff);
+    rs_cost_view_free(&c->cost);
     for (int i = 0; i < 2; i++)
         rs_snap_free(&c->snap[i]);
     c->door->close(c->core);
@@ -309,6 +312,7 @@ static rs_view column_view(rs_app *a, int side, double em)
         snprintf(c->heading[side] + n, sizeof c->heading[side] - n, " \u00b7 effects %s", fx);
     }
     v.column = c->heading[side];
+    v.cost_map = !v.cost_view ? NULL : side ? &c->cost.map : &a->cost.map;
     v.differ = c->made ? c->diff.kind : NULL;
     v.ndiffer = c->made ? (long)c->diff.differ : 0;
     v.versus = c->snap[!side].scene ? &c->snap[!side] : NULL;
@@ -322,6 +326,13 @@ rs_status rs_app_compare_draw(rs_app *a, cairo_t *cr, int lw, int lh, const char
     app_compare *c = a->cmp;
     rs_app_compare_follow(a);
     make_map(a);
+    char err[256] = "";
+    if (a->view.cost_view && /* Shift+K: each column's own counts, or neither */
+        (rs_cost_view_map(&a->cost, a->door, a->core, a->generation, err, sizeof err) != 0 ||
+         rs_cost_view_map(&c->cost, c->door, c->core, a->generation, err, sizeof err) != 0)) {
+        a->view.cost_view = 0;
+        rs_app_message(a, APP_MSG_ERROR, "%s", err);
+    }
     const double em = rs_compare_em(lw, lh);
     a->view.window_em = c->view.window_em = em; /* as a click finds its pixel (rs_pick_pixel) */
     if (a->door->fill(&c->snap[0], a->core, NULL) != RS_OK)

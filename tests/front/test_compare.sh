@@ -194,6 +194,28 @@ effects_export() { # the pair's right picture lit, the left not: their pages dif
 }
 check "export --right \"--effects lambert\" draws the pair" effects_export
 
+# Shift+K in the compare window: each column shows its own core's cost map.
+# The ground plane alone, lit by one light, has no pixel in shadow: with
+# and without shadows the pictures are the same (nothing differs), but a
+# shadow ray adds a ray–object test to every lit pixel, so the two columns'
+# cost maps differ. B's picture is 643 px right of A's in a 1280×720
+# window (the two columns of draw/layout_compare.c, each titled alike).
+grep -v '^sphere' scenes/lecture-16x12.scene >"$T/plane.scene"
+cost_map_per_column() {
+  "$BIN" compare "$T/plane.scene" --left "--effects lambert" --right "--effects 'lambert shadows'" \
+    --json --first 0 >"$T/plane.json" &&
+    [ "$(field "$T/plane.json" 'd["differ"]["colour"]')" -eq 0 ] &&
+    crop() { convert "$T/$1.png" -crop "268x200+$2+70" -depth 8 "rgb:$T/$1-$2.rgb"; } &&
+    SDL_VIDEODRIVER=dummy "$BIN" compare "$T/plane.scene" --left "--effects lambert" \
+      --right "--effects 'lambert shadows'" --size 1280x720 --screenshot "$T/pic.png" --actions "end" &&
+    SDL_VIDEODRIVER=dummy "$BIN" compare "$T/plane.scene" --left "--effects lambert" \
+      --right "--effects 'lambert shadows'" --size 1280x720 --screenshot "$T/cost.png" --actions "end,cost-view" &&
+    crop pic 36 && crop pic 679 && crop cost 36 && crop cost 679 &&
+    cmp -s "$T/pic-36.rgb" "$T/pic-679.rgb" && ! cmp -s "$T/cost-36.rgb" "$T/cost-679.rgb" &&
+    ! cmp -s "$T/pic-36.rgb" "$T/cost-36.rgb"
+}
+check "Shift+K in the compare window: each column's own cost map" cost_map_per_column
+
 # ---- the difference map ------------------------------------------------------------
 map_written() {
   "$BIN" compare "$LECTURE" -o "$T/map.png" && [ "$(identify -format %m "$T/map.png")" = PNG ]
