@@ -248,6 +248,7 @@ typedef struct page_how {
     int hinted;               /* 1: text hinted as the window's (rs_export_as_window) */
     int object;               /* the equations panel's one object (rs_export_object), −1: all */
     const rs_view *pair;      /* a comparison's right half (rs_export_pair, snapped), or NULL */
+    const rs_figure_fit *fit_pair; /* a comparison of figures: the right's fit (fit the left's) */
     const rs_cmp *diff;       /* its differences */
     const char *titles[2];
 } page_how;
@@ -448,6 +449,54 @@ static void draw_pair(cairo_t *cr, const rs_export_opts *o, const rs_view *left,
     }
 }
 
+/* The band a comparison of figures gives each title: its text the
+ * figure's smallest, on two lines at most. */
+#define FIGURE_TITLE_BAND 3.0 /* the band's height, in the title's text sizes */
+static double figure_title_band(const rs_figure_opts *g)
+{
+    return FIGURE_TITLE_BAND * (g->text > 0 ? g->text : RS_FIGURE_TEXT_PT);
+}
+
+/* A comparison of figures (rs_export_pair with rs_export_figure): the two
+ * figures side by side, each the width of its own fit, each under its
+ * side's title. The differing pixels are not marked: a figure shows the
+ * panel as the slide will, and the map (`raystep compare -o`) marks them. */
+static void draw_figure_pair(cairo_t *cr, const rs_export_opts *o, const rs_view *left, const page_how *how)
+{
+    const rs_figure_fit *fit[2] = {how->fit, how->fit_pair};
+    const double band = figure_title_band(fit[0]->g), pt = band / FIGURE_TITLE_BAND;
+    double x = 0;
+    for (int i = 0; i < 2; i++) {
+        rs_view v = i ? page_view(how->pair, left->device_scale) : *left;
+        const rs_theme *t = rs_theme_get(v.theme);
+        rs_export_opts fo = *o;
+        fo.w = fit[i]->w;
+        fo.h = fit[i]->h;
+        cairo_save(cr);
+        cairo_translate(cr, x, 0);
+        cairo_rectangle(cr, 0, 0, fit[i]->w, o->h);
+        cairo_clip(cr);
+        cairo_save(cr);
+        cairo_translate(cr, 0, band);
+        draw_figure(cr, &fo, &v, fit[i]); /* its background fills the half, the band too */
+        cairo_restore(cr);
+        char title[600], esc[512];
+        rs_text_escape(how->titles[i], esc, sizeof esc);
+        snprintf(title, sizeof title, "<b>%s</b>", esc);
+        PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, pt, title, 1);
+        if (l) { /* wrapped to the figure's width, the rest of a third line ellipsised */
+            pango_layout_set_width(l, (int)(fmax(fit[i]->w - 0.8 * pt, pt) * PANGO_SCALE));
+            pango_layout_set_height(l, -2);
+            pango_layout_set_ellipsize(l, PANGO_ELLIPSIZE_END);
+            rs_theme_rgb(cr, t->fg);
+            cairo_move_to(cr, 0.4 * pt, 0.3 * pt);
+            rs_text_show(cr, l);
+        }
+        cairo_restore(cr);
+        x += fit[i]->w;
+    }
+}
+
 static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, double device_scale,
                       const char *caption, rs_layout_report *rep, const page_how *how)
 {
@@ -458,7 +507,10 @@ static void draw_page(cairo_t *cr, const rs_export_opts *o, const rs_view *v0, d
     rs_view v = page_view(v0, device_scale);
     const rs_theme *t = rs_theme_get(v.theme);
     if (fit) {
-        draw_figure(cr, o, &v, fit);
+        if (how->pair)
+            draw_figure_pair(cr, o, &v, how);
+        else
+            draw_figure(cr, o, &v, fit);
         rs_layout_report_attach(cr, NULL);
         return;
     }
@@ -688,25 +740,34 @@ static rs_status keep(rs_export *x, rs_error *e)
 static rs_status page(rs_export *x, const rs_view *view, const char *caption, page_slide *slide, rs_error *e)
 {
     const rs_view snapped = rs_view_snapped(view), *v = &snapped;
-    rs_figure_fit fit_, *fit = NULL;
+    rs_figure_fit fit_, *fit = NULL, fit_right;
     rs_export_opts po = x->o; /* the page's: a figure's size is its own */
-    if (x->figure) {
-        fit = &fit_;
-        if (!(x->o.sequence && x->pages > 0)) /* a sequence keeps its first page's */
-            rs_export_figure_fit(&x->o, &x->fig, v, &x->fit);
-        *fit = x->fit;
-        po.w = fit->w;
-        po.h = fit->h;
-        caption = NULL;
-    }
     rs_view right;
     if (x->pair)
         right = rs_view_snapped(x->pair);
+    if (x->figure) {
+        fit = &fit_;
+        rs_export_opts shape = x->o; /* a comparison's page holds two figures: each half its shape */
+        if (x->pair)
+            shape.w /= 2;
+        if (!(x->o.sequence && x->pages > 0)) /* a sequence keeps its first page's */
+            rs_export_figure_fit(&shape, &x->fig, v, &x->fit);
+        *fit = x->fit;
+        po.w = fit->w;
+        po.h = fit->h;
+        if (x->pair) {
+            rs_export_figure_fit(&shape, &x->fig, &right, &fit_right);
+            po.w = fit->w + fit_right.w;
+            po.h = fmax(fit->h, fit_right.h) + figure_title_band(&x->fig);
+        }
+        caption = NULL;
+    }
     const page_how how_ = {fit,
                            slide,
                            x->hinted,
                            x->object,
                            x->pair ? &right : NULL,
+                           x->pair && fit ? &fit_right : NULL,
                            x->pair_diff,
                            {x->pair_title[0], x->pair_title[1]}},
                    *how = &how_;
@@ -767,7 +828,7 @@ static rs_status page(rs_export *x, const rs_view *view, const char *caption, pa
 rs_status rs_export_pair(rs_export *x, const rs_view *right, const char *left_title,
                          const char *right_title, const rs_cmp *diff, rs_error *e)
 {
-    if (x->figure || x->o.sequence)
+    if (x->o.sequence)
         return rs_error_set(e, RS_ERR_USAGE, x->path, 0, 0,
                             "cannot write: a comparison is one page of whole panels");
     x->pair = right;

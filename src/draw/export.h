@@ -122,7 +122,9 @@ rs_status rs_export_page(rs_export *x, const rs_view *v, const char *caption, rs
  * filled from its core is one a thread, rs_view_snap), each under
  * its title (plain text), with diff's pixels whose colour, object or hit
  * differs marked on both pictures. right and diff are read when the page
- * is drawn. RS_ERR_USAGE for a figure or a sequence. */
+ * is drawn. With rs_export_figure, two figures side by side, each of its
+ * own fit (each half the page's shape) under its title, unmarked.
+ * RS_ERR_USAGE for a sequence. */
 struct rs_cmp;
 rs_status rs_export_pair(rs_export *x, const rs_view *right, const char *left_title,
                          const char *right_title, const struct rs_cmp *diff, rs_error *e);

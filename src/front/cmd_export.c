@@ -419,10 +419,9 @@ static int parse_args(export_args *a, int argc, char **argv)
         rs_report("export: --substep N needs --pixel X,Y");
         return 0;
     }
-    if ((a->sides.left || a->sides.right) &&
-        (is_lesson(a->scene) || a->range || a->figure || a->layout_json)) {
+    if ((a->sides.left || a->sides.right) && (is_lesson(a->scene) || a->range || a->layout_json)) {
         rs_report("export: --left and --right draw one step of a scene side by side: give --pixel "
-                  "or --camera, not --range, --figure, --layout-json or a lesson");
+                  "or --camera, not --range, --layout-json or a lesson");
         return 0;
     }
     return figure_args(a);
@@ -640,6 +639,8 @@ static int export_pair(const export_args *a)
         rs_status st = rs_export_open(&x, &o, a->out, &e);
         if (st == RS_OK && a->object >= 0)
             rs_export_object(x, a->object);
+        if (st == RS_OK)
+            st = figure_of(a, x, &e);
         if (st == RS_OK)
             st = rs_export_pair(x, &v[1], title[0], title[1], &d, &e);
         if (st == RS_OK)

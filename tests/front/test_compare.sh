@@ -280,6 +280,25 @@ side_by_side() { # one page twice a window's width, in every format
 }
 check "export --left --right: the two readings on one page" side_by_side
 
+# A pair of figures: each side's figure as `export --figure` draws it
+# alone (its own fit, in whole points), side by side under a band of two
+# lines of the figure's 10 pt text (3 × 10 pt): the page's width is the
+# two figures' and its height the taller one's plus 30 pt.
+svg_size() { sed -n 's/.*<svg[^>]* width="\([0-9.]*\)pt" height="\([0-9.]*\)pt".*/\1 \2/p' "$1" | head -n 1; }
+figure_pair() {
+  for p in schematic equations; do
+    "$BIN" export scenes/lecture-16x12.scene --as-written --pixel 8,6 --figure --panel $p -o "$T/fl.svg" &&
+      "$BIN" export scenes/lecture-16x12.scene --pixel 8,6 --figure --panel $p -o "$T/fr.svg" &&
+      "$BIN" export scenes/lecture-16x12.scene --left "--as-written" --right "" --pixel 8,6 --figure \
+        --panel $p -o "$T/fp.svg" || return 1
+    set -- $(svg_size "$T/fl.svg") $(svg_size "$T/fr.svg") $(svg_size "$T/fp.svg")
+    [ "$#" -eq 6 ] && [ "$5" = "$(($1 + $3))" ] && [ "$6" = "$(($2 > $4 ? $2 + 30 : $4 + 30))" ] || return 1
+  done
+  "$BIN" export scenes/lecture-16x12.scene --left "--as-written" --right "" --pixel 8,6 --figure \
+    --panel schematic -o "$T/fp.pdf" && [ "$(pdfinfo "$T/fp.pdf" | sed -n 's/^Pages: *//p')" = 1 ]
+}
+check "export --left --right --figure: the two sides' figures side by side, each titled" figure_pair
+
 export_refused() { # refused STATUS PATTERN ARGS...: for export
   want=$1 pat=$2; shift 2
   "$BIN" export "$@" >"$T/out" 2>"$T/err"
