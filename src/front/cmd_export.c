@@ -419,6 +419,10 @@ static int parse_args(export_args *a, int argc, char **argv)
         rs_report("export: --substep N needs --pixel X,Y");
         return 0;
     }
+    if (a->sides.effects && !a->sides.left && !a->sides.right) {
+        rs_report("export: --effects sets a side's effects: give it with --left and --right");
+        return 0;
+    }
     if ((a->sides.left || a->sides.right) && (is_lesson(a->scene) || a->range || a->layout_json)) {
         rs_report("export: --left and --right draw one step of a scene side by side: give --pixel "
                   "or --camera, not --range, --layout-json or a lesson");

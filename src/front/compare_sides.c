@@ -59,9 +59,22 @@ int rs_split_words(const char *text, char *buf, size_t n, char **words, int max)
     }
 }
 
+/* 1 if arg is --effects or --effects=WORDS (a side's option, not a
+ * reading option every command reads). */
+static int is_effects(const char *arg)
+{
+    return strcmp(arg, "--effects") == 0 || strncmp(arg, "--effects=", 10) == 0;
+}
+
 int rs_sides_take(rs_sides *s, int argc, char **argv, int *i, const char *cmd)
 {
     const char *arg = argv[*i];
+    if (is_effects(arg)) { /* for both sides: read with each side's words */
+        const int from = *i;
+        *i += strchr(arg, '=') || *i + 1 >= argc ? 1 : 2;
+        s->effects = 1;
+        return rs_sides_keep(s, argv, from, *i, cmd) ? 1 : -1;
+    }
     const int left = strcmp(arg, "--left") == 0, right = strcmp(arg, "--right") == 0;
     if (!left && !right && strncmp(arg, "--left=", 7) != 0 && strncmp(arg, "--right=", 8) != 0)
         return 0;
@@ -98,23 +111,11 @@ int rs_sides_keep(rs_sides *s, char **argv, int from, int to, const char *cmd)
     return 1;
 }
 
-/* 1 if arg is --effects or --effects=WORDS (a side's option, not a
- * reading option every command reads). */
-static int is_effects(const char *arg)
-{
-    return strcmp(arg, "--effects") == 0 || strncmp(arg, "--effects=", 10) == 0;
-}
-
 int rs_sides_arg(rs_sides *s, int argc, char **argv, int *i, const char *cmd)
 {
     const int took = rs_sides_take(s, argc, argv, i, cmd);
     if (took)
         return took;
-    if (is_effects(argv[*i])) { /* for both sides: read with each side's words */
-        const int from = *i;
-        *i += strchr(argv[*i], '=') || *i + 1 >= argc ? 1 : 2;
-        return rs_sides_keep(s, argv, from, *i, cmd) ? 1 : -1;
-    }
     rs_options scratch = rs_options_default();
     rs_error e;
     const int from = *i;

@@ -26,11 +26,13 @@
 typedef struct rs_sides {
     const char *left, *right;          /* the --left and --right strings, NULL if not given */
     int as_written;                    /* --as-written on the line */
+    int effects;                       /* --effects on the line (kept in words) */
     int nwords;                        /* the other reading words on the line, in order */
     char *words[RS_SIDES_WORDS];
 } rs_sides;
 
-/* Reads argv[*i] if it is --left or --right (with its value), into s:
+/* Reads argv[*i] if it is --left, --right or --effects (with its value; the
+ * line's --effects is kept for both sides, as a reading word), into s:
  * 1 with *i past it; 0 if it is neither; −1 after saying what is wrong. */
 int rs_sides_take(rs_sides *s, int argc, char **argv, int *i, const char *cmd);
 

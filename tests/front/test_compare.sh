@@ -188,11 +188,16 @@ effects_none() {
 }
 check "--effects none: the flat colours of the scene without its effects; on the line, both sides'" effects_none
 
-effects_export() { # the pair's right picture lit, the left not: their pages differ
-  "$BIN" export scenes/lecture-16x12.scene --left "" --right "--effects lambert" --panel image -o "$T/fx.png" &&
-    [ "$(identify -format %m "$T/fx.png")" = PNG ]
+effects_export() { # the line's --effects is both sides', as a side's own: the same page
+  "$BIN" export scenes/lecture-16x12.scene --left "--effects lambert" --right "--precision float --effects lambert" \
+    --panel image -o "$T/fx.png" &&
+    "$BIN" export scenes/lecture-16x12.scene --effects lambert --left "" --right "--precision float" \
+      --panel image -o "$T/fx2.png" &&
+    [ "$(identify -format %m "$T/fx.png")" = PNG ] && cmp "$T/fx.png" "$T/fx2.png" &&
+    "$BIN" export scenes/lecture-16x12.scene --left "" --right "--precision float" --panel image -o "$T/fx3.png" &&
+    ! cmp -s "$T/fx.png" "$T/fx3.png"
 }
-check "export --right \"--effects lambert\" draws the pair" effects_export
+check "export --left/--right with --effects, a side's or the line's, draws the lit pair" effects_export
 
 # Shift+K in the compare window: each column shows its own core's cost map.
 # The ground plane alone, lit by one light, has no pixel in shadow: with
@@ -310,5 +315,7 @@ check "export: an unknown word in --right" export_refused 2 "export: --right: '-
   "$LECTURE" --left "" --right "--frob" -o "$T/bad.png"
 check "export: bad effects words in --left" export_refused 2 "export: --left: --effects \"phong glow\": unknown effect 'glow'" \
   scenes/lecture-16x12.scene --left "--effects 'phong glow'" --right "" -o "$T/bad.png"
+check "export: --effects without --left and --right" export_refused 2 "export: --effects sets a side's effects" \
+  scenes/lecture-16x12.scene --effects lambert --pixel 1,1 -o "$T/bad.png"
 check "export: --left with --range" export_refused 2 "side by side" \
   scenes/lecture-16x12.scene --left "--as-written" --range 0,0..3,0 -o "$T/bad.png"
