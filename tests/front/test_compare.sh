@@ -221,6 +221,24 @@ cost_map_per_column() {
 }
 check "Shift+K in the compare window: each column's own cost map" cost_map_per_column
 
+# Y in the compare window: the ray tree takes the equations' place in both
+# columns (each its own pixel's tree), not in the left one alone. The
+# equations' place is the bottom right of each column, B's 643 px right of A's.
+tree_both_columns() {
+  for k in "" ",ray-tree"; do
+    SDL_VIDEODRIVER=dummy "$BIN" compare "$T/plane.scene" --left "--effects lambert" \
+      --right "--effects 'lambert shadows'" --size 1280x720 --screenshot "$T/tree$k.png" \
+      --actions "run-to-pixel:9:5$k" || return 1
+  done
+  for x in 330 973; do
+    convert "$T/tree.png" -crop "290x300+$x+380" -depth 8 "rgb:$T/eq-$x.rgb" &&
+      convert "$T/tree,ray-tree.png" -crop "290x300+$x+380" -depth 8 "rgb:$T/tr-$x.rgb" &&
+      ! cmp -s "$T/eq-$x.rgb" "$T/tr-$x.rgb" || return 1
+  done
+  ! cmp -s "$T/tr-330.rgb" "$T/tr-973.rgb" # the right's tree has its shadow ray
+}
+check "Y in the compare window: each column's own ray tree" tree_both_columns
+
 # ---- the difference map ------------------------------------------------------------
 map_written() {
   "$BIN" compare "$LECTURE" -o "$T/map.png" && [ "$(identify -format %m "$T/map.png")" = PNG ]
