@@ -23,7 +23,9 @@
  * The difference map is the diff engine's (base/compare_diff.h), made from
  * both sides' whole frames when the window opens and again after a toggle.
  */
+#include <stdio.h>
 #include <stdlib.h>
+#include <string.h>
 
 #include "app/app_internal.h"
 #include "base/compare_diff.h"
@@ -42,6 +44,7 @@ typedef struct app_compare {
     rs_formula formula[2];
     char heading[2][400];      /* the columns' settings, as their headings say them */
     int side;                  /* the column under the pointer, −1 */
+    rs_cost_view cost;         /* Shift+K: the right column's cost map (the left's is a->cost) */
 } app_compare;
 
 /* A move of the right core: a render job first when the move wants one
@@ -151,6 +154,22 @@ int rs_app_compare_refuses(rs_app *a, rs_cmd_id id)
     }
 }
 
+int rs_app_compare_effects(const rs_door *d, rs_core *c, const rs_options *o, const char *side)
+{
+    if (!o->effects[0])
+        return 0;
+    rs_error e;
+    const rs_cmp_side s = {d, c};
+    const rs_status st = rs_cmp_effects(s, o->effects, o->reading, o->formula, &e);
+    if (st == RS_OK)
+        return 0;
+    char msg[1024];
+    rs_error_text(&e, rs_tr, msg, sizeof msg);
+    const char *m = strncmp(msg, "effects: ", 9) == 0 ? msg + 9 : msg; /* said once */
+    rs_app_say(_("raystep: compare: %s: --effects \"%s\": %s\n"), side, o->effects, m);
+    return st == RS_ERR_NOMEM ? 1 : 2;
+}
+
 int rs_app_compare_open(rs_app *a)
 {
     const rs_options *right = &a->o.sides[1];
@@ -161,6 +180,7 @@ int rs_app_compare_open(rs_app *a)
         return 1;
     }
     c->side = -1;
+    rs_cost_view_init(&c->cost);
     if (!(c->door = rs_door_of(prec))) {
         rs_app_say("raystep: %s\n", _("this program holds one precision only"));
         free(c);
@@ -175,6 +195,12 @@ int rs_app_compare_open(rs_app *a)
         free(c);
         return e.status == RS_ERR_NOMEM ? 1 : 2;
     }
+    const int status = rs_app_compare_effects(c->door, c->core, right, "--right");
+    if (status) {
+        c->door->close(c->core);
+        free(c);
+        return status;
+    }
     a->cmp = c;
     rs_app_compare_follow(a);
     return 0;
@@ -186,6 +212,7 @@ void rs_app_compare_close(rs_app *a)
     if (!c)
         return;
     rs_cmp_free(&c->diff);
+    rs_cost_view_free(&c->cost);
     for (int i = 0; i < 2; i++)
         rs_snap_free(&c->snap[i]);
     c->door->close(c->core);
@@ -279,7 +306,13 @@ static rs_view column_view(rs_app *a, int side, double em)
     rs_view v = side ? c->view : a->view;
     v.snap = &c->snap[side];
     rs_status_reading(&v, v.snap, c->heading[side], sizeof c->heading[side]);
+    const char *fx = a->o.sides[side].effects; /* its --effects, which no reading names */
+    if (fx[0]) {
+        const size_t n = strlen(c->heading[side]);
+        snprintf(c->heading[side] + n, sizeof c->heading[side] - n, " \u00b7 effects %s", fx);
+    }
     v.column = c->heading[side];
+    v.cost_map = !v.cost_view ? NULL : side ? &c->cost.map : &a->cost.map;
     v.differ = c->made ? c->diff.kind : NULL;
     v.ndiffer = c->made ? (long)c->diff.differ : 0;
     v.versus = c->snap[!side].scene ? &c->snap[!side] : NULL;
@@ -293,6 +326,13 @@ rs_status rs_app_compare_draw(rs_app *a, cairo_t *cr, int lw, int lh, const char
     app_compare *c = a->cmp;
     rs_app_compare_follow(a);
     make_map(a);
+    char err[256] = "";
+    if (a->view.cost_view && /* Shift+K: each column's own counts, or neither */
+        (rs_cost_view_map(&a->cost, a->door, a->core, a->generation, err, sizeof err) != 0 ||
+         rs_cost_view_map(&c->cost, c->door, c->core, a->generation, err, sizeof err) != 0)) {
+        a->view.cost_view = 0;
+        rs_app_message(a, APP_MSG_ERROR, "%s", err);
+    }
     const double em = rs_compare_em(lw, lh);
     a->view.window_em = c->view.window_em = em; /* as a click finds its pixel (rs_pick_pixel) */
     if (a->door->fill(&c->snap[0], a->core, NULL) != RS_OK)

@@ -420,10 +420,13 @@ static int parse_args(export_args *a, int argc, char **argv)
         rs_report("export: --substep N needs --pixel X,Y");
         return 0;
     }
-    if ((a->sides.left || a->sides.right) &&
-        (is_lesson(a->scene) || a->range || a->figure || a->layout_json)) {
+    if (a->sides.effects && !a->sides.left && !a->sides.right) {
+        rs_report("export: --effects sets a side's effects: give it with --left and --right");
+        return 0;
+    }
+    if ((a->sides.left || a->sides.right) && (is_lesson(a->scene) || a->range || a->layout_json)) {
         rs_report("export: --left and --right draw one step of a scene side by side: give --pixel "
-                  "or --camera, not --range, --figure, --layout-json or a lesson");
+                  "or --camera, not --range, --layout-json or a lesson");
         return 0;
     }
     return figure_args(a);
@@ -576,7 +579,8 @@ static void view_of(const export_args *a, const rs_door *door, rs_core *core, rs
 /* One side of a comparison: its core opened and moved to the step the
  * command line names, its snapshot filled. RS_EXIT_OK, or the exit status
  * after saying why not. */
-static int pair_side(const export_args *a, const rs_options *o, rs_cmp_side *s, rs_snap *sn)
+static int pair_side(const export_args *a, const rs_options *o, const char *name, rs_cmp_side *s,
+                     rs_snap *sn)
 {
     s->core = NULL;
     if (!(s->door = rs_door_for(o)))
@@ -587,6 +591,9 @@ static int pair_side(const export_args *a, const rs_options *o, rs_cmp_side *s, 
         rs_report_scene_error(&e, a->scene);
         return e.status == RS_ERR_NOMEM ? RS_EXIT_IO : RS_EXIT_INPUT;
     }
+    const int status = rs_sides_effects(*s, o, "export", name); /* before the steps are counted */
+    if (status != RS_EXIT_OK)
+        return status;
     long long *pos = NULL;
     long n = 0;
     if (positions(a, s->door, s->core, &pos, &n, &e) != RS_OK) {
@@ -622,9 +629,9 @@ static int export_pair(const export_args *a)
     rs_cmp d;
     memset(&d, 0, sizeof d);
     rs_error e;
-    int status = pair_side(a, &lo, &side[0], &sn[0]);
+    int status = pair_side(a, &lo, "--left", &side[0], &sn[0]);
     if (status == RS_EXIT_OK)
-        status = pair_side(a, &ro, &side[1], &sn[1]);
+        status = pair_side(a, &ro, "--right", &side[1], &sn[1]);
     if (status == RS_EXIT_OK && rs_cmp_make(&d, side[0], side[1], rs_cores(), &e) != RS_OK) {
         rs_report_error(&e);
         status = e.status == RS_ERR_NOMEM ? RS_EXIT_IO : RS_EXIT_INPUT;
@@ -649,6 +656,8 @@ static int export_pair(const export_args *a)
         rs_status st = rs_export_open(&x, &o, a->out, &e);
         if (st == RS_OK && a->object >= 0)
             rs_export_object(x, a->object);
+        if (st == RS_OK)
+            st = figure_of(a, x, &e);
         if (st == RS_OK)
             st = rs_export_pair(x, &v[1], title[0], title[1], &d, &e);
         if (st == RS_OK)
