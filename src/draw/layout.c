@@ -479,8 +479,116 @@ static void help_widths(cairo_t *cr, const rs_view *v, double px, double *kw, do
     }
 }
 
-/* The overlay: the view's key-help lines in two columns, split at a topic
- * near the middle. */
+/* The widest the key help goes: two columns, or three when two would
+ * leave the window even at the least size. */
+#define HELP_MAX_COLS 3
+
+/* The key help laid out in ncol columns, each starting at a topic. */
+typedef struct {
+    int ncol, start[HELP_MAX_COLS + 1]; /* column k holds lines start[k] to start[k+1] − 1 */
+    int balance; /* 1: the columns split where their heights come nearest, not their lines' counts */
+    double px, kw, dw, bw, bh;
+    double hgt[HELP_MAX_LINES]; /* each line's height, its description wrapped at dw */
+} help_plan;
+
+static int help_col(const help_plan *h, int i)
+{
+    int k = 0;
+    while (k + 1 < h->ncol && i >= h->start[k + 1])
+        k++;
+    return k;
+}
+
+/* The box at size h->px: the descriptions' width dw (kw the keys'),
+ * wrapped so that the columns fit the window, each line's height, and the
+ * box's size bw × bh. */
+static void help_box(cairo_t *cr, const rs_view *v, rs_rect r, int count, help_plan *h)
+{
+    const double px = h->px, lh = px * 1.4;
+    h->dw = fmin(h->dw, fmax(px * 6, (r.w * 0.97 - px * 2) / h->ncol - h->kw - px * 3));
+    double col_h[HELP_MAX_COLS] = {0};
+    for (int i = 0; i < count; i++) {
+        double w, hh = 0;
+        if (v->help[i].keys) {
+            PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, RS_TR(v, v->help[i].what), 0);
+            if (l)
+                pango_layout_set_width(l, (int)(h->dw * PANGO_SCALE));
+            rs_text_extent(l, &w, &hh);
+        }
+        h->hgt[i] = fmax(lh, hh + px * 0.23);
+    }
+    if (h->balance) {
+        double total = 0, cum = 0;
+        for (int i = 0; i < count; i++)
+            total += h->hgt[i];
+        int k = 1;
+        double best = -1;
+        for (int i = 0; i < count && k < h->ncol; i++) {
+            if (!v->help[i].keys && i > h->start[k - 1]) {
+                /* a topic starts at i: the cut nearest k shares of the height */
+                const double miss = fabs(cum - total * k / h->ncol);
+                if (best < 0 || miss <= best) {
+                    best = miss;
+                    h->start[k] = i;
+                } else {
+                    k++;
+                    best = -1;
+                    i--;
+                    continue;
+                }
+            }
+            cum += h->hgt[i];
+        }
+        for (int j = 1; j < h->ncol; j++)
+            h->start[j] = h->start[j] > h->start[j - 1] ? h->start[j] : h->start[j - 1];
+    }
+    for (int i = 0; i < count; i++)
+        col_h[help_col(h, i)] += h->hgt[i];
+    double tall = 0;
+    for (int k = 0; k < h->ncol; k++)
+        tall = fmax(tall, col_h[k]);
+    h->bw = h->ncol * (h->kw + h->dw + px * 3) + px * (2 + (h->ncol - 2) * 0.5);
+    h->bh = tall + lh * 2.2;
+}
+
+/* Plans the key help in ncol columns, split at the topics nearest the
+ * equal shares; its size shrinks until the columns fit the width and the
+ * box the height, down to the least size (never under the body text's at
+ * the default font scale); past that the descriptions wrap. 1 if it fits. */
+static int help_plan_in(cairo_t *cr, const rs_view *v, rs_rect r, int count, int ncol, int balance,
+                        help_plan *h)
+{
+    h->ncol = ncol;
+    h->balance = balance;
+    h->start[0] = 0;
+    int rows = 0;
+    for (int k = 1; k <= ncol; k++) {
+        int at = k == ncol ? count : count * k / ncol;
+        at = at > h->start[k - 1] ? at : h->start[k - 1];
+        while (at < count && v->help[at].keys)
+            at++;
+        h->start[k] = at;
+        rows = rows > at - h->start[k - 1] ? rows : at - h->start[k - 1];
+    }
+    const double least = rs_text_em_of_window(r.w, r.h) * 0.82;
+    h->px = fmax(least, fmin(r.h / (rows + 3.5) / 1.4, r.w / 80) * (v->font_scale > 0 ? fmin(v->font_scale, 1.5) : 1));
+    for (;;) {
+        help_widths(cr, v, h->px, &h->kw, &h->dw);
+        if (ncol * (h->kw + h->dw + h->px * 3) + h->px * 2 > r.w * 0.97 && h->px * 0.92 >= least) {
+            h->px *= 0.92;
+            continue;
+        }
+        help_box(cr, v, r, count, h);
+        if (h->bh <= r.h)
+            return 1;
+        if (h->px * 0.92 < least)
+            return 0;
+        h->px *= 0.92;
+    }
+}
+
+/* The overlay: the view's key-help lines in two columns (three if two
+ * cannot fit), each starting at a topic. */
 void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
 {
     const rs_theme *t = rs_theme_get(v->theme);
@@ -488,37 +596,20 @@ void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
     cairo_rectangle(cr, r.x, r.y, r.w, r.h);
     cairo_fill(cr);
     const int count = v->nhelp < HELP_MAX_LINES ? v->nhelp : HELP_MAX_LINES;
-    int split = count / 2;
-    while (split < count && v->help[split].keys)
-        split++;
-    const int rows = split > count - split ? split : count - split;
-    /* never under the body text's size at the default font scale */
-    const double least = rs_text_em_of_window(r.w, r.h) * 0.82;
-    double px = fmax(least, fmin(r.h / (rows + 3.5) / 1.4, r.w / 80) * (v->font_scale > 0 ? fmin(v->font_scale, 1.5) : 1));
-    double kw, dw;
-    help_widths(cr, v, px, &kw, &dw);
-    /* Shrink until both columns fit the width, down to the least size;
-     * past that the descriptions wrap in their column. */
-    while (2 * (kw + dw + px * 3) + px * 2 > r.w * 0.97 && px * 0.92 >= least) {
-        px *= 0.92;
-        help_widths(cr, v, px, &kw, &dw);
+    /* two columns of equal counts; else of equal heights; else three; else
+     * the shortest of these */
+    static const int tries[][2] = {{2, 0}, {2, 1}, {3, 1}};
+    help_plan plan, least;
+    int fits = 0;
+    for (size_t i = 0; i < sizeof tries / sizeof tries[0] && !fits; i++) {
+        fits = help_plan_in(cr, v, r, count, tries[i][0], tries[i][1], &plan);
+        if (i == 0 || plan.bh < least.bh)
+            least = plan;
     }
-    dw = fmin(dw, fmax(px * 6, (r.w * 0.97 - px * 2) / 2 - kw - px * 3));
+    if (!fits)
+        plan = least;
+    const double px = plan.px, kw = plan.kw, dw = plan.dw, bw = plan.bw, bh = plan.bh;
     const double lh = px * 1.4, colw = kw + dw + px * 3;
-    /* each line's height, its description wrapped at dw */
-    double hgt[HELP_MAX_LINES], col_h[2] = {0, 0};
-    for (int i = 0; i < count; i++) {
-        double w, h = 0;
-        if (v->help[i].keys) {
-            PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, px, RS_TR(v, v->help[i].what), 0);
-            if (l)
-                pango_layout_set_width(l, (int)(dw * PANGO_SCALE));
-            rs_text_extent(l, &w, &h);
-        }
-        hgt[i] = fmax(lh, h + px * 0.23);
-        col_h[i >= split] += hgt[i];
-    }
-    double bw = 2 * colw + px * 2, bh = fmax(col_h[0], col_h[1]) + lh * 2.2;
     double bx = r.x + (r.w - bw) / 2, by = r.y + (r.h - bh) / 2;
     rounded(cr, bx, by, bw, bh, px * 0.5);
     rs_theme_rgb(cr, t->panel);
@@ -529,12 +620,14 @@ void rs_draw_help(cairo_t *cr, rs_rect r, const rs_view *v)
     snprintf(m, sizeof m, "<b>%s</b>", RS_TR(v, "Keys"));
     const rs_text_role was = rs_layout_report_role(cr, RS_TEXT_TITLE);
     rs_text(cr, RS_FONT_SANS, px * 1.15, bx + px, by + px * 0.4, 0, t->title, m);
-    double y_of[2] = {by + lh * 1.6, by + lh * 1.6};
+    double y_of[HELP_MAX_COLS];
+    for (int k = 0; k < HELP_MAX_COLS; k++)
+        y_of[k] = by + lh * 1.6;
     for (int i = 0; i < count; i++) {
         const rs_key_help *k = &v->help[i];
-        const int col = i >= split;
+        const int col = help_col(&plan, i);
         const double x = bx + px + col * (colw + px * 0.5), y = y_of[col];
-        y_of[col] += hgt[i];
+        y_of[col] += plan.hgt[i];
         rs_text_escape(RS_TR(v, k->what), esc, sizeof esc);
         if (!k->keys) {
             snprintf(m, sizeof m, "<b>%s</b>", esc);
