@@ -20,6 +20,7 @@
 
 #include "accel.h"
 #include "effects.h"
+#include "pool.h"
 #include "render.h"
 #include "shade.h"
 
@@ -31,6 +32,9 @@ typedef struct cost_ctx {
     int lit, shadows, reflect, refract;
     unsigned long long tests, boxes; /* the pixel's */
     rs_ray_counts rays;              /* the pixel's secondary rays (primary: the caller's) */
+    /* the thread's rows' sums, added into the map's once every thread is done */
+    unsigned long long tests_total, boxes_total, lecture_tests;
+    rs_ray_counts rays_total;
 } cost_ctx;
 
 /* ---- the hierarchy's walk, counted ------------------------------------------ */
@@ -248,15 +252,69 @@ static void pixel(cost_ctx *t, const rs_camera *c, vec3 V, int x, int y, int n, 
     m->tests[at] = saturated(t->tests);
     m->boxes[at] = saturated(t->boxes);
     m->rays[at] = saturated(rays);
-    m->tests_total += t->tests;
-    m->boxes_total += t->boxes;
-    m->rays_total.shadow += t->rays.shadow;
-    m->rays_total.reflection += t->rays.reflection;
-    m->rays_total.refraction += t->rays.refraction;
-    m->lecture_tests += rays * (unsigned long long)t->s->nobjects;
+    t->tests_total += t->tests;
+    t->boxes_total += t->boxes;
+    t->rays_total.shadow += t->rays.shadow;
+    t->rays_total.reflection += t->rays.reflection;
+    t->rays_total.refraction += t->rays.refraction;
+    t->lecture_tests += rays * (unsigned long long)t->s->nobjects;
 }
 
-rs_status rs_cost_frame(const rs_scene *s, const rs_camera *c, rs_formula f, rs_cost_map *m)
+#define ROWS 2           /* rows a thread takes at a time, as render.c */
+#define THREADS_MAX 256  /* as render.c */
+
+/* What the threads of one count share: each row is counted by one thread,
+ * whole, so its pixels' counts are those of one thread's pass. */
+typedef struct frame {
+    const rs_camera *c;
+    const vec3 *row_start; /* incremental stepping: V at the start of each row */
+    int n;                 /* samples a side */
+    rs_cost_map *m;
+    atomic_int next;       /* the first row no thread has taken */
+    atomic_int *rows_done;
+    const atomic_int *cancel;
+} frame;
+
+typedef struct worker {
+    frame *fr;
+    cost_ctx t;
+} worker;
+
+/* Row y, its V aimed as render.c aims it: directly, or from the row's
+ * start by the printed loop's additions (V = V + DXTF). */
+static void row(cost_ctx *t, const frame *fr, int y)
+{
+    const rs_camera *c = fr->c;
+    vec3 V = fr->row_start ? fr->row_start[y] : c->S, comp = {0, 0, 0};
+    for (int x = 0; x < c->d.Tx; x++) {
+        pixel(t, c, fr->row_start ? V : rs_camera_ray(c, x, y), x, y, fr->n, fr->m);
+        if (fr->row_start)
+            V = rs_camera_step(c, V, &comp);
+    }
+}
+
+static int work(void *arg)
+{
+    worker *w = arg;
+    frame *fr = w->fr;
+    const int Ty = fr->c->d.Ty;
+    for (;;) {
+        if (fr->cancel && atomic_load(fr->cancel))
+            break;
+        const int y0 = atomic_fetch_add(&fr->next, ROWS);
+        if (y0 >= Ty)
+            break;
+        const int y1 = y0 + ROWS < Ty ? y0 + ROWS : Ty;
+        for (int y = y0; y < y1; y++)
+            row(&w->t, fr, y);
+        if (fr->rows_done)
+            atomic_fetch_add(fr->rows_done, y1 - y0);
+    }
+    return 0;
+}
+
+rs_status rs_cost_frame_with(const rs_scene *s, const rs_camera *c, rs_formula f, rs_cost_map *m,
+                            const rs_cost_opts *o)
 {
     memset(m, 0, sizeof *m);
     rs_accel own;
@@ -269,15 +327,14 @@ rs_status rs_cost_frame(const rs_scene *s, const rs_camera *c, rs_formula f, rs_
     }
     const int Tx = c->d.Tx, Ty = c->d.Ty;
     const size_t np = (size_t)Tx * (size_t)Ty;
+    const int incremental = c->reading.stepping != RS_STEPPING_DIRECT;
+    vec3 *starts = incremental ? rs_render_row_starts(c) : NULL;
     m->tests = calloc(np, sizeof *m->tests);
     m->boxes = calloc(np, sizeof *m->boxes);
     m->rays = calloc(np, sizeof *m->rays);
-    if (!m->tests || !m->boxes || !m->rays) {
-        rs_cost_map_free(m);
-        if (A == &own)
-            rs_accel_free(&own);
-        return RS_ERR_NOMEM;
-    }
+    rs_status st = RS_ERR_NOMEM;
+    if (!m->tests || !m->boxes || !m->rays || (incremental && !starts))
+        goto out;
     const rs_effects *fx = &s->effects;
     /* a flat or only antialiased scene casts primary rays alone, as render.c */
     const int traced = !rs_effects_flat(fx) && rs_fx_tracer(fx) != NULL;
@@ -294,23 +351,48 @@ rs_status rs_cost_frame(const rs_scene *s, const rs_camera *c, rs_formula f, rs_
     m->N = s->nobjects;
     m->bvh = A->nnodes > 0;
     m->samples = n * n;
-    /* each pixel's V aimed as render.c aims it: directly, or by the printed
-     * loop's additions (V = V + DXTF, then the end-of-row code) */
-    const int incremental = c->reading.stepping != RS_STEPPING_DIRECT;
-    vec3 start = c->S, comp_row = {0, 0, 0};
-    for (int y = 0; y < Ty; y++) {
-        vec3 V = start, comp = {0, 0, 0};
-        for (int x = 0; x < Tx; x++) {
-            pixel(&t, c, incremental ? V : rs_camera_ray(c, x, y), x, y, n, m);
-            if (incremental)
-                V = rs_camera_step(c, V, &comp);
-        }
-        if (incremental)
-            start = rs_camera_next_row_step(c, V, start, &comp_row);
+    frame fr = {.c = c, .row_start = starts, .n = n, .m = m};
+    atomic_init(&fr.next, 0);
+    fr.rows_done = o ? o->rows_done : NULL;
+    fr.cancel = o ? o->cancel : NULL;
+    /* as many threads as the render would take for this frame */
+    const int threads = rs_render_threads(o && o->threads > 1 ? o->threads : 1, c, n, 0);
+    worker ws[THREADS_MAX];
+    void *arg[THREADS_MAX];
+    for (int i = 0; i < threads; i++) {
+        ws[i].fr = &fr;
+        ws[i].t = t;
+        arg[i] = &ws[i];
+    }
+    /* a thread that cannot start leaves its rows to the others, its sums 0 */
+    (void)rs_pool_run(work, arg, threads);
+    if (fr.cancel && atomic_load(fr.cancel)) {
+        st = RS_ERR_STOPPED;
+        goto out;
+    }
+    for (int i = 0; i < threads; i++) {
+        m->tests_total += ws[i].t.tests_total;
+        m->boxes_total += ws[i].t.boxes_total;
+        m->lecture_tests += ws[i].t.lecture_tests;
+        m->rays_total.shadow += ws[i].t.rays_total.shadow;
+        m->rays_total.reflection += ws[i].t.rays_total.reflection;
+        m->rays_total.refraction += ws[i].t.rays_total.refraction;
     }
     m->rays_total.primary = (unsigned long long)np * (unsigned long long)m->samples;
     m->lecture_primary = m->rays_total.primary;
+    st = RS_OK;
+out:
+    if (st != RS_OK) {
+        rs_cost_map_free(m);
+        memset(m, 0, sizeof *m);
+    }
+    free(starts);
     if (A == &own)
         rs_accel_free(&own);
-    return RS_OK;
+    return st;
+}
+
+rs_status rs_cost_frame(const rs_scene *s, const rs_camera *c, rs_formula f, rs_cost_map *m)
+{
+    return rs_cost_frame_with(s, c, f, m, NULL);
 }

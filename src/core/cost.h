@@ -17,4 +17,12 @@
  * or RS_ERR_NOMEM with *m holding nothing. */
 rs_status rs_cost_frame(const rs_scene *s, const rs_camera *c, rs_formula f, rs_cost_map *m);
 
+/* rs_cost_frame with the rows shared by o->threads threads (the render's
+ * pool, as many as rs_render_threads gives the frame), its progress and a
+ * way to stop it (o may be NULL: one thread). Every count is the same on
+ * any number of threads: a row is counted whole by one of them. Returns
+ * RS_ERR_STOPPED, *m holding nothing, once o->cancel was set. */
+rs_status rs_cost_frame_with(const rs_scene *s, const rs_camera *c, rs_formula f, rs_cost_map *m,
+                            const rs_cost_opts *o);
+
 #endif

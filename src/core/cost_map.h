@@ -11,6 +11,7 @@
 #ifndef RS_COST_MAP_H
 #define RS_COST_MAP_H
 
+#include <stdatomic.h>
 #include <stdint.h>
 #include <stdlib.h>
 
@@ -30,6 +31,14 @@ typedef struct rs_cost_map {
      * secondary ray testing all N objects. */
     unsigned long long lecture_primary, lecture_tests;
 } rs_cost_map;
+
+/* How a count runs: on how many threads, telling its progress, stopped by
+ * whom (the window counts on a thread of its own, app/cost_view.c). */
+typedef struct rs_cost_opts {
+    int threads;              /* threads sharing the rows; ≤ 1: the calling thread alone */
+    atomic_int *rows_done;    /* if not NULL: rows counted, added to as they are */
+    const atomic_int *cancel; /* if not NULL: once non-zero, rows not begun are skipped */
+} rs_cost_opts;
 
 /* Frees m's arrays (m itself is the caller's); a zeroed map is nothing. */
 static inline void rs_cost_map_free(rs_cost_map *m)

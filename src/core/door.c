@@ -256,6 +256,9 @@ const rs_door rs_door_this = {
     /* ---- what a frame cost ---- */
     .shot_cost = rs_door_render_shot_cost,
     .cost = rs_door_render_core_cost,
+    .cost_job_new = rs_door_render_cost_job_new,
+    .cost_job_run = rs_door_render_cost_job_run,
+    .cost_job_free = rs_door_render_cost_job_free,
     /* ---- for compare ---- */
     .frame_pixels = rs_door_compare_frame,
 };

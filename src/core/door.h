@@ -105,6 +105,7 @@ typedef struct rs_core_state {
 /* A full-speed render of a core's frame, made for one move and adopted by
  * the core when it is done (door_app.c). */
 typedef struct rs_core_job rs_core_job;
+typedef struct rs_cost_job rs_cost_job; /* a count of a core's frame, off the window's thread */
 
 /* One precision's core, as a table of functions. Every function runs
  * entirely in that precision. Functions that can fail return RS_OK or an
@@ -275,6 +276,15 @@ typedef struct rs_door {
      * RS_OK, or RS_ERR_NOMEM with e set and *m holding nothing. */
     rs_status (*shot_cost)(const rs_shot *s, rs_formula f, rs_cost_map *m, rs_error *e);
     rs_status (*cost)(const rs_core *c, rs_cost_map *m, rs_error *e);
+    /* The same count of a core, off the window's thread: cost_job_new takes
+     * what it reads of c (its camera and formula, copied, and its scene,
+     * which must not change until the job is freed; NULL if memory is
+     * short); cost_job_run counts on o's threads, from any thread, and may
+     * be run once; RS_ERR_STOPPED once o->cancel is set. */
+    rs_cost_job *(*cost_job_new)(const rs_core *c);
+    rs_status (*cost_job_run)(const rs_cost_job *j, const rs_cost_opts *o, rs_cost_map *m,
+                              rs_error *e);
+    void (*cost_job_free)(rs_cost_job *j);
     /* ---- for compare ---- */
     /* c's whole frame at full speed in c's reading and formula, row by row:
      * each pixel's colour (0x00RRGGBB, as render writes it) into px and the

@@ -119,3 +119,37 @@ rs_status rs_door_render_core_cost(const rs_core *c, rs_cost_map *m, rs_error *e
         return rs_error_set(e, RS_ERR_NOMEM, NULL, 0, 0, "out of memory for the cost map");
     return RS_OK;
 }
+
+/* What the window's count reads of a core, taken on the window's thread:
+ * a copy of the camera and the formula (the window may step, or adopt a
+ * new reading's stepper, while it counts) and the scene, which nobody
+ * changes until the job is freed (the window frees it before a reload). */
+struct rs_cost_job {
+    const rs_scene *scene;
+    rs_camera cam;
+    rs_formula formula;
+};
+
+rs_cost_job *rs_door_render_cost_job_new(const rs_core *c)
+{
+    rs_cost_job *j = malloc(sizeof *j);
+    if (j) {
+        j->scene = c->dbg.st.scene;
+        j->cam = c->dbg.st.cam;
+        j->formula = c->dbg.st.formula;
+    }
+    return j;
+}
+
+rs_status rs_door_render_cost_job_run(const rs_cost_job *j, const rs_cost_opts *o, rs_cost_map *m,
+                                      rs_error *e)
+{
+    const rs_status st = rs_cost_frame_with(j->scene, &j->cam, j->formula, m, o);
+    if (st == RS_ERR_NOMEM)
+        return rs_error_set(e, st, NULL, 0, 0, "out of memory for the cost map");
+    if (st != RS_OK)
+        return rs_error_set(e, st, NULL, 0, 0, "stopped");
+    return RS_OK;
+}
+
+void rs_door_render_cost_job_free(rs_cost_job *j) { free(j); }

@@ -19,5 +19,9 @@ rs_status rs_door_render_range_positions(rs_core *c, long long from, long long t
                                          long long **out, long *n, rs_error *e);
 rs_status rs_door_render_shot_cost(const rs_shot *s, rs_formula f, rs_cost_map *m, rs_error *e);
 rs_status rs_door_render_core_cost(const rs_core *c, rs_cost_map *m, rs_error *e);
+rs_cost_job *rs_door_render_cost_job_new(const rs_core *c);
+rs_status rs_door_render_cost_job_run(const rs_cost_job *j, const rs_cost_opts *o, rs_cost_map *m,
+                                      rs_error *e);
+void rs_door_render_cost_job_free(rs_cost_job *j);
 
 #endif

@@ -50,6 +50,13 @@ typedef struct rs_render_opts {
  * per_thread samples each (0: RS_SAMPLES_PER_THREAD); 1 at least. */
 int rs_render_threads(int asked, const rs_camera *c, int N, int per_thread);
 
+/* V at the start of every row of c under an incremental stepping: the
+ * printed loop's own additions (Tx times V = V + DXTF, then its end-of-row
+ * code), in order, compensated as the stepping says, so that a row taken
+ * out of order starts where it would. Ty vectors (free them), or NULL if
+ * memory is short. */
+vec3 *rs_render_row_starts(const rs_camera *c);
+
 /* Renders s through camera c into im (which must be c->d.Tx × c->d.Ty), and
  * adds the rays cast to counts (which may be NULL). A scene without effects
  * is the lecture's loop; one with effects goes to its effects path, chosen

@@ -231,3 +231,68 @@ Test(cost, a_shadow_ray_stops_at_its_first_blocker)
     rs_cost_map_free(&m);
     rs_scene_free(&s);
 }
+
+/* The fx scene of the test above on 320 × 240 with 2 × 2 samples: 307 200
+ * samples, so that rs_render_threads gives a count of 4 threads asked 4 of
+ * them (32 768 samples at least each). */
+static void fx_large(rs_stepping stepping, rs_scene *s, rs_camera *c)
+{
+    static const char fx[] = "observer 0 2 7\ntarget 0 0.7 0\nangle 50\nscreen 320 240\n"
+                             "effects phong shadows reflection 3 refraction 4 antialias 2\n"
+                             "light position 5 8 6 color 1 1 1\nlight position -6 4 3 color 0.5 0.4 0.3\n"
+                             "plane point 0 0 0 normal 0 1 0 color 0.7 0.7 0.6 reflect 0.2\n"
+                             "sphere center -0.9 1 0 radius 1 color 0.2 0.2 0.2 reflect 0.8\n"
+                             "sphere center 1.2 0.7 1.2 radius 0.7 color 0 0 0 transmit 0.9 ior 1.5\n";
+    rs_reading rd = rs_reading_fixed();
+    rd.stepping = stepping;
+    load(fx, rd, s, c);
+}
+
+Test(cost, four_threads_count_what_one_counts_pixel_by_pixel)
+{
+    const rs_stepping st[] = {RS_STEPPING_DIRECT, RS_STEPPING_INCREMENTAL, RS_STEPPING_KAHAN};
+    for (int r = 0; r < 3; r++) {
+        rs_scene s;
+        rs_camera c;
+        fx_large(st[r], &s, &c);
+        cr_assert_eq(rs_render_threads(4, &c, 2, 0), 4, "the frame is shared by 4 threads");
+        rs_cost_map one, four;
+        atomic_int done;
+        atomic_init(&done, 0);
+        const rs_cost_opts o = {4, &done, NULL};
+        cr_assert_eq(rs_cost_frame(&s, &c, RS_FORMULA_STABLE, &one), RS_OK);
+        cr_assert_eq(rs_cost_frame_with(&s, &c, RS_FORMULA_STABLE, &four, &o), RS_OK);
+        cr_assert_eq(atomic_load(&done), 240, "every row counted once");
+        const size_t np = (size_t)320 * 240;
+        cr_assert_eq(memcmp(one.tests, four.tests, np * sizeof *one.tests), 0, "stepping %d", r);
+        cr_assert_eq(memcmp(one.boxes, four.boxes, np * sizeof *one.boxes), 0);
+        cr_assert_eq(memcmp(one.rays, four.rays, np * sizeof *one.rays), 0);
+        cr_assert_eq(one.tests_total, four.tests_total);
+        cr_assert_eq(one.lecture_tests, four.lecture_tests);
+        same_rays(&one.rays_total, &four.rays_total);
+        /* and both are the render's rays, on its own 4 threads */
+        const rs_ray_counts n = rendered(&s, &c);
+        same_rays(&four.rays_total, &n);
+        sums_hold(&four);
+        rs_cost_map_free(&one);
+        rs_cost_map_free(&four);
+        rs_scene_free(&s);
+    }
+}
+
+Test(cost, a_count_stopped_holds_nothing)
+{
+    rs_scene s;
+    rs_camera c;
+    fx_large(RS_STEPPING_DIRECT, &s, &c);
+    atomic_int cancel;
+    atomic_init(&cancel, 1);
+    const rs_cost_opts o = {2, NULL, &cancel};
+    rs_cost_map m;
+    cr_assert_eq(rs_cost_frame_with(&s, &c, RS_FORMULA_STABLE, &m, &o), RS_ERR_STOPPED);
+    cr_assert_null(m.tests);
+    cr_assert_null(m.boxes);
+    cr_assert_null(m.rays);
+    cr_assert_eq(m.tests_total, 0ULL);
+    rs_scene_free(&s);
+}

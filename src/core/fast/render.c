@@ -158,10 +158,7 @@ static int work(void *arg)
     return 0;
 }
 
-/* V at the start of every row under the incremental steppings: the printed
- * loop's own additions (Tx times V = V + DXTF, then its end-of-row code), in
- * order, compensated as the stepping says. */
-static vec3 *row_starts(const rs_camera *c)
+vec3 *rs_render_row_starts(const rs_camera *c)
 {
     vec3 *r = malloc((size_t)c->d.Ty * sizeof *r);
     if (!r)
@@ -249,7 +246,7 @@ rs_status rs_render_with(const rs_scene *s, const rs_camera *c, rs_formula f, rs
     rs_status st = RS_ERR_NOMEM;
     vec3 *starts = NULL;
     uint32_t *packed = NULL;
-    if (c->reading.stepping != RS_STEPPING_DIRECT && !(starts = row_starts(c)))
+    if (c->reading.stepping != RS_STEPPING_DIRECT && !(starts = rs_render_row_starts(c)))
         goto out;
     fr.row_start = starts;
     rs_packet_frame pf;
