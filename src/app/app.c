@@ -233,10 +233,16 @@ static void refresh_accuracy(rs_app *a)
         v->eq_compare = 0;
     }
     v->cost_map = NULL;
-    if (v->cost_view && rs_cost_view_map(&a->cost, a->door, a->core, a->generation, err, sizeof err) == 0)
-        v->cost_map = &a->cost.map;
-    else if (v->cost_view)
+    v->cost_counting = 0;
+    if (v->cost_view && rs_cost_view_map(&a->cost, a->door, a->core, a->generation, err, sizeof err) == 0) {
+        v->cost_map = a->cost.valid ? &a->cost.map : NULL;
+        v->cost_counting = a->cost.counting;
+        v->cost_percent = a->cost.counting ? rs_cost_view_percent(&a->cost) : 0;
+    } else if (v->cost_view) {
         v->cost_view = 0;
+    } else {
+        rs_cost_view_cancel(&a->cost); /* the view left: its count is not wanted */
+    }
     if (err[0])
         rs_app_message(a, APP_MSG_ERROR, "%s", err);
 }
@@ -289,7 +295,8 @@ int rs_app_iterate(rs_app *a, int wait_ms)
     const double since = (double)(SDL_GetPerformanceCounter() - a->last) /
                          (double)SDL_GetPerformanceFrequency();
     int wait = a->dirty || wait_ms == 0      ? 0
-               : rs_app_state(a)->running || a->job.active ? (int)(1e3 * (FRAME_S - since))
+               : rs_app_state(a)->running || a->job.active || a->cost.counting
+                   ? (int)(1e3 * (FRAME_S - since))
                : wait_ms < 0            ? (a->watch.fd >= 0 ? WATCH_MS : 500)
                                         : wait_ms;
     if (wait > 0 && SDL_WaitEventTimeout(&ev, wait))
@@ -302,6 +309,8 @@ int rs_app_iterate(rs_app *a, int wait_ms)
         rs_app_collect_job(a);
     else if (a->job.active)
         a->dirty = 1; /* the progress moves on */
+    if (a->cost.counting)
+        a->dirty = 1; /* the count's progress, or its map, to show */
     const Uint64 now = SDL_GetPerformanceCounter();
     const rs_core_state *s = rs_app_state(a);
     if (s->running && !s->settings->animate) {

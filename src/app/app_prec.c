@@ -24,6 +24,7 @@ rs_status rs_app_apply_precision(rs_app *a, const rs_input *in)
     if (to == here)
         return RS_OK;
     rs_worker_cancel(&a->job); /* it renders the old core's frame */
+    rs_cost_view_cancel(&a->cost); /* and this counts it */
     const rs_core_state *old = rs_app_state(a);
     const rs_core_source src = {.path = a->o.scene};
     rs_error e;

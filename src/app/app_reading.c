@@ -45,6 +45,7 @@ rs_status rs_app_apply_as_written(rs_app *a, const rs_input *in)
     }
     if (a->job.active)
         rs_worker_cancel(&a->job); /* it renders the reading being left */
+    rs_cost_view_cancel(&a->cost); /* and this counts it */
     a->view.eq_scroll = 0; /* the equations follow the loop again */
     a->dirty = 1;
     rs_redraw_reset(&a->redraw); /* a new stepper where the old one was */

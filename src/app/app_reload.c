@@ -50,6 +50,7 @@ void rs_app_reload(rs_app *a)
     rs_redraw_reset(&a->redraw); /* another scene where the old one was */
     if (a->job.active)
         rs_app_stop_job(a); /* it reads the scene about to be replaced */
+    rs_cost_view_cancel(&a->cost); /* as does the cost map's count */
     /* The old core is kept until the new one works. */
     const rs_core_state *old = rs_app_state(a);
     const rs_core_source src = {.path = a->o.scene};

@@ -8,8 +8,7 @@
 #include <string.h>
 #include <unistd.h>
 
-/* The cores the system has online: the render's threads. */
-static int cores(void)
+int rs_worker_cores(void)
 {
     const long n = sysconf(_SC_NPROCESSORS_ONLN);
     return n < 1 ? 1 : n > 64 ? 64 : (int)n;
@@ -40,7 +39,7 @@ rs_status rs_worker_start(rs_worker *w, const rs_door *door, rs_core *c, const r
     const rs_status st = door->job_new(c, a, &w->job, e);
     if (st != RS_OK)
         return st;
-    w->threads = threads > 0 ? threads : cores();
+    w->threads = threads > 0 ? threads : rs_worker_cores();
     w->rows = door->state(c)->Ty; /* a reading changes no screen size */
     atomic_init(&w->rows_done, 0);
     atomic_init(&w->cancel, 0);

@@ -43,6 +43,9 @@ typedef struct rs_worker {
 
 #define RS_WORKER_INLINE (320 * 240) /* the lecture's screen, one sample a pixel */
 
+/* The cores the system has online (1..64): the render's threads. */
+int rs_worker_cores(void);
+
 /* 1 if core c's frame has more than RS_WORKER_INLINE samples: its jobs go
  * to a thread, and a full-speed run (F5) with no breakpoint armed is its
  * render. */

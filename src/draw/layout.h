@@ -90,8 +90,9 @@ uint32_t rs_heat_rgb(double t);
 
 /* The cost view (panel_cost.c), as the error view: the decades [lo, hi] of
  * m's tests per pixel, a pixel's colour, the legend's room (0 when the
- * view is off), the map painted into the picture's rectangle, the legend
- * in that room of content area in. */
+ * view is off; one line, saying how far, while the map is counted), the
+ * map painted into the picture's rectangle, the legend in that room of
+ * content area in. */
 void rs_cost_range(const rs_cost_map *m, double *lo, double *hi);
 uint32_t rs_cost_rgb(uint32_t tests, double lo, double hi, const rs_view *v);
 double rs_cost_legend_height(rs_rect panel, const rs_view *v);

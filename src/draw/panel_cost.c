@@ -53,7 +53,9 @@ uint32_t rs_cost_rgb(uint32_t tests, double lo, double hi, const rs_view *v)
 
 double rs_cost_legend_height(rs_rect panel, const rs_view *v)
 {
-    return v->cost_map ? rs_text_body(panel, v) * 1.25 * LEGEND_LINES : 0;
+    return v->cost_map        ? rs_text_body(panel, v) * 1.25 * LEGEND_LINES
+           : v->cost_counting ? rs_text_body(panel, v) * 1.25 * 1.5
+                              : 0;
 }
 
 void rs_draw_cost_picture(cairo_t *cr, rs_rect pic, double cell, const rs_view *v)
@@ -100,6 +102,13 @@ void rs_draw_cost_legend(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view *
     const rs_cost_map *m = v->cost_map;
     const rs_theme *t = rs_theme_get(v->theme);
     const double em = rs_text_body(panel, v), lh = em * 1.25, h = rs_cost_legend_height(panel, v);
+    char b[240];
+    if (!m) {
+        /* a long frame counted off the window's thread: the picture until then */
+        snprintf(b, sizeof b, RS_TR(v, "counting the frame's cost… %d %% of the rows"), v->cost_percent);
+        one_line(cr, em, in.x + em * 0.6, in.y + in.h - h + em * 0.3, in.w - em * 0.9, t->muted, b);
+        return;
+    }
     double lo, hi;
     rs_cost_range(m, &lo, &hi);
     uint32_t max = 0;
@@ -109,7 +118,6 @@ void rs_draw_cost_legend(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view *
     /* the decades' labels, "10²": the widest sets the margins and how many
      * are skipped so that they do not touch */
     const int decades = (int)(hi - lo);
-    char b[240];
     double lw = 0, w;
     for (int d = 0; d <= decades; d++) {
         rs_text_pow10((int)lo + d, b, sizeof b);

@@ -62,7 +62,8 @@ static void place(const rs_view *v, rs_rect a, int Tx, int Ty, rs_rect *pic, dou
 static rs_rect picture_content(rs_rect panel, const rs_view *v)
 {
     rs_rect in = rs_panel_content(panel, v);
-    in.h -= v->cost_map ? rs_cost_legend_height(panel, v) : rs_error_legend_height(panel, v);
+    in.h -= v->cost_map || v->cost_counting ? rs_cost_legend_height(panel, v)
+                                            : rs_error_legend_height(panel, v);
     return in;
 }
 
@@ -402,7 +403,7 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     else
         snprintf(title, sizeof title, "%s", RS_TR(v, "Physical screen"));
     rs_rect in = rs_panel_frame(cr, r, v, title), whole = in;
-    in.h -= v->cost_map ? rs_cost_legend_height(r, v) : rs_error_legend_height(r, v);
+    in.h -= v->cost_map || v->cost_counting ? rs_cost_legend_height(r, v) : rs_error_legend_height(r, v);
     rs_rect pic;
     double s;
     if (!rs_image_place(v, r, &pic, &s))
@@ -462,7 +463,7 @@ void rs_draw_image(cairo_t *cr, rs_rect r, const rs_view *v)
     cairo_restore(cr);
     if (s >= RULER_MIN_CELL && v->zoom <= RS_ZOOM_MIN)
         rulers(cr, t, pic, s, Tx, Ty, in, em);
-    if (v->cost_map)
+    if (v->cost_map || v->cost_counting)
         rs_draw_cost_legend(cr, r, whole, v);
     else if (v->error_map)
         rs_draw_error_legend(cr, r, whole, v, Tx, Ty);

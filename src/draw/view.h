@@ -173,6 +173,8 @@ typedef struct rs_view {
     /* What the frame cost (core/cost_map.h). */
     int cost_view;                 /* Shift+K: the picture panel shows the cost map */
     const rs_cost_map *cost_map;   /* the frame's counts to show, or NULL (not counted) */
+    int cost_counting;             /* 1 while they are counted (a long frame, off the window's thread) */
+    int cost_percent;              /* the frame's rows counted so far, in percent, while counting */
     /* raystep compare: this view is one of two columns stepped together (layout_compare.c). */
     const char *column;          /* the column's heading (its settings), or NULL: not a column */
     const unsigned char *differ; /* Tx·Ty, non-zero where the two columns' pixels differ, or NULL */
