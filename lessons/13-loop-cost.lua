@@ -44,6 +44,27 @@ predict {
 slide()
 pause()
 
+-- The same count, made by the program for the whole frame (Shift+K in the
+-- window, render --stats): below 512 spheres there is no hierarchy of boxes,
+-- so the engine asks every object for every ray, as the lecture's loop does.
+scene "../scenes/lecture-16x12.scene"
+run_to_end()
+local c = cost()
+expect(c.N, 4)
+expect(c.lecture.primary, value("Tx") * value("Ty")) -- Tx·Ty rays
+expect(c.rays.primary, c.lecture.primary)
+expect(c.lecture.tests, value("Tx") * value("Ty") * c.N) -- Tx·Ty·N tests
+expect(c.tests, c.lecture.tests) -- measured: the lecture's count, no fewer
+expect(c.tests, tests) -- and the sub-steps the objects' tests took above
+expect(c.boxes, 0)
+say {
+  en = string.format("The program counts the same for the whole frame (Shift+K, render --stats): %d rays, %d tests, %d a pixel. From 512 spheres on, a hierarchy of boxes lets a ray ask only the objects near it.",
+    c.rays.primary, c.tests, c.N),
+  pt = string.format("O programa conta o mesmo para a imagem inteira (Shift+K, render --stats): %d raios, %d testes, %d por pixel. A partir de 512 esferas, uma hierarquia de caixas deixa um raio perguntar só aos objetos perto dele.",
+    c.rays.primary, c.tests, c.N),
+}
+pause()
+
 scene "../scenes/lecture-16x12.scene"
 reading { stepping = "incremental" }
 view { highlight = { "V", "DXTF" } }

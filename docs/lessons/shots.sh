@@ -21,4 +21,5 @@ shot 10-accuracy next,next
 shot 11-nearest-hit next
 shot 12-behind-and-screen next,next,next,next
 shot 13-loop-cost next,next,next
+shot 14-why-this-colour next,next,next
 shot 07-sphere next pt

@@ -15,6 +15,7 @@ void rs_api_open(lua_State *L, rs_lesson *l)
     static const luaL_Reg *const api[] = {
         rs_api_steps_fns,     rs_api_scene_fns, rs_api_reading_fns, rs_api_debugger_fns,
         rs_api_view_fns,      rs_api_expect_fns, rs_api_precision_fns, rs_api_cost_fns,
+        rs_api_tree_fns,
     };
     for (size_t i = 0; i < sizeof api / sizeof api[0]; i++)
         for (const luaL_Reg *f = api[i]; f->name; f++) {

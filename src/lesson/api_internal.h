@@ -7,8 +7,8 @@
  * reading (api_reading.c), precision() and accuracy{} (api_precision.c), the
  * view (api_view.c), narration and steps (api_steps.c), values and
  * expectations (api_expect.c, compared by api_compare.c), what a frame
- * costs (api_cost.c); the texts in the lesson's language are picked in
- * api_text.c.
+ * costs (api_cost.c), why a pixel has its colour (api_tree.c); the texts
+ * in the lesson's language are picked in api_text.c.
  */
 #ifndef RS_LESSON_API_INTERNAL_H
 #define RS_LESSON_API_INTERNAL_H
@@ -99,5 +99,6 @@ extern const luaL_Reg rs_api_view_fns[];
 extern const luaL_Reg rs_api_steps_fns[];
 extern const luaL_Reg rs_api_expect_fns[];
 extern const luaL_Reg rs_api_cost_fns[];
+extern const luaL_Reg rs_api_tree_fns[];
 
 #endif

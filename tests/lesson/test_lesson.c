@@ -237,6 +237,17 @@ Test(lesson, show_tree_shows_why_this_colour)
     rs_lesson_close(l);
 }
 
+/* tree() gives the current pixel's rays and their shares, as trace --json
+ * does: tree-share.lua works them out from the pixel's N·L (a lit floor,
+ * then its shadow ray blocked), every assertion failing the run. */
+Test(lesson, tree_reads_the_shares_of_the_pixels_rays)
+{
+    rs_lesson *l = open_lesson("tests/lesson/fixtures/tree-share.lua", RS_LANG_EN);
+    rs_error e;
+    cr_expect_eq(rs_lesson_run(l, NULL, NULL, &e), RS_OK, "%s", e.msg);
+    rs_lesson_close(l);
+}
+
 /* camera("NAME") goes to the camera's step by the lecture's name, camera()
  * names the step shown, and a vector not built yet cannot be expected
  * (camera.lua's own assertions, every one of which fails the run). */
