@@ -148,7 +148,7 @@ rs_status rs_door_render_cost_job_run(const rs_cost_job *j, const rs_cost_opts *
     if (st == RS_ERR_NOMEM)
         return rs_error_set(e, st, NULL, 0, 0, "out of memory for the cost map");
     if (st != RS_OK)
-        return rs_error_set(e, st, NULL, 0, 0, "stopped");
+        return rs_error_set(e, st, NULL, 0, 0, "the cost map's count was stopped");
     return RS_OK;
 }
 

@@ -80,6 +80,7 @@ static uint64_t common_key(const rs_view *v, int step)
     c.show_boxes = 0;
     c.highlight = 0;
     c.frame_ms = 0;
+    c.cost_percent = 0; /* the cost map's count moving on: the picture's alone */
     c.note = NULL;
     c.show_help = c.confirm_quit = 0;
     c.maximized = 0;
@@ -111,6 +112,7 @@ static uint64_t picture_key(const rs_view *v, rs_rect r)
     uint64_t h = rect_key(common_key(v, 0), r); /* the loop's position is the progress */
     h = snap_key(h, rs_view_snap(v), 0);
     h = mix_d(mix_d(mix_d(h, v->zoom), v->pan_x), v->pan_y);
+    h = mix_i(h, v->cost_percent);
     const int nbreak = v->break_xy && v->nbreak ? *v->nbreak : 0;
     h = mix_i(h, nbreak);
     if (nbreak > 0)

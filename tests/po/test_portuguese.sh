@@ -56,13 +56,14 @@ check frame-end scenes/lecture.scene
 # names (Lambert, Blinn, Phong, Kahan, sRGB), the lecture's Portuguese terms
 # the English narration quotes (Vetor Inicial, vetores-deslocamento), the
 # commands' names, words Portuguese spells alike, the C listing's return and
-# a hex colour's letters; and the scene's keywords and the English term
+# a hex colour's letters (upper case, or the tree panel's lower case
+# "#ededed"); and the scene's keywords and the English term
 # that lesson 9 names as such ("o specular e o shininess da cena",
 # "intermediário (halfway)").
 DECK="Lambert Blinn Phong Kahan sRGB Vetor Inicial vetores deslocamento raystep bench
   perpendicular horizontal linear normal Pixels zero bits face do no return specular shininess halfway"
 prose() { perl -CSD -pe 's{\S*[/|=.]\S*[[:alpha:]]\S*|--\S+}{ }g' "$1" | grep -oE '[[:alpha:]]{2,}' |
-  grep -Evx '[0-9A-F]*[A-F][0-9A-F]*' | sort -u; }
+  grep -Evx '[0-9A-F]*[A-F][0-9A-F]*|[a-f]{6}' | sort -u; }
 for lesson in lessons/*.lua; do
   n=$((n + 1)); d=deck-$(basename "$lesson" .lua)
   if ! page "$d" en "$lesson" || ! page "$d" pt "$lesson"; then
