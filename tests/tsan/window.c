@@ -10,7 +10,9 @@
  * (400×300) rendered to its end and installed (the progress counter, the
  * done flag, the image handed over), compared with the render on the
  * calling thread; a slip toggled (a new stepper built on the worker and
- * adopted); and F5 to the frame's end.
+ * adopted); F5 to the frame's end; and the cost map (Shift+K) counted on
+ * its own thread while the window steps and toggles a slip, and closed
+ * while it counts.
  */
 #include <SDL.h>
 #include <stdio.h>
@@ -71,6 +73,16 @@ static void key(SDL_Keycode sym)
     ev.type = SDL_KEYDOWN;
     ev.key.state = SDL_PRESSED;
     ev.key.keysym.sym = sym;
+    push(&ev);
+}
+
+static void shift_key(SDL_Keycode sym)
+{
+    SDL_Event ev = {0};
+    ev.type = SDL_KEYDOWN;
+    ev.key.state = SDL_PRESSED;
+    ev.key.keysym.sym = sym;
+    ev.key.keysym.mod = KMOD_LSHIFT;
     push(&ev);
 }
 
@@ -178,6 +190,44 @@ int main(void)
         ok(wait_render(a) && d->pos == d->total && is_direct_render(a, path),
            "F5 runs to the end from the new reading's frame");
         rs_app_close(a);
+    }
+    unlink(path);
+
+    /* The cost map (Shift+K) of a long frame, counted on a thread of its own
+     * (on every core) while the window steps and a slip is toggled (the
+     * render worker builds the new stepper meanwhile, the count is stopped
+     * and started again), then the window closed in the middle of a count. */
+    a = open_on(path, 400, 300, 0);
+    ok(a != NULL, "the window opens on a 400×300 scene again");
+    if (a) {
+        const rs_view *v = rs_app_view(a);
+        shift_key(SDLK_k);
+        rs_app_iterate(a, 0);
+        ok(v->cost_counting && !v->cost_map, "Shift+K: the cost map is counted on its own thread");
+        key(SDLK_RIGHT);
+        rs_app_iterate(a, 0);
+        key(SDLK_1);
+        rs_app_iterate(a, 0);
+        for (int i = 0; i < 60000 && !(v->cost_map && !rs_app_rendering(a)); i++)
+            rs_app_iterate(a, 5);
+        rs_cost_map m = {0};
+        rs_error e;
+        const int counted = rs_app_door(a)->cost(rs_app_core(a), &m, &e) == RS_OK;
+        ok(counted && v->cost_map && v->cost_map->tests_total == m.tests_total &&
+               memcmp(v->cost_map->tests, m.tests, (size_t)400 * 300 * sizeof *m.tests) == 0 &&
+               state(a)->reading.errata == RS_SLIP_ROW_RESET,
+           "the map arrives, the new reading's, as the core counts it on this thread");
+        rs_cost_map_free(&m);
+        shift_key(SDLK_k);
+        rs_app_iterate(a, 0);
+        shift_key(SDLK_k);
+        rs_app_iterate(a, 0);
+        ok(v->cost_map && !v->cost_counting, "Shift+K twice: the map kept, shown at once");
+        key(SDLK_2);
+        rs_app_iterate(a, 0);
+        /* the frame that installs the new reading's render starts its count */
+        ok(wait_render(a) && v->cost_counting, "another slip: counted again, in its reading");
+        rs_app_close(a); /* stops the count and joins it before the scene is freed */
     }
     unlink(path);
     printf("%d passed, %d failed\n", n - failed, failed);
