@@ -9,6 +9,10 @@
 #include "core/snap.h"
 #include "lesson/api_internal.h"
 
+/* The units of the budget a call spends per object of the scene: as a
+ * sample of cost()'s count (api_cost.c), which asks about as much. */
+#define OBJECT_WEIGHT 16
+
 static void integer(lua_State *L, const char *k, lua_Integer v)
 {
     lua_pushinteger(L, v);
@@ -77,12 +81,15 @@ static void node(lua_State *L, const rs_tree *t, int i)
  * linear, share, removed}, ...}, children = {...}}, −1 for no object or
  * light, shares in percent of the pixel's luminance as the panel shows
  * them; the list's x, y, color ("#RRGGBB") and luminance say which pixel
- * and what it came to. Before the first pixel: an empty list, x = −1. */
+ * and what it came to. Before the first pixel: an empty list, x = −1.
+ * The budget is spent first, 16 units per object (and 16 more). */
 static int l_tree(lua_State *L)
 {
     rs_lesson *l = self(L);
     if (!l->core)
         return luaL_error(L, "%s", tr(L, N_("no scene yet: call scene() or scene_text() first")));
+    /* the snapshot copies the scene's objects and traces the pixel again */
+    rs_sandbox_spend(L, l, OBJECT_WEIGHT * (1 + (long long)l->door->state(l->core)->nobjects));
     rs_snap s = {0};
     rs_error e;
     if (l->door->fill(&s, l->core, &e) != RS_OK || !s.tree) {
