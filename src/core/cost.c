@@ -12,6 +12,11 @@
  * first. A test is one object asked about one ray, the certain-miss
  * filter's question included. Without a hierarchy every nearest-hit ray
  * tests all N objects, as in the lecture's loop.
+ *
+ * The rows are shared out as render.c shares them, among the render's
+ * pool threads (core/pool.h), each row counted whole by one thread from
+ * the V the reading gives its start; each thread sums its own rows, and the
+ * sums are added once all are done: every count is the one thread's.
  */
 #include "cost.h"
 
