@@ -71,10 +71,16 @@ typedef int rs_lane_bool;
 typedef long long rs_lane_bool;
 #endif
 
+/* A lane array's alignment: a whole vector register's (64 bytes, AVX-512),
+ * so that no vector load or store of a lane loop straddles two cache lines
+ * (docs/performance.md). RS_PW reals fill whole vectors, so every array of a
+ * struct whose first member is aligned so is aligned too. */
+#define RS_LANES_ALIGN _Alignas(64)
+
 /* A packet's rays, one array per coordinate, and their origins. */
 typedef struct rs_packet {
-    real px[RS_PW], py[RS_PW], pz[RS_PW]; /* origins P */
-    real vx[RS_PW], vy[RS_PW], vz[RS_PW]; /* directions V */
+    RS_LANES_ALIGN real px[RS_PW], py[RS_PW], pz[RS_PW]; /* origins P */
+    real vx[RS_PW], vy[RS_PW], vz[RS_PW];                /* directions V */
 } rs_packet;
 
 /* The reals a frame's array is carved in (packet.c): a vector's worth. */

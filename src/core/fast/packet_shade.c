@@ -18,10 +18,10 @@
  * on a second-colour square (rs_object_odd). j[l] = best[l] + 1 indexes the
  * frame's per-object arrays, 0 for a miss. */
 typedef struct hits {
-    int one;                  /* 1: every lane on the same object (or every one a miss) */
+    RS_LANES_ALIGN real x[W], y[W], z[W]; /* X */
+    real nx[W], ny[W], nz[W];             /* the outward normal */
     int j[W], odd[W];
-    real x[W], y[W], z[W];    /* X */
-    real nx[W], ny[W], nz[W]; /* the outward normal */
+    int one; /* 1: every lane on the same object (or every one a miss) */
 } hits;
 
 /* out[l] = t[j[l]]: an object's number for each lane. When every lane is
