@@ -21,20 +21,24 @@ typedef struct hits {
     RS_LANES_ALIGN real x[W], y[W], z[W]; /* X */
     real nx[W], ny[W], nz[W];             /* the outward normal */
     int j[W], odd[W];
-    int one; /* 1: every lane on the same object (or every one a miss) */
+    int jo; /* j of every lane that meets an object when they all meet the same one
+             * (or 0 when none does), else −1 */
 } hits;
 
-/* out[l] = t[j[l]]: an object's number for each lane. When every lane is
- * on the same object (most packets: 32 pixels side by side on the floor,
- * in the sky or inside one sphere) it is one read broadcast, not a read
- * per lane, which the vector units can only do one lane at a time. One
- * body for the reals and for the flags. */
+/* out[l] = t[j[l]]: an object's number for each lane. When every lane
+ * that meets an object meets the same one, jo (most packets: 32 pixels
+ * side by side on the floor, in the sky or inside one sphere, and those
+ * where such a run meets the sky) it is one read broadcast, not a read per
+ * lane, which the vector units can only do one lane at a time. A lane that
+ * meets nothing then takes that object's numbers too: what is formed from
+ * them for it is never used (its colour is the background, and it casts no
+ * shadow ray). One body for the reals and for the flags. */
 #define FETCH(name, T)                                                                        \
-    RS_LANES_INLINE void name(const T *restrict t, const int *restrict j, int one,           \
+    RS_LANES_INLINE void name(const T *restrict t, const int *restrict j, int jo,            \
                               T *restrict out)                                                \
     {                                                                                         \
-        if (one) {                                                                            \
-            const T v = t[j[0]];                                                              \
+        if (jo >= 0) {                                                                        \
+            const T v = t[jo];                                                                \
             for (int l = 0; l < W; l++)                                                       \
                 out[l] = v;                                                                   \
         } else {                                                                              \
@@ -50,8 +54,8 @@ FETCH(fetch_int, int)
 RS_LANES_INLINE void fetch_square(const real *restrict t, const hits *restrict h,
                                   real *restrict out)
 {
-    if (h->one) {
-        const real v0 = t[2 * h->j[0]], v1 = t[2 * h->j[0] + 1];
+    if (h->jo >= 0) {
+        const real v0 = t[2 * h->jo], v1 = t[2 * h->jo + 1];
         for (int l = 0; l < W; l++)
             out[l] = h->odd[l] ? v1 : v0;
     } else {
@@ -64,8 +68,7 @@ RS_LANES_INLINE void hits_at(const rs_packet_frame *F, const rs_packet *restrict
                            const int *restrict best, const real *restrict bs, int normals,
                            hits *restrict h)
 {
-    const int j0 = best[0] + 1;
-    int one = 1;
+    int jmax = 0, one = 1;
     for (int l = 0; l < W; l++) {
         const int j = best[l] + 1;
         h->j[l] = j;
@@ -73,13 +76,16 @@ RS_LANES_INLINE void hits_at(const rs_packet_frame *F, const rs_packet *restrict
         h->y[l] = p->py[l] + bs[l] * p->vy[l];
         h->z[l] = p->pz[l] + bs[l] * p->vz[l];
         h->odd[l] = 0;
-        one &= j == j0;
+        jmax = j > jmax ? j : jmax;
     }
-    h->one = one;
+    for (int l = 0; l < W; l++)
+        one &= (h->j[l] == 0) | (h->j[l] == jmax);
+    const int jo = one ? jmax : -1;
+    h->jo = jo;
     /* some lane on a checkered object, on a sphere */
     int checker[W], sphere[W], checkered = 0, round = 0;
-    fetch_int(F->checker, h->j, one, checker);
-    fetch_int(F->sphere, h->j, one, sphere);
+    fetch_int(F->checker, h->j, jo, checker);
+    fetch_int(F->sphere, h->j, jo, sphere);
     for (int l = 0; l < W; l++) {
         checkered |= checker[l];
         round |= sphere[l];
@@ -89,39 +95,33 @@ RS_LANES_INLINE void hits_at(const rs_packet_frame *F, const rs_packet *restrict
      * exact, and both round the same real), and a product is far cheaper. */
     if (checkered && F->checkers == RS_CHECKERS_POW2) {
         real per[W];
-        fetch(F->per_square, h->j, one, per);
+        fetch(F->per_square, h->j, jo, per);
         for (int l = 0; l < W; l++)
             h->odd[l] = checker[l] &
                         rs_checker_odd(h->x[l] * per[l], h->y[l] * per[l], h->z[l] * per[l]);
     } else if (checkered && F->checkers == RS_CHECKERS_ANY) {
         real S[W];
-        fetch(F->square, h->j, one, S);
+        fetch(F->square, h->j, jo, S);
         for (int l = 0; l < W; l++)
             h->odd[l] = checker[l] & rs_checker_odd(h->x[l] / S[l], h->y[l] / S[l], h->z[l] / S[l]);
     }
     if (!normals)
         return;
-    /* a sphere's centre, a plane's unit normal */
-    real ox[W], oy[W], oz[W];
-    fetch(F->ox, h->j, one, ox);
-    fetch(F->oy, h->j, one, oy);
-    fetch(F->oz, h->j, one, oz);
-    if (!round) {
-        /* planes only: their normals as given, no square root to take */
-        for (int l = 0; l < W; l++) {
-            h->nx[l] = ox[l];
-            h->ny[l] = oy[l];
-            h->nz[l] = oz[l];
-        }
+    /* a sphere's centre, a plane's unit normal, read straight into the
+     * normal's arrays: a plane's normal is the one given, and a packet on
+     * planes alone is done (no square root, and no copy) */
+    fetch(F->ox, h->j, jo, h->nx);
+    fetch(F->oy, h->j, jo, h->ny);
+    fetch(F->oz, h->j, jo, h->nz);
+    if (!round)
         return;
-    }
     for (int l = 0; l < W; l++) {
         real len, ux, uy, uz;
-        rs_unit(h->x[l] - ox[l], h->y[l] - oy[l], h->z[l] - oz[l], &len, &ux, &uy, &uz);
+        rs_unit(h->x[l] - h->nx[l], h->y[l] - h->ny[l], h->z[l] - h->nz[l], &len, &ux, &uy, &uz);
         const int sph = sphere[l];
-        h->nx[l] = sph ? ux : ox[l];
-        h->ny[l] = sph ? uy : oy[l];
-        h->nz[l] = sph ? uz : oz[l];
+        h->nx[l] = sph ? ux : h->nx[l];
+        h->ny[l] = sph ? uy : h->ny[l];
+        h->nz[l] = sph ? uz : h->nz[l];
     }
 }
 
@@ -133,8 +133,8 @@ void rs_packet_flat(const rs_packet_frame *F, const rs_packet *p, const int *bes
     hits_at(F, p, best, bs, 0, &h);
     const uint32_t *restrict packed = F->packed, background = F->background;
     /* if (intersec(V)) putpixel(x,y,cor); */
-    if (h.one) {
-        const uint32_t c0 = packed[2 * h.j[0]], c1 = packed[2 * h.j[0] + 1];
+    if (h.jo >= 0) {
+        const uint32_t c0 = packed[2 * h.jo], c1 = packed[2 * h.jo + 1];
         for (int l = 0; l < W; l++)
             out[l] = best[l] < 0 ? background : h.odd[l] ? c1 : c0;
     } else {
@@ -162,7 +162,7 @@ void rs_packet_lambert(const rs_packet_frame *F, const rs_packet *restrict p, in
     fetch_square(F->alr, &h, ar);
     fetch_square(F->alg, &h, ag);
     fetch_square(F->alb, &h, ab);
-    fetch(F->diffuse, h.j, h.one, kd);
+    fetch(F->diffuse, h.j, h.jo, kd);
     for (int l = 0; l < W; l++) {
         hit[l] = (best[l] >= 0) & (l < n);
         /* rs_surface_at: N turned towards the ray's side, and the scale of X */
