@@ -32,6 +32,10 @@ int rs_app_open_compare(rs_app **out, int argc, char **argv, const struct rs_opt
 struct rs_core;
 struct rs_door;
 struct rs_core *rs_app_side_core(rs_app *a, int side, const struct rs_door **door);
+/* raystep open: the state (base/state.h) the next window opens to, its
+ * view, breakpoints and step; s must outlive the opening. NULL: none. */
+struct rs_state;
+void rs_app_set_state(const struct rs_state *s);
 
 /* ---- the loop, one iteration at a time (for tests and other hosts) ------- */
 

@@ -9,6 +9,7 @@
  *     raystep lesson [--check] FILE...         a lesson in the window, or checked headless
  *     raystep compare SCENE [--left W] [--right W] [--json] [-o MAP.png]
  *                                              two readings compared pixel by pixel
+ *     raystep open STATE [window options]      the window at the step a state names
  *     raystep help | --help | -h | --version
  *
  * --lang en|pt, anywhere on the line, chooses the language of every message
@@ -46,6 +47,7 @@ static const char *const sections[] = {
        "       raystep check STUDENT.c [SCENE] | --values FILE [SCENE]\n"
        "       raystep check --grade FILE.c... [--scenes LIST] --json|--csv\n"
        "       raystep compare SCENE [--left \"OPTIONS\"] [--right \"OPTIONS\"] [--json] [-o MAP.png]\n"
+       "       raystep open STATE [window options]\n"
        "       raystep help | --help | -h | --version\n"),
     N_("The ray-casting lecture, one ray at a time.\n"),
     N_("commands:\n"
@@ -79,6 +81,9 @@ static const char *const sections[] = {
        "             the first of them and the first quantity that differs there,\n"
        "             as JSON or a difference map; export draws them side by side\n"
        "             (docs/compare.md)\n"
+       "  open       the window at the step a state names: a .raystep file, a state's\n"
+       "             line (Ctrl+Shift+C copies one), or a PNG, SVG or PDF that raystep\n"
+       "             exported, which carries its state (docs/share.md)\n"
        "  help       print this text\n"),
     N_("render options:\n"
        "  -o, --output OUT.png  the file to write (replaced only once complete)\n"
@@ -237,7 +242,7 @@ static int command_usage(FILE *f, const char *cmd)
     } cmds[] = {{"debug", {0, 0, 0}},           {"render", {SEC_RENDER, 0, 0}}, {"trace", {SEC_TRACE, 0, 0}},
                 {"export", {SEC_EXPORT, SEC_FIGURE, SEC_COMPARE}}, {"bench", {SEC_BENCH, SEC_ACCURACY, 0}},
                 {"lesson", {0, 0, 0}},          {"check", {SEC_CHECK, 0, 0}},
-                {"compare", {SEC_COMPARE, 0, 0}}};
+                {"compare", {SEC_COMPARE, 0, 0}}, {"open", {0, 0, 0}}};
     for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
         if (strcmp(cmd, cmds[i].name) != 0)
             continue;
@@ -394,10 +399,12 @@ int rs_front_main(int argc, char **argv)
         return rs_cmd_compare(argc - 2, argv + 2);
     if (strcmp(cmd, "debug") == 0)
         return rs_app_main(argc - 2, argv + 2);
+    if (strcmp(cmd, "open") == 0)
+        return rs_cmd_open(argc - 2, argv + 2);
     if (cmd[0] == '-' || looks_like_scene(cmd))
         return rs_app_main(argc - 1, argv + 1);
     rs_report("'%s' is neither a command nor a scene file "
-              "(commands: debug, render, trace, export, bench, lesson, check, compare, help; see raystep --help)",
+              "(commands: debug, render, trace, export, bench, lesson, check, compare, open, help; see raystep --help)",
               cmd);
     return RS_EXIT_INPUT;
 }
