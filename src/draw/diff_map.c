@@ -41,7 +41,8 @@ uint32_t rs_diff_map_rgb(unsigned k)
     return 0xFFFFFFFFu;
 }
 
-void rs_diff_map_marks(cairo_t *cr, const rs_cmp *d, unsigned mask, double x, double y, double cell)
+void rs_diff_map_marks(cairo_t *cr, const rs_cmp *d, unsigned mask, double x, double y, double cell,
+                       double alpha)
 {
     for (int i = 0; i < NKINDS; i++) { /* one fill per colour */
         int any = 0;
@@ -52,7 +53,7 @@ void rs_diff_map_marks(cairo_t *cr, const rs_cmp *d, unsigned mask, double x, do
                     any = 1;
                 }
         if (any) {
-            rs_theme_rgb(cr, kinds[i].rgb);
+            rs_theme_rgba(cr, kinds[i].rgb, alpha);
             cairo_fill(cr);
         }
     }
@@ -136,7 +137,7 @@ static void draw(cairo_t *cr, const rs_diff_map *m, double W, double cell, doubl
     }
     const double top = round(pad + 3.2 * em), left = round((W - d->Tx * cell) / 2);
     faded(cr, m->px, d->Tx, d->Ty, left, top, cell);
-    rs_diff_map_marks(cr, d, RS_CMP_ANY, left, top, cell);
+    rs_diff_map_marks(cr, d, RS_CMP_ANY, left, top, cell, 1);
     const double below = top + d->Ty * cell + pad;
     snprintf(line, sizeof line, rs_ntr("%lld of %lld pixels differ", "%lld of %lld pixels differ",
                                        (unsigned long long)d->differ),

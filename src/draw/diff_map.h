@@ -32,8 +32,9 @@ uint32_t rs_diff_map_rgb(unsigned k);
 
 /* Marks the pixels of d that differ in a kind of mask (RS_CMP_* bits)
  * over a picture of d's screen drawn at (x, y), `cell` units a pixel: a
- * square of its kind's colour each. */
-void rs_diff_map_marks(cairo_t *cr, const rs_cmp *d, unsigned mask, double x, double y, double cell);
+ * square of its kind's colour each, at opacity alpha. */
+void rs_diff_map_marks(cairo_t *cr, const rs_cmp *d, unsigned mask, double x, double y, double cell,
+                       double alpha);
 
 /* The outlines of the same squares, in colour rgb, lines lw units wide. */
 void rs_diff_map_outline(cairo_t *cr, const rs_cmp *d, unsigned mask, double x, double y,

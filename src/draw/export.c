@@ -420,6 +420,19 @@ static void draw_pair(cairo_t *cr, const rs_export_opts *o, const rs_view *left,
     const double half = o->w / 2, em = 0.8 * rs_text_em((rs_rect){0, 0, half, h}, left);
     const double band = 2.2 * em;
     const unsigned marked = RS_CMP_COLOUR | RS_CMP_OBJECT | RS_CMP_HIT;
+    /* a long list of settings sets both titles smaller, down to 60 %, so
+     * that each keeps to its half; past that its end is ellipsised */
+    const double room = half - 1.6 * em;
+    double tpx = em;
+    for (int i = 0; i < 2; i++) {
+        char title[600], esc[512];
+        double tw;
+        rs_text_escape(how->titles[i], esc, sizeof esc);
+        snprintf(title, sizeof title, "<b>%s</b>", esc);
+        rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, em, title, 1), &tw, NULL);
+        if (tw > room)
+            tpx = fmin(tpx, fmax(0.6 * em, em * room / tw));
+    }
     for (int i = 0; i < 2; i++) {
         const rs_view v = page_view(i ? how->pair : left, left->device_scale);
         const rs_theme *t = rs_theme_get(v.theme);
@@ -428,7 +441,14 @@ static void draw_pair(cairo_t *cr, const rs_export_opts *o, const rs_view *left,
         snprintf(title, sizeof title, "<b>%s</b>", esc);
         cairo_save(cr);
         cairo_translate(cr, i * half, 0);
-        rs_text(cr, RS_FONT_SANS, em, 0.8 * em, 0.6 * em, 0, t->fg, title);
+        PangoLayout *l = rs_text_layout(cr, RS_FONT_SANS, tpx, title, 1);
+        if (l) {
+            pango_layout_set_width(l, (int)(room * PANGO_SCALE));
+            pango_layout_set_ellipsize(l, PANGO_ELLIPSIZE_END);
+            rs_theme_rgb(cr, t->fg);
+            cairo_move_to(cr, 0.8 * em, 0.6 * em + (em - tpx) * 0.6);
+            rs_text_show(cr, l);
+        }
         cairo_translate(cr, 0, band);
         draw_body(cr, o, half, h - band, &v, how);
         rs_rect r = {0, 0, 0, 0}, pic;
@@ -440,10 +460,9 @@ static void draw_pair(cairo_t *cr, const rs_export_opts *o, const rs_view *left,
         if (r.w > 0 && rs_image_place(&v, r, &pic, &cell)) {
             cairo_rectangle(cr, pic.x, pic.y, pic.w, pic.h);
             cairo_clip(cr);
-            cairo_push_group(cr);
-            rs_diff_map_marks(cr, how->diff, marked, pic.x, pic.y, cell);
-            cairo_pop_group_to_source(cr);
-            cairo_paint_with_alpha(cr, 0.6);
+            /* the kinds never share a pixel, so each fill takes the alpha
+             * itself (a group, painted with it, leaks in cairo 1.16's SVG) */
+            rs_diff_map_marks(cr, how->diff, marked, pic.x, pic.y, cell, 0.6);
             /* outlined too, so that a mark shows on a pixel of its own colour */
             rs_diff_map_outline(cr, how->diff, marked, pic.x, pic.y, cell, t->fg,
                                 fmax(cell * 0.12, 0.5 / (v.device_scale > 0 ? v.device_scale : 1)));

@@ -131,10 +131,17 @@ int rs_sides_arg(rs_sides *s, int argc, char **argv, int *i, const char *cmd)
 
 void rs_sides_title(const rs_options *o, char *buf, size_t n)
 {
-    char slips[128];
+    char slips[128], list[192] = "", word[224];
     rs_errata_format(o->reading.errata, slips, sizeof slips);
+    /* the slips as a title reads them: "as written (row-reset, upside-down)" */
+    for (const char *c = slips; *c && strlen(list) + 3 < sizeof list; c++)
+        strncat(list, *c == ',' ? ", " : (char[2]){*c, 0}, sizeof list - strlen(list) - 1);
+    if (strcmp(slips, "none") == 0)
+        snprintf(word, sizeof word, "%s", _("fixed"));
+    else
+        snprintf(word, sizeof word, "%s (%s)", _("as written"), list);
     const int p = o->precision >= 0 ? o->precision : rs_precision_default;
-    snprintf(buf, n, "%s, %s, %s, %s%s%s", rs_precision_name(p), slips,
+    snprintf(buf, n, "%s, %s, %s, %s%s%s", rs_precision_name(p), word,
              rs_stepping_name(o->reading.stepping), rs_formula_name(o->formula),
              o->effects[0] ? ", effects " : "", o->effects);
 }

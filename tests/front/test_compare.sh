@@ -302,6 +302,14 @@ side_by_side() { # one page twice a window's width, in every format
     grep -q '<svg' "$T/side.svg" && grep -q 'width="1600' "$T/side.svg"
 }
 check "export --left --right: the two readings on one page" side_by_side
+# the left's settings, the longest a side has, keep to its half of the title
+# band: the 12 pixels about the middle of the band hold no ink (one colour)
+titles_apart() {
+  "$BIN" export scenes/lecture-16x12.scene --left "--as-written --stepping incremental" --right "" \
+    --pixel 8,6 -o "$T/apart.png" &&
+    [ "$(convert "$T/apart.png" -crop 12x40+1274+0 +repage -format %k info:)" = 1 ]
+}
+check "export --left --right: a long title keeps to its half" titles_apart
 
 # A pair of figures: each side's figure as `export --figure` draws it
 # alone (its own fit, in whole points), side by side under a band of two
