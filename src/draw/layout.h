@@ -87,6 +87,11 @@ void rs_draw_error_picture(cairo_t *cr, rs_rect pic, double cell, int Tx, int Ty
 void rs_draw_error_legend(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view *v, int Tx, int Ty);
 /* The colour of t in 0..1 along the heat maps' one scale (viridis). */
 uint32_t rs_heat_rgb(double t);
+/* That scale as a bar from 10^lo to 10^hi with its decades' labels at size
+ * em, at the top of the bottom h units of the legend's box in; returns the
+ * bottom of the bar, where the legend's lines go on. */
+double rs_heat_scale(cairo_t *cr, const rs_view *v, rs_rect in, double h, double em, double lo,
+                     double hi);
 
 /* The cost view (panel_cost.c), as the error view: the decades [lo, hi] of
  * m's tests per pixel, a pixel's colour, the legend's room (0 when the

@@ -115,35 +115,10 @@ void rs_draw_cost_legend(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view *
     const size_t n = (size_t)m->Tx * (size_t)m->Ty;
     for (size_t i = 0; i < n; i++)
         max = m->tests[i] > max ? m->tests[i] : max;
-    /* the decades' labels, "10²": the widest sets the margins and how many
-     * are skipped so that they do not touch */
-    const int decades = (int)(hi - lo);
-    double lw = 0, w;
-    for (int d = 0; d <= decades; d++) {
-        rs_text_pow10((int)lo + d, b, sizeof b);
-        rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, em, b, 0), &w, NULL);
-        lw = fmax(lw, w);
-    }
-    const double x0 = in.x + fmax(em * 0.6, lw / 2 + em * 0.2), y0 = in.y + in.h - h + em * 0.3;
-    const double bar_w = fmax(em, fmin(in.x + in.w - x0 - lw / 2 - em * 0.2, em * 22)), bar_h = em * 0.8;
-    const double step = bar_w / (decades > 0 ? decades : 1);
-    const int every = (int)fmax(1, ceil((lw + em * 0.6) / step));
-    for (int i = 0; i < 64; i++) {
-        rs_theme_rgb(cr, rs_heat_rgb((i + 0.5) / 64));
-        cairo_rectangle(cr, x0 + bar_w * i / 64, y0, bar_w / 64 + 0.5, bar_h);
-        cairo_fill(cr);
-    }
-    rs_theme_rgb(cr, t->border);
-    cairo_set_line_width(cr, 1 / (v->device_scale > 0 ? v->device_scale : 1));
-    cairo_rectangle(cr, x0, y0, bar_w, bar_h);
-    cairo_stroke(cr);
-    for (int d = 0; d <= decades; d += every) {
-        rs_text_pow10((int)lo + d, b, sizeof b);
-        rs_text(cr, RS_FONT_SANS, em, x0 + step * d, y0 + bar_h + em * 0.1, 0.5, t->muted, b);
-    }
+    const double y0 = rs_heat_scale(cr, v, in, h, em, lo, hi);
     /* the counts: the largest a pixel, the frame's, the lecture's, the rays */
     const double x = in.x + em * 0.6, x1 = in.x + in.w - em * 0.3;
-    double y = y0 + bar_h + lh * 1.2;
+    double y = y0 + lh * 1.2;
     snprintf(b, sizeof b, RS_TR(v, "ray–object tests a pixel: at most %u"), (unsigned)max);
     one_line(cr, em, x, y, x1 - x, t->fg, b);
     y += lh;

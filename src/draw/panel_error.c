@@ -41,6 +41,44 @@ uint32_t rs_heat_rgb(double t)
     return out;
 }
 
+/* The error and cost maps' scale: a bar from 10^lo to 10^hi on the heat
+ * colours, in the legend's box `in` whose bottom h units it takes, with
+ * its decades' labels at size em (the widest sets the margins and how many
+ * are skipped so that they do not touch). Returns the bottom of the bar:
+ * where the legend's lines go on. */
+double rs_heat_scale(cairo_t *cr, const rs_view *v, rs_rect in, double h, double em, double lo,
+                     double hi)
+{
+    const rs_theme *t = rs_theme_get(v->theme);
+    const int decades = (int)(hi - lo);
+    char b[64];
+    double lw = 0, w;
+    for (int d = 0; d <= decades; d++) {
+        rs_text_pow10((int)lo + d, b, sizeof b);
+        rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, em, b, 0), &w, NULL);
+        lw = fmax(lw, w);
+    }
+    const double x0 = in.x + fmax(em * 0.6, lw / 2 + em * 0.2), y0 = in.y + in.h - h + em * 0.3;
+    const double bar_w = fmax(em, fmin(in.x + in.w - x0 - lw / 2 - em * 0.2, em * 22)), bar_h = em * 0.8;
+    const double step = bar_w / (decades > 0 ? decades : 1);
+    const int every = (int)fmax(1, ceil((lw + em * 0.6) / step));
+    /* the scale, decade by decade */
+    for (int i = 0; i < 64; i++) {
+        rs_theme_rgb(cr, rs_heat_rgb((i + 0.5) / 64));
+        cairo_rectangle(cr, x0 + bar_w * i / 64, y0, bar_w / 64 + 0.5, bar_h);
+        cairo_fill(cr);
+    }
+    rs_theme_rgb(cr, t->border);
+    cairo_set_line_width(cr, 1 / (v->device_scale > 0 ? v->device_scale : 1));
+    cairo_rectangle(cr, x0, y0, bar_w, bar_h);
+    cairo_stroke(cr);
+    for (int d = 0; d <= decades; d += every) {
+        rs_text_pow10((int)lo + d, b, sizeof b);
+        rs_text(cr, RS_FONT_SANS, em, x0 + step * d, y0 + bar_h + em * 0.1, 0.5, t->muted, b);
+    }
+    return y0 + bar_h;
+}
+
 void rs_error_range(const rs_pixel_error *m, size_t n, double *lo, double *hi)
 {
     double min = INFINITY, max = 0;
@@ -140,37 +178,11 @@ void rs_draw_error_legend(cairo_t *cr, rs_rect panel, rs_rect in, const rs_view 
         differ += v->error_map[i].state == RS_PIXEL_DIFFERS;
         max = fmax(max, v->error_map[i].hit_rel);
     }
-    /* the decades' labels, "10⁻¹⁴": the widest sets the margins and how
-     * many are skipped so that they do not touch */
-    const int decades = (int)(hi - lo);
     char b[200], esc[240];
-    double lw = 0, w;
-    for (int d = 0; d <= decades; d++) {
-        rs_text_pow10((int)lo + d, b, sizeof b);
-        rs_text_extent(rs_text_layout(cr, RS_FONT_SANS, em, b, 0), &w, NULL);
-        lw = fmax(lw, w);
-    }
-    const double x0 = in.x + fmax(em * 0.6, lw / 2 + em * 0.2), y0 = in.y + in.h - h + em * 0.3;
-    const double bar_w = fmax(em, fmin(in.x + in.w - x0 - lw / 2 - em * 0.2, em * 22)), bar_h = em * 0.8;
-    const double step = bar_w / (decades > 0 ? decades : 1);
-    const int every = (int)fmax(1, ceil((lw + em * 0.6) / step));
-    /* the scale, decade by decade */
-    for (int i = 0; i < 64; i++) {
-        rs_theme_rgb(cr, rs_heat_rgb((i + 0.5) / 64));
-        cairo_rectangle(cr, x0 + bar_w * i / 64, y0, bar_w / 64 + 0.5, bar_h);
-        cairo_fill(cr);
-    }
-    rs_theme_rgb(cr, t->border);
-    cairo_set_line_width(cr, 1 / (v->device_scale > 0 ? v->device_scale : 1));
-    cairo_rectangle(cr, x0, y0, bar_w, bar_h);
-    cairo_stroke(cr);
-    for (int d = 0; d <= decades; d += every) {
-        rs_text_pow10((int)lo + d, b, sizeof b);
-        rs_text(cr, RS_FONT_SANS, em, x0 + step * d, y0 + bar_h + em * 0.1, 0.5, t->muted, b);
-    }
+    const double y0 = rs_heat_scale(cr, v, in, h, em, lo, hi);
     /* what it shows, its largest value, and the two other colours */
     const double x = in.x + em * 0.6, x1 = in.x + in.w - em * 0.3;
-    double y = y0 + bar_h + lh * 1.2;
+    double y = y0 + lh * 1.2;
     char num[64];
     rs_text_num(max, 3, num, sizeof num);
     rs_lang_localize_number(v->lang, num, sizeof num);
