@@ -224,7 +224,7 @@ static void check_stepper(int set, int Tx, int Ty, rs_reading r)
     cr_assert_eq(rs_scene_camera(&scene, r, &c, &e), RS_OK, "%s", e.msg);
     cr_assert_eq(rs_image_init(&im, Tx, Ty, &e), RS_OK);
     rs_ray_counts n = {0, 0, 0, 0};
-    const rs_render_opts o = {3, NULL, NULL};
+    const rs_render_opts o = {3, NULL, NULL, 1}; /* every thread, however small the frame */
     cr_assert_eq(rs_render_with(&scene, &c, RS_FORMULA_STABLE, &im, &n, &o), RS_OK);
     rs_stepper st;
     cr_assert_eq(rs_stepper_init(&st, &scene, r, RS_FORMULA_STABLE, &e), RS_OK, "%s", e.msg);

@@ -290,7 +290,7 @@ Test(code, lit_lines_keep_their_numbers)
         cairo_surface_t *sf;
         json_t *r = drawn(&sf);
         for (int line = 11; line <= 16; line++) {
-            char want[4];
+            char want[12];
             snprintf(want, sizeof want, "%d", line);
             size_t i;
             json_t *t;
