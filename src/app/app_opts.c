@@ -214,7 +214,7 @@ int rs_app_parse_opts(app_opts *o, int argc, char **argv)
         return 2;
     }
     if (o->layout_json && !o->screenshot) {
-        rs_app_say(_("raystep: --layout-json describes a screenshot: give --screenshot FILE.png too\n"));
+        rs_app_say("%s", _("raystep: --layout-json describes a screenshot: give --screenshot FILE.png too\n"));
         return 2;
     }
     if (o->precision < 0)
